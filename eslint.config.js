@@ -1,0 +1,41 @@
+import js from '@eslint/js';
+import tseslint from 'typescript-eslint';
+import globals from 'globals';
+
+// Layers import only from the ones before them: core ← worker, state ← ui ← main.
+const layer = (files, forbidden, message) => ({
+  files,
+  rules: {
+    'no-restricted-imports': ['error', {
+      patterns: forbidden.map((dir) => ({ group: [`**/${dir}/*`, `**/${dir}`], message })),
+    }],
+  },
+});
+
+const unsafeHtml = [
+  { selector: "AssignmentExpression[left.property.name='innerHTML']", message: 'No innerHTML: build nodes with d3-selection or the DOM.' },
+  { selector: "AssignmentExpression[left.property.name='outerHTML']", message: 'No outerHTML.' },
+  { selector: "CallExpression[callee.property.name='insertAdjacentHTML']", message: 'No insertAdjacentHTML.' },
+  { selector: "CallExpression[callee.property.name='html']", message: 'No selection.html(): it parses markup.' },
+  { selector: "MemberExpression[object.name='document'][property.name='write']", message: 'No document.write.' },
+];
+
+export default tseslint.config(
+  { ignores: ['dist/**', 'node_modules/**', 'test-results/**', 'playwright-report/**'] },
+  js.configs.recommended,
+  ...tseslint.configs.recommended,
+  {
+    languageOptions: { globals: { ...globals.browser, ...globals.node } },
+    rules: {
+      'no-eval': 'error',
+      'no-implied-eval': 'error',
+      'no-new-func': 'error',
+      'no-restricted-syntax': ['error', ...unsafeHtml],
+      '@typescript-eslint/no-unused-vars': ['error', { argsIgnorePattern: '^_', varsIgnorePattern: '^_' }],
+    },
+  },
+  layer(['src/core/**'], ['worker', 'state', 'ui', 'main'], 'core is pure math: it imports nothing from the other layers.'),
+  layer(['src/worker/**'], ['state', 'ui', 'main'], 'worker imports only from core.'),
+  layer(['src/state/**'], ['ui', 'main'], 'state imports only from core and worker.'),
+  layer(['src/ui/**'], ['main'], 'ui never imports main.'),
+);

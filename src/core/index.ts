@@ -1,0 +1,10 @@
+export type { Mask, MaskSource, Points, Samples, CurveOptions } from './types';
+export { MAX_VALUES } from './limits';
+export { bsplineMask } from './masks/bspline';
+export { pitolliMask } from './masks/pitolli';
+export { gppMask } from './masks/gpp';
+export { subdivide } from './subdivide';
+export { limitPoints, minimumPoints } from './limitPoints';
+export { refinableValues, cascadeIterate } from './refinable';
+export { integerValues } from './integerValues';
+export { supportLength } from './support';

@@ -1,0 +1,21 @@
+/** No call may produce more than this many numbers: it would freeze the tab. */
+export const MAX_VALUES = 2 ** 22;
+
+export function checkOutputSize(count: number, what: string): void {
+  if (!(count <= MAX_VALUES)) {
+    throw new RangeError(`${what} would produce ${count} values, more than the cap of ${MAX_VALUES} (2^22); lower the level.`);
+  }
+}
+
+export function checkInteger(value: number, name: string, min: number, max = Number.MAX_SAFE_INTEGER): void {
+  if (!Number.isInteger(value) || value < min || value > max) {
+    const range = max === Number.MAX_SAFE_INTEGER ? `an integer ≥ ${min}` : `an integer in [${min}, ${max}]`;
+    throw new RangeError(`${name} must be ${range}, got ${String(value)}.`);
+  }
+}
+
+export function checkFinite(value: number, name: string): void {
+  if (!Number.isFinite(value)) {
+    throw new RangeError(`${name} must be a finite number, got ${String(value)}.`);
+  }
+}

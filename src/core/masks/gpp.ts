@@ -1,0 +1,48 @@
+import { checkFinite, checkInteger } from '../limits';
+import type { Mask } from '../types';
+import { binomial } from './binomial';
+
+/**
+ * Gori–Pezza–Pitolli dyadic masks.
+ * gppMask(m, h) is (16), the k = 2 family: a_j = 2^−h [C(m+1,j) + 4(2^(h−m) − 1) C(m−1,j−1)], m ≥ 2, h > m−1.
+ * gppMask(m, h, l) is (20), the k = 4 family, m ≥ 4, h > m − 2 + log2(1 + 2^(l−1)).
+ */
+export function gppMask(m: number, h: number, l?: number): Mask {
+  checkFinite(h, 'h');
+  if (l === undefined) return gpp2(m, h);
+  checkFinite(l, 'l');
+  return gpp4(m, h, l);
+}
+
+function gpp2(m: number, h: number): Mask {
+  checkInteger(m, 'm', 2, 1000);
+  if (!(h > m - 1)) {
+    throw new RangeError(`h must be greater than m − 1 = ${m - 1} for the GPP (m, h) mask (16), got ${h}.`);
+  }
+  // 2^−h·4(2^(h−m) − 1) multiplied out, so that large h loses no digits.
+  const base = 2 ** -h;
+  const perturbation = 2 ** (2 - m) - 2 ** (2 - h);
+  const coefficients = new Float64Array(m + 2);
+  for (let j = 0; j <= m + 1; j++) {
+    coefficients[j] = base * binomial(m + 1, j) + perturbation * binomial(m - 1, j - 1);
+  }
+  return { coefficients, dilation: 2, source: { family: 'gpp', m, h } };
+}
+
+function gpp4(m: number, h: number, l: number): Mask {
+  checkInteger(m, 'm', 4, 1000);
+  const bound = m - 2 + Math.log2(1 + 2 ** (l - 1));
+  if (!(h > bound)) {
+    throw new RangeError(
+      `h must be greater than m − 2 + log2(1 + 2^(l−1)) = ${bound.toPrecision(6)} for the GPP (m, h, l) mask (20), got ${h}.`,
+    );
+  }
+  const base = 2 ** -h;
+  const second = 2 ** (l - h) - 2 ** (2 - h);
+  const third = 2 ** (4 - m) - 2 ** (l + 2 - h);
+  const coefficients = new Float64Array(m + 2);
+  for (let i = 0; i <= m + 1; i++) {
+    coefficients[i] = base * binomial(m + 1, i) + second * binomial(m - 1, i - 1) + third * binomial(m - 3, i - 2);
+  }
+  return { coefficients, dilation: 2, source: { family: 'gpp', m, h, l } };
+}

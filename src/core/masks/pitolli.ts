@@ -1,0 +1,22 @@
+import { checkFinite, checkInteger } from '../limits';
+import type { Mask } from '../types';
+import { bsplineMask } from './bspline';
+
+/**
+ * Pitolli's h-family (25): a_k = h·b_{k,N,M} + (1−h)·b_{k−1,M+N−4,M}, for M ∈ {2, 3}, N ≥ 2.
+ * Any finite h is accepted; the first paper proves total positivity for 0 ≤ h ≤ 1.
+ */
+export function pitolliMask(h: number, N: number, M: number): Mask {
+  checkFinite(h, 'h');
+  if (M !== 2 && M !== 3) {
+    throw new RangeError(`M must be 2 or 3 for the Pitolli family (25), got ${String(M)}: for M ≥ 4 the mask does not fit its length.`);
+  }
+  checkInteger(N, 'N', 2);
+  const high = bsplineMask(N, M).coefficients;
+  const low = bsplineMask(M + N - 4, M).coefficients;
+  const coefficients = new Float64Array(high.length);
+  for (let k = 0; k < high.length; k++) {
+    coefficients[k] = h * high[k]! + (1 - h) * (low[k - 1] ?? 0);
+  }
+  return { coefficients, dilation: M, source: { family: 'pitolli', h, N, M } };
+}

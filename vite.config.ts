@@ -1,0 +1,12 @@
+import { defineConfig } from 'vitest/config';
+
+// A relative base makes dist/ work from any sub-path of any static host.
+export default defineConfig({
+  base: './',
+  worker: { format: 'es' },
+  build: { target: 'es2022', sourcemap: false },
+  test: {
+    include: ['test/**/*.test.ts'],
+    environment: 'node',
+  },
+});
