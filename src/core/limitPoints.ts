@@ -10,12 +10,13 @@ export function minimumPoints(mask: Mask, closed: boolean): number {
   return closed ? 2 : Math.max(2, supportLength(mask));
 }
 
+/** Checks the control points of a curve and returns their number n: finite x, y pairs, at least minimumPoints. */
 export function checkPoints(points: Points, mask: Mask, closed: boolean): number {
   const n = points.length / 2;
   if (!Number.isInteger(n)) throw new RangeError(`points must hold x, y pairs (an even length), got length ${points.length}.`);
   const min = minimumPoints(mask, closed);
   if (n < min) {
-    throw new RangeError(`points: an ${closed ? 'closed' : 'open'} curve with this mask needs at least ${min} control points, got ${n}.`);
+    throw new RangeError(`points: ${closed ? 'a closed' : 'an open'} curve with this mask needs at least ${min} control points, got ${n}.`);
   }
   for (let i = 0; i < points.length; i++) {
     if (!Number.isFinite(points[i])) throw new RangeError(`points must be finite numbers; entry ${i} is ${points[i]}.`);

@@ -1,6 +1,7 @@
 /** Dense matrices as arrays of rows. */
 export type Matrix = Float64Array[];
 
+/** A rows × cols matrix of zeros. */
 export function zeros(rows: number, cols: number): Matrix {
   return Array.from({ length: rows }, () => new Float64Array(cols));
 }

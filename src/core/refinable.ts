@@ -6,8 +6,9 @@ import type { Mask, Samples } from './types';
 
 /** The M-adic grid x_i = offset + i / M^level for i = 0 … count−1. */
 export function madicGrid(count: number, M: number, level: number, offset = 0): Float64Array {
-  const step = M ** -level;
-  return Float64Array.from({ length: count }, (_, i) => offset + i * step);
+  const grid = M ** level;
+  // Dividing by the exact power M^level rounds once; multiplying by a rounded M^−level would round twice.
+  return Float64Array.from({ length: count }, (_, i) => offset + i / grid);
 }
 
 /**

@@ -30,3 +30,16 @@ export function checkSumRule(mask: Mask): void {
     }
   }
 }
+
+/** Throws unless the mask is well formed: an integer dilation 2 ≤ M ≤ 64 and at least two finite coefficients. */
+export function checkMask(mask: Mask): void {
+  const M = mask.dilation;
+  if (!Number.isInteger(M) || M < 2 || M > 64) {
+    throw new RangeError(`mask.dilation must be an integer in [2, 64], got ${String(M)}.`);
+  }
+  const a = mask.coefficients;
+  if (a.length < 2) throw new RangeError(`mask.coefficients must hold at least 2 numbers, got ${a.length}.`);
+  for (let k = 0; k < a.length; k++) {
+    if (!Number.isFinite(a[k])) throw new RangeError(`mask.coefficients must be finite; a_${k} is ${a[k]}.`);
+  }
+}

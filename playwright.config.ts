@@ -1,0 +1,44 @@
+import { defineConfig } from '@playwright/test';
+
+// Served from a sub-path so that any absolute asset URL in the build fails a test.
+const port = 4173;
+const baseURL = `http://127.0.0.1:${port}/some/sub/path/ripplet/`;
+const ci = Boolean(process.env.CI);
+
+// Playwright cannot download its own browser here: it drives Debian's chromium package.
+const executablePath = process.env.CHROMIUM_PATH || '/usr/bin/chromium';
+const args = [
+  '--headless',
+  '--no-sandbox',
+  '--disable-gpu',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--no-first-run',
+  '--disable-sync',
+];
+
+export default defineConfig({
+  testDir: 'e2e',
+  fullyParallel: false,
+  workers: 1,
+  retries: ci ? 1 : 0,
+  forbidOnly: ci,
+  timeout: 30_000,
+  expect: { timeout: 10_000 },
+  reporter: 'list',
+  use: {
+    browserName: 'chromium',
+    baseURL,
+    viewport: { width: 1280, height: 800 },
+    screenshot: 'only-on-failure',
+    trace: 'retain-on-failure',
+    launchOptions: { executablePath, args },
+  },
+  webServer: {
+    // Serves the built dist/: the test command builds first.
+    command: `node scripts/serve.mjs --port ${port}`,
+    url: baseURL,
+    reuseExistingServer: !ci,
+    timeout: 30_000,
+  },
+});

@@ -1,0 +1,60 @@
+import { integerValues } from './integerValues';
+import { checkFinite, checkInteger, checkOutputSize } from './limits';
+import { applyLimitStencil } from './refinable';
+import { lengthAfter, subdivideTimes } from './subdivide';
+import { checkMask, supportLength } from './support';
+import type { Mask, Samples } from './types';
+
+/**
+ * The shape-preserving operator (22), (28): (S f)(x) = Σ_k f(ξ_k) φ(x − k) with ξ_k = k + L/2,
+ * exactly (to rounding) at the grid points x = i / M^level in [a, b], by the subdivision (23) of f(ξ_k)
+ * and the limit stencil.
+ */
+export function operatorValues(
+  f: (x: number) => number,
+  mask: Mask,
+  level: number,
+  interval: readonly [number, number],
+): Samples {
+  checkMask(mask);
+  checkInteger(level, 'level', 0);
+  const [a, b] = interval;
+  checkFinite(a, 'a');
+  checkFinite(b, 'b');
+  if (!(a < b)) throw new RangeError(`the interval [a, b] must have a < b, got a = ${a}, b = ${b}.`);
+  const M = mask.dilation;
+  const L = supportLength(mask);
+  const grid = M ** level;
+  const [first, last] = gridRange(a, b, grid);
+  const count = Math.max(0, last - first + 1);
+  // Only the shifts φ(x − k) with k in [⌊a⌋ − L, ⌈b⌉] can be nonzero on [a, b].
+  const k0 = Math.floor(a) - L;
+  const n = Math.ceil(b) - k0 + 1;
+  checkOutputSize(Math.max(2 * count, lengthAfter(n, mask, level, false)), `operatorValues at level ${level} on [${a}, ${b}]`);
+  const phi = integerValues(mask);
+  const samples = new Float64Array(n);
+  for (let j = 0; j < n; j++) {
+    const xi = k0 + j + L / 2;
+    const value = f(xi);
+    if (!Number.isFinite(value)) {
+      throw new RangeError(`f(ξ_k) must be finite at every ξ_k = k + L/2; f(${xi}) = ${String(value)} (k = ${k0 + j}).`);
+    }
+    samples[j] = value;
+  }
+  const x = Float64Array.from({ length: count }, (_, i) => (first + i) / grid);
+  if (count === 0) return { x, y: new Float64Array(0) };
+  const fine = subdivideTimes(samples, 1, mask, level, false);
+  const offset = k0 * grid;
+  return { x, y: applyLimitStencil(fine, 1, phi, false, first - offset, last - offset) };
+}
+
+/** The first and last i with a ≤ i / grid ≤ b, corrected for the rounding of a·grid. */
+function gridRange(a: number, b: number, grid: number): [number, number] {
+  let first = Math.ceil(a * grid);
+  if ((first - 1) / grid >= a) first--;
+  if (first / grid < a) first++;
+  let last = Math.floor(b * grid);
+  if ((last + 1) / grid <= b) last++;
+  if (last / grid > b) last--;
+  return [first, last];
+}

@@ -1,0 +1,143 @@
+import './ui/styles.css';
+import { makeMask } from './core/index';
+import { createHashWriter } from './state/hashWriter';
+import { parseHash } from './state/hash';
+import { resolveLevel, phiLevel } from './state/level';
+import { createAutosave, startupDesign } from './state/persist';
+import { initialState } from './state/defaults';
+import { createStore } from './state/store';
+import type { AppState, Design } from './state/types';
+import { spawnWorker } from './worker/spawn';
+import { createComputeClient } from './worker/client';
+import type { FrameResult } from './worker/protocol';
+import { createLayout } from './ui/layout';
+import { createEditor } from './ui/editor/editor';
+import { createControls } from './ui/controls/controls';
+import { createPhiChart } from './ui/charts/phiChart';
+import { createMaskChart } from './ui/charts/maskChart';
+import { createProperties } from './ui/properties';
+import { createNotices } from './ui/notices';
+import { bindShortcuts } from './ui/shortcuts';
+import { createLatencyProbe } from './ui/latency';
+import type { Dispatch, View } from './ui/view';
+
+const storage = safeLocalStorage();
+const startup = startupDesign(location.hash, storage);
+const store = createStore(initialState(startup.design));
+if (startup.notice) store.dispatch({ type: 'notify', kind: startup.notice.kind, text: startup.notice.text });
+
+const latency = createLatencyProbe();
+const dispatch: Dispatch = (action, event) => {
+  if (event) latency.input(event.timeStamp);
+  store.dispatch(action);
+};
+
+const layout = createLayout(document.getElementById('app')!);
+const editor = createEditor(layout.editor, dispatch, { onViewChange: () => scheduleRender() });
+const properties = createProperties(layout.properties);
+const views: View[] = [
+  editor,
+  createControls(layout.controls, dispatch, { onFit: () => editor.fit() }),
+  createPhiChart(layout.phi),
+  createMaskChart(layout.mask),
+  properties,
+  createNotices(layout.notices, dispatch),
+];
+
+let frame: FrameResult | null = null;
+let frameId: number | null = null;
+let lastError = '';
+const client = createComputeClient({
+  spawn: spawnWorker,
+  onFrame(result) {
+    frame = result;
+    frameId = result.id;
+    lastError = '';
+    scheduleRender();
+  },
+  onError(message) {
+    frame = null;
+    if (message !== lastError) store.dispatch({ type: 'notify', kind: 'error', text: message });
+    lastError = message;
+    scheduleRender();
+  },
+});
+
+let sentKey = '';
+function requestFrame(state: AppState): void {
+  const { design } = state;
+  let mask;
+  try {
+    mask = makeMask(design.scheme);
+  } catch {
+    return;
+  }
+  const resolved = resolveLevel(design, editor.pixelsPerUnit(), mask);
+  const key = `${JSON.stringify(design)}|${resolved.level}|${state.showLevels}`;
+  if (key === sentKey) return;
+  sentKey = key;
+  const id = client.request({
+    scheme: design.scheme,
+    points: Float64Array.from(design.points.flat()),
+    closed: design.closed,
+    ends: design.ends,
+    level: resolved.level,
+    phiLevel: phiLevel(mask),
+    levels: state.showLevels ? Math.min(resolved.level, 6) : 0,
+  });
+  latency.requested(id);
+}
+
+let renderScheduled = false;
+function scheduleRender(): void {
+  if (renderScheduled) return;
+  renderScheduled = true;
+  requestAnimationFrame(render);
+}
+
+function render(): void {
+  renderScheduled = false;
+  const state = store.getState();
+  const start = performance.now();
+  for (const view of views) view.render(state, frame);
+  properties.setDrawMs?.(performance.now() - start);
+  latency.drawn(frameId);
+  // A zoom changes the auto level; asking again is free when nothing changed.
+  requestFrame(state);
+}
+
+const hashWriter = createHashWriter((hash) => history.replaceState(null, '', hash));
+const autosave = createAutosave(storage, { delayMs: 400 });
+let lastDesign: Design | null = null;
+store.subscribe((state) => {
+  if (state.design !== lastDesign) {
+    lastDesign = state.design;
+    hashWriter.update(state.design);
+    const saved = autosave.save(state.design);
+    if (saved && !saved.ok) store.dispatch({ type: 'notify', kind: 'warning', text: saved.error });
+  }
+  requestFrame(state);
+  scheduleRender();
+});
+
+window.addEventListener('hashchange', () => {
+  const parsed = parseHash(location.hash);
+  if (parsed.ok) dispatch({ type: 'loadDesign', design: parsed.design });
+  else dispatch({ type: 'notify', kind: 'error', text: `The link was not opened: ${parsed.error}` });
+});
+window.addEventListener('pagehide', () => {
+  hashWriter.flush();
+  autosave.flush();
+});
+bindShortcuts(window, dispatch);
+
+requestFrame(store.getState());
+scheduleRender();
+
+function safeLocalStorage(): Storage | null {
+  try {
+    return window.localStorage;
+  } catch {
+    return null;
+  }
+}

@@ -1,0 +1,163 @@
+import { validateDesign } from './design';
+import { defaultDesign } from './defaults';
+import { MAX_COORDINATE, MAX_POINTS } from './limits';
+import { formatNumber, parseNumberText } from './numberText';
+import type { DesignResult } from './result';
+import type { Design, Point, Scheme } from './types';
+
+/*
+ * The share link: a readable, hand-editable URL fragment such as
+ *
+ *   #family=pitolli&h=0.5&N=2&M=3&closed=1&ends=free&level=auto&pts=0,0;1,0;0.5,0.6667;1,1;0,1
+ *
+ * family is bspline (N, M), pitolli (h, N, M) or gpp (m, h, and l for the k = 4 family).
+ * closed is 1 or 0 (default 1), ends free or interpolate (default free), level auto or 0 … 12 (default auto),
+ * pts the control points as x,y pairs separated by ';' (default the paper's polygon Π_c).
+ * Numbers are written in their shortest round-trip form, so that parseHash(formatHash(d)) is exactly d.
+ */
+
+/** Longest link parseHash reads: a full 5000-point design fits, anything longer is refused unread. */
+export const MAX_HASH_LENGTH = 200_000;
+
+const PARAMS: Record<Scheme['family'], readonly string[]> = { bspline: ['N', 'M'], pitolli: ['h', 'N', 'M'], gpp: ['m', 'h', 'l'] };
+const COMMON = ['family', 'closed', 'ends', 'level', 'pts'];
+
+function schemeEntries(scheme: Scheme): [string, number][] {
+  switch (scheme.family) {
+    case 'bspline':
+      return [['N', scheme.N], ['M', scheme.M]];
+    case 'pitolli':
+      return [['h', scheme.h], ['N', scheme.N], ['M', scheme.M]];
+    case 'gpp':
+      return scheme.l === undefined ? [['m', scheme.m], ['h', scheme.h]] : [['m', scheme.m], ['h', scheme.h], ['l', scheme.l]];
+  }
+}
+
+/** The share link of a design, '#' included. */
+export function formatHash(design: Design): string {
+  const params = schemeEntries(design.scheme).map(([key, value]) => `${key}=${formatNumber(value)}`);
+  const pts = design.points.map(([x, y]) => `${formatNumber(x)},${formatNumber(y)}`).join(';');
+  const level = design.level === 'auto' ? 'auto' : formatNumber(design.level);
+  return `#family=${design.scheme.family}&${params.join('&')}&closed=${design.closed ? 1 : 0}&ends=${design.ends}&level=${level}&pts=${pts}`;
+}
+
+type Read<T> = { readonly ok: true; readonly value: T } | { readonly ok: false; readonly error: string };
+
+const quote = (text: string): string => `'${text.length > 24 ? `${text.slice(0, 24)}…` : text}'`;
+
+function decode(text: string): string | null {
+  try {
+    return decodeURIComponent(text.replace(/\+/g, ' '));
+  } catch {
+    return null;
+  }
+}
+
+/** Splits "a=1&b=2" into a Map, refusing malformed escapes and duplicate keys. */
+function splitPairs(text: string): Read<Map<string, string>> {
+  const pairs = new Map<string, string>();
+  for (const part of text.split('&')) {
+    if (part.trim() === '') continue;
+    const eq = part.indexOf('=');
+    if (eq < 0) return { ok: false, error: `${quote(part)} is not key=value (truncated link?)` };
+    const key = decode(part.slice(0, eq));
+    const value = decode(part.slice(eq + 1));
+    if (key === null || value === null) return { ok: false, error: `malformed percent-encoding in ${quote(part)}` };
+    const name = key.trim();
+    if (pairs.has(name)) return { ok: false, error: `duplicate key '${name}'` };
+    pairs.set(name, value.trim());
+  }
+  return { ok: true, value: pairs };
+}
+
+function readNumber(name: string, text: string | undefined): Read<number> {
+  if (text === undefined) return { ok: false, error: `${name} is missing` };
+  if (text === '') return { ok: false, error: `${name} is empty (truncated link?)` };
+  const value = parseNumberText(text);
+  if (value === undefined || !Number.isFinite(value)) return { ok: false, error: `${name} must be a finite number, got ${quote(text)}` };
+  return { ok: true, value };
+}
+
+function readScheme(pairs: Map<string, string>): Read<Scheme> {
+  const family = pairs.get('family');
+  if (family === undefined) return { ok: false, error: 'family is missing (expected bspline, pitolli or gpp)' };
+  if (family !== 'bspline' && family !== 'pitolli' && family !== 'gpp') {
+    return { ok: false, error: `unknown family ${quote(family)} (expected bspline, pitolli or gpp)` };
+  }
+  const allowed = PARAMS[family];
+  for (const key of pairs.keys()) {
+    if (!COMMON.includes(key) && !allowed.includes(key)) {
+      return { ok: false, error: `unknown key ${quote(key)} for family ${family} (expected ${[...COMMON, ...allowed].join(', ')})` };
+    }
+  }
+  const values = new Map<string, number>();
+  for (const key of allowed) {
+    if (family === 'gpp' && key === 'l' && !pairs.has('l')) continue;
+    const read = readNumber(key, pairs.get(key));
+    if (!read.ok) return read;
+    values.set(key, read.value);
+  }
+  const get = (key: string): number => values.get(key)!;
+  if (family === 'bspline') return { ok: true, value: { family, N: get('N'), M: get('M') } };
+  if (family === 'pitolli') return { ok: true, value: { family, h: get('h'), N: get('N'), M: get('M') } };
+  const l = values.get('l');
+  return { ok: true, value: l === undefined ? { family, m: get('m'), h: get('h') } : { family, m: get('m'), h: get('h'), l } };
+}
+
+function readPoints(text: string | undefined): Read<Point[]> {
+  if (text === undefined) return { ok: true, value: defaultDesign.points.map(([x, y]) => [x, y] as const) };
+  const body = text.replace(/;\s*$/, '');
+  if (body === '') return { ok: false, error: 'pts is empty (expected x,y;x,y;…)' };
+  let count = 1;
+  for (let i = body.indexOf(';'); i >= 0; i = body.indexOf(';', i + 1)) count++;
+  if (count > MAX_POINTS) return { ok: false, error: `pts has ${count} points; at most ${MAX_POINTS}` };
+  const points: Point[] = [];
+  for (const [index, pair] of body.split(';').entries()) {
+    const coordinates = pair.split(',');
+    if (coordinates.length !== 2) {
+      const n = pair.trim() === '' ? 0 : coordinates.length;
+      return { ok: false, error: `pts: point ${index + 1} has ${n} coordinate${n === 1 ? '' : 's'}, expected x,y` };
+    }
+    const xy: number[] = [];
+    for (const [axis, text] of [['x', coordinates[0]!], ['y', coordinates[1]!]] as const) {
+      const read = readNumber(`pts: point ${index + 1}: ${axis}`, text.trim());
+      if (!read.ok) return read;
+      if (Math.abs(read.value) > MAX_COORDINATE) return { ok: false, error: `pts: point ${index + 1}: |${axis}| must be at most 1e6, got ${text.trim()}` };
+      xy.push(read.value === 0 ? 0 : read.value);
+    }
+    points.push([xy[0]!, xy[1]!]);
+  }
+  return { ok: true, value: points };
+}
+
+function readChoice<T>(name: string, text: string | undefined, options: Record<string, T>, fallback: T): Read<T> {
+  if (text === undefined) return { ok: true, value: fallback };
+  const value = Object.hasOwn(options, text) ? options[text] : undefined;
+  if (value === undefined) return { ok: false, error: `${name} must be ${Object.keys(options).join(' or ')}, got ${quote(text)}` };
+  return { ok: true, value };
+}
+
+const LEVELS: Record<string, number | 'auto'> = Object.fromEntries([['auto', 'auto'], ...Array.from({ length: 13 }, (_, j) => [String(j), j])]);
+
+/** Reads a share link (with or without '#'): the design, or a specific message saying what is wrong. */
+export function parseHash(hash: string): DesignResult {
+  if (hash.length > MAX_HASH_LENGTH) return { ok: false, error: `the link is ${hash.length} characters long; at most ${MAX_HASH_LENGTH}` };
+  const text = hash.trim().replace(/^#/, '');
+  if (text.trim() === '') return { ok: false, error: 'the link is empty' };
+  const pairs = splitPairs(text);
+  if (!pairs.ok) return pairs;
+  const scheme = readScheme(pairs.value);
+  if (!scheme.ok) return scheme;
+  const closed = readChoice('closed', pairs.value.get('closed'), { 0: false, 1: true }, true);
+  if (!closed.ok) return closed;
+  const ends = readChoice('ends', pairs.value.get('ends'), { free: 'free', interpolate: 'interpolate' } as const, 'free');
+  if (!ends.ok) return ends;
+  const levelText = pairs.value.get('level');
+  if (levelText !== undefined && !Object.hasOwn(LEVELS, levelText)) {
+    return { ok: false, error: `level must be auto or a whole number from 0 to 12, got ${quote(levelText)}` };
+  }
+  const points = readPoints(pairs.value.get('pts'));
+  if (!points.ok) return points;
+  const level = levelText === undefined ? 'auto' : LEVELS[levelText]!;
+  return validateDesign({ scheme: scheme.value, points: points.value, closed: closed.value, ends: ends.value, level });
+}

@@ -1,0 +1,120 @@
+import * as v from 'valibot';
+import { MAX_VALUES } from '../core/index';
+import { validateDesign } from './design';
+import type { DesignResult } from './result';
+import { parseUntrustedJson } from './safeJson';
+import { endsSchema, issueText, levelSchema, pointsSchema, schemeSchema } from './schemas';
+import type { Design } from './types';
+
+/*
+ * The file format "ripplet/1": the design (scheme, closed, ends, controlPoints, level) and, as outputs
+ * for other programs, what was computed from it (mask, dilation, curveLevel, curve, phi).
+ * Import reads only the design; the outputs are checked for shape so that a damaged file is noticed.
+ */
+
+export const FORMAT = 'ripplet/1';
+/** Largest file importJson reads. */
+export const MAX_JSON_LENGTH = 64 * 2 ** 20;
+
+/** What the worker computed for the design, written alongside it. */
+export interface ComputedOutputs {
+  readonly mask: Float64Array;
+  readonly dilation: number;
+  readonly curve: Float64Array;
+  readonly phi: { readonly x: Float64Array; readonly y: Float64Array };
+  readonly level: number;
+}
+
+const number = (x: number): string => (Number.isFinite(x) ? JSON.stringify(x) : 'null');
+
+function numberBlock(values: ArrayLike<number>, indent: string): string {
+  const lines: string[] = [];
+  for (let i = 0; i < values.length; i += 8) {
+    lines.push(indent + Array.from({ length: Math.min(8, values.length - i) }, (_, j) => number(values[i + j]!)).join(', '));
+  }
+  return lines.length === 0 ? '[]' : `[\n${lines.join(',\n')}\n${indent.slice(2)}]`;
+}
+
+function pairBlock(values: ArrayLike<number>, indent: string): string {
+  const lines: string[] = [];
+  for (let i = 0; i + 1 < values.length; i += 2) lines.push(`${indent}[${number(values[i]!)}, ${number(values[i + 1]!)}]`);
+  return lines.length === 0 ? '[]' : `[\n${lines.join(',\n')}\n${indent.slice(2)}]`;
+}
+
+/** The design and its computed outputs as a pretty-printed "ripplet/1" file; numbers keep full precision. */
+export function exportJson(design: Design, computed: ComputedOutputs): string {
+  const fields: [string, string][] = [
+    ['format', JSON.stringify(FORMAT)],
+    ['scheme', JSON.stringify(design.scheme).replace(/,"/g, ', "').replace(/":/g, '": ')],
+    ['mask', numberBlock(computed.mask, '    ')],
+    ['dilation', number(computed.dilation)],
+    ['closed', String(design.closed)],
+    ['ends', JSON.stringify(design.ends)],
+    ['controlPoints', pairBlock(design.points.flat(), '    ')],
+    ['level', design.level === 'auto' ? '"auto"' : number(design.level)],
+    ['curveLevel', number(computed.level)],
+    ['curve', pairBlock(computed.curve, '    ')],
+    ['phi', `{\n    "x": ${numberBlock(computed.phi.x, '      ')},\n    "y": ${numberBlock(computed.phi.y, '      ')}\n  }`],
+  ];
+  return `{\n${fields.map(([key, value]) => `  "${key}": ${value}`).join(',\n')}\n}\n`;
+}
+
+const output = (name: string) => v.nullable(v.pipe(v.number(`${name} must hold numbers`), v.finite(`${name} must hold finite numbers`)));
+
+const numberList = (name: string) =>
+  v.pipe(
+    v.custom<unknown[]>(Array.isArray, `${name} must be a list of numbers`),
+    v.maxLength(MAX_VALUES, (issue) => `${name} has ${issue.received} entries; at most 2^22`),
+    v.array(output(name)),
+  );
+
+const pairList = (name: string) =>
+  v.pipe(
+    v.custom<unknown[]>(Array.isArray, `${name} must be a list of [x, y] points`),
+    v.maxLength(MAX_VALUES, (issue) => `${name} has ${issue.received} entries; at most 2^22`),
+    v.array(v.pipe(v.custom<unknown[]>(Array.isArray, `${name} must be a list of [x, y] points`), v.length(2, `${name} points must have 2 coordinates`), v.array(output(name)))),
+  );
+
+const keyMessage = (what: string) => (issue: v.BaseIssue<unknown>): string => {
+  const key = issue.path?.[issue.path.length - 1]?.key;
+  if (issue.expected === 'never') return `unknown key '${String(issue.input)}' in ${what}`;
+  if (key !== undefined && issue.input === undefined) return `${String(key)} is missing`;
+  return `${what} must be an object`;
+};
+
+const fileSchema = v.strictObject(
+  {
+    format: v.literal(FORMAT),
+    scheme: schemeSchema,
+    mask: v.optional(numberList('mask')),
+    dilation: v.optional(v.pipe(v.number('dilation must be a number'), v.integer('dilation must be a whole number'), v.minValue(2, 'dilation must be at least 2'))),
+    closed: v.boolean('closed must be true or false'),
+    ends: endsSchema,
+    controlPoints: pointsSchema('controlPoints'),
+    level: levelSchema,
+    curveLevel: v.optional(v.pipe(v.number('curveLevel must be a number'), v.integer('curveLevel must be a whole number'), v.minValue(0, 'curveLevel must be at least 0'))),
+    curve: v.optional(pairList('curve')),
+    phi: v.optional(
+      v.pipe(
+        v.strictObject({ x: numberList('phi.x'), y: numberList('phi.y') }, keyMessage('phi')),
+        v.check((phi) => phi.x.length === phi.y.length, 'phi.x and phi.y must have the same length'),
+      ),
+    ),
+  },
+  keyMessage('the file'),
+);
+
+/** Reads a "ripplet/1" file: the design it holds, or a specific message; nothing is changed unless it is valid. */
+export function importJson(text: string): DesignResult {
+  const parsed = parseUntrustedJson(text, MAX_JSON_LENGTH, 'the file');
+  if (!parsed.ok) return parsed;
+  const value = parsed.value;
+  if (typeof value !== 'object' || value === null || Array.isArray(value)) return { ok: false, error: 'the file must hold a JSON object' };
+  const format: unknown = (value as Record<string, unknown>).format;
+  if (format === undefined) return { ok: false, error: `format is missing (expected '${FORMAT}')` };
+  if (format !== FORMAT) return { ok: false, error: `format must be '${FORMAT}', got '${String(format).slice(0, 40)}'` };
+  const file = v.safeParse(fileSchema, value, { abortEarly: true });
+  if (!file.success) return { ok: false, error: issueText(file.issues) };
+  const { scheme, closed, ends, controlPoints, level } = file.output;
+  return validateDesign({ scheme, points: controlPoints, closed, ends, level });
+}

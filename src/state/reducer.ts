@@ -1,0 +1,166 @@
+import { makeMask, minimumPoints } from '../core/index';
+import { validateDesign } from './design';
+import { beginGesture, cancelGesture, change, commitGesture, redo, undo, type Timeline } from './history';
+import { MAX_COORDINATE, MAX_LEVEL, MAX_POINTS, POINT_GRID } from './limits';
+import { addNotice, dismissNotice } from './notices';
+import { gppMinimumH, paramSpecs, schemeError, schemeForChoice, valueError, withParam, type ParamName } from './params';
+import type { Action, AppState, Design, Level, Point, Scheme } from './types';
+
+/** What a design action gives: the new design (perhaps with a remark), or why it was refused. */
+type Outcome = { readonly design: Design; readonly info?: string } | { readonly error: string };
+
+const GRID_STEPS = Math.round(1 / POINT_GRID);
+
+/** A point on the 1e-4 grid; dividing by 10⁴ (not multiplying by 1e-4) gives exactly the double "0.6667" names. */
+function roundPoint([x, y]: Point): Point {
+  return [Math.round(x * GRID_STEPS) / GRID_STEPS + 0, Math.round(y * GRID_STEPS) / GRID_STEPS + 0];
+}
+
+function pointError(point: Point): string | null {
+  if (!Number.isFinite(point[0]) || !Number.isFinite(point[1])) return `point must have finite coordinates, got (${point[0]}, ${point[1]})`;
+  if (Math.abs(point[0]) > MAX_COORDINATE || Math.abs(point[1]) > MAX_COORDINATE) return 'point: |x| and |y| must be at most 1e6';
+  return null;
+}
+
+function indexError(index: number, count: number, what: string): string | null {
+  if (Number.isInteger(index) && index >= 0 && index < count) return null;
+  return `${what} ${String(index)} does not exist: the design has points 0 to ${count - 1}`;
+}
+
+/** Whether the design can still be drawn: enough points for the scheme and the open or closed curve. */
+function pointsError(scheme: Scheme, count: number, closed: boolean): string | null {
+  const needed = minimumPoints(makeMask(scheme), closed);
+  return count >= needed ? null : `an ${closed ? 'closed' : 'open'} curve with this scheme needs at least ${needed} control points, and the design has ${count}`;
+}
+
+function withScheme(design: Design, scheme: Scheme, info?: string): Outcome {
+  const error = schemeError(scheme) ?? pointsError(scheme, design.points.length, design.closed);
+  if (error !== null) return { error };
+  const next = { ...design, scheme };
+  return info === undefined ? { design: next } : { design: next, info };
+}
+
+/** setParam; changing GPP m or l moves the bound on h, so h is brought back into range and the user told. */
+function setParam(design: Design, name: ParamName, value: number): Outcome {
+  const { scheme } = design;
+  const spec = paramSpecs(scheme).find((s) => s.name === name);
+  const next = withParam(scheme, name, value);
+  if (spec === undefined || next === undefined) return { error: `this scheme has no parameter ${name}` };
+  const error = valueError(spec, value);
+  if (error !== null) return { error };
+  if (next.family !== 'gpp' || name === 'h') return withScheme(design, next);
+  const h = paramSpecs(next).find((s) => s.name === 'h')!;
+  if (next.h > h.above! && next.h <= h.max) return withScheme(design, next);
+  const adjusted = next.h > h.max ? h.max : gppMinimumH(next.m, next.l);
+  const bound = next.l === undefined ? 'm − 1' : 'm − 2 + log2(1 + 2^(l−1))';
+  const info = next.h > h.max ? `h lowered to ${adjusted}, the top of its range for m = ${next.m}` : `h raised to ${adjusted} to stay above ${bound} = ${Number(h.above!.toPrecision(6))}`;
+  return withScheme(design, { ...next, h: adjusted }, info);
+}
+
+function levelError(level: Level): string | null {
+  if (level === 'auto' || (Number.isInteger(level) && level >= 0 && level <= MAX_LEVEL)) return null;
+  return `level must be 'auto' or a whole number from 0 to ${MAX_LEVEL}, got ${String(level)}`;
+}
+
+function designOutcome(design: Design, action: Action): Outcome | null {
+  const { points } = design;
+  switch (action.type) {
+    case 'setScheme':
+      return withScheme(design, action.scheme);
+    case 'chooseScheme':
+      return withScheme(design, schemeForChoice(design.scheme, action.choice));
+    case 'setParam':
+      return setParam(design, action.name, action.value);
+    case 'movePoint': {
+      const error = indexError(action.index, points.length, 'point') ?? pointError(action.point);
+      if (error !== null) return { error };
+      return { design: { ...design, points: points.map((p, i) => (i === action.index ? roundPoint(action.point) : p)) } };
+    }
+    case 'insertPoint': {
+      if (points.length >= MAX_POINTS) return { error: `a design can have at most ${MAX_POINTS} points` };
+      const error = indexError(action.index, points.length + 1, 'insertion index') ?? pointError(action.point);
+      if (error !== null) return { error };
+      return { design: { ...design, points: [...points.slice(0, action.index), roundPoint(action.point), ...points.slice(action.index)] } };
+    }
+    case 'deletePoint': {
+      const error = indexError(action.index, points.length, 'point') ?? pointsError(design.scheme, points.length - 1, design.closed);
+      if (error !== null) return { error: error.replace('and the design has', 'so a point cannot be deleted from') };
+      return { design: { ...design, points: [...points.slice(0, action.index), ...points.slice(action.index + 1)] } };
+    }
+    case 'setClosed': {
+      const error = pointsError(design.scheme, points.length, action.closed);
+      return error === null ? { design: { ...design, closed: action.closed } } : { error };
+    }
+    case 'setEnds':
+      return { design: { ...design, ends: action.ends } };
+    case 'setLevel': {
+      const error = levelError(action.level);
+      return error === null ? { design: { ...design, level: action.level } } : { error };
+    }
+    case 'loadDesign': {
+      const loaded = validateDesign(action.design);
+      return loaded.ok ? { design: loaded.design } : { error: `the design was not loaded: ${loaded.error}` };
+    }
+    default:
+      return null;
+  }
+}
+
+function validSelection(selected: number | null, count: number): number | null {
+  return selected === null || selected < count ? selected : count > 0 ? count - 1 : null;
+}
+
+function selectionAfter(state: AppState, action: Action, count: number): number | null {
+  const { selected } = state;
+  if (action.type === 'insertPoint') return action.index;
+  if (action.type === 'loadDesign') return null;
+  if (action.type === 'deletePoint' && selected !== null) {
+    if (selected > action.index) return selected - 1;
+    if (selected === action.index) return count > 0 ? Math.min(action.index, count - 1) : null;
+  }
+  return validSelection(selected, count);
+}
+
+function withTimeline(state: AppState, timeline: Timeline): AppState {
+  if (timeline.design === state.design && timeline.history === state.history) return state;
+  return { ...state, ...timeline, selected: validSelection(state.selected, timeline.design.points.length) };
+}
+
+/** The app state after one action; pure: the input is never changed, and a no-op returns it as it is. */
+export function reduce(state: AppState, action: Action): AppState {
+  const timeline: Timeline = { design: state.design, history: state.history };
+  switch (action.type) {
+    case 'gestureBegin':
+      return withTimeline(state, beginGesture(timeline));
+    case 'gestureCommit':
+      return withTimeline(state, commitGesture(timeline));
+    case 'gestureCancel':
+      return withTimeline(state, cancelGesture(timeline));
+    case 'undo':
+      return withTimeline(state, undo(timeline));
+    case 'redo':
+      return withTimeline(state, redo(timeline));
+    case 'select': {
+      const error = action.index === null ? null : indexError(action.index, state.design.points.length, 'point');
+      if (error !== null) return { ...state, notices: addNotice(state.notices, 'error', error) };
+      return action.index === state.selected ? state : { ...state, selected: action.index };
+    }
+    case 'setShowLevels':
+      return action.show === state.showLevels ? state : { ...state, showLevels: action.show };
+    case 'setShowReadout':
+      return action.show === state.showReadout ? state : { ...state, showReadout: action.show };
+    case 'notify':
+      return { ...state, notices: addNotice(state.notices, action.kind, action.text) };
+    case 'dismiss': {
+      const notices = dismissNotice(state.notices, action.id);
+      return notices === state.notices ? state : { ...state, notices };
+    }
+  }
+  const outcome = designOutcome(state.design, action);
+  if (outcome === null) return state;
+  if ('error' in outcome) return { ...state, notices: addNotice(state.notices, 'error', outcome.error) };
+  const next = change(timeline, outcome.design);
+  if (next === timeline && outcome.info === undefined) return state;
+  const notices = outcome.info === undefined ? state.notices : addNotice(state.notices, 'info', outcome.info);
+  return { ...state, ...next, selected: selectionAfter(state, action, outcome.design.points.length), notices };
+}

@@ -1,0 +1,82 @@
+import * as v from 'valibot';
+import { MAX_COORDINATE, MAX_LEVEL, MAX_POINTS } from './limits';
+import type { Level } from './types';
+
+// Valibot schemas for the parts of a design, shared by validateDesign, autosaves and the JSON file format.
+
+const FAMILIES = '(expected bspline, pitolli or gpp)';
+
+const param = (name: string) => v.number(`${name} must be a number`);
+
+/** Messages for an object's own issues: not an object, a key missing, or a key it does not allow. */
+const objectMessage = (what: string, keys: string) => (issue: v.BaseIssue<unknown>): string => {
+  const key = issue.path?.[issue.path.length - 1]?.key;
+  if (issue.expected === 'never') return `unknown key '${String(issue.input)}' in ${what} (expected ${keys})`;
+  if (key !== undefined && issue.input === undefined) return `${String(key)} is missing`;
+  return `${what} must be an object`;
+};
+
+const coordinate = (axis: 'x' | 'y') =>
+  v.pipe(
+    v.number(`${axis} must be a number`),
+    v.finite(`${axis} must be a finite number`),
+    v.check((value) => Math.abs(value) <= MAX_COORDINATE, (issue) => `|${axis}| must be at most 1e6, got ${String(issue.input)}`),
+  );
+
+/** A control point [x, y]: two finite numbers, each at most 1e6 in size. */
+export const pointSchema = v.pipe(
+  v.custom<unknown[]>(Array.isArray, 'a point must be a pair [x, y]'),
+  v.length(2, (issue) => `a point must have 2 coordinates x, y, got ${issue.received}`),
+  v.strictTuple([coordinate('x'), coordinate('y')]),
+);
+
+/** 1 … MAX_POINTS control points; the count is checked before any point is looked at. */
+export const pointsSchema = (name: string) =>
+  v.pipe(
+    v.custom<unknown[]>(Array.isArray, `${name} must be a list of [x, y] points`),
+    v.minLength(1, `${name} must hold at least one point`),
+    v.maxLength(MAX_POINTS, (issue) => `${name} has ${issue.received} points; at most ${MAX_POINTS}`),
+    v.array(pointSchema),
+  );
+
+/** The scheme's family and parameters; their ranges are checked afterwards by schemeError. */
+export const schemeSchema = v.pipe(
+  v.looseObject({ family: v.picklist(['bspline', 'pitolli', 'gpp'], (issue) => `unknown family '${String(issue.input)}' ${FAMILIES}`) }, objectMessage('scheme', 'family and its parameters')),
+  v.variant('family', [
+    v.strictObject({ family: v.literal('bspline'), N: param('N'), M: param('M') }, objectMessage('a bspline scheme', 'N, M')),
+    v.strictObject({ family: v.literal('pitolli'), h: param('h'), N: param('N'), M: param('M') }, objectMessage('a pitolli scheme', 'h, N, M')),
+    v.strictObject({ family: v.literal('gpp'), m: param('m'), h: param('h'), l: v.optional(param('l')) }, objectMessage('a gpp scheme', 'm, h, l')),
+  ]),
+);
+
+/** 'auto' or a whole level 0 … MAX_LEVEL. */
+export const levelSchema = v.custom<Level>(
+  (value) => value === 'auto' || (typeof value === 'number' && Number.isInteger(value) && value >= 0 && value <= MAX_LEVEL),
+  `level must be 'auto' or a whole number from 0 to ${MAX_LEVEL}`,
+);
+
+/** Whether an open curve is interpolated at its ends. */
+export const endsSchema = v.picklist(['free', 'interpolate'], "ends must be 'free' or 'interpolate'");
+
+/** A design as stored in autosaves: exactly these five keys. */
+export const designSchema = v.strictObject(
+  {
+    scheme: schemeSchema,
+    points: pointsSchema('points'),
+    closed: v.boolean('closed must be true or false'),
+    ends: endsSchema,
+    level: levelSchema,
+  },
+  objectMessage('a design', 'scheme, points, closed, ends, level'),
+);
+
+/** "points[3]: |x| must be at most 1e6": the first issue, prefixed by where it is. */
+export function issueText(issues: readonly v.BaseIssue<unknown>[]): string {
+  const issue = issues[0];
+  if (issue === undefined) return 'invalid value';
+  const where = (issue.path ?? [])
+    .map((item) => (typeof item.key === 'number' ? `[${item.key}]` : `.${String(item.key)}`))
+    .join('')
+    .replace(/^\./, '');
+  return where === '' ? issue.message : `${where}: ${issue.message}`;
+}

@@ -1,0 +1,37 @@
+import type { Failure } from './result';
+
+/** The part of the Web Storage API the app uses, so that tests can pass a fake. */
+export type KeyValueStorage = Pick<Storage, 'getItem' | 'setItem' | 'removeItem'>;
+
+const UNAVAILABLE = 'browser storage is unavailable (private mode or disabled), so your work is not saved between visits';
+
+/** A warning for a storage fault, in words a user can act on. */
+export function faultText(error: unknown, doing: string): string {
+  const name = error instanceof Error || (typeof error === 'object' && error !== null && 'name' in error) ? String((error as { name: unknown }).name) : '';
+  if (name === 'QuotaExceededError' || name === 'NS_ERROR_DOM_QUOTA_REACHED') {
+    return `browser storage is full (QuotaExceededError) while ${doing}; delete saved designs or export your design as JSON`;
+  }
+  if (name === 'SecurityError') return `the browser blocks storage for this page (SecurityError) while ${doing}; export your design as JSON to keep it`;
+  return `browser storage failed while ${doing}${name === '' ? '' : ` (${name})`}`;
+}
+
+/** The stored text under key (null when there is none), or a warning; never throws. */
+export function readItem(storage: KeyValueStorage | null, key: string): { readonly ok: true; readonly text: string | null } | Failure {
+  if (storage === null) return { ok: false, error: UNAVAILABLE };
+  try {
+    return { ok: true, text: storage.getItem(key) };
+  } catch (error) {
+    return { ok: false, error: faultText(error, `reading ${key}`) };
+  }
+}
+
+/** Stores text under key, or says why it could not; never throws. */
+export function writeItem(storage: KeyValueStorage | null, key: string, text: string): { readonly ok: true } | Failure {
+  if (storage === null) return { ok: false, error: UNAVAILABLE };
+  try {
+    storage.setItem(key, text);
+    return { ok: true };
+  } catch (error) {
+    return { ok: false, error: faultText(error, `writing ${key}`) };
+  }
+}

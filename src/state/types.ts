@@ -1,0 +1,62 @@
+import type { MaskSource } from '../core/types';
+
+/** A scheme as the user chose it; the same shape the core's makeMask takes. */
+export type Scheme = MaskSource;
+export type Family = Scheme['family'];
+
+/** What the Scheme selector offers: GPP splits into its k = 2 and k = 4 families. */
+export type SchemeChoice = 'bspline' | 'pitolli' | 'gpp' | 'gpp-l';
+
+export type Point = readonly [number, number];
+export type Ends = 'free' | 'interpolate';
+export type Level = number | 'auto';
+
+/** The user's work: everything a share link, an autosave or a JSON file holds. */
+export interface Design {
+  readonly scheme: Scheme;
+  readonly points: readonly Point[];
+  readonly closed: boolean;
+  readonly ends: Ends;
+  readonly level: Level;
+}
+
+export type Notice = { readonly kind: 'info' | 'warning' | 'error'; readonly text: string; readonly id: number };
+
+export interface History {
+  readonly past: readonly Design[];
+  readonly future: readonly Design[];
+  /** The design when the current gesture (drag, slider drag) began; null between gestures. */
+  readonly gestureStart: Design | null;
+}
+
+export interface AppState {
+  readonly design: Design;
+  readonly history: History;
+  /** Index of the selected control point. */
+  readonly selected: number | null;
+  readonly showLevels: boolean;
+  readonly showReadout: boolean;
+  readonly notices: readonly Notice[];
+}
+
+export type Action =
+  | { readonly type: 'setScheme'; readonly scheme: Scheme }
+  | { readonly type: 'chooseScheme'; readonly choice: SchemeChoice }
+  | { readonly type: 'setParam'; readonly name: 'h' | 'N' | 'M' | 'm' | 'l'; readonly value: number }
+  | { readonly type: 'movePoint'; readonly index: number; readonly point: Point }
+  | { readonly type: 'insertPoint'; readonly index: number; readonly point: Point }
+  | { readonly type: 'deletePoint'; readonly index: number }
+  | { readonly type: 'setClosed'; readonly closed: boolean }
+  | { readonly type: 'setEnds'; readonly ends: Ends }
+  | { readonly type: 'setLevel'; readonly level: Level }
+  | { readonly type: 'loadDesign'; readonly design: Design }
+  | { readonly type: 'select'; readonly index: number | null }
+  | { readonly type: 'setShowLevels'; readonly show: boolean }
+  | { readonly type: 'setShowReadout'; readonly show: boolean }
+  | { readonly type: 'gestureBegin' }
+  | { readonly type: 'gestureCommit' }
+  | { readonly type: 'gestureCancel' }
+  | { readonly type: 'undo' }
+  | { readonly type: 'redo' }
+  | { readonly type: 'notify'; readonly kind: Notice['kind']; readonly text: string }
+  | { readonly type: 'dismiss'; readonly id: number };

@@ -1,0 +1,124 @@
+import { axisBottom, axisLeft } from 'd3-axis';
+import { scaleBand, scaleLinear } from 'd3-scale';
+import type { Selection } from 'd3-selection';
+import { coefficientLabel, coefficientTitle } from '../format/coefficient';
+import { formatNumber, subscript } from '../format/number';
+import type { View } from '../view';
+import { createChartFrame, PLOT } from './chartFrame';
+
+interface Bar {
+  readonly index: number;
+  readonly value: number;
+  readonly label: string;
+  /** Whether the value label fits; the tooltip always holds the exact value. */
+  readonly labelled: boolean;
+}
+
+/** Room for a level label above the tallest bar or below the deepest one, and per character of an upright one. */
+const LABEL_ROOM = 16;
+const CHAR_WIDTH = 6.5;
+/** Upright labels may take at most this share of the plot's height each side, so that the bars keep the rest. */
+const MAX_ROOM_SHARE = 0.38;
+/** Bars narrower than this get their labels turned upright; narrower than MIN_LABEL_BAND, none. */
+const UPRIGHT_BAND = 26;
+const MIN_LABEL_BAND = 9;
+
+/** The height a bar's value label needs beyond the bar's end. */
+function labelRoom(label: string, band: number): number {
+  return band >= UPRIGHT_BAND ? LABEL_ROOM : 6 + CHAR_WIDTH * label.length;
+}
+
+/** The mask a_0 … a_K as bars from a zero baseline, each with its exact value as a tooltip and a fraction label. */
+export function createMaskChart(container: HTMLElement): View {
+  const { params, plot } = createChartFrame(container, 'Mask coefficients', 'Mask');
+  const xAxis = plot.append('g').attr('class', 'axis x-axis').attr('transform', `translate(0, ${PLOT.bottom})`);
+  const yAxis = plot.append('g').attr('class', 'axis y-axis').attr('transform', `translate(${PLOT.left}, 0)`);
+  const bars = plot.append('g').attr('class', 'mask-bars');
+  const baseline = plot.append('line').attr('class', 'mask-baseline');
+
+  return {
+    render(_state, frame) {
+      const mask = frame?.mask ?? new Float64Array(0);
+      const K = mask.length - 1;
+      params.text(frame ? `a₀ … a${subscript(K)}, M = ${frame.dilation}, Σ = ${formatNumber(frame.info.sum)}` : '');
+
+      let low = 0;
+      let high = 0;
+      for (const value of mask) {
+        if (value < low) low = value;
+        if (value > high) high = value;
+      }
+      const x = scaleBand<number>()
+        .domain(Array.from(mask, (_, index) => index))
+        .range([PLOT.left, PLOT.right])
+        .paddingInner(0.2)
+        .paddingOuter(0.1);
+      const band = x.bandwidth();
+      const maxRoom = MAX_ROOM_SHARE * (PLOT.bottom - PLOT.top);
+      const data: Bar[] = Array.from(mask, (value, index) => {
+        const label = coefficientLabel(value);
+        return { index, value, label, labelled: band >= MIN_LABEL_BAND && labelRoom(label, band) <= maxRoom };
+      });
+      const room = (negative: boolean): number =>
+        Math.max(0, ...data.filter((d) => d.labelled && d.value < 0 === negative).map((d) => labelRoom(d.label, band)));
+      const y = scaleLinear()
+        .domain([low, high === low ? low + 1 : high])
+        .range([PLOT.bottom - room(true), PLOT.top + room(false)])
+        .nice();
+      const zero = y(0);
+      const tickEvery = Math.max(1, Math.ceil(data.length / 11));
+
+      xAxis.call(
+        axisBottom(x)
+          .tickValues(data.filter((d) => d.index % tickEvery === 0).map((d) => d.index))
+          .tickFormat((k) => `a${subscript(k)}`)
+          .tickSizeOuter(0),
+      );
+      yAxis.call(axisLeft(y).ticks(4).tickFormat((v) => formatNumber(Number(v))));
+      baseline.attr('x1', PLOT.left).attr('x2', PLOT.right).attr('y1', zero).attr('y2', zero);
+
+      bars
+        .selectAll<SVGGElement, Bar>('g.mask-coefficient')
+        .data(data, (d) => String(d.index))
+        .join((enter) => enter.append('g').attr('class', 'mask-coefficient').call(buildBar))
+        .call(updateBar, x, y, band);
+    },
+  };
+}
+
+function buildBar(bar: Selection<SVGGElement, Bar, SVGGElement, unknown>): void {
+  bar.append('rect').attr('class', 'mask-bar').append('title');
+  bar.append('text').attr('class', 'mask-label');
+}
+
+function updateBar(
+  bar: Selection<SVGGElement, Bar, SVGGElement, unknown>,
+  x: (index: number) => number | undefined,
+  y: (value: number) => number,
+  band: number,
+): void {
+  const zero = y(0);
+  bar
+    .select('rect')
+    .classed('negative', (d) => d.value < 0)
+    .attr('x', (d) => x(d.index) ?? 0)
+    .attr('width', band)
+    .attr('y', (d) => Math.min(zero, y(d.value)))
+    // A zero coefficient keeps a hairline, so that its bar can still be found and hovered.
+    .attr('height', (d) => Math.max(0.5, Math.abs(y(d.value) - zero)))
+    .select('title')
+    .text((d) => coefficientTitle(d.index, d.value));
+
+  const upright = band < UPRIGHT_BAND;
+  bar
+    .select('text')
+    .attr('hidden', (d) => (d.labelled ? null : ''))
+    .attr('text-anchor', (d) => (upright ? (d.value < 0 ? 'end' : 'start') : 'middle'))
+    .attr('dominant-baseline', upright ? 'central' : null)
+    .attr('transform', (d) => {
+      const cx = (x(d.index) ?? 0) + band / 2;
+      const cy = d.value < 0 ? y(d.value) + (upright ? 3 : 12) : y(d.value) - (upright ? 3 : 4);
+      return upright ? `translate(${cx}, ${cy}) rotate(-90)` : `translate(${cx}, ${cy})`;
+    })
+    .text((d) => d.label);
+}

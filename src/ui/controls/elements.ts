@@ -1,0 +1,64 @@
+/** Small builders for labelled form controls; every control gets a real <label for>. */
+
+let counter = 0;
+
+/** A document-unique id for a control, so that labels and descriptions can point at it. */
+export function uniqueId(stem: string): string {
+  counter += 1;
+  return `ripplet-${stem}-${counter}`;
+}
+
+/** A heading that names a group of controls. */
+export function groupHeading(parent: HTMLElement, text: string): HTMLElement {
+  const heading = parent.ownerDocument.createElement('h2');
+  heading.className = 'control-heading';
+  heading.textContent = text;
+  parent.append(heading);
+  return heading;
+}
+
+/** A <select> labelled `label`, with the given options (value and visible text). */
+export function labelledSelect(
+  parent: HTMLElement,
+  label: string,
+  options: readonly { readonly value: string; readonly label: string }[],
+): HTMLSelectElement {
+  const doc = parent.ownerDocument;
+  const field = doc.createElement('div');
+  field.className = 'field';
+  const select = doc.createElement('select');
+  select.id = uniqueId(label.toLowerCase().replace(/\W+/g, '-'));
+  const labelElement = doc.createElement('label');
+  labelElement.htmlFor = select.id;
+  labelElement.textContent = label;
+  for (const option of options) {
+    const node = doc.createElement('option');
+    node.value = option.value;
+    node.textContent = option.label;
+    select.append(node);
+  }
+  field.append(labelElement, select);
+  parent.append(field);
+  return select;
+}
+
+/** A checkbox with its label after it. */
+export function labelledCheckbox(parent: HTMLElement, label: string): HTMLInputElement {
+  const doc = parent.ownerDocument;
+  const field = doc.createElement('div');
+  field.className = 'check';
+  const input = doc.createElement('input');
+  input.type = 'checkbox';
+  input.id = uniqueId(label.toLowerCase().replace(/\W+/g, '-'));
+  const labelElement = doc.createElement('label');
+  labelElement.htmlFor = input.id;
+  labelElement.textContent = label;
+  field.append(input, labelElement);
+  parent.append(field);
+  return input;
+}
+
+/** Writes a form value only when it differs, so that an unchanged control keeps its caret and selection. */
+export function setValue(control: HTMLInputElement | HTMLSelectElement, value: string): void {
+  if (control.value !== value) control.value = value;
+}

@@ -1,0 +1,195 @@
+import { select, type Selection } from 'd3-selection';
+import { paramSpecs, paramValue, parseParamInput, type ParamName, type ParamSpec } from '../../state/params';
+import type { Scheme } from '../../state/types';
+import { formatNumber, inputValueText } from '../format/number';
+import type { Dispatch, View } from '../view';
+import { setValue, uniqueId } from './elements';
+import { mayReplaceNumberText, SLIDER_KEYS, sliderValue } from './fieldSync';
+
+interface Row {
+  readonly spec: ParamSpec;
+  readonly value: number;
+  readonly scheme: Scheme;
+}
+
+/** Interaction state only: which slider is mid-gesture, which box holds typed text. Never the value itself. */
+interface RowMemory {
+  dragging: boolean;
+  dirty: boolean;
+  shown: number | undefined;
+  error: string | null;
+  /** The text last rejected, so that Enter followed by blur warns once. */
+  rejected: string | null;
+}
+
+type RowSelection = Selection<HTMLDivElement, Row, HTMLDivElement, unknown>;
+
+/** The note beside a slider: the spec's own, else the plain range. */
+export function noteText(spec: ParamSpec): string {
+  if (spec.note !== undefined) return spec.note;
+  const range = `${formatNumber(spec.min)} to ${formatNumber(spec.max)}`;
+  return spec.integer ? `whole number, ${range}` : range;
+}
+
+/**
+ * One slider and number box per parameter of the current scheme. A slider drag is one gesture
+ * (gestureBegin … setParam … gestureCommit), so that it is one undo entry; a number box is checked
+ * with parseParamInput on Enter or change and an invalid entry leaves the state alone.
+ */
+export function createParamSliders(parent: HTMLElement, dispatch: Dispatch): View {
+  const list = select(parent).append('div').attr('class', 'params');
+  const stem = uniqueId('param');
+  const memories = new Map<ParamName, RowMemory>();
+  const memory = (name: ParamName): RowMemory => {
+    let m = memories.get(name);
+    if (m === undefined) {
+      m = { dragging: false, dirty: false, shown: undefined, error: null, rejected: null };
+      memories.set(name, m);
+    }
+    return m;
+  };
+  const ids = (name: ParamName) => ({
+    slider: `${stem}-${name}`,
+    note: `${stem}-${name}-note`,
+    error: `${stem}-${name}-error`,
+  });
+
+  const begin = (name: ParamName, event: Event): void => {
+    const m = memory(name);
+    if (m.dragging) return;
+    m.dragging = true;
+    dispatch({ type: 'gestureBegin' }, event);
+  };
+  const end = (name: ParamName, event: Event, type: 'gestureCommit' | 'gestureCancel'): void => {
+    const m = memory(name);
+    if (!m.dragging) return;
+    m.dragging = false;
+    dispatch({ type }, event);
+  };
+
+  const commitText = (row: Row, input: HTMLInputElement, event: Event): void => {
+    const m = memory(row.spec.name);
+    if (!m.dirty) return;
+    const result = parseParamInput(row.scheme, row.spec.name, input.value);
+    if (result.ok) {
+      m.dirty = false;
+      m.error = null;
+      m.rejected = null;
+      showError(input, row.spec.name);
+      dispatch({ type: 'setParam', name: row.spec.name, value: result.value }, event);
+      return;
+    }
+    m.error = result.error;
+    showError(input, row.spec.name);
+    if (m.rejected !== input.value) {
+      m.rejected = input.value;
+      dispatch({ type: 'notify', kind: 'warning', text: result.error }, event);
+    }
+  };
+
+  const showError = (input: HTMLInputElement, name: ParamName): void => {
+    const m = memory(name);
+    const message = input.parentElement?.querySelector<HTMLElement>('.param-error');
+    const { note, error } = ids(name);
+    input.setAttribute('aria-invalid', String(m.error !== null));
+    input.setAttribute('aria-describedby', m.error === null ? note : `${error} ${note}`);
+    if (message) {
+      message.textContent = m.error ?? '';
+      message.hidden = m.error === null;
+    }
+  };
+
+  const build = (row: RowSelection): void => {
+    row.attr('class', 'param').attr('data-param', (d) => d.spec.name);
+    row.append('label')
+      .attr('class', 'param-name')
+      .attr('for', (d) => ids(d.spec.name).slider)
+      .text((d) => d.spec.name);
+    row.append('input')
+      .attr('class', 'param-slider')
+      .attr('type', 'range')
+      .attr('id', (d) => ids(d.spec.name).slider)
+      .attr('aria-describedby', (d) => ids(d.spec.name).note)
+      .on('pointerdown', (event: PointerEvent, d) => begin(d.spec.name, event))
+      .on('keydown', (event: KeyboardEvent, d) => {
+        if (event.key === 'Escape') end(d.spec.name, event, 'gestureCancel');
+        else if (SLIDER_KEYS.has(event.key)) begin(d.spec.name, event);
+      })
+      .on('input', function (event: Event, d) {
+        const value = sliderValue(this.value, d.spec.integer);
+        if (value !== null) dispatch({ type: 'setParam', name: d.spec.name, value }, event);
+      })
+      .on('change pointerup pointercancel blur', (event: Event, d) => end(d.spec.name, event, 'gestureCommit'));
+    row.append('input')
+      .attr('class', 'param-number')
+      .attr('type', 'number')
+      .attr('inputmode', 'decimal')
+      .attr('aria-label', (d) => `${d.spec.name} value`)
+      .attr('aria-describedby', (d) => ids(d.spec.name).note)
+      .on('input', (_event: Event, d) => {
+        const m = memory(d.spec.name);
+        m.dirty = true;
+        m.rejected = null;
+      })
+      .on('keydown', function (event: KeyboardEvent, d) {
+        if (event.key === 'Enter') commitText(d, this, event);
+      })
+      .on('change', function (event: Event, d) {
+        commitText(d, this, event);
+      });
+    row.append('span').attr('class', 'param-note').attr('id', (d) => ids(d.spec.name).note);
+    row.append('span')
+      .attr('class', 'param-error')
+      .attr('id', (d) => ids(d.spec.name).error)
+      .property('hidden', true);
+  };
+
+  const update = (row: RowSelection): void => {
+    row.select<HTMLInputElement>('.param-slider').each(function (d) {
+      // min and max first: the browser clamps the value to them.
+      this.min = String(d.spec.min);
+      this.max = String(d.spec.max);
+      this.step = String(d.spec.step);
+      if (!memory(d.spec.name).dragging) setValue(this, String(d.value));
+    });
+    row.select<HTMLInputElement>('.param-number').each(function (d) {
+      const m = memory(d.spec.name);
+      this.min = String(d.spec.min);
+      this.max = String(d.spec.max);
+      this.step = String(d.spec.step);
+      const focused = this.ownerDocument.activeElement === this;
+      if (mayReplaceNumberText(m, d.value, focused)) {
+        setValue(this, inputValueText(d.value));
+        if (m.dirty || m.error !== null) {
+          m.dirty = false;
+          m.error = null;
+          m.rejected = null;
+          showError(this, d.spec.name);
+        }
+      }
+      m.shown = d.value;
+    });
+    row.select('.param-note').text((d) => noteText(d.spec));
+  };
+
+  return {
+    render(state) {
+      const scheme = state.design.scheme;
+      const rows: Row[] = [];
+      for (const spec of paramSpecs(scheme)) {
+        const value = paramValue(scheme, spec.name);
+        if (value !== undefined) rows.push({ spec, value, scheme });
+      }
+      list
+        .selectAll<HTMLDivElement, Row>('div.param')
+        .data(rows, (d) => d.spec.name)
+        .join(
+          (enter) => enter.append('div').call(build),
+          (same) => same,
+          (exit) => exit.each((d) => memories.delete(d.spec.name)).remove(),
+        )
+        .call(update)
+        .order();
+    },
+  };
+}

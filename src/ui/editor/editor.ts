@@ -1,0 +1,190 @@
+import { pointer, select } from 'd3-selection';
+import type { AppState, Point } from '../../state/types';
+import type { ErrorResult, FrameResult } from '../../worker/protocol';
+import type { Dispatch, View } from '../view';
+import { dragTransition, IDLE, type DragState, type ToolEvent } from './dragTool';
+import { insertionIndex } from './geometry';
+import { handleIndex, handleOf, joinHandles, positionHandles, type HandleLayer } from './handles';
+import { pointKeyAction } from './keyboard';
+import { polygonPath, polylinePath, polylinesPath } from './paths';
+import { createViewport } from './viewport';
+import { fitTransform, matrixAttribute, pointBounds, toData, type Bounds, type ViewTransform } from './viewTransform';
+import './editor.css';
+
+export interface EditorView extends View {
+  render(state: AppState, frame: FrameResult | ErrorResult | null): void;
+  /** The current zoom scale in screen pixels per data unit. */
+  pixelsPerUnit(): number;
+  /** Frames the control points, with a margin. */
+  fit(): void;
+}
+
+export interface EditorOptions {
+  /** Called when a pan or zoom ends, e.g. to re-resolve the 'auto' level. */
+  onViewChange?(pixelsPerUnit: number): void;
+}
+
+const FIT_MARGIN = 40;
+const EMPTY_BOUNDS: Bounds = { minX: -1, minY: -1, maxX: 1, maxY: 1 };
+
+/** The live curve editor: control polygon, level polygons and limit curve, with draggable handles. */
+export function createEditor(container: HTMLElement, dispatch: Dispatch, options: EditorOptions = {}): EditorView {
+  const svg = select(container)
+    .append('svg')
+    .attr('class', 'editor-canvas')
+    .attr('aria-label', 'Curve editor')
+    .attr('role', 'group');
+  const svgNode = svg.node() as SVGSVGElement;
+  const data = svg.append('g').attr('class', 'data');
+  const layerPath = (className: string) => data.append('path').attr('class', className).attr('vector-effect', 'non-scaling-stroke');
+  const levels = layerPath('level');
+  const polygon = layerPath('polygon');
+  const curve = layerPath('curve').attr('role', 'img').attr('aria-label', 'Limit curve');
+  const handles: HandleLayer = svg.append('g').attr('class', 'handles');
+
+  let state: AppState | null = null;
+  let tool: DragState = IDLE;
+  let fitPending = true;
+  // What the paths show now, so that a render rebuilds only the path strings whose inputs changed.
+  let drawn: { points: readonly Point[] | null; closed: boolean; frame: FrameResult | null | undefined; showLevels: boolean } = {
+    points: null, closed: false, frame: undefined, showLevels: false,
+  };
+
+  const viewport = createViewport(svgNode, {
+    onChange(t, byUser) {
+      if (byUser) fitPending = false;
+      data.attr('transform', matrixAttribute(t));
+      positionHandles(handles, t);
+    },
+    onEnd(t) {
+      options.onViewChange?.(t.k);
+    },
+    canPan: (target) => handleOf(target) === null,
+  });
+
+  const size = (): [number, number] => {
+    const box = svgNode.getBoundingClientRect();
+    return [box.width, box.height];
+  };
+
+  // The new tool state is in place before dispatching, in case a dispatch renders synchronously.
+  const step = (event: ToolEvent, source: Event): void => {
+    const result = dragTransition(tool, event);
+    tool = result.state;
+    for (const action of result.actions) dispatch(action, source);
+  };
+
+  const controlPoint = (index: number): Point | undefined => state?.design.points[index];
+
+  const screenAndData = (event: PointerEvent | MouseEvent): { screen: Point; data: Point } => {
+    const screen = pointer(event, svgNode) as [number, number];
+    return { screen, data: toData(viewport.transform(), screen) };
+  };
+
+  svgNode.addEventListener('pointerdown', (event) => {
+    const handle = handleOf(event.target);
+    if (handle === null || event.button !== 0) return;
+    const index = handleIndex(handle);
+    const anchor = controlPoint(index);
+    if (anchor === undefined) return;
+    event.preventDefault();
+    svgNode.setPointerCapture(event.pointerId);
+    step({ type: 'down', pointerId: event.pointerId, index, anchor, ...screenAndData(event) }, event);
+    handle.focus({ preventScroll: true });
+  });
+  svgNode.addEventListener('pointermove', (event) => {
+    if (tool.phase === 'idle') return;
+    step({ type: 'move', pointerId: event.pointerId, ...screenAndData(event) }, event);
+  });
+  svgNode.addEventListener('pointerup', (event) => {
+    step({ type: 'up', pointerId: event.pointerId }, event);
+    if (svgNode.hasPointerCapture(event.pointerId)) svgNode.releasePointerCapture(event.pointerId);
+  });
+  // A cancelled pointer (the browser took the touch) keeps what was dragged, like a lost capture.
+  for (const type of ['pointercancel', 'lostpointercapture'] as const) {
+    svgNode.addEventListener(type, (event) => step({ type: 'lostCapture', pointerId: event.pointerId }, event));
+  }
+  container.ownerDocument.addEventListener('keydown', (event) => {
+    if (event.key !== 'Escape' || tool.phase === 'idle') return;
+    const { pointerId } = tool;
+    step({ type: 'escape' }, event);
+    event.preventDefault();
+    if (svgNode.hasPointerCapture(pointerId)) svgNode.releasePointerCapture(pointerId);
+  });
+
+  svgNode.addEventListener('keydown', (event) => {
+    if (tool.phase !== 'idle' || state === null) return;
+    const handle = handleOf(event.target);
+    const index = handle !== null ? handleIndex(handle) : state.selected;
+    const point = index === null ? undefined : controlPoint(index);
+    if (index === null || point === undefined) return;
+    const action = pointKeyAction(event, index, point);
+    if (action === null) return;
+    event.preventDefault();
+    dispatch(action, event);
+  });
+  // On the container: Chrome makes an SVG element with focus listeners a tab stop itself.
+  container.addEventListener('focusin', (event) => {
+    const handle = handleOf(event.target);
+    if (handle === null || tool.phase !== 'idle' || state === null) return;
+    const index = handleIndex(handle);
+    if (index !== state.selected) dispatch({ type: 'select', index }, event);
+  });
+  svgNode.addEventListener('dblclick', (event) => {
+    if (handleOf(event.target) !== null || state === null) return;
+    event.preventDefault();
+    const { data: point } = screenAndData(event);
+    const { points, closed } = state.design;
+    dispatch({ type: 'insertPoint', index: insertionIndex(points, closed, point), point }, event);
+  });
+
+  function fit(): void {
+    const [width, height] = size();
+    viewport.resize(width, height);
+    const bounds = pointBounds(state?.design.points ?? []) ?? EMPTY_BOUNDS;
+    viewport.setTransform(fitTransform(bounds, width, height, FIT_MARGIN));
+    fitPending = width === 0 || height === 0;
+  }
+
+  new ResizeObserver((entries) => {
+    const box = entries[entries.length - 1]?.contentRect;
+    if (box === undefined) return;
+    viewport.resize(box.width, box.height);
+    if (fitPending && state !== null) fit();
+  }).observe(svgNode);
+
+  function drawPaths(next: AppState, frame: FrameResult | ErrorResult | null): void {
+    const { points, closed } = next.design;
+    const curveFrame = frame?.type === 'frame' ? frame : null;
+    if (points !== drawn.points || closed !== drawn.closed) polygon.attr('d', polygonPath(points, closed));
+    if (curveFrame !== drawn.frame || closed !== drawn.closed) {
+      curve.attr('d', curveFrame === null ? '' : polylinePath(curveFrame.curve, closed));
+    }
+    if (curveFrame !== drawn.frame || closed !== drawn.closed || next.showLevels !== drawn.showLevels) {
+      levels.attr('d', next.showLevels && curveFrame !== null ? polylinesPath(curveFrame.levels, closed) : '');
+    }
+    drawn = { points, closed, frame: curveFrame, showLevels: next.showLevels };
+  }
+
+  function drawHandles(next: AppState, t: ViewTransform): void {
+    const active = container.ownerDocument.activeElement;
+    const focused = active instanceof SVGGElement && handles.node()?.contains(active) ? handleIndex(active) : null;
+    joinHandles(handles, next.design.points, next.selected, t);
+    // Deleting the focused last point removes its node; keep focus in the editor on its neighbour.
+    if (focused !== null && !active?.isConnected) {
+      const last = next.design.points.length - 1;
+      if (last >= 0) handles.selectAll<SVGGElement, Point>('g.handle').nodes()[Math.min(focused, last)]?.focus({ preventScroll: true });
+    }
+  }
+
+  return {
+    render(next, frame) {
+      state = next;
+      drawPaths(next, frame);
+      drawHandles(next, viewport.transform());
+      if (fitPending) fit();
+    },
+    pixelsPerUnit: () => viewport.transform().k,
+    fit,
+  };
+}

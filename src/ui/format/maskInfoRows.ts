@@ -1,0 +1,49 @@
+import type { MaskInfo } from '../../core/types';
+import { formatNumber, superscript } from './number';
+
+/** One line of the properties panel. */
+export interface PropertyRow {
+  readonly key: string;
+  readonly label: string;
+  readonly value: string;
+}
+
+/** The factor 1 + z + … + z^(M−1) written out for M = 2, 3 and abbreviated above. */
+export function factorText(dilation: number): string {
+  if (dilation === 2) return '(1 + z)';
+  if (dilation === 3) return '(1 + z + z²)';
+  return `(1 + z + … + z${superscript(dilation - 1)})`;
+}
+
+/** Smoothness C^r of φ as "C²"; r = −1 means φ is not even continuous. */
+export function smoothnessText(r: number): string {
+  return r < 0 ? 'not continuous' : `C${superscript(r)}`;
+}
+
+/** The properties panel's lines for a mask with dilation M, from what maskInfo reports. */
+export function maskInfoRows(info: MaskInfo, dilation: number): PropertyRow[] {
+  const r = info.factors;
+  const degree = info.reproductionDegree;
+  return [
+    { key: 'support', label: 'Support of φ', value: `[0, ${formatNumber(info.support)}]` },
+    { key: 'smoothness', label: 'Smoothness', value: `${smoothnessText(info.smoothness)} (predicted)` },
+    { key: 'factors', label: 'Factors', value: `${factorText(dilation)}${superscript(r)} divides the symbol (r = ${r})` },
+    {
+      key: 'reproduction',
+      label: 'S f reproduces',
+      value: degree >= 1 ? `polynomials of degree ≤ ${degree} (linear functions)` : 'constants only (degree 0)',
+    },
+    {
+      key: 'shape',
+      label: 'Shape preserving',
+      value: info.shapePreserving
+        ? 'yes: S f keeps monotonicity and convexity (r ≥ 2, N ≥ 5 − M)'
+        : 'no: S f may lose monotonicity and convexity (r < 2; needs N ≥ 5 − M)',
+    },
+    {
+      key: 'tp',
+      label: 'Total positivity',
+      value: `${info.totalPositivity.proven ? 'proven' : 'not proven'}: ${info.totalPositivity.reason}`,
+    },
+  ];
+}

@@ -1,0 +1,68 @@
+import { select } from 'd3-selection';
+import type { FrameResult } from '../worker/protocol';
+import { equivalentSchemeText } from './format/equivalentScheme';
+import { maskInfoRows, type PropertyRow } from './format/maskInfoRows';
+import { formatMs } from './format/number';
+import { schemeName, schemeParamsText } from './format/scheme';
+import type { View } from './view';
+
+export interface PropertiesView extends View {
+  /** The time the last render of all views took; shown in the speed readout. */
+  setDrawMs(ms: number): void;
+}
+
+/** The speed readout: worker compute time, draw time and the number of limit-curve points. */
+export function readoutText(frame: FrameResult, drawMs: number | null): string {
+  const points = Math.floor(frame.curve.length / 2);
+  const draw = drawMs === null ? '—' : formatMs(drawMs);
+  return `compute ${formatMs(frame.computeMs)} · draw ${draw} · ${points.toLocaleString('en')} curve points`;
+}
+
+/** What the papers say about the current mask (from frame.info), its twin in the other family, and the readout. */
+export function createProperties(container: HTMLElement): PropertiesView {
+  const root = select(container);
+  root.append('h2').attr('class', 'properties-title').text('Properties');
+  const schemeLine = root.append('p').attr('class', 'scheme-line');
+  const list = root.append('dl');
+  const capped = root.append('p').attr('class', 'capped').property('hidden', true);
+  const readout = root.append('p').attr('class', 'readout').property('hidden', true);
+  let drawMs: number | null = null;
+  let shownFrame: FrameResult | null = null;
+
+  return {
+    render(state, frame) {
+      const { scheme } = state.design;
+      schemeLine.text(`${schemeName(scheme)}: ${schemeParamsText(scheme)}`);
+      const rows: PropertyRow[] = frame ? maskInfoRows(frame.info, frame.dilation) : [];
+      const twin = equivalentSchemeText(scheme);
+      if (twin !== null) rows.push({ key: 'twin', label: 'Same mask as', value: twin });
+
+      list
+        .selectAll<HTMLDivElement, PropertyRow>('div.property')
+        .data(rows, (d) => d.key)
+        .join((enter) => {
+          const row = enter.append('div').attr('class', 'property');
+          row.append('dt');
+          row.append('dd');
+          return row;
+        })
+        .attr('data-property', (d) => d.key)
+        .call((row) => {
+          row.select('dt').text((d) => d.label);
+          row.select('dd').text((d) => d.value);
+        })
+        .order();
+
+      capped
+        .property('hidden', !frame?.capped)
+        .text(frame?.capped ? `Level lowered to ${frame.level} to keep the work bounded.` : '');
+
+      shownFrame = state.showReadout ? frame : null;
+      readout.property('hidden', shownFrame === null).text(shownFrame ? readoutText(shownFrame, drawMs) : '');
+    },
+    setDrawMs(ms) {
+      drawMs = ms;
+      if (shownFrame !== null) readout.text(readoutText(shownFrame, drawMs));
+    },
+  };
+}

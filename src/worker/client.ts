@@ -1,0 +1,145 @@
+import type { FrameRequest, FrameResult, WorkerRequest, WorkerResponse } from './protocol';
+import { requestTransferList } from './transfer';
+
+/** The part of a Worker that the client uses, so that tests can pass a fake. */
+export interface WorkerLike {
+  postMessage(message: WorkerRequest, transfer: Transferable[]): void;
+  terminate(): void;
+  onmessage: ((event: MessageEvent<WorkerResponse>) => void) | null;
+  onerror: ((event: ErrorEvent) => void) | null;
+  onmessageerror: ((event: MessageEvent) => void) | null;
+}
+
+/** What a caller asks for: a frame request without the type and id that the client adds. */
+export type FrameParams = Omit<FrameRequest, 'type' | 'id'>;
+
+/** How a client starts workers and where it delivers frames and errors. */
+export interface ComputeClientOptions {
+  readonly spawn: () => WorkerLike;
+  readonly onFrame: (result: FrameResult) => void;
+  readonly onError: (message: string, detail: { readonly restarted: boolean }) => void;
+  /** How long a request may run before the worker is taken to be stuck. */
+  readonly timeoutMs?: number;
+}
+
+/** The handle the app keeps: ask for frames, and stop the worker when done. */
+export interface ComputeClient {
+  /** Asks for a frame and returns its id; it replaces any request that has not been sent yet. */
+  request(params: FrameParams): number;
+  /** Test hook: makes the worker throw an uncaught error. */
+  crash(): void;
+  /** Stops the worker; later requests do nothing. */
+  dispose(): void;
+}
+
+interface Flight {
+  readonly request: FrameRequest;
+  readonly timer: ReturnType<typeof setTimeout>;
+  /** This is the one re-send after a restart; a second failure is only reported. */
+  readonly resent: boolean;
+}
+
+/**
+ * The main thread's side of the compute worker. At most one request is in flight and at most one
+ * waits (the newest); a reply older than the last delivered one is dropped. A worker that raises an
+ * error or does not answer within timeoutMs is replaced, and the newest request is sent once more.
+ */
+export function createComputeClient(options: ComputeClientOptions): ComputeClient {
+  const { spawn, onFrame, onError, timeoutMs = 4000 } = options;
+  let worker = start();
+  let flight: Flight | null = null;
+  let waiting: FrameRequest | null = null;
+  let nextId = 1;
+  let lastAnswered = 0;
+  let disposed = false;
+
+  function start(): WorkerLike {
+    const created = spawn();
+    created.onmessage = (event) => receive(event.data);
+    created.onerror = (event) => {
+      // Handled here: without this the browser also reports it as an uncaught page error.
+      event.preventDefault();
+      restart('The computation stopped unexpectedly and was restarted.');
+    };
+    created.onmessageerror = () => restart('The computation sent a reply that could not be read and was restarted.');
+    return created;
+  }
+
+  function send(request: FrameRequest, resent: boolean): void {
+    // A private copy is transferred, so the caller's array stays usable and a re-send is possible.
+    const message: FrameRequest = { ...request, points: request.points.slice() };
+    const timer = setTimeout(() => restart(`The computation did not answer within ${formatSeconds(timeoutMs)} and was restarted.`), timeoutMs);
+    flight = { request, timer, resent };
+    worker.postMessage(message, requestTransferList(message));
+  }
+
+  function sendWaiting(): void {
+    if (flight || !waiting) return;
+    const request = waiting;
+    waiting = null;
+    send(request, false);
+  }
+
+  function receive(response: WorkerResponse): void {
+    if (flight?.request.id === response.id) {
+      clearTimeout(flight.timer);
+      flight = null;
+    }
+    if (response.id > lastAnswered) {
+      lastAnswered = response.id;
+      if (response.type === 'frame') onFrame(response);
+      else onError(response.message, { restarted: false });
+    }
+    sendWaiting();
+  }
+
+  function restart(message: string): void {
+    const failed = flight;
+    if (failed) clearTimeout(failed.timer);
+    flight = null;
+    stop(worker);
+    worker = start();
+    if (waiting) {
+      onError(message, { restarted: true });
+      sendWaiting();
+    } else if (failed && !failed.resent) {
+      onError(message, { restarted: true });
+      send(failed.request, true);
+    } else if (failed) {
+      onError(`${message} The same input failed twice; change the design to try again.`, { restarted: true });
+    } else {
+      onError(message, { restarted: true });
+    }
+  }
+
+  return {
+    request(params) {
+      const id = nextId++;
+      if (disposed) return id;
+      waiting = { ...params, type: 'frame', id };
+      sendWaiting();
+      return id;
+    },
+    crash() {
+      if (!disposed) worker.postMessage({ type: 'crash' }, []);
+    },
+    dispose() {
+      disposed = true;
+      if (flight) clearTimeout(flight.timer);
+      flight = null;
+      waiting = null;
+      stop(worker);
+    },
+  };
+}
+
+function stop(worker: WorkerLike): void {
+  worker.onmessage = null;
+  worker.onerror = null;
+  worker.onmessageerror = null;
+  worker.terminate();
+}
+
+function formatSeconds(ms: number): string {
+  return `${Number((ms / 1000).toFixed(1))} s`;
+}
