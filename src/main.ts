@@ -1,4 +1,3 @@
-import './ui/styles.css';
 import { makeMask } from './core/index';
 import { createHashWriter } from './state/hashWriter';
 import { parseHash } from './state/hash';
@@ -7,7 +6,8 @@ import { createAutosave, startupDesign } from './state/persist';
 import { initialState } from './state/defaults';
 import { createStore } from './state/store';
 import type { AppState, Design } from './state/types';
-import { spawnWorker } from './worker/spawn';
+import { spawnJobWorker, spawnWorker } from './worker/spawn';
+import { createJobClient } from './worker/jobClient';
 import { createComputeClient } from './worker/client';
 import type { FrameResult } from './worker/protocol';
 import { createLayout } from './ui/layout';
@@ -19,6 +19,9 @@ import { createProperties } from './ui/properties';
 import { createNotices } from './ui/notices';
 import { bindShortcuts } from './ui/shortcuts';
 import { createLatencyProbe } from './ui/latency';
+import { createLessonsPanel } from './ui/teach/lessonsPanel';
+import { createAnalysisPanel } from './ui/teach/analysisPanel';
+import { createShapePanel } from './ui/teach/shapePanel';
 import type { Dispatch, View } from './ui/view';
 
 const storage = safeLocalStorage();
@@ -43,6 +46,12 @@ const views: View[] = [
   properties,
   createNotices(layout.notices, dispatch),
 ];
+const teach = { dispatch, jobs: createJobClient(spawnJobWorker), editor, getState: store.getState };
+views.push(
+  createLessonsPanel(layout.lessons.gallery, teach),
+  createAnalysisPanel(layout.lessons.analysis, teach),
+  createShapePanel(layout.lessons.shape, teach),
+);
 
 let frame: FrameResult | null = null;
 let frameId: number | null = null;

@@ -179,10 +179,11 @@ function endFlag(a: Float64Array, M: number, L: number): EndFlag {
   const { T, Q } = schur;
   const norm = Math.max(...A0.map((row) => row.reduce((s, v) => s + Math.abs(v), 0)));
   // q_k moves by about ‖δA0‖ / (distance from λ_k to the other eigenvalues) under a backward error δA0.
+  // A cluster closer than √ε is one invariant subspace as far as rounding can tell; its q_k are taken as computed.
   const noise = Float64Array.from(T, (row, k) => {
     let gap = Infinity;
     T.forEach((other, j) => j !== k && (gap = Math.min(gap, Math.abs(row[k]! - other[j]!))));
-    return Math.min(1, 8 * L * EPS * norm * (1 + norm / gap));
+    return 8 * L * EPS * norm * (1 + norm / Math.max(gap, Math.sqrt(EPS) * norm));
   });
   return { vectors: Array.from({ length: L }, (_, k) => Float64Array.from(Q, (row) => row[k]!)), noise };
 }

@@ -17,3 +17,6 @@ export type { EigenPair } from './eigen';
 export { blendingBBasis, bBasisMatrix, bBasisBlocks, bBasisSize } from './bbasis';
 export type { BlendingBBasis, BBasisBlocks } from './bbasis';
 export { openCurveEPI } from './openCurveEPI';
+export { realSchur } from './eigen';
+export type { RealSchur } from './eigen';
+export { transposeApply, denseMatrix } from './bbasis';

@@ -1,3 +1,4 @@
+import { initialTeach } from './teach/index';
 import type { AppState, Design, Point } from './types';
 
 /** The paper's closed polygon Π_c: (0,0), (1,0), (1/2, 2/3), (1,1), (0,1). */
@@ -27,5 +28,6 @@ export function initialState(design: Design = defaultDesign): AppState {
     showLevels: false,
     showReadout: false,
     notices: [],
+    teach: initialTeach,
   };
 }

@@ -3,6 +3,7 @@ import { validateDesign } from './design';
 import { beginGesture, cancelGesture, change, commitGesture, redo, undo, type Timeline } from './history';
 import { MAX_COORDINATE, MAX_LEVEL, MAX_POINTS, POINT_GRID } from './limits';
 import { addNotice, dismissNotice } from './notices';
+import { isTeachAction, reduceTeach } from './teach/index';
 import { gppMinimumH, paramSpecs, schemeError, schemeForChoice, valueError, withParam, type ParamName } from './params';
 import type { Action, AppState, Design, Level, Point, Scheme } from './types';
 
@@ -30,7 +31,7 @@ function indexError(index: number, count: number, what: string): string | null {
 /** Whether the design can still be drawn: enough points for the scheme and the open or closed curve. */
 function pointsError(scheme: Scheme, count: number, closed: boolean): string | null {
   const needed = minimumPoints(makeMask(scheme), closed);
-  return count >= needed ? null : `an ${closed ? 'closed' : 'open'} curve with this scheme needs at least ${needed} control points, and the design has ${count}`;
+  return count >= needed ? null : `a${closed ? ' closed' : 'n open'} curve with this scheme needs at least ${needed} control points, not ${count}`;
 }
 
 function withScheme(design: Design, scheme: Scheme, info?: string): Outcome {
@@ -84,7 +85,7 @@ function designOutcome(design: Design, action: Action): Outcome | null {
     }
     case 'deletePoint': {
       const error = indexError(action.index, points.length, 'point') ?? pointsError(design.scheme, points.length - 1, design.closed);
-      if (error !== null) return { error: error.replace('and the design has', 'so a point cannot be deleted from') };
+      if (error !== null) return { error };
       return { design: { ...design, points: [...points.slice(0, action.index), ...points.slice(action.index + 1)] } };
     }
     case 'setClosed': {
@@ -128,6 +129,10 @@ function withTimeline(state: AppState, timeline: Timeline): AppState {
 
 /** The app state after one action; pure: the input is never changed, and a no-op returns it as it is. */
 export function reduce(state: AppState, action: Action): AppState {
+  if (isTeachAction(action)) {
+    const teach = reduceTeach(state.teach, action);
+    return teach === state.teach ? state : { ...state, teach };
+  }
   const timeline: Timeline = { design: state.design, history: state.history };
   switch (action.type) {
     case 'gestureBegin':

@@ -1,4 +1,5 @@
 import type { MaskSource } from '../core/types';
+import type { TeachAction, TeachState } from './teach/index';
 
 /** A scheme as the user chose it; the same shape the core's makeMask takes. */
 export type Scheme = MaskSource;
@@ -37,6 +38,7 @@ export interface AppState {
   readonly showLevels: boolean;
   readonly showReadout: boolean;
   readonly notices: readonly Notice[];
+  readonly teach: TeachState;
 }
 
 export type Action =
@@ -59,4 +61,5 @@ export type Action =
   | { readonly type: 'undo' }
   | { readonly type: 'redo' }
   | { readonly type: 'notify'; readonly kind: Notice['kind']; readonly text: string }
-  | { readonly type: 'dismiss'; readonly id: number };
+  | { readonly type: 'dismiss'; readonly id: number }
+  | TeachAction;

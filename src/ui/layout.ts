@@ -7,6 +7,8 @@ export interface Layout {
   readonly mask: HTMLElement;
   readonly properties: HTMLElement;
   readonly notices: HTMLElement;
+  /** The teaching panels under the editor: figures and iterations, function mode and B-basis, shape checks. */
+  readonly lessons: { readonly gallery: HTMLElement; readonly analysis: HTMLElement; readonly shape: HTMLElement };
 }
 
 export const APP_NAME = 'Ripplet';
@@ -42,7 +44,7 @@ export function createLayout(root: HTMLElement): Layout {
 
   const main = element('main', 'app-main', app);
   const controls = region('section', 'panel controls', 'Controls', main);
-  const editor = region('section', 'editor', 'Curve editor', main);
+  const editor = region('section', 'editor', 'Editor', main);
   // The charts' sections stay unnamed: their SVGs carry the names, and a second name holding the same words would
   // make a label lookup ambiguous.
   const side = region('aside', 'side', 'Details', main);
@@ -50,5 +52,12 @@ export function createLayout(root: HTMLElement): Layout {
   const mask = element('section', 'panel chart mask-chart', side);
   const properties = region('section', 'panel properties', 'Properties', side);
 
-  return { toolbar, controls, editor, phi, mask, properties, notices };
+  const teaching = region('section', 'lessons', 'Teaching', app);
+  const lessons = {
+    gallery: element('div', 'lesson lesson-gallery', teaching),
+    analysis: element('div', 'lesson lesson-analysis', teaching),
+    shape: element('div', 'lesson lesson-shape', teaching),
+  };
+
+  return { toolbar, controls, editor, phi, mask, properties, notices, lessons };
 }

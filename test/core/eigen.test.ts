@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { realEigenpairs } from '../../src/core/eigen';
+import { realEigenpairs, realSchur } from '../../src/core/eigen';
 import { bsplineMask } from '../../src/core/masks/bspline';
 import { solve } from '../../src/core/linalg';
 
@@ -149,5 +149,31 @@ describe('realEigenpairs', () => {
     expect(realEigenpairs(matrix([[-7]]))).toEqual([{ value: -7, vector: Float64Array.from([1]) }]);
     const pairs = realEigenpairs(matrix([[1, 0, 0], [0, -4, 0], [0, 0, 2]]));
     expect(pairs.map((p) => p.value)).toEqual([-4, 2, 1]);
+  });
+});
+
+describe('realSchur', () => {
+  it('gives A = Q T Qᵀ with Q orthogonal and T upper triangular, |T_kk| descending, also for a Jordan block', () => {
+    const jordan = matrix([[0.5, 1, 0, 0], [0, 0.5, 0, 0], [0, 0, 2, 0], [1, 0, 0, -0.25]]);
+    const a = bsplineMask(4, 3).coefficients;
+    const A0 = Array.from({ length: 5 }, (_, t) => Float64Array.from({ length: 5 }, (_, s) => a[3 * t - s] ?? 0));
+    for (const A of [jordan, A0]) {
+      const { T, Q } = realSchur(A);
+      const n = A.length;
+      for (let i = 0; i < n; i++) {
+        for (let j = 0; j < n; j++) {
+          let qtq = 0;
+          let qtqt = 0;
+          for (let k = 0; k < n; k++) {
+            qtq += Q[k]![i]! * Q[k]![j]!;
+            for (let l = 0; l < n; l++) qtqt += Q[i]![k]! * T[k]![l]! * Q[j]![l]!;
+          }
+          expect(qtq).toBeCloseTo(i === j ? 1 : 0, 14);
+          expect(qtqt).toBeCloseTo(A[i]![j]!, 13);
+          if (i > j) expect(T[i]![j]).toBe(0);
+        }
+        if (i > 0) expect(Math.abs(T[i - 1]![i - 1]!)).toBeGreaterThanOrEqual(Math.abs(T[i]![i]!));
+      }
+    }
   });
 });

@@ -1,6 +1,7 @@
 import { checkFinite, checkInteger } from '../limits';
 import type { Mask } from '../types';
 import { binomial } from './binomial';
+import { exp2 } from './exp2';
 
 /**
  * Gori–Pezza–Pitolli dyadic masks.
@@ -20,8 +21,8 @@ function gpp2(m: number, h: number): Mask {
     throw new RangeError(`h must be greater than m − 1 = ${m - 1} for the GPP (m, h) mask (16), got ${h}.`);
   }
   // 2^−h·4(2^(h−m) − 1) multiplied out, so that large h loses no digits.
-  const base = 2 ** -h;
-  const perturbation = 2 ** (2 - m) - 2 ** (2 - h);
+  const base = exp2(-h);
+  const perturbation = exp2(2 - m) - exp2(2 - h);
   const coefficients = new Float64Array(m + 2);
   for (let j = 0; j <= m + 1; j++) {
     coefficients[j] = base * binomial(m + 1, j) + perturbation * binomial(m - 1, j - 1);
@@ -31,15 +32,15 @@ function gpp2(m: number, h: number): Mask {
 
 function gpp4(m: number, h: number, l: number): Mask {
   checkInteger(m, 'm', 4, 1000);
-  const bound = m - 2 + Math.log2(1 + 2 ** (l - 1));
+  const bound = m - 2 + Math.log2(1 + exp2(l - 1));
   if (!(h > bound)) {
     throw new RangeError(
       `h must be greater than m − 2 + log2(1 + 2^(l−1)) = ${bound.toPrecision(6)} for the GPP (m, h, l) mask (20), got ${h}.`,
     );
   }
-  const base = 2 ** -h;
-  const second = 2 ** (l - h) - 2 ** (2 - h);
-  const third = 2 ** (4 - m) - 2 ** (l + 2 - h);
+  const base = exp2(-h);
+  const second = exp2(l - h) - exp2(2 - h);
+  const third = exp2(4 - m) - exp2(l + 2 - h);
   const coefficients = new Float64Array(m + 2);
   for (let i = 0; i <= m + 1; i++) {
     coefficients[i] = base * binomial(m + 1, i) + second * binomial(m - 1, i - 1) + third * binomial(m - 3, i - 2);

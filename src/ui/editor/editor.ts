@@ -9,7 +9,6 @@ import { pointKeyAction } from './keyboard';
 import { polygonPath, polylinePath, polylinesPath } from './paths';
 import { createViewport } from './viewport';
 import { fitTransform, matrixAttribute, pointBounds, toData, type Bounds, type ViewTransform } from './viewTransform';
-import './editor.css';
 
 export interface EditorView extends View {
   render(state: AppState, frame: FrameResult | ErrorResult | null): void;
@@ -17,6 +16,14 @@ export interface EditorView extends View {
   pixelsPerUnit(): number;
   /** Frames the control points, with a margin. */
   fit(): void;
+  /** A named group in data coordinates under the live curve, for teaching overlays (pinned curves, sweeps, combs). */
+  dataLayer(name: string): SVGGElement;
+  /** A named group in screen coordinates above the handles, for tools such as the line tool. */
+  screenLayer(name: string): SVGGElement;
+  /** The current data → screen transform. */
+  transform(): ViewTransform;
+  /** Calls listener whenever the view pans or zooms; returns a function that removes it. */
+  onTransform(listener: (t: ViewTransform) => void): () => void;
 }
 
 export interface EditorOptions {
@@ -36,11 +43,19 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     .attr('role', 'group');
   const svgNode = svg.node() as SVGSVGElement;
   const data = svg.append('g').attr('class', 'data');
+  const overlays = data.append('g').attr('class', 'overlays');
   const layerPath = (className: string) => data.append('path').attr('class', className).attr('vector-effect', 'non-scaling-stroke');
   const levels = layerPath('level');
   const polygon = layerPath('polygon');
   const curve = layerPath('curve').attr('role', 'img').attr('aria-label', 'Limit curve');
   const handles: HandleLayer = svg.append('g').attr('class', 'handles');
+  const tools = svg.append('g').attr('class', 'tools');
+  const transformListeners = new Set<(t: ViewTransform) => void>();
+  const namedLayer = (parent: typeof overlays, name: string): SVGGElement => {
+    const existing = parent.select<SVGGElement>(`g[data-layer="${name}"]`);
+    if (!existing.empty()) return existing.node()!;
+    return parent.append('g').attr('data-layer', name).node()!;
+  };
 
   let state: AppState | null = null;
   let tool: DragState = IDLE;
@@ -55,6 +70,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
       if (byUser) fitPending = false;
       data.attr('transform', matrixAttribute(t));
       positionHandles(handles, t);
+      for (const listener of transformListeners) listener(t);
     },
     onEnd(t) {
       options.onViewChange?.(t.k);
@@ -186,5 +202,12 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     },
     pixelsPerUnit: () => viewport.transform().k,
     fit,
+    dataLayer: (name) => namedLayer(overlays, name),
+    screenLayer: (name) => namedLayer(tools, name),
+    transform: () => viewport.transform(),
+    onTransform(listener) {
+      transformListeners.add(listener);
+      return () => transformListeners.delete(listener);
+    },
   };
 }
