@@ -1,7 +1,9 @@
 import { defineConfig } from '@playwright/test';
 
 // Served from a sub-path so that any absolute asset URL in the build fails a test.
-const port = 4173;
+// RIPPLET_PORT and RIPPLET_DIST let several checkouts or builds be tested side by side.
+const port = Number(process.env.RIPPLET_PORT ?? 4173);
+const root = process.env.RIPPLET_DIST ?? 'dist';
 const baseURL = `http://127.0.0.1:${port}/some/sub/path/ripplet/`;
 const ci = Boolean(process.env.CI);
 
@@ -36,7 +38,7 @@ export default defineConfig({
   },
   webServer: {
     // Serves the built dist/: the test command builds first.
-    command: `node scripts/serve.mjs --port ${port}`,
+    command: `node scripts/serve.mjs --port ${port} --root ${root}`,
     url: baseURL,
     reuseExistingServer: !ci,
     timeout: 30_000,

@@ -150,3 +150,13 @@ function safeLocalStorage(): Storage | null {
     return null;
   }
 }
+
+// A console API for researchers and for the end-to-end tests: read-only views of the state and the
+// newest frame, and a fault hook that makes the compute worker crash.
+Object.defineProperty(window, 'ripplet', {
+  value: Object.freeze({
+    state: () => store.getState(),
+    frame: () => frame,
+    crashWorker: () => client.crash(),
+  }),
+});

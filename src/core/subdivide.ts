@@ -11,7 +11,7 @@ export function subdividedLength(n: number, mask: Mask, closed: boolean): number
 interface Phases {
   readonly weights: Float64Array;
   readonly counts: Int32Array;
-  /** The most taps any phase has: output Mq + r reads the vectors q, q − 1, …, q − width + 1. */
+  /** The most taps a phase has: output Mq + r reads the vectors q, q − 1, …, q − width + 1. */
   readonly width: number;
 }
 
@@ -43,66 +43,174 @@ export function subdivideSequence(
   const length = subdividedLength(n, mask, closed);
   const result = out && out.length === length * dim ? out : new Float64Array(length * dim);
   const phases = phasesOf(mask.coefficients, M);
-  // Output block q (outputs Mq … Mq+M−1) reads the vectors q − width + 1 … q; inside [first, last] all exist.
+  // Output block q (outputs Mq … Mq+M−1) reads the vectors q − width + 1 … q; for q in [first, n) all exist.
   const first = phases.width - 1;
-  const last = n - 1;
+  if (dim === 2) planarInterior(data, phases, M, first, n, result);
+  else componentInterior(data, dim, phases, M, first, n, result);
   const blocks = Math.ceil(length / M);
-  if (dim === 2) interior2(data, phases, M, first, last, result);
-  else interior(data, dim, phases, M, first, last, result);
-  for (let q = 0; q < blocks; q++) {
-    if (q < first || q > last) edgeBlock(data, dim, phases, M, n, closed, q, length, result);
-  }
+  for (let q = 0; q < Math.min(first, blocks); q++) edgeBlock(data, dim, phases, M, closed, q, length, result);
+  for (let q = Math.max(first, n); q < blocks; q++) edgeBlock(data, dim, phases, M, closed, q, length, result);
   return result;
 }
 
-// The hot loop for planar points: no modulo, no bounds tests, two running sums.
-function interior2(data: Float64Array, phases: Phases, M: number, first: number, last: number, result: Float64Array): void {
+// Blocks of outputs small enough to stay in cache while each phase makes its pass over them.
+const BLOCK = 1024;
+
+/** Blocks q ∈ [first, end) for planar points, phase by phase, each with a loop unrolled for its tap count. */
+function planarInterior(data: Float64Array, phases: Phases, M: number, first: number, end: number, result: Float64Array): void {
+  const { weights, counts, width } = phases;
+  for (let q0 = first; q0 < end; q0 += BLOCK) {
+    const q1 = Math.min(end, q0 + BLOCK);
+    for (let r = 0; r < M; r++) {
+      const rule = PLANAR_RULES[counts[r]!] ?? planarTaps;
+      rule(data, weights, r * width, counts[r]!, 2 * q0, 2 * q1, 2 * (M * q0 + r), 2 * M, result);
+    }
+  }
+}
+
+/**
+ * One phase on planar points: result[o] = Σ_t w_t P_(q−t) for s = 2q from `s` to `end`, o stepping by
+ * `step`. The sums run from t = 0 up, starting at +0, exactly as in (20); windows of the last vectors
+ * are carried in locals so that each vector is read once.
+ */
+type PlanarRule = (
+  data: Float64Array, w: Float64Array, b: number, taps: number, s: number, end: number, o: number, step: number, result: Float64Array,
+) => void;
+
+function planarTaps(data: Float64Array, w: Float64Array, b: number, taps: number, s: number, end: number, o: number, step: number, result: Float64Array): void {
+  for (; s < end; s += 2, o += step) {
+    let x = 0;
+    let y = 0;
+    for (let t = 0, k = s; t < taps; t++, k -= 2) {
+      x += w[b + t]! * data[k]!;
+      y += w[b + t]! * data[k + 1]!;
+    }
+    result[o] = x;
+    result[o + 1] = y;
+  }
+}
+
+const PLANAR_RULES: readonly (PlanarRule | undefined)[] = [
+  undefined,
+  (d, w, b, _, s, end, o, step, r) => {
+    const w0 = w[b]!;
+    for (; s < end; s += 2, o += step) {
+      r[o] = 0 + w0 * d[s]!;
+      r[o + 1] = 0 + w0 * d[s + 1]!;
+    }
+  },
+  (d, w, b, _, s, end, o, step, r) => {
+    const w0 = w[b]!, w1 = w[b + 1]!;
+    let x1 = d[s - 2]!, y1 = d[s - 1]!;
+    for (; s < end; s += 2, o += step) {
+      const x0 = d[s]!, y0 = d[s + 1]!;
+      r[o] = 0 + w0 * x0 + w1 * x1;
+      r[o + 1] = 0 + w0 * y0 + w1 * y1;
+      x1 = x0; y1 = y0;
+    }
+  },
+  (d, w, b, _, s, end, o, step, r) => {
+    const w0 = w[b]!, w1 = w[b + 1]!, w2 = w[b + 2]!;
+    let x1 = d[s - 2]!, y1 = d[s - 1]!, x2 = d[s - 4]!, y2 = d[s - 3]!;
+    for (; s < end; s += 2, o += step) {
+      const x0 = d[s]!, y0 = d[s + 1]!;
+      r[o] = 0 + w0 * x0 + w1 * x1 + w2 * x2;
+      r[o + 1] = 0 + w0 * y0 + w1 * y1 + w2 * y2;
+      x2 = x1; y2 = y1; x1 = x0; y1 = y0;
+    }
+  },
+  (d, w, b, _, s, end, o, step, r) => {
+    const w0 = w[b]!, w1 = w[b + 1]!, w2 = w[b + 2]!, w3 = w[b + 3]!;
+    let x1 = d[s - 2]!, y1 = d[s - 1]!, x2 = d[s - 4]!, y2 = d[s - 3]!, x3 = d[s - 6]!, y3 = d[s - 5]!;
+    for (; s < end; s += 2, o += step) {
+      const x0 = d[s]!, y0 = d[s + 1]!;
+      r[o] = 0 + w0 * x0 + w1 * x1 + w2 * x2 + w3 * x3;
+      r[o + 1] = 0 + w0 * y0 + w1 * y1 + w2 * y2 + w3 * y3;
+      x3 = x2; y3 = y2; x2 = x1; y2 = y1; x1 = x0; y1 = y0;
+    }
+  },
+  (d, w, b, _, s, end, o, step, r) => {
+    const w0 = w[b]!, w1 = w[b + 1]!, w2 = w[b + 2]!, w3 = w[b + 3]!, w4 = w[b + 4]!;
+    let x1 = d[s - 2]!, y1 = d[s - 1]!, x2 = d[s - 4]!, y2 = d[s - 3]!, x3 = d[s - 6]!, y3 = d[s - 5]!, x4 = d[s - 8]!, y4 = d[s - 7]!;
+    for (; s < end; s += 2, o += step) {
+      const x0 = d[s]!, y0 = d[s + 1]!;
+      r[o] = 0 + w0 * x0 + w1 * x1 + w2 * x2 + w3 * x3 + w4 * x4;
+      r[o + 1] = 0 + w0 * y0 + w1 * y1 + w2 * y2 + w3 * y3 + w4 * y4;
+      x4 = x3; y4 = y3; x3 = x2; y3 = y2; x2 = x1; y2 = y1; x1 = x0; y1 = y0;
+    }
+  },
+];
+
+/** Blocks q ∈ [first, end) for vectors of any other dimension: each component alone, with the same sums. */
+function componentInterior(data: Float64Array, dim: number, phases: Phases, M: number, first: number, end: number, result: Float64Array): void {
   const { weights, counts, width } = phases;
   for (let r = 0; r < M; r++) {
-    const taps = counts[r]!;
-    const base = r * width;
-    for (let q = first, o = 2 * (M * first + r); q <= last; q++, o += 2 * M) {
-      let x = 0;
-      let y = 0;
-      for (let t = 0, k = 2 * q; t < taps; t++, k -= 2) {
-        const w = weights[base + t]!;
-        x += w * data[k]!;
-        y += w * data[k + 1]!;
-      }
-      result[o] = x;
-      result[o + 1] = y;
-    }
+    const rule = SCALAR_RULES[counts[r]!] ?? scalarTaps;
+    for (let d = 0; d < dim; d++) rule(data, weights, r * width, counts[r]!, dim * first + d, dim * end, dim, dim * (M * first + r) + d, dim * M, result);
   }
 }
 
-function interior(data: Float64Array, dim: number, phases: Phases, M: number, first: number, last: number, result: Float64Array): void {
-  const { weights, counts, width } = phases;
-  for (let q = first; q <= last; q++) {
-    for (let r = 0; r < M; r++) {
-      const o = (M * q + r) * dim;
-      const base = r * width;
-      for (let d = 0; d < dim; d++) {
-        let sum = 0;
-        for (let t = 0; t < counts[r]!; t++) sum += weights[base + t]! * data[(q - t) * dim + d]!;
-        result[o + d] = sum;
-      }
-    }
+/** One phase on one component: result[o] = Σ_t w_t data[s − t·stride], s stepping by stride, o by `step`. */
+type ScalarRule = (
+  data: Float64Array, w: Float64Array, b: number, taps: number, s: number, end: number, stride: number, o: number, step: number, result: Float64Array,
+) => void;
+
+function scalarTaps(data: Float64Array, w: Float64Array, b: number, taps: number, s: number, end: number, stride: number, o: number, step: number, result: Float64Array): void {
+  for (; s < end; s += stride, o += step) {
+    let sum = 0;
+    for (let t = 0, k = s; t < taps; t++, k -= stride) sum += w[b + t]! * data[k]!;
+    result[o] = sum;
   }
 }
 
-// A block whose vectors wrap around (closed) or run off either end (open, taken as zero).
-function edgeBlock(
-  data: Float64Array,
-  dim: number,
-  phases: Phases,
-  M: number,
-  n: number,
-  closed: boolean,
-  q: number,
-  length: number,
-  result: Float64Array,
-): void {
+const SCALAR_RULES: readonly (ScalarRule | undefined)[] = [
+  undefined,
+  (d, w, b, _, s, end, z, o, step, r) => {
+    const w0 = w[b]!;
+    for (; s < end; s += z, o += step) r[o] = 0 + w0 * d[s]!;
+  },
+  (d, w, b, _, s, end, z, o, step, r) => {
+    const w0 = w[b]!, w1 = w[b + 1]!;
+    let v1 = d[s - z]!;
+    for (; s < end; s += z, o += step) {
+      const v0 = d[s]!;
+      r[o] = 0 + w0 * v0 + w1 * v1;
+      v1 = v0;
+    }
+  },
+  (d, w, b, _, s, end, z, o, step, r) => {
+    const w0 = w[b]!, w1 = w[b + 1]!, w2 = w[b + 2]!;
+    let v1 = d[s - z]!, v2 = d[s - 2 * z]!;
+    for (; s < end; s += z, o += step) {
+      const v0 = d[s]!;
+      r[o] = 0 + w0 * v0 + w1 * v1 + w2 * v2;
+      v2 = v1; v1 = v0;
+    }
+  },
+  (d, w, b, _, s, end, z, o, step, r) => {
+    const w0 = w[b]!, w1 = w[b + 1]!, w2 = w[b + 2]!, w3 = w[b + 3]!;
+    let v1 = d[s - z]!, v2 = d[s - 2 * z]!, v3 = d[s - 3 * z]!;
+    for (; s < end; s += z, o += step) {
+      const v0 = d[s]!;
+      r[o] = 0 + w0 * v0 + w1 * v1 + w2 * v2 + w3 * v3;
+      v3 = v2; v2 = v1; v1 = v0;
+    }
+  },
+  (d, w, b, _, s, end, z, o, step, r) => {
+    const w0 = w[b]!, w1 = w[b + 1]!, w2 = w[b + 2]!, w3 = w[b + 3]!, w4 = w[b + 4]!;
+    let v1 = d[s - z]!, v2 = d[s - 2 * z]!, v3 = d[s - 3 * z]!, v4 = d[s - 4 * z]!;
+    for (; s < end; s += z, o += step) {
+      const v0 = d[s]!;
+      r[o] = 0 + w0 * v0 + w1 * v1 + w2 * v2 + w3 * v3 + w4 * v4;
+      v4 = v3; v3 = v2; v2 = v1; v1 = v0;
+    }
+  },
+];
+
+/** Block q where vectors wrap around (closed) or run off either end (open: taken as zero). */
+function edgeBlock(data: Float64Array, dim: number, phases: Phases, M: number, closed: boolean, q: number, length: number, result: Float64Array): void {
   const { weights, counts, width } = phases;
+  const n = data.length / dim;
   for (let r = 0; r < M && M * q + r < length; r++) {
     const o = (M * q + r) * dim;
     for (let d = 0; d < dim; d++) {
@@ -129,9 +237,19 @@ export function subdivide(points: Points, mask: Mask, options: CurveOptions): Fl
 
 /** The sequence after `level` steps of (20). */
 export function subdivideTimes(data: Float64Array, dim: number, mask: Mask, level: number, closed: boolean): Float64Array {
+  if (level === 0) return Float64Array.from(data);
+  // Steps 1 … level−1 write into two scratch buffers in turn (odd steps into one, even into the other);
+  // only the last step allocates, so that the result owns its buffer.
+  const n = data.length / dim;
+  const size = (j: number) => dim * lengthAfter(n, mask, j, closed);
+  const last = level - 1;
+  const odd = new Float64Array(last >= 1 ? size(last % 2 === 1 ? last : last - 1) : 0);
+  const even = new Float64Array(last >= 2 ? size(last % 2 === 0 ? last : last - 1) : 0);
   let current = data;
-  for (let j = 0; j < level; j++) current = subdivideSequence(current, dim, mask, closed);
-  return current === data ? Float64Array.from(data) : current;
+  for (let j = 1; j <= last; j++) {
+    current = subdivideSequence(current, dim, mask, closed, (j % 2 === 1 ? odd : even).subarray(0, size(j)));
+  }
+  return subdivideSequence(current, dim, mask, closed);
 }
 
 /** Length after `level` steps, as a float so that it cannot overflow before the cap is checked. */
