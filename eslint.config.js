@@ -35,6 +35,16 @@ export default tseslint.config(
     },
   },
   layer(['src/core/**'], ['worker', 'state', 'ui', 'main'], 'core is pure math: it imports nothing from the other layers.'),
+  {
+    files: ['src/core/**', 'src/state/**'],
+    rules: {
+      'no-restricted-globals': ['error',
+        ...['window', 'document', 'self', 'postMessage', 'navigator', 'location', 'requestAnimationFrame'].map((name) => ({
+          name, message: 'core and state are pure: no DOM or worker globals (pass what they need as arguments).',
+        })),
+      ],
+    },
+  },
   layer(['src/worker/**'], ['state', 'ui', 'main'], 'worker imports only from core.'),
   layer(['src/state/**'], ['ui', 'main'], 'state imports only from core and worker.'),
   layer(['src/ui/**'], ['main'], 'ui never imports main.'),

@@ -27,7 +27,7 @@ export function timeTogether(tasks: readonly (() => number)[], rounds = 15, minM
     tasks.forEach((task, t) => {
       let calls = 0;
       const start = performance.now();
-      let elapsed = 0;
+      let elapsed: number;
       do {
         blackhole += task();
         calls++;

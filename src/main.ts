@@ -22,6 +22,7 @@ import { createLatencyProbe } from './ui/latency';
 import { createLessonsPanel } from './ui/teach/lessonsPanel';
 import { createAnalysisPanel } from './ui/teach/analysisPanel';
 import { createShapePanel } from './ui/teach/shapePanel';
+import { createToolbar } from './ui/toolbar/toolbar';
 import type { Dispatch, View } from './ui/view';
 
 const storage = safeLocalStorage();
@@ -51,6 +52,15 @@ views.push(
   createLessonsPanel(layout.lessons.gallery, teach),
   createAnalysisPanel(layout.lessons.analysis, teach),
   createShapePanel(layout.lessons.shape, teach),
+);
+views.push(
+  createToolbar(layout.toolbar, {
+    dispatch,
+    getState: store.getState,
+    getFrame: () => frame,
+    storage,
+    views: { editor: layout.editor, phi: layout.phi, mask: layout.mask },
+  }),
 );
 
 let frame: FrameResult | null = null;

@@ -1,6 +1,6 @@
 import { integerValues } from './integerValues';
 import { checkInteger, checkOutputSize } from './limits';
-import { lengthAfter, subdivideTimes } from './subdivide';
+import { convolveRange, lengthAfter, subdivideTimes } from './subdivide';
 import { supportLength } from './support';
 import type { Mask, Samples } from './types';
 
@@ -23,24 +23,7 @@ export function applyLimitStencil(
   from: number,
   to: number,
 ): Float64Array {
-  const n = sequence.length / dim;
-  const out = new Float64Array((to - from + 1) * dim);
-  for (let i = from; i <= to; i++) {
-    const o = (i - from) * dim;
-    for (let t = 0; t < phi.length; t++) {
-      const w = phi[t]!;
-      if (w === 0) continue;
-      let k = i - t;
-      if (closed) {
-        k %= n;
-        if (k < 0) k += n;
-      } else if (k < 0 || k >= n) {
-        continue;
-      }
-      for (let d = 0; d < dim; d++) out[o + d]! += w * sequence[k * dim + d]!;
-    }
-  }
-  return out;
+  return convolveRange(sequence, dim, phi, closed, from, to);
 }
 
 /** φ(i / M^level) on [0, L], exact to rounding: the eigenvector at the integers, then refinement (18). */

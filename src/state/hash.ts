@@ -14,13 +14,30 @@ import type { Design, Point, Scheme } from './types';
  * closed is 1 or 0 (default 1), ends free or interpolate (default free), level auto or 0 … 12 (default auto),
  * pts the control points as x,y pairs separated by ';' (default the paper's polygon Π_c).
  * Numbers are written in their shortest round-trip form, so that parseHash(formatHash(d)) is exactly d.
+ * Two optional keys belong to the lessons, not the design: fig=<id> (a figure of the papers, e.g. pitolli-4 or
+ * pitolli-6/right) and sweep=h1,h2,… (the h values overlaid); parseLink reads them, parseHash ignores them.
  */
 
 /** Longest link parseHash reads: a full 5000-point design fits, anything longer is refused unread. */
 export const MAX_HASH_LENGTH = 200_000;
 
 const PARAMS: Record<Scheme['family'], readonly string[]> = { bspline: ['N', 'M'], pitolli: ['h', 'N', 'M'], gpp: ['m', 'h', 'l'] };
-const COMMON = ['family', 'closed', 'ends', 'level', 'pts'];
+const COMMON = ['family', 'closed', 'ends', 'level', 'pts', 'fig', 'sweep'];
+
+/** Most h values a sweep link may list. */
+export const MAX_SWEEP = 8;
+const FIGURE_KEY = /^[a-z0-9-]{1,40}(\/[a-z0-9-]{1,40})?$/;
+
+/** What a link holds besides the design: the figure shown and the h values swept (null: none). */
+export interface LinkExtras {
+  readonly figure: string | null;
+  readonly sweep: readonly number[] | null;
+}
+
+/** A link read in full: the design and the lessons' keys, or a specific message. */
+export type LinkResult = ({ readonly ok: true; readonly design: Design } & LinkExtras) | { readonly ok: false; readonly error: string };
+
+const NO_EXTRAS: LinkExtras = { figure: null, sweep: null };
 
 function schemeEntries(scheme: Scheme): [string, number][] {
   switch (scheme.family) {
@@ -33,12 +50,14 @@ function schemeEntries(scheme: Scheme): [string, number][] {
   }
 }
 
-/** The share link of a design, '#' included. */
-export function formatHash(design: Design): string {
+/** The share link of a design, '#' included, with the figure and sweep keys after the design's when given. */
+export function formatHash(design: Design, extras: LinkExtras = NO_EXTRAS): string {
   const params = schemeEntries(design.scheme).map(([key, value]) => `${key}=${formatNumber(value)}`);
   const pts = design.points.map(([x, y]) => `${formatNumber(x)},${formatNumber(y)}`).join(';');
   const level = design.level === 'auto' ? 'auto' : formatNumber(design.level);
-  return `#family=${design.scheme.family}&${params.join('&')}&closed=${design.closed ? 1 : 0}&ends=${design.ends}&level=${level}&pts=${pts}`;
+  const fig = extras.figure === null ? '' : `&fig=${extras.figure}`;
+  const sweep = extras.sweep === null ? '' : `&sweep=${extras.sweep.map(formatNumber).join(',')}`;
+  return `#family=${design.scheme.family}&${params.join('&')}&closed=${design.closed ? 1 : 0}&ends=${design.ends}&level=${level}&pts=${pts}${fig}${sweep}`;
 }
 
 type Read<T> = { readonly ok: true; readonly value: T } | { readonly ok: false; readonly error: string };
@@ -139,8 +158,33 @@ function readChoice<T>(name: string, text: string | undefined, options: Record<s
 
 const LEVELS: Record<string, number | 'auto'> = Object.fromEntries([['auto', 'auto'], ...Array.from({ length: 13 }, (_, j) => [String(j), j])]);
 
+function readFigure(text: string | undefined): Read<string | null> {
+  if (text === undefined) return { ok: true, value: null };
+  if (!FIGURE_KEY.test(text)) return { ok: false, error: `fig must be a figure id such as pitolli-4, got ${quote(text)}` };
+  return { ok: true, value: text };
+}
+
+function readSweep(text: string | undefined): Read<number[] | null> {
+  if (text === undefined) return { ok: true, value: null };
+  const parts = text.split(',');
+  if (parts.length > MAX_SWEEP) return { ok: false, error: `sweep lists ${parts.length} values; at most ${MAX_SWEEP}` };
+  const values: number[] = [];
+  for (const [index, part] of parts.entries()) {
+    const read = readNumber(`sweep: value ${index + 1}`, part.trim());
+    if (!read.ok) return read;
+    values.push(read.value);
+  }
+  return { ok: true, value: values };
+}
+
 /** Reads a share link (with or without '#'): the design, or a specific message saying what is wrong. */
 export function parseHash(hash: string): DesignResult {
+  const link = parseLink(hash);
+  return link.ok ? { ok: true, design: link.design } : link;
+}
+
+/** Reads a share link with its lessons' keys: the design, the figure and the sweep, or a specific message. */
+export function parseLink(hash: string): LinkResult {
   if (hash.length > MAX_HASH_LENGTH) return { ok: false, error: `the link is ${hash.length} characters long; at most ${MAX_HASH_LENGTH}` };
   const text = hash.trim().replace(/^#/, '');
   if (text.trim() === '') return { ok: false, error: 'the link is empty' };
@@ -158,6 +202,11 @@ export function parseHash(hash: string): DesignResult {
   }
   const points = readPoints(pairs.value.get('pts'));
   if (!points.ok) return points;
+  const figure = readFigure(pairs.value.get('fig'));
+  if (!figure.ok) return figure;
+  const sweep = readSweep(pairs.value.get('sweep'));
+  if (!sweep.ok) return sweep;
   const level = levelText === undefined ? 'auto' : LEVELS[levelText]!;
-  return validateDesign({ scheme: scheme.value, points: points.value, closed: closed.value, ends: ends.value, level });
+  const design = validateDesign({ scheme: scheme.value, points: points.value, closed: closed.value, ends: ends.value, level });
+  return design.ok ? { ...design, figure: figure.value, sweep: sweep.value } : design;
 }

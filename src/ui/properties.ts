@@ -4,6 +4,8 @@ import { equivalentSchemeText } from './format/equivalentScheme';
 import { maskInfoRows, type PropertyRow } from './format/maskInfoRows';
 import { formatMs } from './format/number';
 import { schemeName, schemeParamsText } from './format/scheme';
+import { createFormulaSection } from './properties/formulaSection';
+import { createSymbolSection } from './properties/symbolSection';
 import type { View } from './view';
 
 export interface PropertiesView extends View {
@@ -18,11 +20,16 @@ export function readoutText(frame: FrameResult, drawMs: number | null): string {
   return `compute ${formatMs(frame.computeMs)} · draw ${draw} · ${points.toLocaleString('en')} curve points`;
 }
 
-/** What the papers say about the current mask (from frame.info), its twin in the other family, and the readout. */
+/**
+ * What the papers say about the current mask: its formula with the current values, its symbol's factorisation
+ * and roots, the rows from frame.info, its twin in the other family, and the readout.
+ */
 export function createProperties(container: HTMLElement): PropertiesView {
   const root = select(container);
   root.append('h2').attr('class', 'properties-title').text('Properties');
   const schemeLine = root.append('p').attr('class', 'scheme-line');
+  const formula = createFormulaSection(root);
+  const symbol = createSymbolSection(root);
   const list = root.append('dl');
   const capped = root.append('p').attr('class', 'capped').property('hidden', true);
   const readout = root.append('p').attr('class', 'readout').property('hidden', true);
@@ -33,6 +40,8 @@ export function createProperties(container: HTMLElement): PropertiesView {
     render(state, frame) {
       const { scheme } = state.design;
       schemeLine.text(`${schemeName(scheme)}: ${schemeParamsText(scheme)}`);
+      formula.update(scheme);
+      symbol.update(frame?.info ?? null, frame?.dilation ?? 2);
       const rows: PropertyRow[] = frame ? maskInfoRows(frame.info, frame.dilation) : [];
       const twin = equivalentSchemeText(scheme);
       if (twin !== null) rows.push({ key: 'twin', label: 'Same mask as', value: twin });

@@ -1,3 +1,4 @@
+import { createBufferPool } from './bufferPool';
 import { computeFrame, errorResult } from './compute';
 import type { WorkerRequest, WorkerResponse } from './protocol';
 import { createScheduler, type Defer } from './scheduler';
@@ -9,14 +10,16 @@ export type Post = (response: WorkerResponse, transfer: ArrayBuffer[]) => void;
 
 /**
  * The worker's message handler, apart from the global scope: frame requests are coalesced (the newest
- * waiting one runs), every reply is posted with its buffers transferred, and no exception escapes.
+ * waiting one runs), every reply is posted with its buffers transferred, buffers handed back are
+ * computed into again, and no exception escapes.
  */
 export function createComputeActor(post: Post, defer: Defer): (message: WorkerRequest) => void {
   const cache = createSchemeCache();
+  const pool = createBufferPool();
   const scheduler = createScheduler((request) => {
     let response: WorkerResponse;
     try {
-      response = computeFrame(request, cache);
+      response = computeFrame(request, cache, pool);
     } catch (error) {
       response = errorResult(request.id, `The computation failed: ${error instanceof Error ? error.message : String(error)}`);
     }
@@ -34,6 +37,9 @@ export function createComputeActor(post: Post, defer: Defer): (message: WorkerRe
         break;
       case 'cancel':
         scheduler.cancel(message.id);
+        break;
+      case 'recycle':
+        for (const buffer of message.buffers) pool.give(buffer);
         break;
       case 'crash':
         // Test hook: an uncaught error in a later task, as a real fault would be.

@@ -1,5 +1,5 @@
 import type { FrameRequest, FrameResult, WorkerRequest, WorkerResponse } from './protocol';
-import { requestTransferList } from './transfer';
+import { recycleList, requestTransferList } from './transfer';
 
 /** The part of a Worker that the client uses, so that tests can pass a fake. */
 export interface WorkerLike {
@@ -26,6 +26,11 @@ export interface ComputeClientOptions {
 export interface ComputeClient {
   /** Asks for a frame and returns its id; it replaces any request that has not been sent yet. */
   request(params: FrameParams): number;
+  /**
+   * Hands a frame's curve and polygon buffers back to the worker to compute into; they are transferred,
+   * so the caller must no longer read result.curve or result.levels (they become empty).
+   */
+  recycle(result: FrameResult): void;
   /** Test hook: makes the worker throw an uncaught error. */
   crash(): void;
   /** Stops the worker; later requests do nothing. */
@@ -119,6 +124,15 @@ export function createComputeClient(options: ComputeClientOptions): ComputeClien
       waiting = { ...params, type: 'frame', id };
       sendWaiting();
       return id;
+    },
+    recycle(result) {
+      const buffers = recycleList(result);
+      if (disposed || buffers.length === 0) return;
+      try {
+        worker.postMessage({ type: 'recycle', buffers }, buffers);
+      } catch {
+        // An already detached buffer: nothing to hand back, and nothing lost.
+      }
     },
     crash() {
       if (!disposed) worker.postMessage({ type: 'crash' }, []);

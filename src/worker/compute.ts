@@ -2,14 +2,20 @@ import { bBasisBlocks, limitPoints, openCurveEPI, supportLength, type Mask, type
 import { transposeApply } from '../core/bbasis';
 import { checkLevel, curveValueCount, largestLevel, polygonValueCount } from './levelCap';
 import type { ErrorResult, FrameRequest, WorkerResponse } from './protocol';
+import { createBufferPool, type BufferPool } from './bufferPool';
 import { createSchemeCache, type SchemeCache } from './schemeCache';
 import { subdividedCurve, type SubdividedCurve } from './subdividedCurve';
 
 /**
  * One frame: the mask, its properties, φ, the limit curve (19) and the level polygons (20) for a request.
  * Levels over the 2^22-value cap are lowered (capped = true); any other bad input gives an ErrorResult.
+ * The curve and polygons are computed into buffers from `pool` where it has them.
  */
-export function computeFrame(request: FrameRequest, cache: SchemeCache = createSchemeCache(1)): WorkerResponse {
+export function computeFrame(
+  request: FrameRequest,
+  cache: SchemeCache = createSchemeCache(1),
+  pool: BufferPool = createBufferPool(0),
+): WorkerResponse {
   const start = performance.now();
   try {
     const scheme = cache.get(request.scheme, request.phiLevel);
@@ -22,7 +28,7 @@ export function computeFrame(request: FrameRequest, cache: SchemeCache = createS
     checkLevel(request.levels, 'levels');
     const wanted = Math.min(request.levels, level);
     const count = largestLevel(wanted, 'levels', (k) => polygonValueCount(n, mask, k, request.closed));
-    const { curve, levels } = curveOf(request, mask, level, count);
+    const { curve, levels } = curveOf(request, mask, level, count, pool);
     return {
       type: 'frame',
       id: request.id,
@@ -48,15 +54,15 @@ export function errorResult(id: number, message: string): ErrorResult {
   return { type: 'error', id, message };
 }
 
-function curveOf(request: FrameRequest, mask: Mask, level: number, count: number): SubdividedCurve {
+function curveOf(request: FrameRequest, mask: Mask, level: number, count: number, pool: BufferPool): SubdividedCurve {
   if (!request.closed && request.ends === 'interpolate') {
     if (count === 0) return { curve: openCurveEPI(request.points, mask, level), levels: [] };
     // The polygons that converge to Σ P_i b_i are those of Q = Cᵀ P (§3), so it is Q that is subdivided.
     const beta = request.points.length / 2 - supportLength(mask) + 1;
     const transformed = transposeApply(bBasisBlocks(mask, 0, beta), request.points, 2);
-    return subdividedCurve(transformed, mask, level, count, false);
+    return subdividedCurve(transformed, mask, level, count, false, pool);
   }
-  return subdividedCurve(request.points, mask, level, count, request.closed);
+  return subdividedCurve(request.points, mask, level, count, request.closed, pool);
 }
 
 function copyInfo(info: MaskInfo): MaskInfo {

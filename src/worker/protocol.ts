@@ -31,7 +31,16 @@ export interface CrashRequest {
   readonly type: 'crash';
 }
 
-export type WorkerRequest = FrameRequest | CancelRequest | CrashRequest;
+/**
+ * Main thread → worker: buffers of results it has drawn and no longer reads (transferred), for the
+ * worker to compute later frames into instead of allocating.
+ */
+export interface RecycleRequest {
+  readonly type: 'recycle';
+  readonly buffers: readonly ArrayBuffer[];
+}
+
+export type WorkerRequest = FrameRequest | CancelRequest | CrashRequest | RecycleRequest;
 
 /** Worker → main thread: every buffer is transferred, not copied. */
 export interface FrameResult {

@@ -1,5 +1,8 @@
-import { limitPoints, supportLength, type Mask, type Points } from '../core/index';
-import { subdivideSequence } from '../core/subdivide';
+import { integerValues, supportLength, type Mask, type Points } from '../core/index';
+import { checkOutputSize } from '../core/limits';
+import { checkPoints } from '../core/limitPoints';
+import { convolveRange, lengthAfter, subdivideSequence, subdividedLength } from '../core/subdivide';
+import { createBufferPool, type BufferPool } from './bufferPool';
 
 /** A limit curve together with the control polygons that led to it. */
 export interface SubdividedCurve {
@@ -12,17 +15,43 @@ export interface SubdividedCurve {
 /**
  * limitPoints(points, mask, level) and the first `count` ≤ level subdivision levels (20), subdividing
  * each level once: the curve is finished from the level-`count` polygon, γ(t) = Σ P^k_j φ(M^k t − j).
+ * Results and scratch come from `pool`, so that a drag reuses the buffers the main thread hands back.
  */
-export function subdividedCurve(points: Points, mask: Mask, level: number, count: number, closed: boolean): SubdividedCurve {
+export function subdividedCurve(
+  points: Points,
+  mask: Mask,
+  level: number,
+  count: number,
+  closed: boolean,
+  pool: BufferPool = createBufferPool(0),
+): SubdividedCurve {
   const levels: Float64Array[] = [];
   let polygon = points;
   for (let j = 0; j < count; j++) {
-    polygon = subdivideSequence(polygon, 2, mask, closed);
+    polygon = subdivideSequence(polygon, 2, mask, closed, pool.take(2 * subdividedLength(polygon.length / 2, mask, closed)));
     levels.push(polygon);
   }
-  const rest = level - count;
-  if (closed || count === 0) return { curve: limitPoints(polygon, mask, rest, { closed }), levels };
-  return { curve: limitPoints(interiorWindow(polygon, points.length / 2, mask, count), mask, rest, { closed }), levels };
+  const start = closed || count === 0 ? polygon : interiorWindow(polygon, points.length / 2, mask, count);
+  return { curve: limitCurve(start, mask, level - count, closed, pool), levels };
+}
+
+/** The same numbers as limitPoints(points, mask, level, { closed }) (19), with every array taken from `pool`. */
+function limitCurve(points: Points, mask: Mask, level: number, closed: boolean, pool: BufferPool): Float64Array {
+  const n = checkPoints(points, mask, closed);
+  const L = supportLength(mask);
+  const grow = mask.dilation ** level;
+  const count = closed ? n * grow : (n - L + 1) * grow + 1;
+  checkOutputSize(2 * Math.max(count, lengthAfter(n, mask, level, closed)), `limitPoints at level ${level}`);
+  let fine = points;
+  for (let j = 0; j < level; j++) {
+    const next = subdivideSequence(fine, 2, mask, closed, pool.take(2 * subdividedLength(fine.length / 2, mask, closed)));
+    if (fine !== points) pool.give(fine.buffer as ArrayBuffer);
+    fine = next;
+  }
+  const from = closed ? 0 : (L - 1) * grow;
+  const curve = convolveRange(fine, 2, integerValues(mask), closed, from, from + count - 1, pool.take(2 * count));
+  if (fine !== points) pool.give(fine.buffer as ArrayBuffer);
+  return curve;
 }
 
 /**

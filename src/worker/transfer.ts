@@ -1,10 +1,15 @@
-import type { FrameRequest, WorkerResponse } from './protocol';
+import type { FrameRequest, FrameResult, WorkerResponse } from './protocol';
 
 /** The buffers of every Float64Array in a response, each once: they move to the receiver, not copied. */
 export function responseTransferList(response: WorkerResponse): ArrayBuffer[] {
   if (response.type === 'error') return [];
   const arrays = [response.mask, response.curve, response.phi.x, response.phi.y, response.info.remainder, ...response.levels];
   return distinctBuffers(arrays);
+}
+
+/** The buffers of a drawn frame that the worker can compute into again: the curve's and the polygons'. */
+export function recycleList(result: FrameResult): ArrayBuffer[] {
+  return distinctBuffers([result.curve, ...result.levels]);
 }
 
 /** The buffer of a request's control points. */

@@ -1,16 +1,128 @@
+import type { Scheme } from '../types';
+import type { LineStyle } from './lessons';
+
+/** The test functions the panel offers; paper10 is the paper's (10). */
+export type Preset = 'paper10' | 'abs' | 'step' | 'sin' | 'ramp';
+
+export interface PresetSpec {
+  readonly label: string;
+  readonly expression: string;
+  readonly interval: readonly [number, number];
+}
+
+export const PRESETS: Readonly<Record<Preset, PresetSpec>> = {
+  paper10: { label: '(10): (−3.5 − x)(−3.5 + x) on [−3.5, 3.5]', expression: 'if(abs(x) <= 3.5, (-3.5 - x)(-3.5 + x), 0)', interval: [-5, 5] },
+  abs: { label: '|x|', expression: 'abs(x)', interval: [-4, 4] },
+  step: { label: 'step (Heaviside)', expression: 'step(x)', interval: [-4, 4] },
+  sin: { label: 'sin x', expression: 'sin(x)', interval: [-6, 6] },
+  ramp: { label: 'monotone ramp', expression: 'min(max(x / 2, -1), 1)', interval: [-5, 5] },
+};
+
+/** Widest S f interval and B-basis interval: enough for every figure, small enough to draw at once. */
+export const MAX_INTERVAL_WIDTH = 200;
+export const MAX_BBASIS_WIDTH = 32;
+/** At most this many schemes are compared in one chart. */
+export const MAX_COMPARED = 6;
+/** Longest expression text kept; the parser itself refuses anything over 500 characters with a message. */
+const MAX_STORED_EXPRESSION = 2000;
+
+/** Extra operators drawn instead of the live scheme's: Fig. 1 (B-splines N = 2, 3, 4), Fig. 7 (h = 0.5, M = 2 vs 3). */
+export interface CompareSchemes {
+  readonly schemes: readonly Scheme[];
+  readonly styles: readonly LineStyle[];
+}
+
 /** Function mode (the operator S f) and the B-basis panel. */
 export interface AnalysisState {
   readonly functionMode: boolean;
+  readonly expression: string;
+  /** The preset the expression came from, or null once the user edits it. */
+  readonly preset: Preset | null;
+  readonly interval: readonly [number, number];
+  /** null: S f of the live scheme alone. */
+  readonly compare: CompareSchemes | null;
+  readonly bbasis: { readonly on: boolean; readonly alpha: number; readonly beta: number };
 }
 
-export type AnalysisAction = { readonly type: 'analysis/setFunctionMode'; readonly on: boolean };
+export type AnalysisAction =
+  | { readonly type: 'analysis/setFunctionMode'; readonly on: boolean }
+  | { readonly type: 'analysis/setExpression'; readonly expression: string }
+  | { readonly type: 'analysis/setPreset'; readonly preset: Preset }
+  | { readonly type: 'analysis/setInterval'; readonly interval: readonly [number, number] }
+  | { readonly type: 'analysis/setCompareSchemes'; readonly schemes: readonly Scheme[] | null; readonly styles?: readonly LineStyle[] }
+  | { readonly type: 'analysis/setBBasis'; readonly on: boolean; readonly alpha: number; readonly beta: number };
 
-export const initialAnalysis: AnalysisState = { functionMode: false };
+export const initialAnalysis: AnalysisState = {
+  functionMode: false,
+  expression: PRESETS.paper10.expression,
+  preset: 'paper10',
+  interval: PRESETS.paper10.interval,
+  compare: null,
+  bbasis: { on: false, alpha: 0, beta: 4 },
+};
 
-/** The analysis slice after one action. */
+const STYLE_CYCLE: readonly LineStyle[] = ['solid', 'dashed', 'dotted'];
+
+/** Why [a, b] cannot be the S f interval, or null when it can: finite, a < b, b − a ≤ MAX_INTERVAL_WIDTH. */
+export function intervalError(a: number, b: number): string | null {
+  if (!Number.isFinite(a)) return 'a must be a number.';
+  if (!Number.isFinite(b)) return 'b must be a number.';
+  if (!(a < b)) return `a must be less than b (got a = ${a}, b = ${b}).`;
+  if (b - a > MAX_INTERVAL_WIDTH) return `b − a must be at most ${MAX_INTERVAL_WIDTH} (got ${b - a}).`;
+  return null;
+}
+
+/** Why [α, β] cannot be the B-basis interval, or null when it can: integers, α < β, β − α ≤ MAX_BBASIS_WIDTH. */
+export function bBasisIntervalError(alpha: number, beta: number): string | null {
+  if (!Number.isSafeInteger(alpha)) return 'α must be an integer.';
+  if (!Number.isSafeInteger(beta)) return 'β must be an integer.';
+  if (!(alpha < beta)) return `α must be less than β (got α = ${alpha}, β = ${beta}).`;
+  if (beta - alpha > MAX_BBASIS_WIDTH) return `β − α must be at most ${MAX_BBASIS_WIDTH} (got ${beta - alpha}).`;
+  return null;
+}
+
+/** Whether a string names a preset. */
+export function isPreset(value: string): value is Preset {
+  return Object.hasOwn(PRESETS, value);
+}
+
+/** The analysis slice after one action; an invalid value leaves the state as it was. */
 export function reduceAnalysis(state: AnalysisState, action: AnalysisAction): AnalysisState {
   switch (action.type) {
     case 'analysis/setFunctionMode':
       return action.on === state.functionMode ? state : { ...state, functionMode: action.on };
+    case 'analysis/setExpression': {
+      if (typeof action.expression !== 'string' || action.expression === state.expression) return state;
+      const expression = action.expression.slice(0, MAX_STORED_EXPRESSION);
+      const preset = state.preset !== null && PRESETS[state.preset].expression === expression ? state.preset : null;
+      return { ...state, expression, preset };
+    }
+    case 'analysis/setPreset': {
+      if (!isPreset(action.preset)) return state;
+      const { expression, interval } = PRESETS[action.preset];
+      return { ...state, preset: action.preset, expression, interval };
+    }
+    case 'analysis/setInterval': {
+      const [a, b] = action.interval;
+      if (intervalError(a, b) !== null) return state;
+      return a === state.interval[0] && b === state.interval[1] ? state : { ...state, interval: [a, b] };
+    }
+    case 'analysis/setCompareSchemes':
+      return { ...state, compare: compareFrom(action.schemes, action.styles) };
+    case 'analysis/setBBasis': {
+      const valid = bBasisIntervalError(action.alpha, action.beta) === null;
+      const bbasis = valid ? { on: action.on, alpha: action.alpha, beta: action.beta } : { ...state.bbasis, on: action.on };
+      const same = bbasis.on === state.bbasis.on && bbasis.alpha === state.bbasis.alpha && bbasis.beta === state.bbasis.beta;
+      return same ? state : { ...state, bbasis };
+    }
   }
+}
+
+function compareFrom(schemes: readonly Scheme[] | null, styles: readonly LineStyle[] | undefined): CompareSchemes | null {
+  if (schemes === null || schemes.length === 0) return null;
+  const kept = schemes.slice(0, MAX_COMPARED);
+  return {
+    schemes: kept,
+    styles: kept.map((_, i) => styles?.[i] ?? STYLE_CYCLE[i % STYLE_CYCLE.length]!),
+  };
 }

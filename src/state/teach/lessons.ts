@@ -1,17 +1,123 @@
-/** Figures, iterations, comparison and cascade: what the teacher is showing (not part of the design). */
-export interface LessonsState {
-  /** The figure of a paper now shown, by id; its caption is displayed. */
-  readonly figure: string | null;
+import type { Scheme } from '../types';
+
+/** The papers' three line styles; the B-spline reference they draw "thin" is a weight, not a style. */
+export type LineStyle = 'solid' | 'dashed' | 'dotted';
+export type LineWeight = 'normal' | 'thin';
+
+/** One reference series to draw beside the live one: which scheme, how, and its legend text. */
+export interface OverlaySpec {
+  readonly scheme: Scheme;
+  readonly style: LineStyle;
+  readonly weight: LineWeight;
+  readonly label: string;
 }
 
-export type LessonsAction = { readonly type: 'lessons/showFigure'; readonly figure: string | null };
+/** A reference series with what the sweep job computed for it on the current polygon. */
+export interface OverlaySeries extends OverlaySpec {
+  readonly curve: Float64Array;
+  readonly closed: boolean;
+  readonly phi: { readonly x: Float64Array; readonly y: Float64Array };
+  readonly mask: Float64Array;
+}
 
-export const initialLessons: LessonsState = { figure: null };
+/** Stepping through the subdivision levels 0 … last (Figs. 2–3). */
+export interface IterationsState {
+  readonly shown: boolean;
+  readonly level: number;
+  readonly last: number;
+  readonly playing: boolean;
+}
 
-/** The lessons slice after one action. */
+/** Figures, iterations, comparison and cascade: what the teacher is showing (not part of the design). */
+export interface LessonsState {
+  /** The figure of a paper now shown, by id, and which of its panels; its caption is displayed. */
+  readonly figure: string | null;
+  readonly part: number;
+  /** The series a figure asks for (or a sweep of h derives); `computed` holds them once the job answers. */
+  readonly overlays: readonly OverlaySpec[];
+  /** The h values of the user's own "Sweep h", or null. */
+  readonly sweep: readonly number[] | null;
+  readonly computed: readonly OverlaySeries[];
+  /** Pinned snapshots of the live curve, φ and mask. */
+  readonly pins: readonly OverlaySeries[];
+  readonly iterations: IterationsState;
+  readonly cascade: boolean;
+}
+
+/** Most pins kept: older ones are dropped first. */
+export const MAX_PINS = 4;
+/** Highest level the iteration view steps to. */
+export const MAX_ITERATION_LEVEL = 6;
+
+export type LessonsAction =
+  | { readonly type: 'lessons/showFigure'; readonly figure: string | null; readonly part?: number }
+  | { readonly type: 'lessons/setOverlays'; readonly overlays: readonly OverlaySpec[] }
+  | { readonly type: 'lessons/setSweep'; readonly sweep: readonly number[] | null }
+  | { readonly type: 'lessons/overlaysComputed'; readonly series: readonly OverlaySeries[] }
+  | { readonly type: 'lessons/pin'; readonly series: OverlaySeries }
+  | { readonly type: 'lessons/clearPins' }
+  | { readonly type: 'lessons/showIterations'; readonly shown: boolean; readonly last?: number }
+  | { readonly type: 'lessons/setLevel'; readonly level: number }
+  | { readonly type: 'lessons/stepLevel'; readonly by: 1 | -1; readonly wrap?: boolean }
+  | { readonly type: 'lessons/setPlaying'; readonly playing: boolean }
+  | { readonly type: 'lessons/showCascade'; readonly shown: boolean };
+
+export const initialLessons: LessonsState = {
+  figure: null,
+  part: 0,
+  overlays: [],
+  sweep: null,
+  computed: [],
+  pins: [],
+  iterations: { shown: false, level: 0, last: 3, playing: false },
+  cascade: false,
+};
+
+const clampLevel = (level: number, last: number): number => Math.min(last, Math.max(0, Math.round(level)));
+
+function withIterations(state: LessonsState, next: IterationsState): LessonsState {
+  const { iterations: now } = state;
+  const same = now.shown === next.shown && now.level === next.level && now.last === next.last && now.playing === next.playing;
+  return same ? state : { ...state, iterations: next };
+}
+
+function stepLevel(iterations: IterationsState, by: 1 | -1, wrap: boolean): IterationsState {
+  const { level, last } = iterations;
+  const next = level + by;
+  if (next > last) return wrap ? { ...iterations, level: 0 } : { ...iterations, playing: false };
+  return { ...iterations, shown: true, level: Math.max(0, next) };
+}
+
+/** The lessons slice after one action; levels are kept in 0 … last, and last in 1 … MAX_ITERATION_LEVEL. */
 export function reduceLessons(state: LessonsState, action: LessonsAction): LessonsState {
   switch (action.type) {
-    case 'lessons/showFigure':
-      return action.figure === state.figure ? state : { ...state, figure: action.figure };
+    case 'lessons/showFigure': {
+      const part = action.figure === null ? 0 : Math.max(0, Math.floor(action.part ?? 0));
+      return action.figure === state.figure && part === state.part ? state : { ...state, figure: action.figure, part };
+    }
+    case 'lessons/setOverlays':
+      return { ...state, overlays: action.overlays, computed: [] };
+    case 'lessons/setSweep':
+      return action.sweep === null && state.sweep === null ? state : { ...state, sweep: action.sweep };
+    case 'lessons/overlaysComputed':
+      return { ...state, computed: action.series };
+    case 'lessons/pin':
+      return { ...state, pins: [...state.pins, action.series].slice(-MAX_PINS) };
+    case 'lessons/clearPins':
+      return state.pins.length === 0 ? state : { ...state, pins: [] };
+    case 'lessons/showIterations': {
+      const last = action.last === undefined ? state.iterations.last : Math.min(MAX_ITERATION_LEVEL, Math.max(1, Math.round(action.last)));
+      const level = clampLevel(state.iterations.level, last);
+      return withIterations(state, { shown: action.shown, level, last, playing: action.shown && state.iterations.playing });
+    }
+    case 'lessons/setLevel':
+      if (!Number.isFinite(action.level)) return state;
+      return withIterations(state, { ...state.iterations, shown: true, level: clampLevel(action.level, state.iterations.last) });
+    case 'lessons/stepLevel':
+      return withIterations(state, stepLevel(state.iterations, action.by, action.wrap ?? false));
+    case 'lessons/setPlaying':
+      return withIterations(state, { ...state.iterations, shown: state.iterations.shown || action.playing, playing: action.playing });
+    case 'lessons/showCascade':
+      return action.shown === state.cascade ? state : { ...state, cascade: action.shown };
   }
 }

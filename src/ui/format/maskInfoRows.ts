@@ -33,17 +33,27 @@ export function maskInfoRows(info: MaskInfo, dilation: number): PropertyRow[] {
       label: 'S f reproduces',
       value: degree >= 1 ? `polynomials of degree ≤ ${degree} (linear functions)` : 'constants only (degree 0)',
     },
-    {
-      key: 'shape',
-      label: 'Shape preserving',
-      value: info.shapePreserving
-        ? 'yes: S f keeps monotonicity and convexity (r ≥ 2, N ≥ 5 − M)'
-        : 'no: S f may lose monotonicity and convexity (r < 2; needs N ≥ 5 − M)',
-    },
+    { key: 'shape', label: 'Shape preserving', value: shapeText(info, dilation) },
     {
       key: 'tp',
       label: 'Total positivity',
       value: `${info.totalPositivity.proven ? 'proven' : 'not proven'}: ${info.totalPositivity.reason}`,
     },
   ];
+}
+
+/**
+ * Whether S f keeps monotonicity and convexity, and why: it does exactly when it reproduces linear functions,
+ * which needs r ≥ 2 box factors and a symmetric mask (for Pitolli, r ≥ 2 is N ≥ 5 − M).
+ */
+export function shapeText(info: MaskInfo, dilation: number): string {
+  const r = info.factors;
+  const factor = factorText(dilation);
+  if (info.shapePreserving) {
+    return `yes: r = ${r} ≥ 2 factors ${factor}, so S f reproduces linear functions and keeps monotonicity and convexity (Pitolli: N ≥ 5 − M)`;
+  }
+  if (r < 2) {
+    return `no: only r = ${r} < 2 factors ${factor}, so S f reproduces only constants and may lose monotonicity and convexity (Pitolli needs N ≥ 5 − M)`;
+  }
+  return 'no: the mask is not symmetric, so S f with ξ_k = k + L/2 does not reproduce linear functions';
 }

@@ -1,5 +1,11 @@
-import { cascadeIterate, makeMask, refinableValues } from '../../core/index';
+import { cascadeIterate, makeMask, maskInfo, refinableValues, supportLength } from '../../core/index';
 import type { MaskSource, Samples } from '../../core/types';
+import { checkLevel, phiValueCount } from '../levelCap';
+
+/** Highest cascade level a job computes; the cap on values may lower it further. */
+export const MAX_CASCADE_LEVEL = 12;
+/** Values (x and y) the iterates of one job may hold together. */
+const MAX_CASCADE_VALUES = 2 ** 20;
 
 export interface CascadeInput {
   readonly scheme: MaskSource;
@@ -7,26 +13,70 @@ export interface CascadeInput {
   readonly levels: number;
 }
 
+/** How the iterates behave: the max error falls, or it does not (a discontinuous φ, or a divergent cascade). */
+export type CascadeVerdict = 'uniform' | 'notUniform';
+
 export interface CascadeOutput {
   readonly iterates: readonly Samples[];
   /** The exact φ at the finest level. */
   readonly exact: Samples;
-  /** Largest |iterate − φ| at each level, on that level's grid. */
+  /** Largest |iterate − φ| at each level, on that level's grid i / M^j (an iterate is 0 past its end). */
   readonly errors: Float64Array;
+  /** Σ |iterate − φ| / M^j at each level: the L¹ error of the step function the iterate defines. */
+  readonly l1Errors: Float64Array;
+  readonly verdict: CascadeVerdict;
+  /** φ is not continuous (the mask has no factor 1 + z + … + z^(M−1) beyond the first). */
+  readonly discontinuous: boolean;
 }
 
-/** The plain cascade iterates of a scheme's mask beside the exact φ, with the error at each level. */
+/** Whether a sequence of maximum errors is falling: the last level's is below 0.9 times the first and the one before. */
+export function isDecreasing(errors: ArrayLike<number>): boolean {
+  const count = errors.length;
+  if (count < 2) return true;
+  const first = errors[0]!;
+  const before = errors[count - 2]!;
+  const last = errors[count - 1]!;
+  return last < 0.9 * first && last <= before;
+}
+
+/**
+ * The plain cascade iterates c^j (the unit impulse subdivided j times, at x = i / M^j) beside the exact φ on the
+ * same grid, with the maximum and L¹ errors at each level j = 1 … levels.
+ */
 export function cascade(input: CascadeInput): CascadeOutput {
+  checkLevel(input.levels, 'levels');
+  if (input.levels < 1 || input.levels > MAX_CASCADE_LEVEL) {
+    throw new RangeError(`levels must be an integer in [1, ${MAX_CASCADE_LEVEL}], got ${input.levels}.`);
+  }
   const mask = makeMask(input.scheme);
+  supportLength(mask);
+  let total = 0;
+  for (let level = 1; level <= input.levels; level++) total += 2 * phiValueCount(mask, level);
+  if (total > MAX_CASCADE_VALUES) throw new RangeError(`levels = ${input.levels} would compute ${total} values, more than ${MAX_CASCADE_VALUES}; lower levels.`);
   const iterates: Samples[] = [];
   const errors = new Float64Array(input.levels);
+  const l1Errors = new Float64Array(input.levels);
+  let exact: Samples = { x: new Float64Array(0), y: new Float64Array(0) };
   for (let level = 1; level <= input.levels; level++) {
     const iterate = cascadeIterate(mask, level);
-    const exact = refinableValues(mask, level);
+    exact = refinableValues(mask, level);
     let worst = 0;
-    for (let i = 0; i < exact.y.length; i++) worst = Math.max(worst, Math.abs((iterate.y[i] ?? 0) - exact.y[i]!));
+    let sum = 0;
+    for (let i = 0; i < exact.y.length; i++) {
+      const error = Math.abs((iterate.y[i] ?? 0) - exact.y[i]!);
+      worst = Math.max(worst, error);
+      sum += error;
+    }
     errors[level - 1] = worst;
+    l1Errors[level - 1] = sum / mask.dilation ** level;
     iterates.push(iterate);
   }
-  return { iterates, exact: refinableValues(mask, input.levels), errors };
+  return {
+    iterates,
+    exact,
+    errors,
+    l1Errors,
+    verdict: isDecreasing(errors) ? 'uniform' : 'notUniform',
+    discontinuous: maskInfo(mask).smoothness < 0,
+  };
 }

@@ -1,24 +1,67 @@
-import { makeMask, operatorValues } from '../../core/index';
+import { compileExpression } from '../../core/expression/index';
+import { makeMask, maskInfo, operatorValues, supportLength } from '../../core/index';
 import type { MaskSource, Samples } from '../../core/types';
+import { differenceSignChanges, type DifferenceSignChanges } from '../../core/variation';
 
 export interface OperatorInput {
-  readonly scheme: MaskSource;
-  /** Samples f(ξ_k) are taken from this piecewise-linear table of f (x ascending). */
-  readonly fx: Float64Array;
-  readonly fy: Float64Array;
+  /** The schemes whose S f are computed, in drawing order. */
+  readonly schemes: readonly MaskSource[];
+  /** f(x) as text; parsed here, in the worker. */
+  readonly expression: string;
   readonly interval: readonly [number, number];
-  readonly level: number;
 }
 
-/** (S f)(x) on [a, b] for f given as a table (the function-mode panel replaces this with a parsed expression). */
-export function operator(input: OperatorInput): Samples {
-  const { fx, fy } = input;
-  const f = (x: number): number => {
-    let i = 1;
-    while (i < fx.length - 1 && fx[i]! < x) i++;
-    const x0 = fx[i - 1]!, x1 = fx[i]!;
-    const t = x1 === x0 ? 0 : Math.min(1, Math.max(0, (x - x0) / (x1 - x0)));
-    return fy[i - 1]! + t * (fy[i]! - fy[i - 1]!);
-  };
-  return operatorValues(f, makeMask(input.scheme), input.level, input.interval);
+/** S f of one scheme on [a, b], with the samples it was built from and their sign-change counts. */
+export interface OperatorCurve {
+  readonly scheme: MaskSource;
+  readonly level: number;
+  /** The nodes ξ_k = k + L/2 in [a, b] and f(ξ_k). */
+  readonly samples: Samples;
+  /** (S f)(x) exactly at x = i/M^level in [a, b]. */
+  readonly values: Samples;
+  readonly shapePreserving: boolean;
+  readonly sampleChanges: DifferenceSignChanges;
+  readonly operatorChanges: DifferenceSignChanges;
+}
+
+export interface OperatorOutput {
+  /** f on an even grid of [a, b] for the thin line; NaN where f is not defined. */
+  readonly f: Samples;
+  readonly curves: readonly OperatorCurve[];
+}
+
+/** About this many grid points of S f on [a, b]: finer than a chart can show, coarse enough to count differences fast. */
+const GRID_POINTS = 1024;
+const F_POINTS = 801;
+
+/** (S f)(x) = Σ_k f(ξ_k) φ(x − k) on [a, b] (22), (28) for each scheme, with f parsed from the expression. */
+export function operator(input: OperatorInput): OperatorOutput {
+  const f = compileExpression(input.expression);
+  const [a, b] = input.interval;
+  const fx = Float64Array.from({ length: F_POINTS }, (_, i) => a + ((b - a) * i) / (F_POINTS - 1));
+  const curves = input.schemes.map((scheme): OperatorCurve => {
+    const mask = makeMask(scheme);
+    const M = mask.dilation;
+    const level = Math.max(0, Math.min(12, Math.floor(Math.log(GRID_POINTS / (b - a)) / Math.log(M))));
+    const values = operatorValues(f, mask, level, input.interval);
+    const samples = nodeSamples(f, supportLength(mask), a, b);
+    return {
+      scheme,
+      level,
+      samples,
+      values,
+      shapePreserving: maskInfo(mask).shapePreserving,
+      sampleChanges: differenceSignChanges(samples.y),
+      operatorChanges: differenceSignChanges(values.y),
+    };
+  });
+  return { f: { x: fx, y: fx.map(f) }, curves };
+}
+
+/** (ξ_k, f(ξ_k)) for the nodes ξ_k = k + L/2 that lie in [a, b]. */
+function nodeSamples(f: (x: number) => number, L: number, a: number, b: number): Samples {
+  const first = Math.ceil(a - L / 2);
+  const last = Math.floor(b - L / 2);
+  const x = Float64Array.from({ length: Math.max(0, last - first + 1) }, (_, i) => first + i + L / 2);
+  return { x, y: x.map(f) };
 }

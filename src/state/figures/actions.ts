@@ -1,0 +1,63 @@
+import type { Figure } from './figure';
+import type { LineStyle } from '../teach/lessons';
+import type { Action, Scheme } from '../types';
+
+/** The analysis panel's actions that a figure uses (its slice defines them; see src/state/teach/analysis.ts). */
+export type AnalysisRequest =
+  | { readonly type: 'analysis/setFunctionMode'; readonly on: boolean }
+  | { readonly type: 'analysis/setPreset'; readonly preset: 'paper10' }
+  | { readonly type: 'analysis/setInterval'; readonly interval: readonly [number, number] }
+  | { readonly type: 'analysis/setCompareSchemes'; readonly schemes: readonly Scheme[] | null; readonly styles?: readonly LineStyle[] }
+  | { readonly type: 'analysis/setBBasis'; readonly on: boolean; readonly alpha: number; readonly beta: number };
+
+export type FigureAction = Action | AnalysisRequest;
+
+/** The B-basis interval sent with "off", so that the panel keeps a usable one. */
+const DEFAULT_BBASIS = { alpha: 0, beta: 4 } as const;
+
+/**
+ * The teaching actions that show part `part` of a figure over the current design: its caption, overlays and
+ * iterations, and the analysis panel's settings. Settings a figure does not use are switched off.
+ */
+export function figureTeachActions(figure: Figure, part: number): FigureAction[] {
+  const shown = figure.parts[part];
+  if (shown === undefined) throw new RangeError(`part must be an integer in [0, ${figure.parts.length - 1}], got ${part}.`);
+  const { operator, bbasis } = shown.analysis;
+  const actions: FigureAction[] = [
+    { type: 'lessons/showFigure', figure: figure.id, part },
+    { type: 'lessons/setSweep', sweep: null },
+    { type: 'lessons/setOverlays', overlays: shown.overlays },
+    shown.iterations === null
+      ? { type: 'lessons/showIterations', shown: false }
+      : { type: 'lessons/showIterations', shown: true, last: shown.iterations.last },
+  ];
+  if (shown.iterations !== null) actions.push({ type: 'lessons/setLevel', level: 1 });
+  if (operator === undefined) {
+    actions.push({ type: 'analysis/setFunctionMode', on: false }, { type: 'analysis/setCompareSchemes', schemes: null });
+  } else {
+    actions.push(
+      { type: 'analysis/setFunctionMode', on: true },
+      { type: 'analysis/setPreset', preset: operator.preset },
+      { type: 'analysis/setInterval', interval: operator.interval },
+      { type: 'analysis/setCompareSchemes', schemes: operator.schemes, styles: operator.styles },
+    );
+  }
+  actions.push(bbasis === undefined ? { type: 'analysis/setBBasis', on: false, ...DEFAULT_BBASIS } : { type: 'analysis/setBBasis', on: true, ...bbasis });
+  return actions;
+}
+
+/** Opening a figure: its design as one undoable loadDesign, then its teaching actions. */
+export function openFigureActions(figure: Figure, part = 0): FigureAction[] {
+  const shown = figure.parts[part];
+  if (shown === undefined) throw new RangeError(`part must be an integer in [0, ${figure.parts.length - 1}], got ${part}.`);
+  return [{ type: 'loadDesign', design: shown.design }, ...figureTeachActions(figure, part)];
+}
+
+/** Closing the figure: its caption and overlays go; the design stays as it is. */
+export function closeFigureActions(): FigureAction[] {
+  return [
+    { type: 'lessons/showFigure', figure: null },
+    { type: 'lessons/setOverlays', overlays: [] },
+    { type: 'lessons/showIterations', shown: false },
+  ];
+}

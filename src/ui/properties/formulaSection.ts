@@ -1,0 +1,30 @@
+import type { Selection } from 'd3-selection';
+import type { Scheme } from '../../state/types';
+import { maskFormula } from './formula';
+import { createMathLines } from './mathml';
+
+export interface FormulaSection {
+  /** Shows the family's mask formula, first with symbols and then with the scheme's values. */
+  update(scheme: Scheme): void;
+}
+
+/** The mask formula as mathematics (MathML Core, rendered natively; no script library, no inline style). */
+export function createFormulaSection(parent: Selection<HTMLElement, unknown, null, undefined>): FormulaSection {
+  const section = parent.append('section').attr('class', 'properties-formula').attr('aria-label', 'Mask formula');
+  const heading = section.append('h3').attr('class', 'properties-subtitle');
+  heading.append('span').text('Mask ');
+  const name = heading.append('span').attr('class', 'formula-name');
+  const general = createMathLines(section.append('div').attr('class', 'formula formula-general').node()!);
+  const instance = createMathLines(
+    section.append('div').attr('class', 'formula formula-instance').attr('data-formula', 'instance').node()!,
+  );
+
+  return {
+    update(scheme) {
+      const formula = maskFormula(scheme);
+      name.text(formula.name);
+      general.show(formula.general);
+      instance.show(formula.instance);
+    },
+  };
+}

@@ -1,0 +1,63 @@
+import { mathText, type MathNode } from './mathTree';
+
+export const MATHML_NS = 'http://www.w3.org/1998/Math/MathML';
+
+/** A display-mode <math> element holding the tree, built with DOM calls only (MathML Core, no markup parsing). */
+export function mathElement(doc: Document, node: MathNode): MathMLElement {
+  const math = doc.createElementNS(MATHML_NS, 'math');
+  math.setAttribute('display', 'block');
+  math.append(build(doc, node));
+  return math;
+}
+
+function build(doc: Document, node: MathNode): MathMLElement {
+  switch (node.tag) {
+    case 'mi':
+    case 'mn':
+    case 'mo': {
+      const leaf = doc.createElementNS(MATHML_NS, node.tag);
+      leaf.textContent = node.text;
+      return leaf;
+    }
+    case 'mrow':
+    case 'msub':
+    case 'msup':
+    case 'mfrac': {
+      const element = doc.createElementNS(MATHML_NS, node.tag);
+      for (const child of node.children) element.append(build(doc, child));
+      return element;
+    }
+    case 'binomial': {
+      const stack = doc.createElementNS(MATHML_NS, 'mfrac');
+      stack.setAttribute('linethickness', '0');
+      for (const child of node.children) stack.append(build(doc, child));
+      const group = doc.createElementNS(MATHML_NS, 'mrow');
+      group.append(fence(doc, '('), stack, fence(doc, ')'));
+      return group;
+    }
+  }
+}
+
+function fence(doc: Document, text: string): MathMLElement {
+  const mo = doc.createElementNS(MATHML_NS, 'mo');
+  mo.textContent = text;
+  return mo;
+}
+
+export interface MathLines {
+  /** Shows one block <math> per line; the DOM is rebuilt only when the formula's text changes. */
+  show(lines: readonly MathNode[]): void;
+}
+
+/** A container of display formulas that a view can refresh on every render without DOM churn. */
+export function createMathLines(container: HTMLElement): MathLines {
+  let shown = '';
+  return {
+    show(lines) {
+      const key = lines.map(mathText).join('\n');
+      if (key === shown) return;
+      shown = key;
+      container.replaceChildren(...lines.map((line) => mathElement(container.ownerDocument, line)));
+    },
+  };
+}

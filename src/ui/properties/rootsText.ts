@@ -1,0 +1,39 @@
+import type { Complex } from '../../core/types';
+import { formatNumber } from '../format/number';
+
+/** Whether a root lies in the open left half-plane; one within rounding of the imaginary axis does not (as in core). */
+export function inLeftHalfPlane(z: Complex): boolean {
+  return z.re < -1e-9 * Math.max(1, Math.hypot(z.re, z.im));
+}
+
+/** A root as "−0.2679", "−0.5 + 0.866i" or "0.25 − i", to four significant digits. */
+export function complexText(z: Complex): string {
+  const tiny = 1e-12 * Math.max(1, Math.hypot(z.re, z.im));
+  const re = Math.abs(z.re) <= tiny ? 0 : z.re;
+  const im = Math.abs(z.im) <= tiny ? 0 : z.im;
+  if (im === 0) return formatNumber(re);
+  const imaginary = `${Math.abs(im) === 1 ? '' : formatNumber(Math.abs(im))}i`;
+  if (re === 0) return `${im < 0 ? '−' : ''}${imaginary}`;
+  return `${formatNumber(re)} ${im < 0 ? '−' : '+'} ${imaginary}`;
+}
+
+/**
+ * What the roots say, in words: how many, whether all lie in Re z < 0 (q Hurwitz), and how many went to ∞
+ * when q's top coefficients vanish (q has `length` coefficients, so length − 1 roots counted with ∞).
+ */
+export function rootsCaption(roots: readonly Complex[], length: number): string {
+  const n = roots.length;
+  const atInfinity = Math.max(0, length - 1 - n);
+  const infinity = atInfinity === 0 ? '' : ` ${count(atInfinity, 'more root')} at ∞ (q's top coefficient vanishes).`;
+  if (n === 0) return `q is a constant: no finite roots.${infinity}`;
+  const right = roots.filter((z) => !inLeftHalfPlane(z)).length;
+  const verdict =
+    right === 0
+      ? `${n === 1 ? 'it has' : 'all have'} Re z < 0, so q is Hurwitz.`
+      : `${right} with Re z ≥ 0, so q is not Hurwitz.`;
+  return `${count(n, 'root')}: ${verdict}${infinity}`;
+}
+
+function count(n: number, noun: string): string {
+  return `${n} ${noun}${n === 1 ? '' : 's'}`;
+}

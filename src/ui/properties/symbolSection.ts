@@ -1,0 +1,30 @@
+import type { Selection } from 'd3-selection';
+import type { MaskInfo } from '../../core/types';
+import { factorisation, remainderPolynomial } from './factorisation';
+import { createMathLines } from './mathml';
+import { createRootsPlot } from './rootsPlot';
+import { rootsCaption } from './rootsText';
+
+export interface SymbolSection {
+  /** Shows the factorisation p = box^r · q of the frame's mask, q's coefficients and q's roots; null hides it. */
+  update(info: MaskInfo | null, dilation: number): void;
+}
+
+/** The symbol p(z) = Σ a_k z^k factorised, and the roots of its remaining factor q in the complex plane. */
+export function createSymbolSection(parent: Selection<HTMLElement, unknown, null, undefined>): SymbolSection {
+  const section = parent.append('section').attr('class', 'properties-symbol').attr('aria-label', 'Symbol');
+  section.append('h3').attr('class', 'properties-subtitle').text('Symbol');
+  const lines = createMathLines(section.append('div').attr('class', 'formula').attr('data-formula', 'factorisation').node()!);
+  const plot = createRootsPlot(section);
+  const caption = section.append('p').attr('class', 'roots-caption');
+
+  return {
+    update(info, dilation) {
+      section.property('hidden', info === null);
+      if (info === null) return;
+      lines.show([factorisation(info.factors, dilation), remainderPolynomial(info.remainder)]);
+      plot.update(info.roots);
+      caption.text(rootsCaption(info.roots, info.remainder.length));
+    },
+  };
+}

@@ -1,0 +1,40 @@
+import type { Scheme } from '../../state/types';
+
+const MAX_SLUG_LENGTH = 60;
+
+/** Free text as a portable file-name part: lower-case letters, digits, '.', '_' and '-', never empty. */
+export function slug(text: string): string {
+  const cleaned = text
+    .normalize('NFKD')
+    .replace(/[\u0300-\u036f]/g, '')
+    .toLowerCase()
+    .replace(/[^a-z0-9._-]+/g, '-')
+    .replace(/-{2,}/g, '-')
+    .replace(/^[-.]+|[-.]+$/g, '')
+    .slice(0, MAX_SLUG_LENGTH)
+    .replace(/[-.]+$/, '');
+  return cleaned === '' ? 'design' : cleaned;
+}
+
+function parameters(scheme: Scheme): [string, number][] {
+  switch (scheme.family) {
+    case 'bspline':
+      return [['N', scheme.N], ['M', scheme.M]];
+    case 'pitolli':
+      return [['h', scheme.h], ['N', scheme.N], ['M', scheme.M]];
+    case 'gpp':
+      return scheme.l === undefined ? [['m', scheme.m], ['h', scheme.h]] : [['m', scheme.m], ['h', scheme.h], ['l', scheme.l]];
+  }
+}
+
+/** The stem of an exported file, named after its scheme: 'ripplet-pitolli-h0.5-N2-M3'. */
+export function designFileStem(scheme: Scheme): string {
+  // The parameter letters keep their case: N and M are the papers' names, and m differs from M.
+  const params = parameters(scheme).map(([name, value]) => `${name}${String(value === 0 ? 0 : value)}`);
+  return ['ripplet', scheme.family, ...params].join('-');
+}
+
+/** The full file name for an export: the stem and the extension, e.g. 'ripplet-bspline-N2-M2.svg'. */
+export function exportFileName(scheme: Scheme, extension: 'json' | 'svg' | 'png'): string {
+  return `${designFileStem(scheme)}.${extension}`;
+}

@@ -1,0 +1,176 @@
+import { deleteDesign, listDesigns, openDesign, renameDesign, saveDesign, type KeyValueStorage } from '../../state/persist';
+import type { Design } from '../../state/types';
+import { uniqueId } from '../controls/elements';
+import type { Notify } from './copyLink';
+
+export interface SavedDesignsOptions {
+  readonly storage: KeyValueStorage | null;
+  readonly notify: Notify;
+  readonly current: () => Design;
+  readonly load: (design: Design, name: string) => void;
+}
+
+/** The Saved designs dialog's handle: open it from the toolbar button. */
+export interface SavedDesignsDialog {
+  open(): void;
+}
+
+type Make = <K extends keyof HTMLElementTagNameMap>(tag: K, parent: HTMLElement, className?: string, text?: string) => HTMLElementTagNameMap[K];
+
+/**
+ * A dialog to save the current design under a name, and to open, rename or delete saved ones. Saving over an
+ * existing name asks for a second Save first; every storage fault is shown as a warning, never thrown.
+ */
+export function createSavedDesigns(parent: HTMLElement, options: SavedDesignsOptions): SavedDesignsDialog {
+  const doc = parent.ownerDocument;
+  const make: Make = (tag, into, className, text) => {
+    const node = doc.createElement(tag);
+    if (className !== undefined) node.className = className;
+    if (text !== undefined) node.textContent = text;
+    into.append(node);
+    return node;
+  };
+  const button = (into: HTMLElement, text: string, label?: string): HTMLButtonElement => {
+    const node = make('button', into, undefined, text);
+    node.type = 'button';
+    if (label !== undefined) node.setAttribute('aria-label', label);
+    return node;
+  };
+
+  const dialog = make('dialog', parent, 'saved-designs');
+  const headingId = uniqueId('saved-designs');
+  dialog.setAttribute('aria-labelledby', headingId);
+  const heading = make('h2', dialog, 'saved-heading', 'Saved designs');
+  heading.id = headingId;
+
+  const form = make('form', dialog, 'saved-save');
+  const nameLabel = make('label', form, undefined, 'Name');
+  const nameInput = make('input', form);
+  nameInput.type = 'text';
+  nameInput.id = uniqueId('saved-name');
+  nameInput.maxLength = 80;
+  nameInput.autocomplete = 'off';
+  nameLabel.htmlFor = nameInput.id;
+  const saveButton = make('button', form, undefined, 'Save');
+  saveButton.type = 'submit';
+
+  const status = make('p', dialog, 'saved-status');
+  status.setAttribute('role', 'status');
+  const list = make('ul', dialog, 'saved-list');
+  const closeButton = button(make('div', dialog, 'saved-actions'), 'Close');
+
+  let replacing: string | null = null;
+  let renaming: string | null = null;
+
+  const say = (text: string): void => {
+    status.textContent = text;
+  };
+  const fault = (text: string): void => {
+    say(text);
+    options.notify('warning', text);
+  };
+
+  function row(name: string): void {
+    const item = make('li', list, 'saved-item');
+    if (renaming === name) {
+      const rename = make('form', item, 'saved-rename');
+      const input = make('input', rename);
+      input.type = 'text';
+      input.maxLength = 80;
+      input.value = name;
+      input.setAttribute('aria-label', `New name for ${name}`);
+      const confirm = make('button', rename, undefined, 'Rename');
+      confirm.type = 'submit';
+      const cancel = button(rename, 'Cancel');
+      rename.addEventListener('submit', (event) => {
+        event.preventDefault();
+        const done = renameDesign(options.storage, name, input.value);
+        if (!done.ok) {
+          fault(done.error);
+          return;
+        }
+        renaming = null;
+        say(`Renamed '${name}' to '${input.value.trim()}'.`);
+        refresh();
+      });
+      cancel.addEventListener('click', () => {
+        renaming = null;
+        refresh();
+      });
+      queueMicrotask(() => input.select());
+      return;
+    }
+    make('span', item, 'saved-name', name);
+    button(item, 'Open', `Open ${name}`).addEventListener('click', () => {
+      const opened = openDesign(options.storage, name);
+      if (!opened.ok) {
+        fault(opened.error);
+        return;
+      }
+      dialog.close();
+      options.load(opened.design, name);
+    });
+    button(item, 'Rename', `Rename ${name}`).addEventListener('click', () => {
+      renaming = name;
+      refresh();
+    });
+    button(item, 'Delete', `Delete ${name}`).addEventListener('click', () => {
+      const done = deleteDesign(options.storage, name);
+      if (!done.ok) {
+        fault(done.error);
+        return;
+      }
+      say(`Deleted '${name}'.`);
+      refresh();
+    });
+  }
+
+  function refresh(): readonly string[] {
+    list.replaceChildren();
+    const listed = listDesigns(options.storage);
+    if (!listed.ok) {
+      fault(listed.error);
+      return [];
+    }
+    if (listed.names.length === 0) make('li', list, 'saved-empty', 'No saved designs yet.');
+    for (const name of listed.names) row(name);
+    return listed.names;
+  }
+
+  form.addEventListener('submit', (event) => {
+    // Handled here: the page's policy forbids form submissions, and none is wanted.
+    event.preventDefault();
+    const name = nameInput.value.trim();
+    const listed = listDesigns(options.storage);
+    if (listed.ok && listed.names.includes(name) && replacing !== name) {
+      replacing = name;
+      say(`A design named '${name}' is already saved. Press Save again to replace it.`);
+      return;
+    }
+    replacing = null;
+    const saved = saveDesign(options.storage, nameInput.value, options.current());
+    if (!saved.ok) {
+      fault(saved.error);
+      return;
+    }
+    say(`Saved '${name}'.`);
+    options.notify('info', `Saved the design as '${name}'`);
+    nameInput.value = '';
+    refresh();
+  });
+  nameInput.addEventListener('input', () => {
+    replacing = null;
+  });
+  closeButton.addEventListener('click', () => dialog.close());
+
+  return {
+    open() {
+      replacing = null;
+      renaming = null;
+      say('');
+      refresh();
+      if (!dialog.open) dialog.showModal();
+      nameInput.focus();
+    },
+  };
+}

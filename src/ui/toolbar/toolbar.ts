@@ -1,0 +1,113 @@
+import { designsEqual } from '../../state/design';
+import { formatHash } from '../../state/hash';
+import { exportJson } from '../../state/json';
+import type { KeyValueStorage } from '../../state/persist';
+import type { AppState, Design } from '../../state/types';
+import type { FrameResult } from '../../worker/protocol';
+import { schemeName, schemeParamsText } from '../format/scheme';
+import type { Dispatch, View } from '../view';
+import { createLinkCopier, linkWithHash, type Notify } from './copyLink';
+import { downloadBlob, downloadText } from './download';
+import { composeViewsPng } from './exportPng';
+import { exportFileName } from './fileName';
+import { createJsonImport } from './importJsonFile';
+import { createSavedDesigns } from './savedDesigns';
+import { curveSvgDocument } from './svgDocument';
+
+export interface ToolbarOptions {
+  readonly dispatch: Dispatch;
+  readonly getState: () => AppState;
+  /** The newest computed frame, or null while none is available. */
+  readonly getFrame: () => FrameResult | null;
+  readonly storage: KeyValueStorage | null;
+  /** The containers of the three views that Export PNG composes. */
+  readonly views: { readonly editor: HTMLElement; readonly phi: HTMLElement; readonly mask: HTMLElement };
+}
+
+const NOT_COMPUTED = 'the curve has not been computed yet; wait for it to be drawn and try again';
+
+/** Whether there is a step to undo: an earlier design, or a gesture that changed something. */
+function canUndo(state: AppState): boolean {
+  const { past, gestureStart } = state.history;
+  return past.length > 0 || (gestureStart !== null && !designsEqual(gestureStart, state.design));
+}
+
+/**
+ * The header's toolbar: Undo, Redo, the three exports, Import JSON (also by dropping a file on the page),
+ * Copy link and Saved designs. Every failure becomes a notice; none changes the design.
+ */
+export function createToolbar(container: HTMLElement, options: ToolbarOptions): View {
+  const { dispatch, getState, getFrame } = options;
+  const doc = container.ownerDocument;
+  const notify: Notify = (kind, text) => dispatch({ type: 'notify', kind, text });
+  const load = (design: Design, from: string): void => {
+    dispatch({ type: 'loadDesign', design });
+    notify('info', `Opened '${from}' (Undo goes back)`);
+  };
+
+  const group = (label: string): HTMLElement => {
+    const node = doc.createElement('div');
+    node.className = 'toolbar-group';
+    node.setAttribute('role', 'group');
+    node.setAttribute('aria-label', label);
+    container.append(node);
+    return node;
+  };
+  const button = (parent: HTMLElement, text: string, title: string, onClick: (event: MouseEvent) => void): HTMLButtonElement => {
+    const node = doc.createElement('button');
+    node.type = 'button';
+    node.textContent = text;
+    node.title = title;
+    node.addEventListener('click', onClick);
+    parent.append(node);
+    return node;
+  };
+
+  const edit = group('Edit');
+  const undo = button(edit, 'Undo', 'Undo (Ctrl+Z)', (event) => dispatch({ type: 'undo' }, event));
+  const redo = button(edit, 'Redo', 'Redo (Shift+Ctrl+Z or Ctrl+Y)', (event) => dispatch({ type: 'redo' }, event));
+
+  const files = group('Files');
+  button(files, 'Export JSON', 'Save the design and what was computed from it as a ripplet/1 file', () => {
+    const frame = getFrame();
+    if (frame === null) return notify('warning', `Nothing was exported: ${NOT_COMPUTED}`);
+    const { design } = getState();
+    downloadText(doc, exportJson(design, frame), exportFileName(design.scheme, 'json'), 'application/json');
+  });
+  button(files, 'Export SVG', 'Save the curve, the control polygon and its points as a vector drawing', () => {
+    const { design } = getState();
+    const frame = getFrame();
+    const title = `${schemeName(design.scheme)} subdivision curve (${schemeParamsText(design.scheme)})`;
+    const svg = curveSvgDocument({ points: design.points, closed: design.closed, curve: frame?.curve ?? null, title });
+    downloadText(doc, svg, exportFileName(design.scheme, 'svg'), 'image/svg+xml');
+    if (frame === null) notify('warning', `The SVG holds only the control polygon: ${NOT_COMPUTED}`);
+  });
+  const png = button(files, 'Export PNG', 'Save the editor, the φ chart and the mask chart as one picture', () => {
+    const svgs = [options.views.editor, options.views.phi, options.views.mask].map((view) => view.querySelector('svg'));
+    const [editor, ...charts] = svgs;
+    if (!editor || charts.some((chart) => chart === null)) return notify('error', 'Nothing was exported: a view is missing');
+    const name = exportFileName(getState().design.scheme, 'png');
+    png.disabled = true;
+    composeViewsPng(editor, charts as SVGSVGElement[])
+      .then((blob) => downloadBlob(doc, blob, name))
+      .catch((error: unknown) => notify('error', `The picture was not exported: ${error instanceof Error ? error.message : String(error)}`))
+      .finally(() => {
+        png.disabled = false;
+      });
+  });
+  const importButton = button(files, 'Import JSON', 'Open a ripplet/1 file (or drop one anywhere on the page)', () => {});
+  createJsonImport(importButton, doc.defaultView ?? window, { notify, load });
+
+  const share = group('Share');
+  button(share, 'Copy link', 'Copy a link that opens this design', () => copy(linkWithHash(doc.location, formatHash(getState().design))));
+  const copy = createLinkCopier(share, notify);
+  const saved = createSavedDesigns(doc.body, { storage: options.storage, notify, current: () => getState().design, load });
+  button(share, 'Saved designs', 'Save, open, rename and delete named designs in this browser', () => saved.open());
+
+  return {
+    render(state) {
+      undo.disabled = !canUndo(state);
+      redo.disabled = state.history.future.length === 0;
+    },
+  };
+}
