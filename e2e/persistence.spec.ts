@@ -43,7 +43,7 @@ test('a reload restores exactly the edited design, and so does opening the page 
   // Without the fragment only the autosave knows the design.
   await page.goto('about:blank');
   await openApp(page);
-  expect(new URL(page.url()).hash).not.toBe('');
+  expect(new URL(page.url()).hash).toBe('');
   expect(await design(page)).toEqual(edited);
 });
 

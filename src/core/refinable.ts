@@ -8,7 +8,9 @@ import type { Mask, Samples } from './types';
 export function madicGrid(count: number, M: number, level: number, offset = 0): Float64Array {
   const grid = M ** level;
   // Dividing by the exact power M^level rounds once; multiplying by a rounded M^−level would round twice.
-  return Float64Array.from({ length: count }, (_, i) => offset + i / grid);
+  const x = new Float64Array(count);
+  for (let i = 0; i < count; i++) x[i] = offset + i / grid;
+  return x;
 }
 
 /**

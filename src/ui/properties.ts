@@ -42,7 +42,7 @@ export function createProperties(container: HTMLElement): PropertiesView {
       schemeLine.text(`${schemeName(scheme)}: ${schemeParamsText(scheme)}`);
       formula.update(scheme);
       symbol.update(frame?.info ?? null, frame?.dilation ?? 2);
-      const rows: PropertyRow[] = frame ? maskInfoRows(frame.info, frame.dilation) : [];
+      const rows: PropertyRow[] = frame ? maskInfoRows(frame.info, frame.dilation, scheme) : [];
       const twin = equivalentSchemeText(scheme);
       if (twin !== null) rows.push({ key: 'twin', label: 'Same mask as', value: twin });
 

@@ -2,7 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { defaultDesign } from '../../src/state/defaults';
 import { designsEqual } from '../../src/state/design';
-import { formatHash, parseHash } from '../../src/state/hash';
+import { formatHash, MAX_SWEEP, parseHash, parseLink } from '../../src/state/hash';
 import type { Design } from '../../src/state/types';
 import { designArb } from './arbitraries';
 
@@ -88,5 +88,35 @@ describe('formatHash', () => {
       }),
       { numRuns: 300 },
     );
+  });
+});
+
+describe('share link lessons keys', () => {
+  it('parseLink(formatHash(d, { figure, sweep })) gives back d, the figure and the sweep (property)', () => {
+    const figureArb = fc.option(fc.constantFrom('pitolli-1', 'pitolli-6/right', 'gpp-2'), { nil: null });
+    const sweepArb = fc.option(fc.array(fc.double({ min: -2, max: 8, noNaN: true }), { minLength: 1, maxLength: MAX_SWEEP }), { nil: null });
+    fc.assert(
+      fc.property(designArb, figureArb, sweepArb, (design, figure, sweep) => {
+        const result = parseLink(formatHash(design, { figure, sweep }));
+        if (!result.ok) throw new Error(result.error);
+        expect(designsEqual(result.design, design)).toBe(true);
+        expect(result.figure).toBe(figure);
+        expect(result.sweep).toEqual(sweep?.map((h) => h + 0) ?? null);
+      }),
+      { numRuns: 200 },
+    );
+  });
+
+  it('formatHash appends fig and sweep after the design keys; parseHash reads such a link as its design', () => {
+    const hash = formatHash(defaultDesign, { figure: 'pitolli-4', sweep: [0.25, 0.5] });
+    expect(hash.endsWith('&pts=0,0;1,0;0.5,0.6666666666666666;1,1;0,1&fig=pitolli-4&sweep=0.25,0.5')).toBe(true);
+    const result = parseHash(hash);
+    expect(result.ok && designsEqual(result.design, defaultDesign)).toBe(true);
+  });
+
+  it('gives a specific message for a malformed fig or sweep', () => {
+    expect(errorOf(`${BASE}&fig=<script>`)).toBe("fig must be a figure id such as pitolli-4, got '<script>'");
+    expect(errorOf(`${BASE}&sweep=0.5,x`)).toBe("sweep: value 2 must be a finite number, got 'x'");
+    expect(errorOf(`${BASE}&sweep=${Array(9).fill(1).join(',')}`)).toBe('sweep lists 9 values; at most 8');
   });
 });

@@ -1,10 +1,13 @@
 import { axisBottom, axisLeft } from 'd3-axis';
 import { scaleBand, scaleLinear } from 'd3-scale';
-import type { Selection } from 'd3-selection';
+import { select, type Selection } from 'd3-selection';
 import { coefficientLabel, coefficientTitle } from '../format/coefficient';
 import { formatNumber, subscript } from '../format/number';
 import type { View } from '../view';
+import { line } from 'd3-shape';
 import { createChartFrame, PLOT } from './chartFrame';
+import { chartOverlays, drawLegend, extentOf, overlayClass, type ChartOverlay } from './overlays';
+import { schemeParamsText } from '../format/scheme';
 
 interface Bar {
   readonly index: number;
@@ -28,28 +31,30 @@ function labelRoom(label: string, band: number): number {
   return band >= UPRIGHT_BAND ? LABEL_ROOM : 6 + CHAR_WIDTH * label.length;
 }
 
-/** The mask a_0 … a_K as bars from a zero baseline, each with its exact value as a tooltip and a fraction label. */
+/**
+ * The mask a_0 … a_K as bars from a zero baseline, each with its exact value as a tooltip and a fraction label;
+ * reference masks (figures, sweeps, pins) are drawn over them as muted lines through circles, as in Figs. 4–5.
+ */
 export function createMaskChart(container: HTMLElement): View {
   const { params, plot } = createChartFrame(container, 'Mask coefficients', 'Mask');
   const xAxis = plot.append('g').attr('class', 'axis x-axis').attr('transform', `translate(0, ${PLOT.bottom})`);
   const yAxis = plot.append('g').attr('class', 'axis y-axis').attr('transform', `translate(${PLOT.left}, 0)`);
   const bars = plot.append('g').attr('class', 'mask-bars');
   const baseline = plot.append('line').attr('class', 'mask-baseline');
+  const references = plot.append('g').attr('class', 'mask-overlays');
+  const legend = plot.append('g').attr('class', 'chart-legend');
 
   return {
-    render(_state, frame) {
+    render(state, frame) {
       const mask = frame?.mask ?? new Float64Array(0);
       const K = mask.length - 1;
       params.text(frame ? `a₀ … a${subscript(K)}, M = ${frame.dilation}, Σ = ${formatNumber(frame.info.sum)}` : '');
 
-      let low = 0;
-      let high = 0;
-      for (const value of mask) {
-        if (value < low) low = value;
-        if (value > high) high = value;
-      }
+      const overlays = frame === null ? [] : chartOverlays(state);
+      const [low, high] = extentOf([mask, ...overlays.map((o) => o.series.mask)], 0, 0);
+      const slots = Math.max(mask.length, ...overlays.map((o) => o.series.mask.length));
       const x = scaleBand<number>()
-        .domain(Array.from(mask, (_, index) => index))
+        .domain(Array.from({ length: slots }, (_, index) => index))
         .range([PLOT.left, PLOT.right])
         .paddingInner(0.2)
         .paddingOuter(0.1);
@@ -82,6 +87,8 @@ export function createMaskChart(container: HTMLElement): View {
         .data(data, (d) => String(d.index))
         .join((enter) => enter.append('g').attr('class', 'mask-coefficient').call(buildBar))
         .call(updateBar, x, y, band);
+      drawReferences(references, overlays, (k) => (x(k) ?? 0) + band / 2, y);
+      drawLegend(legend, overlays, schemeParamsText(state.design.scheme));
     },
   };
 }
@@ -121,4 +128,35 @@ function updateBar(
       return upright ? `translate(${cx}, ${cy}) rotate(-90)` : `translate(${cx}, ${cy})`;
     })
     .text((d) => d.label);
+}
+
+/** Each reference mask as a line through circles at its coefficients (no <title>: the bars' titles name the live mask). */
+function drawReferences(
+  group: Selection<SVGGElement, unknown, null, undefined>,
+  overlays: readonly ChartOverlay[],
+  x: (index: number) => number,
+  y: (value: number) => number,
+): void {
+  const path = line<number>().x((_, k) => x(k)).y((value) => y(value));
+  group
+    .selectAll<SVGGElement, ChartOverlay>('g.mask-reference')
+    .data(overlays)
+    .join((enter) => {
+      const reference = enter.append('g').attr('class', 'mask-reference');
+      reference.append('path');
+      return reference;
+    })
+    .call((reference) => reference.select('path').attr('class', (o) => overlayClass(o.series.style, o.series.weight, o.kind)).attr('d', (o) => path(Array.from(o.series.mask))))
+    .each(function (o) {
+      const reference = this as SVGGElement;
+      const points = Array.from(o.series.mask);
+      select(reference)
+        .selectAll<SVGCircleElement, number>('circle')
+        .data(points)
+        .join('circle')
+        .attr('class', 'overlay-point')
+        .attr('r', 2.2)
+        .attr('cx', (_, k) => x(k))
+        .attr('cy', (value) => y(value));
+    });
 }

@@ -24,6 +24,8 @@ export interface EditorView extends View {
   transform(): ViewTransform;
   /** Calls listener whenever the view pans or zooms; returns a function that removes it. */
   onTransform(listener: (t: ViewTransform) => void): () => void;
+  /** Whether a drag on the background pans the view (on at start); a tool that draws there turns it off. Wheel zoom stays. */
+  setBackgroundPan(enabled: boolean): void;
 }
 
 export interface EditorOptions {
@@ -60,6 +62,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
   let state: AppState | null = null;
   let tool: DragState = IDLE;
   let fitPending = true;
+  let backgroundPan = true;
   // What the paths show now, so that a render rebuilds only the path strings whose inputs changed.
   let drawn: { points: readonly Point[] | null; closed: boolean; frame: FrameResult | null | undefined; showLevels: boolean } = {
     points: null, closed: false, frame: undefined, showLevels: false,
@@ -75,7 +78,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     onEnd(t) {
       options.onViewChange?.(t.k);
     },
-    canPan: (target) => handleOf(target) === null,
+    canPan: (target) => backgroundPan && handleOf(target) === null,
   });
 
   const size = (): [number, number] => {
@@ -208,6 +211,9 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     onTransform(listener) {
       transformListeners.add(listener);
       return () => transformListeners.delete(listener);
+    },
+    setBackgroundPan(enabled) {
+      backgroundPan = enabled;
     },
   };
 }

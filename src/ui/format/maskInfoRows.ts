@@ -1,4 +1,5 @@
 import type { MaskInfo } from '../../core/types';
+import type { Scheme } from '../../state/types';
 import { formatNumber, superscript } from './number';
 
 /** One line of the properties panel. */
@@ -20,8 +21,8 @@ export function smoothnessText(r: number): string {
   return r < 0 ? 'not continuous' : `C${superscript(r)}`;
 }
 
-/** The properties panel's lines for a mask with dilation M, from what maskInfo reports. */
-export function maskInfoRows(info: MaskInfo, dilation: number): PropertyRow[] {
+/** The properties panel's lines for a mask with dilation M, from what maskInfo reports; the scheme adds its own condition. */
+export function maskInfoRows(info: MaskInfo, dilation: number, scheme?: Scheme): PropertyRow[] {
   const r = info.factors;
   const degree = info.reproductionDegree;
   return [
@@ -33,7 +34,7 @@ export function maskInfoRows(info: MaskInfo, dilation: number): PropertyRow[] {
       label: 'S f reproduces',
       value: degree >= 1 ? `polynomials of degree ≤ ${degree} (linear functions)` : 'constants only (degree 0)',
     },
-    { key: 'shape', label: 'Shape preserving', value: shapeText(info, dilation) },
+    { key: 'shape', label: 'Shape preserving', value: shapeText(info, dilation, scheme) },
     {
       key: 'tp',
       label: 'Total positivity',
@@ -44,16 +45,24 @@ export function maskInfoRows(info: MaskInfo, dilation: number): PropertyRow[] {
 
 /**
  * Whether S f keeps monotonicity and convexity, and why: it does exactly when it reproduces linear functions,
- * which needs r ≥ 2 box factors and a symmetric mask (for Pitolli, r ≥ 2 is N ≥ 5 − M).
+ * which needs r ≥ 2 box factors and a symmetric mask. For Pitolli (h ≠ 1) r ≥ 2 is N ≥ 5 − M (MATH.md).
  */
-export function shapeText(info: MaskInfo, dilation: number): string {
+export function shapeText(info: MaskInfo, dilation: number, scheme?: Scheme): string {
   const r = info.factors;
-  const factor = factorText(dilation);
+  const factors = `r = ${r} ${r >= 2 ? '≥' : '<'} 2 factors ${factorText(dilation)}`;
+  const condition = scheme?.family === 'pitolli' ? ` (${pitolliCondition(scheme.h, scheme.N, scheme.M)})` : '';
   if (info.shapePreserving) {
-    return `yes: r = ${r} ≥ 2 factors ${factor}, so S f reproduces linear functions and keeps monotonicity and convexity (Pitolli: N ≥ 5 − M)`;
+    return `yes: ${factors}${condition}, so S f reproduces linear functions and keeps monotonicity and convexity`;
   }
   if (r < 2) {
-    return `no: only r = ${r} < 2 factors ${factor}, so S f reproduces only constants and may lose monotonicity and convexity (Pitolli needs N ≥ 5 − M)`;
+    const needs = condition || ' (needs r ≥ 2; for Pitolli N ≥ 5 − M)';
+    return `no: only ${factors}${needs}, so S f reproduces only constants and may lose monotonicity and convexity`;
   }
   return 'no: the mask is not symmetric, so S f with ξ_k = k + L/2 does not reproduce linear functions';
+}
+
+/** Pitolli's shape condition with the numbers put in; h = 1 is the B-spline, which has N + 1 factors whatever N is. */
+function pitolliCondition(h: number, N: number, M: number): string {
+  if (h === 1) return 'h = 1: the B-spline';
+  return `N = ${N} ${N >= 5 - M ? '≥' : '<'} 5 − M = ${5 - M}`;
 }

@@ -1,9 +1,16 @@
 import { select } from 'd3-selection';
 import type { View } from '../view';
+import { createBBasisView } from './bbasisView';
 import type { TeachContext } from './context';
+import { createFunctionModeView } from './functionModeView';
 
-/** The Function and B-basis panel. */
-export function createAnalysisPanel(container: HTMLElement, _context: TeachContext): View {
+/** The Function and B-basis panel: the operator S f (Pitolli §5) and the blending B-basis on [α, β] (Gori–Pezza–Pitolli §3). */
+export function createAnalysisPanel(container: HTMLElement, context: TeachContext): View {
   select(container).append('h2').attr('class', 'lesson-title').text('Function and B-basis');
-  return { render() {} };
+  const views = [createFunctionModeView(container, context), createBBasisView(container, context)];
+  return {
+    render(state, frame) {
+      for (const view of views) view.render(state, frame);
+    },
+  };
 }

@@ -1,0 +1,129 @@
+import { bBasisIntervalError } from '../../state/teach/analysis';
+import type { AppState } from '../../state/types';
+import type { BBasisInput, BBasisOutput } from '../../worker/jobs/bbasis';
+import { labelledCheckbox, setValue, uniqueId } from '../controls/elements';
+import { formatNumber, subscript } from '../format/number';
+import { schemeName, schemeParamsText } from '../format/scheme';
+import type { View } from '../view';
+import { createBBasisChart } from './bbasisViewChart';
+import type { TeachContext } from './context';
+import { labelledInput } from './functionModeFields';
+
+const EXPLANATION =
+  'A B-basis is the one basis of the space spanned by the shifts of φ on [α, β] that is totally positive and ' +
+  'sticks to the control polygon most closely: each b_i dies out as fast as possible relative to the others at the ends ' +
+  '(Proposition A), so a curve Σ P_i b_i starts at P₀, ends at the last point, and follows the polygon\'s shape.';
+
+/** Rounding-sized errors pass: the basis is computed exactly up to floating point. */
+const TOLERANCE = 1e-9;
+
+/** The B-basis panel: for the current φ and integer [α, β], the shifted φ and the blending B-basis with its checks. */
+export function createBBasisView(container: HTMLElement, context: TeachContext): View {
+  const doc = container.ownerDocument;
+  const section = doc.createElement('section');
+  section.className = 'analysis-bbasis';
+  section.setAttribute('aria-label', 'B-basis');
+  container.append(section);
+
+  const toggle = labelledCheckbox(section, 'Blending B-basis');
+  const body = doc.createElement('div');
+  body.className = 'analysis-body';
+  section.append(body);
+  const explanation = doc.createElement('p');
+  explanation.className = 'analysis-explanation';
+  explanation.textContent = EXPLANATION;
+  body.append(explanation);
+  const interval = doc.createElement('div');
+  interval.className = 'analysis-interval';
+  body.append(interval);
+  const alpha = labelledInput(interval, 'α', 'number');
+  const beta = labelledInput(interval, 'β', 'number');
+  alpha.step = beta.step = '1';
+  const message = doc.createElement('p');
+  message.className = 'analysis-message';
+  message.id = uniqueId('bbasis-message');
+  message.setAttribute('aria-live', 'polite');
+  body.append(message);
+  const chartBox = doc.createElement('div');
+  chartBox.className = 'chart analysis-chart';
+  body.append(chartBox);
+  const chart = createBBasisChart(chartBox);
+  const checks = doc.createElement('ul');
+  checks.className = 'analysis-checks';
+  checks.setAttribute('aria-label', 'B-basis checks');
+  body.append(checks);
+
+  let sentKey = '';
+  let output: BBasisOutput | null = null;
+  let jobError = '';
+  let fieldError = '';
+
+  const send = (event: Event, on: boolean) => {
+    const a = alpha.valueAsNumber;
+    const b = beta.valueAsNumber;
+    const error = bBasisIntervalError(a, b);
+    fieldError = error ?? '';
+    const { bbasis } = context.getState().teach.analysis;
+    context.dispatch({ type: 'analysis/setBBasis', on, alpha: error ? bbasis.alpha : a, beta: error ? bbasis.beta : b }, event);
+    show(context.getState());
+  };
+  toggle.addEventListener('change', (event) => send(event, toggle.checked));
+  alpha.addEventListener('change', (event) => send(event, toggle.checked));
+  beta.addEventListener('change', (event) => send(event, toggle.checked));
+
+  function show(state: AppState): void {
+    const problem = fieldError || jobError;
+    message.textContent = problem;
+    message.classList.toggle('error', problem !== '');
+    if (jobError || output === null) {
+      chart.clear(jobError ? 'no B-basis for this mask' : 'computing the B-basis …');
+      checks.replaceChildren();
+      return;
+    }
+    const { alpha: a, beta: b } = state.teach.analysis.bbasis;
+    chart.draw(output, `${schemeName(state.design.scheme)} ${schemeParamsText(state.design.scheme)} on [${a}, ${b}]`);
+    const { n, L, propositionA } = output;
+    const item = (text: string) => {
+      const li = doc.createElement('li');
+      li.textContent = text;
+      return li;
+    };
+    const ok = (error: number) => (error <= TOLERANCE ? 'holds' : 'fails');
+    const worst = propositionA.worst;
+    checks.replaceChildren(
+      item(`n = ${n} functions: n = β − α + L − 1 = ${b} − ${a < 0 ? `(${a})` : a} + ${L} − 1.`),
+      item(`Partition of unity Σ b_i = 1: ${ok(output.partitionError)} (largest error ${formatNumber(output.partitionError, 2)}).`),
+      item(
+        `End-point interpolation (only b${subscript(0)} is nonzero at α, only b${subscript(n - 1)} at β): ` +
+          `${ok(output.endPointError)} (largest error ${formatNumber(output.endPointError, 2)}).`,
+      ),
+      item(`Non-negative: ${output.minimum >= -TOLERANCE ? 'yes' : 'no'} (smallest value ${formatNumber(output.minimum, 2)}).`),
+      item(
+        `Proposition A (inf b_i/b_j = 0 for i ≠ j, on the grid and in the exact end limits): ${propositionA.holds ? 'holds' : 'fails'}` +
+          (worst && !propositionA.holds ? `; inf b${subscript(worst.i)}/b${subscript(worst.j)} = ${formatNumber(worst.inf)}.` : '.'),
+      ),
+    );
+  }
+
+  return {
+    render(state) {
+      const { bbasis } = state.teach.analysis;
+      toggle.checked = bbasis.on;
+      body.hidden = !bbasis.on;
+      if (doc.activeElement !== alpha && !fieldError) setValue(alpha, String(bbasis.alpha));
+      if (doc.activeElement !== beta && !fieldError) setValue(beta, String(bbasis.beta));
+      if (!bbasis.on) return;
+      const input: BBasisInput = { scheme: state.design.scheme, alpha: bbasis.alpha, beta: bbasis.beta };
+      const key = JSON.stringify(input);
+      if (key !== sentKey) {
+        sentKey = key;
+        context.jobs.run('analysis/bbasis', 'bbasis', input, (result) => {
+          output = result.ok ? result.output : null;
+          jobError = result.ok ? '' : `The B-basis cannot be built: ${result.message}`;
+          show(context.getState());
+        });
+      }
+      show(state);
+    },
+  };
+}

@@ -1,0 +1,45 @@
+import { select } from 'd3-selection';
+import { curvature } from '../../core/shape/index';
+import type { AppState } from '../../state/types';
+import type { FrameResult } from '../../worker/protocol';
+import { labelledCheckbox } from '../controls/elements';
+import type { View } from '../view';
+import { createCombOverlay } from './combOverlay';
+import { createCurvaturePlot } from './combPlot';
+import type { TeachContext } from './context';
+
+/** What the comb shows for a curve of smoothness C^r (r from the mask's symbol). */
+export function smoothnessNote(smoothness: number): string {
+  if (smoothness <= 0) {
+    return 'This curve is only C⁰: its tangent jumps at the corners, so the comb and the plot show spikes there that grow with the level instead of settling, and the teeth change direction abruptly.';
+  }
+  if (smoothness === 1) return 'This curve is C¹: the tangent turns continuously, so there are no spikes; the curvature itself may still jump.';
+  return `This curve is C^${smoothness}: the curvature varies continuously along it.`;
+}
+
+/** The Curvature comb checkbox, the comb on the editor and the κ(t) plot, from the exact limit points. */
+export function createCombSection(container: HTMLElement, context: TeachContext): View {
+  const section = select(container).append('section').attr('class', 'shape-section shape-comb');
+  section.append('h3').text('Curvature');
+  const checkbox = labelledCheckbox(section.node()!, 'Curvature comb');
+  checkbox.addEventListener('change', (event) => context.dispatch({ type: 'shape/setComb', on: checkbox.checked }, event));
+  const note = section.append('p').attr('class', 'shape-hint');
+  const overlay = createCombOverlay(context);
+  const plot = createCurvaturePlot(section.node()!);
+  let drawn: { frame: FrameResult | null; closed: boolean; on: boolean } | null = null;
+
+  return {
+    render(state: AppState, frame: FrameResult | null) {
+      const { comb } = state.teach.shape;
+      const { closed } = state.design;
+      checkbox.checked = comb;
+      note.text(comb && frame !== null ? smoothnessNote(frame.info.smoothness) : 'Teeth along the normal, as long as the curvature: where the curve bends, and which way.');
+      if (drawn !== null && drawn.frame === frame && drawn.closed === closed && drawn.on === comb) return;
+      drawn = { frame, closed, on: comb };
+      const curve = frame?.curve ?? new Float64Array(0);
+      const kappa = comb && curve.length >= 6 ? curvature(curve, closed) : null;
+      overlay.render(curve, kappa, closed);
+      plot.render(kappa, frame === null ? 1 : frame.dilation ** -frame.level);
+    },
+  };
+}

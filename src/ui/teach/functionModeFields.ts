@@ -1,0 +1,18 @@
+import { uniqueId } from '../controls/elements';
+
+/** An <input> of the given type with a real <label for> holding exactly `label` (its accessible name). */
+export function labelledInput(parent: HTMLElement, label: string, type: 'text' | 'number'): HTMLInputElement {
+  const doc = parent.ownerDocument;
+  const wrapper = doc.createElement('div');
+  wrapper.className = 'field';
+  const input = doc.createElement('input');
+  input.type = type;
+  if (type === 'number') input.step = 'any';
+  input.id = uniqueId(label.replace(/\W+/g, '-') || 'field');
+  const labelElement = doc.createElement('label');
+  labelElement.htmlFor = input.id;
+  labelElement.textContent = label;
+  wrapper.append(labelElement, input);
+  parent.append(wrapper);
+  return input;
+}

@@ -1,0 +1,103 @@
+import { select } from 'd3-selection';
+import { FIGURES, figureById, type Figure } from '../../state/figures';
+import { closeFigureActions, openFigureActions, type FigureAction } from '../../state/figures/actions';
+import { initialAnalysis, reduceAnalysis, type AnalysisAction } from '../../state/teach/analysis';
+import type { OverlaySpec } from '../../state/teach/lessons';
+import type { Action, AppState } from '../../state/types';
+import type { View } from '../view';
+import { block, textButton } from './buttons';
+import type { TeachContext } from './context';
+import { createFigureLink, linkTeachActions } from './figureLink';
+
+/** The name a figure's button shows, e.g. "Pitolli Fig. 4". */
+export function figureName(figure: Figure): string {
+  return `${figure.paper === 'Pitolli' ? 'Pitolli' : 'GPP'} Fig. ${figure.number}`;
+}
+
+const capitalised = (text: string): string => text.charAt(0).toUpperCase() + text.slice(1);
+
+/**
+ * Whether the app's reducer knows an action. The analysis slice is written alongside this panel; until it
+ * knows an action of a figure, that action is left out rather than sent to a reducer without a case for it.
+ */
+function known(action: FigureAction): action is Action {
+  if (!action.type.startsWith('analysis/')) return true;
+  return reduceAnalysis(initialAnalysis, action as AnalysisAction) !== undefined;
+}
+
+/** The figure gallery: one button per figure of the two papers; the open figure's panels, caption and legend. */
+export function createGallery(container: HTMLElement, context: TeachContext): View {
+  const send = (actions: readonly FigureAction[], event?: Event): void => {
+    for (const action of actions) if (known(action)) context.dispatch(action, event);
+  };
+  const list = block(container, 'figure-list');
+  list.setAttribute('role', 'group');
+  list.setAttribute('aria-label', 'Figures of the papers');
+  const buttons = FIGURES.map((figure) => {
+    const button = textButton(list, figureName(figure), 'figure-button', (event) => send(openFigureActions(figure), event));
+    button.title = figure.title;
+    return button;
+  });
+
+  const shown = block(container, 'figure-shown');
+  shown.hidden = true;
+  const title = shown.ownerDocument.createElement('h3');
+  title.className = 'figure-title';
+  shown.append(title);
+  const parts = block(shown, 'figure-parts');
+  const caption = block(shown, 'figure-caption', 'p');
+  const legend = block(shown, 'figure-legend', 'ul');
+  legend.setAttribute('aria-label', 'Legend');
+  textButton(shown, 'Close figure', 'figure-close', (event) => send(closeFigureActions(), event));
+
+  const link = createFigureLink((hash) => history.replaceState(null, '', hash));
+  const fromLink = (): void => {
+    const { actions, warning } = linkTeachActions(location.hash);
+    send(actions);
+    if (warning !== null) context.dispatch({ type: 'notify', kind: 'warning', text: warning });
+  };
+  fromLink();
+  window.addEventListener('hashchange', fromLink);
+
+  let previous: AppState | null = null;
+  let drawnFigure: string | null | undefined;
+  let drawnPart = -1;
+
+  function drawFigure(figure: Figure, part: number): void {
+    title.textContent = `${figureName(figure)}: ${figure.title}`;
+    caption.textContent = figure.caption;
+    select(parts)
+      .selectAll<HTMLButtonElement, number>('button')
+      .data(figure.parts.length > 1 ? figure.parts.map((_, index) => index) : [])
+      .join((enter) => enter.append('button').attr('type', 'button').attr('class', 'figure-part'))
+      .text((index) => capitalised(figure.parts[index]!.name))
+      .attr('aria-pressed', (index) => String(index === part))
+      .on('click', (event: MouseEvent, index) => send(openFigureActions(figure, index), event));
+    select(legend)
+      .selectAll<HTMLLIElement, OverlaySpec>('li')
+      .data(figure.parts[part]?.overlays ?? [])
+      .join((enter) => {
+        const item = enter.append('li');
+        item.append('svg').attr('aria-hidden', 'true').attr('viewBox', '0 0 28 8').append('line').attr('x1', 1).attr('x2', 27).attr('y1', 4).attr('y2', 4);
+        item.append('span');
+        return item;
+      })
+      .call((item) => item.select('line').attr('class', (d) => `overlay-line overlay-overlay line-${d.style} weight-${d.weight}`))
+      .call((item) => item.select('span').text((d) => d.label));
+  }
+
+  return {
+    render(state) {
+      link.update(state, previous);
+      previous = state;
+      const { figure: id, part } = state.teach.lessons;
+      if (id === drawnFigure && part === drawnPart) return;
+      drawnFigure = id;
+      drawnPart = part;
+      const figure = id === null ? null : figureById(id);
+      buttons.forEach((button, index) => button.setAttribute('aria-pressed', String(FIGURES[index]!.id === id)));
+      shown.hidden = figure === null;
+      if (figure !== null) drawFigure(figure, part);
+    },
+  };
+}

@@ -1,0 +1,79 @@
+import { select } from 'd3-selection';
+import { crossingCounts, type CrossingCounts } from '../../core/shape/index';
+import type { AppState } from '../../state/types';
+import type { FrameResult } from '../../worker/protocol';
+import type { View } from '../view';
+import type { TeachContext } from './context';
+
+/** The sentence under the two counts. */
+export function crossingSentence(counts: CrossingCounts, proven: boolean): string {
+  const times = (n: number) => (n === 1 ? 'once' : `${n} times`);
+  const both = `The line crosses the control polygon ${times(counts.polygon)} and the curve ${times(counts.curve)}.`;
+  if (counts.curve <= counts.polygon) {
+    return `${both} The curve never crosses a line more often than its polygon: the variation diminishing property (Pitolli §1).`;
+  }
+  return proven
+    ? `${both} Waiting for the curve to catch up with the polygon.`
+    : `${both} These parameters are outside the range where the papers prove the variation diminishing property.`;
+}
+
+/**
+ * The Line tool toggle, and how often the line crosses the polygon and the curve. A frame may
+ * still be for the polygon before a drag step; when a variation diminishing scheme's counts say
+ * otherwise, the last consistent pair stays on show until the new curve arrives.
+ */
+export function createLineToolReadout(container: HTMLElement, context: TeachContext): View {
+  const section = select(container).append('section').attr('class', 'shape-section shape-crossings');
+  section.append('h3').text('Crossings with a line');
+  const toggle = section.append('button').attr('type', 'button').attr('class', 'shape-toggle').text('Line tool');
+  toggle.on('click', (event: MouseEvent) => {
+    context.dispatch({ type: 'shape/setLineTool', on: !context.getState().teach.shape.lineTool }, event);
+  });
+  const hint = section.append('p').attr('class', 'shape-hint');
+  const counts = section.append('div').attr('class', 'shape-counts');
+  const count = (label: string) => {
+    const field = counts.append('div').attr('class', 'shape-count');
+    field.append('span').attr('class', 'shape-count-label').text(label);
+    return field.append('output').attr('aria-label', label).attr('aria-live', 'off');
+  };
+  const polygonCount = count('Polygon crossings');
+  const curveCount = count('Curve crossings');
+  const sentence = section.append('p').attr('class', 'shape-sentence').attr('role', 'status');
+  let lastShown: CrossingCounts | null = null;
+
+  return {
+    render(state: AppState, frame: FrameResult | null) {
+      const { lineTool, line } = state.teach.shape;
+      toggle.attr('aria-pressed', String(lineTool));
+      hint.text(lineTool
+        ? 'Drag on the editor to draw a line, drag its ends to move it; Escape cancels. Control points still drag as usual; the wheel zooms.'
+        : 'Turn on the line tool and draw a line over the curve.');
+      counts.attr('hidden', lineTool && line !== null ? null : '');
+      if (!lineTool || line === null) {
+        sentence.text('');
+        lastShown = null;
+        return;
+      }
+      if (line.from[0] === line.to[0] && line.from[1] === line.to[1]) {
+        polygonCount.text('—');
+        curveCount.text('—');
+        sentence.text('Drag to give the line a direction.');
+        return;
+      }
+      if (frame === null || frame.curve.length === 0) {
+        polygonCount.text('—');
+        curveCount.text('—');
+        sentence.text('There is no curve to cross yet.');
+        return;
+      }
+      const polygon = Float64Array.from(state.design.points.flat());
+      const next = crossingCounts(polygon, frame.curve, state.design.closed, line);
+      const proven = frame.info.totalPositivity.proven;
+      const shown = next.curve > next.polygon && proven && lastShown !== null ? lastShown : next;
+      lastShown = shown;
+      polygonCount.text(String(shown.polygon));
+      curveCount.text(String(shown.curve));
+      sentence.text(crossingSentence(shown, proven));
+    },
+  };
+}
