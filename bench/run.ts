@@ -1,47 +1,74 @@
 // `npm run bench`: kernel and φ speed in this process, then the built app in Chromium, then the bundle size.
 // Prints one table per part and writes bench/results.json.
+// `tsx bench/run.ts --only kernel,phi` runs just the named parts (kernel, phi, browser, bundle) and
+// leaves results.json alone, since a partial run would overwrite the other parts' figures.
 import { execSync } from 'node:child_process';
 import { cpus } from 'node:os';
 import { writeFileSync } from 'node:fs';
-import { browserBench } from './browser';
-import { bundleBench } from './bundle';
-import { kernelBench } from './kernel';
-import { phiBench } from './phi';
+import { browserBench, type GestureRow } from './browser';
+import { bundleBench, type BundleRow } from './bundle';
+import { kernelBench, type KernelRow } from './kernel';
+import { phiBench, type PhiRow } from './phi';
 
 const round = (x: number, digits = 3) => Number(x.toPrecision(digits));
 
 const machine = { nproc: cpus().length, cpu: cpus()[0]?.model ?? 'unknown', node: process.version };
 const commit = execSync('git rev-parse --short HEAD').toString().trim();
+const PARTS = ['kernel', 'phi', 'browser', 'bundle'] as const;
+const onlyAt = process.argv.indexOf('--only');
+const only: readonly string[] = onlyAt < 0 ? PARTS : (process.argv[onlyAt + 1] ?? '').split(',');
+for (const part of only) {
+  if (!(PARTS as readonly string[]).includes(part)) throw new RangeError(`--only takes a comma-separated list of ${PARTS.join(', ')}; got "${part}".`);
+}
+const runs = (part: (typeof PARTS)[number]) => only.includes(part);
 
-console.log('1. Kernel: one closed subdivision step on 2^16 points, output doubles per second');
-const kernel = kernelBench();
-console.table(kernel.map((r) => ({
-  mask: r.mask,
-  'subdivide (fresh)': round(r.subdivideDoublesPerSecond),
-  'into out (reused)': round(r.reuseDoublesPerSecond),
-  'copy (set)': round(r.copyDoublesPerSecond),
-  'fresh / copy': round(r.ratio),
-  'reused / copy': round(r.reuseRatio),
-})));
+let kernel: KernelRow[] = [];
+if (runs('kernel')) {
+  console.log('1. Kernel: one closed subdivision step on 2^16 points, output doubles per second');
+  console.log('   "into out (reused)" passes a reused output array: subdivide(points, mask, { closed: true, out })');
+  kernel = kernelBench();
+  console.table(kernel.map((r) => ({
+    mask: r.mask,
+    'subdivide (fresh)': round(r.subdivideDoublesPerSecond),
+    'into out (reused)': round(r.reuseDoublesPerSecond),
+    'copy (set)': round(r.copyDoublesPerSecond),
+    'fresh / copy': round(r.ratio),
+    'reused / copy': round(r.reuseRatio),
+  })));
+}
 
-console.log('2. φ: refinableValues time against a copy of its output');
-const phi = phiBench();
-console.table(phi.map((r) => ({ mask: r.mask, level: r.level, doubles: r.outputDoubles, 'φ ms': round(r.phiMs), 'copy ms': round(r.copyMs), 'φ / copy': round(r.ratio) })));
+let phi: PhiRow[] = [];
+if (runs('phi')) {
+  console.log('2. φ: refinableValues time against a copy of its output');
+  phi = phiBench();
+  console.table(phi.map((r) => ({ mask: r.mask, level: r.level, doubles: r.outputDoubles, 'φ ms': round(r.phiMs), 'copy ms': round(r.copyMs), 'φ / copy': round(r.ratio) })));
+}
 
-console.log('3. Browser: input-to-paint (ms), 200 inputs per gesture, one per animation frame');
-const browser = await browserBench();
-console.table(browser.map((r) => ({
-  scene: r.scene, gesture: r.gesture, samples: r.samples, p50: round(r.p50), p95: round(r.p95), 'long tasks': r.longTasks, 'p95 / baseline p95': round(r.ratio),
-})));
+let browser: GestureRow[] = [];
+if (runs('browser')) {
+  console.log('3. Browser: input-to-paint (ms), 200 inputs per gesture, one per animation frame');
+  browser = await browserBench();
+  console.table(browser.map((r) => ({
+    scene: r.scene, gesture: r.gesture, samples: r.samples, p50: round(r.p50), p95: round(r.p95), 'long tasks': r.longTasks, 'p95 / baseline p95': round(r.ratio),
+  })));
+}
 
-console.log('4. Bundle: gzipped JavaScript');
-const bundle = bundleBench();
-const initialGzip = bundle.filter((r) => r.role === 'initial').reduce((sum, r) => sum + r.gzipBytes, 0);
-console.table(bundle);
-console.log(`initial JavaScript: ${(initialGzip / 1024).toFixed(1)} KiB gzip`);
+let bundle: BundleRow[] = [];
+let initialGzip = 0;
+if (runs('bundle')) {
+  console.log('4. Bundle: gzipped JavaScript');
+  bundle = bundleBench();
+  initialGzip = bundle.filter((r) => r.role === 'initial').reduce((sum, r) => sum + r.gzipBytes, 0);
+  console.table(bundle);
+  console.log(`initial JavaScript: ${(initialGzip / 1024).toFixed(1)} KiB gzip`);
+}
 
-writeFileSync(
-  'bench/results.json',
-  `${JSON.stringify({ date: new Date().toISOString(), commit, machine, kernel, phi, browser, bundle: { files: bundle, initialGzipBytes: initialGzip } }, null, 2)}\n`,
-);
-console.log('wrote bench/results.json');
+if (only === PARTS) {
+  writeFileSync(
+    'bench/results.json',
+    `${JSON.stringify({ date: new Date().toISOString(), commit, machine, kernel, phi, browser, bundle: { files: bundle, initialGzipBytes: initialGzip } }, null, 2)}\n`,
+  );
+  console.log('wrote bench/results.json');
+} else {
+  console.log(`partial run (--only ${only.join(',')}, commit ${commit}, ${machine.nproc} cores, Node ${machine.node}): bench/results.json left as it was`);
+}

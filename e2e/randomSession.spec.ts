@@ -4,6 +4,9 @@ import { controlPoint, curveData, DEFAULT_HASH, openApp, pathPoints } from './ap
 import { limitPoints, makeMask, openCurveEPI } from '../src/core/index';
 import type { AppState, Design } from '../src/state/types';
 
+// Every step is quick; a stuck one fails fast instead of eating the test's time.
+test.use({ actionTimeout: 3000 });
+
 type Ripplet = { state(): AppState; frame(): { level: number } | null };
 
 /** Tommy Ettinger's mulberry32: a tiny seeded generator of floats in [0, 1). */
@@ -68,7 +71,7 @@ async function randomInside(page: Page, random: () => number): Promise<[number, 
 const steps: readonly (readonly [number, string, Step])[] = [
   [18, 'drag', async (page, random) => {
     const count = (await design(page)).points.length;
-    const handle = await controlPoint(page, Math.floor(random() * count)).boundingBox();
+    const handle = await controlPoint(page, 1 + Math.floor(random() * count)).boundingBox();
     if (handle === null) return;
     const [tx, ty] = await randomInside(page, random);
     await page.mouse.move(handle.x + handle.width / 2, handle.y + handle.height / 2);
@@ -85,7 +88,7 @@ const steps: readonly (readonly [number, string, Step])[] = [
   [6, 'number box', async (page, random) => {
     const boxes = page.locator('input.param-number');
     const box = boxes.nth(Math.floor(random() * (await boxes.count())));
-    await box.fill(pick(random, ['2', '3', '0.75', '1.5', '4', '-1', '99', 'abc', '']));
+    await box.fill(pick(random, ['2', '3', '0.75', '1.5', '4', '-1', '99', '1e3', '']));
     await box.press('Enter');
   }],
   [9, 'double-click insert', async (page, random) => {
@@ -94,12 +97,12 @@ const steps: readonly (readonly [number, string, Step])[] = [
   }],
   [7, 'Delete', async (page, random) => {
     const count = (await design(page)).points.length;
-    await controlPoint(page, Math.floor(random() * count)).focus();
+    await controlPoint(page, 1 + Math.floor(random() * count)).focus();
     await page.keyboard.press('Delete');
   }],
   [5, 'arrow nudge', async (page, random) => {
     const count = (await design(page)).points.length;
-    await controlPoint(page, Math.floor(random() * count)).focus();
+    await controlPoint(page, 1 + Math.floor(random() * count)).focus();
     await page.keyboard.press(pick(random, ['ArrowRight', 'Shift+ArrowUp', 'ArrowDown', 'Shift+ArrowLeft']));
   }],
   [6, 'scheme', async (page, random) => {
@@ -110,7 +113,8 @@ const steps: readonly (readonly [number, string, Step])[] = [
   }],
   [22, 'undo', async (page, random) => {
     if (random() < 0.5) {
-      if (await button(page, 'Undo').isEnabled()) await button(page, 'Undo').click();
+      // Forced: the button's state follows the next animation frame, and a click on a disabled button does nothing.
+      await button(page, 'Undo').click({ force: true });
       return;
     }
     await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
@@ -118,7 +122,7 @@ const steps: readonly (readonly [number, string, Step])[] = [
   }],
   [10, 'redo', async (page, random) => {
     if (random() < 0.5) {
-      if (await button(page, 'Redo').isEnabled()) await button(page, 'Redo').click();
+      await button(page, 'Redo').click({ force: true });
       return;
     }
     await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
@@ -139,12 +143,16 @@ test('a seeded session of 320 random edits draws what the core computes, survive
   await openApp(page, DEFAULT_HASH);
   const start = await design(page);
   const done = new Map<string, number>();
+  const times = new Map<string, number>();
   const started = Date.now();
   for (let i = 0; i < ACTIONS; i++) {
     const [, name, run] = chooseStep();
     done.set(name, (done.get(name) ?? 0) + 1);
+    const t0 = Date.now();
     await run(page, random);
+    times.set(name, (times.get(name) ?? 0) + Date.now() - t0);
   }
+  console.log(JSON.stringify(Object.fromEntries(times)));
   test.info().annotations.push({ type: 'actions', description: `${JSON.stringify(Object.fromEntries(done))} in ${Date.now() - started} ms` });
   expect(done.size, 'every kind of action ran').toBe(steps.length);
 

@@ -66,15 +66,28 @@ views.push(
 let frame: FrameResult | null = null;
 let frameId: number | null = null;
 let lastError = '';
+let lastWarning = '';
 const client = createComputeClient({
   spawn: spawnWorker,
   onFrame(result) {
     frame = result;
     frameId = result.id;
+    // The design draws again: the computation's last error no longer applies.
+    if (lastError) {
+      const stale = store.getState().notices.find((notice) => notice.kind === 'error' && notice.text === lastError);
+      if (stale) store.dispatch({ type: 'dismiss', id: stale.id });
+    }
     lastError = '';
+    if (result.warning && result.warning !== lastWarning) store.dispatch({ type: 'notify', kind: 'warning', text: result.warning });
+    lastWarning = result.warning ?? '';
     scheduleRender();
   },
-  onError(message) {
+  onError(message, { restarted }) {
+    if (restarted) {
+      // The worker was replaced; the design and the last frame stay, and the newest request is sent again.
+      store.dispatch({ type: 'notify', kind: 'error', text: message });
+      return;
+    }
     frame = null;
     if (message !== lastError) store.dispatch({ type: 'notify', kind: 'error', text: message });
     lastError = message;

@@ -1,30 +1,13 @@
 import { checkOutputSize } from './limits';
+import { phasesOf, type Phases } from './phases';
+import { planarInteriorStep } from './planarSteps';
+import { scalarInteriorStep } from './scalarSteps';
 import type { CurveOptions, Mask, Points } from './types';
 
 /** Length of one subdivision step's output for n input vectors. */
 export function subdividedLength(n: number, mask: Mask, closed: boolean): number {
   const M = mask.dilation;
   return closed ? M * n : M * (n - 1) + mask.coefficients.length;
-}
-
-/** The mask split into its M phases: phase r holds a_r, a_(r+M), …, stored from r·width. */
-interface Phases {
-  readonly weights: Float64Array;
-  readonly counts: Int32Array;
-  /** The most taps a phase has: output Mq + r reads the vectors q, q − 1, …, q − width + 1. */
-  readonly width: number;
-}
-
-function phasesOf(a: Float64Array, M: number): Phases {
-  const width = Math.ceil(a.length / M);
-  const weights = new Float64Array(M * width);
-  const counts = new Int32Array(M);
-  for (let tap = 0; tap < a.length; tap++) {
-    const r = tap % M;
-    weights[r * width + counts[r]!] = a[tap]!;
-    counts[r]!++;
-  }
-  return { weights, counts, width };
 }
 
 /**
@@ -45,8 +28,12 @@ export function subdivideSequence(
   const phases = phasesOf(mask.coefficients, M);
   // Output block q (outputs Mq … Mq+M−1) reads the vectors q − width + 1 … q; for q in [first, n) all exist.
   const first = phases.width - 1;
-  if (dim === 2) planarInterior(data, phases, M, first, n, result);
-  else componentInterior(data, dim, phases, M, first, n, result);
+  if (first < n) {
+    const unrolled = dim === 2 ? planarInteriorStep(M, phases.width) : dim === 1 ? scalarInteriorStep(M, phases.width) : undefined;
+    if (unrolled) unrolled(data, phases, first, n, result);
+    else if (dim === 2) planarInterior(data, phases, M, first, n, result);
+    else componentInterior(data, dim, phases, M, first, n, result);
+  }
   const blocks = Math.ceil(length / M);
   for (let q = 0; q < Math.min(first, blocks); q++) edgeBlock(data, dim, phases, M, closed, q, length, result);
   for (let q = Math.max(first, n); q < blocks; q++) edgeBlock(data, dim, phases, M, closed, q, length, result);

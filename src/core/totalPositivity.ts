@@ -21,12 +21,12 @@ function sourceVerdict(source: MaskSource): Verdict {
 
 function pitolliVerdict(h: number, M: number): Verdict {
   if (h >= 0 && h <= 1) {
-    return { proven: true, reason: `0 ≤ h = ${h} ≤ 1: the first paper proves φ_{h,N,M} totally positive ([10], [12]).` };
+    return { proven: true, reason: `0 ≤ h = ${h} ≤ 1: the first paper proves φ totally positive (its refs. [10], [12]).` };
   }
   if (M === 2 && h > 0 && h < 2) {
     return {
       proven: true,
-      reason: `h = ${h} is in 0 < h < 2: this mask is GPP (m, h) with m = N and h = N − log2(${h}), whose symbol is Hurwitz (second paper).`,
+      reason: `h = ${h} is in 0 < h < 2: this mask is GPP (m, h′) with m = N and h′ = N − log2 ${h}, whose symbol is Hurwitz (second paper).`,
     };
   }
   if (M === 2) {
@@ -45,7 +45,7 @@ function gpp2Verdict(m: number, h: number): Verdict {
 
 function gpp4Verdict(m: number, h: number, l: number): Verdict {
   const bound = m - 2 + Math.log2(1 + 2 ** (l - 1));
-  const range = `m > 3 and h > m − 2 + log2(1 + 2^(l−1)) = ${bound.toPrecision(6)}`;
+  const range = `m > 3 and h > m − 2 + log2(1 + 2^(l−1)) = ${Number(bound.toPrecision(6))}`;
   if (m > 3 && h > bound) return { proven: true, reason: `${range}: the symbol (19) is Hurwitz (second paper).` };
   return { proven: false, reason: `m = ${m}, h = ${h} is outside ${range}, the range the second paper proves.` };
 }

@@ -28,7 +28,7 @@ export function computeFrame(
     checkLevel(request.levels, 'levels');
     const wanted = Math.min(request.levels, level);
     const count = largestLevel(wanted, 'levels', (k) => polygonValueCount(n, mask, k, request.closed));
-    const { curve, levels } = curveOf(request, mask, level, count, pool);
+    const { curve, levels, warning } = curveWithFallback(request, mask, level, count, pool);
     return {
       type: 'frame',
       id: request.id,
@@ -42,6 +42,7 @@ export function computeFrame(
       level,
       capped: level < request.level || count < wanted || scheme.phiLevel < request.phiLevel,
       computeMs: performance.now() - start,
+      ...(warning === undefined ? {} : { warning }),
     };
   } catch (error) {
     if (error instanceof RangeError) return errorResult(request.id, error.message);
@@ -52,6 +53,22 @@ export function computeFrame(
 /** The ErrorResult for a request that the core refused. */
 export function errorResult(id: number, message: string): ErrorResult {
   return { type: 'error', id, message };
+}
+
+/**
+ * End-point interpolation needs a blending B-basis, which some masks do not give (a_0 = 0, as at h = 0, or
+ * no total positivity): then the free-ends curve is drawn and the reason is passed on, so the canvas is never blank.
+ */
+function curveWithFallback(
+  request: FrameRequest, mask: Mask, level: number, count: number, pool: BufferPool,
+): SubdividedCurve & { readonly warning?: string } {
+  try {
+    return curveOf(request, mask, level, count, pool);
+  } catch (error) {
+    if (!(error instanceof RangeError) || request.closed || request.ends !== 'interpolate') throw error;
+    const free = subdividedCurve(request.points, mask, level, count, false, pool);
+    return { ...free, warning: `Interpolated ends are not available here (${error.message}); drawing free ends.` };
+  }
 }
 
 function curveOf(request: FrameRequest, mask: Mask, level: number, count: number, pool: BufferPool): SubdividedCurve {

@@ -58,6 +58,8 @@ export interface FrameResult {
   readonly level: number;
   readonly capped: boolean;
   readonly computeMs: number;
+  /** Something the user should know about this frame, e.g. that end-point interpolation fell back to free ends. */
+  readonly warning?: string;
 }
 
 export interface ErrorResult {

@@ -49,6 +49,10 @@ describe('maskInfoRows', () => {
     expect(valueOf(fig7, 'tp')).toBe('not proven: outside the proven range');
   });
 
+  it('maskInfoRows writes a single factor without an exponent', () => {
+    expect(valueOf(fig7, 'factors')).toBe('(1 + z) divides the symbol (r = 1)');
+  });
+
   it('maskInfoRows keys are unique, so a keyed join keeps each row', () => {
     const keys = maskInfoRows(cubic, 2).map((row) => row.key);
     expect(new Set(keys).size).toBe(keys.length);

@@ -28,7 +28,7 @@ export function maskInfoRows(info: MaskInfo, dilation: number, scheme?: Scheme):
   return [
     { key: 'support', label: 'Support of φ', value: `[0, ${formatNumber(info.support)}]` },
     { key: 'smoothness', label: 'Smoothness', value: `${smoothnessText(info.smoothness)} (predicted)` },
-    { key: 'factors', label: 'Factors', value: `${factorText(dilation)}${superscript(r)} divides the symbol (r = ${r})` },
+    { key: 'factors', label: 'Factors', value: `${factorText(dilation)}${r === 1 ? '' : superscript(r)} divides the symbol (r = ${r})` },
     {
       key: 'reproduction',
       label: 'S f reproduces',

@@ -14,9 +14,9 @@ export function createFormulaSection(parent: Selection<HTMLElement, unknown, nul
   const heading = section.append('h3').attr('class', 'properties-subtitle');
   heading.append('span').text('Mask ');
   const name = heading.append('span').attr('class', 'formula-name');
-  const general = createMathLines(section.append('div').attr('class', 'formula formula-general').node()!);
+  const general = createMathLines(section.append('div').attr('class', 'formula formula-continued formula-general').node()!);
   const instance = createMathLines(
-    section.append('div').attr('class', 'formula formula-instance').attr('data-formula', 'instance').node()!,
+    section.append('div').attr('class', 'formula formula-continued formula-instance').attr('data-formula', 'instance').node()!,
   );
 
   return {

@@ -3,7 +3,7 @@ import type { AppState } from '../../state/types';
 import type { BBasisInput, BBasisOutput } from '../../worker/jobs/bbasis';
 import { labelledCheckbox, setValue, uniqueId } from '../controls/elements';
 import { formatNumber, subscript } from '../format/number';
-import { schemeName, schemeParamsText } from '../format/scheme';
+import { schemeParamsText } from '../format/scheme';
 import type { View } from '../view';
 import { createBBasisChart } from './bbasisViewChart';
 import type { TeachContext } from './context';
@@ -81,7 +81,7 @@ export function createBBasisView(container: HTMLElement, context: TeachContext):
       return;
     }
     const { alpha: a, beta: b } = state.teach.analysis.bbasis;
-    chart.draw(output, `${schemeName(state.design.scheme)} ${schemeParamsText(state.design.scheme)} on [${a}, ${b}]`);
+    chart.draw(output, `${schemeParamsText(state.design.scheme)} on [${a}, ${b}]`);
     const { n, L, propositionA } = output;
     const item = (text: string) => {
       const li = doc.createElement('li');

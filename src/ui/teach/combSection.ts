@@ -8,13 +8,18 @@ import { createCombOverlay } from './combOverlay';
 import { createCurvaturePlot } from './combPlot';
 import type { TeachContext } from './context';
 
+const SUPERSCRIPT = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+const smoothnessName = (r: number): string => `C${String(r).replace(/\d/g, (d) => SUPERSCRIPT[Number(d)]!)}`;
+
 /** What the comb shows for a curve of smoothness C^r (r from the mask's symbol). */
 export function smoothnessNote(smoothness: number): string {
   if (smoothness <= 0) {
-    return 'This curve is only C⁰: its tangent jumps at the corners, so the comb and the plot show spikes there that grow with the level instead of settling, and the teeth change direction abruptly.';
+    return 'This curve is only C⁰: its tangent jumps at the corners, so there the teeth swing round and the curvature spikes, growing with the level instead of settling.';
   }
-  if (smoothness === 1) return 'This curve is C¹: the tangent turns continuously, so there are no spikes; the curvature itself may still jump.';
-  return `This curve is C^${smoothness}: the curvature varies continuously along it.`;
+  if (smoothness === 1) {
+    return 'This curve is C¹: the tangent turns continuously, but the curvature need not exist everywhere; spikes show where it grows as the level rises. A C² scheme gives a continuous comb.';
+  }
+  return `This curve is ${smoothnessName(smoothness)}: the curvature varies continuously, and the comb settles as the level rises.`;
 }
 
 /** The Curvature comb checkbox, the comb on the editor and the κ(t) plot, from the exact limit points. */

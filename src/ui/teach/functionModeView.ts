@@ -114,7 +114,7 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
       return tr;
     };
     const first = result.curves[0];
-    const rows = [row(['', 'Δ sign changes (monotonicity)', 'Δ² sign changes (convexity)'], true)];
+    const rows = [row(['', 'Δ changes (monotone)', 'Δ² changes (convex)'], true)];
     if (first) rows.push(row(['samples f(ξ_k)', String(first.sampleChanges.first), String(first.sampleChanges.second)]));
     result.curves.forEach((curve, k) => {
       rows.push(row([`S f, ${labels[k] ?? ''}`, String(curve.operatorChanges.first), String(curve.operatorChanges.second)]));

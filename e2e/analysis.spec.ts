@@ -1,0 +1,94 @@
+import type { Page } from '@playwright/test';
+import { test, expect } from './fixtures';
+import { openApp } from './app';
+
+const POLYGON = 'closed=1&pts=0,0;1,0;0.5,0.6667;1,1;0,1';
+
+async function openFunctionMode(page: Page, hash: string): Promise<void> {
+  await openApp(page, hash);
+  await page.getByRole('checkbox', { name: 'Function mode (S f)', exact: true }).check();
+}
+
+function operatorChart(page: Page) {
+  return page.getByRole('img', { name: 'Operator S f', exact: true });
+}
+
+/** The sign-change cells of the table's row named `row`. */
+async function counts(page: Page, row: string): Promise<string[]> {
+  return page.getByRole('table', { name: 'Sign changes', exact: true }).getByRole('row', { name: row }).getByRole('cell').allTextContents();
+}
+
+test('typing f(x) draws S f, f and the samples, and counts the sign changes', async ({ page }) => {
+  await openFunctionMode(page, '#family=pitolli&h=0.5&N=2&M=3&' + POLYGON);
+  await page.getByRole('textbox', { name: 'f(x)', exact: true }).fill('abs(x)');
+  await expect(page.getByRole('combobox', { name: 'Test function', exact: true })).toHaveValue('custom');
+  const chart = operatorChart(page);
+  await expect(chart.locator('path.sf-operator')).toHaveCount(1);
+  await expect(chart.locator('path.sf-operator')).toHaveAttribute('d', /^M/);
+  await expect(chart.locator('path.sf-f')).toHaveAttribute('d', /^M/);
+  // On [−5, 5] with L = 3 the nodes ξ_k = k + 3/2 are the ten half-integers −4.5 … 4.5.
+  await expect(chart.locator('circle.sf-sample')).toHaveCount(10);
+  // |x| turns once and is convex; the shape-preserving S_{0.5,2,3} keeps both.
+  await expect.poll(() => counts(page, 'samples f(ξ_k)')).toEqual(['1', '0']);
+  await expect.poll(() => counts(page, 'S f, Pitolli h = 0.5, N = 2, M = 3')).toEqual(['1', '0']);
+  await expect(page.locator('.analysis-verdict')).toContainText('Does the current mask preserve shape? yes');
+});
+
+test('Fig. 7: S_{h,2,2} f of (10) changes convexity more often than its samples, and the panel says it is not shape preserving', async ({ page }) => {
+  await openFunctionMode(page, '#family=pitolli&h=0.5&N=2&M=2&' + POLYGON);
+  await page.getByRole('combobox', { name: 'Test function', exact: true }).selectOption('paper10');
+  await expect.poll(() => counts(page, 'samples f(ξ_k)')).toEqual(['1', '2']);
+  await expect.poll(async () => Number((await counts(page, 'S f, Pitolli h = 0.5, N = 2, M = 2'))[1])).toBeGreaterThan(2);
+  await expect(page.locator('.analysis-verdict')).toContainText('Does the current mask preserve shape? no');
+});
+
+test('a bad expression shows the parser\'s message and keeps the text', async ({ page }) => {
+  await openFunctionMode(page, '');
+  const field = page.getByRole('textbox', { name: 'f(x)', exact: true });
+  await field.fill('sin(x))');
+  await expect(page.getByText("f(x): unexpected ')' at column 7", { exact: true })).toBeVisible();
+  await expect(field).toHaveAttribute('aria-invalid', 'true');
+  await expect(field).toHaveValue('sin(x))');
+  await field.fill('foo(x)');
+  await expect(page.getByText("f(x): unknown function 'foo' at column 1", { exact: true })).toBeVisible();
+  await field.fill('sin(x)');
+  await expect(field).toHaveAttribute('aria-invalid', 'false');
+  await expect(operatorChart(page).locator('path.sf-operator')).toHaveAttribute('d', /^M/);
+});
+
+test('the interval [a, b] can be set, and a < b is required', async ({ page }) => {
+  await openFunctionMode(page, '#family=bspline&N=2&M=2&' + POLYGON);
+  await page.getByRole('textbox', { name: 'f(x)', exact: true }).fill('x');
+  await page.getByRole('spinbutton', { name: 'a', exact: true }).fill('-2');
+  await page.getByRole('spinbutton', { name: 'b', exact: true }).fill('2');
+  await page.getByRole('spinbutton', { name: 'b', exact: true }).press('Enter');
+  await expect.poll(() => page.evaluate(() => (window as unknown as { ripplet: { state(): { teach: { analysis: { interval: number[] } } } } }).ripplet.state().teach.analysis.interval)).toEqual([-2, 2]);
+  // ξ_k = k + 3/2 in [−2, 2]: −1.5, −0.5, 0.5, 1.5.
+  await expect(operatorChart(page).locator('circle.sf-sample')).toHaveCount(4);
+  await page.getByRole('spinbutton', { name: 'a', exact: true }).fill('3');
+  await page.getByRole('spinbutton', { name: 'a', exact: true }).press('Enter');
+  await expect(page.getByText('a must be less than b (got a = 3, b = 2).', { exact: true })).toBeVisible();
+});
+
+test('the B-basis of gppMask(3, 4) on [0, 4] has n = 7 functions and satisfies Proposition A', async ({ page }) => {
+  await openApp(page, '#family=gpp&m=3&h=4&' + POLYGON);
+  await page.getByRole('checkbox', { name: 'Blending B-basis', exact: true }).check();
+  await page.getByRole('spinbutton', { name: 'α', exact: true }).fill('0');
+  await page.getByRole('spinbutton', { name: 'β', exact: true }).fill('4');
+  await page.getByRole('spinbutton', { name: 'β', exact: true }).press('Enter');
+  const chart = page.getByRole('img', { name: 'B-basis', exact: true });
+  await expect(chart.locator('path.bb-basis')).toHaveCount(7);
+  await expect(chart.locator('path.bb-shifted')).toHaveCount(7);
+  const checks = page.getByRole('list', { name: 'B-basis checks', exact: true });
+  await expect(checks).toContainText('n = 7 functions: n = β − α + L − 1 = 4 − 0 + 4 − 1.');
+  await expect(checks).toContainText('Partition of unity Σ b_i = 1: holds');
+  await expect(checks).toContainText('End-point interpolation (only b₀ is nonzero at α, only b₆ at β): holds');
+  await expect(checks).toContainText('exact end limits): holds.');
+});
+
+test('the B-basis panel reports the core\'s refusal for a mask with a_0 = 0 (h = 0)', async ({ page }) => {
+  await openApp(page, '#family=pitolli&h=0&N=2&M=3&' + POLYGON);
+  await page.getByRole('checkbox', { name: 'Blending B-basis', exact: true }).check();
+  await expect(page.getByText(/^The B-basis cannot be built: mask end coefficients a_0 and a_K must be nonzero/)).toBeVisible();
+  await expect(page.getByRole('img', { name: 'B-basis', exact: true }).locator('path.bb-basis')).toHaveCount(0);
+});

@@ -1,0 +1,141 @@
+import { scaleLinear } from 'd3-scale';
+import { select } from 'd3-selection';
+import { line } from 'd3-shape';
+import { makeMask, supportLength } from '../../core/index';
+import type { Samples } from '../../core/types';
+import type { Scheme } from '../../state/types';
+import type { CascadeOutput } from '../../worker/jobs/cascade';
+import { formatNumber } from '../format/number';
+import type { View } from '../view';
+import { block } from './buttons';
+import type { TeachContext } from './context';
+
+const WIDTH = 360;
+const HEIGHT = 150;
+const PAD = 12;
+/** Deepest level shown, and the most samples the finest iterate may have. */
+const MAX_LEVELS = 8;
+const MAX_SAMPLES = 4096;
+
+/** The levels 1 … J the view computes: as many as fit MAX_SAMPLES on [0, L], at most MAX_LEVELS. */
+function cascadeLevels(scheme: Scheme): number {
+  const mask = makeMask(scheme);
+  const L = supportLength(mask);
+  let levels = 1;
+  while (levels < MAX_LEVELS && L * mask.dilation ** (levels + 1) <= MAX_SAMPLES) levels++;
+  return levels;
+}
+
+/** What the view says about the errors: uniform convergence, the jump case (§8), or a cascade that does not converge. */
+export function cascadeMessage(output: CascadeOutput): string {
+  const { errors, l1Errors } = output;
+  const last = errors.length - 1;
+  const max = formatNumber(Number(errors[last]!.toPrecision(3)));
+  const l1 = formatNumber(Number(l1Errors[last]!.toPrecision(3)));
+  if (output.verdict === 'uniform') {
+    const ratio = last > 0 ? errors[last]! / errors[last - 1]! : 1;
+    return `The iterates converge uniformly to φ: the maximum error falls to ${max} at level ${last + 1}, by about ×${formatNumber(Number(ratio.toPrecision(2)))} per level.`;
+  }
+  if (output.discontinuous) {
+    return (
+      `φ is discontinuous, so the cascade converges in L¹ (error ${l1} at level ${last + 1}) but not uniformly: ` +
+      `the maximum error stays at ${max} next to the jumps, at every level. The exact values at the jumps are ` +
+      'the mean of the one-sided limits, which no iterate takes; the points below are exact values, not joined across the jumps.'
+    );
+  }
+  return `The maximum error is not decreasing (${max} at level ${last + 1}): the cascade does not converge uniformly for this mask.`;
+}
+
+/** The cascade view (§8): the iterates at levels 1 … J against the exact φ, with the maximum error at each level. */
+export function createCascadeView(container: HTMLElement, context: TeachContext): View {
+  const doc = container.ownerDocument;
+  const heading = doc.createElement('h3');
+  heading.textContent = 'Cascade';
+  container.append(heading);
+  const field = block(container, 'check');
+  const show = doc.createElement('input');
+  show.type = 'checkbox';
+  show.id = 'ripplet-show-cascade';
+  const label = doc.createElement('label');
+  label.htmlFor = show.id;
+  label.textContent = 'Show cascade';
+  field.append(show, label);
+  show.addEventListener('change', (event) => context.dispatch({ type: 'lessons/showCascade', shown: show.checked }, event));
+
+  const body = block(container, 'cascade-body');
+  const svg = select(body).append('svg').attr('class', 'cascade-chart').attr('role', 'img').attr('aria-label', 'Cascade iterates').attr('viewBox', `0 0 ${WIDTH} ${HEIGHT}`);
+  const iterateGroup = svg.append('g').attr('class', 'cascade-iterates');
+  const exactGroup = svg.append('g').attr('class', 'cascade-exact');
+  const message = block(body, 'cascade-message', 'p');
+  message.setAttribute('role', 'status');
+  const table = doc.createElement('table');
+  table.className = 'cascade-table';
+  table.createCaption().textContent = 'Maximum and L¹ error of the cascade iterate at each level';
+  const headRow = table.createTHead().insertRow();
+  for (const text of ['Level', 'Max |iterate − φ|', 'L¹ error']) {
+    const cell = doc.createElement('th');
+    cell.scope = 'col';
+    cell.textContent = text;
+    headRow.append(cell);
+  }
+  const rows = table.createTBody();
+  body.append(table);
+
+  let asked = '';
+
+  function draw(result: CascadeOutput): void {
+    const { exact, iterates, discontinuous } = result;
+    let low = 0;
+    let high = 0;
+    for (const samples of [exact, ...iterates]) for (const y of samples.y) [low, high] = [Math.min(low, y), Math.max(high, y)];
+    const right = exact.x[exact.x.length - 1] ?? 1;
+    const x = scaleLinear().domain([0, right]).range([PAD, WIDTH - PAD]);
+    const y = scaleLinear().domain([low, high === low ? low + 1 : high]).range([HEIGHT - PAD, PAD]);
+    const path = (samples: Samples) => line<number>().x((i) => x(samples.x[i]!)).y((i) => y(samples.y[i]!))(Array.from(samples.x, (_, i) => i));
+    iterateGroup
+      .selectAll<SVGPathElement, Samples>('path')
+      .data(iterates)
+      .join('path')
+      .attr('class', (_, level) => `cascade-iterate cascade-level-${Math.min(level + 1, 4)}`)
+      .attr('d', path);
+    // A discontinuous φ is drawn as its exact points only: a line through them would invent values at the jumps.
+    exactGroup.selectAll('path').data(discontinuous ? [] : [exact]).join('path').attr('class', 'cascade-exact-line').attr('d', path);
+    const dots = discontinuous ? Array.from(exact.x, (_, i) => i).filter((i) => i % Math.max(1, Math.floor(exact.x.length / 128)) === 0) : [];
+    exactGroup.selectAll('circle').data(dots).join('circle').attr('class', 'cascade-exact-point').attr('r', 1.8).attr('cx', (i) => x(exact.x[i]!)).attr('cy', (i) => y(exact.y[i]!));
+    message.textContent = cascadeMessage(result);
+    rows.replaceChildren();
+    result.errors.forEach((error, index) => {
+      const row = rows.insertRow();
+      row.insertCell().textContent = String(index + 1);
+      row.insertCell().textContent = error.toPrecision(3);
+      row.insertCell().textContent = result.l1Errors[index]!.toPrecision(3);
+    });
+  }
+
+  return {
+    render(state) {
+      const shown = state.teach.lessons.cascade;
+      show.checked = shown;
+      body.hidden = !shown;
+      if (!shown) return;
+      const key = JSON.stringify(state.design.scheme);
+      if (key === asked) return;
+      asked = key;
+      let levels;
+      try {
+        levels = cascadeLevels(state.design.scheme);
+      } catch {
+        message.textContent = 'This scheme has no refinable function to iterate towards.';
+        return;
+      }
+      message.textContent = 'Computing the cascade…';
+      context.jobs.run('cascade', 'cascade', { scheme: state.design.scheme, levels }, (result) => {
+        if (!result.ok) {
+          message.textContent = `The cascade could not be computed: ${result.message}`;
+          return;
+        }
+        draw(result.output);
+      });
+    },
+  };
+}
