@@ -1,5 +1,5 @@
 import { bsplineMask, pitolliMask, subdivide, type Mask } from '../src/core/index';
-import { subdivideSequence, subdividedLength } from '../src/core/subdivide';
+import { subdividedLength } from '../src/core/subdivide';
 import { timeTogether } from './timing';
 
 export interface KernelRow {
@@ -8,7 +8,7 @@ export interface KernelRow {
   readonly outputDoubles: number;
   /** subdivide(points, mask, { closed: true }), a fresh output array per call. */
   readonly subdivideDoublesPerSecond: number;
-  /** subdivideSequence(points, 2, mask, true, out), reusing `out`. */
+  /** subdivide(points, mask, { closed: true, out }), reusing `out`. */
   readonly reuseDoublesPerSecond: number;
   /** Float64Array.prototype.set into an array of the output's size. */
   readonly copyDoublesPerSecond: number;
@@ -39,7 +39,7 @@ export function kernelRow(name: string, mask: Mask): KernelRow {
   const out = new Float64Array(length);
   const [fresh, reuse, copy] = timeTogether([
     () => subdivide(points, mask, { closed: true })[length - 1]!,
-    () => subdivideSequence(points, 2, mask, true, out)[length - 1]!,
+    () => subdivide(points, mask, { closed: true, out })[length - 1]!,
     () => {
       target.set(source);
       return target[length - 1]!;

@@ -2,6 +2,7 @@ import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { controlPoint, curveData, DEFAULT_HASH, openApp, pathPoints } from './app';
 import { limitPoints, makeMask, openCurveEPI } from '../src/core/index';
+import { formatHash } from '../src/state/hash';
 import type { AppState, Design } from '../src/state/types';
 
 // Every step is quick; a stuck one fails fast instead of eating the test's time.
@@ -130,7 +131,7 @@ const steps: readonly (readonly [number, string, Step])[] = [
   }],
 ];
 
-test('a seeded session of 320 random edits draws what the core computes, survives a reload and undoes to the start', async ({ page, context }) => {
+test('a seeded session of 320 random edits draws what the core computes, reopens exactly and undoes to the start', async ({ page, context }) => {
   test.setTimeout(120_000);
   const random = mulberry32(SEED);
   const total = steps.reduce((sum, [weight]) => sum + weight, 0);
@@ -143,59 +144,41 @@ test('a seeded session of 320 random edits draws what the core computes, survive
   await openApp(page, DEFAULT_HASH);
   const start = await design(page);
   const done = new Map<string, number>();
-  const times = new Map<string, number>();
-  const started = Date.now();
   for (let i = 0; i < ACTIONS; i++) {
     const [, name, run] = chooseStep();
     done.set(name, (done.get(name) ?? 0) + 1);
-    const t0 = Date.now();
     await run(page, random);
-    times.set(name, (times.get(name) ?? 0) + Date.now() - t0);
   }
-  console.log(JSON.stringify(Object.fromEntries(times)));
-  test.info().annotations.push({ type: 'actions', description: `${JSON.stringify(Object.fromEntries(done))} in ${Date.now() - started} ms` });
+  test.info().annotations.push({ type: 'actions', description: JSON.stringify(Object.fromEntries(done)) });
   expect(done.size, 'every kind of action ran').toBe(steps.length);
 
   await expect.poll(() => drawnVersusCore(page), { timeout: 15_000 }).toBeLessThanOrEqual(1e-5);
   const final = await state(page);
   expect(final.design, 'the session changed the design').not.toEqual(start);
 
-  // The autosave and the link each reopen exactly the final design.
+  // Reopened from the autosave alone, and from the link in the address bar, the design is exactly the same.
   await expect
     .poll(() => page.evaluate(() => JSON.parse(localStorage.getItem('ripplet/autosave') ?? 'null')?.design ?? null))
     .toEqual(JSON.parse(JSON.stringify(final.design)));
-  const autosaved = await context.newPage();
-  await openApp(autosaved);
-  expect(await design(autosaved)).toEqual(final.design);
-  await autosaved.close();
-  await page.reload();
-  await expect(page.locator('svg[aria-label="Curve editor"] path.curve')).toHaveAttribute('d', /^M/);
-  expect(await design(page)).toEqual(final.design);
-  await expect(button(page, 'Undo')).toBeDisabled();
-});
-
-test('undoing every step of a seeded random session gives back the start design', async ({ page }) => {
-  test.setTimeout(120_000);
-  const random = mulberry32(SEED + 1);
-  const total = steps.reduce((sum, [weight]) => sum + weight, 0);
-  await openApp(page, DEFAULT_HASH);
-  const start = await design(page);
-  for (let i = 0; i < ACTIONS; i++) {
-    let r = random() * total;
-    const step = steps.find(([weight]) => (r -= weight) < 0) ?? steps[steps.length - 1]!;
-    await step[2](page, random);
+  const link = formatHash(final.design);
+  await expect.poll(() => page.evaluate(() => location.hash)).toBe(link);
+  for (const hash of ['', link]) {
+    const reopened = await context.newPage();
+    await openApp(reopened, hash);
+    expect(await design(reopened), `reopened with ${hash === '' ? 'the autosave' : 'the link'}`).toEqual(final.design);
+    await reopened.close();
   }
-  const { past, design: final } = await state(page);
-  expect(final).not.toEqual(start);
-  expect(past, 'the session stays within the undo history').toBeLessThan(MAX_HISTORY);
 
+  // Undo until the button is disabled: every step back, to the start design.
+  expect(final.past, 'the session stays within the undo history').toBeLessThan(MAX_HISTORY);
   let presses = 0;
-  while (await button(page, 'Undo').isEnabled()) {
+  while (presses <= MAX_HISTORY) {
+    await page.waitForFunction(() => new Promise((resolve) => requestAnimationFrame(() => resolve(true))));
+    if (await button(page, 'Undo').isDisabled()) break;
     await button(page, 'Undo').click();
     presses++;
-    expect(presses).toBeLessThanOrEqual(MAX_HISTORY);
   }
-  expect(presses).toBe(past);
+  expect(presses).toBe(final.past);
   expect(await design(page)).toEqual(start);
   await expect.poll(() => drawnVersusCore(page), { timeout: 15_000 }).toBeLessThanOrEqual(1e-5);
 });

@@ -1,5 +1,6 @@
 import { makeMask } from './core/index';
 import { createHashWriter } from './state/hashWriter';
+import { linkExtras } from './state/figures/link';
 import { parseHash } from './state/hash';
 import { resolveLevel, phiLevel } from './state/level';
 import { createAutosave, startupDesign } from './state/persist';
@@ -141,10 +142,16 @@ function render(): void {
 const hashWriter = createHashWriter((hash) => history.replaceState(null, '', hash));
 const autosave = createAutosave(storage, { delayMs: 400 });
 let lastDesign: Design | null = null;
+let lastLink = '';
 store.subscribe((state) => {
+  const extras = linkExtras(state);
+  const link = `${extras.figure}|${extras.sweep?.join(',')}`;
+  if (state.design !== lastDesign || link !== lastLink) {
+    hashWriter.update(state.design, extras);
+    lastLink = link;
+  }
   if (state.design !== lastDesign) {
     lastDesign = state.design;
-    hashWriter.update(state.design);
     const saved = autosave.save(state.design);
     if (saved && !saved.ok) store.dispatch({ type: 'notify', kind: 'warning', text: saved.error });
   }

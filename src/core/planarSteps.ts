@@ -1,19 +1,19 @@
 import type { InteriorStep, Phases } from './phases';
 
-// One step of (20) on planar points with M = 2 or 3 and phases of at most 5 taps, written out in
-// full: every output vector of block q is one fixed dot product over a window of the last vectors,
-// carried in locals, so each vector is read once and the output is written in order. f_r says
-// whether phase r has the full width (it is one tap short otherwise); the sum is then the same
-// sequence of additions without its last term.
+// One step of (20) on planar points with M = 2 or 3 and phases of 2 … 5 taps, written out in full:
+// each output vector of block q is one fixed dot product over a window of the last vectors, carried
+// in locals, so that each vector is read once and the output is written in order. Every phase is
+// taken at the full width; a phase one tap short has a zero in its last slot (see phasesOf), which
+// adds an exact ±0 for finite points, so the caller must use these only on finite data.
 
 /** The written-out interior step for dilation M and phase width W on planar points, if there is one. */
 export function planarInteriorStep(M: number, W: number): InteriorStep | undefined {
   return PLANAR[M]?.[W];
 }
 
+/** M = 2, phases of 2 taps. */
 function planar2x2(d: Float64Array, p: Phases, q0: number, q1: number, r: Float64Array): void {
   const w = p.weights;
-  const f1 = p.counts[1] === 2;
   const a0 = w[0]!, a1 = w[1]!;
   const b0 = w[2]!, b1 = w[3]!;
   let x1 = d[2 * q0 - 2]!, y1 = d[2 * q0 - 1]!;
@@ -21,16 +21,15 @@ function planar2x2(d: Float64Array, p: Phases, q0: number, q1: number, r: Float6
     const x0 = d[s]!, y0 = d[s + 1]!;
     r[o] = 0 + a0 * x0 + a1 * x1;
     r[o + 1] = 0 + a0 * y0 + a1 * y1;
-    const bx = 0 + b0 * x0, by = 0 + b0 * y0;
-    r[o + 2] = f1 ? bx + b1 * x1 : bx;
-    r[o + 3] = f1 ? by + b1 * y1 : by;
+    r[o + 2] = 0 + b0 * x0 + b1 * x1;
+    r[o + 3] = 0 + b0 * y0 + b1 * y1;
     x1 = x0; y1 = y0;
   }
 }
 
+/** M = 2, phases of 3 taps. */
 function planar2x3(d: Float64Array, p: Phases, q0: number, q1: number, r: Float64Array): void {
   const w = p.weights;
-  const f1 = p.counts[1] === 3;
   const a0 = w[0]!, a1 = w[1]!, a2 = w[2]!;
   const b0 = w[3]!, b1 = w[4]!, b2 = w[5]!;
   let x1 = d[2 * q0 - 2]!, y1 = d[2 * q0 - 1]!, x2 = d[2 * q0 - 4]!, y2 = d[2 * q0 - 3]!;
@@ -38,16 +37,15 @@ function planar2x3(d: Float64Array, p: Phases, q0: number, q1: number, r: Float6
     const x0 = d[s]!, y0 = d[s + 1]!;
     r[o] = 0 + a0 * x0 + a1 * x1 + a2 * x2;
     r[o + 1] = 0 + a0 * y0 + a1 * y1 + a2 * y2;
-    const bx = 0 + b0 * x0 + b1 * x1, by = 0 + b0 * y0 + b1 * y1;
-    r[o + 2] = f1 ? bx + b2 * x2 : bx;
-    r[o + 3] = f1 ? by + b2 * y2 : by;
+    r[o + 2] = 0 + b0 * x0 + b1 * x1 + b2 * x2;
+    r[o + 3] = 0 + b0 * y0 + b1 * y1 + b2 * y2;
     x2 = x1; y2 = y1; x1 = x0; y1 = y0;
   }
 }
 
+/** M = 2, phases of 4 taps. */
 function planar2x4(d: Float64Array, p: Phases, q0: number, q1: number, r: Float64Array): void {
   const w = p.weights;
-  const f1 = p.counts[1] === 4;
   const a0 = w[0]!, a1 = w[1]!, a2 = w[2]!, a3 = w[3]!;
   const b0 = w[4]!, b1 = w[5]!, b2 = w[6]!, b3 = w[7]!;
   let x1 = d[2 * q0 - 2]!, y1 = d[2 * q0 - 1]!, x2 = d[2 * q0 - 4]!, y2 = d[2 * q0 - 3]!, x3 = d[2 * q0 - 6]!, y3 = d[2 * q0 - 5]!;
@@ -55,16 +53,15 @@ function planar2x4(d: Float64Array, p: Phases, q0: number, q1: number, r: Float6
     const x0 = d[s]!, y0 = d[s + 1]!;
     r[o] = 0 + a0 * x0 + a1 * x1 + a2 * x2 + a3 * x3;
     r[o + 1] = 0 + a0 * y0 + a1 * y1 + a2 * y2 + a3 * y3;
-    const bx = 0 + b0 * x0 + b1 * x1 + b2 * x2, by = 0 + b0 * y0 + b1 * y1 + b2 * y2;
-    r[o + 2] = f1 ? bx + b3 * x3 : bx;
-    r[o + 3] = f1 ? by + b3 * y3 : by;
+    r[o + 2] = 0 + b0 * x0 + b1 * x1 + b2 * x2 + b3 * x3;
+    r[o + 3] = 0 + b0 * y0 + b1 * y1 + b2 * y2 + b3 * y3;
     x3 = x2; y3 = y2; x2 = x1; y2 = y1; x1 = x0; y1 = y0;
   }
 }
 
+/** M = 2, phases of 5 taps. */
 function planar2x5(d: Float64Array, p: Phases, q0: number, q1: number, r: Float64Array): void {
   const w = p.weights;
-  const f1 = p.counts[1] === 5;
   const a0 = w[0]!, a1 = w[1]!, a2 = w[2]!, a3 = w[3]!, a4 = w[4]!;
   const b0 = w[5]!, b1 = w[6]!, b2 = w[7]!, b3 = w[8]!, b4 = w[9]!;
   let x1 = d[2 * q0 - 2]!, y1 = d[2 * q0 - 1]!, x2 = d[2 * q0 - 4]!, y2 = d[2 * q0 - 3]!, x3 = d[2 * q0 - 6]!, y3 = d[2 * q0 - 5]!, x4 = d[2 * q0 - 8]!, y4 = d[2 * q0 - 7]!;
@@ -72,16 +69,15 @@ function planar2x5(d: Float64Array, p: Phases, q0: number, q1: number, r: Float6
     const x0 = d[s]!, y0 = d[s + 1]!;
     r[o] = 0 + a0 * x0 + a1 * x1 + a2 * x2 + a3 * x3 + a4 * x4;
     r[o + 1] = 0 + a0 * y0 + a1 * y1 + a2 * y2 + a3 * y3 + a4 * y4;
-    const bx = 0 + b0 * x0 + b1 * x1 + b2 * x2 + b3 * x3, by = 0 + b0 * y0 + b1 * y1 + b2 * y2 + b3 * y3;
-    r[o + 2] = f1 ? bx + b4 * x4 : bx;
-    r[o + 3] = f1 ? by + b4 * y4 : by;
+    r[o + 2] = 0 + b0 * x0 + b1 * x1 + b2 * x2 + b3 * x3 + b4 * x4;
+    r[o + 3] = 0 + b0 * y0 + b1 * y1 + b2 * y2 + b3 * y3 + b4 * y4;
     x4 = x3; y4 = y3; x3 = x2; y3 = y2; x2 = x1; y2 = y1; x1 = x0; y1 = y0;
   }
 }
 
+/** M = 3, phases of 2 taps. */
 function planar3x2(d: Float64Array, p: Phases, q0: number, q1: number, r: Float64Array): void {
   const w = p.weights;
-  const f1 = p.counts[1] === 2, f2 = p.counts[2] === 2;
   const a0 = w[0]!, a1 = w[1]!;
   const b0 = w[2]!, b1 = w[3]!;
   const c0 = w[4]!, c1 = w[5]!;
@@ -90,19 +86,17 @@ function planar3x2(d: Float64Array, p: Phases, q0: number, q1: number, r: Float6
     const x0 = d[s]!, y0 = d[s + 1]!;
     r[o] = 0 + a0 * x0 + a1 * x1;
     r[o + 1] = 0 + a0 * y0 + a1 * y1;
-    const bx = 0 + b0 * x0, by = 0 + b0 * y0;
-    r[o + 2] = f1 ? bx + b1 * x1 : bx;
-    r[o + 3] = f1 ? by + b1 * y1 : by;
-    const cx = 0 + c0 * x0, cy = 0 + c0 * y0;
-    r[o + 4] = f2 ? cx + c1 * x1 : cx;
-    r[o + 5] = f2 ? cy + c1 * y1 : cy;
+    r[o + 2] = 0 + b0 * x0 + b1 * x1;
+    r[o + 3] = 0 + b0 * y0 + b1 * y1;
+    r[o + 4] = 0 + c0 * x0 + c1 * x1;
+    r[o + 5] = 0 + c0 * y0 + c1 * y1;
     x1 = x0; y1 = y0;
   }
 }
 
+/** M = 3, phases of 3 taps. */
 function planar3x3(d: Float64Array, p: Phases, q0: number, q1: number, r: Float64Array): void {
   const w = p.weights;
-  const f1 = p.counts[1] === 3, f2 = p.counts[2] === 3;
   const a0 = w[0]!, a1 = w[1]!, a2 = w[2]!;
   const b0 = w[3]!, b1 = w[4]!, b2 = w[5]!;
   const c0 = w[6]!, c1 = w[7]!, c2 = w[8]!;
@@ -111,19 +105,17 @@ function planar3x3(d: Float64Array, p: Phases, q0: number, q1: number, r: Float6
     const x0 = d[s]!, y0 = d[s + 1]!;
     r[o] = 0 + a0 * x0 + a1 * x1 + a2 * x2;
     r[o + 1] = 0 + a0 * y0 + a1 * y1 + a2 * y2;
-    const bx = 0 + b0 * x0 + b1 * x1, by = 0 + b0 * y0 + b1 * y1;
-    r[o + 2] = f1 ? bx + b2 * x2 : bx;
-    r[o + 3] = f1 ? by + b2 * y2 : by;
-    const cx = 0 + c0 * x0 + c1 * x1, cy = 0 + c0 * y0 + c1 * y1;
-    r[o + 4] = f2 ? cx + c2 * x2 : cx;
-    r[o + 5] = f2 ? cy + c2 * y2 : cy;
+    r[o + 2] = 0 + b0 * x0 + b1 * x1 + b2 * x2;
+    r[o + 3] = 0 + b0 * y0 + b1 * y1 + b2 * y2;
+    r[o + 4] = 0 + c0 * x0 + c1 * x1 + c2 * x2;
+    r[o + 5] = 0 + c0 * y0 + c1 * y1 + c2 * y2;
     x2 = x1; y2 = y1; x1 = x0; y1 = y0;
   }
 }
 
+/** M = 3, phases of 4 taps. */
 function planar3x4(d: Float64Array, p: Phases, q0: number, q1: number, r: Float64Array): void {
   const w = p.weights;
-  const f1 = p.counts[1] === 4, f2 = p.counts[2] === 4;
   const a0 = w[0]!, a1 = w[1]!, a2 = w[2]!, a3 = w[3]!;
   const b0 = w[4]!, b1 = w[5]!, b2 = w[6]!, b3 = w[7]!;
   const c0 = w[8]!, c1 = w[9]!, c2 = w[10]!, c3 = w[11]!;
@@ -132,19 +124,17 @@ function planar3x4(d: Float64Array, p: Phases, q0: number, q1: number, r: Float6
     const x0 = d[s]!, y0 = d[s + 1]!;
     r[o] = 0 + a0 * x0 + a1 * x1 + a2 * x2 + a3 * x3;
     r[o + 1] = 0 + a0 * y0 + a1 * y1 + a2 * y2 + a3 * y3;
-    const bx = 0 + b0 * x0 + b1 * x1 + b2 * x2, by = 0 + b0 * y0 + b1 * y1 + b2 * y2;
-    r[o + 2] = f1 ? bx + b3 * x3 : bx;
-    r[o + 3] = f1 ? by + b3 * y3 : by;
-    const cx = 0 + c0 * x0 + c1 * x1 + c2 * x2, cy = 0 + c0 * y0 + c1 * y1 + c2 * y2;
-    r[o + 4] = f2 ? cx + c3 * x3 : cx;
-    r[o + 5] = f2 ? cy + c3 * y3 : cy;
+    r[o + 2] = 0 + b0 * x0 + b1 * x1 + b2 * x2 + b3 * x3;
+    r[o + 3] = 0 + b0 * y0 + b1 * y1 + b2 * y2 + b3 * y3;
+    r[o + 4] = 0 + c0 * x0 + c1 * x1 + c2 * x2 + c3 * x3;
+    r[o + 5] = 0 + c0 * y0 + c1 * y1 + c2 * y2 + c3 * y3;
     x3 = x2; y3 = y2; x2 = x1; y2 = y1; x1 = x0; y1 = y0;
   }
 }
 
+/** M = 3, phases of 5 taps. */
 function planar3x5(d: Float64Array, p: Phases, q0: number, q1: number, r: Float64Array): void {
   const w = p.weights;
-  const f1 = p.counts[1] === 5, f2 = p.counts[2] === 5;
   const a0 = w[0]!, a1 = w[1]!, a2 = w[2]!, a3 = w[3]!, a4 = w[4]!;
   const b0 = w[5]!, b1 = w[6]!, b2 = w[7]!, b3 = w[8]!, b4 = w[9]!;
   const c0 = w[10]!, c1 = w[11]!, c2 = w[12]!, c3 = w[13]!, c4 = w[14]!;
@@ -153,12 +143,10 @@ function planar3x5(d: Float64Array, p: Phases, q0: number, q1: number, r: Float6
     const x0 = d[s]!, y0 = d[s + 1]!;
     r[o] = 0 + a0 * x0 + a1 * x1 + a2 * x2 + a3 * x3 + a4 * x4;
     r[o + 1] = 0 + a0 * y0 + a1 * y1 + a2 * y2 + a3 * y3 + a4 * y4;
-    const bx = 0 + b0 * x0 + b1 * x1 + b2 * x2 + b3 * x3, by = 0 + b0 * y0 + b1 * y1 + b2 * y2 + b3 * y3;
-    r[o + 2] = f1 ? bx + b4 * x4 : bx;
-    r[o + 3] = f1 ? by + b4 * y4 : by;
-    const cx = 0 + c0 * x0 + c1 * x1 + c2 * x2 + c3 * x3, cy = 0 + c0 * y0 + c1 * y1 + c2 * y2 + c3 * y3;
-    r[o + 4] = f2 ? cx + c4 * x4 : cx;
-    r[o + 5] = f2 ? cy + c4 * y4 : cy;
+    r[o + 2] = 0 + b0 * x0 + b1 * x1 + b2 * x2 + b3 * x3 + b4 * x4;
+    r[o + 3] = 0 + b0 * y0 + b1 * y1 + b2 * y2 + b3 * y3 + b4 * y4;
+    r[o + 4] = 0 + c0 * x0 + c1 * x1 + c2 * x2 + c3 * x3 + c4 * x4;
+    r[o + 5] = 0 + c0 * y0 + c1 * y1 + c2 * y2 + c3 * y3 + c4 * y4;
     x4 = x3; y4 = y3; x3 = x2; y3 = y2; x2 = x1; y2 = y1; x1 = x0; y1 = y0;
   }
 }

@@ -30,7 +30,7 @@ export function subdivideSequence(
   const first = phases.width - 1;
   if (first < n) {
     const unrolled = dim === 2 ? planarInteriorStep(M, phases.width) : dim === 1 ? scalarInteriorStep(M, phases.width) : undefined;
-    if (unrolled) unrolled(data, phases, first, n, result);
+    if (unrolled && (allPhasesFull(phases) || allFinite(data))) unrolled(data, phases, first, n, result);
     else if (dim === 2) planarInterior(data, phases, M, first, n, result);
     else componentInterior(data, dim, phases, M, first, n, result);
   }
@@ -38,6 +38,24 @@ export function subdivideSequence(
   for (let q = 0; q < Math.min(first, blocks); q++) edgeBlock(data, dim, phases, M, closed, q, length, result);
   for (let q = Math.max(first, n); q < blocks; q++) edgeBlock(data, dim, phases, M, closed, q, length, result);
   return result;
+}
+
+function allPhasesFull({ counts, width }: Phases): boolean {
+  return counts.every((count) => count === width);
+}
+
+/** Whether every entry is finite: x − x is +0 for those and NaN for ±∞ and NaN. Four sums keep it quick. */
+function allFinite(data: Float64Array): boolean {
+  let s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+  const end = data.length - (data.length % 4);
+  for (let i = 0; i < end; i += 4) {
+    s0 += data[i]! - data[i]!;
+    s1 += data[i + 1]! - data[i + 1]!;
+    s2 += data[i + 2]! - data[i + 2]!;
+    s3 += data[i + 3]! - data[i + 3]!;
+  }
+  for (let i = end; i < data.length; i++) s0 += data[i]! - data[i]!;
+  return s0 + s1 + s2 + s3 === 0;
 }
 
 // Blocks of outputs small enough to stay in cache while each phase makes its pass over them.
@@ -267,14 +285,26 @@ function edgeBlock(data: Float64Array, dim: number, phases: Phases, M: number, c
     }
   }
 }
-/** One step of the algorithm (20) on planar points [x0, y0, x1, y1, …]. */
-export function subdivide(points: Points, mask: Mask, options: CurveOptions): Float64Array {
+/** Options of subdivide: whether the polygon is closed, and optionally where to write. */
+export interface SubdivideOptions extends CurveOptions {
+  /** A Float64Array of the right length to write into, for reuse (it must not share memory with the points). */
+  readonly out?: Float64Array;
+}
+
+/** One step of the algorithm (20) on planar points [x0, y0, x1, y1, …]; into `options.out` when given. */
+export function subdivide(points: Points, mask: Mask, options: SubdivideOptions): Float64Array {
   const n = points.length / 2;
   if (!Number.isInteger(n) || n < 1) {
     throw new RangeError(`points must hold x, y pairs (an even, non-zero length), got length ${points.length}.`);
   }
-  checkOutputSize(subdividedLength(n, mask, options.closed) * 2, 'subdivide');
-  return subdivideSequence(points, 2, mask, options.closed);
+  const length = subdividedLength(n, mask, options.closed) * 2;
+  checkOutputSize(length, 'subdivide');
+  const { out } = options;
+  if (out !== undefined) {
+    if (out.length !== length) throw new RangeError(`out must have length ${length} (the output's), got ${out.length}.`);
+    if (out.buffer === points.buffer) throw new RangeError('out must not share memory with points.');
+  }
+  return subdivideSequence(points, 2, mask, options.closed, out);
 }
 
 /** The sequence after `level` steps of (20). */

@@ -1,9 +1,9 @@
-import { formatHash } from './hash';
+import { formatHash, type LinkExtras } from './hash';
 import type { Design } from './types';
 
 export interface HashWriter {
-  /** Asks for the design's link to be written; the write may wait up to throttleMs. */
-  update(design: Design): void;
+  /** Asks for the design's link (with the lessons' figure and sweep keys) to be written; the write may wait up to throttleMs. */
+  update(design: Design, extras?: LinkExtras): void;
   /** Writes a waiting link now (on pagehide). */
   flush(): void;
 }
@@ -13,13 +13,13 @@ export interface HashWriter {
  * change is written at once, later ones at most once per throttleMs, and an unchanged link never.
  */
 export function createHashWriter(replace: (hash: string) => void, throttleMs = 250): HashWriter {
-  let pending: Design | null = null;
+  let pending: { readonly design: Design; readonly extras: LinkExtras | undefined } | null = null;
   let timer: ReturnType<typeof setTimeout> | null = null;
   let written: string | null = null;
 
   function write(): boolean {
     if (pending === null) return false;
-    const hash = formatHash(pending);
+    const hash = formatHash(pending.design, pending.extras);
     pending = null;
     if (hash === written) return false;
     written = hash;
@@ -32,8 +32,8 @@ export function createHashWriter(replace: (hash: string) => void, throttleMs = 2
   }
 
   return {
-    update(design) {
-      pending = design;
+    update(design, extras) {
+      pending = { design, extras };
       if (timer === null) tick();
     },
     flush() {

@@ -6,7 +6,6 @@ import { figureTeachActions, openFigureActions } from '../../src/state/figures/a
 import { sweepOverlays } from '../../src/state/figures/sweep';
 import { initialState } from '../../src/state/defaults';
 import { reduce } from '../../src/state/reducer';
-import type { Action } from '../../src/state/types';
 
 describe('figures', () => {
   it('has the nine figures of the two papers with unique ids and non-empty captions', () => {
@@ -52,14 +51,15 @@ describe('figures', () => {
 
   it('opening a figure is one undo entry, shows its caption and overlays, and undo restores the previous design', () => {
     const start = initialState();
-    const figure = figureById('pitolli-6')!;
-    const known = (action: Action) => !action.type.startsWith('analysis/') || action.type === 'analysis/setFunctionMode';
-    const state = openFigureActions(figure, 1).filter((a): a is Action => known(a as Action)).reduce(reduce, start);
-    expect(state.design.scheme).toEqual({ family: 'pitolli', h: 0.75, N: 2, M: 3 });
+    const figure = figureById('pitolli-7')!;
+    const state = openFigureActions(figure, 0).reduce(reduce, start);
+    expect(state.design.scheme).toEqual({ family: 'pitolli', h: 0.5, N: 2, M: 2 });
     expect(state.history.past).toHaveLength(1);
-    expect(state.teach.lessons.figure).toBe('pitolli-6');
-    expect(state.teach.lessons.part).toBe(1);
-    expect(state.teach.lessons.overlays).toHaveLength(4);
+    expect(state.teach.lessons.figure).toBe('pitolli-7');
+    expect(state.teach.lessons.part).toBe(0);
+    expect(state.teach.lessons.overlays.map((o) => o.style)).toEqual(['dashed']);
+    expect(state.teach.analysis.functionMode).toBe(true);
+    expect(state.teach.analysis.compare?.schemes).toEqual([{ family: 'pitolli', h: 0.5, N: 2, M: 2 }, { family: 'bspline', N: 2, M: 2 }]);
     expect(reduce(state, { type: 'undo' }).design).toEqual(start.design);
   });
 

@@ -32,6 +32,17 @@ describe('createHashWriter', () => {
   afterEach(() => vi.useRealTimers());
   const at = (x: number): Design => ({ ...defaultDesign, points: [[x, 0], [1, 1]] });
 
+  it('writes the figure and sweep keys with the design, and rewrites the link when only they change', () => {
+    const written: string[] = [];
+    const writer = createHashWriter((hash) => written.push(hash), 250);
+    writer.update(at(1));
+    vi.advanceTimersByTime(250);
+    writer.update(at(1), { figure: 'pitolli-4', sweep: [0.75, 0.5] });
+    vi.advanceTimersByTime(250);
+    expect(written).toEqual([formatHash(at(1)), formatHash(at(1), { figure: 'pitolli-4', sweep: [0.75, 0.5] })]);
+    expect(written[1]).toContain('&fig=pitolli-4&sweep=0.75,0.5');
+  });
+
   it('writes the first change at once, then at most once per throttleMs with the newest design', () => {
     const written: string[] = [];
     const writer = createHashWriter((hash) => written.push(hash), 250);

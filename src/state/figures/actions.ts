@@ -1,16 +1,8 @@
 import type { Figure } from './figure';
-import type { LineStyle } from '../teach/lessons';
-import type { Action, Scheme } from '../types';
+import type { Action } from '../types';
 
-/** The analysis panel's actions that a figure uses (its slice defines them; see src/state/teach/analysis.ts). */
-export type AnalysisRequest =
-  | { readonly type: 'analysis/setFunctionMode'; readonly on: boolean }
-  | { readonly type: 'analysis/setPreset'; readonly preset: 'paper10' }
-  | { readonly type: 'analysis/setInterval'; readonly interval: readonly [number, number] }
-  | { readonly type: 'analysis/setCompareSchemes'; readonly schemes: readonly Scheme[] | null; readonly styles?: readonly LineStyle[] }
-  | { readonly type: 'analysis/setBBasis'; readonly on: boolean; readonly alpha: number; readonly beta: number };
-
-export type FigureAction = Action | AnalysisRequest;
+/** Opening a figure is plain app actions: loadDesign, the lessons' own, and the analysis panel's (its slice defines them). */
+export type FigureAction = Action;
 
 /** The B-basis interval sent with "off", so that the panel keeps a usable one. */
 const DEFAULT_BBASIS = { alpha: 0, beta: 4 } as const;

@@ -22,13 +22,14 @@ export function isTeachAction(action: { readonly type: string }): action is Teac
 export function reduceTeach(state: TeachState, action: TeachAction): TeachState {
   const [slice] = action.type.split('/');
   if (slice === 'lessons') {
-    const lessons = reduceLessons(state.lessons, action as LessonsAction);
+    // An unknown action type of a slice (from an old link or a newer build) leaves the slice as it was.
+    const lessons = reduceLessons(state.lessons, action as LessonsAction) ?? state.lessons;
     return lessons === state.lessons ? state : { ...state, lessons };
   }
   if (slice === 'analysis') {
-    const analysis = reduceAnalysis(state.analysis, action as AnalysisAction);
+    const analysis = reduceAnalysis(state.analysis, action as AnalysisAction) ?? state.analysis;
     return analysis === state.analysis ? state : { ...state, analysis };
   }
-  const shape = reduceShape(state.shape, action as ShapeAction);
+  const shape = reduceShape(state.shape, action as ShapeAction) ?? state.shape;
   return shape === state.shape ? state : { ...state, shape };
 }

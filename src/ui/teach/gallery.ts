@@ -1,13 +1,11 @@
 import { select } from 'd3-selection';
 import { FIGURES, figureById, type Figure } from '../../state/figures';
 import { closeFigureActions, openFigureActions, type FigureAction } from '../../state/figures/actions';
-import { initialAnalysis, reduceAnalysis, type AnalysisAction } from '../../state/teach/analysis';
 import type { OverlaySpec } from '../../state/teach/lessons';
-import type { Action, AppState } from '../../state/types';
 import type { View } from '../view';
 import { block, textButton } from './buttons';
 import type { TeachContext } from './context';
-import { createFigureLink, linkTeachActions } from './figureLink';
+import { linkTeachActions } from './figureLink';
 
 /** The name a figure's button shows, e.g. "Pitolli Fig. 4". */
 export function figureName(figure: Figure): string {
@@ -16,19 +14,10 @@ export function figureName(figure: Figure): string {
 
 const capitalised = (text: string): string => text.charAt(0).toUpperCase() + text.slice(1);
 
-/**
- * Whether the app's reducer knows an action. The analysis slice is written alongside this panel; until it
- * knows an action of a figure, that action is left out rather than sent to a reducer without a case for it.
- */
-function known(action: FigureAction): action is Action {
-  if (!action.type.startsWith('analysis/')) return true;
-  return reduceAnalysis(initialAnalysis, action as AnalysisAction) !== undefined;
-}
-
 /** The figure gallery: one button per figure of the two papers; the open figure's panels, caption and legend. */
 export function createGallery(container: HTMLElement, context: TeachContext): View {
   const send = (actions: readonly FigureAction[], event?: Event): void => {
-    for (const action of actions) if (known(action)) context.dispatch(action, event);
+    for (const action of actions) context.dispatch(action, event);
   };
   const list = block(container, 'figure-list');
   list.setAttribute('role', 'group');
@@ -50,7 +39,6 @@ export function createGallery(container: HTMLElement, context: TeachContext): Vi
   legend.setAttribute('aria-label', 'Legend');
   textButton(shown, 'Close figure', 'figure-close', (event) => send(closeFigureActions(), event));
 
-  const link = createFigureLink((hash) => history.replaceState(null, '', hash));
   const fromLink = (): void => {
     const { actions, warning } = linkTeachActions(location.hash);
     send(actions);
@@ -59,7 +47,6 @@ export function createGallery(container: HTMLElement, context: TeachContext): Vi
   fromLink();
   window.addEventListener('hashchange', fromLink);
 
-  let previous: AppState | null = null;
   let drawnFigure: string | null | undefined;
   let drawnPart = -1;
 
@@ -88,8 +75,6 @@ export function createGallery(container: HTMLElement, context: TeachContext): Vi
 
   return {
     render(state) {
-      link.update(state, previous);
-      previous = state;
       const { figure: id, part } = state.teach.lessons;
       if (id === drawnFigure && part === drawnPart) return;
       drawnFigure = id;
