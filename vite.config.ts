@@ -8,5 +8,7 @@ export default defineConfig({
   test: {
     include: ['test/**/*.test.ts'],
     environment: 'node',
+    // Property tests on a 2-core machine can take seconds; a time-out there is not a failure of the math.
+    testTimeout: 30_000,
   },
 });

@@ -107,20 +107,26 @@ async function open(browser: Browser, url: string, ready: (page: Page) => Promis
 
 const curveDrawn = (page: Page) => page.waitForSelector('svg[aria-label="Curve editor"] path.curve[d^="M"]').then(() => undefined);
 
-/** Both gestures on the bare baseline page and on the built app in both scenes, in one browser. */
+/**
+ * Both gestures on the bare baseline page and on the built app in both scenes, in one browser.
+ * RIPPLET_DIST names the built app's folder (default dist) and RIPPLET_BENCH_PORT the app's port (default 4391;
+ * the baseline page takes the next one), so that several builds can be timed side by side.
+ */
 export async function browserBench(): Promise<GestureRow[]> {
-  const app = await serve('dist', 4391);
-  const bare = await serve('bench', 4392);
+  const port = Number(process.env.RIPPLET_BENCH_PORT ?? 4391);
+  if (!Number.isInteger(port) || port < 1024 || port > 65534) throw new RangeError(`RIPPLET_BENCH_PORT must be an integer in 1024..65534; got ${process.env.RIPPLET_BENCH_PORT}.`);
+  const app = await serve(process.env.RIPPLET_DIST ?? 'dist', port);
+  const bare = await serve('bench', port + 1);
   const browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium', args: ARGS });
   try {
-    const baselinePage = await open(browser, `http://127.0.0.1:4392${BASE}baseline.html`, async () => undefined);
+    const baselinePage = await open(browser, `http://127.0.0.1:${port + 1}${BASE}baseline.html`, async () => undefined);
     const baseline = { drag: await drag(baselinePage), slider: await sweep(baselinePage) };
     await baselinePage.close();
     const rows: GestureRow[] = [];
     const scenes: [string, string][] = [['default', ''], ['stress (400 points, N = 6, M = 3)', stressHash()]];
     for (const [scene, hash] of scenes) {
       for (const gesture of ['drag', 'slider'] as const) {
-        const page = await open(browser, `http://127.0.0.1:4391${BASE}${hash}`, curveDrawn);
+        const page = await open(browser, `http://127.0.0.1:${port}${BASE}${hash}`, curveDrawn);
         const { durations, longTasks } = gesture === 'drag' ? await drag(page) : await sweep(page);
         await page.close();
         const baselineP95 = quantile(baseline[gesture].durations, 0.95);

@@ -1,6 +1,7 @@
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { controlPoint, curve, openApp, setSlider } from './app';
+import { formatHash } from '../src/state/hash';
 import type { Design } from '../src/state/types';
 
 const AUTOSAVE_KEY = 'ripplet/autosave';
@@ -20,7 +21,9 @@ async function autosaved(page: Page, expected: Design): Promise<void> {
 async function edit(page: Page): Promise<Design> {
   await controlPoint(page, 2).focus();
   await page.keyboard.press('Shift+ArrowUp');
+  await expect.poll(async () => (await design(page)).points[1]).toEqual([1, 0.1]);
   await page.keyboard.press('ArrowRight');
+  await expect.poll(async () => (await design(page)).points[1]).toEqual([1.01, 0.1]);
   await setSlider(page, 'h', 0.25);
   await expect.poll(async () => (await design(page)).scheme).toEqual({ family: 'pitolli', h: 0.25, N: 2, M: 3 });
   return design(page);
@@ -28,23 +31,30 @@ async function edit(page: Page): Promise<Design> {
 
 const button = (page: Page, name: string) => page.getByRole('button', { name, exact: true });
 
-test('a reload restores exactly the edited design, and so does opening the page without a link', async ({ page }) => {
+test('a reload restores exactly the edited design, and so does opening the page without a link', async ({ page, browser }) => {
   await openApp(page);
   const start = await design(page);
   const edited = await edit(page);
   expect(edited).not.toEqual(start);
   expect(edited.points[1]).toEqual([1.01, 0.1]);
   await autosaved(page, edited);
+  // The link is rewritten at most every 250 ms, and a reload keeps the address it started from: a reload
+  // sooner than that opens the older link (the autosave is then kept under Saved designs, with a notice).
+  await expect.poll(() => page.evaluate(() => location.hash)).toBe(formatHash(edited));
 
   await page.reload();
   await expect(curve(page)).toHaveAttribute('d', /^M/);
   expect(await design(page)).toEqual(edited);
 
-  // Without the fragment only the autosave knows the design.
+  // Opened without a fragment, only the autosave knows the design; without the autosave it is the default again.
   await page.goto('about:blank');
   await openApp(page);
-  expect(new URL(page.url()).hash).toBe('');
   expect(await design(page)).toEqual(edited);
+  const empty = await browser.newContext();
+  const fresh = await empty.newPage();
+  await openApp(fresh);
+  expect(await design(fresh)).toEqual(start);
+  await empty.close();
 });
 
 test('a share link wins over the autosave, says so, and keeps the autosave as a saved design', async ({ page }) => {

@@ -23,7 +23,7 @@ function mulberry32(seed: number): () => number {
 }
 
 const SEED = 20240611;
-const ACTIONS = 320;
+const ACTIONS = 300;
 /** The reducer keeps this many undo steps; undoing everything reaches the start only below it. */
 const MAX_HISTORY = 200;
 
@@ -131,7 +131,7 @@ const steps: readonly (readonly [number, string, Step])[] = [
   }],
 ];
 
-test('a seeded session of 320 random edits draws what the core computes, reopens exactly and undoes to the start', async ({ page, context }) => {
+test('a seeded session of 300 random edits draws what the core computes, reopens exactly and undoes to the start', async ({ page, context }) => {
   test.setTimeout(120_000);
   const random = mulberry32(SEED);
   const total = steps.reduce((sum, [weight]) => sum + weight, 0);

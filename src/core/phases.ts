@@ -24,6 +24,7 @@ export function phasesOf(a: Float64Array, M: number): Phases {
 
 /**
  * Writes outputs Mq … Mq + M − 1 of one step for q ∈ [q0, q1), where all vectors q − width + 1 … q
- * exist (q0 ≥ width − 1, q1 ≤ n, q0 < q1). Every sum runs from t = 0 up, starting at +0, as in (20).
+ * exist (q0 ≥ width − 1, q1 ≤ n), two blocks at a time (q1 − q0 even and positive). Every sum runs
+ * from t = 0 up, starting at +0, as in (20).
  */
 export type InteriorStep = (data: Float64Array, phases: Phases, q0: number, q1: number, result: Float64Array) => void;

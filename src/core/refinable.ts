@@ -1,16 +1,35 @@
 import { integerValues } from './integerValues';
 import { checkInteger, checkOutputSize } from './limits';
-import { convolveRange, lengthAfter, subdivideTimes } from './subdivide';
+import { convolveRange, lengthAfter, subdivideFiniteSequence, subdivideSequence, subdivideTimes } from './subdivide';
 import { supportLength } from './support';
 import type { Mask, Samples } from './types';
 
 /** The M-adic grid x_i = offset + i / M^level for i = 0 … count−1. */
 export function madicGrid(count: number, M: number, level: number, offset = 0): Float64Array {
+  return gridInto(new Float64Array(count), M, level, offset);
+}
+
+/** Writes x_i = offset + i / M^level into x, rounding once: for M = 2^p it multiplies by the exact 2^(−p·level). */
+function gridInto(x: Float64Array, M: number, level: number, offset: number): Float64Array {
   const grid = M ** level;
-  // Dividing by the exact power M^level rounds once; multiplying by a rounded M^−level would round twice.
-  const x = new Float64Array(count);
-  for (let i = 0; i < count; i++) x[i] = offset + i / grid;
+  const count = x.length;
+  if (isPowerOfTwo(M)) {
+    const step = 1 / grid;
+    let i = 0;
+    for (; i + 1 < count; i += 2) {
+      x[i] = offset + i * step;
+      x[i + 1] = offset + (i + 1) * step;
+    }
+    if (i < count) x[i] = offset + i * step;
+  } else {
+    // Multiplying by a rounded M^−level would round twice; dividing by the exact M^level rounds once.
+    for (let i = 0; i < count; i++) x[i] = offset + i / grid;
+  }
   return x;
+}
+
+function isPowerOfTwo(M: number): boolean {
+  return Number.isInteger(Math.log2(M));
 }
 
 /**
@@ -36,9 +55,133 @@ export function refinableValues(mask: Mask, level: number): Samples {
   const count = L * M ** level + 1;
   checkOutputSize(2 * count, `refinableValues at level ${level}`);
   const phi = integerValues(mask);
-  const impulse = subdivideTimes(new Float64Array([1]), 1, mask, level, false);
-  return { x: madicGrid(count, M, level), y: applyLimitStencil(impulse, 1, phi, false, 0, count - 1) };
+  const x = new Float64Array(count);
+  const y = new Float64Array(count);
+  // The level-J cascade (count − L values) goes into y, and the stencil then runs over y in place.
+  // The levels before it fit, in turn, into two halves of x, which the grid overwrites last.
+  impulseCascadeInto(mask, level, x, y.subarray(0, count - L));
+  stencilInPlace(y, phi);
+  return { x: gridInto(x, M, level, 0), y };
 }
+
+/** Writes the unit impulse after `level` steps of (20) into `target`, using `scratch` for the steps before. */
+function impulseCascadeInto(mask: Mask, level: number, scratch: Float64Array, target: Float64Array): void {
+  if (level === 0) {
+    target[0] = 1;
+    return;
+  }
+  const size = (j: number) => lengthAfter(1, mask, j, false);
+  const last = size(level - 1);
+  const before = level >= 2 ? size(level - 2) : 0;
+  const halves = last + before <= scratch.length ? scratch : new Float64Array(last + before);
+  const subdivideStep = cascadeStaysFinite(mask, level) ? subdivideFiniteSequence : subdivideSequence;
+  let current: Float64Array = new Float64Array([1]);
+  for (let j = 1; j < level; j++) {
+    // Step level−1 lands in the first half, level−2 in the second, and so on back, alternately.
+    const from = (level - 1 - j) % 2 === 0 ? 0 : last;
+    current = subdivideStep(current, 1, mask, false, halves.subarray(from, from + size(j)));
+  }
+  subdivideStep(current, 1, mask, false, target);
+}
+
+/** Whether every value of the cascade is surely finite: a step grows |values| at most by B = max_r Σ_t |a_(r+Mt)|. */
+function cascadeStaysFinite(mask: Mask, level: number): boolean {
+  const a = mask.coefficients;
+  const M = mask.dilation;
+  let growth = 0;
+  for (let r = 0; r < M; r++) {
+    let sum = 0;
+    for (let k = r; k < a.length; k += M) sum += Math.abs(a[k]!);
+    growth = Math.max(growth, sum);
+  }
+  // The margin covers the rounding of each sum, a factor of at most (1 + 2^−52)^K per step.
+  return growth ** level < 1e300;
+}
+
+/**
+ * Replaces s by its limit stencil, value_j = Σ_u φ(u) s_(j−u) (MATH.md, "Exact values"), with s zero
+ * past its end (the zeros already there) and before its start (those terms left out), as
+ * applyLimitStencil computes it. Going down from the top, each value reads only entries not yet replaced.
+ */
+function stencilInPlace(s: Float64Array, phi: Float64Array): void {
+  let lo = 0;
+  let hi = phi.length - 1;
+  while (lo <= hi && phi[lo] === 0) lo++;
+  while (hi >= lo && phi[hi] === 0) hi--;
+  if (lo > hi) {
+    s.fill(0);
+    return;
+  }
+  const w = phi.subarray(lo, hi + 1);
+  const top = s.length - 1;
+  const full = Math.min(top + 1, hi);
+  // Values j ≥ hi have every term; below that the terms u > j fall before the start.
+  if (top >= hi) {
+    // The written-out rules take values in pairs; an odd one left at the bottom is done alone.
+    const rule = DESCENDING[w.length];
+    const pairs = rule ? Math.floor((top - hi + 1) / 2) : 0;
+    if (rule && pairs > 0) rule(s, w, lo, top, top - 2 * pairs + 1);
+    descendingTaps(s, w, lo, top - 2 * pairs, hi);
+  }
+  for (let j = full - 1; j >= 0; j--) {
+    let sum = 0;
+    for (let t = 0; t < w.length && t + lo <= j; t++) sum += w[t]! * s[j - lo - t]!;
+    s[j] = sum;
+  }
+}
+
+/** s_j ← Σ_t w_t s_(j−lo−t) for j from `top` down to `bottom`, summed from t = 0 up (the rules below: an even count). */
+type DescendingRule = (s: Float64Array, w: Float64Array, lo: number, top: number, bottom: number) => void;
+
+function descendingTaps(s: Float64Array, w: Float64Array, lo: number, top: number, bottom: number): void {
+  for (let j = top; j >= bottom; j--) {
+    let sum = 0;
+    for (let t = 0, k = j - lo; t < w.length; t++, k--) sum += w[t]! * s[k]!;
+    s[j] = sum;
+  }
+}
+
+const DESCENDING: readonly (DescendingRule | undefined)[] = [
+  undefined,
+  (s, w, lo, top, bottom) => {
+    const w0 = w[0]!;
+    for (let j = top; j > bottom; j -= 2) {
+      const v0 = s[j - lo]!, v1 = s[j - lo - 1]!;
+      s[j] = 0 + w0 * v0;
+      s[j - 1] = 0 + w0 * v1;
+    }
+  },
+  (s, w, lo, top, bottom) => {
+    const w0 = w[0]!, w1 = w[1]!;
+    let v0 = s[top - lo]!;
+    for (let j = top; j > bottom; j -= 2) {
+      const v1 = s[j - lo - 1]!, v2 = s[j - lo - 2]!;
+      s[j] = 0 + w0 * v0 + w1 * v1;
+      s[j - 1] = 0 + w0 * v1 + w1 * v2;
+      v0 = v2;
+    }
+  },
+  (s, w, lo, top, bottom) => {
+    const w0 = w[0]!, w1 = w[1]!, w2 = w[2]!;
+    let v0 = s[top - lo]!, v1 = s[top - lo - 1]!;
+    for (let j = top; j > bottom; j -= 2) {
+      const v2 = s[j - lo - 2]!, v3 = s[j - lo - 3]!;
+      s[j] = 0 + w0 * v0 + w1 * v1 + w2 * v2;
+      s[j - 1] = 0 + w0 * v1 + w1 * v2 + w2 * v3;
+      v0 = v2; v1 = v3;
+    }
+  },
+  (s, w, lo, top, bottom) => {
+    const w0 = w[0]!, w1 = w[1]!, w2 = w[2]!, w3 = w[3]!;
+    let v0 = s[top - lo]!, v1 = s[top - lo - 1]!, v2 = s[top - lo - 2]!;
+    for (let j = top; j > bottom; j -= 2) {
+      const v3 = s[j - lo - 3]!, v4 = s[j - lo - 4]!;
+      s[j] = 0 + w0 * v0 + w1 * v1 + w2 * v2 + w3 * v3;
+      s[j - 1] = 0 + w0 * v1 + w1 * v2 + w2 * v3 + w3 * v4;
+      v0 = v2; v1 = v3; v2 = v4;
+    }
+  },
+];
 
 /**
  * The plain cascade iterate at `level`: the unit impulse subdivided `level` times, placed at i / M^level.

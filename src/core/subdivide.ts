@@ -1,4 +1,5 @@
 import { checkOutputSize } from './limits';
+import { PLANAR_RULES, SCALAR_RULES, planarTaps, scalarTaps } from './phaseRules';
 import { phasesOf, type Phases } from './phases';
 import { planarInteriorStep } from './planarSteps';
 import { scalarInteriorStep } from './scalarSteps';
@@ -21,6 +22,18 @@ export function subdivideSequence(
   closed: boolean,
   out?: Float64Array,
 ): Float64Array {
+  return step(data, dim, mask, closed, out, false);
+}
+
+/**
+ * subdivideSequence for data whose step the caller has proved finite (finite data and a bound on
+ * the growth): it skips the check that lets the written-out steps pad short phases with zero taps.
+ */
+export function subdivideFiniteSequence(data: Float64Array, dim: number, mask: Mask, closed: boolean, out?: Float64Array): Float64Array {
+  return step(data, dim, mask, closed, out, true);
+}
+
+function step(data: Float64Array, dim: number, mask: Mask, closed: boolean, out: Float64Array | undefined, finite: boolean): Float64Array {
   const M = mask.dilation;
   const n = data.length / dim;
   const length = subdividedLength(n, mask, closed);
@@ -28,12 +41,14 @@ export function subdivideSequence(
   const phases = phasesOf(mask.coefficients, M);
   // Output block q (outputs Mq … Mq+M−1) reads the vectors q − width + 1 … q; for q in [first, n) all exist.
   const first = phases.width - 1;
-  if (first < n) {
-    const unrolled = dim === 2 ? planarInteriorStep(M, phases.width) : dim === 1 ? scalarInteriorStep(M, phases.width) : undefined;
-    if (unrolled && (allPhasesFull(phases) || allFinite(data))) unrolled(data, phases, first, n, result);
-    else if (dim === 2) planarInterior(data, phases, M, first, n, result);
-    else componentInterior(data, dim, phases, M, first, n, result);
-  }
+  // The written-out steps take blocks in pairs; an odd one left over goes with the edges.
+  const unrolled = dim === 2 ? planarInteriorStep(M, phases.width) : dim === 1 ? scalarInteriorStep(M, phases.width) : undefined;
+  if (unrolled && n - first >= 2 && (finite || allPhasesFull(phases) || allFinite(data))) {
+    const end = first + 2 * Math.floor((n - first) / 2);
+    unrolled(data, phases, first, end, result);
+    if (end < n) edgeBlock(data, dim, phases, M, closed, end, length, result);
+  } else if (dim === 2) planarInterior(data, phases, M, first, n, result);
+  else componentInterior(data, dim, phases, M, first, n, result);
   const blocks = Math.ceil(length / M);
   for (let q = 0; q < Math.min(first, blocks); q++) edgeBlock(data, dim, phases, M, closed, q, length, result);
   for (let q = Math.max(first, n); q < blocks; q++) edgeBlock(data, dim, phases, M, closed, q, length, result);
@@ -73,79 +88,6 @@ function planarInterior(data: Float64Array, phases: Phases, M: number, first: nu
   }
 }
 
-/**
- * One phase on planar points: result[o] = Σ_t w_t P_(q−t) for s = 2q from `s` to `end`, o stepping by
- * `step`. The sums run from t = 0 up, starting at +0, exactly as in (20); windows of the last vectors
- * are carried in locals so that each vector is read once.
- */
-type PlanarRule = (
-  data: Float64Array, w: Float64Array, b: number, taps: number, s: number, end: number, o: number, step: number, result: Float64Array,
-) => void;
-
-function planarTaps(data: Float64Array, w: Float64Array, b: number, taps: number, s: number, end: number, o: number, step: number, result: Float64Array): void {
-  for (; s < end; s += 2, o += step) {
-    let x = 0;
-    let y = 0;
-    for (let t = 0, k = s; t < taps; t++, k -= 2) {
-      x += w[b + t]! * data[k]!;
-      y += w[b + t]! * data[k + 1]!;
-    }
-    result[o] = x;
-    result[o + 1] = y;
-  }
-}
-
-const PLANAR_RULES: readonly (PlanarRule | undefined)[] = [
-  undefined,
-  (d, w, b, _, s, end, o, step, r) => {
-    const w0 = w[b]!;
-    for (; s < end; s += 2, o += step) {
-      r[o] = 0 + w0 * d[s]!;
-      r[o + 1] = 0 + w0 * d[s + 1]!;
-    }
-  },
-  (d, w, b, _, s, end, o, step, r) => {
-    const w0 = w[b]!, w1 = w[b + 1]!;
-    let x1 = d[s - 2]!, y1 = d[s - 1]!;
-    for (; s < end; s += 2, o += step) {
-      const x0 = d[s]!, y0 = d[s + 1]!;
-      r[o] = 0 + w0 * x0 + w1 * x1;
-      r[o + 1] = 0 + w0 * y0 + w1 * y1;
-      x1 = x0; y1 = y0;
-    }
-  },
-  (d, w, b, _, s, end, o, step, r) => {
-    const w0 = w[b]!, w1 = w[b + 1]!, w2 = w[b + 2]!;
-    let x1 = d[s - 2]!, y1 = d[s - 1]!, x2 = d[s - 4]!, y2 = d[s - 3]!;
-    for (; s < end; s += 2, o += step) {
-      const x0 = d[s]!, y0 = d[s + 1]!;
-      r[o] = 0 + w0 * x0 + w1 * x1 + w2 * x2;
-      r[o + 1] = 0 + w0 * y0 + w1 * y1 + w2 * y2;
-      x2 = x1; y2 = y1; x1 = x0; y1 = y0;
-    }
-  },
-  (d, w, b, _, s, end, o, step, r) => {
-    const w0 = w[b]!, w1 = w[b + 1]!, w2 = w[b + 2]!, w3 = w[b + 3]!;
-    let x1 = d[s - 2]!, y1 = d[s - 1]!, x2 = d[s - 4]!, y2 = d[s - 3]!, x3 = d[s - 6]!, y3 = d[s - 5]!;
-    for (; s < end; s += 2, o += step) {
-      const x0 = d[s]!, y0 = d[s + 1]!;
-      r[o] = 0 + w0 * x0 + w1 * x1 + w2 * x2 + w3 * x3;
-      r[o + 1] = 0 + w0 * y0 + w1 * y1 + w2 * y2 + w3 * y3;
-      x3 = x2; y3 = y2; x2 = x1; y2 = y1; x1 = x0; y1 = y0;
-    }
-  },
-  (d, w, b, _, s, end, o, step, r) => {
-    const w0 = w[b]!, w1 = w[b + 1]!, w2 = w[b + 2]!, w3 = w[b + 3]!, w4 = w[b + 4]!;
-    let x1 = d[s - 2]!, y1 = d[s - 1]!, x2 = d[s - 4]!, y2 = d[s - 3]!, x3 = d[s - 6]!, y3 = d[s - 5]!, x4 = d[s - 8]!, y4 = d[s - 7]!;
-    for (; s < end; s += 2, o += step) {
-      const x0 = d[s]!, y0 = d[s + 1]!;
-      r[o] = 0 + w0 * x0 + w1 * x1 + w2 * x2 + w3 * x3 + w4 * x4;
-      r[o + 1] = 0 + w0 * y0 + w1 * y1 + w2 * y2 + w3 * y3 + w4 * y4;
-      x4 = x3; y4 = y3; x3 = x2; y3 = y2; x2 = x1; y2 = y1; x1 = x0; y1 = y0;
-    }
-  },
-];
-
 /** Blocks q ∈ [first, end) for vectors of any other dimension: each component alone, with the same sums. */
 function componentInterior(data: Float64Array, dim: number, phases: Phases, M: number, first: number, end: number, result: Float64Array): void {
   const { weights, counts, width } = phases;
@@ -154,63 +96,6 @@ function componentInterior(data: Float64Array, dim: number, phases: Phases, M: n
     for (let d = 0; d < dim; d++) rule(data, weights, r * width, counts[r]!, dim * first + d, dim * end, dim, dim * (M * first + r) + d, dim * M, result);
   }
 }
-
-/** One phase on one component: result[o] = Σ_t w_t data[s − t·stride], s stepping by stride, o by `step`. */
-type ScalarRule = (
-  data: Float64Array, w: Float64Array, b: number, taps: number, s: number, end: number, stride: number, o: number, step: number, result: Float64Array,
-) => void;
-
-function scalarTaps(data: Float64Array, w: Float64Array, b: number, taps: number, s: number, end: number, stride: number, o: number, step: number, result: Float64Array): void {
-  for (; s < end; s += stride, o += step) {
-    let sum = 0;
-    for (let t = 0, k = s; t < taps; t++, k -= stride) sum += w[b + t]! * data[k]!;
-    result[o] = sum;
-  }
-}
-
-const SCALAR_RULES: readonly (ScalarRule | undefined)[] = [
-  undefined,
-  (d, w, b, _, s, end, z, o, step, r) => {
-    const w0 = w[b]!;
-    for (; s < end; s += z, o += step) r[o] = 0 + w0 * d[s]!;
-  },
-  (d, w, b, _, s, end, z, o, step, r) => {
-    const w0 = w[b]!, w1 = w[b + 1]!;
-    let v1 = d[s - z]!;
-    for (; s < end; s += z, o += step) {
-      const v0 = d[s]!;
-      r[o] = 0 + w0 * v0 + w1 * v1;
-      v1 = v0;
-    }
-  },
-  (d, w, b, _, s, end, z, o, step, r) => {
-    const w0 = w[b]!, w1 = w[b + 1]!, w2 = w[b + 2]!;
-    let v1 = d[s - z]!, v2 = d[s - 2 * z]!;
-    for (; s < end; s += z, o += step) {
-      const v0 = d[s]!;
-      r[o] = 0 + w0 * v0 + w1 * v1 + w2 * v2;
-      v2 = v1; v1 = v0;
-    }
-  },
-  (d, w, b, _, s, end, z, o, step, r) => {
-    const w0 = w[b]!, w1 = w[b + 1]!, w2 = w[b + 2]!, w3 = w[b + 3]!;
-    let v1 = d[s - z]!, v2 = d[s - 2 * z]!, v3 = d[s - 3 * z]!;
-    for (; s < end; s += z, o += step) {
-      const v0 = d[s]!;
-      r[o] = 0 + w0 * v0 + w1 * v1 + w2 * v2 + w3 * v3;
-      v3 = v2; v2 = v1; v1 = v0;
-    }
-  },
-  (d, w, b, _, s, end, z, o, step, r) => {
-    const w0 = w[b]!, w1 = w[b + 1]!, w2 = w[b + 2]!, w3 = w[b + 3]!, w4 = w[b + 4]!;
-    let v1 = d[s - z]!, v2 = d[s - 2 * z]!, v3 = d[s - 3 * z]!, v4 = d[s - 4 * z]!;
-    for (; s < end; s += z, o += step) {
-      const v0 = d[s]!;
-      r[o] = 0 + w0 * v0 + w1 * v1 + w2 * v2 + w3 * v3 + w4 * v4;
-      v4 = v3; v3 = v2; v2 = v1; v1 = v0;
-    }
-  },
-];
 
 /**
  * The filter value_i = Σ_t w_t s_(i−t) for i = from … to, on a sequence s of `dim`-vectors, summed from

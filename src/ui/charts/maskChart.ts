@@ -8,6 +8,9 @@ import { line } from 'd3-shape';
 import { createChartFrame, PLOT } from './chartFrame';
 import { chartOverlays, drawLegend, extentOf, overlayClass, type ChartOverlay } from './overlays';
 import { schemeParamsText } from '../format/scheme';
+import { setText } from '../draw/domWrites';
+import { createInputsMemo } from '../draw/inputsMemo';
+import { diffAttr, diffText } from '../draw/selectionWrites';
 
 interface Bar {
   readonly index: number;
@@ -43,12 +46,19 @@ export function createMaskChart(container: HTMLElement): View {
   const baseline = plot.append('line').attr('class', 'mask-baseline');
   const references = plot.append('g').attr('class', 'mask-overlays');
   const legend = plot.append('g').attr('class', 'chart-legend');
+  const paramsNode = params.node()!;
+  // A drag brings a new frame every step with the same mask: nothing here is redrawn then.
+  const inputs = createInputsMemo();
+  const axes = createInputsMemo();
 
   return {
     render(state, frame) {
+      const { scheme } = state.design;
+      const { pins, computed } = state.teach.lessons;
+      if (!inputs.changed([scheme, pins, computed, frame === null, frame?.dilation, frame?.info.sum], [frame?.mask])) return;
       const mask = frame?.mask ?? new Float64Array(0);
       const K = mask.length - 1;
-      params.text(frame ? `a₀ … a${subscript(K)}, M = ${frame.dilation}, Σ = ${formatNumber(frame.info.sum)}` : '');
+      setText(paramsNode, frame ? `a₀ … a${subscript(K)}, M = ${frame.dilation}, Σ = ${formatNumber(frame.info.sum)}` : '');
 
       const overlays = frame === null ? [] : chartOverlays(state);
       const [low, high] = extentOf([mask, ...overlays.map((o) => o.series.mask)], 0, 0);
@@ -73,14 +83,17 @@ export function createMaskChart(container: HTMLElement): View {
       const zero = y(0);
       const tickEvery = Math.max(1, Math.ceil(data.length / 11));
 
-      xAxis.call(
-        axisBottom(x)
-          .tickValues(data.filter((d) => d.index % tickEvery === 0).map((d) => d.index))
-          .tickFormat((k) => `a${subscript(k)}`)
-          .tickSizeOuter(0),
-      );
-      yAxis.call(axisLeft(y).ticks(4).tickFormat((v) => formatNumber(Number(v))));
-      baseline.attr('x1', PLOT.left).attr('x2', PLOT.right).attr('y1', zero).attr('y2', zero);
+      // Redrawing an axis rewrites every tick; during a sweep of h the domains mostly stay.
+      if (axes.changed([slots, tickEvery, ...y.domain(), ...y.range()])) {
+        xAxis.call(
+          axisBottom(x)
+            .tickValues(data.filter((d) => d.index % tickEvery === 0).map((d) => d.index))
+            .tickFormat((k) => `a${subscript(k)}`)
+            .tickSizeOuter(0),
+        );
+        yAxis.call(axisLeft(y).ticks(4).tickFormat((v) => formatNumber(Number(v))));
+        baseline.attr('x1', PLOT.left).attr('x2', PLOT.right).attr('y1', zero).attr('y2', zero);
+      }
 
       bars
         .selectAll<SVGGElement, Bar>('g.mask-coefficient')
@@ -88,7 +101,7 @@ export function createMaskChart(container: HTMLElement): View {
         .join((enter) => enter.append('g').attr('class', 'mask-coefficient').call(buildBar))
         .call(updateBar, x, y, band);
       drawReferences(references, overlays, (k) => (x(k) ?? 0) + band / 2, y);
-      drawLegend(legend, overlays, schemeParamsText(state.design.scheme));
+      drawLegend(legend, overlays, schemeParamsText(scheme));
     },
   };
 }
@@ -106,28 +119,28 @@ function updateBar(
 ): void {
   const zero = y(0);
   bar
-    .select('rect')
-    .classed('negative', (d) => d.value < 0)
-    .attr('x', (d) => x(d.index) ?? 0)
-    .attr('width', band)
-    .attr('y', (d) => Math.min(zero, y(d.value)))
+    .select<SVGRectElement>('rect')
+    .call(diffAttr, 'class', (d) => (d.value < 0 ? 'mask-bar negative' : 'mask-bar'))
+    .call(diffAttr, 'x', (d) => x(d.index) ?? 0)
+    .call(diffAttr, 'width', () => band)
+    .call(diffAttr, 'y', (d) => Math.min(zero, y(d.value)))
     // A zero coefficient keeps a hairline, so that its bar can still be found and hovered.
-    .attr('height', (d) => Math.max(0.5, Math.abs(y(d.value) - zero)))
-    .select('title')
-    .text((d) => coefficientTitle(d.index, d.value));
+    .call(diffAttr, 'height', (d) => Math.max(0.5, Math.abs(y(d.value) - zero)))
+    .select<SVGTitleElement>('title')
+    .call(diffText, (d) => coefficientTitle(d.index, d.value));
 
   const upright = band < UPRIGHT_BAND;
   bar
-    .select('text')
-    .attr('hidden', (d) => (d.labelled ? null : ''))
-    .attr('text-anchor', (d) => (upright ? (d.value < 0 ? 'end' : 'start') : 'middle'))
-    .attr('dominant-baseline', upright ? 'central' : null)
-    .attr('transform', (d) => {
+    .select<SVGTextElement>('text')
+    .call(diffAttr, 'hidden', (d) => (d.labelled ? null : ''))
+    .call(diffAttr, 'text-anchor', (d) => (upright ? (d.value < 0 ? 'end' : 'start') : 'middle'))
+    .call(diffAttr, 'dominant-baseline', () => (upright ? 'central' : null))
+    .call(diffAttr, 'transform', (d) => {
       const cx = (x(d.index) ?? 0) + band / 2;
       const cy = d.value < 0 ? y(d.value) + (upright ? 3 : 12) : y(d.value) - (upright ? 3 : 4);
       return upright ? `translate(${cx}, ${cy}) rotate(-90)` : `translate(${cx}, ${cy})`;
     })
-    .text((d) => d.label);
+    .call(diffText, (d) => d.label);
 }
 
 /** Each reference mask as a line through circles at its coefficients (no <title>: the bars' titles name the live mask). */

@@ -1,11 +1,16 @@
 import { axisBottom, axisLeft } from 'd3-axis';
 import { scaleLinear } from 'd3-scale';
-import { line } from 'd3-shape';
+import { createInputsMemo } from '../draw/inputsMemo';
+import { setAttr, setText } from '../draw/domWrites';
+import { diffAttr } from '../draw/selectionWrites';
 import { formatNumber } from '../format/number';
 import { schemeParamsText } from '../format/scheme';
 import type { View } from '../view';
 import { createChartFrame, PLOT } from './chartFrame';
 import { chartOverlays, drawLegend, extentOf, overlayClass, type ChartOverlay } from './overlays';
+import { COLUMNS_PER_UNIT, thinnedLinePath } from './thinnedLine';
+
+const COLUMN = 1 / COLUMNS_PER_UNIT;
 
 /** More samples than this are thinned for drawing: a 400-unit-wide chart cannot show them. */
 const MAX_DRAWN = 1600;
@@ -30,19 +35,27 @@ export function createPhiChart(container: HTMLElement): View {
   const references = plot.append('g').attr('class', 'phi-overlays');
   const curves = plot.append('g').attr('class', 'phi-curves');
   const legend = plot.append('g').attr('class', 'chart-legend');
+  const [paramsNode, supportNode, supportLabelNode] = [params.node()!, support.node()!, supportLabel.node()!];
+  // A drag brings a new frame every step with the same φ: nothing here is redrawn then.
+  const inputs = createInputsMemo();
+  const axes = createInputsMemo();
 
   return {
     render(state, frame) {
-      params.text(schemeParamsText(state.design.scheme));
+      const { scheme } = state.design;
+      const { pins, computed } = state.teach.lessons;
+      if (!inputs.changed([scheme, pins, computed, frame === null, frame?.info.support], [frame?.phi.x, frame?.phi.y])) return;
+      setText(paramsNode, schemeParamsText(scheme));
       const L = frame?.info.support ?? 0;
       const phi = frame?.phi;
       const ok = frame !== null && phi !== undefined && phi.x.length > 1 && Number.isFinite(L) && L > 0;
-      support.attr('hidden', ok ? null : '');
-      supportLabel.text(ok ? `support [0, ${formatNumber(L)}]` : 'no φ for this scheme');
+      setAttr(supportNode, 'hidden', ok ? null : '');
+      setText(supportLabelNode, ok ? `support [0, ${formatNumber(L)}]` : 'no φ for this scheme');
       if (!ok) {
         curves.selectAll('path').remove();
         references.selectAll('path').remove();
         drawLegend(legend, [], '');
+        axes.reset();
         return;
       }
       const overlays = chartOverlays(state);
@@ -54,38 +67,32 @@ export function createPhiChart(container: HTMLElement): View {
       const y = scaleLinear().domain([low, high === low ? low + 1 : high]).nice().range([PLOT.bottom, PLOT.top]);
 
       const integerTicks = L <= 12 && Number.isInteger(L);
-      xAxis.call(
-        axisBottom(x)
-          .tickValues(integerTicks ? Array.from({ length: L + 1 }, (_, i) => i) : x.ticks(8).filter((t) => t >= 0 && t <= L))
-          .tickFormat((v) => formatNumber(Number(v))),
-      );
-      yAxis.call(axisLeft(y).ticks(5).tickFormat((v) => formatNumber(Number(v))));
-      support
-        .attr('x', x(0))
-        .attr('width', x(L) - x(0))
-        .attr('y', PLOT.top)
-        .attr('height', PLOT.bottom - PLOT.top);
-      supportLabel.attr('x', x(L) - 4).attr('y', PLOT.top + 14);
+      const xTicks = integerTicks ? Array.from({ length: L + 1 }, (_, i) => i) : x.ticks(8).filter((t) => t >= 0 && t <= L);
+      // Redrawing an axis rewrites every tick; the domains only change with the support or φ's range.
+      if (axes.changed([...x.domain(), ...y.domain(), ...xTicks])) {
+        xAxis.call(axisBottom(x).tickValues(xTicks).tickFormat((v) => formatNumber(Number(v))));
+        yAxis.call(axisLeft(y).ticks(5).tickFormat((v) => formatNumber(Number(v))));
+        setAttr(supportNode, 'x', String(x(0)));
+        setAttr(supportNode, 'width', String(x(L) - x(0)));
+        setAttr(supportNode, 'y', String(PLOT.top));
+        setAttr(supportNode, 'height', String(PLOT.bottom - PLOT.top));
+        setAttr(supportLabelNode, 'x', String(x(L) - 4));
+        setAttr(supportLabelNode, 'y', String(PLOT.top + 14));
+      }
 
-      const path = line<number>()
-        .x((i) => x(phi.x[i] ?? 0))
-        .y((i) => y(phi.y[i] ?? 0));
       curves
-        .selectAll<SVGPathElement, number[]>('path.phi-line')
-        .data([drawnIndices(phi.x.length)], () => 'phi')
+        .selectAll<SVGPathElement, null>('path.phi-line')
+        .data([null])
         .join('path')
         .attr('class', 'phi-line')
-        .attr('d', (indices) => path(indices));
+        .call(diffAttr, 'd', () => thinnedLinePath(phi.x, phi.y, x, y, COLUMN));
       references
         .selectAll<SVGPathElement, ChartOverlay>('path')
         .data(overlays)
         .join('path')
-        .attr('class', (o) => overlayClass(o.series.style, o.series.weight, o.kind))
-        .attr('d', (o) => {
-          const { x: ox, y: oy } = o.series.phi;
-          return line<number>().x((i) => x(ox[i] ?? 0)).y((i) => y(oy[i] ?? 0))(drawnIndices(ox.length));
-        });
-      drawLegend(legend, overlays, schemeParamsText(state.design.scheme));
+        .call(diffAttr, 'class', (o) => overlayClass(o.series.style, o.series.weight, o.kind))
+        .call(diffAttr, 'd', (o) => thinnedLinePath(o.series.phi.x, o.series.phi.y, x, y, COLUMN));
+      drawLegend(legend, overlays, schemeParamsText(scheme));
     },
   };
 }

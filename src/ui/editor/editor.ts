@@ -4,9 +4,10 @@ import type { ErrorResult, FrameResult } from '../../worker/protocol';
 import type { Dispatch, View } from '../view';
 import { dragTransition, IDLE, type DragState, type ToolEvent } from './dragTool';
 import { insertionIndex } from './geometry';
-import { handleIndex, handleOf, joinHandles, positionHandles, type HandleLayer } from './handles';
+import { createHandles, handleIndex, handleOf, type HandleLayer } from './handles';
 import { pointKeyAction } from './keyboard';
 import { polygonPath, polylinePath, polylinesPath } from './paths';
+import { setAttr } from '../draw/domWrites';
 import { createViewport } from './viewport';
 import { fitTransform, matrixAttribute, pointBounds, toData, type Bounds, type ViewTransform } from './viewTransform';
 
@@ -50,7 +51,9 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
   const levels = layerPath('level');
   const polygon = layerPath('polygon');
   const curve = layerPath('curve').attr('role', 'img').attr('aria-label', 'Limit curve');
+  const [levelsNode, polygonNode, curveNode] = [levels.node()!, polygon.node()!, curve.node()!];
   const handles: HandleLayer = svg.append('g').attr('class', 'handles');
+  const handleView = createHandles(handles);
   const tools = svg.append('g').attr('class', 'tools');
   const transformListeners = new Set<(t: ViewTransform) => void>();
   const namedLayer = (parent: typeof overlays, name: string): SVGGElement => {
@@ -72,7 +75,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     onChange(t, byUser) {
       if (byUser) fitPending = false;
       data.attr('transform', matrixAttribute(t));
-      positionHandles(handles, t);
+      handleView.position(t);
       for (const listener of transformListeners) listener(t);
     },
     onEnd(t) {
@@ -175,12 +178,12 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
   function drawPaths(next: AppState, frame: FrameResult | ErrorResult | null): void {
     const { points, closed } = next.design;
     const curveFrame = frame?.type === 'frame' ? frame : null;
-    if (points !== drawn.points || closed !== drawn.closed) polygon.attr('d', polygonPath(points, closed));
+    if (points !== drawn.points || closed !== drawn.closed) setAttr(polygonNode, 'd', polygonPath(points, closed));
     if (curveFrame !== drawn.frame || closed !== drawn.closed) {
-      curve.attr('d', curveFrame === null ? '' : polylinePath(curveFrame.curve, closed));
+      setAttr(curveNode, 'd', curveFrame === null ? '' : polylinePath(curveFrame.curve, closed));
     }
     if (curveFrame !== drawn.frame || closed !== drawn.closed || next.showLevels !== drawn.showLevels) {
-      levels.attr('d', next.showLevels && curveFrame !== null ? polylinesPath(curveFrame.levels, closed) : '');
+      setAttr(levelsNode, 'd', next.showLevels && curveFrame !== null ? polylinesPath(curveFrame.levels, closed) : '');
     }
     drawn = { points, closed, frame: curveFrame, showLevels: next.showLevels };
   }
@@ -188,11 +191,11 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
   function drawHandles(next: AppState, t: ViewTransform): void {
     const active = container.ownerDocument.activeElement;
     const focused = active instanceof SVGGElement && handles.node()?.contains(active) ? handleIndex(active) : null;
-    joinHandles(handles, next.design.points, next.selected, t);
+    handleView.draw(next.design.points, next.selected, t);
     // Deleting the focused last point removes its node; keep focus in the editor on its neighbour.
     if (focused !== null && !active?.isConnected) {
       const last = next.design.points.length - 1;
-      if (last >= 0) handles.selectAll<SVGGElement, Point>('g.handle').nodes()[Math.min(focused, last)]?.focus({ preventScroll: true });
+      if (last >= 0) handleView.nodes()[Math.min(focused, last)]?.focus({ preventScroll: true });
     }
   }
 

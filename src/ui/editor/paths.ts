@@ -2,27 +2,35 @@ import type { Point } from '../../state/types';
 
 const DIGITS = 6;
 
+// One array of per-vertex pieces, reused by every call: a 3600-point curve drawn each frame then allocates
+// only its strings, and joining them once is cheaper than growing one string piece by piece.
+const pieces: string[] = [];
+
+function finish(count: number, closed: boolean): string {
+  if (closed && count > 1) pieces[count++] = 'Z';
+  pieces.length = count;
+  return pieces.join('');
+}
+
 /** SVG path data of the polyline through interleaved coordinates [x0, y0, x1, y1, …], closed with Z. */
 export function polylinePath(xy: ArrayLike<number>, closed: boolean): string {
   const count = Math.floor(xy.length / 2);
   if (count === 0) return '';
-  let d = '';
   for (let i = 0; i < count; i++) {
-    d += (i === 0 ? 'M' : 'L') + (xy[2 * i] as number).toFixed(DIGITS) + ',' + (xy[2 * i + 1] as number).toFixed(DIGITS);
+    pieces[i] = (i === 0 ? 'M' : 'L') + (xy[2 * i] as number).toFixed(DIGITS) + ',' + (xy[2 * i + 1] as number).toFixed(DIGITS);
   }
-  return closed && count > 1 ? d + 'Z' : d;
+  return finish(count, closed);
 }
 
 /** SVG path data of the polygon through the control points, closed with Z. */
 export function polygonPath(points: readonly Point[], closed: boolean): string {
   const count = points.length;
   if (count === 0) return '';
-  let d = '';
   for (let i = 0; i < count; i++) {
     const p = points[i] as Point;
-    d += (i === 0 ? 'M' : 'L') + p[0].toFixed(DIGITS) + ',' + p[1].toFixed(DIGITS);
+    pieces[i] = (i === 0 ? 'M' : 'L') + p[0].toFixed(DIGITS) + ',' + p[1].toFixed(DIGITS);
   }
-  return closed && count > 1 ? d + 'Z' : d;
+  return finish(count, closed);
 }
 
 /** One path data string holding every polyline as its own subpath. */
