@@ -83,9 +83,6 @@ test('level 12 through a link is drawn at level 9, the highest within 2^18 curve
 });
 
 test('level 12 through a link says that the level was lowered', async ({ page }) => {
-  // Known gap: main.ts lowers the level before asking the worker (resolveLevel), so the frame's capped flag
-  // is false and the Properties note never shows. Remove this line once the note is wired.
-  test.fail();
   await openApp(page, `#family=pitolli&h=0.5&N=2&M=3&closed=1&level=12&${POINTS}`);
   await expect.poll(async () => pathPoints(await curveData(page)).length).toBe(5 * 3 ** 9);
   await expect(page.getByText(/Level lowered to 9|drawing level 9/)).toBeVisible({ timeout: 3000 });

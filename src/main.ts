@@ -97,6 +97,7 @@ const client = createComputeClient({
 });
 
 let sentKey = '';
+let levelNote = '';
 function requestFrame(state: AppState): void {
   const { design } = state;
   let mask;
@@ -106,6 +107,11 @@ function requestFrame(state: AppState): void {
     return;
   }
   const resolved = resolveLevel(design, editor.pixelsPerUnit(), mask);
+  if ((resolved.note ?? '') !== levelNote) {
+    levelNote = resolved.note ?? '';
+    // Said after this dispatch has finished, not from inside the store's listener.
+    if (resolved.note) queueMicrotask(() => store.dispatch({ type: 'notify', kind: 'info', text: `The level was lowered: ${resolved.note}.` }));
+  }
   const key = `${JSON.stringify(design)}|${resolved.level}|${state.showLevels}`;
   if (key === sentKey) return;
   sentKey = key;
@@ -140,7 +146,10 @@ function render(): void {
 }
 
 const hashWriter = createHashWriter((hash) => history.replaceState(null, '', hash));
-const autosave = createAutosave(storage, { delayMs: 400 });
+const autosave = createAutosave(storage, {
+  delayMs: 400,
+  onFault: (fault) => store.dispatch({ type: 'notify', kind: 'warning', text: fault.error }),
+});
 let lastDesign: Design | null = null;
 let lastLink = '';
 store.subscribe((state) => {
@@ -152,8 +161,7 @@ store.subscribe((state) => {
   }
   if (state.design !== lastDesign) {
     lastDesign = state.design;
-    const saved = autosave.save(state.design);
-    if (saved && !saved.ok) store.dispatch({ type: 'notify', kind: 'warning', text: saved.error });
+    autosave.save(state.design);
   }
   requestFrame(state);
   scheduleRender();

@@ -39,8 +39,12 @@ export interface Autosave {
 /**
  * Keeps the newest design under 'ripplet/autosave'. A change is written delayMs after the first unsaved one,
  * so that a long drag is saved along the way rather than only when it ends; an unchanged text is not rewritten.
+ * A storage fault is passed to onFault once (until a write succeeds again).
  */
-export function createAutosave(storage: KeyValueStorage | null, { delayMs }: { readonly delayMs: number }): Autosave {
+export function createAutosave(
+  storage: KeyValueStorage | null,
+  { delayMs, onFault }: { readonly delayMs: number; readonly onFault?: (fault: Failure) => void },
+): Autosave {
   let pending: Design | null = null;
   let timer: ReturnType<typeof setTimeout> | null = null;
   let written = '';
@@ -59,7 +63,13 @@ export function createAutosave(storage: KeyValueStorage | null, { delayMs }: { r
       written = text;
       reported = '';
     } else if (result.error !== reported) {
-      unreported = result;
+      // A write that fails from the timer is told at once when someone listens, else with the next save.
+      if (onFault) {
+        reported = result.error;
+        onFault(result);
+      } else {
+        unreported = result;
+      }
     }
     return result;
   }

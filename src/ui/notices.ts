@@ -38,9 +38,13 @@ export function createNotices(container: HTMLElement, dispatch: Dispatch): View 
       });
   };
 
+  let drawn: readonly Notice[] | null = null;
+
   return {
     render(state) {
       const { notices } = state;
+      if (notices === drawn) return;
+      drawn = notices;
       draw(alerts, notices.filter((n) => n.kind === 'error'));
       draw(status, notices.filter((n) => n.kind !== 'error'));
       const live = new Set(notices.map((n) => n.id));

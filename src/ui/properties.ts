@@ -6,6 +6,9 @@ import { formatMs } from './format/number';
 import { schemeName, schemeParamsText } from './format/scheme';
 import { createFormulaSection } from './properties/formulaSection';
 import { createSymbolSection } from './properties/symbolSection';
+import { setFlag, setText } from './draw/domWrites';
+import { createInputsMemo } from './draw/inputsMemo';
+import { diffAttr, diffText } from './draw/selectionWrites';
 import type { View } from './view';
 
 export interface PropertiesView extends View {
@@ -33,13 +36,24 @@ export function createProperties(container: HTMLElement): PropertiesView {
   const list = root.append('dl');
   const capped = root.append('p').attr('class', 'capped').property('hidden', true);
   const readout = root.append('p').attr('class', 'readout').property('hidden', true);
+  const [schemeLineNode, cappedNode, readoutNode] = [schemeLine.node()!, capped.node()!, readout.node()!];
   let drawMs: number | null = null;
   let shownFrame: FrameResult | null = null;
+  // The panel reads the scheme and the mask's properties, which a drag leaves alone (frame.info follows from
+  // the mask and the dilation); only the readout changes with every frame.
+  const inputs = createInputsMemo();
+  const showReadout = (): void => {
+    setFlag(readoutNode, 'hidden', shownFrame === null);
+    setText(readoutNode, shownFrame ? readoutText(shownFrame, drawMs) : '');
+  };
 
   return {
     render(state, frame) {
+      shownFrame = state.showReadout ? frame : null;
+      showReadout();
       const { scheme } = state.design;
-      schemeLine.text(`${schemeName(scheme)}: ${schemeParamsText(scheme)}`);
+      if (!inputs.changed([scheme, frame === null, frame?.dilation, frame?.capped, frame?.level], [frame?.mask])) return;
+      setText(schemeLineNode, `${schemeName(scheme)}: ${schemeParamsText(scheme)}`);
       formula.update(scheme);
       symbol.update(frame?.info ?? null, frame?.dilation ?? 2);
       const rows: PropertyRow[] = frame ? maskInfoRows(frame.info, frame.dilation, scheme) : [];
@@ -55,23 +69,19 @@ export function createProperties(container: HTMLElement): PropertiesView {
           row.append('dd');
           return row;
         })
-        .attr('data-property', (d) => d.key)
+        .call(diffAttr, 'data-property', (d) => d.key)
         .call((row) => {
-          row.select('dt').text((d) => d.label);
-          row.select('dd').text((d) => d.value);
+          row.select<HTMLElement>('dt').call(diffText, (d) => d.label);
+          row.select<HTMLElement>('dd').call(diffText, (d) => d.value);
         })
         .order();
 
-      capped
-        .property('hidden', !frame?.capped)
-        .text(frame?.capped ? `Level lowered to ${frame.level} to keep the work bounded.` : '');
-
-      shownFrame = state.showReadout ? frame : null;
-      readout.property('hidden', shownFrame === null).text(shownFrame ? readoutText(shownFrame, drawMs) : '');
+      setFlag(cappedNode, 'hidden', !frame?.capped);
+      setText(cappedNode, frame?.capped ? `Level lowered to ${frame.level} to keep the work bounded.` : '');
     },
     setDrawMs(ms) {
       drawMs = ms;
-      if (shownFrame !== null) readout.text(readoutText(shownFrame, drawMs));
+      if (shownFrame !== null) setText(readoutNode, readoutText(shownFrame, drawMs));
     },
   };
 }

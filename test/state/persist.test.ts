@@ -31,6 +31,19 @@ describe('createAutosave', () => {
     expect(autosave.load()).toEqual({ ok: true, design: moved });
   });
 
+  it('tells onFault of a write that fails from the timer, once, without waiting for another save', () => {
+    const faults: string[] = [];
+    const autosave = createAutosave(throwingStorage('write', 'QuotaExceededError'), { delayMs: 10, onFault: (f) => faults.push(f.error) });
+    autosave.save(defaultDesign);
+    expect(faults).toEqual([]);
+    vi.advanceTimersByTime(10);
+    expect(faults).toHaveLength(1);
+    expect(faults[0]).toMatch(/QuotaExceededError/);
+    autosave.save(moved);
+    vi.advanceTimersByTime(10);
+    expect(faults).toHaveLength(1);
+  });
+
   it('writes at once on flush', () => {
     const storage = memoryStorage();
     const autosave = createAutosave(storage, { delayMs: 400 });

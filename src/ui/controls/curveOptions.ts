@@ -1,3 +1,4 @@
+import { setFlag } from '../draw/domWrites';
 import type { Dispatch, View } from '../view';
 import { labelledCheckbox, labelledSelect, setValue } from './elements';
 import { endsFromOption, ENDS_OPTIONS, LEVEL_OPTIONS, levelFromOption, optionForLevel } from './options';
@@ -26,10 +27,10 @@ export function createCurveOptions(parent: HTMLElement, dispatch: Dispatch): Vie
     render(state) {
       const { design } = state;
       setValue(level, optionForLevel(design.level));
-      closed.checked = design.closed;
+      setFlag(closed, 'checked', design.closed);
       setValue(ends, design.ends);
       // A closed polygon has no ends.
-      ends.disabled = design.closed;
+      setFlag(ends, 'disabled', design.closed);
     },
   };
 }
@@ -50,8 +51,8 @@ export function createDisplayOptions(parent: HTMLElement, dispatch: Dispatch, on
 
   return {
     render(state) {
-      levels.checked = state.showLevels;
-      readout.checked = state.showReadout;
+      setFlag(levels, 'checked', state.showLevels);
+      setFlag(readout, 'checked', state.showReadout);
     },
   };
 }

@@ -3,6 +3,9 @@ import { paramSpecs, paramValue, parseParamInput, type ParamName, type ParamSpec
 import type { Scheme } from '../../state/types';
 import { formatNumber, inputValueText } from '../format/number';
 import type { Dispatch, View } from '../view';
+import { setAttr } from '../draw/domWrites';
+import { createInputsMemo } from '../draw/inputsMemo';
+import { diffText } from '../draw/selectionWrites';
 import { setValue, uniqueId } from './elements';
 import { mayReplaceNumberText, SLIDER_KEYS, sliderValue } from './fieldSync';
 
@@ -40,6 +43,9 @@ export function createParamSliders(parent: HTMLElement, dispatch: Dispatch): Vie
   const list = select(parent).append('div').attr('class', 'params');
   const stem = uniqueId('param');
   const memories = new Map<ParamName, RowMemory>();
+  // Bumped whenever interaction changes a row's memory, which decides what render may write.
+  let touched = 0;
+  const inputs = createInputsMemo();
   const memory = (name: ParamName): RowMemory => {
     let m = memories.get(name);
     if (m === undefined) {
@@ -55,12 +61,14 @@ export function createParamSliders(parent: HTMLElement, dispatch: Dispatch): Vie
   });
 
   const begin = (name: ParamName, event: Event): void => {
+    touched++;
     const m = memory(name);
     if (m.dragging) return;
     m.dragging = true;
     dispatch({ type: 'gestureBegin' }, event);
   };
   const end = (name: ParamName, event: Event, type: 'gestureCommit' | 'gestureCancel'): void => {
+    touched++;
     const m = memory(name);
     if (!m.dragging) return;
     m.dragging = false;
@@ -68,9 +76,13 @@ export function createParamSliders(parent: HTMLElement, dispatch: Dispatch): Vie
   };
 
   const commitText = (row: Row, input: HTMLInputElement, event: Event): void => {
+    touched++;
     const m = memory(row.spec.name);
     if (!m.dirty) return;
-    const result = parseParamInput(row.scheme, row.spec.name, input.value);
+    // The browser reports text it cannot read as a number as an empty value; say what really happened.
+    const result = input.validity.badInput
+      ? { ok: false as const, error: `${row.spec.name} must be a number; what was typed is not one` }
+      : parseParamInput(row.scheme, row.spec.name, input.value);
     if (result.ok) {
       m.dirty = false;
       m.error = null;
@@ -127,6 +139,7 @@ export function createParamSliders(parent: HTMLElement, dispatch: Dispatch): Vie
       .attr('aria-label', (d) => `${d.spec.name} value`)
       .attr('aria-describedby', (d) => ids(d.spec.name).note)
       .on('input', (_event: Event, d) => {
+        touched++;
         const m = memory(d.spec.name);
         m.dirty = true;
         m.rejected = null;
@@ -144,19 +157,21 @@ export function createParamSliders(parent: HTMLElement, dispatch: Dispatch): Vie
       .property('hidden', true);
   };
 
+  const setRange = (input: HTMLInputElement, spec: ParamSpec): void => {
+    // min and max first: the browser clamps the value to them.
+    setAttr(input, 'min', String(spec.min));
+    setAttr(input, 'max', String(spec.max));
+    setAttr(input, 'step', String(spec.step));
+  };
+
   const update = (row: RowSelection): void => {
     row.select<HTMLInputElement>('.param-slider').each(function (d) {
-      // min and max first: the browser clamps the value to them.
-      this.min = String(d.spec.min);
-      this.max = String(d.spec.max);
-      this.step = String(d.spec.step);
+      setRange(this, d.spec);
       if (!memory(d.spec.name).dragging) setValue(this, String(d.value));
     });
     row.select<HTMLInputElement>('.param-number').each(function (d) {
       const m = memory(d.spec.name);
-      this.min = String(d.spec.min);
-      this.max = String(d.spec.max);
-      this.step = String(d.spec.step);
+      setRange(this, d.spec);
       const focused = this.ownerDocument.activeElement === this;
       if (mayReplaceNumberText(m, d.value, focused)) {
         setValue(this, inputValueText(d.value));
@@ -169,12 +184,14 @@ export function createParamSliders(parent: HTMLElement, dispatch: Dispatch): Vie
       }
       m.shown = d.value;
     });
-    row.select('.param-note').text((d) => noteText(d.spec));
+    row.select<HTMLElement>('.param-note').call(diffText, (d) => noteText(d.spec));
   };
 
   return {
     render(state) {
       const scheme = state.design.scheme;
+      const focused = parent.ownerDocument.activeElement;
+      if (!inputs.changed([scheme, touched, focused])) return;
       const rows: Row[] = [];
       for (const spec of paramSpecs(scheme)) {
         const value = paramValue(scheme, spec.name);

@@ -1,5 +1,6 @@
 import type { Selection } from 'd3-selection';
 import type { Scheme } from '../../state/types';
+import { setText } from '../draw/domWrites';
 import { maskFormula } from './formula';
 import { createMathLines } from './mathml';
 
@@ -14,6 +15,7 @@ export function createFormulaSection(parent: Selection<HTMLElement, unknown, nul
   const heading = section.append('h3').attr('class', 'properties-subtitle');
   heading.append('span').text('Mask ');
   const name = heading.append('span').attr('class', 'formula-name');
+  const nameNode = name.node()!;
   const general = createMathLines(section.append('div').attr('class', 'formula formula-continued formula-general').node()!);
   const instance = createMathLines(
     section.append('div').attr('class', 'formula formula-continued formula-instance').attr('data-formula', 'instance').node()!,
@@ -22,7 +24,7 @@ export function createFormulaSection(parent: Selection<HTMLElement, unknown, nul
   return {
     update(scheme) {
       const formula = maskFormula(scheme);
-      name.text(formula.name);
+      setText(nameNode, formula.name);
       general.show(formula.general);
       instance.show(formula.instance);
     },

@@ -67,3 +67,15 @@ function grouped(node: MathNode): string {
   const text = mathText(node);
   return node.tag === 'mrow' && node.children.length > 1 ? `(${text})` : text;
 }
+
+/** The tree's tags without its texts, e.g. mrow(mi,mo,msub(mi,mn)): two trees of one shape differ only in their leaves. */
+export function mathShape(node: MathNode): string {
+  switch (node.tag) {
+    case 'mi':
+    case 'mn':
+    case 'mo':
+      return node.tag;
+    default:
+      return `${node.tag}(${node.children.map(mathShape).join(',')})`;
+  }
+}

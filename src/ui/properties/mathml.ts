@@ -1,4 +1,5 @@
-import { mathText, type MathNode } from './mathTree';
+import { setText } from '../draw/domWrites';
+import { mathShape, mathText, type MathNode } from './mathTree';
 
 export const MATHML_NS = 'http://www.w3.org/1998/Math/MathML';
 
@@ -44,19 +45,48 @@ function fence(doc: Document, text: string): MathMLElement {
   return mo;
 }
 
+/** Rewrites the leaves' texts of an element that build() made from a tree of the same shape as `node`. */
+function patchLeaves(element: Element, node: MathNode): void {
+  switch (node.tag) {
+    case 'mi':
+    case 'mn':
+    case 'mo':
+      setText(element, node.text);
+      return;
+    case 'binomial': {
+      // build() wraps the stack in fences: mrow(mo, mfrac, mo).
+      const stack = element.children[1]!;
+      node.children.forEach((child, i) => patchLeaves(stack.children[i]!, child));
+      return;
+    }
+    default:
+      node.children.forEach((child, i) => patchLeaves(element.children[i]!, child));
+  }
+}
+
 export interface MathLines {
-  /** Shows one block <math> per line; the DOM is rebuilt only when the formula's text changes. */
+  /**
+   * Shows one block <math> per line; nothing is written when the formula's text is unchanged, and when only
+   * numbers change (a sweep of h) the leaves are rewritten in place rather than the elements rebuilt.
+   */
   show(lines: readonly MathNode[]): void;
 }
 
 /** A container of display formulas that a view can refresh on every render without DOM churn. */
 export function createMathLines(container: HTMLElement): MathLines {
-  let shown = '';
+  let shownText = '';
+  let shownShape = '';
   return {
     show(lines) {
-      const key = lines.map(mathText).join('\n');
-      if (key === shown) return;
-      shown = key;
+      const text = lines.map(mathText).join('\n');
+      if (text === shownText) return;
+      shownText = text;
+      const shape = lines.map(mathShape).join('\n');
+      if (shape === shownShape) {
+        lines.forEach((line, i) => patchLeaves(container.children[i]!.firstElementChild!, line));
+        return;
+      }
+      shownShape = shape;
       container.replaceChildren(...lines.map((line) => mathElement(container.ownerDocument, line)));
     },
   };

@@ -2,6 +2,7 @@ import type { Selection } from 'd3-selection';
 import type { Complex } from '../../core/types';
 import { placeRoot, rootsExtent, rootsScales, ROOTS_SIZE } from './rootsScale';
 import { complexText, inLeftHalfPlane } from './rootsText';
+import { diffAttr, diffText } from '../draw/selectionWrites';
 
 export interface RootsPlot {
   /** Draws q's roots; the frame grows to hold them, up to ±4, beyond which a root sits on the frame's edge. */
@@ -35,10 +36,16 @@ export function createRootsPlot(parent: Selection<HTMLElement, unknown, null, un
   const ticks = svg.append('g').attr('class', 'roots-ticks');
   const dots = svg.append('g').attr('class', 'roots-points');
 
+  let shownExtent: number | null = null;
+
   return {
     update(roots) {
       const extent = rootsExtent(roots);
       const { x, y } = rootsScales(extent);
+      drawDots(roots, extent, x, y);
+      // The frame depends on the extent alone, which a sweep of h seldom changes.
+      if (extent === shownExtent) return;
+      shownExtent = extent;
       const [left, right] = x.range() as [number, number];
       const [bottom, top] = y.range() as [number, number];
       half.attr('x', left).attr('y', top).attr('width', x(0) - left).attr('height', bottom - top);
@@ -62,21 +69,22 @@ export function createRootsPlot(parent: Selection<HTMLElement, unknown, null, un
         .attr('x', (d) => d.x)
         .attr('y', (d) => d.y)
         .text((d) => d.text);
-
-      const data: Dot[] = roots.map((z) => {
-        const p = placeRoot(z, extent);
-        return { z, cx: x(p.re), cy: y(p.im), clamped: p.clamped };
-      });
-      dots
-        .selectAll<SVGCircleElement, Dot>('circle.root')
-        .data(data)
-        .join((enter) => enter.append('circle').attr('class', 'root').attr('r', 5).call((c) => c.append('title')))
-        .classed('hurwitz', (d) => inLeftHalfPlane(d.z))
-        .classed('clamped', (d) => d.clamped)
-        .attr('cx', (d) => d.cx)
-        .attr('cy', (d) => d.cy)
-        .select('title')
-        .text((d) => `z = ${complexText(d.z)}${d.clamped ? ' (beyond the frame, drawn at its edge)' : ''}`);
     },
   };
+
+  function drawDots(roots: readonly Complex[], extent: number, x: (v: number) => number, y: (v: number) => number): void {
+    const data: Dot[] = roots.map((z) => {
+      const p = placeRoot(z, extent);
+      return { z, cx: x(p.re), cy: y(p.im), clamped: p.clamped };
+    });
+    dots
+      .selectAll<SVGCircleElement, Dot>('circle.root')
+      .data(data)
+      .join((enter) => enter.append('circle').attr('class', 'root').attr('r', 5).call((c) => c.append('title')))
+      .call(diffAttr, 'class', (d) => `root${inLeftHalfPlane(d.z) ? ' hurwitz' : ''}${d.clamped ? ' clamped' : ''}`)
+      .call(diffAttr, 'cx', (d) => d.cx)
+      .call(diffAttr, 'cy', (d) => d.cy)
+      .select<SVGTitleElement>('title')
+      .call(diffText, (d) => `z = ${complexText(d.z)}${d.clamped ? ' (beyond the frame, drawn at its edge)' : ''}`);
+  }
 }

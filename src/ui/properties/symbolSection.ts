@@ -1,5 +1,6 @@
 import type { Selection } from 'd3-selection';
 import type { MaskInfo } from '../../core/types';
+import { setFlag, setText } from '../draw/domWrites';
 import { factorisation, remainderPolynomial } from './factorisation';
 import { createMathLines } from './mathml';
 import { createRootsPlot } from './rootsPlot';
@@ -17,14 +18,15 @@ export function createSymbolSection(parent: Selection<HTMLElement, unknown, null
   const lines = createMathLines(section.append('div').attr('class', 'formula').attr('data-formula', 'factorisation').node()!);
   const plot = createRootsPlot(section);
   const caption = section.append('p').attr('class', 'roots-caption');
+  const [sectionNode, captionNode] = [section.node()!, caption.node()!];
 
   return {
     update(info, dilation) {
-      section.property('hidden', info === null);
+      setFlag(sectionNode, 'hidden', info === null);
       if (info === null) return;
       lines.show([factorisation(info.factors, dilation), remainderPolynomial(info.remainder)]);
       plot.update(info.roots);
-      caption.text(rootsCaption(info.roots, info.remainder.length));
+      setText(captionNode, rootsCaption(info.roots, info.remainder.length));
     },
   };
 }

@@ -8,6 +8,8 @@ import type { FrameResult } from '../../worker/protocol';
 import { schemeParamsText } from '../format/scheme';
 import { overlayClass } from '../charts/overlays';
 import { polylinePath } from '../editor/paths';
+import { setAttr, setFlag, setText } from '../draw/domWrites';
+import { createInputsMemo } from '../draw/inputsMemo';
 import type { View } from '../view';
 import { block, textButton } from './buttons';
 import type { TeachContext } from './context';
@@ -63,10 +65,18 @@ export function createCompare(container: HTMLElement, context: TeachContext): Vi
   let asked = '';
   let drawnPins: readonly OverlaySeries[] | null = null;
   let drawnComputed: readonly OverlaySeries[] | null = null;
+  const inputs = createInputsMemo();
+
+  // Whether the newest job sent asked for any series: its answer may still be on its way.
+  let askedForSeries = false;
 
   function request(state: AppState): void {
     const specs = activeOverlays(state);
     const { design } = state;
+    // With nothing to overlay, a job is needed only to clear old series or to outdate a job that asked for some;
+    // otherwise every drag step would send one and dispatch its empty answer.
+    if (specs.length === 0 && !askedForSeries && state.teach.lessons.computed.length === 0) return;
+    askedForSeries = specs.length > 0;
     const key = JSON.stringify([specs, design.points, design.closed, design.ends]);
     if (key === asked) return;
     asked = key;
@@ -97,12 +107,13 @@ export function createCompare(container: HTMLElement, context: TeachContext): Vi
   return {
     render(state, next) {
       frame = next;
-      const { pins, computed, sweep } = state.teach.lessons;
+      const { pins, computed, sweep, overlays } = state.teach.lessons;
+      if (!inputs.changed([pins, computed, sweep, overlays, state.design])) return;
       const sweepable = state.design.scheme.family !== 'bspline';
-      clear.disabled = pins.length === 0;
-      sweepButton.disabled = !sweepable && sweep === null;
-      sweepButton.setAttribute('aria-pressed', String(sweep !== null));
-      note.textContent = sweep !== null && !sweepable ? 'A B-spline has no h to sweep: choose the Pitolli or GPP family.' : sweep !== null ? `Sweeping h = ${sweep.join(', ')}.` : '';
+      setFlag(clear, 'disabled', pins.length === 0);
+      setFlag(sweepButton, 'disabled', !sweepable && sweep === null);
+      setAttr(sweepButton, 'aria-pressed', String(sweep !== null));
+      setText(note, sweep !== null && !sweepable ? 'A B-spline has no h to sweep: choose the Pitolli or GPP family.' : sweep !== null ? `Sweeping h = ${sweep.join(', ')}.` : '');
       request(state);
       if (pins === drawnPins && computed === drawnComputed) return;
       drawnPins = pins;

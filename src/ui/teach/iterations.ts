@@ -1,5 +1,7 @@
 import { select } from 'd3-selection';
 import type { AppState, Design } from '../../state/types';
+import { setAttr, setFlag, setText } from '../draw/domWrites';
+import { createInputsMemo } from '../draw/inputsMemo';
 import type { View } from '../view';
 import { polygonPath, polylinePath } from '../editor/paths';
 import { block, textButton } from './buttons';
@@ -34,6 +36,8 @@ export function createIterations(container: HTMLElement, context: TeachContext):
 
   const layer = select(context.editor.dataLayer('iterations'));
   const path = layer.append('path').attr('class', 'iteration-line').attr('vector-effect', 'non-scaling-stroke');
+  const pathNode = path.node()!;
+  const inputs = createInputsMemo();
 
   let timer: ReturnType<typeof setInterval> | null = null;
   let polygons: readonly Float64Array[] = [];
@@ -51,7 +55,9 @@ export function createIterations(container: HTMLElement, context: TeachContext):
       polygons = result.ok ? (result.output[0]?.levels ?? []) : [];
       answeredFor = design;
       if (!result.ok) context.dispatch({ type: 'notify', kind: 'warning', text: `The iterations could not be computed: ${result.message}` });
-      draw(context.getState());
+      const now = context.getState();
+      showReadout(now);
+      draw(now);
     });
   }
 
@@ -59,11 +65,16 @@ export function createIterations(container: HTMLElement, context: TeachContext):
     const { shown, level } = state.teach.lessons.iterations;
     const { design } = state;
     if (!shown) {
-      path.attr('d', '');
+      setAttr(pathNode, 'd', '');
       return;
     }
-    if (level === 0) path.attr('d', polygonPath(design.points, design.closed));
-    else path.attr('d', answeredFor === design && polygons[level - 1] ? polylinePath(polygons[level - 1]!, design.closed) : '');
+    if (level === 0) setAttr(pathNode, 'd', polygonPath(design.points, design.closed));
+    else setAttr(pathNode, 'd', answeredFor === design && polygons[level - 1] ? polylinePath(polygons[level - 1]!, design.closed) : '');
+  }
+
+  function showReadout(state: AppState): void {
+    const { shown, level, last } = state.teach.lessons.iterations;
+    setText(readout, shown ? `Level ${level} of ${last}: ${level === 0 ? 'the control polygon' : `${polygonCount(state, level)} points`}; the limit curve is drawn in full.` : '');
   }
 
   function syncTimer(playing: boolean): void {
@@ -76,13 +87,15 @@ export function createIterations(container: HTMLElement, context: TeachContext):
 
   return {
     render(state) {
-      const { shown, level, last, playing } = state.teach.lessons.iterations;
-      show.checked = shown;
-      previous.disabled = !shown || level === 0;
-      next.disabled = shown && level === last;
-      play.textContent = playing ? 'Pause' : 'Play';
-      play.setAttribute('aria-pressed', String(playing));
-      readout.textContent = shown ? `Level ${level} of ${last}: ${level === 0 ? 'the control polygon' : `${polygonCount(state, level)} points`}; the limit curve is drawn in full.` : '';
+      const { iterations } = state.teach.lessons;
+      if (!inputs.changed([iterations, state.design])) return;
+      const { shown, level, last, playing } = iterations;
+      setFlag(show, 'checked', shown);
+      setFlag(previous, 'disabled', !shown || level === 0);
+      setFlag(next, 'disabled', shown && level === last);
+      setText(play, playing ? 'Pause' : 'Play');
+      setAttr(play, 'aria-pressed', String(playing));
+      showReadout(state);
       syncTimer(playing);
       if (shown) request(state);
       draw(state);
