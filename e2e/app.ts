@@ -53,17 +53,6 @@ export async function expectMask(page: Page, mask: Mask): Promise<void> {
   await expect.poll(() => maskTitles(page)).toEqual(titlesOf(mask));
 }
 
-/** Waits until every bar's value is within 2 ulp of `mask`'s coefficient (for engine-dependent Math.pow). */
-export async function expectMaskClose(page: Page, mask: Mask): Promise<void> {
-  const expected = Array.from(mask.coefficients);
-  await expect.poll(async () => {
-    const values = (await maskTitles(page)).map((title) => Number(title.split(' = ')[1]));
-    if (values.length !== expected.length) return `${values.length} bars, expected ${expected.length}`;
-    const worst = Math.max(...values.map((value, k) => Math.abs(value - expected[k]!) / (Math.abs(expected[k]!) || 1)));
-    return worst <= 2 * Number.EPSILON ? 'close' : `relative error ${worst}`;
-  }).toBe('close');
-}
-
 /** Sets a range slider to `value` and returns the value it actually took (after step snapping). */
 export async function setSlider(page: Page, name: string, value: number): Promise<number> {
   const input = slider(page, name);

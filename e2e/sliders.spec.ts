@@ -1,5 +1,5 @@
 import { test, expect } from './fixtures';
-import { expectMask, expectMaskClose, maskTitles, openApp, setSlider, slider, titlesOf } from './app';
+import { expectMask, maskTitles, openApp, setSlider, slider, titlesOf } from './app';
 import { bsplineMask, gppMask, pitolliMask, type Mask } from '../src/core/index';
 import type { Page } from '@playwright/test';
 
@@ -11,8 +11,6 @@ async function values(page: Page, names: readonly string[]): Promise<Record<stri
   return Object.fromEntries(entries);
 }
 
-// The exact cases keep GPP's exponents whole: 2 ** x for fractional x differs in the last bit between
-// Node's and Chromium's V8 (2 ** -2.5 is …687 in Node 20, …69 in Chromium 156), so those are checked to 2 ulp.
 const cases: readonly { choice: Choice; name: string; value: number; sliders: readonly string[]; mask: (v: Record<string, number>) => Mask }[] = [
   { choice: 'pitolli', name: 'h', value: 0.25, sliders: ['h', 'N', 'M'], mask: (v) => pitolliMask(v.h!, v.N!, v.M!) },
   { choice: 'pitolli', name: 'N', value: 4, sliders: ['h', 'N', 'M'], mask: (v) => pitolliMask(v.h!, v.N!, v.M!) },
@@ -40,11 +38,13 @@ for (const { choice, name, value, sliders, mask } of cases) {
   });
 }
 
-test("fractional GPP exponents draw the core's coefficients to within 2 ulp", async ({ page }) => {
+// Math.pow differs in the last bit between Node's and Chromium's V8 (2 ** -2.5 is …687 in Node 20, …69 in
+// Chromium 156); the masks' powers of two go through core/masks/exp2.ts, so fractional exponents match exactly.
+test("fractional GPP exponents draw exactly the core's coefficients, as computed in Node", async ({ page }) => {
   await openApp(page);
   await page.getByRole('combobox', { name: 'Scheme' }).selectOption('gpp-l');
   expect(await setSlider(page, 'l', 1.5)).toBe(1.5);
   expect(await setSlider(page, 'h', 4.37)).toBe(4.37);
   const m = Number(await slider(page, 'm').inputValue());
-  await expectMaskClose(page, gppMask(m, 4.37, 1.5));
+  await expectMask(page, gppMask(m, 4.37, 1.5));
 });

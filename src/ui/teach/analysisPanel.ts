@@ -1,4 +1,5 @@
 import { select } from 'd3-selection';
+import { createInputsMemo } from '../draw/inputsMemo';
 import type { View } from '../view';
 import { createBBasisView } from './bbasisView';
 import type { TeachContext } from './context';
@@ -8,8 +9,12 @@ import { createFunctionModeView } from './functionModeView';
 export function createAnalysisPanel(container: HTMLElement, context: TeachContext): View {
   select(container).append('h2').attr('class', 'lesson-title').text('Function and B-basis');
   const views = [createFunctionModeView(container, context), createBBasisView(container, context)];
+  // The panel reads its own slice, the scheme and the mask's properties: a drag changes none of them.
+  const inputs = createInputsMemo();
   return {
     render(state, frame) {
+      const focused = container.ownerDocument.activeElement;
+      if (!inputs.changed([state.teach.analysis, state.design.scheme, frame === null, frame?.dilation, focused], [frame?.mask])) return;
       for (const view of views) view.render(state, frame);
     },
   };

@@ -6,6 +6,7 @@ import type { Samples } from '../../core/types';
 import type { Scheme } from '../../state/types';
 import type { CascadeOutput } from '../../worker/jobs/cascade';
 import { formatNumber } from '../format/number';
+import { setFlag } from '../draw/domWrites';
 import type { View } from '../view';
 import { block } from './buttons';
 import type { TeachContext } from './context';
@@ -115,8 +116,8 @@ export function createCascadeView(container: HTMLElement, context: TeachContext)
   return {
     render(state) {
       const shown = state.teach.lessons.cascade;
-      show.checked = shown;
-      body.hidden = !shown;
+      setFlag(show, 'checked', shown);
+      setFlag(body, 'hidden', !shown);
       if (!shown) return;
       const key = JSON.stringify(state.design.scheme);
       if (key === asked) return;

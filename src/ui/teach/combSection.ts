@@ -3,6 +3,7 @@ import { curvature } from '../../core/shape/index';
 import type { AppState } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';
 import { labelledCheckbox } from '../controls/elements';
+import { setFlag, setText } from '../draw/domWrites';
 import type { View } from '../view';
 import { createCombOverlay } from './combOverlay';
 import { createCurvaturePlot } from './combPlot';
@@ -29,6 +30,7 @@ export function createCombSection(container: HTMLElement, context: TeachContext)
   const checkbox = labelledCheckbox(section.node()!, 'Curvature comb');
   checkbox.addEventListener('change', (event) => context.dispatch({ type: 'shape/setComb', on: checkbox.checked }, event));
   const note = section.append('p').attr('class', 'shape-hint');
+  const noteNode = note.node()!;
   const overlay = createCombOverlay(context);
   const plot = createCurvaturePlot(section.node()!);
   let drawn: { frame: FrameResult | null; closed: boolean; on: boolean } | null = null;
@@ -37,8 +39,8 @@ export function createCombSection(container: HTMLElement, context: TeachContext)
     render(state: AppState, frame: FrameResult | null) {
       const { comb } = state.teach.shape;
       const { closed } = state.design;
-      checkbox.checked = comb;
-      note.text(comb && frame !== null ? smoothnessNote(frame.info.smoothness) : 'Teeth along the normal, as long as the curvature: where the curve bends, and which way.');
+      setFlag(checkbox, 'checked', comb);
+      setText(noteNode, comb && frame !== null ? smoothnessNote(frame.info.smoothness) : 'Teeth along the normal, as long as the curvature: where the curve bends, and which way.');
       if (drawn !== null && drawn.frame === frame && drawn.closed === closed && drawn.on === comb) return;
       drawn = { frame, closed, on: comb };
       const curve = frame?.curve ?? new Float64Array(0);

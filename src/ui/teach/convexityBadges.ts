@@ -2,6 +2,7 @@ import { select } from 'd3-selection';
 import { turning, type Turning } from '../../core/shape/index';
 import type { AppState } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';
+import { setAttr, setText } from '../draw/domWrites';
 import type { View } from '../view';
 
 /** The badge text: convexity for a closed design, turning one way for an open one. */
@@ -21,16 +22,22 @@ export function createConvexityBadges(container: HTMLElement): View {
   const note = section.append('p').attr('class', 'shape-hint');
   let drawnFrame: FrameResult | null | undefined;
   let drawnClosed: boolean | undefined;
+  let drawnPoints: AppState['design']['points'] | null = null;
 
   const show = (node: typeof polygonBadge, text: string, good: boolean | null) => {
-    node.text(text).attr('data-verdict', good === null ? null : good ? 'yes' : 'no');
+    const element = node.node()!;
+    setText(element, text);
+    setAttr(element, 'data-verdict', good === null ? null : good ? 'yes' : 'no');
   };
 
   return {
     render(state: AppState, frame: FrameResult | null) {
       const { points, closed } = state.design;
-      const polygonTurning = turning(Float64Array.from(points.flat()), closed);
-      show(polygonBadge, convexityText('Polygon', polygonTurning, closed), polygonTurning.convex);
+      if (points !== drawnPoints || closed !== drawnClosed) {
+        drawnPoints = points;
+        const polygonTurning = turning(Float64Array.from(points.flat()), closed);
+        show(polygonBadge, convexityText('Polygon', polygonTurning, closed), polygonTurning.convex);
+      }
       if (frame !== drawnFrame || closed !== drawnClosed) {
         drawnFrame = frame;
         drawnClosed = closed;
@@ -40,7 +47,7 @@ export function createConvexityBadges(container: HTMLElement): View {
           show(curveBadge, convexityText('Curve', t, closed), t.convex);
         }
       }
-      note.text(closed
+      setText(note.node()!, closed
         ? 'A convex control polygon gives a convex curve; the converse need not hold.'
         : 'An open design: whether each bends only to the left or only to the right.');
     },

@@ -2,6 +2,7 @@ import { select } from 'd3-selection';
 import { crossingCounts, type CrossingCounts } from '../../core/shape/index';
 import type { AppState } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';
+import { setAttr, setText } from '../draw/domWrites';
 import type { View } from '../view';
 import type { TeachContext } from './context';
 
@@ -44,13 +45,13 @@ export function createLineToolReadout(container: HTMLElement, context: TeachCont
   return {
     render(state: AppState, frame: FrameResult | null) {
       const { lineTool, line } = state.teach.shape;
-      toggle.attr('aria-pressed', String(lineTool));
-      hint.text(lineTool
+      setAttr(toggle.node()!, 'aria-pressed', String(lineTool));
+      setText(hint.node()!, lineTool
         ? 'Drag on the editor to draw a line, drag its ends to move it; Escape cancels. Control points still drag as usual; the wheel zooms.'
         : 'Turn on the line tool and draw a line over the curve.');
-      counts.attr('hidden', lineTool && line !== null ? null : '');
+      setAttr(counts.node()!, 'hidden', lineTool && line !== null ? null : '');
       if (!lineTool || line === null) {
-        sentence.text('');
+        setText(sentence.node()!, '');
         lastShown = null;
         return;
       }
