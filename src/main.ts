@@ -128,6 +128,7 @@ function requestFrame(state: AppState): void {
 }
 
 let renderScheduled = false;
+let drawnFrame: FrameResult | null = null;
 function scheduleRender(): void {
   if (renderScheduled) return;
   renderScheduled = true;
@@ -141,6 +142,9 @@ function render(): void {
   for (const view of views) view.render(state, frame);
   properties.setDrawMs?.(performance.now() - start);
   latency.drawn(frameId);
+  // No view keeps a frame's arrays after drawing a newer one, so the old curve buffers go back to the worker.
+  if (drawnFrame && drawnFrame !== frame) client.recycle(drawnFrame);
+  drawnFrame = frame;
   // A zoom changes the auto level; asking again is free when nothing changed.
   requestFrame(state);
 }
