@@ -2,9 +2,13 @@ import { spawn, type ChildProcess } from 'node:child_process';
 import { chromium, type Browser, type Page } from '@playwright/test';
 import { quantile } from './timing';
 
+/** A control-point drag, a keyboard sweep of the h slider, and a pointer sweep of the same slider. */
+export type Gesture = 'drag' | 'slider' | 'slider (pointer)';
+const GESTURES: readonly Gesture[] = ['drag', 'slider', 'slider (pointer)'];
+
 export interface GestureRow {
   readonly scene: string;
-  readonly gesture: 'drag' | 'slider';
+  readonly gesture: Gesture;
   /** Input-to-paint measures recorded (one per input that reached the screen). */
   readonly samples: number;
   readonly p50: number;
@@ -96,6 +100,25 @@ async function sweep(page: Page): Promise<{ durations: number[]; longTasks: numb
   return collect(page);
 }
 
+/** A 200-move pointer drag of the h slider's thumb, back and forth around the middle, one move per animation frame. */
+async function pointerSweep(page: Page): Promise<{ durations: number[]; longTasks: number }> {
+  const box = await page.getByRole('slider', { name: 'h', exact: true }).boundingBox();
+  if (!box) throw new Error('The h slider is not on screen.');
+  const x = box.x + box.width / 2;
+  const y = box.y + box.height / 2;
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await resetCounters(page);
+  for (let i = 1; i <= MOVES; i++) {
+    await page.mouse.move(x + (box.width / 3) * Math.sin((2 * Math.PI * i) / MOVES), y);
+    await nextFrame(page);
+  }
+  await page.mouse.up();
+  return collect(page);
+}
+
+const run = (page: Page, gesture: Gesture) => (gesture === 'drag' ? drag(page) : gesture === 'slider' ? sweep(page) : pointerSweep(page));
+
 async function open(browser: Browser, url: string, ready: (page: Page) => Promise<void>): Promise<Page> {
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
   await page.addInitScript(LONG_TASKS);
@@ -108,7 +131,7 @@ async function open(browser: Browser, url: string, ready: (page: Page) => Promis
 const curveDrawn = (page: Page) => page.waitForSelector('svg[aria-label="Curve editor"] path.curve[d^="M"]').then(() => undefined);
 
 /**
- * Both gestures on the bare baseline page and on the built app in both scenes, in one browser.
+ * Every gesture on the bare baseline page and on the built app in both scenes, in one browser.
  * RIPPLET_DIST names the built app's folder (default dist) and RIPPLET_BENCH_PORT the app's port (default 4391;
  * the baseline page takes the next one), so that several builds can be timed side by side.
  */
@@ -120,21 +143,22 @@ export async function browserBench(): Promise<GestureRow[]> {
   const browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium', args: ARGS });
   try {
     const baselinePage = await open(browser, `http://127.0.0.1:${port + 1}${BASE}baseline.html`, async () => undefined);
-    const baseline = { drag: await drag(baselinePage), slider: await sweep(baselinePage) };
+    const baseline = {} as Record<Gesture, { durations: number[]; longTasks: number }>;
+    for (const gesture of GESTURES) baseline[gesture] = await run(baselinePage, gesture);
     await baselinePage.close();
     const rows: GestureRow[] = [];
     const scenes: [string, string][] = [['default', ''], ['stress (400 points, N = 6, M = 3)', stressHash()]];
     for (const [scene, hash] of scenes) {
-      for (const gesture of ['drag', 'slider'] as const) {
+      for (const gesture of GESTURES) {
         const page = await open(browser, `http://127.0.0.1:${port}${BASE}${hash}`, curveDrawn);
-        const { durations, longTasks } = gesture === 'drag' ? await drag(page) : await sweep(page);
+        const { durations, longTasks } = await run(page, gesture);
         await page.close();
         const baselineP95 = quantile(baseline[gesture].durations, 0.95);
         const p95 = quantile(durations, 0.95);
         rows.push({ scene, gesture, samples: durations.length, p50: quantile(durations, 0.5), p95, longTasks, baselineP95, ratio: p95 / baselineP95 });
       }
     }
-    rows.push(...(['drag', 'slider'] as const).map((gesture) => ({
+    rows.push(...GESTURES.map((gesture) => ({
       scene: 'baseline page', gesture, samples: baseline[gesture].durations.length,
       p50: quantile(baseline[gesture].durations, 0.5), p95: quantile(baseline[gesture].durations, 0.95),
       longTasks: baseline[gesture].longTasks, baselineP95: quantile(baseline[gesture].durations, 0.95), ratio: 1,

@@ -26,7 +26,11 @@ test('dragging a control point moves it with the pointer and redraws the curve',
   // The point in data coordinates is where the pointer was, through the curve's own screen matrix.
   const dropped = await pageToData(page, target);
   const pixel = Math.abs((await pageToData(page, [target[0] + 1, target[1]]))[0] - dropped[0]);
-  await expect.poll(async () => linkPoints(await hashParams(page))[1]?.[0] ?? NaN).not.toBe(1);
+  // The link is written throttled, so it may first hold a point from the middle of the drag: wait for the drop.
+  await expect.poll(async () => {
+    const point = linkPoints(await hashParams(page))[1];
+    return point === undefined ? Infinity : Math.hypot(point[0] - dropped[0], point[1] - dropped[1]) / pixel;
+  }).toBeLessThan(2);
   const moved = linkPoints(await hashParams(page))[1]!;
   expect(Math.abs(moved[0] - dropped[0])).toBeLessThan(2 * pixel);
   expect(Math.abs(moved[1] - dropped[1])).toBeLessThan(2 * pixel);

@@ -38,7 +38,7 @@ const dispatch: Dispatch = (action, event) => {
 };
 
 const layout = createLayout(document.getElementById('app')!);
-const editor = createEditor(layout.editor, dispatch, { onViewChange: () => scheduleRender() });
+const editor = createEditor(layout.editor, dispatch, { onViewChange: () => scheduleRender(), getState: store.getState });
 const properties = createProperties(layout.properties);
 const views: View[] = [
   editor,

@@ -32,6 +32,11 @@ export interface EditorView extends View {
 export interface EditorOptions {
   /** Called when a pan or zoom ends, e.g. to re-resolve the 'auto' level. */
   onViewChange?(pixelsPerUnit: number): void;
+  /**
+   * The store's state now. Input handlers read it rather than the last rendered state: a render may wait a frame
+   * for the worker, and a second key press in that time must move the point from where the first one put it.
+   */
+  getState?(): AppState;
 }
 
 const FIT_MARGIN = 40;
@@ -96,7 +101,8 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     for (const action of result.actions) dispatch(action, source);
   };
 
-  const controlPoint = (index: number): Point | undefined => state?.design.points[index];
+  const current = (): AppState | null => options.getState?.() ?? state;
+  const controlPoint = (index: number): Point | undefined => current()?.design.points[index];
 
   const screenAndData = (event: PointerEvent | MouseEvent): { screen: Point; data: Point } => {
     const screen = pointer(event, svgNode) as [number, number];
@@ -135,9 +141,10 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
   });
 
   svgNode.addEventListener('keydown', (event) => {
-    if (tool.phase !== 'idle' || state === null) return;
+    const now = current();
+    if (tool.phase !== 'idle' || now === null) return;
     const handle = handleOf(event.target);
-    const index = handle !== null ? handleIndex(handle) : state.selected;
+    const index = handle !== null ? handleIndex(handle) : now.selected;
     const point = index === null ? undefined : controlPoint(index);
     if (index === null || point === undefined) return;
     const action = pointKeyAction(event, index, point);
@@ -148,15 +155,17 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
   // On the container: Chrome makes an SVG element with focus listeners a tab stop itself.
   container.addEventListener('focusin', (event) => {
     const handle = handleOf(event.target);
-    if (handle === null || tool.phase !== 'idle' || state === null) return;
+    const now = current();
+    if (handle === null || tool.phase !== 'idle' || now === null) return;
     const index = handleIndex(handle);
-    if (index !== state.selected) dispatch({ type: 'select', index }, event);
+    if (index !== now.selected) dispatch({ type: 'select', index }, event);
   });
   svgNode.addEventListener('dblclick', (event) => {
-    if (handleOf(event.target) !== null || state === null) return;
+    const now = current();
+    if (handleOf(event.target) !== null || now === null) return;
     event.preventDefault();
     const { data: point } = screenAndData(event);
-    const { points, closed } = state.design;
+    const { points, closed } = now.design;
     dispatch({ type: 'insertPoint', index: insertionIndex(points, closed, point), point }, event);
   });
 
