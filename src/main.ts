@@ -20,6 +20,7 @@ import { createProperties } from './ui/properties';
 import { createNotices } from './ui/notices';
 import { bindShortcuts } from './ui/shortcuts';
 import { createLatencyProbe } from './ui/latency';
+import { createFramePredictor } from './ui/predictedFrame';
 import { createLessonsPanel } from './ui/teach/lessonsPanel';
 import { createAnalysisPanel } from './ui/teach/analysisPanel';
 import { createShapePanel } from './ui/teach/shapePanel';
@@ -32,6 +33,7 @@ const store = createStore(initialState(startup.design));
 if (startup.notice) store.dispatch({ type: 'notify', kind: startup.notice.kind, text: startup.notice.text });
 
 const latency = createLatencyProbe();
+const predictor = createFramePredictor();
 const dispatch: Dispatch = (action, event) => {
   if (event) latency.input(event.timeStamp);
   store.dispatch(action);
@@ -125,6 +127,7 @@ function requestFrame(state: AppState): void {
     levels: state.showLevels ? Math.min(resolved.level, 6) : 0,
   });
   latency.requested(id);
+  predictor.requested(id, design);
 }
 
 let renderScheduled = false;
@@ -139,10 +142,13 @@ function render(): void {
   renderScheduled = false;
   const state = store.getState();
   const start = performance.now();
-  for (const view of views) view.render(state, frame);
+  // A drag of one point is drawn now, from the last frame shifted by linearity; the worker's frame replaces it.
+  const predicted = predictor.predict(frame, state);
+  for (const view of views) view.render(state, predicted?.frame ?? frame);
   properties.setDrawMs?.(performance.now() - start);
-  latency.drawn(frameId);
-  // No view keeps a frame's arrays after drawing a newer one, so the old curve buffers go back to the worker.
+  latency.drawn(predicted?.newestId ?? frameId);
+  // No view keeps a frame's arrays after drawing a newer one, so the old curve buffers go back to the worker
+  // (only the worker's: a predicted curve is the main thread's own array).
   if (drawnFrame && drawnFrame !== frame) client.recycle(drawnFrame);
   drawnFrame = frame;
   // A zoom changes the auto level; asking again is free when nothing changed.

@@ -20,3 +20,5 @@ export { openCurveEPI } from './openCurveEPI';
 export { realSchur } from './eigen';
 export type { RealSchur } from './eigen';
 export { transposeApply, denseMatrix } from './bbasis';
+export { shiftCurve } from './shiftCurve';
+export type { CurveLayout } from './shiftCurve';
