@@ -2,6 +2,7 @@ import { validateDesign } from './design';
 import { defaultDesign } from './defaults';
 import { MAX_COORDINATE, MAX_POINTS } from './limits';
 import { formatNumber, parseNumberText } from './numberText';
+import { schemeParameters } from './params';
 import type { DesignResult } from './result';
 import type { Design, Point, Scheme } from './types';
 
@@ -39,20 +40,9 @@ export type LinkResult = ({ readonly ok: true; readonly design: Design } & LinkE
 
 const NO_EXTRAS: LinkExtras = { figure: null, sweep: null };
 
-function schemeEntries(scheme: Scheme): [string, number][] {
-  switch (scheme.family) {
-    case 'bspline':
-      return [['N', scheme.N], ['M', scheme.M]];
-    case 'pitolli':
-      return [['h', scheme.h], ['N', scheme.N], ['M', scheme.M]];
-    case 'gpp':
-      return scheme.l === undefined ? [['m', scheme.m], ['h', scheme.h]] : [['m', scheme.m], ['h', scheme.h], ['l', scheme.l]];
-  }
-}
-
 /** The share link of a design, '#' included, with the figure and sweep keys after the design's when given. */
 export function formatHash(design: Design, extras: LinkExtras = NO_EXTRAS): string {
-  const params = schemeEntries(design.scheme).map(([key, value]) => `${key}=${formatNumber(value)}`);
+  const params = schemeParameters(design.scheme).map(([key, value]) => `${key}=${formatNumber(value)}`);
   const pts = design.points.map(([x, y]) => `${formatNumber(x)},${formatNumber(y)}`).join(';');
   const level = design.level === 'auto' ? 'auto' : formatNumber(design.level);
   const fig = extras.figure === null ? '' : `&fig=${extras.figure}`;

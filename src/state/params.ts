@@ -199,3 +199,15 @@ export function schemeForChoice(current: Scheme, choice: SchemeChoice): Scheme {
   }
   return FALLBACK[choice];
 }
+
+/** The scheme's parameters in display order, as [name, value] pairs (the order the link writes them in). */
+export function schemeParameters(scheme: Scheme): [ParamName, number][] {
+  switch (scheme.family) {
+    case 'bspline':
+      return [['N', scheme.N], ['M', scheme.M]];
+    case 'pitolli':
+      return [['h', scheme.h], ['N', scheme.N], ['M', scheme.M]];
+    case 'gpp':
+      return scheme.l === undefined ? [['m', scheme.m], ['h', scheme.h]] : [['m', scheme.m], ['h', scheme.h], ['l', scheme.l]];
+  }
+}

@@ -1,3 +1,4 @@
+import { schemeParameters } from '../../state/params';
 import type { Scheme } from '../../state/types';
 
 const MAX_SLUG_LENGTH = 60;
@@ -16,21 +17,10 @@ export function slug(text: string): string {
   return cleaned === '' ? 'design' : cleaned;
 }
 
-function parameters(scheme: Scheme): [string, number][] {
-  switch (scheme.family) {
-    case 'bspline':
-      return [['N', scheme.N], ['M', scheme.M]];
-    case 'pitolli':
-      return [['h', scheme.h], ['N', scheme.N], ['M', scheme.M]];
-    case 'gpp':
-      return scheme.l === undefined ? [['m', scheme.m], ['h', scheme.h]] : [['m', scheme.m], ['h', scheme.h], ['l', scheme.l]];
-  }
-}
-
 /** The stem of an exported file, named after its scheme: 'ripplet-pitolli-h0.5-N2-M3'. */
 export function designFileStem(scheme: Scheme): string {
   // The parameter letters keep their case: N and M are the papers' names, and m differs from M.
-  const params = parameters(scheme).map(([name, value]) => `${name}${String(value === 0 ? 0 : value)}`);
+  const params = schemeParameters(scheme).map(([name, value]) => `${name}${String(value === 0 ? 0 : value)}`);
   return ['ripplet', scheme.family, ...params].join('-');
 }
 
