@@ -37,18 +37,16 @@ export function createFramePredictor(): FramePredictor {
       for (const id of designs.keys()) if (id < frame.id) designs.delete(id);
       // A render with nothing new (a zoom, a notice) draws the same prediction, so views see the same frame.
       if (last?.frame === frame && last.design === state.design && last.newestId === newestId) return last.prediction;
-      const prediction = predictFrom(frame, designs.get(frame.id), designs.get(newestId), newestId, state.design);
+      const prediction = predictFrom(frame, designs.get(frame.id), newestId, state.design);
       last = { frame, design: state.design, newestId, prediction };
       return prediction;
     },
   };
 }
 
-function predictFrom(
-  frame: FrameResult, from: Design | undefined, newest: Design | undefined, newestId: number, design: Design,
-): Prediction | null {
-  // Only the newest request's inputs are drawn, and only if the state has not moved on since it was sent.
-  if (from === undefined || newest === undefined || movedPoint(newest, design) !== -1) return null;
+function predictFrom(frame: FrameResult, from: Design | undefined, newestId: number, design: Design): Prediction | null {
+  // The state may be ahead of the newest request (a drag sends none while it can be predicted): it is drawn all the same.
+  if (from === undefined) return null;
   const index = movedPoint(from, design);
   if (index === null || index === -1) return null;
   // Interpolated open ends use another basis (the blending B-basis); closed curves ignore `ends`.

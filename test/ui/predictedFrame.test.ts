@@ -92,14 +92,21 @@ describe('createFramePredictor().predict(frame, state)', () => {
     expect(predictor.predict(frameOf(design, 1), stateOf(moved))).toBeNull();
   });
 
-  it('does not predict without a frame, for a frame whose request it never saw, or past the newest request', () => {
+  it('does not predict without a frame or for a frame whose request it never saw', () => {
     const predictor = createFramePredictor();
     const moved = movePoint(base, 2, [1, 1]);
     expect(predictor.predict(null, stateOf(moved))).toBeNull();
     predictor.requested(2, moved);
     expect(predictor.predict(frameOf(base, 1), stateOf(moved))).toBeNull();
+  });
+
+  it('predicts a state that is ahead of the newest request, and names that request for the latency probe', () => {
+    const predictor = createFramePredictor();
     predictor.requested(3, base);
-    expect(predictor.predict(frameOf(base, 3), stateOf(moved))).toBeNull();
+    const moved = movePoint(base, 2, [1, 1]);
+    const prediction = predictor.predict(frameOf(base, 3), stateOf(moved));
+    expect(prediction).not.toBeNull();
+    expect(prediction!.newestId).toBe(3);
   });
 
   it('does not predict when φ was sampled more coarsely than the curve', () => {
