@@ -3,13 +3,16 @@ import { hashParams, openApp } from './app';
 import { FIGURES } from '../src/state/figures';
 import { figureName } from '../src/ui/teach/gallery';
 
+/** A caption as the page shows it: its _{…} and ^{…} marks become <sub> and <sup>, whose text is read without the marks. */
+const shown = (caption: string): string => caption.replace(/[_^]\{([^{}]*)\}/g, '$1').replace(/[_^]([^\s{}])/g, '$1');
+
 const teaching = (page: import('@playwright/test').Page) => page.getByRole('region', { name: 'Teaching', exact: true });
 
 test('each figure opens from the gallery with its caption, its scheme and fig= in the link', async ({ page }) => {
   await openApp(page);
   for (const figure of FIGURES) {
     await teaching(page).getByRole('button', { name: figureName(figure), exact: true }).click();
-    await expect(page.locator('.figure-caption')).toHaveText(figure.caption);
+    await expect(page.locator('.figure-caption')).toHaveText(shown(figure.caption));
     const expected = figure.parts[0]!.design.scheme;
     await expect.poll(() => page.evaluate(() => (window as unknown as { ripplet: { state(): { design: { scheme: unknown } } } }).ripplet.state().design.scheme)).toEqual(expected);
     await expect.poll(async () => (await hashParams(page)).get('fig')).toBe(figure.id);
@@ -40,7 +43,7 @@ test('a figure link opened in a fresh page restores the figure, its part and its
 
   const fresh = await context.newPage();
   await openApp(fresh, hash);
-  await expect(fresh.locator('.figure-caption')).toHaveText(FIGURES[5]!.caption);
+  await expect(fresh.locator('.figure-caption')).toHaveText(shown(FIGURES[5]!.caption));
   await expect(teaching(fresh).getByRole('button', { name: 'Right', exact: true })).toHaveAttribute('aria-pressed', 'true');
   await expect(fresh.locator('svg[aria-label="Curve editor"] g[data-layer="compare"] path')).toHaveCount(4);
   await fresh.close();

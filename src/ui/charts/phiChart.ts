@@ -29,7 +29,7 @@ export function drawnIndices(count: number, max = MAX_DRAWN): number[] {
 export function createPhiChart(container: HTMLElement): View {
   const { params, plot } = createChartFrame(container, 'Refinable function', 'φ');
   const support = plot.append('rect').attr('class', 'phi-support');
-  const supportLabel = plot.append('text').attr('class', 'phi-support-label').attr('text-anchor', 'end');
+  const supportLabel = plot.append('text').attr('class', 'phi-support-label').attr('text-anchor', 'start');
   const xAxis = plot.append('g').attr('class', 'axis x-axis').attr('transform', `translate(0, ${PLOT.bottom})`);
   const yAxis = plot.append('g').attr('class', 'axis y-axis').attr('transform', `translate(${PLOT.left}, 0)`);
   const references = plot.append('g').attr('class', 'phi-overlays');
@@ -76,7 +76,8 @@ export function createPhiChart(container: HTMLElement): View {
         setAttr(supportNode, 'width', String(x(L) - x(0)));
         setAttr(supportNode, 'y', String(PLOT.top));
         setAttr(supportNode, 'height', String(PLOT.bottom - PLOT.top));
-        setAttr(supportLabelNode, 'x', String(x(L) - 4));
+        // Top left, where φ is near zero: the legend of reference series takes the top right.
+        setAttr(supportLabelNode, 'x', String(x(0) + 4));
         setAttr(supportLabelNode, 'y', String(PLOT.top + 14));
       }
 

@@ -6,6 +6,7 @@ import type { View } from '../view';
 import { block, textButton } from './buttons';
 import type { TeachContext } from './context';
 import { linkTeachActions } from './figureLink';
+import { setScriptedText } from '../format/scripts';
 
 /** The name a figure's button shows, e.g. "Pitolli Fig. 4". */
 export function figureName(figure: Figure): string {
@@ -51,8 +52,8 @@ export function createGallery(container: HTMLElement, context: TeachContext): Vi
   let drawnPart = -1;
 
   function drawFigure(figure: Figure, part: number): void {
-    title.textContent = `${figureName(figure)}: ${figure.title}`;
-    caption.textContent = figure.caption;
+    setScriptedText(title, `${figureName(figure)}: ${figure.title}`);
+    setScriptedText(caption, figure.caption);
     select(parts)
       .selectAll<HTMLButtonElement, number>('button')
       .data(figure.parts.length > 1 ? figure.parts.map((_, index) => index) : [])
