@@ -1,13 +1,13 @@
 import { bBasisIntervalError } from '../../state/teach/analysis';
 import type { AppState } from '../../state/types';
 import type { BBasisInput, BBasisOutput } from '../../worker/jobs/bbasis';
-import { labelledCheckbox, setValue, uniqueId } from '../controls/elements';
+import { setValue, uniqueId } from '../controls/elements';
 import { formatNumber, subscript } from '../format/number';
 import { schemeParamsText } from '../format/scheme';
 import type { View } from '../view';
 import { createBBasisChart } from './bbasisViewChart';
 import type { TeachContext } from './context';
-import { labelledInput } from './functionModeFields';
+import { labelledInput, toggledSection } from './functionModeFields';
 
 const EXPLANATION =
   'A B-basis is the one basis of the space spanned by the shifts of φ on [α, β] that is totally positive and ' +
@@ -20,15 +20,7 @@ const TOLERANCE = 1e-9;
 /** The B-basis panel: for the current φ and integer [α, β], the shifted φ and the blending B-basis with its checks. */
 export function createBBasisView(container: HTMLElement, context: TeachContext): View {
   const doc = container.ownerDocument;
-  const section = doc.createElement('section');
-  section.className = 'analysis-bbasis';
-  section.setAttribute('aria-label', 'B-basis');
-  container.append(section);
-
-  const toggle = labelledCheckbox(section, 'Blending B-basis');
-  const body = doc.createElement('div');
-  body.className = 'analysis-body';
-  section.append(body);
+  const { toggle, body } = toggledSection(container, 'analysis-bbasis', 'B-basis', 'Blending B-basis');
   const explanation = doc.createElement('p');
   explanation.className = 'analysis-explanation';
   explanation.textContent = EXPLANATION;

@@ -1,4 +1,4 @@
-import { uniqueId } from '../controls/elements';
+import { labelledCheckbox, uniqueId } from '../controls/elements';
 
 /** An <input> of the given type with a real <label for> holding exactly `label` (its accessible name). */
 export function labelledInput(parent: HTMLElement, label: string, type: 'text' | 'number'): HTMLInputElement {
@@ -15,4 +15,20 @@ export function labelledInput(parent: HTMLElement, label: string, type: 'text' |
   wrapper.append(labelElement, input);
   parent.append(wrapper);
   return input;
+}
+
+/** A named panel section that a checkbox opens: the section, its checkbox, and the body the checkbox shows. */
+export function toggledSection(
+  container: HTMLElement, className: string, name: string, checkboxLabel: string,
+): { readonly section: HTMLElement; readonly toggle: HTMLInputElement; readonly body: HTMLDivElement } {
+  const doc = container.ownerDocument;
+  const section = doc.createElement('section');
+  section.className = className;
+  section.setAttribute('aria-label', name);
+  container.append(section);
+  const toggle = labelledCheckbox(section, checkboxLabel);
+  const body = doc.createElement('div');
+  body.className = 'analysis-body';
+  section.append(body);
+  return { section, toggle, body };
 }

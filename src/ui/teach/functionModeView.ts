@@ -2,28 +2,20 @@ import { checkExpression, MAX_EXPRESSION_LENGTH } from '../../core/expression/in
 import { intervalError, isPreset, PRESETS, type AnalysisState } from '../../state/teach/analysis';
 import type { AppState, Scheme } from '../../state/types';
 import type { OperatorInput, OperatorOutput } from '../../worker/jobs/operator';
-import { labelledCheckbox, labelledSelect, setValue, uniqueId } from '../controls/elements';
+import { labelledSelect, setValue, uniqueId } from '../controls/elements';
 import { shapeText } from '../format/maskInfoRows';
 import { schemeName, schemeParamsText } from '../format/scheme';
 import type { View } from '../view';
 import type { TeachContext } from './context';
 import { createFunctionModeChart } from './functionModeChart';
-import { labelledInput } from './functionModeFields';
+import { labelledInput, toggledSection } from './functionModeFields';
 
 const CUSTOM = 'custom';
 
 /** Function mode: f(x) typed or chosen, its samples f(ξ_k), S f (22) drawn, and the sign changes that show shape kept or lost. */
 export function createFunctionModeView(container: HTMLElement, context: TeachContext): View {
   const doc = container.ownerDocument;
-  const section = doc.createElement('section');
-  section.className = 'analysis-function';
-  section.setAttribute('aria-label', 'Function mode');
-  container.append(section);
-
-  const toggle = labelledCheckbox(section, 'Function mode (S f)');
-  const body = doc.createElement('div');
-  body.className = 'analysis-body';
-  section.append(body);
+  const { toggle, body } = toggledSection(container, 'analysis-function', 'Function mode', 'Function mode (S f)');
 
   const preset = labelledSelect(body, 'Test function', [
     { value: CUSTOM, label: 'your own f(x)' },
