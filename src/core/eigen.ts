@@ -1,4 +1,5 @@
 import type { Matrix } from './linalg';
+import { reflectColumns, reflectRows, rotateColumns, rotateRows, rotation, type Rotation } from './orthogonal';
 
 /** An eigenvalue λ and a unit eigenvector e with A e = λ e. */
 export interface EigenPair {
@@ -110,61 +111,6 @@ function toHessenberg(H: Matrix, Q: Matrix): void {
     reflectColumns(H, u, c + 1, uu);
     reflectColumns(Q, u, c + 1, uu);
     for (let r = c + 2; r < n; r++) H[r]![c] = 0;
-  }
-}
-
-/** M ← (I − 2uuᵀ/uᵀu) M on rows from..n−1, columns col0..n−1. */
-function reflectRows(M: Matrix, u: Float64Array, from: number, uu: number, col0: number): void {
-  const n = u.length;
-  for (let j = col0; j < M[0]!.length; j++) {
-    let s = 0;
-    for (let r = from; r < n; r++) s += u[r]! * M[r]![j]!;
-    const f = (2 * s) / uu;
-    for (let r = from; r < n; r++) M[r]![j]! -= f * u[r]!;
-  }
-}
-
-/** M ← M (I − 2uuᵀ/uᵀu), acting on columns from..n−1. */
-function reflectColumns(M: Matrix, u: Float64Array, from: number, uu: number): void {
-  const n = u.length;
-  for (const row of M) {
-    let s = 0;
-    for (let c = from; c < n; c++) s += row[c]! * u[c]!;
-    const f = (2 * s) / uu;
-    for (let c = from; c < n; c++) row[c]! -= f * u[c]!;
-  }
-}
-
-/** Plane rotation G acting on indices (k, k+1): Gᵀ·(a, b) = (r, 0). */
-interface Rotation {
-  readonly k: number;
-  readonly c: number;
-  readonly s: number;
-}
-
-function rotation(k: number, a: number, b: number): Rotation {
-  const r = Math.hypot(a, b);
-  return r === 0 ? { k, c: 1, s: 0 } : { k, c: a / r, s: b / r };
-}
-
-function rotateRows(M: Matrix, { k, c, s }: Rotation, col0: number): void {
-  const top = M[k]!;
-  const bottom = M[k + 1]!;
-  for (let j = col0; j < top.length; j++) {
-    const x = top[j]!;
-    const y = bottom[j]!;
-    top[j] = c * x + s * y;
-    bottom[j] = -s * x + c * y;
-  }
-}
-
-function rotateColumns(M: Matrix, { k, c, s }: Rotation, rowEnd: number): void {
-  for (let i = 0; i < rowEnd; i++) {
-    const row = M[i]!;
-    const x = row[k]!;
-    const y = row[k + 1]!;
-    row[k] = c * x + s * y;
-    row[k + 1] = -s * x + c * y;
   }
 }
 
