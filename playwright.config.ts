@@ -20,7 +20,7 @@ const args = [
 ];
 
 export default defineConfig({
-  testDir: 'e2e',
+  testDir: 'tests/e2e',
   fullyParallel: false,
   workers: 1,
   retries: ci ? 1 : 0,

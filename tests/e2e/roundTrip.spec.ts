@@ -1,0 +1,142 @@
+import { readFile } from 'node:fs/promises';
+import type { Download, Page } from '@playwright/test';
+import { test, expect } from './fixtures';
+import { controlPoint, openApp, setSlider } from './app';
+import type { Design } from '../../src/state/types';
+
+type Ripplet = { state(): { design: Design }; frame(): { curve: Float64Array; level: number } | null };
+
+function design(page: Page): Promise<Design> {
+  return page.evaluate(() => (window as unknown as { ripplet: Ripplet }).ripplet.state().design);
+}
+
+/** The newest frame's curve as plain numbers, once its level is known. */
+function frameCurve(page: Page): Promise<{ curve: number[]; level: number } | null> {
+  return page.evaluate(() => {
+    const frame = (window as unknown as { ripplet: Ripplet }).ripplet.frame();
+    return frame === null ? null : { curve: Array.from(frame.curve), level: frame.level };
+  });
+}
+
+async function downloaded(page: Page, name: string): Promise<Download> {
+  const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name, exact: true }).click()]);
+  return download;
+}
+
+/** Edits a GPP design so that scheme, points, open/closed and level all differ from the default. */
+async function editedDesign(page: Page): Promise<Design> {
+  await openApp(page, '#family=gpp&m=4&h=3.5&l=1&closed=0&ends=interpolate&level=5&pts=0,0;1,0;2,1;3,1;4,0;5,0.5');
+  await controlPoint(page, 3).focus();
+  await page.keyboard.press('Shift+ArrowDown');
+  await setSlider(page, 'h', 3.75);
+  await expect.poll(async () => (await design(page)).scheme).toEqual({ family: 'gpp', m: 4, h: 3.75, l: 1 });
+  return design(page);
+}
+
+test('an exported JSON file opens in a fresh browser to the same design and the same curve', async ({ page, browser }) => {
+  const original = await editedDesign(page);
+  await expect.poll(async () => (await frameCurve(page))?.level).toBe(5);
+  const before = (await frameCurve(page))!;
+
+  const download = await downloaded(page, 'Export JSON');
+  expect(download.suggestedFilename()).toBe('ripplet-gpp-m4-h3.75-l1.json');
+  const text = await readFile((await download.path())!, 'utf8');
+  const file = JSON.parse(text);
+  expect(file.format).toBe('ripplet/1');
+  expect(file.controlPoints).toEqual(original.points);
+  expect(file.curve.flat()).toEqual(before.curve);
+
+  const fresh = await browser.newContext();
+  const other = await fresh.newPage();
+  await openApp(other);
+  const [chooser] = await Promise.all([other.waitForEvent('filechooser'), other.getByRole('button', { name: 'Import JSON', exact: true }).click()]);
+  await chooser.setFiles({ name: 'design.json', mimeType: 'application/json', buffer: Buffer.from(text) });
+  await expect.poll(() => design(other)).toEqual(original);
+  await expect(other.getByRole('status').filter({ hasText: "Opened 'design.json'" })).toBeVisible();
+  await expect.poll(async () => (await frameCurve(other))?.curve.length).toBe(before.curve.length);
+  const after = (await frameCurve(other))!;
+  expect(after.level).toBe(before.level);
+  const worst = Math.max(...after.curve.map((value, i) => Math.abs(value - before.curve[i]!)));
+  expect(worst).toBeLessThanOrEqual(1e-12);
+
+  // Importing is one undo step.
+  await other.getByRole('button', { name: 'Undo', exact: true }).click();
+  await expect.poll(async () => (await design(other)).scheme.family).toBe('pitolli');
+  await fresh.close();
+});
+
+test('a .json file dropped anywhere on the page is imported', async ({ page }) => {
+  const original = await editedDesign(page);
+  const text = await readFile((await (await downloaded(page, 'Export JSON')).path())!, 'utf8');
+  await page.goto('about:blank');
+  await openApp(page, '#family=bspline&N=2&M=2&closed=1&pts=0,0;1,0;1,1;0,1');
+
+  const transfer = await page.evaluateHandle((content) => {
+    const data = new DataTransfer();
+    data.items.add(new File([content], 'dropped.json', { type: 'application/json' }));
+    return data;
+  }, text);
+  await page.locator('.lessons').dispatchEvent('dragover', { dataTransfer: transfer });
+  await page.locator('.lessons').dispatchEvent('drop', { dataTransfer: transfer });
+  await expect.poll(() => design(page)).toEqual(original);
+});
+
+test('Export SVG saves a standalone vector drawing of the polygon, its points and the curve', async ({ page }) => {
+  const original = await editedDesign(page);
+  await expect.poll(async () => (await frameCurve(page))?.level).toBe(5);
+  const download = await downloaded(page, 'Export SVG');
+  expect(download.suggestedFilename()).toBe('ripplet-gpp-m4-h3.75-l1.svg');
+  const svg = await readFile((await download.path())!, 'utf8');
+  expect(svg).toMatch(/^<\?xml[^>]*>\n<svg xmlns="http:\/\/www.w3.org\/2000\/svg" width="\d+" height="\d+" viewBox="[-\d. ]+">/);
+  expect(svg).not.toMatch(/<script|<style|on\w+=|<foreignObject/i);
+  expect(svg).toContain('<g transform="scale(1,-1)"');
+  const polygon = svg.match(/<path class="polygon" d="([^"]+)"/)![1]!;
+  expect(polygon).toBe(original.points.map(([x, y], i) => `${i === 0 ? 'M' : 'L'}${x},${y}`).join(''));
+  expect(svg.match(/<circle /g)).toHaveLength(original.points.length);
+  // Open, level 5, support L: (n − L + 1)·2^5 + 1 curve points.
+  const curvePoints = svg.match(/<path class="curve" d="([^"]+)"/)![1]!.match(/[ML]/g)!.length;
+  expect(curvePoints).toBe(((await frameCurve(page))!.curve.length) / 2);
+
+  // The file renders on its own: as an image it has the size it declares.
+  const size = await page.evaluate(async (text) => {
+    const url = URL.createObjectURL(new Blob([text], { type: 'image/svg+xml' }));
+    const image = new Image();
+    image.src = url;
+    await image.decode();
+    URL.revokeObjectURL(url);
+    return [image.naturalWidth, image.naturalHeight];
+  }, svg);
+  expect(Math.max(...size)).toBe(800);
+});
+
+test('Export PNG composes the editor and both charts onto one picture', async ({ page }) => {
+  await openApp(page);
+  const download = await downloaded(page, 'Export PNG');
+  expect(download.suggestedFilename()).toBe('ripplet-pitolli-h0.5-N2-M3.png');
+  const png = await readFile((await download.path())!);
+  expect([...png.subarray(0, 8)]).toEqual([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
+  const editorBox = (await page.locator('svg[aria-label="Curve editor"]').boundingBox())!;
+  const ratio = await page.evaluate(() => Math.min(2, Math.max(1, devicePixelRatio)));
+  // IHDR: width and height, big-endian, at bytes 16 and 20; the editor, a 480-pixel column and three gaps.
+  const width = png.readUInt32BE(16);
+  expect(width).toBe(Math.ceil((editorBox.width + 480 + 3 * 16) * ratio));
+
+  // The curve is drawn: the picture has the curve's blue among its pixels.
+  const blue = await page.evaluate(async (bytes) => {
+    const image = new Image();
+    const url = URL.createObjectURL(new Blob([new Uint8Array(bytes)], { type: 'image/png' }));
+    image.src = url;
+    await image.decode();
+    URL.revokeObjectURL(url);
+    const canvas = document.createElement('canvas');
+    canvas.width = image.naturalWidth;
+    canvas.height = image.naturalHeight;
+    const context = canvas.getContext('2d')!;
+    context.drawImage(image, 0, 0);
+    const data = context.getImageData(0, 0, canvas.width, canvas.height).data;
+    let count = 0;
+    for (let i = 0; i < data.length; i += 4) if (data[i]! < 60 && data[i + 1]! < 110 && data[i + 2]! > 180) count++;
+    return count;
+  }, [...png]);
+  expect(blue).toBeGreaterThan(500);
+});

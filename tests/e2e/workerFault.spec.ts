@@ -1,0 +1,83 @@
+import type { Page } from '@playwright/test';
+import { test, expect } from './fixtures';
+import { centreOf, controlPoint, curveData, DEFAULT_HASH, openApp, pathPoints } from './app';
+import { limitPoints, makeMask } from '../../src/core/index';
+import type { Design } from '../../src/state/types';
+
+type Ripplet = { state(): { design: Design }; frame(): { level: number } | null; crashWorker(): void };
+
+const design = (page: Page): Promise<Design> => page.evaluate(() => (window as unknown as { ripplet: Ripplet }).ripplet.state().design);
+const alerts = (page: Page) => page.getByRole('alert');
+
+/** Whether the drawn closed curve is the core's limit curve of the current design at the frame's level, to 1e-5. */
+async function drawsCurrentDesign(page: Page): Promise<boolean> {
+  const d = await design(page);
+  const level = await page.evaluate(() => (window as unknown as { ripplet: Ripplet }).ripplet.frame()?.level ?? null);
+  if (level === null) return false;
+  const expected = limitPoints(Float64Array.from(d.points.flat()), makeMask(d.scheme), level, { closed: d.closed });
+  const drawn = pathPoints(await curveData(page));
+  return drawn.length * 2 === expected.length && drawn.every(([x, y], i) => Math.abs(x - expected[2 * i]!) <= 1e-5 && Math.abs(y - expected[2 * i + 1]!) <= 1e-5);
+}
+
+test('a worker crash in the middle of a drag is reported, keeps the dragged design, and the next edit draws again', async ({ page }) => {
+  await openApp(page, DEFAULT_HASH);
+  const start = await design(page);
+  const [sx, sy] = await centreOf(controlPoint(page, 3));
+  await page.mouse.move(sx, sy);
+  await page.mouse.down();
+  await page.mouse.move(sx + 30, sy + 20, { steps: 4 });
+  await page.evaluate(() => (window as unknown as { ripplet: Ripplet }).ripplet.crashWorker());
+  await page.mouse.move(sx + 60, sy + 40, { steps: 4 });
+  await page.mouse.up();
+
+  await expect(alerts(page).filter({ hasText: 'The computation stopped unexpectedly and was restarted.' })).toBeVisible();
+  const dragged = await design(page);
+  expect(dragged.points[2]).not.toEqual(start.points[2]);
+  // Only the dragged point moved.
+  expect(dragged.points.filter((_, i) => i !== 2)).toEqual(start.points.filter((_, i) => i !== 2));
+  expect({ ...dragged, points: [] }).toEqual({ ...start, points: [] });
+  await expect.poll(() => drawsCurrentDesign(page)).toBe(true);
+
+  // The restarted worker answers the next edit.
+  await controlPoint(page, 1).focus();
+  await page.keyboard.press('Shift+ArrowUp');
+  await expect.poll(async () => (await design(page)).points[0]).toEqual([0, 0.1]);
+  await expect.poll(() => drawsCurrentDesign(page)).toBe(true);
+
+  // The drag is one undo step, crash or not.
+  await page.getByRole('button', { name: 'Undo', exact: true }).click();
+  await page.getByRole('button', { name: 'Undo', exact: true }).click();
+  await expect.poll(() => design(page)).toEqual(start);
+});
+
+test('a worker that does not answer is restarted after its time-out, and the edit is drawn after all', async ({ page }) => {
+  // No valid request runs long (every level is capped), so the hang is simulated: the next frame request
+  // after the flag is set is swallowed on its way to the worker, once.
+  await page.addInitScript(() => {
+    const Real = window.Worker;
+    const flags = window as unknown as { swallowNextFrame: boolean };
+    flags.swallowNextFrame = false;
+    window.Worker = class extends Real {
+      override postMessage(message: unknown, transfer?: Transferable[] | StructuredSerializeOptions): void {
+        if (flags.swallowNextFrame && (message as { type?: string } | null)?.type === 'frame') {
+          flags.swallowNextFrame = false;
+          return;
+        }
+        super.postMessage(message, transfer as Transferable[]);
+      }
+    };
+  });
+  await openApp(page, DEFAULT_HASH);
+  const before = await curveData(page);
+  await page.evaluate(() => {
+    (window as unknown as { swallowNextFrame: boolean }).swallowNextFrame = true;
+  });
+  const started = Date.now();
+  await controlPoint(page, 3).focus();
+  await page.keyboard.press('Shift+ArrowRight');
+  await expect(alerts(page).filter({ hasText: 'The computation did not answer within 4 s and was restarted.' })).toBeVisible();
+  expect(Date.now() - started).toBeGreaterThanOrEqual(3500);
+  await expect.poll(() => curveData(page)).not.toBe(before);
+  await expect.poll(() => drawsCurrentDesign(page)).toBe(true);
+  expect((await design(page)).points[2]).toEqual([0.6, 0.6667]);
+});
