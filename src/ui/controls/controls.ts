@@ -1,6 +1,6 @@
 import type { Dispatch, View } from '../view';
 import { createCurveOptions, createDisplayOptions } from './curveOptions';
-import { groupHeading } from './elements';
+import { groupHeading } from '../dom';
 import { createParamSliders } from './paramSliders';
 import { createSchemeSelect } from './schemeSelect';
 

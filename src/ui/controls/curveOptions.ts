@@ -1,6 +1,6 @@
 import { setFlag } from '../draw/domWrites';
 import type { Dispatch, View } from '../view';
-import { labelledCheckbox, labelledSelect, setValue } from './elements';
+import { labelledCheckbox, labelledSelect, setValue } from '../dom';
 import { endsFromOption, ENDS_OPTIONS, LEVEL_OPTIONS, levelFromOption, optionForLevel } from './options';
 
 /** The curve's controls: Level (auto or 0 … 10), Closed, and Ends (only for an open polygon). */

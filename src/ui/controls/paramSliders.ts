@@ -6,7 +6,7 @@ import type { Dispatch, View } from '../view';
 import { setAttr } from '../draw/domWrites';
 import { createInputsMemo } from '../draw/inputsMemo';
 import { diffText } from '../draw/selectionWrites';
-import { setValue, uniqueId } from './elements';
+import { setValue, uniqueId } from '../dom';
 import { mayReplaceNumberText, SLIDER_KEYS, sliderValue } from './fieldSync';
 
 interface Row {

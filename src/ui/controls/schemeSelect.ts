@@ -2,7 +2,7 @@ import { choiceOf } from '../../state/params';
 import type { SchemeChoice } from '../../state/types';
 import { SCHEME_CHOICES } from '../format/scheme';
 import type { Dispatch, View } from '../view';
-import { labelledSelect, setValue } from './elements';
+import { labelledSelect, setValue } from '../dom';
 
 const isChoice = (value: string): value is SchemeChoice => SCHEME_CHOICES.some((choice) => choice.value === value);
 

@@ -1,7 +1,7 @@
 import { bBasisIntervalError } from '../../state/teach/analysis';
 import type { AppState } from '../../state/types';
 import type { BBasisInput, BBasisOutput } from '../../worker/jobs/bbasis';
-import { setValue, uniqueId } from '../controls/elements';
+import { setValue, uniqueId } from '../dom';
 import { formatNumber, subscript } from '../format/number';
 import { schemeParamsText } from '../format/scheme';
 import type { View } from '../view';

@@ -8,7 +8,7 @@ import type { CascadeOutput } from '../../worker/jobs/cascade';
 import { formatNumber } from '../format/number';
 import { setFlag } from '../draw/domWrites';
 import type { View } from '../view';
-import { block } from './buttons';
+import { block } from '../dom';
 import type { TeachContext } from './context';
 
 const WIDTH = 360;

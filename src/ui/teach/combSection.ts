@@ -2,7 +2,7 @@ import { select } from 'd3-selection';
 import { curvature } from '../../core/shape/index';
 import type { AppState } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';
-import { labelledCheckbox } from '../controls/elements';
+import { labelledCheckbox } from '../dom';
 import { setFlag, setText } from '../draw/domWrites';
 import type { View } from '../view';
 import { createCombOverlay } from './combOverlay';

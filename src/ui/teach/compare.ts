@@ -11,7 +11,7 @@ import { polylinePath } from '../editor/paths';
 import { setAttr, setFlag, setText } from '../draw/domWrites';
 import { createInputsMemo } from '../draw/inputsMemo';
 import type { View } from '../view';
-import { block, textButton } from './buttons';
+import { block, textButton } from '../dom';
 import type { TeachContext } from './context';
 
 /** Fewest points an overlay curve is drawn with; closed curves get n·M^J of them. */

@@ -1,4 +1,4 @@
-import { labelledCheckbox, uniqueId } from '../controls/elements';
+import { labelledCheckbox, uniqueId } from '../dom';
 
 /** An <input> of the given type with a real <label for> holding exactly `label` (its accessible name). */
 export function labelledInput(parent: HTMLElement, label: string, type: 'text' | 'number'): HTMLInputElement {

@@ -2,7 +2,7 @@ import { checkExpression, MAX_EXPRESSION_LENGTH } from '../../core/expression/in
 import { intervalError, isPreset, PRESETS, type AnalysisState } from '../../state/teach/analysis';
 import type { AppState, Scheme } from '../../state/types';
 import type { OperatorInput, OperatorOutput } from '../../worker/jobs/operator';
-import { labelledSelect, setValue, uniqueId } from '../controls/elements';
+import { labelledSelect, setValue, uniqueId } from '../dom';
 import { shapeText } from '../format/maskInfoRows';
 import { schemeName, schemeParamsText } from '../format/scheme';
 import type { View } from '../view';

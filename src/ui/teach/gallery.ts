@@ -3,7 +3,7 @@ import { FIGURES, figureById, type Figure } from '../../state/figures';
 import { closeFigureActions, openFigureActions, type FigureAction } from '../../state/figures/actions';
 import type { OverlaySpec } from '../../state/teach/lessons';
 import type { View } from '../view';
-import { block, textButton } from './buttons';
+import { block, textButton } from '../dom';
 import type { TeachContext } from './context';
 import { linkTeachActions } from './figureLink';
 import { setScriptedText } from '../format/scripts';

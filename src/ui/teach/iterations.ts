@@ -4,7 +4,7 @@ import { setAttr, setFlag, setText } from '../draw/domWrites';
 import { createInputsMemo } from '../draw/inputsMemo';
 import type { View } from '../view';
 import { polygonPath, polylinePath } from '../editor/paths';
-import { block, textButton } from './buttons';
+import { block, textButton } from '../dom';
 import type { TeachContext } from './context';
 
 /** Time each level stays on screen while playing. */

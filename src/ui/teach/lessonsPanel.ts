@@ -1,5 +1,5 @@
 import type { View } from '../view';
-import { block } from './buttons';
+import { block } from '../dom';
 import { createCascadeView } from './cascadeView';
 import { createCompare } from './compare';
 import type { TeachContext } from './context';

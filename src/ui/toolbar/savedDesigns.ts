@@ -1,6 +1,6 @@
 import { deleteDesign, listDesigns, openDesign, renameDesign, saveDesign, type KeyValueStorage } from '../../state/persist';
 import type { Design } from '../../state/types';
-import { uniqueId } from '../controls/elements';
+import { uniqueId } from '../dom';
 import type { Notify } from './copyLink';
 
 export interface SavedDesignsOptions {

@@ -1,4 +1,4 @@
-/** Small builders for labelled form controls; every control gets a real <label for>. */
+/** The one vocabulary for building DOM in the views: labelled controls, buttons and blocks. */
 
 let counter = 0;
 
@@ -61,4 +61,23 @@ export function labelledCheckbox(parent: HTMLElement, label: string): HTMLInputE
 /** Writes a form value only when it differs, so that an unchanged control keeps its caret and selection. */
 export function setValue(control: HTMLInputElement | HTMLSelectElement, value: string): void {
   if (control.value !== value) control.value = value;
+}
+
+/** A plain button with visible text (its accessible name) and a class. */
+export function textButton(parent: HTMLElement, text: string, className: string, onClick: (event: MouseEvent) => void): HTMLButtonElement {
+  const button = parent.ownerDocument.createElement('button');
+  button.type = 'button';
+  button.className = className;
+  button.textContent = text;
+  button.addEventListener('click', onClick);
+  parent.append(button);
+  return button;
+}
+
+/** A <div> with a class, appended to parent. */
+export function block(parent: HTMLElement, className: string, tag: 'div' | 'p' | 'section' | 'ul' = 'div'): HTMLElement {
+  const node = parent.ownerDocument.createElement(tag);
+  node.className = className;
+  parent.append(node);
+  return node;
 }
