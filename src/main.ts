@@ -62,6 +62,7 @@ views.push(
     getState: store.getState,
     getFrame: () => frame,
     storage,
+    onLoad: () => editor.requestFit(),
     views: { editor: layout.editor, phi: layout.phi, mask: layout.mask },
   }),
 );
@@ -179,7 +180,10 @@ store.subscribe((state) => {
 
 window.addEventListener('hashchange', () => {
   const parsed = parseHash(location.hash);
-  if (parsed.ok) dispatch({ type: 'loadDesign', design: parsed.design });
+  if (parsed.ok) {
+    dispatch({ type: 'loadDesign', design: parsed.design });
+    editor.requestFit();
+  }
   else dispatch({ type: 'notify', kind: 'error', text: `The link was not opened: ${parsed.error}` });
 });
 window.addEventListener('pagehide', () => {

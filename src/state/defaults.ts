@@ -29,5 +29,6 @@ export function initialState(design: Design = defaultDesign): AppState {
     showReadout: false,
     notices: [],
     teach: initialTeach,
+    recentSchemes: {},
   };
 }

@@ -28,3 +28,10 @@ export function figureFromKey(key: string): { readonly figure: Figure; readonly 
   const part = figure.parts.findIndex((p) => p.name === partName);
   return part < 0 ? null : { figure, part };
 }
+
+/** The name a figure goes by, e.g. "Pitolli Fig. 4" or "GPP Fig. 1"; the id itself when there is no such figure. */
+export function figureLabel(id: string): string {
+  const figure = figureById(id);
+  if (figure === null) return id;
+  return `${figure.paper === 'Pitolli' ? 'Pitolli' : 'GPP'} Fig. ${figure.number}`;
+}

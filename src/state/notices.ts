@@ -1,13 +1,23 @@
 import { MAX_NOTICES } from './limits';
 import type { Notice } from './types';
 
-/** The notices with one more at the end: ids increase, and only the newest MAX_NOTICES are kept. */
-export function addNotice(notices: readonly Notice[], kind: Notice['kind'], text: string): readonly Notice[] {
+/**
+ * The notices with one more at the end: ids increase, and only the newest MAX_NOTICES are kept. A notice
+ * with the same text as one shown, or the same cause, replaces it, so that a repeated failure is said once.
+ */
+export function addNotice(notices: readonly Notice[], kind: Notice['kind'], text: string, cause?: string): readonly Notice[] {
   const id = notices.reduce((max, notice) => Math.max(max, notice.id), 0) + 1;
-  return [...notices, { kind, text, id }].slice(-MAX_NOTICES);
+  const others = notices.filter((n) => !(n.text === text && n.kind === kind) && (cause === undefined || n.cause !== cause));
+  const notice: Notice = cause === undefined ? { kind, text, id } : { kind, text, id, cause };
+  return [...others, notice].slice(-MAX_NOTICES);
 }
 
 /** The notices without the one with this id. */
 export function dismissNotice(notices: readonly Notice[], id: number): readonly Notice[] {
   return notices.some((notice) => notice.id === id) ? notices.filter((notice) => notice.id !== id) : notices;
+}
+
+/** The notices without those raised by `cause`. */
+export function resolveNotices(notices: readonly Notice[], cause: string): readonly Notice[] {
+  return notices.some((notice) => notice.cause === cause) ? notices.filter((notice) => notice.cause !== cause) : notices;
 }

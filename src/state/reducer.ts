@@ -2,8 +2,11 @@ import { makeMask, minimumPoints } from '../core/index';
 import { validateDesign } from './design';
 import { beginGesture, cancelGesture, change, commitGesture, redo, undo, type Timeline } from './history';
 import { MAX_COORDINATE, MAX_LEVEL, MAX_POINTS, POINT_GRID } from './limits';
-import { addNotice, dismissNotice } from './notices';
+import { openFigure } from './figures/open';
+import { addNotice, dismissNotice, resolveNotices } from './notices';
+import { recalledScheme, rememberScheme } from './schemeMemory';
 import { isTeachAction, reduceTeach } from './teach/index';
+import { keepOverlaysTrue } from './teach/lifecycle';
 import { gppMinimumH, paramSpecs, schemeError, schemeForChoice, valueError, withParam, type ParamName } from './params';
 import type { Action, AppState, Design, Level, Point, Scheme } from './types';
 
@@ -63,13 +66,16 @@ function levelError(level: Level): string | null {
   return `level must be 'auto' or a whole number from 0 to ${MAX_LEVEL}, got ${String(level)}`;
 }
 
-function designOutcome(design: Design, action: Action): Outcome | null {
+function designOutcome(design: Design, action: Action, recent: AppState['recentSchemes']): Outcome | null {
   const { points } = design;
   switch (action.type) {
     case 'setScheme':
       return withScheme(design, action.scheme);
-    case 'chooseScheme':
-      return withScheme(design, schemeForChoice(design.scheme, action.choice));
+    case 'chooseScheme': {
+      // The entry's last scheme when it still fits the points, else the current one converted.
+      const recalled = withScheme(design, recalledScheme(recent, design.scheme, action.choice));
+      return 'error' in recalled ? withScheme(design, schemeForChoice(design.scheme, action.choice)) : recalled;
+    }
     case 'setParam':
       return setParam(design, action.name, action.value);
     case 'movePoint': {
@@ -127,8 +133,17 @@ function withTimeline(state: AppState, timeline: Timeline): AppState {
   return { ...state, ...timeline, selected: validSelection(state.selected, timeline.design.points.length) };
 }
 
-/** The app state after one action; pure: the input is never changed, and a no-op returns it as it is. */
+/**
+ * The app state after one action; pure: the input is never changed, and a no-op returns it as it is.
+ * Afterwards the teaching overlays are kept true to the design (teach/lifecycle.ts) and the scheme left is remembered.
+ */
 export function reduce(state: AppState, action: Action): AppState {
+  const next = action.type === 'openFigure' ? openFigure(state, action, reduceAction) : keepOverlaysTrue(state, reduceAction(state, action), action);
+  const recentSchemes = rememberScheme(next.recentSchemes, state.design.scheme, next.design.scheme);
+  return recentSchemes === next.recentSchemes ? next : { ...next, recentSchemes };
+}
+
+function reduceAction(state: AppState, action: Action): AppState {
   if (isTeachAction(action)) {
     const teach = reduceTeach(state.teach, action);
     return teach === state.teach ? state : { ...state, teach };
@@ -155,13 +170,19 @@ export function reduce(state: AppState, action: Action): AppState {
     case 'setShowReadout':
       return action.show === state.showReadout ? state : { ...state, showReadout: action.show };
     case 'notify':
-      return { ...state, notices: addNotice(state.notices, action.kind, action.text) };
+      return { ...state, notices: addNotice(state.notices, action.kind, action.text, action.cause) };
+    case 'resolve': {
+      const notices = resolveNotices(state.notices, action.cause);
+      return notices === state.notices ? state : { ...state, notices };
+    }
+    case 'openFigure':
+      return state;
     case 'dismiss': {
       const notices = dismissNotice(state.notices, action.id);
       return notices === state.notices ? state : { ...state, notices };
     }
   }
-  const outcome = designOutcome(state.design, action);
+  const outcome = designOutcome(state.design, action, state.recentSchemes);
   if (outcome === null) return state;
   if ('error' in outcome) return { ...state, notices: addNotice(state.notices, 'error', outcome.error) };
   const next = change(timeline, outcome.design);

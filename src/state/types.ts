@@ -1,4 +1,5 @@
 import type { MaskSource } from '../core/types';
+import type { SchemeMemory } from './schemeMemory';
 import type { TeachAction, TeachState } from './teach/index';
 
 /** A scheme as the user chose it; the same shape the core's makeMask takes. */
@@ -21,7 +22,8 @@ export interface Design {
   readonly level: Level;
 }
 
-export type Notice = { readonly kind: 'info' | 'warning' | 'error'; readonly text: string; readonly id: number };
+/** A message for the user; `cause` names what raised it, so that one cause keeps one notice and clears it when it is gone. */
+export type Notice = { readonly kind: 'info' | 'warning' | 'error'; readonly text: string; readonly id: number; readonly cause?: string };
 
 export interface History {
   readonly past: readonly Design[];
@@ -39,6 +41,8 @@ export interface AppState {
   readonly showReadout: boolean;
   readonly notices: readonly Notice[];
   readonly teach: TeachState;
+  /** Each Scheme selector entry's last scheme: switching back restores its parameters. */
+  readonly recentSchemes: SchemeMemory;
 }
 
 export type Action =
@@ -51,7 +55,10 @@ export type Action =
   | { readonly type: 'setClosed'; readonly closed: boolean }
   | { readonly type: 'setEnds'; readonly ends: Ends }
   | { readonly type: 'setLevel'; readonly level: Level }
-  | { readonly type: 'loadDesign'; readonly design: Design }
+  /** `source` names where the design came from ("'file.json'"): the one notice then says it was opened. */
+  | { readonly type: 'loadDesign'; readonly design: Design; readonly source?: string }
+  /** Opens a figure of the papers: its design as one undoable step, then its caption, overlays and panels. */
+  | { readonly type: 'openFigure'; readonly figure: string; readonly part?: number }
   | { readonly type: 'select'; readonly index: number | null }
   | { readonly type: 'setShowLevels'; readonly show: boolean }
   | { readonly type: 'setShowReadout'; readonly show: boolean }
@@ -60,6 +67,8 @@ export type Action =
   | { readonly type: 'gestureCancel' }
   | { readonly type: 'undo' }
   | { readonly type: 'redo' }
-  | { readonly type: 'notify'; readonly kind: Notice['kind']; readonly text: string }
+  | { readonly type: 'notify'; readonly kind: Notice['kind']; readonly text: string; readonly cause?: string }
+  /** The cause of a notice is gone (the overlays were computed after all): its notice goes too. */
+  | { readonly type: 'resolve'; readonly cause: string }
   | { readonly type: 'dismiss'; readonly id: number }
   | TeachAction;

@@ -1,7 +1,8 @@
 import type { Figure } from './figure';
+import type { TeachAction } from '../teach/index';
 import type { Action } from '../types';
 
-/** Opening a figure is plain app actions: loadDesign, the lessons' own, and the analysis panel's (its slice defines them). */
+/** Opening or closing a figure is plain app actions: loadDesign, the lessons' own, and the analysis panel's. */
 export type FigureAction = Action;
 
 /** The B-basis interval sent with "off", so that the panel keeps a usable one. */
@@ -11,11 +12,11 @@ const DEFAULT_BBASIS = { alpha: 0, beta: 4 } as const;
  * The teaching actions that show part `part` of a figure over the current design: its caption, overlays and
  * iterations, and the analysis panel's settings. Settings a figure does not use are switched off.
  */
-export function figureTeachActions(figure: Figure, part: number): FigureAction[] {
+export function figureTeachActions(figure: Figure, part: number): TeachAction[] {
   const shown = figure.parts[part];
   if (shown === undefined) throw new RangeError(`part must be an integer in [0, ${figure.parts.length - 1}], got ${part}.`);
   const { operator, bbasis } = shown.analysis;
-  const actions: FigureAction[] = [
+  const actions: TeachAction[] = [
     { type: 'lessons/showFigure', figure: figure.id, part },
     { type: 'lessons/setSweep', sweep: null },
     { type: 'lessons/setOverlays', overlays: shown.overlays },
@@ -38,18 +39,12 @@ export function figureTeachActions(figure: Figure, part: number): FigureAction[]
   return actions;
 }
 
-/** Opening a figure: its design as one undoable loadDesign, then its teaching actions. */
-export function openFigureActions(figure: Figure, part = 0): FigureAction[] {
-  const shown = figure.parts[part];
-  if (shown === undefined) throw new RangeError(`part must be an integer in [0, ${figure.parts.length - 1}], got ${part}.`);
-  return [{ type: 'loadDesign', design: shown.design }, ...figureTeachActions(figure, part)];
-}
-
 /** Closing the figure: its caption and overlays go; the design stays as it is. */
 export function closeFigureActions(): FigureAction[] {
   return [
     { type: 'lessons/showFigure', figure: null },
     { type: 'lessons/setOverlays', overlays: [] },
     { type: 'lessons/showIterations', shown: false },
+    { type: 'analysis/setCompareSchemes', schemes: null },
   ];
 }

@@ -1,4 +1,4 @@
-import { gppBound } from '../params';
+import { gppBound, schemeError } from '../params';
 import type { LineStyle, OverlaySpec } from '../teach/lessons';
 import type { Scheme } from '../types';
 
@@ -42,4 +42,43 @@ export function sweepOverlays(scheme: Scheme, hs: readonly number[]): OverlaySpe
     const style = STYLES[styled++ % STYLES.length]!;
     return { scheme: withH(scheme, h), style, weight: 'normal', label };
   });
+}
+
+/** What becomes of a sweep when the scheme changes: the h values to sweep now (null: none), and what to tell the user. */
+export interface SweepCarry {
+  readonly sweep: readonly number[] | null;
+  readonly note: string | null;
+}
+
+// 2^(m − h) and m − log2 h pick up rounding noise such as 0.30000000000000004; twelve digits give the values back.
+const tidy = (x: number): number => Number(x.toPrecision(12));
+const choiceKey = (s: Scheme): string => (s.family === 'gpp' && s.l !== undefined ? 'gpp-l' : s.family);
+const listed = (hs: readonly number[]): string => hs.map(String).join(', ');
+
+/** Each h of a Pitolli M = 2 sweep as the GPP (m, h) of the same mask, or the reverse; null when the two do not match. */
+function twinValues(from: Scheme, to: Scheme, hs: readonly number[]): number[] | null {
+  if (from.family === 'pitolli' && from.M === 2 && to.family === 'gpp' && to.l === undefined && to.m === from.N) {
+    return hs.every((h) => h > 0 && h < 2) ? hs.map((h) => tidy(to.m - Math.log2(h))) : null;
+  }
+  if (from.family === 'gpp' && from.l === undefined && to.family === 'pitolli' && to.M === 2 && to.N === from.m) {
+    return hs.map((h) => tidy(2 ** (from.m - h)));
+  }
+  return null;
+}
+
+/**
+ * The sweep after the scheme changes from `from` to `to`: kept when every h is still valid, carried over to the
+ * twin family's values when the masks are the same (Pitolli M = 2 and GPP (m, h)), else replaced by the new
+ * scheme's default values or stopped (a B-spline has no h), with a note saying which.
+ */
+export function carrySweep(from: Scheme, to: Scheme, hs: readonly number[]): SweepCarry {
+  if (to.family === 'bspline') return { sweep: null, note: 'the sweep of h stopped: a B-spline has no h' };
+  const fits = (values: readonly number[]) => values.every((h) => schemeError(withH(to, h)) === null);
+  if (choiceKey(from) === choiceKey(to) && fits(hs)) return { sweep: hs, note: null };
+  const twins = twinValues(from, to, hs);
+  if (twins !== null && fits(twins)) {
+    return { sweep: twins, note: `the sweep of h carried over as h = ${listed(twins)}, the same masks as h = ${listed(hs)} before` };
+  }
+  const fallback = defaultSweep(to);
+  return { sweep: fallback, note: `the sweep of h now runs over h = ${listed(fallback)}: h = ${listed(hs)} is outside this scheme's range` };
 }

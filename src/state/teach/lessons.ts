@@ -1,4 +1,4 @@
-import type { Scheme } from '../types';
+import type { Design, Scheme } from '../types';
 
 /** The papers' three line styles; the B-spline reference they draw "thin" is a weight, not a style. */
 export type LineStyle = 'solid' | 'dashed' | 'dotted';
@@ -10,6 +10,8 @@ export interface OverlaySpec {
   readonly style: LineStyle;
   readonly weight: LineWeight;
   readonly label: string;
+  /** A pin's number (1, 2, …), which also picks its colour; absent for a figure's or a sweep's series. */
+  readonly pin?: number;
 }
 
 /** A reference series with what the sweep job computed for it on the current polygon. */
@@ -38,14 +40,23 @@ export interface LessonsState {
   /** The h values of the user's own "Sweep h", or null. */
   readonly sweep: readonly number[] | null;
   readonly computed: readonly OverlaySeries[];
-  /** Pinned snapshots of the live curve, φ and mask. */
-  readonly pins: readonly OverlaySeries[];
+  /**
+   * Pinned schemes: each is drawn, like a figure's series, on the current polygon, so that a pin stays a valid
+   * comparison while the points move; the computed series for pins and overlays alike are in `computed`.
+   */
+  readonly pins: readonly OverlaySpec[];
   readonly iterations: IterationsState;
   readonly cascade: boolean;
+  /** The design the open figure was made for (the state's own object), so that undoing past it closes the figure. */
+  readonly figureDesign: Design | null;
+  /** A figure that Undo closed, with the design it belongs to: Redo back to that design reopens it. */
+  readonly undoneFigure: { readonly figure: string; readonly part: number; readonly design: Design } | null;
 }
 
 /** Most pins kept: older ones are dropped first. */
 export const MAX_PINS = 4;
+/** Pin colours (and numbers) cycle after this many. */
+export const PIN_TONES = 4;
 /** Highest level the iteration view steps to. */
 export const MAX_ITERATION_LEVEL = 6;
 
@@ -54,7 +65,8 @@ export type LessonsAction =
   | { readonly type: 'lessons/setOverlays'; readonly overlays: readonly OverlaySpec[] }
   | { readonly type: 'lessons/setSweep'; readonly sweep: readonly number[] | null }
   | { readonly type: 'lessons/overlaysComputed'; readonly series: readonly OverlaySeries[] }
-  | { readonly type: 'lessons/pin'; readonly series: OverlaySeries }
+  | { readonly type: 'lessons/pin'; readonly scheme: Scheme; readonly label: string }
+  | { readonly type: 'lessons/unpin'; readonly pin: number }
   | { readonly type: 'lessons/clearPins' }
   | { readonly type: 'lessons/showIterations'; readonly shown: boolean; readonly last?: number }
   | { readonly type: 'lessons/setLevel'; readonly level: number }
@@ -71,6 +83,8 @@ export const initialLessons: LessonsState = {
   pins: [],
   iterations: { shown: false, level: 0, last: 3, playing: false },
   cascade: false,
+  figureDesign: null,
+  undoneFigure: null,
 };
 
 const clampLevel = (level: number, last: number): number => Math.min(last, Math.max(0, Math.round(level)));
@@ -88,6 +102,17 @@ function stepLevel(iterations: IterationsState, by: 1 | -1, wrap: boolean): Iter
   return { ...iterations, shown: true, level: Math.max(0, next) };
 }
 
+/** The next pin: numbered one past the newest, dashed, labelled "Pin 2: …". */
+function pinSpec(pins: readonly OverlaySpec[], scheme: Scheme, label: string): OverlaySpec {
+  const pin = (pins[pins.length - 1]?.pin ?? 0) + 1;
+  return { scheme, style: 'dashed', weight: 'normal', label: `Pin ${pin}: ${label}`, pin };
+}
+
+/** The pin's colour among PIN_TONES (1 … PIN_TONES). */
+export function pinTone(pin: number): number {
+  return ((pin - 1) % PIN_TONES) + 1;
+}
+
 /** The lessons slice after one action; levels are kept in 0 … last, and last in 1 … MAX_ITERATION_LEVEL. */
 export function reduceLessons(state: LessonsState, action: LessonsAction): LessonsState {
   switch (action.type) {
@@ -102,7 +127,9 @@ export function reduceLessons(state: LessonsState, action: LessonsAction): Lesso
     case 'lessons/overlaysComputed':
       return { ...state, computed: action.series };
     case 'lessons/pin':
-      return { ...state, pins: [...state.pins, action.series].slice(-MAX_PINS) };
+      return { ...state, pins: [...state.pins, pinSpec(state.pins, action.scheme, action.label)].slice(-MAX_PINS) };
+    case 'lessons/unpin':
+      return state.pins.some((p) => p.pin === action.pin) ? { ...state, pins: state.pins.filter((p) => p.pin !== action.pin) } : state;
     case 'lessons/clearPins':
       return state.pins.length === 0 ? state : { ...state, pins: [] };
     case 'lessons/showIterations': {

@@ -6,9 +6,20 @@ export const CHART_HEIGHT = 230;
 export const MARGIN = { top: 34, right: 14, bottom: 30, left: 44 } as const;
 
 export type Svg = Selection<SVGSVGElement, unknown, null, undefined>;
+export type Group = Selection<SVGGElement, unknown, null, undefined>;
+
+export interface ChartFrame {
+  readonly svg: Svg;
+  readonly params: Selection<SVGTSpanElement, unknown, null, undefined>;
+  readonly plot: Group;
+  /** Below the x axis, outside the data: the legend's rows. */
+  readonly below: Group;
+  /** Makes room for `extra` viewBox units under the x axis (the legend), so that nothing is drawn over the data. */
+  setExtraHeight(extra: number): void;
+}
 
 /** An SVG chart with the accessible name `label`, a title line at the top, and a plot group inside the margins. */
-export function createChartFrame(container: HTMLElement, label: string, title: string) {
+export function createChartFrame(container: HTMLElement, label: string, title: string): ChartFrame {
   const svg: Svg = select(container)
     .append('svg')
     .attr('role', 'img')
@@ -19,7 +30,20 @@ export function createChartFrame(container: HTMLElement, label: string, title: s
   heading.append('tspan').attr('class', 'chart-name').text(title);
   const params = heading.append('tspan').attr('class', 'chart-params').attr('dx', 10);
   const plot = svg.append('g').attr('class', 'plot');
-  return { svg, params, plot };
+  const below = svg.append('g').attr('class', 'chart-below').attr('transform', `translate(0, ${CHART_HEIGHT})`);
+  let height = CHART_HEIGHT;
+  return {
+    svg,
+    params,
+    plot,
+    below,
+    setExtraHeight(extra) {
+      const next = CHART_HEIGHT + Math.max(0, Math.ceil(extra));
+      if (next === height) return;
+      height = next;
+      svg.attr('viewBox', `0 0 ${CHART_WIDTH} ${height}`);
+    },
+  };
 }
 
 /** The plot's extent in viewBox units. */

@@ -1,12 +1,13 @@
-import { axisBottom, axisLeft } from 'd3-axis';
 import { scaleBand, scaleLinear } from 'd3-scale';
 import { select, type Selection } from 'd3-selection';
 import { coefficientLabel, coefficientTitle } from '../format/coefficient';
 import { formatNumber, subscript } from '../format/number';
 import type { View } from '../view';
 import { line } from 'd3-shape';
+import { createChartAxes } from './chartAxes';
 import { createChartFrame, PLOT } from './chartFrame';
-import { chartOverlays, drawLegend, extentOf, overlayClass, type ChartOverlay } from './overlays';
+import { drawLegend } from './legend';
+import { chartOverlays, extentOf, overlayLegend, specClass, type ChartOverlay } from './overlays';
 import { schemeParamsText } from '../format/scheme';
 import { setText } from '../draw/domWrites';
 import { createInputsMemo } from '../draw/inputsMemo';
@@ -29,6 +30,9 @@ const MAX_ROOM_SHARE = 0.38;
 const UPRIGHT_BAND = 26;
 const MIN_LABEL_BAND = 9;
 
+/** The row of value labels under the axis, when reference masks take the room above the bars. */
+const LABEL_ROW = 16;
+
 /** The height a bar's value label needs beyond the bar's end. */
 function labelRoom(label: string, band: number): number {
   return band >= UPRIGHT_BAND ? LABEL_ROOM : 6 + CHAR_WIDTH * label.length;
@@ -39,23 +43,21 @@ function labelRoom(label: string, band: number): number {
  * reference masks (figures, sweeps, pins) are drawn over them as muted lines through circles, as in Figs. 4–5.
  */
 export function createMaskChart(container: HTMLElement): View {
-  const { params, plot } = createChartFrame(container, 'Mask coefficients', 'Mask');
-  const xAxis = plot.append('g').attr('class', 'axis x-axis').attr('transform', `translate(0, ${PLOT.bottom})`);
-  const yAxis = plot.append('g').attr('class', 'axis y-axis').attr('transform', `translate(${PLOT.left}, 0)`);
+  const { params, plot, below, setExtraHeight } = createChartFrame(container, 'Mask coefficients', 'Mask');
+  const axes = createChartAxes(plot, { x: 'k', y: 'a_k' });
   const bars = plot.append('g').attr('class', 'mask-bars');
   const baseline = plot.append('line').attr('class', 'mask-baseline');
   const references = plot.append('g').attr('class', 'mask-overlays');
-  const legend = plot.append('g').attr('class', 'chart-legend');
+  const legend = below.append('g').attr('class', 'chart-legend');
   const paramsNode = params.node()!;
   // A drag brings a new frame every step with the same mask: nothing here is redrawn then.
   const inputs = createInputsMemo();
-  const axes = createInputsMemo();
 
   return {
     render(state, frame) {
       const { scheme } = state.design;
-      const { pins, computed } = state.teach.lessons;
-      if (!inputs.changed([scheme, pins, computed, frame === null, frame?.dilation, frame?.info.sum], [frame?.mask])) return;
+      const { computed } = state.teach.lessons;
+      if (!inputs.changed([scheme, computed, frame === null, frame?.dilation, frame?.info.sum], [frame?.mask])) return;
       const mask = frame?.mask ?? new Float64Array(0);
       const K = mask.length - 1;
       setText(paramsNode, frame ? `a₀ … a${subscript(K)}, M = ${frame.dilation}, Σ = ${formatNumber(frame.info.sum)}` : '');
@@ -70,12 +72,16 @@ export function createMaskChart(container: HTMLElement): View {
         .paddingOuter(0.1);
       const band = x.bandwidth();
       const maxRoom = MAX_ROOM_SHARE * (PLOT.bottom - PLOT.top);
+      // Reference masks draw circles above and below the bars, where the labels would be: the labels then go in a
+      // row of their own under the axis (upright ones, which need the height, are left to the tooltips).
+      const underAxis = overlays.length > 0;
       const data: Bar[] = Array.from(mask, (value, index) => {
         const label = coefficientLabel(value);
-        return { index, value, label, labelled: band >= MIN_LABEL_BAND && labelRoom(label, band) <= maxRoom };
+        const fits = underAxis ? band >= UPRIGHT_BAND : labelRoom(label, band) <= maxRoom;
+        return { index, value, label, labelled: band >= MIN_LABEL_BAND && fits };
       });
       const room = (negative: boolean): number =>
-        Math.max(0, ...data.filter((d) => d.labelled && d.value < 0 === negative).map((d) => labelRoom(d.label, band)));
+        underAxis ? 0 : Math.max(0, ...data.filter((d) => d.labelled && d.value < 0 === negative).map((d) => labelRoom(d.label, band)));
       const y = scaleLinear()
         .domain([low, high === low ? low + 1 : high])
         .range([PLOT.bottom - room(true), PLOT.top + room(false)])
@@ -83,25 +89,24 @@ export function createMaskChart(container: HTMLElement): View {
       const zero = y(0);
       const tickEvery = Math.max(1, Math.ceil(data.length / 11));
 
-      // Redrawing an axis rewrites every tick; during a sweep of h the domains mostly stay.
-      if (axes.changed([slots, tickEvery, ...y.domain(), ...y.range()])) {
-        xAxis.call(
-          axisBottom(x)
-            .tickValues(data.filter((d) => d.index % tickEvery === 0).map((d) => d.index))
-            .tickFormat((k) => `a${subscript(k)}`)
-            .tickSizeOuter(0),
-        );
-        yAxis.call(axisLeft(y).ticks(4).tickFormat((v) => formatNumber(Number(v))));
-        baseline.attr('x1', PLOT.left).attr('x2', PLOT.right).attr('y1', zero).attr('y2', zero);
-      }
+      axes.draw({
+        x,
+        y,
+        xTicks: data.filter((d) => d.index % tickEvery === 0).map((d) => d.index),
+        xFormat: (k) => `a${subscript(k)}`,
+        yTicks: 4,
+      });
+      baseline.attr('x1', PLOT.left).attr('x2', PLOT.right).attr('y1', zero).attr('y2', zero);
 
       bars
         .selectAll<SVGGElement, Bar>('g.mask-coefficient')
         .data(data, (d) => String(d.index))
         .join((enter) => enter.append('g').attr('class', 'mask-coefficient').call(buildBar))
-        .call(updateBar, x, y, band);
+        .call(updateBar, x, y, band, underAxis);
       drawReferences(references, overlays, (k) => (x(k) ?? 0) + band / 2, y);
-      drawLegend(legend, overlays, schemeParamsText(scheme));
+      const labelRow = underAxis && data.some((d) => d.labelled) ? LABEL_ROW : 0;
+      legend.attr('transform', `translate(0, ${labelRow})`);
+      setExtraHeight(labelRow + drawLegend(legend, overlayLegend(overlays, `${schemeParamsText(scheme)} (bars)`)));
     },
   };
 }
@@ -116,6 +121,7 @@ function updateBar(
   x: (index: number) => number | undefined,
   y: (value: number) => number,
   band: number,
+  underAxis: boolean,
 ): void {
   const zero = y(0);
   bar
@@ -137,6 +143,8 @@ function updateBar(
     .call(diffAttr, 'dominant-baseline', () => (upright ? 'central' : null))
     .call(diffAttr, 'transform', (d) => {
       const cx = (x(d.index) ?? 0) + band / 2;
+      // Under the tick labels, below the chart's own height.
+      if (underAxis) return `translate(${cx}, ${PLOT.bottom + 44})`;
       const cy = d.value < 0 ? y(d.value) + (upright ? 3 : 12) : y(d.value) - (upright ? 3 : 4);
       return upright ? `translate(${cx}, ${cy}) rotate(-90)` : `translate(${cx}, ${cy})`;
     })
@@ -159,7 +167,7 @@ function drawReferences(
       reference.append('path');
       return reference;
     })
-    .call((reference) => reference.select('path').attr('class', (o) => overlayClass(o.series.style, o.series.weight, o.kind)).attr('d', (o) => path(Array.from(o.series.mask))))
+    .call((reference) => reference.select('path').attr('class', (o) => specClass(o.series)).attr('d', (o) => path(Array.from(o.series.mask))))
     .each(function (o) {
       const reference = this as SVGGElement;
       const points = Array.from(o.series.mask);

@@ -1,13 +1,16 @@
-import { axisBottom, axisLeft } from 'd3-axis';
 import { scaleLinear } from 'd3-scale';
 import { createInputsMemo } from '../draw/inputsMemo';
 import { setAttr, setText } from '../draw/domWrites';
 import { diffAttr } from '../draw/selectionWrites';
+import { limitKind, supportInterval } from '../format/limitKind';
 import { formatNumber } from '../format/number';
 import { schemeParamsText } from '../format/scheme';
 import type { View } from '../view';
+import { createChartAxes } from './chartAxes';
 import { createChartFrame, PLOT } from './chartFrame';
-import { chartOverlays, drawLegend, extentOf, overlayClass, type ChartOverlay } from './overlays';
+import { drawLegend } from './legend';
+import { chartOverlays, extentOf, overlayLegend, specClass, type ChartOverlay } from './overlays';
+import { dotsPath } from './samplePath';
 import { COLUMNS_PER_UNIT, thinnedLinePath } from './thinnedLine';
 
 const COLUMN = 1 / COLUMNS_PER_UNIT;
@@ -25,75 +28,82 @@ export function drawnIndices(count: number, max = MAX_DRAWN): number[] {
   return indices;
 }
 
-/** The refinable function φ (φ(x) = Σ a_k φ(Mx − k)) from the frame's exact samples, on its support [0, L], over muted reference series. */
+/** The x ticks of φ's chart: every integer of the drawn range when there are few, else the scale's own. */
+export function phiTicks(left: number, right: number, ticks: (count: number) => number[]): number[] {
+  const first = Math.ceil(left);
+  const last = Math.floor(right);
+  if (last - first <= 12) return Array.from({ length: last - first + 1 }, (_, i) => first + i);
+  return ticks(8);
+}
+
+/**
+ * The refinable function φ (φ(x) = Σ a_k φ(Mx − k)) from the frame's exact samples over muted reference series,
+ * the band of its support [first, last] shaded, and the axis spanning every series drawn (Fig. 1's N = 3, 4 run
+ * to 4 and 5). A discontinuous φ is drawn as its exact values, unjoined.
+ */
 export function createPhiChart(container: HTMLElement): View {
-  const { params, plot } = createChartFrame(container, 'Refinable function', 'φ');
+  const { params, plot, below, setExtraHeight } = createChartFrame(container, 'Refinable function', 'φ');
   const support = plot.append('rect').attr('class', 'phi-support');
   const supportLabel = plot.append('text').attr('class', 'phi-support-label').attr('text-anchor', 'start');
-  const xAxis = plot.append('g').attr('class', 'axis x-axis').attr('transform', `translate(0, ${PLOT.bottom})`);
-  const yAxis = plot.append('g').attr('class', 'axis y-axis').attr('transform', `translate(${PLOT.left}, 0)`);
+  const axes = createChartAxes(plot, { x: 'x', y: 'φ(x)' });
   const references = plot.append('g').attr('class', 'phi-overlays');
   const curves = plot.append('g').attr('class', 'phi-curves');
-  const legend = plot.append('g').attr('class', 'chart-legend');
+  const legend = below.append('g').attr('class', 'chart-legend');
   const [paramsNode, supportNode, supportLabelNode] = [params.node()!, support.node()!, supportLabel.node()!];
   // A drag brings a new frame every step with the same φ: nothing here is redrawn then.
   const inputs = createInputsMemo();
-  const axes = createInputsMemo();
 
   return {
     render(state, frame) {
       const { scheme } = state.design;
-      const { pins, computed } = state.teach.lessons;
-      if (!inputs.changed([scheme, pins, computed, frame === null, frame?.info.support], [frame?.phi.x, frame?.phi.y])) return;
+      const { computed } = state.teach.lessons;
+      if (!inputs.changed([scheme, computed, frame === null, frame?.info], [frame?.phi.x, frame?.phi.y])) return;
       setText(paramsNode, schemeParamsText(scheme));
-      const L = frame?.info.support ?? 0;
       const phi = frame?.phi;
-      const ok = frame !== null && phi !== undefined && phi.x.length > 1 && Number.isFinite(L) && L > 0;
+      const info = frame?.info;
+      const ok = frame !== null && phi !== undefined && info !== undefined && phi.x.length > 1 && phi.x[phi.x.length - 1]! > phi.x[0]!;
       setAttr(supportNode, 'hidden', ok ? null : '');
-      setText(supportLabelNode, ok ? `support [0, ${formatNumber(L)}]` : 'no φ for this scheme');
       if (!ok) {
+        setText(supportLabelNode, 'no φ for this scheme');
         curves.selectAll('path').remove();
         references.selectAll('path').remove();
-        drawLegend(legend, [], '');
-        axes.reset();
+        setExtraHeight(drawLegend(legend, []));
         return;
       }
+      const [first, last] = supportInterval(info);
+      const kind = limitKind(info);
+      const range = `support [${formatNumber(first)}, ${formatNumber(last)}]`;
+      setText(supportLabelNode, kind === 'unbounded' ? `${range} · φ is not bounded` : kind === 'discontinuous' ? `${range} · not continuous` : range);
       const overlays = chartOverlays(state);
       const [low, high] = extentOf([phi.y, ...overlays.map((o) => o.series.phi.y)], 0, 0);
-      const [, right] = extentOf(overlays.map((o) => o.series.phi.x), 0, L);
-      // A margin on both sides, so that the support [0, L] shows as a band where φ lives.
-      const pad = Math.max(0.25, right * 0.06);
-      const x = scaleLinear().domain([-pad, right + pad]).range([PLOT.left, PLOT.right]);
+      const [left, right] = extentOf([phi.x, ...overlays.map((o) => o.series.phi.x)], 0, 0);
+      // A margin on both sides, so that the support shows as a band where φ lives.
+      const pad = Math.max(0.25, (right - left) * 0.06);
+      const x = scaleLinear().domain([left - pad, right + pad]).range([PLOT.left, PLOT.right]);
       const y = scaleLinear().domain([low, high === low ? low + 1 : high]).nice().range([PLOT.bottom, PLOT.top]);
+      axes.draw({ x, y, xTicks: phiTicks(left, right, (count) => x.ticks(count)) });
+      setAttr(supportNode, 'x', String(x(first)));
+      setAttr(supportNode, 'width', String(Math.max(0, x(last) - x(first))));
+      setAttr(supportNode, 'y', String(PLOT.top));
+      setAttr(supportNode, 'height', String(PLOT.bottom - PLOT.top));
+      setAttr(supportLabelNode, 'x', String(x(first) + 4));
+      setAttr(supportLabelNode, 'y', String(PLOT.top + 14));
 
-      const integerTicks = L <= 12 && Number.isInteger(L);
-      const xTicks = integerTicks ? Array.from({ length: L + 1 }, (_, i) => i) : x.ticks(8).filter((t) => t >= 0 && t <= L);
-      // Redrawing an axis rewrites every tick; the domains only change with the support or φ's range.
-      if (axes.changed([...x.domain(), ...y.domain(), ...xTicks])) {
-        xAxis.call(axisBottom(x).tickValues(xTicks).tickFormat((v) => formatNumber(Number(v))));
-        yAxis.call(axisLeft(y).ticks(5).tickFormat((v) => formatNumber(Number(v))));
-        setAttr(supportNode, 'x', String(x(0)));
-        setAttr(supportNode, 'width', String(x(L) - x(0)));
-        setAttr(supportNode, 'y', String(PLOT.top));
-        setAttr(supportNode, 'height', String(PLOT.bottom - PLOT.top));
-        // Top left, where φ is near zero: the legend of reference series takes the top right.
-        setAttr(supportLabelNode, 'x', String(x(0) + 4));
-        setAttr(supportLabelNode, 'y', String(PLOT.top + 14));
-      }
-
+      const unjoined = kind !== 'continuous';
       curves
         .selectAll<SVGPathElement, null>('path.phi-line')
         .data([null])
         .join('path')
-        .attr('class', 'phi-line')
-        .call(diffAttr, 'd', () => thinnedLinePath(phi.x, phi.y, x, y, COLUMN));
+        .attr('class', unjoined ? 'phi-line phi-dots' : 'phi-line')
+        .call(diffAttr, 'd', () => (unjoined ? dotsPath(phi.x, phi.y, x, y) : thinnedLinePath(phi.x, phi.y, x, y, COLUMN)));
       references
         .selectAll<SVGPathElement, ChartOverlay>('path')
         .data(overlays)
         .join('path')
-        .call(diffAttr, 'class', (o) => overlayClass(o.series.style, o.series.weight, o.kind))
+        .call(diffAttr, 'class', (o) => specClass(o.series))
         .call(diffAttr, 'd', (o) => thinnedLinePath(o.series.phi.x, o.series.phi.y, x, y, COLUMN));
-      drawLegend(legend, overlays, schemeParamsText(scheme));
+      const live = unjoined ? `${schemeParamsText(scheme)} (not continuous: exact values, unjoined)` : schemeParamsText(scheme);
+      setExtraHeight(drawLegend(legend, overlayLegend(overlays, live, unjoined ? 'legend-live legend-dots' : 'legend-live')));
     },
   };
 }

@@ -17,6 +17,8 @@ export interface EditorView extends View {
   pixelsPerUnit(): number;
   /** Frames the control points, with a margin. */
   fit(): void;
+  /** Frames the control points at the next render, once a newly loaded design is in the state. */
+  requestFit(): void;
   /** A named group in data coordinates under the live curve, for teaching overlays (pinned curves, sweeps, combs). */
   dataLayer(name: string): SVGGElement;
   /** A named group in screen coordinates above the handles, for tools such as the line tool. */
@@ -217,6 +219,9 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     },
     pixelsPerUnit: () => viewport.transform().k,
     fit,
+    requestFit() {
+      fitPending = true;
+    },
     dataLayer: (name) => namedLayer(overlays, name),
     screenLayer: (name) => namedLayer(tools, name),
     transform: () => viewport.transform(),

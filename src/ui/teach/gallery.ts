@@ -1,6 +1,6 @@
 import { select } from 'd3-selection';
-import { FIGURES, figureById, type Figure } from '../../state/figures';
-import { closeFigureActions, openFigureActions, type FigureAction } from '../../state/figures/actions';
+import { FIGURES, figureById, figureLabel, type Figure } from '../../state/figures';
+import { closeFigureActions, type FigureAction } from '../../state/figures/actions';
 import type { OverlaySpec } from '../../state/teach/lessons';
 import type { View } from '../view';
 import { block, textButton } from '../dom';
@@ -10,7 +10,7 @@ import { setScriptedText } from '../format/scripts';
 
 /** The name a figure's button shows, e.g. "Pitolli Fig. 4". */
 export function figureName(figure: Figure): string {
-  return `${figure.paper === 'Pitolli' ? 'Pitolli' : 'GPP'} Fig. ${figure.number}`;
+  return figureLabel(figure.id);
 }
 
 const capitalised = (text: string): string => text.charAt(0).toUpperCase() + text.slice(1);
@@ -20,11 +20,16 @@ export function createGallery(container: HTMLElement, context: TeachContext): Vi
   const send = (actions: readonly FigureAction[], event?: Event): void => {
     for (const action of actions) context.dispatch(action, event);
   };
+  // One action: the figure's design is one undo step, and it is framed in the editor.
+  const open = (figure: Figure, part: number, event: Event): void => {
+    context.dispatch({ type: 'openFigure', figure: figure.id, part }, event);
+    context.editor.requestFit();
+  };
   const list = block(container, 'figure-list');
   list.setAttribute('role', 'group');
   list.setAttribute('aria-label', 'Figures of the papers');
   const buttons = FIGURES.map((figure) => {
-    const button = textButton(list, figureName(figure), 'figure-button', (event) => send(openFigureActions(figure), event));
+    const button = textButton(list, figureName(figure), 'figure-button', (event) => open(figure, 0, event));
     button.title = figure.title;
     return button;
   });
@@ -46,7 +51,8 @@ export function createGallery(container: HTMLElement, context: TeachContext): Vi
     if (warning !== null) context.dispatch({ type: 'notify', kind: 'warning', text: warning });
   };
   fromLink();
-  window.addEventListener('hashchange', fromLink);
+  // After the app has loaded the link's design (its own hashchange listener), so that the figure belongs to it.
+  window.addEventListener('hashchange', () => queueMicrotask(fromLink));
 
   let drawnFigure: string | null | undefined;
   let drawnPart = -1;
@@ -60,7 +66,7 @@ export function createGallery(container: HTMLElement, context: TeachContext): Vi
       .join((enter) => enter.append('button').attr('type', 'button').attr('class', 'figure-part'))
       .text((index) => capitalised(figure.parts[index]!.name))
       .attr('aria-pressed', (index) => String(index === part))
-      .on('click', (event: MouseEvent, index) => send(openFigureActions(figure, index), event));
+      .on('click', (event: MouseEvent, index) => open(figure, index, event));
     select(legend)
       .selectAll<HTMLLIElement, OverlaySpec>('li')
       .data(figure.parts[part]?.overlays ?? [])

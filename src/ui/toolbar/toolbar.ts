@@ -20,6 +20,8 @@ export interface ToolbarOptions {
   /** The newest computed frame, or null while none is available. */
   readonly getFrame: () => FrameResult | null;
   readonly storage: KeyValueStorage | null;
+  /** Called after a design from a file or the saved designs was opened: the editor frames it. */
+  readonly onLoad?: () => void;
   /** The containers of the three views that Export PNG composes. */
   readonly views: { readonly editor: HTMLElement; readonly phi: HTMLElement; readonly mask: HTMLElement };
 }
@@ -41,8 +43,9 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
   const doc = container.ownerDocument;
   const notify: Notify = (kind, text) => dispatch({ type: 'notify', kind, text });
   const load = (design: Design, from: string): void => {
-    dispatch({ type: 'loadDesign', design });
-    notify('info', `Opened '${from}' (Undo goes back)`);
+    // One notice says it was opened and what became of the previous design's pins, sweep and figure.
+    dispatch({ type: 'loadDesign', design, source: `'${from}'` });
+    options.onLoad?.();
   };
 
   const group = (label: string): HTMLElement => {

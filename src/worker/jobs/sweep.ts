@@ -3,8 +3,8 @@ import type { Mask, MaskSource } from '../../core/types';
 import { checkLevel, curveValueCount, largestLevel, phiValueCount, polygonValueCount } from '../levelCap';
 import { subdividedCurve } from '../subdividedCurve';
 
-/** Most schemes one sweep may hold: each is a full curve, φ and mask. */
-export const MAX_SWEEP_SCHEMES = 8;
+/** Most schemes one sweep may hold (four pins and an eight-value sweep): each is a full curve, φ and mask. */
+export const MAX_SWEEP_SCHEMES = 12;
 
 export interface SweepInput {
   readonly schemes: readonly MaskSource[];

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { makeMask } from '../../../src/core/index';
 import { validateDesign } from '../../../src/state/design';
 import { FIGURES, figureById, figureFromKey, figureKey } from '../../../src/state/figures';
-import { figureTeachActions, openFigureActions } from '../../../src/state/figures/actions';
+import { figureTeachActions } from '../../../src/state/figures/actions';
 import { sweepOverlays } from '../../../src/state/figures/sweep';
 import { initialState } from '../../../src/state/defaults';
 import { reduce } from '../../../src/state/reducer';
@@ -52,7 +52,7 @@ describe('figures', () => {
   it('opening a figure is one undo entry, shows its caption and overlays, and undo restores the previous design', () => {
     const start = initialState();
     const figure = figureById('pitolli-7')!;
-    const state = openFigureActions(figure, 0).reduce(reduce, start);
+    const state = reduce(start, { type: 'openFigure', figure: figure.id, part: 0 });
     expect(state.design.scheme).toEqual({ family: 'pitolli', h: 0.5, N: 2, M: 2 });
     expect(state.history.past).toHaveLength(1);
     expect(state.teach.lessons.figure).toBe('pitolli-7');
@@ -60,7 +60,10 @@ describe('figures', () => {
     expect(state.teach.lessons.overlays.map((o) => o.style)).toEqual(['dashed']);
     expect(state.teach.analysis.functionMode).toBe(true);
     expect(state.teach.analysis.compare?.schemes).toEqual([{ family: 'pitolli', h: 0.5, N: 2, M: 2 }, { family: 'bspline', N: 2, M: 2 }]);
-    expect(reduce(state, { type: 'undo' }).design).toEqual(start.design);
+    const undone = reduce(state, { type: 'undo' });
+    expect(undone.design).toEqual(start.design);
+    expect(undone.teach.lessons.figure).toBeNull();
+    expect(undone.teach.analysis.compare).toBeNull();
   });
 
   it('figureTeachActions asks the analysis panel for S f of (10) in Fig. 7 and for the B-basis on [0, 6] in GPP Fig. 2', () => {

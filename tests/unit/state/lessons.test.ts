@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { initialLessons, MAX_ITERATION_LEVEL, MAX_PINS, reduceLessons, type LessonsAction, type OverlaySeries } from '../../../src/state/teach/lessons';
+import { initialLessons, MAX_ITERATION_LEVEL, MAX_PINS, PIN_TONES, pinTone, reduceLessons, type LessonsAction, type OverlaySeries } from '../../../src/state/teach/lessons';
 
 const pinOf = (label: string): OverlaySeries => ({
   scheme: { family: 'bspline', N: 2, M: 2 }, style: 'dashed', weight: 'normal', label,
@@ -50,11 +50,19 @@ describe('reduceLessons', () => {
     );
   });
 
-  it('pin keeps the newest MAX_PINS pins in order, and clearPins removes them', () => {
+  it('pin keeps the newest MAX_PINS pins in order, numbered and labelled, and clearPins removes them', () => {
     let state = initialLessons;
-    for (let k = 1; k <= MAX_PINS + 2; k++) state = reduceLessons(state, { type: 'lessons/pin', series: pinOf(`pin ${k}`) });
-    expect(state.pins.map((p) => p.label)).toEqual(['pin 3', 'pin 4', 'pin 5', 'pin 6']);
+    const scheme = { family: 'bspline', N: 2, M: 2 } as const;
+    for (let k = 1; k <= MAX_PINS + 2; k++) state = reduceLessons(state, { type: 'lessons/pin', scheme, label: `scheme ${k}` });
+    expect(state.pins.map((p) => p.label)).toEqual(['Pin 3: scheme 3', 'Pin 4: scheme 4', 'Pin 5: scheme 5', 'Pin 6: scheme 6']);
+    expect(state.pins.map((p) => p.pin)).toEqual([3, 4, 5, 6]);
+    expect(reduceLessons(state, { type: 'lessons/unpin', pin: 4 }).pins.map((p) => p.pin)).toEqual([3, 5, 6]);
     expect(reduceLessons(state, { type: 'lessons/clearPins' }).pins).toEqual([]);
+  });
+
+  it('gives each of the first PIN_TONES pins its own colour', () => {
+    expect(Array.from({ length: PIN_TONES }, (_, i) => pinTone(i + 1))).toEqual([1, 2, 3, 4]);
+    expect(pinTone(PIN_TONES + 1)).toBe(1);
   });
 
   it('setOverlays drops series computed for the previous overlays', () => {

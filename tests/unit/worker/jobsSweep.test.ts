@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { sweep } from '../../../src/worker/jobs/sweep';
+import { MAX_SWEEP_SCHEMES, sweep } from '../../../src/worker/jobs/sweep';
 
 const PI_C = Float64Array.from([0, 0, 1, 0, 0.5, 2 / 3, 1, 1, 0, 1]);
 const CHAIKIN = { family: 'bspline', N: 2, M: 2 } as const;
@@ -52,8 +52,9 @@ describe('sweep job', () => {
     }
   });
 
-  it('sweep refuses more than 8 schemes and too few points with a RangeError', () => {
-    expect(() => sweep({ schemes: Array.from({ length: 9 }, () => CHAIKIN), points: PI_C, closed: true, level: 1, phiLevel: 1 })).toThrow(RangeError);
+  it('sweep refuses more than MAX_SWEEP_SCHEMES (four pins and eight h values) and too few points with a RangeError', () => {
+    expect(MAX_SWEEP_SCHEMES).toBe(12);
+    expect(() => sweep({ schemes: Array.from({ length: 13 }, () => CHAIKIN), points: PI_C, closed: true, level: 1, phiLevel: 1 })).toThrow(RangeError);
     expect(() => sweep({ schemes: [CHAIKIN], points: Float64Array.from([0, 0]), closed: false, level: 1, phiLevel: 1 })).toThrow(RangeError);
   });
 });

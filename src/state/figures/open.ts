@@ -1,0 +1,26 @@
+import { figureById } from '../figures';
+import { addNotice } from '../notices';
+import { reduceTeach } from '../teach/index';
+import { keepOverlaysTrue } from '../teach/lifecycle';
+import type { Action, AppState } from '../types';
+import { figureTeachActions } from './actions';
+
+type OpenFigure = Extract<Action, { type: 'openFigure' }>;
+
+/**
+ * Opening a figure: its design is loaded as one undoable step (what belonged to the previous design goes, with one
+ * notice), then its caption, overlays, iterations and analysis settings are shown. `reduce` is the app's reducer
+ * without this lifecycle step.
+ */
+export function openFigure(state: AppState, action: OpenFigure, reduce: (state: AppState, action: Action) => AppState): AppState {
+  const figure = figureById(action.figure);
+  const index = Math.max(0, Math.floor(action.part ?? 0));
+  const part = figure?.parts[index];
+  if (figure === null || part === undefined) {
+    return { ...state, notices: addNotice(state.notices, 'error', `There is no figure '${action.figure}'${action.part ? ` with part ${index}` : ''}.`) };
+  }
+  const loaded = keepOverlaysTrue(state, reduce(state, { type: 'loadDesign', design: part.design }), action);
+  let { teach } = loaded;
+  for (const step of figureTeachActions(figure, index)) teach = reduceTeach(teach, step);
+  return keepOverlaysTrue(loaded, { ...loaded, teach }, action);
+}
