@@ -24,6 +24,7 @@ import { createFramePredictor } from './ui/predictedFrame';
 import { createLessonsPanel } from './ui/teach/lessonsPanel';
 import { createAnalysisPanel } from './ui/teach/analysisPanel';
 import { createShapePanel } from './ui/teach/shapePanel';
+import { createEditorLegend } from './ui/teach/editorLegend';
 import { createToolbar } from './ui/toolbar/toolbar';
 import type { Dispatch, View } from './ui/view';
 
@@ -42,8 +43,10 @@ const dispatch: Dispatch = (action, event) => {
 const layout = createLayout(document.getElementById('app')!);
 const editor = createEditor(layout.editor, dispatch, { onViewChange: () => scheduleRender(), getState: store.getState });
 const properties = createProperties(layout.properties);
+const editorLegend = createEditorLegend(layout.editor);
 const views: View[] = [
   editor,
+  editorLegend,
   createControls(layout.controls, dispatch, { onFit: () => editor.fit() }),
   createPhiChart(layout.phi),
   createMaskChart(layout.mask),
@@ -146,7 +149,7 @@ function render(): void {
   // A drag of one point is drawn now, from the last frame shifted by linearity; the worker's frame replaces it.
   const predicted = predictor.predict(frame, state);
   for (const view of views) view.render(state, predicted?.frame ?? frame);
-  properties.setDrawMs?.(performance.now() - start);
+  editorLegend.setDrawMs(performance.now() - start);
   latency.drawn(predicted?.newestId ?? frameId);
   // No view keeps a frame's arrays after drawing a newer one, so the old curve buffers go back to the worker
   // (only the worker's: a predicted curve is the main thread's own array).

@@ -1,9 +1,12 @@
 import { select } from 'd3-selection';
+import type { AppState } from '../state/types';
 import type { FrameResult } from '../worker/protocol';
 import { equivalentSchemeText } from './format/equivalentScheme';
-import { maskInfoRows, type PropertyRow } from './format/maskInfoRows';
-import { formatMs } from './format/number';
+import { limitKind } from './format/limitKind';
+import { maskInfoRows, type PropertyRow, type ShapeVerdicts } from './format/maskInfoRows';
 import { schemeName, schemeParamsText } from './format/scheme';
+import { curveVerdict, operatorVerdict } from './format/verdict';
+import { curveShape } from './teach/curveShape';
 import { createFormulaSection } from './properties/formulaSection';
 import { createSymbolSection } from './properties/symbolSection';
 import { setFlag, setText } from './draw/domWrites';
@@ -11,23 +14,23 @@ import { createInputsMemo } from './draw/inputsMemo';
 import { diffAttr, diffText } from './draw/selectionWrites';
 import type { View } from './view';
 
-export interface PropertiesView extends View {
-  /** The time the last render of all views took; shown in the speed readout. */
-  setDrawMs(ms: number): void;
-}
-
-/** The speed readout: worker compute time, draw time and the number of limit-curve points. */
-export function readoutText(frame: FrameResult, drawMs: number | null): string {
-  const points = Math.floor(frame.curve.length / 2);
-  const draw = drawMs === null ? '—' : formatMs(drawMs);
-  return `compute ${formatMs(frame.computeMs)} · draw ${draw} · ${points.toLocaleString('en')} curve points`;
+/**
+ * The shape verdicts for the current design: S f with Function mode's finding for this scheme (if any), and the
+ * curve with the check of the current polygon (when the limit is a continuous curve).
+ */
+export function shapeVerdicts(state: AppState, frame: FrameResult): ShapeVerdicts {
+  const { finding } = state.teach.analysis;
+  const mine = finding !== null && JSON.stringify(finding.scheme) === JSON.stringify(state.design.scheme) ? finding : null;
+  const continuous = limitKind(frame.info) === 'continuous';
+  const curve = continuous ? curveShape(state.design.points, frame.curve, state.design.closed) : null;
+  return { operator: operatorVerdict(frame.info, mine), curve: curveVerdict(frame.info, curve) };
 }
 
 /**
  * What the papers say about the current mask: its formula with the current values, its symbol's factorisation
  * and roots, the rows from frame.info, its twin in the other family, and the readout.
  */
-export function createProperties(container: HTMLElement): PropertiesView {
+export function createProperties(container: HTMLElement): View {
   const root = select(container);
   root.append('h2').attr('class', 'properties-title').text('Properties');
   const schemeLine = root.append('p').attr('class', 'scheme-line');
@@ -35,30 +38,26 @@ export function createProperties(container: HTMLElement): PropertiesView {
   const symbol = createSymbolSection(root);
   const list = root.append('dl');
   const capped = root.append('p').attr('class', 'capped').property('hidden', true);
-  const readout = root.append('p').attr('class', 'readout').property('hidden', true);
-  const [schemeLineNode, cappedNode, readoutNode] = [schemeLine.node()!, capped.node()!, readout.node()!];
-  let drawMs: number | null = null;
-  let shownFrame: FrameResult | null = null;
-  // The panel reads the scheme and the mask's properties, which a drag leaves alone (frame.info follows from
-  // the mask and the dilation); only the readout changes with every frame.
+  const [schemeLineNode, cappedNode] = [schemeLine.node()!, capped.node()!];
+  // The formula and symbol follow the scheme and the mask, which a drag leaves alone; the rows also hold the
+  // verdicts, which follow the curve, and are rebuilt only when their text changes.
   const inputs = createInputsMemo();
-  const showReadout = (): void => {
-    setFlag(readoutNode, 'hidden', shownFrame === null);
-    setText(readoutNode, shownFrame ? readoutText(shownFrame, drawMs) : '');
-  };
+  const rowsMemo = createInputsMemo();
 
   return {
     render(state, frame) {
-      shownFrame = state.showReadout ? frame : null;
-      showReadout();
       const { scheme } = state.design;
-      if (!inputs.changed([scheme, frame === null, frame?.dilation, frame?.capped, frame?.level], [frame?.mask])) return;
-      setText(schemeLineNode, `${schemeName(scheme)}: ${schemeParamsText(scheme)}`);
-      formula.update(scheme);
-      symbol.update(frame?.info ?? null, frame?.dilation ?? 2);
-      const rows: PropertyRow[] = frame ? maskInfoRows(frame.info, frame.dilation, scheme) : [];
+      if (inputs.changed([scheme, frame === null, frame?.dilation, frame?.capped, frame?.level], [frame?.mask])) {
+        setText(schemeLineNode, `${schemeName(scheme)}: ${schemeParamsText(scheme)}`);
+        formula.update(scheme);
+        symbol.update(frame?.info ?? null, frame?.dilation ?? 2);
+        setFlag(cappedNode, 'hidden', !frame?.capped);
+        setText(cappedNode, frame?.capped ? `Level lowered to ${frame.level} to keep the work bounded.` : '');
+      }
+      const rows: PropertyRow[] = frame ? maskInfoRows(frame.info, frame.dilation, scheme, shapeVerdicts(state, frame)) : [];
       const twin = equivalentSchemeText(scheme);
       if (twin !== null) rows.push({ key: 'twin', label: 'Same mask as', value: twin });
+      if (!rowsMemo.changed([rows.map((row) => `${row.key}|${row.value}`).join('\n')])) return;
 
       list
         .selectAll<HTMLDivElement, PropertyRow>('div.property')
@@ -75,13 +74,6 @@ export function createProperties(container: HTMLElement): PropertiesView {
           row.select<HTMLElement>('dd').call(diffText, (d) => d.value);
         })
         .order();
-
-      setFlag(cappedNode, 'hidden', !frame?.capped);
-      setText(cappedNode, frame?.capped ? `Level lowered to ${frame.level} to keep the work bounded.` : '');
-    },
-    setDrawMs(ms) {
-      drawMs = ms;
-      if (shownFrame !== null) setText(readoutNode, readoutText(shownFrame, drawMs));
     },
   };
 }

@@ -58,3 +58,23 @@ function distinctPoints(points: Points, closed: boolean, tolerance: number): Flo
   }
   return Float64Array.from(kept);
 }
+
+/**
+ * The vertices where a curve sampled as a polyline turns against `direction` (1 left, −1 right): its cross
+ * product has the other sign and the vertex lies off the line of its neighbours by more than the shape tolerance.
+ * These are where a convex polygon's curve fails to be convex. Open polylines skip their two ends.
+ */
+export function turnsAgainst(points: Points, closed: boolean, direction: 1 | -1): number[] {
+  const n = checkPlanar(points, 'points');
+  const tolerance = SHAPE_TOLERANCE * extent(points);
+  const sites: number[] = [];
+  for (let i = closed ? 0 : 1; i < (closed ? n : n - 1); i++) {
+    const a = ((i - 1 + n) % n) * 2, b = i * 2, c = ((i + 1) % n) * 2;
+    const ex = points[b]! - points[a]!, ey = points[b + 1]! - points[a + 1]!;
+    const fx = points[c]! - points[b]!, fy = points[c + 1]! - points[b + 1]!;
+    const cross = ex * fy - ey * fx;
+    const longer = Math.max(Math.hypot(ex, ey), Math.hypot(fx, fy));
+    if (longer > 0 && Math.sign(cross) === -direction && Math.abs(cross) / longer > tolerance) sites.push(i);
+  }
+  return sites;
+}

@@ -2,7 +2,7 @@ export type { Line, CrossingCounts } from './crossings';
 export { signedDistances, lineCrossings, crossingCounts } from './crossings';
 export { strictSignChanges } from './signChanges';
 export type { Turning } from './convexity';
-export { turning } from './convexity';
+export { turning, turnsAgainst } from './convexity';
 export { curvature } from './curvature';
 export { combTeeth, combScale } from './comb';
 export { SHAPE_TOLERANCE, extent } from './planar';

@@ -1,3 +1,4 @@
+import type { ShapeCheck } from '../../worker/jobs/operatorShape';
 import type { Scheme } from '../types';
 import type { LineStyle } from './lessons';
 
@@ -32,6 +33,15 @@ export interface CompareSchemes {
   readonly styles: readonly LineStyle[];
 }
 
+/** What Function mode found for the live scheme's S f: whether it kept the samples' monotonicity and convexity. */
+export interface OperatorFinding {
+  readonly scheme: Scheme;
+  /** The test function in words ("the monotone ramp", "f(x) = sin(x)"). */
+  readonly f: string;
+  readonly monotone: ShapeCheck;
+  readonly convex: ShapeCheck;
+}
+
 /** Function mode (the operator S f) and the B-basis panel. */
 export interface AnalysisState {
   readonly functionMode: boolean;
@@ -42,6 +52,8 @@ export interface AnalysisState {
   /** null: S f of the live scheme alone. */
   readonly compare: CompareSchemes | null;
   readonly bbasis: { readonly on: boolean; readonly alpha: number; readonly beta: number };
+  /** The newest finding for the live scheme, which the Properties panel reports; null until S f is computed. */
+  readonly finding: OperatorFinding | null;
 }
 
 export type AnalysisAction =
@@ -50,7 +62,8 @@ export type AnalysisAction =
   | { readonly type: 'analysis/setPreset'; readonly preset: Preset }
   | { readonly type: 'analysis/setInterval'; readonly interval: readonly [number, number] }
   | { readonly type: 'analysis/setCompareSchemes'; readonly schemes: readonly Scheme[] | null; readonly styles?: readonly LineStyle[] }
-  | { readonly type: 'analysis/setBBasis'; readonly on: boolean; readonly alpha: number; readonly beta: number };
+  | { readonly type: 'analysis/setBBasis'; readonly on: boolean; readonly alpha: number; readonly beta: number }
+  | { readonly type: 'analysis/found'; readonly finding: OperatorFinding | null };
 
 export const initialAnalysis: AnalysisState = {
   functionMode: false,
@@ -59,6 +72,7 @@ export const initialAnalysis: AnalysisState = {
   interval: PRESETS.paper10.interval,
   compare: null,
   bbasis: { on: false, alpha: 0, beta: 4 },
+  finding: null,
 };
 
 const STYLE_CYCLE: readonly LineStyle[] = ['solid', 'dashed', 'dotted'];
@@ -109,6 +123,8 @@ export function reduceAnalysis(state: AnalysisState, action: AnalysisAction): An
     }
     case 'analysis/setCompareSchemes':
       return { ...state, compare: compareFrom(action.schemes, action.styles) };
+    case 'analysis/found':
+      return action.finding === state.finding ? state : { ...state, finding: action.finding };
     case 'analysis/setBBasis': {
       const valid = bBasisIntervalError(action.alpha, action.beta) === null;
       const bbasis = valid ? { on: action.on, alpha: action.alpha, beta: action.beta } : { ...state.bbasis, on: action.on };

@@ -28,6 +28,10 @@ export interface IterationsState {
   readonly level: number;
   readonly last: number;
   readonly playing: boolean;
+  /** The limit curve is hidden, so that only the polygons are seen. */
+  readonly hideLimit: boolean;
+  /** Only the level-k polygon is drawn; otherwise levels 0 … k, the earlier ones fainter. */
+  readonly alone: boolean;
 }
 
 /** Figures, iterations, comparison and cascade: what the teacher is showing (not part of the design). */
@@ -72,6 +76,8 @@ export type LessonsAction =
   | { readonly type: 'lessons/setLevel'; readonly level: number }
   | { readonly type: 'lessons/stepLevel'; readonly by: 1 | -1; readonly wrap?: boolean }
   | { readonly type: 'lessons/setPlaying'; readonly playing: boolean }
+  | { readonly type: 'lessons/setHideLimit'; readonly hide: boolean }
+  | { readonly type: 'lessons/setAlone'; readonly alone: boolean }
   | { readonly type: 'lessons/showCascade'; readonly shown: boolean };
 
 export const initialLessons: LessonsState = {
@@ -81,7 +87,7 @@ export const initialLessons: LessonsState = {
   sweep: null,
   computed: [],
   pins: [],
-  iterations: { shown: false, level: 0, last: 3, playing: false },
+  iterations: { shown: false, level: 0, last: 3, playing: false, hideLimit: false, alone: false },
   cascade: false,
   figureDesign: null,
   undoneFigure: null,
@@ -91,7 +97,8 @@ const clampLevel = (level: number, last: number): number => Math.min(last, Math.
 
 function withIterations(state: LessonsState, next: IterationsState): LessonsState {
   const { iterations: now } = state;
-  const same = now.shown === next.shown && now.level === next.level && now.last === next.last && now.playing === next.playing;
+  const same = now.shown === next.shown && now.level === next.level && now.last === next.last && now.playing === next.playing
+    && now.hideLimit === next.hideLimit && now.alone === next.alone;
   return same ? state : { ...state, iterations: next };
 }
 
@@ -121,6 +128,8 @@ export function reduceLessons(state: LessonsState, action: LessonsAction): Lesso
       return action.figure === state.figure && part === state.part ? state : { ...state, figure: action.figure, part };
     }
     case 'lessons/setOverlays':
+      // The same overlays again (a figure reopened) keep what was computed for them.
+      if (JSON.stringify(action.overlays) === JSON.stringify(state.overlays)) return state;
       return { ...state, overlays: action.overlays, computed: [] };
     case 'lessons/setSweep':
       return action.sweep === null && state.sweep === null ? state : { ...state, sweep: action.sweep };
@@ -135,7 +144,7 @@ export function reduceLessons(state: LessonsState, action: LessonsAction): Lesso
     case 'lessons/showIterations': {
       const last = action.last === undefined ? state.iterations.last : Math.min(MAX_ITERATION_LEVEL, Math.max(1, Math.round(action.last)));
       const level = clampLevel(state.iterations.level, last);
-      return withIterations(state, { shown: action.shown, level, last, playing: action.shown && state.iterations.playing });
+      return withIterations(state, { ...state.iterations, shown: action.shown, level, last, playing: action.shown && state.iterations.playing });
     }
     case 'lessons/setLevel':
       if (!Number.isFinite(action.level)) return state;
@@ -144,6 +153,10 @@ export function reduceLessons(state: LessonsState, action: LessonsAction): Lesso
       return withIterations(state, stepLevel(state.iterations, action.by, action.wrap ?? false));
     case 'lessons/setPlaying':
       return withIterations(state, { ...state.iterations, shown: state.iterations.shown || action.playing, playing: action.playing });
+    case 'lessons/setHideLimit':
+      return withIterations(state, { ...state.iterations, hideLimit: action.hide === true });
+    case 'lessons/setAlone':
+      return withIterations(state, { ...state.iterations, alone: action.alone === true });
     case 'lessons/showCascade':
       return action.shown === state.cascade ? state : { ...state, cascade: action.shown };
   }

@@ -11,6 +11,8 @@ export type LineEnd = 'from' | 'to';
 /** Shape checks: the line tool, the convexity badge and the curvature comb. */
 export interface ShapeState {
   readonly comb: boolean;
+  /** The comb's length as a power of two times its automatic length: −3 … 3 (⅛× … 8×), 0 by default. */
+  readonly combScale: number;
   readonly lineTool: boolean;
   readonly line: LineEnds | null;
   /** While an end is being drawn or dragged: which one, and the line to restore on Escape. */
@@ -19,6 +21,7 @@ export interface ShapeState {
 
 export type ShapeAction =
   | { readonly type: 'shape/setComb'; readonly on: boolean }
+  | { readonly type: 'shape/setCombScale'; readonly scale: number }
   | { readonly type: 'shape/setLineTool'; readonly on: boolean }
   /** A press on the background: a new line starts there, its `to` end follows the pointer. */
   | { readonly type: 'shape/lineStart'; readonly at: Point }
@@ -29,7 +32,10 @@ export type ShapeAction =
   | { readonly type: 'shape/lineCancel' }
   | { readonly type: 'shape/clearLine' };
 
-export const initialShape: ShapeState = { comb: false, lineTool: false, line: null, editing: null };
+export const initialShape: ShapeState = { comb: false, combScale: 0, lineTool: false, line: null, editing: null };
+
+/** The comb scale's range, in powers of two of the automatic length. */
+export const COMB_SCALE_RANGE = 3;
 
 const finite = (p: Point): boolean => Number.isFinite(p[0]) && Number.isFinite(p[1]);
 const samePoint = (a: Point, b: Point): boolean => a[0] === b[0] && a[1] === b[1];
@@ -44,6 +50,11 @@ export function reduceShape(state: ShapeState, action: ShapeAction): ShapeState 
   switch (action.type) {
     case 'shape/setComb':
       return action.on === state.comb ? state : { ...state, comb: action.on };
+    case 'shape/setCombScale': {
+      if (!Number.isFinite(action.scale)) return state;
+      const scale = Math.min(COMB_SCALE_RANGE, Math.max(-COMB_SCALE_RANGE, Math.round(action.scale * 4) / 4));
+      return scale === state.combScale ? state : { ...state, combScale: scale };
+    }
     case 'shape/setLineTool':
       if (action.on === state.lineTool) return state;
       return { ...(action.on ? state : cancelled(state)), lineTool: action.on };

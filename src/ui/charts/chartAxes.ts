@@ -26,13 +26,14 @@ const number = (value: unknown): string => formatNumber(Number(value));
 
 /**
  * The one set of axes every chart uses: x along the plot's bottom, y along its left side, each named by a short label
- * at its end ("x" to the right of the x axis, "φ(x)" above the y axis), in the chart's own viewBox units.
+ * at its end ("x" to the right of the x axis, "φ(x)" above the y axis, left of the title), in viewBox units.
  */
 export function createChartAxes<X extends AxisDomain = number>(plot: Group, labels: { readonly x: string; readonly y: string }): ChartAxes<X> {
   const xAxis = plot.append('g').attr('class', 'axis x-axis').attr('transform', `translate(0, ${PLOT.bottom})`);
   const yAxis = plot.append('g').attr('class', 'axis y-axis').attr('transform', `translate(${PLOT.left}, 0)`);
   plot.append('text').attr('class', 'axis-label x-label').attr('x', PLOT.right + 4).attr('y', PLOT.bottom + 4).attr('text-anchor', 'start').text(labels.x);
-  plot.append('text').attr('class', 'axis-label y-label').attr('x', PLOT.left - 6).attr('y', PLOT.top - 8).attr('text-anchor', 'end').text(labels.y);
+  // Level with the title line, left of it: above the top tick, clear of the tick labels.
+  plot.append('text').attr('class', 'axis-label y-label').attr('x', PLOT.left - 8).attr('y', 20).attr('text-anchor', 'end').text(labels.y);
   const memo = createInputsMemo();
   return {
     draw(spec) {

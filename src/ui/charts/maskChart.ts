@@ -44,7 +44,7 @@ function labelRoom(label: string, band: number): number {
  */
 export function createMaskChart(container: HTMLElement): View {
   const { params, plot, below, setExtraHeight } = createChartFrame(container, 'Mask coefficients', 'Mask');
-  const axes = createChartAxes(plot, { x: 'k', y: 'a_k' });
+  const axes = createChartAxes(plot, { x: 'k', y: 'aₖ' });
   const bars = plot.append('g').attr('class', 'mask-bars');
   const baseline = plot.append('line').attr('class', 'mask-baseline');
   const references = plot.append('g').attr('class', 'mask-overlays');

@@ -3,7 +3,9 @@ import { paramSpecs, paramValue, parseParamInput, type ParamName, type ParamSpec
 import type { Scheme } from '../../state/types';
 import { formatNumber, inputValueText } from '../format/number';
 import type { Dispatch, View } from '../view';
-import { setAttr } from '../draw/domWrites';
+import type { AppState } from '../../state/types';
+import type { FrameResult } from '../../worker/protocol';
+import { setAttr, setFlag, setText } from '../draw/domWrites';
 import { createInputsMemo } from '../draw/inputsMemo';
 import { diffText } from '../draw/selectionWrites';
 import { setValue, uniqueId } from '../dom';
@@ -187,11 +189,28 @@ export function createParamSliders(parent: HTMLElement, dispatch: Dispatch): Vie
     row.select<HTMLElement>('.param-note').call(diffText, (d) => noteText(d.spec));
   };
 
+  // Beside the parameter that left the range a paper proves: the shape results then no longer hold by theorem.
+  const outside = list.append('p').attr('class', 'param-warning').attr('role', 'status').property('hidden', true);
+  const showOutside = (state: AppState, frame: FrameResult | null): void => {
+    const tp = frame?.info.totalPositivity;
+    const text = tp !== undefined && !tp.proven && paramValue(state.design.scheme, 'h') !== undefined
+      ? `Outside the proven range: ${tp.reason.replace(/\.$/, '')}. Total positivity and shape preservation are not proven here.`
+      : '';
+    const row = list.select<HTMLDivElement>('div.param[data-param="h"]').node();
+    const node = outside.node()!;
+    if (row !== null && node.previousElementSibling !== row) row.after(node);
+    setFlag(node, 'hidden', text === '');
+    setText(node, text);
+  };
+
   return {
-    render(state) {
+    render(state, frame) {
       const scheme = state.design.scheme;
       const focused = parent.ownerDocument.activeElement;
-      if (!inputs.changed([scheme, touched, focused])) return;
+      if (!inputs.changed([scheme, touched, focused])) {
+        showOutside(state, frame);
+        return;
+      }
       const rows: Row[] = [];
       for (const spec of paramSpecs(scheme)) {
         const value = paramValue(scheme, spec.name);
@@ -207,6 +226,7 @@ export function createParamSliders(parent: HTMLElement, dispatch: Dispatch): Vie
         )
         .call(update)
         .order();
+      showOutside(state, frame);
     },
   };
 }

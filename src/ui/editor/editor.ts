@@ -6,7 +6,8 @@ import { dragTransition, IDLE, type DragState, type ToolEvent } from './dragTool
 import { insertionIndex } from './geometry';
 import { createHandles, handleIndex, handleOf, type HandleLayer } from './handles';
 import { pointKeyAction } from './keyboard';
-import { polygonPath, polylinePath, polylinesPath } from './paths';
+import { dotsPath, polygonPath, polylinePath, polylinesPath } from './paths';
+import { limitKind } from '../format/limitKind';
 import { setAttr } from '../draw/domWrites';
 import { createViewport } from './viewport';
 import { fitTransform, matrixAttribute, pointBounds, toData, type Bounds, type ViewTransform } from './viewTransform';
@@ -19,8 +20,13 @@ export interface EditorView extends View {
   fit(): void;
   /** Frames the control points at the next render, once a newly loaded design is in the state. */
   requestFit(): void;
-  /** A named group in data coordinates under the live curve, for teaching overlays (pinned curves, sweeps, combs). */
-  dataLayer(name: string): SVGGElement;
+  /**
+   * A named group in data coordinates for teaching overlays: under the live curve (pinned curves, sweeps, combs),
+   * or over it (the iterations' level-k polygon, marks on the curve).
+   */
+  dataLayer(name: string, position?: 'under' | 'over'): SVGGElement;
+  /** Hides or shows the live limit curve (the iterations can show the polygons alone). */
+  setCurveHidden(hidden: boolean): void;
   /** A named group in screen coordinates above the handles, for tools such as the line tool. */
   screenLayer(name: string): SVGGElement;
   /** The current data → screen transform. */
@@ -58,6 +64,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
   const levels = layerPath('level');
   const polygon = layerPath('polygon');
   const curve = layerPath('curve').attr('role', 'img').attr('aria-label', 'Limit curve');
+  const over = data.append('g').attr('class', 'overlays-over');
   const [levelsNode, polygonNode, curveNode] = [levels.node()!, polygon.node()!, curve.node()!];
   const handles: HandleLayer = svg.append('g').attr('class', 'handles');
   const handleView = createHandles(handles);
@@ -191,7 +198,10 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     const curveFrame = frame?.type === 'frame' ? frame : null;
     if (points !== drawn.points || closed !== drawn.closed) setAttr(polygonNode, 'd', polygonPath(points, closed));
     if (curveFrame !== drawn.frame || closed !== drawn.closed) {
-      setAttr(curveNode, 'd', curveFrame === null ? '' : polylinePath(curveFrame.curve, closed));
+      // A limit that is not continuous is drawn as its exact points: joining them would draw a curve that is not there.
+      const unjoined = curveFrame !== null && limitKind(curveFrame.info) !== 'continuous';
+      setAttr(curveNode, 'class', unjoined ? 'curve curve-dots' : 'curve');
+      setAttr(curveNode, 'd', curveFrame === null ? '' : unjoined ? dotsPath(curveFrame.curve) : polylinePath(curveFrame.curve, closed));
     }
     if (curveFrame !== drawn.frame || closed !== drawn.closed || next.showLevels !== drawn.showLevels) {
       setAttr(levelsNode, 'd', next.showLevels && curveFrame !== null ? polylinesPath(curveFrame.levels, closed) : '');
@@ -222,7 +232,10 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     requestFit() {
       fitPending = true;
     },
-    dataLayer: (name) => namedLayer(overlays, name),
+    dataLayer: (name, position = 'under') => namedLayer(position === 'over' ? over : overlays, name),
+    setCurveHidden(hidden) {
+      curve.attr('visibility', hidden ? 'hidden' : null);
+    },
     screenLayer: (name) => namedLayer(tools, name),
     transform: () => viewport.transform(),
     onTransform(listener) {

@@ -39,3 +39,23 @@ export function polylinesPath(lines: readonly ArrayLike<number>[], closed: boole
   for (const line of lines) d += polylinePath(line, closed);
   return d;
 }
+
+/**
+ * SVG path data of the points as unjoined dots (zero-length segments, drawn round by the stroke's cap): a limit
+ * that is not continuous, where a polyline would invent the values between its pieces. Repeats are drawn once.
+ */
+export function dotsPath(xy: ArrayLike<number>): string {
+  const count = Math.floor(xy.length / 2);
+  let d = '';
+  let lastX = Number.NaN;
+  let lastY = Number.NaN;
+  for (let i = 0; i < count; i++) {
+    const x = xy[2 * i] as number;
+    const y = xy[2 * i + 1] as number;
+    if (x === lastX && y === lastY) continue;
+    lastX = x;
+    lastY = y;
+    d += 'M' + x.toFixed(DIGITS) + ',' + y.toFixed(DIGITS) + 'h0';
+  }
+  return d;
+}

@@ -1,6 +1,8 @@
 import type { MaskInfo } from '../../core/types';
 import type { Scheme } from '../../state/types';
+import { supportInterval } from './limitKind';
 import { formatNumber, superscript } from './number';
+import { curveVerdict, operatorVerdict, type Verdict } from './verdict';
 
 /** One line of the properties panel. */
 export interface PropertyRow {
@@ -21,12 +23,23 @@ export function smoothnessText(r: number): string {
   return r < 0 ? 'not continuous' : `C${superscript(r)}`;
 }
 
-/** The properties panel's lines for a mask with dilation M, from what maskInfo reports; the scheme adds its own condition. */
-export function maskInfoRows(info: MaskInfo, dilation: number, scheme?: Scheme): PropertyRow[] {
+/** The two shape verdicts the panel shows: for S f (with Function mode's finding) and for the curve (this polygon). */
+export interface ShapeVerdicts {
+  readonly operator: Verdict;
+  readonly curve: Verdict;
+}
+
+/**
+ * The properties panel's lines for a mask with dilation M, from what maskInfo reports; the verdicts default to
+ * what the theorems alone say (no computed check).
+ */
+export function maskInfoRows(info: MaskInfo, dilation: number, _scheme?: Scheme, verdicts?: ShapeVerdicts): PropertyRow[] {
   const r = info.factors;
   const degree = info.reproductionDegree;
+  const [first, last] = supportInterval(info);
+  const shape = verdicts ?? { operator: operatorVerdict(info, null), curve: curveVerdict(info, null) };
   return [
-    { key: 'support', label: 'Support of φ', value: `[0, ${formatNumber(info.support)}]` },
+    { key: 'support', label: 'Support of φ', value: `[${formatNumber(first)}, ${formatNumber(last)}]` },
     { key: 'smoothness', label: 'Smoothness', value: `${smoothnessText(info.smoothness)} (predicted)` },
     { key: 'factors', label: 'Factors', value: `${factorText(dilation)}${r === 1 ? '' : superscript(r)} divides the symbol (r = ${r})` },
     {
@@ -34,7 +47,8 @@ export function maskInfoRows(info: MaskInfo, dilation: number, scheme?: Scheme):
       label: 'S f reproduces',
       value: degree >= 1 ? `polynomials of degree ≤ ${degree} (linear functions)` : 'constants only (degree 0)',
     },
-    { key: 'shape', label: 'Shape preserving', value: shapeText(info, dilation, scheme) },
+    { key: 'shape', label: 'Shape preserving', value: `S f: ${shape.operator.text}` },
+    { key: 'curve-shape', label: 'Convex curve', value: shape.curve.text },
     {
       key: 'tp',
       label: 'Total positivity',

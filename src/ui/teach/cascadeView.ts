@@ -1,5 +1,4 @@
 import { scaleLinear } from 'd3-scale';
-import { select } from 'd3-selection';
 import { line } from 'd3-shape';
 import { makeMask, supportLength } from '../../core/index';
 import type { Samples } from '../../core/types';
@@ -9,11 +8,11 @@ import { formatNumber } from '../format/number';
 import { setFlag } from '../draw/domWrites';
 import type { View } from '../view';
 import { block } from '../dom';
+import { createChartAxes } from '../charts/chartAxes';
+import { createChartFrame, PLOT } from '../charts/chartFrame';
+import { drawLegend } from '../charts/legend';
 import type { TeachContext } from './context';
 
-const WIDTH = 360;
-const HEIGHT = 150;
-const PAD = 12;
 /** Deepest level shown, and the most samples the finest iterate may have. */
 const MAX_LEVELS = 8;
 const MAX_SAMPLES = 4096;
@@ -64,9 +63,12 @@ export function createCascadeView(container: HTMLElement, context: TeachContext)
   show.addEventListener('change', (event) => context.dispatch({ type: 'lessons/showCascade', shown: show.checked }, event));
 
   const body = block(container, 'cascade-body');
-  const svg = select(body).append('svg').attr('class', 'cascade-chart').attr('role', 'img').attr('aria-label', 'Cascade iterates').attr('viewBox', `0 0 ${WIDTH} ${HEIGHT}`);
-  const iterateGroup = svg.append('g').attr('class', 'cascade-iterates');
-  const exactGroup = svg.append('g').attr('class', 'cascade-exact');
+  const { svg, params, plot, below, setExtraHeight } = createChartFrame(block(body, 'chart cascade-chart-box'), 'Cascade iterates', 'Cascade');
+  svg.classed('cascade-chart', true);
+  const axes = createChartAxes(plot, { x: 'x', y: 'φ(x)' });
+  const iterateGroup = plot.append('g').attr('class', 'cascade-iterates');
+  const exactGroup = plot.append('g').attr('class', 'cascade-exact');
+  const legend = below.append('g').attr('class', 'chart-legend');
   const message = block(body, 'cascade-message', 'p');
   message.setAttribute('role', 'status');
   const table = doc.createElement('table');
@@ -90,8 +92,10 @@ export function createCascadeView(container: HTMLElement, context: TeachContext)
     let high = 0;
     for (const samples of [exact, ...iterates]) for (const y of samples.y) [low, high] = [Math.min(low, y), Math.max(high, y)];
     const right = exact.x[exact.x.length - 1] ?? 1;
-    const x = scaleLinear().domain([0, right]).range([PAD, WIDTH - PAD]);
-    const y = scaleLinear().domain([low, high === low ? low + 1 : high]).range([HEIGHT - PAD, PAD]);
+    const x = scaleLinear().domain([0, right]).range([PLOT.left, PLOT.right]);
+    const y = scaleLinear().domain([low, high === low ? low + 1 : high]).nice().range([PLOT.bottom, PLOT.top]);
+    axes.draw({ x, y, ...(right <= 12 && Number.isInteger(right) ? { xTicks: Array.from({ length: right + 1 }, (_, i) => i) } : {}) });
+    params.text(`levels 1 … ${iterates.length}`);
     const path = (samples: Samples) => line<number>().x((i) => x(samples.x[i]!)).y((i) => y(samples.y[i]!))(Array.from(samples.x, (_, i) => i));
     iterateGroup
       .selectAll<SVGPathElement, Samples>('path')
@@ -103,6 +107,12 @@ export function createCascadeView(container: HTMLElement, context: TeachContext)
     exactGroup.selectAll('path').data(discontinuous ? [] : [exact]).join('path').attr('class', 'cascade-exact-line').attr('d', path);
     const dots = discontinuous ? Array.from(exact.x, (_, i) => i).filter((i) => i % Math.max(1, Math.floor(exact.x.length / 128)) === 0) : [];
     exactGroup.selectAll('circle').data(dots).join('circle').attr('class', 'cascade-exact-point').attr('r', 1.8).attr('cx', (i) => x(exact.x[i]!)).attr('cy', (i) => y(exact.y[i]!));
+    setExtraHeight(
+      drawLegend(legend, [
+        { label: `iterates, levels 1 … ${iterates.length} (darker: finer)`, className: 'cascade-iterate cascade-level-4' },
+        discontinuous ? { label: 'exact φ (dots: not joined across the jumps)', className: 'cascade-exact-line legend-dots' } : { label: 'exact φ', className: 'cascade-exact-line' },
+      ]),
+    );
     message.textContent = cascadeMessage(result);
     rows.replaceChildren();
     result.errors.forEach((error, index) => {

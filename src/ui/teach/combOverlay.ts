@@ -1,12 +1,27 @@
 import { select } from 'd3-selection';
-import { combScale, combTeeth, extent } from '../../core/shape/index';
+import { combTeeth, extent } from '../../core/shape/index';
 import { polylinePath } from '../editor/paths';
 import type { TeachContext } from './context';
 
-/** At most this many teeth are drawn (plus every spike): more would fill the comb solid. */
-const MAX_TEETH = 240;
-/** A tooth may be this many times as long as the typical tooth; longer ones are spikes, drawn capped. */
-const SPIKE = 3;
+/** The typical tooth is this share of the curve's size at scale ×1; a tooth is at most SPIKE typical teeth long. */
+const TYPICAL_SHARE = 0.06;
+const SPIKE = 2.5;
+
+/** The median of the finite, non-zero |κ|: what a "typical" tooth measures, which one corner cannot move. */
+export function typicalCurvature(kappa: Float64Array): number {
+  const magnitudes = Array.from(kappa, Math.abs).filter((k) => Number.isFinite(k) && k > 0).sort((a, b) => a - b);
+  return magnitudes.length === 0 ? 0 : magnitudes[Math.floor(magnitudes.length / 2)]!;
+}
+
+/**
+ * The comb's scale and longest tooth for a curve of this size: the median tooth is TYPICAL_SHARE of the size,
+ * times 2^power (the Comb scale control), and no tooth is longer than SPIKE of those.
+ */
+export function combLength(kappa: Float64Array, size: number, power: number): { readonly scale: number; readonly max: number } {
+  const typical = typicalCurvature(kappa);
+  const length = TYPICAL_SHARE * size * 2 ** power;
+  return typical > 0 && size > 0 ? { scale: length / typical, max: SPIKE * length } : { scale: 0, max: 0 };
+}
 
 /** The curvature comb along the limit curve, in the editor's data layer 'comb'. */
 export function createCombOverlay(context: TeachContext) {
@@ -15,19 +30,14 @@ export function createCombOverlay(context: TeachContext) {
   const envelope = layer.append('path').attr('class', 'comb-envelope').attr('vector-effect', 'non-scaling-stroke');
 
   return {
-    /** Draws the comb of `curve` with curvature `kappa`, or hides it when `kappa` is null. */
-    render(curve: Float64Array, kappa: Float64Array | null, closed: boolean): void {
+    /** Draws the comb of `curve` with curvature `kappa` at 2^power times the automatic length, or hides it (kappa null). */
+    render(curve: Float64Array, kappa: Float64Array | null, closed: boolean, power: number): void {
       layer.attr('display', kappa === null ? 'none' : null);
       if (kappa === null) return;
-      const n = kappa.length;
-      const size = extent(curve);
-      const scale = combScale(kappa, size);
-      const typical = scale > 0 ? (0.1 * size) / scale : Infinity;
-      const tips = combTeeth(curve, kappa, closed, scale, SPIKE * 0.1 * size);
-      const stride = Math.max(1, Math.ceil(n / MAX_TEETH));
+      const { scale, max } = combLength(kappa, extent(curve), power);
+      const tips = combTeeth(curve, kappa, closed, scale, max);
       let d = '';
-      for (let i = 0; i < n; i++) {
-        if (i % stride !== 0 && !(Math.abs(kappa[i]!) > SPIKE * typical)) continue;
+      for (let i = 0; i < kappa.length; i++) {
         d += `M${curve[2 * i]!.toFixed(6)},${curve[2 * i + 1]!.toFixed(6)}L${tips[2 * i]!.toFixed(6)},${tips[2 * i + 1]!.toFixed(6)}`;
       }
       teeth.attr('d', d);

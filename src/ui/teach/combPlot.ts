@@ -1,7 +1,7 @@
-import { axisBottom, axisLeft } from 'd3-axis';
 import { scaleLinear } from 'd3-scale';
 import { select } from 'd3-selection';
 import { line } from 'd3-shape';
+import { createChartAxes } from '../charts/chartAxes';
 import { createChartFrame, PLOT } from '../charts/chartFrame';
 import { drawnIndices } from '../charts/phiChart';
 import { formatNumber } from '../format/number';
@@ -25,8 +25,7 @@ export function createCurvaturePlot(container: HTMLElement) {
   const holder = select(container).append('div').attr('class', 'chart shape-kappa-chart');
   const { params, plot } = createChartFrame(holder.node()!, 'Curvature plot', 'κ(t)');
   const zero = plot.append('line').attr('class', 'kappa-zero');
-  const xAxis = plot.append('g').attr('class', 'axis x-axis').attr('transform', `translate(0, ${PLOT.bottom})`);
-  const yAxis = plot.append('g').attr('class', 'axis y-axis').attr('transform', `translate(${PLOT.left}, 0)`);
+  const axes = createChartAxes(plot, { x: 't', y: 'κ' });
   const curve = plot.append('path').attr('class', 'kappa-line');
 
   return {
@@ -39,8 +38,7 @@ export function createCurvaturePlot(container: HTMLElement) {
       const y = scaleLinear().domain([low, high]).nice().range([PLOT.bottom, PLOT.top]);
       const [bottom, top] = y.domain() as [number, number];
       params.text(`${kappa.length} samples, Δt = ${formatNumber(spacing)}`);
-      xAxis.call(axisBottom(x).ticks(6).tickFormat((v) => formatNumber(Number(v))));
-      yAxis.call(axisLeft(y).ticks(5).tickFormat((v) => formatNumber(Number(v))));
+      axes.draw({ x, y });
       zero.attr('x1', PLOT.left).attr('x2', PLOT.right).attr('y1', y(0)).attr('y2', y(0));
       const path = line<number>()
         .defined((i) => Number.isFinite(kappa[i]!))

@@ -3,7 +3,12 @@ import { turning, type Turning } from '../../core/shape/index';
 import type { AppState } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';
 import { setAttr, setText } from '../draw/domWrites';
+import { dotsPath } from '../editor/paths';
+import { limitKind } from '../format/limitKind';
+import { curveVerdict } from '../format/verdict';
 import type { View } from '../view';
+import type { TeachContext } from './context';
+import { curveShape } from './curveShape';
 
 /** The badge text: convexity for a closed design, turning one way for an open one. */
 export function convexityText(what: 'Polygon' | 'Curve', t: Turning, closed: boolean): string {
@@ -11,15 +16,21 @@ export function convexityText(what: 'Polygon' | 'Curve', t: Turning, closed: boo
   return `${what}: ${t.oneWay ? 'turns one way only' : 'turns both ways'}`;
 }
 
-/** Two badges, for the control polygon and the limit curve (Pitolli §1: a convex polygon gives a convex curve). */
-export function createConvexityBadges(container: HTMLElement): View {
+/**
+ * Two badges, for the control polygon and the limit curve, and under them the verdict: a convex polygon gives a
+ * convex curve where Pitolli §1 proves it, and otherwise what this polygon shows, with the places where the curve
+ * turns against it marked on the editor.
+ */
+export function createConvexityBadges(container: HTMLElement, context: TeachContext): View {
   const section = select(container).append('section').attr('class', 'shape-section shape-convexity');
   section.append('h3').text('Convexity');
   const row = section.append('div').attr('class', 'shape-badges');
   const badge = (name: string) => row.append('span').attr('class', 'shape-badge').attr('role', 'status').attr('aria-label', name);
   const polygonBadge = badge('Polygon convexity');
   const curveBadge = badge('Curve convexity');
-  const note = section.append('p').attr('class', 'shape-hint');
+  const note = section.append('p').attr('class', 'shape-hint shape-verdict');
+  const marks = select(context.editor.dataLayer('lost', 'over')).append('path').attr('class', 'lost-marks').attr('vector-effect', 'non-scaling-stroke');
+  const [noteNode, marksNode] = [note.node()!, marks.node()!];
   let drawnFrame: FrameResult | null | undefined;
   let drawnClosed: boolean | undefined;
   let drawnPoints: AppState['design']['points'] | null = null;
@@ -34,22 +45,31 @@ export function createConvexityBadges(container: HTMLElement): View {
     render(state: AppState, frame: FrameResult | null) {
       const { points, closed } = state.design;
       if (points !== drawnPoints || closed !== drawnClosed) {
-        drawnPoints = points;
         const polygonTurning = turning(Float64Array.from(points.flat()), closed);
         show(polygonBadge, convexityText('Polygon', polygonTurning, closed), polygonTurning.convex);
       }
-      if (frame !== drawnFrame || closed !== drawnClosed) {
-        drawnFrame = frame;
-        drawnClosed = closed;
-        if (frame === null || frame.curve.length === 0) show(curveBadge, 'Curve: —', null);
-        else {
-          const t = turning(frame.curve, closed);
-          show(curveBadge, convexityText('Curve', t, closed), t.convex);
-        }
+      if (frame === drawnFrame && closed === drawnClosed && points === drawnPoints) return;
+      drawnFrame = frame;
+      drawnClosed = closed;
+      drawnPoints = points;
+      const continuous = frame !== null && limitKind(frame.info) === 'continuous';
+      if (frame === null || frame.curve.length === 0) show(curveBadge, 'Curve: —', null);
+      else if (!continuous) show(curveBadge, 'Curve: not continuous', false);
+      else {
+        const t = turning(frame.curve, closed);
+        show(curveBadge, convexityText('Curve', t, closed), t.convex);
       }
-      setText(note.node()!, closed
-        ? 'A convex control polygon gives a convex curve; the converse need not hold.'
-        : 'An open design: whether each bends only to the left or only to the right.');
+      const check = continuous ? curveShape(points, frame.curve, closed) : null;
+      const verdict = frame === null ? null : curveVerdict(frame.info, check);
+      setText(noteNode, verdict === null ? '' : `${verdict.text.charAt(0).toUpperCase()}${verdict.text.slice(1)}.`);
+      setAttr(noteNode, 'data-outcome', verdict?.outcome ?? null);
+      const sites = check?.sites ?? [];
+      const at = new Float64Array(sites.length * 2);
+      sites.forEach((i, k) => {
+        at[2 * k] = frame!.curve[2 * i]!;
+        at[2 * k + 1] = frame!.curve[2 * i + 1]!;
+      });
+      setAttr(marksNode, 'd', dotsPath(at));
     },
   };
 }

@@ -1,27 +1,43 @@
-import { axisBottom, axisLeft } from 'd3-axis';
 import { scaleLinear } from 'd3-scale';
 import { line } from 'd3-shape';
 import type { LineStyle } from '../../state/teach/lessons';
 import type { OperatorOutput } from '../../worker/jobs/operator';
+import { createChartAxes } from '../charts/chartAxes';
 import { createChartFrame, PLOT } from '../charts/chartFrame';
+import { drawLegend, markerPath, type LegendEntry } from '../charts/legend';
 import { drawnIndices } from '../charts/phiChart';
-import { formatNumber } from '../format/number';
 
-/** What the chart draws: f thin, the samples of the first scheme as circles, each S f in its line style. */
+/** What the chart draws: f thin, each scheme's samples with its own marker, each S f in its line style. */
 export interface FunctionModeChart {
   draw(output: OperatorOutput, styles: readonly LineStyle[], labels: readonly string[]): void;
   clear(message: string): void;
 }
 
-/** The chart "Operator S f": (S f)(x) = Σ f(ξ_k) φ(x − k) over [a, b] with f and the points (ξ_k, f(ξ_k)). */
+/** The samples of the first, second and third scheme: circles, squares, diamonds (Fig. 1 shows N = 2, 3, 4). */
+const MARKERS = ['circle', 'square', 'diamond'] as const;
+/** The strip under the data where lost shape is marked, one row per scheme. */
+const STRIP = 5;
+
+interface SamplePoint {
+  readonly scheme: number;
+  readonly x: number;
+  readonly y: number;
+}
+
+/**
+ * The chart "Operator S f": (S f)(x) = Σ f(ξ_k) φ(x − k) over [a, b] with f and the points (ξ_k, f(ξ_k)) of every
+ * scheme drawn (their nodes ξ_k = k + L/2 differ with L), and a red band under the data wherever S f turns against
+ * its samples ("lost here").
+ */
 export function createFunctionModeChart(container: HTMLElement): FunctionModeChart {
-  const { svg, params, plot } = createChartFrame(container, 'Operator S f', 'S f');
+  const { svg, params, plot, below, setExtraHeight } = createChartFrame(container, 'Operator S f', 'S f');
   svg.classed('sf-chart', true);
-  const xAxis = plot.append('g').attr('class', 'axis x-axis').attr('transform', `translate(0, ${PLOT.bottom})`);
-  const yAxis = plot.append('g').attr('class', 'axis y-axis').attr('transform', `translate(${PLOT.left}, 0)`);
+  const axes = createChartAxes(plot, { x: 'x', y: 'S f' });
+  const bands = plot.append('g').attr('class', 'sf-lost');
   const fLine = plot.append('path').attr('class', 'sf-f');
   const operators = plot.append('g').attr('class', 'sf-operators');
   const samples = plot.append('g').attr('class', 'sf-samples');
+  const legend = below.append('g').attr('class', 'chart-legend');
   const note = plot.append('text').attr('class', 'sf-note').attr('x', (PLOT.left + PLOT.right) / 2).attr('y', (PLOT.top + PLOT.bottom) / 2).attr('text-anchor', 'middle');
 
   return {
@@ -46,10 +62,9 @@ export function createFunctionModeChart(container: HTMLElement): FunctionModeCha
       if (!(low <= high)) [low, high] = [0, 1];
       const pad = (high - low) * 0.08 || 1;
       const x = scaleLinear().domain([a, b]).range([PLOT.left, PLOT.right]);
-      const y = scaleLinear().domain([low - pad, high + pad]).nice().range([PLOT.bottom, PLOT.top]);
-      xAxis.call(axisBottom(x).ticks(8).tickFormat((v) => formatNumber(Number(v))));
-      yAxis.call(axisLeft(y).ticks(5).tickFormat((v) => formatNumber(Number(v))));
-      params.text(labels.join(' · '));
+      const y = scaleLinear().domain([low - pad, high + pad]).nice().range([PLOT.bottom - STRIP * curves.length, PLOT.top]);
+      axes.draw({ x, y });
+      params.text(labels.length === 1 ? (labels[0] ?? '') : `${labels.length} schemes`);
 
       // f may be unbounded on [a, b] (1/x): clip it to the plot rather than let it squash S f.
       const [y0, y1] = y.domain() as [number, number];
@@ -71,21 +86,45 @@ export function createFunctionModeChart(container: HTMLElement): FunctionModeCha
           return line<number>().x((i) => x(vx[i]!)).y((i) => y(vy[i]!))(drawnIndices(vx.length));
         });
 
-      const first = curves[0]?.samples;
-      const points = first ? Array.from(first.x, (xi, i) => [xi, first.y[i]!] as const).filter(([, v]) => Number.isFinite(v)) : [];
+      const points: SamplePoint[] = curves.flatMap((curve, scheme) =>
+        Array.from(curve.samples.x, (xi, i) => ({ scheme, x: xi, y: curve.samples.y[i]! })).filter((p) => Number.isFinite(p.y)),
+      );
       samples
-        .selectAll<SVGCircleElement, readonly [number, number]>('circle')
+        .selectAll<SVGPathElement, SamplePoint>('path')
         .data(points)
-        .join('circle')
-        .attr('class', 'sf-sample')
-        .attr('r', 3.5)
-        .attr('cx', ([xi]) => x(xi))
-        .attr('cy', ([, v]) => y(v));
+        .join('path')
+        .attr('class', (p) => `sf-sample sf-sample-${MARKERS[p.scheme % MARKERS.length]}`)
+        .attr('data-scheme', (p) => labels[p.scheme] ?? '')
+        .attr('d', (p) => markerPath(MARKERS[p.scheme % MARKERS.length], x(p.x), y(p.y), 3.5));
+
+      const lost = curves.flatMap((curve, scheme) => {
+        const intervals = [...curve.shape.monotone.lost, ...curve.shape.convex.lost];
+        return intervals.map(([from, to]) => ({ scheme, from, to }));
+      });
+      bands
+        .selectAll<SVGRectElement, (typeof lost)[number]>('rect')
+        .data(lost)
+        .join('rect')
+        .attr('class', 'lost-band')
+        .attr('data-scheme', (d) => labels[d.scheme] ?? '')
+        .attr('x', (d) => x(d.from) - 1.5)
+        .attr('width', (d) => Math.max(3, x(d.to) - x(d.from) + 3))
+        .attr('y', (d) => PLOT.bottom - STRIP * (curves.length - d.scheme))
+        .attr('height', STRIP - 1);
+
+      const entries: LegendEntry[] = [
+        { label: 'f', className: 'sf-f' },
+        ...curves.map((_, k) => ({ label: `S f, ${labels[k] ?? ''}`, className: `sf-operator line-${styles[k] ?? 'solid'}`, marker: MARKERS[k % MARKERS.length] })),
+      ];
+      if (lost.length > 0) entries.push({ label: 'shape lost here', className: 'lost-tick' });
+      setExtraHeight(drawLegend(legend, entries));
     },
     clear(message) {
       fLine.attr('d', null);
       operators.selectAll('path').remove();
-      samples.selectAll('circle').remove();
+      samples.selectAll('path').remove();
+      bands.selectAll('rect').remove();
+      setExtraHeight(drawLegend(legend, []));
       params.text('');
       note.text(message);
     },

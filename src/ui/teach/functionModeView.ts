@@ -1,10 +1,11 @@
 import { checkExpression, MAX_EXPRESSION_LENGTH } from '../../core/expression/index';
+import { makeMask, maskInfo, type MaskInfo } from '../../core/index';
 import { intervalError, isPreset, PRESETS, type AnalysisState } from '../../state/teach/analysis';
 import type { AppState, Scheme } from '../../state/types';
 import type { OperatorInput, OperatorOutput } from '../../worker/jobs/operator';
 import { labelledSelect, setValue, uniqueId } from '../dom';
-import { shapeText } from '../format/maskInfoRows';
 import { schemeName, schemeParamsText } from '../format/scheme';
+import { countText, operatorVerdict } from '../format/verdict';
 import type { View } from '../view';
 import type { TeachContext } from './context';
 import { createFunctionModeChart } from './functionModeChart';
@@ -45,8 +46,9 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
   counts.className = 'analysis-counts';
   counts.setAttribute('aria-label', 'Sign changes');
   body.append(counts);
-  const verdict = doc.createElement('p');
+  const verdict = doc.createElement('ul');
   verdict.className = 'analysis-verdict';
+  verdict.setAttribute('aria-label', 'Shape verdict');
   body.append(verdict);
 
   let sentKey = '';
@@ -92,6 +94,26 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
     const labels = labelsOf(state);
     chart.draw(output, styles, labels);
     drawCounts(output, labels);
+    drawVerdicts(output, labels, state);
+  }
+
+  /** The test function as the verdict names it: the preset's name, else the typed expression. */
+  function fName(analysis: AnalysisState): string {
+    return analysis.preset === null ? `f(x) = ${analysis.expression}` : `f = ${PRESETS[analysis.preset].label}`;
+  }
+
+  function drawVerdicts(result: OperatorOutput, labels: readonly string[], state: AppState): void {
+    const f = fName(state.teach.analysis);
+    const items = result.curves.map((curve, k) => {
+      const li = doc.createElement('li');
+      const found = operatorVerdict(infoOf(curve.scheme), { f, monotone: curve.shape.monotone, convex: curve.shape.convex });
+      li.dataset.outcome = found.outcome;
+      const name = doc.createElement('strong');
+      name.textContent = `${labels[k] ?? ''}: `;
+      li.append(name, `shape ${found.text}.`);
+      return li;
+    });
+    verdict.replaceChildren(...items);
   }
 
   function drawCounts(result: OperatorOutput, labels: readonly string[]): void {
@@ -105,17 +127,38 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
       });
       return tr;
     };
-    const first = result.curves[0];
-    const rows = [row(['', 'Δ changes (monotone)', 'Δ² changes (convex)'], true)];
-    if (first) rows.push(row(['samples f(ξ_k)', String(first.sampleChanges.first), String(first.sampleChanges.second)]));
+    // Sign changes with rounding-sized differences as zeros, samples → S f; a count that grows with the grid is
+    // not a number of S f and is not shown as one.
+    const rows = [row(['', 'Δ changes (monotone): samples → S f', 'Δ² changes (convex): samples → S f'], true)];
     result.curves.forEach((curve, k) => {
-      rows.push(row([`S f, ${labels[k] ?? ''}`, String(curve.operatorChanges.first), String(curve.operatorChanges.second)]));
+      const { monotone, convex } = curve.shape;
+      rows.push(row([labels[k] ?? '', `${monotone.samples} → ${countText(monotone)}`, `${convex.samples} → ${countText(convex)}`]));
     });
     counts.replaceChildren(...rows);
   }
 
+  const infos = new Map<string, MaskInfo>();
+  function infoOf(scheme: Scheme): MaskInfo {
+    const key = JSON.stringify(scheme);
+    let info = infos.get(key);
+    if (info === undefined) {
+      info = maskInfo(makeMask(scheme));
+      if (infos.size > 32) infos.clear();
+      infos.set(key, info);
+    }
+    return info;
+  }
+
+  /** The live scheme's finding goes to the store, for the Properties panel's verdict. */
+  function report(state: AppState): void {
+    const key = JSON.stringify(state.design.scheme);
+    const live = output?.curves.find((curve) => JSON.stringify(curve.scheme) === key);
+    const finding = live === undefined ? null : { scheme: live.scheme, f: fName(state.teach.analysis), monotone: live.shape.monotone, convex: live.shape.convex };
+    context.dispatch({ type: 'analysis/found', finding });
+  }
+
   return {
-    render(state, frame) {
+    render(state) {
       const analysis = state.teach.analysis;
       toggle.checked = analysis.functionMode;
       body.hidden = !analysis.functionMode;
@@ -123,9 +166,6 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
       if (doc.activeElement !== expression) setValue(expression, analysis.expression);
       if (doc.activeElement !== a) setValue(a, String(analysis.interval[0]));
       if (doc.activeElement !== b) setValue(b, String(analysis.interval[1]));
-      verdict.textContent = frame
-        ? `Does the current mask preserve shape? ${shapeText(frame.info, frame.dilation)}.`
-        : '';
       if (!analysis.functionMode) return;
 
       const schemes = schemesOf(analysis, state.design.scheme);
@@ -136,6 +176,7 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
         context.jobs.run('analysis/operator', 'operator', input, (result) => {
           output = result.ok ? result.output : null;
           jobError = result.ok ? '' : `S f: ${result.message}`;
+          report(context.getState());
           show(context.getState());
         });
       }

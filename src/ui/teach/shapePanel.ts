@@ -12,7 +12,7 @@ export function createShapePanel(container: HTMLElement, context: TeachContext):
   const lineTool = createLineTool(context);
   const views: View[] = [
     createLineToolReadout(container, context),
-    createConvexityBadges(container),
+    createConvexityBadges(container, context),
     createCombSection(container, context),
   ];
   return {

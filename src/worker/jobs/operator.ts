@@ -1,7 +1,7 @@
 import { compileExpression } from '../../core/expression/index';
-import { makeMask, maskInfo, operatorValues, supportLength } from '../../core/index';
+import { integerValues, makeMask, operatorValues, supportLength } from '../../core/index';
 import type { MaskSource, Samples } from '../../core/types';
-import { differenceSignChanges, type DifferenceSignChanges } from '../../core/variation';
+import { operatorShape, type OperatorShape } from './operatorShape';
 
 export interface OperatorInput {
   /** The schemes whose S f are computed, in drawing order. */
@@ -19,9 +19,8 @@ export interface OperatorCurve {
   readonly samples: Samples;
   /** (S f)(x) exactly at x = i/M^level in [a, b]. */
   readonly values: Samples;
-  readonly shapePreserving: boolean;
-  readonly sampleChanges: DifferenceSignChanges;
-  readonly operatorChanges: DifferenceSignChanges;
+  /** Whether S f kept the monotonicity and convexity of the samples, with rounding-sized differences as zeros. */
+  readonly shape: OperatorShape;
 }
 
 export interface OperatorOutput {
@@ -44,16 +43,12 @@ export function operator(input: OperatorInput): OperatorOutput {
     const M = mask.dilation;
     const level = Math.max(0, Math.min(12, Math.floor(Math.log(GRID_POINTS / (b - a)) / Math.log(M))));
     const values = operatorValues(f, mask, level, input.interval);
-    const samples = nodeSamples(f, supportLength(mask), a, b);
-    return {
-      scheme,
-      level,
-      samples,
-      values,
-      shapePreserving: maskInfo(mask).shapePreserving,
-      sampleChanges: differenceSignChanges(samples.y),
-      operatorChanges: differenceSignChanges(values.y),
-    };
+    const L = supportLength(mask);
+    const samples = nodeSamples(f, L, a, b);
+    // S f on [a, b] is built from every f(ξ_k) whose φ(x − k) reaches into (a, b): k from ⌊a⌋ − L + 1 to ⌈b⌉ − 1.
+    const reach = nodeSamples(f, L, Math.floor(a) - L + 1 + L / 2, Math.ceil(b) - 1 + L / 2);
+    const phiAbsSum = integerValues(mask).reduce((sum, v) => sum + Math.abs(v), 0);
+    return { scheme, level, samples, values, shape: operatorShape(mask, level, values, reach, phiAbsSum) };
   });
   return { f: { x: fx, y: fx.map(f) }, curves };
 }

@@ -12,10 +12,26 @@ describe('operator job', () => {
   it('S f reproduces a line for a shape-preserving mask (two box factors), exactly to rounding', () => {
     const { curves } = operator({ schemes: [bspline(2), pitolli(0.5, 3)], expression: '2x - 1', interval: [-3, 4] });
     for (const curve of curves) {
-      expect(curve.shapePreserving).toBe(true);
       curve.values.x.forEach((x, i) => expect(curve.values.y[i]).toBeCloseTo(2 * x - 1, 12));
-      expect(curve.operatorChanges).toEqual({ first: 0, second: 0 });
+      // A reproduced line has second differences of rounding size only: none of them is a turn.
+      expect(curve.shape.monotone.operator).toEqual({ count: 0, stable: true });
+      expect(curve.shape.convex.operator).toEqual({ count: 0, stable: true });
+      expect([curve.shape.monotone.outcome, curve.shape.convex.outcome]).toEqual(['kept', 'kept']);
     }
+  });
+
+  it('the zero tolerance is derived from rounding: above every difference of a reproduced line, far below a real bend', () => {
+    const { curves } = operator({ schemes: [bspline(3), pitolli(0.5, 3)], expression: '1e6 * x + 3', interval: [-3, 4] });
+    for (const curve of curves) {
+      const y = curve.values.y;
+      let worst = 0;
+      for (let i = 2; i < y.length; i++) worst = Math.max(worst, Math.abs(y[i]! - 2 * y[i - 1]! + y[i - 2]!));
+      expect(worst).toBeLessThanOrEqual(4 * curve.shape.tolerance);
+      expect(curve.shape.tolerance).toBeLessThan(1e-12 * 5e6);
+    }
+    // x² is convex: its S f (exact to rounding) has second differences h² f″ = 2h² ≫ the tolerance, all positive.
+    const parabola = operator({ schemes: [bspline(3)], expression: 'x^2', interval: [-3, 4] }).curves[0]!;
+    expect(parabola.shape.convex).toMatchObject({ samples: 0, operator: { count: 0, stable: true }, outcome: 'kept' });
   });
 
   it('the samples are (ξ_k, f(ξ_k)) with ξ_k = k + L/2 in [a, b]: half-integers for L = 3', () => {
@@ -24,15 +40,30 @@ describe('operator job', () => {
     expect(Array.from(curves[0]!.samples.y)).toEqual([2.25, 0.25, 0.25, 2.25]);
   });
 
-  it('Fig. 7: for f as in (10), S_{h,2,2} f changes convexity more often than its samples, S_{h,2,3} f does not', () => {
+  it('Fig. 7: for f as in (10), S_{h,2,2} f loses convexity inside [−3.5, 3.5] at more places on every finer grid, S_{h,2,3} f keeps it', () => {
     const { curves } = operator({ schemes: [pitolli(0.5, 2), pitolli(0.5, 3)], expression: PRESETS.paper10.expression, interval: [-6, 6] });
     const [m2, m3] = curves;
     // The samples of (10) are 0, then concave, then 0: Δ² changes sign twice (+ at each kink, − inside).
-    expect(m2!.sampleChanges).toEqual({ first: 1, second: 2 });
-    expect(m2!.shapePreserving).toBe(false);
-    expect(m2!.operatorChanges.second).toBeGreaterThan(2);
-    expect(m3!.shapePreserving).toBe(true);
-    expect(m3!.operatorChanges).toEqual({ first: 1, second: 2 });
+    expect([m2!.shape.monotone.samples, m2!.shape.convex.samples]).toEqual([1, 2]);
+    expect(m2!.shape.convex.outcome).toBe('lost');
+    // φ_{0.5,2,2} is only C⁰, with corners at every dyadic point: the count is the grid's, not S f's.
+    expect(m2!.shape.convex.operator.stable).toBe(false);
+    const [from, to] = [Math.min(...m2!.shape.convex.lost.map(([a]) => a)), Math.max(...m2!.shape.convex.lost.map(([, b]) => b))];
+    // Where f is concave, all of [−3, 3]; S f is nonzero at most L/2 = 1.5 beyond f's support.
+    expect([from < -3, to > 3]).toEqual([true, true]);
+    expect([from > -5, to < 5]).toEqual([true, true]);
+    expect(m2!.shape.monotone.outcome).toBe('kept');
+    expect(m3!.shape.convex).toMatchObject({ outcome: 'kept', operator: { count: 2, stable: true }, lost: [] });
+  });
+
+  it('at h = −0.5, N = 2, M = 3 S f of the monotone ramp is not monotone, and says where', () => {
+    const { curves } = operator({ schemes: [{ family: 'pitolli', h: -0.5, N: 2, M: 3 }], expression: PRESETS.ramp.expression, interval: PRESETS.ramp.interval });
+    const { monotone } = curves[0]!.shape;
+    expect(monotone.samples).toBe(0);
+    expect(monotone.outcome).toBe('lost');
+    expect(monotone.lost.length).toBeGreaterThan(0);
+    // The ramp bends at x = ±2: S f overshoots next to the bends, not in the middle.
+    for (const [a, b] of monotone.lost) expect(Math.min(Math.abs(a), Math.abs(b))).toBeGreaterThan(1);
   });
 
   it('f is sampled on [a, b] as it is, infinite where it is (the nodes ξ_k of L = 3 miss the pole)', () => {
