@@ -1,6 +1,6 @@
 import { realSchur } from './eigen';
-import { checkInteger, checkOutputSize } from './limits';
-import { solve, zeros, type Matrix } from './linalg';
+import { checkInteger, checkOutputSize } from './internal/limits';
+import { solve, zeros, type Matrix } from './internal/linalg';
 import { refinableValues } from './refinable';
 import { checkSumRule, isSymmetric, supportLength } from './support';
 import type { Mask } from './types';

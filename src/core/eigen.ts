@@ -1,5 +1,5 @@
-import type { Matrix } from './linalg';
-import { reflectColumns, reflectRows, rotateColumns, rotateRows, rotation, type Rotation } from './orthogonal';
+import type { Matrix } from './internal/linalg';
+import { reflectColumns, reflectRows, rotateColumns, rotateRows, rotation, type Rotation } from './internal/orthogonal';
 
 /** An eigenvalue λ and a unit eigenvector e with A e = λ e. */
 export interface EigenPair {

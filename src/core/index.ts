@@ -1,5 +1,5 @@
 export type { Mask, MaskSource, Points, Samples, CurveOptions } from './types';
-export { MAX_VALUES } from './limits';
+export { MAX_VALUES } from './internal/limits';
 export { bsplineMask } from './masks/bspline';
 export { pitolliMask } from './masks/pitolli';
 export { gppMask } from './masks/gpp';
@@ -22,3 +22,7 @@ export type { RealSchur } from './eigen';
 export { transposeApply, denseMatrix } from './bbasis';
 export { shiftCurve } from './shiftCurve';
 export type { CurveLayout } from './shiftCurve';
+export type { DifferenceSignChanges } from './variation';
+export { differenceSignChanges } from './variation';
+export * from './shape/index';
+export * from './expression/index';

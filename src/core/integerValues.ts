@@ -1,4 +1,4 @@
-import { solve, zeros, type Matrix } from './linalg';
+import { solve, zeros, type Matrix } from './internal/linalg';
 import { checkSumRule, isSymmetric, supportLength } from './support';
 import type { Mask } from './types';
 

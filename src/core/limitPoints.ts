@@ -1,5 +1,5 @@
 import { integerValues } from './integerValues';
-import { checkInteger, checkOutputSize } from './limits';
+import { checkInteger, checkOutputSize } from './internal/limits';
 import { applyLimitStencil } from './refinable';
 import { lengthAfter, subdivideTimes } from './subdivide';
 import { supportLength } from './support';

@@ -1,7 +1,7 @@
-import { boxFactorization, divideByBox, nonzeroRange } from './polynomial';
-import { polynomialRoots } from './roots';
+import { boxFactorization, divideByBox, nonzeroRange } from './internal/polynomial';
+import { polynomialRoots } from './internal/roots';
 import { checkMask, isSymmetric, supportLength } from './support';
-import { totalPositivity } from './totalPositivity';
+import { totalPositivity } from './internal/totalPositivity';
 import type { Mask, MaskInfo, MaskSource } from './types';
 
 /**

@@ -1,5 +1,5 @@
 import { bBasisBlocks, transposeApply } from './bbasis';
-import { checkInteger } from './limits';
+import { checkInteger } from './internal/limits';
 import { checkPoints, limitPoints } from './limitPoints';
 import { supportLength } from './support';
 import type { Mask, Points } from './types';

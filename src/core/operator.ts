@@ -1,5 +1,5 @@
 import { integerValues } from './integerValues';
-import { checkFinite, checkInteger, checkOutputSize } from './limits';
+import { checkFinite, checkInteger, checkOutputSize } from './internal/limits';
 import { applyLimitStencil } from './refinable';
 import { lengthAfter, subdivideTimes } from './subdivide';
 import { checkMask, supportLength } from './support';

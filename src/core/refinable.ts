@@ -1,5 +1,5 @@
 import { integerValues } from './integerValues';
-import { checkInteger, checkOutputSize } from './limits';
+import { checkInteger, checkOutputSize } from './internal/limits';
 import { convolveRange, lengthAfter, subdivideFiniteSequence, subdivideSequence, subdivideTimes } from './subdivide';
 import { supportLength } from './support';
 import type { Mask, Samples } from './types';

@@ -1,8 +1,8 @@
-import { checkOutputSize } from './limits';
-import { PLANAR_RULES, SCALAR_RULES, planarTaps, scalarTaps } from './phaseRules';
-import { phasesOf, type Phases } from './phases';
-import { planarInteriorStep } from './planarSteps';
-import { scalarInteriorStep } from './scalarSteps';
+import { checkOutputSize } from './internal/limits';
+import { PLANAR_RULES, SCALAR_RULES, planarTaps, scalarTaps } from './internal/phaseRules';
+import { phasesOf, type Phases } from './internal/phases';
+import { planarInteriorStep } from './internal/planarSteps';
+import { scalarInteriorStep } from './internal/scalarSteps';
 import type { CurveOptions, Mask, Points } from './types';
 
 /** Length of one subdivision step's output for n input vectors. */

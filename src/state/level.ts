@@ -1,5 +1,4 @@
-import type { Mask } from '../core/index';
-import { supportLength } from '../core/index';
+import { type Mask, supportLength } from '../core/index';
 import { lengthAfter } from '../core/subdivide';
 import { MAX_CURVE_POINTS, MAX_LEVEL } from './limits';
 import type { Design } from './types';

@@ -1,4 +1,4 @@
-import type { MaskSource } from '../core/types';
+import type { MaskSource } from '../core/index';
 import type { TeachAction, TeachState } from './teach/index';
 
 /** A scheme as the user chose it; the same shape the core's makeMask takes. */

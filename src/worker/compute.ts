@@ -1,5 +1,4 @@
-import { bBasisBlocks, limitPoints, openCurveEPI, supportLength, type Mask, type MaskInfo } from '../core/index';
-import { transposeApply } from '../core/bbasis';
+import { bBasisBlocks, limitPoints, type Mask, type MaskInfo, openCurveEPI, supportLength, transposeApply } from '../core/index';
 import { checkLevel, curveValueCount, largestLevel, polygonValueCount } from './levelCap';
 import type { ErrorResult, FrameRequest, WorkerResponse } from './protocol';
 import { createBufferPool, type BufferPool } from './bufferPool';

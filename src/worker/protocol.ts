@@ -1,4 +1,4 @@
-import type { MaskInfo, MaskSource } from '../core/types';
+import type { MaskInfo, MaskSource } from '../core/index';
 
 /** Main thread → worker: compute one frame. The newest id wins. */
 export interface FrameRequest {

@@ -1,5 +1,5 @@
 import { integerValues, supportLength, type Mask, type Points } from '../core/index';
-import { checkOutputSize } from '../core/limits';
+import { checkOutputSize } from '../core/internal/limits';
 import { checkPoints } from '../core/limitPoints';
 import { convolveRange, lengthAfter, subdivideSequence, subdividedLength } from '../core/subdivide';
 import { createBufferPool, type BufferPool } from './bufferPool';

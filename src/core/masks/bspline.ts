@@ -1,4 +1,4 @@
-import { checkInteger, checkOutputSize } from '../limits';
+import { checkInteger, checkOutputSize } from '../internal/limits';
 import type { Mask } from '../types';
 
 // Exact big-integer powers cost O(N²M²); past this the float recurrence is used.

@@ -1,7 +1,7 @@
-import { checkFinite, checkInteger } from '../limits';
+import { checkFinite, checkInteger } from '../internal/limits';
 import type { Mask } from '../types';
-import { binomial } from './binomial';
-import { exp2 } from './exp2';
+import { binomial } from '../internal/binomial';
+import { exp2 } from '../internal/exp2';
 
 /**
  * Gori–Pezza–Pitolli dyadic masks.

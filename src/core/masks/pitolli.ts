@@ -1,4 +1,4 @@
-import { checkFinite, checkInteger } from '../limits';
+import { checkFinite, checkInteger } from '../internal/limits';
 import type { Mask } from '../types';
 import { bsplineMask } from './bspline';
 

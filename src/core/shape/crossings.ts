@@ -1,4 +1,4 @@
-import { checkFinite } from '../limits';
+import { checkFinite } from '../internal/limits';
 import type { Points } from '../types';
 import { checkPlanar, extent, SHAPE_TOLERANCE } from './planar';
 import { strictSignChanges } from './signChanges';

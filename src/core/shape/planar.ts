@@ -1,4 +1,4 @@
-import { checkFinite } from '../limits';
+import { checkFinite } from '../internal/limits';
 import type { Points } from '../types';
 
 /** Relative tolerance of the shape checks: far above rounding (about 1e-16), far below anything visible. */

@@ -1,4 +1,4 @@
-import type { MaskInfo } from '../../core/types';
+import type { MaskInfo } from '../../core/index';
 import type { Scheme } from '../../state/types';
 import { formatNumber, superscript } from './number';
 

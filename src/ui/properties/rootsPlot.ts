@@ -1,5 +1,5 @@
 import type { Selection } from 'd3-selection';
-import type { Complex } from '../../core/types';
+import type { Complex } from '../../core/index';
 import { placeRoot, rootsExtent, rootsScales, ROOTS_SIZE } from './rootsScale';
 import { complexText, inLeftHalfPlane } from './rootsText';
 import { diffAttr, diffText } from '../draw/selectionWrites';

@@ -1,5 +1,5 @@
 import { scaleLinear, type ScaleLinear } from 'd3-scale';
-import type { Complex } from '../../core/types';
+import type { Complex } from '../../core/index';
 
 /** The plot is a square of this many viewBox units, with PAD units kept free on each side for labels. */
 export const ROOTS_SIZE = 240;

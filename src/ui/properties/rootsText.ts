@@ -1,4 +1,4 @@
-import type { Complex } from '../../core/types';
+import type { Complex } from '../../core/index';
 import { formatNumber } from '../format/number';
 
 /** Whether a root lies in the open left half-plane; one within rounding of the imaginary axis does not (as in core). */

@@ -1,5 +1,5 @@
 import type { Selection } from 'd3-selection';
-import type { MaskInfo } from '../../core/types';
+import type { MaskInfo } from '../../core/index';
 import { setFlag, setText } from '../draw/domWrites';
 import { factorisation, remainderPolynomial } from './factorisation';
 import { createMathLines } from './mathml';

@@ -1,8 +1,7 @@
 import { scaleLinear } from 'd3-scale';
 import { select } from 'd3-selection';
 import { line } from 'd3-shape';
-import { makeMask, supportLength } from '../../core/index';
-import type { Samples } from '../../core/types';
+import { makeMask, type Samples, supportLength } from '../../core/index';
 import type { Scheme } from '../../state/types';
 import type { CascadeOutput } from '../../worker/jobs/cascade';
 import { formatNumber } from '../format/number';

@@ -1,5 +1,5 @@
 import { select } from 'd3-selection';
-import { combScale, combTeeth, extent } from '../../core/shape/index';
+import { combScale, combTeeth, extent } from '../../core/index';
 import { polylinePath } from '../editor/paths';
 import type { TeachContext } from './context';
 

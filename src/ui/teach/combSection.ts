@@ -1,5 +1,5 @@
 import { select } from 'd3-selection';
-import { curvature } from '../../core/shape/index';
+import { curvature } from '../../core/index';
 import type { AppState } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';
 import { labelledCheckbox } from '../dom';

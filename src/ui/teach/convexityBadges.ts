@@ -1,5 +1,5 @@
 import { select } from 'd3-selection';
-import { turning, type Turning } from '../../core/shape/index';
+import { turning, type Turning } from '../../core/index';
 import type { AppState } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';
 import { setAttr, setText } from '../draw/domWrites';

@@ -1,4 +1,4 @@
-import { checkExpression, MAX_EXPRESSION_LENGTH } from '../../core/expression/index';
+import { checkExpression, MAX_EXPRESSION_LENGTH } from '../../core/index';
 import { intervalError, isPreset, PRESETS, type AnalysisState } from '../../state/teach/analysis';
 import type { AppState, Scheme } from '../../state/types';
 import type { OperatorInput, OperatorOutput } from '../../worker/jobs/operator';

@@ -1,5 +1,5 @@
 import { select } from 'd3-selection';
-import { crossingCounts, type CrossingCounts } from '../../core/shape/index';
+import { crossingCounts, type CrossingCounts } from '../../core/index';
 import type { AppState } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';
 import { setAttr, setText } from '../draw/domWrites';

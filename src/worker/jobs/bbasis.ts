@@ -1,5 +1,4 @@
-import { blendingBBasis, makeMask, realSchur, refinableValues, supportLength } from '../../core/index';
-import type { Mask, MaskSource } from '../../core/types';
+import { blendingBBasis, makeMask, type Mask, type MaskSource, realSchur, refinableValues, supportLength } from '../../core/index';
 
 export interface BBasisInput {
   readonly scheme: MaskSource;

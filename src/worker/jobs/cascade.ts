@@ -1,5 +1,4 @@
-import { cascadeIterate, makeMask, maskInfo, refinableValues, supportLength } from '../../core/index';
-import type { MaskSource, Samples } from '../../core/types';
+import { cascadeIterate, makeMask, maskInfo, type MaskSource, refinableValues, type Samples, supportLength } from '../../core/index';
 import { checkLevel, phiValueCount } from '../levelCap';
 
 /** Highest cascade level a job computes; the cap on values may lower it further. */

@@ -1,7 +1,4 @@
-import { compileExpression } from '../../core/expression/index';
-import { makeMask, maskInfo, operatorValues, supportLength } from '../../core/index';
-import type { MaskSource, Samples } from '../../core/types';
-import { differenceSignChanges, type DifferenceSignChanges } from '../../core/variation';
+import { compileExpression, differenceSignChanges, type DifferenceSignChanges, makeMask, maskInfo, type MaskSource, operatorValues, type Samples, supportLength } from '../../core/index';
 
 export interface OperatorInput {
   /** The schemes whose S f are computed, in drawing order. */

@@ -1,5 +1,4 @@
-import { bBasisBlocks, limitPoints, makeMask, openCurveEPI, refinableValues, supportLength, transposeApply } from '../../core/index';
-import type { Mask, MaskSource } from '../../core/types';
+import { bBasisBlocks, limitPoints, makeMask, type Mask, type MaskSource, openCurveEPI, refinableValues, supportLength, transposeApply } from '../../core/index';
 import { checkLevel, curveValueCount, largestLevel, phiValueCount, polygonValueCount } from '../levelCap';
 import { subdividedCurve } from '../subdividedCurve';
 

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { realEigenpairs, realSchur } from '../../../src/core/eigen';
 import { bsplineMask } from '../../../src/core/masks/bspline';
-import { solve } from '../../../src/core/linalg';
+import { solve } from '../../../src/core/internal/linalg';
 
 const matrix = (rows: number[][]) => rows.map((row) => Float64Array.from(row));
 

@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { exp2 } from '../../../src/core/masks/exp2';
+import { exp2 } from '../../../src/core/internal/exp2';
 
 const ulp = (x: number): number => 2 ** (Math.floor(Math.log2(Math.abs(x))) - 52);
 

@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { bsplineMask, gppMask, maskInfo, pitolliMask, type Mask, type MaskInfo } from '../../../src/core/index';
-import { polynomialRoots } from '../../../src/core/roots';
+import { polynomialRoots } from '../../../src/core/internal/roots';
 
 type C = [number, number];
 const times = ([a, b]: C, [c, d]: C): C => [a * c - b * d, a * d + b * c];

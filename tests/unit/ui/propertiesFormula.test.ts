@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { binomial as choose } from '../../../src/core/masks/binomial';
+import { binomial as choose } from '../../../src/core/internal/binomial';
 import { linearCombination, maskFormula } from '../../../src/ui/properties/formula';
 import { mathText, mi, row } from '../../../src/ui/properties/mathTree';
 import { evaluate, joinLines, rightSide } from './propertiesMathEval';

@@ -1,4 +1,4 @@
-import { binomial as choose } from '../../../src/core/masks/binomial';
+import { binomial as choose } from '../../../src/core/internal/binomial';
 import type { MathNode } from '../../../src/ui/properties/mathTree';
 
 /** What the identifiers of a formula stand for; b is the B-spline mask b_{k,N,M}. */

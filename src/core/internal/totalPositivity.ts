@@ -1,4 +1,4 @@
-import type { Complex, Mask, MaskInfo, MaskSource } from './types';
+import type { Complex, Mask, MaskInfo, MaskSource } from '../types';
 
 type Verdict = MaskInfo['totalPositivity'];
 
