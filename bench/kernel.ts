@@ -1,14 +1,14 @@
-import { bsplineMask, pitolliMask, subdivide, type Mask } from '../src/core/index';
-import { subdividedLength } from '../src/core/subdivide';
+import { bsplineMask, pitolliMask, subdivideOnce, type Mask } from '../src/core/index';
+import { sequenceLength } from '../src/core/internal/step';
 import { timeTogether } from './timing';
 
 export interface KernelRow {
   readonly mask: string;
   readonly taps: number;
   readonly outputDoubles: number;
-  /** subdivide(points, mask, { closed: true }), a fresh output array per call. */
+  /** subdivideOnce(points, mask, { closed: true }), a fresh output array per call. */
   readonly subdivideDoublesPerSecond: number;
-  /** subdivide(points, mask, { closed: true, out }), reusing `out`. */
+  /** subdivideOnce(points, mask, { closed: true, out }), reusing `out`. */
   readonly reuseDoublesPerSecond: number;
   /** Float64Array.prototype.set into an array of the output's size. */
   readonly copyDoublesPerSecond: number;
@@ -33,13 +33,13 @@ export function polygon(n: number): Float64Array {
 /** Output doubles per second of one subdivision step against a plain copy of the same size, measured together. */
 export function kernelRow(name: string, mask: Mask): KernelRow {
   const points = polygon(POINTS);
-  const length = subdividedLength(POINTS, mask, true) * 2;
+  const length = sequenceLength(POINTS, mask, 1, true) * 2;
   const source = new Float64Array(length).fill(0.5);
   const target = new Float64Array(length);
   const out = new Float64Array(length);
   const [fresh, reuse, copy] = timeTogether([
-    () => subdivide(points, mask, { closed: true })[length - 1]!,
-    () => subdivide(points, mask, { closed: true, out })[length - 1]!,
+    () => subdivideOnce(points, mask, { closed: true })[length - 1]!,
+    () => subdivideOnce(points, mask, { closed: true, out })[length - 1]!,
     () => {
       target.set(source);
       return target[length - 1]!;

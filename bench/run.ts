@@ -25,7 +25,7 @@ const runs = (part: (typeof PARTS)[number]) => only.includes(part);
 let kernel: KernelRow[] = [];
 if (runs('kernel')) {
   console.log('1. Kernel: one closed subdivision step on 2^16 points, output doubles per second');
-  console.log('   "into out (reused)" passes a reused output array: subdivide(points, mask, { closed: true, out })');
+  console.log('   "into out (reused)" passes a reused output array: subdivideOnce(points, mask, { closed: true, out })');
   kernel = kernelBench();
   console.table(kernel.map((r) => ({
     mask: r.mask,

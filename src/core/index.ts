@@ -3,7 +3,7 @@ export { MAX_VALUES } from './internal/limits';
 export { bsplineMask } from './masks/bspline';
 export { pitolliMask } from './masks/pitolli';
 export { gppMask } from './masks/gpp';
-export { subdivide } from './subdivide';
+export { subdivideOnce } from './subdivide';
 export { limitPoints, minimumPoints } from './limitPoints';
 export { refinableValues, cascadeIterate } from './refinable';
 export { integerValues } from './integerValues';

@@ -1,7 +1,7 @@
 import { integerValues } from './integerValues';
 import { checkInteger, checkOutputSize } from './internal/limits';
 import { applyLimitStencil } from './refinable';
-import { lengthAfter, subdivideTimes } from './subdivide';
+import { sequenceLength, subdivideToLevel } from './internal/step';
 import { supportLength } from './support';
 import type { CurveOptions, Mask, Points } from './types';
 
@@ -36,9 +36,9 @@ export function limitPoints(points: Points, mask: Mask, level: number, options: 
   const L = supportLength(mask);
   const grow = mask.dilation ** level;
   const count = closed ? n * grow : (n - L + 1) * grow + 1;
-  checkOutputSize(2 * Math.max(count, lengthAfter(n, mask, level, closed)), `limitPoints at level ${level}`);
+  checkOutputSize(2 * Math.max(count, sequenceLength(n, mask, level, closed)), `limitPoints at level ${level}`);
   const phi = integerValues(mask);
-  const fine = subdivideTimes(points, 2, mask, level, closed);
+  const fine = subdivideToLevel(points, 2, mask, level, closed);
   const from = closed ? 0 : (L - 1) * grow;
   return applyLimitStencil(fine, 2, phi, closed, from, from + count - 1);
 }

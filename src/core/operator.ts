@@ -1,7 +1,7 @@
 import { integerValues } from './integerValues';
 import { checkFinite, checkInteger, checkOutputSize } from './internal/limits';
 import { applyLimitStencil } from './refinable';
-import { lengthAfter, subdivideTimes } from './subdivide';
+import { sequenceLength, subdivideToLevel } from './internal/step';
 import { checkMask, supportLength } from './support';
 import type { Mask, Samples } from './types';
 
@@ -30,7 +30,7 @@ export function operatorValues(
   // Only the shifts φ(x − k) with k in [⌊a⌋ − L, ⌈b⌉] can be nonzero on [a, b].
   const k0 = Math.floor(a) - L;
   const n = Math.ceil(b) - k0 + 1;
-  checkOutputSize(Math.max(2 * count, lengthAfter(n, mask, level, false)), `operatorValues at level ${level} on [${a}, ${b}]`);
+  checkOutputSize(Math.max(2 * count, sequenceLength(n, mask, level, false)), `operatorValues at level ${level} on [${a}, ${b}]`);
   const phi = integerValues(mask);
   const samples = new Float64Array(n);
   for (let j = 0; j < n; j++) {
@@ -43,7 +43,7 @@ export function operatorValues(
   }
   const x = Float64Array.from({ length: count }, (_, i) => (first + i) / grid);
   if (count === 0) return { x, y: new Float64Array(0) };
-  const fine = subdivideTimes(samples, 1, mask, level, false);
+  const fine = subdivideToLevel(samples, 1, mask, level, false);
   const offset = k0 * grid;
   return { x, y: applyLimitStencil(fine, 1, phi, false, first - offset, last - offset) };
 }

@@ -1,6 +1,7 @@
 import { integerValues } from './integerValues';
 import { checkInteger, checkOutputSize } from './internal/limits';
-import { convolveRange, lengthAfter, subdivideFiniteSequence, subdivideSequence, subdivideTimes } from './subdivide';
+import { convolveRange } from './internal/convolve';
+import { finiteSubdivisionStep, sequenceLength, subdivideToLevel, subdivisionStep } from './internal/step';
 import { supportLength } from './support';
 import type { Mask, Samples } from './types';
 
@@ -70,11 +71,11 @@ function impulseCascadeInto(mask: Mask, level: number, scratch: Float64Array, ta
     target[0] = 1;
     return;
   }
-  const size = (j: number) => lengthAfter(1, mask, j, false);
+  const size = (j: number) => sequenceLength(1, mask, j, false);
   const last = size(level - 1);
   const before = level >= 2 ? size(level - 2) : 0;
   const halves = last + before <= scratch.length ? scratch : new Float64Array(last + before);
-  const subdivideStep = cascadeStaysFinite(mask, level) ? subdivideFiniteSequence : subdivideSequence;
+  const subdivideStep = cascadeStaysFinite(mask, level) ? finiteSubdivisionStep : subdivisionStep;
   let current: Float64Array = new Float64Array([1]);
   for (let j = 1; j < level; j++) {
     // Step level−1 lands in the first half, level−2 in the second, and so on back, alternately.
@@ -189,9 +190,9 @@ const DESCENDING: readonly (DescendingRule | undefined)[] = [
  */
 export function cascadeIterate(mask: Mask, level: number): Samples {
   checkInteger(level, 'level', 0);
-  const count = lengthAfter(1, mask, level, false);
+  const count = sequenceLength(1, mask, level, false);
   checkOutputSize(2 * count, `cascadeIterate at level ${level}`);
   supportLength(mask);
-  const y = subdivideTimes(new Float64Array([1]), 1, mask, level, false);
+  const y = subdivideToLevel(new Float64Array([1]), 1, mask, level, false);
   return { x: madicGrid(y.length, mask.dilation, level), y };
 }

@@ -1,5 +1,5 @@
 import { type Mask, supportLength } from '../core/index';
-import { lengthAfter } from '../core/subdivide';
+import { sequenceLength } from '../core/internal/step';
 import { MAX_CURVE_POINTS, MAX_LEVEL } from './limits';
 import type { Design } from './types';
 
@@ -26,7 +26,7 @@ export function maxLevel(design: Design, mask: Mask): number {
   while (
     level < MAX_LEVEL &&
     curvePointCount(design, mask, level + 1) <= MAX_CURVE_POINTS &&
-    lengthAfter(design.points.length, mask, level + 1, design.closed) <= MAX_CURVE_POINTS * 8
+    sequenceLength(design.points.length, mask, level + 1, design.closed) <= MAX_CURVE_POINTS * 8
   ) {
     level++;
   }

@@ -1,5 +1,5 @@
 import { MAX_VALUES, supportLength, type Mask } from '../core/index';
-import { lengthAfter } from '../core/subdivide';
+import { sequenceLength } from '../core/internal/step';
 
 /** Throws unless `value` is an integer ≥ 0, naming the parameter as the core does. */
 export function checkLevel(value: number, name: string): void {
@@ -27,12 +27,12 @@ export function curveValueCount(n: number, mask: Mask, level: number, closed: bo
   const L = supportLength(mask);
   const grow = mask.dilation ** level;
   const count = closed ? n * grow : (n - L + 1) * grow + 1;
-  return 2 * Math.max(count, lengthAfter(n, mask, level, closed));
+  return 2 * Math.max(count, sequenceLength(n, mask, level, closed));
 }
 
 /** Numbers in the level-1 … `count` control polygons together. */
 export function polygonValueCount(n: number, mask: Mask, count: number, closed: boolean): number {
   let total = 0;
-  for (let j = 1; j <= count; j++) total += 2 * lengthAfter(n, mask, j, closed);
+  for (let j = 1; j <= count; j++) total += 2 * sequenceLength(n, mask, j, closed);
   return total;
 }

@@ -1,7 +1,8 @@
 import { integerValues, supportLength, type Mask, type Points } from '../core/index';
 import { checkOutputSize } from '../core/internal/limits';
 import { checkPoints } from '../core/limitPoints';
-import { convolveRange, lengthAfter, subdivideSequence, subdividedLength } from '../core/subdivide';
+import { convolveRange } from '../core/internal/convolve';
+import { sequenceLength, subdivisionStep } from '../core/internal/step';
 import { createBufferPool, type BufferPool } from './bufferPool';
 
 /** A limit curve together with the control polygons that led to it. */
@@ -28,7 +29,7 @@ export function subdividedCurve(
   const levels: Float64Array[] = [];
   let polygon = points;
   for (let j = 0; j < count; j++) {
-    polygon = subdivideSequence(polygon, 2, mask, closed, pool.take(2 * subdividedLength(polygon.length / 2, mask, closed)));
+    polygon = subdivisionStep(polygon, 2, mask, closed, pool.take(2 * sequenceLength(polygon.length / 2, mask, 1, closed)));
     levels.push(polygon);
   }
   const start = closed || count === 0 ? polygon : interiorWindow(polygon, points.length / 2, mask, count);
@@ -41,10 +42,10 @@ function limitCurve(points: Points, mask: Mask, level: number, closed: boolean, 
   const L = supportLength(mask);
   const grow = mask.dilation ** level;
   const count = closed ? n * grow : (n - L + 1) * grow + 1;
-  checkOutputSize(2 * Math.max(count, lengthAfter(n, mask, level, closed)), `limitPoints at level ${level}`);
+  checkOutputSize(2 * Math.max(count, sequenceLength(n, mask, level, closed)), `limitPoints at level ${level}`);
   let fine = points;
   for (let j = 0; j < level; j++) {
-    const next = subdivideSequence(fine, 2, mask, closed, pool.take(2 * subdividedLength(fine.length / 2, mask, closed)));
+    const next = subdivisionStep(fine, 2, mask, closed, pool.take(2 * sequenceLength(fine.length / 2, mask, 1, closed)));
     if (fine !== points) pool.give(fine.buffer as ArrayBuffer);
     fine = next;
   }

@@ -1,5 +1,5 @@
 // One phase of a step of (20) at a time, for any dilation: each rule is a loop over the output
-// vectors of that phase (stepping by M), a fixed dot product for its tap count. subdivideSequence
+// vectors of that phase (stepping by M), a fixed dot product for its tap count. subdivisionStep
 // falls back on these where no written-out step fits, and convolveRange uses them with M = 1.
 
 /**

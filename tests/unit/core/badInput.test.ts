@@ -9,7 +9,7 @@ import {
   operatorValues,
   pitolliMask,
   refinableValues,
-  subdivide,
+  subdivideOnce,
   type Mask,
 } from '../../../src/core/index';
 
@@ -69,8 +69,8 @@ describe('curves, φ and S f reject bad input', () => {
   });
 
   it('subdivide: an odd or empty point array', () => {
-    expectRangeError(() => subdivide(new Float64Array(0), chaikin, { closed: true }), /points/, /even, non-zero/);
-    expectRangeError(() => subdivide(Float64Array.from([1, 2, 3]), chaikin, { closed: false }), /points/);
+    expectRangeError(() => subdivideOnce(new Float64Array(0), chaikin, { closed: true }), /points/, /even, non-zero/);
+    expectRangeError(() => subdivideOnce(Float64Array.from([1, 2, 3]), chaikin, { closed: false }), /points/);
   });
 
   it('every evaluator refuses output over the cap of 2^22 values, quickly', () => {

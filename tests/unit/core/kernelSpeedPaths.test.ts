@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { bsplineMask, gppMask, integerValues, pitolliMask, refinableValues, subdivide, type Mask } from '../../../src/core/index';
-import { subdivideSequence, subdividedLength } from '../../../src/core/subdivide';
+import { bsplineMask, gppMask, integerValues, pitolliMask, refinableValues, subdivideOnce, type Mask } from '../../../src/core/index';
+import { sequenceLength, subdivisionStep } from '../../../src/core/internal/step';
 
 // The fast paths (written-out steps for M = 2, 3, the in-place stencil, the power-of-two grid) must
 // give the very same doubles as the plain sums of (20), taken from t = 0 up and starting at 0.
@@ -56,14 +56,14 @@ const stepCase = fc.record({
   data: fc.array(c.finite ? finiteEntry : entry, { minLength: c.n * c.dim, maxLength: c.n * c.dim }).map((v) => Float64Array.from(v)),
 }));
 
-describe('subdivideSequence(data, dim, mask, closed, out) on its fast paths', () => {
+describe('subdivisionStep(data, dim, mask, closed, out) on its fast paths', () => {
   it('gives bit for bit the plain sums of (20), closed and open, dim 1, 2 and 3, with and without a reused out', () => {
     fc.assert(
       fc.property(stepCase, ({ c, a, data }) => {
         const mask: Mask = { coefficients: a, dilation: c.M };
         const expected = referenceStep(data, c.dim, a, c.M, c.closed);
-        const out = c.reuse ? new Float64Array(subdividedLength(c.n, mask, c.closed) * c.dim).fill(7) : undefined;
-        const result = subdivideSequence(data, c.dim, mask, c.closed, out);
+        const out = c.reuse ? new Float64Array(sequenceLength(c.n, mask, 1, c.closed) * c.dim).fill(7) : undefined;
+        const result = subdivisionStep(data, c.dim, mask, c.closed, out);
         if (out) expect(result).toBe(out);
         expectSameDoubles(result, expected);
       }),
@@ -76,30 +76,30 @@ describe('subdivideSequence(data, dim, mask, closed, out) on its fast paths', ()
       for (const n of [200, 201]) {
         const data = Float64Array.from({ length: 2 * n }, (_, i) => Math.sin(i * 0.7) * 100);
         for (const closed of [true, false]) {
-          expectSameDoubles(subdivideSequence(data, 2, mask, closed), referenceStep(data, 2, mask.coefficients, mask.dilation, closed));
-          expectSameDoubles(subdivideSequence(data.subarray(0, n), 1, mask, closed), referenceStep(data.subarray(0, n), 1, mask.coefficients, mask.dilation, closed));
+          expectSameDoubles(subdivisionStep(data, 2, mask, closed), referenceStep(data, 2, mask.coefficients, mask.dilation, closed));
+          expectSameDoubles(subdivisionStep(data.subarray(0, n), 1, mask, closed), referenceStep(data.subarray(0, n), 1, mask.coefficients, mask.dilation, closed));
         }
       }
     }
   });
 });
 
-describe('subdivide(points, mask, { closed, out })', () => {
+describe('subdivideOnce(points, mask, { closed, out })', () => {
   it('writes into out and returns it, with the same values as a fresh result', () => {
     const points = Float64Array.from({ length: 40 }, (_, i) => (i * 37) % 11);
     for (const closed of [true, false]) {
       const mask = bsplineMask(2, 3);
-      const out = new Float64Array(2 * subdividedLength(20, mask, closed));
-      expect(subdivide(points, mask, { closed, out })).toBe(out);
+      const out = new Float64Array(2 * sequenceLength(20, mask, 1, closed));
+      expect(subdivideOnce(points, mask, { closed, out })).toBe(out);
       expectSameDoubles(out, referenceStep(points, 2, mask.coefficients, 3, closed));
     }
   });
 
   it('rejects an out of the wrong length or sharing memory with the points, naming out', () => {
     const points = new Float64Array(8);
-    expect(() => subdivide(points, bsplineMask(2, 2), { closed: true, out: new Float64Array(15) })).toThrow(/out must have length 16/);
+    expect(() => subdivideOnce(points, bsplineMask(2, 2), { closed: true, out: new Float64Array(15) })).toThrow(/out must have length 16/);
     const shared = new Float64Array(24);
-    expect(() => subdivide(shared.subarray(0, 8), bsplineMask(2, 2), { closed: true, out: shared.subarray(8, 24) })).toThrow(/out must not share memory/);
+    expect(() => subdivideOnce(shared.subarray(0, 8), bsplineMask(2, 2), { closed: true, out: shared.subarray(8, 24) })).toThrow(/out must not share memory/);
   });
 });
 

@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { bsplineMask, gppMask, pitolliMask, subdivide } from '../../../src/core/index';
+import { bsplineMask, gppMask, pitolliMask, subdivideOnce } from '../../../src/core/index';
 
 const randomPoints = (min: number, max: number) =>
   fc.integer({ min, max }).chain((n) =>
@@ -24,12 +24,12 @@ function expectPoint(out: Float64Array, j: number, expected: [number, number]): 
   expect(out[2 * i + 1]).toBeCloseTo(expected[1], 11);
 }
 
-describe('subdivide(points, mask, { closed }), one step of (20)', () => {
+describe('subdivideOnce(points, mask, { closed }), one step of (20)', () => {
   it('with the Chaikin mask is the corner-cutting rule (11): 3/4 P_k + 1/4 P_(k+1) and 1/4 P_k + 3/4 P_(k+1)', () => {
     fc.assert(
       fc.property(randomPoints(2, 12), (P) => {
         const n = P.length / 2;
-        const out = subdivide(P, bsplineMask(2, 2), { closed: true });
+        const out = subdivideOnce(P, bsplineMask(2, 2), { closed: true });
         for (let k = 0; k < n; k++) {
           // Output j = 2k + 2 is the paper's P^m_(2k): the mask is indexed from a_0, so the rule appears shifted by two.
           expectPoint(out, 2 * k + 2, combination([[3 / 4, point(P, k)], [1 / 4, point(P, k + 1)]]));
@@ -43,7 +43,7 @@ describe('subdivide(points, mask, { closed }), one step of (20)', () => {
     fc.assert(
       fc.property(randomPoints(3, 12), (P) => {
         const n = P.length / 2;
-        const out = subdivide(P, bsplineMask(2, 3), { closed: true });
+        const out = subdivideOnce(P, bsplineMask(2, 3), { closed: true });
         for (let k = 0; k < n; k++) {
           expectPoint(out, 3 * k + 6, combination([[1 / 9, point(P, k)], [7 / 9, point(P, k + 1)], [1 / 9, point(P, k + 2)]]));
           expectPoint(out, 3 * k + 5, combination([[1 / 3, point(P, k)], [2 / 3, point(P, k + 1)]]));
@@ -55,7 +55,7 @@ describe('subdivide(points, mask, { closed }), one step of (20)', () => {
 
   it('on an open polygon applies the same rule inside and only the mask’s end taps at the ends', () => {
     const P = Float64Array.from([0, 0, 4, 0, 4, 4, 0, 8]);
-    const out = subdivide(P, bsplineMask(2, 2), { closed: false });
+    const out = subdivideOnce(P, bsplineMask(2, 2), { closed: false });
     expect(Array.from(out)).toEqual([0, 0, 0, 0, 1, 0, 3, 0, 4, 1, 4, 3, 3, 5, 1, 7, 0, 6, 0, 2]);
   });
 
@@ -67,8 +67,8 @@ describe('subdivide(points, mask, { closed }), one step of (20)', () => {
         (P, mask) => {
           const n = P.length / 2;
           const K = mask.coefficients.length - 1;
-          expect(subdivide(P, mask, { closed: true }).length).toBe(2 * mask.dilation * n);
-          expect(subdivide(P, mask, { closed: false }).length).toBe(2 * (mask.dilation * (n - 1) + K + 1));
+          expect(subdivideOnce(P, mask, { closed: true }).length).toBe(2 * mask.dilation * n);
+          expect(subdivideOnce(P, mask, { closed: false }).length).toBe(2 * (mask.dilation * (n - 1) + K + 1));
         },
       ),
     );
@@ -80,7 +80,7 @@ describe('subdivide(points, mask, { closed }), one step of (20)', () => {
         const mask = pitolliMask(h, 3, 3);
         const before = Float64Array.from(P);
         const maskBefore = Float64Array.from(mask.coefficients);
-        const out = subdivide(P, mask, { closed });
+        const out = subdivideOnce(P, mask, { closed });
         expect(out).not.toBe(P);
         expect(Array.from(P)).toEqual(Array.from(before));
         expect(Array.from(mask.coefficients)).toEqual(Array.from(maskBefore));
@@ -91,7 +91,7 @@ describe('subdivide(points, mask, { closed }), one step of (20)', () => {
   it('preserves the centroid of a closed polygon times M (each residue class of the mask sums to 1)', () => {
     fc.assert(
       fc.property(randomPoints(2, 10), fc.double({ min: 0, max: 1, noNaN: true }), (P, h) => {
-        const out = subdivide(P, pitolliMask(h, 2, 3), { closed: true });
+        const out = subdivideOnce(P, pitolliMask(h, 2, 3), { closed: true });
         for (const d of [0, 1]) {
           let before = 0;
           let after = 0;

@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { limitPoints, makeMask, maskInfo, openCurveEPI, refinableValues, subdivide } from '../../../src/core/index';
+import { limitPoints, makeMask, maskInfo, openCurveEPI, refinableValues, subdivideOnce } from '../../../src/core/index';
 import { computeFrame } from '../../../src/worker/compute';
 import type { FrameRequest } from '../../../src/worker/protocol';
 import { createSchemeCache } from '../../../src/worker/schemeCache';
@@ -31,7 +31,7 @@ describe('computeFrame', () => {
         expect(result.levels).toHaveLength(Math.min(request.levels, request.level));
         let previous = request.points;
         for (const polygon of result.levels) {
-          expectClose(polygon, subdivide(previous, mask, { closed: request.closed }), 0);
+          expectClose(polygon, subdivideOnce(previous, mask, { closed: request.closed }), 0);
           previous = polygon;
         }
       }),
@@ -153,7 +153,7 @@ describe('computeFrame for open curves that interpolate their ends', () => {
         const result = frame(computeFrame(request));
         const k = Math.min(request.levels, request.level);
         expect(result.levels).toHaveLength(k);
-        for (let j = 1; j < k; j++) expectClose(result.levels[j]!, subdivide(result.levels[j - 1]!, mask, { closed: false }), 0);
+        for (let j = 1; j < k; j++) expectClose(result.levels[j]!, subdivideOnce(result.levels[j - 1]!, mask, { closed: false }), 0);
         if (k === 0) return;
         // The level-k polygon's own curve covers more parameter range; the curve starts (L−1)(M^k − 1) level-k spans in.
         const M = mask.dilation;

@@ -1,0 +1,56 @@
+import { PLANAR_RULES, SCALAR_RULES, planarTaps, scalarTaps } from './phaseRules';
+
+/**
+ * The filter value_i = Σ_t w_t s_(i−t) for i = from … to, on a sequence s of `dim`-vectors, summed from
+ * t = 0 up: closed sequences wrap, open ones are zero outside. It is one phase of (20) with M = 1.
+ * `out` (of length (to − from + 1)·dim) may be passed in to reuse memory.
+ */
+export function convolveRange(
+  sequence: Float64Array,
+  dim: number,
+  weights: Float64Array,
+  closed: boolean,
+  from: number,
+  to: number,
+  out?: Float64Array,
+): Float64Array {
+  // Zero end taps (φ(0) = φ(L) = 0 for most masks) only shift the filter; a zero tap inside is kept,
+  // which adds an exact zero for finite values.
+  let lo = 0;
+  let hi = weights.length - 1;
+  while (lo <= hi && weights[lo] === 0) lo++;
+  while (hi >= lo && weights[hi] === 0) hi--;
+  const size = (to - from + 1) * dim;
+  const result = out && out.length === size ? out : new Float64Array(size);
+  if (lo > hi) return result.fill(0);
+  filterRange(sequence, dim, weights.subarray(lo, hi + 1), closed, from - lo, to - lo, result);
+  return result;
+}
+
+function filterRange(sequence: Float64Array, dim: number, w: Float64Array, closed: boolean, from: number, to: number, out: Float64Array): void {
+  const n = sequence.length / dim;
+  const taps = w.length;
+  const start = Math.min(to + 1, Math.max(from, taps - 1));
+  const end = Math.max(start, Math.min(to + 1, n));
+  if (dim === 2) {
+    (PLANAR_RULES[taps] ?? planarTaps)(sequence, w, 0, taps, 2 * start, 2 * end, 2 * (start - from), 2, out);
+  } else {
+    const rule = SCALAR_RULES[taps] ?? scalarTaps;
+    for (let d = 0; d < dim; d++) rule(sequence, w, 0, taps, dim * start + d, dim * end, dim, dim * (start - from) + d, dim, out);
+  }
+  for (let i = from; i <= to; i++) {
+    if (i >= start && i < end) i = end;
+    if (i > to) break;
+    const o = (i - from) * dim;
+    for (let d = 0; d < dim; d++) {
+      let sum = 0;
+      for (let t = 0; t < taps; t++) {
+        let k = i - t;
+        if (closed) k = ((k % n) + n) % n;
+        else if (k < 0 || k >= n) continue;
+        sum += w[t]! * sequence[k * dim + d]!;
+      }
+      out[o + d] = sum;
+    }
+  }
+}
