@@ -1,6 +1,6 @@
 import { integerValues } from './integerValues';
 import { checkInteger, checkOutputSize } from './internal/limits';
-import { applyLimitStencil } from './refinable';
+import { convolveRange } from './internal/convolve';
 import { sequenceLength, subdivideToLevel } from './internal/step';
 import { supportLength } from './support';
 import type { CurveOptions, Mask, Points } from './types';
@@ -38,7 +38,7 @@ export function limitPoints(points: Points, mask: Mask, level: number, options: 
   const count = closed ? n * grow : (n - L + 1) * grow + 1;
   checkOutputSize(2 * Math.max(count, sequenceLength(n, mask, level, closed)), `limitPoints at level ${level}`);
   const phi = integerValues(mask);
-  const fine = subdivideToLevel(points, 2, mask, level, closed);
+  const fine = subdivideToLevel(points, mask, level, { dim: 2, closed });
   const from = closed ? 0 : (L - 1) * grow;
-  return applyLimitStencil(fine, 2, phi, closed, from, from + count - 1);
+  return convolveRange(fine, phi, { dim: 2, closed, from, to: from + count - 1 });
 }

@@ -1,6 +1,6 @@
 import { integerValues } from './integerValues';
 import { checkFinite, checkInteger, checkOutputSize } from './internal/limits';
-import { applyLimitStencil } from './refinable';
+import { convolveRange } from './internal/convolve';
 import { sequenceLength, subdivideToLevel } from './internal/step';
 import { checkMask, supportLength } from './support';
 import type { Mask, Samples } from './types';
@@ -43,9 +43,9 @@ export function operatorValues(
   }
   const x = Float64Array.from({ length: count }, (_, i) => (first + i) / grid);
   if (count === 0) return { x, y: new Float64Array(0) };
-  const fine = subdivideToLevel(samples, 1, mask, level, false);
+  const fine = subdivideToLevel(samples, mask, level, { dim: 1, closed: false });
   const offset = k0 * grid;
-  return { x, y: applyLimitStencil(fine, 1, phi, false, first - offset, last - offset) };
+  return { x, y: convolveRange(fine, phi, { dim: 1, closed: false, from: first - offset, to: last - offset }) };
 }
 
 /** The first and last i with a ≤ i / grid ≤ b, corrected for the rounding of a·grid. */

@@ -1,7 +1,6 @@
 import { integerValues } from './integerValues';
 import { checkInteger, checkOutputSize } from './internal/limits';
-import { convolveRange } from './internal/convolve';
-import { finiteSubdivisionStep, sequenceLength, subdivideToLevel, subdivisionStep } from './internal/step';
+import { sequenceLength, subdivideToLevel, subdivisionStep } from './internal/step';
 import { supportLength } from './support';
 import type { Mask, Samples } from './types';
 
@@ -33,21 +32,6 @@ function isPowerOfTwo(M: number): boolean {
   return Number.isInteger(Math.log2(M));
 }
 
-/**
- * Applies the limit stencil: value_i = Σ_t s_(i−t) φ(t), for i = from … to, on a level-J sequence s
- * of `dim`-vectors (MATH.md, "Exact values"). Closed sequences wrap; open ones are zero outside.
- */
-export function applyLimitStencil(
-  sequence: Float64Array,
-  dim: number,
-  phi: Float64Array,
-  closed: boolean,
-  from: number,
-  to: number,
-): Float64Array {
-  return convolveRange(sequence, dim, phi, closed, from, to);
-}
-
 /** φ(i / M^level) on [0, L], exact to rounding: the eigenvector at the integers, then refinement (18). */
 export function refinableValues(mask: Mask, level: number): Samples {
   checkInteger(level, 'level', 0);
@@ -75,14 +59,14 @@ function impulseCascadeInto(mask: Mask, level: number, scratch: Float64Array, ta
   const last = size(level - 1);
   const before = level >= 2 ? size(level - 2) : 0;
   const halves = last + before <= scratch.length ? scratch : new Float64Array(last + before);
-  const subdivideStep = cascadeStaysFinite(mask, level) ? finiteSubdivisionStep : subdivisionStep;
+  const finite = cascadeStaysFinite(mask, level);
   let current: Float64Array = new Float64Array([1]);
   for (let j = 1; j < level; j++) {
     // Step level−1 lands in the first half, level−2 in the second, and so on back, alternately.
     const from = (level - 1 - j) % 2 === 0 ? 0 : last;
-    current = subdivideStep(current, 1, mask, false, halves.subarray(from, from + size(j)));
+    current = subdivisionStep(current, mask, { dim: 1, closed: false, out: halves.subarray(from, from + size(j)), finite });
   }
-  subdivideStep(current, 1, mask, false, target);
+  subdivisionStep(current, mask, { dim: 1, closed: false, out: target, finite });
 }
 
 /** Whether every value of the cascade is surely finite: a step grows |values| at most by B = max_r Σ_t |a_(r+Mt)|. */
@@ -102,7 +86,7 @@ function cascadeStaysFinite(mask: Mask, level: number): boolean {
 /**
  * Replaces s by its limit stencil, value_j = Σ_u φ(u) s_(j−u) (MATH.md, "Exact values"), with s zero
  * past its end (the zeros already there) and before its start (those terms left out), as
- * applyLimitStencil computes it. Going down from the top, each value reads only entries not yet replaced.
+ * convolveRange computes it. Going down from the top, each value reads only entries not yet replaced.
  */
 function stencilInPlace(s: Float64Array, phi: Float64Array): void {
   let lo = 0;
@@ -193,6 +177,6 @@ export function cascadeIterate(mask: Mask, level: number): Samples {
   const count = sequenceLength(1, mask, level, false);
   checkOutputSize(2 * count, `cascadeIterate at level ${level}`);
   supportLength(mask);
-  const y = subdivideToLevel(new Float64Array([1]), 1, mask, level, false);
+  const y = subdivideToLevel(new Float64Array([1]), mask, level, { dim: 1, closed: false });
   return { x: madicGrid(y.length, mask.dilation, level), y };
 }

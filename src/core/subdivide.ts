@@ -21,5 +21,5 @@ export function subdivideOnce(points: Points, mask: Mask, options: SubdivideOpti
     if (out.length !== length) throw new RangeError(`out must have length ${length} (the output's), got ${out.length}.`);
     if (out.buffer === points.buffer) throw new RangeError('out must not share memory with points.');
   }
-  return subdivisionStep(points, 2, mask, options.closed, out);
+  return subdivisionStep(points, mask, { dim: 2, closed: options.closed, out });
 }

@@ -29,7 +29,7 @@ export function subdividedCurve(
   const levels: Float64Array[] = [];
   let polygon = points;
   for (let j = 0; j < count; j++) {
-    polygon = subdivisionStep(polygon, 2, mask, closed, pool.take(2 * sequenceLength(polygon.length / 2, mask, 1, closed)));
+    polygon = subdivisionStep(polygon, mask, { dim: 2, closed, out: pool.take(2 * sequenceLength(polygon.length / 2, mask, 1, closed)) });
     levels.push(polygon);
   }
   const start = closed || count === 0 ? polygon : interiorWindow(polygon, points.length / 2, mask, count);
@@ -45,12 +45,12 @@ function limitCurve(points: Points, mask: Mask, level: number, closed: boolean, 
   checkOutputSize(2 * Math.max(count, sequenceLength(n, mask, level, closed)), `limitPoints at level ${level}`);
   let fine = points;
   for (let j = 0; j < level; j++) {
-    const next = subdivisionStep(fine, 2, mask, closed, pool.take(2 * sequenceLength(fine.length / 2, mask, 1, closed)));
+    const next = subdivisionStep(fine, mask, { dim: 2, closed, out: pool.take(2 * sequenceLength(fine.length / 2, mask, 1, closed)) });
     if (fine !== points) pool.give(fine.buffer as ArrayBuffer);
     fine = next;
   }
   const from = closed ? 0 : (L - 1) * grow;
-  const curve = convolveRange(fine, 2, integerValues(mask), closed, from, from + count - 1, pool.take(2 * count));
+  const curve = convolveRange(fine, integerValues(mask), { dim: 2, closed, from, to: from + count - 1, out: pool.take(2 * count) });
   if (fine !== points) pool.give(fine.buffer as ArrayBuffer);
   return curve;
 }

@@ -1,19 +1,22 @@
 import { PLANAR_RULES, SCALAR_RULES, planarTaps, scalarTaps } from './phaseRules';
 
+/** Which outputs of a filter to compute, on what kind of sequence, and where to write them. */
+export interface RangeOptions {
+  readonly dim: number;
+  readonly closed: boolean;
+  /** The first and last output index i. */
+  readonly from: number;
+  readonly to: number;
+  /** Written into when it has length (to − from + 1)·dim. */
+  readonly out?: Float64Array | undefined;
+}
+
 /**
  * The filter value_i = Σ_t w_t s_(i−t) for i = from … to, on a sequence s of `dim`-vectors, summed from
  * t = 0 up: closed sequences wrap, open ones are zero outside. It is one phase of (20) with M = 1.
- * `out` (of length (to − from + 1)·dim) may be passed in to reuse memory.
  */
-export function convolveRange(
-  sequence: Float64Array,
-  dim: number,
-  weights: Float64Array,
-  closed: boolean,
-  from: number,
-  to: number,
-  out?: Float64Array,
-): Float64Array {
+export function convolveRange(sequence: Float64Array, weights: Float64Array, options: RangeOptions): Float64Array {
+  const { dim, closed, from, to, out } = options;
   // Zero end taps (φ(0) = φ(L) = 0 for most masks) only shift the filter; a zero tap inside is kept,
   // which adds an exact zero for finite values.
   let lo = 0;
@@ -23,11 +26,11 @@ export function convolveRange(
   const size = (to - from + 1) * dim;
   const result = out && out.length === size ? out : new Float64Array(size);
   if (lo > hi) return result.fill(0);
-  filterRange(sequence, dim, weights.subarray(lo, hi + 1), closed, from - lo, to - lo, result);
+  filterRange(sequence, weights.subarray(lo, hi + 1), { dim, closed, from: from - lo, to: to - lo, out: result });
   return result;
 }
 
-function filterRange(sequence: Float64Array, dim: number, w: Float64Array, closed: boolean, from: number, to: number, out: Float64Array): void {
+function filterRange(sequence: Float64Array, w: Float64Array, { dim, closed, from, to, out }: RangeOptions & { readonly out: Float64Array }): void {
   const n = sequence.length / dim;
   const taps = w.length;
   const start = Math.min(to + 1, Math.max(from, taps - 1));

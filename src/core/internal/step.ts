@@ -4,34 +4,45 @@ import { phasesOf, type Phases } from './phases';
 import { planarInteriorStep } from './planarSteps';
 import { scalarInteriorStep } from './scalarSteps';
 
+/** How one step reads and writes: vectors of `dim` numbers, a closed (wrapping) or open sequence. */
+export interface StepOptions {
+  readonly dim: number;
+  readonly closed: boolean;
+  /** Written into when it has the output's length (it must not share memory with the data). */
+  readonly out?: Float64Array | undefined;
+  /**
+   * The caller has proved the step finite (finite data and a bound on the growth): the check that lets
+   * the written-out steps pad short phases with zero taps is skipped.
+   */
+  readonly finite?: boolean;
+}
+
+/** What every part of one step reads: the data, its phases and where the output goes. */
+interface Step {
+  readonly data: Float64Array;
+  readonly dim: number;
+  readonly closed: boolean;
+  readonly phases: Phases;
+  readonly M: number;
+  /** Input vectors. */
+  readonly n: number;
+  /** Output vectors. */
+  readonly length: number;
+  readonly result: Float64Array;
+}
+
 /**
  * One step of the subdivision algorithm (20), P'_j = Σ_k a_(j−Mk) P_k, on n vectors of `dim` numbers.
- * Closed sequences wrap (n → M·n); open ones grow to M(n−1)+K+1. `out` may be passed in to reuse memory.
+ * Closed sequences wrap (n → M·n); open ones grow to M(n−1)+K+1.
  */
-export function subdivisionStep(
-  data: Float64Array,
-  dim: number,
-  mask: Mask,
-  closed: boolean,
-  out?: Float64Array,
-): Float64Array {
-  return step(data, dim, mask, closed, out, false);
-}
-
-/**
- * subdivisionStep for data whose step the caller has proved finite (finite data and a bound on
- * the growth): it skips the check that lets the written-out steps pad short phases with zero taps.
- */
-export function finiteSubdivisionStep(data: Float64Array, dim: number, mask: Mask, closed: boolean, out?: Float64Array): Float64Array {
-  return step(data, dim, mask, closed, out, true);
-}
-
-function step(data: Float64Array, dim: number, mask: Mask, closed: boolean, out: Float64Array | undefined, finite: boolean): Float64Array {
+export function subdivisionStep(data: Float64Array, mask: Mask, options: StepOptions): Float64Array {
+  const { dim, closed, out, finite = false } = options;
   const M = mask.dilation;
   const n = data.length / dim;
   const length = sequenceLength(n, mask, 1, closed);
   const result = out && out.length === length * dim ? out : new Float64Array(length * dim);
   const phases = phasesOf(mask.coefficients, M);
+  const step: Step = { data, dim, closed, phases, M, n, length, result };
   // Output block q (outputs Mq … Mq+M−1) reads the vectors q − width + 1 … q; for q in [first, n) all exist.
   const first = phases.width - 1;
   // The written-out steps take blocks in pairs; an odd one left over goes with the edges.
@@ -39,13 +50,61 @@ function step(data: Float64Array, dim: number, mask: Mask, closed: boolean, out:
   if (unrolled && n - first >= 2 && (finite || allPhasesFull(phases) || allFinite(data))) {
     const end = first + 2 * Math.floor((n - first) / 2);
     unrolled(data, phases, first, end, result);
-    if (end < n) edgeBlock(data, dim, phases, M, closed, end, length, result);
-  } else if (dim === 2) planarInterior(data, phases, M, first, n, result);
-  else componentInterior(data, dim, phases, M, first, n, result);
+    if (end < n) edgeBlock(step, end);
+  } else if (dim === 2) planarInterior(step, first, n);
+  else componentInterior(step, first, n);
   const blocks = Math.ceil(length / M);
-  for (let q = 0; q < Math.min(first, blocks); q++) edgeBlock(data, dim, phases, M, closed, q, length, result);
-  for (let q = Math.max(first, n); q < blocks; q++) edgeBlock(data, dim, phases, M, closed, q, length, result);
+  for (let q = 0; q < Math.min(first, blocks); q++) edgeBlock(step, q);
+  for (let q = Math.max(first, n); q < blocks; q++) edgeBlock(step, q);
   return result;
+}
+
+/** How a sequence is subdivided level after level; `scratch`, when large enough, holds every array. */
+export interface LevelOptions {
+  readonly dim: number;
+  readonly closed: boolean;
+  /**
+   * Caller-owned memory of at least scratchLength(…) numbers: the result is then a view into it (valid until
+   * the scratch is used again) and nothing is allocated. Without it, the result owns its buffer.
+   */
+  readonly scratch?: Float64Array | undefined;
+}
+
+/** The sequence after `level` steps of (20). */
+export function subdivideToLevel(data: Float64Array, mask: Mask, level: number, options: LevelOptions): Float64Array {
+  const { dim, closed, scratch } = options;
+  if (level === 0) return Float64Array.from(data);
+  // Steps write into two halves in turn, so that the last one lands in the first half; without scratch
+  // only steps 1 … level−1 use them, and the last step allocates, so that the result owns its buffer.
+  const n = data.length / dim;
+  const size = (j: number) => dim * sequenceLength(n, mask, j, closed);
+  const own = scratch !== undefined && scratch.length >= scratchLength(n, mask, level, options);
+  const last = own ? level : level - 1;
+  const lastSize = last >= 1 ? size(last) : 0;
+  const halves = own ? scratch : new Float64Array(lastSize + (last >= 2 ? size(last - 1) : 0));
+  let current = data;
+  for (let j = 1; j <= last; j++) {
+    // Step `last` lands in the first half, last−1 in the second, and so on back, alternately.
+    const from = (last - j) % 2 === 0 ? 0 : lastSize;
+    current = subdivisionStep(current, mask, { dim, closed, out: halves.subarray(from, from + size(j)) });
+  }
+  return own ? current : subdivisionStep(current, mask, { dim, closed });
+}
+
+/** The scratch that subdivideToLevel(n vectors, mask, level) needs to allocate nothing: the last two levels. */
+export function scratchLength(n: number, mask: Mask, level: number, options: Pick<LevelOptions, 'dim' | 'closed'>): number {
+  const { dim, closed } = options;
+  if (level === 0) return 0;
+  return dim * (sequenceLength(n, mask, level, closed) + (level >= 2 ? sequenceLength(n, mask, level - 1, closed) : 0));
+}
+
+/** Length after `level` steps, as a float so that it cannot overflow before the cap is checked. */
+export function sequenceLength(n: number, mask: Mask, level: number, closed: boolean): number {
+  const M = mask.dilation;
+  const K = mask.coefficients.length - 1;
+  const grow = M ** level;
+  // Open: n_J = M^J (n − 1) + K (M^J − 1)/(M − 1) + 1.
+  return closed ? grow * n : grow * (n - 1) + (K * (grow - 1)) / (M - 1) + 1;
 }
 
 function allPhasesFull({ counts, width }: Phases): boolean {
@@ -70,7 +129,7 @@ function allFinite(data: Float64Array): boolean {
 const BLOCK = 1024;
 
 /** Blocks q ∈ [first, end) for planar points, phase by phase, each with a loop unrolled for its tap count. */
-function planarInterior(data: Float64Array, phases: Phases, M: number, first: number, end: number, result: Float64Array): void {
+function planarInterior({ data, phases, M, result }: Step, first: number, end: number): void {
   const { weights, counts, width } = phases;
   for (let q0 = first; q0 < end; q0 += BLOCK) {
     const q1 = Math.min(end, q0 + BLOCK);
@@ -82,7 +141,7 @@ function planarInterior(data: Float64Array, phases: Phases, M: number, first: nu
 }
 
 /** Blocks q ∈ [first, end) for vectors of any other dimension: each component alone, with the same sums. */
-function componentInterior(data: Float64Array, dim: number, phases: Phases, M: number, first: number, end: number, result: Float64Array): void {
+function componentInterior({ data, dim, phases, M, result }: Step, first: number, end: number): void {
   const { weights, counts, width } = phases;
   for (let r = 0; r < M; r++) {
     const rule = SCALAR_RULES[counts[r]!] ?? scalarTaps;
@@ -91,9 +150,8 @@ function componentInterior(data: Float64Array, dim: number, phases: Phases, M: n
 }
 
 /** Block q where vectors wrap around (closed) or run off either end (open: taken as zero). */
-function edgeBlock(data: Float64Array, dim: number, phases: Phases, M: number, closed: boolean, q: number, length: number, result: Float64Array): void {
+function edgeBlock({ data, dim, closed, phases, M, n, length, result }: Step, q: number): void {
   const { weights, counts, width } = phases;
-  const n = data.length / dim;
   for (let r = 0; r < M && M * q + r < length; r++) {
     const o = (M * q + r) * dim;
     for (let d = 0; d < dim; d++) {
@@ -107,29 +165,4 @@ function edgeBlock(data: Float64Array, dim: number, phases: Phases, M: number, c
       result[o + d] = sum;
     }
   }
-}
-/** The sequence after `level` steps of (20). */
-export function subdivideToLevel(data: Float64Array, dim: number, mask: Mask, level: number, closed: boolean): Float64Array {
-  if (level === 0) return Float64Array.from(data);
-  // Steps 1 … level−1 write into two scratch buffers in turn (odd steps into one, even into the other);
-  // only the last step allocates, so that the result owns its buffer.
-  const n = data.length / dim;
-  const size = (j: number) => dim * sequenceLength(n, mask, j, closed);
-  const last = level - 1;
-  const odd = new Float64Array(last >= 1 ? size(last % 2 === 1 ? last : last - 1) : 0);
-  const even = new Float64Array(last >= 2 ? size(last % 2 === 0 ? last : last - 1) : 0);
-  let current = data;
-  for (let j = 1; j <= last; j++) {
-    current = subdivisionStep(current, dim, mask, closed, (j % 2 === 1 ? odd : even).subarray(0, size(j)));
-  }
-  return subdivisionStep(current, dim, mask, closed);
-}
-
-/** Length after `level` steps, as a float so that it cannot overflow before the cap is checked. */
-export function sequenceLength(n: number, mask: Mask, level: number, closed: boolean): number {
-  const M = mask.dilation;
-  const K = mask.coefficients.length - 1;
-  const grow = M ** level;
-  // Open: n_J = M^J (n − 1) + K (M^J − 1)/(M − 1) + 1.
-  return closed ? grow * n : grow * (n - 1) + (K * (grow - 1)) / (M - 1) + 1;
 }

@@ -56,14 +56,14 @@ const stepCase = fc.record({
   data: fc.array(c.finite ? finiteEntry : entry, { minLength: c.n * c.dim, maxLength: c.n * c.dim }).map((v) => Float64Array.from(v)),
 }));
 
-describe('subdivisionStep(data, dim, mask, closed, out) on its fast paths', () => {
+describe('subdivisionStep(data, mask, { dim, closed, out }) on its fast paths', () => {
   it('gives bit for bit the plain sums of (20), closed and open, dim 1, 2 and 3, with and without a reused out', () => {
     fc.assert(
       fc.property(stepCase, ({ c, a, data }) => {
         const mask: Mask = { coefficients: a, dilation: c.M };
         const expected = referenceStep(data, c.dim, a, c.M, c.closed);
         const out = c.reuse ? new Float64Array(sequenceLength(c.n, mask, 1, c.closed) * c.dim).fill(7) : undefined;
-        const result = subdivisionStep(data, c.dim, mask, c.closed, out);
+        const result = subdivisionStep(data, mask, { dim: c.dim, closed: c.closed, out });
         if (out) expect(result).toBe(out);
         expectSameDoubles(result, expected);
       }),
@@ -76,8 +76,8 @@ describe('subdivisionStep(data, dim, mask, closed, out) on its fast paths', () =
       for (const n of [200, 201]) {
         const data = Float64Array.from({ length: 2 * n }, (_, i) => Math.sin(i * 0.7) * 100);
         for (const closed of [true, false]) {
-          expectSameDoubles(subdivisionStep(data, 2, mask, closed), referenceStep(data, 2, mask.coefficients, mask.dilation, closed));
-          expectSameDoubles(subdivisionStep(data.subarray(0, n), 1, mask, closed), referenceStep(data.subarray(0, n), 1, mask.coefficients, mask.dilation, closed));
+          expectSameDoubles(subdivisionStep(data, mask, { dim: 2, closed }), referenceStep(data, 2, mask.coefficients, mask.dilation, closed));
+          expectSameDoubles(subdivisionStep(data.subarray(0, n), mask, { dim: 1, closed }), referenceStep(data.subarray(0, n), 1, mask.coefficients, mask.dilation, closed));
         }
       }
     }
