@@ -2,12 +2,20 @@ import js from '@eslint/js';
 import tseslint from 'typescript-eslint';
 import globals from 'globals';
 
-// Layers import only from the ones before them: core ← worker, state ← ui ← main.
+// Layers import only from the ones before them: core ← worker, state ← ui ← main; and core only
+// through its public face, core/index (its helpers, core/internal among them, are not part of it).
+const corePublic = {
+  group: ['**/core/**', '!**/core/index'],
+  message: 'Import core through core/index, its one public entry.',
+};
 const layer = (files, forbidden, message) => ({
   files,
   rules: {
     'no-restricted-imports': ['error', {
-      patterns: forbidden.map((dir) => ({ group: [`**/${dir}/*`, `**/${dir}`], message })),
+      patterns: [
+        ...forbidden.map((dir) => ({ group: [`**/${dir}/*`, `**/${dir}`], message })),
+        ...(files.includes('src/core/**') ? [] : [corePublic]),
+      ],
     }],
   },
 });
@@ -48,4 +56,5 @@ export default tseslint.config(
   layer(['src/worker/**'], ['state', 'ui', 'main'], 'worker imports only from core.'),
   layer(['src/state/**'], ['ui', 'main'], 'state imports only from core and worker.'),
   layer(['src/ui/**'], ['main'], 'ui never imports main.'),
+  layer(['src/main.ts'], [], ''),
 );

@@ -37,7 +37,7 @@ export function refinableValues(mask: Mask, level: number): Samples {
   checkInteger(level, 'level', 0);
   const L = supportLength(mask);
   const M = mask.dilation;
-  const count = L * M ** level + 1;
+  const count = phiSampleCount(mask, level);
   checkOutputSize(2 * count, `refinableValues at level ${level}`);
   const phi = integerValues(mask);
   const x = new Float64Array(count);
@@ -47,6 +47,11 @@ export function refinableValues(mask: Mask, level: number): Samples {
   impulseCascadeInto(mask, level, x, y.subarray(0, count - L));
   stencilInPlace(y, phi);
   return { x: gridInto(x, M, level, 0), y };
+}
+
+/** Samples that refinableValues(mask, level) gives: L·M^level + 1, on [0, L] at spacing M^−level. */
+export function phiSampleCount(mask: Mask, level: number): number {
+  return supportLength(mask) * mask.dilation ** level + 1;
 }
 
 /** Writes the unit impulse after `level` steps of (20) into `target`, using `scratch` for the steps before. */

@@ -1,45 +1,35 @@
+import type { CurveLayout } from './curve';
 import type { Samples } from './types';
 
-/** Where a curve of limit points comes from, as limitPoints(points, mask, level, { closed }) computed it. */
-export interface CurveLayout {
-  /** The level J: the curve samples γ at the parameters i / M^J. */
-  readonly level: number;
-  /** The dilation M. */
-  readonly M: number;
-  /** The support length L of φ. */
-  readonly L: number;
-  /** The number of control points. */
-  readonly n: number;
-  readonly closed: boolean;
+/** One control point's move, and the φ samples that carry it to the curve. */
+export interface PointShift {
+  /** The moved control point. */
+  readonly index: number;
+  readonly dx: number;
+  readonly dy: number;
+  /** φ sampled at spacing M^−phiLevel on [0, L] (refinableValues(mask, phiLevel)). */
+  readonly phi: Samples;
+  readonly phiLevel: number;
 }
 
 /**
- * The limit curve after control point `index` moves by (dx, dy), from the curve before: by linearity of
- * γ(t) = Σ P_k φ(t − k) (19) it is γ + Δ·φ(t − index), read from the φ samples at level phiLevel ≥ J.
- * Returns a new array, or null when the samples cannot give it (phiLevel < J, or sizes that do not fit).
+ * The limit curve after control point `index` moves by (dx, dy), from the curve before, laid out as
+ * `layout` says: by linearity of γ(t) = Σ P_k φ(t − k) (19) it is γ + Δ·φ(t − index), read from the φ
+ * samples at phiLevel ≥ level. Returns a new array, or null when the samples cannot give it (phiLevel <
+ * level, sizes that do not fit, or interpolated ends, whose basis is not the shifts of φ).
  */
-export function shiftCurve(
-  curve: Float64Array,
-  phi: Samples,
-  phiLevel: number,
-  layout: CurveLayout,
-  index: number,
-  dx: number,
-  dy: number,
-): Float64Array | null {
-  const { level, M, L, n, closed } = layout;
-  if (![phiLevel, level, M, L, n, index].every(Number.isInteger)) return null;
-  if (level < 0 || phiLevel < level || M < 2 || L < 1 || index < 0 || index >= n) return null;
+export function shiftCurve(curve: Float64Array, layout: CurveLayout, shift: PointShift): Float64Array | null {
+  const { level, M, L, n, closed, ends, density, count, domain } = layout;
+  const { index, dx, dy, phi, phiLevel } = shift;
+  if (ends !== 'free' || !Number.isInteger(phiLevel) || !Number.isInteger(index)) return null;
+  if (phiLevel < level || index < 0 || index >= n) return null;
   if (!Number.isFinite(dx) || !Number.isFinite(dy)) return null;
-  const grow = M ** level;
   const stride = M ** (phiLevel - level);
-  const span = L * grow;
-  if (phi.y.length !== span * stride + 1) return null;
-  // A closed curve starts at t = 0 and wraps with period n; an open one starts at t = L − 1 (limitPoints).
-  const count = closed ? n * grow : (n - L + 1) * grow + 1;
-  if (count < 1 || curve.length !== 2 * count) return null;
+  const span = L * density;
+  if (phi.y.length !== span * stride + 1 || curve.length !== 2 * count) return null;
   const shifted = curve.slice();
-  const first = closed ? index * grow : (index - L + 1) * grow;
+  // φ(t − index) lives on t ∈ [index, index + L]; point i of the curve lies at t = domain[0] + i / density.
+  const first = (index - domain[0]) * density;
   for (let u = 0; u <= span; u++) {
     let i = first + u;
     if (closed) i %= count;

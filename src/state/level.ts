@@ -1,5 +1,4 @@
-import { type Mask, supportLength } from '../core/index';
-import { sequenceLength } from '../core/internal/step';
+import { curveLayout, minimumPoints, supportLength, type CurveLayout, type Mask } from '../core/index';
 import { MAX_CURVE_POINTS, MAX_LEVEL } from './limits';
 import type { Design } from './types';
 
@@ -13,22 +12,18 @@ export interface ResolvedLevel {
 /** Fewest φ samples drawn: enough for a smooth plot of φ at any support. */
 const PHI_SAMPLES = 1024;
 
-/** Number of limit-curve points at level J: n·M^J closed, (n − L + 1)·M^J + 1 open. */
-export function curvePointCount(design: Design, mask: Mask, level: number): number {
-  const n = design.points.length;
-  const grow = mask.dilation ** level;
-  return design.closed ? n * grow : Math.max(1, n - supportLength(mask) + 1) * grow + 1;
+/** The curve's layout at `level`; a design with too few points (the frame reports it) is laid out as one with the fewest. */
+function layoutAt(design: Design, mask: Mask, level: number): CurveLayout {
+  const n = Math.max(design.points.length, minimumPoints(mask, design.closed));
+  return curveLayout(n, mask, level, design.closed, design.ends);
 }
 
 /** The highest level whose curve has at most 2^18 points and whose subdivided polygon stays within 2^21 points. */
 export function maxLevel(design: Design, mask: Mask): number {
   let level = 0;
-  while (
-    level < MAX_LEVEL &&
-    curvePointCount(design, mask, level + 1) <= MAX_CURVE_POINTS &&
-    sequenceLength(design.points.length, mask, level + 1, design.closed) <= MAX_CURVE_POINTS * 8
-  ) {
-    level++;
+  for (; level < MAX_LEVEL; level++) {
+    const next = layoutAt(design, mask, level + 1);
+    if (next.count > MAX_CURVE_POINTS || next.polygonPoints > MAX_CURVE_POINTS * 8) break;
   }
   return level;
 }
@@ -43,9 +38,7 @@ function polygonLength(design: Design): number {
 
 /** The smallest level J at which one span of the curve, drawn at pixelsPerUnit, is cut into segments of about 1 px. */
 export function autoLevel(design: Design, pixelsPerUnit: number, mask: Mask): number {
-  const n = design.points.length;
-  const spans = design.closed ? n : Math.max(1, n - supportLength(mask) + 1);
-  let segment = (polygonLength(design) * pixelsPerUnit) / spans;
+  let segment = (polygonLength(design) * pixelsPerUnit) / layoutAt(design, mask, 0).spans;
   let level = 0;
   while (segment > 1 && level < MAX_LEVEL) {
     segment /= mask.dilation;
@@ -71,7 +64,7 @@ export function resolveLevel(design: Design, pixelsPerUnit: number, mask: Mask):
   const wanted = design.level === 'auto' ? autoLevel(design, pixelsPerUnit, mask) : design.level;
   const cap = maxLevel(design, mask);
   if (wanted <= cap) return { level: wanted, capped: false };
-  const count = curvePointCount(design, mask, wanted);
+  const { count } = layoutAt(design, mask, wanted);
   return { level: cap, capped: true, note: `level ${wanted} would draw ${scientific(count)} points; drawing level ${cap}` };
 }
 

@@ -1,4 +1,4 @@
-import { shiftCurve } from '../core/index';
+import { curveLayout, shiftCurve } from '../core/index';
 import type { AppState, Design } from '../state/types';
 import type { FrameResult } from '../worker/protocol';
 
@@ -49,16 +49,12 @@ function predictFrom(frame: FrameResult, from: Design | undefined, newestId: num
   if (from === undefined) return null;
   const index = movedPoint(from, design);
   if (index === null || index === -1) return null;
-  // Interpolated open ends use another basis (the blending B-basis); closed curves ignore `ends`.
-  if (!design.closed && design.ends !== 'free') return null;
-  const L = frame.info.support;
-  const M = frame.dilation;
-  const phiLevel = sampleLevel(frame.phi.y.length, L, M);
-  if (phiLevel === null) return null;
   const [x0, y0] = from.points[index]!;
   const [x1, y1] = design.points[index]!;
-  const layout = { level: frame.level, M, L, n: design.points.length, closed: design.closed };
-  const curve = shiftCurve(frame.curve, frame.phi, phiLevel, layout, index, x1 - x0, y1 - y0);
+  const mask = { coefficients: frame.mask, dilation: frame.dilation };
+  // Interpolated open ends use another basis (the blending B-basis): shiftCurve declines them.
+  const layout = curveLayout(design.points.length, mask, frame.level, design.closed, design.ends);
+  const curve = shiftCurve(frame.curve, layout, { index, dx: x1 - x0, dy: y1 - y0, phi: frame.phi, phiLevel: frame.phiLevel });
   return curve === null ? null : { frame: { ...frame, curve }, newestId };
 }
 
@@ -80,13 +76,4 @@ export function movedPoint(from: Design, to: Design): number | null {
     moved = i;
   }
   return moved;
-}
-
-/** The level p of φ samples on [0, L] at spacing M^−p, from their count L·M^p + 1; null if no p fits. */
-function sampleLevel(count: number, L: number, M: number): number | null {
-  if (!(L >= 1 && M >= 2)) return null;
-  for (let p = 0; L * M ** p + 1 <= count; p++) {
-    if (L * M ** p + 1 === count) return p;
-  }
-  return null;
 }

@@ -1,20 +1,16 @@
 import type { MaskInfo, MaskSource } from '../core/index';
+import type { CurveFrame, CurveRequest } from './curveFrame';
 
-/** Main thread → worker: compute one frame. The newest id wins. */
-export interface FrameRequest {
+/**
+ * Main thread → worker: compute one frame. The newest id wins. The control points' buffer is transferred;
+ * the level is already resolved from 'auto'.
+ */
+export interface FrameRequest extends CurveRequest {
   readonly type: 'frame';
   readonly id: number;
   readonly scheme: MaskSource;
-  /** Control points [x0, y0, …]; the buffer is transferred. */
-  readonly points: Float64Array;
-  readonly closed: boolean;
-  readonly ends: 'free' | 'interpolate';
-  /** Subdivision level of the limit curve, already resolved from 'auto'. */
-  readonly level: number;
   /** Level of the φ samples. */
   readonly phiLevel: number;
-  /** Send the level-1 … levels control polygons too (0: none). */
-  readonly levels: number;
 }
 
 /** Main thread → worker: forget a request that has not started. */
@@ -42,24 +38,12 @@ export interface RecycleRequest {
 
 export type WorkerRequest = FrameRequest | CancelRequest | CrashRequest | RecycleRequest;
 
-/** Worker → main thread: every buffer is transferred, not copied. */
-export interface FrameResult {
+/** Worker → main thread: the curve frame of a request; every buffer is transferred, not copied. */
+export interface FrameResult extends CurveFrame {
   readonly type: 'frame';
   readonly id: number;
-  readonly mask: Float64Array;
-  readonly dilation: number;
-  /** Exact limit-curve points, interleaved. */
-  readonly curve: Float64Array;
-  readonly phi: { readonly x: Float64Array; readonly y: Float64Array };
-  /** Level-1 … level-k control polygons, interleaved. */
-  readonly levels: readonly Float64Array[];
   readonly info: MaskInfo;
-  /** The level actually used: lower than asked when the cap on work was hit. */
-  readonly level: number;
-  readonly capped: boolean;
   readonly computeMs: number;
-  /** Something the user should know about this frame, e.g. that end-point interpolation fell back to free ends. */
-  readonly warning?: string;
 }
 
 export interface ErrorResult {

@@ -1,13 +1,10 @@
-import { maskInfo, makeMask, refinableValues, type Mask, type MaskInfo, type MaskSource, type Samples } from '../core/index';
+import { maskInfo, makeMask, refinableValues, type MaskInfo, type MaskSource } from '../core/index';
+import type { SchemeSamples } from './curveFrame';
 import { largestLevel, phiValueCount } from './levelCap';
 
 /** What a frame needs that depends only on the scheme and the φ level, not on the control points. */
-export interface SchemeData {
-  readonly mask: Mask;
+export interface SchemeData extends SchemeSamples {
   readonly info: MaskInfo;
-  readonly phi: Samples;
-  /** The φ level actually sampled: lower than asked when the cap on work was hit. */
-  readonly phiLevel: number;
 }
 
 /** A small most-recently-used cache of SchemeData, so that a drag recomputes only the curve. */
@@ -30,11 +27,17 @@ export function schemeKey(scheme: MaskSource): string {
   }
 }
 
-/** The mask, its maskInfo and its exact φ samples (18), computed once per scheme and φ level. */
-export function computeSchemeData(scheme: MaskSource, phiLevel: number): SchemeData {
+/** The mask and its exact φ samples (18) at phiLevel, or the highest level under the cap. */
+export function schemeSamples(scheme: MaskSource, phiLevel: number): SchemeSamples {
   const mask = makeMask(scheme);
   const level = largestLevel(phiLevel, 'phiLevel', (j) => phiValueCount(mask, j));
-  return { mask, info: maskInfo(mask), phi: refinableValues(mask, level), phiLevel: level };
+  return { scheme, mask, phi: refinableValues(mask, level), phiLevel: level, phiCapped: level < phiLevel };
+}
+
+/** The mask, its maskInfo and its exact φ samples, computed once per scheme and φ level. */
+export function computeSchemeData(scheme: MaskSource, phiLevel: number): SchemeData {
+  const samples = schemeSamples(scheme, phiLevel);
+  return { ...samples, info: maskInfo(samples.mask) };
 }
 
 /** A cache holding the `capacity` most recently used schemes; failures are not cached. */

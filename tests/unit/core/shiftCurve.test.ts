@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
-  bsplineMask, gppMask, limitPoints, minimumPoints, pitolliMask, refinableValues, shiftCurve, supportLength, type Mask,
+  bsplineMask, curveLayout, gppMask, limitPoints, minimumPoints, pitolliMask, refinableValues, shiftCurve, type Mask,
 } from '../../../src/core/index';
 
 const masks: fc.Arbitrary<Mask> = fc.oneof(
@@ -29,9 +29,7 @@ const cases = masks.chain((mask) =>
   }),
 );
 
-const layoutOf = (mask: Mask, level: number, n: number, closed: boolean) => ({
-  level, M: mask.dilation, L: supportLength(mask), n, closed,
-});
+const layoutOf = (mask: Mask, level: number, n: number, closed: boolean) => curveLayout(n, mask, level, closed);
 
 function maxDifference(a: Float64Array, b: Float64Array): number {
   let max = 0;
@@ -39,7 +37,7 @@ function maxDifference(a: Float64Array, b: Float64Array): number {
   return max;
 }
 
-describe('shiftCurve(curve, phi, phiLevel, layout, index, dx, dy)', () => {
+describe('shiftCurve(curve, layout, { index, dx, dy, phi, phiLevel })', () => {
   it('equals limitPoints of the polygon with point index moved by (dx, dy), closed and open, to 1e-12', () => {
     fc.assert(
       fc.property(cases, ({ mask, closed, extra, level, finer, seed, pick, dx, dy }) => {
@@ -51,7 +49,7 @@ describe('shiftCurve(curve, phi, phiLevel, layout, index, dx, dy)', () => {
         moved[2 * index + 1] = moved[2 * index + 1]! + dy;
         const before = limitPoints(points, mask, level, { closed });
         const phiLevel = level + finer;
-        const predicted = shiftCurve(before, refinableValues(mask, phiLevel), phiLevel, layoutOf(mask, level, n, closed), index, dx, dy);
+        const predicted = shiftCurve(before, layoutOf(mask, level, n, closed), { index, dx, dy, phi: refinableValues(mask, phiLevel), phiLevel });
         const after = limitPoints(moved, mask, level, { closed });
         expect(predicted).not.toBeNull();
         expect(predicted!.length).toBe(after.length);
@@ -67,9 +65,7 @@ describe('shiftCurve(curve, phi, phiLevel, layout, index, dx, dy)', () => {
     const points = Float64Array.from([0, 0, 3, 0, 1, 2]);
     const moved = Float64Array.from([0, 0, 4, -2, 1, 2]);
     const level = 3;
-    const predicted = shiftCurve(
-      limitPoints(points, mask, level, { closed: true }), refinableValues(mask, level), level, layoutOf(mask, level, 3, true), 1, 1, -2,
-    );
+    const predicted = shiftCurve(limitPoints(points, mask, level, { closed: true }), layoutOf(mask, level, 3, true), { index: 1, dx: 1, dy: -2, phi: refinableValues(mask, level), phiLevel: level });
     expect(maxDifference(predicted!, limitPoints(moved, mask, level, { closed: true }))).toBeLessThan(1e-12);
   });
 
@@ -77,7 +73,7 @@ describe('shiftCurve(curve, phi, phiLevel, layout, index, dx, dy)', () => {
     const mask = bsplineMask(2, 2);
     const points = new Float64Array(10);
     const curve = limitPoints(points, mask, 1, { closed: true });
-    const shifted = shiftCurve(curve, refinableValues(mask, 1), 1, layoutOf(mask, 1, 5, true), 2, 4, 8)!;
+    const shifted = shiftCurve(curve, layoutOf(mask, 1, 5, true), { index: 2, dx: 4, dy: 8, phi: refinableValues(mask, 1), phiLevel: 1 })!;
     // γ(i/2) for i = 0 … 9: φ(t − 2) on t ∈ [2, 5] is 0, 1/8, 1/2, 3/4, 1/2, 1/8 at i = 4 … 9 and 0 at t = 5 (i = 0).
     const expected = [0, 0, 0, 0, 0, 1 / 8, 1 / 2, 3 / 4, 1 / 2, 1 / 8];
     const xs = Array.from({ length: 10 }, (_, i) => shifted[2 * i]!);
@@ -93,25 +89,26 @@ describe('shiftCurve(curve, phi, phiLevel, layout, index, dx, dy)', () => {
     const phi = refinableValues(mask, 3);
     const curveCopy = curve.slice();
     const phiCopy = phi.y.slice();
-    const shifted = shiftCurve(curve, phi, 3, layoutOf(mask, 2, 7, false), 3, 1, 1);
+    const shifted = shiftCurve(curve, layoutOf(mask, 2, 7, false), { index: 3, dx: 1, dy: 1, phi, phiLevel: 3 });
     expect(shifted).not.toBe(curve);
     expect(curve).toEqual(curveCopy);
     expect(phi.y).toEqual(phiCopy);
   });
 
-  it('returns null when it cannot predict: φ coarser than the curve, sizes that do not fit, a point out of range', () => {
+  it('returns null when it cannot predict: φ coarser than the curve, sizes that do not fit, interpolated ends, a point out of range', () => {
     const mask = bsplineMask(2, 2);
     const points = Float64Array.from([0, 0, 1, 0, 1, 1, 0, 1]);
     const curve = limitPoints(points, mask, 3, { closed: true });
     const phi = refinableValues(mask, 3);
     const layout = layoutOf(mask, 3, 4, true);
-    expect(shiftCurve(curve, refinableValues(mask, 2), 2, layout, 0, 1, 1)).toBeNull();
-    expect(shiftCurve(curve, phi, 4, layout, 0, 1, 1)).toBeNull();
-    expect(shiftCurve(curve, phi, 3, { ...layout, n: 5 }, 0, 1, 1)).toBeNull();
-    expect(shiftCurve(curve, phi, 3, { ...layout, closed: false }, 0, 1, 1)).toBeNull();
-    expect(shiftCurve(curve, phi, 3, layout, 4, 1, 1)).toBeNull();
-    expect(shiftCurve(curve, phi, 3, layout, -1, 1, 1)).toBeNull();
-    expect(shiftCurve(curve, phi, 3, layout, 1.5, 1, 1)).toBeNull();
-    expect(shiftCurve(curve, phi, 3, layout, 0, Number.NaN, 1)).toBeNull();
+    expect(shiftCurve(curve, layout, { index: 0, dx: 1, dy: 1, phi: refinableValues(mask, 2), phiLevel: 2 })).toBeNull();
+    expect(shiftCurve(curve, layout, { index: 0, dx: 1, dy: 1, phi, phiLevel: 4 })).toBeNull();
+    expect(shiftCurve(curve, curveLayout(5, mask, 3, true), { index: 0, dx: 1, dy: 1, phi, phiLevel: 3 })).toBeNull();
+    expect(shiftCurve(curve, curveLayout(4, mask, 3, false), { index: 0, dx: 1, dy: 1, phi, phiLevel: 3 })).toBeNull();
+    expect(shiftCurve(curve, { ...layout, ends: 'interpolate' }, { index: 0, dx: 1, dy: 1, phi, phiLevel: 3 })).toBeNull();
+    expect(shiftCurve(curve, layout, { index: 4, dx: 1, dy: 1, phi, phiLevel: 3 })).toBeNull();
+    expect(shiftCurve(curve, layout, { index: -1, dx: 1, dy: 1, phi, phiLevel: 3 })).toBeNull();
+    expect(shiftCurve(curve, layout, { index: 1.5, dx: 1, dy: 1, phi, phiLevel: 3 })).toBeNull();
+    expect(shiftCurve(curve, layout, { index: 0, dx: Number.NaN, dy: 1, phi, phiLevel: 3 })).toBeNull();
   });
 });

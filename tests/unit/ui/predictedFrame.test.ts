@@ -14,10 +14,12 @@ function frameOf(design: Design, id: number, level = 3, phiLevel = 5): FrameResu
   return {
     type: 'frame',
     id,
+    scheme: design.scheme,
     mask: mask.coefficients.slice(),
     dilation: mask.dilation,
     curve: limitPoints(Float64Array.from(design.points.flat()), mask, level, { closed: design.closed }),
     phi: refinableValues(mask, phiLevel),
+    phiLevel,
     levels: [],
     info: maskInfo(mask),
     level,

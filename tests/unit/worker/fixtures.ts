@@ -21,10 +21,12 @@ export function frameResult(id: number): FrameResult {
   return {
     type: 'frame',
     id,
+    scheme: { family: 'bspline', N: 2, M: 2 },
     mask: new Float64Array([0.25, 0.75, 0.75, 0.25]),
     dilation: 2,
     curve: new Float64Array([id, id]),
     phi: { x: new Float64Array([0, 1]), y: new Float64Array([0, 0]) },
+    phiLevel: 0,
     levels: [],
     info: {
       sum: 2,

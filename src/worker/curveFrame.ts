@@ -1,0 +1,107 @@
+import { curveLayout, curvePoints, levelsValueCount, subdivideLevels, type Ends, type Mask, type MaskSource, type Samples } from '../core/index';
+import { createBufferPool, type BufferPool } from './bufferPool';
+import { checkLevel, largestLevel } from './levelCap';
+
+/** A limit curve with what is drawn beside it, for one scheme: a frame of the app and an item of a sweep alike. */
+export interface CurveFrame {
+  readonly scheme: MaskSource;
+  readonly mask: Float64Array;
+  readonly dilation: number;
+  /** Exact curve points at the parameters of curveLayout(n, mask, level, closed, ends), interleaved. */
+  readonly curve: Float64Array;
+  readonly phi: Samples;
+  /** The φ samples' level: spacing M^−phiLevel. */
+  readonly phiLevel: number;
+  /** Level-1 … level-k control polygons, interleaved. */
+  readonly levels: readonly Float64Array[];
+  /** The level actually used: lower than asked when the cap on work was hit. */
+  readonly level: number;
+  /** The curve's, the polygons' or φ's level was lowered to stay under the cap. */
+  readonly capped: boolean;
+  /** Something the user should know about this curve, e.g. that end-point interpolation fell back to free ends. */
+  readonly warning?: string;
+}
+
+/** What a curve is asked for: the polygon, its kind, and the levels wanted. */
+export interface CurveRequest {
+  readonly points: Float64Array;
+  readonly closed: boolean;
+  readonly ends: Ends;
+  readonly level: number;
+  /** Level-1 … `levels` control polygons to return too (0: none). */
+  readonly levels: number;
+}
+
+/** What a curve frame takes from its scheme: the mask and its φ samples at the level wanted. */
+export interface SchemeSamples {
+  readonly scheme: MaskSource;
+  readonly mask: Mask;
+  readonly phi: Samples;
+  readonly phiLevel: number;
+  /** The φ level was lowered to stay under the cap. */
+  readonly phiCapped: boolean;
+}
+
+/**
+ * The curve frame of `request` for one scheme. Levels over the 2^22-value cap are lowered (capped = true); any
+ * other bad input throws the core's RangeError. The curve, the polygons and the scratch come from `pool` where it has them.
+ */
+export function computeCurveFrame(request: CurveRequest, scheme: SchemeSamples, pool: BufferPool = createBufferPool(0)): CurveFrame {
+  const { mask, phi } = scheme;
+  const { points, closed, ends } = request;
+  // The core's own check of the points, before any subdivision, so that a refusal names the caller's
+  // points (and the level search below meets only valid counts); level 0 costs O(n).
+  curvePoints(points, mask, 0, { closed });
+  const n = points.length / 2;
+  const level = largestLevel(request.level, 'level', (j) => curveLayout(n, mask, j, closed, ends).values);
+  checkLevel(request.levels, 'levels');
+  const wanted = Math.min(request.levels, level);
+  const count = largestLevel(wanted, 'levels', (k) => levelsValueCount(n, mask, k, closed));
+  const { curve, levels, warning } = curveWithFallback(request, mask, level, count, pool);
+  return {
+    scheme: scheme.scheme,
+    mask: mask.coefficients.slice(),
+    dilation: mask.dilation,
+    curve,
+    phi: { x: phi.x.slice(), y: phi.y.slice() },
+    phiLevel: scheme.phiLevel,
+    levels,
+    level,
+    capped: level < request.level || count < wanted || scheme.phiCapped,
+    ...(warning === undefined ? {} : { warning }),
+  };
+}
+
+interface Drawn {
+  readonly curve: Float64Array;
+  readonly levels: Float64Array[];
+  readonly warning?: string;
+}
+
+/**
+ * End-point interpolation needs a blending B-basis, which some masks do not give (a_0 = 0, as at h = 0, or
+ * no total positivity): then the free-ends curve is drawn and the reason is passed on, so the canvas is never blank.
+ */
+function curveWithFallback(request: CurveRequest, mask: Mask, level: number, count: number, pool: BufferPool): Drawn {
+  try {
+    return drawn(request, mask, level, count, pool);
+  } catch (error) {
+    if (!(error instanceof RangeError) || request.closed || request.ends !== 'interpolate') throw error;
+    const free = drawn({ ...request, ends: 'free' }, mask, level, count, pool);
+    return { ...free, warning: `Interpolated ends are not available here (${error.message}); drawing free ends.` };
+  }
+}
+
+function drawn(request: CurveRequest, mask: Mask, level: number, count: number, pool: BufferPool): Drawn {
+  const { points, closed, ends } = request;
+  const n = points.length / 2;
+  const layout = curveLayout(n, mask, level, closed, ends);
+  const scratch = pool.take(layout.scratch);
+  try {
+    const curve = curvePoints(points, mask, level, { closed, ends, out: pool.take(2 * layout.count), scratch });
+    const out = Array.from({ length: count }, (_, k) => pool.take(2 * curveLayout(n, mask, k + 1, closed).polygonPoints));
+    return { curve, levels: subdivideLevels(points, mask, count, { closed, ends, out }) };
+  } finally {
+    pool.give(scratch.buffer as ArrayBuffer);
+  }
+}
