@@ -57,7 +57,7 @@ export function computeCurveFrame(request: CurveRequest, scheme: SchemeSamples, 
   checkLevel(request.levels, 'levels');
   const wanted = Math.min(request.levels, level);
   const count = largestLevel(wanted, 'levels', (k) => levelsValueCount(n, mask, k, closed));
-  const { curve, levels, warning } = curveWithFallback(request, mask, level, count, pool);
+  const { curve, levels, warning } = curveWithFallback({ ...request, mask, level, levels: count }, pool);
   return {
     scheme: scheme.scheme,
     mask: mask.coefficients.slice(),
@@ -78,29 +78,33 @@ interface Drawn {
   readonly warning?: string;
 }
 
+/** A curve request with its mask and the levels that fit under the cap. */
+interface Plan extends CurveRequest {
+  readonly mask: Mask;
+}
+
 /**
  * End-point interpolation needs a blending B-basis, which some masks do not give (a_0 = 0, as at h = 0, or
  * no total positivity): then the free-ends curve is drawn and the reason is passed on, so the canvas is never blank.
  */
-function curveWithFallback(request: CurveRequest, mask: Mask, level: number, count: number, pool: BufferPool): Drawn {
+function curveWithFallback(plan: Plan, pool: BufferPool): Drawn {
   try {
-    return drawn(request, mask, level, count, pool);
+    return drawn(plan, pool);
   } catch (error) {
-    if (!(error instanceof RangeError) || request.closed || request.ends !== 'interpolate') throw error;
-    const free = drawn({ ...request, ends: 'free' }, mask, level, count, pool);
+    if (!(error instanceof RangeError) || plan.closed || plan.ends !== 'interpolate') throw error;
+    const free = drawn({ ...plan, ends: 'free' }, pool);
     return { ...free, warning: `Interpolated ends are not available here (${error.message}); drawing free ends.` };
   }
 }
 
-function drawn(request: CurveRequest, mask: Mask, level: number, count: number, pool: BufferPool): Drawn {
-  const { points, closed, ends } = request;
+function drawn({ points, mask, level, levels, closed, ends }: Plan, pool: BufferPool): Drawn {
   const n = points.length / 2;
   const layout = curveLayout(n, mask, level, closed, ends);
   const scratch = pool.take(layout.scratch);
   try {
     const curve = curvePoints(points, mask, level, { closed, ends, out: pool.take(2 * layout.count), scratch });
-    const out = Array.from({ length: count }, (_, k) => pool.take(2 * curveLayout(n, mask, k + 1, closed).polygonPoints));
-    return { curve, levels: subdivideLevels(points, mask, count, { closed, ends, out }) };
+    const out = Array.from({ length: levels }, (_, k) => pool.take(2 * curveLayout(n, mask, k + 1, closed).polygonPoints));
+    return { curve, levels: subdivideLevels(points, mask, levels, { closed, ends, out }) };
   } finally {
     pool.give(scratch.buffer as ArrayBuffer);
   }
