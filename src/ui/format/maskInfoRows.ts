@@ -1,4 +1,4 @@
-import type { MaskInfo } from '../../core/types';
+import type { MaskInfo } from '../../core/index';
 import type { Scheme } from '../../state/types';
 import { supportInterval } from './limitKind';
 import { formatNumber, superscript } from './number';
@@ -55,28 +55,4 @@ export function maskInfoRows(info: MaskInfo, dilation: number, _scheme?: Scheme,
       value: `${info.totalPositivity.proven ? 'proven' : 'not proven'}: ${info.totalPositivity.reason}`,
     },
   ];
-}
-
-/**
- * Whether S f keeps monotonicity and convexity, and why: it does exactly when it reproduces linear functions,
- * which needs r ≥ 2 box factors and a symmetric mask. For Pitolli (h ≠ 1) r ≥ 2 is N ≥ 5 − M (MATH.md).
- */
-export function shapeText(info: MaskInfo, dilation: number, scheme?: Scheme): string {
-  const r = info.factors;
-  const factors = `r = ${r} ${r >= 2 ? '≥' : '<'} 2 factors ${factorText(dilation)}`;
-  const condition = scheme?.family === 'pitolli' ? ` (${pitolliCondition(scheme.h, scheme.N, scheme.M)})` : '';
-  if (info.shapePreserving) {
-    return `yes: ${factors}${condition}, so S f reproduces linear functions and keeps monotonicity and convexity`;
-  }
-  if (r < 2) {
-    const needs = condition || ' (needs r ≥ 2; for Pitolli N ≥ 5 − M)';
-    return `no: only ${factors}${needs}, so S f reproduces only constants and may lose monotonicity and convexity`;
-  }
-  return 'no: the mask is not symmetric, so S f with ξ_k = k + L/2 does not reproduce linear functions';
-}
-
-/** Pitolli's shape condition with the numbers put in; h = 1 is the B-spline, which has N + 1 factors whatever N is. */
-function pitolliCondition(h: number, N: number, M: number): string {
-  if (h === 1) return 'h = 1: the B-spline';
-  return `N = ${N} ${N >= 5 - M ? '≥' : '<'} 5 − M = ${5 - M}`;
 }

@@ -39,8 +39,14 @@ const reproducesX = (info: MaskInfo): boolean => info.reproductionDegree >= 1;
 
 /** Why no theorem covers S f here, in words. */
 function operatorGap(info: MaskInfo): string {
-  if (!info.totalPositivity.proven) return `total positivity is not proven (${tpReason(info)})`;
-  return `S f reproduces only constants: r = ${info.factors} < 2 factors, so x = Σ (k + L/2) φ(x − k) fails (for Pitolli N ≥ 5 − M is needed)`;
+  const gaps: string[] = [];
+  if (!info.totalPositivity.proven) gaps.push(`total positivity is not proven (${tpReason(info)})`);
+  if (!reproducesX(info)) {
+    gaps.push(info.factors < 2
+      ? `S f reproduces only constants: r = ${info.factors} < 2 factors, so x = Σ (k + L/2) φ(x − k) fails (for Pitolli N ≥ 5 − M is needed)`
+      : 'the mask is not symmetric, so x = Σ (k + L/2) φ(x − k) fails');
+  }
+  return gaps.join(', and ');
 }
 
 /** A count of sign changes as shown: a number only when it is a property of S f, not of the grid. */

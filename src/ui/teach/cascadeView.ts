@@ -1,7 +1,6 @@
 import { scaleLinear } from 'd3-scale';
 import { line } from 'd3-shape';
-import { makeMask, supportLength } from '../../core/index';
-import type { Samples } from '../../core/types';
+import { makeMask, type Samples, supportLength } from '../../core/index';
 import type { Scheme } from '../../state/types';
 import type { CascadeOutput } from '../../worker/jobs/cascade';
 import { formatNumber } from '../format/number';

@@ -1,4 +1,4 @@
-import { turning, turnsAgainst } from '../../core/shape/index';
+import { turning, turnsAgainst } from '../../core/index';
 import type { Point } from '../../state/types';
 import type { CurveCheck } from '../format/verdict';
 

@@ -1,5 +1,4 @@
-import { checkExpression, MAX_EXPRESSION_LENGTH } from '../../core/expression/index';
-import { makeMask, maskInfo, type MaskInfo } from '../../core/index';
+import { checkExpression, makeMask, maskInfo, MAX_EXPRESSION_LENGTH, type MaskInfo } from '../../core/index';
 import { intervalError, isPreset, PRESETS, type AnalysisState } from '../../state/teach/analysis';
 import type { AppState, Scheme } from '../../state/types';
 import type { OperatorInput, OperatorOutput } from '../../worker/jobs/operator';

@@ -1,6 +1,4 @@
-import { compileExpression } from '../../core/expression/index';
-import { integerValues, makeMask, operatorValues, supportLength } from '../../core/index';
-import type { MaskSource, Samples } from '../../core/types';
+import { compileExpression, integerValues, makeMask, type MaskSource, operatorValues, type Samples, supportLength } from '../../core/index';
 import { operatorShape, type OperatorShape } from './operatorShape';
 
 export interface OperatorInput {

@@ -1,5 +1,4 @@
-import type { Mask, Samples } from '../../core/types';
-import { differences, signChanges } from '../../core/variation';
+import { differences, signChanges, type Mask, type Samples } from '../../core/index';
 
 /** A sign-change count of S f and whether it is a property of S f: the same on the grid one level coarser. */
 export interface StableCount {

@@ -68,6 +68,9 @@ describe('reduceLessons', () => {
   it('setOverlays drops series computed for the previous overlays', () => {
     const computed = reduceLessons(initialLessons, { type: 'lessons/overlaysComputed', series: [pinOf('a')] });
     expect(computed.computed).toHaveLength(1);
-    expect(reduceLessons(computed, { type: 'lessons/setOverlays', overlays: [] }).computed).toEqual([]);
+    const other = [{ scheme: { family: 'bspline', N: 3, M: 2 }, style: 'solid', weight: 'normal', label: 'N = 3' }] as const;
+    expect(reduceLessons(computed, { type: 'lessons/setOverlays', overlays: other }).computed).toEqual([]);
+    // The same overlays again (a figure reopened) keep their series: no job would compute them anew.
+    expect(reduceLessons(computed, { type: 'lessons/setOverlays', overlays: [] })).toBe(computed);
   });
 });
