@@ -10,7 +10,8 @@ const INFO_MS = 8000;
  * each with a Dismiss button. The regions exist from the start, so that screen readers announce additions.
  */
 export function createNotices(container: HTMLElement, dispatch: Dispatch): View {
-  const root = select(container);
+  // One stack floating over the page, so that notices never push the editor down.
+  const root = select(container).append('div').attr('class', 'notice-stack');
   const alerts = root.append('div').attr('class', 'notice-region notice-alerts').attr('role', 'alert');
   const status = root
     .append('div')

@@ -28,18 +28,38 @@ test('typing f(x) draws S f, f and the samples, and counts the sign changes', as
   await expect(chart.locator('path.sf-f')).toHaveAttribute('d', /^M/);
   // On [−5, 5] with L = 3 the nodes ξ_k = k + 3/2 are the ten half-integers −4.5 … 4.5.
   await expect(chart.locator('circle.sf-sample')).toHaveCount(10);
-  // |x| turns once and is convex; the shape-preserving S_{0.5,2,3} keeps both.
-  await expect.poll(() => counts(page, 'samples f(ξ_k)')).toEqual(['1', '0']);
-  await expect.poll(() => counts(page, 'S f, Pitolli h = 0.5, N = 2, M = 3')).toEqual(['1', '0']);
-  await expect(page.locator('.analysis-verdict')).toContainText('Does the current mask preserve shape? yes');
+  // |x| turns once and is convex; the shape-preserving S_{0.5,2,3} keeps both, and a theorem says it always does.
+  await expect.poll(() => counts(page, 'Pitolli h = 0.5, N = 2, M = 3')).toEqual(['1 → 1', '0 → 0']);
+  await expect(page.getByRole('list', { name: 'Shape verdict' })).toContainText('Pitolli h = 0.5, N = 2, M = 3: shape proven: 0 ≤ h = 0.5 ≤ 1');
 });
 
 test('Fig. 7: S_{h,2,2} f of (10) changes convexity more often than its samples, and the panel says it is not shape preserving', async ({ page }) => {
   await openFunctionMode(page, '#family=pitolli&h=0.5&N=2&M=2&' + POLYGON);
   await page.getByRole('combobox', { name: 'Test function', exact: true }).selectOption('paper10');
-  await expect.poll(() => counts(page, 'samples f(ξ_k)')).toEqual(['1', '2']);
-  await expect.poll(async () => Number((await counts(page, 'S f, Pitolli h = 0.5, N = 2, M = 2'))[1])).toBeGreaterThan(2);
-  await expect(page.locator('.analysis-verdict')).toContainText('Does the current mask preserve shape? no');
+  // The samples turn once (Δ) and change convexity twice (Δ²); S f changes it at more places on every finer grid,
+  // which is no count of S f's, so none is printed.
+  await expect.poll(() => counts(page, 'Pitolli h = 0.5, N = 2, M = 2')).toEqual(['1 → 1', '2 → more on every finer grid']);
+  const verdict = page.getByRole('list', { name: 'Shape verdict' });
+  await expect(verdict).toContainText('shape lost here: S f loses the convexity of the samples of f = (10)');
+  await expect(verdict).not.toContainText('218');
+  await expect(operatorChart(page).locator('rect.lost-band')).not.toHaveCount(0);
+  await expect(page.getByRole('region', { name: 'Properties', exact: true }).locator('[data-property="shape"] dd')).toContainText('S f: lost here');
+});
+
+test('at h = −0.5, N = 2, M = 3 neither panel says shape preserving: the monotone ramp is lost, the square’s curve is not convex', async ({ page }) => {
+  await openFunctionMode(page, '#family=pitolli&h=-0.5&N=2&M=3&closed=1&pts=0,0;1,0;1,1;0,1');
+  await page.getByRole('combobox', { name: 'Test function', exact: true }).selectOption('ramp');
+  await expect.poll(() => counts(page, 'Pitolli h = −0.5, N = 2, M = 3')).toEqual(['0 → more on every finer grid', '1 → more on every finer grid']);
+  const verdict = page.getByRole('list', { name: 'Shape verdict' });
+  await expect(verdict).toContainText('shape lost here: S f loses the monotonicity of the samples of f = monotone ramp near [');
+  await expect(verdict).not.toContainText('keeps monotonicity and convexity');
+  const properties = page.getByRole('region', { name: 'Properties', exact: true });
+  await expect(properties.locator('[data-property="shape"] dd')).toContainText('S f: lost here');
+  await expect(properties.locator('[data-property="curve-shape"] dd')).toContainText('lost here: the polygon is convex but the curve does not');
+  await expect(page.locator('.shape-verdict')).toContainText('Lost here: the polygon is convex but the curve does not');
+  await expect(page.locator('.shape-verdict')).not.toContainText('gives a convex curve;');
+  await expect(page.locator('svg[aria-label="Curve editor"] path.lost-marks')).toHaveAttribute('d', /^M/);
+  await expect(page.getByRole('list', { name: 'Editor legend' })).toContainText('convexity lost here');
 });
 
 test('a bad expression shows the parser\'s message and keeps the text', async ({ page }) => {

@@ -59,7 +59,7 @@ test('iterations step through the levels of Chaikin’s algorithm, doubling the 
   await teaching(page).getByRole('button', { name: 'Next level', exact: true }).click();
   await expect(readout).toContainText('Level 3 of 3: 40 points');
   await expect(teaching(page).getByRole('button', { name: 'Next level', exact: true })).toBeDisabled();
-  const path = page.locator('svg[aria-label="Curve editor"] g[data-layer="iterations"] path');
+  const path = page.locator('svg[aria-label="Curve editor"] g[data-layer="iterations"] path.iteration-line:not(.iteration-earlier)');
   await expect.poll(async () => ((await path.getAttribute('d')) ?? '').split('L').length).toBe(40);
   for (let k = 0; k < 3; k++) await teaching(page).getByRole('button', { name: 'Previous level', exact: true }).click();
   await expect(readout).toContainText('Level 0 of 3: the control polygon');

@@ -73,9 +73,10 @@ test('for h = 1.5, M = 3 the panel says why total positivity is not proven, and 
 test('the shape row says why S f preserves shape or not, and the twin row names the other family', async ({ page }) => {
   await openApp(page);
   const shape = panel(page).locator('[data-property="shape"] dd');
-  await expect(shape).toContainText('yes: r = 2 ≥ 2 factors');
+  await expect(shape).toContainText('S f: proven: 0 ≤ h = 0.5 ≤ 1');
+  await expect(shape).toContainText('with r = 2 ≥ 2 factors, so S f keeps monotonicity and convexity (Pitolli §1, (5)–(6) and (28))');
   await setSlider(page, 'M', 2);
-  await expect(shape).toContainText('no: only r = 1 < 2 factors (1 + z) (N = 2 < 5 − M = 3)');
+  await expect(shape).toContainText('S f: not proven: S f reproduces only constants: r = 1 < 2 factors');
   await expect(panel(page).locator('[data-property="twin"] dd')).toContainText('GPP (m, h) with m = 2, h = 3');
   await page.getByRole('combobox', { name: 'Scheme', exact: true }).selectOption('gpp');
   await expect(panel(page).locator('.formula-name')).toHaveText('GPP (16)');

@@ -32,6 +32,9 @@ export interface IterationsState {
   readonly hideLimit: boolean;
   /** Only the level-k polygon is drawn; otherwise levels 0 … k, the earlier ones fainter. */
   readonly alone: boolean;
+  /** The level-1 … last polygons computed for `design` (the state's own object), interleaved; empty until then. */
+  readonly polygons: readonly Float64Array[];
+  readonly polygonsFor: Design | null;
 }
 
 /** Figures, iterations, comparison and cascade: what the teacher is showing (not part of the design). */
@@ -78,6 +81,7 @@ export type LessonsAction =
   | { readonly type: 'lessons/setPlaying'; readonly playing: boolean }
   | { readonly type: 'lessons/setHideLimit'; readonly hide: boolean }
   | { readonly type: 'lessons/setAlone'; readonly alone: boolean }
+  | { readonly type: 'lessons/polygonsComputed'; readonly design: Design; readonly polygons: readonly Float64Array[] }
   | { readonly type: 'lessons/showCascade'; readonly shown: boolean };
 
 export const initialLessons: LessonsState = {
@@ -87,7 +91,7 @@ export const initialLessons: LessonsState = {
   sweep: null,
   computed: [],
   pins: [],
-  iterations: { shown: false, level: 0, last: 3, playing: false, hideLimit: false, alone: false },
+  iterations: { shown: false, level: 0, last: 3, playing: false, hideLimit: false, alone: false, polygons: [], polygonsFor: null },
   cascade: false,
   figureDesign: null,
   undoneFigure: null,
@@ -98,7 +102,7 @@ const clampLevel = (level: number, last: number): number => Math.min(last, Math.
 function withIterations(state: LessonsState, next: IterationsState): LessonsState {
   const { iterations: now } = state;
   const same = now.shown === next.shown && now.level === next.level && now.last === next.last && now.playing === next.playing
-    && now.hideLimit === next.hideLimit && now.alone === next.alone;
+    && now.hideLimit === next.hideLimit && now.alone === next.alone && now.polygons === next.polygons && now.polygonsFor === next.polygonsFor;
   return same ? state : { ...state, iterations: next };
 }
 
@@ -157,6 +161,8 @@ export function reduceLessons(state: LessonsState, action: LessonsAction): Lesso
       return withIterations(state, { ...state.iterations, hideLimit: action.hide === true });
     case 'lessons/setAlone':
       return withIterations(state, { ...state.iterations, alone: action.alone === true });
+    case 'lessons/polygonsComputed':
+      return withIterations(state, { ...state.iterations, polygons: action.polygons, polygonsFor: action.design });
     case 'lessons/showCascade':
       return action.shown === state.cascade ? state : { ...state, cascade: action.shown };
   }

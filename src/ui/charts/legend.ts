@@ -7,6 +7,8 @@ export interface LegendEntry {
   /** The classes of the sample line, the same as the series' own. */
   readonly className: string;
   readonly marker?: 'circle' | 'square' | 'diamond';
+  /** The marker's classes, when it is filled like the series' own markers. */
+  readonly markerClass?: string;
 }
 
 /** The sample's length, the row height and the text's size, in viewBox units; the width per character is an estimate. */
@@ -49,7 +51,7 @@ export function drawLegend(group: Group, entries: readonly LegendEntry[], top = 
     })
     .attr('transform', (_, i) => `translate(${MARGIN.left + places[i]!.x}, ${top + ROW / 2 + places[i]!.row * ROW})`)
     .call((row) => row.select('line').attr('class', (d) => d.className))
-    .call((row) => row.select('path').attr('d', (d) => markerPath(d.marker, SAMPLE / 2, 0, 3)))
+    .call((row) => row.select('path').attr('class', (d) => d.markerClass ?? 'legend-marker').attr('d', (d) => markerPath(d.marker, SAMPLE / 2, 0, 3)))
     .call((row) => row.select('text').text((d) => d.label));
   const rows = places.length === 0 ? 0 : places[places.length - 1]!.row + 1;
   return rows === 0 ? 0 : top + rows * ROW + 4;

@@ -15,7 +15,7 @@ export interface MaskFormula {
 export function maskFormula(scheme: Scheme): MaskFormula {
   switch (scheme.family) {
     case 'bspline':
-      return { name: 'B-spline (13)', general: [bsplineGeneral()], instance: [bsplineInstance(scheme.N, scheme.M)] };
+      return { name: 'B-spline (13)', general: bsplineGeneral(), instance: [bsplineInstance(scheme.N, scheme.M)] };
     case 'pitolli':
       return { name: 'Pitolli (25)', general: [pitolliGeneral()], instance: [pitolliInstance(scheme.h, scheme.N, scheme.M)] };
     case 'gpp':
@@ -40,13 +40,13 @@ const power = (base: MathNode, exponent: MathNode, p: number): MathNode => (p ==
 const symbolSum = (coefficient: MathNode): MathNode => row(sub(mo('∑'), mi('k')), coefficient, sup(mi('z'), mi('k')));
 const two = (exponent: MathNode): MathNode => sup(mn('2'), exponent);
 
-function bsplineGeneral(): MathNode {
+/** Two lines, broken after the scale: in one, the exponent N + 1 ran past the side column's edge. */
+function bsplineGeneral(): MathNode[] {
   const box = row(mn('1'), mo('+'), mi('z'), mo('+'), mo('…'), mo('+'), sup(mi('z'), offset('M', -1)));
-  return eq(
-    symbolSum(b(mi('k'), mi('N'), mi('M'))),
-    frac(mn('1'), sup(mi('M'), mi('N'))),
-    sup(row(mo('('), box, mo(')')), offset('N', 1)),
-  );
+  return [
+    eq(symbolSum(b(mi('k'), mi('N'), mi('M'))), frac(mn('1'), sup(mi('M'), mi('N')))),
+    row(mo('·'), sup(row(mo('('), box, mo(')')), offset('N', 1))),
+  ];
 }
 
 function bsplineInstance(N: number, M: number): MathNode {

@@ -17,6 +17,16 @@ const EXPLANATION =
 /** Rounding-sized errors pass: the basis is computed exactly up to floating point. */
 const TOLERANCE = 1e-9;
 
+/**
+ * Whether every b_i ≥ 0, said so that it never reads as a contradiction: a smallest value below zero but within
+ * rounding is zero, and is named as rounding.
+ */
+export function nonNegativeText(minimum: number): string {
+  if (minimum >= 0) return `Non-negative: yes (smallest value ${formatNumber(minimum, 2)}).`;
+  if (minimum >= -TOLERANCE) return `Non-negative: yes, up to rounding (the smallest value, ${formatNumber(minimum, 2)}, is within the ${formatNumber(TOLERANCE)} tolerance of 0).`;
+  return `Non-negative: no (the smallest value is ${formatNumber(minimum, 2)}).`;
+}
+
 /** The B-basis panel: for the current φ and integer [α, β], the shifted φ and the blending B-basis with its checks. */
 export function createBBasisView(container: HTMLElement, context: TeachContext): View {
   const doc = container.ownerDocument;
@@ -89,7 +99,7 @@ export function createBBasisView(container: HTMLElement, context: TeachContext):
         `End-point interpolation (only b${subscript(0)} is nonzero at α, only b${subscript(n - 1)} at β): ` +
           `${ok(output.endPointError)} (largest error ${formatNumber(output.endPointError, 2)}).`,
       ),
-      item(`Non-negative: ${output.minimum >= -TOLERANCE ? 'yes' : 'no'} (smallest value ${formatNumber(output.minimum, 2)}).`),
+      item(nonNegativeText(output.minimum)),
       item(
         `Proposition A (inf b_i/b_j = 0 for i ≠ j, on the grid and in the exact end limits): ${propositionA.holds ? 'holds' : 'fails'}` +
           (worst && !propositionA.holds ? `; inf b${subscript(worst.i)}/b${subscript(worst.j)} = ${formatNumber(worst.inf)}.` : '.'),

@@ -4,7 +4,7 @@ import type { LineStyle } from '../../state/teach/lessons';
 import type { OperatorOutput } from '../../worker/jobs/operator';
 import { createChartAxes } from '../charts/chartAxes';
 import { createChartFrame, PLOT } from '../charts/chartFrame';
-import { drawLegend, markerPath, type LegendEntry } from '../charts/legend';
+import { drawLegend, type LegendEntry } from '../charts/legend';
 import { drawnIndices } from '../charts/phiChart';
 
 /** What the chart draws: f thin, each scheme's samples with its own marker, each S f in its line style. */
@@ -13,8 +13,8 @@ export interface FunctionModeChart {
   clear(message: string): void;
 }
 
-/** The samples of the first, second and third scheme: circles, squares, diamonds (Fig. 1 shows N = 2, 3, 4). */
-const MARKERS = ['circle', 'square', 'diamond'] as const;
+/** The papers draw the samples as circles; each scheme's are filled its own way (Fig. 1 shows N = 2, 3, 4): open, ink, grey. */
+const TONES = 3;
 /** The strip under the data where lost shape is marked, one row per scheme. */
 const STRIP = 5;
 
@@ -89,13 +89,16 @@ export function createFunctionModeChart(container: HTMLElement): FunctionModeCha
       const points: SamplePoint[] = curves.flatMap((curve, scheme) =>
         Array.from(curve.samples.x, (xi, i) => ({ scheme, x: xi, y: curve.samples.y[i]! })).filter((p) => Number.isFinite(p.y)),
       );
+      // Later schemes' circles smaller, so that coinciding samples (N = 2 and 4 share the half-integers) both show.
       samples
-        .selectAll<SVGPathElement, SamplePoint>('path')
+        .selectAll<SVGCircleElement, SamplePoint>('circle')
         .data(points)
-        .join('path')
-        .attr('class', (p) => `sf-sample sf-sample-${MARKERS[p.scheme % MARKERS.length]}`)
+        .join('circle')
+        .attr('class', (p) => `sf-sample sf-sample-${p.scheme % TONES}`)
         .attr('data-scheme', (p) => labels[p.scheme] ?? '')
-        .attr('d', (p) => markerPath(MARKERS[p.scheme % MARKERS.length], x(p.x), y(p.y), 3.5));
+        .attr('r', (p) => 4 - 0.8 * (p.scheme % TONES))
+        .attr('cx', (p) => x(p.x))
+        .attr('cy', (p) => y(p.y));
 
       const lost = curves.flatMap((curve, scheme) => {
         const intervals = [...curve.shape.monotone.lost, ...curve.shape.convex.lost];
@@ -114,7 +117,7 @@ export function createFunctionModeChart(container: HTMLElement): FunctionModeCha
 
       const entries: LegendEntry[] = [
         { label: 'f', className: 'sf-f' },
-        ...curves.map((_, k) => ({ label: `S f, ${labels[k] ?? ''}`, className: `sf-operator line-${styles[k] ?? 'solid'}`, marker: MARKERS[k % MARKERS.length] })),
+        ...curves.map((_, k) => ({ label: `S f and samples, ${labels[k] ?? ''}`, className: `sf-operator line-${styles[k] ?? 'solid'}`, marker: 'circle' as const, markerClass: `sf-sample sf-sample-${k % TONES}` })),
       ];
       if (lost.length > 0) entries.push({ label: 'shape lost here', className: 'lost-tick' });
       setExtraHeight(drawLegend(legend, entries));
@@ -122,7 +125,7 @@ export function createFunctionModeChart(container: HTMLElement): FunctionModeCha
     clear(message) {
       fLine.attr('d', null);
       operators.selectAll('path').remove();
-      samples.selectAll('path').remove();
+      samples.selectAll('circle').remove();
       bands.selectAll('rect').remove();
       setExtraHeight(drawLegend(legend, []));
       params.text('');

@@ -10,6 +10,13 @@ import type { TeachContext } from './context';
 /** Time each level stays on screen while playing. */
 const STEP_MS = 900;
 
+/** The level-k polygon as a flat array, or null while the job has not answered for this design. */
+export function polygonAt(state: AppState, level: number): ArrayLike<number> | null {
+  if (level === 0) return state.design.points.flat();
+  const { polygons, polygonsFor } = state.teach.lessons.iterations;
+  return polygonsFor === state.design ? (polygons[level - 1] ?? null) : null;
+}
+
 /** The polygons to draw for level k: levels 0 … k, or k alone; the last is the current one. */
 export function shownLevels(level: number, alone: boolean): number[] {
   return alone ? [level] : Array.from({ length: level + 1 }, (_, k) => k);
@@ -56,9 +63,7 @@ export function createIterations(container: HTMLElement, context: TeachContext):
   const inputs = createInputsMemo();
 
   let timer: ReturnType<typeof setInterval> | null = null;
-  let polygons: readonly Float64Array[] = [];
   let askedFor: { design: Design; last: number } | null = null;
-  let answeredFor: Design | null = null;
 
   function request(state: AppState): void {
     const { design } = state;
@@ -67,21 +72,13 @@ export function createIterations(container: HTMLElement, context: TeachContext):
     askedFor = { design, last };
     const input = { schemes: [design.scheme], points: Float64Array.from(design.points.flat()), closed: design.closed, ends: design.ends, level: last, phiLevel: 0, polygons: last };
     context.jobs.run('iterations', 'sweep', input, (result) => {
-      polygons = result.ok ? (result.output[0]?.levels ?? []) : [];
-      answeredFor = design;
+      // In the store, so that Export SVG draws the same polygons.
+      context.dispatch({ type: 'lessons/polygonsComputed', design, polygons: result.ok ? (result.output[0]?.levels ?? []) : [] });
       if (result.ok) context.dispatch({ type: 'resolve', cause: 'iterations' });
       else context.dispatch({ type: 'notify', kind: 'warning', text: `The iterations could not be computed: ${result.message}`, cause: 'iterations' });
-      const now = context.getState();
-      showReadout(now);
-      draw(now);
     });
   }
 
-  /** The level-k polygon as a flat array, or null while the job has not answered for this design. */
-  function polygonAt(state: AppState, level: number): ArrayLike<number> | null {
-    if (level === 0) return state.design.points.flat();
-    return answeredFor === state.design ? (polygons[level - 1] ?? null) : null;
-  }
 
   function draw(state: AppState): void {
     const { shown, level, alone, hideLimit: hidden } = state.teach.lessons.iterations;

@@ -11,9 +11,25 @@ interface Placement {
 
 const GAP = 16;
 const SIDE_WIDTH = 480;
-/** Device pixels per CSS pixel in the file: sharp on slides, yet a bounded canvas. */
-const MAX_SCALE = 2;
+/** Device pixels per CSS pixel in the file: at least 2, sharp on slides and in print, yet a bounded canvas. */
+const MIN_SCALE = 2;
+const MAX_SCALE = 3;
 const BACKGROUND = '#ffffff';
+/** The editor legend's rows under the editor: sample, label, row height, in CSS pixels. */
+const LEGEND_ROW = 20;
+const LEGEND_SAMPLE = 28;
+const LEGEND_FONT = '13px sans-serif';
+
+/** One entry of the editor's legend: the small SVG sample of its line, and its text. */
+export interface LegendSample {
+  readonly sample: SVGSVGElement;
+  readonly label: string;
+}
+
+/** Device pixels per CSS pixel for the picture: the screen's ratio, but never below 2 nor above 3. */
+export function exportScale(devicePixelRatio: number): number {
+  return Math.min(MAX_SCALE, Math.max(MIN_SCALE, Number.isFinite(devicePixelRatio) ? devicePixelRatio : 1));
+}
 
 /** The editor on the left at its on-screen size, the charts stacked to its right at a common width. */
 export function placeViews(editor: SVGSVGElement, charts: readonly SVGSVGElement[]): { placements: Placement[]; width: number; height: number } {
@@ -43,11 +59,19 @@ async function svgImage(svg: SVGSVGElement): Promise<HTMLImageElement> {
   }
 }
 
-/** The editor, φ chart and mask chart drawn side by side onto one white PNG. */
-export async function composeViewsPng(editor: SVGSVGElement, charts: readonly SVGSVGElement[]): Promise<Blob> {
+/**
+ * The editor, φ chart and mask chart drawn side by side onto one white PNG at twice the CSS size or more, with the
+ * editor's legend in rows under the editor.
+ */
+export async function composeViewsPng(editor: SVGSVGElement, charts: readonly SVGSVGElement[], legend: readonly LegendSample[] = []): Promise<Blob> {
   const doc = editor.ownerDocument;
-  const { placements, width, height } = placeViews(editor, charts);
-  const scale = Math.min(MAX_SCALE, Math.max(1, doc.defaultView?.devicePixelRatio ?? 1));
+  const placed = placeViews(editor, charts);
+  const editorBox = placed.placements[0]!;
+  const legendTop = editorBox.y + editorBox.height + 8;
+  const legendHeight = legend.length * LEGEND_ROW;
+  const width = placed.width;
+  const height = Math.max(placed.height, legendTop + legendHeight + GAP);
+  const scale = exportScale(doc.defaultView?.devicePixelRatio ?? 1);
   const canvas = doc.createElement('canvas');
   canvas.width = Math.ceil(width * scale);
   canvas.height = Math.ceil(height * scale);
@@ -56,10 +80,19 @@ export async function composeViewsPng(editor: SVGSVGElement, charts: readonly SV
   context.scale(scale, scale);
   context.fillStyle = BACKGROUND;
   context.fillRect(0, 0, width, height);
-  const images = await Promise.all(placements.map((p) => svgImage(p.svg)));
+  const images = await Promise.all(placed.placements.map((p) => svgImage(p.svg)));
   images.forEach((image, i) => {
-    const p = placements[i]!;
+    const p = placed.placements[i]!;
     if (p.width > 0 && p.height > 0) context.drawImage(image, p.x, p.y, p.width, p.height);
+  });
+  const samples = await Promise.all(legend.map((entry) => svgImage(entry.sample)));
+  context.font = LEGEND_FONT;
+  context.textBaseline = 'middle';
+  context.fillStyle = '#111827';
+  legend.forEach((entry, i) => {
+    const y = legendTop + i * LEGEND_ROW;
+    context.drawImage(samples[i]!, editorBox.x, y + 4, LEGEND_SAMPLE, 10);
+    context.fillText(entry.label, editorBox.x + LEGEND_SAMPLE + 8, y + 9);
   });
   return new Promise((resolve, reject) => {
     canvas.toBlob((blob) => (blob === null ? reject(new Error('the picture could not be encoded as PNG')) : resolve(blob)), 'image/png');

@@ -4,7 +4,6 @@ import { exportJson } from '../../state/json';
 import type { KeyValueStorage } from '../../state/persist';
 import type { AppState, Design } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';
-import { schemeName, schemeParamsText } from '../format/scheme';
 import type { Dispatch, View } from '../view';
 import { createLinkCopier, linkWithHash, type Notify } from './copyLink';
 import { downloadBlob, downloadText } from './download';
@@ -13,6 +12,8 @@ import { exportFileName } from './fileName';
 import { createJsonImport } from './importJsonFile';
 import { createSavedDesigns } from './savedDesigns';
 import { curveSvgDocument } from './svgDocument';
+import { drawingOf } from './drawingOf';
+import { linkExtras } from '../../state/figures/link';
 
 export interface ToolbarOptions {
   readonly dispatch: Dispatch;
@@ -77,12 +78,12 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
     const { design } = getState();
     downloadText(doc, exportJson(design, frame), exportFileName(design.scheme, 'json'), 'application/json');
   });
-  button(files, 'Export SVG', 'Save the curve, the control polygon and its points as a vector drawing', () => {
-    const { design } = getState();
+  button(files, 'Export SVG', 'Save the curve, the control polygon, the overlays and their legend as a vector drawing, with its link', () => {
+    const state = getState();
     const frame = getFrame();
-    const title = `${schemeName(design.scheme)} subdivision curve (${schemeParamsText(design.scheme)})`;
-    const svg = curveSvgDocument({ points: design.points, closed: design.closed, curve: frame?.curve ?? null, title });
-    downloadText(doc, svg, exportFileName(design.scheme, 'svg'), 'image/svg+xml');
+    const link = linkWithHash(doc.location, formatHash(state.design, linkExtras(state)));
+    const svg = curveSvgDocument(drawingOf(state, frame, link));
+    downloadText(doc, svg, exportFileName(state.design.scheme, 'svg'), 'image/svg+xml');
     if (frame === null) notify('warning', `The SVG holds only the control polygon: ${NOT_COMPUTED}`);
   });
   const png = button(files, 'Export PNG', 'Save the editor, the φ chart and the mask chart as one picture', () => {
@@ -91,7 +92,11 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
     if (!editor || charts.some((chart) => chart === null)) return notify('error', 'Nothing was exported: a view is missing');
     const name = exportFileName(getState().design.scheme, 'png');
     png.disabled = true;
-    composeViewsPng(editor, charts as SVGSVGElement[])
+    const legend = [...options.views.editor.querySelectorAll<HTMLLIElement>('.editor-legend-list li')].flatMap((item) => {
+      const sample = item.querySelector('svg');
+      return sample === null ? [] : [{ sample, label: item.textContent ?? '' }];
+    });
+    composeViewsPng(editor, charts as SVGSVGElement[], legend)
       .then((blob) => downloadBlob(doc, blob, name))
       .catch((error: unknown) => notify('error', `The picture was not exported: ${error instanceof Error ? error.message : String(error)}`))
       .finally(() => {

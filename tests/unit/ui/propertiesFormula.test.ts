@@ -59,6 +59,10 @@ describe('maskFormula for the B-spline (13)', () => {
     expect(instanceText({ family: 'bspline', N: 0, M: 2 })).toEqual(['∑_kb_(k,0,2)z^k=(1+z)']);
   });
 
+  it('writes the general B-spline formula on two lines, so that the exponent N + 1 is never cut off', () => {
+    expect(maskFormula({ family: 'bspline', N: 3, M: 2 }).general.map(mathText)).toEqual(['∑_kb_(k,N,M)z^k=1/M^N', '·(1+z+…+z^(M−1))^(N+1)']);
+  });
+
   it("the B-spline symbol's right side for Chaikin (N = 2, M = 2) is (1 + 3z + 3z² + z³)/4 at any z", () => {
     const right = rightSide(maskFormula({ family: 'bspline', N: 2, M: 2 }).instance[0]!);
     fc.assert(

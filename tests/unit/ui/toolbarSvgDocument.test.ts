@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { curveSvgDocument, drawingBox, OUTPUT_SIZE } from '../../../src/ui/toolbar/svgDocument';
+import { curveSvgDocument, drawingBox, LIGHT_PALETTE, OUTPUT_SIZE } from '../../../src/ui/toolbar/svgDocument';
 import type { Point } from '../../../src/state/types';
 
 /** The value of attribute `name` on the first element whose tag or class matches `where`. */
@@ -19,6 +19,8 @@ function pathPoints(d: string): number[][] {
 }
 
 const square: Point[] = [[0, 0], [2, 0], [2, 1], [0, 1]];
+/** The nested <svg> that holds the data, in data coordinates. */
+const DRAWING = /<svg class="drawing"[^>]*>/;
 
 describe('curveSvgDocument', () => {
   it('is a standalone SVG file with a namespace, a viewBox, a title and no script or style sheet', () => {
@@ -32,9 +34,9 @@ describe('curveSvgDocument', () => {
   it('frames the 2 × 1 square with a 5 % margin of its longer side, y flipped by the group', () => {
     const svg = curveSvgDocument({ points: square, closed: true, curve: null, title: 't' });
     // Margin 0.1: x from −0.1 to 2.1, y from −0.1 to 1.1, written as −1.1 … 0.1 on the flipped axis.
-    expect(attribute(svg, /<svg [^>]*>/, 'viewBox')).toBe('-0.1 -1.1 2.2 1.2');
-    expect(attribute(svg, /<svg [^>]*>/, 'width')).toBe(String(OUTPUT_SIZE));
-    expect(attribute(svg, /<svg [^>]*>/, 'height')).toBe(String(Math.round((OUTPUT_SIZE * 1.2) / 2.2)));
+    expect(attribute(svg, DRAWING, 'viewBox')).toBe('-0.1 -1.1 2.2 1.2');
+    expect(attribute(svg, DRAWING, 'width')).toBe(String(OUTPUT_SIZE));
+    expect(attribute(svg, DRAWING, 'height')).toBe(String(Math.round((OUTPUT_SIZE * 1.2) / 2.2)));
     expect(attribute(svg, /<g transform[^>]*>/, 'transform')).toBe('scale(1,-1)');
   });
 
@@ -80,7 +82,7 @@ describe('curveSvgDocument', () => {
       fc.property(fc.array(pointArb, { minLength: 1, maxLength: 12 }), fc.array(pointArb, { minLength: 2, maxLength: 12 }), (points, curvePoints) => {
         const curve = Float64Array.from(curvePoints.flat());
         const svg = curveSvgDocument({ points, closed: false, curve, title: 't' });
-        const [minX, negTop, width, height] = attribute(svg, /<svg [^>]*>/, 'viewBox').split(' ').map(Number) as [number, number, number, number];
+        const [minX, negTop, width, height] = attribute(svg, DRAWING, 'viewBox').split(' ').map(Number) as [number, number, number, number];
         const extent = Math.max(width, height);
         const written = pathPoints(pathOf(svg, 'curve'));
         expect(written.length).toBe(curvePoints.length);
@@ -96,6 +98,51 @@ describe('curveSvgDocument', () => {
         });
       }),
     );
+  });
+});
+
+describe('curveSvgDocument with overlays (Export SVG of a figure)', () => {
+  const overlays = [
+    { label: 'h = 0.75', curve: new Float64Array([0, 0, 3, 2]), closed: false, style: 'solid', weight: 'normal' },
+    { label: 'h = 0.5', curve: new Float64Array([0, 0, 1, 1]), closed: false, style: 'dashed', weight: 'normal' },
+    { label: 'Pin 2: Pitolli h = 0.3', curve: new Float64Array([0, 0, 1, 0.5]), closed: false, style: 'dashed', weight: 'normal', pin: 2 },
+  ] as const;
+  const link = 'https://example.org/ripplet/#family=pitolli&h=0.75&N=2&M=2&fig=pitolli-4&sweep=0.75,0.5';
+  const svg = curveSvgDocument({
+    points: square, closed: true, curve: new Float64Array([1, 0.25, 1.5, 0.5]), title: 'Pitolli', overlays,
+    curveLabel: 'limit curve, h = 0.75, N = 2, M = 2', parameters: 'Pitolli Fig. 4 · Pitolli: h = 0.75, N = 2, M = 2', link,
+  }, LIGHT_PALETTE);
+
+  it('draws every overlay under the live curve, each with its label, a pin in its own colour', () => {
+    const paths = [...svg.matchAll(/<path class="(overlay[^"]*)" data-label="([^"]*)"[^>]*stroke="([^"]*)"/g)].map((m) => [m[1], m[2], m[3]]);
+    expect(paths).toEqual([
+      ['overlay', 'h = 0.75', LIGHT_PALETTE.overlay],
+      ['overlay', 'h = 0.5', LIGHT_PALETTE.overlay],
+      ['overlay pin', 'Pin 2: Pitolli h = 0.3', LIGHT_PALETTE.pins[1]],
+    ]);
+    expect(svg.indexOf('class="overlay"')).toBeLessThan(svg.indexOf('class="curve"'));
+    expect(attribute(svg, /<path class="overlay" data-label="h = 0.5"[^>]*>/, 'stroke-dasharray')).not.toBe('');
+    // The overlays widen the box: x reaches 3 and y 2.
+    expect(attribute(svg, DRAWING, 'viewBox')).toBe('-0.15 -2.15 3.3 2.3');
+  });
+
+  it('holds a legend of the curve, the polygon and every overlay, and the parameters, as text outside the data', () => {
+    const texts = [...svg.matchAll(/<text [^>]*>([^<]*)<\/text>/g)].map((m) => m[1]);
+    expect(texts).toEqual([
+      'Pitolli Fig. 4 · Pitolli: h = 0.75, N = 2, M = 2',
+      'limit curve, h = 0.75, N = 2, M = 2', 'control polygon', 'h = 0.75', 'h = 0.5', 'Pin 2: Pitolli h = 0.3',
+    ]);
+    const drawingHeight = Number(attribute(svg, DRAWING, 'height'));
+    expect(Number(attribute(svg, /<svg xmlns[^>]*>/, 'height'))).toBeGreaterThan(drawingHeight + 28);
+  });
+
+  it('writes the share link, with its fig= and sweep= keys, into the metadata', () => {
+    expect(svg).toMatch(/<metadata>[\s\S]*<dc:source>https:\/\/example\.org\/ripplet\/#family=pitolli&amp;h=0\.75&amp;N=2&amp;M=2&amp;fig=pitolli-4&amp;sweep=0\.75,0\.5<\/dc:source>[\s\S]*<\/metadata>/);
+  });
+
+  it('draws a limit that is not continuous as dots, unjoined', () => {
+    const dots = curveSvgDocument({ points: square, closed: true, curve: new Float64Array([0, 0, 2, 1]), title: 't', unjoined: true });
+    expect(pathOf(dots, 'curve')).toBe('M0,0h0M2,1h0');
   });
 });
 

@@ -1,0 +1,45 @@
+import { figureLabel } from '../../state/figures';
+import type { AppState } from '../../state/types';
+import type { FrameResult } from '../../worker/protocol';
+import { limitKind } from '../format/limitKind';
+import { schemeName, schemeParamsText } from '../format/scheme';
+import { polygonAt, shownLevels } from '../teach/iterations';
+import type { CurveDrawing, DrawnOverlay } from './svgDocument';
+
+/** The iteration polygons on screen (Figs. 2–3), as the drawing's overlays: earlier levels thin, level k solid. */
+function iterationOverlays(state: AppState): DrawnOverlay[] {
+  const { shown, level, alone } = state.teach.lessons.iterations;
+  if (!shown) return [];
+  return shownLevels(level, alone).flatMap((k): DrawnOverlay[] => {
+    const polygon = polygonAt(state, k);
+    if (polygon === null) return [];
+    return [{ label: `level-${k} polygon`, curve: polygon, closed: state.design.closed, style: 'solid', weight: k === level ? 'normal' : 'thin' }];
+  });
+}
+
+/**
+ * What Export SVG draws: the design as the editor shows it — the limit curve (or its unjoined points), the figure's,
+ * sweep's and pins' curves and the iteration polygons — with the legend's labels, the parameters and the share link.
+ */
+export function drawingOf(state: AppState, frame: FrameResult | null, link: string): CurveDrawing {
+  const { design } = state;
+  const { figure, computed, iterations } = state.teach.lessons;
+  const params = `${schemeName(design.scheme)}: ${schemeParamsText(design.scheme)}`;
+  const kind = frame === null ? 'continuous' : limitKind(frame.info);
+  const hidden = iterations.shown && iterations.hideLimit;
+  const overlays: DrawnOverlay[] = [
+    ...computed.map((series) => ({ label: series.label, curve: series.curve, closed: series.closed, style: series.style, weight: series.weight, ...(series.pin === undefined ? {} : { pin: series.pin }) })),
+    ...iterationOverlays(state),
+  ];
+  return {
+    points: design.points,
+    closed: design.closed,
+    curve: hidden ? null : (frame?.curve ?? null),
+    title: `${schemeName(design.scheme)} subdivision curve (${schemeParamsText(design.scheme)})`,
+    overlays,
+    curveLabel: kind === 'continuous' ? `limit curve, ${schemeParamsText(design.scheme)}` : `limit (not continuous, its points unjoined), ${schemeParamsText(design.scheme)}`,
+    unjoined: kind !== 'continuous',
+    parameters: figure === null ? params : `${figureLabel(figure)} · ${params}`,
+    link,
+  };
+}
