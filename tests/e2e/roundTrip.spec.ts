@@ -87,7 +87,8 @@ test('Export SVG saves a standalone vector drawing of the polygon, its points an
   const download = await downloaded(page, 'Export SVG');
   expect(download.suggestedFilename()).toBe('ripplet-gpp-m4-h3.75-l1.svg');
   const svg = await readFile((await download.path())!, 'utf8');
-  expect(svg).toMatch(/^<\?xml[^>]*>\n<svg xmlns="http:\/\/www.w3.org\/2000\/svg" width="\d+" height="\d+" viewBox="[-\d. ]+">/);
+  const [, width, height] = svg.match(/^<\?xml[^>]*>\n<svg xmlns="http:\/\/www.w3.org\/2000\/svg" width="(\d+)" height="(\d+)" viewBox="0 0 \d+ \d+">/)!;
+  expect(svg).toMatch(/<svg class="drawing" y="\d+" width="\d+" height="\d+" viewBox="[-\d. ]+">/);
   expect(svg).not.toMatch(/<script|<style|on\w+=|<foreignObject/i);
   expect(svg).toContain('<g transform="scale(1,-1)"');
   const polygon = svg.match(/<path class="polygon" d="([^"]+)"/)![1]!;
@@ -106,7 +107,11 @@ test('Export SVG saves a standalone vector drawing of the polygon, its points an
     URL.revokeObjectURL(url);
     return [image.naturalWidth, image.naturalHeight];
   }, svg);
-  expect(Math.max(...size)).toBe(800);
+  expect(size).toEqual([Number(width), Number(height)]);
+  // The data keep their 800-pixel longer side; the parameters line is above them.
+  const drawing = svg.match(/<svg class="drawing" y="\d+" width="(\d+)" height="(\d+)"/)!;
+  expect(Math.max(Number(drawing[1]), Number(drawing[2]))).toBe(800);
+  expect(svg).toContain('<text class="parameters"');
 });
 
 test('Export PNG composes the editor and both charts onto one picture', async ({ page }) => {
@@ -116,7 +121,9 @@ test('Export PNG composes the editor and both charts onto one picture', async ({
   const png = await readFile((await download.path())!);
   expect([...png.subarray(0, 8)]).toEqual([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
   const editorBox = (await page.locator('svg[aria-label="Curve editor"]').boundingBox())!;
-  const ratio = await page.evaluate(() => Math.min(2, Math.max(1, devicePixelRatio)));
+  // At least twice the CSS size: sharp on slides.
+  const ratio = await page.evaluate(() => Math.min(3, Math.max(2, devicePixelRatio)));
+  expect(ratio).toBeGreaterThanOrEqual(2);
   // IHDR: width and height, big-endian, at bytes 16 and 20; the editor, a 480-pixel column and three gaps.
   const width = png.readUInt32BE(16);
   expect(width).toBe(Math.ceil((editorBox.width + 480 + 3 * 16) * ratio));

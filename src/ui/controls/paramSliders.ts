@@ -90,6 +90,8 @@ export function createParamSliders(parent: HTMLElement, dispatch: Dispatch): Vie
       m.error = null;
       m.rejected = null;
       showError(input, row.spec.name);
+      // The box holds a number again: its earlier complaint goes.
+      dispatch({ type: 'resolve', cause: `param-${row.spec.name}` }, event);
       dispatch({ type: 'setParam', name: row.spec.name, value: result.value }, event);
       return;
     }
@@ -97,7 +99,7 @@ export function createParamSliders(parent: HTMLElement, dispatch: Dispatch): Vie
     showError(input, row.spec.name);
     if (m.rejected !== input.value) {
       m.rejected = input.value;
-      dispatch({ type: 'notify', kind: 'warning', text: result.error }, event);
+      dispatch({ type: 'notify', kind: 'warning', text: result.error, cause: `param-${row.spec.name}` }, event);
     }
   };
 
