@@ -2,7 +2,7 @@ import { scaleLinear } from 'd3-scale';
 import { createInputsMemo } from '../draw/inputsMemo';
 import { setAttr, setText } from '../draw/domWrites';
 import { diffAttr } from '../draw/selectionWrites';
-import { limitKind, supportInterval } from '../format/limitKind';
+import { drawnUnjoined, limitKind, supportInterval } from '../format/limitKind';
 import { formatNumber } from '../format/number';
 import { schemeParamsText } from '../format/scheme';
 import type { View } from '../view';
@@ -73,7 +73,7 @@ export function createPhiChart(container: HTMLElement): View {
       const [first, last] = supportInterval(info);
       const kind = limitKind(info);
       const range = `support [${formatNumber(first)}, ${formatNumber(last)}]`;
-      setText(supportLabelNode, kind === 'unbounded' ? `${range} · φ is not bounded` : kind === 'discontinuous' ? `${range} · not continuous` : range);
+      setText(supportLabelNode, kind === 'unbounded' ? `${range} · φ is not bounded` : kind === 'discontinuous' ? `${range} · not continuous` : kind === 'unknown' ? `${range} · continuity not shown` : range);
       const overlays = chartOverlays(state);
       const [low, high] = extentOf([phi.y, ...overlays.map((o) => o.series.phi.y)], 0, 0);
       const [left, right] = extentOf([phi.x, ...overlays.map((o) => o.series.phi.x)], 0, 0);
@@ -89,7 +89,7 @@ export function createPhiChart(container: HTMLElement): View {
       setAttr(supportLabelNode, 'x', String(x(first) + 4));
       setAttr(supportLabelNode, 'y', String(PLOT.top + 14));
 
-      const unjoined = kind !== 'continuous';
+      const unjoined = drawnUnjoined(info);
       curves
         .selectAll<SVGPathElement, null>('path.phi-line')
         .data([null])

@@ -7,7 +7,7 @@ import { insertionIndex } from './geometry';
 import { createHandles, handleIndex, handleOf, type HandleLayer } from './handles';
 import { pointKeyAction } from './keyboard';
 import { dotsPath, polygonPath, polylinePath, polylinesPath } from './paths';
-import { limitKind } from '../format/limitKind';
+import { drawnUnjoined } from '../format/limitKind';
 import { setAttr } from '../draw/domWrites';
 import { createViewport } from './viewport';
 import { fitTransform, matrixAttribute, pointBounds, toData, type Bounds, type ViewTransform } from './viewTransform';
@@ -199,7 +199,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     if (points !== drawn.points || closed !== drawn.closed) setAttr(polygonNode, 'd', polygonPath(points, closed));
     if (curveFrame !== drawn.frame || closed !== drawn.closed) {
       // A limit that is not continuous is drawn as its exact points: joining them would draw a curve that is not there.
-      const unjoined = curveFrame !== null && limitKind(curveFrame.info) !== 'continuous';
+      const unjoined = curveFrame !== null && drawnUnjoined(curveFrame.info);
       setAttr(curveNode, 'class', unjoined ? 'curve curve-dots' : 'curve');
       setAttr(curveNode, 'd', curveFrame === null ? '' : unjoined ? dotsPath(curveFrame.curve) : polylinePath(curveFrame.curve, closed));
     }

@@ -98,7 +98,10 @@ export function curveVerdict(info: MaskInfo, check: CurveCheck | null): Verdict 
     return { outcome: 'proven', text: `${WORDS.proven}: ${tpReason(info)}, and φ is continuous, so a convex control polygon gives a convex curve (Pitolli §1)` };
   }
   if (!continuous) {
-    const what = limitKind(info) === 'unbounded' ? 'φ is not bounded, so there is no limit curve' : 'φ is not continuous, so the limit is not a curve (its pieces are drawn unjoined)';
+    const kind = limitKind(info);
+    const what = kind === 'unbounded'
+      ? 'φ is not bounded, so there is no limit curve'
+      : kind === 'unknown' ? 'the continuity of φ is not shown, so neither is a convex curve' : 'φ is not continuous, so the limit is not a curve (its pieces are drawn unjoined)';
     return { outcome: 'not-proven', text: `${WORDS['not-proven']}: ${what}` };
   }
   const gap = `total positivity is not proven (${tpReason(info)})`;

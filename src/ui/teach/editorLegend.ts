@@ -37,6 +37,7 @@ export function editorLegendEntries(state: AppState, frame: FrameResult | null):
   const hidden = lessons.iterations.shown && lessons.iterations.hideLimit;
   if (!hidden) {
     if (kind === 'continuous') entries.push({ key: 'curve', label: 'limit curve', className: 'sample-curve' });
+    else if (kind === 'unknown') entries.push({ key: 'curve', label: 'limit curve (its continuity is not shown)', className: 'sample-curve' });
     else if (kind === 'discontinuous') entries.push({ key: 'curve', label: 'limit: not continuous, drawn as its exact points, unjoined', className: 'sample-curve sample-dots' });
     else entries.push({ key: 'curve', label: 'no limit curve: φ is not bounded (the points grow with the level)', className: 'sample-curve sample-dots' });
   }

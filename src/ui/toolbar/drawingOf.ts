@@ -1,7 +1,7 @@
 import { figureLabel } from '../../state/figures';
 import type { AppState } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';
-import { limitKind } from '../format/limitKind';
+import { drawnUnjoined } from '../format/limitKind';
 import { schemeName, schemeParamsText } from '../format/scheme';
 import { polygonAt, shownLevels } from '../teach/iterations';
 import type { CurveDrawing, DrawnOverlay } from './svgDocument';
@@ -25,7 +25,7 @@ export function drawingOf(state: AppState, frame: FrameResult | null, link: stri
   const { design } = state;
   const { figure, computed, iterations } = state.teach.lessons;
   const params = `${schemeName(design.scheme)}: ${schemeParamsText(design.scheme)}`;
-  const kind = frame === null ? 'continuous' : limitKind(frame.info);
+  const unjoined = frame !== null && drawnUnjoined(frame.info);
   const hidden = iterations.shown && iterations.hideLimit;
   const overlays: DrawnOverlay[] = [
     ...computed.map((series) => ({ label: series.label, curve: series.curve, closed: series.closed, style: series.style, weight: series.weight, ...(series.pin === undefined ? {} : { pin: series.pin }) })),
@@ -37,8 +37,8 @@ export function drawingOf(state: AppState, frame: FrameResult | null, link: stri
     curve: hidden ? null : (frame?.curve ?? null),
     title: `${schemeName(design.scheme)} subdivision curve (${schemeParamsText(design.scheme)})`,
     overlays,
-    curveLabel: kind === 'continuous' ? `limit curve, ${schemeParamsText(design.scheme)}` : `limit (not continuous, its points unjoined), ${schemeParamsText(design.scheme)}`,
-    unjoined: kind !== 'continuous',
+    curveLabel: unjoined ? `limit (not continuous, its points unjoined), ${schemeParamsText(design.scheme)}` : `limit curve, ${schemeParamsText(design.scheme)}`,
+    unjoined,
     parameters: figure === null ? params : `${figureLabel(figure)} · ${params}`,
     link,
   };
