@@ -13,8 +13,8 @@ export interface LegendEntry {
 
 /** The sample's length, the row height and the text's size, in viewBox units; the width per character is an estimate. */
 const SAMPLE = 22;
-const ROW = 16;
-const CHAR = 6.3;
+const ROW = 17;
+const CHAR = 7;
 const GAP = 14;
 
 /** Where each entry goes: left to right, wrapping to a new row before the chart's right edge. */

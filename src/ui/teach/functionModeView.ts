@@ -128,7 +128,7 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
     };
     // Sign changes with rounding-sized differences as zeros, samples → S f; a count that grows with the grid is
     // not a number of S f and is not shown as one.
-    const rows = [row(['', 'Δ changes (monotone): samples → S f', 'Δ² changes (convex): samples → S f'], true)];
+    const rows = [row(['samples → S f', 'Δ changes (monotone)', 'Δ² changes (convex)'], true)];
     result.curves.forEach((curve, k) => {
       const { monotone, convex } = curve.shape;
       rows.push(row([labels[k] ?? '', `${monotone.samples} → ${countText(monotone)}`, `${convex.samples} → ${countText(convex)}`]));
