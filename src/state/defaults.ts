@@ -1,3 +1,4 @@
+import { initialFrame } from './frame';
 import { initialTeach } from './teach/index';
 import type { AppState, Design, Point } from './types';
 
@@ -29,5 +30,6 @@ export function initialState(design: Design = defaultDesign): AppState {
     showReadout: false,
     notices: [],
     teach: initialTeach,
+    frame: initialFrame,
   };
 }

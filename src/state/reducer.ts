@@ -2,6 +2,7 @@ import { makeMask, minimumPoints } from '../core/index';
 import { validateDesign } from './design';
 import { beginGesture, cancelGesture, change, commitGesture, redo, undo, type Timeline } from './history';
 import { MAX_COORDINATE, MAX_LEVEL, MAX_POINTS, POINT_GRID } from './limits';
+import { isFrameAction, reduceFrame } from './frame';
 import { addNotice, dismissNotice } from './notices';
 import { isTeachAction, reduceTeach } from './teach/index';
 import { gppMinimumH, paramSpecs, schemeError, schemeForChoice, valueError, withParam, type ParamName } from './params';
@@ -129,6 +130,7 @@ function withTimeline(state: AppState, timeline: Timeline): AppState {
 
 /** The app state after one action; pure: the input is never changed, and a no-op returns it as it is. */
 export function reduce(state: AppState, action: Action): AppState {
+  if (isFrameAction(action)) return reduceFrame(state, action);
   if (isTeachAction(action)) {
     const teach = reduceTeach(state.teach, action);
     return teach === state.teach ? state : { ...state, teach };

@@ -1,4 +1,5 @@
 import type { MaskSource } from '../core/index';
+import type { FrameAction, FrameState } from './frame';
 import type { TeachAction, TeachState } from './teach/index';
 
 /** A scheme as the user chose it; the same shape the core's makeMask takes. */
@@ -39,6 +40,8 @@ export interface AppState {
   readonly showReadout: boolean;
   readonly notices: readonly Notice[];
   readonly teach: TeachState;
+  /** The newest computed frame and what it says; written only by the frame actions. */
+  readonly frame: FrameState;
 }
 
 export type Action =
@@ -62,4 +65,5 @@ export type Action =
   | { readonly type: 'redo' }
   | { readonly type: 'notify'; readonly kind: Notice['kind']; readonly text: string }
   | { readonly type: 'dismiss'; readonly id: number }
-  | TeachAction;
+  | TeachAction
+  | FrameAction;

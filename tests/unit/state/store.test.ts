@@ -19,6 +19,30 @@ describe('createStore', () => {
     expect(store.getState().design.points).toHaveLength(5);
   });
 
+  it('refuses a dispatch from inside the reducer with a clear error, and keeps working afterwards', () => {
+    let store: ReturnType<typeof createStore> | null = null;
+    store = createStore(initialState(), (state, action) => {
+      if (action.type === 'undo') store!.dispatch({ type: 'redo' });
+      return { ...state, showLevels: !state.showLevels };
+    });
+    expect(() => store.dispatch({ type: 'undo' })).toThrow("Reducers may not dispatch actions (dispatched 'redo').");
+    expect(store.getState().showLevels).toBe(false);
+    store.dispatch({ type: 'redo' });
+    expect(store.getState().showLevels).toBe(true);
+  });
+
+  it('refuses a dispatch from inside a listener with a clear error; the first change stands and later dispatches work', () => {
+    const store = createStore(initialState());
+    const seen: number[] = [];
+    const stop = store.subscribe(() => store.dispatch({ type: 'setShowLevels', show: false }));
+    store.subscribe((state) => seen.push(state.design.points.length));
+    expect(() => store.dispatch({ type: 'setShowLevels', show: true })).toThrow(/Listeners may not dispatch actions \(dispatched 'setShowLevels'\)/);
+    expect(store.getState().showLevels).toBe(true);
+    stop();
+    store.dispatch({ type: 'insertPoint', index: 0, point: [2, 2] });
+    expect(seen).toEqual([6]);
+  });
+
   it('uses the reducer it is given', () => {
     const start = initialState();
     const store = createStore(start, (state) => ({ ...state, showLevels: !state.showLevels }));

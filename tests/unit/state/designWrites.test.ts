@@ -1,0 +1,76 @@
+import { describe, expect, it } from 'vitest';
+import type { Autosave } from '../../../src/state/autosave';
+import { defaultDesign, initialState } from '../../../src/state/defaults';
+import { createDesignWrites } from '../../../src/state/designWrites';
+import type { HashWriter } from '../../../src/state/hashWriter';
+import { reduce } from '../../../src/state/reducer';
+import type { AppState, Design } from '../../../src/state/types';
+
+function setup() {
+  const links: Design[] = [];
+  const saves: Design[] = [];
+  const flushed: string[] = [];
+  const idle: (() => void)[] = [];
+  const hashWriter: HashWriter = { update: (design) => links.push(design), flush: () => flushed.push('hash') };
+  const autosave: Autosave = {
+    save: (design) => (saves.push(design), null),
+    flush: () => (flushed.push('autosave'), { ok: true }),
+    load: () => ({ ok: false, error: 'none' }),
+  };
+  const writes = createDesignWrites(hashWriter, autosave, (callback) => idle.push(callback));
+  const runIdle = () => idle.splice(0).forEach((callback) => callback());
+  return { links, saves, flushed, idle, writes, runIdle };
+}
+
+const moved = (state: AppState, x: number) => reduce(state, { type: 'movePoint', index: 1, point: [x, 0] });
+
+describe('createDesignWrites(hashWriter, autosave, whenIdle)', () => {
+  it('writes the link and the autosave from an idle callback, not during the update', () => {
+    const { links, saves, idle, writes, runIdle } = setup();
+    const state = moved(initialState(), 2);
+    writes.update(state);
+    expect(links).toEqual([]);
+    expect(idle).toHaveLength(1);
+    runIdle();
+    expect(links).toEqual([state.design]);
+    expect(saves).toEqual([state.design]);
+  });
+
+  it('writes nothing while a gesture runs, and the final design once it has ended', () => {
+    const { links, saves, idle, writes, runIdle } = setup();
+    let state = reduce(initialState(), { type: 'gestureBegin' });
+    for (let x = 1; x <= 5; x++) {
+      state = moved(state, x);
+      writes.update(state);
+    }
+    expect(idle).toHaveLength(0);
+    state = reduce(state, { type: 'gestureCommit' });
+    writes.update(state);
+    runIdle();
+    expect(links.map((d) => d.points[1])).toEqual([[5, 0]]);
+    expect(saves).toHaveLength(1);
+  });
+
+  it('coalesces updates into one write of the newest state, and does not write an unchanged design again', () => {
+    const { links, writes, runIdle } = setup();
+    const a = moved(initialState(), 2);
+    const b = moved(a, 3);
+    writes.update(a);
+    writes.update(b);
+    runIdle();
+    writes.update(reduce(b, { type: 'select', index: 0 }));
+    runIdle();
+    expect(links).toHaveLength(1);
+    expect(links[0]!.points[1]).toEqual([3, 0]);
+    expect(defaultDesign.points[1]).toEqual([1, 0]);
+  });
+
+  it('flush writes what waits, even mid-gesture, and flushes both writers (pagehide)', () => {
+    const { links, flushed, writes } = setup();
+    const state = moved(reduce(initialState(), { type: 'gestureBegin' }), 4);
+    writes.update(state);
+    writes.flush();
+    expect(links).toEqual([state.design]);
+    expect(flushed).toEqual(['hash', 'autosave']);
+  });
+});
