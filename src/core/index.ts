@@ -1,4 +1,5 @@
 export type { Mask, MaskSource, Points, Samples, CurveOptions } from './types';
+export type { Failure, Result } from './result';
 export { MAX_VALUES } from './internal/limits';
 export { bsplineMask } from './masks/bspline';
 export { pitolliMask } from './masks/pitolli';

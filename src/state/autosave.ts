@@ -1,5 +1,5 @@
 import { validateDesign } from './design';
-import type { DesignResult, Failure } from './result';
+import type { DesignResult, Failure, Result } from './result';
 import { parseUntrustedJson } from './safeJson';
 import { readItem, writeItem, type KeyValueStorage } from './storage';
 import type { Design } from './types';
@@ -9,7 +9,7 @@ const FORMAT = 'ripplet/1';
 const MAX_STORED_LENGTH = 16 * 2 ** 20;
 
 /** Reads a stored {format: 'ripplet/1', design} record: the design, null when nothing is stored, or a warning. */
-export function readStoredDesign(storage: KeyValueStorage | null, key: string, what: string): { readonly ok: true; readonly design: Design | null } | Failure {
+export function readStoredDesign(storage: KeyValueStorage | null, key: string, what: string): Result<{ readonly design: Design | null }> {
   const read = readItem(storage, key);
   if (!read.ok) return read;
   if (read.text === null) return { ok: true, design: null };
@@ -32,7 +32,7 @@ export interface Autosave {
   /** Queues a write; returns a storage warning not reported before, or null. */
   save(design: Design): Failure | null;
   /** Writes the queued design now (on pagehide). */
-  flush(): { readonly ok: true } | Failure;
+  flush(): Result;
   load(): DesignResult;
 }
 
@@ -51,7 +51,7 @@ export function createAutosave(
   let unreported: Failure | null = null;
   let reported = '';
 
-  function flush(): { readonly ok: true } | Failure {
+  function flush(): Result {
     if (timer !== null) clearTimeout(timer);
     timer = null;
     if (pending === null) return { ok: true };

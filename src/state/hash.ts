@@ -3,7 +3,7 @@ import { defaultDesign } from './defaults';
 import { MAX_COORDINATE, MAX_POINTS } from './limits';
 import { formatNumber, parseNumberText } from './numberText';
 import { schemeParameters } from './params';
-import type { DesignResult } from './result';
+import type { DesignResult, Result } from './result';
 import type { Design, Point, Scheme } from './types';
 
 /*
@@ -36,7 +36,7 @@ export interface LinkExtras {
 }
 
 /** A link read in full: the design and the lessons' keys, or a specific message. */
-export type LinkResult = ({ readonly ok: true; readonly design: Design } & LinkExtras) | { readonly ok: false; readonly error: string };
+export type LinkResult = Result<{ readonly design: Design } & LinkExtras>;
 
 const NO_EXTRAS: LinkExtras = { figure: null, sweep: null };
 
@@ -50,7 +50,7 @@ export function formatHash(design: Design, extras: LinkExtras = NO_EXTRAS): stri
   return `#family=${design.scheme.family}&${params.join('&')}&closed=${design.closed ? 1 : 0}&ends=${design.ends}&level=${level}&pts=${pts}${fig}${sweep}`;
 }
 
-type Read<T> = { readonly ok: true; readonly value: T } | { readonly ok: false; readonly error: string };
+type Read<T> = Result<{ readonly value: T }>;
 
 const quote = (text: string): string => `'${text.length > 24 ? `${text.slice(0, 24)}…` : text}'`;
 

@@ -1,6 +1,7 @@
 import { makeMask } from '../core/index';
 import { formatNumber, parseNumberText } from './numberText';
 import type { Scheme, SchemeChoice } from './types';
+import type { Result } from './result';
 
 export type ParamName = 'h' | 'N' | 'M' | 'm' | 'l';
 
@@ -101,7 +102,7 @@ export function parseParamInput(
   scheme: Scheme,
   name: ParamName,
   text: string,
-): { readonly ok: true; readonly value: number } | { readonly ok: false; readonly error: string } {
+): Result<{ readonly value: number }> {
   const spec = paramSpecs(scheme).find((s) => s.name === name);
   if (spec === undefined) return { ok: false, error: `the ${choiceOf(scheme)} scheme has no parameter ${name}` };
   if (text.trim() === '') return { ok: false, error: `${rangeText(spec)}; the box is empty` };

@@ -1,10 +1,7 @@
+import type { Result } from '../core/index';
 import type { Design } from './types';
 
-/** A rejected input, with a message that names what is wrong and what is allowed. */
-export interface Failure {
-  readonly ok: false;
-  readonly error: string;
-}
+export type { Failure, Result } from '../core/index';
 
 /** A design read from a link, a file or storage, or the reason it could not be read. */
-export type DesignResult = { readonly ok: true; readonly design: Design } | Failure;
+export type DesignResult = Result<{ readonly design: Design }>;

@@ -1,6 +1,6 @@
 import * as v from 'valibot';
 import { designsEqual, validateDesign } from './design';
-import type { DesignResult, Failure } from './result';
+import type { DesignResult, Result } from './result';
 import { parseUntrustedJson } from './safeJson';
 import { issueText } from './schemas';
 import { readItem, writeItem, type KeyValueStorage } from './storage';
@@ -20,14 +20,14 @@ interface Entry {
   readonly design: unknown;
 }
 
-type Done = { readonly ok: true } | Failure;
+type Done = Result;
 
 const listSchema = v.strictObject({
   format: v.literal(FORMAT, `saved designs are not a '${FORMAT}' record`),
   designs: v.array(v.strictObject({ name: v.string('a saved design has no name'), design: v.unknown() }), 'saved designs must be a list'),
 });
 
-function readEntries(storage: KeyValueStorage | null): { readonly ok: true; readonly entries: readonly Entry[] } | Failure {
+function readEntries(storage: KeyValueStorage | null): Result<{ readonly entries: readonly Entry[] }> {
   const read = readItem(storage, DESIGNS_KEY);
   if (!read.ok) return read;
   if (read.text === null) return { ok: true, entries: [] };
@@ -50,7 +50,7 @@ function nameError(name: string): string | null {
 }
 
 /** The names of the saved designs, in the order they were first saved. */
-export function listDesigns(storage: KeyValueStorage | null): { readonly ok: true; readonly names: readonly string[] } | Failure {
+export function listDesigns(storage: KeyValueStorage | null): Result<{ readonly names: readonly string[] }> {
   const read = readEntries(storage);
   return read.ok ? { ok: true, names: read.entries.map((entry) => entry.name) } : read;
 }
@@ -100,7 +100,7 @@ export function openDesign(storage: KeyValueStorage | null, name: string): Desig
 }
 
 /** Saves a copy under `base`, or `base 2`, `base 3`, … unless an equal design is already saved under one of them. */
-export function keepCopy(storage: KeyValueStorage | null, base: string, design: Design): { readonly ok: true; readonly name: string } | Failure {
+export function keepCopy(storage: KeyValueStorage | null, base: string, design: Design): Result<{ readonly name: string }> {
   const read = readEntries(storage);
   if (!read.ok) return read;
   const taken = new Set(read.entries.map((entry) => entry.name));

@@ -1,4 +1,4 @@
-import type { Failure } from './result';
+import type { Result } from './result';
 
 /** The part of the Web Storage API the app uses, so that tests can pass a fake. */
 export type KeyValueStorage = Pick<Storage, 'getItem' | 'setItem' | 'removeItem'>;
@@ -16,7 +16,7 @@ export function faultText(error: unknown, doing: string): string {
 }
 
 /** The stored text under key (null when there is none), or a warning; never throws. */
-export function readItem(storage: KeyValueStorage | null, key: string): { readonly ok: true; readonly text: string | null } | Failure {
+export function readItem(storage: KeyValueStorage | null, key: string): Result<{ readonly text: string | null }> {
   if (storage === null) return { ok: false, error: UNAVAILABLE };
   try {
     return { ok: true, text: storage.getItem(key) };
@@ -26,7 +26,7 @@ export function readItem(storage: KeyValueStorage | null, key: string): { readon
 }
 
 /** Stores text under key, or says why it could not; never throws. */
-export function writeItem(storage: KeyValueStorage | null, key: string, text: string): { readonly ok: true } | Failure {
+export function writeItem(storage: KeyValueStorage | null, key: string, text: string): Result {
   if (storage === null) return { ok: false, error: UNAVAILABLE };
   try {
     storage.setItem(key, text);

@@ -93,7 +93,7 @@ export function createComputeClient(options: ComputeClientOptions): ComputeClien
     if (response.id > lastAnswered) {
       lastAnswered = response.id;
       if (response.type === 'frame') onFrame(response);
-      else onError(response.message, { restarted: false });
+      else onError(response.error, { restarted: false });
     }
     sendWaiting();
   }

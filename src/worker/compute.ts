@@ -27,8 +27,8 @@ export function computeFrame(
 }
 
 /** The ErrorResult for a request that the core refused. */
-export function errorResult(id: number, message: string): ErrorResult {
-  return { type: 'error', id, message };
+export function errorResult(id: number, error: string): ErrorResult {
+  return { type: 'error', id, error };
 }
 
 function copyInfo(info: MaskInfo): MaskInfo {

@@ -1,6 +1,8 @@
 import { buffersIn, type JobInput, type JobKind, type JobOutput, type JobRequest, type JobResponse } from './jobs/registry';
 
-export type JobResult<K extends JobKind> = { readonly ok: true; readonly output: JobOutput<K> } | { readonly ok: false; readonly message: string };
+import type { Result } from '../core/index';
+
+export type JobResult<K extends JobKind> = Result<{ readonly output: JobOutput<K> }>;
 
 /** The part of a Worker the job client uses. */
 export interface JobWorkerLike {
@@ -41,7 +43,7 @@ export function createJobClient(spawn: () => JobWorkerLike, timeoutMs = 10_000):
     worker = null;
     for (const [id, job] of pending) {
       clearTimeout(job.timer);
-      if (newest.get(job.channel) === id) job.done({ ok: false, message });
+      if (newest.get(job.channel) === id) job.done({ ok: false, error: message });
     }
     pending.clear();
   }
@@ -56,7 +58,7 @@ export function createJobClient(spawn: () => JobWorkerLike, timeoutMs = 10_000):
       clearTimeout(job.timer);
       pending.delete(response.id);
       if (newest.get(job.channel) !== response.id) return;
-      job.done(response.ok ? { ok: true, output: response.output } : { ok: false, message: response.message });
+      job.done(response.ok ? { ok: true, output: response.output } : { ok: false, error: response.error });
     };
     created.onerror = (event) => {
       event.preventDefault();

@@ -50,7 +50,7 @@ export interface ErrorResult {
   readonly type: 'error';
   readonly id: number;
   /** A specific message: which parameter, and the allowed range. */
-  readonly message: string;
+  readonly error: string;
 }
 
 export type WorkerResponse = FrameResult | ErrorResult;

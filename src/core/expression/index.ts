@@ -1,5 +1,6 @@
 import { compile, type RealFunction } from './compile';
 import { parseExpression } from './parse';
+import type { Result } from '../result';
 
 export type { Expr, BinaryOperator, ConstantName } from './ast';
 export type { RealFunction } from './compile';
@@ -16,15 +17,15 @@ export function compileExpression(text: string): RealFunction {
 }
 
 /** The outcome of reading an expression: f, or the parser's message, for live validation. */
-export type ExpressionCheck = { readonly ok: true; readonly f: RealFunction } | { readonly ok: false; readonly message: string };
+export type ExpressionCheck = Result<{ readonly f: RealFunction }>;
 
 /** Reads an expression without throwing: f, or the message of the first problem (an empty text is one). */
 export function checkExpression(text: string): ExpressionCheck {
-  if (text.trim() === '') return { ok: false, message: 'enter an expression in x, for example abs(x)' };
+  if (text.trim() === '') return { ok: false, error: 'enter an expression in x, for example abs(x)' };
   try {
     return { ok: true, f: compileExpression(text) };
   } catch (error) {
-    if (error instanceof RangeError) return { ok: false, message: error.message };
+    if (error instanceof RangeError) return { ok: false, error: error.message };
     throw error;
   }
 }

@@ -111,7 +111,7 @@ export function createBBasisView(container: HTMLElement, context: TeachContext):
         sentKey = key;
         context.jobs.run('analysis/bbasis', 'bbasis', input, (result) => {
           output = result.ok ? result.output : null;
-          jobError = result.ok ? '' : `The B-basis cannot be built: ${result.message}`;
+          jobError = result.ok ? '' : `The B-basis cannot be built: ${result.error}`;
           show(context.getState());
         });
       }

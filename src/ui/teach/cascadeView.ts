@@ -131,7 +131,7 @@ export function createCascadeView(container: HTMLElement, context: TeachContext)
       message.textContent = 'Computing the cascade…';
       context.jobs.run('cascade', 'cascade', { scheme: state.design.scheme, levels }, (result) => {
         if (!result.ok) {
-          message.textContent = `The cascade could not be computed: ${result.message}`;
+          message.textContent = `The cascade could not be computed: ${result.error}`;
           return;
         }
         draw(result.output);

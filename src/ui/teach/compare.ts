@@ -96,7 +96,7 @@ export function createCompare(container: HTMLElement, context: TeachContext): Vi
     };
     context.jobs.run('overlays', 'sweep', input, (result) => {
       if (!result.ok) {
-        context.dispatch({ type: 'notify', kind: 'warning', text: `The overlays could not be computed: ${result.message}` });
+        context.dispatch({ type: 'notify', kind: 'warning', text: `The overlays could not be computed: ${result.error}` });
         return;
       }
       const series = result.output.map((item, index) => ({ ...specs[index]!, curve: item.curve, closed: design.closed, phi: item.phi, mask: item.mask }));

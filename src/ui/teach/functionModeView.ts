@@ -80,7 +80,7 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
     const analysis = state.teach.analysis;
     const check = checkExpression(analysis.expression);
     expression.setAttribute('aria-invalid', String(!check.ok));
-    const problem = check.ok ? fieldError || jobError : `f(x): ${check.message}`;
+    const problem = check.ok ? fieldError || jobError : `f(x): ${check.error}`;
     message.textContent = problem;
     message.classList.toggle('error', problem !== '');
     if (!check.ok || jobError || output === null) {
@@ -135,7 +135,7 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
         sentKey = key;
         context.jobs.run('analysis/operator', 'operator', input, (result) => {
           output = result.ok ? result.output : null;
-          jobError = result.ok ? '' : `S f: ${result.message}`;
+          jobError = result.ok ? '' : `S f: ${result.error}`;
           show(context.getState());
         });
       }

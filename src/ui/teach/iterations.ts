@@ -54,7 +54,7 @@ export function createIterations(container: HTMLElement, context: TeachContext):
     context.jobs.run('iterations', 'sweep', input, (result) => {
       polygons = result.ok ? (result.output[0]?.levels ?? []) : [];
       answeredFor = design;
-      if (!result.ok) context.dispatch({ type: 'notify', kind: 'warning', text: `The iterations could not be computed: ${result.message}` });
+      if (!result.ok) context.dispatch({ type: 'notify', kind: 'warning', text: `The iterations could not be computed: ${result.error}` });
       const now = context.getState();
       showReadout(now);
       draw(now);

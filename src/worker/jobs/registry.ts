@@ -1,3 +1,4 @@
+import type { Result } from '../../core/index';
 import { bbasis } from './bbasis';
 import { cascade } from './cascade';
 import { operator } from './operator';
@@ -19,8 +20,7 @@ export interface JobRequest<K extends JobKind = JobKind> {
 }
 
 export type JobResponse<K extends JobKind = JobKind> =
-  | { readonly type: 'job'; readonly id: number; readonly kind: K; readonly ok: true; readonly output: JobOutput<K> }
-  | { readonly type: 'job'; readonly id: number; readonly kind: K; readonly ok: false; readonly message: string };
+  { readonly type: 'job'; readonly id: number; readonly kind: K } & Result<{ readonly output: JobOutput<K> }>;
 
 /** Runs one job; a RangeError (or any error) becomes a failed response with its message. */
 export function runJob<K extends JobKind>(request: JobRequest<K>): JobResponse<K> {
@@ -29,7 +29,7 @@ export function runJob<K extends JobKind>(request: JobRequest<K>): JobResponse<K
     const run = jobs[kind] as (input: JobInput<K>) => JobOutput<K>;
     return { type: 'job', id, kind, ok: true, output: run(request.input) };
   } catch (error) {
-    return { type: 'job', id, kind, ok: false, message: error instanceof Error ? error.message : String(error) };
+    return { type: 'job', id, kind, ok: false, error: error instanceof Error ? error.message : String(error) };
   }
 }
 

@@ -136,7 +136,7 @@ describe('checkExpression(text)', () => {
   it('gives f for a good expression and the message for a bad one', () => {
     const good = checkExpression('abs(x)');
     expect(good.ok && good.f(-2)).toBe(2);
-    expect(checkExpression('foo(x)')).toEqual({ ok: false, message: "unknown function 'foo' at column 1" });
-    expect(checkExpression('   ')).toEqual({ ok: false, message: 'enter an expression in x, for example abs(x)' });
+    expect(checkExpression('foo(x)')).toEqual({ ok: false, error: "unknown function 'foo' at column 1" });
+    expect(checkExpression('   ')).toEqual({ ok: false, error: 'enter an expression in x, for example abs(x)' });
   });
 });

@@ -49,7 +49,7 @@ describe('reduceAnalysis', () => {
   it('every preset parses, and (10) is 12.25 − x² inside [−3.5, 3.5] and 0 outside', () => {
     for (const spec of Object.values(PRESETS)) expect(checkExpression(spec.expression).ok).toBe(true);
     const f = checkExpression(PRESETS.paper10.expression);
-    if (!f.ok) throw new Error(f.message);
+    if (!f.ok) throw new Error(f.error);
     expect(f.f(0)).toBe(12.25);
     expect(f.f(3)).toBe(12.25 - 9);
     expect(f.f(3.5) === 0).toBe(true);

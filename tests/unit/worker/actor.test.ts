@@ -28,7 +28,7 @@ describe('createComputeActor', () => {
     flush();
     expect(posts.map((p) => p.response.id)).toEqual([4]);
     const response = posts[0]!.response;
-    if (response.type !== 'frame') throw new Error(response.message);
+    if (response.type !== 'frame') throw new Error(response.error);
     const expected = limitPoints(new Float64Array([4, 0, 1, 0, 1, 1, 0, 1]), makeMask({ family: 'bspline', N: 2, M: 2 }), 2, { closed: true });
     expect(Array.from(response.curve)).toEqual(Array.from(expected));
   });
@@ -55,7 +55,7 @@ describe('createComputeActor', () => {
     handle(frameRequest(2));
     flush();
     const response = posts[1]!.response;
-    if (response.type !== 'frame') throw new Error(response.message);
+    if (response.type !== 'frame') throw new Error(response.error);
     expect(Array.from(response.mask)).toEqual([0.25, 0.75, 0.75, 0.25]);
   });
 
@@ -71,7 +71,7 @@ describe('createComputeActor', () => {
     const { handle, posts, flush } = setup();
     handle(frameRequest(6, { level: -1 }));
     flush();
-    expect(posts).toEqual([{ response: { type: 'error', id: 6, message: 'level must be an integer ≥ 0, got -1.' }, transfer: [] }]);
+    expect(posts).toEqual([{ response: { type: 'error', id: 6, error: 'level must be an integer ≥ 0, got -1.' }, transfer: [] }]);
   });
 
   it('turns any other exception into an ErrorResult instead of letting it escape', () => {
@@ -79,7 +79,7 @@ describe('createComputeActor', () => {
     handle({ ...frameRequest(7), scheme: null } as unknown as FrameRequest);
     expect(flush).not.toThrow();
     expect(posts[0]!.response).toMatchObject({ type: 'error', id: 7 });
-    expect((posts[0]!.response as { message: string }).message).toMatch(/^The computation failed: /);
+    expect((posts[0]!.response as { error: string }).error).toMatch(/^The computation failed: /);
   });
 
   it("'crash' (the test hook) throws an uncaught error from a later task", () => {

@@ -40,7 +40,7 @@ describe('recycled buffers in the compute actor', () => {
     handle(frameRequest(1, { points, level: 4, levels: 2 }));
     run();
     const first = posts[0]!;
-    if (first.type !== 'frame') throw new Error(first.message);
+    if (first.type !== 'frame') throw new Error(first.error);
     const buffers = [first.curve.buffer, ...first.levels.map((level) => level.buffer)] as ArrayBuffer[];
     // Stale contents: the worker must overwrite every entry.
     for (const buffer of buffers) new Float64Array(buffer).fill(Number.NaN);
@@ -48,7 +48,7 @@ describe('recycled buffers in the compute actor', () => {
     handle(frameRequest(2, { points, level: 4, levels: 2 }));
     run();
     const second = posts[1]!;
-    if (second.type !== 'frame') throw new Error(second.message);
+    if (second.type !== 'frame') throw new Error(second.error);
     const expected = limitPoints(points, makeMask({ family: 'bspline', N: 2, M: 2 }), 4, { closed: true });
     expect(Array.from(second.curve)).toEqual(Array.from(expected));
     expect(buffers).toContain(second.curve.buffer);

@@ -93,7 +93,7 @@ describe('createComputeClient', () => {
     const second = client.request(params(2));
     current().reply(frameResult(second));
     current().reply(frameResult(first));
-    current().reply({ type: 'error', id: first, message: 'stale' });
+    current().reply({ type: 'error', id: first, error: 'stale' });
     expect(frames.map((f) => f.id)).toEqual([first, second]);
     expect(errors).toEqual([]);
   });
@@ -101,7 +101,7 @@ describe('createComputeClient', () => {
   it('passes an ErrorResult to onError without a restart and carries on', () => {
     const { client, current, workers, errors, frames } = setup();
     const first = client.request(params(1));
-    current().reply({ type: 'error', id: first, message: 'level must be an integer ≥ 0, got -1.' });
+    current().reply({ type: 'error', id: first, error: 'level must be an integer ≥ 0, got -1.' });
     expect(errors).toEqual([{ message: 'level must be an integer ≥ 0, got -1.', restarted: false }]);
     const second = client.request(params(2));
     current().reply(frameResult(second));

@@ -15,13 +15,13 @@ export const schemes: MaskSource[] = [
 ];
 
 export function frame(response: WorkerResponse): FrameResult {
-  if (response.type !== 'frame') throw new Error(`expected a frame, got the error "${response.message}"`);
+  if (response.type !== 'frame') throw new Error(`expected a frame, got the error "${response.error}"`);
   return response;
 }
 
 export function message(response: WorkerResponse): string {
   if (response.type !== 'error') throw new Error('expected an error result');
-  return response.message;
+  return response.error;
 }
 
 export function thrownMessage(action: () => unknown): string {

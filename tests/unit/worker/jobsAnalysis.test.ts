@@ -45,10 +45,10 @@ describe('operator job', () => {
 
   it('through runJob, a bad expression or an f undefined at a node fails with the message', () => {
     const bad = runJob({ type: 'job', id: 1, kind: 'operator', input: { schemes: [bspline(2)], expression: 'sin(x))', interval: [-1, 1] } });
-    expect(bad).toEqual({ type: 'job', id: 1, kind: 'operator', ok: false, message: "unexpected ')' at column 7" });
+    expect(bad).toEqual({ type: 'job', id: 1, kind: 'operator', ok: false, error: "unexpected ')' at column 7" });
     const nan = runJob({ type: 'job', id: 2, kind: 'operator', input: { schemes: [bspline(2)], expression: 'log(x)', interval: [-1, 1] } });
     expect(nan.ok).toBe(false);
-    expect(!nan.ok && nan.message).toMatch(/^f\(ξ_k\) must be finite/);
+    expect(!nan.ok && nan.error).toMatch(/^f\(ξ_k\) must be finite/);
   });
 });
 
@@ -88,6 +88,6 @@ describe('bbasis job', () => {
   it('refuses masks with a_0 = 0 (h = 0) with the core\'s message', () => {
     const result = runJob({ type: 'job', id: 3, kind: 'bbasis', input: { scheme: pitolli(0, 2), alpha: 0, beta: 4 } });
     expect(result.ok).toBe(false);
-    expect(!result.ok && result.message).toMatch(/a_0 and a_K must be nonzero/);
+    expect(!result.ok && result.error).toMatch(/a_0 and a_K must be nonzero/);
   });
 });
