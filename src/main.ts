@@ -84,7 +84,7 @@ const autosave = createAutosave(storage, {
   delayMs: 400,
   onFault: (fault) => store.dispatch({ type: 'notify', kind: 'warning', text: fault.error }),
 });
-const designWrites = createDesignWrites(hashWriter, autosave, (write) => whenIdle(write, 500));
+const designWrites = createDesignWrites({ hashWriter, autosave, whenIdle: (write) => whenIdle(write, 500), initial: store.getState() });
 store.subscribe((state) => designWrites.update(state));
 
 window.addEventListener('hashchange', () => {

@@ -6,6 +6,14 @@ import type { AppState } from './types';
 /** Runs a callback when the page is idle (requestIdleCallback, with a time-out so that it surely runs). */
 export type WhenIdle = (callback: () => void) => void;
 
+export interface DesignWritesOptions {
+  readonly hashWriter: HashWriter;
+  readonly autosave: Autosave;
+  readonly whenIdle: WhenIdle;
+  /** The state the page opened with: its design is not written again. */
+  readonly initial: AppState;
+}
+
 export interface DesignWrites {
   /** Notes the state; its link and autosave are written after the gesture, when the page is idle. */
   update(state: AppState): void;
@@ -13,25 +21,32 @@ export interface DesignWrites {
   flush(): void;
 }
 
+/** The lessons' part of the link, as text: equal texts, equal links. */
+function linkKey(state: AppState): string {
+  const extras = linkExtras(state);
+  return `${extras.figure}|${extras.sweep?.join(',')}`;
+}
+
 /**
  * Keeps the share link and the autosave in step with the store without costing a frame: nothing is written
  * while a gesture (a drag, a slider drag) runs, and otherwise only from an idle callback, never from an input's
  * task. An unchanged design and link are not written again.
  */
-export function createDesignWrites(hashWriter: HashWriter, autosave: Autosave, whenIdle: WhenIdle): DesignWrites {
+export function createDesignWrites(options: DesignWritesOptions): DesignWrites {
+  const { hashWriter, autosave, whenIdle, initial } = options;
   let pending: AppState | null = null;
   let idleAsked = false;
-  let writtenDesign: AppState['design'] | null = null;
-  let writtenLink = '';
+  // What the page opened with is what the link or the autosave already hold.
+  let writtenDesign = initial.design;
+  let writtenLink = linkKey(initial);
 
   function write(): void {
     idleAsked = false;
     const state = pending;
     pending = null;
     if (state === null) return;
-    const extras = linkExtras(state);
-    const link = `${extras.figure}|${extras.sweep?.join(',')}`;
-    if (state.design !== writtenDesign || link !== writtenLink) hashWriter.update(state.design, extras);
+    const link = linkKey(state);
+    if (state.design !== writtenDesign || link !== writtenLink) hashWriter.update(state.design, linkExtras(state));
     if (state.design !== writtenDesign) autosave.save(state.design);
     writtenDesign = state.design;
     writtenLink = link;
@@ -39,6 +54,10 @@ export function createDesignWrites(hashWriter: HashWriter, autosave: Autosave, w
 
   return {
     update(state) {
+      if (state.design === writtenDesign && linkKey(state) === writtenLink) {
+        pending = null;
+        return;
+      }
       pending = state;
       if (state.history.gestureStart !== null || idleAsked) return;
       idleAsked = true;

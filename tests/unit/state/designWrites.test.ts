@@ -17,7 +17,7 @@ function setup() {
     flush: () => (flushed.push('autosave'), { ok: true }),
     load: () => ({ ok: false, error: 'none' }),
   };
-  const writes = createDesignWrites(hashWriter, autosave, (callback) => idle.push(callback));
+  const writes = createDesignWrites({ hashWriter, autosave, whenIdle: (callback) => idle.push(callback), initial: initialState() });
   const runIdle = () => idle.splice(0).forEach((callback) => callback());
   return { links, saves, flushed, idle, writes, runIdle };
 }
@@ -63,6 +63,14 @@ describe('createDesignWrites(hashWriter, autosave, whenIdle)', () => {
     expect(links).toHaveLength(1);
     expect(links[0]!.points[1]).toEqual([3, 0]);
     expect(defaultDesign.points[1]).toEqual([1, 0]);
+  });
+
+  it('writes nothing for the state the page opened with, nor for actions that leave design and link alone', () => {
+    const { links, idle, writes } = setup();
+    writes.update(reduce(initialState(), { type: 'select', index: 2 }));
+    writes.update(reduce(initialState(), { type: 'setShowLevels', show: true }));
+    expect(idle).toHaveLength(0);
+    expect(links).toHaveLength(0);
   });
 
   it('flush writes what waits, even mid-gesture, and flushes both writers (pagehide)', () => {
