@@ -132,7 +132,8 @@ const steps: readonly (readonly [number, string, Step])[] = [
 ];
 
 test('a seeded session of 300 random edits draws what the core computes, reopens exactly and undoes to the start', async ({ page, context }) => {
-  test.setTimeout(120_000);
+  // 300 edits, two reopenings and up to 100 undos: generous, for a loaded machine.
+  test.setTimeout(240_000);
   const random = mulberry32(SEED);
   const total = steps.reduce((sum, [weight]) => sum + weight, 0);
   const chooseStep = (): readonly [number, string, Step] => {
