@@ -1,3 +1,4 @@
+import { initialFrame } from './frame';
 import { initialTeach } from './teach/index';
 import type { AppState, Design, Point } from './types';
 
@@ -30,5 +31,6 @@ export function initialState(design: Design = defaultDesign): AppState {
     notices: [],
     teach: initialTeach,
     recentSchemes: {},
+    frame: initialFrame,
   };
 }

@@ -3,6 +3,7 @@ import { validateDesign } from './design';
 import { beginGesture, cancelGesture, change, commitGesture, redo, undo, type Timeline } from './history';
 import { MAX_COORDINATE, MAX_LEVEL, MAX_POINTS, POINT_GRID } from './limits';
 import { openFigure } from './figures/open';
+import { isFrameAction, reduceFrame } from './frame';
 import { addNotice, dismissNotice, resolveNotices } from './notices';
 import { recalledScheme, rememberScheme } from './schemeMemory';
 import { isTeachAction, reduceTeach } from './teach/index';
@@ -144,6 +145,7 @@ export function reduce(state: AppState, action: Action): AppState {
 }
 
 function reduceAction(state: AppState, action: Action): AppState {
+  if (isFrameAction(action)) return reduceFrame(state, action);
   if (isTeachAction(action)) {
     const teach = reduceTeach(state.teach, action);
     return teach === state.teach ? state : { ...state, teach };

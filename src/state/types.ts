@@ -1,5 +1,6 @@
 import type { MaskSource } from '../core/index';
 import type { SchemeMemory } from './schemeMemory';
+import type { FrameAction, FrameState } from './frame';
 import type { TeachAction, TeachState } from './teach/index';
 
 /** A scheme as the user chose it; the same shape the core's makeMask takes. */
@@ -43,6 +44,8 @@ export interface AppState {
   readonly teach: TeachState;
   /** Each Scheme selector entry's last scheme: switching back restores its parameters. */
   readonly recentSchemes: SchemeMemory;
+  /** The newest computed frame and what it says; written only by the frame actions. */
+  readonly frame: FrameState;
 }
 
 export type Action =
@@ -71,4 +74,5 @@ export type Action =
   /** The cause of a notice is gone (the overlays were computed after all): its notice goes too. */
   | { readonly type: 'resolve'; readonly cause: string }
   | { readonly type: 'dismiss'; readonly id: number }
-  | TeachAction;
+  | TeachAction
+  | FrameAction;

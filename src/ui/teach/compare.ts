@@ -140,7 +140,7 @@ export function createCompare(container: HTMLElement, context: TeachContext): Vi
     };
     context.jobs.run('overlays', 'sweep', input, (result) => {
       if (!result.ok) {
-        context.dispatch({ type: 'notify', kind: 'warning', text: `The overlays could not be computed: ${result.message}`, cause: CAUSE });
+        context.dispatch({ type: 'notify', kind: 'warning', text: `The overlays could not be computed: ${result.error}`, cause: CAUSE });
         context.dispatch({ type: 'lessons/overlaysComputed', series: [] });
         return;
       }

@@ -75,7 +75,7 @@ export function createIterations(container: HTMLElement, context: TeachContext):
       // In the store, so that Export SVG draws the same polygons.
       context.dispatch({ type: 'lessons/polygonsComputed', design, polygons: result.ok ? (result.output[0]?.levels ?? []) : [] });
       if (result.ok) context.dispatch({ type: 'resolve', cause: 'iterations' });
-      else context.dispatch({ type: 'notify', kind: 'warning', text: `The iterations could not be computed: ${result.message}`, cause: 'iterations' });
+      else context.dispatch({ type: 'notify', kind: 'warning', text: `The iterations could not be computed: ${result.error}`, cause: 'iterations' });
     });
   }
 
