@@ -55,8 +55,8 @@ test('at h = −0.5, N = 2, M = 3 neither panel says shape preserving: the monot
   await expect(verdict).not.toContainText('keeps monotonicity and convexity');
   const properties = page.getByRole('region', { name: 'Properties', exact: true });
   await expect(properties.locator('[data-property="shape"] dd')).toContainText('S f: lost here');
-  await expect(properties.locator('[data-property="curve-shape"] dd')).toContainText('lost here: the polygon is convex but the curve does not');
-  await expect(page.locator('.shape-verdict')).toContainText('Lost here: the polygon is convex but the curve does not');
+  await expect(properties.locator('[data-property="curve-shape"] dd')).toContainText('lost here: the polygon is convex but the curve is not');
+  await expect(page.locator('.shape-verdict')).toContainText('Lost here: the polygon is convex but the curve is not');
   await expect(page.locator('.shape-verdict')).not.toContainText('gives a convex curve;');
   await expect(page.locator('svg[aria-label="Curve editor"] path.lost-marks')).toHaveAttribute('d', /^M/);
   await expect(page.getByRole('list', { name: 'Editor legend' })).toContainText('convexity lost here');

@@ -43,7 +43,7 @@ function operatorGap(info: MaskInfo): string {
   if (!info.totalPositivity.proven) gaps.push(`total positivity is not proven (${tpReason(info)})`);
   if (!reproducesX(info)) {
     gaps.push(info.factors < 2
-      ? `S f reproduces only constants: r = ${info.factors} < 2 factors, so x = Σ (k + L/2) φ(x − k) fails (for Pitolli N ≥ 5 − M is needed)`
+      ? `S f reproduces only constants: r = ${info.factors} < 2 factors, so x = Σ (k + L/2) φ(x − k) fails (in Pitolli's family it needs N ≥ 5 − M)`
       : 'the mask is not symmetric, so x = Σ (k + L/2) φ(x − k) fails');
   }
   return gaps.join(', and ');
@@ -105,11 +105,12 @@ export function curveVerdict(info: MaskInfo, check: CurveCheck | null): Verdict 
     return { outcome: 'not-proven', text: `${WORDS['not-proven']}: ${what}` };
   }
   const gap = `total positivity is not proven (${tpReason(info)})`;
-  const shape = check?.closed === false ? 'turns one way' : 'is convex';
+  const [shape, not] = check?.closed === false ? ['turns one way', 'does not'] : ['is convex', 'is not'];
+  const same = check?.closed === false ? 'so does the curve' : 'so is the curve';
   if (check === null || !check.polygonConvex) {
     return { outcome: 'not-proven', text: `${WORDS['not-proven']}: ${gap}; this polygon is not ${check?.closed === false ? 'turning one way' : 'convex'}, so it does not test it` };
   }
-  if (check.curveConvex) return { outcome: 'kept', text: `${WORDS.kept}: this polygon ${shape} and so does the curve, but no theorem covers every polygon (${gap})` };
+  if (check.curveConvex) return { outcome: 'kept', text: `${WORDS.kept}: this polygon ${shape} and ${same}, but no theorem covers every polygon (${gap})` };
   const where = check.against > 0 ? `: it turns the other way along ${check.against} stretch${check.against === 1 ? '' : 'es'} (marked on the curve)` : '';
-  return { outcome: 'lost', text: `${WORDS.lost}: the polygon ${shape} but the curve does not${where}; ${gap}` };
+  return { outcome: 'lost', text: `${WORDS.lost}: the polygon ${shape} but the curve ${not}${where}; ${gap}` };
 }

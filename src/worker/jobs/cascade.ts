@@ -76,6 +76,12 @@ export function cascade(input: CascadeInput): CascadeOutput {
     errors,
     l1Errors,
     verdict: isDecreasing(errors) ? 'uniform' : 'notUniform',
-    discontinuous: maskInfo(mask).smoothness < 0,
+    discontinuous: jumps(maskInfo(mask)),
   };
+}
+
+/** Whether φ has jumps but stays bounded: maskInfo's continuity where it gives one, else its smoothness (−1). */
+function jumps(info: ReturnType<typeof maskInfo>): boolean {
+  const { continuity } = info as { readonly continuity?: string };
+  return continuity === undefined ? info.smoothness < 0 : continuity === 'discontinuous';
 }

@@ -67,7 +67,7 @@ describe('curveVerdict', () => {
     expect([check.polygonConvex, check.curveConvex]).toEqual([true, false]);
     const verdict = curveVerdict(info(scheme), check);
     expect(verdict.outcome).toBe('lost');
-    expect(verdict.text).toMatch(/^lost here: the polygon is convex but the curve does not: it turns the other way along \d+ stretch/);
+    expect(verdict.text).toMatch(/^lost here: the polygon is convex but the curve is not: it turns the other way along \d+ stretch/);
   });
 
   it('is proven for a totally positive continuous φ, and the square’s curve is then convex', () => {
