@@ -15,7 +15,10 @@ const masksFrom = (hMin: number): fc.Arbitrary<Mask> => fc.oneof(
   fc.tuple(fc.double({ min: hMin, max: 1, noNaN: true }), fc.integer({ min: 2, max: 4 }), fc.constantFrom(2, 3)).map(([h, N, M]) => pitolliMask(h, N, M)),
 );
 const masks = masksFrom(0);
-/** The B-basis of end-point interpolation needs nonzero end coefficients, so h > 0. */
+/**
+ * The B-basis of end-point interpolation needs nonzero end coefficients, so h > 0; and a convex polygon gives a
+ * convex curve only for a continuous φ, which near h = 0 (N = 2, M = 2) tends to the box, whose limit is no curve.
+ */
 const masksWithEnds = masksFrom(1e-3);
 /** A line through two of the control points: crossings at vertices and along edges, the hard cases. */
 const throughVertices = (points: Float64Array, i: number, j: number): Line | null => {
@@ -63,7 +66,7 @@ describe('variation diminishing (Pitolli §1): crossings of the curve ≤ crossi
 
   it('a convex control polygon gives a convex closed curve, and a random one a curve no less convex', () => {
     fc.assert(
-      fc.property(fc.integer({ min: 3, max: 12 }), fc.double({ min: 0.1, max: 10, noNaN: true }), masks, (n, r, mask) => {
+      fc.property(fc.integer({ min: 3, max: 12 }), fc.double({ min: 0.1, max: 10, noNaN: true }), masksWithEnds, (n, r, mask) => {
         const P = new Float64Array(2 * n);
         for (let i = 0; i < n; i++) P.set([r * Math.cos((2 * Math.PI * i) / n), 0.5 * r * Math.sin((2 * Math.PI * i) / n)], 2 * i);
         return turning(P, true).convex && turning(limitPoints(P, mask, 5, { closed: true }), true).convex;
