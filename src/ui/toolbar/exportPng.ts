@@ -1,3 +1,4 @@
+import { cssVariable } from '../theme';
 import { standaloneCopy } from './inlineStyles';
 
 /** Where each view is drawn on the composed picture, in CSS pixels. */
@@ -13,7 +14,6 @@ const GAP = 16;
 const SIDE_WIDTH = 480;
 /** Device pixels per CSS pixel in the file: sharp on slides, yet a bounded canvas. */
 const MAX_SCALE = 2;
-const BACKGROUND = '#ffffff';
 
 /** The editor on the left at its on-screen size, the charts stacked to its right at a common width. */
 export function placeViews(editor: SVGSVGElement, charts: readonly SVGSVGElement[]): { placements: Placement[]; width: number; height: number } {
@@ -43,7 +43,7 @@ async function svgImage(svg: SVGSVGElement): Promise<HTMLImageElement> {
   }
 }
 
-/** The editor, φ chart and mask chart drawn side by side onto one white PNG. */
+/** The editor, φ chart and mask chart drawn side by side onto one PNG, on the page's paper colour. */
 export async function composeViewsPng(editor: SVGSVGElement, charts: readonly SVGSVGElement[]): Promise<Blob> {
   const doc = editor.ownerDocument;
   const { placements, width, height } = placeViews(editor, charts);
@@ -54,7 +54,7 @@ export async function composeViewsPng(editor: SVGSVGElement, charts: readonly SV
   const context = canvas.getContext('2d');
   if (context === null) throw new Error('this browser cannot draw onto a canvas');
   context.scale(scale, scale);
-  context.fillStyle = BACKGROUND;
+  context.fillStyle = cssVariable(editor, '--paper');
   context.fillRect(0, 0, width, height);
   const images = await Promise.all(placements.map((p) => svgImage(p.svg)));
   images.forEach((image, i) => {

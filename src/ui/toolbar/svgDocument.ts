@@ -9,6 +9,13 @@ export interface CurveDrawing {
   readonly title: string;
 }
 
+/** The colours of the drawing's parts, as CSS colour strings (the page's light palette: see ui/theme.ts). */
+export interface DrawingPalette {
+  readonly curve: string;
+  readonly control: string;
+  readonly paper: string;
+}
+
 /** The drawing's longer side in output pixels; strokes are sized against it. */
 export const OUTPUT_SIZE = 800;
 const MARGIN_SHARE = 0.05;
@@ -68,7 +75,10 @@ function pathData(xy: ArrayLike<number>, closed: boolean, write: (x: number) => 
  * coordinates inside a scale(1,-1) group, so that y points up; stroke widths are in data units, sized
  * as if the longer side were 800 px, so the file needs no stylesheet and no non-scaling strokes.
  */
-export function curveSvgDocument(drawing: CurveDrawing): string {
+export function curveSvgDocument(drawing: CurveDrawing, palette: DrawingPalette): string {
+  const curveColour = escapeText(palette.curve);
+  const controlColour = escapeText(palette.control);
+  const paperColour = escapeText(palette.paper);
   const box = drawingBox(drawing.points, drawing.curve);
   const write = numberWriter(box);
   const long = Math.max(box.width, box.height);
@@ -85,11 +95,11 @@ export function curveSvgDocument(drawing: CurveDrawing): string {
     `<svg xmlns="http://www.w3.org/2000/svg" width="${width}" height="${height}" viewBox="${viewBox}">`,
     `  <title>${escapeText(drawing.title)}</title>`,
     '  <g transform="scale(1,-1)" fill="none" stroke-linejoin="round" stroke-linecap="round">',
-    `    <path class="polygon" d="${polygon}" stroke="#b45309" stroke-width="${write(px)}" stroke-dasharray="${write(4 * px)} ${write(3 * px)}"/>`,
+    `    <path class="polygon" d="${polygon}" stroke="${controlColour}" stroke-width="${write(px)}" stroke-dasharray="${write(4 * px)} ${write(3 * px)}"/>`,
   ];
-  if (curve !== '') lines.push(`    <path class="curve" d="${curve}" stroke="#1d4ed8" stroke-width="${write(2.5 * px)}"/>`);
+  if (curve !== '') lines.push(`    <path class="curve" d="${curve}" stroke="${curveColour}" stroke-width="${write(2.5 * px)}"/>`);
   lines.push(
-    `    <g class="control-points" fill="#ffffff" stroke="#b45309" stroke-width="${write(1.5 * px)}">`,
+    `    <g class="control-points" fill="${paperColour}" stroke="${controlColour}" stroke-width="${write(1.5 * px)}">`,
     ...dots,
     '    </g>',
     '  </g>',

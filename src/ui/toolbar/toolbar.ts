@@ -13,6 +13,7 @@ import { exportFileName } from './fileName';
 import { createJsonImport } from './importJsonFile';
 import { createSavedDesigns } from './savedDesigns';
 import { curveSvgDocument } from './svgDocument';
+import { exportPalette, withLightTheme } from '../theme';
 
 export interface ToolbarOptions {
   readonly dispatch: Dispatch;
@@ -78,7 +79,7 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
     const { design } = getState();
     const frame = getFrame();
     const title = `${schemeName(design.scheme)} subdivision curve (${schemeParamsText(design.scheme)})`;
-    const svg = curveSvgDocument({ points: design.points, closed: design.closed, curve: frame?.curve ?? null, title });
+    const svg = curveSvgDocument({ points: design.points, closed: design.closed, curve: frame?.curve ?? null, title }, exportPalette(doc));
     downloadText(doc, svg, exportFileName(design.scheme, 'svg'), 'image/svg+xml');
     if (frame === null) notify('warning', `The SVG holds only the control polygon: ${NOT_COMPUTED}`);
   });
@@ -88,7 +89,8 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
     if (!editor || charts.some((chart) => chart === null)) return notify('error', 'Nothing was exported: a view is missing');
     const name = exportFileName(getState().design.scheme, 'png');
     png.disabled = true;
-    composeViewsPng(editor, charts as SVGSVGElement[])
+    // The views' styles are copied before the first await: in the light theme, for a picture on white.
+    withLightTheme(doc, () => composeViewsPng(editor, charts as SVGSVGElement[]))
       .then((blob) => downloadBlob(doc, blob, name))
       .catch((error: unknown) => notify('error', `The picture was not exported: ${error instanceof Error ? error.message : String(error)}`))
       .finally(() => {

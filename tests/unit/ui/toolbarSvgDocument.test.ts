@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { curveSvgDocument, drawingBox, OUTPUT_SIZE } from '../../../src/ui/toolbar/svgDocument';
+import { curveSvgDocument as withPalette, drawingBox, OUTPUT_SIZE, type CurveDrawing } from '../../../src/ui/toolbar/svgDocument';
 import type { Point } from '../../../src/state/types';
 
 /** The value of attribute `name` on the first element whose tag or class matches `where`. */
@@ -18,9 +18,21 @@ function pathPoints(d: string): number[][] {
   return [...d.matchAll(/[ML](-?[\d.e+-]+),(-?[\d.e+-]+)/g)].map((m) => [Number(m[1]), Number(m[2])]);
 }
 
+const PALETTE = { curve: 'rgb(1, 2, 3)', control: 'rgb(4, 5, 6)', paper: 'rgb(7, 8, 9)' };
+const curveSvgDocument = (drawing: CurveDrawing): string => withPalette(drawing, PALETTE);
+
 const square: Point[] = [[0, 0], [2, 0], [2, 1], [0, 1]];
 
 describe('curveSvgDocument', () => {
+  it('paints the curve, the polygon and the points in the palette it is given, nothing else', () => {
+    const svg = curveSvgDocument({ points: square, closed: true, curve: new Float64Array([1, 0.25, 1.5, 0.5]), title: 't' });
+    expect(attribute(svg, /<path class="curve"[^>]*>/, 'stroke')).toBe(PALETTE.curve);
+    expect(attribute(svg, /<path class="polygon"[^>]*>/, 'stroke')).toBe(PALETTE.control);
+    expect(attribute(svg, /<g class="control-points"[^>]*>/, 'fill')).toBe(PALETTE.paper);
+    expect(attribute(svg, /<g class="control-points"[^>]*>/, 'stroke')).toBe(PALETTE.control);
+    expect(svg).not.toMatch(/#[0-9a-f]{3,8}\b/i);
+  });
+
   it('is a standalone SVG file with a namespace, a viewBox, a title and no script or style sheet', () => {
     const svg = curveSvgDocument({ points: square, closed: true, curve: new Float64Array([1, 0.25, 1.5, 0.5]), title: 'Pitolli' });
     expect(svg.startsWith('<?xml version="1.0" encoding="UTF-8"?>\n<svg xmlns="http://www.w3.org/2000/svg"')).toBe(true);
