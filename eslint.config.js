@@ -34,6 +34,8 @@ export default tseslint.config(
       '@typescript-eslint/no-unused-vars': ['error', { argsIgnorePattern: '^_', varsIgnorePattern: '^_' }],
     },
   },
+  // The service worker runs in its own global scope: caches, clients, skipWaiting.
+  { files: ['src/offline/serviceWorker.js'], languageOptions: { globals: { ...globals.serviceworker } } },
   layer(['src/core/**'], ['worker', 'state', 'ui', 'main'], 'core is pure math: it imports nothing from the other layers.'),
   {
     files: ['src/core/**', 'src/state/**'],

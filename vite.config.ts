@@ -1,10 +1,12 @@
 import { defineConfig } from 'vitest/config';
+import { serviceWorker } from './scripts/serviceWorkerPlugin';
 
-// A relative base makes dist/ work from any sub-path of any static host.
+// A relative base makes dist/ work from any sub-path of any static host; so do the service worker's relative URLs.
 export default defineConfig({
   base: './',
   worker: { format: 'es' },
   build: { target: 'es2022', sourcemap: false },
+  plugins: [serviceWorker()],
   test: {
     include: ['tests/unit/**/*.test.ts'],
     environment: 'node',

@@ -25,12 +25,22 @@ import { createLessonsPanel } from './ui/teach/lessonsPanel';
 import { createAnalysisPanel } from './ui/teach/analysisPanel';
 import { createShapePanel } from './ui/teach/shapePanel';
 import { createToolbar } from './ui/toolbar/toolbar';
+import { splitViewOptions } from './state/viewOptions';
+import { createModes } from './ui/modes/modes';
+import { pageStorage } from './ui/modes/pageStorage';
+import { createViewLink } from './ui/modes/viewLink';
+import { keepDrawingWhenPrinted } from './ui/modes/print';
+import { registerServiceWorker } from './ui/offline';
 import type { Dispatch, View } from './ui/view';
 
-const storage = safeLocalStorage();
-const startup = startupDesign(location.hash, storage);
-const store = createStore(initialState(startup.design));
+// The view keys (present, embed) are split off the link first: the design's reader never sees them.
+const link = splitViewOptions(location.hash);
+const storage = pageStorage(window, link.view.embed);
+const startup = startupDesign(link.rest, storage);
+const store = createStore({ ...initialState(startup.design), view: link.view });
 if (startup.notice) store.dispatch({ type: 'notify', kind: startup.notice.kind, text: startup.notice.text });
+if (link.error) store.dispatch({ type: 'notify', kind: 'warning', text: `The link's view was not applied: ${link.error}` });
+const viewLink = createViewLink(window, link.view);
 
 const latency = createLatencyProbe();
 const predictor = createFramePredictor();
@@ -50,7 +60,7 @@ const views: View[] = [
   properties,
   createNotices(layout.notices, dispatch),
 ];
-const teach = { dispatch, jobs: createJobClient(spawnJobWorker), editor, getState: store.getState };
+const teach = { dispatch, jobs: createJobClient(spawnJobWorker), editor, getState: store.getState, figureSlot: layout.figure };
 views.push(
   createLessonsPanel(layout.lessons.gallery, teach),
   createAnalysisPanel(layout.lessons.analysis, teach),
@@ -64,6 +74,7 @@ views.push(
     storage,
     views: { editor: layout.editor, phi: layout.phi, mask: layout.mask },
   }),
+  createModes(layout, { dispatch, getState: store.getState }),
 );
 
 let frame: FrameResult | null = null;
@@ -155,7 +166,7 @@ function render(): void {
   requestFrame(state);
 }
 
-const hashWriter = createHashWriter((hash) => history.replaceState(null, '', hash));
+const hashWriter = createHashWriter((hash) => history.replaceState(null, '', viewLink.withView(hash)));
 const autosave = createAutosave(storage, {
   delayMs: 400,
   onFault: (fault) => store.dispatch({ type: 'notify', kind: 'warning', text: fault.error }),
@@ -173,12 +184,16 @@ store.subscribe((state) => {
     lastDesign = state.design;
     autosave.save(state.design);
   }
+  viewLink.update(state.view);
   requestFrame(state);
   scheduleRender();
 });
 
 window.addEventListener('hashchange', () => {
-  const parsed = parseHash(location.hash);
+  const changed = splitViewOptions(location.hash);
+  dispatch({ type: 'setView', view: changed.view });
+  if (changed.rest === '') return;
+  const parsed = parseHash(changed.rest);
   if (parsed.ok) dispatch({ type: 'loadDesign', design: parsed.design });
   else dispatch({ type: 'notify', kind: 'error', text: `The link was not opened: ${parsed.error}` });
 });
@@ -187,17 +202,11 @@ window.addEventListener('pagehide', () => {
   autosave.flush();
 });
 bindShortcuts(window, dispatch);
+keepDrawingWhenPrinted(layout.editor);
+registerServiceWorker(window);
 
 requestFrame(store.getState());
 scheduleRender();
-
-function safeLocalStorage(): Storage | null {
-  try {
-    return window.localStorage;
-  } catch {
-    return null;
-  }
-}
 
 // A console API for researchers and for the end-to-end tests: read-only views of the state and the
 // newest frame, and a fault hook that makes the compute worker crash.

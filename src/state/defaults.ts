@@ -1,4 +1,5 @@
 import { initialTeach } from './teach/index';
+import { DEFAULT_VIEW } from './viewOptions';
 import type { AppState, Design, Point } from './types';
 
 /** The paper's closed polygon Π_c: (0,0), (1,0), (1/2, 2/3), (1,1), (0,1). */
@@ -29,5 +30,6 @@ export function initialState(design: Design = defaultDesign): AppState {
     showReadout: false,
     notices: [],
     teach: initialTeach,
+    view: DEFAULT_VIEW,
   };
 }

@@ -160,6 +160,10 @@ export function reduce(state: AppState, action: Action): AppState {
       const notices = dismissNotice(state.notices, action.id);
       return notices === state.notices ? state : { ...state, notices };
     }
+    case 'setView': {
+      const view = { ...state.view, ...action.view };
+      return view.present === state.view.present && view.embed === state.view.embed ? state : { ...state, view };
+    }
   }
   const outcome = designOutcome(state.design, action);
   if (outcome === null) return state;

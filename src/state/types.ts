@@ -1,5 +1,6 @@
 import type { MaskSource } from '../core/types';
 import type { TeachAction, TeachState } from './teach/index';
+import type { ViewOptions } from './viewOptions';
 
 /** A scheme as the user chose it; the same shape the core's makeMask takes. */
 export type Scheme = MaskSource;
@@ -39,6 +40,8 @@ export interface AppState {
   readonly showReadout: boolean;
   readonly notices: readonly Notice[];
   readonly teach: TeachState;
+  /** How the page is shown (presentation, embed): the link's view keys, never part of the design. */
+  readonly view: ViewOptions;
 }
 
 export type Action =
@@ -62,4 +65,5 @@ export type Action =
   | { readonly type: 'redo' }
   | { readonly type: 'notify'; readonly kind: Notice['kind']; readonly text: string }
   | { readonly type: 'dismiss'; readonly id: number }
+  | { readonly type: 'setView'; readonly view: Partial<ViewOptions> }
   | TeachAction;

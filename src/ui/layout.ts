@@ -1,8 +1,16 @@
 /** The page's regions; each view draws into one of them. */
 export interface Layout {
+  /** The page's root: the view modes (present, embed) are attributes on it. */
+  readonly app: HTMLElement;
   readonly toolbar: HTMLElement;
   readonly controls: HTMLElement;
+  /** The drawing area: the editor, and under or beside it the open figure's caption and legend. */
+  readonly stage: HTMLElement;
   readonly editor: HTMLElement;
+  /** Where the open figure's title, parts, caption and legend go: next to the drawing, in every mode. */
+  readonly figure: HTMLElement;
+  /** The Details column: φ, the mask and the properties; a scroll box on wide screens, so it takes focus. */
+  readonly side: HTMLElement;
   readonly phi: HTMLElement;
   readonly mask: HTMLElement;
   readonly properties: HTMLElement;
@@ -15,7 +23,11 @@ export const APP_NAME = 'Ripplet';
 export const INTRODUCTION =
   'Drag the control points; move h to see how the curve, the refinable function φ and the mask change.';
 
-/** Builds the page inside root: a header, the controls, the editor (the largest region) and a side column. */
+/**
+ * Builds the page inside root. The document order is the reading order of a phone: the editor, the sliders, φ and
+ * the mask, then the rest; wider screens place the same regions in columns (layout.css), so nothing moves in the
+ * DOM when the window is resized or a mode changes.
+ */
 export function createLayout(root: HTMLElement): Layout {
   const doc = root.ownerDocument;
   const element = <K extends keyof HTMLElementTagNameMap>(tag: K, className: string, parent: HTMLElement) => {
@@ -43,11 +55,16 @@ export function createLayout(root: HTMLElement): Layout {
   const notices = element('div', 'notices', app);
 
   const main = element('main', 'app-main', app);
+  // One stage now; a second editor for side-by-side comparison is a second stage in the same grid row.
+  const stage = element('div', 'stage', main);
+  const editor = region('section', 'editor', 'Editor', stage);
+  const figure = element('div', 'stage-figure', stage);
   const controls = region('section', 'panel controls', 'Controls', main);
-  const editor = region('section', 'editor', 'Editor', main);
   // The charts' sections stay unnamed: their SVGs carry the names, and a second name holding the same words would
   // make a label lookup ambiguous.
   const side = region('aside', 'side', 'Details', main);
+  // A scroll box must be reachable from the keyboard, or its lower half cannot be read without a mouse.
+  side.tabIndex = 0;
   const phi = element('section', 'panel chart phi-chart', side);
   const mask = element('section', 'panel chart mask-chart', side);
   const properties = region('section', 'panel properties', 'Properties', side);
@@ -59,5 +76,5 @@ export function createLayout(root: HTMLElement): Layout {
     shape: element('div', 'lesson lesson-shape', teaching),
   };
 
-  return { toolbar, controls, editor, phi, mask, properties, notices, lessons };
+  return { app, toolbar, controls, stage, editor, figure, side, phi, mask, properties, notices, lessons };
 }

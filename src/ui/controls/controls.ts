@@ -15,6 +15,7 @@ export function createControls(container: HTMLElement, dispatch: Dispatch, optio
   const group = (heading: string): HTMLElement => {
     const node = doc.createElement('div');
     node.className = 'control-group';
+    node.dataset.group = heading.toLowerCase();
     container.append(node);
     groupHeading(node, heading);
     return node;

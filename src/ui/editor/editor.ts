@@ -9,6 +9,7 @@ import { pointKeyAction } from './keyboard';
 import { polygonPath, polylinePath, polylinesPath } from './paths';
 import { setAttr } from '../draw/domWrites';
 import { createViewport } from './viewport';
+import { resizedTransform, type Size } from './resizeView';
 import { fitTransform, matrixAttribute, pointBounds, toData, type Bounds, type ViewTransform } from './viewTransform';
 
 export interface EditorView extends View {
@@ -70,6 +71,9 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
   let state: AppState | null = null;
   let tool: DragState = IDLE;
   let fitPending = true;
+  // Whether the view is still the fitted one: a resize then fits again; once the user pans or zooms, it keeps their view.
+  let fitted = false;
+  let drawnSize: Size = [0, 0];
   let backgroundPan = true;
   // What the paths show now, so that a render rebuilds only the path strings whose inputs changed.
   let drawn: { points: readonly Point[] | null; closed: boolean; frame: FrameResult | null | undefined; showLevels: boolean } = {
@@ -78,7 +82,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
 
   const viewport = createViewport(svgNode, {
     onChange(t, byUser) {
-      if (byUser) fitPending = false;
+      if (byUser) fitPending = fitted = false;
       data.attr('transform', matrixAttribute(t));
       handleView.position(t);
       for (const listener of transformListeners) listener(t);
@@ -175,13 +179,19 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     const bounds = pointBounds(state?.design.points ?? []) ?? EMPTY_BOUNDS;
     viewport.setTransform(fitTransform(bounds, width, height, FIT_MARGIN));
     fitPending = width === 0 || height === 0;
+    fitted = true;
   }
 
+  // A rotated phone, a resized window or a mode change refits the view.
   new ResizeObserver((entries) => {
     const box = entries[entries.length - 1]?.contentRect;
     if (box === undefined) return;
+    const before = drawnSize;
+    drawnSize = [box.width, box.height];
     viewport.resize(box.width, box.height);
-    if (fitPending && state !== null) fit();
+    if (state === null) return;
+    if (fitPending || fitted) fit();
+    else viewport.setTransform(resizedTransform(viewport.transform(), before, drawnSize));
   }).observe(svgNode);
 
   function drawPaths(next: AppState, frame: FrameResult | ErrorResult | null): void {

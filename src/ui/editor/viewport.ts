@@ -20,7 +20,9 @@ export interface ViewportOptions {
   canPan(target: EventTarget | null): boolean;
 }
 
-/** Wheel, drag on empty space and pinch pan and zoom the svg; double-click is left to the editor. */
+const isTouch = (event: Event): event is TouchEvent => typeof TouchEvent !== 'undefined' && event instanceof TouchEvent;
+
+/** Wheel, a mouse drag on empty space and a two-finger pinch pan and zoom the svg; double-click is left to the editor. */
 export function createViewport(svg: SVGSVGElement, options: ViewportOptions): Viewport {
   let width = 1;
   let height = 1;
@@ -34,6 +36,8 @@ export function createViewport(svg: SVGSVGElement, options: ViewportOptions): Vi
     .extent(() => [[0, 0], [width, height]])
     .filter((event: MouseEvent | WheelEvent | TouchEvent) => {
       if (event.type === 'wheel') return true;
+      // One finger on the background scrolls the page (the svg's touch-action is pan-x pan-y); two pan and zoom.
+      if (isTouch(event)) return event.touches.length >= 2;
       return !event.ctrlKey && !(event instanceof MouseEvent && event.button) && options.canPan(event.target);
     })
     .on('zoom', (event: D3ZoomEvent<SVGSVGElement, unknown>) => {

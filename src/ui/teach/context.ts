@@ -9,4 +9,6 @@ export interface TeachContext {
   readonly jobs: JobClient;
   readonly editor: EditorView;
   readonly getState: () => AppState;
+  /** Where the open figure's caption and legend go, next to the drawing (the layout's stage); else the gallery. */
+  readonly figureSlot?: HTMLElement;
 }

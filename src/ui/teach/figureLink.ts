@@ -1,10 +1,11 @@
 import { figureFromKey } from '../../state/figures';
 import { figureTeachActions, type FigureAction } from '../../state/figures/actions';
 import { parseLink } from '../../state/hash';
+import { splitViewOptions } from '../../state/viewOptions';
 
 /** The teaching actions a link asks for (its figure and sweep), or a warning when it names an unknown figure. */
 export function linkTeachActions(hash: string): { readonly actions: FigureAction[]; readonly warning: string | null } {
-  const link = parseLink(hash);
+  const link = parseLink(splitViewOptions(hash).rest);
   if (!link.ok) return { actions: [], warning: null };
   const actions: FigureAction[] = [];
   let warning: string | null = null;

@@ -29,7 +29,7 @@ export function createGallery(container: HTMLElement, context: TeachContext): Vi
     return button;
   });
 
-  const shown = block(container, 'figure-shown');
+  const shown = block(context.figureSlot ?? container, 'figure-shown');
   shown.hidden = true;
   const title = shown.ownerDocument.createElement('h3');
   title.className = 'figure-title';

@@ -8,17 +8,30 @@ export function linkWithHash(location: Pick<Location, 'href' | 'hash'>, hash: st
   return base + hash;
 }
 
+/** What a copier calls the text it copies: the fallback field's name and the notices. */
+export interface CopyWords {
+  readonly field: string;
+  readonly copied: string;
+  readonly selected: string;
+}
+
+const LINK_WORDS: CopyWords = {
+  field: 'Share link',
+  copied: 'Link copied',
+  selected: 'The link is selected in the field beside the toolbar: press Ctrl+C (⌘C) to copy it',
+};
+
 /**
- * Copies a link to the clipboard. Where the Clipboard API is missing or refused, the link is put in a
- * visible, selected text field (and copied from there when the browser still allows it).
+ * Copies a link (or other text) to the clipboard. Where the Clipboard API is missing or refused, the text is put in
+ * a visible, selected text field (and copied from there when the browser still allows it).
  */
-export function createLinkCopier(parent: HTMLElement, notify: Notify): (link: string) => void {
+export function createLinkCopier(parent: HTMLElement, notify: Notify, words: CopyWords = LINK_WORDS): (link: string) => void {
   const doc = parent.ownerDocument;
   const field = doc.createElement('input');
   field.type = 'text';
   field.readOnly = true;
   field.className = 'toolbar-link';
-  field.setAttribute('aria-label', 'Share link');
+  field.setAttribute('aria-label', words.field);
   field.hidden = true;
   parent.append(field);
 
@@ -34,7 +47,7 @@ export function createLinkCopier(parent: HTMLElement, notify: Notify): (link: st
     } catch {
       copied = false;
     }
-    notify('info', copied ? 'Link copied' : 'The link is selected in the field beside the toolbar: press Ctrl+C (⌘C) to copy it');
+    notify('info', copied ? words.copied : words.selected);
   };
 
   field.addEventListener('blur', () => {
@@ -48,7 +61,7 @@ export function createLinkCopier(parent: HTMLElement, notify: Notify): (link: st
       return;
     }
     clipboard.writeText(link).then(
-      () => notify('info', 'Link copied'),
+      () => notify('info', words.copied),
       () => showField(link),
     );
   };

@@ -1,0 +1,62 @@
+/*
+ * How the page is shown, apart from the design: present=1 (presentation mode) and embed=1 (editor and sliders only,
+ * for an <iframe>). These keys ride along in the share link but belong to no design: they are split off before the
+ * link is read (parseLink never sees them), and are never saved with a design, an autosave or a file.
+ */
+
+export interface ViewOptions {
+  readonly present: boolean;
+  readonly embed: boolean;
+}
+
+export const DEFAULT_VIEW: ViewOptions = Object.freeze({ present: false, embed: false });
+
+export type ViewKey = keyof ViewOptions;
+const VIEW_KEYS: readonly ViewKey[] = ['present', 'embed'];
+
+const isViewKey = (key: string): key is ViewKey => (VIEW_KEYS as readonly string[]).includes(key);
+
+/** The key of a "key=value" part, decoded; the raw text when it cannot be decoded. */
+function keyOf(part: string): string {
+  const raw = part.slice(0, part.includes('=') ? part.indexOf('=') : part.length);
+  try {
+    return decodeURIComponent(raw).trim();
+  } catch {
+    return raw;
+  }
+}
+
+/** A link split into its view keys and everything else. */
+export interface SplitLink {
+  readonly view: ViewOptions;
+  /** The link without its view keys, '#' kept; '' when nothing else was in it. */
+  readonly rest: string;
+  /** What was wrong with a view key (its default is used instead), or null. */
+  readonly error: string | null;
+}
+
+/** Splits the view keys off a link (with or without '#'): present and embed take 1 or 0. */
+export function splitViewOptions(hash: string): SplitLink {
+  const view: { -readonly [K in ViewKey]: boolean } = { ...DEFAULT_VIEW };
+  const rest: string[] = [];
+  let error: string | null = null;
+  for (const part of hash.replace(/^#/, '').split('&')) {
+    const key = keyOf(part);
+    if (!isViewKey(key)) {
+      if (part !== '') rest.push(part);
+      continue;
+    }
+    const value = part.slice(part.indexOf('=') + 1).trim();
+    if (part.includes('=') && (value === '1' || value === '0')) view[key] = value === '1';
+    else error ??= `${key} must be 1 or 0, got '${part.includes('=') ? value.slice(0, 24) : ''}'`;
+  }
+  return { view, rest: rest.length === 0 ? '' : `#${rest.join('&')}`, error };
+}
+
+/** The link with its view keys replaced by view's: the other keys as they were, then present=1 and embed=1 if on. */
+export function withViewOptions(hash: string, view: ViewOptions): string {
+  const { rest } = splitViewOptions(hash);
+  const keys = VIEW_KEYS.filter((key) => view[key]).map((key) => `${key}=1`);
+  if (keys.length === 0) return rest;
+  return rest === '' ? `#${keys.join('&')}` : `${rest}&${keys.join('&')}`;
+}

@@ -1,0 +1,30 @@
+import type { Notify } from '../toolbar/copyLink';
+import { createLinkCopier } from '../toolbar/copyLink';
+import type { AppState } from '../../state/types';
+import { textButton } from '../dom';
+import { embedSnippetFor } from './shareEmbed';
+
+const EMBED_WORDS = {
+  field: 'Embed code',
+  copied: 'Embed code copied: paste the <iframe> into a web page or a course page',
+  selected: 'The embed code is selected in the field beside the toolbar: press Ctrl+C (⌘C) to copy it',
+};
+
+/** The toolbar's view group: Present (presentation mode) and Embed (copies an <iframe> of the current design). */
+export function createModeButtons(toolbar: HTMLElement, options: {
+  readonly getState: () => AppState;
+  readonly notify: Notify;
+  readonly present: (event: Event) => void;
+}): void {
+  const doc = toolbar.ownerDocument;
+  const group = doc.createElement('div');
+  group.className = 'toolbar-group';
+  group.setAttribute('role', 'group');
+  group.setAttribute('aria-label', 'View');
+  toolbar.append(group);
+  const present = textButton(group, 'Present', 'present-button', (event) => options.present(event));
+  present.title = 'Presentation mode: the editor fills the screen, in large type (present=1 in the link; Escape leaves)';
+  const copy = createLinkCopier(group, options.notify, EMBED_WORDS);
+  const embed = textButton(group, 'Embed', 'embed-button', () => copy(embedSnippetFor(doc.location, options.getState())));
+  embed.title = 'Copy an <iframe> that shows this design, with its sliders, in another page (embed=1 in the link)';
+}

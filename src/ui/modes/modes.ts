@@ -1,0 +1,29 @@
+import type { AppState } from '../../state/types';
+import { setAttr } from '../draw/domWrites';
+import type { Layout } from '../layout';
+import type { Notify } from '../toolbar/copyLink';
+import type { Dispatch, View } from '../view';
+import { createEmbedLink } from './embedLink';
+import { fullscreenOf } from './fullscreen';
+import { createModeButtons } from './modeButtons';
+import { createPresentMode } from './presentMode';
+
+/**
+ * The page's view modes, from state.view: presentation (present.css) and embed (embed.css) are attributes on the
+ * app root, so that switching changes no DOM but the attribute, and the editor refits on its own resize.
+ */
+export function createModes(layout: Layout, options: { readonly dispatch: Dispatch; readonly getState: () => AppState }): View {
+  const { dispatch, getState } = options;
+  const notify: Notify = (kind, text) => dispatch({ type: 'notify', kind, text });
+  const present = createPresentMode(layout.stage, dispatch, getState, fullscreenOf(layout.app.ownerDocument));
+  createModeButtons(layout.toolbar, { getState, notify, present: (event) => present.enter(event) });
+  const embedLink = createEmbedLink(layout.controls);
+  return {
+    render(state) {
+      setAttr(layout.app, 'data-present', state.view.present ? '' : null);
+      setAttr(layout.app, 'data-embed', state.view.embed ? '' : null);
+      present.render(state);
+      embedLink.render(state);
+    },
+  };
+}

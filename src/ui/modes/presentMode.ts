@@ -1,0 +1,72 @@
+import type { AppState } from '../../state/types';
+import { setAttr } from '../draw/domWrites';
+import { textButton } from '../dom';
+import type { Dispatch } from '../view';
+import type { Fullscreen } from './fullscreen';
+
+export interface PresentMode {
+  /** Enters presentation mode, fullscreen where allowed (call from a click, so that the browser permits it). */
+  enter(event?: Event): void;
+  render(state: AppState): void;
+}
+
+/**
+ * Presentation mode: the editor fills the screen, beside it the figure's caption and legend and the sliders
+ * (present.css). A bar above them leaves the mode or toggles fullscreen; Escape leaves, and so does leaving
+ * fullscreen that the mode itself asked for (the browser takes that Escape).
+ */
+export function createPresentMode(stage: HTMLElement, dispatch: Dispatch, getState: () => AppState, fullscreen: Fullscreen): PresentMode {
+  const doc = stage.ownerDocument;
+  const bar = doc.createElement('div');
+  bar.className = 'present-bar';
+  bar.setAttribute('role', 'group');
+  bar.setAttribute('aria-label', 'Presentation');
+  bar.hidden = true;
+  stage.prepend(bar);
+  const leave = (event?: Event): void => {
+    fullscreenByMode = false;
+    fullscreen.exit();
+    dispatch({ type: 'setView', view: { present: false } }, event);
+  };
+  const leaveButton = textButton(bar, 'Leave presentation', 'present-leave', (event) => leave(event));
+  leaveButton.title = 'Leave presentation mode (Escape)';
+  const fullscreenButton = textButton(bar, 'Fullscreen', 'present-fullscreen', () => {
+    if (fullscreen.isOn()) {
+      fullscreenByMode = false;
+      fullscreen.exit();
+    } else {
+      fullscreenByMode = true;
+      fullscreen.enter();
+    }
+  });
+  fullscreenButton.hidden = !fullscreen.available;
+
+  // Whether the fullscreen now on was asked for by this mode: then leaving it leaves the mode too.
+  let fullscreenByMode = false;
+  fullscreen.onChange(() => {
+    const on = fullscreen.isOn();
+    setAttr(fullscreenButton, 'aria-pressed', String(on));
+    if (!on && fullscreenByMode && getState().view.present) leave();
+    if (!on) fullscreenByMode = false;
+  });
+
+  // After the editor's own Escape (a drag put back) and any dialog's: those mark the event handled.
+  doc.defaultView?.addEventListener('keydown', (event) => {
+    if (event.key !== 'Escape' || event.defaultPrevented || !getState().view.present) return;
+    if (doc.querySelector('dialog[open]') !== null) return;
+    event.preventDefault();
+    leave(event);
+  });
+
+  return {
+    enter(event) {
+      dispatch({ type: 'setView', view: { present: true } }, event);
+      fullscreenByMode = fullscreen.available;
+      fullscreen.enter();
+    },
+    render(state) {
+      bar.hidden = !state.view.present;
+      setAttr(fullscreenButton, 'aria-pressed', String(fullscreen.isOn()));
+    },
+  };
+}

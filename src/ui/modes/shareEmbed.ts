@@ -1,0 +1,19 @@
+import { linkExtras } from '../../state/figures/link';
+import { formatHash } from '../../state/hash';
+import type { AppState } from '../../state/types';
+import { withViewOptions } from '../../state/viewOptions';
+import { schemeName, schemeParamsText } from '../format/scheme';
+import { linkWithHash } from '../toolbar/copyLink';
+import { embedSnippet } from './embedSnippet';
+
+/** The address of the app showing the state's design (and its figure and sweep), with the given view keys. */
+export function designAddress(location: Pick<Location, 'href' | 'hash'>, state: AppState, view: AppState['view']): string {
+  return linkWithHash(location, withViewOptions(formatHash(state.design, linkExtras(state)), view));
+}
+
+/** The <iframe> snippet that embeds the state's design: editor and sliders only, 800 × 450. */
+export function embedSnippetFor(location: Pick<Location, 'href' | 'hash'>, state: AppState): string {
+  const { scheme } = state.design;
+  const title = `Ripplet: ${schemeName(scheme)} subdivision curve, ${schemeParamsText(scheme)}`;
+  return embedSnippet(designAddress(location, state, { present: false, embed: true }), title);
+}
