@@ -37,14 +37,15 @@ test('Fig. 4 draws its four reference masks and φ with a legend, and the live b
 test('a figure link opened in a fresh page restores the figure, its part and its overlays', async ({ page, context }) => {
   await openApp(page);
   await teaching(page).getByRole('button', { name: 'Pitolli Fig. 6', exact: true }).click();
-  await teaching(page).getByRole('button', { name: 'Right', exact: true }).click();
+  // The open figure's parts stand with its caption, next to the drawing, not in the Teaching region.
+  await page.getByRole('button', { name: 'Right', exact: true }).click();
   await expect.poll(async () => (await hashParams(page)).get('fig')).toBe('pitolli-6/right');
   const hash = await page.evaluate(() => location.hash);
 
   const fresh = await context.newPage();
   await openApp(fresh, hash);
   await expect(fresh.locator('.figure-caption')).toHaveText(shown(FIGURES[5]!.caption));
-  await expect(teaching(fresh).getByRole('button', { name: 'Right', exact: true })).toHaveAttribute('aria-pressed', 'true');
+  await expect(fresh.getByRole('button', { name: 'Right', exact: true })).toHaveAttribute('aria-pressed', 'true');
   await expect(fresh.locator('svg[aria-label="Curve editor"] g[data-layer="compare"] path')).toHaveCount(4);
   await fresh.close();
 });

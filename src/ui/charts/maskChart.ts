@@ -11,6 +11,7 @@ import { schemeParamsText } from '../format/scheme';
 import { setText } from '../draw/domWrites';
 import { createInputsMemo } from '../draw/inputsMemo';
 import { diffAttr, diffText } from '../draw/selectionWrites';
+import { maskText } from './chartText';
 
 interface Bar {
   readonly index: number;
@@ -39,7 +40,7 @@ function labelRoom(label: string, band: number): number {
  * reference masks (figures, sweeps, pins) are drawn over them as muted lines through circles, as in Figs. 4–5.
  */
 export function createMaskChart(container: HTMLElement): View {
-  const { params, plot } = createChartFrame(container, 'Mask coefficients', 'Mask');
+  const { params, plot, description } = createChartFrame(container, 'Mask coefficients', 'Mask');
   const xAxis = plot.append('g').attr('class', 'axis x-axis').attr('transform', `translate(0, ${PLOT.bottom})`);
   const yAxis = plot.append('g').attr('class', 'axis y-axis').attr('transform', `translate(${PLOT.left}, 0)`);
   const bars = plot.append('g').attr('class', 'mask-bars');
@@ -47,6 +48,7 @@ export function createMaskChart(container: HTMLElement): View {
   const references = plot.append('g').attr('class', 'mask-overlays');
   const legend = plot.append('g').attr('class', 'chart-legend');
   const paramsNode = params.node()!;
+  const descriptionNode = description.node()!;
   // A drag brings a new frame every step with the same mask: nothing here is redrawn then.
   const inputs = createInputsMemo();
   const axes = createInputsMemo();
@@ -59,6 +61,7 @@ export function createMaskChart(container: HTMLElement): View {
       const mask = frame?.mask ?? new Float64Array(0);
       const K = mask.length - 1;
       setText(paramsNode, frame ? `a₀ … a${subscript(K)}, M = ${frame.dilation}, Σ = ${formatNumber(frame.info.sum)}` : '');
+      setText(descriptionNode, frame ? maskText(mask, frame.dilation, frame.info.sum) : 'No mask is drawn for this scheme.');
 
       const overlays = frame === null ? [] : chartOverlays(state);
       const [low, high] = extentOf([mask, ...overlays.map((o) => o.series.mask)], 0, 0);

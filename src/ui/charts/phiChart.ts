@@ -9,6 +9,7 @@ import type { View } from '../view';
 import { createChartFrame, PLOT } from './chartFrame';
 import { chartOverlays, drawLegend, extentOf, overlayClass, type ChartOverlay } from './overlays';
 import { COLUMNS_PER_UNIT, thinnedLinePath } from './thinnedLine';
+import { phiText } from './chartText';
 
 const COLUMN = 1 / COLUMNS_PER_UNIT;
 
@@ -27,7 +28,7 @@ export function drawnIndices(count: number, max = MAX_DRAWN): number[] {
 
 /** The refinable function φ (φ(x) = Σ a_k φ(Mx − k)) from the frame's exact samples, on its support [0, L], over muted reference series. */
 export function createPhiChart(container: HTMLElement): View {
-  const { params, plot } = createChartFrame(container, 'Refinable function', 'φ');
+  const { params, plot, description } = createChartFrame(container, 'Refinable function', 'φ');
   const support = plot.append('rect').attr('class', 'phi-support');
   const supportLabel = plot.append('text').attr('class', 'phi-support-label').attr('text-anchor', 'start');
   const xAxis = plot.append('g').attr('class', 'axis x-axis').attr('transform', `translate(0, ${PLOT.bottom})`);
@@ -35,7 +36,7 @@ export function createPhiChart(container: HTMLElement): View {
   const references = plot.append('g').attr('class', 'phi-overlays');
   const curves = plot.append('g').attr('class', 'phi-curves');
   const legend = plot.append('g').attr('class', 'chart-legend');
-  const [paramsNode, supportNode, supportLabelNode] = [params.node()!, support.node()!, supportLabel.node()!];
+  const [paramsNode, supportNode, supportLabelNode, descriptionNode] = [params.node()!, support.node()!, supportLabel.node()!, description.node()!];
   // A drag brings a new frame every step with the same φ: nothing here is redrawn then.
   const inputs = createInputsMemo();
   const axes = createInputsMemo();
@@ -51,6 +52,7 @@ export function createPhiChart(container: HTMLElement): View {
       const ok = frame !== null && phi !== undefined && phi.x.length > 1 && Number.isFinite(L) && L > 0;
       setAttr(supportNode, 'hidden', ok ? null : '');
       setText(supportLabelNode, ok ? `support [0, ${formatNumber(L)}]` : 'no φ for this scheme');
+      setText(descriptionNode, ok ? phiText(phi.x, phi.y, L) : 'No φ is drawn for this scheme.');
       if (!ok) {
         curves.selectAll('path').remove();
         references.selectAll('path').remove();
