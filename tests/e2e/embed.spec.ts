@@ -1,0 +1,106 @@
+import { createServer, type Server } from 'node:http';
+import type { FrameLocator, Page } from '@playwright/test';
+import { test, expect } from './fixtures';
+import { DEFAULT_HASH, openApp } from './app';
+
+/**
+ * Another site: a page served from 'localhost' on the next port (RIPPLET_PORT + 1), while the app is served from
+ * 127.0.0.1, so the app's frame is cross-origin and cross-site. A real server, not a routed reply: Chrome lets only
+ * a page known to be on the local network frame a local one.
+ */
+let host: Server;
+let hostBody = '';
+
+test.beforeAll(async ({ baseURL }) => {
+  host = createServer((_, response) => {
+    response.writeHead(200, { 'Content-Type': 'text/html; charset=utf-8' });
+    response.end(`<!doctype html><title>Lecture</title><body style="margin:0">${hostBody}</body>`);
+  });
+  await new Promise<void>((resolve) => host.listen(Number(new URL(baseURL!).port) + 1, 'localhost', resolve));
+});
+
+test.afterAll(async () => {
+  await new Promise((resolve) => host.close(resolve));
+});
+
+/** Opens the host page holding the given HTML, and returns the app's frame in it. */
+async function hostPage(page: Page, baseURL: string, body: string): Promise<FrameLocator> {
+  hostBody = body;
+  await page.goto(`http://localhost:${Number(new URL(baseURL).port) + 1}/lecture.html`);
+  return page.frameLocator('iframe');
+}
+
+const iframe = (src: string) => `<iframe src="${src}" width="800" height="450" title="Ripplet" style="border:0"></iframe>`;
+
+test.describe('embed=1 in an 800 × 450 frame of another site', () => {
+  test.use({ viewport: { width: 1000, height: 700 } });
+
+  test('shows the curve on at least 60 % of the frame, with the sliders and no toolbar, teaching panels or notice', async ({ page, baseURL }) => {
+    const frame = await hostPage(page, baseURL!, iframe(`${baseURL}${DEFAULT_HASH}&embed=1`));
+    const curve = frame.locator('svg[aria-label="Curve editor"] path.curve');
+    await expect(curve).toHaveAttribute('d', /^M/);
+
+    const box = (await page.locator('iframe').boundingBox())!;
+    const editor = (await frame.locator('svg[aria-label="Curve editor"]').boundingBox())!;
+    const w = Math.min(editor.x + editor.width, box.x + box.width) - Math.max(editor.x, box.x);
+    const h = Math.min(editor.y + editor.height, box.y + box.height) - Math.max(editor.y, box.y);
+    expect((w * h) / (box.width * box.height), 'the share of the frame the drawing takes').toBeGreaterThanOrEqual(0.6);
+    // The curve is drawn inside that area, not off to one side.
+    const drawn = (await curve.boundingBox())!;
+    expect(drawn.width * drawn.height).toBeGreaterThan(0.25 * w * h);
+
+    for (const name of ['h', 'N', 'M']) await expect(frame.getByRole('slider', { name, exact: true })).toBeVisible();
+    await expect(frame.getByRole('combobox', { name: 'Scheme' })).toBeVisible();
+    await expect(frame.getByRole('toolbar')).toBeHidden();
+    await expect(frame.getByRole('region', { name: 'Teaching' })).toBeHidden();
+    await expect(frame.getByRole('complementary', { name: 'Details' })).toBeHidden();
+    await expect(frame.getByRole('link', { name: 'Open in Ripplet' })).toBeVisible();
+
+    // An edit (which the autosave would store) brings no storage banner either.
+    await frame.getByRole('slider', { name: 'h', exact: true }).fill('0.25');
+    await expect(frame.getByRole('slider', { name: 'h', exact: true })).toHaveValue('0.25');
+    await page.waitForTimeout(800);
+    await expect(frame.locator('.notice')).toHaveCount(0);
+  });
+
+  test('the full app in a frame of another site shows no storage warning either', async ({ page, baseURL }) => {
+    const frame = await hostPage(page, baseURL!, iframe(`${baseURL}`));
+    await expect(frame.locator('svg[aria-label="Curve editor"] path.curve')).toHaveAttribute('d', /^M/);
+    await frame.getByRole('slider', { name: 'h', exact: true }).fill('0.25');
+    await page.waitForTimeout(800);
+    await expect(frame.locator('.notice')).toHaveCount(0);
+  });
+});
+
+test('Open in Ripplet links to the full app with the embedded design, in a new tab', async ({ page }) => {
+  await openApp(page, `${DEFAULT_HASH.replace('h=0.5', 'h=0.25')}&embed=1`);
+  const link = page.getByRole('link', { name: 'Open in Ripplet' });
+  await expect(link).toHaveAttribute('target', '_blank');
+  const href = new URL((await link.getAttribute('href'))!);
+  const params = new URLSearchParams(href.hash.slice(1));
+  expect(params.get('h')).toBe('0.25');
+  expect(params.has('embed')).toBe(false);
+});
+
+test('Embed copies an <iframe> snippet of the current design, which shows that design in embed mode', async ({ page, context, baseURL }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  await openApp(page, DEFAULT_HASH.replace('h=0.5', 'h=0.75'));
+  await page.getByRole('button', { name: 'Embed', exact: true }).click();
+  await expect(page.getByRole('status').filter({ hasText: 'Embed code copied' })).toBeVisible();
+  const snippet = await page.evaluate(() => navigator.clipboard.readText());
+  expect(snippet).toMatch(/^<iframe [^>]*><\/iframe>$/);
+  expect(snippet).toContain('width="800" height="450"');
+  expect(snippet).toMatch(/title="Ripplet: [^"]+"/);
+  const src = /src="([^"]+)"/.exec(snippet)![1]!;
+  expect(src.startsWith(baseURL!)).toBe(true);
+  const params = new URLSearchParams(new URL(src).hash.slice(1));
+  expect(params.get('embed')).toBe('1');
+  expect(params.get('h')).toBe('0.75');
+
+  const embedded = await context.newPage();
+  const frame = await hostPage(embedded, baseURL!, snippet);
+  await expect(frame.locator('svg[aria-label="Curve editor"] path.curve')).toHaveAttribute('d', /^M/);
+  await expect(frame.getByRole('slider', { name: 'h', exact: true })).toHaveValue('0.75');
+  await expect(frame.getByRole('toolbar')).toBeHidden();
+  await embedded.close();
+});

@@ -1,0 +1,85 @@
+import { spawn, type ChildProcess } from 'node:child_process';
+import { once } from 'node:events';
+import { readFileSync } from 'node:fs';
+import type { Page } from '@playwright/test';
+import { test, expect } from './fixtures';
+import { DEFAULT_HASH, maskTitles } from './app';
+
+/**
+ * The offline reload needs a server that can really be switched off, so this spec starts its own copy of the
+ * static server (on RIPPLET_PORT + 2, at a sub-path of its own) over the same built folder.
+ */
+
+function serverPort(baseURL: string): number {
+  return Number(new URL(baseURL).port) + 2;
+}
+
+async function startServer(baseURL: string, base: string): Promise<ChildProcess> {
+  const root = process.env.RIPPLET_DIST ?? 'dist';
+  const server = spawn(process.execPath, ['scripts/serve.mjs', '--port', String(serverPort(baseURL)), '--base', base, '--root', root], { stdio: ['ignore', 'pipe', 'inherit'] });
+  await once(server.stdout!, 'data');
+  return server;
+}
+
+async function stopServer(server: ChildProcess): Promise<void> {
+  if (server.exitCode !== null || server.signalCode !== null) return;
+  server.kill();
+  await once(server, 'exit');
+}
+
+async function curveDrawn(page: Page): Promise<void> {
+  await expect(page.locator('svg[aria-label="Curve editor"] path.curve')).toHaveAttribute('d', /^M/);
+  await expect(page.locator('svg[aria-label="Refinable function"] path.phi-line')).toHaveAttribute('d', /^M/);
+  await expect.poll(async () => (await maskTitles(page)).length).toBe(7);
+}
+
+test('with the network off, a reload after the first visit draws the curve, from any sub-path', async ({ page, baseURL }) => {
+  const base = '/courses/2026/spring/ripplet/';
+  const server = await startServer(baseURL!, base);
+  try {
+    const url = `http://127.0.0.1:${serverPort(baseURL!)}${base}${DEFAULT_HASH}`;
+    await page.goto(url);
+    await curveDrawn(page);
+    // The service worker has cached the build and taken control of the page.
+    await expect.poll(() => page.evaluate(() => navigator.serviceWorker.controller?.scriptURL ?? '')).toBe(`http://127.0.0.1:${serverPort(baseURL!)}${base}sw.js`);
+
+    await stopServer(server);
+    await expect(page.request.get(url, { timeout: 2000 })).rejects.toThrow();
+    await page.reload();
+    await curveDrawn(page);
+    expect(await page.evaluate(() => location.hash)).toBe(DEFAULT_HASH);
+  } finally {
+    await stopServer(server);
+  }
+});
+
+test('the page links a web app manifest whose name, start URL and icons resolve under the sub-path', async ({ page, baseURL }) => {
+  await page.goto('./');
+  const href = await page.locator('link[rel="manifest"]').getAttribute('href');
+  const manifestUrl = new URL(href!, baseURL);
+  expect(manifestUrl.href.startsWith(baseURL!)).toBe(true);
+  const response = await page.request.get(manifestUrl.href);
+  expect(response.ok()).toBe(true);
+  const manifest = (await response.json()) as { name: string; short_name: string; start_url: string; display: string; icons: { src: string; sizes: string; type: string }[] };
+  expect(manifest.short_name).toBe('Ripplet');
+  expect(new URL(manifest.start_url, manifestUrl).href).toBe(baseURL);
+  expect(manifest.display).toBe('standalone');
+  const sizes = manifest.icons.map((icon) => icon.sizes);
+  expect(sizes).toEqual(expect.arrayContaining(['192x192', '512x512']));
+  for (const icon of manifest.icons) {
+    const file = await page.request.get(new URL(icon.src, manifestUrl).href);
+    expect(file.ok(), icon.src).toBe(true);
+    if (icon.type !== 'image/png') continue;
+    // PNG: the IHDR chunk holds the width and height as big-endian 32-bit integers.
+    const png = await file.body();
+    const [w, h] = icon.sizes.split('x').map(Number);
+    expect([png.readUInt32BE(16), png.readUInt32BE(20)], icon.src).toEqual([w, h]);
+  }
+});
+
+test('the built page has no inline script, and loads the service worker only from its own folder', async ({ page, baseURL }) => {
+  const html = readFileSync(`${process.env.RIPPLET_DIST ?? 'dist'}/index.html`, 'utf8');
+  for (const tag of html.match(/<script\b[^>]*>[\s\S]*?<\/script>/g) ?? []) expect(tag, 'every script is a file').toMatch(/<script\b[^>]*\bsrc=[^>]*><\/script>/);
+  await page.goto('./');
+  await expect.poll(() => page.evaluate(async () => (await navigator.serviceWorker.getRegistration())?.scope ?? '')).toBe(baseURL);
+});
