@@ -1,42 +1,18 @@
-import { createServer, type Server } from 'node:http';
-import type { FrameLocator, Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { DEFAULT_HASH, openApp } from './app';
+import { iframe, startHostSite, type HostSite } from './hostPage';
 
-/**
- * Another site: a page served from 'localhost' on the next port (RIPPLET_PORT + 1), while the app is served from
- * 127.0.0.1, so the app's frame is cross-origin and cross-site. A real server, not a routed reply: Chrome lets only
- * a page known to be on the local network frame a local one.
- */
-let host: Server;
-let hostBody = '';
-
+let host: HostSite;
 test.beforeAll(async ({ baseURL }) => {
-  host = createServer((_, response) => {
-    response.writeHead(200, { 'Content-Type': 'text/html; charset=utf-8' });
-    response.end(`<!doctype html><title>Lecture</title><body style="margin:0">${hostBody}</body>`);
-  });
-  await new Promise<void>((resolve) => host.listen(Number(new URL(baseURL!).port) + 1, 'localhost', resolve));
+  host = await startHostSite(baseURL!);
 });
-
-test.afterAll(async () => {
-  await new Promise((resolve) => host.close(resolve));
-});
-
-/** Opens the host page holding the given HTML, and returns the app's frame in it. */
-async function hostPage(page: Page, baseURL: string, body: string): Promise<FrameLocator> {
-  hostBody = body;
-  await page.goto(`http://localhost:${Number(new URL(baseURL).port) + 1}/lecture.html`);
-  return page.frameLocator('iframe');
-}
-
-const iframe = (src: string) => `<iframe src="${src}" width="800" height="450" title="Ripplet" style="border:0"></iframe>`;
+test.afterAll(() => host.close());
 
 test.describe('embed=1 in an 800 × 450 frame of another site', () => {
   test.use({ viewport: { width: 1000, height: 700 } });
 
   test('shows the curve on at least 60 % of the frame, with the sliders and no toolbar, teaching panels or notice', async ({ page, baseURL }) => {
-    const frame = await hostPage(page, baseURL!, iframe(`${baseURL}${DEFAULT_HASH}&embed=1`));
+    const frame = await host.open(page, iframe(`${baseURL}${DEFAULT_HASH}&embed=1`));
     const curve = frame.locator('svg[aria-label="Curve editor"] path.curve');
     await expect(curve).toHaveAttribute('d', /^M/);
 
@@ -64,7 +40,7 @@ test.describe('embed=1 in an 800 × 450 frame of another site', () => {
   });
 
   test('the full app in a frame of another site shows no storage warning either', async ({ page, baseURL }) => {
-    const frame = await hostPage(page, baseURL!, iframe(`${baseURL}`));
+    const frame = await host.open(page, iframe(`${baseURL}`));
     await expect(frame.locator('svg[aria-label="Curve editor"] path.curve')).toHaveAttribute('d', /^M/);
     await frame.getByRole('slider', { name: 'h', exact: true }).fill('0.25');
     await page.waitForTimeout(800);
@@ -98,7 +74,7 @@ test('Embed copies an <iframe> snippet of the current design, which shows that d
   expect(params.get('h')).toBe('0.75');
 
   const embedded = await context.newPage();
-  const frame = await hostPage(embedded, baseURL!, snippet);
+  const frame = await host.open(embedded, snippet);
   await expect(frame.locator('svg[aria-label="Curve editor"] path.curve')).toHaveAttribute('d', /^M/);
   await expect(frame.getByRole('slider', { name: 'h', exact: true })).toHaveValue('0.75');
   await expect(frame.getByRole('toolbar')).toBeHidden();

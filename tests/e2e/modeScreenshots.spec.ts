@@ -1,0 +1,76 @@
+import { mkdirSync, readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import type { Page } from '@playwright/test';
+import { test, expect } from './fixtures';
+import { DEFAULT_HASH, maskTitles, openApp } from './app';
+import { iframe, startHostSite, type HostSite } from './hostPage';
+
+/**
+ * The README's pictures of each mode, at phone and desktop size, taken from the built app: docs/screenshots/*.png.
+ * Each is checked to be a PNG of the size asked for, so that a broken page cannot pass for a picture.
+ */
+const DIR = fileURLToPath(new URL('../../docs/screenshots/', import.meta.url));
+const PHONE = { width: 390, height: 844 };
+const DESKTOP = { width: 1280, height: 800 };
+
+let host: HostSite;
+test.beforeAll(async ({ baseURL }) => {
+  mkdirSync(DIR, { recursive: true });
+  host = await startHostSite(baseURL!);
+});
+test.afterAll(() => host.close());
+
+async function drawn(page: Page): Promise<void> {
+  await expect(page.locator('svg[aria-label="Refinable function"] path.phi-line')).toHaveAttribute('d', /^M/);
+  await expect.poll(async () => (await maskTitles(page)).length).toBeGreaterThan(0);
+  await page.evaluate(() => document.fonts.ready);
+}
+
+async function save(page: Page, name: string, size: { width: number; height: number }): Promise<void> {
+  const path = `${DIR}${name}.png`;
+  await page.screenshot({ path, animations: 'disabled' });
+  // PNG: 8-byte signature, then the IHDR chunk with width and height as big-endian 32-bit integers.
+  const png = readFileSync(path);
+  expect(png.subarray(1, 4).toString('latin1')).toBe('PNG');
+  expect([png.readUInt32BE(16), png.readUInt32BE(20)]).toEqual([size.width, size.height]);
+}
+
+for (const [device, size] of [['phone', PHONE], ['desktop', DESKTOP]] as const) {
+  test.describe(`on a ${device}`, () => {
+    test.use({ viewport: size });
+
+    test(`the page, light and dark, is captured to docs/screenshots/page-${device}.png and dark-${device}.png`, async ({ page }) => {
+      await openApp(page);
+      await drawn(page);
+      await save(page, `page-${device}`, size);
+      await page.emulateMedia({ colorScheme: 'dark' });
+      await page.getByRole('button', { name: 'Pitolli Fig. 6', exact: true }).click();
+      await page.evaluate(() => window.scrollTo(0, 0));
+      await drawn(page);
+      await save(page, `dark-${device}`, size);
+    });
+
+    test(`presentation mode with Fig. 6 is captured to docs/screenshots/present-${device}.png`, async ({ page }) => {
+      await openApp(page);
+      await page.getByRole('button', { name: 'Pitolli Fig. 6', exact: true }).click();
+      await page.getByRole('button', { name: 'Present', exact: true }).click();
+      await expect(page.getByRole('button', { name: 'Leave presentation' })).toBeVisible();
+      await page.evaluate(() => window.scrollTo(0, 0));
+      await page.waitForTimeout(300);
+      await save(page, `present-${device}`, size);
+    });
+
+    test(`embed mode in another site's frame is captured to docs/screenshots/embed-${device}.png`, async ({ page, baseURL }) => {
+      const frame = { width: size.width === PHONE.width ? 360 : 800, height: size.width === PHONE.width ? 560 : 450 };
+      const body = `<main style="font: 18px/1.5 Georgia, serif; max-width: ${frame.width}px; margin: 16px auto; padding: 0 15px">
+        <h1 style="font-size: 24px">Lecture 7: shape-preserving subdivision</h1>
+        <p>Move h and watch the corners of the curve: below, the scheme of Pitolli's Fig. 6.</p>
+        ${iframe(`${baseURL}${DEFAULT_HASH.replace('M=3', 'M=2').replace('h=0.5', 'h=0.75')}&embed=1`, frame.width, frame.height)}
+      </main>`;
+      const app = await host.open(page, body);
+      await expect(app.locator('svg[aria-label="Curve editor"] path.curve')).toHaveAttribute('d', /^M/);
+      await page.waitForTimeout(500);
+      await save(page, `embed-${device}`, size);
+    });
+  });
+}
