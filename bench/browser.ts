@@ -120,7 +120,8 @@ async function pointerSweep(page: Page): Promise<{ durations: number[]; longTask
 const run = (page: Page, gesture: Gesture) => (gesture === 'drag' ? drag(page) : gesture === 'slider' ? sweep(page) : pointerSweep(page));
 
 async function open(browser: Browser, url: string, ready: (page: Page) => Promise<void>): Promise<Page> {
-  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  // No service worker: its precaching after load would compete with the measured frames.
+  const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, serviceWorkers: 'block' });
   await page.addInitScript(LONG_TASKS);
   await page.goto(url);
   await ready(page);

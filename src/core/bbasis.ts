@@ -191,7 +191,7 @@ function endFlag(a: Float64Array, M: number, L: number): EndFlag {
 /**
  * Carnicer–Peña elimination at one end, in place. `group[k]` is the k-th row counted from that end,
  * and `weights(row)` the vector w with f = w·v(y) near the end. For j = 0 … L−2 and k = L−1 down to j+1:
- * f_k ← f_k − r·f_(k−1), r = inf f_k/f_(k−1) = lim at the end (MATH.md, "The exact end limit").
+ * f_k ← f_k − r·f_(k−1), r = inf f_k/f_(k−1) = lim at the end (docs/math.md, "The exact end limit").
  */
 function eliminateAtEnd(group: Float64Array[], weights: (row: Float64Array) => Float64Array, flag: EndFlag): void {
   const L = group.length;

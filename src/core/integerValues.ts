@@ -3,7 +3,7 @@ import { checkSumRule, isSymmetric, supportLength } from './support';
 import type { Mask } from './types';
 
 /**
- * φ(0), …, φ(L): the eigenvector of T[i][j] = a_(Mi−j) for eigenvalue 1 whose entries add to 1 (MATH.md).
+ * φ(0), …, φ(L): the eigenvector of T[i][j] = a_(Mi−j) for eigenvalue 1 whose entries add to 1 (docs/math.md).
  * When that eigenvalue is not simple (the box, or a shifted box), the symmetric eigenvector is taken:
  * it averages the one-sided limits at the jumps.
  */

@@ -34,7 +34,7 @@ function isPowerOfTwo(M: number): boolean {
 
 /**
  * Applies the limit stencil: value_i = Σ_t s_(i−t) φ(t), for i = from … to, on a level-J sequence s
- * of `dim`-vectors (MATH.md, "Exact values"). Closed sequences wrap; open ones are zero outside.
+ * of `dim`-vectors (docs/math.md, "Exact values at M-adic points"). Closed sequences wrap; open ones are zero outside.
  */
 export function applyLimitStencil(
   sequence: Float64Array,
@@ -99,7 +99,7 @@ function cascadeStaysFinite(mask: Mask, level: number): boolean {
 }
 
 /**
- * Replaces s by its limit stencil, value_j = Σ_u φ(u) s_(j−u) (MATH.md, "Exact values"), with s zero
+ * Replaces s by its limit stencil, value_j = Σ_u φ(u) s_(j−u) (docs/math.md, "Exact values at M-adic points"), with s zero
  * past its end (the zeros already there) and before its start (those terms left out), as
  * applyLimitStencil computes it. Going down from the top, each value reads only entries not yet replaced.
  */

@@ -11,7 +11,7 @@ test('a share link restores the GPP scheme, its sliders, its mask [1, 8, 14, 8, 
   await expect(slider(page, 'l')).toBeHidden();
   await expect(page.getByRole('checkbox', { name: 'Closed' })).toBeChecked();
 
-  // MATH.md: m = 3, h = 4 gives [1, 8, 14, 8, 1] / 16; these sixteenths are exact doubles.
+  // docs/math.md: m = 3, h = 4 gives [1, 8, 14, 8, 1] / 16; these sixteenths are exact doubles.
   const exact = [1, 8, 14, 8, 1].map((n, k) => `a${k} = ${String(n / 16)}`);
   await expect.poll(() => maskTitles(page)).toEqual(exact);
   await expectMask(page, gppMask(3, 4));
@@ -29,7 +29,7 @@ test('a share link restores an open curve and its level', async ({ page }) => {
   await expect(page.getByRole('combobox', { name: 'Scheme' })).toHaveValue('bspline');
   await expect(page.getByRole('checkbox', { name: 'Closed' })).not.toBeChecked();
   await expect(page.getByRole('combobox', { name: 'Level' })).toHaveValue('3');
-  // Chaikin, MATH.md: [1, 3, 3, 1] / 4.
+  // Chaikin, docs/math.md: [1, 3, 3, 1] / 4.
   await expect.poll(() => maskTitles(page)).toEqual([1, 3, 3, 1].map((n, k) => `a${k} = ${String(n / 4)}`));
 
   // Support L = 3, so 4 points give n − L + 1 = 2 spans, 2·2³ + 1 vertices at level 3. With

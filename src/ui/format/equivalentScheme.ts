@@ -1,7 +1,7 @@
 import type { Scheme } from '../../state/types';
 import { formatNumber } from './number';
 
-/** Pitolli's h_P = 2^(m−h) for the GPP (m, h) mask (MATH.md, "The two families are the same"). */
+/** Pitolli's h_P = 2^(m−h) for the GPP (m, h) mask (docs/math.md, "The two families are the same"). */
 export function pitolliHOfGpp(m: number, h: number): number {
   return 2 ** (m - h);
 }

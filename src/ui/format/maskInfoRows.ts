@@ -45,7 +45,7 @@ export function maskInfoRows(info: MaskInfo, dilation: number, scheme?: Scheme):
 
 /**
  * Whether S f keeps monotonicity and convexity, and why: it does exactly when it reproduces linear functions,
- * which needs r ≥ 2 box factors and a symmetric mask. For Pitolli (h ≠ 1) r ≥ 2 is N ≥ 5 − M (MATH.md).
+ * which needs r ≥ 2 box factors and a symmetric mask. For Pitolli (h ≠ 1) r ≥ 2 is N ≥ 5 − M (docs/math.md).
  */
 export function shapeText(info: MaskInfo, dilation: number, scheme?: Scheme): string {
   const r = info.factors;

@@ -8,7 +8,7 @@ export const MAX_TERMS = 8;
 /** A coefficient this much smaller than q's largest is rounding noise of the division, not a term. */
 const NOISE = 1e-12;
 
-/** p(z) = (1 + z + … + z^(M−1))^r · q(z): the symbol with its r box factors taken out (MATH.md, "Properties"). */
+/** p(z) = (1 + z + … + z^(M−1))^r · q(z): the symbol with its r box factors taken out (docs/math.md, "Properties the panel shows"). */
 export function factorisation(factors: number, dilation: number): MathNode {
   const box = row(mo('('), boxSum(dilation), mo(')'));
   const boxes = factors === 0 ? [] : [factors === 1 ? box : sup(box, mn(String(factors))), mo('·')];

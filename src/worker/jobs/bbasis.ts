@@ -69,7 +69,7 @@ export function bbasis(input: BBasisInput): BBasisOutput {
 
 /**
  * Proposition A: inf b_i/b_j = 0 for every i ≠ j. Each infimum is the smaller of the grid minimum (where b_j is clearly
- * positive) and the exact limits at α+ and β− (MATH.md, "The exact end limit"), where both functions may vanish.
+ * positive) and the exact limits at α+ and β− (docs/math.md, "The exact end limit"), where both functions may vanish.
  */
 export function propositionA(mask: Mask, basis: readonly Float64Array[], C: readonly Float64Array[]): PropositionA {
   const n = basis.length;

@@ -32,7 +32,7 @@ export interface SweepItem {
 function curveAndLevels(input: SweepInput, mask: Mask, level: number, count: number): { curve: Float64Array; levels: Float64Array[] } {
   if (!input.closed && input.ends === 'interpolate') {
     if (count === 0) return { curve: openCurveEPI(input.points, mask, level), levels: [] };
-    // Σ P_i b_i is plain subdivision of Q = Cᵀ P (MATH.md, "Open curve with end-point interpolation").
+    // Σ P_i b_i is plain subdivision of Q = Cᵀ P (docs/math.md, "Open curve with end-point interpolation").
     const beta = input.points.length / 2 - supportLength(mask) + 1;
     return subdividedCurve(transposeApply(bBasisBlocks(mask, 0, beta), input.points, 2), mask, level, count, false);
   }

@@ -31,7 +31,7 @@ describe('maskFormula for Pitolli (25)', () => {
     expect(instanceText({ family: 'pitolli', h: -0.5, N: 3, M: 2 })).toEqual(['a_k=−0.5·b_(k,3,2)+1.5·b_(k−1,1,2)']);
   });
 
-  it('the Pitolli formula with N = 2, M = 2, h = 0 evaluates to the box on [1, 2], [0, 1, 1, 0] (MATH.md)', () => {
+  it('the Pitolli formula with N = 2, M = 2, h = 0 evaluates to the box on [1, 2], [0, 1, 1, 0] (docs/math.md)', () => {
     const right = rightSide(maskFormula({ family: 'pitolli', h: 0, N: 2, M: 2 }).instance[0]!);
     expect([0, 1, 2, 3].map((k) => evaluate(right, { k, b: bspline }))).toEqual([0, 1, 1, 0]);
   });
@@ -87,7 +87,7 @@ describe('maskFormula for GPP (16) and (20)', () => {
       '+(2^(−m+4+h)−2^(l+2))C(m−3,i−2)]',
     ]);
     const right = rightSide(joinLines(formula.instance));
-    // h = m, l = 2 is the B-spline (MATH.md): (1 + z)^(m+1) / 2^m.
+    // h = m, l = 2 is the B-spline (docs/math.md): (1 + z)^(m+1) / 2^m.
     expect([0, 1, 2, 3, 4, 5].map((i) => evaluate(right, { i }) * 16)).toEqual([1, 5, 10, 10, 5, 1]);
   });
 });
