@@ -1,4 +1,4 @@
-import type { MaskSource } from '../core/types';
+import type { MaskSource } from '../core/index';
 import type { TeachAction, TeachState } from './teach/index';
 import type { ViewOptions } from './viewOptions';
 
