@@ -89,7 +89,7 @@ function cascadeStaysFinite(mask: Mask, level: number): boolean {
 }
 
 /**
- * Replaces s by its limit stencil, value_j = Σ_u φ(u) s_(j−u) (MATH.md, "Exact values"), with s zero
+ * Replaces s by its limit stencil, value_j = Σ_u φ(u) s_(j−u) (docs/math.md, "Exact values at M-adic points"), with s zero
  * past its end (the zeros already there) and before its start (those terms left out), as
  * convolveRange computes it. Going down from the top, each value reads only entries not yet replaced.
  */
