@@ -1,5 +1,6 @@
 import { createHashWriter } from './state/hashWriter';
 import { createDesignWrites } from './state/designWrites';
+import { linkExtras } from './state/figures/link';
 import { parseHash } from './state/hash';
 import { createAutosave, startupDesign } from './state/persist';
 import { initialState } from './state/defaults';
@@ -97,7 +98,10 @@ const autosave = createAutosave(storage, {
 });
 const designWrites = createDesignWrites({ hashWriter, autosave, whenIdle: (write) => whenIdle(write, 500), initial: store.getState() });
 store.subscribe((state) => designWrites.update(state));
-store.subscribe((state) => viewLink.update(state.view));
+// A page opened without a link has no design in its address yet: a view key must not stand there alone.
+store.subscribe((state) => {
+  if (viewLink.update(state.view)) hashWriter.update(state.design, linkExtras(state));
+});
 
 window.addEventListener('hashchange', () => {
   const changed = splitViewOptions(location.hash);

@@ -5,8 +5,8 @@ import { withViewOptions } from '../../state/viewOptions';
 export interface ViewLink {
   /** The design's link with the current view keys added: what the hash writer should write. */
   withView(hash: string): string;
-  /** Writes the view keys into the address when they changed. */
-  update(view: ViewOptions): void;
+  /** Writes the view keys into the address when they changed; says whether they did. */
+  update(view: ViewOptions): boolean;
 }
 
 export function createViewLink(win: Window, initial: ViewOptions): ViewLink {
@@ -14,10 +14,11 @@ export function createViewLink(win: Window, initial: ViewOptions): ViewLink {
   return {
     withView: (hash) => withViewOptions(hash, written),
     update(view) {
-      if (view.present === written.present && view.embed === written.embed) return;
+      if (view.present === written.present && view.embed === written.embed) return false;
       written = view;
       const hash = withViewOptions(win.location.hash, view);
       win.history.replaceState(win.history.state, '', hash === '' ? win.location.pathname + win.location.search : hash);
+      return true;
     },
   };
 }
