@@ -1,5 +1,6 @@
 import { initialFrame } from './frame';
 import { initialTeach } from './teach/index';
+import { DEFAULT_VIEW } from './viewOptions';
 import type { AppState, Design, Point } from './types';
 
 /** The paper's closed polygon Π_c: (0,0), (1,0), (1/2, 2/3), (1,1), (0,1). */
@@ -32,5 +33,6 @@ export function initialState(design: Design = defaultDesign): AppState {
     teach: initialTeach,
     recentSchemes: {},
     frame: initialFrame,
+    view: DEFAULT_VIEW,
   };
 }

@@ -183,6 +183,10 @@ function reduceAction(state: AppState, action: Action): AppState {
       const notices = dismissNotice(state.notices, action.id);
       return notices === state.notices ? state : { ...state, notices };
     }
+    case 'setView': {
+      const view = { ...state.view, ...action.view };
+      return view.present === state.view.present && view.embed === state.view.embed ? state : { ...state, view };
+    }
   }
   const outcome = designOutcome(state.design, action, state.recentSchemes);
   if (outcome === null) return state;

@@ -2,6 +2,7 @@ import type { MaskSource } from '../core/index';
 import type { SchemeMemory } from './schemeMemory';
 import type { FrameAction, FrameState } from './frame';
 import type { TeachAction, TeachState } from './teach/index';
+import type { ViewOptions } from './viewOptions';
 
 /** A scheme as the user chose it; the same shape the core's makeMask takes. */
 export type Scheme = MaskSource;
@@ -46,6 +47,8 @@ export interface AppState {
   readonly recentSchemes: SchemeMemory;
   /** The newest computed frame and what it says; written only by the frame actions. */
   readonly frame: FrameState;
+  /** How the page is shown (presentation, embed): the link's view keys, never part of the design. */
+  readonly view: ViewOptions;
 }
 
 export type Action =
@@ -74,5 +77,6 @@ export type Action =
   /** The cause of a notice is gone (the overlays were computed after all): its notice goes too. */
   | { readonly type: 'resolve'; readonly cause: string }
   | { readonly type: 'dismiss'; readonly id: number }
+  | { readonly type: 'setView'; readonly view: Partial<ViewOptions> }
   | TeachAction
   | FrameAction;

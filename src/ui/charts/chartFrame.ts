@@ -1,4 +1,5 @@
 import { select, type Selection } from 'd3-selection';
+import { uniqueId } from '../dom';
 
 /** The charts draw in fixed viewBox units and scale with their column, so nothing is measured per frame. */
 export const CHART_WIDTH = 400;
@@ -12,20 +13,28 @@ export interface ChartFrame {
   readonly svg: Svg;
   readonly params: Selection<SVGTSpanElement, unknown, null, undefined>;
   readonly plot: Group;
+  /** The chart's text alternative (its accessible description): each chart writes what it shows there. */
+  readonly description: Selection<SVGDescElement, unknown, null, undefined>;
   /** Below the x axis, outside the data: the legend's rows. */
   readonly below: Group;
   /** Makes room for `extra` viewBox units under the x axis (the legend), so that nothing is drawn over the data. */
   setExtraHeight(extra: number): void;
 }
 
-/** An SVG chart with the accessible name `label`, a title line at the top, and a plot group inside the margins. */
+/**
+ * An SVG chart with the accessible name `label`, a title line at the top, a plot group inside the margins and a
+ * group under the x axis for the legend. Its <desc> is the chart's text alternative.
+ */
 export function createChartFrame(container: HTMLElement, label: string, title: string): ChartFrame {
+  const descriptionId = uniqueId('chart-description');
   const svg: Svg = select(container)
     .append('svg')
     .attr('role', 'img')
     .attr('aria-label', label)
+    .attr('aria-describedby', descriptionId)
     .attr('viewBox', `0 0 ${CHART_WIDTH} ${CHART_HEIGHT}`)
     .attr('preserveAspectRatio', 'xMidYMid meet');
+  const description = svg.append('desc').attr('id', descriptionId);
   const heading = svg.append('text').attr('class', 'chart-title').attr('x', MARGIN.left).attr('y', 20);
   heading.append('tspan').attr('class', 'chart-name').text(title);
   const params = heading.append('tspan').attr('class', 'chart-params').attr('dx', 10);
@@ -36,6 +45,7 @@ export function createChartFrame(container: HTMLElement, label: string, title: s
     svg,
     params,
     plot,
+    description,
     below,
     setExtraHeight(extra) {
       const next = CHART_HEIGHT + Math.max(0, Math.ceil(extra));

@@ -12,6 +12,7 @@ import { schemeParamsText } from '../format/scheme';
 import { setText } from '../draw/domWrites';
 import { createInputsMemo } from '../draw/inputsMemo';
 import { diffAttr, diffText } from '../draw/selectionWrites';
+import { maskText } from './chartText';
 
 interface Bar {
   readonly index: number;
@@ -43,13 +44,14 @@ function labelRoom(label: string, band: number): number {
  * reference masks (figures, sweeps, pins) are drawn over them as muted lines through circles, as in Figs. 4–5.
  */
 export function createMaskChart(container: HTMLElement): View {
-  const { params, plot, below, setExtraHeight } = createChartFrame(container, 'Mask coefficients', 'Mask');
+  const { params, plot, below, setExtraHeight, description } = createChartFrame(container, 'Mask coefficients', 'Mask');
   const axes = createChartAxes(plot, { x: 'k', y: 'aₖ' });
   const bars = plot.append('g').attr('class', 'mask-bars');
   const baseline = plot.append('line').attr('class', 'mask-baseline');
   const references = plot.append('g').attr('class', 'mask-overlays');
   const legend = below.append('g').attr('class', 'chart-legend');
   const paramsNode = params.node()!;
+  const descriptionNode = description.node()!;
   // A drag brings a new frame every step with the same mask: nothing here is redrawn then.
   const inputs = createInputsMemo();
 
@@ -61,6 +63,7 @@ export function createMaskChart(container: HTMLElement): View {
       const mask = frame?.mask ?? new Float64Array(0);
       const K = mask.length - 1;
       setText(paramsNode, frame ? `a₀ … a${subscript(K)}, M = ${frame.dilation}, Σ = ${formatNumber(frame.info.sum)}` : '');
+      setText(descriptionNode, frame ? maskText(mask, frame.dilation, frame.info.sum) : 'No mask is drawn for this scheme.');
 
       const overlays = frame === null ? [] : chartOverlays(state);
       const [low, high] = extentOf([mask, ...overlays.map((o) => o.series.mask)], 0, 0);

@@ -12,6 +12,7 @@ import { drawLegend } from './legend';
 import { chartOverlays, extentOf, overlayLegend, specClass, type ChartOverlay } from './overlays';
 import { dotsPath } from './samplePath';
 import { COLUMNS_PER_UNIT, thinnedLinePath } from './thinnedLine';
+import { phiText } from './chartText';
 
 const COLUMN = 1 / COLUMNS_PER_UNIT;
 
@@ -42,14 +43,14 @@ export function phiTicks(left: number, right: number, ticks: (count: number) => 
  * to 4 and 5). A discontinuous φ is drawn as its exact values, unjoined.
  */
 export function createPhiChart(container: HTMLElement): View {
-  const { params, plot, below, setExtraHeight } = createChartFrame(container, 'Refinable function', 'φ');
+  const { params, plot, below, setExtraHeight, description } = createChartFrame(container, 'Refinable function', 'φ');
   const support = plot.append('rect').attr('class', 'phi-support');
   const supportLabel = plot.append('text').attr('class', 'phi-support-label').attr('text-anchor', 'start');
   const axes = createChartAxes(plot, { x: 'x', y: 'φ(x)' });
   const references = plot.append('g').attr('class', 'phi-overlays');
   const curves = plot.append('g').attr('class', 'phi-curves');
   const legend = below.append('g').attr('class', 'chart-legend');
-  const [paramsNode, supportNode, supportLabelNode] = [params.node()!, support.node()!, supportLabel.node()!];
+  const [paramsNode, supportNode, supportLabelNode, descriptionNode] = [params.node()!, support.node()!, supportLabel.node()!, description.node()!];
   // A drag brings a new frame every step with the same φ: nothing here is redrawn then.
   const inputs = createInputsMemo();
 
@@ -65,12 +66,14 @@ export function createPhiChart(container: HTMLElement): View {
       setAttr(supportNode, 'hidden', ok ? null : '');
       if (!ok) {
         setText(supportLabelNode, 'no φ for this scheme');
+        setText(descriptionNode, 'No φ is drawn for this scheme.');
         curves.selectAll('path').remove();
         references.selectAll('path').remove();
         setExtraHeight(drawLegend(legend, []));
         return;
       }
       const [first, last] = supportInterval(info);
+      setText(descriptionNode, phiText(phi.x, phi.y, [first, last]));
       const kind = limitKind(info);
       const range = `support [${formatNumber(first)}, ${formatNumber(last)}]`;
       setText(supportLabelNode, kind === 'unbounded' ? `${range} · φ is not bounded` : kind === 'discontinuous' ? `${range} · not continuous` : kind === 'unknown' ? `${range} · continuity not shown` : range);

@@ -1,3 +1,4 @@
+import { cssVariable } from '../theme';
 import { standaloneCopy } from './inlineStyles';
 
 /** Where each view is drawn on the composed picture, in CSS pixels. */
@@ -14,7 +15,6 @@ const SIDE_WIDTH = 480;
 /** Device pixels per CSS pixel in the file: at least 2, sharp on slides and in print, yet a bounded canvas. */
 const MIN_SCALE = 2;
 const MAX_SCALE = 3;
-const BACKGROUND = '#ffffff';
 /** The editor legend's rows under the editor: sample, label, row height, in CSS pixels. */
 const LEGEND_ROW = 20;
 const LEGEND_SAMPLE = 28;
@@ -78,7 +78,7 @@ export async function composeViewsPng(editor: SVGSVGElement, charts: readonly SV
   const context = canvas.getContext('2d');
   if (context === null) throw new Error('this browser cannot draw onto a canvas');
   context.scale(scale, scale);
-  context.fillStyle = BACKGROUND;
+  context.fillStyle = cssVariable(editor, '--paper');
   context.fillRect(0, 0, width, height);
   const images = await Promise.all(placed.placements.map((p) => svgImage(p.svg)));
   images.forEach((image, i) => {
@@ -88,7 +88,7 @@ export async function composeViewsPng(editor: SVGSVGElement, charts: readonly SV
   const samples = await Promise.all(legend.map((entry) => svgImage(entry.sample)));
   context.font = LEGEND_FONT;
   context.textBaseline = 'middle';
-  context.fillStyle = '#111827';
+  context.fillStyle = cssVariable(editor, '--ink');
   legend.forEach((entry, i) => {
     const y = legendTop + i * LEGEND_ROW;
     context.drawImage(samples[i]!, editorBox.x, y + 4, LEGEND_SAMPLE, 10);

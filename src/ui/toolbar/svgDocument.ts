@@ -30,7 +30,7 @@ export interface CurveDrawing {
   readonly link?: string;
 }
 
-/** The colours of the drawing's parts, as CSS colour strings (the page's light palette). */
+/** The colours of the drawing's parts, as CSS colour strings (the page's light palette: see ui/theme.ts). */
 export interface DrawingPalette {
   readonly curve: string;
   readonly control: string;
@@ -41,15 +41,6 @@ export interface DrawingPalette {
   readonly pins: readonly string[];
 }
 
-/** The light palette of the page (styles: --curve, --control, --paper, --ink, --overlay, --pin-1 … --pin-4). */
-export const LIGHT_PALETTE: DrawingPalette = {
-  curve: '#1d4ed8',
-  control: '#b45309',
-  paper: '#ffffff',
-  ink: '#111827',
-  overlay: '#4b5563',
-  pins: ['#9333ea', '#0f766e', '#be185d', '#a16207'],
-};
 
 /** The drawing's longer side in output pixels; strokes are sized against it. */
 export const OUTPUT_SIZE = 800;
@@ -164,7 +155,7 @@ function legendLines(items: readonly LegendItem[], width: number, top: number, i
  * nested <svg> whose viewBox is in data coordinates, inside a scale(1,-1) group so that y points up; its stroke
  * widths are in data units, sized as if the longer side were 800 px, so the file needs no stylesheet.
  */
-export function curveSvgDocument(drawing: CurveDrawing, palette: DrawingPalette = LIGHT_PALETTE): string {
+export function curveSvgDocument(drawing: CurveDrawing, palette: DrawingPalette): string {
   const overlays = drawing.overlays ?? [];
   const box = drawingBox(drawing.points, drawing.curve, overlays.map((o) => o.curve));
   const write = numberWriter(box);

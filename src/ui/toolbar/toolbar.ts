@@ -14,6 +14,7 @@ import { createSavedDesigns } from './savedDesigns';
 import { curveSvgDocument } from './svgDocument';
 import { drawingOf } from './drawingOf';
 import { linkExtras } from '../../state/figures/link';
+import { exportPalette, withLightTheme } from '../theme';
 
 export interface ToolbarOptions {
   readonly dispatch: Dispatch;
@@ -82,7 +83,7 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
     const state = getState();
     const frame = getFrame();
     const link = linkWithHash(doc.location, formatHash(state.design, linkExtras(state)));
-    const svg = curveSvgDocument(drawingOf(state, frame, link));
+    const svg = curveSvgDocument(drawingOf(state, frame, link), exportPalette(doc));
     downloadText(doc, svg, exportFileName(state.design.scheme, 'svg'), 'image/svg+xml');
     if (frame === null) notify('warning', `The SVG holds only the control polygon: ${NOT_COMPUTED}`);
   });
@@ -96,7 +97,8 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
       const sample = item.querySelector('svg');
       return sample === null ? [] : [{ sample, label: item.textContent ?? '' }];
     });
-    composeViewsPng(editor, charts as SVGSVGElement[], legend)
+    // The views' styles are copied before the first await: in the light theme, for a picture on white.
+    withLightTheme(doc, () => composeViewsPng(editor, charts as SVGSVGElement[], legend))
       .then((blob) => downloadBlob(doc, blob, name))
       .catch((error: unknown) => notify('error', `The picture was not exported: ${error instanceof Error ? error.message : String(error)}`))
       .finally(() => {

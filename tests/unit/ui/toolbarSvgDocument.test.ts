@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { curveSvgDocument, drawingBox, LIGHT_PALETTE, OUTPUT_SIZE } from '../../../src/ui/toolbar/svgDocument';
+import { curveSvgDocument as withPalette, drawingBox, OUTPUT_SIZE, type CurveDrawing } from '../../../src/ui/toolbar/svgDocument';
 import type { Point } from '../../../src/state/types';
 
 /** The value of attribute `name` on the first element whose tag or class matches `where`. */
@@ -18,11 +18,27 @@ function pathPoints(d: string): number[][] {
   return [...d.matchAll(/[ML](-?[\d.e+-]+),(-?[\d.e+-]+)/g)].map((m) => [Number(m[1]), Number(m[2])]);
 }
 
+const PALETTE = {
+  curve: 'rgb(1, 2, 3)', control: 'rgb(4, 5, 6)', paper: 'rgb(7, 8, 9)', ink: 'rgb(10, 11, 12)', overlay: 'rgb(13, 14, 15)',
+  pins: ['rgb(16, 17, 18)', 'rgb(19, 20, 21)', 'rgb(22, 23, 24)', 'rgb(25, 26, 27)'],
+};
+const LIGHT_PALETTE = PALETTE;
+const curveSvgDocument = (drawing: CurveDrawing): string => withPalette(drawing, PALETTE);
+
 const square: Point[] = [[0, 0], [2, 0], [2, 1], [0, 1]];
 /** The nested <svg> that holds the data, in data coordinates. */
 const DRAWING = /<svg class="drawing"[^>]*>/;
 
 describe('curveSvgDocument', () => {
+  it('paints the curve, the polygon and the points in the palette it is given, nothing else', () => {
+    const svg = curveSvgDocument({ points: square, closed: true, curve: new Float64Array([1, 0.25, 1.5, 0.5]), title: 't' });
+    expect(attribute(svg, /<path class="curve"[^>]*>/, 'stroke')).toBe(PALETTE.curve);
+    expect(attribute(svg, /<path class="polygon"[^>]*>/, 'stroke')).toBe(PALETTE.control);
+    expect(attribute(svg, /<g class="control-points"[^>]*>/, 'fill')).toBe(PALETTE.paper);
+    expect(attribute(svg, /<g class="control-points"[^>]*>/, 'stroke')).toBe(PALETTE.control);
+    expect(svg).not.toMatch(/#[0-9a-f]{3,8}\b/i);
+  });
+
   it('is a standalone SVG file with a namespace, a viewBox, a title and no script or style sheet', () => {
     const svg = curveSvgDocument({ points: square, closed: true, curve: new Float64Array([1, 0.25, 1.5, 0.5]), title: 'Pitolli' });
     expect(svg.startsWith('<?xml version="1.0" encoding="UTF-8"?>\n<svg xmlns="http://www.w3.org/2000/svg"')).toBe(true);
@@ -111,7 +127,7 @@ describe('curveSvgDocument with overlays (Export SVG of a figure)', () => {
   const svg = curveSvgDocument({
     points: square, closed: true, curve: new Float64Array([1, 0.25, 1.5, 0.5]), title: 'Pitolli', overlays,
     curveLabel: 'limit curve, h = 0.75, N = 2, M = 2', parameters: 'Pitolli Fig. 4 · Pitolli: h = 0.75, N = 2, M = 2', link,
-  }, LIGHT_PALETTE);
+  });
 
   it('draws every overlay under the live curve, each with its label, a pin in its own colour', () => {
     const paths = [...svg.matchAll(/<path class="(overlay[^"]*)" data-label="([^"]*)"[^>]*stroke="([^"]*)"/g)].map((m) => [m[1], m[2], m[3]]);
