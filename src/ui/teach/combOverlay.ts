@@ -4,8 +4,8 @@ import { polylinePath } from '../editor/paths';
 import type { TeachContext } from './context';
 
 /** The typical tooth is this share of the curve's size at scale ×1; a tooth is at most SPIKE typical teeth long. */
-const TYPICAL_SHARE = 0.06;
-const SPIKE = 2.5;
+const TYPICAL_SHARE = 0.035;
+const SPIKE = 2;
 
 /** The median of the finite, non-zero |κ|: what a "typical" tooth measures, which one corner cannot move. */
 export function typicalCurvature(kappa: Float64Array): number {
