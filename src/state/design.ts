@@ -1,7 +1,10 @@
 import * as v from 'valibot';
+import { makeMask, minimumPoints } from '../core/index';
+import { MAX_POINTS } from './limits';
+import { issueText, PARSE_CONFIG } from './messages';
 import { schemeError } from './params';
 import type { DesignResult } from './result';
-import { designSchema, issueText } from './schemas';
+import { designSchema } from './schemas';
 import type { Design, Scheme } from './types';
 
 function cleanScheme(scheme: Scheme): Scheme {
@@ -16,16 +19,38 @@ function cleanScheme(scheme: Scheme): Scheme {
 }
 
 /**
- * A fresh, well-formed copy of the value if it is a usable design: 1 … 5000 finite points of size ≤ 1e6,
- * a level 'auto' or 0 … 12, and a scheme that makeMask accepts with every parameter in its range.
+ * Why a curve of `count` control points cannot be drawn with a valid scheme, open or closed, or null: a closed
+ * curve needs 2 points, an open one a whole span of the mask (its support length L), and none more than MAX_POINTS.
  */
-export function validateDesign(value: unknown): DesignResult {
-  const parsed = v.safeParse(designSchema, value, { abortEarly: true });
+export function pointCountError(scheme: Scheme, count: number, closed: boolean): string | null {
+  if (count > MAX_POINTS) return `a design can have at most ${MAX_POINTS} control points, got ${count}`;
+  const needed = minimumPoints(makeMask(scheme), closed);
+  if (count >= needed) return null;
+  const curve = closed ? 'a closed curve' : 'an open curve with this scheme';
+  return `${curve} needs at least ${needed} control points (at most ${MAX_POINTS}), got ${count}`;
+}
+
+/** What a door calls the design's fields in its messages: a link says pts, a file controlPoints. */
+export interface FieldNames {
+  readonly points: string;
+}
+
+const DESIGN_FIELDS: FieldNames = { points: 'points' };
+
+/**
+ * A fresh, well-formed copy of the value if it is a usable design: finite points of size ≤ 1e6, as many as the
+ * scheme and closure need and at most 5000, a level 'auto' or 0 … 12, and a scheme that makeMask accepts with
+ * every parameter in its range. Every door (link, file, autosave, saved design, loadDesign) goes through here.
+ */
+export function validateDesign(value: unknown, names: FieldNames = DESIGN_FIELDS): DesignResult {
+  const parsed = v.safeParse(designSchema, value, PARSE_CONFIG);
   if (!parsed.success) return { ok: false, error: issueText(parsed.issues) };
   const { output } = parsed;
   const scheme = cleanScheme(output.scheme);
   const error = schemeError(scheme);
   if (error !== null) return { ok: false, error: `scheme: ${error}` };
+  const countError = pointCountError(scheme, output.points.length, output.closed);
+  if (countError !== null) return { ok: false, error: `${names.points}: ${countError}` };
   const points = output.points.map(([x, y]) => [x, y] as const);
   return { ok: true, design: { scheme, points, closed: output.closed, ends: output.ends, level: output.level } };
 }

@@ -3,7 +3,8 @@ import { MAX_VALUES } from '../core/index';
 import { validateDesign } from './design';
 import type { DesignResult } from './result';
 import { parseUntrustedJson } from './safeJson';
-import { endsSchema, issueText, levelSchema, pointsSchema, schemeSchema } from './schemas';
+import { issueText, PARSE_CONFIG } from './messages';
+import { endsSchema, levelSchema, pointsSchema, schemeSchema } from './schemas';
 import type { Design } from './types';
 
 /*
@@ -113,7 +114,7 @@ export function importJson(text: string): DesignResult {
   const format: unknown = (value as Record<string, unknown>).format;
   if (format === undefined) return { ok: false, error: `format is missing (expected '${FORMAT}')` };
   if (format !== FORMAT) return { ok: false, error: `format must be '${FORMAT}', got '${String(format).slice(0, 40)}'` };
-  const file = v.safeParse(fileSchema, value, { abortEarly: true });
+  const file = v.safeParse(fileSchema, value, PARSE_CONFIG);
   if (!file.success) return { ok: false, error: issueText(file.issues) };
   const { scheme, closed, ends, controlPoints, level } = file.output;
   return validateDesign({ scheme, points: controlPoints, closed, ends, level });

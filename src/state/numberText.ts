@@ -11,7 +11,10 @@ export function parseNumberText(text: string): number | undefined {
   return undefined;
 }
 
-/** The shortest text that reads back as exactly x, with −0 written as 0. */
+/**
+ * The shortest text that reads back as exactly x, with −0 written as 0 and no '+' in an exponent (1e21, not
+ * 1e+21), so that the text survives a link, where some readers take '+' for a space.
+ */
 export function formatNumber(x: number): string {
-  return String(x === 0 ? 0 : x);
+  return String(x === 0 ? 0 : x).replace('e+', 'e');
 }

@@ -1,4 +1,5 @@
 import { makeMask } from '../core/index';
+import { clause } from './messages';
 import { formatNumber, parseNumberText } from './numberText';
 import type { Scheme, SchemeChoice } from './types';
 
@@ -115,28 +116,30 @@ export function parseParamInput(
 }
 
 /**
- * Why the scheme cannot be used, or null. Whole-number parameters are checked against their ranges first,
- * so that no huge mask is ever built; then makeMask gives its own message; then the real parameters' ranges.
+ * Why the scheme cannot be used, or null. Parameters with a fixed range are checked first (whole numbers
+ * before real ones), so that no huge mask is ever built and a bound that depends on another parameter (GPP h
+ * above m − 2 + log2(1 + 2^(l−1))) is never blamed for that parameter's value; then makeMask gives its own
+ * message; then the dependent bounds.
  */
 export function schemeError(scheme: Scheme): string | null {
   const specs = paramSpecs(scheme);
-  const check = (integer: boolean): string | null => {
+  const check = (which: (spec: ParamSpec) => boolean): string | null => {
     for (const spec of specs) {
-      if (spec.integer !== integer) continue;
+      if (!which(spec)) continue;
       const error = valueError(spec, paramValue(scheme, spec.name) ?? Number.NaN);
       if (error !== null) return error;
     }
     return null;
   };
-  const wholeError = check(true);
-  if (wholeError !== null) return wholeError;
+  const fixedError = check((spec) => spec.integer) ?? check((spec) => !spec.integer && spec.above === undefined);
+  if (fixedError !== null) return fixedError;
   try {
     makeMask(scheme);
   } catch (error) {
-    if (error instanceof RangeError) return error.message;
+    if (error instanceof RangeError) return clause(error.message);
     throw error;
   }
-  return check(false);
+  return check((spec) => spec.above !== undefined);
 }
 
 /** Which entry of the Scheme selector the scheme belongs to. */

@@ -1,5 +1,4 @@
-import { makeMask, minimumPoints } from '../core/index';
-import { validateDesign } from './design';
+import { pointCountError, validateDesign } from './design';
 import { beginGesture, cancelGesture, change, commitGesture, redo, undo, type Timeline } from './history';
 import { MAX_COORDINATE, MAX_LEVEL, MAX_POINTS, POINT_GRID } from './limits';
 import { addNotice, dismissNotice } from './notices';
@@ -28,14 +27,8 @@ function indexError(index: number, count: number, what: string): string | null {
   return `${what} ${String(index)} does not exist: the design has points 0 to ${count - 1}`;
 }
 
-/** Whether the design can still be drawn: enough points for the scheme and the open or closed curve. */
-function pointsError(scheme: Scheme, count: number, closed: boolean): string | null {
-  const needed = minimumPoints(makeMask(scheme), closed);
-  return count >= needed ? null : `a${closed ? ' closed' : 'n open'} curve with this scheme needs at least ${needed} control points, not ${count}`;
-}
-
 function withScheme(design: Design, scheme: Scheme, info?: string): Outcome {
-  const error = schemeError(scheme) ?? pointsError(scheme, design.points.length, design.closed);
+  const error = schemeError(scheme) ?? pointCountError(scheme, design.points.length, design.closed);
   if (error !== null) return { error };
   const next = { ...design, scheme };
   return info === undefined ? { design: next } : { design: next, info };
@@ -84,12 +77,12 @@ function designOutcome(design: Design, action: Action): Outcome | null {
       return { design: { ...design, points: [...points.slice(0, action.index), roundPoint(action.point), ...points.slice(action.index)] } };
     }
     case 'deletePoint': {
-      const error = indexError(action.index, points.length, 'point') ?? pointsError(design.scheme, points.length - 1, design.closed);
+      const error = indexError(action.index, points.length, 'point') ?? pointCountError(design.scheme, points.length - 1, design.closed);
       if (error !== null) return { error };
       return { design: { ...design, points: [...points.slice(0, action.index), ...points.slice(action.index + 1)] } };
     }
     case 'setClosed': {
-      const error = pointsError(design.scheme, points.length, action.closed);
+      const error = pointCountError(design.scheme, points.length, action.closed);
       return error === null ? { design: { ...design, closed: action.closed } } : { error };
     }
     case 'setEnds':

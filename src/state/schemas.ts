@@ -30,11 +30,13 @@ export const pointSchema = v.pipe(
   v.strictTuple([coordinate('x'), coordinate('y')]),
 );
 
-/** 1 … MAX_POINTS control points; the count is checked before any point is looked at. */
+/**
+ * At most MAX_POINTS control points; the count is checked before any point is looked at. The fewest points a
+ * design needs depend on its scheme and closure: validateDesign checks them (pointCountError).
+ */
 export const pointsSchema = (name: string) =>
   v.pipe(
     v.custom<unknown[]>(Array.isArray, `${name} must be a list of [x, y] points`),
-    v.minLength(1, `${name} must hold at least one point`),
     v.maxLength(MAX_POINTS, (issue) => `${name} has ${issue.received} points; at most ${MAX_POINTS}`),
     v.array(pointSchema),
   );
@@ -70,13 +72,4 @@ export const designSchema = v.strictObject(
   objectMessage('a design', 'scheme, points, closed, ends, level'),
 );
 
-/** "points[3]: |x| must be at most 1e6": the first issue, prefixed by where it is. */
-export function issueText(issues: readonly v.BaseIssue<unknown>[]): string {
-  const issue = issues[0];
-  if (issue === undefined) return 'invalid value';
-  const where = (issue.path ?? [])
-    .map((item) => (typeof item.key === 'number' ? `[${item.key}]` : `.${String(item.key)}`))
-    .join('')
-    .replace(/^\./, '');
-  return where === '' ? issue.message : `${where}: ${issue.message}`;
-}
+export { issueText } from './messages';

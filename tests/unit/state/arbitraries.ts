@@ -1,4 +1,5 @@
 import fc from 'fast-check';
+import { makeMask, minimumPoints } from '../../../src/core/index';
 import { gppBound } from '../../../src/state/params';
 import type { Design, Point, Scheme } from '../../../src/state/types';
 
@@ -24,14 +25,22 @@ export const schemeArb: fc.Arbitrary<Scheme> = fc.oneof(
 
 export const pointArb: fc.Arbitrary<Point> = fc.tuple(real(-1e6, 1e6), real(-1e6, 1e6));
 
-/** Valid designs: 1 … 40 points anywhere in the allowed square, any scheme, ends and level. */
-export const designArb: fc.Arbitrary<Design> = fc.record({
-  scheme: schemeArb,
-  points: fc.array(pointArb, { minLength: 1, maxLength: 40 }),
-  closed: fc.boolean(),
-  ends: fc.constantFrom('free' as const, 'interpolate' as const),
-  level: fc.oneof(fc.constant('auto' as const), whole(0, 12)),
-});
+/**
+ * Valid designs: any scheme, ends and level, open or closed, with as many points anywhere in the allowed square
+ * as the curve needs (2 closed, the support length L open) and up to 40 more.
+ */
+export const designArb: fc.Arbitrary<Design> = fc
+  .record({ scheme: schemeArb, closed: fc.boolean() })
+  .chain(({ scheme, closed }) => {
+    const fewest = minimumPoints(makeMask(scheme), closed);
+    return fc.record({
+      scheme: fc.constant(scheme),
+      points: fc.array(pointArb, { minLength: fewest, maxLength: fewest + 40 }),
+      closed: fc.constant(closed),
+      ends: fc.constantFrom('free' as const, 'interpolate' as const),
+      level: fc.oneof(fc.constant('auto' as const), whole(0, 12)),
+    });
+  });
 
 /** A Map-backed Storage stand-in. */
 export function memoryStorage(): Storage & { readonly data: Map<string, string> } {

@@ -23,16 +23,16 @@ describe('validateDesign', () => {
     expect(errorOf(null)).toBe('a design must be an object');
     expect(errorOf({ ...defaultDesign, extra: 1 })).toMatch(/^extra: unknown key 'extra' in a design/);
     expect(errorOf({ ...defaultDesign, scheme: { family: 'foo' } })).toBe("scheme.family: unknown family 'foo' (expected bspline, pitolli or gpp)");
-    expect(errorOf({ ...defaultDesign, points: [] })).toBe('points: points must hold at least one point');
-    expect(errorOf({ ...defaultDesign, points: Array(5001).fill([0, 0]) })).toBe('points: points has 5001 points; at most 5000');
+    expect(errorOf({ ...defaultDesign, points: [] })).toBe('points: a closed curve needs at least 2 control points (at most 5000), got 0');
+    expect(errorOf({ ...defaultDesign, points: Array(5001).fill([0, 0]) })).toBe('points has 5001 points; at most 5000');
     expect(errorOf({ ...defaultDesign, points: [[0, Number.POSITIVE_INFINITY]] })).toBe('points[0][1]: y must be a finite number');
     expect(errorOf({ ...defaultDesign, points: [[-1e6 - 1, 0]] })).toBe('points[0][0]: |x| must be at most 1e6, got -1000001');
-    expect(errorOf({ ...defaultDesign, level: 2.5 })).toBe("level: level must be 'auto' or a whole number from 0 to 12");
+    expect(errorOf({ ...defaultDesign, level: 2.5 })).toBe("level must be 'auto' or a whole number from 0 to 12");
     expect(errorOf({ ...defaultDesign, scheme: { family: 'pitolli', h: 0.5, N: 2, M: 4 } })).toBe('scheme: M must be a whole number from 2 to 3; 4 is too large');
   });
 
   it('accepts the extreme allowed values', () => {
-    expect(errorOf({ ...defaultDesign, points: [[1e6, -1e6]], level: 12 })).toBe('ok');
+    expect(errorOf({ ...defaultDesign, points: [[1e6, -1e6], [-1e6, 1e6]], level: 12 })).toBe('ok');
   });
 });
 

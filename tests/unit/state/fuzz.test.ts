@@ -96,9 +96,9 @@ describe('fuzz', () => {
     const pts = '0,0;'.repeat(1_000_000);
     const link = parseHash(`#family=bspline&N=3&M=2&pts=${pts}`);
     expect(link.ok).toBe(false);
-    const file = exportJson({ scheme: { family: 'bspline', N: 3, M: 2 }, points: [[0, 0]], closed: true, ends: 'free', level: 'auto' }, computedFor());
+    const file = exportJson({ scheme: { family: 'bspline', N: 3, M: 2 }, points: [[0, 0], [1, 0]], closed: true, ends: 'free', level: 'auto' }, computedFor());
     const points = `[${'[0,0],'.repeat(1_000_000)}[0,0]]`;
-    const result = importJson(file.replace('"controlPoints": [\n    [0, 0]\n  ]', `"controlPoints": ${points}`));
-    expect(result).toEqual({ ok: false, error: 'controlPoints: controlPoints has 1000001 points; at most 5000' });
+    const result = importJson(file.replace('"controlPoints": [\n    [0, 0],\n    [1, 0]\n  ]', `"controlPoints": ${points}`));
+    expect(result).toEqual({ ok: false, error: 'controlPoints has 1000001 points; at most 5000' });
   });
 });

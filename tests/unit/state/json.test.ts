@@ -62,16 +62,16 @@ describe('importJson', () => {
     expect(errorOf('[1, 2]')).toBe('the file must hold a JSON object');
     expect(errorOf(withField('format', 'ripplet/2'))).toBe("format must be 'ripplet/1', got 'ripplet/2'");
     expect(errorOf(JSON.stringify({ ...valid(), format: undefined }))).toBe("format is missing (expected 'ripplet/1')");
-    expect(errorOf(JSON.stringify({ ...valid(), controlPoints: undefined }))).toBe('controlPoints: controlPoints is missing');
-    expect(errorOf(withField('closed', 'yes'))).toBe('closed: closed must be true or false');
+    expect(errorOf(JSON.stringify({ ...valid(), controlPoints: undefined }))).toBe('controlPoints is missing');
+    expect(errorOf(withField('closed', 'yes'))).toBe('closed must be true or false');
     expect(errorOf(withField('controlPoints', [[0, 0], [1, '2']]))).toBe('controlPoints[1][1]: y must be a number');
     expect(errorOf(withField('controlPoints', [[0, 0], [2e6, 0]]))).toBe('controlPoints[1][0]: |x| must be at most 1e6, got 2000000');
-    expect(errorOf(withField('controlPoints', Array(5001).fill([0, 0])))).toBe('controlPoints: controlPoints has 5001 points; at most 5000');
+    expect(errorOf(withField('controlPoints', Array(5001).fill([0, 0])))).toBe('controlPoints has 5001 points; at most 5000');
     expect(errorOf(withField('scheme', { family: 'gpp', m: 3, h: 1 }))).toMatch(/^scheme: h must be greater than m − 1 = 2/);
     expect(errorOf(withField('extra', 1))).toBe("extra: unknown key 'extra' in the file");
     expect(errorOf(withField('curve', [[0, 0], [1]]))).toBe('curve[1]: curve points must have 2 coordinates');
     expect(errorOf(withField('phi', { x: [0, 1], y: [0] }))).toBe('phi: phi.x and phi.y must have the same length');
-    expect(errorOf(exportJson(defaultDesign, computed).replace('"dilation": 3', '"dilation": 1e309'))).toBe('dilation: dilation must be a whole number');
+    expect(errorOf(exportJson(defaultDesign, computed).replace('"dilation": 3', '"dilation": 1e309'))).toBe('dilation must be a whole number');
     expect(errorOf(exportJson(defaultDesign, computed).replace('[1, 0]', '[1e309, 0]'))).toBe('controlPoints[1][0]: x must be a finite number');
   });
 
@@ -86,7 +86,7 @@ describe('importJson', () => {
 
   it('refuses outputs of more than 2^22 entries', () => {
     const text = withField('mask', []).replace('"mask":[]', `"mask":[${'0,'.repeat(2 ** 22)}0]`);
-    expect(errorOf(text)).toBe(`mask: mask has ${2 ** 22 + 1} entries; at most 2^22`);
+    expect(errorOf(text)).toBe(`mask has ${2 ** 22 + 1} entries; at most 2^22`);
   });
 
   it('refuses text over 64 MB before parsing it', () => {

@@ -49,7 +49,7 @@ describe('reduce: design actions', () => {
       [{ type: 'setParam', name: 'm', value: 3 }, /has no parameter m/],
       [{ type: 'setScheme', scheme: { family: 'gpp', m: 3, h: 1 } }, /h must be greater than m − 1 = 2/],
       [{ type: 'setLevel', level: 13 }, /level must be 'auto' or a whole number from 0 to 12/],
-      [{ type: 'loadDesign', design: { ...defaultDesign, points: [] } }, /the design was not loaded: points: points must hold at least one point/],
+      [{ type: 'loadDesign', design: { ...defaultDesign, points: [] } }, /the design was not loaded: points: a closed curve needs at least 2 control points \(at most 5000\), got 0/],
     ];
     for (const [action, message] of cases) {
       const next = reduce(start, action);
