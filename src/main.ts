@@ -1,7 +1,4 @@
 import { makeMask } from './core/index';
-import { createHashWriter } from './state/hashWriter';
-import { linkExtras } from './state/figures/link';
-import { parseHash } from './state/hash';
 import { resolveLevel, phiLevel } from './state/level';
 import { createAutosave, startupDesign } from './state/persist';
 import { initialState } from './state/defaults';
@@ -25,6 +22,7 @@ import { createLessonsPanel } from './ui/teach/lessonsPanel';
 import { createAnalysisPanel } from './ui/teach/analysisPanel';
 import { createShapePanel } from './ui/teach/shapePanel';
 import { createToolbar } from './ui/toolbar/toolbar';
+import { connectLinkSync } from './ui/link/linkSync';
 import type { Dispatch, View } from './ui/view';
 
 const storage = safeLocalStorage();
@@ -155,20 +153,13 @@ function render(): void {
   requestFrame(state);
 }
 
-const hashWriter = createHashWriter((hash) => history.replaceState(null, '', hash));
+const link = connectLinkSync(window, store, dispatch, startup.extras ?? null);
 const autosave = createAutosave(storage, {
   delayMs: 400,
   onFault: (fault) => store.dispatch({ type: 'notify', kind: 'warning', text: fault.error }),
 });
 let lastDesign: Design | null = null;
-let lastLink = '';
 store.subscribe((state) => {
-  const extras = linkExtras(state);
-  const link = `${extras.figure}|${extras.sweep?.join(',')}`;
-  if (state.design !== lastDesign || link !== lastLink) {
-    hashWriter.update(state.design, extras);
-    lastLink = link;
-  }
   if (state.design !== lastDesign) {
     lastDesign = state.design;
     autosave.save(state.design);
@@ -177,13 +168,8 @@ store.subscribe((state) => {
   scheduleRender();
 });
 
-window.addEventListener('hashchange', () => {
-  const parsed = parseHash(location.hash);
-  if (parsed.ok) dispatch({ type: 'loadDesign', design: parsed.design });
-  else dispatch({ type: 'notify', kind: 'error', text: `The link was not opened: ${parsed.error}` });
-});
 window.addEventListener('pagehide', () => {
-  hashWriter.flush();
+  link.flush();
   autosave.flush();
 });
 bindShortcuts(window, dispatch);

@@ -1,7 +1,8 @@
 import { readStoredDesign, AUTOSAVE_KEY } from './autosave';
 import { defaultDesign } from './defaults';
 import { designsEqual } from './design';
-import { parseHash } from './hash';
+import { parseLink, type LinkExtras } from './hash';
+import { clause } from './messages';
 import { keepCopy } from './savedDesigns';
 import type { KeyValueStorage } from './storage';
 import type { Design, Notice } from './types';
@@ -9,6 +10,8 @@ import type { Design, Notice } from './types';
 /** The design the app opens with, and what to tell the user about how it was chosen. */
 export interface Startup {
   readonly design: Design;
+  /** The view-only keys of the link the app opened with, if it opened one. */
+  readonly extras?: LinkExtras;
   readonly notice?: { readonly kind: Notice['kind']; readonly text: string };
 }
 
@@ -20,17 +23,17 @@ export function startupDesign(hash: string, storage: KeyValueStorage | null): St
   const saved = readStoredDesign(storage, AUTOSAVE_KEY, 'the autosave');
   const autosaved = saved.ok ? saved.design : null;
   if (hash.trim().replace(/^#/, '').trim() !== '') {
-    const link = parseHash(hash);
+    const link = parseLink(hash);
     if (link.ok) {
-      if (autosaved === null || designsEqual(autosaved, link.design)) return { design: link.design };
+      if (autosaved === null || designsEqual(autosaved, link.design)) return { design: link.design, extras: link.extras };
       const kept = keepCopy(storage, 'Autosave', autosaved);
       const text = kept.ok
         ? `Opened the shared link; your autosaved design is still in Saved designs → '${kept.name}'.`
-        : `Opened the shared link; your autosaved design could not be kept (${kept.error}) and will be replaced once you edit.`;
-      return { design: link.design, notice: { kind: kept.ok ? 'info' : 'warning', text } };
+        : `Opened the shared link; your autosaved design could not be kept (${clause(kept.error)}) and will be replaced once you edit.`;
+      return { design: link.design, extras: link.extras, notice: { kind: kept.ok ? 'info' : 'warning', text } };
     }
     const instead = autosaved === null ? 'the default design' : 'your autosaved design';
-    return { design: autosaved ?? defaultDesign, notice: { kind: 'error', text: `The shared link was not opened: ${link.error}. Showing ${instead} instead.` } };
+    return { design: autosaved ?? defaultDesign, notice: { kind: 'error', text: `The shared link was not opened: ${clause(link.error)}. Showing ${instead} instead.` } };
   }
   if (!saved.ok) return { design: defaultDesign, notice: { kind: 'warning', text: saved.error } };
   return { design: autosaved ?? defaultDesign };

@@ -5,7 +5,6 @@ import type { OverlaySpec } from '../../state/teach/lessons';
 import type { View } from '../view';
 import { block, textButton } from '../dom';
 import type { TeachContext } from './context';
-import { linkTeachActions } from './figureLink';
 import { setScriptedText } from '../format/scripts';
 
 /** The name a figure's button shows, e.g. "Pitolli Fig. 4". */
@@ -39,14 +38,6 @@ export function createGallery(container: HTMLElement, context: TeachContext): Vi
   const legend = block(shown, 'figure-legend', 'ul');
   legend.setAttribute('aria-label', 'Legend');
   textButton(shown, 'Close figure', 'figure-close', (event) => send(closeFigureActions(), event));
-
-  const fromLink = (): void => {
-    const { actions, warning } = linkTeachActions(location.hash);
-    send(actions);
-    if (warning !== null) context.dispatch({ type: 'notify', kind: 'warning', text: warning });
-  };
-  fromLink();
-  window.addEventListener('hashchange', fromLink);
 
   let drawnFigure: string | null | undefined;
   let drawnPart = -1;

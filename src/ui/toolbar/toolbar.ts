@@ -1,5 +1,5 @@
 import { designsEqual } from '../../state/design';
-import { formatHash } from '../../state/hash';
+import { stateLink } from '../../state/hash';
 import { exportJson } from '../../state/json';
 import type { KeyValueStorage } from '../../state/persist';
 import type { AppState, Design } from '../../state/types';
@@ -99,7 +99,7 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
   createJsonImport(importButton, doc.defaultView ?? window, { notify, load });
 
   const share = group('Share');
-  button(share, 'Copy link', 'Copy a link that opens this design', () => copy(linkWithHash(doc.location, formatHash(getState().design))));
+  button(share, 'Copy link', 'Copy a link that opens this design and what is shown with it', () => copy(linkWithHash(doc.location, stateLink(getState()))));
   const copy = createLinkCopier(share, notify);
   const saved = createSavedDesigns(doc.body, { storage: options.storage, notify, current: () => getState().design, load });
   button(share, 'Saved designs', 'Save, open, rename and delete named designs in this browser', () => saved.open());

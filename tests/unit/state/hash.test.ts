@@ -92,23 +92,23 @@ describe('formatHash', () => {
 });
 
 describe('share link lessons keys', () => {
-  it('parseLink(formatHash(d, { figure, sweep })) gives back d, the figure and the sweep (property)', () => {
-    const figureArb = fc.option(fc.constantFrom('pitolli-1', 'pitolli-6/right', 'gpp-2'), { nil: null });
-    const sweepArb = fc.option(fc.array(fc.double({ min: -2, max: 8, noNaN: true }), { minLength: 1, maxLength: MAX_SWEEP }), { nil: null });
+  it('parseLink(formatHash(d, { fig, sweep })) gives back d, the figure and the sweep (property)', () => {
+    const figureArb = fc.option(fc.constantFrom('pitolli-1', 'pitolli-6/right', 'gpp-2'), { nil: undefined });
+    const sweepArb = fc.option(fc.array(fc.double({ min: -2, max: 8, noNaN: true }), { minLength: 1, maxLength: MAX_SWEEP }), { nil: undefined });
     fc.assert(
-      fc.property(designArb, figureArb, sweepArb, (design, figure, sweep) => {
-        const result = parseLink(formatHash(design, { figure, sweep }));
+      fc.property(designArb, figureArb, sweepArb, (design, fig, sweep) => {
+        const result = parseLink(formatHash(design, { fig, sweep }));
         if (!result.ok) throw new Error(result.error);
         expect(designsEqual(result.design, design)).toBe(true);
-        expect(result.figure).toBe(figure);
-        expect(result.sweep).toEqual(sweep?.map((h) => h + 0) ?? null);
+        expect(result.extras.fig).toBe(fig);
+        expect(result.extras.sweep).toEqual(sweep?.map((h) => h + 0));
       }),
       { numRuns: 200 },
     );
   });
 
   it('formatHash appends fig and sweep after the design keys; parseHash reads such a link as its design', () => {
-    const hash = formatHash(defaultDesign, { figure: 'pitolli-4', sweep: [0.25, 0.5] });
+    const hash = formatHash(defaultDesign, { fig: 'pitolli-4', sweep: [0.25, 0.5] });
     expect(hash.endsWith('&pts=0,0;1,0;0.5,0.6666666666666666;1,1;0,1&fig=pitolli-4&sweep=0.25,0.5')).toBe(true);
     const result = parseHash(hash);
     expect(result.ok && designsEqual(result.design, defaultDesign)).toBe(true);

@@ -124,7 +124,7 @@ describe('startupDesign', () => {
   });
 
   it('says nothing when the link holds the autosaved design', () => {
-    expect(startupDesign(formatHash(moved), withAutosave(moved))).toEqual({ design: moved });
+    expect(startupDesign(formatHash(moved), withAutosave(moved))).toEqual({ design: moved, extras: {} });
   });
 
   it('explains an invalid link and falls back to the autosave, or to the default', () => {

@@ -37,9 +37,9 @@ describe('createHashWriter', () => {
     const writer = createHashWriter((hash) => written.push(hash), 250);
     writer.update(at(1));
     vi.advanceTimersByTime(250);
-    writer.update(at(1), { figure: 'pitolli-4', sweep: [0.75, 0.5] });
+    writer.update(at(1), { fig: 'pitolli-4', sweep: [0.75, 0.5] });
     vi.advanceTimersByTime(250);
-    expect(written).toEqual([formatHash(at(1)), formatHash(at(1), { figure: 'pitolli-4', sweep: [0.75, 0.5] })]);
+    expect(written).toEqual([formatHash(at(1)), formatHash(at(1), { fig: 'pitolli-4', sweep: [0.75, 0.5] })]);
     expect(written[1]).toContain('&fig=pitolli-4&sweep=0.75,0.5');
   });
 

@@ -1,0 +1,25 @@
+import type { ExtraKey } from './extraKey';
+import { figureKey } from './figureKey';
+import { sweepKey } from './sweepKey';
+
+/**
+ * THE list of the link's view-only keys: each is read, written and opened by its declaration, in this order
+ * (a figure first, since it resets the sweep; then the sweep). To add a key (present=1, embed=1, compare=…),
+ * write its ExtraKey and name it here; the parser, the address bar, Copy link and every way a link is opened
+ * pick it up. These keys never enter the design.
+ */
+export const EXTRA_KEYS = {
+  fig: figureKey,
+  sweep: sweepKey,
+} as const satisfies Record<string, ExtraKey<any>>; // eslint-disable-line @typescript-eslint/no-explicit-any
+
+export type ExtraName = keyof typeof EXTRA_KEYS;
+type ValueOf<K> = K extends ExtraKey<infer T> ? T : never;
+
+/** What a link holds besides the design, by key; an absent key is left out. */
+export type LinkExtras = { readonly [K in ExtraName]?: ValueOf<(typeof EXTRA_KEYS)[K]> };
+
+export const EXTRA_NAMES = Object.keys(EXTRA_KEYS) as ExtraName[];
+
+/** One key's declaration, with its value type erased, for the code that walks them all. */
+export const extraKey = (name: ExtraName): ExtraKey<unknown> => EXTRA_KEYS[name] as unknown as ExtraKey<unknown>;

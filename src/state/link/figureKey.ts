@@ -1,0 +1,29 @@
+import { FIGURES, figureFromKey, figureKey as keyOf } from '../figures';
+import { closeFigureActions, figureTeachActions } from '../figures/actions';
+import { quoted } from '../messages';
+import type { ExtraKey } from './extraKey';
+import { readError, readOk } from './read';
+
+const FIGURE_ID = /^[a-z0-9-]{1,40}(\/[a-z0-9-]{1,40})?$/;
+const KNOWN = `${FIGURES[0]!.id} … ${FIGURES[FIGURES.length - 1]!.id}`;
+
+/** fig=pitolli-4, fig=pitolli-6/right: a figure of the papers, with its caption, overlays and panels. */
+export const figureKey: ExtraKey<string> = {
+  read: (text) => (FIGURE_ID.test(text) ? readOk(text) : readError(`fig must be a figure id such as pitolli-4, got ${quoted(text)}`)),
+  write: (value) => value,
+  current(state) {
+    const { figure, part } = state.teach.lessons;
+    return figure === null ? undefined : keyOf(figure, part);
+  },
+  open(value, state) {
+    if (value === undefined) return { actions: state.teach.lessons.figure === null ? [] : closeFigureActions() };
+    const found = figureFromKey(value);
+    if (found === null) return { actions: [], warning: `The link names the figure '${value}', which does not exist (figures ${KNOWN}); its design was opened without it.` };
+    return { actions: figureTeachActions(found.figure, found.part) };
+  },
+  design(value) {
+    const found = figureFromKey(value);
+    if (found === null) return { ok: false, error: `fig: there is no figure '${value}' (figures ${KNOWN}), and the link has no family to open instead` };
+    return { ok: true, design: found.figure.parts[found.part]!.design };
+  },
+};
