@@ -1,66 +1,71 @@
-import { validateDesign } from './design';
+import { moveAside } from './recovery';
 import type { DesignResult, Failure } from './result';
-import { parseUntrustedJson } from './safeJson';
+import { readRecord, recordText, type StoredRecord } from './storedRecord';
 import { readItem, writeItem, type KeyValueStorage } from './storage';
+import { writeTabRecord } from './tabs/records';
 import type { Design } from './types';
 
+/** The shared "last design": what a tab opened without a link starts with. */
 export const AUTOSAVE_KEY = 'ripplet/autosave';
-const FORMAT = 'ripplet/1';
-const MAX_STORED_LENGTH = 16 * 2 ** 20;
+const WHAT = 'the autosave';
 
-/** Reads a stored {format: 'ripplet/1', design} record: the design, null when nothing is stored, or a warning. */
-export function readStoredDesign(storage: KeyValueStorage | null, key: string, what: string): { readonly ok: true; readonly design: Design | null } | Failure {
-  const read = readItem(storage, key);
+type Done = { readonly ok: true } | Failure;
+
+/**
+ * The shared last design, or null when there is none. A damaged one is set aside (listed as damaged) so that
+ * the next write does not destroy it; the warning says so.
+ */
+export function readLastDesign(storage: KeyValueStorage | null, now: number): { readonly ok: true; readonly record: StoredRecord | null; readonly warning?: string } | Failure {
+  const read = readItem(storage, AUTOSAVE_KEY);
   if (!read.ok) return read;
-  if (read.text === null) return { ok: true, design: null };
-  const parsed = parseUntrustedJson(read.text, MAX_STORED_LENGTH, what);
-  if (!parsed.ok) return { ok: false, error: `${parsed.error}; it was ignored` };
-  const record = parsed.value;
-  if (typeof record !== 'object' || record === null || (record as Record<string, unknown>).format !== FORMAT) {
-    return { ok: false, error: `${what} is not a '${FORMAT}' record; it was ignored` };
-  }
-  const design = validateDesign((record as Record<string, unknown>).design);
-  return design.ok ? design : { ok: false, error: `${what} is damaged (${design.error}); it was ignored` };
-}
-
-/** The text stored for a design: the design wrapped with the format version. */
-export function storedText(design: Design): string {
-  return JSON.stringify({ format: FORMAT, design });
+  if (read.text === null) return { ok: true, record: null };
+  const record = readRecord(read.text, WHAT);
+  if (record.ok) return { ok: true, record: record.record };
+  const moved = moveAside(storage, AUTOSAVE_KEY, WHAT, read.text, now);
+  const warning = moved.ok ? `${record.error}; it was set aside under Saved designs → Damaged` : `${record.error}; it was ignored`;
+  return { ok: true, record: null, warning };
 }
 
 export interface Autosave {
-  /** Queues a write; returns a storage warning not reported before, or null. */
+  /** Queues a write of an edited design; returns a storage warning not reported before, or null. */
   save(design: Design): Failure | null;
-  /** Writes the queued design now (on pagehide). */
-  flush(): { readonly ok: true } | Failure;
+  /** Writes the design this tab opened with as its own, dated `at`, without claiming to be the newest edit. */
+  adopt(design: Design, at: number): void;
+  /** Writes the queued design now. */
+  flush(): Done;
+  /** The tab is going (pagehide): what is queued is written and the tab's record marked closed. */
+  close(): Done;
+  /** The tab is back (pageshow from the back-forward cache): its record is open again. */
+  reopen(): void;
   load(): DesignResult;
 }
 
+export interface AutosaveOptions {
+  readonly delayMs: number;
+  readonly onFault?: (fault: Failure) => void;
+  /** This tab's id; '' writes the shared last design alone. */
+  readonly tab?: string;
+  readonly now?: () => number;
+}
+
 /**
- * Keeps the newest design under 'ripplet/autosave'. A change is written delayMs after the first unsaved one,
- * so that a long drag is saved along the way rather than only when it ends; an unchanged text is not rewritten.
- * A storage fault is passed to onFault once (until a write succeeds again).
+ * Keeps this tab's newest design under its own key and, when it is the newest edit of all tabs, under the shared
+ * 'ripplet/autosave'. A change is written delayMs after the first unsaved one, so that a long drag is saved along
+ * the way. The shared key is never given a design older than the one another tab wrote there (a tab closed just
+ * after an edit flushes over nothing newer): that tab's own key keeps the older one. A storage fault is passed
+ * to onFault once (until a write succeeds again).
  */
-export function createAutosave(
-  storage: KeyValueStorage | null,
-  { delayMs, onFault }: { readonly delayMs: number; readonly onFault?: (fault: Failure) => void },
-): Autosave {
-  let pending: Design | null = null;
+export function createAutosave(storage: KeyValueStorage | null, { delayMs, onFault, tab = '', now = Date.now }: AutosaveOptions): Autosave {
+  let pending: { readonly design: Design; readonly at: number } | null = null;
+  let current: StoredRecord | null = null;
   let timer: ReturnType<typeof setTimeout> | null = null;
-  let written = '';
+  let writtenOwn = '';
+  let writtenShared = '';
   let unreported: Failure | null = null;
   let reported = '';
 
-  function flush(): { readonly ok: true } | Failure {
-    if (timer !== null) clearTimeout(timer);
-    timer = null;
-    if (pending === null) return { ok: true };
-    const text = storedText(pending);
-    pending = null;
-    if (text === written) return { ok: true };
-    const result = writeItem(storage, AUTOSAVE_KEY, text);
+  const fault = (result: Done): Done => {
     if (result.ok) {
-      written = text;
       reported = '';
     } else if (result.error !== reported) {
       // A write that fails from the timer is told at once when someone listens, else with the next save.
@@ -72,22 +77,77 @@ export function createAutosave(
       }
     }
     return result;
+  };
+
+  const writeOwn = (record: StoredRecord): Done => {
+    if (tab === '') return { ok: true };
+    const text = recordText(record);
+    if (text === writtenOwn) return { ok: true };
+    const result = writeTabRecord(storage, record);
+    if (result.ok) writtenOwn = text;
+    return result;
+  };
+
+  /** Whether the shared key may take this record: nothing there, this tab's, or older (a damaged one is set aside). */
+  const mayReplaceShared = (record: StoredRecord): boolean => {
+    const read = readItem(storage, AUTOSAVE_KEY);
+    if (!read.ok || read.text === null) return true;
+    const stored = readRecord(read.text, WHAT);
+    if (!stored.ok) return moveAside(storage, AUTOSAVE_KEY, WHAT, read.text, now()).ok;
+    return stored.record.tab === tab || stored.record.at <= record.at;
+  };
+
+  const writeShared = (record: StoredRecord): Done => {
+    const text = recordText({ ...record, closed: false });
+    if (text === writtenShared || !mayReplaceShared(record)) return { ok: true };
+    const result = writeItem(storage, AUTOSAVE_KEY, text);
+    if (result.ok) writtenShared = text;
+    return result;
+  };
+
+  function flush(): Done {
+    if (timer !== null) clearTimeout(timer);
+    timer = null;
+    if (pending === null) return { ok: true };
+    current = { design: pending.design, tab, at: pending.at, closed: false };
+    pending = null;
+    const own = writeOwn(current);
+    return fault(own.ok ? writeShared(current) : own);
   }
 
   return {
     save(design) {
-      pending = design;
+      pending = { design, at: now() };
       if (timer === null) timer = setTimeout(flush, delayMs);
-      const fault = unreported;
+      const unsaid = unreported;
       unreported = null;
-      if (fault !== null) reported = fault.error;
-      return fault;
+      if (unsaid !== null) reported = unsaid.error;
+      return unsaid;
+    },
+    adopt(design, at) {
+      if (pending !== null) return;
+      current = { design, tab, at, closed: false };
+      fault(writeOwn(current));
     },
     flush,
+    close() {
+      const flushed = flush();
+      if (current === null) return flushed;
+      current = { ...current, closed: true };
+      return writeOwn(current);
+    },
+    reopen() {
+      if (current !== null && current.closed) {
+        current = { ...current, closed: false };
+        fault(writeOwn(current));
+      }
+    },
     load() {
-      const read = readStoredDesign(storage, AUTOSAVE_KEY, 'the autosave');
+      const read = readItem(storage, AUTOSAVE_KEY);
       if (!read.ok) return read;
-      return read.design === null ? { ok: false, error: 'there is no autosaved design' } : { ok: true, design: read.design };
+      if (read.text === null) return { ok: false, error: 'there is no autosaved design' };
+      const record = readRecord(read.text, WHAT);
+      return record.ok ? { ok: true, design: record.record.design } : record;
     },
   };
 }

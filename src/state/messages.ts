@@ -44,7 +44,10 @@ export function fallbackMessage(issue: v.BaseIssue<unknown>): string {
 /** The valibot config every door parses with: stop at the first issue, in our words. */
 export const PARSE_CONFIG = { abortEarly: true, message: fallbackMessage } as const;
 
-/** "points[3]: |x| must be at most 1e6": the first issue, prefixed by where it is (once: "level must be…", not "level: level must be…"). */
+/**
+ * "points[3]: |x| must be at most 1e6": the first issue, prefixed by where it is, and the field named once
+ * ("scheme.N must be a number", not "scheme.N: N must be a number").
+ */
 export function issueText(issues: readonly v.BaseIssue<unknown>[]): string {
   const issue = issues[0];
   if (issue === undefined) return 'invalid value';
@@ -57,6 +60,6 @@ export function issueText(issues: readonly v.BaseIssue<unknown>[]): string {
   if (/^(must|is) /.test(message)) return `${where === '' ? 'the value' : where} ${message}`;
   if (where === '') return message;
   const last = path[path.length - 1]?.key;
-  if (typeof last === 'string' && where === last && message.startsWith(`${last} `)) return message;
+  if (typeof last === 'string' && message.startsWith(`${last} `)) return `${where}${message.slice(last.length)}`;
   return `${where}: ${message}`;
 }

@@ -1,13 +1,15 @@
 import * as v from 'valibot';
 import { designsEqual, validateDesign } from './design';
+import { clause, issueText, PARSE_CONFIG } from './messages';
+import { moveAside, setAside } from './recovery';
 import type { DesignResult, Failure } from './result';
 import { parseUntrustedJson } from './safeJson';
-import { issueText } from './schemas';
 import { readItem, writeItem, type KeyValueStorage } from './storage';
 import type { Design } from './types';
 
 // The user's named designs, stored together as {format: 'ripplet/1', designs: [{name, design}, …]}.
 // A list, not an object keyed by name, so that no name can collide with an object's own properties.
+// Each entry is checked on its own: a damaged one is set aside (recovery.ts) and the others keep working.
 
 export const DESIGNS_KEY = 'ripplet/designs';
 const FORMAT = 'ripplet/1';
@@ -17,30 +19,28 @@ const MAX_STORED_LENGTH = 32 * 2 ** 20;
 
 interface Entry {
   readonly name: string;
-  readonly design: unknown;
+  readonly design: Design;
+}
+
+/** The good entries, the damaged ones that could not be set aside (kept as they are), and what was set aside. */
+interface Entries {
+  readonly entries: readonly Entry[];
+  readonly carried: readonly unknown[];
+  readonly setAside: readonly string[];
 }
 
 type Done = { readonly ok: true } | Failure;
 
-const listSchema = v.strictObject({
-  format: v.literal(FORMAT, `saved designs are not a '${FORMAT}' record`),
-  designs: v.array(v.strictObject({ name: v.string('a saved design has no name'), design: v.unknown() }), 'saved designs must be a list'),
+const listSchema = v.object({
+  format: v.literal(FORMAT, `format must be '${FORMAT}'`),
+  designs: v.array(v.unknown(), 'designs must be a list'),
 });
 
-function readEntries(storage: KeyValueStorage | null): { readonly ok: true; readonly entries: readonly Entry[] } | Failure {
-  const read = readItem(storage, DESIGNS_KEY);
-  if (!read.ok) return read;
-  if (read.text === null) return { ok: true, entries: [] };
-  const parsed = parseUntrustedJson(read.text, MAX_STORED_LENGTH, 'the saved designs');
-  if (!parsed.ok) return { ok: false, error: `${parsed.error}; they were left as they are` };
-  const list = v.safeParse(listSchema, parsed.value, { abortEarly: true });
-  if (!list.success) return { ok: false, error: `the saved designs are damaged (${issueText(list.issues)}); they were left as they are` };
-  return { ok: true, entries: list.output.designs };
-}
-
-function writeEntries(storage: KeyValueStorage | null, entries: readonly Entry[]): Done {
-  return writeItem(storage, DESIGNS_KEY, JSON.stringify({ format: FORMAT, designs: entries }));
-}
+const entrySchema = v.strictObject({ name: v.string('name must be text'), design: v.unknown() }, (issue) => {
+  if (issue.expected === 'never') return `unknown key '${String(issue.input)}' (expected name, design)`;
+  const key = issue.path?.[issue.path.length - 1]?.key;
+  return key !== undefined && issue.input === undefined ? `${String(key)} is missing` : 'an entry must be {name, design}';
+});
 
 function nameError(name: string): string | null {
   const trimmed = name.trim();
@@ -49,9 +49,62 @@ function nameError(name: string): string | null {
   return null;
 }
 
+/** Why one stored entry cannot be used, or its name and design. */
+function readEntry(item: unknown, taken: ReadonlySet<string>): { readonly ok: true; readonly entry: Entry } | (Failure & { readonly name?: string }) {
+  const parsed = v.safeParse(entrySchema, item, PARSE_CONFIG);
+  if (!parsed.success) return { ok: false, error: issueText(parsed.issues) };
+  const { name } = parsed.output;
+  const error = nameError(name) ?? (name !== name.trim() ? 'the name has spaces at its ends' : taken.has(name) ? 'another entry has the same name' : null);
+  if (error !== null) return { ok: false, error, name };
+  const design = validateDesign(parsed.output.design);
+  return design.ok ? { ok: true, entry: { name, design: design.design } } : { ok: false, error: `design: ${design.error}`, name };
+}
+
+function writeEntries(storage: KeyValueStorage | null, entries: readonly Entry[], carried: readonly unknown[] = []): Done {
+  return writeItem(storage, DESIGNS_KEY, JSON.stringify({ format: FORMAT, designs: [...entries, ...carried] }));
+}
+
+/** Reads the list, setting aside a damaged list or damaged entries so that the rest can be used and saved to. */
+function readEntries(storage: KeyValueStorage | null, now = Date.now()): ({ readonly ok: true } & Entries) | Failure {
+  const read = readItem(storage, DESIGNS_KEY);
+  if (!read.ok) return read;
+  if (read.text === null) return { ok: true, entries: [], carried: [], setAside: [] };
+  const parsed = parseUntrustedJson(read.text, MAX_STORED_LENGTH, 'the saved designs');
+  const list = parsed.ok ? v.safeParse(listSchema, parsed.value, PARSE_CONFIG) : null;
+  if (list === null || !list.success) {
+    const why = parsed.ok ? `the saved designs are damaged (${list === null ? '' : issueText(list.issues)})` : parsed.error;
+    const moved = moveAside(storage, DESIGNS_KEY, 'the saved designs', read.text, now);
+    if (!moved.ok) return { ok: false, error: `${clause(why)}, and could not be set aside (${clause(moved.error)}); they were left as they are` };
+    return { ok: true, entries: [], carried: [], setAside: [`${clause(why)}; the list was set aside under Damaged and a new one started`] };
+  }
+  const entries: Entry[] = [];
+  const carried: unknown[] = [];
+  const setAsideNotes: string[] = [];
+  list.output.designs.forEach((item, index) => {
+    const entry = readEntry(item, new Set(entries.map((e) => e.name)));
+    if (entry.ok) {
+      entries.push(entry.entry);
+      return;
+    }
+    const what = entry.name === undefined ? `saved design ${index + 1}` : `the saved design '${entry.name.slice(0, MAX_NAME_LENGTH)}'`;
+    const kept = setAside(storage, what, JSON.stringify(item), now);
+    if (kept.ok) setAsideNotes.push(`${what} is damaged (${clause(entry.error)}); it was set aside under Damaged`);
+    else carried.push(item);
+  });
+  // If this write fails, the entries set aside are still in the list too; the next write leaves them out.
+  if (setAsideNotes.length > 0) writeEntries(storage, entries, carried);
+  return { ok: true, entries, carried, setAside: setAsideNotes };
+}
+
+/** The saved designs in the order they were first saved, and what was set aside while reading them. */
+export function listSaved(storage: KeyValueStorage | null): { readonly ok: true; readonly entries: readonly Entry[]; readonly setAside: readonly string[] } | Failure {
+  const read = readEntries(storage);
+  return read.ok ? { ok: true, entries: read.entries, setAside: read.setAside } : read;
+}
+
 /** The names of the saved designs, in the order they were first saved. */
 export function listDesigns(storage: KeyValueStorage | null): { readonly ok: true; readonly names: readonly string[] } | Failure {
-  const read = readEntries(storage);
+  const read = listSaved(storage);
   return read.ok ? { ok: true, names: read.entries.map((entry) => entry.name) } : read;
 }
 
@@ -63,9 +116,9 @@ export function saveDesign(storage: KeyValueStorage | null, name: string, design
   if (!read.ok) return read;
   const key = name.trim();
   const exists = read.entries.some((entry) => entry.name === key);
-  if (!exists && read.entries.length >= MAX_SAVED) return { ok: false, error: `at most ${MAX_SAVED} designs can be saved; delete one first` };
+  if (!exists && read.entries.length + read.carried.length >= MAX_SAVED) return { ok: false, error: `at most ${MAX_SAVED} designs can be saved; delete one first` };
   const entry = { name: key, design };
-  return writeEntries(storage, exists ? read.entries.map((e) => (e.name === key ? entry : e)) : [...read.entries, entry]);
+  return writeEntries(storage, exists ? read.entries.map((e) => (e.name === key ? entry : e)) : [...read.entries, entry], read.carried);
 }
 
 /** Gives a saved design a new name that no other saved design has. */
@@ -78,7 +131,7 @@ export function renameDesign(storage: KeyValueStorage | null, oldName: string, n
   if (!read.entries.some((entry) => entry.name === oldName)) return { ok: false, error: `there is no saved design named '${oldName}'` };
   if (key === oldName) return { ok: true };
   if (read.entries.some((entry) => entry.name === key)) return { ok: false, error: `a design named '${key}' already exists` };
-  return writeEntries(storage, read.entries.map((entry) => (entry.name === oldName ? { name: key, design: entry.design } : entry)));
+  return writeEntries(storage, read.entries.map((entry) => (entry.name === oldName ? { name: key, design: entry.design } : entry)), read.carried);
 }
 
 /** Removes a saved design. */
@@ -86,7 +139,7 @@ export function deleteDesign(storage: KeyValueStorage | null, name: string): Don
   const read = readEntries(storage);
   if (!read.ok) return read;
   if (!read.entries.some((entry) => entry.name === name)) return { ok: false, error: `there is no saved design named '${name}'` };
-  return writeEntries(storage, read.entries.filter((entry) => entry.name !== name));
+  return writeEntries(storage, read.entries.filter((entry) => entry.name !== name), read.carried);
 }
 
 /** The saved design of that name, validated as every loaded design is. */
@@ -94,24 +147,28 @@ export function openDesign(storage: KeyValueStorage | null, name: string): Desig
   const read = readEntries(storage);
   if (!read.ok) return read;
   const entry = read.entries.find((e) => e.name === name);
-  if (entry === undefined) return { ok: false, error: `there is no saved design named '${name}'` };
-  const design = validateDesign(entry.design);
-  return design.ok ? design : { ok: false, error: `the saved design '${name}' is damaged: ${design.error}` };
+  return entry === undefined ? { ok: false, error: `there is no saved design named '${name}'` } : { ok: true, design: entry.design };
 }
 
 /** Saves a copy under `base`, or `base 2`, `base 3`, … unless an equal design is already saved under one of them. */
 export function keepCopy(storage: KeyValueStorage | null, base: string, design: Design): { readonly ok: true; readonly name: string } | Failure {
   const read = readEntries(storage);
   if (!read.ok) return read;
-  const taken = new Set(read.entries.map((entry) => entry.name));
+  const byName = new Map(read.entries.map((entry) => [entry.name, entry.design]));
   for (let i = 1; i <= MAX_SAVED + 1; i++) {
     const name = i === 1 ? base : `${base} ${i}`;
-    if (!taken.has(name)) {
+    const existing = byName.get(name);
+    if (existing === undefined) {
       const saved = saveDesign(storage, name, design);
       return saved.ok ? { ok: true, name } : saved;
     }
-    const existing = validateDesign(read.entries.find((entry) => entry.name === name)!.design);
-    if (existing.ok && designsEqual(existing.design, design)) return { ok: true, name };
+    if (designsEqual(existing, design)) return { ok: true, name };
   }
   return { ok: false, error: `at most ${MAX_SAVED} designs can be saved; delete one first` };
+}
+
+/** Whether an equal design is saved under any name. */
+export function isSaved(storage: KeyValueStorage | null, design: Design): boolean {
+  const read = readEntries(storage);
+  return read.ok && read.entries.some((entry) => designsEqual(entry.design, design));
 }

@@ -1,4 +1,4 @@
-import { readStoredDesign, AUTOSAVE_KEY } from './autosave';
+import { readLastDesign } from './autosave';
 import { defaultDesign } from './defaults';
 import { designsEqual } from './design';
 import { parseLink, type LinkExtras } from './hash';
@@ -13,28 +13,44 @@ export interface Startup {
   /** The view-only keys of the link the app opened with, if it opened one. */
   readonly extras?: LinkExtras;
   readonly notice?: { readonly kind: Notice['kind']; readonly text: string };
+  /** Whether the design came from a link (then no other tab's design is offered). */
+  readonly fromLink: boolean;
+  /** When the design was last edited, as far as storage knows (now for a link or the default). */
+  readonly editedAt: number;
 }
 
 /**
- * A valid share link wins over the autosave; the autosave, if different, is first kept as a saved design so that
- * editing the link's design cannot overwrite it. An invalid link says why and falls back to the autosave or the default.
+ * A valid share link wins over the shared last design; that design, if different, is first kept as a saved
+ * design so that editing the link's design cannot overwrite it. An invalid link says why and falls back to the
+ * last design or the default. A damaged last design is set aside, never overwritten.
  */
-export function startupDesign(hash: string, storage: KeyValueStorage | null): Startup {
-  const saved = readStoredDesign(storage, AUTOSAVE_KEY, 'the autosave');
-  const autosaved = saved.ok ? saved.design : null;
+export function startupDesign(hash: string, storage: KeyValueStorage | null, now = Date.now()): Startup {
+  const saved = readLastDesign(storage, now);
+  const last = saved.ok ? saved.record : null;
+  const damaged = saved.ok && saved.warning !== undefined ? ` (${saved.warning})` : '';
   if (hash.trim().replace(/^#/, '').trim() !== '') {
     const link = parseLink(hash);
     if (link.ok) {
-      if (autosaved === null || designsEqual(autosaved, link.design)) return { design: link.design, extras: link.extras };
-      const kept = keepCopy(storage, 'Autosave', autosaved);
+      const opened = { design: link.design, extras: link.extras, fromLink: true, editedAt: now };
+      if (last === null || designsEqual(last.design, link.design)) {
+        return damaged === '' ? opened : { ...opened, notice: { kind: 'warning', text: `Opened the shared link${damaged}.` } };
+      }
+      const kept = keepCopy(storage, 'Autosave', last.design);
       const text = kept.ok
         ? `Opened the shared link; your autosaved design is still in Saved designs → '${kept.name}'.`
         : `Opened the shared link; your autosaved design could not be kept (${clause(kept.error)}) and will be replaced once you edit.`;
-      return { design: link.design, extras: link.extras, notice: { kind: kept.ok ? 'info' : 'warning', text } };
+      return { ...opened, notice: { kind: kept.ok ? 'info' : 'warning', text } };
     }
-    const instead = autosaved === null ? 'the default design' : 'your autosaved design';
-    return { design: autosaved ?? defaultDesign, notice: { kind: 'error', text: `The shared link was not opened: ${clause(link.error)}. Showing ${instead} instead.` } };
+    const instead = last === null ? 'the default design' : 'your autosaved design';
+    return {
+      design: last?.design ?? defaultDesign,
+      fromLink: false,
+      editedAt: last?.at ?? now,
+      notice: { kind: 'error', text: `The shared link was not opened: ${clause(link.error)}. Showing ${instead} instead${damaged}.` },
+    };
   }
-  if (!saved.ok) return { design: defaultDesign, notice: { kind: 'warning', text: saved.error } };
-  return { design: autosaved ?? defaultDesign };
+  const fallback = { design: last?.design ?? defaultDesign, fromLink: false, editedAt: last?.at ?? now };
+  if (!saved.ok) return { ...fallback, notice: { kind: 'warning', text: saved.error } };
+  if (saved.warning !== undefined) return { ...fallback, notice: { kind: 'warning', text: `${saved.warning}.` } };
+  return fallback;
 }

@@ -1,7 +1,9 @@
 import type { Failure } from './result';
 
 /** The part of the Web Storage API the app uses, so that tests can pass a fake. */
-export type KeyValueStorage = Pick<Storage, 'getItem' | 'setItem' | 'removeItem'>;
+export type KeyValueStorage = Pick<Storage, 'getItem' | 'setItem' | 'removeItem' | 'key' | 'length'>;
+
+type Done = { readonly ok: true } | Failure;
 
 const UNAVAILABLE = 'browser storage is unavailable (private mode or disabled), so your work is not saved between visits';
 
@@ -26,12 +28,38 @@ export function readItem(storage: KeyValueStorage | null, key: string): { readon
 }
 
 /** Stores text under key, or says why it could not; never throws. */
-export function writeItem(storage: KeyValueStorage | null, key: string, text: string): { readonly ok: true } | Failure {
+export function writeItem(storage: KeyValueStorage | null, key: string, text: string): Done {
   if (storage === null) return { ok: false, error: UNAVAILABLE };
   try {
     storage.setItem(key, text);
     return { ok: true };
   } catch (error) {
     return { ok: false, error: faultText(error, `writing ${key}`) };
+  }
+}
+
+/** Removes the key, or says why it could not; never throws. */
+export function removeItem(storage: KeyValueStorage | null, key: string): Done {
+  if (storage === null) return { ok: false, error: UNAVAILABLE };
+  try {
+    storage.removeItem(key);
+    return { ok: true };
+  } catch (error) {
+    return { ok: false, error: faultText(error, `removing ${key}`) };
+  }
+}
+
+/** Every stored key that starts with prefix, sorted; never throws. */
+export function keysWithPrefix(storage: KeyValueStorage | null, prefix: string): { readonly ok: true; readonly keys: readonly string[] } | Failure {
+  if (storage === null) return { ok: false, error: UNAVAILABLE };
+  try {
+    const keys: string[] = [];
+    for (let i = 0; i < storage.length; i++) {
+      const key = storage.key(i);
+      if (key !== null && key.startsWith(prefix)) keys.push(key);
+    }
+    return { ok: true, keys: keys.sort() };
+  } catch (error) {
+    return { ok: false, error: faultText(error, `listing ${prefix}…`) };
   }
 }

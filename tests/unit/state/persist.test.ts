@@ -1,7 +1,7 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { defaultDesign } from '../../../src/state/defaults';
 import { formatHash } from '../../../src/state/hash';
-import { AUTOSAVE_KEY, createAutosave, deleteDesign, DESIGNS_KEY, listDesigns, openDesign, renameDesign, saveDesign, startupDesign } from '../../../src/state/persist';
+import { AUTOSAVE_KEY, createAutosave, deleteDesign, DESIGNS_KEY, listDamaged, listDesigns, openDesign, renameDesign, saveDesign, startupDesign } from '../../../src/state/persist';
 import type { Design } from '../../../src/state/types';
 import { memoryStorage, storageError } from './arbitraries';
 
@@ -27,7 +27,7 @@ describe('createAutosave', () => {
     autosave.save(moved);
     expect(storage.data.has(AUTOSAVE_KEY)).toBe(false);
     vi.advanceTimersByTime(200);
-    expect(JSON.parse(storage.data.get(AUTOSAVE_KEY)!)).toEqual({ format: 'ripplet/1', design: JSON.parse(JSON.stringify(moved)) });
+    expect(JSON.parse(storage.data.get(AUTOSAVE_KEY)!)).toMatchObject({ format: 'ripplet/1', design: JSON.parse(JSON.stringify(moved)) });
     expect(autosave.load()).toEqual({ ok: true, design: moved });
   });
 
@@ -72,7 +72,7 @@ describe('createAutosave', () => {
     corrupt.setItem(AUTOSAVE_KEY, '{"format": "ripplet/1", "design": ');
     expect(createAutosave(corrupt, { delayMs: 1 }).load()).toMatchObject({ ok: false, error: expect.stringMatching(/^the autosave is not JSON/) });
     corrupt.setItem(AUTOSAVE_KEY, JSON.stringify({ format: 'ripplet/1', design: { ...defaultDesign, level: 99 } }));
-    expect(createAutosave(corrupt, { delayMs: 1 }).load()).toMatchObject({ ok: false, error: expect.stringMatching(/^the autosave is damaged \(level/) });
+    expect(createAutosave(corrupt, { delayMs: 1 }).load()).toMatchObject({ ok: false, error: expect.stringMatching(/^the autosave is damaged \(design: level must be 'auto'/) });
     expect(createAutosave(memoryStorage(), { delayMs: 1 }).load()).toEqual({ ok: false, error: 'there is no autosaved design' });
   });
 });
@@ -92,10 +92,23 @@ describe('saved designs', () => {
     expect(saveDesign(storage, '   ', moved)).toEqual({ ok: false, error: 'a design name must not be empty' });
   });
 
-  it('leaves a damaged list alone and says so', () => {
+  it('sets a list that is not JSON aside, raw, and saving works again', () => {
     const storage = memoryStorage();
     storage.setItem(DESIGNS_KEY, '[1,2');
-    expect(saveDesign(storage, 'x', moved)).toMatchObject({ ok: false, error: expect.stringMatching(/not JSON.*left as they are/) });
+    expect(saveDesign(storage, 'x', moved)).toEqual({ ok: true });
+    expect(listDesigns(storage)).toEqual({ ok: true, names: ['x'] });
+    expect(listDamaged(storage)).toMatchObject({ ok: true, entries: [{ what: 'the saved designs', raw: '[1,2' }] });
+  });
+
+  it('leaves a damaged list as it is when it cannot be set aside, and says so', () => {
+    const storage = memoryStorage();
+    storage.setItem(DESIGNS_KEY, '[1,2');
+    const write = storage.setItem;
+    storage.setItem = (key, value) => {
+      if (key.startsWith('ripplet/recovery/')) throw storageError('QuotaExceededError');
+      write(key, value);
+    };
+    expect(saveDesign(storage, 'x', moved)).toMatchObject({ ok: false, error: expect.stringMatching(/not JSON.*could not be set aside .*QuotaExceededError.*left as they are/) });
     expect(storage.getItem(DESIGNS_KEY)).toBe('[1,2');
   });
 
@@ -124,7 +137,7 @@ describe('startupDesign', () => {
   });
 
   it('says nothing when the link holds the autosaved design', () => {
-    expect(startupDesign(formatHash(moved), withAutosave(moved))).toEqual({ design: moved, extras: {} });
+    expect(startupDesign(formatHash(moved), withAutosave(moved))).toEqual({ design: moved, extras: {}, fromLink: true, editedAt: expect.any(Number) });
   });
 
   it('explains an invalid link and falls back to the autosave, or to the default', () => {
@@ -137,8 +150,8 @@ describe('startupDesign', () => {
   });
 
   it('opens the autosave without a link, and the default when there is none', () => {
-    expect(startupDesign('', withAutosave(moved))).toEqual({ design: moved });
-    expect(startupDesign('#', memoryStorage())).toEqual({ design: defaultDesign });
+    expect(startupDesign('', withAutosave(moved))).toEqual({ design: moved, fromLink: false, editedAt: 0 });
+    expect(startupDesign('#', memoryStorage(), 5)).toEqual({ design: defaultDesign, fromLink: false, editedAt: 5 });
   });
 
   it('still opens when storage is null, blocked or corrupt', () => {

@@ -1,0 +1,72 @@
+import type { Failure } from './result';
+import { keysWithPrefix, readItem, removeItem, writeItem, type KeyValueStorage } from './storage';
+
+/*
+ * Damaged stored values are never overwritten and never block the rest: each is set aside, exactly as it was
+ * stored, under ripplet/recovery/<time>/<what>, where it is listed as damaged until the user deletes it.
+ */
+
+export const RECOVERY_PREFIX = 'ripplet/recovery/';
+
+/** A damaged value set aside: where it came from, when, and its text as it was stored. */
+export interface DamagedEntry {
+  readonly key: string;
+  /** What it was, in words: "the autosave", "the saved design 'Square'". */
+  readonly what: string;
+  readonly at: number;
+  readonly raw: string;
+}
+
+type Done = { readonly ok: true } | Failure;
+
+/** The recovery key for a value set aside at `at` (ms), with a suffix when the key is taken. */
+function freeKey(storage: KeyValueStorage | null, at: number, what: string): string {
+  const base = `${RECOVERY_PREFIX}${String(Math.floor(at)).padStart(15, '0')}/${encodeURIComponent(what)}`;
+  for (let i = 1; ; i++) {
+    const key = i === 1 ? base : `${base}~${i}`;
+    const read = readItem(storage, key);
+    if (!read.ok || read.text === null) return key;
+  }
+}
+
+/** Keeps `raw` under a new recovery key; `what` says what it was. */
+export function setAside(storage: KeyValueStorage | null, what: string, raw: string, at: number): { readonly ok: true; readonly key: string } | Failure {
+  const key = freeKey(storage, at, what);
+  const written = writeItem(storage, key, raw);
+  return written.ok ? { ok: true, key } : written;
+}
+
+/** Sets the value under `key` aside and removes it, so that the key works again; nothing is removed unless kept. */
+export function moveAside(storage: KeyValueStorage | null, key: string, what: string, raw: string, at: number): Done {
+  const kept = setAside(storage, what, raw, at);
+  return kept.ok ? removeItem(storage, key) : kept;
+}
+
+function entryOf(key: string, raw: string): DamagedEntry {
+  const [time = '0', what = ''] = key.slice(RECOVERY_PREFIX.length).split('/');
+  let name: string;
+  try {
+    name = decodeURIComponent(what.replace(/~\d+$/, ''));
+  } catch {
+    name = what;
+  }
+  return { key, what: name || 'a stored value', at: Number(time) || 0, raw };
+}
+
+/** Every value set aside, oldest first. */
+export function listDamaged(storage: KeyValueStorage | null): { readonly ok: true; readonly entries: readonly DamagedEntry[] } | Failure {
+  const keys = keysWithPrefix(storage, RECOVERY_PREFIX);
+  if (!keys.ok) return keys;
+  const entries: DamagedEntry[] = [];
+  for (const key of keys.keys) {
+    const read = readItem(storage, key);
+    if (read.ok && read.text !== null) entries.push(entryOf(key, read.text));
+  }
+  return { ok: true, entries };
+}
+
+/** Deletes a value set aside. */
+export function deleteDamaged(storage: KeyValueStorage | null, key: string): Done {
+  if (!key.startsWith(RECOVERY_PREFIX)) return { ok: false, error: `'${key}' is not a damaged entry` };
+  return removeItem(storage, key);
+}

@@ -1,0 +1,47 @@
+import * as v from 'valibot';
+import { validateDesign } from './design';
+import { issueText, PARSE_CONFIG } from './messages';
+import type { Failure } from './result';
+import { parseUntrustedJson } from './safeJson';
+import type { Design } from './types';
+
+/*
+ * A design kept in browser storage by the autosave: {format: 'ripplet/1', design, tab, at, closed}. tab is the
+ * id of the tab that wrote it, at the time (ms since 1970) of the edit that made the design, closed whether that
+ * tab has gone. Records written before tabs existed hold only format and design; they read as tab '' at 0.
+ */
+
+export const RECORD_FORMAT = 'ripplet/1';
+const MAX_STORED_LENGTH = 16 * 2 ** 20;
+
+export interface StoredRecord {
+  readonly design: Design;
+  readonly tab: string;
+  readonly at: number;
+  readonly closed: boolean;
+}
+
+const recordSchema = v.object({
+  format: v.literal(RECORD_FORMAT, `format must be '${RECORD_FORMAT}'`),
+  design: v.unknown(),
+  tab: v.optional(v.pipe(v.string('tab must be text'), v.maxLength(64, 'tab must be at most 64 characters')), ''),
+  at: v.optional(v.pipe(v.number('at must be a number'), v.finite('at must be a finite number'), v.minValue(0, 'at must be at least 0')), 0),
+  closed: v.optional(v.boolean('closed must be true or false'), false),
+});
+
+/** Reads a stored record's text: the record, or why it is damaged (`what` names it: "the autosave"). */
+export function readRecord(text: string, what: string): { readonly ok: true; readonly record: StoredRecord } | Failure {
+  const parsed = parseUntrustedJson(text, MAX_STORED_LENGTH, what);
+  if (!parsed.ok) return parsed;
+  const record = v.safeParse(recordSchema, parsed.value, PARSE_CONFIG);
+  if (!record.success) return { ok: false, error: `${what} is damaged (${issueText(record.issues)})` };
+  const design = validateDesign(record.output.design);
+  if (!design.ok) return { ok: false, error: `${what} is damaged (design: ${design.error})` };
+  const { tab, at, closed } = record.output;
+  return { ok: true, record: { design: design.design, tab, at, closed } };
+}
+
+/** The text stored for a record. */
+export function recordText(record: StoredRecord): string {
+  return JSON.stringify({ format: RECORD_FORMAT, design: record.design, tab: record.tab, at: record.at, closed: record.closed });
+}

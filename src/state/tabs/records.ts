@@ -1,0 +1,43 @@
+import { moveAside } from '../recovery';
+import { readRecord, recordText, type StoredRecord } from '../storedRecord';
+import type { Failure } from '../result';
+import { keysWithPrefix, readItem, removeItem, writeItem, type KeyValueStorage } from '../storage';
+
+/** Each tab autosaves under its own key: ripplet/tab/<id>. */
+export const TAB_PREFIX = 'ripplet/tab/';
+
+export const tabKey = (tab: string): string => `${TAB_PREFIX}${tab}`;
+
+/** A tab's record and the key it is stored under. */
+export interface TabEntry {
+  readonly key: string;
+  readonly record: StoredRecord;
+}
+
+/**
+ * Every tab's stored record. A damaged one is set aside (and listed as damaged) so that it never blocks the
+ * others; `setAside` says which were.
+ */
+export function readTabEntries(storage: KeyValueStorage | null, now: number): { readonly ok: true; readonly entries: readonly TabEntry[]; readonly setAside: readonly string[] } | Failure {
+  const keys = keysWithPrefix(storage, TAB_PREFIX);
+  if (!keys.ok) return keys;
+  const entries: TabEntry[] = [];
+  const setAside: string[] = [];
+  for (const key of keys.keys) {
+    const read = readItem(storage, key);
+    if (!read.ok || read.text === null) continue;
+    const what = "another tab's autosave";
+    const record = readRecord(read.text, what);
+    if (record.ok) entries.push({ key, record: record.record });
+    else if (moveAside(storage, key, what, read.text, now).ok) setAside.push(`${record.error}; it was set aside under Damaged`);
+  }
+  return { ok: true, entries, setAside };
+}
+
+export function writeTabRecord(storage: KeyValueStorage | null, record: StoredRecord): { readonly ok: true } | Failure {
+  return writeItem(storage, tabKey(record.tab), recordText(record));
+}
+
+export function removeTabEntry(storage: KeyValueStorage | null, key: string): { readonly ok: true } | Failure {
+  return key.startsWith(TAB_PREFIX) ? removeItem(storage, key) : { ok: false, error: `'${key}' is not a tab's autosave` };
+}
