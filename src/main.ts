@@ -1,9 +1,9 @@
 import { makeMask } from './core/index';
 import { resolveLevel, phiLevel } from './state/level';
-import { createAutosave, startupDesign } from './state/persist';
+import { startupDesign } from './state/persist';
 import { initialState } from './state/defaults';
 import { createStore } from './state/store';
-import type { AppState, Design } from './state/types';
+import type { AppState } from './state/types';
 import { spawnJobWorker, spawnWorker } from './worker/spawn';
 import { createJobClient } from './worker/jobClient';
 import { createComputeClient } from './worker/client';
@@ -23,6 +23,7 @@ import { createAnalysisPanel } from './ui/teach/analysisPanel';
 import { createShapePanel } from './ui/teach/shapePanel';
 import { createToolbar } from './ui/toolbar/toolbar';
 import { connectLinkSync } from './ui/link/linkSync';
+import { connectTabSession } from './ui/tabs/tabSession';
 import type { Dispatch, View } from './ui/view';
 
 const storage = safeLocalStorage();
@@ -153,25 +154,12 @@ function render(): void {
   requestFrame(state);
 }
 
-const link = connectLinkSync(window, store, dispatch, startup.extras ?? null);
-const autosave = createAutosave(storage, {
-  delayMs: 400,
-  onFault: (fault) => store.dispatch({ type: 'notify', kind: 'warning', text: fault.error }),
-});
-let lastDesign: Design | null = null;
 store.subscribe((state) => {
-  if (state.design !== lastDesign) {
-    lastDesign = state.design;
-    autosave.save(state.design);
-  }
   requestFrame(state);
   scheduleRender();
 });
-
-window.addEventListener('pagehide', () => {
-  link.flush();
-  autosave.flush();
-});
+const link = connectLinkSync(window, store, dispatch, startup.extras ?? null);
+connectTabSession(window, store, dispatch, storage, startup, () => link.flush());
 bindShortcuts(window, dispatch);
 
 requestFrame(store.getState());

@@ -46,16 +46,18 @@ export interface AutosaveOptions {
   /** This tab's id; '' writes the shared last design alone. */
   readonly tab?: string;
   readonly now?: () => number;
+  /** How long after a failed write it is tried again. */
+  readonly retryMs?: number;
 }
 
 /**
  * Keeps this tab's newest design under its own key and, when it is the newest edit of all tabs, under the shared
  * 'ripplet/autosave'. A change is written delayMs after the first unsaved one, so that a long drag is saved along
- * the way. The shared key is never given a design older than the one another tab wrote there (a tab closed just
+ * the way; a failed write is tried again every retryMs until it succeeds or a newer edit replaces it. The shared key is never given a design older than the one another tab wrote there (a tab closed just
  * after an edit flushes over nothing newer): that tab's own key keeps the older one. A storage fault is passed
  * to onFault once (until a write succeeds again).
  */
-export function createAutosave(storage: KeyValueStorage | null, { delayMs, onFault, tab = '', now = Date.now }: AutosaveOptions): Autosave {
+export function createAutosave(storage: KeyValueStorage | null, { delayMs, onFault, tab = '', now = Date.now, retryMs = 2000 }: AutosaveOptions): Autosave {
   let pending: { readonly design: Design; readonly at: number } | null = null;
   let current: StoredRecord | null = null;
   let timer: ReturnType<typeof setTimeout> | null = null;
@@ -100,7 +102,7 @@ export function createAutosave(storage: KeyValueStorage | null, { delayMs, onFau
   const writeShared = (record: StoredRecord): Done => {
     const text = recordText({ ...record, closed: false });
     if (text === writtenShared || !mayReplaceShared(record)) return { ok: true };
-    const result = writeItem(storage, AUTOSAVE_KEY, text);
+    const result = writeItem(storage, AUTOSAVE_KEY, text, 'autosaving');
     if (result.ok) writtenShared = text;
     return result;
   };
@@ -109,10 +111,17 @@ export function createAutosave(storage: KeyValueStorage | null, { delayMs, onFau
     if (timer !== null) clearTimeout(timer);
     timer = null;
     if (pending === null) return { ok: true };
-    current = { design: pending.design, tab, at: pending.at, closed: false };
+    const edit = pending;
+    current = { design: edit.design, tab, at: edit.at, closed: false };
     pending = null;
     const own = writeOwn(current);
-    return fault(own.ok ? writeShared(current) : own);
+    const result = fault(own.ok ? writeShared(current) : own);
+    // A failed write is tried again, less often, so that the design is saved once storage works again.
+    if (!result.ok && pending === null) {
+      pending = edit;
+      timer = setTimeout(flush, retryMs);
+    }
+    return result;
   }
 
   return {

@@ -27,14 +27,14 @@ export function readItem(storage: KeyValueStorage | null, key: string): { readon
   }
 }
 
-/** Stores text under key, or says why it could not; never throws. */
-export function writeItem(storage: KeyValueStorage | null, key: string, text: string): Done {
+/** Stores text under key, or says why it could not (`doing` names the work in the message); never throws. */
+export function writeItem(storage: KeyValueStorage | null, key: string, text: string, doing = `writing ${key}`): Done {
   if (storage === null) return { ok: false, error: UNAVAILABLE };
   try {
     storage.setItem(key, text);
     return { ok: true };
   } catch (error) {
-    return { ok: false, error: faultText(error, `writing ${key}`) };
+    return { ok: false, error: faultText(error, doing) };
   }
 }
 

@@ -24,10 +24,10 @@ test('a full storage (QuotaExceededError) gives one warning while editing, and t
   });
   await openApp(page, DEFAULT_HASH);
   await nudge(page);
-  // The autosave writes 400 ms after an edit; its failure is reported with the next edit (src/state/autosave.ts).
+  // The tab records its design at start, and the autosave writes 400 ms after an edit: one warning for all.
   await page.waitForTimeout(600);
   await nudge(page);
-  const warning = page.getByRole('status').filter({ hasText: 'browser storage is full (QuotaExceededError) while writing ripplet/autosave' });
+  const warning = page.getByRole('status').filter({ hasText: 'browser storage is full (QuotaExceededError) while autosaving' });
   await expect(warning).toHaveCount(1);
   await expect(warning).toContainText('export your design as JSON');
 

@@ -35,7 +35,7 @@ export function readTabEntries(storage: KeyValueStorage | null, now: number): { 
 }
 
 export function writeTabRecord(storage: KeyValueStorage | null, record: StoredRecord): { readonly ok: true } | Failure {
-  return writeItem(storage, tabKey(record.tab), recordText(record));
+  return writeItem(storage, tabKey(record.tab), recordText(record), 'autosaving');
 }
 
 export function removeTabEntry(storage: KeyValueStorage | null, key: string): { readonly ok: true } | Failure {

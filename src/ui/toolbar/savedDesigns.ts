@@ -1,7 +1,8 @@
-import { deleteDesign, listDesigns, openDesign, renameDesign, saveDesign, type KeyValueStorage } from '../../state/persist';
+import { deleteDesign, DESIGNS_KEY, listDesigns, listSaved, openDesign, RECOVERY_PREFIX, renameDesign, saveDesign, type KeyValueStorage } from '../../state/persist';
 import type { Design } from '../../state/types';
 import { uniqueId } from '../dom';
 import type { Notify } from './copyLink';
+import { createDamagedList } from './damagedList';
 
 export interface SavedDesignsOptions {
   readonly storage: KeyValueStorage | null;
@@ -15,11 +16,18 @@ export interface SavedDesignsDialog {
   open(): void;
 }
 
+/** One saved design as the list shows it. */
+export interface SavedEntry {
+  readonly name: string;
+  readonly design: Design;
+}
+
 type Make = <K extends keyof HTMLElementTagNameMap>(tag: K, parent: HTMLElement, className?: string, text?: string) => HTMLElementTagNameMap[K];
 
 /**
  * A dialog to save the current design under a name, and to open, rename or delete saved ones. Saving over an
- * existing name asks for a second Save first; every storage fault is shown as a warning, never thrown.
+ * existing name asks for a second Save first; every storage fault is shown as a warning, never thrown. A damaged
+ * entry does not hide the others: it is set aside and listed under Damaged, with Delete.
  */
 export function createSavedDesigns(parent: HTMLElement, options: SavedDesignsOptions): SavedDesignsDialog {
   const doc = parent.ownerDocument;
@@ -57,6 +65,7 @@ export function createSavedDesigns(parent: HTMLElement, options: SavedDesignsOpt
   const status = make('p', dialog, 'saved-status');
   status.setAttribute('role', 'status');
   const list = make('ul', dialog, 'saved-list');
+  const damaged = createDamagedList(dialog, options.storage, (text) => fault(text), (entry) => say(`Deleted the damaged ${entry.what}.`));
   const closeButton = button(make('div', dialog, 'saved-actions'), 'Close');
 
   let replacing: string | null = null;
@@ -70,41 +79,42 @@ export function createSavedDesigns(parent: HTMLElement, options: SavedDesignsOpt
     options.notify('warning', text);
   };
 
-  function row(name: string): void {
-    const item = make('li', list, 'saved-item');
-    if (renaming === name) {
-      const rename = make('form', item, 'saved-rename');
-      const input = make('input', rename);
-      input.type = 'text';
-      input.maxLength = 80;
-      input.value = name;
-      input.setAttribute('aria-label', `New name for ${name}`);
-      const confirm = make('button', rename, undefined, 'Rename');
-      confirm.type = 'submit';
-      const cancel = button(rename, 'Cancel');
-      rename.addEventListener('submit', (event) => {
-        event.preventDefault();
-        const done = renameDesign(options.storage, name, input.value);
-        if (!done.ok) {
-          fault(done.error);
-          return;
-        }
-        renaming = null;
-        say(`Renamed '${name}' to '${input.value.trim()}'.`);
-        refresh();
-      });
-      cancel.addEventListener('click', () => {
-        renaming = null;
-        refresh();
-      });
-      queueMicrotask(() => input.select());
-      return;
-    }
+  function renameRow(item: HTMLLIElement, name: string): void {
+    const rename = make('form', item, 'saved-rename');
+    const input = make('input', rename);
+    input.type = 'text';
+    input.maxLength = 80;
+    input.value = name;
+    input.setAttribute('aria-label', `New name for ${name}`);
+    const confirm = make('button', rename, undefined, 'Rename');
+    confirm.type = 'submit';
+    const cancel = button(rename, 'Cancel');
+    rename.addEventListener('submit', (event) => {
+      event.preventDefault();
+      const done = renameDesign(options.storage, name, input.value);
+      if (!done.ok) {
+        fault(done.error);
+        return;
+      }
+      renaming = null;
+      say(`Renamed '${name}' to '${input.value.trim()}'.`);
+      refresh();
+    });
+    cancel.addEventListener('click', () => {
+      renaming = null;
+      refresh();
+    });
+    queueMicrotask(() => input.select());
+  }
+
+  /** One saved design's row: its name, then Open, Rename and Delete. */
+  function renderEntry(item: HTMLLIElement, { name }: SavedEntry): void {
     make('span', item, 'saved-name', name);
     button(item, 'Open', `Open ${name}`).addEventListener('click', () => {
       const opened = openDesign(options.storage, name);
       if (!opened.ok) {
         fault(opened.error);
+        refresh();
         return;
       }
       dialog.close();
@@ -125,16 +135,22 @@ export function createSavedDesigns(parent: HTMLElement, options: SavedDesignsOpt
     });
   }
 
-  function refresh(): readonly string[] {
+  function refresh(): void {
     list.replaceChildren();
-    const listed = listDesigns(options.storage);
+    const listed = listSaved(options.storage);
+    damaged.refresh();
     if (!listed.ok) {
       fault(listed.error);
-      return [];
+      return;
     }
-    if (listed.names.length === 0) make('li', list, 'saved-empty', 'No saved designs yet.');
-    for (const name of listed.names) row(name);
-    return listed.names;
+    // A damaged entry found now has just been set aside: say so once, beside the list.
+    if (listed.setAside.length > 0) fault(`${listed.setAside.join('; ')}.`);
+    if (listed.entries.length === 0) make('li', list, 'saved-empty', 'No saved designs yet.');
+    for (const entry of listed.entries) {
+      const item = make('li', list, 'saved-item');
+      if (renaming === entry.name) renameRow(item, entry.name);
+      else renderEntry(item, entry);
+    }
   }
 
   form.addEventListener('submit', (event) => {
@@ -162,6 +178,10 @@ export function createSavedDesigns(parent: HTMLElement, options: SavedDesignsOpt
     replacing = null;
   });
   closeButton.addEventListener('click', () => dialog.close());
+  // Another tab saved, renamed or deleted a design, or set one aside: the open list follows.
+  doc.defaultView?.addEventListener('storage', (event) => {
+    if (dialog.open && renaming === null && (event.key === DESIGNS_KEY || event.key === null || event.key.startsWith(RECOVERY_PREFIX))) refresh();
+  });
 
   return {
     open() {

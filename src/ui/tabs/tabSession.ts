@@ -1,0 +1,84 @@
+import { designsEqual } from '../../state/design';
+import { AUTOSAVE_KEY, createAutosave, keepCopy, listSaved, planTabs, readTabEntries, removeTabEntry, type KeyValueStorage, type Startup } from '../../state/persist';
+import { readRecord } from '../../state/storedRecord';
+import type { Store } from '../../state/store';
+import type { Design, Notice } from '../../state/types';
+import { shortTime } from '../toolbar/damagedList';
+import type { Dispatch } from '../view';
+import { holdTabLock, liveTabs, newTabId } from './liveTabs';
+import { showRecoveryDialog, type RecoveredDesign } from './recoveryDialog';
+
+/**
+ * This tab as one of several: it autosaves under its own key (and the shared last design when its edit is the
+ * newest), marks its record closed on pagehide, hears when another tab saves, and at start keeps every gone
+ * tab's unsaved design in Saved designs, offering those from the last hour when it opened without a link.
+ */
+export function connectTabSession(page: Window, store: Store, dispatch: Dispatch, storage: KeyValueStorage | null, startup: Startup, beforeClose: () => void): void {
+  const notify = (kind: Notice['kind'], text: string): void => dispatch({ type: 'notify', kind, text });
+  // Without storage the startup notice has said that nothing is saved; there is nothing to write or read.
+  if (storage === null) {
+    page.addEventListener('pagehide', beforeClose);
+    return;
+  }
+  const tab = newTabId(page);
+  holdTabLock(page, tab);
+  const autosave = createAutosave(storage, { delayMs: 400, tab, onFault: (fault) => notify('warning', fault.error) });
+  autosave.adopt(startup.design, startup.editedAt);
+
+  let lastDesign: Design = store.getState().design;
+  const told = new Set<string>();
+  store.subscribe((state) => {
+    if (state.design === lastDesign) return;
+    lastDesign = state.design;
+    told.clear();
+    autosave.save(state.design);
+  });
+  page.addEventListener('pagehide', () => {
+    beforeClose();
+    autosave.close();
+  });
+  page.addEventListener('pageshow', (event) => {
+    if (event.persisted) autosave.reopen();
+  });
+  page.addEventListener('storage', (event) => {
+    if (event.key !== AUTOSAVE_KEY || event.newValue === null) return;
+    const read = readRecord(event.newValue, 'the autosave');
+    if (!read.ok || read.record.tab === tab || told.has(read.record.tab)) return;
+    if (designsEqual(read.record.design, store.getState().design)) return;
+    told.add(read.record.tab);
+    notify('info', `Another tab saved a different design at ${shortTime(read.record.at)}. Both are kept: each tab autosaves its own, and Ripplet opened without a link offers the other.`);
+  });
+
+  void liveTabs(page).then((live) => {
+    const now = Date.now();
+    const entries = readTabEntries(storage, now);
+    if (!entries.ok) return;
+    for (const text of entries.setAside) notify('warning', `${text}.`);
+    const saved = listSaved(storage);
+    const plan = planTabs(entries.entries, { self: tab, live, opened: startup.design, saved: saved.ok ? saved.entries.map((e) => e.design) : [], now });
+    for (const entry of plan.remove) removeTabEntry(storage, entry.key);
+    const kept: (RecoveredDesign & { readonly offered: boolean })[] = [];
+    for (const entry of plan.keep) {
+      const copy = keepCopy(storage, `Unsaved tab, ${shortTime(entry.record.at, now)}`, entry.record.design);
+      if (!copy.ok) {
+        notify('warning', `A closed tab's design could not be kept in Saved designs (${copy.error}); it stays in this browser's storage and is offered again next time.`);
+        continue;
+      }
+      removeTabEntry(storage, entry.key);
+      kept.push({ name: copy.name, design: entry.record.design, offered: plan.offer.includes(entry) });
+    }
+    const offered = startup.fromLink ? [] : kept.filter((k) => k.offered);
+    const quiet = kept.filter((k) => !offered.includes(k));
+    if (quiet.length > 0) notify('info', `Kept ${quiet.length === 1 ? "a closed tab's unsaved design" : `${quiet.length} closed tabs' unsaved designs`} in Saved designs: ${quiet.map((k) => `'${k.name}'`).join(', ')}.`);
+    if (offered.length > 0) {
+      showRecoveryDialog(page.document.body, offered, {
+        storage,
+        notify,
+        load: (design, name) => {
+          dispatch({ type: 'loadDesign', design });
+          notify('info', `Opened '${name}' (Undo goes back)`);
+        },
+      });
+    }
+  });
+}

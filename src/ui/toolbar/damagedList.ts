@@ -1,0 +1,64 @@
+import { deleteDamaged, listDamaged, type DamagedEntry, type KeyValueStorage } from '../../state/persist';
+
+/** "14:02" today, else "2026-12-14 14:02": when a value was set aside or a tab closed. */
+export function shortTime(at: number, now = Date.now()): string {
+  const date = new Date(at);
+  const pad = (n: number): string => String(n).padStart(2, '0');
+  const time = `${pad(date.getHours())}:${pad(date.getMinutes())}`;
+  const today = new Date(now);
+  const sameDay = date.getFullYear() === today.getFullYear() && date.getMonth() === today.getMonth() && date.getDate() === today.getDate();
+  return sameDay ? time : `${date.getFullYear()}-${pad(date.getMonth() + 1)}-${pad(date.getDate())} ${time}`;
+}
+
+/**
+ * The Saved designs dialog's "Damaged" section: every stored value that could not be read, kept as it was
+ * under its recovery key, each with Delete. Hidden while there are none.
+ */
+export function createDamagedList(parent: HTMLElement, storage: KeyValueStorage | null, onFault: (text: string) => void, onDeleted: (entry: DamagedEntry) => void) {
+  const doc = parent.ownerDocument;
+  const section = doc.createElement('section');
+  section.className = 'saved-damaged';
+  section.setAttribute('aria-label', 'Damaged');
+  const heading = doc.createElement('h3');
+  heading.className = 'saved-subheading';
+  heading.textContent = 'Damaged';
+  const note = doc.createElement('p');
+  note.className = 'saved-note';
+  note.textContent = 'These could not be read. They are kept exactly as they were stored, apart from the rest, until you delete them.';
+  const list = doc.createElement('ul');
+  list.className = 'saved-list';
+  section.append(heading, note, list);
+  parent.append(section);
+
+  function row(entry: DamagedEntry): HTMLLIElement {
+    const item = doc.createElement('li');
+    item.className = 'saved-item saved-item-damaged';
+    const name = doc.createElement('span');
+    name.className = 'saved-name';
+    name.textContent = `${entry.what} (damaged)`;
+    const when = doc.createElement('span');
+    when.className = 'saved-when';
+    when.textContent = entry.at > 0 ? `set aside ${shortTime(entry.at)}` : '';
+    const remove = doc.createElement('button');
+    remove.type = 'button';
+    remove.textContent = 'Delete';
+    remove.setAttribute('aria-label', `Delete damaged ${entry.what}`);
+    remove.addEventListener('click', () => {
+      const done = deleteDamaged(storage, entry.key);
+      if (!done.ok) return onFault(done.error);
+      onDeleted(entry);
+      refresh();
+    });
+    item.append(name, when, remove);
+    return item;
+  }
+
+  function refresh(): void {
+    const listed = listDamaged(storage);
+    const entries = listed.ok ? listed.entries : [];
+    list.replaceChildren(...entries.map(row));
+    section.hidden = entries.length === 0;
+  }
+
+  return { refresh };
+}
