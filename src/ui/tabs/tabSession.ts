@@ -55,6 +55,7 @@ export function connectTabSession(page: Window, store: Store, dispatch: Dispatch
     if (!entries.ok) return;
     for (const text of entries.setAside) notify('warning', `${text}.`);
     const saved = listSaved(storage);
+    if (saved.ok) for (const text of saved.setAside) notify('warning', `${text}.`);
     const plan = planTabs(entries.entries, { self: tab, live, opened: startup.design, saved: saved.ok ? saved.entries.map((e) => e.design) : [], now });
     for (const entry of plan.remove) removeTabEntry(storage, entry.key);
     const kept: (RecoveredDesign & { readonly offered: boolean })[] = [];
