@@ -117,5 +117,5 @@ export function importJson(text: string): DesignResult {
   const file = v.safeParse(fileSchema, value, PARSE_CONFIG);
   if (!file.success) return { ok: false, error: issueText(file.issues) };
   const { scheme, closed, ends, controlPoints, level } = file.output;
-  return validateDesign({ scheme, points: controlPoints, closed, ends, level });
+  return validateDesign({ scheme, points: controlPoints, closed, ends, level }, { points: 'controlPoints' });
 }

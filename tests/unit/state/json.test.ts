@@ -67,6 +67,7 @@ describe('importJson', () => {
     expect(errorOf(withField('controlPoints', [[0, 0], [1, '2']]))).toBe('controlPoints[1][1]: y must be a number');
     expect(errorOf(withField('controlPoints', [[0, 0], [2e6, 0]]))).toBe('controlPoints[1][0]: |x| must be at most 1e6, got 2000000');
     expect(errorOf(withField('controlPoints', Array(5001).fill([0, 0])))).toBe('controlPoints has 5001 points; at most 5000');
+    expect(errorOf(withField('controlPoints', [[0, 0]]))).toBe('controlPoints: a closed curve needs at least 2 control points (at most 5000), got 1');
     expect(errorOf(withField('scheme', { family: 'gpp', m: 3, h: 1 }))).toMatch(/^scheme: h must be greater than m − 1 = 2/);
     expect(errorOf(withField('extra', 1))).toBe("extra: unknown key 'extra' in the file");
     expect(errorOf(withField('curve', [[0, 0], [1]]))).toBe('curve[1]: curve points must have 2 coordinates');
