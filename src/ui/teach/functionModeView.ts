@@ -90,7 +90,11 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
     }
     const styles = analysis.compare?.styles ?? ['solid'];
     const labels = labelsOf(state);
-    chart.draw(output, styles, labels);
+    const unreachable = chart.draw(output, styles, labels);
+    if (unreachable !== null) {
+      message.textContent = `S f: ${unreachable}.`;
+      message.classList.add('error');
+    }
     drawCounts(output, labels);
   }
 
