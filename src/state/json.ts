@@ -24,6 +24,8 @@ export interface ComputedOutputs {
   readonly curve: Float64Array;
   readonly phi: { readonly x: Float64Array; readonly y: Float64Array };
   readonly level: number;
+  /** Why interpolated ends fell back to free ends, when they did. */
+  readonly endsFallback?: string;
 }
 
 const number = (x: number): string => (Number.isFinite(x) ? JSON.stringify(x) : 'null');
@@ -42,15 +44,21 @@ function pairBlock(values: ArrayLike<number>, indent: string): string {
   return lines.length === 0 ? '[]' : `[\n${lines.join(',\n')}\n${indent.slice(2)}]`;
 }
 
-/** The design and its computed outputs as a pretty-printed "ripplet/1" file; numbers keep full precision. */
+/**
+ * The design and its computed outputs as a pretty-printed "ripplet/1" file; numbers keep full precision. The
+ * file says what was drawn: when interpolated ends fell back to free ends, "ends" is "free" and "note" says why.
+ */
 export function exportJson(design: Design, computed: ComputedOutputs): string {
+  const fellBack = design.ends === 'interpolate' && !design.closed && computed.endsFallback !== undefined;
+  const note = fellBack ? [['note', JSON.stringify(`Interpolated ends were asked for but are not available for this design (${computed.endsFallback}); the curve was drawn, and is written here, with free ends.`)] as [string, string]] : [];
   const fields: [string, string][] = [
     ['format', JSON.stringify(FORMAT)],
     ['scheme', JSON.stringify(design.scheme).replace(/,"/g, ', "').replace(/":/g, '": ')],
     ['mask', numberBlock(computed.mask, '    ')],
     ['dilation', number(computed.dilation)],
     ['closed', String(design.closed)],
-    ['ends', JSON.stringify(design.ends)],
+    ['ends', JSON.stringify(fellBack ? 'free' : design.ends)],
+    ...note,
     ['controlPoints', pairBlock(design.points.flat(), '    ')],
     ['level', design.level === 'auto' ? '"auto"' : number(design.level)],
     ['curveLevel', number(computed.level)],
@@ -91,6 +99,7 @@ const fileSchema = v.strictObject(
     dilation: v.optional(v.pipe(v.number('dilation must be a number'), v.integer('dilation must be a whole number'), v.minValue(2, 'dilation must be at least 2'))),
     closed: v.boolean('closed must be true or false'),
     ends: endsSchema,
+    note: v.optional(v.pipe(v.string('note must be text'), v.maxLength(2000, 'note must be at most 2000 characters'))),
     controlPoints: pointsSchema('controlPoints'),
     level: levelSchema,
     curveLevel: v.optional(v.pipe(v.number('curveLevel must be a number'), v.integer('curveLevel must be a whole number'), v.minValue(0, 'curveLevel must be at least 0'))),

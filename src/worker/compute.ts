@@ -28,7 +28,7 @@ export function computeFrame(
     checkLevel(request.levels, 'levels');
     const wanted = Math.min(request.levels, level);
     const count = largestLevel(wanted, 'levels', (k) => polygonValueCount(n, mask, k, request.closed));
-    const { curve, levels, warning } = curveWithFallback(request, mask, level, count, pool);
+    const { curve, levels, endsFallback } = curveWithFallback(request, mask, level, count, pool);
     return {
       type: 'frame',
       id: request.id,
@@ -42,7 +42,7 @@ export function computeFrame(
       level,
       capped: level < request.level || count < wanted || scheme.phiLevel < request.phiLevel,
       computeMs: performance.now() - start,
-      ...(warning === undefined ? {} : { warning }),
+      ...(endsFallback === undefined ? {} : { endsFallback, warning: `Interpolated ends are not available here (${endsFallback}); drawing free ends.` }),
     };
   } catch (error) {
     if (error instanceof RangeError) return errorResult(request.id, error.message);
@@ -61,13 +61,13 @@ export function errorResult(id: number, message: string): ErrorResult {
  */
 function curveWithFallback(
   request: FrameRequest, mask: Mask, level: number, count: number, pool: BufferPool,
-): SubdividedCurve & { readonly warning?: string } {
+): SubdividedCurve & { readonly endsFallback?: string } {
   try {
     return curveOf(request, mask, level, count, pool);
   } catch (error) {
     if (!(error instanceof RangeError) || request.closed || request.ends !== 'interpolate') throw error;
     const free = subdividedCurve(request.points, mask, level, count, false, pool);
-    return { ...free, warning: `Interpolated ends are not available here (${error.message}); drawing free ends.` };
+    return { ...free, endsFallback: error.message.trim().replace(/\.+$/, '') };
   }
 }
 

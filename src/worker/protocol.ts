@@ -60,6 +60,8 @@ export interface FrameResult {
   readonly computeMs: number;
   /** Something the user should know about this frame, e.g. that end-point interpolation fell back to free ends. */
   readonly warning?: string;
+  /** Set when interpolated ends were asked for and could not be had: why. The curve then has free ends. */
+  readonly endsFallback?: string;
 }
 
 export interface ErrorResult {

@@ -1,6 +1,8 @@
-import { importJson, MAX_JSON_LENGTH } from '../../state/json';
+import { MAX_JSON_LENGTH } from '../../state/json';
 import type { Design } from '../../state/types';
 import type { Notify } from './copyLink';
+import { createImportClient, type ImportClient } from './importClient';
+import { createImportProgress, type ImportProgressView } from './importProgress';
 
 /** What a chosen or dropped file leads to. */
 export interface ImportTarget {
@@ -11,21 +13,19 @@ export interface ImportTarget {
 
 const quoted = (name: string): string => `'${name.length > 60 ? `${name.slice(0, 60)}…` : name}'`;
 
-/** Reads one file as a "ripplet/1" design: it is loaded only when the whole file is valid, else its message is shown. */
-export async function importFile(file: File, target: ImportTarget): Promise<void> {
+/**
+ * Reads one file as a "ripplet/1" design, in the import worker (with progress for a large file): it is loaded
+ * only when the whole file is valid, else its message is shown.
+ */
+export async function importFile(file: File, target: ImportTarget, client: ImportClient, progress: ImportProgressView): Promise<void> {
   const failed = (why: string): void => target.notify('error', `The file ${quoted(file.name)} was not opened: ${why}`);
   if (file.size > MAX_JSON_LENGTH) {
     failed(`it is ${(file.size / 2 ** 20).toFixed(1)} MB; at most ${MAX_JSON_LENGTH / 2 ** 20} MB`);
     return;
   }
-  let text: string;
-  try {
-    text = await file.text();
-  } catch {
-    failed('it could not be read');
-    return;
-  }
-  const result = importJson(text);
+  progress.start(file);
+  const result = await client.read(file, (step) => progress.update(file, step));
+  progress.end(file);
   if (result.ok) target.load(result.design, file.name);
   else failed(result.error);
 }
@@ -47,13 +47,16 @@ export function createJsonImport(button: HTMLButtonElement, page: Window, target
   input.tabIndex = -1;
   input.setAttribute('aria-hidden', 'true');
   button.after(input);
+  const client = createImportClient();
+  const progress = createImportProgress(input);
+  const open = (file: File): void => void importFile(file, target, client, progress);
 
   button.addEventListener('click', () => input.click());
   input.addEventListener('change', () => {
     const file = input.files?.[0];
     // Cleared, so that choosing the same file again is a change too.
     input.value = '';
-    if (file !== undefined) void importFile(file, target);
+    if (file !== undefined) open(file);
   });
 
   page.addEventListener('dragover', (event) => {
@@ -72,6 +75,6 @@ export function createJsonImport(button: HTMLButtonElement, page: Window, target
       target.notify('error', `The file ${quoted(file.name)} was not opened: only "ripplet/1" .json files can be dropped here`);
       return;
     }
-    void importFile(file, target);
+    open(file);
   });
 }

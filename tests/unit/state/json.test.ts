@@ -56,6 +56,24 @@ describe('exportJson', () => {
   });
 });
 
+describe('exportJson says what was drawn', () => {
+  const open = { ...defaultDesign, closed: false, ends: 'interpolate' as const };
+
+  it('writes free ends and a note when interpolated ends fell back, and importJson reads the free design back', () => {
+    const file = JSON.parse(exportJson(open, { ...computed, endsFallback: 'a_0 must be positive, got 0' })) as Record<string, unknown>;
+    expect(file.ends).toBe('free');
+    expect(file.note).toBe('Interpolated ends were asked for but are not available for this design (a_0 must be positive, got 0); the curve was drawn, and is written here, with free ends.');
+    const back = importJson(JSON.stringify(file));
+    expect(back.ok && back.design).toEqual({ ...open, ends: 'free' });
+  });
+
+  it('writes interpolated ends as they are when they were drawn', () => {
+    const file = JSON.parse(exportJson(open, computed)) as Record<string, unknown>;
+    expect(file.ends).toBe('interpolate');
+    expect(file).not.toHaveProperty('note');
+  });
+});
+
 describe('importJson', () => {
   it('gives a specific message for each kind of bad file', () => {
     expect(errorOf('{"format": ')).toMatch(/^the file is not JSON/);

@@ -165,4 +165,14 @@ describe('computeFrame for open curves that interpolate their ends', () => {
       { numRuns: 40 },
     );
   });
+
+  it('falls back to free ends where no blending B-basis exists (a_0 = 0 at h = 0), and says why in endsFallback', () => {
+    const request: FrameRequest = { ...requestOf({ scheme: { family: 'pitolli', h: 0, N: 2, M: 2 }, closed: false, level: 3, levels: 0, extra: 2, coordinates: Array.from({ length: 32 }, (_, i) => i % 7) }), ends: 'interpolate' };
+    const result = frame(computeFrame(request));
+    expect(result.endsFallback).toMatch(/\S/);
+    expect(result.endsFallback).not.toMatch(/\.$/);
+    expect(result.warning).toBe(`Interpolated ends are not available here (${result.endsFallback}); drawing free ends.`);
+    expectClose(result.curve, limitPoints(request.points, makeMask(request.scheme), 3, { closed: false }), 0);
+    expect(frame(computeFrame({ ...request, ends: 'free' })).endsFallback).toBeUndefined();
+  });
 });

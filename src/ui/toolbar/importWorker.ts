@@ -1,0 +1,41 @@
+/// <reference lib="webworker" />
+import { importJson, MAX_JSON_LENGTH } from '../../state/json';
+import type { ImportRequest, ImportResponse } from './importProtocol';
+
+// Reads, parses and checks an imported file away from the page, so that a 50 MB file never blocks a frame.
+const scope = self as unknown as DedicatedWorkerGlobalScope;
+const post = (response: ImportResponse): void => scope.postMessage(response);
+
+/** The file's text, read in chunks with a progress message about every 2 MB. */
+async function readText(id: number, file: File): Promise<string> {
+  const reader = file.stream().getReader();
+  const decoder = new TextDecoder();
+  const parts: string[] = [];
+  let loaded = 0;
+  let told = 0;
+  for (;;) {
+    const { done, value } = await reader.read();
+    if (done) break;
+    loaded += value.byteLength;
+    parts.push(decoder.decode(value, { stream: true }));
+    if (loaded - told >= 2 ** 21) {
+      told = loaded;
+      post({ id, type: 'progress', phase: 'reading', loaded, total: file.size });
+    }
+  }
+  parts.push(decoder.decode());
+  return parts.join('');
+}
+
+scope.onmessage = async (event: MessageEvent<ImportRequest>) => {
+  const { id, file } = event.data;
+  let text: string;
+  try {
+    text = file.size > MAX_JSON_LENGTH ? '' : await readText(id, file);
+  } catch {
+    post({ id, type: 'done', result: { ok: false, error: 'it could not be read' } });
+    return;
+  }
+  post({ id, type: 'progress', phase: 'checking' });
+  post({ id, type: 'done', result: file.size > MAX_JSON_LENGTH ? { ok: false, error: `the file is ${file.size} bytes long; at most ${MAX_JSON_LENGTH}` } : importJson(text) });
+};
