@@ -21,3 +21,7 @@ export interface ExtraKey<T> {
   /** The design to open when the link holds no family (fig=pitolli-1 alone), or why there is none. */
   design?(value: T): DesignResult;
 }
+
+/** A key of any value type, as the registry holds them (a value type is checked where the key is written). */
+// eslint-disable-next-line @typescript-eslint/no-explicit-any -- the registry holds keys of every value type
+export type SomeExtraKey = ExtraKey<any>;

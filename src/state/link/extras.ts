@@ -1,4 +1,4 @@
-import type { ExtraKey } from './extraKey';
+import type { ExtraKey, SomeExtraKey } from './extraKey';
 import { figureKey } from './figureKey';
 import { sweepKey } from './sweepKey';
 
@@ -11,7 +11,7 @@ import { sweepKey } from './sweepKey';
 export const EXTRA_KEYS = {
   fig: figureKey,
   sweep: sweepKey,
-} as const satisfies Record<string, ExtraKey<any>>; // eslint-disable-line @typescript-eslint/no-explicit-any
+} as const satisfies Record<string, SomeExtraKey>;
 
 export type ExtraName = keyof typeof EXTRA_KEYS;
 type ValueOf<K> = K extends ExtraKey<infer T> ? T : never;
