@@ -56,7 +56,13 @@ async function drawnVersusCore(page: Page): Promise<number | string> {
   return worst;
 }
 
-type Step = (page: Page, random: () => number) => Promise<void>;
+/** The session's two tabs: the one under test, and a second one editing the same browser's storage. */
+interface Tabs {
+  readonly page: Page;
+  readonly other: Page;
+}
+
+type Step = (page: Page, random: () => number, tabs: Tabs) => Promise<void>;
 
 const pick = <T>(random: () => number, items: readonly T[]): T => items[Math.floor(random() * items.length)]!;
 
@@ -129,10 +135,48 @@ const steps: readonly (readonly [number, string, Step])[] = [
     await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
     await page.keyboard.press(random() < 0.5 ? 'Control+y' : 'Control+Shift+z');
   }],
+  [8, 'second tab edits', async (_page, random, { other }) => {
+    const count = (await design(other)).points.length;
+    await controlPoint(other, 1 + Math.floor(random() * count)).focus();
+    await other.keyboard.press(pick(random, ['ArrowRight', 'ArrowUp', 'Shift+ArrowDown', 'ArrowLeft']));
+  }],
+  [3, 'storage fails', async (_page, random, tabs) => {
+    await (random() < 0.5 ? tabs.page : tabs.other).evaluate(() => {
+      (window as unknown as { storageFault: boolean }).storageFault = true;
+    });
+  }],
+  [4, 'storage works again', async (_page, _random, tabs) => {
+    await heal(tabs);
+  }],
 ];
 
-test('a seeded session of 300 random edits draws what the core computes, reopens exactly and undoes to the start', async ({ page, context }) => {
-  test.setTimeout(120_000);
+/** Makes every write to localStorage in this page throw QuotaExceededError while window.storageFault is set. */
+function storageFaults(): void {
+  const setItem = Storage.prototype.setItem;
+  Storage.prototype.setItem = function faulty(this: Storage, key: string, value: string): void {
+    if ((window as unknown as { storageFault?: boolean }).storageFault) throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
+    setItem.call(this, key, value);
+  };
+}
+
+async function heal({ page, other }: Tabs): Promise<void> {
+  for (const tab of [page, other]) {
+    await tab.evaluate(() => {
+      (window as unknown as { storageFault: boolean }).storageFault = false;
+    });
+  }
+}
+
+/** Every tab record in storage: its design, when it was edited, and whether its tab has gone. */
+const tabRecords = (page: Page) => page.evaluate(() =>
+  Object.keys(localStorage)
+    .filter((key) => key.startsWith('ripplet/tab/'))
+    .map((key) => JSON.parse(localStorage.getItem(key)!) as { design: Design; at: number; closed: boolean }));
+const lastDesign = (page: Page) => page.evaluate(() => JSON.parse(localStorage.getItem('ripplet/autosave') ?? 'null')?.design ?? null);
+const plain = (d: Design): Design => JSON.parse(JSON.stringify(d)) as Design;
+
+test('a seeded session of 300 random edits, with a second tab and storage faults, draws what the core computes, loses no design, reopens exactly and undoes to the start', async ({ page, context }) => {
+  test.setTimeout(180_000);
   const random = mulberry32(SEED);
   const total = steps.reduce((sum, [weight]) => sum + weight, 0);
   const chooseStep = (): readonly [number, string, Step] => {
@@ -141,14 +185,19 @@ test('a seeded session of 300 random edits draws what the core computes, reopens
     return steps[steps.length - 1]!;
   };
 
+  await context.addInitScript(storageFaults);
   await openApp(page, DEFAULT_HASH);
   const start = await design(page);
+  const other = await context.newPage();
+  await openApp(other);
+  const tabs: Tabs = { page, other };
   const done = new Map<string, number>();
   for (let i = 0; i < ACTIONS; i++) {
     const [, name, run] = chooseStep();
     done.set(name, (done.get(name) ?? 0) + 1);
-    await run(page, random);
+    await run(page, random, tabs);
   }
+  await heal(tabs);
   test.info().annotations.push({ type: 'actions', description: JSON.stringify(Object.fromEntries(done)) });
   expect(done.size, 'every kind of action ran').toBe(steps.length);
 
@@ -156,18 +205,31 @@ test('a seeded session of 300 random edits draws what the core computes, reopens
   const final = await state(page);
   expect(final.design, 'the session changed the design').not.toEqual(start);
 
-  // Reopened from the autosave alone, and from the link in the address bar, the design is exactly the same.
-  await expect
-    .poll(() => page.evaluate(() => JSON.parse(localStorage.getItem('ripplet/autosave') ?? 'null')?.design ?? null))
-    .toEqual(JSON.parse(JSON.stringify(final.design)));
+  // Once storage works again (a failed write is retried), each tab's own key holds its design, and the shared
+  // last design is the newer of the two edits.
+  const otherFinal = await design(other);
+  await expect.poll(async () => (await tabRecords(page)).map((r) => r.design), { timeout: 10_000 }).toEqual(expect.arrayContaining([plain(final.design), plain(otherFinal)]));
+  const records = await tabRecords(page);
+  const newest = records.reduce((a, b) => (b.at > a.at ? b : a));
+  await expect.poll(() => lastDesign(page)).toEqual(newest.design);
+
+  // Reopened from the link in the address bar the design is exactly the same; from the autosave alone, the newest.
   const link = formatHash(final.design);
   await expect.poll(() => page.evaluate(() => location.hash)).toBe(link);
-  for (const hash of ['', link]) {
+  for (const [hash, expected] of [[link, final.design], ['', newest.design]] as const) {
     const reopened = await context.newPage();
     await openApp(reopened, hash);
-    expect(await design(reopened), `reopened with ${hash === '' ? 'the autosave' : 'the link'}`).toEqual(final.design);
-    await reopened.close();
+    expect(await design(reopened), `reopened with ${hash === '' ? 'the autosave' : 'the link'}`).toEqual(expected);
+    await reopened.close({ runBeforeUnload: true });
   }
+
+  // The second tab closes; a new tab opens the newest design, and the second tab's is open or kept in Saved designs.
+  await other.close({ runBeforeUnload: true });
+  const after = await context.newPage();
+  await openApp(after);
+  const saved = await after.evaluate(() => (JSON.parse(localStorage.getItem('ripplet/designs') ?? '{"designs": []}') as { designs: { design: Design }[] }).designs.map((d) => d.design));
+  expect([await design(after), await design(page), ...saved], 'the second tab’s design is kept').toContainEqual(otherFinal);
+  await after.close();
 
   // Undo until the button is disabled: every step back, to the start design.
   expect(final.past, 'the session stays within the undo history').toBeLessThan(MAX_HISTORY);
