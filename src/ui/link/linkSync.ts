@@ -48,12 +48,13 @@ export function connectLinkSync(page: Window, store: Store, dispatch: Dispatch, 
   store.subscribe((state) => {
     if (!holding) sync(state);
   });
+  // The address bar holds what the app opened with (or nothing): it is written once something differs from it.
+  lastDesign = store.getState().design;
+  lastExtras = JSON.stringify(currentExtras(store.getState()));
   if (startExtras !== null) {
     const opening = linkOpening({ ok: true, design: store.getState().design, extras: startExtras }, store.getState(), { loadDesign: false });
     batch(opening.actions);
     warn(opening.warnings);
-  } else {
-    sync(store.getState());
   }
 
   page.addEventListener('hashchange', (event) => {
