@@ -5,9 +5,10 @@ export function clause(text: string): string {
   return text.trim().replace(/\.+$/, '');
 }
 
-/** A message as a sentence: exactly one full stop at its end. */
+/** A message as a sentence of its own: a capital first letter, exactly one full stop at its end. */
 export function sentence(text: string): string {
-  return `${clause(text)}.`;
+  const body = clause(text);
+  return `${body.charAt(0).toUpperCase()}${body.slice(1)}.`;
 }
 
 /** A value as a message quotes it: short, in single quotes. */

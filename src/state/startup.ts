@@ -2,7 +2,7 @@ import { readLastDesign } from './autosave';
 import { defaultDesign } from './defaults';
 import { designsEqual } from './design';
 import { parseLink, type LinkExtras } from './hash';
-import { clause } from './messages';
+import { clause, sentence } from './messages';
 import { keepCopy } from './savedDesigns';
 import type { KeyValueStorage } from './storage';
 import type { Design, Notice } from './types';
@@ -51,6 +51,6 @@ export function startupDesign(hash: string, storage: KeyValueStorage | null, now
   }
   const fallback = { design: last?.design ?? defaultDesign, fromLink: false, editedAt: last?.at ?? now };
   if (!saved.ok) return { ...fallback, notice: { kind: 'warning', text: saved.error } };
-  if (saved.warning !== undefined) return { ...fallback, notice: { kind: 'warning', text: `${saved.warning}.` } };
+  if (saved.warning !== undefined) return { ...fallback, notice: { kind: 'warning', text: sentence(saved.warning) } };
   return fallback;
 }

@@ -33,8 +33,8 @@ test('a one-point design is refused at every door: link, file, autosave and save
   await page.goto('about:blank');
   await openApp(page);
   expect(await design(page)).toEqual(DEFAULT);
-  await expect.poll(() => notices(page)).toContainEqual(`the autosave is damaged (design: points: ${TOO_FEW}); it was set aside under Saved designs → Damaged.`);
-  await expect.poll(() => notices(page)).toContainEqual(`the saved design 'Dot' is damaged (design: points: ${TOO_FEW}); it was set aside under Damaged.`);
+  await expect.poll(() => notices(page)).toContainEqual(`The autosave is damaged (design: points: ${TOO_FEW}); it was set aside under Saved designs → Damaged.`);
+  await expect.poll(() => notices(page)).toContainEqual(`The saved design 'Dot' is damaged (design: points: ${TOO_FEW}); it was set aside under Damaged.`);
   await page.getByRole('button', { name: 'Saved designs', exact: true }).click();
   const dialog = page.getByRole('dialog', { name: 'Saved designs' });
   await expect(dialog.getByText('No saved designs yet.')).toBeVisible();

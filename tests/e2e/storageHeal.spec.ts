@@ -30,7 +30,7 @@ test('one damaged saved design leaves the others usable, is listed as damaged wi
   await expect(dialog.getByRole('button', { name: 'Open Square', exact: true })).toBeVisible();
   await expect(dialog.getByRole('button', { name: 'Open Triangle', exact: true })).toBeVisible();
   await expect(dialog.getByText("the saved design 'Broken' (damaged)")).toBeVisible();
-  await expect(page.getByRole('status').filter({ hasText: "the saved design 'Broken' is damaged (design: points[1][0]: x must be a number); it was set aside under Damaged." })).toHaveCount(1);
+  await expect(page.getByRole('status').filter({ hasText: "The saved design 'Broken' is damaged (design: points[1][0]: x must be a number); it was set aside under Damaged." })).toHaveCount(1);
 
   await dialog.getByLabel('Name', { exact: true }).fill('Default');
   await dialog.getByRole('button', { name: 'Save', exact: true }).click();
@@ -93,6 +93,6 @@ test('a damaged autosave without a link opens the default design, says why, and 
   });
   await page.goto('about:blank');
   await openApp(page);
-  await expect(page.getByRole('status').filter({ hasText: /^the autosave is not JSON/ })).toContainText('it was set aside under Saved designs → Damaged.');
+  await expect(page.getByRole('status').filter({ hasText: /^The autosave is not JSON/ })).toContainText('it was set aside under Saved designs → Damaged.');
   expect((await design(page)).scheme).toEqual({ family: 'pitolli', h: 0.5, N: 2, M: 3 });
 });

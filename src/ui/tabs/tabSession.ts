@@ -1,5 +1,6 @@
 import { designsEqual } from '../../state/design';
 import { AUTOSAVE_KEY, createAutosave, keepCopy, listSaved, planTabs, readTabEntries, removeTabEntry, type KeyValueStorage, type Startup } from '../../state/persist';
+import { sentence } from '../../state/messages';
 import { readRecord } from '../../state/storedRecord';
 import type { Store } from '../../state/store';
 import type { Design, Notice } from '../../state/types';
@@ -53,9 +54,9 @@ export function connectTabSession(page: Window, store: Store, dispatch: Dispatch
     const now = Date.now();
     const entries = readTabEntries(storage, now);
     if (!entries.ok) return;
-    for (const text of entries.setAside) notify('warning', `${text}.`);
+    for (const text of entries.setAside) notify('warning', sentence(text));
     const saved = listSaved(storage);
-    if (saved.ok) for (const text of saved.setAside) notify('warning', `${text}.`);
+    if (saved.ok) for (const text of saved.setAside) notify('warning', sentence(text));
     const plan = planTabs(entries.entries, { self: tab, live, opened: startup.design, saved: saved.ok ? saved.entries.map((e) => e.design) : [], now });
     for (const entry of plan.remove) removeTabEntry(storage, entry.key);
     const kept: (RecoveredDesign & { readonly offered: boolean })[] = [];

@@ -1,4 +1,5 @@
 import { deleteDesign, DESIGNS_KEY, listDesigns, listSaved, openDesign, RECOVERY_PREFIX, renameDesign, saveDesign, type KeyValueStorage } from '../../state/persist';
+import { sentence } from '../../state/messages';
 import type { Design } from '../../state/types';
 import { uniqueId } from '../dom';
 import type { Notify } from './copyLink';
@@ -144,7 +145,7 @@ export function createSavedDesigns(parent: HTMLElement, options: SavedDesignsOpt
       return;
     }
     // A damaged entry found now has just been set aside: say so once, beside the list.
-    if (listed.setAside.length > 0) fault(`${listed.setAside.join('; ')}.`);
+    if (listed.setAside.length > 0) fault(sentence(listed.setAside.join('; ')));
     if (listed.entries.length === 0) make('li', list, 'saved-empty', 'No saved designs yet.');
     for (const entry of listed.entries) {
       const item = make('li', list, 'saved-item');

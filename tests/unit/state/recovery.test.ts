@@ -80,7 +80,7 @@ describe('a damaged autosave', () => {
     expect(startup.design).toBe(defaultDesign);
     expect(startup.notice).toEqual({
       kind: 'warning',
-      text: 'the autosave is damaged (design: points: a closed curve needs at least 2 control points (at most 5000), got 1); it was set aside under Saved designs → Damaged.',
+      text: 'The autosave is damaged (design: points: a closed curve needs at least 2 control points (at most 5000), got 1); it was set aside under Saved designs → Damaged.',
     });
     expect(storage.getItem(AUTOSAVE_KEY)).toBeNull();
     const damaged = listDamaged(storage);
