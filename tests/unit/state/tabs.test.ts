@@ -55,6 +55,27 @@ describe('createAutosave across tabs', () => {
     expect(JSON.parse(storage.getItem('ripplet/tab/A')!).closed).toBe(true);
   });
 
+  it('tries a failed write again, so that the design is saved once storage works again without another edit', () => {
+    const storage = memoryStorage();
+    const write = storage.setItem;
+    let full = true;
+    storage.setItem = (key, value) => {
+      if (full) throw Object.assign(new Error('full'), { name: 'QuotaExceededError' });
+      write(key, value);
+    };
+    const faults: string[] = [];
+    const a = createAutosave(storage, { delayMs: 400, retryMs: 2000, tab: 'A', now: () => 1, onFault: (f) => faults.push(f.error) });
+    a.save(at(7));
+    vi.advanceTimersByTime(400);
+    expect(own(storage, 'A')).toBeNull();
+    expect(faults).toEqual(['browser storage is full (QuotaExceededError) while autosaving; delete saved designs or export your design as JSON']);
+    full = false;
+    vi.advanceTimersByTime(2000);
+    expect(own(storage, 'A')).toEqual(at(7));
+    expect(shared(storage)).toEqual(at(7));
+    expect(faults).toHaveLength(1);
+  });
+
   it('holds, after any interleaving of edits and writes, each tab’s last edit in its key and the newest in the shared one (property)', () => {
     const step = fc.record({ tab: fc.integer({ min: 0, max: 2 }), kind: fc.constantFrom('edit', 'flush', 'close', 'wait') });
     fc.assert(
