@@ -29,7 +29,7 @@ export function readLastDesign(storage: KeyValueStorage | null, now: number): { 
 export interface Autosave {
   /** Queues a write of an edited design; returns a storage warning not reported before, or null. */
   save(design: Design): Failure | null;
-  /** Writes the design this tab opened with as its own, dated `at`, without claiming to be the newest edit. */
+  /** Writes the design this tab opened with as its own, dated `at`, without claiming to be the newest edit (before any edit only). */
   adopt(design: Design, at: number): void;
   /** Writes the queued design now. */
   flush(): Done;
@@ -134,7 +134,8 @@ export function createAutosave(storage: KeyValueStorage | null, { delayMs, onFau
       return unsaid;
     },
     adopt(design, at) {
-      if (pending !== null) return;
+      // Only before this tab has a design of its own: an edit, written or waiting, is newer.
+      if (pending !== null || current !== null) return;
       current = { design, tab, at, closed: false };
       fault(writeOwn(current));
     },

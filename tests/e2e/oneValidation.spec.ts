@@ -1,6 +1,6 @@
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
-import { hashParams, openApp } from './app';
+import { controlPoint, hashParams, openApp } from './app';
 import type { Design } from '../../src/state/types';
 
 type Ripplet = { state(): { design: Design; teach: { lessons: { sweep: readonly number[] | null } } } };
@@ -74,5 +74,8 @@ for (const { hash, message } of messages) {
 test('a typed 1e+0 reads as 1', async ({ page }) => {
   await openApp(page, '#family=pitolli&h=1e+0&N=2&M=3');
   expect((await design(page)).scheme).toEqual({ family: 'pitolli', h: 1, N: 2, M: 3 });
+  // The next edit writes the link again, in the form the reader takes back.
+  await controlPoint(page, 1).focus();
+  await page.keyboard.press('ArrowUp');
   await expect.poll(async () => (await hashParams(page)).get('h')).toBe('1');
 });

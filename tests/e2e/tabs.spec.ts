@@ -107,3 +107,15 @@ test('a reloaded tab opens its own design again and offers nothing', async ({ pa
   await page.waitForTimeout(300);
   await expect(recovery(page)).toHaveCount(0);
 });
+
+test('tabs that only looked at links, and closed without an edit, leave nothing to offer', async ({ context }) => {
+  for (const hash of ['#fig=pitolli-1', '#fig=gpp-1']) {
+    const page = await context.newPage();
+    await openApp(page, hash);
+    await page.close({ runBeforeUnload: true });
+  }
+  const c = await newTab(context);
+  await c.waitForTimeout(300);
+  await expect(recovery(c)).toHaveCount(0);
+  expect(await c.evaluate(() => localStorage.getItem('ripplet/designs'))).toBeNull();
+});

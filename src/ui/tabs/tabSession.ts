@@ -24,7 +24,8 @@ export function connectTabSession(page: Window, store: Store, dispatch: Dispatch
   const tab = newTabId(page);
   holdTabLock(page, tab);
   const autosave = createAutosave(storage, { delayMs: 400, tab, onFault: (fault) => notify('warning', fault.error) });
-  autosave.adopt(startup.design, startup.editedAt);
+  // A design from storage is this tab's to keep from now on; a link's is in the link until it is edited.
+  if (!startup.fromLink) autosave.adopt(startup.design, startup.editedAt);
 
   let lastDesign: Design = store.getState().design;
   const told = new Set<string>();
@@ -58,6 +59,9 @@ export function connectTabSession(page: Window, store: Store, dispatch: Dispatch
     const saved = listSaved(storage);
     if (saved.ok) for (const text of saved.setAside) notify('warning', sentence(text));
     const plan = planTabs(entries.entries, { self: tab, live, opened: startup.design, saved: saved.ok ? saved.entries.map((e) => e.design) : [], now });
+    // A gone tab whose design this tab opened (a reload, say) is carried on by this tab's own record.
+    const carried = plan.remove.filter((entry) => designsEqual(entry.record.design, startup.design));
+    if (carried.length > 0) autosave.adopt(startup.design, Math.max(...carried.map((entry) => entry.record.at)));
     for (const entry of plan.remove) removeTabEntry(storage, entry.key);
     const kept: (RecoveredDesign & { readonly offered: boolean })[] = [];
     for (const entry of plan.keep) {
