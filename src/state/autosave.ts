@@ -1,5 +1,5 @@
 import { moveAside } from './recovery';
-import type { DesignResult, Failure } from './result';
+import type { DesignResult, Failure, Result } from './result';
 import { readRecord, recordText, type StoredRecord } from './storedRecord';
 import { readItem, writeItem, type KeyValueStorage } from './storage';
 import { writeTabRecord } from './tabs/records';
@@ -9,13 +9,11 @@ import type { Design } from './types';
 export const AUTOSAVE_KEY = 'ripplet/autosave';
 const WHAT = 'the autosave';
 
-type Done = { readonly ok: true } | Failure;
-
 /**
  * The shared last design, or null when there is none. A damaged one is set aside (listed as damaged) so that
  * the next write does not destroy it; the warning says so.
  */
-export function readLastDesign(storage: KeyValueStorage | null, now: number): { readonly ok: true; readonly record: StoredRecord | null; readonly warning?: string } | Failure {
+export function readLastDesign(storage: KeyValueStorage | null, now: number): Result<{ readonly record: StoredRecord | null; readonly warning?: string }> {
   const read = readItem(storage, AUTOSAVE_KEY);
   if (!read.ok) return read;
   if (read.text === null) return { ok: true, record: null };
@@ -32,9 +30,9 @@ export interface Autosave {
   /** Writes the design this tab opened with as its own, dated `at`, without claiming to be the newest edit (before any edit only). */
   adopt(design: Design, at: number): void;
   /** Writes the queued design now. */
-  flush(): Done;
+  flush(): Result;
   /** The tab is going (pagehide): what is queued is written and the tab's record marked closed. */
-  close(): Done;
+  close(): Result;
   /** The tab is back (pageshow from the back-forward cache): its record is open again. */
   reopen(): void;
   load(): DesignResult;
@@ -66,7 +64,7 @@ export function createAutosave(storage: KeyValueStorage | null, { delayMs, onFau
   let unreported: Failure | null = null;
   let reported = '';
 
-  const fault = (result: Done): Done => {
+  const fault = (result: Result): Result => {
     if (result.ok) {
       reported = '';
     } else if (result.error !== reported) {
@@ -81,7 +79,7 @@ export function createAutosave(storage: KeyValueStorage | null, { delayMs, onFau
     return result;
   };
 
-  const writeOwn = (record: StoredRecord): Done => {
+  const writeOwn = (record: StoredRecord): Result => {
     if (tab === '') return { ok: true };
     const text = recordText(record);
     if (text === writtenOwn) return { ok: true };
@@ -99,7 +97,7 @@ export function createAutosave(storage: KeyValueStorage | null, { delayMs, onFau
     return stored.record.tab === tab || stored.record.at <= record.at;
   };
 
-  const writeShared = (record: StoredRecord): Done => {
+  const writeShared = (record: StoredRecord): Result => {
     const text = recordText({ ...record, closed: false });
     if (text === writtenShared || !mayReplaceShared(record)) return { ok: true };
     const result = writeItem(storage, AUTOSAVE_KEY, text, 'autosaving');
@@ -107,7 +105,7 @@ export function createAutosave(storage: KeyValueStorage | null, { delayMs, onFau
     return result;
   };
 
-  function flush(): Done {
+  function flush(): Result {
     if (timer !== null) clearTimeout(timer);
     timer = null;
     if (pending === null) return { ok: true };
@@ -117,7 +115,7 @@ export function createAutosave(storage: KeyValueStorage | null, { delayMs, onFau
     const own = writeOwn(current);
     const result = fault(own.ok ? writeShared(current) : own);
     // A failed write is tried again, less often, so that the design is saved once storage works again.
-    if (!result.ok && pending === null) {
+    if (!result.ok && pending === null && storage !== null) {
       pending = edit;
       timer = setTimeout(flush, retryMs);
     }

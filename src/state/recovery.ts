@@ -1,4 +1,4 @@
-import type { Failure } from './result';
+import type { Result } from './result';
 import { keysWithPrefix, readItem, removeItem, writeItem, type KeyValueStorage } from './storage';
 
 /*
@@ -17,8 +17,6 @@ export interface DamagedEntry {
   readonly raw: string;
 }
 
-type Done = { readonly ok: true } | Failure;
-
 /** The recovery key for a value set aside at `at` (ms), with a suffix when the key is taken. */
 function freeKey(storage: KeyValueStorage | null, at: number, what: string): string {
   const base = `${RECOVERY_PREFIX}${String(Math.floor(at)).padStart(15, '0')}/${encodeURIComponent(what)}`;
@@ -30,14 +28,14 @@ function freeKey(storage: KeyValueStorage | null, at: number, what: string): str
 }
 
 /** Keeps `raw` under a new recovery key; `what` says what it was. */
-export function setAside(storage: KeyValueStorage | null, what: string, raw: string, at: number): { readonly ok: true; readonly key: string } | Failure {
+export function setAside(storage: KeyValueStorage | null, what: string, raw: string, at: number): Result<{ readonly key: string }> {
   const key = freeKey(storage, at, what);
   const written = writeItem(storage, key, raw);
   return written.ok ? { ok: true, key } : written;
 }
 
 /** Sets the value under `key` aside and removes it, so that the key works again; nothing is removed unless kept. */
-export function moveAside(storage: KeyValueStorage | null, key: string, what: string, raw: string, at: number): Done {
+export function moveAside(storage: KeyValueStorage | null, key: string, what: string, raw: string, at: number): Result {
   const kept = setAside(storage, what, raw, at);
   return kept.ok ? removeItem(storage, key) : kept;
 }
@@ -54,7 +52,7 @@ function entryOf(key: string, raw: string): DamagedEntry {
 }
 
 /** Every value set aside, oldest first. */
-export function listDamaged(storage: KeyValueStorage | null): { readonly ok: true; readonly entries: readonly DamagedEntry[] } | Failure {
+export function listDamaged(storage: KeyValueStorage | null): Result<{ readonly entries: readonly DamagedEntry[] }> {
   const keys = keysWithPrefix(storage, RECOVERY_PREFIX);
   if (!keys.ok) return keys;
   const entries: DamagedEntry[] = [];
@@ -66,7 +64,7 @@ export function listDamaged(storage: KeyValueStorage | null): { readonly ok: tru
 }
 
 /** Deletes a value set aside. */
-export function deleteDamaged(storage: KeyValueStorage | null, key: string): Done {
+export function deleteDamaged(storage: KeyValueStorage | null, key: string): Result {
   if (!key.startsWith(RECOVERY_PREFIX)) return { ok: false, error: `'${key}' is not a damaged entry` };
   return removeItem(storage, key);
 }

@@ -2,7 +2,7 @@ import * as v from 'valibot';
 import { designsEqual, validateDesign } from './design';
 import { clause, issueText, PARSE_CONFIG } from './messages';
 import { moveAside, setAside } from './recovery';
-import type { DesignResult, Failure } from './result';
+import type { DesignResult, Failure, Result } from './result';
 import { parseUntrustedJson } from './safeJson';
 import { readItem, writeItem, type KeyValueStorage } from './storage';
 import type { Design } from './types';
@@ -28,8 +28,6 @@ interface Entries {
   readonly carried: readonly unknown[];
   readonly setAside: readonly string[];
 }
-
-type Done = { readonly ok: true } | Failure;
 
 const listSchema = v.object({
   format: v.literal(FORMAT, `format must be '${FORMAT}'`),
@@ -60,12 +58,12 @@ function readEntry(item: unknown, taken: ReadonlySet<string>): { readonly ok: tr
   return design.ok ? { ok: true, entry: { name, design: design.design } } : { ok: false, error: `design: ${design.error}`, name };
 }
 
-function writeEntries(storage: KeyValueStorage | null, entries: readonly Entry[], carried: readonly unknown[] = []): Done {
+function writeEntries(storage: KeyValueStorage | null, entries: readonly Entry[], carried: readonly unknown[] = []): Result {
   return writeItem(storage, DESIGNS_KEY, JSON.stringify({ format: FORMAT, designs: [...entries, ...carried] }));
 }
 
 /** Reads the list, setting aside a damaged list or damaged entries so that the rest can be used and saved to. */
-function readEntries(storage: KeyValueStorage | null, now = Date.now()): ({ readonly ok: true } & Entries) | Failure {
+function readEntries(storage: KeyValueStorage | null, now = Date.now()): Result<Entries> {
   const read = readItem(storage, DESIGNS_KEY);
   if (!read.ok) return read;
   if (read.text === null) return { ok: true, entries: [], carried: [], setAside: [] };
@@ -97,19 +95,19 @@ function readEntries(storage: KeyValueStorage | null, now = Date.now()): ({ read
 }
 
 /** The saved designs in the order they were first saved, and what was set aside while reading them. */
-export function listSaved(storage: KeyValueStorage | null): { readonly ok: true; readonly entries: readonly Entry[]; readonly setAside: readonly string[] } | Failure {
+export function listSaved(storage: KeyValueStorage | null): Result<{ readonly entries: readonly Entry[]; readonly setAside: readonly string[] }> {
   const read = readEntries(storage);
   return read.ok ? { ok: true, entries: read.entries, setAside: read.setAside } : read;
 }
 
 /** The names of the saved designs, in the order they were first saved. */
-export function listDesigns(storage: KeyValueStorage | null): { readonly ok: true; readonly names: readonly string[] } | Failure {
+export function listDesigns(storage: KeyValueStorage | null): Result<{ readonly names: readonly string[] }> {
   const read = listSaved(storage);
   return read.ok ? { ok: true, names: read.entries.map((entry) => entry.name) } : read;
 }
 
 /** Saves a design under a name, replacing a design of the same name. */
-export function saveDesign(storage: KeyValueStorage | null, name: string, design: Design): Done {
+export function saveDesign(storage: KeyValueStorage | null, name: string, design: Design): Result {
   const error = nameError(name);
   if (error !== null) return { ok: false, error };
   const read = readEntries(storage);
@@ -122,7 +120,7 @@ export function saveDesign(storage: KeyValueStorage | null, name: string, design
 }
 
 /** Gives a saved design a new name that no other saved design has. */
-export function renameDesign(storage: KeyValueStorage | null, oldName: string, newName: string): Done {
+export function renameDesign(storage: KeyValueStorage | null, oldName: string, newName: string): Result {
   const error = nameError(newName);
   if (error !== null) return { ok: false, error };
   const read = readEntries(storage);
@@ -135,7 +133,7 @@ export function renameDesign(storage: KeyValueStorage | null, oldName: string, n
 }
 
 /** Removes a saved design. */
-export function deleteDesign(storage: KeyValueStorage | null, name: string): Done {
+export function deleteDesign(storage: KeyValueStorage | null, name: string): Result {
   const read = readEntries(storage);
   if (!read.ok) return read;
   if (!read.entries.some((entry) => entry.name === name)) return { ok: false, error: `there is no saved design named '${name}'` };
@@ -151,7 +149,7 @@ export function openDesign(storage: KeyValueStorage | null, name: string): Desig
 }
 
 /** Saves a copy under `base`, or `base 2`, `base 3`, … unless an equal design is already saved under one of them. */
-export function keepCopy(storage: KeyValueStorage | null, base: string, design: Design): { readonly ok: true; readonly name: string } | Failure {
+export function keepCopy(storage: KeyValueStorage | null, base: string, design: Design): Result<{ readonly name: string }> {
   const read = readEntries(storage);
   if (!read.ok) return read;
   const byName = new Map(read.entries.map((entry) => [entry.name, entry.design]));

@@ -1,9 +1,7 @@
-import type { Failure } from './result';
+import type { Result } from './result';
 
 /** The part of the Web Storage API the app uses, so that tests can pass a fake. */
 export type KeyValueStorage = Pick<Storage, 'getItem' | 'setItem' | 'removeItem' | 'key' | 'length'>;
-
-type Done = { readonly ok: true } | Failure;
 
 const UNAVAILABLE = 'browser storage is unavailable (private mode or disabled), so your work is not saved between visits';
 
@@ -18,7 +16,7 @@ export function faultText(error: unknown, doing: string): string {
 }
 
 /** The stored text under key (null when there is none), or a warning; never throws. */
-export function readItem(storage: KeyValueStorage | null, key: string): { readonly ok: true; readonly text: string | null } | Failure {
+export function readItem(storage: KeyValueStorage | null, key: string): Result<{ readonly text: string | null }> {
   if (storage === null) return { ok: false, error: UNAVAILABLE };
   try {
     return { ok: true, text: storage.getItem(key) };
@@ -28,7 +26,7 @@ export function readItem(storage: KeyValueStorage | null, key: string): { readon
 }
 
 /** Stores text under key, or says why it could not (`doing` names the work in the message); never throws. */
-export function writeItem(storage: KeyValueStorage | null, key: string, text: string, doing = `writing ${key}`): Done {
+export function writeItem(storage: KeyValueStorage | null, key: string, text: string, doing = `writing ${key}`): Result {
   if (storage === null) return { ok: false, error: UNAVAILABLE };
   try {
     storage.setItem(key, text);
@@ -39,7 +37,7 @@ export function writeItem(storage: KeyValueStorage | null, key: string, text: st
 }
 
 /** Removes the key, or says why it could not; never throws. */
-export function removeItem(storage: KeyValueStorage | null, key: string): Done {
+export function removeItem(storage: KeyValueStorage | null, key: string): Result {
   if (storage === null) return { ok: false, error: UNAVAILABLE };
   try {
     storage.removeItem(key);
@@ -50,7 +48,7 @@ export function removeItem(storage: KeyValueStorage | null, key: string): Done {
 }
 
 /** Every stored key that starts with prefix, sorted; never throws. */
-export function keysWithPrefix(storage: KeyValueStorage | null, prefix: string): { readonly ok: true; readonly keys: readonly string[] } | Failure {
+export function keysWithPrefix(storage: KeyValueStorage | null, prefix: string): Result<{ readonly keys: readonly string[] }> {
   if (storage === null) return { ok: false, error: UNAVAILABLE };
   try {
     const keys: string[] = [];

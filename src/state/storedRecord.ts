@@ -1,7 +1,7 @@
 import * as v from 'valibot';
 import { validateDesign } from './design';
 import { issueText, PARSE_CONFIG } from './messages';
-import type { Failure } from './result';
+import type { Result } from './result';
 import { parseUntrustedJson } from './safeJson';
 import type { Design } from './types';
 
@@ -30,7 +30,7 @@ const recordSchema = v.object({
 });
 
 /** Reads a stored record's text: the record, or why it is damaged (`what` names it: "the autosave"). */
-export function readRecord(text: string, what: string): { readonly ok: true; readonly record: StoredRecord } | Failure {
+export function readRecord(text: string, what: string): Result<{ readonly record: StoredRecord }> {
   const parsed = parseUntrustedJson(text, MAX_STORED_LENGTH, what);
   if (!parsed.ok) return parsed;
   const record = v.safeParse(recordSchema, parsed.value, PARSE_CONFIG);

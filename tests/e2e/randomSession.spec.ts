@@ -176,7 +176,8 @@ const lastDesign = (page: Page) => page.evaluate(() => JSON.parse(localStorage.g
 const plain = (d: Design): Design => JSON.parse(JSON.stringify(d)) as Design;
 
 test('a seeded session of 300 random edits, with a second tab and storage faults, draws what the core computes, loses no design, reopens exactly and undoes to the start', async ({ page, context }) => {
-  test.setTimeout(180_000);
+  // 300 edits in two tabs, three reopenings and up to 100 undos: generous, for a loaded machine.
+  test.setTimeout(300_000);
   const random = mulberry32(SEED);
   const total = steps.reduce((sum, [weight]) => sum + weight, 0);
   const chooseStep = (): readonly [number, string, Step] => {

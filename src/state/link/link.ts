@@ -3,6 +3,7 @@ import { validateDesign } from '../design';
 import { MAX_COORDINATE, MAX_POINTS } from '../limits';
 import { quoted } from '../messages';
 import { formatNumber } from '../numberText';
+import type { Result } from '../result';
 import type { AppState, Design, Point, Scheme } from '../types';
 import { EXTRA_NAMES, extraKey, type LinkExtras } from './extras';
 import { readChoice, readError, readNumber, readOk, splitPairs, type Read } from './read';
@@ -27,9 +28,7 @@ export const MAX_HASH_LENGTH = 200_000;
 const DESIGN_KEYS = ['family', 'closed', 'ends', 'level', 'pts'] as const;
 
 /** A link read in full: its design and its view-only keys, or a specific message. */
-export type LinkResult =
-  | { readonly ok: true; readonly design: Design; readonly extras: LinkExtras }
-  | { readonly ok: false; readonly error: string };
+export type LinkResult = Result<{ readonly design: Design; readonly extras: LinkExtras }>;
 
 /** The link of a design, '#' included, with the view-only keys after the design's. */
 export function formatLink(design: Design, extras: LinkExtras = {}): string {

@@ -1,8 +1,9 @@
 import { quoted } from '../messages';
+import type { Result } from '../result';
 import { parseNumberText } from '../numberText';
 
 /** A value read from link text, or a message naming the key and what it allows. */
-export type Read<T> = { readonly ok: true; readonly value: T } | { readonly ok: false; readonly error: string };
+export type Read<T> = Result<{ readonly value: T }>;
 
 export const readOk = <T>(value: T): Read<T> => ({ ok: true, value });
 export const readError = <T = never>(error: string): Read<T> => ({ ok: false, error });

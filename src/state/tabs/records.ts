@@ -1,6 +1,6 @@
 import { moveAside } from '../recovery';
 import { readRecord, recordText, type StoredRecord } from '../storedRecord';
-import type { Failure } from '../result';
+import type { Result } from '../result';
 import { keysWithPrefix, readItem, removeItem, writeItem, type KeyValueStorage } from '../storage';
 
 /** Each tab autosaves under its own key: ripplet/tab/<id>. */
@@ -18,7 +18,7 @@ export interface TabEntry {
  * Every tab's stored record. A damaged one is set aside (and listed as damaged) so that it never blocks the
  * others; `setAside` says which were.
  */
-export function readTabEntries(storage: KeyValueStorage | null, now: number): { readonly ok: true; readonly entries: readonly TabEntry[]; readonly setAside: readonly string[] } | Failure {
+export function readTabEntries(storage: KeyValueStorage | null, now: number): Result<{ readonly entries: readonly TabEntry[]; readonly setAside: readonly string[] }> {
   const keys = keysWithPrefix(storage, TAB_PREFIX);
   if (!keys.ok) return keys;
   const entries: TabEntry[] = [];
@@ -34,10 +34,10 @@ export function readTabEntries(storage: KeyValueStorage | null, now: number): { 
   return { ok: true, entries, setAside };
 }
 
-export function writeTabRecord(storage: KeyValueStorage | null, record: StoredRecord): { readonly ok: true } | Failure {
+export function writeTabRecord(storage: KeyValueStorage | null, record: StoredRecord): Result {
   return writeItem(storage, tabKey(record.tab), recordText(record), 'autosaving');
 }
 
-export function removeTabEntry(storage: KeyValueStorage | null, key: string): { readonly ok: true } | Failure {
+export function removeTabEntry(storage: KeyValueStorage | null, key: string): Result {
   return key.startsWith(TAB_PREFIX) ? removeItem(storage, key) : { ok: false, error: `'${key}' is not a tab's autosave` };
 }

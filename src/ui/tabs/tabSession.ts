@@ -1,5 +1,5 @@
 import { designsEqual } from '../../state/design';
-import { AUTOSAVE_KEY, createAutosave, keepCopy, listSaved, planTabs, readTabEntries, removeTabEntry, type KeyValueStorage, type Startup } from '../../state/persist';
+import { AUTOSAVE_KEY, createAutosave, type Autosave, keepCopy, listSaved, planTabs, readTabEntries, removeTabEntry, type KeyValueStorage, type Startup } from '../../state/persist';
 import { sentence } from '../../state/messages';
 import { readRecord } from '../../state/storedRecord';
 import type { Store } from '../../state/store';
@@ -9,17 +9,26 @@ import type { Dispatch } from '../view';
 import { holdTabLock, liveTabs, newTabId } from './liveTabs';
 import { showRecoveryDialog, type RecoveredDesign } from './recoveryDialog';
 
+export interface TabSession {
+  /** This tab's autosave: the design writes save each changed design through it. */
+  readonly autosave: Autosave;
+  /** Runs `write` on pagehide before the tab's record is marked closed (the design writes' flush). */
+  beforeClose(write: () => void): void;
+}
+
 /**
  * This tab as one of several: it autosaves under its own key (and the shared last design when its edit is the
  * newest), marks its record closed on pagehide, hears when another tab saves, and at start keeps every gone
  * tab's unsaved design in Saved designs, offering those from the last hour when it opened without a link.
  */
-export function connectTabSession(page: Window, store: Store, dispatch: Dispatch, storage: KeyValueStorage | null, startup: Startup, beforeClose: () => void): void {
+export function connectTabSession(page: Window, store: Store, dispatch: Dispatch, storage: KeyValueStorage | null, startup: Startup): TabSession {
   const notify = (kind: Notice['kind'], text: string): void => dispatch({ type: 'notify', kind, text });
-  // Without storage the startup notice has said that nothing is saved; there is nothing to write or read.
+  const closing: (() => void)[] = [];
+  const beforeClose = (write: () => void): void => void closing.push(write);
+  // Without storage the startup notice has said that nothing is saved: no write is tried, no fault repeated.
   if (storage === null) {
-    page.addEventListener('pagehide', beforeClose);
-    return;
+    page.addEventListener('pagehide', () => closing.forEach((write) => write()));
+    return { autosave: createAutosave(null, { delayMs: 400 }), beforeClose };
   }
   const tab = newTabId(page);
   holdTabLock(page, tab);
@@ -27,16 +36,16 @@ export function connectTabSession(page: Window, store: Store, dispatch: Dispatch
   // A design from storage is this tab's to keep from now on; a link's is in the link until it is edited.
   if (!startup.fromLink) autosave.adopt(startup.design, startup.editedAt);
 
+  // Another tab's save is told once, until this tab's design changes again.
   let lastDesign: Design = store.getState().design;
   const told = new Set<string>();
   store.subscribe((state) => {
     if (state.design === lastDesign) return;
     lastDesign = state.design;
     told.clear();
-    autosave.save(state.design);
   });
   page.addEventListener('pagehide', () => {
-    beforeClose();
+    for (const write of closing) write();
     autosave.close();
   });
   page.addEventListener('pageshow', (event) => {
@@ -87,4 +96,5 @@ export function connectTabSession(page: Window, store: Store, dispatch: Dispatch
       });
     }
   });
+  return { autosave, beforeClose };
 }
