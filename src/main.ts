@@ -1,5 +1,6 @@
 import { createHashWriter } from './state/hashWriter';
 import { createDesignWrites } from './state/designWrites';
+import { currentExtras } from './state/hash';
 import { startupDesign } from './state/persist';
 import { initialState } from './state/defaults';
 import { createStore } from './state/store';
@@ -22,14 +23,24 @@ import { createLessonsPanel } from './ui/teach/lessonsPanel';
 import { createAnalysisPanel } from './ui/teach/analysisPanel';
 import { createShapePanel } from './ui/teach/shapePanel';
 import { createToolbar } from './ui/toolbar/toolbar';
+import { splitViewOptions } from './state/viewOptions';
+import { createModes } from './ui/modes/modes';
+import { pageStorage } from './ui/modes/pageStorage';
+import { createViewLink } from './ui/modes/viewLink';
+import { keepDrawingWhenPrinted } from './ui/modes/print';
+import { registerServiceWorker } from './ui/offline';
 import { connectLinkSync } from './ui/link/linkSync';
 import { connectTabSession } from './ui/tabs/tabSession';
 import type { Dispatch, View } from './ui/view';
 
-const storage = safeLocalStorage();
-const startup = startupDesign(location.hash, storage);
-const store = createStore(initialState(startup.design));
+// The view keys (present, embed) are split off the link first: the design's reader never sees them.
+const link = splitViewOptions(location.hash);
+const storage = pageStorage(window, link.view.embed);
+const startup = startupDesign(link.rest, storage);
+const store = createStore({ ...initialState(startup.design), view: link.view });
 if (startup.notice) store.dispatch({ type: 'notify', kind: startup.notice.kind, text: startup.notice.text });
+if (link.error) store.dispatch({ type: 'notify', kind: 'warning', text: `The link's view was not applied: ${link.error}` });
+const viewLink = createViewLink(window, link.view);
 
 const latency = createLatencyProbe();
 const predictor = createFramePredictor();
@@ -49,7 +60,7 @@ const views: View[] = [
   properties,
   createNotices(layout.notices, dispatch),
 ];
-const teach = { dispatch, jobs: createJobClient(spawnJobWorker), editor, getState: store.getState };
+const teach = { dispatch, jobs: createJobClient(spawnJobWorker), editor, getState: store.getState, figureSlot: layout.figure };
 views.push(
   createLessonsPanel(layout.lessons.gallery, teach),
   createAnalysisPanel(layout.lessons.analysis, teach),
@@ -63,6 +74,7 @@ views.push(
     storage,
     views: { editor: layout.editor, phi: layout.phi, mask: layout.mask },
   }),
+  createModes(layout, { dispatch, getState: store.getState }),
 );
 
 const client = createComputeClient({
@@ -80,23 +92,21 @@ const frameLoop = createFrameLoop({
   onDrawn: (ms) => properties.setDrawMs(ms),
 });
 
-const hashWriter = createHashWriter((hash) => history.replaceState(null, '', hash));
+const hashWriter = createHashWriter((hash) => history.replaceState(null, '', viewLink.withView(hash)));
 const tabs = connectTabSession(window, store, dispatch, storage, startup);
 const designWrites = createDesignWrites({ hashWriter, autosave: tabs.autosave, whenIdle: (write) => whenIdle(write, 500), initial: store.getState() });
 store.subscribe((state) => designWrites.update(state));
+// A page opened without a link has no design in its address yet: a view key must not stand there alone.
+store.subscribe((state) => {
+  if (viewLink.update(state.view)) hashWriter.update(state.design, currentExtras(state));
+});
 tabs.beforeClose(() => designWrites.flush());
 connectLinkSync(window, store, dispatch, startup.extras ?? null);
 bindShortcuts(window, dispatch);
+keepDrawingWhenPrinted(layout.editor);
+registerServiceWorker(window);
 
 frameLoop.schedule();
-
-function safeLocalStorage(): Storage | null {
-  try {
-    return window.localStorage;
-  } catch {
-    return null;
-  }
-}
 
 // A console API for researchers and for the end-to-end tests: read-only views of the state and the
 // newest frame, and a fault hook that makes the compute worker crash.

@@ -1,6 +1,7 @@
 import type { MaskSource } from '../core/index';
 import type { FrameAction, FrameState } from './frame';
 import type { TeachAction, TeachState } from './teach/index';
+import type { ViewOptions } from './viewOptions';
 
 /** A scheme as the user chose it; the same shape the core's makeMask takes. */
 export type Scheme = MaskSource;
@@ -42,6 +43,8 @@ export interface AppState {
   readonly teach: TeachState;
   /** The newest computed frame and what it says; written only by the frame actions. */
   readonly frame: FrameState;
+  /** How the page is shown (presentation, embed): the link's view keys, never part of the design. */
+  readonly view: ViewOptions;
 }
 
 export type Action =
@@ -65,5 +68,6 @@ export type Action =
   | { readonly type: 'redo' }
   | { readonly type: 'notify'; readonly kind: Notice['kind']; readonly text: string }
   | { readonly type: 'dismiss'; readonly id: number }
+  | { readonly type: 'setView'; readonly view: Partial<ViewOptions> }
   | TeachAction
   | FrameAction;

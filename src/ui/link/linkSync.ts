@@ -2,6 +2,7 @@ import { clause } from '../../state/messages';
 import { parseLink, stateLink, type LinkExtras } from '../../state/hash';
 import { linkOpening } from '../../state/link/open';
 import type { Store } from '../../state/store';
+import { splitViewOptions, withViewOptions } from '../../state/viewOptions';
 import type { Dispatch } from '../view';
 
 /**
@@ -9,7 +10,8 @@ import type { Dispatch } from '../view';
  * into the address bar or followed from history is read by the same parser, and its design and extras are
  * opened together, in the order linkOpening gives; the address bar is then written by the design writes, with
  * the whole link of what is shown. A link that cannot be read changes nothing and says why, and the address bar
- * goes back to what the app shows. This is the only hashchange listener.
+ * goes back to what the app shows. The view keys present and embed are split off before the link is read
+ * (state/viewOptions.ts) and set the page's view. This is the only hashchange listener.
  */
 export function connectLinkSync(page: Window, store: Store, dispatch: Dispatch, startExtras: LinkExtras | null): void {
   const open = (opening: ReturnType<typeof linkOpening>): void => {
@@ -20,12 +22,16 @@ export function connectLinkSync(page: Window, store: Store, dispatch: Dispatch, 
 
   page.addEventListener('hashchange', (event) => {
     // The URL navigated to, not location.hash: a waiting write may already have replaced the address.
-    const link = parseLink(new URL(event.newURL).hash);
+    // The page's view keys (present, embed) are split off first; the rest is the design's link, if any.
+    const changed = splitViewOptions(new URL(event.newURL).hash);
+    dispatch({ type: 'setView', view: changed.view });
+    if (changed.rest === '') return;
+    const link = parseLink(changed.rest);
     if (link.ok) {
       open(linkOpening(link, store.getState(), { loadDesign: true }));
       return;
     }
     dispatch({ type: 'notify', kind: 'error', text: `The link was not opened: ${clause(link.error)}. The design stays as it was.` });
-    page.history.replaceState(page.history.state, '', stateLink(store.getState()));
+    page.history.replaceState(page.history.state, '', withViewOptions(stateLink(store.getState()), store.getState().view));
   });
 }
