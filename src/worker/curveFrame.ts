@@ -20,6 +20,8 @@ export interface CurveFrame {
   readonly capped: boolean;
   /** Something the user should know about this curve, e.g. that end-point interpolation fell back to free ends. */
   readonly warning?: string;
+  /** Set when interpolated ends were asked for and could not be had: why. The curve then has free ends. */
+  readonly endsFallback?: string;
 }
 
 /** What a curve is asked for: the polygon, its kind, and the levels wanted. */
@@ -57,7 +59,7 @@ export function computeCurveFrame(request: CurveRequest, scheme: SchemeSamples, 
   checkLevel(request.levels, 'levels');
   const wanted = Math.min(request.levels, level);
   const count = largestLevel(wanted, 'levels', (k) => levelsValueCount(n, mask, k, closed));
-  const { curve, levels, warning } = curveWithFallback({ ...request, mask, level, levels: count }, pool);
+  const { curve, levels, endsFallback } = curveWithFallback({ ...request, mask, level, levels: count }, pool);
   return {
     scheme: scheme.scheme,
     mask: mask.coefficients.slice(),
@@ -68,14 +70,14 @@ export function computeCurveFrame(request: CurveRequest, scheme: SchemeSamples, 
     levels,
     level,
     capped: level < request.level || count < wanted || scheme.phiCapped,
-    ...(warning === undefined ? {} : { warning }),
+    ...(endsFallback === undefined ? {} : { endsFallback, warning: `Interpolated ends are not available here (${endsFallback}); drawing free ends.` }),
   };
 }
 
 interface Drawn {
   readonly curve: Float64Array;
   readonly levels: Float64Array[];
-  readonly warning?: string;
+  readonly endsFallback?: string;
 }
 
 /** A curve request with its mask and the levels that fit under the cap. */
@@ -93,7 +95,7 @@ function curveWithFallback(plan: Plan, pool: BufferPool): Drawn {
   } catch (error) {
     if (!(error instanceof RangeError) || plan.closed || plan.ends !== 'interpolate') throw error;
     const free = drawn({ ...plan, ends: 'free' }, pool);
-    return { ...free, warning: `Interpolated ends are not available here (${error.message}); drawing free ends.` };
+    return { ...free, endsFallback: error.message.trim().replace(/\.+$/, '') };
   }
 }
 

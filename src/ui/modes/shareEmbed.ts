@@ -1,5 +1,4 @@
-import { linkExtras } from '../../state/figures/link';
-import { formatHash } from '../../state/hash';
+import { stateLink } from '../../state/hash';
 import type { AppState } from '../../state/types';
 import { withViewOptions } from '../../state/viewOptions';
 import { schemeName, schemeParamsText } from '../format/scheme';
@@ -8,7 +7,7 @@ import { embedSnippet } from './embedSnippet';
 
 /** The address of the app showing the state's design (and its figure and sweep), with the given view keys. */
 export function designAddress(location: Pick<Location, 'href' | 'hash'>, state: AppState, view: AppState['view']): string {
-  return linkWithHash(location, withViewOptions(formatHash(state.design, linkExtras(state)), view));
+  return linkWithHash(location, withViewOptions(stateLink(state), view));
 }
 
 /** The <iframe> snippet that embeds the state's design: editor and sliders only, 800 × 450. */

@@ -1,5 +1,5 @@
 import { designsEqual } from '../../state/design';
-import { formatHash } from '../../state/hash';
+import { stateLink } from '../../state/hash';
 import { exportJson } from '../../state/json';
 import type { KeyValueStorage } from '../../state/persist';
 import type { AppState, Design } from '../../state/types';
@@ -13,7 +13,6 @@ import { createJsonImport } from './importJsonFile';
 import { createSavedDesigns } from './savedDesigns';
 import { curveSvgDocument } from './svgDocument';
 import { drawingOf } from './drawingOf';
-import { linkExtras } from '../../state/figures/link';
 import { exportPalette, withLightTheme } from '../theme';
 
 export interface ToolbarOptions {
@@ -82,7 +81,7 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
   button(files, 'Export SVG', 'Save the curve, the control polygon, the overlays and their legend as a vector drawing, with its link', () => {
     const state = getState();
     const frame = getFrame();
-    const link = linkWithHash(doc.location, formatHash(state.design, linkExtras(state)));
+    const link = linkWithHash(doc.location, stateLink(state));
     const svg = curveSvgDocument(drawingOf(state, frame, link), exportPalette(doc));
     downloadText(doc, svg, exportFileName(state.design.scheme, 'svg'), 'image/svg+xml');
     if (frame === null) notify('warning', `The SVG holds only the control polygon: ${NOT_COMPUTED}`);
@@ -109,7 +108,7 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
   createJsonImport(importButton, doc.defaultView ?? window, { notify, load });
 
   const share = group('Share');
-  button(share, 'Copy link', 'Copy a link that opens this design', () => copy(linkWithHash(doc.location, formatHash(getState().design))));
+  button(share, 'Copy link', 'Copy a link that opens this design and what is shown with it', () => copy(linkWithHash(doc.location, stateLink(getState()))));
   const copy = createLinkCopier(share, notify);
   const saved = createSavedDesigns(doc.body, { storage: options.storage, notify, current: () => getState().design, load });
   button(share, 'Saved designs', 'Save, open, rename and delete named designs in this browser', () => saved.open());
