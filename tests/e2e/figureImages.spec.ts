@@ -103,7 +103,8 @@ for (const figure of FIGURES) {
     const shots: { label: string; png: Buffer }[] = [];
     for (const [index, part] of figure.parts.entries()) {
       const button = index === 0 ? figureName(figure) : part.name.charAt(0).toUpperCase() + part.name.slice(1);
-      await teaching(page).getByRole('button', { name: button, exact: true }).click();
+      // The figure's own buttons (Left, Right) stand with its caption beside the drawing.
+      await (index === 0 ? teaching(page) : page.locator('.figure-parts')).getByRole('button', { name: button, exact: true }).click();
       await drawn(page, views, part.overlays.length);
       if (alone === true) await teaching(page).getByRole('checkbox', { name: 'Show each level alone', exact: true }).check();
       for (const level of levels ?? [null]) {

@@ -72,7 +72,7 @@ test("an open figure's caption and legend stand next to the drawing in presentat
   await page.getByRole('button', { name: 'Pitolli Fig. 6', exact: true }).click();
   await page.getByRole('button', { name: 'Present', exact: true }).click();
   const caption = page.locator('.figure-caption');
-  const legend = page.getByRole('list', { name: 'Legend' });
+  const legend = page.getByRole('list', { name: 'Legend', exact: true });
   await expect(caption).toBeInViewport();
   await expect(legend).toBeInViewport();
   const editor = await editorBox(page);

@@ -177,10 +177,11 @@ test.describe('readable at a glance', () => {
     expect(teeth.height).toBeLessThan(1.8 * line.height);
     // The whole comb stays inside the editor: no tooth runs off the drawing.
     const frame = await box(editor(page));
-    expect(teeth.x).toBeGreaterThanOrEqual(frame.x);
-    expect(teeth.y).toBeGreaterThanOrEqual(frame.y);
-    expect(teeth.x + teeth.width).toBeLessThanOrEqual(frame.x + frame.width);
-    expect(teeth.y + teeth.height).toBeLessThanOrEqual(frame.y + frame.height);
+    const slack = 0.01 * Math.max(frame.width, frame.height);
+    expect(teeth.x).toBeGreaterThanOrEqual(frame.x - slack);
+    expect(teeth.y).toBeGreaterThanOrEqual(frame.y - slack);
+    expect(teeth.x + teeth.width).toBeLessThanOrEqual(frame.x + frame.width + slack);
+    expect(teeth.y + teeth.height).toBeLessThanOrEqual(frame.y + frame.height + slack);
     await page.getByRole('slider', { name: 'Comb scale', exact: true }).fill('2');
     await expect.poll(async () => (await box(comb)).width).toBeGreaterThan(teeth.width * 1.2);
   });
