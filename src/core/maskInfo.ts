@@ -1,41 +1,45 @@
-import { boxFactorization, divideByBox, nonzeroRange } from './polynomial';
-import { polynomialRoots } from './roots';
-import { checkMask, isSymmetric, supportLength } from './support';
+import { boxFactorization, divideByBox } from './polynomial';
+import { regularity } from './regularity';
+import { MAX_ROOT_DEGREE, polynomialRoots } from './roots';
+import { checkMask, isSymmetric, phaseSums, satisfiesSumRule, supportInterval, supportLength } from './support';
 import { totalPositivity } from './totalPositivity';
 import type { Mask, MaskInfo, MaskSource } from './types';
 
 /**
- * What the symbol Σ a_k z^k says about φ and S f: its count c of factors (1 + z + … + z^(M−1)),
- * the remaining factor q and its roots, and whether a paper proves total positivity.
+ * What the symbol Σ a_k z^k says about φ and S f: the sum rule, the support, the count c of factors
+ * (1 + z + … + z^(M−1)), the remaining factor q and its roots, convergence and smoothness from the
+ * difference schemes (regularity.ts), and whether a paper proves total positivity.
  * A family's count c comes from its symbol's closed form; a bare mask's from a numerical test with
- * relative tolerance 1e-9, which very high powers can fool. The smoothness C^r is a prediction from c
- * (the papers' C^(N+M−4) and C^(m−k), (15) of the second paper), not a proof for arbitrary masks.
+ * relative tolerance 1e-9, which very high powers can fool.
  */
 export function maskInfo(mask: Mask): MaskInfo {
   checkMask(mask);
   const a = mask.coefficients;
   const M = mask.dilation;
-  const support = supportLength(mask);
   const symmetric = isSymmetric(mask);
+  const sumRule = satisfiesSumRule(a, M);
+  const sums = phaseSums(a, M);
   const { factors, remainder } = factorize(mask);
-  const roots = polynomialRoots(remainder);
-  const { low, high } = nonzeroRange(a);
-  // Dividing by monic factors with unit constant term keeps q's lowest and highest powers exactly known.
-  const monomial = high - factors * (M - 1) === low;
+  // The roots of a very long remainder are not computed (Aberth costs O(degree²) per sweep).
+  const roots = remainder.length - 1 <= MAX_ROOT_DEGREE ? polynomialRoots(remainder) : [];
   const reproductionDegree = factors >= 2 && symmetric ? 1 : 0;
+  const tp = totalPositivity(mask, symmetric, roots);
   return {
     sum: a.reduce((s, v) => s + v, 0),
+    phaseSums: sums,
+    sumRule,
     symmetric,
     positive: a.every((v) => v > 0),
-    support,
+    support: supportInterval(mask),
+    supportLength: supportLength(mask),
     factors,
-    smoothness: Math.max(-1, monomial ? factors - 2 : factors - 1),
+    ...regularity(mask, remainder, factors, sumRule, sums),
     polynomialDegree: factors - 1,
     reproductionDegree,
-    shapePreserving: reproductionDegree >= 1,
+    shapePreserving: reproductionDegree >= 1 && tp.proven,
     remainder,
     roots,
-    totalPositivity: totalPositivity(mask, symmetric, roots),
+    totalPositivity: tp,
   };
 }
 

@@ -1,13 +1,25 @@
+import { nonzeroRange } from './polynomial';
 import type { Mask } from './types';
 
-/** Support length L = K/(M−1) of φ, for masks whose length fits a whole support. */
+/** Tolerance of the sum rule: a phase whose sum is within this of 1 counts as 1. */
+export const SUM_RULE_TOLERANCE = 1e-9;
+
+/**
+ * L = ⌈K/(M−1)⌉ for a mask a_0 … a_K: φ lives on [0, K/(M−1)] ⊆ [0, L], so φ is sampled on [0, L], and an
+ * open curve needs L control points. For the papers' masks K/(M−1) is whole; other masks are read as
+ * padded with zeros up to a_((M−1)L).
+ */
 export function supportLength(mask: Mask): number {
   const K = mask.coefficients.length - 1;
+  return Math.max(1, Math.ceil(K / (mask.dilation - 1)));
+}
+
+/** The support [i0/(M−1), i1/(M−1)] of φ from the first and last non-zero coefficients a_i0, a_i1. */
+export function supportInterval(mask: Mask): [number, number] {
+  const { low, high } = nonzeroRange(mask.coefficients);
   const M = mask.dilation;
-  if (K < 1 || K % (M - 1) !== 0) {
-    throw new RangeError(`mask length K + 1 = ${K + 1} must have K a positive multiple of M − 1 = ${M - 1}, so that φ has a whole support [0, K/(M−1)].`);
-  }
-  return K / (M - 1);
+  if (low < 0) return [0, 0];
+  return [low / (M - 1), high / (M - 1)];
 }
 
 /** Whether a_k = a_(K−k) for all k, to rounding. */
@@ -18,28 +30,49 @@ export function isSymmetric(mask: Mask, tolerance = 1e-13): boolean {
   return true;
 }
 
+/** Σ_k a_(Mk+r) for r = 0 … M−1. */
+export function phaseSums(coefficients: ArrayLike<number>, M: number): number[] {
+  const sums = new Array<number>(M).fill(0);
+  for (let k = 0; k < coefficients.length; k++) sums[k % M]! += coefficients[k]!;
+  return sums;
+}
+
+/** Whether every phase sums to 1 (to SUM_RULE_TOLERANCE). */
+export function satisfiesSumRule(coefficients: ArrayLike<number>, M: number): boolean {
+  return phaseSums(coefficients, M).every((s) => Math.abs(s - 1) <= SUM_RULE_TOLERANCE);
+}
+
+/** The phase sums written out, "a_0 + a_2 + … = 0.75, a_1 + a_3 + … = 1.25", for messages. */
+export function phaseSumsText(coefficients: ArrayLike<number>, M: number): string {
+  return phaseSums(coefficients, M)
+    .map((s, r) => {
+      const terms = [r, r + M].filter((k) => k < coefficients.length).map((k) => `a_${k}`);
+      const more = r + 2 * M < coefficients.length ? ' + …' : '';
+      return `${terms.join(' + ')}${more} = ${Number(s.toPrecision(12))}`;
+    })
+    .join(', ');
+}
+
 /** Throws unless Σ_k a_(Mk+r) = 1 for every residue r: the sum rule that makes Σ φ(x − k) = 1. */
-export function checkSumRule(mask: Mask): void {
-  const a = mask.coefficients;
-  const M = mask.dilation;
-  for (let r = 0; r < M; r++) {
-    let s = 0;
-    for (let k = r; k < a.length; k += M) s += a[k]!;
-    if (!(Math.abs(s - 1) < 1e-9)) {
-      throw new RangeError(`mask must satisfy the sum rule Σ a_(Mk+${r}) = 1, got ${s}: it has no normalised refinable function.`);
-    }
+export function checkSumRule(mask: Mask, name = 'mask'): void {
+  if (!satisfiesSumRule(mask.coefficients, mask.dilation)) {
+    throw new RangeError(
+      `${name} must satisfy the sum rule (each phase Σ_k a_(Mk+r) sums to 1), got ${phaseSumsText(mask.coefficients, mask.dilation)}: it has no normalised refinable function.`,
+    );
   }
 }
 
 /** Throws unless the mask is well formed: an integer dilation 2 ≤ M ≤ 64 and at least two finite coefficients. */
-export function checkMask(mask: Mask): void {
+export function checkMask(mask: Mask, name = 'mask'): void {
+  if (typeof mask !== 'object' || mask === null) throw new RangeError(`${name} must be an object { coefficients, dilation }, got ${String(mask)}.`);
   const M = mask.dilation;
-  if (!Number.isInteger(M) || M < 2 || M > 64) {
-    throw new RangeError(`mask.dilation must be an integer in [2, 64], got ${String(M)}.`);
+  if (typeof M !== 'number' || !Number.isInteger(M) || M < 2 || M > 64) {
+    throw new RangeError(`${name}.dilation must be an integer in [2, 64], got ${String(M)}.`);
   }
-  const a = mask.coefficients;
-  if (a.length < 2) throw new RangeError(`mask.coefficients must hold at least 2 numbers, got ${a.length}.`);
+  const a: unknown = mask.coefficients;
+  if (!(a instanceof Float64Array)) throw new RangeError(`${name}.coefficients must be a Float64Array.`);
+  if (a.length < 2) throw new RangeError(`${name}.coefficients must hold at least 2 numbers, got ${a.length}.`);
   for (let k = 0; k < a.length; k++) {
-    if (!Number.isFinite(a[k])) throw new RangeError(`mask.coefficients must be finite; a_${k} is ${a[k]}.`);
+    if (!Number.isFinite(a[k])) throw new RangeError(`${name}.coefficients must be finite; a_${k} is ${a[k]}.`);
   }
 }

@@ -29,24 +29,59 @@ export interface Complex {
   readonly im: number;
 }
 
+/** What φ is, from the difference schemes (regularity.ts): continuous, bounded with jumps, unbounded, or undecided. */
+export type Continuity = 'continuous' | 'discontinuous' | 'unbounded' | 'unknown';
+
+/** Convergence and smoothness of the subdivision scheme and its φ, and the test that showed them. */
+export interface Regularity {
+  /**
+   * The scheme converges (uniformly, from any control points) to a continuous limit: true when shown
+   * (the difference scheme is contractive), false when disproven (or the sum rule fails), null when the test is undecided.
+   */
+  readonly converges: boolean | null;
+  /**
+   * 'continuous' when converges; 'unbounded' when the cascade grows exponentially (a product of the difference
+   * scheme's matrices has spectral radius > 1); 'discontinuous' when it does not converge but does not grow so.
+   */
+  readonly continuity: Continuity;
+  /** The largest k with φ ∈ C^k shown (−1: φ is not shown continuous; see continuity). */
+  readonly smoothness: number;
+  /** Whether φ is shown not to be C^(smoothness+1) (so smoothness is the exact order), for the scheme. */
+  readonly smoothnessExact: boolean;
+  /** Bounds on the Hölder exponent of φ (k − log_M of the bounds on the k-th difference scheme's spectral radius), when continuous. */
+  readonly holder: { readonly lower: number; readonly upper: number } | null;
+  /** The test used and its numbers, in one or two sentences: "φ is C¹: … ‖S^4‖∞ = 0.62 < 1; not C²: …". */
+  readonly test: string;
+}
+
 /** What maskInfo reports about a mask (see maskInfo.ts). */
-export interface MaskInfo {
+export interface MaskInfo extends Regularity {
   /** Σ a_k; M for every mask that has a normalised refinable function. */
   readonly sum: number;
+  /** Σ_k a_(Mk+r) for r = 0 … M−1: all 1 under the sum rule. */
+  readonly phaseSums: readonly number[];
+  /** Every phase sums to 1 (to 1e-9): the condition for Σ φ(x − k) = 1 and for convergence. */
+  readonly sumRule: boolean;
   readonly symmetric: boolean;
   /** Every a_k > 0 (zero end coefficients, as at h = 0, make it false). */
   readonly positive: boolean;
-  /** L = K/(M−1): φ is supported on [0, L]. */
-  readonly support: number;
+  /**
+   * The support [i0/(M−1), i1/(M−1)] of φ, from the first and last non-zero coefficients a_i0, a_i1
+   * (h = 0, N = 2, M = 2 gives the box on [1, 2]).
+   */
+  readonly support: readonly [number, number];
+  /** L = ⌈K/(M−1)⌉: φ is sampled on [0, L] (refinableValues), which holds the support. */
+  readonly supportLength: number;
   /** The largest r with (1 + z + … + z^(M−1))^r dividing the symbol. */
   readonly factors: number;
-  /** Predicted smoothness C^r of φ from that count (−1: not even continuous). */
-  readonly smoothness: number;
   /** Polynomials up to this degree lie in the span of the shifts of φ (factors − 1). */
   readonly polynomialDegree: number;
-  /** Degree that S f reproduces with ξ_k = k + L/2: 1 when factors ≥ 2, else 0. */
+  /** Degree that S f reproduces with ξ_k = k + L/2: 1 when factors ≥ 2 and the mask is symmetric, else 0. */
   readonly reproductionDegree: number;
-  /** S f preserves monotonicity and convexity: the symbol has at least two factors (N ≥ 5 − M). */
+  /**
+   * S f is proven to preserve monotonicity and convexity: it reproduces linear functions (factors ≥ 2, symmetric)
+   * and a paper proves φ totally positive. Outside that, whether S f keeps shape must be computed.
+   */
   readonly shapePreserving: boolean;
   /** The remaining factor q(z), coefficients from z^0, and its roots. */
   readonly remainder: Float64Array;

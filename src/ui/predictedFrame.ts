@@ -51,7 +51,7 @@ function predictFrom(frame: FrameResult, from: Design | undefined, newestId: num
   if (index === null || index === -1) return null;
   // Interpolated open ends use another basis (the blending B-basis); closed curves ignore `ends`.
   if (!design.closed && design.ends !== 'free') return null;
-  const L = frame.info.support;
+  const L = frame.info.supportLength;
   const M = frame.dilation;
   const phiLevel = sampleLevel(frame.phi.y.length, L, M);
   if (phiLevel === null) return null;

@@ -44,13 +44,14 @@ export function createPhiChart(container: HTMLElement): View {
     render(state, frame) {
       const { scheme } = state.design;
       const { pins, computed } = state.teach.lessons;
-      if (!inputs.changed([scheme, pins, computed, frame === null, frame?.info.support], [frame?.phi.x, frame?.phi.y])) return;
+      if (!inputs.changed([scheme, pins, computed, frame === null, frame?.info.supportLength], [frame?.phi.x, frame?.phi.y])) return;
       setText(paramsNode, schemeParamsText(scheme));
-      const L = frame?.info.support ?? 0;
+      const L = frame?.info.supportLength ?? 0;
+      const [s0, s1] = frame?.info.support ?? [0, 0];
       const phi = frame?.phi;
       const ok = frame !== null && phi !== undefined && phi.x.length > 1 && Number.isFinite(L) && L > 0;
       setAttr(supportNode, 'hidden', ok ? null : '');
-      setText(supportLabelNode, ok ? `support [0, ${formatNumber(L)}]` : 'no φ for this scheme');
+      setText(supportLabelNode, ok ? `support [${formatNumber(s0)}, ${formatNumber(s1)}]` : 'no φ for this scheme');
       if (!ok) {
         curves.selectAll('path').remove();
         references.selectAll('path').remove();
@@ -69,11 +70,11 @@ export function createPhiChart(container: HTMLElement): View {
       const integerTicks = L <= 12 && Number.isInteger(L);
       const xTicks = integerTicks ? Array.from({ length: L + 1 }, (_, i) => i) : x.ticks(8).filter((t) => t >= 0 && t <= L);
       // Redrawing an axis rewrites every tick; the domains only change with the support or φ's range.
-      if (axes.changed([...x.domain(), ...y.domain(), ...xTicks])) {
+      if (axes.changed([...x.domain(), ...y.domain(), ...xTicks, s0, s1])) {
         xAxis.call(axisBottom(x).tickValues(xTicks).tickFormat((v) => formatNumber(Number(v))));
         yAxis.call(axisLeft(y).ticks(5).tickFormat((v) => formatNumber(Number(v))));
-        setAttr(supportNode, 'x', String(x(0)));
-        setAttr(supportNode, 'width', String(x(L) - x(0)));
+        setAttr(supportNode, 'x', String(x(s0)));
+        setAttr(supportNode, 'width', String(x(s1) - x(s0)));
         setAttr(supportNode, 'y', String(PLOT.top));
         setAttr(supportNode, 'height', String(PLOT.bottom - PLOT.top));
         // Top left, where φ is near zero: the legend of reference series takes the top right.

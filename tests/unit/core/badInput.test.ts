@@ -99,7 +99,8 @@ describe('curves, φ and S f reject bad input', () => {
     expectRangeError(() => maskInfo(bad([0.5, 1, 0.5], 1)), /dilation/, /\[2, 64\]/);
     expectRangeError(() => maskInfo(bad([0.5, Number.NaN, 0.5], 2)), /coefficients/, /finite/);
     expectRangeError(() => maskInfo(bad([1], 2)), /coefficients/, /at least 2/);
-    expectRangeError(() => maskInfo(bad([1, 1, 1, 1], 3)), /K \+ 1 = 4/, /multiple of M − 1 = 2/);
+    // A length that is not 1 + a multiple of M − 1 is a mask like any other: support [0, 3/2]; here the sum rule fails.
+    expect(maskInfo(bad([1, 1, 1, 1], 3))).toMatchObject({ support: [0, 1.5], supportLength: 2, sumRule: false, converges: false, phaseSums: [2, 1, 1] });
     expectRangeError(() => integerValues(bad([0.5, 0.5, 0.25, 0.5], 2)), /sum rule/);
     expectRangeError(() => operatorValues(Math.sin, bad([1, 1.5], 2.5), 2, [0, 1]), /dilation/);
   });

@@ -26,7 +26,10 @@ function validate(mask: Mask, info: MaskInfo): void {
   const scale = Math.max(...a.map(Math.abs));
   expect(info.sum).toBeCloseTo(M, 12);
   expect(info.symmetric).toBe(a.every((v, k) => Math.abs(v - a[a.length - 1 - k]!) < 1e-13));
-  expect(info.support).toBe((a.length - 1) / (M - 1));
+  const first = a.findIndex((v) => v !== 0);
+  const last = a.length - 1 - [...a].reverse().findIndex((v) => v !== 0);
+  expect(info.support).toEqual([first / (M - 1), last / (M - 1)]);
+  expect(info.supportLength).toBe(Math.ceil((a.length - 1) / (M - 1)));
   expect(info.positive).toBe(a.every((v) => v > 0));
   expect(info.polynomialDegree).toBe(info.factors - 1);
   let box: C[] = [[1, 0]];
@@ -60,30 +63,30 @@ interface Expected {
   factors: number;
   smoothness: number;
   shapePreserving: boolean;
-  support: number;
+  support: [number, number];
   proven: boolean;
 }
 
 const fixtures: [string, Mask, Expected][] = [
-  ['box B_0', bsplineMask(0, 2), { factors: 1, smoothness: -1, shapePreserving: false, support: 1, proven: true }],
-  ['Chaikin', bsplineMask(2, 2), { factors: 3, smoothness: 1, shapePreserving: true, support: 3, proven: true }],
-  ['cubic B-spline', bsplineMask(3, 2), { factors: 4, smoothness: 2, shapePreserving: true, support: 4, proven: true }],
-  ['ternary (17)', bsplineMask(2, 3), { factors: 3, smoothness: 1, shapePreserving: true, support: 3, proven: true }],
-  ['φ_{h,2,2}, h = 0.5', pitolliMask(0.5, 2, 2), { factors: 1, smoothness: 0, shapePreserving: false, support: 3, proven: true }],
-  ['φ_{h,2,3}, h = 0.5', pitolliMask(0.5, 2, 3), { factors: 2, smoothness: 1, shapePreserving: true, support: 3, proven: true }],
-  ['φ_{h,2,2}, h = 0 (shifted box)', pitolliMask(0, 2, 2), { factors: 1, smoothness: -1, shapePreserving: false, support: 3, proven: true }],
-  ['φ_{h,4,2}, h = 0 (shifted quadratic)', pitolliMask(0, 4, 2), { factors: 3, smoothness: 1, shapePreserving: true, support: 5, proven: true }],
-  ['φ_{h,2,3}, h = 1.4', pitolliMask(1.4, 2, 3), { factors: 2, smoothness: 1, shapePreserving: true, support: 3, proven: false }],
-  ['φ_{h,3,2}, h = 1.5', pitolliMask(1.5, 3, 2), { factors: 2, smoothness: 1, shapePreserving: true, support: 4, proven: true }],
-  ['φ_{h,3,2}, h = 2.5', pitolliMask(2.5, 3, 2), { factors: 2, smoothness: 1, shapePreserving: true, support: 4, proven: false }],
-  ['GPP (3, 4)', gppMask(3, 4), { factors: 2, smoothness: 1, shapePreserving: true, support: 4, proven: true }],
-  ['GPP (6, 5.5)', gppMask(6, 5.5), { factors: 5, smoothness: 4, shapePreserving: true, support: 7, proven: true }],
-  ['GPP (5, 7, 2)', gppMask(5, 7, 2), { factors: 2, smoothness: 1, shapePreserving: true, support: 6, proven: true }],
-  ['GPP (7, 9, 1)', gppMask(7, 9, 1), { factors: 4, smoothness: 3, shapePreserving: true, support: 8, proven: true }],
-  ['φ_{h,3,3}, h = 1 (cubic B-spline)', pitolliMask(1, 3, 3), { factors: 4, smoothness: 2, shapePreserving: true, support: 4, proven: true }],
-  ['GPP (4, 4) (quartic B-spline)', gppMask(4, 4), { factors: 5, smoothness: 3, shapePreserving: true, support: 5, proven: true }],
-  ['GPP (5, 5, 2) (quintic B-spline)', gppMask(5, 5, 2), { factors: 6, smoothness: 4, shapePreserving: true, support: 6, proven: true }],
-  ['GPP (5, 6, 3), h = m + l − 2', gppMask(5, 6, 3), { factors: 4, smoothness: 3, shapePreserving: true, support: 6, proven: true }],
+  ['box B_0', bsplineMask(0, 2), { factors: 1, smoothness: -1, shapePreserving: false, support: [0, 1], proven: true }],
+  ['Chaikin', bsplineMask(2, 2), { factors: 3, smoothness: 1, shapePreserving: true, support: [0, 3], proven: true }],
+  ['cubic B-spline', bsplineMask(3, 2), { factors: 4, smoothness: 2, shapePreserving: true, support: [0, 4], proven: true }],
+  ['ternary (17)', bsplineMask(2, 3), { factors: 3, smoothness: 1, shapePreserving: true, support: [0, 3], proven: true }],
+  ['φ_{h,2,2}, h = 0.5', pitolliMask(0.5, 2, 2), { factors: 1, smoothness: 0, shapePreserving: false, support: [0, 3], proven: true }],
+  ['φ_{h,2,3}, h = 0.5', pitolliMask(0.5, 2, 3), { factors: 2, smoothness: 1, shapePreserving: true, support: [0, 3], proven: true }],
+  ['φ_{h,2,2}, h = 0 (shifted box)', pitolliMask(0, 2, 2), { factors: 1, smoothness: -1, shapePreserving: false, support: [1, 2], proven: true }],
+  ['φ_{h,4,2}, h = 0 (shifted quadratic)', pitolliMask(0, 4, 2), { factors: 3, smoothness: 1, shapePreserving: true, support: [1, 4], proven: true }],
+  ['φ_{h,2,3}, h = 1.4', pitolliMask(1.4, 2, 3), { factors: 2, smoothness: 1, shapePreserving: false, support: [0, 3], proven: false }],
+  ['φ_{h,3,2}, h = 1.5', pitolliMask(1.5, 3, 2), { factors: 2, smoothness: 1, shapePreserving: true, support: [0, 4], proven: true }],
+  ['φ_{h,3,2}, h = 2.5', pitolliMask(2.5, 3, 2), { factors: 2, smoothness: 1, shapePreserving: false, support: [0, 4], proven: false }],
+  ['GPP (3, 4)', gppMask(3, 4), { factors: 2, smoothness: 1, shapePreserving: true, support: [0, 4], proven: true }],
+  ['GPP (6, 5.5)', gppMask(6, 5.5), { factors: 5, smoothness: 4, shapePreserving: true, support: [0, 7], proven: true }],
+  ['GPP (5, 7, 2)', gppMask(5, 7, 2), { factors: 2, smoothness: 1, shapePreserving: true, support: [0, 6], proven: true }],
+  ['GPP (7, 9, 1)', gppMask(7, 9, 1), { factors: 4, smoothness: 3, shapePreserving: true, support: [0, 8], proven: true }],
+  ['φ_{h,3,3}, h = 1 (cubic B-spline)', pitolliMask(1, 3, 3), { factors: 4, smoothness: 2, shapePreserving: true, support: [0, 4], proven: true }],
+  ['GPP (4, 4) (quartic B-spline)', gppMask(4, 4), { factors: 5, smoothness: 3, shapePreserving: true, support: [0, 5], proven: true }],
+  ['GPP (5, 5, 2) (quintic B-spline)', gppMask(5, 5, 2), { factors: 6, smoothness: 4, shapePreserving: true, support: [0, 6], proven: true }],
+  ['GPP (5, 6, 3), h = m + l − 2', gppMask(5, 6, 3), { factors: 4, smoothness: 3, shapePreserving: true, support: [0, 6], proven: true }],
 ];
 
 describe('maskInfo(mask)', () => {
@@ -97,7 +100,7 @@ describe('maskInfo(mask)', () => {
       support: info.support,
       proven: info.totalPositivity.proven,
     }).toEqual(expected);
-    expect(info.reproductionDegree).toBe(expected.shapePreserving ? 1 : 0);
+    expect(info.shapePreserving).toBe(info.reproductionDegree === 1 && info.totalPositivity.proven);
     expect(info.totalPositivity.reason.length).toBeGreaterThan(10);
   });
 
@@ -116,7 +119,7 @@ describe('maskInfo(mask)', () => {
         const mask = pitolliMask(h, N, M);
         const info = maskInfo(mask);
         validate(mask, info);
-        expect([info.factors, info.smoothness, info.support]).toEqual([M === 2 ? N - 1 : N, N + M - 4, N + 1]);
+        expect([info.factors, info.smoothness, info.support]).toEqual([M === 2 ? N - 1 : N, N + M - 4, [0, N + 1]]);
         expect(info.shapePreserving).toBe(N >= 5 - M);
         expect(info.totalPositivity.proven).toBe(true);
       }),

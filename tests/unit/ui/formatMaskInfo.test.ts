@@ -7,9 +7,17 @@ const cubic: MaskInfo = {
   sum: 2,
   symmetric: true,
   positive: true,
-  support: 4,
+  phaseSums: [1, 1],
+  sumRule: true,
+  support: [0, 4],
+  supportLength: 4,
   factors: 4,
+  converges: true,
+  continuity: 'continuous',
   smoothness: 2,
+  smoothnessExact: true,
+  holder: { lower: 3, upper: 3 },
+  test: 'φ is C²: the divided-difference scheme of order 2 is contractive, ‖S^1‖∞ = 0.5 < 1; not C³: …',
   polynomialDegree: 3,
   reproductionDegree: 1,
   shapePreserving: true,
@@ -21,7 +29,8 @@ const cubic: MaskInfo = {
 // Pitolli N = 2, M = 2, h = 0.5: a single factor (1 + z), so S f does not preserve shape (Fig. 7).
 const fig7: MaskInfo = {
   ...cubic,
-  support: 3,
+  support: [0, 3],
+  supportLength: 3,
   factors: 1,
   smoothness: 0,
   polynomialDegree: 0,
@@ -36,7 +45,7 @@ const valueOf = (info: MaskInfo, key: string, M = 2): string | undefined =>
 describe('maskInfoRows', () => {
   it('maskInfoRows shows the cubic B-spline as support [0, 4], C² and four factors (1 + z)', () => {
     expect(valueOf(cubic, 'support')).toBe('[0, 4]');
-    expect(valueOf(cubic, 'smoothness')).toBe('C² (predicted)');
+    expect(valueOf(cubic, 'smoothness')).toMatch(/^C²: φ is C²: the divided-difference scheme of order 2 is contractive/);
     expect(valueOf(cubic, 'factors')).toBe('(1 + z)⁴ divides the symbol (r = 4)');
     expect(valueOf(cubic, 'reproduction')).toMatch(/degree ≤ 1/);
     expect(valueOf(cubic, 'shape')).toMatch(/^yes/);

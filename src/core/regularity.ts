@@ -1,0 +1,140 @@
+import { lowerRadius, upperRadius, type RadiusBound } from './jointSpectralRadius';
+import { refinableValues } from './refinable';
+import type { Continuity, Mask, Regularity } from './types';
+
+// ρ within this of 1 counts as 1: a spectral radius of exactly 1 (the box, the B-spline's top order) is
+// computed to about that, and the order is then not contractive.
+const ONE = 1 - 1e-9;
+// ρ this far above 1 shows exponential growth of the cascade, beyond rounding.
+const GROWTH = 1 + 1e-6;
+
+const digits = (v: number): string => (Number.isFinite(v) ? Number(v.toPrecision(4)).toString() : String(v));
+const order = (k: number): string => (k === 0 ? 'the difference scheme' : `the divided-difference scheme of order ${k}`);
+
+/** What was learnt about the difference scheme of order k, d_k(z) = M^k a(z)/σ(z)^(k+1), σ = 1 + z + … + z^(M−1). */
+interface OrderTest {
+  readonly k: number;
+  readonly lower: RadiusBound;
+  readonly upper: RadiusBound & { readonly below: RadiusBound | null };
+}
+
+/**
+ * Convergence and smoothness of the scheme from its difference schemes (Dyn's theorem, for any M):
+ * S_a is C^k when d_k = M^k a/σ^(k+1) is contractive, ‖S_(d_k)^L‖∞ < 1 for some L, and it is not C^k when
+ * ρ∞(S_(d_k)) ≥ 1, shown by one product of d_k's window matrices with spectral radius ≥ 1; nor is it C^c when
+ * σ^(c+1) does not divide a. Hölder exponent α of the limit: k − log_M ρ∞(S_(d_k)).
+ * `remainder` is q = a/σ^c for the c = `factors` found.
+ */
+export function regularity(mask: Mask, remainder: Float64Array, factors: number, sumRule: boolean, phaseSums: readonly number[]): Regularity {
+  const M = mask.dilation;
+  if (!sumRule || factors < 1) {
+    const sums = phaseSums.map(digits).join(', ');
+    return {
+      converges: false,
+      continuity: 'unknown',
+      smoothness: -1,
+      smoothnessExact: false,
+      holder: null,
+      test: `the sum rule fails (phase sums ${sums}; each must be 1): the subdivision scheme does not converge.`,
+    };
+  }
+  const tests = new Map<number, OrderTest>();
+  let proven = -1;
+  for (let k = factors - 1; k >= 0; k--) {
+    const d = differenceMask(remainder, M, factors, k);
+    const lower = lowerRadius(d, M);
+    const upper = lower.value >= ONE ? { value: Infinity, length: 0, below: null } : upperRadius(d, M);
+    tests.set(k, { k, lower, upper });
+    if (upper.below) {
+      proven = k;
+      break;
+    }
+  }
+  const next = tests.get(proven + 1);
+  const smoothnessExact = proven + 1 === factors || (next !== undefined && next.lower.value >= ONE);
+  const first = tests.get(0);
+  const converges = proven >= 0 ? true : first && first.lower.value >= ONE ? false : null;
+  const continuity: Continuity =
+    proven >= 0 ? 'continuous' : !first || converges === null ? 'unknown' : first.lower.value > GROWTH ? 'unbounded' : jumps(mask) ? 'discontinuous' : 'unknown';
+  return {
+    converges,
+    continuity,
+    smoothness: proven,
+    smoothnessExact,
+    holder: proven >= 0 ? holder(tests.get(proven)!, next, M, factors) : null,
+    test: describe(proven, smoothnessExact, tests, factors, continuity),
+  };
+}
+
+/**
+ * Whether exact φ has jumps that refinement does not shrink: the largest step between neighbouring samples
+ * φ(i/M^J) stays above half its size as J grows by about 4 binary digits (a continuous φ's steps shrink).
+ */
+function jumps(mask: Mask): boolean {
+  const M = mask.dilation;
+  const L = Math.max(1, Math.ceil((mask.coefficients.length - 1) / (M - 1)));
+  const coarse = Math.max(1, Math.floor(Math.log(2 ** 9 / L) / Math.log(M)));
+  const fine = coarse + Math.ceil(4 / Math.log2(M));
+  try {
+    return largestStep(refinableValues(mask, fine).y) > 0.5 * largestStep(refinableValues(mask, coarse).y);
+  } catch {
+    return false;
+  }
+}
+
+function largestStep(y: Float64Array): number {
+  let largest = Math.max(Math.abs(y[0]!), Math.abs(y[y.length - 1]!));
+  for (let i = 1; i < y.length; i++) largest = Math.max(largest, Math.abs(y[i]! - y[i - 1]!));
+  return largest;
+}
+
+/** d_k = M^k σ^(c−k−1) q: the mask of the k-th divided-difference scheme, for a = σ^c q. */
+export function differenceMask(remainder: Float64Array, M: number, factors: number, k: number): Float64Array {
+  let d = Float64Array.from(remainder, (v) => v * M ** k);
+  for (let j = 0; j < factors - k - 1; j++) {
+    const next = new Float64Array(d.length + M - 1);
+    d.forEach((v, i) => {
+      for (let s = 0; s < M; s++) next[i + s]! += v;
+    });
+    d = next;
+  }
+  return d;
+}
+
+function holder(test: OrderTest, next: OrderTest | undefined, M: number, factors: number): { lower: number; upper: number } {
+  const log = (v: number) => Math.log(v) / Math.log(M);
+  const lower = test.k - log(test.upper.value);
+  const upperFromK = test.lower.value > 0 ? test.k - log(test.lower.value) : Infinity;
+  const upperFromNext = next && next.lower.value > 0 ? next.k - log(next.lower.value) : Infinity;
+  return { lower, upper: Math.max(lower, Math.min(factors, upperFromK, upperFromNext)) };
+}
+
+function describe(proven: number, exact: boolean, tests: Map<number, OrderTest>, factors: number, continuity: Continuity): string {
+  const parts: string[] = [];
+  if (proven >= 0) {
+    const { below } = tests.get(proven)!.upper;
+    parts.push(`φ is C${sup(proven)}: ${order(proven)} is contractive, ‖S^${below!.length}‖∞ = ${digits(below!.value)} < 1`);
+  }
+  const next = tests.get(proven + 1);
+  if (next && next.lower.value >= ONE) {
+    const { value, length } = next.lower;
+    const witness = length === 1 ? `a window matrix with spectral radius ${digits(value)}` : `a product of ${length} window matrices with spectral radius ${digits(value)}^${length}`;
+    const claim = proven >= 0 ? `not C${sup(proven + 1)}` : 'the subdivision scheme does not converge';
+    parts.push(`${claim}: ${order(proven + 1)} has ${witness} ≥ 1`);
+  } else if (proven + 1 === factors) {
+    parts.push(`not C${sup(factors)}: the symbol has only ${factors} factor${factors === 1 ? '' : 's'} (1 + z + … + z^(M−1))`);
+  } else if (!exact) {
+    parts.push(`C${sup(proven + 1)} is undecided: ${order(proven + 1)} has ${digits(next?.lower.value ?? 0)} ≤ ρ ≤ ${digits(next?.upper.value ?? Infinity)}`);
+  }
+  if (continuity === 'unbounded') parts.push(`φ is not bounded: the cascade grows at least like ${digits(tests.get(0)!.lower.value)}^J`);
+  if (continuity === 'discontinuous') parts.push('φ is not continuous: its jumps do not shrink under refinement');
+  if (continuity === 'unknown' && proven < 0 && next && next.lower.value >= ONE) {
+    parts.push('yet the jumps of φ shrink under refinement: φ may be continuous with linearly dependent shifts');
+  }
+  return `${parts.join('; ')}.`;
+}
+
+const SUPERSCRIPTS = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+function sup(k: number): string {
+  return k < 0 ? '⁻¹' : [...String(k)].map((c) => SUPERSCRIPTS[Number(c)]).join('');
+}
