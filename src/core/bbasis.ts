@@ -1,8 +1,9 @@
+import { blockValues } from './blendingCurve';
 import { realSchur } from './eigen';
 import { checkInteger, checkOutputSize } from './limits';
 import { solve, zeros, type Matrix } from './linalg';
 import { refinableValues } from './refinable';
-import { checkSumRule, isSymmetric, supportLength } from './support';
+import { checkMask, checkSumRule, isSymmetric, supportLength } from './support';
 import type { Mask } from './types';
 
 /** The blending B-basis b_0 … b_(n−1) sampled on the grid x of [α, β], and C with b_i = Σ_j C_ij u_j. */
@@ -18,8 +19,22 @@ export interface BlendingBBasis {
  */
 export interface BBasisBlocks {
   readonly n: number;
-  readonly blocks: readonly { readonly start: number; readonly rows: Float64Array[] }[];
+  readonly blocks: readonly BBasisBlock[];
 }
+
+/**
+ * Rows start … start + rows.length − 1 of C; also as the elimination made them, so that it can be replayed on
+ * function values: f_target ← f_target − ratio·f_source in order from f = u, then b_row = scales[row]·f_row
+ * (rows counted from start). On values each step's result stays bounded, whereas the entries of C grow like m!.
+ */
+export interface BBasisBlock {
+  readonly start: number;
+  readonly rows: Float64Array[];
+  readonly steps: readonly { readonly target: number; readonly source: number; readonly ratio: number }[];
+  readonly scales: Float64Array;
+}
+
+type Step = BBasisBlock['steps'][number];
 
 const MAX_SUPPORT = 40;
 const EPS = Number.EPSILON;
@@ -28,6 +43,7 @@ const SAFETY = 4;
 
 /** Number of start functions u_i = φ(x − i), i = α−L+1 … β−1, on [α, β]: n = β − α + L − 1 (§2, (10)). */
 export function bBasisSize(mask: Mask, alpha: number, beta: number): number {
+  checkMask(mask);
   checkInterval(alpha, beta);
   return beta - alpha + supportLength(mask) - 1;
 }
@@ -36,27 +52,47 @@ export function bBasisSize(mask: Mask, alpha: number, beta: number): number {
  * The matrix C of the blending B-basis b = C·u on [α, β] (§3): Carnicer–Peña elimination at both ends,
  * with the infima taken as exact end limits, then scaled so that Σ b_i = 1. Costs O(L³) for any n.
  */
-export function bBasisBlocks(mask: Mask, alpha: number, beta: number): BBasisBlocks {
+export function bBasisBlocks(mask: Mask, alpha: number, beta: number, options: { readonly totallyPositive?: boolean } = {}): BBasisBlocks {
   const n = bBasisSize(mask, alpha, beta);
+  try {
+    return eliminate(mask, n);
+  } catch (error) {
+    // Where a theorem proves the start basis TP, a failed sign test is rounding, not a property of φ.
+    if (options.totallyPositive && error instanceof RangeError && error.message.startsWith('the start basis')) {
+      throw new RangeError(`the blending B-basis cannot be computed accurately for this mask (support L = ${supportLength(mask)}): its end limits drown in rounding.`, { cause: error });
+    }
+    throw error;
+  }
+}
+
+function eliminate(mask: Mask, n: number): BBasisBlocks {
   const L = checkBBasisMask(mask);
   const blocks = n >= 2 * L ? [identityBlock(0, L), identityBlock(n - L, L)] : [identityBlock(0, n)];
   const first = blocks[0]!;
   const last = blocks[blocks.length - 1]!;
   const leftFlag = endFlag(mask.coefficients, mask.dilation, L);
   const rightFlag = isSymmetric(mask) ? leftFlag : endFlag(Float64Array.from(mask.coefficients).reverse(), mask.dilation, L);
+  const firstSteps: Step[] = [];
   eliminateAtEnd(
-    first.rows.slice(0, L),
+    Array.from({ length: L }, (_, k) => k),
+    first.rows,
     (row) => Float64Array.from({ length: L }, (_, s) => row[L - 1 - s]!),
     leftFlag,
+    firstSteps,
   );
   const offset = n - L - last.start;
+  const lastSteps: Step[] = blocks.length === 1 ? firstSteps : [];
   eliminateAtEnd(
-    last.rows.slice(last.rows.length - L).reverse(),
+    Array.from({ length: L }, (_, k) => last.rows.length - 1 - k),
+    last.rows,
     (row) => Float64Array.from({ length: L }, (_, s) => row[offset + s]!),
     rightFlag,
+    lastSteps,
   );
-  for (const block of blocks) normalise(block.rows);
-  return { n, blocks };
+  return {
+    n,
+    blocks: blocks.map((block, b) => ({ ...block, steps: b === 0 ? firstSteps : lastSteps, scales: normalise(block.rows) })),
+  };
 }
 
 /** The n × n matrix C of the blending B-basis on [α, β] (§3), b_i = Σ_j C_ij φ(x − (α−L+1) − j). */
@@ -83,23 +119,24 @@ export function blendingBBasis(mask: Mask, alpha: number, beta: number, level: n
   // u_j(α + g/M^level) = φ((L−1−j) + g/M^level), the entry (L−1−j)·M^level + g of phi.
   const u = (j: number): Float64Array =>
     Float64Array.from({ length: count }, (_, g) => phi[(L - 1 - j) * grow + g] ?? 0);
-  const starts = Array.from({ length: n }, (_, j) => u(j));
-  const basis = [...starts];
-  for (const { start, rows } of C.blocks) {
-    rows.forEach((row, r) => {
-      const b = new Float64Array(count);
-      row.forEach((coefficient, c) => {
-        const uc = starts[start + c]!;
-        if (coefficient !== 0) for (let g = 0; g < count; g++) b[g]! += coefficient * uc[g]!;
-      });
-      basis[start + r] = b;
-    });
+  const basis = Array.from({ length: n }, (_, j) => u(j));
+  // The rows of C are replayed on the values (blockValues), which keeps the digits that C's large entries would cancel.
+  for (const block of C.blocks) {
+    const rows = block.rows.map(() => new Float64Array(count));
+    const values = new Float64Array(block.rows.length);
+    for (let g = 0; g < count; g++) {
+      blockValues(block, values, (i) => basis[i]![g]!);
+      values.forEach((v, r) => (rows[r]![g] = v));
+    }
+    rows.forEach((row, r) => (basis[block.start + r] = row));
   }
   return { x, basis, C: denseMatrix(C) };
 }
 
 /** Cᵀ P for `dim`-vectors P_0 … P_(n−1): the coefficients of Σ P_i b_i in the start basis (§3). */
 export function transposeApply({ n, blocks }: BBasisBlocks, points: Float64Array, dim: number): Float64Array {
+  if (!Number.isInteger(dim) || dim < 1) throw new RangeError(`dim must be an integer ≥ 1, got ${String(dim)}.`);
+  if (!(points instanceof Float64Array)) throw new RangeError('points must be a Float64Array.');
   if (points.length !== n * dim) throw new RangeError(`points must hold ${n} vectors of ${dim} numbers, got length ${points.length}.`);
   const out = Float64Array.from(points);
   for (const { start, rows } of blocks) {
@@ -144,7 +181,7 @@ function checkBBasisMask(mask: Mask): number {
   return L;
 }
 
-function identityBlock(start: number, size: number): { start: number; rows: Float64Array[] } {
+function identityBlock(start: number, size: number): { readonly start: number; readonly rows: Float64Array[] } {
   const rows = zeros(size, size);
   for (let i = 0; i < size; i++) rows[i]![i] = 1;
   return { start, rows };
@@ -189,11 +226,13 @@ function endFlag(a: Float64Array, M: number, L: number): EndFlag {
 }
 
 /**
- * Carnicer–Peña elimination at one end, in place. `group[k]` is the k-th row counted from that end,
+ * Carnicer–Peña elimination at one end, in place. `rows[order[k]]` is the k-th row counted from that end,
  * and `weights(row)` the vector w with f = w·v(y) near the end. For j = 0 … L−2 and k = L−1 down to j+1:
- * f_k ← f_k − r·f_(k−1), r = inf f_k/f_(k−1) = lim at the end (MATH.md, "The exact end limit").
+ * f_k ← f_k − r·f_(k−1), r = inf f_k/f_(k−1) = lim at the end (MATH.md, "The exact end limit"); each is
+ * appended to `steps`.
  */
-function eliminateAtEnd(group: Float64Array[], weights: (row: Float64Array) => Float64Array, flag: EndFlag): void {
+function eliminateAtEnd(order: number[], rows: Float64Array[], weights: (row: Float64Array) => Float64Array, flag: EndFlag, steps: Step[]): void {
+  const group = order.map((i) => rows[i]!);
   const L = group.length;
   // Row operations act linearly on the coordinates, so they are updated alongside the rows.
   const coords = group.map((row): Coordinates => {
@@ -208,6 +247,7 @@ function eliminateAtEnd(group: Float64Array[], weights: (row: Float64Array) => F
     for (let k = L - 1; k > j; k--) {
       const { value: r, index } = endRatio(coords[k]!, coords[k - 1]!);
       if (r === 0) continue;
+      steps.push({ target: order[k]!, source: order[k - 1]!, ratio: r });
       const row = group[k]!;
       const below = group[k - 1]!;
       for (let c = 0; c < row.length; c++) row[c]! -= r * below[c]!;
@@ -239,21 +279,20 @@ function leadingIndex({ value, noise }: Coordinates): number {
   return value.findIndex((v, k) => Math.abs(v) > SAFETY * noise[k]!);
 }
 
-const notTotallyPositive = () =>
-  new RangeError('the start basis is not totally positive for this mask: an end ratio has no non-negative infimum.');
+const NOT_TP = 'the start basis is not totally positive for this mask: an end ratio has no non-negative infimum.';
+const notTotallyPositive = () => new RangeError(NOT_TP);
 
-/** Scales the rows of a block by d with Cᵀd = 1, so that the functions sum to 1 (§3). */
-function normalise(rows: Float64Array[]): void {
+/** Scales the rows of a block by d with Cᵀd = 1, so that the functions sum to 1 (§3); returns each row's factor. */
+function normalise(rows: Float64Array[]): Float64Array {
   const size = rows.length;
   // The eliminated rows differ in scale by orders of magnitude; equilibrating them first keeps the pivots honest.
-  for (const row of rows) {
-    const largest = row.reduce((m, v) => Math.max(m, Math.abs(v)), 0);
-    row.forEach((v, c) => (row[c] = v / largest));
-  }
+  const largest = Float64Array.from(rows, (row) => row.reduce((m, v) => Math.max(m, Math.abs(v)), 0));
+  rows.forEach((row, r) => row.forEach((v, c) => (row[c] = v / largest[r]!)));
   const transpose = Array.from({ length: size }, (_, c) => Float64Array.from(rows, (row) => row[c]!));
   const d = solve(transpose, new Float64Array(size).fill(1));
   if (!d || d.some((v) => !(v > 0))) throw notTotallyPositive();
   rows.forEach((row, r) => row.forEach((v, c) => (row[c] = v * d[r]!)));
+  return Float64Array.from(d, (v, r) => v / largest[r]!);
 }
 
 function absoluteDot(a: Float64Array, b: Float64Array): number {

@@ -38,11 +38,12 @@ export function realEigenpairs(A: Matrix): EigenPair[] {
 
 /** The ordered Schur form of A·2^exponent, the power of two chosen so that the largest entry is near 1. */
 function scaledSchur(A: Matrix): RealSchur & { readonly exponent: number } {
+  if (!Array.isArray(A)) throw new RangeError('A must be an array of rows (Float64Array or number[]).');
   const n = A.length;
   if (n < 1 || n > MAX_SIZE) throw new RangeError(`A must be a square matrix of size 1 to ${MAX_SIZE}, got ${n} rows.`);
   let largest = 0;
   for (const row of A) {
-    if (row.length !== n) throw new RangeError(`A must be square: a row has ${row.length} entries, not ${n}.`);
+    if (row === null || typeof row !== 'object' || row.length !== n) throw new RangeError(`A must be square: a row has ${String(row?.length)} entries, not ${n}.`);
     for (const v of row) {
       if (!Number.isFinite(v)) throw new RangeError(`A must have finite entries, got ${v}.`);
       largest = Math.max(largest, Math.abs(v));

@@ -1,3 +1,5 @@
+import type { CurveOptions, Points } from './types';
+
 /** No call may produce more than this many numbers: it would freeze the tab. */
 export const MAX_VALUES = 2 ** 22;
 
@@ -21,4 +23,54 @@ export function checkFinite(value: number, name: string): void {
   if (!Number.isFinite(value)) {
     throw new RangeError(`${name} must be a finite number, got ${String(value)}.`);
   }
+}
+
+/** No call may take more than about this many multiply-adds: a second of work, so that no input can hang the tab. */
+export const MAX_WORK = 2 ** 27;
+
+/** Throws unless about `work` multiply-adds fit under MAX_WORK; `what` names the call in the message. */
+export function checkWork(work: number, what: string): void {
+  if (!(work <= MAX_WORK)) {
+    throw new RangeError(`${what} would take about ${Number(work.toPrecision(3))} multiply-adds, more than the cap of ${MAX_WORK} (2^27); lower the level or shorten the mask.`);
+  }
+}
+
+/** Throws unless `value` is true or false; the message names the parameter `name`. */
+export function checkBoolean(value: unknown, name: string): asserts value is boolean {
+  if (typeof value !== 'boolean') throw new RangeError(`${name} must be true or false, got ${String(value)}.`);
+}
+
+/** Throws unless `value` is a function; the message names the parameter `name`. */
+export function checkFunction(value: unknown, name: string): void {
+  if (typeof value !== 'function') throw new RangeError(`${name} must be a function, got ${typeof value}.`);
+}
+
+/** Throws unless every value is finite: finite input whose sums overflow (huge points, a mask whose cascade explodes). */
+export function checkFiniteOutput(values: Float64Array, what: string): Float64Array {
+  for (let i = 0; i < values.length; i++) {
+    if (!Number.isFinite(values[i])) {
+      throw new RangeError(`${what} overflows: its values pass ±1.8e308 (the points are too large, or the mask's cascade grows too fast).`);
+    }
+  }
+  return values;
+}
+
+/** `options.closed`, checked; an open polygon when options are left out. */
+export function closedOption(options: CurveOptions | undefined): boolean {
+  if (options === undefined) return false;
+  if (typeof options !== 'object' || options === null) throw new RangeError(`options must be an object { closed: boolean }, got ${String(options)}.`);
+  checkBoolean(options.closed, 'options.closed');
+  return options.closed;
+}
+
+/** Throws unless `points` is a Float64Array of at least `min` finite x, y pairs; returns the number of pairs. */
+export function checkPointArray(points: Points, min: number, name = 'points'): number {
+  if (!(points instanceof Float64Array)) throw new RangeError(`${name} must be a Float64Array [x0, y0, x1, y1, …].`);
+  if (points.length % 2 !== 0) throw new RangeError(`${name} must hold x, y pairs (an even length), got length ${points.length}.`);
+  const n = points.length / 2;
+  if (n < min) throw new RangeError(`${name} must hold at least ${min} x, y pair${min === 1 ? '' : 's'}, got ${n}.`);
+  for (let i = 0; i < points.length; i++) {
+    if (!Number.isFinite(points[i])) throw new RangeError(`${name} must be finite numbers; entry ${i} is ${points[i]}.`);
+  }
+  return n;
 }

@@ -1,5 +1,5 @@
 import { integerValues } from './integerValues';
-import { checkFinite, checkInteger, checkOutputSize } from './limits';
+import { checkFinite, checkFiniteOutput, checkFunction, checkInteger, checkOutputSize, checkWork } from './limits';
 import { applyLimitStencil } from './refinable';
 import { lengthAfter, subdivideTimes } from './subdivide';
 import { checkMask, supportLength } from './support';
@@ -16,8 +16,10 @@ export function operatorValues(
   level: number,
   interval: readonly [number, number],
 ): Samples {
+  checkFunction(f, 'f');
   checkMask(mask);
   checkInteger(level, 'level', 0);
+  if (!Array.isArray(interval) || interval.length !== 2) throw new RangeError('interval must be an array [a, b] of two numbers.');
   const [a, b] = interval;
   checkFinite(a, 'a');
   checkFinite(b, 'b');
@@ -30,7 +32,9 @@ export function operatorValues(
   // Only the shifts φ(x − k) with k in [⌊a⌋ − L, ⌈b⌉] can be nonzero on [a, b].
   const k0 = Math.floor(a) - L;
   const n = Math.ceil(b) - k0 + 1;
-  checkOutputSize(Math.max(2 * count, lengthAfter(n, mask, level, false)), `operatorValues at level ${level} on [${a}, ${b}]`);
+  const fineLength = lengthAfter(n, mask, level, false);
+  checkOutputSize(Math.max(2 * count, fineLength), `operatorValues at level ${level} on [${a}, ${b}]`);
+  checkWork(fineLength * Math.ceil(mask.coefficients.length / M) * 2 + count * (L + 1), `operatorValues at level ${level} on [${a}, ${b}]`);
   const phi = integerValues(mask);
   const samples = new Float64Array(n);
   for (let j = 0; j < n; j++) {
@@ -45,7 +49,7 @@ export function operatorValues(
   if (count === 0) return { x, y: new Float64Array(0) };
   const fine = subdivideTimes(samples, 1, mask, level, false);
   const offset = k0 * grid;
-  return { x, y: applyLimitStencil(fine, 1, phi, false, first - offset, last - offset) };
+  return { x, y: checkFiniteOutput(applyLimitStencil(fine, 1, phi, false, first - offset, last - offset), 'operatorValues') };
 }
 
 /** The first and last i with a ≤ i / grid ≤ b, corrected for the rounding of a·grid. */

@@ -1,7 +1,7 @@
 import { integerValues } from './integerValues';
-import { checkInteger, checkOutputSize } from './limits';
-import { convolveRange, lengthAfter, subdivideFiniteSequence, subdivideSequence, subdivideTimes } from './subdivide';
-import { supportLength } from './support';
+import { checkFiniteOutput, checkInteger, checkOutputSize, checkWork } from './limits';
+import { convolveRange, lengthAfter, phaseGrowth, subdivideFiniteSequence, subdivideSequence, subdivideTimes } from './subdivide';
+import { checkMask, supportLength } from './support';
 import type { Mask, Samples } from './types';
 
 /** The M-adic grid x_i = offset + i / M^level for i = 0 … count−1. */
@@ -49,11 +49,13 @@ export function applyLimitStencil(
 
 /** φ(i / M^level) on [0, L], exact to rounding: the eigenvector at the integers, then refinement (18). */
 export function refinableValues(mask: Mask, level: number): Samples {
+  checkMask(mask);
   checkInteger(level, 'level', 0);
   const L = supportLength(mask);
   const M = mask.dilation;
   const count = L * M ** level + 1;
   checkOutputSize(2 * count, `refinableValues at level ${level}`);
+  checkWork(count * (Math.ceil(mask.coefficients.length / M) * M / (M - 1) + L + 1), `refinableValues at level ${level}`);
   const phi = integerValues(mask);
   const x = new Float64Array(count);
   const y = new Float64Array(count);
@@ -61,6 +63,7 @@ export function refinableValues(mask: Mask, level: number): Samples {
   // The levels before it fit, in turn, into two halves of x, which the grid overwrites last.
   impulseCascadeInto(mask, level, x, y.subarray(0, count - L));
   stencilInPlace(y, phi);
+  if (!cascadeStaysFinite(mask, level)) checkFiniteOutput(y, `refinableValues at level ${level}`);
   return { x: gridInto(x, M, level, 0), y };
 }
 
@@ -86,16 +89,8 @@ function impulseCascadeInto(mask: Mask, level: number, scratch: Float64Array, ta
 
 /** Whether every value of the cascade is surely finite: a step grows |values| at most by B = max_r Σ_t |a_(r+Mt)|. */
 function cascadeStaysFinite(mask: Mask, level: number): boolean {
-  const a = mask.coefficients;
-  const M = mask.dilation;
-  let growth = 0;
-  for (let r = 0; r < M; r++) {
-    let sum = 0;
-    for (let k = r; k < a.length; k += M) sum += Math.abs(a[k]!);
-    growth = Math.max(growth, sum);
-  }
-  // The margin covers the rounding of each sum, a factor of at most (1 + 2^−52)^K per step.
-  return growth ** level < 1e300;
+  // The margin covers the rounding of each sum, a factor of at most (1 + 2^−52)^K per step, and the stencil's Σ |φ(t)|.
+  return phaseGrowth(mask) ** level < 1e290;
 }
 
 /**
@@ -188,10 +183,12 @@ const DESCENDING: readonly (DescendingRule | undefined)[] = [
  * It converges to φ as the level grows, but is not exact at any level.
  */
 export function cascadeIterate(mask: Mask, level: number): Samples {
+  checkMask(mask);
   checkInteger(level, 'level', 0);
   const count = lengthAfter(1, mask, level, false);
   checkOutputSize(2 * count, `cascadeIterate at level ${level}`);
-  supportLength(mask);
+  checkWork(count * Math.ceil(mask.coefficients.length / mask.dilation), `cascadeIterate at level ${level}`);
   const y = subdivideTimes(new Float64Array([1]), 1, mask, level, false);
+  if (!cascadeStaysFinite(mask, level)) checkFiniteOutput(y, `cascadeIterate at level ${level}`);
   return { x: madicGrid(y.length, mask.dilation, level), y };
 }

@@ -3,8 +3,11 @@ import { gppMask } from './masks/gpp';
 import { pitolliMask } from './masks/pitolli';
 import type { Mask, MaskSource } from './types';
 
-/** The mask that a scheme description names. */
+const FAMILIES = ['bspline', 'pitolli', 'gpp'] as const;
+
+/** The mask that a scheme description names: { family: 'bspline' | 'pitolli' | 'gpp', …its parameters }. */
 export function makeMask(source: MaskSource): Mask {
+  if (typeof source !== 'object' || source === null) throw new RangeError(`scheme must be an object { family, … }, got ${String(source)}.`);
   switch (source.family) {
     case 'bspline':
       return bsplineMask(source.N, source.M);
@@ -12,5 +15,7 @@ export function makeMask(source: MaskSource): Mask {
       return pitolliMask(source.h, source.N, source.M);
     case 'gpp':
       return gppMask(source.m, source.h, source.l);
+    default:
+      throw new RangeError(`scheme.family must be one of ${FAMILIES.join(', ')}, got ${String((source as { family: unknown }).family)}.`);
   }
 }

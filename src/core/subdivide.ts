@@ -1,4 +1,5 @@
-import { checkOutputSize } from './limits';
+import { checkFiniteOutput, checkOutputSize, checkPointArray, checkWork, closedOption } from './limits';
+import { checkMask } from './support';
 import { PLANAR_RULES, SCALAR_RULES, planarTaps, scalarTaps } from './phaseRules';
 import { phasesOf, type Phases } from './phases';
 import { planarInteriorStep } from './planarSteps';
@@ -176,20 +177,45 @@ export interface SubdivideOptions extends CurveOptions {
   readonly out?: Float64Array;
 }
 
-/** One step of the algorithm (20) on planar points [x0, y0, x1, y1, …]; into `options.out` when given. */
-export function subdivide(points: Points, mask: Mask, options: SubdivideOptions): Float64Array {
-  const n = points.length / 2;
-  if (!Number.isInteger(n) || n < 1) {
-    throw new RangeError(`points must hold x, y pairs (an even, non-zero length), got length ${points.length}.`);
-  }
-  const length = subdividedLength(n, mask, options.closed) * 2;
+/**
+ * One step of the algorithm (20) on planar points [x0, y0, x1, y1, …]; into `options.out` when given.
+ * `options` left out: an open polygon.
+ */
+export function subdivide(points: Points, mask: Mask, options?: SubdivideOptions): Float64Array {
+  checkMask(mask);
+  const closed = closedOption(options);
+  const n = checkPointArray(points, 1);
+  const length = subdividedLength(n, mask, closed) * 2;
   checkOutputSize(length, 'subdivide');
-  const { out } = options;
+  checkWork(length * Math.ceil(mask.coefficients.length / mask.dilation), 'subdivide');
+  const out = options?.out;
   if (out !== undefined) {
-    if (out.length !== length) throw new RangeError(`out must have length ${length} (the output's), got ${out.length}.`);
-    if (out.buffer === points.buffer) throw new RangeError('out must not share memory with points.');
+    if (!(out instanceof Float64Array)) throw new RangeError('options.out must be a Float64Array.');
+    if (out.length !== length) throw new RangeError(`options.out must have length ${length} (the output's), got ${out.length}.`);
+    if (out.buffer === points.buffer) throw new RangeError('options.out must not share memory with points.');
   }
-  return subdivideSequence(points, 2, mask, options.closed, out);
+  // Finite points and a step that cannot overflow: max |P| times the largest phase sum of |a_k| stays finite.
+  if (largestMagnitude(points) * phaseGrowth(mask) < 1e300) return subdivideFiniteSequence(points, 2, mask, closed, out);
+  return checkFiniteOutput(subdivideSequence(points, 2, mask, closed, out), 'subdivide');
+}
+
+/** max_r Σ_t |a_(r+Mt)|: the most one step can multiply the size of finite data by. */
+export function phaseGrowth(mask: Mask): number {
+  const a = mask.coefficients;
+  const M = mask.dilation;
+  let growth = 0;
+  for (let r = 0; r < M; r++) {
+    let sum = 0;
+    for (let k = r; k < a.length; k += M) sum += Math.abs(a[k]!);
+    growth = Math.max(growth, sum);
+  }
+  return growth;
+}
+
+function largestMagnitude(values: Float64Array): number {
+  let largest = 0;
+  for (let i = 0; i < values.length; i++) largest = Math.max(largest, Math.abs(values[i]!));
+  return largest;
 }
 
 /** The sequence after `level` steps of (20). */

@@ -1,3 +1,4 @@
+import { aboveGpp4Bound } from './masks/gppBound';
 import type { Complex, Mask, MaskInfo, MaskSource } from './types';
 
 type Verdict = MaskInfo['totalPositivity'];
@@ -46,7 +47,7 @@ function gpp2Verdict(m: number, h: number): Verdict {
 function gpp4Verdict(m: number, h: number, l: number): Verdict {
   const bound = m - 2 + Math.log2(1 + 2 ** (l - 1));
   const range = `m > 3 and h > m − 2 + log2(1 + 2^(l−1)) = ${Number(bound.toPrecision(6))}`;
-  if (m > 3 && h > bound) return { proven: true, reason: `${range}: the symbol (19) is Hurwitz (second paper).` };
+  if (m > 3 && aboveGpp4Bound(m, h, l)) return { proven: true, reason: `${range}: the symbol (19) is Hurwitz (second paper).` };
   return { proven: false, reason: `m = ${m}, h = ${h} is outside ${range}, the range the second paper proves.` };
 }
 

@@ -2,6 +2,7 @@ import { checkFinite, checkInteger } from '../limits';
 import type { Mask } from '../types';
 import { binomial } from './binomial';
 import { exp2 } from './exp2';
+import { aboveGpp4Bound } from './gppBound';
 
 /**
  * Gori–Pezza–Pitolli dyadic masks.
@@ -32,10 +33,10 @@ function gpp2(m: number, h: number): Mask {
 
 function gpp4(m: number, h: number, l: number): Mask {
   checkInteger(m, 'm', 4, 1000);
-  const bound = m - 2 + Math.log2(1 + exp2(l - 1));
-  if (!(h > bound)) {
+  if (!aboveGpp4Bound(m, h, l)) {
+    const bound = m - 2 + Math.log2(1 + exp2(l - 1));
     throw new RangeError(
-      `h must be greater than m − 2 + log2(1 + 2^(l−1)) = ${bound.toPrecision(6)} for the GPP (m, h, l) mask (20), got ${h}.`,
+      `h must be greater than m − 2 + log2(1 + 2^(l−1)) = ${bound} for the GPP (m, h, l) mask (20), got ${h}.`,
     );
   }
   const base = exp2(-h);

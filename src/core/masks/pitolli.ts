@@ -9,7 +9,8 @@ import { bsplineMask } from './bspline';
 export function pitolliMask(h: number, N: number, M: number): Mask {
   checkFinite(h, 'h');
   if (M !== 2 && M !== 3) {
-    throw new RangeError(`M must be 2 or 3 for the Pitolli family (25), got ${String(M)}: for M ≥ 4 the mask does not fit its length.`);
+    const why = typeof M === 'number' && Number.isInteger(M) && M >= 4 ? ': for M ≥ 4 the formula does not fit inside the mask length' : '';
+    throw new RangeError(`M must be 2 or 3 for the Pitolli family (25), got ${String(M)}${why}.`);
   }
   checkInteger(N, 'N', 2);
   const high = bsplineMask(N, M).coefficients;

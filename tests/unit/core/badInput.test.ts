@@ -69,7 +69,7 @@ describe('curves, φ and S f reject bad input', () => {
   });
 
   it('subdivide: an odd or empty point array', () => {
-    expectRangeError(() => subdivide(new Float64Array(0), chaikin, { closed: true }), /points/, /even, non-zero/);
+    expectRangeError(() => subdivide(new Float64Array(0), chaikin, { closed: true }), /points/, /at least 1/);
     expectRangeError(() => subdivide(Float64Array.from([1, 2, 3]), chaikin, { closed: false }), /points/);
   });
 

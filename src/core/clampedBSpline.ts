@@ -1,0 +1,53 @@
+import { limitPoints } from './limitPoints';
+import type { Mask, Points } from './types';
+
+/**
+ * The clamped B-spline curve Σ P_i N_(i,m)(x) on [0, β], β = n − m, with knots 0 and β repeated m + 1 times and
+ * the integers between, at x = i/M^level: the blending B-basis of φ = B_m, exactly (MATH.md, "Checks").
+ * Where no clamped knot reaches (spans m − 1 … β − m) it is the uniform curve, so those spans come from
+ * limitPoints; the others from de Boor's algorithm, whose convex combinations lose no digits, for any m.
+ */
+export function clampedBSplineCurve(points: Points, mask: Mask, m: number, level: number): Float64Array {
+  const n = points.length / 2;
+  const beta = n - m;
+  const grow = mask.dilation ** level;
+  const out = limitPoints(points, mask, level, { closed: false });
+  const knots = clampedKnots(m, beta);
+  const scratch = new Float64Array(2 * (m + 1));
+  for (let j = 0; j < beta; j++) {
+    if (j >= m - 1 && j <= beta - m) continue;
+    for (let g = 0; g <= grow; g++) {
+      if (g === grow && j + 1 < beta) continue;
+      const i = j * grow + g;
+      deBoor(points, knots, m, j, (j * grow + g) / grow, scratch);
+      out[2 * i] = scratch[2 * m]!;
+      out[2 * i + 1] = scratch[2 * m + 1]!;
+    }
+  }
+  return out;
+}
+
+function clampedKnots(m: number, beta: number): Float64Array {
+  return Float64Array.from({ length: beta + 2 * m + 1 }, (_, k) => Math.min(beta, Math.max(0, k - m)));
+}
+
+/**
+ * de Boor's algorithm on span [j, j+1] (knot index μ = m + j) at x: the point lands in scratch[2m], scratch[2m + 1].
+ * scratch[2r…] holds d_(μ−m+r), initially P_(j+r).
+ */
+function deBoor(points: Points, knots: Float64Array, m: number, j: number, x: number, scratch: Float64Array): void {
+  const mu = m + j;
+  for (let r = 0; r <= m; r++) {
+    scratch[2 * r] = points[2 * (j + r)]!;
+    scratch[2 * r + 1] = points[2 * (j + r) + 1]!;
+  }
+  for (let level = 1; level <= m; level++) {
+    for (let r = m; r >= level; r--) {
+      const i = mu - m + r;
+      const left = knots[i]!;
+      const alpha = (x - left) / (knots[i + m + 1 - level]! - left);
+      scratch[2 * r] = (1 - alpha) * scratch[2 * r - 2]! + alpha * scratch[2 * r]!;
+      scratch[2 * r + 1] = (1 - alpha) * scratch[2 * r - 1]! + alpha * scratch[2 * r + 1]!;
+    }
+  }
+}
