@@ -1,5 +1,5 @@
 import type { BBasisBlock, BBasisBlocks } from './bbasis';
-import { limitPoints } from './limitPoints';
+import { freeCurve } from './internal/freeCurve';
 import { refinableValues } from './refinable';
 import { supportLength } from './support';
 import type { Mask, Points } from './types';
@@ -15,7 +15,7 @@ export function blendingCurve(points: Points, mask: Mask, blocks: BBasisBlocks, 
   const L = supportLength(mask);
   const grow = mask.dilation ** level;
   const beta = n - L + 1;
-  const curve = limitPoints(points, mask, level, { closed: false });
+  const curve = freeCurve(points, mask, level);
   const phi = refinableValues(mask, level).y;
   // u_i(g/M^level) = φ(g/M^level + L − 1 − i).
   const u = (i: number, g: number): number => phi[(L - 1 - i) * grow + g] ?? 0;

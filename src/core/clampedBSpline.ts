@@ -1,4 +1,4 @@
-import { limitPoints } from './limitPoints';
+import { freeCurve } from './internal/freeCurve';
 import type { Mask, Points } from './types';
 
 /**
@@ -11,7 +11,7 @@ export function clampedBSplineCurve(points: Points, mask: Mask, m: number, level
   const n = points.length / 2;
   const beta = n - m;
   const grow = mask.dilation ** level;
-  const out = limitPoints(points, mask, level, { closed: false });
+  const out = freeCurve(points, mask, level);
   const knots = clampedKnots(m, beta);
   const scratch = new Float64Array(2 * (m + 1));
   for (let j = 0; j < beta; j++) {

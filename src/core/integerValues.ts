@@ -1,5 +1,5 @@
-import { solve, zeros, type Matrix } from './linalg';
-import { nonzeroRange } from './polynomial';
+import { solve, zeros, type Matrix } from './internal/linalg';
+import { nonzeroRange } from './internal/polynomial';
 import { checkMask, checkSumRule, supportLength } from './support';
 import type { Mask } from './types';
 

@@ -1,8 +1,8 @@
-import { boxFactorization, divideByBox } from './polynomial';
+import { boxFactorization, divideByBox } from './internal/polynomial';
 import { regularity } from './regularity';
-import { MAX_ROOT_DEGREE, polynomialRoots } from './roots';
+import { MAX_ROOT_DEGREE, polynomialRoots } from './internal/roots';
 import { checkMask, isSymmetric, phaseSums, satisfiesSumRule, supportInterval, supportLength } from './support';
-import { totalPositivity } from './totalPositivity';
+import { totalPositivity } from './internal/totalPositivity';
 import type { Mask, MaskInfo, MaskSource } from './types';
 
 /**

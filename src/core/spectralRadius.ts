@@ -1,4 +1,4 @@
-import type { Matrix } from './linalg';
+import type { Matrix } from './internal/linalg';
 
 const MAX_ITERATIONS = 60;
 

@@ -1,4 +1,4 @@
-import { nonzeroRange } from './polynomial';
+import { nonzeroRange } from './internal/polynomial';
 import type { Mask } from './types';
 
 /** Tolerance of the sum rule: a phase whose sum is within this of 1 counts as 1. */
@@ -28,6 +28,19 @@ export function isSymmetric(mask: Mask, tolerance = 1e-13): boolean {
   const K = a.length - 1;
   for (let k = 0; k <= K; k++) if (Math.abs(a[k]! - a[K - k]!) > tolerance) return false;
   return true;
+}
+
+/** max_r Σ_t |a_(r+Mt)|: the most one step can multiply the size of finite data by. */
+export function phaseGrowth(mask: Mask): number {
+  const a = mask.coefficients;
+  const M = mask.dilation;
+  let growth = 0;
+  for (let r = 0; r < M; r++) {
+    let sum = 0;
+    for (let k = r; k < a.length; k += M) sum += Math.abs(a[k]!);
+    growth = Math.max(growth, sum);
+  }
+  return growth;
 }
 
 /** Σ_k a_(Mk+r) for r = 0 … M−1. */

@@ -1,4 +1,4 @@
-import { checkInteger } from '../limits';
+import { checkInteger } from '../internal/limits';
 import { checkSumRule } from '../support';
 import type { Mask } from '../types';
 

@@ -11,7 +11,7 @@ import {
   operatorValues,
   pitolliMask,
   refinableValues,
-  subdivide,
+  subdivideOnce,
   type Mask,
   type MaskSource,
 } from '../../../src/core/index';
@@ -41,19 +41,19 @@ describe('issue 12: calls that hung, returned garbage or were wrong', () => {
     rangeError(() => refinableValues(zeroDilation, 2), /mask\.dilation/, /\[2, 64\]/);
     rangeError(() => cascadeIterate(zeroDilation, 2), /mask\.dilation/);
     for (const closed of [false, true]) {
-      rangeError(() => subdivide(square, zeroDilation, { closed }), /mask\.dilation/);
+      rangeError(() => subdivideOnce(square, zeroDilation, { closed }), /mask\.dilation/);
       rangeError(() => limitPoints(square, zeroDilation, 2, { closed }), /mask\.dilation/);
     }
   });
 
   it('subdivide refuses NaN or ∞ coordinates, a dilation of 1 or 2.5, a NaN coefficient and a single coefficient', () => {
     for (const bad of [Number.NaN, Infinity, -Infinity]) {
-      rangeError(() => subdivide(Float64Array.of(0, 0, bad, 1), chaikin, { closed: false }), /points/, /finite/);
+      rangeError(() => subdivideOnce(Float64Array.of(0, 0, bad, 1), chaikin, { closed: false }), /points/, /finite/);
     }
-    rangeError(() => subdivide(square, hand([1, 1], 1), { closed: true }), /mask\.dilation/);
-    rangeError(() => subdivide(square, hand([0.5, 1, 0.5], 2.5), { closed: true }), /mask\.dilation/);
-    rangeError(() => subdivide(square, hand([0.5, Number.NaN, 0.5], 2), { closed: true }), /mask\.coefficients/, /a_1 is NaN/);
-    rangeError(() => subdivide(square, hand([2], 2), { closed: true }), /mask\.coefficients/, /at least 2/);
+    rangeError(() => subdivideOnce(square, hand([1, 1], 1), { closed: true }), /mask\.dilation/);
+    rangeError(() => subdivideOnce(square, hand([0.5, 1, 0.5], 2.5), { closed: true }), /mask\.dilation/);
+    rangeError(() => subdivideOnce(square, hand([0.5, Number.NaN, 0.5], 2), { closed: true }), /mask\.coefficients/, /a_1 is NaN/);
+    rangeError(() => subdivideOnce(square, hand([2], 2), { closed: true }), /mask\.coefficients/, /at least 2/);
   });
 
   it('makeMask({ family: "foo" }) names the families instead of returning undefined', () => {
@@ -64,7 +64,7 @@ describe('issue 12: calls that hung, returned garbage or were wrong', () => {
   it('limitPoints and subdivide without options take an open polygon; bad options are named', () => {
     const open = limitPoints(square, chaikin, 2, { closed: false });
     expect(limitPoints(square, chaikin, 2)).toEqual(open);
-    expect(subdivide(square, chaikin)).toEqual(subdivide(square, chaikin, { closed: false }));
+    expect(subdivideOnce(square, chaikin)).toEqual(subdivideOnce(square, chaikin, { closed: false }));
     rangeError(() => limitPoints(square, chaikin, 2, { closed: 1 } as unknown as { closed: boolean }), /options\.closed/, /true or false/);
     rangeError(() => limitPoints(square, chaikin, 2, 'closed' as unknown as { closed: boolean }), /options/);
   });
@@ -87,7 +87,7 @@ describe('issue 12: calls that hung, returned garbage or were wrong', () => {
   it('never returns NaN or ∞ for finite input: sums that overflow are refused', () => {
     const huge = Float64Array.of(1e308, 1e308, -1e308, 1e308, 1e308, -1e308, -1e308, -1e308);
     const wild = hand([-1, 2, 2, -1], 2);
-    rangeError(() => subdivide(huge, wild, { closed: true }), /overflows/);
+    rangeError(() => subdivideOnce(huge, wild, { closed: true }), /overflows/);
     rangeError(() => limitPoints(huge, wild, 3, { closed: true }), /overflows/);
     // Phases sum to 1, but the cascade grows like 2^50 per level, and φ at the integers is not determined: a RangeError, not NaN.
     rangeError(() => refinableValues(hand([2 ** 50, 1, 1 - 2 ** 50, 0], 2), 8), /mask/);

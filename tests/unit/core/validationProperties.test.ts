@@ -9,7 +9,7 @@ import {
   openCurveEPI,
   operatorValues,
   refinableValues,
-  subdivide,
+  subdivideOnce,
   type Mask,
 } from '../../../src/core/index';
 
@@ -77,11 +77,11 @@ const level = fc.oneof({ weight: 6, arbitrary: fc.integer({ min: 0, max: 6 }) },
 const closed = fc.boolean();
 
 describe('every public function on generated input returns valid output or throws a RangeError, within a second', () => {
-  it('subdivide(points, mask, { closed })', () => {
+  it('subdivideOnce(points, mask, { closed })', () => {
     fc.assert(
       fc.property(points, mask, closed, (p, m, c) =>
         validOrRangeError(
-          () => subdivide(p, m, { closed: c }),
+          () => subdivideOnce(p, m, { closed: c }),
           (out) => {
             const n = p.length / 2;
             expect(out.length).toBe(2 * (c ? m.dilation * n : m.dilation * (n - 1) + m.coefficients.length));

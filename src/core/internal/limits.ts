@@ -1,4 +1,4 @@
-import type { CurveOptions, Points } from './types';
+import type { CurveOptions, Points } from '../types';
 
 /** No call may produce more than this many numbers: it would freeze the tab. */
 export const MAX_VALUES = 2 ** 22;

@@ -1,5 +1,5 @@
-import { aboveGpp4Bound } from './masks/gppBound';
-import type { Complex, Mask, MaskInfo, MaskSource } from './types';
+import { aboveGpp4Bound } from '../masks/gppBound';
+import type { Complex, Mask, MaskInfo, MaskSource } from '../types';
 
 type Verdict = MaskInfo['totalPositivity'];
 
