@@ -1,4 +1,4 @@
-import { blockValues } from './blendingCurve';
+import { blockValues } from './internal/blendingCurve';
 import { realSchur } from './eigen';
 import { checkInteger, checkOutputSize } from './internal/limits';
 import { solve, zeros, type Matrix } from './internal/linalg';

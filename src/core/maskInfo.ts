@@ -1,5 +1,5 @@
 import { boxFactorization, divideByBox } from './internal/polynomial';
-import { regularity } from './regularity';
+import { regularity } from './internal/regularity';
 import { MAX_ROOT_DEGREE, polynomialRoots } from './internal/roots';
 import { checkMask, isSymmetric, phaseSums, satisfiesSumRule, supportInterval, supportLength } from './support';
 import { totalPositivity } from './internal/totalPositivity';

@@ -1,6 +1,6 @@
 import { bBasisBlocks, transposeApply } from './bbasis';
-import { blendingCurve } from './blendingCurve';
-import { clampedBSplineCurve } from './clampedBSpline';
+import { blendingCurve } from './internal/blendingCurve';
+import { clampedBSplineCurve } from './internal/clampedBSpline';
 import { checkInteger, checkOutputSize, checkPointArray, checkWork } from './internal/limits';
 import { boxFactorization, nonzeroRange } from './internal/polynomial';
 import { MAX_ROOT_DEGREE, polynomialRoots } from './internal/roots';

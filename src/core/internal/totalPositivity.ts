@@ -1,4 +1,4 @@
-import { aboveGpp4Bound } from '../masks/gppBound';
+import { aboveGpp4Bound } from './gppBound';
 import type { Complex, Mask, MaskInfo, MaskSource } from '../types';
 
 type Verdict = MaskInfo['totalPositivity'];

@@ -2,7 +2,7 @@ import { checkFinite, checkInteger } from '../internal/limits';
 import type { Mask } from '../types';
 import { binomial } from '../internal/binomial';
 import { exp2 } from '../internal/exp2';
-import { aboveGpp4Bound } from './gppBound';
+import { aboveGpp4Bound } from '../internal/gppBound';
 
 /**
  * Gori–Pezza–Pitolli dyadic masks.

@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { spectralRadius } from '../../../src/core/spectralRadius';
+import { spectralRadius } from '../../../src/core/internal/spectralRadius';
 
 const rows = (a: number[][]) => a.map((r) => Float64Array.from(r));
 

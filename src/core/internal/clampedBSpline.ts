@@ -1,5 +1,5 @@
-import { freeCurve } from './internal/freeCurve';
-import type { Mask, Points } from './types';
+import { freeCurve } from './freeCurve';
+import type { Mask, Points } from '../types';
 
 /**
  * The clamped B-spline curve Σ P_i N_(i,m)(x) on [0, β], β = n − m, with knots 0 and β repeated m + 1 times and

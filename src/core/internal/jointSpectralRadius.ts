@@ -1,4 +1,4 @@
-import type { Matrix } from './internal/linalg';
+import type { Matrix } from './linalg';
 import { spectralRadius } from './spectralRadius';
 
 const MAX_WORDS = 2048;

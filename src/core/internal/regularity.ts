@@ -1,6 +1,6 @@
 import { lowerRadius, upperRadius, type RadiusBound } from './jointSpectralRadius';
-import { refinableValues } from './refinable';
-import type { Continuity, Mask, Regularity } from './types';
+import { refinableValues } from '../refinable';
+import type { Continuity, Mask, Regularity } from '../types';
 
 // ρ within this of 1 counts as 1: a spectral radius of exactly 1 (the box, the B-spline's top order) is
 // computed to about that, and the order is then not contractive.

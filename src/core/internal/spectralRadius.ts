@@ -1,4 +1,4 @@
-import type { Matrix } from './internal/linalg';
+import type { Matrix } from './linalg';
 
 const MAX_ITERATIONS = 60;
 

@@ -1,8 +1,8 @@
-import type { BBasisBlock, BBasisBlocks } from './bbasis';
-import { freeCurve } from './internal/freeCurve';
-import { refinableValues } from './refinable';
-import { supportLength } from './support';
-import type { Mask, Points } from './types';
+import type { BBasisBlock, BBasisBlocks } from '../bbasis';
+import { freeCurve } from './freeCurve';
+import { refinableValues } from '../refinable';
+import { supportLength } from '../support';
+import type { Mask, Points } from '../types';
 
 /**
  * The curve Σ P_i b_i at x = g/M^level, g = 0 … β·M^level (β = n − L + 1), for the blending B-basis b = C·u
