@@ -117,14 +117,16 @@ function toHessenberg(H: Matrix, Q: Matrix): void {
 
 /**
  * Eigenvalues of [[a, b], [c, d]], or null when they are complex. An imaginary part below `tiny`
- * (or 1e-8 of the block's scale) is rounding around a double real root, so it is read as zero.
+ * (or 1e-8 of the block's scale) is rounding around a double real root, so it is read as zero; so is one
+ * below 4√(tiny·scale), the size by which rounding of order `tiny` splits a double root with a Jordan block.
  */
 function eigenvalues2(a: number, b: number, c: number, d: number, tiny: number): [number, number] | null {
   const half = (a - d) / 2;
   const mean = (a + d) / 2;
   const disc = half * half + b * c;
   const imaginary = Math.sqrt(Math.max(0, -disc));
-  if (disc < 0 && imaginary > tiny && imaginary > 1e-8 * (Math.abs(a) + Math.abs(d))) return null;
+  const scale = Math.abs(a) + Math.abs(d);
+  if (disc < 0 && imaginary > tiny && imaginary > 1e-8 * scale && imaginary > 4 * Math.sqrt(tiny * scale)) return null;
   const root = Math.sqrt(Math.max(0, disc));
   // Adding the root with the mean's sign avoids cancellation; the other root comes from the determinant.
   const big = mean + (mean >= 0 ? root : -root);

@@ -17,6 +17,14 @@ export function spectralRadius(A: Matrix): number {
   return found ? radius : Number.NaN;
 }
 
+/** All eigenvalues of a small real square matrix as [re, im] pairs, or null when the QR iteration does not settle. */
+export function eigenvalues(A: Matrix): [number, number][] | null {
+  const a = A.map((row) => Float64Array.from(row));
+  toHessenberg(a);
+  const values: [number, number][] = [];
+  return a.length === 0 || hessenbergEigenvalues(a, (re, im) => values.push([re, im])) ? values : null;
+}
+
 /** Gaussian similarity with row pivoting (elmhes); entries below the subdiagonal are cleared afterwards. */
 function toHessenberg(a: Float64Array[]): void {
   const n = a.length;

@@ -106,3 +106,69 @@ describe('openCurveEPI rejects bad input', () => {
     expect(() => openCurveEPI(P, mask, 30)).toThrow(/cap/);
   });
 });
+
+describe('openCurveEPI where issue 12 found it failing', () => {
+  const polygon = (n: number) => Float64Array.from({ length: 2 * n }, (_, i) => 6 * Math.sin(1.7 * i + 0.3));
+  const endError = (P: Float64Array, curve: Float64Array): number => {
+    const n = P.length / 2;
+    const size = Math.max(...Array.from(P, Math.abs));
+    const start = Math.hypot(curve[0]! - P[0]!, curve[1]! - P[1]!);
+    const end = Math.hypot(curve[curve.length - 2]! - P[2 * n - 2]!, curve[curve.length - 1]! - P[2 * n - 1]!);
+    return Math.max(start, end) / size;
+  };
+
+  it('refuses the box (N = 0, or h = 0 with N = 2, M = 2), whose curve cannot run through both end points', () => {
+    for (const mask of [bsplineMask(0, 2), bsplineMask(0, 3), pitolliMask(0, 2, 2)]) {
+      expect(() => openCurveEPI(Float64Array.of(2, 4, 6, 4, 6, 8), mask, 1)).toThrow(/box.*free ends/);
+    }
+  });
+
+  it('is the clamped B-spline of degree N to 1e-12 of the coordinates for B-splines up to N = 20, with no false "not totally positive"', () => {
+    for (const M of [2, 3]) {
+      for (const m of [9, 12, 15, 20]) {
+        for (const n of [m + 1, m + 4, 2 * m + 6]) {
+          const P = polygon(n);
+          const curve = openCurveEPI(P, bsplineMask(m, M), 2);
+          const knots = clampedKnots(m, 0, n - m);
+          for (let g = 0; g < curve.length / 2; g++) {
+            const [x, y] = deBoorPoint(knots, m, P, g / M ** 2);
+            expect(Math.hypot(curve[2 * g]! - x, curve[2 * g + 1]! - y) / 6).toBeLessThan(1e-12);
+          }
+        }
+      }
+    }
+  });
+
+  it('at h = 0 is the clamped B-spline of the lower degree that φ is (N − 2 for M = 2, N − 1 for M = 3)', () => {
+    for (const [N, M] of [[3, 2], [5, 2], [8, 2], [2, 3], [4, 3], [7, 3]] as const) {
+      const m = M === 2 ? N - 2 : N - 1;
+      const P = polygon(m + 5);
+      const curve = openCurveEPI(P, pitolliMask(0, N, M), 2);
+      const knots = clampedKnots(m, 0, 5);
+      expect(curve.length).toBe(2 * (5 * M ** 2 + 1));
+      for (let g = 0; g < curve.length / 2; g++) {
+        const [x, y] = deBoorPoint(knots, m, P, g / M ** 2);
+        expect(Math.hypot(curve[2 * g]! - x, curve[2 * g + 1]! - y) / 6).toBeLessThan(1e-12);
+      }
+    }
+  });
+
+  it('ends within 1e-12 of P_0 and P_(n−1) for Pitolli and GPP masks up to N = 12, short polygons included', () => {
+    const masks = [pitolliMask(0.5, 12, 2), pitolliMask(0.99, 12, 3), pitolliMask(1.5, 12, 2), gppMask(10, 9.01), gppMask(10, 15, 6), pitolliMask(0.25, 9, 3)];
+    for (const mask of masks) {
+      const L = (mask.coefficients.length - 1) / (mask.dilation - 1);
+      for (const n of [L, L + 1, L + 3, 2 * L + 5]) {
+        const P = polygon(n);
+        expect(endError(P, openCurveEPI(P, mask, 3))).toBeLessThan(1e-12);
+      }
+    }
+  });
+
+  it('says which hypothesis a mask lacks instead of computing nonsense: total positivity, a whole support', () => {
+    const fourPoint: Mask = { coefficients: Float64Array.from([-1, 0, 9, 16, 9, 0, -1], (v) => v / 16), dilation: 2 };
+    expect(() => openCurveEPI(polygon(8), fourPoint, 2)).toThrow(/totally positive.*no theorem covers this mask.*free ends/);
+    expect(() => openCurveEPI(polygon(8), pitolliMask(1.4, 3, 3), 2)).toThrow(/totally positive.*h = 1\.4 is outside \[0, 1\]/);
+    const ragged: Mask = { coefficients: Float64Array.from([1, 1, 1, 1], (v) => v / 2), dilation: 3 };
+    expect(() => openCurveEPI(polygon(8), ragged, 2)).toThrow(RangeError);
+  });
+});
