@@ -6,7 +6,6 @@ import { epiControlPolygon, interpolationMask, openCurveEPI } from './openCurveE
 import { checkMask, supportLength } from './support';
 import type { CurveOptions, Mask, Points } from './types';
 
-export { interpolationMask };
 
 /** How an open curve ends: where the basis sums to one ('free'), or through the end points ('interpolate'). */
 export type Ends = 'free' | 'interpolate';

@@ -1,4 +1,5 @@
-import { checkOut, checkPoints, controlPolygon, interpolationMask, type Ends } from './curve';
+import { checkOut, checkPoints, controlPolygon, type Ends } from './curve';
+import { interpolationMask } from './openCurveEPI';
 import { checkFiniteOutput, checkInteger, checkOutputSize, checkPointArray, checkWork, closedOption } from './internal/limits';
 import { sequenceLength, subdivisionStep } from './internal/step';
 import { checkMask, phaseGrowth } from './support';
