@@ -66,6 +66,8 @@ export function familyFactors(source: MaskSource): number {
       return source.N + 1;
     case 'pitolli':
       return source.N + source.M - 3 + (source.h === 1 ? 4 - source.M : 0);
+    case 'custom':
+      return -1;
     case 'gpp':
       if (source.l === undefined) return source.m - 1 + (source.h === source.m ? 2 : 0);
       if (source.h !== source.m + source.l - 2) return source.m - 3;

@@ -2,7 +2,9 @@
 export type MaskSource =
   | { readonly family: 'bspline'; readonly N: number; readonly M: number }
   | { readonly family: 'pitolli'; readonly h: number; readonly N: number; readonly M: number }
-  | { readonly family: 'gpp'; readonly m: number; readonly h: number; readonly l?: number };
+  | { readonly family: 'gpp'; readonly m: number; readonly h: number; readonly l?: number }
+  /** Any mask a_0 … a_K with dilation M, checked by customMask. */
+  | { readonly family: 'custom'; readonly M: number; readonly a: readonly number[] };
 
 /** A refinement mask a_0 … a_K with dilation M: φ(x) = Σ a_k φ(Mx − k). */
 export interface Mask {

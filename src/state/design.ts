@@ -12,6 +12,8 @@ function cleanScheme(scheme: Scheme): Scheme {
       return { family: 'pitolli', h: scheme.h, N: scheme.N, M: scheme.M };
     case 'gpp':
       return scheme.l === undefined ? { family: 'gpp', m: scheme.m, h: scheme.h } : { family: 'gpp', m: scheme.m, h: scheme.h, l: scheme.l };
+    case 'custom':
+      return { family: 'custom', M: scheme.M, a: [...scheme.a] };
   }
 }
 
@@ -38,6 +40,8 @@ function schemesEqual(a: Scheme, b: Scheme): boolean {
       return b.family === 'pitolli' && a.h === b.h && a.N === b.N && a.M === b.M;
     case 'gpp':
       return b.family === 'gpp' && a.m === b.m && a.h === b.h && a.l === b.l;
+    case 'custom':
+      return b.family === 'custom' && a.M === b.M && a.a.length === b.a.length && a.a.every((v, k) => v === b.a[k]);
   }
 }
 

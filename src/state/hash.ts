@@ -4,6 +4,7 @@ import { MAX_COORDINATE, MAX_POINTS } from './limits';
 import { formatNumber, parseNumberText } from './numberText';
 import { schemeParameters } from './params';
 import type { DesignResult } from './result';
+import { readCustomScheme, writeCustomKeys } from './custom/link';
 import type { Design, Point, Scheme } from './types';
 
 /*
@@ -22,7 +23,7 @@ import type { Design, Point, Scheme } from './types';
 /** Longest link parseHash reads: a full 5000-point design fits, anything longer is refused unread. */
 export const MAX_HASH_LENGTH = 200_000;
 
-const PARAMS: Record<Scheme['family'], readonly string[]> = { bspline: ['N', 'M'], pitolli: ['h', 'N', 'M'], gpp: ['m', 'h', 'l'] };
+const PARAMS: Record<Scheme['family'], readonly string[]> = { bspline: ['N', 'M'], pitolli: ['h', 'N', 'M'], gpp: ['m', 'h', 'l'], custom: ['M', 'a'] };
 const COMMON = ['family', 'closed', 'ends', 'level', 'pts', 'fig', 'sweep'];
 
 /** Most h values a sweep link may list. */
@@ -42,7 +43,7 @@ const NO_EXTRAS: LinkExtras = { figure: null, sweep: null };
 
 /** The share link of a design, '#' included, with the figure and sweep keys after the design's when given. */
 export function formatHash(design: Design, extras: LinkExtras = NO_EXTRAS): string {
-  const params = schemeParameters(design.scheme).map(([key, value]) => `${key}=${formatNumber(value)}`);
+  const params = design.scheme.family === 'custom' ? writeCustomKeys(design.scheme) : schemeParameters(design.scheme).map(([key, value]) => `${key}=${formatNumber(value)}`);
   const pts = design.points.map(([x, y]) => `${formatNumber(x)},${formatNumber(y)}`).join(';');
   const level = design.level === 'auto' ? 'auto' : formatNumber(design.level);
   const fig = extras.figure === null ? '' : `&fig=${extras.figure}`;
@@ -90,8 +91,8 @@ function readNumber(name: string, text: string | undefined): Read<number> {
 function readScheme(pairs: Map<string, string>): Read<Scheme> {
   const family = pairs.get('family');
   if (family === undefined) return { ok: false, error: 'family is missing (expected bspline, pitolli or gpp)' };
-  if (family !== 'bspline' && family !== 'pitolli' && family !== 'gpp') {
-    return { ok: false, error: `unknown family ${quote(family)} (expected bspline, pitolli or gpp)` };
+  if (family !== 'bspline' && family !== 'pitolli' && family !== 'gpp' && family !== 'custom') {
+    return { ok: false, error: `unknown family ${quote(family)} (expected bspline, pitolli, gpp or custom)` };
   }
   const allowed = PARAMS[family];
   for (const key of pairs.keys()) {
@@ -99,6 +100,7 @@ function readScheme(pairs: Map<string, string>): Read<Scheme> {
       return { ok: false, error: `unknown key ${quote(key)} for family ${family} (expected ${[...COMMON, ...allowed].join(', ')})` };
     }
   }
+  if (family === 'custom') return readCustomScheme((key) => pairs.get(key));
   const values = new Map<string, number>();
   for (const key of allowed) {
     if (family === 'gpp' && key === 'l' && !pairs.has('l')) continue;

@@ -1,4 +1,5 @@
 import { makeMask } from '../core/index';
+import { customFrom, CUSTOM_PRESETS } from './custom/presets';
 import { formatNumber, parseNumberText } from './numberText';
 import type { Scheme, SchemeChoice } from './types';
 
@@ -54,6 +55,8 @@ export function paramSpecs(scheme: Scheme): ParamSpec[] {
     case 'gpp':
       if (scheme.l === undefined) return [whole('m', 2, 10), gppH(scheme.m)];
       return [whole('m', 4, 10), gppH(scheme.m, scheme.l), { name: 'l', min: -2, max: 6, step: 0.1, integer: false }];
+    case 'custom':
+      return [whole('M', 2, 5, 'the coefficients must keep the sum rule for this M')];
   }
 }
 
@@ -66,6 +69,8 @@ export function paramValue(scheme: Scheme, name: ParamName): number | undefined 
       return name === 'h' ? scheme.h : name === 'N' ? scheme.N : name === 'M' ? scheme.M : undefined;
     case 'gpp':
       return name === 'm' ? scheme.m : name === 'h' ? scheme.h : name === 'l' ? scheme.l : undefined;
+    case 'custom':
+      return name === 'M' ? scheme.M : undefined;
   }
 }
 
@@ -150,6 +155,9 @@ const clamp = (x: number, min: number, max: number): number => Math.min(max, Mat
 const tidy = (x: number): number => Number(x.toPrecision(12));
 
 function convert(current: Scheme, choice: SchemeChoice): Scheme {
+  // A custom mask starts from the current family's mask; leaving one starts the family afresh.
+  if (choice === 'custom') return customFrom(current);
+  if (current.family === 'custom') return FALLBACK[choice];
   const degree = current.family === 'gpp' ? current.m : current.N;
   const dyadic = current.family === 'gpp' || current.M === 2;
   switch (choice) {
@@ -180,6 +188,7 @@ const FALLBACK: Record<SchemeChoice, Scheme> = {
   pitolli: { family: 'pitolli', h: 0.5, N: 2, M: 3 },
   gpp: { family: 'gpp', m: 3, h: 3 },
   'gpp-l': { family: 'gpp', m: 4, h: 4, l: 2 },
+  custom: CUSTOM_PRESETS[0]!.scheme,
 };
 
 /**
@@ -209,5 +218,7 @@ export function schemeParameters(scheme: Scheme): [ParamName, number][] {
       return [['h', scheme.h], ['N', scheme.N], ['M', scheme.M]];
     case 'gpp':
       return scheme.l === undefined ? [['m', scheme.m], ['h', scheme.h]] : [['m', scheme.m], ['h', scheme.h], ['l', scheme.l]];
+    case 'custom':
+      return [['M', scheme.M]];
   }
 }

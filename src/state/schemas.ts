@@ -1,10 +1,11 @@
 import * as v from 'valibot';
+import { MAX_CUSTOM_LENGTH } from '../core/index';
 import { MAX_COORDINATE, MAX_LEVEL, MAX_POINTS } from './limits';
 import type { Level } from './types';
 
 // Valibot schemas for the parts of a design, shared by validateDesign, autosaves and the JSON file format.
 
-const FAMILIES = '(expected bspline, pitolli or gpp)';
+const FAMILIES = '(expected bspline, pitolli, gpp or custom)';
 
 const param = (name: string) => v.number(`${name} must be a number`);
 
@@ -39,13 +40,21 @@ export const pointsSchema = (name: string) =>
     v.array(pointSchema),
   );
 
+/** A custom mask's coefficients: a list of at most MAX_CUSTOM_LENGTH numbers (the sum rule is schemeError's). */
+const customCoefficientsSchema = v.pipe(
+  v.custom<unknown[]>(Array.isArray, 'a must be a list of numbers (the mask coefficients)'),
+  v.maxLength(MAX_CUSTOM_LENGTH, (issue) => `a has ${issue.received} coefficients; at most ${MAX_CUSTOM_LENGTH}`),
+  v.array(v.pipe(v.number('a coefficient must be a number'), v.finite('a coefficient must be a finite number'))),
+);
+
 /** The scheme's family and parameters; their ranges are checked afterwards by schemeError. */
 export const schemeSchema = v.pipe(
-  v.looseObject({ family: v.picklist(['bspline', 'pitolli', 'gpp'], (issue) => `unknown family '${String(issue.input)}' ${FAMILIES}`) }, objectMessage('scheme', 'family and its parameters')),
+  v.looseObject({ family: v.picklist(['bspline', 'pitolli', 'gpp', 'custom'], (issue) => `unknown family '${String(issue.input)}' ${FAMILIES}`) }, objectMessage('scheme', 'family and its parameters')),
   v.variant('family', [
     v.strictObject({ family: v.literal('bspline'), N: param('N'), M: param('M') }, objectMessage('a bspline scheme', 'N, M')),
     v.strictObject({ family: v.literal('pitolli'), h: param('h'), N: param('N'), M: param('M') }, objectMessage('a pitolli scheme', 'h, N, M')),
     v.strictObject({ family: v.literal('gpp'), m: param('m'), h: param('h'), l: v.optional(param('l')) }, objectMessage('a gpp scheme', 'm, h, l')),
+    v.strictObject({ family: v.literal('custom'), M: param('M'), a: customCoefficientsSchema }, objectMessage('a custom scheme', 'M, a')),
   ]),
 );
 

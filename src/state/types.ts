@@ -5,8 +5,8 @@ import type { TeachAction, TeachState } from './teach/index';
 export type Scheme = MaskSource;
 export type Family = Scheme['family'];
 
-/** What the Scheme selector offers: GPP splits into its k = 2 and k = 4 families. */
-export type SchemeChoice = 'bspline' | 'pitolli' | 'gpp' | 'gpp-l';
+/** What the Scheme selector offers: GPP splits into its k = 2 and k = 4 families; 'custom' is any mask. */
+export type SchemeChoice = 'bspline' | 'pitolli' | 'gpp' | 'gpp-l' | 'custom';
 
 export type Point = readonly [number, number];
 export type Ends = 'free' | 'interpolate';

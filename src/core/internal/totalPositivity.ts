@@ -5,11 +5,11 @@ type Verdict = MaskInfo['totalPositivity'];
 
 /** Whether a paper proves φ totally positive: by the family's proven parameter range, else from the symbol. */
 export function totalPositivity(mask: Mask, symmetric: boolean, roots: readonly Complex[]): Verdict {
-  return mask.source ? sourceVerdict(mask.source) : symbolVerdict(mask, symmetric, roots);
+  return mask.source && mask.source.family !== 'custom' ? sourceVerdict(mask.source) : symbolVerdict(mask, symmetric, roots);
 }
 
 /** The papers' theorems, by family and parameter range. */
-function sourceVerdict(source: MaskSource): Verdict {
+function sourceVerdict(source: Exclude<MaskSource, { family: 'custom' }>): Verdict {
   switch (source.family) {
     case 'bspline':
       return { proven: true, reason: 'cardinal B-splines are totally positive.' };
@@ -53,6 +53,10 @@ function gpp4Verdict(m: number, h: number, l: number): Verdict {
 
 /** Without a family: the second paper's §1 theorem, M = 2 with a Hurwitz symbol and a symmetric, positive mask. */
 function symbolVerdict(mask: Mask, symmetric: boolean, roots: readonly Complex[]): Verdict {
+  // A symbol c·z^j (1 + z + … + z^(M−1))^r with nothing left over is a shifted B-spline's, for any M.
+  if (roots.length === 0 && mask.coefficients.some((v) => v !== 0)) {
+    return { proven: true, reason: 'the symbol is a power of 1 + z + … + z^(M−1): φ is a (shifted) cardinal B-spline, which is totally positive.' };
+  }
   const positive = mask.coefficients.every((v) => v > 0);
   // Conservative: a root within rounding of the imaginary axis does not count as Hurwitz.
   const hurwitz = roots.every((z) => z.re < -1e-9 * Math.max(1, Math.hypot(z.re, z.im)));

@@ -11,6 +11,7 @@ const STYLES: readonly LineStyle[] = ['solid', 'dashed', 'dotted'];
 export function defaultSweep(scheme: Scheme): readonly number[] {
   switch (scheme.family) {
     case 'bspline':
+    case 'custom':
       return [];
     case 'pitolli':
       return PITOLLI_SWEEP;
@@ -23,7 +24,7 @@ export function defaultSweep(scheme: Scheme): readonly number[] {
 
 /** The scheme with another h; a B-spline has none and is returned unchanged. */
 function withH(scheme: Scheme, h: number): Scheme {
-  return scheme.family === 'bspline' ? scheme : { ...scheme, h };
+  return scheme.family === 'bspline' || scheme.family === 'custom' ? scheme : { ...scheme, h };
 }
 
 /** Whether h = value names the scheme's B-spline (Pitolli h = 1, GPP h = m with l absent or 2). */
@@ -34,7 +35,7 @@ function isBSpline(scheme: Scheme, h: number): boolean {
 
 /** The overlays of a sweep of h over the scheme's other parameters: solid, dashed, dotted in turn, the B-spline thin. */
 export function sweepOverlays(scheme: Scheme, hs: readonly number[]): OverlaySpec[] {
-  if (scheme.family === 'bspline') return [];
+  if (scheme.family === 'bspline' || scheme.family === 'custom') return [];
   let styled = 0;
   return hs.map((h) => {
     const label = `h = ${String(h)}`;

@@ -7,6 +7,7 @@ export const SCHEME_CHOICES: readonly { readonly value: SchemeChoice; readonly l
   { value: 'pitolli', label: 'Pitolli h-family' },
   { value: 'gpp', label: 'GPP (m, h)' },
   { value: 'gpp-l', label: 'GPP (m, h, l)' },
+  { value: 'custom', label: 'Custom mask' },
 ];
 
 /** The family's name as the papers call it. */
@@ -18,6 +19,8 @@ export function schemeName(scheme: Scheme): string {
       return 'Pitolli';
     case 'gpp':
       return scheme.l === undefined ? 'GPP (m, h)' : 'GPP (m, h, l)';
+    case 'custom':
+      return 'Custom mask';
   }
 }
 
@@ -34,6 +37,9 @@ export function schemeParamsText(scheme: Scheme): string {
     case 'gpp':
       pairs.push(['m', scheme.m], ['h', scheme.h]);
       if (scheme.l !== undefined) pairs.push(['l', scheme.l]);
+      break;
+    case 'custom':
+      pairs.push(['M', scheme.M]);
       break;
   }
   return pairs.map(([name, value]) => `${name} = ${formatNumber(value)}`).join(', ');

@@ -1,4 +1,5 @@
 import type { Scheme } from '../../state/types';
+import { customFormula } from './customFormula';
 import { binomial, frac, list, mi, mn, mo, num, offset, row, sub, sup, type MathNode } from './mathTree';
 
 /** A family's mask formula: the paper's equation with symbols, and the same with the current values put in. */
@@ -23,6 +24,8 @@ export function maskFormula(scheme: Scheme): MaskFormula {
         return { name: 'GPP (16)', general: [gpp2General()], instance: [gpp2Instance(scheme.m, scheme.h)] };
       }
       return { name: 'GPP (20)', general: gpp4General(), instance: gpp4Instance(scheme.m, scheme.h, scheme.l) };
+    case 'custom':
+      return customFormula(scheme);
   }
 }
 

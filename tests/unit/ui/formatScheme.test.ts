@@ -51,12 +51,13 @@ describe('the GPP ↔ Pitolli equivalence', () => {
 });
 
 describe('scheme text', () => {
-  it('the Scheme choices are B-spline, Pitolli, GPP (m, h) and GPP (m, h, l), in that order', () => {
+  it('the Scheme choices are B-spline, Pitolli, GPP (m, h), GPP (m, h, l) and Custom mask, in that order', () => {
     expect(SCHEME_CHOICES.map((c) => [c.value, c.label])).toEqual([
       ['bspline', 'B-spline'],
       ['pitolli', 'Pitolli h-family'],
       ['gpp', 'GPP (m, h)'],
       ['gpp-l', 'GPP (m, h, l)'],
+      ['custom', 'Custom mask'],
     ]);
   });
 

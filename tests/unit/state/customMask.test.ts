@@ -1,0 +1,79 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { bsplineMask, makeMask } from '../../../src/core/index';
+import { coefficientText, formatCoefficients, parseCoefficients } from '../../../src/state/custom/coefficients';
+import { CUSTOM_PRESETS } from '../../../src/state/custom/presets';
+import { formatHash, parseHash } from '../../../src/state/hash';
+import { exportJson, importJson } from '../../../src/state/json';
+import { schemeError, schemeForChoice } from '../../../src/state/params';
+import type { Design, Scheme } from '../../../src/state/types';
+
+const FOUR_POINT = [-1, 0, 9, 16, 9, 0, -1].map((v) => v / 16);
+const design = (scheme: Scheme): Design => ({ scheme, points: [[0, 0], [1, 0], [1, 1], [0, 1]], closed: true, ends: 'free', level: 'auto' });
+
+describe('parseCoefficients(text)', () => {
+  it('reads fractions, decimals, a Unicode minus and constant expressions, separated by commas, semicolons or blanks', () => {
+    expect(parseCoefficients('-1/16, 0, 9/16, 1, 9/16, 0, −1/16')).toEqual({ ok: true, value: FOUR_POINT });
+    expect(parseCoefficients('0.25; 0.75  0.75 ;0.25')).toEqual({ ok: true, value: [0.25, 0.75, 0.75, 0.25] });
+    expect(parseCoefficients('1 3 3 1')).toEqual({ ok: true, value: [1, 3, 3, 1] });
+    expect(parseCoefficients('(1+sqrt(3))/4, (3+sqrt(3))/4')).toEqual({ ok: true, value: [(1 + Math.sqrt(3)) / 4, (3 + Math.sqrt(3)) / 4] });
+    expect(parseCoefficients('1e-3, 2.5E2')).toEqual({ ok: true, value: [0.001, 250] });
+  });
+
+  it('names the bad entry and what is wrong with it', () => {
+    expect(parseCoefficients('1/2, 9/0')).toEqual({ ok: false, error: expect.stringMatching(/^a_1 = '9\/0': divides by zero/) });
+    expect(parseCoefficients('1/2, x, 1/2')).toEqual({ ok: false, error: expect.stringMatching(/^a_1 = 'x': must be a constant/) });
+    expect(parseCoefficients('1/2, 1/2 +')).toMatchObject({ ok: false, error: expect.stringMatching(/^a_1/) });
+    expect(parseCoefficients('')).toMatchObject({ ok: false, error: expect.stringMatching(/enter the coefficients/) });
+    expect(parseCoefficients('1e400, 1')).toMatchObject({ ok: false, error: expect.stringMatching(/a_0.*not a finite number/) });
+  });
+
+  it('formatCoefficients writes exact fractions, and reading the text back gives the same doubles', () => {
+    expect(formatCoefficients(FOUR_POINT)).toBe('-1/16, 0, 9/16, 1, 9/16, 0, -1/16');
+    expect(coefficientText(1 / 3)).toBe('1/3');
+    expect(coefficientText(Math.SQRT2)).toBe(String(Math.SQRT2));
+    fc.assert(
+      fc.property(fc.array(fc.oneof(fc.double({ min: -10, max: 10, noNaN: true }), fc.integer({ min: -99, max: 99 }).chain((p) => fc.integer({ min: 1, max: 4096 }).map((q) => p / q))), { minLength: 1, maxLength: 12 }), (a) => {
+        const back = parseCoefficients(formatCoefficients(a));
+        expect(back.ok && back.value.map((v) => (v === 0 ? 0 : v))).toEqual(a.map((v) => (v === 0 ? 0 : v)));
+      }),
+    );
+  });
+});
+
+describe('the custom family in the state: link, file, scheme checks, presets', () => {
+  it('reads the link family=custom&M=2&a=-1/16,0,9/16,1,9/16,0,-1/16 and writes it back with the same fractions', () => {
+    const read = parseHash('#family=custom&M=2&a=-1/16,0,9/16,1,9/16,0,-1/16&closed=1&pts=0,0;1,0;1,1;0,1');
+    expect(read.ok && read.design.scheme).toEqual({ family: 'custom', M: 2, a: FOUR_POINT });
+    const written = formatHash(read.ok ? read.design : design(CUSTOM_PRESETS[0]!.scheme));
+    expect(written).toContain('family=custom&M=2&a=-1/16,0,9/16,1,9/16,0,-1/16&');
+    expect(parseHash(written)).toEqual(read);
+  });
+
+  it('refuses a link whose mask breaks the sum rule, showing the phase sums, and one without a', () => {
+    const broken = parseHash('#family=custom&M=2&a=1/2,1/2,1/2,1/4');
+    expect(broken).toMatchObject({ ok: false, error: expect.stringMatching(/sum rule.*a_0 \+ a_2 = 1, a_1 \+ a_3 = 0\.75/) });
+    expect(parseHash('#family=custom&M=2')).toMatchObject({ ok: false, error: expect.stringMatching(/\ba is missing/) });
+    expect(parseHash('#family=custom&M=2&a=1,1,zz')).toMatchObject({ ok: false, error: expect.stringMatching(/a: a_2 = 'zz'/) });
+  });
+
+  it('round-trips a custom design through a ripplet/1 file', () => {
+    const d = design(CUSTOM_PRESETS[2]!.scheme);
+    const mask = makeMask(d.scheme);
+    const text = exportJson(d, { mask: mask.coefficients, dilation: mask.dilation, curve: new Float64Array(0), phi: { x: new Float64Array(0), y: new Float64Array(0) }, level: 3 });
+    expect(JSON.parse(text).scheme).toEqual({ family: 'custom', M: 2, a: CUSTOM_PRESETS[2]!.scheme.a });
+    expect(importJson(text)).toEqual({ ok: true, design: d });
+  });
+
+  it('schemeError names the sum rule with the phase sums, and the M range', () => {
+    expect(schemeError({ family: 'custom', M: 3, a: FOUR_POINT })).toMatch(/sum rule.*a_0 \+ a_3 \+ … = 0\.875, a_1 \+ a_4 = 0\.5625/);
+    expect(schemeError({ family: 'custom', M: 7, a: [1, 1] })).toMatch(/M must be a whole number from 2 to 5/);
+    for (const preset of CUSTOM_PRESETS) expect(schemeError(preset.scheme)).toBeNull();
+  });
+
+  it('choosing Custom mask starts from the current family’s mask; leaving it starts the family afresh', () => {
+    const custom = schemeForChoice({ family: 'bspline', N: 3, M: 2 }, 'custom');
+    expect(custom).toEqual({ family: 'custom', M: 2, a: Array.from(bsplineMask(3, 2).coefficients) });
+    expect(schemeForChoice(custom, 'pitolli').family).toBe('pitolli');
+  });
+});
