@@ -46,7 +46,7 @@ const views: View[] = [
   editor,
   createControls(layout.controls, dispatch, { onFit: () => editor.fit() }),
   createPhiChart(layout.phi),
-  createMaskChart(layout.mask),
+  createMaskChart(layout.mask, dispatch),
   properties,
   createNotices(layout.notices, dispatch),
 ];

@@ -13,7 +13,7 @@ export { integerValues, MAX_INTEGER_SUPPORT } from './integerValues';
 export { supportLength, supportInterval, phaseSums, satisfiesSumRule, isSymmetric } from './support';
 export { makeMask } from './scheme';
 export type { Complex, MaskInfo, Regularity, Continuity } from './types';
-export { maskInfo } from './maskInfo';
+export { maskInfo, limitExists } from './maskInfo';
 export { operatorValues } from './operator';
 export { realEigenpairs } from './eigen';
 export type { EigenPair } from './eigen';

@@ -43,6 +43,15 @@ export function maskInfo(mask: Mask): MaskInfo {
   };
 }
 
+/**
+ * Whether the mask has a limit to draw: the scheme converges, or φ is bounded with jumps (the box, drawn in
+ * pieces). Otherwise (φ unbounded, the sum rule broken, or undecided) exact φ and limit points are values of
+ * nothing, and only the mask and its cascade may be shown.
+ */
+export function limitExists(info: Pick<MaskInfo, 'converges' | 'continuity'>): boolean {
+  return info.converges === true || info.continuity === 'discontinuous';
+}
+
 /** Divides out the factors (1 + z + … + z^(M−1)): as many as the family's symbol has, else as many as the numerical test finds. */
 function factorize(mask: Mask): { factors: number; remainder: Float64Array } {
   const a = mask.coefficients;

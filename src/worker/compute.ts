@@ -1,4 +1,4 @@
-import type { MaskInfo } from '../core/index';
+import { limitExists, type MaskInfo } from '../core/index';
 import { createBufferPool, type BufferPool } from './bufferPool';
 import { computeCurveFrame } from './curveFrame';
 import type { ErrorResult, FrameRequest, WorkerResponse } from './protocol';
@@ -18,12 +18,18 @@ export function computeFrame(
   try {
     const scheme = cache.get(request.scheme, request.phiLevel);
     const frame = computeCurveFrame(request, scheme, pool);
+    const warning = limitExists(scheme.info) ? frame.warning : noLimitWarning(scheme.info);
     // The info is copied: the reply's buffers are transferred, and the cache must keep its own.
-    return { ...frame, type: 'frame', id: request.id, info: copyInfo(scheme.info), computeMs: performance.now() - start };
+    return { ...frame, ...(warning === undefined ? {} : { warning }), type: 'frame', id: request.id, info: copyInfo(scheme.info), computeMs: performance.now() - start };
   } catch (error) {
     if (error instanceof RangeError) return errorResult(request.id, error.message);
     throw error;
   }
+}
+
+/** Why nothing is drawn as the limit of a mask without one (see limitExists). */
+function noLimitWarning(info: MaskInfo): string {
+  return `No limit curve is drawn for this mask: ${info.test} The φ chart shows its cascade, which does not converge.`;
 }
 
 /** The ErrorResult for a request that the core refused. */

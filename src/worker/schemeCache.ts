@@ -1,4 +1,4 @@
-import { maskInfo, makeMask, refinableValues, type MaskInfo, type MaskSource } from '../core/index';
+import { cascadeIterate, limitExists, maskInfo, makeMask, refinableValues, type MaskInfo, type MaskSource } from '../core/index';
 import type { SchemeSamples } from './curveFrame';
 import { largestLevel, phiValueCount } from './levelCap';
 
@@ -22,6 +22,8 @@ export function schemeKey(scheme: MaskSource): string {
       return `pitolli h=${scheme.h} N=${scheme.N} M=${scheme.M}`;
     case 'gpp':
       return `gpp m=${scheme.m} h=${scheme.h} l=${scheme.l ?? '-'}`;
+    case 'custom':
+      return `custom M=${scheme.M} a=${scheme.a.join(',')}`;
     default:
       throw new RangeError(`scheme.family must be 'bspline', 'pitolli' or 'gpp', got ${String((scheme as { family: unknown }).family)}.`);
   }
@@ -37,7 +39,10 @@ export function schemeSamples(scheme: MaskSource, phiLevel: number): SchemeSampl
 /** The mask, its maskInfo and its exact φ samples, computed once per scheme and φ level. */
 export function computeSchemeData(scheme: MaskSource, phiLevel: number): SchemeData {
   const samples = schemeSamples(scheme, phiLevel);
-  return { ...samples, info: maskInfo(samples.mask) };
+  const info = maskInfo(samples.mask);
+  // Without a limit there is no φ to sample: the φ chart shows the cascade at that level instead, diverging.
+  if (limitExists(info)) return { ...samples, info };
+  return { ...samples, phi: cascadeIterate(samples.mask, samples.phiLevel), info };
 }
 
 /** A cache holding the `capacity` most recently used schemes; failures are not cached. */

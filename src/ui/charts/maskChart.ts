@@ -3,7 +3,8 @@ import { scaleBand, scaleLinear } from 'd3-scale';
 import { select, type Selection } from 'd3-selection';
 import { coefficientLabel, coefficientTitle } from '../format/coefficient';
 import { formatNumber, subscript } from '../format/number';
-import type { View } from '../view';
+import type { Dispatch, View } from '../view';
+import { createBarDrag } from './maskBarDrag';
 import { line } from 'd3-shape';
 import { createChartFrame, PLOT } from './chartFrame';
 import { chartOverlays, drawLegend, extentOf, overlayClass, type ChartOverlay } from './overlays';
@@ -38,7 +39,7 @@ function labelRoom(label: string, band: number): number {
  * The mask a_0 … a_K as bars from a zero baseline, each with its exact value as a tooltip and a fraction label;
  * reference masks (figures, sweeps, pins) are drawn over them as muted lines through circles, as in Figs. 4–5.
  */
-export function createMaskChart(container: HTMLElement): View {
+export function createMaskChart(container: HTMLElement, dispatch?: Dispatch): View {
   const { params, plot } = createChartFrame(container, 'Mask coefficients', 'Mask');
   const xAxis = plot.append('g').attr('class', 'axis x-axis').attr('transform', `translate(0, ${PLOT.bottom})`);
   const yAxis = plot.append('g').attr('class', 'axis y-axis').attr('transform', `translate(${PLOT.left}, 0)`);
@@ -47,6 +48,9 @@ export function createMaskChart(container: HTMLElement): View {
   const references = plot.append('g').attr('class', 'mask-overlays');
   const legend = plot.append('g').attr('class', 'chart-legend');
   const paramsNode = params.node()!;
+  // A custom mask's bars can be dragged (maskBarDrag.ts); the y range then holds still under the pointer.
+  const drag = dispatch === undefined ? null : createBarDrag(container, bars.node()!, dispatch);
+  let dragDomain: [number, number] | null = null;
   // A drag brings a new frame every step with the same mask: nothing here is redrawn then.
   const inputs = createInputsMemo();
   const axes = createInputsMemo();
@@ -76,8 +80,10 @@ export function createMaskChart(container: HTMLElement): View {
       });
       const room = (negative: boolean): number =>
         Math.max(0, ...data.filter((d) => d.labelled && d.value < 0 === negative).map((d) => labelRoom(d.label, band)));
+      const fitted: [number, number] = [low, high === low ? low + 1 : high];
+      dragDomain = drag?.active() && dragDomain ? [Math.min(dragDomain[0], fitted[0]), Math.max(dragDomain[1], fitted[1])] : fitted;
       const y = scaleLinear()
-        .domain([low, high === low ? low + 1 : high])
+        .domain(dragDomain)
         .range([PLOT.bottom - room(true), PLOT.top + room(false)])
         .nice();
       const zero = y(0);
@@ -100,6 +106,7 @@ export function createMaskChart(container: HTMLElement): View {
         .data(data, (d) => String(d.index))
         .join((enter) => enter.append('g').attr('class', 'mask-coefficient').call(buildBar))
         .call(updateBar, x, y, band);
+      drag?.update(state, y, bars.selectAll<SVGGElement, Bar>('g.mask-coefficient').nodes());
       drawReferences(references, overlays, (k) => (x(k) ?? 0) + band / 2, y);
       drawLegend(legend, overlays, schemeParamsText(scheme));
     },
@@ -118,6 +125,7 @@ function updateBar(
   band: number,
 ): void {
   const zero = y(0);
+  bar.call(diffAttr, 'data-index', (d) => String(d.index));
   bar
     .select<SVGRectElement>('rect')
     .call(diffAttr, 'class', (d) => (d.value < 0 ? 'mask-bar negative' : 'mask-bar'))

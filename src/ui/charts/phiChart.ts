@@ -1,3 +1,4 @@
+import { limitExists } from '../../core/index';
 import { axisBottom, axisLeft } from 'd3-axis';
 import { scaleLinear } from 'd3-scale';
 import { createInputsMemo } from '../draw/inputsMemo';
@@ -51,7 +52,7 @@ export function createPhiChart(container: HTMLElement): View {
       const phi = frame?.phi;
       const ok = frame !== null && phi !== undefined && phi.x.length > 1 && Number.isFinite(L) && L > 0;
       setAttr(supportNode, 'hidden', ok ? null : '');
-      setText(supportLabelNode, ok ? `support [${formatNumber(s0)}, ${formatNumber(s1)}]` : 'no φ for this scheme');
+      setText(supportLabelNode, ok ? (limitExists(frame.info) ? `support [${formatNumber(s0)}, ${formatNumber(s1)}]` : `no φ: cascade, level ${frame.phiLevel}`) : 'no φ for this scheme');
       if (!ok) {
         curves.selectAll('path').remove();
         references.selectAll('path').remove();

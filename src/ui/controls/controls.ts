@@ -1,6 +1,7 @@
 import type { Dispatch, View } from '../view';
 import { createCurveOptions, createDisplayOptions } from './curveOptions';
 import { groupHeading } from '../dom';
+import { createCustomMaskEditor } from './customMaskEditor';
 import { createParamSliders } from './paramSliders';
 import { createSchemeSelect } from './schemeSelect';
 
@@ -23,6 +24,7 @@ export function createControls(container: HTMLElement, dispatch: Dispatch, optio
   const views: View[] = [
     createSchemeSelect(subdivision, dispatch),
     createParamSliders(subdivision, dispatch),
+    createCustomMaskEditor(subdivision, dispatch),
     createCurveOptions(group('Curve'), dispatch),
     createDisplayOptions(group('Display'), dispatch, () => options.onFit?.()),
   ];

@@ -1,3 +1,4 @@
+import { limitExists } from '../../core/index';
 import { pointer, select } from 'd3-selection';
 import type { AppState, Point } from '../../state/types';
 import type { ErrorResult, FrameResult } from '../../worker/protocol';
@@ -189,7 +190,8 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     const curveFrame = frame?.type === 'frame' ? frame : null;
     if (points !== drawn.points || closed !== drawn.closed) setAttr(polygonNode, 'd', polygonPath(points, closed));
     if (curveFrame !== drawn.frame || closed !== drawn.closed) {
-      setAttr(curveNode, 'd', curveFrame === null ? '' : polylinePath(curveFrame.curve, closed));
+      // A mask without a limit has control points and level polygons, but no curve to draw (limitExists).
+      setAttr(curveNode, 'd', curveFrame === null || !limitExists(curveFrame.info) ? '' : polylinePath(curveFrame.curve, closed));
     }
     if (curveFrame !== drawn.frame || closed !== drawn.closed || next.showLevels !== drawn.showLevels) {
       setAttr(levelsNode, 'd', next.showLevels && curveFrame !== null ? polylinesPath(curveFrame.levels, closed) : '');

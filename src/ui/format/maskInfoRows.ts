@@ -58,7 +58,8 @@ export function shapeText(info: MaskInfo, dilation: number, scheme?: Scheme): st
     const needs = condition || ' (needs r ≥ 2; for Pitolli N ≥ 5 − M)';
     return `no: only ${factors}${needs}, so S f reproduces only constants and may lose monotonicity and convexity`;
   }
-  return 'no: the mask is not symmetric, so S f with ξ_k = k + L/2 does not reproduce linear functions';
+  if (!info.symmetric) return 'no: the mask is not symmetric, so S f with ξ_k = k + L/2 does not reproduce linear functions';
+  return `not proven: S f reproduces linear functions (${factors}), but no theorem makes φ totally positive here, which shape preservation needs`;
 }
 
 /** Pitolli's shape condition with the numbers put in; h = 1 is the B-spline, which has N + 1 factors whatever N is. */
