@@ -26,7 +26,7 @@ export function maskInfoRows(info: MaskInfo, dilation: number, scheme?: Scheme):
   const r = info.factors;
   const degree = info.reproductionDegree;
   return [
-    { key: 'support', label: 'Support of φ', value: `[${info.support.map(formatNumber).join(', ')}]` },
+    { key: 'support', label: 'Support of φ', value: `[${info.support.map((v) => formatNumber(v)).join(', ')}]` },
     { key: 'smoothness', label: 'Smoothness', value: `${smoothnessText(info.smoothness)}: ${info.test}` },
     { key: 'factors', label: 'Factors', value: `${factorText(dilation)}${r === 1 ? '' : superscript(r)} divides the symbol (r = ${r})` },
     {

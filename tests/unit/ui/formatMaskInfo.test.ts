@@ -45,6 +45,9 @@ const valueOf = (info: MaskInfo, key: string, M = 2): string | undefined =>
 describe('maskInfoRows', () => {
   it('maskInfoRows shows the cubic B-spline as support [0, 4], C² and four factors (1 + z)', () => {
     expect(valueOf(cubic, 'support')).toBe('[0, 4]');
+    // h = 0: the box on [1, 2] (M = 2), the hat on [0.5, 2.5] (M = 3).
+    expect(valueOf({ ...cubic, support: [1, 2] }, 'support')).toBe('[1, 2]');
+    expect(valueOf({ ...cubic, support: [0.5, 2.5] }, 'support')).toBe('[0.5, 2.5]');
     expect(valueOf(cubic, 'smoothness')).toMatch(/^C²: φ is C²: the divided-difference scheme of order 2 is contractive/);
     expect(valueOf(cubic, 'factors')).toBe('(1 + z)⁴ divides the symbol (r = 4)');
     expect(valueOf(cubic, 'reproduction')).toMatch(/degree ≤ 1/);
