@@ -54,7 +54,7 @@ function gpp4Verdict(m: number, h: number, l: number): Verdict {
 /** Without a family: the second paper's §1 theorem, M = 2 with a Hurwitz symbol and a symmetric, positive mask. */
 function symbolVerdict(mask: Mask, symmetric: boolean, roots: readonly Complex[]): Verdict {
   // A symbol c·z^j (1 + z + … + z^(M−1))^r with nothing left over is a shifted B-spline's, for any M.
-  if (roots.length === 0 && mask.coefficients.some((v) => v !== 0)) {
+  if (roots.every((z) => z.re === 0 && z.im === 0) && mask.coefficients.some((v) => v !== 0)) {
     return { proven: true, reason: 'the symbol is a power of 1 + z + … + z^(M−1): φ is a (shifted) cardinal B-spline, which is totally positive.' };
   }
   const positive = mask.coefficients.every((v) => v > 0);

@@ -1,8 +1,8 @@
-import { checkExpression, customMask, MAX_CUSTOM_LENGTH } from '../../core/index';
+import { checkExpression, customMask, MAX_CUSTOM_LENGTH, type Result } from '../../core/index';
 import { formatNumber, parseNumberText } from '../numberText';
 
 /** The coefficients read from text, or why they cannot be. */
-export type CoefficientsRead = { readonly ok: true; readonly value: number[] } | { readonly ok: false; readonly error: string };
+export type CoefficientsRead = Result<{ readonly value: number[] }>;
 
 const FRACTION = /^([+-]?\d+)\s*\/\s*(\d+)$/;
 /** Longest text the coefficients box reads. */
@@ -80,7 +80,7 @@ function readEntry(entry: string): number | string {
     return Number.isFinite(p / q) ? p / q : 'not a finite number';
   }
   const check = checkExpression(entry);
-  if (!check.ok) return check.message;
+  if (!check.ok) return check.error;
   const value = check.f(0);
   if (check.f(1) !== value && !(Number.isNaN(value) && Number.isNaN(check.f(1)))) return 'must be a constant (it depends on x)';
   return Number.isFinite(value) ? value : 'not a finite number';

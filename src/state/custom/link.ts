@@ -1,9 +1,10 @@
+import type { Result } from '../../core/index';
 import { parseNumberText } from '../numberText';
 import type { Scheme } from '../types';
 import { coefficientText, parseCoefficients } from './coefficients';
 
 type Custom = Extract<Scheme, { family: 'custom' }>;
-type Read<T> = { readonly ok: true; readonly value: T } | { readonly ok: false; readonly error: string };
+type Read<T> = Result<{ readonly value: T }>;
 
 /** A custom mask's link keys, as in family=custom&M=2&a=-1/16,0,9/16,1,9/16,0,-1/16: exact fractions where they are. */
 export function writeCustomKeys(scheme: Custom): string[] {

@@ -158,13 +158,16 @@ describe('maskInfo(mask)', () => {
     expect(maskInfo(gppSource).totalPositivity.reason).toContain('h > m − 2 + log2(1 + 2^(l−1))');
   });
 
-  it('without a source proves TP only for M = 2 with a Hurwitz symbol and a symmetric, positive mask', () => {
+  it('without a source proves TP for B-spline symbols, and else only for M = 2 with a Hurwitz symbol and a symmetric, positive mask', () => {
     const bare = (m: Mask): Mask => ({ coefficients: m.coefficients, dilation: m.dilation });
     expect(maskInfo(bare(bsplineMask(3, 2))).totalPositivity.proven).toBe(true);
     expect(maskInfo(bare(gppMask(4, 3.5))).totalPositivity.proven).toBe(true);
     expect(maskInfo(bare(pitolliMask(2.5, 3, 2))).totalPositivity.proven).toBe(false);
-    expect(maskInfo(bare(pitolliMask(0, 3, 2))).totalPositivity.proven).toBe(false);
-    const ternary = maskInfo(bare(bsplineMask(2, 3))).totalPositivity;
+    // A bare B-spline mask is recognised by its symbol, for any M; another ternary mask has no theorem.
+    expect(maskInfo(bare(bsplineMask(2, 3))).totalPositivity).toMatchObject({ proven: true, reason: expect.stringContaining('B-spline') });
+    expect(maskInfo(bare(pitolliMask(0, 3, 2))).totalPositivity.proven).toBe(true);
+    expect(maskInfo(bare(pitolliMask(0.5, 3, 2))).totalPositivity.proven).toBe(true);
+    const ternary = maskInfo(bare(pitolliMask(0.5, 2, 3))).totalPositivity;
     expect(ternary).toMatchObject({ proven: false });
     expect(ternary.reason).toContain('no theorem covers this mask');
     const skew = maskInfo({ coefficients: Float64Array.from([0.25, 0.5, 0.75, 0.5]), dilation: 2 });
