@@ -1,5 +1,6 @@
 import { blockValues } from './internal/blendingCurve';
 import { realSchur } from './eigen';
+import { totalPositivityOf } from './internal/totalPositivity';
 import { checkInteger, checkOutputSize } from './internal/limits';
 import { solve, zeros, type Matrix } from './internal/linalg';
 import { refinableValues } from './refinable';
@@ -172,6 +173,11 @@ function checkInterval(alpha: number, beta: number): void {
 
 function checkBBasisMask(mask: Mask): number {
   checkSumRule(mask);
+  // A family's masks are tested by the elimination itself; a mask without one must bring a theorem.
+  if (!mask.source || mask.source.family === 'custom') {
+    const { proven, reason } = totalPositivityOf(mask);
+    if (!proven) throw new RangeError(`mask: the blending B-basis needs a totally positive φ, and ${reason.charAt(0).toLowerCase()}${reason.slice(1)}`);
+  }
   const L = supportLength(mask);
   const a = mask.coefficients;
   if (L > MAX_SUPPORT) throw new RangeError(`mask support L must be at most ${MAX_SUPPORT} for the B-basis, got ${L}.`);

@@ -2,11 +2,10 @@ import { bBasisBlocks, transposeApply } from './bbasis';
 import { blendingCurve } from './internal/blendingCurve';
 import { clampedBSplineCurve } from './internal/clampedBSpline';
 import { checkInteger, checkOutputSize, checkPointArray, checkWork } from './internal/limits';
-import { boxFactorization, nonzeroRange } from './internal/polynomial';
-import { MAX_ROOT_DEGREE, polynomialRoots } from './internal/roots';
-import { totalPositivity } from './internal/totalPositivity';
+import { nonzeroRange } from './internal/polynomial';
+import { totalPositivityOf } from './internal/totalPositivity';
 import { bsplineMask } from './masks/bspline';
-import { checkMask, isSymmetric, supportLength } from './support';
+import { checkMask, supportLength } from './support';
 import type { Mask, Points } from './types';
 
 /**
@@ -93,13 +92,6 @@ function bsplineDegree(mask: Mask): number | null {
   const b = bsplineMask(m, M).coefficients;
   const scale = Math.max(...b);
   return b.every((v, k) => Math.abs(v - a[k]!) <= 1e-13 * scale) ? m : null;
-}
-
-function totalPositivityOf(mask: Mask): { proven: boolean; reason: string } {
-  if (mask.source) return totalPositivity(mask, isSymmetric(mask), []);
-  const { remainder } = boxFactorization(mask.coefficients, mask.dilation);
-  if (remainder.length - 1 > MAX_ROOT_DEGREE) return { proven: false, reason: 'its symbol is too long to test.' };
-  return totalPositivity(mask, isSymmetric(mask), polynomialRoots(remainder));
 }
 
 const lowerFirst = (text: string): string => text.charAt(0).toLowerCase() + text.slice(1);

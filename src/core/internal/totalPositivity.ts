@@ -1,4 +1,7 @@
+import { isSymmetric } from '../support';
 import { aboveGpp4Bound } from './gppBound';
+import { boxFactorization } from './polynomial';
+import { MAX_ROOT_DEGREE, polynomialRoots } from './roots';
 import type { Complex, Mask, MaskInfo, MaskSource } from '../types';
 
 type Verdict = MaskInfo['totalPositivity'];
@@ -64,4 +67,12 @@ function symbolVerdict(mask: Mask, symmetric: boolean, roots: readonly Complex[]
     return { proven: true, reason: 'M = 2, the mask is symmetric and positive and its symbol is Hurwitz (second paper, §1).' };
   }
   return { proven: false, reason: 'no theorem covers this mask: the papers prove it only for M = 2 with a Hurwitz symbol and a symmetric, positive mask.' };
+}
+
+/** The verdict for a mask alone: its family's theorem, or for a mask without one the symbol test (roots computed here). */
+export function totalPositivityOf(mask: Mask): Verdict {
+  if (mask.source && mask.source.family !== 'custom') return totalPositivity(mask, isSymmetric(mask), []);
+  const { remainder } = boxFactorization(mask.coefficients, mask.dilation);
+  if (remainder.length - 1 > MAX_ROOT_DEGREE) return { proven: false, reason: 'its symbol is too long to test.' };
+  return totalPositivity(mask, isSymmetric(mask), polynomialRoots(remainder));
 }

@@ -199,7 +199,8 @@ describe('blendingBBasis and bBasisMatrix reject bad input', () => {
     expect(() => bBasisMatrix(pitolliMask(0, 3, 2), 0, 4)).toThrow(/a_0 and a_K must be nonzero/);
     expect(() => bBasisMatrix(bsplineMask(45, 2), 0, 4)).toThrow(/support L must be at most 40/);
     expect(() => bBasisMatrix(pitolliMask(3, 3, 2), 0, 4)).toThrow(/not totally positive/);
+    // A mask without a family must bring a theorem: a negative coefficient leaves none.
     const complexEnd = { coefficients: Float64Array.from([-0.25, 0.5, 0.75, 0.75, 0.5, -0.25]), dilation: 2 };
-    expect(() => bBasisMatrix(complexEnd, 0, 4)).toThrow(/not totally positive/);
+    expect(() => bBasisMatrix(complexEnd, 0, 4)).toThrow(/needs a totally positive φ, and no theorem covers this mask/);
   });
 });
