@@ -67,7 +67,7 @@ export function lowerRadius(d: ArrayLike<number>, M: number, work = 4e6): Radius
  * min over L of ‖S_d^L‖∞^(1/L), stepping L up while the next step costs at most `work` multiply-adds.
  * Stops early after the first L with ‖S_d^L‖∞ < target once the mask is `settle` long, so that a proof is cheap.
  */
-export function upperRadius(d: ArrayLike<number>, M: number, target = 1, work = 2 ** 23, settle = 2 ** 12): RadiusBound & { readonly below: RadiusBound | null } {
+export function upperRadius(d: ArrayLike<number>, M: number, target = 1, work = 2 ** 21, settle = 2 ** 11): RadiusBound & { readonly below: RadiusBound | null } {
   let c: Float64Array = Float64Array.from(d);
   let best: RadiusBound = { value: Infinity, length: 0 };
   let below: RadiusBound | null = null;
