@@ -173,6 +173,9 @@ function checkInterval(alpha: number, beta: number): void {
 
 function checkBBasisMask(mask: Mask): number {
   checkSumRule(mask);
+  if ((mask.coefficients.length - 1) % (mask.dilation - 1) !== 0) {
+    throw new RangeError('mask: its support K/(M−1) is not a whole number of steps, so the blending B-basis of §3 does not apply.');
+  }
   // A family's masks are tested by the elimination itself; a mask without one must bring a theorem.
   if (!mask.source || mask.source.family === 'custom') {
     const { proven, reason } = totalPositivityOf(mask);

@@ -44,9 +44,9 @@ export function refinableValues(mask: Mask, level: number): Samples {
   const phi = integerValues(mask);
   const x = new Float64Array(count);
   const y = new Float64Array(count);
-  // The level-J cascade (count − L values) goes into y, and the stencil then runs over y in place.
+  // The level-J cascade (count − L values, fewer when K/(M−1) is not whole) goes into y, and the stencil then runs over y in place.
   // The levels before it fit, in turn, into two halves of x, which the grid overwrites last.
-  impulseCascadeInto(mask, level, x, y.subarray(0, count - L));
+  impulseCascadeInto(mask, level, x, y.subarray(0, sequenceLength(1, mask, level, false)));
   stencilInPlace(y, phi);
   if (!cascadeStaysFinite(mask, level)) checkFiniteOutput(y, `refinableValues at level ${level}`);
   return { x: gridInto(x, M, level, 0), y };
