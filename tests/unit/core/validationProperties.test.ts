@@ -117,6 +117,14 @@ describe('every public function on generated input returns valid output or throw
           ({ x, y }) => {
             expect(x.length).toBe(y.length);
             expect(allFinite(x) && allFinite(y)).toBe(true);
+            // The sum rule makes the shifts add up to 1 at every sample: Σ_k φ(x_i + k) = 1 for x_i in [0, 1).
+            const per = m.dilation ** J;
+            const size = Math.max(1, ...Array.from(y, Math.abs));
+            for (let i = 0; i < per; i++) {
+              let sum = 0;
+              for (let j = i; j < y.length; j += per) sum += y[j]!;
+              expect(Math.abs(sum - 1)).toBeLessThan(1e-9 * size * (y.length / per));
+            }
           },
         );
         validOrRangeError(
