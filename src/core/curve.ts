@@ -130,8 +130,24 @@ export function curvePoints(points: Points, mask: Mask, level: number, options: 
   checkWork(layout.values * Math.ceil(mask.coefficients.length / mask.dilation) + 2 * layout.count * (layout.L + 1), `curvePoints at level ${level}`);
   const fine = subdivideToLevel(points, mask, level, { dim: 2, closed, scratch });
   if (out !== undefined) checkOut(out, 2 * layout.count, [points, scratch]);
-  const curve = convolveRange(fine, integerValues(mask), { dim: 2, closed, from: layout.first, to: layout.first + layout.count - 1, out });
+  const phi = integerValues(mask);
+  const curve = convolveRange(fine, phi, { dim: 2, closed, from: layout.first, to: layout.first + layout.count - 1, out });
+  if (!closed) wholeAtTheEnds(curve, phi);
   return checkFiniteOutput(curve, 'curvePoints');
+}
+
+/**
+ * The free range [L − 1, n] is where the shifts of φ add up to 1, ends included, as long as φ(0) = φ(L) = 0.
+ * A φ with a jump there (the box: φ(0) = φ(L) = 1/2, the jumps' midpoints) would take half of a point that is
+ * not there at each end: those two points are divided by their basis sums 1 − φ(L) and 1 − φ(0), which gives
+ * the one-sided limits P_0 and P_(n−1) for the box.
+ */
+function wholeAtTheEnds(curve: Float64Array, phi: Float64Array): void {
+  const L = phi.length - 1;
+  const first = 1 - phi[L]!;
+  const last = 1 - phi[0]!;
+  if (first !== 1 && first > 0) for (let d = 0; d < 2; d++) curve[d]! /= first;
+  if (last !== 1 && last > 0) for (let d = 0; d < 2; d++) curve[curve.length - 2 + d]! /= last;
 }
 
 /** Throws unless `out` has `length` numbers and shares no memory with the inputs. */

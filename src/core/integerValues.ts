@@ -1,6 +1,6 @@
 import { solve, zeros, type Matrix } from './internal/linalg';
 import { nonzeroRange } from './internal/polynomial';
-import { checkMask, checkSumRule, supportLength } from './support';
+import { checkMask, checkSumRule, SUM_RULE_TOLERANCE, supportLength } from './support';
 import type { Mask } from './types';
 
 /** Largest support for φ at the integers: the dense (L+1)² system costs O(L³). */
@@ -102,8 +102,9 @@ function clean(v: Float64Array, a: Float64Array, M: number): Float64Array {
   if (a.length - 1 === (M - 1) * L && isSymmetric(a)) {
     for (let t = 0; t < L - t; t++) v[t] = v[L - t] = (v[t]! + v[L - t]!) / 2;
   }
-  if (a[0] !== 1) v[0] = 0;
-  if ((a[(M - 1) * L] ?? 0) !== 1) v[L] = 0;
+  // Within the sum rule's tolerance of 1, a_0 (or a_K) is read as 1, as the sum rule itself reads it.
+  if (Math.abs(a[0]! - 1) > SUM_RULE_TOLERANCE) v[0] = 0;
+  if (Math.abs((a[(M - 1) * L] ?? 0) - 1) > SUM_RULE_TOLERANCE) v[L] = 0;
   let sum = 0;
   for (const value of v) sum += value;
   return v.map((value) => value / sum);

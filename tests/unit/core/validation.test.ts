@@ -130,3 +130,12 @@ describe('customMask(coefficients, M)', () => {
     rangeError(() => customMask('1,1' as unknown as number[], 2), /coefficients/);
   });
 });
+
+describe('the free ends of an open curve whose φ jumps at its support ends', () => {
+  it('the box starts at P_0 and ends at P_(n−1), not at their halves', () => {
+    const P = Float64Array.of(2, 4, 6, 4, 6, 8);
+    const curve = limitPoints(P, bsplineMask(0, 2), 1, { closed: false });
+    expect(Array.from(curve.subarray(0, 2))).toEqual([2, 4]);
+    expect(Array.from(curve.subarray(curve.length - 2))).toEqual([6, 8]);
+  });
+});

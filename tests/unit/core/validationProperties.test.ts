@@ -109,6 +109,21 @@ describe('every public function on generated input returns valid output or throw
     );
   });
 
+  it('limitPoints and openCurveEPI reproduce a constant polygon for every sum-rule mask (the shifts add up to 1)', () => {
+    fc.assert(
+      fc.property(sumRuleMask, fc.integer({ min: 2, max: 14 }), fc.integer({ min: 0, max: 4 }), closed, (m, n, J, c) => {
+        const P = Float64Array.from({ length: 2 * n }, (_, i) => (i % 2 === 0 ? 3 : -2));
+        const check = (curve: Float64Array) => {
+          const size = Math.max(1, ...Array.from(curve, Math.abs));
+          curve.forEach((v, i) => expect(Math.abs(v - P[i % 2]!)).toBeLessThan(1e-9 * size));
+        };
+        validOrRangeError(() => limitPoints(P, m, J, { closed: c }), check);
+        validOrRangeError(() => openCurveEPI(P, m, J), check);
+      }),
+      { numRuns: 400 },
+    );
+  });
+
   it('refinableValues, cascadeIterate and integerValues(mask)', () => {
     fc.assert(
       fc.property(mask, level, (m, J) => {
