@@ -30,12 +30,17 @@ export function shiftCurve(curve: Float64Array, layout: CurveLayout, shift: Poin
   const shifted = curve.slice();
   // φ(t − index) lives on t ∈ [index, index + L]; point i of the curve lies at t = domain[0] + i / density.
   const first = (index - domain[0]) * density;
+  // An open curve's two end points are divided by their basis sums 1 − φ(L) and 1 − φ(0) (curvePoints).
+  const startSum = 1 - phi.y[phi.y.length - 1]!;
+  const endSum = 1 - phi.y[0]!;
   for (let u = 0; u <= span; u++) {
     let i = first + u;
     if (closed) i %= count;
     else if (i < 0) continue;
     else if (i >= count) break;
-    const weight = phi.y[u * stride]!;
+    let weight = phi.y[u * stride]!;
+    if (!closed && i === 0 && startSum !== 1 && startSum > 0) weight /= startSum;
+    if (!closed && i === count - 1 && endSum !== 1 && endSum > 0) weight /= endSum;
     shifted[2 * i] = shifted[2 * i]! + dx * weight;
     shifted[2 * i + 1] = shifted[2 * i + 1]! + dy * weight;
   }
