@@ -237,7 +237,7 @@ function endFlag(a: Float64Array, M: number, L: number): EndFlag {
 /**
  * Carnicer–Peña elimination at one end, in place. `rows[order[k]]` is the k-th row counted from that end,
  * and `weights(row)` the vector w with f = w·v(y) near the end. For j = 0 … L−2 and k = L−1 down to j+1:
- * f_k ← f_k − r·f_(k−1), r = inf f_k/f_(k−1) = lim at the end (MATH.md, "The exact end limit"); each is
+ * f_k ← f_k − r·f_(k−1), r = inf f_k/f_(k−1) = lim at the end (docs/math.md, "The exact end limit"); each is
  * appended to `steps`.
  */
 function eliminateAtEnd(order: number[], rows: Float64Array[], weights: (row: Float64Array) => Float64Array, flag: EndFlag, steps: Step[]): void {

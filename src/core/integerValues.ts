@@ -7,7 +7,7 @@ import type { Mask } from './types';
 export const MAX_INTEGER_SUPPORT = 512;
 
 /**
- * φ(0), …, φ(L): the eigenvector of T[i][j] = a_(Mi−j) for eigenvalue 1 whose entries add to 1 (MATH.md).
+ * φ(0), …, φ(L): the eigenvector of T[i][j] = a_(Mi−j) for eigenvalue 1 whose entries add to 1 (docs/math.md).
  * When that eigenvalue is not simple (the box, a shifted box: φ has jumps at integers), the values are the
  * averages (φ(t−) + φ(t+))/2 of the one-sided limits, which satisfy the refinement equation as well.
  */

@@ -3,7 +3,7 @@ import type { Mask, Points } from '../types';
 
 /**
  * The clamped B-spline curve Σ P_i N_(i,m)(x) on [0, β], β = n − m, with knots 0 and β repeated m + 1 times and
- * the integers between, at x = i/M^level: the blending B-basis of φ = B_m, exactly (MATH.md, "Checks").
+ * the integers between, at x = i/M^level: the blending B-basis of φ = B_m, exactly (docs/math.md, "Checks").
  * Where no clamped knot reaches (spans m − 1 … β − m) it is the uniform curve, so those spans come from
  * limitPoints; the others from de Boor's algorithm, whose convex combinations lose no digits, for any m.
  */
