@@ -5,7 +5,7 @@ export { bsplineMask } from './masks/bspline';
 export { pitolliMask } from './masks/pitolli';
 export { gppMask } from './masks/gpp';
 export { customMask, MAX_CUSTOM_LENGTH } from './masks/custom';
-export { subdivideOnce, subdivideLevels, levelsValueCount } from './subdivide';
+export { subdivide, subdivideOnce, subdivideLevels, levelsValueCount } from './subdivide';
 export type { SubdivideOptions, LevelsOptions } from './subdivide';
 export { curveLayout, curvePoints, controlPolygon, limitPoints, minimumPoints } from './curve';
 export type { CurveLayout, CurvePointsOptions, Ends } from './curve';

@@ -32,6 +32,9 @@ export function subdivideOnce(points: Points, mask: Mask, options?: SubdivideOpt
   return checkFiniteOutput(subdivisionStep(points, mask, { dim: 2, closed, out }), 'subdivideOnce');
 }
 
+/** subdivideOnce under the name the README and issue 12 first gave it: one step of (20). */
+export const subdivide = subdivideOnce;
+
 function largestMagnitude(values: Float64Array): number {
   let largest = 0;
   for (let i = 0; i < values.length; i++) largest = Math.max(largest, Math.abs(values[i]!));

@@ -76,10 +76,10 @@ test("each chart's text alternative gives what it shows: φ's support and maximu
   await expect(page.getByRole('img', { name: 'Mask coefficients' })).toHaveAccessibleDescription(
     '4 mask coefficients, dilation M = 2, sum 2: a0 = 1/4, a1 = 3/4, a2 = 3/4, a3 = 1/4.',
   );
-  // The alternative follows the drawing: h = 0 gives the box on [1, 2], whose maximum 1 is a plateau (at the jumps
+  // The alternative follows the drawing: h = 0 gives the box on [1, 2] (its support, from a_1 … a_2), whose maximum 1 is a plateau (at the jumps
   // themselves φ is 1/2, so the plateau's drawn samples start just after 1 and end just before 2).
   await page.getByRole('slider', { name: 'h', exact: true }).fill('0');
-  await expect(page.getByRole('img', { name: 'Refinable function' })).toHaveAccessibleDescription(/^φ has support \[0, 3\] and maximum 1 on \[1\.00\d*, 1\.99\d*\]\.$/);
+  await expect(page.getByRole('img', { name: 'Refinable function' })).toHaveAccessibleDescription(/^φ has support \[1, 2\] and maximum 1 on \[1\.00\d*, 1\.99\d*\]\.$/);
 });
 
 /** The focus ring's colour on a focused element, and the colour of the ground it is drawn on. */

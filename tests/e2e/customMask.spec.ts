@@ -120,3 +120,29 @@ test('a ripplet/1 file exported from a custom mask carries it', async ({ page })
 function eval0(text: string): number {
   return text.includes('/') ? Number(text.split('/')[0]) / Number(text.split('/')[1]) : Number(text);
 }
+
+test('the link keys family=custom, M and a round-trip: the address keeps them, and a reload opens the same mask', async ({ page }) => {
+  await openApp(page, FOUR_POINT);
+  const params = await hashParams(page);
+  expect([params.get('family'), params.get('M'), params.get('a')]).toEqual(['custom', '2', '-1/16,0,9/16,1,9/16,0,-1/16']);
+  const titles = await maskTitles(page);
+  await page.reload();
+  await expect(coefficients(page)).toHaveValue('-1/16, 0, 9/16, 1, 9/16, 0, -1/16');
+  expect(await maskTitles(page)).toEqual(titles);
+  await expect(curve(page)).toHaveAttribute('d', /^M/);
+});
+
+for (const { what, a, message } of [
+  { what: 'breaks the sum rule', a: '1/2,1/2,1/2,1/4', message: /sum rule.*a_0 \+ a_2 = 1, a_1 \+ a_3 = 0\.75/ },
+  { what: 'has a word for a coefficient', a: '1/2,one,1/2', message: /a: a_1 = 'one'/ },
+  { what: 'has a single coefficient', a: '2', message: /at least 2/ },
+]) {
+  test(`a custom link whose mask ${what} says why and draws the default design, quickly`, async ({ page }) => {
+    const started = Date.now();
+    await openApp(page, `#family=custom&M=2&a=${a}&closed=1&pts=0,0;1,0;0.5,0.6667;1,1;0,1`);
+    await expect(page.getByRole('alert')).toContainText('The shared link was not opened');
+    await expect(page.getByRole('alert')).toContainText(message);
+    await expect(curve(page)).toHaveAttribute('d', /^M/);
+    expect(Date.now() - started, 'the page did not freeze').toBeLessThan(10_000);
+  });
+}

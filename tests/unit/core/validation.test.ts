@@ -11,6 +11,7 @@ import {
   operatorValues,
   pitolliMask,
   refinableValues,
+  subdivide,
   subdivideOnce,
   type Mask,
   type MaskSource,
@@ -43,7 +44,13 @@ describe('issue 12: calls that hung, returned garbage or were wrong', () => {
     for (const closed of [false, true]) {
       rangeError(() => subdivideOnce(square, zeroDilation, { closed }), /mask\.dilation/);
       rangeError(() => limitPoints(square, zeroDilation, 2, { closed }), /mask\.dilation/);
+      rangeError(() => subdivide(square, zeroDilation, { closed }), /mask\.dilation/);
     }
+  });
+
+  it('subdivide is subdivideOnce, the name the issue used', () => {
+    expect(subdivide).toBe(subdivideOnce);
+    expect(subdivide(square, chaikin, { closed: true })).toEqual(subdivideOnce(square, chaikin, { closed: true }));
   });
 
   it('subdivide refuses NaN or ∞ coordinates, a dilation of 1 or 2.5, a NaN coefficient and a single coefficient', () => {
