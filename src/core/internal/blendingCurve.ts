@@ -25,9 +25,11 @@ export function blendingCurve(points: Points, mask: Mask, blocks: BBasisBlocks, 
   for (const g of endGrid(blocks, L, beta, grow)) {
     let x = 0;
     let y = 0;
+    let sum = 0;
     blocks.blocks.forEach((block, b) => {
       const v = blockValues(block, values[b]!, (i) => u(i, g));
       for (let r = 0; r < v.length; r++) {
+        sum += v[r]!;
         x += v[r]! * points[2 * (block.start + r)]!;
         y += v[r]! * points[2 * (block.start + r) + 1]!;
       }
@@ -37,11 +39,13 @@ export function blendingCurve(points: Points, mask: Mask, blocks: BBasisBlocks, 
     for (let i = first; i <= last; i++) {
       if (modified[i]) continue;
       const w = u(i, g);
+      sum += w;
       x += w * points[2 * i]!;
       y += w * points[2 * i + 1]!;
     }
-    curve[2 * g] = x;
-    curve[2 * g + 1] = y;
+    // Σ b_i = 1 (§3); the scales d of Cᵀd = 1 carry C's conditioning (entries up to 1e12 at L = 13) into that sum.
+    curve[2 * g] = x / sum;
+    curve[2 * g + 1] = y / sum;
   }
   // b_i(0) = δ_i0 and b_i(β) = δ_i(n−1) (§3): the first elimination pass makes f_i vanish at the end, and the
   // rounding it leaves there the scales (up to about m!) would multiply. The end points are the theory's.

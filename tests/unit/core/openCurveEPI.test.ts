@@ -164,6 +164,29 @@ describe('openCurveEPI where issue 12 found it failing', () => {
     }
   });
 
+  it('near the ends too: a constant polygon gives a constant curve to 1e-14 for Pitolli and GPP masks up to N = 12', () => {
+    // Σ b_i = 1 (§3). Before, the scales of Cᵀd = 1 left errors up to 1.3e-5 beside the ends at h = 0.01, N = 12.
+    for (const mask of [pitolliMask(0.01, 12, 2), pitolliMask(0.5, 12, 3), gppMask(10, 15, 6), gppMask(10, 9.01), pitolliMask(1.5, 12, 2)]) {
+      const L = (mask.coefficients.length - 1) / (mask.dilation - 1);
+      for (const n of [L, L + 3]) {
+        const curve = openCurveEPI(new Float64Array(2 * n).fill(3.7), mask, 3);
+        for (const v of curve) expect(Math.abs(v - 3.7)).toBeLessThan(1e-14 * 3.7);
+      }
+    }
+  });
+
+  it('tends to the clamped B-spline as h → 1: within 5e-11 + (1 − h)/10 of the coordinates at N = 12', () => {
+    for (const M of [2, 3]) {
+      for (const h of [1 - 1e-6, 1 - 1e-10]) {
+        const P = polygon(17);
+        const near = openCurveEPI(P, pitolliMask(h, 12, M), 2);
+        const bspline = openCurveEPI(P, bsplineMask(12, M), 2);
+        const gap = Math.max(...near.map((v, i) => Math.abs(v - bspline[i]!))) / 6;
+        expect(gap).toBeLessThan(1e-10 * 0.5 + 0.1 * (1 - h));
+      }
+    }
+  });
+
   it('says which hypothesis a mask lacks instead of computing nonsense: total positivity, a whole support', () => {
     const fourPoint: Mask = { coefficients: Float64Array.from([-1, 0, 9, 16, 9, 0, -1], (v) => v / 16), dilation: 2 };
     expect(() => openCurveEPI(polygon(8), fourPoint, 2)).toThrow(/totally positive.*no theorem covers this mask.*free ends/);
