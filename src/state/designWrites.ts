@@ -1,5 +1,5 @@
 import type { Autosave } from './autosave';
-import { linkExtras } from './figures/link';
+import { currentExtras } from './hash';
 import type { HashWriter } from './hashWriter';
 import type { AppState } from './types';
 
@@ -8,7 +8,7 @@ export type WhenIdle = (callback: () => void) => void;
 
 export interface DesignWritesOptions {
   readonly hashWriter: HashWriter;
-  readonly autosave: Autosave;
+  readonly autosave: Pick<Autosave, 'save' | 'flush'>;
   readonly whenIdle: WhenIdle;
   /** The state the page opened with: its design is not written again. */
   readonly initial: AppState;
@@ -21,10 +21,9 @@ export interface DesignWrites {
   flush(): void;
 }
 
-/** The lessons' part of the link, as text: equal texts, equal links. */
+/** The view keys of the link, as text: equal texts, equal links. */
 function linkKey(state: AppState): string {
-  const extras = linkExtras(state);
-  return `${extras.figure}|${extras.sweep?.join(',')}`;
+  return JSON.stringify(currentExtras(state));
 }
 
 /**
@@ -46,7 +45,7 @@ export function createDesignWrites(options: DesignWritesOptions): DesignWrites {
     pending = null;
     if (state === null) return;
     const link = linkKey(state);
-    if (state.design !== writtenDesign || link !== writtenLink) hashWriter.update(state.design, linkExtras(state));
+    if (state.design !== writtenDesign || link !== writtenLink) hashWriter.update(state.design, currentExtras(state));
     if (state.design !== writtenDesign) autosave.save(state.design);
     writtenDesign = state.design;
     writtenLink = link;

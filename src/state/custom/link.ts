@@ -7,8 +7,8 @@ type Custom = Extract<Scheme, { family: 'custom' }>;
 type Read<T> = Result<{ readonly value: T }>;
 
 /** A custom mask's link keys, as in family=custom&M=2&a=-1/16,0,9/16,1,9/16,0,-1/16: exact fractions where they are. */
-export function writeCustomKeys(scheme: Custom): string[] {
-  return [`M=${scheme.M}`, `a=${scheme.a.map(coefficientText).join(',')}`];
+export function writeCustomKeys(scheme: Custom): (readonly [key: string, text: string])[] {
+  return [['M', String(scheme.M)], ['a', scheme.a.map(coefficientText).join(',')]];
 }
 
 /** The custom scheme of a link's M and a; their ranges and the sum rule are checked afterwards (schemeError). */

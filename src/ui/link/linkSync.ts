@@ -1,0 +1,37 @@
+import { clause } from '../../state/messages';
+import { parseLink, stateLink, type LinkExtras } from '../../state/hash';
+import { linkOpening } from '../../state/link/open';
+import type { Store } from '../../state/store';
+import { splitViewOptions, withViewOptions } from '../../state/viewOptions';
+import type { Dispatch } from '../view';
+
+/**
+ * The one way in for links. A link opened at start (its view keys: the store began with its design), pasted
+ * into the address bar or followed from history is read by the same parser, and its design and extras are
+ * opened together, in the order linkOpening gives; the address bar is then written by the design writes, with
+ * the whole link of what is shown. A link that cannot be read changes nothing and says why, and the address bar
+ * goes back to what the app shows. The view keys present and embed are split off before the link is read
+ * (state/viewOptions.ts) and set the page's view. This is the only hashchange listener.
+ */
+export function connectLinkSync(page: Window, store: Store, dispatch: Dispatch, startExtras: LinkExtras | null): void {
+  const open = (opening: ReturnType<typeof linkOpening>): void => {
+    for (const action of opening.actions) dispatch(action);
+    for (const text of opening.warnings) dispatch({ type: 'notify', kind: 'warning', text });
+  };
+  if (startExtras !== null) open(linkOpening({ ok: true, design: store.getState().design, extras: startExtras }, store.getState(), { loadDesign: false }));
+
+  page.addEventListener('hashchange', (event) => {
+    // The URL navigated to, not location.hash: a waiting write may already have replaced the address.
+    // The page's view keys (present, embed) are split off first; the rest is the design's link, if any.
+    const changed = splitViewOptions(new URL(event.newURL).hash);
+    dispatch({ type: 'setView', view: changed.view });
+    if (changed.rest === '') return;
+    const link = parseLink(changed.rest);
+    if (link.ok) {
+      open(linkOpening(link, store.getState(), { loadDesign: true }));
+      return;
+    }
+    dispatch({ type: 'notify', kind: 'error', text: `The link was not opened: ${clause(link.error)}. The design stays as it was.` });
+    page.history.replaceState(page.history.state, '', withViewOptions(stateLink(store.getState()), store.getState().view));
+  });
+}
