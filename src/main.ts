@@ -59,7 +59,7 @@ const views: View[] = [
   editorLegend,
   createControls(layout.controls, dispatch, { onFit: () => editor.fit() }),
   createPhiChart(layout.phi),
-  createMaskChart(layout.mask),
+  createMaskChart(layout.mask, dispatch),
   properties,
   createNotices(layout.notices, dispatch),
 ];

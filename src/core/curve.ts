@@ -1,10 +1,11 @@
-import { bBasisBlocks, transposeApply } from './bbasis';
 import { integerValues } from './integerValues';
 import { convolveRange } from './internal/convolve';
-import { checkInteger, checkOutputSize } from './internal/limits';
+import { checkBoolean, checkFiniteOutput, checkInteger, checkOutputSize, checkPointArray, checkWork, closedOption } from './internal/limits';
 import { scratchLength, sequenceLength, subdivideToLevel } from './internal/step';
-import { supportLength } from './support';
-import type { Mask, Points } from './types';
+import { epiControlPolygon, interpolationMask, openCurveEPI } from './openCurveEPI';
+import { checkMask, supportLength } from './support';
+import type { CurveOptions, Mask, Points } from './types';
+
 
 /** How an open curve ends: where the basis sums to one ('free'), or through the end points ('interpolate'). */
 export type Ends = 'free' | 'interpolate';
@@ -44,6 +45,8 @@ export interface CurveLayout {
 
 /** Fewest control points a curve needs: a closed polygon two, an open one L (one whole span). */
 export function minimumPoints(mask: Mask, closed: boolean): number {
+  checkMask(mask);
+  checkBoolean(closed, 'closed');
   return closed ? 2 : Math.max(2, supportLength(mask));
 }
 
@@ -51,10 +54,14 @@ export function minimumPoints(mask: Mask, closed: boolean): number {
  * The layout of the curve of n control points at `level`: its point count, parameter range and the sizes
  * of the arrays behind it. Throws a RangeError naming the parameter when n, the level or the ends are invalid.
  */
-export function curveLayout(n: number, mask: Mask, level: number, closed: boolean, ends: Ends = 'free'): CurveLayout {
+export function curveLayout(n: number, given: Mask, level: number, closed: boolean, ends: Ends = 'free'): CurveLayout {
+  checkMask(given);
   checkInteger(level, 'level', 0);
-  checkCount(n, mask, closed);
+  checkBoolean(closed, 'closed');
   if (ends !== 'free' && ends !== 'interpolate') throw new RangeError(`ends must be 'free' or 'interpolate', got ${String(ends)}.`);
+  // Interpolated ends are built on the mask without its zero end coefficients (openCurveEPI).
+  const mask = !closed && ends === 'interpolate' ? interpolationMask(given) : given;
+  checkCount(n, mask, closed);
   const L = supportLength(mask);
   const M = mask.dilation;
   const density = M ** level;
@@ -75,12 +82,8 @@ export function curveLayout(n: number, mask: Mask, level: number, closed: boolea
 
 /** Checks the control points of a curve and returns their number n: finite x, y pairs, at least minimumPoints. */
 export function checkPoints(points: Points, mask: Mask, closed: boolean): number {
-  const n = points.length / 2;
-  if (!Number.isInteger(n)) throw new RangeError(`points must hold x, y pairs (an even length), got length ${points.length}.`);
+  const n = checkPointArray(points, 0);
   checkCount(n, mask, closed);
-  for (let i = 0; i < points.length; i++) {
-    if (!Number.isFinite(points[i])) throw new RangeError(`points must be finite numbers; entry ${i} is ${points[i]}.`);
-  }
   return n;
 }
 
@@ -109,15 +112,42 @@ export interface CurvePointsOptions {
  * from P_0 to P_(n−1). A RangeError names what is wrong, including a mask without a blending B-basis.
  */
 export function curvePoints(points: Points, mask: Mask, level: number, options: CurvePointsOptions): Float64Array {
-  const { closed, ends = 'free', out, scratch } = options;
+  checkMask(mask);
+  const closed = closedOption(options);
+  const { ends = 'free', out, scratch } = options;
   checkInteger(level, 'level', 0);
+  if (ends !== 'free' && ends !== 'interpolate') throw new RangeError(`options.ends must be 'free' or 'interpolate', got ${String(ends)}.`);
+  if (!closed && ends === 'interpolate') {
+    const curve = openCurveEPI(points, mask, level);
+    if (out === undefined) return curve;
+    checkOut(out, curve.length, [points, scratch]);
+    out.set(curve);
+    return out;
+  }
   const n = checkPoints(points, mask, closed);
   const layout = curveLayout(n, mask, level, closed, ends);
   checkOutputSize(layout.values, `curvePoints at level ${level}`);
-  const polygon = controlPolygon(points, mask, { closed, ends });
-  const fine = subdivideToLevel(polygon, mask, level, { dim: 2, closed, scratch });
+  checkWork(layout.values * Math.ceil(mask.coefficients.length / mask.dilation) + 2 * layout.count * (layout.L + 1), `curvePoints at level ${level}`);
+  const fine = subdivideToLevel(points, mask, level, { dim: 2, closed, scratch });
   if (out !== undefined) checkOut(out, 2 * layout.count, [points, scratch]);
-  return convolveRange(fine, integerValues(mask), { dim: 2, closed, from: layout.first, to: layout.first + layout.count - 1, out });
+  const phi = integerValues(mask);
+  const curve = convolveRange(fine, phi, { dim: 2, closed, from: layout.first, to: layout.first + layout.count - 1, out });
+  if (!closed) wholeAtTheEnds(curve, phi);
+  return checkFiniteOutput(curve, 'curvePoints');
+}
+
+/**
+ * The free range [L − 1, n] is where the shifts of φ add up to 1, ends included, as long as φ(0) = φ(L) = 0.
+ * A φ with a jump there (the box: φ(0) = φ(L) = 1/2, the jumps' midpoints) would take half of a point that is
+ * not there at each end: those two points are divided by their basis sums 1 − φ(L) and 1 − φ(0), which gives
+ * the one-sided limits P_0 and P_(n−1) for the box.
+ */
+function wholeAtTheEnds(curve: Float64Array, phi: Float64Array): void {
+  const L = phi.length - 1;
+  const first = 1 - phi[L]!;
+  const last = 1 - phi[0]!;
+  if (first !== 1 && first > 0) for (let d = 0; d < 2; d++) curve[d]! /= first;
+  if (last !== 1 && last > 0) for (let d = 0; d < 2; d++) curve[curve.length - 2 + d]! /= last;
 }
 
 /** Throws unless `out` has `length` numbers and shares no memory with the inputs. */
@@ -133,11 +163,10 @@ export function checkOut(out: Float64Array, length: number, inputs: readonly (Fl
  */
 export function controlPolygon(points: Points, mask: Mask, options: Pick<CurvePointsOptions, 'closed' | 'ends'>): Points {
   if (options.closed || (options.ends ?? 'free') === 'free') return points;
-  const spans = points.length / 2 - supportLength(mask) + 1;
-  return transposeApply(bBasisBlocks(mask, 0, spans), points, 2);
+  return epiControlPolygon(points, mask);
 }
 
-/** Exact limit-curve points γ(i / M^level) of (19): curvePoints with free ends. */
-export function limitPoints(points: Points, mask: Mask, level: number, options: { readonly closed: boolean }): Float64Array {
-  return curvePoints(points, mask, level, { closed: options.closed });
+/** Exact limit-curve points γ(i / M^level) of (19): curvePoints with free ends (`options` left out: an open polygon). */
+export function limitPoints(points: Points, mask: Mask, level: number, options?: CurveOptions): Float64Array {
+  return curvePoints(points, mask, level, { closed: closedOption(options) });
 }

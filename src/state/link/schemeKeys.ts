@@ -1,6 +1,7 @@
 import { quoted } from '../messages';
 import { formatNumber } from '../numberText';
 import type { Family, Scheme } from '../types';
+import { readCustomScheme, writeCustomKeys } from '../custom/link';
 import { readError, readNumber, readOk, type Read } from './read';
 
 /** How one family's parameters are written in a link: the keys it reads besides family, and both directions. */
@@ -40,6 +41,11 @@ export const FAMILY_KEYS: Readonly<Record<Family, FamilyKeys>> = {
   bspline: numericFamily('bspline', ['N', 'M']),
   pitolli: numericFamily('pitolli', ['h', 'N', 'M']),
   gpp: numericFamily('gpp', ['m', 'h'], ['l']),
+  custom: {
+    keys: ['M', 'a'],
+    read: readCustomScheme,
+    write: (scheme) => (scheme.family === 'custom' ? writeCustomKeys(scheme) : []),
+  },
 };
 
 const FAMILIES = Object.keys(FAMILY_KEYS) as Family[];

@@ -1,3 +1,4 @@
+import { limitExists } from '../../core/index';
 import { scaleLinear } from 'd3-scale';
 import { createInputsMemo } from '../draw/inputsMemo';
 import { setAttr, setText } from '../draw/domWrites';
@@ -77,6 +78,10 @@ export function createPhiChart(container: HTMLElement): View {
       const kind = limitKind(info);
       const range = `support [${formatNumber(first)}, ${formatNumber(last)}]`;
       setText(supportLabelNode, kind === 'unbounded' ? `${range} · φ is not bounded` : kind === 'discontinuous' ? `${range} · not continuous` : kind === 'unknown' ? `${range} · continuity not shown` : range);
+      if (!limitExists(info)) {
+        setText(supportLabelNode, `no φ: cascade, level ${frame.phiLevel}`);
+        setText(descriptionNode, `No φ: this mask's cascade does not converge; its level ${frame.phiLevel} is drawn.`);
+      }
       const overlays = chartOverlays(state);
       const [low, high] = extentOf([phi.y, ...overlays.map((o) => o.series.phi.y)], 0, 0);
       const [left, right] = extentOf([phi.x, ...overlays.map((o) => o.series.phi.x)], 0, 0);

@@ -1,3 +1,4 @@
+import { limitExists } from '../../core/index';
 import { pointer, select } from 'd3-selection';
 import type { AppState, Point } from '../../state/types';
 import type { ErrorResult, FrameResult } from '../../worker/protocol';
@@ -208,10 +209,12 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     const curveFrame = frame?.type === 'frame' ? frame : null;
     if (points !== drawn.points || closed !== drawn.closed) setAttr(polygonNode, 'd', polygonPath(points, closed));
     if (curveFrame !== drawn.frame || closed !== drawn.closed) {
-      // A limit that is not continuous is drawn as its exact points: joining them would draw a curve that is not there.
-      const unjoined = curveFrame !== null && drawnUnjoined(curveFrame.info);
+      // A mask without a limit has control points and level polygons, but no curve to draw (limitExists); a limit
+      // that is not continuous is drawn as its exact points: joining them would draw a curve that is not there.
+      const exists = curveFrame !== null && limitExists(curveFrame.info);
+      const unjoined = exists && drawnUnjoined(curveFrame.info);
       setAttr(curveNode, 'class', unjoined ? 'curve curve-dots' : 'curve');
-      setAttr(curveNode, 'd', curveFrame === null ? '' : unjoined ? dotsPath(curveFrame.curve) : polylinePath(curveFrame.curve, closed));
+      setAttr(curveNode, 'd', !exists ? '' : unjoined ? dotsPath(curveFrame.curve) : polylinePath(curveFrame.curve, closed));
     }
     if (curveFrame !== drawn.frame || closed !== drawn.closed || next.showLevels !== drawn.showLevels) {
       setAttr(levelsNode, 'd', next.showLevels && curveFrame !== null ? polylinesPath(curveFrame.levels, closed) : '');

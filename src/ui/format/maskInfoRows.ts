@@ -40,7 +40,7 @@ export function maskInfoRows(info: MaskInfo, dilation: number, _scheme?: Scheme,
   const shape = verdicts ?? { operator: operatorVerdict(info, null), curve: curveVerdict(info, null) };
   return [
     { key: 'support', label: 'Support of φ', value: `[${formatNumber(first)}, ${formatNumber(last)}]` },
-    { key: 'smoothness', label: 'Smoothness', value: `${smoothnessText(info.smoothness)} (predicted)` },
+    { key: 'smoothness', label: 'Smoothness', value: `${smoothnessText(info.smoothness)}: ${info.test}` },
     { key: 'factors', label: 'Factors', value: `${factorText(dilation)}${r === 1 ? '' : superscript(r)} divides the symbol (r = ${r})` },
     {
       key: 'reproduction',

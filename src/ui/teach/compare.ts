@@ -44,6 +44,7 @@ function overlayLevel(design: Design, M: number): number {
 export function parseSweepText(text: string, state: AppState): { readonly ok: true; readonly values: number[] } | { readonly ok: false; readonly error: string } {
   const { scheme } = state.design;
   if (scheme.family === 'bspline') return { ok: false, error: 'A B-spline has no h to sweep: choose the Pitolli or GPP family.' };
+  if (scheme.family === 'custom') return { ok: false, error: 'A custom mask has no h to sweep: choose the Pitolli or GPP family.' };
   const parts = text.split(/[,;\s]+/).filter((part) => part !== '');
   if (parts.length === 0) return { ok: false, error: 'Type one or more h values, separated by commas.' };
   if (parts.length > MAX_SWEEP) return { ok: false, error: `At most ${MAX_SWEEP} h values can be swept, not ${parts.length}.` };

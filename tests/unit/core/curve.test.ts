@@ -99,8 +99,11 @@ describe('curvePoints(points, mask, level, { closed, ends, out, scratch })', () 
       expect(Math.abs(curve[d]! - points[d]!)).toBeLessThan(1e-9);
       expect(Math.abs(curve[2 * (count - 1) + d]! - points[14 + d]!)).toBeLessThan(1e-9);
     }
+    // Two constructions of one curve (subdivision of Q, and the basis replayed on φ's values): equal to rounding.
     const Q = controlPolygon(points, mask, { closed: false, ends: 'interpolate' });
-    expect(curvePoints(Q, mask, 3, { closed: false })).toEqual(curve);
+    const free = curvePoints(Q, mask, 3, { closed: false });
+    expect(free.length).toBe(curve.length);
+    free.forEach((v, i) => expect(Math.abs(v - curve[i]!)).toBeLessThan(1e-12 * 100));
   });
 
   it('writes the same doubles into out and through scratch as into fresh arrays, and returns out', () => {
