@@ -1,38 +1,14 @@
-import { makeMask, minimumPoints } from '../core/index';
 import { validateDesign } from './design';
 import { beginGesture, cancelGesture, change, commitGesture, redo, undo, type Timeline } from './history';
-import { MAX_COORDINATE, MAX_LEVEL, MAX_POINTS, POINT_GRID } from './limits';
+import { MAX_LEVEL, MAX_POINTS } from './limits';
+import { indexError, pointError, pointsError, roundPoint } from './pointRules';
 import { addNotice, dismissNotice } from './notices';
 import { isTeachAction, reduceTeach } from './teach/index';
 import { gppMinimumH, paramSpecs, schemeError, schemeForChoice, valueError, withParam, type ParamName } from './params';
-import type { Action, AppState, Design, Level, Point, Scheme } from './types';
+import type { Action, AppState, Design, Level, Scheme } from './types';
 
 /** What a design action gives: the new design (perhaps with a remark), or why it was refused. */
 type Outcome = { readonly design: Design; readonly info?: string } | { readonly error: string };
-
-const GRID_STEPS = Math.round(1 / POINT_GRID);
-
-/** A point on the 1e-4 grid; dividing by 10⁴ (not multiplying by 1e-4) gives exactly the double "0.6667" names. */
-function roundPoint([x, y]: Point): Point {
-  return [Math.round(x * GRID_STEPS) / GRID_STEPS + 0, Math.round(y * GRID_STEPS) / GRID_STEPS + 0];
-}
-
-function pointError(point: Point): string | null {
-  if (!Number.isFinite(point[0]) || !Number.isFinite(point[1])) return `point must have finite coordinates, got (${point[0]}, ${point[1]})`;
-  if (Math.abs(point[0]) > MAX_COORDINATE || Math.abs(point[1]) > MAX_COORDINATE) return 'point: |x| and |y| must be at most 1e6';
-  return null;
-}
-
-function indexError(index: number, count: number, what: string): string | null {
-  if (Number.isInteger(index) && index >= 0 && index < count) return null;
-  return `${what} ${String(index)} does not exist: the design has points 0 to ${count - 1}`;
-}
-
-/** Whether the design can still be drawn: enough points for the scheme and the open or closed curve. */
-function pointsError(scheme: Scheme, count: number, closed: boolean): string | null {
-  const needed = minimumPoints(makeMask(scheme), closed);
-  return count >= needed ? null : `a${closed ? ' closed' : 'n open'} curve with this scheme needs at least ${needed} control points, not ${count}`;
-}
 
 function withScheme(design: Design, scheme: Scheme, info?: string): Outcome {
   const error = schemeError(scheme) ?? pointsError(scheme, design.points.length, design.closed);

@@ -1,0 +1,27 @@
+import { makeMask, minimumPoints } from '../core/index';
+import { MAX_COORDINATE, POINT_GRID } from './limits';
+import type { Point, Scheme } from './types';
+
+const GRID_STEPS = Math.round(1 / POINT_GRID);
+
+/** A point on the 1e-4 grid; dividing by 10⁴ (not multiplying by 1e-4) gives exactly the double "0.6667" names. */
+export function roundPoint([x, y]: Point): Point {
+  return [Math.round(x * GRID_STEPS) / GRID_STEPS + 0, Math.round(y * GRID_STEPS) / GRID_STEPS + 0];
+}
+
+export function pointError(point: Point): string | null {
+  if (!Number.isFinite(point[0]) || !Number.isFinite(point[1])) return `point must have finite coordinates, got (${point[0]}, ${point[1]})`;
+  if (Math.abs(point[0]) > MAX_COORDINATE || Math.abs(point[1]) > MAX_COORDINATE) return 'point: |x| and |y| must be at most 1e6';
+  return null;
+}
+
+export function indexError(index: number, count: number, what: string): string | null {
+  if (Number.isInteger(index) && index >= 0 && index < count) return null;
+  return `${what} ${String(index)} does not exist: the design has points 0 to ${count - 1}`;
+}
+
+/** Whether the design can still be drawn: enough points for the scheme and the open or closed curve. */
+export function pointsError(scheme: Scheme, count: number, closed: boolean): string | null {
+  const needed = minimumPoints(makeMask(scheme), closed);
+  return count >= needed ? null : `a${closed ? ' closed' : 'n open'} curve with this scheme needs at least ${needed} control points, not ${count}`;
+}
