@@ -1,3 +1,4 @@
+import { initialDesigner } from './designer/index';
 import { initialTeach } from './teach/index';
 import type { AppState, Design, Point } from './types';
 
@@ -29,5 +30,6 @@ export function initialState(design: Design = defaultDesign): AppState {
     showReadout: false,
     notices: [],
     teach: initialTeach,
+    designer: initialDesigner,
   };
 }

@@ -1,6 +1,9 @@
 import { validateDesign } from './design';
 import { beginGesture, cancelGesture, change, commitGesture, redo, undo, type Timeline } from './history';
 import { MAX_LEVEL, MAX_POINTS } from './limits';
+import { indexAfterMove, movePointTo } from './actions/movePointTo';
+import { setPoints } from './actions/setPoints';
+import { isDesignerAction, reduceDesigner } from './designer/index';
 import { indexError, pointError, pointsError, roundPoint } from './pointRules';
 import { addNotice, dismissNotice } from './notices';
 import { isTeachAction, reduceTeach } from './teach/index';
@@ -74,6 +77,10 @@ function designOutcome(design: Design, action: Action): Outcome | null {
       const error = levelError(action.level);
       return error === null ? { design: { ...design, level: action.level } } : { error };
     }
+    case 'setPoints':
+      return setPoints(design, action);
+    case 'movePointTo':
+      return movePointTo(design, action);
     case 'loadDesign': {
       const loaded = validateDesign(action.design);
       return loaded.ok ? { design: loaded.design } : { error: `the design was not loaded: ${loaded.error}` };
@@ -91,6 +98,7 @@ function selectionAfter(state: AppState, action: Action, count: number): number 
   const { selected } = state;
   if (action.type === 'insertPoint') return action.index;
   if (action.type === 'loadDesign') return null;
+  if (action.type === 'movePointTo' && selected !== null) return indexAfterMove(selected, action.from, action.to);
   if (action.type === 'deletePoint' && selected !== null) {
     if (selected > action.index) return selected - 1;
     if (selected === action.index) return count > 0 ? Math.min(action.index, count - 1) : null;
@@ -108,6 +116,10 @@ export function reduce(state: AppState, action: Action): AppState {
   if (isTeachAction(action)) {
     const teach = reduceTeach(state.teach, action);
     return teach === state.teach ? state : { ...state, teach };
+  }
+  if (isDesignerAction(action)) {
+    const designer = reduceDesigner(state.designer, action);
+    return designer === state.designer ? state : { ...state, designer };
   }
   const timeline: Timeline = { design: state.design, history: state.history };
   switch (action.type) {

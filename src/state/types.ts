@@ -1,4 +1,7 @@
 import type { MaskSource } from '../core/types';
+import type { MovePointToAction } from './actions/movePointTo';
+import type { SetPointsAction } from './actions/setPoints';
+import type { DesignerAction, DesignerState } from './designer/index';
 import type { TeachAction, TeachState } from './teach/index';
 
 /** A scheme as the user chose it; the same shape the core's makeMask takes. */
@@ -39,6 +42,7 @@ export interface AppState {
   readonly showReadout: boolean;
   readonly notices: readonly Notice[];
   readonly teach: TeachState;
+  readonly designer: DesignerState;
 }
 
 export type Action =
@@ -62,4 +66,7 @@ export type Action =
   | { readonly type: 'redo' }
   | { readonly type: 'notify'; readonly kind: Notice['kind']; readonly text: string }
   | { readonly type: 'dismiss'; readonly id: number }
-  | TeachAction;
+  | SetPointsAction
+  | MovePointToAction
+  | TeachAction
+  | DesignerAction;

@@ -1,0 +1,30 @@
+import { MAX_POINTS } from '../limits';
+import { pointError, pointsError, roundPoint } from '../pointRules';
+import type { Design, Point } from '../types';
+
+/**
+ * Replaces every control point at once (a pasted table, an imported SVG path), and optionally whether the
+ * polygon is closed. Undo policy: one step, like any design change outside a gesture.
+ */
+export interface SetPointsAction {
+  readonly type: 'setPoints';
+  readonly points: readonly Point[];
+  readonly closed?: boolean;
+}
+
+/** Why the design cannot take these points, or null: the same rules as for points moved or inserted one by one. */
+export function setPointsError(design: Design, points: readonly Point[], closed = design.closed): string | null {
+  if (points.length > MAX_POINTS) return `a design can have at most ${MAX_POINTS} points, not ${points.length}`;
+  for (const [i, point] of points.entries()) {
+    const error = pointError(point);
+    if (error !== null) return `point ${i + 1}: ${error}`;
+  }
+  return pointsError(design.scheme, points.length, closed);
+}
+
+export function setPoints(design: Design, action: SetPointsAction): { readonly design: Design } | { readonly error: string } {
+  const closed = action.closed ?? design.closed;
+  const error = setPointsError(design, action.points, closed);
+  if (error !== null) return { error: `the points were not set: ${error}` };
+  return { design: { ...design, points: action.points.map(roundPoint), closed } };
+}
