@@ -71,7 +71,7 @@ async function collect(page: Page): Promise<{ durations: number[]; longTasks: nu
 
 /** A 200-move drag of control point 1, one pointer move per animation frame. */
 async function drag(page: Page): Promise<{ durations: number[]; longTasks: number }> {
-  const handle = page.locator('svg[aria-label="Curve editor"] [aria-label="Control point 1"]');
+  const handle = page.locator('svg[aria-label="Curve editor"] g.handle[data-index="0"]');
   const box = await handle.boundingBox();
   if (!box) throw new Error('Control point 1 is not on screen.');
   const x = box.x + box.width / 2;

@@ -25,6 +25,7 @@ import { createLessonsPanel } from './ui/teach/lessonsPanel';
 import { createAnalysisPanel } from './ui/teach/analysisPanel';
 import { createShapePanel } from './ui/teach/shapePanel';
 import { createToolbar } from './ui/toolbar/toolbar';
+import { createDesigner } from './ui/designer/designer';
 import type { Dispatch, View } from './ui/view';
 
 const storage = safeLocalStorage();
@@ -42,10 +43,11 @@ const dispatch: Dispatch = (action, event) => {
 const layout = createLayout(document.getElementById('app')!);
 const editor = createEditor(layout.editor, dispatch, { onViewChange: () => scheduleRender(), getState: store.getState });
 const properties = createProperties(layout.properties);
+const phiChart = createPhiChart(layout.phi);
 const views: View[] = [
   editor,
   createControls(layout.controls, dispatch, { onFit: () => editor.fit() }),
-  createPhiChart(layout.phi),
+  phiChart,
   createMaskChart(layout.mask),
   properties,
   createNotices(layout.notices, dispatch),
@@ -63,6 +65,17 @@ views.push(
     getFrame: () => frame,
     storage,
     views: { editor: layout.editor, phi: layout.phi, mask: layout.mask },
+  }),
+);
+
+views.push(
+  ...createDesigner({
+    dispatch,
+    getState: store.getState,
+    storage,
+    editor,
+    phiChart,
+    regions: { editor: layout.editor, tools: layout.tools, phi: layout.phi, mask: layout.mask },
   }),
 );
 

@@ -7,13 +7,15 @@ export interface Layout {
   readonly mask: HTMLElement;
   readonly properties: HTMLElement;
   readonly notices: HTMLElement;
+  /** The designer's cards under the editor: the Points table and Video. */
+  readonly tools: HTMLElement;
   /** The teaching panels under the editor: figures and iterations, function mode and B-basis, shape checks. */
   readonly lessons: { readonly gallery: HTMLElement; readonly analysis: HTMLElement; readonly shape: HTMLElement };
 }
 
 export const APP_NAME = 'Ripplet';
 export const INTRODUCTION =
-  'Drag the control points; move h to see how the curve, the refinable function φ and the mask change.';
+  'Drag the control points, change h, and watch the curve, the refinable function φ and the mask follow.';
 
 /** Builds the page inside root: a header, the controls, the editor (the largest region) and a side column. */
 export function createLayout(root: HTMLElement): Layout {
@@ -52,6 +54,7 @@ export function createLayout(root: HTMLElement): Layout {
   const mask = element('section', 'panel chart mask-chart', side);
   const properties = region('section', 'panel properties', 'Properties', side);
 
+  const tools = region('section', 'designer-tools', 'Design tools', app);
   const teaching = region('section', 'lessons', 'Teaching', app);
   const lessons = {
     gallery: element('div', 'lesson lesson-gallery', teaching),
@@ -59,5 +62,5 @@ export function createLayout(root: HTMLElement): Layout {
     shape: element('div', 'lesson lesson-shape', teaching),
   };
 
-  return { toolbar, controls, editor, phi, mask, properties, notices, lessons };
+  return { toolbar, controls, editor, phi, mask, properties, notices, tools, lessons };
 }

@@ -17,8 +17,9 @@ export function curve(page: Page): Locator {
   return page.locator('svg[aria-label="Curve editor"] path.curve');
 }
 
+/** The handle of control point k (counting from 1); its accessible name also holds its coordinates. */
 export function controlPoint(page: Page, k: number): Locator {
-  return page.locator(`svg[aria-label="Curve editor"] [aria-label="Control point ${k}"]`);
+  return page.locator(`svg[aria-label="Curve editor"] g.handle[data-index="${k - 1}"]`);
 }
 
 export function slider(page: Page, name: string): Locator {

@@ -116,7 +116,7 @@ export const IDENTITY: Affine = [1, 0, 0, 1, 0, 0];
  * The design's points for SVG coordinates: mapped by `toRoot` (the transforms above the path) and then
  * flipped, because SVG's y axis points down and the editor's up, so the polygon looks as the SVG draws it.
  */
-export function polygonFromSvg(points: readonly Point[], toRoot: Affine = IDENTITY): readonly Point[] | Failure {
+export function polygonFromSvg(points: readonly Point[], toRoot: Affine = IDENTITY): { readonly ok: true; readonly points: readonly Point[] } | Failure {
   const [a, b, c, d, e, f] = toRoot;
   const out: Point[] = [];
   for (const [x, y] of points) {
@@ -127,5 +127,5 @@ export function polygonFromSvg(points: readonly Point[], toRoot: Affine = IDENTI
     }
     out.push([u + 0, v + 0]);
   }
-  return out;
+  return { ok: true, points: out };
 }

@@ -1,5 +1,5 @@
 import { axisBottom, axisLeft } from 'd3-axis';
-import { scaleLinear } from 'd3-scale';
+import { scaleLinear, type ScaleLinear } from 'd3-scale';
 import { createInputsMemo } from '../draw/inputsMemo';
 import { setAttr, setText } from '../draw/domWrites';
 import { diffAttr } from '../draw/selectionWrites';
@@ -25,8 +25,14 @@ export function drawnIndices(count: number, max = MAX_DRAWN): number[] {
   return indices;
 }
 
+/** The φ chart, with a layer above its line for markers and the scales it last drew with (null: no φ drawn). */
+export interface PhiChartView extends View {
+  readonly markerLayer: SVGGElement;
+  scales(): { readonly x: ScaleLinear<number, number>; readonly y: ScaleLinear<number, number> } | null;
+}
+
 /** The refinable function φ (φ(x) = Σ a_k φ(Mx − k)) from the frame's exact samples, on its support [0, L], over muted reference series. */
-export function createPhiChart(container: HTMLElement): View {
+export function createPhiChart(container: HTMLElement): PhiChartView {
   const { params, plot } = createChartFrame(container, 'Refinable function', 'φ');
   const support = plot.append('rect').attr('class', 'phi-support');
   const supportLabel = plot.append('text').attr('class', 'phi-support-label').attr('text-anchor', 'start');
@@ -35,12 +41,16 @@ export function createPhiChart(container: HTMLElement): View {
   const references = plot.append('g').attr('class', 'phi-overlays');
   const curves = plot.append('g').attr('class', 'phi-curves');
   const legend = plot.append('g').attr('class', 'chart-legend');
+  const markerLayer = plot.append('g').attr('class', 'phi-markers').node()!;
+  let drawnScales: ReturnType<PhiChartView['scales']> = null;
   const [paramsNode, supportNode, supportLabelNode] = [params.node()!, support.node()!, supportLabel.node()!];
   // A drag brings a new frame every step with the same φ: nothing here is redrawn then.
   const inputs = createInputsMemo();
   const axes = createInputsMemo();
 
   return {
+    markerLayer,
+    scales: () => drawnScales,
     render(state, frame) {
       const { scheme } = state.design;
       const { pins, computed } = state.teach.lessons;
@@ -56,6 +66,7 @@ export function createPhiChart(container: HTMLElement): View {
         references.selectAll('path').remove();
         drawLegend(legend, [], '');
         axes.reset();
+        drawnScales = null;
         return;
       }
       const overlays = chartOverlays(state);
@@ -65,6 +76,7 @@ export function createPhiChart(container: HTMLElement): View {
       const pad = Math.max(0.25, right * 0.06);
       const x = scaleLinear().domain([-pad, right + pad]).range([PLOT.left, PLOT.right]);
       const y = scaleLinear().domain([low, high === low ? low + 1 : high]).nice().range([PLOT.bottom, PLOT.top]);
+      drawnScales = { x, y };
 
       const integerTicks = L <= 12 && Number.isInteger(L);
       const xTicks = integerTicks ? Array.from({ length: L + 1 }, (_, i) => i) : x.ticks(8).filter((t) => t >= 0 && t <= L);

@@ -1,10 +1,11 @@
 import { pointer, select } from 'd3-selection';
-import type { AppState, Point } from '../../state/types';
+import type { Action, AppState, Point } from '../../state/types';
 import type { ErrorResult, FrameResult } from '../../worker/protocol';
 import type { Dispatch, View } from '../view';
 import { dragTransition, IDLE, type DragState, type ToolEvent } from './dragTool';
 import { insertionIndex } from './geometry';
 import { createHandles, handleIndex, handleOf, type HandleLayer } from './handles';
+import { insertKeyAction } from './insertKey';
 import { pointKeyAction } from './keyboard';
 import { polygonPath, polylinePath, polylinesPath } from './paths';
 import { setAttr } from '../draw/domWrites';
@@ -27,7 +28,14 @@ export interface EditorView extends View {
   onTransform(listener: (t: ViewTransform) => void): () => void;
   /** Whether a drag on the background pans the view (on at start); a tool that draws there turns it off. Wheel zoom stays. */
   setBackgroundPan(enabled: boolean): void;
+  /** A named group in screen coordinates under the drawing, for backdrops such as the grid. */
+  backLayer(name: string): SVGGElement;
+  /** Where dragged and inserted points go: the snap to grid passes them through this (identity at start). */
+  setSnap(snap: PointSnap): void;
 }
+
+/** Maps a dragged or inserted point to where it lands; the event says e.g. whether Alt is held. */
+export type PointSnap = (point: Point, event: Event) => Point;
 
 export interface EditorOptions {
   /** Called when a pan or zoom ends, e.g. to re-resolve the 'auto' level. */
@@ -50,6 +58,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     .attr('aria-label', 'Curve editor')
     .attr('role', 'group');
   const svgNode = svg.node() as SVGSVGElement;
+  const back = svg.append('g').attr('class', 'backdrop');
   const data = svg.append('g').attr('class', 'data');
   const overlays = data.append('g').attr('class', 'overlays');
   const layerPath = (className: string) => data.append('path').attr('class', className).attr('vector-effect', 'non-scaling-stroke');
@@ -68,9 +77,13 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
   };
 
   let state: AppState | null = null;
+  let drawnSelected: number | null = null;
   let tool: DragState = IDLE;
   let fitPending = true;
   let backgroundPan = true;
+  let snap: PointSnap = (point) => point;
+  const snapped = (action: Action, source: Event): Action =>
+    action.type === 'movePoint' || action.type === 'insertPoint' ? { ...action, point: snap(action.point, source) } : action;
   // What the paths show now, so that a render rebuilds only the path strings whose inputs changed.
   let drawn: { points: readonly Point[] | null; closed: boolean; frame: FrameResult | null | undefined; showLevels: boolean } = {
     points: null, closed: false, frame: undefined, showLevels: false,
@@ -98,7 +111,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
   const step = (event: ToolEvent, source: Event): void => {
     const result = dragTransition(tool, event);
     tool = result.state;
-    for (const action of result.actions) dispatch(action, source);
+    for (const action of result.actions) dispatch(snapped(action, source), source);
   };
 
   const current = (): AppState | null => options.getState?.() ?? state;
@@ -147,8 +160,13 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     const index = handle !== null ? handleIndex(handle) : now.selected;
     const point = index === null ? undefined : controlPoint(index);
     if (index === null || point === undefined) return;
-    const action = pointKeyAction(event, index, point);
+    const action = pointKeyAction(event, index, point) ?? insertKeyAction(event, index, now.design);
     if (action === null) return;
+    if (action.type === 'insertPoint') {
+      event.preventDefault();
+      dispatch(snapped(action, event), event);
+      return;
+    }
     event.preventDefault();
     dispatch(action, event);
   });
@@ -166,7 +184,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     event.preventDefault();
     const { data: point } = screenAndData(event);
     const { points, closed } = now.design;
-    dispatch({ type: 'insertPoint', index: insertionIndex(points, closed, point), point }, event);
+    dispatch(snapped({ type: 'insertPoint', index: insertionIndex(points, closed, point), point }, event), event);
   });
 
   function fit(): void {
@@ -205,7 +223,11 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     if (focused !== null && !active?.isConnected) {
       const last = next.design.points.length - 1;
       if (last >= 0) handleView.nodes()[Math.min(focused, last)]?.focus({ preventScroll: true });
+    } else if (focused !== null && focused === drawnSelected && next.selected !== null && next.selected !== focused) {
+      // Focus follows a selection that moved while a handle had it (a point inserted after the focused one).
+      handleView.nodes()[next.selected]?.focus({ preventScroll: true });
     }
+    drawnSelected = next.selected;
   }
 
   return {
@@ -226,6 +248,10 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     },
     setBackgroundPan(enabled) {
       backgroundPan = enabled;
+    },
+    backLayer: (name) => namedLayer(back, name),
+    setSnap(next) {
+      snap = next;
     },
   };
 }

@@ -1,6 +1,7 @@
 import type { Selection } from 'd3-selection';
 import type { Point } from '../../state/types';
 import { setAttr } from '../draw/domWrites';
+import { handleLabel } from './handleLabel';
 import type { ViewTransform } from './viewTransform';
 
 export type HandleLayer = Selection<SVGGElement, unknown, null, undefined>;
@@ -43,7 +44,6 @@ export function createHandles(layer: HandleLayer): Handles {
           .attr('tabindex', 0)
           .attr('role', 'button')
           .attr('data-index', (i) => i)
-          .attr('aria-label', (i) => `Control point ${i + 1}`)
           .attr('aria-pressed', 'false');
         handle.append('circle').attr('class', 'hit').attr('r', HIT_RADIUS);
         handle.append('circle').attr('class', 'ring').attr('r', RING_RADIUS);
@@ -86,6 +86,9 @@ export function createHandles(layer: HandleLayer): Handles {
         selected = nextSelected;
       }
       if (grew || nextPoints !== points || t !== transform) {
+        for (let i = 0; i < nodes.length; i++) {
+          if (grew || nextPoints[i] !== points[i]) setAttr(nodes[i]!, 'aria-label', handleLabel(i, nextPoints[i]!));
+        }
         points = nextPoints;
         place(t);
       }

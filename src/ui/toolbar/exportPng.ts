@@ -30,7 +30,8 @@ export function placeViews(editor: SVGSVGElement, charts: readonly SVGSVGElement
   return { placements, width: x + SIDE_WIDTH + GAP, height: Math.max(GAP + box.height + GAP, y) };
 }
 
-async function svgImage(svg: SVGSVGElement): Promise<HTMLImageElement> {
+/** The SVG drawn as an image, through a standalone copy with its computed styles. */
+export async function svgImage(svg: SVGSVGElement): Promise<HTMLImageElement> {
   const text = new XMLSerializer().serializeToString(standaloneCopy(svg));
   const url = URL.createObjectURL(new Blob([text], { type: 'image/svg+xml' }));
   try {

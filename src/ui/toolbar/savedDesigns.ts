@@ -1,6 +1,7 @@
 import { deleteDesign, listDesigns, openDesign, renameDesign, saveDesign, type KeyValueStorage } from '../../state/persist';
 import type { Design } from '../../state/types';
 import { uniqueId } from '../dom';
+import { designThumbnail } from './designThumbnail';
 import type { Notify } from './copyLink';
 
 export interface SavedDesignsOptions {
@@ -100,6 +101,7 @@ export function createSavedDesigns(parent: HTMLElement, options: SavedDesignsOpt
       queueMicrotask(() => input.select());
       return;
     }
+    thumbnail(item, name);
     make('span', item, 'saved-name', name);
     button(item, 'Open', `Open ${name}`).addEventListener('click', () => {
       const opened = openDesign(options.storage, name);
@@ -123,6 +125,12 @@ export function createSavedDesigns(parent: HTMLElement, options: SavedDesignsOpt
       say(`Deleted '${name}'.`);
       refresh();
     });
+  }
+
+  /** The design's snapshot at the start of its row; a design that cannot be read gets none. */
+  function thumbnail(item: HTMLElement, name: string): void {
+    const opened = openDesign(options.storage, name);
+    if (opened.ok) item.append(designThumbnail(doc, opened.design, name));
   }
 
   function refresh(): readonly string[] {

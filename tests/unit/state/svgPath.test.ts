@@ -89,13 +89,13 @@ describe('parseSvgPath on arbitrary text', () => {
 
 describe('polygonFromSvg', () => {
   it('flips y, so that the polygon looks as the SVG draws it', () => {
-    expect(polygonFromSvg([[1, 2], [3, -4]])).toEqual([[1, -2], [3, 4]]);
+    expect(polygonFromSvg([[1, 2], [3, -4]])).toEqual({ ok: true, points: [[1, -2], [3, 4]] });
   });
 
   it('undoes the scale(1,-1) group of Ripplet’s own SVG export', () => {
     const parsedTransform = parseTransform('scale(1,-1)');
     if (!parsedTransform.ok) throw new Error(parsedTransform.error);
-    expect(polygonFromSvg([[0.5, 0.6667]], parsedTransform.affine)).toEqual([[0.5, 0.6667]]);
+    expect(polygonFromSvg([[0.5, 0.6667]], parsedTransform.affine)).toEqual({ ok: true, points: [[0.5, 0.6667]] });
   });
 
   it('refuses vertices beyond 1e6', () => {

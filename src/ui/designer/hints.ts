@@ -1,0 +1,56 @@
+import type { HintId } from '../../state/designer/index';
+import type { AppState } from '../../state/types';
+import type { Dispatch, View } from '../view';
+
+/** The three first-visit hints: short, and each naming where to look. */
+export const HINT_TEXT: Readonly<Record<HintId, string>> = {
+  drag: 'Drag a point to reshape the curve.',
+  slider: 'Move h to change its shape.',
+  figure: 'Open a figure under Figures, below.',
+};
+
+const HINT_NAME: Readonly<Record<HintId, string>> = { drag: 'drag a point', slider: 'move h', figure: 'open a figure' };
+
+/**
+ * The first-visit hints, as a row in the page's flow above the drawing, so that they never cover a control.
+ * Each has its own dismiss button; the state says which are left, and the app remembers the rest.
+ */
+export function createHints(parent: HTMLElement, dispatch: Dispatch): View {
+  const doc = parent.ownerDocument;
+  const list = doc.createElement('ul');
+  list.className = 'hints';
+  list.setAttribute('aria-label', 'Hints');
+  list.hidden = true;
+  parent.append(list);
+  let shown: readonly HintId[] | null = null;
+
+  return {
+    render(state: AppState) {
+      const { hints } = state.designer;
+      if (hints === shown) return;
+      shown = hints;
+      list.hidden = hints.length === 0;
+      const focusedHint = list.contains(doc.activeElement) ? (doc.activeElement as HTMLElement).dataset.hint : undefined;
+      list.replaceChildren(
+        ...hints.map((hint) => {
+          const item = doc.createElement('li');
+          item.className = 'hint';
+          const text = doc.createElement('span');
+          text.textContent = HINT_TEXT[hint];
+          const dismiss = doc.createElement('button');
+          dismiss.type = 'button';
+          dismiss.className = 'hint-dismiss';
+          dismiss.dataset.hint = hint;
+          dismiss.textContent = '×';
+          dismiss.setAttribute('aria-label', `Dismiss hint: ${HINT_NAME[hint]}`);
+          dismiss.title = 'Dismiss this hint';
+          dismiss.addEventListener('click', (event) => dispatch({ type: 'designer/dismissHint', hint }, event));
+          item.append(text, dismiss);
+          return item;
+        }),
+      );
+      // Dismissing with the keyboard moves focus on to the next hint's button rather than dropping it on the page.
+      if (focusedHint !== undefined) list.querySelector<HTMLButtonElement>('button')?.focus();
+    },
+  };
+}

@@ -1,0 +1,113 @@
+import { setPointsError } from '../../state/actions/setPoints';
+import { formatPointsCsv } from '../../state/points/csv';
+import { looksLikePath, pointsFromText, type ImportedPoints } from '../../state/points/text';
+import type { AppState, Point } from '../../state/types';
+import { setText } from '../draw/domWrites';
+import { block, textButton, uniqueId } from '../dom';
+import type { Dispatch, View } from '../view';
+import { spokenPoint } from '../editor/handleLabel';
+import { createPointsTable } from './pointsTable';
+import { pointsFromSvgFile } from './svgFile';
+
+export interface PointsPanelOptions {
+  readonly dispatch: Dispatch;
+  readonly getState: () => AppState;
+  /** Frames the points in the editor, after a paste or an import has replaced them. */
+  readonly fit: () => void;
+}
+
+/**
+ * The Points card: the table, a text box for CSV lines or an SVG path (for phones, where nothing else takes a
+ * paste), Open SVG file and Copy as CSV. Every refusal names what is wrong and changes nothing.
+ */
+export function createPointsPanel(parent: HTMLElement, options: PointsPanelOptions): View {
+  const { dispatch, getState } = options;
+  const doc = parent.ownerDocument;
+  const card = block(parent, 'designer-card points-card', 'section');
+  const status = block(card, 'points-status', 'p');
+  status.setAttribute('role', 'status');
+  const alert = block(card, 'points-alert', 'p');
+  alert.setAttribute('role', 'alert');
+  let fitFor: readonly Point[] | null = null;
+
+  const say = (text: string, isError: boolean): void => {
+    setText(isError ? alert : status, text);
+    setText(isError ? status : alert, '');
+  };
+
+  function apply(imported: ImportedPoints, row: number | null, event: Event): void {
+    if (!imported.ok) return say(imported.error, true);
+    const state = getState();
+    const [only] = imported.points;
+    if (row !== null && imported.points.length === 1 && only !== undefined) {
+      dispatch({ type: 'movePoint', index: row, point: only }, event);
+      return say(`Point ${row + 1} set to ${spokenPoint(getState().design.points[row] ?? only)}.`, false);
+    }
+    const closed = imported.closed ?? state.design.closed;
+    const error = setPointsError(state.design, imported.points, closed);
+    if (error !== null) return say(`The points were not set: ${error}. Nothing was changed.`, true);
+    dispatch({ type: 'setPoints', points: imported.points, closed }, event);
+    fitFor = getState().design.points;
+    say(`Set ${imported.points.length} points from ${imported.from}. Undo goes back.`, false);
+  }
+
+  const table = createPointsTable(card, {
+    dispatch,
+    getState,
+    onPaste: (text, row, event) => apply(pointsFromText(text), looksLikePath(text) ? null : row, event),
+  });
+  card.append(status, alert);
+
+  const form = doc.createElement('form');
+  form.className = 'points-form';
+  const textId = uniqueId('points-text');
+  const label = doc.createElement('label');
+  label.htmlFor = textId;
+  label.textContent = 'Points as text: one x,y per line (or tab-separated), or an SVG path';
+  const text = doc.createElement('textarea');
+  text.id = textId;
+  text.rows = 3;
+  text.spellcheck = false;
+  text.placeholder = '0,0\n1,0\n1,1\n— or — M 0 0 L 1 0 L 1 1 Z';
+  const actions = block(form, 'points-actions');
+  form.prepend(label, text);
+  const submit = doc.createElement('button');
+  submit.type = 'submit';
+  submit.textContent = 'Set points';
+  actions.append(submit);
+  form.addEventListener('submit', (event) => {
+    event.preventDefault();
+    apply(pointsFromText(text.value), null, event);
+  });
+  const file = doc.createElement('input');
+  file.type = 'file';
+  file.accept = '.svg,image/svg+xml';
+  file.hidden = true;
+  textButton(actions, 'Open SVG file…', 'points-open', () => file.click());
+  file.addEventListener('change', (event) => {
+    const chosen = file.files?.[0];
+    file.value = '';
+    if (chosen !== undefined) void pointsFromSvgFile(chosen).then((imported) => apply(imported, null, event));
+  });
+  textButton(actions, 'Copy as CSV', 'points-copy', () => {
+    const csv = formatPointsCsv(getState().design.points);
+    text.value = csv;
+    const clipboard = doc.defaultView?.navigator.clipboard;
+    if (clipboard === undefined) return say('The points are in the text box: copy them from there.', false);
+    clipboard.writeText(csv).then(
+      () => say(`Copied ${getState().design.points.length} points as CSV.`, false),
+      () => say('The browser did not allow copying: the points are in the text box, copy them from there.', false),
+    );
+  });
+  actions.append(file);
+  card.append(form);
+
+  return {
+    render(state, frame) {
+      table.render(state, frame);
+      // The editor has drawn the new points by now (it renders first): frame them.
+      if (fitFor !== null && state.design.points === fitFor) options.fit();
+      fitFor = null;
+    },
+  };
+}

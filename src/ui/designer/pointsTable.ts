@@ -1,0 +1,191 @@
+import { parseNumberText } from '../../state/numberText';
+import type { AppState, Point } from '../../state/types';
+import { setFlag, setText } from '../draw/domWrites';
+import type { Dispatch, View } from '../view';
+
+/** Rows drawn at first; a longer polygon shows the rest on request, so that 5000 points do not build 20 000 controls. */
+export const FIRST_ROWS = 200;
+
+interface Row {
+  readonly element: HTMLTableRowElement;
+  readonly cells: readonly [HTMLInputElement, HTMLInputElement];
+  readonly up: HTMLButtonElement;
+  readonly down: HTMLButtonElement;
+  readonly remove: HTMLButtonElement;
+  point: Point | null;
+}
+
+export interface PointsTableOptions {
+  readonly dispatch: Dispatch;
+  readonly getState: () => AppState;
+  /** A paste into the table (or a cell) of text holding points; `row` is the cell's row, or null. */
+  readonly onPaste: (text: string, row: number | null, event: ClipboardEvent) => void;
+}
+
+const AXIS_NAMES = ['abscissa', 'ordinate'] as const;
+
+/**
+ * The "Points" table: one row per control point, x and y editable in place (Enter or leaving the cell commits,
+ * Escape restores), with buttons that move a point up or down the order or remove it. A paste of CSV lines
+ * or an SVG path anywhere in it goes to onPaste.
+ */
+export function createPointsTable(parent: HTMLElement, options: PointsTableOptions): View {
+  const { dispatch, getState } = options;
+  const doc = parent.ownerDocument;
+  const make = <K extends keyof HTMLElementTagNameMap>(tag: K, into: HTMLElement, className?: string, text?: string): HTMLElementTagNameMap[K] => {
+    const node = doc.createElement(tag);
+    if (className !== undefined) node.className = className;
+    if (text !== undefined) node.textContent = text;
+    into.append(node);
+    return node;
+  };
+  const scroller = make('div', parent, 'points-scroll');
+  const table = make('table', scroller, 'points-table');
+  // Focusable, so that a keyboard user can paste into the table itself.
+  table.tabIndex = 0;
+  make('caption', table, undefined, 'Points');
+  const headRow = make('tr', make('thead', table));
+  for (const [text, label] of [['#', 'Point'], ['x', null], ['y', null], ['Order', null]] as const) {
+    const th = make('th', headRow, undefined, text);
+    th.scope = 'col';
+    if (label !== null) th.setAttribute('aria-label', label);
+  }
+  const body = make('tbody', table);
+  const more = make('button', parent, 'points-more');
+  more.type = 'button';
+  more.hidden = true;
+  let showAll = false;
+  more.addEventListener('click', () => {
+    showAll = true;
+    render(getState());
+  });
+
+  const rows: Row[] = [];
+  const edited = new Set<HTMLInputElement>();
+  let drawnSelected: number | null = null;
+  let pendingFocus: { readonly row: number; readonly control: 'up' | 'down' } | null = null;
+
+  const rowOf = (node: EventTarget | null): number | null => {
+    const tr = node instanceof Element ? node.closest('tr[data-index]') : null;
+    return tr === null ? null : Number(tr.getAttribute('data-index'));
+  };
+
+  function commit(index: number, event: Event): void {
+    const row = rows[index];
+    const point = getState().design.points[index];
+    if (row === undefined || point === undefined || !row.cells.some((cell) => edited.has(cell))) return;
+    const values = row.cells.map((cell, axis) => (edited.has(cell) ? parseNumberText(cell.value) : point[axis]));
+    for (const cell of row.cells) edited.delete(cell);
+    row.point = null;
+    if (values.some((value) => value === undefined)) {
+      dispatch({ type: 'notify', kind: 'error', text: `Point ${index + 1} was not changed: type a number for x and y` }, event);
+      render(getState());
+      return;
+    }
+    dispatch({ type: 'movePoint', index, point: [values[0]!, values[1]!] }, event);
+  }
+
+  function addRow(index: number): Row {
+    const element = make('tr', body);
+    element.dataset.index = String(index);
+    const header = make('th', element, undefined, String(index + 1));
+    header.scope = 'row';
+    const cells = AXIS_NAMES.map((name) => {
+      const input = make('input', make('td', element));
+      input.type = 'number';
+      input.step = 'any';
+      input.setAttribute('aria-label', `Point ${index + 1} ${name}`);
+      input.addEventListener('input', () => edited.add(input));
+      input.addEventListener('keydown', (event) => {
+        if (event.key === 'Enter') {
+          event.preventDefault();
+          commit(index, event);
+        } else if (event.key === 'Escape' && edited.has(input)) {
+          event.preventDefault();
+          event.stopPropagation();
+          for (const cell of rows[index]!.cells) edited.delete(cell);
+          rows[index]!.point = null;
+          render(getState());
+        }
+      });
+      return input;
+    }) as unknown as [HTMLInputElement, HTMLInputElement];
+    element.addEventListener('focusout', (event) => {
+      if (!(event.relatedTarget instanceof Node && element.contains(event.relatedTarget))) commit(index, event);
+    });
+    const order = make('td', element, 'points-order');
+    const button = (text: string, label: string, onClick: (event: MouseEvent) => void): HTMLButtonElement => {
+      const node = make('button', order, undefined, text);
+      node.type = 'button';
+      node.setAttribute('aria-label', label);
+      node.title = label;
+      node.addEventListener('click', onClick);
+      return node;
+    };
+    // A pending edit of the row is committed first, as its own step.
+    const move = (to: number, control: 'up' | 'down') => (event: MouseEvent) => {
+      commit(index, event);
+      pendingFocus = { row: to, control };
+      dispatch({ type: 'movePointTo', from: index, to }, event);
+    };
+    const up = button('↑', `Move point ${index + 1} up`, move(index - 1, 'up'));
+    const down = button('↓', `Move point ${index + 1} down`, move(index + 1, 'down'));
+    const remove = button('✕', `Delete point ${index + 1}`, (event) => {
+      commit(index, event);
+      dispatch({ type: 'deletePoint', index }, event);
+    });
+    return { element, cells, up, down, remove, point: null };
+  }
+
+  table.addEventListener('focusin', (event) => {
+    const index = rowOf(event.target);
+    if (index !== null && index !== getState().selected) dispatch({ type: 'select', index }, event);
+  });
+  table.addEventListener('paste', (event) => {
+    const text = event.clipboardData?.getData('text/plain') ?? '';
+    // One number pasted into a cell is an ordinary edit of that cell.
+    if (event.target instanceof HTMLInputElement && parseNumberText(text) !== undefined) return;
+    event.preventDefault();
+    options.onPaste(text, rowOf(event.target), event);
+  });
+
+  function render(state: AppState): void {
+    const { points } = state.design;
+    const count = showAll ? points.length : Math.min(points.length, FIRST_ROWS);
+    while (rows.length < count) rows.push(addRow(rows.length));
+    while (rows.length > count) {
+      const row = rows.pop()!;
+      for (const cell of row.cells) edited.delete(cell);
+      row.element.remove();
+    }
+    for (let i = 0; i < count; i++) {
+      const row = rows[i]!;
+      const point = points[i]!;
+      if (row.point !== point) {
+        row.point = point;
+        row.cells.forEach((cell, axis) => {
+          const value = String(point[axis]! + 0);
+          if (!edited.has(cell) && cell.value !== value) cell.value = value;
+        });
+      }
+      setFlag(row.up, 'disabled', i === 0);
+      setFlag(row.down, 'disabled', i === points.length - 1);
+      setFlag(row.remove, 'disabled', points.length <= 2);
+    }
+    if (state.selected !== drawnSelected) {
+      rows[drawnSelected ?? -1]?.element.classList.remove('selected');
+      rows[state.selected ?? -1]?.element.classList.add('selected');
+      drawnSelected = state.selected;
+    }
+    setFlag(more, 'hidden', count === points.length);
+    setText(more, `Show all ${points.length} points`);
+    if (pendingFocus !== null) {
+      const row = rows[pendingFocus.row];
+      const target = row === undefined ? null : pendingFocus.control === 'up' && !row.up.disabled ? row.up : row.down.disabled ? row.up : row.down;
+      target?.focus({ preventScroll: false });
+      pendingFocus = null;
+    }
+  }
+
+  return { render };
+}
