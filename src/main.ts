@@ -75,7 +75,7 @@ views.push(
     storage,
     editor,
     phiChart,
-    regions: { editor: layout.editor, tools: layout.tools, phi: layout.phi, mask: layout.mask },
+    regions: { editor: layout.editor, hints: layout.hints, tools: layout.tools, phi: layout.phi, mask: layout.mask },
   }),
 );
 

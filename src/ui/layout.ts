@@ -7,6 +7,8 @@ export interface Layout {
   readonly mask: HTMLElement;
   readonly properties: HTMLElement;
   readonly notices: HTMLElement;
+  /** The first-visit hints, across the header under the toolbar, where they take nothing from the editor. */
+  readonly hints: HTMLElement;
   /** The designer's cards under the editor: the Points table and Video. */
   readonly tools: HTMLElement;
   /** The teaching panels under the editor: figures and iterations, function mode and B-basis, shape checks. */
@@ -41,6 +43,7 @@ export function createLayout(root: HTMLElement): Layout {
   element('p', 'app-intro', title).textContent = INTRODUCTION;
   const toolbar = region('div', 'toolbar', 'Toolbar', header);
   toolbar.setAttribute('role', 'toolbar');
+  const hints = element('div', 'app-hints', header);
 
   const notices = element('div', 'notices', app);
 
@@ -62,5 +65,5 @@ export function createLayout(root: HTMLElement): Layout {
     shape: element('div', 'lesson lesson-shape', teaching),
   };
 
-  return { toolbar, controls, editor, phi, mask, properties, notices, tools, lessons };
+  return { toolbar, controls, editor, phi, mask, properties, notices, hints, tools, lessons };
 }

@@ -23,7 +23,13 @@ export interface DesignerOptions {
   readonly storage: KeyValueStorage | null;
   readonly editor: EditorView;
   readonly phiChart: PhiChartView;
-  readonly regions: { readonly editor: HTMLElement; readonly tools: HTMLElement; readonly phi: HTMLElement; readonly mask: HTMLElement };
+  readonly regions: {
+    readonly editor: HTMLElement;
+    readonly hints: HTMLElement;
+    readonly tools: HTMLElement;
+    readonly phi: HTMLElement;
+    readonly mask: HTMLElement;
+  };
 }
 
 /** Whether the page is shown inside another (an iframe, or embed=1 / present=1 in the link): no hints then. */
@@ -39,7 +45,7 @@ export function isEmbedded(win: Window): boolean {
 
 /**
  * The designer's bench: coordinate boxes, Grid and Snap to grid and the shortcuts button above the drawing,
- * the first-visit hints, the grid, the hover readout, the Points and Video cards, and "?" for the shortcuts.
+ * the first-visit hints under the toolbar, the grid, the hover readout, the Points and Video cards, and "?" for the shortcuts.
  * Returns its views, to be drawn after the editor and the φ chart.
  */
 export function createDesigner(options: DesignerOptions): View[] {
@@ -71,9 +77,7 @@ export function createDesigner(options: DesignerOptions): View[] {
   toggles.append(help);
   bindHelpKey(win, dialog);
 
-  const hintsRow = doc.createElement('div');
-  bar.after(hintsRow);
-  const hints = createHints(hintsRow, dispatch);
+  const hints = createHints(regions.hints, dispatch);
 
   // Alt held during a drag (or a double-click) places the point freely.
   editor.setSnap((point, event) => {
@@ -86,7 +90,7 @@ export function createDesigner(options: DesignerOptions): View[] {
   if (prefs.snap) dispatch({ type: 'designer/setSnap', on: true });
   const offered: readonly HintId[] = embedded ? [] : HINTS.filter((hint) => !prefs.dismissed.includes(hint));
   dispatch({ type: 'designer/showHints', hints: offered });
-  // Drawn now, before the first frame: the editor frames the points in the room the bar and hints leave it.
+  // Drawn now, before the first frame: the editor frames the points in the room the bar leaves it.
   coordinates.render(getState(), null);
   hints.render(getState(), null);
   let saved: DesignerPrefs = prefs;

@@ -12,7 +12,7 @@ export const HINT_TEXT: Readonly<Record<HintId, string>> = {
 const HINT_NAME: Readonly<Record<HintId, string>> = { drag: 'drag a point', slider: 'move h', figure: 'open a figure' };
 
 /**
- * The first-visit hints, as a row in the page's flow above the drawing, so that they never cover a control.
+ * The first-visit hints, as a row in the page's flow (under the toolbar), so that they never cover a control.
  * Each has its own dismiss button; the state says which are left, and the app remembers the rest.
  */
 export function createHints(parent: HTMLElement, dispatch: Dispatch): View {
@@ -30,6 +30,8 @@ export function createHints(parent: HTMLElement, dispatch: Dispatch): View {
       if (hints === shown) return;
       shown = hints;
       list.hidden = hints.length === 0;
+      // The row goes with its last hint, gap and all.
+      parent.hidden = hints.length === 0;
       const focusedHint = list.contains(doc.activeElement) ? (doc.activeElement as HTMLElement).dataset.hint : undefined;
       list.replaceChildren(
         ...hints.map((hint) => {
