@@ -1,4 +1,4 @@
-import type { MaskSource } from '../core/types';
+import type { MaskSource } from '../core/index';
 import type { MovePointToAction } from './actions/movePointTo';
 import type { SetPointsAction } from './actions/setPoints';
 import type { DesignerAction, DesignerState } from './designer/index';

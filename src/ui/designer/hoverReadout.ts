@@ -1,5 +1,5 @@
 import { select } from 'd3-selection';
-import { curvature } from '../../core/shape/index';
+import { curvature, curveLayout } from '../../core/index';
 import type { AppState, Point } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';
 import type { PhiChartView } from '../charts/phiChart';
@@ -8,7 +8,7 @@ import { createInputsMemo } from '../draw/inputsMemo';
 import type { EditorView } from '../editor/editor';
 import { toData, toScreen } from '../editor/viewTransform';
 import type { Dispatch, View } from '../view';
-import { curveParameter, phiArguments } from './curveParameter';
+import { phiArguments } from './phiArguments';
 import { nearestPoint } from './nearestPoint';
 
 /** How near the curve, in screen pixels, the pointer must be for the readout to show. */
@@ -45,8 +45,15 @@ export function readCurve(frame: FrameResult, state: AppState, pointer: Point, r
   const { closed } = state.design;
   // A frame that fell back to free ends (it says so in its warning) is laid out as free ends.
   const ends = !closed && state.design.ends === 'interpolate' && frame.warning === undefined ? 'interpolate' : 'free';
-  const support = frame.info.support;
-  const t = curveParameter(near.index, { dilation: frame.dilation, level: frame.level, support, closed, ends });
+  let layout;
+  try {
+    layout = curveLayout(state.design.points.length, { coefficients: frame.mask, dilation: frame.dilation }, frame.level, closed, ends);
+  } catch {
+    // The frame is of an older design that this one's point count no longer fits: nothing to read until the next.
+    return null;
+  }
+  const t = layout.domain[0] + near.index / layout.density;
+  const support = layout.L;
   const { x, y } = frame.phi;
   const spacing = x.length > 1 ? (x[x.length - 1]! - x[0]!) / (x.length - 1) : 1;
   const phi = Number.isFinite(support) && support > 0

@@ -1,4 +1,4 @@
-import { limitPoints, makeMask, openCurveEPI } from '../../core/index';
+import { curvePoints, makeMask } from '../../core/index';
 import type { Design } from '../../state/types';
 import { pointBounds } from '../editor/viewTransform';
 
@@ -17,12 +17,12 @@ function coarseCurve(design: Design): Float64Array | null {
     while (level < 8 && design.points.length * mask.dilation ** (level + 1) <= CURVE_POINTS) level++;
     if (!design.closed && design.ends === 'interpolate') {
       try {
-        return openCurveEPI(points, mask, level);
+        return curvePoints(points, mask, level, { closed: false, ends: 'interpolate' });
       } catch {
         // Interpolated ends are not available for this mask; the app draws free ends then, and so does this.
       }
     }
-    return limitPoints(points, mask, level, { closed: design.closed });
+    return curvePoints(points, mask, level, { closed: design.closed });
   } catch {
     return null;
   }
