@@ -32,10 +32,14 @@ export interface DesignerOptions {
   };
 }
 
+/** The link's flags (in the query or the fragment) that change what the page shows. */
+function linkFlag(win: Window, name: 'embed' | 'present'): boolean {
+  return new URLSearchParams(`${win.location.search.slice(1)}&${win.location.hash.slice(1)}`).get(name) === '1';
+}
+
 /** Whether the page is shown inside another (an iframe, or embed=1 / present=1 in the link): no hints then. */
 export function isEmbedded(win: Window): boolean {
-  const flags = new URLSearchParams(`${win.location.search.slice(1)}&${win.location.hash.slice(1)}`);
-  if (flags.get('embed') === '1' || flags.get('present') === '1') return true;
+  if (linkFlag(win, 'embed') || linkFlag(win, 'present')) return true;
   try {
     return win.self !== win.top;
   } catch {
@@ -56,7 +60,8 @@ export function createDesigner(options: DesignerOptions): View[] {
 
   const bar = doc.createElement('div');
   bar.className = 'designer-bar';
-  bar.hidden = embedded;
+  // Embed mode shows the editor and the sliders only.
+  bar.hidden = linkFlag(win, 'embed');
   regions.editor.prepend(bar);
   const coordinates = createCoordinateFields(bar, dispatch, getState);
   const toggles = doc.createElement('div');

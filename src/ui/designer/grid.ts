@@ -47,8 +47,10 @@ export function gridLines(t: ViewTransform, width: number, height: number, step:
   return { xs: multiplesIn(left, right, step), ys: multiplesIn(bottom, top, step) };
 }
 
-/** A grid value written with as many decimals as the spacing needs ("0.2", "-1.5", "20"), never "-0". */
+/** A grid value written with as many decimals as the spacing needs ("0.2", "-1.5", "20"); zero is "0". */
 export function gridLabel(value: number, step: number): string {
+  // Grid values are multiples of step: anything nearer zero than half a step is zero.
+  if (Math.abs(value) < step / 2) return '0';
   const decimals = Math.max(0, Math.ceil(-Math.log10(step) - 1e-9));
   const text = value.toFixed(Math.min(decimals, 20));
   return /^-0(\.0*)?$/.test(text) ? text.slice(1) : text;

@@ -30,9 +30,11 @@ export function createShortcutsDialog(parent: HTMLElement): ShortcutsDialog {
       const keys = make('dt', row);
       shortcut.keys.forEach((combination, i) => {
         if (i > 0) keys.append(doc.createTextNode(' or '));
+        // A combination never breaks across lines; the list of them may.
+        const group = make('span', keys, 'shortcut-keys');
         combination.forEach((key, j) => {
-          if (j > 0) keys.append(doc.createTextNode('+'));
-          make('kbd', keys, undefined, key);
+          if (j > 0) group.append(doc.createTextNode('+'));
+          make('kbd', group, undefined, key);
         });
       });
       make('dd', row, undefined, shortcut.action);

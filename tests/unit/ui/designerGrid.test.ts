@@ -65,9 +65,10 @@ describe('grid lines', () => {
     expect(ys).toEqual([-0.5, 0, 0.5, 1, 1.5]);
   });
 
-  it('label with the decimals the spacing needs, and never "-0"', () => {
+  it('label with the decimals the spacing needs, and zero as "0"', () => {
     expect(gridLabel(0.30000000000000004, 0.1)).toBe('0.3');
-    expect(gridLabel(-0.0000001, 0.1)).toBe('0.0');
+    expect(gridLabel(-0.0000001, 0.1)).toBe('0');
+    expect(gridLabel(-0.2, 0.1)).toBe('-0.2');
     expect(gridLabel(-1e-17, 1)).toBe('0');
     expect(gridLabel(0.05, 0.05)).toBe('0.05');
     expect(gridLabel(20, 10)).toBe('20');
