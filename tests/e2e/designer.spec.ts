@@ -38,11 +38,13 @@ test('typed coordinates move the selected point on Enter, as one undo step; Esca
   await expect(box(page, 'x')).toHaveValue('0.25');
   expect((await points(page))[1]).toEqual([0.25, -0.5]);
 
-  // Both boxes went in as one step: one Undo restores the point.
-  await undo(page).click();
+  // Both boxes went in as one step: one Ctrl+Z, pressed in the box, restores the point.
+  await box(page, 'x').press('Control+z');
   await expect.poll(async () => (await points(page))[1]).toEqual([1, 0]);
   await expect(box(page, 'x')).toHaveValue('1');
   await expect(undo(page)).toBeDisabled();
+  await box(page, 'x').press('Control+Shift+z');
+  await expect.poll(async () => (await points(page))[1]).toEqual([0.25, -0.5]);
 });
 
 test('pasting CSV into the Points table replaces the points; a bad line is named and nothing changes', async ({ page }) => {

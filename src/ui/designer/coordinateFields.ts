@@ -2,6 +2,7 @@ import { parseNumberText } from '../../state/numberText';
 import type { AppState, Point } from '../../state/types';
 import { setFlag, setText } from '../draw/domWrites';
 import { uniqueId } from '../dom';
+import { historyKey } from '../shortcuts';
 import type { Dispatch, View } from '../view';
 
 /** A number box and its visible label, side by side. */
@@ -73,6 +74,10 @@ export function createCoordinateFields(parent: HTMLElement, dispatch: Dispatch, 
         event.preventDefault();
         event.stopPropagation();
         restore();
+      } else if (edited.size === 0 && historyKey(event) !== null) {
+        // Nothing typed since the last commit: Ctrl+Z undoes that commit, as it would outside the box.
+        event.preventDefault();
+        dispatch({ type: historyKey(event)! }, event);
       }
     });
   }

@@ -12,7 +12,7 @@ import { phiArguments } from './phiArguments';
 import { nearestPoint } from './nearestPoint';
 
 /** How near the curve, in screen pixels, the pointer must be for the readout to show. */
-export const HOVER_PIXELS = 24;
+export const HOVER_PIXELS = 32;
 
 /** What the readout shows at one drawn point of the curve. */
 export interface CurveReading {
@@ -104,7 +104,8 @@ export function createHoverReadout(parent: HTMLElement, editor: EditorView, phiC
   const hover = (event: PointerEvent): void => {
     if (event.pointerType === 'touch' || event.buttons !== 0) return;
     const rect = svg.getBoundingClientRect();
-    dispatch({ type: 'designer/hover', point: toData(editor.transform(), [event.clientX - rect.left, event.clientY - rect.top]) }, event);
+    // Without the event: a hover is not an input whose latency the probe should time.
+    dispatch({ type: 'designer/hover', point: toData(editor.transform(), [event.clientX - rect.left, event.clientY - rect.top]) });
   };
   svg.addEventListener('pointermove', hover);
   for (const type of ['pointerleave', 'pointerdown'] as const) svg.addEventListener(type, () => dispatch({ type: 'designer/hover', point: null }));

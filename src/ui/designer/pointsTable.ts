@@ -1,6 +1,7 @@
 import { parseNumberText } from '../../state/numberText';
 import type { AppState, Point } from '../../state/types';
 import { setFlag, setText } from '../draw/domWrites';
+import { historyKey } from '../shortcuts';
 import type { Dispatch, View } from '../view';
 
 /** Rows drawn at first; a longer polygon shows the rest on request, so that 5000 points do not build 20 000 controls. */
@@ -106,6 +107,9 @@ export function createPointsTable(parent: HTMLElement, options: PointsTableOptio
           for (const cell of rows[index]!.cells) edited.delete(cell);
           rows[index]!.point = null;
           render(getState());
+        } else if (!edited.has(input) && historyKey(event) !== null) {
+          event.preventDefault();
+          dispatch({ type: historyKey(event)! }, event);
         }
       });
       return input;
