@@ -62,6 +62,7 @@ export function createDesigner(options: DesignerOptions): View[] {
   bar.className = 'designer-bar';
   // Embed mode shows the editor and the sliders only.
   bar.hidden = linkFlag(win, 'embed');
+  regions.tools.hidden = linkFlag(win, 'embed');
   regions.editor.prepend(bar);
   const coordinates = createCoordinateFields(bar, dispatch, getState);
   const toggles = doc.createElement('div');

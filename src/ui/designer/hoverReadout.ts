@@ -74,7 +74,8 @@ export function readingText(reading: CurveReading): string {
 
 /**
  * Hovering near the curve reads t, γ(t) and κ(t) at the nearest drawn point, marks that point on the curve and
- * φ's chart at every x = t − k that takes part. The pointer's position goes through the store like any input.
+ * φ's chart at every x = t − k that takes part. The pointer's position near the curve goes through the store like
+ * any input.
  */
 export function createHoverReadout(parent: HTMLElement, editor: EditorView, phiChart: PhiChartView, dispatch: Dispatch): View {
   const doc = parent.ownerDocument;
@@ -101,11 +102,19 @@ export function createHoverReadout(parent: HTMLElement, editor: EditorView, phiC
   };
   editor.onTransform(placeMarker);
 
+  // The frame and the hover point last drawn: a pointer that moves far from the curve, with nothing read out,
+  // asks for nothing, so that moving the mouse over the editor does not redraw every view.
+  let drawnFrame: FrameResult | null = null;
+  let drawnHover: Point | null = null;
   const hover = (event: PointerEvent): void => {
     if (event.pointerType === 'touch' || event.buttons !== 0) return;
     const rect = svg.getBoundingClientRect();
+    const t = editor.transform();
+    const point = toData(t, [event.clientX - rect.left, event.clientY - rect.top]);
+    const near = drawnFrame !== null && nearestPoint(drawnFrame.curve, point, HOVER_PIXELS / t.k) !== null;
+    if (!near && drawnHover === null) return;
     // Without the event: a hover is not an input whose latency the probe should time.
-    dispatch({ type: 'designer/hover', point: toData(editor.transform(), [event.clientX - rect.left, event.clientY - rect.top]) });
+    dispatch({ type: 'designer/hover', point: near ? point : null });
   };
   svg.addEventListener('pointermove', hover);
   for (const type of ['pointerleave', 'pointerdown'] as const) svg.addEventListener(type, () => dispatch({ type: 'designer/hover', point: null }));
@@ -130,6 +139,8 @@ export function createHoverReadout(parent: HTMLElement, editor: EditorView, phiC
   return {
     render(state, frame) {
       const { hover: pointer } = state.designer;
+      drawnFrame = frame;
+      drawnHover = pointer;
       const k = editor.transform().k;
       if (!inputs.changed([pointer, frame, k, state.design.closed, state.design.ends])) return;
       const reading = pointer === null || frame === null ? null : readCurve(frame, state, pointer, HOVER_PIXELS / k);
