@@ -153,6 +153,13 @@ test('with Snap to grid a dragged point lands on the grid, and Alt places it fre
   await expect.poll(async () => (await points(page))[2]).not.toEqual([x, y]);
   const free = (await points(page))[2]!;
   expect(onGrid(free[0]) && onGrid(free[1])).toBe(false);
+
+  // An inserted point snaps too.
+  const editor = (await page.locator('svg.editor-canvas').boundingBox())!;
+  await page.mouse.dblclick(editor.x + editor.width * 0.63, editor.y + editor.height * 0.29);
+  await expect.poll(async () => (await points(page)).length).toBe(6);
+  const inserted = (await points(page)).find((p) => !onGrid(p[0]) || !onGrid(p[1]));
+  expect(inserted, 'only the Alt-dragged point is off the grid').toEqual(free);
 });
 
 test('hovering near the curve reads t, γ(t) and κ(t), with markers on the curve and on φ', async ({ page }) => {

@@ -24,7 +24,7 @@ test('"?" opens the Keyboard shortcuts dialog, which lists the shortcuts; Escape
   await page.getByRole('spinbutton', { name: 'x', exact: true }).press('?');
   await expect(dialog).toBeHidden();
   // The ? button opens it too, for a pointer or a finger.
-  await page.getByRole('button', { name: 'Keyboard shortcuts', exact: true }).click();
+  await page.getByRole('button', { name: 'Shortcuts', exact: true }).click();
   await expect(dialog).toBeVisible();
 });
 

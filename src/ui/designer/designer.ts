@@ -77,7 +77,7 @@ export function createDesigner(options: DesignerOptions): View[] {
   help.type = 'button';
   help.className = 'designer-help';
   help.textContent = '?';
-  help.setAttribute('aria-label', 'Keyboard shortcuts');
+  help.setAttribute('aria-label', 'Shortcuts');
   help.title = 'Keyboard shortcuts (?)';
   help.addEventListener('click', () => dialog.open());
   toggles.append(help);

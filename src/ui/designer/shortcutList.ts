@@ -33,6 +33,15 @@ export const SHORTCUTS: readonly ShortcutGroup[] = [
     ],
   },
   {
+    title: 'Sliders h, N, M …',
+    shortcuts: [
+      { keys: [['←'], ['→'], ['↑'], ['↓']], action: 'Change the value by one step' },
+      { keys: [['Home'], ['End'], ['PgUp'], ['PgDn']], action: 'Jump to an end, or by larger steps' },
+      { keys: [['Esc']], action: 'While changing it: put the value back' },
+      { keys: [['Enter']], action: 'In the value box: set the typed value' },
+    ],
+  },
+  {
     title: 'Coordinate boxes x and y',
     shortcuts: [
       { keys: [['Enter']], action: 'Set the selected point to the typed coordinates (one undo step)' },
@@ -54,6 +63,7 @@ export const SHORTCUTS: readonly ShortcutGroup[] = [
       { keys: [['Double-click']], action: 'Insert a point on the nearest edge' },
       { keys: [['Wheel'], ['Pinch']], action: 'Zoom' },
       { keys: [['Hover']], action: 'Near the curve: read t, γ(t) and κ(t)' },
+      { keys: [['Esc']], action: 'While drawing with the Line tool: cancel the line' },
     ],
   },
 ];
