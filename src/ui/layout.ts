@@ -9,7 +9,7 @@ export interface Layout {
   readonly notices: HTMLElement;
   /** The first-visit hints, across the header under the toolbar, where they take nothing from the editor. */
   readonly hints: HTMLElement;
-  /** The designer's cards under the editor: the Points table and Video. */
+  /** The designer's cards after the teaching panels: the Points table and Video. */
   readonly tools: HTMLElement;
   /** The teaching panels under the editor: figures and iterations, function mode and B-basis, shape checks. */
   readonly lessons: { readonly gallery: HTMLElement; readonly analysis: HTMLElement; readonly shape: HTMLElement };
@@ -57,13 +57,13 @@ export function createLayout(root: HTMLElement): Layout {
   const mask = element('section', 'panel chart mask-chart', side);
   const properties = region('section', 'panel properties', 'Properties', side);
 
-  const tools = region('section', 'designer-tools', 'Design tools', app);
   const teaching = region('section', 'lessons', 'Teaching', app);
   const lessons = {
     gallery: element('div', 'lesson lesson-gallery', teaching),
     analysis: element('div', 'lesson lesson-analysis', teaching),
     shape: element('div', 'lesson lesson-shape', teaching),
   };
+  const tools = region('section', 'designer-tools', 'Design tools', app);
 
   return { toolbar, controls, editor, phi, mask, properties, notices, hints, tools, lessons };
 }

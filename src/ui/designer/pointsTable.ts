@@ -154,6 +154,8 @@ export function createPointsTable(parent: HTMLElement, options: PointsTableOptio
   });
 
   function render(state: AppState): void {
+    // A drag rewrites its point every frame; the table catches up when it ends (the x and y boxes follow live).
+    if (state.history.gestureStart !== null && rows.length > 0) return;
     const { points } = state.design;
     const count = showAll ? points.length : Math.min(points.length, FIRST_ROWS);
     while (rows.length < count) rows.push(addRow(rows.length));
