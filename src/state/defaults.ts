@@ -1,4 +1,5 @@
 import { initialDesigner } from './designer/index';
+import { initialFrame } from './frame';
 import { initialTeach } from './teach/index';
 import type { AppState, Design, Point } from './types';
 
@@ -31,5 +32,6 @@ export function initialState(design: Design = defaultDesign): AppState {
     notices: [],
     teach: initialTeach,
     designer: initialDesigner,
+    frame: initialFrame,
   };
 }

@@ -1,6 +1,7 @@
 import { validateDesign } from './design';
 import { beginGesture, cancelGesture, change, commitGesture, redo, undo, type Timeline } from './history';
 import { MAX_LEVEL, MAX_POINTS } from './limits';
+import { isFrameAction, reduceFrame } from './frame';
 import { indexAfterMove, movePointTo } from './actions/movePointTo';
 import { setPoints } from './actions/setPoints';
 import { isDesignerAction, reduceDesigner } from './designer/index';
@@ -113,6 +114,7 @@ function withTimeline(state: AppState, timeline: Timeline): AppState {
 
 /** The app state after one action; pure: the input is never changed, and a no-op returns it as it is. */
 export function reduce(state: AppState, action: Action): AppState {
+  if (isFrameAction(action)) return reduceFrame(state, action);
   if (isTeachAction(action)) {
     const teach = reduceTeach(state.teach, action);
     return teach === state.teach ? state : { ...state, teach };

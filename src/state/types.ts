@@ -2,6 +2,7 @@ import type { MaskSource } from '../core/index';
 import type { MovePointToAction } from './actions/movePointTo';
 import type { SetPointsAction } from './actions/setPoints';
 import type { DesignerAction, DesignerState } from './designer/index';
+import type { FrameAction, FrameState } from './frame';
 import type { TeachAction, TeachState } from './teach/index';
 
 /** A scheme as the user chose it; the same shape the core's makeMask takes. */
@@ -43,6 +44,8 @@ export interface AppState {
   readonly notices: readonly Notice[];
   readonly teach: TeachState;
   readonly designer: DesignerState;
+  /** The newest computed frame and what it says; written only by the frame actions. */
+  readonly frame: FrameState;
 }
 
 export type Action =
@@ -69,4 +72,5 @@ export type Action =
   | SetPointsAction
   | MovePointToAction
   | TeachAction
-  | DesignerAction;
+  | DesignerAction
+  | FrameAction;
