@@ -1,5 +1,6 @@
 import { createHashWriter } from './state/hashWriter';
 import { createDesignWrites } from './state/designWrites';
+import { linkExtras } from './state/figures/link';
 import { parseHash } from './state/hash';
 import { createAutosave, startupDesign } from './state/persist';
 import { initialState } from './state/defaults';
@@ -24,12 +25,22 @@ import { createAnalysisPanel } from './ui/teach/analysisPanel';
 import { createShapePanel } from './ui/teach/shapePanel';
 import { createToolbar } from './ui/toolbar/toolbar';
 import { createDesigner } from './ui/designer/designer';
+import { splitViewOptions } from './state/viewOptions';
+import { createModes } from './ui/modes/modes';
+import { pageStorage } from './ui/modes/pageStorage';
+import { createViewLink } from './ui/modes/viewLink';
+import { keepDrawingWhenPrinted } from './ui/modes/print';
+import { registerServiceWorker } from './ui/offline';
 import type { Dispatch, View } from './ui/view';
 
-const storage = safeLocalStorage();
-const startup = startupDesign(location.hash, storage);
-const store = createStore(initialState(startup.design));
+// The view keys (present, embed) are split off the link first: the design's reader never sees them.
+const link = splitViewOptions(location.hash);
+const storage = pageStorage(window, link.view.embed);
+const startup = startupDesign(link.rest, storage);
+const store = createStore({ ...initialState(startup.design), view: link.view });
 if (startup.notice) store.dispatch({ type: 'notify', kind: startup.notice.kind, text: startup.notice.text });
+if (link.error) store.dispatch({ type: 'notify', kind: 'warning', text: `The link's view was not applied: ${link.error}` });
+const viewLink = createViewLink(window, link.view);
 
 const latency = createLatencyProbe();
 const predictor = createFramePredictor();
@@ -50,7 +61,7 @@ const views: View[] = [
   properties,
   createNotices(layout.notices, dispatch),
 ];
-const teach = { dispatch, jobs: createJobClient(spawnJobWorker), editor, getState: store.getState };
+const teach = { dispatch, jobs: createJobClient(spawnJobWorker), editor, getState: store.getState, figureSlot: layout.figure };
 views.push(
   createLessonsPanel(layout.lessons.gallery, teach),
   createAnalysisPanel(layout.lessons.analysis, teach),
@@ -64,6 +75,7 @@ views.push(
     storage,
     views: { editor: layout.editor, phi: layout.phi, mask: layout.mask },
   }),
+  createModes(layout, { dispatch, getState: store.getState }),
 );
 
 views.push(
@@ -92,31 +104,32 @@ const frameLoop = createFrameLoop({
   onDrawn: (ms) => properties.setDrawMs(ms),
 });
 
-const hashWriter = createHashWriter((hash) => history.replaceState(null, '', hash));
+const hashWriter = createHashWriter((hash) => history.replaceState(null, '', viewLink.withView(hash)));
 const autosave = createAutosave(storage, {
   delayMs: 400,
   onFault: (fault) => store.dispatch({ type: 'notify', kind: 'warning', text: fault.error }),
 });
 const designWrites = createDesignWrites({ hashWriter, autosave, whenIdle: (write) => whenIdle(write, 500), initial: store.getState() });
 store.subscribe((state) => designWrites.update(state));
+// A page opened without a link has no design in its address yet: a view key must not stand there alone.
+store.subscribe((state) => {
+  if (viewLink.update(state.view)) hashWriter.update(state.design, linkExtras(state));
+});
 
 window.addEventListener('hashchange', () => {
-  const parsed = parseHash(location.hash);
+  const changed = splitViewOptions(location.hash);
+  dispatch({ type: 'setView', view: changed.view });
+  if (changed.rest === '') return;
+  const parsed = parseHash(changed.rest);
   if (parsed.ok) dispatch({ type: 'loadDesign', design: parsed.design });
   else dispatch({ type: 'notify', kind: 'error', text: `The link was not opened: ${parsed.error}` });
 });
 window.addEventListener('pagehide', () => designWrites.flush());
 bindShortcuts(window, dispatch);
+keepDrawingWhenPrinted(layout.editor);
+registerServiceWorker(window);
 
 frameLoop.schedule();
-
-function safeLocalStorage(): Storage | null {
-  try {
-    return window.localStorage;
-  } catch {
-    return null;
-  }
-}
 
 // A console API for researchers and for the end-to-end tests: read-only views of the state and the
 // newest frame, and a fault hook that makes the compute worker crash.

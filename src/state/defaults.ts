@@ -1,6 +1,7 @@
 import { initialDesigner } from './designer/index';
 import { initialFrame } from './frame';
 import { initialTeach } from './teach/index';
+import { DEFAULT_VIEW } from './viewOptions';
 import type { AppState, Design, Point } from './types';
 
 /** The paper's closed polygon Π_c: (0,0), (1,0), (1/2, 2/3), (1,1), (0,1). */
@@ -33,5 +34,6 @@ export function initialState(design: Design = defaultDesign): AppState {
     teach: initialTeach,
     designer: initialDesigner,
     frame: initialFrame,
+    view: DEFAULT_VIEW,
   };
 }

@@ -4,6 +4,7 @@ import type { SetPointsAction } from './actions/setPoints';
 import type { DesignerAction, DesignerState } from './designer/index';
 import type { FrameAction, FrameState } from './frame';
 import type { TeachAction, TeachState } from './teach/index';
+import type { ViewOptions } from './viewOptions';
 
 /** A scheme as the user chose it; the same shape the core's makeMask takes. */
 export type Scheme = MaskSource;
@@ -46,6 +47,8 @@ export interface AppState {
   readonly designer: DesignerState;
   /** The newest computed frame and what it says; written only by the frame actions. */
   readonly frame: FrameState;
+  /** How the page is shown (presentation, embed): the link's view keys, never part of the design. */
+  readonly view: ViewOptions;
 }
 
 export type Action =
@@ -71,6 +74,7 @@ export type Action =
   | { readonly type: 'dismiss'; readonly id: number }
   | SetPointsAction
   | MovePointToAction
+  | { readonly type: 'setView'; readonly view: Partial<ViewOptions> }
   | TeachAction
   | DesignerAction
   | FrameAction;

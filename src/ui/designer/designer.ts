@@ -32,14 +32,9 @@ export interface DesignerOptions {
   };
 }
 
-/** The link's flags (in the query or the fragment) that change what the page shows. */
-function linkFlag(win: Window, name: 'embed' | 'present'): boolean {
-  return new URLSearchParams(`${win.location.search.slice(1)}&${win.location.hash.slice(1)}`).get(name) === '1';
-}
-
 /** Whether the page is shown inside another (an iframe, or embed=1 / present=1 in the link): no hints then. */
-export function isEmbedded(win: Window): boolean {
-  if (linkFlag(win, 'embed') || linkFlag(win, 'present')) return true;
+export function isEmbedded(win: Window, state: AppState): boolean {
+  if (state.view.embed || state.view.present) return true;
   try {
     return win.self !== win.top;
   } catch {
@@ -56,13 +51,10 @@ export function createDesigner(options: DesignerOptions): View[] {
   const { dispatch, getState, editor, regions } = options;
   const doc = regions.editor.ownerDocument;
   const win = doc.defaultView ?? window;
-  const embedded = isEmbedded(win);
+  const embedded = isEmbedded(win, getState());
 
   const bar = doc.createElement('div');
   bar.className = 'designer-bar';
-  // Embed mode shows the editor and the sliders only.
-  bar.hidden = linkFlag(win, 'embed');
-  regions.tools.hidden = linkFlag(win, 'embed');
   regions.editor.prepend(bar);
   const coordinates = createCoordinateFields(bar, dispatch, getState);
   const toggles = doc.createElement('div');
