@@ -15,7 +15,8 @@ import { createHints } from './hints';
 import { createHoverReadout } from './hoverReadout';
 import { createPointsPanel } from './pointsPanel';
 import { createRecorder } from './recorder';
-import { bindHelpKey, createShortcutsDialog } from './shortcutsDialog';
+import { bindHelpKey } from './helpKey';
+import type { ShortcutsDialog } from './shortcutsDialog';
 
 export interface DesignerOptions {
   readonly dispatch: Dispatch;
@@ -64,16 +65,22 @@ export function createDesigner(options: DesignerOptions): View[] {
   const snap = labelledCheckbox(toggles, 'Snap to grid');
   grid.addEventListener('change', (event) => dispatch({ type: 'designer/setGrid', on: grid.checked }, event));
   snap.addEventListener('change', (event) => dispatch({ type: 'designer/setSnap', on: snap.checked }, event));
-  const dialog = createShortcutsDialog(doc.body);
+  // The dialog is built, and its code loaded, the first time it is asked for.
+  let dialog: Promise<ShortcutsDialog> | null = null;
+  let shown: ShortcutsDialog | null = null;
+  const openHelp = (): void => {
+    dialog ??= import('./shortcutsDialog').then(({ createShortcutsDialog }) => (shown = createShortcutsDialog(doc.body)));
+    void dialog.then((d) => d.open());
+  };
   const help = doc.createElement('button');
   help.type = 'button';
   help.className = 'designer-help';
   help.textContent = '?';
   help.setAttribute('aria-label', 'Shortcuts');
   help.title = 'Keyboard shortcuts (?)';
-  help.addEventListener('click', () => dialog.open());
+  help.addEventListener('click', openHelp);
   toggles.append(help);
-  bindHelpKey(win, dialog);
+  bindHelpKey(win, openHelp, () => shown?.element.open === true);
 
   const hints = createHints(regions.hints, dispatch);
 

@@ -7,7 +7,6 @@ import { block, textButton, uniqueId } from '../dom';
 import type { Dispatch, View } from '../view';
 import { spokenPoint } from '../editor/handleLabel';
 import { createPointsTable } from './pointsTable';
-import { pointsFromSvgFile } from './svgFile';
 
 export interface PointsPanelOptions {
   readonly dispatch: Dispatch;
@@ -87,7 +86,8 @@ export function createPointsPanel(parent: HTMLElement, options: PointsPanelOptio
   file.addEventListener('change', (event) => {
     const chosen = file.files?.[0];
     file.value = '';
-    if (chosen !== undefined) void pointsFromSvgFile(chosen).then((imported) => apply(imported, null, event));
+    // The SVG reader loads with the first file.
+    if (chosen !== undefined) void import('./svgFile').then(({ pointsFromSvgFile }) => pointsFromSvgFile(chosen)).then((imported) => apply(imported, null, event));
   });
   textButton(actions, 'Copy as CSV', 'points-copy', () => {
     const csv = formatPointsCsv(getState().design.points);

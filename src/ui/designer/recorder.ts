@@ -4,7 +4,8 @@ import { block, labelledCheckbox, textButton } from '../dom';
 import { downloadBlob } from '../toolbar/download';
 import { designFileStem } from '../toolbar/fileName';
 import type { Dispatch } from '../view';
-import { recordingUnsupported, startCapture, type VideoCapture } from './videoCapture';
+import { recordingUnsupported } from './recordingSupport';
+import type { VideoCapture } from './videoCapture';
 
 /** A sweep of h is drawn at once, so a recording of it holds it this long. */
 export const SWEEP_MS = 4000;
@@ -84,7 +85,9 @@ export function createRecorder(parent: HTMLElement, options: RecorderOptions): v
       dispatch({ type: 'lessons/setPlaying', playing: true });
       follow = { kind: 'play', startedPlay: true, changes: 0, level: 0 };
     }
-    const capture = startCapture(editor, charts.checked ? [phi, mask] : []);
+    // The capture code loads with the first recording.
+    const withCharts = charts.checked;
+    const capture = import('./videoCapture').then(({ startCapture }) => startCapture(editor, withCharts ? [phi, mask] : []));
     recording = { capture, follow, start: performance.now() };
     show(true);
     progress.value = 0;

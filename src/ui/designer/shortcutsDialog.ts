@@ -59,16 +59,3 @@ export function createShortcutsDialog(parent: HTMLElement): ShortcutsDialog {
     },
   };
 }
-
-/** Opens the dialog on "?", except while typing in a field or while another dialog is open. */
-export function bindHelpKey(target: Window, dialog: ShortcutsDialog): void {
-  target.addEventListener('keydown', (event) => {
-    if (event.key !== '?' || event.ctrlKey || event.metaKey || event.altKey || event.defaultPrevented) return;
-    const active = event.target;
-    if (active instanceof HTMLInputElement && active.type !== 'checkbox' && active.type !== 'range' && active.type !== 'radio') return;
-    if (active instanceof HTMLTextAreaElement || active instanceof HTMLSelectElement) return;
-    if (target.document.querySelector('dialog[open]') !== null && !dialog.element.open) return;
-    event.preventDefault();
-    dialog.open();
-  });
-}

@@ -1,20 +1,9 @@
 import { placeViews, svgImage } from '../toolbar/exportPng';
+import { RECORDING_TYPES, type RecordingWindow } from './recordingSupport';
 
 /** Frames per second of the recording: smooth for a level or an h that changes a few times a second. */
 export const FPS = 12;
 const BACKGROUND = '#ffffff';
-const TYPES = ['video/webm;codecs=vp9', 'video/webm;codecs=vp8', 'video/webm'];
-
-type RecordingWindow = Window & { readonly MediaRecorder?: typeof MediaRecorder; readonly HTMLCanvasElement?: typeof HTMLCanvasElement };
-
-/** Why this browser cannot record, or null when it can. */
-export function recordingUnsupported(win: Window): string | null {
-  const { MediaRecorder: Recorder, HTMLCanvasElement: Canvas } = win as RecordingWindow;
-  if (typeof Recorder !== 'function') return 'This browser cannot record video: it has no MediaRecorder.';
-  if (typeof Canvas?.prototype.captureStream !== 'function') return 'This browser cannot record video: it cannot capture a canvas.';
-  if (!TYPES.some((type) => Recorder.isTypeSupported(type))) return 'This browser cannot record video: it cannot write WebM.';
-  return null;
-}
 
 export interface VideoCapture {
   /** Ends the recording; the WebM file. */
@@ -49,7 +38,7 @@ export async function startCapture(editor: SVGSVGElement, charts: readonly SVGSV
   await draw();
 
   const Recorder = (win as RecordingWindow).MediaRecorder!;
-  const mimeType = TYPES.find((type) => Recorder.isTypeSupported(type))!;
+  const mimeType = RECORDING_TYPES.find((type) => Recorder.isTypeSupported(type))!;
   const recorder = new Recorder(canvas.captureStream(FPS), { mimeType, videoBitsPerSecond: 4_000_000 });
   const chunks: Blob[] = [];
   recorder.addEventListener('dataavailable', (event) => {

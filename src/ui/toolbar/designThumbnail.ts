@@ -1,34 +1,42 @@
-import { curvePoints, makeMask } from '../../core/index';
+import { makeMask } from '../../core/index';
 import type { Design } from '../../state/types';
-import { pointBounds } from '../editor/viewTransform';
+import { createJobClient, type JobClient } from '../../worker/jobClient';
+import { spawnJobWorker } from '../../worker/spawn';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
 /** The thumbnail's size in CSS pixels. */
 export const THUMBNAIL_SIZE = 48;
-/** About this many curve points: a smooth outline at 48 px, computed in well under a millisecond. */
+/** About this many curve points: a smooth outline at 48 px. */
 const CURVE_POINTS = 256;
 
-/** The design's limit curve at a coarse level, or null when it cannot be drawn (the polygon is shown alone then). */
-function coarseCurve(design: Design): Float64Array | null {
-  try {
-    const mask = makeMask(design.scheme);
-    const points = Float64Array.from(design.points.flat());
-    let level = 0;
-    while (level < 8 && design.points.length * mask.dilation ** (level + 1) <= CURVE_POINTS) level++;
-    if (!design.closed && design.ends === 'interpolate') {
-      try {
-        return curvePoints(points, mask, level, { closed: false, ends: 'interpolate' });
-      } catch {
-        // Interpolated ends are not available for this mask; the app draws free ends then, and so does this.
-      }
-    }
-    return curvePoints(points, mask, level, { closed: design.closed });
-  } catch {
-    return null;
+// The curves come from a teaching worker of the list's own, started when the first thumbnail is drawn: the
+// subdivision code stays out of the page's first download, and the list never waits for it.
+let jobs: JobClient | null = null;
+
+/** The square view box around interleaved points (y flipped, as the editor draws it), with a margin. */
+function viewBox(xy: ArrayLike<number>): string {
+  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+  for (let i = 0; i + 1 < xy.length; i += 2) {
+    minX = Math.min(minX, xy[i]!);
+    maxX = Math.max(maxX, xy[i]!);
+    minY = Math.min(minY, -xy[i + 1]!);
+    maxY = Math.max(maxY, -xy[i + 1]!);
   }
+  if (!(minX <= maxX)) return '-1 -1 2 2';
+  const half = (Math.max(maxX - minX, maxY - minY) || 1) * 0.58;
+  return `${(minX + maxX) / 2 - half} ${(minY + maxY) / 2 - half} ${2 * half} ${2 * half}`;
 }
 
-/** A small SVG snapshot of a design, its polygon and limit curve framed in a square, for the Saved designs list. */
+function pathData(xy: ArrayLike<number>, closed: boolean): string {
+  const parts: string[] = [];
+  for (let i = 0; i + 1 < xy.length; i += 2) parts.push(`${i === 0 ? 'M' : 'L'}${xy[i]},${-xy[i + 1]! + 0}`);
+  return parts.join('') + (closed && parts.length > 1 ? 'Z' : '');
+}
+
+/**
+ * A small SVG snapshot of a saved design for the Saved designs list: its polygon at once, and its limit curve
+ * when the teaching worker has computed it (a design it cannot draw keeps the polygon alone).
+ */
 export function designThumbnail(doc: Document, design: Design, name: string): SVGSVGElement {
   const svg = doc.createElementNS(SVG_NS, 'svg');
   svg.setAttribute('class', 'design-thumbnail');
@@ -36,33 +44,36 @@ export function designThumbnail(doc: Document, design: Design, name: string): SV
   svg.setAttribute('aria-label', `Thumbnail of ${name}`);
   svg.setAttribute('width', String(THUMBNAIL_SIZE));
   svg.setAttribute('height', String(THUMBNAIL_SIZE));
-  const curve = coarseCurve(design);
-  const box = pointBounds(design.points) ?? { minX: -1, minY: -1, maxX: 1, maxY: 1 };
-  // The curve of a free open end, or an overshooting scheme, can leave the polygon's box.
-  let { minX, minY, maxX, maxY } = box;
-  for (let i = 0; curve !== null && i + 1 < curve.length; i += 2) {
-    minX = Math.min(minX, curve[i]!);
-    maxX = Math.max(maxX, curve[i]!);
-    minY = Math.min(minY, curve[i + 1]!);
-    maxY = Math.max(maxY, curve[i + 1]!);
-  }
-  const span = Math.max(maxX - minX, maxY - minY) || 1;
-  const pad = span * 0.08;
-  const cx = (minX + maxX) / 2;
-  const cy = (minY + maxY) / 2;
-  const half = span / 2 + pad;
-  // y up, as in the editor: the view box is flipped by drawing −y.
-  svg.setAttribute('viewBox', `${cx - half} ${-cy - half} ${2 * half} ${2 * half}`);
-  const path = (className: string, values: ArrayLike<number>, closed: boolean): void => {
-    const parts: string[] = [];
-    for (let i = 0; i + 1 < values.length; i += 2) parts.push(`${i === 0 ? 'M' : 'L'}${values[i]},${-values[i + 1]!}`);
+  const points = Float64Array.from(design.points.flat());
+  svg.setAttribute('viewBox', viewBox(points));
+  const path = (className: string, d: string): SVGPathElement => {
     const node = doc.createElementNS(SVG_NS, 'path');
     node.setAttribute('class', className);
-    node.setAttribute('d', parts.join('') + (closed ? 'Z' : ''));
+    node.setAttribute('d', d);
     node.setAttribute('vector-effect', 'non-scaling-stroke');
     svg.append(node);
+    return node;
   };
-  path('thumbnail-polygon', design.points.flat(), design.closed);
-  if (curve !== null) path('thumbnail-curve', curve, design.closed);
+  path('thumbnail-polygon', pathData(points, design.closed));
+  const curve = path('thumbnail-curve', '');
+
+  let dilation: number;
+  try {
+    dilation = makeMask(design.scheme).dilation;
+  } catch {
+    return svg;
+  }
+  let level = 0;
+  while (level < 8 && design.points.length * dilation ** (level + 1) <= CURVE_POINTS) level++;
+  jobs ??= createJobClient(spawnJobWorker);
+  // A copy goes to the worker: the job's buffers are transferred, and the view box still needs the points.
+  const input = { schemes: [design.scheme], points: points.slice(), closed: design.closed, ends: design.ends, level, phiLevel: 0 };
+  jobs.run(`thumbnail:${name}`, 'sweep', input, (result) => {
+    const drawn = result.ok ? result.output[0]?.curve : undefined;
+    if (drawn === undefined || drawn.length === 0) return;
+    curve.setAttribute('d', pathData(drawn, design.closed));
+    // The curve of a free open end, or of an overshooting scheme, can leave the polygon's box.
+    svg.setAttribute('viewBox', viewBox(Float64Array.from([...points, ...drawn])));
+  });
   return svg;
 }
