@@ -24,7 +24,9 @@ test('"?" opens the Keyboard shortcuts dialog, which lists the shortcuts; Escape
   await page.getByRole('spinbutton', { name: 'x', exact: true }).press('?');
   await expect(dialog).toBeHidden();
   // The ? button opens it too, for a pointer or a finger.
-  await page.getByRole('button', { name: 'Shortcuts', exact: true }).click();
+  const button = page.getByRole('button', { name: '?', exact: true });
+  await expect(button).toHaveAccessibleDescription('Keyboard shortcuts (?)');
+  await button.click();
   await expect(dialog).toBeVisible();
 });
 
@@ -84,6 +86,19 @@ test('no hints inside an iframe or with embed=1', async ({ page, baseURL }) => {
   await expect(frame.locator('path.curve')).toHaveAttribute('d', /^M/);
   await expect(frame.getByRole('list', { name: 'Hints' })).toBeHidden();
   await host.close();
+});
+
+test('presentation mode leaves the x and y boxes and Grid off the drawing; leaving brings them back', async ({ page }) => {
+  await openApp(page, '#present=1');
+  await expect(page.getByRole('button', { name: 'Leave presentation', exact: true })).toBeVisible();
+  await expect(page.getByRole('spinbutton', { name: 'x', exact: true })).toBeHidden();
+  await expect(page.getByRole('checkbox', { name: 'Grid', exact: true })).toBeHidden();
+  // "?" still opens the shortcuts from the keyboard.
+  await page.keyboard.press('?');
+  await expect(page.getByRole('dialog', { name: 'Keyboard shortcuts' })).toBeVisible();
+  await page.keyboard.press('Escape');
+  await page.getByRole('button', { name: 'Leave presentation', exact: true }).click();
+  await expect(page.getByRole('checkbox', { name: 'Grid', exact: true })).toBeVisible();
 });
 
 test('"Record video" plays the iterations and saves a non-empty WebM, with a progress bar and Stop', async ({ page }) => {

@@ -76,7 +76,7 @@ export function createDesigner(options: DesignerOptions): View[] {
   help.type = 'button';
   help.className = 'designer-help';
   help.textContent = '?';
-  help.setAttribute('aria-label', 'Shortcuts');
+  // Named "?" as the key that opens the dialog; the title says what it is, and becomes the button's description.
   help.title = 'Keyboard shortcuts (?)';
   help.addEventListener('click', openHelp);
   toggles.append(help);
