@@ -17,7 +17,7 @@ export const SHORTCUTS: readonly ShortcutGroup[] = [
       { keys: [['Ctrl', 'Z'], ['⌘', 'Z']], action: 'Undo' },
       { keys: [['Shift', 'Ctrl', 'Z'], ['Ctrl', 'Y'], ['Shift', '⌘', 'Z']], action: 'Redo' },
       { keys: [['?']], action: 'Show these shortcuts' },
-      { keys: [['Esc']], action: 'Close a dialog' },
+      { keys: [['Esc']], action: 'Close a dialog, or leave presentation mode' },
     ],
   },
   {
