@@ -26,11 +26,12 @@ test('a line drawn on the default scene crosses the curve no more often than the
   await expect(toggle).toHaveAttribute('aria-pressed', 'true');
 
   // x = 0.8 passes the vertices at x = 0, 1, 0.5, 1, 0 of Π_c: S⁻ of (−, +, −, +, −) around the polygon is 4.
-  await dragData(page, [0.8, -0.12], [0.8, 1.12]);
+  // The ends stay inside the fitted view's margin, whatever room the bar above the drawing leaves it.
+  await dragData(page, [0.8, -0.06], [0.8, 1.06]);
   const line = await shapeLine(page);
   expect(line).not.toBeNull();
   expect(Math.abs(line!.from[0] - 0.8)).toBeLessThan(0.01);
-  expect(Math.abs(line!.to[1] - 1.12)).toBeLessThan(0.01);
+  expect(Math.abs(line!.to[1] - 1.06)).toBeLessThan(0.01);
 
   await expect(count(page, 'Polygon crossings')).toHaveText('4');
   const curveCrossings = Number(await count(page, 'Curve crossings').textContent());
