@@ -1,6 +1,5 @@
-import { makeMask, minimumPoints } from '../core/index';
 import { MAX_COORDINATE, POINT_GRID } from './limits';
-import type { Point, Scheme } from './types';
+import type { Point } from './types';
 
 const GRID_STEPS = Math.round(1 / POINT_GRID);
 
@@ -18,10 +17,4 @@ export function pointError(point: Point): string | null {
 export function indexError(index: number, count: number, what: string): string | null {
   if (Number.isInteger(index) && index >= 0 && index < count) return null;
   return `${what} ${String(index)} does not exist: the design has points 0 to ${count - 1}`;
-}
-
-/** Whether the design can still be drawn: enough points for the scheme and the open or closed curve. */
-export function pointsError(scheme: Scheme, count: number, closed: boolean): string | null {
-  const needed = minimumPoints(makeMask(scheme), closed);
-  return count >= needed ? null : `a${closed ? ' closed' : 'n open'} curve with this scheme needs at least ${needed} control points, not ${count}`;
 }

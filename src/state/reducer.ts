@@ -1,11 +1,11 @@
-import { validateDesign } from './design';
+import { pointCountError, validateDesign } from './design';
 import { beginGesture, cancelGesture, change, commitGesture, redo, undo, type Timeline } from './history';
 import { MAX_LEVEL, MAX_POINTS } from './limits';
 import { isFrameAction, reduceFrame } from './frame';
 import { indexAfterMove, movePointTo } from './actions/movePointTo';
 import { setPoints } from './actions/setPoints';
 import { isDesignerAction, reduceDesigner } from './designer/index';
-import { indexError, pointError, pointsError, roundPoint } from './pointRules';
+import { indexError, pointError, roundPoint } from './pointRules';
 import { addNotice, dismissNotice } from './notices';
 import { isTeachAction, reduceTeach } from './teach/index';
 import { gppMinimumH, paramSpecs, schemeError, schemeForChoice, valueError, withParam, type ParamName } from './params';
@@ -15,7 +15,7 @@ import type { Action, AppState, Design, Level, Scheme } from './types';
 type Outcome = { readonly design: Design; readonly info?: string } | { readonly error: string };
 
 function withScheme(design: Design, scheme: Scheme, info?: string): Outcome {
-  const error = schemeError(scheme) ?? pointsError(scheme, design.points.length, design.closed);
+  const error = schemeError(scheme) ?? pointCountError(scheme, design.points.length, design.closed);
   if (error !== null) return { error };
   const next = { ...design, scheme };
   return info === undefined ? { design: next } : { design: next, info };
@@ -64,12 +64,12 @@ function designOutcome(design: Design, action: Action): Outcome | null {
       return { design: { ...design, points: [...points.slice(0, action.index), roundPoint(action.point), ...points.slice(action.index)] } };
     }
     case 'deletePoint': {
-      const error = indexError(action.index, points.length, 'point') ?? pointsError(design.scheme, points.length - 1, design.closed);
+      const error = indexError(action.index, points.length, 'point') ?? pointCountError(design.scheme, points.length - 1, design.closed);
       if (error !== null) return { error };
       return { design: { ...design, points: [...points.slice(0, action.index), ...points.slice(action.index + 1)] } };
     }
     case 'setClosed': {
-      const error = pointsError(design.scheme, points.length, action.closed);
+      const error = pointCountError(design.scheme, points.length, action.closed);
       return error === null ? { design: { ...design, closed: action.closed } } : { error };
     }
     case 'setEnds':

@@ -1,5 +1,5 @@
-import { MAX_POINTS } from '../limits';
-import { pointError, pointsError, roundPoint } from '../pointRules';
+import { pointCountError } from '../design';
+import { pointError, roundPoint } from '../pointRules';
 import type { Design, Point } from '../types';
 
 /**
@@ -14,12 +14,14 @@ export interface SetPointsAction {
 
 /** Why the design cannot take these points, or null: the same rules as for points moved or inserted one by one. */
 export function setPointsError(design: Design, points: readonly Point[], closed = design.closed): string | null {
-  if (points.length > MAX_POINTS) return `a design can have at most ${MAX_POINTS} points, not ${points.length}`;
+  // The count first: it is cheap, and the rule for too many points is in it.
+  const countError = pointCountError(design.scheme, points.length, closed);
+  if (countError !== null) return countError;
   for (const [i, point] of points.entries()) {
     const error = pointError(point);
     if (error !== null) return `point ${i + 1}: ${error}`;
   }
-  return pointsError(design.scheme, points.length, closed);
+  return null;
 }
 
 export function setPoints(design: Design, action: SetPointsAction): { readonly design: Design } | { readonly error: string } {

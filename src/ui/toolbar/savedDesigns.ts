@@ -1,8 +1,10 @@
-import { deleteDesign, listDesigns, openDesign, renameDesign, saveDesign, type KeyValueStorage } from '../../state/persist';
+import { deleteDesign, DESIGNS_KEY, listDesigns, listSaved, openDesign, RECOVERY_PREFIX, renameDesign, saveDesign, type KeyValueStorage } from '../../state/persist';
+import { sentence } from '../../state/messages';
 import type { Design } from '../../state/types';
 import { uniqueId } from '../dom';
 import { designThumbnail } from './designThumbnail';
 import type { Notify } from './copyLink';
+import { createDamagedList } from './damagedList';
 
 export interface SavedDesignsOptions {
   readonly storage: KeyValueStorage | null;
@@ -16,11 +18,18 @@ export interface SavedDesignsDialog {
   open(): void;
 }
 
+/** One saved design as the list shows it. */
+export interface SavedEntry {
+  readonly name: string;
+  readonly design: Design;
+}
+
 type Make = <K extends keyof HTMLElementTagNameMap>(tag: K, parent: HTMLElement, className?: string, text?: string) => HTMLElementTagNameMap[K];
 
 /**
  * A dialog to save the current design under a name, and to open, rename or delete saved ones. Saving over an
- * existing name asks for a second Save first; every storage fault is shown as a warning, never thrown.
+ * existing name asks for a second Save first; every storage fault is shown as a warning, never thrown. A damaged
+ * entry does not hide the others: it is set aside and listed under Damaged, with Delete.
  */
 export function createSavedDesigns(parent: HTMLElement, options: SavedDesignsOptions): SavedDesignsDialog {
   const doc = parent.ownerDocument;
@@ -58,6 +67,7 @@ export function createSavedDesigns(parent: HTMLElement, options: SavedDesignsOpt
   const status = make('p', dialog, 'saved-status');
   status.setAttribute('role', 'status');
   const list = make('ul', dialog, 'saved-list');
+  const damaged = createDamagedList(dialog, options.storage, (text) => fault(text), (entry) => say(`Deleted the damaged ${entry.what}.`));
   const closeButton = button(make('div', dialog, 'saved-actions'), 'Close');
 
   let replacing: string | null = null;
@@ -71,42 +81,43 @@ export function createSavedDesigns(parent: HTMLElement, options: SavedDesignsOpt
     options.notify('warning', text);
   };
 
-  function row(name: string): void {
-    const item = make('li', list, 'saved-item');
-    if (renaming === name) {
-      const rename = make('form', item, 'saved-rename');
-      const input = make('input', rename);
-      input.type = 'text';
-      input.maxLength = 80;
-      input.value = name;
-      input.setAttribute('aria-label', `New name for ${name}`);
-      const confirm = make('button', rename, undefined, 'Rename');
-      confirm.type = 'submit';
-      const cancel = button(rename, 'Cancel');
-      rename.addEventListener('submit', (event) => {
-        event.preventDefault();
-        const done = renameDesign(options.storage, name, input.value);
-        if (!done.ok) {
-          fault(done.error);
-          return;
-        }
-        renaming = null;
-        say(`Renamed '${name}' to '${input.value.trim()}'.`);
-        refresh();
-      });
-      cancel.addEventListener('click', () => {
-        renaming = null;
-        refresh();
-      });
-      queueMicrotask(() => input.select());
-      return;
-    }
-    thumbnail(item, name);
+  function renameRow(item: HTMLLIElement, name: string): void {
+    const rename = make('form', item, 'saved-rename');
+    const input = make('input', rename);
+    input.type = 'text';
+    input.maxLength = 80;
+    input.value = name;
+    input.setAttribute('aria-label', `New name for ${name}`);
+    const confirm = make('button', rename, undefined, 'Rename');
+    confirm.type = 'submit';
+    const cancel = button(rename, 'Cancel');
+    rename.addEventListener('submit', (event) => {
+      event.preventDefault();
+      const done = renameDesign(options.storage, name, input.value);
+      if (!done.ok) {
+        fault(done.error);
+        return;
+      }
+      renaming = null;
+      say(`Renamed '${name}' to '${input.value.trim()}'.`);
+      refresh();
+    });
+    cancel.addEventListener('click', () => {
+      renaming = null;
+      refresh();
+    });
+    queueMicrotask(() => input.select());
+  }
+
+  /** One saved design's row: its thumbnail and name, then Open, Rename and Delete. */
+  function renderEntry(item: HTMLLIElement, { name, design }: SavedEntry): void {
+    item.append(designThumbnail(doc, design, name));
     make('span', item, 'saved-name', name);
     button(item, 'Open', `Open ${name}`).addEventListener('click', () => {
       const opened = openDesign(options.storage, name);
       if (!opened.ok) {
         fault(opened.error);
+        refresh();
         return;
       }
       dialog.close();
@@ -127,22 +138,22 @@ export function createSavedDesigns(parent: HTMLElement, options: SavedDesignsOpt
     });
   }
 
-  /** The design's snapshot at the start of its row; a design that cannot be read gets none. */
-  function thumbnail(item: HTMLElement, name: string): void {
-    const opened = openDesign(options.storage, name);
-    if (opened.ok) item.append(designThumbnail(doc, opened.design, name));
-  }
-
-  function refresh(): readonly string[] {
+  function refresh(): void {
     list.replaceChildren();
-    const listed = listDesigns(options.storage);
+    const listed = listSaved(options.storage);
+    damaged.refresh();
     if (!listed.ok) {
       fault(listed.error);
-      return [];
+      return;
     }
-    if (listed.names.length === 0) make('li', list, 'saved-empty', 'No saved designs yet.');
-    for (const name of listed.names) row(name);
-    return listed.names;
+    // A damaged entry found now has just been set aside: say so once, beside the list.
+    if (listed.setAside.length > 0) fault(sentence(listed.setAside.join('; ')));
+    if (listed.entries.length === 0) make('li', list, 'saved-empty', 'No saved designs yet.');
+    for (const entry of listed.entries) {
+      const item = make('li', list, 'saved-item');
+      if (renaming === entry.name) renameRow(item, entry.name);
+      else renderEntry(item, entry);
+    }
   }
 
   form.addEventListener('submit', (event) => {
@@ -170,6 +181,10 @@ export function createSavedDesigns(parent: HTMLElement, options: SavedDesignsOpt
     replacing = null;
   });
   closeButton.addEventListener('click', () => dialog.close());
+  // Another tab saved, renamed or deleted a design, or set one aside: the open list follows.
+  doc.defaultView?.addEventListener('storage', (event) => {
+    if (dialog.open && renaming === null && (event.key === DESIGNS_KEY || event.key === null || event.key.startsWith(RECOVERY_PREFIX))) refresh();
+  });
 
   return {
     open() {

@@ -12,10 +12,9 @@ function setup() {
   const flushed: string[] = [];
   const idle: (() => void)[] = [];
   const hashWriter: HashWriter = { update: (design) => links.push(design), flush: () => flushed.push('hash') };
-  const autosave: Autosave = {
+  const autosave: Pick<Autosave, 'save' | 'flush'> = {
     save: (design) => (saves.push(design), null),
     flush: () => (flushed.push('autosave'), { ok: true }),
-    load: () => ({ ok: false, error: 'none' }),
   };
   const writes = createDesignWrites({ hashWriter, autosave, whenIdle: (callback) => idle.push(callback), initial: initialState() });
   const runIdle = () => idle.splice(0).forEach((callback) => callback());

@@ -47,7 +47,7 @@ describe('designer preferences', () => {
   });
 
   it('survive storage that throws', () => {
-    const broken = { getItem: () => { throw new Error('denied'); }, setItem: () => { throw new Error('denied'); }, removeItem: () => {} };
+    const broken = { getItem: () => { throw new Error('denied'); }, setItem: () => { throw new Error('denied'); }, removeItem: () => {}, length: 0, key: () => null };
     expect(loadPrefs(broken).dismissed).toEqual([]);
     expect(savePrefs(broken, { grid: true, snap: true, dismissed: [] })).toBe(false);
     expect(DESIGNER_KEY).toBe('ripplet:designer');

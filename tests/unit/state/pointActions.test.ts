@@ -24,7 +24,7 @@ describe('setPoints', () => {
     expect(reduce(start, { type: 'setPoints', points: square, closed: false }).design.closed).toBe(false);
     const refused = reduce(start, { type: 'setPoints', points: [[0, 0], [1, 1]], closed: false });
     expect(refused.design).toBe(start.design);
-    expect(lastNotice(refused)).toMatch(/^the points were not set: an open curve with this scheme needs at least \d+ control points, not 2$/);
+    expect(lastNotice(refused)).toMatch(/^the points were not set: an open curve with this scheme needs at least \d+ control points \(at most 5000\), got 2$/);
   });
 
   it('refuses a bad point by its number, changing nothing', () => {
