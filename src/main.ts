@@ -58,7 +58,7 @@ const views: View[] = [
   editor,
   createControls(layout.controls, dispatch, { onFit: () => editor.fit() }),
   phiChart,
-  createMaskChart(layout.mask),
+  createMaskChart(layout.mask, dispatch),
   properties,
   createNotices(layout.notices, dispatch),
 ];

@@ -38,11 +38,12 @@ export function realEigenpairs(A: Matrix): EigenPair[] {
 
 /** The ordered Schur form of A·2^exponent, the power of two chosen so that the largest entry is near 1. */
 function scaledSchur(A: Matrix): RealSchur & { readonly exponent: number } {
+  if (!Array.isArray(A)) throw new RangeError('A must be an array of rows (Float64Array or number[]).');
   const n = A.length;
   if (n < 1 || n > MAX_SIZE) throw new RangeError(`A must be a square matrix of size 1 to ${MAX_SIZE}, got ${n} rows.`);
   let largest = 0;
   for (const row of A) {
-    if (row.length !== n) throw new RangeError(`A must be square: a row has ${row.length} entries, not ${n}.`);
+    if (row === null || typeof row !== 'object' || row.length !== n) throw new RangeError(`A must be square: a row has ${String(row?.length)} entries, not ${n}.`);
     for (const v of row) {
       if (!Number.isFinite(v)) throw new RangeError(`A must have finite entries, got ${v}.`);
       largest = Math.max(largest, Math.abs(v));
@@ -116,14 +117,16 @@ function toHessenberg(H: Matrix, Q: Matrix): void {
 
 /**
  * Eigenvalues of [[a, b], [c, d]], or null when they are complex. An imaginary part below `tiny`
- * (or 1e-8 of the block's scale) is rounding around a double real root, so it is read as zero.
+ * (or 1e-8 of the block's scale) is rounding around a double real root, so it is read as zero; so is one
+ * below 4√(tiny·scale), the size by which rounding of order `tiny` splits a double root with a Jordan block.
  */
 function eigenvalues2(a: number, b: number, c: number, d: number, tiny: number): [number, number] | null {
   const half = (a - d) / 2;
   const mean = (a + d) / 2;
   const disc = half * half + b * c;
   const imaginary = Math.sqrt(Math.max(0, -disc));
-  if (disc < 0 && imaginary > tiny && imaginary > 1e-8 * (Math.abs(a) + Math.abs(d))) return null;
+  const scale = Math.abs(a) + Math.abs(d);
+  if (disc < 0 && imaginary > tiny && imaginary > 1e-8 * scale && imaginary > 4 * Math.sqrt(tiny * scale)) return null;
   const root = Math.sqrt(Math.max(0, disc));
   // Adding the root with the mean's sign avoids cancellation; the other root comes from the determinant.
   const big = mean + (mean >= 0 ? root : -root);

@@ -1,7 +1,7 @@
 import { integerValues } from './integerValues';
-import { checkInteger, checkOutputSize } from './internal/limits';
+import { checkFiniteOutput, checkInteger, checkOutputSize, checkWork } from './internal/limits';
 import { sequenceLength, subdivideToLevel, subdivisionStep } from './internal/step';
-import { supportLength } from './support';
+import { checkMask, phaseGrowth, supportLength } from './support';
 import type { Mask, Samples } from './types';
 
 /** The M-adic grid x_i = offset + i / M^level for i = 0 … count−1. */
@@ -34,18 +34,21 @@ function isPowerOfTwo(M: number): boolean {
 
 /** φ(i / M^level) on [0, L], exact to rounding: the eigenvector at the integers, then refinement (18). */
 export function refinableValues(mask: Mask, level: number): Samples {
+  checkMask(mask);
   checkInteger(level, 'level', 0);
   const L = supportLength(mask);
   const M = mask.dilation;
   const count = phiSampleCount(mask, level);
   checkOutputSize(2 * count, `refinableValues at level ${level}`);
+  checkWork(count * ((Math.ceil(mask.coefficients.length / M) * M) / (M - 1) + L + 1), `refinableValues at level ${level}`);
   const phi = integerValues(mask);
   const x = new Float64Array(count);
   const y = new Float64Array(count);
-  // The level-J cascade (count − L values) goes into y, and the stencil then runs over y in place.
+  // The level-J cascade (count − L values, fewer when K/(M−1) is not whole) goes into y, and the stencil then runs over y in place.
   // The levels before it fit, in turn, into two halves of x, which the grid overwrites last.
-  impulseCascadeInto(mask, level, x, y.subarray(0, count - L));
+  impulseCascadeInto(mask, level, x, y.subarray(0, sequenceLength(1, mask, level, false)));
   stencilInPlace(y, phi);
+  if (!cascadeStaysFinite(mask, level)) checkFiniteOutput(y, `refinableValues at level ${level}`);
   return { x: gridInto(x, M, level, 0), y };
 }
 
@@ -76,16 +79,8 @@ function impulseCascadeInto(mask: Mask, level: number, scratch: Float64Array, ta
 
 /** Whether every value of the cascade is surely finite: a step grows |values| at most by B = max_r Σ_t |a_(r+Mt)|. */
 function cascadeStaysFinite(mask: Mask, level: number): boolean {
-  const a = mask.coefficients;
-  const M = mask.dilation;
-  let growth = 0;
-  for (let r = 0; r < M; r++) {
-    let sum = 0;
-    for (let k = r; k < a.length; k += M) sum += Math.abs(a[k]!);
-    growth = Math.max(growth, sum);
-  }
-  // The margin covers the rounding of each sum, a factor of at most (1 + 2^−52)^K per step.
-  return growth ** level < 1e300;
+  // The margin covers the rounding of each sum, a factor of at most (1 + 2^−52)^K per step, and the stencil's Σ |φ(t)|.
+  return phaseGrowth(mask) ** level < 1e290;
 }
 
 /**
@@ -178,10 +173,12 @@ const DESCENDING: readonly (DescendingRule | undefined)[] = [
  * It converges to φ as the level grows, but is not exact at any level.
  */
 export function cascadeIterate(mask: Mask, level: number): Samples {
+  checkMask(mask);
   checkInteger(level, 'level', 0);
   const count = sequenceLength(1, mask, level, false);
   checkOutputSize(2 * count, `cascadeIterate at level ${level}`);
-  supportLength(mask);
+  checkWork(count * Math.ceil(mask.coefficients.length / mask.dilation), `cascadeIterate at level ${level}`);
   const y = subdivideToLevel(new Float64Array([1]), mask, level, { dim: 1, closed: false });
+  if (!cascadeStaysFinite(mask, level)) checkFiniteOutput(y, `cascadeIterate at level ${level}`);
   return { x: madicGrid(y.length, mask.dilation, level), y };
 }

@@ -21,7 +21,7 @@ function maximumPlaces(x: ArrayLike<number>, y: ArrayLike<number>, max: number):
 }
 
 /** The φ chart's text alternative: its support and its maximum, with where it is reached. */
-export function phiText(x: ArrayLike<number>, y: ArrayLike<number>, support: number): string {
+export function phiText(x: ArrayLike<number>, y: ArrayLike<number>, support: readonly [number, number]): string {
   let max = -Infinity;
   for (let i = 0; i < y.length; i++) if (y[i]! > max) max = y[i]!;
   if (y.length === 0 || !Number.isFinite(max)) return 'No φ is drawn for this scheme.';
@@ -30,7 +30,7 @@ export function phiText(x: ArrayLike<number>, y: ArrayLike<number>, support: num
     places.length > MAX_NAMED
       ? `at ${places.length} places`
       : places.map((place) => (place.startsWith('[') ? `on ${place}` : `at ${place}`)).join(' and ');
-  return `φ has support [0, ${formatNumber(support)}] and maximum ${formatNumber(max)} ${where}.`;
+  return `φ has support [${formatNumber(support[0])}, ${formatNumber(support[1])}] and maximum ${formatNumber(max)} ${where}.`;
 }
 
 /** The mask chart's text alternative: every coefficient's value, the dilation and the sum. */
