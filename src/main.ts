@@ -24,6 +24,7 @@ import { createAnalysisPanel } from './ui/teach/analysisPanel';
 import { createShapePanel } from './ui/teach/shapePanel';
 import { createEditorLegend } from './ui/teach/editorLegend';
 import { createToolbar } from './ui/toolbar/toolbar';
+import { createDesigner } from './ui/designer/designer';
 import { splitViewOptions } from './state/viewOptions';
 import { createModes } from './ui/modes/modes';
 import { pageStorage } from './ui/modes/pageStorage';
@@ -54,11 +55,12 @@ const layout = createLayout(document.getElementById('app')!);
 const editor = createEditor(layout.editor, dispatch, { onViewChange: () => frameLoop.schedule(), getState: store.getState });
 const properties = createProperties(layout.properties);
 const editorLegend = createEditorLegend(layout.editor);
+const phiChart = createPhiChart(layout.phi);
 const views: View[] = [
   editor,
   editorLegend,
   createControls(layout.controls, dispatch, { onFit: () => editor.fit() }),
-  createPhiChart(layout.phi),
+  phiChart,
   createMaskChart(layout.mask, dispatch),
   properties,
   createNotices(layout.notices, dispatch),
@@ -79,6 +81,17 @@ views.push(
     views: { editor: layout.editor, phi: layout.phi, mask: layout.mask },
   }),
   createModes(layout, { dispatch, getState: store.getState }),
+);
+
+views.push(
+  ...createDesigner({
+    dispatch,
+    getState: store.getState,
+    storage,
+    editor,
+    phiChart,
+    regions: { editor: layout.editor, hints: layout.hints, tools: layout.tools, phi: layout.phi, mask: layout.mask },
+  }),
 );
 
 const client = createComputeClient({

@@ -1,3 +1,4 @@
+import { initialDesigner } from './designer/index';
 import { initialFrame } from './frame';
 import { initialTeach } from './teach/index';
 import { DEFAULT_VIEW } from './viewOptions';
@@ -32,6 +33,7 @@ export function initialState(design: Design = defaultDesign): AppState {
     notices: [],
     teach: initialTeach,
     recentSchemes: {},
+    designer: initialDesigner,
     frame: initialFrame,
     view: DEFAULT_VIEW,
   };

@@ -1,35 +1,21 @@
 import { pointCountError, validateDesign } from './design';
 import { beginGesture, cancelGesture, change, commitGesture, redo, undo, type Timeline } from './history';
-import { MAX_COORDINATE, MAX_LEVEL, MAX_POINTS, POINT_GRID } from './limits';
+import { MAX_LEVEL, MAX_POINTS } from './limits';
 import { openFigure } from './figures/open';
 import { isFrameAction, reduceFrame } from './frame';
 import { addNotice, dismissNotice, resolveNotices } from './notices';
 import { recalledScheme, rememberScheme } from './schemeMemory';
+import { indexAfterMove, movePointTo } from './actions/movePointTo';
+import { setPoints } from './actions/setPoints';
+import { isDesignerAction, reduceDesigner } from './designer/index';
+import { indexError, pointError, roundPoint } from './pointRules';
 import { isTeachAction, reduceTeach } from './teach/index';
 import { keepOverlaysTrue } from './teach/lifecycle';
 import { gppMinimumH, paramSpecs, schemeError, schemeForChoice, valueError, withParam, type ParamName } from './params';
-import type { Action, AppState, Design, Level, Point, Scheme } from './types';
+import type { Action, AppState, Design, Level, Scheme } from './types';
 
 /** What a design action gives: the new design (perhaps with a remark), or why it was refused. */
 type Outcome = { readonly design: Design; readonly info?: string } | { readonly error: string };
-
-const GRID_STEPS = Math.round(1 / POINT_GRID);
-
-/** A point on the 1e-4 grid; dividing by 10⁴ (not multiplying by 1e-4) gives exactly the double "0.6667" names. */
-function roundPoint([x, y]: Point): Point {
-  return [Math.round(x * GRID_STEPS) / GRID_STEPS + 0, Math.round(y * GRID_STEPS) / GRID_STEPS + 0];
-}
-
-function pointError(point: Point): string | null {
-  if (!Number.isFinite(point[0]) || !Number.isFinite(point[1])) return `point must have finite coordinates, got (${point[0]}, ${point[1]})`;
-  if (Math.abs(point[0]) > MAX_COORDINATE || Math.abs(point[1]) > MAX_COORDINATE) return 'point: |x| and |y| must be at most 1e6';
-  return null;
-}
-
-function indexError(index: number, count: number, what: string): string | null {
-  if (Number.isInteger(index) && index >= 0 && index < count) return null;
-  return `${what} ${String(index)} does not exist: the design has points 0 to ${count - 1}`;
-}
 
 function withScheme(design: Design, scheme: Scheme, info?: string): Outcome {
   const error = schemeError(scheme) ?? pointCountError(scheme, design.points.length, design.closed);
@@ -98,6 +84,10 @@ function designOutcome(design: Design, action: Action, recent: AppState['recentS
       const error = levelError(action.level);
       return error === null ? { design: { ...design, level: action.level } } : { error };
     }
+    case 'setPoints':
+      return setPoints(design, action);
+    case 'movePointTo':
+      return movePointTo(design, action);
     case 'loadDesign': {
       const loaded = validateDesign(action.design);
       return loaded.ok ? { design: loaded.design } : { error: `the design was not loaded: ${loaded.error}` };
@@ -115,6 +105,7 @@ function selectionAfter(state: AppState, action: Action, count: number): number 
   const { selected } = state;
   if (action.type === 'insertPoint') return action.index;
   if (action.type === 'loadDesign') return null;
+  if (action.type === 'movePointTo' && selected !== null) return indexAfterMove(selected, action.from, action.to);
   if (action.type === 'deletePoint' && selected !== null) {
     if (selected > action.index) return selected - 1;
     if (selected === action.index) return count > 0 ? Math.min(action.index, count - 1) : null;
@@ -142,6 +133,10 @@ function reduceAction(state: AppState, action: Action): AppState {
   if (isTeachAction(action)) {
     const teach = reduceTeach(state.teach, action);
     return teach === state.teach ? state : { ...state, teach };
+  }
+  if (isDesignerAction(action)) {
+    const designer = reduceDesigner(state.designer, action);
+    return designer === state.designer ? state : { ...state, designer };
   }
   const timeline: Timeline = { design: state.design, history: state.history };
   switch (action.type) {

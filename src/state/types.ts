@@ -1,5 +1,8 @@
 import type { MaskSource } from '../core/index';
 import type { SchemeMemory } from './schemeMemory';
+import type { MovePointToAction } from './actions/movePointTo';
+import type { SetPointsAction } from './actions/setPoints';
+import type { DesignerAction, DesignerState } from './designer/index';
 import type { FrameAction, FrameState } from './frame';
 import type { TeachAction, TeachState } from './teach/index';
 import type { ViewOptions } from './viewOptions';
@@ -45,6 +48,7 @@ export interface AppState {
   readonly teach: TeachState;
   /** Each Scheme selector entry's last scheme: switching back restores its parameters. */
   readonly recentSchemes: SchemeMemory;
+  readonly designer: DesignerState;
   /** The newest computed frame and what it says; written only by the frame actions. */
   readonly frame: FrameState;
   /** How the page is shown (presentation, embed): the link's view keys, never part of the design. */
@@ -77,6 +81,9 @@ export type Action =
   /** The cause of a notice is gone (the overlays were computed after all): its notice goes too. */
   | { readonly type: 'resolve'; readonly cause: string }
   | { readonly type: 'dismiss'; readonly id: number }
+  | SetPointsAction
+  | MovePointToAction
   | { readonly type: 'setView'; readonly view: Partial<ViewOptions> }
   | TeachAction
+  | DesignerAction
   | FrameAction;

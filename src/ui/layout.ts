@@ -15,13 +15,17 @@ export interface Layout {
   readonly mask: HTMLElement;
   readonly properties: HTMLElement;
   readonly notices: HTMLElement;
+  /** The first-visit hints, across the header under the toolbar, where they take nothing from the editor. */
+  readonly hints: HTMLElement;
+  /** The designer's cards after the teaching panels: the Points table and Video. */
+  readonly tools: HTMLElement;
   /** The teaching panels under the editor: figures and iterations, function mode and B-basis, shape checks. */
   readonly lessons: { readonly gallery: HTMLElement; readonly analysis: HTMLElement; readonly shape: HTMLElement };
 }
 
 export const APP_NAME = 'Ripplet';
 export const INTRODUCTION =
-  'Drag the control points; move h to see how the curve, the refinable function φ and the mask change.';
+  'Drag the control points, change h, and watch the curve, the refinable function φ and the mask follow.';
 
 /**
  * Builds the page inside root. The document order is the reading order of a phone: the editor, the sliders, φ and
@@ -51,6 +55,7 @@ export function createLayout(root: HTMLElement): Layout {
   element('p', 'app-intro', title).textContent = INTRODUCTION;
   const toolbar = region('div', 'toolbar', 'Toolbar', header);
   toolbar.setAttribute('role', 'toolbar');
+  const hints = element('div', 'app-hints', header);
 
   const notices = element('div', 'notices', app);
 
@@ -75,6 +80,7 @@ export function createLayout(root: HTMLElement): Layout {
     analysis: element('div', 'lesson lesson-analysis', teaching),
     shape: element('div', 'lesson lesson-shape', teaching),
   };
+  const tools = region('section', 'designer-tools', 'Design tools', app);
 
-  return { app, toolbar, controls, stage, editor, figure, side, phi, mask, properties, notices, lessons };
+  return { app, toolbar, controls, stage, editor, figure, side, phi, mask, properties, notices, hints, tools, lessons };
 }

@@ -26,6 +26,7 @@ test('a line drawn on the default scene crosses the curve no more often than the
   await expect(toggle).toHaveAttribute('aria-pressed', 'true');
 
   // x = 0.8 passes the vertices at x = 0, 1, 0.5, 1, 0 of Π_c: S⁻ of (−, +, −, +, −) around the polygon is 4.
+  // The ends stay inside the fitted view's margin, whatever room the bar above the drawing leaves it.
   await dragData(page, [0.8, -0.06], [0.8, 1.06]);
   const line = await shapeLine(page);
   expect(line).not.toBeNull();

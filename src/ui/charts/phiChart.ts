@@ -1,5 +1,5 @@
 import { limitExists } from '../../core/index';
-import { scaleLinear } from 'd3-scale';
+import { scaleLinear, type ScaleLinear } from 'd3-scale';
 import { createInputsMemo } from '../draw/inputsMemo';
 import { setAttr, setText } from '../draw/domWrites';
 import { diffAttr } from '../draw/selectionWrites';
@@ -38,12 +38,18 @@ export function phiTicks(left: number, right: number, ticks: (count: number) => 
   return ticks(8);
 }
 
+/** The φ chart, with a layer above its line for markers and the scales it last drew with (null: no φ drawn). */
+export interface PhiChartView extends View {
+  readonly markerLayer: SVGGElement;
+  scales(): { readonly x: ScaleLinear<number, number>; readonly y: ScaleLinear<number, number> } | null;
+}
+
 /**
  * The refinable function φ (φ(x) = Σ a_k φ(Mx − k)) from the frame's exact samples over muted reference series,
  * the band of its support [first, last] shaded, and the axis spanning every series drawn (Fig. 1's N = 3, 4 run
  * to 4 and 5). A discontinuous φ is drawn as its exact values, unjoined.
  */
-export function createPhiChart(container: HTMLElement): View {
+export function createPhiChart(container: HTMLElement): PhiChartView {
   const { params, plot, below, setExtraHeight, description } = createChartFrame(container, 'Refinable function', 'φ');
   const support = plot.append('rect').attr('class', 'phi-support');
   const supportLabel = plot.append('text').attr('class', 'phi-support-label').attr('text-anchor', 'start');
@@ -51,11 +57,15 @@ export function createPhiChart(container: HTMLElement): View {
   const references = plot.append('g').attr('class', 'phi-overlays');
   const curves = plot.append('g').attr('class', 'phi-curves');
   const legend = below.append('g').attr('class', 'chart-legend');
+  const markerLayer = plot.append('g').attr('class', 'phi-markers').node()!;
+  let drawnScales: ReturnType<PhiChartView['scales']> = null;
   const [paramsNode, supportNode, supportLabelNode, descriptionNode] = [params.node()!, support.node()!, supportLabel.node()!, description.node()!];
   // A drag brings a new frame every step with the same φ: nothing here is redrawn then.
   const inputs = createInputsMemo();
 
   return {
+    markerLayer,
+    scales: () => drawnScales,
     render(state, frame) {
       const { scheme } = state.design;
       const { computed } = state.teach.lessons;
@@ -71,6 +81,7 @@ export function createPhiChart(container: HTMLElement): View {
         curves.selectAll('path').remove();
         references.selectAll('path').remove();
         setExtraHeight(drawLegend(legend, []));
+        drawnScales = null;
         return;
       }
       const [first, last] = supportInterval(info);
@@ -96,6 +107,7 @@ export function createPhiChart(container: HTMLElement): View {
       setAttr(supportNode, 'height', String(PLOT.bottom - PLOT.top));
       setAttr(supportLabelNode, 'x', String(x(first) + 4));
       setAttr(supportLabelNode, 'y', String(PLOT.top + 14));
+      drawnScales = { x, y };
 
       const unjoined = drawnUnjoined(info);
       curves

@@ -2,6 +2,7 @@ import { deleteDesign, DESIGNS_KEY, listDesigns, listSaved, openDesign, RECOVERY
 import { sentence } from '../../state/messages';
 import type { Design } from '../../state/types';
 import { uniqueId } from '../dom';
+import { designThumbnail } from './designThumbnail';
 import type { Notify } from './copyLink';
 import { createDamagedList } from './damagedList';
 
@@ -108,8 +109,9 @@ export function createSavedDesigns(parent: HTMLElement, options: SavedDesignsOpt
     queueMicrotask(() => input.select());
   }
 
-  /** One saved design's row: its name, then Open, Rename and Delete. */
-  function renderEntry(item: HTMLLIElement, { name }: SavedEntry): void {
+  /** One saved design's row: its thumbnail and name, then Open, Rename and Delete. */
+  function renderEntry(item: HTMLLIElement, { name, design }: SavedEntry): void {
+    item.append(designThumbnail(doc, design, name));
     make('span', item, 'saved-name', name);
     button(item, 'Open', `Open ${name}`).addEventListener('click', () => {
       const opened = openDesign(options.storage, name);
