@@ -7,6 +7,7 @@ import { createStore } from './state/store';
 import { spawnJobWorker, spawnWorker } from './worker/spawn';
 import { createJobClient } from './worker/jobClient';
 import { createComputeClient } from './worker/client';
+import { createLocalCompute } from './worker/localCompute';
 import { createLayout } from './ui/layout';
 import { createEditor } from './ui/editor/editor';
 import { createControls } from './ui/controls/controls';
@@ -40,21 +41,14 @@ const dispatch: Dispatch = (action, event) => {
 const layout = createLayout(document.getElementById('app')!);
 const editor = createEditor(layout.editor, dispatch, { onViewChange: () => frameLoop.schedule(), getState: store.getState });
 const properties = createProperties(layout.properties);
+const teach = { dispatch, jobs: createJobClient(spawnJobWorker), editor, getState: store.getState };
+// Drawn in the frame of each input; the panels after it, when the page is idle.
 const views: View[] = [
   editor,
   createControls(layout.controls, dispatch, { onFit: () => editor.fit() }),
   createPhiChart(layout.phi),
   createMaskChart(layout.mask),
-  properties,
   createNotices(layout.notices, dispatch),
-];
-const teach = { dispatch, jobs: createJobClient(spawnJobWorker), editor, getState: store.getState };
-views.push(
-  createLessonsPanel(layout.lessons.gallery, teach),
-  createAnalysisPanel(layout.lessons.analysis, teach),
-  createShapePanel(layout.lessons.shape, teach),
-);
-views.push(
   createToolbar(layout.toolbar, {
     dispatch,
     getState: store.getState,
@@ -62,7 +56,13 @@ views.push(
     storage,
     views: { editor: layout.editor, phi: layout.phi, mask: layout.mask },
   }),
-);
+];
+const panels: View[] = [
+  properties,
+  createLessonsPanel(layout.lessons.gallery, teach),
+  createAnalysisPanel(layout.lessons.analysis, teach),
+  createShapePanel(layout.lessons.shape, teach),
+];
 
 const client = createComputeClient({
   spawn: spawnWorker,
@@ -72,7 +72,9 @@ const client = createComputeClient({
 const frameLoop = createFrameLoop({
   store,
   client,
+  local: createLocalCompute(),
   views,
+  panels,
   view: () => ({ pixelsPerUnit: editor.pixelsPerUnit() }),
   latency,
   predictor,

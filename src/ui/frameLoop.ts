@@ -1,23 +1,34 @@
-import { frameParams, frameRequestFor, samePlan, type FrameView } from '../state/frameRequest';
+import { frameParams, frameRequestFor, samePlan, type FramePlan, type FrameView } from '../state/frameRequest';
 import type { Store } from '../state/store';
+import type { AppState } from '../state/types';
 import type { ComputeClient } from '../worker/client';
+import type { LocalCompute } from '../worker/localCompute';
 import type { FrameResult } from '../worker/protocol';
+import { whenIdle as idleCallback } from './idle';
 import type { LatencyProbe } from './latency';
 import type { FramePredictor } from './predictedFrame';
 import type { View } from './view';
 
-/** What the frame loop drives: the store it reads, the worker it asks, and the views it draws. */
+/** Longest the panels wait after a frame with new input. */
+export const PANEL_DELAY_MS = 100;
+
+/** What the frame loop drives: the store it reads, where frames are computed, and the views it draws. */
 export interface FrameLoopOptions {
   readonly store: Store;
   readonly client: ComputeClient;
+  readonly local: LocalCompute;
+  /** Drawn in the animation frame: the editor, the controls, the charts, the notices. */
   readonly views: readonly View[];
+  /** Drawn in the next idle period, within PANEL_DELAY_MS: the properties and teaching panels. */
+  readonly panels: readonly View[];
   /** The editor's view of the data, for the 'auto' level. */
   readonly view: () => FrameView;
   readonly latency: LatencyProbe;
   readonly predictor: FramePredictor;
-  /** Told how long each draw of all views took. */
+  /** Told how long each draw of the views took. */
   readonly onDrawn?: (ms: number) => void;
-  readonly requestAnimationFrame?: (callback: () => void) => void;
+  readonly requestAnimationFrame?: (callback: (time: number) => void) => void;
+  readonly whenIdle?: (callback: () => void, timeoutMs: number) => void;
 }
 
 export interface FrameLoop {
@@ -26,45 +37,107 @@ export interface FrameLoop {
 }
 
 /**
- * input → action → store → one render per animation frame. After each change it asks for the frame that
- * frameRequestFor decides (a microtask, so never from inside the store's listener), records the request
- * with frameRequested, and draws every view from the state's newest frame, or a drag shifted by linearity.
+ * input → action → store → one render per animation frame. The frame that frameRequestFor asks for is
+ * computed where it is cheapest: within the main thread's budget, synchronously in the animation frame that
+ * draws it, with the worker's own computeFrame; otherwise by the worker, asked at once after the input's
+ * dispatch, newest wins. The views are drawn in the animation frame, the panels when the page is next idle.
  */
 export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
-  const { store, client, views, latency, predictor } = options;
-  const nextFrame = options.requestAnimationFrame ?? ((callback: () => void) => requestAnimationFrame(callback));
+  const { store, client, local, views, panels, latency, predictor } = options;
+  const nextFrame = options.requestAnimationFrame ?? ((callback: (time: number) => void) => requestAnimationFrame(callback));
+  const whenIdle = options.whenIdle ?? idleCallback;
   let renderScheduled = false;
   let askScheduled = false;
-  // The worker's frame drawn last: its buffers go back to the worker once a newer one is drawn.
-  let drawnFrame: FrameResult | null = null;
+  let panelsScheduled = false;
+  // While the frame loop itself dispatches inside a render, it draws right after: no second render is asked for.
+  let rendering = false;
+  let shown: FrameResult | null = null;
+  let panelFrame: FrameResult | null = null;
+  let retired: FrameResult[] = [];
+  let learned: FrameResult | null = null;
+  let panelState: AppState | null = null;
 
-  function ask(): void {
-    askScheduled = false;
-    const state = store.getState();
-    const plan = frameRequestFor(state, options.view());
-    if (plan === null || samePlan(plan, state.frame.request?.plan)) return;
-    const id = client.request(frameParams(plan));
+  function record(id: number, plan: FramePlan): void {
     latency.requested(id);
     predictor.requested(id, plan.design);
     store.dispatch({ type: 'frameRequested', id, plan });
   }
 
-  function render(): void {
+  function receive(response: ReturnType<LocalCompute['compute']>): void {
+    if (response.type === 'frame') store.dispatch({ type: 'frameReceived', result: response });
+    else store.dispatch({ type: 'frameFailed', error: response.error, restarted: false });
+  }
+
+  /** Asks for the frame the state needs, if not asked yet; small frames only from inside an animation frame. */
+  function ask(inFrame: boolean): void {
+    const state = store.getState();
+    const plan = frameRequestFor(state, options.view());
+    if (plan === null || samePlan(plan, state.frame.request?.plan)) return;
+    const params = frameParams(plan);
+    if (local.fits(params)) {
+      if (!inFrame) return;
+      const id = client.supersede();
+      record(id, plan);
+      receive(local.compute(params, id));
+      return;
+    }
+    record(client.request(params), plan);
+  }
+
+  function render(time: number): void {
     renderScheduled = false;
-    // A zoom changes the auto level; asking again is free when nothing changed.
-    ask();
+    rendering = true;
+    try {
+      latency.frame(time);
+      // A zoom changes the auto level; asking again is free when nothing changed.
+      ask(true);
+    } finally {
+      rendering = false;
+    }
     const state = store.getState();
     const frame = state.frame.result;
     const start = performance.now();
-    // A drag of one point is drawn now, from the last frame shifted by linearity; the worker's frame replaces it.
+    // A drag of a large scene is drawn now, from the last frame shifted by linearity; the worker's frame replaces it.
     const predicted = predictor.predict(frame, state);
-    for (const view of views) view.render(state, predicted?.frame ?? frame);
+    const drawn = predicted?.frame ?? frame;
+    for (const view of views) view.render(state, drawn);
     options.onDrawn?.(performance.now() - start);
     latency.drawn(predicted?.newestId ?? frame?.id ?? null);
-    // No view keeps a frame's arrays after drawing a newer one, so the old curve buffers go back to the worker
-    // (only the worker's: a predicted curve is the main thread's own array).
-    if (drawnFrame && drawnFrame !== frame) client.recycle(drawnFrame);
-    drawnFrame = frame;
+    if (frame !== shown) retire(shown);
+    shown = frame;
+    schedulePanels();
+  }
+
+  function renderPanels(): void {
+    panelsScheduled = false;
+    const state = store.getState();
+    const frame = state.frame.result;
+    if (state === panelState) return;
+    panelState = state;
+    for (const view of panels) view.render(state, frame);
+    if (frame !== panelFrame) retire(panelFrame);
+    panelFrame = frame;
+  }
+
+  /**
+   * A frame no view holds any more gives its buffers back: the worker's are transferred to it, the main
+   * thread's go to its pool. A predicted curve is a copy and is left to the collector.
+   */
+  function retire(frame: FrameResult | null): void {
+    if (frame !== null) retired.push(frame);
+    const held = new Set([shown, panelFrame, store.getState().frame.result]);
+    const keep: FrameResult[] = [];
+    for (const old of retired) {
+      if (held.has(old)) keep.push(old);
+      else if (!local.recycle(old)) client.recycle(old);
+    }
+    retired = keep;
+  }
+
+  function schedulePanels(): void {
+    if (panelsScheduled || store.getState() === panelState) return;
+    panelsScheduled = true;
+    whenIdle(renderPanels, PANEL_DELAY_MS);
   }
 
   function schedule(): void {
@@ -73,11 +146,21 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
     nextFrame(render);
   }
 
-  store.subscribe(() => {
+  store.subscribe((state) => {
+    const result = state.frame.result;
+    if (result !== null && result !== learned) {
+      learned = result;
+      local.learn(result);
+    }
+    if (rendering) return;
     schedule();
     if (askScheduled) return;
     askScheduled = true;
-    queueMicrotask(ask);
+    // After the dispatch, never inside the listener: a large frame goes to the worker from the input's own task.
+    queueMicrotask(() => {
+      askScheduled = false;
+      ask(false);
+    });
   });
   return { schedule };
 }

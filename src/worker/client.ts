@@ -27,6 +27,11 @@ export interface ComputeClient {
   /** Asks for a frame and returns its id; it replaces any request that has not been sent yet. */
   request(params: FrameParams): number;
   /**
+   * Takes the next id for a frame computed elsewhere (on the main thread): the waiting request is dropped, and
+   * the reply of the one in flight, being older, will be too. Returns the id.
+   */
+  supersede(): number;
+  /**
    * Hands a frame's curve and polygon buffers back to the worker to compute into; they are transferred,
    * so the caller must no longer read result.curve or result.levels (they become empty).
    */
@@ -104,6 +109,8 @@ export function createComputeClient(options: ComputeClientOptions): ComputeClien
     flight = null;
     stop(worker);
     worker = start();
+    // A request superseded by a newer frame is not sent again, and its failure need not be told.
+    if (failed && failed.request.id < lastAnswered && !waiting) return;
     if (waiting) {
       onError(message, { restarted: true });
       sendWaiting();
@@ -123,6 +130,12 @@ export function createComputeClient(options: ComputeClientOptions): ComputeClien
       if (disposed) return id;
       waiting = { ...params, type: 'frame', id };
       sendWaiting();
+      return id;
+    },
+    supersede() {
+      const id = nextId++;
+      waiting = null;
+      lastAnswered = Math.max(lastAnswered, id);
       return id;
     },
     recycle(result) {

@@ -243,3 +243,29 @@ describe('createComputeClient', () => {
     );
   });
 });
+
+describe('createComputeClient supersede()', () => {
+  it('takes the next id, drops the waiting request, and drops the older reply in flight', () => {
+    const { client, current, frames } = setup();
+    const first = client.request(params(1));
+    client.request(params(2));
+    const local = client.supersede();
+    expect(local).toBeGreaterThan(first);
+    current().reply(frameResult(first));
+    expect(frames).toEqual([]);
+    expect(current().frames().map((f) => f.id)).toEqual([first]);
+    const next = client.request(params(3));
+    expect(next).toBeGreaterThan(local);
+    expect(current().frames().map((f) => f.id)).toEqual([first, next]);
+  });
+
+  it('a superseded request whose worker crashes is neither re-sent nor reported', () => {
+    const { client, workers, errors } = setup();
+    client.request(params(1));
+    client.supersede();
+    workers[0]!.raise();
+    expect(workers).toHaveLength(2);
+    expect(workers[1]!.frames()).toEqual([]);
+    expect(errors).toEqual([]);
+  });
+});

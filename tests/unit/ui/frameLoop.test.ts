@@ -1,0 +1,99 @@
+import { describe, expect, it } from 'vitest';
+import { defaultDesign, initialState } from '../../../src/state/defaults';
+import { createStore } from '../../../src/state/store';
+import type { AppState } from '../../../src/state/types';
+import { createFrameLoop } from '../../../src/ui/frameLoop';
+import type { LatencyProbe } from '../../../src/ui/latency';
+import { createFramePredictor } from '../../../src/ui/predictedFrame';
+import type { View } from '../../../src/ui/view';
+import type { ComputeClient, FrameParams } from '../../../src/worker/client';
+import { createLocalCompute, type LocalCompute } from '../../../src/worker/localCompute';
+import type { FrameResult } from '../../../src/worker/protocol';
+
+const nothing: LatencyProbe = { input() {}, requested() {}, frame() {}, drawn() {} };
+const flushMicrotasks = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
+
+function setup(options: { fits?: boolean; initial?: AppState } = {}) {
+  const store = createStore(options.initial ?? initialState());
+  const frames: ((time: number) => void)[] = [];
+  const idle: (() => void)[] = [];
+  const sent: FrameParams[] = [];
+  const log: string[] = [];
+  let nextId = 1;
+  const client: ComputeClient = {
+    request: (params) => (sent.push(params), nextId++),
+    supersede: () => nextId++,
+    recycle() {},
+    crash() {},
+    dispose() {},
+  };
+  const real = createLocalCompute();
+  const local: LocalCompute = {
+    fits: () => options.fits ?? true,
+    compute: (params, id) => (log.push('compute'), real.compute(params, id)),
+    learn() {},
+    recycle: () => true,
+  };
+  const drawn: (FrameResult | null)[] = [];
+  const view: View = { render: (_, frame) => (log.push('view'), drawn.push(frame)) };
+  const panel: View = { render: () => log.push('panel') };
+  createFrameLoop({
+    store, client, local, views: [view], panels: [panel], view: () => ({ pixelsPerUnit: 300 }), latency: nothing,
+    predictor: createFramePredictor(), requestAnimationFrame: (callback) => frames.push(callback), whenIdle: (callback) => idle.push(callback),
+  });
+  const runFrame = (time = 16) => frames.splice(0).forEach((callback) => callback(time));
+  const runIdle = () => idle.splice(0).forEach((callback) => callback());
+  return { store, sent, log, drawn, frames, runFrame, runIdle };
+}
+
+const moveH = (h: number) => ({ type: 'setParam', name: 'h', value: h } as const);
+
+describe('createFrameLoop', () => {
+  it('computes a small frame in the animation frame that draws it, before the views, with the state asked for', async () => {
+    const { store, log, drawn, runFrame, sent } = setup();
+    store.dispatch(moveH(0.25));
+    await flushMicrotasks();
+    expect(log).toEqual([]);
+    runFrame();
+    expect(log).toEqual(['compute', 'view']);
+    expect(sent).toEqual([]);
+    const frame = drawn[0]!;
+    expect(frame.scheme).toEqual({ ...defaultDesign.scheme, h: 0.25 });
+    expect(store.getState().frame.result).toBe(frame);
+    expect(store.getState().frame.request?.id).toBe(frame.id);
+  });
+
+  it('sends a large frame to the worker right after the dispatch, without waiting for the animation frame', async () => {
+    const { store, sent, frames, log } = setup({ fits: false });
+    store.dispatch(moveH(0.75));
+    expect(sent).toHaveLength(0);
+    await flushMicrotasks();
+    expect(sent).toHaveLength(1);
+    expect(sent[0]!.scheme).toEqual({ ...defaultDesign.scheme, h: 0.75 });
+    expect(frames).toHaveLength(1);
+    expect(log).toEqual([]);
+  });
+
+  it('draws the panels when idle, after the views, and not again for an unchanged state', async () => {
+    const { store, log, runFrame, runIdle } = setup();
+    store.dispatch(moveH(0.25));
+    runFrame();
+    expect(log).toEqual(['compute', 'view']);
+    runIdle();
+    expect(log).toEqual(['compute', 'view', 'panel']);
+    runFrame(32);
+    runIdle();
+    expect(log.filter((entry) => entry === 'panel')).toHaveLength(1);
+  });
+
+  it('asks for nothing when the state needs the frame it has', async () => {
+    const { store, log, runFrame } = setup();
+    store.dispatch(moveH(0.25));
+    runFrame();
+    store.dispatch({ type: 'select', index: 1 });
+    await flushMicrotasks();
+    runFrame(32);
+    expect(log.filter((entry) => entry === 'compute')).toHaveLength(1);
+    expect(log.filter((entry) => entry === 'view')).toHaveLength(2);
+  });
+});
