@@ -12,6 +12,9 @@ export interface DesignWritesOptions {
   readonly whenIdle: WhenIdle;
   /** The state the page opened with: its design is not written again. */
   readonly initial: AppState;
+  /** Least time between two writes, so that a burst of edits costs one write, not one per edit. */
+  readonly intervalMs?: number;
+  readonly setTimeout?: (callback: () => void, ms: number) => void;
 }
 
 export interface DesignWrites {
@@ -33,23 +36,43 @@ function linkKey(state: AppState): string {
  * task. An unchanged design and link are not written again.
  */
 export function createDesignWrites(options: DesignWritesOptions): DesignWrites {
-  const { hashWriter, autosave, whenIdle, initial } = options;
+  const { hashWriter, autosave, whenIdle, initial, intervalMs = 250 } = options;
+  const later = options.setTimeout ?? ((callback: () => void, ms: number) => void setTimeout(callback, ms));
   let pending: AppState | null = null;
+  // Between asking for a write and the write, and for intervalMs after it: later updates only replace `pending`.
   let idleAsked = false;
   // What the page opened with is what the link or the autosave already hold.
   let writtenDesign = initial.design;
   let writtenLink = linkKey(initial);
 
   function write(): void {
-    idleAsked = false;
     const state = pending;
     pending = null;
-    if (state === null) return;
+    if (state === null) {
+      idleAsked = false;
+      return;
+    }
     const link = linkKey(state);
-    if (state.design !== writtenDesign || link !== writtenLink) hashWriter.update(state.design, linkExtras(state));
-    if (state.design !== writtenDesign) autosave.save(state.design);
+    // Both written now, in this idle callback: their own timers would write in a task of their choosing.
+    if (state.design !== writtenDesign || link !== writtenLink) {
+      hashWriter.update(state.design, linkExtras(state));
+      hashWriter.flush();
+    }
+    if (state.design !== writtenDesign) {
+      autosave.save(state.design);
+      autosave.flush();
+    }
     writtenDesign = state.design;
     writtenLink = link;
+    later(() => {
+      idleAsked = false;
+      if (pending !== null && pending.history.gestureStart === null) ask();
+    }, intervalMs);
+  }
+
+  function ask(): void {
+    idleAsked = true;
+    whenIdle(write);
   }
 
   return {
@@ -60,8 +83,7 @@ export function createDesignWrites(options: DesignWritesOptions): DesignWrites {
       }
       pending = state;
       if (state.history.gestureStart !== null || idleAsked) return;
-      idleAsked = true;
-      whenIdle(write);
+      ask();
     },
     flush() {
       write();

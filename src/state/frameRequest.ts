@@ -1,4 +1,4 @@
-import { makeMask } from '../core/index';
+import { maskFor } from '../worker/maskFor';
 import type { FrameParams } from '../worker/client';
 import { phiLevel, resolveLevel } from './level';
 import type { AppState, Design } from './types';
@@ -30,7 +30,7 @@ export function frameRequestFor(state: AppState, view: FrameView): FramePlan | n
   const { design } = state;
   let mask;
   try {
-    mask = makeMask(design.scheme);
+    mask = maskFor(design.scheme);
   } catch {
     return null;
   }

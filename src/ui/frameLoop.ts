@@ -11,6 +11,8 @@ import type { View } from './view';
 
 /** Longest the panels wait after a frame with new input. */
 export const PANEL_DELAY_MS = 100;
+/** Drawing time after which the panels left wait for the next idle period. */
+const PANEL_SLICE_MS = 8;
 
 /** What the frame loop drives: the store it reads, where frames are computed, and the views it draws. */
 export interface FrameLoopOptions {
@@ -53,9 +55,11 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
   let rendering = false;
   let shown: FrameResult | null = null;
   let panelFrame: FrameResult | null = null;
-  let retired: FrameResult[] = [];
+  let retired = new Set<FrameResult>();
   let learned: FrameResult | null = null;
-  let panelState: AppState | null = null;
+  // The state each panel last drew, and when the panels were first asked for since they were all up to date.
+  const panelStates = new Map<View, AppState>();
+  let panelsAsked = 0;
 
   function record(id: number, plan: FramePlan): void {
     latency.requested(id);
@@ -108,13 +112,25 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
     schedulePanels();
   }
 
+  /**
+   * The panels not yet drawn from the newest state, in order, in idle time: after PANEL_SLICE_MS of drawing
+   * the rest waits for the next idle period, so that no task grows long, yet all are drawn within PANEL_DELAY_MS.
+   */
   function renderPanels(): void {
     panelsScheduled = false;
-    const state = store.getState();
-    const frame = state.frame.result;
-    if (state === panelState) return;
-    panelState = state;
-    for (const view of panels) view.render(state, frame);
+    const start = performance.now();
+    for (const view of panels) {
+      const state = store.getState();
+      if (panelStates.get(view) === state) continue;
+      if (performance.now() - start > PANEL_SLICE_MS) {
+        schedulePanels();
+        return;
+      }
+      view.render(state, state.frame.result);
+      panelStates.set(view, state);
+    }
+    panelsAsked = 0;
+    const frame = store.getState().frame.result;
     if (frame !== panelFrame) retire(panelFrame);
     panelFrame = frame;
   }
@@ -124,20 +140,27 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
    * thread's go to its pool. A predicted curve is a copy and is left to the collector.
    */
   function retire(frame: FrameResult | null): void {
-    if (frame !== null) retired.push(frame);
+    if (frame !== null) retired.add(frame);
     const held = new Set([shown, panelFrame, store.getState().frame.result]);
-    const keep: FrameResult[] = [];
+    const keep = new Set<FrameResult>();
     for (const old of retired) {
-      if (held.has(old)) keep.push(old);
+      if (held.has(old)) keep.add(old);
       else if (!local.recycle(old)) client.recycle(old);
     }
     retired = keep;
   }
 
   function schedulePanels(): void {
-    if (panelsScheduled || store.getState() === panelState) return;
+    const state = store.getState();
+    if (panelsScheduled) return;
+    if (panels.every((view) => panelStates.get(view) === state)) {
+      panelsAsked = 0;
+      return;
+    }
+    const now = performance.now();
+    if (panelsAsked === 0) panelsAsked = now;
     panelsScheduled = true;
-    whenIdle(renderPanels, PANEL_DELAY_MS);
+    whenIdle(renderPanels, Math.max(1, PANEL_DELAY_MS - (now - panelsAsked)));
   }
 
   function schedule(): void {

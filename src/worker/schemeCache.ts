@@ -1,4 +1,5 @@
-import { maskInfo, makeMask, refinableValues, type MaskInfo, type MaskSource } from '../core/index';
+import { maskInfo, refinableValues, type MaskInfo, type MaskSource } from '../core/index';
+import { maskFor } from './maskFor';
 import type { SchemeSamples } from './curveFrame';
 import { largestLevel, phiValueCount } from './levelCap';
 
@@ -29,7 +30,7 @@ export function schemeKey(scheme: MaskSource): string {
 
 /** The mask and its exact φ samples (18) at phiLevel, or the highest level under the cap. */
 export function schemeSamples(scheme: MaskSource, phiLevel: number): SchemeSamples {
-  const mask = makeMask(scheme);
+  const mask = maskFor(scheme);
   const level = largestLevel(phiLevel, 'phiLevel', (j) => phiValueCount(mask, j));
   return { scheme, mask, phi: refinableValues(mask, level), phiLevel: level, phiCapped: level < phiLevel };
 }

@@ -17,16 +17,20 @@ function setup() {
     flush: () => (flushed.push('autosave'), { ok: true }),
     load: () => ({ ok: false, error: 'none' }),
   };
-  const writes = createDesignWrites({ hashWriter, autosave, whenIdle: (callback) => idle.push(callback), initial: initialState() });
+  const timers: (() => void)[] = [];
+  const writes = createDesignWrites({
+    hashWriter, autosave, whenIdle: (callback) => idle.push(callback), initial: initialState(), setTimeout: (callback) => timers.push(callback),
+  });
   const runIdle = () => idle.splice(0).forEach((callback) => callback());
-  return { links, saves, flushed, idle, writes, runIdle };
+  const runTimers = () => timers.splice(0).forEach((callback) => callback());
+  return { links, saves, flushed, idle, writes, runIdle, runTimers };
 }
 
 const moved = (state: AppState, x: number) => reduce(state, { type: 'movePoint', index: 1, point: [x, 0] });
 
 describe('createDesignWrites(hashWriter, autosave, whenIdle)', () => {
   it('writes the link and the autosave from an idle callback, not during the update', () => {
-    const { links, saves, idle, writes, runIdle } = setup();
+    const { links, saves, flushed, idle, writes, runIdle } = setup();
     const state = moved(initialState(), 2);
     writes.update(state);
     expect(links).toEqual([]);
@@ -34,6 +38,22 @@ describe('createDesignWrites(hashWriter, autosave, whenIdle)', () => {
     runIdle();
     expect(links).toEqual([state.design]);
     expect(saves).toEqual([state.design]);
+    expect(flushed).toEqual(['hash', 'autosave']);
+  });
+
+  it('writes at most once per interval: edits in between are written together, after it', () => {
+    const { links, writes, runIdle, runTimers, idle } = setup();
+    const a = moved(initialState(), 2);
+    writes.update(a);
+    runIdle();
+    const b = moved(a, 3);
+    const c = moved(b, 4);
+    writes.update(b);
+    writes.update(c);
+    expect(idle).toHaveLength(0);
+    runTimers();
+    runIdle();
+    expect(links).toEqual([a.design, c.design]);
   });
 
   it('writes nothing while a gesture runs, and the final design once it has ended', () => {
@@ -79,6 +99,6 @@ describe('createDesignWrites(hashWriter, autosave, whenIdle)', () => {
     writes.update(state);
     writes.flush();
     expect(links).toEqual([state.design]);
-    expect(flushed).toEqual(['hash', 'autosave']);
+    expect(flushed).toEqual(['hash', 'autosave', 'hash', 'autosave']);
   });
 });
