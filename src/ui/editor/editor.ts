@@ -199,7 +199,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
 
   function drawHandles(next: AppState, t: ViewTransform): void {
     const active = container.ownerDocument.activeElement;
-    const focused = active instanceof SVGGElement && handles.node()?.contains(active) ? handleIndex(active) : null;
+    const focused = active instanceof SVGElement && handles.node()?.contains(active) ? handleIndex(active) : null;
     handleView.draw(next.design.points, next.selected, t);
     // Deleting the focused last point removes its node; keep focus in the editor on its neighbour.
     if (focused !== null && !active?.isConnected) {

@@ -9,51 +9,65 @@ const DOT_RADIUS = 5;
 const RING_RADIUS = 9;
 const HIT_RADIUS = 14;
 
-/** The handles of the control points, drawn so that a frame writes only the attributes that changed. */
+/** The handles of the control points, drawn so that a frame writes only what changed. */
 export interface Handles {
   /** One focusable handle per point at its screen position, the selected one marked. */
   draw(points: readonly Point[], selected: number | null, t: ViewTransform): void;
   /** Moves the handles to their points' screen positions after a pan or zoom. */
   position(t: ViewTransform): void;
   /** The handle elements, in point order. */
-  nodes(): readonly SVGGElement[];
+  nodes(): readonly SVGCircleElement[];
 }
 
+/** One dot as a path: two half arcs around (x, y). */
+const dot = (x: number, y: number): string => `M${x - DOT_RADIUS},${y}a${DOT_RADIUS},${DOT_RADIUS} 0 1,0 ${2 * DOT_RADIUS},0a${DOT_RADIUS},${DOT_RADIUS} 0 1,0 ${-2 * DOT_RADIUS},0`;
+
 /**
- * One focusable handle per control point, in screen space. Nodes are kept by index, so a re-render
- * reuses them and keeps focus; DOM order is point order, which is the tab order. Dragging one point
- * of 400 rewrites one transform: the screen positions last written are remembered.
+ * The handles as one layer, with no transform per handle: every dot is drawn by a single path, and each point
+ * has one transparent circle, positioned by cx and cy, that takes the pointer (larger than the dot) and the
+ * keyboard focus (DOM order is point order, the tab order). The selected dot and the focus ring are one element
+ * each. Dragging one point of 400 moves one circle and rewrites the one path of dots.
  */
 export function createHandles(layer: HandleLayer): Handles {
-  let nodes: SVGGElement[] = [];
+  const ownerDocument = layer.node()!.ownerDocument;
+  const element = <K extends keyof SVGElementTagNameMap>(name: K, className: string): SVGElementTagNameMap[K] => {
+    const node = ownerDocument.createElementNS('http://www.w3.org/2000/svg', name);
+    node.setAttribute('class', className);
+    layer.node()!.append(node);
+    return node;
+  };
+  const dots = element('path', 'handle-dots');
+  const selectedDot = element('circle', 'handle-selected');
+  selectedDot.setAttribute('r', String(DOT_RADIUS));
+  const ring = element('circle', 'handle-ring');
+  ring.setAttribute('r', String(RING_RADIUS));
+  let nodes: SVGCircleElement[] = [];
   let points: readonly Point[] = [];
   let selected: number | null = null;
   let transform: ViewTransform | null = null;
-  // Screen x, y last written per handle (NaN: not yet).
-  let written = new Float64Array(0);
+  let focused: SVGCircleElement | null = null;
+  // Screen x, y per point as last placed.
+  let screen = new Float64Array(0);
 
   const resize = (count: number): void => {
     const joined = layer
-      .selectAll<SVGGElement, number>('g.handle')
+      .selectAll<SVGCircleElement, number>('circle.handle')
       .data(Array.from({ length: count }, (_, i) => i), (i) => String(i))
-      .join((enter) => {
-        const handle = enter
-          .append('g')
+      .join((enter) =>
+        enter
+          .append('circle')
           .attr('class', 'handle')
+          .attr('r', HIT_RADIUS)
           .attr('tabindex', 0)
           .attr('role', 'button')
           .attr('data-index', (i) => i)
           .attr('aria-label', (i) => `Control point ${i + 1}`)
-          .attr('aria-pressed', 'false');
-        handle.append('circle').attr('class', 'hit').attr('r', HIT_RADIUS);
-        handle.append('circle').attr('class', 'ring').attr('r', RING_RADIUS);
-        handle.append('circle').attr('class', 'dot').attr('r', DOT_RADIUS);
-        return handle;
-      });
+          .attr('aria-pressed', 'false'),
+      );
     nodes = joined.nodes();
     const next = new Float64Array(2 * count).fill(Number.NaN);
-    next.set(written.subarray(0, Math.min(written.length, next.length)));
-    written = next;
+    next.set(screen.subarray(0, Math.min(screen.length, next.length)));
+    screen = next;
   };
 
   const mark = (index: number | null, on: boolean): void => {
@@ -63,29 +77,60 @@ export function createHandles(layer: HandleLayer): Handles {
     node.classList.toggle('selected', on);
   };
 
+  /** Puts a mark (the selected dot, the focus ring) on point `index`, or hides it. */
+  const markAt = (mark: SVGCircleElement, index: number | null): void => {
+    const shown = index !== null && index >= 0 && index < nodes.length;
+    setAttr(mark, 'visibility', shown ? null : 'hidden');
+    if (!shown) return;
+    setAttr(mark, 'cx', String(screen[2 * index]));
+    setAttr(mark, 'cy', String(screen[2 * index + 1]));
+  };
+
+  const placeMarks = (): void => {
+    markAt(selectedDot, selected);
+    const index = focused?.isConnected && focused.matches(':focus-visible') ? nodes.indexOf(focused) : null;
+    markAt(ring, index);
+  };
+
   const place = (t: ViewTransform): void => {
+    let path = '';
     for (let i = 0; i < nodes.length; i++) {
       const p = points[i]!;
       const x = t.x + t.k * p[0];
       const y = t.y - t.k * p[1];
-      if (x === written[2 * i] && y === written[2 * i + 1]) continue;
-      written[2 * i] = x;
-      written[2 * i + 1] = y;
-      nodes[i]!.setAttribute('transform', `translate(${x},${y})`);
+      if (i !== selected) path += dot(x, y);
+      if (x === screen[2 * i] && y === screen[2 * i + 1]) continue;
+      screen[2 * i] = x;
+      screen[2 * i + 1] = y;
+      nodes[i]!.setAttribute('cx', String(x));
+      nodes[i]!.setAttribute('cy', String(y));
     }
+    setAttr(dots, 'd', path);
+    placeMarks();
     transform = t;
   };
+
+  const layerNode = layer.node()!;
+  layerNode.addEventListener('focusin', (event) => {
+    focused = event.target instanceof SVGCircleElement && event.target.classList.contains('handle') ? event.target : null;
+    placeMarks();
+  });
+  layerNode.addEventListener('focusout', () => {
+    focused = null;
+    placeMarks();
+  });
 
   return {
     draw(nextPoints, nextSelected, t) {
       const grew = nextPoints.length !== nodes.length;
       if (grew) resize(nextPoints.length);
-      if (grew || nextSelected !== selected) {
+      const reselected = grew || nextSelected !== selected;
+      if (reselected) {
         mark(selected, false);
         mark(nextSelected, true);
         selected = nextSelected;
       }
-      if (grew || nextPoints !== points || t !== transform) {
+      if (reselected || nextPoints !== points || t !== transform) {
         points = nextPoints;
         place(t);
       }
@@ -98,11 +143,11 @@ export function createHandles(layer: HandleLayer): Handles {
 }
 
 /** The handle element an event target lies in, or null. */
-export function handleOf(target: EventTarget | null): SVGGElement | null {
-  return target instanceof Element ? target.closest<SVGGElement>('g.handle') : null;
+export function handleOf(target: EventTarget | null): SVGCircleElement | null {
+  return target instanceof Element ? target.closest<SVGCircleElement>('.handle') : null;
 }
 
 /** The control-point index a handle element stands for. */
-export function handleIndex(handle: SVGGElement): number {
+export function handleIndex(handle: Element): number {
   return Number(handle.getAttribute('data-index'));
 }

@@ -62,7 +62,7 @@ export function createLineTool(context: TeachContext): LineToolOverlay {
     if (!state.lineTool || event.button !== 0 || activePointer !== null || !(event.target instanceof Element)) return;
     const end = event.target.closest('.line-end')?.getAttribute('data-end') as LineEnd | null | undefined;
     // Control points keep their own drag tool while the line tool is on.
-    if (!end && event.target.closest('g.handle')) return;
+    if (!end && event.target.closest('.handle')) return;
     event.preventDefault();
     activePointer = event.pointerId;
     svgNode.setPointerCapture(event.pointerId);
