@@ -6,26 +6,35 @@ export interface PhiRow {
   readonly level: number;
   /** Doubles in the result: x and y together. */
   readonly outputDoubles: number;
+  /** refinableValues(mask, level, { out }) into reused arrays, as the worker calls it. */
   readonly phiMs: number;
+  /** refinableValues(mask, level) with fresh arrays. */
+  readonly freshMs: number;
   readonly copyMs: number;
-  /** φ time over copy time: the brief asks for at most 5. */
+  /** φ (into out) time over copy time: the issue asks for at most 5. */
   readonly ratio: number;
+  readonly freshRatio: number;
 }
 
-/** The time of refinableValues(mask, level) against Float64Array.prototype.set of as many doubles, measured together. */
+/**
+ * The time of refinableValues(mask, level, { out }) into reused arrays, and with fresh ones, against
+ * Float64Array.prototype.set of as many doubles, measured together.
+ */
 export function phiRow(name: string, mask: Mask, level: number): PhiRow {
   const { x, y } = refinableValues(mask, level);
   const doubles = x.length + y.length;
+  const out = { x: new Float64Array(x.length), y: new Float64Array(y.length) };
   const source = new Float64Array(doubles).fill(0.5);
   const target = new Float64Array(doubles);
-  const [phiMs, copyMs] = timeTogether([
+  const [phiMs, freshMs, copyMs] = timeTogether([
+    () => refinableValues(mask, level, { out }).y[1]!,
     () => refinableValues(mask, level).y[1]!,
     () => {
       target.set(source);
       return target[doubles - 1]!;
     },
   ], 11, 60);
-  return { mask: name, level, outputDoubles: doubles, phiMs: phiMs!, copyMs: copyMs!, ratio: phiMs! / copyMs! };
+  return { mask: name, level, outputDoubles: doubles, phiMs: phiMs!, freshMs: freshMs!, copyMs: copyMs!, ratio: phiMs! / copyMs!, freshRatio: freshMs! / copyMs! };
 }
 
 /** The two φ cases of the brief: the cubic B-spline at level 16 and ternary (17) at level 10. */

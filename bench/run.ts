@@ -39,9 +39,12 @@ if (runs('kernel')) {
 
 let phi: PhiRow[] = [];
 if (runs('phi')) {
-  console.log('2. φ: refinableValues time against a copy of its output');
+  console.log('2. φ: refinableValues time against a copy of its output; "into out" reuses the arrays, as the worker does');
   phi = phiBench();
-  console.table(phi.map((r) => ({ mask: r.mask, level: r.level, doubles: r.outputDoubles, 'φ ms': round(r.phiMs), 'copy ms': round(r.copyMs), 'φ / copy': round(r.ratio) })));
+  console.table(phi.map((r) => ({
+    mask: r.mask, level: r.level, doubles: r.outputDoubles, 'into out ms': round(r.phiMs), 'fresh ms': round(r.freshMs), 'copy ms': round(r.copyMs),
+    'into out / copy': round(r.ratio), 'fresh / copy': round(r.freshRatio),
+  })));
 }
 
 let browser: GestureRow[] = [];

@@ -1,7 +1,7 @@
 import { bBasisBlocks, transposeApply } from './bbasis';
 import { integerValues } from './integerValues';
 import { convolveRange } from './internal/convolve';
-import { checkInteger, checkOutputSize } from './internal/limits';
+import { checkInteger, checkOut, checkOutputSize } from './internal/limits';
 import { scratchLength, sequenceLength, subdivideToLevel } from './internal/step';
 import { supportLength } from './support';
 import type { Mask, Points } from './types';
@@ -118,12 +118,6 @@ export function curvePoints(points: Points, mask: Mask, level: number, options: 
   const fine = subdivideToLevel(polygon, mask, level, { dim: 2, closed, scratch });
   if (out !== undefined) checkOut(out, 2 * layout.count, [points, scratch]);
   return convolveRange(fine, integerValues(mask), { dim: 2, closed, from: layout.first, to: layout.first + layout.count - 1, out });
-}
-
-/** Throws unless `out` has `length` numbers and shares no memory with the inputs. */
-export function checkOut(out: Float64Array, length: number, inputs: readonly (Float64Array | undefined)[]): void {
-  if (out.length !== length) throw new RangeError(`out must have length ${length} (the output's), got ${out.length}.`);
-  if (inputs.some((input) => input?.buffer === out.buffer)) throw new RangeError('out must not share memory with the inputs.');
 }
 
 /**

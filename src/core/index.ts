@@ -9,6 +9,7 @@ export type { SubdivideOptions, LevelsOptions } from './subdivide';
 export { curveLayout, curvePoints, controlPolygon, limitPoints, minimumPoints } from './curve';
 export type { CurveLayout, CurvePointsOptions, Ends } from './curve';
 export { refinableValues, cascadeIterate, phiSampleCount } from './refinable';
+export type { RefinableOptions } from './refinable';
 export { integerValues } from './integerValues';
 export { supportLength } from './support';
 export { makeMask } from './scheme';

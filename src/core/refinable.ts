@@ -1,5 +1,5 @@
 import { integerValues } from './integerValues';
-import { checkInteger, checkOutputSize } from './internal/limits';
+import { checkInteger, checkOut, checkOutputSize } from './internal/limits';
 import { sequenceLength, subdivideToLevel, subdivisionStep } from './internal/step';
 import { supportLength } from './support';
 import type { Mask, Samples } from './types';
@@ -32,18 +32,30 @@ function isPowerOfTwo(M: number): boolean {
   return Number.isInteger(Math.log2(M));
 }
 
+/** Options of refinableValues: caller-owned arrays to write the samples into. */
+export interface RefinableOptions {
+  /** x and y of length phiSampleCount(mask, level), two arrays apart; they are overwritten and returned. */
+  readonly out?: Samples | undefined;
+}
+
 /** φ(i / M^level) on [0, L], exact to rounding: the eigenvector at the integers, then refinement (18). */
-export function refinableValues(mask: Mask, level: number): Samples {
+export function refinableValues(mask: Mask, level: number, options: RefinableOptions = {}): Samples {
   checkInteger(level, 'level', 0);
   const L = supportLength(mask);
   const M = mask.dilation;
   const count = phiSampleCount(mask, level);
   checkOutputSize(2 * count, `refinableValues at level ${level}`);
+  const { out } = options;
+  if (out !== undefined) {
+    checkOut(out.x, count, []);
+    checkOut(out.y, count, [out.x]);
+  }
   const phi = integerValues(mask);
-  const x = new Float64Array(count);
-  const y = new Float64Array(count);
-  // The level-J cascade (count − L values) goes into y, and the stencil then runs over y in place.
-  // The levels before it fit, in turn, into two halves of x, which the grid overwrites last.
+  const x = out?.x ?? new Float64Array(count);
+  const y = out?.y ?? new Float64Array(count);
+  // The level-J cascade (count − L values) goes into y, and the stencil then runs over y in place, reading
+  // zeros past the cascade's end. The levels before it fit, in turn, into two halves of x, which the grid overwrites last.
+  if (out !== undefined) y.fill(0, count - L);
   impulseCascadeInto(mask, level, x, y.subarray(0, count - L));
   stencilInPlace(y, phi);
   return { x: gridInto(x, M, level, 0), y };

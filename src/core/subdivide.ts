@@ -1,5 +1,5 @@
-import { checkOut, checkPoints, controlPolygon, type Ends } from './curve';
-import { checkInteger, checkOutputSize } from './internal/limits';
+import { checkPoints, controlPolygon, type Ends } from './curve';
+import { checkInteger, checkOut, checkOutputSize } from './internal/limits';
 import { sequenceLength, subdivisionStep } from './internal/step';
 import type { CurveOptions, Mask, Points } from './types';
 

@@ -14,8 +14,8 @@ export type Post = (response: WorkerResponse, transfer: ArrayBuffer[]) => void;
  * computed into again, and no exception escapes.
  */
 export function createComputeActor(post: Post, defer: Defer): (message: WorkerRequest) => void {
-  const cache = createSchemeCache();
   const pool = createBufferPool();
+  const cache = createSchemeCache(8, pool);
   const scheduler = createScheduler((request) => {
     let response: WorkerResponse;
     try {

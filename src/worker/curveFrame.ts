@@ -63,13 +63,19 @@ export function computeCurveFrame(request: CurveRequest, scheme: SchemeSamples, 
     mask: mask.coefficients.slice(),
     dilation: mask.dilation,
     curve,
-    phi: { x: phi.x.slice(), y: phi.y.slice() },
+    // Copies into reused memory: the frame's buffers are transferred, and the scheme's own stay cached.
+    phi: { x: copyInto(pool.take(phi.x.length), phi.x), y: copyInto(pool.take(phi.y.length), phi.y) },
     phiLevel: scheme.phiLevel,
     levels,
     level,
     capped: level < request.level || count < wanted || scheme.phiCapped,
     ...(warning === undefined ? {} : { warning }),
   };
+}
+
+function copyInto(target: Float64Array, source: Float64Array): Float64Array {
+  target.set(source);
+  return target;
 }
 
 interface Drawn {

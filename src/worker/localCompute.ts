@@ -44,8 +44,8 @@ export function frameValues(params: FrameParams): number {
 }
 
 export function createLocalCompute(): LocalCompute {
-  const cache = createSchemeCache(4);
-  const pool = createBufferPool(4, 2 ** 24);
+  const pool = createBufferPool(8, 2 ** 24);
+  const cache = createSchemeCache(4, pool);
   let msPerValue: number | null = null;
   const mine = new WeakSet<FrameResult>();
 
@@ -75,7 +75,7 @@ export function createLocalCompute(): LocalCompute {
     recycle(result) {
       if (!mine.has(result)) return false;
       mine.delete(result);
-      for (const array of [result.curve, ...result.levels]) pool.give(array.buffer as ArrayBuffer);
+      for (const array of [result.curve, ...result.levels, result.phi.x, result.phi.y]) pool.give(array.buffer as ArrayBuffer);
       return true;
     },
   };

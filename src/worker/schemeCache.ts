@@ -1,4 +1,5 @@
 import { maskInfo, refinableValues, type MaskInfo, type MaskSource } from '../core/index';
+import type { BufferPool } from './bufferPool';
 import { maskFor } from './maskFor';
 import type { SchemeSamples } from './curveFrame';
 import { largestLevel, phiValueCount } from './levelCap';
@@ -28,21 +29,23 @@ export function schemeKey(scheme: MaskSource): string {
   }
 }
 
-/** The mask and its exact φ samples (18) at phiLevel, or the highest level under the cap. */
-export function schemeSamples(scheme: MaskSource, phiLevel: number): SchemeSamples {
+/** The mask and its exact φ samples (18) at phiLevel, or the highest level under the cap; φ into `pool`'s memory. */
+export function schemeSamples(scheme: MaskSource, phiLevel: number, pool?: BufferPool): SchemeSamples {
   const mask = maskFor(scheme);
   const level = largestLevel(phiLevel, 'phiLevel', (j) => phiValueCount(mask, j));
-  return { scheme, mask, phi: refinableValues(mask, level), phiLevel: level, phiCapped: level < phiLevel };
+  const count = phiValueCount(mask, level) / 2;
+  const out = pool === undefined ? undefined : { x: pool.take(count), y: pool.take(count) };
+  return { scheme, mask, phi: refinableValues(mask, level, { out }), phiLevel: level, phiCapped: level < phiLevel };
 }
 
 /** The mask, its maskInfo and its exact φ samples, computed once per scheme and φ level. */
-export function computeSchemeData(scheme: MaskSource, phiLevel: number): SchemeData {
-  const samples = schemeSamples(scheme, phiLevel);
+export function computeSchemeData(scheme: MaskSource, phiLevel: number, pool?: BufferPool): SchemeData {
+  const samples = schemeSamples(scheme, phiLevel, pool);
   return { ...samples, info: maskInfo(samples.mask) };
 }
 
-/** A cache holding the `capacity` most recently used schemes; failures are not cached. */
-export function createSchemeCache(capacity = 8): SchemeCache {
+/** A cache holding the `capacity` most recently used schemes; failures are not cached. φ lives in `pool`'s memory. */
+export function createSchemeCache(capacity = 8, pool?: BufferPool): SchemeCache {
   const entries = new Map<string, SchemeData>();
   return {
     get(scheme, phiLevel) {
@@ -51,8 +54,14 @@ export function createSchemeCache(capacity = 8): SchemeCache {
       if (data) {
         entries.delete(key);
       } else {
-        data = computeSchemeData(scheme, phiLevel);
-        if (entries.size >= capacity) entries.delete(entries.keys().next().value!);
+        data = computeSchemeData(scheme, phiLevel, pool);
+        if (entries.size >= capacity) {
+          const oldest = entries.keys().next().value!;
+          const { phi } = entries.get(oldest)!;
+          entries.delete(oldest);
+          pool?.give(phi.x.buffer as ArrayBuffer);
+          pool?.give(phi.y.buffer as ArrayBuffer);
+        }
       }
       entries.set(key, data);
       return data;

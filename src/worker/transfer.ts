@@ -7,9 +7,9 @@ export function responseTransferList(response: WorkerResponse): ArrayBuffer[] {
   return distinctBuffers(arrays);
 }
 
-/** The buffers of a drawn frame that the worker can compute into again: the curve's and the polygons'. */
+/** The buffers of a drawn frame that the worker can compute into again: the curve's, the polygons' and φ's. */
 export function recycleList(result: FrameResult): ArrayBuffer[] {
-  return distinctBuffers([result.curve, ...result.levels]);
+  return distinctBuffers([result.curve, ...result.levels, result.phi.x, result.phi.y]);
 }
 
 /** The buffer of a request's control points. */

@@ -22,3 +22,9 @@ export function checkFinite(value: number, name: string): void {
     throw new RangeError(`${name} must be a finite number, got ${String(value)}.`);
   }
 }
+
+/** Throws unless `out` has `length` numbers and shares no memory with the inputs. */
+export function checkOut(out: Float64Array, length: number, inputs: readonly (Float64Array | undefined)[]): void {
+  if (out.length !== length) throw new RangeError(`out must have length ${length} (the output's), got ${out.length}.`);
+  if (inputs.some((input) => input?.buffer === out.buffer)) throw new RangeError('out must not share memory with the inputs.');
+}

@@ -131,3 +131,31 @@ describe('cascadeIterate(mask, level)', () => {
     x.forEach((v, i) => expect(v).toBe(i / 3));
   });
 });
+
+describe('refinableValues(mask, level, { out })', () => {
+  const cases: [string, Mask, number][] = [
+    ['Chaikin', bsplineMask(2, 2), 0],
+    ['cubic B-spline', bsplineMask(3, 2), 6],
+    ['ternary (17)', bsplineMask(2, 3), 4],
+    ['Pitolli h = 0.3, N = 6, M = 3', pitolliMask(0.3, 6, 3), 3],
+    ['the box h = 0, N = 2, M = 2', pitolliMask(0, 2, 2), 5],
+  ];
+
+  it.each(cases)('fills stale caller-owned arrays with the same doubles as fresh ones (%s, level %i)', (_, mask, level) => {
+    const fresh = refinableValues(mask, level);
+    const out = { x: new Float64Array(fresh.x.length).fill(Number.NaN), y: new Float64Array(fresh.y.length).fill(7) };
+    const filled = refinableValues(mask, level, { out });
+    expect(filled.x).toBe(out.x);
+    expect(filled.y).toBe(out.y);
+    expect(Array.from(filled.x)).toEqual(Array.from(fresh.x));
+    expect(Array.from(filled.y)).toEqual(Array.from(fresh.y));
+  });
+
+  it('refuses arrays of the wrong length, or x and y on the same memory', () => {
+    const mask = bsplineMask(2, 2);
+    const count = refinableValues(mask, 2).x.length;
+    expect(() => refinableValues(mask, 2, { out: { x: new Float64Array(count), y: new Float64Array(count + 1) } })).toThrow(`out must have length ${count}`);
+    const shared = new Float64Array(2 * count);
+    expect(() => refinableValues(mask, 2, { out: { x: shared.subarray(0, count), y: shared.subarray(count) } })).toThrow(/must not share memory/);
+  });
+});
