@@ -16,9 +16,16 @@ export function quantile(values: readonly number[], q: number): number {
 /** A sink the optimiser cannot prove unused, so that benchmarked calls are not removed. */
 export let blackhole = 0;
 
+/** This process's CPU time in milliseconds: unlike the clock, it does not count the time other processes run. */
+export function cpuMs(): number {
+  const { user, system } = process.cpuUsage();
+  return (user + system) / 1000;
+}
+
 /**
- * Median milliseconds per call of each task, over `rounds` rounds; within a round the tasks run
- * alternately (each repeated to last at least `minMs`), so a ratio compares like with like.
+ * Median milliseconds of CPU time per call of each task, over `rounds` rounds; within a round the tasks
+ * run alternately (each repeated to last at least `minMs`), so a ratio compares like with like. CPU time,
+ * not the clock, so that other work on a shared machine slows neither side.
  */
 export function timeTogether(tasks: readonly (() => number)[], rounds = 15, minMs = 40): number[] {
   for (const task of tasks) for (let i = 0; i < 3; i++) blackhole += task();
@@ -26,12 +33,12 @@ export function timeTogether(tasks: readonly (() => number)[], rounds = 15, minM
   for (let round = 0; round < rounds; round++) {
     tasks.forEach((task, t) => {
       let calls = 0;
-      const start = performance.now();
+      const start = cpuMs();
       let elapsed: number;
       do {
         blackhole += task();
         calls++;
-        elapsed = performance.now() - start;
+        elapsed = cpuMs() - start;
       } while (elapsed < minMs);
       samples[t]!.push(elapsed / calls);
     });

@@ -1,4 +1,5 @@
 import { integerValues } from './integerValues';
+import { DESCENDING_RULES, type DescendingRun } from './internal/descendingRules';
 import { checkInteger, checkOut, checkOutputSize } from './internal/limits';
 import { sequenceLength, subdivideToLevel, subdivisionStep } from './internal/step';
 import { supportLength } from './support';
@@ -120,10 +121,10 @@ function stencilInPlace(s: Float64Array, phi: Float64Array): void {
   // Values j ≥ hi have every term; below that the terms u > j fall before the start.
   if (top >= hi) {
     // The written-out rules take values in pairs; an odd one left at the bottom is done alone.
-    const rule = DESCENDING[w.length];
+    const rule = DESCENDING_RULES[w.length];
     const pairs = rule ? Math.floor((top - hi + 1) / 2) : 0;
-    if (rule && pairs > 0) rule(s, w, lo, top, top - 2 * pairs + 1);
-    descendingTaps(s, w, lo, top - 2 * pairs, hi);
+    if (rule && pairs > 0) rule({ s, w, lo, top, bottom: top - 2 * pairs + 1 });
+    descendingTaps({ s, w, lo, top: top - 2 * pairs, bottom: hi });
   }
   for (let j = full - 1; j >= 0; j--) {
     let sum = 0;
@@ -132,58 +133,14 @@ function stencilInPlace(s: Float64Array, phi: Float64Array): void {
   }
 }
 
-/** s_j ← Σ_t w_t s_(j−lo−t) for j from `top` down to `bottom`, summed from t = 0 up (the rules below: an even count). */
-type DescendingRule = (s: Float64Array, w: Float64Array, lo: number, top: number, bottom: number) => void;
-
-function descendingTaps(s: Float64Array, w: Float64Array, lo: number, top: number, bottom: number): void {
+/** s_j ← Σ_t w_t s_(j−lo−t) for j from `top` down to `bottom`, summed from t = 0 up, with a loop over the taps. */
+function descendingTaps({ s, w, lo, top, bottom }: DescendingRun): void {
   for (let j = top; j >= bottom; j--) {
     let sum = 0;
     for (let t = 0, k = j - lo; t < w.length; t++, k--) sum += w[t]! * s[k]!;
     s[j] = sum;
   }
 }
-
-const DESCENDING: readonly (DescendingRule | undefined)[] = [
-  undefined,
-  (s, w, lo, top, bottom) => {
-    const w0 = w[0]!;
-    for (let j = top; j > bottom; j -= 2) {
-      const v0 = s[j - lo]!, v1 = s[j - lo - 1]!;
-      s[j] = 0 + w0 * v0;
-      s[j - 1] = 0 + w0 * v1;
-    }
-  },
-  (s, w, lo, top, bottom) => {
-    const w0 = w[0]!, w1 = w[1]!;
-    let v0 = s[top - lo]!;
-    for (let j = top; j > bottom; j -= 2) {
-      const v1 = s[j - lo - 1]!, v2 = s[j - lo - 2]!;
-      s[j] = 0 + w0 * v0 + w1 * v1;
-      s[j - 1] = 0 + w0 * v1 + w1 * v2;
-      v0 = v2;
-    }
-  },
-  (s, w, lo, top, bottom) => {
-    const w0 = w[0]!, w1 = w[1]!, w2 = w[2]!;
-    let v0 = s[top - lo]!, v1 = s[top - lo - 1]!;
-    for (let j = top; j > bottom; j -= 2) {
-      const v2 = s[j - lo - 2]!, v3 = s[j - lo - 3]!;
-      s[j] = 0 + w0 * v0 + w1 * v1 + w2 * v2;
-      s[j - 1] = 0 + w0 * v1 + w1 * v2 + w2 * v3;
-      v0 = v2; v1 = v3;
-    }
-  },
-  (s, w, lo, top, bottom) => {
-    const w0 = w[0]!, w1 = w[1]!, w2 = w[2]!, w3 = w[3]!;
-    let v0 = s[top - lo]!, v1 = s[top - lo - 1]!, v2 = s[top - lo - 2]!;
-    for (let j = top; j > bottom; j -= 2) {
-      const v3 = s[j - lo - 3]!, v4 = s[j - lo - 4]!;
-      s[j] = 0 + w0 * v0 + w1 * v1 + w2 * v2 + w3 * v3;
-      s[j - 1] = 0 + w0 * v1 + w1 * v2 + w2 * v3 + w3 * v4;
-      v0 = v2; v1 = v3; v2 = v4;
-    }
-  },
-];
 
 /**
  * The plain cascade iterate at `level`: the unit impulse subdivided `level` times, placed at i / M^level.

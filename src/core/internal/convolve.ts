@@ -36,10 +36,12 @@ function filterRange(sequence: Float64Array, w: Float64Array, { dim, closed, fro
   const start = Math.min(to + 1, Math.max(from, taps - 1));
   const end = Math.max(start, Math.min(to + 1, n));
   if (dim === 2) {
-    (PLANAR_RULES[taps] ?? planarTaps)(sequence, w, 0, taps, 2 * start, 2 * end, 2 * (start - from), 2, out);
+    (PLANAR_RULES[taps] ?? planarTaps)({ data: sequence, weights: w, base: 0, taps, from: 2 * start, end: 2 * end, at: 2 * (start - from), step: 2, out });
   } else {
     const rule = SCALAR_RULES[taps] ?? scalarTaps;
-    for (let d = 0; d < dim; d++) rule(sequence, w, 0, taps, dim * start + d, dim * end, dim, dim * (start - from) + d, dim, out);
+    for (let d = 0; d < dim; d++) {
+      rule({ data: sequence, weights: w, base: 0, taps, from: dim * start + d, end: dim * end, stride: dim, at: dim * (start - from) + d, step: dim, out });
+    }
   }
   for (let i = from; i <= to; i++) {
     if (i >= start && i < end) i = end;

@@ -22,9 +22,18 @@ export function phasesOf(a: Float64Array, M: number): Phases {
   return { weights, counts, width };
 }
 
+/** The blocks q ∈ [from, to) of one step, read from `data` and written to `out`. */
+export interface InteriorRun {
+  readonly data: Float64Array;
+  readonly phases: Phases;
+  readonly from: number;
+  readonly to: number;
+  readonly out: Float64Array;
+}
+
 /**
- * Writes outputs Mq … Mq + M − 1 of one step for q ∈ [q0, q1), where all vectors q − width + 1 … q
- * exist (q0 ≥ width − 1, q1 ≤ n), two blocks at a time (q1 − q0 even and positive). Every sum runs
+ * Writes outputs Mq … Mq + M − 1 of one step for q ∈ [from, to), where all vectors q − width + 1 … q
+ * exist (from ≥ width − 1, to ≤ n), two blocks at a time (to − from even and positive). Every sum runs
  * from t = 0 up, starting at +0, as in (20).
  */
-export type InteriorStep = (data: Float64Array, phases: Phases, q0: number, q1: number, result: Float64Array) => void;
+export type InteriorStep = (run: InteriorRun) => void;

@@ -49,7 +49,7 @@ export function subdivisionStep(data: Float64Array, mask: Mask, options: StepOpt
   const unrolled = dim === 2 ? planarInteriorStep(M, phases.width) : dim === 1 ? scalarInteriorStep(M, phases.width) : undefined;
   if (unrolled && n - first >= 2 && (finite || allPhasesFull(phases) || allFinite(data))) {
     const end = first + 2 * Math.floor((n - first) / 2);
-    unrolled(data, phases, first, end, result);
+    unrolled({ data, phases, from: first, to: end, out: result });
     if (end < n) edgeBlock(step, end);
   } else if (dim === 2) planarInterior(step, first, n);
   else componentInterior(step, first, n);
@@ -133,9 +133,10 @@ function planarInterior({ data, phases, M, result }: Step, first: number, end: n
   const { weights, counts, width } = phases;
   for (let q0 = first; q0 < end; q0 += BLOCK) {
     const q1 = Math.min(end, q0 + BLOCK);
-    for (let r = 0; r < M; r++) {
-      const rule = PLANAR_RULES[counts[r]!] ?? planarTaps;
-      rule(data, weights, r * width, counts[r]!, 2 * q0, 2 * q1, 2 * (M * q0 + r), 2 * M, result);
+    for (let phase = 0; phase < M; phase++) {
+      const taps = counts[phase]!;
+      const rule = PLANAR_RULES[taps] ?? planarTaps;
+      rule({ data, weights, base: phase * width, taps, from: 2 * q0, end: 2 * q1, at: 2 * (M * q0 + phase), step: 2 * M, out: result });
     }
   }
 }
@@ -143,24 +144,27 @@ function planarInterior({ data, phases, M, result }: Step, first: number, end: n
 /** Blocks q ∈ [first, end) for vectors of any other dimension: each component alone, with the same sums. */
 function componentInterior({ data, dim, phases, M, result }: Step, first: number, end: number): void {
   const { weights, counts, width } = phases;
-  for (let r = 0; r < M; r++) {
-    const rule = SCALAR_RULES[counts[r]!] ?? scalarTaps;
-    for (let d = 0; d < dim; d++) rule(data, weights, r * width, counts[r]!, dim * first + d, dim * end, dim, dim * (M * first + r) + d, dim * M, result);
+  for (let phase = 0; phase < M; phase++) {
+    const taps = counts[phase]!;
+    const rule = SCALAR_RULES[taps] ?? scalarTaps;
+    for (let d = 0; d < dim; d++) {
+      rule({ data, weights, base: phase * width, taps, from: dim * first + d, end: dim * end, stride: dim, at: dim * (M * first + phase) + d, step: dim * M, out: result });
+    }
   }
 }
 
 /** Block q where vectors wrap around (closed) or run off either end (open: taken as zero). */
 function edgeBlock({ data, dim, closed, phases, M, n, length, result }: Step, q: number): void {
   const { weights, counts, width } = phases;
-  for (let r = 0; r < M && M * q + r < length; r++) {
-    const o = (M * q + r) * dim;
+  for (let phase = 0; phase < M && M * q + phase < length; phase++) {
+    const o = (M * q + phase) * dim;
     for (let d = 0; d < dim; d++) {
       let sum = 0;
-      for (let t = 0; t < counts[r]!; t++) {
+      for (let t = 0; t < counts[phase]!; t++) {
         let k = q - t;
         if (closed) k = ((k % n) + n) % n;
         else if (k < 0 || k >= n) continue;
-        sum += weights[r * width + t]! * data[k * dim + d]!;
+        sum += weights[phase * width + t]! * data[k * dim + d]!;
       }
       result[o + d] = sum;
     }

@@ -1,0 +1,218 @@
+// Writes the written-out kernels of src/core/internal/ from one template: a fixed dot product of a few taps
+// with a window of the last inputs, carried in locals so that each input is read once.
+//
+//   node scripts/generate-kernels.mjs          writes the files
+//   node scripts/generate-kernels.mjs --check  exits 1, naming them, if any file differs from what it would write
+//
+// Every sum runs from tap 0 up and starts at +0, as in (20): 0 + w0·v0 + w1·v1 + …, so the generated
+// kernels give the very same doubles as the plain loops (tests/unit/core/kernelSpeedPaths.test.ts).
+import { readFileSync, writeFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+
+const ROOT = fileURLToPath(new URL('..', import.meta.url));
+const DILATIONS = [2, 3];
+const WIDTHS = [2, 3, 4, 5];
+const RULE_TAPS = [1, 2, 3, 4, 5];
+const DESCENDING_TAPS = [1, 2, 3, 4];
+const PHASE_NAMES = 'abc';
+
+// ---- The template: a window, a dot product over it, and the shift that moves it on. -------------------
+
+/** `0 + w0 * v(0) + w1 * v(1) + …` for taps 0 … taps−1: weight t times window entry t. */
+const dot = (taps, weight, value) => ['0', ...Array.from({ length: taps }, (_, t) => `${weight(t)} * ${value(t)}`)].join(' + ');
+
+/** `w0 = w[…]!, w1 = w[…]!, …`: the weights, read once before the loop. */
+const weights = (taps, name, index) => Array.from({ length: taps }, (_, t) => `${name(t)} = w[${index(t)}]!`).join(', ');
+
+/** Window entries k = last … first (down, so that none is overwritten before it is read) take `value(k)`. */
+const shift = (lanes, first, last, value) => {
+  const moves = [];
+  for (let k = last; k >= first; k--) for (const v of lanes) moves.push(`${v}${k} = ${value(v, k)};`);
+  return moves.length === 0 ? null : moves.join(' ');
+};
+
+/** An index as code: `s - 4`, `s + 1` or `s`. */
+const offset = (base, delta) => (delta === 0 ? base : delta > 0 ? `${base} + ${delta}` : `${base} - ${-delta}`);
+
+/** `n * name`, or `name` for n = 1. */
+const times = (n, name) => (n === 1 ? name : `${n} * ${name}`);
+
+const lines = (indent, list) => list.filter((line) => line !== null).map((line) => `${' '.repeat(indent)}${line}`).join('\n');
+
+// ---- Interior steps: M phases, two blocks a turn (planarSteps.ts, scalarSteps.ts). ---------------------
+
+/**
+ * Outputs Mq … Mq + M − 1 for q in [from, to), two blocks a turn. Block q reads inputs q, q − 1, …, q − W + 1
+ * (window entries 0 … W − 1); the next block the same window moved on by one, whose newest input is `X` (`u`
+ * for numbers). `lanes` is ['x', 'y'] for planar points, ['v'] for numbers.
+ */
+function interiorStep(M, W, lanes) {
+  const dim = lanes.length;
+  const phase = (p) => (t) => `${PHASE_NAMES[p]}${t}`;
+  const newest = (v) => (dim === 1 ? 'u' : v.toUpperCase());
+  const entry = (v, k) => (k < 0 ? newest(v) : `${v}${k}`);
+  const preload = [];
+  for (let k = 1; k < W; k++) lanes.forEach((v, lane) => preload.push(`${v}${k} = d[${offset(times(dim, 'from'), lane - dim * k)}]!`));
+  const outputs = [];
+  for (const block of [0, 1]) {
+    for (let p = 0; p < M; p++) {
+      lanes.forEach((v, lane) => {
+        outputs.push(`out[${offset('o', dim * (block * M + p) + lane)}] = ${dot(W, phase(p), (t) => entry(v, t - block))};`);
+      });
+    }
+  }
+  const reads = [...lanes.map((v, lane) => `${v}0 = d[${offset('s', lane)}]!`), ...lanes.map((v, lane) => `${newest(v)} = d[${offset('s', dim + lane)}]!`)];
+  return `/** M = ${M}, phases of ${W} taps. */
+function ${dim === 1 ? 'scalar' : 'planar'}${M}x${W}({ data: d, phases, from, to, out }: InteriorRun): void {
+${lines(2, [
+    'const w = phases.weights;',
+    ...Array.from({ length: M }, (_, p) => `const ${weights(W, phase(p), (t) => p * W + t)};`),
+    preload.length === 0 ? null : `let ${preload.join(', ')};`,
+    `for (let s = ${times(dim, 'from')}, o = ${dim * M} * from, end = ${times(dim, 'to')}; s < end; s += ${2 * dim}, o += ${2 * dim * M}) {`,
+  ])}
+${lines(4, [
+    `const ${reads.join(', ')};`,
+    ...outputs,
+    shift(lanes, 1, W - 1, (v, k) => entry(v, k - 2)),
+  ])}
+  }
+}`;
+}
+
+function interiorFile(kind, lanes) {
+  const title = kind === 'planar' ? 'planar points' : 'a sequence of numbers (dim 1)';
+  const steps = DILATIONS.flatMap((M) => WIDTHS.map((W) => interiorStep(M, W, lanes)));
+  const table = DILATIONS.map((M) => `  ${M}: { ${WIDTHS.map((W) => `${W}: ${kind}${M}x${W}`).join(', ')} },`).join('\n');
+  return `${HEADER}import type { InteriorRun, InteriorStep } from './phases';
+
+// One step of (20) on ${title} with M = 2 or 3 and phases of 2 … 5 taps, written out in full:
+// each output of block q is one fixed dot product over a window of the last inputs, carried in locals, so
+// that each input is read once and the output is written in order; two blocks a turn halve the loop's own
+// cost. Every phase is taken at the full width: a phase one tap short has a zero in its last slot (see
+// phasesOf), which adds an exact ±0 for finite inputs, so the caller must use these only on finite data.
+
+/** The written-out interior step for dilation M and phase width W on ${title}, if there is one. */
+export function ${kind}InteriorStep(M: number, W: number): InteriorStep | undefined {
+  return STEPS[M]?.[W];
+}
+
+${steps.join('\n\n')}
+
+const STEPS: Readonly<Record<number, Readonly<Record<number, InteriorStep>>>> = {
+${table}
+};
+`;
+}
+
+// ---- Phase rules: one phase of any dilation (phaseRules.ts falls back on these). ------------------------
+
+/** One phase of `taps` taps: out[o] = Σ_t w_(base+t) · input_(s − t), s stepping by one input (`stride` numbers), o by `step`. */
+function phaseRule(taps, lanes) {
+  const dim = lanes.length;
+  const stride = dim === 1 ? 'stride' : String(dim);
+  const back = (k, lane) => (dim === 1 ? `from - ${times(k, 'stride')}` : offset('from', lane - dim * k));
+  const preload = [];
+  for (let k = 1; k < taps; k++) lanes.forEach((v, lane) => preload.push(`${v}${k} = d[${back(k, lane)}]!`));
+  const fields = ['data: d', 'weights: w', 'base', 'from', 'end', ...(dim === 1 ? ['stride'] : []), 'at', 'step', 'out'];
+  return lines(2, [
+    `({ ${fields.join(', ')} }) => {`,
+    `  const ${weights(taps, (t) => `w${t}`, (t) => offset('base', t))};`,
+    preload.length === 0 ? null : `  let ${preload.join(', ')};`,
+    `  for (let s = from, o = at; s < end; s += ${stride}, o += step) {`,
+    `    const ${lanes.map((v, lane) => `${v}0 = d[${offset('s', lane)}]!`).join(', ')};`,
+    ...lanes.map((v, lane) => `    out[${offset('o', lane)}] = ${dot(taps, (t) => `w${t}`, (t) => `${v}${t}`)};`),
+    shift(lanes, 1, taps - 1, (v, k) => `${v}${k - 1}`) === null ? null : `    ${shift(lanes, 1, taps - 1, (v, k) => `${v}${k - 1}`)}`,
+    '  }',
+    '},',
+  ]);
+}
+
+function rulesFile() {
+  const table = (lanes) => ['  undefined,', ...RULE_TAPS.map((taps) => phaseRule(taps, lanes))].join('\n');
+  return `${HEADER}import type { PlanarRule, ScalarRule } from './phaseRules';
+
+// One phase of a step of (20) with 1 … 5 taps written out, indexed by the tap count: each output is one
+// fixed dot product over a window of the last inputs, carried in locals, so that each input is read once.
+
+/** Planar rules written out for 1 … 5 taps. */
+export const PLANAR_RULES: readonly (PlanarRule | undefined)[] = [
+${table(['x', 'y'])}
+];
+
+/** One-component rules written out for 1 … 5 taps. */
+export const SCALAR_RULES: readonly (ScalarRule | undefined)[] = [
+${table(['v'])}
+];
+`;
+}
+
+// ---- Descending rules: the limit stencil in place, from the top down (refinable.ts). ------------------
+
+/** s_j ← Σ_t w_t s_(j−lo−t) for j from `top` down, two values a turn; each reads only entries not yet replaced. */
+function descendingRule(taps) {
+  const preload = Array.from({ length: taps - 1 }, (_, k) => `v${k} = s[${offset('top - lo', -k)}]!`);
+  return lines(2, [
+    '({ s, w, lo, top, bottom }) => {',
+    `  const ${weights(taps, (t) => `w${t}`, (t) => String(t))};`,
+    preload.length === 0 ? null : `  let ${preload.join(', ')};`,
+    '  for (let j = top; j > bottom; j -= 2) {',
+    `    const ${[taps - 1, taps].map((k) => `v${k} = s[${offset('j - lo', -k)}]!`).join(', ')};`,
+    `    s[j] = ${dot(taps, (t) => `w${t}`, (t) => `v${t}`)};`,
+    `    s[j - 1] = ${dot(taps, (t) => `w${t}`, (t) => `v${t + 1}`)};`,
+    taps > 1 ? `    ${Array.from({ length: taps - 1 }, (_, k) => `v${k} = v${k + 2};`).join(' ')}` : null,
+    '  }',
+    '},',
+  ]);
+}
+
+function descendingFile() {
+  return `${HEADER}/** One in-place pass of the limit stencil over s with the weights w (the first nonzero tap at lo), for top ≥ j > bottom. */
+export interface DescendingRun {
+  readonly s: Float64Array;
+  readonly w: Float64Array;
+  readonly lo: number;
+  readonly top: number;
+  readonly bottom: number;
+}
+
+/** s_j ← Σ_t w_t s_(j−lo−t) for j from top down to bottom + 1 (an even count), summed from t = 0 up, two values a turn. */
+export type DescendingRule = (run: DescendingRun) => void;
+
+/** The rules written out for 1 … 4 taps, indexed by the tap count. */
+export const DESCENDING_RULES: readonly (DescendingRule | undefined)[] = [
+  undefined,
+${DESCENDING_TAPS.map(descendingRule).join('\n')}
+];
+`;
+}
+
+// ---- Files. --------------------------------------------------------------------------------------------
+
+const HEADER = '// Generated by scripts/generate-kernels.mjs from its template: edit that, then run `npm run kernels`.\n';
+
+export const FILES = {
+  'src/core/internal/planarSteps.ts': () => interiorFile('planar', ['x', 'y']),
+  'src/core/internal/scalarSteps.ts': () => interiorFile('scalar', ['v']),
+  'src/core/internal/unrolledRules.ts': rulesFile,
+  'src/core/internal/descendingRules.ts': descendingFile,
+};
+
+const check = process.argv.includes('--check');
+const stale = [];
+for (const [path, generate] of Object.entries(FILES)) {
+  const text = generate();
+  const file = `${ROOT}${path}`;
+  let current = null;
+  try {
+    current = readFileSync(file, 'utf8');
+  } catch {
+    // A missing file is stale.
+  }
+  if (current === text) continue;
+  if (check) stale.push(path);
+  else writeFileSync(file, text);
+}
+if (stale.length > 0) {
+  console.error(`Generated kernels are stale: ${stale.join(', ')}. Run \`npm run kernels\` and commit the result.`);
+  process.exit(1);
+}
