@@ -11,7 +11,11 @@ import { fileURLToPath } from 'node:url';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
 const DILATIONS = [2, 3];
-const WIDTHS = [2, 3, 4, 5];
+/** Mask lengths written out for dilation M and phases of widths W in `widths`: M(W − 1) + 1 … M·W taps each. */
+const maskLengths = (M, widths) => widths.flatMap((W) => Array.from({ length: M }, (_, i) => M * (W - 1) + 1 + i));
+/** The written-out steps go to two files per dilation and kind, to keep each one short. */
+const GROUPS = [{ suffix: '', widths: [2, 3] }, { suffix: 'Wide', widths: [4, 5] }];
+const stepsName = (kind, M, group) => [kind, group.suffix, 'steps', M].filter((part) => part !== '').join('_').toUpperCase();
 const RULE_TAPS = [1, 2, 3, 4, 5];
 const DESCENDING_TAPS = [1, 2, 3, 4];
 const PHASE_NAMES = 'abc';
@@ -42,12 +46,15 @@ const lines = (indent, list) => list.filter((line) => line !== null).map((line) 
 // ---- Interior steps: M phases, two blocks a turn (planarSteps.ts, scalarSteps.ts). ---------------------
 
 /**
- * Outputs Mq … Mq + M − 1 for q in [from, to), two blocks a turn. Block q reads inputs q, q − 1, …, q − W + 1
- * (window entries 0 … W − 1); the next block the same window moved on by one, whose newest input is `X` (`u`
- * for numbers). `lanes` is ['x', 'y'] for planar points, ['v'] for numbers.
+ * Outputs Mq … Mq + M − 1 for q in [from, to), two blocks a turn, for a mask of `length` taps: phase p has
+ * the taps a_(p+Mt), ⌈(length − p)/M⌉ of them. Block q reads inputs q, q − 1, …, q − W + 1 (window entries
+ * 0 … W − 1); the next block the same window moved on by one, whose newest input is `X` (`u` for numbers).
+ * `lanes` is ['x', 'y'] for planar points, ['v'] for numbers.
  */
-function interiorStep(M, W, lanes) {
+function interiorStep(M, length, lanes) {
   const dim = lanes.length;
+  const taps = (p) => Math.ceil((length - p) / M);
+  const W = taps(0);
   const phase = (p) => (t) => `${PHASE_NAMES[p]}${t}`;
   const newest = (v) => (dim === 1 ? 'u' : v.toUpperCase());
   const entry = (v, k) => (k < 0 ? newest(v) : `${v}${k}`);
@@ -57,16 +64,17 @@ function interiorStep(M, W, lanes) {
   for (const block of [0, 1]) {
     for (let p = 0; p < M; p++) {
       lanes.forEach((v, lane) => {
-        outputs.push(`out[${offset('o', dim * (block * M + p) + lane)}] = ${dot(W, phase(p), (t) => entry(v, t - block))};`);
+        outputs.push(`out[${offset('o', dim * (block * M + p) + lane)}] = ${dot(taps(p), phase(p), (t) => entry(v, t - block))};`);
       });
     }
   }
   const reads = [...lanes.map((v, lane) => `${v}0 = d[${offset('s', lane)}]!`), ...lanes.map((v, lane) => `${newest(v)} = d[${offset('s', dim + lane)}]!`)];
-  return `/** M = ${M}, phases of ${W} taps. */
-function ${dim === 1 ? 'scalar' : 'planar'}${M}x${W}({ data: d, phases, from, to, out }: InteriorRun): void {
+  const counts = Array.from({ length: M }, (_, p) => taps(p));
+  return `/** M = ${M}, ${length} taps: phases of ${counts.join(', ')}. */
+function ${dim === 1 ? 'scalar' : 'planar'}${M}x${length}({ data: d, phases, from, to, out }: InteriorRun): void {
 ${lines(2, [
     'const w = phases.weights;',
-    ...Array.from({ length: M }, (_, p) => `const ${weights(W, phase(p), (t) => p * W + t)};`),
+    ...Array.from({ length: M }, (_, p) => `const ${weights(taps(p), phase(p), (t) => p * W + t)};`),
     preload.length === 0 ? null : `let ${preload.join(', ')};`,
     `for (let s = ${times(dim, 'from')}, o = ${dim * M} * from, end = ${times(dim, 'to')}; s < end; s += ${2 * dim}, o += ${2 * dim * M}) {`,
   ])}
@@ -79,28 +87,50 @@ ${lines(4, [
 }`;
 }
 
-function interiorFile(kind, lanes) {
+function interiorFile(kind, lanes, M, group) {
   const title = kind === 'planar' ? 'planar points' : 'a sequence of numbers (dim 1)';
-  const steps = DILATIONS.flatMap((M) => WIDTHS.map((W) => interiorStep(M, W, lanes)));
-  const table = DILATIONS.map((M) => `  ${M}: { ${WIDTHS.map((W) => `${W}: ${kind}${M}x${W}`).join(', ')} },`).join('\n');
+  const lengths = maskLengths(M, group.widths);
+  const steps = lengths.map((length) => interiorStep(M, length, lanes));
+  const name = stepsName(kind, M, group);
   return `${HEADER}import type { InteriorRun, InteriorStep } from './phases';
 
-// One step of (20) on ${title} with M = 2 or 3 and phases of 2 … 5 taps, written out in full:
-// each output of block q is one fixed dot product over a window of the last inputs, carried in locals, so
-// that each input is read once and the output is written in order; two blocks a turn halve the loop's own
-// cost. Every phase is taken at the full width: a phase one tap short has a zero in its last slot (see
-// phasesOf), which adds an exact ±0 for finite inputs, so the caller must use these only on finite data.
+// One step of (20) with M = ${M} on ${title}, for masks of ${lengths[0]} … ${lengths[lengths.length - 1]} taps, written out in full: each
+// output of block q is one fixed dot product over a window of the last inputs, carried in locals, so that
+// each input is read once and the output is written in order; two blocks a turn halve the loop's own cost.
 
-/** The written-out interior step for dilation M and phase width W on ${title}, if there is one. */
-export function ${kind}InteriorStep(M: number, W: number): InteriorStep | undefined {
-  return STEPS[M]?.[W];
-}
+/** The written-out steps, indexed by the mask's length. */
+export const ${name}: Readonly<Record<number, InteriorStep>> = {
+${lengths.map((length) => `  ${length}: ${kind}${M}x${length},`).join('\n')}
+};
 
 ${steps.join('\n\n')}
+`;
+}
 
-const STEPS: Readonly<Record<number, Readonly<Record<number, InteriorStep>>>> = {
-${table}
+function stepsIndexFile() {
+  const name = stepsName;
+  const imports = DILATIONS.flatMap((M) => ['planar', 'scalar'].flatMap((kind) => GROUPS.map((group) => `import { ${name(kind, M, group)} } from './${kind}${group.suffix}Steps${M}';`)));
+  const table = (kind) => DILATIONS.map((M) => `  ${M}: { ${GROUPS.map((group) => `...${name(kind, M, group)}`).join(', ')} },`).join('\n');
+  return `${HEADER}import type { InteriorStep } from './phases';
+${imports.join('\n')}
+
+const PLANAR: Readonly<Record<number, Readonly<Record<number, InteriorStep>>>> = {
+${table('planar')}
 };
+
+const SCALAR: Readonly<Record<number, Readonly<Record<number, InteriorStep>>>> = {
+${table('scalar')}
+};
+
+/** The written-out interior step for dilation M and a mask of \`length\` taps on planar points, if there is one. */
+export function planarInteriorStep(M: number, length: number): InteriorStep | undefined {
+  return PLANAR[M]?.[length];
+}
+
+/** The same on a sequence of numbers. */
+export function scalarInteriorStep(M: number, length: number): InteriorStep | undefined {
+  return SCALAR[M]?.[length];
+}
 `;
 }
 
@@ -191,8 +221,11 @@ ${DESCENDING_TAPS.map(descendingRule).join('\n')}
 const HEADER = '// Generated by scripts/generate-kernels.mjs from its template: edit that, then run `npm run kernels`.\n';
 
 export const FILES = {
-  'src/core/internal/planarSteps.ts': () => interiorFile('planar', ['x', 'y']),
-  'src/core/internal/scalarSteps.ts': () => interiorFile('scalar', ['v']),
+  'src/core/internal/interiorSteps.ts': stepsIndexFile,
+  ...Object.fromEntries(DILATIONS.flatMap((M) => GROUPS.flatMap((group) => [
+    [`src/core/internal/planar${group.suffix}Steps${M}.ts`, () => interiorFile('planar', ['x', 'y'], M, group)],
+    [`src/core/internal/scalar${group.suffix}Steps${M}.ts`, () => interiorFile('scalar', ['v'], M, group)],
+  ]))),
   'src/core/internal/unrolledRules.ts': rulesFile,
   'src/core/internal/descendingRules.ts': descendingFile,
 };

@@ -77,28 +77,13 @@ function impulseCascadeInto(mask: Mask, level: number, scratch: Float64Array, ta
   const last = size(level - 1);
   const before = level >= 2 ? size(level - 2) : 0;
   const halves = last + before <= scratch.length ? scratch : new Float64Array(last + before);
-  const finite = cascadeStaysFinite(mask, level);
   let current: Float64Array = new Float64Array([1]);
   for (let j = 1; j < level; j++) {
     // Step level−1 lands in the first half, level−2 in the second, and so on back, alternately.
     const from = (level - 1 - j) % 2 === 0 ? 0 : last;
-    current = subdivisionStep(current, mask, { dim: 1, closed: false, out: halves.subarray(from, from + size(j)), finite });
+    current = subdivisionStep(current, mask, { dim: 1, closed: false, out: halves.subarray(from, from + size(j)) });
   }
-  subdivisionStep(current, mask, { dim: 1, closed: false, out: target, finite });
-}
-
-/** Whether every value of the cascade is surely finite: a step grows |values| at most by B = max_r Σ_t |a_(r+Mt)|. */
-function cascadeStaysFinite(mask: Mask, level: number): boolean {
-  const a = mask.coefficients;
-  const M = mask.dilation;
-  let growth = 0;
-  for (let r = 0; r < M; r++) {
-    let sum = 0;
-    for (let k = r; k < a.length; k += M) sum += Math.abs(a[k]!);
-    growth = Math.max(growth, sum);
-  }
-  // The margin covers the rounding of each sum, a factor of at most (1 + 2^−52)^K per step.
-  return growth ** level < 1e300;
+  subdivisionStep(current, mask, { dim: 1, closed: false, out: target });
 }
 
 /**

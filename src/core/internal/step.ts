@@ -1,8 +1,7 @@
 import type { Mask } from '../types';
 import { PLANAR_RULES, SCALAR_RULES, planarTaps, scalarTaps } from './phaseRules';
 import { phasesOf, type Phases } from './phases';
-import { planarInteriorStep } from './planarSteps';
-import { scalarInteriorStep } from './scalarSteps';
+import { planarInteriorStep, scalarInteriorStep } from './interiorSteps';
 
 /** How one step reads and writes: vectors of `dim` numbers, a closed (wrapping) or open sequence. */
 export interface StepOptions {
@@ -10,11 +9,6 @@ export interface StepOptions {
   readonly closed: boolean;
   /** Written into when it has the output's length (it must not share memory with the data). */
   readonly out?: Float64Array | undefined;
-  /**
-   * The caller has proved the step finite (finite data and a bound on the growth): the check that lets
-   * the written-out steps pad short phases with zero taps is skipped.
-   */
-  readonly finite?: boolean;
 }
 
 /** What every part of one step reads: the data, its phases and where the output goes. */
@@ -36,7 +30,7 @@ interface Step {
  * Closed sequences wrap (n → M·n); open ones grow to M(n−1)+K+1.
  */
 export function subdivisionStep(data: Float64Array, mask: Mask, options: StepOptions): Float64Array {
-  const { dim, closed, out, finite = false } = options;
+  const { dim, closed, out } = options;
   const M = mask.dilation;
   const n = data.length / dim;
   const length = sequenceLength(n, mask, 1, closed);
@@ -46,8 +40,9 @@ export function subdivisionStep(data: Float64Array, mask: Mask, options: StepOpt
   // Output block q (outputs Mq … Mq+M−1) reads the vectors q − width + 1 … q; for q in [first, n) all exist.
   const first = phases.width - 1;
   // The written-out steps take blocks in pairs; an odd one left over goes with the edges.
-  const unrolled = dim === 2 ? planarInteriorStep(M, phases.width) : dim === 1 ? scalarInteriorStep(M, phases.width) : undefined;
-  if (unrolled && n - first >= 2 && (finite || allPhasesFull(phases) || allFinite(data))) {
+  const taps = mask.coefficients.length;
+  const unrolled = dim === 2 ? planarInteriorStep(M, taps) : dim === 1 ? scalarInteriorStep(M, taps) : undefined;
+  if (unrolled && n - first >= 2) {
     const end = first + 2 * Math.floor((n - first) / 2);
     unrolled({ data, phases, from: first, to: end, out: result });
     if (end < n) edgeBlock(step, end);
@@ -105,24 +100,6 @@ export function sequenceLength(n: number, mask: Mask, level: number, closed: boo
   const grow = M ** level;
   // Open: n_J = M^J (n − 1) + K (M^J − 1)/(M − 1) + 1.
   return closed ? grow * n : grow * (n - 1) + (K * (grow - 1)) / (M - 1) + 1;
-}
-
-function allPhasesFull({ counts, width }: Phases): boolean {
-  return counts.every((count) => count === width);
-}
-
-/** Whether every entry is finite: x − x is +0 for those and NaN for ±∞ and NaN. Four sums keep it quick. */
-function allFinite(data: Float64Array): boolean {
-  let s0 = 0, s1 = 0, s2 = 0, s3 = 0;
-  const end = data.length - (data.length % 4);
-  for (let i = 0; i < end; i += 4) {
-    s0 += data[i]! - data[i]!;
-    s1 += data[i + 1]! - data[i + 1]!;
-    s2 += data[i + 2]! - data[i + 2]!;
-    s3 += data[i + 3]! - data[i + 3]!;
-  }
-  for (let i = end; i < data.length; i++) s0 += data[i]! - data[i]!;
-  return s0 + s1 + s2 + s3 === 0;
 }
 
 // Blocks of outputs small enough to stay in cache while each phase makes its pass over them.
