@@ -38,8 +38,24 @@ function boxPowerFloat(N: number, M: number): Float64Array {
   return c;
 }
 
+// The masks made last, by "N M": Pitolli's and the GPP masks are made of B-spline masks, and a slider on h
+// asks for the same two again at every step. Each caller gets its own copy.
+const recent = new Map<string, Float64Array>();
+const RECENT = 16;
+
 /** B-spline mask (13): Σ b_k z^k = M^−N (1 + z + … + z^(M−1))^(N+1), for any N ≥ 0 and M ≥ 2. */
 export function bsplineMask(N: number, M: number): Mask {
+  const key = `${N} ${M}`;
+  let coefficients = recent.get(key);
+  if (coefficients === undefined) {
+    coefficients = bsplineCoefficients(N, M);
+    if (recent.size >= RECENT) recent.delete(recent.keys().next().value!);
+    recent.set(key, coefficients);
+  }
+  return { coefficients: coefficients.slice(), dilation: M, source: { family: 'bspline', N, M } };
+}
+
+function bsplineCoefficients(N: number, M: number): Float64Array {
   checkInteger(N, 'N', 0);
   checkInteger(M, 'M', 2);
   const length = (M - 1) * (N + 1) + 1;
@@ -54,5 +70,5 @@ export function bsplineMask(N: number, M: number): Mask {
   } else {
     coefficients = boxPowerFloat(N, M);
   }
-  return { coefficients, dilation: M, source: { family: 'bspline', N, M } };
+  return coefficients;
 }
