@@ -1,8 +1,8 @@
 // The least an editor can do per input: move one point and redraw the control polygon as one SVG path,
-// once per animation frame, timed exactly as the app times itself (src/ui/latency.ts).
+// once per animation frame. Timed as the app times itself (src/ui/latency.ts): from the event's timeStamp
+// to the next animation frame after the draw, with the frames the input waited.
 const SVG = 'http://www.w3.org/2000/svg';
 const svg = document.querySelector('svg');
-const slider = document.querySelector('input');
 const points = [[200, 200], [700, 180], [520, 380], [760, 560], [220, 540]];
 const path = document.createElementNS(SVG, 'path');
 path.setAttribute('fill', 'none');
@@ -16,31 +16,41 @@ const handles = points.map((_, i) => {
   return circle;
 });
 
-let pending = [];
+let frames = 0;
+let lastFrame = -1;
+let waiting = [];
 let scheduled = false;
-const channel = new MessageChannel();
-let toMeasure = [];
-// A message posted from inside requestAnimationFrame runs after that frame is painted.
-channel.port1.onmessage = () => {
-  const end = performance.now();
-  for (const start of toMeasure) performance.measure('ripplet:input-to-paint', { start, end });
-  toMeasure = [];
+const tick = (time) => {
+  if (time !== lastFrame) frames++;
+  lastFrame = time;
 };
 
-function draw() {
+function draw(time) {
   scheduled = false;
+  tick(time);
   path.setAttribute('d', `M${points.map((p) => p.join(',')).join('L')}Z`);
   points.forEach((p, i) => {
     handles[i].setAttribute('cx', String(p[0]));
     handles[i].setAttribute('cy', String(p[1]));
   });
-  toMeasure.push(...pending);
-  pending = [];
-  channel.port2.postMessage(0);
+  const drawn = waiting.map((input) => ({ ...input, framesWaited: Math.max(0, frames - input.frames - 1) }));
+  waiting = [];
+  requestAnimationFrame(() => {
+    const end = performance.now();
+    for (const input of drawn) performance.measure('ripplet:input-to-paint', { start: input.start, end, detail: { framesWaited: input.framesWaited } });
+  });
 }
 
-function input(event) {
-  pending.push(event.timeStamp);
+// Frames are counted while an input waits, as the app's probe counts them.
+function count(time) {
+  tick(time);
+  if (waiting.length > 0) requestAnimationFrame(count);
+}
+
+function input(event, change) {
+  change();
+  if (waiting.length === 0) requestAnimationFrame(count);
+  waiting.push({ start: event.timeStamp, frames });
   if (!scheduled) {
     scheduled = true;
     requestAnimationFrame(draw);
@@ -55,14 +65,15 @@ handles.forEach((circle, i) => circle.addEventListener('pointerdown', (event) =>
 svg.addEventListener('pointermove', (event) => {
   if (dragged < 0) return;
   const box = svg.getBoundingClientRect();
-  points[dragged] = [event.clientX - box.left, event.clientY - box.top];
-  input(event);
+  input(event, () => (points[dragged] = [event.clientX - box.left, event.clientY - box.top]));
 });
 svg.addEventListener('pointerup', () => {
   dragged = -1;
 });
-slider.addEventListener('input', (event) => {
-  points[0] = [200 + 100 * Number(slider.value), 200];
-  input(event);
-});
-draw();
+for (const [label, index] of [['h', 0], ['N', 1]]) {
+  const slider = document.querySelector(`input[aria-label="${label}"]`);
+  slider.addEventListener('input', (event) => input(event, () => (points[index] = [200 + 100 * Number(slider.value), 200])));
+}
+const scheme = document.querySelector('select');
+scheme.addEventListener('change', (event) => input(event, () => (points[2] = [scheme.value === 'pitolli' ? 520 : 480, 380])));
+requestAnimationFrame(draw);

@@ -5,7 +5,7 @@
 import { execSync } from 'node:child_process';
 import { cpus } from 'node:os';
 import { writeFileSync } from 'node:fs';
-import { browserBench, type GestureRow } from './browser';
+import { browserBench, type BrowserResults } from './browser';
 import { bundleBench, type BundleRow } from './bundle';
 import { kernelBench, type KernelRow } from './kernel';
 import { phiBench, type PhiRow } from './phi';
@@ -47,13 +47,17 @@ if (runs('phi')) {
   })));
 }
 
-let browser: GestureRow[] = [];
+let browser: BrowserResults | null = null;
 if (runs('browser')) {
-  console.log('3. Browser: input-to-paint (ms), 200 inputs per gesture, one per animation frame');
+  console.log('3. Browser: input-to-paint (ms) of isolated inputs, from the event to the next animation frame after the draw');
   browser = await browserBench();
-  console.table(browser.map((r) => ({
-    scene: r.scene, gesture: r.gesture, samples: r.samples, p50: round(r.p50), p95: round(r.p95), 'long tasks': r.longTasks, 'p95 / baseline p95': round(r.ratio),
+  console.table(browser.gestures.map((r) => ({
+    scene: r.scene, gesture: r.gesture, samples: r.samples, p50: round(r.p50), p95: round(r.p95), 'frames waited p90': r.framesWaitedP90,
+    'long tasks': r.longTasks, 'p95 / baseline p95': round(r.ratio),
   })));
+  const { trace, session } = browser;
+  console.log(`   probe against a trace, ${trace.inputs} arrow-key presses on h: median probe ${round(trace.probeMedian)} ms, median trace (keydown to swap) ${round(trace.traceMedian)} ms, median difference ${round(trace.medianDifference)} ms`);
+  console.log(`   random session, seed ${session.seed}, ${session.actions} actions: ${session.longTasks} long tasks by the clock ${JSON.stringify(session.longTaskActions)}, ${session.cpuLongTasks} over 50 ms of CPU (longest task ${round(session.maxTaskCpuMs)} ms of CPU)`);
 }
 
 let bundle: BundleRow[] = [];

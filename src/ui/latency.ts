@@ -86,6 +86,8 @@ export function createLatencyProbe(
         unsent = [];
       }
       if (covered.length === 0) return;
+      // For traces: the frame that drew these inputs' result (npm run bench reads it beside the probe).
+      performance.mark('ripplet:drawn');
       // This frame is number `frames`; the first after an input is one past the frames seen when it came.
       for (const pending of covered) toMeasure.push({ pending, framesWaited: Math.max(0, frames - pending.frames - 1) });
       if (!endScheduled) {

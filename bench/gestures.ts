@@ -1,0 +1,120 @@
+import type { Page } from '@playwright/test';
+
+/** The gestures of the browser bench, each a series of inputs, one per animation frame. */
+export type Gesture = 'drag' | 'h by keys' | 'h by pointer' | 'N by keys' | 'scheme switch';
+export const GESTURES: readonly Gesture[] = ['drag', 'h by keys', 'h by pointer', 'N by keys', 'scheme switch'];
+
+/** One input step: its input-to-paint time and the animation frames it waited for its result. */
+export interface Step {
+  readonly ms: number;
+  readonly framesWaited: number;
+}
+
+export interface GestureRun {
+  readonly steps: readonly Step[];
+  /** Long tasks (> 50 ms) on the page's main thread during the gesture. */
+  readonly longTasks: number;
+}
+
+const STEPS = 200;
+const SWITCHES = 60;
+
+const nextFrame = (page: Page) => page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => resolve())));
+
+/** Forgets the measures and long tasks so far. */
+async function reset(page: Page): Promise<void> {
+  await page.evaluate(() => {
+    performance.clearMeasures('ripplet:input-to-paint');
+    (window as unknown as { __longTasks: number[] }).__longTasks = [];
+  });
+}
+
+/**
+ * The measures of one step, taken together: one input step (a key press is keydown, input and change)
+ * can make several; the step's time is that of its first event, the one that waited longest.
+ */
+async function takeStep(page: Page): Promise<Step | null> {
+  const entries = await page.evaluate(() => {
+    const found = performance.getEntriesByName('ripplet:input-to-paint') as PerformanceMeasure[];
+    performance.clearMeasures('ripplet:input-to-paint');
+    return found.map((e) => ({ ms: e.duration, framesWaited: (e.detail as { framesWaited?: number } | null)?.framesWaited ?? Number.NaN }));
+  });
+  if (entries.length === 0) return null;
+  return entries.reduce((a, b) => (b.ms > a.ms ? b : a));
+}
+
+/** Runs `step` `count` times, one per animation frame, and waits for the last frame to be measured. */
+async function series(page: Page, count: number, step: (i: number) => Promise<void>): Promise<GestureRun> {
+  await reset(page);
+  const steps: Step[] = [];
+  for (let i = 0; i < count; i++) {
+    await step(i);
+    await nextFrame(page);
+    await nextFrame(page);
+    const measured = await takeStep(page);
+    if (measured) steps.push(measured);
+  }
+  await page.waitForTimeout(300);
+  const tail = await takeStep(page);
+  if (tail) steps.push(tail);
+  const longTasks = await page.evaluate(() => (window as unknown as { __longTasks: number[] }).__longTasks.filter((ms) => ms > 50).length);
+  return { steps, longTasks };
+}
+
+async function centre(page: Page, label: string): Promise<[number, number]> {
+  const box = await page.locator(`svg[aria-label="Curve editor"] [aria-label="${label}"]`).boundingBox();
+  if (!box) throw new Error(`${label} is not on screen.`);
+  return [box.x + box.width / 2, box.y + box.height / 2];
+}
+
+/** A drag of control point 1 around a small circle. */
+async function drag(page: Page): Promise<GestureRun> {
+  const [x, y] = await centre(page, 'Control point 1');
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  const run = await series(page, STEPS, async (i) => {
+    const angle = (2 * Math.PI * (i + 1)) / STEPS;
+    await page.mouse.move(x + 40 * Math.sin(angle) + 10, y + 40 * (1 - Math.cos(angle)));
+  });
+  await page.mouse.up();
+  return run;
+}
+
+/** Arrow keys on a slider: up for the first half, down for the second. */
+async function keys(page: Page, name: string, count: number): Promise<GestureRun> {
+  await page.getByRole('slider', { name, exact: true }).focus();
+  return series(page, count, (i) => page.keyboard.press(i % 20 < 10 ? 'ArrowRight' : 'ArrowLeft'));
+}
+
+/** The h slider's thumb dragged back and forth around the middle. */
+async function pointer(page: Page): Promise<GestureRun> {
+  const box = await page.getByRole('slider', { name: 'h', exact: true }).boundingBox();
+  if (!box) throw new Error('The h slider is not on screen.');
+  const [x, y] = [box.x + box.width / 2, box.y + box.height / 2];
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  const run = await series(page, STEPS, (i) => page.mouse.move(x + (box.width / 3) * Math.sin((2 * Math.PI * (i + 1)) / STEPS), y));
+  await page.mouse.up();
+  return run;
+}
+
+/** The Scheme selector switched between B-spline and Pitolli. */
+async function switchScheme(page: Page): Promise<GestureRun> {
+  const select = page.getByRole('combobox', { name: 'Scheme', exact: true });
+  return series(page, SWITCHES, (i) => select.selectOption(i % 2 === 0 ? 'bspline' : 'pitolli').then(() => undefined));
+}
+
+export function runGesture(page: Page, gesture: Gesture): Promise<GestureRun> {
+  switch (gesture) {
+    case 'drag':
+      return drag(page);
+    case 'h by keys':
+      return keys(page, 'h', STEPS);
+    case 'h by pointer':
+      return pointer(page);
+    case 'N by keys':
+      return keys(page, 'N', 40);
+    case 'scheme switch':
+      return switchScheme(page);
+  }
+}

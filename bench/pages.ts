@@ -1,0 +1,19 @@
+import type { Browser, Page } from '@playwright/test';
+
+// Installed before any page script: long tasks are counted from the first one.
+const LONG_TASKS = `
+  window.__longTasks = [];
+  new PerformanceObserver((list) => { for (const e of list.getEntries()) window.__longTasks.push(e.duration); })
+    .observe({ type: 'longtask', buffered: true });
+`;
+
+export async function openPage(browser: Browser, url: string, ready: (page: Page) => Promise<void>): Promise<Page> {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  await page.addInitScript(LONG_TASKS);
+  await page.goto(url);
+  await ready(page);
+  await page.waitForTimeout(500);
+  return page;
+}
+
+export const curveDrawn = (page: Page) => page.waitForSelector('svg[aria-label="Curve editor"] path.curve[d^="M"]').then(() => undefined);
