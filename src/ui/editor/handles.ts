@@ -5,6 +5,8 @@ import type { ViewTransform } from './viewTransform';
 
 export type HandleLayer = Selection<SVGGElement, unknown, null, undefined>;
 
+// The sizes of the selected dot, the focus ring and the hit circle; the other dots are sized by their strokes
+// (editor.css), so that a stylesheet can enlarge them all (present mode).
 const DOT_RADIUS = 5;
 const RING_RADIUS = 9;
 const HIT_RADIUS = 14;
@@ -19,11 +21,12 @@ export interface Handles {
   nodes(): readonly SVGCircleElement[];
 }
 
-/** One dot as a path: two half arcs around (x, y). */
-const dot = (x: number, y: number): string => `M${x - DOT_RADIUS},${y}a${DOT_RADIUS},${DOT_RADIUS} 0 1,0 ${2 * DOT_RADIUS},0a${DOT_RADIUS},${DOT_RADIUS} 0 1,0 ${-2 * DOT_RADIUS},0`;
+/** One dot as a path: a subpath of length zero, which a round line cap draws as a disc. */
+const dot = (x: number, y: number): string => `M${x},${y}h0`;
 
 /**
- * The handles as one layer, with no transform per handle: every dot is drawn by a single path, and each point
+ * The handles as one layer, with no transform per handle: every dot is drawn by one path (its edge) over
+ * another (its fill), and each point
  * has one transparent circle, positioned by cx and cy, that takes the pointer (larger than the dot) and the
  * keyboard focus (DOM order is point order, the tab order). The selected dot and the focus ring are one element
  * each. Dragging one point of 400 moves one circle and rewrites the one path of dots.
@@ -36,7 +39,8 @@ export function createHandles(layer: HandleLayer): Handles {
     layer.node()!.append(node);
     return node;
   };
-  const dots = element('path', 'handle-dots');
+  const edges = element('path', 'handle-dots handle-dots-edge');
+  const fills = element('path', 'handle-dots handle-dots-fill');
   const selectedDot = element('circle', 'handle-selected');
   selectedDot.setAttribute('r', String(DOT_RADIUS));
   const ring = element('circle', 'handle-ring');
@@ -105,7 +109,8 @@ export function createHandles(layer: HandleLayer): Handles {
       nodes[i]!.setAttribute('cx', String(x));
       nodes[i]!.setAttribute('cy', String(y));
     }
-    setAttr(dots, 'd', path);
+    setAttr(edges, 'd', path);
+    setAttr(fills, 'd', path);
     placeMarks();
     transform = t;
   };
