@@ -3,16 +3,18 @@
 // `tsx bench/run.ts --only kernel,phi` runs just the named parts (kernel, phi, browser, bundle) and
 // leaves results.json alone, since a partial run would overwrite the other parts' figures.
 import { execSync } from 'node:child_process';
-import { cpus } from 'node:os';
+import { cpus, loadavg } from 'node:os';
 import { writeFileSync } from 'node:fs';
 import { browserBench, type BrowserResults } from './browser';
 import { bundleBench, type BundleRow } from './bundle';
 import { kernelBench, type KernelRow } from './kernel';
 import { phiBench, type PhiRow } from './phi';
+import { speedTable, type BenchResults } from './readmeTable';
 
 const round = (x: number, digits = 3) => Number(x.toPrecision(digits));
 
 const machine = { nproc: cpus().length, cpu: cpus()[0]?.model ?? 'unknown', node: process.version };
+const loadAtStart = loadavg()[0]!;
 const commit = execSync('git rev-parse --short HEAD').toString().trim();
 const PARTS = ['kernel', 'phi', 'browser', 'bundle'] as const;
 const onlyAt = process.argv.indexOf('--only');
@@ -70,11 +72,13 @@ if (runs('bundle')) {
   console.log(`initial JavaScript: ${(initialGzip / 1024).toFixed(1)} KiB gzip`);
 }
 
+const results: BenchResults = {
+  date: new Date().toISOString(), commit, machine, load: { start: loadAtStart, end: loadavg()[0]! },
+  kernel, phi, browser, bundle: { files: bundle, initialGzipBytes: initialGzip },
+};
+console.log(`\nREADME speed section (npx tsx bench/readme.ts writes it from bench/results.json):\n\n${speedTable(results)}\n`);
 if (only === PARTS) {
-  writeFileSync(
-    'bench/results.json',
-    `${JSON.stringify({ date: new Date().toISOString(), commit, machine, kernel, phi, browser, bundle: { files: bundle, initialGzipBytes: initialGzip } }, null, 2)}\n`,
-  );
+  writeFileSync('bench/results.json', `${JSON.stringify(results, null, 2)}\n`);
   console.log('wrote bench/results.json');
 } else {
   console.log(`partial run (--only ${only.join(',')}, commit ${commit}, ${machine.nproc} cores, Node ${machine.node}): bench/results.json left as it was`);

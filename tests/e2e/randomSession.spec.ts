@@ -1,6 +1,7 @@
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
-import { controlPoint, curveData, DEFAULT_HASH, openApp, pathPoints } from './app';
+import { curveData, DEFAULT_HASH, openApp, pathPoints } from './app';
+import { chooseStep, mulberry32, SESSION_STEPS } from './sessionSteps';
 import { limitPoints, makeMask, openCurveEPI } from '../../src/core/index';
 import { formatHash } from '../../src/state/hash';
 import type { AppState, Design } from '../../src/state/types';
@@ -9,18 +10,6 @@ import type { AppState, Design } from '../../src/state/types';
 test.use({ actionTimeout: 3000 });
 
 type Ripplet = { state(): AppState; frame(): { level: number } | null };
-
-/** Tommy Ettinger's mulberry32: a tiny seeded generator of floats in [0, 1). */
-function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 const SEED = 20240611;
 const ACTIONS = 300;
@@ -56,102 +45,21 @@ async function drawnVersusCore(page: Page): Promise<number | string> {
   return worst;
 }
 
-type Step = (page: Page, random: () => number) => Promise<void>;
-
-const pick = <T>(random: () => number, items: readonly T[]): T => items[Math.floor(random() * items.length)]!;
-
-async function editorBox(page: Page) {
-  return (await page.locator('svg[aria-label="Curve editor"]').boundingBox())!;
-}
-
-async function randomInside(page: Page, random: () => number): Promise<[number, number]> {
-  const box = await editorBox(page);
-  return [box.x + 40 + random() * (box.width - 80), box.y + 40 + random() * (box.height - 80)];
-}
-
-const steps: readonly (readonly [number, string, Step])[] = [
-  [18, 'drag', async (page, random) => {
-    const count = (await design(page)).points.length;
-    const handle = await controlPoint(page, 1 + Math.floor(random() * count)).boundingBox();
-    if (handle === null) return;
-    const [tx, ty] = await randomInside(page, random);
-    await page.mouse.move(handle.x + handle.width / 2, handle.y + handle.height / 2);
-    await page.mouse.down();
-    await page.mouse.move(tx, ty, { steps: 3 });
-    await page.mouse.up();
-  }],
-  [12, 'slider keys', async (page, random) => {
-    const sliders = page.getByRole('slider');
-    const slider = sliders.nth(Math.floor(random() * (await sliders.count())));
-    await slider.focus();
-    await page.keyboard.press(pick(random, ['ArrowRight', 'ArrowLeft', 'ArrowUp', 'ArrowDown']));
-  }],
-  [6, 'number box', async (page, random) => {
-    const boxes = page.locator('input.param-number');
-    const box = boxes.nth(Math.floor(random() * (await boxes.count())));
-    await box.fill(pick(random, ['2', '3', '0.75', '1.5', '4', '-1', '99', '1e3', '']));
-    await box.press('Enter');
-  }],
-  [9, 'double-click insert', async (page, random) => {
-    const [x, y] = await randomInside(page, random);
-    await page.mouse.dblclick(x, y);
-  }],
-  [7, 'Delete', async (page, random) => {
-    const count = (await design(page)).points.length;
-    await controlPoint(page, 1 + Math.floor(random() * count)).focus();
-    await page.keyboard.press('Delete');
-  }],
-  [5, 'arrow nudge', async (page, random) => {
-    const count = (await design(page)).points.length;
-    await controlPoint(page, 1 + Math.floor(random() * count)).focus();
-    await page.keyboard.press(pick(random, ['ArrowRight', 'Shift+ArrowUp', 'ArrowDown', 'Shift+ArrowLeft']));
-  }],
-  [6, 'scheme', async (page, random) => {
-    await page.getByRole('combobox', { name: 'Scheme', exact: true }).selectOption(pick(random, ['bspline', 'pitolli', 'gpp', 'gpp-l']));
-  }],
-  [5, 'closed', async (page) => {
-    await page.getByRole('checkbox', { name: 'Closed', exact: true }).click();
-  }],
-  [22, 'undo', async (page, random) => {
-    if (random() < 0.5) {
-      // Forced: the button's state follows the next animation frame, and a click on a disabled button does nothing.
-      await button(page, 'Undo').click({ force: true });
-      return;
-    }
-    await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
-    await page.keyboard.press('Control+z');
-  }],
-  [10, 'redo', async (page, random) => {
-    if (random() < 0.5) {
-      await button(page, 'Redo').click({ force: true });
-      return;
-    }
-    await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
-    await page.keyboard.press(random() < 0.5 ? 'Control+y' : 'Control+Shift+z');
-  }],
-];
-
 test('a seeded session of 300 random edits draws what the core computes, reopens exactly and undoes to the start', async ({ page, context }) => {
   // 300 edits, two reopenings and up to 100 undos: generous, for a loaded machine.
   test.setTimeout(240_000);
   const random = mulberry32(SEED);
-  const total = steps.reduce((sum, [weight]) => sum + weight, 0);
-  const chooseStep = (): readonly [number, string, Step] => {
-    let r = random() * total;
-    for (const step of steps) if ((r -= step[0]) < 0) return step;
-    return steps[steps.length - 1]!;
-  };
 
   await openApp(page, DEFAULT_HASH);
   const start = await design(page);
   const done = new Map<string, number>();
   for (let i = 0; i < ACTIONS; i++) {
-    const [, name, run] = chooseStep();
+    const { name, run } = chooseStep(random);
     done.set(name, (done.get(name) ?? 0) + 1);
     await run(page, random);
   }
   test.info().annotations.push({ type: 'actions', description: JSON.stringify(Object.fromEntries(done)) });
-  expect(done.size, 'every kind of action ran').toBe(steps.length);
+  expect(done.size, 'every kind of action ran').toBe(SESSION_STEPS.length);
 
   await expect.poll(() => drawnVersusCore(page), { timeout: 15_000 }).toBeLessThanOrEqual(1e-5);
   const final = await state(page);
