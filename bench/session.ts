@@ -1,5 +1,5 @@
 import type { Page } from '@playwright/test';
-import { chooseStep, mulberry32 } from '../tests/e2e/sessionSteps';
+import { chooseStep, mulberry32, SESSION_STEPS } from '../tests/e2e/sessionSteps';
 
 export interface SessionResult {
   readonly actions: number;
@@ -18,8 +18,8 @@ export async function randomSession(page: Page, seed: number, actions: number): 
   const longTasks: { after: string; ms: number }[] = [];
   page.setDefaultTimeout(2000);
   for (let i = 0; i < actions; i++) {
-    const step = chooseStep(random);
-    await step.run(page, random).catch(() => undefined);
+    const step = chooseStep(random, SESSION_STEPS);
+    await step.run(page, random, undefined).catch(() => undefined);
     const found = await page.evaluate(() => {
       const w = window as unknown as { __longTasks: number[] };
       const tasks = w.__longTasks.filter((ms) => ms > 50);

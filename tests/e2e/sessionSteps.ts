@@ -15,16 +15,17 @@ export function mulberry32(seed: number): () => number {
   };
 }
 
-export type SessionStep = (page: Page, random: () => number) => Promise<void>;
+/** One edit; `extra` is what a caller's own steps need besides the page (the shared ones take none). */
+export type SessionStep<Extra = unknown> = (page: Page, random: () => number, extra: Extra) => Promise<void>;
 
 /** A kind of edit, with its weight (how often a user does it) and its name. */
-export interface WeightedStep {
+export interface WeightedStep<Extra = unknown> {
   readonly weight: number;
   readonly name: string;
-  readonly run: SessionStep;
+  readonly run: SessionStep<Extra>;
 }
 
-const pick = <T>(random: () => number, items: readonly T[]): T => items[Math.floor(random() * items.length)]!;
+export const pick = <T>(random: () => number, items: readonly T[]): T => items[Math.floor(random() * items.length)]!;
 const handle = (page: Page, k: number) => page.locator(`svg[aria-label="Curve editor"] [aria-label="Control point ${k}"]`);
 const button = (page: Page, name: string) => page.getByRole('button', { name, exact: true });
 const pointCount = (page: Page) =>
@@ -96,10 +97,10 @@ export const SESSION_STEPS: readonly WeightedStep[] = [
   } },
 ];
 
-/** Chooses the next edit with the seeded generator, by weight. */
-export function chooseStep(random: () => number): WeightedStep {
-  const total = SESSION_STEPS.reduce((sum, step) => sum + step.weight, 0);
+/** Chooses the next of `steps` with the seeded generator, by weight. */
+export function chooseStep<Extra>(random: () => number, steps: readonly WeightedStep<Extra>[]): WeightedStep<Extra> {
+  const total = steps.reduce((sum, step) => sum + step.weight, 0);
   let r = random() * total;
-  for (const step of SESSION_STEPS) if ((r -= step.weight) < 0) return step;
-  return SESSION_STEPS[SESSION_STEPS.length - 1]!;
+  for (const step of steps) if ((r -= step.weight) < 0) return step;
+  return steps[steps.length - 1]!;
 }
