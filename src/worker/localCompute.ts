@@ -4,13 +4,14 @@ import { createBufferPool } from './bufferPool';
 import type { FrameParams } from './client';
 import { computeFrame, errorResult } from './compute';
 import type { FrameResult, WorkerResponse } from './protocol';
-import { createSchemeCache } from './schemeCache';
+import { createSchemeCache, schemeKey } from './schemeCache';
 
 /**
  * The main thread's budget for computing a frame itself, in the animation frame that draws it. A frame is
  * computed here when it makes at most SYNC_VALUES numbers (curve, level polygons and φ together) and the
- * recent compute rate (milliseconds per number, over the last frames computed anywhere) says it takes at most
- * SYNC_MS. Anything larger goes to the worker. The default scene makes about 10^4 numbers in under a millisecond.
+ * recent compute rate (milliseconds per number, over the last frames computed anywhere that reused their
+ * scheme's mask and φ) says it takes at most SYNC_MS. Anything larger goes to the worker. The default scene
+ * makes about 10^4 numbers in under a millisecond.
  */
 export const SYNC_VALUES = 2 ** 17;
 export const SYNC_MS = 4;
@@ -47,6 +48,7 @@ export function createLocalCompute(): LocalCompute {
   const pool = createBufferPool(8, 2 ** 24);
   const cache = createSchemeCache(4, pool);
   let msPerValue: number | null = null;
+  let lastScheme: string | null = null;
   const mine = new WeakSet<FrameResult>();
 
   const learn = (values: number, ms: number): void => {
@@ -70,6 +72,12 @@ export function createLocalCompute(): LocalCompute {
       }
     },
     learn(result) {
+      const scheme = `${schemeKey(result.scheme)} phiLevel=${result.phiLevel}`;
+      const repeated = scheme === lastScheme;
+      lastScheme = scheme;
+      // A frame of a new scheme also made its mask, φ and properties, once, often through kernels not yet
+      // compiled (a change of N is a new mask length): its time says nothing of the next frame's.
+      if (!repeated) return;
       learn(result.curve.length + result.levels.reduce((sum, level) => sum + level.length, 0) + 2 * result.phi.x.length, result.computeMs);
     },
     recycle(result) {
