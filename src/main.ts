@@ -59,7 +59,7 @@ const views: View[] = [
   editor,
   createControls(layout.controls, dispatch, { onFit: () => editor.fit() }),
   createPhiChart(layout.phi),
-  createMaskChart(layout.mask),
+  createMaskChart(layout.mask, dispatch),
   createNotices(layout.notices, dispatch),
   createToolbar(layout.toolbar, {
     dispatch,

@@ -1,8 +1,8 @@
 import { integerValues } from './integerValues';
 import { DESCENDING_RULES, type DescendingRun } from './internal/descendingRules';
-import { checkInteger, checkOut, checkOutputSize } from './internal/limits';
+import { checkFiniteOutput, checkInteger, checkOut, checkOutputSize, checkWork } from './internal/limits';
 import { sequenceLength, subdivideToLevel, subdivisionStep } from './internal/step';
-import { supportLength } from './support';
+import { checkMask, phaseGrowth, supportLength } from './support';
 import type { Mask, Samples } from './types';
 
 /** The M-adic grid x_i = offset + i / M^level for i = 0 … count−1. */
@@ -41,11 +41,13 @@ export interface RefinableOptions {
 
 /** φ(i / M^level) on [0, L], exact to rounding: the eigenvector at the integers, then refinement (18). */
 export function refinableValues(mask: Mask, level: number, options: RefinableOptions = {}): Samples {
+  checkMask(mask);
   checkInteger(level, 'level', 0);
   const L = supportLength(mask);
   const M = mask.dilation;
   const count = phiSampleCount(mask, level);
   checkOutputSize(2 * count, `refinableValues at level ${level}`);
+  checkWork(count * ((Math.ceil(mask.coefficients.length / M) * M) / (M - 1) + L + 1), `refinableValues at level ${level}`);
   const { out } = options;
   if (out !== undefined) {
     checkOut(out.x, count, []);
@@ -54,11 +56,14 @@ export function refinableValues(mask: Mask, level: number, options: RefinableOpt
   const phi = integerValues(mask);
   const x = out?.x ?? new Float64Array(count);
   const y = out?.y ?? new Float64Array(count);
-  // The level-J cascade (count − L values) goes into y, and the stencil then runs over y in place, reading
-  // zeros past the cascade's end. The levels before it fit, in turn, into two halves of x, which the grid overwrites last.
-  if (out !== undefined) y.fill(0, count - L);
-  impulseCascadeInto(mask, level, x, y.subarray(0, count - L));
+  // The level-J cascade (count − L values, fewer when K/(M−1) is not whole) goes into y, and the stencil then runs
+  // over y in place, reading zeros past the cascade's end. The levels before it fit, in turn, into two halves of x,
+  // which the grid overwrites last.
+  const cascade = sequenceLength(1, mask, level, false);
+  if (out !== undefined) y.fill(0, cascade);
+  impulseCascadeInto(mask, level, x, y.subarray(0, cascade));
   stencilInPlace(y, phi);
+  if (!cascadeStaysFinite(mask, level)) checkFiniteOutput(y, `refinableValues at level ${level}`);
   return { x: gridInto(x, M, level, 0), y };
 }
 
@@ -84,6 +89,12 @@ function impulseCascadeInto(mask: Mask, level: number, scratch: Float64Array, ta
     current = subdivisionStep(current, mask, { dim: 1, closed: false, out: halves.subarray(from, from + size(j)) });
   }
   subdivisionStep(current, mask, { dim: 1, closed: false, out: target });
+}
+
+/** Whether every value of the cascade is surely finite: a step grows |values| at most by B = max_r Σ_t |a_(r+Mt)|. */
+function cascadeStaysFinite(mask: Mask, level: number): boolean {
+  // The margin covers the rounding of each sum, a factor of at most (1 + 2^−52)^K per step, and the stencil's Σ |φ(t)|.
+  return phaseGrowth(mask) ** level < 1e290;
 }
 
 /**
@@ -132,10 +143,12 @@ function descendingTaps({ s, w, lo, top, bottom }: DescendingRun): void {
  * It converges to φ as the level grows, but is not exact at any level.
  */
 export function cascadeIterate(mask: Mask, level: number): Samples {
+  checkMask(mask);
   checkInteger(level, 'level', 0);
   const count = sequenceLength(1, mask, level, false);
   checkOutputSize(2 * count, `cascadeIterate at level ${level}`);
-  supportLength(mask);
+  checkWork(count * Math.ceil(mask.coefficients.length / mask.dilation), `cascadeIterate at level ${level}`);
   const y = subdivideToLevel(new Float64Array([1]), mask, level, { dim: 1, closed: false });
+  if (!cascadeStaysFinite(mask, level)) checkFiniteOutput(y, `cascadeIterate at level ${level}`);
   return { x: madicGrid(y.length, mask.dilation, level), y };
 }

@@ -1,4 +1,4 @@
-import { maskInfo, refinableValues, type MaskInfo, type MaskSource } from '../core/index';
+import { cascadeIterate, limitExists, maskInfo, refinableValues, type MaskInfo, type MaskSource } from '../core/index';
 import type { BufferPool } from './bufferPool';
 import { maskFor } from './maskFor';
 import type { SchemeSamples } from './curveFrame';
@@ -24,6 +24,8 @@ export function schemeKey(scheme: MaskSource): string {
       return `pitolli h=${scheme.h} N=${scheme.N} M=${scheme.M}`;
     case 'gpp':
       return `gpp m=${scheme.m} h=${scheme.h} l=${scheme.l ?? '-'}`;
+    case 'custom':
+      return `custom M=${scheme.M} a=${scheme.a.join(',')}`;
     default:
       throw new RangeError(`scheme.family must be 'bspline', 'pitolli' or 'gpp', got ${String((scheme as { family: unknown }).family)}.`);
   }
@@ -41,7 +43,10 @@ export function schemeSamples(scheme: MaskSource, phiLevel: number, pool?: Buffe
 /** The mask, its maskInfo and its exact φ samples, computed once per scheme and φ level. */
 export function computeSchemeData(scheme: MaskSource, phiLevel: number, pool?: BufferPool): SchemeData {
   const samples = schemeSamples(scheme, phiLevel, pool);
-  return { ...samples, info: maskInfo(samples.mask) };
+  const info = maskInfo(samples.mask);
+  // Without a limit there is no φ to sample: the φ chart shows the cascade at that level instead, diverging.
+  if (limitExists(info)) return { ...samples, info };
+  return { ...samples, phi: cascadeIterate(samples.mask, samples.phiLevel), info };
 }
 
 /** A cache holding the `capacity` most recently used schemes; failures are not cached. φ lives in `pool`'s memory. */
