@@ -50,6 +50,16 @@ test('a worker crash in the middle of a drag is reported, keeps the dragged desi
   await expect.poll(() => design(page)).toEqual(start);
 });
 
+/** 400 points on a wobbly circle, Pitolli N = 6, M = 3: a scene over the main thread's budget, so its frames go to the worker. */
+function workerScene(count = 400): string {
+  const points = Array.from({ length: count }, (_, i) => {
+    const t = (2 * Math.PI * i) / count;
+    const r = 1 + 0.15 * Math.sin(9 * t);
+    return `${(r * Math.cos(t)).toFixed(4)},${(r * Math.sin(t)).toFixed(4)}`;
+  });
+  return `#family=pitolli&h=0.5&N=6&M=3&closed=1&level=8&pts=${points.join(';')}`;
+}
+
 test('a worker that does not answer is restarted after its time-out, and the edit is drawn after all', async ({ page }) => {
   // No valid request runs long (every level is capped), so the hang is simulated: the next frame request
   // after the flag is set is swallowed on its way to the worker, once.
@@ -67,8 +77,9 @@ test('a worker that does not answer is restarted after its time-out, and the edi
       }
     };
   });
-  await openApp(page, DEFAULT_HASH);
+  await openApp(page, workerScene());
   const before = await curveData(page);
+  const [x, y] = (await design(page)).points[2]!;
   await page.evaluate(() => {
     (window as unknown as { swallowNextFrame: boolean }).swallowNextFrame = true;
   });
@@ -79,5 +90,6 @@ test('a worker that does not answer is restarted after its time-out, and the edi
   expect(Date.now() - started).toBeGreaterThanOrEqual(3500);
   await expect.poll(() => curveData(page)).not.toBe(before);
   await expect.poll(() => drawsCurrentDesign(page)).toBe(true);
-  expect((await design(page)).points[2]).toEqual([0.6, 0.6667]);
+  const [nx, ny] = (await design(page)).points[2]!;
+  expect([nx - x, ny - y].map((v) => Number(v.toFixed(9)))).toEqual([0.1, 0]);
 });
