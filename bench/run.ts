@@ -3,16 +3,18 @@
 // `tsx bench/run.ts --only kernel,phi` runs just the named parts (kernel, phi, browser, bundle) and
 // leaves results.json alone, since a partial run would overwrite the other parts' figures.
 import { execSync } from 'node:child_process';
-import { cpus } from 'node:os';
+import { cpus, loadavg } from 'node:os';
 import { writeFileSync } from 'node:fs';
-import { browserBench, type GestureRow } from './browser';
+import { browserBench, type BrowserResults } from './browser';
 import { bundleBench, type BundleRow } from './bundle';
 import { kernelBench, type KernelRow } from './kernel';
 import { phiBench, type PhiRow } from './phi';
+import { speedTable, type BenchResults } from './readmeTable';
 
 const round = (x: number, digits = 3) => Number(x.toPrecision(digits));
 
 const machine = { nproc: cpus().length, cpu: cpus()[0]?.model ?? 'unknown', node: process.version };
+const loadAtStart = loadavg()[0]!;
 const commit = execSync('git rev-parse --short HEAD').toString().trim();
 const PARTS = ['kernel', 'phi', 'browser', 'bundle'] as const;
 const onlyAt = process.argv.indexOf('--only');
@@ -39,18 +41,25 @@ if (runs('kernel')) {
 
 let phi: PhiRow[] = [];
 if (runs('phi')) {
-  console.log('2. φ: refinableValues time against a copy of its output');
+  console.log('2. φ: refinableValues time against a copy of its output; "into out" reuses the arrays, as the worker does');
   phi = phiBench();
-  console.table(phi.map((r) => ({ mask: r.mask, level: r.level, doubles: r.outputDoubles, 'φ ms': round(r.phiMs), 'copy ms': round(r.copyMs), 'φ / copy': round(r.ratio) })));
+  console.table(phi.map((r) => ({
+    mask: r.mask, level: r.level, doubles: r.outputDoubles, 'into out ms': round(r.phiMs), 'fresh ms': round(r.freshMs), 'copy ms': round(r.copyMs),
+    'into out / copy': round(r.ratio), 'fresh / copy': round(r.freshRatio),
+  })));
 }
 
-let browser: GestureRow[] = [];
+let browser: BrowserResults | null = null;
 if (runs('browser')) {
-  console.log('3. Browser: input-to-paint (ms), 200 inputs per gesture, one per animation frame');
+  console.log('3. Browser: input-to-paint (ms) of isolated inputs, from the event to the next animation frame after the draw');
   browser = await browserBench();
-  console.table(browser.map((r) => ({
-    scene: r.scene, gesture: r.gesture, samples: r.samples, p50: round(r.p50), p95: round(r.p95), 'long tasks': r.longTasks, 'p95 / baseline p95': round(r.ratio),
+  console.table(browser.gestures.map((r) => ({
+    scene: r.scene, gesture: r.gesture, samples: r.samples, p50: round(r.p50), p95: round(r.p95), 'frames waited p90': r.framesWaitedP90,
+    'long tasks': r.longTasks, 'p95 / baseline p95': round(r.ratio),
   })));
+  const { trace, session } = browser;
+  console.log(`   probe against a trace, ${trace.inputs} arrow-key presses on h: median probe ${round(trace.probeMedian)} ms, median trace (keydown to swap) ${round(trace.traceMedian)} ms, median difference ${round(trace.medianDifference)} ms`);
+  console.log(`   random session, seed ${session.seed}, ${session.actions} actions: ${session.longTasks} long tasks by the clock ${JSON.stringify(session.longTaskActions)}, ${session.cpuLongTasks} over 50 ms of CPU (longest task ${round(session.maxTaskCpuMs)} ms of CPU)`);
 }
 
 let bundle: BundleRow[] = [];
@@ -63,11 +72,13 @@ if (runs('bundle')) {
   console.log(`initial JavaScript: ${(initialGzip / 1024).toFixed(1)} KiB gzip`);
 }
 
+const results: BenchResults = {
+  date: new Date().toISOString(), commit, machine, load: { start: loadAtStart, end: loadavg()[0]! },
+  kernel, phi, browser, bundle: { files: bundle, initialGzipBytes: initialGzip },
+};
+console.log(`\nREADME speed section (npx tsx bench/readme.ts writes it from bench/results.json):\n\n${speedTable(results)}\n`);
 if (only === PARTS) {
-  writeFileSync(
-    'bench/results.json',
-    `${JSON.stringify({ date: new Date().toISOString(), commit, machine, kernel, phi, browser, bundle: { files: bundle, initialGzipBytes: initialGzip } }, null, 2)}\n`,
-  );
+  writeFileSync('bench/results.json', `${JSON.stringify(results, null, 2)}\n`);
   console.log('wrote bench/results.json');
 } else {
   console.log(`partial run (--only ${only.join(',')}, commit ${commit}, ${machine.nproc} cores, Node ${machine.node}): bench/results.json left as it was`);

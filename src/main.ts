@@ -7,6 +7,7 @@ import { createStore } from './state/store';
 import { spawnJobWorker, spawnWorker } from './worker/spawn';
 import { createJobClient } from './worker/jobClient';
 import { createComputeClient } from './worker/client';
+import { createLocalCompute } from './worker/localCompute';
 import { createLayout } from './ui/layout';
 import { createEditor } from './ui/editor/editor';
 import { createControls } from './ui/controls/controls';
@@ -56,22 +57,15 @@ const editor = createEditor(layout.editor, dispatch, { onViewChange: () => frame
 const properties = createProperties(layout.properties);
 const editorLegend = createEditorLegend(layout.editor);
 const phiChart = createPhiChart(layout.phi);
+const teach = { dispatch, jobs: createJobClient(spawnJobWorker), editor, getState: store.getState, figureSlot: layout.figure };
+// Drawn in the frame of each input; the panels after it, when the page is idle.
 const views: View[] = [
   editor,
   editorLegend,
   createControls(layout.controls, dispatch, { onFit: () => editor.fit() }),
   phiChart,
   createMaskChart(layout.mask, dispatch),
-  properties,
   createNotices(layout.notices, dispatch),
-];
-const teach = { dispatch, jobs: createJobClient(spawnJobWorker), editor, getState: store.getState, figureSlot: layout.figure };
-views.push(
-  createLessonsPanel(layout.lessons.gallery, teach),
-  createAnalysisPanel(layout.lessons.analysis, teach),
-  createShapePanel(layout.lessons.shape, teach),
-);
-views.push(
   createToolbar(layout.toolbar, {
     dispatch,
     getState: store.getState,
@@ -81,7 +75,13 @@ views.push(
     views: { editor: layout.editor, phi: layout.phi, mask: layout.mask },
   }),
   createModes(layout, { dispatch, getState: store.getState }),
-);
+];
+const panels: View[] = [
+  properties,
+  createLessonsPanel(layout.lessons.gallery, teach),
+  createAnalysisPanel(layout.lessons.analysis, teach),
+  createShapePanel(layout.lessons.shape, teach),
+];
 
 views.push(
   ...createDesigner({
@@ -102,7 +102,9 @@ const client = createComputeClient({
 const frameLoop = createFrameLoop({
   store,
   client,
+  local: createLocalCompute(),
   views,
+  panels,
   view: () => ({ pixelsPerUnit: editor.pixelsPerUnit() }),
   latency,
   predictor,

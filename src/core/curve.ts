@@ -1,6 +1,6 @@
 import { integerValues } from './integerValues';
 import { convolveRange } from './internal/convolve';
-import { checkBoolean, checkFiniteOutput, checkInteger, checkOutputSize, checkPointArray, checkWork, closedOption } from './internal/limits';
+import { checkBoolean, checkFiniteOutput, checkInteger, checkOut, checkOutputSize, checkPointArray, checkWork, closedOption } from './internal/limits';
 import { scratchLength, sequenceLength, subdivideToLevel } from './internal/step';
 import { epiControlPolygon, interpolationMask, openCurveEPI } from './openCurveEPI';
 import { checkMask, supportLength } from './support';
@@ -148,12 +148,6 @@ function wholeAtTheEnds(curve: Float64Array, phi: Float64Array): void {
   const last = 1 - phi[0]!;
   if (first !== 1 && first > 0) for (let d = 0; d < 2; d++) curve[d]! /= first;
   if (last !== 1 && last > 0) for (let d = 0; d < 2; d++) curve[curve.length - 2 + d]! /= last;
-}
-
-/** Throws unless `out` has `length` numbers and shares no memory with the inputs. */
-export function checkOut(out: Float64Array, length: number, inputs: readonly (Float64Array | undefined)[]): void {
-  if (out.length !== length) throw new RangeError(`out must have length ${length} (the output's), got ${out.length}.`);
-  if (inputs.some((input) => input?.buffer === out.buffer)) throw new RangeError('out must not share memory with the inputs.');
 }
 
 /**

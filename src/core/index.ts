@@ -10,6 +10,7 @@ export type { SubdivideOptions, LevelsOptions } from './subdivide';
 export { curveLayout, curvePoints, controlPolygon, limitPoints, minimumPoints } from './curve';
 export type { CurveLayout, CurvePointsOptions, Ends } from './curve';
 export { refinableValues, cascadeIterate, phiSampleCount } from './refinable';
+export type { RefinableOptions } from './refinable';
 export { integerValues, MAX_INTEGER_SUPPORT } from './integerValues';
 export { supportLength, supportInterval, phaseSums, satisfiesSumRule, isSymmetric } from './support';
 export { makeMask } from './scheme';

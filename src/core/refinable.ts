@@ -1,5 +1,6 @@
 import { integerValues } from './integerValues';
-import { checkFiniteOutput, checkInteger, checkOutputSize, checkWork } from './internal/limits';
+import { DESCENDING_RULES, type DescendingRun } from './internal/descendingRules';
+import { checkFiniteOutput, checkInteger, checkOut, checkOutputSize, checkWork } from './internal/limits';
 import { sequenceLength, subdivideToLevel, subdivisionStep } from './internal/step';
 import { checkMask, phaseGrowth, supportLength } from './support';
 import type { Mask, Samples } from './types';
@@ -32,8 +33,14 @@ function isPowerOfTwo(M: number): boolean {
   return Number.isInteger(Math.log2(M));
 }
 
+/** Options of refinableValues: caller-owned arrays to write the samples into. */
+export interface RefinableOptions {
+  /** x and y of length phiSampleCount(mask, level), two arrays apart; they are overwritten and returned. */
+  readonly out?: Samples | undefined;
+}
+
 /** φ(i / M^level) on [0, L], exact to rounding: the eigenvector at the integers, then refinement (18). */
-export function refinableValues(mask: Mask, level: number): Samples {
+export function refinableValues(mask: Mask, level: number, options: RefinableOptions = {}): Samples {
   checkMask(mask);
   checkInteger(level, 'level', 0);
   const L = supportLength(mask);
@@ -41,12 +48,20 @@ export function refinableValues(mask: Mask, level: number): Samples {
   const count = phiSampleCount(mask, level);
   checkOutputSize(2 * count, `refinableValues at level ${level}`);
   checkWork(count * ((Math.ceil(mask.coefficients.length / M) * M) / (M - 1) + L + 1), `refinableValues at level ${level}`);
+  const { out } = options;
+  if (out !== undefined) {
+    checkOut(out.x, count, []);
+    checkOut(out.y, count, [out.x]);
+  }
   const phi = integerValues(mask);
-  const x = new Float64Array(count);
-  const y = new Float64Array(count);
-  // The level-J cascade (count − L values, fewer when K/(M−1) is not whole) goes into y, and the stencil then runs over y in place.
-  // The levels before it fit, in turn, into two halves of x, which the grid overwrites last.
-  impulseCascadeInto(mask, level, x, y.subarray(0, sequenceLength(1, mask, level, false)));
+  const x = out?.x ?? new Float64Array(count);
+  const y = out?.y ?? new Float64Array(count);
+  // The level-J cascade (count − L values, fewer when K/(M−1) is not whole) goes into y, and the stencil then runs
+  // over y in place, reading zeros past the cascade's end. The levels before it fit, in turn, into two halves of x,
+  // which the grid overwrites last.
+  const cascade = sequenceLength(1, mask, level, false);
+  if (out !== undefined) y.fill(0, cascade);
+  impulseCascadeInto(mask, level, x, y.subarray(0, cascade));
   stencilInPlace(y, phi);
   if (!cascadeStaysFinite(mask, level)) checkFiniteOutput(y, `refinableValues at level ${level}`);
   return { x: gridInto(x, M, level, 0), y };
@@ -67,14 +82,13 @@ function impulseCascadeInto(mask: Mask, level: number, scratch: Float64Array, ta
   const last = size(level - 1);
   const before = level >= 2 ? size(level - 2) : 0;
   const halves = last + before <= scratch.length ? scratch : new Float64Array(last + before);
-  const finite = cascadeStaysFinite(mask, level);
   let current: Float64Array = new Float64Array([1]);
   for (let j = 1; j < level; j++) {
     // Step level−1 lands in the first half, level−2 in the second, and so on back, alternately.
     const from = (level - 1 - j) % 2 === 0 ? 0 : last;
-    current = subdivisionStep(current, mask, { dim: 1, closed: false, out: halves.subarray(from, from + size(j)), finite });
+    current = subdivisionStep(current, mask, { dim: 1, closed: false, out: halves.subarray(from, from + size(j)) });
   }
-  subdivisionStep(current, mask, { dim: 1, closed: false, out: target, finite });
+  subdivisionStep(current, mask, { dim: 1, closed: false, out: target });
 }
 
 /** Whether every value of the cascade is surely finite: a step grows |values| at most by B = max_r Σ_t |a_(r+Mt)|. */
@@ -103,10 +117,10 @@ function stencilInPlace(s: Float64Array, phi: Float64Array): void {
   // Values j ≥ hi have every term; below that the terms u > j fall before the start.
   if (top >= hi) {
     // The written-out rules take values in pairs; an odd one left at the bottom is done alone.
-    const rule = DESCENDING[w.length];
+    const rule = DESCENDING_RULES[w.length];
     const pairs = rule ? Math.floor((top - hi + 1) / 2) : 0;
-    if (rule && pairs > 0) rule(s, w, lo, top, top - 2 * pairs + 1);
-    descendingTaps(s, w, lo, top - 2 * pairs, hi);
+    if (rule && pairs > 0) rule({ s, w, lo, top, bottom: top - 2 * pairs + 1 });
+    descendingTaps({ s, w, lo, top: top - 2 * pairs, bottom: hi });
   }
   for (let j = full - 1; j >= 0; j--) {
     let sum = 0;
@@ -115,58 +129,14 @@ function stencilInPlace(s: Float64Array, phi: Float64Array): void {
   }
 }
 
-/** s_j ← Σ_t w_t s_(j−lo−t) for j from `top` down to `bottom`, summed from t = 0 up (the rules below: an even count). */
-type DescendingRule = (s: Float64Array, w: Float64Array, lo: number, top: number, bottom: number) => void;
-
-function descendingTaps(s: Float64Array, w: Float64Array, lo: number, top: number, bottom: number): void {
+/** s_j ← Σ_t w_t s_(j−lo−t) for j from `top` down to `bottom`, summed from t = 0 up, with a loop over the taps. */
+function descendingTaps({ s, w, lo, top, bottom }: DescendingRun): void {
   for (let j = top; j >= bottom; j--) {
     let sum = 0;
     for (let t = 0, k = j - lo; t < w.length; t++, k--) sum += w[t]! * s[k]!;
     s[j] = sum;
   }
 }
-
-const DESCENDING: readonly (DescendingRule | undefined)[] = [
-  undefined,
-  (s, w, lo, top, bottom) => {
-    const w0 = w[0]!;
-    for (let j = top; j > bottom; j -= 2) {
-      const v0 = s[j - lo]!, v1 = s[j - lo - 1]!;
-      s[j] = 0 + w0 * v0;
-      s[j - 1] = 0 + w0 * v1;
-    }
-  },
-  (s, w, lo, top, bottom) => {
-    const w0 = w[0]!, w1 = w[1]!;
-    let v0 = s[top - lo]!;
-    for (let j = top; j > bottom; j -= 2) {
-      const v1 = s[j - lo - 1]!, v2 = s[j - lo - 2]!;
-      s[j] = 0 + w0 * v0 + w1 * v1;
-      s[j - 1] = 0 + w0 * v1 + w1 * v2;
-      v0 = v2;
-    }
-  },
-  (s, w, lo, top, bottom) => {
-    const w0 = w[0]!, w1 = w[1]!, w2 = w[2]!;
-    let v0 = s[top - lo]!, v1 = s[top - lo - 1]!;
-    for (let j = top; j > bottom; j -= 2) {
-      const v2 = s[j - lo - 2]!, v3 = s[j - lo - 3]!;
-      s[j] = 0 + w0 * v0 + w1 * v1 + w2 * v2;
-      s[j - 1] = 0 + w0 * v1 + w1 * v2 + w2 * v3;
-      v0 = v2; v1 = v3;
-    }
-  },
-  (s, w, lo, top, bottom) => {
-    const w0 = w[0]!, w1 = w[1]!, w2 = w[2]!, w3 = w[3]!;
-    let v0 = s[top - lo]!, v1 = s[top - lo - 1]!, v2 = s[top - lo - 2]!;
-    for (let j = top; j > bottom; j -= 2) {
-      const v3 = s[j - lo - 3]!, v4 = s[j - lo - 4]!;
-      s[j] = 0 + w0 * v0 + w1 * v1 + w2 * v2 + w3 * v3;
-      s[j - 1] = 0 + w0 * v1 + w1 * v2 + w2 * v3 + w3 * v4;
-      v0 = v2; v1 = v3; v2 = v4;
-    }
-  },
-];
 
 /**
  * The plain cascade iterate at `level`: the unit impulse subdivided `level` times, placed at i / M^level.

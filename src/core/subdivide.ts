@@ -1,6 +1,6 @@
-import { checkOut, checkPoints, controlPolygon, type Ends } from './curve';
+import { checkPoints, controlPolygon, type Ends } from './curve';
 import { interpolationMask } from './openCurveEPI';
-import { checkFiniteOutput, checkInteger, checkOutputSize, checkPointArray, checkWork, closedOption } from './internal/limits';
+import { checkFiniteOutput, checkInteger, checkOut, checkOutputSize, checkPointArray, checkWork, closedOption } from './internal/limits';
 import { sequenceLength, subdivisionStep } from './internal/step';
 import { checkMask, phaseGrowth } from './support';
 import type { CurveOptions, Mask, Points } from './types';
@@ -28,7 +28,7 @@ export function subdivideOnce(points: Points, mask: Mask, options?: SubdivideOpt
     checkOut(out, length, [points]);
   }
   // Finite points and a step that cannot overflow: max |P| times the largest phase sum of |a_k| stays finite.
-  if (largestMagnitude(points) * phaseGrowth(mask) < 1e300) return subdivisionStep(points, mask, { dim: 2, closed, out, finite: true });
+  if (largestMagnitude(points) * phaseGrowth(mask) < 1e300) return subdivisionStep(points, mask, { dim: 2, closed, out });
   return checkFiniteOutput(subdivisionStep(points, mask, { dim: 2, closed, out }), 'subdivideOnce');
 }
 

@@ -86,7 +86,7 @@ test("each chart's text alternative gives what it shows: φ's support and maximu
 async function ringAndGround(page: Page): Promise<{ what: string; ring: string; ground: string; width: number; visible: boolean }> {
   return page.evaluate(() => {
     const focused = document.activeElement as HTMLElement | SVGElement;
-    const ring = focused.matches('g.handle') ? focused.querySelector('.ring')! : focused;
+    const ring = focused.matches('.handle') ? focused.closest('svg')!.querySelector('.handle-ring')! : focused;
     const style = getComputedStyle(ring);
     const isHandle = ring !== focused;
     // The ring is drawn outside the element (outline-offset, or around the dot): its ground is the first painted
@@ -133,7 +133,7 @@ for (const dark of [false, true]) {
       page.getByRole('slider', { name: 'h', exact: true }),
       page.getByRole('combobox', { name: 'Scheme' }),
       page.getByRole('button', { name: 'Fit view', exact: true }),
-      page.locator('svg[aria-label="Curve editor"] g.handle').first(),
+      page.locator('svg[aria-label="Curve editor"] .handle').first(),
       page.getByRole('complementary', { name: 'Details', exact: true }),
       page.getByRole('button', { name: 'Pitolli Fig. 1', exact: true }),
       page.getByRole('button', { name: 'Close figure', exact: true }),

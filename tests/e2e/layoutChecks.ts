@@ -34,9 +34,13 @@ export async function controlBoxes(page: Page): Promise<Box[]> {
       if (element.closest('[hidden]') || (element instanceof SVGElement && element.closest('svg[role="img"]') !== element && element.closest('svg[role="img"]'))) continue;
       const style = getComputedStyle(element);
       if (style.visibility !== 'visible' || style.display === 'none') continue;
-      // The editor's handles count by their dot and ring, not by the invisible hit circle around them.
-      const measured = element.matches('g.handle') ? element.querySelector('.ring') ?? element : element;
-      const r = measured.getBoundingClientRect();
+      // The editor's handles count by their dot and ring (the ring's radius about the point), not by the
+      // invisible hit circle around them.
+      let r = element.getBoundingClientRect();
+      if (element.matches('.handle')) {
+        const ring = parseFloat(getComputedStyle(element.closest('svg')!.querySelector('.handle-ring')!).r);
+        r = new DOMRect(r.x + r.width / 2 - ring, r.y + r.height / 2 - ring, 2 * ring, 2 * ring);
+      }
       if (r.width <= 1 || r.height <= 1) continue;
       const name = element.getAttribute('aria-label') ?? element.textContent?.trim().slice(0, 30) ?? element.tagName;
       boxes.push({ name: `${element.tagName.toLowerCase()} "${name}"`, x: r.x + scrollX, y: r.y + scrollY, width: r.width, height: r.height });

@@ -6,7 +6,9 @@ import { controlBoxes, horizontalOverflow, overlaps, reachablePoint } from './la
 const editorBox = async (page: Page) => (await page.locator('svg[aria-label="Curve editor"]').boundingBox())!;
 const rootFontPx = (page: Page) => page.evaluate(() => parseFloat(getComputedStyle(document.documentElement).fontSize));
 const curveStroke = (page: Page) => page.locator('svg[aria-label="Curve editor"] path.curve').evaluate((path) => parseFloat(getComputedStyle(path).strokeWidth));
-const dotRadius = (page: Page) => controlPoint(page, 1).locator('.dot').evaluate((dot) => parseFloat(getComputedStyle(dot).r));
+// A dot is the round cap of the edge stroke: its radius is half the stroke's width.
+const dotRadius = (page: Page) =>
+  page.locator('svg[aria-label="Curve editor"] .handle-dots-edge').evaluate((edge) => parseFloat(getComputedStyle(edge).strokeWidth) / 2);
 
 test('present=1 opens with the editor filling the screen, large type, thick lines, big handles and the sliders beside it', async ({ page }) => {
   await openApp(page);

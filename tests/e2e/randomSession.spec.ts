@@ -1,6 +1,7 @@
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { controlPoint, curveData, DEFAULT_HASH, openApp, pathPoints } from './app';
+import { chooseStep, mulberry32, pick, SESSION_STEPS, type WeightedStep } from './sessionSteps';
 import { limitPoints, makeMask, openCurveEPI } from '../../src/core/index';
 import { formatHash } from '../../src/state/hash';
 import type { AppState, Design } from '../../src/state/types';
@@ -9,18 +10,6 @@ import type { AppState, Design } from '../../src/state/types';
 test.use({ actionTimeout: 3000 });
 
 type Ripplet = { state(): AppState; frame(): { level: number } | null };
-
-/** Tommy Ettinger's mulberry32: a tiny seeded generator of floats in [0, 1). */
-function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 const SEED = 20240611;
 const ACTIONS = 300;
@@ -62,92 +51,22 @@ interface Tabs {
   readonly other: Page;
 }
 
-type Step = (page: Page, random: () => number, tabs: Tabs) => Promise<void>;
-
-const pick = <T>(random: () => number, items: readonly T[]): T => items[Math.floor(random() * items.length)]!;
-
-async function editorBox(page: Page) {
-  return (await page.locator('svg[aria-label="Curve editor"]').boundingBox())!;
-}
-
-async function randomInside(page: Page, random: () => number): Promise<[number, number]> {
-  const box = await editorBox(page);
-  return [box.x + 40 + random() * (box.width - 80), box.y + 40 + random() * (box.height - 80)];
-}
-
-const steps: readonly (readonly [number, string, Step])[] = [
-  [18, 'drag', async (page, random) => {
-    const count = (await design(page)).points.length;
-    const handle = await controlPoint(page, 1 + Math.floor(random() * count)).boundingBox();
-    if (handle === null) return;
-    const [tx, ty] = await randomInside(page, random);
-    await page.mouse.move(handle.x + handle.width / 2, handle.y + handle.height / 2);
-    await page.mouse.down();
-    await page.mouse.move(tx, ty, { steps: 3 });
-    await page.mouse.up();
-  }],
-  [12, 'slider keys', async (page, random) => {
-    const sliders = page.getByRole('slider');
-    const slider = sliders.nth(Math.floor(random() * (await sliders.count())));
-    await slider.focus();
-    await page.keyboard.press(pick(random, ['ArrowRight', 'ArrowLeft', 'ArrowUp', 'ArrowDown']));
-  }],
-  [6, 'number box', async (page, random) => {
-    const boxes = page.locator('input.param-number');
-    const box = boxes.nth(Math.floor(random() * (await boxes.count())));
-    await box.fill(pick(random, ['2', '3', '0.75', '1.5', '4', '-1', '99', '1e3', '']));
-    await box.press('Enter');
-  }],
-  [9, 'double-click insert', async (page, random) => {
-    const [x, y] = await randomInside(page, random);
-    await page.mouse.dblclick(x, y);
-  }],
-  [7, 'Delete', async (page, random) => {
-    const count = (await design(page)).points.length;
-    await controlPoint(page, 1 + Math.floor(random() * count)).focus();
-    await page.keyboard.press('Delete');
-  }],
-  [5, 'arrow nudge', async (page, random) => {
-    const count = (await design(page)).points.length;
-    await controlPoint(page, 1 + Math.floor(random() * count)).focus();
-    await page.keyboard.press(pick(random, ['ArrowRight', 'Shift+ArrowUp', 'ArrowDown', 'Shift+ArrowLeft']));
-  }],
-  [6, 'scheme', async (page, random) => {
-    await page.getByRole('combobox', { name: 'Scheme', exact: true }).selectOption(pick(random, ['bspline', 'pitolli', 'gpp', 'gpp-l']));
-  }],
-  [5, 'closed', async (page) => {
-    await page.getByRole('checkbox', { name: 'Closed', exact: true }).click();
-  }],
-  [22, 'undo', async (page, random) => {
-    if (random() < 0.5) {
-      // Forced: the button's state follows the next animation frame, and a click on a disabled button does nothing.
-      await button(page, 'Undo').click({ force: true });
-      return;
-    }
-    await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
-    await page.keyboard.press('Control+z');
-  }],
-  [10, 'redo', async (page, random) => {
-    if (random() < 0.5) {
-      await button(page, 'Redo').click({ force: true });
-      return;
-    }
-    await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
-    await page.keyboard.press(random() < 0.5 ? 'Control+y' : 'Control+Shift+z');
-  }],
-  [8, 'second tab edits', async (_page, random, { other }) => {
+/** The shared edits, and three of this test's own: a second tab edits, and storage fails and heals. */
+const steps: readonly WeightedStep<Tabs>[] = [
+  ...SESSION_STEPS,
+  { weight: 8, name: 'second tab edits', run: async (_page, random, { other }) => {
     const count = (await design(other)).points.length;
     await controlPoint(other, 1 + Math.floor(random() * count)).focus();
     await other.keyboard.press(pick(random, ['ArrowRight', 'ArrowUp', 'Shift+ArrowDown', 'ArrowLeft']));
-  }],
-  [3, 'storage fails', async (_page, random, tabs) => {
+  } },
+  { weight: 3, name: 'storage fails', run: async (_page, random, tabs) => {
     await (random() < 0.5 ? tabs.page : tabs.other).evaluate(() => {
       (window as unknown as { storageFault: boolean }).storageFault = true;
     });
-  }],
-  [4, 'storage works again', async (_page, _random, tabs) => {
+  } },
+  { weight: 4, name: 'storage works again', run: async (_page, _random, tabs) => {
     await heal(tabs);
-  }],
+  } },
 ];
 
 /** Makes every write to localStorage in this page throw QuotaExceededError while window.storageFault is set. */
@@ -179,12 +98,6 @@ test('a seeded session of 300 random edits, with a second tab and storage faults
   // 300 edits in two tabs, three reopenings and up to 100 undos: generous, for a loaded machine.
   test.setTimeout(300_000);
   const random = mulberry32(SEED);
-  const total = steps.reduce((sum, [weight]) => sum + weight, 0);
-  const chooseStep = (): readonly [number, string, Step] => {
-    let r = random() * total;
-    for (const step of steps) if ((r -= step[0]) < 0) return step;
-    return steps[steps.length - 1]!;
-  };
 
   await context.addInitScript(storageFaults);
   await openApp(page, DEFAULT_HASH);
@@ -194,7 +107,7 @@ test('a seeded session of 300 random edits, with a second tab and storage faults
   const tabs: Tabs = { page, other };
   const done = new Map<string, number>();
   for (let i = 0; i < ACTIONS; i++) {
-    const [, name, run] = chooseStep();
+    const { name, run } = chooseStep(random, steps);
     done.set(name, (done.get(name) ?? 0) + 1);
     await run(page, random, tabs);
   }

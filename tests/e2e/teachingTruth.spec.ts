@@ -103,7 +103,7 @@ test.describe('one lifecycle for overlays', () => {
     await expect(notices(page)).toContainText("Opened 'far.json' (Undo goes back): 1 pin removed, the sweep of h stopped");
     const view = await box(editor(page));
     for (const k of [1, 2, 3, 4]) {
-      const dot = await box(editor(page).locator(`[aria-label="Control point ${k}"]`));
+      const dot = await box(editor(page).locator(`.handle[data-index="${k - 1}"]`));
       expect(dot.x).toBeGreaterThanOrEqual(view.x);
       expect(dot.x + dot.width).toBeLessThanOrEqual(view.x + view.width);
       expect(dot.y).toBeGreaterThanOrEqual(view.y);

@@ -25,6 +25,12 @@ export function checkFinite(value: number, name: string): void {
   }
 }
 
+/** Throws unless `out` has `length` numbers and shares no memory with the inputs. */
+export function checkOut(out: Float64Array, length: number, inputs: readonly (Float64Array | undefined)[]): void {
+  if (out.length !== length) throw new RangeError(`out must have length ${length} (the output's), got ${out.length}.`);
+  if (inputs.some((input) => input?.buffer === out.buffer)) throw new RangeError('out must not share memory with the inputs.');
+}
+
 /** No call may take more than about this many multiply-adds: a second of work, so that no input can hang the tab. */
 export const MAX_WORK = 2 ** 27;
 

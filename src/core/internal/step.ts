@@ -1,8 +1,7 @@
 import type { Mask } from '../types';
 import { PLANAR_RULES, SCALAR_RULES, planarTaps, scalarTaps } from './phaseRules';
 import { phasesOf, type Phases } from './phases';
-import { planarInteriorStep } from './planarSteps';
-import { scalarInteriorStep } from './scalarSteps';
+import { planarInteriorStep, scalarInteriorStep } from './interiorSteps';
 
 /** How one step reads and writes: vectors of `dim` numbers, a closed (wrapping) or open sequence. */
 export interface StepOptions {
@@ -10,11 +9,6 @@ export interface StepOptions {
   readonly closed: boolean;
   /** Written into when it has the output's length (it must not share memory with the data). */
   readonly out?: Float64Array | undefined;
-  /**
-   * The caller has proved the step finite (finite data and a bound on the growth): the check that lets
-   * the written-out steps pad short phases with zero taps is skipped.
-   */
-  readonly finite?: boolean;
 }
 
 /** What every part of one step reads: the data, its phases and where the output goes. */
@@ -36,7 +30,7 @@ interface Step {
  * Closed sequences wrap (n → M·n); open ones grow to M(n−1)+K+1.
  */
 export function subdivisionStep(data: Float64Array, mask: Mask, options: StepOptions): Float64Array {
-  const { dim, closed, out, finite = false } = options;
+  const { dim, closed, out } = options;
   const M = mask.dilation;
   const n = data.length / dim;
   const length = sequenceLength(n, mask, 1, closed);
@@ -46,10 +40,11 @@ export function subdivisionStep(data: Float64Array, mask: Mask, options: StepOpt
   // Output block q (outputs Mq … Mq+M−1) reads the vectors q − width + 1 … q; for q in [first, n) all exist.
   const first = phases.width - 1;
   // The written-out steps take blocks in pairs; an odd one left over goes with the edges.
-  const unrolled = dim === 2 ? planarInteriorStep(M, phases.width) : dim === 1 ? scalarInteriorStep(M, phases.width) : undefined;
-  if (unrolled && n - first >= 2 && (finite || allPhasesFull(phases) || allFinite(data))) {
+  const taps = mask.coefficients.length;
+  const unrolled = dim === 2 ? planarInteriorStep(M, taps) : dim === 1 ? scalarInteriorStep(M, taps) : undefined;
+  if (unrolled && n - first >= 2) {
     const end = first + 2 * Math.floor((n - first) / 2);
-    unrolled(data, phases, first, end, result);
+    unrolled({ data, phases, from: first, to: end, out: result });
     if (end < n) edgeBlock(step, end);
   } else if (dim === 2) planarInterior(step, first, n);
   else componentInterior(step, first, n);
@@ -107,24 +102,6 @@ export function sequenceLength(n: number, mask: Mask, level: number, closed: boo
   return closed ? grow * n : grow * (n - 1) + (K * (grow - 1)) / (M - 1) + 1;
 }
 
-function allPhasesFull({ counts, width }: Phases): boolean {
-  return counts.every((count) => count === width);
-}
-
-/** Whether every entry is finite: x − x is +0 for those and NaN for ±∞ and NaN. Four sums keep it quick. */
-function allFinite(data: Float64Array): boolean {
-  let s0 = 0, s1 = 0, s2 = 0, s3 = 0;
-  const end = data.length - (data.length % 4);
-  for (let i = 0; i < end; i += 4) {
-    s0 += data[i]! - data[i]!;
-    s1 += data[i + 1]! - data[i + 1]!;
-    s2 += data[i + 2]! - data[i + 2]!;
-    s3 += data[i + 3]! - data[i + 3]!;
-  }
-  for (let i = end; i < data.length; i++) s0 += data[i]! - data[i]!;
-  return s0 + s1 + s2 + s3 === 0;
-}
-
 // Blocks of outputs small enough to stay in cache while each phase makes its pass over them.
 const BLOCK = 1024;
 
@@ -133,9 +110,10 @@ function planarInterior({ data, phases, M, result }: Step, first: number, end: n
   const { weights, counts, width } = phases;
   for (let q0 = first; q0 < end; q0 += BLOCK) {
     const q1 = Math.min(end, q0 + BLOCK);
-    for (let r = 0; r < M; r++) {
-      const rule = PLANAR_RULES[counts[r]!] ?? planarTaps;
-      rule(data, weights, r * width, counts[r]!, 2 * q0, 2 * q1, 2 * (M * q0 + r), 2 * M, result);
+    for (let phase = 0; phase < M; phase++) {
+      const taps = counts[phase]!;
+      const rule = PLANAR_RULES[taps] ?? planarTaps;
+      rule({ data, weights, base: phase * width, taps, from: 2 * q0, end: 2 * q1, at: 2 * (M * q0 + phase), step: 2 * M, out: result });
     }
   }
 }
@@ -143,24 +121,27 @@ function planarInterior({ data, phases, M, result }: Step, first: number, end: n
 /** Blocks q ∈ [first, end) for vectors of any other dimension: each component alone, with the same sums. */
 function componentInterior({ data, dim, phases, M, result }: Step, first: number, end: number): void {
   const { weights, counts, width } = phases;
-  for (let r = 0; r < M; r++) {
-    const rule = SCALAR_RULES[counts[r]!] ?? scalarTaps;
-    for (let d = 0; d < dim; d++) rule(data, weights, r * width, counts[r]!, dim * first + d, dim * end, dim, dim * (M * first + r) + d, dim * M, result);
+  for (let phase = 0; phase < M; phase++) {
+    const taps = counts[phase]!;
+    const rule = SCALAR_RULES[taps] ?? scalarTaps;
+    for (let d = 0; d < dim; d++) {
+      rule({ data, weights, base: phase * width, taps, from: dim * first + d, end: dim * end, stride: dim, at: dim * (M * first + phase) + d, step: dim * M, out: result });
+    }
   }
 }
 
 /** Block q where vectors wrap around (closed) or run off either end (open: taken as zero). */
 function edgeBlock({ data, dim, closed, phases, M, n, length, result }: Step, q: number): void {
   const { weights, counts, width } = phases;
-  for (let r = 0; r < M && M * q + r < length; r++) {
-    const o = (M * q + r) * dim;
+  for (let phase = 0; phase < M && M * q + phase < length; phase++) {
+    const o = (M * q + phase) * dim;
     for (let d = 0; d < dim; d++) {
       let sum = 0;
-      for (let t = 0; t < counts[r]!; t++) {
+      for (let t = 0; t < counts[phase]!; t++) {
         let k = q - t;
         if (closed) k = ((k % n) + n) % n;
         else if (k < 0 || k >= n) continue;
-        sum += weights[r * width + t]! * data[k * dim + d]!;
+        sum += weights[phase * width + t]! * data[k * dim + d]!;
       }
       result[o + d] = sum;
     }
