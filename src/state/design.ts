@@ -1,4 +1,5 @@
 import * as v from 'valibot';
+import { makeMask, minimumPoints } from '../core/index';
 import { schemeError } from './params';
 import type { DesignResult } from './result';
 import { designSchema, issueText } from './schemas';
@@ -30,7 +31,13 @@ export function validateDesign(value: unknown): DesignResult {
   return { ok: true, design: { scheme, points, closed: output.closed, ends: output.ends, level: output.level } };
 }
 
-function schemesEqual(a: Scheme, b: Scheme): boolean {
+/** Whether a curve of `count` points can be drawn with the scheme, open or closed: null, or why not. */
+export function pointCountError(scheme: Scheme, count: number, closed: boolean): string | null {
+  const needed = minimumPoints(makeMask(scheme), closed);
+  return count >= needed ? null : `a${closed ? ' closed' : 'n open'} curve with this scheme needs at least ${needed} control points, not ${count}`;
+}
+
+export function schemesEqual(a: Scheme, b: Scheme): boolean {
   switch (a.family) {
     case 'bspline':
       return b.family === 'bspline' && a.N === b.N && a.M === b.M;

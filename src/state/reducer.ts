@@ -1,5 +1,4 @@
-import { makeMask, minimumPoints } from '../core/index';
-import { validateDesign } from './design';
+import { pointCountError as pointsError, validateDesign } from './design';
 import { beginGesture, cancelGesture, change, commitGesture, redo, undo, type Timeline } from './history';
 import { MAX_COORDINATE, MAX_LEVEL, MAX_POINTS, POINT_GRID } from './limits';
 import { isFrameAction, reduceFrame } from './frame';
@@ -29,11 +28,6 @@ function indexError(index: number, count: number, what: string): string | null {
   return `${what} ${String(index)} does not exist: the design has points 0 to ${count - 1}`;
 }
 
-/** Whether the design can still be drawn: enough points for the scheme and the open or closed curve. */
-function pointsError(scheme: Scheme, count: number, closed: boolean): string | null {
-  const needed = minimumPoints(makeMask(scheme), closed);
-  return count >= needed ? null : `a${closed ? ' closed' : 'n open'} curve with this scheme needs at least ${needed} control points, not ${count}`;
-}
 
 function withScheme(design: Design, scheme: Scheme, info?: string): Outcome {
   const error = schemeError(scheme) ?? pointsError(scheme, design.points.length, design.closed);
