@@ -30,6 +30,8 @@ import { pageStorage } from './ui/modes/pageStorage';
 import { createViewLink } from './ui/modes/viewLink';
 import { keepDrawingWhenPrinted } from './ui/modes/print';
 import { registerServiceWorker } from './ui/offline';
+import { createCompareSideView } from './ui/compare/compareSide';
+import { createCompareToggle } from './ui/compare/compareToggle';
 import type { Dispatch, View } from './ui/view';
 
 // The view keys (present, embed) are split off the link first: the design's reader never sees them.
@@ -51,9 +53,16 @@ const dispatch: Dispatch = (action, event) => {
 const layout = createLayout(document.getElementById('app')!);
 const editor = createEditor(layout.editor, dispatch, { onViewChange: () => frameLoop.schedule(), getState: store.getState });
 const properties = createProperties(layout.properties);
+const compare = createCompareSideView(layout, { store, dispatch, spawn: spawnWorker });
 const views: View[] = [
   editor,
-  createControls(layout.controls, dispatch, { onFit: () => editor.fit() }),
+  compare,
+  createControls(layout.controls, dispatch, {
+    onFit: () => {
+      editor.fit();
+      compare.fit();
+    },
+  }),
   createPhiChart(layout.phi),
   createMaskChart(layout.mask),
   properties,
@@ -73,8 +82,10 @@ views.push(
     storage,
     views: { editor: layout.editor, phi: layout.phi, mask: layout.mask },
   }),
-  createModes(layout, { dispatch, getState: store.getState }),
 );
+// After the toolbar's own groups: its View group (Present, Embed) comes last, and Compare joins it.
+const modes = createModes(layout, { dispatch, getState: store.getState });
+views.push(modes, createCompareToggle([modes.buttonGroups.toolbar, modes.buttonGroups.present], { dispatch, getState: store.getState }));
 
 const client = createComputeClient({
   spawn: spawnWorker,
@@ -108,8 +119,10 @@ window.addEventListener('hashchange', () => {
   dispatch({ type: 'setView', view: changed.view });
   if (changed.rest === '') return;
   const parsed = parseHash(changed.rest);
-  if (parsed.ok) dispatch({ type: 'loadDesign', design: parsed.design });
-  else dispatch({ type: 'notify', kind: 'error', text: `The link was not opened: ${parsed.error}` });
+  if (parsed.ok) {
+    dispatch({ type: 'loadDesign', design: parsed.design });
+    if (parsed.warning !== undefined) dispatch({ type: 'notify', kind: 'warning', text: parsed.warning });
+  } else dispatch({ type: 'notify', kind: 'error', text: `The link was not opened: ${parsed.error}` });
 });
 window.addEventListener('pagehide', () => designWrites.flush());
 bindShortcuts(window, dispatch);
@@ -125,5 +138,6 @@ Object.defineProperty(window, 'ripplet', {
     state: () => store.getState(),
     frame: () => store.getState().frame.result,
     crashWorker: () => client.crash(),
+    crashCompareWorker: () => compare.crash(),
   }),
 });

@@ -1,3 +1,4 @@
+import { initialCompare } from './compare/state';
 import { initialFrame } from './frame';
 import { initialTeach } from './teach/index';
 import { DEFAULT_VIEW } from './viewOptions';
@@ -33,5 +34,6 @@ export function initialState(design: Design = defaultDesign): AppState {
     teach: initialTeach,
     frame: initialFrame,
     view: DEFAULT_VIEW,
+    compare: initialCompare,
   };
 }

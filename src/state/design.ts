@@ -18,7 +18,8 @@ function cleanScheme(scheme: Scheme): Scheme {
 
 /**
  * A fresh, well-formed copy of the value if it is a usable design: 1 … 5000 finite points of size ≤ 1e6,
- * a level 'auto' or 0 … 12, and a scheme that makeMask accepts with every parameter in its range.
+ * a level 'auto' or 0 … 12, and a scheme (and a compare scheme, if any) that makeMask accepts with every
+ * parameter in its range.
  */
 export function validateDesign(value: unknown): DesignResult {
   const parsed = v.safeParse(designSchema, value, { abortEarly: true });
@@ -28,7 +29,12 @@ export function validateDesign(value: unknown): DesignResult {
   const error = schemeError(scheme);
   if (error !== null) return { ok: false, error: `scheme: ${error}` };
   const points = output.points.map(([x, y]) => [x, y] as const);
-  return { ok: true, design: { scheme, points, closed: output.closed, ends: output.ends, level: output.level } };
+  const design: Design = { scheme, points, closed: output.closed, ends: output.ends, level: output.level };
+  if (output.compare === undefined) return { ok: true, design };
+  const compare = cleanScheme(output.compare);
+  const compareError = schemeError(compare);
+  if (compareError !== null) return { ok: false, error: `compare: ${compareError}` };
+  return { ok: true, design: { ...design, compare } };
 }
 
 /** Whether a curve of `count` points can be drawn with the scheme, open or closed: null, or why not. */
@@ -52,6 +58,7 @@ export function schemesEqual(a: Scheme, b: Scheme): boolean {
 export function designsEqual(a: Design, b: Design): boolean {
   if (a === b) return true;
   if (!schemesEqual(a.scheme, b.scheme) || a.closed !== b.closed || a.ends !== b.ends || a.level !== b.level) return false;
+  if (a.compare === undefined || b.compare === undefined ? a.compare !== b.compare : !schemesEqual(a.compare, b.compare)) return false;
   if (a.points.length !== b.points.length) return false;
   return a.points.every((p, i) => {
     const q = b.points[i]!;

@@ -1,5 +1,6 @@
 import { makeMask } from '../core/index';
 import type { FrameParams } from '../worker/client';
+import { primaryDesign, sameDrawing } from './compare/side';
 import { phiLevel, resolveLevel } from './level';
 import type { AppState, Design } from './types';
 
@@ -27,7 +28,8 @@ export interface FramePlan {
  * refuses such schemes, so only a corrupt state gets here). Pure: it decides, the frame loop sends.
  */
 export function frameRequestFor(state: AppState, view: FrameView): FramePlan | null {
-  const { design } = state;
+  // Side by side, the compare scheme is the second editor's: this editor's frame does not depend on it.
+  const design = primaryDesign(state.design);
   let mask;
   try {
     mask = makeMask(design.scheme);
@@ -47,7 +49,7 @@ export function frameRequestFor(state: AppState, view: FrameView): FramePlan | n
 /** Whether two plans ask for the same frame (a redraw with nothing new asks for none). */
 export function samePlan(a: FramePlan | null | undefined, b: FramePlan | null | undefined): boolean {
   if (!a || !b) return a === b;
-  return a.design === b.design && a.level === b.level && a.phiLevel === b.phiLevel && a.levels === b.levels;
+  return sameDrawing(a.design, b.design) && a.level === b.level && a.phiLevel === b.phiLevel && a.levels === b.levels;
 }
 
 /** The request the compute client and computeFrame take for a plan. */

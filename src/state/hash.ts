@@ -1,9 +1,10 @@
+import { withLinkCompare, writeCompare } from './compare/link';
 import { validateDesign } from './design';
 import { defaultDesign } from './defaults';
 import { MAX_COORDINATE, MAX_POINTS } from './limits';
 import { formatNumber, parseNumberText } from './numberText';
-import { schemeParameters } from './params';
-import type { DesignResult, Result } from './result';
+import { FAMILY_KEYS as PARAMS, schemeParameters } from './params';
+import type { Result } from './result';
 import type { Design, Point, Scheme } from './types';
 
 /*
@@ -13,7 +14,8 @@ import type { Design, Point, Scheme } from './types';
  *
  * family is bspline (N, M), pitolli (h, N, M) or gpp (m, h, and l for the k = 4 family).
  * closed is 1 or 0 (default 1), ends free or interpolate (default free), level auto or 0 … 12 (default auto),
- * pts the control points as x,y pairs separated by ';' (default the paper's polygon Π_c).
+ * pts the control points as x,y pairs separated by ';' (default the paper's polygon Π_c), and compare the second
+ * scheme of side by side (compare=family:bspline,N:3,M:2; compare/link.ts), whose faults leave the rest to open.
  * Numbers are written in their shortest round-trip form, so that parseHash(formatHash(d)) is exactly d.
  * Two optional keys belong to the lessons, not the design: fig=<id> (a figure of the papers, e.g. pitolli-4 or
  * pitolli-6/right) and sweep=h1,h2,… (the h values overlaid); parseLink reads them, parseHash ignores them.
@@ -22,8 +24,7 @@ import type { Design, Point, Scheme } from './types';
 /** Longest link parseHash reads: a full 5000-point design fits, anything longer is refused unread. */
 export const MAX_HASH_LENGTH = 200_000;
 
-const PARAMS: Record<Scheme['family'], readonly string[]> = { bspline: ['N', 'M'], pitolli: ['h', 'N', 'M'], gpp: ['m', 'h', 'l'] };
-const COMMON = ['family', 'closed', 'ends', 'level', 'pts', 'fig', 'sweep'];
+const COMMON = ['family', 'compare', 'closed', 'ends', 'level', 'pts', 'fig', 'sweep'];
 
 /** Most h values a sweep link may list. */
 export const MAX_SWEEP = 8;
@@ -35,8 +36,11 @@ export interface LinkExtras {
   readonly sweep: readonly number[] | null;
 }
 
-/** A link read in full: the design and the lessons' keys, or a specific message. */
-export type LinkResult = Result<{ readonly design: Design } & LinkExtras>;
+/** A link read in full: the design and the lessons' keys (and what of it was not applied), or a specific message. */
+export type LinkResult = Result<{ readonly design: Design; readonly warning?: string } & LinkExtras>;
+
+/** A design read from a link, and what of the link was left out of it (a malformed compare key). */
+export type HashResult = Result<{ readonly design: Design; readonly warning?: string }>;
 
 const NO_EXTRAS: LinkExtras = { figure: null, sweep: null };
 
@@ -45,9 +49,10 @@ export function formatHash(design: Design, extras: LinkExtras = NO_EXTRAS): stri
   const params = schemeParameters(design.scheme).map(([key, value]) => `${key}=${formatNumber(value)}`);
   const pts = design.points.map(([x, y]) => `${formatNumber(x)},${formatNumber(y)}`).join(';');
   const level = design.level === 'auto' ? 'auto' : formatNumber(design.level);
+  const compare = design.compare === undefined ? '' : `&compare=${writeCompare(design.compare)}`;
   const fig = extras.figure === null ? '' : `&fig=${extras.figure}`;
   const sweep = extras.sweep === null ? '' : `&sweep=${extras.sweep.map(formatNumber).join(',')}`;
-  return `#family=${design.scheme.family}&${params.join('&')}&closed=${design.closed ? 1 : 0}&ends=${design.ends}&level=${level}&pts=${pts}${fig}${sweep}`;
+  return `#family=${design.scheme.family}&${params.join('&')}${compare}&closed=${design.closed ? 1 : 0}&ends=${design.ends}&level=${level}&pts=${pts}${fig}${sweep}`;
 }
 
 type Read<T> = Result<{ readonly value: T }>;
@@ -93,7 +98,7 @@ function readScheme(pairs: Map<string, string>): Read<Scheme> {
   if (family !== 'bspline' && family !== 'pitolli' && family !== 'gpp') {
     return { ok: false, error: `unknown family ${quote(family)} (expected bspline, pitolli or gpp)` };
   }
-  const allowed = PARAMS[family];
+  const allowed: readonly string[] = PARAMS[family];
   for (const key of pairs.keys()) {
     if (!COMMON.includes(key) && !allowed.includes(key)) {
       return { ok: false, error: `unknown key ${quote(key)} for family ${family} (expected ${[...COMMON, ...allowed].join(', ')})` };
@@ -167,10 +172,11 @@ function readSweep(text: string | undefined): Read<number[] | null> {
   return { ok: true, value: values };
 }
 
-/** Reads a share link (with or without '#'): the design, or a specific message saying what is wrong. */
-export function parseHash(hash: string): DesignResult {
+/** Reads a share link (with or without '#'): the design (and what of it was not applied), or a specific message. */
+export function parseHash(hash: string): HashResult {
   const link = parseLink(hash);
-  return link.ok ? { ok: true, design: link.design } : link;
+  if (!link.ok) return link;
+  return link.warning === undefined ? { ok: true, design: link.design } : { ok: true, design: link.design, warning: link.warning };
 }
 
 /** Reads a share link with its lessons' keys: the design, the figure and the sweep, or a specific message. */
@@ -198,5 +204,8 @@ export function parseLink(hash: string): LinkResult {
   if (!sweep.ok) return sweep;
   const level = levelText === undefined ? 'auto' : LEVELS[levelText]!;
   const design = validateDesign({ scheme: scheme.value, points: points.value, closed: closed.value, ends: ends.value, level });
-  return design.ok ? { ...design, figure: figure.value, sweep: sweep.value } : design;
+  if (!design.ok) return design;
+  // A compare key that cannot be read costs only the second editor: the design opens, and the user is told why.
+  const compared = withLinkCompare(design.design, pairs.value.get('compare'));
+  return { ok: true, ...compared, figure: figure.value, sweep: sweep.value };
 }

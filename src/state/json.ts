@@ -8,7 +8,8 @@ import type { Design } from './types';
 
 /*
  * The file format "ripplet/1": the design (scheme, closed, ends, controlPoints, level) and, as outputs
- * for other programs, what was computed from it (mask, dilation, curveLevel, curve, phi).
+ * for other programs, what was computed from it (mask, dilation, curveLevel, curve, phi). Side by side, compare
+ * holds the second scheme and its own outputs: { scheme, mask, dilation, curveLevel, curve, phi }.
  * Import reads only the design; the outputs are checked for shape so that a damaged file is noticed.
  */
 
@@ -41,22 +42,45 @@ function pairBlock(values: ArrayLike<number>, indent: string): string {
   return lines.length === 0 ? '[]' : `[\n${lines.join(',\n')}\n${indent.slice(2)}]`;
 }
 
-/** The design and its computed outputs as a pretty-printed "ripplet/1" file; numbers keep full precision. */
-export function exportJson(design: Design, computed: ComputedOutputs): string {
+const schemeText = (scheme: Design['scheme']): string => JSON.stringify(scheme).replace(/,"/g, ', "').replace(/":/g, '": ');
+
+const objectText = (fields: readonly [string, string][], indent: string): string =>
+  `{\n${fields.map(([key, value]) => `${indent}  "${key}": ${value}`).join(',\n')}\n${indent}}`;
+
+/** The outputs of one scheme's frame as file fields, indented for their depth. */
+function outputFields(computed: ComputedOutputs, indent: string): { readonly mask: [string, string][]; readonly curve: [string, string][] } {
+  const inner = `${indent}    `;
+  return {
+    mask: [['mask', numberBlock(computed.mask, inner)], ['dilation', number(computed.dilation)]],
+    curve: [
+      ['curveLevel', number(computed.level)],
+      ['curve', pairBlock(computed.curve, inner)],
+      ['phi', `{\n${inner}"x": ${numberBlock(computed.phi.x, `${inner}  `)},\n${inner}"y": ${numberBlock(computed.phi.y, `${inner}  `)}\n${indent}  }`],
+    ],
+  };
+}
+
+/**
+ * The design and its computed outputs as a pretty-printed "ripplet/1" file; numbers keep full precision. Side by
+ * side, `compare` holds the second scheme and, when its frame is given, the same outputs computed for it.
+ */
+export function exportJson(design: Design, computed: ComputedOutputs, compared: ComputedOutputs | null = null): string {
+  const outputs = outputFields(computed, '');
   const fields: [string, string][] = [
     ['format', JSON.stringify(FORMAT)],
-    ['scheme', JSON.stringify(design.scheme).replace(/,"/g, ', "').replace(/":/g, '": ')],
-    ['mask', numberBlock(computed.mask, '    ')],
-    ['dilation', number(computed.dilation)],
+    ['scheme', schemeText(design.scheme)],
+    ...outputs.mask,
     ['closed', String(design.closed)],
     ['ends', JSON.stringify(design.ends)],
     ['controlPoints', pairBlock(design.points.flat(), '    ')],
     ['level', design.level === 'auto' ? '"auto"' : number(design.level)],
-    ['curveLevel', number(computed.level)],
-    ['curve', pairBlock(computed.curve, '    ')],
-    ['phi', `{\n    "x": ${numberBlock(computed.phi.x, '      ')},\n    "y": ${numberBlock(computed.phi.y, '      ')}\n  }`],
+    ...outputs.curve,
   ];
-  return `{\n${fields.map(([key, value]) => `  "${key}": ${value}`).join(',\n')}\n}\n`;
+  if (design.compare !== undefined) {
+    const side = compared === null ? null : outputFields(compared, '  ');
+    fields.push(['compare', objectText([['scheme', schemeText(design.compare)], ...(side === null ? [] : [...side.mask, ...side.curve])], '  ')]);
+  }
+  return `${objectText(fields, '')}\n`;
 }
 
 const output = (name: string) => v.nullable(v.pipe(v.number(`${name} must hold numbers`), v.finite(`${name} must hold finite numbers`)));
@@ -82,24 +106,30 @@ const keyMessage = (what: string) => (issue: v.BaseIssue<unknown>): string => {
   return `${what} must be an object`;
 };
 
+/** What was computed from a scheme, written for other programs; checked for shape only. */
+const outputEntries = {
+  mask: v.optional(numberList('mask')),
+  dilation: v.optional(v.pipe(v.number('dilation must be a number'), v.integer('dilation must be a whole number'), v.minValue(2, 'dilation must be at least 2'))),
+  curveLevel: v.optional(v.pipe(v.number('curveLevel must be a number'), v.integer('curveLevel must be a whole number'), v.minValue(0, 'curveLevel must be at least 0'))),
+  curve: v.optional(pairList('curve')),
+  phi: v.optional(
+    v.pipe(
+      v.strictObject({ x: numberList('phi.x'), y: numberList('phi.y') }, keyMessage('phi')),
+      v.check((phi) => phi.x.length === phi.y.length, 'phi.x and phi.y must have the same length'),
+    ),
+  ),
+};
+
 const fileSchema = v.strictObject(
   {
     format: v.literal(FORMAT),
     scheme: schemeSchema,
-    mask: v.optional(numberList('mask')),
-    dilation: v.optional(v.pipe(v.number('dilation must be a number'), v.integer('dilation must be a whole number'), v.minValue(2, 'dilation must be at least 2'))),
     closed: v.boolean('closed must be true or false'),
     ends: endsSchema,
     controlPoints: pointsSchema('controlPoints'),
     level: levelSchema,
-    curveLevel: v.optional(v.pipe(v.number('curveLevel must be a number'), v.integer('curveLevel must be a whole number'), v.minValue(0, 'curveLevel must be at least 0'))),
-    curve: v.optional(pairList('curve')),
-    phi: v.optional(
-      v.pipe(
-        v.strictObject({ x: numberList('phi.x'), y: numberList('phi.y') }, keyMessage('phi')),
-        v.check((phi) => phi.x.length === phi.y.length, 'phi.x and phi.y must have the same length'),
-      ),
-    ),
+    ...outputEntries,
+    compare: v.optional(v.strictObject({ scheme: schemeSchema, ...outputEntries }, keyMessage('compare'))),
   },
   keyMessage('the file'),
 );
@@ -115,6 +145,7 @@ export function importJson(text: string): DesignResult {
   if (format !== FORMAT) return { ok: false, error: `format must be '${FORMAT}', got '${String(format).slice(0, 40)}'` };
   const file = v.safeParse(fileSchema, value, { abortEarly: true });
   if (!file.success) return { ok: false, error: issueText(file.issues) };
-  const { scheme, closed, ends, controlPoints, level } = file.output;
-  return validateDesign({ scheme, points: controlPoints, closed, ends, level });
+  const { scheme, closed, ends, controlPoints, level, compare } = file.output;
+  const design = { scheme, points: controlPoints, closed, ends, level };
+  return validateDesign(compare === undefined ? design : { ...design, compare: compare.scheme });
 }

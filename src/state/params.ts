@@ -5,6 +5,9 @@ import type { Result } from './result';
 
 export type ParamName = 'h' | 'N' | 'M' | 'm' | 'l';
 
+/** Each family's parameter keys, as links and files name them, in the papers' order; l is optional for gpp. */
+export const FAMILY_KEYS: Readonly<Record<Scheme['family'], readonly ParamName[]>> = { bspline: ['N', 'M'], pitolli: ['h', 'N', 'M'], gpp: ['m', 'h', 'l'] };
+
 /** One slider and number box: its range, its step, and a note on what the papers prove. */
 export interface ParamSpec {
   readonly name: ParamName;

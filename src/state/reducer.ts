@@ -2,13 +2,12 @@ import { pointCountError as pointsError, validateDesign } from './design';
 import { beginGesture, cancelGesture, change, commitGesture, redo, undo, type Timeline } from './history';
 import { MAX_COORDINATE, MAX_LEVEL, MAX_POINTS, POINT_GRID } from './limits';
 import { isFrameAction, reduceFrame } from './frame';
+import { compareCountError, compareSideOutcome, isCompareSide, setCompare, type Outcome } from './compare/outcome';
+import { isCompareAction, reduceCompare } from './compare/state';
 import { addNotice, dismissNotice } from './notices';
 import { isTeachAction, reduceTeach } from './teach/index';
 import { gppMinimumH, paramSpecs, schemeError, schemeForChoice, valueError, withParam, type ParamName } from './params';
 import type { Action, AppState, Design, Level, Point, Scheme } from './types';
-
-/** What a design action gives: the new design (perhaps with a remark), or why it was refused. */
-type Outcome = { readonly design: Design; readonly info?: string } | { readonly error: string };
 
 const GRID_STEPS = Math.round(1 / POINT_GRID);
 
@@ -60,7 +59,10 @@ function levelError(level: Level): string | null {
 
 function designOutcome(design: Design, action: Action): Outcome | null {
   const { points } = design;
+  if (isCompareSide(action)) return compareSideOutcome(design, action, designOutcome);
   switch (action.type) {
+    case 'setCompare':
+      return setCompare(design, action.scheme);
     case 'setScheme':
       return withScheme(design, action.scheme);
     case 'chooseScheme':
@@ -79,12 +81,15 @@ function designOutcome(design: Design, action: Action): Outcome | null {
       return { design: { ...design, points: [...points.slice(0, action.index), roundPoint(action.point), ...points.slice(action.index)] } };
     }
     case 'deletePoint': {
-      const error = indexError(action.index, points.length, 'point') ?? pointsError(design.scheme, points.length - 1, design.closed);
+      const error =
+        indexError(action.index, points.length, 'point') ??
+        pointsError(design.scheme, points.length - 1, design.closed) ??
+        compareCountError(design, points.length - 1, design.closed);
       if (error !== null) return { error };
       return { design: { ...design, points: [...points.slice(0, action.index), ...points.slice(action.index + 1)] } };
     }
     case 'setClosed': {
-      const error = pointsError(design.scheme, points.length, action.closed);
+      const error = pointsError(design.scheme, points.length, action.closed) ?? compareCountError(design, points.length, action.closed);
       return error === null ? { design: { ...design, closed: action.closed } } : { error };
     }
     case 'setEnds':
@@ -125,6 +130,7 @@ function withTimeline(state: AppState, timeline: Timeline): AppState {
 /** The app state after one action; pure: the input is never changed, and a no-op returns it as it is. */
 export function reduce(state: AppState, action: Action): AppState {
   if (isFrameAction(action)) return reduceFrame(state, action);
+  if (isCompareAction(action)) return reduceCompare(state, action);
   if (isTeachAction(action)) {
     const teach = reduceTeach(state.teach, action);
     return teach === state.teach ? state : { ...state, teach };

@@ -58,7 +58,7 @@ export const levelSchema = v.custom<Level>(
 /** Whether an open curve is interpolated at its ends. */
 export const endsSchema = v.picklist(['free', 'interpolate'], "ends must be 'free' or 'interpolate'");
 
-/** A design as stored in autosaves: exactly these five keys. */
+/** A design as stored in autosaves: these five keys, and compare (the second scheme of side by side) when it is on. */
 export const designSchema = v.strictObject(
   {
     scheme: schemeSchema,
@@ -66,8 +66,9 @@ export const designSchema = v.strictObject(
     closed: v.boolean('closed must be true or false'),
     ends: endsSchema,
     level: levelSchema,
+    compare: v.optional(schemeSchema),
   },
-  objectMessage('a design', 'scheme, points, closed, ends, level'),
+  objectMessage('a design', 'scheme, points, closed, ends, level, compare'),
 );
 
 /** "points[3]: |x| must be at most 1e6": the first issue, prefixed by where it is. */

@@ -22,12 +22,15 @@ export function startupDesign(hash: string, storage: KeyValueStorage | null): St
   if (hash.trim().replace(/^#/, '').trim() !== '') {
     const link = parseHash(hash);
     if (link.ok) {
-      if (autosaved === null || designsEqual(autosaved, link.design)) return { design: link.design };
+      // A part of the link that was not applied (a malformed compare key) is said; the design opens all the same.
+      const unapplied = link.warning === undefined ? undefined : { kind: 'warning' as const, text: link.warning };
+      if (autosaved === null || designsEqual(autosaved, link.design)) return unapplied === undefined ? { design: link.design } : { design: link.design, notice: unapplied };
       const kept = keepCopy(storage, 'Autosave', autosaved);
       const text = kept.ok
         ? `Opened the shared link; your autosaved design is still in Saved designs → '${kept.name}'.`
         : `Opened the shared link; your autosaved design could not be kept (${kept.error}) and will be replaced once you edit.`;
-      return { design: link.design, notice: { kind: kept.ok ? 'info' : 'warning', text } };
+      const kind = kept.ok && unapplied === undefined ? 'info' : 'warning';
+      return { design: link.design, notice: { kind, text: unapplied === undefined ? text : `${text} ${unapplied.text}` } };
     }
     const instead = autosaved === null ? 'the default design' : 'your autosaved design';
     return { design: autosaved ?? defaultDesign, notice: { kind: 'error', text: `The shared link was not opened: ${link.error}. Showing ${instead} instead.` } };

@@ -1,4 +1,5 @@
 import type { MaskSource } from '../core/index';
+import type { CompareAction, CompareState } from './compare/state';
 import type { FrameAction, FrameState } from './frame';
 import type { TeachAction, TeachState } from './teach/index';
 import type { ViewOptions } from './viewOptions';
@@ -21,7 +22,12 @@ export interface Design {
   readonly closed: boolean;
   readonly ends: Ends;
   readonly level: Level;
+  /** Side by side (compare= in the link): a second scheme drawn on the same polygon; absent, one editor. */
+  readonly compare?: Scheme;
 }
+
+/** Which editor a scheme action is for: the first (left) one unless it says 'compare' (the right one). */
+export type Side = 'primary' | 'compare';
 
 export type Notice = { readonly kind: 'info' | 'warning' | 'error'; readonly text: string; readonly id: number };
 
@@ -45,12 +51,16 @@ export interface AppState {
   readonly frame: FrameState;
   /** How the page is shown (presentation, embed): the link's view keys, never part of the design. */
   readonly view: ViewOptions;
+  /** What the second editor shows when the design has a compare scheme: its newest frame. */
+  readonly compare: CompareState;
 }
 
 export type Action =
-  | { readonly type: 'setScheme'; readonly scheme: Scheme }
-  | { readonly type: 'chooseScheme'; readonly choice: SchemeChoice }
-  | { readonly type: 'setParam'; readonly name: 'h' | 'N' | 'M' | 'm' | 'l'; readonly value: number }
+  | { readonly type: 'setScheme'; readonly scheme: Scheme; readonly side?: Side }
+  | { readonly type: 'chooseScheme'; readonly choice: SchemeChoice; readonly side?: Side }
+  | { readonly type: 'setParam'; readonly name: 'h' | 'N' | 'M' | 'm' | 'l'; readonly value: number; readonly side?: Side }
+  /** Turns side by side on with the given second scheme, or off (null); one undo step, like any design change. */
+  | { readonly type: 'setCompare'; readonly scheme: Scheme | null }
   | { readonly type: 'movePoint'; readonly index: number; readonly point: Point }
   | { readonly type: 'insertPoint'; readonly index: number; readonly point: Point }
   | { readonly type: 'deletePoint'; readonly index: number }
@@ -70,4 +80,5 @@ export type Action =
   | { readonly type: 'dismiss'; readonly id: number }
   | { readonly type: 'setView'; readonly view: Partial<ViewOptions> }
   | TeachAction
-  | FrameAction;
+  | FrameAction
+  | CompareAction;

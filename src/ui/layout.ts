@@ -14,6 +14,8 @@ export interface Layout {
   readonly phi: HTMLElement;
   readonly mask: HTMLElement;
   readonly properties: HTMLElement;
+  /** Side by side: the second editor with its own sliders, φ, mask and properties (ui/compare/); empty otherwise. */
+  readonly compare: HTMLElement;
   readonly notices: HTMLElement;
   /** The teaching panels under the editor: figures and iterations, function mode and B-basis, shape checks. */
   readonly lessons: { readonly gallery: HTMLElement; readonly analysis: HTMLElement; readonly shape: HTMLElement };
@@ -55,7 +57,6 @@ export function createLayout(root: HTMLElement): Layout {
   const notices = element('div', 'notices', app);
 
   const main = element('main', 'app-main', app);
-  // One stage now; a second editor for side-by-side comparison is a second stage in the same grid row.
   const stage = element('div', 'stage', main);
   const editor = region('section', 'editor', 'Editor', stage);
   const figure = element('div', 'stage-figure', stage);
@@ -68,6 +69,9 @@ export function createLayout(root: HTMLElement): Layout {
   const phi = element('section', 'panel chart phi-chart', side);
   const mask = element('section', 'panel chart mask-chart', side);
   const properties = region('section', 'panel properties', 'Properties', side);
+  // After the first editor's regions, so that a phone reads the second editor, its sliders and charts after them.
+  const compare = element('div', 'second-side', main);
+  compare.hidden = true;
 
   const teaching = region('section', 'lessons', 'Teaching', app);
   const lessons = {
@@ -76,5 +80,5 @@ export function createLayout(root: HTMLElement): Layout {
     shape: element('div', 'lesson lesson-shape', teaching),
   };
 
-  return { app, toolbar, controls, stage, editor, figure, side, phi, mask, properties, notices, lessons };
+  return { app, toolbar, controls, stage, editor, figure, side, phi, mask, properties, compare, notices, lessons };
 }

@@ -27,6 +27,11 @@ interface RowMemory {
 
 type RowSelection = Selection<HTMLDivElement, Row, HTMLDivElement, unknown>;
 
+export interface SliderOptions {
+  /** Added to each control's accessible name ("h (right)"), where a second set of sliders stands on the page. */
+  readonly nameSuffix?: string;
+}
+
 /** The note beside a slider: the spec's own, else the plain range. */
 export function noteText(spec: ParamSpec): string {
   if (spec.note !== undefined) return spec.note;
@@ -39,7 +44,8 @@ export function noteText(spec: ParamSpec): string {
  * (gestureBegin … setParam … gestureCommit), so that it is one undo entry; a number box is checked
  * with parseParamInput on Enter or change and an invalid entry leaves the state alone.
  */
-export function createParamSliders(parent: HTMLElement, dispatch: Dispatch): View {
+export function createParamSliders(parent: HTMLElement, dispatch: Dispatch, options: SliderOptions = {}): View {
+  const named = (name: ParamName): string => `${name}${options.nameSuffix ?? ''}`;
   const list = select(parent).append('div').attr('class', 'params');
   const stem = uniqueId('param');
   const memories = new Map<ParamName, RowMemory>();
@@ -121,6 +127,7 @@ export function createParamSliders(parent: HTMLElement, dispatch: Dispatch): Vie
       .attr('class', 'param-slider')
       .attr('type', 'range')
       .attr('id', (d) => ids(d.spec.name).slider)
+      .attr('aria-label', options.nameSuffix === undefined ? null : (d) => named(d.spec.name))
       .attr('aria-describedby', (d) => ids(d.spec.name).note)
       .on('pointerdown', (event: PointerEvent, d) => begin(d.spec.name, event))
       .on('keydown', (event: KeyboardEvent, d) => {
@@ -136,7 +143,7 @@ export function createParamSliders(parent: HTMLElement, dispatch: Dispatch): Vie
       .attr('class', 'param-number')
       .attr('type', 'number')
       .attr('inputmode', 'decimal')
-      .attr('aria-label', (d) => `${d.spec.name} value`)
+      .attr('aria-label', (d) => `${named(d.spec.name)} value`)
       .attr('aria-describedby', (d) => ids(d.spec.name).note)
       .on('input', (_event: Event, d) => {
         touched++;

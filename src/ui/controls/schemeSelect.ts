@@ -7,8 +7,10 @@ import { labelledSelect, setValue } from '../dom';
 const isChoice = (value: string): value is SchemeChoice => SCHEME_CHOICES.some((choice) => choice.value === value);
 
 /** The Scheme selector: B-spline, Pitolli, GPP (m, h), GPP (m, h, l); a change dispatches chooseScheme. */
-export function createSchemeSelect(parent: HTMLElement, dispatch: Dispatch): View {
+export function createSchemeSelect(parent: HTMLElement, dispatch: Dispatch, options: { readonly name?: string } = {}): View {
   const select = labelledSelect(parent, 'Scheme', SCHEME_CHOICES);
+  // A second selector on the page keeps the visible word and says which editor it is for.
+  if (options.name !== undefined) select.setAttribute('aria-label', options.name);
   select.addEventListener('change', (event) => {
     if (isChoice(select.value)) dispatch({ type: 'chooseScheme', choice: select.value }, event);
   });

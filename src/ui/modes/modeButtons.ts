@@ -10,12 +10,12 @@ const EMBED_WORDS = {
   selected: 'The embed code is selected in the field beside the toolbar: press Ctrl+C (⌘C) to copy it',
 };
 
-/** The toolbar's view group: Present (presentation mode) and Embed (copies an <iframe> of the current design). */
+/** The toolbar's view group: Present (presentation mode) and Embed (copies an <iframe> of the current design); returns the group. */
 export function createModeButtons(toolbar: HTMLElement, options: {
   readonly getState: () => AppState;
   readonly notify: Notify;
   readonly present: (event: Event) => void;
-}): void {
+}): HTMLElement {
   const doc = toolbar.ownerDocument;
   const group = doc.createElement('div');
   group.className = 'toolbar-group';
@@ -27,4 +27,5 @@ export function createModeButtons(toolbar: HTMLElement, options: {
   const copy = createLinkCopier(group, options.notify, EMBED_WORDS);
   const embed = textButton(group, 'Embed', 'embed-button', () => copy(embedSnippetFor(doc.location, options.getState())));
   embed.title = 'Copy an <iframe> that shows this design, with its sliders, in another page (embed=1 in the link)';
+  return group;
 }

@@ -8,17 +8,23 @@ import { fullscreenOf } from './fullscreen';
 import { createModeButtons } from './modeButtons';
 import { createPresentMode } from './presentMode';
 
+export interface ModesView extends View {
+  /** The toolbar's View group (Present, Embed) and the presentation bar: where other view buttons go. */
+  readonly buttonGroups: { readonly toolbar: HTMLElement; readonly present: HTMLElement };
+}
+
 /**
  * The page's view modes, from state.view: presentation (present.css) and embed (embed.css) are attributes on the
  * app root, so that switching changes no DOM but the attribute, and the editor refits on its own resize.
  */
-export function createModes(layout: Layout, options: { readonly dispatch: Dispatch; readonly getState: () => AppState }): View {
+export function createModes(layout: Layout, options: { readonly dispatch: Dispatch; readonly getState: () => AppState }): ModesView {
   const { dispatch, getState } = options;
   const notify: Notify = (kind, text) => dispatch({ type: 'notify', kind, text });
   const present = createPresentMode(layout.stage, dispatch, getState, fullscreenOf(layout.app.ownerDocument));
-  createModeButtons(layout.toolbar, { getState, notify, present: (event) => present.enter(event) });
+  const group = createModeButtons(layout.toolbar, { getState, notify, present: (event) => present.enter(event) });
   const embedLink = createEmbedLink(layout.controls);
   return {
+    buttonGroups: { toolbar: group, present: present.bar },
     render(state) {
       setAttr(layout.app, 'data-present', state.view.present ? '' : null);
       setAttr(layout.app, 'data-embed', state.view.embed ? '' : null);

@@ -5,6 +5,8 @@ import type { Dispatch } from '../view';
 import type { Fullscreen } from './fullscreen';
 
 export interface PresentMode {
+  /** The presentation bar (Leave presentation, Fullscreen), for other views' buttons in this mode. */
+  readonly bar: HTMLElement;
   /** Enters presentation mode, fullscreen where allowed (call from a click, so that the browser permits it). */
   enter(event?: Event): void;
   render(state: AppState): void;
@@ -59,6 +61,7 @@ export function createPresentMode(stage: HTMLElement, dispatch: Dispatch, getSta
   });
 
   return {
+    bar,
     enter(event) {
       dispatch({ type: 'setView', view: { present: true } }, event);
       fullscreenByMode = fullscreen.available;

@@ -72,8 +72,8 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
   button(files, 'Export JSON', 'Save the design and what was computed from it as a ripplet/1 file', () => {
     const frame = getFrame();
     if (frame === null) return notify('warning', `Nothing was exported: ${NOT_COMPUTED}`);
-    const { design } = getState();
-    downloadText(doc, exportJson(design, frame), exportFileName(design.scheme, 'json'), 'application/json');
+    const { design, compare } = getState();
+    downloadText(doc, exportJson(design, frame, compare.frame.result), exportFileName(design.scheme, 'json'), 'application/json');
   });
   button(files, 'Export SVG', 'Save the curve, the control polygon and its points as a vector drawing', () => {
     const { design } = getState();

@@ -1,0 +1,54 @@
+import { initialFrame, reduceFrame, type FrameAction, type FrameState } from '../frame';
+import type { Notice } from '../types';
+
+/** What the store knows of the second editor's frames: the same record the first editor's frames keep. */
+export interface CompareState {
+  readonly frame: FrameState;
+}
+
+export const initialCompare: CompareState = { frame: initialFrame };
+
+/**
+ * The second editor's frame actions: the first editor's, prefixed. Its frames are requested and answered apart
+ * (its own compute client), so that neither editor's worker ever waits for the other's.
+ */
+export type CompareAction =
+  | { readonly type: 'compare/frameRequested' } & Omit<Extract<FrameAction, { type: 'frameRequested' }>, 'type'>
+  | { readonly type: 'compare/frameReceived' } & Omit<Extract<FrameAction, { type: 'frameReceived' }>, 'type'>
+  | { readonly type: 'compare/frameFailed' } & Omit<Extract<FrameAction, { type: 'frameFailed' }>, 'type'>;
+
+export function isCompareAction(action: { readonly type: string }): action is CompareAction {
+  return action.type.startsWith('compare/');
+}
+
+/** What the second editor's messages start with, so that a notice says which editor it is about. */
+export const COMPARE_PREFIX = 'Right editor: ';
+
+/** The first editor's frame action that reduces the same way, its messages marked as the second editor's. */
+function asFrameAction(action: CompareAction): FrameAction {
+  switch (action.type) {
+    case 'compare/frameRequested': {
+      const { levelNote } = action.plan;
+      return { type: 'frameRequested', id: action.id, plan: levelNote === null ? action.plan : { ...action.plan, levelNote: `${COMPARE_PREFIX}${levelNote}` } };
+    }
+    case 'compare/frameReceived': {
+      const { warning } = action.result;
+      return { type: 'frameReceived', result: warning === undefined ? action.result : { ...action.result, warning: `${COMPARE_PREFIX}${warning}` } };
+    }
+    case 'compare/frameFailed':
+      return { type: 'frameFailed', error: `${COMPARE_PREFIX}${action.error}`, restarted: action.restarted };
+  }
+}
+
+interface Slice {
+  readonly compare: CompareState;
+  readonly notices: readonly Notice[];
+}
+
+/** The second editor's frame state and the notices after one of its frame actions; the same object when nothing changed. */
+export function reduceCompare<S extends Slice>(state: S, action: CompareAction): S {
+  const before = { frame: state.compare.frame, notices: state.notices };
+  const after = reduceFrame(before, asFrameAction(action));
+  if (after === before) return state;
+  return { ...state, compare: { ...state.compare, frame: after.frame }, notices: after.notices };
+}

@@ -1,0 +1,135 @@
+import { createCompareSide as createSideState } from '../../state/compare/side';
+import type { Store } from '../../state/store';
+import type { AppState, Scheme } from '../../state/types';
+import type { WorkerLike } from '../../worker/client';
+import type { FrameResult } from '../../worker/protocol';
+import { createMaskChart } from '../charts/maskChart';
+import { createPhiChart } from '../charts/phiChart';
+import { createParamSliders } from '../controls/paramSliders';
+import { createSchemeSelect } from '../controls/schemeSelect';
+import { block, groupHeading, textButton } from '../dom';
+import { setAttr, setFlag, setText } from '../draw/domWrites';
+import { createEditor, type EditorView } from '../editor/editor';
+import { schemeName, schemeParamsText } from '../format/scheme';
+import type { Layout } from '../layout';
+import { keepDrawingWhenPrinted } from '../modes/print';
+import { createFramePredictor } from '../predictedFrame';
+import { createProperties } from '../properties';
+import type { Dispatch, View } from '../view';
+import { createCompareFrames } from './compareFrames';
+
+/** What each side is called, on the page and in accessible names: the papers' left and right panels. */
+export const SIDE_WORDS = { primary: 'Left', compare: 'Right', suffix: ' (right)' } as const;
+
+export interface CompareSideView extends View {
+  /** Frames the control points in the second editor too (the Fit view button). */
+  fit(): void;
+  /** Test hook: makes the second editor's worker crash. */
+  crash(): void;
+}
+
+export interface CompareSideOptions {
+  readonly store: Store;
+  readonly dispatch: Dispatch;
+  readonly spawn: () => WorkerLike;
+}
+
+/** "Left · Pitolli: h = 0.5, N = 2, M = 3": which side, and its scheme with the values now set. */
+export function sideLabel(side: string, scheme: Scheme): string {
+  return `${side} · ${schemeName(scheme)}: ${schemeParamsText(scheme)}`;
+}
+
+/** Gives a view's own SVG the name of its right-hand twin, so that the two are told apart by name. */
+function rename(container: HTMLElement, name: string): void {
+  container.querySelector('svg')?.setAttribute('aria-label', name);
+}
+
+/**
+ * Side by side (design.compare): a second editor on the same polygon, with its own scheme selector and sliders,
+ * φ, mask and properties, drawn in the same animation frame as the first editor from a state of its own
+ * (state/compare/side.ts). Its scheme actions carry side: 'compare'; a drag in it moves the shared polygon.
+ */
+export function createCompareSideView(layout: Layout, options: CompareSideOptions): CompareSideView {
+  const { store, dispatch } = options;
+  const doc = layout.app.ownerDocument;
+  const sideOf = createSideState();
+  const current = (): AppState => sideOf(store.getState()) ?? store.getState();
+  const onSide: Dispatch = (action, event) => {
+    const routed = action.type === 'setScheme' || action.type === 'chooseScheme' || action.type === 'setParam' ? { ...action, side: 'compare' as const } : action;
+    dispatch(routed, event);
+  };
+
+  const primaryLabel = doc.createElement('p');
+  primaryLabel.className = 'editor-label';
+  primaryLabel.hidden = true;
+  layout.editor.prepend(primaryLabel);
+
+  const root = layout.compare;
+  const stage = block(root, 'stage second-stage');
+  const editorRegion = doc.createElement('section');
+  editorRegion.className = 'editor second-editor';
+  editorRegion.setAttribute('aria-label', `Editor${SIDE_WORDS.suffix}`);
+  stage.append(editorRegion);
+  const label = block(editorRegion, 'editor-label', 'p');
+  const editor: EditorView = createEditor(editorRegion, dispatch, { onViewChange: () => frames.ask(), getState: current });
+  rename(editorRegion, `Curve editor${SIDE_WORDS.suffix}`);
+  keepDrawingWhenPrinted(editorRegion);
+
+  const controls = doc.createElement('section');
+  controls.className = 'panel controls second-controls';
+  controls.setAttribute('aria-label', `Controls${SIDE_WORDS.suffix}`);
+  root.append(controls);
+  const group = block(controls, 'control-group');
+  group.dataset.group = 'subdivision';
+  groupHeading(group, `${SIDE_WORDS.compare} editor`);
+
+  const details = doc.createElement('aside');
+  details.className = 'side second-details';
+  details.setAttribute('aria-label', `Details${SIDE_WORDS.suffix}`);
+  root.append(details);
+  const chart = (className: string): HTMLElement => block(details, `panel chart ${className}`, 'section');
+  const phi = chart('phi-chart');
+  const mask = chart('mask-chart');
+  const properties = block(details, 'panel properties', 'section');
+  properties.setAttribute('aria-label', `Properties${SIDE_WORDS.suffix}`);
+
+  const views: View[] = [
+    editor,
+    createSchemeSelect(group, onSide, { name: `Scheme${SIDE_WORDS.suffix}` }),
+    createParamSliders(group, onSide, { nameSuffix: SIDE_WORDS.suffix }),
+    createPhiChart(phi),
+    createMaskChart(mask),
+    createProperties(properties),
+  ];
+  rename(phi, `Refinable function${SIDE_WORDS.suffix}`);
+  rename(mask, `Mask coefficients${SIDE_WORDS.suffix}`);
+  const closeRow = block(controls, 'second-close-row');
+  const close = textButton(closeRow, 'Close right editor', 'second-close', (event) => dispatch({ type: 'setCompare', scheme: null }, event));
+  close.title = 'Back to one editor (the Compare button turns side by side on and off)';
+
+  const predictor = createFramePredictor();
+  const frames = createCompareFrames({ store, spawn: options.spawn, side: sideOf, view: () => ({ pixelsPerUnit: editor.pixelsPerUnit() }), predictor });
+  // The worker's frame drawn last: its buffers go back to the worker once a newer one is drawn.
+  let drawnFrame: FrameResult | null = null;
+
+  return {
+    render(state) {
+      const side = sideOf(state);
+      setAttr(layout.app, 'data-compare', side === null ? null : '');
+      setFlag(root, 'hidden', side === null);
+      setFlag(primaryLabel, 'hidden', side === null);
+      if (side === null) return;
+      setText(primaryLabel, sideLabel(SIDE_WORDS.primary, state.design.scheme));
+      setText(label, sideLabel(SIDE_WORDS.compare, side.design.scheme));
+      // A zoom of the second editor changes its auto level; asking again is free when nothing changed.
+      frames.ask();
+      const frame = side.frame.result;
+      const predicted = predictor.predict(frame, side);
+      for (const view of views) view.render(side, predicted?.frame ?? frame);
+      if (drawnFrame && drawnFrame !== frame) frames.recycle(drawnFrame);
+      drawnFrame = frame;
+    },
+    fit: () => editor.fit(),
+    crash: () => frames.crash(),
+  };
+}
