@@ -9,6 +9,9 @@ async function openFully(page: Page, hash = ''): Promise<void> {
   await expect(page.locator('svg[aria-label="Refinable function"] path.phi-line')).toHaveAttribute('d', /^M/);
 }
 
+/** Side by side: the default scene beside its B-spline. */
+const COMPARED = `${DEFAULT_HASH}&compare=family:bspline,N:2,M:3`;
+
 const views: { name: string; viewport?: { width: number; height: number }; dark?: boolean; hash?: string; open?: (page: Page) => Promise<void> }[] = [
   { name: 'the default page at 1280 × 800' },
   { name: 'the default page on a phone', viewport: { width: 390, height: 844 } },
@@ -17,6 +20,11 @@ const views: { name: string; viewport?: { width: number; height: number }; dark?
   { name: 'presentation mode', hash: `${DEFAULT_HASH}&present=1` },
   { name: 'presentation mode in dark mode', hash: `${DEFAULT_HASH}&present=1`, dark: true },
   { name: 'embed mode', hash: `${DEFAULT_HASH}&embed=1`, viewport: { width: 800, height: 450 } },
+  { name: 'side by side', hash: COMPARED },
+  { name: 'side by side on a phone', hash: COMPARED, viewport: { width: 390, height: 844 } },
+  { name: 'side by side in dark mode', hash: COMPARED, dark: true },
+  { name: 'side by side in presentation mode, dark', hash: `${COMPARED}&present=1`, dark: true },
+  { name: 'side by side in embed mode', hash: `${COMPARED}&embed=1`, viewport: { width: 800, height: 450 } },
   {
     name: 'Fig. 6 with iterations, function mode, the B-basis, the cascade and the curvature comb',
     open: async (page) => {

@@ -119,8 +119,10 @@ export function createCompareSideView(layout: Layout, options: CompareSideOption
       setFlag(root, 'hidden', side === null);
       setFlag(primaryLabel, 'hidden', side === null);
       if (side === null) return;
-      setText(primaryLabel, sideLabel(SIDE_WORDS.primary, state.design.scheme));
-      setText(label, sideLabel(SIDE_WORDS.compare, side.design.scheme));
+      for (const [node, text] of [[primaryLabel, sideLabel(SIDE_WORDS.primary, state.design.scheme)], [label, sideLabel(SIDE_WORDS.compare, side.design.scheme)]] as const) {
+        setText(node, text);
+        setAttr(node, 'title', text);
+      }
       // A zoom of the second editor changes its auto level; asking again is free when nothing changed.
       frames.ask();
       const frame = side.frame.result;

@@ -16,10 +16,12 @@ export function createFormulaSection(parent: Selection<HTMLElement, unknown, nul
   heading.append('span').text('Mask ');
   const name = heading.append('span').attr('class', 'formula-name');
   const nameNode = name.node()!;
-  const general = createMathLines(section.append('div').attr('class', 'formula formula-continued formula-general').node()!);
-  const instance = createMathLines(
-    section.append('div').attr('class', 'formula formula-continued formula-instance').attr('data-formula', 'instance').node()!,
-  );
+  // A long formula scrolls sideways in a narrow column (two editors side by side, a phone); a keyboard stop lets
+  // it be scrolled without a mouse.
+  const box = (className: string, name: string) =>
+    section.append('div').attr('class', `formula formula-continued ${className}`).attr('role', 'group').attr('aria-label', name).attr('tabindex', 0);
+  const general = createMathLines(box('formula-general', 'Mask formula, in symbols').node()!);
+  const instance = createMathLines(box('formula-instance', 'Mask formula, with the values').attr('data-formula', 'instance').node()!);
 
   return {
     update(scheme) {

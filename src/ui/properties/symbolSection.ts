@@ -15,7 +15,15 @@ export interface SymbolSection {
 export function createSymbolSection(parent: Selection<HTMLElement, unknown, null, undefined>): SymbolSection {
   const section = parent.append('section').attr('class', 'properties-symbol').attr('aria-label', 'Symbol');
   section.append('h3').attr('class', 'properties-subtitle').text('Symbol');
-  const lines = createMathLines(section.append('div').attr('class', 'formula').attr('data-formula', 'factorisation').node()!);
+  const lines = createMathLines(section
+      .append('div')
+      .attr('class', 'formula')
+      .attr('data-formula', 'factorisation')
+      // Scrolls sideways when long (see formulaSection.ts): a keyboard stop.
+      .attr('role', 'group')
+      .attr('aria-label', 'Symbol factorised')
+      .attr('tabindex', 0)
+      .node()!);
   const plot = createRootsPlot(section);
   const caption = section.append('p').attr('class', 'roots-caption');
   const [sectionNode, captionNode] = [section.node()!, caption.node()!];
