@@ -1,8 +1,7 @@
 import { createHashWriter } from './state/hashWriter';
 import { createDesignWrites } from './state/designWrites';
-import { linkExtras } from './state/figures/link';
-import { parseHash } from './state/hash';
-import { createAutosave, startupDesign } from './state/persist';
+import { currentExtras } from './state/hash';
+import { startupDesign } from './state/persist';
 import { initialState } from './state/defaults';
 import { createStore } from './state/store';
 import { spawnJobWorker, spawnWorker } from './worker/spawn';
@@ -32,6 +31,8 @@ import { keepDrawingWhenPrinted } from './ui/modes/print';
 import { registerServiceWorker } from './ui/offline';
 import { createCompareSideView } from './ui/compare/compareSide';
 import { createCompareToggle } from './ui/compare/compareToggle';
+import { connectLinkSync } from './ui/link/linkSync';
+import { connectTabSession } from './ui/tabs/tabSession';
 import type { Dispatch, View } from './ui/view';
 
 // The view keys (present, embed) are split off the link first: the design's reader never sees them.
@@ -103,28 +104,15 @@ const frameLoop = createFrameLoop({
 });
 
 const hashWriter = createHashWriter((hash) => history.replaceState(null, '', viewLink.withView(hash)));
-const autosave = createAutosave(storage, {
-  delayMs: 400,
-  onFault: (fault) => store.dispatch({ type: 'notify', kind: 'warning', text: fault.error }),
-});
-const designWrites = createDesignWrites({ hashWriter, autosave, whenIdle: (write) => whenIdle(write, 500), initial: store.getState() });
+const tabs = connectTabSession(window, store, dispatch, storage, startup);
+const designWrites = createDesignWrites({ hashWriter, autosave: tabs.autosave, whenIdle: (write) => whenIdle(write, 500), initial: store.getState() });
 store.subscribe((state) => designWrites.update(state));
 // A page opened without a link has no design in its address yet: a view key must not stand there alone.
 store.subscribe((state) => {
-  if (viewLink.update(state.view)) hashWriter.update(state.design, linkExtras(state));
+  if (viewLink.update(state.view)) hashWriter.update(state.design, currentExtras(state));
 });
-
-window.addEventListener('hashchange', () => {
-  const changed = splitViewOptions(location.hash);
-  dispatch({ type: 'setView', view: changed.view });
-  if (changed.rest === '') return;
-  const parsed = parseHash(changed.rest);
-  if (parsed.ok) {
-    dispatch({ type: 'loadDesign', design: parsed.design });
-    if (parsed.warning !== undefined) dispatch({ type: 'notify', kind: 'warning', text: parsed.warning });
-  } else dispatch({ type: 'notify', kind: 'error', text: `The link was not opened: ${parsed.error}` });
-});
-window.addEventListener('pagehide', () => designWrites.flush());
+tabs.beforeClose(() => designWrites.flush());
+connectLinkSync(window, store, dispatch, startup.extras ?? null);
 bindShortcuts(window, dispatch);
 keepDrawingWhenPrinted(layout.editor);
 registerServiceWorker(window);

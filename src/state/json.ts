@@ -3,7 +3,8 @@ import { MAX_VALUES } from '../core/index';
 import { validateDesign } from './design';
 import type { DesignResult } from './result';
 import { parseUntrustedJson } from './safeJson';
-import { endsSchema, issueText, levelSchema, pointsSchema, schemeSchema } from './schemas';
+import { issueText, PARSE_CONFIG } from './messages';
+import { endsSchema, levelSchema, pointsSchema, schemeSchema } from './schemas';
 import type { Design } from './types';
 
 /*
@@ -24,6 +25,8 @@ export interface ComputedOutputs {
   readonly curve: Float64Array;
   readonly phi: { readonly x: Float64Array; readonly y: Float64Array };
   readonly level: number;
+  /** Why interpolated ends fell back to free ends, when they did. */
+  readonly endsFallback?: string;
 }
 
 const number = (x: number): string => (Number.isFinite(x) ? JSON.stringify(x) : 'null');
@@ -61,17 +64,21 @@ function outputFields(computed: ComputedOutputs, indent: string): { readonly mas
 }
 
 /**
- * The design and its computed outputs as a pretty-printed "ripplet/1" file; numbers keep full precision. Side by
- * side, `compare` holds the second scheme and, when its frame is given, the same outputs computed for it.
+ * The design and its computed outputs as a pretty-printed "ripplet/1" file; numbers keep full precision. The
+ * file says what was drawn: when interpolated ends fell back to free ends, "ends" is "free" and "note" says why.
+ * Side by side, `compare` holds the second scheme and, when its frame is given, the same outputs computed for it.
  */
 export function exportJson(design: Design, computed: ComputedOutputs, compared: ComputedOutputs | null = null): string {
   const outputs = outputFields(computed, '');
+  const fellBack = design.ends === 'interpolate' && !design.closed && computed.endsFallback !== undefined;
+  const note = fellBack ? [['note', JSON.stringify(`Interpolated ends were asked for but are not available for this design (${computed.endsFallback}); the curve was drawn, and is written here, with free ends.`)] as [string, string]] : [];
   const fields: [string, string][] = [
     ['format', JSON.stringify(FORMAT)],
     ['scheme', schemeText(design.scheme)],
     ...outputs.mask,
     ['closed', String(design.closed)],
-    ['ends', JSON.stringify(design.ends)],
+    ['ends', JSON.stringify(fellBack ? 'free' : design.ends)],
+    ...note,
     ['controlPoints', pairBlock(design.points.flat(), '    ')],
     ['level', design.level === 'auto' ? '"auto"' : number(design.level)],
     ...outputs.curve,
@@ -126,6 +133,7 @@ const fileSchema = v.strictObject(
     scheme: schemeSchema,
     closed: v.boolean('closed must be true or false'),
     ends: endsSchema,
+    note: v.optional(v.pipe(v.string('note must be text'), v.maxLength(2000, 'note must be at most 2000 characters'))),
     controlPoints: pointsSchema('controlPoints'),
     level: levelSchema,
     ...outputEntries,
@@ -143,9 +151,9 @@ export function importJson(text: string): DesignResult {
   const format: unknown = (value as Record<string, unknown>).format;
   if (format === undefined) return { ok: false, error: `format is missing (expected '${FORMAT}')` };
   if (format !== FORMAT) return { ok: false, error: `format must be '${FORMAT}', got '${String(format).slice(0, 40)}'` };
-  const file = v.safeParse(fileSchema, value, { abortEarly: true });
+  const file = v.safeParse(fileSchema, value, PARSE_CONFIG);
   if (!file.success) return { ok: false, error: issueText(file.issues) };
   const { scheme, closed, ends, controlPoints, level, compare } = file.output;
   const design = { scheme, points: controlPoints, closed, ends, level };
-  return validateDesign(compare === undefined ? design : { ...design, compare: compare.scheme });
+  return validateDesign(compare === undefined ? design : { ...design, compare: compare.scheme }, { points: 'controlPoints' });
 }

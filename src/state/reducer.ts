@@ -1,4 +1,4 @@
-import { pointCountError as pointsError, validateDesign } from './design';
+import { pointCountError, validateDesign } from './design';
 import { beginGesture, cancelGesture, change, commitGesture, redo, undo, type Timeline } from './history';
 import { MAX_COORDINATE, MAX_LEVEL, MAX_POINTS, POINT_GRID } from './limits';
 import { isFrameAction, reduceFrame } from './frame';
@@ -27,9 +27,8 @@ function indexError(index: number, count: number, what: string): string | null {
   return `${what} ${String(index)} does not exist: the design has points 0 to ${count - 1}`;
 }
 
-
 function withScheme(design: Design, scheme: Scheme, info?: string): Outcome {
-  const error = schemeError(scheme) ?? pointsError(scheme, design.points.length, design.closed);
+  const error = schemeError(scheme) ?? pointCountError(scheme, design.points.length, design.closed);
   if (error !== null) return { error };
   const next = { ...design, scheme };
   return info === undefined ? { design: next } : { design: next, info };
@@ -83,13 +82,13 @@ function designOutcome(design: Design, action: Action): Outcome | null {
     case 'deletePoint': {
       const error =
         indexError(action.index, points.length, 'point') ??
-        pointsError(design.scheme, points.length - 1, design.closed) ??
+        pointCountError(design.scheme, points.length - 1, design.closed) ??
         compareCountError(design, points.length - 1, design.closed);
       if (error !== null) return { error };
       return { design: { ...design, points: [...points.slice(0, action.index), ...points.slice(action.index + 1)] } };
     }
     case 'setClosed': {
-      const error = pointsError(design.scheme, points.length, action.closed) ?? compareCountError(design, points.length, action.closed);
+      const error = pointCountError(design.scheme, points.length, action.closed) ?? compareCountError(design, points.length, action.closed);
       return error === null ? { design: { ...design, closed: action.closed } } : { error };
     }
     case 'setEnds':

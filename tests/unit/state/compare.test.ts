@@ -33,7 +33,7 @@ describe('setCompare', () => {
     const start = initialState({ ...defaultDesign, closed: false, points: [[0, 0], [1, 0], [1, 1]] });
     const next = reduce(start, { type: 'setCompare', scheme: { family: 'bspline', N: 4, M: 2 } });
     expect(next.design).toBe(start.design);
-    expect(lastNotice(next)).toBe('Right editor: an open curve with this scheme needs at least 5 control points, not 3');
+    expect(lastNotice(next)).toBe('Right editor: an open curve with this scheme needs at least 5 control points (at most 5000), got 3');
     expect(lastNotice(reduce(start, { type: 'setCompare', scheme: { family: 'bspline', N: 2, M: 9 } }))).toBe('Right editor: M must be a whole number from 2 to 5; 9 is too large');
   });
 
@@ -84,7 +84,7 @@ describe('scheme actions of the two editors', () => {
     expect(moved.design.compare).toBe(on.design.compare);
     // Open, the degree-5 B-spline needs a whole span, six points; the left scheme would draw the five.
     const open = run(on, [{ type: 'setClosed', closed: false }]);
-    expect(lastNotice(open)).toBe('Right editor: an open curve with this scheme needs at least 6 control points, not 5');
+    expect(lastNotice(open)).toBe('Right editor: an open curve with this scheme needs at least 6 control points (at most 5000), got 5');
     expect(open.design.closed).toBe(true);
   });
 });

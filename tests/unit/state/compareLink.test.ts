@@ -88,14 +88,14 @@ describe('the share link side by side', () => {
 
   it('keeps the figure and sweep keys of a link whose compare= is refused', () => {
     const read = parseLink(`${BASE}&compare=nonsense&fig=pitolli-6&sweep=0.5`);
-    expect(read.ok && [read.figure, read.sweep, read.warning?.startsWith('The link’s compare= was not applied')]).toEqual(['pitolli-6', [0.5], true]);
+    expect(read.ok && [read.extras.fig, read.extras.sweep, read.warning?.startsWith('The link’s compare= was not applied')]).toEqual(['pitolli-6', [0.5], true]);
   });
 
   it('refuses a compare scheme that cannot draw the polygon, naming the count it needs', () => {
     const read = parseHash(`${BASE}&compare=family:bspline,N:4,M:2&closed=0&pts=0,0;1,0;1,1`);
     expect(read.ok && read.design.compare).toBe(undefined);
     expect(read.ok && read.warning).toBe(
-      'The link’s compare= was not applied, so the design opened in one editor: compare: an open curve with this scheme needs at least 5 control points, not 3.',
+      'The link’s compare= was not applied, so the design opened in one editor: compare: an open curve with this scheme needs at least 5 control points (at most 5000), got 3.',
     );
   });
 
@@ -143,6 +143,6 @@ describe('ripplet/1 files side by side', () => {
     };
     expect(errorOfFile({ scheme: { family: 'bspline', N: 2, M: 9 } })).toBe('compare: M must be a whole number from 2 to 5; 9 is too large');
     expect(errorOfFile({ scheme: compare, extra: 1 })).toBe("compare.extra: unknown key 'extra' in compare");
-    expect(errorOfFile(3)).toBe('compare: compare must be an object');
+    expect(errorOfFile(3)).toBe('compare must be an object');
   });
 });
