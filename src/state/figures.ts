@@ -1,11 +1,12 @@
+import { sideBySideFigure } from './compare/figures';
 import { GPP_FIGURES } from './figures/gpp';
 import { PITOLLI_FIGURES } from './figures/pitolli';
 import type { Figure } from './figures/figure';
 
 export type { AnalysisSetup, Figure, FigurePart } from './figures/figure';
 
-/** Every figure of both papers, in the papers' order. */
-export const FIGURES: readonly Figure[] = [...PITOLLI_FIGURES, ...GPP_FIGURES];
+/** Every figure of both papers, in the papers' order; a left/right figure opens side by side (compare/figures.ts). */
+export const FIGURES: readonly Figure[] = [...PITOLLI_FIGURES, ...GPP_FIGURES].map(sideBySideFigure);
 
 /** The figure with this id, or null when there is none. */
 export function figureById(id: string): Figure | null {

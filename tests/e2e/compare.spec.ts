@@ -259,3 +259,68 @@ test('the second editor draws again after its worker crashes', async ({ page }) 
   expect(pathPoints((await right(page).locator('path.curve').getAttribute('d'))!).length).toBeGreaterThan(10);
   await expect(left(page).locator('path.curve')).toHaveAttribute('d', /^M/);
 });
+
+const caption = (page: Page, side: 'stage' | 'second-stage') => page.locator(side === 'stage' ? '.stage:not(.second-stage) > .side-caption' : '.second-stage > .side-caption');
+
+for (const [number, leftScheme, rightScheme] of [
+  [3, { family: 'bspline', N: 2, M: 2 }, { family: 'bspline', N: 2, M: 3 }],
+  [6, { family: 'pitolli', h: 0.75, N: 2, M: 2 }, { family: 'pitolli', h: 0.75, N: 2, M: 3 }],
+  [7, { family: 'pitolli', h: 0.5, N: 2, M: 2 }, { family: 'pitolli', h: 0.5, N: 2, M: 3 }],
+] as const) {
+  test(`Pitolli Fig. ${number} opens left beside right, each side with its caption`, async ({ page }) => {
+    await openApp(page, DEFAULT_HASH);
+    await page.getByRole('button', { name: `Pitolli Fig. ${number}`, exact: true }).click();
+    await expect(right(page).locator('path.curve')).toHaveAttribute('d', /^M/);
+    const opened = await design(page);
+    expect(opened.scheme).toEqual(leftScheme);
+    expect(opened.compare).toEqual(rightScheme);
+    const [a, b] = [(await left(page).boundingBox())!, (await right(page).boundingBox())!];
+    expect(b.x, 'the right panel stands right of the left one').toBeGreaterThanOrEqual(a.x + a.width);
+    expect(Math.abs(b.y - a.y)).toBeLessThan(2);
+    for (const side of ['stage', 'second-stage'] as const) {
+      const text = caption(page, side);
+      await expect(text).toBeVisible();
+      const box = (await text.boundingBox())!;
+      const drawing = side === 'stage' ? a : b;
+      expect(box.y, 'the caption stands right under its drawing').toBeGreaterThanOrEqual(drawing.y + drawing.height - 1);
+      expect(box.y).toBeLessThan(drawing.y + drawing.height + 40);
+      expect(Math.abs(box.x - drawing.x)).toBeLessThan(4);
+    }
+    await expect(caption(page, 'stage')).toContainText(number === 3 ? 'Chaikin' : number === 6 ? 'C⁰-curves' : 'S');
+    await expect(caption(page, 'second-stage')).toContainText(number === 3 ? 'ternary' : number === 6 ? 'C¹-curves' : 'S');
+    const params = await hashParams(page);
+    expect(params.get('compare')).toBe(rightScheme.family === 'bspline' ? 'family:bspline,N:2,M:3' : `family:pitolli,h:${rightScheme.h},N:2,M:3`);
+    expect(params.get('fig')).toBe(`pitolli-${number}`);
+    // One undo step back to the design before the figure, in one editor.
+    await page.getByRole('button', { name: 'Undo', exact: true }).click();
+    await expect(right(page)).toBeHidden();
+  });
+}
+
+test('fig=pitolli-6 alone in a link opens Fig. 6 side by side; its right part alone opens in one editor', async ({ page }) => {
+  await openApp(page, '#fig=pitolli-6');
+  await expect(right(page).locator('path.curve')).toHaveAttribute('d', /^M/);
+  expect((await design(page)).compare).toEqual({ family: 'pitolli', h: 0.75, N: 2, M: 3 });
+  await expect(caption(page, 'second-stage')).toContainText('C¹-curves γh,2,3');
+  await expect(caption(page, 'second-stage').locator('sub').first()).toHaveText('h,2,3');
+
+  await openApp(page, '#fig=pitolli-6/right');
+  await expect(left(page).locator('path.curve')).toHaveAttribute('d', /^M/);
+  await expect(right(page)).toBeHidden();
+  expect((await design(page)).scheme).toEqual({ family: 'pitolli', h: 0.75, N: 2, M: 3 });
+  await expect(caption(page, 'stage')).toBeHidden();
+});
+
+test('Fig. 6 side by side in presentation mode: each caption under its drawing, both on the screen', async ({ page }) => {
+  await openApp(page, '#fig=pitolli-6&present=1');
+  await expect(right(page).locator('path.curve')).toHaveAttribute('d', /^M/);
+  const [a, b] = [(await left(page).boundingBox())!, (await right(page).boundingBox())!];
+  expect(b.x).toBeGreaterThanOrEqual(a.x + a.width);
+  for (const [side, drawing] of [['stage', a], ['second-stage', b]] as const) {
+    await expect(caption(page, side)).toBeInViewport();
+    const box = (await caption(page, side).boundingBox())!;
+    expect(box.y).toBeGreaterThanOrEqual(drawing.y + drawing.height - 1);
+    expect(Math.abs(box.x - drawing.x)).toBeLessThan(4);
+  }
+  expect(overlaps(await controlBoxes(page))).toEqual([]);
+});

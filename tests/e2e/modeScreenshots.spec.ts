@@ -60,6 +60,18 @@ for (const [device, size] of [['phone', PHONE], ['desktop', DESKTOP]] as const) 
       await save(page, `present-${device}`, size);
     });
 
+    test(`side by side (compare=) with Fig. 6 is captured to docs/screenshots/compare-${device}.png`, async ({ page }) => {
+      await openApp(page);
+      await page.getByRole('button', { name: 'Pitolli Fig. 6', exact: true }).click();
+      await expect(page.locator('svg[aria-label="Curve editor (right)"] path.curve')).toHaveAttribute('d', /^M/);
+      // On a phone the two drawings stand one under the other: the picture starts at the first.
+      const top = device === 'phone' ? (await page.locator('svg[aria-label="Curve editor"]').boundingBox())!.y - 40 : 0;
+      await page.evaluate((y) => window.scrollTo(0, y), top);
+      await drawn(page);
+      await page.waitForTimeout(300);
+      await save(page, `compare-${device}`, size);
+    });
+
     test(`embed mode in another site's frame is captured to docs/screenshots/embed-${device}.png`, async ({ page, baseURL }) => {
       const frame = { width: size.width === PHONE.width ? 360 : 800, height: size.width === PHONE.width ? 560 : 450 };
       const body = `<main style="font: 18px/1.5 Georgia, serif; max-width: ${frame.width}px; margin: 16px auto; padding: 0 15px">

@@ -1,4 +1,6 @@
+import { sideCaptions } from '../../state/compare/figures';
 import { createCompareSide as createSideState } from '../../state/compare/side';
+import { figureById } from '../../state/figures';
 import type { Store } from '../../state/store';
 import type { AppState, Scheme } from '../../state/types';
 import type { WorkerLike } from '../../worker/client';
@@ -11,6 +13,7 @@ import { block, groupHeading, textButton } from '../dom';
 import { setAttr, setFlag, setText } from '../draw/domWrites';
 import { createEditor, type EditorView } from '../editor/editor';
 import { schemeName, schemeParamsText } from '../format/scheme';
+import { setScriptedText } from '../format/scripts';
 import type { Layout } from '../layout';
 import { keepDrawingWhenPrinted } from '../modes/print';
 import { createFramePredictor } from '../predictedFrame';
@@ -71,6 +74,14 @@ export function createCompareSideView(layout: Layout, options: CompareSideOption
   editorRegion.setAttribute('aria-label', `Editor${SIDE_WORDS.suffix}`);
   stage.append(editorRegion);
   const label = block(editorRegion, 'editor-label', 'p');
+  // A left/right figure's panels each say what they show, right under their drawing, as in the paper.
+  const leftCaption = doc.createElement('p');
+  leftCaption.className = 'side-caption';
+  leftCaption.hidden = true;
+  layout.editor.after(leftCaption);
+  const rightCaption = block(stage, 'side-caption', 'p');
+  rightCaption.hidden = true;
+  let shownCaptions: { readonly left: string; readonly right: string } | null = null;
   const editor: EditorView = createEditor(editorRegion, dispatch, { onViewChange: () => frames.ask(), getState: current });
   rename(editorRegion, `Curve editor${SIDE_WORDS.suffix}`);
   keepDrawingWhenPrinted(editorRegion);
@@ -118,6 +129,15 @@ export function createCompareSideView(layout: Layout, options: CompareSideOption
       setAttr(layout.app, 'data-compare', side === null ? null : '');
       setFlag(root, 'hidden', side === null);
       setFlag(primaryLabel, 'hidden', side === null);
+      const { figure, part } = state.teach.lessons;
+      const captions = sideCaptions(figure === null ? null : figureById(figure), part, state.design);
+      setFlag(leftCaption, 'hidden', captions === null);
+      setFlag(rightCaption, 'hidden', captions === null);
+      if (captions !== null && shownCaptions !== captions) {
+        setScriptedText(leftCaption, captions.left);
+        setScriptedText(rightCaption, captions.right);
+      }
+      shownCaptions = captions;
       if (side === null) return;
       for (const [node, text] of [[primaryLabel, sideLabel(SIDE_WORDS.primary, state.design.scheme)], [label, sideLabel(SIDE_WORDS.compare, side.design.scheme)]] as const) {
         setText(node, text);
