@@ -65,7 +65,7 @@ const views: View[] = [
     },
   }),
   createPhiChart(layout.phi),
-  createMaskChart(layout.mask),
+  createMaskChart(layout.mask, dispatch),
   properties,
   createNotices(layout.notices, dispatch),
 ];

@@ -1,6 +1,8 @@
 import { checkOut, checkPoints, controlPolygon, type Ends } from './curve';
-import { checkInteger, checkOutputSize } from './internal/limits';
+import { interpolationMask } from './openCurveEPI';
+import { checkFiniteOutput, checkInteger, checkOutputSize, checkPointArray, checkWork, closedOption } from './internal/limits';
 import { sequenceLength, subdivisionStep } from './internal/step';
+import { checkMask, phaseGrowth } from './support';
 import type { CurveOptions, Mask, Points } from './types';
 
 /** Options of subdivideOnce: whether the polygon is closed, and optionally where to write. */
@@ -9,17 +11,34 @@ export interface SubdivideOptions extends CurveOptions {
   readonly out?: Float64Array | undefined;
 }
 
-/** One step of the algorithm (20) on planar points [x0, y0, x1, y1, …]; into `options.out` when given. */
-export function subdivideOnce(points: Points, mask: Mask, options: SubdivideOptions): Float64Array {
-  const n = points.length / 2;
-  if (!Number.isInteger(n) || n < 1) {
-    throw new RangeError(`points must hold x, y pairs (an even, non-zero length), got length ${points.length}.`);
-  }
-  const length = sequenceLength(n, mask, 1, options.closed) * 2;
+/**
+ * One step of the algorithm (20) on planar points [x0, y0, x1, y1, …]; into `options.out` when given.
+ * `options` left out: an open polygon.
+ */
+export function subdivideOnce(points: Points, mask: Mask, options?: SubdivideOptions): Float64Array {
+  checkMask(mask);
+  const closed = closedOption(options);
+  const n = checkPointArray(points, 1);
+  const length = sequenceLength(n, mask, 1, closed) * 2;
   checkOutputSize(length, 'subdivideOnce');
-  const { out } = options;
-  if (out !== undefined) checkOut(out, length, [points]);
-  return subdivisionStep(points, mask, { dim: 2, closed: options.closed, out });
+  checkWork(length * Math.ceil(mask.coefficients.length / mask.dilation), 'subdivideOnce');
+  const out = options?.out;
+  if (out !== undefined) {
+    if (!(out instanceof Float64Array)) throw new RangeError('options.out must be a Float64Array.');
+    checkOut(out, length, [points]);
+  }
+  // Finite points and a step that cannot overflow: max |P| times the largest phase sum of |a_k| stays finite.
+  if (largestMagnitude(points) * phaseGrowth(mask) < 1e300) return subdivisionStep(points, mask, { dim: 2, closed, out, finite: true });
+  return checkFiniteOutput(subdivisionStep(points, mask, { dim: 2, closed, out }), 'subdivideOnce');
+}
+
+/** subdivideOnce under the name the README and issue 12 first gave it: one step of (20). */
+export const subdivide = subdivideOnce;
+
+function largestMagnitude(values: Float64Array): number {
+  let largest = 0;
+  for (let i = 0; i < values.length; i++) largest = Math.max(largest, Math.abs(values[i]!));
+  return largest;
 }
 
 /** Options of subdivideLevels: the curve's kind, and arrays to reuse. */
@@ -35,16 +54,23 @@ export interface LevelsOptions extends CurveOptions {
  * curvePoints(points, mask, level, options) draws. Each is a new array unless options.out gives one.
  */
 export function subdivideLevels(points: Points, mask: Mask, count: number, options: LevelsOptions): Float64Array[] {
-  const { closed, ends = 'free', out = [] } = options;
+  checkMask(mask);
+  const closed = closedOption(options);
+  const { ends = 'free', out = [] } = options;
   checkInteger(count, 'count', 0);
-  const n = checkPoints(points, mask, closed);
-  checkOutputSize(levelsValueCount(n, mask, count, closed), `subdivideLevels to level ${count}`);
+  // Interpolated ends refine Q with the mask whose zero end coefficients are dropped (see controlPolygon).
+  const step = !closed && ends === 'interpolate' ? interpolationMask(mask) : mask;
+  const n = checkPoints(points, step, closed);
+  const values = levelsValueCount(n, step, count, closed);
+  checkOutputSize(values, `subdivideLevels to level ${count}`);
+  checkWork(values * Math.ceil(step.coefficients.length / step.dilation), `subdivideLevels to level ${count}`);
   const levels: Float64Array[] = [];
   let polygon = controlPolygon(points, mask, { closed, ends });
   for (let k = 1; k <= count; k++) {
-    polygon = subdivisionStep(polygon, mask, { dim: 2, closed, out: out[k - 1] });
+    polygon = subdivisionStep(polygon, step, { dim: 2, closed, out: out[k - 1] });
     levels.push(polygon);
   }
+  if (levels.length > 0) checkFiniteOutput(levels[levels.length - 1]!, 'subdivideLevels');
   return levels;
 }
 

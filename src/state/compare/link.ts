@@ -1,6 +1,6 @@
 import { pointCountError } from '../design';
-import { formatNumber, parseNumberText } from '../numberText';
-import { FAMILY_KEYS, schemeError, schemeParameters } from '../params';
+import { FAMILY_KEYS, readFamily } from '../link/schemeKeys';
+import { schemeError } from '../params';
 import type { Result } from '../result';
 import type { Design, Scheme } from '../types';
 
@@ -10,10 +10,8 @@ import type { Design, Scheme } from '../types';
  *
  *   #family=pitolli&h=0.5&N=2&M=2&compare=family:pitolli,h:0.5,N:2,M:3&closed=1&…
  *
- * A part without ':' continues the value before it (a list, such as a custom mask's coefficients).
+ * A part without ':' continues the value before it (a list, such as a custom mask's coefficients a:1/4,3/4,…).
  */
-
-const FAMILIES = Object.keys(FAMILY_KEYS) as Scheme['family'][];
 
 export const COMPARE_EXAMPLE = 'family:bspline,N:3,M:2';
 
@@ -23,7 +21,7 @@ const quote = (text: string): string => `'${text.length > 24 ? `${text.slice(0, 
 
 /** The compare key's value for a scheme: family:pitolli,h:0.5,N:2,M:3. */
 export function writeCompare(scheme: Scheme): string {
-  return [`family:${scheme.family}`, ...schemeParameters(scheme).map(([key, value]) => `${key}:${formatNumber(value)}`)].join(',');
+  return [`family:${scheme.family}`, ...FAMILY_KEYS[scheme.family].write(scheme).map(([key, text]) => `${key}:${text}`)].join(',');
 }
 
 /** "family:pitolli,h:0.5" as key → value, refusing empty and duplicate keys. */
@@ -47,37 +45,23 @@ function splitParts(text: string): Read<Map<string, string>> {
   return { ok: true, value: parts };
 }
 
-function readParam(key: string, text: string | undefined): Read<number> {
-  if (text === undefined) return fail(`${key} is missing`);
-  if (text === '') return fail(`${key} is empty (truncated link?)`);
-  const value = parseNumberText(text);
-  if (value === undefined || !Number.isFinite(value)) return fail(`${key} must be a finite number, got ${quote(text)}`);
-  return { ok: true, value: value + 0 };
-}
-
 /** Reads the compare key's value: the second scheme, with every parameter in its range, or a specific message. */
 export function readCompare(text: string): Read<Scheme> {
   if (text.trim() === '') return fail(`it is empty (expected e.g. compare=${COMPARE_EXAMPLE})`);
   const split = splitParts(text);
   if (!split.ok) return split;
   const parts = split.value;
-  const family = parts.get('family');
-  if (family === undefined) return fail(`family is missing (expected e.g. compare=${COMPARE_EXAMPLE})`);
-  if (!(FAMILIES as string[]).includes(family)) return fail(`unknown family ${quote(family)} (expected ${FAMILIES.join(', ')})`);
-  const allowed: readonly string[] = FAMILY_KEYS[family as Scheme['family']];
+  if (!parts.has('family')) return fail(`family is missing (expected e.g. compare=${COMPARE_EXAMPLE})`);
+  const family = readFamily(parts.get('family'));
+  if (!family.ok) return fail(family.error);
+  const { keys, read } = FAMILY_KEYS[family.value];
   for (const key of parts.keys()) {
-    if (key !== 'family' && !allowed.includes(key)) return fail(`unknown key ${quote(key)} for family ${family} (expected ${allowed.join(', ')})`);
+    if (key !== 'family' && !keys.includes(key)) return fail(`unknown key ${quote(key)} for family ${family.value} (expected ${keys.join(', ')})`);
   }
-  const values: Record<string, number> = {};
-  for (const key of allowed) {
-    if (family === 'gpp' && key === 'l' && !parts.has('l')) continue;
-    const read = readParam(key, parts.get(key));
-    if (!read.ok) return read;
-    values[key] = read.value;
-  }
-  const scheme = { family, ...values } as Scheme;
-  const error = schemeError(scheme);
-  return error === null ? { ok: true, value: scheme } : fail(error);
+  const scheme = read((key) => parts.get(key));
+  if (!scheme.ok) return fail(scheme.error);
+  const error = schemeError(scheme.value);
+  return error === null ? { ok: true, value: scheme.value } : fail(error);
 }
 
 /** The design with the link's compare scheme, or why that scheme cannot stand beside it (a message to show). */

@@ -76,5 +76,8 @@ export function defaultCompareScheme(scheme: Scheme): Scheme {
       return { family: 'bspline', N: scheme.m, M: 2 };
     case 'bspline':
       return { family: 'pitolli', h: 0.5, N: Math.min(12, Math.max(2, scheme.N)), M: scheme.M === 3 ? 3 : 2 };
+    case 'custom':
+      // A mask of one's own beside the quadratic B-spline of the same dilation, the papers' reference curve.
+      return { family: 'bspline', N: 2, M: Math.min(5, Math.max(2, scheme.M)) };
   }
 }

@@ -26,7 +26,10 @@ function validate(mask: Mask, info: MaskInfo): void {
   const scale = Math.max(...a.map(Math.abs));
   expect(info.sum).toBeCloseTo(M, 12);
   expect(info.symmetric).toBe(a.every((v, k) => Math.abs(v - a[a.length - 1 - k]!) < 1e-13));
-  expect(info.support).toBe((a.length - 1) / (M - 1));
+  const first = a.findIndex((v) => v !== 0);
+  const last = a.length - 1 - [...a].reverse().findIndex((v) => v !== 0);
+  expect(info.support).toEqual([first / (M - 1), last / (M - 1)]);
+  expect(info.supportLength).toBe(Math.ceil((a.length - 1) / (M - 1)));
   expect(info.positive).toBe(a.every((v) => v > 0));
   expect(info.polynomialDegree).toBe(info.factors - 1);
   let box: C[] = [[1, 0]];
@@ -60,30 +63,30 @@ interface Expected {
   factors: number;
   smoothness: number;
   shapePreserving: boolean;
-  support: number;
+  support: [number, number];
   proven: boolean;
 }
 
 const fixtures: [string, Mask, Expected][] = [
-  ['box B_0', bsplineMask(0, 2), { factors: 1, smoothness: -1, shapePreserving: false, support: 1, proven: true }],
-  ['Chaikin', bsplineMask(2, 2), { factors: 3, smoothness: 1, shapePreserving: true, support: 3, proven: true }],
-  ['cubic B-spline', bsplineMask(3, 2), { factors: 4, smoothness: 2, shapePreserving: true, support: 4, proven: true }],
-  ['ternary (17)', bsplineMask(2, 3), { factors: 3, smoothness: 1, shapePreserving: true, support: 3, proven: true }],
-  ['φ_{h,2,2}, h = 0.5', pitolliMask(0.5, 2, 2), { factors: 1, smoothness: 0, shapePreserving: false, support: 3, proven: true }],
-  ['φ_{h,2,3}, h = 0.5', pitolliMask(0.5, 2, 3), { factors: 2, smoothness: 1, shapePreserving: true, support: 3, proven: true }],
-  ['φ_{h,2,2}, h = 0 (shifted box)', pitolliMask(0, 2, 2), { factors: 1, smoothness: -1, shapePreserving: false, support: 3, proven: true }],
-  ['φ_{h,4,2}, h = 0 (shifted quadratic)', pitolliMask(0, 4, 2), { factors: 3, smoothness: 1, shapePreserving: true, support: 5, proven: true }],
-  ['φ_{h,2,3}, h = 1.4', pitolliMask(1.4, 2, 3), { factors: 2, smoothness: 1, shapePreserving: true, support: 3, proven: false }],
-  ['φ_{h,3,2}, h = 1.5', pitolliMask(1.5, 3, 2), { factors: 2, smoothness: 1, shapePreserving: true, support: 4, proven: true }],
-  ['φ_{h,3,2}, h = 2.5', pitolliMask(2.5, 3, 2), { factors: 2, smoothness: 1, shapePreserving: true, support: 4, proven: false }],
-  ['GPP (3, 4)', gppMask(3, 4), { factors: 2, smoothness: 1, shapePreserving: true, support: 4, proven: true }],
-  ['GPP (6, 5.5)', gppMask(6, 5.5), { factors: 5, smoothness: 4, shapePreserving: true, support: 7, proven: true }],
-  ['GPP (5, 7, 2)', gppMask(5, 7, 2), { factors: 2, smoothness: 1, shapePreserving: true, support: 6, proven: true }],
-  ['GPP (7, 9, 1)', gppMask(7, 9, 1), { factors: 4, smoothness: 3, shapePreserving: true, support: 8, proven: true }],
-  ['φ_{h,3,3}, h = 1 (cubic B-spline)', pitolliMask(1, 3, 3), { factors: 4, smoothness: 2, shapePreserving: true, support: 4, proven: true }],
-  ['GPP (4, 4) (quartic B-spline)', gppMask(4, 4), { factors: 5, smoothness: 3, shapePreserving: true, support: 5, proven: true }],
-  ['GPP (5, 5, 2) (quintic B-spline)', gppMask(5, 5, 2), { factors: 6, smoothness: 4, shapePreserving: true, support: 6, proven: true }],
-  ['GPP (5, 6, 3), h = m + l − 2', gppMask(5, 6, 3), { factors: 4, smoothness: 3, shapePreserving: true, support: 6, proven: true }],
+  ['box B_0', bsplineMask(0, 2), { factors: 1, smoothness: -1, shapePreserving: false, support: [0, 1], proven: true }],
+  ['Chaikin', bsplineMask(2, 2), { factors: 3, smoothness: 1, shapePreserving: true, support: [0, 3], proven: true }],
+  ['cubic B-spline', bsplineMask(3, 2), { factors: 4, smoothness: 2, shapePreserving: true, support: [0, 4], proven: true }],
+  ['ternary (17)', bsplineMask(2, 3), { factors: 3, smoothness: 1, shapePreserving: true, support: [0, 3], proven: true }],
+  ['φ_{h,2,2}, h = 0.5', pitolliMask(0.5, 2, 2), { factors: 1, smoothness: 0, shapePreserving: false, support: [0, 3], proven: true }],
+  ['φ_{h,2,3}, h = 0.5', pitolliMask(0.5, 2, 3), { factors: 2, smoothness: 1, shapePreserving: true, support: [0, 3], proven: true }],
+  ['φ_{h,2,2}, h = 0 (shifted box)', pitolliMask(0, 2, 2), { factors: 1, smoothness: -1, shapePreserving: false, support: [1, 2], proven: true }],
+  ['φ_{h,4,2}, h = 0 (shifted quadratic)', pitolliMask(0, 4, 2), { factors: 3, smoothness: 1, shapePreserving: true, support: [1, 4], proven: true }],
+  ['φ_{h,2,3}, h = 1.4', pitolliMask(1.4, 2, 3), { factors: 2, smoothness: 1, shapePreserving: false, support: [0, 3], proven: false }],
+  ['φ_{h,3,2}, h = 1.5', pitolliMask(1.5, 3, 2), { factors: 2, smoothness: 1, shapePreserving: true, support: [0, 4], proven: true }],
+  ['φ_{h,3,2}, h = 2.5', pitolliMask(2.5, 3, 2), { factors: 2, smoothness: 1, shapePreserving: false, support: [0, 4], proven: false }],
+  ['GPP (3, 4)', gppMask(3, 4), { factors: 2, smoothness: 1, shapePreserving: true, support: [0, 4], proven: true }],
+  ['GPP (6, 5.5)', gppMask(6, 5.5), { factors: 5, smoothness: 4, shapePreserving: true, support: [0, 7], proven: true }],
+  ['GPP (5, 7, 2)', gppMask(5, 7, 2), { factors: 2, smoothness: 1, shapePreserving: true, support: [0, 6], proven: true }],
+  ['GPP (7, 9, 1)', gppMask(7, 9, 1), { factors: 4, smoothness: 3, shapePreserving: true, support: [0, 8], proven: true }],
+  ['φ_{h,3,3}, h = 1 (cubic B-spline)', pitolliMask(1, 3, 3), { factors: 4, smoothness: 2, shapePreserving: true, support: [0, 4], proven: true }],
+  ['GPP (4, 4) (quartic B-spline)', gppMask(4, 4), { factors: 5, smoothness: 3, shapePreserving: true, support: [0, 5], proven: true }],
+  ['GPP (5, 5, 2) (quintic B-spline)', gppMask(5, 5, 2), { factors: 6, smoothness: 4, shapePreserving: true, support: [0, 6], proven: true }],
+  ['GPP (5, 6, 3), h = m + l − 2', gppMask(5, 6, 3), { factors: 4, smoothness: 3, shapePreserving: true, support: [0, 6], proven: true }],
 ];
 
 describe('maskInfo(mask)', () => {
@@ -97,7 +100,7 @@ describe('maskInfo(mask)', () => {
       support: info.support,
       proven: info.totalPositivity.proven,
     }).toEqual(expected);
-    expect(info.reproductionDegree).toBe(expected.shapePreserving ? 1 : 0);
+    expect(info.shapePreserving).toBe(info.reproductionDegree === 1 && info.totalPositivity.proven);
     expect(info.totalPositivity.reason.length).toBeGreaterThan(10);
   });
 
@@ -116,7 +119,7 @@ describe('maskInfo(mask)', () => {
         const mask = pitolliMask(h, N, M);
         const info = maskInfo(mask);
         validate(mask, info);
-        expect([info.factors, info.smoothness, info.support]).toEqual([M === 2 ? N - 1 : N, N + M - 4, N + 1]);
+        expect([info.factors, info.smoothness, info.support]).toEqual([M === 2 ? N - 1 : N, N + M - 4, [0, N + 1]]);
         expect(info.shapePreserving).toBe(N >= 5 - M);
         expect(info.totalPositivity.proven).toBe(true);
       }),
@@ -155,13 +158,16 @@ describe('maskInfo(mask)', () => {
     expect(maskInfo(gppSource).totalPositivity.reason).toContain('h > m − 2 + log2(1 + 2^(l−1))');
   });
 
-  it('without a source proves TP only for M = 2 with a Hurwitz symbol and a symmetric, positive mask', () => {
+  it('without a source proves TP for B-spline symbols, and else only for M = 2 with a Hurwitz symbol and a symmetric, positive mask', () => {
     const bare = (m: Mask): Mask => ({ coefficients: m.coefficients, dilation: m.dilation });
     expect(maskInfo(bare(bsplineMask(3, 2))).totalPositivity.proven).toBe(true);
     expect(maskInfo(bare(gppMask(4, 3.5))).totalPositivity.proven).toBe(true);
     expect(maskInfo(bare(pitolliMask(2.5, 3, 2))).totalPositivity.proven).toBe(false);
-    expect(maskInfo(bare(pitolliMask(0, 3, 2))).totalPositivity.proven).toBe(false);
-    const ternary = maskInfo(bare(bsplineMask(2, 3))).totalPositivity;
+    // A bare B-spline mask is recognised by its symbol, for any M; another ternary mask has no theorem.
+    expect(maskInfo(bare(bsplineMask(2, 3))).totalPositivity).toMatchObject({ proven: true, reason: expect.stringContaining('B-spline') });
+    expect(maskInfo(bare(pitolliMask(0, 3, 2))).totalPositivity.proven).toBe(true);
+    expect(maskInfo(bare(pitolliMask(0.5, 3, 2))).totalPositivity.proven).toBe(true);
+    const ternary = maskInfo(bare(pitolliMask(0.5, 2, 3))).totalPositivity;
     expect(ternary).toMatchObject({ proven: false });
     expect(ternary.reason).toContain('no theorem covers this mask');
     const skew = maskInfo({ coefficients: Float64Array.from([0.25, 0.5, 0.75, 0.5]), dilation: 2 });

@@ -2,6 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { makeMask, minimumPoints } from '../../../src/core/index';
 import { readCompare, writeCompare } from '../../../src/state/compare/link';
+import { CUSTOM_PRESETS } from '../../../src/state/custom/presets';
 import { defaultDesign, PI_C } from '../../../src/state/defaults';
 import { designsEqual, schemesEqual } from '../../../src/state/design';
 import { formatHash, parseHash, parseLink } from '../../../src/state/hash';
@@ -37,6 +38,15 @@ describe('readCompare and writeCompare', () => {
     );
   });
 
+  it('read back a custom mask, its coefficients a list after a:', () => {
+    for (const { scheme } of CUSTOM_PRESETS) {
+      const text = writeCompare(scheme);
+      expect(text).toMatch(/^family:custom,M:\d,a:[^,]+,/);
+      const read = readCompare(text);
+      expect(read.ok && schemesEqual(read.value, scheme)).toBe(true);
+    }
+  });
+
   it('read keys in any order, with spaces, and gpp without l', () => {
     expect(readCompare(' M:2 , N: 3 ,family:bspline')).toEqual({ ok: true, value: { family: 'bspline', N: 3, M: 2 } });
     expect(readCompare('family:gpp,m:3,h:2.5')).toEqual({ ok: true, value: { family: 'gpp', m: 3, h: 2.5 } });
@@ -46,7 +56,7 @@ describe('readCompare and writeCompare', () => {
     expect(errorOf('')).toBe('compare: it is empty (expected e.g. compare=family:bspline,N:3,M:2)');
     expect(errorOf('bspline')).toBe("compare: 'bspline' is not key:value (expected e.g. compare=family:bspline,N:3,M:2)");
     expect(errorOf('N:3,M:2')).toBe('compare: family is missing (expected e.g. compare=family:bspline,N:3,M:2)');
-    expect(errorOf('family:spline,N:3')).toBe("compare: unknown family 'spline' (expected bspline, pitolli, gpp)");
+    expect(errorOf('family:spline,N:3')).toBe("compare: unknown family 'spline' (expected bspline, pitolli, gpp or custom)");
     expect(errorOf('family:bspline,N:3,M:2,h:0.5')).toBe("compare: unknown key 'h' for family bspline (expected N, M)");
     expect(errorOf('family:bspline,N:3')).toBe('compare: M is missing');
     expect(errorOf('family:bspline,N:,M:2')).toBe('compare: N is empty (truncated link?)');
@@ -100,7 +110,7 @@ describe('the share link side by side', () => {
   });
 
   it('still refuses a link whose design is broken, whatever compare= says', () => {
-    expect(parseHash('#family=foo&compare=family:bspline,N:3,M:2')).toEqual({ ok: false, error: "unknown family 'foo' (expected bspline, pitolli or gpp)" });
+    expect(parseHash('#family=foo&compare=family:bspline,N:3,M:2')).toEqual({ ok: false, error: "unknown family 'foo' (expected bspline, pitolli, gpp or custom)" });
   });
 });
 

@@ -8,18 +8,20 @@ describe('phiText', () => {
     // B₂(x) = x²/2, (−2x² + 6x − 3)/2, (3 − x)²/2 on [0, 1], [1, 2], [2, 3], sampled at the halves.
     const x = grid(7, 0.5);
     const y = x.map((t) => (t <= 1 ? t * t / 2 : t <= 2 ? (-2 * t * t + 6 * t - 3) / 2 : (3 - t) ** 2 / 2));
-    expect(phiText(x, y, 3)).toBe('φ has support [0, 3] and maximum 0.75 at x = 1.5.');
+    expect(phiText(x, y, [0, 3])).toBe('φ has support [0, 3] and maximum 0.75 at x = 1.5.');
   });
 
   it('gives a plateau as an interval: the box on [1, 2] of h = 0, N = 2, M = 2', () => {
     const x = grid(7, 0.5);
     const y = x.map((t) => (t >= 1 && t <= 2 ? 1 : 0));
-    expect(phiText(x, y, 3)).toBe('φ has support [0, 3] and maximum 1 on [1, 2].');
+    expect(phiText(x, y, [0, 3])).toBe('φ has support [0, 3] and maximum 1 on [1, 2].');
   });
 
   it('names two separate maxima, and says so when there is nothing to describe', () => {
-    expect(phiText([0, 1, 2, 3, 4], [0, 2, 1, 2, 0], 4)).toBe('φ has support [0, 4] and maximum 2 at x = 1 and at x = 3.');
-    expect(phiText([], [], 3)).toBe('No φ is drawn for this scheme.');
+    expect(phiText([0, 1, 2, 3, 4], [0, 2, 1, 2, 0], [0, 4])).toBe('φ has support [0, 4] and maximum 2 at x = 1 and at x = 3.');
+    expect(phiText([], [], [0, 3])).toBe('No φ is drawn for this scheme.');
+    // h = 0, N = 2, M = 2: the box on [1, 2].
+    expect(phiText([0, 1, 1.5, 2, 3], [0, 0.5, 1, 0.5, 0], [1, 2])).toBe('φ has support [1, 2] and maximum 1 at x = 1.5.');
   });
 });
 
