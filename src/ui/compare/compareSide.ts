@@ -68,6 +68,7 @@ export function createCompareSideView(layout: Layout, options: CompareSideOption
   layout.editor.prepend(primaryLabel);
 
   const root = layout.compare;
+  const home = root.parentElement!;
   const stage = block(root, 'stage second-stage');
   const editorRegion = doc.createElement('section');
   editorRegion.className = 'editor second-editor';
@@ -128,6 +129,9 @@ export function createCompareSideView(layout: Layout, options: CompareSideOption
       const side = sideOf(state);
       setAttr(layout.app, 'data-compare', side === null ? null : '');
       setFlag(root, 'hidden', side === null);
+      // With one editor the page holds one: the second stands in the document only while side by side is on.
+      if (side === null) root.remove();
+      else if (!root.isConnected) home.append(root);
       setFlag(primaryLabel, 'hidden', side === null);
       const { figure, part } = state.teach.lessons;
       const captions = sideCaptions(figure === null ? null : figureById(figure), part, state.design);
