@@ -32,6 +32,8 @@ import { pageStorage } from './ui/modes/pageStorage';
 import { createViewLink } from './ui/modes/viewLink';
 import { keepDrawingWhenPrinted } from './ui/modes/print';
 import { registerServiceWorker } from './ui/offline';
+import { createCompareSideView } from './ui/compare/compareSide';
+import { createCompareToggle } from './ui/compare/compareToggle';
 import { connectLinkSync } from './ui/link/linkSync';
 import { connectTabSession } from './ui/tabs/tabSession';
 import type { Dispatch, View } from './ui/view';
@@ -57,12 +59,19 @@ const editor = createEditor(layout.editor, dispatch, { onViewChange: () => frame
 const properties = createProperties(layout.properties);
 const editorLegend = createEditorLegend(layout.editor);
 const phiChart = createPhiChart(layout.phi);
+const compare = createCompareSideView(layout, { store, dispatch, spawn: spawnWorker });
 const teach = { dispatch, jobs: createJobClient(spawnJobWorker), editor, getState: store.getState, figureSlot: layout.figure };
 // Drawn in the frame of each input; the panels after it, when the page is idle.
 const views: View[] = [
   editor,
+  compare,
   editorLegend,
-  createControls(layout.controls, dispatch, { onFit: () => editor.fit() }),
+  createControls(layout.controls, dispatch, {
+    onFit: () => {
+      editor.fit();
+      compare.fit();
+    },
+  }),
   phiChart,
   createMaskChart(layout.mask, dispatch),
   createNotices(layout.notices, dispatch),
@@ -74,7 +83,6 @@ const views: View[] = [
     onLoad: () => editor.requestFit(),
     views: { editor: layout.editor, phi: layout.phi, mask: layout.mask },
   }),
-  createModes(layout, { dispatch, getState: store.getState }),
 ];
 const panels: View[] = [
   properties,
@@ -82,8 +90,11 @@ const panels: View[] = [
   createAnalysisPanel(layout.lessons.analysis, teach),
   createShapePanel(layout.lessons.shape, teach),
 ];
-
+// After the toolbar's own groups: its View group (Present, Embed) comes last, and Compare joins it.
+const modes = createModes(layout, { dispatch, getState: store.getState });
 views.push(
+  modes,
+  createCompareToggle([modes.buttonGroups.toolbar, modes.buttonGroups.present], { dispatch, getState: store.getState }),
   ...createDesigner({
     dispatch,
     getState: store.getState,
@@ -134,5 +145,6 @@ Object.defineProperty(window, 'ripplet', {
     state: () => store.getState(),
     frame: () => store.getState().frame.result,
     crashWorker: () => client.crash(),
+    crashCompareWorker: () => compare.crash(),
   }),
 });

@@ -1,3 +1,4 @@
+import { initialCompare } from './compare/state';
 import { initialDesigner } from './designer/index';
 import { initialFrame } from './frame';
 import { initialTeach } from './teach/index';
@@ -36,5 +37,6 @@ export function initialState(design: Design = defaultDesign): AppState {
     designer: initialDesigner,
     frame: initialFrame,
     view: DEFAULT_VIEW,
+    compare: initialCompare,
   };
 }

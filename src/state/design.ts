@@ -54,10 +54,15 @@ export function validateDesign(value: unknown, names: FieldNames = DESIGN_FIELDS
   const countError = pointCountError(scheme, output.points.length, output.closed);
   if (countError !== null) return { ok: false, error: `${names.points}: ${countError}` };
   const points = output.points.map(([x, y]) => [x, y] as const);
-  return { ok: true, design: { scheme, points, closed: output.closed, ends: output.ends, level: output.level } };
+  const design: Design = { scheme, points, closed: output.closed, ends: output.ends, level: output.level };
+  if (output.compare === undefined) return { ok: true, design };
+  const compare = cleanScheme(output.compare);
+  const compareError = schemeError(compare) ?? pointCountError(compare, points.length, output.closed);
+  if (compareError !== null) return { ok: false, error: `compare: ${compareError}` };
+  return { ok: true, design: { ...design, compare } };
 }
 
-function schemesEqual(a: Scheme, b: Scheme): boolean {
+export function schemesEqual(a: Scheme, b: Scheme): boolean {
   switch (a.family) {
     case 'bspline':
       return b.family === 'bspline' && a.N === b.N && a.M === b.M;
@@ -74,6 +79,7 @@ function schemesEqual(a: Scheme, b: Scheme): boolean {
 export function designsEqual(a: Design, b: Design): boolean {
   if (a === b) return true;
   if (!schemesEqual(a.scheme, b.scheme) || a.closed !== b.closed || a.ends !== b.ends || a.level !== b.level) return false;
+  if (a.compare === undefined || b.compare === undefined ? a.compare !== b.compare : !schemesEqual(a.compare, b.compare)) return false;
   if (a.points.length !== b.points.length) return false;
   return a.points.every((p, i) => {
     const q = b.points[i]!;

@@ -9,13 +9,12 @@ import { indexAfterMove, movePointTo } from './actions/movePointTo';
 import { setPoints } from './actions/setPoints';
 import { isDesignerAction, reduceDesigner } from './designer/index';
 import { indexError, pointError, roundPoint } from './pointRules';
+import { compareCountError, compareSideOutcome, isCompareSide, setCompare, type Outcome } from './compare/outcome';
+import { isCompareAction, reduceCompare } from './compare/state';
 import { isTeachAction, reduceTeach } from './teach/index';
 import { keepOverlaysTrue } from './teach/lifecycle';
 import { gppMinimumH, paramSpecs, schemeError, schemeForChoice, valueError, withParam, type ParamName } from './params';
 import type { Action, AppState, Design, Level, Scheme } from './types';
-
-/** What a design action gives: the new design (perhaps with a remark), or why it was refused. */
-type Outcome = { readonly design: Design; readonly info?: string } | { readonly error: string };
 
 function withScheme(design: Design, scheme: Scheme, info?: string): Outcome {
   const error = schemeError(scheme) ?? pointCountError(scheme, design.points.length, design.closed);
@@ -48,7 +47,10 @@ function levelError(level: Level): string | null {
 
 function designOutcome(design: Design, action: Action, recent: AppState['recentSchemes']): Outcome | null {
   const { points } = design;
+  if (isCompareSide(action)) return compareSideOutcome(design, action, (side, sideAction) => designOutcome(side, sideAction, recent));
   switch (action.type) {
+    case 'setCompare':
+      return setCompare(design, action.scheme);
     case 'setScheme':
       return withScheme(design, action.scheme);
     case 'chooseScheme': {
@@ -70,12 +72,15 @@ function designOutcome(design: Design, action: Action, recent: AppState['recentS
       return { design: { ...design, points: [...points.slice(0, action.index), roundPoint(action.point), ...points.slice(action.index)] } };
     }
     case 'deletePoint': {
-      const error = indexError(action.index, points.length, 'point') ?? pointCountError(design.scheme, points.length - 1, design.closed);
+      const error =
+        indexError(action.index, points.length, 'point') ??
+        pointCountError(design.scheme, points.length - 1, design.closed) ??
+        compareCountError(design, points.length - 1, design.closed);
       if (error !== null) return { error };
       return { design: { ...design, points: [...points.slice(0, action.index), ...points.slice(action.index + 1)] } };
     }
     case 'setClosed': {
-      const error = pointCountError(design.scheme, points.length, action.closed);
+      const error = pointCountError(design.scheme, points.length, action.closed) ?? compareCountError(design, points.length, action.closed);
       return error === null ? { design: { ...design, closed: action.closed } } : { error };
     }
     case 'setEnds':
@@ -130,6 +135,7 @@ export function reduce(state: AppState, action: Action): AppState {
 
 function reduceAction(state: AppState, action: Action): AppState {
   if (isFrameAction(action)) return reduceFrame(state, action);
+  if (isCompareAction(action)) return reduceCompare(state, action);
   if (isTeachAction(action)) {
     const teach = reduceTeach(state.teach, action);
     return teach === state.teach ? state : { ...state, teach };

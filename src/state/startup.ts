@@ -32,14 +32,17 @@ export function startupDesign(hash: string, storage: KeyValueStorage | null, now
     const link = parseLink(hash);
     if (link.ok) {
       const opened = { design: link.design, extras: link.extras, fromLink: true, editedAt: now };
+      // A part of the link that was not applied (a malformed compare key) is said; the design opens all the same.
+      const unapplied = link.warning === undefined ? '' : ` ${link.warning}`;
       if (last === null || designsEqual(last.design, link.design)) {
-        return damaged === '' ? opened : { ...opened, notice: { kind: 'warning', text: `Opened the shared link${damaged}.` } };
+        if (damaged === '' && unapplied === '') return opened;
+        return { ...opened, notice: { kind: 'warning', text: damaged === '' ? unapplied.trim() : `Opened the shared link${damaged}.${unapplied}` } };
       }
       const kept = keepCopy(storage, 'Autosave', last.design);
       const text = kept.ok
         ? `Opened the shared link; your autosaved design is still in Saved designs → '${kept.name}'.`
         : `Opened the shared link; your autosaved design could not be kept (${clause(kept.error)}) and will be replaced once you edit.`;
-      return { ...opened, notice: { kind: kept.ok ? 'info' : 'warning', text } };
+      return { ...opened, notice: { kind: kept.ok && unapplied === '' ? 'info' : 'warning', text: `${text}${unapplied}` } };
     }
     const instead = last === null ? 'the default design' : 'your autosaved design';
     return {

@@ -3,6 +3,7 @@ import type { SchemeMemory } from './schemeMemory';
 import type { MovePointToAction } from './actions/movePointTo';
 import type { SetPointsAction } from './actions/setPoints';
 import type { DesignerAction, DesignerState } from './designer/index';
+import type { CompareAction, CompareState } from './compare/state';
 import type { FrameAction, FrameState } from './frame';
 import type { TeachAction, TeachState } from './teach/index';
 import type { ViewOptions } from './viewOptions';
@@ -25,7 +26,12 @@ export interface Design {
   readonly closed: boolean;
   readonly ends: Ends;
   readonly level: Level;
+  /** Side by side (compare= in the link): a second scheme drawn on the same polygon; absent, one editor. */
+  readonly compare?: Scheme;
 }
+
+/** Which editor a scheme action is for: the first (left) one unless it says 'compare' (the right one). */
+export type Side = 'primary' | 'compare';
 
 /** A message for the user; `cause` names what raised it, so that one cause keeps one notice and clears it when it is gone. */
 export type Notice = { readonly kind: 'info' | 'warning' | 'error'; readonly text: string; readonly id: number; readonly cause?: string };
@@ -53,12 +59,16 @@ export interface AppState {
   readonly frame: FrameState;
   /** How the page is shown (presentation, embed): the link's view keys, never part of the design. */
   readonly view: ViewOptions;
+  /** What the second editor shows when the design has a compare scheme: its newest frame. */
+  readonly compare: CompareState;
 }
 
 export type Action =
-  | { readonly type: 'setScheme'; readonly scheme: Scheme }
-  | { readonly type: 'chooseScheme'; readonly choice: SchemeChoice }
-  | { readonly type: 'setParam'; readonly name: 'h' | 'N' | 'M' | 'm' | 'l'; readonly value: number }
+  | { readonly type: 'setScheme'; readonly scheme: Scheme; readonly side?: Side }
+  | { readonly type: 'chooseScheme'; readonly choice: SchemeChoice; readonly side?: Side }
+  | { readonly type: 'setParam'; readonly name: 'h' | 'N' | 'M' | 'm' | 'l'; readonly value: number; readonly side?: Side }
+  /** Turns side by side on with the given second scheme, or off (null); one undo step, like any design change. */
+  | { readonly type: 'setCompare'; readonly scheme: Scheme | null }
   | { readonly type: 'movePoint'; readonly index: number; readonly point: Point }
   | { readonly type: 'insertPoint'; readonly index: number; readonly point: Point }
   | { readonly type: 'deletePoint'; readonly index: number }
@@ -86,4 +96,5 @@ export type Action =
   | { readonly type: 'setView'; readonly view: Partial<ViewOptions> }
   | TeachAction
   | DesignerAction
-  | FrameAction;
+  | FrameAction
+  | CompareAction;

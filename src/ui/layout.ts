@@ -14,6 +14,8 @@ export interface Layout {
   readonly phi: HTMLElement;
   readonly mask: HTMLElement;
   readonly properties: HTMLElement;
+  /** Side by side: the second editor with its own sliders, φ, mask and properties (ui/compare/); empty otherwise. */
+  readonly compare: HTMLElement;
   readonly notices: HTMLElement;
   /** The first-visit hints, across the header under the toolbar, where they take nothing from the editor. */
   readonly hints: HTMLElement;
@@ -60,7 +62,6 @@ export function createLayout(root: HTMLElement): Layout {
   const notices = element('div', 'notices', app);
 
   const main = element('main', 'app-main', app);
-  // One stage now; a second editor for side-by-side comparison is a second stage in the same grid row.
   const stage = element('div', 'stage', main);
   const editor = region('section', 'editor', 'Editor', stage);
   const figure = element('div', 'stage-figure', stage);
@@ -73,6 +74,9 @@ export function createLayout(root: HTMLElement): Layout {
   const phi = element('section', 'panel chart phi-chart', side);
   const mask = element('section', 'panel chart mask-chart', side);
   const properties = region('section', 'panel properties', 'Properties', side);
+  // After the first editor's regions, so that a phone reads the second editor, its sliders and charts after them.
+  const compare = element('div', 'second-side', main);
+  compare.hidden = true;
 
   const teaching = region('section', 'lessons', 'Teaching', app);
   const lessons = {
@@ -82,5 +86,5 @@ export function createLayout(root: HTMLElement): Layout {
   };
   const tools = region('section', 'designer-tools', 'Design tools', app);
 
-  return { app, toolbar, controls, stage, editor, figure, side, phi, mask, properties, notices, hints, tools, lessons };
+  return { app, toolbar, controls, stage, editor, figure, side, phi, mask, properties, compare, notices, hints, tools, lessons };
 }

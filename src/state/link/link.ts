@@ -1,3 +1,4 @@
+import { withLinkCompare, writeCompare } from '../compare/link';
 import { defaultDesign } from '../defaults';
 import { validateDesign } from '../design';
 import { MAX_COORDINATE, MAX_POINTS } from '../limits';
@@ -16,8 +17,9 @@ import { FAMILY_KEYS, readFamily, SCHEME_KEYS } from './schemeKeys';
  *
  * The design keys are family and its parameters (schemeKeys.ts), closed (1 or 0, default 1), ends (free or
  * interpolate, default free), level (auto or 0 … 12, default auto) and pts (x,y pairs separated by ';', default
- * the paper's polygon Π_c). The view-only keys after them are declared in extras.ts. Numbers are written in
- * their shortest round-trip form, so that reading a written link gives exactly the same design.
+ * the paper's polygon Π_c), and compare, the second scheme of side by side (compare=family:bspline,N:3,M:2;
+ * compare/link.ts), whose faults cost only the second editor. The view-only keys after them are declared in
+ * extras.ts. Numbers are written in their shortest round-trip form, so that reading a written link gives exactly the same design.
  * A link without family takes its design from an extra that names one (fig=pitolli-1), the keys it does
  * hold (pts, closed, …) on top.
  */
@@ -25,17 +27,18 @@ import { FAMILY_KEYS, readFamily, SCHEME_KEYS } from './schemeKeys';
 /** Longest link read: a full 5000-point design fits, anything longer is refused unread. */
 export const MAX_HASH_LENGTH = 200_000;
 
-const DESIGN_KEYS = ['family', 'closed', 'ends', 'level', 'pts'] as const;
+const DESIGN_KEYS = ['family', 'compare', 'closed', 'ends', 'level', 'pts'] as const;
 
-/** A link read in full: its design and its view-only keys, or a specific message. */
-export type LinkResult = Result<{ readonly design: Design; readonly extras: LinkExtras }>;
+/** A link read in full: its design and its view-only keys (and what of it was not applied), or a specific message. */
+export type LinkResult = Result<{ readonly design: Design; readonly extras: LinkExtras; readonly warning?: string }>;
 
 /** The link of a design, '#' included, with the view-only keys after the design's. */
 export function formatLink(design: Design, extras: LinkExtras = {}): string {
   const scheme = FAMILY_KEYS[design.scheme.family].write(design.scheme).map(([key, text]) => `${key}=${text}`);
   const pts = design.points.map(([x, y]) => `${formatNumber(x)},${formatNumber(y)}`).join(';');
   const level = design.level === 'auto' ? 'auto' : formatNumber(design.level);
-  const designPart = `#family=${design.scheme.family}&${scheme.join('&')}&closed=${design.closed ? 1 : 0}&ends=${design.ends}&level=${level}&pts=${pts}`;
+  const compare = design.compare === undefined ? '' : `&compare=${writeCompare(design.compare)}`;
+  const designPart = `#family=${design.scheme.family}&${scheme.join('&')}${compare}&closed=${design.closed ? 1 : 0}&ends=${design.ends}&level=${level}&pts=${pts}`;
   const extra = EXTRA_NAMES.flatMap((name) => {
     const value = extras[name];
     return value === undefined ? [] : [`&${name}=${extraKey(name).write(value)}`];
@@ -153,5 +156,9 @@ export function parseLink(hash: string): LinkResult {
   const level = levelText === undefined ? from.level : LEVELS[levelText]!;
   const design = validateDesign({ scheme: scheme.value, points: points.value, closed: closed.value, ends: ends.value, level }, { points: 'pts' });
   if (!design.ok) return design;
-  return { ok: true, design: design.design, extras: extras as LinkExtras };
+  // A compare key that cannot be read costs only the second editor: the design opens, and the user is told why.
+  // Without one, a figure the link opens by itself brings its own (fig=pitolli-6: left beside right).
+  const compareText = pairs.get('compare') ?? (pairs.has('family') || base?.compare === undefined ? undefined : writeCompare(base.compare));
+  const compared = withLinkCompare(design.design, compareText);
+  return { ok: true, ...compared, extras: extras as LinkExtras };
 }

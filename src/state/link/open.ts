@@ -17,7 +17,8 @@ export interface LinkOpening {
  */
 export function linkOpening(link: ReadLink, state: AppState, { loadDesign }: { readonly loadDesign: boolean }): LinkOpening {
   const actions: Action[] = loadDesign ? [{ type: 'loadDesign', design: link.design }] : [];
-  const warnings: string[] = [];
+  // What of the link's design was not applied (a malformed compare key) is said first.
+  const warnings: string[] = loadDesign && link.warning !== undefined ? [link.warning] : [];
   for (const name of EXTRA_NAMES) {
     const opened = extraKey(name).open(link.extras[name], state);
     actions.push(...opened.actions);
