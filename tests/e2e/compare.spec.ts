@@ -25,7 +25,7 @@ async function openPair(page: Page, hash = PAIR): Promise<void> {
 /** The point k (1-based) of an editor, in the editor's data coordinates, read from where its handle is drawn. */
 async function handleData(page: Page, editor: Locator, k: number): Promise<[number, number]> {
   const handle = editor.locator(`[aria-label^="Control point ${k}"]`);
-  const centre = await centreOf(handle.locator('.ring'));
+  const centre = await centreOf(handle);
   return editor.locator('path.curve').evaluate((path, [x, y]) => {
     const m = (path as SVGGraphicsElement).getScreenCTM()!.inverse();
     return [m.a * x + m.c * y + m.e, m.b * x + m.d * y + m.f] as [number, number];
@@ -281,7 +281,8 @@ for (const [number, leftScheme, rightScheme] of [
       const text = caption(page, side);
       await expect(text).toBeVisible();
       const box = (await text.boundingBox())!;
-      const drawing = side === 'stage' ? a : b;
+      // The drawing's frame: the canvas and, under it, the editor's legend.
+      const drawing = (await (side === 'stage' ? left(page) : right(page)).locator('xpath=..').boundingBox())!;
       expect(box.y, 'the caption stands right under its drawing').toBeGreaterThanOrEqual(drawing.y + drawing.height - 1);
       expect(box.y).toBeLessThan(drawing.y + drawing.height + 40);
       expect(Math.abs(box.x - drawing.x)).toBeLessThan(4);

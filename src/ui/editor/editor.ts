@@ -13,7 +13,7 @@ import { drawnUnjoined } from '../format/limitKind';
 import { setAttr } from '../draw/domWrites';
 import { createViewport } from './viewport';
 import { resizedTransform, type Size } from './resizeView';
-import { fitTransform, matrixAttribute, pointBounds, toData, type Bounds, type ViewTransform } from './viewTransform';
+import { fitTransform, matrixAttribute, pointBounds, toData, withNearCoordinates, type Bounds, type ViewTransform } from './viewTransform';
 
 export interface EditorView extends View {
   render(state: AppState, frame: FrameResult | ErrorResult | null): void;
@@ -204,7 +204,8 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
   function fit(): void {
     const [width, height] = size();
     viewport.resize(width, height);
-    const bounds = pointBounds(state?.design.points ?? []) ?? EMPTY_BOUNDS;
+    const polygon = pointBounds(state?.design.points ?? []);
+    const bounds = polygon === null ? EMPTY_BOUNDS : drawn.frame == null ? polygon : withNearCoordinates(polygon, drawn.frame.curve);
     viewport.setTransform(fitTransform(bounds, width, height, FIT_MARGIN));
     fitPending = width === 0 || height === 0;
     fitted = true;

@@ -49,6 +49,26 @@ export function pointBounds(points: readonly Point[]): Bounds | null {
 }
 
 /**
+ * `bounds` grown to hold the interleaved (x, y) pairs of `xy` that lie within one span of it: a curve whose φ takes
+ * negative values overshoots its polygon's box (h < 0), while a curve farther out is a stale frame of another design.
+ */
+export function withNearCoordinates(bounds: Bounds, xy: Float64Array): Bounds {
+  const reachX = Math.max(1, bounds.maxX - bounds.minX);
+  const reachY = Math.max(1, bounds.maxY - bounds.minY);
+  let { minX, minY, maxX, maxY } = bounds;
+  for (let i = 0; i + 1 < xy.length; i += 2) {
+    const x = xy[i]!;
+    const y = xy[i + 1]!;
+    if (!(Math.abs(x - (bounds.minX + bounds.maxX) / 2) <= reachX && Math.abs(y - (bounds.minY + bounds.maxY) / 2) <= reachY)) continue;
+    minX = Math.min(minX, x);
+    minY = Math.min(minY, y);
+    maxX = Math.max(maxX, x);
+    maxY = Math.max(maxY, y);
+  }
+  return { minX, minY, maxX, maxY };
+}
+
+/**
  * The transform that centres `bounds` in a width × height view, as large as fits inside a
  * `margin`-pixel border. A box with no extent on either axis is treated as one data unit wide.
  */

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { fitTransform, matrixAttribute, pointBounds, toData, toScreen, type ViewTransform } from '../../../src/ui/editor/viewTransform';
+import { fitTransform, matrixAttribute, pointBounds, toData, toScreen, withNearCoordinates, type ViewTransform } from '../../../src/ui/editor/viewTransform';
 import type { Point } from '../../../src/state/types';
 
 describe('toScreen and toData', () => {
@@ -82,5 +82,21 @@ describe('fitTransform', () => {
     const t = fitTransform({ minX: 0, minY: 0, maxX: 1, maxY: 1 }, 0, 0, 40);
     expect(Number.isFinite(t.k) && t.k > 0).toBe(true);
     expect(Number.isFinite(t.x) && Number.isFinite(t.y)).toBe(true);
+  });
+});
+
+describe('withNearCoordinates(bounds, xy)', () => {
+  const square = { minX: 0, minY: 0, maxX: 1, maxY: 1 };
+
+  it('grows the box to a curve that overshoots its polygon', () => {
+    expect(withNearCoordinates(square, Float64Array.of(-0.1, 0.5, 0.5, 1.2))).toEqual({ minX: -0.1, minY: 0, maxX: 1, maxY: 1.2 });
+  });
+
+  it('leaves out points more than a span from the box, a stale frame of another design', () => {
+    expect(withNearCoordinates(square, Float64Array.of(40, 40, 0.5, -0.05))).toEqual({ minX: 0, minY: -0.05, maxX: 1, maxY: 1 });
+  });
+
+  it('skips NaN pairs and never shrinks the box', () => {
+    expect(withNearCoordinates(square, Float64Array.of(Number.NaN, 0.5, 0.5, 0.5))).toEqual(square);
   });
 });
