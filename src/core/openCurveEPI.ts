@@ -4,7 +4,7 @@ import { clampedBSplineCurve } from './internal/clampedBSpline';
 import { checkInteger, checkOutputSize, checkPointArray, checkWork } from './internal/limits';
 import { nonzeroRange } from './internal/polynomial';
 import { totalPositivityOf } from './internal/totalPositivity';
-import { bsplineMask } from './masks/bspline';
+import { bsplineDegree } from './masks/bspline';
 import { checkMask, supportLength } from './support';
 import type { Mask, Points } from './types';
 
@@ -81,17 +81,6 @@ function checkEndPoints(points: Points, mask: Mask): number {
   const min = Math.max(2, supportLength(mask));
   if (n < min) throw new RangeError(`points: an open curve with this mask needs at least ${min} control points, got ${n}.`);
   return n;
-}
-
-/** m when the mask is M^−m (1 + z + … + z^(M−1))^(m+1), the B-spline B_m, to rounding; else null. */
-function bsplineDegree(mask: Mask): number | null {
-  const a = mask.coefficients;
-  const M = mask.dilation;
-  const m = (a.length - 1) / (M - 1) - 1;
-  if (!Number.isInteger(m) || m < 0 || m > 200) return null;
-  const b = bsplineMask(m, M).coefficients;
-  const scale = Math.max(...b);
-  return b.every((v, k) => Math.abs(v - a[k]!) <= 1e-13 * scale) ? m : null;
 }
 
 const lowerFirst = (text: string): string => text.charAt(0).toLowerCase() + text.slice(1);

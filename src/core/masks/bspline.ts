@@ -56,3 +56,14 @@ export function bsplineMask(N: number, M: number): Mask {
   }
   return { coefficients, dilation: M, source: { family: 'bspline', N, M } };
 }
+
+/** m when the mask is M^−m (1 + z + … + z^(M−1))^(m+1), the B-spline B_m, to rounding; else null. */
+export function bsplineDegree(mask: Mask): number | null {
+  const a = mask.coefficients;
+  const M = mask.dilation;
+  const m = (a.length - 1) / (M - 1) - 1;
+  if (!Number.isInteger(m) || m < 0 || m > 200) return null;
+  const b = bsplineMask(m, M).coefficients;
+  const scale = Math.max(...b);
+  return b.every((v, k) => Math.abs(v - a[k]!) <= 1e-13 * scale) ? m : null;
+}
