@@ -1,8 +1,11 @@
 import { blockValues } from './internal/blendingCurve';
+import { clampedBBasisBlocks } from './internal/clampedBBasis';
+import { clampedBasisValues } from './internal/clampedBSpline';
 import { eliminate } from './internal/endElimination';
 import { totalPositivityOf } from './internal/totalPositivity';
 import { checkInteger, checkOutputSize } from './internal/limits';
 import { zeros } from './internal/linalg';
+import { bsplineDegree } from './masks/bspline';
 import { refinableValues } from './refinable';
 import { checkMask, checkSumRule, supportLength } from './support';
 import type { Mask } from './types';
@@ -24,9 +27,9 @@ export interface BBasisBlocks {
 }
 
 /**
- * Rows start … start + rows.length − 1 of C; also as the elimination made them, so that it can be replayed on
- * function values: f_target ← f_target − ratio·f_source in order from f = u, then b_row = scales[row]·f_row
- * (rows counted from start). On values each step's result stays bounded, whereas the entries of C grow like m!.
+ * Rows start … start + rows.length − 1 of C; also as the elimination (for a B-spline, knot insertion) made them,
+ * so that it can be replayed on function values: f_target ← f_target − ratio·f_source in order from f = u, then
+ * b_row = scales[row]·f_row (rows counted from start). On values each step's result stays bounded, whereas the entries of C grow like m!.
  */
 export interface BBasisBlock {
   readonly start: number;
@@ -46,12 +49,17 @@ export function bBasisSize(mask: Mask, alpha: number, beta: number): number {
 
 /**
  * The matrix C of the blending B-basis b = C·u on [α, β] (§3): Carnicer–Peña elimination at both ends,
- * with the infima taken as exact end limits, then scaled so that Σ b_i = 1. Costs O(L³) for any n.
+ * with the infima taken as exact end limits, then scaled so that Σ b_i = 1; for a B-spline φ, the clamped
+ * B-spline basis by knot insertion. Costs O(L³) for any n.
  */
 export function bBasisBlocks(mask: Mask, alpha: number, beta: number, options: { readonly totallyPositive?: boolean } = {}): BBasisBlocks {
   const n = bBasisSize(mask, alpha, beta);
+  const L = checkBBasisMask(mask);
+  // For a B-spline the B-basis is known in closed form: no end limits, so rounding cannot fake a failed theorem.
+  const degree = bsplineDegree(mask);
+  if (degree !== null) return clampedBBasisBlocks(degree, n);
   try {
-    return eliminate(mask, n, checkBBasisMask(mask));
+    return eliminate(mask, n, L);
   } catch (error) {
     // Where a theorem proves the start basis TP, a failed sign test is rounding, not a property of φ.
     if (options.totallyPositive && error instanceof RangeError && error.message.startsWith('the start basis')) {
@@ -70,7 +78,8 @@ export function bBasisMatrix(mask: Mask, alpha: number, beta: number): Float64Ar
 
 /**
  * The blending B-basis on [α, β] (§3) sampled exactly at x = α + i/M^level, with its matrix C
- * over the start basis u_j = φ(x − (α−L+1) − j).
+ * over the start basis u_j = φ(x − (α−L+1) − j). For a B-spline φ the samples are the clamped B-spline
+ * basis itself (Cox–de Boor), never sums of terms near ±m!.
  */
 export function blendingBBasis(mask: Mask, alpha: number, beta: number, level: number): BlendingBBasis {
   const n = bBasisSize(mask, alpha, beta);
@@ -80,8 +89,10 @@ export function blendingBBasis(mask: Mask, alpha: number, beta: number, level: n
   const count = (beta - alpha) * grow + 1;
   checkOutputSize(count * (n + 1) + n * n, `blendingBBasis on [${alpha}, ${beta}] at level ${level}`);
   const C = bBasisBlocks(mask, alpha, beta);
-  const phi = refinableValues(mask, level).y;
   const x = Float64Array.from({ length: count }, (_, g) => alpha + g / grow);
+  const degree = bsplineDegree(mask);
+  if (degree !== null) return { x, basis: clampedBasisValues(degree, alpha, beta, x), C: denseMatrix(C) };
+  const phi = refinableValues(mask, level).y;
   // u_j(α + g/M^level) = φ((L−1−j) + g/M^level), the entry (L−1−j)·M^level + g of phi.
   const u = (j: number): Float64Array =>
     Float64Array.from({ length: count }, (_, g) => phi[(L - 1 - j) * grow + g] ?? 0);

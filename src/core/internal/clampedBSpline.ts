@@ -12,7 +12,7 @@ export function clampedBSplineCurve(points: Points, mask: Mask, m: number, level
   const beta = n - m;
   const grow = mask.dilation ** level;
   const out = freeCurve(points, mask, level);
-  const knots = clampedKnots(m, beta);
+  const knots = clampedKnots(m, 0, beta);
   const scratch = new Float64Array(2 * (m + 1));
   for (let j = 0; j < beta; j++) {
     if (j >= m - 1 && j <= beta - m) continue;
@@ -27,8 +27,39 @@ export function clampedBSplineCurve(points: Points, mask: Mask, m: number, level
   return out;
 }
 
-function clampedKnots(m: number, beta: number): Float64Array {
-  return Float64Array.from({ length: beta + 2 * m + 1 }, (_, k) => Math.min(beta, Math.max(0, k - m)));
+/** Knots on [α, β] for degree m: α and β each repeated m + 1 times, the integers between once. */
+function clampedKnots(m: number, alpha: number, beta: number): Float64Array {
+  return Float64Array.from({ length: beta - alpha + 2 * m + 1 }, (_, k) => Math.min(beta, Math.max(alpha, alpha + k - m)));
+}
+
+/**
+ * The clamped B-spline basis N_(0,m) … N_(n−1,m) on [α, β] (n = β − α + m) at the points x of [α, β], by the
+ * Cox–de Boor recursion (The NURBS Book, A2.2), whose terms are all ≥ 0: each value is exact to a few ulps
+ * for any m. Each span is closed on the left, the last one on both sides.
+ */
+export function clampedBasisValues(m: number, alpha: number, beta: number, x: Float64Array): Float64Array[] {
+  const knots = clampedKnots(m, alpha, beta);
+  const basis = Array.from({ length: beta - alpha + m }, () => new Float64Array(x.length));
+  const N = new Float64Array(m + 1);
+  const left = new Float64Array(m + 1);
+  const right = new Float64Array(m + 1);
+  x.forEach((xg, g) => {
+    const mu = m + Math.min(Math.floor(xg - alpha), beta - alpha - 1);
+    N[0] = 1;
+    for (let j = 1; j <= m; j++) {
+      left[j] = xg - knots[mu + 1 - j]!;
+      right[j] = knots[mu + j]! - xg;
+      let saved = 0;
+      for (let r = 0; r < j; r++) {
+        const temp = N[r]! / (right[r + 1]! + left[j - r]!);
+        N[r] = saved + right[r + 1]! * temp;
+        saved = left[j - r]! * temp;
+      }
+      N[j] = saved;
+    }
+    for (let r = 0; r <= m; r++) basis[mu - m + r]![g] = N[r]!;
+  });
+  return basis;
 }
 
 /**
