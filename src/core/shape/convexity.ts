@@ -40,7 +40,10 @@ export function turning(points: Points, closed: boolean): Turning {
     } else if (dot < 0) reversed = true;
   }
   const oneWay = !reversed && !(left && right);
-  const direction = !oneWay ? 0 : left ? 1 : right ? -1 : 0;
+  // A closed path may turn in steps that are each below the tolerance (a densely sampled circle, a curve whose
+  // corners are rounded on a tiny scale) and still wind once: then its total turn gives the direction.
+  const gradual = closed && !left && !right && Math.abs(totalTurn) > Math.PI ? (Math.sign(totalTurn) as 1 | -1) : 0;
+  const direction = !oneWay ? 0 : left ? 1 : right ? -1 : gradual;
   const windsOnce = direction !== 0 && Math.abs(totalTurn - direction * 2 * Math.PI) < Math.PI;
   return { oneWay, direction, totalTurn, convex: closed ? oneWay && windsOnce : oneWay };
 }

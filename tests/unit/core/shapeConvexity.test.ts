@@ -70,6 +70,30 @@ describe('turning(points, closed)', () => {
     );
   });
 
+  it('a circle sampled so densely that every turn is below the tolerance is still convex, both ways round', () => {
+    const n = 200_000;
+    const p = new Float64Array(2 * n);
+    for (let i = 0; i < n; i++) p.set([Math.cos((2 * Math.PI * i) / n), Math.sin((2 * Math.PI * i) / n)], 2 * i);
+    expect(turning(p, true)).toMatchObject({ convex: true, direction: 1 });
+    expect(turning(reversed(p), true)).toMatchObject({ convex: true, direction: -1 });
+  });
+
+  it('a triangle whose corners are rounded on a scale of 1e-7 of its size (each turn below the tolerance) is convex', () => {
+    const corners = [[1, 0], [-0.5, 0.75], [-0.5, -0.75]] as const;
+    const points: number[] = [];
+    corners.forEach(([x, y], k) => {
+      const [nx, ny] = corners[(k + 1) % 3]!;
+      const [px, py] = corners[(k + 2) % 3]!;
+      const inAngle = Math.atan2(y - py, x - px), outAngle = Math.atan2(ny - y, nx - x);
+      const sweep = ((outAngle - inAngle + 3 * Math.PI) % (2 * Math.PI)) - Math.PI;
+      for (let s = 0; s <= 64; s++) {
+        const a = inAngle - Math.PI / 2 + (sweep * s) / 64;
+        points.push(x + 1e-7 * Math.cos(a), y + 1e-7 * Math.sin(a));
+      }
+    });
+    expect(turning(Float64Array.from(points), true).convex).toBe(true);
+  });
+
   it('an open S-curve does not turn one way', () => {
     expect(turning(Float64Array.of(0, 0, 1, 1, 2, 1, 3, 2), false)).toMatchObject({ oneWay: false, convex: false });
   });

@@ -71,6 +71,15 @@ describe('variation diminishing (Pitolli §1): crossings of the curve ≤ crossi
     );
   });
 
+  it('near h = 0 (φ close to the box) the closed curve of a convex triangle turns only on a tiny scale, and is still convex', () => {
+    // The counterexample of seed −1336704273: each of the curve's turns is far below turning()'s tolerance.
+    const P = new Float64Array(6);
+    for (let i = 0; i < 3; i++) P.set([0.1 * Math.cos((2 * Math.PI * i) / 3), 0.05 * Math.sin((2 * Math.PI * i) / 3)], 2 * i);
+    for (const h of [0.00010878707410142605, 1e-4, 1e-6, 1e-10, 0]) {
+      expect(turning(limitPoints(P, pitolliMask(h, 2, 2), 5, { closed: true }), true).convex).toBe(true);
+    }
+  });
+
   it('the line y = 1/2 crosses the B₂ curve of the unit square exactly as often as the square', () => {
     const square = Float64Array.of(0, 0, 1, 0, 1, 1, 0, 1);
     const counts = crossingCounts(square, limitPoints(square, bsplineMask(2, 2), 5, { closed: true }), true, { from: [0, 0.5], to: [1, 0.5] });
