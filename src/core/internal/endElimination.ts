@@ -50,13 +50,13 @@ function identityBlock(start: number, size: number): { readonly start: number; r
 }
 
 /** The ordered Schur vectors q_k of A0 and, per k, the rounding noise of w·q_k for a unit w. */
-interface EndFlag {
+export interface EndFlag {
   readonly vectors: Float64Array[];
   readonly noise: Float64Array;
 }
 
 /** A function's coordinates w·q_k near one end, each with a bound on its accumulated rounding. */
-interface Coordinates {
+export interface Coordinates {
   readonly value: Float64Array;
   readonly noise: Float64Array;
 }
@@ -67,7 +67,7 @@ interface Coordinates {
  * annihilates e_0 … e_(k−1) has w·e_k = w·q_k times a factor that depends on k only: the ratios are the same.
  * Unlike the eigenvectors, the q_k are orthonormal, which keeps the coordinates w·q_k well conditioned.
  */
-function endFlag(a: Float64Array, M: number, L: number): EndFlag {
+export function endFlag(a: Float64Array, M: number, L: number): EndFlag {
   const A0: Matrix = Array.from({ length: L }, (_, t) => Float64Array.from({ length: L }, (_, s) => a[M * t - s] ?? 0));
   let schur;
   try {
@@ -87,6 +87,15 @@ function endFlag(a: Float64Array, M: number, L: number): EndFlag {
   return { vectors: Array.from({ length: L }, (_, k) => Float64Array.from(Q, (row) => row[k]!)), noise };
 }
 
+/** The coordinates w·q_k of f = w·v(y) near an end, each with a bound on its rounding. */
+export function coordinates(w: Float64Array, flag: EndFlag): Coordinates {
+  const size = Math.hypot(...w);
+  return {
+    value: Float64Array.from(flag.vectors, (q) => dot(w, q)),
+    noise: Float64Array.from(flag.vectors, (q, k) => size * flag.noise[k]! + w.length * EPS * absoluteDot(w, q)),
+  };
+}
+
 /**
  * Carnicer–Peña elimination at one end, in place. `rows[order[k]]` is the k-th row counted from that end,
  * and `weights(row)` the vector w with f = w·v(y) near the end. For j = 0 … L−2 and k = L−1 down to j+1:
@@ -97,14 +106,7 @@ function eliminateAtEnd(order: number[], rows: Float64Array[], weights: (row: Fl
   const group = order.map((i) => rows[i]!);
   const L = group.length;
   // Row operations act linearly on the coordinates, so they are updated alongside the rows.
-  const coords = group.map((row): Coordinates => {
-    const w = weights(row);
-    const size = Math.hypot(...w);
-    return {
-      value: Float64Array.from(flag.vectors, (q) => dot(w, q)),
-      noise: Float64Array.from(flag.vectors, (q, k) => size * flag.noise[k]! + L * EPS * absoluteDot(w, q)),
-    };
-  });
+  const coords = group.map((row) => coordinates(weights(row), flag));
   for (let j = 0; j < L - 1; j++) {
     for (let k = L - 1; k > j; k--) {
       const { value: r, index } = endRatio(coords[k]!, coords[k - 1]!);
@@ -137,7 +139,7 @@ function endRatio(f1: Coordinates, f2: Coordinates): { value: number; index: num
 }
 
 /** The first coordinate that stands clearly above its rounding noise, or −1. */
-function leadingIndex({ value, noise }: Coordinates): number {
+export function leadingIndex({ value, noise }: Coordinates): number {
   return value.findIndex((v, k) => Math.abs(v) > SAFETY * noise[k]!);
 }
 
