@@ -22,6 +22,8 @@ export { blendingBBasis, bBasisMatrix, bBasisBlocks, bBasisSize } from './bbasis
 export type { BlendingBBasis, BBasisBlocks, BBasisBlock } from './bbasis';
 export { openCurveEPI, epiControlPolygon, interpolationMask } from './openCurveEPI';
 export { realSchur } from './eigen';
+export { bBasisTheorem, propositionA } from './propositionA';
+export type { PropositionA, PropositionATheorem } from './propositionA';
 export type { RealSchur } from './eigen';
 export { transposeApply, denseMatrix } from './bbasis';
 export { shiftCurve } from './shiftCurve';

@@ -91,8 +91,9 @@ export function createBBasisView(container: HTMLElement, context: TeachContext):
       ),
       item(`Non-negative: ${output.minimum >= -TOLERANCE ? 'yes' : 'no'} (smallest value ${formatNumber(output.minimum, 2)}).`),
       item(
-        `Proposition A (inf b_i/b_j = 0 for i ≠ j, on the grid and in the exact end limits): ${propositionA.holds ? 'holds' : 'fails'}` +
-          (worst && !propositionA.holds ? `; inf b${subscript(worst.i)}/b${subscript(worst.j)} = ${formatNumber(worst.inf)}.` : '.'),
+        `Proposition A (inf b_i/b_j = 0 for i ≠ j, on the grid and in the exact end limits): ${propositionA.verdict}` +
+          (worst && !propositionA.holds ? `; inf b${subscript(worst.i)}/b${subscript(worst.j)} ${propositionA.verdict === 'fails' ? '=' : '≤'} ${formatNumber(worst.inf)}.` : '.') +
+          ` ${propositionA.reason.replace(/b(\d+)/g, (_, k: string) => `b${subscript(Number(k))}`)}`,
       ),
     );
   }
