@@ -86,6 +86,19 @@ test('the B-basis of gppMask(3, 4) on [0, 4] has n = 7 functions and satisfies P
   await expect(checks).toContainText('exact end limits): holds.');
 });
 
+test('for the B-spline of degree 12 on [0, 32] the B-basis panel says Proposition A holds', async ({ page }) => {
+  await openApp(page, '#family=bspline&N=12&M=2&' + POLYGON);
+  await page.getByRole('checkbox', { name: 'Blending B-basis', exact: true }).check();
+  await page.getByRole('spinbutton', { name: 'α', exact: true }).fill('0');
+  await page.getByRole('spinbutton', { name: 'β', exact: true }).fill('32');
+  await page.getByRole('spinbutton', { name: 'β', exact: true }).press('Enter');
+  const checks = page.getByRole('list', { name: 'B-basis checks', exact: true });
+  await expect(checks).toContainText('n = 44 functions: n = β − α + L − 1 = 32 − 0 + 13 − 1.');
+  await expect(checks).toContainText('exact end limits): holds.');
+  await expect(checks).not.toContainText('fails');
+  await page.screenshot({ path: test.info().outputPath('bbasis-bspline12.png'), fullPage: true });
+});
+
 test('the B-basis panel reports the core\'s refusal for a mask with a_0 = 0 (h = 0)', async ({ page }) => {
   await openApp(page, '#family=pitolli&h=0&N=2&M=3&' + POLYGON);
   await page.getByRole('checkbox', { name: 'Blending B-basis', exact: true }).check();

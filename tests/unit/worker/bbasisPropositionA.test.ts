@@ -6,7 +6,7 @@ const bspline = (N: number) => ({ family: 'bspline', N, M: 2 }) as const;
 
 describe('the B-basis panel\'s Proposition A check', () => {
   for (const N of [12, 15, 18, 25, 39]) {
-    for (const beta of [4, 60]) {
+    for (const beta of [4, 32, 60]) {
       it(`holds for the B-spline of degree ${N} on [0, ${beta}] (clamped B-spline basis), never "fails" from rounding`, () => {
         const { propositionA } = bbasis({ scheme: bspline(N), alpha: 0, beta });
         expect(propositionA).toMatchObject({ verdict: 'holds', holds: true, worst: null });
