@@ -22,6 +22,7 @@ import { whenIdle } from './ui/idle';
 import { createLessonsPanel } from './ui/teach/lessonsPanel';
 import { createAnalysisPanel } from './ui/teach/analysisPanel';
 import { createShapePanel } from './ui/teach/shapePanel';
+import { createEditorLegend } from './ui/teach/editorLegend';
 import { createToolbar } from './ui/toolbar/toolbar';
 import { splitViewOptions } from './state/viewOptions';
 import { createModes } from './ui/modes/modes';
@@ -52,8 +53,10 @@ const dispatch: Dispatch = (action, event) => {
 const layout = createLayout(document.getElementById('app')!);
 const editor = createEditor(layout.editor, dispatch, { onViewChange: () => frameLoop.schedule(), getState: store.getState });
 const properties = createProperties(layout.properties);
+const editorLegend = createEditorLegend(layout.editor);
 const views: View[] = [
   editor,
+  editorLegend,
   createControls(layout.controls, dispatch, { onFit: () => editor.fit() }),
   createPhiChart(layout.phi),
   createMaskChart(layout.mask, dispatch),
@@ -72,6 +75,7 @@ views.push(
     getState: store.getState,
     getFrame: () => store.getState().frame.result,
     storage,
+    onLoad: () => editor.requestFit(),
     views: { editor: layout.editor, phi: layout.phi, mask: layout.mask },
   }),
   createModes(layout, { dispatch, getState: store.getState }),
@@ -89,7 +93,7 @@ const frameLoop = createFrameLoop({
   view: () => ({ pixelsPerUnit: editor.pixelsPerUnit() }),
   latency,
   predictor,
-  onDrawn: (ms) => properties.setDrawMs(ms),
+  onDrawn: (ms) => editorLegend.setDrawMs(ms),
 });
 
 const hashWriter = createHashWriter((hash) => history.replaceState(null, '', viewLink.withView(hash)));

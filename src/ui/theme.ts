@@ -1,3 +1,5 @@
+import type { DrawingPalette } from './toolbar/svgDocument';
+
 /**
  * The page's palette lives in CSS custom properties (styles/variables.css). Code that writes colours into a file
  * (an exported SVG or PNG) reads them here, and reads the light theme: a figure for a paper or a slide is drawn dark
@@ -26,10 +28,18 @@ export function withLightTheme<T>(doc: Document, draw: () => T): T {
   }
 }
 
-/** The light palette's colour for each role an exported drawing uses. */
-export function exportPalette(doc: Document): { readonly curve: string; readonly control: string; readonly paper: string } {
+/** The light palette's colour for each role an exported drawing uses: the curve, the polygon, the ground, the text, the overlays and each pin. */
+export function exportPalette(doc: Document): DrawingPalette {
   return withLightTheme(doc, () => {
     const root = doc.documentElement;
-    return { curve: cssVariable(root, '--curve'), control: cssVariable(root, '--control'), paper: cssVariable(root, '--paper') };
+    const read = (name: string) => cssVariable(root, name);
+    return {
+      curve: read('--curve'),
+      control: read('--control'),
+      paper: read('--paper'),
+      ink: read('--ink'),
+      overlay: read('--overlay'),
+      pins: [1, 2, 3, 4].map((k) => read(`--pin-${k}`)),
+    };
   });
 }

@@ -1,6 +1,8 @@
 import type { MaskInfo } from '../../core/index';
 import type { Scheme } from '../../state/types';
+import { supportInterval } from './limitKind';
 import { formatNumber, superscript } from './number';
+import { curveVerdict, operatorVerdict, type Verdict } from './verdict';
 
 /** One line of the properties panel. */
 export interface PropertyRow {
@@ -21,12 +23,23 @@ export function smoothnessText(r: number): string {
   return r < 0 ? 'not continuous' : `C${superscript(r)}`;
 }
 
-/** The properties panel's lines for a mask with dilation M, from what maskInfo reports; the scheme adds its own condition. */
-export function maskInfoRows(info: MaskInfo, dilation: number, scheme?: Scheme): PropertyRow[] {
+/** The two shape verdicts the panel shows: for S f (with Function mode's finding) and for the curve (this polygon). */
+export interface ShapeVerdicts {
+  readonly operator: Verdict;
+  readonly curve: Verdict;
+}
+
+/**
+ * The properties panel's lines for a mask with dilation M, from what maskInfo reports; the verdicts default to
+ * what the theorems alone say (no computed check).
+ */
+export function maskInfoRows(info: MaskInfo, dilation: number, _scheme?: Scheme, verdicts?: ShapeVerdicts): PropertyRow[] {
   const r = info.factors;
   const degree = info.reproductionDegree;
+  const [first, last] = supportInterval(info);
+  const shape = verdicts ?? { operator: operatorVerdict(info, null), curve: curveVerdict(info, null) };
   return [
-    { key: 'support', label: 'Support of φ', value: `[${info.support.map((v) => formatNumber(v)).join(', ')}]` },
+    { key: 'support', label: 'Support of φ', value: `[${formatNumber(first)}, ${formatNumber(last)}]` },
     { key: 'smoothness', label: 'Smoothness', value: `${smoothnessText(info.smoothness)}: ${info.test}` },
     { key: 'factors', label: 'Factors', value: `${factorText(dilation)}${r === 1 ? '' : superscript(r)} divides the symbol (r = ${r})` },
     {
@@ -34,36 +47,12 @@ export function maskInfoRows(info: MaskInfo, dilation: number, scheme?: Scheme):
       label: 'S f reproduces',
       value: degree >= 1 ? `polynomials of degree ≤ ${degree} (linear functions)` : 'constants only (degree 0)',
     },
-    { key: 'shape', label: 'Shape preserving', value: shapeText(info, dilation, scheme) },
+    { key: 'shape', label: 'Shape preserving', value: `S f: ${shape.operator.text}` },
+    { key: 'curve-shape', label: 'Convex curve', value: shape.curve.text },
     {
       key: 'tp',
       label: 'Total positivity',
       value: `${info.totalPositivity.proven ? 'proven' : 'not proven'}: ${info.totalPositivity.reason}`,
     },
   ];
-}
-
-/**
- * Whether S f keeps monotonicity and convexity, and why: it does exactly when it reproduces linear functions,
- * which needs r ≥ 2 box factors and a symmetric mask. For Pitolli (h ≠ 1) r ≥ 2 is N ≥ 5 − M (docs/math.md).
- */
-export function shapeText(info: MaskInfo, dilation: number, scheme?: Scheme): string {
-  const r = info.factors;
-  const factors = `r = ${r} ${r >= 2 ? '≥' : '<'} 2 factors ${factorText(dilation)}`;
-  const condition = scheme?.family === 'pitolli' ? ` (${pitolliCondition(scheme.h, scheme.N, scheme.M)})` : '';
-  if (info.shapePreserving) {
-    return `yes: ${factors}${condition}, so S f reproduces linear functions and keeps monotonicity and convexity`;
-  }
-  if (r < 2) {
-    const needs = condition || ' (needs r ≥ 2; for Pitolli N ≥ 5 − M)';
-    return `no: only ${factors}${needs}, so S f reproduces only constants and may lose monotonicity and convexity`;
-  }
-  if (!info.symmetric) return 'no: the mask is not symmetric, so S f with ξ_k = k + L/2 does not reproduce linear functions';
-  return `not proven: S f reproduces linear functions (${factors}), but no theorem makes φ totally positive here, which shape preservation needs`;
-}
-
-/** Pitolli's shape condition with the numbers put in; h = 1 is the B-spline, which has N + 1 factors whatever N is. */
-function pitolliCondition(h: number, N: number, M: number): string {
-  if (h === 1) return 'h = 1: the B-spline';
-  return `N = ${N} ${N >= 5 - M ? '≥' : '<'} 5 − M = ${5 - M}`;
 }

@@ -4,7 +4,6 @@ import { exportJson } from '../../state/json';
 import type { KeyValueStorage } from '../../state/persist';
 import type { AppState, Design } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';
-import { schemeName, schemeParamsText } from '../format/scheme';
 import type { Dispatch, View } from '../view';
 import { createLinkCopier, linkWithHash, type Notify } from './copyLink';
 import { downloadBlob, downloadText } from './download';
@@ -13,6 +12,7 @@ import { exportFileName } from './fileName';
 import { createJsonImport } from './importJsonFile';
 import { createSavedDesigns } from './savedDesigns';
 import { curveSvgDocument } from './svgDocument';
+import { drawingOf } from './drawingOf';
 import { exportPalette, withLightTheme } from '../theme';
 
 export interface ToolbarOptions {
@@ -21,6 +21,8 @@ export interface ToolbarOptions {
   /** The newest computed frame, or null while none is available. */
   readonly getFrame: () => FrameResult | null;
   readonly storage: KeyValueStorage | null;
+  /** Called after a design from a file or the saved designs was opened: the editor frames it. */
+  readonly onLoad?: () => void;
   /** The containers of the three views that Export PNG composes. */
   readonly views: { readonly editor: HTMLElement; readonly phi: HTMLElement; readonly mask: HTMLElement };
 }
@@ -42,8 +44,9 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
   const doc = container.ownerDocument;
   const notify: Notify = (kind, text) => dispatch({ type: 'notify', kind, text });
   const load = (design: Design, from: string): void => {
-    dispatch({ type: 'loadDesign', design });
-    notify('info', `Opened '${from}' (Undo goes back)`);
+    // One notice says it was opened and what became of the previous design's pins, sweep and figure.
+    dispatch({ type: 'loadDesign', design, source: `'${from}'` });
+    options.onLoad?.();
   };
 
   const group = (label: string): HTMLElement => {
@@ -75,12 +78,12 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
     const { design } = getState();
     downloadText(doc, exportJson(design, frame), exportFileName(design.scheme, 'json'), 'application/json');
   });
-  button(files, 'Export SVG', 'Save the curve, the control polygon and its points as a vector drawing', () => {
-    const { design } = getState();
+  button(files, 'Export SVG', 'Save the curve, the control polygon, the overlays and their legend as a vector drawing, with its link', () => {
+    const state = getState();
     const frame = getFrame();
-    const title = `${schemeName(design.scheme)} subdivision curve (${schemeParamsText(design.scheme)})`;
-    const svg = curveSvgDocument({ points: design.points, closed: design.closed, curve: frame?.curve ?? null, title }, exportPalette(doc));
-    downloadText(doc, svg, exportFileName(design.scheme, 'svg'), 'image/svg+xml');
+    const link = linkWithHash(doc.location, stateLink(state));
+    const svg = curveSvgDocument(drawingOf(state, frame, link), exportPalette(doc));
+    downloadText(doc, svg, exportFileName(state.design.scheme, 'svg'), 'image/svg+xml');
     if (frame === null) notify('warning', `The SVG holds only the control polygon: ${NOT_COMPUTED}`);
   });
   const png = button(files, 'Export PNG', 'Save the editor, the φ chart and the mask chart as one picture', () => {
@@ -89,8 +92,12 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
     if (!editor || charts.some((chart) => chart === null)) return notify('error', 'Nothing was exported: a view is missing');
     const name = exportFileName(getState().design.scheme, 'png');
     png.disabled = true;
+    const legend = [...options.views.editor.querySelectorAll<HTMLLIElement>('.editor-legend-list li')].flatMap((item) => {
+      const sample = item.querySelector('svg');
+      return sample === null ? [] : [{ sample, label: item.textContent ?? '' }];
+    });
     // The views' styles are copied before the first await: in the light theme, for a picture on white.
-    withLightTheme(doc, () => composeViewsPng(editor, charts as SVGSVGElement[]))
+    withLightTheme(doc, () => composeViewsPng(editor, charts as SVGSVGElement[], legend))
       .then((blob) => downloadBlob(doc, blob, name))
       .catch((error: unknown) => notify('error', `The picture was not exported: ${error instanceof Error ? error.message : String(error)}`))
       .finally(() => {

@@ -3,7 +3,6 @@ import { describe, expect, it } from 'vitest';
 import { defaultDesign, initialState } from '../../../src/state/defaults';
 import { designsEqual } from '../../../src/state/design';
 import { figureById } from '../../../src/state/figures';
-import { openFigureActions } from '../../../src/state/figures/actions';
 import { formatLink, parseLink, stateLink } from '../../../src/state/link/link';
 import { linkOpening } from '../../../src/state/link/open';
 import { MAX_SWEEP } from '../../../src/state/link/sweepKey';
@@ -91,7 +90,7 @@ describe('parseLink: numbers and points', () => {
 describe('linkOpening', () => {
   it('opens the design and the figure together, and a later link without fig closes the figure', () => {
     const fig4 = figure('pitolli-4');
-    const shown = run(initialState(), openFigureActions(fig4));
+    const shown = run(initialState(), [{ type: 'openFigure', figure: fig4.id }]);
     const link = parseLink(stateLink(shown));
     if (!link.ok) throw new Error(link.error);
     const start = initialState({ ...defaultDesign, scheme: { family: 'bspline', N: 3, M: 2 } });

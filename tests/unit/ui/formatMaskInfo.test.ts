@@ -51,14 +51,19 @@ describe('maskInfoRows', () => {
     expect(valueOf(cubic, 'smoothness')).toMatch(/^C²: φ is C²: the divided-difference scheme of order 2 is contractive/);
     expect(valueOf(cubic, 'factors')).toBe('(1 + z)⁴ divides the symbol (r = 4)');
     expect(valueOf(cubic, 'reproduction')).toMatch(/degree ≤ 1/);
-    expect(valueOf(cubic, 'shape')).toMatch(/^yes/);
+    expect(valueOf(cubic, 'shape')).toMatch(/^S f: proven: B-splines are totally positive, and x = Σ \(k \+ L\/2\) φ\(x − k\) with r = 4 ≥ 2 factors/);
+    expect(valueOf(cubic, 'curve-shape')).toMatch(/^proven: .*φ is continuous, so a convex control polygon gives a convex curve/);
     expect(valueOf(cubic, 'tp')).toBe('proven: B-splines are totally positive');
   });
 
   it('maskInfoRows says that the Fig. 7 scheme does not preserve shape and gives the TP reason', () => {
-    expect(valueOf(fig7, 'shape')).toMatch(/^no.*N ≥ 5 − M/);
+    expect(valueOf(fig7, 'shape')).toMatch(/^S f: not proven: total positivity is not proven \(outside the proven range\), and S f reproduces only constants: r = 1 < 2.*N ≥ 5 − M/);
     expect(valueOf(fig7, 'reproduction')).toMatch(/constants only/);
     expect(valueOf(fig7, 'tp')).toBe('not proven: outside the proven range');
+  });
+
+  it('maskInfoRows gives the support from the mask and never says "yes" without a theorem', () => {
+    for (const info of [cubic, fig7]) expect(valueOf(info, 'shape')).not.toMatch(/yes/);
   });
 
   it('maskInfoRows writes a single factor without an exponent', () => {
