@@ -17,10 +17,11 @@ export function computeFrame(
   const start = performance.now();
   try {
     const scheme = cache.get(request.scheme, request.phiLevel);
+    const schemeMs = performance.now() - start;
     const frame = computeCurveFrame(request, scheme, pool);
     const warning = limitExists(scheme.info) ? frame.warning : noLimitWarning(scheme.info);
     // The info is copied: the reply's buffers are transferred, and the cache must keep its own.
-    return { ...frame, ...(warning === undefined ? {} : { warning }), type: 'frame', id: request.id, info: copyInfo(scheme.info), computeMs: performance.now() - start };
+    return { ...frame, ...(warning === undefined ? {} : { warning }), type: 'frame', id: request.id, info: copyInfo(scheme.info), computeMs: performance.now() - start, schemeMs };
   } catch (error) {
     if (error instanceof RangeError) return errorResult(request.id, error.message);
     throw error;

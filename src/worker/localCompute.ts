@@ -4,20 +4,27 @@ import { createBufferPool } from './bufferPool';
 import type { FrameParams } from './client';
 import { computeFrame, errorResult } from './compute';
 import type { FrameResult, WorkerResponse } from './protocol';
-import { createSchemeCache, schemeKey } from './schemeCache';
+import { createSchemeCache } from './schemeCache';
 
 /**
- * The main thread's budget for computing a frame itself, in the animation frame that draws it. A frame is
- * computed here when it makes at most SYNC_VALUES numbers (curve, level polygons and φ together) and the
- * recent compute rate (milliseconds per number, over the last frames computed anywhere that reused their
- * scheme's mask and φ) says it takes at most SYNC_MS. Anything larger goes to the worker. The default scene
- * makes about 10^4 numbers in under a millisecond.
+ * The main thread's budget for computing a frame itself, in the animation frame that draws it. A frame of at
+ * most SYNC_ALWAYS_VALUES numbers (curve, level polygons and φ together) is always computed here. A larger one
+ * is computed here when it makes at most SYNC_VALUES numbers and the recent compute rate says it takes at most
+ * SYNC_MS. The rate is milliseconds per number of the curve and polygons alone (a new scheme's mask, φ and
+ * properties are a one-off), the median over the last RATE_SAMPLES frames computed anywhere. Anything else goes
+ * to the worker. The default scene and the 400-point stress scene make about 10^4 numbers, in under a
+ * millisecond once the kernels are compiled.
  */
 export const SYNC_VALUES = 2 ** 17;
 export const SYNC_MS = 4;
+/**
+ * Even at ten times the warm rate (a cold kernel, a busy machine) this many numbers cost a few milliseconds,
+ * while the worker's reply to a key press waits at least a frame: Chromium holds it until the next frame is out.
+ */
+export const SYNC_ALWAYS_VALUES = 2 ** 15;
 
-/** How much of the rate each new measurement makes up: the last few frames count most. */
-const RATE_WEIGHT = 0.25;
+/** Frames the rate is the median of: one slow frame (a first run, a pre-emption) moves it not at all. */
+const RATE_SAMPLES = 5;
 
 /** Frames computed on the main thread with the worker's own function, computeFrame, within a budget. */
 export interface LocalCompute {
@@ -47,20 +54,21 @@ export function frameValues(params: FrameParams): number {
 export function createLocalCompute(): LocalCompute {
   const pool = createBufferPool(8, 2 ** 24);
   const cache = createSchemeCache(4, pool);
-  let msPerValue: number | null = null;
-  let lastScheme: string | null = null;
+  const rates: number[] = [];
   const mine = new WeakSet<FrameResult>();
 
-  const learn = (values: number, ms: number): void => {
-    if (!(values > 0 && ms >= 0 && Number.isFinite(values))) return;
-    const rate = ms / values;
-    msPerValue = msPerValue === null ? rate : msPerValue + RATE_WEIGHT * (rate - msPerValue);
+  const msPerValue = (): number | null => {
+    if (rates.length === 0) return null;
+    const sorted = [...rates].sort((a, b) => a - b);
+    return sorted[Math.floor(sorted.length / 2)]!;
   };
 
   return {
     fits(params) {
       const values = frameValues(params);
-      return values <= SYNC_VALUES && (msPerValue === null || values * msPerValue <= SYNC_MS);
+      if (values <= SYNC_ALWAYS_VALUES) return true;
+      const rate = msPerValue();
+      return values <= SYNC_VALUES && (rate === null || values * rate <= SYNC_MS);
     },
     compute(params, id) {
       try {
@@ -72,13 +80,11 @@ export function createLocalCompute(): LocalCompute {
       }
     },
     learn(result) {
-      const scheme = `${schemeKey(result.scheme)} phiLevel=${result.phiLevel}`;
-      const repeated = scheme === lastScheme;
-      lastScheme = scheme;
-      // A frame of a new scheme also made its mask, φ and properties, once, often through kernels not yet
-      // compiled (a change of N is a new mask length): its time says nothing of the next frame's.
-      if (!repeated) return;
-      learn(result.curve.length + result.levels.reduce((sum, level) => sum + level.length, 0) + 2 * result.phi.x.length, result.computeMs);
+      const values = result.curve.length + result.levels.reduce((sum, level) => sum + level.length, 0);
+      const ms = result.computeMs - result.schemeMs;
+      if (!(values > 0 && ms >= 0)) return;
+      rates.push(ms / values);
+      if (rates.length > RATE_SAMPLES) rates.shift();
     },
     recycle(result) {
       if (!mine.has(result)) return false;

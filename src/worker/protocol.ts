@@ -44,6 +44,8 @@ export interface FrameResult extends CurveFrame {
   readonly id: number;
   readonly info: MaskInfo;
   readonly computeMs: number;
+  /** The part of computeMs spent on the scheme's mask, properties and φ: 0 when they were cached. */
+  readonly schemeMs: number;
 }
 
 export interface ErrorResult {

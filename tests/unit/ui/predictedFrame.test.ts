@@ -25,6 +25,7 @@ function frameOf(design: Design, id: number, level = 3, phiLevel = 5): FrameResu
     level,
     capped: false,
     computeMs: 1,
+    schemeMs: 0,
   };
 }
 

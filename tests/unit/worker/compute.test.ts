@@ -70,6 +70,8 @@ describe('computeFrame', () => {
     expect(result.phi.y[16]).toBeCloseTo(0.5, 14);
     expect(result.phi.y[24]).toBeCloseTo(0.75, 14);
     expect(result.computeMs).toBeGreaterThanOrEqual(0);
+    expect(result.schemeMs).toBeGreaterThanOrEqual(0);
+    expect(result.schemeMs).toBeLessThanOrEqual(result.computeMs);
   });
 
   it('leaves the request unchanged', () => {
@@ -87,7 +89,7 @@ describe('computeFrame with a cache', () => {
       const request = frameRequest(step, { points: new Float64Array([step, 0, 1, 0, 1, 1, 0, 1]), levels: 2 });
       const cached = frame(computeFrame(request, cache));
       const fresh = frame(computeFrame(request));
-      expect({ ...cached, computeMs: 0 }).toEqual({ ...fresh, computeMs: 0 });
+      expect({ ...cached, computeMs: 0, schemeMs: 0 }).toEqual({ ...fresh, computeMs: 0, schemeMs: 0 });
     }
     expect(cache.size).toBe(1);
   });

@@ -53,6 +53,7 @@ export function frameResult(id: number): FrameResult {
     level: 2,
     capped: false,
     computeMs: 1,
+    schemeMs: 0,
   };
 }
 
