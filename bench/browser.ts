@@ -23,8 +23,9 @@ export interface GestureRow {
 
 export interface BrowserResults {
   readonly gestures: readonly GestureRow[];
-  readonly trace: TraceComparison;
-  readonly session: SessionRow;
+  /** Left out when the run is filtered to some gestures. */
+  readonly trace: TraceComparison | null;
+  readonly session: SessionRow | null;
 }
 
 const BASE = '/some/sub/path/ripplet/';
@@ -65,9 +66,11 @@ function row(scene: string, gesture: Gesture, run: GestureRun, baseline: Gesture
  * Every gesture on the bare baseline page and on the built app in both scenes, in one browser; then, for one
  * arrow-key sweep, the probe beside a trace; then a seeded random session. RIPPLET_DIST names the built app's
  * folder (default dist) and RIPPLET_BENCH_PORT the app's port (default 4391; the baseline page takes the next
- * one), so that several builds can be timed side by side.
+ * one), so that several builds can be timed side by side. `only` runs just those gestures, without the trace
+ * and the session.
  */
-export async function browserBench(): Promise<BrowserResults> {
+export async function browserBench(only: readonly Gesture[] = GESTURES): Promise<BrowserResults> {
+  const filtered = only.length < GESTURES.length;
   const port = Number(process.env.RIPPLET_BENCH_PORT ?? 4391);
   if (!Number.isInteger(port) || port < 1024 || port > 65534) throw new RangeError(`RIPPLET_BENCH_PORT must be an integer in 1024..65534; got ${process.env.RIPPLET_BENCH_PORT}.`);
   const app = await serve(process.env.RIPPLET_DIST ?? 'dist', port);
@@ -76,20 +79,21 @@ export async function browserBench(): Promise<BrowserResults> {
   const appUrl = (hash: string) => `http://127.0.0.1:${port}${BASE}${hash}`;
   try {
     const baseline = {} as Record<Gesture, GestureRun>;
-    for (const gesture of GESTURES) {
+    for (const gesture of only) {
       const page = await openPage(browser, `http://127.0.0.1:${port + 1}${BASE}baseline.html`, async () => undefined);
       baseline[gesture] = await runGesture(page, gesture);
       await page.close();
     }
     const gestures: GestureRow[] = [];
     for (const [scene, hash] of [['default', ''], ['stress (400 points, N = 6, M = 3)', stressHash()]] as const) {
-      for (const gesture of GESTURES) {
+      for (const gesture of only) {
         const page = await openPage(browser, appUrl(hash), curveDrawn);
         gestures.push(row(scene, gesture, await runGesture(page, gesture), baseline[gesture]));
         await page.close();
       }
     }
-    gestures.push(...GESTURES.map((gesture) => row('baseline page', gesture, baseline[gesture], baseline[gesture])));
+    gestures.push(...only.map((gesture) => row('baseline page', gesture, baseline[gesture], baseline[gesture])));
+    if (filtered) return { gestures, trace: null, session: null };
     const tracePage = await openPage(browser, appUrl(''), curveDrawn);
     const trace = await compareWithTrace(browser, tracePage);
     await tracePage.close();

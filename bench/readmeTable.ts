@@ -52,8 +52,8 @@ export function speedTable(results: BenchResults): string {
   }
   if (browser !== null) {
     const { trace, session } = browser;
-    lines.push(`| probe against a trace, ${trace.inputs} arrow-key presses on h: median probe / trace (keydown to swap) | ${ms(trace.probeMedian)} / ${ms(trace.traceMedian)} ms | agree |`);
-    lines.push(`| long tasks in a seeded ${session.actions}-action random session: by the clock / over 50 ms of CPU (longest task's CPU) | ${session.longTasks} / ${session.cpuLongTasks} (${ms(session.maxTaskCpuMs)} ms) | 0 |`);
+    if (trace) lines.push(`| probe against a trace, ${trace.inputs} arrow-key presses on h: median probe / trace (keydown to swap) | ${ms(trace.probeMedian)} / ${ms(trace.traceMedian)} ms | agree |`);
+    if (session) lines.push(`| long tasks in a seeded ${session.actions}-action random session: by the clock / over 50 ms of CPU (longest task's CPU) | ${session.longTasks} / ${session.cpuLongTasks} (${ms(session.maxTaskCpuMs)} ms) | 0 |`);
   }
   if (bundle.files.length > 0) lines.push(`| initial JavaScript, gzip | ${(bundle.initialGzipBytes / 1024).toFixed(1)} KiB | ≤ 100 KB |`);
   if (browser !== null) {

@@ -2,10 +2,13 @@
 // Prints one table per part and writes bench/results.json.
 // `tsx bench/run.ts --only kernel,phi` runs just the named parts (kernel, phi, browser, bundle) and
 // leaves results.json alone, since a partial run would overwrite the other parts' figures.
+// `--gestures "N by keys,scheme switch"` runs just those browser gestures (both scenes and the bare page),
+// without the trace and the session; it too leaves results.json alone.
 import { execSync } from 'node:child_process';
 import { cpus, loadavg } from 'node:os';
 import { writeFileSync } from 'node:fs';
 import { browserBench, type BrowserResults } from './browser';
+import { GESTURES, type Gesture } from './gestures';
 import { bundleBench, type BundleRow } from './bundle';
 import { kernelBench, type KernelRow } from './kernel';
 import { phiBench, type PhiRow } from './phi';
@@ -21,6 +24,11 @@ const onlyAt = process.argv.indexOf('--only');
 const only: readonly string[] = onlyAt < 0 ? PARTS : (process.argv[onlyAt + 1] ?? '').split(',');
 for (const part of only) {
   if (!(PARTS as readonly string[]).includes(part)) throw new RangeError(`--only takes a comma-separated list of ${PARTS.join(', ')}; got "${part}".`);
+}
+const gesturesAt = process.argv.indexOf('--gestures');
+const gestures = gesturesAt < 0 ? GESTURES : (process.argv[gesturesAt + 1] ?? '').split(',').map((name) => name.trim()) as Gesture[];
+for (const gesture of gestures) {
+  if (!GESTURES.includes(gesture)) throw new RangeError(`--gestures takes a comma-separated list of ${GESTURES.join(', ')}; got "${gesture}".`);
 }
 const runs = (part: (typeof PARTS)[number]) => only.includes(part);
 
@@ -52,14 +60,14 @@ if (runs('phi')) {
 let browser: BrowserResults | null = null;
 if (runs('browser')) {
   console.log('3. Browser: input-to-paint (ms) of isolated inputs, from the event to the next animation frame after the draw');
-  browser = await browserBench();
+  browser = await browserBench(gestures);
   console.table(browser.gestures.map((r) => ({
     scene: r.scene, gesture: r.gesture, samples: r.samples, p50: round(r.p50), p95: round(r.p95), 'frames waited p90': r.framesWaitedP90,
     'long tasks': r.longTasks, 'p95 / baseline p95': round(r.ratio),
   })));
   const { trace, session } = browser;
-  console.log(`   probe against a trace, ${trace.inputs} arrow-key presses on h: median probe ${round(trace.probeMedian)} ms, median trace (keydown to swap) ${round(trace.traceMedian)} ms, median difference ${round(trace.medianDifference)} ms`);
-  console.log(`   random session, seed ${session.seed}, ${session.actions} actions: ${session.longTasks} long tasks by the clock ${JSON.stringify(session.longTaskActions)}, ${session.cpuLongTasks} over 50 ms of CPU (longest task ${round(session.maxTaskCpuMs)} ms of CPU)`);
+  if (trace) console.log(`   probe against a trace, ${trace.inputs} arrow-key presses on h: median probe ${round(trace.probeMedian)} ms, median trace (keydown to swap) ${round(trace.traceMedian)} ms, median difference ${round(trace.medianDifference)} ms`);
+  if (session) console.log(`   random session, seed ${session.seed}, ${session.actions} actions: ${session.longTasks} long tasks by the clock ${JSON.stringify(session.longTaskActions)}, ${session.cpuLongTasks} over 50 ms of CPU (longest task ${round(session.maxTaskCpuMs)} ms of CPU)`);
 }
 
 let bundle: BundleRow[] = [];
@@ -77,9 +85,9 @@ const results: BenchResults = {
   kernel, phi, browser, bundle: { files: bundle, initialGzipBytes: initialGzip },
 };
 console.log(`\nREADME speed section (npx tsx bench/readme.ts writes it from bench/results.json):\n\n${speedTable(results)}\n`);
-if (only === PARTS) {
+if (only === PARTS && gestures === GESTURES) {
   writeFileSync('bench/results.json', `${JSON.stringify(results, null, 2)}\n`);
   console.log('wrote bench/results.json');
 } else {
-  console.log(`partial run (--only ${only.join(',')}, commit ${commit}, ${machine.nproc} cores, Node ${machine.node}): bench/results.json left as it was`);
+  console.log(`partial run (--only ${only.join(',')} --gestures ${gestures.join(',')}, commit ${commit}, ${machine.nproc} cores, Node ${machine.node}): bench/results.json left as it was`);
 }
