@@ -23,6 +23,7 @@ import { whenIdle } from './ui/idle';
 import { createLessonsPanel } from './ui/teach/lessonsPanel';
 import { createAnalysisPanel } from './ui/teach/analysisPanel';
 import { createShapePanel } from './ui/teach/shapePanel';
+import { createEditorLegend } from './ui/teach/editorLegend';
 import { createToolbar } from './ui/toolbar/toolbar';
 import { splitViewOptions } from './state/viewOptions';
 import { createModes } from './ui/modes/modes';
@@ -53,10 +54,12 @@ const dispatch: Dispatch = (action, event) => {
 const layout = createLayout(document.getElementById('app')!);
 const editor = createEditor(layout.editor, dispatch, { onViewChange: () => frameLoop.schedule(), getState: store.getState });
 const properties = createProperties(layout.properties);
+const editorLegend = createEditorLegend(layout.editor);
 const teach = { dispatch, jobs: createJobClient(spawnJobWorker), editor, getState: store.getState, figureSlot: layout.figure };
 // Drawn in the frame of each input; the panels after it, when the page is idle.
 const views: View[] = [
   editor,
+  editorLegend,
   createControls(layout.controls, dispatch, { onFit: () => editor.fit() }),
   createPhiChart(layout.phi),
   createMaskChart(layout.mask, dispatch),
@@ -66,6 +69,7 @@ const views: View[] = [
     getState: store.getState,
     getFrame: () => store.getState().frame.result,
     storage,
+    onLoad: () => editor.requestFit(),
     views: { editor: layout.editor, phi: layout.phi, mask: layout.mask },
   }),
   createModes(layout, { dispatch, getState: store.getState }),
@@ -91,7 +95,7 @@ const frameLoop = createFrameLoop({
   view: () => ({ pixelsPerUnit: editor.pixelsPerUnit() }),
   latency,
   predictor,
-  onDrawn: (ms) => properties.setDrawMs(ms),
+  onDrawn: (ms) => editorLegend.setDrawMs(ms),
 });
 
 const hashWriter = createHashWriter((hash) => history.replaceState(null, '', viewLink.withView(hash)));

@@ -31,6 +31,7 @@ export function initialState(design: Design = defaultDesign): AppState {
     showReadout: false,
     notices: [],
     teach: initialTeach,
+    recentSchemes: {},
     frame: initialFrame,
     view: DEFAULT_VIEW,
   };

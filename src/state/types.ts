@@ -1,4 +1,5 @@
 import type { MaskSource } from '../core/index';
+import type { SchemeMemory } from './schemeMemory';
 import type { FrameAction, FrameState } from './frame';
 import type { TeachAction, TeachState } from './teach/index';
 import type { ViewOptions } from './viewOptions';
@@ -23,7 +24,8 @@ export interface Design {
   readonly level: Level;
 }
 
-export type Notice = { readonly kind: 'info' | 'warning' | 'error'; readonly text: string; readonly id: number };
+/** A message for the user; `cause` names what raised it, so that one cause keeps one notice and clears it when it is gone. */
+export type Notice = { readonly kind: 'info' | 'warning' | 'error'; readonly text: string; readonly id: number; readonly cause?: string };
 
 export interface History {
   readonly past: readonly Design[];
@@ -41,6 +43,8 @@ export interface AppState {
   readonly showReadout: boolean;
   readonly notices: readonly Notice[];
   readonly teach: TeachState;
+  /** Each Scheme selector entry's last scheme: switching back restores its parameters. */
+  readonly recentSchemes: SchemeMemory;
   /** The newest computed frame and what it says; written only by the frame actions. */
   readonly frame: FrameState;
   /** How the page is shown (presentation, embed): the link's view keys, never part of the design. */
@@ -57,7 +61,10 @@ export type Action =
   | { readonly type: 'setClosed'; readonly closed: boolean }
   | { readonly type: 'setEnds'; readonly ends: Ends }
   | { readonly type: 'setLevel'; readonly level: Level }
-  | { readonly type: 'loadDesign'; readonly design: Design }
+  /** `source` names where the design came from ("'file.json'"): the one notice then says it was opened. */
+  | { readonly type: 'loadDesign'; readonly design: Design; readonly source?: string }
+  /** Opens a figure of the papers: its design as one undoable step, then its caption, overlays and panels. */
+  | { readonly type: 'openFigure'; readonly figure: string; readonly part?: number }
   | { readonly type: 'select'; readonly index: number | null }
   | { readonly type: 'setShowLevels'; readonly show: boolean }
   | { readonly type: 'setShowReadout'; readonly show: boolean }
@@ -66,7 +73,9 @@ export type Action =
   | { readonly type: 'gestureCancel' }
   | { readonly type: 'undo' }
   | { readonly type: 'redo' }
-  | { readonly type: 'notify'; readonly kind: Notice['kind']; readonly text: string }
+  | { readonly type: 'notify'; readonly kind: Notice['kind']; readonly text: string; readonly cause?: string }
+  /** The cause of a notice is gone (the overlays were computed after all): its notice goes too. */
+  | { readonly type: 'resolve'; readonly cause: string }
   | { readonly type: 'dismiss'; readonly id: number }
   | { readonly type: 'setView'; readonly view: Partial<ViewOptions> }
   | TeachAction

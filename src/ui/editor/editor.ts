@@ -7,7 +7,8 @@ import { dragTransition, IDLE, type DragState, type ToolEvent } from './dragTool
 import { insertionIndex } from './geometry';
 import { createHandles, handleIndex, handleOf, type HandleLayer } from './handles';
 import { pointKeyAction } from './keyboard';
-import { polygonPath, polylinePath, polylinesPath } from './paths';
+import { dotsPath, polygonPath, polylinePath, polylinesPath } from './paths';
+import { drawnUnjoined } from '../format/limitKind';
 import { setAttr } from '../draw/domWrites';
 import { createViewport } from './viewport';
 import { resizedTransform, type Size } from './resizeView';
@@ -19,8 +20,15 @@ export interface EditorView extends View {
   pixelsPerUnit(): number;
   /** Frames the control points, with a margin. */
   fit(): void;
-  /** A named group in data coordinates under the live curve, for teaching overlays (pinned curves, sweeps, combs). */
-  dataLayer(name: string): SVGGElement;
+  /** Frames the control points at the next render, once a newly loaded design is in the state. */
+  requestFit(): void;
+  /**
+   * A named group in data coordinates for teaching overlays: under the live curve (pinned curves, sweeps, combs),
+   * or over it (the iterations' level-k polygon, marks on the curve).
+   */
+  dataLayer(name: string, position?: 'under' | 'over'): SVGGElement;
+  /** Hides or shows the live limit curve (the iterations can show the polygons alone). */
+  setCurveHidden(hidden: boolean): void;
   /** A named group in screen coordinates above the handles, for tools such as the line tool. */
   screenLayer(name: string): SVGGElement;
   /** The current data → screen transform. */
@@ -58,6 +66,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
   const levels = layerPath('level');
   const polygon = layerPath('polygon');
   const curve = layerPath('curve').attr('role', 'img').attr('aria-label', 'Limit curve');
+  const over = data.append('g').attr('class', 'overlays-over');
   const [levelsNode, polygonNode, curveNode] = [levels.node()!, polygon.node()!, curve.node()!];
   const handles: HandleLayer = svg.append('g').attr('class', 'handles');
   const handleView = createHandles(handles);
@@ -200,8 +209,12 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     const curveFrame = frame?.type === 'frame' ? frame : null;
     if (points !== drawn.points || closed !== drawn.closed) setAttr(polygonNode, 'd', polygonPath(points, closed));
     if (curveFrame !== drawn.frame || closed !== drawn.closed) {
-      // A mask without a limit has control points and level polygons, but no curve to draw (limitExists).
-      setAttr(curveNode, 'd', curveFrame === null || !limitExists(curveFrame.info) ? '' : polylinePath(curveFrame.curve, closed));
+      // A mask without a limit has control points and level polygons, but no curve to draw (limitExists); a limit
+      // that is not continuous is drawn as its exact points: joining them would draw a curve that is not there.
+      const exists = curveFrame !== null && limitExists(curveFrame.info);
+      const unjoined = exists && drawnUnjoined(curveFrame.info);
+      setAttr(curveNode, 'class', unjoined ? 'curve curve-dots' : 'curve');
+      setAttr(curveNode, 'd', !exists ? '' : unjoined ? dotsPath(curveFrame.curve) : polylinePath(curveFrame.curve, closed));
     }
     if (curveFrame !== drawn.frame || closed !== drawn.closed || next.showLevels !== drawn.showLevels) {
       setAttr(levelsNode, 'd', next.showLevels && curveFrame !== null ? polylinesPath(curveFrame.levels, closed) : '');
@@ -229,7 +242,13 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     },
     pixelsPerUnit: () => viewport.transform().k,
     fit,
-    dataLayer: (name) => namedLayer(overlays, name),
+    requestFit() {
+      fitPending = true;
+    },
+    dataLayer: (name, position = 'under') => namedLayer(position === 'over' ? over : overlays, name),
+    setCurveHidden(hidden) {
+      curve.attr('visibility', hidden ? 'hidden' : null);
+    },
     screenLayer: (name) => namedLayer(tools, name),
     transform: () => viewport.transform(),
     onTransform(listener) {

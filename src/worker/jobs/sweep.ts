@@ -3,8 +3,8 @@ import { computeCurveFrame, type CurveFrame } from '../curveFrame';
 import { checkLevel } from '../levelCap';
 import { schemeSamples } from '../schemeCache';
 
-/** Most schemes one sweep may hold: each is a full curve, φ and mask. */
-export const MAX_SWEEP_SCHEMES = 8;
+/** Most schemes one sweep may hold (four pins and an eight-value sweep): each is a full curve, φ and mask. */
+export const MAX_SWEEP_SCHEMES = 12;
 
 export interface SweepInput {
   readonly schemes: readonly MaskSource[];

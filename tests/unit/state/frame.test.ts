@@ -36,12 +36,15 @@ describe('the frame actions', () => {
     expect(state.frame.result?.id).toBe(4);
   });
 
-  it('frameFailed drops the frame, unless the worker was restarted: then the frame stays and each restart is told', () => {
+  it('frameFailed drops the frame, unless the worker was restarted: then the frame stays and each restart is told, in one notice', () => {
     let state = reduce(initialState(), { type: 'frameReceived', result: frameResult(1) });
     state = reduce(state, { type: 'frameFailed', error: 'The computation stopped unexpectedly and was restarted.', restarted: true });
+    const first = state.notices.at(-1)!.id;
     state = reduce(state, { type: 'frameFailed', error: 'The computation stopped unexpectedly and was restarted.', restarted: true });
     expect(state.frame.result?.id).toBe(1);
-    expect(texts(state, 'error')).toHaveLength(2);
+    // Notices are deduplicated: the second restart replaces the first notice (a new one, so it is announced again).
+    expect(texts(state, 'error')).toHaveLength(1);
+    expect(state.notices.at(-1)!.id).toBeGreaterThan(first);
     state = reduce(state, { type: 'frameFailed', error: 'level must be an integer ≥ 0, got -1.', restarted: false });
     expect(state.frame.result).toBeNull();
   });

@@ -14,7 +14,7 @@ const drawn = run([
 
 describe('reduceShape(state, action)', () => {
   it('starts with no line, the tool off and the comb hidden', () => {
-    expect(initialShape).toEqual({ comb: false, lineTool: false, line: null, editing: null });
+    expect(initialShape).toEqual({ comb: false, combScale: 0, lineTool: false, line: null, editing: null });
   });
 
   it('toggles the comb, and returns the same state when nothing changes', () => {

@@ -21,7 +21,10 @@ const TEXT_PAIRS = [
   ['--accent-ink', '--accent'], ['--warning-ink', '--warning-bg'], ['--error-ink', '--error-bg'],
   ['--info-ink', '--info-bg'], ['--good-ink', '--good-bg'], ['--ink', '--support'],
 ] as const;
-const GRAPHICS = ['--curve', '--control', '--selected', '--phi', '--bar-positive', '--bar-negative', '--field-rule', '--overlay'];
+const GRAPHICS = [
+  '--curve', '--control', '--selected', '--phi', '--bar-positive', '--bar-negative', '--field-rule', '--overlay',
+  ...Array.from({ length: 10 }, (_, k) => `--series-${k}`), '--pin-1', '--pin-2', '--pin-3', '--pin-4', '--lost', '--iteration',
+];
 
 describe.each([['light', light], ['dark', dark]] as const)('the %s palette', (_, palette) => {
   const colour = (name: string): string => {
