@@ -81,3 +81,12 @@ export function block(parent: HTMLElement, className: string, tag: 'div' | 'p' |
   parent.append(node);
   return node;
 }
+
+/** A new `tag` element, with an optional class and text, appended to `into`. */
+export function appendElement<K extends keyof HTMLElementTagNameMap>(tag: K, into: HTMLElement, className?: string, text?: string): HTMLElementTagNameMap[K] {
+  const node = into.ownerDocument.createElement(tag);
+  if (className !== undefined) node.className = className;
+  if (text !== undefined) node.textContent = text;
+  into.append(node);
+  return node;
+}

@@ -2,6 +2,7 @@ import { parseNumberText } from '../../state/numberText';
 import type { AppState, Point } from '../../state/types';
 import { setFlag, setText } from '../draw/domWrites';
 import { historyKey } from '../shortcuts';
+import { appendElement } from '../dom';
 import type { Dispatch, View } from '../view';
 
 /** Rows drawn at first; a longer polygon shows the rest on request, so that 5000 points do not build 20 000 controls. */
@@ -32,27 +33,19 @@ const AXIS_NAMES = ['abscissa', 'ordinate'] as const;
  */
 export function createPointsTable(parent: HTMLElement, options: PointsTableOptions): View {
   const { dispatch, getState } = options;
-  const doc = parent.ownerDocument;
-  const make = <K extends keyof HTMLElementTagNameMap>(tag: K, into: HTMLElement, className?: string, text?: string): HTMLElementTagNameMap[K] => {
-    const node = doc.createElement(tag);
-    if (className !== undefined) node.className = className;
-    if (text !== undefined) node.textContent = text;
-    into.append(node);
-    return node;
-  };
-  const scroller = make('div', parent, 'points-scroll');
-  const table = make('table', scroller, 'points-table');
+  const scroller = appendElement('div', parent, 'points-scroll');
+  const table = appendElement('table', scroller, 'points-table');
   // Focusable, so that a keyboard user can paste into the table itself.
   table.tabIndex = 0;
-  make('caption', table, undefined, 'Points');
-  const headRow = make('tr', make('thead', table));
+  appendElement('caption', table, undefined, 'Points');
+  const headRow = appendElement('tr', appendElement('thead', table));
   for (const [text, label] of [['#', 'Point'], ['x', null], ['y', null], ['Order', null]] as const) {
-    const th = make('th', headRow, undefined, text);
+    const th = appendElement('th', headRow, undefined, text);
     th.scope = 'col';
     if (label !== null) th.setAttribute('aria-label', label);
   }
-  const body = make('tbody', table);
-  const more = make('button', parent, 'points-more');
+  const body = appendElement('tbody', table);
+  const more = appendElement('button', parent, 'points-more');
   more.type = 'button';
   more.hidden = true;
   let showAll = false;
@@ -87,12 +80,12 @@ export function createPointsTable(parent: HTMLElement, options: PointsTableOptio
   }
 
   function addRow(index: number): Row {
-    const element = make('tr', body);
+    const element = appendElement('tr', body);
     element.dataset.index = String(index);
-    const header = make('th', element, undefined, String(index + 1));
+    const header = appendElement('th', element, undefined, String(index + 1));
     header.scope = 'row';
     const cells = AXIS_NAMES.map((name) => {
-      const input = make('input', make('td', element));
+      const input = appendElement('input', appendElement('td', element));
       input.type = 'number';
       input.step = 'any';
       input.setAttribute('aria-label', `Point ${index + 1} ${name}`);
@@ -117,9 +110,9 @@ export function createPointsTable(parent: HTMLElement, options: PointsTableOptio
     element.addEventListener('focusout', (event) => {
       if (!(event.relatedTarget instanceof Node && element.contains(event.relatedTarget))) commit(index, event);
     });
-    const order = make('td', element, 'points-order');
+    const order = appendElement('td', element, 'points-order');
     const button = (text: string, label: string, onClick: (event: MouseEvent) => void): HTMLButtonElement => {
-      const node = make('button', order, undefined, text);
+      const node = appendElement('button', order, undefined, text);
       node.type = 'button';
       node.setAttribute('aria-label', label);
       node.title = label;

@@ -1,6 +1,6 @@
 import { deleteDesign, type KeyValueStorage } from '../../state/persist';
 import type { Design } from '../../state/types';
-import { uniqueId } from '../dom';
+import { appendElement, uniqueId } from '../dom';
 import { schemeName, schemeParamsText } from '../format/scheme';
 import type { Notify } from '../toolbar/copyLink';
 
@@ -25,35 +25,27 @@ export function showRecoveryDialog(parent: HTMLElement, recovered: readonly Reco
   readonly notify: Notify;
   readonly load: (design: Design, name: string) => void;
 }): HTMLDialogElement {
-  const doc = parent.ownerDocument;
-  const make = <K extends keyof HTMLElementTagNameMap>(tag: K, into: HTMLElement, className?: string, text?: string): HTMLElementTagNameMap[K] => {
-    const node = doc.createElement(tag);
-    if (className !== undefined) node.className = className;
-    if (text !== undefined) node.textContent = text;
-    into.append(node);
-    return node;
-  };
   const button = (into: HTMLElement, text: string, label: string, onClick: () => void): HTMLButtonElement => {
-    const node = make('button', into, undefined, text);
+    const node = appendElement('button', into, undefined, text);
     node.type = 'button';
     node.setAttribute('aria-label', label);
     node.addEventListener('click', onClick);
     return node;
   };
 
-  const dialog = make('dialog', parent, 'saved-designs recovery');
+  const dialog = appendElement('dialog', parent, 'saved-designs recovery');
   const headingId = uniqueId('recovery');
   dialog.setAttribute('aria-labelledby', headingId);
-  make('h2', dialog, 'saved-heading', 'Unsaved designs from other tabs').id = headingId;
+  appendElement('h2', dialog, 'saved-heading', 'Unsaved designs from other tabs').id = headingId;
   const count = recovered.length;
-  make('p', dialog, 'saved-note', `${count === 1 ? 'A tab was' : `${count} tabs were`} closed in the last hour with a design that was not saved. ${count === 1 ? 'It is' : 'Each is'} now kept in Saved designs; open one here, or delete it.`);
-  const status = make('p', dialog, 'saved-status');
+  appendElement('p', dialog, 'saved-note', `${count === 1 ? 'A tab was' : `${count} tabs were`} closed in the last hour with a design that was not saved. ${count === 1 ? 'It is' : 'Each is'} now kept in Saved designs; open one here, or delete it.`);
+  const status = appendElement('p', dialog, 'saved-status');
   status.setAttribute('role', 'status');
-  const list = make('ul', dialog, 'saved-list');
+  const list = appendElement('ul', dialog, 'saved-list');
   for (const { name, design } of recovered) {
-    const item = make('li', list, 'saved-item');
-    const text = make('span', item, 'saved-name', name);
-    make('span', text, 'saved-summary', designSummary(design));
+    const item = appendElement('li', list, 'saved-item');
+    const text = appendElement('span', item, 'saved-name', name);
+    appendElement('span', text, 'saved-summary', designSummary(design));
     button(item, 'Open', `Open ${name}`, () => {
       dialog.close();
       options.load(design, name);
@@ -70,7 +62,7 @@ export function showRecoveryDialog(parent: HTMLElement, recovered: readonly Reco
       if (list.childElementCount === 0) dialog.close();
     });
   }
-  const actions = make('div', dialog, 'saved-actions');
+  const actions = appendElement('div', dialog, 'saved-actions');
   button(actions, 'Keep in Saved designs', 'Keep in Saved designs', () => dialog.close());
   dialog.addEventListener('close', () => dialog.remove());
   dialog.showModal();
