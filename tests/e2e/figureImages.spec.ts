@@ -59,8 +59,10 @@ async function drawn(page: Page, views: readonly View[], overlays: number): Prom
 /** Steps the iterations to `level` and waits for its polygon. */
 async function showLevel(page: Page, level: number): Promise<void> {
   const readout = page.locator('.iteration-readout');
-  while (!(await readout.textContent())?.startsWith(`Level ${level} `)) {
+  for (let text = await readout.textContent(); !text?.startsWith(`Level ${level} `); text = await readout.textContent()) {
     await teaching(page).getByRole('button', { name: 'Next level', exact: true }).click();
+    // One step at a time: a second click before the readout moves on would step past the level.
+    await expect(readout).not.toHaveText(text ?? '');
   }
   await expect(readout).not.toContainText('…');
   await painted(page);
