@@ -12,7 +12,7 @@ export type { CurveLayout, CurvePointsOptions, Ends } from './curve';
 export { refinableValues, cascadeIterate, phiSampleCount } from './refinable';
 export type { RefinableOptions } from './refinable';
 export { integerValues, MAX_INTEGER_SUPPORT } from './integerValues';
-export { supportLength, supportInterval, phaseSums, satisfiesSumRule, isSymmetric } from './support';
+export { supportLength, supportInterval, phaseSums, phaseGrowth, satisfiesSumRule, isSymmetric } from './support';
 export { makeMask } from './scheme';
 export type { Complex, MaskInfo, Regularity, Continuity } from './types';
 export { maskInfo, limitExists } from './maskInfo';

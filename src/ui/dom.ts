@@ -28,9 +28,7 @@ export function labelledSelect(
   field.className = 'field';
   const select = doc.createElement('select');
   select.id = uniqueId(label.toLowerCase().replace(/\W+/g, '-'));
-  const labelElement = doc.createElement('label');
-  labelElement.htmlFor = select.id;
-  labelElement.textContent = label;
+  const labelElement = labelFor(select, label);
   for (const option of options) {
     const node = doc.createElement('option');
     node.value = option.value;
@@ -42,6 +40,14 @@ export function labelledSelect(
   return select;
 }
 
+/** A <label for> `control` holding exactly `text`: the control's accessible name. */
+export function labelFor(control: HTMLElement, text: string): HTMLLabelElement {
+  const label = control.ownerDocument.createElement('label');
+  label.htmlFor = control.id;
+  label.textContent = text;
+  return label;
+}
+
 /** A checkbox with its label after it. */
 export function labelledCheckbox(parent: HTMLElement, label: string): HTMLInputElement {
   const doc = parent.ownerDocument;
@@ -50,9 +56,7 @@ export function labelledCheckbox(parent: HTMLElement, label: string): HTMLInputE
   const input = doc.createElement('input');
   input.type = 'checkbox';
   input.id = uniqueId(label.toLowerCase().replace(/\W+/g, '-'));
-  const labelElement = doc.createElement('label');
-  labelElement.htmlFor = input.id;
-  labelElement.textContent = label;
+  const labelElement = labelFor(input, label);
   field.append(input, labelElement);
   parent.append(field);
   return input;

@@ -1,7 +1,7 @@
 import { parseNumberText } from '../../state/numberText';
 import type { AppState, Point } from '../../state/types';
 import { setFlag, setText } from '../draw/domWrites';
-import { uniqueId } from '../dom';
+import { labelFor, uniqueId } from '../dom';
 import { historyKey } from '../shortcuts';
 import type { Dispatch, View } from '../view';
 
@@ -15,9 +15,7 @@ function numberBox(parent: HTMLElement, label: string): HTMLInputElement {
   input.step = 'any';
   input.id = uniqueId(`coordinate-${label}`);
   input.autocomplete = 'off';
-  const text = doc.createElement('label');
-  text.htmlFor = input.id;
-  text.textContent = label;
+  const text = labelFor(input, label);
   field.append(text, input);
   parent.append(field);
   return input;

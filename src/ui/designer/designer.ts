@@ -55,7 +55,7 @@ export function createDesigner(options: DesignerOptions): View[] {
   const embedded = isEmbedded(win, getState());
 
   const bar = doc.createElement('div');
-  bar.className = 'designer-bar';
+  bar.className = 'editor-strip designer-bar';
   regions.editor.prepend(bar);
   const coordinates = createCoordinateFields(bar, dispatch, getState);
   const toggles = doc.createElement('div');

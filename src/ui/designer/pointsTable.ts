@@ -34,7 +34,7 @@ const AXIS_NAMES = ['abscissa', 'ordinate'] as const;
 export function createPointsTable(parent: HTMLElement, options: PointsTableOptions): View {
   const { dispatch, getState } = options;
   const scroller = appendElement('div', parent, 'points-scroll');
-  const table = appendElement('table', scroller, 'points-table');
+  const table = appendElement('table', scroller, 'data-table points-table');
   // Focusable, so that a keyboard user can paste into the table itself.
   table.tabIndex = 0;
   appendElement('caption', table, undefined, 'Points');

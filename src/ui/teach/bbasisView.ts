@@ -1,7 +1,7 @@
 import { bBasisIntervalError } from '../../state/teach/analysis';
 import type { AppState } from '../../state/types';
 import type { BBasisInput, BBasisOutput } from '../../worker/jobs/bbasis';
-import { setValue, uniqueId } from '../dom';
+import { appendElement, setValue, uniqueId } from '../dom';
 import { formatNumber, subscript } from '../format/number';
 import { schemeParamsText } from '../format/scheme';
 import type { View } from '../view';
@@ -35,9 +35,7 @@ export function createBBasisView(container: HTMLElement, context: TeachContext):
   explanation.className = 'analysis-explanation';
   explanation.textContent = EXPLANATION;
   body.append(explanation);
-  const interval = doc.createElement('div');
-  interval.className = 'analysis-interval';
-  body.append(interval);
+  const interval = appendElement('div', body, 'analysis-interval');
   const alpha = labelledInput(interval, 'α', 'number');
   const beta = labelledInput(interval, 'β', 'number');
   alpha.step = beta.step = '1';
@@ -46,14 +44,10 @@ export function createBBasisView(container: HTMLElement, context: TeachContext):
   message.id = uniqueId('bbasis-message');
   message.setAttribute('aria-live', 'polite');
   body.append(message);
-  const chartBox = doc.createElement('div');
-  chartBox.className = 'chart analysis-chart';
-  body.append(chartBox);
+  const chartBox = appendElement('div', body, 'chart analysis-chart');
   const chart = createBBasisChart(chartBox);
-  const checks = doc.createElement('ul');
-  checks.className = 'analysis-checks';
+  const checks = appendElement('ul', body, 'analysis-checks');
   checks.setAttribute('aria-label', 'B-basis checks');
-  body.append(checks);
 
   let sentKey = '';
   let output: BBasisOutput | null = null;

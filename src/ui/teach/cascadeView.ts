@@ -71,7 +71,7 @@ export function createCascadeView(container: HTMLElement, context: TeachContext)
   const message = block(body, 'cascade-message', 'p');
   message.setAttribute('role', 'status');
   const table = doc.createElement('table');
-  table.className = 'cascade-table';
+  table.className = 'data-table cascade-table';
   table.createCaption().textContent = 'Maximum and L¹ error of the cascade iterate at each level';
   const headRow = table.createTHead().insertRow();
   for (const text of ['Level', 'Max |iterate − φ|', 'L¹ error']) {

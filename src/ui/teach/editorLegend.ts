@@ -61,7 +61,7 @@ export function editorLegendEntries(state: AppState, frame: FrameResult | null):
  * draws, and the speed readout when "Show speed" is on.
  */
 export function createEditorLegend(container: HTMLElement): EditorLegendView {
-  const strip = select(container).append('div').attr('class', 'editor-legend');
+  const strip = select(container).append('div').attr('class', 'editor-strip editor-legend');
   const list = strip.append('ul').attr('class', 'editor-legend-list').attr('aria-label', 'Editor legend');
   const readout = strip.append('p').attr('class', 'readout').attr('aria-live', 'off').property('hidden', true);
   const readoutNode = readout.node()!;

@@ -1,4 +1,4 @@
-import { labelledCheckbox, uniqueId } from '../dom';
+import { labelFor, labelledCheckbox, uniqueId } from '../dom';
 
 /** An <input> of the given type with a real <label for> holding exactly `label` (its accessible name). */
 export function labelledInput(parent: HTMLElement, label: string, type: 'text' | 'number'): HTMLInputElement {
@@ -9,9 +9,7 @@ export function labelledInput(parent: HTMLElement, label: string, type: 'text' |
   input.type = type;
   if (type === 'number') input.step = 'any';
   input.id = uniqueId(label.replace(/\W+/g, '-') || 'field');
-  const labelElement = doc.createElement('label');
-  labelElement.htmlFor = input.id;
-  labelElement.textContent = label;
+  const labelElement = labelFor(input, label);
   wrapper.append(labelElement, input);
   parent.append(wrapper);
   return input;

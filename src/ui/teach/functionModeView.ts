@@ -2,7 +2,7 @@ import { checkExpression, makeMask, maskInfo, MAX_EXPRESSION_LENGTH, type MaskIn
 import { intervalError, isPreset, PRESETS, type AnalysisState } from '../../state/teach/analysis';
 import type { AppState, Scheme } from '../../state/types';
 import type { OperatorInput, OperatorOutput } from '../../worker/jobs/operator';
-import { labelledSelect, setValue, uniqueId } from '../dom';
+import { appendElement, labelledSelect, setValue, uniqueId } from '../dom';
 import { schemeName, schemeParamsText } from '../format/scheme';
 import { countText, operatorVerdict } from '../format/verdict';
 import type { View } from '../view';
@@ -25,9 +25,7 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
   expression.maxLength = MAX_EXPRESSION_LENGTH;
   expression.spellcheck = false;
   expression.autocomplete = 'off';
-  const interval = doc.createElement('div');
-  interval.className = 'analysis-interval';
-  body.append(interval);
+  const interval = appendElement('div', body, 'analysis-interval');
   const a = labelledInput(interval, 'a', 'number');
   const b = labelledInput(interval, 'b', 'number');
   const message = doc.createElement('p');
@@ -37,18 +35,12 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
   body.append(message);
   expression.setAttribute('aria-describedby', message.id);
 
-  const chartBox = doc.createElement('div');
-  chartBox.className = 'chart analysis-chart';
-  body.append(chartBox);
+  const chartBox = appendElement('div', body, 'chart analysis-chart');
   const chart = createFunctionModeChart(chartBox);
-  const counts = doc.createElement('table');
-  counts.className = 'analysis-counts';
+  const counts = appendElement('table', body, 'data-table analysis-counts');
   counts.setAttribute('aria-label', 'Sign changes');
-  body.append(counts);
-  const verdict = doc.createElement('ul');
-  verdict.className = 'analysis-verdict';
+  const verdict = appendElement('ul', body, 'analysis-verdict');
   verdict.setAttribute('aria-label', 'Shape verdict');
-  body.append(verdict);
 
   let sentKey = '';
   let output: OperatorOutput | null = null;

@@ -1,4 +1,4 @@
-import { differences, signChanges, type Mask, type Samples } from '../../core/index';
+import { differences, phaseGrowth, signChanges, type Mask, type Samples } from '../../core/index';
 
 /** A sign-change count of S f and whether it is a property of S f: the same on the grid one level coarser. */
 export interface StableCount {
@@ -33,15 +33,8 @@ const MAX_INTERVALS = 12;
  * L + 1 values of φ. Four times the first-order bound, so that no rounding is ever counted as a turn.
  */
 export function roundingBound(mask: Mask, level: number, fMax: number, phiAbsSum: number): number {
-  const a = mask.coefficients;
-  const M = mask.dilation;
-  let growth = 0;
-  for (let r = 0; r < M; r++) {
-    let sum = 0;
-    for (let k = r; k < a.length; k += M) sum += Math.abs(a[k]!);
-    growth = Math.max(growth, sum);
-  }
-  return 4 * (a.length + 1) * (level + 1) * EPSILON * fMax * Math.max(1, growth) ** level * Math.max(1, phiAbsSum);
+  const growth = phaseGrowth(mask);
+  return 4 * (mask.coefficients.length + 1) * (level + 1) * EPSILON * fMax * Math.max(1, growth) ** level * Math.max(1, phiAbsSum);
 }
 
 /** The values on the grid one level coarser: the samples whose x is a multiple of 1/M^(J−1). */
