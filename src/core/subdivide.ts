@@ -1,6 +1,6 @@
 import { checkPoints, controlPolygon, type Ends } from './curve';
 import { interpolationMask } from './openCurveEPI';
-import { checkFiniteOutput, checkInteger, checkOut, checkOutputSize, checkPointArray, checkWork, closedOption } from './internal/limits';
+import { checkFiniteOutput, checkFinitePoints, checkInteger, checkOut, checkOutputSize, checkPointShape, checkWork, closedOption, staysFinite } from './internal/limits';
 import { sequenceLength, subdivisionStep } from './internal/step';
 import { checkMask, phaseGrowth } from './support';
 import type { CurveOptions, Mask, Points } from './types';
@@ -18,7 +18,7 @@ export interface SubdivideOptions extends CurveOptions {
 export function subdivideOnce(points: Points, mask: Mask, options?: SubdivideOptions): Float64Array {
   checkMask(mask);
   const closed = closedOption(options);
-  const n = checkPointArray(points, 1);
+  const n = checkPointShape(points, 1);
   const length = sequenceLength(n, mask, 1, closed) * 2;
   checkOutputSize(length, 'subdivideOnce');
   checkWork(length * Math.ceil(mask.coefficients.length / mask.dilation), 'subdivideOnce');
@@ -27,19 +27,14 @@ export function subdivideOnce(points: Points, mask: Mask, options?: SubdivideOpt
     if (!(out instanceof Float64Array)) throw new RangeError('options.out must be a Float64Array.');
     checkOut(out, length, [points]);
   }
-  // Finite points and a step that cannot overflow: max |P| times the largest phase sum of |a_k| stays finite.
-  if (largestMagnitude(points) * phaseGrowth(mask) < 1e300) return subdivisionStep(points, mask, { dim: 2, closed, out });
-  return checkFiniteOutput(subdivisionStep(points, mask, { dim: 2, closed, out }), 'subdivideOnce');
+  // A step grows max |P| by at most the largest phase sum of |a_k|: when that stays finite, no output scan.
+  const largest = checkFinitePoints(points);
+  const result = subdivisionStep(points, mask, { dim: 2, closed, out });
+  return staysFinite(largest, phaseGrowth(mask), 1) ? result : checkFiniteOutput(result, 'subdivideOnce');
 }
 
 /** subdivideOnce under the name the README and issue 12 first gave it: one step of (20). */
 export const subdivide = subdivideOnce;
-
-function largestMagnitude(values: Float64Array): number {
-  let largest = 0;
-  for (let i = 0; i < values.length; i++) largest = Math.max(largest, Math.abs(values[i]!));
-  return largest;
-}
 
 /** Options of subdivideLevels: the curve's kind, and arrays to reuse. */
 export interface LevelsOptions extends CurveOptions {

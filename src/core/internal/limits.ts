@@ -69,14 +69,61 @@ export function closedOption(options: CurveOptions | undefined): boolean {
   return options.closed;
 }
 
-/** Throws unless `points` is a Float64Array of at least `min` finite x, y pairs; returns the number of pairs. */
-export function checkPointArray(points: Points, min: number, name = 'points'): number {
+/** Throws unless `points` is a Float64Array of at least `min` x, y pairs; returns the number of pairs. */
+export function checkPointShape(points: Points, min: number, name = 'points'): number {
   if (!(points instanceof Float64Array)) throw new RangeError(`${name} must be a Float64Array [x0, y0, x1, y1, …].`);
   if (points.length % 2 !== 0) throw new RangeError(`${name} must hold x, y pairs (an even length), got length ${points.length}.`);
   const n = points.length / 2;
   if (n < min) throw new RangeError(`${name} must hold at least ${min} x, y pair${min === 1 ? '' : 's'}, got ${n}.`);
-  for (let i = 0; i < points.length; i++) {
-    if (!Number.isFinite(points[i])) throw new RangeError(`${name} must be finite numbers; entry ${i} is ${points[i]}.`);
-  }
   return n;
+}
+
+/** Throws unless `points` is a Float64Array of at least `min` finite x, y pairs; returns the number of pairs. */
+export function checkPointArray(points: Points, min: number, name = 'points'): number {
+  const n = checkPointShape(points, min, name);
+  checkFinitePoints(points, name);
+  return n;
+}
+
+/**
+ * A bound on max |v| of finite `points`, which it checks on the way. √(Σ v²) bounds max |v|, and the sum is NaN
+ * or ∞ when some v is not finite, so one branch-free pass serves both; only then are the values looked at one by one.
+ */
+export function checkFinitePoints(points: Float64Array, name = 'points'): number {
+  const squares = sumOfSquares(points);
+  // The floor covers values whose squares underflow to 0 (|v| < 2^-537).
+  if (squares < Infinity) return Math.sqrt(squares) + 2 ** -500;
+  const i = points.findIndex((v) => !Number.isFinite(v));
+  if (i >= 0) throw new RangeError(`${name} must be finite numbers; entry ${i} is ${points[i]}.`);
+  return points.reduce((largest, v) => Math.max(largest, Math.abs(v)), 0);
+}
+
+/** Σ v², in four lanes so that the adds do not wait on one another. */
+function sumOfSquares(values: Float64Array): number {
+  let s0 = 0;
+  let s1 = 0;
+  let s2 = 0;
+  let s3 = 0;
+  const whole = values.length - (values.length % 4);
+  let i = 0;
+  for (; i < whole; i += 4) {
+    const v0 = values[i]!;
+    const v1 = values[i + 1]!;
+    const v2 = values[i + 2]!;
+    const v3 = values[i + 3]!;
+    s0 += v0 * v0;
+    s1 += v1 * v1;
+    s2 += v2 * v2;
+    s3 += v3 * v3;
+  }
+  for (; i < values.length; i++) s0 += values[i]! * values[i]!;
+  return s0 + s1 + s2 + s3;
+}
+
+/**
+ * Whether sums of values up to `largest` in size, through `steps` steps that each grow them by at most
+ * `growth`, stay finite with room to spare: then the output needs no scan for overflow.
+ */
+export function staysFinite(largest: number, growth: number, steps: number): boolean {
+  return largest * growth ** steps < 1e300;
 }
