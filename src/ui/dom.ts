@@ -67,14 +67,11 @@ export function setValue(control: HTMLInputElement | HTMLSelectElement, value: s
   if (control.value !== value) control.value = value;
 }
 
-/** A plain button with visible text (its accessible name) and a class. */
-export function textButton(parent: HTMLElement, text: string, className: string, onClick: (event: MouseEvent) => void): HTMLButtonElement {
-  const button = parent.ownerDocument.createElement('button');
+/** A plain button with visible text (its accessible name) and an optional class. */
+export function textButton(parent: HTMLElement, text: string, className: string | undefined, onClick: (event: MouseEvent) => void): HTMLButtonElement {
+  const button = appendElement('button', parent, className, text);
   button.type = 'button';
-  button.className = className;
-  button.textContent = text;
   button.addEventListener('click', onClick);
-  parent.append(button);
   return button;
 }
 

@@ -1,6 +1,6 @@
 import type { AppState } from '../../state/types';
 import { setFlag, setText } from '../draw/domWrites';
-import { block, labelledCheckbox, textButton } from '../dom';
+import { appendElement, block, labelledCheckbox, textButton } from '../dom';
 import { downloadBlob } from '../toolbar/download';
 import { designFileStem } from '../toolbar/fileName';
 import type { Dispatch } from '../view';
@@ -39,10 +39,7 @@ export function createRecorder(parent: HTMLElement, options: RecorderOptions): v
   const { dispatch, getState } = options;
   const doc = parent.ownerDocument;
   const card = block(parent, 'designer-card video-card', 'section');
-  const heading = doc.createElement('h2');
-  heading.className = 'designer-heading';
-  heading.textContent = 'Video';
-  card.append(heading);
+  appendElement('h2', card, 'designer-heading', 'Video');
   const note = block(card, 'video-note', 'p');
   note.textContent = 'Records the editor while Play or Sweep h runs, as a WebM file for slides. With neither running, it plays the iterations once.';
   const charts = labelledCheckbox(card, 'Include φ and mask charts');

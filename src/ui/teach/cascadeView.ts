@@ -6,7 +6,7 @@ import type { CascadeOutput } from '../../worker/jobs/cascade';
 import { formatNumber } from '../format/number';
 import { setFlag } from '../draw/domWrites';
 import type { View } from '../view';
-import { block } from '../dom';
+import { appendElement, block, labelledCheckbox } from '../dom';
 import { createChartAxes } from '../charts/chartAxes';
 import { createChartFrame, PLOT } from '../charts/chartFrame';
 import { drawLegend } from '../charts/legend';
@@ -48,17 +48,8 @@ export function cascadeMessage(output: CascadeOutput): string {
 /** The cascade view (§8): the iterates at levels 1 … J against the exact φ, with the maximum error at each level. */
 export function createCascadeView(container: HTMLElement, context: TeachContext): View {
   const doc = container.ownerDocument;
-  const heading = doc.createElement('h3');
-  heading.textContent = 'Cascade';
-  container.append(heading);
-  const field = block(container, 'check');
-  const show = doc.createElement('input');
-  show.type = 'checkbox';
-  show.id = 'ripplet-show-cascade';
-  const label = doc.createElement('label');
-  label.htmlFor = show.id;
-  label.textContent = 'Show cascade';
-  field.append(show, label);
+  appendElement('h3', container, undefined, 'Cascade');
+  const show = labelledCheckbox(container, 'Show cascade');
   show.addEventListener('change', (event) => context.dispatch({ type: 'lessons/showCascade', shown: show.checked }, event));
 
   const body = block(container, 'cascade-body');

@@ -13,7 +13,7 @@ import { polylinePath } from '../editor/paths';
 import { setAttr, setFlag, setText } from '../draw/domWrites';
 import { createInputsMemo } from '../draw/inputsMemo';
 import type { View } from '../view';
-import { block, setValue, textButton, uniqueId } from '../dom';
+import { appendElement, block, setValue, textButton, uniqueId } from '../dom';
 import type { TeachContext } from './context';
 
 /** Fewest points an overlay curve is drawn with; closed curves get n·M^J of them. */
@@ -62,9 +62,7 @@ export function parseSweepText(text: string, state: AppState): { readonly ok: tr
 /** Pin (keep a scheme as a reference, drawn on the current polygon), Clear pins, Sweep h and its editable h values. */
 export function createCompare(container: HTMLElement, context: TeachContext): View {
   const doc = container.ownerDocument;
-  const heading = doc.createElement('h3');
-  heading.textContent = 'Compare';
-  container.append(heading);
+  appendElement('h3', container, undefined, 'Compare');
   const row = block(container, 'compare-controls');
   textButton(row, 'Pin', 'compare-pin', (event) => {
     const { scheme } = context.getState().design;

@@ -4,7 +4,7 @@ import { setAttr, setFlag, setText } from '../draw/domWrites';
 import { createInputsMemo } from '../draw/inputsMemo';
 import type { View } from '../view';
 import { dotsPath, polygonPath, polylinePath } from '../editor/paths';
-import { block, labelledCheckbox, textButton } from '../dom';
+import { appendElement, block, labelledCheckbox, textButton } from '../dom';
 import type { TeachContext } from './context';
 
 /** Time each level stays on screen while playing. */
@@ -28,18 +28,9 @@ export function shownLevels(level: number, alone: boolean): number[] {
  * and "Show each level alone" drops the earlier levels (otherwise drawn fainter), as the papers' panels do.
  */
 export function createIterations(container: HTMLElement, context: TeachContext): View {
-  const heading = container.ownerDocument.createElement('h3');
-  heading.textContent = 'Iterations';
-  container.append(heading);
+  appendElement('h3', container, undefined, 'Iterations');
   const row = block(container, 'iteration-controls');
-  const showField = block(row, 'check');
-  const show = showField.ownerDocument.createElement('input');
-  show.type = 'checkbox';
-  show.id = 'ripplet-show-iterations';
-  const showLabel = showField.ownerDocument.createElement('label');
-  showLabel.htmlFor = show.id;
-  showLabel.textContent = 'Show iterations';
-  showField.append(show, showLabel);
+  const show = labelledCheckbox(row, 'Show iterations');
   show.addEventListener('change', (event) => context.dispatch({ type: 'lessons/showIterations', shown: show.checked }, event));
   const previous = textButton(row, 'Previous level', 'iteration-step', (event) => context.dispatch({ type: 'lessons/stepLevel', by: -1 }, event));
   const next = textButton(row, 'Next level', 'iteration-step', (event) => context.dispatch({ type: 'lessons/stepLevel', by: 1 }, event));

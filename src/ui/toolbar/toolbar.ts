@@ -14,6 +14,7 @@ import { createSavedDesigns } from './savedDesigns';
 import { curveSvgDocument } from './svgDocument';
 import { drawingOf } from './drawingOf';
 import { exportPalette, withLightTheme } from '../theme';
+import { textButton } from '../dom';
 
 export interface ToolbarOptions {
   readonly dispatch: Dispatch;
@@ -58,12 +59,8 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
     return node;
   };
   const button = (parent: HTMLElement, text: string, title: string, onClick: (event: MouseEvent) => void): HTMLButtonElement => {
-    const node = doc.createElement('button');
-    node.type = 'button';
-    node.textContent = text;
+    const node = textButton(parent, text, undefined, onClick);
     node.title = title;
-    node.addEventListener('click', onClick);
-    parent.append(node);
     return node;
   };
 
