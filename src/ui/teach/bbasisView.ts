@@ -1,13 +1,14 @@
 import { bBasisIntervalError } from '../../state/teach/analysis';
 import type { AppState } from '../../state/types';
-import type { BBasisInput, BBasisOutput } from '../../worker/jobs/bbasis';
-import { appendElement, setValue, uniqueId } from '../dom';
+import type { BBasisInput } from '../../worker/jobs/bbasis';
+import { appendElement, setValue } from '../dom';
 import { formatNumber, subscript } from '../format/number';
 import { schemeParamsText } from '../format/scheme';
 import type { View } from '../view';
 import { createBBasisChart } from './bbasisViewChart';
 import type { TeachContext } from './context';
-import { labelledInput, toggledSection } from './functionModeFields';
+import { createAnalysisJob } from './analysisJob';
+import { labelledInput, messageLine, toggledSection } from './functionModeFields';
 
 const EXPLANATION =
   'A B-basis is the one basis of the space spanned by the shifts of φ on [α, β] that is totally positive and ' +
@@ -31,27 +32,18 @@ export function nonNegativeText(minimum: number): string {
 export function createBBasisView(container: HTMLElement, context: TeachContext): View {
   const doc = container.ownerDocument;
   const { toggle, body } = toggledSection(container, 'analysis-bbasis', 'B-basis', 'Blending B-basis');
-  const explanation = doc.createElement('p');
-  explanation.className = 'analysis-explanation';
-  explanation.textContent = EXPLANATION;
-  body.append(explanation);
+  appendElement('p', body, 'analysis-explanation', EXPLANATION);
   const interval = appendElement('div', body, 'analysis-interval');
   const alpha = labelledInput(interval, 'α', 'number');
   const beta = labelledInput(interval, 'β', 'number');
   alpha.step = beta.step = '1';
-  const message = doc.createElement('p');
-  message.className = 'analysis-message';
-  message.id = uniqueId('bbasis-message');
-  message.setAttribute('aria-live', 'polite');
-  body.append(message);
+  const message = messageLine(body, 'bbasis-message');
   const chartBox = appendElement('div', body, 'chart analysis-chart');
   const chart = createBBasisChart(chartBox);
   const checks = appendElement('ul', body, 'analysis-checks');
   checks.setAttribute('aria-label', 'B-basis checks');
 
-  let sentKey = '';
-  let output: BBasisOutput | null = null;
-  let jobError = '';
+  const job = createAnalysisJob(context, 'analysis/bbasis', 'bbasis', 'The B-basis cannot be built: ', () => show(context.getState()));
   let fieldError = '';
 
   const send = (event: Event, on: boolean) => {
@@ -68,6 +60,7 @@ export function createBBasisView(container: HTMLElement, context: TeachContext):
   beta.addEventListener('change', (event) => send(event, toggle.checked));
 
   function show(state: AppState): void {
+    const { output, error: jobError } = job;
     const problem = fieldError || jobError;
     message.textContent = problem;
     message.classList.toggle('error', problem !== '');
@@ -111,15 +104,7 @@ export function createBBasisView(container: HTMLElement, context: TeachContext):
       if (doc.activeElement !== beta && !fieldError) setValue(beta, String(bbasis.beta));
       if (!bbasis.on) return;
       const input: BBasisInput = { scheme: state.design.scheme, alpha: bbasis.alpha, beta: bbasis.beta };
-      const key = JSON.stringify(input);
-      if (key !== sentKey) {
-        sentKey = key;
-        context.jobs.run('analysis/bbasis', 'bbasis', input, (result) => {
-          output = result.ok ? result.output : null;
-          jobError = result.ok ? '' : `The B-basis cannot be built: ${result.error}`;
-          show(context.getState());
-        });
-      }
+      job.send(input);
       show(state);
     },
   };

@@ -1,4 +1,4 @@
-import { labelFor, labelledCheckbox, uniqueId } from '../dom';
+import { appendElement, labelFor, labelledCheckbox, uniqueId } from '../dom';
 
 /** An <input> of the given type with a real <label for> holding exactly `label` (its accessible name). */
 export function labelledInput(parent: HTMLElement, label: string, type: 'text' | 'number'): HTMLInputElement {
@@ -29,4 +29,12 @@ export function toggledSection(
   body.className = 'analysis-body';
   section.append(body);
   return { section, toggle, body };
+}
+
+/** The panel's message line, read out as it changes: what is wrong with a field, or with the job. */
+export function messageLine(parent: HTMLElement, stem: string): HTMLParagraphElement {
+  const message = appendElement('p', parent, 'analysis-message');
+  message.id = uniqueId(stem);
+  message.setAttribute('aria-live', 'polite');
+  return message;
 }

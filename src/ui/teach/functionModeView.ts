@@ -2,13 +2,14 @@ import { checkExpression, makeMask, maskInfo, MAX_EXPRESSION_LENGTH, type MaskIn
 import { intervalError, isPreset, PRESETS, type AnalysisState } from '../../state/teach/analysis';
 import type { AppState, Scheme } from '../../state/types';
 import type { OperatorInput, OperatorOutput } from '../../worker/jobs/operator';
-import { appendElement, labelledSelect, setValue, uniqueId } from '../dom';
+import { appendElement, labelledSelect, setValue } from '../dom';
 import { schemeName, schemeParamsText } from '../format/scheme';
 import { countText, operatorVerdict } from '../format/verdict';
 import type { View } from '../view';
 import type { TeachContext } from './context';
 import { createFunctionModeChart } from './functionModeChart';
-import { labelledInput, toggledSection } from './functionModeFields';
+import { createAnalysisJob } from './analysisJob';
+import { labelledInput, messageLine, toggledSection } from './functionModeFields';
 
 const CUSTOM = 'custom';
 
@@ -28,11 +29,7 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
   const interval = appendElement('div', body, 'analysis-interval');
   const a = labelledInput(interval, 'a', 'number');
   const b = labelledInput(interval, 'b', 'number');
-  const message = doc.createElement('p');
-  message.className = 'analysis-message';
-  message.id = uniqueId('function-message');
-  message.setAttribute('aria-live', 'polite');
-  body.append(message);
+  const message = messageLine(body, 'function-message');
   expression.setAttribute('aria-describedby', message.id);
 
   const chartBox = appendElement('div', body, 'chart analysis-chart');
@@ -42,9 +39,10 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
   const verdict = appendElement('ul', body, 'analysis-verdict');
   verdict.setAttribute('aria-label', 'Shape verdict');
 
-  let sentKey = '';
-  let output: OperatorOutput | null = null;
-  let jobError = '';
+  const job = createAnalysisJob(context, 'analysis/operator', 'operator', 'S f: ', () => {
+    report(context.getState());
+    show(context.getState());
+  });
   let fieldError = '';
 
   toggle.addEventListener('change', (event) => context.dispatch({ type: 'analysis/setFunctionMode', on: toggle.checked }, event));
@@ -70,6 +68,7 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
   }
 
   function show(state: AppState): void {
+    const { output, error: jobError } = job;
     const analysis = state.teach.analysis;
     const check = checkExpression(analysis.expression);
     expression.setAttribute('aria-invalid', String(!check.ok));
@@ -147,7 +146,7 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
   /** The live scheme's finding goes to the store, for the Properties panel's verdict. */
   function report(state: AppState): void {
     const key = JSON.stringify(state.design.scheme);
-    const live = output?.curves.find((curve) => JSON.stringify(curve.scheme) === key);
+    const live = job.output?.curves.find((curve) => JSON.stringify(curve.scheme) === key);
     const finding = live === undefined ? null : { scheme: live.scheme, f: fName(state.teach.analysis), monotone: live.shape.monotone, convex: live.shape.convex };
     context.dispatch({ type: 'analysis/found', finding });
   }
@@ -165,16 +164,7 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
 
       const schemes = schemesOf(analysis, state.design.scheme);
       const input: OperatorInput = { schemes, expression: analysis.expression, interval: analysis.interval };
-      const key = JSON.stringify(input);
-      if (key !== sentKey && checkExpression(analysis.expression).ok) {
-        sentKey = key;
-        context.jobs.run('analysis/operator', 'operator', input, (result) => {
-          output = result.ok ? result.output : null;
-          jobError = result.ok ? '' : `S f: ${result.error}`;
-          report(context.getState());
-          show(context.getState());
-        });
-      }
+      if (checkExpression(analysis.expression).ok) job.send(input);
       show(state);
     },
   };
