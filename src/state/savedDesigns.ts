@@ -106,13 +106,19 @@ export function listDesigns(storage: KeyValueStorage | null): Result<{ readonly 
   return read.ok ? { ok: true, names: read.entries.map((entry) => entry.name) } : read;
 }
 
-/** Saves a design under a name, replacing a design of the same name. */
-export function saveDesign(storage: KeyValueStorage | null, name: string, design: Design): Result {
+/** The list, for a write under `name` once the name is known to be valid; key is the name as it is stored (trimmed). */
+function entriesFor(storage: KeyValueStorage | null, name: string): Result<Entries & { readonly key: string }> {
   const error = nameError(name);
   if (error !== null) return { ok: false, error };
   const read = readEntries(storage);
+  return read.ok ? { ...read, key: name.trim() } : read;
+}
+
+/** Saves a design under a name, replacing a design of the same name. */
+export function saveDesign(storage: KeyValueStorage | null, name: string, design: Design): Result {
+  const read = entriesFor(storage, name);
   if (!read.ok) return read;
-  const key = name.trim();
+  const { key } = read;
   const exists = read.entries.some((entry) => entry.name === key);
   if (!exists && read.entries.length + read.carried.length >= MAX_SAVED) return { ok: false, error: `at most ${MAX_SAVED} designs can be saved; delete one first` };
   const entry = { name: key, design };
@@ -121,11 +127,9 @@ export function saveDesign(storage: KeyValueStorage | null, name: string, design
 
 /** Gives a saved design a new name that no other saved design has. */
 export function renameDesign(storage: KeyValueStorage | null, oldName: string, newName: string): Result {
-  const error = nameError(newName);
-  if (error !== null) return { ok: false, error };
-  const read = readEntries(storage);
+  const read = entriesFor(storage, newName);
   if (!read.ok) return read;
-  const key = newName.trim();
+  const { key } = read;
   if (!read.entries.some((entry) => entry.name === oldName)) return { ok: false, error: `there is no saved design named '${oldName}'` };
   if (key === oldName) return { ok: true };
   if (read.entries.some((entry) => entry.name === key)) return { ok: false, error: `a design named '${key}' already exists` };

@@ -77,22 +77,34 @@ export const initialAnalysis: AnalysisState = {
 
 const STYLE_CYCLE: readonly LineStyle[] = ['solid', 'dashed', 'dotted'];
 
+/** What an interval's ends are called, what each must be (the test and its words), and its widest width. */
+interface IntervalRule {
+  readonly names: readonly [string, string];
+  readonly valid: (x: number) => boolean;
+  readonly kind: string;
+  readonly maxWidth: number;
+}
+
+/** Why [lo, hi] breaks the rule, or null when it keeps it: each end valid, lo < hi, hi − lo ≤ maxWidth. */
+function ruleError(lo: number, hi: number, { names: [a, b], valid, kind, maxWidth }: IntervalRule): string | null {
+  if (!valid(lo)) return `${a} must be ${kind}.`;
+  if (!valid(hi)) return `${b} must be ${kind}.`;
+  if (!(lo < hi)) return `${a} must be less than ${b} (got ${a} = ${lo}, ${b} = ${hi}).`;
+  if (hi - lo > maxWidth) return `${b} − ${a} must be at most ${maxWidth} (got ${hi - lo}).`;
+  return null;
+}
+
+const SF_INTERVAL: IntervalRule = { names: ['a', 'b'], valid: Number.isFinite, kind: 'a number', maxWidth: MAX_INTERVAL_WIDTH };
+const BBASIS_INTERVAL: IntervalRule = { names: ['α', 'β'], valid: Number.isSafeInteger, kind: 'an integer', maxWidth: MAX_BBASIS_WIDTH };
+
 /** Why [a, b] cannot be the S f interval, or null when it can: finite, a < b, b − a ≤ MAX_INTERVAL_WIDTH. */
 export function intervalError(a: number, b: number): string | null {
-  if (!Number.isFinite(a)) return 'a must be a number.';
-  if (!Number.isFinite(b)) return 'b must be a number.';
-  if (!(a < b)) return `a must be less than b (got a = ${a}, b = ${b}).`;
-  if (b - a > MAX_INTERVAL_WIDTH) return `b − a must be at most ${MAX_INTERVAL_WIDTH} (got ${b - a}).`;
-  return null;
+  return ruleError(a, b, SF_INTERVAL);
 }
 
 /** Why [α, β] cannot be the B-basis interval, or null when it can: integers, α < β, β − α ≤ MAX_BBASIS_WIDTH. */
 export function bBasisIntervalError(alpha: number, beta: number): string | null {
-  if (!Number.isSafeInteger(alpha)) return 'α must be an integer.';
-  if (!Number.isSafeInteger(beta)) return 'β must be an integer.';
-  if (!(alpha < beta)) return `α must be less than β (got α = ${alpha}, β = ${beta}).`;
-  if (beta - alpha > MAX_BBASIS_WIDTH) return `β − α must be at most ${MAX_BBASIS_WIDTH} (got ${beta - alpha}).`;
-  return null;
+  return ruleError(alpha, beta, BBASIS_INTERVAL);
 }
 
 /** Whether a string names a preset. */
