@@ -1,24 +1,17 @@
 import { cssVariable } from '../theme';
 import { standaloneCopy } from './inlineStyles';
 
-/** Where each view is drawn on the composed picture, in CSS pixels. */
-interface Placement {
+/** Where each view is drawn on the composed picture: a rectangle in CSS pixels. */
+interface Placement extends Pick<DOMRectReadOnly, 'x' | 'y' | 'width' | 'height'> {
   readonly svg: SVGSVGElement;
-  readonly x: number;
-  readonly y: number;
-  readonly width: number;
-  readonly height: number;
 }
 
 const GAP = 16;
 const SIDE_WIDTH = 480;
 /** Device pixels per CSS pixel in the file: at least 2, sharp on slides and in print, yet a bounded canvas. */
-const MIN_SCALE = 2;
-const MAX_SCALE = 3;
-/** The editor legend's rows under the editor: sample, label, row height, in CSS pixels. */
-const LEGEND_ROW = 20;
-const LEGEND_SAMPLE = 28;
-const LEGEND_FONT = '13px sans-serif';
+const SCALE = { min: 2, max: 3 } as const;
+/** The editor legend's rows under the editor: row height and sample width in CSS pixels, and the labels' font. */
+const LEGEND = { row: 20, sample: 28, font: '13px sans-serif' } as const;
 
 /** One entry of the editor's legend: the small SVG sample of its line, and its text. */
 export interface LegendSample {
@@ -28,7 +21,7 @@ export interface LegendSample {
 
 /** Device pixels per CSS pixel for the picture: the screen's ratio, but never below 2 nor above 3. */
 export function exportScale(devicePixelRatio: number): number {
-  return Math.min(MAX_SCALE, Math.max(MIN_SCALE, Number.isFinite(devicePixelRatio) ? devicePixelRatio : 1));
+  return Math.min(SCALE.max, Math.max(SCALE.min, Number.isFinite(devicePixelRatio) ? devicePixelRatio : 1));
 }
 
 /** The editor on the left at its on-screen size, the charts stacked to its right at a common width. */
@@ -69,7 +62,7 @@ export async function composeViewsPng(editor: SVGSVGElement, charts: readonly SV
   const placed = placeViews(editor, charts);
   const editorBox = placed.placements[0]!;
   const legendTop = editorBox.y + editorBox.height + 8;
-  const legendHeight = legend.length * LEGEND_ROW;
+  const legendHeight = legend.length * LEGEND.row;
   const width = placed.width;
   const height = Math.max(placed.height, legendTop + legendHeight + GAP);
   const scale = exportScale(doc.defaultView?.devicePixelRatio ?? 1);
@@ -87,13 +80,13 @@ export async function composeViewsPng(editor: SVGSVGElement, charts: readonly SV
     if (p.width > 0 && p.height > 0) context.drawImage(image, p.x, p.y, p.width, p.height);
   });
   const samples = await Promise.all(legend.map((entry) => svgImage(entry.sample)));
-  context.font = LEGEND_FONT;
+  context.font = LEGEND.font;
   context.textBaseline = 'middle';
   context.fillStyle = cssVariable(editor, '--ink');
   legend.forEach((entry, i) => {
-    const y = legendTop + i * LEGEND_ROW;
-    context.drawImage(samples[i]!, editorBox.x, y + 4, LEGEND_SAMPLE, 10);
-    context.fillText(entry.label, editorBox.x + LEGEND_SAMPLE + 8, y + 9);
+    const y = legendTop + i * LEGEND.row;
+    context.drawImage(samples[i]!, editorBox.x, y + 4, LEGEND.sample, 10);
+    context.fillText(entry.label, editorBox.x + LEGEND.sample + 8, y + 9);
   });
   return new Promise((resolve, reject) => {
     canvas.toBlob((blob) => (blob === null ? reject(new Error('the picture could not be encoded as PNG')) : resolve(blob)), 'image/png');

@@ -1,4 +1,4 @@
-import { bBasisTheorem, blendingBBasis, makeMask, type MaskSource, type PropositionA, propositionA, refinableValues, supportLength } from '../../core/index';
+import { bBasisTheorem, type BlendingBBasis, blendingBBasis, makeMask, type MaskSource, type PropositionA, propositionA, refinableValues, supportLength } from '../../core/index';
 
 export { propositionA, type PropositionA };
 
@@ -8,12 +8,10 @@ export interface BBasisInput {
   readonly beta: number;
 }
 
-export interface BBasisOutput {
+/** The core's blending B-basis b_0 … b_(n−1) on its grid x (without C), beside the shifted φ, with its checks. */
+export interface BBasisOutput extends Omit<BlendingBBasis, 'C'> {
   readonly n: number;
   readonly L: number;
-  readonly x: Float64Array;
-  /** The blending B-basis b_0 … b_(n−1) on the grid x. */
-  readonly basis: readonly Float64Array[];
   /** The start basis u_j = φ(x − (α−L+1) − j), the shifted φ, on the same grid. */
   readonly shifted: readonly Float64Array[];
   /** max |Σ b_i − 1| on the grid. */
