@@ -9,6 +9,9 @@ export interface ShortcutGroup {
   readonly shortcuts: readonly Shortcut[];
 }
 
+/** Escape in the coordinate boxes and in the points table alike. */
+const PUT_BACK_COORDINATES: Shortcut = { keys: [['Esc']], action: 'Put back its coordinates' };
+
 /** Every keyboard shortcut and pointer gesture of the app, in one place; the dialog and the README list these. */
 export const SHORTCUTS: readonly ShortcutGroup[] = [
   {
@@ -45,7 +48,7 @@ export const SHORTCUTS: readonly ShortcutGroup[] = [
     title: 'Coordinate boxes x and y',
     shortcuts: [
       { keys: [['Enter']], action: 'Set the selected point to the typed coordinates (one undo step)' },
-      { keys: [['Esc']], action: 'Put back its coordinates' },
+      PUT_BACK_COORDINATES,
     ],
   },
   {
@@ -53,7 +56,7 @@ export const SHORTCUTS: readonly ShortcutGroup[] = [
     shortcuts: [
       { keys: [['Ctrl', 'V'], ['⌘', 'V']], action: 'Paste points: x,y or tab-separated lines, or an SVG path' },
       { keys: [['Enter']], action: 'Set the edited point' },
-      { keys: [['Esc']], action: 'Put back its coordinates' },
+      PUT_BACK_COORDINATES,
     ],
   },
   {
