@@ -6,6 +6,7 @@ import { gppMask } from '../../../src/core/masks/gpp';
 import { pitolliMask } from '../../../src/core/masks/pitolli';
 import type { Mask } from '../../../src/core/types';
 import { clampedKnots, deBoorPoint } from './deBoor';
+import { endError } from './endError';
 
 const masks: [string, Mask][] = [
   ['cubic B-spline', bsplineMask(3, 2)],
@@ -109,13 +110,6 @@ describe('openCurveEPI rejects bad input', () => {
 
 describe('openCurveEPI where issue 12 found it failing', () => {
   const polygon = (n: number) => Float64Array.from({ length: 2 * n }, (_, i) => 6 * Math.sin(1.7 * i + 0.3));
-  const endError = (P: Float64Array, curve: Float64Array): number => {
-    const n = P.length / 2;
-    const size = Math.max(...Array.from(P, Math.abs));
-    const start = Math.hypot(curve[0]! - P[0]!, curve[1]! - P[1]!);
-    const end = Math.hypot(curve[curve.length - 2]! - P[2 * n - 2]!, curve[curve.length - 1]! - P[2 * n - 1]!);
-    return Math.max(start, end) / size;
-  };
 
   it('refuses the box (N = 0, or h = 0 with N = 2, M = 2), whose curve cannot run through both end points', () => {
     for (const mask of [bsplineMask(0, 2), bsplineMask(0, 3), pitolliMask(0, 2, 2)]) {

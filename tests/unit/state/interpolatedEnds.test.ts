@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { makeMask, maskInfo, openCurveEPI, supportLength, type Mask } from '../../../src/core/index';
 import { paramSpecs, schemeError, type ParamSpec } from '../../../src/state/params';
 import type { Scheme } from '../../../src/state/types';
+import { endError } from '../core/endError';
 
 /** A few values across a slider's range: its ends and evenly spaced steps between. */
 function valuesOf(spec: ParamSpec, count: number): number[] {
@@ -37,14 +38,6 @@ function offeredSchemes(): Scheme[] {
 }
 
 const polygon = (n: number) => Float64Array.from({ length: 2 * n }, (_, i) => 6 * Math.cos(1.3 * i + 0.2) + (i % 2) * 3);
-
-function endError(P: Float64Array, curve: Float64Array): number {
-  const n = P.length / 2;
-  const size = Math.max(...Array.from(P, Math.abs));
-  const start = Math.hypot(curve[0]! - P[0]!, curve[1]! - P[1]!);
-  const end = Math.hypot(curve[curve.length - 2]! - P[2 * n - 2]!, curve[curve.length - 1]! - P[2 * n - 1]!);
-  return Math.max(start, end) / size;
-}
 
 describe('ends=interpolate for every scheme and parameter the app offers (issue 12)', () => {
   const schemes = offeredSchemes();
