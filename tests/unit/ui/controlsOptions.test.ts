@@ -1,12 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import {
-  endsFromOption,
-  ENDS_OPTIONS,
-  LEVEL_OPTIONS,
-  levelFromOption,
-  optionForLevel,
-} from '../../../src/ui/controls/options';
+import { endsFromOption, ENDS_OPTIONS, LEVEL_OPTIONS, levelFromOption, optionForLevel } from '../../../src/ui/controls/options';
 import { mayReplaceNumberText, sliderValue, SLIDER_KEYS } from '../../../src/ui/controls/fieldSync';
 import { noteText } from '../../../src/ui/controls/paramSliders';
 

@@ -1,11 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { gppMask, pitolliMask } from '../../../src/core';
-import {
-  equivalentSchemeText,
-  gppHOfPitolli,
-  pitolliHOfGpp,
-} from '../../../src/ui/format/equivalentScheme';
+import { equivalentSchemeText, gppHOfPitolli, pitolliHOfGpp } from '../../../src/ui/format/equivalentScheme';
 import { SCHEME_CHOICES, schemeName, schemeParamsText } from '../../../src/ui/format/scheme';
 
 describe('the GPP ↔ Pitolli equivalence', () => {
