@@ -9,6 +9,16 @@ async function openFunctionMode(page: Page, hash: string): Promise<void> {
   await page.getByRole('checkbox', { name: 'Function mode (S f)', exact: true }).check();
 }
 
+/** Opens the app at `hash` with the B-basis panel open on [α, β], and returns the list of its checks. */
+async function openBBasis(page: Page, hash: string, alpha: number, beta: number) {
+  await openApp(page, hash);
+  await page.getByRole('checkbox', { name: 'Blending B-basis', exact: true }).check();
+  await page.getByRole('spinbutton', { name: 'α', exact: true }).fill(String(alpha));
+  await page.getByRole('spinbutton', { name: 'β', exact: true }).fill(String(beta));
+  await page.getByRole('spinbutton', { name: 'β', exact: true }).press('Enter');
+  return page.getByRole('list', { name: 'B-basis checks', exact: true });
+}
+
 function operatorChart(page: Page) {
   return page.getByRole('img', { name: 'Operator S f', exact: true });
 }
@@ -91,15 +101,10 @@ test('the interval [a, b] can be set, and a < b is required', async ({ page }) =
 });
 
 test('the B-basis of gppMask(3, 4) on [0, 4] has n = 7 functions and satisfies Proposition A', async ({ page }) => {
-  await openApp(page, '#family=gpp&m=3&h=4&' + POLYGON);
-  await page.getByRole('checkbox', { name: 'Blending B-basis', exact: true }).check();
-  await page.getByRole('spinbutton', { name: 'α', exact: true }).fill('0');
-  await page.getByRole('spinbutton', { name: 'β', exact: true }).fill('4');
-  await page.getByRole('spinbutton', { name: 'β', exact: true }).press('Enter');
+  const checks = await openBBasis(page, '#family=gpp&m=3&h=4&' + POLYGON, 0, 4);
   const chart = page.getByRole('img', { name: 'B-basis', exact: true });
   await expect(chart.locator('path.bb-basis')).toHaveCount(7);
   await expect(chart.locator('path.bb-shifted')).toHaveCount(7);
-  const checks = page.getByRole('list', { name: 'B-basis checks', exact: true });
   await expect(checks).toContainText('n = 7 functions: n = β − α + L − 1 = 4 − 0 + 4 − 1.');
   await expect(checks).toContainText('Partition of unity Σ b_i = 1: holds');
   await expect(checks).toContainText('End-point interpolation (only b₀ is nonzero at α, only b₆ at β): holds');
@@ -107,12 +112,7 @@ test('the B-basis of gppMask(3, 4) on [0, 4] has n = 7 functions and satisfies P
 });
 
 test('for the B-spline of degree 12 on [0, 32] the B-basis panel says Proposition A holds', async ({ page }) => {
-  await openApp(page, '#family=bspline&N=12&M=2&' + POLYGON);
-  await page.getByRole('checkbox', { name: 'Blending B-basis', exact: true }).check();
-  await page.getByRole('spinbutton', { name: 'α', exact: true }).fill('0');
-  await page.getByRole('spinbutton', { name: 'β', exact: true }).fill('32');
-  await page.getByRole('spinbutton', { name: 'β', exact: true }).press('Enter');
-  const checks = page.getByRole('list', { name: 'B-basis checks', exact: true });
+  const checks = await openBBasis(page, '#family=bspline&N=12&M=2&' + POLYGON, 0, 32);
   await expect(checks).toContainText('n = 44 functions: n = β − α + L − 1 = 32 − 0 + 13 − 1.');
   await expect(checks).toContainText('exact end limits): holds.');
   await expect(checks).not.toContainText('fails');

@@ -16,6 +16,18 @@ async function nudge(page: Page): Promise<void> {
   await expect.poll(() => curveData(page)).not.toBe(before);
 }
 
+/** Makes every read of window.localStorage throw, as a browser that refuses the page storage does. */
+async function blockStorage(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    Object.defineProperty(window, 'localStorage', {
+      configurable: true,
+      get() {
+        throw new DOMException('The operation is insecure.', 'SecurityError');
+      },
+    });
+  });
+}
+
 test('a full storage (QuotaExceededError) gives one warning while editing, and the app keeps working', async ({ page }) => {
   await page.addInitScript(() => {
     Storage.prototype.setItem = function setItem(): void {
@@ -49,14 +61,7 @@ test('a full storage (QuotaExceededError) gives one warning while editing, and t
 });
 
 test('with storage blocked (SecurityError) the app still starts, says so, and can be edited', async ({ page }) => {
-  await page.addInitScript(() => {
-    Object.defineProperty(window, 'localStorage', {
-      configurable: true,
-      get() {
-        throw new DOMException('The operation is insecure.', 'SecurityError');
-      },
-    });
-  });
+  await blockStorage(page);
   await openApp(page);
   await expect(page.getByRole('status').filter({ hasText: 'browser storage is unavailable (private mode or disabled), so your work is not saved between visits' })).toBeVisible();
   await nudge(page);
@@ -68,14 +73,7 @@ test('with storage blocked (SecurityError) the app still starts, says so, and ca
 });
 
 test('with storage blocked a share link still opens', async ({ page }) => {
-  await page.addInitScript(() => {
-    Object.defineProperty(window, 'localStorage', {
-      configurable: true,
-      get() {
-        throw new DOMException('The operation is insecure.', 'SecurityError');
-      },
-    });
-  });
+  await blockStorage(page);
   await openApp(page, '#family=bspline&N=2&M=2&closed=1&pts=0,0;3,0;3,2;0,2');
   expect(await design(page)).toEqual({ scheme: { family: 'bspline', N: 2, M: 2 }, points: [[0, 0], [3, 0], [3, 2], [0, 2]], closed: true, ends: 'free', level: 'auto' });
   await nudge(page);

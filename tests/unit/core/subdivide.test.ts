@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { bsplineMask, gppMask, pitolliMask, subdivideOnce } from '../../../src/core/index';
+import { bsplineMask, gppMask, pitolliMask, subdivideOnce, type Mask } from '../../../src/core/index';
 
 const randomPoints = (min: number, max: number) =>
   fc.integer({ min, max }).chain((n) =>
@@ -24,33 +24,27 @@ function expectPoint(out: Float64Array, j: number, expected: [number, number]): 
   expect(out[2 * i + 1]).toBeCloseTo(expected[1], 11);
 }
 
+/** A closed step of `mask` against a rule written out in a paper: output M·k + offset is Σ_t w_t P_(k+t), for each row. */
+function expectRule(mask: Mask, rows: readonly (readonly [number, readonly number[]])[]): void {
+  const M = mask.dilation;
+  fc.assert(
+    fc.property(randomPoints(M, 12), (P) => {
+      const out = subdivideOnce(P, mask, { closed: true });
+      for (let k = 0; k < P.length / 2; k++) {
+        for (const [offset, weights] of rows) expectPoint(out, M * k + offset, combination(weights.map((w, t): [number, [number, number]] => [w, point(P, k + t)])));
+      }
+    }),
+  );
+}
+
 describe('subdivideOnce(points, mask, { closed }), one step of (20)', () => {
   it('with the Chaikin mask is the corner-cutting rule (11): 3/4 P_k + 1/4 P_(k+1) and 1/4 P_k + 3/4 P_(k+1)', () => {
-    fc.assert(
-      fc.property(randomPoints(2, 12), (P) => {
-        const n = P.length / 2;
-        const out = subdivideOnce(P, bsplineMask(2, 2), { closed: true });
-        for (let k = 0; k < n; k++) {
-          // Output j = 2k + 2 is the paper's P^m_(2k): the mask is indexed from a_0, so the rule appears shifted by two.
-          expectPoint(out, 2 * k + 2, combination([[3 / 4, point(P, k)], [1 / 4, point(P, k + 1)]]));
-          expectPoint(out, 2 * k + 3, combination([[1 / 4, point(P, k)], [3 / 4, point(P, k + 1)]]));
-        }
-      }),
-    );
+    // Output j = 2k + 2 is the paper's P^m_(2k): the mask is indexed from a_0, so the rule appears shifted by two.
+    expectRule(bsplineMask(2, 2), [[2, [3 / 4, 1 / 4]], [3, [1 / 4, 3 / 4]]]);
   });
 
   it('with the ternary mask b_{2,3} is the rule (17)', () => {
-    fc.assert(
-      fc.property(randomPoints(3, 12), (P) => {
-        const n = P.length / 2;
-        const out = subdivideOnce(P, bsplineMask(2, 3), { closed: true });
-        for (let k = 0; k < n; k++) {
-          expectPoint(out, 3 * k + 6, combination([[1 / 9, point(P, k)], [7 / 9, point(P, k + 1)], [1 / 9, point(P, k + 2)]]));
-          expectPoint(out, 3 * k + 5, combination([[1 / 3, point(P, k)], [2 / 3, point(P, k + 1)]]));
-          expectPoint(out, 3 * k + 4, combination([[2 / 3, point(P, k)], [1 / 3, point(P, k + 1)]]));
-        }
-      }),
-    );
+    expectRule(bsplineMask(2, 3), [[6, [1 / 9, 7 / 9, 1 / 9]], [5, [1 / 3, 2 / 3]], [4, [2 / 3, 1 / 3]]]);
   });
 
   it('on an open polygon applies the same rule inside and only the mask’s end taps at the ends', () => {

@@ -22,6 +22,23 @@ const comparedArb: fc.Arbitrary<Design> = fc
   .filter(([design, compare]) => design.points.length >= minimumPoints(makeMask(compare), design.closed))
   .map(([design, compare]) => ({ ...design, compare }));
 
+/** Malformed compare values, each with the message that says what is wrong with it. */
+const MALFORMED: readonly (readonly [string, string])[] = [
+  ['', 'compare: it is empty (expected e.g. compare=family:bspline,N:3,M:2)'],
+  ['bspline', "compare: 'bspline' is not key:value (expected e.g. compare=family:bspline,N:3,M:2)"],
+  ['N:3,M:2', 'compare: family is missing (expected e.g. compare=family:bspline,N:3,M:2)'],
+  ['family:spline,N:3', "compare: unknown family 'spline' (expected bspline, pitolli, gpp or custom)"],
+  ['family:bspline,N:3,M:2,h:0.5', "compare: unknown key 'h' for family bspline (expected N, M)"],
+  ['family:bspline,N:3', 'compare: M is missing'],
+  ['family:bspline,N:,M:2', 'compare: N is empty (truncated link?)'],
+  ['family:bspline,N:x,M:2', "compare: N must be a finite number, got 'x'"],
+  ['family:bspline,N:3,N:4,M:2', "compare: duplicate key 'N'"],
+  ['family:bspline,N:3,M:2,', "compare: '' is not key:value (expected e.g. compare=family:bspline,N:3,M:2)"],
+  ['family:bspline,N:3,4,M:2', "compare: N must be a finite number, got '3,4'"],
+  ['family:pitolli,h:0.5,N:2,M:4', 'compare: M must be a whole number from 2 to 3; 4 is too large'],
+  [':3,family:bspline', "compare: ':3' has no key before ':' (expected e.g. compare=family:bspline,N:3,M:2)"],
+];
+
 describe('readCompare and writeCompare', () => {
   it('write the example form of the README', () => {
     expect(writeCompare({ family: 'bspline', N: 3, M: 2 })).toBe('family:bspline,N:3,M:2');
@@ -53,19 +70,7 @@ describe('readCompare and writeCompare', () => {
   });
 
   it('say specifically what is wrong with a malformed value', () => {
-    expect(errorOf('')).toBe('compare: it is empty (expected e.g. compare=family:bspline,N:3,M:2)');
-    expect(errorOf('bspline')).toBe("compare: 'bspline' is not key:value (expected e.g. compare=family:bspline,N:3,M:2)");
-    expect(errorOf('N:3,M:2')).toBe('compare: family is missing (expected e.g. compare=family:bspline,N:3,M:2)');
-    expect(errorOf('family:spline,N:3')).toBe("compare: unknown family 'spline' (expected bspline, pitolli, gpp or custom)");
-    expect(errorOf('family:bspline,N:3,M:2,h:0.5')).toBe("compare: unknown key 'h' for family bspline (expected N, M)");
-    expect(errorOf('family:bspline,N:3')).toBe('compare: M is missing');
-    expect(errorOf('family:bspline,N:,M:2')).toBe('compare: N is empty (truncated link?)');
-    expect(errorOf('family:bspline,N:x,M:2')).toBe("compare: N must be a finite number, got 'x'");
-    expect(errorOf('family:bspline,N:3,N:4,M:2')).toBe("compare: duplicate key 'N'");
-    expect(errorOf('family:bspline,N:3,M:2,')).toBe("compare: '' is not key:value (expected e.g. compare=family:bspline,N:3,M:2)");
-    expect(errorOf('family:bspline,N:3,4,M:2')).toBe("compare: N must be a finite number, got '3,4'");
-    expect(errorOf('family:pitolli,h:0.5,N:2,M:4')).toBe('compare: M must be a whole number from 2 to 3; 4 is too large');
-    expect(errorOf(':3,family:bspline')).toBe("compare: ':3' has no key before ':' (expected e.g. compare=family:bspline,N:3,M:2)");
+    for (const [value, message] of MALFORMED) expect(errorOf(value), value).toBe(message);
   });
 });
 

@@ -19,6 +19,20 @@ function fakeElement(initial: Record<string, string> = {}) {
   return { node, writes, attributes };
 }
 
+/** A stand-in with one property `key` that counts how often it is assigned. */
+function countingProperty<K extends string, V>(key: K, initial: V): { readonly node: Record<K, V>; readonly assigned: () => number } {
+  let value = initial;
+  let assigned = 0;
+  const node = Object.defineProperty({}, key, {
+    get: () => value,
+    set: (next: V) => {
+      assigned++;
+      value = next;
+    },
+  }) as Record<K, V>;
+  return { node, assigned: () => assigned };
+}
+
 describe('setAttr', () => {
   it('writes an attribute only when its value differs', () => {
     const { node, writes } = fakeElement({ d: 'M0,0' });
@@ -39,35 +53,15 @@ describe('setAttr', () => {
 
 describe('setText and setFlag', () => {
   it('write only a different text or flag', () => {
-    let assigned = 0;
-    let text = 'a₀ … a₆';
-    const node = {
-      get textContent() {
-        return text;
-      },
-      set textContent(value: string) {
-        assigned++;
-        text = value;
-      },
-    };
-    expect(setText(node, 'a₀ … a₆')).toBe(false);
-    expect(setText(node, 'a₀ … a₈')).toBe(true);
-    expect(assigned).toBe(1);
+    const text = countingProperty('textContent', 'a₀ … a₆');
+    expect(setText(text.node, 'a₀ … a₆')).toBe(false);
+    expect(setText(text.node, 'a₀ … a₈')).toBe(true);
+    expect(text.assigned()).toBe(1);
 
-    let flagWrites = 0;
-    let hidden = true;
-    const panel = {
-      get hidden() {
-        return hidden;
-      },
-      set hidden(value: boolean) {
-        flagWrites++;
-        hidden = value;
-      },
-    };
-    setFlag(panel, 'hidden', true);
-    setFlag(panel, 'hidden', false);
-    expect(flagWrites).toBe(1);
-    expect(panel.hidden).toBe(false);
+    const flag = countingProperty('hidden', true);
+    setFlag(flag.node, 'hidden', true);
+    setFlag(flag.node, 'hidden', false);
+    expect(flag.assigned()).toBe(1);
+    expect(flag.node.hidden).toBe(false);
   });
 });

@@ -1,20 +1,34 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { limitPoints, makeMask, maskInfo, openCurveEPI, refinableValues, subdivideOnce } from '../../../src/core/index';
+import { limitPoints, makeMask, type Mask, maskInfo, openCurveEPI, refinableValues, subdivideOnce } from '../../../src/core/index';
 import { computeFrame } from '../../../src/worker/compute';
-import type { FrameRequest } from '../../../src/worker/protocol';
+import type { FrameRequest, FrameResult } from '../../../src/worker/protocol';
 import { createSchemeCache } from '../../../src/worker/schemeCache';
 import { arbitraryRequest, chaikin, expectClose, frame, requestOf, schemes } from './computeFixtures';
 import { frameRequest } from './fixtures';
 
+/** A request's frame as computeFrame gives it, beside the request's mask. */
+function computed(request: FrameRequest): { readonly result: FrameResult; readonly mask: Mask } {
+  return { result: frame(computeFrame(request)), mask: makeMask(request.scheme) };
+}
+
+/** Each polygon is one subdivision step (20) of the one before it, the first one of `start`. */
+function expectSubdivisionChain(start: Float64Array, polygons: readonly Float64Array[], mask: Mask, closed: boolean): void {
+  let previous = start;
+  for (const polygon of polygons) {
+    expectClose(polygon, subdivideOnce(previous, mask, { closed }), 0);
+    previous = polygon;
+  }
+}
+
 describe('computeFrame', () => {
+  const requests = arbitraryRequest.map(requestOf);
+
   it('computeFrame(request).curve equals limitPoints(points, mask, level) for free ends', () => {
     fc.assert(
-      fc.property(arbitraryRequest, (r) => {
-        const request = requestOf(r);
-        const result = frame(computeFrame(request));
-        const expected = limitPoints(request.points, makeMask(request.scheme), request.level, { closed: request.closed });
-        expectClose(result.curve, expected, 1e-11);
+      fc.property(requests, (request) => {
+        const { result, mask } = computed(request);
+        expectClose(result.curve, limitPoints(request.points, mask, request.level, { closed: request.closed }), 1e-11);
         expect(result.level).toBe(request.level);
         expect(result.capped).toBe(false);
       }),
@@ -24,16 +38,10 @@ describe('computeFrame', () => {
 
   it('returns the level-1 … min(levels, level) polygons, each one subdivision step (20) of the one before', () => {
     fc.assert(
-      fc.property(arbitraryRequest, (r) => {
-        const request = requestOf(r);
-        const mask = makeMask(request.scheme);
-        const result = frame(computeFrame(request));
+      fc.property(requests, (request) => {
+        const { result, mask } = computed(request);
         expect(result.levels).toHaveLength(Math.min(request.levels, request.level));
-        let previous = request.points;
-        for (const polygon of result.levels) {
-          expectClose(polygon, subdivideOnce(previous, mask, { closed: request.closed }), 0);
-          previous = polygon;
-        }
+        expectSubdivisionChain(request.points, result.levels, mask, request.closed);
       }),
       { numRuns: 40 },
     );
@@ -127,16 +135,12 @@ describe('computeFrame for open curves that interpolate their ends', () => {
     coordinates: fc.array(fc.double({ min: -10, max: 10, noNaN: true }), { minLength: 32, maxLength: 32 }),
   });
 
-  function interpolatingRequest(r: typeof interpolating extends fc.Arbitrary<infer T> ? T : never): FrameRequest {
-    return { ...requestOf({ ...r, closed: false }), ends: 'interpolate' };
-  }
+  const requests = interpolating.map((r): FrameRequest => ({ ...requestOf({ ...r, closed: false }), ends: 'interpolate' }));
 
   it('curve equals openCurveEPI(points, mask, level), from P_0 to P_(n−1)', () => {
     fc.assert(
-      fc.property(interpolating, (r) => {
-        const request = interpolatingRequest(r);
-        const mask = makeMask(request.scheme);
-        const result = frame(computeFrame(request));
+      fc.property(requests, (request) => {
+        const { result, mask } = computed(request);
         expectClose(result.curve, openCurveEPI(request.points, mask, request.level), 1e-10);
         const p = request.points;
         const c = result.curve;
@@ -149,14 +153,13 @@ describe('computeFrame for open curves that interpolate their ends', () => {
 
   it('its level polygons are a subdivision chain (20) whose limit contains the curve', () => {
     fc.assert(
-      fc.property(interpolating, (r) => {
-        const request = interpolatingRequest(r);
-        const mask = makeMask(request.scheme);
-        const result = frame(computeFrame(request));
+      fc.property(requests, (request) => {
+        const { result, mask } = computed(request);
         const k = Math.min(request.levels, request.level);
         expect(result.levels).toHaveLength(k);
-        for (let j = 1; j < k; j++) expectClose(result.levels[j]!, subdivideOnce(result.levels[j - 1]!, mask, { closed: false }), 0);
         if (k === 0) return;
+        const [first, ...finer] = result.levels;
+        expectSubdivisionChain(first!, finer, mask, false);
         // The level-k polygon's own curve covers more parameter range; the curve starts (L−1)(M^k − 1) level-k spans in.
         const M = mask.dilation;
         const L = (mask.coefficients.length - 1) / (M - 1);

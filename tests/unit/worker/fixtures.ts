@@ -1,3 +1,4 @@
+import { makeMask, maskInfo } from '../../../src/core/index';
 import type { FrameRequest, FrameResult, WorkerResponse } from '../../../src/worker/protocol';
 
 /** A valid frame request: a closed square under Chaikin's mask. */
@@ -16,7 +17,7 @@ export function frameRequest(id: number, overrides: Partial<FrameRequest> = {}):
   };
 }
 
-/** A stand-in FrameResult with its own buffers, as a worker would send it. */
+/** A stand-in FrameResult for Chaikin's mask with its own buffers, as a worker would send it. */
 export function frameResult(id: number): FrameResult {
   return {
     type: 'frame',
@@ -28,28 +29,7 @@ export function frameResult(id: number): FrameResult {
     phi: { x: new Float64Array([0, 1]), y: new Float64Array([0, 0]) },
     phiLevel: 0,
     levels: [],
-    info: {
-      sum: 2,
-      symmetric: true,
-      positive: true,
-      phaseSums: [1, 1],
-      sumRule: true,
-      support: [0, 3],
-      supportLength: 3,
-      factors: 3,
-      converges: true,
-      continuity: 'continuous',
-      smoothness: 1,
-      smoothnessExact: true,
-      holder: { lower: 2, upper: 2 },
-      test: 'φ is C¹.',
-      polynomialDegree: 2,
-      reproductionDegree: 1,
-      shapePreserving: true,
-      remainder: new Float64Array([0.25]),
-      roots: [],
-      totalPositivity: { proven: true, reason: 'B-spline' },
-    },
+    info: maskInfo(makeMask({ family: 'bspline', N: 2, M: 2 })),
     level: 2,
     capped: false,
     computeMs: 1,
