@@ -93,6 +93,10 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
   let fitPending = true;
   // Whether the view is still the fitted one: a resize then fits again; once the user pans or zooms, it keeps their view.
   let fitted = false;
+  // A fit made for a design (at load, or asked for) frames its curve too, and the curve comes in later frames, at
+  // the level the fitted view asks for: they are fitted again, until the user moves the view or changes the design.
+  let fitFor: AppState['design'] | null | undefined = null;
+  let fittedFrame: FrameResult | null = null;
   let drawnSize: Size = [0, 0];
   let backgroundPan = true;
   let snap: PointSnap = (point) => point;
@@ -105,7 +109,10 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
 
   const viewport = createViewport(svgNode, {
     onChange(t, byUser) {
-      if (byUser) fitPending = fitted = false;
+      if (byUser) {
+        fitPending = fitted = false;
+        fitFor = undefined;
+      }
       data.attr('transform', matrixAttribute(t));
       handleView.position(t);
       for (const listener of transformListeners) listener(t);
@@ -209,6 +216,8 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     viewport.setTransform(fitTransform(bounds, width, height, FIT_MARGIN));
     fitPending = width === 0 || height === 0;
     fitted = true;
+    if (fitFor === null && state !== null) fitFor = state.design;
+    fittedFrame = drawn.frame ?? null;
   }
 
   // A rotated phone, a resized window or a mode change refits the view.
@@ -261,12 +270,14 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
       state = next;
       drawPaths(next, frame);
       drawHandles(next, viewport.transform());
-      if (fitPending) fit();
+      if (fitFor != null && next.design !== fitFor) fitFor = undefined;
+      if (fitPending || (fitFor !== undefined && fitted && drawn.frame != null && drawn.frame !== fittedFrame)) fit();
     },
     pixelsPerUnit: () => viewport.transform().k,
     fit,
     requestFit() {
       fitPending = true;
+      fitFor = null;
     },
     dataLayer: (name, position = 'under') => namedLayer(position === 'over' ? over : overlays, name),
     setCurveHidden(hidden) {
