@@ -65,7 +65,6 @@ const teach = { dispatch, jobs: createJobClient(spawnJobWorker), editor, getStat
 const views: View[] = [
   editor,
   compare,
-  editorLegend,
   createControls(layout.controls, dispatch, {
     onFit: () => {
       editor.fit();
@@ -85,6 +84,7 @@ const views: View[] = [
   }),
 ];
 const panels: View[] = [
+  editorLegend,
   properties,
   createLessonsPanel(layout.lessons.gallery, teach),
   createAnalysisPanel(layout.lessons.analysis, teach),

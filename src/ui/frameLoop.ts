@@ -4,15 +4,17 @@ import type { AppState } from '../state/types';
 import type { ComputeClient } from '../worker/client';
 import type { LocalCompute } from '../worker/localCompute';
 import type { FrameResult } from '../worker/protocol';
-import { whenIdle as idleCallback } from './idle';
+import { whenIdle as idleCallback, type IdleTime } from './idle';
 import type { LatencyProbe } from './latency';
 import type { FramePredictor } from './predictedFrame';
 import type { View } from './view';
 
 /** Longest the panels wait after a frame with new input. */
 export const PANEL_DELAY_MS = 100;
-/** Drawing time after which the panels left wait for the next idle period. */
+/** Drawing time after which the panels left wait for the next idle period, once they are overdue. */
 const PANEL_SLICE_MS = 8;
+/** What a panel not drawn yet is taken to cost. */
+const FIRST_PANEL_MS = 4;
 
 /** What the frame loop drives: the store it reads, where frames are computed, and the views it draws. */
 export interface FrameLoopOptions {
@@ -30,7 +32,7 @@ export interface FrameLoopOptions {
   /** Told how long each draw of the views took. */
   readonly onDrawn?: (ms: number) => void;
   readonly requestAnimationFrame?: (callback: (time: number) => void) => void;
-  readonly whenIdle?: (callback: () => void, timeoutMs: number) => void;
+  readonly whenIdle?: (callback: (idle: IdleTime) => void, timeoutMs: number) => void;
 }
 
 export interface FrameLoop {
@@ -59,6 +61,8 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
   let learned: FrameResult | null = null;
   // The state each panel last drew, and when the panels were first asked for since they were all up to date.
   const panelStates = new Map<View, AppState>();
+  // How long each panel took to draw last time: one that does not fit in the idle time left waits for more.
+  const panelCosts = new Map<View, number>();
   let panelsAsked = 0;
 
   function record(id: number, plan: FramePlan): void {
@@ -113,20 +117,25 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
   }
 
   /**
-   * The panels not yet drawn from the newest state, in order, in idle time: after PANEL_SLICE_MS of drawing
-   * the rest waits for the next idle period, so that no task grows long, yet all are drawn within PANEL_DELAY_MS.
+   * The panels not yet drawn from the newest state, in order, in idle time. A panel is drawn when its last
+   * drawing time fits in the time left before the next frame, so that the next frame starts on time; once they
+   * are overdue (the idle callback's timeout, PANEL_DELAY_MS after they were asked for), after PANEL_SLICE_MS
+   * of drawing the rest waits for the next idle period, so that no task grows long.
    */
-  function renderPanels(): void {
+  function renderPanels(idle: IdleTime): void {
     panelsScheduled = false;
     const start = performance.now();
     for (const view of panels) {
       const state = store.getState();
       if (panelStates.get(view) === state) continue;
-      if (performance.now() - start > PANEL_SLICE_MS) {
+      const fits = idle.didTimeout ? performance.now() - start <= PANEL_SLICE_MS : idle.timeRemaining() >= (panelCosts.get(view) ?? FIRST_PANEL_MS);
+      if (!fits) {
         schedulePanels();
         return;
       }
+      const before = performance.now();
       view.render(state, state.frame.result);
+      panelCosts.set(view, performance.now() - before);
       panelStates.set(view, state);
     }
     panelsAsked = 0;

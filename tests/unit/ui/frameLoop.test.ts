@@ -1,8 +1,9 @@
-import { describe, expect, it } from 'vitest';
+import { afterEach, describe, expect, it, vi } from 'vitest';
 import { defaultDesign, initialState } from '../../../src/state/defaults';
 import { createStore } from '../../../src/state/store';
 import type { AppState } from '../../../src/state/types';
 import { createFrameLoop } from '../../../src/ui/frameLoop';
+import type { IdleTime } from '../../../src/ui/idle';
 import type { LatencyProbe } from '../../../src/ui/latency';
 import { createFramePredictor } from '../../../src/ui/predictedFrame';
 import type { View } from '../../../src/ui/view';
@@ -13,10 +14,17 @@ import type { FrameResult } from '../../../src/worker/protocol';
 const nothing: LatencyProbe = { input() {}, requested() {}, frame() {}, drawn() {} };
 const flushMicrotasks = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
 
-function setup(options: { fits?: boolean; initial?: AppState } = {}) {
+afterEach(() => {
+  vi.restoreAllMocks();
+});
+
+function setup(options: { fits?: boolean; initial?: AppState; panelCost?: number } = {}) {
+  // A panel that takes options.panelCost ms to draw, on a clock that moves only when it draws.
+  let now = 1000;
+  if (options.panelCost !== undefined) vi.spyOn(performance, 'now').mockImplementation(() => now);
   const store = createStore(options.initial ?? initialState());
   const frames: ((time: number) => void)[] = [];
-  const idle: (() => void)[] = [];
+  const idle: ((idle: IdleTime) => void)[] = [];
   const sent: FrameParams[] = [];
   const log: string[] = [];
   let nextId = 1;
@@ -36,13 +44,18 @@ function setup(options: { fits?: boolean; initial?: AppState } = {}) {
   };
   const drawn: (FrameResult | null)[] = [];
   const view: View = { render: (_, frame) => (log.push('view'), drawn.push(frame)) };
-  const panel: View = { render: () => log.push('panel') };
+  const panel: View = {
+    render: () => {
+      log.push('panel');
+      now += options.panelCost ?? 0;
+    },
+  };
   createFrameLoop({
     store, client, local, views: [view], panels: [panel], view: () => ({ pixelsPerUnit: 300 }), latency: nothing,
     predictor: createFramePredictor(), requestAnimationFrame: (callback) => frames.push(callback), whenIdle: (callback) => idle.push(callback),
   });
   const runFrame = (time = 16) => frames.splice(0).forEach((callback) => callback(time));
-  const runIdle = () => idle.splice(0).forEach((callback) => callback());
+  const runIdle = (timeRemaining = 50, didTimeout = false) => idle.splice(0).forEach((callback) => callback({ timeRemaining: () => timeRemaining, didTimeout }));
   return { store, sent, log, drawn, frames, runFrame, runIdle };
 }
 
@@ -84,6 +97,26 @@ describe('createFrameLoop', () => {
     runFrame(32);
     runIdle();
     expect(log.filter((entry) => entry === 'panel')).toHaveLength(1);
+  });
+
+  it('keeps a panel for an idle period with the time it took to draw last, and draws it anyway once overdue', async () => {
+    const { store, log, runFrame, runIdle } = setup({ panelCost: 6 });
+    const panels = () => log.filter((entry) => entry === 'panel').length;
+    store.dispatch(moveH(0.25));
+    runFrame();
+    runIdle();
+    expect(panels()).toBe(1);
+    store.dispatch(moveH(0.3));
+    runFrame(32);
+    // It took about 6 ms: 3 ms before the next frame is too little, 10 ms is enough.
+    runIdle(3);
+    expect(panels()).toBe(1);
+    runIdle(10);
+    expect(panels()).toBe(2);
+    store.dispatch(moveH(0.35));
+    runFrame(48);
+    runIdle(1, true);
+    expect(panels()).toBe(3);
   });
 
   it('asks for nothing when the state needs the frame it has', async () => {
