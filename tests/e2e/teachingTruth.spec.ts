@@ -253,7 +253,7 @@ test.describe('readable at a glance', () => {
     await expect(note).toBeHidden();
     await setSlider(page, 'h', -0.5);
     await expect(note).toBeVisible();
-    await expect(note).toContainText('Outside the proven range: h = -0.5 is outside [0, 1]');
+    await expect(note).toContainText('Outside the proven range: h = −0.5 is outside [0, 1]');
     await setSlider(page, 'h', 0.5);
     await expect(note).toBeHidden();
   });

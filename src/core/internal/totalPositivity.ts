@@ -2,6 +2,7 @@ import { isSymmetric } from '../support';
 import { aboveGpp4Bound } from './gppBound';
 import { boxFactorization } from './polynomial';
 import { MAX_ROOT_DEGREE, polynomialRoots } from './roots';
+import { numberText } from './numberText';
 import type { Complex, Mask, MaskInfo, MaskSource } from '../types';
 
 type Verdict = MaskInfo['totalPositivity'];
@@ -25,33 +26,33 @@ function sourceVerdict(source: Exclude<MaskSource, { family: 'custom' }>): Verdi
 
 function pitolliVerdict(h: number, M: number): Verdict {
   if (h >= 0 && h <= 1) {
-    return { proven: true, reason: `0 ≤ h = ${h} ≤ 1: the first paper proves φ totally positive (its refs. [10], [12]).` };
+    return { proven: true, reason: `0 ≤ h = ${numberText(h)} ≤ 1: the first paper proves φ totally positive (its refs. [10], [12]).` };
   }
   if (M === 2 && h > 0 && h < 2) {
     return {
       proven: true,
-      reason: `h = ${h} is in 0 < h < 2: this mask is GPP (m, h′) with m = N and h′ = N − log2 ${h}, whose symbol is Hurwitz (second paper).`,
+      reason: `h = ${numberText(h)} is in 0 < h < 2: this mask is GPP (m, h′) with m = N and h′ = N − log2 ${numberText(h)}, whose symbol is Hurwitz (second paper).`,
     };
   }
   if (M === 2) {
     return {
       proven: false,
-      reason: `h = ${h} is outside [0, 2), the range the papers prove for M = 2 ([0, 1] in the first, 0 < h < 2 through GPP (m, h)).`,
+      reason: `h = ${numberText(h)} is outside [0, 2), the range the papers prove for M = 2 ([0, 1] in the first, 0 < h < 2 through GPP (m, h)).`,
     };
   }
-  return { proven: false, reason: `h = ${h} is outside [0, 1], the range the first paper proves for M = ${M}.` };
+  return { proven: false, reason: `h = ${numberText(h)} is outside [0, 1], the range the first paper proves for M = ${M}.` };
 }
 
 function gpp2Verdict(m: number, h: number): Verdict {
-  if (h > m - 1) return { proven: true, reason: `h = ${h} > m − 1 = ${m - 1}: the symbol (17) is Hurwitz (second paper).` };
-  return { proven: false, reason: `h = ${h} is outside h > m − 1 = ${m - 1}, the range where the second paper proves the symbol (17) Hurwitz.` };
+  if (h > m - 1) return { proven: true, reason: `h = ${numberText(h)} > m − 1 = ${m - 1}: the symbol (17) is Hurwitz (second paper).` };
+  return { proven: false, reason: `h = ${numberText(h)} is outside h > m − 1 = ${m - 1}, the range where the second paper proves the symbol (17) Hurwitz.` };
 }
 
 function gpp4Verdict(m: number, h: number, l: number): Verdict {
   const bound = m - 2 + Math.log2(1 + 2 ** (l - 1));
   const range = `m > 3 and h > m − 2 + log2(1 + 2^(l−1)) = ${Number(bound.toPrecision(6))}`;
   if (m > 3 && aboveGpp4Bound(m, h, l)) return { proven: true, reason: `${range}: the symbol (19) is Hurwitz (second paper).` };
-  return { proven: false, reason: `m = ${m}, h = ${h} is outside ${range}, the range the second paper proves.` };
+  return { proven: false, reason: `m = ${m}, h = ${numberText(h)} is outside ${range}, the range the second paper proves.` };
 }
 
 /** Without a family: the second paper's §1 theorem, M = 2 with a Hurwitz symbol and a symmetric, positive mask. */

@@ -37,7 +37,7 @@ describe('operatorVerdict', () => {
     const verdict = operatorVerdict(info(scheme), checked(scheme, 'ramp'));
     expect(verdict.outcome).toBe('lost');
     expect(verdict.text).toMatch(/^lost here: S f loses the monotonicity of the samples of f = monotone ramp near \[/);
-    expect(verdict.text).toMatch(/total positivity is not proven \(h = -0\.5 is outside \[0, 1\]/);
+    expect(verdict.text).toMatch(/total positivity is not proven \(h = −0\.5 is outside \[0, 1\]/);
     expect(verdict.text).not.toMatch(/yes|keeps monotonicity and convexity/);
   });
 
