@@ -1,9 +1,9 @@
+import { cssVariable } from '../theme';
 import { placeViews, svgImage } from '../toolbar/exportPng';
 import { RECORDING_TYPES, type RecordingWindow } from './recordingSupport';
 
 /** Frames per second of the recording: smooth for a level or an h that changes a few times a second. */
 export const FPS = 12;
-const BACKGROUND = '#ffffff';
 
 export interface VideoCapture {
   /** Ends the recording; the WebM file. */
@@ -28,7 +28,7 @@ export async function startCapture(editor: SVGSVGElement, charts: readonly SVGSV
 
   const draw = async (): Promise<void> => {
     const images = await Promise.all(placements.map((p) => svgImage(p.svg)));
-    context.fillStyle = BACKGROUND;
+    context.fillStyle = cssVariable(editor, '--paper');
     context.fillRect(0, 0, canvas.width, canvas.height);
     images.forEach((image, i) => {
       const p = placements[i]!;
