@@ -47,12 +47,11 @@ export const OUTPUT_SIZE = 800;
 const MARGIN_SHARE = 0.05;
 /** Coordinates are written to this share of the drawing's extent: far below what print can show. */
 const RESOLUTION_SHARE = 1e-7;
-/** The header line and legend rows, in output pixels; the width per character of the 13 px text is an estimate. */
+/** The header line and the padding around the legend, in output pixels. */
 const HEADER = 28;
-const ROW = 22;
-const SAMPLE = 30;
-const CHAR = 7.2;
 const PAD = 12;
+/** The legend's rows: row height and sample width in output pixels; the width per character of the 13 px text is an estimate. */
+const LEGEND = { row: 22, sample: 30, char: 7.2 } as const;
 
 export interface Box {
   readonly minX: number;
@@ -131,22 +130,22 @@ function legendLines(items: readonly LegendItem[], width: number, top: number, i
   let row = 0;
   const lines = ['  <g class="legend" font-family="sans-serif" font-size="13">'];
   for (const item of items) {
-    const size = SAMPLE + 6 + item.label.length * CHAR;
+    const size = LEGEND.sample + 6 + item.label.length * LEGEND.char;
     if (x > PAD && x + size > width - PAD) {
       x = PAD;
       row++;
     }
-    const y = top + ROW / 2 + row * ROW;
+    const y = top + LEGEND.row / 2 + row * LEGEND.row;
     const dash = item.dashes === null ? '' : ` stroke-dasharray="${item.dashes.join(' ')}"`;
     const cap = item.dots === true ? ' stroke-linecap="round" stroke-dasharray="0.1 6"' : '';
     lines.push(
-      `    <line x1="${x}" y1="${y}" x2="${x + SAMPLE}" y2="${y}" stroke="${escapeText(item.colour)}" stroke-width="${item.dots === true ? 5 : item.width}"${dash}${cap}/>`,
-      `    <text x="${x + SAMPLE + 6}" y="${y + 4.5}" fill="${escapeText(ink)}">${escapeText(item.label)}</text>`,
+      `    <line x1="${x}" y1="${y}" x2="${x + LEGEND.sample}" y2="${y}" stroke="${escapeText(item.colour)}" stroke-width="${item.dots === true ? 5 : item.width}"${dash}${cap}/>`,
+      `    <text x="${x + LEGEND.sample + 6}" y="${y + 4.5}" fill="${escapeText(ink)}">${escapeText(item.label)}</text>`,
     );
     x += size + 16;
   }
   lines.push('  </g>');
-  return { lines, height: items.length === 0 ? 0 : (row + 1) * ROW + PAD };
+  return { lines, height: items.length === 0 ? 0 : (row + 1) * LEGEND.row + PAD };
 }
 
 /**
