@@ -108,19 +108,24 @@ function toHessenberg(H: Matrix, Q: Matrix): void {
     let uu = 0;
     for (let r = c + 1; r < n; r++) uu += u[r]! * u[r]!;
     if (uu === 0) continue;
-    reflectRows(H, u, c + 1, uu, 0);
-    reflectColumns(H, u, c + 1, uu);
-    reflectColumns(Q, u, c + 1, uu);
+    const reflection = { u, from: c + 1, uu };
+    reflectRows(H, reflection, 0);
+    reflectColumns(H, reflection);
+    reflectColumns(Q, reflection);
     for (let r = c + 2; r < n; r++) H[r]![c] = 0;
   }
 }
 
 /**
- * Eigenvalues of [[a, b], [c, d]], or null when they are complex. An imaginary part below `tiny`
- * (or 1e-8 of the block's scale) is rounding around a double real root, so it is read as zero; so is one
- * below 4√(tiny·scale), the size by which rounding of order `tiny` splits a double root with a Jordan block.
+ * Eigenvalues of the 2×2 block [[a, b], [c, d]] of H at (k, k), or null when they are complex. An imaginary part
+ * below `tiny` (or 1e-8 of the block's scale) is rounding around a double real root, so it is read as zero; so is
+ * one below 4√(tiny·scale), the size by which rounding of order `tiny` splits a double root with a Jordan block.
  */
-function eigenvalues2(a: number, b: number, c: number, d: number, tiny: number): [number, number] | null {
+function eigenvalues2(H: Matrix, k: number, tiny: number): [number, number] | null {
+  const a = H[k]![k]!;
+  const b = H[k]![k + 1]!;
+  const c = H[k + 1]![k]!;
+  const d = H[k + 1]![k + 1]!;
   const half = (a - d) / 2;
   const mean = (a + d) / 2;
   const disc = half * half + b * c;
@@ -165,11 +170,9 @@ function toSchur(H: Matrix, Q: Matrix): void {
       sinceDeflation = 0;
       continue;
     }
-    const a = H[hi - 1]![hi - 1]!;
-    const b = H[hi - 1]![hi]!;
     const c = H[hi]![hi - 1]!;
     const d = H[hi]![hi]!;
-    const pair = eigenvalues2(a, b, c, d, EPS * norm);
+    const pair = eigenvalues2(H, hi - 1, EPS * norm);
     if (lo === hi - 1) {
       if (!pair) throw complexError();
       splitBlock(H, Q, hi - 1, pair[0]);
@@ -182,12 +185,19 @@ function toSchur(H: Matrix, Q: Matrix): void {
     let shift = pair ? (Math.abs(pair[0] - d) < Math.abs(pair[1] - d) ? pair[0] : pair[1]) : d;
     // A real shift cannot converge to a complex pair; an occasional exceptional shift breaks cycles.
     if (sinceDeflation % 11 === 0) shift = d + 1.5 * Math.abs(c);
-    qrStep(H, Q, lo, hi, shift);
+    qrStep(H, Q, { lo, hi, shift });
   }
 }
 
+/** The rows and columns lo..hi that one QR step acts on, and its shift μ. */
+interface ShiftedWindow {
+  readonly lo: number;
+  readonly hi: number;
+  readonly shift: number;
+}
+
 /** One explicitly shifted QR step H − μI = QR, H ← RQ + μI on the window lo..hi. */
-function qrStep(H: Matrix, Q: Matrix, lo: number, hi: number, shift: number): void {
+function qrStep(H: Matrix, Q: Matrix, { lo, hi, shift }: ShiftedWindow): void {
   for (let i = lo; i <= hi; i++) H[i]![i]! -= shift;
   const rotations: Rotation[] = [];
   for (let k = lo; k < hi; k++) {

@@ -2,8 +2,15 @@ import type { Matrix } from './linalg';
 
 // The orthogonal transforms that the real Schur form (eigen.ts) is built from: Householder reflections and plane rotations.
 
+/** The Householder reflection I − 2uuᵀ/uᵀu, with u zero before index `from` and uu = uᵀu. */
+export interface Reflection {
+  readonly u: Float64Array;
+  readonly from: number;
+  readonly uu: number;
+}
+
 /** M ← (I − 2uuᵀ/uᵀu) M on rows from..n−1, columns col0..n−1. */
-export function reflectRows(M: Matrix, u: Float64Array, from: number, uu: number, col0: number): void {
+export function reflectRows(M: Matrix, { u, from, uu }: Reflection, col0: number): void {
   const n = u.length;
   for (let j = col0; j < M[0]!.length; j++) {
     let s = 0;
@@ -14,7 +21,7 @@ export function reflectRows(M: Matrix, u: Float64Array, from: number, uu: number
 }
 
 /** M ← M (I − 2uuᵀ/uᵀu), acting on columns from..n−1. */
-export function reflectColumns(M: Matrix, u: Float64Array, from: number, uu: number): void {
+export function reflectColumns(M: Matrix, { u, from, uu }: Reflection): void {
   const n = u.length;
   for (const row of M) {
     let s = 0;
