@@ -13,15 +13,15 @@ export function clampedBSplineCurve(points: Points, mask: Mask, m: number, level
   const grow = mask.dilation ** level;
   const out = freeCurve(points, mask, level);
   const knots = clampedKnots(m, 0, beta);
-  const scratch = new Float64Array(2 * (m + 1));
+  const spline: ClampedSpline = { points, knots, m, scratch: new Float64Array(2 * (m + 1)) };
   for (let j = 0; j < beta; j++) {
     if (j >= m - 1 && j <= beta - m) continue;
     for (let g = 0; g <= grow; g++) {
       if (g === grow && j + 1 < beta) continue;
       const i = j * grow + g;
-      deBoor(points, knots, m, j, (j * grow + g) / grow, scratch);
-      out[2 * i] = scratch[2 * m]!;
-      out[2 * i + 1] = scratch[2 * m + 1]!;
+      deBoor(spline, j, (j * grow + g) / grow);
+      out[2 * i] = spline.scratch[2 * m]!;
+      out[2 * i + 1] = spline.scratch[2 * m + 1]!;
     }
   }
   return out;
@@ -62,11 +62,19 @@ export function clampedBasisValues(m: number, alpha: number, beta: number, x: Fl
   return basis;
 }
 
+/** A clamped B-spline curve of degree m, with the 2(m + 1) numbers of scratch space that de Boor's algorithm works in. */
+interface ClampedSpline {
+  readonly points: Points;
+  readonly knots: Float64Array;
+  readonly m: number;
+  readonly scratch: Float64Array;
+}
+
 /**
  * de Boor's algorithm on span [j, j+1] (knot index μ = m + j) at x: the point lands in scratch[2m], scratch[2m + 1].
  * scratch[2r…] holds d_(μ−m+r), initially P_(j+r).
  */
-function deBoor(points: Points, knots: Float64Array, m: number, j: number, x: number, scratch: Float64Array): void {
+function deBoor({ points, knots, m, scratch }: ClampedSpline, j: number, x: number): void {
   const mu = m + j;
   for (let r = 0; r <= m; r++) {
     scratch[2 * r] = points[2 * (j + r)]!;

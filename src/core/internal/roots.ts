@@ -63,23 +63,24 @@ function rootsOfTrimmed(q: Float64Array): Complex[] {
       im[k]! -= ci;
     }
   }
-  for (let k = 0; k < n; k++) polish(q, derivative, re, im, k);
-  return Array.from({ length: n }, (_, k) => ({ re: re[k]!, im: im[k]! }));
+  return Array.from({ length: n }, (_, k) => polish(q, derivative, { re: re[k]!, im: im[k]! }));
 }
 
-/** Two Newton steps, each kept only when it lowers |q(z)|. */
-function polish(q: Float64Array, derivative: Float64Array, re: Float64Array, im: Float64Array, k: number): void {
+/** The root z after two Newton steps on q, each kept only when it lowers |q(z)|. */
+function polish(q: Float64Array, derivative: Float64Array, z: Complex): Complex {
+  let { re, im } = z;
   for (let step = 0; step < 2; step++) {
-    const v = evaluateAt(q, re[k]!, im[k]!);
-    const dv = evaluateAt(derivative, re[k]!, im[k]!);
+    const v = evaluateAt(q, re, im);
+    const dv = evaluateAt(derivative, re, im);
     const [cr, ci] = divide(v.re, v.im, dv.re, dv.im);
-    const nr = re[k]! - cr;
-    const ni = im[k]! - ci;
+    const nr = re - cr;
+    const ni = im - ci;
     const nv = evaluateAt(q, nr, ni);
-    if (!(Math.hypot(nv.re, nv.im) < Math.hypot(v.re, v.im))) return;
-    re[k] = nr;
-    im[k] = ni;
+    if (!(Math.hypot(nv.re, nv.im) < Math.hypot(v.re, v.im))) break;
+    re = nr;
+    im = ni;
   }
+  return { re, im };
 }
 
 /** Roots of a z² + b z + c (a ≠ 0) without cancellation: the larger root first, then c / (a·larger). */
