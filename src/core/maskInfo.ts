@@ -33,7 +33,7 @@ export function maskInfo(mask: Mask): MaskInfo {
     support: supportInterval(mask),
     supportLength: supportLength(mask),
     factors,
-    ...regularity(mask, remainder, factors, sumRule, sums),
+    ...regularity(mask, { remainder, factors, sumRule, phaseSums: sums }),
     polynomialDegree: factors - 1,
     reproductionDegree,
     shapePreserving: reproductionDegree >= 1 && tp.proven,

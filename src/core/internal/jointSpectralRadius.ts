@@ -63,11 +63,22 @@ export function lowerRadius(d: ArrayLike<number>, M: number, work = 4e6): Radius
   return words > 0 ? best : { value: 0, length: 0 };
 }
 
+/** How far upperRadius steps: the norm it looks for, its budget in multiply-adds, and the mask length it settles at. */
+export interface UpperRadiusOptions {
+  readonly target?: number;
+  readonly work?: number;
+  readonly settle?: number;
+}
+
 /**
  * min over L of ‖S_d^L‖∞^(1/L), stepping L up while the next step costs at most `work` multiply-adds.
  * Stops early after the first L with ‖S_d^L‖∞ < target once the mask is `settle` long, so that a proof is cheap.
  */
-export function upperRadius(d: ArrayLike<number>, M: number, target = 1, work = 2 ** 21, settle = 2 ** 11): RadiusBound & { readonly below: RadiusBound | null } {
+export function upperRadius(
+  d: ArrayLike<number>,
+  M: number,
+  { target = 1, work = 2 ** 21, settle = 2 ** 11 }: UpperRadiusOptions = {},
+): RadiusBound & { readonly below: RadiusBound | null } {
   let c: Float64Array = Float64Array.from(d);
   let best: RadiusBound = { value: Infinity, length: 0 };
   let below: RadiusBound | null = null;

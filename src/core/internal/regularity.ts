@@ -18,6 +18,14 @@ interface OrderTest {
   readonly upper: RadiusBound & { readonly below: RadiusBound | null };
 }
 
+/** What maskInfo has already read from the symbol a(z) = σ(z)^c q(z): c = `factors`, q = `remainder`. */
+export interface SymbolFacts {
+  readonly remainder: Float64Array;
+  readonly factors: number;
+  readonly sumRule: boolean;
+  readonly phaseSums: readonly number[];
+}
+
 /**
  * Convergence and smoothness of the scheme from its difference schemes (Dyn's theorem, for any M):
  * S_a is C^k when d_k = M^k a/σ^(k+1) is contractive, ‖S_(d_k)^L‖∞ < 1 for some L, and it is not C^k when
@@ -25,7 +33,7 @@ interface OrderTest {
  * σ^(c+1) does not divide a. Hölder exponent α of the limit: k − log_M ρ∞(S_(d_k)).
  * `remainder` is q = a/σ^c for the c = `factors` found.
  */
-export function regularity(mask: Mask, remainder: Float64Array, factors: number, sumRule: boolean, phaseSums: readonly number[]): Regularity {
+export function regularity(mask: Mask, { remainder, factors, sumRule, phaseSums }: SymbolFacts): Regularity {
   const M = mask.dilation;
   if (!sumRule || factors < 1) {
     const sums = phaseSums.map(digits).join(', ');
@@ -62,7 +70,7 @@ export function regularity(mask: Mask, remainder: Float64Array, factors: number,
     smoothness: proven,
     smoothnessExact,
     holder: proven >= 0 ? holder(tests.get(proven)!, next, M, factors) : null,
-    test: describe(proven, smoothnessExact, tests, factors, continuity),
+    test: describe(tests, factors, { smoothness: proven, smoothnessExact, continuity }),
   };
 }
 
@@ -109,7 +117,8 @@ function holder(test: OrderTest, next: OrderTest | undefined, M: number, factors
   return { lower, upper: Math.max(lower, Math.min(factors, upperFromK, upperFromNext)) };
 }
 
-function describe(proven: number, exact: boolean, tests: Map<number, OrderTest>, factors: number, continuity: Continuity): string {
+function describe(tests: Map<number, OrderTest>, factors: number, found: Pick<Regularity, 'smoothness' | 'smoothnessExact' | 'continuity'>): string {
+  const { smoothness: proven, smoothnessExact: exact, continuity } = found;
   const parts: string[] = [];
   if (proven >= 0) {
     const { below } = tests.get(proven)!.upper;
