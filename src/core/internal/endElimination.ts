@@ -21,22 +21,18 @@ export function eliminate(mask: Mask, n: number, L: number): BBasisBlocks {
   const leftFlag = endFlag(mask.coefficients, mask.dilation, L);
   const rightFlag = isSymmetric(mask) ? leftFlag : endFlag(Float64Array.from(mask.coefficients).reverse(), mask.dilation, L);
   const firstSteps: Step[] = [];
-  eliminateAtEnd(
-    Array.from({ length: L }, (_, k) => k),
-    first.rows,
-    (row) => Float64Array.from({ length: L }, (_, s) => row[L - 1 - s]!),
-    leftFlag,
-    firstSteps,
-  );
+  eliminateAtEnd(first.rows, firstSteps, {
+    order: Array.from({ length: L }, (_, k) => k),
+    weights: (row) => Float64Array.from({ length: L }, (_, s) => row[L - 1 - s]!),
+    flag: leftFlag,
+  });
   const offset = n - L - last.start;
   const lastSteps: Step[] = blocks.length === 1 ? firstSteps : [];
-  eliminateAtEnd(
-    Array.from({ length: L }, (_, k) => last.rows.length - 1 - k),
-    last.rows,
-    (row) => Float64Array.from({ length: L }, (_, s) => row[offset + s]!),
-    rightFlag,
-    lastSteps,
-  );
+  eliminateAtEnd(last.rows, lastSteps, {
+    order: Array.from({ length: L }, (_, k) => last.rows.length - 1 - k),
+    weights: (row) => Float64Array.from({ length: L }, (_, s) => row[offset + s]!),
+    flag: rightFlag,
+  });
   return {
     n,
     blocks: blocks.map((block, b) => ({ ...block, steps: b === 0 ? firstSteps : lastSteps, scales: normalise(block.rows) })),
@@ -96,13 +92,19 @@ export function coordinates(w: Float64Array, flag: EndFlag): Coordinates {
   };
 }
 
+/** One end of a block: `rows[order[k]]` is the k-th row counted from it, `weights(row)` the w with f = w·v(y) near it. */
+interface BlockEnd {
+  readonly order: readonly number[];
+  readonly weights: (row: Float64Array) => Float64Array;
+  readonly flag: EndFlag;
+}
+
 /**
- * Carnicer–Peña elimination at one end, in place. `rows[order[k]]` is the k-th row counted from that end,
- * and `weights(row)` the vector w with f = w·v(y) near the end. For j = 0 … L−2 and k = L−1 down to j+1:
+ * Carnicer–Peña elimination of `rows` at one end, in place. For j = 0 … L−2 and k = L−1 down to j+1:
  * f_k ← f_k − r·f_(k−1), r = inf f_k/f_(k−1) = lim at the end (docs/math.md, "The exact end limit"); each is
  * appended to `steps`.
  */
-function eliminateAtEnd(order: number[], rows: Float64Array[], weights: (row: Float64Array) => Float64Array, flag: EndFlag, steps: Step[]): void {
+function eliminateAtEnd(rows: Float64Array[], steps: Step[], { order, weights, flag }: BlockEnd): void {
   const group = order.map((i) => rows[i]!);
   const L = group.length;
   // Row operations act linearly on the coordinates, so they are updated alongside the rows.
