@@ -1,15 +1,22 @@
+import { checkBoolean } from '../internal/limits';
 import type { Points } from '../types';
 import { checkPlanar } from './planar';
+
+/** How a curvature comb is drawn: along a closed or an open curve, with teeth `scale`·|κ| long, none over `maxLength`. */
+export interface CombOptions {
+  readonly closed: boolean;
+  readonly scale: number;
+  readonly maxLength: number;
+}
 
 /**
  * The tips of a curvature comb: tooth i runs from γ_i along the normal, away from the centre of
  * curvature, with length `scale`·|κ_i| capped at `maxLength`. A point with undefined κ gets no tooth (tip = γ_i).
  */
-export function combTeeth(points: Points, kappa: Float64Array, closed: boolean, scale: number, maxLength: number): Float64Array {
+export function combTeeth(points: Points, kappa: Float64Array, options: CombOptions): Float64Array {
   const n = checkPlanar(points, 'points');
   if (kappa.length !== n) throw new RangeError(`kappa must have one value per point (${n}), got ${kappa.length}.`);
-  if (!(scale >= 0) || !Number.isFinite(scale)) throw new RangeError(`scale must be a finite number ≥ 0, got ${String(scale)}.`);
-  if (!(maxLength >= 0)) throw new RangeError(`maxLength must be a number ≥ 0, got ${String(maxLength)}.`);
+  const { closed, scale, maxLength } = checkCombOptions(options);
   const tips = Float64Array.from(points);
   for (let i = 0; i < n; i++) {
     const k = kappa[i]!;
@@ -25,6 +32,17 @@ export function combTeeth(points: Points, kappa: Float64Array, closed: boolean, 
     tips[2 * i + 1] = points[2 * i + 1]! - (length * tx) / t;
   }
   return tips;
+}
+
+function checkCombOptions(options: CombOptions): CombOptions {
+  if (typeof options !== 'object' || options === null) {
+    throw new RangeError(`options must be an object { closed, scale, maxLength }, got ${String(options)}.`);
+  }
+  const { closed, scale, maxLength } = options;
+  checkBoolean(closed, 'options.closed');
+  if (!(scale >= 0) || !Number.isFinite(scale)) throw new RangeError(`options.scale must be a finite number ≥ 0, got ${String(scale)}.`);
+  if (!(maxLength >= 0)) throw new RangeError(`options.maxLength must be a number ≥ 0 (Infinity for no cap), got ${String(maxLength)}.`);
+  return options;
 }
 
 /**

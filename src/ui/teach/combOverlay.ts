@@ -35,7 +35,7 @@ export function createCombOverlay(context: TeachContext) {
       layer.attr('display', kappa === null ? 'none' : null);
       if (kappa === null) return;
       const { scale, max } = combLength(kappa, extent(curve), power);
-      const tips = combTeeth(curve, kappa, closed, scale, max);
+      const tips = combTeeth(curve, kappa, { closed, scale, maxLength: max });
       let d = '';
       for (let i = 0; i < kappa.length; i++) {
         d += `M${curve[2 * i]!.toFixed(6)},${curve[2 * i + 1]!.toFixed(6)}L${tips[2 * i]!.toFixed(6)},${tips[2 * i + 1]!.toFixed(6)}`;

@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { combScale, combTeeth, curvature } from '../../../src/core/shape/index';
+import { combScale, combTeeth, curvature, type CombOptions } from '../../../src/core/shape/index';
 
 function circle(r: number, n: number, from = 0, to = 2 * Math.PI, closed = true): Float64Array {
   const count = closed ? n : n + 1;
@@ -55,11 +55,11 @@ describe('curvature(points, closed)', () => {
   });
 });
 
-describe('combTeeth(points, kappa, closed, scale, maxLength)', () => {
+describe('combTeeth(points, kappa, { closed, scale, maxLength })', () => {
   it('points the teeth of a counter-clockwise circle outwards, scale·κ long', () => {
     const r = 2;
     const p = circle(r, 100);
-    const tips = combTeeth(p, curvature(p, true), true, 0.5, 10);
+    const tips = combTeeth(p, curvature(p, true), { closed: true, scale: 0.5, maxLength: 10 });
     for (let i = 0; i < 100; i++) {
       const distance = Math.hypot(tips[2 * i]! - 3, tips[2 * i + 1]! + 2);
       expect(distance).toBeCloseTo(r + 0.5 / r, 3);
@@ -68,13 +68,33 @@ describe('combTeeth(points, kappa, closed, scale, maxLength)', () => {
 
   it('caps a tooth at maxLength and leaves a point with undefined κ without a tooth', () => {
     const p = Float64Array.of(0, 0, 1, 0, 2, 0);
-    const tips = combTeeth(p, Float64Array.of(Number.NaN, 100, -100), false, 1, 0.25);
+    const tips = combTeeth(p, Float64Array.of(Number.NaN, 100, -100), { closed: false, scale: 1, maxLength: 0.25 });
     expect(Array.from(tips)).toEqual([0, 0, 1, -0.25, 2, 0.25]);
   });
 
+  it('takes an infinite maxLength as no cap', () => {
+    const p = Float64Array.of(0, 0, 1, 0, 2, 0);
+    const tips = combTeeth(p, Float64Array.of(0, 1e6, 0), { closed: false, scale: 1, maxLength: Infinity });
+    expect(Array.from(tips)).toEqual([0, 0, 1, -1e6, 2, 0]);
+  });
+
   it('rejects a kappa of the wrong length and a negative scale', () => {
-    expect(() => combTeeth(Float64Array.of(0, 0, 1, 0), new Float64Array(3), false, 1, 1)).toThrow(/kappa/);
-    expect(() => combTeeth(Float64Array.of(0, 0), new Float64Array(1), false, -1, 1)).toThrow(/scale/);
+    expect(() => combTeeth(Float64Array.of(0, 0, 1, 0), new Float64Array(3), { closed: false, scale: 1, maxLength: 1 })).toThrow(/kappa/);
+    expect(() => combTeeth(Float64Array.of(0, 0), new Float64Array(1), { closed: false, scale: -1, maxLength: 1 })).toThrow(/options\.scale must be a finite number ≥ 0, got -1/);
+  });
+
+  it('rejects missing or malformed options with a RangeError that names the option', () => {
+    const p = Float64Array.of(0, 0, 1, 0);
+    const kappa = new Float64Array(2);
+    const call = (options: unknown) => () => combTeeth(p, kappa, options as CombOptions);
+    expect(call(undefined)).toThrow(new RangeError('options must be an object { closed, scale, maxLength }, got undefined.'));
+    expect(call(null)).toThrow(/options must be an object/);
+    expect(call({ scale: 1, maxLength: 1 })).toThrow(new RangeError('options.closed must be true or false, got undefined.'));
+    expect(call({ closed: 'yes', scale: 1, maxLength: 1 })).toThrow(/options\.closed must be true or false/);
+    expect(call({ closed: true, scale: Infinity, maxLength: 1 })).toThrow(/options\.scale/);
+    expect(call({ closed: true, scale: 1 })).toThrow(/options\.maxLength must be a number ≥ 0/);
+    expect(call({ closed: true, scale: 1, maxLength: -0.5 })).toThrow(/options\.maxLength/);
+    expect(call({ closed: true, scale: 1, maxLength: Number.NaN })).toThrow(RangeError);
   });
 });
 
