@@ -1,10 +1,17 @@
+/** Coefficient a_`index` dragged to `value`; with `symmetric`, its mirror image a_(K−index) moves with it. */
+export interface CoefficientDrag {
+  readonly index: number;
+  readonly value: number;
+  readonly symmetric: boolean;
+}
+
 /**
  * The coefficients after a_k is set to `value`, with the sum rule kept: what a_k gains, the other coefficients
  * of its phase (indices ≡ k mod M) give up in equal shares. With `symmetric`, a_(K−k) moves with a_k, and the
  * shares are taken from coefficients other than these two, which keeps a symmetric mask symmetric. Returns
  * null when a phase has nothing left to give (its only coefficient must stay 1, as in an interpolatory mask).
  */
-export function dragCoefficient(a: readonly number[], M: number, k: number, value: number, symmetric: boolean): number[] | null {
+export function dragCoefficient(a: readonly number[], M: number, { index: k, value, symmetric }: CoefficientDrag): number[] | null {
   const K = a.length - 1;
   if (!Number.isInteger(k) || k < 0 || k > K || !Number.isFinite(value)) return null;
   const moved = symmetric ? new Set([k, K - k]) : new Set([k]);

@@ -47,7 +47,7 @@ export function createBarDrag(container: HTMLElement, group: SVGGElement, dispat
     return index === null || index === undefined ? null : Number(index);
   };
   const move = (start: Custom, index: number, value: number, event: Event): void => {
-    const a = dragCoefficient(start.a, start.M, index, Math.round(value * SNAP) / SNAP, symmetricBox.checked);
+    const a = dragCoefficient(start.a, start.M, { index, value: Math.round(value * SNAP) / SNAP, symmetric: symmetricBox.checked });
     if (a !== null) dispatch({ type: 'setScheme', scheme: { ...start, a } }, event);
   };
 

@@ -79,13 +79,13 @@ describe('the custom family in the state: link, file, scheme checks, presets', (
   });
 });
 
-describe('dragCoefficient(a, M, k, value, symmetric)', () => {
+describe('dragCoefficient(a, M, { index, value, symmetric })', () => {
   const phaseSums = (a: number[], M: number) => Array.from({ length: M }, (_, r) => a.filter((_, j) => j % M === r).reduce((s, v) => s + v, 0));
 
   it('keeps every phase summing to 1, and a symmetric mask symmetric', () => {
     fc.assert(
       fc.property(fc.integer({ min: 0, max: 6 }), fc.double({ min: -2, max: 2, noNaN: true }), (k, value) => {
-        const next = dragCoefficient(FOUR_POINT, 2, k, value, true);
+        const next = dragCoefficient(FOUR_POINT, 2, { index: k, value, symmetric: true });
         if (next === null) return;
         expect(next[k]).toBe(value);
         phaseSums(next, 2).forEach((s) => expect(s).toBeCloseTo(1, 12));
@@ -95,12 +95,12 @@ describe('dragCoefficient(a, M, k, value, symmetric)', () => {
   });
 
   it('refuses to move a phase’s only coefficient (the box), and spreads a_3 of the 4-point scheme over a_1, a_5', () => {
-    expect(dragCoefficient([1, 1], 2, 0, 0.5, false)).toBeNull();
-    expect(dragCoefficient(FOUR_POINT, 2, 3, 0.8, true)).toEqual([-0.0625, 0.1, 0.5625, 0.8, 0.5625, 0.1, -0.0625].map((v, j) => (j === 1 || j === 5 ? expect.closeTo(v, 15) : v)));
+    expect(dragCoefficient([1, 1], 2, { index: 0, value: 0.5, symmetric: false })).toBeNull();
+    expect(dragCoefficient(FOUR_POINT, 2, { index: 3, value: 0.8, symmetric: true })).toEqual([-0.0625, 0.1, 0.5625, 0.8, 0.5625, 0.1, -0.0625].map((v, j) => (j === 1 || j === 5 ? expect.closeTo(v, 15) : v)));
   });
 
   it('without symmetry moves only a_k and its phase', () => {
-    const next = dragCoefficient([0.25, 0.75, 0.75, 0.25], 2, 0, 0.5, false)!;
+    const next = dragCoefficient([0.25, 0.75, 0.75, 0.25], 2, { index: 0, value: 0.5, symmetric: false })!;
     expect(next).toEqual([0.5, 0.75, 0.5, 0.25]);
     expect(isSymmetricList(FOUR_POINT)).toBe(true);
     expect(isSymmetricList(next)).toBe(false);
