@@ -19,7 +19,7 @@ export function readLastDesign(storage: KeyValueStorage | null, now: number): Re
   if (read.text === null) return { ok: true, record: null };
   const record = readRecord(read.text, WHAT);
   if (record.ok) return { ok: true, record: record.record };
-  const moved = moveAside(storage, AUTOSAVE_KEY, WHAT, read.text, now);
+  const moved = moveAside(storage, AUTOSAVE_KEY, { what: WHAT, raw: read.text, at: now });
   const warning = moved.ok ? `${record.error}; it was set aside under Saved designs → Damaged` : `${record.error}; it was ignored`;
   return { ok: true, record: null, warning };
 }
@@ -93,7 +93,7 @@ export function createAutosave(storage: KeyValueStorage | null, { delayMs, onFau
     const read = readItem(storage, AUTOSAVE_KEY);
     if (!read.ok || read.text === null) return true;
     const stored = readRecord(read.text, WHAT);
-    if (!stored.ok) return moveAside(storage, AUTOSAVE_KEY, WHAT, read.text, now()).ok;
+    if (!stored.ok) return moveAside(storage, AUTOSAVE_KEY, { what: WHAT, raw: read.text, at: now() }).ok;
     return stored.record.tab === tab || stored.record.at <= record.at;
   };
 

@@ -35,7 +35,7 @@ export function setAside(storage: KeyValueStorage | null, what: string, raw: str
 }
 
 /** Sets the value under `key` aside and removes it, so that the key works again; nothing is removed unless kept. */
-export function moveAside(storage: KeyValueStorage | null, key: string, what: string, raw: string, at: number): Result {
+export function moveAside(storage: KeyValueStorage | null, key: string, { what, raw, at }: Omit<DamagedEntry, 'key'>): Result {
   const kept = setAside(storage, what, raw, at);
   return kept.ok ? removeItem(storage, key) : kept;
 }

@@ -71,7 +71,7 @@ function readEntries(storage: KeyValueStorage | null, now = Date.now()): Result<
   const list = parsed.ok ? v.safeParse(listSchema, parsed.value, PARSE_CONFIG) : null;
   if (list === null || !list.success) {
     const why = parsed.ok ? `the saved designs are damaged (${list === null ? '' : issueText(list.issues)})` : parsed.error;
-    const moved = moveAside(storage, DESIGNS_KEY, 'the saved designs', read.text, now);
+    const moved = moveAside(storage, DESIGNS_KEY, { what: 'the saved designs', raw: read.text, at: now });
     if (!moved.ok) return { ok: false, error: `${clause(why)}, and could not be set aside (${clause(moved.error)}); they were left as they are` };
     return { ok: true, entries: [], carried: [], setAside: [`${clause(why)}; the list was set aside under Damaged and a new one started`] };
   }

@@ -29,7 +29,7 @@ export function readTabEntries(storage: KeyValueStorage | null, now: number): Re
     const what = "another tab's autosave";
     const record = readRecord(read.text, what);
     if (record.ok) entries.push({ key, record: record.record });
-    else if (moveAside(storage, key, what, read.text, now).ok) setAside.push(`${record.error}; it was set aside under Damaged`);
+    else if (moveAside(storage, key, { what, raw: read.text, at: now }).ok) setAside.push(`${record.error}; it was set aside under Damaged`);
   }
   return { ok: true, entries, setAside };
 }
