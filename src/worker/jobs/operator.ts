@@ -46,7 +46,7 @@ export function operator(input: OperatorInput): OperatorOutput {
     // S f on [a, b] is built from every f(ξ_k) whose φ(x − k) reaches into (a, b): k from ⌊a⌋ − L + 1 to ⌈b⌉ − 1.
     const reach = nodeSamples(f, L, Math.floor(a) - L + 1 + L / 2, Math.ceil(b) - 1 + L / 2);
     const phiAbsSum = integerValues(mask).reduce((sum, v) => sum + Math.abs(v), 0);
-    return { scheme, level, samples, values, shape: operatorShape(mask, level, values, reach, phiAbsSum) };
+    return { scheme, level, samples, values, shape: operatorShape(mask, { level, values, samples: reach, phiAbsSum }) };
   });
   return { f: { x: fx, y: fx.map(f) }, curves };
 }

@@ -60,11 +60,17 @@ function intervals(xs: readonly number[], gap: number): [number, number][] {
   return out.sort((p, q) => q[1] - q[0] - (p[1] - p[0])).slice(0, MAX_INTERVALS).sort((p, q) => p[0] - q[0]);
 }
 
+/** The sizes below which a difference of S f (`tolerance`) and of the samples (`sampleTolerance`) counts as zero. */
+interface Tolerances {
+  readonly tolerance: number;
+  readonly sampleTolerance: number;
+}
+
 /**
  * Where the r-th difference of S f has the opposite sign to that of the samples around the same x (Δ: the sample
  * step across x; Δ²: the sample second difference centred nearest x), both beyond their rounding tolerances.
  */
-function againstSamples(order: 1 | 2, values: Samples, samples: Samples, tolerance: number, sampleTolerance: number): number[] {
+function againstSamples(order: 1 | 2, values: Samples, samples: Samples, { tolerance, sampleTolerance }: Tolerances): number[] {
   const d = differences(values.y, order);
   const s = differences(samples.y, order);
   const sites: number[] = [];
@@ -88,12 +94,20 @@ function nodeBelow(nodes: Float64Array, x: number): number {
   return k;
 }
 
+/** S f at x = i/M^`level` (`values`), the samples f(ξ_k) it was built from, and Σ |φ(k)|, which bounds its rounding. */
+export interface OperatorSamples {
+  readonly level: number;
+  readonly values: Samples;
+  readonly samples: Samples;
+  readonly phiAbsSum: number;
+}
+
 /**
  * Whether S f, sampled at x = i/M^J, keeps the shape of the samples f(ξ_k) it is built from (all the nodes whose
  * φ(x − k) reaches [a, b]): variation diminishing means S f's differences change sign no more often than the
  * samples'. Differences within the rounding bound count as zero; a count that changes with the grid is not stable.
  */
-export function operatorShape(mask: Mask, level: number, values: Samples, samples: Samples, phiAbsSum: number): OperatorShape {
+export function operatorShape(mask: Mask, { level, values, samples, phiAbsSum }: OperatorSamples): OperatorShape {
   let fMax = 0;
   for (const v of samples.y) fMax = Math.max(fMax, Math.abs(v));
   const tolerance = roundingBound(mask, level, fMax, phiAbsSum);
@@ -106,7 +120,7 @@ export function operatorShape(mask: Mask, level: number, values: Samples, sample
     const sampleCount = signChanges(differences(samples.y, order), 2 ** order * sampleTolerance);
     const outcome = count > sampleCount ? 'lost' : 'kept';
     const spacing = values.x.length > 1 ? values.x[1]! - values.x[0]! : 1;
-    let sites = outcome === 'lost' ? againstSamples(order, values, samples, zero, 2 ** order * sampleTolerance) : [];
+    let sites = outcome === 'lost' ? againstSamples(order, values, samples, { tolerance: zero, sampleTolerance: 2 ** order * sampleTolerance }) : [];
     // Every turn of S f was displaced, none reversed: mark where S f turns, which is where it differs.
     if (outcome === 'lost' && sites.length === 0) sites = turns(values, order, zero);
     return { samples: sampleCount, operator: { count, stable: count === coarseCount }, outcome, lost: intervals(sites, Math.max(0.5, 2 * spacing)) };
