@@ -123,7 +123,7 @@ const frameLoop = createFrameLoop({
 });
 
 const hashWriter = createHashWriter((hash) => history.replaceState(null, '', viewLink.withView(hash)));
-const tabs = connectTabSession(window, store, dispatch, storage, startup);
+const tabs = connectTabSession(window, { store, dispatch, storage, startup });
 const designWrites = createDesignWrites({ hashWriter, autosave: tabs.autosave, whenIdle: (write) => whenIdle(write, 500), initial: store.getState() });
 store.subscribe((state) => designWrites.update(state));
 // A page opened without a link has no design in its address yet: a view key must not stand there alone.

@@ -16,12 +16,20 @@ export interface TabSession {
   beforeClose(write: () => void): void;
 }
 
+/** What the tab session works with: the store and its dispatch, the browser's storage (null: none), and how the page started. */
+export interface TabSessionOptions {
+  readonly store: Store;
+  readonly dispatch: Dispatch;
+  readonly storage: KeyValueStorage | null;
+  readonly startup: Startup;
+}
+
 /**
  * This tab as one of several: it autosaves under its own key (and the shared last design when its edit is the
  * newest), marks its record closed on pagehide, hears when another tab saves, and at start keeps every gone
  * tab's unsaved design in Saved designs, offering those from the last hour when it opened without a link.
  */
-export function connectTabSession(page: Window, store: Store, dispatch: Dispatch, storage: KeyValueStorage | null, startup: Startup): TabSession {
+export function connectTabSession(page: Window, { store, dispatch, storage, startup }: TabSessionOptions): TabSession {
   const notify = (kind: Notice['kind'], text: string): void => dispatch({ type: 'notify', kind, text });
   const closing: (() => void)[] = [];
   const beforeClose = (write: () => void): void => void closing.push(write);
