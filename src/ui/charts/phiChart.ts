@@ -115,13 +115,13 @@ export function createPhiChart(container: HTMLElement): PhiChartView {
         .data([null])
         .join('path')
         .attr('class', unjoined ? 'phi-line phi-dots' : 'phi-line')
-        .call(diffAttr, 'd', () => (unjoined ? dotsPath(phi.x, phi.y, x, y) : thinnedLinePath(phi.x, phi.y, x, y, COLUMN)));
+        .call(diffAttr, 'd', () => (unjoined ? dotsPath(phi.x, phi.y, x, y) : thinnedLinePath(phi, { x, y }, COLUMN)));
       references
         .selectAll<SVGPathElement, ChartOverlay>('path')
         .data(overlays)
         .join('path')
         .call(diffAttr, 'class', (o) => specClass(o.series))
-        .call(diffAttr, 'd', (o) => thinnedLinePath(o.series.phi.x, o.series.phi.y, x, y, COLUMN));
+        .call(diffAttr, 'd', (o) => thinnedLinePath(o.series.phi, { x, y }, COLUMN));
       const live = unjoined ? `${schemeParamsText(scheme)} (not continuous: exact values, unjoined)` : schemeParamsText(scheme);
       setExtraHeight(drawLegend(legend, overlayLegend(overlays, live, unjoined ? 'legend-live legend-dots' : 'legend-live')));
     },

@@ -1,6 +1,12 @@
 /** Columns per viewBox unit the charts keep samples for: two, enough for a chart drawn at up to twice its viewBox size. */
 export const COLUMNS_PER_UNIT = 2;
 
+/** The screen x and y of a sample's x and y. */
+export interface LineScales {
+  readonly x: (value: number) => number;
+  readonly y: (value: number) => number;
+}
+
 /**
  * SVG path data of the line through the samples (sx(x_i), sy(y_i)), thinned to the drawing's resolution: of the
  * samples whose screen x falls in one column of width `column`, it keeps the first, the lowest, the highest and the
@@ -8,10 +14,8 @@ export const COLUMNS_PER_UNIT = 2;
  * vertices per column whatever the number of samples. Coordinates are written with two decimals.
  */
 export function thinnedLinePath(
-  x: ArrayLike<number>,
-  y: ArrayLike<number>,
-  sx: (value: number) => number,
-  sy: (value: number) => number,
+  { x, y }: { readonly x: ArrayLike<number>; readonly y: ArrayLike<number> },
+  { x: sx, y: sy }: LineScales,
   column: number,
 ): string {
   if (!(column > 0)) throw new RangeError(`column must be a positive width, got ${column}.`);
