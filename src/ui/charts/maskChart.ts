@@ -111,7 +111,7 @@ export function createMaskChart(container: HTMLElement, dispatch?: Dispatch): Vi
         .selectAll<SVGGElement, Bar>('g.mask-coefficient')
         .data(data, (d) => String(d.index))
         .join((enter) => enter.append('g').attr('class', 'mask-coefficient').call(buildBar))
-        .call(updateBar, x, y, band, underAxis);
+        .call(updateBar, { x, y, band, underAxis });
         drag?.update(state, y, bars.selectAll<SVGGElement, Bar>('g.mask-coefficient').nodes());
       drawReferences(references, overlays, (k) => (x(k) ?? 0) + band / 2, y);
       const labelRow = underAxis && data.some((d) => d.labelled) ? LABEL_ROW : 0;
@@ -126,13 +126,15 @@ function buildBar(bar: Selection<SVGGElement, Bar, SVGGElement, unknown>): void 
   bar.append('text').attr('class', 'mask-label');
 }
 
-function updateBar(
-  bar: Selection<SVGGElement, Bar, SVGGElement, unknown>,
-  x: (index: number) => number | undefined,
-  y: (value: number) => number,
-  band: number,
-  underAxis: boolean,
-): void {
+/** Where the bars go: the band scale x of the indices, the scale y of the values, the band width, and labels under the axis or not. */
+interface BarLayout {
+  readonly x: (index: number) => number | undefined;
+  readonly y: (value: number) => number;
+  readonly band: number;
+  readonly underAxis: boolean;
+}
+
+function updateBar(bar: Selection<SVGGElement, Bar, SVGGElement, unknown>, { x, y, band, underAxis }: BarLayout): void {
   const zero = y(0);
   bar.call(diffAttr, 'data-index', (d) => String(d.index));
   bar
