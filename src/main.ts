@@ -13,16 +13,12 @@ import { createEditor } from './ui/editor/editor';
 import { createControls } from './ui/controls/controls';
 import { createPhiChart } from './ui/charts/phiChart';
 import { createMaskChart } from './ui/charts/maskChart';
-import { createProperties } from './ui/properties';
 import { createNotices } from './ui/notices';
 import { bindShortcuts } from './ui/shortcuts';
 import { createLatencyProbe } from './ui/latency';
 import { createFramePredictor } from './ui/predictedFrame';
 import { createFrameLoop } from './ui/frameLoop';
 import { whenIdle } from './ui/idle';
-import { createLessonsPanel } from './ui/teach/lessonsPanel';
-import { createAnalysisPanel } from './ui/teach/analysisPanel';
-import { createShapePanel } from './ui/teach/shapePanel';
 import { createEditorLegend } from './ui/teach/editorLegend';
 import { createToolbar } from './ui/toolbar/toolbar';
 import { createDesigner } from './ui/designer/designer';
@@ -32,7 +28,9 @@ import { pageStorage } from './ui/modes/pageStorage';
 import { createViewLink } from './ui/modes/viewLink';
 import { keepDrawingWhenPrinted } from './ui/modes/print';
 import { registerServiceWorker } from './ui/offline';
-import { createCompareSideView } from './ui/compare/compareSide';
+import { createLazyCompareSide } from './ui/compare/lazyCompareSide';
+import { createDetailPanels } from './ui/lazy/detailPanels';
+import { holdPaintUntil, loadForStart, preloadAfterFirstFrame } from './ui/lazy/startChunks';
 import { createCompareToggle } from './ui/compare/compareToggle';
 import { connectLinkSync } from './ui/link/linkSync';
 import { connectTabSession } from './ui/tabs/tabSession';
@@ -46,6 +44,7 @@ const store = createStore({ ...initialState(startup.design), view: link.view });
 if (startup.notice) store.dispatch({ type: 'notify', kind: startup.notice.kind, text: startup.notice.text });
 if (link.error) store.dispatch({ type: 'notify', kind: 'warning', text: `The link's view was not applied: ${link.error}` });
 const viewLink = createViewLink(window, link.view);
+const startChunks = loadForStart(store.getState(), startup.extras);
 
 const latency = createLatencyProbe();
 const predictor = createFramePredictor();
@@ -54,12 +53,13 @@ const dispatch: Dispatch = (action, event) => {
   store.dispatch(action);
 };
 
-const layout = createLayout(document.getElementById('app')!);
+const root = document.getElementById('app')!;
+const layout = createLayout(root);
 const editor = createEditor(layout.editor, dispatch, { onViewChange: () => frameLoop.schedule(), getState: store.getState });
-const properties = createProperties(layout.properties);
 const editorLegend = createEditorLegend(layout.editor);
 const phiChart = createPhiChart(layout.phi);
-const compare = createCompareSideView(layout, { store, dispatch, spawn: spawnWorker });
+const notifyError = (text: string): void => dispatch({ type: 'notify', kind: 'error', text });
+const compare = createLazyCompareSide(layout, { store, dispatch, spawn: spawnWorker, notify: notifyError });
 const teach = { dispatch, jobs: createJobClient(spawnJobWorker), editor, getState: store.getState, figureSlot: layout.figure };
 // Drawn in the frame of each input; the panels after it, when the page is idle.
 const views: View[] = [
@@ -84,12 +84,7 @@ const views: View[] = [
     views: { editor: layout.editor, phi: layout.phi, mask: layout.mask },
   }),
 ];
-const panels: View[] = [
-  properties,
-  createLessonsPanel(layout.lessons.gallery, teach),
-  createAnalysisPanel(layout.lessons.analysis, teach),
-  createShapePanel(layout.lessons.shape, teach),
-];
+const panels: View[] = createDetailPanels(layout, teach);
 // After the toolbar's own groups: its View group (Present, Embed) comes last, and Compare joins it.
 const modes = createModes(layout, { dispatch, getState: store.getState });
 views.push(
@@ -137,6 +132,8 @@ keepDrawingWhenPrinted(layout.editor);
 registerServiceWorker(window);
 
 frameLoop.schedule();
+holdPaintUntil(root, startChunks, () => frameLoop.schedule());
+preloadAfterFirstFrame();
 
 // A console API for researchers and for the end-to-end tests: read-only views of the state and the
 // newest frame, and a fault hook that makes the compute worker crash.

@@ -65,7 +65,8 @@ export function createCompareSideView(layout: Layout, options: CompareSideOption
   const primaryLabel = doc.createElement('p');
   primaryLabel.className = 'editor-label';
   primaryLabel.hidden = true;
-  layout.editor.prepend(primaryLabel);
+  // Right above the drawing, under the designer's bar, however late side by side is first opened.
+  layout.editor.insertBefore(primaryLabel, layout.editor.querySelector(':scope > svg'));
 
   const root = layout.compare;
   const home = root.parentElement!;

@@ -12,10 +12,8 @@ import { createCoordinateFields } from './coordinateFields';
 import { gridStep, snapToGrid } from './grid';
 import { createGridLayer } from './gridLayer';
 import { createHints } from './hints';
-import { createHoverReadout } from './hoverReadout';
-import { createPointsPanel } from './pointsPanel';
-import { createRecorder } from './recorder';
 import { bindHelpKey } from './helpKey';
+import { createDesignerTools } from './lazyTools';
 import type { ShortcutsDialog } from './shortcutsDialog';
 
 export interface DesignerOptions {
@@ -100,16 +98,7 @@ export function createDesigner(options: DesignerOptions): View[] {
   hints.render(getState(), null);
   let saved: DesignerPrefs = prefs;
 
-  const points = createPointsPanel(regions.tools, { dispatch, getState, fit: () => editor.fit() });
-  createRecorder(regions.tools, { dispatch, getState, views: { editor: regions.editor, phi: regions.phi, mask: regions.mask } });
-  const views: View[] = [
-    coordinates,
-    hints,
-    createAnnouncer(regions.editor),
-    createGridLayer(editor),
-    createHoverReadout(regions.editor, editor, options.phiChart, dispatch),
-    points,
-  ];
+  const views: View[] = [coordinates, hints, createAnnouncer(regions.editor), createGridLayer(editor), createDesignerTools(options)];
 
   return [
     ...views,

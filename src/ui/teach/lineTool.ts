@@ -85,6 +85,8 @@ export function createLineTool(context: TeachContext): LineToolOverlay {
     dispatch({ type: 'shape/lineCancel' }, event);
   });
   editor.onTransform(draw);
+  // Drawn now too: the panel may be built after the editor's first fit.
+  draw(editor.transform());
 
   return {
     render(state) {

@@ -1,0 +1,36 @@
+import type { AppState } from '../../state/types';
+import type { PhiChartView } from '../charts/phiChart';
+import type { EditorView } from '../editor/editor';
+import { detailsChunk } from '../lazy/chunks';
+import { lazyView } from '../lazy/lazyView';
+import type { Dispatch, View } from '../view';
+
+export interface DesignerToolsOptions {
+  readonly dispatch: Dispatch;
+  readonly getState: () => AppState;
+  readonly editor: EditorView;
+  readonly phiChart: PhiChartView;
+  readonly regions: { readonly editor: HTMLElement; readonly tools: HTMLElement; readonly phi: HTMLElement; readonly mask: HTMLElement };
+}
+
+/** The hover readout and the Points and Video cards, built when their chunk (detailsChunk) arrives after the first frame. */
+export function createDesignerTools(options: DesignerToolsOptions): View {
+  const { dispatch, getState, editor, regions } = options;
+  return lazyView({
+    chunk: detailsChunk,
+    what: 'The Points and Video cards',
+    container: regions.tools,
+    build(module) {
+      const views = [
+        module.createHoverReadout(regions.editor, editor, options.phiChart, dispatch),
+        module.createPointsPanel(regions.tools, { dispatch, getState, fit: () => editor.fit() }),
+      ];
+      module.createRecorder(regions.tools, { dispatch, getState, views: { editor: regions.editor, phi: regions.phi, mask: regions.mask } });
+      return {
+        render(state, frame) {
+          for (const view of views) view.render(state, frame);
+        },
+      };
+    },
+  });
+}
