@@ -28,3 +28,8 @@ export function designFileStem(scheme: Scheme): string {
 export function exportFileName(scheme: Scheme, extension: 'json' | 'svg' | 'png'): string {
   return `${designFileStem(scheme)}.${extension}`;
 }
+
+/** A file's name in a message, quoted, and cut short when long: 'shapes.json'. */
+export function quotedFileName(name: string): string {
+  return `'${name.length > 60 ? `${name.slice(0, 60)}…` : name}'`;
+}
