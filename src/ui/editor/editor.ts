@@ -114,6 +114,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
       options.onViewChange?.(t.k);
     },
     canPan: (target) => backgroundPan && handleOf(target) === null,
+    onLoadError: (text) => dispatch({ type: 'notify', kind: 'error', text }),
   });
 
   const size = (): [number, number] => {

@@ -1,6 +1,7 @@
-import { select } from 'd3-selection';
-import { zoom, zoomIdentity, type D3ZoomEvent } from 'd3-zoom';
-import { SCALE_EXTENT, type ViewTransform } from './viewTransform';
+import { zoomChunk } from '../lazy/chunks';
+import { loadErrorText } from '../lazy/loadError';
+import type { ViewTransform } from './viewTransform';
+import type { ZoomBehavior } from './zoomBehavior';
 
 /** Pan and zoom of the editor, kept by d3-zoom on the svg element: view state, not design state. */
 export interface Viewport {
@@ -18,41 +19,48 @@ export interface ViewportOptions {
   onEnd(t: ViewTransform, byUser: boolean): void;
   /** Whether a press on this target may start a pan; false keeps handles for the drag tool. */
   canPan(target: EventTarget | null): boolean;
+  /** Told when the code for pan and zoom could not be loaded. */
+  onLoadError?(text: string): void;
 }
 
 const isTouch = (event: Event): event is TouchEvent => typeof TouchEvent !== 'undefined' && event instanceof TouchEvent;
 
-/** Wheel, a mouse drag on empty space and a two-finger pinch pan and zoom the svg; double-click is left to the editor. */
+/**
+ * Wheel, a mouse drag on empty space and a two-finger pinch pan and zoom the svg; double-click is left to the editor.
+ * d3-zoom arrives in a chunk of its own, asked for at once: the first frame is drawn without waiting for it, from
+ * the transform kept here, which the behaviour takes over when it comes.
+ */
 export function createViewport(svg: SVGSVGElement, options: ViewportOptions): Viewport {
   let width = 1;
   let height = 1;
   let current: ViewTransform = { k: 1, x: 0, y: 0 };
-  const toView = (event: D3ZoomEvent<SVGSVGElement, unknown>): ViewTransform => {
-    const { k, x, y } = event.transform;
-    return { k, x, y };
+  let behavior: ZoomBehavior | null = null;
+  const onZoom = (t: ViewTransform, byUser: boolean): void => {
+    current = t;
+    options.onChange(t, byUser);
   };
-  const behavior = zoom<SVGSVGElement, unknown>()
-    .scaleExtent([SCALE_EXTENT[0], SCALE_EXTENT[1]])
-    .extent(() => [[0, 0], [width, height]])
-    .filter((event: MouseEvent | WheelEvent | TouchEvent) => {
-      if (event.type === 'wheel') return true;
-      // One finger on the background scrolls the page (the svg's touch-action is pan-x pan-y); two pan and zoom.
-      if (isTouch(event)) return event.touches.length >= 2;
-      return !event.ctrlKey && !(event instanceof MouseEvent && event.button) && options.canPan(event.target);
-    })
-    .on('zoom', (event: D3ZoomEvent<SVGSVGElement, unknown>) => {
-      current = toView(event);
-      options.onChange(current, event.sourceEvent != null);
-    })
-    .on('end', (event: D3ZoomEvent<SVGSVGElement, unknown>) => {
-      options.onEnd(toView(event), event.sourceEvent != null);
-    });
-  const selection = select(svg);
-  selection.call(behavior).on('dblclick.zoom', null);
+  zoomChunk.load().then(
+    ({ attachZoom }) => {
+      behavior = attachZoom(svg, current, {
+        extent: () => [width, height],
+        filter(event) {
+          if (event.type === 'wheel') return true;
+          // One finger on the background scrolls the page (the svg's touch-action is pan-x pan-y); two pan and zoom.
+          if (isTouch(event)) return event.touches.length >= 2;
+          return !event.ctrlKey && !(event instanceof MouseEvent && event.button) && options.canPan(event.target);
+        },
+        onZoom,
+        onEnd: options.onEnd,
+      });
+    },
+    (error: unknown) => options.onLoadError?.(loadErrorText('Pan and zoom', error)),
+  );
   return {
     transform: () => current,
     setTransform(t) {
-      behavior.transform(selection, zoomIdentity.translate(t.x, t.y).scale(t.k));
+      if (behavior !== null) return behavior.setTransform(t);
+      onZoom(t, false);
+      options.onEnd(t, false);
     },
     resize(w, h) {
       width = Math.max(1, w);

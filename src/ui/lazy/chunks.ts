@@ -11,3 +11,9 @@ export const detailsChunk = createChunk(() => import('./detailsChunk'));
 
 /** Side by side: the second editor with its sliders, charts and properties. */
 export const compareChunk = createChunk(() => import('../compare/compareSide'));
+
+/** The toolbar's file tools: Export JSON, SVG and PNG, Saved designs, and the reading of an imported file. */
+export const fileToolsChunk = createChunk(() => import('../toolbar/fileTools'));
+
+/** d3-zoom's pan and zoom of the editors, asked for as soon as an editor is made (editor/viewport.ts). */
+export const zoomChunk = createChunk(() => import('../editor/zoomBehavior'));

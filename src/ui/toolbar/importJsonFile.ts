@@ -1,7 +1,9 @@
 import { quotedFileName as quoted } from './fileName';
-import { createImportClient } from './importClient';
-import { importFile, type ImportTarget } from './importFile';
+import type { ImportClient } from './importClient';
+import type { ImportTarget } from './importFile';
 import { createImportProgress } from './importProgress';
+import { fileToolsChunk } from '../lazy/chunks';
+import { withChunk } from '../lazy/withChunk';
 
 function holdsFiles(event: DragEvent): boolean {
   return event.dataTransfer?.types.includes('Files') ?? false;
@@ -20,9 +22,14 @@ export function createJsonImport(button: HTMLButtonElement, page: Window, target
   input.tabIndex = -1;
   input.setAttribute('aria-hidden', 'true');
   button.after(input);
-  const client = createImportClient();
   const progress = createImportProgress(input);
-  const open = (file: File): void => void importFile(file, target, client, progress);
+  // The reading of the file arrives after the first frame (fileTools.ts); a file chosen before then waits for it.
+  let client: ImportClient | null = null;
+  const open = (file: File): void =>
+    withChunk(fileToolsChunk, `The file ${quoted(file.name)} was not opened: the JSON import`, (text) => target.notify('error', text), ({ importFile, createImportClient }) => {
+      client ??= createImportClient();
+      void importFile(file, target, client, progress);
+    });
 
   button.addEventListener('click', () => input.click());
   input.addEventListener('change', () => {

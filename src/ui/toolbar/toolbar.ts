@@ -1,19 +1,17 @@
 import { designsEqual } from '../../state/design';
 import { stateLink } from '../../state/hash';
-import { exportJson } from '../../state/json';
 import type { KeyValueStorage } from '../../state/persist';
 import type { AppState, Design } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';
 import type { Dispatch, View } from '../view';
 import { createLinkCopier, linkWithHash, type Notify } from './copyLink';
 import { downloadBlob, downloadText } from './download';
-import { composeViewsPng } from './exportPng';
 import { exportFileName } from './fileName';
 import { createJsonImport } from './importJsonFile';
-import { createSavedDesigns } from './savedDesigns';
-import { curveSvgDocument } from './svgDocument';
-import { drawingOf } from './drawingOf';
+import type { SavedDesignsDialog } from './savedDesigns';
 import { exportPalette, withLightTheme } from '../theme';
+import { fileToolsChunk } from '../lazy/chunks';
+import { withChunk } from '../lazy/withChunk';
 
 export interface ToolbarOptions {
   readonly dispatch: Dispatch;
@@ -43,6 +41,9 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
   const { dispatch, getState, getFrame } = options;
   const doc = container.ownerDocument;
   const notify: Notify = (kind, text) => dispatch({ type: 'notify', kind, text });
+  // Their code arrives after the first frame (fileTools.ts); a click before then waits for it.
+  const withTools = (what: string, use: (tools: Awaited<ReturnType<typeof fileToolsChunk.load>>) => void): void =>
+    withChunk(fileToolsChunk, what, (text) => notify('error', text), use);
   const load = (design: Design, from: string): void => {
     // One notice says it was opened and what became of the previous design's pins, sweep and figure.
     dispatch({ type: 'loadDesign', design, source: `'${from}'` });
@@ -72,21 +73,21 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
   const redo = button(edit, 'Redo', 'Redo (Shift+Ctrl+Z or Ctrl+Y)', (event) => dispatch({ type: 'redo' }, event));
 
   const files = group('Files');
-  button(files, 'Export JSON', 'Save the design and what was computed from it as a ripplet/1 file', () => {
+  button(files, 'Export JSON', 'Save the design and what was computed from it as a ripplet/1 file', () => withTools('The JSON export', ({ exportJson }) => {
     const frame = getFrame();
     if (frame === null) return notify('warning', `Nothing was exported: ${NOT_COMPUTED}`);
     const { design, compare } = getState();
     downloadText(doc, exportJson(design, frame, compare.frame.result), exportFileName(design.scheme, 'json'), 'application/json');
-  });
-  button(files, 'Export SVG', 'Save the curve, the control polygon, the overlays and their legend as a vector drawing, with its link', () => {
+  }));
+  button(files, 'Export SVG', 'Save the curve, the control polygon, the overlays and their legend as a vector drawing, with its link', () => withTools('The SVG export', ({ curveSvgDocument, drawingOf }) => {
     const state = getState();
     const frame = getFrame();
     const link = linkWithHash(doc.location, stateLink(state));
     const svg = curveSvgDocument(drawingOf(state, frame, link), exportPalette(doc));
     downloadText(doc, svg, exportFileName(state.design.scheme, 'svg'), 'image/svg+xml');
     if (frame === null) notify('warning', `The SVG holds only the control polygon: ${NOT_COMPUTED}`);
-  });
-  const png = button(files, 'Export PNG', 'Save the editor, the φ chart and the mask chart as one picture', () => {
+  }));
+  const png = button(files, 'Export PNG', 'Save the editor, the φ chart and the mask chart as one picture', () => withTools('The PNG export', ({ composeViewsPng }) => {
     const svgs = [options.views.editor, options.views.phi, options.views.mask].map((view) => view.querySelector('svg'));
     const [editor, ...charts] = svgs;
     if (!editor || charts.some((chart) => chart === null)) return notify('error', 'Nothing was exported: a view is missing');
@@ -103,15 +104,18 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
       .finally(() => {
         png.disabled = false;
       });
-  });
+  }));
   const importButton = button(files, 'Import JSON', 'Open a ripplet/1 file (or drop one anywhere on the page)', () => {});
   createJsonImport(importButton, doc.defaultView ?? window, { notify, load });
 
   const share = group('Share');
   button(share, 'Copy link', 'Copy a link that opens this design and what is shown with it', () => copy(linkWithHash(doc.location, stateLink(getState()))));
   const copy = createLinkCopier(share, notify);
-  const saved = createSavedDesigns(doc.body, { storage: options.storage, notify, current: () => getState().design, load });
-  button(share, 'Saved designs', 'Save, open, rename and delete named designs in this browser', () => saved.open());
+  let saved: SavedDesignsDialog | null = null;
+  fileToolsChunk.whenLoaded(({ createSavedDesigns }) => {
+    saved = createSavedDesigns(doc.body, { storage: options.storage, notify, current: () => getState().design, load });
+  });
+  button(share, 'Saved designs', 'Save, open, rename and delete named designs in this browser', () => withTools('Saved designs', () => saved?.open()));
 
   return {
     render(state) {

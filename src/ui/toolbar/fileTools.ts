@@ -1,0 +1,8 @@
+// The chunk of the toolbar's file tools, loaded on first use: the exports, Saved designs and the reading of an imported file.
+export { exportJson } from '../../state/json';
+export { curveSvgDocument } from './svgDocument';
+export { drawingOf } from './drawingOf';
+export { composeViewsPng } from './exportPng';
+export { createSavedDesigns } from './savedDesigns';
+export { importFile } from './importFile';
+export { createImportClient } from './importClient';
