@@ -4,7 +4,7 @@ import { sentence } from '../../state/messages';
 import { readRecord } from '../../state/storedRecord';
 import type { Store } from '../../state/store';
 import type { Design, Notice } from '../../state/types';
-import { shortTime } from '../toolbar/damagedList';
+import { shortTime } from '../format/shortTime';
 import type { Dispatch } from '../view';
 import { holdTabLock, liveTabs, newTabId } from './liveTabs';
 import { showRecoveryDialog, type RecoveredDesign } from './recoveryDialog';
