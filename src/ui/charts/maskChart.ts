@@ -4,7 +4,6 @@ import { coefficientLabel, coefficientTitle } from '../format/coefficient';
 import { formatNumber, subscript } from '../format/number';
 import type { Dispatch, View } from '../view';
 import { createBarDrag } from './maskBarDrag';
-import { line } from 'd3-shape';
 import { createChartAxes } from './chartAxes';
 import { createChartFrame, PLOT } from './chartFrame';
 import { drawLegend } from './legend';
@@ -14,6 +13,7 @@ import { setText } from '../draw/domWrites';
 import { createInputsMemo } from '../draw/inputsMemo';
 import { diffAttr, diffText } from '../draw/selectionWrites';
 import { maskText } from './chartText';
+import { linePath } from './linePath';
 
 interface Bar {
   readonly index: number;
@@ -169,7 +169,6 @@ function drawReferences(
   x: (index: number) => number,
   y: (value: number) => number,
 ): void {
-  const path = line<number>().x((_, k) => x(k)).y((value) => y(value));
   group
     .selectAll<SVGGElement, ChartOverlay>('g.mask-reference')
     .data(overlays)
@@ -178,7 +177,7 @@ function drawReferences(
       reference.append('path');
       return reference;
     })
-    .call((reference) => reference.select('path').attr('class', (o) => specClass(o.series)).attr('d', (o) => path(Array.from(o.series.mask))))
+    .call((reference) => reference.select('path').attr('class', (o) => specClass(o.series)).attr('d', (o) => linePath(o.series.mask, x, y)))
     .each(function (o) {
       const reference = this as SVGGElement;
       const points = Array.from(o.series.mask);

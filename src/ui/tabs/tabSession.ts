@@ -7,7 +7,9 @@ import type { Design, Notice } from '../../state/types';
 import { shortTime } from '../format/shortTime';
 import type { Dispatch } from '../view';
 import { holdTabLock, liveTabs, newTabId } from './liveTabs';
-import { showRecoveryDialog, type RecoveredDesign } from './recoveryDialog';
+import type { RecoveredDesign } from './recoveryDialog';
+import { fileToolsChunk } from '../lazy/chunks';
+import { withChunk } from '../lazy/withChunk';
 
 export interface TabSession {
   /** This tab's autosave: the design writes save each changed design through it. */
@@ -85,7 +87,10 @@ export function connectTabSession(page: Window, store: Store, dispatch: Dispatch
     const offered = startup.fromLink ? [] : kept.filter((k) => k.offered);
     const quiet = kept.filter((k) => !offered.includes(k));
     if (quiet.length > 0) notify('info', `Kept ${quiet.length === 1 ? "a closed tab's unsaved design" : `${quiet.length} closed tabs' unsaved designs`} in Saved designs: ${quiet.map((k) => `'${k.name}'`).join(', ')}.`);
-    if (offered.length > 0) {
+    if (offered.length === 0) return;
+    // The dialog's code comes with Saved designs' (toolbar/fileTools.ts), where the designs it offers are kept.
+    const failed = (text: string): void => notify('warning', `${text} The closed tabs' designs are in Saved designs.`);
+    withChunk(fileToolsChunk, 'The offer to reopen closed tabs', failed, ({ showRecoveryDialog }) =>
       showRecoveryDialog(page.document.body, offered, {
         storage,
         notify,
@@ -93,8 +98,8 @@ export function connectTabSession(page: Window, store: Store, dispatch: Dispatch
           dispatch({ type: 'loadDesign', design });
           notify('info', `Opened '${name}' (Undo goes back)`);
         },
-      });
-    }
+      }),
+    );
   });
   return { autosave, beforeClose };
 }

@@ -1,4 +1,5 @@
-// The chunk of the toolbar's file tools, loaded on first use: the exports, Saved designs and the reading of an imported file.
+// The chunk of the toolbar's file tools, loaded on first use: the exports, Saved designs (with the offer to reopen
+// closed tabs' designs) and the reading of an imported file.
 export { exportJson } from '../../state/json';
 export { curveSvgDocument } from './svgDocument';
 export { drawingOf } from './drawingOf';
@@ -6,3 +7,4 @@ export { composeViewsPng } from './exportPng';
 export { createSavedDesigns } from './savedDesigns';
 export { importFile } from './importFile';
 export { createImportClient } from './importClient';
+export { showRecoveryDialog } from '../tabs/recoveryDialog';
