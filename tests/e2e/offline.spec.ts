@@ -33,7 +33,7 @@ async function curveDrawn(page: Page): Promise<void> {
   await expect.poll(async () => (await maskTitles(page)).length).toBe(7);
 }
 
-test('with the network off, a reload after the first visit draws the curve, from any sub-path', async ({ page, baseURL }) => {
+test('with the network off, a reload after the first visit draws the curve and loads every later chunk, from any sub-path', async ({ page, baseURL }) => {
   const base = '/courses/2026/spring/ripplet/';
   const server = await startServer(baseURL!, base);
   try {
@@ -48,6 +48,10 @@ test('with the network off, a reload after the first visit draws the curve, from
     await page.reload();
     await curveDrawn(page);
     expect(await page.evaluate(() => location.hash)).toBe(DEFAULT_HASH);
+    // The chunks loaded after the first frame come from the cache too: the panels, and side by side on first use.
+    await expect(page.getByRole('heading', { name: 'Figures' })).toBeVisible();
+    await page.getByRole('button', { name: 'Compare', exact: true }).first().click();
+    await expect(page.locator('svg[aria-label="Curve editor (right)"] path.curve')).toHaveAttribute('d', /^M/);
   } finally {
     await stopServer(server);
   }
