@@ -65,7 +65,6 @@ const teach = { dispatch, jobs: createJobClient(spawnJobWorker), editor, getStat
 const views: View[] = [
   editor,
   compare,
-  editorLegend,
   createControls(layout.controls, dispatch, {
     onFit: () => {
       editor.fit();
@@ -84,7 +83,7 @@ const views: View[] = [
     views: { editor: layout.editor, phi: layout.phi, mask: layout.mask },
   }),
 ];
-const panels: View[] = createDetailPanels(layout, teach);
+const panels: View[] = [editorLegend, ...createDetailPanels(layout, teach)];
 // After the toolbar's own groups: its View group (Present, Embed) comes last, and Compare joins it.
 const modes = createModes(layout, { dispatch, getState: store.getState });
 views.push(
@@ -118,7 +117,7 @@ const frameLoop = createFrameLoop({
 });
 
 const hashWriter = createHashWriter((hash) => history.replaceState(null, '', viewLink.withView(hash)));
-const tabs = connectTabSession(window, store, dispatch, storage, startup);
+const tabs = connectTabSession(window, { store, dispatch, storage, startup });
 const designWrites = createDesignWrites({ hashWriter, autosave: tabs.autosave, whenIdle: (write) => whenIdle(write, 500), initial: store.getState() });
 store.subscribe((state) => designWrites.update(state));
 // A page opened without a link has no design in its address yet: a view key must not stand there alone.
