@@ -2,11 +2,12 @@ import type { AppState } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';
 import type { View } from '../view';
 import type { Chunk } from './chunk';
+import { whenIdle } from '../idle';
 import { clearLoadError, loadErrorText, showLoadError } from './loadError';
 
 export interface LazyViewOptions<M> {
   readonly chunk: Chunk<M>;
-  /** Builds the view from its module, once, as soon as the module is there (whether or not it is needed yet). */
+  /** Builds the view from its module, once: in the first idle period after the module is there, or at a render before it. */
   readonly build: (module: M) => View;
   /** Whether this state needs the view now: its render then asks for the chunk at once. Always, unless given. */
   readonly needed?: (state: AppState) => boolean;
@@ -14,24 +15,31 @@ export interface LazyViewOptions<M> {
   readonly what: string;
   /** Where the message stands in place of the view; without one, the message is a notice. */
   readonly container?: HTMLElement;
+  /** Runs the build after the chunk's arrival: in the page's next idle period unless given. */
+  readonly whenIdle?: (build: () => void) => void;
   /** Tells the user that the chunk did not load, when there is no container to tell it in. */
   readonly notify?: (text: string) => void;
 }
 
 /**
  * A view whose code arrives after the first frame. Until it has, a render only remembers what it was given;
- * the view built on arrival draws that at once, and every render after it goes straight to the view.
+ * the view, built in the first idle period after arrival (or by the first render after it), draws that at once, and
+ * every render after it goes straight to the view.
  */
 export function lazyView<M>(options: LazyViewOptions<M>): View {
-  const { chunk, container, needed = () => true } = options;
+  const { chunk, container, needed = () => true, whenIdle: later = (build: () => void) => void whenIdle(build) } = options;
   let view: View | null = null;
   let last: readonly [AppState, FrameResult | null] | null = null;
   let asked = false;
-  chunk.whenLoaded((module) => {
+  const built = (module: M): View => {
+    if (view !== null) return view;
     if (container !== undefined) clearLoadError(container);
     view = options.build(module);
     if (last !== null) view.render(...last);
-  });
+    return view;
+  };
+  // Each view is built in an idle task of its own: the panels of one chunk built together made one long task.
+  chunk.whenLoaded((module) => later(() => built(module)));
   const failed = (error: unknown): void => {
     const text = loadErrorText(options.what, error);
     if (container !== undefined) showLoadError(container, text);
@@ -40,7 +48,10 @@ export function lazyView<M>(options: LazyViewOptions<M>): View {
   return {
     render(state, frame) {
       last = [state, frame];
-      if (view !== null) return view.render(state, frame);
+      const module = chunk.loaded();
+      if (view === null && module !== null) built(module);
+      else if (view !== null) view.render(state, frame);
+      if (module !== null) return;
       // Asked once while needed: a failure is told once, not in every frame; a need that comes again asks again.
       if (!needed(state)) {
         asked = false;

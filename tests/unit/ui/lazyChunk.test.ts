@@ -80,19 +80,22 @@ describe('lazyView', () => {
     const chunk = createChunk(fake.importer);
     const drawn: AppState[] = [];
     const notices: string[] = [];
+    const idle: (() => void)[] = [];
+    const runIdle = () => idle.splice(0).forEach((run) => run());
     const view = lazyView({
       chunk,
       what: 'The Figures panel',
       needed,
+      whenIdle: (build) => idle.push(build),
       notify: (text) => notices.push(text),
       build: (module) => module.make(),
     });
     const module = { make: (): View => ({ render: (state) => drawn.push(state) }) };
-    return { fake, chunk, view, drawn, notices, module };
+    return { fake, chunk, view, drawn, notices, module, runIdle };
   }
 
-  it('asks for its chunk on its first render, and draws the newest state it was given once the chunk arrives', async () => {
-    const { fake, view, drawn, module } = setup();
+  it('asks for its chunk on its first render, and draws the newest state it was given in the idle period after the chunk arrives', async () => {
+    const { fake, view, drawn, module, runIdle } = setup();
     const [a, b] = [initialState(), initialState()];
     view.render(a, null);
     view.render(b, null);
@@ -100,19 +103,35 @@ describe('lazyView', () => {
     expect(drawn).toEqual([]);
     fake.calls[0]!.resolve(module);
     await settle();
+    // Built in a task of its own, not in the one that brought the chunk.
+    expect(drawn).toEqual([]);
+    runIdle();
     expect(drawn).toEqual([b]);
     view.render(a, null);
     expect(drawn).toEqual([b, a]);
   });
 
   it('waits for the chunk while the state does not need it, and is built as soon as the chunk is loaded by anyone', async () => {
-    const { fake, chunk, view, drawn, module } = setup((state) => state.design.compare !== undefined);
+    const { fake, chunk, view, drawn, module, runIdle } = setup((state) => state.design.compare !== undefined);
     const state = initialState();
     view.render(state, null);
     expect(fake.calls).toHaveLength(0);
     const loading = chunk.load();
     fake.calls[0]!.resolve(module);
     await loading;
+    runIdle();
+    expect(drawn).toEqual([state]);
+  });
+
+  it('is built by a render that comes after the chunk, before its idle period, and drawn once', async () => {
+    const { fake, view, drawn, module, runIdle } = setup();
+    view.render(initialState(), null);
+    fake.calls[0]!.resolve(module);
+    await settle();
+    const state = initialState();
+    view.render(state, null);
+    expect(drawn).toEqual([state]);
+    runIdle();
     expect(drawn).toEqual([state]);
   });
 
@@ -131,7 +150,7 @@ describe('lazyView', () => {
 
   it('asks again after a failure when the state needs it anew', async () => {
     let need = true;
-    const { fake, view, notices, drawn, module } = setup(() => need);
+    const { fake, view, notices, drawn, module, runIdle } = setup(() => need);
     view.render(initialState(), null);
     fake.calls[0]!.reject(new Error('offline'));
     await settle();
@@ -143,6 +162,7 @@ describe('lazyView', () => {
     expect(fake.calls).toHaveLength(2);
     fake.calls[1]!.resolve(module);
     await settle();
+    runIdle();
     expect(notices).toHaveLength(1);
     expect(drawn).toEqual([state]);
   });
