@@ -83,7 +83,7 @@ const views: View[] = [
     views: { editor: layout.editor, phi: layout.phi, mask: layout.mask },
   }),
 ];
-const panels: View[] = [editorLegend, ...createDetailPanels(layout, teach)];
+const panels: View[] = [editorLegend, ...createDetailPanels(layout, teach, { atOnce: startChunks !== null })];
 // After the toolbar's own groups: its View group (Present, Embed) comes last, and Compare joins it.
 const modes = createModes(layout, { dispatch, getState: store.getState });
 views.push(

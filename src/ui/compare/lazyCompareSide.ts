@@ -13,6 +13,8 @@ export function createLazyCompareSide(layout: Layout, options: CompareSideOption
     chunk: compareChunk,
     what: 'Side by side',
     needed: (state) => state.design.compare !== undefined,
+    // The second editor is built as soon as it can be: it was asked for, by a click or a link.
+    atOnce: true,
     notify: options.notify,
     build: (module) => (side = module.createCompareSideView(layout, options)),
   });

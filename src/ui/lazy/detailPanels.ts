@@ -8,11 +8,12 @@ type Details = Awaited<ReturnType<typeof detailsChunk.load>>;
 
 /**
  * The panels drawn when the page is idle (frameLoop's panels): the properties, the figures, function and B-basis,
- * and the shape checks, each built in its own region as soon as their chunk has arrived.
+ * and the shape checks, each built in its own region after their chunk has arrived: each in an idle task of its own,
+ * or all at once when the first frame waits for them (`atOnce`: a link with a figure or a sweep).
  */
-export function createDetailPanels(layout: Layout, teach: TeachContext): View[] {
+export function createDetailPanels(layout: Layout, teach: TeachContext, options: { readonly atOnce: boolean }): View[] {
   const panel = (what: string, container: HTMLElement, build: (module: Details) => View): View =>
-    lazyView({ chunk: detailsChunk, what, container, build });
+    lazyView({ chunk: detailsChunk, what, container, build, atOnce: options.atOnce });
   const { gallery, analysis, shape } = layout.lessons;
   return [
     panel('The Properties panel', layout.properties, (m) => m.createProperties(layout.properties)),

@@ -15,7 +15,9 @@ export interface LazyViewOptions<M> {
   readonly what: string;
   /** Where the message stands in place of the view; without one, the message is a notice. */
   readonly container?: HTMLElement;
-  /** Runs the build after the chunk's arrival: in the page's next idle period unless given. */
+  /** Built in the task that brings the chunk, for a view the page waits for (a link's first frame holds its paint for it). */
+  readonly atOnce?: boolean;
+  /** Runs the build after the chunk's arrival otherwise: in the page's next idle period unless given. */
   readonly whenIdle?: (build: () => void) => void;
   /** Tells the user that the chunk did not load, when there is no container to tell it in. */
   readonly notify?: (text: string) => void;
@@ -39,7 +41,7 @@ export function lazyView<M>(options: LazyViewOptions<M>): View {
     return view;
   };
   // Each view is built in an idle task of its own: the panels of one chunk built together made one long task.
-  chunk.whenLoaded((module) => later(() => built(module)));
+  chunk.whenLoaded((module) => (options.atOnce === true ? built(module) : later(() => built(module))));
   const failed = (error: unknown): void => {
     const text = loadErrorText(options.what, error);
     if (container !== undefined) showLoadError(container, text);

@@ -123,6 +123,17 @@ describe('lazyView', () => {
     expect(drawn).toEqual([state]);
   });
 
+  it('is built in the task that brings the chunk when the page waits for it (atOnce)', async () => {
+    const fake = fakeImport<{ make: () => View }>();
+    const drawn: AppState[] = [];
+    const view = lazyView({ chunk: createChunk(fake.importer), what: 'Side by side', atOnce: true, whenIdle: () => {}, build: (module) => module.make() });
+    const state = initialState();
+    view.render(state, null);
+    fake.calls[0]!.resolve({ make: (): View => ({ render: (s) => drawn.push(s) }) });
+    await settle();
+    expect(drawn).toEqual([state]);
+  });
+
   it('is built by a render that comes after the chunk, before its idle period, and drawn once', async () => {
     const { fake, view, drawn, module, runIdle } = setup();
     view.render(initialState(), null);
