@@ -1,5 +1,6 @@
 import { integerValues } from './integerValues';
-import { DESCENDING_RULES, type DescendingRun } from './internal/descendingRules';
+import { DESCENDING_RULES } from './internal/descendingRules';
+import type { DescendingRun } from './internal/descendingRun';
 import { checkFiniteOutput, checkInteger, checkOut, checkOutputSize, checkWork } from './internal/limits';
 import { sequenceLength, subdivideToLevel, subdivisionStep } from './internal/step';
 import { checkMask, phaseGrowth, supportLength } from './support';
