@@ -109,10 +109,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
 
   const viewport = createViewport(svgNode, {
     onChange(t, byUser) {
-      if (byUser) {
-        fitPending = fitted = false;
-        fitFor = undefined;
-      }
+      if (byUser) [fitPending, fitted, fitFor] = [false, false, undefined];
       data.attr('transform', matrixAttribute(t));
       handleView.position(t);
       for (const listener of transformListeners) listener(t);
