@@ -1,6 +1,6 @@
 import { checkPoints, controlPolygon, type Ends } from './curve';
 import { interpolationMask } from './openCurveEPI';
-import { checkFiniteOutput, checkFinitePoints, checkInteger, checkOut, checkOutputSize, checkPointShape, checkWork, closedOption, staysFinite } from './internal/limits';
+import { checkFiniteOutput, checkFinitePoints, checkInteger, checkOut, checkOutputSize, checkPointShape, checkWork, closedOption } from './internal/limits';
 import { sequenceLength, subdivisionStep } from './internal/step';
 import { checkMask, phaseGrowth } from './support';
 import type { CurveOptions, Mask, Points } from './types';
@@ -30,7 +30,7 @@ export function subdivideOnce(points: Points, mask: Mask, options?: SubdivideOpt
   // A step grows max |P| by at most the largest phase sum of |a_k|: when that stays finite, no output scan.
   const largest = checkFinitePoints(points);
   const result = subdivisionStep(points, mask, { dim: 2, closed, out });
-  return staysFinite(largest, phaseGrowth(mask), 1) ? result : checkFiniteOutput(result, 'subdivideOnce');
+  return largest * phaseGrowth(mask) < 1e300 ? result : checkFiniteOutput(result, 'subdivideOnce');
 }
 
 /** subdivideOnce under the name the README and issue 12 first gave it: one step of (20). */

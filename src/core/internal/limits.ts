@@ -119,11 +119,3 @@ function sumOfSquares(values: Float64Array): number {
   for (; i < values.length; i++) s0 += values[i]! * values[i]!;
   return s0 + s1 + s2 + s3;
 }
-
-/**
- * Whether sums of values up to `largest` in size, through `steps` steps that each grow them by at most
- * `growth`, stay finite with room to spare: then the output needs no scan for overflow.
- */
-export function staysFinite(largest: number, growth: number, steps: number): boolean {
-  return largest * growth ** steps < 1e300;
-}

@@ -33,12 +33,11 @@ export function lazyView<M>(options: LazyViewOptions<M>): View {
   let view: View | null = null;
   let last: readonly [AppState, FrameResult | null] | null = null;
   let asked = false;
-  const built = (module: M): View => {
-    if (view !== null) return view;
+  const built = (module: M): void => {
+    if (view !== null) return;
     if (container !== undefined) clearLoadError(container);
     view = options.build(module);
     if (last !== null) view.render(...last);
-    return view;
   };
   // Each view is built in an idle task of its own: the panels of one chunk built together made one long task.
   chunk.whenLoaded((module) => (options.atOnce === true ? built(module) : later(() => built(module))));
@@ -50,10 +49,9 @@ export function lazyView<M>(options: LazyViewOptions<M>): View {
   return {
     render(state, frame) {
       last = [state, frame];
+      if (view !== null) return view.render(state, frame);
       const module = chunk.loaded();
-      if (view === null && module !== null) built(module);
-      else if (view !== null) view.render(state, frame);
-      if (module !== null) return;
+      if (module !== null) return built(module);
       // Asked once while needed: a failure is told once, not in every frame; a need that comes again asks again.
       if (!needed(state)) {
         asked = false;
