@@ -36,11 +36,18 @@ function polygonLength(design: Design): number {
   return length;
 }
 
-/** The smallest level J at which one span of the curve, drawn at pixelsPerUnit, is cut into segments of about 1 px. */
+/**
+ * The longest drawn segment 'auto' allows, in CSS px. A chord of 2 px strays from a circle of radius r by
+ * 1/(2r) px, which no eye sees for r above a few pixels, while 1 px segments cost twice (M = 2) or three
+ * times (M = 3) the points to compute, to send to the screen and to stroke on every frame.
+ */
+export const AUTO_SEGMENT_PX = 2;
+
+/** The smallest level J at which one span of the curve, drawn at pixelsPerUnit, is cut into segments of at most AUTO_SEGMENT_PX. */
 export function autoLevel(design: Design, pixelsPerUnit: number, mask: Mask): number {
   let segment = (polygonLength(design) * pixelsPerUnit) / layoutAt(design, mask, 0).spans;
   let level = 0;
-  while (segment > 1 && level < MAX_LEVEL) {
+  while (segment > AUTO_SEGMENT_PX && level < MAX_LEVEL) {
     segment /= mask.dilation;
     level++;
   }
@@ -54,7 +61,7 @@ const scientific = (x: number): string => {
 };
 
 /**
- * The level to draw: 'auto' refines until segments are about 1 px; either way the level is lowered, with
+ * The level to draw: 'auto' refines until segments are at most AUTO_SEGMENT_PX; either way the level is lowered, with
  * capped = true and a note, when the curve would exceed 2^18 points.
  */
 export function resolveLevel(design: Design, pixelsPerUnit: number, mask: Mask): ResolvedLevel {

@@ -4,6 +4,7 @@ import type { AppState, Scheme } from '../../state/types';
 import { labelledCheckbox } from '../dom';
 import { coefficientLabel } from '../format/coefficient';
 import type { Dispatch } from '../view';
+import { setFlag } from '../draw/domWrites';
 
 type Custom = Extract<Scheme, { family: 'custom' }>;
 
@@ -93,7 +94,7 @@ export function createBarDrag(container: HTMLElement, group: SVGGElement, dispat
       const next = app.design.scheme;
       scheme = next.family === 'custom' ? next : null;
       scale = y;
-      symmetricField.hidden = scheme === null;
+      setFlag(symmetricField, 'hidden', scheme === null);
       // A new mask starts out kept symmetric when it is symmetric.
       if (scheme !== null && state.kind === 'idle') {
         const symmetric = isSymmetricList(scheme.a);

@@ -105,7 +105,7 @@ export function createMaskChart(container: HTMLElement, dispatch?: Dispatch): Vi
         xFormat: (k) => `a${subscript(k)}`,
         yTicks: 4,
       });
-      baseline.attr('x1', PLOT.left).attr('x2', PLOT.right).attr('y1', zero).attr('y2', zero);
+      baseline.call(diffAttr, 'x1', () => PLOT.left).call(diffAttr, 'x2', () => PLOT.right).call(diffAttr, 'y1', () => zero).call(diffAttr, 'y2', () => zero);
 
       bars
         .selectAll<SVGGElement, Bar>('g.mask-coefficient')
@@ -115,7 +115,7 @@ export function createMaskChart(container: HTMLElement, dispatch?: Dispatch): Vi
         drag?.update(state, y, bars.selectAll<SVGGElement, Bar>('g.mask-coefficient').nodes());
       drawReferences(references, overlays, (k) => (x(k) ?? 0) + band / 2, y);
       const labelRow = underAxis && data.some((d) => d.labelled) ? LABEL_ROW : 0;
-      legend.attr('transform', `translate(0, ${labelRow})`);
+      legend.call(diffAttr, 'transform', () => `translate(0, ${labelRow})`);
       setExtraHeight(labelRow + drawLegend(legend, overlayLegend(overlays, `${schemeParamsText(scheme)} (bars)`)));
     },
   };
@@ -179,17 +179,15 @@ function drawReferences(
       reference.append('path');
       return reference;
     })
-    .call((reference) => reference.select('path').attr('class', (o) => specClass(o.series)).attr('d', (o) => linePath(o.series.mask, x, y)))
+    .call((reference) => reference.select<SVGPathElement>('path').call(diffAttr, 'class', (o) => specClass(o.series)).call(diffAttr, 'd', (o) => linePath(o.series.mask, x, y)))
     .each(function (o) {
       const reference = this as SVGGElement;
       const points = Array.from(o.series.mask);
       select(reference)
         .selectAll<SVGCircleElement, number>('circle')
         .data(points)
-        .join('circle')
-        .attr('class', 'overlay-point')
-        .attr('r', 2.2)
-        .attr('cx', (_, k) => x(k))
-        .attr('cy', (value) => y(value));
+        .join((enter) => enter.append('circle').attr('class', 'overlay-point').attr('r', 2.2))
+        .call(diffAttr, 'cx', (_, k) => x(k))
+        .call(diffAttr, 'cy', (value) => y(value));
     });
 }

@@ -4,6 +4,7 @@ import type { Scheme } from '../../state/types';
 import { block, labelledSelect, uniqueId } from '../dom';
 import { schemeName, schemeParamsText } from '../format/scheme';
 import type { Dispatch, View } from '../view';
+import { setFlag } from '../draw/domWrites';
 
 type Custom = Extract<Scheme, { family: 'custom' }>;
 
@@ -90,10 +91,10 @@ export function createCustomMaskEditor(parent: HTMLElement, dispatch: Dispatch):
       if (scheme.family !== 'custom') {
         lastFamily = scheme;
         current = null;
-        root.hidden = true;
+        setFlag(root, 'hidden', true);
         return;
       }
-      root.hidden = false;
+      setFlag(root, 'hidden', false);
       current = scheme;
       familyOption.textContent = `From ${schemeName(lastFamily)} (${schemeParamsText(lastFamily)})`;
       const text = formatCoefficients(scheme.a);

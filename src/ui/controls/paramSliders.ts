@@ -117,7 +117,7 @@ export function createParamSliders(parent: HTMLElement, dispatch: Dispatch, opti
     input.setAttribute('aria-describedby', m.error === null ? note : `${error} ${note}`);
     if (message) {
       message.textContent = m.error ?? '';
-      message.hidden = m.error === null;
+      setFlag(message, 'hidden', m.error === null);
     }
   };
 

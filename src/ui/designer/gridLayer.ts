@@ -5,6 +5,7 @@ import type { EditorView } from '../editor/editor';
 import { toScreen, type ViewTransform } from '../editor/viewTransform';
 import type { View } from '../view';
 import { gridLabel, gridLines, gridStep } from './grid';
+import { diffAttr } from '../draw/selectionWrites';
 
 /** Labels keep this far from the view's edges, in pixels. */
 const EDGE = 4;
@@ -31,7 +32,7 @@ export function createGridLayer(editor: EditorView): View {
   let size: [number, number] = [0, 0];
 
   function draw(t: ViewTransform): void {
-    layer.attr('display', on ? null : 'none');
+    layer.call(diffAttr, 'display', () => (on ? null : 'none'));
     if (!on) return;
     const [width, height] = size;
     const step = gridStep(t.k);

@@ -1,5 +1,6 @@
 import type { AppState, Design } from '../../state/types';
 import { designAddress } from './shareEmbed';
+import { setFlag } from '../draw/domWrites';
 
 /** In an embed, a link that opens the design in the full app, in a new tab; its address follows the design. */
 export function createEmbedLink(controls: HTMLElement): { render(state: AppState): void } {
@@ -14,7 +15,7 @@ export function createEmbedLink(controls: HTMLElement): { render(state: AppState
   let drawn: Design | null = null;
   return {
     render(state) {
-      link.hidden = !state.view.embed;
+      setFlag(link, 'hidden', !state.view.embed);
       if (!state.view.embed || state.design === drawn) return;
       drawn = state.design;
       link.href = designAddress(doc.location, state, { present: false, embed: false });

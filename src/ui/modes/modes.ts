@@ -27,6 +27,7 @@ export function createModes(layout: Layout, options: { readonly dispatch: Dispat
     buttonGroups: { toolbar: group, present: present.bar },
     render(state) {
       setAttr(layout.app, 'data-present', state.view.present ? '' : null);
+      setAttr(layout.app.ownerDocument.documentElement, 'data-present', state.view.present ? '' : null);
       setAttr(layout.app, 'data-embed', state.view.embed ? '' : null);
       present.render(state);
       embedLink.render(state);

@@ -1,5 +1,5 @@
 import type { AppState } from '../../state/types';
-import { setAttr } from '../draw/domWrites';
+import { setAttr, setFlag } from '../draw/domWrites';
 import { textButton } from '../dom';
 import type { Dispatch } from '../view';
 import type { Fullscreen } from './fullscreen';
@@ -68,7 +68,7 @@ export function createPresentMode(stage: HTMLElement, dispatch: Dispatch, getSta
       fullscreen.enter();
     },
     render(state) {
-      bar.hidden = !state.view.present;
+      setFlag(bar, 'hidden', !state.view.present);
       setAttr(fullscreenButton, 'aria-pressed', String(fullscreen.isOn()));
     },
   };

@@ -9,6 +9,7 @@ import { createBBasisChart } from './bbasisViewChart';
 import type { TeachContext } from './context';
 import { createAnalysisJob } from './analysisJob';
 import { labelledInput, messageLine, toggledSection } from './functionModeFields';
+import { setFlag } from '../draw/domWrites';
 
 const EXPLANATION =
   'A B-basis is the one basis of the space spanned by the shifts of φ on [α, β] that is totally positive and ' +
@@ -99,7 +100,7 @@ export function createBBasisView(container: HTMLElement, context: TeachContext):
     render(state) {
       const { bbasis } = state.teach.analysis;
       toggle.checked = bbasis.on;
-      body.hidden = !bbasis.on;
+      setFlag(body, 'hidden', !bbasis.on);
       if (doc.activeElement !== alpha && !fieldError) setValue(alpha, String(bbasis.alpha));
       if (doc.activeElement !== beta && !fieldError) setValue(beta, String(bbasis.beta));
       if (!bbasis.on) return;

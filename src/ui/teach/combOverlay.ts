@@ -2,6 +2,7 @@ import { select } from 'd3-selection';
 import { combTeeth, extent } from '../../core/index';
 import { polylinePath } from '../editor/paths';
 import type { TeachContext } from './context';
+import { diffAttr } from '../draw/selectionWrites';
 
 /** The typical tooth is this share of the curve's size at scale ×1; a tooth is at most SPIKE typical teeth long. */
 const TYPICAL_SHARE = 0.035;
@@ -32,7 +33,7 @@ export function createCombOverlay(context: TeachContext) {
   return {
     /** Draws the comb of `curve` with curvature `kappa` at 2^power times the automatic length, or hides it (kappa null). */
     render(curve: Float64Array, kappa: Float64Array | null, closed: boolean, power: number): void {
-      layer.attr('display', kappa === null ? 'none' : null);
+      layer.call(diffAttr, 'display', () => (kappa === null ? 'none' : null));
       if (kappa === null) return;
       const { scale, max } = combLength(kappa, extent(curve), power);
       const tips = combTeeth(curve, kappa, { closed, scale, maxLength: max });

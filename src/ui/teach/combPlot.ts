@@ -5,6 +5,7 @@ import { createChartAxes } from '../charts/chartAxes';
 import { createChartFrame, PLOT } from '../charts/chartFrame';
 import { drawnIndices } from '../charts/phiChart';
 import { formatNumber } from '../format/number';
+import { diffAttr } from '../draw/selectionWrites';
 
 /** The κ axis shows up to this many times the typical |κ|; a spike runs off the top or bottom. */
 const SPIKE = 3;
@@ -31,7 +32,7 @@ export function createCurvaturePlot(container: HTMLElement) {
   return {
     /** Plots κ_i at t_i = i·spacing, or hides the chart when `kappa` is null. */
     render(kappa: Float64Array | null, spacing: number): void {
-      holder.attr('hidden', kappa === null ? '' : null);
+      holder.call(diffAttr, 'hidden', () => (kappa === null ? '' : null));
       if (kappa === null) return;
       const [low, high] = curvatureRange(kappa);
       const x = scaleLinear().domain([0, Math.max(spacing, (kappa.length - 1) * spacing)]).range([PLOT.left, PLOT.right]);

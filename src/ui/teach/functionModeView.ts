@@ -10,6 +10,7 @@ import type { TeachContext } from './context';
 import { createFunctionModeChart } from './functionModeChart';
 import { createAnalysisJob } from './analysisJob';
 import { labelledInput, messageLine, toggledSection } from './functionModeFields';
+import { setFlag } from '../draw/domWrites';
 
 const CUSTOM = 'custom';
 
@@ -155,7 +156,7 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
     render(state) {
       const analysis = state.teach.analysis;
       toggle.checked = analysis.functionMode;
-      body.hidden = !analysis.functionMode;
+      setFlag(body, 'hidden', !analysis.functionMode);
       setValue(preset, analysis.preset ?? CUSTOM);
       if (doc.activeElement !== expression) setValue(expression, analysis.expression);
       if (doc.activeElement !== a) setValue(a, String(analysis.interval[0]));

@@ -6,6 +6,7 @@ import type { View } from '../view';
 import { block, textButton } from '../dom';
 import type { TeachContext } from './context';
 import { setScriptedText } from '../format/scripts';
+import { setFlag } from '../draw/domWrites';
 
 /** The name a figure's button shows, e.g. "Pitolli Fig. 4". */
 export function figureName(figure: Figure): string {
@@ -78,7 +79,7 @@ export function createGallery(container: HTMLElement, context: TeachContext): Vi
       drawnPart = part;
       const figure = id === null ? null : figureById(id);
       buttons.forEach((button, index) => button.setAttribute('aria-pressed', String(FIGURES[index]!.id === id)));
-      shown.hidden = figure === null;
+      setFlag(shown, 'hidden', figure === null);
       if (figure !== null) drawFigure(figure, part);
     },
   };

@@ -3,6 +3,7 @@ import type { AppState, Point } from '../../state/types';
 import type { LineEnd, LineEnds } from '../../state/teach/shape';
 import { toData, toScreen, type ViewTransform } from '../editor/viewTransform';
 import type { TeachContext } from './context';
+import { diffAttr } from '../draw/selectionWrites';
 
 /** How far past its ends the whole line is drawn, in screen pixels: beyond any screen. */
 const REACH = 1e5;
@@ -40,7 +41,7 @@ export function createLineTool(context: TeachContext): LineToolOverlay {
   };
 
   function draw(t: ViewTransform): void {
-    layer.attr('display', shown === null ? 'none' : null);
+    layer.call(diffAttr, 'display', () => (shown === null ? 'none' : null));
     if (shown === null) return;
     const [ax, ay] = toScreen(t, shown.from);
     const [bx, by] = toScreen(t, shown.to);

@@ -13,6 +13,7 @@ import { exportPalette, withLightTheme } from '../theme';
 import { textButton } from '../dom';
 import { fileToolsChunk } from '../lazy/chunks';
 import { withChunk } from '../lazy/withChunk';
+import { setFlag } from '../draw/domWrites';
 
 export interface ToolbarOptions {
   readonly dispatch: Dispatch;
@@ -116,8 +117,8 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
 
   return {
     render(state) {
-      undo.disabled = !canUndo(state);
-      redo.disabled = state.history.future.length === 0;
+      setFlag(undo, 'disabled', !canUndo(state));
+      setFlag(redo, 'disabled', state.history.future.length === 0);
     },
   };
 }

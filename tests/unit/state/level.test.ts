@@ -9,25 +9,25 @@ const cubic = makeMask(square.scheme);
 const pitolli = makeMask(defaultDesign.scheme);
 
 describe('resolveLevel', () => {
-  it("'auto' refines until a span's segments are at most 1 px: 100 px spans, M = 2 → J = 7", () => {
-    // Perimeter 4 at 100 px per unit over 4 spans: 100 px per span; 100/2^6 > 1 ≥ 100/2^7.
-    expect(resolveLevel(square, 100, cubic)).toEqual({ level: 7, capped: false });
+  it("'auto' refines until a span's segments are at most 2 px: 100 px spans, M = 2 → J = 6", () => {
+    // Perimeter 4 at 100 px per unit over 4 spans: 100 px per span; 100/2^5 > 2 ≥ 100/2^6.
+    expect(resolveLevel(square, 100, cubic)).toEqual({ level: 6, capped: false });
     expect(resolveLevel(square, 1, cubic)).toEqual({ level: 0, capped: false });
   });
 
-  it("'auto' on Π_c with M = 3 gives the smallest J with (length·ppu/5)/3^J ≤ 1", () => {
+  it("'auto' on Π_c with M = 3 gives the smallest J with (length·ppu/5)/3^J ≤ 2", () => {
     const length = 1 + Math.hypot(0.5, 2 / 3) + Math.hypot(0.5, 1 / 3) + 1 + 1;
     const perSpan = (length * 400) / 5;
-    const J = Math.ceil(Math.log(perSpan) / Math.log(3));
-    expect(perSpan / 3 ** J).toBeLessThanOrEqual(1);
-    expect(perSpan / 3 ** (J - 1)).toBeGreaterThan(1);
+    const J = Math.ceil(Math.log(perSpan / 2) / Math.log(3));
+    expect(perSpan / 3 ** J).toBeLessThanOrEqual(2);
+    expect(perSpan / 3 ** (J - 1)).toBeGreaterThan(2);
     expect(resolveLevel(defaultDesign, 400, pitolli).level).toBe(J);
   });
 
   it('counts the open spans n − L + 1, so an open curve needs a higher level', () => {
     const openSquare: Design = { ...square, closed: false };
-    // Open polygon length 3 at 100 px over 4 − 4 + 1 = 1 span: 300/2^9 ≤ 1 < 300/2^8.
-    expect(resolveLevel(openSquare, 100, cubic).level).toBe(9);
+    // Open polygon length 3 at 100 px over 4 − 4 + 1 = 1 span: 300/2^8 ≤ 2 < 300/2^7.
+    expect(resolveLevel(openSquare, 100, cubic).level).toBe(8);
   });
 
   it('keeps an explicit level that fits, and lowers one that would exceed 2^18 points with a note', () => {
