@@ -38,6 +38,9 @@ const shift = (lanes, first, last, value) => {
 /** An index as code: `s - 4`, `s + 1` or `s`. */
 const offset = (base, delta) => (delta === 0 ? base : delta > 0 ? `${base} + ${delta}` : `${base} - ${-delta}`);
 
+/** An index inside a loop: `(s + 4) | 0`, so that V8 adds in int32 without an overflow check (indices stay below 2^31). */
+const at = (base, delta) => (delta === 0 ? base : `(${offset(base, delta)}) | 0`);
+
 /** `n * name`, or `name` for n = 1. */
 const times = (n, name) => (n === 1 ? name : `${n} * ${name}`);
 
@@ -64,11 +67,11 @@ function interiorStep(M, length, lanes) {
   for (const block of [0, 1]) {
     for (let p = 0; p < M; p++) {
       lanes.forEach((v, lane) => {
-        outputs.push(`out[${offset('o', dim * (block * M + p) + lane)}] = ${dot(taps(p), phase(p), (t) => entry(v, t - block))};`);
+        outputs.push(`out[${at('o', dim * (block * M + p) + lane)}] = ${dot(taps(p), phase(p), (t) => entry(v, t - block))};`);
       });
     }
   }
-  const reads = [...lanes.map((v, lane) => `${v}0 = d[${offset('s', lane)}]!`), ...lanes.map((v, lane) => `${newest(v)} = d[${offset('s', dim + lane)}]!`)];
+  const reads = [...lanes.map((v, lane) => `${v}0 = d[${at('s', lane)}]!`), ...lanes.map((v, lane) => `${newest(v)} = d[${at('s', dim + lane)}]!`)];
   const counts = Array.from({ length: M }, (_, p) => taps(p));
   return `/** M = ${M}, ${length} taps: phases of ${counts.join(', ')}. */
 function ${dim === 1 ? 'scalar' : 'planar'}${M}x${length}({ data: d, phases, from, to, out }: InteriorRun): void {
@@ -76,7 +79,7 @@ ${lines(2, [
     'const w = phases.weights;',
     ...Array.from({ length: M }, (_, p) => `const ${weights(taps(p), phase(p), (t) => p * W + t)};`),
     preload.length === 0 ? null : `let ${preload.join(', ')};`,
-    `for (let s = ${times(dim, 'from')}, o = ${dim * M} * from, end = ${times(dim, 'to')}; s < end; s += ${2 * dim}, o += ${2 * dim * M}) {`,
+    `for (let s = ${times(dim, 'from')}, o = ${dim * M} * from, end = ${times(dim, 'to')}; s < end; s = ${at('s', 2 * dim)}, o = ${at('o', 2 * dim * M)}) {`,
   ])}
 ${lines(4, [
     `const ${reads.join(', ')};`,

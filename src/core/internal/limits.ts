@@ -108,9 +108,9 @@ function sumOfSquares(values: Float64Array): number {
   let i = 0;
   for (; i < whole; i += 4) {
     const v0 = values[i]!;
-    const v1 = values[i + 1]!;
-    const v2 = values[i + 2]!;
-    const v3 = values[i + 3]!;
+    const v1 = values[(i + 1) | 0]!;
+    const v2 = values[(i + 2) | 0]!;
+    const v3 = values[(i + 3) | 0]!;
     s0 += v0 * v0;
     s1 += v1 * v1;
     s2 += v2 * v2;

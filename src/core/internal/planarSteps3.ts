@@ -22,20 +22,20 @@ function planar3x4({ data: d, phases, from, to, out }: InteriorRun): void {
   const b0 = w[2]!;
   const c0 = w[4]!;
   let x1 = d[2 * from - 2]!, y1 = d[2 * from - 1]!;
-  for (let s = 2 * from, o = 6 * from, end = 2 * to; s < end; s += 4, o += 12) {
-    const x0 = d[s]!, y0 = d[s + 1]!, X = d[s + 2]!, Y = d[s + 3]!;
+  for (let s = 2 * from, o = 6 * from, end = 2 * to; s < end; s = (s + 4) | 0, o = (o + 12) | 0) {
+    const x0 = d[s]!, y0 = d[(s + 1) | 0]!, X = d[(s + 2) | 0]!, Y = d[(s + 3) | 0]!;
     out[o] = 0 + a0 * x0 + a1 * x1;
-    out[o + 1] = 0 + a0 * y0 + a1 * y1;
-    out[o + 2] = 0 + b0 * x0;
-    out[o + 3] = 0 + b0 * y0;
-    out[o + 4] = 0 + c0 * x0;
-    out[o + 5] = 0 + c0 * y0;
-    out[o + 6] = 0 + a0 * X + a1 * x0;
-    out[o + 7] = 0 + a0 * Y + a1 * y0;
-    out[o + 8] = 0 + b0 * X;
-    out[o + 9] = 0 + b0 * Y;
-    out[o + 10] = 0 + c0 * X;
-    out[o + 11] = 0 + c0 * Y;
+    out[(o + 1) | 0] = 0 + a0 * y0 + a1 * y1;
+    out[(o + 2) | 0] = 0 + b0 * x0;
+    out[(o + 3) | 0] = 0 + b0 * y0;
+    out[(o + 4) | 0] = 0 + c0 * x0;
+    out[(o + 5) | 0] = 0 + c0 * y0;
+    out[(o + 6) | 0] = 0 + a0 * X + a1 * x0;
+    out[(o + 7) | 0] = 0 + a0 * Y + a1 * y0;
+    out[(o + 8) | 0] = 0 + b0 * X;
+    out[(o + 9) | 0] = 0 + b0 * Y;
+    out[(o + 10) | 0] = 0 + c0 * X;
+    out[(o + 11) | 0] = 0 + c0 * Y;
     x1 = X; y1 = Y;
   }
 }
@@ -47,20 +47,20 @@ function planar3x5({ data: d, phases, from, to, out }: InteriorRun): void {
   const b0 = w[2]!, b1 = w[3]!;
   const c0 = w[4]!;
   let x1 = d[2 * from - 2]!, y1 = d[2 * from - 1]!;
-  for (let s = 2 * from, o = 6 * from, end = 2 * to; s < end; s += 4, o += 12) {
-    const x0 = d[s]!, y0 = d[s + 1]!, X = d[s + 2]!, Y = d[s + 3]!;
+  for (let s = 2 * from, o = 6 * from, end = 2 * to; s < end; s = (s + 4) | 0, o = (o + 12) | 0) {
+    const x0 = d[s]!, y0 = d[(s + 1) | 0]!, X = d[(s + 2) | 0]!, Y = d[(s + 3) | 0]!;
     out[o] = 0 + a0 * x0 + a1 * x1;
-    out[o + 1] = 0 + a0 * y0 + a1 * y1;
-    out[o + 2] = 0 + b0 * x0 + b1 * x1;
-    out[o + 3] = 0 + b0 * y0 + b1 * y1;
-    out[o + 4] = 0 + c0 * x0;
-    out[o + 5] = 0 + c0 * y0;
-    out[o + 6] = 0 + a0 * X + a1 * x0;
-    out[o + 7] = 0 + a0 * Y + a1 * y0;
-    out[o + 8] = 0 + b0 * X + b1 * x0;
-    out[o + 9] = 0 + b0 * Y + b1 * y0;
-    out[o + 10] = 0 + c0 * X;
-    out[o + 11] = 0 + c0 * Y;
+    out[(o + 1) | 0] = 0 + a0 * y0 + a1 * y1;
+    out[(o + 2) | 0] = 0 + b0 * x0 + b1 * x1;
+    out[(o + 3) | 0] = 0 + b0 * y0 + b1 * y1;
+    out[(o + 4) | 0] = 0 + c0 * x0;
+    out[(o + 5) | 0] = 0 + c0 * y0;
+    out[(o + 6) | 0] = 0 + a0 * X + a1 * x0;
+    out[(o + 7) | 0] = 0 + a0 * Y + a1 * y0;
+    out[(o + 8) | 0] = 0 + b0 * X + b1 * x0;
+    out[(o + 9) | 0] = 0 + b0 * Y + b1 * y0;
+    out[(o + 10) | 0] = 0 + c0 * X;
+    out[(o + 11) | 0] = 0 + c0 * Y;
     x1 = X; y1 = Y;
   }
 }
@@ -72,20 +72,20 @@ function planar3x6({ data: d, phases, from, to, out }: InteriorRun): void {
   const b0 = w[2]!, b1 = w[3]!;
   const c0 = w[4]!, c1 = w[5]!;
   let x1 = d[2 * from - 2]!, y1 = d[2 * from - 1]!;
-  for (let s = 2 * from, o = 6 * from, end = 2 * to; s < end; s += 4, o += 12) {
-    const x0 = d[s]!, y0 = d[s + 1]!, X = d[s + 2]!, Y = d[s + 3]!;
+  for (let s = 2 * from, o = 6 * from, end = 2 * to; s < end; s = (s + 4) | 0, o = (o + 12) | 0) {
+    const x0 = d[s]!, y0 = d[(s + 1) | 0]!, X = d[(s + 2) | 0]!, Y = d[(s + 3) | 0]!;
     out[o] = 0 + a0 * x0 + a1 * x1;
-    out[o + 1] = 0 + a0 * y0 + a1 * y1;
-    out[o + 2] = 0 + b0 * x0 + b1 * x1;
-    out[o + 3] = 0 + b0 * y0 + b1 * y1;
-    out[o + 4] = 0 + c0 * x0 + c1 * x1;
-    out[o + 5] = 0 + c0 * y0 + c1 * y1;
-    out[o + 6] = 0 + a0 * X + a1 * x0;
-    out[o + 7] = 0 + a0 * Y + a1 * y0;
-    out[o + 8] = 0 + b0 * X + b1 * x0;
-    out[o + 9] = 0 + b0 * Y + b1 * y0;
-    out[o + 10] = 0 + c0 * X + c1 * x0;
-    out[o + 11] = 0 + c0 * Y + c1 * y0;
+    out[(o + 1) | 0] = 0 + a0 * y0 + a1 * y1;
+    out[(o + 2) | 0] = 0 + b0 * x0 + b1 * x1;
+    out[(o + 3) | 0] = 0 + b0 * y0 + b1 * y1;
+    out[(o + 4) | 0] = 0 + c0 * x0 + c1 * x1;
+    out[(o + 5) | 0] = 0 + c0 * y0 + c1 * y1;
+    out[(o + 6) | 0] = 0 + a0 * X + a1 * x0;
+    out[(o + 7) | 0] = 0 + a0 * Y + a1 * y0;
+    out[(o + 8) | 0] = 0 + b0 * X + b1 * x0;
+    out[(o + 9) | 0] = 0 + b0 * Y + b1 * y0;
+    out[(o + 10) | 0] = 0 + c0 * X + c1 * x0;
+    out[(o + 11) | 0] = 0 + c0 * Y + c1 * y0;
     x1 = X; y1 = Y;
   }
 }
@@ -97,20 +97,20 @@ function planar3x7({ data: d, phases, from, to, out }: InteriorRun): void {
   const b0 = w[3]!, b1 = w[4]!;
   const c0 = w[6]!, c1 = w[7]!;
   let x1 = d[2 * from - 2]!, y1 = d[2 * from - 1]!, x2 = d[2 * from - 4]!, y2 = d[2 * from - 3]!;
-  for (let s = 2 * from, o = 6 * from, end = 2 * to; s < end; s += 4, o += 12) {
-    const x0 = d[s]!, y0 = d[s + 1]!, X = d[s + 2]!, Y = d[s + 3]!;
+  for (let s = 2 * from, o = 6 * from, end = 2 * to; s < end; s = (s + 4) | 0, o = (o + 12) | 0) {
+    const x0 = d[s]!, y0 = d[(s + 1) | 0]!, X = d[(s + 2) | 0]!, Y = d[(s + 3) | 0]!;
     out[o] = 0 + a0 * x0 + a1 * x1 + a2 * x2;
-    out[o + 1] = 0 + a0 * y0 + a1 * y1 + a2 * y2;
-    out[o + 2] = 0 + b0 * x0 + b1 * x1;
-    out[o + 3] = 0 + b0 * y0 + b1 * y1;
-    out[o + 4] = 0 + c0 * x0 + c1 * x1;
-    out[o + 5] = 0 + c0 * y0 + c1 * y1;
-    out[o + 6] = 0 + a0 * X + a1 * x0 + a2 * x1;
-    out[o + 7] = 0 + a0 * Y + a1 * y0 + a2 * y1;
-    out[o + 8] = 0 + b0 * X + b1 * x0;
-    out[o + 9] = 0 + b0 * Y + b1 * y0;
-    out[o + 10] = 0 + c0 * X + c1 * x0;
-    out[o + 11] = 0 + c0 * Y + c1 * y0;
+    out[(o + 1) | 0] = 0 + a0 * y0 + a1 * y1 + a2 * y2;
+    out[(o + 2) | 0] = 0 + b0 * x0 + b1 * x1;
+    out[(o + 3) | 0] = 0 + b0 * y0 + b1 * y1;
+    out[(o + 4) | 0] = 0 + c0 * x0 + c1 * x1;
+    out[(o + 5) | 0] = 0 + c0 * y0 + c1 * y1;
+    out[(o + 6) | 0] = 0 + a0 * X + a1 * x0 + a2 * x1;
+    out[(o + 7) | 0] = 0 + a0 * Y + a1 * y0 + a2 * y1;
+    out[(o + 8) | 0] = 0 + b0 * X + b1 * x0;
+    out[(o + 9) | 0] = 0 + b0 * Y + b1 * y0;
+    out[(o + 10) | 0] = 0 + c0 * X + c1 * x0;
+    out[(o + 11) | 0] = 0 + c0 * Y + c1 * y0;
     x2 = x0; y2 = y0; x1 = X; y1 = Y;
   }
 }
@@ -122,20 +122,20 @@ function planar3x8({ data: d, phases, from, to, out }: InteriorRun): void {
   const b0 = w[3]!, b1 = w[4]!, b2 = w[5]!;
   const c0 = w[6]!, c1 = w[7]!;
   let x1 = d[2 * from - 2]!, y1 = d[2 * from - 1]!, x2 = d[2 * from - 4]!, y2 = d[2 * from - 3]!;
-  for (let s = 2 * from, o = 6 * from, end = 2 * to; s < end; s += 4, o += 12) {
-    const x0 = d[s]!, y0 = d[s + 1]!, X = d[s + 2]!, Y = d[s + 3]!;
+  for (let s = 2 * from, o = 6 * from, end = 2 * to; s < end; s = (s + 4) | 0, o = (o + 12) | 0) {
+    const x0 = d[s]!, y0 = d[(s + 1) | 0]!, X = d[(s + 2) | 0]!, Y = d[(s + 3) | 0]!;
     out[o] = 0 + a0 * x0 + a1 * x1 + a2 * x2;
-    out[o + 1] = 0 + a0 * y0 + a1 * y1 + a2 * y2;
-    out[o + 2] = 0 + b0 * x0 + b1 * x1 + b2 * x2;
-    out[o + 3] = 0 + b0 * y0 + b1 * y1 + b2 * y2;
-    out[o + 4] = 0 + c0 * x0 + c1 * x1;
-    out[o + 5] = 0 + c0 * y0 + c1 * y1;
-    out[o + 6] = 0 + a0 * X + a1 * x0 + a2 * x1;
-    out[o + 7] = 0 + a0 * Y + a1 * y0 + a2 * y1;
-    out[o + 8] = 0 + b0 * X + b1 * x0 + b2 * x1;
-    out[o + 9] = 0 + b0 * Y + b1 * y0 + b2 * y1;
-    out[o + 10] = 0 + c0 * X + c1 * x0;
-    out[o + 11] = 0 + c0 * Y + c1 * y0;
+    out[(o + 1) | 0] = 0 + a0 * y0 + a1 * y1 + a2 * y2;
+    out[(o + 2) | 0] = 0 + b0 * x0 + b1 * x1 + b2 * x2;
+    out[(o + 3) | 0] = 0 + b0 * y0 + b1 * y1 + b2 * y2;
+    out[(o + 4) | 0] = 0 + c0 * x0 + c1 * x1;
+    out[(o + 5) | 0] = 0 + c0 * y0 + c1 * y1;
+    out[(o + 6) | 0] = 0 + a0 * X + a1 * x0 + a2 * x1;
+    out[(o + 7) | 0] = 0 + a0 * Y + a1 * y0 + a2 * y1;
+    out[(o + 8) | 0] = 0 + b0 * X + b1 * x0 + b2 * x1;
+    out[(o + 9) | 0] = 0 + b0 * Y + b1 * y0 + b2 * y1;
+    out[(o + 10) | 0] = 0 + c0 * X + c1 * x0;
+    out[(o + 11) | 0] = 0 + c0 * Y + c1 * y0;
     x2 = x0; y2 = y0; x1 = X; y1 = Y;
   }
 }
@@ -147,20 +147,20 @@ function planar3x9({ data: d, phases, from, to, out }: InteriorRun): void {
   const b0 = w[3]!, b1 = w[4]!, b2 = w[5]!;
   const c0 = w[6]!, c1 = w[7]!, c2 = w[8]!;
   let x1 = d[2 * from - 2]!, y1 = d[2 * from - 1]!, x2 = d[2 * from - 4]!, y2 = d[2 * from - 3]!;
-  for (let s = 2 * from, o = 6 * from, end = 2 * to; s < end; s += 4, o += 12) {
-    const x0 = d[s]!, y0 = d[s + 1]!, X = d[s + 2]!, Y = d[s + 3]!;
+  for (let s = 2 * from, o = 6 * from, end = 2 * to; s < end; s = (s + 4) | 0, o = (o + 12) | 0) {
+    const x0 = d[s]!, y0 = d[(s + 1) | 0]!, X = d[(s + 2) | 0]!, Y = d[(s + 3) | 0]!;
     out[o] = 0 + a0 * x0 + a1 * x1 + a2 * x2;
-    out[o + 1] = 0 + a0 * y0 + a1 * y1 + a2 * y2;
-    out[o + 2] = 0 + b0 * x0 + b1 * x1 + b2 * x2;
-    out[o + 3] = 0 + b0 * y0 + b1 * y1 + b2 * y2;
-    out[o + 4] = 0 + c0 * x0 + c1 * x1 + c2 * x2;
-    out[o + 5] = 0 + c0 * y0 + c1 * y1 + c2 * y2;
-    out[o + 6] = 0 + a0 * X + a1 * x0 + a2 * x1;
-    out[o + 7] = 0 + a0 * Y + a1 * y0 + a2 * y1;
-    out[o + 8] = 0 + b0 * X + b1 * x0 + b2 * x1;
-    out[o + 9] = 0 + b0 * Y + b1 * y0 + b2 * y1;
-    out[o + 10] = 0 + c0 * X + c1 * x0 + c2 * x1;
-    out[o + 11] = 0 + c0 * Y + c1 * y0 + c2 * y1;
+    out[(o + 1) | 0] = 0 + a0 * y0 + a1 * y1 + a2 * y2;
+    out[(o + 2) | 0] = 0 + b0 * x0 + b1 * x1 + b2 * x2;
+    out[(o + 3) | 0] = 0 + b0 * y0 + b1 * y1 + b2 * y2;
+    out[(o + 4) | 0] = 0 + c0 * x0 + c1 * x1 + c2 * x2;
+    out[(o + 5) | 0] = 0 + c0 * y0 + c1 * y1 + c2 * y2;
+    out[(o + 6) | 0] = 0 + a0 * X + a1 * x0 + a2 * x1;
+    out[(o + 7) | 0] = 0 + a0 * Y + a1 * y0 + a2 * y1;
+    out[(o + 8) | 0] = 0 + b0 * X + b1 * x0 + b2 * x1;
+    out[(o + 9) | 0] = 0 + b0 * Y + b1 * y0 + b2 * y1;
+    out[(o + 10) | 0] = 0 + c0 * X + c1 * x0 + c2 * x1;
+    out[(o + 11) | 0] = 0 + c0 * Y + c1 * y0 + c2 * y1;
     x2 = x0; y2 = y0; x1 = X; y1 = Y;
   }
 }

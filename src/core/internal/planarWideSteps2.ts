@@ -19,16 +19,16 @@ function planar2x7({ data: d, phases, from, to, out }: InteriorRun): void {
   const a0 = w[0]!, a1 = w[1]!, a2 = w[2]!, a3 = w[3]!;
   const b0 = w[4]!, b1 = w[5]!, b2 = w[6]!;
   let x1 = d[2 * from - 2]!, y1 = d[2 * from - 1]!, x2 = d[2 * from - 4]!, y2 = d[2 * from - 3]!, x3 = d[2 * from - 6]!, y3 = d[2 * from - 5]!;
-  for (let s = 2 * from, o = 4 * from, end = 2 * to; s < end; s += 4, o += 8) {
-    const x0 = d[s]!, y0 = d[s + 1]!, X = d[s + 2]!, Y = d[s + 3]!;
+  for (let s = 2 * from, o = 4 * from, end = 2 * to; s < end; s = (s + 4) | 0, o = (o + 8) | 0) {
+    const x0 = d[s]!, y0 = d[(s + 1) | 0]!, X = d[(s + 2) | 0]!, Y = d[(s + 3) | 0]!;
     out[o] = 0 + a0 * x0 + a1 * x1 + a2 * x2 + a3 * x3;
-    out[o + 1] = 0 + a0 * y0 + a1 * y1 + a2 * y2 + a3 * y3;
-    out[o + 2] = 0 + b0 * x0 + b1 * x1 + b2 * x2;
-    out[o + 3] = 0 + b0 * y0 + b1 * y1 + b2 * y2;
-    out[o + 4] = 0 + a0 * X + a1 * x0 + a2 * x1 + a3 * x2;
-    out[o + 5] = 0 + a0 * Y + a1 * y0 + a2 * y1 + a3 * y2;
-    out[o + 6] = 0 + b0 * X + b1 * x0 + b2 * x1;
-    out[o + 7] = 0 + b0 * Y + b1 * y0 + b2 * y1;
+    out[(o + 1) | 0] = 0 + a0 * y0 + a1 * y1 + a2 * y2 + a3 * y3;
+    out[(o + 2) | 0] = 0 + b0 * x0 + b1 * x1 + b2 * x2;
+    out[(o + 3) | 0] = 0 + b0 * y0 + b1 * y1 + b2 * y2;
+    out[(o + 4) | 0] = 0 + a0 * X + a1 * x0 + a2 * x1 + a3 * x2;
+    out[(o + 5) | 0] = 0 + a0 * Y + a1 * y0 + a2 * y1 + a3 * y2;
+    out[(o + 6) | 0] = 0 + b0 * X + b1 * x0 + b2 * x1;
+    out[(o + 7) | 0] = 0 + b0 * Y + b1 * y0 + b2 * y1;
     x3 = x1; y3 = y1; x2 = x0; y2 = y0; x1 = X; y1 = Y;
   }
 }
@@ -39,16 +39,16 @@ function planar2x8({ data: d, phases, from, to, out }: InteriorRun): void {
   const a0 = w[0]!, a1 = w[1]!, a2 = w[2]!, a3 = w[3]!;
   const b0 = w[4]!, b1 = w[5]!, b2 = w[6]!, b3 = w[7]!;
   let x1 = d[2 * from - 2]!, y1 = d[2 * from - 1]!, x2 = d[2 * from - 4]!, y2 = d[2 * from - 3]!, x3 = d[2 * from - 6]!, y3 = d[2 * from - 5]!;
-  for (let s = 2 * from, o = 4 * from, end = 2 * to; s < end; s += 4, o += 8) {
-    const x0 = d[s]!, y0 = d[s + 1]!, X = d[s + 2]!, Y = d[s + 3]!;
+  for (let s = 2 * from, o = 4 * from, end = 2 * to; s < end; s = (s + 4) | 0, o = (o + 8) | 0) {
+    const x0 = d[s]!, y0 = d[(s + 1) | 0]!, X = d[(s + 2) | 0]!, Y = d[(s + 3) | 0]!;
     out[o] = 0 + a0 * x0 + a1 * x1 + a2 * x2 + a3 * x3;
-    out[o + 1] = 0 + a0 * y0 + a1 * y1 + a2 * y2 + a3 * y3;
-    out[o + 2] = 0 + b0 * x0 + b1 * x1 + b2 * x2 + b3 * x3;
-    out[o + 3] = 0 + b0 * y0 + b1 * y1 + b2 * y2 + b3 * y3;
-    out[o + 4] = 0 + a0 * X + a1 * x0 + a2 * x1 + a3 * x2;
-    out[o + 5] = 0 + a0 * Y + a1 * y0 + a2 * y1 + a3 * y2;
-    out[o + 6] = 0 + b0 * X + b1 * x0 + b2 * x1 + b3 * x2;
-    out[o + 7] = 0 + b0 * Y + b1 * y0 + b2 * y1 + b3 * y2;
+    out[(o + 1) | 0] = 0 + a0 * y0 + a1 * y1 + a2 * y2 + a3 * y3;
+    out[(o + 2) | 0] = 0 + b0 * x0 + b1 * x1 + b2 * x2 + b3 * x3;
+    out[(o + 3) | 0] = 0 + b0 * y0 + b1 * y1 + b2 * y2 + b3 * y3;
+    out[(o + 4) | 0] = 0 + a0 * X + a1 * x0 + a2 * x1 + a3 * x2;
+    out[(o + 5) | 0] = 0 + a0 * Y + a1 * y0 + a2 * y1 + a3 * y2;
+    out[(o + 6) | 0] = 0 + b0 * X + b1 * x0 + b2 * x1 + b3 * x2;
+    out[(o + 7) | 0] = 0 + b0 * Y + b1 * y0 + b2 * y1 + b3 * y2;
     x3 = x1; y3 = y1; x2 = x0; y2 = y0; x1 = X; y1 = Y;
   }
 }
@@ -59,16 +59,16 @@ function planar2x9({ data: d, phases, from, to, out }: InteriorRun): void {
   const a0 = w[0]!, a1 = w[1]!, a2 = w[2]!, a3 = w[3]!, a4 = w[4]!;
   const b0 = w[5]!, b1 = w[6]!, b2 = w[7]!, b3 = w[8]!;
   let x1 = d[2 * from - 2]!, y1 = d[2 * from - 1]!, x2 = d[2 * from - 4]!, y2 = d[2 * from - 3]!, x3 = d[2 * from - 6]!, y3 = d[2 * from - 5]!, x4 = d[2 * from - 8]!, y4 = d[2 * from - 7]!;
-  for (let s = 2 * from, o = 4 * from, end = 2 * to; s < end; s += 4, o += 8) {
-    const x0 = d[s]!, y0 = d[s + 1]!, X = d[s + 2]!, Y = d[s + 3]!;
+  for (let s = 2 * from, o = 4 * from, end = 2 * to; s < end; s = (s + 4) | 0, o = (o + 8) | 0) {
+    const x0 = d[s]!, y0 = d[(s + 1) | 0]!, X = d[(s + 2) | 0]!, Y = d[(s + 3) | 0]!;
     out[o] = 0 + a0 * x0 + a1 * x1 + a2 * x2 + a3 * x3 + a4 * x4;
-    out[o + 1] = 0 + a0 * y0 + a1 * y1 + a2 * y2 + a3 * y3 + a4 * y4;
-    out[o + 2] = 0 + b0 * x0 + b1 * x1 + b2 * x2 + b3 * x3;
-    out[o + 3] = 0 + b0 * y0 + b1 * y1 + b2 * y2 + b3 * y3;
-    out[o + 4] = 0 + a0 * X + a1 * x0 + a2 * x1 + a3 * x2 + a4 * x3;
-    out[o + 5] = 0 + a0 * Y + a1 * y0 + a2 * y1 + a3 * y2 + a4 * y3;
-    out[o + 6] = 0 + b0 * X + b1 * x0 + b2 * x1 + b3 * x2;
-    out[o + 7] = 0 + b0 * Y + b1 * y0 + b2 * y1 + b3 * y2;
+    out[(o + 1) | 0] = 0 + a0 * y0 + a1 * y1 + a2 * y2 + a3 * y3 + a4 * y4;
+    out[(o + 2) | 0] = 0 + b0 * x0 + b1 * x1 + b2 * x2 + b3 * x3;
+    out[(o + 3) | 0] = 0 + b0 * y0 + b1 * y1 + b2 * y2 + b3 * y3;
+    out[(o + 4) | 0] = 0 + a0 * X + a1 * x0 + a2 * x1 + a3 * x2 + a4 * x3;
+    out[(o + 5) | 0] = 0 + a0 * Y + a1 * y0 + a2 * y1 + a3 * y2 + a4 * y3;
+    out[(o + 6) | 0] = 0 + b0 * X + b1 * x0 + b2 * x1 + b3 * x2;
+    out[(o + 7) | 0] = 0 + b0 * Y + b1 * y0 + b2 * y1 + b3 * y2;
     x4 = x2; y4 = y2; x3 = x1; y3 = y1; x2 = x0; y2 = y0; x1 = X; y1 = Y;
   }
 }
@@ -79,16 +79,16 @@ function planar2x10({ data: d, phases, from, to, out }: InteriorRun): void {
   const a0 = w[0]!, a1 = w[1]!, a2 = w[2]!, a3 = w[3]!, a4 = w[4]!;
   const b0 = w[5]!, b1 = w[6]!, b2 = w[7]!, b3 = w[8]!, b4 = w[9]!;
   let x1 = d[2 * from - 2]!, y1 = d[2 * from - 1]!, x2 = d[2 * from - 4]!, y2 = d[2 * from - 3]!, x3 = d[2 * from - 6]!, y3 = d[2 * from - 5]!, x4 = d[2 * from - 8]!, y4 = d[2 * from - 7]!;
-  for (let s = 2 * from, o = 4 * from, end = 2 * to; s < end; s += 4, o += 8) {
-    const x0 = d[s]!, y0 = d[s + 1]!, X = d[s + 2]!, Y = d[s + 3]!;
+  for (let s = 2 * from, o = 4 * from, end = 2 * to; s < end; s = (s + 4) | 0, o = (o + 8) | 0) {
+    const x0 = d[s]!, y0 = d[(s + 1) | 0]!, X = d[(s + 2) | 0]!, Y = d[(s + 3) | 0]!;
     out[o] = 0 + a0 * x0 + a1 * x1 + a2 * x2 + a3 * x3 + a4 * x4;
-    out[o + 1] = 0 + a0 * y0 + a1 * y1 + a2 * y2 + a3 * y3 + a4 * y4;
-    out[o + 2] = 0 + b0 * x0 + b1 * x1 + b2 * x2 + b3 * x3 + b4 * x4;
-    out[o + 3] = 0 + b0 * y0 + b1 * y1 + b2 * y2 + b3 * y3 + b4 * y4;
-    out[o + 4] = 0 + a0 * X + a1 * x0 + a2 * x1 + a3 * x2 + a4 * x3;
-    out[o + 5] = 0 + a0 * Y + a1 * y0 + a2 * y1 + a3 * y2 + a4 * y3;
-    out[o + 6] = 0 + b0 * X + b1 * x0 + b2 * x1 + b3 * x2 + b4 * x3;
-    out[o + 7] = 0 + b0 * Y + b1 * y0 + b2 * y1 + b3 * y2 + b4 * y3;
+    out[(o + 1) | 0] = 0 + a0 * y0 + a1 * y1 + a2 * y2 + a3 * y3 + a4 * y4;
+    out[(o + 2) | 0] = 0 + b0 * x0 + b1 * x1 + b2 * x2 + b3 * x3 + b4 * x4;
+    out[(o + 3) | 0] = 0 + b0 * y0 + b1 * y1 + b2 * y2 + b3 * y3 + b4 * y4;
+    out[(o + 4) | 0] = 0 + a0 * X + a1 * x0 + a2 * x1 + a3 * x2 + a4 * x3;
+    out[(o + 5) | 0] = 0 + a0 * Y + a1 * y0 + a2 * y1 + a3 * y2 + a4 * y3;
+    out[(o + 6) | 0] = 0 + b0 * X + b1 * x0 + b2 * x1 + b3 * x2 + b4 * x3;
+    out[(o + 7) | 0] = 0 + b0 * Y + b1 * y0 + b2 * y1 + b3 * y2 + b4 * y3;
     x4 = x2; y4 = y2; x3 = x1; y3 = y1; x2 = x0; y2 = y0; x1 = X; y1 = Y;
   }
 }

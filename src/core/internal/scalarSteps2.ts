@@ -19,12 +19,12 @@ function scalar2x3({ data: d, phases, from, to, out }: InteriorRun): void {
   const a0 = w[0]!, a1 = w[1]!;
   const b0 = w[2]!;
   let v1 = d[from - 1]!;
-  for (let s = from, o = 2 * from, end = to; s < end; s += 2, o += 4) {
-    const v0 = d[s]!, u = d[s + 1]!;
+  for (let s = from, o = 2 * from, end = to; s < end; s = (s + 2) | 0, o = (o + 4) | 0) {
+    const v0 = d[s]!, u = d[(s + 1) | 0]!;
     out[o] = 0 + a0 * v0 + a1 * v1;
-    out[o + 1] = 0 + b0 * v0;
-    out[o + 2] = 0 + a0 * u + a1 * v0;
-    out[o + 3] = 0 + b0 * u;
+    out[(o + 1) | 0] = 0 + b0 * v0;
+    out[(o + 2) | 0] = 0 + a0 * u + a1 * v0;
+    out[(o + 3) | 0] = 0 + b0 * u;
     v1 = u;
   }
 }
@@ -35,12 +35,12 @@ function scalar2x4({ data: d, phases, from, to, out }: InteriorRun): void {
   const a0 = w[0]!, a1 = w[1]!;
   const b0 = w[2]!, b1 = w[3]!;
   let v1 = d[from - 1]!;
-  for (let s = from, o = 2 * from, end = to; s < end; s += 2, o += 4) {
-    const v0 = d[s]!, u = d[s + 1]!;
+  for (let s = from, o = 2 * from, end = to; s < end; s = (s + 2) | 0, o = (o + 4) | 0) {
+    const v0 = d[s]!, u = d[(s + 1) | 0]!;
     out[o] = 0 + a0 * v0 + a1 * v1;
-    out[o + 1] = 0 + b0 * v0 + b1 * v1;
-    out[o + 2] = 0 + a0 * u + a1 * v0;
-    out[o + 3] = 0 + b0 * u + b1 * v0;
+    out[(o + 1) | 0] = 0 + b0 * v0 + b1 * v1;
+    out[(o + 2) | 0] = 0 + a0 * u + a1 * v0;
+    out[(o + 3) | 0] = 0 + b0 * u + b1 * v0;
     v1 = u;
   }
 }
@@ -51,12 +51,12 @@ function scalar2x5({ data: d, phases, from, to, out }: InteriorRun): void {
   const a0 = w[0]!, a1 = w[1]!, a2 = w[2]!;
   const b0 = w[3]!, b1 = w[4]!;
   let v1 = d[from - 1]!, v2 = d[from - 2]!;
-  for (let s = from, o = 2 * from, end = to; s < end; s += 2, o += 4) {
-    const v0 = d[s]!, u = d[s + 1]!;
+  for (let s = from, o = 2 * from, end = to; s < end; s = (s + 2) | 0, o = (o + 4) | 0) {
+    const v0 = d[s]!, u = d[(s + 1) | 0]!;
     out[o] = 0 + a0 * v0 + a1 * v1 + a2 * v2;
-    out[o + 1] = 0 + b0 * v0 + b1 * v1;
-    out[o + 2] = 0 + a0 * u + a1 * v0 + a2 * v1;
-    out[o + 3] = 0 + b0 * u + b1 * v0;
+    out[(o + 1) | 0] = 0 + b0 * v0 + b1 * v1;
+    out[(o + 2) | 0] = 0 + a0 * u + a1 * v0 + a2 * v1;
+    out[(o + 3) | 0] = 0 + b0 * u + b1 * v0;
     v2 = v0; v1 = u;
   }
 }
@@ -67,12 +67,12 @@ function scalar2x6({ data: d, phases, from, to, out }: InteriorRun): void {
   const a0 = w[0]!, a1 = w[1]!, a2 = w[2]!;
   const b0 = w[3]!, b1 = w[4]!, b2 = w[5]!;
   let v1 = d[from - 1]!, v2 = d[from - 2]!;
-  for (let s = from, o = 2 * from, end = to; s < end; s += 2, o += 4) {
-    const v0 = d[s]!, u = d[s + 1]!;
+  for (let s = from, o = 2 * from, end = to; s < end; s = (s + 2) | 0, o = (o + 4) | 0) {
+    const v0 = d[s]!, u = d[(s + 1) | 0]!;
     out[o] = 0 + a0 * v0 + a1 * v1 + a2 * v2;
-    out[o + 1] = 0 + b0 * v0 + b1 * v1 + b2 * v2;
-    out[o + 2] = 0 + a0 * u + a1 * v0 + a2 * v1;
-    out[o + 3] = 0 + b0 * u + b1 * v0 + b2 * v1;
+    out[(o + 1) | 0] = 0 + b0 * v0 + b1 * v1 + b2 * v2;
+    out[(o + 2) | 0] = 0 + a0 * u + a1 * v0 + a2 * v1;
+    out[(o + 3) | 0] = 0 + b0 * u + b1 * v0 + b2 * v1;
     v2 = v0; v1 = u;
   }
 }

@@ -22,14 +22,14 @@ function scalar3x4({ data: d, phases, from, to, out }: InteriorRun): void {
   const b0 = w[2]!;
   const c0 = w[4]!;
   let v1 = d[from - 1]!;
-  for (let s = from, o = 3 * from, end = to; s < end; s += 2, o += 6) {
-    const v0 = d[s]!, u = d[s + 1]!;
+  for (let s = from, o = 3 * from, end = to; s < end; s = (s + 2) | 0, o = (o + 6) | 0) {
+    const v0 = d[s]!, u = d[(s + 1) | 0]!;
     out[o] = 0 + a0 * v0 + a1 * v1;
-    out[o + 1] = 0 + b0 * v0;
-    out[o + 2] = 0 + c0 * v0;
-    out[o + 3] = 0 + a0 * u + a1 * v0;
-    out[o + 4] = 0 + b0 * u;
-    out[o + 5] = 0 + c0 * u;
+    out[(o + 1) | 0] = 0 + b0 * v0;
+    out[(o + 2) | 0] = 0 + c0 * v0;
+    out[(o + 3) | 0] = 0 + a0 * u + a1 * v0;
+    out[(o + 4) | 0] = 0 + b0 * u;
+    out[(o + 5) | 0] = 0 + c0 * u;
     v1 = u;
   }
 }
@@ -41,14 +41,14 @@ function scalar3x5({ data: d, phases, from, to, out }: InteriorRun): void {
   const b0 = w[2]!, b1 = w[3]!;
   const c0 = w[4]!;
   let v1 = d[from - 1]!;
-  for (let s = from, o = 3 * from, end = to; s < end; s += 2, o += 6) {
-    const v0 = d[s]!, u = d[s + 1]!;
+  for (let s = from, o = 3 * from, end = to; s < end; s = (s + 2) | 0, o = (o + 6) | 0) {
+    const v0 = d[s]!, u = d[(s + 1) | 0]!;
     out[o] = 0 + a0 * v0 + a1 * v1;
-    out[o + 1] = 0 + b0 * v0 + b1 * v1;
-    out[o + 2] = 0 + c0 * v0;
-    out[o + 3] = 0 + a0 * u + a1 * v0;
-    out[o + 4] = 0 + b0 * u + b1 * v0;
-    out[o + 5] = 0 + c0 * u;
+    out[(o + 1) | 0] = 0 + b0 * v0 + b1 * v1;
+    out[(o + 2) | 0] = 0 + c0 * v0;
+    out[(o + 3) | 0] = 0 + a0 * u + a1 * v0;
+    out[(o + 4) | 0] = 0 + b0 * u + b1 * v0;
+    out[(o + 5) | 0] = 0 + c0 * u;
     v1 = u;
   }
 }
@@ -60,14 +60,14 @@ function scalar3x6({ data: d, phases, from, to, out }: InteriorRun): void {
   const b0 = w[2]!, b1 = w[3]!;
   const c0 = w[4]!, c1 = w[5]!;
   let v1 = d[from - 1]!;
-  for (let s = from, o = 3 * from, end = to; s < end; s += 2, o += 6) {
-    const v0 = d[s]!, u = d[s + 1]!;
+  for (let s = from, o = 3 * from, end = to; s < end; s = (s + 2) | 0, o = (o + 6) | 0) {
+    const v0 = d[s]!, u = d[(s + 1) | 0]!;
     out[o] = 0 + a0 * v0 + a1 * v1;
-    out[o + 1] = 0 + b0 * v0 + b1 * v1;
-    out[o + 2] = 0 + c0 * v0 + c1 * v1;
-    out[o + 3] = 0 + a0 * u + a1 * v0;
-    out[o + 4] = 0 + b0 * u + b1 * v0;
-    out[o + 5] = 0 + c0 * u + c1 * v0;
+    out[(o + 1) | 0] = 0 + b0 * v0 + b1 * v1;
+    out[(o + 2) | 0] = 0 + c0 * v0 + c1 * v1;
+    out[(o + 3) | 0] = 0 + a0 * u + a1 * v0;
+    out[(o + 4) | 0] = 0 + b0 * u + b1 * v0;
+    out[(o + 5) | 0] = 0 + c0 * u + c1 * v0;
     v1 = u;
   }
 }
@@ -79,14 +79,14 @@ function scalar3x7({ data: d, phases, from, to, out }: InteriorRun): void {
   const b0 = w[3]!, b1 = w[4]!;
   const c0 = w[6]!, c1 = w[7]!;
   let v1 = d[from - 1]!, v2 = d[from - 2]!;
-  for (let s = from, o = 3 * from, end = to; s < end; s += 2, o += 6) {
-    const v0 = d[s]!, u = d[s + 1]!;
+  for (let s = from, o = 3 * from, end = to; s < end; s = (s + 2) | 0, o = (o + 6) | 0) {
+    const v0 = d[s]!, u = d[(s + 1) | 0]!;
     out[o] = 0 + a0 * v0 + a1 * v1 + a2 * v2;
-    out[o + 1] = 0 + b0 * v0 + b1 * v1;
-    out[o + 2] = 0 + c0 * v0 + c1 * v1;
-    out[o + 3] = 0 + a0 * u + a1 * v0 + a2 * v1;
-    out[o + 4] = 0 + b0 * u + b1 * v0;
-    out[o + 5] = 0 + c0 * u + c1 * v0;
+    out[(o + 1) | 0] = 0 + b0 * v0 + b1 * v1;
+    out[(o + 2) | 0] = 0 + c0 * v0 + c1 * v1;
+    out[(o + 3) | 0] = 0 + a0 * u + a1 * v0 + a2 * v1;
+    out[(o + 4) | 0] = 0 + b0 * u + b1 * v0;
+    out[(o + 5) | 0] = 0 + c0 * u + c1 * v0;
     v2 = v0; v1 = u;
   }
 }
@@ -98,14 +98,14 @@ function scalar3x8({ data: d, phases, from, to, out }: InteriorRun): void {
   const b0 = w[3]!, b1 = w[4]!, b2 = w[5]!;
   const c0 = w[6]!, c1 = w[7]!;
   let v1 = d[from - 1]!, v2 = d[from - 2]!;
-  for (let s = from, o = 3 * from, end = to; s < end; s += 2, o += 6) {
-    const v0 = d[s]!, u = d[s + 1]!;
+  for (let s = from, o = 3 * from, end = to; s < end; s = (s + 2) | 0, o = (o + 6) | 0) {
+    const v0 = d[s]!, u = d[(s + 1) | 0]!;
     out[o] = 0 + a0 * v0 + a1 * v1 + a2 * v2;
-    out[o + 1] = 0 + b0 * v0 + b1 * v1 + b2 * v2;
-    out[o + 2] = 0 + c0 * v0 + c1 * v1;
-    out[o + 3] = 0 + a0 * u + a1 * v0 + a2 * v1;
-    out[o + 4] = 0 + b0 * u + b1 * v0 + b2 * v1;
-    out[o + 5] = 0 + c0 * u + c1 * v0;
+    out[(o + 1) | 0] = 0 + b0 * v0 + b1 * v1 + b2 * v2;
+    out[(o + 2) | 0] = 0 + c0 * v0 + c1 * v1;
+    out[(o + 3) | 0] = 0 + a0 * u + a1 * v0 + a2 * v1;
+    out[(o + 4) | 0] = 0 + b0 * u + b1 * v0 + b2 * v1;
+    out[(o + 5) | 0] = 0 + c0 * u + c1 * v0;
     v2 = v0; v1 = u;
   }
 }
@@ -117,14 +117,14 @@ function scalar3x9({ data: d, phases, from, to, out }: InteriorRun): void {
   const b0 = w[3]!, b1 = w[4]!, b2 = w[5]!;
   const c0 = w[6]!, c1 = w[7]!, c2 = w[8]!;
   let v1 = d[from - 1]!, v2 = d[from - 2]!;
-  for (let s = from, o = 3 * from, end = to; s < end; s += 2, o += 6) {
-    const v0 = d[s]!, u = d[s + 1]!;
+  for (let s = from, o = 3 * from, end = to; s < end; s = (s + 2) | 0, o = (o + 6) | 0) {
+    const v0 = d[s]!, u = d[(s + 1) | 0]!;
     out[o] = 0 + a0 * v0 + a1 * v1 + a2 * v2;
-    out[o + 1] = 0 + b0 * v0 + b1 * v1 + b2 * v2;
-    out[o + 2] = 0 + c0 * v0 + c1 * v1 + c2 * v2;
-    out[o + 3] = 0 + a0 * u + a1 * v0 + a2 * v1;
-    out[o + 4] = 0 + b0 * u + b1 * v0 + b2 * v1;
-    out[o + 5] = 0 + c0 * u + c1 * v0 + c2 * v1;
+    out[(o + 1) | 0] = 0 + b0 * v0 + b1 * v1 + b2 * v2;
+    out[(o + 2) | 0] = 0 + c0 * v0 + c1 * v1 + c2 * v2;
+    out[(o + 3) | 0] = 0 + a0 * u + a1 * v0 + a2 * v1;
+    out[(o + 4) | 0] = 0 + b0 * u + b1 * v0 + b2 * v1;
+    out[(o + 5) | 0] = 0 + c0 * u + c1 * v0 + c2 * v1;
     v2 = v0; v1 = u;
   }
 }

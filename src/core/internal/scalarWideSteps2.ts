@@ -19,12 +19,12 @@ function scalar2x7({ data: d, phases, from, to, out }: InteriorRun): void {
   const a0 = w[0]!, a1 = w[1]!, a2 = w[2]!, a3 = w[3]!;
   const b0 = w[4]!, b1 = w[5]!, b2 = w[6]!;
   let v1 = d[from - 1]!, v2 = d[from - 2]!, v3 = d[from - 3]!;
-  for (let s = from, o = 2 * from, end = to; s < end; s += 2, o += 4) {
-    const v0 = d[s]!, u = d[s + 1]!;
+  for (let s = from, o = 2 * from, end = to; s < end; s = (s + 2) | 0, o = (o + 4) | 0) {
+    const v0 = d[s]!, u = d[(s + 1) | 0]!;
     out[o] = 0 + a0 * v0 + a1 * v1 + a2 * v2 + a3 * v3;
-    out[o + 1] = 0 + b0 * v0 + b1 * v1 + b2 * v2;
-    out[o + 2] = 0 + a0 * u + a1 * v0 + a2 * v1 + a3 * v2;
-    out[o + 3] = 0 + b0 * u + b1 * v0 + b2 * v1;
+    out[(o + 1) | 0] = 0 + b0 * v0 + b1 * v1 + b2 * v2;
+    out[(o + 2) | 0] = 0 + a0 * u + a1 * v0 + a2 * v1 + a3 * v2;
+    out[(o + 3) | 0] = 0 + b0 * u + b1 * v0 + b2 * v1;
     v3 = v1; v2 = v0; v1 = u;
   }
 }
@@ -35,12 +35,12 @@ function scalar2x8({ data: d, phases, from, to, out }: InteriorRun): void {
   const a0 = w[0]!, a1 = w[1]!, a2 = w[2]!, a3 = w[3]!;
   const b0 = w[4]!, b1 = w[5]!, b2 = w[6]!, b3 = w[7]!;
   let v1 = d[from - 1]!, v2 = d[from - 2]!, v3 = d[from - 3]!;
-  for (let s = from, o = 2 * from, end = to; s < end; s += 2, o += 4) {
-    const v0 = d[s]!, u = d[s + 1]!;
+  for (let s = from, o = 2 * from, end = to; s < end; s = (s + 2) | 0, o = (o + 4) | 0) {
+    const v0 = d[s]!, u = d[(s + 1) | 0]!;
     out[o] = 0 + a0 * v0 + a1 * v1 + a2 * v2 + a3 * v3;
-    out[o + 1] = 0 + b0 * v0 + b1 * v1 + b2 * v2 + b3 * v3;
-    out[o + 2] = 0 + a0 * u + a1 * v0 + a2 * v1 + a3 * v2;
-    out[o + 3] = 0 + b0 * u + b1 * v0 + b2 * v1 + b3 * v2;
+    out[(o + 1) | 0] = 0 + b0 * v0 + b1 * v1 + b2 * v2 + b3 * v3;
+    out[(o + 2) | 0] = 0 + a0 * u + a1 * v0 + a2 * v1 + a3 * v2;
+    out[(o + 3) | 0] = 0 + b0 * u + b1 * v0 + b2 * v1 + b3 * v2;
     v3 = v1; v2 = v0; v1 = u;
   }
 }
@@ -51,12 +51,12 @@ function scalar2x9({ data: d, phases, from, to, out }: InteriorRun): void {
   const a0 = w[0]!, a1 = w[1]!, a2 = w[2]!, a3 = w[3]!, a4 = w[4]!;
   const b0 = w[5]!, b1 = w[6]!, b2 = w[7]!, b3 = w[8]!;
   let v1 = d[from - 1]!, v2 = d[from - 2]!, v3 = d[from - 3]!, v4 = d[from - 4]!;
-  for (let s = from, o = 2 * from, end = to; s < end; s += 2, o += 4) {
-    const v0 = d[s]!, u = d[s + 1]!;
+  for (let s = from, o = 2 * from, end = to; s < end; s = (s + 2) | 0, o = (o + 4) | 0) {
+    const v0 = d[s]!, u = d[(s + 1) | 0]!;
     out[o] = 0 + a0 * v0 + a1 * v1 + a2 * v2 + a3 * v3 + a4 * v4;
-    out[o + 1] = 0 + b0 * v0 + b1 * v1 + b2 * v2 + b3 * v3;
-    out[o + 2] = 0 + a0 * u + a1 * v0 + a2 * v1 + a3 * v2 + a4 * v3;
-    out[o + 3] = 0 + b0 * u + b1 * v0 + b2 * v1 + b3 * v2;
+    out[(o + 1) | 0] = 0 + b0 * v0 + b1 * v1 + b2 * v2 + b3 * v3;
+    out[(o + 2) | 0] = 0 + a0 * u + a1 * v0 + a2 * v1 + a3 * v2 + a4 * v3;
+    out[(o + 3) | 0] = 0 + b0 * u + b1 * v0 + b2 * v1 + b3 * v2;
     v4 = v2; v3 = v1; v2 = v0; v1 = u;
   }
 }
@@ -67,12 +67,12 @@ function scalar2x10({ data: d, phases, from, to, out }: InteriorRun): void {
   const a0 = w[0]!, a1 = w[1]!, a2 = w[2]!, a3 = w[3]!, a4 = w[4]!;
   const b0 = w[5]!, b1 = w[6]!, b2 = w[7]!, b3 = w[8]!, b4 = w[9]!;
   let v1 = d[from - 1]!, v2 = d[from - 2]!, v3 = d[from - 3]!, v4 = d[from - 4]!;
-  for (let s = from, o = 2 * from, end = to; s < end; s += 2, o += 4) {
-    const v0 = d[s]!, u = d[s + 1]!;
+  for (let s = from, o = 2 * from, end = to; s < end; s = (s + 2) | 0, o = (o + 4) | 0) {
+    const v0 = d[s]!, u = d[(s + 1) | 0]!;
     out[o] = 0 + a0 * v0 + a1 * v1 + a2 * v2 + a3 * v3 + a4 * v4;
-    out[o + 1] = 0 + b0 * v0 + b1 * v1 + b2 * v2 + b3 * v3 + b4 * v4;
-    out[o + 2] = 0 + a0 * u + a1 * v0 + a2 * v1 + a3 * v2 + a4 * v3;
-    out[o + 3] = 0 + b0 * u + b1 * v0 + b2 * v1 + b3 * v2 + b4 * v3;
+    out[(o + 1) | 0] = 0 + b0 * v0 + b1 * v1 + b2 * v2 + b3 * v3 + b4 * v4;
+    out[(o + 2) | 0] = 0 + a0 * u + a1 * v0 + a2 * v1 + a3 * v2 + a4 * v3;
+    out[(o + 3) | 0] = 0 + b0 * u + b1 * v0 + b2 * v1 + b3 * v2 + b4 * v3;
     v4 = v2; v3 = v1; v2 = v0; v1 = u;
   }
 }

@@ -22,14 +22,14 @@ function scalar3x10({ data: d, phases, from, to, out }: InteriorRun): void {
   const b0 = w[4]!, b1 = w[5]!, b2 = w[6]!;
   const c0 = w[8]!, c1 = w[9]!, c2 = w[10]!;
   let v1 = d[from - 1]!, v2 = d[from - 2]!, v3 = d[from - 3]!;
-  for (let s = from, o = 3 * from, end = to; s < end; s += 2, o += 6) {
-    const v0 = d[s]!, u = d[s + 1]!;
+  for (let s = from, o = 3 * from, end = to; s < end; s = (s + 2) | 0, o = (o + 6) | 0) {
+    const v0 = d[s]!, u = d[(s + 1) | 0]!;
     out[o] = 0 + a0 * v0 + a1 * v1 + a2 * v2 + a3 * v3;
-    out[o + 1] = 0 + b0 * v0 + b1 * v1 + b2 * v2;
-    out[o + 2] = 0 + c0 * v0 + c1 * v1 + c2 * v2;
-    out[o + 3] = 0 + a0 * u + a1 * v0 + a2 * v1 + a3 * v2;
-    out[o + 4] = 0 + b0 * u + b1 * v0 + b2 * v1;
-    out[o + 5] = 0 + c0 * u + c1 * v0 + c2 * v1;
+    out[(o + 1) | 0] = 0 + b0 * v0 + b1 * v1 + b2 * v2;
+    out[(o + 2) | 0] = 0 + c0 * v0 + c1 * v1 + c2 * v2;
+    out[(o + 3) | 0] = 0 + a0 * u + a1 * v0 + a2 * v1 + a3 * v2;
+    out[(o + 4) | 0] = 0 + b0 * u + b1 * v0 + b2 * v1;
+    out[(o + 5) | 0] = 0 + c0 * u + c1 * v0 + c2 * v1;
     v3 = v1; v2 = v0; v1 = u;
   }
 }
@@ -41,14 +41,14 @@ function scalar3x11({ data: d, phases, from, to, out }: InteriorRun): void {
   const b0 = w[4]!, b1 = w[5]!, b2 = w[6]!, b3 = w[7]!;
   const c0 = w[8]!, c1 = w[9]!, c2 = w[10]!;
   let v1 = d[from - 1]!, v2 = d[from - 2]!, v3 = d[from - 3]!;
-  for (let s = from, o = 3 * from, end = to; s < end; s += 2, o += 6) {
-    const v0 = d[s]!, u = d[s + 1]!;
+  for (let s = from, o = 3 * from, end = to; s < end; s = (s + 2) | 0, o = (o + 6) | 0) {
+    const v0 = d[s]!, u = d[(s + 1) | 0]!;
     out[o] = 0 + a0 * v0 + a1 * v1 + a2 * v2 + a3 * v3;
-    out[o + 1] = 0 + b0 * v0 + b1 * v1 + b2 * v2 + b3 * v3;
-    out[o + 2] = 0 + c0 * v0 + c1 * v1 + c2 * v2;
-    out[o + 3] = 0 + a0 * u + a1 * v0 + a2 * v1 + a3 * v2;
-    out[o + 4] = 0 + b0 * u + b1 * v0 + b2 * v1 + b3 * v2;
-    out[o + 5] = 0 + c0 * u + c1 * v0 + c2 * v1;
+    out[(o + 1) | 0] = 0 + b0 * v0 + b1 * v1 + b2 * v2 + b3 * v3;
+    out[(o + 2) | 0] = 0 + c0 * v0 + c1 * v1 + c2 * v2;
+    out[(o + 3) | 0] = 0 + a0 * u + a1 * v0 + a2 * v1 + a3 * v2;
+    out[(o + 4) | 0] = 0 + b0 * u + b1 * v0 + b2 * v1 + b3 * v2;
+    out[(o + 5) | 0] = 0 + c0 * u + c1 * v0 + c2 * v1;
     v3 = v1; v2 = v0; v1 = u;
   }
 }
@@ -60,14 +60,14 @@ function scalar3x12({ data: d, phases, from, to, out }: InteriorRun): void {
   const b0 = w[4]!, b1 = w[5]!, b2 = w[6]!, b3 = w[7]!;
   const c0 = w[8]!, c1 = w[9]!, c2 = w[10]!, c3 = w[11]!;
   let v1 = d[from - 1]!, v2 = d[from - 2]!, v3 = d[from - 3]!;
-  for (let s = from, o = 3 * from, end = to; s < end; s += 2, o += 6) {
-    const v0 = d[s]!, u = d[s + 1]!;
+  for (let s = from, o = 3 * from, end = to; s < end; s = (s + 2) | 0, o = (o + 6) | 0) {
+    const v0 = d[s]!, u = d[(s + 1) | 0]!;
     out[o] = 0 + a0 * v0 + a1 * v1 + a2 * v2 + a3 * v3;
-    out[o + 1] = 0 + b0 * v0 + b1 * v1 + b2 * v2 + b3 * v3;
-    out[o + 2] = 0 + c0 * v0 + c1 * v1 + c2 * v2 + c3 * v3;
-    out[o + 3] = 0 + a0 * u + a1 * v0 + a2 * v1 + a3 * v2;
-    out[o + 4] = 0 + b0 * u + b1 * v0 + b2 * v1 + b3 * v2;
-    out[o + 5] = 0 + c0 * u + c1 * v0 + c2 * v1 + c3 * v2;
+    out[(o + 1) | 0] = 0 + b0 * v0 + b1 * v1 + b2 * v2 + b3 * v3;
+    out[(o + 2) | 0] = 0 + c0 * v0 + c1 * v1 + c2 * v2 + c3 * v3;
+    out[(o + 3) | 0] = 0 + a0 * u + a1 * v0 + a2 * v1 + a3 * v2;
+    out[(o + 4) | 0] = 0 + b0 * u + b1 * v0 + b2 * v1 + b3 * v2;
+    out[(o + 5) | 0] = 0 + c0 * u + c1 * v0 + c2 * v1 + c3 * v2;
     v3 = v1; v2 = v0; v1 = u;
   }
 }
@@ -79,14 +79,14 @@ function scalar3x13({ data: d, phases, from, to, out }: InteriorRun): void {
   const b0 = w[5]!, b1 = w[6]!, b2 = w[7]!, b3 = w[8]!;
   const c0 = w[10]!, c1 = w[11]!, c2 = w[12]!, c3 = w[13]!;
   let v1 = d[from - 1]!, v2 = d[from - 2]!, v3 = d[from - 3]!, v4 = d[from - 4]!;
-  for (let s = from, o = 3 * from, end = to; s < end; s += 2, o += 6) {
-    const v0 = d[s]!, u = d[s + 1]!;
+  for (let s = from, o = 3 * from, end = to; s < end; s = (s + 2) | 0, o = (o + 6) | 0) {
+    const v0 = d[s]!, u = d[(s + 1) | 0]!;
     out[o] = 0 + a0 * v0 + a1 * v1 + a2 * v2 + a3 * v3 + a4 * v4;
-    out[o + 1] = 0 + b0 * v0 + b1 * v1 + b2 * v2 + b3 * v3;
-    out[o + 2] = 0 + c0 * v0 + c1 * v1 + c2 * v2 + c3 * v3;
-    out[o + 3] = 0 + a0 * u + a1 * v0 + a2 * v1 + a3 * v2 + a4 * v3;
-    out[o + 4] = 0 + b0 * u + b1 * v0 + b2 * v1 + b3 * v2;
-    out[o + 5] = 0 + c0 * u + c1 * v0 + c2 * v1 + c3 * v2;
+    out[(o + 1) | 0] = 0 + b0 * v0 + b1 * v1 + b2 * v2 + b3 * v3;
+    out[(o + 2) | 0] = 0 + c0 * v0 + c1 * v1 + c2 * v2 + c3 * v3;
+    out[(o + 3) | 0] = 0 + a0 * u + a1 * v0 + a2 * v1 + a3 * v2 + a4 * v3;
+    out[(o + 4) | 0] = 0 + b0 * u + b1 * v0 + b2 * v1 + b3 * v2;
+    out[(o + 5) | 0] = 0 + c0 * u + c1 * v0 + c2 * v1 + c3 * v2;
     v4 = v2; v3 = v1; v2 = v0; v1 = u;
   }
 }
@@ -98,14 +98,14 @@ function scalar3x14({ data: d, phases, from, to, out }: InteriorRun): void {
   const b0 = w[5]!, b1 = w[6]!, b2 = w[7]!, b3 = w[8]!, b4 = w[9]!;
   const c0 = w[10]!, c1 = w[11]!, c2 = w[12]!, c3 = w[13]!;
   let v1 = d[from - 1]!, v2 = d[from - 2]!, v3 = d[from - 3]!, v4 = d[from - 4]!;
-  for (let s = from, o = 3 * from, end = to; s < end; s += 2, o += 6) {
-    const v0 = d[s]!, u = d[s + 1]!;
+  for (let s = from, o = 3 * from, end = to; s < end; s = (s + 2) | 0, o = (o + 6) | 0) {
+    const v0 = d[s]!, u = d[(s + 1) | 0]!;
     out[o] = 0 + a0 * v0 + a1 * v1 + a2 * v2 + a3 * v3 + a4 * v4;
-    out[o + 1] = 0 + b0 * v0 + b1 * v1 + b2 * v2 + b3 * v3 + b4 * v4;
-    out[o + 2] = 0 + c0 * v0 + c1 * v1 + c2 * v2 + c3 * v3;
-    out[o + 3] = 0 + a0 * u + a1 * v0 + a2 * v1 + a3 * v2 + a4 * v3;
-    out[o + 4] = 0 + b0 * u + b1 * v0 + b2 * v1 + b3 * v2 + b4 * v3;
-    out[o + 5] = 0 + c0 * u + c1 * v0 + c2 * v1 + c3 * v2;
+    out[(o + 1) | 0] = 0 + b0 * v0 + b1 * v1 + b2 * v2 + b3 * v3 + b4 * v4;
+    out[(o + 2) | 0] = 0 + c0 * v0 + c1 * v1 + c2 * v2 + c3 * v3;
+    out[(o + 3) | 0] = 0 + a0 * u + a1 * v0 + a2 * v1 + a3 * v2 + a4 * v3;
+    out[(o + 4) | 0] = 0 + b0 * u + b1 * v0 + b2 * v1 + b3 * v2 + b4 * v3;
+    out[(o + 5) | 0] = 0 + c0 * u + c1 * v0 + c2 * v1 + c3 * v2;
     v4 = v2; v3 = v1; v2 = v0; v1 = u;
   }
 }
@@ -117,14 +117,14 @@ function scalar3x15({ data: d, phases, from, to, out }: InteriorRun): void {
   const b0 = w[5]!, b1 = w[6]!, b2 = w[7]!, b3 = w[8]!, b4 = w[9]!;
   const c0 = w[10]!, c1 = w[11]!, c2 = w[12]!, c3 = w[13]!, c4 = w[14]!;
   let v1 = d[from - 1]!, v2 = d[from - 2]!, v3 = d[from - 3]!, v4 = d[from - 4]!;
-  for (let s = from, o = 3 * from, end = to; s < end; s += 2, o += 6) {
-    const v0 = d[s]!, u = d[s + 1]!;
+  for (let s = from, o = 3 * from, end = to; s < end; s = (s + 2) | 0, o = (o + 6) | 0) {
+    const v0 = d[s]!, u = d[(s + 1) | 0]!;
     out[o] = 0 + a0 * v0 + a1 * v1 + a2 * v2 + a3 * v3 + a4 * v4;
-    out[o + 1] = 0 + b0 * v0 + b1 * v1 + b2 * v2 + b3 * v3 + b4 * v4;
-    out[o + 2] = 0 + c0 * v0 + c1 * v1 + c2 * v2 + c3 * v3 + c4 * v4;
-    out[o + 3] = 0 + a0 * u + a1 * v0 + a2 * v1 + a3 * v2 + a4 * v3;
-    out[o + 4] = 0 + b0 * u + b1 * v0 + b2 * v1 + b3 * v2 + b4 * v3;
-    out[o + 5] = 0 + c0 * u + c1 * v0 + c2 * v1 + c3 * v2 + c4 * v3;
+    out[(o + 1) | 0] = 0 + b0 * v0 + b1 * v1 + b2 * v2 + b3 * v3 + b4 * v4;
+    out[(o + 2) | 0] = 0 + c0 * v0 + c1 * v1 + c2 * v2 + c3 * v3 + c4 * v4;
+    out[(o + 3) | 0] = 0 + a0 * u + a1 * v0 + a2 * v1 + a3 * v2 + a4 * v3;
+    out[(o + 4) | 0] = 0 + b0 * u + b1 * v0 + b2 * v1 + b3 * v2 + b4 * v3;
+    out[(o + 5) | 0] = 0 + c0 * u + c1 * v0 + c2 * v1 + c3 * v2 + c4 * v3;
     v4 = v2; v3 = v1; v2 = v0; v1 = u;
   }
 }
