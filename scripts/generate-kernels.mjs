@@ -39,7 +39,7 @@ const shift = (lanes, first, last, value) => {
 const offset = (base, delta) => (delta === 0 ? base : delta > 0 ? `${base} + ${delta}` : `${base} - ${-delta}`);
 
 /** An index inside a loop: `(s + 4) | 0`, so that V8 adds in int32 without an overflow check (indices stay below 2^31). */
-const at = (base, delta) => (delta === 0 ? base : `(${offset(base, delta)}) | 0`);
+const index = (base, delta) => (delta === 0 ? base : `(${offset(base, delta)}) | 0`);
 
 /** `n * name`, or `name` for n = 1. */
 const times = (n, name) => (n === 1 ? name : `${n} * ${name}`);
@@ -67,11 +67,11 @@ function interiorStep(M, length, lanes) {
   for (const block of [0, 1]) {
     for (let p = 0; p < M; p++) {
       lanes.forEach((v, lane) => {
-        outputs.push(`out[${at('o', dim * (block * M + p) + lane)}] = ${dot(taps(p), phase(p), (t) => entry(v, t - block))};`);
+        outputs.push(`out[${index('o', dim * (block * M + p) + lane)}] = ${dot(taps(p), phase(p), (t) => entry(v, t - block))};`);
       });
     }
   }
-  const reads = [...lanes.map((v, lane) => `${v}0 = d[${at('s', lane)}]!`), ...lanes.map((v, lane) => `${newest(v)} = d[${at('s', dim + lane)}]!`)];
+  const reads = [...lanes.map((v, lane) => `${v}0 = d[${index('s', lane)}]!`), ...lanes.map((v, lane) => `${newest(v)} = d[${index('s', dim + lane)}]!`)];
   const counts = Array.from({ length: M }, (_, p) => taps(p));
   return `/** M = ${M}, ${length} taps: phases of ${counts.join(', ')}. */
 function ${dim === 1 ? 'scalar' : 'planar'}${M}x${length}({ data: d, phases, from, to, out }: InteriorRun): void {
@@ -79,7 +79,7 @@ ${lines(2, [
     'const w = phases.weights;',
     ...Array.from({ length: M }, (_, p) => `const ${weights(taps(p), phase(p), (t) => p * W + t)};`),
     preload.length === 0 ? null : `let ${preload.join(', ')};`,
-    `for (let s = ${times(dim, 'from')}, o = ${dim * M} * from, end = ${times(dim, 'to')}; s < end; s = ${at('s', 2 * dim)}, o = ${at('o', 2 * dim * M)}) {`,
+    `for (let s = ${times(dim, 'from')}, o = ${dim * M} * from, end = ${times(dim, 'to')}; s < end; s = ${index('s', 2 * dim)}, o = ${index('o', 2 * dim * M)}) {`,
   ])}
 ${lines(4, [
     `const ${reads.join(', ')};`,
@@ -151,9 +151,9 @@ function phaseRule(taps, lanes) {
     `({ ${fields.join(', ')} }) => {`,
     `  const ${weights(taps, (t) => `w${t}`, (t) => offset('base', t))};`,
     preload.length === 0 ? null : `  let ${preload.join(', ')};`,
-    `  for (let s = from, o = at; s < end; s += ${stride}, o += step) {`,
-    `    const ${lanes.map((v, lane) => `${v}0 = d[${offset('s', lane)}]!`).join(', ')};`,
-    ...lanes.map((v, lane) => `    out[${offset('o', lane)}] = ${dot(taps, (t) => `w${t}`, (t) => `${v}${t}`)};`),
+    `  for (let s = from, o = at; s < end; s = (s + ${stride}) | 0, o = (o + step) | 0) {`,
+    `    const ${lanes.map((v, lane) => `${v}0 = d[${index('s', lane)}]!`).join(', ')};`,
+    ...lanes.map((v, lane) => `    out[${index('o', lane)}] = ${dot(taps, (t) => `w${t}`, (t) => `${v}${t}`)};`),
     shift(lanes, 1, taps - 1, (v, k) => `${v}${k - 1}`) === null ? null : `    ${shift(lanes, 1, taps - 1, (v, k) => `${v}${k - 1}`)}`,
     '  }',
     '},',
@@ -188,10 +188,10 @@ function descendingRule(taps) {
     '({ s, w, lo, top, bottom }) => {',
     `  const ${weights(taps, (t) => `w${t}`, (t) => String(t))};`,
     preload.length === 0 ? null : `  let ${preload.join(', ')};`,
-    '  for (let j = top; j > bottom; j -= 2) {',
-    `    const ${[taps - 1, taps].map((k) => `v${k} = s[${offset('j - lo', -k)}]!`).join(', ')};`,
+    '  for (let j = top; j > bottom; j = (j - 2) | 0) {',
+    `    const ${[taps - 1, taps].map((k) => `v${k} = s[${index('j - lo', -k)}]!`).join(', ')};`,
     `    s[j] = ${dot(taps, (t) => `w${t}`, (t) => `v${t}`)};`,
-    `    s[j - 1] = ${dot(taps, (t) => `w${t}`, (t) => `v${t + 1}`)};`,
+    `    s[${index('j', -1)}] = ${dot(taps, (t) => `w${t}`, (t) => `v${t + 1}`)};`,
     taps > 1 ? `    ${Array.from({ length: taps - 1 }, (_, k) => `v${k} = v${k + 2};`).join(' ')}` : null,
     '  }',
     '},',

@@ -15,7 +15,15 @@ export function madicGrid(count: number, M: number, level: number, offset = 0): 
 function gridInto(x: Float64Array, M: number, level: number, offset: number): Float64Array {
   const grid = M ** level;
   const count = x.length;
-  if (isPowerOfTwo(M)) {
+  if (isPowerOfTwo(M) && offset === 0) {
+    // i · 2^−p exactly, so adding the step to the last value gives the same double as the product.
+    const step = 1 / grid;
+    let value = 0;
+    for (let i = 0; i < count; i = (i + 1) | 0) {
+      x[i] = value;
+      value += step;
+    }
+  } else if (isPowerOfTwo(M)) {
     const step = 1 / grid;
     let i = 0;
     for (; i + 1 < count; i += 2) {

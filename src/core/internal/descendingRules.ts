@@ -6,39 +6,39 @@ export const DESCENDING_RULES: readonly (DescendingRule | undefined)[] = [
   undefined,
   ({ s, w, lo, top, bottom }) => {
     const w0 = w[0]!;
-    for (let j = top; j > bottom; j -= 2) {
-      const v0 = s[j - lo]!, v1 = s[j - lo - 1]!;
+    for (let j = top; j > bottom; j = (j - 2) | 0) {
+      const v0 = s[j - lo]!, v1 = s[(j - lo - 1) | 0]!;
       s[j] = 0 + w0 * v0;
-      s[j - 1] = 0 + w0 * v1;
+      s[(j - 1) | 0] = 0 + w0 * v1;
     }
   },
   ({ s, w, lo, top, bottom }) => {
     const w0 = w[0]!, w1 = w[1]!;
     let v0 = s[top - lo]!;
-    for (let j = top; j > bottom; j -= 2) {
-      const v1 = s[j - lo - 1]!, v2 = s[j - lo - 2]!;
+    for (let j = top; j > bottom; j = (j - 2) | 0) {
+      const v1 = s[(j - lo - 1) | 0]!, v2 = s[(j - lo - 2) | 0]!;
       s[j] = 0 + w0 * v0 + w1 * v1;
-      s[j - 1] = 0 + w0 * v1 + w1 * v2;
+      s[(j - 1) | 0] = 0 + w0 * v1 + w1 * v2;
       v0 = v2;
     }
   },
   ({ s, w, lo, top, bottom }) => {
     const w0 = w[0]!, w1 = w[1]!, w2 = w[2]!;
     let v0 = s[top - lo]!, v1 = s[top - lo - 1]!;
-    for (let j = top; j > bottom; j -= 2) {
-      const v2 = s[j - lo - 2]!, v3 = s[j - lo - 3]!;
+    for (let j = top; j > bottom; j = (j - 2) | 0) {
+      const v2 = s[(j - lo - 2) | 0]!, v3 = s[(j - lo - 3) | 0]!;
       s[j] = 0 + w0 * v0 + w1 * v1 + w2 * v2;
-      s[j - 1] = 0 + w0 * v1 + w1 * v2 + w2 * v3;
+      s[(j - 1) | 0] = 0 + w0 * v1 + w1 * v2 + w2 * v3;
       v0 = v2; v1 = v3;
     }
   },
   ({ s, w, lo, top, bottom }) => {
     const w0 = w[0]!, w1 = w[1]!, w2 = w[2]!, w3 = w[3]!;
     let v0 = s[top - lo]!, v1 = s[top - lo - 1]!, v2 = s[top - lo - 2]!;
-    for (let j = top; j > bottom; j -= 2) {
-      const v3 = s[j - lo - 3]!, v4 = s[j - lo - 4]!;
+    for (let j = top; j > bottom; j = (j - 2) | 0) {
+      const v3 = s[(j - lo - 3) | 0]!, v4 = s[(j - lo - 4) | 0]!;
       s[j] = 0 + w0 * v0 + w1 * v1 + w2 * v2 + w3 * v3;
-      s[j - 1] = 0 + w0 * v1 + w1 * v2 + w2 * v3 + w3 * v4;
+      s[(j - 1) | 0] = 0 + w0 * v1 + w1 * v2 + w2 * v3 + w3 * v4;
       v0 = v2; v1 = v3; v2 = v4;
     }
   },

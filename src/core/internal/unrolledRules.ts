@@ -9,49 +9,49 @@ export const PLANAR_RULES: readonly (PlanarRule | undefined)[] = [
   undefined,
   ({ data: d, weights: w, base, from, end, at, step, out }) => {
     const w0 = w[base]!;
-    for (let s = from, o = at; s < end; s += 2, o += step) {
-      const x0 = d[s]!, y0 = d[s + 1]!;
+    for (let s = from, o = at; s < end; s = (s + 2) | 0, o = (o + step) | 0) {
+      const x0 = d[s]!, y0 = d[(s + 1) | 0]!;
       out[o] = 0 + w0 * x0;
-      out[o + 1] = 0 + w0 * y0;
+      out[(o + 1) | 0] = 0 + w0 * y0;
     }
   },
   ({ data: d, weights: w, base, from, end, at, step, out }) => {
     const w0 = w[base]!, w1 = w[base + 1]!;
     let x1 = d[from - 2]!, y1 = d[from - 1]!;
-    for (let s = from, o = at; s < end; s += 2, o += step) {
-      const x0 = d[s]!, y0 = d[s + 1]!;
+    for (let s = from, o = at; s < end; s = (s + 2) | 0, o = (o + step) | 0) {
+      const x0 = d[s]!, y0 = d[(s + 1) | 0]!;
       out[o] = 0 + w0 * x0 + w1 * x1;
-      out[o + 1] = 0 + w0 * y0 + w1 * y1;
+      out[(o + 1) | 0] = 0 + w0 * y0 + w1 * y1;
       x1 = x0; y1 = y0;
     }
   },
   ({ data: d, weights: w, base, from, end, at, step, out }) => {
     const w0 = w[base]!, w1 = w[base + 1]!, w2 = w[base + 2]!;
     let x1 = d[from - 2]!, y1 = d[from - 1]!, x2 = d[from - 4]!, y2 = d[from - 3]!;
-    for (let s = from, o = at; s < end; s += 2, o += step) {
-      const x0 = d[s]!, y0 = d[s + 1]!;
+    for (let s = from, o = at; s < end; s = (s + 2) | 0, o = (o + step) | 0) {
+      const x0 = d[s]!, y0 = d[(s + 1) | 0]!;
       out[o] = 0 + w0 * x0 + w1 * x1 + w2 * x2;
-      out[o + 1] = 0 + w0 * y0 + w1 * y1 + w2 * y2;
+      out[(o + 1) | 0] = 0 + w0 * y0 + w1 * y1 + w2 * y2;
       x2 = x1; y2 = y1; x1 = x0; y1 = y0;
     }
   },
   ({ data: d, weights: w, base, from, end, at, step, out }) => {
     const w0 = w[base]!, w1 = w[base + 1]!, w2 = w[base + 2]!, w3 = w[base + 3]!;
     let x1 = d[from - 2]!, y1 = d[from - 1]!, x2 = d[from - 4]!, y2 = d[from - 3]!, x3 = d[from - 6]!, y3 = d[from - 5]!;
-    for (let s = from, o = at; s < end; s += 2, o += step) {
-      const x0 = d[s]!, y0 = d[s + 1]!;
+    for (let s = from, o = at; s < end; s = (s + 2) | 0, o = (o + step) | 0) {
+      const x0 = d[s]!, y0 = d[(s + 1) | 0]!;
       out[o] = 0 + w0 * x0 + w1 * x1 + w2 * x2 + w3 * x3;
-      out[o + 1] = 0 + w0 * y0 + w1 * y1 + w2 * y2 + w3 * y3;
+      out[(o + 1) | 0] = 0 + w0 * y0 + w1 * y1 + w2 * y2 + w3 * y3;
       x3 = x2; y3 = y2; x2 = x1; y2 = y1; x1 = x0; y1 = y0;
     }
   },
   ({ data: d, weights: w, base, from, end, at, step, out }) => {
     const w0 = w[base]!, w1 = w[base + 1]!, w2 = w[base + 2]!, w3 = w[base + 3]!, w4 = w[base + 4]!;
     let x1 = d[from - 2]!, y1 = d[from - 1]!, x2 = d[from - 4]!, y2 = d[from - 3]!, x3 = d[from - 6]!, y3 = d[from - 5]!, x4 = d[from - 8]!, y4 = d[from - 7]!;
-    for (let s = from, o = at; s < end; s += 2, o += step) {
-      const x0 = d[s]!, y0 = d[s + 1]!;
+    for (let s = from, o = at; s < end; s = (s + 2) | 0, o = (o + step) | 0) {
+      const x0 = d[s]!, y0 = d[(s + 1) | 0]!;
       out[o] = 0 + w0 * x0 + w1 * x1 + w2 * x2 + w3 * x3 + w4 * x4;
-      out[o + 1] = 0 + w0 * y0 + w1 * y1 + w2 * y2 + w3 * y3 + w4 * y4;
+      out[(o + 1) | 0] = 0 + w0 * y0 + w1 * y1 + w2 * y2 + w3 * y3 + w4 * y4;
       x4 = x3; y4 = y3; x3 = x2; y3 = y2; x2 = x1; y2 = y1; x1 = x0; y1 = y0;
     }
   },
@@ -62,7 +62,7 @@ export const SCALAR_RULES: readonly (ScalarRule | undefined)[] = [
   undefined,
   ({ data: d, weights: w, base, from, end, stride, at, step, out }) => {
     const w0 = w[base]!;
-    for (let s = from, o = at; s < end; s += stride, o += step) {
+    for (let s = from, o = at; s < end; s = (s + stride) | 0, o = (o + step) | 0) {
       const v0 = d[s]!;
       out[o] = 0 + w0 * v0;
     }
@@ -70,7 +70,7 @@ export const SCALAR_RULES: readonly (ScalarRule | undefined)[] = [
   ({ data: d, weights: w, base, from, end, stride, at, step, out }) => {
     const w0 = w[base]!, w1 = w[base + 1]!;
     let v1 = d[from - stride]!;
-    for (let s = from, o = at; s < end; s += stride, o += step) {
+    for (let s = from, o = at; s < end; s = (s + stride) | 0, o = (o + step) | 0) {
       const v0 = d[s]!;
       out[o] = 0 + w0 * v0 + w1 * v1;
       v1 = v0;
@@ -79,7 +79,7 @@ export const SCALAR_RULES: readonly (ScalarRule | undefined)[] = [
   ({ data: d, weights: w, base, from, end, stride, at, step, out }) => {
     const w0 = w[base]!, w1 = w[base + 1]!, w2 = w[base + 2]!;
     let v1 = d[from - stride]!, v2 = d[from - 2 * stride]!;
-    for (let s = from, o = at; s < end; s += stride, o += step) {
+    for (let s = from, o = at; s < end; s = (s + stride) | 0, o = (o + step) | 0) {
       const v0 = d[s]!;
       out[o] = 0 + w0 * v0 + w1 * v1 + w2 * v2;
       v2 = v1; v1 = v0;
@@ -88,7 +88,7 @@ export const SCALAR_RULES: readonly (ScalarRule | undefined)[] = [
   ({ data: d, weights: w, base, from, end, stride, at, step, out }) => {
     const w0 = w[base]!, w1 = w[base + 1]!, w2 = w[base + 2]!, w3 = w[base + 3]!;
     let v1 = d[from - stride]!, v2 = d[from - 2 * stride]!, v3 = d[from - 3 * stride]!;
-    for (let s = from, o = at; s < end; s += stride, o += step) {
+    for (let s = from, o = at; s < end; s = (s + stride) | 0, o = (o + step) | 0) {
       const v0 = d[s]!;
       out[o] = 0 + w0 * v0 + w1 * v1 + w2 * v2 + w3 * v3;
       v3 = v2; v2 = v1; v1 = v0;
@@ -97,7 +97,7 @@ export const SCALAR_RULES: readonly (ScalarRule | undefined)[] = [
   ({ data: d, weights: w, base, from, end, stride, at, step, out }) => {
     const w0 = w[base]!, w1 = w[base + 1]!, w2 = w[base + 2]!, w3 = w[base + 3]!, w4 = w[base + 4]!;
     let v1 = d[from - stride]!, v2 = d[from - 2 * stride]!, v3 = d[from - 3 * stride]!, v4 = d[from - 4 * stride]!;
-    for (let s = from, o = at; s < end; s += stride, o += step) {
+    for (let s = from, o = at; s < end; s = (s + stride) | 0, o = (o + step) | 0) {
       const v0 = d[s]!;
       out[o] = 0 + w0 * v0 + w1 * v1 + w2 * v2 + w3 * v3 + w4 * v4;
       v4 = v3; v3 = v2; v2 = v1; v1 = v0;
