@@ -179,19 +179,35 @@ ${table(['v'])}
 `;
 }
 
-// ---- Descending rules: the limit stencil in place, from the top down (refinable.ts). ------------------
+// ---- Descending rules: the limit stencil in place, from the top down, and the grid alongside (refinable.ts).
 
-/** s_j ← Σ_t w_t s_(j−lo−t) for j from `top` down, two values a turn; each reads only entries not yet replaced. */
-function descendingRule(taps) {
+/**
+ * How a rule writes x_j = j / M^level: by exact steps down from top · 2^−p when M^level = 2^p (each step and
+ * product is exact, so these are the same doubles), or as the quotient, rounded once, for any other M.
+ */
+const GRIDS = {
+  steps: { preload: ['const step = 1 / grid;', 'let t = top * step;'], value: () => 't; t -= step;', name: 'DYADIC' },
+  quotients: { preload: [], value: (j) => `${j} / grid;`, name: 'QUOTIENT' },
+};
+
+/**
+ * s_j ← Σ_t w_t s_(j−lo−t) and x_j ← j / M^level for j from `top` down, two values a turn; each sum reads only
+ * entries of s not yet replaced. The divisions of a quotient grid overlap the sums' multiply-adds.
+ */
+function descendingRule(taps, grid) {
   const preload = Array.from({ length: taps - 1 }, (_, k) => `v${k} = s[${offset('top - lo', -k)}]!`);
+  const { preload: gridPreload, value } = GRIDS[grid];
   return lines(2, [
-    '({ s, w, lo, top, bottom }) => {',
+    '({ s, w, lo, top, bottom, x, grid }) => {',
     `  const ${weights(taps, (t) => `w${t}`, (t) => String(t))};`,
     preload.length === 0 ? null : `  let ${preload.join(', ')};`,
+    ...gridPreload.map((line) => `  ${line}`),
     '  for (let j = top; j > bottom; j = (j - 2) | 0) {',
     `    const ${[taps - 1, taps].map((k) => `v${k} = s[${index('j - lo', -k)}]!`).join(', ')};`,
     `    s[j] = ${dot(taps, (t) => `w${t}`, (t) => `v${t}`)};`,
+    `    x[j] = ${value('j')}`,
     `    s[${index('j', -1)}] = ${dot(taps, (t) => `w${t}`, (t) => `v${t + 1}`)};`,
+    `    x[${index('j', -1)}] = ${value('(j - 1)')}`,
     taps > 1 ? `    ${Array.from({ length: taps - 1 }, (_, k) => `v${k} = v${k + 2};`).join(' ')}` : null,
     '  }',
     '},',
@@ -199,13 +215,16 @@ function descendingRule(taps) {
 }
 
 function descendingFile() {
+  const table = (grid) => `/** The rules written out for 1 … 4 taps, indexed by the tap count, for M^level = 2^p. */
+export const ${GRIDS[grid].name}_DESCENDING_RULES: readonly (DescendingRule | undefined)[] = [
+  undefined,
+${DESCENDING_TAPS.map((taps) => descendingRule(taps, grid)).join('\n')}
+];`;
   return `${HEADER}import type { DescendingRule } from './descendingRun';
 
-/** The rules written out for 1 … 4 taps, indexed by the tap count. */
-export const DESCENDING_RULES: readonly (DescendingRule | undefined)[] = [
-  undefined,
-${DESCENDING_TAPS.map(descendingRule).join('\n')}
-];
+${table('steps')}
+
+${table('quotients').replace('for M^level = 2^p', 'for any other M')}
 `;
 }
 

@@ -1,5 +1,5 @@
 import { integerValues } from './integerValues';
-import { DESCENDING_RULES } from './internal/descendingRules';
+import { DYADIC_DESCENDING_RULES, QUOTIENT_DESCENDING_RULES } from './internal/descendingRules';
 import type { DescendingRun } from './internal/descendingRun';
 import { checkFiniteOutput, checkInteger, checkOut, checkOutputSize, checkWork } from './internal/limits';
 import { sequenceLength, subdivideToLevel, subdivisionStep } from './internal/step';
@@ -67,13 +67,13 @@ export function refinableValues(mask: Mask, level: number, options: RefinableOpt
   const y = out?.y ?? new Float64Array(count);
   // The level-J cascade (count − L values, fewer when K/(M−1) is not whole) goes into y, and the stencil then runs
   // over y in place, reading zeros past the cascade's end. The levels before it fit, in turn, into two halves of x,
-  // which the grid overwrites last.
+  // which the grid overwrites last, in the stencil's pass.
   const cascade = sequenceLength(1, mask, level, false);
   if (out !== undefined) y.fill(0, cascade);
   impulseCascadeInto(mask, level, x, y.subarray(0, cascade));
-  stencilInPlace(y, phi);
+  stencilAndGrid(y, phi, x, M, level);
   if (!cascadeStaysFinite(mask, level)) checkFiniteOutput(y, `refinableValues at level ${level}`);
-  return { x: gridInto(x, M, level, 0), y };
+  return { x, y };
 }
 
 /** Samples that refinableValues(mask, level) gives: L·M^level + 1, on [0, L] at spacing M^−level. */
@@ -109,26 +109,33 @@ function cascadeStaysFinite(mask: Mask, level: number): boolean {
 /**
  * Replaces s by its limit stencil, value_j = Σ_u φ(u) s_(j−u) (docs/math.md, "Exact values at M-adic points"), with s zero
  * past its end (the zeros already there) and before its start (those terms left out), as
- * convolveRange computes it. Going down from the top, each value reads only entries not yet replaced.
+ * convolveRange computes it, and writes the grid x_j = j / M^level. Going down from the top, each value reads only
+ * entries not yet replaced; the written-out rules write x_j in the same pass, and the grid below where they stop comes after.
  */
-function stencilInPlace(s: Float64Array, phi: Float64Array): void {
+function stencilAndGrid(s: Float64Array, phi: Float64Array, x: Float64Array, M: number, level: number): void {
   let lo = 0;
   let hi = phi.length - 1;
   while (lo <= hi && phi[lo] === 0) lo++;
   while (hi >= lo && phi[hi] === 0) hi--;
   if (lo > hi) {
     s.fill(0);
+    gridInto(x, M, level, 0);
     return;
   }
   const w = phi.subarray(lo, hi + 1);
   const top = s.length - 1;
   const full = Math.min(top + 1, hi);
+  // x_j is written for j ≥ gridded.
+  let gridded = s.length;
   // Values j ≥ hi have every term; below that the terms u > j fall before the start.
   if (top >= hi) {
     // The written-out rules take values in pairs; an odd one left at the bottom is done alone.
-    const rule = DESCENDING_RULES[w.length];
+    const rule = (isPowerOfTwo(M) ? DYADIC_DESCENDING_RULES : QUOTIENT_DESCENDING_RULES)[w.length];
     const pairs = rule ? Math.floor((top - hi + 1) / 2) : 0;
-    if (rule && pairs > 0) rule({ s, w, lo, top, bottom: top - 2 * pairs + 1 });
+    if (rule && pairs > 0) {
+      gridded = top - 2 * pairs + 1;
+      rule({ s, w, lo, top, bottom: gridded, x, grid: M ** level });
+    }
     descendingTaps({ s, w, lo, top: top - 2 * pairs, bottom: hi });
   }
   for (let j = full - 1; j >= 0; j--) {
@@ -136,6 +143,7 @@ function stencilInPlace(s: Float64Array, phi: Float64Array): void {
     for (let t = 0; t < w.length && t + lo <= j; t++) sum += w[t]! * s[j - lo - t]!;
     s[j] = sum;
   }
+  gridInto(x.subarray(0, gridded), M, level, 0);
 }
 
 /** s_j ← Σ_t w_t s_(j−lo−t) for j from `top` down to `bottom`, summed from t = 0 up, with a loop over the taps. */

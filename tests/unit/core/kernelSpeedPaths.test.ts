@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { bsplineMask, gppMask, integerValues, pitolliMask, refinableValues, subdivideOnce, type Mask } from '../../../src/core/index';
 import { sequenceLength, subdivisionStep } from '../../../src/core/internal/step';
 
-// The fast paths (written-out steps for M = 2, 3, the in-place stencil, the power-of-two grid) must
+// The fast paths (written-out steps for M = 2, 3, the in-place stencil with the grid in its pass) must
 // give the very same doubles as the plain sums of (20), taken from t = 0 up and starting at 0.
 
 /** One step of (20) straight from the definition: output Mq + r = Σ_t a_(r+Mt) P_(q−t). */
@@ -120,7 +120,7 @@ function referencePhi(mask: Mask, level: number): Float64Array {
 }
 
 describe('refinableValues(mask, level) on its fast path', () => {
-  it('gives bit for bit the plain cascade and stencil, and x = i / M^level rounded once', () => {
+  it('gives bit for bit the plain cascade and stencil, and x = i / M^level rounded once, fresh and into stale arrays', () => {
     const maskCase = fc.oneof(
       fc.record({ N: fc.integer({ min: 0, max: 7 }), M: fc.integer({ min: 2, max: 4 }) }).map(({ N, M }) => bsplineMask(N, M)),
       fc.record({ h: fc.constantFrom(0, 0.25, 0.5, 1, 1.5), N: fc.integer({ min: 2, max: 6 }), M: fc.constantFrom(2, 3) }).map(({ h, N, M }) => pitolliMask(h, N, M)),
@@ -128,9 +128,16 @@ describe('refinableValues(mask, level) on its fast path', () => {
     fc.assert(
       fc.property(maskCase, fc.integer({ min: 0, max: 6 }), (mask, level) => {
         const { x, y } = refinableValues(mask, level);
-        expectSameDoubles(y, referencePhi(mask, level));
+        const expectedY = referencePhi(mask, level);
         const grid = mask.dilation ** level;
-        expectSameDoubles(x, Float64Array.from({ length: y.length }, (_, i) => i / grid));
+        const expectedX = Float64Array.from({ length: y.length }, (_, i) => i / grid);
+        expectSameDoubles(y, expectedY);
+        expectSameDoubles(x, expectedX);
+        // Stale values everywhere: the stencil's pass and the grid below it must write every entry.
+        const out = { x: new Float64Array(x.length).fill(Number.NaN), y: new Float64Array(y.length).fill(Number.NaN) };
+        refinableValues(mask, level, { out });
+        expectSameDoubles(out.y, expectedY);
+        expectSameDoubles(out.x, expectedX);
       }),
       { numRuns: 150 },
     );
