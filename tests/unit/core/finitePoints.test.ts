@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { bsplineMask, subdivideOnce } from '../../../src/core/index';
+import { bsplineMask, pitolliMask, subdivideOnce } from '../../../src/core/index';
 import { checkFinitePoints } from '../../../src/core/internal/limits';
 
 const chaikin = bsplineMask(2, 2);
@@ -39,5 +39,39 @@ describe('subdivideOnce', () => {
     const scale = 2 ** 1022;
     const step = subdivideOnce(unit.map((v) => v * scale), chaikin, { closed: true });
     expect([...step]).toEqual([...subdivideOnce(unit, chaikin, { closed: true })].map((v) => v * scale));
+  });
+
+  const masks = fc.constantFrom(chaikin, bsplineMask(2, 3), pitolliMask(0.5, 6, 3), bsplineMask(9, 2));
+
+  it('names a NaN or ±∞ entry wherever it is in a long polygon, and leaves out as it was', () => {
+    const bad = fc.constantFrom(Number.NaN, Infinity, -Infinity);
+    fc.assert(fc.property(masks, fc.integer({ min: 1, max: 300 }), fc.boolean(), fc.nat(), bad, (mask, n, closed, at, value) => {
+      const points = Float64Array.from({ length: 2 * n }, (_, k) => Math.sin(k));
+      const i = at % points.length;
+      points[i] = value;
+      const length = subdivideOnce(new Float64Array(2 * n), mask, { closed }).length;
+      const out = new Float64Array(length).fill(7);
+      expect(() => subdivideOnce(points, mask, { closed, out })).toThrow(new RangeError(`points must be finite numbers; entry ${i} is ${value}.`));
+      expect(out.every((v) => v === 7)).toBe(true);
+    }), { numRuns: 200 });
+  });
+
+  it('returns only finite values, or refuses with the overflow message, for points up to the largest doubles', () => {
+    const largest = 1.7976931348623157e308;
+    const huge = fc.oneof(fc.double({ min: -largest, max: largest, noNaN: true }), fc.constantFrom(largest, -largest, largest / 2, -largest / 2));
+    // The four-point scheme's negative taps make ±largest, alternating, overflow.
+    const fourPoint = { coefficients: Float64Array.of(-1 / 16, 0, 9 / 16, 1, 9 / 16, 0, -1 / 16), dilation: 2 };
+    const anyMask = fc.oneof(masks, fc.constant(fourPoint));
+    fc.assert(fc.property(anyMask, fc.array(huge, { minLength: 2, maxLength: 200 }), fc.boolean(), (mask, values, closed) => {
+      const points = Float64Array.from(values.length % 2 === 0 ? values : values.slice(1));
+      let result: Float64Array;
+      try {
+        result = subdivideOnce(points, mask, { closed });
+      } catch (error) {
+        expect(String(error)).toMatch(/subdivideOnce overflows: its values pass ±1.8e308/);
+        return;
+      }
+      expect(result.every(Number.isFinite)).toBe(true);
+    }), { numRuns: 200 });
   });
 });
