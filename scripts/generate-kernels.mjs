@@ -38,6 +38,9 @@ const shift = (lanes, first, last, value) => {
 /** An index as code: `s - 4`, `s + 1` or `s`. */
 const offset = (base, delta) => (delta === 0 ? base : delta > 0 ? `${base} + ${delta}` : `${base} - ${-delta}`);
 
+/** An index inside a loop: `(s + 4) | 0`, so that V8 adds in int32 without an overflow check (indices stay below 2^31). */
+const index = (base, delta) => (delta === 0 ? base : `(${offset(base, delta)}) | 0`);
+
 /** `n * name`, or `name` for n = 1. */
 const times = (n, name) => (n === 1 ? name : `${n} * ${name}`);
 
@@ -64,11 +67,11 @@ function interiorStep(M, length, lanes) {
   for (const block of [0, 1]) {
     for (let p = 0; p < M; p++) {
       lanes.forEach((v, lane) => {
-        outputs.push(`out[${offset('o', dim * (block * M + p) + lane)}] = ${dot(taps(p), phase(p), (t) => entry(v, t - block))};`);
+        outputs.push(`out[${index('o', dim * (block * M + p) + lane)}] = ${dot(taps(p), phase(p), (t) => entry(v, t - block))};`);
       });
     }
   }
-  const reads = [...lanes.map((v, lane) => `${v}0 = d[${offset('s', lane)}]!`), ...lanes.map((v, lane) => `${newest(v)} = d[${offset('s', dim + lane)}]!`)];
+  const reads = [...lanes.map((v, lane) => `${v}0 = d[${index('s', lane)}]!`), ...lanes.map((v, lane) => `${newest(v)} = d[${index('s', dim + lane)}]!`)];
   const counts = Array.from({ length: M }, (_, p) => taps(p));
   return `/** M = ${M}, ${length} taps: phases of ${counts.join(', ')}. */
 function ${dim === 1 ? 'scalar' : 'planar'}${M}x${length}({ data: d, phases, from, to, out }: InteriorRun): void {
@@ -76,7 +79,7 @@ ${lines(2, [
     'const w = phases.weights;',
     ...Array.from({ length: M }, (_, p) => `const ${weights(taps(p), phase(p), (t) => p * W + t)};`),
     preload.length === 0 ? null : `let ${preload.join(', ')};`,
-    `for (let s = ${times(dim, 'from')}, o = ${dim * M} * from, end = ${times(dim, 'to')}; s < end; s += ${2 * dim}, o += ${2 * dim * M}) {`,
+    `for (let s = ${times(dim, 'from')}, o = ${dim * M} * from, end = ${times(dim, 'to')}; s < end; s = ${index('s', 2 * dim)}, o = ${index('o', 2 * dim * M)}) {`,
   ])}
 ${lines(4, [
     `const ${reads.join(', ')};`,
@@ -148,9 +151,9 @@ function phaseRule(taps, lanes) {
     `({ ${fields.join(', ')} }) => {`,
     `  const ${weights(taps, (t) => `w${t}`, (t) => offset('base', t))};`,
     preload.length === 0 ? null : `  let ${preload.join(', ')};`,
-    `  for (let s = from, o = at; s < end; s += ${stride}, o += step) {`,
-    `    const ${lanes.map((v, lane) => `${v}0 = d[${offset('s', lane)}]!`).join(', ')};`,
-    ...lanes.map((v, lane) => `    out[${offset('o', lane)}] = ${dot(taps, (t) => `w${t}`, (t) => `${v}${t}`)};`),
+    `  for (let s = from, o = at; s < end; s = (s + ${stride}) | 0, o = (o + step) | 0) {`,
+    `    const ${lanes.map((v, lane) => `${v}0 = d[${index('s', lane)}]!`).join(', ')};`,
+    ...lanes.map((v, lane) => `    out[${index('o', lane)}] = ${dot(taps, (t) => `w${t}`, (t) => `${v}${t}`)};`),
     shift(lanes, 1, taps - 1, (v, k) => `${v}${k - 1}`) === null ? null : `    ${shift(lanes, 1, taps - 1, (v, k) => `${v}${k - 1}`)}`,
     '  }',
     '},',
@@ -176,19 +179,35 @@ ${table(['v'])}
 `;
 }
 
-// ---- Descending rules: the limit stencil in place, from the top down (refinable.ts). ------------------
+// ---- Descending rules: the limit stencil in place, from the top down, and the grid alongside (refinable.ts).
 
-/** s_j ← Σ_t w_t s_(j−lo−t) for j from `top` down, two values a turn; each reads only entries not yet replaced. */
-function descendingRule(taps) {
+/**
+ * How a rule writes x_j = j / M^level: by exact steps down from top · 2^−p when M^level = 2^p (each step and
+ * product is exact, so these are the same doubles), or as the quotient, rounded once, for any other M.
+ */
+const GRIDS = {
+  steps: { preload: ['const step = 1 / grid;', 'let t = top * step;'], value: () => 't; t -= step;', name: 'DYADIC' },
+  quotients: { preload: [], value: (j) => `${j} / grid;`, name: 'QUOTIENT' },
+};
+
+/**
+ * s_j ← Σ_t w_t s_(j−lo−t) and x_j ← j / M^level for j from `top` down, two values a turn; each sum reads only
+ * entries of s not yet replaced. The divisions of a quotient grid overlap the sums' multiply-adds.
+ */
+function descendingRule(taps, grid) {
   const preload = Array.from({ length: taps - 1 }, (_, k) => `v${k} = s[${offset('top - lo', -k)}]!`);
+  const { preload: gridPreload, value } = GRIDS[grid];
   return lines(2, [
-    '({ s, w, lo, top, bottom }) => {',
+    '({ s, w, lo, top, bottom, x, grid }) => {',
     `  const ${weights(taps, (t) => `w${t}`, (t) => String(t))};`,
     preload.length === 0 ? null : `  let ${preload.join(', ')};`,
-    '  for (let j = top; j > bottom; j -= 2) {',
-    `    const ${[taps - 1, taps].map((k) => `v${k} = s[${offset('j - lo', -k)}]!`).join(', ')};`,
+    ...gridPreload.map((line) => `  ${line}`),
+    '  for (let j = top; j > bottom; j = (j - 2) | 0) {',
+    `    const ${[taps - 1, taps].map((k) => `v${k} = s[${index('j - lo', -k)}]!`).join(', ')};`,
     `    s[j] = ${dot(taps, (t) => `w${t}`, (t) => `v${t}`)};`,
-    `    s[j - 1] = ${dot(taps, (t) => `w${t}`, (t) => `v${t + 1}`)};`,
+    `    x[j] = ${value('j')}`,
+    `    s[${index('j', -1)}] = ${dot(taps, (t) => `w${t}`, (t) => `v${t + 1}`)};`,
+    `    x[${index('j', -1)}] = ${value('(j - 1)')}`,
     taps > 1 ? `    ${Array.from({ length: taps - 1 }, (_, k) => `v${k} = v${k + 2};`).join(' ')}` : null,
     '  }',
     '},',
@@ -196,13 +215,16 @@ function descendingRule(taps) {
 }
 
 function descendingFile() {
+  const table = (grid) => `/** The rules written out for 1 … 4 taps, indexed by the tap count, for M^level = 2^p. */
+export const ${GRIDS[grid].name}_DESCENDING_RULES: readonly (DescendingRule | undefined)[] = [
+  undefined,
+${DESCENDING_TAPS.map((taps) => descendingRule(taps, grid)).join('\n')}
+];`;
   return `${HEADER}import type { DescendingRule } from './descendingRun';
 
-/** The rules written out for 1 … 4 taps, indexed by the tap count. */
-export const DESCENDING_RULES: readonly (DescendingRule | undefined)[] = [
-  undefined,
-${DESCENDING_TAPS.map(descendingRule).join('\n')}
-];
+${table('steps')}
+
+${table('quotients').replace('for M^level = 2^p', 'for any other M')}
 `;
 }
 
