@@ -37,14 +37,14 @@ export function kernelRow(name: string, mask: Mask): KernelRow {
   const source = new Float64Array(length).fill(0.5);
   const target = new Float64Array(length);
   const out = new Float64Array(length);
-  const [fresh, reuse, copy] = timeTogether([
-    () => subdivideOnce(points, mask, { closed: true })[length - 1]!,
-    () => subdivideOnce(points, mask, { closed: true, out })[length - 1]!,
-    () => {
-      target.set(source);
-      return target[length - 1]!;
-    },
-  ]);
+  const copyOnce = () => {
+    target.set(source);
+    return target[length - 1]!;
+  };
+  // Each kernel is timed beside its own copy: the fresh arrays' garbage collections then fall in the fresh
+  // rounds only, not in the reused ones.
+  const [reuse, reuseCopy] = timeTogether([() => subdivideOnce(points, mask, { closed: true, out })[length - 1]!, copyOnce]);
+  const [fresh, freshCopy] = timeTogether([() => subdivideOnce(points, mask, { closed: true })[length - 1]!, copyOnce]);
   const rate = (ms: number) => length / (ms / 1000);
   return {
     mask: name,
@@ -52,9 +52,9 @@ export function kernelRow(name: string, mask: Mask): KernelRow {
     outputDoubles: length,
     subdivideDoublesPerSecond: rate(fresh!),
     reuseDoublesPerSecond: rate(reuse!),
-    copyDoublesPerSecond: rate(copy!),
-    ratio: copy! / fresh!,
-    reuseRatio: copy! / reuse!,
+    copyDoublesPerSecond: rate(reuseCopy!),
+    ratio: freshCopy! / fresh!,
+    reuseRatio: reuseCopy! / reuse!,
   };
 }
 

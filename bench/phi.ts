@@ -26,15 +26,14 @@ export function phiRow(name: string, mask: Mask, level: number): PhiRow {
   const out = { x: new Float64Array(x.length), y: new Float64Array(y.length) };
   const source = new Float64Array(doubles).fill(0.5);
   const target = new Float64Array(doubles);
-  const [phiMs, freshMs, copyMs] = timeTogether([
-    () => refinableValues(mask, level, { out }).y[1]!,
-    () => refinableValues(mask, level).y[1]!,
-    () => {
-      target.set(source);
-      return target[doubles - 1]!;
-    },
-  ], 11, 60);
-  return { mask: name, level, outputDoubles: doubles, phiMs: phiMs!, freshMs: freshMs!, copyMs: copyMs!, ratio: phiMs! / copyMs!, freshRatio: freshMs! / copyMs! };
+  const copyOnce = () => {
+    target.set(source);
+    return target[doubles - 1]!;
+  };
+  // As in the kernel bench, each variant beside its own copy, so that fresh arrays' collections stay in their rounds.
+  const [phiMs, copyMs] = timeTogether([() => refinableValues(mask, level, { out }).y[1]!, copyOnce], 11, 60);
+  const [freshMs, freshCopyMs] = timeTogether([() => refinableValues(mask, level).y[1]!, copyOnce], 11, 60);
+  return { mask: name, level, outputDoubles: doubles, phiMs: phiMs!, freshMs: freshMs!, copyMs: copyMs!, ratio: phiMs! / copyMs!, freshRatio: freshMs! / freshCopyMs! };
 }
 
 /** The two φ cases of the brief: the cubic B-spline at level 16 and ternary (17) at level 10. */

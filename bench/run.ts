@@ -7,7 +7,7 @@
 import { execSync } from 'node:child_process';
 import { cpus, loadavg } from 'node:os';
 import { writeFileSync } from 'node:fs';
-import { browserBench, type BrowserResults } from './browser';
+import type { BrowserResults } from './browser';
 import { GESTURES, type Gesture } from './gestures';
 import { bundleBench, type BundleRow } from './bundle';
 import { kernelBench, type KernelRow } from './kernel';
@@ -60,6 +60,8 @@ if (runs('phi')) {
 let browser: BrowserResults | null = null;
 if (runs('browser')) {
   console.log('3. Browser: input-to-paint (ms) of isolated inputs, from the event to the next animation frame after the draw');
+  // Imported only now: Playwright's modules would enlarge this process's heap while the kernels are timed.
+  const { browserBench } = await import('./browser');
   browser = await browserBench(gestures);
   console.table(browser.gestures.map((r) => ({
     scene: r.scene, gesture: r.gesture, samples: r.samples, p50: round(r.p50), p95: round(r.p95), 'frames waited p90': r.framesWaitedP90,
