@@ -47,10 +47,23 @@ function count(time) {
   if (waiting.length > 0) requestAnimationFrame(count);
 }
 
+// As the app does (src/ui/inputOrigin.ts): a slider's input event or a selector's change is timed from the
+// pointer or key event it came from.
+let source = null;
+for (const type of ['pointerdown', 'pointermove', 'pointerup', 'keydown']) {
+  window.addEventListener(type, (event) => (source = event.timeStamp), { capture: true, passive: true });
+}
+function origin(event) {
+  const from = source;
+  source = null;
+  if (['pointerdown', 'pointermove', 'pointerup', 'keydown'].includes(event.type)) return event.timeStamp;
+  return from !== null && from <= event.timeStamp && event.timeStamp - from <= 100 ? from : event.timeStamp;
+}
+
 function input(event, change) {
   change();
   if (waiting.length === 0) requestAnimationFrame(count);
-  waiting.push({ start: event.timeStamp, frames });
+  waiting.push({ start: origin(event), frames });
   if (!scheduled) {
     scheduled = true;
     requestAnimationFrame(draw);

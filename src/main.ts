@@ -16,6 +16,7 @@ import { createMaskChart } from './ui/charts/maskChart';
 import { createNotices } from './ui/notices';
 import { bindShortcuts } from './ui/shortcuts';
 import { createLatencyProbe } from './ui/latency';
+import { createInputOrigin } from './ui/inputOrigin';
 import { createFramePredictor } from './ui/predictedFrame';
 import { createFrameLoop } from './ui/frameLoop';
 import { whenIdle } from './ui/idle';
@@ -47,9 +48,10 @@ const viewLink = createViewLink(window, link.view);
 const startChunks = loadForStart(store.getState(), startup.extras);
 
 const latency = createLatencyProbe();
+const inputOrigin = createInputOrigin(window);
 const predictor = createFramePredictor();
 const dispatch: Dispatch = (action, event) => {
-  if (event) latency.input(event.timeStamp);
+  if (event) latency.input(inputOrigin(event));
   store.dispatch(action);
 };
 

@@ -1,6 +1,6 @@
 /**
- * Input-to-paint timing. Each input's event.timeStamp is held until the animation frame that draws its
- * result; the measure ends at the next requestAnimationFrame after that draw, which runs once the drawn frame
+ * Input-to-paint timing. Each input's start (its event's timeStamp, or that of the pointer or key event it came
+ * from: ui/inputOrigin.ts) is held until the animation frame that draws its result; the measure ends at the next requestAnimationFrame after that draw, which runs once the drawn frame
  * has been produced (a posted message or a worker reply would not do: Chromium holds those after an input).
  * Each performance.measure('ripplet:input-to-paint') carries in its detail how many frames the input waited:
  * the frames that began after it and before the one that drew it (0: drawn in the first frame after it).
