@@ -19,7 +19,7 @@ import { createLatencyProbe } from './ui/latency';
 import { createInputOrigin } from './ui/inputOrigin';
 import { createFramePredictor } from './ui/predictedFrame';
 import { createFrameLoop } from './ui/frameLoop';
-import { whenIdle } from './ui/idle';
+import { whenQuiet } from './ui/idle';
 import { createEditorLegend } from './ui/teach/editorLegend';
 import { createToolbar } from './ui/toolbar/toolbar';
 import { createDesigner } from './ui/designer/designer';
@@ -120,7 +120,7 @@ const frameLoop = createFrameLoop({
 
 const hashWriter = createHashWriter((hash) => history.replaceState(null, '', viewLink.withView(hash)));
 const tabs = connectTabSession(window, { store, dispatch, storage, startup });
-const designWrites = createDesignWrites({ hashWriter, autosave: tabs.autosave, whenIdle: (write) => whenIdle(write, 500), initial: store.getState() });
+const designWrites = createDesignWrites({ hashWriter, autosave: tabs.autosave, whenIdle: (write) => whenQuiet(write, 1000), initial: store.getState() });
 store.subscribe((state) => designWrites.update(state));
 // A page opened without a link has no design in its address yet: a view key must not stand there alone.
 store.subscribe((state) => {

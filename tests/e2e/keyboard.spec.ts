@@ -2,9 +2,10 @@ import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { closedCurveMean, controlPoint, hashParams, linkPoints, openApp } from './app';
 
-/** Waits until the share link holds a different point 2 than `previous`, and returns it. */
+/** Waits until the share link holds a point 2, other than `previous`, and returns it. */
 async function nextPoint2(page: Page, previous: readonly number[]): Promise<readonly number[]> {
-  await expect.poll(async () => linkPoints(await hashParams(page))[1]).not.toEqual(previous);
+  // A link not yet written holds no point: that is not a new one.
+  await expect.poll(async () => linkPoints(await hashParams(page))[1] ?? previous).not.toEqual(previous);
   return linkPoints(await hashParams(page))[1]!;
 }
 
