@@ -54,6 +54,8 @@ export function speedTable(results: BenchResults): string {
     const { trace, session } = browser;
     if (trace) lines.push(`| probe against a trace, ${trace.inputs} arrow-key presses on h: median probe / trace (keydown to swap) | ${ms(trace.probeMedian)} / ${ms(trace.traceMedian)} ms | agree |`);
     if (session) lines.push(`| long tasks in a seeded ${session.actions}-action random session: by the clock / over 50 ms of CPU (longest task's CPU) | ${session.longTasks} / ${session.cpuLongTasks} (${ms(session.maxTaskCpuMs)} ms) | 0 |`);
+    // Results written before the load was counted apart have no such figure.
+    if (session?.loadLongTasks !== undefined) lines.push(`| long tasks by the clock while the page loaded, before the session's first action | ${session.loadLongTasks} | |`);
   }
   if (bundle.files.length > 0) lines.push(`| initial JavaScript, gzip | ${(bundle.initialGzipBytes / 1024).toFixed(1)} KiB | ≤ 100 KB |`);
   if (browser !== null) {

@@ -69,7 +69,7 @@ if (runs('browser')) {
   })));
   const { trace, session } = browser;
   if (trace) console.log(`   probe against a trace, ${trace.inputs} arrow-key presses on h: median probe ${round(trace.probeMedian)} ms, median trace (keydown to swap) ${round(trace.traceMedian)} ms, median difference ${round(trace.medianDifference)} ms`);
-  if (session) console.log(`   random session, seed ${session.seed}, ${session.actions} actions: ${session.longTasks} long tasks by the clock ${JSON.stringify(session.longTaskActions)}, ${session.cpuLongTasks} over 50 ms of CPU (longest task ${round(session.maxTaskCpuMs)} ms of CPU)`);
+  if (session) console.log(`   random session, seed ${session.seed}, ${session.actions} actions: ${session.longTasks} long tasks by the clock ${JSON.stringify(session.longTaskActions)}, ${session.cpuLongTasks} over 50 ms of CPU (longest task ${round(session.maxTaskCpuMs)} ms of CPU); ${session.loadLongTasks} while the page loaded, before the first action`);
 }
 
 let bundle: BundleRow[] = [];

@@ -13,6 +13,8 @@ export interface SessionRow {
   readonly cpuLongTasks: number;
   /** The longest task in CPU time, ms. */
   readonly maxTaskCpuMs: number;
+  /** Long tasks by the clock while the page loaded, before the first action (not in `longTasks`). */
+  readonly loadLongTasks: number;
 }
 
 interface TraceEvent {
@@ -40,6 +42,14 @@ function taskCpuMs(events: readonly TraceEvent[]): number[] {
 export async function sessionBench(browser: Browser, url: string): Promise<SessionRow> {
   const actions = Number(process.env.RIPPLET_BENCH_SESSION ?? 3000);
   const page = await openPage(browser, url, curveDrawn);
+  // The session starts once the page has settled: the long tasks of loading it are counted apart.
+  await page.waitForTimeout(1000);
+  const loadLongTasks = await page.evaluate(() => {
+    const w = window as unknown as { __longTasks: number[] };
+    const found = w.__longTasks.filter((ms) => ms > 50).length;
+    w.__longTasks = [];
+    return found;
+  });
   const path = `bench/.session-${process.pid}.json`;
   const byAction: Record<string, number> = {};
   let longTasks = 0;
@@ -60,5 +70,5 @@ export async function sessionBench(browser: Browser, url: string): Promise<Sessi
     rmSync(path, { force: true });
     await page.close();
   }
-  return { seed: SEED, actions, longTasks, longTaskActions: byAction, cpuLongTasks, maxTaskCpuMs };
+  return { seed: SEED, actions, longTasks, longTaskActions: byAction, cpuLongTasks, maxTaskCpuMs, loadLongTasks };
 }
