@@ -48,13 +48,7 @@ export function createDesignWrites(options: DesignWritesOptions): DesignWrites {
   let writtenDesign = initial.design;
   let writtenLink = linkKey(initial);
 
-  function write(): void {
-    const state = pending;
-    // A gesture that began since the write was asked for asks again when it ends.
-    if (state === null || state.history.gestureStart !== null) {
-      idleAsked = false;
-      return;
-    }
+  function writeNow(state: AppState): void {
     pending = null;
     const link = linkKey(state);
     // Both written now, in this idle callback: their own timers would write in a task of their choosing.
@@ -74,6 +68,12 @@ export function createDesignWrites(options: DesignWritesOptions): DesignWrites {
     }, intervalMs);
   }
 
+  function write(): void {
+    // A gesture that began since the write was asked for asks again when it ends.
+    if (pending === null || pending.history.gestureStart !== null) idleAsked = false;
+    else writeNow(pending);
+  }
+
   function ask(): void {
     idleAsked = true;
     whenIdle(write);
@@ -91,8 +91,7 @@ export function createDesignWrites(options: DesignWritesOptions): DesignWrites {
     },
     flush() {
       // On pagehide even a running gesture's state is written: nothing is lost.
-      if (pending !== null) pending = { ...pending, history: { ...pending.history, gestureStart: null } };
-      write();
+      if (pending !== null) writeNow(pending);
       hashWriter.flush();
       autosave.flush();
     },
