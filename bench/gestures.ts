@@ -18,6 +18,8 @@ export interface GestureRun {
 
 const STEPS = 200;
 const SWITCHES = 60;
+// Enough presses on N that its p95 is not the second-worst of a handful: each new N is a new mask.
+const N_PRESSES = 100;
 
 const nextFrame = (page: Page) => page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => resolve())));
 
@@ -114,7 +116,7 @@ export function runGesture(page: Page, gesture: Gesture): Promise<GestureRun> {
     case 'h by pointer':
       return pointer(page);
     case 'N by keys':
-      return keys(page, 'N', 40);
+      return keys(page, 'N', N_PRESSES);
     case 'scheme switch':
       return switchScheme(page);
   }
