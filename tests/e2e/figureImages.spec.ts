@@ -2,6 +2,7 @@ import { mkdir, writeFile } from 'node:fs/promises';
 import type { Locator, Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { openApp } from './app';
+import { imageDir } from './imageDir';
 import { FIGURES } from '../../src/state/figures';
 import { figureName } from '../../src/ui/teach/gallery';
 
@@ -10,7 +11,7 @@ import { figureName } from '../../src/ui/teach/gallery';
  * beside each caption. Each image holds the views the figure shows, for every one of its panels.
  */
 
-const OUT = 'docs/figures';
+const OUT = imageDir('figures');
 const teaching = (page: Page) => page.getByRole('region', { name: 'Teaching', exact: true });
 const editor = (page: Page) => page.getByRole('region', { name: 'Editor', exact: true });
 const chart = (page: Page, name: string) => page.locator(`svg[aria-label="${name}"]`);
@@ -98,7 +99,7 @@ async function compose(page: Page, title: string, shots: readonly { label: strin
 }
 
 for (const figure of FIGURES) {
-  test(`${figureName(figure)} is saved as ${OUT}/${figure.id}.png from the app`, async ({ page, context }) => {
+  test(`${figureName(figure)} is saved as figures/${figure.id}.png from the app`, async ({ page, context }) => {
     const { views, levels, alone } = VIEWS[figure.id]!;
     await page.setViewportSize({ width: 1280, height: 860 });
     await openApp(page);

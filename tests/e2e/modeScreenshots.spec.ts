@@ -1,15 +1,15 @@
 import { mkdirSync, readFileSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { DEFAULT_HASH, maskTitles, openApp } from './app';
 import { iframe, startHostSite, type HostSite } from './hostPage';
+import { imageDir } from './imageDir';
 
 /**
- * The README's pictures of each mode, at phone and desktop size, taken from the built app: docs/screenshots/*.png.
+ * The README's pictures of each mode, at phone and desktop size, taken from the built app: screenshots/*.png (see imageDir.ts).
  * Each is checked to be a PNG of the size asked for, so that a broken page cannot pass for a picture.
  */
-const DIR = fileURLToPath(new URL('../../docs/screenshots/', import.meta.url));
+const DIR = imageDir('screenshots/');
 const PHONE = { width: 390, height: 844 };
 const DESKTOP = { width: 1280, height: 800 };
 
@@ -39,7 +39,7 @@ for (const [device, size] of [['phone', PHONE], ['desktop', DESKTOP]] as const) 
   test.describe(`on a ${device}`, () => {
     test.use({ viewport: size });
 
-    test(`the page, light and dark, is captured to docs/screenshots/page-${device}.png and dark-${device}.png`, async ({ page }) => {
+    test(`the page, light and dark, is captured to screenshots/page-${device}.png and dark-${device}.png`, async ({ page }) => {
       await openApp(page);
       await drawn(page);
       await save(page, `page-${device}`, size);
@@ -50,7 +50,7 @@ for (const [device, size] of [['phone', PHONE], ['desktop', DESKTOP]] as const) 
       await save(page, `dark-${device}`, size);
     });
 
-    test(`presentation mode with Fig. 6 is captured to docs/screenshots/present-${device}.png`, async ({ page }) => {
+    test(`presentation mode with Fig. 6 is captured to screenshots/present-${device}.png`, async ({ page }) => {
       await openApp(page);
       await page.getByRole('button', { name: 'Pitolli Fig. 6', exact: true }).click();
       await page.getByRole('button', { name: 'Present', exact: true }).click();
@@ -60,7 +60,7 @@ for (const [device, size] of [['phone', PHONE], ['desktop', DESKTOP]] as const) 
       await save(page, `present-${device}`, size);
     });
 
-    test(`side by side (compare=) with Fig. 6 is captured to docs/screenshots/compare-${device}.png`, async ({ page }) => {
+    test(`side by side (compare=) with Fig. 6 is captured to screenshots/compare-${device}.png`, async ({ page }) => {
       await openApp(page);
       await page.getByRole('button', { name: 'Pitolli Fig. 6', exact: true }).click();
       await expect(page.locator('svg[aria-label="Curve editor (right)"] path.curve')).toHaveAttribute('d', /^M/);
@@ -72,7 +72,7 @@ for (const [device, size] of [['phone', PHONE], ['desktop', DESKTOP]] as const) 
       await save(page, `compare-${device}`, size);
     });
 
-    test(`embed mode in another site's frame is captured to docs/screenshots/embed-${device}.png`, async ({ page, baseURL }) => {
+    test(`embed mode in another site's frame is captured to screenshots/embed-${device}.png`, async ({ page, baseURL }) => {
       const frame = { width: size.width === PHONE.width ? 360 : 800, height: size.width === PHONE.width ? 560 : 450 };
       const body = `<main style="font: 18px/1.5 Georgia, serif; max-width: ${frame.width}px; margin: 16px auto; padding: 0 15px">
         <h1 style="font-size: 24px">Lecture 7: shape-preserving subdivision</h1>
