@@ -127,7 +127,7 @@ store.subscribe((state) => {
   if (viewLink.update(state.view)) hashWriter.update(state.design, currentExtras(state));
 });
 tabs.beforeClose(() => designWrites.flush());
-connectLinkSync(window, store, dispatch, startup.extras ?? null);
+connectLinkSync(window, store, dispatch, startup.extras ?? null, storage);
 bindShortcuts(window, dispatch);
 keepDrawingWhenPrinted(layout.editor);
 registerServiceWorker(window);

@@ -1,6 +1,8 @@
 import { clause } from '../../state/messages';
 import { parseLink, stateLink, type LinkExtras } from '../../state/hash';
+import { keepReplacedDesign } from '../../state/link/keepReplaced';
 import { linkOpening } from '../../state/link/open';
+import type { KeyValueStorage } from '../../state/storage';
 import type { Store } from '../../state/store';
 import { splitViewOptions, withViewOptions } from '../../state/viewOptions';
 import type { Dispatch } from '../view';
@@ -10,10 +12,11 @@ import type { Dispatch } from '../view';
  * into the address bar or followed from history is read by the same parser, and its design and extras are
  * opened together, in the order linkOpening gives; the address bar is then written by the design writes, with
  * the whole link of what is shown. A link that cannot be read changes nothing and says why, and the address bar
- * goes back to what the app shows. The view keys present and embed are split off before the link is read
+ * goes back to what the app shows. A link that replaces an unsaved design keeps it in Saved designs first
+ * (state/link/keepReplaced.ts), as a link opened at start does. The view keys present and embed are split off before the link is read
  * (state/viewOptions.ts) and set the page's view. This is the only hashchange listener.
  */
-export function connectLinkSync(page: Window, store: Store, dispatch: Dispatch, startExtras: LinkExtras | null): void {
+export function connectLinkSync(page: Window, store: Store, dispatch: Dispatch, startExtras: LinkExtras | null, storage: KeyValueStorage | null): void {
   const open = (opening: ReturnType<typeof linkOpening>): void => {
     for (const action of opening.actions) dispatch(action);
     for (const text of opening.warnings) dispatch({ type: 'notify', kind: 'warning', text });
@@ -28,7 +31,9 @@ export function connectLinkSync(page: Window, store: Store, dispatch: Dispatch, 
     if (changed.rest === '') return;
     const link = parseLink(changed.rest);
     if (link.ok) {
+      const kept = keepReplacedDesign(storage, store.getState().design, link.design);
       open(linkOpening(link, store.getState(), { loadDesign: true }));
+      if (kept !== null) dispatch({ type: 'notify', kind: kept.kind, text: kept.text, cause: 'link-replaced' });
       return;
     }
     dispatch({ type: 'notify', kind: 'error', text: `The link was not opened: ${clause(link.error)}. The design stays as it was.` });

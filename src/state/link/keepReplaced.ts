@@ -1,0 +1,30 @@
+import { defaultDesign } from '../defaults';
+import { designsEqual } from '../design';
+import { clause } from '../messages';
+import { isSaved, keepCopy } from '../savedDesigns';
+import type { KeyValueStorage } from '../storage';
+import type { Design, Notice } from '../types';
+
+/** The name a design replaced by a link opened in a running tab is kept under (or 'Before link 2', …). */
+export const REPLACED_NAME = 'Before link';
+
+/**
+ * A link opened in a running tab replaces the design on screen, and the autosave would then write over the only
+ * stored copy of it: it is first kept in Saved designs, unless nothing would be lost (the same design, the default
+ * one, or one already saved under some name). The notice says where it went, or that it could not be kept.
+ */
+export function keepReplacedDesign(
+  storage: KeyValueStorage | null,
+  current: Design,
+  incoming: Design,
+): { readonly kind: Notice['kind']; readonly text: string } | null {
+  if (designsEqual(current, incoming) || designsEqual(current, defaultDesign) || isSaved(storage, current)) return null;
+  const kept = keepCopy(storage, REPLACED_NAME, current);
+  if (kept.ok) {
+    return { kind: 'info', text: `Opened the link. The design it replaced is kept in Saved designs → '${kept.name}'; Undo also brings it back.` };
+  }
+  return {
+    kind: 'warning',
+    text: `Opened the link. The design it replaced could not be kept in Saved designs (${clause(kept.error)}); Undo brings it back while this tab is open.`,
+  };
+}
