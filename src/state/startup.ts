@@ -34,6 +34,8 @@ export function startupDesign(hash: string, storage: KeyValueStorage | null, now
       const opened = { design: link.design, extras: link.extras, fromLink: true, editedAt: now };
       // A part of the link that was not applied (a malformed compare key) is said; the design opens all the same.
       const unapplied = link.warning === undefined ? '' : ` ${link.warning}`;
+      // Storage that cannot be read cannot be written either: the link's design opens, and the user is told.
+      if (!saved.ok) return { ...opened, notice: { kind: 'warning', text: `Opened the shared link. ${sentence(saved.error)}${unapplied}` } };
       if (last === null || designsEqual(last.design, link.design)) {
         if (damaged === '' && unapplied === '') return opened;
         return { ...opened, notice: { kind: 'warning', text: damaged === '' ? unapplied.trim() : `Opened the shared link${damaged}.${unapplied}` } };
@@ -49,7 +51,7 @@ export function startupDesign(hash: string, storage: KeyValueStorage | null, now
       design: last?.design ?? defaultDesign,
       fromLink: false,
       editedAt: last?.at ?? now,
-      notice: { kind: 'error', text: `The shared link was not opened: ${clause(link.error)}. Showing ${instead} instead${damaged}.` },
+      notice: { kind: 'error', text: `The shared link was not opened: ${clause(link.error)}. Showing ${instead} instead${damaged}.${saved.ok ? '' : ` ${sentence(saved.error)}`}` },
     };
   }
   const fallback = { design: last?.design ?? defaultDesign, fromLink: false, editedAt: last?.at ?? now };

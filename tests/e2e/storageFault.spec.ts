@@ -72,9 +72,10 @@ test('with storage blocked (SecurityError) the app still starts, says so, and ca
   await nudge(page);
 });
 
-test('with storage blocked a share link still opens', async ({ page }) => {
+test('with storage blocked a share link still opens, and says that nothing is saved', async ({ page }) => {
   await blockStorage(page);
   await openApp(page, '#family=bspline&N=2&M=2&closed=1&pts=0,0;3,0;3,2;0,2');
   expect(await design(page)).toEqual({ scheme: { family: 'bspline', N: 2, M: 2 }, points: [[0, 0], [3, 0], [3, 2], [0, 2]], closed: true, ends: 'free', level: 'auto' });
+  await expect(page.getByRole('status').filter({ hasText: 'Opened the shared link. Browser storage is unavailable (private mode or disabled), so your work is not saved between visits.' })).toBeVisible();
   await nudge(page);
 });

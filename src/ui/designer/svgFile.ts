@@ -17,17 +17,39 @@ function shapeData(shape: Element): string {
   return `M${pairs.join(' L')}${shape.localName === 'polygon' ? ' Z' : ''}`;
 }
 
-/** The map from a shape's coordinates to the root's: its own transform and every ancestor's. */
-function toRoot(shape: Element): { readonly ok: true; readonly affine: Affine } | { readonly ok: false; readonly error: string } {
-  let affine = IDENTITY;
-  for (let node: Element | null = shape; node !== null; node = node.parentElement) {
+type ToRoot = { readonly ok: true; readonly affine: Affine } | { readonly ok: false; readonly error: string };
+
+/**
+ * The map from each shape's coordinates to the root's (its own transform and every ancestor's), in one walk of
+ * the document: composing each element's transform onto its parent's keeps 4,000 nested groups linear.
+ */
+function shapeTransforms(doc: Document): Map<Element, ToRoot> {
+  const maps = new Map<Element, ToRoot>();
+  const shapes = new Map<Element, ToRoot>();
+  const walker = doc.createTreeWalker(doc.documentElement, NodeFilter.SHOW_ELEMENT);
+  for (let node = walker.currentNode as Element | null; node !== null; node = walker.nextNode() as Element | null) {
+    const parent: ToRoot = (node.parentElement && maps.get(node.parentElement)) ?? { ok: true, affine: IDENTITY };
     const text = node.getAttribute('transform');
-    if (text === null) continue;
-    const parsed = parseTransform(text);
-    if (!parsed.ok) return parsed;
-    affine = compose(parsed.affine, affine);
+    let own: ToRoot = parent;
+    if (parent.ok && text !== null) {
+      const parsed = parseTransform(text);
+      own = parsed.ok ? { ok: true, affine: compose(parent.affine, parsed.affine) } : parsed;
+    }
+    maps.set(node, own);
+    if (node.matches(SHAPES)) shapes.set(node, own);
   }
-  return { ok: true, affine };
+  return shapes;
+}
+
+/**
+ * Why a file with a document type's internal subset or an entity declaration is refused before it is parsed: the
+ * parser would expand its entities on the main thread, and a few kilobytes of them freeze or crash the tab.
+ */
+function declarationError(text: string): string | null {
+  const doctype = text.search(/<!DOCTYPE/i);
+  const subset = doctype >= 0 && /^[^>[]*\[/.test(text.slice(doctype, doctype + 4096));
+  if (!subset && !/<!ENTITY/i.test(text)) return null;
+  return 'The file was not used: it declares entities (an internal DTD subset), which Ripplet does not read. Save it as plain SVG without a DTD. Nothing was changed.';
 }
 
 /**
@@ -35,6 +57,8 @@ function toRoot(shape: Element): { readonly ok: true; readonly affine: Affine } 
  * first path, polygon or polyline drawn with straight lines only. The file is parsed as XML and never shown.
  */
 export function pointsFromSvgText(text: string, parser: DOMParser = new DOMParser()): ImportedPoints {
+  const declared = declarationError(text);
+  if (declared !== null) return { ok: false, error: declared };
   const doc = parser.parseFromString(text, 'image/svg+xml');
   if (doc.querySelector('parsererror') !== null || doc.documentElement.localName !== 'svg') {
     return { ok: false, error: 'The file was not used: it is not a well-formed SVG file. Nothing was changed.' };
@@ -42,9 +66,10 @@ export function pointsFromSvgText(text: string, parser: DOMParser = new DOMParse
   const shapes = [...doc.querySelectorAll(SHAPES)];
   if (shapes.length === 0) return { ok: false, error: 'The file was not used: it has no path, polygon or polyline. Nothing was changed.' };
   const ordered = [...shapes.filter((s) => s.classList.contains('polygon')), ...shapes.filter((s) => !s.classList.contains('polygon'))];
+  const transforms = shapeTransforms(doc);
   let firstError: string | null = null;
   for (const shape of ordered) {
-    const transform = toRoot(shape);
+    const transform = transforms.get(shape) ?? { ok: true, affine: IDENTITY };
     const result = transform.ok ? pointsFromPath(shapeData(shape), transform.affine) : { ok: false as const, error: `The file was not used: ${transform.error}. Nothing was changed.` };
     if (result.ok) {
       const which = shapes.length === 1 ? `its ${shape.localName}` : `${shape.localName} ${shapes.indexOf(shape) + 1} of ${shapes.length}`;

@@ -154,6 +154,12 @@ describe('startupDesign', () => {
     expect(startupDesign('#', memoryStorage(), 5)).toEqual({ design: defaultDesign, fromLink: false, editedAt: 5 });
   });
 
+  it('says that nothing is saved when storage is blocked, with a share link as without one', () => {
+    expect(startupDesign(formatHash(linked), null)).toMatchObject({ design: linked, notice: { kind: 'warning', text: expect.stringMatching(/^Opened the shared link\. Browser storage is unavailable .*not saved/) } });
+    expect(startupDesign(formatHash(linked), throwingStorage('read', 'SecurityError')).notice?.text).toMatch(/blocks storage .*SecurityError/);
+    expect(startupDesign('#family=foo', null).notice).toMatchObject({ kind: 'error', text: expect.stringMatching(/not opened.*Browser storage is unavailable/) });
+  });
+
   it('still opens when storage is null, blocked or corrupt', () => {
     expect(startupDesign(formatHash(linked), null).design).toEqual(linked);
     expect(startupDesign('', null)).toMatchObject({ design: defaultDesign, notice: { kind: 'warning' } });
