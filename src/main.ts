@@ -61,8 +61,12 @@ const editor = createEditor(layout.editor, dispatch, { onViewChange: () => frame
 const editorLegend = createEditorLegend(layout.editor);
 const phiChart = createPhiChart(layout.phi);
 const notifyError = (text: string): void => dispatch({ type: 'notify', kind: 'error', text });
-const compare = createLazyCompareSide(layout, { store, dispatch, spawn: spawnWorker, notify: notifyError });
-const teach = { dispatch, jobs: createJobClient(spawnJobWorker), editor, getState: store.getState, figureSlot: layout.figure };
+// A worker may be started from a listener's work: the notice waits for the microtask after it.
+const workerFallback = (reason: string): void =>
+  queueMicrotask(() => dispatch({ type: 'notify', kind: 'warning', cause: 'worker-fallback', text: `Web workers could not be started here (${reason}). Ripplet computes on this page instead, within the same limits; large scenes may respond more slowly.` }));
+const spawnFrames = () => spawnWorker(workerFallback);
+const compare = createLazyCompareSide(layout, { store, dispatch, spawn: spawnFrames, notify: notifyError });
+const teach = { dispatch, jobs: createJobClient(() => spawnJobWorker(workerFallback)), editor, getState: store.getState, figureSlot: layout.figure };
 // Drawn in the frame of each input; the panels after it, when the page is idle.
 const views: View[] = [
   editor,
@@ -102,7 +106,7 @@ views.push(
 );
 
 const client = createComputeClient({
-  spawn: spawnWorker,
+  spawn: spawnFrames,
   onFrame: (result) => store.dispatch({ type: 'frameReceived', result }),
   onError: (error, { restarted }) => store.dispatch({ type: 'frameFailed', error, restarted }),
 });

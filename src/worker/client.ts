@@ -22,6 +22,10 @@ export interface ComputeClientOptions {
   readonly timeoutMs?: number;
 }
 
+/** Failures in a row after which the worker is not started again; from the third, each restart waits twice as long. */
+export const MAX_RESTARTS = 5;
+const FIRST_BACKOFF_MS = 250;
+
 /** The handle the app keeps: ask for frames, and stop the worker when done. */
 export interface ComputeClient {
   /** Asks for a frame and returns its id; it replaces any request that has not been sent yet. */
@@ -52,12 +56,16 @@ interface Flight {
 /**
  * The main thread's side of the compute worker. At most one request is in flight and at most one
  * waits (the newest); a reply older than the last delivered one is dropped. A worker that raises an
- * error or does not answer within timeoutMs is replaced, and the newest request is sent once more.
+ * error or does not answer within timeoutMs is replaced, and the newest request is sent once more. A worker that
+ * keeps failing with no reply in between (its script gone after a deploy, say) is restarted later and later, and
+ * after MAX_RESTARTS failures in a row no more: the user is told to reload.
  */
 export function createComputeClient(options: ComputeClientOptions): ComputeClient {
   const { spawn, onFrame, onError, timeoutMs = 4000 } = options;
-  let worker = start();
+  let worker: WorkerLike | null = start();
   let flight: Flight | null = null;
+  let failures = 0;
+  let backoff: ReturnType<typeof setTimeout> | null = null;
   let waiting: FrameRequest | null = null;
   let nextId = 1;
   let lastAnswered = 0;
@@ -80,17 +88,18 @@ export function createComputeClient(options: ComputeClientOptions): ComputeClien
     const message: FrameRequest = { ...request, points: request.points.slice() };
     const timer = setTimeout(() => restart(`The computation did not answer within ${formatSeconds(timeoutMs)} and was restarted.`), timeoutMs);
     flight = { request, timer, resent };
-    worker.postMessage(message, requestTransferList(message));
+    worker?.postMessage(message, requestTransferList(message));
   }
 
   function sendWaiting(): void {
-    if (flight || !waiting) return;
+    if (flight || !waiting || worker === null) return;
     const request = waiting;
     waiting = null;
     send(request, false);
   }
 
   function receive(response: WorkerResponse): void {
+    failures = 0;
     if (flight?.request.id === response.id) {
       clearTimeout(flight.timer);
       flight = null;
@@ -107,7 +116,20 @@ export function createComputeClient(options: ComputeClientOptions): ComputeClien
     const failed = flight;
     if (failed) clearTimeout(failed.timer);
     flight = null;
-    stop(worker);
+    if (worker !== null) stop(worker);
+    worker = null;
+    failures++;
+    if (failures > MAX_RESTARTS) {
+      onError(`The computation failed ${failures} times in a row and was stopped. Reload the page to try again.`, { restarted: false });
+      return;
+    }
+    if (failures <= 2) resume(message, failed);
+    else backoff = setTimeout(() => resume(message, failed), FIRST_BACKOFF_MS * 2 ** (failures - 3));
+  }
+
+  function resume(message: string, failed: Flight | null): void {
+    backoff = null;
+    if (disposed) return;
     worker = start();
     // A request superseded by a newer frame is not sent again, and its failure need not be told.
     if (failed && failed.request.id < lastAnswered && !waiting) return;
@@ -142,20 +164,22 @@ export function createComputeClient(options: ComputeClientOptions): ComputeClien
       const buffers = recycleList(result);
       if (disposed || buffers.length === 0) return;
       try {
-        worker.postMessage({ type: 'recycle', buffers }, buffers);
+        worker?.postMessage({ type: 'recycle', buffers }, buffers);
       } catch {
         // An already detached buffer: nothing to hand back, and nothing lost.
       }
     },
     crash() {
-      if (!disposed) worker.postMessage({ type: 'crash' }, []);
+      if (!disposed) worker?.postMessage({ type: 'crash' }, []);
     },
     dispose() {
       disposed = true;
       if (flight) clearTimeout(flight.timer);
+      if (backoff !== null) clearTimeout(backoff);
       flight = null;
       waiting = null;
-      stop(worker);
+      if (worker !== null) stop(worker);
+      worker = null;
     },
   };
 }

@@ -1,6 +1,7 @@
 import { IDENTITY, type Affine } from '../../state/points/svgPath';
 import { compose, parseTransform } from '../../state/points/svgTransform';
 import { pointsFromPath, type ImportedPoints } from '../../state/points/text';
+import { fileText } from '../toolbar/fileText';
 
 /** Larger files are refused before they are read: a polygon of 5000 points fits in far less. */
 export const MAX_SVG_BYTES = 5 * 1024 * 1024;
@@ -84,7 +85,7 @@ export function pointsFromSvgText(text: string, parser: DOMParser = new DOMParse
 export async function pointsFromSvgFile(file: File): Promise<ImportedPoints> {
   if (file.size > MAX_SVG_BYTES) return { ok: false, error: `The file was not used: ${file.name} is larger than 5 MB. Nothing was changed.` };
   try {
-    return pointsFromSvgText(await file.text());
+    return pointsFromSvgText(await fileText(file));
   } catch (error) {
     return { ok: false, error: `The file was not read: ${error instanceof Error ? error.message : String(error)}. Nothing was changed.` };
   }

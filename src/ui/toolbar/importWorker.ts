@@ -1,5 +1,6 @@
 /// <reference lib="webworker" />
 import { importJson, MAX_JSON_LENGTH } from '../../state/json';
+import { decoderFor } from './fileText';
 import type { ImportRequest, ImportResponse } from './importProtocol';
 
 // Reads, parses and checks an imported file away from the page, so that a 50 MB file never blocks a frame.
@@ -9,7 +10,7 @@ const post = (response: ImportResponse): void => scope.postMessage(response);
 /** The file's text, read in chunks with a progress message about every 2 MB. */
 async function readText(id: number, file: File): Promise<string> {
   const reader = file.stream().getReader();
-  const decoder = new TextDecoder();
+  let decoder: TextDecoder | null = null;
   const parts: string[] = [];
   let loaded = 0;
   let told = 0;
@@ -17,13 +18,15 @@ async function readText(id: number, file: File): Promise<string> {
     const { done, value } = await reader.read();
     if (done) break;
     loaded += value.byteLength;
+    // The byte-order mark, if any, is in the first chunk: a UTF-16 file decodes as UTF-16.
+    decoder ??= decoderFor(value);
     parts.push(decoder.decode(value, { stream: true }));
     if (loaded - told >= 2 ** 21) {
       told = loaded;
       post({ id, type: 'progress', phase: 'reading', loaded, total: file.size });
     }
   }
-  parts.push(decoder.decode());
+  if (decoder !== null) parts.push(decoder.decode());
   return parts.join('');
 }
 

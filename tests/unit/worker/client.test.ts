@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { afterEach, describe, expect, it, vi } from 'vitest';
-import { createComputeClient, type FrameParams, type WorkerLike } from '../../../src/worker/client';
+import { createComputeClient, MAX_RESTARTS, type FrameParams, type WorkerLike } from '../../../src/worker/client';
 import type { FrameRequest, FrameResult, WorkerRequest, WorkerResponse } from '../../../src/worker/protocol';
 import { frameRequest, frameResult } from './fixtures';
 
@@ -268,4 +268,47 @@ describe('createComputeClient supersede()', () => {
     expect(workers[1]!.frames()).toEqual([]);
     expect(errors).toEqual([]);
   });
+
+  it('restarts a worker that keeps failing later and later, and after MAX_RESTARTS failures in a row stops and says to reload', () => {
+    vi.useFakeTimers();
+    const { client, workers, errors } = setup();
+    client.request(params());
+    workers[0]!.raise();
+    workers[1]!.raise();
+    // The first two restarts are at once; the third waits 250 ms, the fourth 500 ms, the fifth 1 s.
+    expect(workers).toHaveLength(3);
+    workers[2]!.raise();
+    expect(workers).toHaveLength(3);
+    vi.advanceTimersByTime(249);
+    expect(workers).toHaveLength(3);
+    vi.advanceTimersByTime(1);
+    expect(workers).toHaveLength(4);
+    workers[3]!.raise();
+    vi.advanceTimersByTime(499);
+    expect(workers).toHaveLength(4);
+    vi.advanceTimersByTime(1);
+    expect(workers).toHaveLength(5);
+    workers[4]!.raise();
+    vi.advanceTimersByTime(1000);
+    expect(workers).toHaveLength(6);
+    workers[5]!.raise();
+    vi.advanceTimersByTime(60_000);
+    expect(workers).toHaveLength(MAX_RESTARTS + 1);
+    expect(errors[errors.length - 1]).toEqual({ message: `The computation failed ${MAX_RESTARTS + 1} times in a row and was stopped. Reload the page to try again.`, restarted: false });
+    expect(workers.every((w) => w.terminated)).toBe(true);
+  });
+
+  it('a reply between failures starts the count again', () => {
+    vi.useFakeTimers();
+    const { client, workers } = setup();
+    for (let round = 0; round < 4; round++) {
+      const id = client.request(params(round));
+      workers[workers.length - 1]!.raise();
+      const resent = workers[workers.length - 1]!;
+      resent.reply(frameResult(resent.frames()[0]?.id ?? id));
+    }
+    // Each failure was the first in a row: every restart was at once.
+    expect(workers).toHaveLength(5);
+  });
 });
+
