@@ -93,3 +93,24 @@ test('a worker that does not answer is restarted after its time-out, and the edi
   const [nx, ny] = (await design(page)).points[2]!;
   expect([nx - x, ny - y].map((v) => Number(v.toFixed(9)))).toEqual([0.1, 0]);
 });
+
+test('where no Worker can be constructed (a host page\'s worker-src), the app computes on the page and says so', async ({ page }) => {
+  await page.addInitScript(() => {
+    window.Worker = function Worker(): never {
+      throw new DOMException("Refused to create a worker: it violates the policy 'worker-src'.", 'SecurityError');
+    } as unknown as typeof Worker;
+  });
+  // 400 points at N = 6 is larger than the frame's own budget: it would go to the worker.
+  const points = Array.from({ length: 400 }, (_, i) => {
+    const t = (2 * Math.PI * i) / 400;
+    return `${(Math.cos(t) * (1 + 0.2 * Math.sin(5 * t))).toFixed(4)},${Math.sin(t).toFixed(4)}`;
+  }).join(';');
+  await openApp(page, `#family=pitolli&h=0.5&N=6&M=3&closed=1&pts=${points}`);
+  await expect(page.getByRole('status').filter({ hasText: 'Web workers could not be started here (SecurityError' })).toHaveCount(1);
+  await expect.poll(() => drawsCurrentDesign(page)).toBe(true);
+  await controlPoint(page, 2).focus();
+  const before = await curveData(page);
+  await page.keyboard.press('Shift+ArrowUp');
+  await expect.poll(() => curveData(page)).not.toBe(before);
+  await expect.poll(() => drawsCurrentDesign(page)).toBe(true);
+});
