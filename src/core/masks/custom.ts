@@ -1,8 +1,12 @@
 import { checkInteger } from '../internal/limits';
-import { checkSumRule } from '../support';
+import { MAX_INTEGER_SUPPORT } from '../integerValues';
+import { checkSumRule, supportLength } from '../support';
 import type { Mask } from '../types';
 
-/** Most coefficients a custom mask may have: φ at the integers solves a system of about K/(M−1) unknowns. */
+/**
+ * Most coefficients a custom mask may have: φ at the integers solves a system of about K/(M−1) unknowns, at most
+ * MAX_INTEGER_SUPPORT of them, so that M = 2 allows 513 and M ≥ 3 this many.
+ */
 export const MAX_CUSTOM_LENGTH = 1025;
 
 /**
@@ -25,6 +29,10 @@ export function customMask(coefficients: ArrayLike<number>, M: number): Mask {
     a[k] = v;
   }
   const mask: Mask = { coefficients: a, dilation: M };
+  if (supportLength(mask) > MAX_INTEGER_SUPPORT) {
+    const most = MAX_INTEGER_SUPPORT * (M - 1) + 1;
+    throw new RangeError(`coefficients must hold at most ${most} numbers for M = ${M} (φ's support at most ${MAX_INTEGER_SUPPORT} long), got ${length}.`);
+  }
   checkSumRule(mask, 'coefficients');
   return mask;
 }

@@ -58,6 +58,22 @@ describe('the custom family in the state: link, file, scheme checks, presets', (
     expect(parseHash('#family=custom&M=2&a=1,1,zz')).toMatchObject({ ok: false, error: expect.stringMatching(/a: a_2 = 'zz'/) });
   });
 
+  it('refuses, in the link and the file alike, a mask whose φ is longer than the drawing allows (M = 2: at most 513 coefficients)', () => {
+    const box = (n: number, M: number) => [...Array.from({ length: M }, () => 1), ...Array.from({ length: n - M }, () => 0)];
+    const link = (n: number, M: number) => `#family=custom&M=${M}&a=${box(n, M).join(',')}&closed=1&pts=0,0;1,0;1,1;0,1`;
+    expect(parseHash(link(513, 2)).ok).toBe(true);
+    const refused = parseHash(link(514, 2));
+    expect(refused.ok).toBe(false);
+    expect(refused.ok ? '' : refused.error).toMatch(/at most 513 numbers for M = 2.*got 514/);
+    expect(parseHash(link(1025, 3)).ok).toBe(true);
+    const file = JSON.stringify({ format: 'ripplet/1', scheme: { family: 'custom', M: 2, a: box(600, 2) }, closed: true, ends: 'free', level: 'auto', controlPoints: [[0, 0], [1, 0], [1, 1], [0, 1]] });
+    const read = importJson(file);
+    expect(read.ok ? '' : read.error).toMatch(/at most 513 numbers for M = 2/);
+    const typed = parseCoefficients(box(514, 2).join(','));
+    expect(typed.ok).toBe(true);
+    expect(schemeError({ family: 'custom', M: 2, a: box(514, 2) })).toMatch(/at most 513/);
+  });
+
   it('round-trips a custom design through a ripplet/1 file', () => {
     const d = design(CUSTOM_PRESETS[2]!.scheme);
     const mask = makeMask(d.scheme);
