@@ -45,6 +45,15 @@ export function sweepOverlays(scheme: Scheme, hs: readonly number[]): OverlaySpe
   });
 }
 
+/** The h values of a sweep that the scheme can draw (its h in range, once each), and those it cannot. */
+export function drawableSweep(scheme: Scheme, hs: readonly number[]): { readonly kept: readonly number[]; readonly dropped: readonly number[] } {
+  if (scheme.family === 'bspline' || scheme.family === 'custom') return { kept: [], dropped: hs };
+  const kept: number[] = [];
+  const dropped: number[] = [];
+  for (const h of hs) (!kept.includes(h) && schemeError(withH(scheme, h)) === null ? kept : dropped).push(h);
+  return { kept, dropped };
+}
+
 /** What becomes of a sweep when the scheme changes: the h values to sweep now (null: none), and what to tell the user. */
 export interface SweepCarry {
   readonly sweep: readonly number[] | null;

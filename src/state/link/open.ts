@@ -19,8 +19,10 @@ export function linkOpening(link: ReadLink, state: AppState, { loadDesign }: { r
   const actions: Action[] = loadDesign ? [{ type: 'loadDesign', design: link.design }] : [];
   // What of the link's design was not applied (a malformed compare key) is said first.
   const warnings: string[] = loadDesign && link.warning !== undefined ? [link.warning] : [];
+  // Each key opens into the link's design: a sweep is checked against the scheme it will be drawn with.
+  const into: AppState = { ...state, design: link.design };
   for (const name of EXTRA_NAMES) {
-    const opened = extraKey(name).open(link.extras[name], state);
+    const opened = extraKey(name).open(link.extras[name], into);
     actions.push(...opened.actions);
     if (opened.warning !== undefined) warnings.push(opened.warning);
   }

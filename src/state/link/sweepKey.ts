@@ -1,3 +1,4 @@
+import { drawableSweep } from '../figures/sweep';
 import { formatNumber } from '../numberText';
 import type { ExtraKey } from './extraKey';
 import { readError, readNumber, readOk } from './read';
@@ -20,5 +21,13 @@ export const sweepKey: ExtraKey<readonly number[]> = {
   },
   write: (values) => values.map(formatNumber).join(','),
   current: (state) => state.teach.lessons.sweep ?? undefined,
-  open: (value) => ({ actions: [{ type: 'lessons/setSweep', sweep: value ?? null }] }),
+  open(value, state) {
+    if (value === undefined) return { actions: [{ type: 'lessons/setSweep', sweep: null }] };
+    const { kept, dropped } = drawableSweep(state.design.scheme, value);
+    const actions = [{ type: 'lessons/setSweep', sweep: kept.length === 0 ? null : kept } as const];
+    if (dropped.length === 0) return { actions };
+    const listed = dropped.map(formatNumber).join(', ');
+    const why = kept.length === 0 ? 'so the sweep was left out' : `the sweep shows h = ${kept.map(formatNumber).join(', ')}`;
+    return { actions, warning: `The link's sweep lists h = ${listed}, which this scheme cannot draw (out of range or repeated); ${why}.` };
+  },
 };
