@@ -18,7 +18,8 @@ export function readLastDesign(storage: KeyValueStorage | null, now: number): Re
   if (!read.ok) return read;
   if (read.text === null) return { ok: true, record: null };
   const record = readRecord(read.text, WHAT);
-  if (record.ok) return { ok: true, record: record.record };
+  // A date in the future (a wrong clock when it was written) counts as now: it must not outrank every later edit.
+  if (record.ok) return { ok: true, record: { ...record.record, at: Math.min(record.record.at, now) } };
   const moved = moveAside(storage, AUTOSAVE_KEY, { what: WHAT, raw: read.text, at: now });
   const warning = moved.ok ? `${record.error}; it was set aside under Saved designs → Damaged` : `${record.error}; it was ignored`;
   return { ok: true, record: null, warning };
@@ -94,7 +95,7 @@ export function createAutosave(storage: KeyValueStorage | null, { delayMs, onFau
     if (!read.ok || read.text === null) return true;
     const stored = readRecord(read.text, WHAT);
     if (!stored.ok) return moveAside(storage, AUTOSAVE_KEY, { what: WHAT, raw: read.text, at: now() }).ok;
-    return stored.record.tab === tab || stored.record.at <= record.at;
+    return stored.record.tab === tab || Math.min(stored.record.at, now()) <= record.at;
   };
 
   const writeShared = (record: StoredRecord): Result => {

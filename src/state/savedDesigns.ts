@@ -40,8 +40,16 @@ const entrySchema = v.strictObject({ name: v.string('name must be text'), design
   return key !== undefined && issue.input === undefined ? `${String(key)} is missing` : 'an entry must be {name, design}';
 });
 
+// Bidirectional controls (embeddings, overrides, isolates, marks) would show a name reversed or reordered.
+const BIDI_CONTROLS = /[\u061C\u200E\u200F\u202A-\u202E\u2066-\u2069]/g;
+
+/** A name as it is stored and shown: without bidirectional controls, and trimmed. */
+export function cleanName(name: string): string {
+  return name.replace(BIDI_CONTROLS, '').trim();
+}
+
 function nameError(name: string): string | null {
-  const trimmed = name.trim();
+  const trimmed = cleanName(name);
   if (trimmed === '') return 'a design name must not be empty';
   if (trimmed.length > MAX_NAME_LENGTH) return `a design name must be at most ${MAX_NAME_LENGTH} characters, got ${trimmed.length}`;
   return null;
@@ -51,7 +59,7 @@ function nameError(name: string): string | null {
 function readEntry(item: unknown, taken: ReadonlySet<string>): { readonly ok: true; readonly entry: Entry } | (Failure & { readonly name?: string }) {
   const parsed = v.safeParse(entrySchema, item, PARSE_CONFIG);
   if (!parsed.success) return { ok: false, error: issueText(parsed.issues) };
-  const { name } = parsed.output;
+  const name = parsed.output.name.replace(BIDI_CONTROLS, '');
   const error = nameError(name) ?? (name !== name.trim() ? 'the name has spaces at its ends' : taken.has(name) ? 'another entry has the same name' : null);
   if (error !== null) return { ok: false, error, name };
   const design = validateDesign(parsed.output.design);
@@ -111,7 +119,7 @@ function entriesFor(storage: KeyValueStorage | null, name: string): Result<Entri
   const error = nameError(name);
   if (error !== null) return { ok: false, error };
   const read = readEntries(storage);
-  return read.ok ? { ...read, key: name.trim() } : read;
+  return read.ok ? { ...read, key: cleanName(name) } : read;
 }
 
 /** Saves a design under a name, replacing a design of the same name. */

@@ -28,7 +28,7 @@ export function readTabEntries(storage: KeyValueStorage | null, now: number): Re
     if (!read.ok || read.text === null) continue;
     const what = "another tab's autosave";
     const record = readRecord(read.text, what);
-    if (record.ok) entries.push({ key, record: record.record });
+    if (record.ok) entries.push({ key, record: { ...record.record, at: Math.min(record.record.at, now) } });
     else if (moveAside(storage, key, { what, raw: read.text, at: now }).ok) setAside.push(`${record.error}; it was set aside under Damaged`);
   }
   return { ok: true, entries, setAside };

@@ -35,10 +35,11 @@ export function connectTabSession(page: Window, { store, dispatch, storage, star
   const notify = (kind: Notice['kind'], text: string): void => dispatch({ type: 'notify', kind, text });
   const closing: (() => void)[] = [];
   const beforeClose = (write: () => void): void => void closing.push(write);
-  // Without storage the startup notice has said that nothing is saved: no write is tried, no fault repeated.
-  if (storage === null) {
+  // Without storage the startup notice has said that nothing is saved: no write is tried, no fault repeated. An
+  // embed keeps its work in memory and is no tab of the user's: it hears nothing of the other tabs.
+  if (storage === null || store.getState().view.embed) {
     page.addEventListener('pagehide', () => closing.forEach((write) => write()));
-    return { autosave: createAutosave(null, { delayMs: 400 }), beforeClose };
+    return { autosave: createAutosave(storage, { delayMs: 400 }), beforeClose };
   }
   const tab = newTabId(page);
   holdTabLock(page, tab);

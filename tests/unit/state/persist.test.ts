@@ -119,6 +119,17 @@ describe('saved designs', () => {
   });
 });
 
+describe('saved design names', () => {
+  it('are stored and shown without bidirectional controls, so that no name displays reversed', () => {
+    const storage = memoryStorage();
+    expect(saveDesign(storage, '\u202Eevil\u202C.json', moved).ok).toBe(true);
+    expect(listDesigns(storage)).toEqual({ ok: true, names: ['evil.json'] });
+    storage.setItem(DESIGNS_KEY, JSON.stringify({ format: 'ripplet/1', designs: [{ name: 'a\u2067b\u2069', design: JSON.parse(JSON.stringify(moved)) }] }));
+    expect(listDesigns(storage)).toEqual({ ok: true, names: ['ab'] });
+    expect(saveDesign(storage, '\u200F\u200E', moved)).toEqual({ ok: false, error: 'a design name must not be empty' });
+  });
+});
+
 describe('startupDesign', () => {
   const withAutosave = (design: Design) => {
     const storage = memoryStorage();
@@ -158,6 +169,17 @@ describe('startupDesign', () => {
     expect(startupDesign(formatHash(linked), null)).toMatchObject({ design: linked, notice: { kind: 'warning', text: expect.stringMatching(/^Opened the shared link\. Browser storage is unavailable .*not saved/) } });
     expect(startupDesign(formatHash(linked), throwingStorage('read', 'SecurityError')).notice?.text).toMatch(/blocks storage .*SecurityError/);
     expect(startupDesign('#family=foo', null).notice).toMatchObject({ kind: 'error', text: expect.stringMatching(/not opened.*Browser storage is unavailable/) });
+  });
+
+  it('takes an autosave dated in the future (a wrong clock) as written now, so that a later edit replaces it', () => {
+    const storage = withAutosave(moved);
+    const stored = JSON.parse(storage.getItem(AUTOSAVE_KEY)!);
+    storage.setItem(AUTOSAVE_KEY, JSON.stringify({ ...stored, tab: 'other', at: 4e12 }));
+    expect(startupDesign('', storage, 1000)).toMatchObject({ design: moved, editedAt: 1000 });
+    const autosave = createAutosave(storage, { delayMs: 0, tab: 'mine', now: () => 2000 });
+    autosave.save(linked);
+    autosave.flush();
+    expect(JSON.parse(storage.getItem(AUTOSAVE_KEY)!).design).toEqual(JSON.parse(JSON.stringify(linked)));
   });
 
   it('still opens when storage is null, blocked or corrupt', () => {
