@@ -134,7 +134,9 @@ tabs.beforeClose(() => designWrites.flush());
 connectLinkSync(window, store, dispatch, startup.extras ?? null, storage);
 bindShortcuts(window, dispatch);
 keepDrawingWhenPrinted(layout.editor);
-registerServiceWorker(window);
+registerServiceWorker(window, () =>
+  dispatch({ type: 'notify', kind: 'info', cause: 'new-build', text: 'A new version of Ripplet is installed. This tab keeps working as it is; reload the page to use the new version.' }),
+);
 
 frameLoop.schedule();
 holdPaintUntil(root, startChunks, () => frameLoop.schedule());

@@ -13,21 +13,38 @@ const scope = self.registration.scope;
 const PREFIX = `ripplet ${scope} `;
 const CACHE = PREFIX + VERSION;
 
+/** A marker in each cache: when its build was installed, so that activate knows the newest old one. */
+const INSTALLED = new URL('./__ripplet-installed', scope);
+
 self.addEventListener('install', (event) => {
   event.waitUntil(
     caches
       .open(CACHE)
-      .then((cache) => cache.addAll(PRECACHE.map((path) => new Request(new URL(path, scope), { cache: 'reload' }))))
+      .then(async (cache) => {
+        await cache.addAll(PRECACHE.map((path) => new Request(new URL(path, scope), { cache: 'reload' })));
+        // Written last: a cache without the marker was never complete, and is never served from.
+        await cache.put(INSTALLED, new Response(String(Date.now())));
+      })
       .then(() => self.skipWaiting()),
   );
 });
 
+/** When a cache's build was installed, or null when its install never finished. */
+async function installedAt(key) {
+  const marker = await (await caches.open(key)).match(INSTALLED);
+  return marker === undefined ? null : Number(await marker.text());
+}
+
+// The build before this one is kept: a tab still open on it loads its own lazy chunks until it reloads.
 self.addEventListener('activate', (event) => {
   event.waitUntil(
-    caches
-      .keys()
-      .then((keys) => Promise.all(keys.filter((key) => key.startsWith(PREFIX) && key !== CACHE).map((key) => caches.delete(key))))
-      .then(() => self.clients.claim()),
+    (async () => {
+      const others = (await caches.keys()).filter((key) => key.startsWith(PREFIX) && key !== CACHE);
+      const dated = await Promise.all(others.map(async (key) => ({ key, at: await installedAt(key) })));
+      const previous = dated.filter((entry) => entry.at !== null).sort((a, b) => b.at - a.at)[0];
+      await Promise.all(dated.filter((entry) => entry !== previous).map((entry) => caches.delete(entry.key)));
+      await self.clients.claim();
+    })(),
   );
 });
 
@@ -48,15 +65,14 @@ function fetchWithin(request) {
   });
 }
 
-/** The page: from the network when it answers (a new version is seen at once), else the cached one. */
+/**
+ * The page: from the network when it answers (a new version is seen at once), else this build's own cached page.
+ * A page from the network is never cached here: it may belong to a newer build whose files this cache lacks, and
+ * offline it would load none of them. Its own worker caches it with them.
+ */
 async function page(request) {
   try {
-    const response = await fetchWithin(request);
-    if (response.ok) {
-      const cache = await caches.open(CACHE);
-      await cache.put(new URL('./', scope), response.clone());
-    }
-    return response;
+    return await fetchWithin(request);
   } catch (error) {
     const cached = (await caches.match(request, { ignoreSearch: true, cacheName: CACHE })) ?? (await caches.match(new URL('./', scope), { cacheName: CACHE }));
     if (cached !== undefined) return cached;
@@ -64,10 +80,20 @@ async function page(request) {
   }
 }
 
-/** A built file: its name holds its content's hash, so the cached copy is always right. */
+/** A built file: its name holds its content's hash, so a cached copy, of this build or the one before, is right. */
 async function asset(request) {
-  const cached = await caches.match(request, { cacheName: CACHE });
+  const cached = (await caches.match(request, { cacheName: CACHE })) ?? (await previousMatch(request));
   return cached ?? fetch(request);
+}
+
+/** The file in the build kept from before, for a tab opened on it. */
+async function previousMatch(request) {
+  for (const key of await caches.keys()) {
+    if (!key.startsWith(PREFIX) || key === CACHE) continue;
+    const cached = await caches.match(request, { cacheName: key });
+    if (cached !== undefined) return cached;
+  }
+  return undefined;
 }
 
 self.addEventListener('fetch', (event) => {
