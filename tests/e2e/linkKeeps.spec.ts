@@ -50,3 +50,22 @@ test('Undo after a pasted link brings back the design it replaced', async ({ pag
   await page.getByRole('button', { name: 'Undo', exact: true }).click();
   await expect.poll(() => design(page)).toEqual(edited);
 });
+
+test('a design file opened over an edited design keeps that design in Saved designs', async ({ page }) => {
+  await openApp(page);
+  await controlPoint(page, 2).focus();
+  await page.keyboard.press('Shift+ArrowUp');
+  await expect.poll(async () => (await design(page)).points[1]).toEqual([1, 0.1]);
+  const file = { format: 'ripplet/1', scheme: { family: 'bspline', N: 3, M: 2 }, closed: true, ends: 'free', level: 'auto', controlPoints: [[0, 0], [2, 0], [2, 2], [0, 2]] };
+  await page.locator('input[type=file][accept*="json"]').setInputFiles({ name: 'square.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(file)) });
+  await expect.poll(async () => (await design(page)).points).toEqual([[0, 0], [2, 0], [2, 2], [0, 2]]);
+  await expect(page.getByRole('status').filter({ hasText: "Opened 'square.json'. The design it replaced is kept in Saved designs → 'Before file'" })).toBeVisible();
+});
+
+test('a UTF-16 design file with a byte-order mark opens', async ({ page }) => {
+  await openApp(page);
+  const file = JSON.stringify({ format: 'ripplet/1', scheme: { family: 'bspline', N: 2, M: 2 }, closed: true, ends: 'free', level: 'auto', controlPoints: [[0, 0], [3, 0], [3, 1], [0, 1]] });
+  const utf16 = Buffer.concat([Buffer.from([0xff, 0xfe]), Buffer.from(file, 'utf16le')]);
+  await page.locator('input[type=file][accept*="json"]').setInputFiles({ name: 'windows.json', mimeType: 'application/json', buffer: utf16 });
+  await expect.poll(async () => (await design(page)).points).toEqual([[0, 0], [3, 0], [3, 1], [0, 1]]);
+});

@@ -5,11 +5,11 @@ import { isSaved, keepCopy } from '../savedDesigns';
 import type { KeyValueStorage } from '../storage';
 import type { Design, Notice } from '../types';
 
-/** The name a design replaced by a link opened in a running tab is kept under (or 'Before link 2', …). */
+/** The name a design replaced by a link or a file opened in a running tab is kept under (or 'Before link 2', …). */
 export const REPLACED_NAME = 'Before link';
 
 /**
- * A link opened in a running tab replaces the design on screen, and the autosave would then write over the only
+ * A link opened in a running tab (or a file) replaces the design on screen, and the autosave would then write over the only
  * stored copy of it: it is first kept in Saved designs, unless nothing would be lost (the same design, the default
  * one, or one already saved under some name). The notice says where it went, or that it could not be kept.
  */
@@ -17,14 +17,15 @@ export function keepReplacedDesign(
   storage: KeyValueStorage | null,
   current: Design,
   incoming: Design,
+  { opened = 'the link', name = REPLACED_NAME }: { readonly opened?: string; readonly name?: string } = {},
 ): { readonly kind: Notice['kind']; readonly text: string } | null {
   if (designsEqual(current, incoming) || designsEqual(current, defaultDesign) || isSaved(storage, current)) return null;
-  const kept = keepCopy(storage, REPLACED_NAME, current);
+  const kept = keepCopy(storage, name, current);
   if (kept.ok) {
-    return { kind: 'info', text: `Opened the link. The design it replaced is kept in Saved designs → '${kept.name}'; Undo also brings it back.` };
+    return { kind: 'info', text: `Opened ${opened}. The design it replaced is kept in Saved designs → '${kept.name}'; Undo also brings it back.` };
   }
   return {
     kind: 'warning',
-    text: `Opened the link. The design it replaced could not be kept in Saved designs (${clause(kept.error)}); Undo brings it back while this tab is open.`,
+    text: `Opened ${opened}. The design it replaced could not be kept in Saved designs (${clause(kept.error)}); Undo brings it back while this tab is open.`,
   };
 }

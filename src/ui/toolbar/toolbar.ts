@@ -1,5 +1,6 @@
 import { designsEqual } from '../../state/design';
 import { stateLink } from '../../state/hash';
+import { keepReplacedDesign } from '../../state/link/keepReplaced';
 import type { KeyValueStorage } from '../../state/persist';
 import type { AppState, Design } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';
@@ -47,8 +48,10 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
   const withTools = (what: string, use: (tools: Awaited<ReturnType<typeof fileToolsChunk.load>>) => void): void =>
     withChunk(fileToolsChunk, what, (text) => notify('error', text), use);
   const load = (design: Design, from: string): void => {
+    const kept = keepReplacedDesign(options.storage, getState().design, design, { opened: `'${from}'`, name: 'Before file' });
     // One notice says it was opened and what became of the previous design's pins, sweep and figure.
     dispatch({ type: 'loadDesign', design, source: `'${from}'` });
+    if (kept !== null) dispatch({ type: 'notify', kind: kept.kind, text: kept.text, cause: 'link-replaced' });
     options.onLoad?.();
   };
 
