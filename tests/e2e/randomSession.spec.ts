@@ -67,7 +67,45 @@ const steps: readonly WeightedStep<Tabs>[] = [
   { weight: 4, name: 'storage works again', run: async (_page, _random, tabs) => {
     await heal(tabs);
   } },
+  { weight: 2, name: 'a link is pasted', run: async (page, random) => {
+    const link = pick(random, PASTED_LINKS);
+    await page.evaluate((hash) => {
+      location.hash = hash;
+    }, link);
+    await expect.poll(() => page.evaluate(() => location.hash)).not.toBe('');
+  } },
+  { weight: 2, name: 'a hostile SVG file is opened', run: async (page, random) => {
+    const file = pick(random, HOSTILE_SVGS);
+    await page.locator('.points-card input[type=file]').setInputFiles({ name: 'hostile.svg', mimeType: 'image/svg+xml', buffer: Buffer.from(file) });
+  } },
 ];
+
+const PASTED_LINKS = [
+  '#family=bspline&N=3&M=2&closed=1&pts=0,0;2,0;2,2;0,2',
+  '#family=pitolli&h=0.25&N=2&M=2&closed=1&pts=0,0;1,0;0.5,0.6667;1,1;0,1&sweep=0.75,0.5',
+  '#family=gpp&m=3&h=3.5&closed=0&pts=0,0;1,1;2,0;3,1',
+  '#family=pitolli&h=NaN&N=2&M=3&closed=1&pts=0,0;1,0;1,1',
+];
+
+const SVG = 'xmlns="http://www.w3.org/2000/svg"';
+const HOSTILE_SVGS = [
+  `<!DOCTYPE svg [<!ENTITY e "${'x'.repeat(1000)}">]><svg ${SVG}><text>${'&e;'.repeat(5000)}</text><polygon points="0,0 1,0 1,1"/></svg>`,
+  `<svg ${SVG}>${'<g transform="scale(1.001)">'.repeat(1500)}<polygon points="0,0 1,0 1,1 0,1"/>${'</g>'.repeat(1500)}</svg>`,
+  `<svg ${SVG}><polygon points="${'1e400,'.repeat(2000)}0"/></svg>`,
+];
+
+/** Records the longest gap between two ticks of a 20 ms interval: a main thread frozen by any action shows. */
+function heartbeat(): void {
+  const w = window as unknown as { longestGap: number };
+  w.longestGap = 0;
+  let last = performance.now();
+  setInterval(() => {
+    const now = performance.now();
+    w.longestGap = Math.max(w.longestGap, now - last - 20);
+    last = now;
+  }, 20);
+}
+const longestGap = (page: Page) => page.evaluate(() => (window as unknown as { longestGap: number }).longestGap);
 
 /** Makes every write to localStorage in this page throw QuotaExceededError while window.storageFault is set. */
 function storageFaults(): void {
@@ -100,7 +138,14 @@ test('a seeded session of 300 random edits, with a second tab and storage faults
   const random = mulberry32(SEED);
 
   await context.addInitScript(storageFaults);
+  await page.addInitScript(heartbeat);
   await openApp(page, DEFAULT_HASH);
+  // The page's own start (module evaluation, the first frame, the chunks after it) is not an action of the session.
+  await page.locator('.points-card input[type=file]').waitFor({ state: 'attached' });
+  await expect(page.getByRole('heading', { name: 'Figures' })).toBeVisible();
+  await page.evaluate(() => {
+    (window as unknown as { longestGap: number }).longestGap = 0;
+  });
   const start = await design(page);
   const other = await context.newPage();
   await openApp(other);
@@ -114,6 +159,8 @@ test('a seeded session of 300 random edits, with a second tab and storage faults
   await heal(tabs);
   test.info().annotations.push({ type: 'actions', description: JSON.stringify(Object.fromEntries(done)) });
   expect(done.size, 'every kind of action ran').toBe(steps.length);
+  // TODO(lead): assert ≤ 200 ms once measured on a quiet machine.
+  test.info().annotations.push({ type: 'longest main-thread gap (ms)', description: String(await longestGap(page)) });
 
   await expect.poll(() => drawnVersusCore(page), { timeout: 15_000 }).toBeLessThanOrEqual(1e-5);
   const final = await state(page);
