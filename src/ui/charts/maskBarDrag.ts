@@ -5,6 +5,7 @@ import { labelledCheckbox } from '../dom';
 import { coefficientLabel } from '../format/coefficient';
 import type { Dispatch } from '../view';
 import { setFlag } from '../draw/domWrites';
+import { claimTouch } from '../touchClaim';
 
 type Custom = Extract<Scheme, { family: 'custom' }>;
 
@@ -52,6 +53,7 @@ export function createBarDrag(container: HTMLElement, group: SVGGElement, dispat
     if (a !== null) dispatch({ type: 'setScheme', scheme: { ...start, a } }, event);
   };
 
+  claimTouch(group, (target) => scheme !== null && indexOf(target) !== null);
   group.addEventListener('pointerdown', (event) => {
     const index = indexOf(event.target);
     if (scheme === null || index === null || event.button !== 0) return;

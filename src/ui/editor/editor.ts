@@ -11,6 +11,7 @@ import { pointKeyAction } from './keyboard';
 import { dotsPath, polygonPath, polylinePath, polylinesPath } from './paths';
 import { drawnUnjoined } from '../format/limitKind';
 import { setAttr } from '../draw/domWrites';
+import { claimTouch } from '../touchClaim';
 import { createViewport } from './viewport';
 import { resizedTransform, type Size } from './resizeView';
 import { fitTransform, matrixAttribute, pointBounds, toData, withNearCoordinates, type Bounds, type ViewTransform } from './viewTransform';
@@ -141,6 +142,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     return { screen, data: toData(viewport.transform(), screen) };
   };
 
+  claimTouch(svgNode, (target) => handleOf(target) !== null);
   svgNode.addEventListener('pointerdown', (event) => {
     const handle = handleOf(event.target);
     if (handle === null || event.button !== 0) return;

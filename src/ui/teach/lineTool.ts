@@ -4,6 +4,7 @@ import type { LineEnd, LineEnds } from '../../state/teach/shape';
 import { toData, toScreen, type ViewTransform } from '../editor/viewTransform';
 import type { TeachContext } from './context';
 import { diffAttr } from '../draw/selectionWrites';
+import { claimTouch } from '../touchClaim';
 
 /** How far past its ends the whole line is drawn, in screen pixels: beyond any screen. */
 const REACH = 1e5;
@@ -58,6 +59,8 @@ export function createLineTool(context: TeachContext): LineToolOverlay {
     activePointer = null;
   }
 
+  // While the tool is on, one finger draws the line rather than scrolling the page.
+  claimTouch(svgNode, () => context.getState().teach.shape.lineTool);
   svgNode.addEventListener('pointerdown', (event) => {
     const state = context.getState().teach.shape;
     if (!state.lineTool || event.button !== 0 || activePointer !== null || !(event.target instanceof Element)) return;

@@ -1,0 +1,31 @@
+/**
+ * Keeps a one-finger touch that starts on a draggable part of an svg (`element` or inside it) from becoming a scroll. Chromium reads
+ * `touch-action` on the outer <svg> only, not on its children, so `touch-action: none` on a handle does nothing: the
+ * browser takes the finger for a scroll after a few moves and sends `pointercancel`. A cancelled `touchstart` keeps
+ * the touch for the page's pointer events; the `touchmove`s are cancelled too while it lasts, in case the start
+ * was not cancelable. Touches elsewhere keep the svg's own `touch-action`.
+ */
+export function claimTouch(element: SVGElement, claims: (target: EventTarget | null) => boolean): void {
+  let claimed = false;
+  element.addEventListener(
+    'touchstart',
+    (event: TouchEvent) => {
+      // A second finger joins the first one's gesture (a pinch is d3-zoom's, which cancels its moves itself).
+      if (event.touches.length === 1) claimed = claims(event.target);
+      if (claimed && event.cancelable) event.preventDefault();
+    },
+    { passive: false },
+  );
+  element.addEventListener(
+    'touchmove',
+    (event: TouchEvent) => {
+      if (claimed && event.cancelable) event.preventDefault();
+    },
+    { passive: false },
+  );
+  const release = (event: TouchEvent): void => {
+    if (event.touches.length === 0) claimed = false;
+  };
+  element.addEventListener('touchend', release);
+  element.addEventListener('touchcancel', release);
+}

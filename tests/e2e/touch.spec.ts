@@ -1,0 +1,121 @@
+import type { Locator, Page } from '@playwright/test';
+import { test, expect } from './fixtures';
+import { DEFAULT_HASH, openApp, slider, type XY } from './app';
+import { centreOnScreen, count, emptySpot, handleCentre, inputLog, recordInput, scrollY, touchGesture, TOUCH_DEVICES } from './touch';
+
+// Real touch through CDP (touch.ts); every test counts what the finger changed, and that the browser did not take
+// the touch for a scroll (no pointercancel, window.scrollY unchanged).
+
+const editor = (page: Page, name = 'Curve editor'): Locator => page.locator(`svg[aria-label="${name}"]`);
+const handle = (svg: Locator, k: number): Locator => svg.locator(`.handle[data-index="${k - 1}"]`);
+const PAIR = '#family=pitolli&h=0.5&N=2&M=2&compare=family:pitolli,h:0.5,N:2,M:3&closed=1&pts=0,0;1,0;0.5,0.6667;1,1;0,1';
+const FOUR_POINT = '#family=custom&M=2&a=-1/16,0,9/16,1,9/16,0,-1/16&closed=1&pts=0,0;1,0;0.5,0.6667;1,1;0,1';
+
+/** Drags a handle by one finger and returns how far its drawn centre moved, checking the page neither scrolled nor cancelled it. */
+async function dragHandle(page: Page, target: Locator, by: XY): Promise<XY> {
+  const start = await centreOnScreen(target);
+  const [before, scrolled, label] = [await handleCentre(target), await scrollY(page), await target.getAttribute('aria-label')];
+  const cancels = count(await inputLog(page), 'pointercancel');
+  await touchGesture(page, [start], [by]);
+  await expect(target, 'the point in the state moved').not.toHaveAttribute('aria-label', label ?? '');
+  const after = await handleCentre(target);
+  expect(count(await inputLog(page), 'pointercancel'), 'no pointercancel').toBe(cancels);
+  expect(await scrollY(page), 'the page did not scroll').toBe(scrolled);
+  return [after[0] - before[0], after[1] - before[1]];
+}
+
+for (const device of TOUCH_DEVICES) {
+  test.describe(`touch at ${device.viewport.width} × ${device.viewport.height}`, () => {
+    test.use(device);
+    test.beforeEach(({ page }) => recordInput(page));
+
+    test('one finger drags a control point 100 px in each of four directions: it follows, with no scroll and no pointercancel', async ({ page }) => {
+      await openApp(page, DEFAULT_HASH);
+      const point = handle(editor(page), 3);
+      const moves = [0, 0, 0, 0];
+      for (const [i, by] of ([[100, 0], [0, 100], [-100, 0], [0, -100]] as const).entries()) {
+        const [dx, dy] = await dragHandle(page, point, by);
+        moves[i] = by[0] !== 0 ? dx * Math.sign(by[0]) : dy * Math.sign(by[1]);
+        expect(Math.abs(by[0] !== 0 ? dy : dx), 'no drift across the drag').toBeLessThan(5);
+      }
+      for (const moved of moves) expect(moved).toBeGreaterThanOrEqual(90);
+      const log = await inputLog(page);
+      expect(count(log, 'pointermove'), 'every move reached the page').toBeGreaterThanOrEqual(4 * 9);
+      expect(count(log, 'pointerup')).toBe(4);
+    });
+
+    test('one finger on the empty drawing scrolls the page; two fingers pinch-zoom the drawing', async ({ page }) => {
+      await openApp(page, DEFAULT_HASH);
+      const svg = editor(page);
+      const [a, b] = [handle(svg, 1), handle(svg, 2)];
+      const spacing = async () => {
+        const [[ax, ay], [bx, by]] = [await handleCentre(a), await handleCentre(b)];
+        return Math.hypot(bx - ax, by - ay);
+      };
+      const before = await spacing();
+      const [x, y] = await emptySpot(svg, 100, 160);
+      const scrolled = await scrollY(page);
+      await touchGesture(page, [[x, y]], [[0, -150]]);
+      await expect.poll(() => scrollY(page), 'one finger scrolled the page').toBeGreaterThan(scrolled + 60);
+      expect(await spacing(), 'and left the drawing as it was').toBe(before);
+
+      const [px, py] = await emptySpot(svg, 100, 0);
+      const pinchFrom = await scrollY(page);
+      await touchGesture(page, [[px - 20, py], [px + 20, py]], [[-70, 0], [70, 0]]);
+      await expect.poll(spacing, 'spreading two fingers zoomed in').toBeGreaterThan(before * 2);
+      expect(await scrollY(page), 'a pinch does not scroll the page').toBe(pinchFrom);
+      expect(count(await inputLog(page), 'pointercancel', 'mouse')).toBe(0);
+    });
+
+    test('a touch drag moves a point side by side (both editors), in Present and in an embed', async ({ page }) => {
+      await openApp(page, PAIR);
+      for (const name of ['Curve editor', 'Curve editor (right)']) {
+        await expect(editor(page, name).locator('path.curve')).toHaveAttribute('d', /^M/);
+        const [dx] = await dragHandle(page, handle(editor(page, name), 2), [-100, 0]);
+        expect(-dx, name).toBeGreaterThanOrEqual(90);
+      }
+      for (const mode of ['present=1', 'embed=1']) {
+        await openApp(page, `${DEFAULT_HASH}&${mode}`);
+        const [, dy] = await dragHandle(page, handle(editor(page), 4), [0, 100]);
+        expect(dy, mode).toBeGreaterThanOrEqual(90);
+      }
+    });
+
+    test('a finger drags a custom mask bar, draws with the Line tool and moves the h slider: each follows, and the page stays put', async ({ page }) => {
+      await openApp(page, FOUR_POINT);
+      const bar = page.locator('svg[aria-label="Mask coefficients"] g.mask-coefficient[data-index="2"]');
+      await expect(bar).toHaveAttribute('role', 'slider');
+      const value = async () => Number(await bar.getAttribute('aria-valuenow'));
+      const before = await value();
+      const start = await centreOnScreen(bar.locator('rect'));
+      const scrolled = await scrollY(page);
+      await touchGesture(page, [start], [[0, -40]]);
+      await expect.poll(value, 'dragged up, a₂ grew').toBeGreaterThan(before + 0.02);
+      expect(await scrollY(page)).toBe(scrolled);
+
+      await openApp(page, DEFAULT_HASH);
+      const toggle = page.getByRole('button', { name: 'Line tool', exact: true });
+      await toggle.tap();
+      await expect(toggle).toHaveAttribute('aria-pressed', 'true');
+      const lineFrom = await emptySpot(editor(page), 70, 0);
+      const beforeLine = await scrollY(page);
+      await touchGesture(page, [[lineFrom[0] - 60, lineFrom[1]]], [[120, 0]]);
+      const end = async (name: string) => (await page.getByLabel(name, { exact: true }).getAttribute('transform'))?.match(/-?[\d.]+/g)?.map(Number) ?? [];
+      await expect.poll(async () => (await end('Line end'))[0]! - (await end('Line start'))[0]!, 'the line is as long as the stroke').toBeGreaterThan(108);
+      expect(await scrollY(page)).toBe(beforeLine);
+      await toggle.tap();
+
+      const h = slider(page, 'h');
+      const [x, y] = await centreOnScreen(h);
+      const hFrom = await h.inputValue();
+      const atSlider = await scrollY(page);
+      const width = (await h.boundingBox())!.width;
+      await touchGesture(page, [[x, y]], [[-width / 3, 0]]);
+      await expect.poll(() => h.inputValue()).not.toBe(hFrom);
+      const values = new Set((await inputLog(page)).values);
+      expect(values.size, 'h changed on the way, not only at the end').toBeGreaterThanOrEqual(5);
+      expect(await scrollY(page)).toBe(atSlider);
+      expect(count(await inputLog(page), 'pointercancel')).toBe(0);
+    });
+  });
+}
