@@ -20,6 +20,7 @@ const views: { name: string; viewport?: { width: number; height: number }; dark?
   { name: 'presentation mode', hash: `${DEFAULT_HASH}&present=1` },
   { name: 'presentation mode in dark mode', hash: `${DEFAULT_HASH}&present=1`, dark: true },
   { name: 'embed mode', hash: `${DEFAULT_HASH}&embed=1`, viewport: { width: 800, height: 450 } },
+  { name: 'a custom mask, its bars sliders', hash: '#family=custom&M=2&a=-1/16,0,9/16,1,9/16,0,-1/16&closed=1&pts=0,0;1,0;0.5,0.6667;1,1;0,1' },
   { name: 'side by side', hash: COMPARED },
   { name: 'side by side on a phone', hash: COMPARED, viewport: { width: 390, height: 844 } },
   { name: 'side by side in dark mode', hash: COMPARED, dark: true },

@@ -1,7 +1,7 @@
 import type { Locator, Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { DEFAULT_HASH, openApp, slider, type XY } from './app';
-import { centreOnScreen, count, emptySpot, handleCentre, inputLog, recordInput, scrollY, touchGesture, TOUCH_DEVICES } from './touch';
+import { centreOnScreen, count, emptySpot, handleCentre, inputLog, penStroke, recordInput, scrollY, touchGesture, TOUCH_DEVICES } from './touch';
 
 // Real touch through CDP (touch.ts); every test counts what the finger changed, and that the browser did not take
 // the touch for a scroll (no pointercancel, window.scrollY unchanged).
@@ -42,6 +42,30 @@ for (const device of TOUCH_DEVICES) {
       const log = await inputLog(page);
       expect(count(log, 'pointermove'), 'every move reached the page').toBeGreaterThanOrEqual(4 * 9);
       expect(count(log, 'pointerup')).toBe(4);
+    });
+
+    test('on a coarse pointer a handle takes a touch 44 px across, and its dot keeps the size it has for a mouse', async ({ page, browser }) => {
+      await openApp(page, DEFAULT_HASH);
+      expect(await page.evaluate(() => matchMedia('(pointer: coarse)').matches)).toBe(true);
+      const point = handle(editor(page), 3);
+      const box = (await point.boundingBox())!;
+      expect(Math.min(box.width, box.height)).toBeGreaterThanOrEqual(44);
+      const dotSizes = (p: Page) => p.evaluate(() => ['.handle-dots-edge', '.handle-dots-fill', '.handle-selected'].map((selector) => {
+        const style = getComputedStyle(document.querySelector(`svg.editor-canvas ${selector}`)!);
+        return `${style.strokeWidth} ${style.r}`;
+      }));
+      const mouse = await browser.newPage({ viewport: device.viewport });
+      await openApp(mouse, DEFAULT_HASH);
+      expect(await dotSizes(page)).toEqual(await dotSizes(mouse));
+      await mouse.close();
+
+      // A finger 20 px beside the point's centre still takes it.
+      const [x, y] = await centreOnScreen(point);
+      const aside = await page.evaluate(([x, y]) => document.elementFromPoint(x, y)?.getAttribute('data-index'), [x + 20, y] as const);
+      expect(aside).toBe('2');
+      const before = await handleCentre(point);
+      await touchGesture(page, [[x + 20, y]], [[0, 100]]);
+      await expect.poll(async () => (await handleCentre(point))[1] - before[1]).toBeGreaterThanOrEqual(90);
     });
 
     test('one finger on the empty drawing scrolls the page; two fingers pinch-zoom the drawing', async ({ page }) => {
@@ -119,3 +143,17 @@ for (const device of TOUCH_DEVICES) {
     });
   });
 }
+
+test('a pen drags a control point like a mouse', async ({ page }) => {
+  await recordInput(page);
+  await openApp(page, DEFAULT_HASH);
+  const point = handle(editor(page), 3);
+  const start = await centreOnScreen(point);
+  const [before, scrolled] = [await handleCentre(point), await scrollY(page)];
+  await penStroke(page, start, [-100, 0]);
+  await expect.poll(async () => before[0] - (await handleCentre(point))[0]).toBeGreaterThanOrEqual(90);
+  const log = await inputLog(page);
+  expect(count(log, 'pointermove', 'pen')).toBeGreaterThanOrEqual(9);
+  expect(count(log, 'pointercancel', 'pen')).toBe(0);
+  expect(await scrollY(page)).toBe(scrolled);
+});

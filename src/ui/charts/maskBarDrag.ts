@@ -4,7 +4,7 @@ import type { AppState, Scheme } from '../../state/types';
 import { labelledCheckbox } from '../dom';
 import { coefficientLabel } from '../format/coefficient';
 import type { Dispatch } from '../view';
-import { setFlag } from '../draw/domWrites';
+import { setAttr, setFlag } from '../draw/domWrites';
 import { claimTouch } from '../touchClaim';
 
 type Custom = Extract<Scheme, { family: 'custom' }>;
@@ -19,11 +19,17 @@ type DragState =
   | { readonly kind: 'pointing'; readonly index: number; readonly y: number; readonly start: Custom; readonly pointerId: number }
   | { readonly kind: 'dragging'; readonly index: number; readonly start: Custom; readonly pointerId: number };
 
+/** The chart's y scale: pixel to value, and the values its axis spans. */
+interface ValueScale {
+  invert(pixel: number): number;
+  domain(): number[];
+}
+
 /** The mask chart's part in editing a custom mask: its current y scale and bars, given at each render. */
 export interface BarDrag {
   /** Whether a bar is being dragged: the chart then keeps its value range from growing and shrinking under the pointer. */
   readonly active: () => boolean;
-  update(state: AppState, y: { invert(pixel: number): number }, bars: readonly SVGGElement[]): void;
+  update(state: AppState, y: ValueScale, bars: readonly SVGGElement[]): void;
 }
 
 /**
@@ -40,8 +46,9 @@ export function createBarDrag(container: HTMLElement, group: SVGGElement, dispat
   symmetricBox.checked = true;
   let state: DragState = { kind: 'idle' };
   let scheme: Custom | null = null;
-  let scale: { invert(pixel: number): number } | null = null;
+  let scale: ValueScale | null = null;
   let wasSymmetric = true;
+  const chart = group.ownerSVGElement;
 
   const indexOf = (target: EventTarget | null): number | null => {
     const bar = (target as Element | null)?.closest?.('g.mask-coefficient');
@@ -103,10 +110,13 @@ export function createBarDrag(container: HTMLElement, group: SVGGElement, dispat
         if (symmetric !== wasSymmetric) symmetricBox.checked = symmetric;
         wasSymmetric = symmetric;
       }
+      // Sliders cannot sit in an image (its children are presentational): the chart is a group while they are there.
+      if (chart) setAttr(chart, 'role', scheme === null ? 'img' : 'group');
+      const [low, high] = y.domain();
       for (const bar of bars) {
         const index = Number(bar.getAttribute('data-index'));
         if (scheme === null) {
-          for (const name of ['tabindex', 'role', 'aria-label', 'aria-valuenow', 'aria-valuetext']) bar.removeAttribute(name);
+          for (const name of ['tabindex', 'role', 'aria-label', 'aria-valuenow', 'aria-valuetext', 'aria-valuemin', 'aria-valuemax']) bar.removeAttribute(name);
           bar.classList.remove('draggable');
           continue;
         }
@@ -115,6 +125,9 @@ export function createBarDrag(container: HTMLElement, group: SVGGElement, dispat
         bar.setAttribute('role', 'slider');
         bar.setAttribute('aria-label', `a${index}`);
         bar.setAttribute('aria-valuenow', String(scheme.a[index] ?? 0));
+        // The range the chart's axis shows now; it grows to hold any value a key or a drag gives.
+        bar.setAttribute('aria-valuemin', String(low));
+        bar.setAttribute('aria-valuemax', String(high));
         bar.setAttribute('aria-valuetext', coefficientLabel(scheme.a[index] ?? 0));
       }
     },
