@@ -14,13 +14,14 @@ const FOUR_POINT = '#family=custom&M=2&a=-1/16,0,9/16,1,9/16,0,-1/16&closed=1&pt
 /** Drags a handle by one finger and returns how far its drawn centre moved, checking the page neither scrolled nor cancelled it. */
 async function dragHandle(page: Page, target: Locator, by: XY): Promise<XY> {
   const start = await centreOnScreen(target);
-  const [before, scrolled, label] = [await handleCentre(target), await scrollY(page), await target.getAttribute('aria-label')];
-  const cancels = count(await inputLog(page), 'pointercancel');
+  const [before, scrolled, label, cancels] = await Promise.all([
+    handleCentre(target), scrollY(page), target.getAttribute('aria-label'), inputLog(page).then((log) => count(log, 'pointercancel')),
+  ]);
   await touchGesture(page, [start], [by]);
   await expect(target, 'the point in the state moved').not.toHaveAttribute('aria-label', label ?? '');
-  const after = await handleCentre(target);
-  expect(count(await inputLog(page), 'pointercancel'), 'no pointercancel').toBe(cancels);
-  expect(await scrollY(page), 'the page did not scroll').toBe(scrolled);
+  const [after, log, scrolledTo] = await Promise.all([handleCentre(target), inputLog(page), scrollY(page)]);
+  expect(count(log, 'pointercancel'), 'no pointercancel').toBe(cancels);
+  expect(scrolledTo, 'the page did not scroll').toBe(scrolled);
   return [after[0] - before[0], after[1] - before[1]];
 }
 

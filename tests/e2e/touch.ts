@@ -81,8 +81,7 @@ export async function centreOnScreen(locator: Locator): Promise<XY> {
 
 /** A handle's centre in its svg's pixels (its cx, cy): where the drawing shows the point, whatever the page's scroll. */
 export async function handleCentre(handle: Locator): Promise<XY> {
-  const [cx, cy] = await Promise.all([handle.getAttribute('cx'), handle.getAttribute('cy')]);
-  return [Number(cx), Number(cy)];
+  return handle.evaluate((circle) => [Number(circle.getAttribute('cx')), Number(circle.getAttribute('cy'))] as const);
 }
 
 /**
