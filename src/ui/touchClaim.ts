@@ -5,13 +5,14 @@
  * the touch for the page's pointer events; the `touchmove`s are cancelled too while it lasts, in case the start
  * was not cancelable. Touches elsewhere keep the svg's own `touch-action`.
  */
-export function claimTouch(element: SVGElement, claims: (target: EventTarget | null) => boolean): void {
+export function claimTouch(element: SVGElement, claims: (target: EventTarget | null) => boolean, onSecondFinger?: (event: TouchEvent) => void): void {
   let claimed = false;
   element.addEventListener(
     'touchstart',
     (event: TouchEvent) => {
-      // A second finger joins the first one's gesture (a pinch is d3-zoom's, which cancels its moves itself).
+      // A second finger joins the first one's touch, still claimed; the caller may hand it to a pinch.
       if (event.touches.length === 1) claimed = claims(event.target);
+      else if (claimed && event.touches.length === 2) onSecondFinger?.(event);
       if (claimed && event.cancelable) event.preventDefault();
     },
     { passive: false },

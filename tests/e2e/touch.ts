@@ -14,10 +14,22 @@ export const TOUCH_DEVICES = [
  * synthetic PointerEvents skip all of that, so they prove nothing about touch.
  */
 export async function touchGesture(page: Page, from: readonly XY[], by: readonly XY[], steps = 10): Promise<void> {
+  const at = (i: number) => from.map(([x, y], id): XY => [x + (by[id]![0] * i) / steps, y + (by[id]![1] * i) / steps]);
+  await touchFrames(page, Array.from({ length: steps + 1 }, (_, i) => at(i)));
+}
+
+/**
+ * Touch as a list of frames, each the fingers down at that moment (finger i keeps touch id i): a frame with more
+ * fingers than the last puts the new ones down, one with as many moves them, and all are lifted after the last.
+ */
+export async function touchFrames(page: Page, frames: readonly (readonly XY[])[]): Promise<void> {
   const cdp = await page.context().newCDPSession(page);
-  const at = (i: number) => from.map(([x, y], id) => ({ id, x: x + (by[id]![0] * i) / steps, y: y + (by[id]![1] * i) / steps }));
-  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(0) });
-  for (let i = 1; i <= steps; i++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(i) });
+  let down = 0;
+  for (const frame of frames) {
+    const touchPoints = frame.map(([x, y], id) => ({ id, x, y }));
+    await cdp.send('Input.dispatchTouchEvent', { type: frame.length > down ? 'touchStart' : 'touchMove', touchPoints });
+    down = frame.length;
+  }
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
   await cdp.detach();
 }

@@ -142,7 +142,9 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     return { screen, data: toData(viewport.transform(), screen) };
   };
 
-  claimTouch(svgNode, (target) => handleOf(target) !== null);
+  claimTouch(svgNode, (target) => handleOf(target) !== null, (event) => {
+    if (tool.phase !== 'idle') step({ type: 'escape' }, event); // Now a pinch (viewport.ts): the point goes back.
+  });
   svgNode.addEventListener('pointerdown', (event) => {
     const handle = handleOf(event.target);
     if (handle === null || event.button !== 0) return;
