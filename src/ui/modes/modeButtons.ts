@@ -21,6 +21,8 @@ export function createModeButtons(toolbar: HTMLElement, options: {
   group.className = 'toolbar-group';
   group.setAttribute('role', 'group');
   group.setAttribute('aria-label', 'View');
+  // Under the toolbar's More on a phone; beside Undo and Redo from a tablet's width up (toolbar.css).
+  group.dataset.fold = 'phone';
   toolbar.append(group);
   const present = textButton(group, 'Present', 'present-button', (event) => options.present(event));
   present.title = 'Presentation mode: the editor fills the screen, in large type (present=1 in the link; Escape leaves)';

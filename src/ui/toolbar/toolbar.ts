@@ -14,6 +14,7 @@ import { textButton } from '../dom';
 import { fileToolsChunk } from '../lazy/chunks';
 import { withChunk } from '../lazy/withChunk';
 import { setFlag } from '../draw/domWrites';
+import { createMoreMenu } from './moreMenu';
 
 export interface ToolbarOptions {
   readonly dispatch: Dispatch;
@@ -52,9 +53,11 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
     options.onLoad?.();
   };
 
-  const group = (label: string): HTMLElement => {
+  // fold: from which width the group goes under More (toolbar.css); the Edit group never does.
+  const group = (label: string, fold?: 'narrow'): HTMLElement => {
     const node = doc.createElement('div');
     node.className = 'toolbar-group';
+    if (fold !== undefined) node.dataset.fold = fold;
     node.setAttribute('role', 'group');
     node.setAttribute('aria-label', label);
     container.append(node);
@@ -70,7 +73,7 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
   const undo = button(edit, 'Undo', 'Undo (Ctrl+Z)', (event) => dispatch({ type: 'undo' }, event));
   const redo = button(edit, 'Redo', 'Redo (Shift+Ctrl+Z or Ctrl+Y)', (event) => dispatch({ type: 'redo' }, event));
 
-  const files = group('Files');
+  const files = group('Files', 'narrow');
   button(files, 'Export JSON', 'Save the design and what was computed from it as a ripplet/1 file', () => withTools('The JSON export', ({ exportJson }) => {
     const frame = getFrame();
     if (frame === null) return notify('warning', `Nothing was exported: ${NOT_COMPUTED}`);
@@ -106,7 +109,7 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
   const importButton = button(files, 'Import JSON', 'Open a ripplet/1 file (or drop one anywhere on the page)', () => {});
   createJsonImport(importButton, doc.defaultView ?? window, { notify, load });
 
-  const share = group('Share');
+  const share = group('Share', 'narrow');
   button(share, 'Copy link', 'Copy a link that opens this design and what is shown with it', () => copy(linkWithHash(doc.location, stateLink(getState()))));
   const copy = createLinkCopier(share, notify);
   let saved: SavedDesignsDialog | null = null;
@@ -114,9 +117,11 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
     saved = createSavedDesigns(doc.body, { storage: options.storage, notify, current: () => getState().design, load });
   });
   button(share, 'Saved designs', 'Save, open, rename and delete named designs in this browser', () => withTools('Saved designs', () => saved?.open()));
+  const more = createMoreMenu(container);
 
   return {
     render(state) {
+      more.keepLast();
       setFlag(undo, 'disabled', !canUndo(state));
       setFlag(redo, 'disabled', state.history.future.length === 0);
     },
