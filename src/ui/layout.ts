@@ -1,3 +1,5 @@
+import { foldCard } from './fold';
+
 /** The page's regions; each view draws into one of them. */
 export interface Layout {
   /** The page's root: the view modes (present, embed) are attributes on it. */
@@ -74,15 +76,22 @@ export function createLayout(root: HTMLElement): Layout {
   const phi = element('section', 'panel chart phi-chart', side);
   const mask = element('section', 'panel chart mask-chart', side);
   const properties = region('section', 'panel properties', 'Properties', side);
+  foldCard(properties, 'Properties', { headingClass: 'properties-title', closedWhenNarrow: true });
   // After the first editor's regions, so that a phone reads the second editor, its sliders and charts after them.
   const compare = element('div', 'second-side', main);
   compare.hidden = true;
 
   const teaching = region('section', 'lessons', 'Teaching', app);
+  // Their headings stand from the start: the cards are as tall before their code arrives as they will be closed.
+  const lesson = (className: string, title: string): HTMLElement => {
+    const node = element('div', `lesson ${className}`, teaching);
+    foldCard(node, title, { headingClass: 'lesson-title', closedWhenNarrow: true });
+    return node;
+  };
   const lessons = {
-    gallery: element('div', 'lesson lesson-gallery', teaching),
-    analysis: element('div', 'lesson lesson-analysis', teaching),
-    shape: element('div', 'lesson lesson-shape', teaching),
+    gallery: lesson('lesson-gallery', 'Figures'),
+    analysis: lesson('lesson-analysis', 'Function and B-basis'),
+    shape: lesson('lesson-shape', 'Shape checks'),
   };
   const tools = region('section', 'designer-tools', 'Design tools', app);
 

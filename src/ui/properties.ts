@@ -32,7 +32,6 @@ export function shapeVerdicts(state: AppState, frame: FrameResult): ShapeVerdict
  */
 export function createProperties(container: HTMLElement): View {
   const root = select(container);
-  root.append('h2').attr('class', 'properties-title').text('Properties');
   const schemeLine = root.append('p').attr('class', 'scheme-line');
   const formula = createFormulaSection(root);
   const symbol = createSymbolSection(root);

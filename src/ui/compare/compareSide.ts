@@ -1,3 +1,4 @@
+import { foldCard } from '../fold';
 import { sideCaptions } from '../../state/compare/figures';
 import { createCompareSide as createSideState } from '../../state/compare/side';
 import { figureById } from '../../state/figures';
@@ -105,6 +106,7 @@ export function createCompareSideView(layout: Layout, options: CompareSideOption
   const mask = chart('mask-chart');
   const properties = block(details, 'panel properties', 'section');
   properties.setAttribute('aria-label', `Properties${SIDE_WORDS.suffix}`);
+  foldCard(properties, 'Properties', { headingClass: 'properties-title', closedWhenNarrow: true });
 
   const views: View[] = [
     editor,

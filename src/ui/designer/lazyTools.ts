@@ -4,6 +4,8 @@ import type { EditorView } from '../editor/editor';
 import { detailsChunk } from '../lazy/chunks';
 import { lazyView } from '../lazy/lazyView';
 import type { Dispatch, View } from '../view';
+import { block } from '../dom';
+import { foldCard } from '../fold';
 
 export interface DesignerToolsOptions {
   readonly dispatch: Dispatch;
@@ -16,6 +18,14 @@ export interface DesignerToolsOptions {
 /** The hover readout and the Points and Video cards, built when their chunk (detailsChunk) arrives after the first frame. */
 export function createDesignerTools(options: DesignerToolsOptions): View {
   const { dispatch, getState, editor, regions } = options;
+  // The cards and their headings stand from the start, so that the page does not grow when their code arrives.
+  const card = (className: string, title: string): HTMLElement => {
+    const node = block(regions.tools, `designer-card ${className}`, 'section');
+    foldCard(node, title, { headingClass: 'designer-heading', closedWhenNarrow: true });
+    return node;
+  };
+  const points = card('points-card', 'Points');
+  const video = card('video-card', 'Video');
   return lazyView({
     chunk: detailsChunk,
     what: 'The Points and Video cards',
@@ -23,9 +33,9 @@ export function createDesignerTools(options: DesignerToolsOptions): View {
     build(module) {
       const views = [
         module.createHoverReadout(regions.editor, editor, options.phiChart, dispatch),
-        module.createPointsPanel(regions.tools, { dispatch, getState, fit: () => editor.fit() }),
+        module.createPointsPanel(points, { dispatch, getState, fit: () => editor.fit() }),
       ];
-      module.createRecorder(regions.tools, { dispatch, getState, views: { editor: regions.editor, phi: regions.phi, mask: regions.mask } });
+      module.createRecorder(video, { dispatch, getState, views: { editor: regions.editor, phi: regions.phi, mask: regions.mask } });
       return {
         render(state, frame) {
           for (const view of views) view.render(state, frame);

@@ -19,10 +19,9 @@ export interface PointsPanelOptions {
  * The Points card: the table, a text box for CSV lines or an SVG path (for phones, where nothing else takes a
  * paste), Open SVG file and Copy as CSV. Every refusal names what is wrong and changes nothing.
  */
-export function createPointsPanel(parent: HTMLElement, options: PointsPanelOptions): View {
+export function createPointsPanel(card: HTMLElement, options: PointsPanelOptions): View {
   const { dispatch, getState } = options;
-  const doc = parent.ownerDocument;
-  const card = block(parent, 'designer-card points-card', 'section');
+  const doc = card.ownerDocument;
   const status = block(card, 'points-status', 'p');
   status.setAttribute('role', 'status');
   const alert = block(card, 'points-alert', 'p');

@@ -37,7 +37,8 @@ export function createPointsTable(parent: HTMLElement, options: PointsTableOptio
   const table = appendElement('table', scroller, 'data-table points-table');
   // Focusable, so that a keyboard user can paste into the table itself.
   table.tabIndex = 0;
-  appendElement('caption', table, undefined, 'Points');
+  // The card's heading says it is the Points; the caption still names the table for a screen reader.
+  appendElement('caption', table, 'visually-hidden', 'Points');
   const headRow = appendElement('tr', appendElement('thead', table));
   for (const [text, label] of [['#', 'Point'], ['x', null], ['y', null], ['Order', null]] as const) {
     const th = appendElement('th', headRow, undefined, text);

@@ -1,6 +1,6 @@
 import type { AppState } from '../../state/types';
 import { setFlag, setText } from '../draw/domWrites';
-import { appendElement, block, labelledCheckbox, textButton } from '../dom';
+import { block, labelledCheckbox, textButton } from '../dom';
 import { downloadBlob } from '../toolbar/download';
 import { designFileStem } from '../toolbar/fileName';
 import type { Dispatch } from '../view';
@@ -35,11 +35,9 @@ interface Recording {
  * ending the sweep or Stop ends it sooner. A progress bar shows how far it is. It reads the store on a timer,
  * as the recording runs whether or not anything is redrawn.
  */
-export function createRecorder(parent: HTMLElement, options: RecorderOptions): void {
+export function createRecorder(card: HTMLElement, options: RecorderOptions): void {
   const { dispatch, getState } = options;
-  const doc = parent.ownerDocument;
-  const card = block(parent, 'designer-card video-card', 'section');
-  appendElement('h2', card, 'designer-heading', 'Video');
+  const doc = card.ownerDocument;
   const note = block(card, 'video-note', 'p');
   note.textContent = 'Records the editor while Play or Sweep h runs, as a WebM file for slides. With neither running, it plays the iterations once.';
   const charts = labelledCheckbox(card, 'Include φ and mask charts');

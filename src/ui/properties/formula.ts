@@ -18,7 +18,7 @@ export function maskFormula(scheme: Scheme): MaskFormula {
     case 'bspline':
       return { name: 'B-spline (13)', general: bsplineGeneral(), instance: [bsplineInstance(scheme.N, scheme.M)] };
     case 'pitolli':
-      return { name: 'Pitolli (25)', general: [pitolliGeneral()], instance: [pitolliInstance(scheme.h, scheme.N, scheme.M)] };
+      return { name: 'Pitolli (25)', general: pitolliGeneral(), instance: [pitolliInstance(scheme.h, scheme.N, scheme.M)] };
     case 'gpp':
       if (scheme.l === undefined) {
         return { name: 'GPP (16)', general: [gpp2General()], instance: [gpp2Instance(scheme.m, scheme.h)] };
@@ -58,17 +58,12 @@ function bsplineInstance(N: number, M: number): MathNode {
   return eq(symbolSum(b(mi('k'), mn(String(N)), mn(String(M)))), ...scale, box);
 }
 
-function pitolliGeneral(): MathNode {
-  return eq(
-    sub(mi('a'), mi('k')),
-    mi('h'),
-    mo('·'),
-    b(mi('k'), mi('N'), mi('M')),
-    mo('+'),
-    row(mo('('), mn('1'), mo('−'), mi('h'), mo(')')),
-    mo('·'),
-    b(offset('k', -1), row(mi('M'), mo('+'), mi('N'), mo('−'), mn('4')), mi('M')),
-  );
+// Two lines, as the other long formulas: with its subscripts at 12 px, one line overflows a 300 px column.
+function pitolliGeneral(): MathNode[] {
+  return [
+    eq(sub(mi('a'), mi('k')), mi('h'), mo('·'), b(mi('k'), mi('N'), mi('M'))),
+    row(mo('+'), row(mo('('), mn('1'), mo('−'), mi('h'), mo(')')), mo('·'), b(offset('k', -1), row(mi('M'), mo('+'), mi('N'), mo('−'), mn('4')), mi('M'))),
+  ];
 }
 
 function pitolliInstance(h: number, N: number, M: number): MathNode {

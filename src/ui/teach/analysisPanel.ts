@@ -1,4 +1,3 @@
-import { select } from 'd3-selection';
 import { createInputsMemo } from '../draw/inputsMemo';
 import type { View } from '../view';
 import { createBBasisView } from './bbasisView';
@@ -7,7 +6,6 @@ import { createFunctionModeView } from './functionModeView';
 
 /** The Function and B-basis panel: the operator S f (Pitolli §5) and the blending B-basis on [α, β] (Gori–Pezza–Pitolli §3). */
 export function createAnalysisPanel(container: HTMLElement, context: TeachContext): View {
-  select(container).append('h2').attr('class', 'lesson-title').text('Function and B-basis');
   const views = [createFunctionModeView(container, context), createBBasisView(container, context)];
   // The panel reads its own slice, the scheme and the mask's properties: a drag changes none of them.
   const inputs = createInputsMemo();

@@ -1,5 +1,5 @@
 import type { View } from '../view';
-import { appendElement, block } from '../dom';
+import { block } from '../dom';
 import { createCascadeView } from './cascadeView';
 import { createCompare } from './compare';
 import type { TeachContext } from './context';
@@ -8,7 +8,6 @@ import { createIterations } from './iterations';
 
 /** The Figures panel: the gallery of the papers' figures, the iterations, pins and sweeps, and the cascade view. */
 export function createLessonsPanel(container: HTMLElement, context: TeachContext): View {
-  appendElement('h2', container, 'lesson-title', 'Figures');
   const views = [
     createGallery(block(container, 'lesson-part gallery'), context),
     createIterations(block(container, 'lesson-part iterations'), context),

@@ -1,4 +1,3 @@
-import { select } from 'd3-selection';
 import type { View } from '../view';
 import { createCombSection } from './combSection';
 import type { TeachContext } from './context';
@@ -8,7 +7,6 @@ import { createLineToolReadout } from './lineToolReadout';
 
 /** The Shape checks panel: crossings with a line, convexity badges and the curvature comb (Pitolli §1). */
 export function createShapePanel(container: HTMLElement, context: TeachContext): View {
-  select(container).append('h2').attr('class', 'lesson-title').text('Shape checks');
   const lineTool = createLineTool(context);
   const views: View[] = [
     createLineToolReadout(container, context),

@@ -20,7 +20,7 @@ describe('maskFormula for Pitolli (25)', () => {
   it('maskFormula(pitolli) puts h, 1 − h, N, M and M + N − 4 into a_k = h·b_{k,N,M} + (1−h)·b_{k−1,M+N−4,M}', () => {
     const formula = maskFormula({ family: 'pitolli', h: 0.25, N: 2, M: 3 });
     expect(formula.name).toBe('Pitolli (25)');
-    expect(formula.general.map(mathText)).toEqual(['a_k=h·b_(k,N,M)+(1−h)·b_(k−1,M+N−4,M)']);
+    expect(formula.general.map(mathText)).toEqual(['a_k=h·b_(k,N,M)', '+(1−h)·b_(k−1,M+N−4,M)']);
     expect(formula.instance.map(mathText)).toEqual(['a_k=0.25·b_(k,2,3)+0.75·b_(k−1,1,3)']);
   });
 
