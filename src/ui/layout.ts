@@ -1,4 +1,5 @@
 import { foldCard } from './fold';
+import { watchScrollEdges } from './scrollEdges';
 
 /** The page's regions; each view draws into one of them. */
 export interface Layout {
@@ -94,6 +95,8 @@ export function createLayout(root: HTMLElement): Layout {
     shape: lesson('lesson-shape', 'Shape checks'),
   };
   const tools = region('section', 'designer-tools', 'Design tools', app);
+
+  watchScrollEdges([controls, side]);
 
   return { app, toolbar, controls, stage, editor, figure, side, phi, mask, properties, compare, notices, hints, tools, lessons };
 }

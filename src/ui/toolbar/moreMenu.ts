@@ -34,6 +34,14 @@ export function createMoreMenu(toolbar: HTMLElement): { readonly keepLast: () =>
     setOpen(false, false);
     more.focus();
   });
+  // A menu closes once one of its actions is taken. Focus stays where the action put it (a dialog), or, if it
+  // would be left on a button no longer shown, goes back to More.
+  toolbar.addEventListener('click', (event) => {
+    if (!isOpen() || !(event.target instanceof Element) || event.target.closest('[data-more-item] button') === null) return;
+    const focused = doc.activeElement;
+    setOpen(false, false);
+    if (focused instanceof HTMLElement && toolbar.contains(focused) && focused.getClientRects().length === 0) more.focus();
+  });
   doc.addEventListener('pointerdown', (event) => {
     if (isOpen() && event.target instanceof Node && !toolbar.contains(event.target) && doc.contains(event.target)) setOpen(false, false);
   });
