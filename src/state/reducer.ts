@@ -11,6 +11,7 @@ import { isDesignerAction, reduceDesigner } from './designer/index';
 import { indexError, pointError, roundPoint } from './pointRules';
 import { compareCountError, compareSideOutcome, isCompareSide, setCompare, type Outcome } from './compare/outcome';
 import { isCompareAction, reduceCompare } from './compare/state';
+import { keepRightPanelTrue } from './compare/panelTeach';
 import { isTeachAction, reduceTeach } from './teach/index';
 import { keepOverlaysTrue } from './teach/lifecycle';
 import { gppMinimumH, paramSpecs, schemeError, schemeForChoice, valueError, withParam, type ParamName } from './params';
@@ -128,7 +129,8 @@ function withTimeline(state: AppState, timeline: Timeline): AppState {
  * Afterwards the teaching overlays are kept true to the design (teach/lifecycle.ts) and the scheme left is remembered.
  */
 export function reduce(state: AppState, action: Action): AppState {
-  const next = action.type === 'openFigure' ? openFigure(state, action, reduceAction) : keepOverlaysTrue(state, reduceAction(state, action), action);
+  const reduced = action.type === 'openFigure' ? openFigure(state, action, reduceAction) : keepOverlaysTrue(state, reduceAction(state, action), action);
+  const next = keepRightPanelTrue(reduced);
   const recentSchemes = rememberScheme(next.recentSchemes, state.design.scheme, next.design.scheme);
   return recentSchemes === next.recentSchemes ? next : { ...next, recentSchemes };
 }

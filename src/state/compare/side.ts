@@ -1,10 +1,10 @@
-import { initialTeach, type TeachState } from '../teach/index';
 import type { AppState, Design, Scheme } from '../types';
 
 /*
  * Side by side, the two editors share one design: the polygon, closed, ends and level are the same, only the
  * scheme differs. Each editor is drawn from a design of its own, made here: the first editor's without the
- * compare scheme, the second's with the compare scheme in its place. Both are kept while what they hold is
+ * compare scheme, the second's with the compare scheme in its place
+ * and the second editor's own teaching state (state.compare.teach). Both are kept while what they hold is
  * unchanged, so that a change to one side's scheme asks nothing of the other side's worker.
  */
 
@@ -37,13 +37,6 @@ export function keptDesign(project: (design: Design) => Design | null): (design:
   };
 }
 
-/** The teaching overlays the second editor shows: none yet of its own. */
-function compareTeach(teach: TeachState): TeachState {
-  const { lessons } = teach;
-  if (lessons.pins.length === 0 && lessons.computed.length === 0) return teach;
-  return { ...teach, lessons: { ...lessons, pins: [], computed: [] } };
-}
-
 /**
  * The state the second editor's views draw: the compare design in place of the design, its own frame in place of
  * the first editor's. The same object for the same state, so that views skip a render with nothing new.
@@ -51,16 +44,10 @@ function compareTeach(teach: TeachState): TeachState {
 export function createCompareSide(): (state: AppState) => AppState | null {
   const design = keptDesign(compareDesign);
   let last: { readonly from: AppState; readonly side: AppState | null } | null = null;
-  let teachFrom: TeachState | null = null;
-  let teach: TeachState = initialTeach;
   return (state) => {
     if (last?.from === state) return last.side;
     const sideDesign = design(state.design);
-    if (teachFrom !== state.teach) {
-      teachFrom = state.teach;
-      teach = compareTeach(state.teach);
-    }
-    const side = sideDesign === null ? null : { ...state, design: sideDesign, frame: state.compare.frame, teach };
+    const side = sideDesign === null ? null : { ...state, design: sideDesign, frame: state.compare.frame, teach: state.compare.teach };
     last = { from: state, side };
     return side;
   };

@@ -1,12 +1,18 @@
 import { initialFrame, reduceFrame, type FrameAction, type FrameState } from '../frame';
+import { initialTeach, reduceTeach, type TeachAction, type TeachState } from '../teach/index';
 import type { Notice } from '../types';
 
-/** What the store knows of the second editor's frames: the same record the first editor's frames keep. */
+/**
+ * What the store knows of the second editor: its frames (the same record the first editor's frames keep) and its
+ * own teaching state (overlays, pins, iterations, Function mode, shape tools, the views it shows), so that the
+ * right panel of a figure is as complete as its left one.
+ */
 export interface CompareState {
   readonly frame: FrameState;
+  readonly teach: TeachState;
 }
 
-export const initialCompare: CompareState = { frame: initialFrame };
+export const initialCompare: CompareState = { frame: initialFrame, teach: initialTeach };
 
 /**
  * The second editor's frame actions: the first editor's, prefixed. Its frames are requested and answered apart
@@ -15,7 +21,9 @@ export const initialCompare: CompareState = { frame: initialFrame };
 export type CompareAction =
   | { readonly type: 'compare/frameRequested' } & Omit<Extract<FrameAction, { type: 'frameRequested' }>, 'type'>
   | { readonly type: 'compare/frameReceived' } & Omit<Extract<FrameAction, { type: 'frameReceived' }>, 'type'>
-  | { readonly type: 'compare/frameFailed' } & Omit<Extract<FrameAction, { type: 'frameFailed' }>, 'type'>;
+  | { readonly type: 'compare/frameFailed' } & Omit<Extract<FrameAction, { type: 'frameFailed' }>, 'type'>
+  /** A teaching action of the second editor (its overlays computed, its iterations stepped, …). */
+  | { readonly type: 'compare/teach'; readonly action: TeachAction };
 
 export function isCompareAction(action: { readonly type: string }): action is CompareAction {
   return action.type.startsWith('compare/');
@@ -25,7 +33,7 @@ export function isCompareAction(action: { readonly type: string }): action is Co
 export const COMPARE_PREFIX = 'Right editor: ';
 
 /** The first editor's frame action that reduces the same way, its messages marked as the second editor's. */
-function asFrameAction(action: CompareAction): FrameAction {
+function asFrameAction(action: Exclude<CompareAction, { type: 'compare/teach' }>): FrameAction {
   switch (action.type) {
     case 'compare/frameRequested': {
       const { levelNote } = action.plan;
@@ -47,6 +55,10 @@ interface Slice {
 
 /** The second editor's frame state and the notices after one of its frame actions; the same object when nothing changed. */
 export function reduceCompare<S extends Slice>(state: S, action: CompareAction): S {
+  if (action.type === 'compare/teach') {
+    const teach = reduceTeach(state.compare.teach, action.action);
+    return teach === state.compare.teach ? state : { ...state, compare: { ...state.compare, teach } };
+  }
   const before = { frame: state.compare.frame, notices: state.notices };
   const after = reduceFrame(before, asFrameAction(action));
   if (after === before) return state;

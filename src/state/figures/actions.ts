@@ -1,5 +1,6 @@
 import type { Figure } from './figure';
 import type { TeachAction } from '../teach/index';
+import { DEFAULT_VIEWS } from '../teach/panelViews';
 import type { Action } from '../types';
 
 /** Opening or closing a figure is plain app actions: loadDesign, the lessons' own, and the analysis panel's. */
@@ -24,7 +25,9 @@ export function figureTeachActions(figure: Figure, part: number): TeachAction[] 
       ? { type: 'lessons/showIterations', shown: false }
       : { type: 'lessons/showIterations', shown: true, last: shown.iterations.last },
   ];
-  if (shown.iterations !== null) actions.push({ type: 'lessons/setLevel', level: 1 });
+  // A figure of iterations opens on its last level, so that all the iterations its caption names are drawn.
+  if (shown.iterations !== null) actions.push({ type: 'lessons/setLevel', level: shown.iterations.last });
+  actions.push({ type: 'lessons/showViews', views: shown.views });
   if (operator === undefined) {
     actions.push({ type: 'analysis/setFunctionMode', on: false }, { type: 'analysis/setCompareSchemes', schemes: null });
   } else {
@@ -46,5 +49,6 @@ export function closeFigureActions(): FigureAction[] {
     { type: 'lessons/setOverlays', overlays: [] },
     { type: 'lessons/showIterations', shown: false },
     { type: 'analysis/setCompareSchemes', schemes: null },
+    { type: 'lessons/showViews', views: DEFAULT_VIEWS },
   ];
 }

@@ -1,5 +1,6 @@
 import { PI_C } from '../defaults';
 import type { LineStyle, OverlaySpec } from '../teach/lessons';
+import type { PanelView } from '../teach/panelViews';
 import type { Design, Scheme } from '../types';
 
 /** What a figure asks of the analysis panel: S f of an expression on an interval, or the B-basis on [α, β]. */
@@ -22,6 +23,8 @@ export interface FigurePart {
   /** Step the subdivision levels 0 … last, or null for no iterations. */
   readonly iterations: { readonly last: number } | null;
   readonly analysis: AnalysisSetup;
+  /** What the panel is about, drawn first and in this order: the curve, S f, the mask and φ, the B-basis. */
+  readonly views: readonly PanelView[];
 }
 
 /** A figure of one of the two papers, as data: opening it recreates it. */

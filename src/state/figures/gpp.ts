@@ -7,7 +7,7 @@ export const GPP_FIGURES: readonly Figure[] = [
     caption: 'The blending B-basis Φ^B_{3,4} (solid line) and the blending TP basis Φ_{3,4} (dashed line) in the interval [0, 4].',
     parts: [{
       name: 'basis', design: onPiC({ family: 'gpp', m: 3, h: 4 }), overlays: [], iterations: null,
-      analysis: { bbasis: { alpha: 0, beta: 4 } },
+      analysis: { bbasis: { alpha: 0, beta: 4 } }, views: ['bbasis'],
     }],
   },
   {
@@ -15,7 +15,7 @@ export const GPP_FIGURES: readonly Figure[] = [
     caption: 'The blending B-basis Φ^B_{5,6,2} (solid line) and the blending TP basis Φ_{5,6,2} (dashed line) in the interval [0, 6].',
     parts: [{
       name: 'basis', design: onPiC({ family: 'gpp', m: 5, h: 6, l: 2 }), overlays: [], iterations: null,
-      analysis: { bbasis: { alpha: 0, beta: 6 } },
+      analysis: { bbasis: { alpha: 0, beta: 6 } }, views: ['bbasis'],
     }],
   },
 ];

@@ -22,5 +22,11 @@ export function openFigure(state: AppState, action: OpenFigure, reduce: (state: 
   const loaded = keepOverlaysTrue(state, reduce(state, { type: 'loadDesign', design: part.design }), action);
   let { teach } = loaded;
   for (const step of figureTeachActions(figure, index)) teach = reduceTeach(teach, step);
-  return keepOverlaysTrue(loaded, { ...loaded, teach }, action);
+  const opened = keepOverlaysTrue(loaded, { ...loaded, teach }, action);
+  // Another part of the figure already open: its parts are one history, which Undo and Redo walk through.
+  const before = state.teach.lessons;
+  if (before.figure !== figure.id || opened.teach.lessons.figure !== figure.id) return opened;
+  const lessons = opened.teach.lessons;
+  const figureParts = [...before.figureParts.filter((shown) => shown.part !== lessons.part), ...lessons.figureParts];
+  return { ...opened, teach: { ...opened.teach, lessons: { ...lessons, figureParts } } };
 }

@@ -18,7 +18,7 @@ function hSweep(M: number): OverlaySpec[] {
 }
 
 function part(name: string, scheme: Scheme, rest: Partial<Omit<FigurePart, 'name' | 'design'>> = {}): FigurePart {
-  return { name, design: onPiC(scheme), overlays: [], iterations: null, analysis: NONE, ...rest };
+  return { name, design: onPiC(scheme), overlays: [], iterations: null, analysis: NONE, views: ['curve'], ...rest };
 }
 
 /** F. Pitolli, "Subdivision schemes for shape preserving approximations", Figs. 1–7. */
@@ -29,6 +29,7 @@ export const PITOLLI_FIGURES: readonly Figure[] = [
     parts: [part('left', bspline(2), {
       overlays: [series(bspline(2), 'solid', 'N = 2'), series(bspline(3), 'dashed', 'N = 3'), series(bspline(4), 'dotted', 'N = 4')],
       analysis: { operator: { ...F10, schemes: [bspline(2), bspline(3), bspline(4)], styles: ['solid', 'dashed', 'dotted'] } },
+      views: ['curve', 'sf'],
     })],
   },
   {
@@ -44,12 +45,12 @@ export const PITOLLI_FIGURES: readonly Figure[] = [
   {
     id: 'pitolli-4', paper: 'Pitolli', number: 4, title: 'Masks a_{h,2,2} and C⁰ ripplets φ_{h,2,2}',
     caption: 'Left: the coefficients of the refinement mask a_{h,2,2} (circles) for h = 0.75 (solid line), h = 0.5 (dashed line) and h = 0.25 (dotted line). Right: the C⁰-refinable function φ_{h,2,2} for the same h. For comparison, the mask a_{1,2,2} ≡ b_{2,2} and φ_{1,2,2} ≡ B₂ are also displayed (thin line).',
-    parts: [part('masks', pitolli(0.75, 2), { overlays: hSweep(2) })],
+    parts: [part('masks', pitolli(0.75, 2), { overlays: hSweep(2), views: ['mask', 'phi'] })],
   },
   {
     id: 'pitolli-5', paper: 'Pitolli', number: 5, title: 'Masks a_{h,2,3} and C¹ ripplets φ_{h,2,3}',
     caption: 'Left: the coefficients of the refinement masks a_{h,2,3} (circles) for h = 0.75 (solid line), h = 0.5 (dashed line) and 0.25 (dotted line). Right: the C¹-refinable function φ_{h,2,3} for the same h. For comparison, the mask a_{1,2,3} ≡ b_{2,3} and φ_{1,2,3} ≡ B₂ are also displayed (thin line).',
-    parts: [part('masks', pitolli(0.75, 3), { overlays: hSweep(3) })],
+    parts: [part('masks', pitolli(0.75, 3), { overlays: hSweep(3), views: ['mask', 'phi'] })],
   },
   {
     id: 'pitolli-6', paper: 'Pitolli', number: 6, title: 'Curves γ_{h,2,2} and γ_{h,2,3} on Π_c',
@@ -63,8 +64,9 @@ export const PITOLLI_FIGURES: readonly Figure[] = [
       part('left', pitolli(0.5, 2), {
         overlays: [series(bspline(2), 'dashed', 'B-spline b₂,₂')],
         analysis: { operator: { ...F10, schemes: [pitolli(0.5, 2), bspline(2)], styles: ['solid', 'dashed'] } },
+        views: ['sf'],
       }),
-      part('right', pitolli(0.5, 3), { analysis: { operator: { ...F10, schemes: [pitolli(0.5, 3)], styles: ['solid'] } } }),
+      part('right', pitolli(0.5, 3), { analysis: { operator: { ...F10, schemes: [pitolli(0.5, 3)], styles: ['solid'] } }, views: ['sf'] }),
     ],
   },
 ];

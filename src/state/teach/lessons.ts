@@ -1,4 +1,5 @@
 import type { Design, Scheme } from '../types';
+import { DEFAULT_VIEWS, panelViewsFrom, type PanelView } from './panelViews';
 
 /** The papers' three line styles; the B-spline reference they draw "thin" is a weight, not a style. */
 export type LineStyle = 'solid' | 'dashed' | 'dotted';
@@ -54,8 +55,12 @@ export interface LessonsState {
   readonly pins: readonly OverlaySpec[];
   readonly iterations: IterationsState;
   readonly cascade: boolean;
+  /** The views this panel shows as its subject, in order (state/teach/panelViews.ts). */
+  readonly views: readonly PanelView[];
   /** The design the open figure was made for (the state's own object), so that undoing past it closes the figure. */
   readonly figureDesign: Design | null;
+  /** The designs (the history's own objects) each part of the open figure was shown on: Undo and Redo go back to them. */
+  readonly figureParts: readonly { readonly design: Design; readonly part: number }[];
   /** A figure that Undo closed, with the design it belongs to: Redo back to that design reopens it. */
   readonly undoneFigure: { readonly figure: string; readonly part: number; readonly design: Design } | null;
 }
@@ -82,7 +87,8 @@ export type LessonsAction =
   | { readonly type: 'lessons/setHideLimit'; readonly hide: boolean }
   | { readonly type: 'lessons/setAlone'; readonly alone: boolean }
   | { readonly type: 'lessons/polygonsComputed'; readonly design: Design; readonly polygons: readonly Float64Array[] }
-  | { readonly type: 'lessons/showCascade'; readonly shown: boolean };
+  | { readonly type: 'lessons/showCascade'; readonly shown: boolean }
+  | { readonly type: 'lessons/showViews'; readonly views: readonly string[] };
 
 export const initialLessons: LessonsState = {
   figure: null,
@@ -93,7 +99,9 @@ export const initialLessons: LessonsState = {
   pins: [],
   iterations: { shown: false, level: 0, last: 3, playing: false, hideLimit: false, alone: false, polygons: [], polygonsFor: null },
   cascade: false,
+  views: DEFAULT_VIEWS,
   figureDesign: null,
+  figureParts: [],
   undoneFigure: null,
 };
 
@@ -165,5 +173,9 @@ export function reduceLessons(state: LessonsState, action: LessonsAction): Lesso
       return withIterations(state, { ...state.iterations, polygons: action.polygons, polygonsFor: action.design });
     case 'lessons/showCascade':
       return action.shown === state.cascade ? state : { ...state, cascade: action.shown };
+    case 'lessons/showViews': {
+      const views = panelViewsFrom(Array.isArray(action.views) ? action.views : []);
+      return views.join() === state.views.join() ? state : { ...state, views };
+    }
   }
 }

@@ -8,6 +8,7 @@ import type { Action, AppState, Design } from '../types';
 import { reduceTeach } from './index';
 import type { AnalysisState } from './analysis';
 import type { LessonsState } from './lessons';
+import { DEFAULT_VIEWS } from './panelViews';
 
 /** The cause of the one notice that says what became of the overlays. */
 export const OVERLAYS_CAUSE = 'overlays-lifecycle';
@@ -19,7 +20,7 @@ function closed(lessons: LessonsState): LessonsState {
   const figure = lessons.figure === null ? null : figureById(lessons.figure);
   const hadIterations = figure?.parts[lessons.part]?.iterations != null;
   const iterations = hadIterations ? { ...lessons.iterations, shown: false, playing: false } : lessons.iterations;
-  return { ...lessons, figure: null, part: 0, overlays: [], computed: [], iterations, figureDesign: null };
+  return { ...lessons, figure: null, part: 0, overlays: [], computed: [], iterations, views: DEFAULT_VIEWS, figureDesign: null };
 }
 
 const nameOf = (lessons: LessonsState): string => (lessons.figure === null ? '' : figureLabel(lessons.figure));
@@ -51,8 +52,22 @@ function afterLoad(change: Change, design: Design, opening: boolean, source?: st
   else if (source !== undefined) change.notes.push(opened);
 }
 
+/** Undo or Redo onto the design of another part of the open figure shows that part: the figure's parts are one history. */
+function otherPart(change: Change, state: AppState): boolean {
+  const { lessons } = change;
+  const figure = lessons.figure === null ? null : figureById(lessons.figure);
+  const part = lessons.figureParts.find((shown) => shown.design === state.design && shown.part !== lessons.part)?.part;
+  if (figure === null || part === undefined) return false;
+  let teach = { ...state.teach, lessons, analysis: change.analysis };
+  for (const step of figureTeachActions(figure, part)) teach = reduceTeach(teach, step);
+  change.lessons = { ...teach.lessons, figureDesign: state.design, undoneFigure: null };
+  change.analysis = teach.analysis;
+  return true;
+}
+
 /** Undo past the design a figure was opened with closes the figure; Redo back to that design reopens it. */
 function afterHistory(change: Change, state: AppState, action: 'undo' | 'redo'): void {
+  if (otherPart(change, state)) return;
   const { lessons } = change;
   if (action === 'undo' && lessons.figure !== null && lessons.figureDesign !== null && state.history.future.includes(lessons.figureDesign)) {
     change.notes.push(`${nameOf(lessons)} was closed: Undo went back to the design before it (Redo opens it again)`);
@@ -109,8 +124,11 @@ export function keepOverlaysTrue(before: AppState, after: AppState, action: Acti
   let { lessons } = change;
   // A figure opened now belongs to the design it was opened on.
   const opened = lessons.figure !== null && (lessons.figure !== before.teach.lessons.figure || lessons.part !== before.teach.lessons.part);
-  if (opened && lessons.figureDesign !== after.design) lessons = { ...lessons, figureDesign: after.design, undoneFigure: null };
-  if (lessons.figure === null && lessons.figureDesign !== null) lessons = { ...lessons, figureDesign: null };
+  if (opened && lessons.figureDesign !== after.design) {
+    const kept = lessons.figure === before.teach.lessons.figure ? lessons.figureParts.filter((shown) => shown.part !== lessons.part) : [];
+    lessons = { ...lessons, figureDesign: after.design, undoneFigure: null, figureParts: [...kept, { design: after.design, part: lessons.part }] };
+  }
+  if (lessons.figure === null && (lessons.figureDesign !== null || lessons.figureParts.length > 0)) lessons = { ...lessons, figureDesign: null, figureParts: [] };
   if (lessons === after.teach.lessons && change.analysis === after.teach.analysis && change.notes.length === 0) return after;
   // A figure that drew S f for its own schemes hands Function mode back to the live scheme when it closes.
   const shut = after.teach.lessons.figure !== null && lessons.figure === null;
