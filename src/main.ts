@@ -61,8 +61,9 @@ const editor = createEditor(layout.editor, dispatch, { onViewChange: () => frame
 const editorLegend = createEditorLegend(layout.editor);
 const phiChart = createPhiChart(layout.phi);
 const notifyError = (text: string): void => dispatch({ type: 'notify', kind: 'error', text });
-const compare = createLazyCompareSide(layout, { store, dispatch, spawn: spawnWorker, notify: notifyError });
-const teach = { dispatch, jobs: createJobClient(spawnJobWorker), editor, getState: store.getState, figureSlot: layout.figure };
+const jobs = createJobClient(spawnJobWorker);
+const compare = createLazyCompareSide(layout, { store, dispatch, spawn: spawnWorker, jobs, notify: notifyError });
+const teach = { dispatch, jobs, editor, getState: store.getState, figureSlot: layout.figure };
 // Drawn in the frame of each input; the panels after it, when the page is idle.
 const views: View[] = [
   editor,

@@ -1,3 +1,4 @@
+import { distinctOverlays } from '../../state/teach/shownOverlays';
 import type { AppState } from '../../state/types';
 import { pinTone, type LineStyle, type LineWeight, type OverlaySeries, type OverlaySpec } from '../../state/teach/lessons';
 import type { LegendEntry } from './legend';
@@ -10,7 +11,8 @@ export interface ChartOverlay {
 
 /** The reference series to draw under the live one, as computed for the current polygon: pins first, then the rest. */
 export function chartOverlays(state: AppState): ChartOverlay[] {
-  return state.teach.lessons.computed.map((series) => ({ series, kind: series.pin === undefined ? 'overlay' : 'pin' }));
+  // A series that is the live scheme is drawn once, as the live one.
+  return distinctOverlays(state.teach.lessons.computed, state.design.scheme).map((series) => ({ series, kind: series.pin === undefined ? 'overlay' : 'pin' }));
 }
 
 /** The class list that gives a reference line its muted colour (each pin its own), its dash pattern and its weight. */

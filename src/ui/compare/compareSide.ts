@@ -3,7 +3,9 @@ import { createCompareSide as createSideState } from '../../state/compare/side';
 import { figureById } from '../../state/figures';
 import type { Store } from '../../state/store';
 import type { AppState, Scheme } from '../../state/types';
+import { isTeachAction } from '../../state/teach/index';
 import type { WorkerLike } from '../../worker/client';
+import type { JobClient } from '../../worker/jobClient';
 import type { FrameResult } from '../../worker/protocol';
 import { createMaskChart } from '../charts/maskChart';
 import { createPhiChart } from '../charts/phiChart';
@@ -19,6 +21,11 @@ import { keepDrawingWhenPrinted } from '../modes/print';
 import { createFramePredictor } from '../predictedFrame';
 import { createProperties } from '../properties';
 import type { Dispatch, View } from '../view';
+import type { TeachContext } from '../teach/context';
+import { createEditorLegend } from '../teach/editorLegend';
+import { createIterationLayer } from '../teach/iterationLayer';
+import { createOverlayLayer } from '../teach/overlayLayer';
+import { createPanelOperator } from '../teach/panelOperator';
 import { createCompareFrames } from './compareFrames';
 
 /** What each side is called, on the page and in accessible names: the papers' left and right panels. */
@@ -35,6 +42,8 @@ export interface CompareSideOptions {
   readonly store: Store;
   readonly dispatch: Dispatch;
   readonly spawn: () => WorkerLike;
+  /** The teaching worker, which computes the right editor's overlays, iterations and S f on channels of their own. */
+  readonly jobs: JobClient;
 }
 
 /** "Left · Pitolli: h = 0.5, N = 2, M = 3": which side, and its scheme with the values now set. */
@@ -106,8 +115,19 @@ export function createCompareSideView(layout: Layout, options: CompareSideOption
   const properties = block(details, 'panel properties', 'section');
   properties.setAttribute('aria-label', `Properties${SIDE_WORDS.suffix}`);
 
+  // The right panel's own teaching views, drawn from its own teaching state (state.compare.teach).
+  const teach: TeachContext = {
+    dispatch: (action, event) => dispatch(isTeachAction(action) ? { type: 'compare/teach', action } : action, event),
+    jobs: options.jobs,
+    editor,
+    getState: current,
+  };
   const views: View[] = [
     editor,
+    createOverlayLayer(teach, 'right-overlays', 'right-overlays'),
+    createIterationLayer(teach, 'right-iterations'),
+    createEditorLegend(editorRegion),
+    createPanelOperator(editorRegion, teach, { name: `Operator S f${SIDE_WORDS.suffix}`, channel: 'right-operator', panel: 'right' }),
     createSchemeSelect(group, onSide, { name: `Scheme${SIDE_WORDS.suffix}` }),
     createParamSliders(group, onSide, { nameSuffix: SIDE_WORDS.suffix }),
     createPhiChart(phi),

@@ -7,3 +7,4 @@ export { createShapePanel } from '../teach/shapePanel';
 export { createHoverReadout } from '../designer/hoverReadout';
 export { createPointsPanel } from '../designer/pointsPanel';
 export { createRecorder } from '../designer/recorder';
+export { createPanelOperator } from '../teach/panelOperator';

@@ -1,44 +1,17 @@
-import { select } from 'd3-selection';
-import { makeMask } from '../../core/index';
 import { MAX_SWEEP } from '../../state/hash';
-import { defaultSweep, sweepOverlays } from '../../state/figures/sweep';
-import { phiLevel } from '../../state/level';
+import { defaultSweep } from '../../state/figures/sweep';
 import { schemeError } from '../../state/params';
-import type { OverlaySpec } from '../../state/teach/lessons';
-import type { AppState, Design } from '../../state/types';
+import type { AppState } from '../../state/types';
 import { parseNumberText } from '../../state/numberText';
 import { schemeName, schemeParamsText } from '../format/scheme';
-import { specClass } from '../charts/overlays';
-import { polylinePath } from '../editor/paths';
 import { setAttr, setFlag, setText } from '../draw/domWrites';
 import { createInputsMemo } from '../draw/inputsMemo';
 import type { View } from '../view';
 import { appendElement, block, setValue, textButton, uniqueId } from '../dom';
 import type { TeachContext } from './context';
+import { createOverlayLayer } from './overlayLayer';
 
-/** Fewest points an overlay curve is drawn with; closed curves get n·M^J of them. */
-const OVERLAY_POINTS = 512;
-const MAX_OVERLAY_LEVEL = 10;
-/** The notice about overlays that could not be computed: one at a time, gone once they are. */
-const CAUSE = 'overlays';
-
-/** The overlays now asked for: the user's sweep of h when on, else the figure's. */
-export function activeOverlays(state: AppState): readonly OverlaySpec[] {
-  const { sweep, overlays } = state.teach.lessons;
-  return sweep === null ? overlays : sweepOverlays(state.design.scheme, sweep);
-}
-
-/** Every reference series to compute for the current polygon: the pins, then the figure's or the sweep's series. */
-export function referenceSpecs(state: AppState): readonly OverlaySpec[] {
-  return [...state.teach.lessons.pins, ...activeOverlays(state)];
-}
-
-/** The level at which overlay curves are computed: about OVERLAY_POINTS points, whatever the polygon. */
-function overlayLevel(design: Design, M: number): number {
-  let level = 0;
-  while (level < MAX_OVERLAY_LEVEL && design.points.length * M ** level < OVERLAY_POINTS) level++;
-  return level;
-}
+export { activeOverlays, referenceSpecs } from './overlayLayer';
 
 /** The h values typed in the sweep box, or why they cannot be swept for this scheme. */
 export function parseSweepText(text: string, state: AppState): { readonly ok: true; readonly values: number[] } | { readonly ok: false; readonly error: string } {
@@ -107,52 +80,14 @@ export function createCompare(container: HTMLElement, context: TeachContext): Vi
     typed = true;
   });
 
-  const layer = select(context.editor.dataLayer('compare'));
-  let asked = '';
+  const overlays = createOverlayLayer(context);
   const inputs = createInputsMemo();
-  // Whether the newest job sent asked for any series: its answer may still be on its way.
-  let askedForSeries = false;
-
-  function request(state: AppState): void {
-    const { design } = state;
-    const specs = referenceSpecs(state).filter((spec) => schemeError(spec.scheme) === null);
-    // With nothing to overlay, a job is needed only to clear old series or to outdate a job that asked for some;
-    // otherwise every drag step would send one and dispatch its empty answer.
-    if (specs.length === 0 && !askedForSeries && state.teach.lessons.computed.length === 0) return;
-    askedForSeries = specs.length > 0;
-    const key = JSON.stringify([specs, design.points, design.closed, design.ends]);
-    if (key === asked) return;
-    asked = key;
-    let mask;
-    try {
-      mask = makeMask(design.scheme);
-    } catch {
-      return;
-    }
-    const input = {
-      schemes: specs.map((spec) => spec.scheme),
-      points: Float64Array.from(design.points.flat()),
-      closed: design.closed,
-      ends: design.ends,
-      level: overlayLevel(design, mask.dilation),
-      phiLevel: phiLevel(mask),
-    };
-    context.jobs.run('overlays', 'sweep', input, (result) => {
-      if (!result.ok) {
-        context.dispatch({ type: 'notify', kind: 'warning', text: `The overlays could not be computed: ${result.error}`, cause: CAUSE });
-        context.dispatch({ type: 'lessons/overlaysComputed', series: [] });
-        return;
-      }
-      context.dispatch({ type: 'resolve', cause: CAUSE });
-      const series = result.output.map((item, index) => ({ ...specs[index]!, curve: item.curve, closed: design.closed, phi: item.phi, mask: item.mask }));
-      context.dispatch({ type: 'lessons/overlaysComputed', series });
-    });
-  }
 
   return {
     render(state) {
-      const { pins, computed, sweep, overlays } = state.teach.lessons;
-      if (!inputs.changed([pins, computed, sweep, overlays, state.design])) return;
+      const { pins, sweep } = state.teach.lessons;
+      overlays.render(state, null);
+      if (!inputs.changed([pins, sweep, state.design])) return;
       const { scheme } = state.design;
       const sweepable = scheme.family !== 'bspline';
       setFlag(clear, 'disabled', pins.length === 0);
@@ -161,13 +96,6 @@ export function createCompare(container: HTMLElement, context: TeachContext): Vi
       setFlag(values, 'disabled', !sweepable);
       if (doc.activeElement !== values && !typed) setValue(values, (sweep ?? (sweepable ? defaultSweep(scheme) : [])).join(', '));
       setText(note, sweep !== null ? `Sweeping h = ${sweep.join(', ')}: type other values above and press Enter.` : sweepable ? 'Type h values and press Enter to sweep them.' : 'A B-spline has no h to sweep.');
-      request(state);
-      layer
-        .selectAll<SVGPathElement, (typeof computed)[number]>('path')
-        .data(computed)
-        .join((enter) => enter.append('path').attr('vector-effect', 'non-scaling-stroke'))
-        .attr('class', (series) => specClass(series))
-        .attr('d', (series) => polylinePath(series.curve, series.closed));
     },
   };
 }

@@ -1,4 +1,5 @@
 import { select } from 'd3-selection';
+import { distinctOverlays, liveOverlay } from '../../state/teach/shownOverlays';
 import type { AppState } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';
 import { specClass } from '../charts/overlays';
@@ -35,8 +36,10 @@ export function editorLegendEntries(state: AppState, frame: FrameResult | null):
   const kind = frame === null ? 'continuous' : limitKind(frame.info);
   const entries: EditorLegendEntry[] = [];
   const hidden = lessons.iterations.shown && lessons.iterations.hideLimit;
+  // A reference series that is the live scheme is the live curve: one line, one entry, named by both.
+  const same = liveOverlay(lessons.computed, state.design.scheme);
   if (!hidden) {
-    if (kind === 'continuous') entries.push({ key: 'curve', label: 'limit curve', className: 'sample-curve' });
+    if (kind === 'continuous') entries.push({ key: 'curve', label: same === null ? 'limit curve' : `limit curve, ${same.label}`, className: 'sample-curve' });
     else if (kind === 'unknown') entries.push({ key: 'curve', label: 'limit curve (its continuity is not shown)', className: 'sample-curve' });
     else if (kind === 'discontinuous') entries.push({ key: 'curve', label: 'limit: not continuous, drawn as its exact points, unjoined', className: 'sample-curve sample-dots' });
     else entries.push({ key: 'curve', label: 'no limit curve: φ is not bounded (the points grow with the level)', className: 'sample-curve sample-dots' });
@@ -48,7 +51,7 @@ export function editorLegendEntries(state: AppState, frame: FrameResult | null):
     const label = level === 0 ? 'level 0: the control polygon' : alone ? `level-${level} polygon` : `level-${level} polygon (earlier levels fainter)`;
     entries.push({ key: 'iteration', label, className: 'sample-iteration' });
   }
-  for (const series of lessons.computed) entries.push({ key: `overlay-${series.label}`, label: series.label, className: specClass(series) });
+  for (const series of distinctOverlays(lessons.computed, state.design.scheme)) entries.push({ key: `overlay-${series.label}`, label: series.label, className: specClass(series) });
   if (shape.comb) entries.push({ key: 'comb', label: 'curvature comb', className: 'sample-comb' });
   if (frame !== null && kind === 'continuous' && !hidden && curveShape(state.design.points, frame.curve, state.design.closed).against > 0) {
     entries.push({ key: 'lost', label: 'convexity lost here', className: 'sample-lost' });
