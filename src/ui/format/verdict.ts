@@ -114,3 +114,22 @@ export function curveVerdict(info: MaskInfo, check: CurveCheck | null): Verdict 
   const where = check.against > 0 ? `: it turns the other way along ${check.against} stretch${check.against === 1 ? '' : 'es'} (marked on the curve)` : '';
   return { outcome: 'lost', text: `${WORDS.lost}: the polygon ${shape} but the curve ${not}${where}; ${gap}` };
 }
+
+/** How often a line crosses the control polygon and the curve (the Line tool). */
+export interface CrossingCheck {
+  readonly polygon: number;
+  readonly curve: number;
+}
+
+/**
+ * Whether the curve crosses a line no more often than its polygon (variation diminishing). Proven where φ is a
+ * continuous ripplet (a paper proves the basis totally positive, Pitolli §1); elsewhere only this line is counted.
+ */
+export function crossingVerdict(info: MaskInfo, check: CrossingCheck): Verdict {
+  if (info.totalPositivity.proven && limitKind(info) === 'continuous') {
+    return { outcome: 'proven', text: `${WORDS.proven}: ${tpReason(info)}, so the curve never crosses a line more often than its polygon: the variation diminishing property (Pitolli §1)` };
+  }
+  const gap = info.totalPositivity.proven ? 'φ is not continuous, so no theorem covers the curve' : `total positivity is not proven (${tpReason(info)}), so the variation diminishing property is not either`;
+  if (check.curve <= check.polygon) return { outcome: 'kept', text: `${WORDS.kept}: this line crosses the curve no more often than the polygon, but ${gap}` };
+  return { outcome: 'lost', text: `${WORDS.lost}: this line crosses the curve more often than the polygon; ${gap}` };
+}

@@ -1,21 +1,20 @@
 import { select } from 'd3-selection';
-import { crossingCounts, type CrossingCounts } from '../../core/index';
+import { crossingCounts, type CrossingCounts, type MaskInfo } from '../../core/index';
 import type { AppState } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';
 import { setAttr, setText } from '../draw/domWrites';
+import { crossingVerdict } from '../format/verdict';
 import type { View } from '../view';
 import type { TeachContext } from './context';
 
-/** The sentence under the two counts. */
-export function crossingSentence(counts: CrossingCounts, proven: boolean): string {
+/** The sentence under the two counts: the counts, then what they show, "proven" only where a theorem applies (verdict.ts). */
+export function crossingSentence(counts: CrossingCounts, info: MaskInfo): string {
   const times = (n: number) => (n === 1 ? 'once' : `${n} times`);
   const both = `The line crosses the control polygon ${times(counts.polygon)} and the curve ${times(counts.curve)}.`;
-  if (counts.curve <= counts.polygon) {
-    return `${both} The curve never crosses a line more often than its polygon: the variation diminishing property (Pitolli §1).`;
-  }
-  return proven
-    ? `${both} Waiting for the curve to catch up with the polygon.`
-    : `${both} These parameters are outside the range where the papers prove the variation diminishing property.`;
+  const verdict = crossingVerdict(info, counts);
+  // Where it is proven, more crossings on the curve can only be a frame drawn for the polygon before a drag step.
+  if (verdict.outcome === 'proven' && counts.curve > counts.polygon) return `${both} Waiting for the curve to catch up with the polygon.`;
+  return `${both} ${verdict.text.charAt(0).toUpperCase()}${verdict.text.slice(1)}.`;
 }
 
 /**
@@ -69,12 +68,12 @@ export function createLineToolReadout(container: HTMLElement, context: TeachCont
       }
       const polygon = Float64Array.from(state.design.points.flat());
       const next = crossingCounts(polygon, frame.curve, state.design.closed, line);
-      const proven = frame.info.totalPositivity.proven;
+      const proven = crossingVerdict(frame.info, next).outcome === 'proven';
       const shown = next.curve > next.polygon && proven && lastShown !== null ? lastShown : next;
       lastShown = shown;
       polygonCount.text(String(shown.polygon));
       curveCount.text(String(shown.curve));
-      sentence.text(crossingSentence(shown, proven));
+      sentence.text(crossingSentence(shown, frame.info));
     },
   };
 }
