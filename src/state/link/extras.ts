@@ -1,6 +1,8 @@
 import type { ExtraKey, SomeExtraKey } from './extraKey';
 import { figureKey } from './figureKey';
+import { functionKey, intervalKey } from './functionKeys';
 import { sweepKey } from './sweepKey';
+import { bBasisKey, cascadeKey, combKey, iterationsKey } from './teachKeys';
 
 /**
  * THE list of the link's view-only keys: each is read, written and opened by its declaration, in this order
@@ -11,6 +13,13 @@ import { sweepKey } from './sweepKey';
 export const EXTRA_KEYS = {
   fig: figureKey,
   sweep: sweepKey,
+  // After the figure, which sets them too: each says what is shown now, on the left (first) panel.
+  fn: functionKey,
+  interval: intervalKey,
+  iter: iterationsKey,
+  cascade: cascadeKey,
+  bbasis: bBasisKey,
+  comb: combKey,
 } as const satisfies Record<string, SomeExtraKey>;
 
 export type ExtraName = keyof typeof EXTRA_KEYS;

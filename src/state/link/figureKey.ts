@@ -1,4 +1,5 @@
-import { FIGURES, figureFromKey, figureKey as keyOf } from '../figures';
+import { FIGURES, figureById, figureFromKey, figureKey as keyOf, type FigurePart } from '../figures';
+import type { AppState } from '../types';
 import { closeFigureActions, figureTeachActions } from '../figures/actions';
 import { quoted } from '../messages';
 import type { ExtraKey } from './extraKey';
@@ -27,3 +28,9 @@ export const figureKey: ExtraKey<string> = {
     return { ok: true, design: found.figure.parts[found.part]!.design };
   },
 };
+
+/** The part of a figure now shown, or null: what it sets needs no view key of its own in the link. */
+export function shownPart(state: AppState): FigurePart | null {
+  const { figure, part } = state.teach.lessons;
+  return figure === null ? null : (figureById(figure)?.parts[part] ?? null);
+}

@@ -3,12 +3,12 @@ import { crossingCounts, type CrossingCounts, type MaskInfo } from '../../core/i
 import type { AppState } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';
 import { setAttr, setText } from '../draw/domWrites';
-import { crossingVerdict } from '../format/verdict';
+import { crossingVerdict, type CrossingCheck } from '../format/verdict';
 import type { View } from '../view';
 import type { TeachContext } from './context';
 
 /** The sentence under the two counts: the counts, then what they show, "proven" only where a theorem applies (verdict.ts). */
-export function crossingSentence(counts: CrossingCounts, info: MaskInfo): string {
+export function crossingSentence(counts: CrossingCheck, info: MaskInfo): string {
   const times = (n: number) => (n === 1 ? 'once' : `${n} times`);
   const both = `The line crosses the control polygon ${times(counts.polygon)} and the curve ${times(counts.curve)}.`;
   const verdict = crossingVerdict(info, counts);
