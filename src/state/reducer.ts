@@ -2,6 +2,7 @@ import { pointCountError, validateDesign } from './design';
 import { beginGesture, cancelGesture, change, commitGesture, redo, undo, type Timeline } from './history';
 import { MAX_LEVEL, MAX_POINTS } from './limits';
 import { openFigure } from './figures/open';
+import { newDesign } from './actions/newDesign';
 import { isFrameAction, reduceFrame } from './frame';
 import { addNotice, dismissNotice, resolveNotices } from './notices';
 import { recalledScheme, rememberScheme } from './schemeMemory';
@@ -129,7 +130,9 @@ function withTimeline(state: AppState, timeline: Timeline): AppState {
  * Afterwards the teaching overlays are kept true to the design (teach/lifecycle.ts) and the scheme left is remembered.
  */
 export function reduce(state: AppState, action: Action): AppState {
-  const reduced = action.type === 'openFigure' ? openFigure(state, action, reduceAction) : keepOverlaysTrue(state, reduceAction(state, action), action);
+  const reduced = action.type === 'openFigure' ? openFigure(state, action, reduceAction)
+    : action.type === 'newDesign' ? newDesign(state, reduceAction)
+      : keepOverlaysTrue(state, reduceAction(state, action), action);
   const next = keepRightPanelTrue(reduced);
   const recentSchemes = rememberScheme(next.recentSchemes, state.design.scheme, next.design.scheme);
   return recentSchemes === next.recentSchemes ? next : { ...next, recentSchemes };
@@ -174,6 +177,7 @@ function reduceAction(state: AppState, action: Action): AppState {
       return notices === state.notices ? state : { ...state, notices };
     }
     case 'openFigure':
+    case 'newDesign':
       return state;
     case 'dismiss': {
       const notices = dismissNotice(state.notices, action.id);

@@ -19,19 +19,22 @@ test('each figure opens from the gallery with its caption, its scheme and fig= i
   }
 });
 
-test('Fig. 4 draws its four reference masks and φ with a legend, and the live bars keep their titles', async ({ page }) => {
+test('Fig. 4 draws its reference masks and φ with a legend, h = 0.75 once as the live one, and the live bars keep their titles', async ({ page }) => {
   await openApp(page);
   await teaching(page).getByRole('button', { name: 'Pitolli Fig. 4', exact: true }).click();
   const phi = page.locator('svg[aria-label="Refinable function"]');
-  await expect(phi.locator('.phi-overlays path')).toHaveCount(4);
+  // The figure opens at h = 0.75, its solid series: that one is the live φ, drawn and named once.
+  await expect(phi.locator('.phi-overlays path')).toHaveCount(3);
   await expect(phi.locator('.phi-overlays path.line-dashed')).toHaveCount(1);
   await expect(phi.locator('.phi-overlays path.line-dotted')).toHaveCount(1);
   await expect(phi.locator('.phi-overlays path.weight-thin')).toHaveCount(1);
-  await expect(phi.locator('.legend-label')).toHaveText(['h = 0.75, N = 2, M = 2', 'h = 0.75', 'h = 0.5', 'h = 0.25', 'h = 1 (B-spline b₂,₂)']);
+  await expect(phi.locator('.legend-label')).toHaveText(['h = 0.75, N = 2, M = 2', 'h = 0.5', 'h = 0.25', 'h = 1 (B-spline b₂,₂)']);
   const mask = page.locator('svg[aria-label="Mask coefficients"]');
-  await expect(mask.locator('.mask-reference')).toHaveCount(4);
+  await expect(mask.locator('.mask-reference')).toHaveCount(3);
   await expect(mask.locator('rect > title')).toHaveText(['a0 = 0.1875', 'a1 = 0.8125', 'a2 = 0.8125', 'a3 = 0.1875']);
-  await expect(page.locator('svg[aria-label="Curve editor"] g[data-layer="compare"] path')).toHaveCount(4);
+  await expect(page.locator('svg[aria-label="Curve editor"] g[data-layer="compare"] path')).toHaveCount(3);
+  await expect(page.locator('.editor-legend-list li')).toContainText(['limit curve, h = 0.75', 'control polygon', 'h = 0.5', 'h = 0.25', 'h = 1 (B-spline b₂,₂)']);
+  await expect(page.locator('.editor-legend-list li')).toHaveCount(5);
 });
 
 test('a figure link opened in a fresh page restores the figure, its part and its overlays', async ({ page, context }) => {
@@ -46,7 +49,7 @@ test('a figure link opened in a fresh page restores the figure, its part and its
   await openApp(fresh, hash);
   await expect(fresh.locator('.figure-caption')).toHaveText(shown(FIGURES[5]!.caption));
   await expect(fresh.getByRole('button', { name: 'Right', exact: true })).toHaveAttribute('aria-pressed', 'true');
-  await expect(fresh.locator('svg[aria-label="Curve editor"] g[data-layer="compare"] path')).toHaveCount(4);
+  await expect(fresh.locator('svg[aria-label="Curve editor"] g[data-layer="compare"] path')).toHaveCount(3);
   await fresh.close();
 });
 
@@ -54,12 +57,16 @@ test('iterations step through the levels of Chaikin’s algorithm, doubling the 
   await openApp(page);
   await teaching(page).getByRole('button', { name: 'Pitolli Fig. 2', exact: true }).click();
   const readout = page.locator('.iteration-readout');
-  await expect(readout).toContainText('Level 1 of 3: 10 points');
-  await teaching(page).getByRole('button', { name: 'Next level', exact: true }).click();
-  await expect(readout).toContainText('Level 2 of 3: 20 points');
-  await teaching(page).getByRole('button', { name: 'Next level', exact: true }).click();
+  // The caption's three iterations, all drawn at once.
   await expect(readout).toContainText('Level 3 of 3: 40 points');
   await expect(teaching(page).getByRole('button', { name: 'Next level', exact: true })).toBeDisabled();
+  await teaching(page).getByRole('button', { name: 'Previous level', exact: true }).click();
+  await expect(readout).toContainText('Level 2 of 3: 20 points');
+  await teaching(page).getByRole('button', { name: 'Previous level', exact: true }).click();
+  await expect(readout).toContainText('Level 1 of 3: 10 points');
+  await teaching(page).getByRole('button', { name: 'Next level', exact: true }).click();
+  await teaching(page).getByRole('button', { name: 'Next level', exact: true }).click();
+  await expect(readout).toContainText('Level 3 of 3: 40 points');
   const path = page.locator('svg[aria-label="Curve editor"] g[data-layer="iterations"] path.iteration-line:not(.iteration-earlier)');
   await expect.poll(async () => ((await path.getAttribute('d')) ?? '').split('L').length).toBe(40);
   for (let k = 0; k < 3; k++) await teaching(page).getByRole('button', { name: 'Previous level', exact: true }).click();
@@ -79,10 +86,11 @@ test('a pin stays while h changes, a sweep of h overlays four curves, and both c
   await expect(layer).toHaveCount(1);
   await expect(page.locator('svg[aria-label="Refinable function"] .phi-overlays path.overlay-pin')).toHaveCount(1);
   await teaching(page).getByRole('button', { name: 'Sweep h', exact: true }).click();
-  await expect(layer).toHaveCount(5);
+  // The pin, and the sweep's h = 0.75, 0.5 and 1: its h = 0.25 is the live curve, drawn once.
+  await expect(layer).toHaveCount(4);
   await expect.poll(async () => (await hashParams(page)).get('sweep')).toBe('0.75,0.5,0.25,1');
   await teaching(page).getByRole('button', { name: 'Clear pins', exact: true }).click();
-  await expect(layer).toHaveCount(4);
+  await expect(layer).toHaveCount(3);
   await teaching(page).getByRole('button', { name: 'Sweep h', exact: true }).click();
   await expect(layer).toHaveCount(0);
   await expect.poll(async () => (await hashParams(page)).has('sweep')).toBe(false);

@@ -72,13 +72,18 @@ test.describe('one lifecycle for overlays', () => {
   test('a sweep of h carried from Pitolli into GPP and back stays valid, with no warning and one notice at most', async ({ page }) => {
     await openApp(page);
     await teaching(page).getByRole('button', { name: 'Sweep h', exact: true }).click();
-    await expect(compare(page)).toHaveCount(4);
+    // Every swept h but the live one, which is the live curve, drawn once.
+    const drawn = async () => {
+      const { design, teach } = (await page.evaluate(() => (window as unknown as { ripplet: { state(): { design: { scheme: { h?: number } }; teach: { lessons: { sweep: number[] } } } } }).ripplet.state()));
+      return teach.lessons.sweep.filter((h) => h !== design.scheme.h).length;
+    };
+    await expect(compare(page)).toHaveCount(3);
     const scheme = page.getByRole('combobox', { name: 'Scheme', exact: true });
     for (let k = 0; k < 3; k++) {
       await scheme.selectOption('gpp');
-      await expect(compare(page)).toHaveCount(4);
+      await expect.poll(async () => (await compare(page).count()) === (await drawn()) && (await drawn()) >= 3).toBe(true);
       await scheme.selectOption('pitolli');
-      await expect(compare(page)).toHaveCount(4);
+      await expect(compare(page)).toHaveCount(3);
     }
     await expect(page.locator('.notice-warning, .notice-error')).toHaveCount(0);
     expect(await notices(page).count()).toBeLessThanOrEqual(1);
@@ -89,7 +94,8 @@ test.describe('one lifecycle for overlays', () => {
     await openApp(page);
     await teaching(page).getByRole('button', { name: 'Pin', exact: true }).click();
     await teaching(page).getByRole('button', { name: 'Sweep h', exact: true }).click();
-    await expect(compare(page)).toHaveCount(5);
+    // The pin, and the sweep but its h = 0.5, the live curve.
+    await expect(compare(page)).toHaveCount(4);
     const file = JSON.stringify({
       format: 'ripplet/1', scheme: { family: 'bspline', N: 3, M: 2 }, closed: true, ends: 'free', level: 'auto',
       controlPoints: [[100, 100], [140, 100], [140, 130], [100, 130]],
@@ -116,7 +122,8 @@ test.describe('one lifecycle for overlays', () => {
     await setSlider(page, 'h', 0.3);
     await teaching(page).getByRole('button', { name: 'Pitolli Fig. 4', exact: true }).click();
     await expect(page.locator('.figure-caption')).toBeVisible();
-    await expect(compare(page)).toHaveCount(4);
+    // h = 0.5, 0.25 and the B-spline: its h = 0.75 is the live curve.
+    await expect(compare(page)).toHaveCount(3);
     await page.getByRole('button', { name: 'Undo', exact: true }).click();
     await expect(page.locator('.figure-caption')).toBeHidden();
     await expect(compare(page)).toHaveCount(0);
@@ -125,7 +132,7 @@ test.describe('one lifecycle for overlays', () => {
     await expect.poll(async () => (await hashParams(page)).has('fig')).toBe(false);
     await page.getByRole('button', { name: 'Redo', exact: true }).click();
     await expect(page.locator('.figure-caption')).toBeVisible();
-    await expect(compare(page)).toHaveCount(4);
+    await expect(compare(page)).toHaveCount(3);
   });
 
   test('a repeated complaint is one notice, it goes when its cause does, and notices never push the editor down', async ({ page }) => {

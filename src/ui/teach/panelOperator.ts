@@ -20,7 +20,7 @@ export interface PanelOperatorOptions {
 
 /**
  * The S f chart of a panel whose subject is S f (its views hold 'sf': Pitolli Figs. 1 and 7), drawn in the panel
- * itself, first, above its curve editor: every scheme of the panel's Function mode, f and the samples f(ξ_k).
+ * itself, first, right above its curve editor: every scheme of the panel's Function mode, f and the samples f(ξ_k).
  */
 export function createPanelOperator(editorRegion: HTMLElement, context: TeachContext, options: PanelOperatorOptions): View {
   const region = editorRegion.ownerDocument.createElement('section');
@@ -59,9 +59,8 @@ export function createPanelOperator(editorRegion: HTMLElement, context: TeachCon
     render(state) {
       const { analysis, lessons } = state.teach;
       const shown = lessons.views.includes('sf') && analysis.functionMode;
-      // Right above the drawing, under the panel's label, however late the label was put in.
-      const drawing = editorRegion.querySelector(':scope > svg');
-      if (region.nextElementSibling !== drawing) editorRegion.insertBefore(region, drawing);
+      // Right above the editor, outside it: the editor keeps its own height for the curve.
+      if (region.nextElementSibling !== editorRegion) editorRegion.before(region);
       setFlag(region, 'hidden', !shown);
       setAttr(editorRegion, 'data-views', lessons.views.join(' '));
       if (!shown || !inputs.changed([analysis, state.design.scheme])) return;

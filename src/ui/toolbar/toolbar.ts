@@ -67,6 +67,11 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
   };
 
   const edit = group('Edit');
+  const fresh = button(edit, 'New', 'Start again from Π_c with the default scheme (Undo goes back)', (event) => {
+    dispatch({ type: 'newDesign' }, event);
+    options.onLoad?.();
+  });
+  fresh.setAttribute('aria-label', 'New design');
   const undo = button(edit, 'Undo', 'Undo (Ctrl+Z)', (event) => dispatch({ type: 'undo' }, event));
   const redo = button(edit, 'Redo', 'Redo (Shift+Ctrl+Z or Ctrl+Y)', (event) => dispatch({ type: 'redo' }, event));
 
