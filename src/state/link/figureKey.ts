@@ -1,4 +1,6 @@
 import { FIGURES, figureById, figureFromKey, figureKey as keyOf, type FigurePart } from '../figures';
+import { figureSides } from '../compare/figures';
+import { primaryDesign } from '../compare/side';
 import type { AppState } from '../types';
 import { closeFigureActions, figureTeachActions } from '../figures/actions';
 import { quoted } from '../messages';
@@ -14,7 +16,11 @@ export const figureKey: ExtraKey<string> = {
   write: (value) => value,
   current(state) {
     const { figure, part } = state.teach.lessons;
-    return figure === null ? undefined : keyOf(figure, part);
+    if (figure === null) return undefined;
+    const found = figureById(figure);
+    // The left panel of a left/right figure opened alone, in one editor.
+    if (part === 0 && state.design.compare === undefined && found !== null && figureSides(found) !== null) return `${figure}/left`;
+    return keyOf(figure, part);
   },
   open(value, state) {
     if (value === undefined) return { actions: state.teach.lessons.figure === null ? [] : closeFigureActions() };
@@ -25,7 +31,9 @@ export const figureKey: ExtraKey<string> = {
   design(value) {
     const found = figureFromKey(value);
     if (found === null) return { ok: false, error: `fig: there is no figure '${value}' (figures ${KNOWN}), and the link has no family to open instead` };
-    return { ok: true, design: found.figure.parts[found.part]!.design };
+    const { design } = found.figure.parts[found.part]!;
+    // fig=…/left names the left panel alone: its design without the right panel's scheme beside it.
+    return { ok: true, design: value.endsWith('/left') ? primaryDesign(design) : design };
   },
 };
 

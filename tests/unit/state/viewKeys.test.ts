@@ -67,3 +67,18 @@ describe('the view keys of Function mode, iterations, cascade, B-basis and comb'
     expect(errorOf(`${base}&comb=0`)).toBe("comb must be 1 (or be left out), got '0'");
   });
 });
+
+describe('fig=…/left', () => {
+  it('opens the left panel of a left/right figure alone, and writes itself back', () => {
+    const left = opened('#fig=pitolli-6/left');
+    expect(left.design.compare).toBeUndefined();
+    expect(left.design.scheme).toEqual({ family: 'pitolli', h: 0.75, N: 2, M: 2 });
+    expect(left.teach.lessons).toMatchObject({ figure: 'pitolli-6', part: 0 });
+    expect(left.teach.lessons.overlays).toHaveLength(4);
+    expect(currentExtras(left)).toEqual({ fig: 'pitolli-6/left' });
+    const side = opened('#fig=pitolli-6');
+    expect(side.design.compare).toEqual({ family: 'pitolli', h: 0.75, N: 2, M: 3 });
+    expect(currentExtras(side)).toEqual({ fig: 'pitolli-6' });
+    expect(side.teach.lessons.overlays).toEqual(left.teach.lessons.overlays);
+  });
+});
