@@ -31,14 +31,17 @@ export function createIterationLayer(context: TeachContext, channel = 'iteration
   const [earlierNode, pathNode, pointsNode] = [earlier.node()!, path.node()!, points.node()!];
   const inputs = createInputsMemo();
   let askedFor: { design: Design; last: number } | null = null;
+  let answered: { design: Design; last: number } | null = null;
 
   function request(state: AppState): void {
     const { design } = state;
-    const { last } = state.teach.lessons.iterations;
-    if (askedFor !== null && askedFor.design === design && askedFor.last === last) return;
-    askedFor = { design, last };
+    const { last, polygonsFor } = state.teach.lessons.iterations;
+    // Asked already, unless the store dropped the answer (the panel emptied and refilled).
+    if (askedFor !== null && askedFor.design === design && askedFor.last === last && (polygonsFor === design || askedFor !== answered)) return;
+    const asked = (askedFor = { design, last });
     const input = { schemes: [design.scheme], points: Float64Array.from(design.points.flat()), closed: design.closed, ends: design.ends, level: last, phiLevel: 0, polygons: last };
     context.jobs.run(channel, 'sweep', input, (result) => {
+      answered = asked;
       context.dispatch({ type: 'lessons/polygonsComputed', design, polygons: result.ok ? (result.output[0]?.levels ?? []) : [] });
       if (result.ok) context.dispatch({ type: 'resolve', cause: channel });
       else context.dispatch({ type: 'notify', kind: 'warning', text: `The iterations could not be computed: ${result.error}`, cause: channel });

@@ -42,6 +42,8 @@ function overlayLevel(design: Design, M: number): number {
 export function createOverlayLayer(context: TeachContext, channel = 'overlays', cause = 'overlays'): View {
   const layer = select(context.editor.dataLayer('compare'));
   let asked = '';
+  // The key of the newest answer delivered: a store that dropped it (the panel emptied and refilled) is asked again.
+  let answered = '';
   const inputs = createInputsMemo();
   // Whether the newest job sent asked for any series: its answer may still be on its way.
   let askedForSeries = false;
@@ -54,7 +56,7 @@ export function createOverlayLayer(context: TeachContext, channel = 'overlays', 
     if (specs.length === 0 && !askedForSeries && state.teach.lessons.computed.length === 0) return;
     askedForSeries = specs.length > 0;
     const key = JSON.stringify([specs, design.points, design.closed, design.ends]);
-    if (key === asked) return;
+    if (key === asked && !(answered === key && state.teach.lessons.computed.length === 0 && specs.length > 0)) return;
     asked = key;
     let mask;
     try {
@@ -77,6 +79,7 @@ export function createOverlayLayer(context: TeachContext, channel = 'overlays', 
         return;
       }
       context.dispatch({ type: 'resolve', cause });
+      answered = key;
       const series = result.output.map((item, index) => ({ ...specs[index]!, curve: item.curve, closed: design.closed, phi: item.phi, mask: item.mask }));
       context.dispatch({ type: 'lessons/overlaysComputed', series });
     });
