@@ -65,8 +65,9 @@ const notifyError = (text: string): void => dispatch({ type: 'notify', kind: 'er
 const workerFallback = (reason: string): void =>
   queueMicrotask(() => dispatch({ type: 'notify', kind: 'warning', cause: 'worker-fallback', text: `Web workers could not be started here (${reason}). Ripplet computes on this page instead, within the same limits; large scenes may respond more slowly.` }));
 const spawnFrames = () => spawnWorker(workerFallback);
-const compare = createLazyCompareSide(layout, { store, dispatch, spawn: spawnFrames, notify: notifyError });
-const teach = { dispatch, jobs: createJobClient(() => spawnJobWorker(workerFallback)), editor, getState: store.getState, figureSlot: layout.figure };
+const jobs = createJobClient(() => spawnJobWorker(workerFallback));
+const compare = createLazyCompareSide(layout, { store, dispatch, spawn: spawnFrames, jobs, notify: notifyError });
+const teach = { dispatch, jobs, editor, getState: store.getState, figureSlot: layout.figure };
 // Drawn in the frame of each input; the panels after it, when the page is idle.
 const views: View[] = [
   editor,
