@@ -2,7 +2,7 @@ import { initialCompare } from './compare/state';
 import { initialDesigner } from './designer/index';
 import { initialFrame } from './frame';
 import { initialTeach } from './teach/index';
-import { DEFAULT_VIEW } from './viewOptions';
+import { DEFAULT_VIEW_STATE } from './viewOptions';
 import type { AppState, Design, Point } from './types';
 
 /** The paper's closed polygon Π_c: (0,0), (1,0), (1/2, 2/3), (1,1), (0,1). */
@@ -36,7 +36,7 @@ export function initialState(design: Design = defaultDesign): AppState {
     recentSchemes: {},
     designer: initialDesigner,
     frame: initialFrame,
-    view: DEFAULT_VIEW,
+    view: DEFAULT_VIEW_STATE,
     compare: initialCompare,
   };
 }

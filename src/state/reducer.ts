@@ -15,6 +15,7 @@ import { isTeachAction, reduceTeach } from './teach/index';
 import { keepOverlaysTrue } from './teach/lifecycle';
 import { gppMinimumH, paramSpecs, schemeError, schemeForChoice, valueError, withParam, type ParamName } from './params';
 import type { Action, AppState, Design, Level, Scheme } from './types';
+import { sameShow } from './view/show';
 
 function withScheme(design: Design, scheme: Scheme, info?: string): Outcome {
   const error = schemeError(scheme) ?? pointCountError(scheme, design.points.length, design.closed);
@@ -179,7 +180,8 @@ function reduceAction(state: AppState, action: Action): AppState {
     }
     case 'setView': {
       const view = { ...state.view, ...action.view };
-      return view.present === state.view.present && view.embed === state.view.embed ? state : { ...state, view };
+      const same = view.present === state.view.present && view.embed === state.view.embed && sameShow(view.show, state.view.show);
+      return same ? state : { ...state, view };
     }
   }
   const outcome = designOutcome(state.design, action, state.recentSchemes);

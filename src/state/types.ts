@@ -6,7 +6,7 @@ import type { DesignerAction, DesignerState } from './designer/index';
 import type { CompareAction, CompareState } from './compare/state';
 import type { FrameAction, FrameState } from './frame';
 import type { TeachAction, TeachState } from './teach/index';
-import type { ViewOptions } from './viewOptions';
+import type { ViewState } from './viewOptions';
 
 /** A scheme as the user chose it; the same shape the core's makeMask takes. */
 export type Scheme = MaskSource;
@@ -58,7 +58,7 @@ export interface AppState {
   /** The newest computed frame and what it says; written only by the frame actions. */
   readonly frame: FrameState;
   /** How the page is shown (presentation, embed): the link's view keys, never part of the design. */
-  readonly view: ViewOptions;
+  readonly view: ViewState;
   /** What the second editor shows when the design has a compare scheme: its newest frame. */
   readonly compare: CompareState;
 }
@@ -93,7 +93,7 @@ export type Action =
   | { readonly type: 'dismiss'; readonly id: number }
   | SetPointsAction
   | MovePointToAction
-  | { readonly type: 'setView'; readonly view: Partial<ViewOptions> }
+  | { readonly type: 'setView'; readonly view: Partial<ViewState> }
   | TeachAction
   | DesignerAction
   | FrameAction

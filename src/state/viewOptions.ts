@@ -3,6 +3,7 @@
  * for an <iframe>). These keys ride along in the share link but belong to no design: they are split off before the
  * link is read (parseLink never sees them), and are never saved with a design, an autosave or a file.
  */
+import type { ShowView } from './view/show';
 
 export interface ViewOptions {
   readonly present: boolean;
@@ -10,6 +11,14 @@ export interface ViewOptions {
 }
 
 export const DEFAULT_VIEW: ViewOptions = Object.freeze({ present: false, embed: false });
+
+/** The state's view: the modes, and what presentation mode projects (show=…, a link key of its own: link/showKey.ts). */
+export interface ViewState extends ViewOptions {
+  /** The views the lecturer chose; null: what the open figure is about (view/show.ts). */
+  readonly show: readonly ShowView[] | null;
+}
+
+export const DEFAULT_VIEW_STATE: ViewState = Object.freeze({ ...DEFAULT_VIEW, show: null });
 
 export type ViewKey = keyof ViewOptions;
 const VIEW_KEYS: readonly ViewKey[] = ['present', 'embed'];

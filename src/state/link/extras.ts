@@ -1,5 +1,6 @@
 import type { ExtraKey, SomeExtraKey } from './extraKey';
 import { figureKey } from './figureKey';
+import { showKey } from './showKey';
 import { sweepKey } from './sweepKey';
 
 /**
@@ -11,6 +12,7 @@ import { sweepKey } from './sweepKey';
 export const EXTRA_KEYS = {
   fig: figureKey,
   sweep: sweepKey,
+  show: showKey,
 } as const satisfies Record<string, SomeExtraKey>;
 
 export type ExtraName = keyof typeof EXTRA_KEYS;

@@ -1,8 +1,12 @@
+import { shownViews } from '../../state/view/show';
 import type { AppState } from '../../state/types';
 import { setAttr, setFlag } from '../draw/domWrites';
 import { textButton } from '../dom';
 import type { Dispatch } from '../view';
 import type { Fullscreen } from './fullscreen';
+import { presentGrid } from './presentGrid';
+import { createPresentShow } from './presentShow';
+import { createPresentSlides } from './presentSlides';
 
 export interface PresentMode {
   /** The presentation bar (Leave presentation, Fullscreen), for other views' buttons in this mode. */
@@ -13,11 +17,12 @@ export interface PresentMode {
 }
 
 /**
- * Presentation mode: the editor fills the screen, beside it the figure's caption and legend and the sliders
- * (present.css). A bar above them leaves the mode or toggles fullscreen; Escape leaves, and so does leaving
- * fullscreen that the mode itself asked for (the browser takes that Escape).
+ * Presentation mode: the chosen views fill the screen (the curve, the mask, φ, S f), beside them the figure's
+ * caption and legend and the sliders (present.css, presentGrid.ts). A bar above them steps through the figures,
+ * chooses the views, leaves the mode or toggles fullscreen; Escape leaves, and so does leaving fullscreen that the
+ * mode itself asked for (the browser takes that Escape).
  */
-export function createPresentMode(stage: HTMLElement, dispatch: Dispatch, getState: () => AppState, fullscreen: Fullscreen): PresentMode {
+export function createPresentMode(app: HTMLElement, stage: HTMLElement, dispatch: Dispatch, getState: () => AppState, fullscreen: Fullscreen): PresentMode {
   const doc = stage.ownerDocument;
   const bar = doc.createElement('div');
   bar.className = 'present-bar';
@@ -42,6 +47,8 @@ export function createPresentMode(stage: HTMLElement, dispatch: Dispatch, getSta
     }
   });
   fullscreenButton.hidden = !fullscreen.available;
+  const slides = createPresentSlides(bar, dispatch, getState);
+  const show = createPresentShow(bar, dispatch);
 
   // Whether the fullscreen now on was asked for by this mode: then leaving it leaves the mode too.
   let fullscreenByMode = false;
@@ -60,6 +67,7 @@ export function createPresentMode(stage: HTMLElement, dispatch: Dispatch, getSta
     leave(event);
   });
 
+  let grid = '';
   return {
     bar,
     enter(event) {
@@ -70,6 +78,22 @@ export function createPresentMode(stage: HTMLElement, dispatch: Dispatch, getSta
     render(state) {
       setFlag(bar, 'hidden', !state.view.present);
       setAttr(fullscreenButton, 'aria-pressed', String(fullscreen.isOn()));
+      const views = shownViews(state);
+      setAttr(app, 'data-show', views.join(' '));
+      if (!state.view.present) {
+        if (grid !== '') for (const property of ['grid-template-columns', 'grid-template-rows', 'grid-template-areas']) app.style.removeProperty(property);
+        grid = '';
+        return;
+      }
+      slides.render(state);
+      show.render(state);
+      const { columns, rows, areas } = presentGrid(views, state.design.compare !== undefined, state.teach.lessons.figure !== null);
+      if (grid === areas + columns) return;
+      grid = areas + columns;
+      // The CSSOM, not a style attribute: the page's CSP allows no inline styles.
+      app.style.setProperty('grid-template-columns', columns);
+      app.style.setProperty('grid-template-rows', rows);
+      app.style.setProperty('grid-template-areas', areas);
     },
   };
 }

@@ -1,12 +1,12 @@
 import { stateLink } from '../../state/hash';
 import type { AppState } from '../../state/types';
-import { withViewOptions } from '../../state/viewOptions';
+import { withViewOptions, type ViewOptions } from '../../state/viewOptions';
 import { schemeName, schemeParamsText } from '../format/scheme';
 import { linkWithHash } from '../toolbar/copyLink';
 import { embedSnippet } from './embedSnippet';
 
 /** The address of the app showing the state's design (and its figure and sweep), with the given view keys. */
-export function designAddress(location: Pick<Location, 'href' | 'hash'>, state: AppState, view: AppState['view']): string {
+export function designAddress(location: Pick<Location, 'href' | 'hash'>, state: AppState, view: ViewOptions): string {
   return linkWithHash(location, withViewOptions(stateLink(state), view));
 }
 
