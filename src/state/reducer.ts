@@ -16,6 +16,7 @@ import { keepOverlaysTrue } from './teach/lifecycle';
 import { gppMinimumH, paramSpecs, schemeError, schemeForChoice, valueError, withParam, type ParamName } from './params';
 import type { Action, AppState, Design, Level, Scheme } from './types';
 import { sameShow } from './view/show';
+import { controlCause } from './controlCause';
 
 function withScheme(design: Design, scheme: Scheme, info?: string): Outcome {
   const error = schemeError(scheme) ?? pointCountError(scheme, design.points.length, design.closed);
@@ -186,9 +187,11 @@ function reduceAction(state: AppState, action: Action): AppState {
   }
   const outcome = designOutcome(state.design, action, state.recentSchemes);
   if (outcome === null) return state;
-  if ('error' in outcome) return { ...state, notices: addNotice(state.notices, 'error', outcome.error) };
+  const cause = controlCause(action);
+  if ('error' in outcome) return { ...state, notices: addNotice(state.notices, 'error', outcome.error, cause) };
   const next = change(timeline, outcome.design);
-  if (next === timeline && outcome.info === undefined) return state;
-  const notices = outcome.info === undefined ? state.notices : addNotice(state.notices, 'info', outcome.info);
+  const resolved = resolveNotices(state.notices, cause);
+  if (next === timeline && outcome.info === undefined && resolved === state.notices) return state;
+  const notices = outcome.info === undefined ? resolved : addNotice(resolved, 'info', outcome.info);
   return { ...state, ...next, selected: selectionAfter(state, action, outcome.design.points.length), notices };
 }

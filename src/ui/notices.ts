@@ -1,13 +1,13 @@
 import { select, type Selection } from 'd3-selection';
 import type { Notice } from '../state/types';
+import { createNoticeTimers } from './noticeTimers';
 import type { Dispatch, View } from './view';
-
-/** Info notices leave by themselves after this long; warnings and errors stay until dismissed. */
-const INFO_MS = 8000;
 
 /**
  * The state's notices: errors in a role="alert" region, info and warnings in a polite role="status" region,
  * each with a Dismiss button. The regions exist from the start, so that screen readers announce additions.
+ * Info notices leave by themselves (noticeTimers.ts); an error about a control goes when the control next succeeds
+ * (state/controlCause.ts); warnings and other errors stay until dismissed.
  */
 export function createNotices(container: HTMLElement, dispatch: Dispatch): View {
   // One stack floating over the page, so that notices never push the editor down.
@@ -18,7 +18,7 @@ export function createNotices(container: HTMLElement, dispatch: Dispatch): View 
     .attr('class', 'notice-region notice-status')
     .attr('role', 'status')
     .attr('aria-live', 'polite');
-  const timers = new Map<number, ReturnType<typeof setTimeout>>();
+  const timers = createNoticeTimers(root.node()!, (id) => dispatch({ type: 'dismiss', id }));
 
   const draw = (region: Selection<HTMLDivElement, unknown, null, undefined>, notices: readonly Notice[]): void => {
     region
@@ -48,18 +48,7 @@ export function createNotices(container: HTMLElement, dispatch: Dispatch): View 
       drawn = notices;
       draw(alerts, notices.filter((n) => n.kind === 'error'));
       draw(status, notices.filter((n) => n.kind !== 'error'));
-      const live = new Set(notices.map((n) => n.id));
-      for (const [id, timer] of timers) {
-        if (!live.has(id)) {
-          clearTimeout(timer);
-          timers.delete(id);
-        }
-      }
-      for (const notice of notices) {
-        if (notice.kind === 'info' && !timers.has(notice.id)) {
-          timers.set(notice.id, setTimeout(() => dispatch({ type: 'dismiss', id: notice.id }), INFO_MS));
-        }
-      }
+      timers.track(notices.filter((n) => n.kind === 'info').map((n) => n.id));
     },
   };
 }

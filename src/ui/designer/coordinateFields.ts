@@ -1,3 +1,4 @@
+import { POINT_CAUSE } from '../../state/controlCause';
 import { parseNumberText } from '../../state/numberText';
 import type { AppState, Point } from '../../state/types';
 import { setFlag, setText } from '../draw/domWrites';
@@ -53,7 +54,7 @@ export function createCoordinateFields(parent: HTMLElement, dispatch: Dispatch, 
     const values = boxes.map((box, axis) => (edited.has(box) ? parseNumberText(box.value) : point[axis]));
     const bad = values.findIndex((value) => value === undefined);
     if (bad >= 0) {
-      dispatch({ type: 'notify', kind: 'error', text: `${bad === 0 ? 'x' : 'y'} was not changed: type a number` }, event);
+      dispatch({ type: 'notify', kind: 'error', text: `${bad === 0 ? 'x' : 'y'} was not changed: type a number`, cause: POINT_CAUSE }, event);
       restore();
       return;
     }

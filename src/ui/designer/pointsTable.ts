@@ -1,3 +1,4 @@
+import { POINT_CAUSE } from '../../state/controlCause';
 import { parseNumberText } from '../../state/numberText';
 import type { AppState, Point } from '../../state/types';
 import { setFlag, setText } from '../draw/domWrites';
@@ -72,7 +73,7 @@ export function createPointsTable(parent: HTMLElement, options: PointsTableOptio
     for (const cell of row.cells) edited.delete(cell);
     row.point = null;
     if (values.some((value) => value === undefined)) {
-      dispatch({ type: 'notify', kind: 'error', text: `Point ${index + 1} was not changed: type a number for x and y` }, event);
+      dispatch({ type: 'notify', kind: 'error', text: `Point ${index + 1} was not changed: type a number for x and y`, cause: POINT_CAUSE }, event);
       render(getState());
       return;
     }

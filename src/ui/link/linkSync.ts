@@ -13,6 +13,9 @@ import type { Dispatch } from '../view';
  * goes back to what the app shows. The view keys present and embed are split off before the link is read
  * (state/viewOptions.ts) and set the page's view. This is the only hashchange listener.
  */
+/** The cause of the notice that a pasted link was not opened: the next link that opens takes it away. */
+const LINK_CAUSE = 'link';
+
 export function connectLinkSync(page: Window, store: Store, dispatch: Dispatch, startExtras: LinkExtras | null): void {
   const open = (opening: ReturnType<typeof linkOpening>): void => {
     for (const action of opening.actions) dispatch(action);
@@ -28,10 +31,11 @@ export function connectLinkSync(page: Window, store: Store, dispatch: Dispatch, 
     if (changed.rest === '') return;
     const link = parseLink(changed.rest);
     if (link.ok) {
+      dispatch({ type: 'resolve', cause: LINK_CAUSE });
       open(linkOpening(link, store.getState(), { loadDesign: true }));
       return;
     }
-    dispatch({ type: 'notify', kind: 'error', text: `The link was not opened: ${clause(link.error)}. The design stays as it was.` });
+    dispatch({ type: 'notify', kind: 'error', text: `The link was not opened: ${clause(link.error)}. The design stays as it was.`, cause: LINK_CAUSE });
     page.history.replaceState(page.history.state, '', withViewOptions(stateLink(store.getState()), store.getState().view));
   });
 }
