@@ -4,6 +4,7 @@ import type { Layout } from '../layout';
 import type { Notify } from '../toolbar/copyLink';
 import type { Dispatch, View } from '../view';
 import { createEmbedLink } from './embedLink';
+import { createEmbedSides } from './embedSides';
 import { fullscreenOf } from './fullscreen';
 import { createModeButtons } from './modeButtons';
 import { createPresentMode } from './presentMode';
@@ -23,6 +24,7 @@ export function createModes(layout: Layout, options: { readonly dispatch: Dispat
   const present = createPresentMode(layout.app, layout.stage, dispatch, getState, fullscreenOf(layout.app.ownerDocument));
   const group = createModeButtons(layout.toolbar, { getState, notify, present: (event) => present.enter(event) });
   const embedLink = createEmbedLink(layout.controls);
+  const embedSides = createEmbedSides(layout.app, layout.stage.parentElement!);
   return {
     buttonGroups: { toolbar: group, present: present.bar },
     render(state) {
@@ -31,6 +33,7 @@ export function createModes(layout: Layout, options: { readonly dispatch: Dispat
       setAttr(layout.app, 'data-embed', state.view.embed ? '' : null);
       present.render(state);
       embedLink.render(state);
+      embedSides.render(state);
     },
   };
 }
