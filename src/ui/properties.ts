@@ -28,14 +28,16 @@ export function shapeVerdicts(state: AppState, frame: FrameResult): ShapeVerdict
 
 /**
  * What the papers say about the current mask: its formula with the current values, its symbol's factorisation
- * and roots, the rows from frame.info, its twin in the other family, and the readout.
+ * and roots, the rows from frame.info, its twin in the other family, and the readout. A second editor's
+ * properties give their regions a suffix (" (right)"), so that every region's name is unique.
  */
-export function createProperties(container: HTMLElement): View {
+export function createProperties(container: HTMLElement, options: { readonly nameSuffix?: string } = {}): View {
+  const suffix = options.nameSuffix ?? '';
   const root = select(container);
   root.append('h2').attr('class', 'properties-title').text('Properties');
   const schemeLine = root.append('p').attr('class', 'scheme-line');
-  const formula = createFormulaSection(root);
-  const symbol = createSymbolSection(root);
+  const formula = createFormulaSection(root, suffix);
+  const symbol = createSymbolSection(root, suffix);
   const list = root.append('dl');
   const capped = root.append('p').attr('class', 'capped').property('hidden', true);
   const [schemeLineNode, cappedNode] = [schemeLine.node()!, capped.node()!];

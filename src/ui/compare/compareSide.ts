@@ -112,7 +112,7 @@ export function createCompareSideView(layout: Layout, options: CompareSideOption
     createParamSliders(group, onSide, { nameSuffix: SIDE_WORDS.suffix }),
     createPhiChart(phi),
     createMaskChart(mask),
-    createProperties(properties),
+    createProperties(properties, { nameSuffix: SIDE_WORDS.suffix }),
   ];
   rename(phi, `Refinable function${SIDE_WORDS.suffix}`);
   rename(mask, `Mask coefficients${SIDE_WORDS.suffix}`);

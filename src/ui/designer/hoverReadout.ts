@@ -119,6 +119,12 @@ export function createHoverReadout(parent: HTMLElement, editor: EditorView, phiC
   svg.addEventListener('pointermove', hover);
   for (const type of ['pointerleave', 'pointerdown'] as const) svg.addEventListener(type, () => dispatch({ type: 'designer/hover', point: null }));
 
+  // Over the drawing's own foot, above whatever strip (the legend) stands under the canvas: read only while it shows.
+  function clearOfLegend(): void {
+    const under = parent.getBoundingClientRect().bottom - svg.getBoundingClientRect().bottom;
+    box.style.setProperty('bottom', `${Math.max(0, Math.round(under)) + 8}px`);
+  }
+
   function drawPhi(reading: CurveReading | null): void {
     const scales = phiChart.scales();
     const marks = reading === null || scales === null ? [] : reading.phi;
@@ -148,6 +154,7 @@ export function createHoverReadout(parent: HTMLElement, editor: EditorView, phiC
       placeMarker();
       setFlag(box, 'hidden', reading === null);
       setText(box, reading === null ? '' : readingText(reading));
+      if (reading !== null) clearOfLegend();
       drawPhi(reading);
     },
   };

@@ -14,6 +14,10 @@ export function createShortcutsDialog(parent: HTMLElement): ShortcutsDialog {
   heading.id = uniqueId('shortcuts');
   dialog.setAttribute('aria-labelledby', heading.id);
   const body = appendElement('div', dialog, 'shortcuts-body');
+  // The list scrolls in a short window: a keyboard stop lets it be scrolled without a mouse.
+  body.tabIndex = 0;
+  body.setAttribute('role', 'region');
+  body.setAttribute('aria-label', 'Shortcuts');
   for (const group of SHORTCUTS) {
     const section = appendElement('section', body, 'shortcuts-group');
     appendElement('h3', section, undefined, group.title);

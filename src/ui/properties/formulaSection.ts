@@ -10,8 +10,8 @@ export interface FormulaSection {
 }
 
 /** The mask formula as mathematics (MathML Core, rendered natively; no script library, no inline style). */
-export function createFormulaSection(parent: Selection<HTMLElement, unknown, null, undefined>): FormulaSection {
-  const section = parent.append('section').attr('class', 'properties-formula').attr('aria-label', 'Mask formula');
+export function createFormulaSection(parent: Selection<HTMLElement, unknown, null, undefined>, suffix = ''): FormulaSection {
+  const section = parent.append('section').attr('class', 'properties-formula').attr('aria-label', `Mask formula${suffix}`);
   const heading = section.append('h3').attr('class', 'properties-subtitle');
   heading.append('span').text('Mask ');
   const name = heading.append('span').attr('class', 'formula-name');
@@ -20,8 +20,8 @@ export function createFormulaSection(parent: Selection<HTMLElement, unknown, nul
   // it be scrolled without a mouse.
   const box = (className: string, name: string) =>
     section.append('div').attr('class', `formula formula-continued ${className}`).attr('role', 'group').attr('aria-label', name).attr('tabindex', 0);
-  const general = createMathLines(box('formula-general', 'Mask formula, in symbols').node()!);
-  const instance = createMathLines(box('formula-instance', 'Mask formula, with the values').attr('data-formula', 'instance').node()!);
+  const general = createMathLines(box('formula-general', `Mask formula, in symbols${suffix}`).node()!);
+  const instance = createMathLines(box('formula-instance', `Mask formula, with the values${suffix}`).attr('data-formula', 'instance').node()!);
 
   return {
     update(scheme) {

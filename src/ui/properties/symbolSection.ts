@@ -12,8 +12,8 @@ export interface SymbolSection {
 }
 
 /** The symbol p(z) = Σ a_k z^k factorised, and the roots of its remaining factor q in the complex plane. */
-export function createSymbolSection(parent: Selection<HTMLElement, unknown, null, undefined>): SymbolSection {
-  const section = parent.append('section').attr('class', 'properties-symbol').attr('aria-label', 'Symbol');
+export function createSymbolSection(parent: Selection<HTMLElement, unknown, null, undefined>, suffix = ''): SymbolSection {
+  const section = parent.append('section').attr('class', 'properties-symbol').attr('aria-label', `Symbol${suffix}`);
   section.append('h3').attr('class', 'properties-subtitle').text('Symbol');
   const lines = createMathLines(section
       .append('div')
@@ -21,7 +21,7 @@ export function createSymbolSection(parent: Selection<HTMLElement, unknown, null
       .attr('data-formula', 'factorisation')
       // Scrolls sideways when long (see formulaSection.ts): a keyboard stop.
       .attr('role', 'group')
-      .attr('aria-label', 'Symbol factorised')
+      .attr('aria-label', `Symbol factorised${suffix}`)
       .attr('tabindex', 0)
       .node()!);
   const plot = createRootsPlot(section);

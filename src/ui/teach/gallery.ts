@@ -36,7 +36,8 @@ export function createGallery(container: HTMLElement, context: TeachContext): Vi
 
   const shown = block(context.figureSlot ?? container, 'figure-shown');
   shown.hidden = true;
-  const title = shown.ownerDocument.createElement('h3');
+  // h2: the figure stands right under the page's h1, before any panel's heading.
+  const title = shown.ownerDocument.createElement('h2');
   title.className = 'figure-title';
   shown.append(title);
   const parts = block(shown, 'figure-parts');
