@@ -266,8 +266,10 @@ test('Export SVG of Fig. 4 holds its overlays, the legend, the parameters and th
   const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Export SVG', exact: true }).click()]);
   const { readFile } = await import('node:fs/promises');
   const svg = await readFile((await download.path())!, 'utf8');
-  expect([...svg.matchAll(/<path class="overlay[^"]*" data-label="([^"]*)"/g)].map((m) => m[1])).toEqual(['h = 0.75', 'h = 0.5', 'h = 0.25', 'h = 1 (B-spline b₂,₂)']);
-  for (const label of ['limit curve, h = 0.75, N = 2, M = 2', 'control polygon', 'h = 0.25']) expect(svg).toContain(`>${label}</text>`);
+  // The h = 0.75 series is the live curve itself: one path, one legend entry.
+  expect([...svg.matchAll(/<path class="overlay[^"]*" data-label="([^"]*)"/g)].map((m) => m[1])).toEqual(['h = 0.5', 'h = 0.25', 'h = 1 (B-spline b₂,₂)']);
+  expect(svg.match(/<path class="curve"/g)).toHaveLength(1);
+  for (const label of ['limit curve, h = 0.75, N = 2, M = 2 (also the h = 0.75 line)', 'control polygon', 'h = 0.25']) expect(svg).toContain(`>${label}</text>`);
   expect(svg).toContain('Pitolli Fig. 4 · Pitolli: h = 0.75, N = 2, M = 2');
   expect(svg).toMatch(/<dc:source>http[^<]*#family=pitolli&amp;h=0\.75&amp;N=2&amp;M=2[^<]*&amp;fig=pitolli-4<\/dc:source>/);
 });

@@ -1,4 +1,5 @@
 import { figureLabel } from '../../state/figures';
+import { schemesEqual } from '../../state/design';
 import type { AppState } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';
 import { drawnUnjoined } from '../format/limitKind';
@@ -27,17 +28,21 @@ export function drawingOf(state: AppState, frame: FrameResult | null, link: stri
   const params = `${schemeName(design.scheme)}: ${schemeParamsText(design.scheme)}`;
   const unjoined = frame !== null && drawnUnjoined(frame.info);
   const hidden = iterations.shown && iterations.hideLimit;
+  // A series of the live scheme itself (Fig. 6's h = 0.75 under the h = 0.75 design) is the live curve: one path,
+  // one legend entry, named for both.
+  const twin = hidden || frame === null ? undefined : computed.find((series) => series.pin === undefined && schemesEqual(series.scheme, design.scheme));
   const overlays: DrawnOverlay[] = [
-    ...computed.map((series) => ({ label: series.label, curve: series.curve, closed: series.closed, style: series.style, weight: series.weight, ...(series.pin === undefined ? {} : { pin: series.pin }) })),
+    ...computed.filter((series) => series !== twin).map((series) => ({ label: series.label, curve: series.curve, closed: series.closed, style: series.style, weight: series.weight, ...(series.pin === undefined ? {} : { pin: series.pin }) })),
     ...iterationOverlays(state),
   ];
+  const live = unjoined ? `limit (not continuous, its points unjoined), ${schemeParamsText(design.scheme)}` : `limit curve, ${schemeParamsText(design.scheme)}`;
   return {
     points: design.points,
     closed: design.closed,
     curve: hidden ? null : (frame?.curve ?? null),
     title: `${schemeName(design.scheme)} subdivision curve (${schemeParamsText(design.scheme)})`,
     overlays,
-    curveLabel: unjoined ? `limit (not continuous, its points unjoined), ${schemeParamsText(design.scheme)}` : `limit curve, ${schemeParamsText(design.scheme)}`,
+    curveLabel: twin === undefined ? live : `${live} (also the ${twin.label} line)`,
     unjoined,
     parameters: figure === null ? params : `${figureLabel(figure)} · ${params}`,
     link,

@@ -3,7 +3,9 @@
 export { exportJson } from '../../state/json';
 export { curveSvgDocument } from './svgDocument';
 export { drawingOf } from './drawingOf';
+export { svgExportOf } from './exportSvg';
 export { composeViewsPng } from './exportPng';
+export { panelsPngOf } from './panelsPngOf';
 export { createSavedDesigns } from './savedDesigns';
 export { importFile } from './importFile';
 export { createImportClient } from './importClient';

@@ -77,15 +77,15 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
     const { design, compare } = getState();
     downloadText(doc, exportJson(design, frame, compare.frame.result), exportFileName(design.scheme, 'json'), 'application/json');
   }));
-  button(files, 'Export SVG', 'Save the curve, the control polygon, the overlays and their legend as a vector drawing, with its link', () => withTools('The SVG export', ({ curveSvgDocument, drawingOf }) => {
+  button(files, 'Export SVG', 'Save the curve, the control polygon, the overlays and their legend as a vector drawing, with its link (side by side: both panels)', () => withTools('The SVG export', ({ svgExportOf }) => {
     const state = getState();
     const frame = getFrame();
     const link = linkWithHash(doc.location, stateLink(state));
-    const svg = curveSvgDocument(drawingOf(state, frame, link), exportPalette(doc));
+    const svg = svgExportOf(state, frame, link, exportPalette(doc), doc);
     downloadText(doc, svg, exportFileName(state.design.scheme, 'svg'), 'image/svg+xml');
     if (frame === null) notify('warning', `The SVG holds only the control polygon: ${NOT_COMPUTED}`);
   }));
-  const png = button(files, 'Export PNG', 'Save the editor, the φ chart and the mask chart as one picture', () => withTools('The PNG export', ({ composeViewsPng }) => {
+  const png = button(files, 'Export PNG', 'Save the editor, the φ chart and the mask chart as one picture (side by side: both panels)', () => withTools('The PNG export', ({ composeViewsPng, panelsPngOf }) => {
     const svgs = [options.views.editor, options.views.phi, options.views.mask].map((view) => view.querySelector('svg'));
     const [editor, ...charts] = svgs;
     if (!editor || charts.some((chart) => chart === null)) return notify('error', 'Nothing was exported: a view is missing');
@@ -96,7 +96,7 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
       return sample === null ? [] : [{ sample, label: item.textContent ?? '' }];
     });
     // The views' styles are copied before the first await: in the light theme, for a picture on white.
-    withLightTheme(doc, () => composeViewsPng(editor, charts as SVGSVGElement[], legend))
+    (panelsPngOf(getState(), doc) ?? withLightTheme(doc, () => composeViewsPng(editor, charts as SVGSVGElement[], legend)))
       .then((blob) => downloadBlob(doc, blob, name))
       .catch((error: unknown) => notify('error', `The picture was not exported: ${error instanceof Error ? error.message : String(error)}`))
       .finally(() => {

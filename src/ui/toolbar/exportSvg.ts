@@ -1,0 +1,49 @@
+import { sideCaptions } from '../../state/compare/figures';
+import { createCompareSide } from '../../state/compare/side';
+import { figureById, figureLabel } from '../../state/figures';
+import type { AppState } from '../../state/types';
+import { figureSubject, type ShowView } from '../../state/view/show';
+import type { FrameResult } from '../../worker/protocol';
+import { schemeName, schemeParamsText } from '../format/scheme';
+import { withLightTheme } from '../theme';
+import { drawingOf } from './drawingOf';
+import { standaloneCopy } from './inlineStyles';
+import { panelChart, type PanelSide } from './panelViews';
+import { panelsSvgDocument, type ChartMarkup } from './panelsSvg';
+import { curveSvgDocument, type DrawingPalette } from './svgDocument';
+
+const SIDE_NAMES: Readonly<Record<PanelSide, string>> = { left: 'Left', right: 'Right' };
+
+/** The charts a side-by-side figure is about (S f for Fig. 7), as standalone copies in the light palette. */
+function chartsOf(doc: Document, side: PanelSide, views: readonly ShowView[]): ChartMarkup[] {
+  return withLightTheme(doc, () =>
+    views.flatMap((view) => {
+      if (view === 'curve') return [];
+      const svg = panelChart(doc, side, view);
+      if (svg === null) return [];
+      const box = svg.getBoundingClientRect();
+      return [{ markup: new XMLSerializer().serializeToString(standaloneCopy(svg)), width: box.width, height: box.height }];
+    }),
+  );
+}
+
+/**
+ * What Export SVG writes: the one design as drawn, or side by side both panels in one file, each with its scheme,
+ * its drawing, its caption and the charts its figure is about, under the figure's title and caption.
+ */
+export function svgExportOf(state: AppState, frame: FrameResult | null, link: string, palette: DrawingPalette, doc: Document): string {
+  const right = createCompareSide()(state);
+  if (right === null) return curveSvgDocument(drawingOf(state, frame, link), palette);
+  const { figure: id, part } = state.teach.lessons;
+  const figure = id === null ? null : figureById(id);
+  const captions = sideCaptions(figure, part, state.design);
+  const views = figure === null ? [] : figureSubject(figure.id);
+  const panel = (side: PanelSide, sideState: AppState, sideFrame: FrameResult | null) => ({
+    heading: `${SIDE_NAMES[side]} · ${schemeName(sideState.design.scheme)}: ${schemeParamsText(sideState.design.scheme)}`,
+    drawing: drawingOf(sideState, sideFrame, link),
+    caption: captions === null ? null : captions[side],
+    charts: chartsOf(doc, side, views),
+  });
+  const title = figure === null ? 'Side by side' : `${figureLabel(figure.id)}: ${figure.title}`;
+  return panelsSvgDocument([panel('left', state, frame), panel('right', right, right.frame.result)], { title, caption: figure?.caption ?? null, link }, palette);
+}
