@@ -1,0 +1,89 @@
+import type { Page } from '@playwright/test';
+import { test, expect } from './fixtures';
+import { DEFAULT_HASH, controlPoint, hashParams, openApp } from './app';
+
+/** Notices never take the drawing: the pointer goes through them, errors go when their control next succeeds, info leaves. */
+
+const notices = (page: Page) => page.locator('.notice');
+const box = (page: Page, name: 'x' | 'y') => page.getByRole('spinbutton', { name, exact: true });
+
+/** A link whose figure does not exist: it opens the design, with a warning notice that stays until dismissed. */
+const WARNING_LINK = `${DEFAULT_HASH}&fig=pitolli-99`;
+
+/** Whether a pointer at the centre of each control point would hit that point's handle. */
+const handlesHit = (page: Page): Promise<boolean[]> =>
+  page.evaluate(() =>
+    [...document.querySelectorAll<SVGElement>('svg[aria-label="Curve editor"] .handle[data-index]')].map((handle) => {
+      const r = handle.getBoundingClientRect();
+      return document.elementFromPoint(r.x + r.width / 2, r.y + r.height / 2)?.closest('.handle') === handle;
+    }),
+  );
+
+test('a drag that starts on a control point under a notice moves the point; the notice keeps its Dismiss button', async ({ page }) => {
+  await page.setViewportSize({ width: 1280, height: 800 });
+  await openApp(page, WARNING_LINK);
+  const notice = notices(page).first();
+  await expect(notice).toContainText("'pitolli-99', which does not exist");
+  // At this size the notice stands over point 2 (1, 0): the case that failed.
+  const under = (await notice.boundingBox())!;
+  const point = (await controlPoint(page, 2).boundingBox())!;
+  const [x, y] = [point.x + point.width / 2, point.y + point.height / 2];
+  expect(x > under.x && x < under.x + under.width && y > under.y && y < under.y + under.height, 'point 2 lies under the notice').toBe(true);
+  expect(await handlesHit(page)).toEqual([true, true, true, true, true]);
+
+  const before = (await hashParams(page)).get('pts');
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x - 60, y - 80, { steps: 5 });
+  await page.mouse.up();
+  await expect.poll(async () => (await hashParams(page)).get('pts')).not.toBe(before);
+  await expect(notice).toBeVisible();
+  await notice.getByRole('button', { name: 'Dismiss' }).click();
+  await expect(notices(page)).toHaveCount(0);
+});
+
+test('"x was not changed" goes when x is next changed, and not before', async ({ page }) => {
+  await openApp(page);
+  await controlPoint(page, 3).click();
+  await box(page, 'x').fill('');
+  await box(page, 'x').press('Enter');
+  const error = page.getByRole('alert').getByText('x was not changed');
+  await expect(error).toBeVisible();
+  // Something else succeeding leaves it.
+  await page.getByRole('checkbox', { name: 'Show level polygons' }).check();
+  await expect(error).toBeVisible();
+  await box(page, 'x').fill('0.4');
+  await box(page, 'x').press('Enter');
+  await expect(error).toBeHidden();
+  await expect(notices(page)).toHaveCount(0);
+});
+
+test('an info notice leaves by itself after a few seconds, and stays while the pointer rests on it', async ({ page }) => {
+  test.setTimeout(60_000);
+  await openApp(page, '#fig=pitolli-2');
+  // Another family closes the B-spline figure, and an info notice says so.
+  await page.getByRole('combobox', { name: 'Scheme', exact: true }).selectOption({ label: 'Pitolli h-family' });
+  const info = page.locator('.notice-info').first();
+  await expect(info).toBeVisible();
+  const box = (await info.boundingBox())!;
+  await page.mouse.move(box.x + box.width / 3, box.y + box.height / 2);
+  // Paused: still there after the 7 s it would otherwise have (the poll fails if it goes before).
+  const shownAt = Date.now();
+  await expect.poll(async () => (await info.isVisible()) && Date.now() - shownAt > 8_000, { timeout: 12_000 }).toBe(true);
+  await page.mouse.move(5, 5);
+  await expect(info).toBeHidden({ timeout: 12_000 });
+});
+
+test('in an 800 × 450 embed a notice changes nothing of the layout', async ({ page }) => {
+  await page.setViewportSize({ width: 800, height: 450 });
+  await openApp(page, '#fig=pitolli-6&embed=1');
+  const editors = () => page.locator('svg.editor-canvas').evaluateAll((svgs) => svgs.map((svg) => { const r = svg.getBoundingClientRect(); return [Math.round(r.x), Math.round(r.y), Math.round(r.width), Math.round(r.height)]; }));
+  await expect.poll(async () => (await editors()).length).toBe(2);
+  const before = await editors();
+  expect(before[0]![3]).toBeGreaterThan(150);
+  const hash = await page.evaluate(() => location.hash);
+  await page.evaluate((h) => { location.hash = h.replace(/fig=[^&]*/, 'fig=pitolli-99'); }, hash);
+  await expect(notices(page)).toHaveCount(1);
+  expect(await editors()).toEqual(before);
+  expect(await handlesHit(page)).toEqual([true, true, true, true, true]);
+});
