@@ -16,6 +16,9 @@ import type { Dispatch } from '../view';
  * (state/link/keepReplaced.ts), as a link opened at start does. The view keys present and embed are split off before the link is read
  * (state/viewOptions.ts) and set the page's view. This is the only hashchange listener.
  */
+/** The cause of the notice that a pasted link was not opened: the next link that opens takes it away. */
+const LINK_CAUSE = 'link';
+
 export function connectLinkSync(page: Window, store: Store, dispatch: Dispatch, startExtras: LinkExtras | null, storage: KeyValueStorage | null): void {
   const open = (opening: ReturnType<typeof linkOpening>): void => {
     for (const action of opening.actions) dispatch(action);
@@ -32,11 +35,12 @@ export function connectLinkSync(page: Window, store: Store, dispatch: Dispatch, 
     const link = parseLink(changed.rest);
     if (link.ok) {
       const kept = keepReplacedDesign(storage, store.getState().design, link.design);
+      dispatch({ type: 'resolve', cause: LINK_CAUSE });
       open(linkOpening(link, store.getState(), { loadDesign: true }));
       if (kept !== null) dispatch({ type: 'notify', kind: kept.kind, text: kept.text, cause: 'link-replaced' });
       return;
     }
-    dispatch({ type: 'notify', kind: 'error', text: `The link was not opened: ${clause(link.error)}. The design stays as it was.` });
+    dispatch({ type: 'notify', kind: 'error', text: `The link was not opened: ${clause(link.error)}. The design stays as it was.`, cause: LINK_CAUSE });
     page.history.replaceState(page.history.state, '', withViewOptions(stateLink(store.getState()), store.getState().view));
   });
 }
