@@ -1,5 +1,5 @@
 import { spawn, type ChildProcess } from 'node:child_process';
-import { chromium } from '@playwright/test';
+import { chromium, type Browser } from '@playwright/test';
 import { GESTURES, runGesture, type Gesture, type GestureRun } from './gestures';
 import { curveDrawn, openPage } from './pages';
 import { sessionBench, type SessionRow } from './sessionBench';
@@ -62,33 +62,66 @@ function row(scene: string, gesture: Gesture, run: GestureRun, baseline: Gesture
   };
 }
 
+/** The two servers and the browser that every browser part of the bench drives. */
+export interface BenchPages {
+  readonly browser: Browser;
+  /** The built app's address with `hash` (a share link, or ''). */
+  appUrl(hash: string): string;
+  readonly bareUrl: string;
+  close(): Promise<void>;
+}
+
 /**
- * Every gesture on the bare baseline page and on the built app in both scenes, in one browser; then, for one
- * arrow-key sweep, the probe beside a trace; then a seeded random session. RIPPLET_DIST names the built app's
- * folder (default dist) and RIPPLET_BENCH_PORT the app's port (default 4391; the baseline page takes the next
- * one), so that several builds can be timed side by side. `only` runs just those gestures, without the trace
- * and the session.
+ * Serves the built app and the bare page and launches Chromium. RIPPLET_DIST names the built app's folder
+ * (default dist) and RIPPLET_BENCH_PORT the app's port (default 4391; the baseline page takes the next one),
+ * so that several builds can be timed side by side.
  */
-export async function browserBench(only: readonly Gesture[] = GESTURES): Promise<BrowserResults> {
-  const filtered = only.length < GESTURES.length;
+export async function startPages(): Promise<BenchPages> {
   const port = Number(process.env.RIPPLET_BENCH_PORT ?? 4391);
   if (!Number.isInteger(port) || port < 1024 || port > 65534) throw new RangeError(`RIPPLET_BENCH_PORT must be an integer in 1024..65534; got ${process.env.RIPPLET_BENCH_PORT}.`);
   const app = await serve(process.env.RIPPLET_DIST ?? 'dist', port);
   const bare = await serve('bench', port + 1);
   const browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium', args: ARGS });
-  const appUrl = (hash: string) => `http://127.0.0.1:${port}${BASE}${hash}`;
+  return {
+    browser,
+    appUrl: (hash) => `http://127.0.0.1:${port}${BASE}${hash}`,
+    bareUrl: `http://127.0.0.1:${port + 1}${BASE}baseline.html`,
+    async close() {
+      await browser.close();
+      app.kill();
+      bare.kill();
+    },
+  };
+}
+
+/** The app's two scenes: the default one and the 400-point share link. */
+export const scenes = (pages: BenchPages) => [
+  { name: 'default', url: pages.appUrl('') },
+  { name: STRESS_SCENE, url: pages.appUrl(stressHash()) },
+];
+export const STRESS_SCENE = 'stress (400 points, N = 6, M = 3)';
+
+/**
+ * Every gesture on the bare baseline page and on the built app in both scenes, in one browser; then, for one
+ * arrow-key sweep, the probe beside a trace; then a seeded random session. `only` runs just those gestures,
+ * without the trace and the session.
+ */
+export async function browserBench(only: readonly Gesture[] = GESTURES): Promise<BrowserResults> {
+  const filtered = only.length < GESTURES.length;
+  const pages = await startPages();
+  const { browser, appUrl } = pages;
   try {
     const baseline = {} as Record<Gesture, GestureRun>;
     for (const gesture of only) {
-      const page = await openPage(browser, `http://127.0.0.1:${port + 1}${BASE}baseline.html`, async () => undefined);
+      const page = await openPage(browser, pages.bareUrl, async () => undefined);
       baseline[gesture] = await runGesture(page, gesture);
       await page.close();
     }
     const gestures: GestureRow[] = [];
-    for (const [scene, hash] of [['default', ''], ['stress (400 points, N = 6, M = 3)', stressHash()]] as const) {
+    for (const { name, url } of scenes(pages)) {
       for (const gesture of only) {
-        const page = await openPage(browser, appUrl(hash), curveDrawn);
-        gestures.push(row(scene, gesture, await runGesture(page, gesture), baseline[gesture]));
+        const page = await openPage(browser, url, curveDrawn);
+        gestures.push(row(name, gesture, await runGesture(page, gesture), baseline[gesture]));
         await page.close();
       }
     }
@@ -100,8 +133,6 @@ export async function browserBench(only: readonly Gesture[] = GESTURES): Promise
     const session = await sessionBench(browser, appUrl(''));
     return { gestures, trace, session };
   } finally {
-    await browser.close();
-    app.kill();
-    bare.kill();
+    await pages.close();
   }
 }

@@ -71,12 +71,12 @@ async function centre(page: Page, label: string): Promise<[number, number]> {
 }
 
 /** A drag of control point 1 around a small circle. */
-async function drag(page: Page): Promise<GestureRun> {
+async function drag(page: Page, steps: number): Promise<GestureRun> {
   const [x, y] = await centre(page, 'Control point 1');
   await page.mouse.move(x, y);
   await page.mouse.down();
-  const run = await series(page, STEPS, async (i) => {
-    const angle = (2 * Math.PI * (i + 1)) / STEPS;
+  const run = await series(page, steps, async (i) => {
+    const angle = (2 * Math.PI * (i + 1)) / steps;
     await page.mouse.move(x + 40 * Math.sin(angle) + 10, y + 40 * (1 - Math.cos(angle)));
   });
   await page.mouse.up();
@@ -90,34 +90,39 @@ async function keys(page: Page, name: string, count: number): Promise<GestureRun
 }
 
 /** The h slider's thumb dragged back and forth around the middle. */
-async function pointer(page: Page): Promise<GestureRun> {
+async function pointer(page: Page, steps: number): Promise<GestureRun> {
   const box = await page.getByRole('slider', { name: 'h', exact: true }).boundingBox();
   if (!box) throw new Error('The h slider is not on screen.');
   const [x, y] = [box.x + box.width / 2, box.y + box.height / 2];
   await page.mouse.move(x, y);
   await page.mouse.down();
-  const run = await series(page, STEPS, (i) => page.mouse.move(x + (box.width / 3) * Math.sin((2 * Math.PI * (i + 1)) / STEPS), y));
+  const run = await series(page, steps, (i) => page.mouse.move(x + (box.width / 3) * Math.sin((2 * Math.PI * (i + 1)) / steps), y));
   await page.mouse.up();
   return run;
 }
 
 /** The Scheme selector switched between B-spline and Pitolli. */
-async function switchScheme(page: Page): Promise<GestureRun> {
+async function switchScheme(page: Page, switches: number): Promise<GestureRun> {
   const select = page.getByRole('combobox', { name: 'Scheme', exact: true });
-  return series(page, SWITCHES, (i) => select.selectOption(i % 2 === 0 ? 'bspline' : 'pitolli').then(() => undefined));
+  return series(page, switches, (i) => select.selectOption(i % 2 === 0 ? 'bspline' : 'pitolli').then(() => undefined));
 }
 
-export function runGesture(page: Page, gesture: Gesture): Promise<GestureRun> {
+/**
+ * Runs one gesture. `scale` shortens it (the throttled run takes 0.4: 80 moves instead of 200), each gesture
+ * keeping at least a few inputs.
+ */
+export function runGesture(page: Page, gesture: Gesture, scale = 1): Promise<GestureRun> {
+  const count = (n: number) => Math.max(10, Math.round(n * scale));
   switch (gesture) {
     case 'drag':
-      return drag(page);
+      return drag(page, count(STEPS));
     case 'h by keys':
-      return keys(page, 'h', STEPS);
+      return keys(page, 'h', count(STEPS));
     case 'h by pointer':
-      return pointer(page);
+      return pointer(page, count(STEPS));
     case 'N by keys':
-      return keys(page, 'N', N_PRESSES);
+      return keys(page, 'N', count(N_PRESSES));
     case 'scheme switch':
-      return switchScheme(page);
+      return switchScheme(page, count(SWITCHES));
   }
 }

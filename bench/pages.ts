@@ -1,10 +1,16 @@
 import type { Browser, Page } from '@playwright/test';
 
-// Installed before any page script: long tasks are counted from the first one.
+// Installed before any page script: long tasks are counted from the first one, and the time the limit curve
+// first has points is kept (bench/load.ts).
 const LONG_TASKS = `
   window.__longTasks = [];
   new PerformanceObserver((list) => { for (const e of list.getEntries()) window.__longTasks.push(e.duration); })
     .observe({ type: 'longtask', buffered: true });
+  new MutationObserver((_, observer) => {
+    if (!document.querySelector('svg[aria-label="Curve editor"] path.curve[d^="M"]')) return;
+    window.__curveAt = performance.now();
+    observer.disconnect();
+  }).observe(document, { subtree: true, childList: true, attributes: true, attributeFilter: ['d'] });
 `;
 
 export async function openPage(browser: Browser, url: string, ready: (page: Page) => Promise<void>): Promise<Page> {

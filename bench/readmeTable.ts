@@ -1,6 +1,9 @@
 import type { BrowserResults, GestureRow } from './browser';
 import type { BundleRow } from './bundle';
 import type { KernelRow } from './kernel';
+import type { LighthouseRow } from './lighthouse';
+import type { LoadRow } from './load';
+import type { ThrottledRow } from './throttled';
 import type { PhiRow } from './phi';
 
 /** What bench/run.ts writes to bench/results.json. */
@@ -13,6 +16,10 @@ export interface BenchResults {
   readonly kernel: readonly KernelRow[];
   readonly phi: readonly PhiRow[];
   readonly browser: BrowserResults | null;
+  /** The gestures with the CPU throttled 4 ×, the load's long tasks and Lighthouse: absent from runs before they were measured. */
+  readonly throttled?: readonly ThrottledRow[];
+  readonly pageLoad?: readonly LoadRow[];
+  readonly lighthouse?: LighthouseRow | null;
   readonly bundle: { readonly files: readonly BundleRow[]; readonly initialGzipBytes: number };
 }
 
@@ -30,6 +37,25 @@ function latencyRows(gestures: readonly GestureRow[]): string[] {
   const at = (scene: string, gesture: string) => gestures.find((r) => r.scene === scene && r.gesture === gesture);
   const cell = (row: GestureRow | undefined) => (row === undefined ? '—' : `${ms(row.p50)} / ${ms(row.p95)} (${fig(row.ratio, 2)} ×, ${row.framesWaitedP90}, ${row.longTasks})`);
   return [...bare.values()].map((b) => `| ${b.gesture} | ${ms(b.p50)} / ${ms(b.p95)} | ${cell(at('default', b.gesture))} | ${cell(at(STRESS, b.gesture))} |`);
+}
+
+function throttledRows(rows: readonly ThrottledRow[]): string[] {
+  const at = (gesture: string, scene: string) => rows.find((r) => r.gesture === gesture && r.scene === scene);
+  const cell = (row: ThrottledRow | undefined) => (row === undefined ? '—' : `${ms(row.p95)} (${fig(row.ratio, 2)} ×, ${row.longTasks} in ${row.samples})`);
+  return rows.filter((r) => r.scene === 'baseline page').map((b) => `| ${b.gesture} | ${ms(b.p95)} | ${cell(at(b.gesture, 'default'))} | ${cell(at(b.gesture, STRESS))} |`);
+}
+
+function loadLines(results: BenchResults): string[] {
+  const lines: string[] = [];
+  for (const row of results.pageLoad ?? []) {
+    lines.push(`| long tasks while the page loads, desktop, ${row.scene === 'default' ? 'default scene' : '400 points'}: median (most) of ${row.loads} loads; the curve drawn at | ${row.longTasksMedian} (${row.longTasksMax}); ${Math.round(row.curveMs)} ms | 0 |`);
+  }
+  const lh = results.lighthouse;
+  if (lh) {
+    lines.push(`| Lighthouse mobile profile, served with gzip, median of ${lh.runs}: performance; Total Blocking Time | ${Math.round(lh.performance)}; ${Math.round(lh.totalBlockingTimeMs)} ms | ≥ 98; ≤ 50 ms |`);
+    lines.push(`| the same: First Contentful Paint; Largest Contentful Paint (${lh.largestPaintElement}) | ${(lh.firstContentfulPaintMs / 1000).toFixed(2)} s; ${(lh.largestContentfulPaintMs / 1000).toFixed(2)} s | curve ≤ 1.5 s |`);
+  }
+  return lines;
 }
 
 /** The README's speed section, in Markdown, from one run's results. */
@@ -57,6 +83,7 @@ export function speedTable(results: BenchResults): string {
     // Results written before the load was counted apart have no such figure.
     if (session?.loadLongTasks !== undefined) lines.push(`| long tasks by the clock while the page loaded, before the session's first action | ${session.loadLongTasks} | |`);
   }
+  lines.push(...loadLines(results));
   if (bundle.files.length > 0) lines.push(`| initial JavaScript, gzip | ${(bundle.initialGzipBytes / 1024).toFixed(1)} KiB | ≤ 100 KB |`);
   if (browser !== null) {
     lines.push(
@@ -66,6 +93,16 @@ export function speedTable(results: BenchResults): string {
       `| gesture | bare page | default scene | 400 points, N = 6, M = 3 |`,
       '| --- | --- | --- | --- |',
       ...latencyRows(browser.gestures),
+    );
+  }
+  if (results.throttled && results.throttled.length > 0) {
+    lines.push(
+      '',
+      'The same with the CPU throttled 4 × (Chromium\'s `Emulation.setCPUThrottlingRate`, as on a phone), the bare page and the app in turn in each of two rounds, each round 80 moves or presses on h, 40 presses on N and 24 scheme switches: p95 ms, and for the app (p95 ÷ the bare page\'s p95, long tasks among the inputs measured). Targets: ≤ 1.25 × the bare page, no long task.',
+      '',
+      '| gesture | bare page | default scene | 400 points, N = 6, M = 3 |',
+      '| --- | --- | --- | --- |',
+      ...throttledRows(results.throttled),
     );
   }
   return lines.join('\n');

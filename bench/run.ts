@@ -1,6 +1,7 @@
 // `npm run bench`: kernel and φ speed in this process, then the built app in Chromium, then the bundle size.
 // Prints one table per part and writes bench/results.json.
-// `tsx bench/run.ts --only kernel,phi` runs just the named parts (kernel, phi, browser, bundle) and
+// `tsx bench/run.ts --only kernel,phi` runs just the named parts (kernel, phi, browser, throttled, load,
+// lighthouse, bundle) and
 // leaves results.json alone, since a partial run would overwrite the other parts' figures.
 // `--gestures "N by keys,scheme switch"` runs just those browser gestures (both scenes and the bare page),
 // without the trace and the session; it too leaves results.json alone.
@@ -8,6 +9,9 @@ import { execSync } from 'node:child_process';
 import { cpus, loadavg } from 'node:os';
 import { writeFileSync } from 'node:fs';
 import type { BrowserResults } from './browser';
+import type { LighthouseRow } from './lighthouse';
+import type { LoadRow } from './load';
+import type { ThrottledRow } from './throttled';
 import { GESTURES, type Gesture } from './gestures';
 import { bundleBench, type BundleRow } from './bundle';
 import { kernelBench, type KernelRow } from './kernel';
@@ -19,7 +23,7 @@ const round = (x: number, digits = 3) => Number(x.toPrecision(digits));
 const machine = { nproc: cpus().length, cpu: cpus()[0]?.model ?? 'unknown', node: process.version };
 const loadAtStart = loadavg()[0]!;
 const commit = execSync('git rev-parse --short HEAD').toString().trim();
-const PARTS = ['kernel', 'phi', 'browser', 'bundle'] as const;
+const PARTS = ['kernel', 'phi', 'browser', 'throttled', 'load', 'lighthouse', 'bundle'] as const;
 const onlyAt = process.argv.indexOf('--only');
 const only: readonly string[] = onlyAt < 0 ? PARTS : (process.argv[onlyAt + 1] ?? '').split(',');
 for (const part of only) {
@@ -72,6 +76,37 @@ if (runs('browser')) {
   if (session) console.log(`   random session, seed ${session.seed}, ${session.actions} actions: ${session.longTasks} long tasks by the clock ${JSON.stringify(session.longTaskActions)}, ${session.cpuLongTasks} over 50 ms of CPU (longest task ${round(session.maxTaskCpuMs)} ms of CPU); ${session.loadLongTasks} while the page loaded, before the first action`);
 }
 
+let throttled: ThrottledRow[] = [];
+let pageLoad: LoadRow[] = [];
+if (runs('throttled') || runs('load')) {
+  const { startPages, scenes } = await import('./browser');
+  const pages = await startPages();
+  try {
+    if (runs('load')) {
+      console.log('3b. Load: long tasks (> 50 ms) from the first script to a second after the curve is drawn, desktop, no throttle');
+      const { loadBench } = await import('./load');
+      pageLoad = await loadBench(pages.browser, scenes(pages));
+      console.table(pageLoad.map((r) => ({ scene: r.scene, loads: r.loads, 'long tasks (median)': r.longTasksMedian, 'long tasks (most)': r.longTasksMax, 'longest ms': round(r.longestMs), 'curve drawn at ms': round(r.curveMs) })));
+    }
+    if (runs('throttled')) {
+      const { CPU_RATE, throttledBench } = await import('./throttled');
+      console.log(`3c. Phone CPU: input-to-paint (ms) with the CPU throttled ${CPU_RATE} ×, the bare page and the app in turn`);
+      throttled = await throttledBench(pages.browser, pages.bareUrl, scenes(pages), gestures);
+      console.table(throttled.map((r) => ({ gesture: r.gesture, scene: r.scene, samples: r.samples, p95: round(r.p95), 'bare p95': round(r.bareP95), 'p95 / bare': round(r.ratio), 'long tasks': r.longTasks })));
+    }
+  } finally {
+    await pages.close();
+  }
+}
+
+let lighthouse: LighthouseRow | null = null;
+if (runs('lighthouse')) {
+  console.log('3d. Lighthouse, mobile profile, the built app served with gzip');
+  const { lighthouseBench } = await import('./lighthouse');
+  lighthouse = await lighthouseBench(process.env.RIPPLET_DIST ?? 'dist', Number(process.env.RIPPLET_BENCH_PORT ?? 4391) + 2);
+  console.table([lighthouse]);
+}
+
 let bundle: BundleRow[] = [];
 let initialGzip = 0;
 if (runs('bundle')) {
@@ -84,7 +119,7 @@ if (runs('bundle')) {
 
 const results: BenchResults = {
   date: new Date().toISOString(), commit, machine, load: { start: loadAtStart, end: loadavg()[0]! },
-  kernel, phi, browser, bundle: { files: bundle, initialGzipBytes: initialGzip },
+  kernel, phi, browser, throttled, pageLoad, lighthouse, bundle: { files: bundle, initialGzipBytes: initialGzip },
 };
 console.log(`\nREADME speed section (npx tsx bench/readme.ts writes it from bench/results.json):\n\n${speedTable(results)}\n`);
 if (only === PARTS && gestures === GESTURES) {

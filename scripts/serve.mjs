@@ -1,10 +1,12 @@
 // A tiny static server for the built dist/, mounted under a sub-path so e2e tests
 // catch absolute asset URLs that would break on a real static host.
-// Usage: node scripts/serve.mjs [--port 4173] [--base /some/sub/path/ripplet/] [--root dist]
+// Usage: node scripts/serve.mjs [--port 4173] [--base /some/sub/path/ripplet/] [--root dist] [--gzip]
+// --gzip compresses text answers for clients that accept it, as real static hosts do (bench/lighthouse.ts).
 import { createServer } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
 import { existsSync, readFileSync } from 'node:fs';
 import { extname, join, resolve, sep } from 'node:path';
+import { gzipSync } from 'node:zlib';
 
 const MIME = {
   '.html': 'text/html; charset=utf-8',
@@ -51,6 +53,8 @@ if (!Number.isInteger(port) || port < 1 || port > 65535) {
 }
 const base = `/${(option('base') ?? '/some/sub/path/ripplet/').replace(/^\/+|\/+$/g, '')}/`.replace(/^\/\/$/, '/');
 const root = resolve(option('root') ?? 'dist');
+const gzip = process.argv.includes('--gzip');
+const COMPRESSIBLE = /^(text\/|application\/(json|manifest\+json|wasm)|image\/svg)/;
 
 /** Sends a short plain-text response. */
 function sendText(response, status, text, headers = {}) {
@@ -85,10 +89,15 @@ const server = createServer(async (request, response) => {
   if (file === null) return sendText(response, 404, 'Not found');
   try {
     if ((await stat(file)).isDirectory()) file = join(file, 'index.html');
-    const body = await readFile(file);
+    const type = MIME[extname(file).toLowerCase()] ?? 'application/octet-stream';
+    const raw = await readFile(file);
+    const compress = gzip && COMPRESSIBLE.test(type) && /\bgzip\b/.test(request.headers['accept-encoding'] ?? '');
+    const body = compress ? gzipSync(raw, { level: 9 }) : raw;
     response.writeHead(200, {
-      'Content-Type': MIME[extname(file).toLowerCase()] ?? 'application/octet-stream',
+      'Content-Type': type,
       'Content-Length': body.length,
+      ...(compress ? { 'Content-Encoding': 'gzip' } : {}),
+      ...(gzip ? { Vary: 'Accept-Encoding' } : {}),
       'Content-Security-Policy': cspOf(join(root, 'index.html')),
       'X-Content-Type-Options': 'nosniff',
       'Cache-Control': 'no-cache',
