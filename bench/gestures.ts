@@ -21,6 +21,15 @@ const SWITCHES = 60;
 // Enough presses on N that its p95 is not the second-worst of a handful: each new N is a new mask.
 const N_PRESSES = 100;
 
+/**
+ * After each input's two frames, the page is left this long with nothing to do, so that Chromium stops its
+ * frames and the next input starts one at once, as an input after a pause does. Sent right after a frame
+ * instead, every input waited most of a frame for the next one, on the bare page as in the app: the bare
+ * page then read ~30 ms where a plain page that draws in the frame its input asks for reads ~17 ms, and a
+ * draw that ran past its frame went unseen.
+ */
+const IDLE_MS = 60;
+
 const nextFrame = (page: Page) => page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => resolve())));
 
 /** Forgets the measures and long tasks so far. */
@@ -54,6 +63,7 @@ async function series(page: Page, count: number, step: (i: number) => Promise<vo
     await nextFrame(page);
     await nextFrame(page);
     const measured = await takeStep(page);
+    await page.waitForTimeout(IDLE_MS);
     if (measured) steps.push(measured);
   }
   await page.waitForTimeout(300);

@@ -132,6 +132,8 @@ bindShortcuts(window, dispatch);
 keepDrawingWhenPrinted(layout.editor);
 registerServiceWorker(window);
 
+// The first frame's mask analysis and φ in a task of their own, between the module's evaluation and that frame.
+setTimeout(() => frameLoop.prepare(), 0);
 frameLoop.schedule();
 holdPaintUntil(root, startChunks, () => frameLoop.schedule());
 preloadAfterFirstFrame();

@@ -38,6 +38,11 @@ export interface FrameLoopOptions {
 export interface FrameLoop {
   /** Draws in the next animation frame (once, however often it is asked). */
   schedule(): void;
+  /**
+   * Computes what the state's frame needs of its scheme (mask, analysis, φ), if the frame is the main thread's
+   * to compute: called in a task before the first frame, it keeps that frame's task short.
+   */
+  prepare(): void;
 }
 
 /**
@@ -194,5 +199,12 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
       ask(false);
     });
   });
-  return { schedule };
+  function prepare(): void {
+    const plan = frameRequestFor(store.getState(), options.view());
+    if (plan === null) return;
+    const params = frameParams(plan);
+    if (local.fits(params)) local.prepare(params);
+  }
+
+  return { schedule, prepare };
 }

@@ -40,26 +40,41 @@ export function schemeSamples(scheme: MaskSource, phiLevel: number, pool?: Buffe
   return { scheme, mask, phi: refinableValues(mask, level, { out }), phiLevel: level, phiCapped: level < phiLevel };
 }
 
-/** The mask, its maskInfo and its exact φ samples, computed once per scheme and φ level. */
-export function computeSchemeData(scheme: MaskSource, phiLevel: number, pool?: BufferPool): SchemeData {
+/** The mask, its maskInfo (or the `known` one of the same scheme) and its exact φ samples, computed once per scheme and φ level. */
+export function computeSchemeData(scheme: MaskSource, phiLevel: number, pool?: BufferPool, known?: MaskInfo): SchemeData {
   const samples = schemeSamples(scheme, phiLevel, pool);
-  const info = maskInfo(samples.mask);
+  const info = known ?? maskInfo(samples.mask);
   // Without a limit there is no φ to sample: the φ chart shows the cascade at that level instead, diverging.
   if (limitExists(info)) return { ...samples, info };
   return { ...samples, phi: cascadeIterate(samples.mask, samples.phiLevel), info };
 }
 
-/** A cache holding the `capacity` most recently used schemes; failures are not cached. φ lives in `pool`'s memory. */
+/**
+ * Mask analyses kept apart from φ, which is large: a slider dragged back and forth comes back to the same
+ * values (its steps are fixed), and the analysis (the difference schemes' joint spectral radii) is what a
+ * new value of h costs most.
+ */
+const INFO_CAPACITY = 64;
+
+/**
+ * A cache holding the `capacity` most recently used schemes, and the analyses of the INFO_CAPACITY most recent
+ * ones; failures are not cached. φ lives in `pool`'s memory.
+ */
 export function createSchemeCache(capacity = 8, pool?: BufferPool): SchemeCache {
   const entries = new Map<string, SchemeData>();
+  const infos = new Map<string, MaskInfo>();
   return {
     get(scheme, phiLevel) {
-      const key = `${schemeKey(scheme)} phiLevel=${phiLevel}`;
+      const name = schemeKey(scheme);
+      const key = `${name} phiLevel=${phiLevel}`;
       let data = entries.get(key);
       if (data) {
         entries.delete(key);
       } else {
-        data = computeSchemeData(scheme, phiLevel, pool);
+        data = computeSchemeData(scheme, phiLevel, pool, infos.get(name));
+        infos.delete(name);
+        infos.set(name, data.info);
+        if (infos.size > INFO_CAPACITY) infos.delete(infos.keys().next().value!);
         if (entries.size >= capacity) {
           const oldest = entries.keys().next().value!;
           const { phi } = entries.get(oldest)!;

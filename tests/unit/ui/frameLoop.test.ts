@@ -27,6 +27,7 @@ function setup(options: { fits?: boolean; initial?: AppState; panelCost?: number
   const idle: ((idle: IdleTime) => void)[] = [];
   const sent: FrameParams[] = [];
   const log: string[] = [];
+  const prepared: FrameParams[] = [];
   let nextId = 1;
   const client: ComputeClient = {
     request: (params) => (sent.push(params), nextId++),
@@ -38,6 +39,7 @@ function setup(options: { fits?: boolean; initial?: AppState; panelCost?: number
   const real = createLocalCompute();
   const local: LocalCompute = {
     fits: () => options.fits ?? true,
+    prepare: (params) => (log.push('prepare'), prepared.push(params)),
     compute: (params, id) => (log.push('compute'), real.compute(params, id)),
     learn() {},
     recycle: () => true,
@@ -50,13 +52,13 @@ function setup(options: { fits?: boolean; initial?: AppState; panelCost?: number
       now += options.panelCost ?? 0;
     },
   };
-  createFrameLoop({
+  const loop = createFrameLoop({
     store, client, local, views: [view], panels: [panel], view: () => ({ pixelsPerUnit: 300 }), latency: nothing,
     predictor: createFramePredictor(), requestAnimationFrame: (callback) => frames.push(callback), whenIdle: (callback) => idle.push(callback),
   });
   const runFrame = (time = 16) => frames.splice(0).forEach((callback) => callback(time));
   const runIdle = (timeRemaining = 50, didTimeout = false) => idle.splice(0).forEach((callback) => callback({ timeRemaining: () => timeRemaining, didTimeout }));
-  return { store, sent, log, drawn, frames, runFrame, runIdle };
+  return { store, sent, log, drawn, frames, runFrame, runIdle, loop, prepared };
 }
 
 const moveH = (h: number) => ({ type: 'setParam', name: 'h', value: h } as const);
@@ -128,5 +130,25 @@ describe('createFrameLoop', () => {
     runFrame(32);
     expect(log.filter((entry) => entry === 'compute')).toHaveLength(1);
     expect(log.filter((entry) => entry === 'view')).toHaveLength(2);
+  });
+
+  it("prepare() hands the main thread's frame to local.prepare before any animation frame, and the frame still computes it", async () => {
+    const { store, log, runFrame, loop, prepared } = setup();
+    store.dispatch(moveH(0.25));
+    await flushMicrotasks();
+    loop.prepare();
+    expect(log).toEqual(['prepare']);
+    expect(prepared[0]!.scheme).toEqual({ ...defaultDesign.scheme, h: 0.25 });
+    runFrame();
+    expect(log).toEqual(['prepare', 'compute', 'view']);
+  });
+
+  it("prepare() does nothing for a frame that is the worker's", async () => {
+    const { store, log, loop, prepared } = setup({ fits: false });
+    store.dispatch(moveH(0.25));
+    await flushMicrotasks();
+    loop.prepare();
+    expect(prepared).toEqual([]);
+    expect(log).toEqual([]);
   });
 });

@@ -115,6 +115,20 @@ describe('computeFrame with a cache', () => {
     expect(Array.from(second.info.remainder)).toEqual(kept.remainder);
   });
 
+  it("keeps a scheme's mask analysis after its φ has left the cache, and gives it again unchanged", () => {
+    const cache = createSchemeCache(1);
+    const pitolli = (h: number) => ({ family: 'pitolli', h, N: 2, M: 3 }) as const;
+    const first = cache.get(pitolli(0.5), 4).info;
+    cache.get(pitolli(0.505), 4);
+    expect(cache.size).toBe(1);
+    const again = cache.get(pitolli(0.5), 4);
+    // The same object: not computed a second time; and the analysis of that mask.
+    expect(again.info).toBe(first);
+    expect({ ...again.info, remainder: Array.from(again.info.remainder) }).toEqual({ ...maskInfo(makeMask(pitolli(0.5))), remainder: Array.from(first.remainder) });
+    // At another φ level the mask is the same: so is its analysis.
+    expect(cache.get(pitolli(0.5), 5).info).toBe(first);
+  });
+
   it('computes a new entry when a parameter or the φ level changes', () => {
     const cache = createSchemeCache();
     computeFrame(frameRequest(1), cache);
