@@ -55,6 +55,9 @@ const dispatch: Dispatch = (action, event) => {
   store.dispatch(action);
 };
 
+// The page is built in a task after the module's evaluation: together they made one long task at load.
+await new Promise((resolve) => setTimeout(resolve, 0));
+
 const root = document.getElementById('app')!;
 const layout = createLayout(root);
 const editor = createEditor(layout.editor, dispatch, { onViewChange: () => frameLoop.schedule(), getState: store.getState });
@@ -132,9 +135,11 @@ bindShortcuts(window, dispatch);
 keepDrawingWhenPrinted(layout.editor);
 registerServiceWorker(window);
 
-// The first frame's mask analysis and φ in a task of their own, between the module's evaluation and that frame.
-setTimeout(() => frameLoop.prepare(), 0);
-frameLoop.schedule();
+// The first frame is computed in a task of its own, between the page's building and the frame that draws it.
+setTimeout(() => {
+  frameLoop.prepare();
+  frameLoop.schedule();
+}, 0);
 holdPaintUntil(root, startChunks, () => frameLoop.schedule());
 preloadAfterFirstFrame();
 

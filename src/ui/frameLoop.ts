@@ -39,8 +39,8 @@ export interface FrameLoop {
   /** Draws in the next animation frame (once, however often it is asked). */
   schedule(): void;
   /**
-   * Computes what the state's frame needs of its scheme (mask, analysis, φ), if the frame is the main thread's
-   * to compute: called in a task before the first frame, it keeps that frame's task short.
+   * Computes the frame the state needs now, if it is the main thread's to compute, instead of in the next
+   * animation frame: called in a task before the first frame, it keeps that frame's task short.
    */
   prepare(): void;
 }
@@ -200,10 +200,12 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
     });
   });
   function prepare(): void {
-    const plan = frameRequestFor(store.getState(), options.view());
-    if (plan === null) return;
-    const params = frameParams(plan);
-    if (local.fits(params)) local.prepare(params);
+    rendering = true;
+    try {
+      ask(true);
+    } finally {
+      rendering = false;
+    }
   }
 
   return { schedule, prepare };

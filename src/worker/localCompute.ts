@@ -30,11 +30,6 @@ const RATE_SAMPLES = 5;
 export interface LocalCompute {
   /** Whether the frame fits the main thread's budget. */
   fits(params: FrameParams): boolean;
-  /**
-   * Computes now what the frame needs of its scheme alone (the mask, its analysis, φ), into the cache, so that
-   * the frame itself costs less: at load, in a task of its own before the first animation frame. Never throws.
-   */
-  prepare(params: FrameParams): void;
   /** Computes the frame now; never throws (a fault becomes an ErrorResult, as in the worker). */
   compute(params: FrameParams, id: number): WorkerResponse;
   /** Learns the compute rate from a frame computed here or by the worker. */
@@ -74,13 +69,6 @@ export function createLocalCompute(): LocalCompute {
       if (values <= SYNC_ALWAYS_VALUES) return true;
       const rate = msPerValue();
       return values <= SYNC_VALUES && (rate === null || values * rate <= SYNC_MS);
-    },
-    prepare(params) {
-      try {
-        cache.get(params.scheme, params.phiLevel);
-      } catch {
-        // The frame itself reports what is wrong.
-      }
     },
     compute(params, id) {
       try {

@@ -27,7 +27,6 @@ function setup(options: { fits?: boolean; initial?: AppState; panelCost?: number
   const idle: ((idle: IdleTime) => void)[] = [];
   const sent: FrameParams[] = [];
   const log: string[] = [];
-  const prepared: FrameParams[] = [];
   let nextId = 1;
   const client: ComputeClient = {
     request: (params) => (sent.push(params), nextId++),
@@ -39,7 +38,6 @@ function setup(options: { fits?: boolean; initial?: AppState; panelCost?: number
   const real = createLocalCompute();
   const local: LocalCompute = {
     fits: () => options.fits ?? true,
-    prepare: (params) => (log.push('prepare'), prepared.push(params)),
     compute: (params, id) => (log.push('compute'), real.compute(params, id)),
     learn() {},
     recycle: () => true,
@@ -58,7 +56,7 @@ function setup(options: { fits?: boolean; initial?: AppState; panelCost?: number
   });
   const runFrame = (time = 16) => frames.splice(0).forEach((callback) => callback(time));
   const runIdle = (timeRemaining = 50, didTimeout = false) => idle.splice(0).forEach((callback) => callback({ timeRemaining: () => timeRemaining, didTimeout }));
-  return { store, sent, log, drawn, frames, runFrame, runIdle, loop, prepared };
+  return { store, sent, log, drawn, frames, runFrame, runIdle, loop };
 }
 
 const moveH = (h: number) => ({ type: 'setParam', name: 'h', value: h } as const);
@@ -132,23 +130,26 @@ describe('createFrameLoop', () => {
     expect(log.filter((entry) => entry === 'view')).toHaveLength(2);
   });
 
-  it("prepare() hands the main thread's frame to local.prepare before any animation frame, and the frame still computes it", async () => {
-    const { store, log, runFrame, loop, prepared } = setup();
+  it('prepare() computes the frame at once, outside an animation frame, and the next frame only draws it', async () => {
+    const { store, log, drawn, runFrame, loop, frames } = setup();
     store.dispatch(moveH(0.25));
     await flushMicrotasks();
     loop.prepare();
-    expect(log).toEqual(['prepare']);
-    expect(prepared[0]!.scheme).toEqual({ ...defaultDesign.scheme, h: 0.25 });
+    expect(log).toEqual(['compute']);
+    expect(store.getState().frame.result?.scheme).toEqual({ ...defaultDesign.scheme, h: 0.25 });
+    expect(frames).toHaveLength(1);
     runFrame();
-    expect(log).toEqual(['prepare', 'compute', 'view']);
+    expect(log).toEqual(['compute', 'view']);
+    expect(drawn[0]).toBe(store.getState().frame.result);
   });
 
-  it("prepare() does nothing for a frame that is the worker's", async () => {
-    const { store, log, loop, prepared } = setup({ fits: false });
+  it("prepare() leaves a frame that is the worker's to the worker", async () => {
+    const { store, log, sent, loop } = setup({ fits: false });
     store.dispatch(moveH(0.25));
     await flushMicrotasks();
+    expect(sent).toHaveLength(1);
     loop.prepare();
-    expect(prepared).toEqual([]);
+    expect(sent).toHaveLength(1);
     expect(log).toEqual([]);
   });
 });
