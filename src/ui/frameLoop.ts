@@ -15,6 +15,12 @@ export const PANEL_DELAY_MS = 100;
 const PANEL_SLICE_MS = 8;
 /** What a panel not drawn yet is taken to cost. */
 const FIRST_PANEL_MS = 4;
+/**
+ * Drawing time after which the page's first frame leaves the views left (in order: the editor first) to the
+ * next animation frame: each view's first drawing builds its elements, and all of them in one frame made a
+ * long task at load.
+ */
+export const FIRST_FRAME_MS = 16;
 
 /** What the frame loop drives: the store it reads, where frames are computed, and the views it draws. */
 export interface FrameLoopOptions {
@@ -64,6 +70,7 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
   let panelFrame: FrameResult | null = null;
   let retired = new Set<FrameResult>();
   let learned: FrameResult | null = null;
+  let firstFrame = true;
   // The state each panel last drew, and when the panels were first asked for since they were all up to date.
   const panelStates = new Map<View, AppState>();
   // How long each panel took to draw last time: one that does not fit in the idle time left waits for more.
@@ -113,7 +120,16 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
     // A drag of a large scene is drawn now, from the last frame shifted by linearity; the worker's frame replaces it.
     const predicted = predictor.predict(frame, state);
     const drawn = predicted?.frame ?? frame;
-    for (const view of views) view.render(state, drawn);
+    for (const view of views) {
+      if (firstFrame && performance.now() - start > FIRST_FRAME_MS) {
+        // Every view is drawn again in the next frame; those drawn already write nothing new.
+        firstFrame = false;
+        schedule();
+        return;
+      }
+      view.render(state, drawn);
+    }
+    firstFrame = false;
     options.onDrawn?.(performance.now() - start);
     latency.drawn(predicted?.newestId ?? frame?.id ?? null);
     if (frame !== shown) retire(shown);

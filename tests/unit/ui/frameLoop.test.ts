@@ -2,7 +2,7 @@ import { afterEach, describe, expect, it, vi } from 'vitest';
 import { defaultDesign, initialState } from '../../../src/state/defaults';
 import { createStore } from '../../../src/state/store';
 import type { AppState } from '../../../src/state/types';
-import { createFrameLoop } from '../../../src/ui/frameLoop';
+import { createFrameLoop, FIRST_FRAME_MS } from '../../../src/ui/frameLoop';
 import type { IdleTime } from '../../../src/ui/idle';
 import type { LatencyProbe } from '../../../src/ui/latency';
 import { createFramePredictor } from '../../../src/ui/predictedFrame';
@@ -151,5 +151,32 @@ describe('createFrameLoop', () => {
     loop.prepare();
     expect(sent).toHaveLength(1);
     expect(log).toEqual([]);
+  });
+
+  it('the first frame leaves the views after FIRST_FRAME_MS of drawing to the next frame, and only the first', () => {
+    let now = 1000;
+    vi.spyOn(performance, 'now').mockImplementation(() => now);
+    const store = createStore(initialState());
+    const frames: ((time: number) => void)[] = [];
+    const log: string[] = [];
+    // Each view takes 10 ms to draw.
+    const views: View[] = ['editor', 'controls', 'toolbar'].map((name) => ({ render: () => (log.push(name), (now += 10)) }));
+    const client: ComputeClient = { request: () => 1, supersede: () => 1, recycle() {}, crash() {}, dispose() {} };
+    const loop = createFrameLoop({
+      store, client, local: createLocalCompute(), views, panels: [], view: () => ({ pixelsPerUnit: 300 }), latency: nothing,
+      predictor: createFramePredictor(), requestAnimationFrame: (callback) => frames.push(callback), whenIdle: () => {},
+    });
+    const runFrame = (time: number) => frames.splice(0).forEach((callback) => callback(time));
+    loop.schedule();
+    runFrame(16);
+    // 20 ms drawn after the second view: over FIRST_FRAME_MS, the third waits for the next frame, which is asked for.
+    expect(FIRST_FRAME_MS).toBeLessThan(20);
+    expect(log).toEqual(['editor', 'controls']);
+    expect(frames).toHaveLength(1);
+    runFrame(32);
+    expect(log).toEqual(['editor', 'controls', 'editor', 'controls', 'toolbar']);
+    store.dispatch(moveH(0.25));
+    runFrame(48);
+    expect(log.slice(5)).toEqual(['editor', 'controls', 'toolbar']);
   });
 });
