@@ -56,6 +56,9 @@ const dispatch: Dispatch = (action, event) => {
   store.dispatch(action);
 };
 
+// The page is built in a task after the module's evaluation: together they made one long task at load.
+await new Promise((resolve) => setTimeout(resolve, 0));
+
 const root = document.getElementById('app')!;
 const layout = createLayout(root);
 const editor = createEditor(layout.editor, dispatch, { onViewChange: () => frameLoop.schedule(), getState: store.getState });
@@ -140,7 +143,11 @@ registerServiceWorker(window, () =>
   dispatch({ type: 'notify', kind: 'info', cause: 'new-build', text: 'A new version of Ripplet is installed. This tab keeps working as it is; reload the page to use the new version.' }),
 );
 
-frameLoop.schedule();
+// The first frame is computed in a task of its own, between the page's building and the frame that draws it.
+setTimeout(() => {
+  frameLoop.prepare();
+  frameLoop.schedule();
+}, 0);
 holdPaintUntil(root, startChunks, () => frameLoop.schedule());
 preloadAfterFirstFrame();
 

@@ -2,7 +2,7 @@ import { afterEach, describe, expect, it, vi } from 'vitest';
 import { defaultDesign, initialState } from '../../../src/state/defaults';
 import { createStore } from '../../../src/state/store';
 import type { AppState } from '../../../src/state/types';
-import { createFrameLoop } from '../../../src/ui/frameLoop';
+import { createFrameLoop, FIRST_FRAME_MS } from '../../../src/ui/frameLoop';
 import type { IdleTime } from '../../../src/ui/idle';
 import type { LatencyProbe } from '../../../src/ui/latency';
 import { createFramePredictor } from '../../../src/ui/predictedFrame';
@@ -50,13 +50,13 @@ function setup(options: { fits?: boolean; initial?: AppState; panelCost?: number
       now += options.panelCost ?? 0;
     },
   };
-  createFrameLoop({
+  const loop = createFrameLoop({
     store, client, local, views: [view], panels: [panel], view: () => ({ pixelsPerUnit: 300 }), latency: nothing,
     predictor: createFramePredictor(), requestAnimationFrame: (callback) => frames.push(callback), whenIdle: (callback) => idle.push(callback),
   });
   const runFrame = (time = 16) => frames.splice(0).forEach((callback) => callback(time));
   const runIdle = (timeRemaining = 50, didTimeout = false) => idle.splice(0).forEach((callback) => callback({ timeRemaining: () => timeRemaining, didTimeout }));
-  return { store, sent, log, drawn, frames, runFrame, runIdle };
+  return { store, sent, log, drawn, frames, runFrame, runIdle, loop };
 }
 
 const moveH = (h: number) => ({ type: 'setParam', name: 'h', value: h } as const);
@@ -128,5 +128,55 @@ describe('createFrameLoop', () => {
     runFrame(32);
     expect(log.filter((entry) => entry === 'compute')).toHaveLength(1);
     expect(log.filter((entry) => entry === 'view')).toHaveLength(2);
+  });
+
+  it('prepare() computes the frame at once, outside an animation frame, and the next frame only draws it', async () => {
+    const { store, log, drawn, runFrame, loop, frames } = setup();
+    store.dispatch(moveH(0.25));
+    await flushMicrotasks();
+    loop.prepare();
+    expect(log).toEqual(['compute']);
+    expect(store.getState().frame.result?.scheme).toEqual({ ...defaultDesign.scheme, h: 0.25 });
+    expect(frames).toHaveLength(1);
+    runFrame();
+    expect(log).toEqual(['compute', 'view']);
+    expect(drawn[0]).toBe(store.getState().frame.result);
+  });
+
+  it("prepare() leaves a frame that is the worker's to the worker", async () => {
+    const { store, log, sent, loop } = setup({ fits: false });
+    store.dispatch(moveH(0.25));
+    await flushMicrotasks();
+    expect(sent).toHaveLength(1);
+    loop.prepare();
+    expect(sent).toHaveLength(1);
+    expect(log).toEqual([]);
+  });
+
+  it('the first frame leaves the views after FIRST_FRAME_MS of drawing to the next frame, and only the first', () => {
+    let now = 1000;
+    vi.spyOn(performance, 'now').mockImplementation(() => now);
+    const store = createStore(initialState());
+    const frames: ((time: number) => void)[] = [];
+    const log: string[] = [];
+    // Each view takes 10 ms to draw.
+    const views: View[] = ['editor', 'controls', 'toolbar'].map((name) => ({ render: () => (log.push(name), (now += 10)) }));
+    const client: ComputeClient = { request: () => 1, supersede: () => 1, recycle() {}, crash() {}, dispose() {} };
+    const loop = createFrameLoop({
+      store, client, local: createLocalCompute(), views, panels: [], view: () => ({ pixelsPerUnit: 300 }), latency: nothing,
+      predictor: createFramePredictor(), requestAnimationFrame: (callback) => frames.push(callback), whenIdle: () => {},
+    });
+    const runFrame = (time: number) => frames.splice(0).forEach((callback) => callback(time));
+    loop.schedule();
+    runFrame(16);
+    // 20 ms drawn after the second view: over FIRST_FRAME_MS, the third waits for the next frame, which is asked for.
+    expect(FIRST_FRAME_MS).toBeLessThan(20);
+    expect(log).toEqual(['editor', 'controls']);
+    expect(frames).toHaveLength(1);
+    runFrame(32);
+    expect(log).toEqual(['editor', 'controls', 'editor', 'controls', 'toolbar']);
+    store.dispatch(moveH(0.25));
+    runFrame(48);
+    expect(log.slice(5)).toEqual(['editor', 'controls', 'toolbar']);
   });
 });
