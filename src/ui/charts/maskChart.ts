@@ -1,4 +1,5 @@
-import { scaleBand, scaleLinear } from 'd3-scale';
+import { scaleBand } from './bandScale';
+import { scaleLinear } from './linearScale';
 import { select, type Selection } from 'd3-selection';
 import { coefficientLabel, coefficientTitle } from '../format/coefficient';
 import { formatNumber, subscript } from '../format/number';
@@ -72,11 +73,7 @@ export function createMaskChart(container: HTMLElement, dispatch?: Dispatch): Vi
       const overlays = frame === null ? [] : chartOverlays(state);
       const [low, high] = extentOf([mask, ...overlays.map((o) => o.series.mask)], 0, 0);
       const slots = Math.max(mask.length, ...overlays.map((o) => o.series.mask.length));
-      const x = scaleBand<number>()
-        .domain(Array.from({ length: slots }, (_, index) => index))
-        .range([PLOT.left, PLOT.right])
-        .paddingInner(0.2)
-        .paddingOuter(0.1);
+      const x = scaleBand(slots, [PLOT.left, PLOT.right], 0.2, 0.1);
       const band = x.bandwidth();
       const maxRoom = MAX_ROOM_SHARE * (PLOT.bottom - PLOT.top);
       // Reference masks draw circles above and below the bars, where the labels would be: the labels then go in a

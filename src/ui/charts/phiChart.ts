@@ -1,5 +1,5 @@
 import { limitExists } from '../../core/index';
-import { scaleLinear, type ScaleLinear } from 'd3-scale';
+import { scaleLinear, type LinearScale } from './linearScale';
 import { createInputsMemo } from '../draw/inputsMemo';
 import { setAttr, setText } from '../draw/domWrites';
 import { diffAttr } from '../draw/selectionWrites';
@@ -41,7 +41,7 @@ export function phiTicks(left: number, right: number, ticks: (count: number) => 
 /** The φ chart, with a layer above its line for markers and the scales it last drew with (null: no φ drawn). */
 export interface PhiChartView extends View {
   readonly markerLayer: SVGGElement;
-  scales(): { readonly x: ScaleLinear<number, number>; readonly y: ScaleLinear<number, number> } | null;
+  scales(): { readonly x: LinearScale; readonly y: LinearScale } | null;
 }
 
 /**
