@@ -1,6 +1,7 @@
 import type { Locator, Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { DEFAULT_HASH, openApp, slider, type XY } from './app';
+import { iframe, startHostSite } from './hostPage';
 import { centreOnScreen, count, emptySpot, handleCentre, inputLog, penStroke, recordInput, scrollY, touchFrames, touchGesture, TOUCH_DEVICES } from './touch';
 
 // Real touch through CDP (touch.ts); every test counts what the finger changed, and that the browser did not take
@@ -10,6 +11,12 @@ const editor = (page: Page, name = 'Curve editor'): Locator => page.locator(`svg
 const handle = (svg: Locator, k: number): Locator => svg.locator(`.handle[data-index="${k - 1}"]`);
 const PAIR = '#family=pitolli&h=0.5&N=2&M=2&compare=family:pitolli,h:0.5,N:2,M:3&closed=1&pts=0,0;1,0;0.5,0.6667;1,1;0,1';
 const FOUR_POINT = '#family=custom&M=2&a=-1/16,0,9/16,1,9/16,0,-1/16&closed=1&pts=0,0;1,0;0.5,0.6667;1,1;0,1';
+
+/** The distance between the drawn points 1 and 2: it grows as the view zooms in. */
+async function spacing(svg: Locator): Promise<number> {
+  const [[ax, ay], [bx, by]] = [await handleCentre(handle(svg, 1)), await handleCentre(handle(svg, 2))];
+  return Math.hypot(bx - ax, by - ay);
+}
 
 /** Drags a handle by one finger and returns how far its drawn centre moved, checking the page neither scrolled nor cancelled it. */
 async function dragHandle(page: Page, target: Locator, by: XY): Promise<XY> {
@@ -69,44 +76,54 @@ for (const device of TOUCH_DEVICES) {
       await expect.poll(async () => (await handleCentre(point))[1] - before[1]).toBeGreaterThanOrEqual(90);
     });
 
-    test('one finger on the empty drawing scrolls the page; two fingers pinch-zoom it, also when the second joins a point drag', async ({ page }) => {
+    test('one finger on the empty drawing scrolls the page; two fingers pinch-zoom and pan it', async ({ page }) => {
       await openApp(page, DEFAULT_HASH);
       const svg = editor(page);
-      const [a, b] = [handle(svg, 1), handle(svg, 2)];
-      const spacing = async () => {
-        const [[ax, ay], [bx, by]] = [await handleCentre(a), await handleCentre(b)];
-        return Math.hypot(bx - ax, by - ay);
-      };
-      const before = await spacing();
+      const a = handle(svg, 1);
+      const before = await spacing(svg);
       const [x, y] = await emptySpot(svg, 100, 160);
       const scrolled = await scrollY(page);
       await touchGesture(page, [[x, y]], [[0, -150]]);
       await expect.poll(() => scrollY(page), 'one finger scrolled the page').toBeGreaterThan(scrolled + 60);
-      expect(await spacing(), 'and left the drawing as it was').toBe(before);
+      expect(await spacing(svg), 'and left the drawing as it was').toBe(before);
 
-      // A second finger joining a drag makes it a pinch: the view zooms and the point goes back to where it was.
+      const [px, py] = await emptySpot(svg, 100, 0);
+      const pinchFrom = await scrollY(page);
+      await touchGesture(page, [[px - 20, py], [px + 20, py]], [[-70, 0], [70, 0]]);
+      await expect.poll(() => spacing(svg), 'spreading two fingers zoomed in').toBeGreaterThan(before * 2);
+      expect(await scrollY(page), 'a pinch does not scroll the page').toBe(pinchFrom);
+
+      // Two fingers moving together pan the drawing.
+      const [qx, qy] = await emptySpot(svg, 30, 0);
+      const [[ax], pinched] = [await handleCentre(a), await spacing(svg)];
+      await touchGesture(page, [[qx - 25, qy], [qx + 25, qy]], [[80, 0], [80, 0]]);
+      await expect.poll(async () => (await handleCentre(a))[0] - ax, 'two fingers panned').toBeGreaterThan(60);
+      expect(Math.abs((await spacing(svg)) / pinched - 1), 'without zooming').toBeLessThan(0.05);
+    });
+
+    test('a second finger joining a point drag makes it a pinch: the view zooms and the point goes back', async ({ page }) => {
+      await openApp(page, DEFAULT_HASH);
+      const svg = editor(page);
+      const before = await spacing(svg);
       const third = handle(svg, 3);
       const [tx, ty] = await centreOnScreen(third);
       const label = await third.getAttribute('aria-label');
       const other = (i: number): XY => [tx - 60 - 6 * i, ty];
       await touchFrames(page, [[[tx, ty]], [[tx + 20, ty]], ...Array.from({ length: 8 }, (_, i) => [[tx + 20 + 6 * i, ty], other(i)] as XY[])]);
-      await expect.poll(spacing, 'the second finger zoomed').toBeGreaterThan(before * 1.2);
+      await expect.poll(() => spacing(svg), 'the second finger zoomed').toBeGreaterThan(before * 1.2);
       await expect(third, 'the point is back where it was').toHaveAttribute('aria-label', label ?? '');
-
-      const [px, py] = await emptySpot(svg, 100, 0);
-      const [pinchFrom, zoomed] = [await scrollY(page), await spacing()];
-      await touchGesture(page, [[px - 20, py], [px + 20, py]], [[-70, 0], [70, 0]]);
-      await expect.poll(spacing, 'spreading two fingers zoomed in').toBeGreaterThan(zoomed * 2);
-      expect(await scrollY(page), 'a pinch does not scroll the page').toBe(pinchFrom);
     });
 
-    test('a touch drag moves a point side by side (both editors), in Present and in an embed', async ({ page }) => {
+    test('a touch drag moves a point side by side, in either editor', async ({ page }) => {
       await openApp(page, PAIR);
       for (const name of ['Curve editor', 'Curve editor (right)']) {
         await expect(editor(page, name).locator('path.curve')).toHaveAttribute('d', /^M/);
         const [dx] = await dragHandle(page, handle(editor(page, name), 2), [-100, 0]);
         expect(-dx, name).toBeGreaterThanOrEqual(90);
       }
+    });
+
+    test('a touch drag moves a point in Present and in an embed', async ({ page }) => {
       for (const mode of ['present=1', 'embed=1']) {
         await openApp(page, `${DEFAULT_HASH}&${mode}`);
         const [, dy] = await dragHandle(page, handle(editor(page), 4), [0, 100]);
@@ -114,7 +131,7 @@ for (const device of TOUCH_DEVICES) {
       }
     });
 
-    test('a finger drags a custom mask bar, draws with the Line tool and moves the h slider: each follows, and the page stays put', async ({ page }) => {
+    test('a finger drags a custom mask bar: its coefficient follows, and the page stays put', async ({ page }) => {
       await openApp(page, FOUR_POINT);
       const bar = page.locator('svg[aria-label="Mask coefficients"] g.mask-coefficient[data-index="2"]');
       await expect(bar).toHaveAttribute('role', 'slider');
@@ -125,7 +142,10 @@ for (const device of TOUCH_DEVICES) {
       await touchGesture(page, [start], [[0, -40]]);
       await expect.poll(value, 'dragged up, a₂ grew').toBeGreaterThan(before + 0.02);
       expect(await scrollY(page)).toBe(scrolled);
+      expect(count(await inputLog(page), 'pointercancel')).toBe(0);
+    });
 
+    test('a finger draws with the Line tool and moves the h slider on its way, and the page stays put', async ({ page }) => {
       await openApp(page, DEFAULT_HASH);
       const toggle = page.getByRole('button', { name: 'Line tool', exact: true });
       await toggle.tap();
@@ -165,4 +185,31 @@ test('a pen drags a control point like a mouse', async ({ page }) => {
   expect(count(log, 'pointermove', 'pen')).toBeGreaterThanOrEqual(9);
   expect(count(log, 'pointercancel', 'pen')).toBe(0);
   expect(await scrollY(page)).toBe(scrolled);
+});
+
+test.describe('touch in an embed framed by another site, on a tablet', () => {
+  test.use(TOUCH_DEVICES[1]);
+
+  test('one finger drags a point inside the frame, and neither the frame nor the page scrolls', async ({ page, baseURL }) => {
+    await recordInput(page);
+    const host = await startHostSite(baseURL!);
+    try {
+      // A lecture page taller than the screen, so that a scroll taken from the drag would show.
+      const frame = await host.open(page, `${iframe(`${baseURL}${DEFAULT_HASH}&embed=1`, 800, 450)}<div style="height:2000px"></div>`);
+      const point = handle(frame.locator('svg[aria-label="Curve editor"]'), 3);
+      await expect(frame.locator('path.curve')).toHaveAttribute('d', /^M/);
+      const box = (await point.boundingBox())!;
+      const before = await handleCentre(point);
+      const scrolled = () => Promise.all([scrollY(page), point.evaluate(() => window.scrollY)]);
+      const [pageBefore, frameBefore] = await scrolled();
+      await touchGesture(page, [[box.x + box.width / 2, box.y + box.height / 2]], [[0, 100]]);
+      await expect.poll(async () => (await handleCentre(point))[1] - before[1]).toBeGreaterThanOrEqual(90);
+      expect(await scrolled()).toEqual([pageBefore, frameBefore]);
+      const log = await point.evaluate(() => (window as unknown as { touchLog: { counts: Record<string, number> } }).touchLog.counts);
+      expect(log['pointercancel:touch'] ?? 0).toBe(0);
+      expect(log['pointermove:touch']).toBeGreaterThanOrEqual(9);
+    } finally {
+      await host.close();
+    }
+  });
 });
