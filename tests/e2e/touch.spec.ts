@@ -148,6 +148,10 @@ for (const device of TOUCH_DEVICES) {
     test('a finger draws with the Line tool and moves the h slider on its way, and the page stays put', async ({ page }) => {
       await openApp(page, DEFAULT_HASH);
       const toggle = page.getByRole('button', { name: 'Line tool', exact: true });
+      // On a phone its card may start folded: open it first.
+      const folded = await page.getByRole('button', { name: 'Line tool', exact: true, includeHidden: true })
+        .evaluate((button) => button.closest('.fold[data-folded]')?.id ?? '');
+      if (folded !== '') await page.locator(`.fold-toggle[aria-controls="${folded}"]`).tap();
       await toggle.tap();
       await expect(toggle).toHaveAttribute('aria-pressed', 'true');
       const lineFrom = await emptySpot(editor(page), 70, 0);
