@@ -2,7 +2,7 @@ import type { Browser, Page } from '@playwright/test';
 
 // Installed before any page script: long tasks are counted from the first one, and the time the limit curve
 // first has points is kept (bench/load.ts).
-const LONG_TASKS = `
+export const LONG_TASKS = `
   window.__longTasks = [];
   new PerformanceObserver((list) => { for (const e of list.getEntries()) window.__longTasks.push(e.duration); })
     .observe({ type: 'longtask', buffered: true });

@@ -48,7 +48,8 @@ function throttledRows(rows: readonly ThrottledRow[]): string[] {
 function loadLines(results: BenchResults): string[] {
   const lines: string[] = [];
   for (const row of results.pageLoad ?? []) {
-    lines.push(`| long tasks while the page loads, desktop, ${row.scene === 'default' ? 'default scene' : '400 points'}: median (most) of ${row.loads} loads; the curve drawn at | ${row.longTasksMedian} (${row.longTasksMax}); ${Math.round(row.curveMs)} ms | 0 |`);
+    const scene = row.scene === 'default' ? 'default scene' : '400 points';
+    lines.push(`| long tasks while the page loads, desktop, ${scene}, median (most) of ${row.loads} loads: by the clock / over 50 ms of CPU (longest task's CPU); the curve drawn at | ${row.longTasksMedian} (${row.longTasksMax}) / ${row.cpuLongTasksMedian} (${row.cpuLongTasksMax}) (${ms(row.longestCpuMs)} ms); ${Math.round(row.curveMs)} ms | 0 |`);
   }
   const lh = results.lighthouse;
   if (lh) {

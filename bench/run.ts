@@ -86,7 +86,9 @@ if (runs('throttled') || runs('load')) {
       console.log('3b. Load: long tasks (> 50 ms) from the first script to a second after the curve is drawn, desktop, no throttle');
       const { loadBench } = await import('./load');
       pageLoad = await loadBench(pages.browser, scenes(pages));
-      console.table(pageLoad.map((r) => ({ scene: r.scene, loads: r.loads, 'long tasks (median)': r.longTasksMedian, 'long tasks (most)': r.longTasksMax, 'longest ms': round(r.longestMs), 'curve drawn at ms': round(r.curveMs) })));
+      console.table(pageLoad.map((r) => ({ scene: r.scene, loads: r.loads, 'long tasks (median)': r.longTasksMedian, 'long tasks (most)': r.longTasksMax, 'longest ms': round(r.longestMs),
+        'over 50 ms CPU (median)': r.cpuLongTasksMedian, 'over 50 ms CPU (most)': r.cpuLongTasksMax, 'longest CPU ms': round(r.longestCpuMs), 'curve drawn at ms': round(r.curveMs),
+      })));
     }
     if (runs('throttled')) {
       const { CPU_RATE, throttledBench } = await import('./throttled');

@@ -17,7 +17,7 @@ export interface SessionRow {
   readonly loadLongTasks: number;
 }
 
-interface TraceEvent {
+export interface TraceEvent {
   readonly name: string;
   readonly ph: string;
   readonly pid: number;
@@ -30,7 +30,7 @@ const SEED = 20240611;
 const CHUNK = 250;
 
 /** The CPU time of every task of the renderer's main thread in a trace, ms. */
-function taskCpuMs(events: readonly TraceEvent[]): number[] {
+export function taskCpuMs(events: readonly TraceEvent[]): number[] {
   const main = new Set(events.filter((e) => e.name === 'thread_name' && e.args?.name === 'CrRendererMain').map((e) => `${e.pid}:${e.tid}`));
   return events.filter((e) => e.name === 'RunTask' && e.ph === 'X' && main.has(`${e.pid}:${e.tid}`)).map((e) => (e.tdur ?? 0) / 1000);
 }
