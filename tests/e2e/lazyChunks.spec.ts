@@ -101,13 +101,19 @@ plain.describe('a chunk that does not arrive', () => {
     await page.route(/\/assets\/detailsChunk-[^/]*\.js$/, (route) => route.abort());
     await openApp(page, DEFAULT_HASH);
     const figures = page.locator('.lesson-gallery .load-error');
-    await expect(figures).toHaveText(/^The Figures panel could not be loaded \(.+\)\. Check the connection and reload the page\.$/);
+    await expect(figures.locator('span')).toHaveText(/^The Figures panel could not be loaded \(.+\)\. Check the connection and reload the page\.$/);
     await expect(figures).toHaveAttribute('role', 'alert');
     await expect(page.locator('.panel.properties .load-error')).toHaveText(/^The Properties panel could not be loaded/);
     await expect(page.locator('.designer-tools .load-error')).toHaveText(/^The Points and Video cards could not be loaded/);
     await page.getByRole('slider', { name: 'h', exact: true }).fill('0.25');
     await expect(page.getByRole('slider', { name: 'h', exact: true })).toHaveValue('0.25');
     expect(errors).toEqual([]);
+
+    // Once the network serves the chunk again, the message's Reload brings the panels.
+    await page.unroute(/\/assets\/detailsChunk-[^/]*\.js$/);
+    await figures.getByRole('button', { name: 'Reload', exact: true }).click();
+    await expect(page.getByRole('heading', { name: 'Figures' })).toBeVisible();
+    await expect(page.locator('.load-error')).toHaveCount(0);
   });
 
   plain('Compare whose chunk does not arrive says so in a notice, and keeps one editor', async ({ page }) => {

@@ -4,16 +4,27 @@ export function loadErrorText(what: string, error: unknown): string {
   return `${what} could not be loaded (${reason}). Check the connection and reload the page.`;
 }
 
-/** Shows the message in place of the part that did not load, so that its region is never left blank. */
+/**
+ * Shows the message in place of the part that did not load, so that its region is never left blank, with a Reload
+ * button: a part that failed once (a deploy replaced the build, the network dropped) comes with a fresh page.
+ */
 export function showLoadError(container: HTMLElement, text: string): void {
   let message = container.querySelector<HTMLElement>(':scope > .load-error');
   if (message === null) {
-    message = container.ownerDocument.createElement('p');
+    const doc = container.ownerDocument;
+    message = doc.createElement('p');
     message.className = 'load-error';
     message.setAttribute('role', 'alert');
+    const words = doc.createElement('span');
+    const reload = doc.createElement('button');
+    reload.type = 'button';
+    reload.className = 'load-error-reload';
+    reload.textContent = 'Reload';
+    reload.addEventListener('click', () => doc.defaultView?.location.reload());
+    message.append(words, ' ', reload);
     container.append(message);
   }
-  message.textContent = text;
+  message.querySelector('span')!.textContent = text;
 }
 
 /** Takes the message away once the part has arrived after all. */
