@@ -127,7 +127,7 @@ export function createCompareSideView(layout: Layout, options: CompareSideOption
     createOverlayLayer(teach, 'right-overlays', 'right-overlays'),
     createIterationLayer(teach, 'right-iterations'),
     createEditorLegend(editorRegion),
-    createPanelOperator(editorRegion, teach, { name: `Operator S f${SIDE_WORDS.suffix}`, channel: 'right-operator', panel: 'right' }),
+    createPanelOperator(editorRegion, teach, { name: () => `Operator S f${SIDE_WORDS.suffix}`, channel: 'right-operator', panel: 'right' }),
     createSchemeSelect(group, onSide, { name: `Scheme${SIDE_WORDS.suffix}` }),
     createParamSliders(group, onSide, { nameSuffix: SIDE_WORDS.suffix }),
     createPhiChart(phi),

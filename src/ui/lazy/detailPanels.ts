@@ -20,6 +20,6 @@ export function createDetailPanels(layout: Layout, teach: TeachContext, options:
     panel('The Figures panel', gallery, (m) => m.createLessonsPanel(gallery, teach)),
     panel('The Function and B-basis panel', analysis, (m) => m.createAnalysisPanel(analysis, teach)),
     panel('The Shape checks panel', shape, (m) => m.createShapePanel(shape, teach)),
-    panel('The figure’s S f chart', layout.editor, (m) => m.createPanelOperator(layout.editor, teach, { name: 'Operator S f (left)', channel: 'panel-operator', panel: 'left' })),
+    panel('The figure’s S f chart', layout.editor, (m) => m.createPanelOperator(layout.editor, teach, { name: (state) => (state.design.compare === undefined ? 'Operator S f of the figure' : 'Operator S f (left)'), channel: 'panel-operator', panel: 'left' })),
   ];
 }

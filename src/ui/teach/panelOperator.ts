@@ -10,8 +10,8 @@ import type { TeachContext } from './context';
 import { createFunctionModeChart } from './functionModeChart';
 
 export interface PanelOperatorOptions {
-  /** The accessible name of the chart, e.g. "Operator S f (right)". */
-  readonly name: string;
+  /** The accessible name of the chart for a state, e.g. "Operator S f (right)". */
+  readonly name: (state: AppState) => string;
   /** The teaching worker's channel, one per panel. */
   readonly channel: string;
   /** Which panel it belongs to, as data-panel on its region. */
@@ -26,13 +26,12 @@ export function createPanelOperator(editorRegion: HTMLElement, context: TeachCon
   const region = editorRegion.ownerDocument.createElement('section');
   region.className = 'panel-subject panel-sf';
   region.dataset.panel = options.panel;
-  region.setAttribute('aria-label', options.name);
   region.hidden = true;
   const box = region.ownerDocument.createElement('div');
   box.className = 'chart panel-sf-chart';
   region.append(box);
   const chart = createFunctionModeChart(box);
-  box.querySelector('svg')?.setAttribute('aria-label', options.name);
+  const svg = box.querySelector('svg');
   const message = region.ownerDocument.createElement('p');
   message.className = 'panel-sf-message';
   region.append(message);
@@ -62,6 +61,9 @@ export function createPanelOperator(editorRegion: HTMLElement, context: TeachCon
       // Right above the editor, outside it: the editor keeps its own height for the curve.
       if (region.nextElementSibling !== editorRegion) editorRegion.before(region);
       setFlag(region, 'hidden', !shown);
+      const name = options.name(state);
+      setAttr(region, 'aria-label', name);
+      if (svg !== null) setAttr(svg, 'aria-label', name);
       setAttr(editorRegion, 'data-views', lessons.views.join(' '));
       if (!shown || !inputs.changed([analysis, state.design.scheme])) return;
       const input: OperatorInput = { schemes: schemesOf(state), expression: analysis.expression, interval: analysis.interval };
