@@ -3,6 +3,7 @@ import type { Locator, Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { openApp } from './app';
 import { FIGURES } from '../../src/state/figures';
+import { distinctOverlays } from '../../src/state/teach/shownOverlays';
 import { figureName } from '../../src/ui/teach/gallery';
 
 /**
@@ -42,7 +43,8 @@ function locate(page: Page, view: View): Locator {
     case 'mask':
       return chart(page, 'Mask coefficients');
     case 'operator':
-      return chart(page, 'Operator S f');
+      // The S f chart the panel draws first, above its editor: each part's own schemes.
+      return page.locator('.panel-sf[data-panel="left"] svg');
     case 'bbasis':
       return chart(page, 'B-basis');
   }
@@ -51,7 +53,7 @@ function locate(page: Page, view: View): Locator {
 /** Waits until every view of the shown part has drawn what the figure asks of it. */
 async function drawn(page: Page, views: readonly View[], overlays: number): Promise<void> {
   await expect(editor(page).locator('g[data-layer="compare"] path')).toHaveCount(overlays);
-  if (views.includes('operator')) await expect(chart(page, 'Operator S f').locator('circle.sf-sample').first()).toBeVisible();
+  if (views.includes('operator')) await expect(locate(page, 'operator').locator('circle.sf-sample').first()).toBeVisible();
   if (views.includes('bbasis')) await expect(chart(page, 'B-basis').locator('path.bb-basis').first()).toBeVisible();
   await painted(page);
 }
@@ -60,7 +62,8 @@ async function drawn(page: Page, views: readonly View[], overlays: number): Prom
 async function showLevel(page: Page, level: number): Promise<void> {
   const readout = page.locator('.iteration-readout');
   for (let text = await readout.textContent(); !text?.startsWith(`Level ${level} `); text = await readout.textContent()) {
-    await teaching(page).getByRole('button', { name: 'Next level', exact: true }).click();
+    const shown = Number(/^Level (\d+)/.exec(text ?? '')?.[1] ?? 0);
+    await teaching(page).getByRole('button', { name: shown > level ? 'Previous level' : 'Next level', exact: true }).click();
     // One step at a time: a second click before the readout moves on would step past the level.
     await expect(readout).not.toHaveText(text ?? '');
   }
@@ -107,7 +110,8 @@ for (const figure of FIGURES) {
       const button = index === 0 ? figureName(figure) : part.name.charAt(0).toUpperCase() + part.name.slice(1);
       // The figure's own buttons (Left, Right) stand with its caption beside the drawing.
       await (index === 0 ? teaching(page) : page.locator('.figure-parts')).getByRole('button', { name: button, exact: true }).click();
-      await drawn(page, views, part.overlays.length);
+      // A series that is the live scheme is the live curve, drawn once.
+      await drawn(page, views, distinctOverlays(part.overlays, part.design.scheme).length);
       if (alone === true) await teaching(page).getByRole('checkbox', { name: 'Show each level alone', exact: true }).check();
       for (const level of levels ?? [null]) {
         if (level !== null) await showLevel(page, level);
