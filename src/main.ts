@@ -41,7 +41,8 @@ import type { Dispatch, View } from './ui/view';
 const link = splitViewOptions(location.hash);
 const storage = pageStorage(window, link.view.embed);
 const startup = startupDesign(link.rest, storage);
-const store = createStore({ ...initialState(startup.design), view: link.view });
+const initial = initialState(startup.design);
+const store = createStore({ ...initial, view: { ...initial.view, ...link.view } });
 if (startup.notice) store.dispatch({ type: 'notify', kind: startup.notice.kind, text: startup.notice.text });
 if (link.error) store.dispatch({ type: 'notify', kind: 'warning', text: `The link's view was not applied: ${link.error}` });
 const viewLink = createViewLink(window, link.view);
@@ -55,14 +56,21 @@ const dispatch: Dispatch = (action, event) => {
   store.dispatch(action);
 };
 
+// The page is built in a task after the module's evaluation: together they made one long task at load.
+await new Promise((resolve) => setTimeout(resolve, 0));
+
 const root = document.getElementById('app')!;
 const layout = createLayout(root);
 const editor = createEditor(layout.editor, dispatch, { onViewChange: () => frameLoop.schedule(), getState: store.getState });
 const editorLegend = createEditorLegend(layout.editor);
 const phiChart = createPhiChart(layout.phi);
 const notifyError = (text: string): void => dispatch({ type: 'notify', kind: 'error', text });
-const jobs = createJobClient(spawnJobWorker);
-const compare = createLazyCompareSide(layout, { store, dispatch, spawn: spawnWorker, jobs, notify: notifyError });
+// A worker may be started from a listener's work: the notice waits for the microtask after it.
+const workerFallback = (reason: string): void =>
+  queueMicrotask(() => dispatch({ type: 'notify', kind: 'warning', cause: 'worker-fallback', text: `Web workers could not be started here (${reason}). Ripplet computes on this page instead, within the same limits; large scenes may respond more slowly.` }));
+const spawnFrames = () => spawnWorker(workerFallback);
+const jobs = createJobClient(() => spawnJobWorker(workerFallback));
+const compare = createLazyCompareSide(layout, { store, dispatch, spawn: spawnFrames, jobs, notify: notifyError });
 const teach = { dispatch, jobs, editor, getState: store.getState, figureSlot: layout.figure };
 // Drawn in the frame of each input; the panels after it, when the page is idle.
 const views: View[] = [
@@ -103,7 +111,7 @@ views.push(
 );
 
 const client = createComputeClient({
-  spawn: spawnWorker,
+  spawn: spawnFrames,
   onFrame: (result) => store.dispatch({ type: 'frameReceived', result }),
   onError: (error, { restarted }) => store.dispatch({ type: 'frameFailed', error, restarted }),
 });
@@ -128,12 +136,18 @@ store.subscribe((state) => {
   if (viewLink.update(state.view)) hashWriter.update(state.design, currentExtras(state));
 });
 tabs.beforeClose(() => designWrites.flush());
-connectLinkSync(window, store, dispatch, startup.extras ?? null);
+connectLinkSync(window, store, dispatch, startup.extras ?? null, storage);
 bindShortcuts(window, dispatch);
 keepDrawingWhenPrinted(layout.editor);
-registerServiceWorker(window);
+registerServiceWorker(window, () =>
+  dispatch({ type: 'notify', kind: 'info', cause: 'new-build', text: 'A new version of Ripplet is installed. This tab keeps working as it is; reload the page to use the new version.' }),
+);
 
-frameLoop.schedule();
+// The first frame is computed in a task of its own, between the page's building and the frame that draws it.
+setTimeout(() => {
+  frameLoop.prepare();
+  frameLoop.schedule();
+}, 0);
 holdPaintUntil(root, startChunks, () => frameLoop.schedule());
 preloadAfterFirstFrame();
 

@@ -1,6 +1,7 @@
 import type { ExtraKey, SomeExtraKey } from './extraKey';
 import { figureKey } from './figureKey';
 import { functionKey, intervalKey } from './functionKeys';
+import { showKey } from './showKey';
 import { sweepKey } from './sweepKey';
 import { bBasisKey, cascadeKey, combKey, iterationsKey } from './teachKeys';
 
@@ -20,6 +21,7 @@ export const EXTRA_KEYS = {
   cascade: cascadeKey,
   bbasis: bBasisKey,
   comb: combKey,
+  show: showKey,
 } as const satisfies Record<string, SomeExtraKey>;
 
 export type ExtraName = keyof typeof EXTRA_KEYS;

@@ -1,3 +1,4 @@
+import { foldCard } from '../fold';
 import { sideCaptions } from '../../state/compare/figures';
 import { createCompareSide as createSideState } from '../../state/compare/side';
 import { figureById } from '../../state/figures';
@@ -114,6 +115,7 @@ export function createCompareSideView(layout: Layout, options: CompareSideOption
   const mask = chart('mask-chart');
   const properties = block(details, 'panel properties', 'section');
   properties.setAttribute('aria-label', `Properties${SIDE_WORDS.suffix}`);
+  foldCard(properties, 'Properties', { headingClass: 'properties-title', closedWhenNarrow: true });
 
   // The right panel's own teaching views, drawn from its own teaching state (state.compare.teach).
   const teach: TeachContext = {
@@ -132,7 +134,7 @@ export function createCompareSideView(layout: Layout, options: CompareSideOption
     createParamSliders(group, onSide, { nameSuffix: SIDE_WORDS.suffix }),
     createPhiChart(phi),
     createMaskChart(mask),
-    createProperties(properties),
+    createProperties(properties, { nameSuffix: SIDE_WORDS.suffix }),
   ];
   rename(phi, `Refinable function${SIDE_WORDS.suffix}`);
   rename(mask, `Mask coefficients${SIDE_WORDS.suffix}`);

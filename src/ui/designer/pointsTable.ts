@@ -1,3 +1,4 @@
+import { POINT_CAUSE } from '../../state/controlCause';
 import { parseNumberText } from '../../state/numberText';
 import type { AppState, Point } from '../../state/types';
 import { setFlag, setText } from '../draw/domWrites';
@@ -37,7 +38,8 @@ export function createPointsTable(parent: HTMLElement, options: PointsTableOptio
   const table = appendElement('table', scroller, 'data-table points-table');
   // Focusable, so that a keyboard user can paste into the table itself.
   table.tabIndex = 0;
-  appendElement('caption', table, undefined, 'Points');
+  // The card's heading says it is the Points; the caption still names the table for a screen reader.
+  appendElement('caption', table, 'visually-hidden', 'Points');
   const headRow = appendElement('tr', appendElement('thead', table));
   for (const [text, label] of [['#', 'Point'], ['x', null], ['y', null], ['Order', null]] as const) {
     const th = appendElement('th', headRow, undefined, text);
@@ -72,7 +74,7 @@ export function createPointsTable(parent: HTMLElement, options: PointsTableOptio
     for (const cell of row.cells) edited.delete(cell);
     row.point = null;
     if (values.some((value) => value === undefined)) {
-      dispatch({ type: 'notify', kind: 'error', text: `Point ${index + 1} was not changed: type a number for x and y` }, event);
+      dispatch({ type: 'notify', kind: 'error', text: `Point ${index + 1} was not changed: type a number for x and y`, cause: POINT_CAUSE }, event);
       render(getState());
       return;
     }

@@ -1,5 +1,6 @@
 import { designsEqual } from '../../state/design';
 import { stateLink } from '../../state/hash';
+import { keepReplacedDesign } from '../../state/link/keepReplaced';
 import type { KeyValueStorage } from '../../state/persist';
 import type { AppState, Design } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';
@@ -14,6 +15,7 @@ import { textButton } from '../dom';
 import { fileToolsChunk } from '../lazy/chunks';
 import { withChunk } from '../lazy/withChunk';
 import { setFlag } from '../draw/domWrites';
+import { createMoreMenu } from './moreMenu';
 
 export interface ToolbarOptions {
   readonly dispatch: Dispatch;
@@ -47,14 +49,18 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
   const withTools = (what: string, use: (tools: Awaited<ReturnType<typeof fileToolsChunk.load>>) => void): void =>
     withChunk(fileToolsChunk, what, (text) => notify('error', text), use);
   const load = (design: Design, from: string): void => {
+    const kept = keepReplacedDesign(options.storage, getState().design, design, { opened: `'${from}'`, name: 'Before file' });
     // One notice says it was opened and what became of the previous design's pins, sweep and figure.
     dispatch({ type: 'loadDesign', design, source: `'${from}'` });
+    if (kept !== null) dispatch({ type: 'notify', kind: kept.kind, text: kept.text, cause: 'link-replaced' });
     options.onLoad?.();
   };
 
-  const group = (label: string): HTMLElement => {
+  // fold: from which width the group goes under More (toolbar.css); the Edit group never does.
+  const group = (label: string, fold?: 'narrow'): HTMLElement => {
     const node = doc.createElement('div');
     node.className = 'toolbar-group';
+    if (fold !== undefined) node.dataset.fold = fold;
     node.setAttribute('role', 'group');
     node.setAttribute('aria-label', label);
     container.append(node);
@@ -75,22 +81,22 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
   const undo = button(edit, 'Undo', 'Undo (Ctrl+Z)', (event) => dispatch({ type: 'undo' }, event));
   const redo = button(edit, 'Redo', 'Redo (Shift+Ctrl+Z or Ctrl+Y)', (event) => dispatch({ type: 'redo' }, event));
 
-  const files = group('Files');
+  const files = group('Files', 'narrow');
   button(files, 'Export JSON', 'Save the design and what was computed from it as a ripplet/1 file', () => withTools('The JSON export', ({ exportJson }) => {
     const frame = getFrame();
     if (frame === null) return notify('warning', `Nothing was exported: ${NOT_COMPUTED}`);
     const { design, compare } = getState();
     downloadText(doc, exportJson(design, frame, compare.frame.result), exportFileName(design.scheme, 'json'), 'application/json');
   }));
-  button(files, 'Export SVG', 'Save the curve, the control polygon, the overlays and their legend as a vector drawing, with its link', () => withTools('The SVG export', ({ curveSvgDocument, drawingOf }) => {
+  button(files, 'Export SVG', 'Save the curve, the control polygon, the overlays and their legend as a vector drawing, with its link (side by side: both panels)', () => withTools('The SVG export', ({ svgExportOf }) => {
     const state = getState();
     const frame = getFrame();
     const link = linkWithHash(doc.location, stateLink(state));
-    const svg = curveSvgDocument(drawingOf(state, frame, link), exportPalette(doc));
+    const svg = svgExportOf(state, frame, link, exportPalette(doc), doc);
     downloadText(doc, svg, exportFileName(state.design.scheme, 'svg'), 'image/svg+xml');
     if (frame === null) notify('warning', `The SVG holds only the control polygon: ${NOT_COMPUTED}`);
   }));
-  const png = button(files, 'Export PNG', 'Save the editor, the φ chart and the mask chart as one picture', () => withTools('The PNG export', ({ composeViewsPng }) => {
+  const png = button(files, 'Export PNG', 'Save the editor, the φ chart and the mask chart as one picture (side by side: both panels)', () => withTools('The PNG export', ({ composeViewsPng, panelsPngOf }) => {
     const svgs = [options.views.editor, options.views.phi, options.views.mask].map((view) => view.querySelector('svg'));
     const [editor, ...charts] = svgs;
     if (!editor || charts.some((chart) => chart === null)) return notify('error', 'Nothing was exported: a view is missing');
@@ -101,7 +107,7 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
       return sample === null ? [] : [{ sample, label: item.textContent ?? '' }];
     });
     // The views' styles are copied before the first await: in the light theme, for a picture on white.
-    withLightTheme(doc, () => composeViewsPng(editor, charts as SVGSVGElement[], legend))
+    (panelsPngOf(getState(), doc) ?? withLightTheme(doc, () => composeViewsPng(editor, charts as SVGSVGElement[], legend)))
       .then((blob) => downloadBlob(doc, blob, name))
       .catch((error: unknown) => notify('error', `The picture was not exported: ${error instanceof Error ? error.message : String(error)}`))
       .finally(() => {
@@ -111,7 +117,7 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
   const importButton = button(files, 'Import JSON', 'Open a ripplet/1 file (or drop one anywhere on the page)', () => {});
   createJsonImport(importButton, doc.defaultView ?? window, { notify, load });
 
-  const share = group('Share');
+  const share = group('Share', 'narrow');
   button(share, 'Copy link', 'Copy a link that opens this design and what is shown with it', () => copy(linkWithHash(doc.location, stateLink(getState()))));
   const copy = createLinkCopier(share, notify);
   let saved: SavedDesignsDialog | null = null;
@@ -119,9 +125,11 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
     saved = createSavedDesigns(doc.body, { storage: options.storage, notify, current: () => getState().design, load });
   });
   button(share, 'Saved designs', 'Save, open, rename and delete named designs in this browser', () => withTools('Saved designs', () => saved?.open()));
+  const more = createMoreMenu(container);
 
   return {
     render(state) {
+      more.keepLast();
       setFlag(undo, 'disabled', !canUndo(state));
       setFlag(redo, 'disabled', state.history.future.length === 0);
     },
