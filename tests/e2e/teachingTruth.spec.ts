@@ -269,7 +269,8 @@ test.describe('readable at a glance', () => {
 test('Export SVG of Fig. 4 holds its overlays, the legend, the parameters and the share link', async ({ page }) => {
   await openApp(page);
   await teaching(page).getByRole('button', { name: 'Pitolli Fig. 4', exact: true }).click();
-  await expect(compare(page)).toHaveCount(4);
+  // The editor too draws the h = 0.75 series once, as the live curve.
+  await expect(compare(page)).toHaveCount(3);
   const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Export SVG', exact: true }).click()]);
   const { readFile } = await import('node:fs/promises');
   const svg = await readFile((await download.path())!, 'utf8');
