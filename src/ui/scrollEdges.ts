@@ -1,6 +1,6 @@
 /**
  * Marks a box that scrolls on its own with data-scroll-above / data-scroll-below while there is more of it above
- * or below what is shown; layout.css draws a fade at that edge. Overlay scrollbars are invisible until used, and
+ * or below what is shown; scrollEdges.css draws a fade at that edge. Overlay scrollbars are invisible until used, and
  * a card cut at the fold would otherwise look like the end of the column. Content that grows (a panel whose code
  * arrives later, a card opened) is seen through its children's sizes.
  */
@@ -22,6 +22,7 @@ export function watchScrollEdges(boxes: readonly HTMLElement[]): void {
     for (const box of seen) mark(box);
   });
   for (const box of boxes) {
+    box.classList.add('scroll-edges');
     box.addEventListener('scroll', () => mark(box), { passive: true });
     resized.observe(box);
     // The children a view builds later are observed as they come.

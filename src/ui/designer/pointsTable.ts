@@ -1,4 +1,5 @@
 import { parseNumberText } from '../../state/numberText';
+import { watchScrollEdges } from '../scrollEdges';
 import type { AppState, Point } from '../../state/types';
 import { setFlag, setText } from '../draw/domWrites';
 import { historyKey } from '../shortcuts';
@@ -34,6 +35,7 @@ const AXIS_NAMES = ['abscissa', 'ordinate'] as const;
 export function createPointsTable(parent: HTMLElement, options: PointsTableOptions): View {
   const { dispatch, getState } = options;
   const scroller = appendElement('div', parent, 'points-scroll');
+  watchScrollEdges([scroller]);
   const table = appendElement('table', scroller, 'data-table points-table');
   // Focusable, so that a keyboard user can paste into the table itself.
   table.tabIndex = 0;
