@@ -22,7 +22,7 @@ async function onScreen(locator: Locator): Promise<boolean> {
 }
 
 const toolbar = (page: Page) => page.getByRole('toolbar', { name: 'Toolbar' });
-const more = (page: Page) => toolbar(page).getByRole('button', { name: 'More' });
+const more = (page: Page) => toolbar(page).getByRole('button', { name: 'More', exact: true });
 const shownButtons = (page: Page) => toolbar(page).locator('button:visible');
 
 for (const viewport of SCREENS) {
@@ -101,17 +101,18 @@ test.describe('on a phone, 390 × 844', () => {
     const height = () => page.evaluate(() => document.documentElement.scrollHeight);
     expect(await height()).toBeLessThanOrEqual(3 * 844);
     for (const name of ['Properties', 'Figures', 'Function and B-basis', 'Shape checks', 'Points', 'Video']) {
-      const toggle = page.getByRole('heading', { name }).getByRole('button', { name });
+      // Named by its title alone: the chevron is drawn, not read.
+      const toggle = page.getByRole('heading', { name, exact: true }).getByRole('button', { name, exact: true });
       await expect(toggle, `${name} starts closed`).toHaveAttribute('aria-expanded', 'false');
     }
     const properties = page.getByRole('region', { name: 'Properties', exact: true });
     await expect(properties.locator('dl')).toBeHidden();
     const closed = await height();
-    await page.getByRole('button', { name: 'Properties' }).click();
-    await expect(page.getByRole('button', { name: 'Properties' })).toHaveAttribute('aria-expanded', 'true');
+    await page.getByRole('button', { name: 'Properties', exact: true }).click();
+    await expect(page.getByRole('button', { name: 'Properties', exact: true })).toHaveAttribute('aria-expanded', 'true');
     await expect(properties.locator('dl')).toBeVisible();
     expect(await height()).toBeGreaterThan(closed + 300);
-    await page.getByRole('button', { name: 'Properties' }).click();
+    await page.getByRole('button', { name: 'Properties', exact: true }).click();
     await expect(properties.locator('dl')).toBeHidden();
   });
 

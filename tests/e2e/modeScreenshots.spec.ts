@@ -35,6 +35,20 @@ async function save(page: Page, name: string, size: { width: number; height: num
   expect([png.readUInt32BE(16), png.readUInt32BE(20)]).toEqual([size.width, size.height]);
 }
 
+/** Opens Fig. 6 from the Figures card, which starts closed on a phone. */
+async function openFigure6(page: Page): Promise<void> {
+  const figures = page.getByRole('button', { name: 'Figures', exact: true });
+  if ((await figures.getAttribute('aria-expanded')) === 'false') await figures.click();
+  await page.getByRole('button', { name: 'Pitolli Fig. 6', exact: true }).click();
+}
+
+/** Presses a toolbar button, from under More where a narrow toolbar keeps it. */
+async function toolbarButton(page: Page, name: string): Promise<void> {
+  const more = page.getByRole('button', { name: 'More', exact: true });
+  if (await more.isVisible()) await more.click();
+  await page.getByRole('toolbar', { name: 'Toolbar' }).getByRole('button', { name, exact: true }).click();
+}
+
 for (const [device, size] of [['phone', PHONE], ['desktop', DESKTOP]] as const) {
   test.describe(`on a ${device}`, () => {
     test.use({ viewport: size });
@@ -44,7 +58,7 @@ for (const [device, size] of [['phone', PHONE], ['desktop', DESKTOP]] as const) 
       await drawn(page);
       await save(page, `page-${device}`, size);
       await page.emulateMedia({ colorScheme: 'dark' });
-      await page.getByRole('button', { name: 'Pitolli Fig. 6', exact: true }).click();
+      await openFigure6(page);
       await page.evaluate(() => window.scrollTo(0, 0));
       await drawn(page);
       await save(page, `dark-${device}`, size);
@@ -52,8 +66,8 @@ for (const [device, size] of [['phone', PHONE], ['desktop', DESKTOP]] as const) 
 
     test(`presentation mode with Fig. 6 is captured to docs/screenshots/present-${device}.png`, async ({ page }) => {
       await openApp(page);
-      await page.getByRole('button', { name: 'Pitolli Fig. 6', exact: true }).click();
-      await page.getByRole('button', { name: 'Present', exact: true }).click();
+      await openFigure6(page);
+      await toolbarButton(page, 'Present');
       await expect(page.getByRole('button', { name: 'Leave presentation' })).toBeVisible();
       await page.evaluate(() => window.scrollTo(0, 0));
       await page.waitForTimeout(300);
@@ -62,7 +76,7 @@ for (const [device, size] of [['phone', PHONE], ['desktop', DESKTOP]] as const) 
 
     test(`side by side (compare=) with Fig. 6 is captured to docs/screenshots/compare-${device}.png`, async ({ page }) => {
       await openApp(page);
-      await page.getByRole('button', { name: 'Pitolli Fig. 6', exact: true }).click();
+      await openFigure6(page);
       await expect(page.locator('svg[aria-label="Curve editor (right)"] path.curve')).toHaveAttribute('d', /^M/);
       // On a phone the two drawings stand one under the other: the picture starts at the first.
       const top = device === 'phone' ? (await page.locator('svg[aria-label="Curve editor"]').boundingBox())!.y - 40 : 0;
