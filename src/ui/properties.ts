@@ -34,7 +34,6 @@ export function shapeVerdicts(state: AppState, frame: FrameResult): ShapeVerdict
 export function createProperties(container: HTMLElement, options: { readonly nameSuffix?: string } = {}): View {
   const suffix = options.nameSuffix ?? '';
   const root = select(container);
-  root.append('h2').attr('class', 'properties-title').text('Properties');
   const schemeLine = root.append('p').attr('class', 'scheme-line');
   const formula = createFormulaSection(root, suffix);
   const symbol = createSymbolSection(root, suffix);

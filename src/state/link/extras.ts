@@ -1,7 +1,9 @@
 import type { ExtraKey, SomeExtraKey } from './extraKey';
 import { figureKey } from './figureKey';
+import { functionKey, intervalKey } from './functionKeys';
 import { showKey } from './showKey';
 import { sweepKey } from './sweepKey';
+import { bBasisKey, cascadeKey, combKey, iterationsKey } from './teachKeys';
 
 /**
  * THE list of the link's view-only keys: each is read, written and opened by its declaration, in this order
@@ -12,6 +14,13 @@ import { sweepKey } from './sweepKey';
 export const EXTRA_KEYS = {
   fig: figureKey,
   sweep: sweepKey,
+  // After the figure, which sets them too: each says what is shown now, on the left (first) panel.
+  fn: functionKey,
+  interval: intervalKey,
+  iter: iterationsKey,
+  cascade: cascadeKey,
+  bbasis: bBasisKey,
+  comb: combKey,
   show: showKey,
 } as const satisfies Record<string, SomeExtraKey>;
 

@@ -1,5 +1,6 @@
 import { designsEqual } from '../../state/design';
 import { stateLink } from '../../state/hash';
+import { keepReplacedDesign } from '../../state/link/keepReplaced';
 import type { KeyValueStorage } from '../../state/persist';
 import type { AppState, Design } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';
@@ -14,6 +15,7 @@ import { textButton } from '../dom';
 import { fileToolsChunk } from '../lazy/chunks';
 import { withChunk } from '../lazy/withChunk';
 import { setFlag } from '../draw/domWrites';
+import { createMoreMenu } from './moreMenu';
 
 export interface ToolbarOptions {
   readonly dispatch: Dispatch;
@@ -47,14 +49,18 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
   const withTools = (what: string, use: (tools: Awaited<ReturnType<typeof fileToolsChunk.load>>) => void): void =>
     withChunk(fileToolsChunk, what, (text) => notify('error', text), use);
   const load = (design: Design, from: string): void => {
+    const kept = keepReplacedDesign(options.storage, getState().design, design, { opened: `'${from}'`, name: 'Before file' });
     // One notice says it was opened and what became of the previous design's pins, sweep and figure.
     dispatch({ type: 'loadDesign', design, source: `'${from}'` });
+    if (kept !== null) dispatch({ type: 'notify', kind: kept.kind, text: kept.text, cause: 'link-replaced' });
     options.onLoad?.();
   };
 
-  const group = (label: string): HTMLElement => {
+  // fold: from which width the group goes under More (toolbar.css); the Edit group never does.
+  const group = (label: string, fold?: 'narrow'): HTMLElement => {
     const node = doc.createElement('div');
     node.className = 'toolbar-group';
+    if (fold !== undefined) node.dataset.fold = fold;
     node.setAttribute('role', 'group');
     node.setAttribute('aria-label', label);
     container.append(node);
@@ -67,10 +73,15 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
   };
 
   const edit = group('Edit');
+  const fresh = button(edit, 'New', 'Start again from Π_c with the default scheme (Undo goes back)', (event) => {
+    dispatch({ type: 'newDesign' }, event);
+    options.onLoad?.();
+  });
+  fresh.setAttribute('aria-label', 'New design');
   const undo = button(edit, 'Undo', 'Undo (Ctrl+Z)', (event) => dispatch({ type: 'undo' }, event));
   const redo = button(edit, 'Redo', 'Redo (Shift+Ctrl+Z or Ctrl+Y)', (event) => dispatch({ type: 'redo' }, event));
 
-  const files = group('Files');
+  const files = group('Files', 'narrow');
   button(files, 'Export JSON', 'Save the design and what was computed from it as a ripplet/1 file', () => withTools('The JSON export', ({ exportJson }) => {
     const frame = getFrame();
     if (frame === null) return notify('warning', `Nothing was exported: ${NOT_COMPUTED}`);
@@ -106,7 +117,7 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
   const importButton = button(files, 'Import JSON', 'Open a ripplet/1 file (or drop one anywhere on the page)', () => {});
   createJsonImport(importButton, doc.defaultView ?? window, { notify, load });
 
-  const share = group('Share');
+  const share = group('Share', 'narrow');
   button(share, 'Copy link', 'Copy a link that opens this design and what is shown with it', () => copy(linkWithHash(doc.location, stateLink(getState()))));
   const copy = createLinkCopier(share, notify);
   let saved: SavedDesignsDialog | null = null;
@@ -114,9 +125,11 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
     saved = createSavedDesigns(doc.body, { storage: options.storage, notify, current: () => getState().design, load });
   });
   button(share, 'Saved designs', 'Save, open, rename and delete named designs in this browser', () => withTools('Saved designs', () => saved?.open()));
+  const more = createMoreMenu(container);
 
   return {
     render(state) {
+      more.keepLast();
       setFlag(undo, 'disabled', !canUndo(state));
       setFlag(redo, 'disabled', state.history.future.length === 0);
     },
