@@ -82,7 +82,8 @@ test('in an 800 × 450 embed a notice changes nothing of the layout', async ({ p
   const before = await editors();
   expect(before[0]![3]).toBeGreaterThan(150);
   const hash = await page.evaluate(() => location.hash);
-  await page.evaluate((h) => { location.hash = h.replace(/fig=[^&]*/, 'fig=pitolli-99'); }, hash);
+  // A link that cannot be read: an error notice, and the design and its figure stay as they were.
+  await page.evaluate((h) => { location.hash = h.replace(/(^|&|#)h=[^&]*/, '$1h=abc'); }, hash);
   await expect(notices(page)).toHaveCount(1);
   expect(await editors()).toEqual(before);
   expect(await handlesHit(page)).toEqual([true, true, true, true, true]);

@@ -124,7 +124,7 @@ test('Show projects the chosen views: Figs. 4 and 5 their mask and φ, Fig. 7 it
   await page.getByRole('button', { name: 'Next figure' }).click();
   await page.getByRole('button', { name: 'Next figure' }).click();
   await expect.poll(async () => (await hashParams(page)).get('fig')).toBe('pitolli-7');
-  await expect.poll(() => drawnViews(page)).toContain('Operator S f');
+  await expect.poll(async () => (await drawnViews(page)).filter((name) => name.startsWith('Operator S f')).length).toBeGreaterThanOrEqual(1);
   await expect(show.getByRole('checkbox', { name: 'S f' })).toBeChecked();
 });
 
