@@ -1,4 +1,4 @@
-import { normalShow, shownViews } from '../../state/view/show';
+import { shownViews } from '../../state/view/show';
 import type { AppState } from '../../state/types';
 import { setAttr, setFlag } from '../draw/domWrites';
 import { textButton } from '../dom';
@@ -68,11 +68,7 @@ export function createPresentMode(app: HTMLElement, stage: HTMLElement, dispatch
   });
 
   let grid = '';
-  let last: AppState | null = null;
-  new MutationObserver(() => {
-    if (last?.view.present) view.render(last);
-  }).observe(app, { subtree: true, attributes: true, attributeFilter: ['hidden'] });
-  const view: PresentMode = {
+  return {
     bar,
     enter(event) {
       dispatch({ type: 'setView', view: { present: true } }, event);
@@ -80,16 +76,10 @@ export function createPresentMode(app: HTMLElement, stage: HTMLElement, dispatch
       fullscreen.enter();
     },
     render(state) {
-      last = state;
       setFlag(bar, 'hidden', !state.view.present);
       setAttr(fullscreenButton, 'aria-pressed', String(fullscreen.isOn()));
       const views = shownViews(state);
       setAttr(app, 'data-show', views.join(' '));
-      // A figure about S f draws it in each panel, above the curve (teach/panelOperator.ts): there, S f stands in
-      // the editor's area, and the Function mode card's chart is not shown twice.
-      const panelSf = app.querySelector('.editor > .panel-sf:not([hidden])') !== null;
-      setAttr(app, 'data-panel-sf', panelSf ? '' : null);
-      const gridViews = panelSf && views.includes('sf') ? normalShow(views.map((view) => (view === 'sf' ? 'curve' : view)))! : views;
       if (!state.view.present) {
         if (grid !== '') for (const property of ['grid-template-columns', 'grid-template-rows', 'grid-template-areas']) app.style.removeProperty(property);
         grid = '';
@@ -97,7 +87,7 @@ export function createPresentMode(app: HTMLElement, stage: HTMLElement, dispatch
       }
       slides.render(state);
       show.render(state);
-      const { columns, rows, areas } = presentGrid(gridViews, state.design.compare !== undefined, state.teach.lessons.figure !== null);
+      const { columns, rows, areas } = presentGrid(views, state.design.compare !== undefined, state.teach.lessons.figure !== null);
       if (grid === areas + columns) return;
       grid = areas + columns;
       // The CSSOM, not a style attribute: the page's CSP allows no inline styles.
@@ -106,5 +96,4 @@ export function createPresentMode(app: HTMLElement, stage: HTMLElement, dispatch
       app.style.setProperty('grid-template-areas', areas);
     },
   };
-  return view;
 }

@@ -7,16 +7,16 @@ const SELECTORS: Readonly<Record<PanelSide, Readonly<Record<Exclude<ShowView, 'c
   left: {
     mask: '.side:not(.second-details) > .mask-chart svg',
     phi: '.side:not(.second-details) > .phi-chart svg',
-    sf: '.lesson-analysis .analysis-function .analysis-chart svg',
+    sf: '.stage:not(.second-stage) > .panel-sf:not([hidden]) svg, .lesson-analysis .analysis-function .analysis-chart svg',
   },
   right: {
     mask: '.second-details > .mask-chart svg',
     phi: '.second-details > .phi-chart svg',
-    sf: '.second-side [data-present-view="sf"] svg',
+    sf: '.second-stage > .panel-sf:not([hidden]) svg',
   },
 };
 
-/** The chart of this view on this side as drawn now, or null when the page has none (or shows none) drawn. */
+/** The chart of this view on this side as drawn now (a panel's own S f first), or null when the page shows none. */
 export function panelChart(doc: Document, side: PanelSide, view: Exclude<ShowView, 'curve'>): SVGSVGElement | null {
   const svg = doc.querySelector<SVGSVGElement>(SELECTORS[side][view]);
   if (svg === null) return null;
