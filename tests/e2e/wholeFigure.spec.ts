@@ -45,13 +45,15 @@ test('Export SVG of Fig. 6 side by side holds both panels, both schemes and both
   expect(size).toBeGreaterThan(1000);
 });
 
-test('Export SVG of Fig. 7 holds its S f chart, and Export PNG both panels side by side', async ({ page }) => {
+test('Export SVG of Fig. 7 holds both panels\' S f charts, and Export PNG both panels side by side', async ({ page }) => {
   await openApp(page, '#fig=pitolli-7');
-  await expect(page.locator('svg[aria-label="Operator S f"] path').first()).toBeAttached();
-  await expect.poll(() => page.locator('svg[aria-label="Operator S f"]').evaluate((svg) => svg.querySelectorAll('path').length)).toBeGreaterThan(3);
+  for (const name of ['Operator S f (left)', 'Operator S f (right)']) {
+    await expect.poll(() => page.locator(`svg[aria-label="${name}"]`).evaluate((svg) => svg.querySelectorAll('path').length)).toBeGreaterThan(3);
+  }
   const svg = await readFile((await (await download(page, 'Export SVG')).path())!, 'utf8');
   expect(svg.match(/<g class="panel"/g)).toHaveLength(2);
-  expect(svg).toMatch(/<svg class="panel-chart"[^>]*aria-label="Operator S f"/);
+  // Each panel's own S f: S_{h,2,3} f is in the file too.
+  expect(svg.match(/<svg class="panel-chart"[^>]*aria-label="Operator S f \((left|right)\)"/g)).toHaveLength(2);
   const png = await readFile((await (await download(page, 'Export PNG')).path())!);
   const ratio = await page.evaluate(() => Math.min(3, Math.max(2, devicePixelRatio)));
   // Two columns of at least 480 pixels and their gaps.
