@@ -72,6 +72,19 @@ test('side by side prints on one A4 landscape page; one design on one page in po
   await expect(page.locator('svg[aria-label="Curve editor (right)"]')).toBeVisible();
   await expect(page.locator('.side-caption').nth(1)).toBeVisible();
 
+  // Fig. 7, about S f: both panels' S f charts, above their curves, on the one page.
+  await page.emulateMedia({ media: 'screen' });
+  await openApp(page, '#fig=pitolli-7');
+  await expect(page.locator('svg[aria-label="Operator S f (right)"] path').first()).toBeAttached();
+  await page.emulateMedia({ media: 'print' });
+  expect(pageCount(await page.pdf({ format: 'A4', preferCSSPageSize: true }))).toBe(1);
+  for (const side of ['left', 'right']) {
+    const chart = await page.locator(`svg[aria-label="Operator S f (${side})"]`).boundingBox();
+    const editor = await page.locator(`svg[aria-label="Curve editor${side === 'right' ? ' (right)' : ''}"]`).boundingBox();
+    expect(chart!.height, `the ${side} S f chart is drawn`).toBeGreaterThan(50);
+    expect(chart!.y + chart!.height, `the ${side} S f chart stands above its curve`).toBeLessThanOrEqual(editor!.y + 1);
+  }
+
   await page.emulateMedia({ media: 'screen' });
   await openApp(page, '#fig=pitolli-4');
   await page.emulateMedia({ media: 'print' });
