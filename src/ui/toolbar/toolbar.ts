@@ -73,15 +73,16 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
   };
 
   const edit = group('Edit');
-  const fresh = button(edit, 'New', 'Start again from Π_c with the default scheme (Undo goes back)', (event) => {
+  const undo = button(edit, 'Undo', 'Undo (Ctrl+Z)', (event) => dispatch({ type: 'undo' }, event));
+  const redo = button(edit, 'Redo', 'Redo (Shift+Ctrl+Z or Ctrl+Y)', (event) => dispatch({ type: 'redo' }, event));
+
+  // New is a file's action, as in any editor: on a narrow screen it waits under More with the others.
+  const files = group('Files', 'narrow');
+  const fresh = button(files, 'New', 'Start again from Π_c with the default scheme (Undo goes back)', (event) => {
     dispatch({ type: 'newDesign' }, event);
     options.onLoad?.();
   });
   fresh.setAttribute('aria-label', 'New design');
-  const undo = button(edit, 'Undo', 'Undo (Ctrl+Z)', (event) => dispatch({ type: 'undo' }, event));
-  const redo = button(edit, 'Redo', 'Redo (Shift+Ctrl+Z or Ctrl+Y)', (event) => dispatch({ type: 'redo' }, event));
-
-  const files = group('Files', 'narrow');
   button(files, 'Export JSON', 'Save the design and what was computed from it as a ripplet/1 file', () => withTools('The JSON export', ({ exportJson }) => {
     const frame = getFrame();
     if (frame === null) return notify('warning', `Nothing was exported: ${NOT_COMPUTED}`);
