@@ -105,8 +105,8 @@ test('Copy link holds every key of the address bar: the figure and the sweep too
   expect(copied.hash).toBe(await page.evaluate(() => location.hash));
   expect(copied.hash).toContain('&fig=pitolli-4');
 
-  await paste(page, `${formatHash(fig4)}&sweep=0.25,1e21`);
-  await expect.poll(async () => (await state(page)).sweep).toEqual([0.25, 1e21]);
+  await paste(page, `${formatHash(fig4)}&sweep=0.25,0.75`);
+  await expect.poll(async () => (await state(page)).sweep).toEqual([0.25, 0.75]);
   await page.getByRole('button', { name: 'Copy link', exact: true }).click();
-  await expect.poll(async () => new URL(await page.evaluate(() => navigator.clipboard.readText())).hash).toBe(`${formatHash(fig4)}&sweep=0.25,1e21`);
+  await expect.poll(async () => new URL(await page.evaluate(() => navigator.clipboard.readText())).hash).toBe(`${formatHash(fig4)}&sweep=0.25,0.75`);
 });

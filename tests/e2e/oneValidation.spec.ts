@@ -42,16 +42,17 @@ test('a one-point design is refused at every door: link, file, autosave and save
   await expect(dialog.getByText('the autosave (damaged)')).toBeVisible();
 });
 
-test('a sweep value of 1e21 is written without a + and the app reopens its own link', async ({ page }) => {
+test('a sweep value of 1e+21, which no scheme can draw, is dropped and named; the app reopens its own link', async ({ page }) => {
   await openApp(page, '#family=pitolli&h=0.5&N=2&M=3&closed=1&pts=0,0;1,0;0.5,0.6667;1,1;0,1&sweep=0.5,1e+21');
-  await expect.poll(() => sweep(page)).toEqual([0.5, 1e21]);
-  await expect.poll(async () => (await hashParams(page)).get('sweep')).toBe('0.5,1e21');
+  await expect.poll(() => sweep(page)).toEqual([0.5]);
+  await expect.poll(() => notices(page)).toContainEqual(expect.stringMatching(/sweep lists h = 1e21, which this scheme cannot draw/));
+  await expect.poll(async () => (await hashParams(page)).get('sweep')).toBe('0.5');
   const link = await page.evaluate(() => location.hash);
   expect(link).not.toContain('+');
   await page.goto('about:blank');
   await openApp(page, link);
-  expect(await sweep(page)).toEqual([0.5, 1e21]);
-  expect(await notices(page)).not.toContainEqual(expect.stringMatching(/not opened/));
+  expect(await sweep(page)).toEqual([0.5]);
+  expect(await notices(page)).not.toContainEqual(expect.stringMatching(/not opened|cannot draw/));
 });
 
 const messages: readonly { readonly hash: string; readonly message: string }[] = [
