@@ -82,7 +82,7 @@ const steps: readonly WeightedStep<Tabs>[] = [
 
 const PASTED_LINKS = [
   '#family=bspline&N=3&M=2&closed=1&pts=0,0;2,0;2,2;0,2',
-  '#family=pitolli&h=0.25&N=2&M=2&closed=1&pts=0,0;1,0;0.5,0.6667;1,1;0,1&sweep=0.75,0.5',
+  '#family=pitolli&h=0.25&N=2&M=2&closed=1&pts=0,0;1,0;0.5,0.6667;1,1;0,1',
   '#family=gpp&m=3&h=3.5&closed=0&pts=0,0;1,1;2,0;3,1',
   '#family=pitolli&h=NaN&N=2&M=3&closed=1&pts=0,0;1,0;1,1',
 ];

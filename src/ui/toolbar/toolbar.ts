@@ -49,10 +49,8 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
   const withTools = (what: string, use: (tools: Awaited<ReturnType<typeof fileToolsChunk.load>>) => void): void =>
     withChunk(fileToolsChunk, what, (text) => notify('error', text), use);
   const load = (design: Design, from: string): void => {
-    const kept = keepReplacedDesign(options.storage, getState().design, design, { opened: `'${from}'`, name: 'Before file' });
     // One notice says it was opened and what became of the previous design's pins, sweep and figure.
     dispatch({ type: 'loadDesign', design, source: `'${from}'` });
-    if (kept !== null) dispatch({ type: 'notify', kind: kept.kind, text: kept.text, cause: 'link-replaced' });
     options.onLoad?.();
   };
 
@@ -116,7 +114,13 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
       });
   }));
   const importButton = button(files, 'Import JSON', 'Open a ripplet/1 file (or drop one anywhere on the page)', () => {});
-  createJsonImport(importButton, doc.defaultView ?? window, { notify, load });
+  // A file opened over an edited design keeps that design in Saved designs first, as a pasted link does.
+  const loadFile = (design: Design, from: string): void => {
+    const kept = keepReplacedDesign(options.storage, getState().design, design, { opened: `'${from}'`, name: 'Before file' });
+    load(design, from);
+    if (kept !== null) dispatch({ type: 'notify', kind: kept.kind, text: kept.text, cause: 'link-replaced' });
+  };
+  createJsonImport(importButton, doc.defaultView ?? window, { notify, load: loadFile });
 
   const share = group('Share', 'narrow');
   button(share, 'Copy link', 'Copy a link that opens this design and what is shown with it', () => copy(linkWithHash(doc.location, stateLink(getState()))));
