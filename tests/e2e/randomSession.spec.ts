@@ -159,8 +159,7 @@ test('a seeded session of 300 random edits, with a second tab and storage faults
   await heal(tabs);
   test.info().annotations.push({ type: 'actions', description: JSON.stringify(Object.fromEntries(done)) });
   expect(done.size, 'every kind of action ran').toBe(steps.length);
-  // TODO(lead): assert ≤ 200 ms once measured on a quiet machine.
-  test.info().annotations.push({ type: 'longest main-thread gap (ms)', description: String(await longestGap(page)) });
+  expect(await longestGap(page), 'no action froze the page for over 200 ms').toBeLessThanOrEqual(200);
 
   await expect.poll(() => drawnVersusCore(page), { timeout: 15_000 }).toBeLessThanOrEqual(1e-5);
   const final = await state(page);
