@@ -185,13 +185,9 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     if (index === null || point === undefined) return;
     const action = pointKeyAction(event, index, point) ?? insertKeyAction(event, index, now.design);
     if (action === null) return;
-    if (action.type === 'insertPoint') {
-      event.preventDefault();
-      dispatch(snapped(action, event), event);
-      return;
-    }
     event.preventDefault();
-    dispatch(action, event);
+    // An inserted point lands where the snap puts it; a key's nudge moves by its own step.
+    dispatch(action.type === 'insertPoint' ? snapped(action, event) : action, event);
   });
   // On the container: Chrome makes an SVG element with focus listeners a tab stop itself.
   container.addEventListener('focusin', (event) => {
