@@ -1,6 +1,6 @@
 import { scriptPieces } from '../format/scripts';
 import { cssVariable } from '../theme';
-import { exportScale, svgImage, type LegendSample } from './exportPng';
+import { paperCanvas, svgImage, type LegendSample } from './exportPng';
 
 /** One panel of a side-by-side picture: which side and scheme, its editor, legend, caption and charts. */
 export interface PngPanel {
@@ -72,15 +72,7 @@ export async function composePanelsPng(panels: readonly PngPanel[], figure: { re
   });
   const height = Math.ceil(Math.max(...layouts.map((l) => l.bottom)) + GAP);
 
-  const scale = exportScale(doc.defaultView?.devicePixelRatio ?? 1);
-  const canvas = doc.createElement('canvas');
-  canvas.width = Math.ceil(width * scale);
-  canvas.height = Math.ceil(height * scale);
-  const context = canvas.getContext('2d');
-  if (context === null) throw new Error('this browser cannot draw onto a canvas');
-  context.scale(scale, scale);
-  context.fillStyle = cssVariable(first, '--paper');
-  context.fillRect(0, 0, width, height);
+  const { canvas, context } = paperCanvas(first, width, height);
   const ink = cssVariable(first, '--ink');
   const images = await Promise.all(panels.map(async (panel) => ({
     editor: await svgImage(panel.editor),

@@ -53,18 +53,9 @@ export async function svgImage(svg: SVGSVGElement): Promise<HTMLImageElement> {
   }
 }
 
-/**
- * The editor, φ chart and mask chart drawn side by side onto one white PNG at twice the CSS size or more, with the
- * editor's legend in rows under the editor.
- */
-export async function composeViewsPng(editor: SVGSVGElement, charts: readonly SVGSVGElement[], legend: readonly LegendSample[] = []): Promise<Blob> {
-  const doc = editor.ownerDocument;
-  const placed = placeViews(editor, charts);
-  const editorBox = placed.placements[0]!;
-  const legendTop = editorBox.y + editorBox.height + 8;
-  const legendHeight = legend.length * LEGEND.row;
-  const width = placed.width;
-  const height = Math.max(placed.height, legendTop + legendHeight + GAP);
+/** A canvas of width × height CSS pixels at the export's scale, filled with the paper colour of `view`'s page. */
+export function paperCanvas(view: Element, width: number, height: number): { canvas: HTMLCanvasElement; context: CanvasRenderingContext2D } {
+  const doc = view.ownerDocument;
   const scale = exportScale(doc.defaultView?.devicePixelRatio ?? 1);
   const canvas = doc.createElement('canvas');
   canvas.width = Math.ceil(width * scale);
@@ -72,8 +63,23 @@ export async function composeViewsPng(editor: SVGSVGElement, charts: readonly SV
   const context = canvas.getContext('2d');
   if (context === null) throw new Error('this browser cannot draw onto a canvas');
   context.scale(scale, scale);
-  context.fillStyle = cssVariable(editor, '--paper');
+  context.fillStyle = cssVariable(view, '--paper');
   context.fillRect(0, 0, width, height);
+  return { canvas, context };
+}
+
+/**
+ * The editor, φ chart and mask chart drawn side by side onto one white PNG at twice the CSS size or more, with the
+ * editor's legend in rows under the editor.
+ */
+export async function composeViewsPng(editor: SVGSVGElement, charts: readonly SVGSVGElement[], legend: readonly LegendSample[] = []): Promise<Blob> {
+  const placed = placeViews(editor, charts);
+  const editorBox = placed.placements[0]!;
+  const legendTop = editorBox.y + editorBox.height + 8;
+  const legendHeight = legend.length * LEGEND.row;
+  const width = placed.width;
+  const height = Math.max(placed.height, legendTop + legendHeight + GAP);
+  const { canvas, context } = paperCanvas(editor, width, height);
   const images = await Promise.all(placed.placements.map((p) => svgImage(p.svg)));
   images.forEach((image, i) => {
     const p = placed.placements[i]!;
