@@ -45,6 +45,7 @@ export default tseslint.config(
   // The service worker runs in its own global scope: caches, clients, skipWaiting.
   { files: ['src/offline/serviceWorker.js'], languageOptions: { globals: { ...globals.serviceworker } } },
   layer(['src/core/**'], ['worker', 'state', 'ui', 'main'], 'core is pure math: it imports nothing from the other layers.'),
+  layer(['src/i18n/**'], ['core', 'worker', 'state', 'ui', 'main'], 'i18n is the message catalog: a leaf that every layer may read.'),
   {
     files: ['src/core/**', 'src/state/**'],
     rules: {
