@@ -4,10 +4,13 @@
  * link is read (parseLink never sees them), and are never saved with a design, an autosave or a file.
  */
 import type { ShowView } from './view/show';
+import { readOrigins } from './embed/origins';
 
 export interface ViewOptions {
   readonly present: boolean;
   readonly embed: boolean;
+  /** origin=https://a.example,https://b.example: the only pages whose messages an embed accepts (embed/origins.ts). */
+  readonly origin?: readonly string[];
 }
 
 export const DEFAULT_VIEW: ViewOptions = Object.freeze({ present: false, embed: false });
@@ -21,7 +24,9 @@ export interface ViewState extends ViewOptions {
 export const DEFAULT_VIEW_STATE: ViewState = Object.freeze({ ...DEFAULT_VIEW, show: null });
 
 export type ViewKey = keyof ViewOptions;
-const VIEW_KEYS: readonly ViewKey[] = ['present', 'embed'];
+type SwitchKey = 'present' | 'embed';
+const SWITCH_KEYS: readonly SwitchKey[] = ['present', 'embed'];
+const VIEW_KEYS: readonly ViewKey[] = [...SWITCH_KEYS, 'origin'];
 
 const isViewKey = (key: string): key is ViewKey => (VIEW_KEYS as readonly string[]).includes(key);
 
@@ -46,7 +51,7 @@ export interface SplitLink {
 
 /** Splits the view keys off a link (with or without '#'): present and embed take 1 or 0. */
 export function splitViewOptions(hash: string): SplitLink {
-  const view: { -readonly [K in ViewKey]: boolean } = { ...DEFAULT_VIEW };
+  const view: { -readonly [K in keyof ViewOptions]: ViewOptions[K] } = { ...DEFAULT_VIEW };
   const rest: string[] = [];
   let error: string | null = null;
   for (const part of hash.replace(/^#/, '').split('&')) {
@@ -56,16 +61,23 @@ export function splitViewOptions(hash: string): SplitLink {
       continue;
     }
     const value = part.slice(part.indexOf('=') + 1).trim();
+    if (key === 'origin') {
+      const origins = readOrigins(part.includes('=') ? value : '');
+      if (origins.ok) view.origin = origins.value;
+      else error ??= origins.error;
+      continue;
+    }
     if (part.includes('=') && (value === '1' || value === '0')) view[key] = value === '1';
     else error ??= `${key} must be 1 or 0, got '${part.includes('=') ? value.slice(0, 24) : ''}'`;
   }
   return { view, rest: rest.length === 0 ? '' : `#${rest.join('&')}`, error };
 }
 
-/** The link with its view keys replaced by view's: the other keys as they were, then present=1 and embed=1 if on. */
+/** The link with its view keys replaced by view's: the other keys as they were, then present=1, embed=1 and origin=… if set. */
 export function withViewOptions(hash: string, view: ViewOptions): string {
   const { rest } = splitViewOptions(hash);
-  const keys = VIEW_KEYS.filter((key) => view[key]).map((key) => `${key}=1`);
+  const keys = SWITCH_KEYS.filter((key) => view[key]).map((key) => `${key}=1`);
+  if (view.origin !== undefined && view.origin.length > 0) keys.push(`origin=${view.origin.join(',')}`);
   if (keys.length === 0) return rest;
   return rest === '' ? `#${keys.join('&')}` : `${rest}&${keys.join('&')}`;
 }

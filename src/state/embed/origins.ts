@@ -1,0 +1,45 @@
+import { quoted } from '../messages';
+import type { Read } from '../link/read';
+
+/** Most origins one embed link may name: a course page and a few mirrors, not a list to hide a design in. */
+export const MAX_ORIGINS = 8;
+
+/** The origin of an http(s) address given as just its origin ("https://course.example"), or null. */
+function originOf(text: string): string | null {
+  let url: URL;
+  try {
+    url = new URL(text);
+  } catch {
+    return null;
+  }
+  if (url.protocol !== 'https:' && url.protocol !== 'http:') return null;
+  return url.origin === text ? url.origin : null;
+}
+
+/**
+ * The origin= view key: the pages (by origin, comma separated) whose messages an embed accepts, as in
+ * origin=https://course.example,https://mirror.example. Each must be a bare origin: scheme, host and port.
+ */
+export function readOrigins(text: string): Read<readonly string[]> {
+  let decoded: string;
+  try {
+    decoded = decodeURIComponent(text);
+  } catch {
+    return { ok: false, error: `origin: malformed percent-encoding in ${quoted(text.slice(0, 40))}` };
+  }
+  const parts = decoded.split(',').map((part) => part.trim()).filter((part) => part !== '');
+  if (parts.length === 0) return { ok: false, error: 'origin is empty (expected an origin such as https://course.example)' };
+  if (parts.length > MAX_ORIGINS) return { ok: false, error: `origin names ${parts.length} origins; at most ${MAX_ORIGINS}` };
+  const origins: string[] = [];
+  for (const part of parts) {
+    const origin = originOf(part);
+    if (origin === null) return { ok: false, error: `origin must be origins such as https://course.example (scheme, host and port, no path), got ${quoted(part.slice(0, 60))}` };
+    if (!origins.includes(origin)) origins.push(origin);
+  }
+  return { ok: true, value: origins };
+}
+
+/** Whether a message from `origin` may be read: any origin when the link restricts none. */
+export function originAllowed(allowed: readonly string[] | undefined, origin: string): boolean {
+  return allowed === undefined || allowed.includes(origin);
+}
