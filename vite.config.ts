@@ -7,6 +7,8 @@ interface ModuleGraph {
 }
 
 const MAIN = fileURLToPath(new URL('./src/main.ts', import.meta.url));
+/** <ripplet-editor>, built beside the app as element.js at the site's root (docs/embed.md). */
+const ELEMENT = fileURLToPath(new URL('./src/element.ts', import.meta.url));
 
 let firstDownload: Set<string> | null = null;
 /**
@@ -36,7 +38,11 @@ export default defineConfig({
     target: 'es2022',
     sourcemap: false,
     rollupOptions: {
-      output: { manualChunks: (id, graph) => firstChunk(id, graph) },
+      input: { index: fileURLToPath(new URL('./index.html', import.meta.url)), element: ELEMENT },
+      output: {
+        manualChunks: (id, graph) => firstChunk(id, graph),
+        entryFileNames: (chunk) => (chunk.name === 'element' ? 'element.js' : 'assets/[name]-[hash].js'),
+      },
     },
   },
   plugins: [serviceWorker()],

@@ -101,6 +101,8 @@ const server = createServer(async (request, response) => {
       'Content-Security-Policy': cspOf(join(root, 'index.html')),
       'X-Content-Type-Options': 'nosniff',
       'Cache-Control': 'no-cache',
+      // element.js and its chunks are loaded by other sites' pages as modules, which need CORS (GitHub Pages sends it too).
+      ...(type.startsWith('text/javascript') ? { 'Access-Control-Allow-Origin': '*' } : {}),
     });
     response.end(request.method === 'HEAD' ? undefined : body);
   } catch {

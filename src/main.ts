@@ -35,7 +35,6 @@ import { holdPaintUntil, loadForStart, preloadAfterFirstFrame } from './ui/lazy/
 import { createCompareToggle } from './ui/compare/compareToggle';
 import { connectLinkSync } from './ui/link/linkSync';
 import { connectTabSession } from './ui/tabs/tabSession';
-import { connectMessageBridge } from './ui/embed/messageBridge';
 import type { Dispatch, View } from './ui/view';
 
 // The view keys (present, embed) are split off the link first: the design's reader never sees them.
@@ -139,8 +138,8 @@ store.subscribe((state) => {
 tabs.beforeClose(() => designWrites.flush());
 connectLinkSync(window, store, dispatch, startup.extras ?? null, storage);
 bindShortcuts(window, dispatch);
-// An embed talks to the page that frames it (docs/embed.md): ripplet:get, ripplet:set, ripplet:changed.
-if (link.view.embed) connectMessageBridge(window, { store, dispatch, origins: link.view.origin });
+// An embed talks to the page that frames it (docs/embed.md): ripplet:ready once its code is here, then get, set, changed.
+if (link.view.embed) void import('./ui/embed/messageBridge').then(({ connectMessageBridge }) => connectMessageBridge(window, { store, dispatch, origins: link.view.origin }));
 keepDrawingWhenPrinted(layout.editor);
 registerServiceWorker(window, () =>
   dispatch({ type: 'notify', kind: 'info', cause: 'new-build', text: 'A new version of Ripplet is installed. This tab keeps working as it is; reload the page to use the new version.' }),

@@ -91,3 +91,9 @@ export function appendElement<K extends keyof HTMLElementTagNameMap>(tag: K, int
   into.append(node);
   return node;
 }
+
+/** The focused element in node's own tree: inside a shadow root (a <ripplet-editor>), the document sees only the host. */
+export function activeElementIn(node: Node): Element | null {
+  const root = node.getRootNode();
+  return root instanceof ShadowRoot || root instanceof Document ? root.activeElement : null;
+}

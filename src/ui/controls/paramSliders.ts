@@ -8,7 +8,7 @@ import type { FrameResult } from '../../worker/protocol';
 import { setAttr, setFlag, setText } from '../draw/domWrites';
 import { createInputsMemo } from '../draw/inputsMemo';
 import { diffText } from '../draw/selectionWrites';
-import { setValue, uniqueId } from '../dom';
+import { activeElementIn, setValue, uniqueId } from '../dom';
 import { mayReplaceNumberText, SLIDER_KEYS, sliderValue } from './fieldSync';
 
 interface Row {
@@ -183,7 +183,7 @@ export function createParamSliders(parent: HTMLElement, dispatch: Dispatch, opti
     row.select<HTMLInputElement>('.param-number').each(function (d) {
       const m = memory(d.spec.name);
       setRange(this, d.spec);
-      const focused = this.ownerDocument.activeElement === this;
+      const focused = activeElementIn(this) === this;
       if (mayReplaceNumberText(m, d.value, focused)) {
         setValue(this, inputValueText(d.value));
         if (m.dirty || m.error !== null) {
@@ -215,7 +215,7 @@ export function createParamSliders(parent: HTMLElement, dispatch: Dispatch, opti
   return {
     render(state, frame) {
       const scheme = state.design.scheme;
-      const focused = parent.ownerDocument.activeElement;
+      const focused = activeElementIn(parent);
       if (!inputs.changed([scheme, touched, focused])) {
         showOutside(state, frame);
         return;

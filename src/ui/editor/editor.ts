@@ -11,6 +11,7 @@ import { pointKeyAction } from './keyboard';
 import { dotsPath, polygonPath, polylinePath, polylinesPath } from './paths';
 import { drawnUnjoined } from '../format/limitKind';
 import { setAttr } from '../draw/domWrites';
+import { activeElementIn } from '../dom';
 import { claimTouch } from '../touchClaim';
 import { createViewport } from './viewport';
 import { resizedTransform, type Size } from './resizeView';
@@ -249,7 +250,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
   }
 
   function drawHandles(next: AppState, t: ViewTransform): void {
-    const active = container.ownerDocument.activeElement;
+    const active = activeElementIn(container);
     const focused = active instanceof SVGElement && handles.node()?.contains(active) ? handleIndex(active) : null;
     handleView.draw(next.design.points, next.selected, t);
     // Deleting the focused last point removes its node; keep focus in the editor on its neighbour.

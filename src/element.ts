@@ -1,0 +1,8 @@
+// element.js: <ripplet-editor>, a live editor in any page without an iframe (docs/embed.md). Loading this module
+// defines the element; the npm package gives it as ripplet/element.
+import { defineRippletEditor, RippletEditor } from './ui/element/rippletEditor';
+
+export type { RippletEditorElement, RippletEditorEventMap, RippletState } from './ui/element/api';
+export { defineRippletEditor, RippletEditor };
+
+defineRippletEditor();
