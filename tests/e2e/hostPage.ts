@@ -7,24 +7,43 @@ import type { FrameLocator, Page } from '@playwright/test';
  * not a routed reply: Chrome lets only a page known to be on the local network frame a local one.
  */
 export interface HostSite {
-  /** Opens the host page with this HTML as its body and returns the (first) frame in it. */
-  open(page: Page, body: string): Promise<FrameLocator>;
+  /**
+   * Opens the host page with this HTML as its body and returns the (first) frame in it. With a head, the page
+   * has that head and no inline style of its own (for a host with a strict CSP).
+   */
+  open(page: Page, body: string, options?: { readonly head?: string }): Promise<FrameLocator>;
+  /** The host's origin, e.g. http://localhost:4174. */
+  readonly origin: string;
   close(): Promise<void>;
 }
 
-export async function startHostSite(baseURL: string): Promise<HostSite> {
+/** Files the host serves besides its page, by path: a style sheet of its own, say. */
+export type HostFiles = Readonly<Record<string, { readonly type: string; readonly text: string }>>;
+
+export async function startHostSite(baseURL: string, files: HostFiles = {}): Promise<HostSite> {
   let body = '';
+  let head: string | undefined;
   const port = Number(new URL(baseURL).port) + 1;
-  const server: Server = createServer((_, response) => {
+  const server: Server = createServer((request, response) => {
+    const file = files[new URL(request.url ?? '/', 'http://localhost').pathname];
+    if (file !== undefined) {
+      response.writeHead(200, { 'Content-Type': file.type });
+      response.end(file.text);
+      return;
+    }
     response.writeHead(200, { 'Content-Type': 'text/html; charset=utf-8' });
-    response.end(`<!doctype html><html lang="en"><title>Lecture</title><body style="margin:0">${body}</body></html>`);
+    response.end(head === undefined
+      ? `<!doctype html><html lang="en"><title>Lecture</title><body style="margin:0">${body}</body></html>`
+      : `<!doctype html><html lang="en"><head><title>Lecture</title>${head}</head><body>${body}</body></html>`);
   });
   await new Promise<void>((resolve) => server.listen(port, 'localhost', resolve));
   return {
-    async open(page, html) {
+    origin: `http://localhost:${port}`,
+    async open(page, html, options = {}) {
       body = html;
+      head = options.head;
       await page.goto(`http://localhost:${port}/lecture.html`);
-      return page.frameLocator('iframe');
+      return page.frameLocator('iframe >> nth=0');
     },
     close: () => new Promise<void>((resolve) => server.close(() => resolve())),
   };
