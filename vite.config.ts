@@ -1,6 +1,7 @@
 import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vitest/config';
 import { serviceWorker } from './scripts/serviceWorkerPlugin';
+import { siteUrl } from './scripts/siteUrlPlugin';
 
 interface ModuleGraph {
   getModuleInfo(id: string): { readonly importedIds: readonly string[] } | null;
@@ -39,7 +40,7 @@ export default defineConfig({
       output: { manualChunks: (id, graph) => firstChunk(id, graph) },
     },
   },
-  plugins: [serviceWorker()],
+  plugins: [siteUrl(), serviceWorker()],
   test: {
     include: ['tests/unit/**/*.test.ts'],
     environment: 'node',

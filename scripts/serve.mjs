@@ -2,6 +2,7 @@
 // catch absolute asset URLs that would break on a real static host.
 // Usage: node scripts/serve.mjs [--port 4173] [--base /some/sub/path/ripplet/] [--root dist] [--gzip]
 // --gzip compresses text answers for clients that accept it, as real static hosts do (bench/lighthouse.ts).
+// --hide a,b answers 404 for those file names, as Cloudflare Pages does for _headers (tests/e2e/offline.spec.ts).
 import { createServer } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
 import { existsSync, readFileSync } from 'node:fs';
@@ -54,6 +55,7 @@ if (!Number.isInteger(port) || port < 1 || port > 65535) {
 const base = `/${(option('base') ?? '/some/sub/path/ripplet/').replace(/^\/+|\/+$/g, '')}/`.replace(/^\/\/$/, '/');
 const root = resolve(option('root') ?? 'dist');
 const gzip = process.argv.includes('--gzip');
+const hidden = new Set((option('hide') ?? '').split(',').filter(Boolean));
 const COMPRESSIBLE = /^(text\/|application\/(json|manifest\+json|wasm)|image\/svg)/;
 
 /** Sends a short plain-text response. */
@@ -86,7 +88,7 @@ const server = createServer(async (request, response) => {
   if (!url.pathname.startsWith(base)) return sendText(response, 404, 'Not found');
 
   let file = fileFor(url.pathname);
-  if (file === null) return sendText(response, 404, 'Not found');
+  if (file === null || hidden.has(url.pathname.split('/').pop())) return sendText(response, 404, 'Not found');
   try {
     if ((await stat(file)).isDirectory()) file = join(file, 'index.html');
     const type = MIME[extname(file).toLowerCase()] ?? 'application/octet-stream';

@@ -21,9 +21,21 @@ function filesUnder(dir: string): string[] {
   return found.sort();
 }
 
+/**
+ * Files the app never loads: the host's own configuration (`_headers`, which Cloudflare Pages does not serve, and
+ * which GitHub Pages drops without `.nojekyll`), dotfiles, source maps, and what only other programs read: the
+ * manifest's screenshots and the link preview's image.
+ * One missing file would fail the whole install, and the app would never work offline there.
+ */
+export function isPrecached(file: string): boolean {
+  const name = file.split('/').pop()!;
+  const forOthers = file.startsWith('screenshots/') || file === 'og-image.png';
+  return file !== 'sw.js' && !forOthers && !name.startsWith('_') && !name.startsWith('.') && !file.endsWith('.map');
+}
+
 /** The service worker's source for the built files in outDir: their list, and a version that changes with any of them. */
 export function serviceWorkerSource(outDir: string, template: string): string {
-  const files = filesUnder(outDir).filter((file) => file !== 'sw.js');
+  const files = filesUnder(outDir).filter(isPrecached);
   const hash = createHash('sha256');
   for (const file of files) hash.update(file).update('\0').update(readFileSync(join(outDir, file)));
   const precache = ['./', ...files.map((file) => `./${file}`)];

@@ -34,6 +34,7 @@ import { createDetailPanels } from './ui/lazy/detailPanels';
 import { holdPaintUntil, loadForStart, preloadAfterFirstFrame } from './ui/lazy/startChunks';
 import { createCompareToggle } from './ui/compare/compareToggle';
 import { connectLinkSync } from './ui/link/linkSync';
+import { t } from './i18n/catalog';
 import { connectTabSession } from './ui/tabs/tabSession';
 import type { Dispatch, View } from './ui/view';
 
@@ -140,7 +141,7 @@ connectLinkSync(window, store, dispatch, startup.extras ?? null, storage);
 bindShortcuts(window, dispatch);
 keepDrawingWhenPrinted(layout.editor);
 registerServiceWorker(window, () =>
-  dispatch({ type: 'notify', kind: 'info', cause: 'new-build', text: 'A new version of Ripplet is installed. This tab keeps working as it is; reload the page to use the new version.' }),
+  dispatch({ type: 'notify', kind: 'warning', cause: 'new-build', action: 'reload', text: t('offline.newVersion') }),
 );
 
 // The first frame is computed in a task of its own, between the page's building and the frame that draws it.

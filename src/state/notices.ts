@@ -1,14 +1,14 @@
 import { MAX_NOTICES } from './limits';
-import type { Notice } from './types';
+import type { Notice, NoticeAction } from './types';
 
 /**
  * The notices with one more at the end: ids increase, and only the newest MAX_NOTICES are kept. A notice
  * with the same text as one shown, or the same cause, replaces it, so that a repeated failure is said once.
  */
-export function addNotice(notices: readonly Notice[], kind: Notice['kind'], text: string, cause?: string): readonly Notice[] {
+export function addNotice(notices: readonly Notice[], kind: Notice['kind'], text: string, cause?: string, action?: NoticeAction): readonly Notice[] {
   const id = notices.reduce((max, notice) => Math.max(max, notice.id), 0) + 1;
   const others = notices.filter((n) => !(n.text === text && n.kind === kind) && (cause === undefined || n.cause !== cause));
-  const notice: Notice = cause === undefined ? { kind, text, id } : { kind, text, id, cause };
+  const notice: Notice = { kind, text, id, ...(cause === undefined ? {} : { cause }), ...(action === undefined ? {} : { action }) };
   return [...others, notice].slice(-MAX_NOTICES);
 }
 

@@ -173,7 +173,7 @@ function reduceAction(state: AppState, action: Action): AppState {
     case 'setShowReadout':
       return action.show === state.showReadout ? state : { ...state, showReadout: action.show };
     case 'notify':
-      return { ...state, notices: addNotice(state.notices, action.kind, action.text, action.cause) };
+      return { ...state, notices: addNotice(state.notices, action.kind, action.text, action.cause, action.action) };
     case 'resolve': {
       const notices = resolveNotices(state.notices, action.cause);
       return notices === state.notices ? state : { ...state, notices };

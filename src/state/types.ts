@@ -35,7 +35,15 @@ export interface Design {
 export type Side = 'primary' | 'compare';
 
 /** A message for the user; `cause` names what raised it, so that one cause keeps one notice and clears it when it is gone. */
-export type Notice = { readonly kind: 'info' | 'warning' | 'error'; readonly text: string; readonly id: number; readonly cause?: string };
+/** What a notice's own button does, beside Dismiss: a name the view maps to a control, never a callback in state. */
+export type NoticeAction = 'reload';
+export type Notice = {
+  readonly kind: 'info' | 'warning' | 'error';
+  readonly text: string;
+  readonly id: number;
+  readonly cause?: string;
+  readonly action?: NoticeAction;
+};
 
 export interface History {
   readonly past: readonly Design[];
@@ -88,7 +96,7 @@ export type Action =
   | { readonly type: 'gestureCancel' }
   | { readonly type: 'undo' }
   | { readonly type: 'redo' }
-  | { readonly type: 'notify'; readonly kind: Notice['kind']; readonly text: string; readonly cause?: string }
+  | { readonly type: 'notify'; readonly kind: Notice['kind']; readonly text: string; readonly cause?: string; readonly action?: NoticeAction }
   /** The cause of a notice is gone (the overlays were computed after all): its notice goes too. */
   | { readonly type: 'resolve'; readonly cause: string }
   | { readonly type: 'dismiss'; readonly id: number }

@@ -1,6 +1,7 @@
 import { select, type Selection } from 'd3-selection';
 import type { Notice } from '../state/types';
 import { createNoticeTimers } from './noticeTimers';
+import { t } from '../i18n/catalog';
 import type { Dispatch, View } from './view';
 
 /**
@@ -27,6 +28,13 @@ export function createNotices(container: HTMLElement, dispatch: Dispatch): View 
       .join((enter) => {
         const notice = enter.append('div').attr('class', (d) => `notice notice-${d.kind}`).attr('data-kind', (d) => d.kind);
         notice.append('span').attr('class', 'notice-text').text((d) => d.text);
+        notice
+          .filter((d) => d.action === 'reload')
+          .append('button')
+          .attr('type', 'button')
+          .attr('class', 'notice-action')
+          .text(t('notice.reload'))
+          .on('click', () => container.ownerDocument.defaultView?.location.reload());
         notice
           .append('button')
           .attr('type', 'button')

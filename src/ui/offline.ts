@@ -6,17 +6,38 @@
  */
 export function registerServiceWorker(win: Window, onUpdate: () => void = () => {}): void {
   if (!import.meta.env.PROD || !win.isSecureContext || !('serviceWorker' in win.navigator)) return;
+  const workers = win.navigator.serviceWorker;
   // A new build's worker taking over a page that an older one served: this tab keeps its build (the old cache is
-  // kept for its lazy chunks), and the user is offered the reload.
-  const hadController = win.navigator.serviceWorker.controller !== null;
-  win.navigator.serviceWorker.addEventListener('controllerchange', () => {
-    if (hadController) onUpdate();
+  // kept for its lazy chunks), and the user is offered the reload. The first visit's worker claiming the page is
+  // not a new build.
+  let controlled = workers.controller !== null;
+  workers.addEventListener('controllerchange', () => {
+    if (controlled) onUpdate();
+    controlled = true;
   });
   const register = (): void => {
     // A refusal (a frame whose browser blocks third-party storage, a private window) leaves the app online-only.
-    win.navigator.serviceWorker.register('./sw.js', { scope: './' }).catch(() => {});
+    workers.register('./sw.js', { scope: './' }).then(
+      (registration) => checkForDeploys(win, registration),
+      () => {},
+    );
   };
   // After the page has loaded: the first visit's own requests come first.
   if (win.document.readyState === 'complete') register();
   else win.addEventListener('load', register, { once: true });
+}
+
+/** How often an open tab asks whether a new build was deployed: a lecture's tab may stay open for hours. */
+const CHECK_MS = 10 * 60 * 1000;
+
+/** The browser checks sw.js only on navigation; a tab left open asks when it comes back into view, and now and then. */
+function checkForDeploys(win: Window, registration: ServiceWorkerRegistration): void {
+  const check = (): void => {
+    if (win.navigator.onLine) registration.update().catch(() => {});
+  };
+  win.document.addEventListener('visibilitychange', () => {
+    if (win.document.visibilityState === 'visible') check();
+  });
+  win.addEventListener('online', check);
+  win.setInterval(check, CHECK_MS);
 }

@@ -31,8 +31,8 @@ async function stop(server: ChildProcess): Promise<void> {
   await once(server, 'exit');
 }
 
-/** The next build: the entry script renamed (new content hash), a new title, and a worker whose precache cannot finish. */
-function nextBuild(from: string, to: string): void {
+/** The next build: the entry script renamed (new content hash), a new title, and a worker whose precache cannot finish unless `installs`. */
+function nextBuild(from: string, to: string, installs = false): void {
   cpSync(from, to, { recursive: true });
   const html = readFileSync(join(to, 'index.html'), 'utf8');
   const entry = /src="\.\/assets\/(index-[^"]+\.js)"/.exec(html)![1]!;
@@ -40,7 +40,8 @@ function nextBuild(from: string, to: string): void {
   writeFileSync(join(to, 'index.html'), html.replace(entry, `next-${entry}`).replace(/<title>[^<]*<\/title>/, '<title>Ripplet next</title>'));
   const worker = readFileSync(join(to, 'sw.js'), 'utf8')
     .replace(/const VERSION = "[^"]*";/, 'const VERSION = "next-build";')
-    .replace('const PRECACHE = [', 'const PRECACHE = ["./assets/never-uploaded.js", ');
+    .replace(`"./assets/${entry}"`, `"./assets/next-${entry}"`)
+    .replace('const PRECACHE = [', installs ? 'const PRECACHE = [' : 'const PRECACHE = ["./assets/never-uploaded.js", ');
   writeFileSync(join(to, 'sw.js'), worker);
 }
 
@@ -73,6 +74,32 @@ test('a deploy whose new worker never installs leaves the offline reload on the 
     await page.reload();
     await drawn(page);
     await expect(page).not.toHaveTitle('Ripplet next');
+  } finally {
+    await stop(server);
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
+
+test('a tab left open when a new build is deployed offers the reload, and the reload opens the new build', async ({ page, baseURL }) => {
+  const dir = mkdtempSync(join(tmpdir(), 'ripplet-deploy-'));
+  const next = join(dir, 'next');
+  nextBuild(process.env.RIPPLET_DIST ?? 'dist', next, true);
+  const url = `http://127.0.0.1:${portOf(baseURL!)}${BASE}${DEFAULT_HASH}`;
+  let server = await serve(baseURL!, process.env.RIPPLET_DIST ?? 'dist');
+  try {
+    await page.goto(url);
+    await drawn(page);
+    await expect.poll(() => page.evaluate(() => navigator.serviceWorker.controller !== null)).toBe(true);
+    await stop(server);
+    server = await serve(baseURL!, next);
+    // The tab comes back into view (a lecturer returning to it): it asks for sw.js again and finds the new build.
+    await page.evaluate(() => document.dispatchEvent(new Event('visibilitychange')));
+    const notice = page.locator('.notice').filter({ hasText: 'A new version is ready' });
+    await expect(notice).toBeVisible();
+    await expect(page).not.toHaveTitle('Ripplet next');
+    await notice.getByRole('button', { name: 'Reload' }).click();
+    await expect(page).toHaveTitle('Ripplet next');
+    await drawn(page);
   } finally {
     await stop(server);
     rmSync(dir, { recursive: true, force: true });

@@ -27,6 +27,11 @@ describe('serviceWorkerSource', () => {
     expect(precache.every((url) => url.startsWith('./'))).toBe(true);
   });
 
+  it("leaves out what the app never loads and some hosts never serve: _headers, .nojekyll, source maps", () => {
+    const dir = built({ 'index.html': 'a', '_headers': '/*', '.nojekyll': '', 'assets/x.js': '1', 'assets/x.js.map': '{}', 'icons/_icon.png': 'p' });
+    expect(precacheOf(serviceWorkerSource(dir, TEMPLATE))).toEqual(['./', './assets/x.js', './index.html']);
+  });
+
   it('changes its version when any built file changes, and only then', () => {
     const one = serviceWorkerSource(built({ 'index.html': 'a', 'assets/x.js': '1' }), TEMPLATE);
     const same = serviceWorkerSource(built({ 'index.html': 'a', 'assets/x.js': '1' }), TEMPLATE);
