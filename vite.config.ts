@@ -42,9 +42,12 @@ export default defineConfig({
   },
   plugins: [siteUrl(), serviceWorker()],
   test: {
-    include: ['tests/unit/**/*.test.ts'],
-    environment: 'node',
     // Property tests on a 2-core machine can take seconds; a time-out there is not a failure of the math.
     testTimeout: 30_000,
+    // The views are tested in a DOM (tests/unit/ui/mount.ts mounts one on a real store); the rest runs in Node.
+    projects: [
+      { extends: true, test: { name: 'node', include: ['tests/unit/**/*.test.ts'], exclude: ['tests/unit/ui/**'], environment: 'node' } },
+      { extends: true, test: { name: 'dom', include: ['tests/unit/ui/**/*.test.ts'], environment: 'happy-dom' } },
+    ],
   },
 });

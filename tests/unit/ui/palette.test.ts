@@ -1,8 +1,9 @@
 import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { contrast } from './contrast';
 
-const sheet = readFileSync(new URL('../../../src/ui/styles/variables.css', import.meta.url), 'utf8');
+const sheet = readFileSync(resolve('src/ui/styles/variables.css'), 'utf8');
 
 /** The #rrggbb custom properties declared in the block that follows `opening` in the sheet. */
 function paletteAfter(opening: string): Map<string, string> {

@@ -1,0 +1,45 @@
+import { describe, expect, it } from 'vitest';
+import { defaultDesign } from '../../../../src/state/defaults';
+import { keepReplacedDesign, REPLACED_NAME } from '../../../../src/state/link/keepReplaced';
+import { listDesigns, openDesign, saveDesign } from '../../../../src/state/persist';
+import type { Design } from '../../../../src/state/types';
+import { memoryStorage, storageError } from '../arbitraries';
+
+const edited: Design = { ...defaultDesign, points: [[0, 0.4], ...defaultDesign.points.slice(1)] };
+const square: Design = { scheme: { family: 'bspline', N: 3, M: 2 }, closed: true, ends: 'free', level: 'auto', points: [[0, 0], [2, 0], [2, 2], [0, 2]] } as Design;
+
+describe('keepReplacedDesign', () => {
+  it('keeps an edited design that a link replaces in Saved designs, and says where', () => {
+    const storage = memoryStorage();
+    const notice = keepReplacedDesign(storage, edited, square);
+    expect(notice?.kind).toBe('info');
+    expect(notice?.text).toContain(`Saved designs → '${REPLACED_NAME}'`);
+    expect(openDesign(storage, REPLACED_NAME)).toEqual({ ok: true, design: edited });
+  });
+
+  it('keeps nothing when nothing would be lost: the same design, the default one, or one saved already', () => {
+    const storage = memoryStorage();
+    expect(keepReplacedDesign(storage, square, square)).toBeNull();
+    expect(keepReplacedDesign(storage, defaultDesign, square)).toBeNull();
+    expect(saveDesign(storage, 'Mine', edited).ok).toBe(true);
+    expect(keepReplacedDesign(storage, edited, square)).toBeNull();
+    expect(listDesigns(storage)).toEqual({ ok: true, names: ['Mine'] });
+  });
+
+  it('a second replaced design gets a name of its own', () => {
+    const storage = memoryStorage();
+    keepReplacedDesign(storage, edited, square);
+    const other: Design = { ...edited, points: [[0, 0.7], ...edited.points.slice(1)] };
+    expect(keepReplacedDesign(storage, other, square)?.text).toContain(`'${REPLACED_NAME} 2'`);
+  });
+
+  it('warns, naming the fault, when storage refuses the copy', () => {
+    const storage = memoryStorage();
+    storage.setItem = () => {
+      throw storageError('QuotaExceededError');
+    };
+    const notice = keepReplacedDesign(storage, edited, square);
+    expect(notice?.kind).toBe('warning');
+    expect(notice?.text).toMatch(/could not be kept.*full.*Undo brings it back/);
+  });
+});
