@@ -2,11 +2,13 @@ import { bBasisBlocks, transposeApply } from './bbasis';
 import { blendingCurve } from './internal/blendingCurve';
 import { clampedBSplineCurve } from './internal/clampedBSpline';
 import { checkInteger, checkOutputSize, checkPointArray, checkWork } from './internal/limits';
-import { nonzeroRange } from './internal/polynomial';
+import { interpolationMask } from './interpolationMask';
 import { totalPositivityOf } from './internal/totalPositivity';
 import { bsplineDegree } from './masks/bspline';
 import { checkMask, supportLength } from './support';
 import type { Mask, Points } from './types';
+
+export { interpolationMask };
 
 /**
  * Exact points at x = i/M^level of the open curve Σ P_i b_i over [0, β], β = n − L + 1, with b the blending
@@ -43,14 +45,6 @@ export function epiControlPolygon(points: Points, mask: Mask): Float64Array {
   const n = checkEndPoints(points, basis.mask);
   const blocks = bBasisBlocks(basis.mask, 0, n - supportLength(basis.mask) + 1, { totallyPositive: true });
   return transposeApply(blocks, points, 2);
-}
-
-/** The mask without its zero end coefficients: the same φ, shifted, and the one the curve through the end points is built on. */
-export function interpolationMask(mask: Mask): Mask {
-  const { low, high } = nonzeroRange(mask.coefficients);
-  if (low <= 0 && high === mask.coefficients.length - 1) return mask;
-  if (low < 0) return mask;
-  return { coefficients: mask.coefficients.slice(low, high + 1), dilation: mask.dilation, ...(mask.source ? { source: mask.source } : {}) };
 }
 
 /** The mask an open curve through its end points is built on, and the degree m when φ is the B-spline B_m. */

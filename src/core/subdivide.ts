@@ -1,5 +1,5 @@
 import { checkPoints, controlPolygon, type Ends } from './curve';
-import { interpolationMask } from './openCurveEPI';
+import { interpolationMask } from './interpolationMask';
 import { checkFiniteOutput, checkFinitePoints, checkInteger, checkOut, checkOutputSize, checkPointShape, checkWork, closedOption } from './internal/limits';
 import { sequenceLength, subdivisionStep } from './internal/step';
 import { checkMask, phaseGrowth } from './support';

@@ -1,0 +1,10 @@
+import { nonzeroRange } from './internal/polynomial';
+import type { Mask } from './types';
+
+/** The mask without its zero end coefficients: the same φ, shifted, and the one the curve through the end points is built on. */
+export function interpolationMask(mask: Mask): Mask {
+  const { low, high } = nonzeroRange(mask.coefficients);
+  if (low <= 0 && high === mask.coefficients.length - 1) return mask;
+  if (low < 0) return mask;
+  return { coefficients: mask.coefficients.slice(low, high + 1), dilation: mask.dilation, ...(mask.source ? { source: mask.source } : {}) };
+}
