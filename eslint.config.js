@@ -60,4 +60,10 @@ export default tseslint.config(
   layer(['src/state/**'], ['ui', 'main'], 'state imports only from core and worker.'),
   layer(['src/ui/**'], ['main'], 'ui never imports main.'),
   layer(['src/main.ts'], [], ''),
+  {
+    files: ['tests/e2e/**'],
+    rules: {
+      'no-restricted-properties': ['error', { property: 'waitForTimeout', message: 'Poll for a condition (expect.poll, waitForFunction, settled()) instead of sleeping.' }],
+    },
+  },
 );

@@ -6,6 +6,10 @@ const port = Number(process.env.RIPPLET_PORT ?? 4173);
 const root = process.env.RIPPLET_DIST ?? 'dist';
 const baseURL = `http://127.0.0.1:${port}/some/sub/path/ripplet/`;
 const ci = Boolean(process.env.CI);
+// Two workers share the machine's two cores; the specs that time frames or count long tasks run alone, after
+// them (npm run test:e2e runs the projects one after the other).
+const workers = Number(process.env.RIPPLET_E2E_WORKERS ?? 2);
+const TIMED = ['**/nextFrame.spec.ts', '**/randomSession.spec.ts', '**/filesTruth.spec.ts', '**/hostileSvg.spec.ts'];
 
 // Playwright cannot download its own browser here: it drives Debian's chromium package.
 const executablePath = process.env.CHROMIUM_PATH || '/usr/bin/chromium';
@@ -22,7 +26,11 @@ const args = [
 export default defineConfig({
   testDir: 'tests/e2e',
   fullyParallel: false,
-  workers: 1,
+  workers,
+  projects: [
+    { name: 'e2e', testIgnore: TIMED },
+    { name: 'timed', testMatch: TIMED, workers: 1 },
+  ],
   retries: ci ? 1 : 0,
   forbidOnly: ci,
   timeout: 30_000,

@@ -158,6 +158,7 @@ Object.defineProperty(window, 'ripplet', {
   value: Object.freeze({
     state: () => store.getState(),
     frame: () => store.getState().frame.result,
+    tabsChecked: () => tabs.checked,
     crashWorker: () => client.crash(),
     crashCompareWorker: () => compare.crash(),
   }),

@@ -1,6 +1,6 @@
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
-import { DEFAULT_HASH, openApp } from './app';
+import { DEFAULT_HASH, openApp, settled } from './app';
 import { seriousViolations } from './axe';
 
 async function openFully(page: Page, hash = ''): Promise<void> {
@@ -33,7 +33,7 @@ const views: { name: string; viewport?: { width: number; height: number }; dark?
       for (const label of ['Show iterations', 'Function mode (S f)', 'Blending B-basis', 'Show cascade', 'Curvature comb']) {
         await page.getByLabel(label, { exact: true }).check();
       }
-      await page.waitForTimeout(800);
+      await settled(page);
     },
   },
   {
@@ -41,7 +41,7 @@ const views: { name: string; viewport?: { width: number; height: number }; dark?
     dark: true,
     open: async (page) => {
       await page.getByRole('button', { name: 'Pitolli Fig. 7', exact: true }).click();
-      await page.waitForTimeout(800);
+      await settled(page);
     },
   },
   {

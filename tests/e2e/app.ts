@@ -1,4 +1,4 @@
-import type { Locator, Page } from '@playwright/test';
+import type { Frame, Locator, Page } from '@playwright/test';
 import { expect } from './fixtures';
 import type { Mask } from '../../src/core/index';
 
@@ -115,4 +115,27 @@ export async function centreOf(locator: Locator): Promise<XY> {
   const box = await locator.boundingBox();
   if (!box) throw new Error('the element has no bounding box');
   return [box.x + box.width / 2, box.y + box.height / 2];
+}
+
+/**
+ * Waits until the page (or a frame) has drawn all it will: no change to its DOM for `frames` animation frames in a row.
+ * For pictures and audits of a whole view, where no single element says that the last panel is in.
+ */
+export async function settled(target: Page | Frame, frames = 5): Promise<void> {
+  await target.evaluate(
+    (quiet) =>
+      new Promise<void>((resolve) => {
+        let still = 0;
+        const observer = new MutationObserver(() => (still = 0));
+        observer.observe(document.documentElement, { subtree: true, childList: true, attributes: true, characterData: true });
+        const tick = (): void => {
+          if (++still >= quiet) {
+            observer.disconnect();
+            resolve();
+          } else requestAnimationFrame(tick);
+        };
+        requestAnimationFrame(tick);
+      }),
+    frames,
+  );
 }

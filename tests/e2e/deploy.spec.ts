@@ -6,6 +6,7 @@ import { join } from 'node:path';
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { DEFAULT_HASH } from './app';
+import { extraPort } from './ports';
 
 /**
  * A deploy seen from a browser that has the app cached: the server's files change under an open tab, and the new
@@ -16,7 +17,7 @@ import { DEFAULT_HASH } from './app';
 const BASE = '/deploy/ripplet/';
 
 function portOf(baseURL: string): number {
-  return Number(new URL(baseURL).port) + 3;
+  return extraPort(baseURL, 3);
 }
 
 async function serve(baseURL: string, root: string): Promise<ChildProcess> {

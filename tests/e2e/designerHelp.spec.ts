@@ -126,7 +126,8 @@ test('Stop ends a recording of Sweep h early and saves what was recorded', async
   const download = page.waitForEvent('download');
   await page.getByRole('button', { name: 'Record video', exact: true }).click();
   await expect(page.getByRole('status').filter({ hasText: 'Recording the sweep of h' })).toBeVisible();
-  await page.waitForTimeout(800);
+  // Some of the sweep is recorded before Stop: its progress bar has moved.
+  await expect.poll(() => page.locator('progress:visible').evaluate((bar) => (bar as HTMLProgressElement).value)).toBeGreaterThan(0.1);
   await page.getByRole('button', { name: 'Stop', exact: true }).click();
   const bytes = await readFile((await (await download).path())!);
   expect(bytes.length).toBeGreaterThan(0);

@@ -1,6 +1,13 @@
+import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { DEFAULT_HASH, openApp } from './app';
 import { iframe, startHostSite, type HostSite } from './hostPage';
+
+/** Waits until the framed app has written its design (the link, and with it the autosave): after that a storage fault would show. */
+async function designWritten(page: Page, key: string): Promise<void> {
+  const app = () => page.frames().find((f) => f !== page.mainFrame());
+  await expect.poll(() => app()?.evaluate(() => location.hash) ?? '').toContain(key);
+}
 
 let host: HostSite;
 test.beforeAll(async ({ baseURL }) => {
@@ -35,7 +42,7 @@ test.describe('embed=1 in an 800 × 450 frame of another site', () => {
     // An edit (which the autosave would store) brings no storage banner either.
     await frame.getByRole('slider', { name: 'h', exact: true }).fill('0.25');
     await expect(frame.getByRole('slider', { name: 'h', exact: true })).toHaveValue('0.25');
-    await page.waitForTimeout(800);
+    await designWritten(page, 'h=0.25');
     await expect(frame.locator('.notice')).toHaveCount(0);
   });
 
@@ -43,7 +50,7 @@ test.describe('embed=1 in an 800 × 450 frame of another site', () => {
     const frame = await host.open(page, iframe(`${baseURL}`));
     await expect(frame.locator('svg[aria-label="Curve editor"] path.curve')).toHaveAttribute('d', /^M/);
     await frame.getByRole('slider', { name: 'h', exact: true }).fill('0.25');
-    await page.waitForTimeout(800);
+    await designWritten(page, 'h=0.25');
     await expect(frame.locator('.notice')).toHaveCount(0);
   });
 });

@@ -30,8 +30,9 @@ test('after the user zooms in, a new frame keeps their view instead of fitting a
   for (let i = 0; i < 6; i++) await page.mouse.wheel(0, -200);
   await expect.poll(() => overflow(page)).toBeGreaterThan(0);
   const zoomed = await overflow(page);
+  const before = await curve(page).getAttribute('d');
   await page.getByRole('slider', { name: 'h', exact: true }).focus();
-  await page.keyboard.press('ArrowLeft');
-  await page.waitForTimeout(200);
+  await page.keyboard.press('ArrowRight');
+  await expect(curve(page)).not.toHaveAttribute('d', before!);
   expect(await overflow(page)).toBeGreaterThan(zoomed / 2);
 });

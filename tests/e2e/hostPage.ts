@@ -1,5 +1,6 @@
 import { createServer, type Server } from 'node:http';
 import type { FrameLocator, Page } from '@playwright/test';
+import { extraPort } from './ports';
 
 /**
  * Another site for the app to be framed by: a page served from 'localhost' on the next port (RIPPLET_PORT + 1),
@@ -14,7 +15,7 @@ export interface HostSite {
 
 export async function startHostSite(baseURL: string): Promise<HostSite> {
   let body = '';
-  const port = Number(new URL(baseURL).port) + 1;
+  const port = extraPort(baseURL, 1);
   const server: Server = createServer((_, response) => {
     response.writeHead(200, { 'Content-Type': 'text/html; charset=utf-8' });
     response.end(`<!doctype html><html lang="en"><title>Lecture</title><body style="margin:0">${body}</body></html>`);

@@ -1,7 +1,7 @@
 import { mkdirSync, readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
-import { DEFAULT_HASH, maskTitles, openApp } from './app';
+import { DEFAULT_HASH, maskTitles, openApp, settled } from './app';
 import { iframe, startHostSite, type HostSite } from './hostPage';
 import { imageDir } from './imageDir';
 
@@ -70,7 +70,8 @@ for (const [device, size] of [['phone', PHONE], ['desktop', DESKTOP]] as const) 
       await toolbarButton(page, 'Present');
       await expect(page.getByRole('button', { name: 'Leave presentation' })).toBeVisible();
       await page.evaluate(() => window.scrollTo(0, 0));
-      await page.waitForTimeout(300);
+      await drawn(page);
+      await settled(page);
       await save(page, `present-${device}`, size);
     });
 
@@ -82,7 +83,7 @@ for (const [device, size] of [['phone', PHONE], ['desktop', DESKTOP]] as const) 
       const top = device === 'phone' ? (await page.locator('svg[aria-label="Curve editor"]').boundingBox())!.y - 40 : 0;
       await page.evaluate((y) => window.scrollTo(0, y), top);
       await drawn(page);
-      await page.waitForTimeout(300);
+      await settled(page);
       await save(page, `compare-${device}`, size);
     });
 
@@ -95,7 +96,7 @@ for (const [device, size] of [['phone', PHONE], ['desktop', DESKTOP]] as const) 
       </main>`;
       const app = await host.open(page, body);
       await expect(app.locator('svg[aria-label="Curve editor"] path.curve')).toHaveAttribute('d', /^M/);
-      await page.waitForTimeout(500);
+      await settled(page.frames().find((f) => f !== page.mainFrame())!);
       await save(page, `embed-${device}`, size);
     });
   });

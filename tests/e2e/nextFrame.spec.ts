@@ -1,6 +1,6 @@
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
-import { openApp, slider } from './app';
+import { openApp, settled, slider } from './app';
 
 /**
  * The app's own probe (src/ui/latency.ts) says, in each ripplet:input-to-paint measure, how many animation
@@ -22,9 +22,9 @@ async function openAfterSlowStart(page: Page): Promise<void> {
   const cdp = await page.context().newCDPSession(page);
   await cdp.send('Emulation.setCPUThrottlingRate', { rate: 20 });
   await openApp(page);
-  await page.waitForTimeout(1500);
+  await settled(page);
   await cdp.send('Emulation.setCPUThrottlingRate', { rate: 1 });
-  await page.waitForTimeout(300);
+  await settled(page);
 }
 
 // A page loaded on a CPU slowed twentyfold takes seconds; a busy machine doubles that.

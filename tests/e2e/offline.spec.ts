@@ -4,6 +4,7 @@ import { existsSync, readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { DEFAULT_HASH, maskTitles } from './app';
+import { extraPort } from './ports';
 
 /**
  * The offline reload needs a server that can really be switched off, so this spec starts its own copy of the
@@ -11,7 +12,7 @@ import { DEFAULT_HASH, maskTitles } from './app';
  */
 
 function serverPort(baseURL: string): number {
-  return Number(new URL(baseURL).port) + 2;
+  return extraPort(baseURL, 2);
 }
 
 async function startServer(baseURL: string, base: string): Promise<ChildProcess> {

@@ -16,6 +16,10 @@ async function nudge(page: Page): Promise<void> {
   await expect.poll(() => curveData(page)).not.toBe(before);
 }
 
+/** How many writes the patched storage has refused so far. */
+const refusedWrites = (page: Page) => (): Promise<number> =>
+  page.evaluate(() => (window as unknown as { refusedWrites: number }).refusedWrites);
+
 /** Makes every read of window.localStorage throw, as a browser that refuses the page storage does. */
 async function blockStorage(page: Page): Promise<void> {
   await page.addInitScript(() => {
@@ -30,23 +34,28 @@ async function blockStorage(page: Page): Promise<void> {
 
 test('a full storage (QuotaExceededError) gives one warning while editing, and the app keeps working', async ({ page }) => {
   await page.addInitScript(() => {
+    const w = window as unknown as { refusedWrites: number };
+    w.refusedWrites = 0;
     Storage.prototype.setItem = function setItem(): void {
+      w.refusedWrites++;
       throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
     };
   });
   await openApp(page, DEFAULT_HASH);
   await nudge(page);
-  // The tab records its design at start, and the autosave writes 400 ms after an edit: one warning for all.
-  await page.waitForTimeout(600);
+  // The tab records its design at start, and the autosave writes after an edit: one warning for all.
+  const afterFirst = await expect.poll(refusedWrites(page)).toBeGreaterThan(0).then(() => refusedWrites(page)());
   await nudge(page);
+  await expect.poll(refusedWrites(page)).toBeGreaterThan(afterFirst);
   const warning = page.getByRole('status').filter({ hasText: 'browser storage is full (QuotaExceededError) while autosaving' });
   await expect(warning).toHaveCount(1);
   await expect(warning).toContainText('export your design as JSON');
 
   // Later edits work and do not repeat the warning.
+  const beforeLater = await refusedWrites(page)();
   await nudge(page);
   await nudge(page);
-  await page.waitForTimeout(600);
+  await expect.poll(refusedWrites(page)).toBeGreaterThan(beforeLater);
   await expect(warning).toHaveCount(1);
 
   // Saving a named design says why it failed; the dialog and the app stay usable.

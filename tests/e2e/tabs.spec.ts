@@ -26,6 +26,9 @@ async function newTab(context: BrowserContext): Promise<Page> {
   return page;
 }
 
+/** Waits until the tab has looked at the others at start: what it keeps is kept, and what it offers is on screen. */
+const tabsChecked = (page: Page): Promise<void> =>
+  page.evaluate(() => (window as unknown as { ripplet: { tabsChecked(): Promise<void> } }).ripplet.tabsChecked());
 const recovery = (page: Page) => page.getByRole('dialog', { name: 'Unsaved designs from other tabs' });
 
 for (const order of ['A, then B', 'B, then A'] as const) {
@@ -99,12 +102,12 @@ test('a reloaded tab opens its own design again and offers nothing', async ({ pa
   await expect.poll(() => storedPoint(page, 2)).toEqual(edited.points[1]);
   await page.reload();
   await expect.poll(() => design(page)).toEqual(edited);
-  await page.waitForTimeout(300);
+  await tabsChecked(page);
   await expect(recovery(page)).toHaveCount(0);
   await page.goto('about:blank');
   await openApp(page);
   expect(await design(page)).toEqual(edited);
-  await page.waitForTimeout(300);
+  await tabsChecked(page);
   await expect(recovery(page)).toHaveCount(0);
 });
 
@@ -115,7 +118,7 @@ test('tabs that only looked at links, and closed without an edit, leave nothing 
     await page.close({ runBeforeUnload: true });
   }
   const c = await newTab(context);
-  await c.waitForTimeout(300);
+  await tabsChecked(c);
   await expect(recovery(c)).toHaveCount(0);
   expect(await c.evaluate(() => localStorage.getItem('ripplet/designs'))).toBeNull();
 });

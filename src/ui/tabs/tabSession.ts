@@ -16,6 +16,8 @@ export interface TabSession {
   readonly autosave: Autosave;
   /** Runs `write` on pagehide before the tab's record is marked closed (the design writes' flush). */
   beforeClose(write: () => void): void;
+  /** Settles once the start-up look at the other tabs is over: their designs kept, and any offer on screen. */
+  readonly checked: Promise<void>;
 }
 
 /** What the tab session works with: the store and its dispatch, the browser's storage (null: none), and how the page started. */
@@ -39,7 +41,7 @@ export function connectTabSession(page: Window, { store, dispatch, storage, star
   // embed keeps its work in memory and is no tab of the user's: it hears nothing of the other tabs.
   if (storage === null || store.getState().view.embed) {
     page.addEventListener('pagehide', () => closing.forEach((write) => write()));
-    return { autosave: createAutosave(storage, { delayMs: 400 }), beforeClose };
+    return { autosave: createAutosave(storage, { delayMs: 400 }), beforeClose, checked: Promise.resolve() };
   }
   const tab = newTabId(page);
   holdTabLock(page, tab);
@@ -71,10 +73,11 @@ export function connectTabSession(page: Window, { store, dispatch, storage, star
     notify('info', `Another tab saved a different design at ${shortTime(read.record.at)}. Both are kept: each tab autosaves its own, and Ripplet opened without a link offers the other.`);
   });
 
-  void liveTabs(page).then((live) => {
+  const checked = liveTabs(page).then((live) => new Promise<void>((done) => keepGoneTabs(live, done)));
+  function keepGoneTabs(live: Awaited<ReturnType<typeof liveTabs>>, done: () => void): void {
     const now = Date.now();
     const entries = readTabEntries(storage, now);
-    if (!entries.ok) return;
+    if (!entries.ok) return done();
     for (const text of entries.setAside) notify('warning', sentence(text));
     const saved = listSaved(storage);
     if (saved.ok) for (const text of saved.setAside) notify('warning', sentence(text));
@@ -96,10 +99,13 @@ export function connectTabSession(page: Window, { store, dispatch, storage, star
     const offered = startup.fromLink ? [] : kept.filter((k) => k.offered);
     const quiet = kept.filter((k) => !offered.includes(k));
     if (quiet.length > 0) notify('info', `Kept ${quiet.length === 1 ? "a closed tab's unsaved design" : `${quiet.length} closed tabs' unsaved designs`} in Saved designs: ${quiet.map((k) => `'${k.name}'`).join(', ')}.`);
-    if (offered.length === 0) return;
+    if (offered.length === 0) return done();
     // The dialog's code comes with Saved designs' (toolbar/fileTools.ts), where the designs it offers are kept.
-    const failed = (text: string): void => notify('warning', `${text} The closed tabs' designs are in Saved designs.`);
-    withChunk(fileToolsChunk, 'The offer to reopen closed tabs', failed, ({ showRecoveryDialog }) =>
+    const failed = (text: string): void => {
+      notify('warning', `${text} The closed tabs' designs are in Saved designs.`);
+      done();
+    };
+    withChunk(fileToolsChunk, 'The offer to reopen closed tabs', failed, ({ showRecoveryDialog }) => {
       showRecoveryDialog(page.document.body, offered, {
         storage,
         notify,
@@ -107,8 +113,9 @@ export function connectTabSession(page: Window, { store, dispatch, storage, star
           dispatch({ type: 'loadDesign', design });
           notify('info', `Opened '${name}' (Undo goes back)`);
         },
-      }),
-    );
-  });
-  return { autosave, beforeClose };
+      });
+      done();
+    });
+  }
+  return { autosave, beforeClose, checked };
 }
