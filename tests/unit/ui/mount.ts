@@ -2,6 +2,7 @@ import { initialState } from '../../../src/state/defaults';
 import { createStore, type Store } from '../../../src/state/store';
 import type { Action, AppState, Design } from '../../../src/state/types';
 import type { Dispatch, View } from '../../../src/ui/view';
+import type { FrameResult } from '../../../src/worker/protocol';
 
 export interface Mounted {
   readonly root: HTMLElement;
@@ -10,6 +11,8 @@ export interface Mounted {
   readonly actions: Action[];
   /** Draws the view from the store's state now, as the frame loop would in the next animation frame. */
   readonly render: () => void;
+  /** Hands the view a computed frame, as the worker's reply would, and draws. */
+  readonly show: (frame: FrameResult | null) => void;
 }
 
 /**
@@ -26,10 +29,15 @@ export function mount(create: (root: HTMLElement, dispatch: Dispatch) => View, d
     store.dispatch(action);
   };
   const view = create(root, dispatch);
-  const render = (): void => view.render(store.getState(), null);
+  let frame: FrameResult | null = null;
+  const render = (): void => view.render(store.getState(), frame);
+  const show = (next: FrameResult | null): void => {
+    frame = next;
+    render();
+  };
   store.subscribe(render);
   render();
-  return { root, store, actions, render };
+  return { root, store, actions, render, show };
 }
 
 export function unmount(): void {
@@ -56,4 +64,24 @@ export function typeInto(input: HTMLInputElement, text: string): void {
   input.value = text;
   input.dispatchEvent(new win.Event('input', { bubbles: true }));
   input.dispatchEvent(new win.Event('change', { bubbles: true }));
+}
+
+interface Matrix { readonly a: number; readonly b: number; readonly c: number; readonly d: number; readonly e: number; readonly f: number }
+const IDENTITY: Matrix & { inverse(): Matrix } = { a: 1, b: 0, c: 0, d: 1, e: 0, f: 0, inverse: () => IDENTITY };
+
+/**
+ * happy-dom lays nothing out: an SVG's screen matrix is missing. Gives every <svg> the layout of one placed at the
+ * page's origin at its natural scale and the given size, so that client coordinates are its own (d3's pointer() reads them so).
+ */
+export function layOutSvgAtOrigin(width = 400, height = 300): void {
+  const proto = window.SVGSVGElement.prototype as unknown as Record<string, unknown>;
+  proto['getScreenCTM'] = () => IDENTITY;
+  proto['getBoundingClientRect'] = () => new window.DOMRect(0, 0, width, height);
+  proto['createSVGPoint'] = () => ({
+    x: 0,
+    y: 0,
+    matrixTransform(this: { x: number; y: number }, m: Matrix) {
+      return { x: m.a * this.x + m.c * this.y + m.e, y: m.b * this.x + m.d * this.y + m.f };
+    },
+  });
 }

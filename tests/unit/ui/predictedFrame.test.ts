@@ -1,33 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import { limitPoints, makeMask, maskInfo, refinableValues } from '../../../src/core/index';
 import { initialState } from '../../../src/state/defaults';
 import type { AppState, Design, Point } from '../../../src/state/types';
 import { createFramePredictor, movedPoint } from '../../../src/ui/predictedFrame';
-import type { FrameResult } from '../../../src/worker/protocol';
+import { frameOf } from './frames';
 
 const hexagon: readonly Point[] = Array.from({ length: 6 }, (_, i) => [Math.cos(i), Math.sin(2 * i)] as const);
 const base: Design = { scheme: { family: 'pitolli', h: 0.5, N: 2, M: 3 }, points: hexagon, closed: true, ends: 'free', level: 'auto' };
-
-/** A worker frame as computeFrame gives it: the exact limit points at `level` and φ at `phiLevel`. */
-function frameOf(design: Design, id: number, level = 3, phiLevel = 5): FrameResult {
-  const mask = makeMask(design.scheme);
-  return {
-    type: 'frame',
-    id,
-    scheme: design.scheme,
-    mask: mask.coefficients.slice(),
-    dilation: mask.dilation,
-    curve: limitPoints(Float64Array.from(design.points.flat()), mask, level, { closed: design.closed }),
-    phi: refinableValues(mask, phiLevel),
-    phiLevel,
-    levels: [],
-    info: maskInfo(mask),
-    level,
-    capped: false,
-    computeMs: 1,
-    schemeMs: 0,
-  };
-}
 
 const movePoint = (design: Design, index: number, point: Point): Design => ({
   ...design, points: design.points.map((p, i) => (i === index ? point : p)),
