@@ -1,8 +1,9 @@
 import { createServer, type Server } from 'node:http';
 import type { FrameLocator, Page } from '@playwright/test';
+import { extraPort } from './ports';
 
 /**
- * Another site for the app to be framed by: a page served from 'localhost' on the next port (RIPPLET_PORT + 1),
+ * Another site for the app to be framed by: a page served from 'localhost' on the worker's first extra port (ports.ts),
  * while the app is served from 127.0.0.1, so the app's frame is cross-origin and cross-site. It is a real server,
  * not a routed reply: Chrome lets only a page known to be on the local network frame a local one.
  */
@@ -23,7 +24,7 @@ export type HostFiles = Readonly<Record<string, { readonly type: string; readonl
 export async function startHostSite(baseURL: string, files: HostFiles = {}): Promise<HostSite> {
   let body = '';
   let head: string | undefined;
-  const port = Number(new URL(baseURL).port) + 1;
+  const port = extraPort(baseURL, 1);
   const server: Server = createServer((request, response) => {
     const file = files[new URL(request.url ?? '/', 'http://localhost').pathname];
     if (file !== undefined) {
