@@ -1,7 +1,8 @@
-// npm run build:lib: src/core as ES modules with type declarations in lib/, the package's contents.
+// npm run build:lib: src/core as ES modules with type declarations in lib/, the package's contents, and
+// <ripplet-editor> (src/element.ts) bundled by Vite into lib/element/ for ripplet/element, with its declarations.
 // tsc emits one file per module; Node needs the extensions that the sources leave out, so they are added.
 import { spawnSync } from 'node:child_process';
-import { existsSync, readdirSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
+import { copyFileSync, existsSync, readdirSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -31,4 +32,33 @@ function walk(dir) {
   }
 }
 walk(lib);
-console.error('build:lib: wrote lib/ (ES modules and .d.ts of src/core)');
+
+// The element is the app's views, state and worker: one module of its own (d3 and the styles inside it, the
+// worker a file beside it), so that the package still installs no dependency.
+const { build } = await import('vite');
+const elementDir = join(lib, 'element');
+await build({
+  configFile: false,
+  root,
+  logLevel: 'warn',
+  base: './',
+  worker: { format: 'es' },
+  build: {
+    target: 'es2022',
+    outDir: elementDir,
+    emptyOutDir: true,
+    copyPublicDir: false,
+    sourcemap: false,
+    lib: { entry: join(root, 'src/element.ts'), formats: ['es'], fileName: () => 'element.js' },
+  },
+});
+// src/ui/element/api.ts holds types only: it is its own declaration file.
+copyFileSync(join(root, 'src/ui/element/api.ts'), join(elementDir, 'api.d.ts'));
+writeFileSync(join(elementDir, 'element.d.ts'), `import type { RippletEditorElement } from './api.js';
+export type { RippletEditorElement, RippletEditorEventMap, RippletState } from './api.js';
+/** <ripplet-editor>'s class: importing ripplet/element defines the element under that name. */
+export declare const RippletEditor: { new (): RippletEditorElement; readonly prototype: RippletEditorElement; readonly observedAttributes: readonly string[] };
+/** Defines <ripplet-editor> once (under another name if given); a second call does nothing. */
+export declare function defineRippletEditor(name?: string): void;
+`);
+console.error('build:lib: wrote lib/ (ES modules and .d.ts of src/core, and lib/element/)');

@@ -22,6 +22,7 @@ test('npm pack, then install the tarball offline in an empty folder, runs the ex
     const paths = files.map((f) => f.path);
     assert.ok(paths.includes('lib/index.js') && paths.includes('lib/index.d.ts'), 'the tarball holds the build and its declarations');
     assert.ok(paths.includes('examples/phi-and-curve.mjs'));
+    assert.ok(paths.includes('lib/element/element.js') && paths.includes('lib/element/element.d.ts'), 'ripplet/element and its types');
     assert.ok(!paths.some((p) => p.startsWith('src/') || p.startsWith('tests/')), 'only the library, not the app or its tests');
 
     const app = join(folder, 'app');
@@ -46,6 +47,22 @@ test('npm pack, then install the tarball offline in an empty folder, runs the ex
       + 'export const smooth: number = info.smoothness + curve.length;\n');
     writeFileSync(join(app, 'tsconfig.json'), JSON.stringify({ compilerOptions: { module: 'nodenext', moduleResolution: 'nodenext', strict: true, noEmit: true, lib: ['ES2022'], types: [] }, include: ['check.ts'] }));
     execFileSync(process.execPath, [join(root, 'node_modules/typescript/bin/tsc'), '-p', app], { cwd: app, encoding: 'utf8' });
+
+    // A page's script that uses <ripplet-editor>: ripplet/element's types, and the element in the DOM's own maps.
+    writeFileSync(join(app, 'page.ts'), "import { defineRippletEditor, RippletEditor, type RippletEditorElement, type RippletState } from 'ripplet/element';\n"
+      + "defineRippletEditor('course-editor');\n"
+      + "const editor: RippletEditorElement = document.createElement('ripplet-editor');\n"
+      + 'editor.h = 0.25;\n'
+      + "editor.points = '0,0;1,0;1,1';\n"
+      + "editor.addEventListener('change', (event) => { const state: RippletState = event.detail; console.log(state.design.scheme, state.link); });\n"
+      + 'const refused: string | null = editor.set({ scheme: \'bspline\', n: 3 });\n'
+      + 'export const names: readonly string[] = RippletEditor.observedAttributes;\n'
+      + 'export const ok: boolean = refused === null && editor instanceof HTMLElement;\n');
+    writeFileSync(join(app, 'tsconfig.page.json'), JSON.stringify({ compilerOptions: { module: 'nodenext', moduleResolution: 'nodenext', strict: true, noEmit: true, lib: ['ES2022', 'DOM'], types: [] }, include: ['page.ts'] }));
+    execFileSync(process.execPath, [join(root, 'node_modules/typescript/bin/tsc'), '-p', join(app, 'tsconfig.page.json')], { cwd: app, encoding: 'utf8' });
+    // The element must not type-check everything: a wrong property type is an error.
+    writeFileSync(join(app, 'page.ts'), "import type { RippletEditorElement } from 'ripplet/element';\nexport const bad = (e: RippletEditorElement) => { e.closed = 'yes'; };\n");
+    assert.throws(() => execFileSync(process.execPath, [join(root, 'node_modules/typescript/bin/tsc'), '-p', join(app, 'tsconfig.page.json')], { cwd: app, encoding: 'utf8', stdio: 'pipe' }), (error) => /not assignable/.test(String(error.stdout)));
   } finally {
     rmSync(folder, { recursive: true, force: true });
   }

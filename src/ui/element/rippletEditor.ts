@@ -7,7 +7,7 @@ import { createElementApp, type ElementApp } from './elementApp';
 import { elementSheets, replaceOwnSheet } from './elementSheets';
 
 /** The attributes that are the design's: each change is applied as a partial design (state/embed/designPatch.ts). */
-const DESIGN_ATTRIBUTES = ['scheme', 'h', 'n', 'm', 'l', 'points', 'closed', 'figure'] as const;
+const DESIGN_ATTRIBUTES = ['scheme', 'h', 'n', 'm', 'l', 'a', 'points', 'closed', 'ends', 'level', 'figure'] as const;
 
 const numberOr = (value: unknown): number | undefined => (typeof value === 'number' ? value : undefined);
 

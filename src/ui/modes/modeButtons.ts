@@ -2,6 +2,8 @@ import type { Notify } from '../toolbar/copyLink';
 import { createLinkCopier } from '../toolbar/copyLink';
 import type { AppState } from '../../state/types';
 import { textButton } from '../dom';
+import { t } from '../../i18n/catalog';
+import { elementSnippetFor } from './elementSnippet';
 import { embedSnippetFor } from './shareEmbed';
 
 const EMBED_WORDS = {
@@ -10,7 +12,10 @@ const EMBED_WORDS = {
   selected: 'The embed code is selected in the field beside the toolbar: press Ctrl+C (⌘C) to copy it',
 };
 
-/** The toolbar's view group: Present (presentation mode) and Embed (copies an <iframe> of the current design); returns the group. */
+/**
+ * The toolbar's view group: Present (presentation mode), Embed (copies an <iframe> of the current design) and
+ * Element (copies the <script> and <ripplet-editor> of it); returns the group.
+ */
 export function createModeButtons(toolbar: HTMLElement, options: {
   readonly getState: () => AppState;
   readonly notify: Notify;
@@ -29,5 +34,8 @@ export function createModeButtons(toolbar: HTMLElement, options: {
   const copy = createLinkCopier(group, options.notify, EMBED_WORDS);
   const embed = textButton(group, 'Embed', 'embed-button', () => copy(embedSnippetFor(doc.location, options.getState())));
   embed.title = 'Copy an <iframe> that shows this design, with its sliders, in another page (embed=1 in the link)';
+  const copyElement = createLinkCopier(group, options.notify, { field: t('embed.elementField'), copied: t('embed.elementCopied'), selected: t('embed.elementSelected') });
+  const element = textButton(group, t('embed.elementButton'), 'element-button', () => copyElement(elementSnippetFor(doc.location, options.getState())));
+  element.title = t('embed.elementButtonTitle');
   return group;
 }
