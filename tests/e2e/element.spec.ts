@@ -1,5 +1,6 @@
 import type { Locator, Page } from '@playwright/test';
 import { test, expect } from './fixtures';
+import { openApp } from './app';
 import { startHostSite, type HostSite } from './hostPage';
 import { TOUCH_DEVICES, touchGesture } from './touch';
 
@@ -111,4 +112,25 @@ test.describe('on a phone', () => {
     // The other element did not move.
     expect(await page.locator('#b').evaluate((el) => (el as unknown as { points: number[][] }).points[0])).toEqual([0, 0]);
   });
+});
+
+test('Element copies a <script> and a <ripplet-editor> of the current design, which a foreign page shows as it is', async ({ page, context, baseURL }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  await openApp(page, '#family=bspline&N=2&M=2&closed=0&pts=0,0;1,1;2,0;3,1;4,0');
+  await page.getByRole('button', { name: 'Element', exact: true }).click();
+  await expect(page.getByRole('status').filter({ hasText: 'Element code copied' })).toBeVisible();
+  const snippet = await page.evaluate(() => navigator.clipboard.readText());
+  expect(snippet).toContain(`<script type="module" src="${baseURL}element.js"></script>`);
+  expect(snippet).toContain('scheme="bspline" n="2" m="2" points="0,0;1,1;2,0;3,1;4,0" closed="false"');
+  const appCurve = await page.locator('svg[aria-label="Curve editor"] path.curve').getAttribute('d');
+
+  await host.open(page, `${snippet}<script src="/host.js"></script>`, { head: head(new URL(baseURL!).origin) });
+  const editor = page.locator('ripplet-editor svg[aria-label="Curve editor"]');
+  await expect(editor.locator('.handle')).toHaveCount(5);
+  await expect(editor.locator('path.curve')).toHaveAttribute('d', /^M/);
+  const state = await page.locator('ripplet-editor').evaluate((el) => (el as unknown as { state: { design: Record<string, unknown> } }).state.design);
+  expect(state).toMatchObject({ scheme: 'bspline', N: 2, M: 2, closed: false, points: [[0, 0], [1, 1], [2, 0], [3, 1], [4, 0]] });
+  // Level auto: as fine as the element's own size asks, which need not be the app's.
+  expect(appCurve).toMatch(/^M/);
+  expect((await editor.locator('path.curve').getAttribute('d'))!.match(/-?\d+(?:\.\d+)?(?:e-?\d+)?/g)!.length / 2).toBeGreaterThan(100);
 });
