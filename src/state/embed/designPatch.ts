@@ -1,3 +1,4 @@
+import { t } from '../../i18n/catalog';
 import { writeCompare } from '../compare/link';
 import { designsEqual } from '../design';
 import { closeFigureActions } from '../figures/actions';
@@ -34,12 +35,12 @@ function text(value: unknown): string | null {
 /** points as [[x, y], …] or as the link writes them ("x,y;x,y;…"). */
 function pointsText(value: unknown): Result<{ readonly text: string }> {
   if (typeof value === 'string') return { ok: true, text: value };
-  if (!Array.isArray(value)) return { ok: false, error: 'points must be [[x, y], …] or "x,y;x,y;…"' };
+  if (!Array.isArray(value)) return { ok: false, error: t('embedApi.pointsShape') };
   const pairs: string[] = [];
   for (const [index, point] of value.entries()) {
     const [x, y] = Array.isArray(point) && point.length === 2 ? point.map(text) : [null, null];
     if (typeof point?.[0] !== 'number' || typeof point?.[1] !== 'number' || x == null || y == null) {
-      return { ok: false, error: `points: point ${index + 1} must be [x, y] with finite numbers` };
+      return { ok: false, error: t('embedApi.pointNumbers', { index: index + 1 }) };
     }
     pairs.push(`${x},${y}`);
   }
@@ -65,10 +66,10 @@ function paramKey(input: Record<string, unknown>, key: string, keys: readonly st
 
 /** The design a patch gives over `state`, and its figure; a message in the link's words when it is refused. */
 export function readPatch(state: AppState, input: unknown): PatchResult {
-  if (!isRecord(input)) return { ok: false, error: 'the design must be an object such as { "h": 0.25 }' };
+  if (!isRecord(input)) return { ok: false, error: t('embedApi.designObject') };
   for (const key of Object.keys(input)) {
     if (!(OTHER_KEYS as readonly string[]).includes(key) && !isParamName(key)) {
-      return { ok: false, error: `unknown key ${quoted(key)} (expected ${PATCH_KEYS.join(', ')})` };
+      return { ok: false, error: t('embedApi.unknownKey', { key: quoted(key), keys: PATCH_KEYS.join(', ') }) };
     }
   }
   let figure: string | null | undefined;
@@ -77,7 +78,7 @@ export function readPatch(state: AppState, input: unknown): PatchResult {
     const value = input.figure;
     if (value === null || value === '') figure = null;
     else {
-      const read = typeof value === 'string' ? figureKey.read(value) : { ok: false as const, error: 'figure must be a figure id such as pitolli-4, or null' };
+      const read = typeof value === 'string' ? figureKey.read(value) : { ok: false as const, error: t('embedApi.figureId') };
       if (!read.ok) return read;
       const designed = figureKey.design!(read.value);
       if (!designed.ok) return { ok: false, error: designed.error.replace(', and the link has no family to open instead', '') };
@@ -96,7 +97,7 @@ export function readPatch(state: AppState, input: unknown): PatchResult {
   const { keys } = FAMILY_KEYS[family];
   for (const key of Object.keys(input)) {
     if (isParamName(key) && !ownParam(keys, key)) {
-      return { ok: false, error: `${key} is not a parameter of scheme ${family} (its parameters: ${keys.join(', ')})` };
+      return { ok: false, error: t('embedApi.notAParameter', { key, family, keys: keys.join(', ') }) };
     }
   }
   // The parameters not given keep their values, or take the new family's own when the family changes.
@@ -107,19 +108,19 @@ export function readPatch(state: AppState, input: unknown): PatchResult {
     if (given === undefined) continue;
     const value = input[given];
     const written = key === 'a' && Array.isArray(value) ? value.map(text).join(',') : text(value);
-    if (written === null) return { ok: false, error: `${key} must be a number, got ${quoted(JSON.stringify(value) ?? String(value))}` };
+    if (written === null) return { ok: false, error: t('embedApi.number', { key, value: quoted(JSON.stringify(value) ?? String(value)) }) };
     pairs.set(key, written);
   }
   if (base.compare !== undefined) pairs.set('compare', writeCompare(base.compare));
 
   if (Object.hasOwn(input, 'closed')) {
     const closed = closedText(input.closed);
-    if (closed === null) return { ok: false, error: `closed must be true or false, got ${quoted(JSON.stringify(input.closed) ?? String(input.closed))}` };
+    if (closed === null) return { ok: false, error: t('embedApi.closed', { value: quoted(JSON.stringify(input.closed) ?? String(input.closed)) }) };
     pairs.set('closed', closed);
   } else pairs.set('closed', base.closed ? '1' : '0');
   for (const key of ['ends', 'level'] as const) {
     const value = Object.hasOwn(input, key) ? text(input[key]) : String(base[key]);
-    if (value === null) return { ok: false, error: `${key} must be text or a number` };
+    if (value === null) return { ok: false, error: t('embedApi.textOrNumber', { key }) };
     pairs.set(key, value);
   }
   const points = Object.hasOwn(input, 'points') ? pointsText(input.points) : { ok: true as const, text: base.points.map(([x, y]) => `${formatNumber(x)},${formatNumber(y)}`).join(';') };

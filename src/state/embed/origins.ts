@@ -1,3 +1,4 @@
+import { t } from '../../i18n/catalog';
 import { quoted } from '../messages';
 import type { Read } from '../link/read';
 
@@ -25,15 +26,15 @@ export function readOrigins(text: string): Read<readonly string[]> {
   try {
     decoded = decodeURIComponent(text);
   } catch {
-    return { ok: false, error: `origin: malformed percent-encoding in ${quoted(text.slice(0, 40))}` };
+    return { ok: false, error: t('embedApi.originEncoding', { text: quoted(text.slice(0, 40)) }) };
   }
   const parts = decoded.split(',').map((part) => part.trim()).filter((part) => part !== '');
-  if (parts.length === 0) return { ok: false, error: 'origin is empty (expected an origin such as https://course.example)' };
-  if (parts.length > MAX_ORIGINS) return { ok: false, error: `origin names ${parts.length} origins; at most ${MAX_ORIGINS}` };
+  if (parts.length === 0) return { ok: false, error: t('embedApi.originEmpty') };
+  if (parts.length > MAX_ORIGINS) return { ok: false, error: t('embedApi.originCount', { count: String(parts.length), max: String(MAX_ORIGINS) }) };
   const origins: string[] = [];
   for (const part of parts) {
     const origin = originOf(part);
-    if (origin === null) return { ok: false, error: `origin must be origins such as https://course.example (scheme, host and port, no path), got ${quoted(part.slice(0, 60))}` };
+    if (origin === null) return { ok: false, error: t('embedApi.originShape', { text: quoted(part.slice(0, 60)) }) };
     if (!origins.includes(origin)) origins.push(origin);
   }
   return { ok: true, value: origins };

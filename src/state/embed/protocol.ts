@@ -1,3 +1,4 @@
+import { t } from '../../i18n/catalog';
 import { currentExtras, stateLink } from '../link/link';
 import { EXTRA_NAMES, extraKey } from '../link/extras';
 import { FAMILY_KEYS } from '../link/schemeKeys';
@@ -31,7 +32,7 @@ export function readHostMessage(data: unknown): ReadMessage {
   const withId = id === undefined ? {} : { id };
   const refuse = (reason: string): ReadMessage => ({ kind: 'refused', type, reason, ...withId });
   if (data.version !== undefined && data.version !== PROTOCOL_VERSION) {
-    return refuse(`version ${quoted(String(data.version))} is not spoken here (this embed speaks version ${PROTOCOL_VERSION})`);
+    return refuse(t('embedApi.version', { version: quoted(String(data.version)), spoken: String(PROTOCOL_VERSION) }));
   }
   if (type === 'ripplet:get') return { kind: 'get', ...withId };
   if (type === 'ripplet:set') {
@@ -40,7 +41,7 @@ export function readHostMessage(data: unknown): ReadMessage {
     const design = Object.hasOwn(data, 'design') ? data.design : fields;
     return { kind: 'set', design, ...withId };
   }
-  return refuse(`unknown message type ${quoted(type, 40)} (expected ripplet:get or ripplet:set)`);
+  return refuse(t('embedApi.unknownType', { type: quoted(type, 40) }));
 }
 
 /** The design and the view as a host reads them: the names ripplet:set takes, and the link's own keys. */

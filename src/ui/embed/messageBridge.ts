@@ -1,3 +1,4 @@
+import { t } from '../../i18n/catalog';
 import { originAllowed } from '../../state/embed/origins';
 import { appMessage, embedState, readHostMessage, setActions } from '../../state/embed/protocol';
 import { stateLink } from '../../state/link/link';
@@ -49,7 +50,7 @@ export function connectMessageBridge(win: Window, options: MessageBridgeOptions)
     const withId = read.id === undefined ? {} : { id: read.id };
     const request = typeof (event.data as { type?: unknown }).type === 'string' ? (event.data as { type: string }).type : '';
     if (!originAllowed(origins, event.origin)) {
-      post(appMessage('error', { ...withId, request, reason: `messages from ${event.origin} are not accepted: this embed's link allows only ${origins!.join(', ')}` }), event.origin);
+      post(appMessage('error', { ...withId, request, reason: t('embedApi.foreignOrigin', { origin: event.origin, allowed: origins!.join(', ') }) }), event.origin);
       return;
     }
     known = event.origin;
