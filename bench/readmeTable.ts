@@ -1,5 +1,5 @@
 import type { BrowserResults, GestureRow } from './browser';
-import type { BundleRow } from './bundle';
+import type { BundleRow, LibraryRow } from './bundle';
 import type { KernelRow } from './kernel';
 import type { LighthouseRow } from './lighthouse';
 import type { LoadRow } from './load';
@@ -20,7 +20,8 @@ export interface BenchResults {
   readonly throttled?: readonly ThrottledRow[];
   readonly pageLoad?: readonly LoadRow[];
   readonly lighthouse?: LighthouseRow | null;
-  readonly bundle: { readonly files: readonly BundleRow[]; readonly initialGzipBytes: number };
+  /** library: the package's tree-shaken imports, absent from runs before they were measured. */
+  readonly bundle: { readonly files: readonly BundleRow[]; readonly initialGzipBytes: number; readonly library?: readonly LibraryRow[] };
 }
 
 /** The block of README.md that `npx tsx bench/readme.ts` rewrites. */

@@ -13,7 +13,7 @@ import type { LighthouseRow } from './lighthouse';
 import type { LoadRow } from './load';
 import type { ThrottledRow } from './throttled';
 import { GESTURES, type Gesture } from './gestures';
-import { bundleBench, type BundleRow } from './bundle';
+import { bundleBench, libraryBench, type BundleRow, type LibraryRow } from './bundle';
 import { kernelBench, type KernelRow } from './kernel';
 import { phiBench, type PhiRow } from './phi';
 import { speedTable, type BenchResults } from './readmeTable';
@@ -111,17 +111,20 @@ if (runs('lighthouse')) {
 
 let bundle: BundleRow[] = [];
 let initialGzip = 0;
+let library: LibraryRow[] = [];
 if (runs('bundle')) {
   console.log('4. Bundle: gzipped JavaScript');
   bundle = bundleBench();
   initialGzip = bundle.filter((r) => r.role === 'initial').reduce((sum, r) => sum + r.gzipBytes, 0);
   console.table(bundle);
   console.log(`initial JavaScript: ${(initialGzip / 1024).toFixed(1)} KiB gzip`);
+  library = await libraryBench();
+  console.table(library);
 }
 
 const results: BenchResults = {
   date: new Date().toISOString(), commit, machine, load: { start: loadAtStart, end: loadavg()[0]! },
-  kernel, phi, browser, throttled, pageLoad, lighthouse, bundle: { files: bundle, initialGzipBytes: initialGzip },
+  kernel, phi, browser, throttled, pageLoad, lighthouse, bundle: { files: bundle, initialGzipBytes: initialGzip, library },
 };
 console.log(`\nREADME speed section (npx tsx bench/readme.ts writes it from bench/results.json):\n\n${speedTable(results)}\n`);
 if (only === PARTS && gestures === GESTURES) {
