@@ -87,6 +87,15 @@ test('two <ripplet-editor> elements on a foreign page with * { all: unset } and 
   const reason = await page.locator('#a').evaluate((el) => (el as unknown as { set(d: object): string | null }).set({ h: 9 }));
   expect(reason).toContain('h must be');
   expect(await page.locator('#a').evaluate((el) => (el as unknown as { h: number }).h)).toBe(0.25);
+  // readonly: no controls, and a drag moves nothing.
+  await page.locator('#b').evaluate((el) => el.setAttribute('readonly', ''));
+  await expect(page.locator('#b').getByRole('slider', { name: 'N', exact: true })).toBeHidden();
+  const corner = (await editorOf(page, 'b').locator('.handle').nth(1).boundingBox())!;
+  await page.mouse.move(corner.x + corner.width / 2, corner.y + corner.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(corner.x + 60, corner.y + 40, { steps: 5 });
+  await page.mouse.up();
+  expect(await page.locator('#b').evaluate((el) => (el as unknown as { points: number[][] }).points[1])).toEqual([2, 0]);
   expect(await page.evaluate(() => (window as unknown as { violations: string[] }).violations)).toEqual([]);
 });
 
