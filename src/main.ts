@@ -35,6 +35,8 @@ import { holdPaintUntil, loadForStart, preloadAfterFirstFrame } from './ui/lazy/
 import { createCompareToggle } from './ui/compare/compareToggle';
 import { connectLinkSync } from './ui/link/linkSync';
 import { connectTabSession } from './ui/tabs/tabSession';
+import { createLazyNonVisual } from './ui/nonvisual/lazyNonVisual';
+import { createSkipLinks } from './ui/nonvisual/skipLinks';
 import type { Dispatch, View } from './ui/view';
 
 // The view keys (present, embed) are split off the link first: the design's reader never sees them.
@@ -94,7 +96,8 @@ const views: View[] = [
     views: { editor: layout.editor, phi: layout.phi, mask: layout.mask },
   }),
 ];
-const panels: View[] = [editorLegend, ...createDetailPanels(layout, teach, { atOnce: startChunks !== null })];
+const panels: View[] = [editorLegend, ...createDetailPanels(layout, teach, { atOnce: startChunks !== null }), createLazyNonVisual(layout, editor, notifyError)];
+createSkipLinks(layout.app, layout);
 // After the toolbar's own groups: its View group (Present, Embed) comes last, and Compare joins it.
 const modes = createModes(layout, { dispatch, getState: store.getState });
 views.push(

@@ -35,6 +35,8 @@ export interface EditorView extends View {
   screenLayer(name: string): SVGGElement;
   /** The current data → screen transform. */
   transform(): ViewTransform;
+  /** Moves the view to t as the user's own pan or zoom (the keyboard's): kept, not refitted, on resize. */
+  setView(t: ViewTransform): void;
   /** Calls listener whenever the view pans or zooms; returns a function that removes it. */
   onTransform(listener: (t: ViewTransform) => void): () => void;
   /** Whether a drag on the background pans the view (on at start); a tool that draws there turns it off. Wheel zoom stays. */
@@ -283,6 +285,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     },
     screenLayer: (name) => namedLayer(tools, name),
     transform: () => viewport.transform(),
+    setView(t) { [fitPending, fitted, fitFor] = [false, false, undefined]; viewport.setTransform(t); },
     onTransform(listener) {
       transformListeners.add(listener);
       return () => transformListeners.delete(listener);

@@ -116,11 +116,13 @@ export function createHandles(layer: HandleLayer): Handles {
   };
 
   const layerNode = layer.node()!;
-  layerNode.addEventListener('focusin', (event) => {
+  // On the svg's container: Chrome makes an SVG element with focus listeners a tab stop of its own (an unnamed one).
+  const focusRoot = layerNode.ownerSVGElement?.parentElement ?? layerNode;
+  focusRoot.addEventListener('focusin', (event) => {
     focused = event.target instanceof SVGCircleElement && event.target.classList.contains('handle') ? event.target : null;
     placeMarks();
   });
-  layerNode.addEventListener('focusout', () => {
+  focusRoot.addEventListener('focusout', () => {
     focused = null;
     placeMarks();
   });

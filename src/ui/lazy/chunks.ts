@@ -17,3 +17,6 @@ export const fileToolsChunk = createChunk(() => import('../toolbar/fileTools'));
 
 /** d3-zoom's pan and zoom of the editors, asked for as soon as an editor is made (editor/viewport.ts). */
 export const zoomChunk = createChunk(() => import('../editor/zoomBehavior'));
+
+/** The curve, φ and the mask by ear and in words: Listen, Describe, Data table, the marker, the live description. */
+export const nonvisualChunk = createChunk(() => import('../nonvisual/nonvisualChunk'));

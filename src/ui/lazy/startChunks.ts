@@ -1,7 +1,7 @@
 import type { LinkExtras } from '../../state/hash';
 import type { AppState } from '../../state/types';
 import { preload, type Chunk } from './chunk';
-import { compareChunk, detailsChunk, fileToolsChunk } from './chunks';
+import { compareChunk, detailsChunk, fileToolsChunk, nonvisualChunk } from './chunks';
 import { whenIdle } from '../idle';
 
 /**
@@ -31,5 +31,5 @@ export function holdPaintUntil(root: HTMLElement, loading: Promise<void> | null,
 
 /** After the first frame, in idle time: every chunk, so that each is ready (and cached for offline use) before it is needed. */
 export function preloadAfterFirstFrame(): void {
-  requestAnimationFrame(() => whenIdle(() => void preload([detailsChunk, compareChunk, fileToolsChunk])));
+  requestAnimationFrame(() => whenIdle(() => void preload([detailsChunk, nonvisualChunk, compareChunk, fileToolsChunk])));
 }

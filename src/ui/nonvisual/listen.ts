@@ -1,0 +1,87 @@
+import { t } from '../../i18n/catalog';
+import type { Trace } from '../../state/nonvisual/sonify';
+import { setText } from '../draw/domWrites';
+import { playTrace, type AudioLike, type Playback } from './audioPlayer';
+
+export const SPEEDS = [0.5, 1, 1.5, 2] as const;
+
+/** The one player of the page: one trace at a time, at the chosen speed and volume; Escape stops it. */
+export interface Listener {
+  /** Plays the trace the builder makes for the speed now (null: nothing to play, said in the status). */
+  play(build: (speed: number) => Trace | null): void;
+  stop(): void;
+  playing(): boolean;
+  /** The speed and volume controls, for the curve's bar. */
+  readonly settings: HTMLElement;
+  /** The polite status line: playing, stopped, or why nothing plays. */
+  readonly status: HTMLElement;
+}
+
+type AudioFactory = () => AudioLike | null;
+
+/** A new AudioContext of this browser, or null where it has none. */
+export function browserAudio(win: Window): AudioFactory {
+  return () => {
+    const Context = (win as unknown as { AudioContext?: new () => AudioContext }).AudioContext;
+    return Context === undefined ? null : new Context();
+  };
+}
+
+export function createListener(doc: Document, audio: AudioFactory): Listener {
+  let context: AudioLike | null = null;
+  let current: Playback | null = null;
+  let timer: ReturnType<typeof setTimeout> | null = null;
+  const status = doc.createElement('p');
+  status.className = 'visually-hidden';
+  status.setAttribute('role', 'status');
+  const settings = doc.createElement('div');
+  settings.className = 'nonvisual-settings';
+  const speedLabel = doc.createElement('label');
+  speedLabel.textContent = t('nonvisual.speed');
+  const speed = doc.createElement('select');
+  for (const value of SPEEDS) {
+    const option = doc.createElement('option');
+    option.value = String(value);
+    option.textContent = t('nonvisual.speed.option', { speed: String(value) });
+    option.selected = value === 1;
+    speed.append(option);
+  }
+  speedLabel.append(speed);
+  const volumeLabel = doc.createElement('label');
+  volumeLabel.textContent = t('nonvisual.volume');
+  const volume = doc.createElement('input');
+  Object.assign(volume, { type: 'range', min: '0', max: '100', step: '5', value: '60' });
+  volumeLabel.append(volume);
+  settings.append(speedLabel, volumeLabel);
+
+  const finish = (said: string | null): void => {
+    current?.stop();
+    current = null;
+    if (timer !== null) clearTimeout(timer);
+    timer = null;
+    if (said !== null) setText(status, said);
+  };
+  doc.addEventListener('keydown', (event) => {
+    if (event.key !== 'Escape' || current === null) return;
+    event.preventDefault();
+    finish(t('nonvisual.audio.stopped'));
+  });
+
+  return {
+    settings,
+    status,
+    playing: () => current !== null,
+    stop: () => finish(current === null ? null : t('nonvisual.audio.stopped')),
+    play(build) {
+      finish(null);
+      const trace = build(Number(speed.value));
+      if (trace === null || trace.duration <= 0) return setText(status, t('nonvisual.audio.nothing'));
+      context ??= audio();
+      if (context === null) return setText(status, t('nonvisual.audio.unavailable'));
+      void (context as Partial<AudioContext>).resume?.();
+      current = playTrace(context, trace, Number(volume.value) / 100);
+      setText(status, t('nonvisual.audio.playing', { seconds: Math.round(trace.duration * 10) / 10 }));
+      timer = setTimeout(() => finish(null), (trace.duration + 0.2) * 1000);
+    },
+  };
+}

@@ -1,0 +1,24 @@
+import { t } from '../../i18n/catalog';
+
+/**
+ * The page's first tab stops, shown when focused: one goes to the drawing (its first control point, or the curve),
+ * one to φ and the mask. Buttons, not links: the address's hash is the design's.
+ */
+export function createSkipLinks(app: HTMLElement, targets: { readonly editor: HTMLElement; readonly side: HTMLElement }): HTMLElement {
+  const doc = app.ownerDocument;
+  const nav = doc.createElement('nav');
+  nav.className = 'skip-links';
+  nav.setAttribute('aria-label', t('nonvisual.skip.nav'));
+  const skip = (label: string, target: () => HTMLElement | SVGElement | null): void => {
+    const button = doc.createElement('button');
+    button.type = 'button';
+    button.className = 'skip-link';
+    button.textContent = label;
+    button.addEventListener('click', () => target()?.focus());
+    nav.append(button);
+  };
+  skip(t('nonvisual.skip.drawing'), () => targets.editor.querySelector<SVGElement>('.handle, path.curve[tabindex]'));
+  skip(t('nonvisual.skip.details'), () => targets.side.querySelector<SVGElement>('.phi-chart svg[tabindex]') ?? targets.side);
+  app.prepend(nav);
+  return nav;
+}
