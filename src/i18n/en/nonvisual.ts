@@ -3,6 +3,7 @@ export default {
   'nonvisual.skip.nav': 'Skip links',
   'nonvisual.skip.drawing': 'Skip to the drawing',
   'nonvisual.skip.details': 'Skip to φ and the mask',
+  'nonvisual.skip.figures': 'Skip to the figures',
   'nonvisual.bar.curve': 'The curve by ear and in words',
   'nonvisual.bar.phi': 'φ by ear and in words',
   'nonvisual.bar.mask': 'The mask by ear and in words',

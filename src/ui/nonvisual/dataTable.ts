@@ -11,9 +11,9 @@ export interface TableData {
   row(i: number): readonly string[];
 }
 
-/** Which rows to show: all, or an even stride that keeps the last. */
+/** Which rows to show: all, or at most `max` at an even stride that keeps the last. */
 export function shownRows(count: number, max = MAX_ROWS): { indices: number[]; stride: number } {
-  const stride = Math.max(1, Math.ceil(count / max));
+  const stride = count <= max ? 1 : Math.ceil((count - 1) / (max - 1));
   const indices: number[] = [];
   for (let i = 0; i < count; i += stride) indices.push(i);
   if (count > 0 && indices[indices.length - 1] !== count - 1) indices.push(count - 1);

@@ -5,6 +5,7 @@ import { toData, toScreen, type ViewTransform } from '../editor/viewTransform';
 import type { TeachContext } from './context';
 import { diffAttr } from '../draw/selectionWrites';
 import { claimTouch } from '../touchClaim';
+import { lineKeyStep } from './lineKeys';
 
 /** How far past its ends the whole line is drawn, in screen pixels: beyond any screen. */
 const REACH = 1e5;
@@ -28,7 +29,8 @@ export function createLineTool(context: TeachContext): LineToolOverlay {
   const whole = layer.append('line').attr('class', 'line-whole');
   const segment = layer.append('line').attr('class', 'line-segment');
   const ends = (['from', 'to'] as const).map((end) => {
-    const g = layer.append('g').attr('class', 'line-end').attr('data-end', end).attr('aria-label', end === 'from' ? 'Line start' : 'Line end');
+    const g = layer.append('g').attr('class', 'line-end').attr('data-end', end).attr('aria-label', end === 'from' ? 'Line start' : 'Line end')
+      .attr('role', 'button').attr('tabindex', 0);
     g.append('circle').attr('class', 'hit').attr('r', HIT_RADIUS);
     g.append('circle').attr('class', 'dot').attr('r', END_RADIUS);
     return g;
@@ -87,6 +89,19 @@ export function createLineTool(context: TeachContext): LineToolOverlay {
     event.preventDefault();
     release();
     dispatch({ type: 'shape/lineCancel' }, event);
+  });
+  // An end moves with the arrows, as a control point does: one grab, one move and one commit per key.
+  layerNode.addEventListener('keydown', (event) => {
+    const end = (event.target as Element).closest('.line-end')?.getAttribute('data-end') as LineEnd | null | undefined;
+    const line = context.getState().teach.shape.line;
+    const step = lineKeyStep(event, editor.transform().k);
+    if (!end || line === null || step === null || activePointer !== null) return;
+    event.preventDefault();
+    event.stopPropagation();
+    const at = line[end];
+    dispatch({ type: 'shape/lineGrab', end }, event);
+    dispatch({ type: 'shape/lineMove', to: [at[0] + step[0], at[1] + step[1]] }, event);
+    dispatch({ type: 'shape/lineCommit' }, event);
   });
   editor.onTransform(draw);
   // Drawn now too: the panel may be built after the editor's first fit.
