@@ -20,7 +20,7 @@ export function createSkipLinks(
     button.addEventListener('click', () => target()?.focus());
     nav.append(button);
   };
-  skip(t('nonvisual.skip.drawing'), () => targets.editor.querySelector<SVGElement>('.handle, path.curve[tabindex]'));
+  skip(t('nonvisual.skip.drawing'), () => targets.editor.querySelector<SVGElement>('.handle') ?? targets.editor.querySelector<SVGElement>('path.curve[tabindex]'));
   skip(t('nonvisual.skip.details'), () => targets.side.querySelector<SVGElement>('.phi-chart svg[tabindex]') ?? targets.side);
   // The Figures card's first open control: a figure, or its heading's toggle while the card is closed.
   skip(t('nonvisual.skip.figures'), () => {

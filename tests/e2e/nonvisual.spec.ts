@@ -1,0 +1,155 @@
+import type { Page } from '@playwright/test';
+import { test, expect } from './fixtures';
+import { controlPoint, curve, DEFAULT_HASH, openApp } from './app';
+import { seriousViolations } from './axe';
+
+/** An open polygon whose points rise left to right: its limit curve (h = 0.5, a ripplet) rises too. */
+const RISING = '#family=pitolli&h=0.5&N=2&M=3&closed=0&pts=0,0;0.25,0.3;0.5,0.45;0.75,0.8;1,1';
+
+/** A recording stand-in for AudioContext, put in place before the page's scripts: it plays nothing. */
+function installFakeAudio(): void {
+  type Call = { param: string; method: string; value: number; time: number };
+  const calls: Call[] = [];
+  const sources: string[] = [];
+  const param = (name: string) => ({
+    value: 0,
+    setValueAtTime: (value: number, time: number) => calls.push({ param: name, method: 'set', value, time }),
+    linearRampToValueAtTime: (value: number, time: number) => calls.push({ param: name, method: 'ramp', value, time }),
+  });
+  const node = () => ({ connect: (target: unknown) => target, disconnect: () => {} });
+  class FakeAudioContext {
+    currentTime = 0;
+    sampleRate = 8000;
+    destination = node();
+    createGain() { return { ...node(), gain: param('gain') }; }
+    createStereoPanner() { return { ...node(), pan: param('pan') }; }
+    createOscillator() {
+      const index = sources.push('sine') - 1;
+      return {
+        ...node(),
+        frequency: param(`frequency:${index}`),
+        set type(type: string) { sources[index] = type; },
+        start() {},
+        stop() {},
+      };
+    }
+    createBuffer(_channels: number, length: number) { const data = new Float32Array(length); return { getChannelData: () => data }; }
+    createBufferSource() { sources.push('noise'); return { ...node(), buffer: null, loop: false, start() {}, stop() {} }; }
+    resume() { return Promise.resolve(); }
+  }
+  Object.assign(window, { AudioContext: FakeAudioContext, __audio: { calls, sources } });
+}
+
+type AudioRecord = { calls: { param: string; method: string; value: number; time: number }[]; sources: string[] };
+const audioRecord = (page: Page) => page.evaluate(() => (window as unknown as { __audio: AudioRecord }).__audio);
+
+test('Listen plays a rising pitch along a rising arc, panned left to right; L on the focused curve plays it too', async ({ page }) => {
+  await page.addInitScript(installFakeAudio);
+  await openApp(page, RISING);
+  await page.getByRole('button', { name: 'Listen', exact: true }).click();
+  await expect(page.getByRole('status').filter({ hasText: /^Playing, 4 seconds/ })).toBeAttached();
+  const record = await audioRecord(page);
+  // The glide is the first oscillator: its frequencies in the order scheduled, one per time.
+  const glide = record.calls.filter((c) => c.param === 'frequency:0');
+  expect(glide.length).toBeGreaterThan(20);
+  for (let i = 1; i < glide.length; i++) {
+    expect(glide[i]!.time).toBeGreaterThan(glide[i - 1]!.time);
+    expect(glide[i]!.value).toBeGreaterThanOrEqual(glide[i - 1]!.value);
+  }
+  expect(glide[0]!.value).toBeCloseTo(220, 6);
+  expect(glide[glide.length - 1]!.value).toBeCloseTo(880, 6);
+  expect(glide[glide.length - 1]!.time - glide[0]!.time).toBeCloseTo(4, 6);
+  const pans = record.calls.filter((c) => c.param === 'pan').map((c) => c.value);
+  expect(pans[0]).toBe(-1);
+  expect(Math.max(...pans)).toBeCloseTo(1, 6);
+  // A soft tick starts each span: an open curve of 5 points and support 4 (M = 3, N = 2) has 2 spans, so one tick inside.
+  expect(record.sources.filter((type) => type === 'square').length).toBeGreaterThanOrEqual(1);
+
+  await page.keyboard.press('Escape');
+  await expect(page.getByRole('status').filter({ hasText: 'Stopped.' })).toBeAttached();
+  const before = record.calls.length;
+  await curve(page).focus();
+  await page.keyboard.press('l');
+  await expect.poll(async () => (await audioRecord(page)).calls.length).toBeGreaterThan(before);
+});
+
+test('the curve by keyboard: a skip link reaches the drawing, arrows walk a marker along t, + zooms', async ({ page }) => {
+  await openApp(page, DEFAULT_HASH);
+  await page.getByRole('button', { name: 'Listen', exact: true }).waitFor();
+  await page.keyboard.press('Tab');
+  await expect(page.getByRole('button', { name: 'Skip to the drawing' })).toBeFocused();
+  await page.keyboard.press('Enter');
+  await expect(controlPoint(page, 1)).toBeFocused();
+
+  await curve(page).focus();
+  const readout = page.locator('[aria-live="polite"]').filter({ hasText: /^t = / });
+  await page.keyboard.press('Home');
+  // The default polygon Π_c is closed: t runs over [0, 5), and its first point γ(0) is a combination of P1 … P3.
+  await expect(readout).toHaveText(/^t = 0, γ\(t\) = \([\d.]+, [\d.−]+\), κ\(t\) = [\d.−]+$/);
+  await page.keyboard.press('Shift+ArrowRight');
+  await expect(readout).toHaveText(/^t = 1, /);
+  await page.keyboard.press('ArrowLeft');
+  await expect(readout).toHaveText(/^t = 0\.875, /);
+  await expect(page.locator('.curve-marker circle')).toBeVisible();
+  // The selected point did not move: the arrows were the curve's.
+  expect(await page.evaluate(() => (window as unknown as { ripplet: { state(): { design: { points: number[][] } } } }).ripplet.state().design.points[0])).toEqual([0, 0]);
+
+  const transform = () => page.locator('svg[aria-label="Curve editor"] g.data').getAttribute('transform');
+  const before = await transform();
+  await page.keyboard.press('+');
+  await expect.poll(transform).not.toBe(before);
+  const zoomed = await transform();
+  await page.keyboard.press('Control+ArrowLeft');
+  await expect.poll(transform).not.toBe(zoomed);
+});
+
+test('the description tree is walked by keyboard, axe finds nothing with it open, and the screen reader’s tree has the names and live regions', async ({ page }) => {
+  await openApp(page, '#family=pitolli&h=1&N=2&M=2&closed=1&pts=0,0;1,0;0.5,0.6667;1,1;0,1');
+  await page.getByRole('button', { name: 'Describe the mask' }).click();
+  const mask = page.getByRole('tree', { name: 'Description of the mask' });
+  await expect(mask.getByRole('treeitem').first()).toHaveAccessibleName('Mask: 4 coefficients, dilation M = 2, sum 2');
+  await page.getByRole('button', { name: 'Describe', exact: true }).click();
+  const tree = page.getByRole('tree', { name: 'Description of the curve' });
+  const summary = tree.getByRole('treeitem').first();
+  await expect(summary).toHaveAccessibleName(/^Limit curve: closed, (not )?convex, \d+ inflections?, bounding box x from /);
+  await summary.focus();
+  await page.keyboard.press('ArrowDown');
+  const arc = page.locator(':focus');
+  await expect(arc).toHaveAccessibleName(/^Arc 1 of \d+: t from /);
+  await expect(arc).toHaveAttribute('aria-expanded', 'false');
+  await page.keyboard.press('ArrowRight');
+  await expect(arc).toHaveAttribute('aria-expanded', 'true');
+  await page.keyboard.press('ArrowRight');
+  await expect(page.locator(':focus')).toHaveAccessibleName(/^t = [\d.]+: \(/);
+  await page.keyboard.press('ArrowLeft');
+  await page.keyboard.press('ArrowLeft');
+  await page.keyboard.press('ArrowLeft');
+  await expect(summary).toBeFocused();
+  await page.getByRole('button', { name: 'Data table of the mask' }).click();
+  await expect(page.getByRole('table', { name: 'Mask coefficients' }).getByRole('row')).toHaveCount(5);
+  await expect(page.getByRole('row', { name: 'a1 3/4 0.75' })).toBeVisible();
+
+  expect(await seriousViolations(page)).toEqual([]);
+
+  // What a screen reader is given: Chromium's accessibility tree, through the DevTools protocol.
+  const cdp = await page.context().newCDPSession(page);
+  const { nodes } = (await cdp.send('Accessibility.getFullAXTree')) as { nodes: { role?: { value: string }; name?: { value: string }; properties?: { name: string; value: { value: unknown } }[]; ignored: boolean }[] };
+  const shown = nodes.filter((n) => !n.ignored);
+  const named = (role: string) => shown.filter((n) => n.role?.value === role).map((n) => n.name?.value ?? '');
+  expect(named('tree')).toEqual(expect.arrayContaining(['Description of the curve', 'Description of the mask']));
+  expect(named('treeitem')).toContain('a0 = 1/4');
+  expect(named('button')).toEqual(expect.arrayContaining(['Skip to the drawing', 'Listen', 'Listen to φ', 'Data table of φ']));
+  expect(named('image')).toEqual(expect.arrayContaining(['Limit curve', 'Refinable function', 'Mask coefficients']));
+  const live = shown.filter((n) => n.properties?.some((p) => p.name === 'live' && p.value.value === 'polite'));
+  expect(live.length).toBeGreaterThanOrEqual(2);
+  // No unnamed group stands in the tab order where the handles are.
+  expect(await page.locator('g.handles').getAttribute('tabindex')).toBeNull();
+});
+
+test('after an edit settles, a polite sentence says what changed and what the curve and φ are now', async ({ page }) => {
+  await openApp(page, '#family=pitolli&h=0.5&N=2&M=2&closed=1&pts=0,0;1,0;1,1;0,1');
+  await page.getByRole('button', { name: 'Listen', exact: true }).waitFor();
+  await page.getByRole('slider', { name: 'h', exact: true }).fill('1');
+  // Chaikin's scheme at h = 1 on the square: a convex curve, φ the quadratic B-spline (≥ 0, C¹).
+  await expect(page.locator('[aria-live="polite"]').filter({ hasText: /^h 0\.5 to 1: / })).toHaveText('h 0.5 to 1: curve still convex, 0 inflections; φ ≥ 0; C¹');
+});
