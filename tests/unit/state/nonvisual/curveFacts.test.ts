@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { curveFacts } from '../../../src/state/nonvisual/curveFacts';
-import { parameterAt, type CurveSamples } from '../../../src/state/nonvisual/curveSamples';
-import { markerStep } from '../../../src/state/nonvisual/marker';
+import { curveFacts } from '../../../../src/state/nonvisual/curveFacts';
+import { parameterAt, type CurveSamples } from '../../../../src/state/nonvisual/curveSamples';
+import { markerStep } from '../../../../src/state/nonvisual/marker';
 
 /** Samples of the function (x(s), y(s)) at count parameters s = domain[0] + i / density. */
 function sampled(count: number, closed: boolean, density: number, domain: [number, number], at: (i: number) => [number, number]): CurveSamples {

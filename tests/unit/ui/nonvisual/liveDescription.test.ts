@@ -1,11 +1,11 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { computeFrame } from '../../../src/worker/compute';
-import type { FrameResult } from '../../../src/worker/protocol';
-import { initialState } from '../../../src/state/defaults';
-import type { AppState, Design, Point } from '../../../src/state/types';
-import { changeSentence, summaryOf } from '../../../src/ui/nonvisual/liveSummary';
-import { createLiveDescription } from '../../../src/ui/nonvisual/liveDescription';
-import { frameRequest } from '../worker/fixtures';
+import { computeFrame } from '../../../../src/worker/compute';
+import type { FrameResult } from '../../../../src/worker/protocol';
+import { initialState } from '../../../../src/state/defaults';
+import type { AppState, Design, Point } from '../../../../src/state/types';
+import { changeSentence, summaryOf } from '../../../../src/ui/nonvisual/liveSummary';
+import { createLiveDescription } from '../../../../src/ui/nonvisual/liveDescription';
+import { frameRequest } from '../../worker/fixtures';
 
 /** The square Π, closed: every scheme of the papers draws it as a convex curve. */
 const SQUARE: Point[] = [[0, 0], [1, 0], [1, 1], [0, 1]];

@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { makeMask, maskInfo } from '../../../src/core/index';
-import { curveFacts } from '../../../src/state/nonvisual/curveFacts';
-import type { CurveSamples } from '../../../src/state/nonvisual/curveSamples';
-import { curveTree, markerText, maskTree, phiTree } from '../../../src/ui/nonvisual/describe';
+import { makeMask, maskInfo } from '../../../../src/core/index';
+import { curveFacts } from '../../../../src/state/nonvisual/curveFacts';
+import type { CurveSamples } from '../../../../src/state/nonvisual/curveSamples';
+import { curveTree, markerText, maskTree, phiTree } from '../../../../src/ui/nonvisual/describe';
 
 // Chaikin's scheme: the mask [1, 3, 3, 1] / 4, φ the quadratic B-spline on [0, 3], C¹.
 const chaikin = maskInfo(makeMask({ family: 'pitolli', h: 1, N: 2, M: 2 }));

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { playTrace, type AudioLike } from '../../../src/ui/nonvisual/audioPlayer';
-import type { Trace } from '../../../src/state/nonvisual/sonify';
+import { playTrace, type AudioLike } from '../../../../src/ui/nonvisual/audioPlayer';
+import type { Trace } from '../../../../src/state/nonvisual/sonify';
 import { FakeAudioContext } from './fakeAudio';
 
 const trace: Trace = {

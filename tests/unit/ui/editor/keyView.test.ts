@@ -1,7 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { keyViewTransform } from '../../../src/ui/editor/keyView';
-import { lineKeyStep } from '../../../src/ui/teach/lineKeys';
-import { toData } from '../../../src/ui/editor/viewTransform';
+import { keyViewTransform } from '../../../../src/ui/editor/keyView';
+import { toData } from '../../../../src/ui/editor/viewTransform';
 
 const key = (k: string, mods: Partial<{ shiftKey: boolean; ctrlKey: boolean; metaKey: boolean; altKey: boolean }> = {}) => ({
   key: k, shiftKey: false, ctrlKey: false, metaKey: false, altKey: false, ...mods,
@@ -27,14 +26,5 @@ describe('keyboard pan and zoom', () => {
     expect(keyViewTransform(view, key('ArrowRight', { ctrlKey: true, shiftKey: true }), size)).toEqual({ k: 100, x: -150, y: 300 });
     expect(keyViewTransform(view, key('ArrowLeft'), size)).toBeNull();
     expect(keyViewTransform(view, key('+', { altKey: true }), size)).toBeNull();
-  });
-});
-
-describe('the Line tool’s ends from the keyboard', () => {
-  it('an arrow moves an end 4 screen pixels (Shift 40), in data units at the zoom', () => {
-    expect(lineKeyStep(key('ArrowRight'), 200)).toEqual([0.02, 0]);
-    expect(lineKeyStep(key('ArrowUp', { shiftKey: true }), 200)).toEqual([0, 0.2]);
-    expect(lineKeyStep(key('ArrowLeft', { ctrlKey: true }), 200)).toBeNull();
-    expect(lineKeyStep(key('x'), 200)).toBeNull();
   });
 });

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { curveFacts } from '../../../src/state/nonvisual/curveFacts';
-import type { CurveSamples } from '../../../src/state/nonvisual/curveSamples';
-import { curveTrace, maskTrace, phiTrace } from '../../../src/state/nonvisual/sonify';
+import { curveFacts } from '../../../../src/state/nonvisual/curveFacts';
+import type { CurveSamples } from '../../../../src/state/nonvisual/curveSamples';
+import { curveTrace, maskTrace, phiTrace } from '../../../../src/state/nonvisual/sonify';
 
 /** An open arc rising from (0, 0) to (1, 1) along y = x², t from 2 to 5 at 10 samples per span. */
 function risingArc(): CurveSamples {
