@@ -50,6 +50,10 @@ export default {
   'nonvisual.curve.oneWay': 'turns one way',
   'nonvisual.curve.bothWays': 'turns both ways',
   'nonvisual.curve.inflections': { one: '{count} inflection', other: '{count} inflections' },
+  'nonvisual.curve.inflectionsUnsettled': {
+    one: '{count} inflection at the drawn resolution, {coarse} at half of it: the count is the sampling’s',
+    other: '{count} inflections at the drawn resolution, {coarse} at half of it: the count is the sampling’s',
+  },
   'nonvisual.curve.box': 'bounding box x from {minX} to {maxX}, y from {minY} to {maxY}',
   'nonvisual.curve.summary': 'Limit curve: {closed}, {convex}, {inflections}, {box}',
   'nonvisual.arc.left': 'turns left',

@@ -25,6 +25,8 @@ export interface CurveFacts {
   readonly convex: boolean;
   /** Samples where κ changes sign. */
   readonly inflections: readonly number[];
+  /** How many inflections every other sample shows: the same count when the sampling has settled it. */
+  readonly coarseInflections: number;
   readonly arcs: readonly Arc[];
   readonly box: Box;
   readonly curvature: Float64Array;
@@ -53,33 +55,58 @@ export function boxOf(points: ArrayLike<number>): Box {
 export function curveFacts(samples: CurveSamples): CurveFacts {
   const { points, closed, count } = samples;
   const kappa = curvature(points, closed);
+  const flat = largestOf(kappa) * FLAT_SHARE;
+  const shape = count >= 3 ? turning(points, closed) : null;
+  const convex = shape !== null && (closed ? shape.convex : shape.oneWay);
+  // A convex closed curve has no inflection: what the badge's turning calls convex, κ's noise must not contradict.
+  const inflections = closed && convex ? [] : inflectionsOf(kappa, closed, flat);
+  const bounds = closed ? inflections : [0, ...inflections, count - 1];
+  const arcs: Arc[] = [];
+  if (closed && bounds.length < 2) arcs.push(arcOf(kappa, flat, 0, count - 1));
+  else for (let j = 0; j + 1 < bounds.length; j++) arcs.push(arcOf(kappa, flat, bounds[j]!, bounds[j + 1]!));
+  if (closed && bounds.length >= 2) arcs.push(arcOf(kappa, flat, bounds[bounds.length - 1]!, bounds[0]! + count, count));
+  return { closed, convex, inflections, coarseInflections: coarseCount(samples, inflections.length), arcs, box: boxOf(points), curvature: kappa };
+}
+
+function largestOf(kappa: Float64Array): number {
   let largest = 0;
   for (const k of kappa) if (Math.abs(k) > largest) largest = Math.abs(k);
-  const flat = largest * FLAT_SHARE;
+  return largest;
+}
+
+/** The samples where κ changes sign (|κ| ≤ flat skipped); a closed curve also compares its last sign with its first. */
+function inflectionsOf(kappa: Float64Array, closed: boolean, flat: number): number[] {
   const inflections: number[] = [];
   let last: -1 | 1 | 0 = 0;
   let first: -1 | 1 | 0 = 0;
-  for (let i = 0; i < count; i++) {
+  for (let i = 0; i < kappa.length; i++) {
     const s = signOf(kappa[i]!, flat);
     if (s === 0) continue;
     if (first === 0) first = s;
     if (last !== 0 && s !== last) inflections.push(i);
     last = s;
   }
-  // A closed curve also turns at the seam when its last sign differs from its first.
   if (closed && first !== 0 && last !== first) {
     let i = 0;
     while (signOf(kappa[i]!, flat) === 0) i++;
     inflections.unshift(i);
   }
-  const bounds = closed ? inflections : [0, ...inflections, count - 1];
-  const arcs: Arc[] = [];
-  if (closed && bounds.length < 2) arcs.push(arcOf(kappa, flat, 0, count - 1));
-  else for (let j = 0; j + 1 < bounds.length; j++) arcs.push(arcOf(kappa, flat, bounds[j]!, bounds[j + 1]!));
-  if (closed && bounds.length >= 2) arcs.push(arcOf(kappa, flat, bounds[bounds.length - 1]!, bounds[0]! + count, count));
-  const shape = count >= 3 ? turning(points, closed) : null;
-  const convex = shape !== null && (closed ? shape.convex : shape.oneWay);
-  return { closed, convex, inflections, arcs, box: boxOf(points), curvature: kappa };
+  return inflections;
+}
+
+/**
+ * The inflections counted on every other sample. A count that differs from the full one is the sampling's, not
+ * the limit's (a curve whose κ changes sign at every finer level, as some C¹ limits do): the reader is told so.
+ */
+function coarseCount(samples: CurveSamples, full: number): number {
+  const { points, closed, count } = samples;
+  if (full === 0 || count < 8) return full;
+  const kept: number[] = [];
+  for (let i = 0; i < count; i += 2) kept.push(points[2 * i]!, points[2 * i + 1]!);
+  if (!closed && (count - 1) % 2 !== 0) kept.push(points[2 * count - 2]!, points[2 * count - 1]!);
+  const coarse = Float64Array.from(kept);
+  const kappa = curvature(coarse, closed);
+  return inflectionsOf(kappa, closed, largestOf(kappa) * FLAT_SHARE).length;
 }
 
 /** The arc from..to (to may pass the seam of a closed curve of `count` samples: indices are taken modulo it). */

@@ -26,7 +26,12 @@ export function shapeWord(facts: CurveFacts): string {
   return t(facts.convex ? 'nonvisual.curve.oneWay' : 'nonvisual.curve.bothWays');
 }
 
-export const inflectionsText = (facts: CurveFacts): string => t('nonvisual.curve.inflections', { count: facts.inflections.length });
+/** "2 inflections"; where half the samples count otherwise, both counts, as the sampling's and not the curve's. */
+export function inflectionsText(facts: CurveFacts): string {
+  const count = facts.inflections.length;
+  if (facts.coarseInflections === count) return t('nonvisual.curve.inflections', { count });
+  return t('nonvisual.curve.inflectionsUnsettled', { count, coarse: String(facts.coarseInflections) });
+}
 
 export function curveSummary(facts: CurveFacts): string {
   const { box } = facts;

@@ -55,6 +55,18 @@ describe('curve facts', () => {
     expect(facts.arcs).toHaveLength(6);
   });
 
+  it('counts the inflections again on every other sample: a wiggle at the sampling step shows there as a different count', () => {
+    expect(curveFacts(sine(801)).coarseInflections).toBe(3);
+    // y = sin x + ε(−1)^i: κ changes sign at every sample, while every other sample sees sin x alone.
+    const wiggly = sampled(801, false, 10, [0, 80], (i) => {
+      const x = (4 * Math.PI * i) / 800;
+      return [x, Math.sin(x) + 1e-3 * (i % 2 === 0 ? 1 : -1)];
+    });
+    const facts = curveFacts(wiggly);
+    expect(facts.inflections.length).toBeGreaterThan(100);
+    expect(facts.coarseInflections).toBe(3);
+  });
+
   it('the parameter of sample i is domain[0] + i / density', () => {
     expect(parameterAt(sine(801), 25)).toBe(2.5);
   });

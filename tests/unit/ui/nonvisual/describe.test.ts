@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { makeMask, maskInfo } from '../../../../src/core/index';
 import { curveFacts } from '../../../../src/state/nonvisual/curveFacts';
 import type { CurveSamples } from '../../../../src/state/nonvisual/curveSamples';
-import { curveTree, markerText, maskTree, phiTree } from '../../../../src/ui/nonvisual/describe';
+import { curveTree, inflectionsText, markerText, maskTree, phiTree } from '../../../../src/ui/nonvisual/describe';
 
 // Chaikin's scheme: the mask [1, 3, 3, 1] / 4, φ the quadratic B-spline on [0, 3], C¹.
 const chaikin = maskInfo(makeMask({ family: 'pitolli', h: 1, N: 2, M: 2 }));
@@ -52,6 +52,14 @@ describe('the descriptions', () => {
     const samples = circle(8);
     expect(curveTree(samples, curveFacts(samples), box)).toEqual({ label: 'The limit is not a continuous curve: its 8 exact points are drawn unjoined.', children: [] });
     expect(curveTree(null, null, null).label).toBe('There is no curve drawn for this design.');
+  });
+
+  it('an inflection count the sampling has not settled is given with the count at half the samples', () => {
+    const facts = curveFacts(circle(400));
+    expect(inflectionsText({ ...facts, inflections: [1, 2, 3, 4], coarseInflections: 2 })).toBe(
+      '4 inflections at the drawn resolution, 2 at half of it: the count is the sampling’s',
+    );
+    expect(inflectionsText({ ...facts, inflections: [1, 2], coarseInflections: 2 })).toBe('2 inflections');
   });
 
   it('the marker’s readout: t, γ(t) and κ(t)', () => {
