@@ -19,19 +19,35 @@ export function createTreeView(doc: Document, label: string): TreeView {
   element.setAttribute('aria-label', label);
   let active: number[] = [0];
 
-  const items = (): HTMLLIElement[] =>
-    Array.from(element.querySelectorAll<HTMLLIElement>('li[role="treeitem"]')).filter((li) => li.parentElement?.closest('li[aria-expanded="false"]') == null);
+  // The items are siblings, their nesting said by aria-level: an open item's visible text is then its own sentence
+  // alone, as its name is, and not its children's too.
+  const all = (): HTMLLIElement[] => Array.from(element.querySelectorAll<HTMLLIElement>('li[role="treeitem"]'));
+  const items = (): HTMLLIElement[] => all().filter((li) => !li.hidden);
   const pathOf = (li: HTMLLIElement): number[] => (li.dataset.path ?? '0').split('.').map(Number);
   const byPath = (path: readonly number[]): HTMLLIElement | null => element.querySelector(`li[data-path="${path.join('.')}"]`);
 
+  /** Hides every item under a closed one. */
+  const reveal = (): void => {
+    const closed: string[] = [];
+    for (const li of all()) {
+      const path = li.dataset.path ?? '0';
+      li.hidden = closed.some((prefix) => path.startsWith(prefix));
+      if (li.getAttribute('aria-expanded') === 'false') closed.push(`${path}.`);
+    }
+  };
+  const setOpen = (li: HTMLLIElement, open: boolean): void => {
+    li.setAttribute('aria-expanded', String(open));
+    reveal();
+  };
+
   const focusItem = (li: HTMLLIElement, move = true): void => {
-    for (const other of element.querySelectorAll('li[role="treeitem"]')) other.setAttribute('tabindex', '-1');
+    for (const other of all()) other.setAttribute('tabindex', '-1');
     li.setAttribute('tabindex', '0');
     active = pathOf(li);
     if (move) li.focus();
   };
 
-  const build = (node: TreeNode, path: number[], level: number, size: number): HTMLLIElement => {
+  const build = (node: TreeNode, path: number[], level: number, size: number, into: HTMLLIElement[]): void => {
     const li = doc.createElement('li');
     li.setAttribute('role', 'treeitem');
     li.setAttribute('aria-level', String(level));
@@ -41,25 +57,22 @@ export function createTreeView(doc: Document, label: string): TreeView {
     li.dataset.path = path.join('.');
     const text = doc.createElement('span');
     text.textContent = node.label;
-    // Named by its own sentence: from its contents, an open item's name would hold all of its children's too.
+    // Named by its sentence alone: the open-or-closed arrow before it is decoration.
     text.id = uniqueId('tree-item');
     li.setAttribute('aria-labelledby', text.id);
     li.append(text);
+    into.push(li);
     if (node.children.length > 0) {
       li.setAttribute('aria-expanded', level === 1 ? 'true' : 'false');
-      const group = doc.createElement('ul');
-      group.setAttribute('role', 'group');
-      node.children.forEach((child, k) => group.append(build(child, [...path, k], level + 1, node.children.length)));
-      li.append(group);
+      node.children.forEach((child, k) => build(child, [...path, k], level + 1, node.children.length, into));
     }
-    return li;
   };
 
   element.addEventListener('click', (event) => {
     const li = (event.target as Element).closest<HTMLLIElement>('li[role="treeitem"]');
     if (li === null) return;
     event.stopPropagation();
-    if (li.hasAttribute('aria-expanded')) li.setAttribute('aria-expanded', String(li.getAttribute('aria-expanded') !== 'true'));
+    if (li.hasAttribute('aria-expanded')) setOpen(li, li.getAttribute('aria-expanded') !== 'true');
     focusItem(li);
   });
   element.addEventListener('keydown', (event) => {
@@ -68,7 +81,7 @@ export function createTreeView(doc: Document, label: string): TreeView {
     const visible = items();
     const at = visible.indexOf(li);
     const expanded = li.getAttribute('aria-expanded');
-    const parent = li.parentElement?.closest<HTMLLIElement>('li[role="treeitem"]') ?? null;
+    const path = pathOf(li);
     let next: HTMLLIElement | null | undefined = null;
     switch (event.key) {
       case 'ArrowDown': next = visible[at + 1]; break;
@@ -76,16 +89,16 @@ export function createTreeView(doc: Document, label: string): TreeView {
       case 'Home': next = visible[0]; break;
       case 'End': next = visible[visible.length - 1]; break;
       case 'ArrowRight':
-        if (expanded === 'false') li.setAttribute('aria-expanded', 'true');
-        else if (expanded === 'true') next = li.querySelector<HTMLLIElement>('li[role="treeitem"]');
+        if (expanded === 'false') setOpen(li, true);
+        else if (expanded === 'true') next = byPath([...path, 0]);
         break;
       case 'ArrowLeft':
-        if (expanded === 'true') li.setAttribute('aria-expanded', 'false');
-        else next = parent;
+        if (expanded === 'true') setOpen(li, false);
+        else if (path.length > 1) next = byPath(path.slice(0, -1));
         break;
       case 'Enter':
       case ' ':
-        if (expanded !== null) li.setAttribute('aria-expanded', String(expanded !== 'true'));
+        if (expanded !== null) setOpen(li, expanded !== 'true');
         break;
       default:
         return;
@@ -100,8 +113,11 @@ export function createTreeView(doc: Document, label: string): TreeView {
     show(root) {
       const hadFocus = element.contains(doc.activeElement);
       const open = new Set(Array.from(element.querySelectorAll<HTMLLIElement>('li[aria-expanded="true"]'), (li) => li.dataset.path));
-      element.replaceChildren(build(root, [0], 1, 1));
+      const built: HTMLLIElement[] = [];
+      build(root, [0], 1, 1, built);
+      element.replaceChildren(...built);
       for (const li of element.querySelectorAll<HTMLLIElement>('li[aria-expanded]')) if (open.has(li.dataset.path)) li.setAttribute('aria-expanded', 'true');
+      reveal();
       // The item that had focus, or the nearest one up the tree that is still there.
       let path = active;
       let li = byPath(path);

@@ -33,6 +33,9 @@ describe('the description tree', () => {
     expect(items.filter((li) => li.getAttribute('tabindex') === '0')).toHaveLength(1);
     expect(items[4]!.getAttribute('aria-posinset')).toBe('2');
     expect(items[4]!.getAttribute('aria-setsize')).toBe('2');
+    // An open item's text is its own sentence, not its children's too (what axe's label-content-name-mismatch asks).
+    expect(items[0]!.textContent).toBe('Summary');
+    expect(items.map((li) => (li as HTMLElement).hidden)).toEqual([false, false, true, true, false, true]);
   });
 
   it('is walked with the arrow keys: down, in, out, Home and End', () => {
