@@ -66,6 +66,10 @@ export function createChartBar(options: ChartBarOptions): ChartBar {
   tableBox.className = 'nonvisual-table-box';
   tableBox.id = `ripplet-nonvisual-table-${count}`;
   tableBox.hidden = true;
+  // A box that scrolls is a keyboard stop of its own, named, so that its rows can be scrolled without a pointer.
+  tableBox.tabIndex = 0;
+  tableBox.setAttribute('role', 'region');
+  tableBox.setAttribute('aria-label', t(names.table));
 
   const listen = doc.createElement('button');
   listen.type = 'button';
@@ -85,8 +89,11 @@ export function createChartBar(options: ChartBarOptions): ChartBar {
   const flip = (button: HTMLButtonElement, box: HTMLElement): void => {
     const open = box.hidden;
     box.hidden = !open;
+    // Marks an open box for the layout (nonvisual.css): the stage scrolls rather than squeeze the drawing.
+    box.classList.toggle('nonvisual-open', open);
     button.setAttribute('aria-expanded', String(open));
     refresh();
+    if (open) box.scrollIntoView?.({ block: 'nearest' });
   };
   describe.addEventListener('click', () => flip(describe, describeBox));
   table.addEventListener('click', () => flip(table, tableBox));

@@ -120,7 +120,7 @@ export function createNonVisual(regions: NonVisualRegions, editor: EditorView, l
       caption: t('nonvisual.table.maskCaption'),
       headers: [t('nonvisual.table.coefficient'), t('nonvisual.table.exact'), t('nonvisual.table.decimal')],
       count: frame.mask.length,
-      row: (k) => [`a${k}`, coefficientLabel(frame!.mask[k]!), String(frame!.mask[k]!)],
+      row: (k) => [`a${k}`, coefficientLabel(frame!.mask[k]!), formatNumber(frame!.mask[k]!, 8)],
     },
   });
   regions.mask.append(maskPanel);
