@@ -1,6 +1,6 @@
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
-import { controlPoint, curve, DEFAULT_HASH, openApp } from './app';
+import { centreOf, controlPoint, curve, curveData, DEFAULT_HASH, openApp } from './app';
 import { seriousViolations } from './axe';
 
 /** An open polygon whose points rise left to right: its limit curve (h = 0.5, a ripplet) rises too. */
@@ -71,6 +71,33 @@ test('Listen plays a rising pitch along a rising arc, panned left to right; L on
   await curve(page).focus();
   await page.keyboard.press('l');
   await expect.poll(async () => (await audioRecord(page)).calls.length).toBeGreaterThan(before);
+});
+
+test('φ at h < 0 plays noise where it is negative; the mask plays one tone per coefficient, pitch following its value', async ({ page }) => {
+  await page.addInitScript(installFakeAudio);
+  // h = −0.2, M = 3: the mask is [−1, 15, 30, 47, 30, 15, −1] / 45, and φ has negative lobes at its ends.
+  await openApp(page, '#family=pitolli&h=-0.2&N=2&M=3&closed=1&pts=0,0;1,0;0.5,0.6667;1,1;0,1');
+  await page.getByRole('button', { name: 'Listen to φ', exact: true }).click();
+  await expect(page.getByRole('status').filter({ hasText: /^Playing/ })).toBeAttached();
+  expect((await audioRecord(page)).sources).toContain('noise');
+  await page.keyboard.press('Escape');
+  await expect(page.getByRole('status').filter({ hasText: 'Stopped.' })).toBeAttached();
+
+  const before = (await audioRecord(page)).sources.length;
+  await page.getByRole('button', { name: 'Listen to the mask', exact: true }).click();
+  await expect(page.getByRole('status').filter({ hasText: /^Playing, 2\.1 seconds/ })).toBeAttached();
+  const record = await audioRecord(page);
+  expect(record.sources.slice(before)).toEqual(Array(7).fill('sine'));
+  const tones = record.sources.slice(before).map((_, k) => record.calls.find((c) => c.param === `frequency:${before + k}`)!);
+  const hz = tones.map((c) => c.value);
+  // The least coefficient (−1/45) is 220 Hz, the largest (47/45) 880 Hz; equal coefficients, equal pitches.
+  expect(hz[0]).toBeCloseTo(220, 6);
+  expect(hz[6]).toBeCloseTo(220, 6);
+  expect(hz[3]).toBeCloseTo(880, 6);
+  expect(hz[1]).toBeCloseTo(hz[5]!, 6);
+  expect(hz[1]!).toBeLessThan(hz[2]!);
+  expect(hz[2]!).toBeLessThan(hz[3]!);
+  for (let k = 1; k < 7; k++) expect(tones[k]!.time - tones[k - 1]!.time).toBeCloseTo(0.3, 6);
 });
 
 test('the curve by keyboard: a skip link reaches the drawing, arrows walk a marker along t, + zooms', async ({ page }) => {
@@ -153,4 +180,20 @@ test('after an edit settles, a polite sentence says what changed and what the cu
   await page.getByRole('slider', { name: 'h', exact: true }).fill('1');
   // Chaikin's scheme at h = 1 on the square: a convex curve, φ the quadratic B-spline (≥ 0, C¹).
   await expect(page.locator('[aria-live="polite"]').filter({ hasText: /^h 0\.5 to 1: / })).toHaveText('h 0.5 to 1: curve still convex, 0 inflections; φ ≥ 0; C¹');
+});
+
+test('no sentence is said while a point is dragged; one is said when it is let go', async ({ page }) => {
+  await openApp(page, '#family=pitolli&h=0.5&N=2&M=2&closed=1&pts=0,0;1,0;1,1;0,1');
+  await page.getByRole('button', { name: 'Listen', exact: true }).waitFor();
+  const sentence = page.locator('[aria-live="polite"]').filter({ hasText: /^polygon changed: / });
+  const [x, y] = await centreOf(controlPoint(page, 3));
+  const drawn = await curveData(page);
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  for (let i = 1; i <= 5; i++) await page.mouse.move(x + 8 * i, y + 6 * i);
+  // The moved polygon's curve is drawn, and still nothing is said.
+  await expect.poll(() => curveData(page)).not.toBe(drawn);
+  await expect(sentence).toHaveCount(0);
+  await page.mouse.up();
+  await expect(sentence).toHaveText(/^polygon changed: curve (still|now) (not )?convex, \d+ inflections?; φ ≥ 0; C[⁰¹²³]$/);
 });

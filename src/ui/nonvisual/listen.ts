@@ -61,11 +61,14 @@ export function createListener(doc: Document, audio: AudioFactory): Listener {
     timer = null;
     if (said !== null) setText(status, said);
   };
+  // Captured, wherever the focus is (a point or a dialog stops Escape's bubbling): while a trace plays, Escape stops
+  // it and does nothing else; the next Escape deselects or closes as it always does.
   doc.addEventListener('keydown', (event) => {
     if (event.key !== 'Escape' || current === null) return;
     event.preventDefault();
+    event.stopPropagation();
     finish(t('nonvisual.audio.stopped'));
-  });
+  }, true);
 
   return {
     settings,
