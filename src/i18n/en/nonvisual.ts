@@ -1,5 +1,6 @@
 /** The non-visual views: the audio trace, the keyboard marker, the description trees, the data tables, the live description. */
 export default {
+  'nonvisual.chunk': 'Listen, Describe and Data table',
   'nonvisual.skip.nav': 'Skip links',
   'nonvisual.skip.drawing': 'Skip to the drawing',
   'nonvisual.skip.details': 'Skip to φ and the mask',

@@ -25,6 +25,7 @@ import type { Dispatch, View } from '../view';
 import type { TeachContext } from '../teach/context';
 import { createEditorLegend } from '../teach/editorLegend';
 import { createIterationLayer } from '../teach/iterationLayer';
+import { createLazyNonVisual } from '../nonvisual/lazyNonVisual';
 import { createOverlayLayer } from '../teach/overlayLayer';
 import { createPanelOperator } from '../teach/panelOperator';
 import { createCompareFrames } from './compareFrames';
@@ -135,6 +136,7 @@ export function createCompareSideView(layout: Layout, options: CompareSideOption
     createPhiChart(phi),
     createMaskChart(mask),
     createProperties(properties, { nameSuffix: SIDE_WORDS.suffix }),
+    createLazyNonVisual({ editor: editorRegion, stage, phi, mask }, editor, (text) => dispatch({ type: 'notify', kind: 'error', text })),
   ];
   rename(phi, `Refinable function${SIDE_WORDS.suffix}`);
   rename(mask, `Mask coefficients${SIDE_WORDS.suffix}`);

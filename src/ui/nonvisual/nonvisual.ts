@@ -63,7 +63,9 @@ export function createNonVisual(regions: NonVisualRegions, editor: EditorView, l
   const live = doc.createElement('p');
   live.className = 'visually-hidden';
   live.setAttribute('aria-live', 'polite');
-  curvePanel.append(readout, live, listener.status);
+  curvePanel.append(readout, live);
+  // One player for the page: its status and settings stand by the first editor's drawing.
+  if (!listener.status.isConnected) curvePanel.append(listener.status);
 
   const curveBar = createChartBar({
     names: { group: 'nonvisual.bar.curve', listen: 'nonvisual.listen', describe: 'nonvisual.describe', table: 'nonvisual.table', tree: 'nonvisual.tree.curve' },
@@ -87,7 +89,7 @@ export function createNonVisual(regions: NonVisualRegions, editor: EditorView, l
       };
     },
   });
-  strip.append(listener.settings);
+  if (!listener.settings.isConnected) strip.append(listener.settings);
 
   const phiPanel = doc.createElement('div');
   phiPanel.className = 'nonvisual-panel';
