@@ -142,6 +142,8 @@ store.subscribe((state) => {
 tabs.beforeClose(() => designWrites.flush());
 connectLinkSync(window, store, dispatch, startup.extras ?? null, storage);
 bindShortcuts(window, dispatch);
+// An embed talks to the page that frames it (docs/embed.md): ripplet:ready once its code is here, then get, set, changed.
+if (link.view.embed) void import('./ui/embed/messageBridge').then(({ connectMessageBridge }) => connectMessageBridge(window, { store, dispatch, origins: link.view.origin }));
 keepDrawingWhenPrinted(layout.editor);
 registerServiceWorker(window, () =>
   dispatch({ type: 'notify', kind: 'warning', cause: 'new-build', action: 'reload', text: t('offline.newVersion') }),

@@ -1,10 +1,14 @@
 import common from './common';
 import nonvisual from './nonvisual';
+import element from './element';
+import embed from './embed';
 
 /** The English catalog: the source of every key. Other locales translate it key for key. */
 export const en = {
   ...common,
   ...nonvisual,
+  ...element,
+  ...embed,
 };
 
 export type MessageKey = keyof typeof en;
