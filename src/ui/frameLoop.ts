@@ -21,6 +21,14 @@ const FIRST_PANEL_MS = 4;
  * long task at load.
  */
 export const FIRST_FRAME_MS = 16;
+/**
+ * Time into an animation frame (its compute included) after which the views left wait for a task after the
+ * frame, the editor always drawn first: the frame that shows an input's limit curve then ends in time for
+ * the next one, as a plain page's does, and the charts follow in the frame after.
+ */
+export const FRAME_VIEWS_MS = 4;
+/** Drawing time after which the views left over from a frame yield to the next task. */
+const AFTER_FRAME_SLICE_MS = 8;
 
 /** What the frame loop drives: the store it reads, where frames are computed, and the views it draws. */
 export interface FrameLoopOptions {
@@ -39,6 +47,8 @@ export interface FrameLoopOptions {
   readonly onDrawn?: (ms: number) => void;
   readonly requestAnimationFrame?: (callback: (time: number) => void) => void;
   readonly whenIdle?: (callback: (idle: IdleTime) => void, timeoutMs: number) => void;
+  /** Runs a callback in a task of its own, after the current one (default: a MessageChannel message). */
+  readonly afterFrame?: (callback: () => void) => void;
 }
 
 export interface FrameLoop {
@@ -61,6 +71,7 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
   const { store, client, local, views, panels, latency, predictor } = options;
   const nextFrame = options.requestAnimationFrame ?? ((callback: (time: number) => void) => requestAnimationFrame(callback));
   const whenIdle = options.whenIdle ?? idleCallback;
+  const afterFrame = options.afterFrame ?? postTask();
   let renderScheduled = false;
   let askScheduled = false;
   let panelsScheduled = false;
@@ -71,6 +82,8 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
   let retired = new Set<FrameResult>();
   let learned: FrameResult | null = null;
   let firstFrame = true;
+  // The views a frame left to the tasks after it, with what that frame drew; a new frame takes them over.
+  let leftOver: { state: AppState; drawn: FrameResult | null; next: number } | null = null;
   // The state each panel last drew, and when the panels were first asked for since they were all up to date.
   const panelStates = new Map<View, AppState>();
   // How long each panel took to draw last time: one that does not fit in the idle time left waits for more.
@@ -106,6 +119,8 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
 
   function render(time: number): void {
     renderScheduled = false;
+    leftOver = null;
+    const frameStart = performance.now();
     rendering = true;
     try {
       latency.frame(time);
@@ -120,12 +135,17 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
     // A drag of a large scene is drawn now, from the last frame shifted by linearity; the worker's frame replaces it.
     const predicted = predictor.predict(frame, state);
     const drawn = predicted?.frame ?? frame;
-    for (const view of views) {
+    for (const [index, view] of views.entries()) {
       if (firstFrame && performance.now() - start > FIRST_FRAME_MS) {
         // Every view is drawn again in the next frame; those drawn already write nothing new.
         firstFrame = false;
         schedule();
         return;
+      }
+      if (!firstFrame && index > 0 && performance.now() - frameStart > FRAME_VIEWS_MS) {
+        leftOver = { state, drawn, next: index };
+        afterFrame(renderLeftOver);
+        break;
       }
       view.render(state, drawn);
     }
@@ -135,6 +155,21 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
     if (frame !== shown) retire(shown);
     shown = frame;
     schedulePanels();
+  }
+
+  /** The views the last frame had no time for, in tasks of at most AFTER_FRAME_SLICE_MS, unless a frame drew since. */
+  function renderLeftOver(): void {
+    if (leftOver === null) return;
+    const start = performance.now();
+    const { state, drawn } = leftOver;
+    while (leftOver.next < views.length) {
+      if (performance.now() - start > AFTER_FRAME_SLICE_MS) {
+        afterFrame(renderLeftOver);
+        return;
+      }
+      views[leftOver.next++]!.render(state, drawn);
+    }
+    leftOver = null;
   }
 
   /**
@@ -225,4 +260,18 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
   }
 
   return { schedule, prepare };
+}
+
+/** A task after the current one: a MessageChannel's message, which no timer clamp delays. */
+function postTask(): (callback: () => void) => void {
+  let channel: MessageChannel | null = null;
+  const queue: (() => void)[] = [];
+  return (callback) => {
+    if (channel === null) {
+      channel = new MessageChannel();
+      channel.port1.onmessage = () => queue.shift()?.();
+    }
+    queue.push(callback);
+    channel.port2.postMessage(null);
+  };
 }

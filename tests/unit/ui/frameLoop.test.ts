@@ -2,7 +2,7 @@ import { afterEach, describe, expect, it, vi } from 'vitest';
 import { defaultDesign, initialState } from '../../../src/state/defaults';
 import { createStore } from '../../../src/state/store';
 import type { AppState } from '../../../src/state/types';
-import { createFrameLoop, FIRST_FRAME_MS } from '../../../src/ui/frameLoop';
+import { createFrameLoop, FIRST_FRAME_MS, FRAME_VIEWS_MS } from '../../../src/ui/frameLoop';
 import type { IdleTime } from '../../../src/ui/idle';
 import type { LatencyProbe } from '../../../src/ui/latency';
 import { createFramePredictor } from '../../../src/ui/predictedFrame';
@@ -162,9 +162,11 @@ describe('createFrameLoop', () => {
     // Each view takes 10 ms to draw.
     const views: View[] = ['editor', 'controls', 'toolbar'].map((name) => ({ render: () => (log.push(name), (now += 10)) }));
     const client: ComputeClient = { request: () => 1, supersede: () => 1, recycle() {}, crash() {}, dispose() {} };
+    const tasks: (() => void)[] = [];
     const loop = createFrameLoop({
       store, client, local: createLocalCompute(), views, panels: [], view: () => ({ pixelsPerUnit: 300 }), latency: nothing,
       predictor: createFramePredictor(), requestAnimationFrame: (callback) => frames.push(callback), whenIdle: () => {},
+      afterFrame: (callback) => tasks.push(callback),
     });
     const runFrame = (time: number) => frames.splice(0).forEach((callback) => callback(time));
     loop.schedule();
@@ -174,9 +176,54 @@ describe('createFrameLoop', () => {
     expect(log).toEqual(['editor', 'controls']);
     expect(frames).toHaveLength(1);
     runFrame(32);
+    // The next frame is not the first: after the editor, the views over FRAME_VIEWS_MS go to a task after it.
+    expect(log).toEqual(['editor', 'controls', 'editor']);
+    while (tasks.length > 0) tasks.shift()!();
     expect(log).toEqual(['editor', 'controls', 'editor', 'controls', 'toolbar']);
+    expect(frames).toHaveLength(0);
     store.dispatch(moveH(0.25));
     runFrame(48);
+    // Past the first frame, the views after FRAME_VIEWS_MS wait for a task after the frame.
+    expect(log.slice(5)).toEqual(['editor']);
+    while (tasks.length > 0) tasks.shift()!();
     expect(log.slice(5)).toEqual(['editor', 'controls', 'toolbar']);
+  });
+
+  it('after the first frame, draws the editor and then the views that fit in FRAME_VIEWS_MS; the rest in tasks after it, unless a frame draws first', () => {
+    let now = 1000;
+    vi.spyOn(performance, 'now').mockImplementation(() => now);
+    const store = createStore(initialState());
+    const frames: ((time: number) => void)[] = [];
+    const tasks: (() => void)[] = [];
+    const log: string[] = [];
+    const cost = { editor: FRAME_VIEWS_MS + 1, controls: 1, phi: 1 };
+    const views: View[] = (['editor', 'controls', 'phi'] as const).map((name) => ({ render: (state) => (log.push(`${name} ${state.design.scheme.family === 'pitolli' ? state.design.scheme.h : ''}`), (now += cost[name])) }));
+    const client: ComputeClient = { request: () => 1, supersede: () => 1, recycle() {}, crash() {}, dispose() {} };
+    const local: LocalCompute = { fits: () => true, compute: (params, id) => createLocalCompute().compute(params, id), learn() {}, recycle: () => true };
+    createFrameLoop({
+      store, client, local, views, panels: [], view: () => ({ pixelsPerUnit: 300 }), latency: nothing, predictor: createFramePredictor(),
+      requestAnimationFrame: (callback) => frames.push(callback), whenIdle: () => {}, afterFrame: (callback) => tasks.push(callback),
+    });
+    const runFrame = (time: number) => frames.splice(0).forEach((callback) => callback(time));
+    store.dispatch(moveH(0.25));
+    runFrame(16);
+    log.length = 0;
+    store.dispatch(moveH(0.3));
+    runFrame(32);
+    expect(log).toEqual(['editor 0.3']);
+    expect(tasks).toHaveLength(1);
+    while (tasks.length > 0) tasks.shift()!();
+    expect(log).toEqual(['editor 0.3', 'controls 0.3', 'phi 0.3']);
+    // A frame that draws before the task runs draws every view itself, from the newer state; the task then does nothing.
+    log.length = 0;
+    cost.editor = 0;
+    store.dispatch(moveH(0.35));
+    cost.editor = FRAME_VIEWS_MS + 1;
+    runFrame(48);
+    store.dispatch(moveH(0.4));
+    cost.editor = 0;
+    runFrame(64);
+    while (tasks.length > 0) tasks.shift()!();
+    expect(log).toEqual(['editor 0.35', 'editor 0.4', 'controls 0.4', 'phi 0.4']);
   });
 });
