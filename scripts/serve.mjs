@@ -1,12 +1,12 @@
 // A tiny static server for the built dist/, mounted under a sub-path so e2e tests
 // catch absolute asset URLs that would break on a real static host.
 // Usage: node scripts/serve.mjs [--port 4173] [--base /some/sub/path/ripplet/] [--root dist] [--gzip]
-// --gzip compresses text answers for clients that accept it, as real static hosts do (bench/lighthouse.ts).
+// --gzip compresses text answers for clients that accept it (brotli, else gzip), as real static hosts do (bench/lighthouse.ts).
 import { createServer } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
 import { existsSync, readFileSync } from 'node:fs';
 import { extname, join, resolve, sep } from 'node:path';
-import { gzipSync } from 'node:zlib';
+import { brotliCompressSync, constants as zlib, gzipSync } from 'node:zlib';
 
 const MIME = {
   '.html': 'text/html; charset=utf-8',
@@ -27,6 +27,17 @@ const MIME = {
 // Used only when dist/index.html carries no CSP meta of its own.
 const FALLBACK_CSP =
   "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' data:; worker-src 'self'; connect-src 'self'; object-src 'none'; base-uri 'self'";
+
+// Compressed once per file and content: brotli at its best quality takes a while, as a host's build step does.
+const compressedBodies = new Map();
+function compressed(file, raw, encoding) {
+  const key = `${encoding} ${file}`;
+  const known = compressedBodies.get(key);
+  if (known && known.raw.equals(raw)) return known.body;
+  const body = encoding === 'br' ? brotliCompressSync(raw, { params: { [zlib.BROTLI_PARAM_QUALITY]: 11 } }) : gzipSync(raw, { level: 9 });
+  compressedBodies.set(key, { raw, body });
+  return body;
+}
 
 /** Returns the value following `--name` on the command line, or undefined. */
 function option(name) {
@@ -91,12 +102,13 @@ const server = createServer(async (request, response) => {
     if ((await stat(file)).isDirectory()) file = join(file, 'index.html');
     const type = MIME[extname(file).toLowerCase()] ?? 'application/octet-stream';
     const raw = await readFile(file);
-    const compress = gzip && COMPRESSIBLE.test(type) && /\bgzip\b/.test(request.headers['accept-encoding'] ?? '');
-    const body = compress ? gzipSync(raw, { level: 9 }) : raw;
+    const accepted = request.headers['accept-encoding'] ?? '';
+    const encoding = !gzip || !COMPRESSIBLE.test(type) ? null : /\bbr\b/.test(accepted) ? 'br' : /\bgzip\b/.test(accepted) ? 'gzip' : null;
+    const body = encoding === null ? raw : compressed(file, raw, encoding);
     response.writeHead(200, {
       'Content-Type': type,
       'Content-Length': body.length,
-      ...(compress ? { 'Content-Encoding': 'gzip' } : {}),
+      ...(encoding === null ? {} : { 'Content-Encoding': encoding }),
       ...(gzip ? { Vary: 'Accept-Encoding' } : {}),
       'Content-Security-Policy': cspOf(join(root, 'index.html')),
       'X-Content-Type-Options': 'nosniff',
