@@ -13,10 +13,12 @@ export const LONG_TASKS = `
   }).observe(document, { subtree: true, childList: true, attributes: true, attributeFilter: ['d'] });
 `;
 
-export async function openPage(browser: Browser, url: string, ready: (page: Page) => Promise<void>): Promise<Page> {
+/** `scripts` run before the page's own, after LONG_TASKS (the throttled run adds probe.ts's PROBE). */
+export async function openPage(browser: Browser, url: string, ready: (page: Page) => Promise<void>, scripts: readonly string[] = []): Promise<Page> {
   // No service worker: its precaching after load would compete with the measured frames.
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, serviceWorkers: 'block' });
   await page.addInitScript(LONG_TASKS);
+  for (const script of scripts) await page.addInitScript(script);
   await page.goto(url);
   await ready(page);
   await page.waitForTimeout(500);

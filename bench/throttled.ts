@@ -1,6 +1,7 @@
 import type { Browser, Page } from '@playwright/test';
 import { runGesture, type Gesture, type GestureRun } from './gestures';
 import { curveDrawn, openPage } from './pages';
+import { PROBE } from './probe';
 import { quantile } from './timing';
 
 /** Chromium's CPU slowdown for the phone run: a mid-range phone's main thread against a desktop's. */
@@ -29,11 +30,12 @@ export interface ThrottledScene {
 
 /** Opens the page, throttles its CPU once it has drawn, runs the gesture and lifts the throttle. */
 async function throttledRun(browser: Browser, url: string, ready: (page: Page) => Promise<void>, gesture: Gesture): Promise<GestureRun> {
-  const page = await openPage(browser, url, ready);
+  const page = await openPage(browser, url, ready, [PROBE]);
   const cdp = await page.context().newCDPSession(page);
   try {
     await cdp.send('Emulation.setCPUThrottlingRate', { rate: CPU_RATE });
-    return await runGesture(page, gesture, SCALE);
+    // Timed by the page-blind probe, alike on both pages: neither page's own clock is trusted.
+    return await runGesture(page, gesture, SCALE, 'probe');
   } finally {
     await cdp.send('Emulation.setCPUThrottlingRate', { rate: 1 });
     await page.close();

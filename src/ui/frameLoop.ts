@@ -22,13 +22,20 @@ const FIRST_PANEL_MS = 4;
  */
 export const FIRST_FRAME_MS = 16;
 /**
- * Time into an animation frame (its compute included) after which the views left wait for a task after the
- * frame, the editor always drawn first: the frame that shows an input's limit curve then ends in time for
- * the next one, as a plain page's does, and the charts follow in the frame after.
+ * Time into an animation frame (its compute included) after which the views left wait for idle time, the
+ * editor always drawn first: the frame that shows an input's limit curve then ends in time for the next one,
+ * as a plain page's does.
  */
 export const FRAME_VIEWS_MS = 4;
-/** Drawing time after which the views left over from a frame yield to the next task. */
-const AFTER_FRAME_SLICE_MS = 8;
+/**
+ * Longest the views left over from frames wait, from the first frame that left them. Each is drawn in an
+ * idle period long enough for its last drawing time: a task posted right after the frame ran before the next
+ * one (Chromium holds tasks after input, not idle callbacks' deadlines) and a φ chart's redraw there made
+ * that next frame, the one that shows the curve drawn, a frame late.
+ */
+export const LEFTOVER_DELAY_MS = 50;
+/** Drawing time after which the views left over, once overdue, yield to the next idle period. */
+const LEFTOVER_SLICE_MS = 8;
 
 /** What the frame loop drives: the store it reads, where frames are computed, and the views it draws. */
 export interface FrameLoopOptions {
@@ -46,9 +53,8 @@ export interface FrameLoopOptions {
   /** Told how long each draw of the views took. */
   readonly onDrawn?: (ms: number) => void;
   readonly requestAnimationFrame?: (callback: (time: number) => void) => void;
+  /** Idle time for the panels and for the views a frame left over. */
   readonly whenIdle?: (callback: (idle: IdleTime) => void, timeoutMs: number) => void;
-  /** Runs a callback in a task of its own, after the current one (default: a MessageChannel message). */
-  readonly afterFrame?: (callback: () => void) => void;
 }
 
 export interface FrameLoop {
@@ -71,7 +77,6 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
   const { store, client, local, views, panels, latency, predictor } = options;
   const nextFrame = options.requestAnimationFrame ?? ((callback: (time: number) => void) => requestAnimationFrame(callback));
   const whenIdle = options.whenIdle ?? idleCallback;
-  const afterFrame = options.afterFrame ?? postTask();
   let renderScheduled = false;
   let askScheduled = false;
   let panelsScheduled = false;
@@ -82,8 +87,12 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
   let retired = new Set<FrameResult>();
   let learned: FrameResult | null = null;
   let firstFrame = true;
-  // The views a frame left to the tasks after it, with what that frame drew; a new frame takes them over.
+  // The views a frame left to idle time, with what that frame drew; a new frame takes them over. leftSince is
+  // when a frame first left views over since every view was drawn: frames that keep coming do not delay them.
   let leftOver: { state: AppState; drawn: FrameResult | null; next: number } | null = null;
+  let leftSince = 0;
+  let leftScheduled = false;
+  const viewCosts = new Map<View, number>();
   // The state each panel last drew, and when the panels were first asked for since they were all up to date.
   const panelStates = new Map<View, AppState>();
   // How long each panel took to draw last time: one that does not fit in the idle time left waits for more.
@@ -144,11 +153,13 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
       }
       if (!firstFrame && index > 0 && performance.now() - frameStart > FRAME_VIEWS_MS) {
         leftOver = { state, drawn, next: index };
-        afterFrame(renderLeftOver);
+        if (leftSince === 0) leftSince = performance.now();
+        scheduleLeftOver();
         break;
       }
-      view.render(state, drawn);
+      drawView(view, state, drawn);
     }
+    if (leftOver === null) leftSince = 0;
     firstFrame = false;
     options.onDrawn?.(performance.now() - start);
     latency.drawn(predicted?.newestId ?? frame?.id ?? null);
@@ -157,19 +168,40 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
     schedulePanels();
   }
 
-  /** The views the last frame had no time for, in tasks of at most AFTER_FRAME_SLICE_MS, unless a frame drew since. */
-  function renderLeftOver(): void {
+  function drawView(view: View, state: AppState, drawn: FrameResult | null): void {
+    const before = performance.now();
+    view.render(state, drawn);
+    viewCosts.set(view, performance.now() - before);
+  }
+
+  function scheduleLeftOver(): void {
+    if (leftScheduled) return;
+    leftScheduled = true;
+    whenIdle(renderLeftOver, Math.max(1, LEFTOVER_DELAY_MS - (performance.now() - leftSince)));
+  }
+
+  /**
+   * The views the last frame had no time for, in order, each in idle time that fits its last drawing time;
+   * once overdue, in slices of LEFTOVER_SLICE_MS (at least one view each). Nothing once a frame drew them all.
+   */
+  function renderLeftOver(idle: IdleTime): void {
+    leftScheduled = false;
     if (leftOver === null) return;
     const start = performance.now();
     const { state, drawn } = leftOver;
+    let count = 0;
     while (leftOver.next < views.length) {
-      if (performance.now() - start > AFTER_FRAME_SLICE_MS) {
-        afterFrame(renderLeftOver);
+      const view = views[leftOver.next]!;
+      const fits = idle.didTimeout ? count++ === 0 || performance.now() - start <= LEFTOVER_SLICE_MS : idle.timeRemaining() >= (viewCosts.get(view) ?? FIRST_PANEL_MS);
+      if (!fits) {
+        scheduleLeftOver();
         return;
       }
-      views[leftOver.next++]!.render(state, drawn);
+      leftOver.next++;
+      drawView(view, state, drawn);
     }
     leftOver = null;
+    leftSince = 0;
   }
 
   /**
@@ -260,18 +292,4 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
   }
 
   return { schedule, prepare };
-}
-
-/** A task after the current one: a MessageChannel's message, which no timer clamp delays. */
-function postTask(): (callback: () => void) => void {
-  let channel: MessageChannel | null = null;
-  const queue: (() => void)[] = [];
-  return (callback) => {
-    if (channel === null) {
-      channel = new MessageChannel();
-      channel.port1.onmessage = () => queue.shift()?.();
-    }
-    queue.push(callback);
-    channel.port2.postMessage(null);
-  };
 }

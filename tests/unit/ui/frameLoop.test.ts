@@ -2,7 +2,7 @@ import { afterEach, describe, expect, it, vi } from 'vitest';
 import { defaultDesign, initialState } from '../../../src/state/defaults';
 import { createStore } from '../../../src/state/store';
 import type { AppState } from '../../../src/state/types';
-import { createFrameLoop, FIRST_FRAME_MS, FRAME_VIEWS_MS } from '../../../src/ui/frameLoop';
+import { createFrameLoop, FIRST_FRAME_MS, FRAME_VIEWS_MS, LEFTOVER_DELAY_MS } from '../../../src/ui/frameLoop';
 import type { IdleTime } from '../../../src/ui/idle';
 import type { LatencyProbe } from '../../../src/ui/latency';
 import { createFramePredictor } from '../../../src/ui/predictedFrame';
@@ -165,8 +165,8 @@ describe('createFrameLoop', () => {
     const tasks: (() => void)[] = [];
     const loop = createFrameLoop({
       store, client, local: createLocalCompute(), views, panels: [], view: () => ({ pixelsPerUnit: 300 }), latency: nothing,
-      predictor: createFramePredictor(), requestAnimationFrame: (callback) => frames.push(callback), whenIdle: () => {},
-      afterFrame: (callback) => tasks.push(callback),
+      predictor: createFramePredictor(), requestAnimationFrame: (callback) => frames.push(callback),
+      whenIdle: (callback) => tasks.push(() => callback({ timeRemaining: () => 50, didTimeout: false })),
     });
     const runFrame = (time: number) => frames.splice(0).forEach((callback) => callback(time));
     loop.schedule();
@@ -176,20 +176,20 @@ describe('createFrameLoop', () => {
     expect(log).toEqual(['editor', 'controls']);
     expect(frames).toHaveLength(1);
     runFrame(32);
-    // The next frame is not the first: after the editor, the views over FRAME_VIEWS_MS go to a task after it.
+    // The next frame is not the first: after the editor, the views over FRAME_VIEWS_MS wait for idle time.
     expect(log).toEqual(['editor', 'controls', 'editor']);
     while (tasks.length > 0) tasks.shift()!();
     expect(log).toEqual(['editor', 'controls', 'editor', 'controls', 'toolbar']);
     expect(frames).toHaveLength(0);
     store.dispatch(moveH(0.25));
     runFrame(48);
-    // Past the first frame, the views after FRAME_VIEWS_MS wait for a task after the frame.
+    // Past the first frame, the views after FRAME_VIEWS_MS wait for idle time.
     expect(log.slice(5)).toEqual(['editor']);
     while (tasks.length > 0) tasks.shift()!();
     expect(log.slice(5)).toEqual(['editor', 'controls', 'toolbar']);
   });
 
-  it('after the first frame, draws the editor and then the views that fit in FRAME_VIEWS_MS; the rest in tasks after it, unless a frame draws first', () => {
+  it('after the first frame, draws the editor and then the views that fit in FRAME_VIEWS_MS; the rest in idle time, unless a frame draws first', () => {
     let now = 1000;
     vi.spyOn(performance, 'now').mockImplementation(() => now);
     const store = createStore(initialState());
@@ -202,7 +202,7 @@ describe('createFrameLoop', () => {
     const local: LocalCompute = { fits: () => true, compute: (params, id) => createLocalCompute().compute(params, id), learn() {}, recycle: () => true };
     createFrameLoop({
       store, client, local, views, panels: [], view: () => ({ pixelsPerUnit: 300 }), latency: nothing, predictor: createFramePredictor(),
-      requestAnimationFrame: (callback) => frames.push(callback), whenIdle: () => {}, afterFrame: (callback) => tasks.push(callback),
+      requestAnimationFrame: (callback) => frames.push(callback), whenIdle: (callback) => tasks.push(() => callback({ timeRemaining: () => 50, didTimeout: false })),
     });
     const runFrame = (time: number) => frames.splice(0).forEach((callback) => callback(time));
     store.dispatch(moveH(0.25));
@@ -214,7 +214,7 @@ describe('createFrameLoop', () => {
     expect(tasks).toHaveLength(1);
     while (tasks.length > 0) tasks.shift()!();
     expect(log).toEqual(['editor 0.3', 'controls 0.3', 'phi 0.3']);
-    // A frame that draws before the task runs draws every view itself, from the newer state; the task then does nothing.
+    // A frame that draws before the idle time comes draws every view itself, from the newer state; the idle callback then does nothing.
     log.length = 0;
     cost.editor = 0;
     store.dispatch(moveH(0.35));
@@ -225,5 +225,57 @@ describe('createFrameLoop', () => {
     runFrame(64);
     while (tasks.length > 0) tasks.shift()!();
     expect(log).toEqual(['editor 0.35', 'editor 0.4', 'controls 0.4', 'phi 0.4']);
+  });
+});
+
+describe('views left over from a frame', () => {
+  afterEach(() => vi.restoreAllMocks());
+
+  it('wait for an idle period as long as their last drawing time, and are drawn on the timeout at the latest', () => {
+    let now = 1000;
+    vi.spyOn(performance, 'now').mockImplementation(() => now);
+    const store = createStore(initialState());
+    const frames: ((time: number) => void)[] = [];
+    const idles: { callback: (idle: IdleTime) => void; timeoutMs: number }[] = [];
+    const log: string[] = [];
+    const cost = { editor: FRAME_VIEWS_MS + 1, phi: 20 };
+    const views: View[] = (['editor', 'phi'] as const).map((name) => ({ render: () => (log.push(name), (now += cost[name])) }));
+    const client: ComputeClient = { request: () => 1, supersede: () => 1, recycle() {}, crash() {}, dispose() {} };
+    const local: LocalCompute = { fits: () => true, compute: (params, id) => createLocalCompute().compute(params, id), learn() {}, recycle: () => true };
+    createFrameLoop({
+      store, client, local, views, panels: [], view: () => ({ pixelsPerUnit: 300 }), latency: nothing, predictor: createFramePredictor(),
+      requestAnimationFrame: (callback) => frames.push(callback), whenIdle: (callback, timeoutMs) => idles.push({ callback, timeoutMs }),
+    });
+    const runFrame = (time: number) => frames.splice(0).forEach((callback) => callback(time));
+    const idle = (timeRemaining: number, didTimeout = false) => idles.shift()!.callback({ timeRemaining: () => timeRemaining, didTimeout });
+    // The first frame draws every view and learns that φ takes 20 ms.
+    store.dispatch(moveH(0.25));
+    runFrame(16);
+    expect(log).toEqual(['editor', 'phi']);
+    log.length = 0;
+    store.dispatch(moveH(0.3));
+    runFrame(32);
+    expect(log).toEqual(['editor']);
+    expect(idles).toHaveLength(1);
+    expect(idles[0]!.timeoutMs).toBe(LEFTOVER_DELAY_MS);
+    // 10 ms before the next frame is due: too short for φ, which waits for the next idle period.
+    idle(10);
+    expect(log).toEqual(['editor']);
+    expect(idles).toHaveLength(1);
+    idle(40);
+    expect(log).toEqual(['editor', 'phi']);
+    expect(idles).toHaveLength(0);
+    // Frames that keep coming do not put the left-over views off: the timeout counts from the first frame that left them.
+    log.length = 0;
+    store.dispatch(moveH(0.35));
+    runFrame(48);
+    now += 30;
+    store.dispatch(moveH(0.4));
+    runFrame(64);
+    expect(idles).toHaveLength(1);
+    idle(0);
+    expect(idles.at(-1)!.timeoutMs).toBeLessThanOrEqual(LEFTOVER_DELAY_MS - 30);
+    idle(0, true);
+    expect(log).toEqual(['editor', 'editor', 'phi']);
   });
 });
