@@ -34,3 +34,4 @@ export { differenceSignChanges, differences, signChanges, ZERO_DIFFERENCE } from
 export { polynomialRoots, MAX_ROOT_DEGREE } from './internal/roots';
 export * from './shape/index';
 export * from './expression/index';
+export * from './bezier/index';
