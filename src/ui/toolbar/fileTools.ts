@@ -10,3 +10,4 @@ export { createSavedDesigns } from './savedDesigns';
 export { importFile } from './importFile';
 export { createImportClient } from './importClient';
 export { showRecoveryDialog } from '../tabs/recoveryDialog';
+export { createCurveExportDialog } from '../exportCurve/dialog';

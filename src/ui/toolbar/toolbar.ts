@@ -16,6 +16,8 @@ import { fileToolsChunk } from '../lazy/chunks';
 import { withChunk } from '../lazy/withChunk';
 import { setFlag } from '../draw/domWrites';
 import { createMoreMenu } from './moreMenu';
+import { t } from '../../i18n/catalog';
+import type { CurveExportDialog } from '../exportCurve/dialog';
 
 export interface ToolbarOptions {
   readonly dispatch: Dispatch;
@@ -94,6 +96,11 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
     const svg = svgExportOf(state, frame, link, exportPalette(doc), doc);
     downloadText(doc, svg, exportFileName(state.design.scheme, 'svg'), 'image/svg+xml');
     if (frame === null) notify('warning', `The SVG holds only the control polygon: ${NOT_COMPUTED}`);
+  }));
+  let curveDialog: CurveExportDialog | null = null;
+  button(files, t('exportCurve.button'), t('exportCurve.buttonTitle'), () => withTools(t('exportCurve.title'), ({ createCurveExportDialog }) => {
+    curveDialog ??= createCurveExportDialog(doc.body, { getState, palette: () => exportPalette(doc) });
+    curveDialog.open();
   }));
   const png = button(files, 'Export PNG', 'Save the editor, the φ chart and the mask chart as one picture (side by side: both panels)', () => withTools('The PNG export', ({ composeViewsPng, panelsPngOf }) => {
     const svgs = [options.views.editor, options.views.phi, options.views.mask].map((view) => view.querySelector('svg'));
