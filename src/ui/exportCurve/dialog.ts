@@ -120,7 +120,10 @@ export function createCurveExportDialog(parent: HTMLElement, options: CurveExpor
   function current(): CurveConversion | null {
     const state = options.getState();
     const key = keyOf(state, settings);
-    if (conversion !== null && convertedFor === key) return conversion;
+    if (conversion !== null && convertedFor === key) {
+      setDisabled(false);
+      return conversion;
+    }
     try {
       conversion = convertCurve(curveSourceOf(state), settings);
       convertedFor = key;
@@ -160,7 +163,10 @@ export function createCurveExportDialog(parent: HTMLElement, options: CurveExpor
       sizeUnit: sizeUnit.value as CurveExportOptions['sizeUnit'],
       include: include.value as CurveExportOptions['include'],
     };
-    if (conversion !== null && convertedFor === keyOf(options.getState(), settings)) return;
+    if (conversion !== null && convertedFor === keyOf(options.getState(), settings)) {
+      current();
+      return;
+    }
     dialog.setAttribute('aria-busy', 'true');
     line.textContent = t('exportCurve.computing');
     kind.textContent = '';
