@@ -31,7 +31,7 @@ export interface BezierPath {
 const FIT_SPACING = 1;
 const CHECK_SPACING = 0.25;
 /** The fit aims under the tolerance, so that the check, which sees more, rarely refuses a piece. */
-const FIT_TARGET = 0.8;
+const FIT_TARGET = 0.95;
 /** Samples per span at least: the least squares needs points between a piece's ends. */
 const MIN_SPAN_SAMPLES = 8;
 const MAX_CHECK_POINTS = MAX_VALUES / 4;
@@ -41,7 +41,7 @@ const REPAIR_ROUNDS = 4;
  * The curve as cubic Béziers (§ "Curves out" in docs/math.md). Exact where φ is the B-spline B_N, N = 1, 2, 3
  * (decided from the mask's numbers): one cubic per integer span, degree-elevated below 3. Fitted otherwise,
  * within options.tolerance of the exact limit points: few cubics, never more than fitting each span alone would
- * give, and maxError measured against exact points finer than an eighth of the tolerance. Throws a RangeError
+ * give, and maxError measured against exact points at most a quarter of the tolerance apart. Throws a RangeError
  * naming what is wrong: the points, the options, a scheme without a continuous limit, a tolerance too small to check.
  */
 export function curveToBezier(points: Points, mask: Mask, options: BezierOptions): BezierPath {
