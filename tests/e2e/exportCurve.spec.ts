@@ -49,6 +49,7 @@ test('Export curve writes SVG, DXF and TikZ that read back as the exact curve wi
   await openDialog(page);
   await expect(dialog(page).getByLabel('Tolerance', { exact: true })).toHaveValue('0.1');
   await dialog(page).getByLabel('Include').selectOption('figure');
+  await expect(line(page)).toHaveText(/^\d+ Bézier segments?, max error /, { timeout: 20_000 });
   const exact = exactCurve();
   const count = Number(/^(\d+)/.exec((await line(page).textContent()) ?? '')![1]);
   // At most 3 cubics per control point would be the issue's goal; this fitter's count is checked in the unit tests.

@@ -24,15 +24,15 @@ export function curveSourceOf(state: AppState): CurveSource {
 }
 
 /** The whole file in the chosen format. */
-export function curveFileText(conversion: CurveConversion, options: CurveExportOptions, palette: DrawingPalette): string {
+export function curveFileText(conversion: CurveConversion, options: CurveExportOptions, palette: DrawingPalette, polyline: Float64Array | null = null): string {
   if (options.format === 'svg') return curveSvg(conversion, options, palette);
   if (options.format === 'tikz') return curveTikz(conversion, options);
-  return curveDxf(conversion, polylineWithin(conversion.source, conversion.tolerance), options);
+  return curveDxf(conversion, polyline ?? polylineWithin(conversion.source, conversion.tolerance), options);
 }
 
 /** What Copy puts on the clipboard: the SVG path's d, the TikZ code, or the DXF file. */
-export function curveCopyText(conversion: CurveConversion, options: CurveExportOptions, palette: DrawingPalette): string {
-  return options.format === 'svg' ? svgPathData(conversion) : curveFileText(conversion, options, palette);
+export function curveCopyText(conversion: CurveConversion, options: CurveExportOptions, palette: DrawingPalette, polyline: Float64Array | null = null): string {
+  return options.format === 'svg' ? svgPathData(conversion) : curveFileText(conversion, options, palette, polyline);
 }
 
 export function curveFileName(state: AppState, format: CurveFormat): string {

@@ -3,7 +3,8 @@ import type { AppState } from '../../state/types';
 import { appendElement, textButton, uniqueId } from '../dom';
 import { downloadText } from '../toolbar/download';
 import type { DrawingPalette } from '../toolbar/svgDocument';
-import { convertCurve, type CurveConversion } from './conversion';
+import type { CurveConversion, CurveSource } from './conversion';
+import { createCurveConverter } from './convertClient';
 import { curveCopyText, curveFileName, curveFileText, curveSourceOf } from './curveFile';
 import { DEFAULT_CURVE_EXPORT, FORMATS, INCLUDES, MIME_TYPES, SIZE_UNITS, TOLERANCE_UNITS, type CurveExportOptions } from './options';
 import { summaryText } from './summary';
@@ -81,17 +82,24 @@ export function createCurveExportDialog(parent: HTMLElement, options: CurveExpor
   const note = appendElement('p', dialog, 'curve-export-note');
   note.setAttribute('aria-live', 'polite');
   const actions = appendElement('div', dialog, 'curve-export-actions');
+  const converter = createCurveConverter();
+  let ready: { key: string; conversion: CurveConversion; polyline: Float64Array | null } | null = null;
+  let wanted = '';
+  let timer: ReturnType<typeof setTimeout> | null = null;
+  /** The conversion for the settings now, or null while it is being made or cannot be. */
+  const current = (): { conversion: CurveConversion; polyline: Float64Array | null } | null => (ready !== null && ready.key === wanted ? ready : null);
+
   const download = textButton(actions, t('exportCurve.download'), 'curve-export-download', () => {
-    const conversion = current();
-    if (conversion === null) return;
-    const state = options.getState();
-    downloadText(doc, curveFileText(conversion, settings, options.palette()), curveFileName(state, settings.format), MIME_TYPES[settings.format]);
+    const done = current();
+    if (done === null) return;
+    const text = curveFileText(done.conversion, settings, options.palette(), done.polyline);
+    downloadText(doc, text, curveFileName(options.getState(), settings.format), MIME_TYPES[settings.format]);
   });
   const copy = textButton(actions, t('exportCurve.copy'), 'curve-export-copy', () => {
-    const conversion = current();
-    if (conversion === null) return;
+    const done = current();
+    if (done === null) return;
     const { format } = settings;
-    const text = curveCopyText(conversion, settings, options.palette());
+    const text = curveCopyText(done.conversion, settings, options.palette(), done.polyline);
     win.navigator.clipboard.writeText(text).then(
       () => void (note.textContent = t(`exportCurve.copied.${format}`)),
       (error: unknown) => void (note.textContent = t('exportCurve.copyFailed', { reason: error instanceof Error ? error.message : String(error) })),
@@ -99,10 +107,10 @@ export function createCurveExportDialog(parent: HTMLElement, options: CurveExpor
   });
   textButton(actions, t('exportCurve.close'), 'curve-export-close', () => dialog.close());
 
-  let conversion: CurveConversion | null = null;
-  let convertedFor = '';
-  let timer: ReturnType<typeof setTimeout> | null = null;
-
+  const setDisabled = (disabled: boolean): void => {
+    download.disabled = disabled;
+    copy.disabled = disabled;
+  };
   const read = (input: HTMLInputElement, field: MessageKey): number | null => {
     const value = Number(input.value.trim().replace(',', '.'));
     const ok = input.value.trim() !== '' && Number.isFinite(value) && value > 0;
@@ -110,41 +118,43 @@ export function createCurveExportDialog(parent: HTMLElement, options: CurveExpor
     if (!ok) note.textContent = t('exportCurve.badNumber', { field: t(field) });
     return ok ? value : null;
   };
+  // The format matters to the conversion only through DXF's polyline.
   const keyOf = (state: AppState, s: CurveExportOptions): string =>
-    JSON.stringify([state.design.points, state.design.scheme, state.design.closed, state.design.ends, s.tolerance, s.toleranceUnit, s.size, s.sizeUnit, s.include]);
-  const showFailure = (error: unknown): void => {
-    line.textContent = t('exportCurve.failed', { reason: error instanceof Error ? error.message : String(error) });
-    kind.textContent = '';
+    JSON.stringify([state.design.points, state.design.scheme, state.design.closed, state.design.ends, s.tolerance, s.toleranceUnit, s.size, s.sizeUnit, s.include, s.format === 'dxf']);
+  const show = (): void => {
+    const done = current();
+    dialog.toggleAttribute('aria-busy', done === null && wanted !== '');
+    setDisabled(done === null);
+    if (done === null) return;
+    const text = summaryText(done.conversion, settings.toleranceUnit);
+    line.textContent = text.line;
+    kind.textContent = text.kind;
+    dialog.dataset.segments = String(done.conversion.path.segments.length / 8);
   };
-  /** The conversion for the settings now, made at once if the timer has not made it yet; null when it cannot be made. */
-  function current(): CurveConversion | null {
-    const state = options.getState();
-    const key = keyOf(state, settings);
-    if (conversion !== null && convertedFor === key) {
-      setDisabled(false);
-      return conversion;
-    }
+  const start = (key: string, state: AppState): void => {
+    let source: CurveSource;
     try {
-      conversion = convertCurve(curveSourceOf(state), settings);
-      convertedFor = key;
-      const text = summaryText(conversion, settings.toleranceUnit);
-      line.textContent = text.line;
-      kind.textContent = text.kind;
-      dialog.dataset.segments = String(conversion.path.segments.length / 8);
-      return conversion;
+      source = curveSourceOf(state);
     } catch (error) {
-      conversion = null;
-      convertedFor = '';
-      showFailure(error);
-      return null;
-    } finally {
-      dialog.removeAttribute('aria-busy');
-      setDisabled(conversion === null);
+      wanted = '';
+      return showFailure(error instanceof Error ? error.message : String(error));
     }
-  }
-  const setDisabled = (disabled: boolean): void => {
-    download.disabled = disabled;
-    copy.disabled = disabled;
+    const asked = settings;
+    void converter.convert({ source, options: asked, polyline: asked.format === 'dxf' }).then((response) => {
+      if (response === null || key !== wanted) return;
+      if (!response.ok) {
+        wanted = '';
+        return showFailure(response.error);
+      }
+      ready = { key, conversion: response.conversion, polyline: response.polyline };
+      show();
+    });
+  };
+  const showFailure = (reason: string): void => {
+    line.textContent = t('exportCurve.failed', { reason });
+    kind.textContent = '';
+    dialog.removeAttribute('aria-busy');
+    setDisabled(true);
   };
   const update = (): void => {
     const tol = read(tolerance, 'exportCurve.tolerance');
@@ -163,18 +173,18 @@ export function createCurveExportDialog(parent: HTMLElement, options: CurveExpor
       sizeUnit: sizeUnit.value as CurveExportOptions['sizeUnit'],
       include: include.value as CurveExportOptions['include'],
     };
-    if (conversion !== null && convertedFor === keyOf(options.getState(), settings)) {
-      current();
-      return;
-    }
-    dialog.setAttribute('aria-busy', 'true');
+    const state = options.getState();
+    const key = keyOf(state, settings);
+    if (key === wanted) return show();
+    wanted = key;
+    if (current() !== null) return show();
     line.textContent = t('exportCurve.computing');
     kind.textContent = '';
-    setDisabled(true);
+    show();
     if (timer !== null) clearTimeout(timer);
     timer = setTimeout(() => {
       timer = null;
-      current();
+      if (key === wanted) start(key, state);
     }, SETTLE_MS);
   };
   for (const control of [format, toleranceUnit, sizeUnit, include]) control.addEventListener('change', update);
