@@ -5,7 +5,7 @@ import { nestedScrollBoxes } from './layoutChecks';
 import { openEveryCard } from './targetChecks';
 
 // Written out here, not read from the app: every action the toolbar offers, wide or narrow.
-const TOOLBAR_ACTIONS = ['Undo', 'Redo', 'New', 'Export JSON', 'Export SVG', 'Export PNG', 'Import JSON', 'Copy link', 'Saved designs', 'Present', 'Embed', 'Compare'];
+const TOOLBAR_ACTIONS = ['Undo', 'Redo', 'New', 'Export JSON', 'Export SVG', 'Export curve…', 'Export PNG', 'Import JSON', 'Copy link', 'Saved designs', 'Present', 'Embed', 'Compare'];
 
 const SCREENS = [
   { width: 320, height: 640 },
