@@ -46,7 +46,7 @@ export function curveSvg(conversion: CurveConversion, options: Pick<CurveExportO
   const figure = options.include === 'figure';
   const legendHeight = figure ? 2 * LEGEND.row + LEGEND.pad : 0;
   const width = map.width, height = map.height + legendHeight;
-  const inUnit = (px: number): string => (options.sizeUnit === 'mm' ? `${write((px * 25.4) / 96)}mm` : write(px));
+  const inUnit = (px: number): string => (options.sizeUnit === 'mm' ? `${write((px * 25.4) / 96)}mm` : `${write(px)}px`);
   const lines = [
     '<?xml version="1.0" encoding="UTF-8"?>',
     `<svg xmlns="http://www.w3.org/2000/svg" width="${inUnit(width)}" height="${inUnit(height)}" viewBox="0 0 ${write(width)} ${write(height)}">`,

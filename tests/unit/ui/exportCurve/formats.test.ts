@@ -46,9 +46,12 @@ describe('Export curve files read back as the exact curve, within the tolerance'
         const svg = curveSvg(options);
         expect(svg.match(/<svg/g)).toHaveLength(1);
         expect(svg).not.toMatch(/transform|scale\(/);
-        const root = /<svg[^>]*width="([\d.]+)(mm)?" height="([\d.]+)(mm)?" viewBox="0 0 ([\d.]+) ([\d.]+)"/.exec(svg)!;
+        const root = /<svg[^>]*width="([\d.]+)(mm|px)" height="([\d.]+)(mm|px)" viewBox="0 0 ([\d.]+) ([\d.]+)"/.exec(svg)!;
         expect(root).not.toBeNull();
-        expect(root[2] ?? 'px').toBe(sizeUnit === 'mm' ? 'mm' : 'px');
+        expect(root[2]).toBe(sizeUnit);
+        expect(root[4]).toBe(sizeUnit);
+        // One user unit is one CSS px: the width in its unit is the viewBox's width.
+        expect(Number(root[1]) * (sizeUnit === 'mm' ? 96 / 25.4 : 1)).toBeCloseTo(Number(root[5]), 1);
         const d = /<path class="curve" d="([^"]+)"[^>]*stroke-width="([\d.]+)"/.exec(svg)!;
         expect(Number(d[2])).toBeGreaterThanOrEqual(1);
         const path = svgPathPoints(d[1]!);
