@@ -132,6 +132,7 @@ test('an exact B-spline says so, with no error to speak of', async ({ page }) =>
 });
 
 for (const surface of [
+  { name: 'page', viewport: { width: 1280, height: 800 }, hash: DEFAULT_HASH, touch: false },
   { name: 'phone', viewport: { width: 390, height: 844 }, hash: DEFAULT_HASH, touch: true },
   { name: 'present', viewport: { width: 1280, height: 720 }, hash: `${DEFAULT_HASH}&present=1`, touch: false },
   { name: 'tablet', viewport: { width: 820, height: 1180 }, hash: DEFAULT_HASH, touch: true },
