@@ -1,10 +1,16 @@
 import common from './common';
 import exportCurve from './exportCurve';
+import nonvisual from './nonvisual';
+import element from './element';
+import embed from './embed';
 
 /** The English catalog: the source of every key. Other locales translate it key for key. */
 export const en = {
   ...common,
   ...exportCurve,
+  ...nonvisual,
+  ...element,
+  ...embed,
 };
 
 export type MessageKey = keyof typeof en;
