@@ -1,4 +1,5 @@
 import common from './common';
+import exportCurve from './exportCurve';
 import nonvisual from './nonvisual';
 import element from './element';
 import embed from './embed';
@@ -6,6 +7,7 @@ import embed from './embed';
 /** The English catalog: the source of every key. Other locales translate it key for key. */
 export const en = {
   ...common,
+  ...exportCurve,
   ...nonvisual,
   ...element,
   ...embed,
