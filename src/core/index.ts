@@ -34,6 +34,6 @@ export { differenceSignChanges, differences, signChanges, ZERO_DIFFERENCE } from
 export { polynomialRoots, MAX_ROOT_DEGREE } from './internal/roots';
 export * from './shape/index';
 export * from './expression/index';
-export { fitControlPolygon } from './fit/fitPolygon';
+export { fitControlPolygon, limitCurveDistance } from './fit/fitPolygon';
 export type { FitPolygonOptions, PolygonFit } from './fit/fitPolygon';
 export { polylineDistance } from './fit/polylineDistance';

@@ -8,6 +8,7 @@ import { addNotice, dismissNotice, resolveNotices } from './notices';
 import { recalledScheme, rememberScheme } from './schemeMemory';
 import { indexAfterMove, movePointTo } from './actions/movePointTo';
 import { setPoints } from './actions/setPoints';
+import { fitPolygon } from './actions/fitPolygon';
 import { isDesignerAction, reduceDesigner } from './designer/index';
 import { indexError, pointError, roundPoint } from './pointRules';
 import { compareCountError, compareSideOutcome, isCompareSide, setCompare, type Outcome } from './compare/outcome';
@@ -184,6 +185,12 @@ function reduceAction(state: AppState, action: Action): AppState {
     case 'dismiss': {
       const notices = dismissNotice(state.notices, action.id);
       return notices === state.notices ? state : { ...state, notices };
+    }
+    case 'points/fitPolygon': {
+      const fitted = fitPolygon(state.design, state.designer.imported, action);
+      if ('error' in fitted) return { ...state, notices: addNotice(state.notices, 'error', fitted.error, 'points/fitPolygon') };
+      const notices = resolveNotices(state.notices, 'points/fitPolygon');
+      return { ...state, ...change(timeline, fitted.design), selected: null, notices, designer: { ...state.designer, fit: fitted.report } };
     }
     case 'setView': {
       const view = { ...state.view, ...action.view };

@@ -2,6 +2,7 @@ import type { MaskSource } from '../core/index';
 import type { SchemeMemory } from './schemeMemory';
 import type { MovePointToAction } from './actions/movePointTo';
 import type { SetPointsAction } from './actions/setPoints';
+import type { FitPolygonAction } from './actions/fitPolygon';
 import type { NewDesignAction } from './actions/newDesign';
 import type { DesignerAction, DesignerState } from './designer/index';
 import type { CompareAction, CompareState } from './compare/state';
@@ -93,6 +94,7 @@ export type Action =
   | { readonly type: 'resolve'; readonly cause: string }
   | { readonly type: 'dismiss'; readonly id: number }
   | SetPointsAction
+  | FitPolygonAction
   | NewDesignAction
   | MovePointToAction
   | { readonly type: 'setView'; readonly view: Partial<ViewState> }

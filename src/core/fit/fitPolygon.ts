@@ -240,9 +240,7 @@ export function fitControlPolygon(target: Float64Array, n: number, mask: Mask, o
     u.set(nextU);
     if (settled) break;
   }
-  const checkLevel = levelFor(n, mask.dilation, 256, MAX_CHECK_POINTS);
-  const fitted = curvePoints(points, mask, Math.max(level, checkLevel), { closed, ends });
-  const maxError = polylineDistance(target, closed, fitted, closed);
+  const maxError = limitCurveDistance(target, points, mask, { closed, ends });
   return { points, maxError, rms: Math.sqrt(sum / picks.length), iterations: rounds };
 }
 
@@ -260,4 +258,16 @@ function curveFromBasis(basis: CurveBasis, points: Float64Array): Float64Array {
     out[2 * r + 1] = y;
   }
   return out;
+}
+
+/**
+ * The two-sided distance between a target polyline (closed with the curve) and the limit curve of `points`,
+ * drawn at 256 points per span or more (within 2^16 points): the measure of a fit, for any scheme.
+ */
+export function limitCurveDistance(target: Float64Array, points: Float64Array, mask: Mask, options: { readonly closed: boolean; readonly ends?: Ends }): number {
+  checkPointArray(target, 1, 'target');
+  const n = points.length / 2;
+  const level = levelFor(n, mask.dilation, 256, MAX_CHECK_POINTS);
+  const curve = curvePoints(points, mask, level, { closed: options.closed, ends: options.ends ?? 'free' });
+  return polylineDistance(target, options.closed, curve, options.closed);
 }

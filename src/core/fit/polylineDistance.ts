@@ -42,32 +42,54 @@ function chunked(points: Float64Array, closed: boolean): Chunked {
   return { points, segments, closed, boxes };
 }
 
-/** The distance from (px, py) to the nearest point of the polyline: exact, every segment that could be nearer is checked. */
-function distanceTo(line: Chunked, px: number, py: number): number {
+/** The squared distance from (px, py) to the segments of chunk c. */
+function chunkDistance2(line: Chunked, c: number, px: number, py: number, best: number): number {
+  const { points, segments } = line;
+  const count = points.length / 2;
+  const end = Math.min(segments, (c + 1) * CHUNK);
+  for (let s = c * CHUNK; s < end; s++) {
+    const a = 2 * s;
+    const b = 2 * ((s + 1) % count);
+    const d2 = segmentDistance2(px, py, points[a]!, points[a + 1]!, points[b]!, points[b + 1]!);
+    if (d2 < best) best = d2;
+  }
+  return best;
+}
+
+/**
+ * The distance from (px, py) to the nearest point of the polyline, and the chunk it is in: exact, since every
+ * chunk whose box could hold a nearer point is searched. Starting from `hint` (the last query's chunk, for
+ * points that follow a curve) makes the first distance small, and most boxes are then passed over.
+ */
+function distanceTo(line: Chunked, px: number, py: number, hint: number): { readonly distance: number; readonly chunk: number } {
   const { points, segments, boxes } = line;
   const count = points.length / 2;
-  if (segments === 0) return count === 0 ? Infinity : Math.hypot(points[0]! - px, points[1]! - py);
-  let best = Infinity;
-  for (let c = 0; 4 * c < boxes.length; c++) {
+  if (segments === 0) return { distance: count === 0 ? Infinity : Math.hypot(points[0]! - px, points[1]! - py), chunk: 0 };
+  const chunks = boxes.length / 4;
+  const first = hint >= 0 && hint < chunks ? hint : 0;
+  let best = chunkDistance2(line, first, px, py, Infinity);
+  let chunk = first;
+  for (let c = 0; c < chunks; c++) {
+    if (c === first) continue;
     const ox = Math.max(boxes[4 * c]! - px, 0, px - boxes[4 * c + 2]!);
     const oy = Math.max(boxes[4 * c + 1]! - py, 0, py - boxes[4 * c + 3]!);
     if (ox * ox + oy * oy >= best) continue;
-    const end = Math.min(segments, (c + 1) * CHUNK);
-    for (let s = c * CHUNK; s < end; s++) {
-      const a = 2 * s;
-      const b = 2 * ((s + 1) % count);
-      const d2 = segmentDistance2(px, py, points[a]!, points[a + 1]!, points[b]!, points[b + 1]!);
-      if (d2 < best) best = d2;
-    }
+    const d2 = chunkDistance2(line, c, px, py, best);
+    if (d2 < best) [best, chunk] = [d2, c];
   }
-  return Math.sqrt(best);
+  return { distance: Math.sqrt(best), chunk };
 }
 
 /** The largest distance from a vertex of `from` to the polyline `to`. */
 export function oneSidedDistance(from: Float64Array, to: Float64Array, toClosed: boolean): number {
   const line = chunked(to, toClosed);
   let worst = 0;
-  for (let i = 0; i + 1 < from.length; i += 2) worst = Math.max(worst, distanceTo(line, from[i]!, from[i + 1]!));
+  let hint = 0;
+  for (let i = 0; i + 1 < from.length; i += 2) {
+    const { distance, chunk } = distanceTo(line, from[i]!, from[i + 1]!, hint);
+    worst = Math.max(worst, distance);
+    hint = chunk;
+  }
   return worst;
 }
 

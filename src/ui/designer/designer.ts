@@ -11,6 +11,7 @@ import { createAnnouncer } from './announcer';
 import { createCoordinateFields } from './coordinateFields';
 import { gridStep, snapToGrid } from './grid';
 import { createGridLayer } from './gridLayer';
+import { createImportedLayer } from './importedLayer';
 import { createHints } from './hints';
 import { bindHelpKey } from './helpKey';
 import { createDesignerTools } from './lazyTools';
@@ -98,7 +99,7 @@ export function createDesigner(options: DesignerOptions): View[] {
   hints.render(getState(), null);
   let saved: DesignerPrefs = prefs;
 
-  const views: View[] = [coordinates, hints, createAnnouncer(regions.editor), createGridLayer(editor), createDesignerTools(options)];
+  const views: View[] = [coordinates, hints, createAnnouncer(regions.editor), createGridLayer(editor), createImportedLayer(editor), createDesignerTools(options)];
 
   return [
     ...views,

@@ -1,6 +1,8 @@
 import { setPointsError } from '../../state/actions/setPoints';
 import { formatPointsCsv } from '../../state/points/csv';
-import { looksLikePath, pointsFromText, type ImportedPoints } from '../../state/points/text';
+import { looksLikePath, pointsFromText, type Imported } from '../../state/points/text';
+import { t } from '../../i18n/catalog';
+import { createImportedPanel } from './importedPanel';
 import type { AppState, Point } from '../../state/types';
 import { setText } from '../draw/domWrites';
 import { block, textButton, uniqueId } from '../dom';
@@ -33,8 +35,12 @@ export function createPointsPanel(card: HTMLElement, options: PointsPanelOptions
     setText(isError ? status : alert, '');
   };
 
-  function apply(imported: ImportedPoints, row: number | null, event: Event): void {
+  function apply(imported: Imported, row: number | null, event: Event): void {
     if (!imported.ok) return say(imported.error, true);
+    if ('path' in imported) {
+      dispatch({ type: 'designer/importPath', path: imported.path }, event);
+      return say(imported.note, false);
+    }
     const state = getState();
     const [only] = imported.points;
     if (row !== null && imported.points.length === 1 && only !== undefined) {
@@ -54,6 +60,8 @@ export function createPointsPanel(card: HTMLElement, options: PointsPanelOptions
     getState,
     onPaste: (text, row, event) => apply(pointsFromText(text), looksLikePath(text) ? null : row, event),
   });
+  const axes = block(card, 'points-axes', 'p');
+  axes.textContent = t('curvesIn.yUpTable');
   card.append(status, alert);
 
   const form = doc.createElement('form');
@@ -100,10 +108,12 @@ export function createPointsPanel(card: HTMLElement, options: PointsPanelOptions
   });
   actions.append(file);
   card.append(form);
+  const imported = createImportedPanel(card, dispatch);
 
   return {
     render(state, frame) {
       table.render(state, frame);
+      imported.render(state, frame);
       // The editor has drawn the new points by now (it renders first): frame them.
       if (fitFor !== null && state.design.points === fitFor) options.fit();
       fitFor = null;

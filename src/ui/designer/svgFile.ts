@@ -1,6 +1,9 @@
+import { t } from '../../i18n/catalog';
+import { readSubpaths, type RawSubpath } from '../../state/points/curvePath';
+import type { Frame } from '../../state/points/importedPath';
 import { IDENTITY, type Affine } from '../../state/points/svgPath';
 import { compose, parseTransform } from '../../state/points/svgTransform';
-import { pointsFromPath, type ImportedPoints } from '../../state/points/text';
+import { pointsFromSubpaths, type Imported } from '../../state/points/text';
 import { fileText } from '../toolbar/fileText';
 
 /** Larger files are refused before they are read: a polygon of 5000 points fits in far less. */
@@ -53,11 +56,19 @@ function declarationError(text: string): string | null {
   return 'The file was not used: it declares entities (an internal DTD subset), which Ripplet does not read. Save it as plain SVG without a DTD. Nothing was changed.';
 }
 
+/** The root's viewBox y range, the frame y is mirrored in, or undefined when it has none that reads. */
+function viewBoxFrame(root: Element): Frame | undefined {
+  const values = (root.getAttribute('viewBox') ?? '').trim().split(/[\s,]+/).map(Number);
+  if (values.length !== 4 || !values.every(Number.isFinite) || !(values[3]! > 0)) return undefined;
+  return [values[1]!, values[1]! + values[3]!];
+}
+
 /**
- * The polygon of an SVG file: Ripplet's own control polygon (class "polygon") if the file has one, else the
- * first path, polygon or polyline drawn with straight lines only. The file is parsed as XML and never shown.
+ * What an SVG file gives: Ripplet's own control polygon (class "polygon") in its own coordinates if the file has
+ * one, else every path, polygon and polyline, mirrored to y up within the viewBox (a single straight one is a
+ * polygon at once; curves or several subpaths are kept to choose from and fit). The file is parsed as XML and never shown.
  */
-export function pointsFromSvgText(text: string, parser: DOMParser = new DOMParser()): ImportedPoints {
+export function pointsFromSvgText(text: string, parser: DOMParser = new DOMParser()): Imported {
   const declared = declarationError(text);
   if (declared !== null) return { ok: false, error: declared };
   const doc = parser.parseFromString(text, 'image/svg+xml');
@@ -66,23 +77,27 @@ export function pointsFromSvgText(text: string, parser: DOMParser = new DOMParse
   }
   const shapes = [...doc.querySelectorAll(SHAPES)];
   if (shapes.length === 0) return { ok: false, error: 'The file was not used: it has no path, polygon or polyline. Nothing was changed.' };
-  const ordered = [...shapes.filter((s) => s.classList.contains('polygon')), ...shapes.filter((s) => !s.classList.contains('polygon'))];
   const transforms = shapeTransforms(doc);
+  const own = shapes.filter((s) => s.classList.contains('polygon'));
+  const chosen = own.length > 0 ? own.slice(0, 1) : shapes;
+  const subpaths: RawSubpath[] = [];
   let firstError: string | null = null;
-  for (const shape of ordered) {
+  for (const shape of chosen) {
     const transform = transforms.get(shape) ?? { ok: true, affine: IDENTITY };
-    const result = transform.ok ? pointsFromPath(shapeData(shape), transform.affine) : { ok: false as const, error: `The file was not used: ${transform.error}. Nothing was changed.` };
-    if (result.ok) {
-      const which = shapes.length === 1 ? `its ${shape.localName}` : `${shape.localName} ${shapes.indexOf(shape) + 1} of ${shapes.length}`;
-      return { ...result, from: `the SVG file (${which}, ${result.closed ? 'closed' : 'open'})` };
-    }
-    firstError ??= result.error;
+    const read = transform.ok ? readSubpaths(shapeData(shape), transform.affine) : transform;
+    const which = shapes.length === 1 ? `its ${shape.localName}` : `${shape.localName} ${shapes.indexOf(shape) + 1} of ${shapes.length}`;
+    if (read.ok) subpaths.push(...read.subpaths.map((sub) => (chosen.length > 1 ? { ...sub, source: which } : sub)));
+    else firstError ??= `The file was not used: ${read.error} (${which}). Nothing was changed.`;
   }
-  return { ok: false, error: firstError ?? 'The file was not used. Nothing was changed.' };
+  if (subpaths.length === 0) return { ok: false, error: firstError ?? 'The file was not used. Nothing was changed.' };
+  const which = chosen.length === 1 ? (shapes.length === 1 ? `its ${chosen[0]!.localName}` : `${chosen[0]!.localName} ${shapes.indexOf(chosen[0]!) + 1} of ${shapes.length}`) : `${chosen.length} shapes`;
+  // Ripplet's own export draws its design flipped once (scale(1, -1)): undoing that gives its coordinates back.
+  const frame: Frame | undefined = own.length > 0 ? [0, 0] : viewBoxFrame(doc.documentElement);
+  return pointsFromSubpaths(subpaths, frame, t('curvesIn.fileFrom', { which }));
 }
 
-/** Reads a chosen file and gives its polygon, or why not. */
-export async function pointsFromSvgFile(file: File): Promise<ImportedPoints> {
+/** Reads a chosen file and gives its polygon or its path, or why not. */
+export async function pointsFromSvgFile(file: File): Promise<Imported> {
   if (file.size > MAX_SVG_BYTES) return { ok: false, error: `The file was not used: ${file.name} is larger than 5 MB. Nothing was changed.` };
   try {
     return pointsFromSvgText(await fileText(file));
