@@ -1,11 +1,13 @@
+import { t } from '../../i18n/catalog';
 import type { AppState } from '../../state/types';
 import { setFlag, setText } from '../draw/domWrites';
-import { block, labelledCheckbox, textButton } from '../dom';
+import { block, labelledCheckbox, labelledSelect, textButton } from '../dom';
+import { schemeName, schemeParamsText } from '../format/scheme';
 import { downloadBlob } from '../toolbar/download';
 import { designFileStem } from '../toolbar/fileName';
 import type { Dispatch } from '../view';
 import { recordingUnsupported } from './recordingSupport';
-import type { VideoCapture } from './videoCapture';
+import type { Recorded, VideoCapture, VideoFormat } from './videoCapture';
 
 /** A sweep of h is drawn at once, so a recording of it holds it this long. */
 export const SWEEP_MS = 4000;
@@ -31,7 +33,7 @@ interface Recording {
 
 /**
  * "Record video": records the editor (and, if ticked, the φ and mask charts) while Play or Sweep h runs, and
- * saves a WebM. With neither running it starts Play and stops after one cycle of the levels; pausing Play,
+ * saves a WebM (its duration written), an animated GIF for slides, or both. With neither running it starts Play and stops after one cycle of the levels; pausing Play,
  * ending the sweep or Stop ends it sooner. A progress bar shows how far it is. It reads the store on a timer,
  * as the recording runs whether or not anything is redrawn.
  */
@@ -39,18 +41,23 @@ export function createRecorder(card: HTMLElement, options: RecorderOptions): voi
   const { dispatch, getState } = options;
   const doc = card.ownerDocument;
   const note = block(card, 'video-note', 'p');
-  note.textContent = 'Records the editor while Play or Sweep h runs, as a WebM file for slides. With neither running, it plays the iterations once.';
-  const charts = labelledCheckbox(card, 'Include φ and mask charts');
+  note.textContent = t('video.note');
+  const charts = labelledCheckbox(card, t('video.charts'));
+  const format = labelledSelect(card, t('video.format'), [
+    { value: 'webm', label: t('video.formatWebm') },
+    { value: 'gif', label: t('video.formatGif') },
+    { value: 'both', label: t('video.formatBoth') },
+  ]);
   const row = block(card, 'video-controls');
-  const record = textButton(row, 'Record video', 'video-record', () => void begin());
+  const record = textButton(row, t('video.record'), 'video-record', () => void begin());
   const progress = doc.createElement('progress');
   progress.className = 'video-progress';
   progress.max = 1;
   progress.value = 0;
-  progress.setAttribute('aria-label', 'Recording progress');
+  progress.setAttribute('aria-label', t('video.progress'));
   progress.hidden = true;
   row.append(progress);
-  const stop = textButton(row, 'Stop', 'video-stop', () => void finish());
+  const stop = textButton(row, t('video.stop'), 'video-stop', () => void finish());
   stop.hidden = true;
   const status = block(card, 'video-status', 'p');
   status.setAttribute('role', 'status');
@@ -65,11 +72,12 @@ export function createRecorder(card: HTMLElement, options: RecorderOptions): voi
   };
 
   async function begin(): Promise<void> {
-    const unsupported = recordingUnsupported(doc.defaultView ?? window);
+    const chosen = format.value as VideoFormat;
+    const unsupported = chosen === 'gif' ? null : recordingUnsupported(doc.defaultView ?? window);
     if (unsupported !== null) return void setText(status, unsupported);
     const svgs = [options.views.editor, options.views.phi, options.views.mask].map((view) => view.querySelector('svg'));
     const [editor, phi, mask] = svgs;
-    if (!editor || !phi || !mask) return void setText(status, 'Nothing was recorded: a view is missing.');
+    if (!editor || !phi || !mask) return void setText(status, t('video.missingView'));
     const state = getState();
     const { iterations, sweep } = state.teach.lessons;
     let follow: Follow;
@@ -82,13 +90,18 @@ export function createRecorder(card: HTMLElement, options: RecorderOptions): voi
     }
     // The capture code loads with the first recording.
     const withCharts = charts.checked;
-    const capture = import('./videoCapture').then(({ startCapture }) => startCapture(editor, withCharts ? [phi, mask] : []));
+    const title = (): string => {
+      const now = getState();
+      const vars = { scheme: schemeName(now.design.scheme), params: schemeParamsText(now.design.scheme), level: now.teach.lessons.iterations.level };
+      return t(follow.kind === 'play' ? 'video.titleLevel' : 'video.title', vars);
+    };
+    const capture = import('./videoCapture').then(({ startCapture }) => startCapture(editor, withCharts ? [phi, mask] : [], { format: chosen, title }));
     recording = { capture, follow, start: performance.now() };
     show(true);
     progress.value = 0;
-    setText(status, follow.kind === 'play' ? 'Recording the iterations…' : 'Recording the sweep of h…');
+    setText(status, t(follow.kind === 'play' ? 'video.recordingPlay' : 'video.recordingSweep'));
     capture.catch((error: unknown) => {
-      setText(status, `Nothing was recorded: ${error instanceof Error ? error.message : String(error)}.`);
+      setText(status, t('video.failed', { error: error instanceof Error ? error.message : String(error) }));
       void finish(false);
     });
     timer = setInterval(tick, TICK_MS);
@@ -127,25 +140,34 @@ export function createRecorder(card: HTMLElement, options: RecorderOptions): voi
     }
     progress.value = 1;
     try {
-      const blob = await (await current.capture).stop();
-      if (!save) return;
-      if (blob.size === 0) {
-        setText(status, 'Nothing was recorded: the browser gave an empty video.');
-        return;
-      }
-      const name = `${designFileStem(getState().design.scheme)}.webm`;
-      downloadBlob(doc, blob, name);
-      setText(status, `Saved ${name} (${Math.max(1, Math.round(blob.size / 1024))} KB).`);
+      const recorded = await (await current.capture).stop();
+      if (save) saveFiles(recorded);
     } catch (error) {
-      if (save) setText(status, `The video was not saved: ${error instanceof Error ? error.message : String(error)}.`);
+      if (save) setText(status, t('video.notSaved', { error: error instanceof Error ? error.message : String(error) }));
     } finally {
       show(false);
     }
   }
 
-  const unsupported = recordingUnsupported(doc.defaultView ?? window);
-  if (unsupported !== null) {
-    setText(status, unsupported);
-    record.disabled = true;
+  function saveFiles(recorded: Recorded): void {
+    const files = [recorded.webm && ['webm', recorded.webm], recorded.gif && ['gif', recorded.gif]].filter((file): file is [string, Blob] => !!file);
+    if (files.length === 0 || files.some(([, blob]) => blob.size === 0)) return void setText(status, t('video.empty'));
+    const stem = designFileStem(getState().design.scheme);
+    const names = files.map(([extension, blob]) => {
+      const name = `${stem}.${extension}`;
+      downloadBlob(doc, blob, name);
+      return t('video.file', { name, size: Math.max(1, Math.round(blob.size / 1024)) });
+    });
+    setText(status, t('video.saved', { files: names.join(', '), seconds: Math.round(recorded.duration / 100) / 10 }));
   }
+
+  // Without MediaRecorder only a GIF can be made: the button waits for that choice.
+  const refresh = (): void => {
+    const unsupported = format.value === 'gif' ? null : recordingUnsupported(doc.defaultView ?? window);
+    if (recording === null) setFlag(record, 'disabled', unsupported !== null);
+    if (unsupported !== null) setText(status, unsupported);
+    else if (recording === null && status.textContent === recordingUnsupported(doc.defaultView ?? window)) setText(status, '');
+  };
+  format.addEventListener('change', refresh);
+  refresh();
 }
