@@ -22,5 +22,7 @@ export default {
   'video.noRecorder': 'This browser cannot record video: it has no MediaRecorder. GIF still works.',
   'video.noCapture': 'This browser cannot record video: it cannot capture a canvas. GIF still works.',
   'video.noWebm': 'This browser cannot record video: it cannot write WebM. GIF still works.',
+  'video.recorderError': 'the browser’s video recorder stopped with an error',
+  'video.recorderLate': 'the browser’s video recorder did not start within {seconds} s',
   'video.noCanvas': 'this browser cannot draw onto a canvas',
 } as const;

@@ -7,6 +7,8 @@ export const GIF_MAX_WIDTH = 640;
 export interface GifFrames {
   /** Adds the canvas as it is now, `since` ms after the last frame (which is shown that long; GIF counts in hundredths). */
   add(source: HTMLCanvasElement, since: number): void;
+  /** Shows the last frame `since` ms longer: the canvas has not changed, and a frame like the last adds nothing. */
+  hold(since: number): void;
   /** Ends the file, the last frame shown for `since` ms; the GIF, looping forever. */
   finish(since: number): Blob;
   readonly frames: number;
@@ -25,9 +27,11 @@ export function gifFrames(doc: Document, width: number, height: number): GifFram
   // Time owed to the last frame: delays are whole hundredths, so the remainder is carried to the next.
   let carried = 0;
   let pending: { readonly index: Uint8Array; readonly palette: number[][] } | null = null;
+  let held = 0;
   const flush = (delay: number) => {
     if (pending === null) return;
-    const total = delay + carried;
+    const total = delay + held + carried;
+    held = 0;
     const written = Math.max(10, Math.round(total / 10) * 10);
     carried = total - written;
     encoder.writeFrame(pending.index, canvas.width, canvas.height, { palette: pending.palette, delay: written, repeat: 0 });
@@ -41,6 +45,9 @@ export function gifFrames(doc: Document, width: number, height: number): GifFram
       const { data } = context.getImageData(0, 0, canvas.width, canvas.height);
       const palette = quantize(data, 256);
       pending = { index: applyPalette(data, palette), palette };
+    },
+    hold(since) {
+      held += since;
     },
     finish(since) {
       flush(since);

@@ -28,7 +28,8 @@ type Follow = { readonly kind: 'play'; readonly startedPlay: boolean; changes: n
 interface Recording {
   readonly capture: Promise<VideoCapture>;
   readonly follow: Follow;
-  readonly start: number;
+  /** When the capture began (it may take a while to start), or null before. */
+  start: number | null;
 }
 
 /**
@@ -83,11 +84,7 @@ export function createRecorder(card: HTMLElement, options: RecorderOptions): voi
     let follow: Follow;
     if (iterations.playing) follow = { kind: 'play', startedPlay: false, changes: 0, level: iterations.level };
     else if (sweep !== null) follow = { kind: 'sweep' };
-    else {
-      dispatch({ type: 'lessons/setLevel', level: 0 });
-      dispatch({ type: 'lessons/setPlaying', playing: true });
-      follow = { kind: 'play', startedPlay: true, changes: 0, level: 0 };
-    }
+    else follow = { kind: 'play', startedPlay: true, changes: 0, level: 0 };
     // The capture code loads with the first recording.
     const withCharts = charts.checked;
     const title = (): string => {
@@ -96,7 +93,19 @@ export function createRecorder(card: HTMLElement, options: RecorderOptions): voi
       return t(follow.kind === 'play' ? 'video.titleLevel' : 'video.title', vars);
     };
     const capture = import('./videoCapture').then(({ startCapture }) => startCapture(editor, withCharts ? [phi, mask] : [], { format: chosen, title }));
-    recording = { capture, follow, start: performance.now() };
+    const current: Recording = { capture, follow, start: null };
+    recording = current;
+    // What is recorded starts once the capture runs: Play from level 0, and the sweep's time.
+    void capture.then(() => {
+      if (recording !== current) return;
+      current.start = performance.now();
+      if (follow.kind === 'play' && follow.startedPlay) {
+        dispatch({ type: 'lessons/setLevel', level: 0 });
+        dispatch({ type: 'lessons/setPlaying', playing: true });
+      } else if (follow.kind === 'play') {
+        follow.level = getState().teach.lessons.iterations.level;
+      }
+    }, () => {});
     show(true);
     progress.value = 0;
     setText(status, t(follow.kind === 'play' ? 'video.recordingPlay' : 'video.recordingSweep'));
@@ -126,7 +135,8 @@ export function createRecorder(card: HTMLElement, options: RecorderOptions): voi
   }
 
   function tick(): void {
-    if (recording !== null && done(recording, getState(), performance.now() - recording.start)) void finish();
+    if (recording === null || recording.start === null) return;
+    if (done(recording, getState(), performance.now() - recording.start)) void finish();
   }
 
   async function finish(save = true): Promise<void> {

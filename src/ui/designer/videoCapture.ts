@@ -5,12 +5,15 @@ import { svgImage } from '../toolbar/exportPng';
 import { gifFrames, type GifFrames } from './gifFrames';
 import { RECORDING_TYPES, type RecordingWindow } from './recordingSupport';
 import { videoLayout } from './videoLayout';
+import { webmMediaLength } from './webmSpan';
 
 /** Frames per second of the recording: smooth for a level or an h that changes a few times a second. */
 export const FPS = 12;
 /** A slide-sized frame: 1280 pixels wide (more when the views are wider on screen). */
 const TARGET_WIDTH = 1280;
 const TITLE_HEIGHT = 44;
+/** A recorder that has not started by then will not: the recording fails rather than waiting for ever. */
+const START_TIMEOUT_MS = 15_000;
 
 export type VideoFormat = 'webm' | 'gif' | 'both';
 
@@ -48,8 +51,28 @@ export async function startCapture(editor: SVGSVGElement, charts: readonly SVGSV
   const views = [editor, ...charts];
   const tiles = [layout.editor, ...layout.charts];
 
-  const draw = async (): Promise<void> => {
-    const images = await Promise.all(views.map((svg) => svgImage(svg)));
+  // A view that has not changed since the last frame keeps its image: decoding an SVG is most of a frame's work.
+  const cache = views.map(() => ({ markup: '', image: null as Promise<HTMLImageElement> | null }));
+  const imageOf = (svg: SVGSVGElement, i: number): Promise<HTMLImageElement> => {
+    const entry = cache[i]!;
+    const markup = svg.outerHTML;
+    if (entry.image === null || entry.markup !== markup) {
+      entry.markup = markup;
+      entry.image = svgImage(svg);
+      entry.image.catch(() => {
+        entry.image = null;
+      });
+    }
+    return entry.image;
+  };
+  let drawn: { images: readonly Promise<HTMLImageElement>[]; title: string } | null = null;
+  /** Draws a frame; whether it differs from the last one. */
+  const draw = async (): Promise<boolean> => {
+    const pending = views.map(imageOf);
+    const title = options.title();
+    const changed = drawn === null || drawn.title !== title || pending.some((image, i) => image !== drawn!.images[i]);
+    drawn = { images: pending, title };
+    const images = await Promise.all(pending);
     context.fillStyle = paper;
     context.fillRect(0, 0, canvas.width, canvas.height);
     images.forEach((image, i) => {
@@ -61,37 +84,32 @@ export async function startCapture(editor: SVGSVGElement, charts: readonly SVGSV
     context.fillStyle = ink;
     context.font = `600 ${Math.round(TITLE_HEIGHT * 0.45)}px sans-serif`;
     context.textBaseline = 'middle';
-    context.fillText(options.title(), 14, layout.title.height / 2, layout.width - 28);
+    context.fillText(title, 14, layout.title.height / 2, layout.width - 28);
+    return changed;
   };
   await draw();
 
-  const wantWebm = options.format !== 'gif';
   const gif: GifFrames | null = options.format === 'webm' ? null : gifFrames(doc, canvas.width, canvas.height);
-  let recorder: MediaRecorder | null = null;
   const chunks: Blob[] = [];
-  if (wantWebm) {
-    const Recorder = (win as RecordingWindow).MediaRecorder!;
-    const mimeType = RECORDING_TYPES.find((type) => Recorder.isTypeSupported(type))!;
-    recorder = new Recorder(canvas.captureStream(FPS), { mimeType, videoBitsPerSecond: 4_000_000 });
-    recorder.addEventListener('dataavailable', (event) => {
-      if (event.data.size > 0) chunks.push(event.data);
-    });
-    recorder.start(1000);
-  }
-  const started = performance.now();
-  let lastFrame = started;
-  gif?.add(canvas, 0);
-
+  let recorder: MediaRecorder | null = null;
+  // The WebM's timestamps count from the first frame painted after start(): the files' time zero is that paint.
+  let startCalled = options.format === 'gif' ? -Infinity : Infinity;
+  let zero: number | null = null;
+  let lastFrame = 0;
   let running = true;
   let drawing: Promise<void> = Promise.resolve();
   const loop = (): void => {
     if (!running) return;
     const start = performance.now();
     drawing = draw()
-      .then(() => {
-        if (!running || gif === null) return;
+      .then((changed) => {
         const now = performance.now();
-        gif.add(canvas, now - lastFrame);
+        if (!running || now < startCalled) return;
+        if (zero === null) {
+          zero = now;
+          gif?.add(canvas, 0);
+        } else if (changed) gif?.add(canvas, now - lastFrame);
+        else gif?.hold(now - lastFrame);
         lastFrame = now;
       })
       .catch(() => {})
@@ -99,22 +117,58 @@ export async function startCapture(editor: SVGSVGElement, charts: readonly SVGSV
         if (running) setTimeout(loop, Math.max(0, 1000 / FPS - (performance.now() - start)));
       });
   };
-  setTimeout(loop, 1000 / FPS);
+  loop();
+
+  if (options.format !== 'gif') {
+    const Recorder = (win as RecordingWindow).MediaRecorder!;
+    const mimeType = RECORDING_TYPES.find((type) => Recorder.isTypeSupported(type))!;
+    const active = new Recorder(canvas.captureStream(FPS), { mimeType, videoBitsPerSecond: 4_000_000 });
+    recorder = active;
+    active.addEventListener('dataavailable', (event) => {
+      if (event.data.size > 0) chunks.push(event.data);
+    });
+    let late: ReturnType<typeof setTimeout> | undefined;
+    const begun = new Promise<void>((resolve, reject) => {
+      late = setTimeout(() => reject(new Error(t('video.recorderLate', { seconds: START_TIMEOUT_MS / 1000 }))), START_TIMEOUT_MS);
+      active.addEventListener('start', () => resolve(), { once: true });
+      active.addEventListener('error', () => reject(new Error(t('video.recorderError'))), { once: true });
+    });
+    startCalled = performance.now();
+    active.start(1000);
+    // A loaded machine can take seconds to start: what is recorded (a sweep's time, Play) begins when it has.
+    try {
+      await begun;
+    } catch (error) {
+      running = false;
+      if (active.state !== 'inactive') active.stop();
+      for (const track of active.stream.getTracks()) track.stop();
+      throw error;
+    } finally {
+      clearTimeout(late);
+    }
+  }
 
   return {
     async stop() {
       running = false;
       await drawing;
       const ended = performance.now();
-      const duration = ended - started;
+      if (zero === null) {
+        zero = ended;
+        gif?.add(canvas, 0);
+        lastFrame = ended;
+      }
+      let duration = ended - zero;
       let webm: Blob | undefined;
       if (recorder !== null) {
-        const stopped = new Promise<void>((resolve) => recorder.addEventListener('stop', () => resolve(), { once: true }));
-        if (recorder.state !== 'inactive') recorder.stop();
+        const active = recorder;
+        const stopped = new Promise<void>((resolve) => active.addEventListener('stop', () => resolve(), { once: true }));
+        if (active.state !== 'inactive') active.stop();
         await stopped;
-        for (const track of (recorder.stream as MediaStream).getTracks()) track.stop();
+        for (const track of active.stream.getTracks()) track.stop();
         const raw = new Blob(chunks, { type: 'video/webm' });
         // MediaRecorder writes no duration: players then show Infinity and seek badly.
+        if (raw.size > 0) duration = webmMediaLength(new Uint8Array(await raw.arrayBuffer()), 1000 / FPS) ?? duration;
         webm = raw.size === 0 ? raw : await fixWebmDuration(raw, duration, { logger: false });
       }
       const gifBlob = gif?.finish(ended - lastFrame);
