@@ -1,6 +1,6 @@
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
-import { openApp } from './app';
+import { openApp, setSlider } from './app';
 import type { Design } from '../../src/state/types';
 
 type XY = readonly [number, number];
@@ -63,6 +63,7 @@ function oneWay(from: readonly XY[], to: readonly XY[]): number {
 }
 
 test('an SVG path with a relative cubic and arc comes in; a polygon fitted to a chosen subpath reports its true error; one Undo goes back', async ({ page }) => {
+  test.setTimeout(90_000);
   await openApp(page, '#family=bspline&N=3&M=2&closed=1&pts=0,0;1,0;1,1;0,1');
   const before = await design(page);
   await page.getByLabel('Points as text', { exact: false }).fill(D);
@@ -76,7 +77,8 @@ test('an SVG path with a relative cubic and arc comes in; a polygon fitted to a 
   await page.getByLabel('Control points', { exact: true }).fill('10');
   await page.getByRole('button', { name: 'Fit control polygon', exact: true }).click();
   const report = page.locator('.imported-report');
-  await expect(report).toContainText('Fitted 10 control points to subpath 2: max error ');
+  // The fit runs at once in the page: a loaded test machine makes it take seconds.
+  await expect(report).toContainText('Fitted 10 control points to subpath 2: max error ', { timeout: 30_000 });
 
   const fitted = await design(page);
   expect(fitted.points).toHaveLength(10);
@@ -92,4 +94,65 @@ test('an SVG path with a relative cubic and arc comes in; a polygon fitted to a 
 
   await page.getByRole('button', { name: 'Undo', exact: true }).click();
   await expect.poll(() => design(page)).toEqual(before);
+});
+
+/** A file with a quadratic and its smooth continuation (Q, T) and a polygon, in a 100 × 50 viewBox (y down). */
+const FILE = `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 50"><path d="M 10 40 Q 30 0 50 40 T 90 40"/><polygon points="10,45 90,45 50,49"/></svg>`;
+
+test('Open SVG file… lists each shape’s subpaths, mirrors y within the viewBox, fits one; h swept on the fit is measured again', async ({ page }) => {
+  test.setTimeout(90_000);
+  await openApp(page);
+  await page.getByRole('button', { name: 'Set points', exact: true }).waitFor();
+  await page.locator('.points-card input[type=file]').setInputFiles({ name: 'logo.svg', mimeType: 'image/svg+xml', buffer: Buffer.from(FILE) });
+  await expect(page.getByRole('status').filter({ hasText: '2 subpaths' })).toContainText('each y is mirrored within 0 to 50');
+  const subpath = page.getByLabel('Subpath', { exact: true });
+  await expect(subpath.locator('option')).toHaveText(['1: open, 2 segments (M Q T), path 1 of 2', '2: closed, 3 segments (M L Z), polygon 2 of 2']);
+
+  // The polygon's nodes, y up within the viewBox: 50 − y.
+  await subpath.selectOption({ index: 1 });
+  await page.getByRole('button', { name: 'Use its nodes', exact: true }).click();
+  await expect.poll(async () => (await design(page)).points).toEqual([[10, 5], [90, 5], [50, 1]]);
+  expect((await design(page)).closed).toBe(true);
+
+  await subpath.selectOption({ index: 0 });
+  await page.getByLabel('Control points', { exact: true }).fill('8');
+  await page.getByRole('button', { name: 'Fit control polygon', exact: true }).click();
+  const report = page.locator('.imported-report');
+  await expect(report).toContainText('Fitted 8 control points to subpath 1: max error ', { timeout: 30_000 });
+  const fitted = await design(page);
+  expect(fitted.points).toHaveLength(8);
+  expect(fitted.closed).toBe(false);
+  // The arch runs from (10, 10) up to (50, 10) and down to (90, 10), y up; the fit's ends are near them.
+  const xs = fitted.points.map(([x]) => x);
+  expect(Math.min(...xs)).toBeLessThan(20);
+  expect(Math.max(...xs)).toBeGreaterThan(80);
+  const fitError = Number((await report.textContent())!.match(/max error ([\d.e-]+)/)![1]);
+  expect(fitError).toBeLessThan(1);
+
+  // Sweeping h on the result: the curve moves, the points stay, and its distance is measured again.
+  await setSlider(page, 'h', 0.25);
+  const now = page.locator('.imported-now');
+  await expect(now).toContainText('With the design as it is now, the curve is at most ', { timeout: 30_000 });
+  const nowError = Number((await now.textContent())!.match(/at most ([\d.e-]+)/)![1]);
+  expect(nowError).not.toBe(fitError);
+  expect((await design(page)).points).toEqual(fitted.points);
+});
+
+test('a bad or huge pasted path gets a specific message and changes nothing', async ({ page }) => {
+  await openApp(page);
+  const before = await design(page);
+  const text = page.getByLabel('Points as text', { exact: false });
+  const set = page.getByRole('button', { name: 'Set points', exact: true });
+  const alert = page.getByRole('alert').filter({ hasText: 'The SVG path was not used' });
+  await text.fill('M 0 0 C 1 1 2');
+  await set.click();
+  await expect(alert).toContainText('The SVG path was not used: the path cannot be read');
+  await expect(alert).toContainText('Nothing was changed.');
+  await text.fill(`M 0 0${' l 1 1'.repeat(20_001)}`);
+  await set.click();
+  await expect(alert).toContainText('the path has 20002 segments; Ripplet reads paths of at most 20000');
+  await text.fill('M 0 0 L 1e300 0 L 1 1 Z');
+  await set.click();
+  await expect(alert).toContainText('coordinates must be at most');
+  expect(await design(page)).toEqual(before);
 });

@@ -54,7 +54,8 @@ test('a plain document type without entities is read as before', async ({ page }
   await openApp(page);
   const doctype = '<!DOCTYPE svg PUBLIC "-//W3C//DTD SVG 1.1//EN" "http://www.w3.org/Graphics/SVG/1.1/DTD/svg11.dtd">';
   await openSvg(page, `<?xml version="1.0"?>${doctype}<svg ${SVG}><polygon points="0,0 2,0 2,2"/></svg>`);
-  await expect.poll(() => points(page)).toEqual([[0, 0], [2, 0], [2, -2]]);
+  // No viewBox: y is mirrored within the points' own y range [0, 2] (y up, as drawn), 2 − y.
+  await expect.poll(() => points(page)).toEqual([[0, 2], [2, 2], [2, 0]]);
 });
 
 test('4,000 nested groups with transforms are read in linear time, every transform applied', async ({ page }) => {
@@ -63,7 +64,8 @@ test('4,000 nested groups with transforms are read in linear time, every transfo
   const nested = `<svg ${SVG}>${'<g transform="translate(1,0)">'.repeat(depth)}<polygon points="0,0 1,0 1,1"/>${'</g>'.repeat(depth)}</svg>`;
   const gap = await longestGap(page, async () => {
     await openSvg(page, nested);
-    await expect.poll(() => points(page)).toEqual([[depth, 0], [depth + 1, 0], [depth + 1, -1]]);
+    // y up within the points' y range [0, 1]: 1 − y.
+    await expect.poll(() => points(page)).toEqual([[depth, 1], [depth + 1, 1], [depth + 1, 0]]);
   });
   expect(gap).toBeLessThan(1000);
 });

@@ -98,7 +98,9 @@ function solve(basis: CurveBasis, target: Float64Array, picks: Int32Array, u: Fl
     }
     // The 2 × 2 weight of this point's error: the identity, or n nᵀ + SLIDE t tᵀ.
     let wxx = 1, wxy = 0, wyy = 1;
-    if (frames !== undefined) {
+    // An open curve's end points are held to the target's ends in full, not only across the curve.
+    const end = !closed && (s === 0 || s === picks.length - 1);
+    if (frames !== undefined && !end) {
       const tx = frames[2 * s]!;
       const ty = frames[2 * s + 1]!;
       wxx = ty * ty + SLIDE * tx * tx;
@@ -175,6 +177,14 @@ function reproject(curve: Float64Array, closed: boolean, window: number, target:
     const px = target[2 * k]!;
     const py = target[2 * k + 1]!;
     const at = Math.floor(u[s]!);
+    // An open curve's ends stay on the target's ends: projected freely, the curve's end spans would pass the
+    // target's ends and fly off where no target point pulls them back.
+    if (!closed && (s === 0 || s === picks.length - 1)) {
+      const end = s === 0 ? 0 : rows - 1;
+      u[s] = end;
+      sum += (curve[2 * end]! - px) ** 2 + (curve[2 * end + 1]! - py) ** 2;
+      continue;
+    }
     let best = Infinity;
     let bestU = u[s]!;
     const from = closed ? at - window : Math.max(0, at - window);

@@ -1,4 +1,5 @@
 import svgpath from 'svgpath';
+import { t } from '../../i18n/catalog';
 import type { Failure } from '../result';
 import type { Point } from '../types';
 import type { Affine } from './svgPath';
@@ -32,16 +33,20 @@ const CURVED = /[CSQTA]/;
  * curves written out): every command of SVG paths, relative or absolute, with the transform `toRoot` applied.
  */
 export function readSubpaths(d: string, toRoot: Affine): { readonly ok: true; readonly subpaths: readonly RawSubpath[] } | Failure {
-  if (d.length > MAX_PATH_CHARS) return { ok: false, error: `the path is ${d.length} characters long; Ripplet reads paths of at most ${MAX_PATH_CHARS}` };
-  if (d.trim() === '') return { ok: false, error: 'the path is empty: give a d string such as M 0 0 L 1 0 L 1 1 Z' };
+  if (d.length > MAX_PATH_CHARS) return { ok: false, error: t('curvesIn.tooLong', { length: String(d.length), max: String(MAX_PATH_CHARS) }) };
+  if (d.trim() === '') return { ok: false, error: t('curvesIn.empty') };
   const raw = svgpath(d);
   const err = (raw as unknown as { err?: string }).err;
   // svgpath counts characters from 0; our messages, like an editor, from 1.
-  if (err) return { ok: false, error: err.replace(/^SvgPath: /, 'the path cannot be read: ').replace(/\(at pos (\d+)\)/, (_, at: string) => `(at character ${Number(at) + 1})`) };
+  if (err) {
+    const at = /\(at pos (\d+)\)/.exec(err);
+    const reason = err.replace(/^SvgPath: /, '').replace(/\s*\(at pos \d+\)/, '');
+    return { ok: false, error: at === null ? t('curvesIn.unreadable', { reason }) : t('curvesIn.unreadableAt', { reason, at: String(Number(at[1]) + 1) }) };
+  }
   const letters: string[] = [];
   raw.iterate((segment) => void letters.push(segment[0]));
-  if (letters.length > MAX_SEGMENTS) return { ok: false, error: `the path has ${letters.length} segments; Ripplet reads paths of at most ${MAX_SEGMENTS}` };
-  if (letters.length === 0 || letters[0]!.toUpperCase() !== 'M') return { ok: false, error: 'a path must start with M (move to)' };
+  if (letters.length > MAX_SEGMENTS) return { ok: false, error: t('curvesIn.tooManySegments', { count: String(letters.length), max: String(MAX_SEGMENTS) }) };
+  if (letters.length === 0 || letters[0]!.toUpperCase() !== 'M') return { ok: false, error: t('curvesIn.noMoveto') };
   const path = svgpath.from(d).matrix([...toRoot]).abs().unshort();
   const subpaths: RawSubpath[] = [];
   let current: { closed: boolean; commands: Set<string>; nodes: Point[]; pieces: { length: number; sample: Sampler }[]; start: Point } | null = null;
@@ -59,7 +64,7 @@ export function readSubpaths(d: string, toRoot: Affine): { readonly ok: true; re
     const letter = letters[index]!.toUpperCase();
     const [kind, ...args] = segment as [string, ...number[]];
     if (bad !== null) return;
-    if (args.some((v) => !Number.isFinite(v))) bad = `a coordinate of segment ${index + 1} (${letters[index]}) is not finite`;
+    if (args.some((v) => !Number.isFinite(v))) bad = t('curvesIn.notFinite', { index: String(index + 1), letter: letters[index]! });
     if (kind === 'M') {
       finish();
       current = { closed: false, commands: new Set(['M']), nodes: [[args[0]!, args[1]!]], pieces: [], start: [args[0]!, args[1]!] };
@@ -105,7 +110,7 @@ export function readSubpaths(d: string, toRoot: Affine): { readonly ok: true; re
         piece = arcSampler(x, y, args);
         break;
       default:
-        bad = `segment ${index + 1} (${letters[index]}) cannot be read`;
+        bad = t('curvesIn.badSegment', { index: String(index + 1), letter: letters[index]! });
         return;
     }
     if (kind !== 'Z' || current.pieces.length === 0 || piece.length > 0) current.pieces.push(piece);

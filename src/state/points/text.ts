@@ -70,5 +70,5 @@ export function pointsFromSubpaths(subpaths: readonly RawSubpath[], frame: Frame
 export function pointsFromText(text: string): Imported {
   if (looksLikePath(text)) return pointsFromPath(text.trim());
   const csv = parsePointsCsv(text);
-  return csv.ok ? { ok: true, points: csv.points, from: 'the pasted lines' } : csv;
+  return csv.ok ? { ok: true, points: csv.points, from: t('curvesIn.pastedLines') } : csv;
 }

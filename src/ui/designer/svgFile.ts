@@ -21,6 +21,12 @@ function shapeData(shape: Element): string {
   return `M${pairs.join(' L')}${shape.localName === 'polygon' ? ' Z' : ''}`;
 }
 
+/** A shape as the messages name it: "its path" when it is the only one, else "path 2 of 3". */
+function shapeName(shape: Element, shapes: readonly Element[]): string {
+  if (shapes.length === 1) return t('curvesIn.onlyShape', { kind: shape.localName });
+  return t('curvesIn.nthShape', { kind: shape.localName, index: String(shapes.indexOf(shape) + 1), count: String(shapes.length) });
+}
+
 type ToRoot = { readonly ok: true; readonly affine: Affine } | { readonly ok: false; readonly error: string };
 
 /**
@@ -53,7 +59,7 @@ function declarationError(text: string): string | null {
   const doctype = text.search(/<!DOCTYPE/i);
   const subset = doctype >= 0 && /^[^>[]*\[/.test(text.slice(doctype, doctype + 4096));
   if (!subset && !/<!ENTITY/i.test(text)) return null;
-  return 'The file was not used: it declares entities (an internal DTD subset), which Ripplet does not read. Save it as plain SVG without a DTD. Nothing was changed.';
+  return t('curvesIn.fileEntities');
 }
 
 /** The root's viewBox y range, the frame y is mirrored in, or undefined when it has none that reads. */
@@ -73,10 +79,10 @@ export function pointsFromSvgText(text: string, parser: DOMParser = new DOMParse
   if (declared !== null) return { ok: false, error: declared };
   const doc = parser.parseFromString(text, 'image/svg+xml');
   if (doc.querySelector('parsererror') !== null || doc.documentElement.localName !== 'svg') {
-    return { ok: false, error: 'The file was not used: it is not a well-formed SVG file. Nothing was changed.' };
+    return { ok: false, error: t('curvesIn.fileMalformed') };
   }
   const shapes = [...doc.querySelectorAll(SHAPES)];
-  if (shapes.length === 0) return { ok: false, error: 'The file was not used: it has no path, polygon or polyline. Nothing was changed.' };
+  if (shapes.length === 0) return { ok: false, error: t('curvesIn.fileNoShapes') };
   const transforms = shapeTransforms(doc);
   const own = shapes.filter((s) => s.classList.contains('polygon'));
   const chosen = own.length > 0 ? own.slice(0, 1) : shapes;
@@ -85,12 +91,12 @@ export function pointsFromSvgText(text: string, parser: DOMParser = new DOMParse
   for (const shape of chosen) {
     const transform = transforms.get(shape) ?? { ok: true, affine: IDENTITY };
     const read = transform.ok ? readSubpaths(shapeData(shape), transform.affine) : transform;
-    const which = shapes.length === 1 ? `its ${shape.localName}` : `${shape.localName} ${shapes.indexOf(shape) + 1} of ${shapes.length}`;
+    const which = shapeName(shape, shapes);
     if (read.ok) subpaths.push(...read.subpaths.map((sub) => (chosen.length > 1 ? { ...sub, source: which } : sub)));
-    else firstError ??= `The file was not used: ${read.error} (${which}). Nothing was changed.`;
+    else firstError ??= t('curvesIn.fileShapeError', { error: read.error, which });
   }
-  if (subpaths.length === 0) return { ok: false, error: firstError ?? 'The file was not used. Nothing was changed.' };
-  const which = chosen.length === 1 ? (shapes.length === 1 ? `its ${chosen[0]!.localName}` : `${chosen[0]!.localName} ${shapes.indexOf(chosen[0]!) + 1} of ${shapes.length}`) : `${chosen.length} shapes`;
+  if (subpaths.length === 0) return { ok: false, error: firstError ?? t('curvesIn.fileNotUsed') };
+  const which = chosen.length === 1 ? shapeName(chosen[0]!, shapes) : t('curvesIn.shapes', { count: chosen.length });
   // Ripplet's own export draws its design flipped once (scale(1, -1)): undoing that gives its coordinates back.
   const frame: Frame | undefined = own.length > 0 ? [0, 0] : viewBoxFrame(doc.documentElement);
   return pointsFromSubpaths(subpaths, frame, t('curvesIn.fileFrom', { which }));
@@ -98,10 +104,10 @@ export function pointsFromSvgText(text: string, parser: DOMParser = new DOMParse
 
 /** Reads a chosen file and gives its polygon or its path, or why not. */
 export async function pointsFromSvgFile(file: File): Promise<Imported> {
-  if (file.size > MAX_SVG_BYTES) return { ok: false, error: `The file was not used: ${file.name} is larger than 5 MB. Nothing was changed.` };
+  if (file.size > MAX_SVG_BYTES) return { ok: false, error: t('curvesIn.fileTooLarge', { name: file.name, mb: String(MAX_SVG_BYTES / 1024 / 1024) }) };
   try {
     return pointsFromSvgText(await fileText(file));
   } catch (error) {
-    return { ok: false, error: `The file was not read: ${error instanceof Error ? error.message : String(error)}. Nothing was changed.` };
+    return { ok: false, error: t('curvesIn.fileUnread', { error: error instanceof Error ? error.message : String(error) }) };
   }
 }

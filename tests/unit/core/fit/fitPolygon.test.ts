@@ -91,6 +91,29 @@ describe('fitControlPolygon', () => {
     expect(errors[2]!).toBeLessThan(1e-4);
   });
 
+  it('keeps an open curve on the target’s ends: parameter correction lowers the two-sided error, never lets the ends fly off', () => {
+    // An S of two quadratic Béziers, (10, 10) → (50, 10) → (90, 10), bulging up then down by 20.
+    const target: number[] = [];
+    const quad = (p0: readonly number[], p1: readonly number[], p2: readonly number[], from: number) => {
+      for (let i = from; i <= 1000; i++) {
+        const t = i / 1000;
+        for (const d of [0, 1]) target.push((1 - t) ** 2 * p0[d]! + 2 * t * (1 - t) * p1[d]! + t * t * p2[d]!);
+      }
+    };
+    quad([10, 10], [30, 50], [50, 10], 0);
+    quad([50, 10], [70, -30], [90, 10], 1);
+    const points = Float64Array.from(target);
+    for (const mask of [bsplineMask(3, 2), pitolliMask(0.5, 2, 3)]) {
+      for (const ends of ['free', 'interpolate'] as const) {
+        const plain = fitControlPolygon(points, 8, mask, { closed: false, ends, iterations: 0 }).maxError;
+        const corrected = fitControlPolygon(points, 8, mask, { closed: false, ends });
+        expect(corrected.maxError, `${ends}`).toBeLessThan(plain);
+        // Well under the S's height of 40: the curve stays on the shape.
+        expect(corrected.maxError, `${ends}`).toBeLessThan(1);
+      }
+    }
+  });
+
   it('refuses too few points and bad targets, naming the parameter', () => {
     expect(() => fitControlPolygon(circle(100), 1, bsplineMask(3, 2), { closed: true })).toThrow(/^n must be/);
     expect(() => fitControlPolygon(new Float64Array([0, 0]), 4, bsplineMask(3, 2), { closed: true })).toThrow(/target/);
