@@ -29,6 +29,7 @@ export function createPointsPanel(card: HTMLElement, options: PointsPanelOptions
   const alert = block(card, 'points-alert', 'p');
   alert.setAttribute('role', 'alert');
   let fitFor: readonly Point[] | null = null;
+  let lastFit: AppState['designer']['fit'] = null;
 
   const say = (text: string, isError: boolean): void => {
     setText(isError ? alert : status, text);
@@ -115,7 +116,11 @@ export function createPointsPanel(card: HTMLElement, options: PointsPanelOptions
       table.render(state, frame);
       imported.render(state, frame);
       // The editor has drawn the new points by now (it renders first): frame them.
-      if (fitFor !== null && state.design.points === fitFor) options.fit();
+      // A new fit of a control polygon is framed as set points are: it may lie far from the old view.
+      const report = state.designer.fit;
+      const fitted = report !== lastFit && report !== null && report.points === state.design.points;
+      lastFit = report;
+      if ((fitFor !== null && state.design.points === fitFor) || fitted) options.fit();
       fitFor = null;
     },
   };
