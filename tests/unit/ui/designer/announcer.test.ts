@@ -77,8 +77,10 @@ describe('historyKey', () => {
 
 describe('pointsFromText', () => {
   it('reads a path when the text starts with M, and CSV otherwise', () => {
-    expect(pointsFromText('  M0 0 L 2 0 L 2 2 z')).toMatchObject({ ok: true, points: [[0, 0], [2, 0], [2, -2]], closed: true });
+    // y up, mirrored within the nodes' y range [0, 2]: 2 − y.
+    expect(pointsFromText('  M0 0 L 2 0 L 2 2 z')).toMatchObject({ ok: true, points: [[0, 2], [2, 2], [2, 0]], closed: true });
     expect(pointsFromText('0,0\n2,0')).toMatchObject({ ok: true, points: [[0, 0], [2, 0]] });
-    expect(pointsFromText('M0 0 Q 1 1 2 0')).toMatchObject({ ok: false, error: expect.stringMatching(/^The SVG path was not used: the path has a curve \(Q/) });
+    // A curve is kept to fit a polygon to, not refused.
+    expect(pointsFromText('M0 0 Q 1 1 2 0')).toMatchObject({ ok: true, path: { chosen: 0, subpaths: [{ curved: true, commands: 'M Q', closed: false }] } });
   });
 });
