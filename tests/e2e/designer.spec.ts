@@ -92,19 +92,21 @@ test('the Points table edits a cell on Enter, reorders with Move up, and selects
   await expect.poll(async () => (await points(page)).slice(1, 3)).toEqual([[1, 0], [0.5, 0.4]]);
 });
 
-test('an SVG path pasted as text gives the polygon; a curve in it is refused with a message', async ({ page }) => {
+test('an SVG path pasted as text gives the polygon; a curve in it is kept to fit a polygon to', async ({ page }) => {
   await openApp(page);
   const text = page.getByLabel('Points as text', { exact: false });
   const set = page.getByRole('button', { name: 'Set points', exact: true });
   await text.fill('M 0 0 C 1 1 2 2 3 3 Z');
   await set.click();
-  await expect(page.getByRole('alert').filter({ hasText: 'curve' })).toContainText('the path has a curve (C, cubic Bézier, at character 7)');
+  await expect(page.getByRole('status').filter({ hasText: 'one subpath with curves' })).toContainText('Fit control polygon');
+  await expect(page.getByRole('heading', { name: 'Imported path', exact: true })).toBeVisible();
   expect(await points(page)).toHaveLength(5);
 
-  // Relative commands, H and V; SVG's y points down, so the polygon is flipped to look as the SVG draws it.
+  // Relative commands, H and V; SVG's y points down, so y is mirrored within the path's y range [10, 30]
+  // (40 − y): the polygon looks as the SVG draws it and keeps its numbers.
   await text.fill('m 10 10 h 20 v 20 l -20 0 z');
   await set.click();
-  await expect.poll(() => points(page)).toEqual([[10, -10], [30, -10], [30, -30], [10, -30]]);
+  await expect.poll(() => points(page)).toEqual([[10, 30], [30, 30], [30, 10], [10, 10]]);
 });
 
 test('an SVG file, such as Ripplet’s own export, gives its control polygon back', async ({ page }) => {
@@ -119,7 +121,7 @@ test('an SVG file, such as Ripplet’s own export, gives its control polygon bac
   await expect.poll(async () => (await points(page)).length).toBe(3);
   await page.locator('.points-card input[type=file]').setInputFiles(file);
   await expect.poll(() => points(page)).toEqual([[0, 0], [1, 0], [0.5, 0.6667], [1, 1], [0, 1]]);
-  await expect(page.getByRole('status').filter({ hasText: 'the SVG file' })).toContainText('path 1 of 2, closed');
+  await expect(page.getByRole('status').filter({ hasText: 'the SVG file' })).toContainText('path 1 of 2) (closed)');
 });
 
 test('with Snap to grid a dragged point lands on the grid, and Alt places it freely', async ({ page }) => {
