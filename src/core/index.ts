@@ -38,3 +38,6 @@ export { polynomialRoots, MAX_ROOT_DEGREE } from './internal/roots';
 export * from './shape/index';
 export * from './expression/index';
 export * from './bezier/index';
+export { fitControlPolygon, limitCurveDistance } from './fit/fitPolygon';
+export type { FitPolygonOptions, PolygonFit } from './fit/fitPolygon';
+export { polylineDistance } from './fit/polylineDistance';

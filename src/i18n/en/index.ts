@@ -3,6 +3,8 @@ import exportCurve from './exportCurve';
 import nonvisual from './nonvisual';
 import element from './element';
 import embed from './embed';
+import curvesIn from './curvesIn';
+import video from './video';
 
 /** The English catalog: the source of every key. Other locales translate it key for key. */
 export const en = {
@@ -11,6 +13,8 @@ export const en = {
   ...nonvisual,
   ...element,
   ...embed,
+  ...curvesIn,
+  ...video,
 };
 
 export type MessageKey = keyof typeof en;

@@ -1,6 +1,8 @@
 import { setPointsError } from '../../state/actions/setPoints';
 import { formatPointsCsv } from '../../state/points/csv';
-import { looksLikePath, pointsFromText, type ImportedPoints } from '../../state/points/text';
+import { looksLikePath, pointsFromText, type Imported } from '../../state/points/text';
+import { t } from '../../i18n/catalog';
+import { createImportedPanel } from './importedPanel';
 import type { AppState, Point } from '../../state/types';
 import { setText } from '../draw/domWrites';
 import { block, textButton, uniqueId } from '../dom';
@@ -27,14 +29,19 @@ export function createPointsPanel(card: HTMLElement, options: PointsPanelOptions
   const alert = block(card, 'points-alert', 'p');
   alert.setAttribute('role', 'alert');
   let fitFor: readonly Point[] | null = null;
+  let lastFit: AppState['designer']['fit'] = null;
 
   const say = (text: string, isError: boolean): void => {
     setText(isError ? alert : status, text);
     setText(isError ? status : alert, '');
   };
 
-  function apply(imported: ImportedPoints, row: number | null, event: Event): void {
+  function apply(imported: Imported, row: number | null, event: Event): void {
     if (!imported.ok) return say(imported.error, true);
+    if ('path' in imported) {
+      dispatch({ type: 'designer/importPath', path: imported.path }, event);
+      return say(imported.note, false);
+    }
     const state = getState();
     const [only] = imported.points;
     if (row !== null && imported.points.length === 1 && only !== undefined) {
@@ -54,6 +61,8 @@ export function createPointsPanel(card: HTMLElement, options: PointsPanelOptions
     getState,
     onPaste: (text, row, event) => apply(pointsFromText(text), looksLikePath(text) ? null : row, event),
   });
+  const axes = block(card, 'points-axes', 'p');
+  axes.textContent = t('curvesIn.yUpTable');
   card.append(status, alert);
 
   const form = doc.createElement('form');
@@ -100,12 +109,18 @@ export function createPointsPanel(card: HTMLElement, options: PointsPanelOptions
   });
   actions.append(file);
   card.append(form);
+  const imported = createImportedPanel(card, dispatch);
 
   return {
     render(state, frame) {
       table.render(state, frame);
+      imported.render(state, frame);
       // The editor has drawn the new points by now (it renders first): frame them.
-      if (fitFor !== null && state.design.points === fitFor) options.fit();
+      // A new fit of a control polygon is framed as set points are: it may lie far from the old view.
+      const report = state.designer.fit;
+      const fitted = report !== lastFit && report !== null && report.points === state.design.points;
+      lastFit = report;
+      if ((fitFor !== null && state.design.points === fitFor) || fitted) options.fit();
       fitFor = null;
     },
   };
