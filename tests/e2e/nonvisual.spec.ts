@@ -46,8 +46,12 @@ const audioRecord = (page: Page) => page.evaluate(() => (window as unknown as { 
 test('Listen plays a rising pitch along a rising arc, panned left to right; L on the focused curve plays it too', async ({ page }) => {
   await page.addInitScript(installFakeAudio);
   await openApp(page, RISING);
+  // At half speed the trace lasts 8 s: long enough to be stopped before it ends, on a busy machine too.
+  await page.getByRole('combobox', { name: 'Speed', exact: true }).selectOption('0.5');
   await page.getByRole('button', { name: 'Listen', exact: true }).click();
-  await expect(page.getByRole('status').filter({ hasText: /^Playing, 4 seconds/ })).toBeAttached();
+  await expect(page.getByRole('status').filter({ hasText: /^Playing, 8 seconds/ })).toBeAttached();
+  await page.keyboard.press('Escape');
+  await expect(page.getByRole('status').filter({ hasText: 'Stopped.' })).toBeAttached();
   const record = await audioRecord(page);
   // The glide is the first oscillator: its frequencies in the order scheduled, one per time.
   const glide = record.calls.filter((c) => c.param === 'frequency:0');
@@ -58,15 +62,13 @@ test('Listen plays a rising pitch along a rising arc, panned left to right; L on
   }
   expect(glide[0]!.value).toBeCloseTo(220, 6);
   expect(glide[glide.length - 1]!.value).toBeCloseTo(880, 6);
-  expect(glide[glide.length - 1]!.time - glide[0]!.time).toBeCloseTo(4, 6);
+  expect(glide[glide.length - 1]!.time - glide[0]!.time).toBeCloseTo(8, 6);
   const pans = record.calls.filter((c) => c.param === 'pan').map((c) => c.value);
   expect(pans[0]).toBe(-1);
   expect(Math.max(...pans)).toBeCloseTo(1, 6);
   // A soft tick starts each span: an open curve of 5 points and support 4 (M = 3, N = 2) has 2 spans, so one tick inside.
   expect(record.sources.filter((type) => type === 'square').length).toBeGreaterThanOrEqual(1);
 
-  await page.keyboard.press('Escape');
-  await expect(page.getByRole('status').filter({ hasText: 'Stopped.' })).toBeAttached();
   const before = record.calls.length;
   await curve(page).focus();
   await page.keyboard.press('l');
