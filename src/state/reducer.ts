@@ -19,6 +19,7 @@ import { gppMinimumH, paramSpecs, schemeError, schemeForChoice, valueError, with
 import type { Action, AppState, Design, Level, Scheme } from './types';
 import { sameShow } from './view/show';
 import { controlCause } from './controlCause';
+import { isCourseAction, reduceCourse } from './course/course';
 
 function withScheme(design: Design, scheme: Scheme, info?: string): Outcome {
   const error = schemeError(scheme) ?? pointCountError(scheme, design.points.length, design.closed);
@@ -132,6 +133,8 @@ function withTimeline(state: AppState, timeline: Timeline): AppState {
  * Afterwards the teaching overlays are kept true to the design (teach/lifecycle.ts) and the scheme left is remembered.
  */
 export function reduce(state: AppState, action: Action): AppState {
+  // A lesson's step opens its state through this reducer, as the actions of a link.
+  if (isCourseAction(action)) return reduceCourse(state, action, reduce);
   const reduced = action.type === 'openFigure' ? openFigure(state, action, reduceAction)
     : action.type === 'newDesign' ? newDesign(state, reduceAction)
       : keepOverlaysTrue(state, reduceAction(state, action), action);

@@ -8,6 +8,7 @@ import type { CompareAction, CompareState } from './compare/state';
 import type { FrameAction, FrameState } from './frame';
 import type { TeachAction, TeachState } from './teach/index';
 import type { ViewState } from './viewOptions';
+import type { CourseAction, CourseState } from './course/course';
 
 /** A scheme as the user chose it; the same shape the core's makeMask takes. */
 export type Scheme = MaskSource;
@@ -62,6 +63,8 @@ export interface AppState {
   readonly view: ViewState;
   /** What the second editor shows when the design has a compare scheme: its newest frame. */
   readonly compare: CompareState;
+  /** The lesson playing or being written (state/course/): view state, like teach. */
+  readonly course: CourseState;
 }
 
 export type Action =
@@ -99,4 +102,5 @@ export type Action =
   | TeachAction
   | DesignerAction
   | FrameAction
-  | CompareAction;
+  | CompareAction
+  | CourseAction;

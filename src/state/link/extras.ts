@@ -4,6 +4,7 @@ import { functionKey, intervalKey } from './functionKeys';
 import { showKey } from './showKey';
 import { sweepKey } from './sweepKey';
 import { bBasisKey, cascadeKey, combKey, iterationsKey } from './teachKeys';
+import { lessonKey, stepKey } from '../course/lessonKeys';
 
 /**
  * THE list of the link's view-only keys: each is read, written and opened by its declaration, in this order
@@ -22,6 +23,9 @@ export const EXTRA_KEYS = {
   bbasis: bBasisKey,
   comb: combKey,
   show: showKey,
+  // Last: where in a lesson this state stands (state/course/); a step's own state never holds them.
+  lesson: lessonKey,
+  step: stepKey,
 } as const satisfies Record<string, SomeExtraKey>;
 
 export type ExtraName = keyof typeof EXTRA_KEYS;
