@@ -36,11 +36,17 @@ import { createCompareToggle } from './ui/compare/compareToggle';
 import { connectLinkSync } from './ui/link/linkSync';
 import { connectTabSession } from './ui/tabs/tabSession';
 import type { Dispatch, View } from './ui/view';
+import { createCourseViews } from './ui/course/courseViews';
+import { createLessonsButton } from './ui/course/lessonsButton';
+import { connectCourse } from './ui/course/courseLink';
+import { createLessonDeferral, holdsPackedLesson } from './ui/course/deferredLesson';
 
 // The view keys (present, embed) are split off the link first: the design's reader never sees them.
 const link = splitViewOptions(location.hash);
 const storage = pageStorage(window, link.view.embed);
-const startup = startupDesign(link.rest, storage);
+// A link with a packed lesson opens whole once the lesson is unpacked, or not at all (ui/course/deferredLesson.ts).
+const packedStart = holdsPackedLesson(link.rest);
+const startup = startupDesign(packedStart ? '' : link.rest, storage);
 const initial = initialState(startup.design);
 const store = createStore({ ...initial, view: { ...initial.view, ...link.view } });
 if (startup.notice) store.dispatch({ type: 'notify', kind: startup.notice.kind, text: startup.notice.text });
@@ -94,7 +100,9 @@ const views: View[] = [
     views: { editor: layout.editor, phi: layout.phi, mask: layout.mask },
   }),
 ];
-const panels: View[] = [editorLegend, ...createDetailPanels(layout, teach, { atOnce: startChunks !== null })];
+const course = createCourseViews(layout, { dispatch, getState: store.getState });
+createLessonsButton(layout.toolbar, course.openList);
+const panels: View[] = [editorLegend, ...course.views, ...createDetailPanels(layout, teach, { atOnce: startChunks !== null })];
 // After the toolbar's own groups: its View group (Present, Embed) comes last, and Compare joins it.
 const modes = createModes(layout, { dispatch, getState: store.getState });
 views.push(
@@ -136,7 +144,9 @@ store.subscribe((state) => {
   if (viewLink.update(state.view)) hashWriter.update(state.design, currentExtras(state));
 });
 tabs.beforeClose(() => designWrites.flush());
-connectLinkSync(window, store, dispatch, startup.extras ?? null, storage);
+const lessons = connectCourse(window, store, dispatch);
+const deferral = createLessonDeferral(window, store, dispatch, packedStart ? link.rest : null);
+connectLinkSync(window, store, dispatch, startup.extras ?? null, storage, deferral);
 bindShortcuts(window, dispatch);
 keepDrawingWhenPrinted(layout.editor);
 registerServiceWorker(window, () =>
@@ -148,7 +158,8 @@ setTimeout(() => {
   frameLoop.prepare();
   frameLoop.schedule();
 }, 0);
-holdPaintUntil(root, startChunks, () => frameLoop.schedule());
+const lessonStart = [startChunks, lessons.ready(), deferral.pending()].filter((wait) => wait !== null);
+holdPaintUntil(root, lessonStart.length === 0 ? null : Promise.all(lessonStart).then(() => {}), () => frameLoop.schedule());
 preloadAfterFirstFrame();
 
 // A console API for researchers and for the end-to-end tests: read-only views of the state and the

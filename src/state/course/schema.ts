@@ -46,7 +46,7 @@ const stepSchema = v.strictObject({
     v.rawCheck(({ dataset, addIssue }) => {
       if (!dataset.typed) return;
       const error = stepStateError(dataset.value);
-      if (error !== null) addIssue({ message: `state: ${error}` });
+      if (error !== null) addIssue({ message: error });
     }),
   ),
   task: v.optional(taskSchema),

@@ -17,3 +17,6 @@ export const fileToolsChunk = createChunk(() => import('../toolbar/fileTools'));
 
 /** d3-zoom's pan and zoom of the editors, asked for as soon as an editor is made (editor/viewport.ts). */
 export const zoomChunk = createChunk(() => import('../editor/zoomBehavior'));
+
+/** The lessons: the player, the list of lessons, the lesson editor and the built-in lessons (ui/course/courseChunk.ts). */
+export const courseChunk = createChunk(() => import('../course/courseChunk'));

@@ -19,7 +19,15 @@ import type { Dispatch } from '../view';
 /** The cause of the notice that a pasted link was not opened: the next link that opens takes it away. */
 const LINK_CAUSE = 'link';
 
-export function connectLinkSync(page: Window, store: Store, dispatch: Dispatch, startExtras: LinkExtras | null, storage: KeyValueStorage | null): void {
+/** A link whose lesson must be unpacked before it opens (ui/course/deferredLesson.ts): it opens whole, or not at all. */
+export interface LinkDeferral {
+  /** Opens the link, or says why not, when it carries a lesson still to be unpacked; false: open it at once. */
+  defer(link: Extract<ReturnType<typeof parseLink>, { ok: true }>, open: () => void, refuse: () => void): boolean;
+  /** A start link held back for its lesson (its design was not opened at start): opened like a pasted one. */
+  readonly startLink?: string;
+}
+
+export function connectLinkSync(page: Window, store: Store, dispatch: Dispatch, startExtras: LinkExtras | null, storage: KeyValueStorage | null, deferral?: LinkDeferral): void {
   const open = (opening: ReturnType<typeof linkOpening>): void => {
     for (const action of opening.actions) dispatch(action);
     for (const text of opening.warnings) dispatch({ type: 'notify', kind: 'warning', text });
@@ -32,15 +40,24 @@ export function connectLinkSync(page: Window, store: Store, dispatch: Dispatch, 
     const changed = splitViewOptions(new URL(event.newURL).hash);
     dispatch({ type: 'setView', view: changed.view });
     if (changed.rest === '') return;
-    const link = parseLink(changed.rest);
+    openRest(changed.rest);
+  });
+  const putBack = (): void => page.history.replaceState(page.history.state, '', withViewOptions(stateLink(store.getState()), store.getState().view));
+
+  function openRest(rest: string): void {
+    const link = parseLink(rest);
     if (link.ok) {
-      const kept = keepReplacedDesign(storage, store.getState().design, link.design);
-      dispatch({ type: 'resolve', cause: LINK_CAUSE });
-      open(linkOpening(link, store.getState(), { loadDesign: true }));
-      if (kept !== null) dispatch({ type: 'notify', kind: kept.kind, text: kept.text, cause: 'link-replaced' });
+      const openNow = (): void => {
+        const kept = keepReplacedDesign(storage, store.getState().design, link.design);
+        dispatch({ type: 'resolve', cause: LINK_CAUSE });
+        open(linkOpening(link, store.getState(), { loadDesign: true }));
+        if (kept !== null) dispatch({ type: 'notify', kind: kept.kind, text: kept.text, cause: 'link-replaced' });
+      };
+      if (deferral?.defer(link, openNow, putBack) !== true) openNow();
       return;
     }
     dispatch({ type: 'notify', kind: 'error', text: `The link was not opened: ${clause(link.error)}. The design stays as it was.`, cause: LINK_CAUSE });
-    page.history.replaceState(page.history.state, '', withViewOptions(stateLink(store.getState()), store.getState().view));
-  });
+    putBack();
+  }
+  if (deferral?.startLink !== undefined) openRest(deferral.startLink);
 }

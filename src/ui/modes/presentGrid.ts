@@ -17,26 +17,29 @@ const row = (cells: readonly string[]): string => `"${cells.join(' ')}"`;
  * in its column with its caption and sliders under them, the figure in a column of its own at the left. Captions
  * and legends thus always sit beside the drawings, never on them.
  */
-export function presentGrid(views: readonly ShowView[], twoSides: boolean, figureOpen: boolean): PresentGrid {
+export function presentGrid(views: readonly ShowView[], twoSides: boolean, figureOpen: boolean, lessonOpen = false): PresentGrid {
   if (!twoSides) {
     const cells = views.map((view) => `l-${view}`);
     const span = views.map(() => 'fig');
+    // A lesson playing stands in the sidebar, under the presentation bar and over the sliders.
+    const lesson = lessonOpen ? [row([...cells, 'lesson'])] : [];
     return {
       columns: `${views.map(() => 'minmax(0, 1fr)').join(' ')} ${SIDEBAR}`,
-      rows: 'auto minmax(0, 1fr) auto',
-      areas: [row([...cells, 'bar']), row([...cells, 'l-ctl']), row([...span, 'l-ctl'])].join(' '),
+      rows: `auto ${lessonOpen ? 'auto ' : ''}minmax(0, 1fr) auto`,
+      areas: [row([...cells, 'bar']), ...lesson, row([...cells, 'l-ctl']), row([...span, 'l-ctl'])].join(' '),
     };
   }
   const lead = figureOpen ? ['fig'] : [];
   const lines = [
     row([...lead, 'bar', 'bar']),
+    ...(lessonOpen ? [row([...lead, 'lesson', 'lesson'])] : []),
     ...views.map((view) => row([...lead, `l-${view}`, `r-${view}`])),
     row([...lead, 'l-cap', 'r-cap']),
     row([...lead, 'l-ctl', 'r-ctl']),
   ];
   return {
     columns: `${figureOpen ? `${FIGURE_COLUMN} ` : ''}minmax(0, 1fr) minmax(0, 1fr)`,
-    rows: `auto ${views.map(() => 'minmax(0, 1fr)').join(' ')} auto auto`,
+    rows: `auto ${lessonOpen ? 'auto ' : ''}${views.map(() => 'minmax(0, 1fr)').join(' ')} auto auto`,
     areas: lines.join(' '),
   };
 }

@@ -87,7 +87,7 @@ export function createPresentMode(app: HTMLElement, stage: HTMLElement, dispatch
       }
       slides.render(state);
       show.render(state);
-      const { columns, rows, areas } = presentGrid(views, state.design.compare !== undefined, state.teach.lessons.figure !== null);
+      const { columns, rows, areas } = presentGrid(views, state.design.compare !== undefined, state.teach.lessons.figure !== null, state.course.lesson !== null);
       if (grid === areas + columns) return;
       grid = areas + columns;
       // The CSSOM, not a style attribute: the page's CSP allows no inline styles.

@@ -45,7 +45,11 @@ export function createPresentSlides(parent: HTMLElement, dispatch: Dispatch, get
     if (event.key !== 'ArrowLeft' && event.key !== 'ArrowRight') return;
     if (keyOwnedByFocus(event.target) || doc.querySelector('dialog[open]') !== null) return;
     event.preventDefault();
-    go(event.key === 'ArrowRight' ? 1 : -1, event);
+    const by = event.key === 'ArrowRight' ? 1 : -1;
+    // A lesson playing takes the keys: they step through it, not through the figures.
+    const { course } = getState();
+    if (course.lesson !== null) dispatch({ type: 'course/goto', step: course.step + by }, event);
+    else go(by, event);
   });
 
   return {
