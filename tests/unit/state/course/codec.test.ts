@@ -2,11 +2,11 @@ import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import { BUILTIN_LESSONS } from '../../../../src/state/course/builtin/index';
 import { fromBase64Url, packLesson, toBase64Url, unpackLesson } from '../../../../src/state/course/codec';
-import { LESSON_FORMAT, type Lesson } from '../../../../src/state/course/lesson';
+import { LESSON_FORMAT, type CheckSpec, type Lesson } from '../../../../src/state/course/lesson';
 import { lessonKey } from '../../../../src/state/course/lessonKeys';
 
 const STATES = ['family=pitolli&h=0.5&N=2&M=3', 'fig=pitolli-4', 'family=bspline&N=3&M=2&closed=0&pts=0,0;1,1;2,0;3,1', 'fig=gpp-1&present=1'];
-const checks = fc.constantFrom(
+const checks = fc.constantFrom<CheckSpec>(
   { check: 'curve-convex' },
   { check: 'phi-smooth', args: { r: 1 } },
   { check: 'param-range', args: { param: 'h', min: 0.25, max: 0.5 } },
