@@ -3,7 +3,7 @@ import { initialDesigner } from './designer/index';
 import { initialFrame } from './frame';
 import { initialTeach } from './teach/index';
 import { DEFAULT_VIEW_STATE } from './viewOptions';
-import { initialCourse } from './course/course';
+import { initialCourse } from './course/courseState';
 import type { AppState, Design, Point } from './types';
 
 /** The paper's closed polygon Π_c: (0,0), (1,0), (1/2, 2/3), (1,1), (0,1). */

@@ -8,7 +8,8 @@ import type { CompareAction, CompareState } from './compare/state';
 import type { FrameAction, FrameState } from './frame';
 import type { TeachAction, TeachState } from './teach/index';
 import type { ViewState } from './viewOptions';
-import type { CourseAction, CourseState } from './course/course';
+import type { CourseAction } from './course/course';
+import type { CourseState } from './course/courseState';
 
 /** A scheme as the user chose it; the same shape the core's makeMask takes. */
 export type Scheme = MaskSource;
