@@ -35,12 +35,15 @@ test('a built-in lesson steps through its states; a task turns into Task done af
   // The step opens the design its link text names: h = 3/4, N = 2, M = 2.
   await expect.poll(async () => (await state(page)).scheme).toMatchObject({ h: 0.75, N: 2, M: 2 });
   await expect(bar.getByRole('status')).toContainText('Not done yet');
-  await bar.getByRole('button', { name: 'Hint 1 of 2' }).click();
+  const hint = bar.getByRole('button', { name: 'Hint', exact: true });
+  await expect(hint).toHaveAccessibleDescription('Hint 1 of 2');
+  await hint.click();
   await expect(bar.locator('.course-hints li')).toHaveCount(1);
   await expect(bar.locator('.course-hints li').first()).toContainText('The h slider is in the Controls');
-  await bar.getByRole('button', { name: 'Hint', exact: true }).click();
+  await expect(hint).toHaveAccessibleDescription('Hint 2 of 2');
+  await hint.click();
   await expect(bar.locator('.course-hints li')).toHaveCount(2);
-  await expect(bar.getByRole('button', { name: 'Hint', exact: true })).toBeDisabled();
+  await expect(hint).toBeDisabled();
 
   expect(await setSlider(page, 'h', 0.25)).toBe(0.25);
   await expect(bar.getByRole('status')).toContainText('Task done');

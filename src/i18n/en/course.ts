@@ -66,6 +66,8 @@ export default {
   'course.hint': 'Hint',
   'course.hint.title': 'Show the next hint',
   'course.hintOf': 'Hint {k} of {n}',
+  'course.hintCount': '{k} of {n}',
+  'course.stepNotOpened': 'Step {n} was not opened: {reason}.',
   'course.reset': 'Reset step',
   'course.reset.title': 'Put the step’s state back (Undo goes back)',
   'course.edit': 'Edit lesson',

@@ -1,3 +1,5 @@
+import { t } from '../../i18n/catalog';
+import { clause } from '../messages';
 import { addNotice } from '../notices';
 import type { Action, AppState } from '../types';
 import { initialCourse, type CourseState } from './courseState';
@@ -48,7 +50,7 @@ function openStep(state: AppState, step: number, reduce: Reduce): AppState {
   const index = clampStep(lesson, step);
   const opening = stepOpening(lesson.steps[index]!.state, state);
   if (opening.error !== undefined) {
-    return { ...withCourse(state, { step: index, hints: 0 }), notices: addNotice(state.notices, 'error', `Step ${index + 1} was not opened: ${opening.error}.`, 'course') };
+    return { ...withCourse(state, { step: index, hints: 0 }), notices: addNotice(state.notices, 'error', t('course.stepNotOpened', { n: index + 1, reason: clause(opening.error) }), 'course') };
   }
   let next = opening.actions.reduce(reduce, state);
   for (const text of opening.warnings) next = { ...next, notices: addNotice(next.notices, 'warning', text) };

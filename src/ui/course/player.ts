@@ -58,6 +58,9 @@ export function createPlayer(container: HTMLElement, options: PlayerOptions): Vi
   const actions = appendElement('div', container, 'course-actions');
   const hint = textButton(actions, t('course.hint'), 'course-hint', (event) => dispatch({ type: 'course/hint' }, event));
   hint.title = t('course.hint.title');
+  // The button is named Hint whatever the count; which hint comes next is shown beside, and said as its description.
+  const hintCounter = appendElement('span', hint, 'course-hint-count');
+  hintCounter.setAttribute('aria-hidden', 'true');
   const reset = textButton(actions, t('course.reset'), 'course-reset', (event) => dispatch({ type: 'course/goto', step: getState().course.step }, event));
   reset.title = t('course.reset.title');
   const edit = textButton(actions, t('course.edit'), 'course-edit', (event) => {
@@ -116,7 +119,9 @@ export function createPlayer(container: HTMLElement, options: PlayerOptions): Vi
       const total = stepTask.hints.length;
       setFlag(hint, 'hidden', total === 0);
       setFlag(hint, 'disabled', hintCount >= total);
-      setText(hint, hintCount >= total || total === 1 ? t('course.hint') : t('course.hintOf', { k: hintCount + 1, n: total }));
+      const counted = hintCount < total && total > 1;
+      setText(hintCounter, counted ? t('course.hintCount', { k: hintCount + 1, n: total }) : '');
+      setAttr(hint, 'aria-description', counted ? t('course.hintOf', { k: hintCount + 1, n: total }) : null);
       if (hintCount !== shownHints) {
         shownHints = hintCount;
         hints.replaceChildren(...stepTask.hints.slice(0, hintCount).map((hintText) => {

@@ -1,4 +1,5 @@
 import fc from 'fast-check';
+import { inflateRawSync } from 'node:zlib';
 import { describe, expect, test } from 'vitest';
 import { BUILTIN_LESSONS } from '../../../../src/state/course/builtin/index';
 import { fromBase64Url, packLesson, toBase64Url, unpackLesson } from '../../../../src/state/course/codec';
@@ -44,6 +45,8 @@ describe('the lesson link codec', () => {
     await fc.assert(fc.asyncProperty(lessons, async (lesson) => {
       const packed = await packLesson(lesson);
       expect(await unpackLesson(packed)).toEqual({ ok: true, lesson });
+      // zlib's raw inflate and Node's base64url read it too: the link is plain deflate-raw in RFC 4648 §5.
+      expect(JSON.parse(inflateRawSync(Buffer.from(packed, 'base64url')).toString('utf8'))).toEqual(lesson);
       const written = lessonKey.write({ kind: 'packed', text: packed });
       expect(lessonKey.read(written)).toEqual({ ok: true, value: { kind: 'packed', text: packed } });
     }), { numRuns: 40 });
