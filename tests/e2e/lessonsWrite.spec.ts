@@ -106,6 +106,7 @@ test('a three-step lesson written through the UI opens from its copied link in a
     await expect.poll(async () => (await state(student)).scheme).toMatchObject({ family: 'pitolli', h: 0.25, M: 2 });
     await expect.poll(async () => (await state(student)).figure).toBeNull();
     // A reload in the student's tab stays on step 3.
+    await expect.poll(async () => (await hashParams(student)).get('step')).toBe('3');
     await student.reload();
     await expect(bar.getByText('Step 3 of 3', { exact: true })).toBeVisible();
   } finally {
@@ -118,7 +119,7 @@ function longLesson(count: number): string {
   let seed = 7;
   const letters = 'abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789';
   const noise = (n: number) => Array.from({ length: n }, () => {
-    seed = (seed * 1103515245 + 12345) % 2 ** 31;
+    seed = (seed * 48271) % 2147483647;
     return letters[seed % letters.length];
   }).join('');
   const steps = Array.from({ length: count }, (_, i) => ({ title: `Long ${i + 1}`, text: noise(3900), state: `family=pitolli&h=0.${i + 1}&N=2&M=3` }));
@@ -141,7 +142,7 @@ test('a lesson too long for a link says so and offers Export lesson; Import less
   await bar.getByRole('button', { name: 'Edit lesson', exact: true }).click();
   const box = editor(page);
   await box.getByRole('button', { name: 'Copy lesson link', exact: true }).click();
-  await expect(box.getByRole('status')).toContainText(/This lesson is too long for a link \(\d+ characters packed; at most 16,000\)\. Export lesson saves it as a file/);
+  await expect(box.getByRole('status')).toContainText(/This lesson is too long for a link \([\d,]+ characters packed; at most 16,000\)\. Export lesson saves it as a file/);
   await expect(box.getByRole('button', { name: 'Export lesson', exact: true })).toBeFocused();
   // The address bar leaves a lesson it cannot carry out, rather than cutting it.
   expect((await hashParams(page)).get('lesson')).toBeNull();

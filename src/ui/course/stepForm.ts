@@ -46,6 +46,7 @@ export function createStepForm(parent: HTMLElement, dispatch: Dispatch, index: (
   const previewHeading = appendElement('h3', form, 'course-preview-heading', t('course.preview'));
   const preview = appendElement('div', form, 'course-preview');
   previewHeading.id = uniqueId('course-preview');
+  preview.setAttribute('role', 'region');
   preview.setAttribute('aria-labelledby', previewHeading.id);
 
   let step: LessonStep | null = null;
