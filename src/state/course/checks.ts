@@ -23,6 +23,9 @@ interface CheckDef {
 }
 
 const num = (args: Args, name: string): number => Number(args[name]);
+const SUPERSCRIPTS = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+/** C¹, C¹²: the smoothness as the papers write it, in plain text. */
+const superscript = (n: number): string => String(n).replace(/[0-9]/g, (digit) => SUPERSCRIPTS[Number(digit)]!);
 const outcome = (met: boolean | null, key: MessageKey, vars: Record<string, string | number> = {}): CheckOutcome => ({ met, detail: t(key, vars) });
 const computing = (): CheckOutcome => outcome(null, 'course.detail.computing');
 
@@ -56,13 +59,13 @@ export const CHECKS: Readonly<Record<string, CheckDef>> = {
   },
   'phi-smooth': {
     args: { r: 'whole' },
-    describe: (args) => t('course.check.phi-smooth', { r: num(args, 'r') }),
+    describe: (args) => t('course.check.phi-smooth', { r: superscript(num(args, 'r')) }),
     test(state, args) {
       const info = liveInfo(state);
       if (info === null) return computing();
       const r = num(args, 'r');
       if (info.smoothness < 0) return outcome(false, 'course.detail.notContinuous');
-      return outcome(info.smoothness >= r, 'course.detail.smoothness', { k: info.smoothness });
+      return outcome(info.smoothness >= r, 'course.detail.smoothness', { k: superscript(info.smoothness) });
     },
   },
   'param-range': {

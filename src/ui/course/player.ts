@@ -38,6 +38,11 @@ export function createPlayer(container: HTMLElement, options: PlayerOptions): Vi
   const next = textButton(nav, t('course.next'), 'course-next', (event) => go(1, event));
   next.title = t('course.next.title');
 
+  // Close lesson, at the bar's corner as a dialog's close is: the row of the step's buttons stays one row.
+  const exit = textButton(head, '×', 'course-exit', (event) => dispatch({ type: 'course/close' }, event));
+  exit.setAttribute('aria-label', t('course.exit'));
+  exit.title = t('course.exit');
+
   const body = appendElement('div', container, 'course-body');
   const stepTitle = appendElement('h2', body, 'course-step-title');
   const cite = appendElement('p', body, 'course-cite');
@@ -49,13 +54,17 @@ export function createPlayer(container: HTMLElement, options: PlayerOptions): Vi
   taskHeading.id = uniqueId('course-task');
   task.setAttribute('aria-labelledby', taskHeading.id);
   const taskText = appendElement('div', task, 'course-task-text');
-  const status = appendElement('p', task, 'course-status');
-  status.setAttribute('role', 'status');
-  const verdict = appendElement('strong', status, 'course-verdict');
-  const details = appendElement('span', status, 'course-details');
+  // What each check found, shown with the task; the status says it too, in one sentence, for a screen reader.
+  const shownDetails = appendElement('p', task, 'course-details');
+  shownDetails.setAttribute('aria-hidden', 'true');
   const hints = appendElement('ol', task, 'course-hints');
 
+  // The verdict stays in sight beside the buttons, however long the text above it scrolls.
   const actions = appendElement('div', container, 'course-actions');
+  const status = appendElement('p', actions, 'course-status');
+  status.setAttribute('role', 'status');
+  const verdict = appendElement('strong', status, 'course-verdict');
+  const details = appendElement('span', status, 'visually-hidden');
   const hint = textButton(actions, t('course.hint'), 'course-hint', (event) => dispatch({ type: 'course/hint' }, event));
   hint.title = t('course.hint.title');
   // The button is named Hint whatever the count; which hint comes next is shown beside, and said as its description.
@@ -67,7 +76,6 @@ export function createPlayer(container: HTMLElement, options: PlayerOptions): Vi
     dispatch({ type: 'course/setEditing', editing: true }, event);
     options.onEdit?.();
   });
-  textButton(actions, t('course.exit'), 'course-exit', (event) => dispatch({ type: 'course/close' }, event));
 
   let shownLesson: Lesson | null = null;
   let shownStep: LessonStep | null = null;
@@ -108,6 +116,7 @@ export function createPlayer(container: HTMLElement, options: PlayerOptions): Vi
 
       const stepTask = step?.task;
       setFlag(task, 'hidden', stepTask === undefined);
+      setFlag(status, 'hidden', stepTask === undefined);
       if (stepTask === undefined) {
         setFlag(hint, 'hidden', true);
         return;
@@ -115,7 +124,9 @@ export function createPlayer(container: HTMLElement, options: PlayerOptions): Vi
       const found = taskStatus(stepTask, state);
       setText(verdict, found.done ? t('course.taskDone') : t('course.taskOpen'));
       setAttr(status, 'data-done', found.done ? '' : null);
-      setText(details, found.checks.map((check) => `${check.met === true ? '✓' : '✗'} ${check.what} (${check.detail})`).join('; '));
+      const said = found.checks.map((check) => `${check.met === true ? '✓' : '✗'} ${check.what} (${check.detail})`).join('; ');
+      setText(details, ` ${said}`);
+      setText(shownDetails, said);
       const total = stepTask.hints.length;
       setFlag(hint, 'hidden', total === 0);
       setFlag(hint, 'disabled', hintCount >= total);

@@ -124,7 +124,7 @@ describe('phi-smooth', () => {
     const chaikin = computed(designed(CHAIKIN));
     expect(met({ check: 'phi-smooth', args: { r: 1 } }, chaikin)).toBe(true);
     expect(met({ check: 'phi-smooth', args: { r: 2 } }, chaikin)).toBe(false);
-    expect(evaluateCheck({ check: 'phi-smooth', args: { r: 1 } }, chaikin).detail).toBe('φ is C^1');
+    expect(evaluateCheck({ check: 'phi-smooth', args: { r: 1 } }, chaikin).detail).toBe('φ is C¹');
     expect(met({ check: 'phi-smooth', args: { r: 1 } }, computed(designed(FOUR_POINT)))).toBe(true);
   });
 
