@@ -36,6 +36,8 @@ import { createCompareToggle } from './ui/compare/compareToggle';
 import { connectLinkSync } from './ui/link/linkSync';
 import { t } from './i18n/catalog';
 import { connectTabSession } from './ui/tabs/tabSession';
+import { createLazyNonVisual } from './ui/nonvisual/lazyNonVisual';
+import { createSkipLinks } from './ui/nonvisual/skipLinks';
 import type { Dispatch, View } from './ui/view';
 import { createCourseViews } from './ui/course/courseViews';
 import { createLessonsButton } from './ui/course/lessonsButton';
@@ -103,7 +105,8 @@ const views: View[] = [
 ];
 const course = createCourseViews(layout, { dispatch, getState: store.getState });
 createLessonsButton(layout.toolbar, course.openList);
-const panels: View[] = [editorLegend, ...course.views, ...createDetailPanels(layout, teach, { atOnce: startChunks !== null })];
+const panels: View[] = [editorLegend, ...course.views, ...createDetailPanels(layout, teach, { atOnce: startChunks !== null }), createLazyNonVisual(layout, editor, notifyError)];
+createSkipLinks(layout.app, layout);
 // After the toolbar's own groups: its View group (Present, Embed) comes last, and Compare joins it.
 const modes = createModes(layout, { dispatch, getState: store.getState });
 views.push(
@@ -149,6 +152,8 @@ const lessons = connectCourse(window, store, dispatch);
 const deferral = createLessonDeferral(window, store, dispatch, packedStart ? link.rest : null);
 connectLinkSync(window, store, dispatch, startup.extras ?? null, storage, deferral);
 bindShortcuts(window, dispatch);
+// An embed talks to the page that frames it (docs/embed.md): ripplet:ready once its code is here, then get, set, changed.
+if (link.view.embed) void import('./ui/embed/messageBridge').then(({ connectMessageBridge }) => connectMessageBridge(window, { store, dispatch, origins: link.view.origin }));
 keepDrawingWhenPrinted(layout.editor);
 registerServiceWorker(window, () =>
   dispatch({ type: 'notify', kind: 'warning', cause: 'new-build', action: 'reload', text: t('offline.newVersion') }),

@@ -11,6 +11,7 @@ import { pointKeyAction } from './keyboard';
 import { dotsPath, polygonPath, polylinePath, polylinesPath } from './paths';
 import { drawnUnjoined } from '../format/limitKind';
 import { setAttr } from '../draw/domWrites';
+import { activeElementIn } from '../dom';
 import { claimTouch } from '../touchClaim';
 import { createViewport } from './viewport';
 import { resizedTransform, type Size } from './resizeView';
@@ -35,6 +36,8 @@ export interface EditorView extends View {
   screenLayer(name: string): SVGGElement;
   /** The current data → screen transform. */
   transform(): ViewTransform;
+  /** Moves the view to t as the user's own pan or zoom (the keyboard's): kept, not refitted, on resize. */
+  setView(t: ViewTransform): void;
   /** Calls listener whenever the view pans or zooms; returns a function that removes it. */
   onTransform(listener: (t: ViewTransform) => void): () => void;
   /** Whether a drag on the background pans the view (on at start); a tool that draws there turns it off. Wheel zoom stays. */
@@ -249,7 +252,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
   }
 
   function drawHandles(next: AppState, t: ViewTransform): void {
-    const active = container.ownerDocument.activeElement;
+    const active = activeElementIn(container);
     const focused = active instanceof SVGElement && handles.node()?.contains(active) ? handleIndex(active) : null;
     handleView.draw(next.design.points, next.selected, t);
     // Deleting the focused last point removes its node; keep focus in the editor on its neighbour.
@@ -283,6 +286,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     },
     screenLayer: (name) => namedLayer(tools, name),
     transform: () => viewport.transform(),
+    setView(t) { [fitPending, fitted, fitFor] = [false, false, undefined]; viewport.setTransform(t); },
     onTransform(listener) {
       transformListeners.add(listener);
       return () => transformListeners.delete(listener);

@@ -20,3 +20,6 @@ export const zoomChunk = createChunk(() => import('../editor/zoomBehavior'));
 
 /** The lessons: the player, the list of lessons, the lesson editor and the built-in lessons (ui/course/courseChunk.ts). */
 export const courseChunk = createChunk(() => import('../course/courseChunk'));
+
+/** The curve, φ and the mask by ear and in words: Listen, Describe, Data table, the marker, the live description. */
+export const nonvisualChunk = createChunk(() => import('../nonvisual/nonvisualChunk'));
