@@ -20,6 +20,8 @@ async function openBuiltin(page: Page, title: string): Promise<void> {
 }
 
 test('a built-in lesson steps through its states; a task turns into Task done after the edit it asks for, with hints', async ({ page }) => {
+  // Four steps, two figures, a task and its hints: a whole lesson, longer than one check.
+  test.slow();
   await openApp(page);
   await openBuiltin(page, 'What h does to a curve and to φ');
   const bar = player(page);
