@@ -1,16 +1,22 @@
 import common from './common';
 import course from './course';
+import exportCurve from './exportCurve';
 import nonvisual from './nonvisual';
 import element from './element';
 import embed from './embed';
+import curvesIn from './curvesIn';
+import video from './video';
 
 /** The English catalog: the source of every key. Other locales translate it key for key. */
 export const en = {
   ...common,
   ...course,
+  ...exportCurve,
   ...nonvisual,
   ...element,
   ...embed,
+  ...curvesIn,
+  ...video,
 };
 
 export type MessageKey = keyof typeof en;
