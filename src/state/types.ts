@@ -9,6 +9,8 @@ import type { CompareAction, CompareState } from './compare/state';
 import type { FrameAction, FrameState } from './frame';
 import type { TeachAction, TeachState } from './teach/index';
 import type { ViewState } from './viewOptions';
+import type { CourseAction } from './course/course';
+import type { CourseState } from './course/courseState';
 
 /** A scheme as the user chose it; the same shape the core's makeMask takes. */
 export type Scheme = MaskSource;
@@ -71,6 +73,8 @@ export interface AppState {
   readonly view: ViewState;
   /** What the second editor shows when the design has a compare scheme: its newest frame. */
   readonly compare: CompareState;
+  /** The lesson playing or being written (state/course/): view state, like teach. */
+  readonly course: CourseState;
 }
 
 export type Action =
@@ -109,4 +113,5 @@ export type Action =
   | TeachAction
   | DesignerAction
   | FrameAction
-  | CompareAction;
+  | CompareAction
+  | CourseAction;

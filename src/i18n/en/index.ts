@@ -1,4 +1,5 @@
 import common from './common';
+import course from './course';
 import exportCurve from './exportCurve';
 import nonvisual from './nonvisual';
 import element from './element';
@@ -9,6 +10,7 @@ import video from './video';
 /** The English catalog: the source of every key. Other locales translate it key for key. */
 export const en = {
   ...common,
+  ...course,
   ...exportCurve,
   ...nonvisual,
   ...element,
