@@ -2,8 +2,10 @@ import js from '@eslint/js';
 import tseslint from 'typescript-eslint';
 import globals from 'globals';
 
-// Layers import only from the ones before them: core ← worker, state ← ui ← main; and core only
+// Layers import only from the ones before them: core ← schemes ← worker ← state ← ui ← main; and core only
 // through its public face, core/index (its helpers, core/internal among them, are not part of it).
+// schemes (one module per family and their registry) needs core's masks and is asked by worker, state and ui;
+// i18n (the catalog) and text (number and fraction formatting) are leaves that every layer may read.
 const corePublic = {
   group: ['**/core/**', '!**/core/index'],
   message: 'Import core through core/index, its one public entry.',
@@ -19,6 +21,13 @@ const layer = (files, forbidden, message) => ({
     }],
   },
 });
+
+// A family is named only in its own module: generic code asks src/schemes (registry.ts) and never a family's name.
+const familyLiteral = /^(bspline|pitolli|gpp|gpp-l|custom|fourpoint)$/;
+const familyLiterals = [
+  { selector: `Literal[value=${familyLiteral}]`, message: 'No family name outside src/schemes: ask the registry (familyOf(scheme)…).' },
+  { selector: `TemplateElement[value.raw=${familyLiteral}]`, message: 'No family name outside src/schemes: ask the registry.' },
+];
 
 const unsafeHtml = [
   { selector: "AssignmentExpression[left.property.name='innerHTML']", message: 'No innerHTML: build nodes with d3-selection or the DOM.' },
@@ -44,8 +53,15 @@ export default tseslint.config(
   },
   // The service worker runs in its own global scope: caches, clients, skipWaiting.
   { files: ['src/offline/serviceWorker.js'], languageOptions: { globals: { ...globals.serviceworker } } },
-  layer(['src/core/**'], ['worker', 'state', 'ui', 'main'], 'core is pure math: it imports nothing from the other layers.'),
-  layer(['src/i18n/**'], ['core', 'worker', 'state', 'ui', 'main'], 'i18n is the message catalog: a leaf that every layer may read.'),
+  {
+    files: ['src/**/*.ts'],
+    ignores: ['src/schemes/**'],
+    rules: { 'no-restricted-syntax': ['error', ...unsafeHtml, ...familyLiterals] },
+  },
+  layer(['src/core/**'], ['schemes', 'worker', 'state', 'ui', 'main', 'text', 'i18n'], 'core is pure math: it imports nothing from the other layers.'),
+  layer(['src/text/**'], ['core', 'schemes', 'worker', 'state', 'ui', 'main', 'i18n'], 'text formats numbers: a leaf that every layer may read.'),
+  layer(['src/schemes/**'], ['worker', 'state', 'ui', 'main'], 'schemes imports only from core (and the i18n and text leaves).'),
+  layer(['src/i18n/**'], ['core', 'text', 'worker', 'state', 'ui', 'main'], 'i18n is the message catalog: a leaf that every layer may read.'),
   {
     files: ['src/core/**', 'src/state/**'],
     rules: {
@@ -56,8 +72,8 @@ export default tseslint.config(
       ],
     },
   },
-  layer(['src/worker/**'], ['state', 'ui', 'main'], 'worker imports only from core.'),
-  layer(['src/state/**'], ['ui', 'main'], 'state imports only from core and worker.'),
+  layer(['src/worker/**'], ['state', 'ui', 'main'], 'worker imports only from core and schemes.'),
+  layer(['src/state/**'], ['ui', 'main'], 'state imports only from core, schemes and worker.'),
   layer(['src/ui/**'], ['main'], 'ui never imports main.'),
   layer(['src/main.ts'], [], ''),
 );

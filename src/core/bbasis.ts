@@ -152,8 +152,8 @@ function checkBBasisMask(mask: Mask): number {
   if ((mask.coefficients.length - 1) % (mask.dilation - 1) !== 0) {
     throw new RangeError('mask: its support K/(M−1) is not a whole number of steps, so the blending B-basis of §3 does not apply.');
   }
-  // A family's masks are tested by the elimination itself; a mask without one must bring a theorem.
-  if (!mask.source || mask.source.family === 'custom') {
+  // A family's masks (their constructor knows their symbol) are tested by the elimination itself; a bare mask must bring a theorem.
+  if (mask.known?.factors === undefined) {
     const { proven, reason } = totalPositivityOf(mask);
     if (!proven) throw new RangeError(`mask: the blending B-basis needs a totally positive φ, and ${reason.charAt(0).toLowerCase()}${reason.slice(1)}`);
   }

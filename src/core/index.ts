@@ -1,4 +1,4 @@
-export type { Mask, MaskSource, Points, Samples, CurveOptions } from './types';
+export type { Mask, MaskFacts, Points, Samples, CurveOptions } from './types';
 export type { Failure, Result } from './result';
 export { MAX_VALUES, MAX_WORK } from './internal/limits';
 export { bsplineMask } from './masks/bspline';
@@ -13,7 +13,6 @@ export { refinableValues, cascadeIterate, phiSampleCount } from './refinable';
 export type { RefinableOptions } from './refinable';
 export { integerValues, MAX_INTEGER_SUPPORT } from './integerValues';
 export { supportLength, supportInterval, phaseSums, phaseGrowth, satisfiesSumRule, isSymmetric } from './support';
-export { makeMask } from './scheme';
 export type { Complex, MaskInfo, Regularity, Continuity } from './types';
 export { maskInfo, limitExists } from './maskInfo';
 export { operatorValues } from './operator';
@@ -34,3 +33,4 @@ export { differenceSignChanges, differences, signChanges, ZERO_DIFFERENCE } from
 export { polynomialRoots, MAX_ROOT_DEGREE } from './internal/roots';
 export * from './shape/index';
 export * from './expression/index';
+export { aboveGpp4Bound } from './internal/gppBound';

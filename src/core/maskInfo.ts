@@ -3,7 +3,7 @@ import { regularity } from './internal/regularity';
 import { MAX_ROOT_DEGREE, polynomialRoots } from './internal/roots';
 import { checkMask, isSymmetric, phaseSums, satisfiesSumRule, supportInterval, supportLength } from './support';
 import { totalPositivity } from './internal/totalPositivity';
-import type { Mask, MaskInfo, MaskSource } from './types';
+import type { Mask, MaskInfo } from './types';
 
 /**
  * What the symbol Σ a_k z^k says about φ and S f: the sum rule, the support, the count c of factors
@@ -52,34 +52,14 @@ export function limitExists(info: Pick<MaskInfo, 'converges' | 'continuity'>): b
   return info.converges === true || info.continuity === 'discontinuous';
 }
 
-/** Divides out the factors (1 + z + … + z^(M−1)): as many as the family's symbol has, else as many as the numerical test finds. */
+/** Divides out the factors (1 + z + … + z^(M−1)): as many as the constructor knows the symbol has, else as many as the numerical test finds. */
 function factorize(mask: Mask): { factors: number; remainder: Float64Array } {
   const a = mask.coefficients;
   const M = mask.dilation;
-  const factors = mask.source ? familyFactors(mask.source) : -1;
-  // A source that does not fit the coefficients cannot be the mask's family: fall back to the test.
+  const factors = mask.known?.factors ?? -1;
+  // A count that does not fit the coefficients cannot be this mask's: fall back to the test.
   if (factors < 0 || factors * (M - 1) > a.length - 1) return boxFactorization(a, M);
   let remainder: Float64Array = Float64Array.from(a);
   for (let c = 0; c < factors; c++) remainder = divideByBox(remainder, M);
   return { factors, remainder };
-}
-
-/**
- * The exact number of factors (1 + z + … + z^(M−1)). Pitolli (25) is M^−N box^(N+M−3) (h·box^(4−M) + M^(4−M) (1−h) z)
- * up to a power; GPP (17) is 2^−h (1+z)^(m−1) (z² + (2^(h−m+2) − 2) z + 1), whose quadratic is (1+z)² at h = m;
- * GPP (19) has (1+z)^(m−3) times a quartic that gains (1+z)² at h = m + l − 2 and (1+z)⁴ when also l = 2.
- */
-export function familyFactors(source: MaskSource): number {
-  switch (source.family) {
-    case 'bspline':
-      return source.N + 1;
-    case 'pitolli':
-      return source.N + source.M - 3 + (source.h === 1 ? 4 - source.M : 0);
-    case 'custom':
-      return -1;
-    case 'gpp':
-      if (source.l === undefined) return source.m - 1 + (source.h === source.m ? 2 : 0);
-      if (source.h !== source.m + source.l - 2) return source.m - 3;
-      return source.m - 3 + (source.l === 2 ? 4 : 2);
-  }
 }

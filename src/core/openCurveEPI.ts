@@ -50,7 +50,7 @@ export function interpolationMask(mask: Mask): Mask {
   const { low, high } = nonzeroRange(mask.coefficients);
   if (low <= 0 && high === mask.coefficients.length - 1) return mask;
   if (low < 0) return mask;
-  return { coefficients: mask.coefficients.slice(low, high + 1), dilation: mask.dilation, ...(mask.source ? { source: mask.source } : {}) };
+  return { coefficients: mask.coefficients.slice(low, high + 1), dilation: mask.dilation, ...(mask.known ? { known: mask.known } : {}) };
 }
 
 /** The mask an open curve through its end points is built on, and the degree m when φ is the B-spline B_m. */

@@ -1,16 +1,17 @@
-/** Where a mask came from, so that maskInfo can name the paper's proven range. */
-export type MaskSource =
-  | { readonly family: 'bspline'; readonly N: number; readonly M: number }
-  | { readonly family: 'pitolli'; readonly h: number; readonly N: number; readonly M: number }
-  | { readonly family: 'gpp'; readonly m: number; readonly h: number; readonly l?: number }
-  /** Any mask a_0 … a_K with dilation M, checked by customMask. */
-  | { readonly family: 'custom'; readonly M: number; readonly a: readonly number[] };
+/**
+ * What a mask's constructor knows from its closed form, so that maskInfo need not estimate it: the number of
+ * factors (1 + z + … + z^(M−1)) of its symbol, and a paper's verdict on total positivity for these parameters.
+ */
+export interface MaskFacts {
+  readonly factors?: number;
+  readonly totalPositivity?: { readonly proven: boolean; readonly reason: string };
+}
 
 /** A refinement mask a_0 … a_K with dilation M: φ(x) = Σ a_k φ(Mx − k). */
 export interface Mask {
   readonly coefficients: Float64Array;
   readonly dilation: number;
-  readonly source?: MaskSource;
+  readonly known?: MaskFacts;
 }
 
 /** Planar points interleaved as [x0, y0, x1, y1, …]. */

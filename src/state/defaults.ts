@@ -1,3 +1,4 @@
+import { pitolliScheme } from '../schemes/index';
 import { initialCompare } from './compare/state';
 import { initialDesigner } from './designer/index';
 import { initialFrame } from './frame';
@@ -16,7 +17,7 @@ export const PI_C: readonly Point[] = Object.freeze([
 
 /** What the app opens with: Pitolli h = 0.5, N = 2, M = 3 on Π_c, closed, free ends, automatic level. */
 export const defaultDesign: Design = Object.freeze({
-  scheme: Object.freeze({ family: 'pitolli', h: 0.5, N: 2, M: 3 } as const),
+  scheme: Object.freeze(pitolliScheme(0.5, 2, 3)),
   points: PI_C,
   closed: true,
   ends: 'free',

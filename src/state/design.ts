@@ -1,5 +1,6 @@
 import * as v from 'valibot';
-import { makeMask, minimumPoints } from '../core/index';
+import { minimumPoints } from '../core/index';
+import { familyOf, makeMask } from '../schemes/index';
 import { MAX_POINTS } from './limits';
 import { issueText, PARSE_CONFIG } from './messages';
 import { schemeError } from './params';
@@ -7,17 +8,16 @@ import type { DesignResult } from './result';
 import { designSchema } from './schemas';
 import type { Design, Scheme } from './types';
 
+/** The scheme with only its family's keys, each copied (lists too). */
 function cleanScheme(scheme: Scheme): Scheme {
-  switch (scheme.family) {
-    case 'bspline':
-      return { family: 'bspline', N: scheme.N, M: scheme.M };
-    case 'pitolli':
-      return { family: 'pitolli', h: scheme.h, N: scheme.N, M: scheme.M };
-    case 'gpp':
-      return scheme.l === undefined ? { family: 'gpp', m: scheme.m, h: scheme.h } : { family: 'gpp', m: scheme.m, h: scheme.h, l: scheme.l };
-    case 'custom':
-      return { family: 'custom', M: scheme.M, a: [...scheme.a] };
+  const source = scheme as unknown as Record<string, unknown>;
+  const clean: Record<string, unknown> = { family: scheme.family };
+  for (const field of familyOf(scheme).fields) {
+    const value = source[field.name];
+    if (value === undefined) continue;
+    clean[field.name] = Array.isArray(value) ? [...value] : value;
   }
+  return clean as unknown as Scheme;
 }
 
 /**
@@ -41,7 +41,7 @@ const DESIGN_FIELDS: FieldNames = { points: 'points' };
 
 /**
  * A fresh, well-formed copy of the value if it is a usable design: finite points of size ≤ 1e6, as many as the
- * scheme and closure need and at most 5000, a level 'auto' or 0 … 12, and a scheme that makeMask accepts with
+ * scheme and closure need and at most 5000, a level 'auto' or 0 … 12, and a scheme whose mask can be made with
  * every parameter in its range. Every door (link, file, autosave, saved design, loadDesign) goes through here.
  */
 export function validateDesign(value: unknown, names: FieldNames = DESIGN_FIELDS): DesignResult {
@@ -63,16 +63,15 @@ export function validateDesign(value: unknown, names: FieldNames = DESIGN_FIELDS
 }
 
 export function schemesEqual(a: Scheme, b: Scheme): boolean {
-  switch (a.family) {
-    case 'bspline':
-      return b.family === 'bspline' && a.N === b.N && a.M === b.M;
-    case 'pitolli':
-      return b.family === 'pitolli' && a.h === b.h && a.N === b.N && a.M === b.M;
-    case 'gpp':
-      return b.family === 'gpp' && a.m === b.m && a.h === b.h && a.l === b.l;
-    case 'custom':
-      return b.family === 'custom' && a.M === b.M && a.a.length === b.a.length && a.a.every((v, k) => v === b.a[k]);
-  }
+  if (a.family !== b.family) return false;
+  const x = a as unknown as Record<string, unknown>;
+  const y = b as unknown as Record<string, unknown>;
+  return familyOf(a).fields.every((field) => {
+    const u = x[field.name];
+    const v = y[field.name];
+    if (Array.isArray(u) && Array.isArray(v)) return u.length === v.length && u.every((value, k) => value === v[k]);
+    return u === v;
+  });
 }
 
 /** Whether two designs describe the same curve settings (numbers compared with ===, so 0 equals −0). */

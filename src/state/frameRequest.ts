@@ -1,4 +1,4 @@
-import { maskFor } from '../worker/maskFor';
+import { makeMask } from '../schemes/index';
 import type { FrameParams } from '../worker/client';
 import { primaryDesign, sameDrawing } from './compare/side';
 import { phiLevel, resolveLevel } from './level';
@@ -32,7 +32,7 @@ export function frameRequestFor(state: AppState, view: FrameView): FramePlan | n
   const design = primaryDesign(state.design);
   let mask;
   try {
-    mask = maskFor(design.scheme);
+    mask = makeMask(design.scheme);
   } catch {
     return null;
   }

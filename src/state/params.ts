@@ -1,79 +1,22 @@
-import { makeMask } from '../core/index';
-import { customFrom, CUSTOM_PRESETS } from './custom/presets';
+import { choiceById, choiceOf, familyOf, makeMask, type ParamName, type ParamSpec } from '../schemes/index';
 import { clause } from './messages';
 import { formatNumber, parseNumberText } from './numberText';
-import type { Scheme, SchemeChoice } from './types';
+import type { Scheme } from './types';
 import type { Result } from './result';
 
-export type ParamName = 'h' | 'N' | 'M' | 'm' | 'l';
-
-/** One slider and number box: its range, its step, and a note on what the papers prove. */
-export interface ParamSpec {
-  readonly name: ParamName;
-  readonly min: number;
-  readonly max: number;
-  readonly step: number;
-  readonly integer: boolean;
-  /** A strict lower bound (GPP h): values must exceed it; `min` is then the first slider step above it. */
-  readonly above?: number;
-  readonly note?: string;
-}
-
-const HALF_STEP = 0.01;
-
-const whole = (name: ParamName, min: number, max: number, note?: string): ParamSpec =>
-  note === undefined ? { name, min, max, step: 1, integer: true } : { name, min, max, step: 1, integer: true, note };
-
-/** The bound that GPP h must exceed: m − 1 for (16), m − 2 + log2(1 + 2^(l−1)) for (20). */
-export function gppBound(m: number, l?: number): number {
-  return l === undefined ? m - 1 : m - 2 + Math.log2(1 + 2 ** (l - 1));
-}
-
-/** The first multiple of 0.01 strictly above the GPP bound: the lowest h the slider offers. */
-export function gppMinimumH(m: number, l?: number): number {
-  const bound = gppBound(m, l);
-  let h = (Math.floor(bound * 100 + 1e-9) + 1) / 100;
-  if (!(h > bound)) h = (Math.round(h * 100) + 1) / 100;
-  return h;
-}
-
-function gppH(m: number, l?: number): ParamSpec {
-  const bound = gppBound(m, l);
-  const note = l === undefined ? 'h > m − 1' : 'h > m − 2 + log2(1 + 2^(l−1))';
-  return { name: 'h', min: gppMinimumH(m, l), max: Math.round((bound + 4) * 100) / 100, step: HALF_STEP, integer: false, above: bound, note };
-}
+export type { ParamName, ParamSpec };
+export { choiceOf };
 
 /** The scheme's parameters in display order, with the ranges the UI offers and validation enforces. */
 export function paramSpecs(scheme: Scheme): ParamSpec[] {
-  switch (scheme.family) {
-    case 'bspline':
-      return [whole('N', 0, 12), whole('M', 2, 5)];
-    case 'pitolli':
-      return [
-        { name: 'h', min: -0.5, max: 2, step: HALF_STEP, integer: false, note: 'proven totally positive for 0 ≤ h ≤ 1 (M = 2: 0 < h < 2, via GPP)' },
-        whole('N', 2, 12),
-        whole('M', 2, 3, 'M = 2 or 3 only'),
-      ];
-    case 'gpp':
-      if (scheme.l === undefined) return [whole('m', 2, 10), gppH(scheme.m)];
-      return [whole('m', 4, 10), gppH(scheme.m, scheme.l), { name: 'l', min: -2, max: 6, step: 0.1, integer: false }];
-    case 'custom':
-      return [whole('M', 2, 5, 'the coefficients must keep the sum rule for this M')];
-  }
+  return familyOf(scheme).params(scheme);
 }
 
 /** The value of one parameter of the scheme, or undefined when the scheme has no such parameter. */
 export function paramValue(scheme: Scheme, name: ParamName): number | undefined {
-  switch (scheme.family) {
-    case 'bspline':
-      return name === 'N' ? scheme.N : name === 'M' ? scheme.M : undefined;
-    case 'pitolli':
-      return name === 'h' ? scheme.h : name === 'N' ? scheme.N : name === 'M' ? scheme.M : undefined;
-    case 'gpp':
-      return name === 'm' ? scheme.m : name === 'h' ? scheme.h : name === 'l' ? scheme.l : undefined;
-    case 'custom':
-      return name === 'M' ? scheme.M : undefined;
-  }
+  if (!paramSpecs(scheme).some((spec) => spec.name === name)) return undefined;
+  const value = (scheme as unknown as Record<string, unknown>)[name];
+  return typeof value === 'number' ? value : undefined;
 }
 
 /** The scheme with one parameter replaced, or undefined when the scheme has no such parameter. */
@@ -124,7 +67,7 @@ export function parseParamInput(
 /**
  * Why the scheme cannot be used, or null. Parameters with a fixed range are checked first (whole numbers
  * before real ones), so that no huge mask is ever built and a bound that depends on another parameter (GPP h
- * above m − 2 + log2(1 + 2^(l−1))) is never blamed for that parameter's value; then makeMask gives its own
+ * above m − 2 + log2(1 + 2^(l−1))) is never blamed for that parameter's value; then the mask gives its own
  * message; then the dependent bounds.
  */
 export function schemeError(scheme: Scheme): string | null {
@@ -148,81 +91,44 @@ export function schemeError(scheme: Scheme): string | null {
   return check((spec) => spec.above !== undefined);
 }
 
-/** Which entry of the Scheme selector the scheme belongs to. */
-export function choiceOf(scheme: Scheme): SchemeChoice {
-  if (scheme.family === 'gpp') return scheme.l === undefined ? 'gpp' : 'gpp-l';
-  return scheme.family;
-}
-
 const clamp = (x: number, min: number, max: number): number => Math.min(max, Math.max(min, x));
-// 2^(m − h) picks up rounding noise such as 0.30000000000000004; twelve digits give back the h_P the user typed.
-const tidy = (x: number): number => Number(x.toPrecision(12));
 
-function convert(current: Scheme, choice: SchemeChoice): Scheme {
-  // A custom mask starts from the current family's mask; leaving one starts the family afresh.
-  if (choice === 'custom') return customFrom(current);
-  if (current.family === 'custom') return FALLBACK[choice];
-  const degree = current.family === 'gpp' ? current.m : current.N;
-  const dyadic = current.family === 'gpp' || current.M === 2;
-  switch (choice) {
-    case 'bspline':
-      return { family: 'bspline', N: clamp(degree, 0, 12), M: current.family === 'gpp' ? 2 : current.M };
-    case 'pitolli':
-      // GPP (m, h) is Pitolli N = m, M = 2, h_P = 2^(m−h); h = 1 is the B-spline itself.
-      if (current.family === 'gpp' && current.l === undefined) return { family: 'pitolli', h: tidy(2 ** (current.m - current.h)), N: current.m, M: 2 };
-      return { family: 'pitolli', h: current.family === 'gpp' ? 0.5 : 1, N: clamp(degree, 2, 12), M: dyadic ? 2 : current.M === 3 ? 3 : 2 };
-    case 'gpp': {
-      const m = clamp(degree, 2, 10);
-      if (current.family === 'pitolli' && current.M === 2 && current.h > 0 && current.h < 2) {
-        return { family: 'gpp', m, h: m - Math.log2(current.h) };
-      }
-      if (current.family === 'gpp') return { family: 'gpp', m, h: current.h > gppBound(m) ? current.h : m };
-      return { family: 'gpp', m, h: m };
-    }
-    case 'gpp-l': {
-      const m = clamp(degree, 4, 10);
-      // h = m with l = 2 is the B-spline of degree m.
-      return { family: 'gpp', m, h: current.family === 'gpp' && current.h > gppBound(m, 2) ? current.h : m, l: 2 };
-    }
+/** The entry's scheme from the current one: the same mask under the entry's name where there is one, else its start. */
+function convert(current: Scheme, choice: string): Scheme | undefined {
+  const target = choiceById(choice);
+  if (target === undefined) return undefined;
+  const family = familyOf(current);
+  for (const twin of family.twins(current)) {
+    const scheme = twin.scheme as Scheme;
+    if (choiceOf(scheme) === choice && schemeError(scheme) === null) return scheme;
   }
+  return target.start(family.traits(current), current, () => makeMask(current));
 }
-
-const FALLBACK: Record<SchemeChoice, Scheme> = {
-  bspline: { family: 'bspline', N: 3, M: 2 },
-  pitolli: { family: 'pitolli', h: 0.5, N: 2, M: 3 },
-  gpp: { family: 'gpp', m: 3, h: 3 },
-  'gpp-l': { family: 'gpp', m: 4, h: 4, l: 2 },
-  custom: CUSTOM_PRESETS[0]!.scheme,
-};
 
 /**
  * The scheme the selector switches to, keeping what it can: Pitolli M = 2 with 0 < h_P < 2 and GPP (m, h)
  * are the same mask with h_GPP = m − log2(h_P); otherwise degree and dilation carry over where valid.
  */
-export function schemeForChoice(current: Scheme, choice: SchemeChoice): Scheme {
+export function schemeForChoice(current: Scheme, choice: string): Scheme {
   if (choiceOf(current) === choice) return current;
-  const next = convert(current, choice);
+  const target = choiceById(choice);
+  if (target === undefined) return current;
+  const next = convert(current, choice)!;
   if (schemeError(next) === null) return next;
-  if (next.family === 'gpp') {
-    const spec = paramSpecs(next).find((s) => s.name === 'h');
-    if (spec !== undefined) {
-      const h = { ...next, h: clamp(next.h, spec.min, spec.max) };
-      if (schemeError(h) === null) return h;
-    }
+  // A real parameter out of range (GPP h below its new bound) is brought to the nearest end of its range.
+  let clamped: Scheme = next;
+  for (const spec of paramSpecs(next)) {
+    const value = paramValue(next, spec.name);
+    if (!spec.integer && value !== undefined) clamped = { ...clamped, [spec.name]: clamp(value, spec.min, spec.max) } as Scheme;
   }
-  return FALLBACK[choice];
+  if (schemeError(clamped) === null) return clamped;
+  return target.fallback;
 }
 
 /** The scheme's parameters in display order, as [name, value] pairs (the order the link writes them in). */
 export function schemeParameters(scheme: Scheme): [ParamName, number][] {
-  switch (scheme.family) {
-    case 'bspline':
-      return [['N', scheme.N], ['M', scheme.M]];
-    case 'pitolli':
-      return [['h', scheme.h], ['N', scheme.N], ['M', scheme.M]];
-    case 'gpp':
-      return scheme.l === undefined ? [['m', scheme.m], ['h', scheme.h]] : [['m', scheme.m], ['h', scheme.h], ['l', scheme.l]];
-    case 'custom':
-      return [['M', scheme.M]];
-  }
+  return familyOf(scheme).fields.flatMap((field) => {
+    const value = (scheme as unknown as Record<string, unknown>)[field.name];
+    return field.kind === 'number' && typeof value === 'number' ? [[field.name, value] as [ParamName, number]] : [];
+  });
 }

@@ -1,3 +1,4 @@
+import { familyOf } from '../schemes/index';
 import { pointCountError, validateDesign } from './design';
 import { beginGesture, cancelGesture, change, commitGesture, redo, undo, type Timeline } from './history';
 import { MAX_LEVEL, MAX_POINTS } from './limits';
@@ -15,7 +16,7 @@ import { isCompareAction, reduceCompare } from './compare/state';
 import { keepRightPanelTrue } from './compare/panelTeach';
 import { isTeachAction, reduceTeach } from './teach/index';
 import { keepOverlaysTrue } from './teach/lifecycle';
-import { gppMinimumH, paramSpecs, schemeError, schemeForChoice, valueError, withParam, type ParamName } from './params';
+import { paramSpecs, schemeError, schemeForChoice, valueError, withParam, type ParamName } from './params';
 import type { Action, AppState, Design, Level, Scheme } from './types';
 import { sameShow } from './view/show';
 import { controlCause } from './controlCause';
@@ -27,7 +28,7 @@ function withScheme(design: Design, scheme: Scheme, info?: string): Outcome {
   return info === undefined ? { design: next } : { design: next, info };
 }
 
-/** setParam; changing GPP m or l moves the bound on h, so h is brought back into range and the user told. */
+/** setParam; a parameter that bounds another (GPP m or l bound h) brings it back into range, and the user is told. */
 function setParam(design: Design, name: ParamName, value: number): Outcome {
   const { scheme } = design;
   const spec = paramSpecs(scheme).find((s) => s.name === name);
@@ -35,13 +36,8 @@ function setParam(design: Design, name: ParamName, value: number): Outcome {
   if (spec === undefined || next === undefined) return { error: `this scheme has no parameter ${name}` };
   const error = valueError(spec, value);
   if (error !== null) return { error };
-  if (next.family !== 'gpp' || name === 'h') return withScheme(design, next);
-  const h = paramSpecs(next).find((s) => s.name === 'h')!;
-  if (next.h > h.above! && next.h <= h.max) return withScheme(design, next);
-  const adjusted = next.h > h.max ? h.max : gppMinimumH(next.m, next.l);
-  const bound = next.l === undefined ? 'm − 1' : 'm − 2 + log2(1 + 2^(l−1))';
-  const info = next.h > h.max ? `h lowered to ${adjusted}, the top of its range for m = ${next.m}` : `h raised to ${adjusted} to stay above ${bound} = ${Number(h.above!.toPrecision(6))}`;
-  return withScheme(design, { ...next, h: adjusted }, info);
+  const adjusted = familyOf(next).adjust?.(next, name) ?? { scheme: next };
+  return withScheme(design, adjusted.scheme, adjusted.info);
 }
 
 function levelError(level: Level): string | null {

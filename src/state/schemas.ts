@@ -1,11 +1,12 @@
 import * as v from 'valibot';
 import { MAX_CUSTOM_LENGTH } from '../core/index';
 import { MAX_COORDINATE, MAX_LEVEL, MAX_POINTS } from './limits';
-import type { Level } from './types';
+import { FAMILY_IDS, familyOf, type FamilyId } from '../schemes/index';
+import type { Level, Scheme } from './types';
 
 // Valibot schemas for the parts of a design, shared by validateDesign, autosaves and the JSON file format.
 
-const FAMILIES = '(expected bspline, pitolli, gpp or custom)';
+const FAMILIES = `(expected ${FAMILY_IDS.slice(0, -1).join(', ')} or ${FAMILY_IDS[FAMILY_IDS.length - 1]})`;
 
 const param = (name: string) => v.number(`${name} must be a number`);
 
@@ -49,16 +50,22 @@ const customCoefficientsSchema = v.pipe(
   v.array(v.pipe(v.number('a coefficient must be a number'), v.finite('a coefficient must be a finite number'))),
 );
 
+/** One family's scheme object: its id and exactly its fields, numbers or lists of numbers. */
+function familySchema(id: FamilyId) {
+  const fields = familyOf({ family: id }).fields;
+  const entries: Record<string, v.GenericSchema> = { family: v.literal(id) };
+  for (const field of fields) {
+    const value = field.kind === 'numbers' ? customCoefficientsSchema : param(field.name);
+    entries[field.name] = field.optional ? v.optional(value) : value;
+  }
+  return v.strictObject(entries, objectMessage(`a ${id} scheme`, fields.map((field) => field.name).join(', ')));
+}
+
 /** The scheme's family and parameters; their ranges are checked afterwards by schemeError. */
 export const schemeSchema = v.pipe(
-  v.looseObject({ family: v.picklist(['bspline', 'pitolli', 'gpp', 'custom'], (issue) => `unknown family '${String(issue.input)}' ${FAMILIES}`) }, objectMessage('scheme', 'family and its parameters')),
-  v.variant('family', [
-    v.strictObject({ family: v.literal('bspline'), N: param('N'), M: param('M') }, objectMessage('a bspline scheme', 'N, M')),
-    v.strictObject({ family: v.literal('pitolli'), h: param('h'), N: param('N'), M: param('M') }, objectMessage('a pitolli scheme', 'h, N, M')),
-    v.strictObject({ family: v.literal('gpp'), m: param('m'), h: param('h'), l: v.optional(param('l')) }, objectMessage('a gpp scheme', 'm, h, l')),
-    v.strictObject({ family: v.literal('custom'), M: param('M'), a: customCoefficientsSchema }, objectMessage('a custom scheme', 'M, a')),
-  ]),
-);
+  v.looseObject({ family: v.picklist(FAMILY_IDS, (issue) => `unknown family '${String(issue.input)}' ${FAMILIES}`) }, objectMessage('scheme', 'family and its parameters')),
+  v.variant('family', FAMILY_IDS.map(familySchema) as unknown as v.VariantOptions<'family'>) as unknown as v.GenericSchema<{ family: FamilyId }>,
+) as unknown as v.GenericSchema<unknown, Scheme>;
 
 /** 'auto' or a whole level 0 … MAX_LEVEL. */
 export const levelSchema = v.custom<Level>(

@@ -1,4 +1,4 @@
-import type { MaskSource } from '../core/index';
+import type { FamilyId, Scheme } from '../schemes/index';
 import type { SchemeMemory } from './schemeMemory';
 import type { MovePointToAction } from './actions/movePointTo';
 import type { SetPointsAction } from './actions/setPoints';
@@ -9,12 +9,12 @@ import type { FrameAction, FrameState } from './frame';
 import type { TeachAction, TeachState } from './teach/index';
 import type { ViewState } from './viewOptions';
 
-/** A scheme as the user chose it; the same shape the core's makeMask takes. */
-export type Scheme = MaskSource;
-export type Family = Scheme['family'];
+/** A scheme as the user chose it: a family's id and its parameters (src/schemes). */
+export type { Scheme };
+export type Family = FamilyId;
 
-/** What the Scheme selector offers: GPP splits into its k = 2 and k = 4 families; 'custom' is any mask. */
-export type SchemeChoice = 'bspline' | 'pitolli' | 'gpp' | 'gpp-l' | 'custom';
+/** An entry of the Scheme selector (a family may offer two: GPP's k = 2 and k = 4); src/schemes lists them. */
+export type SchemeChoice = string;
 
 export type Point = readonly [number, number];
 export type Ends = 'free' | 'interpolate';
@@ -67,7 +67,7 @@ export interface AppState {
 export type Action =
   | { readonly type: 'setScheme'; readonly scheme: Scheme; readonly side?: Side }
   | { readonly type: 'chooseScheme'; readonly choice: SchemeChoice; readonly side?: Side }
-  | { readonly type: 'setParam'; readonly name: 'h' | 'N' | 'M' | 'm' | 'l'; readonly value: number; readonly side?: Side }
+  | { readonly type: 'setParam'; readonly name: string; readonly value: number; readonly side?: Side }
   /** Turns side by side on with the given second scheme, or off (null); one undo step, like any design change. */
   | { readonly type: 'setCompare'; readonly scheme: Scheme | null }
   | { readonly type: 'movePoint'; readonly index: number; readonly point: Point }

@@ -1,10 +1,11 @@
-import { curveLayout, curvePoints, levelsValueCount, subdivideLevels, type Ends, type Mask, type MaskSource, type Samples } from '../core/index';
+import { type Scheme } from '../schemes/index';
+import { curveLayout, curvePoints, levelsValueCount, subdivideLevels, type Ends, type Mask, type Samples } from '../core/index';
 import { createBufferPool, type BufferPool } from './bufferPool';
 import { checkLevel, largestLevel } from './levelCap';
 
 /** A limit curve with what is drawn beside it, for one scheme: a frame of the app and an item of a sweep alike. */
 export interface CurveFrame {
-  readonly scheme: MaskSource;
+  readonly scheme: Scheme;
   readonly mask: Float64Array;
   readonly dilation: number;
   /** Exact curve points at the parameters of curveLayout(n, mask, level, closed, ends), interleaved. */
@@ -36,7 +37,7 @@ export interface CurveRequest {
 
 /** What a curve frame takes from its scheme: the mask and its φ samples at the level wanted. */
 export interface SchemeSamples {
-  readonly scheme: MaskSource;
+  readonly scheme: Scheme;
   readonly mask: Mask;
   readonly phi: Samples;
   readonly phiLevel: number;

@@ -1,5 +1,5 @@
+import { makeMask } from '../schemes/index';
 import { curveLayout, levelsValueCount, phiSampleCount } from '../core/index';
-import { maskFor } from './maskFor';
 import { createBufferPool } from './bufferPool';
 import type { FrameParams } from './client';
 import { computeFrame, errorResult } from './compute';
@@ -41,7 +41,7 @@ export interface LocalCompute {
 /** The numbers a frame makes: curve and polygon points in x, y pairs, and φ in x, y; Infinity if it cannot be made. */
 export function frameValues(params: FrameParams): number {
   try {
-    const mask = maskFor(params.scheme);
+    const mask = makeMask(params.scheme);
     const n = params.points.length / 2;
     const layout = curveLayout(n, mask, params.level, params.closed, params.ends);
     return 2 * layout.count + levelsValueCount(n, mask, params.levels, params.closed) + 2 * phiSampleCount(mask, params.phiLevel);

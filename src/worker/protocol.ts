@@ -1,4 +1,5 @@
-import type { MaskInfo, MaskSource } from '../core/index';
+import { type Scheme } from '../schemes/index';
+import type { MaskInfo } from '../core/index';
 import type { CurveFrame, CurveRequest } from './curveFrame';
 
 /**
@@ -8,7 +9,7 @@ import type { CurveFrame, CurveRequest } from './curveFrame';
 export interface FrameRequest extends CurveRequest {
   readonly type: 'frame';
   readonly id: number;
-  readonly scheme: MaskSource;
+  readonly scheme: Scheme;
   /** Level of the φ samples. */
   readonly phiLevel: number;
 }

@@ -1,6 +1,6 @@
-import { cascadeIterate, limitExists, maskInfo, refinableValues, type MaskInfo, type MaskSource } from '../core/index';
+import { familyOf, makeMask, type Scheme } from '../schemes/index';
+import { cascadeIterate, limitExists, maskInfo, refinableValues, type MaskInfo } from '../core/index';
 import type { BufferPool } from './bufferPool';
-import { maskFor } from './maskFor';
 import type { SchemeSamples } from './curveFrame';
 import { largestLevel, phiValueCount } from './levelCap';
 
@@ -11,29 +11,23 @@ export interface SchemeData extends SchemeSamples {
 
 /** A small most-recently-used cache of SchemeData, so that a drag recomputes only the curve. */
 export interface SchemeCache {
-  get(scheme: MaskSource, phiLevel: number): SchemeData;
+  get(scheme: Scheme, phiLevel: number): SchemeData;
   readonly size: number;
 }
 
 /** A text key naming every parameter of the scheme; equal keys mean equal masks. */
-export function schemeKey(scheme: MaskSource): string {
-  switch (scheme.family) {
-    case 'bspline':
-      return `bspline N=${scheme.N} M=${scheme.M}`;
-    case 'pitolli':
-      return `pitolli h=${scheme.h} N=${scheme.N} M=${scheme.M}`;
-    case 'gpp':
-      return `gpp m=${scheme.m} h=${scheme.h} l=${scheme.l ?? '-'}`;
-    case 'custom':
-      return `custom M=${scheme.M} a=${scheme.a.join(',')}`;
-    default:
-      throw new RangeError(`scheme.family must be 'bspline', 'pitolli' or 'gpp', got ${String((scheme as { family: unknown }).family)}.`);
-  }
+export function schemeKey(scheme: Scheme): string {
+  const values = scheme as unknown as Record<string, unknown>;
+  const fields = familyOf(scheme).fields.map((field) => {
+    const value = values[field.name];
+    return `${field.name}=${Array.isArray(value) ? value.join(',') : value === undefined ? '-' : String(value)}`;
+  });
+  return [scheme.family, ...fields].join(' ');
 }
 
 /** The mask and its exact φ samples (18) at phiLevel, or the highest level under the cap; φ into `pool`'s memory. */
-export function schemeSamples(scheme: MaskSource, phiLevel: number, pool?: BufferPool): SchemeSamples {
-  const mask = maskFor(scheme);
+export function schemeSamples(scheme: Scheme, phiLevel: number, pool?: BufferPool): SchemeSamples {
+  const mask = makeMask(scheme);
   const level = largestLevel(phiLevel, 'phiLevel', (j) => phiValueCount(mask, j));
   const count = phiValueCount(mask, level) / 2;
   const out = pool === undefined ? undefined : { x: pool.take(count), y: pool.take(count) };
@@ -41,7 +35,7 @@ export function schemeSamples(scheme: MaskSource, phiLevel: number, pool?: Buffe
 }
 
 /** The mask, its maskInfo (or the `known` one of the same scheme) and its exact φ samples, computed once per scheme and φ level. */
-export function computeSchemeData(scheme: MaskSource, phiLevel: number, pool?: BufferPool, known?: MaskInfo): SchemeData {
+export function computeSchemeData(scheme: Scheme, phiLevel: number, pool?: BufferPool, known?: MaskInfo): SchemeData {
   const samples = schemeSamples(scheme, phiLevel, pool);
   const info = known ?? maskInfo(samples.mask);
   // Without a limit there is no φ to sample: the φ chart shows the cascade at that level instead, diverging.

@@ -31,7 +31,7 @@ async function counts(page: Page, row: string): Promise<string[]> {
 test('typing f(x) draws S f, f and the samples, and counts the sign changes', async ({ page }) => {
   await openFunctionMode(page, '#family=pitolli&h=0.5&N=2&M=3&' + POLYGON);
   await page.getByRole('textbox', { name: 'f(x)', exact: true }).fill('abs(x)');
-  await expect(page.getByRole('combobox', { name: 'Test function', exact: true })).toHaveValue('custom');
+  await expect(page.getByRole('combobox', { name: 'Test function', exact: true })).toHaveValue('own');
   const chart = operatorChart(page);
   await expect(chart.locator('path.sf-operator')).toHaveCount(1);
   await expect(chart.locator('path.sf-operator')).toHaveAttribute('d', /^M/);

@@ -2,7 +2,8 @@ import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { controlPoint, curveData, DEFAULT_HASH, openApp, pathPoints } from './app';
 import { chooseStep, mulberry32, pick, SESSION_STEPS, type WeightedStep } from './sessionSteps';
-import { limitPoints, makeMask, openCurveEPI } from '../../src/core/index';
+import { limitPoints, openCurveEPI } from '../../src/core/index';
+import { makeMask } from '../../src/schemes/index';
 import { formatHash } from '../../src/state/hash';
 import type { AppState, Design } from '../../src/state/types';
 

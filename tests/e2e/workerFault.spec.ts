@@ -1,7 +1,8 @@
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { centreOf, controlPoint, curveData, DEFAULT_HASH, openApp, pathPoints } from './app';
-import { limitPoints, makeMask } from '../../src/core/index';
+import { limitPoints } from '../../src/core/index';
+import { makeMask } from '../../src/schemes/index';
 import type { Design } from '../../src/state/types';
 
 type Ripplet = { state(): { design: Design }; frame(): { level: number } | null; crashWorker(): void };

@@ -52,7 +52,7 @@ export function bsplineMask(N: number, M: number): Mask {
     if (recent.size >= RECENT) recent.delete(recent.keys().next().value!);
     recent.set(key, coefficients);
   }
-  return { coefficients: coefficients.slice(), dilation: M, source: { family: 'bspline', N, M } };
+  return { coefficients: coefficients.slice(), dilation: M, known: { factors: N + 1 } };
 }
 
 function bsplineCoefficients(N: number, M: number): Float64Array {

@@ -8,6 +8,8 @@ import { aboveGpp4Bound } from '../internal/gppBound';
  * Gori–Pezza–Pitolli dyadic masks.
  * gppMask(m, h) is (16), the k = 2 family: a_j = 2^−h [C(m+1,j) + 4(2^(h−m) − 1) C(m−1,j−1)], m ≥ 2, h > m−1.
  * gppMask(m, h, l) is (20), the k = 4 family, m ≥ 4, h > m − 2 + log2(1 + 2^(l−1)).
+ * Factors: (17) is 2^−h (1+z)^(m−1) (z² + (2^(h−m+2) − 2) z + 1), whose quadratic is (1+z)² at h = m; (19) has
+ * (1+z)^(m−3) times a quartic that gains (1+z)² at h = m + l − 2 and (1+z)⁴ when also l = 2.
  */
 export function gppMask(m: number, h: number, l?: number): Mask {
   checkFinite(h, 'h');
@@ -28,7 +30,7 @@ function gpp2(m: number, h: number): Mask {
   for (let j = 0; j <= m + 1; j++) {
     coefficients[j] = base * binomial(m + 1, j) + perturbation * binomial(m - 1, j - 1);
   }
-  return { coefficients, dilation: 2, source: { family: 'gpp', m, h } };
+  return { coefficients, dilation: 2, known: { factors: m - 1 + (h === m ? 2 : 0) } };
 }
 
 function gpp4(m: number, h: number, l: number): Mask {
@@ -46,5 +48,5 @@ function gpp4(m: number, h: number, l: number): Mask {
   for (let i = 0; i <= m + 1; i++) {
     coefficients[i] = base * binomial(m + 1, i) + second * binomial(m - 1, i - 1) + third * binomial(m - 3, i - 2);
   }
-  return { coefficients, dilation: 2, source: { family: 'gpp', m, h, l } };
+  return { coefficients, dilation: 2, known: { factors: h !== m + l - 2 ? m - 3 : m - 3 + (l === 2 ? 4 : 2) } };
 }

@@ -5,6 +5,7 @@ import { bsplineMask } from './bspline';
 /**
  * Pitolli's h-family (25): a_k = h·b_{k,N,M} + (1−h)·b_{k−1,M+N−4,M}, for M ∈ {2, 3}, N ≥ 2.
  * Any finite h is accepted; the first paper proves total positivity for 0 ≤ h ≤ 1.
+ * Its symbol is M^−N box^(N+M−3) (h·box^(4−M) + M^(4−M) (1−h) z) up to a power: N + M − 3 factors, 4 − M more at h = 1.
  */
 export function pitolliMask(h: number, N: number, M: number): Mask {
   checkFinite(h, 'h');
@@ -19,5 +20,5 @@ export function pitolliMask(h: number, N: number, M: number): Mask {
   for (let k = 0; k < high.length; k++) {
     coefficients[k] = h * high[k]! + (1 - h) * (low[k - 1] ?? 0);
   }
-  return { coefficients, dilation: M, source: { family: 'pitolli', h, N, M } };
+  return { coefficients, dilation: M, known: { factors: N + M - 3 + (h === 1 ? 4 - M : 0) } };
 }

@@ -1,3 +1,4 @@
+import { familyOf } from '../../schemes/index';
 import type { AppState, Design, Scheme } from '../types';
 
 /*
@@ -53,18 +54,7 @@ export function createCompareSide(): (state: AppState) => AppState | null {
   };
 }
 
-/** The scheme Compare opens beside the current one: its B-spline (h = 1), or for a B-spline the Pitolli ripplet h = 0.5. */
+/** The scheme Compare opens beside the current one: its family says (the B-spline of a ripplet, a ripplet for a B-spline). */
 export function defaultCompareScheme(scheme: Scheme): Scheme {
-  switch (scheme.family) {
-    case 'pitolli':
-      return { family: 'bspline', N: scheme.N, M: scheme.M };
-    case 'gpp':
-      // GPP (m, h) with h = m (and l = 2) is the B-spline of degree m, dyadic.
-      return { family: 'bspline', N: scheme.m, M: 2 };
-    case 'bspline':
-      return { family: 'pitolli', h: 0.5, N: Math.min(12, Math.max(2, scheme.N)), M: scheme.M === 3 ? 3 : 2 };
-    case 'custom':
-      // A mask of one's own beside the quadratic B-spline of the same dilation, the papers' reference curve.
-      return { family: 'bspline', N: 2, M: Math.min(5, Math.max(2, scheme.M)) };
-  }
+  return familyOf(scheme).compareWith(scheme) as Scheme;
 }

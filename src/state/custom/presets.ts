@@ -1,13 +1,11 @@
-import { makeMask } from '../../core/index';
+import { customOf, customScheme, FOUR_POINT_SIXTEENTH, makeMask, type CustomScheme } from '../../schemes/index';
 import type { Scheme } from '../types';
-
-type Custom = Extract<Scheme, { family: 'custom' }>;
 
 /** A mask to start a custom one from: its name in the Presets menu and the scheme. */
 export interface CustomPreset {
   readonly id: string;
   readonly label: string;
-  readonly scheme: Custom;
+  readonly scheme: CustomScheme;
 }
 
 const SQRT3 = Math.sqrt(3);
@@ -20,24 +18,22 @@ export const CUSTOM_PRESETS: readonly CustomPreset[] = [
   {
     id: 'four-point',
     label: '4-point scheme (Dyn–Levin–Gregory, w = 1/16)',
-    scheme: { family: 'custom', M: 2, a: [-1, 0, 9, 16, 9, 0, -1].map((v) => v / 16) },
+    scheme: customScheme(2, FOUR_POINT_SIXTEENTH),
   },
   {
     // P_(3i+1) = (−5 P_(i−1) + 60 P_i + 30 P_(i+1) − 4 P_(i+2))/81: the cubic through four points at 1/3.
     id: 'ternary-four-point',
     label: 'Ternary interpolatory 4-point scheme (cubic precision)',
-    scheme: { family: 'custom', M: 3, a: [-4, -5, 0, 30, 60, 81, 60, 30, 0, -5, -4].map((v) => v / 81) },
+    scheme: customScheme(3, [-4, -5, 0, 30, 60, 81, 60, 30, 0, -5, -4].map((v) => v / 81)),
   },
   {
     id: 'daubechies-d4',
     label: 'Daubechies D4, scaled to the sum rule',
-    scheme: { family: 'custom', M: 2, a: [1 + SQRT3, 3 + SQRT3, 3 - SQRT3, 1 - SQRT3].map((v) => v / 4) },
+    scheme: customScheme(2, [1 + SQRT3, 3 + SQRT3, 3 - SQRT3, 1 - SQRT3].map((v) => v / 4)),
   },
 ];
 
 /** The custom scheme with the same mask as `scheme`: the current family's mask as a starting point. */
-export function customFrom(scheme: Scheme): Custom {
-  if (scheme.family === 'custom') return scheme;
-  const mask = makeMask(scheme);
-  return { family: 'custom', M: mask.dilation, a: Array.from(mask.coefficients) };
+export function customFrom(scheme: Scheme): CustomScheme {
+  return customOf(scheme, () => makeMask(scheme));
 }

@@ -1,9 +1,10 @@
+import { bsplineScheme, pitolliScheme } from '../../schemes/index';
 import { onPiC, series, type Figure, type FigurePart } from './figure';
 import type { OverlaySpec } from '../teach/lessons';
 import type { Scheme } from '../types';
 
-const bspline = (N: number, M = 2): Scheme => ({ family: 'bspline', N, M });
-const pitolli = (h: number, M: number): Scheme => ({ family: 'pitolli', h, N: 2, M });
+const bspline = (N: number, M = 2): Scheme => bsplineScheme(N, M);
+const pitolli = (h: number, M: number): Scheme => pitolliScheme(h, 2, M);
 const F10 = { preset: 'paper10', interval: [-6, 6] } as const;
 const NONE = {};
 

@@ -1,94 +1,93 @@
-import { gppBound, schemeError } from '../params';
+import { choiceOf, familyOf, PITOLLI_SWEEP } from '../../schemes/index';
+import { schemeError } from '../params';
 import type { LineStyle, OverlaySpec } from '../teach/lessons';
 import type { Scheme } from '../types';
 
-/** The Pitolli h of Figs. 4–6; h = 1 is the B-spline, drawn thin as the papers do. */
-export const PITOLLI_SWEEP: readonly number[] = [0.75, 0.5, 0.25, 1];
+export { PITOLLI_SWEEP };
 
 const STYLES: readonly LineStyle[] = ['solid', 'dashed', 'dotted'];
 
-/** The h values a sweep uses for a scheme: Pitolli's figure values, or GPP steps above its bound; none for a B-spline. */
+/** The parameter a sweep of the scheme varies (Pitolli's and GPP's h), or null for a family with none (a B-spline). */
+export function sweepParam(scheme: Scheme): string | null {
+  return familyOf(scheme).sweep?.param ?? null;
+}
+
+/** The values a sweep uses for a scheme: its family's (Pitolli's figure values, GPP steps above its bound); none without. */
 export function defaultSweep(scheme: Scheme): readonly number[] {
-  switch (scheme.family) {
-    case 'bspline':
-    case 'custom':
-      return [];
-    case 'pitolli':
-      return PITOLLI_SWEEP;
-    case 'gpp': {
-      const bound = gppBound(scheme.m, scheme.l);
-      return [0.25, 0.5, 1, 2].map((step) => Math.round((bound + step) * 100) / 100);
-    }
-  }
+  return familyOf(scheme).sweep?.defaults(scheme) ?? [];
 }
 
-/** The scheme with another h; a B-spline has none and is returned unchanged. */
-function withH(scheme: Scheme, h: number): Scheme {
-  return scheme.family === 'bspline' || scheme.family === 'custom' ? scheme : { ...scheme, h };
+/** The scheme with the swept parameter at `value`; a family without one returns it unchanged. */
+export function withSwept(scheme: Scheme, value: number): Scheme {
+  const param = sweepParam(scheme);
+  return param === null ? scheme : ({ ...scheme, [param]: value } as Scheme);
 }
 
-/** Whether h = value names the scheme's B-spline (Pitolli h = 1, GPP h = m with l absent or 2). */
-function isBSpline(scheme: Scheme, h: number): boolean {
-  if (scheme.family === 'pitolli') return h === 1;
-  return scheme.family === 'gpp' && h === scheme.m && (scheme.l === undefined || scheme.l === 2);
-}
-
-/** The overlays of a sweep of h over the scheme's other parameters: solid, dashed, dotted in turn, the B-spline thin. */
-export function sweepOverlays(scheme: Scheme, hs: readonly number[]): OverlaySpec[] {
-  if (scheme.family === 'bspline' || scheme.family === 'custom') return [];
+/** The overlays of a sweep over the scheme's other parameters: solid, dashed, dotted in turn, the B-spline thin. */
+export function sweepOverlays(scheme: Scheme, values: readonly number[]): OverlaySpec[] {
+  const rule = familyOf(scheme).sweep;
+  if (rule === null) return [];
   let styled = 0;
-  return hs.map((h) => {
-    const label = `h = ${String(h)}`;
-    if (isBSpline(scheme, h)) return { scheme: withH(scheme, h), style: 'solid', weight: 'thin', label: `${label} (B-spline)` };
+  return values.map((value) => {
+    const label = `${rule.param} = ${String(value)}`;
+    if (rule.isBSpline(scheme, value)) return { scheme: withSwept(scheme, value), style: 'solid', weight: 'thin', label: `${label} (B-spline)` };
     const style = STYLES[styled++ % STYLES.length]!;
-    return { scheme: withH(scheme, h), style, weight: 'normal', label };
+    return { scheme: withSwept(scheme, value), style, weight: 'normal', label };
   });
 }
 
-/** The h values of a sweep that the scheme can draw (its h in range, once each), and those it cannot. */
-export function drawableSweep(scheme: Scheme, hs: readonly number[]): { readonly kept: readonly number[]; readonly dropped: readonly number[] } {
-  if (scheme.family === 'bspline' || scheme.family === 'custom') return { kept: [], dropped: hs };
+/** The values of a sweep that the scheme can draw (in range, once each), and those it cannot. */
+export function drawableSweep(scheme: Scheme, values: readonly number[]): { readonly kept: readonly number[]; readonly dropped: readonly number[] } {
+  if (sweepParam(scheme) === null) return { kept: [], dropped: values };
   const kept: number[] = [];
   const dropped: number[] = [];
-  for (const h of hs) (!kept.includes(h) && schemeError(withH(scheme, h)) === null ? kept : dropped).push(h);
+  for (const value of values) (!kept.includes(value) && schemeError(withSwept(scheme, value)) === null ? kept : dropped).push(value);
   return { kept, dropped };
 }
 
-/** What becomes of a sweep when the scheme changes: the h values to sweep now (null: none), and what to tell the user. */
+/** What becomes of a sweep when the scheme changes: the values to sweep now (null: none), and what to tell the user. */
 export interface SweepCarry {
   readonly sweep: readonly number[] | null;
   readonly note: string | null;
 }
 
-// 2^(m − h) and m − log2 h pick up rounding noise such as 0.30000000000000004; twelve digits give the values back.
-const tidy = (x: number): number => Number(x.toPrecision(12));
-const choiceKey = (s: Scheme): string => (s.family === 'gpp' && s.l !== undefined ? 'gpp-l' : s.family);
-const listed = (hs: readonly number[]): string => hs.map(String).join(', ');
+const listed = (values: readonly number[]): string => values.map(String).join(', ');
 
-/** Each h of a Pitolli M = 2 sweep as the GPP (m, h) of the same mask, or the reverse; null when the two do not match. */
-function twinValues(from: Scheme, to: Scheme, hs: readonly number[]): number[] | null {
-  if (from.family === 'pitolli' && from.M === 2 && to.family === 'gpp' && to.l === undefined && to.m === from.N) {
-    return hs.every((h) => h > 0 && h < 2) ? hs.map((h) => tidy(to.m - Math.log2(h))) : null;
+/** Each value of the sweep as the same mask under `to`'s family (Pitolli M = 2 and GPP (m, h)); null when they do not match. */
+function twinValues(from: Scheme, to: Scheme, values: readonly number[]): number[] | null {
+  const param = sweepParam(to);
+  if (param === null) return null;
+  const twins: number[] = [];
+  for (const value of values) {
+    const swept = withSwept(from, value);
+    const twin = familyOf(swept).twins(swept).find((candidate) => {
+      const scheme = candidate.scheme as Scheme;
+      return choiceOf(scheme) === choiceOf(to)
+        && Object.entries(scheme).every(([key, v]) => key === param || (to as unknown as Record<string, unknown>)[key] === v);
+    });
+    if (twin === undefined) return null;
+    twins.push((twin.scheme as unknown as Record<string, number>)[param]!);
   }
-  if (from.family === 'gpp' && from.l === undefined && to.family === 'pitolli' && to.M === 2 && to.N === from.m) {
-    return hs.map((h) => tidy(2 ** (from.m - h)));
-  }
-  return null;
+  return twins;
 }
 
 /**
- * The sweep after the scheme changes from `from` to `to`: kept when every h is still valid, carried over to the
- * twin family's values when the masks are the same (Pitolli M = 2 and GPP (m, h)), else replaced by the new
- * scheme's default values or stopped (a B-spline has no h), with a note saying which.
+ * The sweep after the scheme changes from `from` to `to`: kept when every value is still valid, carried over to
+ * the twin family's values when the masks are the same (Pitolli M = 2 and GPP (m, h)), else replaced by the new
+ * scheme's default values or stopped (a B-spline has nothing to sweep), with a note saying which.
  */
-export function carrySweep(from: Scheme, to: Scheme, hs: readonly number[]): SweepCarry {
-  if (to.family === 'bspline') return { sweep: null, note: 'the sweep of h stopped: a B-spline has no h' };
-  const fits = (values: readonly number[]) => values.every((h) => schemeError(withH(to, h)) === null);
-  if (choiceKey(from) === choiceKey(to) && fits(hs)) return { sweep: hs, note: null };
-  const twins = twinValues(from, to, hs);
+export function carrySweep(from: Scheme, to: Scheme, values: readonly number[]): SweepCarry {
+  const param = sweepParam(to);
+  if (param === null) {
+    const swept = sweepParam(from) ?? 'h';
+    return { sweep: null, note: `the sweep of ${swept} stopped: a ${familyOf(to).label(to)} has no ${swept}` };
+  }
+  const fits = (candidates: readonly number[]) => candidates.every((value) => schemeError(withSwept(to, value)) === null);
+  if (choiceOf(from) === choiceOf(to) && fits(values)) return { sweep: values, note: null };
+  const twins = twinValues(from, to, values);
   if (twins !== null && fits(twins)) {
-    return { sweep: twins, note: `the sweep of h carried over as h = ${listed(twins)}, the same masks as h = ${listed(hs)} before` };
+    return { sweep: twins, note: `the sweep of ${param} carried over as ${param} = ${listed(twins)}, the same masks as ${sweepParam(from)} = ${listed(values)} before` };
   }
   const fallback = defaultSweep(to);
-  return { sweep: fallback, note: `the sweep of h now runs over h = ${listed(fallback)}: h = ${listed(hs)} is outside this scheme's range` };
+  return { sweep: fallback, note: `the sweep of ${param} now runs over ${param} = ${listed(fallback)}: ${sweepParam(from) ?? param} = ${listed(values)} is outside this scheme's range` };
 }

@@ -1,7 +1,8 @@
+import { FAMILY_IDS, familyOf, isFamilyId, type Field } from '../../schemes/index';
+import { parseCoefficients, coefficientText } from '../custom/coefficients';
 import { quoted } from '../messages';
 import { formatNumber } from '../numberText';
 import type { Family, Scheme } from '../types';
-import { readCustomScheme, writeCustomKeys } from '../custom/link';
 import { readError, readNumber, readOk, type Read } from './read';
 
 /** How one family's parameters are written in a link: the keys it reads besides family, and both directions. */
@@ -11,52 +12,64 @@ export interface FamilyKeys {
   write(scheme: Scheme): readonly (readonly [key: string, text: string])[];
 }
 
-/** A family whose parameters are plain numbers: `required` must all be there, `optional` may be. */
-function numericFamily(family: Family, required: readonly string[], optional: readonly string[] = []): FamilyKeys {
-  const keys = [...required, ...optional];
+const missing = (field: Field): string => `${field.name} is missing${field.hint === undefined ? '' : ` (${field.hint})`}`;
+
+function readField(field: Field, text: string): Read<number | number[]> {
+  if (field.kind === 'number') return readNumber(field.name, text);
+  const list = parseCoefficients(text);
+  return list.ok ? readOk(list.value) : readError(`${field.name}: ${list.error}`);
+}
+
+function writeField(field: Field, value: unknown): string | undefined {
+  if (value === undefined) return undefined;
+  return field.kind === 'numbers' ? (value as readonly number[]).map(coefficientText).join(',') : formatNumber(value as number);
+}
+
+/**
+ * A family's link keys, from the fields its module declares (src/schemes): numbers in their shortest exact form,
+ * lists as exact fractions where they are (family=custom&M=2&a=-1/16,0,9/16,1,9/16,0,-1/16).
+ */
+export function familyKeys(family: Family): FamilyKeys {
+  const fields = familyOf({ family }).fields;
   return {
-    keys,
+    keys: fields.map((field) => field.name),
     read(get) {
       const scheme: Record<string, unknown> = { family };
-      for (const key of keys) {
-        if (optional.includes(key) && get(key) === undefined) continue;
-        const read = readNumber(key, get(key));
+      for (const field of fields) {
+        const text = get(field.name);
+        if (text === undefined) {
+          if (field.optional) continue;
+          return readError(missing(field));
+        }
+        const read = readField(field, text);
         if (!read.ok) return read;
-        scheme[key] = read.value;
+        scheme[field.name] = read.value;
       }
-      return readOk(scheme as Scheme);
+      return readOk(scheme as unknown as Scheme);
     },
     write(scheme) {
-      const values = scheme as unknown as Record<string, number | undefined>;
-      return keys.flatMap((key) => (values[key] === undefined ? [] : [[key, formatNumber(values[key])] as const]));
+      const values = scheme as unknown as Record<string, unknown>;
+      return fields.flatMap((field) => {
+        const text = writeField(field, values[field.name]);
+        return text === undefined ? [] : [[field.name, text] as const];
+      });
     },
   };
 }
 
-/**
- * Every family's link keys, in the order they are written. A new family (a custom mask, say) is declared here;
- * the type makes a family without link keys a compile error.
- */
-export const FAMILY_KEYS: Readonly<Record<Family, FamilyKeys>> = {
-  bspline: numericFamily('bspline', ['N', 'M']),
-  pitolli: numericFamily('pitolli', ['h', 'N', 'M']),
-  gpp: numericFamily('gpp', ['m', 'h'], ['l']),
-  custom: {
-    keys: ['M', 'a'],
-    read: readCustomScheme,
-    write: (scheme) => (scheme.family === 'custom' ? writeCustomKeys(scheme) : []),
-  },
-};
+/** Every family's link keys, in the order the registry lists the families. */
+export const FAMILY_KEYS: Readonly<Record<Family, FamilyKeys>> = Object.fromEntries(
+  FAMILY_IDS.map((family) => [family, familyKeys(family)]),
+) as Record<Family, FamilyKeys>;
 
-const FAMILIES = Object.keys(FAMILY_KEYS) as Family[];
-const EXPECTED = `(expected ${FAMILIES.slice(0, -1).join(', ')} or ${FAMILIES[FAMILIES.length - 1]})`;
+const EXPECTED = `(expected ${FAMILY_IDS.slice(0, -1).join(', ')} or ${FAMILY_IDS[FAMILY_IDS.length - 1]})`;
 
 /** Every key any family reads: a link without `family` may hold none of them. */
-export const SCHEME_KEYS: readonly string[] = [...new Set(FAMILIES.flatMap((family) => FAMILY_KEYS[family].keys))];
+export const SCHEME_KEYS: readonly string[] = [...new Set(FAMILY_IDS.flatMap((family) => FAMILY_KEYS[family].keys))];
 
 /** The family named by the link's `family` value, or a message listing the families. */
 export function readFamily(text: string | undefined): Read<Family> {
   if (text === undefined) return readError(`family is missing ${EXPECTED}`);
-  if (!Object.hasOwn(FAMILY_KEYS, text)) return readError(`unknown family ${quoted(text)} ${EXPECTED}`);
-  return readOk(text as Family);
+  if (!isFamilyId(text)) return readError(`unknown family ${quoted(text)} ${EXPECTED}`);
+  return readOk(text);
 }

@@ -1,3 +1,4 @@
+import { familyOf } from '../../schemes/index';
 import { designsEqual } from '../design';
 import { figureById, figureLabel } from '../figures';
 import { figureTeachActions } from '../figures/actions';
@@ -94,7 +95,7 @@ function afterScheme(change: Change, before: AppState, after: AppState): void {
   let { lessons } = change;
   const part = lessons.figure === null ? undefined : figureById(lessons.figure)?.parts[lessons.part];
   if (part !== undefined && choiceOf(part.design.scheme) !== choiceOf(to) && choiceOf(from) !== choiceOf(to)) {
-    change.notes.push(`${nameOf(lessons)} was closed: it shows the ${part.design.scheme.family === 'bspline' ? 'B-spline' : part.design.scheme.family === 'pitolli' ? 'Pitolli' : 'GPP'} scheme`);
+    change.notes.push(`${nameOf(lessons)} was closed: it shows the ${familyOf(part.design.scheme).label(part.design.scheme)} scheme`);
     lessons = closed(lessons);
   }
   if (lessons.sweep !== null) {

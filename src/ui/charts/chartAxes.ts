@@ -1,7 +1,7 @@
 import { axisBottom, axisLeft, type AxisDomain, type AxisScale } from 'd3-axis';
 import type { Selection } from 'd3-selection';
 import { createInputsMemo } from '../draw/inputsMemo';
-import { formatNumber } from '../format/number';
+import { formatNumber } from '../../text/number';
 import { PLOT } from './chartFrame';
 
 type Group = Selection<SVGGElement, unknown, null, undefined>;

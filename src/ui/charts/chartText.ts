@@ -1,5 +1,5 @@
 import { coefficientLabel } from '../format/coefficient';
-import { formatNumber } from '../format/number';
+import { formatNumber } from '../../text/number';
 
 /** Samples within this share of the maximum count as attaining it (a plateau, as the box function has). */
 const PLATEAU_SHARE = 1e-9;

@@ -1,13 +1,14 @@
+import { isCustom, type CustomScheme } from '../../schemes/index';
 import { pointer } from 'd3-selection';
 import { dragCoefficient, isSymmetricList } from '../../state/custom/drag';
-import type { AppState, Scheme } from '../../state/types';
+import type { AppState } from '../../state/types';
 import { labelledCheckbox } from '../dom';
 import { coefficientLabel } from '../format/coefficient';
 import type { Dispatch } from '../view';
 import { setAttr, setFlag } from '../draw/domWrites';
 import { claimTouch } from '../touchClaim';
 
-type Custom = Extract<Scheme, { family: 'custom' }>;
+type Custom = CustomScheme;
 
 /** Values a dragged bar snaps to: multiples of 1/128, which hold 9/16, 3/8 and the like exactly. */
 const SNAP = 128;
@@ -101,7 +102,7 @@ export function createBarDrag(container: HTMLElement, group: SVGGElement, dispat
     active: () => state.kind === 'dragging',
     update(app, y, bars) {
       const next = app.design.scheme;
-      scheme = next.family === 'custom' ? next : null;
+      scheme = isCustom(next) ? next : null;
       scale = y;
       setFlag(symmetricField, 'hidden', scheme === null);
       // A new mask starts out kept symmetric when it is symmetric.

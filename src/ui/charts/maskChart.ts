@@ -2,7 +2,7 @@ import { scaleBand } from './bandScale';
 import { scaleLinear } from './linearScale';
 import { select, type Selection } from 'd3-selection';
 import { coefficientLabel, coefficientTitle } from '../format/coefficient';
-import { formatNumber, subscript } from '../format/number';
+import { formatNumber, subscript } from '../../text/number';
 import type { Dispatch, View } from '../view';
 import { createBarDrag } from './maskBarDrag';
 import { createChartAxes } from './chartAxes';

@@ -4,7 +4,7 @@ import { createInputsMemo } from '../draw/inputsMemo';
 import { setAttr, setText } from '../draw/domWrites';
 import { diffAttr } from '../draw/selectionWrites';
 import { drawnUnjoined, limitKind, supportInterval } from '../format/limitKind';
-import { formatNumber } from '../format/number';
+import { formatNumber } from '../../text/number';
 import { schemeParamsText } from '../format/scheme';
 import type { View } from '../view';
 import { createChartAxes } from './chartAxes';

@@ -1,3 +1,5 @@
+import { customScheme, isCustom, type CustomScheme } from '../../schemes/index';
+import { defaultDesign } from '../../state/defaults';
 import { customMaskError, formatCoefficients, parseCoefficients } from '../../state/custom/coefficients';
 import { customFrom, CUSTOM_PRESETS } from '../../state/custom/presets';
 import type { Scheme } from '../../state/types';
@@ -6,7 +8,7 @@ import { schemeName, schemeParamsText } from '../format/scheme';
 import type { Dispatch, View } from '../view';
 import { setFlag } from '../draw/domWrites';
 
-type Custom = Extract<Scheme, { family: 'custom' }>;
+type Custom = CustomScheme;
 
 const FAMILY_PRESET = 'family';
 
@@ -46,7 +48,7 @@ export function createCustomMaskEditor(parent: HTMLElement, dispatch: Dispatch):
   const presets = labelledSelect(root, 'Presets', presetOptions);
   const familyOption = presets.querySelector<HTMLOptionElement>(`option[value="${FAMILY_PRESET}"]`)!;
 
-  let lastFamily: Scheme = { family: 'pitolli', h: 0.5, N: 2, M: 3 };
+  let lastFamily: Scheme = defaultDesign.scheme;
   let current: Custom | null = null;
   let shown = '';
   let dirty = false;
@@ -64,7 +66,7 @@ export function createCustomMaskEditor(parent: HTMLElement, dispatch: Dispatch):
     if (error !== null) return showError(error);
     showError('');
     dirty = false;
-    dispatch({ type: 'setScheme', scheme: { family: 'custom', M: current.M, a: read.value } }, event);
+    dispatch({ type: 'setScheme', scheme: customScheme(current.M, read.value) }, event);
   };
   input.addEventListener('input', () => {
     dirty = true;
@@ -88,7 +90,7 @@ export function createCustomMaskEditor(parent: HTMLElement, dispatch: Dispatch):
   return {
     render(state) {
       const { scheme } = state.design;
-      if (scheme.family !== 'custom') {
+      if (!isCustom(scheme)) {
         lastFamily = scheme;
         current = null;
         setFlag(root, 'hidden', true);

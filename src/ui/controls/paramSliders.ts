@@ -1,7 +1,7 @@
 import { select, type Selection } from 'd3-selection';
 import { paramSpecs, paramValue, parseParamInput, type ParamName, type ParamSpec } from '../../state/params';
 import type { Scheme } from '../../state/types';
-import { formatNumber, inputValueText } from '../format/number';
+import { formatNumber, inputValueText } from '../../text/number';
 import type { Dispatch, View } from '../view';
 import type { AppState } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';

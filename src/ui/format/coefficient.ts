@@ -1,5 +1,5 @@
-import { formatNumber } from './number';
-import { fractionText, toFraction } from './fraction';
+import { formatNumber } from '../../text/number';
+import { fractionText, toFraction } from '../../text/fraction';
 
 /** The visible label of a mask coefficient: its exact fraction when it is a simple rational, else 4 digits. */
 export function coefficientLabel(value: number): string {

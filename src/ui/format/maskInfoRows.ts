@@ -1,7 +1,7 @@
 import type { MaskInfo } from '../../core/index';
 import type { Scheme } from '../../state/types';
 import { supportInterval } from './limitKind';
-import { formatNumber, superscript } from './number';
+import { formatNumber, superscript } from '../../text/number';
 import { curveVerdict, operatorVerdict, type Verdict } from './verdict';
 
 /** One line of the properties panel. */

@@ -1,7 +1,7 @@
 import type { MaskInfo } from '../../core/index';
 import type { ShapeCheck } from '../../worker/jobs/operatorShape';
 import { limitKind } from './limitKind';
-import { formatNumber } from './number';
+import { formatNumber } from '../../text/number';
 
 /** What the app can say about a shape property: a theorem covers it, or it was computed for this design, or neither. */
 export type Outcome = 'proven' | 'kept' | 'lost' | 'not-proven';

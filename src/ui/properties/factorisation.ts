@@ -1,7 +1,7 @@
-import { toFraction } from '../format/fraction';
-import { formatNumber } from '../format/number';
-import { boxSum } from './formula';
-import { frac, mi, mn, mo, row, sup, type MathNode } from './mathTree';
+import { toFraction } from '../../text/fraction';
+import { formatNumber } from '../../text/number';
+import { boxSum } from '../../schemes/index';
+import { frac, mi, mn, mo, row, sup, type MathNode } from '../../schemes/mathTree';
 
 /** More terms than this are shortened with an ellipsis, so that a long q cannot flood the panel. */
 export const MAX_TERMS = 8;

@@ -1,5 +1,5 @@
 import { setText } from '../draw/domWrites';
-import { mathShape, mathText, type MathNode } from './mathTree';
+import { mathShape, mathText, type MathNode } from '../../schemes/mathTree';
 
 export const MATHML_NS = 'http://www.w3.org/1998/Math/MathML';
 

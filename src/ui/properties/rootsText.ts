@@ -1,5 +1,5 @@
 import type { Complex } from '../../core/index';
-import { formatNumber } from '../format/number';
+import { formatNumber } from '../../text/number';
 
 /** Whether a root lies in the open left half-plane; one within rounding of the imaginary axis does not (as in core). */
 export function inLeftHalfPlane(z: Complex): boolean {

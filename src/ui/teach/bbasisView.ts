@@ -2,7 +2,7 @@ import { bBasisIntervalError } from '../../state/teach/analysis';
 import type { AppState } from '../../state/types';
 import type { BBasisInput } from '../../worker/jobs/bbasis';
 import { appendElement, setValue } from '../dom';
-import { formatNumber, subscript } from '../format/number';
+import { formatNumber, subscript } from '../../text/number';
 import { schemeParamsText } from '../format/scheme';
 import type { View } from '../view';
 import { createBBasisChart } from './bbasisViewChart';

@@ -5,7 +5,7 @@ import { createChartAxes } from '../charts/chartAxes';
 import { createChartFrame, PLOT } from '../charts/chartFrame';
 import { drawLegend } from '../charts/legend';
 import { drawnIndices } from '../charts/phiChart';
-import { subscript } from '../format/number';
+import { subscript } from '../../text/number';
 
 export interface BBasisChart {
   draw(output: BBasisOutput, title: string): void;

@@ -1,9 +1,10 @@
+import { makeMask } from '../../schemes/index';
 import { scaleLinear } from 'd3-scale';
 import { line } from 'd3-shape';
-import { makeMask, type Samples, supportLength } from '../../core/index';
+import { type Samples, supportLength } from '../../core/index';
 import type { Scheme } from '../../state/types';
 import type { CascadeOutput } from '../../worker/jobs/cascade';
-import { formatNumber } from '../format/number';
+import { formatNumber } from '../../text/number';
 import { setFlag } from '../draw/domWrites';
 import type { View } from '../view';
 import { appendElement, block, labelledCheckbox } from '../dom';

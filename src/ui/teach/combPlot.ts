@@ -4,7 +4,7 @@ import { line } from 'd3-shape';
 import { createChartAxes } from '../charts/chartAxes';
 import { createChartFrame, PLOT } from '../charts/chartFrame';
 import { drawnIndices } from '../charts/phiChart';
-import { formatNumber } from '../format/number';
+import { formatNumber } from '../../text/number';
 import { diffAttr } from '../draw/selectionWrites';
 
 /** The κ axis shows up to this many times the typical |κ|; a spike runs off the top or bottom. */

@@ -1,5 +1,5 @@
 import { MAX_SWEEP } from '../../state/hash';
-import { defaultSweep } from '../../state/figures/sweep';
+import { defaultSweep, sweepParam, withSwept } from '../../state/figures/sweep';
 import { schemeError } from '../../state/params';
 import type { AppState } from '../../state/types';
 import { parseNumberText } from '../../state/numberText';
@@ -16,17 +16,17 @@ export { activeOverlays, referenceSpecs } from './overlayLayer';
 /** The h values typed in the sweep box, or why they cannot be swept for this scheme. */
 export function parseSweepText(text: string, state: AppState): { readonly ok: true; readonly values: number[] } | { readonly ok: false; readonly error: string } {
   const { scheme } = state.design;
-  if (scheme.family === 'bspline') return { ok: false, error: 'A B-spline has no h to sweep: choose the Pitolli or GPP family.' };
-  if (scheme.family === 'custom') return { ok: false, error: 'A custom mask has no h to sweep: choose the Pitolli or GPP family.' };
+  const param = sweepParam(scheme);
+  if (param === null) return { ok: false, error: `A ${schemeName(scheme)} has no h to sweep: choose a family with one (Pitolli, GPP, four-point).` };
   const parts = text.split(/[,;\s]+/).filter((part) => part !== '');
-  if (parts.length === 0) return { ok: false, error: 'Type one or more h values, separated by commas.' };
-  if (parts.length > MAX_SWEEP) return { ok: false, error: `At most ${MAX_SWEEP} h values can be swept, not ${parts.length}.` };
+  if (parts.length === 0) return { ok: false, error: `Type one or more ${param} values, separated by commas.` };
+  if (parts.length > MAX_SWEEP) return { ok: false, error: `At most ${MAX_SWEEP} ${param} values can be swept, not ${parts.length}.` };
   const values: number[] = [];
   for (const part of parts) {
     const value = parseNumberText(part);
     if (value === undefined || !Number.isFinite(value)) return { ok: false, error: `'${part.slice(0, 20)}' is not a number.` };
-    const error = schemeError({ ...scheme, h: value });
-    if (error !== null) return { ok: false, error: `h = ${part}: ${error}.` };
+    const error = schemeError(withSwept(scheme, value));
+    if (error !== null) return { ok: false, error: `${param} = ${part}: ${error}.` };
     values.push(value);
   }
   return { ok: true, values };
@@ -89,13 +89,15 @@ export function createCompare(container: HTMLElement, context: TeachContext): Vi
       overlays.render(state, null);
       if (!inputs.changed([pins, sweep, state.design])) return;
       const { scheme } = state.design;
-      const sweepable = scheme.family !== 'bspline';
+      const param = sweepParam(scheme);
+      const sweepable = param !== null;
+      setText(sweepButton, `Sweep ${param ?? 'h'}`);
       setFlag(clear, 'disabled', pins.length === 0);
       setFlag(sweepButton, 'disabled', !sweepable && sweep === null);
       setAttr(sweepButton, 'aria-pressed', String(sweep !== null));
       setFlag(values, 'disabled', !sweepable);
       if (doc.activeElement !== values && !typed) setValue(values, (sweep ?? (sweepable ? defaultSweep(scheme) : [])).join(', '));
-      setText(note, sweep !== null ? `Sweeping h = ${sweep.join(', ')}: type other values above and press Enter.` : sweepable ? 'Type h values and press Enter to sweep them.' : 'A B-spline has no h to sweep.');
+      setText(note, sweep !== null ? `Sweeping ${param ?? 'h'} = ${sweep.join(', ')}: type other values above and press Enter.` : sweepable ? `Type ${param} values and press Enter to sweep them.` : `A ${schemeName(scheme)} has no h to sweep.`);
     },
   };
 }

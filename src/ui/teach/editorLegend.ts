@@ -6,7 +6,7 @@ import { specClass } from '../charts/overlays';
 import { setFlag, setText } from '../draw/domWrites';
 import { createInputsMemo } from '../draw/inputsMemo';
 import { limitKind } from '../format/limitKind';
-import { formatMs } from '../format/number';
+import { formatMs } from '../../text/number';
 import type { View } from '../view';
 import { curveShape } from './curveShape';
 

@@ -1,4 +1,5 @@
-import { checkExpression, makeMask, maskInfo, MAX_EXPRESSION_LENGTH, type MaskInfo } from '../../core/index';
+import { makeMask } from '../../schemes/index';
+import { checkExpression, maskInfo, MAX_EXPRESSION_LENGTH, type MaskInfo } from '../../core/index';
 import { intervalError, isPreset, PRESETS, type AnalysisState } from '../../state/teach/analysis';
 import type { AppState, Scheme } from '../../state/types';
 import type { OperatorInput, OperatorOutput } from '../../worker/jobs/operator';
@@ -12,7 +13,8 @@ import { createAnalysisJob } from './analysisJob';
 import { labelledInput, messageLine, toggledSection } from './functionModeFields';
 import { setFlag } from '../draw/domWrites';
 
-const CUSTOM = 'custom';
+// The entry for an f(x) of one's own, which no preset names.
+const CUSTOM = 'own';
 
 /** Function mode: f(x) typed or chosen, its samples f(ξ_k), S f (22) drawn, and the sign changes that show shape kept or lost. */
 export function createFunctionModeView(container: HTMLElement, context: TeachContext): View {

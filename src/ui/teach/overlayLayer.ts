@@ -1,5 +1,5 @@
+import { makeMask } from '../../schemes/index';
 import { select } from 'd3-selection';
-import { makeMask } from '../../core/index';
 import { sweepOverlays } from '../../state/figures/sweep';
 import { phiLevel } from '../../state/level';
 import { schemeError } from '../../state/params';

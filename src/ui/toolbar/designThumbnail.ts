@@ -1,4 +1,4 @@
-import { makeMask } from '../../core/index';
+import { makeMask } from '../../schemes/index';
 import type { Design } from '../../state/types';
 import { createJobClient, type JobClient } from '../../worker/jobClient';
 import { spawnJobWorker } from '../../worker/spawn';

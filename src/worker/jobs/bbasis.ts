@@ -1,9 +1,10 @@
-import { bBasisTheorem, type BlendingBBasis, blendingBBasis, makeMask, type MaskSource, type PropositionA, propositionA, refinableValues, supportLength } from '../../core/index';
+import { type Scheme, makeMask } from '../../schemes/index';
+import { bBasisTheorem, type BlendingBBasis, blendingBBasis, type PropositionA, propositionA, refinableValues, supportLength } from '../../core/index';
 
 export { propositionA, type PropositionA };
 
 export interface BBasisInput {
-  readonly scheme: MaskSource;
+  readonly scheme: Scheme;
   readonly alpha: number;
   readonly beta: number;
 }

@@ -1,4 +1,5 @@
-import { cascadeIterate, makeMask, maskInfo, type MaskSource, refinableValues, type Samples, supportLength } from '../../core/index';
+import { type Scheme, makeMask } from '../../schemes/index';
+import { cascadeIterate, maskInfo, refinableValues, type Samples, supportLength } from '../../core/index';
 import { checkLevel, phiValueCount } from '../levelCap';
 
 /** Highest cascade level a job computes; the cap on values may lower it further. */
@@ -7,7 +8,7 @@ export const MAX_CASCADE_LEVEL = 12;
 const MAX_CASCADE_VALUES = 2 ** 20;
 
 export interface CascadeInput {
-  readonly scheme: MaskSource;
+  readonly scheme: Scheme;
   /** Iterates at levels 1 … levels. */
   readonly levels: number;
 }

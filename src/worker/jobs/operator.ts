@@ -1,9 +1,10 @@
-import { compileExpression, integerValues, makeMask, type MaskSource, operatorValues, type Samples, supportLength } from '../../core/index';
+import { type Scheme, makeMask } from '../../schemes/index';
+import { compileExpression, integerValues, operatorValues, type Samples, supportLength } from '../../core/index';
 import { operatorShape, type OperatorShape } from './operatorShape';
 
 export interface OperatorInput {
   /** The schemes whose S f are computed, in drawing order. */
-  readonly schemes: readonly MaskSource[];
+  readonly schemes: readonly Scheme[];
   /** f(x) as text; parsed here, in the worker. */
   readonly expression: string;
   readonly interval: readonly [number, number];
@@ -11,7 +12,7 @@ export interface OperatorInput {
 
 /** S f of one scheme on [a, b], with the samples it was built from and their sign-change counts. */
 export interface OperatorCurve {
-  readonly scheme: MaskSource;
+  readonly scheme: Scheme;
   readonly level: number;
   /** The nodes ξ_k = k + L/2 in [a, b] and f(ξ_k). */
   readonly samples: Samples;

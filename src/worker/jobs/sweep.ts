@@ -1,4 +1,5 @@
-import type { Ends, MaskSource } from '../../core/index';
+import { type Scheme } from '../../schemes/index';
+import type { Ends } from '../../core/index';
 import { computeCurveFrame, type CurveFrame } from '../curveFrame';
 import { checkLevel } from '../levelCap';
 import { schemeSamples } from '../schemeCache';
@@ -7,7 +8,7 @@ import { schemeSamples } from '../schemeCache';
 export const MAX_SWEEP_SCHEMES = 12;
 
 export interface SweepInput {
-  readonly schemes: readonly MaskSource[];
+  readonly schemes: readonly Scheme[];
   readonly points: Float64Array;
   readonly closed: boolean;
   /** Open curves only: 'interpolate' draws the end-point-interpolating curve, as the frame worker does. */

@@ -1,9 +1,13 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { bsplineMask, gppMask, maskInfo, pitolliMask, type Mask, type MaskInfo } from '../../../src/core/index';
+import { bsplineMask, maskInfo, type Mask, type MaskInfo } from '../../../src/core/index';
+import { gppScheme, gppVerdict, makeMask, pitolliScheme } from '../../../src/schemes/index';
 import { polynomialRoots } from '../../../src/core/internal/roots';
 
 type C = [number, number];
+// The families' masks as the app makes them: with the papers' total-positivity theorems attached (src/schemes).
+const pitolliMask = (h: number, N: number, M: number): Mask => makeMask(pitolliScheme(h, N, M));
+const gppMask = (m: number, h: number, l?: number): Mask => makeMask(gppScheme(m, h, l));
 const times = ([a, b]: C, [c, d]: C): C => [a * c - b * d, a * d + b * c];
 
 /** Multiplies polynomials with complex coefficients. */
@@ -153,12 +157,11 @@ describe('maskInfo(mask)', () => {
     expect(maskInfo(pitolliMask(1.4, 2, 3)).totalPositivity.reason).toContain('h = 1.4 is outside [0, 1], the range the first paper proves for M = 3');
     expect(maskInfo(pitolliMask(2.5, 3, 2)).totalPositivity.reason).toContain('outside [0, 2)');
     expect(maskInfo(pitolliMask(-0.5, 3, 3)).totalPositivity.proven).toBe(false);
-    const gppSource: Mask = { ...gppMask(5, 7, 2), source: { family: 'gpp', m: 5, h: 4, l: 2 } };
-    expect(maskInfo(gppSource).totalPositivity).toMatchObject({ proven: false });
-    expect(maskInfo(gppSource).totalPositivity.reason).toContain('h > m − 2 + log2(1 + 2^(l−1))');
+    expect(gppVerdict(gppScheme(5, 4, 2))).toMatchObject({ proven: false });
+    expect(gppVerdict(gppScheme(5, 4, 2)).reason).toContain('h > m − 2 + log2(1 + 2^(l−1))');
   });
 
-  it('without a source proves TP for B-spline symbols, and else only for M = 2 with a Hurwitz symbol and a symmetric, positive mask', () => {
+  it('without a known verdict proves TP for B-spline symbols, and else only for M = 2 with a Hurwitz symbol and a symmetric, positive mask', () => {
     const bare = (m: Mask): Mask => ({ coefficients: m.coefficients, dilation: m.dilation });
     expect(maskInfo(bare(bsplineMask(3, 2))).totalPositivity.proven).toBe(true);
     expect(maskInfo(bare(gppMask(4, 3.5))).totalPositivity.proven).toBe(true);

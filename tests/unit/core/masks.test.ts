@@ -49,8 +49,8 @@ describe('bsplineMask(N, M), the B-spline mask (13)', () => {
     }
   });
 
-  it('records its family in source', () => {
-    expect(bsplineMask(3, 2).source).toEqual({ family: 'bspline', N: 3, M: 2 });
+  it('records the factors (1 + z)^(N+1) its closed form has', () => {
+    expect(bsplineMask(3, 2).known).toEqual({ factors: 4 });
   });
 });
 

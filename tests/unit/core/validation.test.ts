@@ -1,21 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import {
-  bsplineMask,
-  cascadeIterate,
-  customMask,
-  gppMask,
-  limitPoints,
-  makeMask,
-  maskInfo,
-  minimumPoints,
-  operatorValues,
-  pitolliMask,
-  refinableValues,
-  subdivide,
-  subdivideOnce,
-  type Mask,
-  type MaskSource,
-} from '../../../src/core/index';
+import { bsplineMask, cascadeIterate, customMask, gppMask, limitPoints, maskInfo, minimumPoints, operatorValues, pitolliMask, refinableValues, subdivide, subdivideOnce, type Mask } from '../../../src/core/index';
+import { makeMask, type Scheme } from '../../../src/schemes/index';
 
 /** Runs `call` and returns the RangeError it throws (failing otherwise), checking it came within a second. */
 function rangeError(call: () => unknown, ...patterns: RegExp[]): RangeError {
@@ -64,8 +49,8 @@ describe('issue 12: calls that hung, returned garbage or were wrong', () => {
   });
 
   it('makeMask({ family: "foo" }) names the families instead of returning undefined', () => {
-    rangeError(() => makeMask({ family: 'foo' } as unknown as MaskSource), /scheme\.family/, /bspline, pitolli, gpp/);
-    rangeError(() => makeMask(null as unknown as MaskSource), /scheme/);
+    rangeError(() => makeMask({ family: 'foo' } as unknown as Scheme), /scheme\.family/, /bspline, pitolli, gpp/);
+    rangeError(() => makeMask(null as unknown as Scheme), /scheme/);
   });
 
   it('limitPoints and subdivide without options take an open polygon; bad options are named', () => {

@@ -1,6 +1,7 @@
 import fc from 'fast-check';
-import { makeMask, minimumPoints } from '../../../src/core/index';
-import { gppBound } from '../../../src/state/params';
+import { minimumPoints } from '../../../src/core/index';
+import { makeMask } from '../../../src/schemes/index';
+import { gppBound } from '../../../src/schemes/index';
 import type { Design, Point, Scheme } from '../../../src/state/types';
 
 /** Freezes a value and everything reachable from it, so that any mutation throws in strict mode. */

@@ -1,6 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { makeMask, minimumPoints } from '../../../src/core/index';
+import { minimumPoints } from '../../../src/core/index';
+import { makeMask } from '../../../src/schemes/index';
 import { readCompare, writeCompare } from '../../../src/state/compare/link';
 import { CUSTOM_PRESETS } from '../../../src/state/custom/presets';
 import { defaultDesign, PI_C } from '../../../src/state/defaults';

@@ -1,6 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { bsplineMask, makeMask } from '../../../src/core/index';
+import { bsplineMask } from '../../../src/core/index';
+import { makeMask } from '../../../src/schemes/index';
 import { coefficientText, formatCoefficients, parseCoefficients } from '../../../src/state/custom/coefficients';
 import { CUSTOM_PRESETS } from '../../../src/state/custom/presets';
 import { dragCoefficient, isSymmetricList } from '../../../src/state/custom/drag';

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { makeMask } from '../../../src/core/index';
+import { makeMask } from '../../../src/schemes/index';
 import { validateDesign } from '../../../src/state/design';
 import { FIGURES, figureById, figureFromKey, figureKey } from '../../../src/state/figures';
 import { figureTeachActions } from '../../../src/state/figures/actions';

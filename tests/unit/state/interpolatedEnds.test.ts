@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { makeMask, maskInfo, openCurveEPI, supportLength, type Mask } from '../../../src/core/index';
+import { maskInfo, openCurveEPI, supportLength, type Mask } from '../../../src/core/index';
+import { makeMask } from '../../../src/schemes/index';
 import { paramSpecs, schemeError, type ParamSpec } from '../../../src/state/params';
 import type { Scheme } from '../../../src/state/types';
 import { endError } from '../core/endError';

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { makeMask } from '../../../src/core/index';
+import { makeMask } from '../../../src/schemes/index';
 import { defaultDesign } from '../../../src/state/defaults';
 import { phiLevel, resolveLevel } from '../../../src/state/level';
 import type { Design } from '../../../src/state/types';

@@ -1,7 +1,8 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { makeMask } from '../../../src/core/index';
-import { choiceOf, gppBound, gppMinimumH, paramSpecs, parseParamInput, schemeError, schemeForChoice } from '../../../src/state/params';
+import { makeMask } from '../../../src/schemes/index';
+import { choiceOf, paramSpecs, parseParamInput, schemeError, schemeForChoice } from '../../../src/state/params';
+import { gppBound, gppMinimumH } from '../../../src/schemes/index';
 import type { Scheme, SchemeChoice } from '../../../src/state/types';
 import { schemeArb } from './arbitraries';
 

@@ -1,8 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { gppMask, pitolliMask } from '../../../src/core';
-import { equivalentSchemeText, gppHOfPitolli, pitolliHOfGpp } from '../../../src/ui/format/equivalentScheme';
-import { SCHEME_CHOICES, schemeName, schemeParamsText } from '../../../src/ui/format/scheme';
+import { equivalentSchemeText } from '../../../src/ui/format/equivalentScheme';
+import { gppHOfPitolli, pitolliHOfGpp } from '../../../src/schemes/index';
+import { schemeChoices, schemeName, schemeParamsText } from '../../../src/ui/format/scheme';
 
 describe('the GPP ↔ Pitolli equivalence', () => {
   it('pitolliHOfGpp(3, 4) is 1/2 and pitolliHOfGpp(m, m) is 1 (the B-spline)', () => {
@@ -48,7 +49,7 @@ describe('the GPP ↔ Pitolli equivalence', () => {
 
 describe('scheme text', () => {
   it('the Scheme choices are B-spline, Pitolli, GPP (m, h), GPP (m, h, l) and Custom mask, in that order', () => {
-    expect(SCHEME_CHOICES.map((c) => [c.value, c.label])).toEqual([
+    expect(schemeChoices().map((c) => [c.value, c.label])).toEqual([
       ['bspline', 'B-spline'],
       ['pitolli', 'Pitolli h-family'],
       ['gpp', 'GPP (m, h)'],

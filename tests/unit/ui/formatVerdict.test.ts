@@ -1,16 +1,17 @@
 import { describe, expect, it } from 'vitest';
-import { makeMask, maskInfo, type MaskSource } from '../../../src/core/index';
+import { maskInfo } from '../../../src/core/index';
+import { makeMask, type Scheme } from '../../../src/schemes/index';
 import { PRESETS } from '../../../src/state/teach/analysis';
 import { operator } from '../../../src/worker/jobs/operator';
 import { countText, curveVerdict, operatorVerdict, type CurveCheck } from '../../../src/ui/format/verdict';
 import { curveShape } from '../../../src/ui/teach/curveShape';
 import { curvePoints } from '../../../src/core/index';
 
-const info = (scheme: MaskSource) => maskInfo(makeMask(scheme));
-const pitolli = (h: number, N: number, M: number): MaskSource => ({ family: 'pitolli', h, N, M });
+const info = (scheme: Scheme) => maskInfo(makeMask(scheme));
+const pitolli = (h: number, N: number, M: number): Scheme => ({ family: 'pitolli', h, N, M });
 
 /** S f of a preset for one scheme, as Function mode computes it, and its check. */
-function checked(scheme: MaskSource, preset: keyof typeof PRESETS) {
+function checked(scheme: Scheme, preset: keyof typeof PRESETS) {
   const { curves } = operator({ schemes: [scheme], expression: PRESETS[preset].expression, interval: PRESETS[preset].interval });
   const { monotone, convex } = curves[0]!.shape;
   return { f: `f = ${PRESETS[preset].label}`, monotone, convex };
@@ -19,7 +20,7 @@ function checked(scheme: MaskSource, preset: keyof typeof PRESETS) {
 const SQUARE = [[0, 0], [1, 0], [1, 1], [0, 1]] as const;
 
 /** The curve check of the closed square at level 5, as the Properties panel makes it. */
-function squareCheck(scheme: MaskSource): CurveCheck {
+function squareCheck(scheme: Scheme): CurveCheck {
   const curve = curvePoints(Float64Array.from(SQUARE.flat()), makeMask(scheme), 5, { closed: true });
   return curveShape(SQUARE, curve, true);
 }

@@ -1,10 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import { makeMask, maskInfo, type MaskSource } from '../../../src/core/index';
+import { maskInfo } from '../../../src/core/index';
+import { makeMask, type Scheme } from '../../../src/schemes/index';
 import { crossingVerdict } from '../../../src/ui/format/verdict';
 import { crossingSentence } from '../../../src/ui/teach/lineToolReadout';
 
-const info = (scheme: MaskSource) => maskInfo(makeMask(scheme));
-const pitolli = (h: number, M: number): MaskSource => ({ family: 'pitolli', h, N: 2, M });
+const info = (scheme: Scheme) => maskInfo(makeMask(scheme));
+const pitolli = (h: number, M: number): Scheme => ({ family: 'pitolli', h, N: 2, M });
 
 describe('the Line tool’s sentence', () => {
   it('states variation diminishing as proven only inside the theorem’s range', () => {

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { limitPoints, makeMask, maskInfo, refinableValues } from '../../../src/core/index';
+import { limitPoints, maskInfo, refinableValues } from '../../../src/core/index';
+import { makeMask } from '../../../src/schemes/index';
 import { initialState } from '../../../src/state/defaults';
 import type { AppState, Design, Point } from '../../../src/state/types';
 import { createFramePredictor, movedPoint } from '../../../src/ui/predictedFrame';

@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { factorisation, MAX_TERMS, polynomialTerms, remainderPolynomial } from '../../../src/ui/properties/factorisation';
-import { mathText, row } from '../../../src/ui/properties/mathTree';
+import { mathText, row } from '../../../src/schemes/mathTree';
 import { evaluate, rightSide } from './propertiesMathEval';
 
 describe('factorisation', () => {

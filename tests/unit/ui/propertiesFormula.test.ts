@@ -1,8 +1,9 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { binomial as choose } from '../../../src/core/internal/binomial';
-import { linearCombination, maskFormula } from '../../../src/ui/properties/formula';
-import { mathText, mi, row } from '../../../src/ui/properties/mathTree';
+import { maskFormula } from '../../../src/ui/properties/formula';
+import { linearCombination } from '../../../src/schemes/index';
+import { mathText, mi, row } from '../../../src/schemes/mathTree';
 import { evaluate, joinLines, rightSide } from './propertiesMathEval';
 
 const instanceText = (scheme: Parameters<typeof maskFormula>[0]): string[] => maskFormula(scheme).instance.map(mathText);

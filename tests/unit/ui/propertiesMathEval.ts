@@ -1,5 +1,5 @@
 import { binomial as choose } from '../../../src/core/internal/binomial';
-import type { MathNode } from '../../../src/ui/properties/mathTree';
+import type { MathNode } from '../../../src/schemes/mathTree';
 
 /** What the identifiers of a formula stand for; b is the B-spline mask b_{k,N,M}. */
 export interface Env {

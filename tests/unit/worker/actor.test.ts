@@ -1,5 +1,6 @@
 import { afterEach, describe, expect, it, vi } from 'vitest';
-import { limitPoints, makeMask } from '../../../src/core/index';
+import { limitPoints } from '../../../src/core/index';
+import { makeMask } from '../../../src/schemes/index';
 import { createComputeActor } from '../../../src/worker/actor';
 import type { FrameRequest, WorkerResponse } from '../../../src/worker/protocol';
 import { float64Arrays, frameRequest } from './fixtures';

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { makeMask } from '../../../src/core/index';
+import { makeMask } from '../../../src/schemes/index';
 import { bbasis, propositionA } from '../../../src/worker/jobs/bbasis';
 
 const bspline = (N: number) => ({ family: 'bspline', N, M: 2 }) as const;

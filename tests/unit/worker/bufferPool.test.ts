@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { limitPoints, makeMask } from '../../../src/core/index';
+import { limitPoints } from '../../../src/core/index';
+import { makeMask } from '../../../src/schemes/index';
 import { createBufferPool } from '../../../src/worker/bufferPool';
 import { createComputeActor } from '../../../src/worker/actor';
 import type { WorkerResponse } from '../../../src/worker/protocol';

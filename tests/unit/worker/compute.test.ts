@@ -1,6 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { limitPoints, makeMask, type Mask, maskInfo, openCurveEPI, refinableValues, subdivideOnce } from '../../../src/core/index';
+import { limitPoints, type Mask, maskInfo, openCurveEPI, refinableValues, subdivideOnce } from '../../../src/core/index';
+import { makeMask } from '../../../src/schemes/index';
 import { computeFrame } from '../../../src/worker/compute';
 import type { FrameRequest, FrameResult } from '../../../src/worker/protocol';
 import { createSchemeCache } from '../../../src/worker/schemeCache';

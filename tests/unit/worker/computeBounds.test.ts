@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { limitPoints, makeMask, type MaskSource } from '../../../src/core/index';
+import { limitPoints } from '../../../src/core/index';
+import { makeMask, type Scheme } from '../../../src/schemes/index';
 import { computeFrame } from '../../../src/worker/compute';
 import type { FrameRequest } from '../../../src/worker/protocol';
 import { chaikin, frame, message, thrownMessage } from './computeFixtures';
@@ -78,7 +79,7 @@ describe('computeFrame on bad input', () => {
   });
 
   it('names the family when the scheme has none it knows', () => {
-    const scheme = { family: 'hermite' } as unknown as MaskSource;
+    const scheme = { family: 'hermite' } as unknown as Scheme;
     expect(message(computeFrame(frameRequest(1, { scheme })))).toMatch(/^scheme\.family must be 'bspline', 'pitolli' or 'gpp'/);
   });
 });

@@ -1,11 +1,11 @@
 import fc from 'fast-check';
 import { expect } from 'vitest';
-import { makeMask, type MaskSource } from '../../../src/core/index';
+import { makeMask, type Scheme } from '../../../src/schemes/index';
 import type { FrameRequest, FrameResult, WorkerResponse } from '../../../src/worker/protocol';
 import { frameRequest } from './fixtures';
 
-export const chaikin: MaskSource = { family: 'bspline', N: 2, M: 2 };
-export const schemes: MaskSource[] = [
+export const chaikin: Scheme = { family: 'bspline', N: 2, M: 2 };
+export const schemes: Scheme[] = [
   chaikin,
   { family: 'bspline', N: 3, M: 3 },
   { family: 'pitolli', h: 0.5, N: 3, M: 2 },

@@ -1,4 +1,5 @@
-import { makeMask, maskInfo } from '../../../src/core/index';
+import { maskInfo } from '../../../src/core/index';
+import { makeMask } from '../../../src/schemes/index';
 import type { FrameRequest, FrameResult, WorkerResponse } from '../../../src/worker/protocol';
 
 /** A valid frame request: a closed square under Chaikin's mask. */

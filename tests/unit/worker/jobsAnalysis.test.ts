@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { makeMask } from '../../../src/core/index';
+import { makeMask } from '../../../src/schemes/index';
 import { bbasis, propositionA } from '../../../src/worker/jobs/bbasis';
 import { operator } from '../../../src/worker/jobs/operator';
 import { runJob } from '../../../src/worker/jobs/registry';

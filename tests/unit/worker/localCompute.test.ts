@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import type { MaskSource } from '../../../src/core/index';
+import type { Scheme } from '../../../src/schemes/index';
 import { createLocalCompute, frameValues, SYNC_ALWAYS_VALUES, SYNC_MS, SYNC_VALUES } from '../../../src/worker/localCompute';
 import type { FrameResult } from '../../../src/worker/protocol';
 import { frame } from './computeFixtures';
@@ -10,7 +10,7 @@ const { type: _type, id: _id, ...params } = frameRequest(1);
 const large = { ...params, level: 13 };
 
 /** A frame of `scheme` as if it had taken `ms` to compute, `schemeMs` of them on its mask, properties and φ. */
-function timed(scheme: MaskSource, ms: number, schemeMs = 0): FrameResult {
+function timed(scheme: Scheme, ms: number, schemeMs = 0): FrameResult {
   const local = createLocalCompute();
   return { ...frame(local.compute({ ...params, scheme }, 1)), computeMs: ms, schemeMs };
 }

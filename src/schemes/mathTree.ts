@@ -1,4 +1,4 @@
-import { formatNumber } from '../format/number';
+import { formatNumber } from '../text/number';
 
 /** The MathML Core elements the panel writes; a tree of them is plain data, built and tested without a DOM. */
 export type MathNode =

@@ -44,3 +44,8 @@ export function formatMs(ms: number): string {
 function trimZeros(text: string): string {
   return text.includes('.') ? text.replace(/\.?0+$/, '') : text;
 }
+
+/** A number as the theorems' reasons write it: in full, with a true minus sign (U+2212), as in the papers. */
+export function fullNumber(value: number): string {
+  return value < 0 ? `−${String(-value)}` : String(value);
+}

@@ -1,0 +1,10 @@
+export type { Adjusted, Choice, Family, Field, MaskFormula, ParamName, ParamSpec, SchemeBase, SweepRule, Traits, Verdict } from './types';
+export { CHOICES, choiceById, choiceOf, FAMILY_IDS, familyOf, isFamilyId, makeMask } from './registry';
+export type { FamilyId, Scheme } from './registry';
+export { bsplineScheme, type BsplineScheme } from './bspline';
+export { gppHOfPitolli, PITOLLI_SWEEP, pitolliScheme, pitolliVerdict, type PitolliScheme } from './pitolli';
+export { gppBound, gppMinimumH, gppScheme, gppVerdict, pitolliHOfGpp, type GppScheme } from './gpp';
+export { customOf, customScheme, FOUR_POINT_SIXTEENTH, isCustom, type CustomScheme } from './custom';
+export { fourpointScheme, type FourPointScheme } from './fourpoint';
+export { boxSum, linearCombination } from './formulaParts';
+export * from './mathTree';
