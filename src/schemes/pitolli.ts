@@ -20,8 +20,6 @@ export const pitolliScheme = (h: number, N: number, M: number): PitolliScheme =>
 export const PITOLLI_SWEEP: readonly number[] = [0.75, 0.5, 0.25, 1];
 
 const clamp = (x: number, min: number, max: number): number => Math.min(max, Math.max(min, x));
-// m − log2 h picks up rounding noise such as 0.30000000000000004; twelve digits give back the h the user typed.
-const tidy = (x: number): number => Number(x.toPrecision(12));
 
 /** GPP's h = N − log₂ h_P for the dyadic Pitolli mask with 0 < h_P < 2 (the inverse of pitolliHOfGpp). */
 export function gppHOfPitolli(N: number, hP: number): number {
@@ -89,7 +87,7 @@ export const pitolli: Family<PitolliScheme> = {
   twins: (s) => {
     if (s.M !== 2 || !(s.h > 0 && s.h < 2)) return [];
     const h = gppHOfPitolli(s.N, s.h);
-    return [{ scheme: { family: 'gpp', m: s.N, h: tidy(h) }, text: `GPP (m, h) with m = ${s.N}, h = ${formatNumber(h)} (h = m − log₂ h_P)` }];
+    return [{ scheme: { family: 'gpp', m: s.N, h }, text: `GPP (m, h) with m = ${s.N}, h = ${formatNumber(h)} (h = m − log₂ h_P)` }];
   },
   compareWith: (s) => ({ family: 'bspline', N: s.N, M: s.M }),
 };

@@ -1,10 +1,11 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
-  bsplineMask, controlPolygon, curveLayout, curvePoints, gppMask, limitPoints, minimumPoints, pitolliMask,
+  bsplineMask, controlPolygon, curveLayout, curvePoints, limitPoints, minimumPoints,
   subdivideLevels, subdivideOnce, supportLength, type Ends, type Mask,
 } from '../../../src/core/index';
 import { bsplineValue, q, toNumber } from './exact';
+import { gppMask, pitolliMask } from './provenMasks';
 
 const masks: fc.Arbitrary<Mask> = fc.oneof(
   fc.tuple(fc.integer({ min: 1, max: 4 }), fc.integer({ min: 2, max: 3 })).map(([N, M]) => bsplineMask(N, M)),

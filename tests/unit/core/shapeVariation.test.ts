@@ -1,6 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { bsplineMask, limitPoints, openCurveEPI, pitolliMask, type Mask } from '../../../src/core/index';
+import { bsplineMask, limitPoints, openCurveEPI, type Mask } from '../../../src/core/index';
+import { pitolliMask } from './provenMasks';
 import { crossingCounts, turning, type Line } from '../../../src/core/shape/index';
 
 const coordinate = fc.double({ min: -100, max: 100, noNaN: true });

@@ -22,7 +22,7 @@ describe('validateDesign', () => {
   it('names what is wrong and where', () => {
     expect(errorOf(null)).toBe('a design must be an object');
     expect(errorOf({ ...defaultDesign, extra: 1 })).toMatch(/^extra: unknown key 'extra' in a design/);
-    expect(errorOf({ ...defaultDesign, scheme: { family: 'foo' } })).toBe("scheme.family: unknown family 'foo' (expected bspline, pitolli, gpp or custom)");
+    expect(errorOf({ ...defaultDesign, scheme: { family: 'foo' } })).toBe("scheme.family: unknown family 'foo' (expected bspline, pitolli, gpp, fourpoint or custom)");
     expect(errorOf({ ...defaultDesign, points: [] })).toBe('points: a closed curve needs at least 2 control points (at most 5000), got 0');
     expect(errorOf({ ...defaultDesign, points: Array(5001).fill([0, 0]) })).toBe('points has 5001 points; at most 5000');
     expect(errorOf({ ...defaultDesign, points: [[0, Number.POSITIVE_INFINITY]] })).toBe('points[0][1]: y must be a finite number');

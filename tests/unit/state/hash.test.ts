@@ -35,7 +35,7 @@ describe('parseHash', () => {
   });
 
   it('gives a specific message for each kind of broken link', () => {
-    expect(errorOf('#family=foo&N=2')).toBe("unknown family 'foo' (expected bspline, pitolli, gpp or custom)");
+    expect(errorOf('#family=foo&N=2')).toBe("unknown family 'foo' (expected bspline, pitolli, gpp, fourpoint or custom)");
     expect(errorOf('#family=pitolli&h=NaN&N=2&M=3')).toBe("h must be a finite number, got 'NaN'");
     expect(errorOf('#family=pitolli&h=1e309&N=2&M=3')).toBe("h must be a finite number, got '1e309'");
     expect(errorOf(`${BASE}&pts=0,0;1,0;1`)).toBe('pts: point 3 has 1 coordinate, expected x,y');

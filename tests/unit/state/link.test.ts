@@ -35,7 +35,7 @@ describe('parseLink: figures', () => {
   it('refuses an unknown figure without a family, and a scheme parameter without its family', () => {
     expect(errorOf('#fig=pitolli-999')).toMatch(/^fig: there is no figure 'pitolli-999' \(figures pitolli-1 … gpp-2\)/);
     expect(errorOf('#fig=pitolli-1&h=0.3')).toBe('h is given without family (expected family=bspline and all its parameters, or none of them)');
-    expect(errorOf('#sweep=0.5')).toBe('family is missing (expected bspline, pitolli, gpp or custom)');
+    expect(errorOf('#sweep=0.5')).toBe('family is missing (expected bspline, pitolli, gpp, fourpoint or custom)');
   });
 
   it('opens a design with an unknown figure, and says that the figure was left out', () => {

@@ -154,7 +154,7 @@ describe('startupDesign', () => {
   it('explains an invalid link and falls back to the autosave, or to the default', () => {
     const startup = startupDesign('#family=foo', withAutosave(moved));
     expect(startup.design).toEqual(moved);
-    expect(startup.notice).toEqual({ kind: 'error', text: "The shared link was not opened: unknown family 'foo' (expected bspline, pitolli, gpp or custom). Showing your autosaved design instead." });
+    expect(startup.notice).toEqual({ kind: 'error', text: "The shared link was not opened: unknown family 'foo' (expected bspline, pitolli, gpp, fourpoint or custom). Showing your autosaved design instead." });
     const none = startupDesign('#family=pitolli&h=NaN&N=2&M=3', memoryStorage());
     expect(none.design).toBe(defaultDesign);
     expect(none.notice?.text).toMatch(/h must be a finite number, got 'NaN'.*the default design/);

@@ -77,7 +77,9 @@ describe('createComputeActor', () => {
 
   it('turns any other exception into an ErrorResult instead of letting it escape', () => {
     const { handle, posts, flush } = setup();
-    handle({ ...frameRequest(7), scheme: null } as unknown as FrameRequest);
+    const request = { ...frameRequest(7) };
+    Object.defineProperty(request, 'scheme', { get: () => { throw new TypeError('boom'); } });
+    handle(request as unknown as FrameRequest);
     expect(flush).not.toThrow();
     expect(posts[0]!.response).toMatchObject({ type: 'error', id: 7 });
     expect((posts[0]!.response as { error: string }).error).toMatch(/^The computation failed: /);

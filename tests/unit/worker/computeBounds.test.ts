@@ -80,7 +80,7 @@ describe('computeFrame on bad input', () => {
 
   it('names the family when the scheme has none it knows', () => {
     const scheme = { family: 'hermite' } as unknown as Scheme;
-    expect(message(computeFrame(frameRequest(1, { scheme })))).toMatch(/^scheme\.family must be 'bspline', 'pitolli' or 'gpp'/);
+    expect(message(computeFrame(frameRequest(1, { scheme })))).toMatch(/^scheme\.family must be one of bspline, pitolli, gpp, fourpoint, custom, got hermite/);
   });
 });
 

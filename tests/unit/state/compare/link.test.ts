@@ -28,7 +28,7 @@ const MALFORMED: readonly (readonly [string, string])[] = [
   ['', 'compare: it is empty (expected e.g. compare=family:bspline,N:3,M:2)'],
   ['bspline', "compare: 'bspline' is not key:value (expected e.g. compare=family:bspline,N:3,M:2)"],
   ['N:3,M:2', 'compare: family is missing (expected e.g. compare=family:bspline,N:3,M:2)'],
-  ['family:spline,N:3', "compare: unknown family 'spline' (expected bspline, pitolli, gpp or custom)"],
+  ['family:spline,N:3', "compare: unknown family 'spline' (expected bspline, pitolli, gpp, fourpoint or custom)"],
   ['family:bspline,N:3,M:2,h:0.5', "compare: unknown key 'h' for family bspline (expected N, M)"],
   ['family:bspline,N:3', 'compare: M is missing'],
   ['family:bspline,N:,M:2', 'compare: N is empty (truncated link?)'],
@@ -116,7 +116,7 @@ describe('the share link side by side', () => {
   });
 
   it('still refuses a link whose design is broken, whatever compare= says', () => {
-    expect(parseHash('#family=foo&compare=family:bspline,N:3,M:2')).toEqual({ ok: false, error: "unknown family 'foo' (expected bspline, pitolli, gpp or custom)" });
+    expect(parseHash('#family=foo&compare=family:bspline,N:3,M:2')).toEqual({ ok: false, error: "unknown family 'foo' (expected bspline, pitolli, gpp, fourpoint or custom)" });
   });
 });
 

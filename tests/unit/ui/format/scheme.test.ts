@@ -48,12 +48,13 @@ describe('the GPP ↔ Pitolli equivalence', () => {
 });
 
 describe('scheme text', () => {
-  it('the Scheme choices are B-spline, Pitolli, GPP (m, h), GPP (m, h, l) and Custom mask, in that order', () => {
+  it('the Scheme choices are B-spline, Pitolli, GPP (m, h), GPP (m, h, l), Four-point and Custom mask, in that order', () => {
     expect(schemeChoices().map((c) => [c.value, c.label])).toEqual([
       ['bspline', 'B-spline'],
       ['pitolli', 'Pitolli h-family'],
       ['gpp', 'GPP (m, h)'],
       ['gpp-l', 'GPP (m, h, l)'],
+      ['fourpoint', 'Four-point (Dyn–Levin–Gregory)'],
       ['custom', 'Custom mask'],
     ]);
   });
