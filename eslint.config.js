@@ -59,6 +59,7 @@ export default tseslint.config(
     rules: { 'no-restricted-syntax': ['error', ...unsafeHtml, ...familyLiterals] },
   },
   layer(['src/core/**'], ['schemes', 'worker', 'state', 'ui', 'main', 'text', 'i18n'], 'core is pure math: it imports nothing from the other layers.'),
+  layer(['src/budgets.ts'], ['core', 'schemes', 'worker', 'state', 'ui', 'main', 'text', 'i18n'], 'budgets holds every limit: a leaf that every layer may read.'),
   layer(['src/text/**'], ['core', 'schemes', 'worker', 'state', 'ui', 'main', 'i18n'], 'text formats numbers: a leaf that every layer may read.'),
   layer(['src/schemes/**'], ['worker', 'state', 'ui', 'main'], 'schemes imports only from core (and the i18n and text leaves).'),
   layer(['src/i18n/**'], ['core', 'text', 'worker', 'state', 'ui', 'main'], 'i18n is the message catalog: a leaf that every layer may read.'),

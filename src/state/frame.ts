@@ -1,6 +1,6 @@
 import type { FrameResult } from '../worker/protocol';
 import { addNotice, dismissNotice } from './notices';
-import type { FramePlan } from './frameRequest';
+import type { FramePlan } from './planFrame';
 import type { Notice } from './types';
 
 /** What the store knows of the computed frames: the newest result and what it says to the user. */

@@ -1,4 +1,4 @@
-import { MAX_NOTICES } from './limits';
+import { MAX_NOTICES } from '../budgets';
 import type { Notice, NoticeAction } from './types';
 
 /**

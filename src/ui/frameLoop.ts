@@ -1,4 +1,4 @@
-import { frameParams, frameRequestFor, samePlan, type FramePlan, type FrameView } from '../state/frameRequest';
+import { frameParams, planFrame, samePlan, type FramePlan, type FrameView } from '../state/planFrame';
 import type { Store } from '../state/store';
 import type { AppState } from '../state/types';
 import type { ComputeClient } from '../worker/client';
@@ -39,6 +39,8 @@ export interface FrameLoopOptions {
   readonly onDrawn?: (ms: number) => void;
   readonly requestAnimationFrame?: (callback: (time: number) => void) => void;
   readonly whenIdle?: (callback: (idle: IdleTime) => void, timeoutMs: number) => void;
+  /** The planner (planFrame; a test may place frames itself). */
+  readonly plan?: typeof planFrame;
 }
 
 export interface FrameLoop {
@@ -52,13 +54,15 @@ export interface FrameLoop {
 }
 
 /**
- * input → action → store → one render per animation frame. The frame that frameRequestFor asks for is
+ * input → action → store → one render per animation frame. The frame that planFrame asks for is
  * computed where it is cheapest: within the main thread's budget, synchronously in the animation frame that
  * draws it, with the worker's own computeFrame; otherwise by the worker, asked at once after the input's
  * dispatch, newest wins. The views are drawn in the animation frame, the panels when the page is next idle.
  */
 export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
   const { store, client, local, views, panels, latency, predictor } = options;
+  const plan = options.plan ?? planFrame;
+  let planned: { readonly state: AppState; readonly pixelsPerUnit: number; readonly plan: FramePlan | null } | null = null;
   const nextFrame = options.requestAnimationFrame ?? ((callback: (time: number) => void) => requestAnimationFrame(callback));
   const whenIdle = options.whenIdle ?? idleCallback;
   let renderScheduled = false;
@@ -91,17 +95,22 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
   /** Asks for the frame the state needs, if not asked yet; small frames only from inside an animation frame. */
   function ask(inFrame: boolean): void {
     const state = store.getState();
-    const plan = frameRequestFor(state, options.view());
-    if (plan === null || samePlan(plan, state.frame.request?.plan)) return;
-    const params = frameParams(plan);
-    if (local.fits(params)) {
+    const view = options.view();
+    // The listener and the animation frame both ask; a state and view planned already are not planned again.
+    if (planned === null || planned.state !== state || planned.pixelsPerUnit !== view.pixelsPerUnit) {
+      planned = { state, pixelsPerUnit: view.pixelsPerUnit, plan: plan(state, view, local.rate()) };
+    }
+    const next = planned.plan;
+    if (next === null || samePlan(next, state.frame.request?.plan)) return;
+    const params = frameParams(next);
+    if (next.where === 'local') {
       if (!inFrame) return;
       const id = client.supersede();
-      record(id, plan);
+      record(id, next);
       receive(local.compute(params, id));
       return;
     }
-    record(client.request(params), plan);
+    record(client.request(params), next);
   }
 
   function render(time: number): void {

@@ -1,7 +1,6 @@
+import { MAX_VALUES, MAX_WORK } from '../../budgets';
 import type { CurveOptions, Points } from '../types';
 
-/** No call may produce more than this many numbers: it would freeze the tab. */
-export const MAX_VALUES = 2 ** 22;
 
 /** Throws unless `count` values fit under the cap MAX_VALUES; `what` names the call in the message. */
 export function checkOutputSize(count: number, what: string): void {
@@ -31,8 +30,6 @@ export function checkOut(out: Float64Array, length: number, inputs: readonly (Fl
   if (inputs.some((input) => input?.buffer === out.buffer)) throw new RangeError('out must not share memory with the inputs.');
 }
 
-/** No call may take more than about this many multiply-adds: a second of work, so that no input can hang the tab. */
-export const MAX_WORK = 2 ** 27;
 
 /** Throws unless about `work` multiply-adds fit under MAX_WORK; `what` names the call in the message. */
 export function checkWork(work: number, what: string): void {

@@ -1,4 +1,4 @@
-import { MAX_COORDINATE, MAX_POINTS } from '../limits';
+import { MAX_COORDINATE, MAX_POINTS } from '../../budgets';
 import type { Failure } from '../result';
 import type { Point } from '../types';
 

@@ -1,4 +1,4 @@
-import { frameParams, frameRequestFor, samePlan, type FrameView } from '../../state/frameRequest';
+import { frameParams, planFrame, samePlan, type FrameView } from '../../state/planFrame';
 import type { Store } from '../../state/store';
 import type { AppState } from '../../state/types';
 import { createComputeClient, type ComputeClient, type WorkerLike } from '../../worker/client';
@@ -26,7 +26,7 @@ export interface CompareFrames {
 
 /**
  * The second editor's frames, the way the frame loop asks for the first editor's: right after each change (in a
- * microtask), through the same frameRequestFor and a compute client of its own, so that the first editor's worker
+ * microtask), through the same planFrame and a compute client of its own, so that the first editor's worker
  * never computes the other scheme. The worker starts the first time side by side is on.
  */
 export function createCompareFrames(options: CompareFramesOptions): CompareFrames {
@@ -46,7 +46,7 @@ export function createCompareFrames(options: CompareFramesOptions): CompareFrame
     const state = store.getState();
     const side = options.side(state);
     if (side === null) return;
-    const plan = frameRequestFor(side, options.view());
+    const plan = planFrame(side, options.view(), null);
     if (plan === null || samePlan(plan, state.compare.frame.request?.plan)) return;
     client ??= start();
     const id = client.request(frameParams(plan));

@@ -1,4 +1,4 @@
-import { POINT_GRID } from '../../state/limits';
+import { POINT_GRID } from '../../budgets';
 import type { Point } from '../../state/types';
 import { toData, type ViewTransform } from '../editor/viewTransform';
 

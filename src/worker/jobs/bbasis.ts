@@ -1,3 +1,4 @@
+import { MAX_LEVEL } from '../../budgets';
 import { type Scheme, makeMask } from '../../schemes/index';
 import { bBasisTheorem, type BlendingBBasis, blendingBBasis, type PropositionA, propositionA, refinableValues, supportLength } from '../../core/index';
 
@@ -32,7 +33,7 @@ export function bbasis(input: BBasisInput): BBasisOutput {
   const mask = makeMask(input.scheme);
   const L = supportLength(mask);
   const M = mask.dilation;
-  const level = Math.max(0, Math.min(12, Math.floor(Math.log(GRID_POINTS / (beta - alpha)) / Math.log(M))));
+  const level = Math.max(0, Math.min(MAX_LEVEL, Math.floor(Math.log(GRID_POINTS / (beta - alpha)) / Math.log(M))));
   const { x, basis, C } = blendingBBasis(mask, alpha, beta, level);
   const n = basis.length;
   const grow = M ** level;

@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { createCompareSide, defaultCompareScheme, primaryDesign } from '../../../src/state/compare/side';
 import { defaultDesign, initialState } from '../../../src/state/defaults';
 import { designsEqual } from '../../../src/state/design';
-import { frameRequestFor, samePlan } from '../../../src/state/frameRequest';
+import { planFrame, samePlan } from '../../../src/state/planFrame';
 import { schemeError } from '../../../src/state/params';
 import { reduce } from '../../../src/state/reducer';
 import type { Action, AppState, Scheme } from '../../../src/state/types';
@@ -132,15 +132,15 @@ describe('the two editors’ frames', () => {
   it('ask for nothing new on one side when only the other side’s scheme changed', () => {
     const side = createCompareSide();
     const on = comparing();
-    const primary = frameRequestFor(on, VIEW);
-    const right = frameRequestFor(side(on)!, VIEW);
+    const primary = planFrame(on, VIEW, null);
+    const right = planFrame(side(on)!, VIEW, null);
     const leftChanged = reduce(on, { type: 'setParam', name: 'h', value: 0.25 });
     const rightChanged = reduce(on, { type: 'setParam', name: 'N', value: 3, side: 'compare' });
-    expect(samePlan(frameRequestFor(rightChanged, VIEW), primary)).toBe(true);
-    expect(samePlan(frameRequestFor(side(leftChanged)!, VIEW), right)).toBe(true);
-    expect(samePlan(frameRequestFor(leftChanged, VIEW), primary)).toBe(false);
-    expect(samePlan(frameRequestFor(side(rightChanged)!, VIEW), right)).toBe(false);
-    expect(frameRequestFor(on, VIEW)?.design).not.toHaveProperty('compare');
+    expect(samePlan(planFrame(rightChanged, VIEW, null), primary)).toBe(true);
+    expect(samePlan(planFrame(side(leftChanged)!, VIEW, null), right)).toBe(true);
+    expect(samePlan(planFrame(leftChanged, VIEW, null), primary)).toBe(false);
+    expect(samePlan(planFrame(side(rightChanged)!, VIEW, null), right)).toBe(false);
+    expect(planFrame(on, VIEW, null)?.design).not.toHaveProperty('compare');
   });
 
   it('draw the right editor from its own design and frame, the same object for the same state', () => {

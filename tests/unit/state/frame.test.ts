@@ -1,12 +1,12 @@
 import { describe, expect, it } from 'vitest';
 import { defaultDesign, initialState } from '../../../src/state/defaults';
-import { frameParams, frameRequestFor, samePlan, type FramePlan } from '../../../src/state/frameRequest';
+import { frameParams, planFrame, samePlan, type FramePlan } from '../../../src/state/planFrame';
 import { reduce } from '../../../src/state/reducer';
 import type { AppState } from '../../../src/state/types';
 import type { FrameResult } from '../../../src/worker/protocol';
 import { frameResult } from '../worker/fixtures';
 
-const plan = (levelNote: string | null, level = 3): FramePlan => ({ design: defaultDesign, level, phiLevel: 6, levels: 0, levelNote });
+const plan = (levelNote: string | null, level = 3): FramePlan => ({ design: defaultDesign, level, phiLevel: 6, levels: 0, levelNote, capped: levelNote !== null, where: 'worker' });
 const withWarning = (id: number, warning?: string): FrameResult => ({ ...frameResult(id), ...(warning === undefined ? {} : { warning }) });
 const texts = (state: AppState, kind: string) => state.notices.filter((n) => n.kind === kind).map((n) => n.text);
 
@@ -57,34 +57,34 @@ describe('the frame actions', () => {
   });
 });
 
-describe('frameRequestFor(state, view)', () => {
+describe('planFrame(state, view, rate)', () => {
   it('resolves the auto level for the view, and asks for level polygons (at most 6) only when they are shown', () => {
     const state = initialState();
-    const coarse = frameRequestFor(state, { pixelsPerUnit: 1 })!;
-    const fine = frameRequestFor(state, { pixelsPerUnit: 1000 })!;
+    const coarse = planFrame(state, { pixelsPerUnit: 1 }, null)!;
+    const fine = planFrame(state, { pixelsPerUnit: 1000 }, null)!;
     expect(fine.level).toBeGreaterThan(coarse.level);
     expect(fine.levels).toBe(0);
-    expect(frameRequestFor({ ...state, showLevels: true }, { pixelsPerUnit: 1000 })!.levels).toBe(Math.min(fine.level, 6));
+    expect(planFrame({ ...state, showLevels: true }, { pixelsPerUnit: 1000 }, null)!.levels).toBe(Math.min(fine.level, 6));
   });
 
   it('says why a level was lowered, and gives null for a scheme that makes no mask', () => {
     const state = initialState({ ...defaultDesign, level: 12 });
-    expect(frameRequestFor(state, { pixelsPerUnit: 100 })).toMatchObject({ level: 9, levelNote: expect.stringMatching(/^level 12 would draw/) });
+    expect(planFrame(state, { pixelsPerUnit: 100 }, null)).toMatchObject({ level: 9, levelNote: expect.stringMatching(/^level 12 would draw/) });
     const broken = initialState({ ...defaultDesign, scheme: { family: 'pitolli', h: 0.5, N: 2, M: 7 } });
-    expect(frameRequestFor(broken, { pixelsPerUnit: 100 })).toBeNull();
+    expect(planFrame(broken, { pixelsPerUnit: 100 }, null)).toBeNull();
   });
 
   it('asks again only when the design, the levels or the view changed', () => {
     const state = initialState();
-    const a = frameRequestFor(state, { pixelsPerUnit: 200 });
-    expect(samePlan(a, frameRequestFor(state, { pixelsPerUnit: 200 }))).toBe(true);
-    expect(samePlan(a, frameRequestFor({ ...state, showLevels: true }, { pixelsPerUnit: 200 }))).toBe(false);
-    expect(samePlan(a, frameRequestFor(reduce(state, { type: 'setClosed', closed: false }), { pixelsPerUnit: 200 }))).toBe(false);
+    const a = planFrame(state, { pixelsPerUnit: 200 }, null);
+    expect(samePlan(a, planFrame(state, { pixelsPerUnit: 200 }, null))).toBe(true);
+    expect(samePlan(a, planFrame({ ...state, showLevels: true }, { pixelsPerUnit: 200 }, null))).toBe(false);
+    expect(samePlan(a, planFrame(reduce(state, { type: 'setClosed', closed: false }), { pixelsPerUnit: 200 }, null))).toBe(false);
     expect(samePlan(a, null)).toBe(false);
   });
 
   it('frameParams gives the points interleaved and the levels of the plan', () => {
-    const params = frameParams(frameRequestFor(initialState(), { pixelsPerUnit: 200 })!);
+    const params = frameParams(planFrame(initialState(), { pixelsPerUnit: 200 }, null)!);
     expect(Array.from(params.points)).toEqual(defaultDesign.points.flat());
     expect(params).toMatchObject({ closed: true, ends: 'free', scheme: defaultDesign.scheme });
   });

@@ -1,6 +1,7 @@
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import { defaultDesign, initialState } from '../../../src/state/defaults';
 import { createStore } from '../../../src/state/store';
+import { planFrame } from '../../../src/state/planFrame';
 import type { AppState } from '../../../src/state/types';
 import { createFrameLoop, FIRST_FRAME_MS } from '../../../src/ui/frameLoop';
 import type { IdleTime } from '../../../src/ui/idle';
@@ -37,7 +38,7 @@ function setup(options: { fits?: boolean; initial?: AppState; panelCost?: number
   };
   const real = createLocalCompute();
   const local: LocalCompute = {
-    fits: () => options.fits ?? true,
+    rate: () => null,
     compute: (params, id) => (log.push('compute'), real.compute(params, id)),
     learn() {},
     recycle: () => true,
@@ -52,7 +53,12 @@ function setup(options: { fits?: boolean; initial?: AppState; panelCost?: number
   };
   const loop = createFrameLoop({
     store, client, local, views: [view], panels: [panel], view: () => ({ pixelsPerUnit: 300 }), latency: nothing,
-    predictor: createFramePredictor(), requestAnimationFrame: (callback) => frames.push(callback), whenIdle: (callback) => idle.push(callback),
+    predictor: createFramePredictor(),
+    plan: (state, view, rate) => {
+      const plan = planFrame(state, view, rate);
+      return plan && { ...plan, where: options.fits === false ? 'worker' : 'local' };
+    },
+    requestAnimationFrame: (callback) => frames.push(callback), whenIdle: (callback) => idle.push(callback),
   });
   const runFrame = (time = 16) => frames.splice(0).forEach((callback) => callback(time));
   const runIdle = (timeRemaining = 50, didTimeout = false) => idle.splice(0).forEach((callback) => callback({ timeRemaining: () => timeRemaining, didTimeout }));
@@ -164,7 +170,8 @@ describe('createFrameLoop', () => {
     const client: ComputeClient = { request: () => 1, supersede: () => 1, recycle() {}, crash() {}, dispose() {} };
     const loop = createFrameLoop({
       store, client, local: createLocalCompute(), views, panels: [], view: () => ({ pixelsPerUnit: 300 }), latency: nothing,
-      predictor: createFramePredictor(), requestAnimationFrame: (callback) => frames.push(callback), whenIdle: () => {},
+      predictor: createFramePredictor(),
+    requestAnimationFrame: (callback) => frames.push(callback), whenIdle: () => {},
     });
     const runFrame = (time: number) => frames.splice(0).forEach((callback) => callback(time));
     loop.schedule();

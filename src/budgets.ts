@@ -1,0 +1,44 @@
+/**
+ * Every limit of the app in one place: what a design may hold, how far a curve is refined, how much one core
+ * call may produce or cost, and what the main thread computes itself instead of the worker. A leaf: every layer
+ * reads it and it imports nothing.
+ */
+
+/** Most control points a design may hold. */
+export const MAX_POINTS = 5000;
+/** Largest |coordinate| of a control point. */
+export const MAX_COORDINATE = 1e6;
+/** Highest subdivision level, explicit or 'auto'; also the highest level of the B-basis grid. */
+export const MAX_LEVEL = 12;
+/** Undo steps kept. */
+export const MAX_HISTORY = 200;
+/** Notices kept on screen. */
+export const MAX_NOTICES = 5;
+/** A drawn limit curve has at most this many points (the planner lowers the level to stay under it). */
+export const MAX_CURVE_POINTS = 2 ** 18;
+/** Most level polygons a frame draws: past this they are too dense to tell apart. */
+export const MAX_SHOWN_LEVELS = 6;
+/** Points dragged, moved or inserted are rounded to this grid, so that share links stay short and exact. */
+export const POINT_GRID = 1e-4;
+
+/** No core call may produce more than this many numbers: it would freeze the tab. */
+export const MAX_VALUES = 2 ** 22;
+/** No core call may take more than about this many multiply-adds: a second of work, so that no input can hang the tab. */
+export const MAX_WORK = 2 ** 27;
+
+/**
+ * The main thread's budget for computing a frame itself, in the animation frame that draws it. A frame of at
+ * most SYNC_ALWAYS_VALUES numbers (curve, level polygons and φ together) is always computed there. A larger one
+ * is computed there when it makes at most SYNC_VALUES numbers and the recent compute rate says it takes at most
+ * SYNC_MS. Anything else goes to the worker. The default scene and the 400-point stress scene make about 10^4
+ * numbers, in under a millisecond once the kernels are compiled.
+ */
+export const SYNC_VALUES = 2 ** 17;
+export const SYNC_MS = 4;
+/**
+ * Even at ten times the warm rate (a cold kernel, a busy machine) this many numbers cost a few milliseconds,
+ * while the worker's reply to a key press waits at least a frame: Chromium holds it until the next frame is out.
+ */
+export const SYNC_ALWAYS_VALUES = 2 ** 15;
+/** Frames the compute rate is the median of: one slow frame (a first run, a pre-emption) moves it not at all. */
+export const RATE_SAMPLES = 5;
