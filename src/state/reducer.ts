@@ -20,6 +20,7 @@ import { paramSpecs, schemeError, schemeForChoice, valueError, withParam, type P
 import type { Action, AppState, Design, Level, Scheme } from './types';
 import { sameShow } from './view/show';
 import { controlCause } from './controlCause';
+import { isUndoStep } from './undoPolicy';
 
 function withScheme(design: Design, scheme: Scheme, info?: string): Outcome {
   const error = schemeError(scheme) ?? pointCountError(scheme, design.points.length, design.closed);
@@ -187,6 +188,7 @@ function reduceAction(state: AppState, action: Action): AppState {
       return same ? state : { ...state, view };
     }
   }
+  if (!isUndoStep(action)) return state;
   const outcome = designOutcome(state.design, action, state.recentSchemes);
   if (outcome === null) return state;
   const cause = controlCause(action);
