@@ -1,5 +1,6 @@
 import { curvePoints, type Ends } from '../curve';
-import { checkBoolean, checkFinite, MAX_VALUES } from '../internal/limits';
+import { MAX_VALUES } from '../../budgets';
+import { checkBoolean, checkFinite } from '../internal/limits';
 import { maskInfo } from '../maskInfo';
 import { checkMask } from '../support';
 import type { Mask, Points } from '../types';

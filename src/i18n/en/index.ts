@@ -6,6 +6,7 @@ import element from './element';
 import embed from './embed';
 import curvesIn from './curvesIn';
 import video from './video';
+import schemes from './schemes';
 
 /** The English catalog: the source of every key. Other locales translate it key for key. */
 export const en = {
@@ -17,6 +18,7 @@ export const en = {
   ...embed,
   ...curvesIn,
   ...video,
+  ...schemes,
 };
 
 export type MessageKey = keyof typeof en;

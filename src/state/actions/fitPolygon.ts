@@ -1,4 +1,5 @@
-import { fitControlPolygon, limitCurveDistance, makeMask } from '../../core/index';
+import { fitControlPolygon, limitCurveDistance } from '../../core/index';
+import { makeMask } from '../../schemes/index';
 import { t } from '../../i18n/catalog';
 import { compareCountError } from '../compare/outcome';
 import type { Design, Point } from '../types';

@@ -1,4 +1,4 @@
-import { frac, mi, mn, mo, row, sub, sup, type MathNode } from '../properties/mathTree';
+import { frac, mi, mn, mo, row, sub, sup, type MathNode } from '../../schemes/mathTree';
 
 /** The TeX commands a lesson's $…$ may use, and what they stand for. */
 const SYMBOLS: Readonly<Record<string, string>> = {

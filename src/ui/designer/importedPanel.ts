@@ -1,4 +1,5 @@
-import { limitCurveDistance, makeMask } from '../../core/index';
+import { limitCurveDistance } from '../../core/index';
+import { makeMask } from '../../schemes/index';
 import { t } from '../../i18n/catalog';
 import { MAX_FIT_POINTS } from '../../state/actions/fitPolygon';
 import type { ImportedPath, ImportedSubpath } from '../../state/points/importedPath';

@@ -1,4 +1,4 @@
-import { makeMask } from '../../core/index';
+import { makeMask } from '../../schemes/index';
 import { t } from '../../i18n/catalog';
 import type { AppState } from '../../state/types';
 import { schemeParamsText } from '../format/scheme';

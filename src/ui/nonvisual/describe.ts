@@ -5,7 +5,7 @@ import { parameterAt, type CurveSamples } from '../../state/nonvisual/curveSampl
 import { coefficientLabel } from '../format/coefficient';
 import { drawnUnjoined, limitKind, supportInterval } from '../format/limitKind';
 import { smoothnessText } from '../format/maskInfoRows';
-import { formatNumber } from '../format/number';
+import { formatNumber } from '../../text/number';
 
 /** A node of a description walked like a tree: a sentence, and what it is made of. */
 export interface TreeNode {

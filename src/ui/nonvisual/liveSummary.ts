@@ -5,7 +5,7 @@ import { curveSamples } from '../../state/nonvisual/curveSamples';
 import type { Design, Scheme } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';
 import { drawnUnjoined } from '../format/limitKind';
-import { formatNumber } from '../format/number';
+import { formatNumber } from '../../text/number';
 import { schemeName, schemeParamsText } from '../format/scheme';
 import { inflectionsText, phiNonNegative, shapeWord, smoothnessWords } from './describe';
 

@@ -8,7 +8,7 @@ import type { FrameResult } from '../../worker/protocol';
 import type { EditorView } from '../editor/editor';
 import { keyViewTransform } from '../editor/keyView';
 import { drawnUnjoined } from '../format/limitKind';
-import { formatNumber } from '../format/number';
+import { formatNumber } from '../../text/number';
 import { coefficientLabel } from '../format/coefficient';
 import type { View } from '../view';
 import { createChartBar } from './chartBar';

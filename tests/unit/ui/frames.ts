@@ -1,4 +1,5 @@
-import { limitPoints, makeMask, maskInfo, refinableValues } from '../../../src/core/index';
+import { limitPoints, maskInfo, refinableValues } from '../../../src/core/index';
+import { makeMask } from '../../../src/schemes/index';
 import type { Design } from '../../../src/state/types';
 import type { FrameResult } from '../../../src/worker/protocol';
 

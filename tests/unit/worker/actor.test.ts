@@ -1,5 +1,6 @@
 import { afterEach, describe, expect, it, vi } from 'vitest';
-import { limitPoints, makeMask } from '../../../src/core/index';
+import { limitPoints } from '../../../src/core/index';
+import { makeMask } from '../../../src/schemes/index';
 import { createComputeActor } from '../../../src/worker/actor';
 import type { FrameRequest, WorkerResponse } from '../../../src/worker/protocol';
 import { float64Arrays, frameRequest } from './fixtures';
@@ -76,7 +77,9 @@ describe('createComputeActor', () => {
 
   it('turns any other exception into an ErrorResult instead of letting it escape', () => {
     const { handle, posts, flush } = setup();
-    handle({ ...frameRequest(7), scheme: null } as unknown as FrameRequest);
+    const request = { ...frameRequest(7) };
+    Object.defineProperty(request, 'scheme', { get: () => { throw new TypeError('boom'); } });
+    handle(request as unknown as FrameRequest);
     expect(flush).not.toThrow();
     expect(posts[0]!.response).toMatchObject({ type: 'error', id: 7 });
     expect((posts[0]!.response as { error: string }).error).toMatch(/^The computation failed: /);

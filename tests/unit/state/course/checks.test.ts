@@ -1,5 +1,6 @@
 import { describe, expect, test } from 'vitest';
-import { maskInfo, makeMask } from '../../../../src/core/index';
+import { maskInfo } from '../../../../src/core/index';
+import { makeMask } from '../../../../src/schemes/index';
 import { CHECK_NAMES, checkArgsError, evaluateCheck, taskStatus } from '../../../../src/state/course/checks';
 import type { CheckSpec } from '../../../../src/state/course/lesson';
 import { initialState } from '../../../../src/state/defaults';

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { makeMask, maskInfo } from '../../../../src/core/index';
+import { maskInfo } from '../../../../src/core/index';
+import { makeMask } from '../../../../src/schemes/index';
 import { curveFacts } from '../../../../src/state/nonvisual/curveFacts';
 import type { CurveSamples } from '../../../../src/state/nonvisual/curveSamples';
 import { curveTree, inflectionsText, markerText, maskTree, phiTree } from '../../../../src/ui/nonvisual/describe';
