@@ -36,6 +36,13 @@ import { createCompareToggle } from './ui/compare/compareToggle';
 import { connectLinkSync } from './ui/link/linkSync';
 import { connectTabSession } from './ui/tabs/tabSession';
 import type { Dispatch, View } from './ui/view';
+import { activateLocale, resolveLocale } from './i18n/locales';
+import { locale, t } from './i18n/catalog';
+import { langOfLink } from './state/link/langKey';
+
+// The page's words are chosen before anything says one: lang= in the link, then the browser's languages, then English.
+await activateLocale(resolveLocale(langOfLink(location.hash), navigator.languages)).catch(() => activateLocale('en'));
+document.documentElement.lang = locale();
 
 // The view keys (present, embed) are split off the link first: the design's reader never sees them.
 const link = splitViewOptions(location.hash);
@@ -44,7 +51,7 @@ const startup = startupDesign(link.rest, storage);
 const initial = initialState(startup.design);
 const store = createStore({ ...initial, view: { ...initial.view, ...link.view } });
 if (startup.notice) store.dispatch({ type: 'notify', kind: startup.notice.kind, text: startup.notice.text });
-if (link.error) store.dispatch({ type: 'notify', kind: 'warning', text: `The link's view was not applied: ${link.error}` });
+if (link.error) store.dispatch({ type: 'notify', kind: 'warning', text: t('notices.viewNotApplied', { error: link.error }) });
 const viewLink = createViewLink(window, link.view);
 const startChunks = loadForStart(store.getState(), startup.extras);
 
@@ -67,7 +74,7 @@ const phiChart = createPhiChart(layout.phi);
 const notifyError = (text: string): void => dispatch({ type: 'notify', kind: 'error', text });
 // A worker may be started from a listener's work: the notice waits for the microtask after it.
 const workerFallback = (reason: string): void =>
-  queueMicrotask(() => dispatch({ type: 'notify', kind: 'warning', cause: 'worker-fallback', text: `Web workers could not be started here (${reason}). Ripplet computes on this page instead, within the same limits; large scenes may respond more slowly.` }));
+  queueMicrotask(() => dispatch({ type: 'notify', kind: 'warning', cause: 'worker-fallback', text: t('notices.workerFallback', { reason }) }));
 const spawnFrames = () => spawnWorker(workerFallback);
 const jobs = createJobClient(() => spawnJobWorker(workerFallback));
 const compare = createLazyCompareSide(layout, { store, dispatch, spawn: spawnFrames, jobs, notify: notifyError });
@@ -92,6 +99,13 @@ const views: View[] = [
     storage,
     onLoad: () => editor.requestFit(),
     views: { editor: layout.editor, phi: layout.phi, mask: layout.mask },
+    onLanguage: () => {
+      // The link and the autosave hold the state: written now, they bring it back in the new language.
+      hashWriter.update(store.getState().design, currentExtras(store.getState()));
+      hashWriter.flush();
+      designWrites.flush();
+      location.reload();
+    },
   }),
 ];
 const panels: View[] = [editorLegend, ...createDetailPanels(layout, teach, { atOnce: startChunks !== null })];
@@ -140,7 +154,7 @@ connectLinkSync(window, store, dispatch, startup.extras ?? null, storage);
 bindShortcuts(window, dispatch);
 keepDrawingWhenPrinted(layout.editor);
 registerServiceWorker(window, () =>
-  dispatch({ type: 'notify', kind: 'info', cause: 'new-build', text: 'A new version of Ripplet is installed. This tab keeps working as it is; reload the page to use the new version.' }),
+  dispatch({ type: 'notify', kind: 'info', cause: 'new-build', text: t('notices.newBuild') }),
 );
 
 // The first frame is computed in a task of its own, between the page's building and the frame that draws it.

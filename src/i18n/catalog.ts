@@ -5,19 +5,38 @@ export type { MessageKey };
 /** A message: plain text, or plural forms chosen by Intl.PluralRules on the `count` variable. */
 export type Message = string | (Readonly<Partial<Record<Intl.LDMLPluralRule, string>>> & { readonly other: string });
 export type Catalog = Readonly<Record<MessageKey, Message>>;
+export type Messages = Readonly<Partial<Record<MessageKey, Message>>>;
 export type Vars = Readonly<Record<string, string | number>>;
 
 let tag = 'en';
-let active: Readonly<Partial<Record<MessageKey, Message>>> = en;
+let active: Messages = en;
 let plurals = new Intl.PluralRules(tag);
-let numbers = new Intl.NumberFormat(tag);
+let numbers = new Intl.NumberFormat(tag, { maximumFractionDigits: 4 });
+let lists = new Intl.ListFormat(tag, { type: 'conjunction' });
+let decorate: ((text: string) => string) | null = null;
+// English of the features that arrive in a lazy chunk: each chunk adds its own (addEnglish), so that the first
+// download carries only the words of the first frame.
+const english: Partial<Record<MessageKey, Message>> = { ...en };
 
-/** Makes `messages` the catalog that t() reads; a key it lacks falls back to English. */
-export function useCatalog(locale: string, messages: Readonly<Partial<Record<MessageKey, Message>>>): void {
+/** Makes `messages` the catalog that t() reads; a key it lacks falls back to English (through `transform`, if given). */
+export function useCatalog(locale: string, messages: Messages, transform: ((text: string) => string) | null = null): void {
   tag = locale;
   active = messages;
-  plurals = new Intl.PluralRules(locale);
-  numbers = new Intl.NumberFormat(locale);
+  decorate = transform;
+  const intlTag = Intl.PluralRules.supportedLocalesOf(locale).length > 0 ? locale : 'en';
+  plurals = new Intl.PluralRules(intlTag);
+  numbers = new Intl.NumberFormat(intlTag, { maximumFractionDigits: 4 });
+  lists = new Intl.ListFormat(intlTag, { type: 'conjunction' });
+}
+
+/** Adds English messages that arrived in a lazy chunk. */
+export function addEnglish(messages: Messages): void {
+  Object.assign(english, messages);
+}
+
+/** Every English message known so far (the first download's and the lazy chunks' that have arrived). */
+export function englishMessages(): Messages {
+  return english;
 }
 
 export function locale(): string {
@@ -26,13 +45,26 @@ export function locale(): string {
 
 /** The text of `key` in the active locale, with each {name} replaced by vars.name (numbers formatted there). */
 export function t(key: MessageKey, vars: Vars = {}): string {
-  const message = active[key] ?? en[key];
-  const text = typeof message === 'string' ? message : pluralForm(message, vars.count);
+  const own = active[key];
+  const message = own ?? english[key] ?? key;
+  const chosen = typeof message === 'string' ? message : pluralForm(message, vars.count);
+  const text = own === undefined && decorate !== null ? decorate(chosen) : chosen;
   return text.replace(/\{(\w+)\}/g, (whole, name: string) => {
     const value = vars[name];
     if (value === undefined) return whole;
-    return typeof value === 'number' ? numbers.format(value) : value;
+    return typeof value === 'number' ? num(value) : value;
   });
+}
+
+/** A number as the active locale writes it, with the true minus sign (−) of the rest of the page. */
+export function num(value: number, digits?: number): string {
+  const format = digits === undefined ? numbers : new Intl.NumberFormat(numbers.resolvedOptions().locale, { maximumFractionDigits: digits });
+  return format.format(value).replace(/-/g, '−');
+}
+
+/** "a, b and c" in the active locale. */
+export function list(items: readonly string[]): string {
+  return lists.format(items);
 }
 
 function pluralForm(message: Exclude<Message, string>, count: string | number | undefined): string {

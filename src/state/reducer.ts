@@ -187,7 +187,7 @@ function reduceAction(state: AppState, action: Action): AppState {
     }
     case 'setView': {
       const view = { ...state.view, ...action.view };
-      const same = view.present === state.view.present && view.embed === state.view.embed && sameShow(view.show, state.view.show);
+      const same = view.present === state.view.present && view.embed === state.view.embed && view.lang === state.view.lang && sameShow(view.show, state.view.show);
       return same ? state : { ...state, view };
     }
   }

@@ -16,9 +16,11 @@ export const DEFAULT_VIEW: ViewOptions = Object.freeze({ present: false, embed: 
 export interface ViewState extends ViewOptions {
   /** The views the lecturer chose; null: what the open figure is about (view/show.ts). */
   readonly show: readonly ShowView[] | null;
+  /** The language the link asks for (lang=it), or null: the browser's languages decide (i18n/locales.ts). */
+  readonly lang: string | null;
 }
 
-export const DEFAULT_VIEW_STATE: ViewState = Object.freeze({ ...DEFAULT_VIEW, show: null });
+export const DEFAULT_VIEW_STATE: ViewState = Object.freeze({ ...DEFAULT_VIEW, show: null, lang: null });
 
 export type ViewKey = keyof ViewOptions;
 const VIEW_KEYS: readonly ViewKey[] = ['present', 'embed'];

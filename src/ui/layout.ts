@@ -1,5 +1,6 @@
 import { foldCard } from './fold';
 import { watchScrollEdges } from './scrollEdges';
+import { t } from '../i18n/catalog';
 
 /** The page's regions; each view draws into one of them. */
 export interface Layout {
@@ -29,8 +30,6 @@ export interface Layout {
 }
 
 export const APP_NAME = 'Ripplet';
-export const INTRODUCTION =
-  'Drag the control points, change h, and watch the curve, the refinable function φ and the mask follow.';
 
 /**
  * Builds the page inside root. The document order is the reading order of a phone: the editor, the sliders, φ and
@@ -57,8 +56,8 @@ export function createLayout(root: HTMLElement): Layout {
   const header = element('header', 'app-header', app);
   const title = element('div', 'app-title', header);
   element('h1', 'app-name', title).textContent = APP_NAME;
-  element('p', 'app-intro', title).textContent = INTRODUCTION;
-  const toolbar = region('div', 'toolbar', 'Toolbar', header);
+  element('p', 'app-intro', title).textContent = t('layout.intro');
+  const toolbar = region('div', 'toolbar', t('layout.toolbar'), header);
   toolbar.setAttribute('role', 'toolbar');
   const hints = element('div', 'app-hints', header);
 
@@ -66,23 +65,23 @@ export function createLayout(root: HTMLElement): Layout {
 
   const main = element('main', 'app-main', app);
   const stage = element('div', 'stage', main);
-  const editor = region('section', 'editor', 'Editor', stage);
+  const editor = region('section', 'editor', t('layout.editor'), stage);
   const figure = element('div', 'stage-figure', stage);
-  const controls = region('section', 'panel controls', 'Controls', main);
+  const controls = region('section', 'panel controls', t('layout.controls'), main);
   // The charts' sections stay unnamed: their SVGs carry the names, and a second name holding the same words would
   // make a label lookup ambiguous.
-  const side = region('aside', 'side', 'Details', main);
+  const side = region('aside', 'side', t('layout.details'), main);
   // A scroll box must be reachable from the keyboard, or its lower half cannot be read without a mouse.
   side.tabIndex = 0;
   const phi = element('section', 'panel chart phi-chart', side);
   const mask = element('section', 'panel chart mask-chart', side);
-  const properties = region('section', 'panel properties', 'Properties', side);
-  foldCard(properties, 'Properties', { headingClass: 'properties-title', closedWhenNarrow: true });
+  const properties = region('section', 'panel properties', t('layout.properties'), side);
+  foldCard(properties, t('layout.properties'), { headingClass: 'properties-title', closedWhenNarrow: true });
   // After the first editor's regions, so that a phone reads the second editor, its sliders and charts after them.
   const compare = element('div', 'second-side', main);
   compare.hidden = true;
 
-  const teaching = region('section', 'lessons', 'Teaching', app);
+  const teaching = region('section', 'lessons', t('layout.teaching'), app);
   // Their headings stand from the start: the cards are as tall before their code arrives as they will be closed.
   const lesson = (className: string, title: string): HTMLElement => {
     const node = element('div', `lesson ${className}`, teaching);
@@ -90,11 +89,11 @@ export function createLayout(root: HTMLElement): Layout {
     return node;
   };
   const lessons = {
-    gallery: lesson('lesson-gallery', 'Figures'),
-    analysis: lesson('lesson-analysis', 'Function and B-basis'),
-    shape: lesson('lesson-shape', 'Shape checks'),
+    gallery: lesson('lesson-gallery', t('layout.figures')),
+    analysis: lesson('lesson-analysis', t('layout.analysis')),
+    shape: lesson('lesson-shape', t('layout.shape')),
   };
-  const tools = region('section', 'designer-tools', 'Design tools', app);
+  const tools = region('section', 'designer-tools', t('layout.tools'), app);
 
   watchScrollEdges([controls, side]);
 

@@ -2,6 +2,7 @@ import { select, type Selection } from 'd3-selection';
 import type { Notice } from '../state/types';
 import { createNoticeTimers } from './noticeTimers';
 import type { Dispatch, View } from './view';
+import { t } from '../i18n/catalog';
 
 /**
  * The state's notices: errors in a role="alert" region, info and warnings in a polite role="status" region,
@@ -31,8 +32,8 @@ export function createNotices(container: HTMLElement, dispatch: Dispatch): View 
           .append('button')
           .attr('type', 'button')
           .attr('class', 'notice-dismiss')
-          .attr('aria-label', 'Dismiss')
-          .attr('title', 'Dismiss')
+          .attr('aria-label', t('notices.dismiss'))
+          .attr('title', t('notices.dismiss'))
           .text('×')
           .on('click', (event: MouseEvent, d) => dispatch({ type: 'dismiss', id: d.id }, event));
         return notice;

@@ -1,8 +1,20 @@
 import common from './common';
+import layout from './layout';
+import notices from './notices';
+import toolbar from './toolbar';
+import modes from './modes';
+import type late from '../late';
 
-/** The English catalog: the source of every key. Other locales translate it key for key. */
+/**
+ * The English catalog of the first download: the source of every key. Other locales translate it key for key.
+ * The words of the lazy chunks' views are English too, in files of their own (../late.ts), added when they arrive.
+ */
 export const en = {
   ...common,
+  ...layout,
+  ...notices,
+  ...toolbar,
+  ...modes,
 };
 
-export type MessageKey = keyof typeof en;
+export type MessageKey = keyof typeof en | keyof typeof late;

@@ -1,6 +1,7 @@
 import type { ExtraKey, SomeExtraKey } from './extraKey';
 import { figureKey } from './figureKey';
 import { functionKey, intervalKey } from './functionKeys';
+import { langKey } from './langKey';
 import { showKey } from './showKey';
 import { sweepKey } from './sweepKey';
 import { bBasisKey, cascadeKey, combKey, iterationsKey } from './teachKeys';
@@ -22,6 +23,7 @@ export const EXTRA_KEYS = {
   bbasis: bBasisKey,
   comb: combKey,
   show: showKey,
+  lang: langKey,
 } as const satisfies Record<string, SomeExtraKey>;
 
 export type ExtraName = keyof typeof EXTRA_KEYS;

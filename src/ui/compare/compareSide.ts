@@ -28,6 +28,8 @@ import { createIterationLayer } from '../teach/iterationLayer';
 import { createOverlayLayer } from '../teach/overlayLayer';
 import { createPanelOperator } from '../teach/panelOperator';
 import { createCompareFrames } from './compareFrames';
+// The English of this chunk's views arrives with them.
+import '../../i18n/late';
 
 /** What each side is called, on the page and in accessible names: the papers' left and right panels. */
 export const SIDE_WORDS = { primary: 'Left', compare: 'Right', suffix: ' (right)' } as const;

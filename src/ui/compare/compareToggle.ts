@@ -3,8 +3,7 @@ import type { AppState } from '../../state/types';
 import { textButton } from '../dom';
 import { setAttr } from '../draw/domWrites';
 import type { Dispatch, View } from '../view';
-
-const TITLE = 'Side by side: a second editor on the same polygon, with a scheme of its own (compare= in the link)';
+import { t } from '../../i18n/catalog';
 
 /**
  * The Compare button: side by side on (the second editor opens with the current scheme's B-spline, or a ripplet
@@ -20,8 +19,8 @@ export function createCompareToggle(
     options.dispatch({ type: 'setCompare', scheme: design.compare === undefined ? defaultCompareScheme(design.scheme) : null }, event);
   };
   const buttons = parents.map((parent) => {
-    const button = textButton(parent, 'Compare', 'side-by-side-toggle', toggle);
-    button.title = TITLE;
+    const button = textButton(parent, t('modes.compare'), 'side-by-side-toggle', toggle);
+    button.title = t('modes.compare.title');
     return button;
   });
   return {

@@ -2,6 +2,7 @@ import type { Layout } from '../layout';
 import { compareChunk } from '../lazy/chunks';
 import { lazyView } from '../lazy/lazyView';
 import type { CompareSideOptions, CompareSideView } from './compareSide';
+import { t } from '../../i18n/catalog';
 
 /**
  * Side by side with its code loaded on first use (compareChunk): built as soon as the chunk is there, asked for
@@ -11,7 +12,7 @@ export function createLazyCompareSide(layout: Layout, options: CompareSideOption
   let side: CompareSideView | null = null;
   const view = lazyView({
     chunk: compareChunk,
-    what: 'Side by side',
+    what: t('modes.sideBySide'),
     needed: (state) => state.design.compare !== undefined,
     // The second editor is built as soon as it can be: it was asked for, by a click or a link.
     atOnce: true,

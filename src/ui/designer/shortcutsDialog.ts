@@ -1,5 +1,7 @@
 import { appendElement, uniqueId } from '../dom';
 import { SHORTCUTS } from './shortcutList';
+// The English of this chunk's views arrives with them.
+import '../../i18n/late';
 
 export interface ShortcutsDialog {
   open(): void;

@@ -3,6 +3,7 @@ import type { TeachContext } from '../teach/context';
 import type { View } from '../view';
 import { detailsChunk } from './chunks';
 import { lazyView } from './lazyView';
+import { t } from '../../i18n/catalog';
 
 type Details = Awaited<ReturnType<typeof detailsChunk.load>>;
 
@@ -16,10 +17,10 @@ export function createDetailPanels(layout: Layout, teach: TeachContext, options:
     lazyView({ chunk: detailsChunk, what, container, build, atOnce: options.atOnce });
   const { gallery, analysis, shape } = layout.lessons;
   return [
-    panel('The Properties panel', layout.properties, (m) => m.createProperties(layout.properties)),
-    panel('The Figures panel', gallery, (m) => m.createLessonsPanel(gallery, teach)),
-    panel('The Function and B-basis panel', analysis, (m) => m.createAnalysisPanel(analysis, teach)),
-    panel('The Shape checks panel', shape, (m) => m.createShapePanel(shape, teach)),
-    panel('The figure’s S f chart', layout.editor, (m) => m.createPanelOperator(layout.editor, teach, { name: (state) => (state.design.compare === undefined ? 'Operator S f of the figure' : 'Operator S f (left)'), channel: 'panel-operator', panel: 'left' })),
+    panel(t('layout.panel.properties'), layout.properties, (m) => m.createProperties(layout.properties)),
+    panel(t('layout.panel.figures'), gallery, (m) => m.createLessonsPanel(gallery, teach)),
+    panel(t('layout.panel.analysis'), analysis, (m) => m.createAnalysisPanel(analysis, teach)),
+    panel(t('layout.panel.shape'), shape, (m) => m.createShapePanel(shape, teach)),
+    panel(t('layout.panel.operator'), layout.editor, (m) => m.createPanelOperator(layout.editor, teach, { name: (state) => (state.design.compare === undefined ? t('layout.operator.figure') : t('layout.operator.left')), channel: 'panel-operator', panel: 'left' })),
   ];
 }

@@ -1,7 +1,8 @@
+import { t } from '../../i18n/catalog';
 /** What the user reads when a chunk of the app's code did not arrive: what is missing, why, and what to do. */
 export function loadErrorText(what: string, error: unknown): string {
   const reason = error instanceof Error ? error.message : String(error);
-  return `${what} could not be loaded (${reason}). Check the connection and reload the page.`;
+  return t('layout.loadError', { what, reason });
 }
 
 /**
@@ -19,7 +20,7 @@ export function showLoadError(container: HTMLElement, text: string): void {
     const reload = doc.createElement('button');
     reload.type = 'button';
     reload.className = 'load-error-reload';
-    reload.textContent = 'Reload';
+    reload.textContent = t('layout.reload');
     reload.addEventListener('click', () => doc.defaultView?.location.reload());
     message.append(words, ' ', reload);
     container.append(message);

@@ -6,6 +6,7 @@ import type { KeyValueStorage } from '../../state/storage';
 import type { Store } from '../../state/store';
 import { splitViewOptions, withViewOptions } from '../../state/viewOptions';
 import type { Dispatch } from '../view';
+import { t } from '../../i18n/catalog';
 
 /**
  * The one way in for links. A link opened at start (its view keys: the store began with its design), pasted
@@ -40,7 +41,7 @@ export function connectLinkSync(page: Window, store: Store, dispatch: Dispatch, 
       if (kept !== null) dispatch({ type: 'notify', kind: kept.kind, text: kept.text, cause: 'link-replaced' });
       return;
     }
-    dispatch({ type: 'notify', kind: 'error', text: `The link was not opened: ${clause(link.error)}. The design stays as it was.`, cause: LINK_CAUSE });
+    dispatch({ type: 'notify', kind: 'error', text: t('notices.linkNotOpened', { error: clause(link.error) }), cause: LINK_CAUSE });
     page.history.replaceState(page.history.state, '', withViewOptions(stateLink(store.getState()), store.getState().view));
   });
 }

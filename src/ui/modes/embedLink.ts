@@ -1,6 +1,7 @@
 import type { AppState, Design } from '../../state/types';
 import { designAddress } from './shareEmbed';
 import { setFlag } from '../draw/domWrites';
+import { t } from '../../i18n/catalog';
 
 /** In an embed, a link that opens the design in the full app, in a new tab; its address follows the design. */
 export function createEmbedLink(controls: HTMLElement): { render(state: AppState): void } {
@@ -9,7 +10,7 @@ export function createEmbedLink(controls: HTMLElement): { render(state: AppState
   link.className = 'embed-open';
   link.target = '_blank';
   link.rel = 'noopener';
-  link.textContent = 'Open in Ripplet';
+  link.textContent = t('modes.openInRipplet');
   link.hidden = true;
   controls.append(link);
   let drawn: Design | null = null;

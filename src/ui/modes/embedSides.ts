@@ -1,6 +1,7 @@
 import type { AppState } from '../../state/types';
 import { setAttr, setFlag } from '../draw/domWrites';
 import { textButton } from '../dom';
+import { t } from '../../i18n/catalog';
 
 /** Below this frame size two drawings side by side are too small to drag in: an embed shows one at a time. */
 export const TWO_DRAWINGS_MIN = { width: 640, height: 400 } as const;
@@ -16,7 +17,7 @@ export function createEmbedSides(app: HTMLElement, main: HTMLElement): { render(
   const group = doc.createElement('div');
   group.className = 'embed-sides';
   group.setAttribute('role', 'group');
-  group.setAttribute('aria-label', 'Panel shown');
+  group.setAttribute('aria-label', t('modes.panelShown'));
   group.hidden = true;
   main.prepend(group);
   let side: EmbedSide = 'left';
@@ -24,7 +25,7 @@ export function createEmbedSides(app: HTMLElement, main: HTMLElement): { render(
     side = next;
     draw();
   };
-  const buttons = { left: textButton(group, 'Left', 'embed-side', () => choose('left')), right: textButton(group, 'Right', 'embed-side', () => choose('right')) };
+  const buttons = { left: textButton(group, t('modes.left'), 'embed-side', () => choose('left')), right: textButton(group, t('modes.right'), 'embed-side', () => choose('right')) };
   const draw = (): void => {
     setAttr(app, 'data-embed-side', side);
     for (const [name, button] of Object.entries(buttons)) setAttr(button, 'aria-pressed', String(name === side));

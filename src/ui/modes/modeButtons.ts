@@ -3,12 +3,13 @@ import { createLinkCopier } from '../toolbar/copyLink';
 import type { AppState } from '../../state/types';
 import { textButton } from '../dom';
 import { embedSnippetFor } from './shareEmbed';
+import { t } from '../../i18n/catalog';
 
-const EMBED_WORDS = {
-  field: 'Embed code',
-  copied: 'Embed code copied: paste the <iframe> into a web page or a course page',
-  selected: 'The embed code is selected in the field beside the toolbar: press Ctrl+C (⌘C) to copy it',
-};
+const embedWords = () => ({
+  field: t('modes.embedCode'),
+  copied: t('modes.embedCopied'),
+  selected: t('modes.embedSelected'),
+});
 
 /** The toolbar's view group: Present (presentation mode) and Embed (copies an <iframe> of the current design); returns the group. */
 export function createModeButtons(toolbar: HTMLElement, options: {
@@ -20,14 +21,14 @@ export function createModeButtons(toolbar: HTMLElement, options: {
   const group = doc.createElement('div');
   group.className = 'toolbar-group';
   group.setAttribute('role', 'group');
-  group.setAttribute('aria-label', 'View');
+  group.setAttribute('aria-label', t('modes.group.view'));
   // Under the toolbar's More on a phone; beside Undo and Redo from a tablet's width up (toolbar.css).
   group.dataset.fold = 'phone';
   toolbar.append(group);
-  const present = textButton(group, 'Present', 'present-button', (event) => options.present(event));
-  present.title = 'Presentation mode: the editor fills the screen, in large type (present=1 in the link; Escape leaves)';
-  const copy = createLinkCopier(group, options.notify, EMBED_WORDS);
-  const embed = textButton(group, 'Embed', 'embed-button', () => copy(embedSnippetFor(doc.location, options.getState())));
-  embed.title = 'Copy an <iframe> that shows this design, with its sliders, in another page (embed=1 in the link)';
+  const present = textButton(group, t('modes.present'), 'present-button', (event) => options.present(event));
+  present.title = t('modes.present.title');
+  const copy = createLinkCopier(group, options.notify, embedWords());
+  const embed = textButton(group, t('modes.embed'), 'embed-button', () => copy(embedSnippetFor(doc.location, options.getState())));
+  embed.title = t('modes.embed.title');
   return group;
 }

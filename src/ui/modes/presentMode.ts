@@ -7,6 +7,7 @@ import type { Fullscreen } from './fullscreen';
 import { presentGrid } from './presentGrid';
 import { createPresentShow } from './presentShow';
 import { createPresentSlides } from './presentSlides';
+import { t } from '../../i18n/catalog';
 
 export interface PresentMode {
   /** The presentation bar (Leave presentation, Fullscreen), for other views' buttons in this mode. */
@@ -27,7 +28,7 @@ export function createPresentMode(app: HTMLElement, stage: HTMLElement, dispatch
   const bar = doc.createElement('div');
   bar.className = 'present-bar';
   bar.setAttribute('role', 'group');
-  bar.setAttribute('aria-label', 'Presentation');
+  bar.setAttribute('aria-label', t('modes.presentation'));
   bar.hidden = true;
   stage.prepend(bar);
   const leave = (event?: Event): void => {
@@ -35,9 +36,9 @@ export function createPresentMode(app: HTMLElement, stage: HTMLElement, dispatch
     fullscreen.exit();
     dispatch({ type: 'setView', view: { present: false } }, event);
   };
-  const leaveButton = textButton(bar, 'Leave presentation', 'present-leave', (event) => leave(event));
-  leaveButton.title = 'Leave presentation mode (Escape)';
-  const fullscreenButton = textButton(bar, 'Fullscreen', 'present-fullscreen', () => {
+  const leaveButton = textButton(bar, t('modes.leave'), 'present-leave', (event) => leave(event));
+  leaveButton.title = t('modes.leave.title');
+  const fullscreenButton = textButton(bar, t('modes.fullscreen'), 'present-fullscreen', () => {
     if (fullscreen.isOn()) {
       fullscreenByMode = false;
       fullscreen.exit();

@@ -1,7 +1,8 @@
-import { normalShow, SHOW_LABELS, SHOW_VIEWS, shownViews, type ShowView } from '../../state/view/show';
+import { normalShow, SHOW_VIEWS, shownViews, type ShowView } from '../../state/view/show';
 import type { AppState } from '../../state/types';
 import { uniqueId } from '../dom';
 import type { Dispatch } from '../view';
+import { t } from '../../i18n/catalog';
 
 /**
  * The Show choice of presentation mode: which views are projected (the curve, the mask, φ, S f). Its default is
@@ -12,7 +13,7 @@ export function createPresentShow(parent: HTMLElement, dispatch: Dispatch): { re
   const group = doc.createElement('fieldset');
   group.className = 'present-show';
   const legend = doc.createElement('legend');
-  legend.textContent = 'Show';
+  legend.textContent = t('modes.show');
   group.append(legend);
   parent.append(group);
   const boxes = new Map<ShowView, HTMLInputElement>();
@@ -23,7 +24,7 @@ export function createPresentShow(parent: HTMLElement, dispatch: Dispatch): { re
     box.type = 'checkbox';
     box.id = uniqueId(`show-${view}`);
     box.value = view;
-    label.append(box, doc.createTextNode(SHOW_LABELS[view]));
+    label.append(box, doc.createTextNode(t(`modes.show.${view}`)));
     group.append(label);
     boxes.set(view, box);
   }

@@ -3,6 +3,7 @@ import type { AppState } from '../../state/types';
 import { textButton } from '../dom';
 import { setAttr, setText } from '../draw/domWrites';
 import type { Dispatch } from '../view';
+import { t } from '../../i18n/catalog';
 
 /** The figure `step` slides from the open one (the gallery's order, round the end); with none open, the first or last. */
 export function slideAfter(figure: string | null, step: 1 | -1): string {
@@ -26,19 +27,19 @@ export function createPresentSlides(parent: HTMLElement, dispatch: Dispatch, get
   const group = doc.createElement('div');
   group.className = 'present-slides';
   group.setAttribute('role', 'group');
-  group.setAttribute('aria-label', 'Figures');
+  group.setAttribute('aria-label', t('modes.figures'));
   parent.append(group);
   const go = (step: 1 | -1, event: Event): void => {
     dispatch({ type: 'openFigure', figure: slideAfter(getState().teach.lessons.figure, step) }, event);
     dispatch({ type: 'setView', view: { show: null } }, event);
   };
-  const previous = textButton(group, 'Previous figure', 'present-previous', (event) => go(-1, event));
-  previous.title = 'The previous figure of the papers (←)';
+  const previous = textButton(group, t('modes.previous'), 'present-previous', (event) => go(-1, event));
+  previous.title = t('modes.previous.title');
   const position = doc.createElement('span');
   position.className = 'present-position';
   group.append(position);
-  const next = textButton(group, 'Next figure', 'present-next', (event) => go(1, event));
-  next.title = 'The next figure of the papers (→)';
+  const next = textButton(group, t('modes.next'), 'present-next', (event) => go(1, event));
+  next.title = t('modes.next.title');
 
   doc.defaultView?.addEventListener('keydown', (event) => {
     if (!getState().view.present || event.defaultPrevented || event.altKey || event.ctrlKey || event.metaKey || event.shiftKey) return;

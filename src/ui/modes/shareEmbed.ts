@@ -4,6 +4,7 @@ import { withViewOptions, type ViewOptions } from '../../state/viewOptions';
 import { schemeName, schemeParamsText } from '../format/scheme';
 import { linkWithHash } from '../toolbar/copyLink';
 import { embedSnippet } from './embedSnippet';
+import { t } from '../../i18n/catalog';
 
 /** The address of the app showing the state's design (and its figure and sweep), with the given view keys. */
 export function designAddress(location: Pick<Location, 'href' | 'hash'>, state: AppState, view: ViewOptions): string {
@@ -13,6 +14,6 @@ export function designAddress(location: Pick<Location, 'href' | 'hash'>, state: 
 /** The <iframe> snippet that embeds the state's design: editor and sliders only, 800 × 450. */
 export function embedSnippetFor(location: Pick<Location, 'href' | 'hash'>, state: AppState): string {
   const { scheme } = state.design;
-  const title = `Ripplet: ${schemeName(scheme)} subdivision curve, ${schemeParamsText(scheme)}`;
+  const title = t('modes.embedTitle', { scheme: schemeName(scheme), params: schemeParamsText(scheme) });
   return embedSnippet(designAddress(location, state, { present: false, embed: true }), title);
 }

@@ -1,4 +1,5 @@
 import type { Notice } from '../../state/types';
+import { t } from '../../i18n/catalog';
 
 export type Notify = (kind: Notice['kind'], text: string) => void;
 
@@ -15,17 +16,17 @@ export interface CopyWords {
   readonly selected: string;
 }
 
-const LINK_WORDS: CopyWords = {
-  field: 'Share link',
-  copied: 'Link copied',
-  selected: 'The link is selected in the field beside the toolbar: press Ctrl+C (⌘C) to copy it',
-};
+const linkWords = (): CopyWords => ({
+  field: t('toolbar.shareLink'),
+  copied: t('toolbar.linkCopied'),
+  selected: t('toolbar.linkSelected'),
+});
 
 /**
  * Copies a link (or other text) to the clipboard. Where the Clipboard API is missing or refused, the text is put in
  * a visible, selected text field (and copied from there when the browser still allows it).
  */
-export function createLinkCopier(parent: HTMLElement, notify: Notify, words: CopyWords = LINK_WORDS): (link: string) => void {
+export function createLinkCopier(parent: HTMLElement, notify: Notify, words: CopyWords = linkWords()): (link: string) => void {
   const doc = parent.ownerDocument;
   const field = doc.createElement('input');
   field.type = 'text';

@@ -4,6 +4,7 @@ import type { ImportTarget } from './importFile';
 import { createImportProgress } from './importProgress';
 import { fileToolsChunk } from '../lazy/chunks';
 import { withChunk } from '../lazy/withChunk';
+import { t } from '../../i18n/catalog';
 
 function holdsFiles(event: DragEvent): boolean {
   return event.dataTransfer?.types.includes('Files') ?? false;
@@ -26,7 +27,7 @@ export function createJsonImport(button: HTMLButtonElement, page: Window, target
   // The reading of the file arrives after the first frame (fileTools.ts); a file chosen before then waits for it.
   let client: ImportClient | null = null;
   const open = (file: File): void =>
-    withChunk(fileToolsChunk, `The file ${quoted(file.name)} was not opened: the JSON import`, (text) => target.notify('error', text), ({ importFile, createImportClient }) => {
+    withChunk(fileToolsChunk, t('toolbar.fileNotOpened.import', { file: quoted(file.name) }), (text) => target.notify('error', text), ({ importFile, createImportClient }) => {
       client ??= createImportClient();
       void importFile(file, target, client, progress);
     });
@@ -50,9 +51,9 @@ export function createJsonImport(button: HTMLButtonElement, page: Window, target
     const files = [...(event.dataTransfer?.files ?? [])];
     const file = files[0];
     if (file === undefined) return;
-    if (files.length > 1) target.notify('warning', `Only one file can be opened at a time; opening ${quoted(file.name)}`);
+    if (files.length > 1) target.notify('warning', t('toolbar.oneFile', { file: quoted(file.name) }));
     if (!/\.json$/i.test(file.name) && file.type !== 'application/json') {
-      target.notify('error', `The file ${quoted(file.name)} was not opened: only "ripplet/1" .json files can be dropped here`);
+      target.notify('error', t('toolbar.fileNotOpened.type', { file: quoted(file.name) }));
       return;
     }
     open(file);

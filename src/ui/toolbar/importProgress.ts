@@ -1,4 +1,5 @@
 import type { ImportProgress } from './importClient';
+import { t } from '../../i18n/catalog';
 
 /** Files at least this large show their progress; smaller ones are read before anyone could look. */
 export const PROGRESS_FROM_BYTES = 2 ** 20;
@@ -18,7 +19,7 @@ export function createImportProgress(after: HTMLElement): ImportProgressView {
   box.className = 'toolbar-progress';
   box.hidden = true;
   const bar = doc.createElement('progress');
-  bar.setAttribute('aria-label', 'Import progress');
+  bar.setAttribute('aria-label', t('toolbar.importProgress'));
   const text = doc.createElement('span');
   text.className = 'toolbar-progress-text';
   text.setAttribute('role', 'status');
@@ -33,16 +34,16 @@ export function createImportProgress(after: HTMLElement): ImportProgressView {
       box.hidden = false;
       bar.max = file.size;
       bar.value = 0;
-      text.textContent = `Reading ${file.name}: 0 of ${megabytes(file.size)} MB`;
+      text.textContent = t('toolbar.reading', { file: file.name, loaded: '0', total: megabytes(file.size) });
     },
     update(file, progress) {
       if (file !== shown) return;
       if (progress.phase === 'reading') {
         bar.value = progress.loaded;
-        text.textContent = `Reading ${file.name}: ${megabytes(progress.loaded)} of ${megabytes(progress.total)} MB`;
+        text.textContent = t('toolbar.reading', { file: file.name, loaded: megabytes(progress.loaded), total: megabytes(progress.total) });
       } else {
         bar.removeAttribute('value');
-        text.textContent = `Checking ${file.name} …`;
+        text.textContent = t('toolbar.checking', { file: file.name });
       }
     },
     end(file) {

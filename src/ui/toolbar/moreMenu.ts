@@ -1,5 +1,6 @@
 import { textButton, uniqueId } from '../dom';
 import { setAttr } from '../draw/domWrites';
+import { t } from '../../i18n/catalog';
 
 /**
  * The toolbar's More button: on a narrow screen the toolbar keeps one row (Undo, Redo and, on a tablet, the View
@@ -9,8 +10,8 @@ import { setAttr } from '../draw/domWrites';
  */
 export function createMoreMenu(toolbar: HTMLElement): { readonly keepLast: () => void } {
   const doc = toolbar.ownerDocument;
-  const more = textButton(toolbar, 'More', 'toolbar-more', () => setOpen(!isOpen(), true));
-  more.title = 'More actions: the exports, Import JSON, Copy link, Saved designs and the views';
+  const more = textButton(toolbar, t('toolbar.more'), 'toolbar-more', () => setOpen(!isOpen(), true));
+  more.title = t('toolbar.more.title');
   more.setAttribute('aria-expanded', 'false');
 
   const isOpen = (): boolean => toolbar.hasAttribute('data-more-open');

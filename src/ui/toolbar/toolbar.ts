@@ -16,6 +16,8 @@ import { fileToolsChunk } from '../lazy/chunks';
 import { withChunk } from '../lazy/withChunk';
 import { setFlag } from '../draw/domWrites';
 import { createMoreMenu } from './moreMenu';
+import { createLanguageMenu } from './languageMenu';
+import { t } from '../../i18n/catalog';
 
 export interface ToolbarOptions {
   readonly dispatch: Dispatch;
@@ -27,9 +29,9 @@ export interface ToolbarOptions {
   readonly onLoad?: () => void;
   /** The containers of the three views that Export PNG composes. */
   readonly views: { readonly editor: HTMLElement; readonly phi: HTMLElement; readonly mask: HTMLElement };
+  /** Shows the page in the language the state now asks for (main.ts: writes the link and reloads). */
+  readonly onLanguage?: () => void;
 }
-
-const NOT_COMPUTED = 'the curve has not been computed yet; wait for it to be drawn and try again';
 
 /** Whether there is a step to undo: an earlier design, or a gesture that changed something. */
 function canUndo(state: AppState): boolean {
@@ -70,35 +72,35 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
     return node;
   };
 
-  const edit = group('Edit');
-  const undo = button(edit, 'Undo', 'Undo (Ctrl+Z)', (event) => dispatch({ type: 'undo' }, event));
-  const redo = button(edit, 'Redo', 'Redo (Shift+Ctrl+Z or Ctrl+Y)', (event) => dispatch({ type: 'redo' }, event));
+  const edit = group(t('toolbar.group.edit'));
+  const undo = button(edit, t('toolbar.undo'), t('toolbar.undo.title'), (event) => dispatch({ type: 'undo' }, event));
+  const redo = button(edit, t('toolbar.redo'), t('toolbar.redo.title'), (event) => dispatch({ type: 'redo' }, event));
 
   // New is a file's action, as in any editor: on a narrow screen it waits under More with the others.
-  const files = group('Files', 'narrow');
-  const fresh = button(files, 'New', 'Start again from Π_c with the default scheme (Undo goes back)', (event) => {
+  const files = group(t('toolbar.group.files'), 'narrow');
+  const fresh = button(files, t('toolbar.new'), t('toolbar.new.title'), (event) => {
     dispatch({ type: 'newDesign' }, event);
     options.onLoad?.();
   });
-  fresh.setAttribute('aria-label', 'New design');
-  button(files, 'Export JSON', 'Save the design and what was computed from it as a ripplet/1 file', () => withTools('The JSON export', ({ exportJson }) => {
+  fresh.setAttribute('aria-label', t('toolbar.new.name'));
+  button(files, t('toolbar.exportJson'), t('toolbar.exportJson.title'), () => withTools(t('toolbar.exportJson.what'), ({ exportJson }) => {
     const frame = getFrame();
-    if (frame === null) return notify('warning', `Nothing was exported: ${NOT_COMPUTED}`);
+    if (frame === null) return notify('warning', t('toolbar.nothingExported', { reason: t('toolbar.notComputed') }));
     const { design, compare } = getState();
     downloadText(doc, exportJson(design, frame, compare.frame.result), exportFileName(design.scheme, 'json'), 'application/json');
   }));
-  button(files, 'Export SVG', 'Save the curve, the control polygon, the overlays and their legend as a vector drawing, with its link (side by side: both panels)', () => withTools('The SVG export', ({ svgExportOf }) => {
+  button(files, t('toolbar.exportSvg'), t('toolbar.exportSvg.title'), () => withTools(t('toolbar.exportSvg.what'), ({ svgExportOf }) => {
     const state = getState();
     const frame = getFrame();
     const link = linkWithHash(doc.location, stateLink(state));
     const svg = svgExportOf(state, frame, link, exportPalette(doc), doc);
     downloadText(doc, svg, exportFileName(state.design.scheme, 'svg'), 'image/svg+xml');
-    if (frame === null) notify('warning', `The SVG holds only the control polygon: ${NOT_COMPUTED}`);
+    if (frame === null) notify('warning', t('toolbar.svgPolygonOnly', { reason: t('toolbar.notComputed') }));
   }));
-  const png = button(files, 'Export PNG', 'Save the editor, the φ chart and the mask chart as one picture (side by side: both panels)', () => withTools('The PNG export', ({ composeViewsPng, panelsPngOf }) => {
+  const png = button(files, t('toolbar.exportPng'), t('toolbar.exportPng.title'), () => withTools(t('toolbar.exportPng.what'), ({ composeViewsPng, panelsPngOf }) => {
     const svgs = [options.views.editor, options.views.phi, options.views.mask].map((view) => view.querySelector('svg'));
     const [editor, ...charts] = svgs;
-    if (!editor || charts.some((chart) => chart === null)) return notify('error', 'Nothing was exported: a view is missing');
+    if (!editor || charts.some((chart) => chart === null)) return notify('error', t('toolbar.viewMissing'));
     const name = exportFileName(getState().design.scheme, 'png');
     png.disabled = true;
     const legend = [...options.views.editor.querySelectorAll<HTMLLIElement>('.editor-legend-list li')].flatMap((item) => {
@@ -108,33 +110,35 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
     // The views' styles are copied before the first await: in the light theme, for a picture on white.
     (panelsPngOf(getState(), doc) ?? withLightTheme(doc, () => composeViewsPng(editor, charts as SVGSVGElement[], legend)))
       .then((blob) => downloadBlob(doc, blob, name))
-      .catch((error: unknown) => notify('error', `The picture was not exported: ${error instanceof Error ? error.message : String(error)}`))
+      .catch((error: unknown) => notify('error', t('toolbar.pngFailed', { error: error instanceof Error ? error.message : String(error) })))
       .finally(() => {
         png.disabled = false;
       });
   }));
-  const importButton = button(files, 'Import JSON', 'Open a ripplet/1 file (or drop one anywhere on the page)', () => {});
+  const importButton = button(files, t('toolbar.importJson'), t('toolbar.importJson.title'), () => {});
   // A file opened over an edited design keeps that design in Saved designs first, as a pasted link does.
   const loadFile = (design: Design, from: string): void => {
-    const kept = keepReplacedDesign(options.storage, getState().design, design, { opened: `'${from}'`, name: 'Before file' });
+    const kept = keepReplacedDesign(options.storage, getState().design, design, { opened: `'${from}'`, name: t('toolbar.beforeFile') });
     load(design, from);
     if (kept !== null) dispatch({ type: 'notify', kind: kept.kind, text: kept.text, cause: 'link-replaced' });
   };
   createJsonImport(importButton, doc.defaultView ?? window, { notify, load: loadFile });
 
-  const share = group('Share', 'narrow');
-  button(share, 'Copy link', 'Copy a link that opens this design and what is shown with it', () => copy(linkWithHash(doc.location, stateLink(getState()))));
+  const share = group(t('toolbar.group.share'), 'narrow');
+  button(share, t('toolbar.copyLink'), t('toolbar.copyLink.title'), () => copy(linkWithHash(doc.location, stateLink(getState()))));
   const copy = createLinkCopier(share, notify);
   let saved: SavedDesignsDialog | null = null;
   fileToolsChunk.whenLoaded(({ createSavedDesigns }) => {
     saved = createSavedDesigns(doc.body, { storage: options.storage, notify, current: () => getState().design, load });
   });
-  button(share, 'Saved designs', 'Save, open, rename and delete named designs in this browser', () => withTools('Saved designs', () => saved?.open()));
+  button(share, t('toolbar.savedDesigns'), t('toolbar.savedDesigns.title'), () => withTools(t('toolbar.savedDesigns'), () => saved?.open()));
+  const language = createLanguageMenu(group(t('toolbar.group.language'), 'narrow'), dispatch, () => options.onLanguage?.());
   const more = createMoreMenu(container);
 
   return {
     render(state) {
       more.keepLast();
+      language.render(state);
       setFlag(undo, 'disabled', !canUndo(state));
       setFlag(redo, 'disabled', state.history.future.length === 0);
     },

@@ -1,0 +1,23 @@
+/** The layout strings. */
+export default {
+  'layout.intro': 'Drag the control points, change h, and watch the curve, the refinable function φ and the mask follow.',
+  'layout.toolbar': 'Toolbar',
+  'layout.editor': 'Editor',
+  'layout.controls': 'Controls',
+  'layout.details': 'Details',
+  'layout.properties': 'Properties',
+  'layout.teaching': 'Teaching',
+  'layout.figures': 'Figures',
+  'layout.analysis': 'Function and B-basis',
+  'layout.shape': 'Shape checks',
+  'layout.tools': 'Design tools',
+  'layout.panel.properties': 'The Properties panel',
+  'layout.panel.figures': 'The Figures panel',
+  'layout.panel.analysis': 'The Function and B-basis panel',
+  'layout.panel.shape': 'The Shape checks panel',
+  'layout.panel.operator': 'The figure’s S f chart',
+  'layout.operator.figure': 'Operator S f of the figure',
+  'layout.operator.left': 'Operator S f (left)',
+  'layout.loadError': '{what} could not be loaded ({reason}). Check the connection and reload the page.',
+  'layout.reload': 'Reload',
+} as const;

@@ -1,0 +1,12 @@
+import { addEnglish } from './catalog';
+
+/**
+ * The English of the views in the lazy chunks (the Details panels, side by side, the file tools, the help dialog):
+ * each chunk imports this module, so that these words arrive with the code that shows them.
+ */
+const late = {
+};
+
+addEnglish(late as never);
+
+export default late;
