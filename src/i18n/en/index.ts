@@ -3,6 +3,11 @@ import layout from './layout';
 import notices from './notices';
 import toolbar from './toolbar';
 import modes from './modes';
+import controls from './controls';
+import charts from './charts';
+import editor from './editor';
+import designer from './designer';
+import legend from './legend';
 import type late from '../late';
 
 /**
@@ -15,6 +20,11 @@ export const en = {
   ...notices,
   ...toolbar,
   ...modes,
+  ...controls,
+  ...charts,
+  ...editor,
+  ...designer,
+  ...legend,
 };
 
 export type MessageKey = keyof typeof en | keyof typeof late;

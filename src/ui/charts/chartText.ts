@@ -1,5 +1,6 @@
 import { coefficientLabel } from '../format/coefficient';
 import { formatNumber } from '../format/number';
+import { list, t } from '../../i18n/catalog';
 
 /** Samples within this share of the maximum count as attaining it (a plateau, as the box function has). */
 const PLATEAU_SHARE = 1e-9;
@@ -24,18 +25,18 @@ function maximumPlaces(x: ArrayLike<number>, y: ArrayLike<number>, max: number):
 export function phiText(x: ArrayLike<number>, y: ArrayLike<number>, support: readonly [number, number]): string {
   let max = -Infinity;
   for (let i = 0; i < y.length; i++) if (y[i]! > max) max = y[i]!;
-  if (y.length === 0 || !Number.isFinite(max)) return 'No φ is drawn for this scheme.';
+  if (y.length === 0 || !Number.isFinite(max)) return t('charts.phi.none');
   const places = maximumPlaces(x, y, max);
   const where =
     places.length > MAX_NAMED
-      ? `at ${places.length} places`
-      : places.map((place) => (place.startsWith('[') ? `on ${place}` : `at ${place}`)).join(' and ');
-  return `φ has support [${formatNumber(support[0])}, ${formatNumber(support[1])}] and maximum ${formatNumber(max)} ${where}.`;
+      ? t('charts.phi.atPlaces', { count: places.length })
+      : list(places.map((place) => (place.startsWith('[') ? t('charts.phi.on', { place }) : t('charts.phi.at', { place }))));
+  return t('charts.phi.text', { first: formatNumber(support[0]), last: formatNumber(support[1]), max: formatNumber(max), where });
 }
 
 /** The mask chart's text alternative: every coefficient's value, the dilation and the sum. */
 export function maskText(mask: ArrayLike<number>, dilation: number, sum: number): string {
-  if (mask.length === 0) return 'No mask is drawn for this scheme.';
+  if (mask.length === 0) return t('charts.mask.none');
   const values = Array.from(mask, (value, k) => `a${k} = ${coefficientLabel(value)}`).join(', ');
-  return `${mask.length} mask coefficients, dilation M = ${dilation}, sum ${formatNumber(sum)}: ${values}.`;
+  return t('charts.mask.text', { count: mask.length, dilation: String(dilation), sum: formatNumber(sum), values });
 }

@@ -6,6 +6,7 @@ import { coefficientLabel } from '../format/coefficient';
 import type { Dispatch } from '../view';
 import { setAttr, setFlag } from '../draw/domWrites';
 import { claimTouch } from '../touchClaim';
+import { t } from '../../i18n/catalog';
 
 type Custom = Extract<Scheme, { family: 'custom' }>;
 
@@ -39,7 +40,7 @@ export interface BarDrag {
  * moves by 1/64 with the arrow keys (1/8 with Shift).
  */
 export function createBarDrag(container: HTMLElement, group: SVGGElement, dispatch: Dispatch): BarDrag {
-  const symmetricBox = labelledCheckbox(container, 'Keep the mask symmetric while dragging');
+  const symmetricBox = labelledCheckbox(container, t('charts.mask.symmetric'));
   const symmetricField = symmetricBox.parentElement!;
   symmetricField.classList.add('mask-drag-option');
   symmetricField.hidden = true;

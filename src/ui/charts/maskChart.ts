@@ -15,6 +15,7 @@ import { createInputsMemo } from '../draw/inputsMemo';
 import { diffAttr, diffText } from '../draw/selectionWrites';
 import { maskText } from './chartText';
 import { linePath } from './linePath';
+import { t } from '../../i18n/catalog';
 
 interface Bar {
   readonly index: number;
@@ -46,7 +47,7 @@ function labelRoom(label: string, band: number): number {
  * reference masks (figures, sweeps, pins) are drawn over them as muted lines through circles, as in Figs. 4–5.
  */
 export function createMaskChart(container: HTMLElement, dispatch?: Dispatch): View {
-  const { params, plot, below, setExtraHeight, description } = createChartFrame(container, 'Mask coefficients', 'Mask');
+  const { params, plot, below, setExtraHeight, description } = createChartFrame(container, t('charts.mask.name'), t('charts.mask.title'));
   const axes = createChartAxes(plot, { x: 'k', y: 'aₖ' });
   const bars = plot.append('g').attr('class', 'mask-bars');
   const baseline = plot.append('line').attr('class', 'mask-baseline');
@@ -68,7 +69,7 @@ export function createMaskChart(container: HTMLElement, dispatch?: Dispatch): Vi
       const mask = frame?.mask ?? new Float64Array(0);
       const K = mask.length - 1;
       setText(paramsNode, frame ? `a₀ … a${subscript(K)}, M = ${frame.dilation}, Σ = ${formatNumber(frame.info.sum)}` : '');
-      setText(descriptionNode, frame ? maskText(mask, frame.dilation, frame.info.sum) : 'No mask is drawn for this scheme.');
+      setText(descriptionNode, frame ? maskText(mask, frame.dilation, frame.info.sum) : t('charts.mask.none'));
 
       const overlays = frame === null ? [] : chartOverlays(state);
       const [low, high] = extentOf([mask, ...overlays.map((o) => o.series.mask)], 0, 0);

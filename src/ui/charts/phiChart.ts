@@ -14,6 +14,7 @@ import { chartOverlays, extentOf, overlayLegend, specClass, type ChartOverlay } 
 import { dotsPath } from './samplePath';
 import { COLUMNS_PER_UNIT, thinnedLinePath } from './thinnedLine';
 import { phiText } from './chartText';
+import { t } from '../../i18n/catalog';
 
 const COLUMN = 1 / COLUMNS_PER_UNIT;
 
@@ -50,7 +51,7 @@ export interface PhiChartView extends View {
  * to 4 and 5). A discontinuous φ is drawn as its exact values, unjoined.
  */
 export function createPhiChart(container: HTMLElement): PhiChartView {
-  const { params, plot, below, setExtraHeight, description } = createChartFrame(container, 'Refinable function', 'φ');
+  const { params, plot, below, setExtraHeight, description } = createChartFrame(container, t('charts.phi.name'), 'φ');
   const support = plot.append('rect').attr('class', 'phi-support');
   const supportLabel = plot.append('text').attr('class', 'phi-support-label').attr('text-anchor', 'start');
   const axes = createChartAxes(plot, { x: 'x', y: 'φ(x)' });
@@ -76,8 +77,8 @@ export function createPhiChart(container: HTMLElement): PhiChartView {
       const ok = frame !== null && phi !== undefined && info !== undefined && phi.x.length > 1 && phi.x[phi.x.length - 1]! > phi.x[0]!;
       setAttr(supportNode, 'hidden', ok ? null : '');
       if (!ok) {
-        setText(supportLabelNode, 'no φ for this scheme');
-        setText(descriptionNode, 'No φ is drawn for this scheme.');
+        setText(supportLabelNode, t('charts.phi.noneShort'));
+        setText(descriptionNode, t('charts.phi.none'));
         curves.selectAll('path').remove();
         references.selectAll('path').remove();
         setExtraHeight(drawLegend(legend, []));
@@ -87,11 +88,11 @@ export function createPhiChart(container: HTMLElement): PhiChartView {
       const [first, last] = supportInterval(info);
       setText(descriptionNode, phiText(phi.x, phi.y, [first, last]));
       const kind = limitKind(info);
-      const range = `support [${formatNumber(first)}, ${formatNumber(last)}]`;
-      setText(supportLabelNode, kind === 'unbounded' ? `${range} · φ is not bounded` : kind === 'discontinuous' ? `${range} · not continuous` : kind === 'unknown' ? `${range} · continuity not shown` : range);
+      const range = t('charts.phi.support', { first: formatNumber(first), last: formatNumber(last) });
+      setText(supportLabelNode, kind === 'unbounded' ? t('charts.phi.unbounded', { range }) : kind === 'discontinuous' ? t('charts.phi.discontinuous', { range }) : kind === 'unknown' ? t('charts.phi.unknown', { range }) : range);
       if (!limitExists(info)) {
-        setText(supportLabelNode, `no φ: cascade, level ${frame.phiLevel}`);
-        setText(descriptionNode, `No φ: this mask's cascade does not converge; its level ${frame.phiLevel} is drawn.`);
+        setText(supportLabelNode, t('charts.phi.cascadeShort', { level: frame.phiLevel }));
+        setText(descriptionNode, t('charts.phi.cascade', { level: frame.phiLevel }));
       }
       const overlays = chartOverlays(state);
       const [low, high] = extentOf([phi.y, ...overlays.map((o) => o.series.phi.y)], 0, 0);
@@ -122,7 +123,7 @@ export function createPhiChart(container: HTMLElement): PhiChartView {
         .join('path')
         .call(diffAttr, 'class', (o) => specClass(o.series))
         .call(diffAttr, 'd', (o) => thinnedLinePath(o.series.phi, { x, y }, COLUMN));
-      const live = unjoined ? `${schemeParamsText(scheme)} (not continuous: exact values, unjoined)` : schemeParamsText(scheme);
+      const live = unjoined ? t('charts.phi.liveUnjoined', { params: schemeParamsText(scheme) }) : schemeParamsText(scheme);
       setExtraHeight(drawLegend(legend, overlayLegend(overlays, live, unjoined ? 'legend-live legend-dots' : 'legend-live')));
     },
   };

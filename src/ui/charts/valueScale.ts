@@ -1,3 +1,4 @@
+import { t } from '../../i18n/catalog';
 /**
  * The y range of a chart whose values may be tiny (1e-310·x) or huge (1e308·sin x): d3's ticks fail on spans
  * near the ends of double precision, so such values are drawn in units of 10^exponent, and the axis says so.
@@ -26,7 +27,7 @@ export function valueScale(series: readonly ArrayLike<number>[]): ValueScale {
     for (let i = 0; i < values.length; i++) {
       const v = values[i]!;
       if (v === Infinity || v === -Infinity) {
-        return { ok: false, reason: 'its values pass ±1.8·10³⁰⁸, beyond what a double can hold: this range is out of reach; scale f down' };
+        return { ok: false, reason: t('charts.range.overflow') };
       }
       if (Number.isFinite(v)) {
         finite++;
@@ -34,7 +35,7 @@ export function valueScale(series: readonly ArrayLike<number>[]): ValueScale {
       }
     }
   }
-  if (finite === 0) return { ok: false, reason: 'f(x) has no finite value on [a, b]' };
+  if (finite === 0) return { ok: false, reason: t('charts.range.infinite') };
   const magnitude = largest === 0 ? 0 : Math.floor(Math.log10(largest));
   const exponent = Math.abs(magnitude) < PLAIN ? 0 : magnitude;
   const scale = scaler(exponent);

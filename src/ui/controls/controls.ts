@@ -4,6 +4,7 @@ import { groupHeading } from '../dom';
 import { createCustomMaskEditor } from './customMaskEditor';
 import { createParamSliders } from './paramSliders';
 import { createSchemeSelect } from './schemeSelect';
+import { t } from '../../i18n/catalog';
 
 export interface ControlsOptions {
   /** Called by the Fit view button: the editor frames the whole curve. */
@@ -21,13 +22,13 @@ export function createControls(container: HTMLElement, dispatch: Dispatch, optio
     groupHeading(node, heading);
     return node;
   };
-  const subdivision = group('Subdivision');
+  const subdivision = group(t('controls.subdivision'));
   const views: View[] = [
     createSchemeSelect(subdivision, dispatch),
     createParamSliders(subdivision, dispatch),
     createCustomMaskEditor(subdivision, dispatch),
-    createCurveOptions(group('Curve'), dispatch),
-    createDisplayOptions(group('Display'), dispatch, () => options.onFit?.()),
+    createCurveOptions(group(t('controls.curve')), dispatch),
+    createDisplayOptions(group(t('controls.display')), dispatch, () => options.onFit?.()),
   ];
   return {
     render(state, frame) {

@@ -1,17 +1,18 @@
 import { setFlag } from '../draw/domWrites';
 import type { Dispatch, View } from '../view';
 import { labelledCheckbox, labelledSelect, setValue } from '../dom';
-import { endsFromOption, ENDS_OPTIONS, LEVEL_OPTIONS, levelFromOption, optionForLevel } from './options';
+import { endsFromOption, endsOptions, LEVEL_OPTIONS, levelFromOption, optionForLevel } from './options';
+import { t } from '../../i18n/catalog';
 
 /** The curve's controls: Level (auto or 0 … 10), Closed, and Ends (only for an open polygon). */
 export function createCurveOptions(parent: HTMLElement, dispatch: Dispatch): View {
   const level = labelledSelect(
     parent,
-    'Level',
-    LEVEL_OPTIONS.map((value) => ({ value, label: value === 'auto' ? 'auto' : value })),
+    t('controls.level'),
+    LEVEL_OPTIONS.map((value) => ({ value, label: value === 'auto' ? t('controls.auto') : value })),
   );
-  const closed = labelledCheckbox(parent, 'Closed');
-  const ends = labelledSelect(parent, 'Ends', ENDS_OPTIONS);
+  const closed = labelledCheckbox(parent, t('controls.closed'));
+  const ends = labelledSelect(parent, t('controls.ends'), endsOptions());
 
   level.addEventListener('change', (event) => {
     const chosen = levelFromOption(level.value);
@@ -37,12 +38,12 @@ export function createCurveOptions(parent: HTMLElement, dispatch: Dispatch): Vie
 
 /** The display controls: Show level polygons, Fit view and Show speed. */
 export function createDisplayOptions(parent: HTMLElement, dispatch: Dispatch, onFit: () => void): View {
-  const levels = labelledCheckbox(parent, 'Show level polygons');
-  const readout = labelledCheckbox(parent, 'Show speed');
+  const levels = labelledCheckbox(parent, t('controls.showLevels'));
+  const readout = labelledCheckbox(parent, t('controls.showSpeed'));
   const fit = parent.ownerDocument.createElement('button');
   fit.type = 'button';
   fit.className = 'fit-view';
-  fit.textContent = 'Fit view';
+  fit.textContent = t('controls.fitView');
   parent.append(fit);
 
   levels.addEventListener('change', (event) => dispatch({ type: 'setShowLevels', show: levels.checked }, event));

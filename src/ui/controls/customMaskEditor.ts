@@ -5,6 +5,7 @@ import { block, labelledSelect, uniqueId } from '../dom';
 import { schemeName, schemeParamsText } from '../format/scheme';
 import type { Dispatch, View } from '../view';
 import { setFlag } from '../draw/domWrites';
+import { t } from '../../i18n/catalog';
 
 type Custom = Extract<Scheme, { family: 'custom' }>;
 
@@ -28,10 +29,10 @@ export function createCustomMaskEditor(parent: HTMLElement, dispatch: Dispatch):
   input.autocomplete = 'off';
   const label = doc.createElement('label');
   label.htmlFor = input.id;
-  label.textContent = 'Coefficients';
+  label.textContent = t('controls.coefficients');
   const hint = block(field, 'field-hint', 'p');
   hint.id = uniqueId('coefficients-hint');
-  hint.textContent = 'a₀, a₁, …, separated by commas; fractions like 9/16 are fine. Each phase a_r + a_(r+M) + … must sum to 1.';
+  hint.textContent = t('controls.coefficients.hint');
   const message = block(field, 'field-error', 'p');
   message.id = uniqueId('coefficients-error');
   message.setAttribute('role', 'alert');
@@ -39,11 +40,11 @@ export function createCustomMaskEditor(parent: HTMLElement, dispatch: Dispatch):
   field.prepend(label, input);
 
   const presetOptions = [
-    { value: '', label: 'Choose a preset…' },
+    { value: '', label: t('controls.presets.choose') },
     ...CUSTOM_PRESETS.map((preset) => ({ value: preset.id, label: preset.label })),
-    { value: FAMILY_PRESET, label: 'The last family’s mask' },
+    { value: FAMILY_PRESET, label: t('controls.presets.family') },
   ];
-  const presets = labelledSelect(root, 'Presets', presetOptions);
+  const presets = labelledSelect(root, t('controls.presets'), presetOptions);
   const familyOption = presets.querySelector<HTMLOptionElement>(`option[value="${FAMILY_PRESET}"]`)!;
 
   let lastFamily: Scheme = { family: 'pitolli', h: 0.5, N: 2, M: 3 };
@@ -96,7 +97,7 @@ export function createCustomMaskEditor(parent: HTMLElement, dispatch: Dispatch):
       }
       setFlag(root, 'hidden', false);
       current = scheme;
-      familyOption.textContent = `From ${schemeName(lastFamily)} (${schemeParamsText(lastFamily)})`;
+      familyOption.textContent = t('controls.presets.from', { scheme: schemeName(lastFamily), params: schemeParamsText(lastFamily) });
       const text = formatCoefficients(scheme.a);
       // A half-typed or refused text stays while its box has focus; the state's mask shows otherwise.
       if (text !== shown && (!dirty || doc.activeElement !== input)) {

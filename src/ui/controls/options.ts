@@ -1,4 +1,5 @@
 import type { Ends, Level } from '../../state/types';
+import { t } from '../../i18n/catalog';
 
 /** Highest level the Level selector offers; 'auto' lets the app choose from the point count. */
 export const MAX_LEVEL_OPTION = 10;
@@ -23,9 +24,9 @@ export function optionForLevel(level: Level): string {
 }
 
 /** The Ends selector's options: free ends, or a curve that passes through the first and last points. */
-export const ENDS_OPTIONS: readonly { readonly value: Ends; readonly label: string }[] = [
-  { value: 'free', label: 'Free' },
-  { value: 'interpolate', label: 'Interpolated' },
+export const endsOptions = (): readonly { readonly value: Ends; readonly label: string }[] => [
+  { value: 'free', label: t('controls.ends.free') },
+  { value: 'interpolate', label: t('controls.ends.interpolate') },
 ];
 
 /** The end condition an option value names, or null. */

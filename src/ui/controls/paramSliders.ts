@@ -10,6 +10,7 @@ import { createInputsMemo } from '../draw/inputsMemo';
 import { diffText } from '../draw/selectionWrites';
 import { setValue, uniqueId } from '../dom';
 import { mayReplaceNumberText, SLIDER_KEYS, sliderValue } from './fieldSync';
+import { t } from '../../i18n/catalog';
 
 interface Row {
   readonly spec: ParamSpec;
@@ -37,8 +38,8 @@ export interface SliderOptions {
 /** The note beside a slider: the spec's own, else the plain range. */
 export function noteText(spec: ParamSpec): string {
   if (spec.note !== undefined) return spec.note;
-  const range = `${formatNumber(spec.min)} to ${formatNumber(spec.max)}`;
-  return spec.integer ? `whole number, ${range}` : range;
+  const range = t('controls.range', { min: formatNumber(spec.min), max: formatNumber(spec.max) });
+  return spec.integer ? t('controls.wholeNumber', { range }) : range;
 }
 
 /**
@@ -89,7 +90,7 @@ export function createParamSliders(parent: HTMLElement, dispatch: Dispatch, opti
     if (!m.dirty) return;
     // The browser reports text it cannot read as a number as an empty value; say what really happened.
     const result = input.validity.badInput
-      ? { ok: false as const, error: `${row.spec.name} must be a number; what was typed is not one` }
+      ? { ok: false as const, error: t('controls.notANumber', { name: row.spec.name }) }
       : parseParamInput(row.scheme, row.spec.name, input.value);
     if (result.ok) {
       m.dirty = false;
@@ -203,7 +204,7 @@ export function createParamSliders(parent: HTMLElement, dispatch: Dispatch, opti
   const showOutside = (state: AppState, frame: FrameResult | null): void => {
     const tp = frame?.info.totalPositivity;
     const text = tp !== undefined && !tp.proven && paramValue(state.design.scheme, 'h') !== undefined
-      ? `Outside the proven range: ${tp.reason.replace(/\.$/, '')}. Total positivity and shape preservation are not proven here.`
+      ? t('controls.outsideProven', { reason: tp.reason.replace(/\.$/, '') })
       : '';
     const row = list.select<HTMLDivElement>('div.param[data-param="h"]').node();
     const node = outside.node()!;

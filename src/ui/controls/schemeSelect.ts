@@ -3,12 +3,13 @@ import type { SchemeChoice } from '../../state/types';
 import { SCHEME_CHOICES } from '../format/scheme';
 import type { Dispatch, View } from '../view';
 import { labelledSelect, setValue } from '../dom';
+import { t } from '../../i18n/catalog';
 
 const isChoice = (value: string): value is SchemeChoice => SCHEME_CHOICES.some((choice) => choice.value === value);
 
 /** The Scheme selector: B-spline, Pitolli, GPP (m, h), GPP (m, h, l); a change dispatches chooseScheme. */
 export function createSchemeSelect(parent: HTMLElement, dispatch: Dispatch, options: { readonly name?: string } = {}): View {
-  const select = labelledSelect(parent, 'Scheme', SCHEME_CHOICES);
+  const select = labelledSelect(parent, t('controls.scheme'), SCHEME_CHOICES);
   // A second selector on the page keeps the visible word and says which editor it is for.
   if (options.name !== undefined) select.setAttribute('aria-label', options.name);
   select.addEventListener('change', (event) => {

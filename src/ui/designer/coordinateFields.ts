@@ -5,6 +5,7 @@ import { setFlag, setText } from '../draw/domWrites';
 import { labelFor, uniqueId } from '../dom';
 import { historyKey } from '../shortcuts';
 import type { Dispatch, View } from '../view';
+import { t } from '../../i18n/catalog';
 
 /** A number box and its visible label, side by side. */
 function numberBox(parent: HTMLElement, label: string): HTMLInputElement {
@@ -31,7 +32,7 @@ export function createCoordinateFields(parent: HTMLElement, dispatch: Dispatch, 
   const group = doc.createElement('div');
   group.className = 'coordinates';
   group.setAttribute('role', 'group');
-  group.setAttribute('aria-label', 'Selected point');
+  group.setAttribute('aria-label', t('editor.selected'));
   const name = doc.createElement('span');
   name.className = 'coordinates-name';
   group.append(name);
@@ -54,7 +55,7 @@ export function createCoordinateFields(parent: HTMLElement, dispatch: Dispatch, 
     const values = boxes.map((box, axis) => (edited.has(box) ? parseNumberText(box.value) : point[axis]));
     const bad = values.findIndex((value) => value === undefined);
     if (bad >= 0) {
-      dispatch({ type: 'notify', kind: 'error', text: `${bad === 0 ? 'x' : 'y'} was not changed: type a number`, cause: POINT_CAUSE }, event);
+      dispatch({ type: 'notify', kind: 'error', text: t('editor.notANumber', { axis: bad === 0 ? 'x' : 'y' }), cause: POINT_CAUSE }, event);
       restore();
       return;
     }
@@ -87,7 +88,7 @@ export function createCoordinateFields(parent: HTMLElement, dispatch: Dispatch, 
 
   function show(state: AppState): void {
     const point = selectedPoint(state);
-    setText(name, point === null ? 'No point' : `Point ${state.selected! + 1}`);
+    setText(name, point === null ? t('editor.noPoint') : t('editor.point', { n: String(state.selected! + 1) }));
     boxes.forEach((box, axis) => {
       setFlag(box, 'disabled', point === null);
       if (edited.has(box)) return;

@@ -15,6 +15,7 @@ import { createHints } from './hints';
 import { bindHelpKey } from './helpKey';
 import { createDesignerTools } from './lazyTools';
 import type { ShortcutsDialog } from './shortcutsDialog';
+import { t } from '../../i18n/catalog';
 
 export interface DesignerOptions {
   readonly dispatch: Dispatch;
@@ -59,8 +60,8 @@ export function createDesigner(options: DesignerOptions): View[] {
   const toggles = doc.createElement('div');
   toggles.className = 'designer-toggles';
   bar.append(toggles);
-  const grid = labelledCheckbox(toggles, 'Grid');
-  const snap = labelledCheckbox(toggles, 'Snap to grid');
+  const grid = labelledCheckbox(toggles, t('designer.grid'));
+  const snap = labelledCheckbox(toggles, t('designer.snap'));
   grid.addEventListener('change', (event) => dispatch({ type: 'designer/setGrid', on: grid.checked }, event));
   snap.addEventListener('change', (event) => dispatch({ type: 'designer/setSnap', on: snap.checked }, event));
   // The dialog is built, and its code loaded, the first time it is asked for.
@@ -75,7 +76,7 @@ export function createDesigner(options: DesignerOptions): View[] {
   help.className = 'designer-help';
   help.textContent = '?';
   // Named "?" as the key that opens the dialog; the title says what it is, and becomes the button's description.
-  help.title = 'Keyboard shortcuts (?)';
+  help.title = t('designer.help.title');
   help.addEventListener('click', openHelp);
   toggles.append(help);
   bindHelpKey(win, openHelp, () => shown?.element.open === true);

@@ -1,15 +1,7 @@
 import type { HintId } from '../../state/designer/index';
 import type { AppState } from '../../state/types';
 import type { Dispatch, View } from '../view';
-
-/** The three first-visit hints: short, and each naming where to look. */
-export const HINT_TEXT: Readonly<Record<HintId, string>> = {
-  drag: 'Drag a point to reshape the curve.',
-  slider: 'Move h to change its shape.',
-  figure: 'Open a figure under Figures, below.',
-};
-
-const HINT_NAME: Readonly<Record<HintId, string>> = { drag: 'drag a point', slider: 'move h', figure: 'open a figure' };
+import { t } from '../../i18n/catalog';
 
 /**
  * The first-visit hints, as a row in the page's flow (under the toolbar), so that they never cover a control.
@@ -19,7 +11,7 @@ export function createHints(parent: HTMLElement, dispatch: Dispatch): View {
   const doc = parent.ownerDocument;
   const list = doc.createElement('ul');
   list.className = 'hints';
-  list.setAttribute('aria-label', 'Hints');
+  list.setAttribute('aria-label', t('designer.hints'));
   list.hidden = true;
   parent.append(list);
   let shown: readonly HintId[] | null = null;
@@ -38,14 +30,14 @@ export function createHints(parent: HTMLElement, dispatch: Dispatch): View {
           const item = doc.createElement('li');
           item.className = 'hint';
           const text = doc.createElement('span');
-          text.textContent = HINT_TEXT[hint];
+          text.textContent = t(`designer.hint.${hint}`);
           const dismiss = doc.createElement('button');
           dismiss.type = 'button';
           dismiss.className = 'hint-dismiss';
           dismiss.dataset.hint = hint;
           dismiss.textContent = '×';
-          dismiss.setAttribute('aria-label', `Dismiss hint: ${HINT_NAME[hint]}`);
-          dismiss.title = 'Dismiss this hint';
+          dismiss.setAttribute('aria-label', t('designer.dismissHint', { name: t(`designer.hint.${hint}.name`) }));
+          dismiss.title = t('designer.dismissThis');
           dismiss.addEventListener('click', (event) => dispatch({ type: 'designer/dismissHint', hint }, event));
           item.append(text, dismiss);
           return item;

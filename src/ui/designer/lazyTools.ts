@@ -6,6 +6,7 @@ import { lazyView } from '../lazy/lazyView';
 import type { Dispatch, View } from '../view';
 import { block } from '../dom';
 import { foldCard } from '../fold';
+import { t } from '../../i18n/catalog';
 
 export interface DesignerToolsOptions {
   readonly dispatch: Dispatch;
@@ -24,11 +25,11 @@ export function createDesignerTools(options: DesignerToolsOptions): View {
     foldCard(node, title, { headingClass: 'designer-heading', closedWhenNarrow: true });
     return node;
   };
-  const points = card('points-card', 'Points');
-  const video = card('video-card', 'Video');
+  const points = card('points-card', t('designer.points'));
+  const video = card('video-card', t('designer.video'));
   return lazyView({
     chunk: detailsChunk,
-    what: 'The Points and Video cards',
+    what: t('designer.cards'),
     container: regions.tools,
     build(module) {
       const views = [

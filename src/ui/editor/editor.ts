@@ -15,6 +15,7 @@ import { claimTouch } from '../touchClaim';
 import { createViewport } from './viewport';
 import { resizedTransform, type Size } from './resizeView';
 import { fitTransform, matrixAttribute, pointBounds, toData, withNearCoordinates, type Bounds, type ViewTransform } from './viewTransform';
+import { t } from '../../i18n/catalog';
 
 export interface EditorView extends View {
   render(state: AppState, frame: FrameResult | ErrorResult | null): void;
@@ -66,7 +67,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
   const svg = select(container)
     .append('svg')
     .attr('class', 'editor-canvas')
-    .attr('aria-label', 'Curve editor')
+    .attr('aria-label', t('editor.name'))
     .attr('role', 'group');
   const svgNode = svg.node() as SVGSVGElement;
   const back = svg.append('g').attr('class', 'backdrop');
@@ -75,7 +76,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
   const layerPath = (className: string) => data.append('path').attr('class', className).attr('vector-effect', 'non-scaling-stroke');
   const levels = layerPath('level');
   const polygon = layerPath('polygon');
-  const curve = layerPath('curve').attr('role', 'img').attr('aria-label', 'Limit curve');
+  const curve = layerPath('curve').attr('role', 'img').attr('aria-label', t('editor.curve'));
   const over = data.append('g').attr('class', 'overlays-over');
   const [levelsNode, polygonNode, curveNode] = [levels.node()!, polygon.node()!, curve.node()!];
   const handles: HandleLayer = svg.append('g').attr('class', 'handles');

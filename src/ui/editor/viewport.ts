@@ -2,6 +2,7 @@ import { zoomChunk } from '../lazy/chunks';
 import { loadErrorText } from '../lazy/loadError';
 import type { ViewTransform } from './viewTransform';
 import type { ZoomBehavior } from './zoomBehavior';
+import { t } from '../../i18n/catalog';
 
 /** Pan and zoom of the editor, kept by d3-zoom on the svg element: view state, not design state. */
 export interface Viewport {
@@ -53,7 +54,7 @@ export function createViewport(svg: SVGSVGElement, options: ViewportOptions): Vi
         onEnd: options.onEnd,
       });
     },
-    (error: unknown) => options.onLoadError?.(loadErrorText('Pan and zoom', error)),
+    (error: unknown) => options.onLoadError?.(loadErrorText(t('editor.panZoom'), error)),
   );
   return {
     transform: () => current,

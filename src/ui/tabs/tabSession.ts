@@ -10,6 +10,7 @@ import { holdTabLock, liveTabs, newTabId } from './liveTabs';
 import type { RecoveredDesign } from './recoveryDialog';
 import { fileToolsChunk } from '../lazy/chunks';
 import { withChunk } from '../lazy/withChunk';
+import { t } from '../../i18n/catalog';
 
 export interface TabSession {
   /** This tab's autosave: the design writes save each changed design through it. */
@@ -68,7 +69,7 @@ export function connectTabSession(page: Window, { store, dispatch, storage, star
     if (!read.ok || read.record.tab === tab || told.has(read.record.tab)) return;
     if (designsEqual(read.record.design, store.getState().design)) return;
     told.add(read.record.tab);
-    notify('info', `Another tab saved a different design at ${shortTime(read.record.at)}. Both are kept: each tab autosaves its own, and Ripplet opened without a link offers the other.`);
+    notify('info', t('notices.otherTab', { time: shortTime(read.record.at) }));
   });
 
   void liveTabs(page).then((live) => {
@@ -85,9 +86,9 @@ export function connectTabSession(page: Window, { store, dispatch, storage, star
     for (const entry of plan.remove) removeTabEntry(storage, entry.key);
     const kept: (RecoveredDesign & { readonly offered: boolean })[] = [];
     for (const entry of plan.keep) {
-      const copy = keepCopy(storage, `Unsaved tab, ${shortTime(entry.record.at, now)}`, entry.record.design);
+      const copy = keepCopy(storage, t('notices.unsavedTab', { time: shortTime(entry.record.at, now) }), entry.record.design);
       if (!copy.ok) {
-        notify('warning', `A closed tab's design could not be kept in Saved designs (${copy.error}); it stays in this browser's storage and is offered again next time.`);
+        notify('warning', t('notices.notKept', { error: copy.error }));
         continue;
       }
       removeTabEntry(storage, entry.key);
@@ -95,17 +96,17 @@ export function connectTabSession(page: Window, { store, dispatch, storage, star
     }
     const offered = startup.fromLink ? [] : kept.filter((k) => k.offered);
     const quiet = kept.filter((k) => !offered.includes(k));
-    if (quiet.length > 0) notify('info', `Kept ${quiet.length === 1 ? "a closed tab's unsaved design" : `${quiet.length} closed tabs' unsaved designs`} in Saved designs: ${quiet.map((k) => `'${k.name}'`).join(', ')}.`);
+    if (quiet.length > 0) notify('info', t('notices.keptTabs', { count: quiet.length, names: quiet.map((k) => `'${k.name}'`).join(', ') }));
     if (offered.length === 0) return;
     // The dialog's code comes with Saved designs' (toolbar/fileTools.ts), where the designs it offers are kept.
-    const failed = (text: string): void => notify('warning', `${text} The closed tabs' designs are in Saved designs.`);
-    withChunk(fileToolsChunk, 'The offer to reopen closed tabs', failed, ({ showRecoveryDialog }) =>
+    const failed = (text: string): void => notify('warning', t('notices.closedTabsSaved', { text }));
+    withChunk(fileToolsChunk, t('notices.reopenOffer'), failed, ({ showRecoveryDialog }) =>
       showRecoveryDialog(page.document.body, offered, {
         storage,
         notify,
         load: (design, name) => {
           dispatch({ type: 'loadDesign', design });
-          notify('info', `Opened '${name}' (Undo goes back)`);
+          notify('info', t('notices.opened', { name }));
         },
       }),
     );

@@ -9,6 +9,7 @@ import { limitKind } from '../format/limitKind';
 import { formatMs } from '../format/number';
 import type { View } from '../view';
 import { curveShape } from './curveShape';
+import { t } from '../../i18n/catalog';
 
 export interface EditorLegendView extends View {
   /** The time the last render of all views took; shown in the speed readout. */
@@ -27,7 +28,7 @@ export interface EditorLegendEntry {
 export function readoutText(frame: FrameResult, drawMs: number | null): string {
   const points = Math.floor(frame.curve.length / 2);
   const draw = drawMs === null ? '—' : formatMs(drawMs);
-  return `compute ${formatMs(frame.computeMs)} · draw ${draw} · ${points.toLocaleString('en')} curve points`;
+  return t('legend.readout', { compute: formatMs(frame.computeMs), draw, count: points });
 }
 
 /** What the editor draws now, in drawing order: the live curve and polygon, then every overlay, tool and mark. */
@@ -39,22 +40,22 @@ export function editorLegendEntries(state: AppState, frame: FrameResult | null):
   // A reference series that is the live scheme is the live curve: one line, one entry, named by both.
   const same = liveOverlay(lessons.computed, state.design.scheme);
   if (!hidden) {
-    if (kind === 'continuous') entries.push({ key: 'curve', label: same === null ? 'limit curve' : `limit curve, ${same.label}`, className: 'sample-curve' });
-    else if (kind === 'unknown') entries.push({ key: 'curve', label: 'limit curve (its continuity is not shown)', className: 'sample-curve' });
-    else if (kind === 'discontinuous') entries.push({ key: 'curve', label: 'limit: not continuous, drawn as its exact points, unjoined', className: 'sample-curve sample-dots' });
-    else entries.push({ key: 'curve', label: 'no limit curve: φ is not bounded (the points grow with the level)', className: 'sample-curve sample-dots' });
+    if (kind === 'continuous') entries.push({ key: 'curve', label: same === null ? t('legend.curve') : t('legend.curveSame', { label: same.label }), className: 'sample-curve' });
+    else if (kind === 'unknown') entries.push({ key: 'curve', label: t('legend.curveUnknown'), className: 'sample-curve' });
+    else if (kind === 'discontinuous') entries.push({ key: 'curve', label: t('legend.curveDiscontinuous'), className: 'sample-curve sample-dots' });
+    else entries.push({ key: 'curve', label: t('legend.curveUnbounded'), className: 'sample-curve sample-dots' });
   }
-  entries.push({ key: 'polygon', label: 'control polygon', className: 'sample-polygon' });
-  if (state.showLevels) entries.push({ key: 'levels', label: 'level polygons', className: 'sample-levels' });
+  entries.push({ key: 'polygon', label: t('legend.polygon'), className: 'sample-polygon' });
+  if (state.showLevels) entries.push({ key: 'levels', label: t('legend.levels'), className: 'sample-levels' });
   if (lessons.iterations.shown) {
     const { level, alone } = lessons.iterations;
-    const label = level === 0 ? 'level 0: the control polygon' : alone ? `level-${level} polygon` : `level-${level} polygon (earlier levels fainter)`;
+    const label = level === 0 ? t('legend.level0') : alone ? t('legend.level', { level: String(level) }) : t('legend.levelFainter', { level: String(level) });
     entries.push({ key: 'iteration', label, className: 'sample-iteration' });
   }
   for (const series of distinctOverlays(lessons.computed, state.design.scheme)) entries.push({ key: `overlay-${series.label}`, label: series.label, className: specClass(series) });
-  if (shape.comb) entries.push({ key: 'comb', label: 'curvature comb', className: 'sample-comb' });
+  if (shape.comb) entries.push({ key: 'comb', label: t('legend.comb'), className: 'sample-comb' });
   if (frame !== null && kind === 'continuous' && !hidden && curveShape(state.design.points, frame.curve, state.design.closed).against > 0) {
-    entries.push({ key: 'lost', label: 'convexity lost here', className: 'sample-lost' });
+    entries.push({ key: 'lost', label: t('legend.lost'), className: 'sample-lost' });
   }
   return entries;
 }
@@ -65,7 +66,7 @@ export function editorLegendEntries(state: AppState, frame: FrameResult | null):
  */
 export function createEditorLegend(container: HTMLElement): EditorLegendView {
   const strip = select(container).append('div').attr('class', 'editor-strip editor-legend');
-  const list = strip.append('ul').attr('class', 'editor-legend-list').attr('aria-label', 'Editor legend');
+  const list = strip.append('ul').attr('class', 'editor-legend-list').attr('aria-label', t('legend.name'));
   const readout = strip.append('p').attr('class', 'readout').attr('aria-live', 'off').property('hidden', true);
   const readoutNode = readout.node()!;
   const inputs = createInputsMemo();

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { endsFromOption, ENDS_OPTIONS, LEVEL_OPTIONS, levelFromOption, optionForLevel } from '../../../src/ui/controls/options';
+import { endsFromOption, endsOptions, LEVEL_OPTIONS, levelFromOption, optionForLevel } from '../../../src/ui/controls/options';
 import { mayReplaceNumberText, sliderValue, SLIDER_KEYS } from '../../../src/ui/controls/fieldSync';
 import { noteText } from '../../../src/ui/controls/paramSliders';
 
@@ -33,7 +33,7 @@ describe('the Level selector', () => {
 
 describe('the Ends selector', () => {
   it('offers free and interpolate, and reads nothing else', () => {
-    expect(ENDS_OPTIONS.map((o) => o.value)).toEqual(['free', 'interpolate']);
+    expect(endsOptions().map((o) => o.value)).toEqual(['free', 'interpolate']);
     expect(endsFromOption('free')).toBe('free');
     expect(endsFromOption('interpolate')).toBe('interpolate');
     expect(endsFromOption('clamped')).toBeNull();
