@@ -43,6 +43,7 @@ export default defineConfig({
   test: {
     include: ['tests/unit/**/*.test.ts'],
     environment: 'node',
+    setupFiles: ['tests/unit/lateEnglish.ts'],
     // Property tests on a 2-core machine can take seconds; a time-out there is not a failure of the math.
     testTimeout: 30_000,
   },

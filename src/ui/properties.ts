@@ -13,6 +13,7 @@ import { setFlag, setText } from './draw/domWrites';
 import { createInputsMemo } from './draw/inputsMemo';
 import { diffAttr, diffText } from './draw/selectionWrites';
 import type { View } from './view';
+import { t } from '../i18n/catalog';
 
 /**
  * The shape verdicts for the current design: S f with Function mode's finding for this scheme (if any), and the
@@ -53,11 +54,11 @@ export function createProperties(container: HTMLElement, options: { readonly nam
         formula.update(scheme);
         symbol.update(frame?.info ?? null, frame?.dilation ?? 2);
         setFlag(cappedNode, 'hidden', !frame?.capped);
-        setText(cappedNode, frame?.capped ? `Level lowered to ${frame.level} to keep the work bounded.` : '');
+        setText(cappedNode, frame?.capped ? t('properties.capped', { level: frame.level }) : '');
       }
       const rows: PropertyRow[] = frame ? maskInfoRows(frame.info, frame.dilation, scheme, shapeVerdicts(state, frame)) : [];
       const twin = equivalentSchemeText(scheme);
-      if (twin !== null) rows.push({ key: 'twin', label: 'Same mask as', value: twin });
+      if (twin !== null) rows.push({ key: 'twin', label: t('properties.sameMask'), value: twin });
       if (!rowsMemo.changed([rows.map((row) => `${row.key}|${row.value}`).join('\n')])) return;
 
       list

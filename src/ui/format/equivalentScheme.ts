@@ -1,5 +1,6 @@
 import type { Scheme } from '../../state/types';
 import { formatNumber } from './number';
+import { t } from '../../i18n/catalog';
 
 /** Pitolli's h_P = 2^(m−h) for the GPP (m, h) mask (docs/math.md, "The two families are the same"). */
 export function pitolliHOfGpp(m: number, h: number): number {
@@ -18,11 +19,11 @@ export function gppHOfPitolli(N: number, hP: number): number {
 export function equivalentSchemeText(scheme: Scheme): string | null {
   if (scheme.family === 'gpp' && scheme.l === undefined) {
     const hP = formatNumber(pitolliHOfGpp(scheme.m, scheme.h));
-    return `Pitolli h = ${hP}, N = ${scheme.m}, M = 2 (h_P = 2^(m − h); h > m − 1 means 0 < h_P < 2)`;
+    return t('properties.twinPitolli', { h: hP, N: String(scheme.m) });
   }
   if (scheme.family === 'pitolli' && scheme.M === 2 && scheme.h > 0 && scheme.h < 2) {
     const h = formatNumber(gppHOfPitolli(scheme.N, scheme.h));
-    return `GPP (m, h) with m = ${scheme.N}, h = ${h} (h = m − log₂ h_P)`;
+    return t('properties.twinGpp', { m: String(scheme.N), h });
   }
   return null;
 }

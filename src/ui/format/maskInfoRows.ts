@@ -3,6 +3,7 @@ import type { Scheme } from '../../state/types';
 import { supportInterval } from './limitKind';
 import { formatNumber, superscript } from './number';
 import { curveVerdict, operatorVerdict, type Verdict } from './verdict';
+import { t } from '../../i18n/catalog';
 
 /** One line of the properties panel. */
 export interface PropertyRow {
@@ -20,7 +21,7 @@ export function factorText(dilation: number): string {
 
 /** Smoothness C^r of φ as "C²"; r = −1 means φ is not even continuous. */
 export function smoothnessText(r: number): string {
-  return r < 0 ? 'not continuous' : `C${superscript(r)}`;
+  return r < 0 ? t('properties.notContinuous') : `C${superscript(r)}`;
 }
 
 /** The two shape verdicts the panel shows: for S f (with Function mode's finding) and for the curve (this polygon). */
@@ -39,20 +40,20 @@ export function maskInfoRows(info: MaskInfo, dilation: number, _scheme?: Scheme,
   const [first, last] = supportInterval(info);
   const shape = verdicts ?? { operator: operatorVerdict(info, null), curve: curveVerdict(info, null) };
   return [
-    { key: 'support', label: 'Support of φ', value: `[${formatNumber(first)}, ${formatNumber(last)}]` },
-    { key: 'smoothness', label: 'Smoothness', value: `${smoothnessText(info.smoothness)}: ${info.test}` },
-    { key: 'factors', label: 'Factors', value: `${factorText(dilation)}${r === 1 ? '' : superscript(r)} divides the symbol (r = ${r})` },
+    { key: 'support', label: t('properties.support'), value: `[${formatNumber(first)}, ${formatNumber(last)}]` },
+    { key: 'smoothness', label: t('properties.smoothness'), value: `${smoothnessText(info.smoothness)}: ${info.test}` },
+    { key: 'factors', label: t('properties.factors'), value: t('properties.divides', { factor: `${factorText(dilation)}${r === 1 ? '' : superscript(r)}`, r: String(r) }) },
     {
       key: 'reproduction',
-      label: 'S f reproduces',
-      value: degree >= 1 ? `polynomials of degree ≤ ${degree} (linear functions)` : 'constants only (degree 0)',
+      label: t('properties.reproduces'),
+      value: degree >= 1 ? t('properties.linear', { degree: String(degree) }) : t('properties.constants'),
     },
-    { key: 'shape', label: 'Shape preserving', value: `S f: ${shape.operator.text}` },
-    { key: 'curve-shape', label: 'Convex curve', value: shape.curve.text },
+    { key: 'shape', label: t('properties.shape'), value: `S f: ${shape.operator.text}` },
+    { key: 'curve-shape', label: t('properties.convexCurve'), value: shape.curve.text },
     {
       key: 'tp',
-      label: 'Total positivity',
-      value: `${info.totalPositivity.proven ? 'proven' : 'not proven'}: ${info.totalPositivity.reason}`,
+      label: t('properties.tp'),
+      value: `${t(info.totalPositivity.proven ? 'verdict.word.proven' : 'verdict.word.not-proven')}: ${info.totalPositivity.reason}`,
     },
   ];
 }

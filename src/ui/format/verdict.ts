@@ -2,6 +2,7 @@ import type { MaskInfo } from '../../core/index';
 import type { ShapeCheck } from '../../worker/jobs/operatorShape';
 import { limitKind } from './limitKind';
 import { formatNumber } from './number';
+import { t } from '../../i18n/catalog';
 
 /** What the app can say about a shape property: a theorem covers it, or it was computed for this design, or neither. */
 export type Outcome = 'proven' | 'kept' | 'lost' | 'not-proven';
@@ -29,7 +30,7 @@ export interface CurveCheck {
   readonly against: number;
 }
 
-const WORDS: Record<Outcome, string> = { proven: 'proven', kept: 'kept here', lost: 'lost here', 'not-proven': 'not proven' };
+const word = (outcome: Outcome): string => t(`verdict.word.${outcome}`);
 
 /** Why total positivity (φ a ripplet, so the basis is variation diminishing) holds or not, without its trailing stop. */
 const tpReason = (info: MaskInfo): string => info.totalPositivity.reason.replace(/\.$/, '');
@@ -40,28 +41,28 @@ const reproducesX = (info: MaskInfo): boolean => info.reproductionDegree >= 1;
 /** Why no theorem covers S f here, in words. */
 function operatorGap(info: MaskInfo): string {
   const gaps: string[] = [];
-  if (!info.totalPositivity.proven) gaps.push(`total positivity is not proven (${tpReason(info)})`);
+  if (!info.totalPositivity.proven) gaps.push(t('verdict.tpNotProven', { reason: tpReason(info) }));
   if (!reproducesX(info)) {
     gaps.push(info.factors < 2
-      ? `S f reproduces only constants: r = ${info.factors} < 2 factors, so x = Σ (k + L/2) φ(x − k) fails (in Pitolli's family it needs N ≥ 5 − M)`
-      : 'the mask is not symmetric, so x = Σ (k + L/2) φ(x − k) fails');
+      ? t('verdict.onlyConstants', { r: String(info.factors) })
+      : t('verdict.notSymmetric'));
   }
-  return gaps.join(', and ');
+  return gaps.join(t('verdict.andJoin'));
 }
 
 /** A count of sign changes as shown: a number only when it is a property of S f, not of the grid. */
 export function countText(check: ShapeCheck): string {
-  return check.operator.stable ? String(check.operator.count) : 'more on every finer grid';
+  return check.operator.stable ? String(check.operator.count) : t('verdict.moreOnFiner');
 }
 
 const intervalText = (lost: ShapeCheck['lost']): string => {
-  const shown = lost.slice(0, 3).map(([a, b]) => (Math.abs(b - a) < 0.05 ? `x ≈ ${formatNumber(a, 2)}` : `[${formatNumber(a, 2)}, ${formatNumber(b, 2)}]`));
-  return `${shown.join(', ')}${lost.length > 3 ? ` and ${lost.length - 3} more` : ''}`;
+  const shown = lost.slice(0, 3).map(([a, b]) => (Math.abs(b - a) < 0.05 ? t('verdict.near', { x: formatNumber(a, 2) }) : `[${formatNumber(a, 2)}, ${formatNumber(b, 2)}]`));
+  return `${shown.join(', ')}${lost.length > 3 ? t('verdict.andMore', { count: lost.length - 3 }) : ''}`;
 };
 
 function lostText(name: string, check: ShapeCheck, what: string): string {
-  const counts = check.operator.stable ? ` (Δ${what === 'convexity' ? '²' : ''} changes sign ${check.operator.count} times, the samples ${check.samples})` : ', at more places on every finer grid';
-  return `S f loses the ${what} of the samples ${name} near ${intervalText(check.lost)}${counts}`;
+  const counts = check.operator.stable ? t('verdict.signChanges', { order: what === 'convexity' ? '²' : '', count: check.operator.count, samples: String(check.samples) }) : t('verdict.morePlaces');
+  return t('verdict.loses', { what: t(what === 'convexity' ? 'verdict.convexity' : 'verdict.monotonicity'), name, where: intervalText(check.lost), counts });
 }
 
 /**
@@ -73,19 +74,19 @@ export function operatorVerdict(info: MaskInfo, check: OperatorCheck | null): Ve
   if (info.totalPositivity.proven && reproducesX(info)) {
     return {
       outcome: 'proven',
-      text: `${WORDS.proven}: ${tpReason(info)}, and x = Σ (k + L/2) φ(x − k) with r = ${info.factors} ≥ 2 factors, so S f keeps monotonicity and convexity (Pitolli §1, (5)–(6) and (28))`,
+      text: t('verdict.operatorProven', { word: word('proven'), reason: tpReason(info), r: String(info.factors) }),
     };
   }
   const gap = operatorGap(info);
-  if (check === null) return { outcome: 'not-proven', text: `${WORDS['not-proven']}: ${gap}; Function mode tests it for an f` };
+  if (check === null) return { outcome: 'not-proven', text: t('verdict.operatorNotProven', { word: word('not-proven'), gap }) };
   const lost = [check.monotone, check.convex].filter((c) => c.outcome === 'lost');
   if (lost.length === 0) {
-    return { outcome: 'kept', text: `${WORDS.kept} for ${check.f}: S f keeps its monotonicity and convexity, but no theorem covers every f (${gap})` };
+    return { outcome: 'kept', text: t('verdict.operatorKept', { word: word('kept'), f: check.f, gap }) };
   }
   const parts = [];
-  if (check.monotone.outcome === 'lost') parts.push(lostText(`of ${check.f}`, check.monotone, 'monotonicity'));
-  if (check.convex.outcome === 'lost') parts.push(lostText(`of ${check.f}`, check.convex, 'convexity'));
-  return { outcome: 'lost', text: `${WORDS.lost}: ${parts.join('; ')} (marked on the chart); ${gap}` };
+  if (check.monotone.outcome === 'lost') parts.push(lostText(t('verdict.ofF', { f: check.f }), check.monotone, 'monotonicity'));
+  if (check.convex.outcome === 'lost') parts.push(lostText(t('verdict.ofF', { f: check.f }), check.convex, 'convexity'));
+  return { outcome: 'lost', text: t('verdict.operatorLost', { word: word('lost'), parts: parts.join('; '), gap }) };
 }
 
 /**
@@ -95,24 +96,24 @@ export function operatorVerdict(info: MaskInfo, check: OperatorCheck | null): Ve
 export function curveVerdict(info: MaskInfo, check: CurveCheck | null): Verdict {
   const continuous = limitKind(info) === 'continuous';
   if (info.totalPositivity.proven && continuous) {
-    return { outcome: 'proven', text: `${WORDS.proven}: ${tpReason(info)}, and φ is continuous, so a convex control polygon gives a convex curve (Pitolli §1)` };
+    return { outcome: 'proven', text: t('verdict.curveProven', { word: word('proven'), reason: tpReason(info) }) };
   }
   if (!continuous) {
     const kind = limitKind(info);
     const what = kind === 'unbounded'
-      ? 'φ is not bounded, so there is no limit curve'
-      : kind === 'unknown' ? 'the continuity of φ is not shown, so neither is a convex curve' : 'φ is not continuous, so the limit is not a curve (its pieces are drawn unjoined)';
-    return { outcome: 'not-proven', text: `${WORDS['not-proven']}: ${what}` };
+      ? t('verdict.unbounded')
+      : kind === 'unknown' ? t('verdict.unknown') : t('verdict.discontinuous');
+    return { outcome: 'not-proven', text: t('verdict.notProvenWhat', { word: word('not-proven'), what }) };
   }
-  const gap = `total positivity is not proven (${tpReason(info)})`;
-  const [shape, not] = check?.closed === false ? ['turns one way', 'does not'] : ['is convex', 'is not'];
-  const same = check?.closed === false ? 'so does the curve' : 'so is the curve';
+  const gap = t('verdict.tpNotProven', { reason: tpReason(info) });
+  const [shape, not] = check?.closed === false ? [t('verdict.turnsOneWay'), t('verdict.doesNot')] : [t('verdict.isConvex'), t('verdict.isNot')];
+  const same = check?.closed === false ? t('verdict.soDoes') : t('verdict.soIs');
   if (check === null || !check.polygonConvex) {
-    return { outcome: 'not-proven', text: `${WORDS['not-proven']}: ${gap}; this polygon is not ${check?.closed === false ? 'turning one way' : 'convex'}, so it does not test it` };
+    return { outcome: 'not-proven', text: t('verdict.curveUntested', { word: word('not-proven'), gap, shape: t(check?.closed === false ? 'verdict.turningOneWay' : 'verdict.convex') }) };
   }
-  if (check.curveConvex) return { outcome: 'kept', text: `${WORDS.kept}: this polygon ${shape} and ${same}, but no theorem covers every polygon (${gap})` };
-  const where = check.against > 0 ? `: it turns the other way along ${check.against} stretch${check.against === 1 ? '' : 'es'} (marked on the curve)` : '';
-  return { outcome: 'lost', text: `${WORDS.lost}: the polygon ${shape} but the curve ${not}${where}; ${gap}` };
+  if (check.curveConvex) return { outcome: 'kept', text: t('verdict.curveKept', { word: word('kept'), shape, same, gap }) };
+  const where = check.against > 0 ? t('verdict.against', { count: check.against }) : '';
+  return { outcome: 'lost', text: t('verdict.curveLost', { word: word('lost'), shape, not, where, gap }) };
 }
 
 /** How often a line crosses the control polygon and the curve (the Line tool). */
@@ -127,9 +128,9 @@ export interface CrossingCheck {
  */
 export function crossingVerdict(info: MaskInfo, check: CrossingCheck): Verdict {
   if (info.totalPositivity.proven && limitKind(info) === 'continuous') {
-    return { outcome: 'proven', text: `${WORDS.proven}: ${tpReason(info)}, so the curve never crosses a line more often than its polygon: the variation diminishing property (Pitolli §1)` };
+    return { outcome: 'proven', text: t('verdict.crossingProven', { word: word('proven'), reason: tpReason(info) }) };
   }
-  const gap = info.totalPositivity.proven ? 'φ is not continuous, so no theorem covers the curve' : `total positivity is not proven (${tpReason(info)}), so the variation diminishing property is not either`;
-  if (check.curve <= check.polygon) return { outcome: 'kept', text: `${WORDS.kept}: this line crosses the curve no more often than the polygon, but ${gap}` };
-  return { outcome: 'lost', text: `${WORDS.lost}: this line crosses the curve more often than the polygon; ${gap}` };
+  const gap = info.totalPositivity.proven ? t('verdict.crossingDiscontinuous') : t('verdict.crossingTp', { reason: tpReason(info) });
+  if (check.curve <= check.polygon) return { outcome: 'kept', text: t('verdict.crossingKept', { word: word('kept'), gap }) };
+  return { outcome: 'lost', text: t('verdict.crossingLost', { word: word('lost'), gap }) };
 }

@@ -2,6 +2,7 @@ import type { Scheme } from '../../state/types';
 import { fractionText, toFraction } from '../format/fraction';
 import { formatNumber } from '../format/number';
 import { list, mi, mn, mo, row, sub, type MathNode } from './mathTree';
+import { t } from '../../i18n/catalog';
 
 type Custom = Extract<Scheme, { family: 'custom' }>;
 
@@ -24,5 +25,5 @@ export function customFormula(scheme: Custom): { name: string; general: MathNode
     row(sub(mi('a'), mn('0')), mo(','), mo('…'), mo(','), sub(mi('a'), mn(String(K)))), mo('='), mo('('), list(...values), mo(')'),
     mo(','), mi('M'), mo('='), mn(String(scheme.M)),
   );
-  return { name: `custom mask, ${scheme.a.length} coefficients, M = ${scheme.M}`, general: [general], instance: [instance] };
+  return { name: t('properties.customName', { count: scheme.a.length, M: String(scheme.M) }), general: [general], instance: [instance] };
 }

@@ -3,6 +3,7 @@ import type { Complex } from '../../core/index';
 import { placeRoot, rootsExtent, rootsScales, ROOTS_SIZE } from './rootsScale';
 import { complexText, inLeftHalfPlane } from './rootsText';
 import { diffAttr, diffText } from '../draw/selectionWrites';
+import { t } from '../../i18n/catalog';
 
 export interface RootsPlot {
   /** Draws q's roots; the frame grows to hold them, up to ±4, beyond which a root sits on the frame's edge. */
@@ -25,7 +26,7 @@ export function createRootsPlot(parent: Selection<HTMLElement, unknown, null, un
     .append('svg')
     .attr('class', 'roots-plot')
     .attr('role', 'img')
-    .attr('aria-label', 'Roots of q(z)')
+    .attr('aria-label', t('properties.roots'))
     .attr('viewBox', `0 0 ${ROOTS_SIZE} ${ROOTS_SIZE}`);
   // Fallback presentation attributes; properties.css gives the colours.
   const half = svg.append('rect').attr('class', 'roots-hurwitz').attr('fill', 'none');
@@ -85,6 +86,6 @@ export function createRootsPlot(parent: Selection<HTMLElement, unknown, null, un
       .call(diffAttr, 'cx', (d) => d.cx)
       .call(diffAttr, 'cy', (d) => d.cy)
       .select<SVGTitleElement>('title')
-      .call(diffText, (d) => `z = ${complexText(d.z)}${d.clamped ? ' (beyond the frame, drawn at its edge)' : ''}`);
+      .call(diffText, (d) => t('properties.root', { z: complexText(d.z), clamped: d.clamped ? t('properties.clamped') : '' }));
   }
 }

@@ -1,5 +1,6 @@
 import type { Complex } from '../../core/index';
 import { formatNumber } from '../format/number';
+import { t } from '../../i18n/catalog';
 
 /** Whether a root lies in the open left half-plane; one within rounding of the imaginary axis does not (as in core). */
 export function inLeftHalfPlane(z: Complex): boolean {
@@ -24,16 +25,12 @@ export function complexText(z: Complex): string {
 export function rootsCaption(roots: readonly Complex[], length: number): string {
   const n = roots.length;
   const atInfinity = Math.max(0, length - 1 - n);
-  const infinity = atInfinity === 0 ? '' : ` ${count(atInfinity, 'more root')} at ∞ (q's top coefficient vanishes).`;
-  if (n === 0) return `q is a constant: no finite roots.${infinity}`;
+  const infinity = atInfinity === 0 ? '' : t('properties.atInfinity', { count: atInfinity });
+  if (n === 0) return t('properties.constant', { infinity });
   const right = roots.filter((z) => !inLeftHalfPlane(z)).length;
   const verdict =
     right === 0
-      ? `${n === 1 ? 'it has' : 'all have'} Re z < 0, so q is Hurwitz.`
-      : `${right} with Re z ≥ 0, so q is not Hurwitz.`;
-  return `${count(n, 'root')}: ${verdict}${infinity}`;
-}
-
-function count(n: number, noun: string): string {
-  return `${n} ${noun}${n === 1 ? '' : 's'}`;
+      ? t('properties.hurwitz', { count: n })
+      : t('properties.notHurwitz', { count: right });
+  return t('properties.caption', { count: n, verdict, infinity });
 }
