@@ -1,5 +1,6 @@
 import { addEnglish } from './catalog';
 import properties from './en/properties';
+import teach from './en/teach';
 import verdict from './en/verdict';
 
 /**
@@ -8,6 +9,7 @@ import verdict from './en/verdict';
  */
 const late = {
   ...properties,
+  ...teach,
   ...verdict,
 };
 

@@ -10,11 +10,8 @@ import type { TeachContext } from './context';
 import { createAnalysisJob } from './analysisJob';
 import { labelledInput, messageLine, toggledSection } from './functionModeFields';
 import { setFlag } from '../draw/domWrites';
+import { t } from '../../i18n/catalog';
 
-const EXPLANATION =
-  'A B-basis is the one basis of the space spanned by the shifts of φ on [α, β] that is totally positive and ' +
-  'sticks to the control polygon most closely: each b_i dies out as fast as possible relative to the others at the ends ' +
-  '(Proposition A), so a curve Σ P_i b_i starts at P₀, ends at the last point, and follows the polygon\'s shape.';
 
 /** Rounding-sized errors pass: the basis is computed exactly up to floating point. */
 const TOLERANCE = 1e-9;
@@ -24,16 +21,16 @@ const TOLERANCE = 1e-9;
  * rounding is zero, and is named as rounding.
  */
 export function nonNegativeText(minimum: number): string {
-  if (minimum >= 0) return `Non-negative: yes (smallest value ${formatNumber(minimum, 2)}).`;
-  if (minimum >= -TOLERANCE) return `Non-negative: yes, up to rounding (the smallest value, ${formatNumber(minimum, 2)}, is within the ${formatNumber(TOLERANCE)} tolerance of 0).`;
-  return `Non-negative: no (the smallest value is ${formatNumber(minimum, 2)}).`;
+  if (minimum >= 0) return t('teach.bbasis.nonNegative', { min: formatNumber(minimum, 2) });
+  if (minimum >= -TOLERANCE) return t('teach.bbasis.rounding', { min: formatNumber(minimum, 2), tolerance: formatNumber(TOLERANCE) });
+  return t('teach.bbasis.negative', { min: formatNumber(minimum, 2) });
 }
 
 /** The B-basis panel: for the current φ and integer [α, β], the shifted φ and the blending B-basis with its checks. */
 export function createBBasisView(container: HTMLElement, context: TeachContext): View {
   const doc = container.ownerDocument;
-  const { toggle, body } = toggledSection(container, 'analysis-bbasis', 'B-basis', 'Blending B-basis');
-  appendElement('p', body, 'analysis-explanation', EXPLANATION);
+  const { toggle, body } = toggledSection(container, 'analysis-bbasis', t('teach.bbasis.name'), t('teach.bbasisView.blendingBBasis'));
+  appendElement('p', body, 'analysis-explanation', t('teach.bbasisView.explanation'));
   const interval = appendElement('div', body, 'analysis-interval');
   const alpha = labelledInput(interval, 'α', 'number');
   const beta = labelledInput(interval, 'β', 'number');
@@ -42,9 +39,9 @@ export function createBBasisView(container: HTMLElement, context: TeachContext):
   const chartBox = appendElement('div', body, 'chart analysis-chart');
   const chart = createBBasisChart(chartBox);
   const checks = appendElement('ul', body, 'analysis-checks');
-  checks.setAttribute('aria-label', 'B-basis checks');
+  checks.setAttribute('aria-label', t('teach.bbasisView.bBasisChecks'));
 
-  const job = createAnalysisJob(context, 'analysis/bbasis', 'bbasis', 'The B-basis cannot be built: ', () => show(context.getState()));
+  const job = createAnalysisJob(context, 'analysis/bbasis', 'bbasis', t('teach.bbasisView.theBBasisCannot'), () => show(context.getState()));
   let fieldError = '';
 
   const send = (event: Event, on: boolean) => {
@@ -66,7 +63,7 @@ export function createBBasisView(container: HTMLElement, context: TeachContext):
     message.textContent = problem;
     message.classList.toggle('error', problem !== '');
     if (jobError || output === null) {
-      chart.clear(jobError ? 'no B-basis for this mask' : 'computing the B-basis …');
+      chart.clear(jobError ? t('teach.bbasisView.noBBasisFor') : t('teach.bbasisView.computingTheBBasis'));
       checks.replaceChildren();
       return;
     }
@@ -81,15 +78,14 @@ export function createBBasisView(container: HTMLElement, context: TeachContext):
     const ok = (error: number) => (error <= TOLERANCE ? 'holds' : 'fails');
     const worst = propositionA.worst;
     checks.replaceChildren(
-      item(`n = ${n} functions: n = β − α + L − 1 = ${b} − ${a < 0 ? `(${a})` : a} + ${L} − 1.`),
-      item(`Partition of unity Σ b_i = 1: ${ok(output.partitionError)} (largest error ${formatNumber(output.partitionError, 2)}).`),
+      item(t('teach.bbasis.count', { n: String(n), b: String(b), a: a < 0 ? `(${a})` : String(a), L: String(L) })),
+      item(t('teach.bbasis.partition', { ok: ok(output.partitionError), error: formatNumber(output.partitionError, 2) })),
       item(
-        `End-point interpolation (only b${subscript(0)} is nonzero at α, only b${subscript(n - 1)} at β): ` +
-          `${ok(output.endPointError)} (largest error ${formatNumber(output.endPointError, 2)}).`,
+        t('teach.bbasis.endPoints', { first: subscript(0), last: subscript(n - 1), ok: ok(output.endPointError), error: formatNumber(output.endPointError, 2) }),
       ),
       item(nonNegativeText(output.minimum)),
       item(
-        `Proposition A (inf b_i/b_j = 0 for i ≠ j, on the grid and in the exact end limits): ${propositionA.verdict}` +
+        t('teach.bbasis.propositionA', { verdict: t(`teach.bbasis.verdict.${propositionA.verdict}`) }) +
           (worst && !propositionA.holds ? `; inf b${subscript(worst.i)}/b${subscript(worst.j)} ${propositionA.verdict === 'fails' ? '=' : '≤'} ${formatNumber(worst.inf)}.` : '.') +
           ` ${propositionA.reason.replace(/b(\d+)/g, (_, k: string) => `b${subscript(Number(k))}`)}`,
       ),

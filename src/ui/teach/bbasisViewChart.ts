@@ -6,6 +6,7 @@ import { createChartFrame, PLOT } from '../charts/chartFrame';
 import { drawLegend } from '../charts/legend';
 import { drawnIndices } from '../charts/phiChart';
 import { subscript } from '../format/number';
+import { t } from '../../i18n/catalog';
 
 export interface BBasisChart {
   draw(output: BBasisOutput, title: string): void;
@@ -27,7 +28,7 @@ export function peakOf(values: Float64Array): number {
  * its own colour and labelled b_i at its peak, as in the GPP figures; the legend says which is which.
  */
 export function createBBasisChart(container: HTMLElement): BBasisChart {
-  const { params, plot, below, setExtraHeight } = createChartFrame(container, 'B-basis', 'B-basis');
+  const { params, plot, below, setExtraHeight } = createChartFrame(container, t('teach.bbasis.name'), t('teach.bbasis.name'));
   const axes = createChartAxes(plot, { x: 'x', y: 'bᵢ(x)' });
   const shifted = plot.append('g').attr('class', 'bb-shifted-group');
   const basis = plot.append('g').attr('class', 'bb-basis-group');
@@ -67,8 +68,8 @@ export function createBBasisChart(container: HTMLElement): BBasisChart {
         .text((_, i) => `b${subscript(i)}`);
       setExtraHeight(
         drawLegend(legend, [
-          { label: `blending B-basis b₀ … b${subscript(output.n - 1)}`, className: 'bb-basis series-tone-0' },
-          { label: 'shifted φ(x − i)', className: 'bb-shifted' },
+          { label: t('teach.bbasis.legendBasis', { last: subscript(output.n - 1) }), className: 'bb-basis series-tone-0' },
+          { label: t('teach.bbasis.legendShifted'), className: 'bb-shifted' },
         ]),
       );
     },

@@ -11,6 +11,7 @@ import { createChartAxes } from '../charts/chartAxes';
 import { createChartFrame, PLOT } from '../charts/chartFrame';
 import { drawLegend } from '../charts/legend';
 import type { TeachContext } from './context';
+import { t } from '../../i18n/catalog';
 
 /** Deepest level shown, and the most samples the finest iterate may have. */
 const MAX_LEVELS = 8;
@@ -33,27 +34,23 @@ export function cascadeMessage(output: CascadeOutput): string {
   const l1 = formatNumber(Number(l1Errors[last]!.toPrecision(3)));
   if (output.verdict === 'uniform') {
     const ratio = last > 0 ? errors[last]! / errors[last - 1]! : 1;
-    return `The iterates converge uniformly to φ: the maximum error falls to ${max} at level ${last + 1}, by about ×${formatNumber(Number(ratio.toPrecision(2)))} per level.`;
+    return t('teach.cascade.uniform', { max, level: String(last + 1), ratio: formatNumber(Number(ratio.toPrecision(2))) });
   }
   if (output.discontinuous) {
-    return (
-      `φ is discontinuous, so the cascade converges in L¹ (error ${l1} at level ${last + 1}) but not uniformly: ` +
-      `the maximum error stays at ${max} next to the jumps, at every level. The exact values at the jumps are ` +
-      'the mean of the one-sided limits, which no iterate takes; the points below are exact values, not joined across the jumps.'
-    );
+    return t('teach.cascade.discontinuous', { l1, level: String(last + 1), max });
   }
-  return `The maximum error is not decreasing (${max} at level ${last + 1}): the cascade does not converge uniformly for this mask.`;
+  return t('teach.cascade.notDecreasing', { max, level: String(last + 1) });
 }
 
 /** The cascade view (§8): the iterates at levels 1 … J against the exact φ, with the maximum error at each level. */
 export function createCascadeView(container: HTMLElement, context: TeachContext): View {
   const doc = container.ownerDocument;
-  appendElement('h3', container, undefined, 'Cascade');
-  const show = labelledCheckbox(container, 'Show cascade');
+  appendElement('h3', container, undefined, t('teach.cascadeView.cascade'));
+  const show = labelledCheckbox(container, t('teach.cascadeView.showCascade'));
   show.addEventListener('change', (event) => context.dispatch({ type: 'lessons/showCascade', shown: show.checked }, event));
 
   const body = block(container, 'cascade-body');
-  const { svg, params, plot, below, setExtraHeight } = createChartFrame(block(body, 'chart cascade-chart-box'), 'Cascade iterates', 'Cascade');
+  const { svg, params, plot, below, setExtraHeight } = createChartFrame(block(body, 'chart cascade-chart-box'), t('teach.cascadeView.cascadeIterates'), t('teach.cascadeView.cascade'));
   svg.classed('cascade-chart', true);
   const axes = createChartAxes(plot, { x: 'x', y: 'φ(x)' });
   const iterateGroup = plot.append('g').attr('class', 'cascade-iterates');
@@ -63,9 +60,9 @@ export function createCascadeView(container: HTMLElement, context: TeachContext)
   message.setAttribute('role', 'status');
   const table = doc.createElement('table');
   table.className = 'data-table cascade-table';
-  table.createCaption().textContent = 'Maximum and L¹ error of the cascade iterate at each level';
+  table.createCaption().textContent = t('teach.cascadeView.maximumAndLError');
   const headRow = table.createTHead().insertRow();
-  for (const text of ['Level', 'Max |iterate − φ|', 'L¹ error']) {
+  for (const text of [t('teach.cascadeView.level'), t('teach.cascadeView.maxIterate'), t('teach.cascadeView.l1Error')]) {
     const cell = doc.createElement('th');
     cell.scope = 'col';
     cell.textContent = text;
@@ -99,8 +96,8 @@ export function createCascadeView(container: HTMLElement, context: TeachContext)
     exactGroup.selectAll('circle').data(dots).join('circle').attr('class', 'cascade-exact-point').attr('r', 1.8).attr('cx', (i) => x(exact.x[i]!)).attr('cy', (i) => y(exact.y[i]!));
     setExtraHeight(
       drawLegend(legend, [
-        { label: `iterates, levels 1 … ${iterates.length} (darker: finer)`, className: 'cascade-iterate cascade-level-4' },
-        discontinuous ? { label: 'exact φ (dots: not joined across the jumps)', className: 'cascade-exact-line legend-dots' } : { label: 'exact φ', className: 'cascade-exact-line' },
+        { label: t('teach.cascade.iterates', { count: iterates.length }), className: 'cascade-iterate cascade-level-4' },
+        discontinuous ? { label: t('teach.cascadeView.exactDotsNotJoined'), className: 'cascade-exact-line legend-dots' } : { label: t('teach.cascade.exact'), className: 'cascade-exact-line' },
       ]),
     );
     message.textContent = cascadeMessage(result);
@@ -126,13 +123,13 @@ export function createCascadeView(container: HTMLElement, context: TeachContext)
       try {
         levels = cascadeLevels(state.design.scheme);
       } catch {
-        message.textContent = 'This scheme has no refinable function to iterate towards.';
+        message.textContent = t('teach.cascadeView.thisSchemeHasNo');
         return;
       }
-      message.textContent = 'Computing the cascade…';
+      message.textContent = t('teach.cascadeView.computingTheCascade');
       context.jobs.run('cascade', 'cascade', { scheme: state.design.scheme, levels }, (result) => {
         if (!result.ok) {
-          message.textContent = `The cascade could not be computed: ${result.error}`;
+          message.textContent = t('teach.cascade.failed', { error: result.error });
           return;
         }
         draw(result.output);

@@ -6,6 +6,7 @@ import { createChartFrame, PLOT } from '../charts/chartFrame';
 import { drawnIndices } from '../charts/phiChart';
 import { formatNumber } from '../format/number';
 import { diffAttr } from '../draw/selectionWrites';
+import { t } from '../../i18n/catalog';
 
 /** The κ axis shows up to this many times the typical |κ|; a spike runs off the top or bottom. */
 const SPIKE = 3;
@@ -24,7 +25,7 @@ export function curvatureRange(kappa: Float64Array): [number, number] {
 /** A small chart of the curvature κ(t) against the curve parameter t (spacing 1/M^level). */
 export function createCurvaturePlot(container: HTMLElement) {
   const holder = select(container).append('div').attr('class', 'chart shape-kappa-chart');
-  const { params, plot } = createChartFrame(holder.node()!, 'Curvature plot', 'κ(t)');
+  const { params, plot } = createChartFrame(holder.node()!, t('teach.combPlot.curvaturePlot'), 'κ(t)');
   const zero = plot.append('line').attr('class', 'kappa-zero');
   const axes = createChartAxes(plot, { x: 't', y: 'κ' });
   const curve = plot.append('path').attr('class', 'kappa-line');

@@ -10,6 +10,7 @@ import type { View } from '../view';
 import { createCombOverlay } from './combOverlay';
 import { createCurvaturePlot } from './combPlot';
 import type { TeachContext } from './context';
+import { t } from '../../i18n/catalog';
 
 const SUPERSCRIPT = '⁰¹²³⁴⁵⁶⁷⁸⁹';
 const smoothnessName = (r: number): string => `C${String(r).replace(/\d/g, (d) => SUPERSCRIPT[Number(d)]!)}`;
@@ -19,12 +20,12 @@ const MAX_TEETH = 240;
 /** What the comb shows for a curve of smoothness C^r (r from the mask's symbol). */
 export function smoothnessNote(smoothness: number): string {
   if (smoothness <= 0) {
-    return 'This curve is only C⁰: its tangent jumps at the corners, so there the teeth swing round and the curvature spikes, growing with the level instead of settling.';
+    return t('teach.combSection.thisCurveIsOnly');
   }
   if (smoothness === 1) {
-    return 'This curve is C¹: the tangent turns continuously, but the curvature need not exist everywhere; spikes show where it grows as the level rises. A C² scheme gives a continuous comb.';
+    return t('teach.combSection.thisCurveIsC');
   }
-  return `This curve is ${smoothnessName(smoothness)}: the curvature varies continuously, and the comb settles as the level rises.`;
+  return t('teach.comb.smooth', { smoothness: smoothnessName(smoothness) });
 }
 
 /** Every `stride`-th point of a sampled curve (and, open, its last), so that the comb has at most MAX_TEETH teeth. */
@@ -50,13 +51,13 @@ export function combScaleText(power: number): string {
  */
 export function createCombSection(container: HTMLElement, context: TeachContext): View {
   const section = select(container).append('section').attr('class', 'shape-section shape-comb');
-  section.append('h3').text('Curvature');
-  const checkbox = labelledCheckbox(section.node()!, 'Curvature comb');
+  section.append('h3').text(t('teach.combSection.curvature'));
+  const checkbox = labelledCheckbox(section.node()!, t('teach.combSection.curvatureComb'));
   checkbox.addEventListener('change', (event) => context.dispatch({ type: 'shape/setComb', on: checkbox.checked }, event));
   const scaleField = section.append('div').attr('class', 'field comb-scale');
   const scale = scaleField.append('input').attr('type', 'range').attr('id', uniqueId('comb-scale'))
     .attr('min', -COMB_SCALE_RANGE).attr('max', COMB_SCALE_RANGE).attr('step', 0.25).node()!;
-  scaleField.insert('label', 'input').attr('for', scale.id).text('Comb scale');
+  scaleField.insert('label', 'input').attr('for', scale.id).text(t('teach.combSection.combScale'));
   const scaleOutput = scaleField.append('output').attr('for', scale.id).node()!;
   scale.addEventListener('input', (event) => context.dispatch({ type: 'shape/setCombScale', scale: scale.valueAsNumber }, event));
   const note = section.append('p').attr('class', 'shape-hint');
@@ -75,8 +76,8 @@ export function createCombSection(container: HTMLElement, context: TeachContext)
       setText(scaleOutput, combScaleText(combScale));
       const continuous = frame !== null && limitKind(frame.info) === 'continuous';
       setText(noteNode, !comb || frame === null
-        ? 'Teeth along the normal, as long as the curvature: where the curve bends, and which way.'
-        : continuous ? smoothnessNote(frame.info.smoothness) : 'The limit is not a continuous curve: it has no curvature to draw.');
+        ? t('teach.combSection.teethAlongTheNormal')
+        : continuous ? smoothnessNote(frame.info.smoothness) : t('teach.combSection.theLimitIsNot'));
       if (drawn !== null && drawn.frame === frame && drawn.closed === closed && drawn.on === comb && drawn.power === combScale) return;
       drawn = { frame, closed, on: comb, power: combScale };
       const curve = frame?.curve ?? new Float64Array(0);

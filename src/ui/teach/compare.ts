@@ -10,21 +10,22 @@ import type { View } from '../view';
 import { appendElement, block, setValue, textButton, uniqueId } from '../dom';
 import type { TeachContext } from './context';
 import { createOverlayLayer } from './overlayLayer';
+import { t } from '../../i18n/catalog';
 
 export { activeOverlays, referenceSpecs } from './overlayLayer';
 
 /** The h values typed in the sweep box, or why they cannot be swept for this scheme. */
 export function parseSweepText(text: string, state: AppState): { readonly ok: true; readonly values: number[] } | { readonly ok: false; readonly error: string } {
   const { scheme } = state.design;
-  if (scheme.family === 'bspline') return { ok: false, error: 'A B-spline has no h to sweep: choose the Pitolli or GPP family.' };
-  if (scheme.family === 'custom') return { ok: false, error: 'A custom mask has no h to sweep: choose the Pitolli or GPP family.' };
+  if (scheme.family === 'bspline') return { ok: false, error: t('teach.compare.aBSplineHas') };
+  if (scheme.family === 'custom') return { ok: false, error: t('teach.compare.aCustomMaskHas') };
   const parts = text.split(/[,;\s]+/).filter((part) => part !== '');
-  if (parts.length === 0) return { ok: false, error: 'Type one or more h values, separated by commas.' };
-  if (parts.length > MAX_SWEEP) return { ok: false, error: `At most ${MAX_SWEEP} h values can be swept, not ${parts.length}.` };
+  if (parts.length === 0) return { ok: false, error: t('teach.compare.typeOneOrMore') };
+  if (parts.length > MAX_SWEEP) return { ok: false, error: t('teach.compare.tooMany', { max: String(MAX_SWEEP), count: String(parts.length) }) };
   const values: number[] = [];
   for (const part of parts) {
     const value = parseNumberText(part);
-    if (value === undefined || !Number.isFinite(value)) return { ok: false, error: `'${part.slice(0, 20)}' is not a number.` };
+    if (value === undefined || !Number.isFinite(value)) return { ok: false, error: t('teach.compare.notANumber', { text: part.slice(0, 20) }) };
     const error = schemeError({ ...scheme, h: value });
     if (error !== null) return { ok: false, error: `h = ${part}: ${error}.` };
     values.push(value);
@@ -35,14 +36,14 @@ export function parseSweepText(text: string, state: AppState): { readonly ok: tr
 /** Pin (keep a scheme as a reference, drawn on the current polygon), Clear pins, Sweep h and its editable h values. */
 export function createCompare(container: HTMLElement, context: TeachContext): View {
   const doc = container.ownerDocument;
-  appendElement('h3', container, undefined, 'Compare');
+  appendElement('h3', container, undefined, t('teach.compare.compare'));
   const row = block(container, 'compare-controls');
-  textButton(row, 'Pin', 'compare-pin', (event) => {
+  textButton(row, t('teach.compare.pin'), 'compare-pin', (event) => {
     const { scheme } = context.getState().design;
     context.dispatch({ type: 'lessons/pin', scheme, label: `${schemeName(scheme)} ${schemeParamsText(scheme)}` }, event);
   });
-  const clear = textButton(row, 'Clear pins', 'compare-clear', (event) => context.dispatch({ type: 'lessons/clearPins' }, event));
-  const sweepButton = textButton(row, 'Sweep h', 'compare-sweep', (event) => {
+  const clear = textButton(row, t('teach.compare.clearPins'), 'compare-clear', (event) => context.dispatch({ type: 'lessons/clearPins' }, event));
+  const sweepButton = textButton(row, t('teach.compare.sweepH'), 'compare-sweep', (event) => {
     const state = context.getState();
     const on = state.teach.lessons.sweep !== null;
     context.dispatch({ type: 'lessons/setSweep', sweep: on ? null : defaultSweep(state.design.scheme) }, event);
@@ -56,7 +57,7 @@ export function createCompare(container: HTMLElement, context: TeachContext): Vi
   values.autocomplete = 'off';
   values.inputMode = 'decimal';
   valuesLabel.htmlFor = values.id;
-  valuesLabel.textContent = 'Sweep values';
+  valuesLabel.textContent = t('teach.compare.sweepValues');
   field.append(valuesLabel, values);
   const valuesError = block(container, 'compare-error', 'p');
   valuesError.id = uniqueId('sweep-error');
@@ -95,7 +96,7 @@ export function createCompare(container: HTMLElement, context: TeachContext): Vi
       setAttr(sweepButton, 'aria-pressed', String(sweep !== null));
       setFlag(values, 'disabled', !sweepable);
       if (doc.activeElement !== values && !typed) setValue(values, (sweep ?? (sweepable ? defaultSweep(scheme) : [])).join(', '));
-      setText(note, sweep !== null ? `Sweeping h = ${sweep.join(', ')}: type other values above and press Enter.` : sweepable ? 'Type h values and press Enter to sweep them.' : 'A B-spline has no h to sweep.');
+      setText(note, sweep !== null ? t('teach.compare.sweeping', { values: sweep.join(', ') }) : sweepable ? t('teach.compare.typeHValuesAnd') : t('teach.compare.aBSplineHas2'));
     },
   };
 }

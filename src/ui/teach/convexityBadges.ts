@@ -9,11 +9,13 @@ import { curveVerdict } from '../format/verdict';
 import type { View } from '../view';
 import type { TeachContext } from './context';
 import { curveShape } from './curveShape';
+import { t } from '../../i18n/catalog';
 
 /** The badge text: convexity for a closed design, turning one way for an open one. */
-export function convexityText(what: 'Polygon' | 'Curve', t: Turning, closed: boolean): string {
-  if (closed) return `${what}: ${t.convex ? 'convex' : 'not convex'}`;
-  return `${what}: ${t.oneWay ? 'turns one way only' : 'turns both ways'}`;
+export function convexityText(what: 'Polygon' | 'Curve', turning: Turning, closed: boolean): string {
+  const name = what === 'Polygon' ? t('teach.convexityBadges.polygon') : t('teach.convexityBadges.curve');
+  if (closed) return `${name}: ${turning.convex ? t('teach.convexityBadges.convex') : t('teach.convexityBadges.notConvex')}`;
+  return `${name}: ${turning.oneWay ? t('teach.convexityBadges.turnsOneWayOnly') : t('teach.convexityBadges.turnsBothWays')}`;
 }
 
 /**
@@ -23,11 +25,11 @@ export function convexityText(what: 'Polygon' | 'Curve', t: Turning, closed: boo
  */
 export function createConvexityBadges(container: HTMLElement, context: TeachContext): View {
   const section = select(container).append('section').attr('class', 'shape-section shape-convexity');
-  section.append('h3').text('Convexity');
+  section.append('h3').text(t('teach.convexityBadges.convexity'));
   const row = section.append('div').attr('class', 'shape-badges');
   const badge = (name: string) => row.append('span').attr('class', 'shape-badge').attr('role', 'status').attr('aria-label', name);
-  const polygonBadge = badge('Polygon convexity');
-  const curveBadge = badge('Curve convexity');
+  const polygonBadge = badge(t('teach.convexityBadges.polygonConvexity'));
+  const curveBadge = badge(t('teach.convexityBadges.curveConvexity'));
   const note = section.append('p').attr('class', 'shape-hint shape-verdict');
   const marks = select(context.editor.dataLayer('lost', 'over')).append('path').attr('class', 'lost-marks').attr('vector-effect', 'non-scaling-stroke');
   const [noteNode, marksNode] = [note.node()!, marks.node()!];
@@ -53,11 +55,11 @@ export function createConvexityBadges(container: HTMLElement, context: TeachCont
       drawnClosed = closed;
       drawnPoints = points;
       const continuous = frame !== null && limitKind(frame.info) === 'continuous';
-      if (frame === null || frame.curve.length === 0) show(curveBadge, 'Curve: —', null);
-      else if (!continuous) show(curveBadge, 'Curve: not continuous', false);
+      if (frame === null || frame.curve.length === 0) show(curveBadge, t('teach.convexityBadges.curveUnknown'), null);
+      else if (!continuous) show(curveBadge, t('teach.convexityBadges.curveNotContinuous'), false);
       else {
-        const t = turning(frame.curve, closed);
-        show(curveBadge, convexityText('Curve', t, closed), t.convex);
+        const curveTurning = turning(frame.curve, closed);
+        show(curveBadge, convexityText('Curve', curveTurning, closed), curveTurning.convex);
       }
       const check = continuous ? curveShape(points, frame.curve, closed) : null;
       const verdict = frame === null ? null : curveVerdict(frame.info, check);

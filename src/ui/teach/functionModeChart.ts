@@ -7,6 +7,7 @@ import { createChartFrame, PLOT } from '../charts/chartFrame';
 import { drawLegend, type LegendEntry } from '../charts/legend';
 import { drawnIndices } from '../charts/phiChart';
 import { valueScale } from '../charts/valueScale';
+import { t } from '../../i18n/catalog';
 
 const SUPERSCRIPTS = '⁰¹²³⁴⁵⁶⁷⁸⁹';
 const superscript = (n: number): string => String(n).replace('-', '⁻').replace(/\d/g, (d) => SUPERSCRIPTS[Number(d)]!);
@@ -35,7 +36,7 @@ interface SamplePoint {
  * its samples ("lost here").
  */
 export function createFunctionModeChart(container: HTMLElement): FunctionModeChart {
-  const { svg, params, plot, below, setExtraHeight } = createChartFrame(container, 'Operator S f', 'S f');
+  const { svg, params, plot, below, setExtraHeight } = createChartFrame(container, t('teach.functionModeChart.operatorSF'), 'S f');
   svg.classed('sf-chart', true);
   const axes = createChartAxes(plot, { x: 'x', y: 'S f' });
   const bands = plot.append('g').attr('class', 'sf-lost');
@@ -65,7 +66,7 @@ export function createFunctionModeChart(container: HTMLElement): FunctionModeCha
       const b = f.x[f.x.length - 1] ?? 1;
       const range = curves.length > 0 ? valueScale(curves.flatMap((curve) => [curve.values.y, curve.samples.y])) : valueScale([f.y]);
       if (!range.ok) {
-        clear(`S f cannot be drawn: ${range.reason}`);
+        clear(t('teach.sf.cannot', { reason: range.reason }));
         return range.reason;
       }
       const { low, high, exponent } = range;
@@ -129,9 +130,9 @@ export function createFunctionModeChart(container: HTMLElement): FunctionModeCha
 
       const entries: LegendEntry[] = [
         { label: 'f', className: 'sf-f' },
-        ...curves.map((_, k) => ({ label: `S f and samples, ${labels[k] ?? ''}`, className: `sf-operator line-${styles[k] ?? 'solid'}`, marker: 'circle' as const, markerClass: `sf-sample sf-sample-${k % TONES}` })),
+        ...curves.map((_, k) => ({ label: t('teach.sf.samples', { label: labels[k] ?? '' }), className: `sf-operator line-${styles[k] ?? 'solid'}`, marker: 'circle' as const, markerClass: `sf-sample sf-sample-${k % TONES}` })),
       ];
-      if (lost.length > 0) entries.push({ label: 'shape lost here', className: 'lost-tick' });
+      if (lost.length > 0) entries.push({ label: t('teach.functionModeChart.shapeLostHere'), className: 'lost-tick' });
       setExtraHeight(drawLegend(legend, entries));
       return null;
     },

@@ -11,16 +11,17 @@ import { createFunctionModeChart } from './functionModeChart';
 import { createAnalysisJob } from './analysisJob';
 import { labelledInput, messageLine, toggledSection } from './functionModeFields';
 import { setFlag } from '../draw/domWrites';
+import { t } from '../../i18n/catalog';
 
 const CUSTOM = 'custom';
 
 /** Function mode: f(x) typed or chosen, its samples f(ξ_k), S f (22) drawn, and the sign changes that show shape kept or lost. */
 export function createFunctionModeView(container: HTMLElement, context: TeachContext): View {
   const doc = container.ownerDocument;
-  const { toggle, body } = toggledSection(container, 'analysis-function', 'Function mode', 'Function mode (S f)');
+  const { toggle, body } = toggledSection(container, 'analysis-function', t('teach.functionModeView.functionMode'), t('teach.functionModeView.functionModeSF'));
 
-  const preset = labelledSelect(body, 'Test function', [
-    { value: CUSTOM, label: 'your own f(x)' },
+  const preset = labelledSelect(body, t('teach.functionModeView.testFunction'), [
+    { value: CUSTOM, label: t('teach.functionModeView.yourOwnFX') },
     ...Object.entries(PRESETS).map(([value, spec]) => ({ value, label: spec.label })),
   ]);
   const expression = labelledInput(body, 'f(x)', 'text');
@@ -36,9 +37,9 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
   const chartBox = appendElement('div', body, 'chart analysis-chart');
   const chart = createFunctionModeChart(chartBox);
   const counts = appendElement('table', body, 'data-table analysis-counts');
-  counts.setAttribute('aria-label', 'Sign changes');
+  counts.setAttribute('aria-label', t('teach.functionModeView.signChanges'));
   const verdict = appendElement('ul', body, 'analysis-verdict');
-  verdict.setAttribute('aria-label', 'Shape verdict');
+  verdict.setAttribute('aria-label', t('teach.functionModeView.shapeVerdict'));
 
   const job = createAnalysisJob(context, 'analysis/operator', 'operator', 'S f: ', () => {
     report(context.getState());
@@ -77,7 +78,7 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
     message.textContent = problem;
     message.classList.toggle('error', problem !== '');
     if (!check.ok || jobError || output === null) {
-      chart.clear(check.ok ? (jobError ? 'S f cannot be drawn' : 'computing S f …') : 'fix f(x) to draw S f');
+      chart.clear(check.ok ? (jobError ? t('teach.functionModeView.sFCannotBe') : t('teach.sf.computing')) : t('teach.functionModeView.fixFXTo'));
       counts.replaceChildren();
       return;
     }

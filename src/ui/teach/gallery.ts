@@ -7,6 +7,7 @@ import { block, textButton } from '../dom';
 import type { TeachContext } from './context';
 import { setScriptedText } from '../format/scripts';
 import { setFlag } from '../draw/domWrites';
+import { t } from '../../i18n/catalog';
 
 /** The name a figure's button shows, e.g. "Pitolli Fig. 4". */
 export function figureName(figure: Figure): string {
@@ -27,7 +28,7 @@ export function createGallery(container: HTMLElement, context: TeachContext): Vi
   };
   const list = block(container, 'figure-list');
   list.setAttribute('role', 'group');
-  list.setAttribute('aria-label', 'Figures of the papers');
+  list.setAttribute('aria-label', t('teach.gallery.figuresOfThePapers'));
   const buttons = FIGURES.map((figure) => {
     const button = textButton(list, figureName(figure), 'figure-button', (event) => open(figure, 0, event));
     button.title = figure.title;
@@ -43,8 +44,8 @@ export function createGallery(container: HTMLElement, context: TeachContext): Vi
   const parts = block(shown, 'figure-parts');
   const caption = block(shown, 'figure-caption', 'p');
   const legend = block(shown, 'figure-legend', 'ul');
-  legend.setAttribute('aria-label', 'Legend');
-  textButton(shown, 'Close figure', 'figure-close', (event) => send(closeFigureActions(), event));
+  legend.setAttribute('aria-label', t('teach.gallery.legend'));
+  textButton(shown, t('teach.gallery.closeFigure'), 'figure-close', (event) => send(closeFigureActions(), event));
 
   let drawnFigure: string | null | undefined;
   let drawnPart = -1;

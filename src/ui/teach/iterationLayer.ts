@@ -5,6 +5,7 @@ import { createInputsMemo } from '../draw/inputsMemo';
 import { dotsPath, polygonPath, polylinePath } from '../editor/paths';
 import type { View } from '../view';
 import type { TeachContext } from './context';
+import { t } from '../../i18n/catalog';
 
 /** The level-k polygon as a flat array, or null while the job has not answered for this design. */
 export function polygonAt(state: AppState, level: number): ArrayLike<number> | null {
@@ -44,7 +45,7 @@ export function createIterationLayer(context: TeachContext, channel = 'iteration
       answered = asked;
       context.dispatch({ type: 'lessons/polygonsComputed', design, polygons: result.ok ? (result.output[0]?.levels ?? []) : [] });
       if (result.ok) context.dispatch({ type: 'resolve', cause: channel });
-      else context.dispatch({ type: 'notify', kind: 'warning', text: `The iterations could not be computed: ${result.error}`, cause: channel });
+      else context.dispatch({ type: 'notify', kind: 'warning', text: t('teach.iterations.failed', { error: result.error }), cause: channel });
     });
   }
 

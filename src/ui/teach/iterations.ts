@@ -5,6 +5,7 @@ import type { View } from '../view';
 import { appendElement, block, labelledCheckbox, textButton } from '../dom';
 import type { TeachContext } from './context';
 import { createIterationLayer, polygonAt } from './iterationLayer';
+import { t } from '../../i18n/catalog';
 
 export { polygonAt, shownLevels } from './iterationLayer';
 
@@ -17,19 +18,19 @@ const STEP_MS = 900;
  * and "Show each level alone" drops the earlier levels (otherwise drawn fainter), as the papers' panels do.
  */
 export function createIterations(container: HTMLElement, context: TeachContext): View {
-  appendElement('h3', container, undefined, 'Iterations');
+  appendElement('h3', container, undefined, t('teach.iterations.iterations'));
   const row = block(container, 'iteration-controls');
-  const show = labelledCheckbox(row, 'Show iterations');
+  const show = labelledCheckbox(row, t('teach.iterations.showIterations'));
   show.addEventListener('change', (event) => context.dispatch({ type: 'lessons/showIterations', shown: show.checked }, event));
-  const previous = textButton(row, 'Previous level', 'iteration-step', (event) => context.dispatch({ type: 'lessons/stepLevel', by: -1 }, event));
-  const next = textButton(row, 'Next level', 'iteration-step', (event) => context.dispatch({ type: 'lessons/stepLevel', by: 1 }, event));
-  const play = textButton(row, 'Play', 'iteration-play', (event) => {
+  const previous = textButton(row, t('teach.iterations.previousLevel'), 'iteration-step', (event) => context.dispatch({ type: 'lessons/stepLevel', by: -1 }, event));
+  const next = textButton(row, t('teach.iterations.nextLevel'), 'iteration-step', (event) => context.dispatch({ type: 'lessons/stepLevel', by: 1 }, event));
+  const play = textButton(row, t('teach.iterations.play'), 'iteration-play', (event) => {
     const playing = context.getState().teach.lessons.iterations.playing;
     context.dispatch({ type: 'lessons/setPlaying', playing: !playing }, event);
   });
   const options = block(container, 'iteration-options');
-  const hideLimit = labelledCheckbox(options, 'Hide the limit curve');
-  const alone = labelledCheckbox(options, 'Show each level alone');
+  const hideLimit = labelledCheckbox(options, t('teach.iterations.hideTheLimitCurve'));
+  const alone = labelledCheckbox(options, t('teach.iterations.showEachLevelAlone'));
   hideLimit.addEventListener('change', (event) => context.dispatch({ type: 'lessons/setHideLimit', hide: hideLimit.checked }, event));
   alone.addEventListener('change', (event) => context.dispatch({ type: 'lessons/setAlone', alone: alone.checked }, event));
   const readout = block(container, 'iteration-readout', 'p');
@@ -41,8 +42,8 @@ export function createIterations(container: HTMLElement, context: TeachContext):
 
   function showReadout(state: AppState): void {
     const { shown, level, last, hideLimit: hidden } = state.teach.lessons.iterations;
-    const limit = hidden ? 'the limit curve is hidden' : 'the limit curve is drawn under it';
-    setText(readout, shown ? `Level ${level} of ${last}: ${level === 0 ? 'the control polygon' : `${polygonCount(state, level)} points`}; ${limit}.` : '');
+    const limit = hidden ? t('teach.iterations.limitHidden') : t('teach.iterations.limitDrawn');
+    setText(readout, shown ? t('teach.iterations.readout', { level: String(level), last: String(last), what: level === 0 ? t('teach.iterations.theControlPolygon') : t('teach.iterations.points', { count: polygonCount(state, level) }), limit }) : '');
   }
 
   function syncTimer(playing: boolean): void {
@@ -70,7 +71,7 @@ export function createIterations(container: HTMLElement, context: TeachContext):
       setFlag(alone, 'disabled', !shown);
       setFlag(previous, 'disabled', !shown || level === 0);
       setFlag(next, 'disabled', shown && level === last);
-      setText(play, playing ? 'Pause' : 'Play');
+      setText(play, playing ? t('teach.iterations.pause') : t('teach.iterations.play'));
       setAttr(play, 'aria-pressed', String(playing));
       showReadout(state);
       syncTimer(playing);

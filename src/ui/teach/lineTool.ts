@@ -5,6 +5,7 @@ import { toData, toScreen, type ViewTransform } from '../editor/viewTransform';
 import type { TeachContext } from './context';
 import { diffAttr } from '../draw/selectionWrites';
 import { claimTouch } from '../touchClaim';
+import { t } from '../../i18n/catalog';
 
 /** How far past its ends the whole line is drawn, in screen pixels: beyond any screen. */
 const REACH = 1e5;
@@ -28,7 +29,7 @@ export function createLineTool(context: TeachContext): LineToolOverlay {
   const whole = layer.append('line').attr('class', 'line-whole');
   const segment = layer.append('line').attr('class', 'line-segment');
   const ends = (['from', 'to'] as const).map((end) => {
-    const g = layer.append('g').attr('class', 'line-end').attr('data-end', end).attr('aria-label', end === 'from' ? 'Line start' : 'Line end');
+    const g = layer.append('g').attr('class', 'line-end').attr('data-end', end).attr('aria-label', end === 'from' ? t('teach.lineTool.lineStart') : t('teach.lineTool.lineEnd'));
     g.append('circle').attr('class', 'hit').attr('r', HIT_RADIUS);
     g.append('circle').attr('class', 'dot').attr('r', END_RADIUS);
     return g;

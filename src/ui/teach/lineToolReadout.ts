@@ -6,14 +6,15 @@ import { setAttr, setText } from '../draw/domWrites';
 import { crossingVerdict, type CrossingCheck } from '../format/verdict';
 import type { View } from '../view';
 import type { TeachContext } from './context';
+import { t } from '../../i18n/catalog';
 
 /** The sentence under the two counts: the counts, then what they show, "proven" only where a theorem applies (verdict.ts). */
 export function crossingSentence(counts: CrossingCheck, info: MaskInfo): string {
-  const times = (n: number) => (n === 1 ? 'once' : `${n} times`);
-  const both = `The line crosses the control polygon ${times(counts.polygon)} and the curve ${times(counts.curve)}.`;
+  const times = (n: number) => t('teach.lineTool.times', { count: n });
+  const both = t('teach.lineTool.crosses', { polygon: times(counts.polygon), curve: times(counts.curve) });
   const verdict = crossingVerdict(info, counts);
   // Where it is proven, more crossings on the curve can only be a frame drawn for the polygon before a drag step.
-  if (verdict.outcome === 'proven' && counts.curve > counts.polygon) return `${both} Waiting for the curve to catch up with the polygon.`;
+  if (verdict.outcome === 'proven' && counts.curve > counts.polygon) return t('teach.lineTool.waiting', { both });
   return `${both} ${verdict.text.charAt(0).toUpperCase()}${verdict.text.slice(1)}.`;
 }
 
@@ -24,8 +25,8 @@ export function crossingSentence(counts: CrossingCheck, info: MaskInfo): string 
  */
 export function createLineToolReadout(container: HTMLElement, context: TeachContext): View {
   const section = select(container).append('section').attr('class', 'shape-section shape-crossings');
-  section.append('h3').text('Crossings with a line');
-  const toggle = section.append('button').attr('type', 'button').attr('class', 'shape-toggle').text('Line tool');
+  section.append('h3').text(t('teach.lineToolReadout.crossingsWithALine'));
+  const toggle = section.append('button').attr('type', 'button').attr('class', 'shape-toggle').text(t('teach.lineToolReadout.lineTool'));
   toggle.on('click', (event: MouseEvent) => {
     context.dispatch({ type: 'shape/setLineTool', on: !context.getState().teach.shape.lineTool }, event);
   });
@@ -36,8 +37,8 @@ export function createLineToolReadout(container: HTMLElement, context: TeachCont
     field.append('span').attr('class', 'shape-count-label').text(label);
     return field.append('output').attr('aria-label', label).attr('aria-live', 'off');
   };
-  const polygonCount = count('Polygon crossings');
-  const curveCount = count('Curve crossings');
+  const polygonCount = count(t('teach.lineToolReadout.polygonCrossings'));
+  const curveCount = count(t('teach.lineToolReadout.curveCrossings'));
   const sentence = section.append('p').attr('class', 'shape-sentence').attr('role', 'status');
   let lastShown: CrossingCounts | null = null;
 
@@ -46,8 +47,8 @@ export function createLineToolReadout(container: HTMLElement, context: TeachCont
       const { lineTool, line } = state.teach.shape;
       setAttr(toggle.node()!, 'aria-pressed', String(lineTool));
       setText(hint.node()!, lineTool
-        ? 'Drag on the editor to draw a line, drag its ends to move it; Escape cancels. Control points still drag as usual; the wheel zooms.'
-        : 'Turn on the line tool and draw a line over the curve.');
+        ? t('teach.lineToolReadout.dragOnTheEditor')
+        : t('teach.lineToolReadout.turnOnTheLine'));
       setAttr(counts.node()!, 'hidden', lineTool && line !== null ? null : '');
       if (!lineTool || line === null) {
         setText(sentence.node()!, '');
@@ -57,13 +58,13 @@ export function createLineToolReadout(container: HTMLElement, context: TeachCont
       if (line.from[0] === line.to[0] && line.from[1] === line.to[1]) {
         polygonCount.text('—');
         curveCount.text('—');
-        sentence.text('Drag to give the line a direction.');
+        sentence.text(t('teach.lineToolReadout.dragToGiveThe'));
         return;
       }
       if (frame === null || frame.curve.length === 0) {
         polygonCount.text('—');
         curveCount.text('—');
-        sentence.text('There is no curve to cross yet.');
+        sentence.text(t('teach.lineToolReadout.thereIsNoCurve'));
         return;
       }
       const polygon = Float64Array.from(state.design.points.flat());

@@ -11,6 +11,7 @@ import { polylinePath } from '../editor/paths';
 import { createInputsMemo } from '../draw/inputsMemo';
 import type { View } from '../view';
 import type { TeachContext } from './context';
+import { t } from '../../i18n/catalog';
 
 /** Fewest points an overlay curve is drawn with; closed curves get n·M^J of them. */
 const OVERLAY_POINTS = 512;
@@ -74,7 +75,7 @@ export function createOverlayLayer(context: TeachContext, channel = 'overlays', 
     };
     context.jobs.run(channel, 'sweep', input, (result) => {
       if (!result.ok) {
-        context.dispatch({ type: 'notify', kind: 'warning', text: `The overlays could not be computed: ${result.error}`, cause });
+        context.dispatch({ type: 'notify', kind: 'warning', text: t('teach.overlays.failed', { error: result.error }), cause });
         context.dispatch({ type: 'lessons/overlaysComputed', series: [] });
         return;
       }

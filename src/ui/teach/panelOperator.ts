@@ -8,6 +8,7 @@ import type { View } from '../view';
 import { createAnalysisJob } from './analysisJob';
 import type { TeachContext } from './context';
 import { createFunctionModeChart } from './functionModeChart';
+import { t } from '../../i18n/catalog';
 
 export interface PanelOperatorOptions {
   /** The accessible name of the chart for a state, e.g. "Operator S f (right)". */
@@ -43,7 +44,7 @@ export function createPanelOperator(editorRegion: HTMLElement, context: TeachCon
     const { analysis } = state.teach;
     const check = checkExpression(analysis.expression);
     if (!check.ok || job.error !== '' || job.output === null) {
-      chart.clear(!check.ok ? 'fix f(x) to draw S f' : job.error !== '' ? 'S f cannot be drawn' : 'computing S f …');
+      chart.clear(!check.ok ? t('teach.panelOperator.fixFXTo') : job.error !== '' ? t('teach.panelOperator.sFCannotBe') : t('teach.sf.computing'));
       setText(message, check.ok ? job.error : `f(x): ${check.error}`);
       return;
     }
