@@ -154,7 +154,7 @@ connectLinkSync(window, store, dispatch, startup.extras ?? null, storage);
 bindShortcuts(window, dispatch);
 keepDrawingWhenPrinted(layout.editor);
 registerServiceWorker(window, () =>
-  dispatch({ type: 'notify', kind: 'info', cause: 'new-build', text: t('notices.newBuild') }),
+  dispatch({ type: 'notify', kind: 'warning', cause: 'new-build', action: 'reload', text: t('offline.newVersion') }),
 );
 
 // The first frame is computed in a task of its own, between the page's building and the frame that draws it.
@@ -171,6 +171,7 @@ Object.defineProperty(window, 'ripplet', {
   value: Object.freeze({
     state: () => store.getState(),
     frame: () => store.getState().frame.result,
+    tabsChecked: () => tabs.checked,
     crashWorker: () => client.crash(),
     crashCompareWorker: () => compare.crash(),
   }),

@@ -29,6 +29,13 @@ export function createNotices(container: HTMLElement, dispatch: Dispatch): View 
         const notice = enter.append('div').attr('class', (d) => `notice notice-${d.kind}`).attr('data-kind', (d) => d.kind);
         notice.append('span').attr('class', 'notice-text').text((d) => d.text);
         notice
+          .filter((d) => d.action === 'reload')
+          .append('button')
+          .attr('type', 'button')
+          .attr('class', 'notice-action')
+          .text(t('notice.reload'))
+          .on('click', () => container.ownerDocument.defaultView?.location.reload());
+        notice
           .append('button')
           .attr('type', 'button')
           .attr('class', 'notice-dismiss')

@@ -17,6 +17,8 @@ export interface TabSession {
   readonly autosave: Autosave;
   /** Runs `write` on pagehide before the tab's record is marked closed (the design writes' flush). */
   beforeClose(write: () => void): void;
+  /** Settles once the start-up look at the other tabs is over: their designs kept, and any offer on screen. */
+  readonly checked: Promise<void>;
 }
 
 /** What the tab session works with: the store and its dispatch, the browser's storage (null: none), and how the page started. */
@@ -40,7 +42,7 @@ export function connectTabSession(page: Window, { store, dispatch, storage, star
   // embed keeps its work in memory and is no tab of the user's: it hears nothing of the other tabs.
   if (storage === null || store.getState().view.embed) {
     page.addEventListener('pagehide', () => closing.forEach((write) => write()));
-    return { autosave: createAutosave(storage, { delayMs: 400 }), beforeClose };
+    return { autosave: createAutosave(storage, { delayMs: 400 }), beforeClose, checked: Promise.resolve() };
   }
   const tab = newTabId(page);
   holdTabLock(page, tab);
@@ -72,10 +74,11 @@ export function connectTabSession(page: Window, { store, dispatch, storage, star
     notify('info', t('notices.otherTab', { time: shortTime(read.record.at) }));
   });
 
-  void liveTabs(page).then((live) => {
+  const checked = liveTabs(page).then((live) => new Promise<void>((done) => keepGoneTabs(live, done)));
+  function keepGoneTabs(live: Awaited<ReturnType<typeof liveTabs>>, done: () => void): void {
     const now = Date.now();
     const entries = readTabEntries(storage, now);
-    if (!entries.ok) return;
+    if (!entries.ok) return done();
     for (const text of entries.setAside) notify('warning', sentence(text));
     const saved = listSaved(storage);
     if (saved.ok) for (const text of saved.setAside) notify('warning', sentence(text));
@@ -97,10 +100,13 @@ export function connectTabSession(page: Window, { store, dispatch, storage, star
     const offered = startup.fromLink ? [] : kept.filter((k) => k.offered);
     const quiet = kept.filter((k) => !offered.includes(k));
     if (quiet.length > 0) notify('info', t('notices.keptTabs', { count: quiet.length, names: quiet.map((k) => `'${k.name}'`).join(', ') }));
-    if (offered.length === 0) return;
+    if (offered.length === 0) return done();
     // The dialog's code comes with Saved designs' (toolbar/fileTools.ts), where the designs it offers are kept.
-    const failed = (text: string): void => notify('warning', t('notices.closedTabsSaved', { text }));
-    withChunk(fileToolsChunk, t('notices.reopenOffer'), failed, ({ showRecoveryDialog }) =>
+    const failed = (text: string): void => {
+      notify('warning', t('notices.closedTabsSaved', { text }));
+      done();
+    };
+    withChunk(fileToolsChunk, t('notices.reopenOffer'), failed, ({ showRecoveryDialog }) => {
       showRecoveryDialog(page.document.body, offered, {
         storage,
         notify,
@@ -108,8 +114,9 @@ export function connectTabSession(page: Window, { store, dispatch, storage, star
           dispatch({ type: 'loadDesign', design });
           notify('info', t('notices.opened', { name }));
         },
-      }),
-    );
-  });
-  return { autosave, beforeClose };
+      });
+      done();
+    });
+  }
+  return { autosave, beforeClose, checked };
 }
