@@ -56,6 +56,16 @@ export function t(key: MessageKey, vars: Vars = {}): string {
   });
 }
 
+/**
+ * The active locale's text for a key outside the English catalog (a paper's figure caption, whose English is the
+ * figure's own), else that English.
+ */
+export function localText(key: string, english: string): string {
+  const own = (active as Readonly<Record<string, Message | undefined>>)[key];
+  if (typeof own === 'string') return own;
+  return decorate === null ? english : decorate(english);
+}
+
 /** A number as the active locale writes it, with the true minus sign (−) of the rest of the page. */
 export function num(value: number, digits?: number): string {
   const format = digits === undefined ? numbers : new Intl.NumberFormat(numbers.resolvedOptions().locale, { maximumFractionDigits: digits });

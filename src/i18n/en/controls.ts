@@ -24,4 +24,6 @@ export default {
   'controls.notANumber': '{name} must be a number; what was typed is not one',
   'controls.outsideProven': 'Outside the proven range: {reason}. Total positivity and shape preservation are not proven here.',
   'controls.scheme': 'Scheme',
+  'controls.scheme.pitolli': 'Pitolli h-family',
+  'controls.scheme.custom': 'Custom mask',
 } as const;

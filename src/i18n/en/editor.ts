@@ -13,4 +13,5 @@ export default {
   'editor.notANumber': '{axis} was not changed: type a number',
   'editor.noPoint': 'No point',
   'editor.point': 'Point {n}',
+  'editor.readout.undefined': 'undefined (the curve stands still)',
 } as const;

@@ -30,4 +30,6 @@ export default {
   'modes.show.mask': 'Mask',
   'modes.show.phi': 'φ',
   'modes.show.sf': 'S f',
+  'modes.present.figures': { one: '{count} figure', other: '{count} figures' },
+  'modes.present.position': '{figure} · {n} of {count}',
 } as const;

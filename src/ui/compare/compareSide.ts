@@ -30,9 +30,15 @@ import { createPanelOperator } from '../teach/panelOperator';
 import { createCompareFrames } from './compareFrames';
 // The English of this chunk's views arrives with them.
 import '../../i18n/late';
+import { sideCaptionText } from '../format/figureText';
+import { t } from '../../i18n/catalog';
 
 /** What each side is called, on the page and in accessible names: the papers' left and right panels. */
-export const SIDE_WORDS = { primary: 'Left', compare: 'Right', suffix: ' (right)' } as const;
+export const SIDE_WORDS = {
+  primary: (): string => t('modes.left'),
+  compare: (): string => t('modes.right'),
+  suffix: (): string => t('compare.suffix'),
+};
 
 export interface CompareSideView extends View {
   /** Frames the control points in the second editor too (the Fit view button). */
@@ -85,7 +91,7 @@ export function createCompareSideView(layout: Layout, options: CompareSideOption
   const stage = block(root, 'stage second-stage');
   const editorRegion = doc.createElement('section');
   editorRegion.className = 'editor second-editor';
-  editorRegion.setAttribute('aria-label', `Editor${SIDE_WORDS.suffix}`);
+  editorRegion.setAttribute('aria-label', `${t('layout.editor')}${SIDE_WORDS.suffix()}`);
   stage.append(editorRegion);
   const label = block(editorRegion, 'editor-label', 'p');
   // A left/right figure's panels each say what they show, right under their drawing, as in the paper.
@@ -97,27 +103,27 @@ export function createCompareSideView(layout: Layout, options: CompareSideOption
   rightCaption.hidden = true;
   let shownCaptions: { readonly left: string; readonly right: string } | null = null;
   const editor: EditorView = createEditor(editorRegion, dispatch, { onViewChange: () => frames.ask(), getState: current });
-  rename(editorRegion, `Curve editor${SIDE_WORDS.suffix}`);
+  rename(editorRegion, `${t('editor.name')}${SIDE_WORDS.suffix()}`);
   keepDrawingWhenPrinted(editorRegion);
 
   const controls = doc.createElement('section');
   controls.className = 'panel controls second-controls';
-  controls.setAttribute('aria-label', `Controls${SIDE_WORDS.suffix}`);
+  controls.setAttribute('aria-label', `${t('layout.controls')}${SIDE_WORDS.suffix()}`);
   root.append(controls);
   const group = block(controls, 'control-group');
   group.dataset.group = 'subdivision';
-  groupHeading(group, `${SIDE_WORDS.compare} editor`);
+  groupHeading(group, t('compare.rightEditor'));
 
   const details = doc.createElement('aside');
   details.className = 'side second-details';
-  details.setAttribute('aria-label', `Details${SIDE_WORDS.suffix}`);
+  details.setAttribute('aria-label', `${t('layout.details')}${SIDE_WORDS.suffix()}`);
   root.append(details);
   const chart = (className: string): HTMLElement => block(details, `panel chart ${className}`, 'section');
   const phi = chart('phi-chart');
   const mask = chart('mask-chart');
   const properties = block(details, 'panel properties', 'section');
-  properties.setAttribute('aria-label', `Properties${SIDE_WORDS.suffix}`);
-  foldCard(properties, 'Properties', { headingClass: 'properties-title', closedWhenNarrow: true });
+  properties.setAttribute('aria-label', `${t('layout.properties')}${SIDE_WORDS.suffix()}`);
+  foldCard(properties, t('layout.properties'), { headingClass: 'properties-title', closedWhenNarrow: true });
 
   // The right panel's own teaching views, drawn from its own teaching state (state.compare.teach).
   const teach: TeachContext = {
@@ -131,18 +137,18 @@ export function createCompareSideView(layout: Layout, options: CompareSideOption
     createOverlayLayer(teach, 'right-overlays', 'right-overlays'),
     createIterationLayer(teach, 'right-iterations'),
     createEditorLegend(editorRegion),
-    createPanelOperator(editorRegion, teach, { name: () => `Operator S f${SIDE_WORDS.suffix}`, channel: 'right-operator', panel: 'right' }),
-    createSchemeSelect(group, onSide, { name: `Scheme${SIDE_WORDS.suffix}` }),
-    createParamSliders(group, onSide, { nameSuffix: SIDE_WORDS.suffix }),
+    createPanelOperator(editorRegion, teach, { name: () => `${t('teach.functionModeChart.operatorSF')}${SIDE_WORDS.suffix()}`, channel: 'right-operator', panel: 'right' }),
+    createSchemeSelect(group, onSide, { name: `${t('controls.scheme')}${SIDE_WORDS.suffix()}` }),
+    createParamSliders(group, onSide, { nameSuffix: SIDE_WORDS.suffix() }),
     createPhiChart(phi),
     createMaskChart(mask),
-    createProperties(properties, { nameSuffix: SIDE_WORDS.suffix }),
+    createProperties(properties, { nameSuffix: SIDE_WORDS.suffix() }),
   ];
-  rename(phi, `Refinable function${SIDE_WORDS.suffix}`);
-  rename(mask, `Mask coefficients${SIDE_WORDS.suffix}`);
+  rename(phi, `${t('charts.phi.name')}${SIDE_WORDS.suffix()}`);
+  rename(mask, `${t('charts.mask.name')}${SIDE_WORDS.suffix()}`);
   const closeRow = block(controls, 'second-close-row');
-  const close = textButton(closeRow, 'Close right editor', 'second-close', (event) => dispatch({ type: 'setCompare', scheme: null }, event));
-  close.title = 'Back to one editor (the Compare button turns side by side on and off)';
+  const close = textButton(closeRow, t('compare.close'), 'second-close', (event) => dispatch({ type: 'setCompare', scheme: null }, event));
+  close.title = t('compare.close.title');
 
   const predictor = createFramePredictor();
   const frames = createCompareFrames({ store, spawn: options.spawn, side: sideOf, view: () => ({ pixelsPerUnit: editor.pixelsPerUnit() }), predictor });
@@ -163,12 +169,12 @@ export function createCompareSideView(layout: Layout, options: CompareSideOption
       setFlag(leftCaption, 'hidden', captions === null);
       setFlag(rightCaption, 'hidden', captions === null);
       if (captions !== null && shownCaptions !== captions) {
-        setScriptedText(leftCaption, captions.left);
-        setScriptedText(rightCaption, captions.right);
+        setScriptedText(leftCaption, sideCaptionText(figure ?? '', 'left', captions.left));
+        setScriptedText(rightCaption, sideCaptionText(figure ?? '', 'right', captions.right));
       }
       shownCaptions = captions;
       if (side === null) return;
-      for (const [node, text] of [[primaryLabel, sideLabel(SIDE_WORDS.primary, state.design.scheme)], [label, sideLabel(SIDE_WORDS.compare, side.design.scheme)]] as const) {
+      for (const [node, text] of [[primaryLabel, sideLabel(SIDE_WORDS.primary(), state.design.scheme)], [label, sideLabel(SIDE_WORDS.compare(), side.design.scheme)]] as const) {
         setText(node, text);
         setAttr(node, 'title', text);
       }

@@ -9,6 +9,7 @@ import type { EditorView } from '../editor/editor';
 import { toData, toScreen } from '../editor/viewTransform';
 import type { Dispatch, View } from '../view';
 import { phiArguments } from './phiArguments';
+import { t } from '../../i18n/catalog';
 import { nearestPoint } from './nearestPoint';
 
 /** How near the curve, in screen pixels, the pointer must be for the readout to show. */
@@ -68,7 +69,7 @@ const significant = (value: number): string => String(Number(value.toPrecision(4
 
 /** The readout's line: "t = 1.2346 · γ(t) = (0.5123, 0.3012) · κ(t) = 2.346". */
 export function readingText(reading: CurveReading): string {
-  const kappa = Number.isFinite(reading.kappa) ? significant(reading.kappa) : 'undefined (the curve stands still)';
+  const kappa = Number.isFinite(reading.kappa) ? significant(reading.kappa) : t('editor.readout.undefined');
   return `t = ${fixed(reading.t)} · γ(t) = (${fixed(reading.point[0])}, ${fixed(reading.point[1])}) · κ(t) = ${kappa}`;
 }
 

@@ -6,6 +6,7 @@ import { setText } from '../draw/domWrites';
 import { block, textButton, uniqueId } from '../dom';
 import type { Dispatch, View } from '../view';
 import { spokenPoint } from '../editor/handleLabel';
+import { t } from '../../i18n/catalog';
 import { createPointsTable } from './pointsTable';
 
 export interface PointsPanelOptions {
@@ -39,14 +40,14 @@ export function createPointsPanel(card: HTMLElement, options: PointsPanelOptions
     const [only] = imported.points;
     if (row !== null && imported.points.length === 1 && only !== undefined) {
       dispatch({ type: 'movePoint', index: row, point: only }, event);
-      return say(`Point ${row + 1} set to ${spokenPoint(getState().design.points[row] ?? only)}.`, false);
+      return say(t('points.rowSet', { row: row + 1, point: spokenPoint(getState().design.points[row] ?? only) }), false);
     }
     const closed = imported.closed ?? state.design.closed;
     const error = setPointsError(state.design, imported.points, closed);
-    if (error !== null) return say(`The points were not set: ${error}. Nothing was changed.`, true);
+    if (error !== null) return say(t('points.notSet', { reason: error }), true);
     dispatch({ type: 'setPoints', points: imported.points, closed }, event);
     fitFor = getState().design.points;
-    say(`Set ${imported.points.length} points from ${imported.from}. Undo goes back.`, false);
+    say(t('points.set', { count: imported.points.length, from: imported.from }), false);
   }
 
   const table = createPointsTable(card, {
@@ -61,17 +62,17 @@ export function createPointsPanel(card: HTMLElement, options: PointsPanelOptions
   const textId = uniqueId('points-text');
   const label = doc.createElement('label');
   label.htmlFor = textId;
-  label.textContent = 'Points as text: one x,y per line (or tab-separated), or an SVG path';
+  label.textContent = t('points.textLabel');
   const text = doc.createElement('textarea');
   text.id = textId;
   text.rows = 3;
   text.spellcheck = false;
-  text.placeholder = '0,0\n1,0\n1,1\n— or — M 0 0 L 1 0 L 1 1 Z';
+  text.placeholder = t('points.placeholder');
   const actions = block(form, 'points-actions');
   form.prepend(label, text);
   const submit = doc.createElement('button');
   submit.type = 'submit';
-  submit.textContent = 'Set points';
+  submit.textContent = t('points.setButton');
   actions.append(submit);
   form.addEventListener('submit', (event) => {
     event.preventDefault();
@@ -81,21 +82,21 @@ export function createPointsPanel(card: HTMLElement, options: PointsPanelOptions
   file.type = 'file';
   file.accept = '.svg,image/svg+xml';
   file.hidden = true;
-  textButton(actions, 'Open SVG file…', 'points-open', () => file.click());
+  textButton(actions, t('points.openSvg'), 'points-open', () => file.click());
   file.addEventListener('change', (event) => {
     const chosen = file.files?.[0];
     file.value = '';
     // The SVG reader loads with the first file.
     if (chosen !== undefined) void import('./svgFile').then(({ pointsFromSvgFile }) => pointsFromSvgFile(chosen)).then((imported) => apply(imported, null, event));
   });
-  textButton(actions, 'Copy as CSV', 'points-copy', () => {
+  textButton(actions, t('points.copyCsv'), 'points-copy', () => {
     const csv = formatPointsCsv(getState().design.points);
     text.value = csv;
     const clipboard = doc.defaultView?.navigator.clipboard;
-    if (clipboard === undefined) return say('The points are in the text box: copy them from there.', false);
+    if (clipboard === undefined) return say(t('points.inTextBox'), false);
     clipboard.writeText(csv).then(
-      () => say(`Copied ${getState().design.points.length} points as CSV.`, false),
-      () => say('The browser did not allow copying: the points are in the text box, copy them from there.', false),
+      () => say(t('points.copied', { count: getState().design.points.length }), false),
+      () => say(t('points.copyRefused'), false),
     );
   });
   actions.append(file);

@@ -5,6 +5,7 @@ import type { AppState, Point } from '../../state/types';
 import { setFlag, setText } from '../draw/domWrites';
 import { historyKey } from '../shortcuts';
 import { appendElement } from '../dom';
+import { t } from '../../i18n/catalog';
 import type { Dispatch, View } from '../view';
 
 /** Rows drawn at first; a longer polygon shows the rest on request, so that 5000 points do not build 20 000 controls. */
@@ -41,9 +42,9 @@ export function createPointsTable(parent: HTMLElement, options: PointsTableOptio
   // Focusable, so that a keyboard user can paste into the table itself.
   table.tabIndex = 0;
   // The card's heading says it is the Points; the caption still names the table for a screen reader.
-  appendElement('caption', table, 'visually-hidden', 'Points');
+  appendElement('caption', table, 'visually-hidden', t('designer.points'));
   const headRow = appendElement('tr', appendElement('thead', table));
-  for (const [text, label] of [['#', 'Point'], ['x', null], ['y', null], ['Order', null]] as const) {
+  for (const [text, label] of [['#', t('points.point')], ['x', null], ['y', null], [t('points.order'), null]] as const) {
     const th = appendElement('th', headRow, undefined, text);
     th.scope = 'col';
     if (label !== null) th.setAttribute('aria-label', label);
@@ -76,7 +77,7 @@ export function createPointsTable(parent: HTMLElement, options: PointsTableOptio
     for (const cell of row.cells) edited.delete(cell);
     row.point = null;
     if (values.some((value) => value === undefined)) {
-      dispatch({ type: 'notify', kind: 'error', text: `Point ${index + 1} was not changed: type a number for x and y`, cause: POINT_CAUSE }, event);
+      dispatch({ type: 'notify', kind: 'error', text: t('points.notChanged', { row: index + 1 }), cause: POINT_CAUSE }, event);
       render(getState());
       return;
     }
@@ -92,7 +93,7 @@ export function createPointsTable(parent: HTMLElement, options: PointsTableOptio
       const input = appendElement('input', appendElement('td', element));
       input.type = 'number';
       input.step = 'any';
-      input.setAttribute('aria-label', `Point ${index + 1} ${name}`);
+      input.setAttribute('aria-label', t('points.cell', { row: index + 1, axis: name }));
       input.addEventListener('input', () => edited.add(input));
       input.addEventListener('keydown', (event) => {
         if (event.key === 'Enter') {
@@ -129,9 +130,9 @@ export function createPointsTable(parent: HTMLElement, options: PointsTableOptio
       pendingFocus = { row: to, control };
       dispatch({ type: 'movePointTo', from: index, to }, event);
     };
-    const up = button('↑', `Move point ${index + 1} up`, move(index - 1, 'up'));
-    const down = button('↓', `Move point ${index + 1} down`, move(index + 1, 'down'));
-    const remove = button('✕', `Delete point ${index + 1}`, (event) => {
+    const up = button('↑', t('points.up', { row: index + 1 }), move(index - 1, 'up'));
+    const down = button('↓', t('points.down', { row: index + 1 }), move(index + 1, 'down'));
+    const remove = button('✕', t('points.delete', { row: index + 1 }), (event) => {
       commit(index, event);
       dispatch({ type: 'deletePoint', index }, event);
     });
@@ -181,7 +182,7 @@ export function createPointsTable(parent: HTMLElement, options: PointsTableOptio
       drawnSelected = state.selected;
     }
     setFlag(more, 'hidden', count === points.length);
-    setText(more, `Show all ${points.length} points`);
+    setText(more, t('points.showAll', { count: points.length }));
     if (pendingFocus !== null) {
       const row = rows[pendingFocus.row];
       const target = row === undefined ? null : pendingFocus.control === 'up' && !row.up.disabled ? row.up : row.down.disabled ? row.up : row.down;

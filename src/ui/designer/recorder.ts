@@ -5,6 +5,7 @@ import { downloadBlob } from '../toolbar/download';
 import { designFileStem } from '../toolbar/fileName';
 import type { Dispatch } from '../view';
 import { recordingUnsupported } from './recordingSupport';
+import { t } from '../../i18n/catalog';
 import type { VideoCapture } from './videoCapture';
 
 /** A sweep of h is drawn at once, so a recording of it holds it this long. */
@@ -39,18 +40,18 @@ export function createRecorder(card: HTMLElement, options: RecorderOptions): voi
   const { dispatch, getState } = options;
   const doc = card.ownerDocument;
   const note = block(card, 'video-note', 'p');
-  note.textContent = 'Records the editor while Play or Sweep h runs, as a WebM file for slides. With neither running, it plays the iterations once.';
-  const charts = labelledCheckbox(card, 'Include φ and mask charts');
+  note.textContent = t('video.note');
+  const charts = labelledCheckbox(card, t('video.charts'));
   const row = block(card, 'video-controls');
-  const record = textButton(row, 'Record video', 'video-record', () => void begin());
+  const record = textButton(row, t('video.record'), 'video-record', () => void begin());
   const progress = doc.createElement('progress');
   progress.className = 'video-progress';
   progress.max = 1;
   progress.value = 0;
-  progress.setAttribute('aria-label', 'Recording progress');
+  progress.setAttribute('aria-label', t('video.progress'));
   progress.hidden = true;
   row.append(progress);
-  const stop = textButton(row, 'Stop', 'video-stop', () => void finish());
+  const stop = textButton(row, t('video.stop'), 'video-stop', () => void finish());
   stop.hidden = true;
   const status = block(card, 'video-status', 'p');
   status.setAttribute('role', 'status');
@@ -69,7 +70,7 @@ export function createRecorder(card: HTMLElement, options: RecorderOptions): voi
     if (unsupported !== null) return void setText(status, unsupported);
     const svgs = [options.views.editor, options.views.phi, options.views.mask].map((view) => view.querySelector('svg'));
     const [editor, phi, mask] = svgs;
-    if (!editor || !phi || !mask) return void setText(status, 'Nothing was recorded: a view is missing.');
+    if (!editor || !phi || !mask) return void setText(status, t('video.noView'));
     const state = getState();
     const { iterations, sweep } = state.teach.lessons;
     let follow: Follow;
@@ -86,9 +87,9 @@ export function createRecorder(card: HTMLElement, options: RecorderOptions): voi
     recording = { capture, follow, start: performance.now() };
     show(true);
     progress.value = 0;
-    setText(status, follow.kind === 'play' ? 'Recording the iterations…' : 'Recording the sweep of h…');
+    setText(status, t(follow.kind === 'play' ? 'video.recordingIterations' : 'video.recordingSweep'));
     capture.catch((error: unknown) => {
-      setText(status, `Nothing was recorded: ${error instanceof Error ? error.message : String(error)}.`);
+      setText(status, t('video.failed', { reason: error instanceof Error ? error.message : String(error) }));
       void finish(false);
     });
     timer = setInterval(tick, TICK_MS);
@@ -130,14 +131,14 @@ export function createRecorder(card: HTMLElement, options: RecorderOptions): voi
       const blob = await (await current.capture).stop();
       if (!save) return;
       if (blob.size === 0) {
-        setText(status, 'Nothing was recorded: the browser gave an empty video.');
+        setText(status, t('video.empty'));
         return;
       }
       const name = `${designFileStem(getState().design.scheme)}.webm`;
       downloadBlob(doc, blob, name);
-      setText(status, `Saved ${name} (${Math.max(1, Math.round(blob.size / 1024))} KB).`);
+      setText(status, t('video.saved', { name, kb: Math.max(1, Math.round(blob.size / 1024)) }));
     } catch (error) {
-      if (save) setText(status, `The video was not saved: ${error instanceof Error ? error.message : String(error)}.`);
+      if (save) setText(status, t('video.notSaved', { reason: error instanceof Error ? error.message : String(error) }));
     } finally {
       show(false);
     }

@@ -1,3 +1,5 @@
+import { t } from '../../i18n/catalog';
+
 /** The WebM types the recorder asks for, best first. */
 export const RECORDING_TYPES = ['video/webm;codecs=vp9', 'video/webm;codecs=vp8', 'video/webm'];
 /** A window that may lack the recording APIs. */
@@ -6,8 +8,8 @@ export type RecordingWindow = Window & { readonly MediaRecorder?: typeof MediaRe
 /** Why this browser cannot record, or null when it can. */
 export function recordingUnsupported(win: Window): string | null {
   const { MediaRecorder: Recorder, HTMLCanvasElement: Canvas } = win as RecordingWindow;
-  if (typeof Recorder !== 'function') return 'This browser cannot record video: it has no MediaRecorder.';
-  if (typeof Canvas?.prototype.captureStream !== 'function') return 'This browser cannot record video: it cannot capture a canvas.';
-  if (!RECORDING_TYPES.some((type) => Recorder.isTypeSupported(type))) return 'This browser cannot record video: it cannot write WebM.';
+  if (typeof Recorder !== 'function') return t('video.noRecorder');
+  if (typeof Canvas?.prototype.captureStream !== 'function') return t('video.noCapture');
+  if (!RECORDING_TYPES.some((type) => Recorder.isTypeSupported(type))) return t('video.noWebm');
   return null;
 }

@@ -1,72 +1,84 @@
+import type { MessageKey } from '../../i18n/catalog';
+
 /** One line of the Keyboard shortcuts dialog: the keys (each shown as a key cap) and what they do. */
 export interface Shortcut {
   readonly keys: readonly (readonly string[])[];
-  readonly action: string;
+  readonly action: MessageKey;
 }
 
 export interface ShortcutGroup {
-  readonly title: string;
+  readonly title: MessageKey;
   readonly shortcuts: readonly Shortcut[];
 }
 
 /** Escape in the coordinate boxes and in the points table alike. */
-const PUT_BACK_COORDINATES: Shortcut = { keys: [['Esc']], action: 'Put back its coordinates' };
+const PUT_BACK_COORDINATES: Shortcut = { keys: [['Esc']], action: 'shortcuts.do.putBackItsCoordinates' };
 
 /** Every keyboard shortcut and pointer gesture of the app, in one place; the dialog and the README list these. */
+/** Key caps that are words, not keys: the dialog shows them in the page's language. */
+export const KEY_WORDS: Readonly<Record<string, MessageKey>> = {
+  Drag: 'shortcuts.key.drag',
+  'Double-click': 'shortcuts.key.doubleClick',
+  Wheel: 'shortcuts.key.wheel',
+  Pinch: 'shortcuts.key.pinch',
+  Hover: 'shortcuts.key.hover',
+  arrow: 'shortcuts.key.arrow',
+};
+
 export const SHORTCUTS: readonly ShortcutGroup[] = [
   {
-    title: 'Anywhere',
+    title: 'shortcuts.group.anywhere',
     shortcuts: [
-      { keys: [['Ctrl', 'Z'], ['⌘', 'Z']], action: 'Undo' },
-      { keys: [['Shift', 'Ctrl', 'Z'], ['Ctrl', 'Y'], ['Shift', '⌘', 'Z']], action: 'Redo' },
-      { keys: [['?']], action: 'Show these shortcuts' },
-      { keys: [['Esc']], action: 'Close a dialog, or leave presentation mode' },
+      { keys: [['Ctrl', 'Z'], ['⌘', 'Z']], action: 'shortcuts.do.undo' },
+      { keys: [['Shift', 'Ctrl', 'Z'], ['Ctrl', 'Y'], ['Shift', '⌘', 'Z']], action: 'shortcuts.do.redo' },
+      { keys: [['?']], action: 'shortcuts.do.showTheseShortcuts' },
+      { keys: [['Esc']], action: 'shortcuts.do.closeADialogOr' },
     ],
   },
   {
-    title: 'Control points',
+    title: 'shortcuts.group.controlPoints',
     shortcuts: [
-      { keys: [['Tab'], ['Shift', 'Tab']], action: 'Focus the next or previous point' },
-      { keys: [['←'], ['→'], ['↑'], ['↓']], action: 'Move the focused point by 0.01' },
-      { keys: [['Shift', 'arrow']], action: 'Move it by 0.1' },
-      { keys: [['Insert'], ['I']], action: 'Insert a point after the focused one' },
-      { keys: [['Delete'], ['Backspace']], action: 'Remove the focused point' },
-      { keys: [['Esc']], action: 'During a drag: put the point back' },
-      { keys: [['Alt']], action: 'During a drag: do not snap to the grid' },
+      { keys: [['Tab'], ['Shift', 'Tab']], action: 'shortcuts.do.focusTheNextOr' },
+      { keys: [['←'], ['→'], ['↑'], ['↓']], action: 'shortcuts.do.moveTheFocusedPoint' },
+      { keys: [['Shift', 'arrow']], action: 'shortcuts.do.moveItBy0' },
+      { keys: [['Insert'], ['I']], action: 'shortcuts.do.insertAPointAfter' },
+      { keys: [['Delete'], ['Backspace']], action: 'shortcuts.do.removeTheFocusedPoint' },
+      { keys: [['Esc']], action: 'shortcuts.do.duringADragPut' },
+      { keys: [['Alt']], action: 'shortcuts.do.duringADragDo' },
     ],
   },
   {
-    title: 'Sliders h, N, M …',
+    title: 'shortcuts.group.slidersHNM',
     shortcuts: [
-      { keys: [['←'], ['→'], ['↑'], ['↓']], action: 'Change the value by one step' },
-      { keys: [['Home'], ['End'], ['PgUp'], ['PgDn']], action: 'Jump to an end, or by larger steps' },
-      { keys: [['Esc']], action: 'While changing it: put the value back' },
-      { keys: [['Enter']], action: 'In the value box: set the typed value' },
+      { keys: [['←'], ['→'], ['↑'], ['↓']], action: 'shortcuts.do.changeTheValueBy' },
+      { keys: [['Home'], ['End'], ['PgUp'], ['PgDn']], action: 'shortcuts.do.jumpToAnEnd' },
+      { keys: [['Esc']], action: 'shortcuts.do.whileChangingItPut' },
+      { keys: [['Enter']], action: 'shortcuts.do.inTheValueBox' },
     ],
   },
   {
-    title: 'Coordinate boxes x and y',
+    title: 'shortcuts.group.coordinateBoxesXAnd',
     shortcuts: [
-      { keys: [['Enter']], action: 'Set the selected point to the typed coordinates (one undo step)' },
+      { keys: [['Enter']], action: 'shortcuts.do.setTheSelectedPoint' },
       PUT_BACK_COORDINATES,
     ],
   },
   {
-    title: 'Points table',
+    title: 'shortcuts.group.pointsTable',
     shortcuts: [
-      { keys: [['Ctrl', 'V'], ['⌘', 'V']], action: 'Paste points: x,y or tab-separated lines, or an SVG path' },
-      { keys: [['Enter']], action: 'Set the edited point' },
+      { keys: [['Ctrl', 'V'], ['⌘', 'V']], action: 'shortcuts.do.pastePointsXY' },
+      { keys: [['Enter']], action: 'shortcuts.do.setTheEditedPoint' },
       PUT_BACK_COORDINATES,
     ],
   },
   {
-    title: 'Pointer',
+    title: 'shortcuts.group.pointer',
     shortcuts: [
-      { keys: [['Drag']], action: 'Move a control point; drag empty space to pan' },
-      { keys: [['Double-click']], action: 'Insert a point on the nearest edge' },
-      { keys: [['Wheel'], ['Pinch']], action: 'Zoom' },
-      { keys: [['Hover']], action: 'Near the curve: read t, γ(t) and κ(t)' },
-      { keys: [['Esc']], action: 'While drawing with the Line tool: cancel the line' },
+      { keys: [['Drag']], action: 'shortcuts.do.moveAControlPoint' },
+      { keys: [['Double-click']], action: 'shortcuts.do.insertAPointOn' },
+      { keys: [['Wheel'], ['Pinch']], action: 'shortcuts.do.zoom' },
+      { keys: [['Hover']], action: 'shortcuts.do.nearTheCurveRead' },
+      { keys: [['Esc']], action: 'shortcuts.do.whileDrawingWithThe' },
     ],
   },
 ];

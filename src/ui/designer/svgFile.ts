@@ -1,6 +1,7 @@
 import { IDENTITY, type Affine } from '../../state/points/svgPath';
 import { compose, parseTransform } from '../../state/points/svgTransform';
 import { pointsFromPath, type ImportedPoints } from '../../state/points/text';
+import { t } from '../../i18n/catalog';
 import { fileText } from '../toolbar/fileText';
 
 /** Larger files are refused before they are read: a polygon of 5000 points fits in far less. */
@@ -50,7 +51,7 @@ function declarationError(text: string): string | null {
   const doctype = text.search(/<!DOCTYPE/i);
   const subset = doctype >= 0 && /^[^>[]*\[/.test(text.slice(doctype, doctype + 4096));
   if (!subset && !/<!ENTITY/i.test(text)) return null;
-  return 'The file was not used: it declares entities (an internal DTD subset), which Ripplet does not read. Save it as plain SVG without a DTD. Nothing was changed.';
+  return t('svgFile.entities');
 }
 
 /**
@@ -62,31 +63,31 @@ export function pointsFromSvgText(text: string, parser: DOMParser = new DOMParse
   if (declared !== null) return { ok: false, error: declared };
   const doc = parser.parseFromString(text, 'image/svg+xml');
   if (doc.querySelector('parsererror') !== null || doc.documentElement.localName !== 'svg') {
-    return { ok: false, error: 'The file was not used: it is not a well-formed SVG file. Nothing was changed.' };
+    return { ok: false, error: t('svgFile.malformed') };
   }
   const shapes = [...doc.querySelectorAll(SHAPES)];
-  if (shapes.length === 0) return { ok: false, error: 'The file was not used: it has no path, polygon or polyline. Nothing was changed.' };
+  if (shapes.length === 0) return { ok: false, error: t('svgFile.noShape') };
   const ordered = [...shapes.filter((s) => s.classList.contains('polygon')), ...shapes.filter((s) => !s.classList.contains('polygon'))];
   const transforms = shapeTransforms(doc);
   let firstError: string | null = null;
   for (const shape of ordered) {
     const transform = transforms.get(shape) ?? { ok: true, affine: IDENTITY };
-    const result = transform.ok ? pointsFromPath(shapeData(shape), transform.affine) : { ok: false as const, error: `The file was not used: ${transform.error}. Nothing was changed.` };
+    const result = transform.ok ? pointsFromPath(shapeData(shape), transform.affine) : { ok: false as const, error: t('svgFile.notUsed', { reason: transform.error }) };
     if (result.ok) {
-      const which = shapes.length === 1 ? `its ${shape.localName}` : `${shape.localName} ${shapes.indexOf(shape) + 1} of ${shapes.length}`;
-      return { ...result, from: `the SVG file (${which}, ${result.closed ? 'closed' : 'open'})` };
+      const which = shapes.length === 1 ? t('svgFile.its', { shape: shape.localName }) : t('svgFile.nth', { shape: shape.localName, n: shapes.indexOf(shape) + 1, count: shapes.length });
+      return { ...result, from: t('svgFile.from', { which, shape: t(result.closed ? 'files.recovery.closed' : 'files.recovery.open') }) };
     }
     firstError ??= result.error;
   }
-  return { ok: false, error: firstError ?? 'The file was not used. Nothing was changed.' };
+  return { ok: false, error: firstError ?? t('svgFile.unused') };
 }
 
 /** Reads a chosen file and gives its polygon, or why not. */
 export async function pointsFromSvgFile(file: File): Promise<ImportedPoints> {
-  if (file.size > MAX_SVG_BYTES) return { ok: false, error: `The file was not used: ${file.name} is larger than 5 MB. Nothing was changed.` };
+  if (file.size > MAX_SVG_BYTES) return { ok: false, error: t('svgFile.tooLarge', { name: file.name, mb: 5 }) };
   try {
     return pointsFromSvgText(await fileText(file));
   } catch (error) {
-    return { ok: false, error: `The file was not read: ${error instanceof Error ? error.message : String(error)}. Nothing was changed.` };
+    return { ok: false, error: t('svgFile.notRead', { reason: error instanceof Error ? error.message : String(error) }) };
   }
 }

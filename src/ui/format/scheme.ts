@@ -1,13 +1,14 @@
 import type { Scheme, SchemeChoice } from '../../state/types';
+import { t } from '../../i18n/catalog';
 import { formatNumber } from './number';
 
 /** The Scheme selector's options, in the order they are offered. */
 export const SCHEME_CHOICES: readonly { readonly value: SchemeChoice; readonly label: string }[] = [
   { value: 'bspline', label: 'B-spline' },
-  { value: 'pitolli', label: 'Pitolli h-family' },
+  { value: 'pitolli', get label() { return t('controls.scheme.pitolli'); } },
   { value: 'gpp', label: 'GPP (m, h)' },
   { value: 'gpp-l', label: 'GPP (m, h, l)' },
-  { value: 'custom', label: 'Custom mask' },
+  { value: 'custom', get label() { return t('controls.scheme.custom'); } },
 ];
 
 /** The family's name as the papers call it. */
@@ -20,7 +21,7 @@ export function schemeName(scheme: Scheme): string {
     case 'gpp':
       return scheme.l === undefined ? 'GPP (m, h)' : 'GPP (m, h, l)';
     case 'custom':
-      return 'Custom mask';
+      return t('controls.scheme.custom');
   }
 }
 

@@ -53,7 +53,7 @@ export function createPresentSlides(parent: HTMLElement, dispatch: Dispatch, get
     render(state) {
       const { figure } = state.teach.lessons;
       const index = FIGURES.findIndex((f) => f.id === figure);
-      setText(position, index < 0 ? `${FIGURES.length} figures` : `${figureLabel(figure!)} · ${index + 1} of ${FIGURES.length}`);
+      setText(position, index < 0 ? t('modes.present.figures', { count: FIGURES.length }) : t('modes.present.position', { figure: figureLabel(figure!), n: index + 1, count: FIGURES.length }));
       setAttr(position, 'aria-live', 'polite');
     },
   };

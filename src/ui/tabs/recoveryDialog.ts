@@ -3,6 +3,7 @@ import type { Design } from '../../state/types';
 import { appendElement, uniqueId } from '../dom';
 import { schemeName, schemeParamsText } from '../format/scheme';
 import type { Notify } from '../toolbar/copyLink';
+import { t } from '../../i18n/catalog';
 
 /** A gone tab's design, kept in Saved designs under `name`. */
 export interface RecoveredDesign {
@@ -13,7 +14,7 @@ export interface RecoveredDesign {
 /** "Pitolli (h = 0.5, N = 2, M = 3), 5 points, closed": enough to tell two designs apart. */
 export function designSummary(design: Design): string {
   const count = design.points.length;
-  return `${schemeName(design.scheme)} (${schemeParamsText(design.scheme)}), ${count} point${count === 1 ? '' : 's'}, ${design.closed ? 'closed' : 'open'}`;
+  return t('files.recovery.summary', { scheme: schemeName(design.scheme), params: schemeParamsText(design.scheme), points: t('files.recovery.points', { count }), shape: t(design.closed ? 'files.recovery.closed' : 'files.recovery.open') });
 }
 
 /**
@@ -36,9 +37,9 @@ export function showRecoveryDialog(parent: HTMLElement, recovered: readonly Reco
   const dialog = appendElement('dialog', parent, 'saved-designs recovery');
   const headingId = uniqueId('recovery');
   dialog.setAttribute('aria-labelledby', headingId);
-  appendElement('h2', dialog, 'saved-heading', 'Unsaved designs from other tabs').id = headingId;
+  appendElement('h2', dialog, 'saved-heading', t('files.recovery.heading')).id = headingId;
   const count = recovered.length;
-  appendElement('p', dialog, 'saved-note', `${count === 1 ? 'A tab was' : `${count} tabs were`} closed in the last hour with a design that was not saved. ${count === 1 ? 'It is' : 'Each is'} now kept in Saved designs; open one here, or delete it.`);
+  appendElement('p', dialog, 'saved-note', t('files.recovery.note', { count }));
   const status = appendElement('p', dialog, 'saved-status');
   status.setAttribute('role', 'status');
   const list = appendElement('ul', dialog, 'saved-list');
@@ -46,11 +47,11 @@ export function showRecoveryDialog(parent: HTMLElement, recovered: readonly Reco
     const item = appendElement('li', list, 'saved-item');
     const text = appendElement('span', item, 'saved-name', name);
     appendElement('span', text, 'saved-summary', designSummary(design));
-    button(item, 'Open', `Open ${name}`, () => {
+    button(item, t('files.saved.open'), t('files.saved.openNamed', { name }), () => {
       dialog.close();
       options.load(design, name);
     });
-    button(item, 'Delete', `Delete ${name}`, () => {
+    button(item, t('files.saved.delete'), t('files.saved.deleteNamed', { name }), () => {
       const done = deleteDesign(options.storage, name);
       if (!done.ok) {
         status.textContent = done.error;
@@ -58,12 +59,12 @@ export function showRecoveryDialog(parent: HTMLElement, recovered: readonly Reco
         return;
       }
       item.remove();
-      status.textContent = `Deleted '${name}'.`;
+      status.textContent = t('files.saved.deletedNamed', { name });
       if (list.childElementCount === 0) dialog.close();
     });
   }
   const actions = appendElement('div', dialog, 'saved-actions');
-  button(actions, 'Keep in Saved designs', 'Keep in Saved designs', () => dialog.close());
+  button(actions, t('files.recovery.keep'), t('files.recovery.keep'), () => dialog.close());
   dialog.addEventListener('close', () => dialog.remove());
   dialog.showModal();
   return dialog;

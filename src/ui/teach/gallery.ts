@@ -8,6 +8,7 @@ import type { TeachContext } from './context';
 import { setScriptedText } from '../format/scripts';
 import { setFlag } from '../draw/domWrites';
 import { t } from '../../i18n/catalog';
+import { figureCaption, figureTitle, partName } from '../format/figureText';
 
 /** The name a figure's button shows, e.g. "Pitolli Fig. 4". */
 export function figureName(figure: Figure): string {
@@ -31,7 +32,7 @@ export function createGallery(container: HTMLElement, context: TeachContext): Vi
   list.setAttribute('aria-label', t('teach.gallery.figuresOfThePapers'));
   const buttons = FIGURES.map((figure) => {
     const button = textButton(list, figureName(figure), 'figure-button', (event) => open(figure, 0, event));
-    button.title = figure.title;
+    button.title = figureTitle(figure);
     return button;
   });
 
@@ -43,6 +44,25 @@ export function createGallery(container: HTMLElement, context: TeachContext): Vi
   shown.append(title);
   const parts = block(shown, 'figure-parts');
   const caption = block(shown, 'figure-caption', 'p');
+  // The caption in the page's language, with the paper's English one click away.
+  const original = textButton(shown, t('teach.gallery.showOriginal'), 'figure-original', () => {
+    showOriginal = !showOriginal;
+    drawCaption();
+  });
+  original.title = t('teach.gallery.originalTitle');
+  caption.after(original);
+  let showOriginal = false;
+  let captioned: Figure | null = null;
+  function drawCaption(): void {
+    if (captioned === null) return;
+    const translated = figureCaption(captioned);
+    const english = showOriginal && translated !== captioned.caption;
+    setScriptedText(caption, english ? captioned.caption : translated);
+    if (english) caption.lang = 'en';
+    else caption.removeAttribute('lang');
+    original.hidden = translated === captioned.caption;
+    original.textContent = t(english ? 'teach.gallery.showTranslation' : 'teach.gallery.showOriginal');
+  }
   const legend = block(shown, 'figure-legend', 'ul');
   legend.setAttribute('aria-label', t('teach.gallery.legend'));
   textButton(shown, t('teach.gallery.closeFigure'), 'figure-close', (event) => send(closeFigureActions(), event));
@@ -51,13 +71,14 @@ export function createGallery(container: HTMLElement, context: TeachContext): Vi
   let drawnPart = -1;
 
   function drawFigure(figure: Figure, part: number): void {
-    setScriptedText(title, `${figureName(figure)}: ${figure.title}`);
-    setScriptedText(caption, figure.caption);
+    setScriptedText(title, `${figureName(figure)}: ${figureTitle(figure)}`);
+    captioned = figure;
+    drawCaption();
     select(parts)
       .selectAll<HTMLButtonElement, number>('button')
       .data(figure.parts.length > 1 ? figure.parts.map((_, index) => index) : [])
       .join((enter) => enter.append('button').attr('type', 'button').attr('class', 'figure-part'))
-      .text((index) => capitalised(figure.parts[index]!.name))
+      .text((index) => capitalised(partName(figure.parts[index]!.name)))
       .attr('aria-pressed', (index) => String(index === part))
       .on('click', (event: MouseEvent, index) => open(figure, index, event));
     select(legend)

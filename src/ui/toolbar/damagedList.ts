@@ -1,5 +1,6 @@
 import { deleteDamaged, listDamaged, type DamagedEntry, type KeyValueStorage } from '../../state/persist';
 import { shortTime } from '../format/shortTime';
+import { t } from '../../i18n/catalog';
 
 /**
  * The Saved designs dialog's "Damaged" section: every stored value that could not be read, kept as it was
@@ -9,13 +10,13 @@ export function createDamagedList(parent: HTMLElement, storage: KeyValueStorage 
   const doc = parent.ownerDocument;
   const section = doc.createElement('section');
   section.className = 'saved-damaged';
-  section.setAttribute('aria-label', 'Damaged');
+  section.setAttribute('aria-label', t('files.damaged.heading'));
   const heading = doc.createElement('h3');
   heading.className = 'saved-subheading';
-  heading.textContent = 'Damaged';
+  heading.textContent = t('files.damaged.heading');
   const note = doc.createElement('p');
   note.className = 'saved-note';
-  note.textContent = 'These could not be read. They are kept exactly as they were stored, apart from the rest, until you delete them.';
+  note.textContent = t('files.damaged.note');
   const list = doc.createElement('ul');
   list.className = 'saved-list';
   section.append(heading, note, list);
@@ -26,14 +27,14 @@ export function createDamagedList(parent: HTMLElement, storage: KeyValueStorage 
     item.className = 'saved-item saved-item-damaged';
     const name = doc.createElement('span');
     name.className = 'saved-name';
-    name.textContent = `${entry.what} (damaged)`;
+    name.textContent = t('files.damaged.entry', { what: entry.what });
     const when = doc.createElement('span');
     when.className = 'saved-when';
-    when.textContent = entry.at > 0 ? `set aside ${shortTime(entry.at)}` : '';
+    when.textContent = entry.at > 0 ? t('files.damaged.setAside', { time: shortTime(entry.at) }) : '';
     const remove = doc.createElement('button');
     remove.type = 'button';
-    remove.textContent = 'Delete';
-    remove.setAttribute('aria-label', `Delete damaged ${entry.what}`);
+    remove.textContent = t('files.saved.delete');
+    remove.setAttribute('aria-label', t('files.damaged.deleteNamed', { what: entry.what }));
     remove.addEventListener('click', () => {
       const done = deleteDamaged(storage, entry.key);
       if (!done.ok) return onFault(done.error);

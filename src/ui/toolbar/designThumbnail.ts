@@ -1,6 +1,7 @@
 import { makeMask } from '../../core/index';
 import type { Design } from '../../state/types';
 import { createJobClient, type JobClient } from '../../worker/jobClient';
+import { t } from '../../i18n/catalog';
 import { spawnJobWorker } from '../../worker/spawn';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
@@ -41,7 +42,7 @@ export function designThumbnail(doc: Document, design: Design, name: string): SV
   const svg = doc.createElementNS(SVG_NS, 'svg');
   svg.setAttribute('class', 'design-thumbnail');
   svg.setAttribute('role', 'img');
-  svg.setAttribute('aria-label', `Thumbnail of ${name}`);
+  svg.setAttribute('aria-label', t('files.thumbnail', { name }));
   svg.setAttribute('width', String(THUMBNAIL_SIZE));
   svg.setAttribute('height', String(THUMBNAIL_SIZE));
   const points = Float64Array.from(design.points.flat());

@@ -5,6 +5,7 @@ import type { FrameResult } from '../../worker/protocol';
 import { drawnUnjoined } from '../format/limitKind';
 import { schemeName, schemeParamsText } from '../format/scheme';
 import { polygonAt, shownLevels } from '../teach/iterations';
+import { t } from '../../i18n/catalog';
 import type { CurveDrawing, DrawnOverlay } from './svgDocument';
 
 /** The iteration polygons on screen (Figs. 2–3), as the drawing's overlays: earlier levels thin, level k solid. */
@@ -35,14 +36,14 @@ export function drawingOf(state: AppState, frame: FrameResult | null, link: stri
     ...computed.filter((series) => series !== twin).map((series) => ({ label: series.label, curve: series.curve, closed: series.closed, style: series.style, weight: series.weight, ...(series.pin === undefined ? {} : { pin: series.pin }) })),
     ...iterationOverlays(state),
   ];
-  const live = unjoined ? `limit (not continuous, its points unjoined), ${schemeParamsText(design.scheme)}` : `limit curve, ${schemeParamsText(design.scheme)}`;
+  const live = t(unjoined ? 'export.limitUnjoined' : 'export.limitCurve', { params: schemeParamsText(design.scheme) });
   return {
     points: design.points,
     closed: design.closed,
     curve: hidden ? null : (frame?.curve ?? null),
-    title: `${schemeName(design.scheme)} subdivision curve (${schemeParamsText(design.scheme)})`,
+    title: t('export.title', { scheme: schemeName(design.scheme), params: schemeParamsText(design.scheme) }),
     overlays,
-    curveLabel: twin === undefined ? live : `${live} (also the ${twin.label} line)`,
+    curveLabel: twin === undefined ? live : t('export.alsoLine', { live, line: twin.label }),
     unjoined,
     parameters: figure === null ? params : `${figureLabel(figure)} · ${params}`,
     link,

@@ -10,9 +10,11 @@ import { drawingOf } from './drawingOf';
 import { standaloneCopy } from './inlineStyles';
 import { panelChart, type PanelSide } from './panelViews';
 import { panelsSvgDocument, type ChartMarkup } from './panelsSvg';
+import { t } from '../../i18n/catalog';
+import { figureCaption, figureTitle, sideCaptionText } from '../format/figureText';
 import { curveSvgDocument, type DrawingPalette } from './svgDocument';
 
-const SIDE_NAMES: Readonly<Record<PanelSide, string>> = { left: 'Left', right: 'Right' };
+const SIDE_NAMES: Readonly<Record<PanelSide, () => string>> = { left: () => t('modes.left'), right: () => t('modes.right') };
 
 /** The charts a side-by-side figure is about (S f for Fig. 7), as standalone copies in the light palette. */
 function chartsOf(doc: Document, side: PanelSide, views: readonly ShowView[]): ChartMarkup[] {
@@ -39,11 +41,11 @@ export function svgExportOf(state: AppState, frame: FrameResult | null, link: st
   const captions = sideCaptions(figure, part, state.design);
   const views = figure === null ? [] : figureSubject(figure.id);
   const panel = (side: PanelSide, sideState: AppState, sideFrame: FrameResult | null) => ({
-    heading: `${SIDE_NAMES[side]} · ${schemeName(sideState.design.scheme)}: ${schemeParamsText(sideState.design.scheme)}`,
+    heading: `${SIDE_NAMES[side]()} · ${schemeName(sideState.design.scheme)}: ${schemeParamsText(sideState.design.scheme)}`,
     drawing: drawingOf(sideState, sideFrame, link),
-    caption: captions === null ? null : captions[side],
+    caption: captions === null || figure === null ? null : sideCaptionText(figure.id, side, captions[side]),
     charts: chartsOf(doc, side, views),
   });
-  const title = figure === null ? 'Side by side' : `${figureLabel(figure.id)}: ${figure.title}`;
-  return panelsSvgDocument([panel('left', state, frame), panel('right', right, right.frame.result)], { title, caption: figure?.caption ?? null, link }, palette);
+  const title = figure === null ? t('modes.sideBySide') : `${figureLabel(figure.id)}: ${figureTitle(figure)}`;
+  return panelsSvgDocument([panel('left', state, frame), panel('right', right, right.frame.result)], { title, caption: figure === null ? null : figureCaption(figure), link }, palette);
 }

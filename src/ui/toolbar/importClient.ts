@@ -1,6 +1,7 @@
 import { importJson } from '../../state/json';
 import type { DesignResult } from '../../state/result';
 import { fileText } from './fileText';
+import { t } from '../../i18n/catalog';
 import type { ImportRequest, ImportResponse } from './importProtocol';
 
 export type ImportProgress = Extract<ImportResponse, { type: 'progress' }>;
@@ -47,7 +48,7 @@ export function createImportClient(spawn: () => Worker = spawnImportWorker, sile
 
   const watch = (): void => {
     if (watchdog !== null) clearTimeout(watchdog);
-    watchdog = setTimeout(() => abandon(`the import worker did not answer within ${silenceMs / 1000} s and was stopped; try again`), silenceMs);
+    watchdog = setTimeout(() => abandon(t('import.silent', { s: silenceMs / 1000 })), silenceMs);
   };
 
   const start = (): Worker | null => {
@@ -69,7 +70,7 @@ export function createImportClient(spawn: () => Worker = spawnImportWorker, sile
     };
     worker.onerror = (event) => {
       event.preventDefault();
-      abandon('the import worker failed; try again');
+      abandon(t('import.failed'));
     };
     return worker;
   };

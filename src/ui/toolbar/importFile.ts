@@ -3,6 +3,7 @@ import type { Design } from '../../state/types';
 import type { Notify } from './copyLink';
 import { quotedFileName as quoted } from './fileName';
 import type { ImportClient } from './importClient';
+import { t } from '../../i18n/catalog';
 import type { ImportProgressView } from './importProgress';
 
 /** What a chosen or dropped file leads to. */
@@ -17,9 +18,9 @@ export interface ImportTarget {
  * only when the whole file is valid, else its message is shown.
  */
 export async function importFile(file: File, target: ImportTarget, client: ImportClient, progress: ImportProgressView): Promise<void> {
-  const failed = (why: string): void => target.notify('error', `The file ${quoted(file.name)} was not opened: ${why}`);
+  const failed = (why: string): void => target.notify('error', t('import.notOpened', { name: quoted(file.name), why }));
   if (file.size > MAX_JSON_LENGTH) {
-    failed(`it is ${(file.size / 2 ** 20).toFixed(1)} MB; at most ${MAX_JSON_LENGTH / 2 ** 20} MB`);
+    failed(t('import.tooLarge', { mb: Math.round((file.size / 2 ** 20) * 10) / 10, max: MAX_JSON_LENGTH / 2 ** 20 }));
     return;
   }
   progress.start(file);

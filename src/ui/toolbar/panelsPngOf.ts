@@ -7,6 +7,8 @@ import { schemeName, schemeParamsText } from '../format/scheme';
 import { withLightTheme } from '../theme';
 import { composePanelsPng, type PngPanel } from './exportPanelsPng';
 import type { LegendSample } from './exportPng';
+import { t } from '../../i18n/catalog';
+import { figureCaption, figureTitle, sideCaptionText } from '../format/figureText';
 import { panelChart, type PanelSide } from './panelViews';
 
 const EDITORS: Readonly<Record<PanelSide, string>> = { left: '.editor:not(.second-editor)', right: '.second-editor' };
@@ -38,14 +40,14 @@ export function panelsPngOf(state: AppState, doc: Document): Promise<Blob> | nul
     const editor = region?.querySelector<SVGSVGElement>('svg.editor-canvas') ?? null;
     if (region === null || editor === null) return null;
     panels.push({
-      heading: `${side === 'left' ? 'Left' : 'Right'} · ${schemeName(schemes[side])}: ${schemeParamsText(schemes[side])}`,
+      heading: `${t(side === 'left' ? 'modes.left' : 'modes.right')} · ${schemeName(schemes[side])}: ${schemeParamsText(schemes[side])}`,
       editor,
       legend: legendOf(region),
-      caption: captions === null ? null : captions[side],
+      caption: captions === null || figure === null ? null : sideCaptionText(figure.id, side, captions[side]),
       charts: views.flatMap((view) => panelChart(doc, side, view) ?? []),
     });
   }
-  const title = figure === null ? 'Side by side' : `${figureLabel(figure.id)}: ${figure.title}`;
+  const title = figure === null ? t('modes.sideBySide') : `${figureLabel(figure.id)}: ${figureTitle(figure)}`;
   // The views' styles are copied before the first await: in the light theme, for a picture on white.
-  return withLightTheme(doc, () => composePanelsPng(panels, { title, caption: figure?.caption ?? null }));
+  return withLightTheme(doc, () => composePanelsPng(panels, { title, caption: figure === null ? null : figureCaption(figure) }));
 }

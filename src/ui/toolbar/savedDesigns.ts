@@ -5,6 +5,7 @@ import { uniqueId } from '../dom';
 import { designThumbnail } from './designThumbnail';
 import type { Notify } from './copyLink';
 import { createDamagedList } from './damagedList';
+import { t } from '../../i18n/catalog';
 
 export interface SavedDesignsOptions {
   readonly storage: KeyValueStorage | null;
@@ -50,25 +51,25 @@ export function createSavedDesigns(parent: HTMLElement, options: SavedDesignsOpt
   const dialog = make('dialog', parent, 'saved-designs');
   const headingId = uniqueId('saved-designs');
   dialog.setAttribute('aria-labelledby', headingId);
-  const heading = make('h2', dialog, 'saved-heading', 'Saved designs');
+  const heading = make('h2', dialog, 'saved-heading', t('files.saved.heading'));
   heading.id = headingId;
 
   const form = make('form', dialog, 'saved-save');
-  const nameLabel = make('label', form, undefined, 'Name');
+  const nameLabel = make('label', form, undefined, t('files.saved.name'));
   const nameInput = make('input', form);
   nameInput.type = 'text';
   nameInput.id = uniqueId('saved-name');
   nameInput.maxLength = 80;
   nameInput.autocomplete = 'off';
   nameLabel.htmlFor = nameInput.id;
-  const saveButton = make('button', form, undefined, 'Save');
+  const saveButton = make('button', form, undefined, t('files.saved.save'));
   saveButton.type = 'submit';
 
   const status = make('p', dialog, 'saved-status');
   status.setAttribute('role', 'status');
   const list = make('ul', dialog, 'saved-list');
-  const damaged = createDamagedList(dialog, options.storage, (text) => fault(text), (entry) => say(`Deleted the damaged ${entry.what}.`));
-  const closeButton = button(make('div', dialog, 'saved-actions'), 'Close');
+  const damaged = createDamagedList(dialog, options.storage, (text) => fault(text), (entry) => say(t('files.damaged.deleted', { what: entry.what })));
+  const closeButton = button(make('div', dialog, 'saved-actions'), t('dialog.close'));
 
   let replacing: string | null = null;
   let renaming: string | null = null;
@@ -87,10 +88,10 @@ export function createSavedDesigns(parent: HTMLElement, options: SavedDesignsOpt
     input.type = 'text';
     input.maxLength = 80;
     input.value = name;
-    input.setAttribute('aria-label', `New name for ${name}`);
-    const confirm = make('button', rename, undefined, 'Rename');
+    input.setAttribute('aria-label', t('files.saved.newName', { name }));
+    const confirm = make('button', rename, undefined, t('files.saved.rename'));
     confirm.type = 'submit';
-    const cancel = button(rename, 'Cancel');
+    const cancel = button(rename, t('files.saved.cancel'));
     rename.addEventListener('submit', (event) => {
       event.preventDefault();
       const done = renameDesign(options.storage, name, input.value);
@@ -99,7 +100,7 @@ export function createSavedDesigns(parent: HTMLElement, options: SavedDesignsOpt
         return;
       }
       renaming = null;
-      say(`Renamed '${name}' to '${input.value.trim()}'.`);
+      say(t('files.saved.renamed', { name, to: input.value.trim() }));
       refresh();
     });
     cancel.addEventListener('click', () => {
@@ -113,7 +114,7 @@ export function createSavedDesigns(parent: HTMLElement, options: SavedDesignsOpt
   function renderEntry(item: HTMLLIElement, { name, design }: SavedEntry): void {
     item.append(designThumbnail(doc, design, name));
     make('span', item, 'saved-name', name);
-    button(item, 'Open', `Open ${name}`).addEventListener('click', () => {
+    button(item, t('files.saved.open'), t('files.saved.openNamed', { name })).addEventListener('click', () => {
       const opened = openDesign(options.storage, name);
       if (!opened.ok) {
         fault(opened.error);
@@ -123,17 +124,17 @@ export function createSavedDesigns(parent: HTMLElement, options: SavedDesignsOpt
       dialog.close();
       options.load(opened.design, name);
     });
-    button(item, 'Rename', `Rename ${name}`).addEventListener('click', () => {
+    button(item, t('files.saved.rename'), t('files.saved.renameNamed', { name })).addEventListener('click', () => {
       renaming = name;
       refresh();
     });
-    button(item, 'Delete', `Delete ${name}`).addEventListener('click', () => {
+    button(item, t('files.saved.delete'), t('files.saved.deleteNamed', { name })).addEventListener('click', () => {
       const done = deleteDesign(options.storage, name);
       if (!done.ok) {
         fault(done.error);
         return;
       }
-      say(`Deleted '${name}'.`);
+      say(t('files.saved.deletedNamed', { name }));
       refresh();
     });
   }
@@ -148,7 +149,7 @@ export function createSavedDesigns(parent: HTMLElement, options: SavedDesignsOpt
     }
     // A damaged entry found now has just been set aside: say so once, beside the list.
     if (listed.setAside.length > 0) fault(sentence(listed.setAside.join('; ')));
-    if (listed.entries.length === 0) make('li', list, 'saved-empty', 'No saved designs yet.');
+    if (listed.entries.length === 0) make('li', list, 'saved-empty', t('files.saved.empty'));
     for (const entry of listed.entries) {
       const item = make('li', list, 'saved-item');
       if (renaming === entry.name) renameRow(item, entry.name);
@@ -163,7 +164,7 @@ export function createSavedDesigns(parent: HTMLElement, options: SavedDesignsOpt
     const listed = listDesigns(options.storage);
     if (listed.ok && listed.names.includes(name) && replacing !== name) {
       replacing = name;
-      say(`A design named '${name}' is already saved. Press Save again to replace it.`);
+      say(t('files.saved.replace', { name }));
       return;
     }
     replacing = null;
@@ -172,8 +173,8 @@ export function createSavedDesigns(parent: HTMLElement, options: SavedDesignsOpt
       fault(saved.error);
       return;
     }
-    say(`Saved '${name}'.`);
-    options.notify('info', `Saved the design as '${name}'`);
+    say(t('files.saved.savedNamed', { name }));
+    options.notify('info', t('files.saved.savedAs', { name }));
     nameInput.value = '';
     refresh();
   });
