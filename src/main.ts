@@ -43,6 +43,7 @@ import { langOfLink } from './state/link/langKey';
 // The page's words are chosen before anything says one: lang= in the link, then the browser's languages, then English.
 await activateLocale(resolveLocale(langOfLink(location.hash), navigator.languages)).catch(() => activateLocale('en'));
 document.documentElement.lang = locale();
+document.title = t('app.title');
 
 // The view keys (present, embed) are split off the link first: the design's reader never sees them.
 const link = splitViewOptions(location.hash);

@@ -41,5 +41,7 @@ export default {
   'import.notOpened': 'The file {name} was not opened: {why}',
   'import.tooLarge': 'it is {mb} MB; at most {max} MB',
   'import.silent': 'the import worker did not answer within {s} s and was stopped; try again',
+  'import.unreadable': 'it could not be read',
+  'import.superseded': 'a newer file was chosen',
   'import.failed': 'the import worker failed; try again',
 } as const;

@@ -12,8 +12,8 @@ import { curveShape } from './curveShape';
 import { t } from '../../i18n/catalog';
 
 /** The badge text: convexity for a closed design, turning one way for an open one. */
-export function convexityText(what: 'Polygon' | 'Curve', turning: Turning, closed: boolean): string {
-  const name = what === 'Polygon' ? t('teach.convexityBadges.polygon') : t('teach.convexityBadges.curve');
+export function convexityText(what: 'polygon' | 'curve', turning: Turning, closed: boolean): string {
+  const name = what === 'polygon' ? t('teach.convexityBadges.polygon') : t('teach.convexityBadges.curve');
   if (closed) return `${name}: ${turning.convex ? t('teach.convexityBadges.convex') : t('teach.convexityBadges.notConvex')}`;
   return `${name}: ${turning.oneWay ? t('teach.convexityBadges.turnsOneWayOnly') : t('teach.convexityBadges.turnsBothWays')}`;
 }
@@ -48,7 +48,7 @@ export function createConvexityBadges(container: HTMLElement, context: TeachCont
       const { points, closed } = state.design;
       if (points !== drawnPoints || closed !== drawnClosed) {
         const polygonTurning = turning(Float64Array.from(points.flat()), closed);
-        show(polygonBadge, convexityText('Polygon', polygonTurning, closed), polygonTurning.convex);
+        show(polygonBadge, convexityText('polygon', polygonTurning, closed), polygonTurning.convex);
       }
       if (frame === drawnFrame && closed === drawnClosed && points === drawnPoints) return;
       drawnFrame = frame;
@@ -59,7 +59,7 @@ export function createConvexityBadges(container: HTMLElement, context: TeachCont
       else if (!continuous) show(curveBadge, t('teach.convexityBadges.curveNotContinuous'), false);
       else {
         const curveTurning = turning(frame.curve, closed);
-        show(curveBadge, convexityText('Curve', curveTurning, closed), curveTurning.convex);
+        show(curveBadge, convexityText('curve', curveTurning, closed), curveTurning.convex);
       }
       const check = continuous ? curveShape(points, frame.curve, closed) : null;
       const verdict = frame === null ? null : curveVerdict(frame.info, check);

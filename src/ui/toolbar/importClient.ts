@@ -78,8 +78,8 @@ export function createImportClient(spawn: () => Worker = spawnImportWorker, sile
   return {
     read(file, onProgress) {
       const running = start();
-      if (running === null) return fileText(file).then(importJson, () => ({ ok: false, error: 'it could not be read' }));
-      settle({ ok: false, error: 'a newer file was chosen' });
+      if (running === null) return fileText(file).then(importJson, () => ({ ok: false, error: t('import.unreadable') }));
+      settle({ ok: false, error: t('import.superseded') });
       const id = ++nextId;
       return new Promise<DesignResult>((resolve) => {
         waiting = { id, resolve, onProgress };

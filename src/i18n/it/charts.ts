@@ -1,0 +1,25 @@
+import type { Messages } from '../catalog';
+
+export default {
+  'charts.phi.none': 'Per questo schema non si disegna φ.',
+  'charts.phi.atPlaces': 'in {count} punti',
+  'charts.phi.text': 'φ ha supporto [{first}, {last}] e massimo {max} {where}.',
+  'charts.mask.none': 'Per questo schema non si disegna la maschera.',
+  'charts.mask.text': '{count} coefficienti della maschera, dilatazione M = {dilation}, somma {sum}: {values}.',
+  'charts.phi.name': 'Funzione raffinabile',
+  'charts.phi.noneShort': 'nessuna φ per questo schema',
+  'charts.phi.support': 'supporto [{first}, {last}]',
+  'charts.phi.unbounded': '{range} · φ non è limitata',
+  'charts.phi.discontinuous': '{range} · non continua',
+  'charts.phi.unknown': '{range} · continuità non mostrata',
+  'charts.phi.cascadeShort': 'nessuna φ: cascata, livello {level}',
+  'charts.phi.cascade': 'Nessuna φ: la cascata di questa maschera non converge; è disegnato il suo livello {level}.',
+  'charts.phi.liveUnjoined': '{params} (non continua: valori esatti, non uniti)',
+  'charts.mask.symmetric': 'Mantieni simmetrica la maschera durante il trascinamento',
+  'charts.range.overflow': 'i suoi valori superano ±1,8·10³⁰⁸, oltre ciò che un double può contenere: questo intervallo è fuori portata; riduci la scala di f',
+  'charts.range.infinite': 'f(x) non ha valori finiti su [a, b]',
+  'charts.phi.on': 'su {place}',
+  'charts.phi.at': 'in {place}',
+  'charts.mask.name': 'Coefficienti della maschera',
+  'charts.mask.title': 'Maschera',
+} satisfies Messages;
