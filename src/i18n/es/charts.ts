@@ -1,0 +1,25 @@
+import type { Messages } from '../catalog';
+
+export default {
+  'charts.phi.none': 'Para este esquema no se dibuja φ.',
+  'charts.phi.atPlaces': 'en {count} puntos',
+  'charts.phi.text': 'φ tiene soporte [{first}, {last}] y máximo {max} {where}.',
+  'charts.mask.none': 'Para este esquema no se dibuja la máscara.',
+  'charts.mask.text': '{count} coeficientes de la máscara, dilatación M = {dilation}, suma {sum}: {values}.',
+  'charts.phi.name': 'Función refinable',
+  'charts.phi.noneShort': 'sin φ para este esquema',
+  'charts.phi.support': 'soporte [{first}, {last}]',
+  'charts.phi.unbounded': '{range} · φ no está acotada',
+  'charts.phi.discontinuous': '{range} · no continua',
+  'charts.phi.unknown': '{range} · continuidad no mostrada',
+  'charts.phi.cascadeShort': 'sin φ: cascada, nivel {level}',
+  'charts.phi.cascade': 'Sin φ: la cascada de esta máscara no converge; se dibuja su nivel {level}.',
+  'charts.phi.liveUnjoined': '{params} (no continua: valores exactos, sin unir)',
+  'charts.mask.symmetric': 'Mantener simétrica la máscara al arrastrar',
+  'charts.range.overflow': 'sus valores superan ±1,8·10³⁰⁸, más de lo que cabe en un double: este intervalo está fuera de alcance; reduce la escala de f',
+  'charts.range.infinite': 'f(x) no tiene valores finitos en [a, b]',
+  'charts.phi.on': 'en {place}',
+  'charts.phi.at': 'en {place}',
+  'charts.mask.name': 'Coeficientes de la máscara',
+  'charts.mask.title': 'Máscara',
+} satisfies Messages;
