@@ -1,0 +1,25 @@
+import type { Messages } from '../catalog';
+
+export default {
+  'charts.phi.none': 'Aucune φ n’est tracée pour ce schéma.',
+  'charts.phi.atPlaces': 'en {count} endroits',
+  'charts.phi.text': 'φ a pour support [{first}, {last}] et pour maximum {max} {where}.',
+  'charts.mask.none': 'Aucun masque n’est tracé pour ce schéma.',
+  'charts.mask.text': '{count} coefficients du masque, dilatation M = {dilation}, somme {sum} : {values}.',
+  'charts.phi.name': 'Fonction raffinable',
+  'charts.phi.noneShort': 'pas de φ pour ce schéma',
+  'charts.phi.support': 'support [{first}, {last}]',
+  'charts.phi.unbounded': '{range} · φ n’est pas bornée',
+  'charts.phi.discontinuous': '{range} · non continue',
+  'charts.phi.unknown': '{range} · continuité non établie',
+  'charts.phi.cascadeShort': 'pas de φ : cascade, niveau {level}',
+  'charts.phi.cascade': 'Pas de φ : la cascade de ce masque ne converge pas ; son niveau {level} est tracé.',
+  'charts.phi.liveUnjoined': '{params} (non continue : valeurs exactes, non reliées)',
+  'charts.mask.symmetric': 'Garder le masque symétrique pendant le glissement',
+  'charts.range.overflow': 'ses valeurs dépassent ±1,8·10³⁰⁸, au-delà de ce que contient un double : cet intervalle est hors de portée ; réduisez l’échelle de f',
+  'charts.range.infinite': 'f(x) n’a aucune valeur finie sur [a, b]',
+  'charts.phi.on': 'sur {place}',
+  'charts.phi.at': 'en {place}',
+  'charts.mask.name': 'Coefficients du masque',
+  'charts.mask.title': 'Masque',
+} satisfies Messages;
