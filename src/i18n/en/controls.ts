@@ -26,4 +26,8 @@ export default {
   'controls.scheme': 'Scheme',
   'controls.scheme.pitolli': 'Pitolli h-family',
   'controls.scheme.custom': 'Custom mask',
+  'controls.note.pitolliH': 'proven totally positive for 0 ≤ h ≤ 1 (M = 2: 0 < h < 2, via GPP)',
+  'controls.note.pitolliM': 'M = 2 or 3 only',
+  'controls.note.customM': 'the coefficients must keep the sum rule for this M',
+  'controls.valueOf': '{name} value',
 } as const;

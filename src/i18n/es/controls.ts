@@ -27,4 +27,8 @@ export default {
   'controls.scheme': 'Esquema',
   'controls.scheme.pitolli': 'Familia h de Pitolli',
   'controls.scheme.custom': 'Máscara personalizada',
+  'controls.note.pitolliH': 'positividad total demostrada para 0 ≤ h ≤ 1 (M = 2: 0 < h < 2, vía GPP)',
+  'controls.note.pitolliM': 'solo M = 2 o 3',
+  'controls.note.customM': 'los coeficientes deben cumplir la regla de la suma para este M',
+  'controls.valueOf': 'valor de {name}',
 } satisfies Messages;

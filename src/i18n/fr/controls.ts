@@ -27,4 +27,8 @@ export default {
   'controls.scheme': 'Schéma',
   'controls.scheme.pitolli': 'Famille h de Pitolli',
   'controls.scheme.custom': 'Masque personnalisé',
+  'controls.note.pitolliH': 'totale positivité démontrée pour 0 ≤ h ≤ 1 (M = 2 : 0 < h < 2, via GPP)',
+  'controls.note.pitolliM': 'M = 2 ou 3 seulement',
+  'controls.note.customM': 'les coefficients doivent respecter la règle de somme pour ce M',
+  'controls.valueOf': 'valeur de {name}',
 } satisfies Messages;

@@ -27,4 +27,8 @@ export default {
   'controls.scheme': 'Schema',
   'controls.scheme.pitolli': 'Famiglia h di Pitolli',
   'controls.scheme.custom': 'Maschera personalizzata',
+  'controls.note.pitolliH': 'totale positività dimostrata per 0 ≤ h ≤ 1 (M = 2: 0 < h < 2, tramite GPP)',
+  'controls.note.pitolliM': 'solo M = 2 o 3',
+  'controls.note.customM': 'i coefficienti devono rispettare la regola della somma per questo M',
+  'controls.valueOf': 'valore di {name}',
 } satisfies Messages;

@@ -10,7 +10,7 @@ import { createInputsMemo } from '../draw/inputsMemo';
 import { diffText } from '../draw/selectionWrites';
 import { setValue, uniqueId } from '../dom';
 import { mayReplaceNumberText, SLIDER_KEYS, sliderValue } from './fieldSync';
-import { t } from '../../i18n/catalog';
+import { t, type MessageKey } from '../../i18n/catalog';
 
 interface Row {
   readonly spec: ParamSpec;
@@ -35,9 +35,19 @@ export interface SliderOptions {
   readonly nameSuffix?: string;
 }
 
+// The notes of state/params.ts, said in the page's language; a note not listed here is a formula, shown as it is.
+const NOTES: Readonly<Record<string, MessageKey>> = {
+  'proven totally positive for 0 ≤ h ≤ 1 (M = 2: 0 < h < 2, via GPP)': 'controls.note.pitolliH',
+  'M = 2 or 3 only': 'controls.note.pitolliM',
+  'the coefficients must keep the sum rule for this M': 'controls.note.customM',
+};
+
 /** The note beside a slider: the spec's own, else the plain range. */
 export function noteText(spec: ParamSpec): string {
-  if (spec.note !== undefined) return spec.note;
+  if (spec.note !== undefined) {
+    const key = NOTES[spec.note];
+    return key === undefined ? spec.note : t(key);
+  }
   const range = t('controls.range', { min: formatNumber(spec.min), max: formatNumber(spec.max) });
   return spec.integer ? t('controls.wholeNumber', { range }) : range;
 }
@@ -148,7 +158,7 @@ export function createParamSliders(parent: HTMLElement, dispatch: Dispatch, opti
       .attr('class', 'param-number')
       .attr('type', 'number')
       .attr('inputmode', 'decimal')
-      .attr('aria-label', (d) => `${named(d.spec.name)} value`)
+      .attr('aria-label', (d) => t('controls.valueOf', { name: named(d.spec.name) }))
       .attr('aria-describedby', (d) => ids(d.spec.name).note)
       .on('input', (_event: Event, d) => {
         touched++;

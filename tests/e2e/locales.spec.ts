@@ -1,0 +1,180 @@
+import fs from 'node:fs';
+import path from 'node:path';
+import type { Page } from '@playwright/test';
+import { test, expect } from './fixtures';
+import { DEFAULT_HASH, settled } from './app';
+import { controlBoxes, horizontalOverflow } from './layoutChecks';
+import { imageDir } from './imageDir';
+
+const SHIPPED = ['it', 'es', 'fr'] as const;
+const LINK = DEFAULT_HASH.slice(1);
+
+/** Every message a locale's catalog holds (the quoted values of src/i18n/<tag>/*.ts), read as text. */
+function catalogTexts(tag: string): string[] {
+  const dir = path.resolve('src/i18n', tag);
+  return fs.readdirSync(dir).filter((file) => file.endsWith('.ts') && file !== 'index.ts').flatMap((file) => {
+    const source = fs.readFileSync(path.join(dir, file), 'utf8');
+    return [...source.matchAll(/:\s*'((?:[^'\\]|\\.)*)'/g)].map((m) => m[1]!.replace(/\\(.)/g, '$1'));
+  });
+}
+
+const words = (text: string): string[] => text.replace(/\{\w+\}/g, ' ').toLowerCase().match(/\p{L}[\p{L}'’-]*\p{L}/gu) ?? [];
+
+/**
+ * The words that would give English away in `tag`: every word of the English catalog (and of the papers' English
+ * captions) that the locale's own catalog never uses. "Ripplet", "B-spline", "Editor" in Italian: not on the list.
+ */
+function englishOnly(tag: string): Set<string> {
+  const english = [...catalogTexts('en'), ...fs.readdirSync('src/state/figures').flatMap((file) => [...fs.readFileSync(path.join('src/state/figures', file), 'utf8').matchAll(/(?:title|caption): '((?:[^'\\]|\\.)*)'/g)].map((m) => m[1]!))];
+  const own = new Set(catalogTexts(tag).flatMap(words));
+  return new Set(english.flatMap(words).filter((word) => word.length >= 3 && !own.has(word)));
+}
+
+/** The page's visible text and the names and tooltips of its elements, each with where it was found. */
+async function shownStrings(page: Page): Promise<string[]> {
+  return page.evaluate(() => {
+    const visible = (element: Element): boolean => {
+      if (element.closest('[hidden], [aria-hidden="true"], .visually-hidden-never')) return false;
+      const style = getComputedStyle(element);
+      return style.display !== 'none' && style.visibility !== 'hidden';
+    };
+    const found: string[] = [];
+    const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+    for (let node = walker.nextNode(); node !== null; node = walker.nextNode()) {
+      const parent = node.parentElement;
+      const text = node.textContent?.trim() ?? '';
+      // The papers' own English, shown on purpose (Show original), carries lang="en".
+      if (text === '' || parent === null || !visible(parent) || parent.closest('[lang="en"], script, style, noscript, kbd, code, pre, textarea')) continue;
+      found.push(`text: ${text}`);
+    }
+    for (const element of document.body.querySelectorAll('[aria-label], [title], [placeholder], [aria-valuetext]')) {
+      if (element.closest('[hidden]')) continue;
+      for (const name of ['aria-label', 'title', 'placeholder', 'aria-valuetext']) {
+        const value = element.getAttribute(name);
+        if (value) found.push(`${name}: ${value}`);
+      }
+    }
+    found.push(`document title: ${document.title}`);
+    return found;
+  });
+}
+
+/**
+ * KNOWN GAP, to delete once closed: the reasons src/core gives for its verdicts (total positivity, smoothness) are
+ * English built in the math layer, which cannot read the catalog; they still need a code per reason, said by the UI.
+ * A worker's time-out notice comes from src/worker likewise.
+ */
+const CORE_REASONS = [
+  /the first paper proves φ totally positive|cardinal B-splines are totally positive|no theorem covers this mask|its symbol is too long to test|Hurwitz \(second paper/,
+  /φ is C\S*: |is contractive|the symbol has only \d+ factors?/,
+  /The computation did not answer within/,
+];
+
+async function englishLeft(page: Page, tag: string): Promise<string[]> {
+  const giveaway = englishOnly(tag);
+  return (await shownStrings(page))
+    .filter((text) => !CORE_REASONS.some((reason) => reason.test(text)))
+    .filter((text) => words(text.slice(text.indexOf(':') + 1)).some((word) => giveaway.has(word)));
+}
+
+/** Opens the app at lang=tag and waits for the curve and the details panels. */
+async function openIn(page: Page, tag: string, extra = ''): Promise<void> {
+  await page.goto(`./#${LINK}&lang=${tag}${extra}`);
+  await expect(page.locator('.editor svg path.curve').first()).toHaveAttribute('d', /^M/);
+  await expect(page.locator('html')).toHaveAttribute('lang', tag);
+}
+
+for (const tag of SHIPPED) {
+  test.describe(`lang=${tag}`, () => {
+    test.use({ viewport: { width: 1280, height: 900 } });
+
+    test('the whole page speaks it: text, names and tooltips, with Properties, a figure and the shortcuts dialog open', async ({ page }) => {
+      await openIn(page, tag);
+      await expect(page.locator('.properties .properties-title')).toBeVisible();
+      await page.getByRole('button', { name: 'Pitolli Fig. 6', exact: true }).first().click();
+      await expect(page.locator('.figure-caption')).toBeVisible();
+      await settled(page);
+      expect(await englishLeft(page, tag)).toEqual([]);
+      // The caption is translated, and the paper's English is one click away.
+      const caption = page.locator('.figure-caption');
+      const translated = await caption.textContent();
+      await page.locator('.figure-original').click();
+      await expect(caption).toHaveAttribute('lang', 'en');
+      await expect(caption).toContainText('The C⁰-curves');
+      await page.locator('.figure-original').click();
+      await expect(caption).toHaveText(translated!);
+
+      await page.locator('body').press('?');
+      await expect(page.locator('dialog.shortcuts-dialog')).toBeVisible();
+      expect(await englishLeft(page, tag)).toEqual([]);
+    });
+
+    test('presentation mode speaks it too', async ({ page }) => {
+      await openIn(page, tag, '&present=1');
+      await settled(page);
+      expect(await englishLeft(page, tag)).toEqual([]);
+    });
+  });
+}
+
+test('English is the default, and lang= wins over the browser languages', async ({ browser }) => {
+  const context = await browser.newContext({ locale: 'fr-FR' });
+  const page = await context.newPage();
+  await page.goto('./');
+  await expect(page.locator('html')).toHaveAttribute('lang', 'fr');
+  await page.goto(`./#${LINK}&lang=it`);
+  await page.reload();
+  await expect(page.locator('html')).toHaveAttribute('lang', 'it');
+  await context.close();
+});
+
+test('the check finds English when it is there', async ({ page }) => {
+  await page.goto(`./#${LINK}`);
+  await expect(page.locator('.editor svg path.curve').first()).toHaveAttribute('d', /^M/);
+  expect((await englishLeft(page, 'it')).length).toBeGreaterThan(10);
+});
+
+test.describe('the pseudo-locale at 390 px', () => {
+  test.use({ viewport: { width: 390, height: 844 } });
+
+  test('no control overflows its box or the page', async ({ page }) => {
+    await page.goto(`./#${LINK}&lang=x-pseudo`);
+    await expect(page.locator('.editor svg path.curve').first()).toHaveAttribute('d', /^M/);
+    await settled(page);
+    // The longer strings are on the page.
+    await expect(page.locator('.toolbar button').first()).toContainText('~');
+    expect(await horizontalOverflow(page), 'the page is wider than the window').toBeLessThanOrEqual(0);
+    const boxes = await controlBoxes(page);
+    expect(boxes.length).toBeGreaterThan(20);
+    expect(boxes.filter((box) => box.x < -0.5 || box.x + box.width > 390.5).map((box) => box.name)).toEqual([]);
+    const clipped = await page.evaluate(() =>
+      [...document.querySelectorAll<HTMLElement>('button, select, label, .notice-text, h2, h3')]
+        .filter((element) => !element.closest('[hidden]') && element.getClientRects().length > 0 && getComputedStyle(element).overflow !== 'visible' && element.scrollWidth > element.clientWidth + 1)
+        .map((element) => `${element.tagName.toLowerCase()} "${element.textContent?.trim().slice(0, 40)}"`),
+    );
+    expect(clipped).toEqual([]);
+  });
+});
+
+test.describe('screenshots in Italian', () => {
+  test('the page, a phone and Present', async ({ page }) => {
+    const dir = imageDir('i18n/');
+    await page.setViewportSize({ width: 1280, height: 900 });
+    await openIn(page, 'it');
+    await page.getByRole('button', { name: 'Pitolli Fig. 6', exact: true }).first().click();
+    await settled(page);
+    await page.screenshot({ path: `${dir}it-page.png`, fullPage: true });
+    await page.setViewportSize({ width: 390, height: 844 });
+    await openIn(page, 'it');
+    await settled(page);
+    await page.screenshot({ path: `${dir}it-phone-390.png`, fullPage: true });
+    await page.setViewportSize({ width: 1280, height: 720 });
+    await openIn(page, 'it', '&present=1');
+    await settled(page);
+    await page.screenshot({ path: `${dir}it-present.png` });
+    await page.setViewportSize({ width: 390, height: 844 });
+    await page.goto(`./#${LINK}&lang=x-pseudo`);
+    await settled(page);
+    await page.screenshot({ path: `${dir}pseudo-phone-390.png`, fullPage: true });
+  });
+});
