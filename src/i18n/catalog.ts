@@ -23,10 +23,19 @@ export function useCatalog(locale: string, messages: Messages, transform: ((text
   tag = locale;
   active = messages;
   decorate = transform;
-  const intlTag = Intl.PluralRules.supportedLocalesOf(locale).length > 0 ? locale : 'en';
+  const intlTag = intlLocale(locale);
   plurals = new Intl.PluralRules(intlTag);
   numbers = new Intl.NumberFormat(intlTag, { maximumFractionDigits: 4 });
   lists = new Intl.ListFormat(intlTag, { type: 'conjunction' });
+}
+
+/** The tag Intl formats for: the locale if Intl knows it, else English (a private-use tag such as x-pseudo is refused). */
+function intlLocale(locale: string): string {
+  try {
+    return Intl.PluralRules.supportedLocalesOf(locale).length > 0 ? locale : 'en';
+  } catch {
+    return 'en';
+  }
 }
 
 /** Adds English messages that arrived in a lazy chunk. */

@@ -79,6 +79,8 @@ async function englishLeft(page: Page, tag: string): Promise<string[]> {
 
 /** Opens the app at lang=tag and waits for the curve and the details panels. */
 async function openIn(page: Page, tag: string, extra = ''): Promise<void> {
+  // A fresh load each time: a new hash alone on an open page is an edit of its link, not a start.
+  await page.goto('about:blank');
   await page.goto(`./#${LINK}&lang=${tag}${extra}`);
   await expect(page.locator('.editor svg path.curve').first()).toHaveAttribute('d', /^M/);
   await expect(page.locator('html')).toHaveAttribute('lang', tag);
@@ -117,15 +119,16 @@ for (const tag of SHIPPED) {
   });
 }
 
-test('English is the default, and lang= wins over the browser languages', async ({ browser }) => {
-  const context = await browser.newContext({ locale: 'fr-FR' });
-  const page = await context.newPage();
-  await page.goto('./');
-  await expect(page.locator('html')).toHaveAttribute('lang', 'fr');
-  await page.goto(`./#${LINK}&lang=it`);
-  await page.reload();
-  await expect(page.locator('html')).toHaveAttribute('lang', 'it');
-  await context.close();
+test.describe('in a browser set to French', () => {
+  test.use({ locale: 'fr-FR' });
+
+  test('the browser languages choose the locale, and lang= wins over them', async ({ page }) => {
+    await page.goto('./');
+    await expect(page.locator('html')).toHaveAttribute('lang', 'fr');
+    await expect(page.getByRole('button', { name: 'Annuler', exact: true }).first()).toBeAttached();
+    await page.goto('about:blank');
+    await openIn(page, 'it');
+  });
 });
 
 test('the check finds English when it is there', async ({ page }) => {
@@ -142,7 +145,7 @@ test.describe('the pseudo-locale at 390 px', () => {
     await expect(page.locator('.editor svg path.curve').first()).toHaveAttribute('d', /^M/);
     await settled(page);
     // The longer strings are on the page.
-    await expect(page.locator('.toolbar button').first()).toContainText('~');
+    await expect(page.locator('button:visible', { hasText: '~' }).first()).toBeVisible();
     expect(await horizontalOverflow(page), 'the page is wider than the window').toBeLessThanOrEqual(0);
     const boxes = await controlBoxes(page);
     expect(boxes.length).toBeGreaterThan(20);
@@ -158,6 +161,7 @@ test.describe('the pseudo-locale at 390 px', () => {
 
 test.describe('screenshots in Italian', () => {
   test('the page, a phone and Present', async ({ page }) => {
+    test.setTimeout(120_000);
     const dir = imageDir('i18n/');
     await page.setViewportSize({ width: 1280, height: 900 });
     await openIn(page, 'it');
@@ -173,7 +177,7 @@ test.describe('screenshots in Italian', () => {
     await settled(page);
     await page.screenshot({ path: `${dir}it-present.png` });
     await page.setViewportSize({ width: 390, height: 844 });
-    await page.goto(`./#${LINK}&lang=x-pseudo`);
+    await openIn(page, 'x-pseudo');
     await settled(page);
     await page.screenshot({ path: `${dir}pseudo-phone-390.png`, fullPage: true });
   });

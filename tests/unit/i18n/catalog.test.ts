@@ -10,6 +10,11 @@ describe('t', () => {
     expect(t('app.name')).toBe('Ripplet');
   });
 
+  it('takes a private-use tag (the pseudo-locale) with English number and plural rules', () => {
+    useCatalog('x-pseudo', {}, (text) => `[${text}]`);
+    expect(t('app.name')).toBe('[Ripplet]');
+  });
+
   it('fills {name} and picks the plural form by Intl.PluralRules', () => {
     const key = 'app.name' as MessageKey;
     useCatalog('en', { [key]: { one: '{count} point', other: '{count} points' } });
