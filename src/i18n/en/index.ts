@@ -8,6 +8,9 @@ import charts from './charts';
 import editor from './editor';
 import designer from './designer';
 import legend from './legend';
+import files from './files';
+import points from './points';
+import shortcuts from './shortcuts';
 import type late from '../late';
 
 /**
@@ -25,6 +28,9 @@ export const en = {
   ...editor,
   ...designer,
   ...legend,
+  ...files,
+  ...points,
+  ...shortcuts,
 };
 
 export type MessageKey = keyof typeof en | keyof typeof late;
