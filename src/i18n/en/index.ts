@@ -11,6 +11,9 @@ import legend from './legend';
 import files from './files';
 import points from './points';
 import shortcuts from './shortcuts';
+import properties from './properties';
+import teach from './teach';
+import verdict from './verdict';
 import type late from '../late';
 
 /**
@@ -31,6 +34,10 @@ export const en = {
   ...files,
   ...points,
   ...shortcuts,
+  // A lazy view may be built before its chunk's English (../late.ts) is added: it is in the first download too.
+  ...properties,
+  ...teach,
+  ...verdict,
 };
 
 export type MessageKey = keyof typeof en | keyof typeof late;
