@@ -34,7 +34,6 @@ import { createDetailPanels } from './ui/lazy/detailPanels';
 import { holdPaintUntil, loadForStart, preloadAfterFirstFrame } from './ui/lazy/startChunks';
 import { createCompareToggle } from './ui/compare/compareToggle';
 import { connectLinkSync } from './ui/link/linkSync';
-import { t } from './i18n/catalog';
 import { connectTabSession } from './ui/tabs/tabSession';
 import { createLazyNonVisual } from './ui/nonvisual/lazyNonVisual';
 import { createSkipLinks } from './ui/nonvisual/skipLinks';
@@ -43,6 +42,14 @@ import { createCourseViews } from './ui/course/courseViews';
 import { createLessonsButton } from './ui/course/lessonsButton';
 import { connectCourse } from './ui/course/courseLink';
 import { createLessonDeferral, holdsPackedLesson } from './ui/course/deferredLesson';
+import { activateLocale, resolveLocale } from './i18n/locales';
+import { locale, t } from './i18n/catalog';
+import { langOfLink } from './state/link/langKey';
+
+// The page's words are chosen before anything says one: lang= in the link, then the browser's languages, then English.
+await activateLocale(resolveLocale(langOfLink(location.hash), navigator.languages)).catch(() => activateLocale('en'));
+document.documentElement.lang = locale();
+document.title = t('app.title');
 
 // The view keys (present, embed) are split off the link first: the design's reader never sees them.
 const link = splitViewOptions(location.hash);
@@ -53,7 +60,7 @@ const startup = startupDesign(packedStart ? '' : link.rest, storage);
 const initial = initialState(startup.design);
 const store = createStore({ ...initial, view: { ...initial.view, ...link.view } });
 if (startup.notice) store.dispatch({ type: 'notify', kind: startup.notice.kind, text: startup.notice.text });
-if (link.error) store.dispatch({ type: 'notify', kind: 'warning', text: `The link's view was not applied: ${link.error}` });
+if (link.error) store.dispatch({ type: 'notify', kind: 'warning', text: t('notices.viewNotApplied', { error: link.error }) });
 const viewLink = createViewLink(window, link.view);
 const startChunks = loadForStart(store.getState(), startup.extras);
 
@@ -76,7 +83,7 @@ const phiChart = createPhiChart(layout.phi);
 const notifyError = (text: string): void => dispatch({ type: 'notify', kind: 'error', text });
 // A worker may be started from a listener's work: the notice waits for the microtask after it.
 const workerFallback = (reason: string): void =>
-  queueMicrotask(() => dispatch({ type: 'notify', kind: 'warning', cause: 'worker-fallback', text: `Web workers could not be started here (${reason}). Ripplet computes on this page instead, within the same limits; large scenes may respond more slowly.` }));
+  queueMicrotask(() => dispatch({ type: 'notify', kind: 'warning', cause: 'worker-fallback', text: t('notices.workerFallback', { reason }) }));
 const spawnFrames = () => spawnWorker(workerFallback);
 const jobs = createJobClient(() => spawnJobWorker(workerFallback));
 const compare = createLazyCompareSide(layout, { store, dispatch, spawn: spawnFrames, jobs, notify: notifyError });
@@ -101,6 +108,13 @@ const views: View[] = [
     storage,
     onLoad: () => editor.requestFit(),
     views: { editor: layout.editor, phi: layout.phi, mask: layout.mask },
+    onLanguage: () => {
+      // The link and the autosave hold the state: written now, they bring it back in the new language.
+      hashWriter.update(store.getState().design, currentExtras(store.getState()));
+      hashWriter.flush();
+      designWrites.flush();
+      location.reload();
+    },
   }),
 ];
 const course = createCourseViews(layout, { dispatch, getState: store.getState });

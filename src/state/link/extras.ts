@@ -1,6 +1,7 @@
 import type { ExtraKey, SomeExtraKey } from './extraKey';
 import { figureKey } from './figureKey';
 import { functionKey, intervalKey } from './functionKeys';
+import { langKey } from './langKey';
 import { showKey } from './showKey';
 import { sweepKey } from './sweepKey';
 import { bBasisKey, cascadeKey, combKey, iterationsKey } from './teachKeys';
@@ -23,6 +24,7 @@ export const EXTRA_KEYS = {
   bbasis: bBasisKey,
   comb: combKey,
   show: showKey,
+  lang: langKey,
   // Last: where in a lesson this state stands (state/course/); a step's own state never holds them.
   lesson: lessonKey,
   step: stepKey,

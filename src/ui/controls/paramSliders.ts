@@ -10,6 +10,7 @@ import { createInputsMemo } from '../draw/inputsMemo';
 import { diffText } from '../draw/selectionWrites';
 import { activeElementIn, setValue, uniqueId } from '../dom';
 import { mayReplaceNumberText, SLIDER_KEYS, sliderValue } from './fieldSync';
+import { t, type MessageKey } from '../../i18n/catalog';
 
 interface Row {
   readonly spec: ParamSpec;
@@ -34,11 +35,21 @@ export interface SliderOptions {
   readonly nameSuffix?: string;
 }
 
+// The notes of state/params.ts, said in the page's language; a note not listed here is a formula, shown as it is.
+const NOTES: Readonly<Record<string, MessageKey>> = {
+  'proven totally positive for 0 ≤ h ≤ 1 (M = 2: 0 < h < 2, via GPP)': 'controls.note.pitolliH',
+  'M = 2 or 3 only': 'controls.note.pitolliM',
+  'the coefficients must keep the sum rule for this M': 'controls.note.customM',
+};
+
 /** The note beside a slider: the spec's own, else the plain range. */
 export function noteText(spec: ParamSpec): string {
-  if (spec.note !== undefined) return spec.note;
-  const range = `${formatNumber(spec.min)} to ${formatNumber(spec.max)}`;
-  return spec.integer ? `whole number, ${range}` : range;
+  if (spec.note !== undefined) {
+    const key = NOTES[spec.note];
+    return key === undefined ? spec.note : t(key);
+  }
+  const range = t('controls.range', { min: formatNumber(spec.min), max: formatNumber(spec.max) });
+  return spec.integer ? t('controls.wholeNumber', { range }) : range;
 }
 
 /**
@@ -89,7 +100,7 @@ export function createParamSliders(parent: HTMLElement, dispatch: Dispatch, opti
     if (!m.dirty) return;
     // The browser reports text it cannot read as a number as an empty value; say what really happened.
     const result = input.validity.badInput
-      ? { ok: false as const, error: `${row.spec.name} must be a number; what was typed is not one` }
+      ? { ok: false as const, error: t('controls.notANumber', { name: row.spec.name }) }
       : parseParamInput(row.scheme, row.spec.name, input.value);
     if (result.ok) {
       m.dirty = false;
@@ -147,7 +158,7 @@ export function createParamSliders(parent: HTMLElement, dispatch: Dispatch, opti
       .attr('class', 'param-number')
       .attr('type', 'number')
       .attr('inputmode', 'decimal')
-      .attr('aria-label', (d) => `${named(d.spec.name)} value`)
+      .attr('aria-label', (d) => t('controls.valueOf', { name: named(d.spec.name) }))
       .attr('aria-describedby', (d) => ids(d.spec.name).note)
       .on('input', (_event: Event, d) => {
         touched++;
@@ -203,7 +214,7 @@ export function createParamSliders(parent: HTMLElement, dispatch: Dispatch, opti
   const showOutside = (state: AppState, frame: FrameResult | null): void => {
     const tp = frame?.info.totalPositivity;
     const text = tp !== undefined && !tp.proven && paramValue(state.design.scheme, 'h') !== undefined
-      ? `Outside the proven range: ${tp.reason.replace(/\.$/, '')}. Total positivity and shape preservation are not proven here.`
+      ? t('controls.outsideProven', { reason: tp.reason.replace(/\.$/, '') })
       : '';
     const row = list.select<HTMLDivElement>('div.param[data-param="h"]').node();
     const node = outside.node()!;

@@ -6,6 +6,7 @@ import type { KeyValueStorage } from '../../state/storage';
 import type { Store } from '../../state/store';
 import { splitViewOptions, withViewOptions } from '../../state/viewOptions';
 import type { Dispatch } from '../view';
+import { t } from '../../i18n/catalog';
 
 /**
  * The one way in for links. A link opened at start (its view keys: the store began with its design), pasted
@@ -56,7 +57,7 @@ export function connectLinkSync(page: Window, store: Store, dispatch: Dispatch, 
       if (deferral?.defer(link, openNow, putBack) !== true) openNow();
       return;
     }
-    dispatch({ type: 'notify', kind: 'error', text: `The link was not opened: ${clause(link.error)}. The design stays as it was.`, cause: LINK_CAUSE });
+    dispatch({ type: 'notify', kind: 'error', text: t('notices.linkNotOpened', { error: clause(link.error) }), cause: LINK_CAUSE });
     putBack();
   }
   if (deferral?.startLink !== undefined) openRest(deferral.startLink);
