@@ -58,7 +58,7 @@ const storage = pageStorage(window, link.view.embed);
 const packedStart = holdsPackedLesson(link.rest);
 const startup = startupDesign(packedStart ? '' : link.rest, storage);
 const initial = initialState(startup.design);
-const store = createStore({ ...initial, view: { ...initial.view, ...link.view } });
+const store = createStore({ ...initial, view: { ...initial.view, ...link.view, ...(link.lang === undefined ? {} : { lang: link.lang }) } });
 if (startup.notice) store.dispatch({ type: 'notify', kind: startup.notice.kind, text: startup.notice.text });
 if (link.error) store.dispatch({ type: 'notify', kind: 'warning', text: t('notices.viewNotApplied', { error: link.error }) });
 const viewLink = createViewLink(window, link.view);

@@ -2,7 +2,7 @@ export type { Mask, MaskFacts, Points, Samples, CurveOptions } from './types';
 export type { Failure, Result } from './result';
 export { MAX_VALUES, MAX_WORK } from '../budgets';
 export { bsplineMask } from './masks/bspline';
-export { pitolliMask } from './masks/pitolli';
+export { pitolliMask, pitolliVerdict } from './masks/pitolli';
 export { gppMask } from './masks/gpp';
 export { customMask, MAX_CUSTOM_LENGTH } from './masks/custom';
 export { subdivide, subdivideOnce, subdivideLevels, levelsValueCount } from './subdivide';

@@ -2,9 +2,15 @@
  * What a mask's constructor knows from its closed form, so that maskInfo need not estimate it: the number of
  * factors (1 + z + … + z^(M−1)) of its symbol, and a paper's verdict on total positivity for these parameters.
  */
+/** Whether a theorem proves φ totally positive, and which (or why none applies). */
+export interface TotalPositivity {
+  readonly proven: boolean;
+  readonly reason: string;
+}
+
 export interface MaskFacts {
   readonly factors?: number;
-  readonly totalPositivity?: { readonly proven: boolean; readonly reason: string };
+  readonly totalPositivity?: TotalPositivity;
 }
 
 /** A refinement mask a_0 … a_K with dilation M: φ(x) = Σ a_k φ(Mx − k). */

@@ -1,10 +1,12 @@
-import { pitolliMask } from '../core/index';
+import { pitolliMask, pitolliVerdict } from '../core/index';
 import { t } from '../i18n/catalog';
-import { fullNumber, formatNumber } from '../text/number';
+import { formatNumber } from '../text/number';
 import { mi, mn, mo, offset, row, sub, type MathNode } from './mathTree';
 import { b, eq, linearCombination } from './formulaParts';
 import { real, whole } from './paramSpecs';
-import type { Family, Verdict } from './types';
+
+export { pitolliVerdict };
+import type { Family } from './types';
 
 /** Pitolli's h-family (25): a_k = h·b_{k,N,M} + (1−h)·b_{k−1,M+N−4,M}, M = 2 or 3. */
 export interface PitolliScheme {
@@ -24,26 +26,6 @@ const clamp = (x: number, min: number, max: number): number => Math.min(max, Mat
 /** GPP's h = N − log₂ h_P for the dyadic Pitolli mask with 0 < h_P < 2 (the inverse of pitolliHOfGpp). */
 export function gppHOfPitolli(N: number, hP: number): number {
   return N - Math.log2(hP);
-}
-
-/** The first paper's theorem for 0 ≤ h ≤ 1, and for M = 2 the second paper's through GPP (m, h). */
-export function pitolliVerdict(h: number, M: number): Verdict {
-  if (h >= 0 && h <= 1) {
-    return { proven: true, reason: `0 ≤ h = ${fullNumber(h)} ≤ 1: the first paper proves φ totally positive (its refs. [10], [12]).` };
-  }
-  if (M === 2 && h > 0 && h < 2) {
-    return {
-      proven: true,
-      reason: `h = ${fullNumber(h)} is in 0 < h < 2: this mask is GPP (m, h′) with m = N and h′ = N − log2 ${fullNumber(h)}, whose symbol is Hurwitz (second paper).`,
-    };
-  }
-  if (M === 2) {
-    return {
-      proven: false,
-      reason: `h = ${fullNumber(h)} is outside [0, 2), the range the papers prove for M = 2 ([0, 1] in the first, 0 < h < 2 through GPP (m, h)).`,
-    };
-  }
-  return { proven: false, reason: `h = ${fullNumber(h)} is outside [0, 1], the range the first paper proves for M = ${M}.` };
 }
 
 // Two lines, as the other long formulas: with its subscripts at 12 px, one line overflows a 300 px column.

@@ -4,6 +4,7 @@
  * link is read (parseLink never sees them), and are never saved with a design, an autosave or a file.
  */
 import type { ShowView } from './view/show';
+import { langKey } from './link/langKey';
 import { readOrigins } from './embed/origins';
 
 export interface ViewOptions {
@@ -49,6 +50,8 @@ export interface SplitLink {
   readonly rest: string;
   /** What was wrong with a view key (its default is used instead), or null. */
   readonly error: string | null;
+  /** A link that holds nothing but lang= (#lang=it) chooses the page's language and leaves the design alone. */
+  readonly lang?: string;
 }
 
 /** Splits the view keys off a link (with or without '#'): present and embed take 1 or 0. */
@@ -72,7 +75,20 @@ export function splitViewOptions(hash: string): SplitLink {
     if (part.includes('=') && (value === '1' || value === '0')) view[key] = value === '1';
     else error ??= `${key} must be 1 or 0, got '${part.includes('=') ? value.slice(0, 24) : ''}'`;
   }
+  if (rest.length > 0 && rest.every((part) => keyOf(part) === 'lang')) {
+    const read = langKey.read(part(rest[rest.length - 1]!));
+    return read.ok ? { view, rest: '', error, lang: read.value } : { view, rest: '', error: error ?? read.error };
+  }
   return { view, rest: rest.length === 0 ? '' : `#${rest.join('&')}`, error };
+}
+
+function part(pair: string): string {
+  const value = pair.slice(pair.indexOf('=') + 1);
+  try {
+    return decodeURIComponent(value);
+  } catch {
+    return value;
+  }
 }
 
 /** The link with its view keys replaced by view's: the other keys as they were, then present=1, embed=1 and origin=… if set. */

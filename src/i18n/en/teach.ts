@@ -28,7 +28,7 @@ export default {
   'teach.compare.compare': 'Compare',
   'teach.compare.pin': 'Pin',
   'teach.compare.clearPins': 'Clear pins',
-  'teach.compare.sweepH': 'Sweep h',
+  'teach.compare.sweepH': 'Sweep {param}',
   'teach.compare.sweepValues': 'Sweep values',
   'teach.compare.typeHValuesAnd': 'Type {param} values and press Enter to sweep them.',
   'teach.compare.aBSplineHas2': 'A {scheme} has no parameter to sweep.',

@@ -29,7 +29,7 @@ export default {
   'teach.compare.compare': 'Comparación',
   'teach.compare.pin': 'Fijar',
   'teach.compare.clearPins': 'Quitar las curvas fijadas',
-  'teach.compare.sweepH': 'Recorrer h',
+  'teach.compare.sweepH': 'Recorrer {param}',
   'teach.compare.sweepValues': 'Valores a recorrer',
   'teach.compare.typeHValuesAnd': 'Escribe valores de {param} y pulsa Intro para recorrerlos.',
   'teach.compare.aBSplineHas2': 'Un esquema {scheme} no tiene parámetros que variar.',

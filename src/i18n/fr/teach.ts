@@ -29,7 +29,7 @@ export default {
   'teach.compare.compare': 'Comparaison',
   'teach.compare.pin': 'Épingler',
   'teach.compare.clearPins': 'Retirer les épingles',
-  'teach.compare.sweepH': 'Balayer h',
+  'teach.compare.sweepH': 'Balayer {param}',
   'teach.compare.sweepValues': 'Valeurs à balayer',
   'teach.compare.typeHValuesAnd': 'Saisissez des valeurs de {param} et appuyez sur Entrée pour les balayer.',
   'teach.compare.aBSplineHas2': 'Un schéma {scheme} n’a pas de paramètre à faire varier.',

@@ -29,7 +29,7 @@ export default {
   'teach.compare.compare': 'Confronto',
   'teach.compare.pin': 'Fissa',
   'teach.compare.clearPins': 'Togli le curve fissate',
-  'teach.compare.sweepH': 'Varia h',
+  'teach.compare.sweepH': 'Varia {param}',
   'teach.compare.sweepValues': 'Valori da percorrere',
   'teach.compare.typeHValuesAnd': 'Scrivi dei valori di {param} e premi Invio per percorrerli.',
   'teach.compare.aBSplineHas2': 'Uno schema {scheme} non ha parametri da far variare.',

@@ -24,7 +24,7 @@ export type LessonLink = { readonly ok: true; readonly link: string } | { readon
 /** Copy lesson link's link: the first step's state, then the packed lesson and step=1, on this page's address. */
 export async function lessonLink(lesson: Lesson, location: Pick<Location, 'href' | 'hash'>): Promise<LessonLink> {
   const first = lesson.steps[0];
-  if (first === undefined) return { ok: false, max: MAX_PACKED_LENGTH, error: 'the lesson has no steps' };
+  if (first === undefined) return { ok: false, max: MAX_PACKED_LENGTH, error: t('course.noSteps') };
   let text: string;
   try {
     text = await packLesson(lesson);

@@ -39,7 +39,7 @@ export function connectLinkSync(page: Window, store: Store, dispatch: Dispatch, 
     // The URL navigated to, not location.hash: a waiting write may already have replaced the address.
     // The page's view keys (present, embed) are split off first; the rest is the design's link, if any.
     const changed = splitViewOptions(new URL(event.newURL).hash);
-    dispatch({ type: 'setView', view: changed.view });
+    dispatch({ type: 'setView', view: changed.lang === undefined ? changed.view : { ...changed.view, lang: changed.lang } });
     if (changed.rest === '') return;
     openRest(changed.rest);
   });

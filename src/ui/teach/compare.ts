@@ -43,7 +43,7 @@ export function createCompare(container: HTMLElement, context: TeachContext): Vi
     context.dispatch({ type: 'lessons/pin', scheme, label: `${schemeName(scheme)} ${schemeParamsText(scheme)}` }, event);
   });
   const clear = textButton(row, t('teach.compare.clearPins'), 'compare-clear', (event) => context.dispatch({ type: 'lessons/clearPins' }, event));
-  const sweepButton = textButton(row, t('teach.compare.sweepH'), 'compare-sweep', (event) => {
+  const sweepButton = textButton(row, t('teach.compare.sweepH', { param: 'h' }), 'compare-sweep', (event) => {
     const state = context.getState();
     const on = state.teach.lessons.sweep !== null;
     context.dispatch({ type: 'lessons/setSweep', sweep: on ? null : defaultSweep(state.design.scheme) }, event);
@@ -92,7 +92,7 @@ export function createCompare(container: HTMLElement, context: TeachContext): Vi
       const { scheme } = state.design;
       const param = sweepParam(scheme);
       const sweepable = param !== null;
-      setText(sweepButton, `Sweep ${param ?? 'h'}`);
+      setText(sweepButton, t('teach.compare.sweepH', { param: param ?? 'h' }));
       setFlag(clear, 'disabled', pins.length === 0);
       setFlag(sweepButton, 'disabled', !sweepable && sweep === null);
       setAttr(sweepButton, 'aria-pressed', String(sweep !== null));

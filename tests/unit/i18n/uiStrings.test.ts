@@ -17,6 +17,10 @@ const NOT_WORDS: readonly string[] = [
   'the file is   bytes long; at most  ',
   // The worker cannot read the catalog; the page shows only whether its reading failed, in its own words.
   'it could not be read',
+  // TikZ source written into the exported file (exportCurve/tikzCurve.ts): code, not words; its text goes through t().
+  '  \\draw[line width=1.5pt, line join=round]  ',
+  '  \\node[anchor=north west, font=\\small] at (0,-0.2) { };',
+  '  \\node[anchor=north west, font=\\small] at (0,-0.7) { };',
   // What an unreadable autosave is called in a message that this check never shows (tabs/tabSession.ts).
   'the autosave',
 ];

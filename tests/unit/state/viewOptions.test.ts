@@ -57,3 +57,22 @@ describe('withViewOptions', () => {
     );
   });
 });
+
+describe('a link of nothing but lang=', () => {
+  it('chooses the language and leaves the design alone', () => {
+    expect(splitViewOptions('#lang=it')).toEqual({ view: { present: false, embed: false }, rest: '', error: null, lang: 'it' });
+    expect(splitViewOptions('#lang=fr&present=1')).toMatchObject({ view: { present: true }, rest: '', lang: 'fr' });
+  });
+
+  it('stays with the design when the link has one', () => {
+    expect(splitViewOptions('#family=bspline&N=3&M=2&lang=es')).toMatchObject({ rest: '#family=bspline&N=3&M=2&lang=es' });
+    expect(splitViewOptions('#family=bspline&N=3&M=2&lang=es').lang).toBeUndefined();
+  });
+
+  it('says what is wrong with a tag that is not one, and opens nothing', () => {
+    const split = splitViewOptions('#lang=%3Cscript%3E');
+    expect(split.rest).toBe('');
+    expect(split.lang).toBeUndefined();
+    expect(split.error).toMatch(/lang must be a language tag/);
+  });
+});

@@ -102,13 +102,13 @@ describe('phi-nonnegative', () => {
     expect(met({ check: 'phi-nonnegative' }, computed(designed(pitolli(0.25, 2))))).toBe(true);
     const four = evaluateCheck({ check: 'phi-nonnegative' }, computed(designed(FOUR_POINT)));
     expect(four.met).toBe(false);
-    expect(four.detail).toMatch(/^φ dips to -0\.\d+ of its peak$/);
+    expect(four.detail).toMatch(/^φ dips to −0\.\d+ of its peak$/);
   });
 
   test('hand-drawn φ: a sample of −0.1 against a peak of 1 fails, rounding noise of −1e−12 does not', () => {
     const state = designed(CHAIKIN);
     const dip = evaluateCheck({ check: 'phi-nonnegative' }, handFrame(state, [0, 0, 1, 1], [0, 1, -0.1, 0]));
-    expect(dip).toEqual({ met: false, detail: 'φ dips to -0.1 of its peak' });
+    expect(dip).toEqual({ met: false, detail: 'φ dips to −0.1 of its peak' });
     expect(met({ check: 'phi-nonnegative' }, handFrame(state, [0, 0, 1, 1], [0, 1, -1e-12, 0]))).toBe(true);
   });
 });
