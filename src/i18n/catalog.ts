@@ -1,4 +1,4 @@
-import { en, type MessageKey } from './en';
+import type { MessageKey } from './en';
 
 export type { MessageKey };
 
@@ -9,14 +9,14 @@ export type Messages = Readonly<Partial<Record<MessageKey, Message>>>;
 export type Vars = Readonly<Record<string, string | number>>;
 
 let tag = 'en';
-let active: Messages = en;
+let active: Messages = {};
 let plurals = new Intl.PluralRules(tag);
 let numbers = new Intl.NumberFormat(tag, { maximumFractionDigits: 4 });
 let lists = new Intl.ListFormat(tag, { type: 'conjunction' });
 let decorate: ((text: string) => string) | null = null;
-// English of the features that arrive in a lazy chunk: each chunk adds its own (addEnglish), so that the first
-// download carries only the words of the first frame.
-const english: Partial<Record<MessageKey, Message>> = { ...en };
+// English arrives as a chunk of its own, as every locale does (locales.ts: activateLocale, awaited before the page is
+// built), and the lazy chunks add theirs (addEnglish): the first download carries code, not words.
+const english: Partial<Record<MessageKey, Message>> = {};
 
 /** Makes `messages` the catalog that t() reads; a key it lacks falls back to English (through `transform`, if given). */
 export function useCatalog(locale: string, messages: Messages, transform: ((text: string) => string) | null = null): void {

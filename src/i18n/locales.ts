@@ -1,4 +1,4 @@
-import { useCatalog, type Messages } from './catalog';
+import { addEnglish, useCatalog, type Messages } from './catalog';
 import { pseudo } from './pseudo';
 
 /** The shipped locales, each named in its own language (the language menu lists them so, in every locale). */
@@ -39,10 +39,20 @@ export function resolveLocale(linkLang: string | null, browser: readonly string[
   return 'en';
 }
 
-/** Loads and activates a locale; English (and the pseudo-locale, made from it) need no download. */
+let english: Promise<void> | null = null;
+
+/** English, the fallback of every locale and the source of the pseudo-locale: loaded once, beside the chosen locale. */
+function loadEnglish(): Promise<void> {
+  english ??= import('./en/index').then(({ en }) => addEnglish(en));
+  return english;
+}
+
+/** Loads and activates a locale, with the English that every locale falls back to. */
 export async function activateLocale(tag: LocaleTag): Promise<void> {
-  if (tag === 'en') return useCatalog('en', {});
-  if (tag === PSEUDO) return useCatalog(PSEUDO, {}, pseudo);
-  const { default: messages } = await LOADERS[tag]();
+  if (tag === 'en' || tag === PSEUDO) {
+    await loadEnglish();
+    return tag === 'en' ? useCatalog('en', {}) : useCatalog(PSEUDO, {}, pseudo);
+  }
+  const [{ default: messages }] = await Promise.all([LOADERS[tag](), loadEnglish()]);
   useCatalog(tag, messages);
 }

@@ -144,7 +144,7 @@ export const gpp: Family<GppScheme> = {
   twins: (s) => {
     if (s.l !== undefined) return [];
     const hP = pitolliHOfGpp(s.m, s.h);
-    return [{ scheme: { family: 'pitolli', h: tidy(hP), N: s.m, M: 2 }, text: `Pitolli h = ${formatNumber(hP)}, N = ${s.m}, M = 2 (h_P = 2^(m − h); h > m − 1 means 0 < h_P < 2)` }];
+    return [{ scheme: { family: 'pitolli', h: tidy(hP), N: s.m, M: 2 }, text: t('properties.twinPitolli', { h: formatNumber(hP), N: String(s.m) }) }];
   },
   // GPP (m, h) with h = m (and l = 2) is the B-spline of degree m, dyadic.
   compareWith: (s) => ({ family: 'bspline', N: s.m, M: 2 }),

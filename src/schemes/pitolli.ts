@@ -69,7 +69,7 @@ export const pitolli: Family<PitolliScheme> = {
   twins: (s) => {
     if (s.M !== 2 || !(s.h > 0 && s.h < 2)) return [];
     const h = gppHOfPitolli(s.N, s.h);
-    return [{ scheme: { family: 'gpp', m: s.N, h }, text: `GPP (m, h) with m = ${s.N}, h = ${formatNumber(h)} (h = m − log₂ h_P)` }];
+    return [{ scheme: { family: 'gpp', m: s.N, h }, text: t('properties.twinGpp', { m: String(s.N), h: formatNumber(h) }) }];
   },
   compareWith: (s) => ({ family: 'bspline', N: s.N, M: s.M }),
 };

@@ -5,7 +5,7 @@ import { nestedScrollBoxes } from './layoutChecks';
 import { openEveryCard } from './targetChecks';
 
 // Written out here, not read from the app: every action the toolbar offers, wide or narrow.
-const TOOLBAR_ACTIONS = ['Undo', 'Redo', 'New', 'Export JSON', 'Export SVG', 'Export curve…', 'Export PNG', 'Import JSON', 'Copy link', 'Saved designs', 'Present', 'Embed', 'Element', 'Compare'];
+const TOOLBAR_ACTIONS = ['Undo', 'Redo', 'New', 'Export JSON', 'Export SVG', 'Export curve…', 'Export PNG', 'Import JSON', 'Copy link', 'Saved designs', 'Lessons', 'Present', 'Embed', 'Element', 'Compare'];
 
 const SCREENS = [
   { width: 320, height: 640 },

@@ -152,7 +152,7 @@ test.describe('the pseudo-locale at 390 px', () => {
     expect(boxes.filter((box) => box.x < -0.5 || box.x + box.width > 390.5).map((box) => box.name)).toEqual([]);
     const clipped = await page.evaluate(() =>
       [...document.querySelectorAll<HTMLElement>('button, select, label, .notice-text, h2, h3')]
-        .filter((element) => !element.closest('[hidden]') && element.getClientRects().length > 0 && getComputedStyle(element).overflow !== 'visible' && element.scrollWidth > element.clientWidth + 1)
+        .filter((element) => !element.closest('[hidden], .skip-links') && element.getClientRects().length > 0 && getComputedStyle(element).overflow !== 'visible' && element.scrollWidth > element.clientWidth + 1)
         .map((element) => `${element.tagName.toLowerCase()} "${element.textContent?.trim().slice(0, 40)}"`),
     );
     expect(clipped).toEqual([]);

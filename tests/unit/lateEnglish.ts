@@ -1,2 +1,6 @@
-// The lazy chunks bring their English with them (src/i18n/late.ts); a unit test imports their modules directly.
+// The app loads its English before it builds a view (i18n/locales.ts); the lazy chunks bring theirs with them
+// (src/i18n/late.ts), and a unit test imports their modules directly.
+import { activateLocale } from '../../src/i18n/locales';
 import '../../src/i18n/late';
+
+await activateLocale('en');
