@@ -3,11 +3,12 @@ import tseslint from 'typescript-eslint';
 import globals from 'globals';
 
 // Layers import only from the ones before them: core ← schemes ← worker ← state ← ui ← main; and core only
-// through its public face, core/index (its helpers, core/internal among them, are not part of it).
+// through its public faces, core/index and core/budgets, every limit (its helpers, core/internal among them, are
+// not part of them).
 // schemes (one module per family and their registry) needs core's masks and is asked by worker, state and ui;
 // i18n (the catalog) and text (number and fraction formatting) are leaves that every layer may read.
 const corePublic = {
-  group: ['**/core/**', '!**/core/index'],
+  group: ['**/core/**', '!**/core/index', '!**/core/budgets'],
   message: 'Import core through core/index, its one public entry.',
 };
 const layer = (files, forbidden, message) => ({
@@ -59,7 +60,6 @@ export default tseslint.config(
     rules: { 'no-restricted-syntax': ['error', ...unsafeHtml, ...familyLiterals] },
   },
   layer(['src/core/**'], ['schemes', 'worker', 'state', 'ui', 'main', 'text', 'i18n'], 'core is pure math: it imports nothing from the other layers.'),
-  layer(['src/budgets.ts'], ['core', 'schemes', 'worker', 'state', 'ui', 'main', 'text', 'i18n'], 'budgets holds every limit: a leaf that every layer may read.'),
   layer(['src/text/**'], ['core', 'schemes', 'worker', 'state', 'ui', 'main', 'i18n'], 'text formats numbers: a leaf that every layer may read.'),
   layer(['src/schemes/**'], ['worker', 'state', 'ui', 'main'], 'schemes imports only from core (and the i18n and text leaves).'),
   layer(['src/i18n/**'], ['core', 'text', 'worker', 'state', 'ui', 'main'], 'i18n is the message catalog: a leaf that every layer may read.'),

@@ -1,6 +1,6 @@
 export type { Mask, MaskFacts, Points, Samples, CurveOptions } from './types';
 export type { Failure, Result } from './result';
-export { MAX_VALUES, MAX_WORK } from '../budgets';
+export { MAX_VALUES, MAX_WORK } from './budgets';
 export { bsplineMask } from './masks/bspline';
 export { pitolliMask, pitolliVerdict } from './masks/pitolli';
 export { gppMask } from './masks/gpp';

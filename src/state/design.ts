@@ -1,7 +1,7 @@
 import * as v from 'valibot';
 import { minimumPoints } from '../core/index';
 import { familyOf, makeMask } from '../schemes/index';
-import { MAX_POINTS } from '../budgets';
+import { MAX_POINTS } from '../core/budgets';
 import { issueText, PARSE_CONFIG } from './messages';
 import { schemeError } from './params';
 import type { DesignResult } from './result';

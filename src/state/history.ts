@@ -1,5 +1,5 @@
 import { designsEqual } from './design';
-import { MAX_HISTORY } from '../budgets';
+import { MAX_HISTORY } from '../core/budgets';
 import type { Design, History } from './types';
 
 /** The current design together with its undo history: what every history step maps to a new pair. */

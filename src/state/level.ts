@@ -1,5 +1,5 @@
 import { curveLayout, minimumPoints, supportLength, type CurveLayout, type Mask } from '../core/index';
-import { MAX_CURVE_POINTS, MAX_LEVEL } from '../budgets';
+import { MAX_CURVE_POINTS, MAX_LEVEL } from '../core/budgets';
 import type { Design } from './types';
 
 /** The level the curve is drawn at, whether the design's level had to be lowered, and why. */

@@ -1,4 +1,4 @@
-import { MAX_NOTICES } from '../budgets';
+import { MAX_NOTICES } from '../core/budgets';
 import type { Notice, NoticeAction } from './types';
 
 /**

@@ -1,5 +1,5 @@
 import { curveLayout, levelsValueCount, phiSampleCount, type Mask } from '../core/index';
-import { MAX_SHOWN_LEVELS, SYNC_ALWAYS_VALUES, SYNC_MS, SYNC_VALUES } from '../budgets';
+import { MAX_SHOWN_LEVELS, SYNC_ALWAYS_VALUES, SYNC_MS, SYNC_VALUES } from '../core/budgets';
 import { makeMask } from '../schemes/index';
 import type { FrameParams } from '../worker/client';
 import { primaryDesign, sameDrawing } from './compare/side';

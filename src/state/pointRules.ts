@@ -1,4 +1,4 @@
-import { MAX_COORDINATE, POINT_GRID } from '../budgets';
+import { MAX_COORDINATE, POINT_GRID } from '../core/budgets';
 import type { Point } from './types';
 
 const GRID_STEPS = Math.round(1 / POINT_GRID);

@@ -1,7 +1,7 @@
 import { familyOf } from '../schemes/index';
 import { pointCountError, validateDesign } from './design';
 import { beginGesture, cancelGesture, change, commitGesture, redo, undo, type Timeline } from './history';
-import { MAX_LEVEL, MAX_POINTS } from '../budgets';
+import { MAX_LEVEL, MAX_POINTS } from '../core/budgets';
 import { openFigure } from './figures/open';
 import { newDesign } from './actions/newDesign';
 import { isFrameAction, reduceFrame } from './frame';

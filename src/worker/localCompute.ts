@@ -1,4 +1,4 @@
-import { RATE_SAMPLES } from '../budgets';
+import { RATE_SAMPLES } from '../core/budgets';
 import { createBufferPool } from './bufferPool';
 import type { FrameParams } from './client';
 import { computeFrame, errorResult } from './compute';

@@ -1,5 +1,5 @@
 import { curvePoints, type Ends } from '../curve';
-import { MAX_VALUES } from '../../budgets';
+import { MAX_VALUES } from '../budgets';
 import { checkBoolean, checkFinite } from '../internal/limits';
 import { maskInfo } from '../maskInfo';
 import { checkMask } from '../support';

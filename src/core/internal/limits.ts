@@ -1,4 +1,4 @@
-import { MAX_VALUES, MAX_WORK } from '../../budgets';
+import { MAX_VALUES, MAX_WORK } from '../budgets';
 import type { CurveOptions, Points } from '../types';
 
 

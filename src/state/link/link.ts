@@ -1,7 +1,7 @@
 import { withLinkCompare, writeCompare } from '../compare/link';
 import { defaultDesign } from '../defaults';
 import { validateDesign } from '../design';
-import { MAX_COORDINATE, MAX_POINTS } from '../../budgets';
+import { MAX_COORDINATE, MAX_POINTS } from '../../core/budgets';
 import { quoted } from '../messages';
 import { formatNumber } from '../numberText';
 import type { Result } from '../result';

@@ -1,4 +1,4 @@
-import { MAX_COORDINATE, MAX_POINTS } from '../../budgets';
+import { MAX_COORDINATE, MAX_POINTS } from '../../core/budgets';
 import { parseNumberText } from '../numberText';
 import type { Failure } from '../result';
 import type { Point } from '../types';

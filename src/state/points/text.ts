@@ -1,5 +1,5 @@
 import { t } from '../../i18n/catalog';
-import { MAX_COORDINATE, MAX_POINTS } from '../../budgets';
+import { MAX_COORDINATE, MAX_POINTS } from '../../core/budgets';
 import type { Failure } from '../result';
 import type { Point } from '../types';
 import { parsePointsCsv } from './csv';

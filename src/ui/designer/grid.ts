@@ -1,4 +1,4 @@
-import { POINT_GRID } from '../../budgets';
+import { POINT_GRID } from '../../core/budgets';
 import type { Point } from '../../state/types';
 import { toData, type ViewTransform } from '../editor/viewTransform';
 

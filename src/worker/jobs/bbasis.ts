@@ -1,4 +1,4 @@
-import { MAX_LEVEL } from '../../budgets';
+import { MAX_LEVEL } from '../../core/budgets';
 import { type Scheme, makeMask } from '../../schemes/index';
 import { bBasisTheorem, type BlendingBBasis, blendingBBasis, type PropositionA, propositionA, refinableValues, supportLength } from '../../core/index';
 
