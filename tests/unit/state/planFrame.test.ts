@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { MAX_CURVE_POINTS, MAX_LEVEL, MAX_SHOWN_LEVELS, MAX_VALUES, MAX_WORK, SYNC_ALWAYS_VALUES, SYNC_MS, SYNC_VALUES } from '../../../src/budgets';
+import { MAX_CURVE_POINTS, MAX_LEVEL, MAX_SHOWN_LEVELS, MAX_VALUES, MAX_WORK, SYNC_ALWAYS_VALUES, SYNC_MS, SYNC_VALUES } from '../../../src/core/budgets';
 import { MAX_VALUES as CORE_MAX_VALUES, MAX_WORK as CORE_MAX_WORK } from '../../../src/core/index';
 import { defaultDesign, initialState } from '../../../src/state/defaults';
 import { framePlace, planFrame } from '../../../src/state/planFrame';

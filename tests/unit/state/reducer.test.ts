@@ -2,7 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { defaultDesign, initialState, PI_C } from '../../../src/state/defaults';
 import { designsEqual } from '../../../src/state/design';
-import { MAX_HISTORY, MAX_POINTS } from '../../../src/budgets';
+import { MAX_HISTORY, MAX_POINTS } from '../../../src/core/budgets';
 import { reduce } from '../../../src/state/reducer';
 import type { Action, AppState, Design } from '../../../src/state/types';
 import { deepFreeze } from './arbitraries';
