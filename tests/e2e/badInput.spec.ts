@@ -34,7 +34,7 @@ const links: readonly { readonly what: string; readonly hash: string; readonly m
   { what: 'malformed', hash: `#family=pitolli&h=%E0%A4%A&N=2&M=3&${POINTS}`, message: "malformed percent-encoding in 'h=%E0%A4%A'" },
   { what: 'truncated (a key without value)', hash: '#family=pitolli&h=0.5&N=2&M', message: "'M' is not key=value (truncated link?)" },
   { what: 'truncated (half a point)', hash: '#family=pitolli&h=0.5&N=2&M=3&closed=1&pts=0,0;1,0;0.5', message: 'pts: point 3 has 1 coordinate, expected x,y' },
-  { what: 'unknown family', hash: `#family=spline&N=2&M=2&${POINTS}`, message: "unknown family 'spline' (expected bspline, pitolli, gpp or custom)" },
+  { what: 'unknown family', hash: `#family=spline&N=2&M=2&${POINTS}`, message: "unknown family 'spline' (expected bspline, pitolli, gpp, fourpoint or custom)" },
   { what: 'NaN', hash: `#family=pitolli&h=NaN&N=2&M=3&${POINTS}`, message: "h must be a finite number, got 'NaN'" },
   { what: 'Infinity', hash: '#family=pitolli&h=0.5&N=2&M=3&pts=0,0;Infinity,0;1,1;0,1;0.5,0.5', message: "pts: point 2: x must be a finite number, got 'Infinity'" },
   { what: 'out-of-range h', hash: `#family=pitolli&h=5&N=2&M=3&${POINTS}`, message: 'scheme: h must be a number from -0.5 to 2; 5 is too large' },

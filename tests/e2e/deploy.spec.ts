@@ -38,13 +38,16 @@ function nextBuild(from: string, to: string, installs = false): void {
   const html = readFileSync(join(to, 'index.html'), 'utf8');
   const entry = /src="\.\/assets\/(index-[^"]+\.js)"/.exec(html)![1]!;
   renameSync(join(to, 'assets', entry), join(to, 'assets', `next-${entry}`));
-  writeFileSync(join(to, 'index.html'), html.replace(entry, `next-${entry}`).replace(/<title>[^<]*<\/title>/, '<title>Ripplet next</title>'));
+  writeFileSync(join(to, 'index.html'), html.replace(entry, `next-${entry}`).replace('</head>', `<meta name="ripplet-build" content="next"></head>`));
   const worker = readFileSync(join(to, 'sw.js'), 'utf8')
     .replace(/const VERSION = "[^"]*";/, 'const VERSION = "next-build";')
     .replace(`"./assets/${entry}"`, `"./assets/next-${entry}"`)
     .replace('const PRECACHE = [', installs ? 'const PRECACHE = [' : 'const PRECACHE = ["./assets/never-uploaded.js", ');
   writeFileSync(join(to, 'sw.js'), worker);
 }
+
+/** The mark the next build's page carries (the app sets the document's title itself, in the page's language). */
+const nextBuildMark = (page: Page) => page.locator('meta[name="ripplet-build"][content="next"]');
 
 async function drawn(page: Page): Promise<void> {
   await expect(page.locator('svg[aria-label="Curve editor"] path.curve')).toHaveAttribute('d', /^M/);
@@ -67,14 +70,14 @@ test('a deploy whose new worker never installs leaves the offline reload on the 
     await stop(server);
     server = await serve(baseURL!, next);
     await page.reload();
-    await expect(page).toHaveTitle('Ripplet next');
+    await expect(nextBuildMark(page)).toHaveCount(1);
     await drawn(page);
 
     // Offline, the old worker serves its own build, whole: never the next page without its files.
     await stop(server);
     await page.reload();
     await drawn(page);
-    await expect(page).not.toHaveTitle('Ripplet next');
+    await expect(nextBuildMark(page)).toHaveCount(0);
   } finally {
     await stop(server);
     rmSync(dir, { recursive: true, force: true });
@@ -97,9 +100,9 @@ test('a tab left open when a new build is deployed offers the reload, and the re
     await page.evaluate(() => document.dispatchEvent(new Event('visibilitychange')));
     const notice = page.locator('.notice').filter({ hasText: 'A new version is ready' });
     await expect(notice).toBeVisible();
-    await expect(page).not.toHaveTitle('Ripplet next');
+    await expect(nextBuildMark(page)).toHaveCount(0);
     await notice.getByRole('button', { name: 'Reload' }).click();
-    await expect(page).toHaveTitle('Ripplet next');
+    await expect(nextBuildMark(page)).toHaveCount(1);
     await drawn(page);
   } finally {
     await stop(server);
