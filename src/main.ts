@@ -1,6 +1,6 @@
 import { createHashWriter } from './state/hashWriter';
 import { createDesignWrites } from './state/designWrites';
-import { currentExtras } from './state/hash';
+import { currentExtras } from './state/link/link';
 import { startupDesign } from './state/persist';
 import { initialState } from './state/defaults';
 import { createStore } from './state/store';
@@ -59,8 +59,8 @@ const packedStart = holdsPackedLesson(link.rest);
 const startup = startupDesign(packedStart ? '' : link.rest, storage);
 const initial = initialState(startup.design);
 const store = createStore({ ...initial, view: { ...initial.view, ...link.view, ...(link.lang === undefined ? {} : { lang: link.lang }) } });
-if (startup.notice) store.dispatch({ type: 'notify', kind: startup.notice.kind, text: startup.notice.text });
-if (link.error) store.dispatch({ type: 'notify', kind: 'warning', text: t('notices.viewNotApplied', { error: link.error }) });
+if (startup.notice) store.dispatch({ type: 'notices/notify', kind: startup.notice.kind, text: startup.notice.text });
+if (link.error) store.dispatch({ type: 'notices/notify', kind: 'warning', text: t('notices.viewNotApplied', { error: link.error }) });
 const viewLink = createViewLink(window, link.view);
 const startChunks = loadForStart(store.getState(), startup.extras);
 
@@ -80,10 +80,10 @@ const layout = createLayout(root);
 const editor = createEditor(layout.editor, dispatch, { onViewChange: () => frameLoop.schedule(), getState: store.getState });
 const editorLegend = createEditorLegend(layout.editor);
 const phiChart = createPhiChart(layout.phi);
-const notifyError = (text: string): void => dispatch({ type: 'notify', kind: 'error', text });
+const notifyError = (text: string): void => dispatch({ type: 'notices/notify', kind: 'error', text });
 // A worker may be started from a listener's work: the notice waits for the microtask after it.
 const workerFallback = (reason: string): void =>
-  queueMicrotask(() => dispatch({ type: 'notify', kind: 'warning', cause: 'worker-fallback', text: t('notices.workerFallback', { reason }) }));
+  queueMicrotask(() => dispatch({ type: 'notices/notify', kind: 'warning', cause: 'worker-fallback', text: t('notices.workerFallback', { reason }) }));
 const spawnFrames = () => spawnWorker(workerFallback);
 const jobs = createJobClient(() => spawnJobWorker(workerFallback));
 const compare = createLazyCompareSide(layout, { store, dispatch, spawn: spawnFrames, jobs, notify: notifyError });
@@ -138,8 +138,8 @@ views.push(
 
 const client = createComputeClient({
   spawn: spawnFrames,
-  onFrame: (result) => store.dispatch({ type: 'frameReceived', result }),
-  onError: (error, { restarted }) => store.dispatch({ type: 'frameFailed', error, restarted }),
+  onFrame: (result) => store.dispatch({ type: 'frame/received', result }),
+  onError: (error, { restarted }) => store.dispatch({ type: 'frame/failed', error, restarted }),
 });
 const frameLoop = createFrameLoop({
   store,
@@ -170,7 +170,7 @@ bindShortcuts(window, dispatch);
 if (link.view.embed) void import('./ui/embed/messageBridge').then(({ connectMessageBridge }) => connectMessageBridge(window, { store, dispatch, origins: link.view.origin }));
 keepDrawingWhenPrinted(layout.editor);
 registerServiceWorker(window, () =>
-  dispatch({ type: 'notify', kind: 'warning', cause: 'new-build', action: 'reload', text: t('offline.newVersion') }),
+  dispatch({ type: 'notices/notify', kind: 'warning', cause: 'new-build', action: 'reload', text: t('offline.newVersion') }),
 );
 
 // The first frame is computed in a task of its own, between the page's building and the frame that draws it.

@@ -1,5 +1,5 @@
 import type { Autosave } from './autosave';
-import { currentExtras } from './hash';
+import { currentExtras } from './link/link';
 import type { HashWriter } from './hashWriter';
 import type { AppState } from './types';
 

@@ -21,11 +21,11 @@ export const initialFrame: FrameState = { result: null, request: null, error: nu
 
 /** Actions of the frame loop and the compute worker's replies. No undo entry: they are results, not edits. */
 export type FrameAction =
-  | { readonly type: 'frameRequested'; readonly id: number; readonly plan: FramePlan }
-  | { readonly type: 'frameReceived'; readonly result: FrameResult }
-  | { readonly type: 'frameFailed'; readonly error: string; readonly restarted: boolean };
+  | { readonly type: 'frame/requested'; readonly id: number; readonly plan: FramePlan }
+  | { readonly type: 'frame/received'; readonly result: FrameResult }
+  | { readonly type: 'frame/failed'; readonly error: string; readonly restarted: boolean };
 
-const FRAME_ACTIONS: ReadonlySet<string> = new Set<FrameAction['type']>(['frameRequested', 'frameReceived', 'frameFailed']);
+const FRAME_ACTIONS: ReadonlySet<string> = new Set<FrameAction['type']>(['frame/requested', 'frame/received', 'frame/failed']);
 
 export function isFrameAction(action: { readonly type: string }): action is FrameAction {
   return FRAME_ACTIONS.has(action.type);
@@ -40,12 +40,12 @@ interface Slice {
 export function reduceFrame<S extends Slice>(state: S, action: FrameAction): S {
   const { frame } = state;
   switch (action.type) {
-    case 'frameRequested': {
+    case 'frame/requested': {
       const note = action.plan.levelNote;
       const notices = note !== null && note !== frame.levelNote ? addNotice(state.notices, 'info', `The level was lowered: ${note}.`) : state.notices;
       return { ...state, notices, frame: { ...frame, request: { id: action.id, plan: action.plan }, levelNote: note } };
     }
-    case 'frameReceived': {
+    case 'frame/received': {
       const { result } = action;
       let notices = state.notices;
       // The design draws again: the computation's last error no longer applies.
@@ -55,7 +55,7 @@ export function reduceFrame<S extends Slice>(state: S, action: FrameAction): S {
       if (warning !== null && warning !== frame.warning) notices = addNotice(notices, 'warning', warning);
       return { ...state, notices, frame: { ...frame, result, error: null, warning } };
     }
-    case 'frameFailed': {
+    case 'frame/failed': {
       // A replaced worker keeps the design and the last frame; the newest request is sent again.
       if (action.restarted) return { ...state, notices: addNotice(state.notices, 'error', action.error) };
       const notices = action.error === frame.error ? state.notices : addNotice(state.notices, 'error', action.error);

@@ -1,4 +1,5 @@
-import { formatHash, type LinkExtras } from './hash';
+import { formatLink } from './link/link';
+import { type LinkExtras } from './link/extras';
 import type { Design } from './types';
 
 export interface HashWriter {
@@ -19,7 +20,7 @@ export function createHashWriter(replace: (hash: string) => void, throttleMs = 2
 
   function write(): boolean {
     if (pending === null) return false;
-    const hash = formatHash(pending.design, pending.extras);
+    const hash = formatLink(pending.design, pending.extras);
     pending = null;
     if (hash === written) return false;
     written = hash;

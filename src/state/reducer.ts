@@ -52,29 +52,29 @@ function designOutcome(design: Design, action: Action, recent: AppState['recentS
   const { points } = design;
   if (isCompareSide(action)) return compareSideOutcome(design, action, (side, sideAction) => designOutcome(side, sideAction, recent));
   switch (action.type) {
-    case 'setCompare':
+    case 'design/setCompare':
       return setCompare(design, action.scheme);
-    case 'setScheme':
+    case 'design/setScheme':
       return withScheme(design, action.scheme);
-    case 'chooseScheme': {
+    case 'design/chooseScheme': {
       // The entry's last scheme when it still fits the points, else the current one converted.
       const recalled = withScheme(design, recalledScheme(recent, design.scheme, action.choice));
       return 'error' in recalled ? withScheme(design, schemeForChoice(design.scheme, action.choice)) : recalled;
     }
-    case 'setParam':
+    case 'design/setParam':
       return setParam(design, action.name, action.value);
-    case 'movePoint': {
+    case 'design/movePoint': {
       const error = indexError(action.index, points.length, 'point') ?? pointError(action.point);
       if (error !== null) return { error };
       return { design: { ...design, points: points.map((p, i) => (i === action.index ? roundPoint(action.point) : p)) } };
     }
-    case 'insertPoint': {
+    case 'design/insertPoint': {
       if (points.length >= MAX_POINTS) return { error: `a design can have at most ${MAX_POINTS} points` };
       const error = indexError(action.index, points.length + 1, 'insertion index') ?? pointError(action.point);
       if (error !== null) return { error };
       return { design: { ...design, points: [...points.slice(0, action.index), roundPoint(action.point), ...points.slice(action.index)] } };
     }
-    case 'deletePoint': {
+    case 'design/deletePoint': {
       const error =
         indexError(action.index, points.length, 'point') ??
         pointCountError(design.scheme, points.length - 1, design.closed) ??
@@ -82,21 +82,21 @@ function designOutcome(design: Design, action: Action, recent: AppState['recentS
       if (error !== null) return { error };
       return { design: { ...design, points: [...points.slice(0, action.index), ...points.slice(action.index + 1)] } };
     }
-    case 'setClosed': {
+    case 'design/setClosed': {
       const error = pointCountError(design.scheme, points.length, action.closed) ?? compareCountError(design, points.length, action.closed);
       return error === null ? { design: { ...design, closed: action.closed } } : { error };
     }
-    case 'setEnds':
+    case 'design/setEnds':
       return { design: { ...design, ends: action.ends } };
-    case 'setLevel': {
+    case 'design/setLevel': {
       const error = levelError(action.level);
       return error === null ? { design: { ...design, level: action.level } } : { error };
     }
-    case 'setPoints':
+    case 'design/setPoints':
       return setPoints(design, action);
-    case 'movePointTo':
+    case 'design/movePointTo':
       return movePointTo(design, action);
-    case 'loadDesign': {
+    case 'design/load': {
       const loaded = validateDesign(action.design);
       return loaded.ok ? { design: loaded.design } : { error: `the design was not loaded: ${loaded.error}` };
     }
@@ -111,10 +111,10 @@ function validSelection(selected: number | null, count: number): number | null {
 
 function selectionAfter(state: AppState, action: Action, count: number): number | null {
   const { selected } = state;
-  if (action.type === 'insertPoint') return action.index;
-  if (action.type === 'loadDesign') return null;
-  if (action.type === 'movePointTo' && selected !== null) return indexAfterMove(selected, action.from, action.to);
-  if (action.type === 'deletePoint' && selected !== null) {
+  if (action.type === 'design/insertPoint') return action.index;
+  if (action.type === 'design/load') return null;
+  if (action.type === 'design/movePointTo' && selected !== null) return indexAfterMove(selected, action.from, action.to);
+  if (action.type === 'design/deletePoint' && selected !== null) {
     if (selected > action.index) return selected - 1;
     if (selected === action.index) return count > 0 ? Math.min(action.index, count - 1) : null;
   }
@@ -133,8 +133,8 @@ function withTimeline(state: AppState, timeline: Timeline): AppState {
 export function reduce(state: AppState, action: Action): AppState {
   // A lesson's step opens its state through this reducer, as the actions of a link.
   if (isCourseAction(action)) return reduceCourse(state, action, reduce);
-  const reduced = action.type === 'openFigure' ? openFigure(state, action, reduceAction)
-    : action.type === 'newDesign' ? newDesign(state, reduceAction)
+  const reduced = action.type === 'figures/open' ? openFigure(state, action, reduceAction)
+    : action.type === 'design/new' ? newDesign(state, reduceAction)
       : keepOverlaysTrue(state, reduceAction(state, action), action);
   const next = keepRightPanelTrue(reduced);
   const recentSchemes = rememberScheme(next.recentSchemes, state.design.scheme, next.design.scheme);
@@ -154,35 +154,35 @@ function reduceAction(state: AppState, action: Action): AppState {
   }
   const timeline: Timeline = { design: state.design, history: state.history };
   switch (action.type) {
-    case 'gestureBegin':
+    case 'history/gestureBegin':
       return withTimeline(state, beginGesture(timeline));
-    case 'gestureCommit':
+    case 'history/gestureCommit':
       return withTimeline(state, commitGesture(timeline));
-    case 'gestureCancel':
+    case 'history/gestureCancel':
       return withTimeline(state, cancelGesture(timeline));
-    case 'undo':
+    case 'history/undo':
       return withTimeline(state, undo(timeline));
-    case 'redo':
+    case 'history/redo':
       return withTimeline(state, redo(timeline));
-    case 'select': {
+    case 'selection/select': {
       const error = action.index === null ? null : indexError(action.index, state.design.points.length, 'point');
       if (error !== null) return { ...state, notices: addNotice(state.notices, 'error', error) };
       return action.index === state.selected ? state : { ...state, selected: action.index };
     }
-    case 'setShowLevels':
+    case 'view/setShowLevels':
       return action.show === state.showLevels ? state : { ...state, showLevels: action.show };
-    case 'setShowReadout':
+    case 'view/setShowReadout':
       return action.show === state.showReadout ? state : { ...state, showReadout: action.show };
-    case 'notify':
+    case 'notices/notify':
       return { ...state, notices: addNotice(state.notices, action.kind, action.text, action.cause, action.action) };
-    case 'resolve': {
+    case 'notices/resolve': {
       const notices = resolveNotices(state.notices, action.cause);
       return notices === state.notices ? state : { ...state, notices };
     }
-    case 'openFigure':
-    case 'newDesign':
+    case 'figures/open':
+    case 'design/new':
       return state;
-    case 'dismiss': {
+    case 'notices/dismiss': {
       const notices = dismissNotice(state.notices, action.id);
       return notices === state.notices ? state : { ...state, notices };
     }
@@ -192,7 +192,7 @@ function reduceAction(state: AppState, action: Action): AppState {
       const notices = resolveNotices(state.notices, 'points/fitPolygon');
       return { ...state, ...change(timeline, fitted.design), selected: null, notices, designer: { ...state.designer, fit: fitted.report } };
     }
-    case 'setView': {
+    case 'view/set': {
       const view = { ...state.view, ...action.view };
       const same = view.present === state.view.present && view.embed === state.view.embed && view.lang === state.view.lang && sameShow(view.show, state.view.show);
       return same ? state : { ...state, view };

@@ -1,7 +1,8 @@
 import { readLastDesign } from './autosave';
 import { defaultDesign } from './defaults';
 import { designsEqual } from './design';
-import { parseLink, type LinkExtras } from './hash';
+import { parseLink } from './link/link';
+import { type LinkExtras } from './link/extras';
 import { clause, sentence } from './messages';
 import { keepCopy } from './savedDesigns';
 import type { KeyValueStorage } from './storage';

@@ -78,38 +78,38 @@ export interface AppState {
 }
 
 export type Action =
-  | { readonly type: 'setScheme'; readonly scheme: Scheme; readonly side?: Side }
-  | { readonly type: 'chooseScheme'; readonly choice: SchemeChoice; readonly side?: Side }
-  | { readonly type: 'setParam'; readonly name: string; readonly value: number; readonly side?: Side }
+  | { readonly type: 'design/setScheme'; readonly scheme: Scheme; readonly side?: Side }
+  | { readonly type: 'design/chooseScheme'; readonly choice: SchemeChoice; readonly side?: Side }
+  | { readonly type: 'design/setParam'; readonly name: string; readonly value: number; readonly side?: Side }
   /** Turns side by side on with the given second scheme, or off (null); one undo step, like any design change. */
-  | { readonly type: 'setCompare'; readonly scheme: Scheme | null }
-  | { readonly type: 'movePoint'; readonly index: number; readonly point: Point }
-  | { readonly type: 'insertPoint'; readonly index: number; readonly point: Point }
-  | { readonly type: 'deletePoint'; readonly index: number }
-  | { readonly type: 'setClosed'; readonly closed: boolean }
-  | { readonly type: 'setEnds'; readonly ends: Ends }
-  | { readonly type: 'setLevel'; readonly level: Level }
+  | { readonly type: 'design/setCompare'; readonly scheme: Scheme | null }
+  | { readonly type: 'design/movePoint'; readonly index: number; readonly point: Point }
+  | { readonly type: 'design/insertPoint'; readonly index: number; readonly point: Point }
+  | { readonly type: 'design/deletePoint'; readonly index: number }
+  | { readonly type: 'design/setClosed'; readonly closed: boolean }
+  | { readonly type: 'design/setEnds'; readonly ends: Ends }
+  | { readonly type: 'design/setLevel'; readonly level: Level }
   /** `source` names where the design came from ("'file.json'"): the one notice then says it was opened. */
-  | { readonly type: 'loadDesign'; readonly design: Design; readonly source?: string }
+  | { readonly type: 'design/load'; readonly design: Design; readonly source?: string }
   /** Opens a figure of the papers: its design as one undoable step, then its caption, overlays and panels. */
-  | { readonly type: 'openFigure'; readonly figure: string; readonly part?: number }
-  | { readonly type: 'select'; readonly index: number | null }
-  | { readonly type: 'setShowLevels'; readonly show: boolean }
-  | { readonly type: 'setShowReadout'; readonly show: boolean }
-  | { readonly type: 'gestureBegin' }
-  | { readonly type: 'gestureCommit' }
-  | { readonly type: 'gestureCancel' }
-  | { readonly type: 'undo' }
-  | { readonly type: 'redo' }
-  | { readonly type: 'notify'; readonly kind: Notice['kind']; readonly text: string; readonly cause?: string; readonly action?: NoticeAction }
+  | { readonly type: 'figures/open'; readonly figure: string; readonly part?: number }
+  | { readonly type: 'selection/select'; readonly index: number | null }
+  | { readonly type: 'view/setShowLevels'; readonly show: boolean }
+  | { readonly type: 'view/setShowReadout'; readonly show: boolean }
+  | { readonly type: 'history/gestureBegin' }
+  | { readonly type: 'history/gestureCommit' }
+  | { readonly type: 'history/gestureCancel' }
+  | { readonly type: 'history/undo' }
+  | { readonly type: 'history/redo' }
+  | { readonly type: 'notices/notify'; readonly kind: Notice['kind']; readonly text: string; readonly cause?: string; readonly action?: NoticeAction }
   /** The cause of a notice is gone (the overlays were computed after all): its notice goes too. */
-  | { readonly type: 'resolve'; readonly cause: string }
-  | { readonly type: 'dismiss'; readonly id: number }
+  | { readonly type: 'notices/resolve'; readonly cause: string }
+  | { readonly type: 'notices/dismiss'; readonly id: number }
   | SetPointsAction
   | FitPolygonAction
   | NewDesignAction
   | MovePointToAction
-  | { readonly type: 'setView'; readonly view: Partial<ViewState> }
+  | { readonly type: 'view/set'; readonly view: Partial<ViewState> }
   | TeachAction
   | DesignerAction
   | FrameAction

@@ -84,12 +84,12 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
   function record(id: number, plan: FramePlan): void {
     latency.requested(id);
     predictor.requested(id, plan.design);
-    store.dispatch({ type: 'frameRequested', id, plan });
+    store.dispatch({ type: 'frame/requested', id, plan });
   }
 
   function receive(response: ReturnType<LocalCompute['compute']>): void {
-    if (response.type === 'frame') store.dispatch({ type: 'frameReceived', result: response });
-    else store.dispatch({ type: 'frameFailed', error: response.error, restarted: false });
+    if (response.type === 'frame') store.dispatch({ type: 'frame/received', result: response });
+    else store.dispatch({ type: 'frame/failed', error: response.error, restarted: false });
   }
 
   /** Asks for the frame the state needs, if not asked yet; small frames only from inside an animation frame. */

@@ -19,7 +19,7 @@ export function createNotices(container: HTMLElement, dispatch: Dispatch): View 
     .attr('class', 'notice-region notice-status')
     .attr('role', 'status')
     .attr('aria-live', 'polite');
-  const timers = createNoticeTimers(root.node()!, (id) => dispatch({ type: 'dismiss', id }));
+  const timers = createNoticeTimers(root.node()!, (id) => dispatch({ type: 'notices/dismiss', id }));
 
   const draw = (region: Selection<HTMLDivElement, unknown, null, undefined>, notices: readonly Notice[]): void => {
     region
@@ -42,7 +42,7 @@ export function createNotices(container: HTMLElement, dispatch: Dispatch): View 
           .attr('aria-label', t('notices.dismiss'))
           .attr('title', t('notices.dismiss'))
           .text('×')
-          .on('click', (event: MouseEvent, d) => dispatch({ type: 'dismiss', id: d.id }, event));
+          .on('click', (event: MouseEvent, d) => dispatch({ type: 'notices/dismiss', id: d.id }, event));
         return notice;
       });
   };

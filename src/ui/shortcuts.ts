@@ -14,11 +14,11 @@ export function bindShortcuts(target: Window, dispatch: Dispatch): () => void {
 }
 
 /** The history step a key press asks for: Ctrl/Cmd+Z undo, Shift+Ctrl/Cmd+Z and Ctrl/Cmd+Y redo; null for any other. */
-export function historyKey(event: Pick<KeyboardEvent, 'key' | 'ctrlKey' | 'metaKey' | 'altKey' | 'shiftKey'>): 'undo' | 'redo' | null {
+export function historyKey(event: Pick<KeyboardEvent, 'key' | 'ctrlKey' | 'metaKey' | 'altKey' | 'shiftKey'>): 'history/undo' | 'history/redo' | null {
   if (!(event.ctrlKey || event.metaKey) || event.altKey) return null;
   const key = event.key.toLowerCase();
-  if (key === 'z') return event.shiftKey ? 'redo' : 'undo';
-  return key === 'y' && !event.shiftKey ? 'redo' : null;
+  if (key === 'z') return event.shiftKey ? 'history/redo' : 'history/undo';
+  return key === 'y' && !event.shiftKey ? 'history/redo' : null;
 }
 
 // Text fields keep their own undo.

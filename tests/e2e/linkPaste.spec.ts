@@ -2,7 +2,7 @@ import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { curve, hashParams, openApp } from './app';
 import { figureById } from '../../src/state/figures';
-import { formatHash } from '../../src/state/hash';
+import { formatLink } from '../../src/state/link/link';
 import type { Design } from '../../src/state/types';
 
 type Ripplet = { state(): { design: Design; teach: { lessons: { figure: string | null; sweep: readonly number[] | null } } } };
@@ -26,7 +26,7 @@ async function paste(page: Page, hash: string): Promise<void> {
 test('a figure link pasted into an open tab opens its design and its figure, and the address bar keeps both', async ({ page }) => {
   await openApp(page, BSPLINE);
   expect((await state(page)).design).toEqual(bspline);
-  const link = `${formatHash(fig4)}&fig=pitolli-4`;
+  const link = `${formatLink(fig4)}&fig=pitolli-4`;
   await paste(page, link);
   await expect.poll(async () => (await state(page)).figure).toBe('pitolli-4');
   expect((await state(page)).design).toEqual(fig4);
@@ -39,7 +39,7 @@ test('a figure link pasted into an open tab opens its design and its figure, and
 
 test('a pasted sweep link opens its design and its sweep together', async ({ page }) => {
   await openApp(page, BSPLINE);
-  const link = `${formatHash(fig4)}&sweep=0.75,0.5`;
+  const link = `${formatLink(fig4)}&sweep=0.75,0.5`;
   await paste(page, link);
   await expect.poll(async () => (await state(page)).sweep).toEqual([0.75, 0.5]);
   expect((await state(page)).design).toEqual(fig4);
@@ -52,7 +52,7 @@ test('fig=pitolli-1 alone opens the figure, cold or pasted, and the address bar 
   expect((await state(page)).design).toEqual(fig1);
   expect((await state(page)).figure).toBe('pitolli-1');
   await expect(page.getByRole('alert')).toHaveText('');
-  await expect.poll(() => page.evaluate(() => location.hash)).toBe(`${formatHash(fig1)}&fig=pitolli-1`);
+  await expect.poll(() => page.evaluate(() => location.hash)).toBe(`${formatLink(fig1)}&fig=pitolli-1`);
 
   await paste(page, BSPLINE);
   await expect.poll(async () => (await state(page)).design).toEqual(bspline);
@@ -64,7 +64,7 @@ test('fig=pitolli-1 alone opens the figure, cold or pasted, and the address bar 
 
 test('an unknown figure beside a design opens the design and says the figure was left out; alone it opens nothing', async ({ page }) => {
   await openApp(page, BSPLINE);
-  await paste(page, `${formatHash(fig4)}&fig=pitolli-999`);
+  await paste(page, `${formatLink(fig4)}&fig=pitolli-999`);
   await expect.poll(async () => (await state(page)).design).toEqual(fig4);
   await expect(page.getByRole('status').filter({ hasText: "The link names the figure 'pitolli-999', which does not exist" })).toContainText('its design was opened without it');
   expect((await state(page)).figure).toBeNull();
@@ -72,12 +72,12 @@ test('an unknown figure beside a design opens the design and says the figure was
   await paste(page, '#fig=pitolli-999');
   await expect(page.getByRole('alert')).toContainText("The link was not opened: fig: there is no figure 'pitolli-999'");
   expect((await state(page)).design).toEqual(fig4);
-  await expect.poll(() => page.evaluate(() => location.hash)).toBe(formatHash(fig4));
+  await expect.poll(() => page.evaluate(() => location.hash)).toBe(formatLink(fig4));
 });
 
 test('Back and Forward follow the pasted links through the same path', async ({ page }) => {
   await openApp(page, BSPLINE);
-  await paste(page, `${formatHash(fig4)}&fig=pitolli-4`);
+  await paste(page, `${formatLink(fig4)}&fig=pitolli-4`);
   await expect.poll(async () => (await state(page)).figure).toBe('pitolli-4');
   await page.goBack();
   await expect.poll(async () => (await state(page)).design).toEqual(bspline);
@@ -93,20 +93,20 @@ test('a link that cannot be read changes nothing, says why, and the address bar 
   await paste(page, '#family=bspline&N=3&M=2&pts=0,0');
   await expect(page.getByRole('alert')).toContainText('The link was not opened: pts: a closed curve needs at least 2 control points (at most 5000), got 1. The design stays as it was.');
   expect((await state(page)).design).toEqual(bspline);
-  await expect.poll(() => page.evaluate(() => location.hash)).toBe(formatHash(bspline));
+  await expect.poll(() => page.evaluate(() => location.hash)).toBe(formatLink(bspline));
 });
 
 test('Copy link holds every key of the address bar: the figure and the sweep too', async ({ page, context }) => {
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
-  await openApp(page, `${formatHash(fig4)}&fig=pitolli-4`);
+  await openApp(page, `${formatLink(fig4)}&fig=pitolli-4`);
   await page.getByRole('button', { name: 'Copy link', exact: true }).click();
   await expect(page.getByRole('status').filter({ hasText: 'Link copied' })).toBeVisible();
   const copied = new URL(await page.evaluate(() => navigator.clipboard.readText()));
   expect(copied.hash).toBe(await page.evaluate(() => location.hash));
   expect(copied.hash).toContain('&fig=pitolli-4');
 
-  await paste(page, `${formatHash(fig4)}&sweep=0.25,0.75`);
+  await paste(page, `${formatLink(fig4)}&sweep=0.25,0.75`);
   await expect.poll(async () => (await state(page)).sweep).toEqual([0.25, 0.75]);
   await page.getByRole('button', { name: 'Copy link', exact: true }).click();
-  await expect.poll(async () => new URL(await page.evaluate(() => navigator.clipboard.readText())).hash).toBe(`${formatHash(fig4)}&sweep=0.25,0.75`);
+  await expect.poll(async () => new URL(await page.evaluate(() => navigator.clipboard.readText())).hash).toBe(`${formatLink(fig4)}&sweep=0.25,0.75`);
 });

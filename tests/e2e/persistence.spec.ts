@@ -1,7 +1,7 @@
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { controlPoint, curve, openApp, setSlider } from './app';
-import { formatHash } from '../../src/state/hash';
+import { formatLink } from '../../src/state/link/link';
 import type { Design } from '../../src/state/types';
 
 const AUTOSAVE_KEY = 'ripplet/autosave';
@@ -40,7 +40,7 @@ test('a reload restores exactly the edited design, and so does opening the page 
   await autosaved(page, edited);
   // The link is rewritten at most every 250 ms, and a reload keeps the address it started from: a reload
   // sooner than that opens the older link (the autosave is then kept under Saved designs, with a notice).
-  await expect.poll(() => page.evaluate(() => location.hash)).toBe(formatHash(edited));
+  await expect.poll(() => page.evaluate(() => location.hash)).toBe(formatLink(edited));
 
   await page.reload();
   await expect(curve(page)).toHaveAttribute('d', /^M/);

@@ -4,7 +4,7 @@ import { controlPoint, curveData, DEFAULT_HASH, openApp, pathPoints } from './ap
 import { chooseStep, mulberry32, pick, SESSION_STEPS, type WeightedStep } from './sessionSteps';
 import { limitPoints, openCurveEPI } from '../../src/core/index';
 import { makeMask } from '../../src/schemes/index';
-import { formatHash } from '../../src/state/hash';
+import { formatLink } from '../../src/state/link/link';
 import type { AppState, Design } from '../../src/state/types';
 
 // Every step is quick; a stuck one fails fast instead of eating the test's time.
@@ -175,7 +175,7 @@ test('a seeded session of 300 random edits, with a second tab and storage faults
   await expect.poll(() => lastDesign(page)).toEqual(newest.design);
 
   // Reopened from the link in the address bar the design is exactly the same; from the autosave alone, the newest.
-  const link = formatHash(final.design);
+  const link = formatLink(final.design);
   await expect.poll(() => page.evaluate(() => location.hash)).toBe(link);
   for (const [hash, expected] of [[link, final.design], ['', newest.design]] as const) {
     const reopened = await context.newPage();

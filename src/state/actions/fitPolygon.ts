@@ -44,7 +44,7 @@ export function fitPolygon(design: Design, imported: ImportedPath | null, action
     const fit = fitControlPolygon(sub.samples, n, mask, { closed, ends: design.ends });
     const points: Point[] = [];
     for (let j = 0; j < n; j++) points.push([fit.points[2 * j]!, fit.points[2 * j + 1]!]);
-    const set = setPoints(design, { type: 'setPoints', points, closed });
+    const set = setPoints(design, { type: 'design/setPoints', points, closed });
     if ('error' in set) return fail(set.error);
     const compare = compareCountError(set.design, n, closed);
     if (compare !== null) return fail(compare);

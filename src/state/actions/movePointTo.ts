@@ -3,7 +3,7 @@ import type { Design } from '../types';
 
 /** Moves control point `from` to position `to` in the order, shifting those between. Undo policy: one step. */
 export interface MovePointToAction {
-  readonly type: 'movePointTo';
+  readonly type: 'design/movePointTo';
   readonly from: number;
   readonly to: number;
 }

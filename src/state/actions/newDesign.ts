@@ -9,14 +9,14 @@ import type { Action, AppState } from '../types';
  * so that Undo goes back to the design before; the figure, pins, sweep and teaching views are view state and go.
  */
 export interface NewDesignAction {
-  readonly type: 'newDesign';
+  readonly type: 'design/new';
 }
 
 export const NEW_DESIGN_NOTICE = 'New design: the polygon Π_c with Pitolli h = 0.5, N = 2, M = 3 (Undo goes back).';
 
 /** The state after New; `reduce` is the app's reducer for one action without the lifecycle step. */
 export function newDesign(state: AppState, reduce: (state: AppState, action: Action) => AppState): AppState {
-  const load: Action = { type: 'loadDesign', design: defaultDesign };
+  const load: Action = { type: 'design/load', design: defaultDesign };
   const loaded = keepOverlaysTrue(state, reduce(state, load), load);
   const teach = { ...initialTeach, lessons: { ...initialTeach.lessons, undoneFigure: loaded.teach.lessons.undoneFigure } };
   return { ...loaded, teach, selected: null, notices: addNotice(loaded.notices, 'info', NEW_DESIGN_NOTICE, OVERLAYS_CAUSE) };

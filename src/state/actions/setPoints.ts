@@ -7,7 +7,7 @@ import type { Design, Point } from '../types';
  * polygon is closed. Undo policy: one step, like any design change outside a gesture.
  */
 export interface SetPointsAction {
-  readonly type: 'setPoints';
+  readonly type: 'design/setPoints';
   readonly points: readonly Point[];
   readonly closed?: boolean;
 }

@@ -19,9 +19,9 @@ export const initialCompare: CompareState = { frame: initialFrame, teach: initia
  * (its own compute client), so that neither editor's worker ever waits for the other's.
  */
 export type CompareAction =
-  | { readonly type: 'compare/frameRequested' } & Omit<Extract<FrameAction, { type: 'frameRequested' }>, 'type'>
-  | { readonly type: 'compare/frameReceived' } & Omit<Extract<FrameAction, { type: 'frameReceived' }>, 'type'>
-  | { readonly type: 'compare/frameFailed' } & Omit<Extract<FrameAction, { type: 'frameFailed' }>, 'type'>
+  | { readonly type: 'compare/frameRequested' } & Omit<Extract<FrameAction, { type: 'frame/requested' }>, 'type'>
+  | { readonly type: 'compare/frameReceived' } & Omit<Extract<FrameAction, { type: 'frame/received' }>, 'type'>
+  | { readonly type: 'compare/frameFailed' } & Omit<Extract<FrameAction, { type: 'frame/failed' }>, 'type'>
   /** A teaching action of the second editor (its overlays computed, its iterations stepped, …). */
   | { readonly type: 'compare/teach'; readonly action: TeachAction };
 
@@ -37,14 +37,14 @@ function asFrameAction(action: Exclude<CompareAction, { type: 'compare/teach' }>
   switch (action.type) {
     case 'compare/frameRequested': {
       const { levelNote } = action.plan;
-      return { type: 'frameRequested', id: action.id, plan: levelNote === null ? action.plan : { ...action.plan, levelNote: `${COMPARE_PREFIX}${levelNote}` } };
+      return { type: 'frame/requested', id: action.id, plan: levelNote === null ? action.plan : { ...action.plan, levelNote: `${COMPARE_PREFIX}${levelNote}` } };
     }
     case 'compare/frameReceived': {
       const { warning } = action.result;
-      return { type: 'frameReceived', result: warning === undefined ? action.result : { ...action.result, warning: `${COMPARE_PREFIX}${warning}` } };
+      return { type: 'frame/received', result: warning === undefined ? action.result : { ...action.result, warning: `${COMPARE_PREFIX}${warning}` } };
     }
     case 'compare/frameFailed':
-      return { type: 'frameFailed', error: `${COMPARE_PREFIX}${action.error}`, restarted: action.restarted };
+      return { type: 'frame/failed', error: `${COMPARE_PREFIX}${action.error}`, restarted: action.restarted };
   }
 }
 

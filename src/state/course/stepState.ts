@@ -43,6 +43,6 @@ export function stepOpening(text: string, state: AppState): { readonly actions: 
   const opening = linkOpening(link, state, { loadDesign: true });
   const actions = opening.actions.filter((action) => !action.type.startsWith('course/'));
   // present=1 turns Present on; a step without it leaves the mode as it is, so that a lecturer projecting keeps projecting.
-  const present: Action[] = split.view.present ? [{ type: 'setView', view: { present: true } }] : [];
+  const present: Action[] = split.view.present ? [{ type: 'view/set', view: { present: true } }] : [];
   return { actions: [...actions, ...present], warnings: opening.warnings };
 }

@@ -135,7 +135,7 @@ export function readPatch(state: AppState, input: unknown): PatchResult {
 
 /** The actions that apply a read patch: the design as one undoable loadDesign, then the figure's own actions. */
 export function patchActions(state: AppState, patch: Extract<PatchResult, { ok: true }>): Action[] {
-  const actions: Action[] = designsEqual(patch.design, state.design) ? [] : [{ type: 'loadDesign', design: patch.design }];
+  const actions: Action[] = designsEqual(patch.design, state.design) ? [] : [{ type: 'design/load', design: patch.design }];
   if (patch.figure === null && state.teach.lessons.figure !== null) actions.push(...closeFigureActions());
   if (typeof patch.figure === 'string') {
     const opened = figureKey.open(patch.figure, { ...state, design: patch.design });

@@ -5,7 +5,7 @@ import { keepOverlaysTrue } from '../teach/lifecycle';
 import type { Action, AppState } from '../types';
 import { figureTeachActions } from './actions';
 
-type OpenFigure = Extract<Action, { type: 'openFigure' }>;
+type OpenFigure = Extract<Action, { type: 'figures/open' }>;
 
 /**
  * Opening a figure: its design is loaded as one undoable step (what belonged to the previous design goes, with one
@@ -19,7 +19,7 @@ export function openFigure(state: AppState, action: OpenFigure, reduce: (state: 
   if (figure === null || part === undefined) {
     return { ...state, notices: addNotice(state.notices, 'error', `There is no figure '${action.figure}'${action.part ? ` with part ${index}` : ''}.`) };
   }
-  const loaded = keepOverlaysTrue(state, reduce(state, { type: 'loadDesign', design: part.design }), action);
+  const loaded = keepOverlaysTrue(state, reduce(state, { type: 'design/load', design: part.design }), action);
   let { teach } = loaded;
   for (const step of figureTeachActions(figure, index)) teach = reduceTeach(teach, step);
   const opened = keepOverlaysTrue(loaded, { ...loaded, teach }, action);

@@ -9,7 +9,7 @@ export const langKey: ExtraKey<string> = {
   read: (text) => (TAG.test(text.trim()) ? readOk(text.trim()) : readError('lang must be a language tag such as it, es or fr')),
   write: (tag) => tag,
   current: (state) => state.view.lang ?? undefined,
-  open: (value) => ({ actions: [{ type: 'setView', view: { lang: value ?? null } }] }),
+  open: (value) => ({ actions: [{ type: 'view/set', view: { lang: value ?? null } }] }),
 };
 
 /** The lang= of a link, read before anything else: the page's words are chosen before it is built. */

@@ -16,7 +16,7 @@ export interface LinkOpening {
  * the state shows. The same for a link opened at start, pasted into the address bar or followed from history.
  */
 export function linkOpening(link: ReadLink, state: AppState, { loadDesign }: { readonly loadDesign: boolean }): LinkOpening {
-  const actions: Action[] = loadDesign ? [{ type: 'loadDesign', design: link.design }] : [];
+  const actions: Action[] = loadDesign ? [{ type: 'design/load', design: link.design }] : [];
   // What of the link's design was not applied (a malformed compare key) is said first.
   const warnings: string[] = loadDesign && link.warning !== undefined ? [link.warning] : [];
   // Each key opens into the link's design: a sweep is checked against the scheme it will be drawn with.

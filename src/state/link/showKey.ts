@@ -14,5 +14,5 @@ export const showKey: ExtraKey<readonly ShowView[]> = {
   },
   write: (views) => views.join(','),
   current: (state) => state.view.show ?? undefined,
-  open: (value) => ({ actions: [{ type: 'setView', view: { show: value ?? null } }] }),
+  open: (value) => ({ actions: [{ type: 'view/set', view: { show: value ?? null } }] }),
 };

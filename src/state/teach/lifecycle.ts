@@ -67,16 +67,16 @@ function otherPart(change: Change, state: AppState): boolean {
 }
 
 /** Undo past the design a figure was opened with closes the figure; Redo back to that design reopens it. */
-function afterHistory(change: Change, state: AppState, action: 'undo' | 'redo'): void {
+function afterHistory(change: Change, state: AppState, action: 'history/undo' | 'history/redo'): void {
   if (otherPart(change, state)) return;
   const { lessons } = change;
-  if (action === 'undo' && lessons.figure !== null && lessons.figureDesign !== null && state.history.future.includes(lessons.figureDesign)) {
+  if (action === 'history/undo' && lessons.figure !== null && lessons.figureDesign !== null && state.history.future.includes(lessons.figureDesign)) {
     change.notes.push(`${nameOf(lessons)} was closed: Undo went back to the design before it (Redo opens it again)`);
     change.lessons = { ...closed(lessons), undoneFigure: { figure: lessons.figure, part: lessons.part, design: lessons.figureDesign } };
     return;
   }
   const undone = lessons.undoneFigure;
-  if (action !== 'redo' || undone === null || lessons.figure !== null) return;
+  if (action !== 'history/redo' || undone === null || lessons.figure !== null) return;
   if (state.design !== undone.design && !state.history.past.includes(undone.design)) return;
   const figure = figureById(undone.figure);
   if (figure === null) return;
@@ -115,11 +115,11 @@ function afterScheme(change: Change, before: AppState, after: AppState): void {
 export function keepOverlaysTrue(before: AppState, after: AppState, action: Action): AppState {
   const change: Change = { lessons: after.teach.lessons, analysis: after.teach.analysis, notes: [] };
   if (after.design !== before.design) {
-    if (action.type === 'loadDesign') afterLoad(change, after.design, false, action.source);
-    if (action.type === 'openFigure') afterLoad(change, after.design, true);
-    if (action.type === 'undo' || action.type === 'redo') afterHistory(change, after, action.type);
+    if (action.type === 'design/load') afterLoad(change, after.design, false, action.source);
+    if (action.type === 'figures/open') afterLoad(change, after.design, true);
+    if (action.type === 'history/undo' || action.type === 'history/redo') afterHistory(change, after, action.type);
     afterScheme(change, before, after);
-  } else if (action.type === 'loadDesign' && action.source !== undefined && after.notices === before.notices) {
+  } else if (action.type === 'design/load' && action.source !== undefined && after.notices === before.notices) {
     change.notes.push(`Opened ${action.source}: it is the design shown already`);
   }
   let { lessons } = change;

@@ -59,7 +59,7 @@ export function createBarDrag(container: HTMLElement, group: SVGGElement, dispat
   };
   const move = (start: Custom, index: number, value: number, event: Event): void => {
     const a = dragCoefficient(start.a, start.M, { index, value: Math.round(value * SNAP) / SNAP, symmetric: symmetricBox.checked });
-    if (a !== null) dispatch({ type: 'setScheme', scheme: { ...start, a } }, event);
+    if (a !== null) dispatch({ type: 'design/setScheme', scheme: { ...start, a } }, event);
   };
 
   claimTouch(group, (target) => scheme !== null && indexOf(target) !== null);
@@ -75,20 +75,20 @@ export function createBarDrag(container: HTMLElement, group: SVGGElement, dispat
     const [, y] = pointer(event, group);
     if (state.kind === 'pointing') {
       if (Math.abs(y - state.y) < SLOP) return;
-      dispatch({ type: 'gestureBegin' }, event);
+      dispatch({ type: 'history/gestureBegin' }, event);
       state = { kind: 'dragging', index: state.index, start: state.start, pointerId: state.pointerId };
     }
     move(state.start, state.index, scale.invert(y), event);
   });
   const end = (event: PointerEvent) => {
-    if (state.kind === 'dragging' && event.pointerId === state.pointerId) dispatch({ type: event.type === 'pointercancel' ? 'gestureCancel' : 'gestureCommit' }, event);
+    if (state.kind === 'dragging' && event.pointerId === state.pointerId) dispatch({ type: event.type === 'pointercancel' ? 'history/gestureCancel' : 'history/gestureCommit' }, event);
     if (state.kind !== 'idle' && event.pointerId === state.pointerId) state = { kind: 'idle' };
   };
   group.addEventListener('pointerup', end);
   group.addEventListener('pointercancel', end);
   group.addEventListener('keydown', (event) => {
     if (event.key === 'Escape' && state.kind === 'dragging') {
-      dispatch({ type: 'gestureCancel' }, event);
+      dispatch({ type: 'history/gestureCancel' }, event);
       state = { kind: 'idle' };
       return;
     }

@@ -77,7 +77,7 @@ export function createCompareSideView(layout: Layout, options: CompareSideOption
   const sideOf = createSideState();
   const current = (): AppState => sideOf(store.getState()) ?? store.getState();
   const onSide: Dispatch = (action, event) => {
-    const routed = action.type === 'setScheme' || action.type === 'chooseScheme' || action.type === 'setParam' ? { ...action, side: 'compare' as const } : action;
+    const routed = action.type === 'design/setScheme' || action.type === 'design/chooseScheme' || action.type === 'design/setParam' ? { ...action, side: 'compare' as const } : action;
     dispatch(routed, event);
   };
 
@@ -144,12 +144,12 @@ export function createCompareSideView(layout: Layout, options: CompareSideOption
     createPhiChart(phi),
     createMaskChart(mask),
     createProperties(properties, { nameSuffix: SIDE_WORDS.suffix() }),
-    createLazyNonVisual({ editor: editorRegion, stage, phi, mask }, editor, (text) => dispatch({ type: 'notify', kind: 'error', text })),
+    createLazyNonVisual({ editor: editorRegion, stage, phi, mask }, editor, (text) => dispatch({ type: 'notices/notify', kind: 'error', text })),
   ];
   rename(phi, `${t('charts.phi.name')}${SIDE_WORDS.suffix()}`);
   rename(mask, `${t('charts.mask.name')}${SIDE_WORDS.suffix()}`);
   const closeRow = block(controls, 'second-close-row');
-  const close = textButton(closeRow, t('compare.close'), 'second-close', (event) => dispatch({ type: 'setCompare', scheme: null }, event));
+  const close = textButton(closeRow, t('compare.close'), 'second-close', (event) => dispatch({ type: 'design/setCompare', scheme: null }, event));
   close.title = t('compare.close.title');
 
   const predictor = createFramePredictor();

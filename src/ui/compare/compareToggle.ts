@@ -16,7 +16,7 @@ export function createCompareToggle(
 ): View {
   const toggle = (event: Event): void => {
     const { design } = options.getState();
-    options.dispatch({ type: 'setCompare', scheme: design.compare === undefined ? defaultCompareScheme(design.scheme) : null }, event);
+    options.dispatch({ type: 'design/setCompare', scheme: design.compare === undefined ? defaultCompareScheme(design.scheme) : null }, event);
   };
   const buttons = parents.map((parent) => {
     const button = textButton(parent, t('modes.compare'), 'side-by-side-toggle', toggle);

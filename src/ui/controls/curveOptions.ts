@@ -16,12 +16,12 @@ export function createCurveOptions(parent: HTMLElement, dispatch: Dispatch): Vie
 
   level.addEventListener('change', (event) => {
     const chosen = levelFromOption(level.value);
-    if (chosen !== null) dispatch({ type: 'setLevel', level: chosen }, event);
+    if (chosen !== null) dispatch({ type: 'design/setLevel', level: chosen }, event);
   });
-  closed.addEventListener('change', (event) => dispatch({ type: 'setClosed', closed: closed.checked }, event));
+  closed.addEventListener('change', (event) => dispatch({ type: 'design/setClosed', closed: closed.checked }, event));
   ends.addEventListener('change', (event) => {
     const chosen = endsFromOption(ends.value);
-    if (chosen !== null) dispatch({ type: 'setEnds', ends: chosen }, event);
+    if (chosen !== null) dispatch({ type: 'design/setEnds', ends: chosen }, event);
   });
 
   return {
@@ -46,8 +46,8 @@ export function createDisplayOptions(parent: HTMLElement, dispatch: Dispatch, on
   fit.textContent = t('controls.fitView');
   parent.append(fit);
 
-  levels.addEventListener('change', (event) => dispatch({ type: 'setShowLevels', show: levels.checked }, event));
-  readout.addEventListener('change', (event) => dispatch({ type: 'setShowReadout', show: readout.checked }, event));
+  levels.addEventListener('change', (event) => dispatch({ type: 'view/setShowLevels', show: levels.checked }, event));
+  readout.addEventListener('change', (event) => dispatch({ type: 'view/setShowReadout', show: readout.checked }, event));
   fit.addEventListener('click', () => onFit());
 
   return {

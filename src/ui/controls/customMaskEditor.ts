@@ -67,7 +67,7 @@ export function createCustomMaskEditor(parent: HTMLElement, dispatch: Dispatch):
     if (error !== null) return showError(error);
     showError('');
     dirty = false;
-    dispatch({ type: 'setScheme', scheme: customScheme(current.M, read.value) }, event);
+    dispatch({ type: 'design/setScheme', scheme: customScheme(current.M, read.value) }, event);
   };
   input.addEventListener('input', () => {
     dirty = true;
@@ -85,7 +85,7 @@ export function createCustomMaskEditor(parent: HTMLElement, dispatch: Dispatch):
     if (scheme === undefined) return;
     dirty = false;
     showError('');
-    dispatch({ type: 'setScheme', scheme }, event);
+    dispatch({ type: 'design/setScheme', scheme }, event);
   });
 
   return {

@@ -84,9 +84,9 @@ export function createParamSliders(parent: HTMLElement, dispatch: Dispatch, opti
     const m = memory(name);
     if (m.dragging) return;
     m.dragging = true;
-    dispatch({ type: 'gestureBegin' }, event);
+    dispatch({ type: 'history/gestureBegin' }, event);
   };
-  const end = (name: ParamName, event: Event, type: 'gestureCommit' | 'gestureCancel'): void => {
+  const end = (name: ParamName, event: Event, type: 'history/gestureCommit' | 'history/gestureCancel'): void => {
     touched++;
     const m = memory(name);
     if (!m.dragging) return;
@@ -108,15 +108,15 @@ export function createParamSliders(parent: HTMLElement, dispatch: Dispatch, opti
       m.rejected = null;
       showError(input, row.spec.name);
       // The box holds a number again: its earlier complaint goes.
-      dispatch({ type: 'resolve', cause: `param-${row.spec.name}` }, event);
-      dispatch({ type: 'setParam', name: row.spec.name, value: result.value }, event);
+      dispatch({ type: 'notices/resolve', cause: `param-${row.spec.name}` }, event);
+      dispatch({ type: 'design/setParam', name: row.spec.name, value: result.value }, event);
       return;
     }
     m.error = result.error;
     showError(input, row.spec.name);
     if (m.rejected !== input.value) {
       m.rejected = input.value;
-      dispatch({ type: 'notify', kind: 'warning', text: result.error, cause: `param-${row.spec.name}` }, event);
+      dispatch({ type: 'notices/notify', kind: 'warning', text: result.error, cause: `param-${row.spec.name}` }, event);
     }
   };
 
@@ -146,14 +146,14 @@ export function createParamSliders(parent: HTMLElement, dispatch: Dispatch, opti
       .attr('aria-describedby', (d) => ids(d.spec.name).note)
       .on('pointerdown', (event: PointerEvent, d) => begin(d.spec.name, event))
       .on('keydown', (event: KeyboardEvent, d) => {
-        if (event.key === 'Escape') end(d.spec.name, event, 'gestureCancel');
+        if (event.key === 'Escape') end(d.spec.name, event, 'history/gestureCancel');
         else if (SLIDER_KEYS.has(event.key)) begin(d.spec.name, event);
       })
       .on('input', function (event: Event, d) {
         const value = sliderValue(this.value, d.spec.integer);
-        if (value !== null) dispatch({ type: 'setParam', name: d.spec.name, value }, event);
+        if (value !== null) dispatch({ type: 'design/setParam', name: d.spec.name, value }, event);
       })
-      .on('change pointerup pointercancel blur', (event: Event, d) => end(d.spec.name, event, 'gestureCommit'));
+      .on('change pointerup pointercancel blur', (event: Event, d) => end(d.spec.name, event, 'history/gestureCommit'));
     row.append('input')
       .attr('class', 'param-number')
       .attr('type', 'number')

@@ -13,7 +13,7 @@ export function createSchemeSelect(parent: HTMLElement, dispatch: Dispatch, opti
   // A second selector on the page keeps the visible word and says which editor it is for.
   if (options.name !== undefined) select.setAttribute('aria-label', options.name);
   select.addEventListener('change', (event) => {
-    if (isChoice(select.value)) dispatch({ type: 'chooseScheme', choice: select.value }, event);
+    if (isChoice(select.value)) dispatch({ type: 'design/chooseScheme', choice: select.value }, event);
   });
   return {
     render(state) {

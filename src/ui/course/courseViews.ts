@@ -26,7 +26,7 @@ export function createCourseViews(layout: Layout, options: { readonly dispatch: 
   editorBox.hidden = true;
   teaching.prepend(editorBox);
   const shown = (state: AppState): boolean => state.course.lesson !== null || state.course.request !== null;
-  const notify = (text: string): void => dispatch({ type: 'notify', kind: 'error', text });
+  const notify = (text: string): void => dispatch({ type: 'notices/notify', kind: 'error', text });
   const focusEditor = (): void => {
     requestAnimationFrame(() => {
       editorBox.scrollIntoView({ block: 'nearest' });

@@ -33,7 +33,7 @@ export function createLessonDeferral(page: Window, store: Store, dispatch: Dispa
           if (!hasDesign) dispatch({ type: 'course/goto', step });
         },
       ).catch((error: unknown) => {
-        dispatch({ type: 'notify', kind: 'error', cause: 'course', text: t('course.damaged', { reason: clause(error instanceof Error ? error.message : String(error)) }) });
+        dispatch({ type: 'notices/notify', kind: 'error', cause: 'course', text: t('course.damaged', { reason: clause(error instanceof Error ? error.message : String(error)) }) });
         refuse();
       });
       return true;

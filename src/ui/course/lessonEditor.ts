@@ -21,7 +21,7 @@ export function createLessonEditor(container: HTMLElement, options: { readonly d
   const heading = appendElement('h2', container, 'course-editor-heading', t('course.editor'));
   heading.id = uniqueId('course-editor');
   container.setAttribute('aria-labelledby', heading.id);
-  const notify = (kind: 'info' | 'warning' | 'error', text: string): void => dispatch({ type: 'notify', kind, text });
+  const notify = (kind: 'info' | 'warning' | 'error', text: string): void => dispatch({ type: 'notices/notify', kind, text });
 
   const titleWrap = appendElement('div', container, 'course-field course-field-lesson');
   const title = doc.createElement('input');

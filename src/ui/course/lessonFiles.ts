@@ -34,11 +34,11 @@ export function createLessonImport(parent: HTMLElement, dispatch: Dispatch): () 
     file.text().then(
       (text) => {
         const read = readLessonText(text);
-        if (!read.ok) return dispatch({ type: 'notify', kind: 'error', text: t('course.importFailed', { file: name, reason: clause(read.error) }) });
+        if (!read.ok) return dispatch({ type: 'notices/notify', kind: 'error', text: t('course.importFailed', { file: name, reason: clause(read.error) }) });
         dispatch({ type: 'course/loaded', lesson: read.lesson, ref: null, step: 0, open: true });
-        dispatch({ type: 'notify', kind: 'info', text: t('course.imported', { title: `'${read.lesson.title}'`, file: name }) });
+        dispatch({ type: 'notices/notify', kind: 'info', text: t('course.imported', { title: `'${read.lesson.title}'`, file: name }) });
       },
-      (error: unknown) => dispatch({ type: 'notify', kind: 'error', text: t('course.importFailed', { file: name, reason: error instanceof Error ? error.message : String(error) }) }),
+      (error: unknown) => dispatch({ type: 'notices/notify', kind: 'error', text: t('course.importFailed', { file: name, reason: error instanceof Error ? error.message : String(error) }) }),
     );
   });
   return () => input.click();

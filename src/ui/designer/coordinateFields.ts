@@ -55,12 +55,12 @@ export function createCoordinateFields(parent: HTMLElement, dispatch: Dispatch, 
     const values = boxes.map((box, axis) => (edited.has(box) ? parseNumberText(box.value) : point[axis]));
     const bad = values.findIndex((value) => value === undefined);
     if (bad >= 0) {
-      dispatch({ type: 'notify', kind: 'error', text: t('editor.notANumber', { axis: bad === 0 ? 'x' : 'y' }), cause: POINT_CAUSE }, event);
+      dispatch({ type: 'notices/notify', kind: 'error', text: t('editor.notANumber', { axis: bad === 0 ? 'x' : 'y' }), cause: POINT_CAUSE }, event);
       restore();
       return;
     }
     edited.clear();
-    dispatch({ type: 'movePoint', index: state.selected!, point: [values[0]!, values[1]!] }, event);
+    dispatch({ type: 'design/movePoint', index: state.selected!, point: [values[0]!, values[1]!] }, event);
     show(getState());
   };
 

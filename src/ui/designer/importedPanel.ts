@@ -63,7 +63,7 @@ export function createImportedPanel(card: HTMLElement, dispatch: Dispatch): View
     const state = latest;
     const sub = state?.designer.imported?.subpaths[state.designer.imported.chosen];
     if (sub === undefined) return;
-    dispatch({ type: 'setPoints', points: sub.nodes, closed: sub.closed }, event);
+    dispatch({ type: 'design/setPoints', points: sub.nodes, closed: sub.closed }, event);
   });
   textButton(actions, t('curvesIn.clear'), 'imported-forget', (event) => dispatch({ type: 'designer/forgetPath' }, event));
   const report = block(section, 'imported-report', 'p');

@@ -45,13 +45,13 @@ export function createPointsPanel(card: HTMLElement, options: PointsPanelOptions
     const state = getState();
     const [only] = imported.points;
     if (row !== null && imported.points.length === 1 && only !== undefined) {
-      dispatch({ type: 'movePoint', index: row, point: only }, event);
+      dispatch({ type: 'design/movePoint', index: row, point: only }, event);
       return say(t('points.rowSet', { row: row + 1, point: spokenPoint(getState().design.points[row] ?? only) }), false);
     }
     const closed = imported.closed ?? state.design.closed;
     const error = setPointsError(state.design, imported.points, closed);
     if (error !== null) return say(t('points.notSet', { reason: error }), true);
-    dispatch({ type: 'setPoints', points: imported.points, closed }, event);
+    dispatch({ type: 'design/setPoints', points: imported.points, closed }, event);
     fitFor = getState().design.points;
     say(t('points.set', { count: imported.points.length, from: imported.from }), false);
   }

@@ -77,11 +77,11 @@ export function createPointsTable(parent: HTMLElement, options: PointsTableOptio
     for (const cell of row.cells) edited.delete(cell);
     row.point = null;
     if (values.some((value) => value === undefined)) {
-      dispatch({ type: 'notify', kind: 'error', text: t('points.notChanged', { row: index + 1 }), cause: POINT_CAUSE }, event);
+      dispatch({ type: 'notices/notify', kind: 'error', text: t('points.notChanged', { row: index + 1 }), cause: POINT_CAUSE }, event);
       render(getState());
       return;
     }
-    dispatch({ type: 'movePoint', index, point: [values[0]!, values[1]!] }, event);
+    dispatch({ type: 'design/movePoint', index, point: [values[0]!, values[1]!] }, event);
   }
 
   function addRow(index: number): Row {
@@ -128,20 +128,20 @@ export function createPointsTable(parent: HTMLElement, options: PointsTableOptio
     const move = (to: number, control: 'up' | 'down') => (event: MouseEvent) => {
       commit(index, event);
       pendingFocus = { row: to, control };
-      dispatch({ type: 'movePointTo', from: index, to }, event);
+      dispatch({ type: 'design/movePointTo', from: index, to }, event);
     };
     const up = button('↑', t('points.up', { row: index + 1 }), move(index - 1, 'up'));
     const down = button('↓', t('points.down', { row: index + 1 }), move(index + 1, 'down'));
     const remove = button('✕', t('points.delete', { row: index + 1 }), (event) => {
       commit(index, event);
-      dispatch({ type: 'deletePoint', index }, event);
+      dispatch({ type: 'design/deletePoint', index }, event);
     });
     return { element, cells, up, down, remove, point: null };
   }
 
   table.addEventListener('focusin', (event) => {
     const index = rowOf(event.target);
-    if (index !== null && index !== getState().selected) dispatch({ type: 'select', index }, event);
+    if (index !== null && index !== getState().selected) dispatch({ type: 'selection/select', index }, event);
   });
   table.addEventListener('paste', (event) => {
     const text = event.clipboardData?.getData('text/plain') ?? '';

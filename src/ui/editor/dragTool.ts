@@ -37,7 +37,7 @@ export function dragTransition(state: DragState, event: ToolEvent): Transition {
     const offset: Point = [event.data[0] - event.anchor[0], event.data[1] - event.anchor[1]];
     return {
       state: { phase: 'pointing', pointerId: event.pointerId, index: event.index, origin: event.screen, offset },
-      actions: [{ type: 'select', index: event.index }, { type: 'gestureBegin' }],
+      actions: [{ type: 'selection/select', index: event.index }, { type: 'history/gestureBegin' }],
     };
   }
   if (state.phase === 'idle') return unchanged(state);
@@ -50,13 +50,13 @@ export function dragTransition(state: DragState, event: ToolEvent): Transition {
       }
       const { pointerId, index, offset } = state;
       const point: Point = [event.data[0] - offset[0], event.data[1] - offset[1]];
-      return { state: { phase: 'dragging', pointerId, index, offset }, actions: [{ type: 'movePoint', index, point }] };
+      return { state: { phase: 'dragging', pointerId, index, offset }, actions: [{ type: 'design/movePoint', index, point }] };
     }
     case 'up':
     case 'lostCapture':
       if (event.pointerId !== state.pointerId) return unchanged(state);
-      return { state: IDLE, actions: [{ type: 'gestureCommit' }] };
+      return { state: IDLE, actions: [{ type: 'history/gestureCommit' }] };
     case 'escape':
-      return { state: IDLE, actions: [{ type: 'gestureCancel' }] };
+      return { state: IDLE, actions: [{ type: 'history/gestureCancel' }] };
   }
 }

@@ -106,7 +106,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
   let backgroundPan = true;
   let snap: PointSnap = (point) => point;
   const snapped = (action: Action, source: Event): Action =>
-    action.type === 'movePoint' || action.type === 'insertPoint' ? { ...action, point: snap(action.point, source) } : action;
+    action.type === 'design/movePoint' || action.type === 'design/insertPoint' ? { ...action, point: snap(action.point, source) } : action;
   // What the paths show now, so that a render rebuilds only the path strings whose inputs changed.
   let drawn: { points: readonly Point[] | null; closed: boolean; frame: FrameResult | null | undefined; showLevels: boolean } = {
     points: null, closed: false, frame: undefined, showLevels: false,
@@ -123,7 +123,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
       options.onViewChange?.(t.k);
     },
     canPan: (target) => backgroundPan && handleOf(target) === null,
-    onLoadError: (text) => dispatch({ type: 'notify', kind: 'error', text }),
+    onLoadError: (text) => dispatch({ type: 'notices/notify', kind: 'error', text }),
   });
 
   const size = (): [number, number] => {
@@ -191,7 +191,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     if (action === null) return;
     event.preventDefault();
     // An inserted point lands where the snap puts it; a key's nudge moves by its own step.
-    dispatch(action.type === 'insertPoint' ? snapped(action, event) : action, event);
+    dispatch(action.type === 'design/insertPoint' ? snapped(action, event) : action, event);
   });
   // On the container: Chrome makes an SVG element with focus listeners a tab stop itself.
   container.addEventListener('focusin', (event) => {
@@ -199,7 +199,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     const now = current();
     if (handle === null || tool.phase !== 'idle' || now === null) return;
     const index = handleIndex(handle);
-    if (index !== now.selected) dispatch({ type: 'select', index }, event);
+    if (index !== now.selected) dispatch({ type: 'selection/select', index }, event);
   });
   svgNode.addEventListener('dblclick', (event) => {
     const now = current();
@@ -207,7 +207,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     event.preventDefault();
     const { data: point } = screenAndData(event);
     const { points, closed } = now.design;
-    dispatch(snapped({ type: 'insertPoint', index: insertionIndex(points, closed, point), point }, event), event);
+    dispatch(snapped({ type: 'design/insertPoint', index: insertionIndex(points, closed, point), point }, event), event);
   });
 
   function fit(): void {

@@ -24,5 +24,5 @@ export function pointAfter(points: readonly Point[], index: number, closed: bool
 export function insertKeyAction(press: KeyPress, index: number, design: Design): Action | null {
   if (press.ctrlKey || press.metaKey || press.altKey || !INSERT_KEYS.includes(press.key)) return null;
   if (index < 0 || index >= design.points.length) return null;
-  return { type: 'insertPoint', index: index + 1, point: pointAfter(design.points, index, design.closed) };
+  return { type: 'design/insertPoint', index: index + 1, point: pointAfter(design.points, index, design.closed) };
 }

@@ -23,9 +23,9 @@ const DIRECTIONS: ReadonlyMap<string, Point> = new Map<string, Point>([
 /** The action a key pressed on control point `index` (now at `point`) asks for, or null if none. */
 export function pointKeyAction(press: KeyPress, index: number, point: Point): Action | null {
   if (press.ctrlKey || press.metaKey || press.altKey) return null;
-  if (press.key === 'Delete' || press.key === 'Backspace') return { type: 'deletePoint', index };
+  if (press.key === 'Delete' || press.key === 'Backspace') return { type: 'design/deletePoint', index };
   const direction = DIRECTIONS.get(press.key);
   if (direction === undefined) return null;
   const step = press.shiftKey ? NUDGE_LARGE : NUDGE;
-  return { type: 'movePoint', index, point: [point[0] + step * direction[0], point[1] + step * direction[1]] };
+  return { type: 'design/movePoint', index, point: [point[0] + step * direction[0], point[1] + step * direction[1]] };
 }

@@ -16,7 +16,7 @@ import { createFramePredictor } from '../predictedFrame';
 import type { Dispatch } from '../view';
 
 /** What a read-only element still lets through: selecting a point, the notices and the display toggle. */
-const READONLY_ALLOWED: ReadonlySet<Action['type']> = new Set(['select', 'notify', 'resolve', 'dismiss', 'setShowLevels']);
+const READONLY_ALLOWED: ReadonlySet<Action['type']> = new Set(['selection/select', 'notices/notify', 'notices/resolve', 'notices/dismiss', 'view/setShowLevels']);
 
 export interface ElementApp {
   readonly store: Store;
@@ -71,8 +71,8 @@ export function createElementApp(shadow: ShadowRoot, attributes: Readonly<Record
   ];
   const client = createComputeClient({
     spawn: () => spawnWorker(),
-    onFrame: (result) => store.dispatch({ type: 'frameReceived', result }),
-    onError: (error, { restarted }) => store.dispatch({ type: 'frameFailed', error, restarted }),
+    onFrame: (result) => store.dispatch({ type: 'frame/received', result }),
+    onError: (error, { restarted }) => store.dispatch({ type: 'frame/failed', error, restarted }),
   });
   const frameLoop = createFrameLoop({
     store,
@@ -87,7 +87,7 @@ export function createElementApp(shadow: ShadowRoot, attributes: Readonly<Record
   frameLoop.schedule();
 
   const refused = (reason: string): string => {
-    store.dispatch({ type: 'notify', kind: 'error', cause: 'element-attributes', text: t('element.notAppliedAttributes', { reason }) });
+    store.dispatch({ type: 'notices/notify', kind: 'error', cause: 'element-attributes', text: t('element.notAppliedAttributes', { reason }) });
     return reason;
   };
   if (start.ok) for (const action of patchActions(store.getState(), start)) store.dispatch(action);
@@ -100,10 +100,10 @@ export function createElementApp(shadow: ShadowRoot, attributes: Readonly<Record
     apply(patch) {
       const read = readPatch(store.getState(), patch);
       if (!read.ok) return refused(read.error);
-      store.dispatch({ type: 'resolve', cause: 'element-attributes' });
+      store.dispatch({ type: 'notices/resolve', cause: 'element-attributes' });
       const actions = patchActions(store.getState(), read);
       for (const action of actions) store.dispatch(action);
-      if (actions.some((action) => action.type === 'loadDesign')) editor.requestFit();
+      if (actions.some((action) => action.type === 'design/load')) editor.requestFit();
       return null;
     },
     setReadonly(on) {

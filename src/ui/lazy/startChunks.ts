@@ -1,4 +1,4 @@
-import type { LinkExtras } from '../../state/hash';
+import type { LinkExtras } from '../../state/link/extras';
 import type { AppState } from '../../state/types';
 import { preload, type Chunk } from './chunk';
 import { compareChunk, detailsChunk, fileToolsChunk, nonvisualChunk } from './chunks';

@@ -1,5 +1,6 @@
 import { clause } from '../../state/messages';
-import { parseLink, stateLink, type LinkExtras } from '../../state/hash';
+import { parseLink, stateLink } from '../../state/link/link';
+import { type LinkExtras } from '../../state/link/extras';
 import { keepReplacedDesign } from '../../state/link/keepReplaced';
 import { linkOpening } from '../../state/link/open';
 import type { KeyValueStorage } from '../../state/storage';
@@ -31,7 +32,7 @@ export interface LinkDeferral {
 export function connectLinkSync(page: Window, store: Store, dispatch: Dispatch, startExtras: LinkExtras | null, storage: KeyValueStorage | null, deferral?: LinkDeferral): void {
   const open = (opening: ReturnType<typeof linkOpening>): void => {
     for (const action of opening.actions) dispatch(action);
-    for (const text of opening.warnings) dispatch({ type: 'notify', kind: 'warning', text });
+    for (const text of opening.warnings) dispatch({ type: 'notices/notify', kind: 'warning', text });
   };
   if (startExtras !== null) open(linkOpening({ ok: true, design: store.getState().design, extras: startExtras }, store.getState(), { loadDesign: false }));
 
@@ -39,7 +40,7 @@ export function connectLinkSync(page: Window, store: Store, dispatch: Dispatch, 
     // The URL navigated to, not location.hash: a waiting write may already have replaced the address.
     // The page's view keys (present, embed) are split off first; the rest is the design's link, if any.
     const changed = splitViewOptions(new URL(event.newURL).hash);
-    dispatch({ type: 'setView', view: changed.lang === undefined ? changed.view : { ...changed.view, lang: changed.lang } });
+    dispatch({ type: 'view/set', view: changed.lang === undefined ? changed.view : { ...changed.view, lang: changed.lang } });
     if (changed.rest === '') return;
     openRest(changed.rest);
   });
@@ -50,14 +51,14 @@ export function connectLinkSync(page: Window, store: Store, dispatch: Dispatch, 
     if (link.ok) {
       const openNow = (): void => {
         const kept = keepReplacedDesign(storage, store.getState().design, link.design);
-        dispatch({ type: 'resolve', cause: LINK_CAUSE });
+        dispatch({ type: 'notices/resolve', cause: LINK_CAUSE });
         open(linkOpening(link, store.getState(), { loadDesign: true }));
-        if (kept !== null) dispatch({ type: 'notify', kind: kept.kind, text: kept.text, cause: 'link-replaced' });
+        if (kept !== null) dispatch({ type: 'notices/notify', kind: kept.kind, text: kept.text, cause: 'link-replaced' });
       };
       if (deferral?.defer(link, openNow, putBack) !== true) openNow();
       return;
     }
-    dispatch({ type: 'notify', kind: 'error', text: t('notices.linkNotOpened', { error: clause(link.error) }), cause: LINK_CAUSE });
+    dispatch({ type: 'notices/notify', kind: 'error', text: t('notices.linkNotOpened', { error: clause(link.error) }), cause: LINK_CAUSE });
     putBack();
   }
   if (deferral?.startLink !== undefined) openRest(deferral.startLink);

@@ -20,7 +20,7 @@ export interface ModesView extends View {
  */
 export function createModes(layout: Layout, options: { readonly dispatch: Dispatch; readonly getState: () => AppState }): ModesView {
   const { dispatch, getState } = options;
-  const notify: Notify = (kind, text) => dispatch({ type: 'notify', kind, text });
+  const notify: Notify = (kind, text) => dispatch({ type: 'notices/notify', kind, text });
   const present = createPresentMode(layout.app, layout.stage, dispatch, getState, fullscreenOf(layout.app.ownerDocument));
   const group = createModeButtons(layout.toolbar, { getState, notify, present: (event) => present.enter(event) });
   const embedLink = createEmbedLink(layout.controls);

@@ -34,7 +34,7 @@ export function createPresentMode(app: HTMLElement, stage: HTMLElement, dispatch
   const leave = (event?: Event): void => {
     fullscreenByMode = false;
     fullscreen.exit();
-    dispatch({ type: 'setView', view: { present: false } }, event);
+    dispatch({ type: 'view/set', view: { present: false } }, event);
   };
   const leaveButton = textButton(bar, t('modes.leave'), 'present-leave', (event) => leave(event));
   leaveButton.title = t('modes.leave.title');
@@ -72,7 +72,7 @@ export function createPresentMode(app: HTMLElement, stage: HTMLElement, dispatch
   return {
     bar,
     enter(event) {
-      dispatch({ type: 'setView', view: { present: true } }, event);
+      dispatch({ type: 'view/set', view: { present: true } }, event);
       fullscreenByMode = fullscreen.available;
       fullscreen.enter();
     },

@@ -36,7 +36,7 @@ export function createPresentShow(parent: HTMLElement, dispatch: Dispatch): { re
       target.checked = true;
       return;
     }
-    dispatch({ type: 'setView', view: { show: chosen } }, event);
+    dispatch({ type: 'view/set', view: { show: chosen } }, event);
     // S f is function mode's chart: choosing it turns function mode on.
     if (target.value === 'sf' && target.checked) dispatch({ type: 'analysis/setFunctionMode', on: true }, event);
   });

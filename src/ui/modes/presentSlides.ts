@@ -30,8 +30,8 @@ export function createPresentSlides(parent: HTMLElement, dispatch: Dispatch, get
   group.setAttribute('aria-label', t('modes.figures'));
   parent.append(group);
   const go = (step: 1 | -1, event: Event): void => {
-    dispatch({ type: 'openFigure', figure: slideAfter(getState().teach.lessons.figure, step) }, event);
-    dispatch({ type: 'setView', view: { show: null } }, event);
+    dispatch({ type: 'figures/open', figure: slideAfter(getState().teach.lessons.figure, step) }, event);
+    dispatch({ type: 'view/set', view: { show: null } }, event);
   };
   const previous = textButton(group, t('modes.previous'), 'present-previous', (event) => go(-1, event));
   previous.title = t('modes.previous.title');

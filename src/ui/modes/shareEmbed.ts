@@ -1,4 +1,4 @@
-import { stateLink } from '../../state/hash';
+import { stateLink } from '../../state/link/link';
 import type { AppState } from '../../state/types';
 import { withViewOptions, type ViewOptions } from '../../state/viewOptions';
 import { schemeName, schemeParamsText } from '../format/scheme';

@@ -35,7 +35,7 @@ export interface TabSessionOptions {
  * tab's unsaved design in Saved designs, offering those from the last hour when it opened without a link.
  */
 export function connectTabSession(page: Window, { store, dispatch, storage, startup }: TabSessionOptions): TabSession {
-  const notify = (kind: Notice['kind'], text: string): void => dispatch({ type: 'notify', kind, text });
+  const notify = (kind: Notice['kind'], text: string): void => dispatch({ type: 'notices/notify', kind, text });
   const closing: (() => void)[] = [];
   const beforeClose = (write: () => void): void => void closing.push(write);
   // Without storage the startup notice has said that nothing is saved: no write is tried, no fault repeated. An
@@ -111,7 +111,7 @@ export function connectTabSession(page: Window, { store, dispatch, storage, star
         storage,
         notify,
         load: (design, name) => {
-          dispatch({ type: 'loadDesign', design });
+          dispatch({ type: 'design/load', design });
           notify('info', t('notices.opened', { name }));
         },
       });

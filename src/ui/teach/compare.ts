@@ -1,4 +1,4 @@
-import { MAX_SWEEP } from '../../state/hash';
+import { MAX_SWEEP } from '../../state/link/sweepKey';
 import { defaultSweep, sweepParam, withSwept } from '../../state/figures/sweep';
 import { schemeError } from '../../state/params';
 import type { AppState } from '../../state/types';

@@ -24,7 +24,7 @@ export function createGallery(container: HTMLElement, context: TeachContext): Vi
   };
   // One action: the figure's design is one undo step, and it is framed in the editor.
   const open = (figure: Figure, part: number, event: Event): void => {
-    context.dispatch({ type: 'openFigure', figure: figure.id, part }, event);
+    context.dispatch({ type: 'figures/open', figure: figure.id, part }, event);
     context.editor.requestFit();
   };
   const list = block(container, 'figure-list');

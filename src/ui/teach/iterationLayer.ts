@@ -44,8 +44,8 @@ export function createIterationLayer(context: TeachContext, channel = 'iteration
     context.jobs.run(channel, 'sweep', input, (result) => {
       answered = asked;
       context.dispatch({ type: 'lessons/polygonsComputed', design, polygons: result.ok ? (result.output[0]?.levels ?? []) : [] });
-      if (result.ok) context.dispatch({ type: 'resolve', cause: channel });
-      else context.dispatch({ type: 'notify', kind: 'warning', text: t('teach.iterations.failed', { error: result.error }), cause: channel });
+      if (result.ok) context.dispatch({ type: 'notices/resolve', cause: channel });
+      else context.dispatch({ type: 'notices/notify', kind: 'warning', text: t('teach.iterations.failed', { error: result.error }), cause: channel });
     });
   }
 

@@ -75,11 +75,11 @@ export function createOverlayLayer(context: TeachContext, channel = 'overlays', 
     };
     context.jobs.run(channel, 'sweep', input, (result) => {
       if (!result.ok) {
-        context.dispatch({ type: 'notify', kind: 'warning', text: t('teach.overlays.failed', { error: result.error }), cause });
+        context.dispatch({ type: 'notices/notify', kind: 'warning', text: t('teach.overlays.failed', { error: result.error }), cause });
         context.dispatch({ type: 'lessons/overlaysComputed', series: [] });
         return;
       }
-      context.dispatch({ type: 'resolve', cause });
+      context.dispatch({ type: 'notices/resolve', cause });
       answered = key;
       const series = result.output.map((item, index) => ({ ...specs[index]!, curve: item.curve, closed: design.closed, phi: item.phi, mask: item.mask }));
       context.dispatch({ type: 'lessons/overlaysComputed', series });

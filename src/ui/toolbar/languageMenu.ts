@@ -29,7 +29,7 @@ export function createLanguageMenu(group: HTMLElement, dispatch: Dispatch, onSwi
     select.append(option);
   }
   select.value = locale();
-  select.addEventListener('change', (event) => dispatch({ type: 'setView', view: { lang: select.value } }, event));
+  select.addEventListener('change', (event) => dispatch({ type: 'view/set', view: { lang: select.value } }, event));
   group.append(label, select);
 
   let seen: string | null | undefined;

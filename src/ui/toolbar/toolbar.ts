@@ -1,5 +1,5 @@
 import { designsEqual } from '../../state/design';
-import { stateLink } from '../../state/hash';
+import { stateLink } from '../../state/link/link';
 import { keepReplacedDesign } from '../../state/link/keepReplaced';
 import type { KeyValueStorage } from '../../state/persist';
 import type { AppState, Design } from '../../state/types';
@@ -47,13 +47,13 @@ function canUndo(state: AppState): boolean {
 export function createToolbar(container: HTMLElement, options: ToolbarOptions): View {
   const { dispatch, getState, getFrame } = options;
   const doc = container.ownerDocument;
-  const notify: Notify = (kind, text) => dispatch({ type: 'notify', kind, text });
+  const notify: Notify = (kind, text) => dispatch({ type: 'notices/notify', kind, text });
   // Their code arrives after the first frame (fileTools.ts); a click before then waits for it.
   const withTools = (what: string, use: (tools: Awaited<ReturnType<typeof fileToolsChunk.load>>) => void): void =>
     withChunk(fileToolsChunk, what, (text) => notify('error', text), use);
   const load = (design: Design, from: string): void => {
     // One notice says it was opened and what became of the previous design's pins, sweep and figure.
-    dispatch({ type: 'loadDesign', design, source: `'${from}'` });
+    dispatch({ type: 'design/load', design, source: `'${from}'` });
     options.onLoad?.();
   };
 
@@ -74,13 +74,13 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
   };
 
   const edit = group(t('toolbar.group.edit'));
-  const undo = button(edit, t('toolbar.undo'), t('toolbar.undo.title'), (event) => dispatch({ type: 'undo' }, event));
-  const redo = button(edit, t('toolbar.redo'), t('toolbar.redo.title'), (event) => dispatch({ type: 'redo' }, event));
+  const undo = button(edit, t('toolbar.undo'), t('toolbar.undo.title'), (event) => dispatch({ type: 'history/undo' }, event));
+  const redo = button(edit, t('toolbar.redo'), t('toolbar.redo.title'), (event) => dispatch({ type: 'history/redo' }, event));
 
   // New is a file's action, as in any editor: on a narrow screen it waits under More with the others.
   const files = group(t('toolbar.group.files'), 'narrow');
   const fresh = button(files, t('toolbar.new'), t('toolbar.new.title'), (event) => {
-    dispatch({ type: 'newDesign' }, event);
+    dispatch({ type: 'design/new' }, event);
     options.onLoad?.();
   });
   fresh.setAttribute('aria-label', t('toolbar.new.name'));
@@ -126,7 +126,7 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
   const loadFile = (design: Design, from: string): void => {
     const kept = keepReplacedDesign(options.storage, getState().design, design, { opened: `'${from}'`, name: t('toolbar.beforeFile') });
     load(design, from);
-    if (kept !== null) dispatch({ type: 'notify', kind: kept.kind, text: kept.text, cause: 'link-replaced' });
+    if (kept !== null) dispatch({ type: 'notices/notify', kind: kept.kind, text: kept.text, cause: 'link-replaced' });
   };
   createJsonImport(importButton, doc.defaultView ?? window, { notify, load: loadFile });
 

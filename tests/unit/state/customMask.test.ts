@@ -5,7 +5,8 @@ import { makeMask } from '../../../src/schemes/index';
 import { coefficientText, formatCoefficients, parseCoefficients } from '../../../src/state/custom/coefficients';
 import { CUSTOM_PRESETS } from '../../../src/state/custom/presets';
 import { dragCoefficient, isSymmetricList } from '../../../src/state/custom/drag';
-import { formatHash, parseHash } from '../../../src/state/hash';
+import { formatLink } from '../../../src/state/link/link';
+import { parseDesignLink } from '../../../src/state/link/designLink';
 import { exportJson, importJson } from '../../../src/state/json';
 import { schemeError, schemeForChoice } from '../../../src/state/params';
 import type { Design, Scheme } from '../../../src/state/types';
@@ -45,28 +46,28 @@ describe('parseCoefficients(text)', () => {
 
 describe('the custom family in the state: link, file, scheme checks, presets', () => {
   it('reads the link family=custom&M=2&a=-1/16,0,9/16,1,9/16,0,-1/16 and writes it back with the same fractions', () => {
-    const read = parseHash('#family=custom&M=2&a=-1/16,0,9/16,1,9/16,0,-1/16&closed=1&pts=0,0;1,0;1,1;0,1');
+    const read = parseDesignLink('#family=custom&M=2&a=-1/16,0,9/16,1,9/16,0,-1/16&closed=1&pts=0,0;1,0;1,1;0,1');
     expect(read.ok && read.design.scheme).toEqual({ family: 'custom', M: 2, a: FOUR_POINT });
-    const written = formatHash(read.ok ? read.design : design(CUSTOM_PRESETS[0]!.scheme));
+    const written = formatLink(read.ok ? read.design : design(CUSTOM_PRESETS[0]!.scheme));
     expect(written).toContain('family=custom&M=2&a=-1/16,0,9/16,1,9/16,0,-1/16&');
-    expect(parseHash(written)).toEqual(read);
+    expect(parseDesignLink(written)).toEqual(read);
   });
 
   it('refuses a link whose mask breaks the sum rule, showing the phase sums, and one without a', () => {
-    const broken = parseHash('#family=custom&M=2&a=1/2,1/2,1/2,1/4');
+    const broken = parseDesignLink('#family=custom&M=2&a=1/2,1/2,1/2,1/4');
     expect(broken).toMatchObject({ ok: false, error: expect.stringMatching(/sum rule.*a_0 \+ a_2 = 1, a_1 \+ a_3 = 0\.75/) });
-    expect(parseHash('#family=custom&M=2')).toMatchObject({ ok: false, error: expect.stringMatching(/\ba is missing/) });
-    expect(parseHash('#family=custom&M=2&a=1,1,zz')).toMatchObject({ ok: false, error: expect.stringMatching(/a: a_2 = 'zz'/) });
+    expect(parseDesignLink('#family=custom&M=2')).toMatchObject({ ok: false, error: expect.stringMatching(/\ba is missing/) });
+    expect(parseDesignLink('#family=custom&M=2&a=1,1,zz')).toMatchObject({ ok: false, error: expect.stringMatching(/a: a_2 = 'zz'/) });
   });
 
   it('refuses, in the link and the file alike, a mask whose φ is longer than the drawing allows (M = 2: at most 513 coefficients)', () => {
     const box = (n: number, M: number) => [...Array.from({ length: M }, () => 1), ...Array.from({ length: n - M }, () => 0)];
     const link = (n: number, M: number) => `#family=custom&M=${M}&a=${box(n, M).join(',')}&closed=1&pts=0,0;1,0;1,1;0,1`;
-    expect(parseHash(link(513, 2)).ok).toBe(true);
-    const refused = parseHash(link(514, 2));
+    expect(parseDesignLink(link(513, 2)).ok).toBe(true);
+    const refused = parseDesignLink(link(514, 2));
     expect(refused.ok).toBe(false);
     expect(refused.ok ? '' : refused.error).toMatch(/at most 513 numbers for M = 2.*got 514/);
-    expect(parseHash(link(1025, 3)).ok).toBe(true);
+    expect(parseDesignLink(link(1025, 3)).ok).toBe(true);
     const file = JSON.stringify({ format: 'ripplet/1', scheme: { family: 'custom', M: 2, a: box(600, 2) }, closed: true, ends: 'free', level: 'auto', controlPoints: [[0, 0], [1, 0], [1, 1], [0, 1]] });
     const read = importJson(file);
     expect(read.ok ? '' : read.error).toMatch(/at most 513 numbers for M = 2/);

@@ -25,7 +25,7 @@ function setup() {
   return { links, saves, flushed, idle, writes, runIdle, runTimers };
 }
 
-const moved = (state: AppState, x: number) => reduce(state, { type: 'movePoint', index: 1, point: [x, 0] });
+const moved = (state: AppState, x: number) => reduce(state, { type: 'design/movePoint', index: 1, point: [x, 0] });
 
 describe('createDesignWrites(hashWriter, autosave, whenIdle)', () => {
   it('writes the link and the autosave from an idle callback, not during the update', () => {
@@ -57,13 +57,13 @@ describe('createDesignWrites(hashWriter, autosave, whenIdle)', () => {
 
   it('writes nothing while a gesture runs, and the final design once it has ended', () => {
     const { links, saves, idle, writes, runIdle } = setup();
-    let state = reduce(initialState(), { type: 'gestureBegin' });
+    let state = reduce(initialState(), { type: 'history/gestureBegin' });
     for (let x = 1; x <= 5; x++) {
       state = moved(state, x);
       writes.update(state);
     }
     expect(idle).toHaveLength(0);
-    state = reduce(state, { type: 'gestureCommit' });
+    state = reduce(state, { type: 'history/gestureCommit' });
     writes.update(state);
     runIdle();
     expect(links.map((d) => d.points[1])).toEqual([[5, 0]]);
@@ -74,11 +74,11 @@ describe('createDesignWrites(hashWriter, autosave, whenIdle)', () => {
     const { links, writes, runIdle } = setup();
     const a = moved(initialState(), 2);
     writes.update(a);
-    const dragging = moved(reduce(a, { type: 'gestureBegin' }), 3);
+    const dragging = moved(reduce(a, { type: 'history/gestureBegin' }), 3);
     writes.update(dragging);
     runIdle();
     expect(links).toEqual([]);
-    const done = reduce(dragging, { type: 'gestureCommit' });
+    const done = reduce(dragging, { type: 'history/gestureCommit' });
     writes.update(done);
     runIdle();
     expect(links).toEqual([done.design]);
@@ -91,7 +91,7 @@ describe('createDesignWrites(hashWriter, autosave, whenIdle)', () => {
     writes.update(a);
     writes.update(b);
     runIdle();
-    writes.update(reduce(b, { type: 'select', index: 0 }));
+    writes.update(reduce(b, { type: 'selection/select', index: 0 }));
     runIdle();
     expect(links).toHaveLength(1);
     expect(links[0]!.points[1]).toEqual([3, 0]);
@@ -100,15 +100,15 @@ describe('createDesignWrites(hashWriter, autosave, whenIdle)', () => {
 
   it('writes nothing for the state the page opened with, nor for actions that leave design and link alone', () => {
     const { links, idle, writes } = setup();
-    writes.update(reduce(initialState(), { type: 'select', index: 2 }));
-    writes.update(reduce(initialState(), { type: 'setShowLevels', show: true }));
+    writes.update(reduce(initialState(), { type: 'selection/select', index: 2 }));
+    writes.update(reduce(initialState(), { type: 'view/setShowLevels', show: true }));
     expect(idle).toHaveLength(0);
     expect(links).toHaveLength(0);
   });
 
   it('flush writes what waits, even mid-gesture, and flushes both writers (pagehide)', () => {
     const { links, flushed, writes } = setup();
-    const state = moved(reduce(initialState(), { type: 'gestureBegin' }), 4);
+    const state = moved(reduce(initialState(), { type: 'history/gestureBegin' }), 4);
     writes.update(state);
     writes.flush();
     expect(links).toEqual([state.design]);

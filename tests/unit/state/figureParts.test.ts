@@ -10,8 +10,8 @@ const M3 = { family: 'pitolli', h: 0.75, N: 2, M: 3 };
 
 describe('the panels of a figure', () => {
   it('give the right editor of Fig. 6 side by side the overlays of the right part opened alone', () => {
-    const side = run(initialState(), { type: 'openFigure', figure: 'pitolli-6' });
-    const alone = run(initialState(), { type: 'openFigure', figure: 'pitolli-6', part: 1 });
+    const side = run(initialState(), { type: 'figures/open', figure: 'pitolli-6' });
+    const alone = run(initialState(), { type: 'figures/open', figure: 'pitolli-6', part: 1 });
     expect(side.design.compare).toEqual(M3);
     expect(alone.design.compare).toBeUndefined();
     const right = panelTeach(side, 'right')!;
@@ -22,16 +22,16 @@ describe('the panels of a figure', () => {
   });
 
   it('give the right editor of Fig. 3 its two iterations, and open Figs. 2 and 3 on their last captioned level', () => {
-    const fig3 = run(initialState(), { type: 'openFigure', figure: 'pitolli-3' });
+    const fig3 = run(initialState(), { type: 'figures/open', figure: 'pitolli-3' });
     for (const iterations of [fig3.teach.lessons.iterations, panelTeach(fig3, 'right')!.lessons.iterations]) {
       expect(iterations).toMatchObject({ shown: true, level: 2, last: 2 });
     }
-    const fig2 = run(initialState(), { type: 'openFigure', figure: 'pitolli-2' });
+    const fig2 = run(initialState(), { type: 'figures/open', figure: 'pitolli-2' });
     expect(fig2.teach.lessons.iterations).toMatchObject({ shown: true, level: 3, last: 3 });
   });
 
   it('draw S f of each side’s own schemes in Fig. 7, as the panels’ subject', () => {
-    const side = run(initialState(), { type: 'openFigure', figure: 'pitolli-7' });
+    const side = run(initialState(), { type: 'figures/open', figure: 'pitolli-7' });
     const right = panelTeach(side, 'right')!;
     expect(right.analysis.functionMode).toBe(true);
     expect(right.analysis.compare?.schemes).toEqual([{ family: 'pitolli', h: 0.5, N: 2, M: 3 }]);
@@ -41,36 +41,36 @@ describe('the panels of a figure', () => {
   });
 
   it('empty the right panel when the figure or side by side goes', () => {
-    const side = run(initialState(), { type: 'openFigure', figure: 'pitolli-6' });
+    const side = run(initialState(), { type: 'figures/open', figure: 'pitolli-6' });
     const closed = run(side, { type: 'lessons/showFigure', figure: null });
     expect(panelTeach(closed, 'right')!.lessons.overlays).toEqual([]);
-    const single = run(side, { type: 'setCompare', scheme: null });
+    const single = run(side, { type: 'design/setCompare', scheme: null });
     expect(panelTeach(single, 'right')).toBeNull();
     expect(single.compare.teach.lessons.overlays).toEqual([]);
     expect(panelViews(single, 'right')).toEqual([]);
   });
 
   it('keep the right panel’s teaching actions apart from the left’s', () => {
-    const side = run(initialState(), { type: 'openFigure', figure: 'pitolli-3' });
+    const side = run(initialState(), { type: 'figures/open', figure: 'pitolli-3' });
     const stepped = run(side, { type: 'compare/teach', action: { type: 'lessons/setLevel', level: 0 } });
     expect(stepped.compare.teach.lessons.iterations.level).toBe(0);
     expect(stepped.teach.lessons.iterations.level).toBe(2);
   });
 
   it('step Undo and Redo through the parts of a figure as one history', () => {
-    const side = run(initialState(), { type: 'openFigure', figure: 'pitolli-6' });
-    const right = run(side, { type: 'openFigure', figure: 'pitolli-6', part: 1 });
+    const side = run(initialState(), { type: 'figures/open', figure: 'pitolli-6' });
+    const right = run(side, { type: 'figures/open', figure: 'pitolli-6', part: 1 });
     expect(right.teach.lessons).toMatchObject({ figure: 'pitolli-6', part: 1 });
     expect(right.design.scheme).toEqual(M3);
-    const undone = run(right, { type: 'undo' });
+    const undone = run(right, { type: 'history/undo' });
     expect(undone.teach.lessons).toMatchObject({ figure: 'pitolli-6', part: 0 });
     expect(undone.design.scheme).toEqual(M2);
     expect(undone.design.compare).toEqual(M3);
     expect(panelTeach(undone, 'right')!.lessons.overlays).toHaveLength(4);
-    const redone = run(undone, { type: 'redo' });
+    const redone = run(undone, { type: 'history/redo' });
     expect(redone.teach.lessons).toMatchObject({ figure: 'pitolli-6', part: 1 });
     expect(redone.design.compare).toBeUndefined();
-    const back = run(redone, { type: 'undo' }, { type: 'undo' });
+    const back = run(redone, { type: 'history/undo' }, { type: 'history/undo' });
     expect(back.teach.lessons.figure).toBeNull();
     expect(back.design).toEqual(initialState().design);
   });

@@ -52,7 +52,7 @@ describe('figures', () => {
   it('opening a figure is one undo entry, shows its caption and overlays, and undo restores the previous design', () => {
     const start = initialState();
     const figure = figureById('pitolli-7')!;
-    const state = reduce(start, { type: 'openFigure', figure: figure.id, part: 0 });
+    const state = reduce(start, { type: 'figures/open', figure: figure.id, part: 0 });
     expect(state.design.scheme).toEqual({ family: 'pitolli', h: 0.5, N: 2, M: 2 });
     expect(state.history.past).toHaveLength(1);
     expect(state.teach.lessons.figure).toBe('pitolli-7');
@@ -60,7 +60,7 @@ describe('figures', () => {
     expect(state.teach.lessons.overlays.map((o) => o.style)).toEqual(['dashed']);
     expect(state.teach.analysis.functionMode).toBe(true);
     expect(state.teach.analysis.compare?.schemes).toEqual([{ family: 'pitolli', h: 0.5, N: 2, M: 2 }, { family: 'bspline', N: 2, M: 2 }]);
-    const undone = reduce(state, { type: 'undo' });
+    const undone = reduce(state, { type: 'history/undo' });
     expect(undone.design).toEqual(start.design);
     expect(undone.teach.lessons.figure).toBeNull();
     expect(undone.teach.analysis.compare).toBeNull();

@@ -12,24 +12,24 @@ const texts = (state: AppState, kind: string) => state.notices.filter((n) => n.k
 
 describe('the frame actions', () => {
   it('frameRequested records the request and says a lowered level once per new note', () => {
-    let state = reduce(initialState(), { type: 'frameRequested', id: 1, plan: plan('level 12 would draw 2·10^6 points; drawing level 9') });
-    state = reduce(state, { type: 'frameRequested', id: 2, plan: plan('level 12 would draw 2·10^6 points; drawing level 9') });
+    let state = reduce(initialState(), { type: 'frame/requested', id: 1, plan: plan('level 12 would draw 2·10^6 points; drawing level 9') });
+    state = reduce(state, { type: 'frame/requested', id: 2, plan: plan('level 12 would draw 2·10^6 points; drawing level 9') });
     expect(state.frame.request?.id).toBe(2);
     expect(texts(state, 'info')).toEqual(['The level was lowered: level 12 would draw 2·10^6 points; drawing level 9.']);
-    state = reduce(state, { type: 'frameRequested', id: 3, plan: plan(null) });
+    state = reduce(state, { type: 'frame/requested', id: 3, plan: plan(null) });
     expect(state.frame.levelNote).toBeNull();
-    state = reduce(state, { type: 'frameRequested', id: 4, plan: plan('level 10 would draw 3·10^5 points; drawing level 9') });
+    state = reduce(state, { type: 'frame/requested', id: 4, plan: plan('level 10 would draw 3·10^5 points; drawing level 9') });
     expect(texts(state, 'info')).toHaveLength(2);
   });
 
   it('frameReceived keeps the frame, tells a new warning once, and takes back the error notice of the last failure', () => {
-    let state = reduce(initialState(), { type: 'frameFailed', error: 'points: too few', restarted: false });
-    state = reduce(state, { type: 'frameFailed', error: 'points: too few', restarted: false });
+    let state = reduce(initialState(), { type: 'frame/failed', error: 'points: too few', restarted: false });
+    state = reduce(state, { type: 'frame/failed', error: 'points: too few', restarted: false });
     expect(texts(state, 'error')).toEqual(['points: too few']);
     expect(state.frame.error).toBe('points: too few');
     const first = withWarning(3, 'Interpolated ends are not available here');
-    state = reduce(state, { type: 'frameReceived', result: first });
-    state = reduce(state, { type: 'frameReceived', result: withWarning(4, 'Interpolated ends are not available here') });
+    state = reduce(state, { type: 'frame/received', result: first });
+    state = reduce(state, { type: 'frame/received', result: withWarning(4, 'Interpolated ends are not available here') });
     expect(texts(state, 'error')).toEqual([]);
     expect(texts(state, 'warning')).toEqual(['Interpolated ends are not available here']);
     expect(state.frame).toMatchObject({ error: null, warning: 'Interpolated ends are not available here' });
@@ -37,21 +37,21 @@ describe('the frame actions', () => {
   });
 
   it('frameFailed drops the frame, unless the worker was restarted: then the frame stays and each restart is told, in one notice', () => {
-    let state = reduce(initialState(), { type: 'frameReceived', result: frameResult(1) });
-    state = reduce(state, { type: 'frameFailed', error: 'The computation stopped unexpectedly and was restarted.', restarted: true });
+    let state = reduce(initialState(), { type: 'frame/received', result: frameResult(1) });
+    state = reduce(state, { type: 'frame/failed', error: 'The computation stopped unexpectedly and was restarted.', restarted: true });
     const first = state.notices.at(-1)!.id;
-    state = reduce(state, { type: 'frameFailed', error: 'The computation stopped unexpectedly and was restarted.', restarted: true });
+    state = reduce(state, { type: 'frame/failed', error: 'The computation stopped unexpectedly and was restarted.', restarted: true });
     expect(state.frame.result?.id).toBe(1);
     // Notices are deduplicated: the second restart replaces the first notice (a new one, so it is announced again).
     expect(texts(state, 'error')).toHaveLength(1);
     expect(state.notices.at(-1)!.id).toBeGreaterThan(first);
-    state = reduce(state, { type: 'frameFailed', error: 'level must be an integer ≥ 0, got -1.', restarted: false });
+    state = reduce(state, { type: 'frame/failed', error: 'level must be an integer ≥ 0, got -1.', restarted: false });
     expect(state.frame.result).toBeNull();
   });
 
   it('leave the design and its history alone', () => {
     const start = initialState();
-    const state = reduce(start, { type: 'frameReceived', result: frameResult(1) });
+    const state = reduce(start, { type: 'frame/received', result: frameResult(1) });
     expect(state.design).toBe(start.design);
     expect(state.history).toBe(start.history);
   });
@@ -79,7 +79,7 @@ describe('planFrame(state, view, rate)', () => {
     const a = planFrame(state, { pixelsPerUnit: 200 }, null);
     expect(samePlan(a, planFrame(state, { pixelsPerUnit: 200 }, null))).toBe(true);
     expect(samePlan(a, planFrame({ ...state, showLevels: true }, { pixelsPerUnit: 200 }, null))).toBe(false);
-    expect(samePlan(a, planFrame(reduce(state, { type: 'setClosed', closed: false }), { pixelsPerUnit: 200 }, null))).toBe(false);
+    expect(samePlan(a, planFrame(reduce(state, { type: 'design/setClosed', closed: false }), { pixelsPerUnit: 200 }, null))).toBe(false);
     expect(samePlan(a, null)).toBe(false);
   });
 

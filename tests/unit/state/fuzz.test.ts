@@ -1,7 +1,8 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { designsEqual, validateDesign } from '../../../src/state/design';
-import { formatHash, parseHash } from '../../../src/state/hash';
+import { formatLink } from '../../../src/state/link/link';
+import { parseDesignLink } from '../../../src/state/link/designLink';
 import { exportJson, importJson } from '../../../src/state/json';
 import type { DesignResult } from '../../../src/state/result';
 import { designArb } from './arbitraries';
@@ -75,12 +76,12 @@ const computedFor = () => ({
 });
 
 describe('fuzz', () => {
-  it('parseHash survives 2000 random strings', () => {
-    fc.assert(fc.property(fc.string({ maxLength: 200, unit: 'binary' }), (text) => expectSound(parseHash(text))), { numRuns: 2000 });
+  it('parseDesignLink survives 2000 random strings', () => {
+    fc.assert(fc.property(fc.string({ maxLength: 200, unit: 'binary' }), (text) => expectSound(parseDesignLink(text))), { numRuns: 2000 });
   });
 
-  it('parseHash survives 3000 mutated valid links', () => {
-    fc.assert(fc.property(mutatedArb((d) => formatHash(d)), (text) => expectSound(parseHash(text))), { numRuns: 3000 });
+  it('parseDesignLink survives 3000 mutated valid links', () => {
+    fc.assert(fc.property(mutatedArb((d) => formatLink(d)), (text) => expectSound(parseDesignLink(text))), { numRuns: 3000 });
   });
 
   it('importJson survives 2000 random JSON values and strings', () => {
@@ -94,7 +95,7 @@ describe('fuzz', () => {
 
   it('refuses 10^6 points in a link and in a file', () => {
     const pts = '0,0;'.repeat(1_000_000);
-    const link = parseHash(`#family=bspline&N=3&M=2&pts=${pts}`);
+    const link = parseDesignLink(`#family=bspline&N=3&M=2&pts=${pts}`);
     expect(link.ok).toBe(false);
     const file = exportJson({ scheme: { family: 'bspline', N: 3, M: 2 }, points: [[0, 0], [1, 0]], closed: true, ends: 'free', level: 'auto' }, computedFor());
     const points = `[${'[0,0],'.repeat(1_000_000)}[0,0]]`;

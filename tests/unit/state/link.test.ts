@@ -42,7 +42,7 @@ describe('parseLink: figures', () => {
     const result = parseLink(`${formatLink(defaultDesign)}&fig=pitolli-999`);
     if (!result.ok) throw new Error(result.error);
     const opening = linkOpening(result, initialState(), { loadDesign: true });
-    expect(opening.actions[0]).toEqual({ type: 'loadDesign', design: result.design });
+    expect(opening.actions[0]).toEqual({ type: 'design/load', design: result.design });
     expect(opening.warnings).toEqual([expect.stringMatching(/^The link names the figure 'pitolli-999', which does not exist .*; its design was opened without it\.$/)]);
     expect(run(initialState(), opening.actions).teach.lessons.figure).toBeNull();
   });
@@ -90,7 +90,7 @@ describe('parseLink: numbers and points', () => {
 describe('linkOpening', () => {
   it('opens the design and the figure together, and a later link without fig closes the figure', () => {
     const fig4 = figure('pitolli-4');
-    const shown = run(initialState(), [{ type: 'openFigure', figure: fig4.id }]);
+    const shown = run(initialState(), [{ type: 'figures/open', figure: fig4.id }]);
     const link = parseLink(stateLink(shown));
     if (!link.ok) throw new Error(link.error);
     const start = initialState({ ...defaultDesign, scheme: { family: 'bspline', N: 3, M: 2 } });

@@ -1,6 +1,6 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { defaultDesign } from '../../../src/state/defaults';
-import { formatHash } from '../../../src/state/hash';
+import { formatLink } from '../../../src/state/link/link';
 import { AUTOSAVE_KEY, createAutosave, deleteDesign, DESIGNS_KEY, listDamaged, listDesigns, openDesign, renameDesign, saveDesign, startupDesign } from '../../../src/state/persist';
 import type { Design } from '../../../src/state/types';
 import { memoryStorage, storageError } from './arbitraries';
@@ -139,16 +139,16 @@ describe('startupDesign', () => {
 
   it('opens a valid link over the autosave, and keeps the autosave as a saved design', () => {
     const storage = withAutosave(moved);
-    const startup = startupDesign(formatHash(linked), storage);
+    const startup = startupDesign(formatLink(linked), storage);
     expect(startup.design).toEqual(linked);
     expect(startup.notice).toEqual({ kind: 'info', text: "Opened the shared link; your autosaved design is still in Saved designs → 'Autosave'." });
     expect(openDesign(storage, 'Autosave')).toEqual({ ok: true, design: moved });
-    startupDesign(formatHash(linked), storage);
+    startupDesign(formatLink(linked), storage);
     expect(listDesigns(storage)).toEqual({ ok: true, names: ['Autosave'] });
   });
 
   it('says nothing when the link holds the autosaved design', () => {
-    expect(startupDesign(formatHash(moved), withAutosave(moved))).toEqual({ design: moved, extras: {}, fromLink: true, editedAt: expect.any(Number) });
+    expect(startupDesign(formatLink(moved), withAutosave(moved))).toEqual({ design: moved, extras: {}, fromLink: true, editedAt: expect.any(Number) });
   });
 
   it('explains an invalid link and falls back to the autosave, or to the default', () => {
@@ -166,8 +166,8 @@ describe('startupDesign', () => {
   });
 
   it('says that nothing is saved when storage is blocked, with a share link as without one', () => {
-    expect(startupDesign(formatHash(linked), null)).toMatchObject({ design: linked, notice: { kind: 'warning', text: expect.stringMatching(/^Opened the shared link\. Browser storage is unavailable .*not saved/) } });
-    expect(startupDesign(formatHash(linked), throwingStorage('read', 'SecurityError')).notice?.text).toMatch(/blocks storage .*SecurityError/);
+    expect(startupDesign(formatLink(linked), null)).toMatchObject({ design: linked, notice: { kind: 'warning', text: expect.stringMatching(/^Opened the shared link\. Browser storage is unavailable .*not saved/) } });
+    expect(startupDesign(formatLink(linked), throwingStorage('read', 'SecurityError')).notice?.text).toMatch(/blocks storage .*SecurityError/);
     expect(startupDesign('#family=foo', null).notice).toMatchObject({ kind: 'error', text: expect.stringMatching(/not opened.*Browser storage is unavailable/) });
   });
 
@@ -183,7 +183,7 @@ describe('startupDesign', () => {
   });
 
   it('still opens when storage is null, blocked or corrupt', () => {
-    expect(startupDesign(formatHash(linked), null).design).toEqual(linked);
+    expect(startupDesign(formatLink(linked), null).design).toEqual(linked);
     expect(startupDesign('', null)).toMatchObject({ design: defaultDesign, notice: { kind: 'warning' } });
     expect(startupDesign('', throwingStorage('read', 'SecurityError')).notice?.text).toMatch(/SecurityError/);
     const corrupt = memoryStorage();

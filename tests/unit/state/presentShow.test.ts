@@ -18,13 +18,13 @@ describe('the Show choice of presentation mode', () => {
     expect(figureSubject('pitolli-1')).toEqual(['curve', 'sf']);
     expect(figureSubject('pitolli-6')).toEqual(['curve']);
     expect(figureSubject(null)).toEqual(['curve']);
-    const state = run(initialState(), { type: 'openFigure', figure: 'pitolli-4' });
+    const state = run(initialState(), { type: 'figures/open', figure: 'pitolli-4' });
     expect(shownViews(state)).toEqual(['mask', 'phi']);
-    expect(shownViews(run(state, { type: 'setView', view: { show: ['curve'] } }))).toEqual(['curve']);
+    expect(shownViews(run(state, { type: 'view/set', view: { show: ['curve'] } }))).toEqual(['curve']);
   });
 
   it('goes into the link as show=… and comes back from it, in screen order; an unknown view is named', () => {
-    const state = run(initialState(), { type: 'setView', view: { show: ['curve', 'phi'] } });
+    const state = run(initialState(), { type: 'view/set', view: { show: ['curve', 'phi'] } });
     expect(stateLink(state)).toMatch(/&show=curve,phi$/);
     const read = parseLink('#fig=pitolli-1&show=sf,curve');
     expect(read.ok && read.extras.show).toEqual(['curve', 'sf']);
@@ -51,18 +51,18 @@ describe('the Show choice of presentation mode', () => {
 
 describe('errors about a control', () => {
   it('go when the same control next succeeds, and only then', () => {
-    const failed = run(initialState(), { type: 'notify', kind: 'error', text: 'x was not changed: type a number', cause: POINT_CAUSE });
+    const failed = run(initialState(), { type: 'notices/notify', kind: 'error', text: 'x was not changed: type a number', cause: POINT_CAUSE });
     expect(failed.notices).toHaveLength(1);
-    const other = run(failed, { type: 'setShowLevels', show: true });
+    const other = run(failed, { type: 'view/setShowLevels', show: true });
     expect(other.notices).toHaveLength(1);
-    const moved = run(other, { type: 'movePoint', index: 0, point: [0.1, 0.2] });
+    const moved = run(other, { type: 'design/movePoint', index: 0, point: [0.1, 0.2] });
     expect(moved.notices).toEqual([]);
   });
 
   it('from a slider are replaced by its next error and cleared by its next valid value', () => {
-    const bad = run(initialState(), { type: 'setParam', name: 'h', value: -5 }, { type: 'setParam', name: 'h', value: -6 });
+    const bad = run(initialState(), { type: 'design/setParam', name: 'h', value: -5 }, { type: 'design/setParam', name: 'h', value: -6 });
     expect(bad.notices.filter((n) => n.kind === 'error')).toHaveLength(1);
-    expect(run(bad, { type: 'setParam', name: 'N', value: 3 }).notices.filter((n) => n.kind === 'error')).toHaveLength(1);
-    expect(run(bad, { type: 'setParam', name: 'h', value: 0.25 }).notices.filter((n) => n.kind === 'error')).toEqual([]);
+    expect(run(bad, { type: 'design/setParam', name: 'N', value: 3 }).notices.filter((n) => n.kind === 'error')).toHaveLength(1);
+    expect(run(bad, { type: 'design/setParam', name: 'h', value: 0.25 }).notices.filter((n) => n.kind === 'error')).toEqual([]);
   });
 });

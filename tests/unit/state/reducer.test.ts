@@ -22,8 +22,8 @@ describe('defaults', () => {
 describe('reduce: design actions', () => {
   it('rounds moved and inserted points to 1e-4, writing −0 as 0', () => {
     const s = run(initialState(), [
-      { type: 'movePoint', index: 0, point: [0.123456, -0.00004] },
-      { type: 'insertPoint', index: 1, point: [1 / 3, 2 / 3] },
+      { type: 'design/movePoint', index: 0, point: [0.123456, -0.00004] },
+      { type: 'design/insertPoint', index: 1, point: [1 / 3, 2 / 3] },
     ]);
     expect(s.design.points[0]).toEqual([0.1235, 0]);
     expect(Object.is(s.design.points[0]![1], 0)).toBe(true);
@@ -33,23 +33,23 @@ describe('reduce: design actions', () => {
 
   it('keeps loaded points exactly as they are', () => {
     const design: Design = { ...defaultDesign, points: [[1 / 3, Math.PI], [0, 0]] };
-    expect(reduce(initialState(), { type: 'loadDesign', design }).design.points).toEqual([[1 / 3, Math.PI], [0, 0]]);
+    expect(reduce(initialState(), { type: 'design/load', design }).design.points).toEqual([[1 / 3, Math.PI], [0, 0]]);
   });
 
   it('refuses bad indices, bad points and too many points with a notice, leaving the design', () => {
     const start = initialState();
     const cases: [Action, RegExp][] = [
-      [{ type: 'movePoint', index: 5, point: [0, 0] }, /point 5 does not exist: the design has points 0 to 4/],
-      [{ type: 'movePoint', index: 1.5, point: [0, 0] }, /point 1.5 does not exist/],
-      [{ type: 'movePoint', index: 0, point: [Number.NaN, 0] }, /finite/],
-      [{ type: 'insertPoint', index: 0, point: [2e6, 0] }, /at most 1e6/],
-      [{ type: 'insertPoint', index: 6, point: [0, 0] }, /insertion index 6 does not exist/],
-      [{ type: 'deletePoint', index: -1 }, /point -1 does not exist/],
-      [{ type: 'setParam', name: 'N', value: 13 }, /^N must be a whole number from 2 to 12; 13 is too large$/],
-      [{ type: 'setParam', name: 'm', value: 3 }, /has no parameter m/],
-      [{ type: 'setScheme', scheme: { family: 'gpp', m: 3, h: 1 } }, /h must be greater than m − 1 = 2/],
-      [{ type: 'setLevel', level: 13 }, /level must be 'auto' or a whole number from 0 to 12/],
-      [{ type: 'loadDesign', design: { ...defaultDesign, points: [] } }, /the design was not loaded: points: a closed curve needs at least 2 control points \(at most 5000\), got 0/],
+      [{ type: 'design/movePoint', index: 5, point: [0, 0] }, /point 5 does not exist: the design has points 0 to 4/],
+      [{ type: 'design/movePoint', index: 1.5, point: [0, 0] }, /point 1.5 does not exist/],
+      [{ type: 'design/movePoint', index: 0, point: [Number.NaN, 0] }, /finite/],
+      [{ type: 'design/insertPoint', index: 0, point: [2e6, 0] }, /at most 1e6/],
+      [{ type: 'design/insertPoint', index: 6, point: [0, 0] }, /insertion index 6 does not exist/],
+      [{ type: 'design/deletePoint', index: -1 }, /point -1 does not exist/],
+      [{ type: 'design/setParam', name: 'N', value: 13 }, /^N must be a whole number from 2 to 12; 13 is too large$/],
+      [{ type: 'design/setParam', name: 'm', value: 3 }, /has no parameter m/],
+      [{ type: 'design/setScheme', scheme: { family: 'gpp', m: 3, h: 1 } }, /h must be greater than m − 1 = 2/],
+      [{ type: 'design/setLevel', level: 13 }, /level must be 'auto' or a whole number from 0 to 12/],
+      [{ type: 'design/load', design: { ...defaultDesign, points: [] } }, /the design was not loaded: points: a closed curve needs at least 2 control points \(at most 5000\), got 0/],
     ];
     for (const [action, message] of cases) {
       const next = reduce(start, action);
@@ -62,90 +62,90 @@ describe('reduce: design actions', () => {
   it(`refuses a point beyond ${MAX_POINTS}`, () => {
     const points = Array.from({ length: MAX_POINTS }, (_, i) => [i, 0] as const);
     const full = initialState({ ...defaultDesign, points });
-    const next = reduce(full, { type: 'insertPoint', index: 0, point: [0, 1] });
+    const next = reduce(full, { type: 'design/insertPoint', index: 0, point: [0, 1] });
     expect(next.design.points).toHaveLength(MAX_POINTS);
     expect(lastNotice(next)).toBe(`a design can have at most ${MAX_POINTS} points`);
   });
 
   it('refuses to delete below the minimum: 2 closed, L = N + 1 = 3 open for Pitolli N = 2', () => {
     const closed = initialState({ ...defaultDesign, points: [[0, 0], [1, 0]] });
-    expect(lastNotice(reduce(closed, { type: 'deletePoint', index: 0 }))).toMatch(/needs at least 2 control points/);
+    expect(lastNotice(reduce(closed, { type: 'design/deletePoint', index: 0 }))).toMatch(/needs at least 2 control points/);
     const openThree = open({ ...defaultDesign, points: [[0, 0], [1, 0], [1, 1]] });
-    const next = reduce(openThree, { type: 'deletePoint', index: 0 });
+    const next = reduce(openThree, { type: 'design/deletePoint', index: 0 });
     expect(next.design.points).toHaveLength(3);
     expect(lastNotice(next)).toMatch(/an open curve with this scheme needs at least 3 control points/);
   });
 
   it('refuses to open a closed curve or raise N when the points would not make one whole span', () => {
     const two = initialState({ ...defaultDesign, points: [[0, 0], [1, 0]] });
-    expect(lastNotice(reduce(two, { type: 'setClosed', closed: false }))).toMatch(/needs at least 3/);
+    expect(lastNotice(reduce(two, { type: 'design/setClosed', closed: false }))).toMatch(/needs at least 3/);
     const openFive = open();
-    expect(lastNotice(reduce(openFive, { type: 'setParam', name: 'N', value: 5 }))).toMatch(/needs at least 6/);
-    expect(reduce(openFive, { type: 'setParam', name: 'N', value: 4 }).design.scheme).toMatchObject({ N: 4 });
+    expect(lastNotice(reduce(openFive, { type: 'design/setParam', name: 'N', value: 5 }))).toMatch(/needs at least 6/);
+    expect(reduce(openFive, { type: 'design/setParam', name: 'N', value: 4 }).design.scheme).toMatchObject({ N: 4 });
   });
 
   it('raises GPP h just above the new bound when m grows, and says so', () => {
     const s = initialState({ ...defaultDesign, scheme: { family: 'gpp', m: 2, h: 1.5 } });
-    const next = reduce(s, { type: 'setParam', name: 'm', value: 4 });
+    const next = reduce(s, { type: 'design/setParam', name: 'm', value: 4 });
     expect(next.design.scheme).toEqual({ family: 'gpp', m: 4, h: 3.01 });
     expect(next.notices.at(-1)).toMatchObject({ kind: 'info', text: 'h raised to 3.01 to stay above m − 1 = 3' });
     const l = initialState({ ...defaultDesign, scheme: { family: 'gpp', m: 4, h: 4, l: 2 } });
-    const raised = reduce(l, { type: 'setParam', name: 'l', value: 6 }).design.scheme;
+    const raised = reduce(l, { type: 'design/setParam', name: 'l', value: 6 }).design.scheme;
     // h > m − 2 + log2(1 + 2^5) = 2 + log2 33 ≈ 7.044.
     expect(raised).toEqual({ family: 'gpp', m: 4, h: 7.05, l: 6 });
   });
 
   it('switches scheme keeping the curve: Pitolli M = 2, h = 0.5 becomes GPP h = m + 1', () => {
     const s = initialState({ ...defaultDesign, scheme: { family: 'pitolli', h: 0.5, N: 3, M: 2 } });
-    expect(reduce(s, { type: 'chooseScheme', choice: 'gpp' }).design.scheme).toEqual({ family: 'gpp', m: 3, h: 4 });
+    expect(reduce(s, { type: 'design/chooseScheme', choice: 'gpp' }).design.scheme).toEqual({ family: 'gpp', m: 3, h: 4 });
   });
 
   it('keeps the selection on the same point after an insert before it and a delete', () => {
-    let s = reduce(initialState(), { type: 'select', index: 3 });
-    s = reduce(s, { type: 'insertPoint', index: 1, point: [2, 2] });
+    let s = reduce(initialState(), { type: 'selection/select', index: 3 });
+    s = reduce(s, { type: 'design/insertPoint', index: 1, point: [2, 2] });
     expect(s.selected).toBe(1);
-    s = reduce(reduce(s, { type: 'select', index: 4 }), { type: 'deletePoint', index: 0 });
+    s = reduce(reduce(s, { type: 'selection/select', index: 4 }), { type: 'design/deletePoint', index: 0 });
     expect(s.selected).toBe(3);
-    s = reduce(s, { type: 'deletePoint', index: 4 });
+    s = reduce(s, { type: 'design/deletePoint', index: 4 });
     expect(s.design.points).toHaveLength(4);
     expect(s.selected).toBe(3);
   });
 
   it('keeps the last 5 notices, with increasing ids', () => {
-    const s = run(initialState(), Array.from({ length: 7 }, (_, i) => ({ type: 'notify', kind: 'info', text: `n${i}` }) as const));
+    const s = run(initialState(), Array.from({ length: 7 }, (_, i) => ({ type: 'notices/notify', kind: 'info', text: `n${i}` }) as const));
     expect(s.notices.map((n) => n.text)).toEqual(['n2', 'n3', 'n4', 'n5', 'n6']);
     const ids = s.notices.map((n) => n.id);
     expect(ids).toEqual([...ids].sort((a, b) => a - b));
     expect(new Set(ids).size).toBe(5);
-    expect(reduce(s, { type: 'dismiss', id: ids[0]! }).notices).toHaveLength(4);
+    expect(reduce(s, { type: 'notices/dismiss', id: ids[0]! }).notices).toHaveLength(4);
   });
 
   it('returns the same state for an action that changes nothing', () => {
     const s = initialState();
-    expect(reduce(s, { type: 'setEnds', ends: 'free' })).toBe(s);
-    expect(reduce(s, { type: 'chooseScheme', choice: 'pitolli' })).toBe(s);
-    expect(reduce(s, { type: 'undo' })).toBe(s);
-    expect(reduce(s, { type: 'gestureCommit' })).toBe(s);
+    expect(reduce(s, { type: 'design/setEnds', ends: 'free' })).toBe(s);
+    expect(reduce(s, { type: 'design/chooseScheme', choice: 'pitolli' })).toBe(s);
+    expect(reduce(s, { type: 'history/undo' })).toBe(s);
+    expect(reduce(s, { type: 'history/gestureCommit' })).toBe(s);
   });
 });
 
 describe('reduce: history', () => {
   const drag = (index: number, path: readonly (readonly [number, number])[]): Action[] => [
-    { type: 'gestureBegin' },
-    ...path.map((point) => ({ type: 'movePoint', index, point }) as const),
-    { type: 'gestureCommit' },
+    { type: 'history/gestureBegin' },
+    ...path.map((point) => ({ type: 'design/movePoint', index, point }) as const),
+    { type: 'history/gestureCommit' },
   ];
 
   it('records one entry per gesture, however many moves it has', () => {
     const s = run(initialState(), drag(0, [[0.1, 0], [0.2, 0], [0.3, 0.1]]));
     expect(s.history.past).toHaveLength(1);
     expect(s.history.past[0]).toBe(defaultDesign);
-    expect(reduce(s, { type: 'undo' }).design).toBe(defaultDesign);
+    expect(reduce(s, { type: 'history/undo' }).design).toBe(defaultDesign);
   });
 
   it('records a slider drag of a parameter as one entry', () => {
-    const values = [0.6, 0.7, 0.8].map((value) => ({ type: 'setParam', name: 'h', value }) as const);
-    const s = run(initialState(), [{ type: 'gestureBegin' }, ...values, { type: 'gestureCommit' }]);
+    const values = [0.6, 0.7, 0.8].map((value) => ({ type: 'design/setParam', name: 'h', value }) as const);
+    const s = run(initialState(), [{ type: 'history/gestureBegin' }, ...values, { type: 'history/gestureCommit' }]);
     expect(s.history.past).toHaveLength(1);
     expect(s.design.scheme).toMatchObject({ h: 0.8 });
   });
@@ -155,62 +155,62 @@ describe('reduce: history', () => {
   });
 
   it('restores the gesture’s start on Escape and records nothing', () => {
-    const s = run(initialState(), [{ type: 'gestureBegin' }, { type: 'movePoint', index: 2, point: [9, 9] }, { type: 'gestureCancel' }]);
+    const s = run(initialState(), [{ type: 'history/gestureBegin' }, { type: 'design/movePoint', index: 2, point: [9, 9] }, { type: 'history/gestureCancel' }]);
     expect(s.design).toBe(defaultDesign);
     expect(s.history).toEqual({ past: [], future: [], gestureStart: null });
   });
 
   it('records each keyboard move and each discrete change outside a gesture', () => {
     const s = run(initialState(), [
-      { type: 'movePoint', index: 0, point: [0, 0.01] },
-      { type: 'movePoint', index: 0, point: [0, 0.02] },
-      { type: 'setEnds', ends: 'interpolate' },
-      { type: 'setLevel', level: 3 },
-      { type: 'setClosed', closed: false },
+      { type: 'design/movePoint', index: 0, point: [0, 0.01] },
+      { type: 'design/movePoint', index: 0, point: [0, 0.02] },
+      { type: 'design/setEnds', ends: 'interpolate' },
+      { type: 'design/setLevel', level: 3 },
+      { type: 'design/setClosed', closed: false },
     ]);
     expect(s.history.past).toHaveLength(5);
   });
 
   it('survives a scheme change: undo goes back through it to earlier point edits', () => {
     const s = run(initialState(), [
-      { type: 'movePoint', index: 0, point: [0.5, 0.5] },
-      { type: 'chooseScheme', choice: 'bspline' },
-      { type: 'setParam', name: 'N', value: 3 },
+      { type: 'design/movePoint', index: 0, point: [0.5, 0.5] },
+      { type: 'design/chooseScheme', choice: 'bspline' },
+      { type: 'design/setParam', name: 'N', value: 3 },
     ]);
-    const back1 = reduce(s, { type: 'undo' });
+    const back1 = reduce(s, { type: 'history/undo' });
     expect(back1.design.scheme).toEqual({ family: 'bspline', N: 2, M: 3 });
-    const back2 = reduce(back1, { type: 'undo' });
+    const back2 = reduce(back1, { type: 'history/undo' });
     expect(back2.design.scheme).toEqual(defaultDesign.scheme);
     expect(back2.design.points[0]).toEqual([0.5, 0.5]);
-    expect(reduce(back2, { type: 'undo' }).design).toBe(defaultDesign);
+    expect(reduce(back2, { type: 'history/undo' }).design).toBe(defaultDesign);
   });
 
   it('redoes what was undone, and a new change clears the redo list', () => {
-    const s = run(initialState(), [{ type: 'setLevel', level: 2 }, { type: 'setLevel', level: 4 }, { type: 'undo' }]);
+    const s = run(initialState(), [{ type: 'design/setLevel', level: 2 }, { type: 'design/setLevel', level: 4 }, { type: 'history/undo' }]);
     expect(s.design.level).toBe(2);
-    expect(reduce(s, { type: 'redo' }).design.level).toBe(4);
-    expect(reduce(s, { type: 'setEnds', ends: 'interpolate' }).history.future).toHaveLength(0);
+    expect(reduce(s, { type: 'history/redo' }).design.level).toBe(4);
+    expect(reduce(s, { type: 'design/setEnds', ends: 'interpolate' }).history.future).toHaveLength(0);
   });
 
   it(`keeps at most ${MAX_HISTORY} entries, dropping the oldest`, () => {
-    const actions = Array.from({ length: MAX_HISTORY + 20 }, (_, i) => ({ type: 'movePoint', index: 0, point: [i + 1, 0] }) as const);
+    const actions = Array.from({ length: MAX_HISTORY + 20 }, (_, i) => ({ type: 'design/movePoint', index: 0, point: [i + 1, 0] }) as const);
     const s = run(initialState(), actions);
     expect(s.history.past).toHaveLength(MAX_HISTORY);
     expect(s.history.past[0]!.points[0]).toEqual([20, 0]);
   });
 
   const actionArb: fc.Arbitrary<Action[]> = fc.oneof(
-    fc.record({ i: fc.nat(6), x: fc.double({ min: -5, max: 5, noNaN: true }) }).map(({ i, x }) => [{ type: 'movePoint', index: i, point: [x, -x] }] as Action[]),
+    fc.record({ i: fc.nat(6), x: fc.double({ min: -5, max: 5, noNaN: true }) }).map(({ i, x }) => [{ type: 'design/movePoint', index: i, point: [x, -x] }] as Action[]),
     fc.record({ i: fc.nat(6), x: fc.double({ min: -5, max: 5, noNaN: true }) }).map(({ i, x }) => drag(i, [[x, 1], [1, x]])),
-    fc.record({ i: fc.nat(6), x: fc.double({ min: -5, max: 5, noNaN: true }) }).map(({ i, x }) => [{ type: 'insertPoint', index: i, point: [x, x] }] as Action[]),
-    fc.nat(6).map((i) => [{ type: 'deletePoint', index: i }] as Action[]),
-    fc.constantFrom<Action['type']>('undo', 'redo').map((type) => [{ type }] as Action[]),
-    fc.constantFrom('bspline', 'pitolli', 'gpp', 'gpp-l').map((choice) => [{ type: 'chooseScheme', choice }] as Action[]),
-    fc.record({ name: fc.constantFrom('h', 'N', 'M', 'm', 'l'), value: fc.double({ min: -1, max: 13, noNaN: true }) }).map((a) => [{ type: 'setParam', ...a }] as Action[]),
-    fc.boolean().map((closed) => [{ type: 'setClosed', closed }] as Action[]),
-    fc.oneof(fc.constant('auto' as const), fc.nat(14)).map((level) => [{ type: 'setLevel', level }] as Action[]),
-    fc.nat(7).map((i) => [{ type: 'select', index: i }] as Action[]),
-    fc.constant([{ type: 'gestureBegin' }, { type: 'movePoint', index: 1, point: [7, 7] }, { type: 'gestureCancel' }] as Action[]),
+    fc.record({ i: fc.nat(6), x: fc.double({ min: -5, max: 5, noNaN: true }) }).map(({ i, x }) => [{ type: 'design/insertPoint', index: i, point: [x, x] }] as Action[]),
+    fc.nat(6).map((i) => [{ type: 'design/deletePoint', index: i }] as Action[]),
+    fc.constantFrom<Action['type']>('history/undo', 'history/redo').map((type) => [{ type }] as Action[]),
+    fc.constantFrom('bspline', 'pitolli', 'gpp', 'gpp-l').map((choice) => [{ type: 'design/chooseScheme', choice }] as Action[]),
+    fc.record({ name: fc.constantFrom('h', 'N', 'M', 'm', 'l'), value: fc.double({ min: -1, max: 13, noNaN: true }) }).map((a) => [{ type: 'design/setParam', ...a }] as Action[]),
+    fc.boolean().map((closed) => [{ type: 'design/setClosed', closed }] as Action[]),
+    fc.oneof(fc.constant('auto' as const), fc.nat(14)).map((level) => [{ type: 'design/setLevel', level }] as Action[]),
+    fc.nat(7).map((i) => [{ type: 'selection/select', index: i }] as Action[]),
+    fc.constant([{ type: 'history/gestureBegin' }, { type: 'design/movePoint', index: 1, point: [7, 7] }, { type: 'history/gestureCancel' }] as Action[]),
   );
 
   it('never mutates its input state or action, and keeps the selection valid (property)', () => {
@@ -232,9 +232,9 @@ describe('reduce: history', () => {
       fc.property(fc.array(actionArb, { maxLength: 30 }), (groups) => {
         const end = run(initialState(), groups.flat());
         let s = end;
-        while (s.history.past.length > 0) s = reduce(s, { type: 'undo' });
+        while (s.history.past.length > 0) s = reduce(s, { type: 'history/undo' });
         expect(designsEqual(s.design, defaultDesign)).toBe(true);
-        for (let i = 0; i < end.history.past.length; i++) s = reduce(s, { type: 'redo' });
+        for (let i = 0; i < end.history.past.length; i++) s = reduce(s, { type: 'history/redo' });
         expect(designsEqual(s.design, end.design)).toBe(true);
       }),
       { numRuns: 150 },

@@ -1,6 +1,6 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { defaultDesign, initialState } from '../../../src/state/defaults';
-import { formatHash } from '../../../src/state/hash';
+import { formatLink } from '../../../src/state/link/link';
 import { createHashWriter } from '../../../src/state/hashWriter';
 import { createStore } from '../../../src/state/store';
 import type { Design } from '../../../src/state/types';
@@ -10,11 +10,11 @@ describe('createStore', () => {
     const store = createStore(initialState());
     const calls: number[] = [];
     const stop = store.subscribe((state) => calls.push(state.design.points.length));
-    store.dispatch({ type: 'insertPoint', index: 0, point: [2, 2] });
-    store.dispatch({ type: 'setEnds', ends: 'free' });
+    store.dispatch({ type: 'design/insertPoint', index: 0, point: [2, 2] });
+    store.dispatch({ type: 'design/setEnds', ends: 'free' });
     expect(calls).toEqual([6]);
     stop();
-    store.dispatch({ type: 'deletePoint', index: 0 });
+    store.dispatch({ type: 'design/deletePoint', index: 0 });
     expect(calls).toEqual([6]);
     expect(store.getState().design.points).toHaveLength(5);
   });
@@ -22,31 +22,31 @@ describe('createStore', () => {
   it('refuses a dispatch from inside the reducer with a clear error, and keeps working afterwards', () => {
     let store: ReturnType<typeof createStore> | null = null;
     store = createStore(initialState(), (state, action) => {
-      if (action.type === 'undo') store!.dispatch({ type: 'redo' });
+      if (action.type === 'history/undo') store!.dispatch({ type: 'history/redo' });
       return { ...state, showLevels: !state.showLevels };
     });
-    expect(() => store.dispatch({ type: 'undo' })).toThrow("Reducers may not dispatch actions (dispatched 'redo').");
+    expect(() => store.dispatch({ type: 'history/undo' })).toThrow("Reducers may not dispatch actions (dispatched 'history/redo').");
     expect(store.getState().showLevels).toBe(false);
-    store.dispatch({ type: 'redo' });
+    store.dispatch({ type: 'history/redo' });
     expect(store.getState().showLevels).toBe(true);
   });
 
   it('refuses a dispatch from inside a listener with a clear error; the first change stands and later dispatches work', () => {
     const store = createStore(initialState());
     const seen: number[] = [];
-    const stop = store.subscribe(() => store.dispatch({ type: 'setShowLevels', show: false }));
+    const stop = store.subscribe(() => store.dispatch({ type: 'view/setShowLevels', show: false }));
     store.subscribe((state) => seen.push(state.design.points.length));
-    expect(() => store.dispatch({ type: 'setShowLevels', show: true })).toThrow(/Listeners may not dispatch actions \(dispatched 'setShowLevels'\)/);
+    expect(() => store.dispatch({ type: 'view/setShowLevels', show: true })).toThrow(/Listeners may not dispatch actions \(dispatched 'view\/setShowLevels'\)/);
     expect(store.getState().showLevels).toBe(true);
     stop();
-    store.dispatch({ type: 'insertPoint', index: 0, point: [2, 2] });
+    store.dispatch({ type: 'design/insertPoint', index: 0, point: [2, 2] });
     expect(seen).toEqual([6]);
   });
 
   it('uses the reducer it is given', () => {
     const start = initialState();
     const store = createStore(start, (state) => ({ ...state, showLevels: !state.showLevels }));
-    store.dispatch({ type: 'undo' });
+    store.dispatch({ type: 'history/undo' });
     expect(store.getState().showLevels).toBe(true);
   });
 });
@@ -63,7 +63,7 @@ describe('createHashWriter', () => {
     vi.advanceTimersByTime(250);
     writer.update(at(1), { fig: 'pitolli-4', sweep: [0.75, 0.5] });
     vi.advanceTimersByTime(250);
-    expect(written).toEqual([formatHash(at(1)), formatHash(at(1), { fig: 'pitolli-4', sweep: [0.75, 0.5] })]);
+    expect(written).toEqual([formatLink(at(1)), formatLink(at(1), { fig: 'pitolli-4', sweep: [0.75, 0.5] })]);
     expect(written[1]).toContain('&fig=pitolli-4&sweep=0.75,0.5');
   });
 
@@ -73,9 +73,9 @@ describe('createHashWriter', () => {
     writer.update(at(1));
     writer.update(at(2));
     writer.update(at(3));
-    expect(written).toEqual([formatHash(at(1))]);
+    expect(written).toEqual([formatLink(at(1))]);
     vi.advanceTimersByTime(250);
-    expect(written).toEqual([formatHash(at(1)), formatHash(at(3))]);
+    expect(written).toEqual([formatLink(at(1)), formatLink(at(3))]);
     vi.advanceTimersByTime(1000);
     expect(written).toHaveLength(2);
   });
@@ -90,6 +90,6 @@ describe('createHashWriter', () => {
     writer.update(at(2));
     writer.update(at(4));
     writer.flush();
-    expect(written).toEqual([formatHash(at(1)), formatHash(at(2)), formatHash(at(4))]);
+    expect(written).toEqual([formatLink(at(1)), formatLink(at(2)), formatLink(at(4))]);
   });
 });

@@ -44,9 +44,9 @@ describe('the view keys of Function mode, iterations, cascade, B-basis and comb'
   it('keep a preset by name, and leave out what the open figure shows by itself', () => {
     const preset = run(initialState(), [{ type: 'analysis/setFunctionMode', on: true }, { type: 'analysis/setPreset', preset: 'sin' }]);
     expect(currentExtras(preset)).toEqual({ fn: 'sin', interval: [-6, 6] });
-    const fig7 = run(initialState(), [{ type: 'openFigure', figure: 'pitolli-7' }]);
+    const fig7 = run(initialState(), [{ type: 'figures/open', figure: 'pitolli-7' }]);
     expect(currentExtras(fig7)).toEqual({ fig: 'pitolli-7' });
-    const fig2 = run(initialState(), [{ type: 'openFigure', figure: 'pitolli-2' }]);
+    const fig2 = run(initialState(), [{ type: 'figures/open', figure: 'pitolli-2' }]);
     expect(currentExtras(fig2)).toEqual({ fig: 'pitolli-2' });
     const stepped = run(fig2, [{ type: 'lessons/setLevel', level: 1 }]);
     expect(currentExtras(stepped)).toEqual({ fig: 'pitolli-2', iter: { level: 1, last: 3 } });

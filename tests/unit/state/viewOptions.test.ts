@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { parseLink } from '../../../src/state/hash';
+import { parseLink } from '../../../src/state/link/link';
 import { DEFAULT_VIEW, splitViewOptions, withViewOptions } from '../../../src/state/viewOptions';
 
 const DESIGN = '#family=pitolli&h=0.5&N=2&M=3&closed=1&pts=0,0;1,0;0.5,0.6667;1,1;0,1';

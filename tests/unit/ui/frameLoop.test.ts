@@ -65,7 +65,7 @@ function setup(options: { fits?: boolean; initial?: AppState; panelCost?: number
   return { store, sent, log, drawn, frames, runFrame, runIdle, loop };
 }
 
-const moveH = (h: number) => ({ type: 'setParam', name: 'h', value: h } as const);
+const moveH = (h: number) => ({ type: 'design/setParam', name: 'h', value: h } as const);
 
 describe('createFrameLoop', () => {
   it('computes a small frame in the animation frame that draws it, before the views, with the state asked for', async () => {
@@ -129,7 +129,7 @@ describe('createFrameLoop', () => {
     const { store, log, runFrame } = setup();
     store.dispatch(moveH(0.25));
     runFrame();
-    store.dispatch({ type: 'select', index: 1 });
+    store.dispatch({ type: 'selection/select', index: 1 });
     await flushMicrotasks();
     runFrame(32);
     expect(log.filter((entry) => entry === 'compute')).toHaveLength(1);

@@ -32,7 +32,7 @@ describe('points/fitPolygon', () => {
     expect(report.maxError).toBeGreaterThan(0);
     expect(report.maxError).toBeLessThan(0.2);
     expect(fitted.history.past).toEqual([start.design]);
-    expect(reduce(fitted, { type: 'undo' }).design).toBe(start.design);
+    expect(reduce(fitted, { type: 'history/undo' }).design).toBe(start.design);
   });
 
   it('fits another subpath once chosen, and refuses without a path or with a bad count', () => {

@@ -10,49 +10,49 @@ const run = (state: AppState, actions: readonly Action[]): AppState => actions.r
 const lastNotice = (state: AppState) => state.notices[state.notices.length - 1]?.text ?? '';
 const square: readonly Point[] = [[0, 0], [1, 0], [1, 1], [0, 1]];
 
-describe('setPoints', () => {
+describe('design/setPoints', () => {
   it('replaces every point (rounded to 1e-4) as one undo step', () => {
     const start = deepFreeze(initialState());
-    const next = reduce(start, { type: 'setPoints', points: [[0.123456, 0], ...square.slice(1)] });
+    const next = reduce(start, { type: 'design/setPoints', points: [[0.123456, 0], ...square.slice(1)] });
     expect(next.design.points).toEqual([[0.1235, 0], [1, 0], [1, 1], [0, 1]]);
     expect(next.history.past).toEqual([start.design]);
-    expect(reduce(next, { type: 'undo' }).design).toBe(start.design);
+    expect(reduce(next, { type: 'history/undo' }).design).toBe(start.design);
   });
 
   it('sets closed when asked, and checks the point count against it', () => {
     const start = initialState();
-    expect(reduce(start, { type: 'setPoints', points: square, closed: false }).design.closed).toBe(false);
-    const refused = reduce(start, { type: 'setPoints', points: [[0, 0], [1, 1]], closed: false });
+    expect(reduce(start, { type: 'design/setPoints', points: square, closed: false }).design.closed).toBe(false);
+    const refused = reduce(start, { type: 'design/setPoints', points: [[0, 0], [1, 1]], closed: false });
     expect(refused.design).toBe(start.design);
     expect(lastNotice(refused)).toMatch(/^the points were not set: an open curve with this scheme needs at least \d+ control points \(at most 5000\), got 2$/);
   });
 
   it('refuses a bad point by its number, changing nothing', () => {
     const start = initialState();
-    const refused = reduce(start, { type: 'setPoints', points: [[0, 0], [1, 0], [Number.NaN, 1]] });
+    const refused = reduce(start, { type: 'design/setPoints', points: [[0, 0], [1, 0], [Number.NaN, 1]] });
     expect(refused.design).toBe(start.design);
     expect(refused.history).toBe(start.history);
     expect(lastNotice(refused)).toMatch(/^the points were not set: point 3: /);
   });
 
   it('keeps the selection when it still exists, else drops it to the last point', () => {
-    const selected = run(initialState(), [{ type: 'select', index: 4 }]);
-    expect(reduce(selected, { type: 'setPoints', points: square }).selected).toBe(3);
+    const selected = run(initialState(), [{ type: 'selection/select', index: 4 }]);
+    expect(reduce(selected, { type: 'design/setPoints', points: square }).selected).toBe(3);
   });
 });
 
-describe('movePointTo', () => {
+describe('design/movePointTo', () => {
   const indices = fc.integer({ min: 0, max: 4 });
 
   it('is a permutation that puts the moved point at its new place, as one undo step', () => {
     fc.assert(
       fc.property(indices, indices, (from, to) => {
         const start = deepFreeze(initialState());
-        const next = reduce(start, { type: 'movePointTo', from, to });
+        const next = reduce(start, { type: 'design/movePointTo', from, to });
         const points = start.design.points;
         expect(next.design.points[to]).toBe(points[from]);
         expect([...next.design.points].sort()).toEqual([...points].sort());
-        expect(reduce(next, { type: 'undo' }).design).toBe(start.design);
+        expect(reduce(next, { type: 'history/undo' }).design).toBe(start.design);
         expect(next.history.past.length).toBe(from === to ? 0 : 1);
       }),
     );
@@ -61,8 +61,8 @@ describe('movePointTo', () => {
   it('carries the selection along with the points', () => {
     fc.assert(
       fc.property(indices, indices, indices, (from, to, selected) => {
-        const start = run(initialState(), [{ type: 'select', index: selected }]);
-        const next = reduce(start, { type: 'movePointTo', from, to });
+        const start = run(initialState(), [{ type: 'selection/select', index: selected }]);
+        const next = reduce(start, { type: 'design/movePointTo', from, to });
         expect(next.design.points[next.selected!]).toBe(start.design.points[selected]);
         expect(indexAfterMove(selected, from, to)).toBe(next.selected);
       }),
@@ -71,6 +71,6 @@ describe('movePointTo', () => {
 
   it('refuses indices out of range', () => {
     const start = initialState();
-    expect(lastNotice(reduce(start, { type: 'movePointTo', from: 0, to: 5 }))).toBe('position 5 does not exist: the design has points 0 to 4');
+    expect(lastNotice(reduce(start, { type: 'design/movePointTo', from: 0, to: 5 }))).toBe('position 5 does not exist: the design has points 0 to 4');
   });
 });

@@ -6,7 +6,8 @@ import { readCompare, writeCompare } from '../../../../src/state/compare/link';
 import { CUSTOM_PRESETS } from '../../../../src/state/custom/presets';
 import { defaultDesign, PI_C } from '../../../../src/state/defaults';
 import { designsEqual, schemesEqual } from '../../../../src/state/design';
-import { formatHash, parseHash, parseLink } from '../../../../src/state/hash';
+import { formatLink, parseLink } from '../../../../src/state/link/link';
+import { parseDesignLink } from '../../../../src/state/link/designLink';
 import { exportJson, importJson, type ComputedOutputs } from '../../../../src/state/json';
 import type { Design, Scheme } from '../../../../src/state/types';
 import { designArb, schemeArb } from '../arbitraries';
@@ -78,14 +79,14 @@ describe('readCompare and writeCompare', () => {
 describe('the share link side by side', () => {
   it('writes compare right after the first scheme, in the form the README shows', () => {
     const design: Design = { ...defaultDesign, scheme: { family: 'pitolli', h: 0.5, N: 2, M: 2 }, compare: { family: 'pitolli', h: 0.5, N: 2, M: 3 } };
-    expect(formatHash(design)).toBe(`${BASE}&compare=family:pitolli,h:0.5,N:2,M:3&closed=1&ends=free&level=auto&pts=0,0;1,0;0.5,0.6666666666666666;1,1;0,1`);
-    expect(formatHash(defaultDesign)).not.toContain('compare');
+    expect(formatLink(design)).toBe(`${BASE}&compare=family:pitolli,h:0.5,N:2,M:3&closed=1&ends=free&level=auto&pts=0,0;1,0;0.5,0.6666666666666666;1,1;0,1`);
+    expect(formatLink(defaultDesign)).not.toContain('compare');
   });
 
   it('reads back every design it writes, side by side or not (fast-check)', () => {
     fc.assert(
       fc.property(fc.oneof(designArb, comparedArb), (design) => {
-        const read = parseHash(formatHash(design));
+        const read = parseDesignLink(formatLink(design));
         expect(read.ok && designsEqual(read.design, design)).toBe(true);
         expect(read.ok && read.warning).toBeFalsy();
       }),
@@ -93,7 +94,7 @@ describe('the share link side by side', () => {
   });
 
   it('opens the design without its compare scheme, and says why, when compare= cannot be read', () => {
-    const read = parseHash(`${BASE}&compare=family:bspline,N:3`);
+    const read = parseDesignLink(`${BASE}&compare=family:bspline,N:3`);
     expect(read.ok).toBe(true);
     if (!read.ok) return;
     expect(read.design.compare).toBeUndefined();
@@ -108,7 +109,7 @@ describe('the share link side by side', () => {
   });
 
   it('refuses a compare scheme that cannot draw the polygon, naming the count it needs', () => {
-    const read = parseHash(`${BASE}&compare=family:bspline,N:4,M:2&closed=0&pts=0,0;1,0;1,1`);
+    const read = parseDesignLink(`${BASE}&compare=family:bspline,N:4,M:2&closed=0&pts=0,0;1,0;1,1`);
     expect(read.ok && read.design.compare).toBe(undefined);
     expect(read.ok && read.warning).toBe(
       'The link’s compare= was not applied, so the design opened in one editor: compare: an open curve with this scheme needs at least 5 control points (at most 5000), got 3.',
@@ -116,7 +117,7 @@ describe('the share link side by side', () => {
   });
 
   it('still refuses a link whose design is broken, whatever compare= says', () => {
-    expect(parseHash('#family=foo&compare=family:bspline,N:3,M:2')).toEqual({ ok: false, error: "unknown family 'foo' (expected bspline, pitolli, gpp, fourpoint or custom)" });
+    expect(parseDesignLink('#family=foo&compare=family:bspline,N:3,M:2')).toEqual({ ok: false, error: "unknown family 'foo' (expected bspline, pitolli, gpp, fourpoint or custom)" });
   });
 });
 

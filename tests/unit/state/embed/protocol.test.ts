@@ -36,7 +36,7 @@ describe('ripplet:set', () => {
     expect(next.design.closed).toBe(false);
     expect(next.design.points).toEqual([[0, 0], [1, 0], [2, 1], [3, 0], [4, 0]]);
     expect(next.history.past).toEqual([start.design]);
-    expect(reduce(next, { type: 'undo' }).design).toBe(start.design);
+    expect(reduce(next, { type: 'history/undo' }).design).toBe(start.design);
   });
 
   it('switches the scheme, taking the parameters given and the family’s own for the rest', () => {

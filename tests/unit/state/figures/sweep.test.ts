@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { initialState } from '../../../../src/state/defaults';
-import { parseLink } from '../../../../src/state/hash';
+import { parseLink } from '../../../../src/state/link/link';
 import { linkOpening } from '../../../../src/state/link/open';
 
 const PTS = 'closed=1&pts=0,0;1,0;1,1;0,1';

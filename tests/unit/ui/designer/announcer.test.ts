@@ -57,7 +57,7 @@ describe('Insert key', () => {
 
   it('answers Insert and I without modifiers, with the index after the focused point', () => {
     const design = { ...defaultDesign, points: square };
-    expect(insertKeyAction(press('Insert'), 1, design)).toEqual({ type: 'insertPoint', index: 2, point: [1, 0.5] });
+    expect(insertKeyAction(press('Insert'), 1, design)).toEqual({ type: 'design/insertPoint', index: 2, point: [1, 0.5] });
     expect(insertKeyAction(press('i'), 0, design)).toMatchObject({ index: 1 });
     expect(insertKeyAction(press('i', { ctrlKey: true }), 0, design)).toBeNull();
     expect(insertKeyAction(press('Delete'), 0, design)).toBeNull();
@@ -67,9 +67,9 @@ describe('Insert key', () => {
 
 describe('historyKey', () => {
   it('reads Ctrl/Cmd+Z as undo and Shift+Ctrl/Cmd+Z or Ctrl+Y as redo', () => {
-    expect(historyKey(press('z', { ctrlKey: true }))).toBe('undo');
-    expect(historyKey(press('Z', { metaKey: true, shiftKey: true }))).toBe('redo');
-    expect(historyKey(press('y', { ctrlKey: true }))).toBe('redo');
+    expect(historyKey(press('z', { ctrlKey: true }))).toBe('history/undo');
+    expect(historyKey(press('Z', { metaKey: true, shiftKey: true }))).toBe('history/redo');
+    expect(historyKey(press('y', { ctrlKey: true }))).toBe('history/redo');
     expect(historyKey(press('z'))).toBeNull();
     expect(historyKey(press('z', { ctrlKey: true, altKey: true }))).toBeNull();
   });

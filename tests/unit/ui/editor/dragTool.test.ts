@@ -22,7 +22,7 @@ describe('dragTransition', () => {
   it('a press on a point selects it, marks history and enters pointing', () => {
     const { state, actions } = run([down(2, [100, 50], [1.5, 2], [1, 2])]);
     expect(state).toEqual({ phase: 'pointing', pointerId: 1, index: 2, origin: [100, 50], offset: [0.5, 0] });
-    expect(actions).toEqual([{ type: 'select', index: 2 }, { type: 'gestureBegin' }]);
+    expect(actions).toEqual([{ type: 'selection/select', index: 2 }, { type: 'history/gestureBegin' }]);
   });
 
   it(`moves of at most ${DRAG_THRESHOLD} px keep pointing and move nothing`, () => {
@@ -32,7 +32,7 @@ describe('dragTransition', () => {
       move([10 + 2.1, 10 + 2.1], [0.21, 0.21]),
     ]);
     expect(state.phase).toBe('pointing');
-    expect(actions.map((a) => a.type)).toEqual(['select', 'gestureBegin']);
+    expect(actions.map((a) => a.type)).toEqual(['selection/select', 'history/gestureBegin']);
   });
 
   it('moving past the threshold enters dragging and moves the point by the pointer, keeping the grab offset', () => {
@@ -43,34 +43,34 @@ describe('dragTransition', () => {
     ]);
     expect(state.phase).toBe('dragging');
     expect(actions.slice(2)).toEqual([
-      { type: 'movePoint', index: 1, point: [1.5, 1] },
-      { type: 'movePoint', index: 1, point: [2, 3] },
+      { type: 'design/movePoint', index: 1, point: [1.5, 1] },
+      { type: 'design/movePoint', index: 1, point: [2, 3] },
     ]);
   });
 
   it('release commits the gesture from dragging and from pointing', () => {
     const dragged = run([down(0, [0, 0], [0, 0], [0, 0]), move([9, 0], [1, 0]), { type: 'up', pointerId: 1 }]);
     expect(dragged.state).toEqual(IDLE);
-    expect(dragged.actions.at(-1)).toEqual({ type: 'gestureCommit' });
+    expect(dragged.actions.at(-1)).toEqual({ type: 'history/gestureCommit' });
     const clicked = run([down(0, [0, 0], [0, 0], [0, 0]), { type: 'up', pointerId: 1 }]);
     expect(clicked.state).toEqual(IDLE);
-    expect(clicked.actions.map((a) => a.type)).toEqual(['select', 'gestureBegin', 'gestureCommit']);
+    expect(clicked.actions.map((a) => a.type)).toEqual(['selection/select', 'history/gestureBegin', 'history/gestureCommit']);
   });
 
   it('Escape cancels the gesture (the point goes back) from pointing and dragging, and then ignores the release', () => {
     for (const moves of [[], [move([50, 0], [5, 0])]]) {
       const { state, actions } = run([down(0, [0, 0], [0, 0], [0, 0]), ...moves, { type: 'escape' }, { type: 'up', pointerId: 1 }]);
       expect(state).toEqual(IDLE);
-      expect(actions.filter((a) => a.type.startsWith('gesture')).map((a) => a.type)).toEqual(['gestureBegin', 'gestureCancel']);
+      expect(actions.filter((a) => a.type.startsWith('history/gesture')).map((a) => a.type)).toEqual(['history/gestureBegin', 'history/gestureCancel']);
     }
   });
 
   it('a lost pointer capture commits, and a capture lost after release does nothing', () => {
     const lost = run([down(0, [0, 0], [0, 0], [0, 0]), move([9, 0], [1, 0]), { type: 'lostCapture', pointerId: 1 }]);
     expect(lost.state).toEqual(IDLE);
-    expect(lost.actions.at(-1)).toEqual({ type: 'gestureCommit' });
+    expect(lost.actions.at(-1)).toEqual({ type: 'history/gestureCommit' });
     const after = run([down(0, [0, 0], [0, 0], [0, 0]), { type: 'up', pointerId: 1 }, { type: 'lostCapture', pointerId: 1 }]);
-    expect(after.actions.filter((a) => a.type === 'gestureCommit')).toHaveLength(1);
+    expect(after.actions.filter((a) => a.type === 'history/gestureCommit')).toHaveLength(1);
   });
 
   it('in idle, moves, releases and Escape do nothing', () => {
@@ -88,7 +88,7 @@ describe('dragTransition', () => {
       { type: 'lostCapture', pointerId: 2 },
     ]);
     expect(state).toMatchObject({ phase: 'pointing', pointerId: 1, index: 0 });
-    expect(actions).toEqual([{ type: 'select', index: 0 }, { type: 'gestureBegin' }]);
+    expect(actions).toEqual([{ type: 'selection/select', index: 0 }, { type: 'history/gestureBegin' }]);
   });
 
   const coordinate = fc.double({ min: -1000, max: 1000, noNaN: true });
@@ -110,13 +110,13 @@ describe('dragTransition', () => {
         for (const e of events) {
           const result = dragTransition(state, e);
           for (const action of result.actions) {
-            if (action.type === 'gestureBegin') {
+            if (action.type === 'history/gestureBegin') {
               expect(open).toBe(false);
               open = true;
-            } else if (action.type === 'gestureCommit' || action.type === 'gestureCancel') {
+            } else if (action.type === 'history/gestureCommit' || action.type === 'history/gestureCancel') {
               expect(open).toBe(true);
               open = false;
-            } else if (action.type === 'movePoint') {
+            } else if (action.type === 'design/movePoint') {
               expect(open).toBe(true);
             }
           }
@@ -133,12 +133,12 @@ describe('dragTransition', () => {
         const from = down(4, [0, 0], start, anchor);
         const events = [from, move([100, 100], far), ...later.map((p) => move([200, 200], p))];
         const { actions } = run(events);
-        const moved = actions.filter((a) => a.type === 'movePoint');
+        const moved = actions.filter((a) => a.type === 'design/movePoint');
         const targets = [far, ...later];
         expect(moved).toHaveLength(targets.length);
         moved.forEach((action, i) => {
           const target = targets[i] as Point;
-          if (action.type !== 'movePoint') throw new Error('unreachable');
+          if (action.type !== 'design/movePoint') throw new Error('unreachable');
           expect(action.index).toBe(4);
           expect(action.point[0]).toBeCloseTo(anchor[0] + target[0] - start[0], 9);
           expect(action.point[1]).toBeCloseTo(anchor[1] + target[1] - start[1], 9);

@@ -22,12 +22,12 @@ describe('the change feed (ripplet:changed, the element’s change event)', () =
 
   it('reports a committed change, and a burst of them at most every 100 ms, the last one always', () => {
     const { store, heard } = start();
-    store.dispatch({ type: 'setParam', name: 'h', value: 0.25 });
+    store.dispatch({ type: 'design/setParam', name: 'h', value: 0.25 });
     vi.advanceTimersByTime(0);
     expect(heard.map((s) => s.design.scheme)).toMatchObject([{ h: 0.25 }]);
     // Ten slider steps 10 ms apart: one report 100 ms after the first report, with the last value.
     for (let i = 1; i <= 10; i++) {
-      store.dispatch({ type: 'setParam', name: 'h', value: 0.25 + i / 100 });
+      store.dispatch({ type: 'design/setParam', name: 'h', value: 0.25 + i / 100 });
       vi.advanceTimersByTime(10);
     }
     expect(heard).toHaveLength(2);
@@ -38,13 +38,13 @@ describe('the change feed (ripplet:changed, the element’s change event)', () =
 
   it('says nothing during a drag, and once when it ends', () => {
     const { store, heard } = start();
-    store.dispatch({ type: 'gestureBegin' });
+    store.dispatch({ type: 'history/gestureBegin' });
     for (let i = 1; i <= 20; i++) {
-      store.dispatch({ type: 'movePoint', index: 0, point: [i / 10, 0] });
+      store.dispatch({ type: 'design/movePoint', index: 0, point: [i / 10, 0] });
       vi.advanceTimersByTime(50);
     }
     expect(heard).toEqual([]);
-    store.dispatch({ type: 'gestureCommit' });
+    store.dispatch({ type: 'history/gestureCommit' });
     vi.advanceTimersByTime(200);
     expect(heard).toHaveLength(1);
     expect(heard[0]!.design.points[0]).toEqual([2, 0]);
@@ -52,17 +52,17 @@ describe('the change feed (ripplet:changed, the element’s change event)', () =
 
   it('does not report a change that an undo took back before it was due, nor a drag that ended where it began', () => {
     const { store, heard } = start();
-    store.dispatch({ type: 'setParam', name: 'h', value: 0.25 });
+    store.dispatch({ type: 'design/setParam', name: 'h', value: 0.25 });
     vi.advanceTimersByTime(0);
-    store.dispatch({ type: 'setParam', name: 'h', value: 0.3 });
-    store.dispatch({ type: 'undo' });
+    store.dispatch({ type: 'design/setParam', name: 'h', value: 0.3 });
+    store.dispatch({ type: 'history/undo' });
     vi.advanceTimersByTime(200);
     expect(heard).toHaveLength(1);
     const at = store.getState().design.points[0]!;
-    store.dispatch({ type: 'gestureBegin' });
-    store.dispatch({ type: 'movePoint', index: 0, point: [9, 9] });
-    store.dispatch({ type: 'movePoint', index: 0, point: at });
-    store.dispatch({ type: 'gestureCommit' });
+    store.dispatch({ type: 'history/gestureBegin' });
+    store.dispatch({ type: 'design/movePoint', index: 0, point: [9, 9] });
+    store.dispatch({ type: 'design/movePoint', index: 0, point: at });
+    store.dispatch({ type: 'history/gestureCommit' });
     vi.advanceTimersByTime(200);
     expect(heard).toHaveLength(1);
   });

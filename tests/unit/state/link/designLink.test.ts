@@ -1,33 +1,35 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { defaultDesign } from '../../../src/state/defaults';
-import { designsEqual } from '../../../src/state/design';
-import { formatHash, MAX_SWEEP, parseHash, parseLink } from '../../../src/state/hash';
-import type { Design } from '../../../src/state/types';
-import { designArb } from './arbitraries';
+import { defaultDesign } from '../../../../src/state/defaults';
+import { designsEqual } from '../../../../src/state/design';
+import { formatLink, parseLink } from '../../../../src/state/link/link';
+import { MAX_SWEEP } from '../../../../src/state/link/sweepKey';
+import { parseDesignLink } from '../../../../src/state/link/designLink';
+import type { Design } from '../../../../src/state/types';
+import { designArb } from '../arbitraries';
 
 const errorOf = (hash: string): string => {
-  const result = parseHash(hash);
+  const result = parseDesignLink(hash);
   return result.ok ? 'ok' : result.error;
 };
 
 const BASE = '#family=pitolli&h=0.5&N=2&M=3';
 
-describe('parseHash', () => {
+describe('parseDesignLink', () => {
   it('reads the example link, taking defaults for ends and level', () => {
-    expect(parseHash('#family=pitolli&h=0.5&N=2&M=3&closed=1&pts=0,0;1,0;0.5,0.6667;1,1;0,1')).toEqual({
+    expect(parseDesignLink('#family=pitolli&h=0.5&N=2&M=3&closed=1&pts=0,0;1,0;0.5,0.6667;1,1;0,1')).toEqual({
       ok: true,
       design: { scheme: { family: 'pitolli', h: 0.5, N: 2, M: 3 }, points: [[0, 0], [1, 0], [0.5, 0.6667], [1, 1], [0, 1]], closed: true, ends: 'free', level: 'auto' },
     });
   });
 
   it('takes the paper’s Π_c when pts is missing, and closed=1', () => {
-    const result = parseHash(BASE);
+    const result = parseDesignLink(BASE);
     expect(result.ok && designsEqual(result.design, defaultDesign)).toBe(true);
   });
 
   it('tolerates a missing #, spaces, + for space and %-encoding', () => {
-    const result = parseHash(' family = gpp & m = 3 & h=%34 & level=%203 & ends=interpolate & closed=0 & pts=0,0;+1,%201;2,0;3,1; ');
+    const result = parseDesignLink(' family = gpp & m = 3 & h=%34 & level=%203 & ends=interpolate & closed=0 & pts=0,0;+1,%201;2,0;3,1; ');
     expect(result).toEqual({
       ok: true,
       design: { scheme: { family: 'gpp', m: 3, h: 4 }, points: [[0, 0], [1, 1], [2, 0], [3, 1]], closed: false, ends: 'interpolate', level: 3 },
@@ -63,28 +65,28 @@ describe('parseHash', () => {
   });
 
   it('reads -0 as 0', () => {
-    const result = parseHash(`${BASE}&pts=-0,0;1,-0`);
+    const result = parseDesignLink(`${BASE}&pts=-0,0;1,-0`);
     expect(result.ok && Object.is(result.design.points[0]![0], 0) && Object.is(result.design.points[1]![1], 0)).toBe(true);
   });
 });
 
-describe('formatHash', () => {
+describe('formatLink', () => {
   it('writes the default design in the documented order, with the exact 2/3', () => {
-    expect(formatHash(defaultDesign)).toBe('#family=pitolli&h=0.5&N=2&M=3&closed=1&ends=free&level=auto&pts=0,0;1,0;0.5,0.6666666666666666;1,1;0,1');
+    expect(formatLink(defaultDesign)).toBe('#family=pitolli&h=0.5&N=2&M=3&closed=1&ends=free&level=auto&pts=0,0;1,0;0.5,0.6666666666666666;1,1;0,1');
   });
 
   it('writes GPP l only for the k = 4 family, and −0 as 0', () => {
     const design: Design = { ...defaultDesign, scheme: { family: 'gpp', m: 4, h: 4, l: 2 }, points: [[-0, 1]], closed: false, level: 5 };
-    expect(formatHash(design)).toBe('#family=gpp&m=4&h=4&l=2&closed=0&ends=free&level=5&pts=0,1');
+    expect(formatLink(design)).toBe('#family=gpp&m=4&h=4&l=2&closed=0&ends=free&level=5&pts=0,1');
   });
 
-  it('round-trips exactly: parseHash(formatHash(d)) is d for every valid design (property)', () => {
+  it('round-trips exactly: parseDesignLink(formatLink(d)) is d for every valid design (property)', () => {
     fc.assert(
       fc.property(designArb, (design) => {
-        const result = parseHash(formatHash(design));
+        const result = parseDesignLink(formatLink(design));
         if (!result.ok) throw new Error(result.error);
         expect(designsEqual(result.design, design)).toBe(true);
-        expect(formatHash(result.design)).toBe(formatHash(design));
+        expect(formatLink(result.design)).toBe(formatLink(design));
       }),
       { numRuns: 300 },
     );
@@ -92,12 +94,12 @@ describe('formatHash', () => {
 });
 
 describe('share link lessons keys', () => {
-  it('parseLink(formatHash(d, { fig, sweep })) gives back d, the figure and the sweep (property)', () => {
+  it('parseLink(formatLink(d, { fig, sweep })) gives back d, the figure and the sweep (property)', () => {
     const figureArb = fc.option(fc.constantFrom('pitolli-1', 'pitolli-6/right', 'gpp-2'), { nil: undefined });
     const sweepArb = fc.option(fc.array(fc.double({ min: -2, max: 8, noNaN: true }), { minLength: 1, maxLength: MAX_SWEEP }), { nil: undefined });
     fc.assert(
       fc.property(designArb, figureArb, sweepArb, (design, fig, sweep) => {
-        const result = parseLink(formatHash(design, { fig, sweep }));
+        const result = parseLink(formatLink(design, { fig, sweep }));
         if (!result.ok) throw new Error(result.error);
         expect(designsEqual(result.design, design)).toBe(true);
         expect(result.extras.fig).toBe(fig);
@@ -107,10 +109,10 @@ describe('share link lessons keys', () => {
     );
   });
 
-  it('formatHash appends fig and sweep after the design keys; parseHash reads such a link as its design', () => {
-    const hash = formatHash(defaultDesign, { fig: 'pitolli-4', sweep: [0.25, 0.5] });
+  it('formatLink appends fig and sweep after the design keys; parseDesignLink reads such a link as its design', () => {
+    const hash = formatLink(defaultDesign, { fig: 'pitolli-4', sweep: [0.25, 0.5] });
     expect(hash.endsWith('&pts=0,0;1,0;0.5,0.6666666666666666;1,1;0,1&fig=pitolli-4&sweep=0.25,0.5')).toBe(true);
-    const result = parseHash(hash);
+    const result = parseDesignLink(hash);
     expect(result.ok && designsEqual(result.design, defaultDesign)).toBe(true);
   });
 
