@@ -41,6 +41,15 @@ export async function controlBoxes(page: Page): Promise<Box[]> {
         const ring = parseFloat(getComputedStyle(element.closest('svg')!.querySelector('.handle-ring')!).r);
         r = new DOMRect(r.x + r.width / 2 - ring, r.y + r.height / 2 - ring, 2 * ring, 2 * ring);
       }
+      // A control scrolled out of a column that scrolls on its own is out of sight, not under its neighbour: count
+      // only the part its scrolling ancestors show.
+      for (let up = element.parentElement; up; up = up.parentElement) {
+        if (!/(auto|scroll|hidden|clip)/.test(getComputedStyle(up).overflowY) || up === document.body || up === document.documentElement) continue;
+        const c = up.getBoundingClientRect();
+        const left = Math.max(r.left, c.left);
+        const top = Math.max(r.top, c.top);
+        r = new DOMRect(left, top, Math.min(r.right, c.right) - left, Math.min(r.bottom, c.bottom) - top);
+      }
       if (r.width <= 1 || r.height <= 1) continue;
       const name = element.getAttribute('aria-label') ?? element.textContent?.trim().slice(0, 30) ?? element.tagName;
       boxes.push({ name: `${element.tagName.toLowerCase()} "${name}"`, x: r.x + scrollX, y: r.y + scrollY, width: r.width, height: r.height });

@@ -19,30 +19,32 @@ const handlesHit = (page: Page): Promise<boolean[]> =>
     }),
   );
 
-test('a drag that starts on a control point under a notice moves the point; the notice keeps its Dismiss button', async ({ page }) => {
-  // The Listen strip moved the drawing, so the warning no longer covers point 2: the scene must be set up anew (stop 30).
-  test.fixme(true, 'the scene no longer puts point 2 under the notice since the non-visual strip, stop 30');
-  await page.setViewportSize({ width: 1280, height: 800 });
-  await openApp(page, WARNING_LINK);
-  const notice = notices(page).first();
-  await expect(notice).toContainText("'pitolli-99', which does not exist");
-  // At this size the notice stands over point 2 (1, 0): the case that failed.
-  const under = (await notice.boundingBox())!;
-  const point = (await controlPoint(page, 2).boundingBox())!;
-  const [x, y] = [point.x + point.width / 2, point.y + point.height / 2];
-  expect(x > under.x && x < under.x + under.width && y > under.y && y < under.y + under.height, 'point 2 lies under the notice').toBe(true);
-  expect(await handlesHit(page)).toEqual([true, true, true, true, true]);
+for (const viewport of [{ width: 1280, height: 720 }, { width: 1280, height: 800 }, { width: 820, height: 1180 }, { width: 390, height: 844 }]) {
+  test(`at ${viewport.width} × ${viewport.height} a warning stands clear of the drawing: every point can be hit and dragged, and the notice keeps its Dismiss button`, async ({ page }) => {
+    await page.setViewportSize(viewport);
+    await openApp(page, WARNING_LINK);
+    const notice = notices(page).first();
+    await expect(notice).toContainText("'pitolli-99', which does not exist");
+    const under = (await notice.boundingBox())!;
+    const drawing = (await page.locator('svg[aria-label="Curve editor"]').boundingBox())!;
+    const apart = under.y >= drawing.y + drawing.height || under.y + under.height <= drawing.y
+      || under.x >= drawing.x + drawing.width || under.x + under.width <= drawing.x;
+    expect(apart, `the notice ${JSON.stringify(under)} is clear of the drawing ${JSON.stringify(drawing)}`).toBe(true);
+    expect(await handlesHit(page)).toEqual([true, true, true, true, true]);
 
-  const before = (await hashParams(page)).get('pts');
-  await page.mouse.move(x, y);
-  await page.mouse.down();
-  await page.mouse.move(x - 60, y - 80, { steps: 5 });
-  await page.mouse.up();
-  await expect.poll(async () => (await hashParams(page)).get('pts')).not.toBe(before);
-  await expect(notice).toBeVisible();
-  await notice.getByRole('button', { name: 'Dismiss' }).click();
-  await expect(notices(page)).toHaveCount(0);
-});
+    const point = (await controlPoint(page, 2).boundingBox())!;
+    const [x, y] = [point.x + point.width / 2, point.y + point.height / 2];
+    const before = (await hashParams(page)).get('pts');
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    await page.mouse.move(x - 60, y - 80, { steps: 5 });
+    await page.mouse.up();
+    await expect.poll(async () => (await hashParams(page)).get('pts')).not.toBe(before);
+    await expect(notice).toBeVisible();
+    await notice.getByRole('button', { name: 'Dismiss' }).click();
+    await expect(notices(page)).toHaveCount(0);
+  });
+}
 
 test('"x was not changed" goes when x is next changed, and not before', async ({ page }) => {
   await openApp(page);

@@ -10,9 +10,6 @@ for (const viewport of WIDTHS) {
     test.use({ viewport });
 
     test('nothing scrolls sideways and no control or chart overlaps another', async ({ page }) => {
-      // Known since stop 30's merges: the Listen strip under the editor meets the control points at 320 px, and the
-      // Details tabs overlap at 1280 × 800 (closing note of stop 30). Fix the layout, then remove this line.
-      test.fixme(viewport.width === 320 || viewport.width === 1280, 'layout regression from the non-visual strip, stop 30');
       await openApp(page);
       await expect(page.locator('svg[aria-label="Mask coefficients"] rect').first()).toBeAttached();
       expect(await horizontalOverflow(page), 'the page is wider than the window').toBeLessThanOrEqual(0);
