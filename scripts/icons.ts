@@ -40,6 +40,10 @@ function iconSvg(size: number, inset: number, rounded: boolean): string {
 }
 
 const outputs: { file: string; size: number; inset: number; rounded: boolean }[] = [
+  // The page's favicon is a PNG: Chromium draws an SVG favicon again on the page's main thread whenever the
+  // link in the address bar changes, which the app does on every edit.
+  { file: 'icon-32.png', size: 32, inset: 0, rounded: true },
+  { file: 'icon-48.png', size: 48, inset: 0, rounded: true },
   { file: 'icon-192.png', size: 192, inset: 0, rounded: true },
   { file: 'icon-512.png', size: 512, inset: 0, rounded: true },
   { file: 'icon-maskable-512.png', size: 512, inset: 0.1, rounded: false },
