@@ -1,6 +1,6 @@
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
-import { DEFAULT_HASH, controlPoint, hashParams, openApp } from './app';
+import { DEFAULT_HASH, controlPoint, hashParams, openApp, settled } from './app';
 
 /** Notices never take the drawing: the pointer goes through them, errors go when their control next succeeds, info leaves. */
 
@@ -83,12 +83,14 @@ test('in an 800 × 450 embed a notice changes nothing of the layout', async ({ p
   await openApp(page, '#fig=pitolli-6&embed=1');
   const editors = () => page.locator('svg.editor-canvas').evaluateAll((svgs) => svgs.map((svg) => { const r = svg.getBoundingClientRect(); return [Math.round(r.x), Math.round(r.y), Math.round(r.width), Math.round(r.height)]; }));
   await expect.poll(async () => (await editors()).length).toBe(2);
+  await settled(page);
   const before = await editors();
   expect(before[0]![3]).toBeGreaterThan(150);
   const hash = await page.evaluate(() => location.hash);
   // A link that cannot be read: an error notice, and the design and its figure stay as they were.
   await page.evaluate((h) => { location.hash = h.replace(/(^|&|#)h=[^&]*/, '$1h=abc'); }, hash);
-  await expect(notices(page)).toHaveCount(1);
+  await expect(page.getByRole('alert').filter({ hasText: "h must be a finite number, got 'abc'" })).toBeVisible();
+  await expect(page.locator('.notice:visible')).toHaveCount(1);
   expect(await editors()).toEqual(before);
   expect(await handlesHit(page)).toEqual([true, true, true, true, true]);
 });
