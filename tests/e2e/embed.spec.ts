@@ -1,6 +1,6 @@
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
-import { DEFAULT_HASH, openApp } from './app';
+import { DEFAULT_HASH, openApp, settled } from './app';
 import { iframe, startHostSite, type HostSite } from './hostPage';
 
 /** Waits until the framed app has written its design (the link, and with it the autosave): after that a storage fault would show. */
@@ -86,4 +86,28 @@ test('Embed copies an <iframe> snippet of the current design, which shows that d
   await expect(frame.getByRole('slider', { name: 'h', exact: true })).toHaveValue('0.75');
   await expect(frame.getByRole('toolbar')).toBeHidden();
   await embedded.close();
+});
+
+test.describe('an embed opens in its own layout', () => {
+  for (const viewport of [{ width: 800, height: 450 }, { width: 560, height: 315 }]) {
+    for (const hash of [`${DEFAULT_HASH}&embed=1`, '#fig=pitolli-6&embed=1']) {
+      test(`${hash.slice(-24)} at ${viewport.width} × ${viewport.height}: the page never shows the toolbar first (layout shift under 0.1, Web Vitals' good)`, async ({ page }) => {
+        await page.setViewportSize(viewport);
+        await page.addInitScript(() => {
+          const shifts: number[] = [];
+          (window as unknown as { shifts: number[] }).shifts = shifts;
+          new PerformanceObserver((list) => {
+            for (const entry of list.getEntries()) shifts.push((entry as unknown as { value: number }).value);
+          }).observe({ type: 'layout-shift', buffered: true });
+        });
+        await openApp(page, hash);
+        // The last parts to arrive: the legend, and the Listen strip (shown or not, it is built in either case).
+        await expect(page.locator('.editor-legend li').first()).toBeVisible();
+        await expect(page.locator('.nonvisual-strip').first()).toBeAttached();
+        await settled(page);
+        const total = await page.evaluate(() => (window as unknown as { shifts: number[] }).shifts.reduce((a, b) => a + b, 0));
+        expect(total, 'cumulative layout shift of the embed while it loads').toBeLessThan(0.1);
+      });
+    }
+  }
 });

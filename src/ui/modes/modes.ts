@@ -25,12 +25,18 @@ export function createModes(layout: Layout, options: { readonly dispatch: Dispat
   const group = createModeButtons(layout.toolbar, { getState, notify, present: (event) => present.enter(event) });
   const embedLink = createEmbedLink(layout.controls);
   const embedSides = createEmbedSides(layout.app, layout.stage.parentElement!);
+  const markModes = (state: AppState): void => {
+    setAttr(layout.app, 'data-present', state.view.present ? '' : null);
+    setAttr(layout.app.ownerDocument.documentElement, 'data-present', state.view.present ? '' : null);
+    setAttr(layout.app, 'data-embed', state.view.embed ? '' : null);
+  };
+  // Now, not in the first frame: that frame may stop before this view, and a page painted once in the wrong
+  // mode shifts its whole layout (an embed first showed the toolbar).
+  markModes(getState());
   return {
     buttonGroups: { toolbar: group, present: present.bar },
     render(state) {
-      setAttr(layout.app, 'data-present', state.view.present ? '' : null);
-      setAttr(layout.app.ownerDocument.documentElement, 'data-present', state.view.present ? '' : null);
-      setAttr(layout.app, 'data-embed', state.view.embed ? '' : null);
+      markModes(state);
       present.render(state);
       embedLink.render(state);
       embedSides.render(state);
