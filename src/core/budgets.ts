@@ -42,3 +42,21 @@ export const SYNC_MS = 4;
 export const SYNC_ALWAYS_VALUES = 2 ** 15;
 /** Frames the compute rate is the median of: one slow frame (a first run, a pre-emption) moves it not at all. */
 export const RATE_SAMPLES = 5;
+
+/*
+ * Lessons (docs/lessons.md): enough for a lecture, small enough for a link. A packed lesson link is at most
+ * MAX_LESSON_LINK characters (browsers and chat programs cut longer links); what it unpacks to, and a lesson file,
+ * are capped before they are parsed, so that a crafted link or file (a deflate bomb) cannot hang the tab.
+ */
+export const MAX_LESSON_STEPS = 40;
+export const MAX_LESSON_TEXT = 4000;
+export const MAX_LESSON_TITLE = 120;
+export const MAX_LESSON_HINTS = 5;
+export const MAX_LESSON_CHECKS = 4;
+export const MAX_LESSON_LINK = 16_000;
+/** Most bytes of JSON a packed lesson may unpack to; decompression stops there. */
+export const MAX_LESSON_UNPACKED_BYTES = 2 ** 21;
+/** Largest lesson file Import lesson reads. */
+export const MAX_LESSON_FILE_BYTES = 2 ** 23;
+/** Longest stem of an exported lesson's file name (its title, in lower case). */
+export const MAX_LESSON_FILE_STEM = 60;

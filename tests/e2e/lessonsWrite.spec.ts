@@ -168,6 +168,7 @@ test('a lesson too long for a link says so and offers Export lesson; Import less
 });
 
 test('a damaged lesson link is refused with a message, and the design shown stays', async ({ page }) => {
+  test.slow();
   await openApp(page);
   expect(await setSlider(page, 'h', 0.25)).toBe(0.25);
   await expect.poll(async () => (await hashParams(page)).get('h')).toBe('0.25');
@@ -180,11 +181,15 @@ test('a damaged lesson link is refused with a message, and the design shown stay
   await expect(player(page)).toBeHidden();
   await expect.poll(async () => (await hashParams(page)).get('h')).toBe('0.25');
 
-  // Opened as a fresh page too: the message, and no lesson. Known since stop 30's merges: the start-up refusal's
-  // message is not shown (closing note of stop 30); the lesson is refused all the same.
-  test.fixme(true, 'a damaged packed lesson at start-up shows no message since stop 30');
-  await page.goto('./#lesson=1.AAAAAAAAAAAA&step=1');
-  await page.reload();
-  await expect(page.getByRole('alert')).toContainText('The lesson link was not opened: the packed lesson does not decompress');
-  await expect(player(page)).toBeHidden();
+  // Opened as a fresh page too (a new tab of the same browser, whose autosave holds h = 0.25): the message, no
+  // lesson, and the autosaved design.
+  await expect.poll(() => page.evaluate(() => localStorage.getItem('ripplet/autosave') ?? '')).toContain('0.25');
+  const fresh = await page.context().newPage();
+  await fresh.goto('./#lesson=1.AAAAAAAAAAAA&step=1');
+  await expect(fresh.getByRole('alert')).toContainText('The lesson link was not opened: the packed lesson does not decompress');
+  await expect(fresh.getByRole('alert')).toContainText('The design stays as it was.');
+  await expect(player(fresh)).toBeHidden();
+  await expect.poll(async () => (await state(fresh)).scheme).toMatchObject({ family: 'pitolli', h: 0.25 });
+  expect((await hashParams(fresh)).get('lesson')).toBeNull();
+  await fresh.close();
 });

@@ -1,3 +1,4 @@
+import { MAX_LESSON_LINK, MAX_LESSON_UNPACKED_BYTES } from '../../core/budgets';
 import { clause } from '../messages';
 import type { Result } from '../result';
 import type { Lesson } from './lesson';
@@ -7,9 +8,6 @@ import { validateLesson } from './schema';
  * A whole lesson in a link, with no server: its JSON, compressed with CompressionStream('deflate-raw'), in base64url
  * (RFC 4648 §5, no padding). The link's lesson= key puts the codec's version in front (lessonKeys.ts: 1.…).
  */
-
-/** Longest packed lesson a link carries: browsers and chat programs cut longer links. */
-export const MAX_PACKED_LENGTH = 16_000;
 
 const ALPHABET = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_';
 
@@ -48,6 +46,30 @@ async function through(bytes: Uint8Array, stream: GenericTransformStream): Promi
   return new Uint8Array(await response.arrayBuffer());
 }
 
+/** What a packed lesson decompresses to, read no further than `max` bytes: null past it (a deflate bomb, or a lesson too large). */
+async function inflate(bytes: Uint8Array, max: number): Promise<Uint8Array | null> {
+  const reader = new Blob([bytes as BlobPart]).stream().pipeThrough(new DecompressionStream('deflate-raw')).getReader();
+  const parts: Uint8Array[] = [];
+  let size = 0;
+  for (;;) {
+    const { done, value } = await reader.read();
+    if (done) break;
+    size += value.length;
+    if (size > max) {
+      await reader.cancel();
+      return null;
+    }
+    parts.push(value);
+  }
+  const out = new Uint8Array(size);
+  let at = 0;
+  for (const part of parts) {
+    out.set(part, at);
+    at += part.length;
+  }
+  return out;
+}
+
 /** The lesson packed for a link (without the version prefix). */
 export async function packLesson(lesson: Lesson): Promise<string> {
   const json = new TextEncoder().encode(JSON.stringify(lesson));
@@ -56,12 +78,14 @@ export async function packLesson(lesson: Lesson): Promise<string> {
 
 /** The lesson a packed text holds, or what is wrong with it, in the words a damaged link deserves. */
 export async function unpackLesson(text: string): Promise<Result<{ readonly lesson: Lesson }>> {
-  if (text.length > MAX_PACKED_LENGTH) return { ok: false, error: `the packed lesson is ${text.length} characters long; at most ${MAX_PACKED_LENGTH}` };
+  if (text.length > MAX_LESSON_LINK) return { ok: false, error: `the packed lesson is ${text.length} characters long; at most ${MAX_LESSON_LINK}` };
   const bytes = fromBase64Url(text);
   if (bytes === null) return { ok: false, error: 'the packed lesson is not base64url (a damaged or truncated link?)' };
   let json: string;
   try {
-    json = new TextDecoder('utf-8', { fatal: true }).decode(await through(bytes, new DecompressionStream('deflate-raw')));
+    const inflated = await inflate(bytes, MAX_LESSON_UNPACKED_BYTES);
+    if (inflated === null) return { ok: false, error: `the packed lesson unpacks to more than ${MAX_LESSON_UNPACKED_BYTES} bytes` };
+    json = new TextDecoder('utf-8', { fatal: true }).decode(inflated);
   } catch {
     return { ok: false, error: 'the packed lesson does not decompress (a damaged or truncated link?)' };
   }

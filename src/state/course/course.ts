@@ -3,7 +3,8 @@ import { clause } from '../messages';
 import { addNotice } from '../notices';
 import type { Action, AppState } from '../types';
 import { initialCourse, type CourseState } from './courseState';
-import { MAX_STEPS, sameRef, type Lesson, type LessonRef, type LessonStep } from './lesson';
+import { MAX_LESSON_STEPS as MAX_STEPS } from '../../core/budgets';
+import { sameRef, type Lesson, type LessonRef, type LessonStep } from './lesson';
 import { recordStepState, stepOpening } from './stepState';
 
 export { initialCourse, type CourseState };
@@ -57,6 +58,13 @@ function openStep(state: AppState, step: number, reduce: Reduce): AppState {
   return withCourse(next, { step: index, hints: 0 });
 }
 
+/** A link's step= past the lesson's end shows the last step, and says so. */
+function missingStep(state: AppState, lesson: Lesson, step: number): AppState {
+  if (step < lesson.steps.length || lesson.steps.length === 0) return state;
+  const text = t('course.stepMissing', { count: lesson.steps.length, step: Math.floor(step) + 1 });
+  return { ...state, notices: addNotice(state.notices, 'warning', text, 'course') };
+}
+
 /** A written lesson changed: it is no longer what its packed link says, until the loader packs it again. */
 function edited(state: AppState, lesson: Lesson, step = state.course.step): AppState {
   return withCourse(state, { lesson, ref: null, step: Math.min(Math.max(0, step), Math.max(0, lesson.steps.length - 1)) });
@@ -80,11 +88,11 @@ export function reduceCourse(state: AppState, action: CourseAction, reduce: Redu
       if (course.request !== null) return withCourse(state, { request: { ...course.request, step: Math.max(0, Math.floor(action.step)) } });
       if (lesson === null || lesson.steps.length === 0) return state;
       const step = clampStep(lesson, action.step);
-      return step === course.step ? state : withCourse(state, { step, hints: 0 });
+      return missingStep(step === course.step ? state : withCourse(state, { step, hints: 0 }), lesson, action.step);
     }
     case 'course/loaded': {
       const loaded = withCourse(state, { lesson: action.lesson, ref: action.ref, request: null, editing: false, hints: 0, step: clampStep(action.lesson, action.step) });
-      return action.open ? openStep(loaded, action.step, reduce) : loaded;
+      return missingStep(action.open ? openStep(loaded, action.step, reduce) : loaded, action.lesson, action.step);
     }
     case 'course/failed':
       return { ...withCourse(state, { request: null }), notices: addNotice(state.notices, 'error', action.error, 'course') };

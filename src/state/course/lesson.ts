@@ -8,13 +8,6 @@
 /** The format's name and version, the first key of a lesson file. */
 export const LESSON_FORMAT = 'ripplet-lesson/1';
 
-/** Most steps a lesson may hold, and the longest texts: enough for a lecture, small enough for a link. */
-export const MAX_STEPS = 40;
-export const MAX_TEXT = 4000;
-export const MAX_TITLE = 120;
-export const MAX_HINTS = 5;
-export const MAX_CHECKS = 4;
-
 /** One named predicate of the documented list (checks.ts), with its arguments. */
 export interface CheckSpec {
   readonly check: string;

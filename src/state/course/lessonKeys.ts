@@ -1,3 +1,4 @@
+import { t } from '../../i18n/catalog';
 import { defaultDesign } from '../defaults';
 import type { ExtraKey } from '../link/extraKey';
 import { readError, readOk } from '../link/read';
@@ -14,8 +15,8 @@ export const lessonKey: ExtraKey<LessonRef> = {
   read(text) {
     if ((BUILTIN_LESSON_IDS as readonly string[]).includes(text)) return readOk({ kind: 'builtin', id: text });
     if (PACKED.test(text)) return readOk({ kind: 'packed', text: text.slice(PACKED_PREFIX.length) });
-    if (text.startsWith(PACKED_PREFIX)) return readError('lesson: the packed lesson holds a character that base64url does not use (a damaged or truncated link?)');
-    return readError(`lesson must be a built-in lesson (${BUILTIN_LESSON_IDS.join(', ')}) or a packed lesson 1.…, got ${quoted(text)}`);
+    if (text.startsWith(PACKED_PREFIX)) return readError(t('course.link.packed'));
+    return readError(t('course.link.lesson', { ids: BUILTIN_LESSON_IDS.join(', '), got: quoted(text) }));
   },
   write: (ref) => (ref.kind === 'builtin' ? ref.id : `${PACKED_PREFIX}${ref.text}`),
   current: (state) => state.course.request?.ref ?? state.course.ref ?? undefined,
@@ -28,7 +29,7 @@ export const lessonKey: ExtraKey<LessonRef> = {
 export const stepKey: ExtraKey<number> = {
   read(text) {
     const step = /^[1-9][0-9]{0,2}$/.test(text) ? Number(text) : NaN;
-    return Number.isInteger(step) ? readOk(step) : readError(`step must be a whole number from 1, got ${quoted(text)}`);
+    return Number.isInteger(step) ? readOk(step) : readError(t('course.link.step', { got: quoted(text) }));
   },
   write: (step) => String(step),
   current: (state) => (state.course.request !== null ? state.course.request.step + 1 : state.course.lesson !== null && state.course.ref !== null ? state.course.step + 1 : undefined),

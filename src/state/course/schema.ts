@@ -2,7 +2,8 @@ import * as v from 'valibot';
 import { issueText, PARSE_CONFIG } from '../messages';
 import type { Result } from '../result';
 import { checkArgsError } from './checks';
-import { LESSON_FORMAT, MAX_CHECKS, MAX_HINTS, MAX_STEPS, MAX_TEXT, MAX_TITLE, type Lesson } from './lesson';
+import { MAX_LESSON_CHECKS as MAX_CHECKS, MAX_LESSON_FILE_BYTES, MAX_LESSON_HINTS as MAX_HINTS, MAX_LESSON_STEPS as MAX_STEPS, MAX_LESSON_TEXT as MAX_TEXT, MAX_LESSON_TITLE as MAX_TITLE } from '../../core/budgets';
+import { LESSON_FORMAT, type Lesson } from './lesson';
 import { stepStateError } from './stepState';
 
 const text = (name: string, max: number) =>
@@ -73,6 +74,7 @@ export function validateLesson(value: unknown): Result<{ readonly lesson: Lesson
 
 /** A lesson read from the text of a file. */
 export function readLessonText(textValue: string): Result<{ readonly lesson: Lesson }> {
+  if (textValue.length > MAX_LESSON_FILE_BYTES) return { ok: false, error: `the file is ${textValue.length} characters long; a lesson is at most ${MAX_LESSON_FILE_BYTES}` };
   let value: unknown;
   try {
     value = JSON.parse(textValue);

@@ -1,3 +1,4 @@
+import { MAX_LESSON_STEPS } from '../../core/budgets';
 import { t } from '../../i18n/catalog';
 import type { Lesson } from '../../state/course/lesson';
 import type { AppState } from '../../state/types';
@@ -105,7 +106,7 @@ export function createLessonEditor(container: HTMLElement, options: { readonly d
       form.render(lesson.steps[step] ?? null);
       setFlag(copyButton, 'disabled', lesson.steps.length === 0);
       setFlag(record, 'disabled', lesson.steps.length === 0);
-      setFlag(add, 'disabled', lesson.steps.length >= 40);
+      setFlag(add, 'disabled', lesson.steps.length >= MAX_LESSON_STEPS);
     },
   };
 }

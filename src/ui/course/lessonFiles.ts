@@ -1,3 +1,4 @@
+import { MAX_LESSON_FILE_BYTES, MAX_LESSON_FILE_STEM } from '../../core/budgets';
 import { t } from '../../i18n/catalog';
 import { clause } from '../../state/messages';
 import { lessonJson, readLessonText } from '../../state/course/schema';
@@ -7,7 +8,7 @@ import type { Dispatch } from '../view';
 
 /** The file name of an exported lesson: its title in lower case, words joined by '-'. */
 export function lessonFileName(lesson: Lesson): string {
-  const stem = lesson.title.toLowerCase().normalize('NFKD').replace(/[^a-z0-9]+/g, '-').replace(/^-|-$/g, '').slice(0, 60);
+  const stem = lesson.title.toLowerCase().normalize('NFKD').replace(/[^a-z0-9]+/g, '-').replace(/^-|-$/g, '').slice(0, MAX_LESSON_FILE_STEM);
   return `${stem === '' ? 'lesson' : stem}.lesson.json`;
 }
 
@@ -31,6 +32,9 @@ export function createLessonImport(parent: HTMLElement, dispatch: Dispatch): () 
     input.value = '';
     if (file === undefined) return;
     const name = `'${file.name}'`;
+    if (file.size > MAX_LESSON_FILE_BYTES) {
+      return dispatch({ type: 'notices/notify', kind: 'error', text: t('course.importFailed', { file: name, reason: t('course.fileTooLarge', { size: file.size, max: MAX_LESSON_FILE_BYTES }) }) });
+    }
     file.text().then(
       (text) => {
         const read = readLessonText(text);

@@ -1,5 +1,6 @@
 import { BUILTIN_LESSONS } from '../../state/course/builtin/index';
-import { MAX_PACKED_LENGTH, packLesson, unpackLesson } from '../../state/course/codec';
+import { MAX_LESSON_LINK as MAX_PACKED_LENGTH } from '../../core/budgets';
+import { packLesson, unpackLesson } from '../../state/course/codec';
 import type { Lesson, LessonRef } from '../../state/course/lesson';
 import { PACKED_PREFIX } from '../../state/course/lessonKeys';
 import type { Result } from '../../state/result';

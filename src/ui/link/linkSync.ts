@@ -21,10 +21,15 @@ import { t } from '../../i18n/catalog';
 /** The cause of the notice that a pasted link was not opened: the next link that opens takes it away. */
 const LINK_CAUSE = 'link';
 
+type ParsedLink = Extract<ReturnType<typeof parseLink>, { ok: true }>;
+
 /** A link whose lesson must be unpacked before it opens (ui/course/deferredLesson.ts): it opens whole, or not at all. */
 export interface LinkDeferral {
-  /** Opens the link, or says why not, when it carries a lesson still to be unpacked; false: open it at once. */
-  defer(link: Extract<ReturnType<typeof parseLink>, { ok: true }>, open: () => void, refuse: () => void): boolean;
+  /**
+   * Opens the link, or says why not, when it carries a lesson still to be unpacked; false: open it at once. `open`
+   * opens the link, or the part of it given (its design without a refused lesson).
+   */
+  defer(link: ParsedLink, open: (part?: ParsedLink) => void, refuse: () => void): boolean;
   /** A start link held back for its lesson (its design was not opened at start): opened like a pasted one. */
   readonly startLink?: string;
 }
@@ -49,10 +54,10 @@ export function connectLinkSync(page: Window, store: Store, dispatch: Dispatch, 
   function openRest(rest: string): void {
     const link = parseLink(rest);
     if (link.ok) {
-      const openNow = (): void => {
-        const kept = keepReplacedDesign(storage, store.getState().design, link.design);
+      const openNow = (part: ParsedLink = link): void => {
+        const kept = keepReplacedDesign(storage, store.getState().design, part.design);
         dispatch({ type: 'notices/resolve', cause: LINK_CAUSE });
-        open(linkOpening(link, store.getState(), { loadDesign: true }));
+        open(linkOpening(part, store.getState(), { loadDesign: true }));
         if (kept !== null) dispatch({ type: 'notices/notify', kind: kept.kind, text: kept.text, cause: 'link-replaced' });
       };
       if (deferral?.defer(link, openNow, putBack) !== true) openNow();

@@ -1,7 +1,8 @@
 import { describe, expect, test } from 'vitest';
 import { BUILTIN_LESSONS } from '../../../../src/state/course/builtin/index';
 import { BUILTIN_LESSON_IDS } from '../../../../src/state/course/builtinIds';
-import { LESSON_FORMAT, MAX_STEPS } from '../../../../src/state/course/lesson';
+import { MAX_LESSON_STEPS as MAX_STEPS } from '../../../../src/core/budgets';
+import { LESSON_FORMAT } from '../../../../src/state/course/lesson';
 import { lessonJson, readLessonText, validateLesson } from '../../../../src/state/course/schema';
 import { stepStateError } from '../../../../src/state/course/stepState';
 
