@@ -1,5 +1,6 @@
 import fc from 'fast-check';
-import { inflateRawSync } from 'node:zlib';
+import { deflateRawSync, inflateRawSync } from 'node:zlib';
+import { MAX_LESSON_LINK, MAX_LESSON_UNPACKED_BYTES } from '../../../../src/core/budgets';
 import { describe, expect, test } from 'vitest';
 import { BUILTIN_LESSONS } from '../../../../src/state/course/builtin/index';
 import { fromBase64Url, packLesson, toBase64Url, unpackLesson } from '../../../../src/state/course/codec';
@@ -73,5 +74,16 @@ describe('the lesson link codec', () => {
     }
     expect(lessonKey.read('1.abc$def')).toMatchObject({ ok: false, error: expect.stringMatching(/base64url/) });
     expect(lessonKey.read('no-such-lesson')).toMatchObject({ ok: false, error: expect.stringMatching(/built-in lesson/) });
+  });
+
+  test('a pack that unpacks past the cap is refused without reading it all; one just under it unpacks', async () => {
+    const json = (pad: number): string => `{"format":"${LESSON_FORMAT}","title":"t","steps":[{"title":"a","text":"b","state":"fig=pitolli-4"}]${' '.repeat(pad)}}`;
+    const packed = (text: string): string => deflateRawSync(Buffer.from(text, 'utf8')).toString('base64url');
+    const base = json(0).length;
+    const bomb = await unpackLesson(packed(json(MAX_LESSON_UNPACKED_BYTES - base + 1)));
+    expect(bomb).toEqual({ ok: false, error: `the packed lesson unpacks to more than ${MAX_LESSON_UNPACKED_BYTES} bytes` });
+    const under = await unpackLesson(packed(json(MAX_LESSON_UNPACKED_BYTES - base)));
+    expect(under).toMatchObject({ ok: true, lesson: { title: 't' } });
+    expect(await unpackLesson('A'.repeat(MAX_LESSON_LINK + 1))).toMatchObject({ ok: false, error: expect.stringMatching(/at most 16000/) });
   });
 });
