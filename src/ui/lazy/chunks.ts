@@ -18,8 +18,16 @@ export const fileToolsChunk = createChunk(() => import('../toolbar/fileTools'));
 /** d3-zoom's pan and zoom of the editors, asked for as soon as an editor is made (editor/viewport.ts). */
 export const zoomChunk = createChunk(() => import('../editor/zoomBehavior'));
 
-/** The lessons: the player, the list of lessons, the lesson editor and the built-in lessons (ui/course/courseChunk.ts). */
-export const courseChunk = createChunk(() => import('../course/courseChunk'));
+/**
+ * The lessons: the player, the list of lessons, the lesson editor, the built-in lessons and the reducer of a lesson
+ * shown (ui/course/courseChunk.ts), installed before anything of the chunk can dispatch.
+ */
+export const courseChunk = createChunk(() =>
+  import('../course/courseChunk').then((module) => {
+    module.installLessons();
+    return module;
+  }),
+);
 
 /** The curve, φ and the mask by ear and in words: Listen, Describe, Data table, the marker, the live description. */
 export const nonvisualChunk = createChunk(() => import('../nonvisual/nonvisualChunk'));

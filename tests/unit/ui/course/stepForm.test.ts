@@ -1,11 +1,15 @@
 import { afterEach, describe, expect, test } from 'vitest';
 import { MAX_LESSON_CHECKS, MAX_LESSON_HINTS } from '../../../../src/core/budgets';
 import { packLesson, unpackLesson } from '../../../../src/state/course/codec';
+import { installLessonReducer } from '../../../../src/state/course/course';
+import { reduceLessons } from '../../../../src/state/course/lessonReducer';
 import type { LessonTask } from '../../../../src/state/course/lesson';
 import { validateLesson } from '../../../../src/state/course/schema';
 import { createLessonEditor } from '../../../../src/ui/course/lessonEditor';
 import { mount, typeInto, unmount, type Mounted } from '../mount';
 
+// The lessons' chunk hands the store this reducer as it arrives (ui/course/courseChunk.ts).
+installLessonReducer(reduceLessons);
 afterEach(unmount);
 
 /** The control a label names, as a person finds it: by the label's text. */
