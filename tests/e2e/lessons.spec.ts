@@ -9,6 +9,8 @@ const shown = (caption: string): string => caption.replace(/[_^]\{([^{}]*)\}/g, 
 const teaching = (page: import('@playwright/test').Page) => page.getByRole('region', { name: 'Teaching', exact: true });
 
 test('each figure opens from the gallery with its caption, its scheme and fig= in the link', async ({ page }) => {
+  // Every figure in turn: on a busy machine this is longer than one check.
+  test.slow();
   await openApp(page);
   for (const figure of FIGURES) {
     await teaching(page).getByRole('button', { name: figureName(figure), exact: true }).click();

@@ -90,6 +90,7 @@ test('each step opens as one undo step: Undo after Next step gives back the edit
 });
 
 test('a reload at step 3 lands on step 3, and the link says lesson= and step=', async ({ page }) => {
+  test.slow();
   await openApp(page);
   await openBuiltin(page, 'The dilation M and smoothness');
   const bar = player(page);
