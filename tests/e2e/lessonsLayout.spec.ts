@@ -101,6 +101,12 @@ test.describe('a lesson in Present', () => {
       expect(apart(await boxOf(bar), await boxOf(drawing(page)))).toBe(true);
       await expect(bar.getByRole('button', { name: 'Edit lesson' })).toBeHidden();
       expect((await course(page)).step).toBe(3);
+      // Step 3 opens a figure, whose bar fills more of the sidebar: the lesson's buttons still show whole, in the bar.
+      await page.keyboard.press('ArrowLeft');
+      await expect(bar.getByText('Step 3 of 5', { exact: true })).toBeVisible();
+      await expect.poll(async () => (await course(page)).figure).toBe('pitolli-5');
+      await expectButtonsInside(bar, await boxOf(bar));
+      await expectButtonsInside(bar, { x: 0, y: 0, width, height });
     });
   }
 });

@@ -2,6 +2,7 @@ import { MAX_LESSON_STEPS as MAX_STEPS } from '../../core/budgets';
 import { t } from '../../i18n/catalog';
 import { clause } from '../messages';
 import { addNotice } from '../notices';
+import { OVERLAYS_CAUSE } from '../teach/lifecycle';
 import type { Action, AppState } from '../types';
 import { clampStep, withCourse, type LessonAction } from './course';
 import type { Lesson, LessonStep } from './lesson';
@@ -19,6 +20,8 @@ function openStep(state: AppState, step: number, reduce: Reduce): AppState {
     return { ...withCourse(state, { step: index, hints: 0 }), notices: addNotice(state.notices, 'error', t('course.stepNotOpened', { n: index + 1, reason: clause(opening.error) }), 'course') };
   }
   let next = opening.actions.reduce(reduce, state);
+  // What the step closes (the step before's figure, pins, sweep) is the lesson's doing: it needs no words on screen.
+  next = { ...next, notices: next.notices.filter((notice) => notice.cause !== OVERLAYS_CAUSE || state.notices.includes(notice)) };
   for (const text of opening.warnings) next = { ...next, notices: addNotice(next.notices, 'warning', text) };
   return withCourse(next, { step: index, hints: 0 });
 }
