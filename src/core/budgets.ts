@@ -23,6 +23,13 @@ export const POINT_GRID = 1e-4;
 
 /** No core call may produce more than this many numbers: it would freeze the tab. */
 export const MAX_VALUES = 2 ** 22;
+/** Most schemes one sweep job may hold (four pins and an eight-value sweep): each is a full curve, φ and mask. */
+export const MAX_SWEEP_SCHEMES = 12;
+/** Highest cascade level a cascade job computes; MAX_CASCADE_VALUES may lower it further. */
+export const MAX_CASCADE_LEVEL = 12;
+/** Values (x and y) the iterates of one cascade job may hold together. */
+export const MAX_CASCADE_VALUES = 2 ** 20;
+
 /** No core call may take more than about this many multiply-adds: a second of work, so that no input can hang the tab. */
 export const MAX_WORK = 2 ** 27;
 

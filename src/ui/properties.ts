@@ -49,12 +49,15 @@ export function createProperties(container: HTMLElement, options: { readonly nam
   return {
     render(state, frame) {
       const { scheme } = state.design;
-      if (inputs.changed([scheme, frame === null, frame?.dilation, frame?.capped, frame?.level], [frame?.mask])) {
+      // The planner lowers the level, not the worker: the note follows the plan of the frame asked for.
+      const plan = state.frame.request?.plan;
+      const capped = frame !== null && plan?.capped === true;
+      if (inputs.changed([scheme, frame === null, frame?.dilation, capped, plan?.level], [frame?.mask])) {
         setText(schemeLineNode, `${schemeName(scheme)}: ${schemeParamsText(scheme)}`);
         formula.update(scheme);
         symbol.update(frame?.info ?? null, frame?.dilation ?? 2);
-        setFlag(cappedNode, 'hidden', !frame?.capped);
-        setText(cappedNode, frame?.capped ? t('properties.capped', { level: frame.level }) : '');
+        setFlag(cappedNode, 'hidden', !capped);
+        setText(cappedNode, capped ? t('properties.capped', { level: plan.level }) : '');
       }
       const rows: PropertyRow[] = frame ? maskInfoRows(frame.info, frame.dilation, scheme, shapeVerdicts(state, frame)) : [];
       const twin = equivalentSchemeText(scheme);

@@ -6,7 +6,7 @@ import { createSchemeCache, type SchemeCache } from './schemeCache';
 
 /**
  * One frame: the mask, its properties, φ, the limit curve (19) and the level polygons (20) for a request.
- * Levels over the 2^22-value cap are lowered (capped = true); any other bad input gives an ErrorResult.
+ * At exactly the levels asked (planFrame chose them); a request over the hard budget or any other bad input gives an ErrorResult.
  * Pure apart from the cache and the pool it is given, so that the main thread can run it too.
  */
 export function computeFrame(

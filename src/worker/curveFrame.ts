@@ -1,7 +1,7 @@
 import { type Scheme } from '../schemes/index';
 import { curveLayout, curvePoints, levelsValueCount, subdivideLevels, type Ends, type Mask, type Samples } from '../core/index';
 import { createBufferPool, type BufferPool } from './bufferPool';
-import { checkLevel, largestLevel } from './levelCap';
+import { checkBudget, checkLevel } from './requestGuard';
 
 /** A limit curve with what is drawn beside it, for one scheme: a frame of the app and an item of a sweep alike. */
 export interface CurveFrame {
@@ -15,10 +15,8 @@ export interface CurveFrame {
   readonly phiLevel: number;
   /** Level-1 … level-k control polygons, interleaved. */
   readonly levels: readonly Float64Array[];
-  /** The level actually used: lower than asked when the cap on work was hit. */
+  /** The level computed: the one asked for (the planner, not the worker, lowers levels). */
   readonly level: number;
-  /** The curve's, the polygons' or φ's level was lowered to stay under the cap. */
-  readonly capped: boolean;
   /** Something the user should know about this curve, e.g. that end-point interpolation fell back to free ends. */
   readonly warning?: string;
   /** Set when interpolated ends were asked for and could not be had: why. The curve then has free ends. */
@@ -41,26 +39,25 @@ export interface SchemeSamples {
   readonly mask: Mask;
   readonly phi: Samples;
   readonly phiLevel: number;
-  /** The φ level was lowered to stay under the cap. */
-  readonly phiCapped: boolean;
 }
 
 /**
- * The curve frame of `request` for one scheme. Levels over the 2^22-value cap are lowered (capped = true); any
- * other bad input throws the core's RangeError. The curve, the polygons and the scratch come from `pool` where it has them.
+ * The curve frame of `request` for one scheme, at exactly the levels asked: a request over the hard budget
+ * (requestGuard) or any other bad input throws a RangeError. The curve, the polygons and the scratch come from `pool` where it has them.
  */
 export function computeCurveFrame(request: CurveRequest, scheme: SchemeSamples, pool: BufferPool = createBufferPool(0)): CurveFrame {
   const { mask, phi } = scheme;
   const { points, closed, ends } = request;
   // The core's own check of the points, before any subdivision, so that a refusal names the caller's
-  // points (and the level search below meets only valid counts); level 0 costs O(n).
+  // points (and the budget check below meets only valid counts); level 0 costs O(n).
   curvePoints(points, mask, 0, { closed });
   const n = points.length / 2;
-  const level = largestLevel(request.level, 'level', (j) => curveLayout(n, mask, j, closed, ends).values);
+  const { level } = request;
+  checkLevel(level, 'level');
+  checkBudget(curveLayout(n, mask, level, closed, ends).values, `level ${level}`);
   checkLevel(request.levels, 'levels');
-  const wanted = Math.min(request.levels, level);
-  const count = largestLevel(wanted, 'levels', (k) => levelsValueCount(n, mask, k, closed));
-  const { curve, levels, endsFallback } = curveWithFallback({ ...request, mask, level, levels: count }, pool);
+  checkBudget(levelsValueCount(n, mask, request.levels, closed), `levels = ${request.levels}`);
+  const { curve, levels, endsFallback } = curveWithFallback({ ...request, mask }, pool);
   return {
     scheme: scheme.scheme,
     mask: mask.coefficients.slice(),
@@ -71,7 +68,6 @@ export function computeCurveFrame(request: CurveRequest, scheme: SchemeSamples, 
     phiLevel: scheme.phiLevel,
     levels,
     level,
-    capped: level < request.level || count < wanted || scheme.phiCapped,
     ...(endsFallback === undefined ? {} : { endsFallback, warning: `Interpolated ends are not available here (${endsFallback}); drawing free ends.` }),
   };
 }
@@ -87,8 +83,8 @@ interface Drawn {
   readonly endsFallback?: string;
 }
 
-/** A curve request with its mask and the levels that fit under the cap. */
-interface Plan extends CurveRequest {
+/** A curve request with its mask. */
+interface MaskedRequest extends CurveRequest {
   readonly mask: Mask;
 }
 
@@ -96,17 +92,17 @@ interface Plan extends CurveRequest {
  * End-point interpolation needs a blending B-basis, which some masks do not give (a_0 = 0, as at h = 0, or
  * no total positivity): then the free-ends curve is drawn and the reason is passed on, so the canvas is never blank.
  */
-function curveWithFallback(plan: Plan, pool: BufferPool): Drawn {
+function curveWithFallback(request: MaskedRequest, pool: BufferPool): Drawn {
   try {
-    return drawn(plan, pool);
+    return drawn(request, pool);
   } catch (error) {
-    if (!(error instanceof RangeError) || plan.closed || plan.ends !== 'interpolate') throw error;
-    const free = drawn({ ...plan, ends: 'free' }, pool);
+    if (!(error instanceof RangeError) || request.closed || request.ends !== 'interpolate') throw error;
+    const free = drawn({ ...request, ends: 'free' }, pool);
     return { ...free, endsFallback: error.message.trim().replace(/\.+$/, '') };
   }
 }
 
-function drawn({ points, mask, level, levels, closed, ends }: Plan, pool: BufferPool): Drawn {
+function drawn({ points, mask, level, levels, closed, ends }: MaskedRequest, pool: BufferPool): Drawn {
   const n = points.length / 2;
   const layout = curveLayout(n, mask, level, closed, ends);
   const scratch = pool.take(layout.scratch);

@@ -2,7 +2,7 @@ import { familyOf, makeMask, type Scheme } from '../schemes/index';
 import { cascadeIterate, limitExists, maskInfo, refinableValues, type MaskInfo } from '../core/index';
 import type { BufferPool } from './bufferPool';
 import type { SchemeSamples } from './curveFrame';
-import { largestLevel, phiValueCount } from './levelCap';
+import { checkBudget, checkLevel, phiValueCount } from './requestGuard';
 
 /** What a frame needs that depends only on the scheme and the φ level, not on the control points. */
 export interface SchemeData extends SchemeSamples {
@@ -25,13 +25,14 @@ export function schemeKey(scheme: Scheme): string {
   return [scheme.family, ...fields].join(' ');
 }
 
-/** The mask and its exact φ samples (18) at phiLevel, or the highest level under the cap; φ into `pool`'s memory. */
+/** The mask and its exact φ samples (18) at phiLevel, which must fit the hard budget; φ into `pool`'s memory. */
 export function schemeSamples(scheme: Scheme, phiLevel: number, pool?: BufferPool): SchemeSamples {
   const mask = makeMask(scheme);
-  const level = largestLevel(phiLevel, 'phiLevel', (j) => phiValueCount(mask, j));
-  const count = phiValueCount(mask, level) / 2;
-  const out = pool === undefined ? undefined : { x: pool.take(count), y: pool.take(count) };
-  return { scheme, mask, phi: refinableValues(mask, level, { out }), phiLevel: level, phiCapped: level < phiLevel };
+  checkLevel(phiLevel, 'phiLevel');
+  const values = phiValueCount(mask, phiLevel);
+  checkBudget(values, `phiLevel ${phiLevel}`);
+  const out = pool === undefined ? undefined : { x: pool.take(values / 2), y: pool.take(values / 2) };
+  return { scheme, mask, phi: refinableValues(mask, phiLevel, { out }), phiLevel };
 }
 
 /** The mask, its maskInfo (or the `known` one of the same scheme) and its exact φ samples, computed once per scheme and φ level. */

@@ -1,9 +1,9 @@
+import { MAX_WORK } from '../budgets';
 import { checkInteger, checkOutputSize } from '../internal/limits';
 import type { Mask } from '../types';
 
 // Exact big-integer powers cost O(N²M²); past this the float recurrence is used.
 const EXACT_LIMIT = 4096;
-const MAX_WORK = 2 ** 27;
 
 /** The coefficients of (1 + z + … + z^(M−1))^(N+1), exactly, as big integers. */
 export function boxPowerCoefficients(N: number, M: number): bigint[] {

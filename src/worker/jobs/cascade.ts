@@ -1,11 +1,8 @@
+import { MAX_CASCADE_LEVEL, MAX_CASCADE_VALUES } from '../../core/budgets';
 import { type Scheme, makeMask } from '../../schemes/index';
 import { cascadeIterate, maskInfo, refinableValues, type Samples, supportLength } from '../../core/index';
-import { checkLevel, phiValueCount } from '../levelCap';
+import { checkLevel, phiValueCount } from '../requestGuard';
 
-/** Highest cascade level a job computes; the cap on values may lower it further. */
-export const MAX_CASCADE_LEVEL = 12;
-/** Values (x and y) the iterates of one job may hold together. */
-const MAX_CASCADE_VALUES = 2 ** 20;
 
 export interface CascadeInput {
   readonly scheme: Scheme;

@@ -1,11 +1,10 @@
+import { MAX_SWEEP_SCHEMES } from '../../core/budgets';
 import { type Scheme } from '../../schemes/index';
 import type { Ends } from '../../core/index';
 import { computeCurveFrame, type CurveFrame } from '../curveFrame';
-import { checkLevel } from '../levelCap';
+import { checkLevel } from '../requestGuard';
 import { schemeSamples } from '../schemeCache';
 
-/** Most schemes one sweep may hold (four pins and an eight-value sweep): each is a full curve, φ and mask. */
-export const MAX_SWEEP_SCHEMES = 12;
 
 export interface SweepInput {
   readonly schemes: readonly Scheme[];

@@ -2,8 +2,9 @@ import { describe, expect, it } from 'vitest';
 import { MAX_CURVE_POINTS, MAX_LEVEL, MAX_SHOWN_LEVELS, MAX_VALUES, MAX_WORK, SYNC_ALWAYS_VALUES, SYNC_MS, SYNC_VALUES } from '../../../src/core/budgets';
 import { MAX_VALUES as CORE_MAX_VALUES, MAX_WORK as CORE_MAX_WORK } from '../../../src/core/index';
 import { defaultDesign, initialState } from '../../../src/state/defaults';
-import { framePlace, planFrame } from '../../../src/state/planFrame';
+import { frameParams, framePlace, planFrame } from '../../../src/state/planFrame';
 import type { AppState, Design } from '../../../src/state/types';
+import { computeFrame } from '../../../src/worker/compute';
 
 const VIEW = { pixelsPerUnit: 300 };
 const withDesign = (design: Partial<Design>, showLevels = false): AppState => ({ ...initialState(), design: { ...defaultDesign, ...design }, showLevels });
@@ -68,5 +69,16 @@ describe('planFrame(state, view, rate)', () => {
 
   it('returns null for a scheme that cannot make a mask', () => {
     expect(planFrame(withDesign({ scheme: { family: 'bspline', N: 2.5, M: 2 } }), VIEW, null)).toBeNull();
+  });
+
+  it('is the only planner: the worker computes the planned level, polygons and φ level as they are', () => {
+    // Level 12 of the default closed Pitolli M = 3 design is over the cap, so the plan lowers it; the worker must not lower it again.
+    const plan = planFrame(withDesign({ level: 12 }, true), VIEW, null)!;
+    const response = computeFrame({ ...frameParams(plan), type: 'frame', id: 1 });
+    if (response.type !== 'frame') throw new Error(response.error);
+    expect(response.level).toBe(plan.level);
+    expect(response.levels).toHaveLength(plan.levels);
+    expect(response.phiLevel).toBe(plan.phiLevel);
+    expect(response.curve.length).toBe(2 * defaultDesign.points.length * 3 ** plan.level);
   });
 });

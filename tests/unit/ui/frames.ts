@@ -18,7 +18,6 @@ export function frameOf(design: Design, id = 1, level = 3, phiLevel = 5): FrameR
     levels: [],
     info: maskInfo(mask),
     level,
-    capped: false,
     computeMs: 1,
     schemeMs: 0,
   };

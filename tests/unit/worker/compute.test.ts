@@ -31,17 +31,17 @@ describe('computeFrame', () => {
         const { result, mask } = computed(request);
         expectClose(result.curve, limitPoints(request.points, mask, request.level, { closed: request.closed }), 1e-11);
         expect(result.level).toBe(request.level);
-        expect(result.capped).toBe(false);
+        expect(result).not.toHaveProperty('capped');
       }),
       { numRuns: 60 },
     );
   });
 
-  it('returns the level-1 … min(levels, level) polygons, each one subdivision step (20) of the one before', () => {
+  it('returns the level-1 … levels polygons asked for, each one subdivision step (20) of the one before', () => {
     fc.assert(
       fc.property(requests, (request) => {
         const { result, mask } = computed(request);
-        expect(result.levels).toHaveLength(Math.min(request.levels, request.level));
+        expect(result.levels).toHaveLength(request.levels);
         expectSubdivisionChain(request.points, result.levels, mask, request.closed);
       }),
       { numRuns: 40 },
@@ -168,9 +168,11 @@ describe('computeFrame for open curves that interpolate their ends', () => {
 
   it('its level polygons are a subdivision chain (20) whose limit contains the curve', () => {
     fc.assert(
-      fc.property(requests, (request) => {
+      fc.property(requests, (given) => {
+        // As the planner asks: no more polygons than the curve level (the limit comparison below needs level ≥ k).
+        const request = { ...given, levels: Math.min(given.levels, given.level) };
         const { result, mask } = computed(request);
-        const k = Math.min(request.levels, request.level);
+        const k = request.levels;
         expect(result.levels).toHaveLength(k);
         if (k === 0) return;
         const [first, ...finer] = result.levels;

@@ -6,12 +6,14 @@ import type { FrameRequest } from '../../../src/worker/protocol';
 import { chaikin, frame, message, thrownMessage } from './computeFixtures';
 import { frameRequest } from './fixtures';
 
-describe('computeFrame near the cap of 2^22 values', () => {
-  it('lowers a closed curve to the largest level with n·M^level·2 ≤ 2^22 and says so', () => {
-    // A closed square (n = 4) under Chaikin: 8·2^j ≤ 2^22 holds up to j = 19.
-    const result = frame(computeFrame(frameRequest(1, { level: 40 })));
+describe('computeFrame computes the levels it is asked, up to the hard budget of 2^22 values', () => {
+  const budget = (what: string) => new RegExp(`^${what} would make \\d+ values, more than the budget of 4194304 \\(2\\^22\\)`);
+
+  it('computes a closed curve at the level asked while n·M^level·2 ≤ 2^22, never lower', () => {
+    // A closed square (n = 4) under Chaikin: 8·2^19 = 2^22 values at level 19.
+    const result = frame(computeFrame(frameRequest(1, { level: 19 })));
     expect(result.level).toBe(19);
-    expect(result.capped).toBe(true);
+    expect(result).not.toHaveProperty('capped');
     expect(result.curve.length).toBe(2 ** 22);
     // Level-2 points are every 2^17-th point of level 19.
     const coarse = limitPoints(frameRequest(0).points, makeMask(chaikin), 2, { closed: true });
@@ -21,29 +23,32 @@ describe('computeFrame near the cap of 2^22 values', () => {
     }
   });
 
-  it('lowers an open curve by its longest sequence, 2·(6·2^j − 2) ≤ 2^22 for four points under Chaikin', () => {
-    const result = frame(computeFrame(frameRequest(1, { closed: false, level: 25 })));
+  it('refuses a closed curve one level over the budget (8·2^20 > 2^22) rather than lowering it', () => {
+    expect(message(computeFrame(frameRequest(1, { level: 20 })))).toMatch(budget('level 20'));
+    expect(message(computeFrame(frameRequest(1, { level: 40 })))).toMatch(budget('level 40'));
+  });
+
+  it('measures an open curve by its longest sequence: 2·(6·2^j − 2) ≤ 2^22 for four points under Chaikin holds at j = 18, not 19', () => {
+    const result = frame(computeFrame(frameRequest(1, { closed: false, level: 18 })));
     expect(result.level).toBe(18);
-    expect(result.capped).toBe(true);
     expect(result.curve.length).toBe(2 * (2 * 2 ** 18 + 1));
+    expect(message(computeFrame(frameRequest(1, { closed: false, level: 19 })))).toMatch(budget('level 19'));
   });
 
-  it('lowers a ternary curve: 8·3^j ≤ 2^22 holds up to j = 11', () => {
-    const result = frame(computeFrame(frameRequest(1, { scheme: { family: 'bspline', N: 2, M: 3 }, level: 12 })));
-    expect(result.level).toBe(11);
-    expect(result.capped).toBe(true);
+  it('refuses a ternary curve over the budget: 8·3^11 ≤ 2^22 < 8·3^12', () => {
+    const ternary = { family: 'bspline', N: 2, M: 3 } as const;
+    expect(frame(computeFrame(frameRequest(1, { scheme: ternary, level: 11 }))).level).toBe(11);
+    expect(message(computeFrame(frameRequest(1, { scheme: ternary, level: 12 })))).toMatch(budget('level 12'));
   });
 
-  it('lowers the φ level: 2·(3·2^p + 1) ≤ 2^22 holds up to p = 19', () => {
-    const result = frame(computeFrame(frameRequest(1, { phiLevel: 30 })));
-    expect(result.phi.x.length).toBe(3 * 2 ** 19 + 1);
-    expect(result.capped).toBe(true);
+  it('computes φ at the level asked while 2·(3·2^p + 1) ≤ 2^22 (p = 19), and refuses p = 20', () => {
+    expect(frame(computeFrame(frameRequest(1, { phiLevel: 19 }))).phi.x.length).toBe(3 * 2 ** 19 + 1);
+    expect(message(computeFrame(frameRequest(1, { phiLevel: 20 })))).toMatch(budget('phiLevel 20'));
   });
 
-  it('does not cap a level that fits', () => {
-    const result = frame(computeFrame(frameRequest(1, { level: 19 })));
-    expect(result.level).toBe(19);
-    expect(result.capped).toBe(false);
+  it('returns every level polygon asked for, even past the curve level', () => {
+    const result = frame(computeFrame(frameRequest(1, { level: 1, levels: 3 })));
+    expect(result.levels.map((polygon) => polygon.length)).toEqual([16, 32, 64]);
   });
 });
 

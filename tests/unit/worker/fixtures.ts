@@ -32,7 +32,6 @@ export function frameResult(id: number): FrameResult {
     levels: [],
     info: maskInfo(makeMask({ family: 'bspline', N: 2, M: 2 })),
     level: 2,
-    capped: false,
     computeMs: 1,
     schemeMs: 0,
   };

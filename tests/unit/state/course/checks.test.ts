@@ -43,7 +43,7 @@ function handFrame(state: AppState, curve: readonly number[], phi: readonly numb
   return withFrame(state, {
     type: 'frame', id: 1, scheme: state.design.scheme, mask: new Float64Array([0.25, 0.75, 0.75, 0.25]), dilation: 2,
     curve: Float64Array.from(curve), phi: { x: Float64Array.from(phi, (_, i) => i), y: Float64Array.from(phi) }, phiLevel: 0,
-    levels: [], info: maskInfo(makeMask(CHAIKIN)), level: 2, capped: false, computeMs: 0, schemeMs: 0,
+    levels: [], info: maskInfo(makeMask(CHAIKIN)), level: 2, computeMs: 0, schemeMs: 0,
   });
 }
 

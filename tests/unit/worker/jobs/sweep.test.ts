@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { MAX_SWEEP_SCHEMES, sweep } from '../../../../src/worker/jobs/sweep';
+import { MAX_SWEEP_SCHEMES } from '../../../../src/core/budgets';
+import { sweep } from '../../../../src/worker/jobs/sweep';
 
 const PI_C = Float64Array.from([0, 0, 1, 0, 0.5, 2 / 3, 1, 1, 0, 1]);
 const CHAIKIN = { family: 'bspline', N: 2, M: 2 } as const;
