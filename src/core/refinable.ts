@@ -1,5 +1,5 @@
 import { integerValues } from './integerValues';
-import { DYADIC_DESCENDING_RULES, QUOTIENT_DESCENDING_RULES } from './internal/descendingRules';
+import { DYADIC_DESCENDING_RULES, QUOTIENT_DESCENDING_RULES } from './internal/generated/descendingRules';
 import type { DescendingRun } from './internal/descendingRun';
 import { checkFiniteOutput, checkInteger, checkOut, checkOutputSize, checkWork } from './internal/limits';
 import { sequenceLength, subdivideToLevel, subdivisionStep } from './internal/step';

@@ -1,7 +1,7 @@
 // One phase of a step of (20) at a time, for any dilation: each rule is a loop over the output vectors
 // of that phase (stepping by M), a fixed dot product for its tap count. subdivisionStep falls back on
 // these where no written-out step fits, and convolveRange uses them with M = 1.
-export { PLANAR_RULES, SCALAR_RULES } from './unrolledRules';
+export { PLANAR_RULES, SCALAR_RULES } from './generated/unrolledRules';
 
 /**
  * One pass of one phase: out[o] = Σ_t w_(base+t) · input_(s−t) for the inputs s from `from` to `end`, o

@@ -1,7 +1,7 @@
 import type { Mask } from '../types';
 import { PLANAR_RULES, SCALAR_RULES, planarTaps, scalarTaps } from './phaseRules';
 import { phasesOf, type Phases } from './phases';
-import { planarInteriorStep, scalarInteriorStep } from './interiorSteps';
+import { planarInteriorStep, scalarInteriorStep } from './generated/interiorSteps';
 
 /** How one step reads and writes: vectors of `dim` numbers, a closed (wrapping) or open sequence. */
 export interface StepOptions {
