@@ -11,6 +11,7 @@ const corePublic = {
   group: ['**/core/**', '!**/core/index', '!**/core/budgets'],
   message: 'Import core through core/index, its one public entry.',
 };
+const coreForbidden = ['schemes', 'worker', 'state', 'ui', 'main', 'text', 'i18n'];
 const layer = (files, forbidden, message) => ({
   files,
   rules: {
@@ -18,6 +19,20 @@ const layer = (files, forbidden, message) => ({
       patterns: [
         ...forbidden.map((dir) => ({ group: [`**/${dir}/*`, `**/${dir}`], message })),
         ...(files.includes('src/core/**') ? [] : [corePublic]),
+      ],
+    }],
+  },
+});
+
+// core/internal/ is core's floor: it imports only itself (internal/types.ts is its leaf of shared types), never
+// core's top level; the public functions above check a mask once (checkMask) and pass a CheckedMask down.
+const coreFloor = (files, up) => ({
+  files,
+  rules: {
+    'no-restricted-imports': ['error', {
+      patterns: [
+        ...coreForbidden.map((dir) => ({ group: [`**/${dir}/*`, `**/${dir}`], message: 'core is pure math: it imports nothing from the other layers.' })),
+        { group: [up], message: "core/internal/ is core's floor: it imports nothing from core's top level (shared types live in internal/types.ts)." },
       ],
     }],
   },
@@ -59,7 +74,9 @@ export default tseslint.config(
     ignores: ['src/schemes/**'],
     rules: { 'no-restricted-syntax': ['error', ...unsafeHtml, ...familyLiterals] },
   },
-  layer(['src/core/**'], ['schemes', 'worker', 'state', 'ui', 'main', 'text', 'i18n'], 'core is pure math: it imports nothing from the other layers.'),
+  layer(['src/core/**'], coreForbidden, 'core is pure math: it imports nothing from the other layers.'),
+  coreFloor(['src/core/internal/*.ts'], '../*'),
+  coreFloor(['src/core/internal/generated/**'], '../../*'),
   layer(['src/text/**'], ['core', 'schemes', 'worker', 'state', 'ui', 'main', 'i18n'], 'text formats numbers: a leaf that every layer may read.'),
   layer(['src/schemes/**'], ['worker', 'state', 'ui', 'main'], 'schemes imports only from core (and the i18n and text leaves).'),
   layer(['src/i18n/**'], ['core', 'text', 'worker', 'state', 'ui', 'main'], 'i18n is the message catalog: a leaf that every layer may read.'),

@@ -1,5 +1,6 @@
 import { bsplineMask, pitolliMask, subdivideOnce, type Mask } from '../src/core/index';
 import { sequenceLength } from '../src/core/internal/step';
+import { checkMask } from '../src/core/support';
 import { timeTogether } from './timing';
 
 export interface KernelRow {
@@ -33,7 +34,7 @@ export function polygon(n: number): Float64Array {
 /** Output doubles per second of one subdivision step against a plain copy of the same size, measured together. */
 export function kernelRow(name: string, mask: Mask): KernelRow {
   const points = polygon(POINTS);
-  const length = sequenceLength(POINTS, mask, 1, true) * 2;
+  const length = sequenceLength(POINTS, checkMask(mask), 1, true) * 2;
   const source = new Float64Array(length).fill(0.5);
   const target = new Float64Array(length);
   const out = new Float64Array(length);

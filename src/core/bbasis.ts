@@ -3,12 +3,15 @@ import { clampedBBasisBlocks } from './internal/clampedBBasis';
 import { clampedBasisValues } from './internal/clampedBSpline';
 import { eliminate } from './internal/endElimination';
 import { totalPositivityOf } from './internal/totalPositivity';
-import { checkInteger, checkOutputSize } from './internal/limits';
+import { checkInteger } from './internal/limits';
+import { checkOutputSize } from './budgetChecks';
 import { zeros } from './internal/linalg';
 import { bsplineDegree } from './masks/bspline';
-import { refinableValues } from './refinable';
+import { refinableSamples } from './refinable';
 import { checkMask, checkSumRule, supportLength } from './support';
-import type { Mask } from './types';
+import type { BBasisBlocks, CheckedMask, Mask } from './types';
+
+export type { BBasisBlock, BBasisBlocks } from './types';
 
 /** The blending B-basis b_0 … b_(n−1) sampled on the grid x of [α, β], and C with b_i = Σ_j C_ij u_j. */
 export interface BlendingBBasis {
@@ -17,32 +20,15 @@ export interface BlendingBBasis {
   readonly C: Float64Array[];
 }
 
-/**
- * C in block-diagonal form: the square blocks hold the rows near the two ends (one block when the
- * interval is so short that they overlap); every other row of C is the identity row.
- */
-export interface BBasisBlocks {
-  readonly n: number;
-  readonly blocks: readonly BBasisBlock[];
-}
-
-/**
- * Rows start … start + rows.length − 1 of C; also as the elimination (for a B-spline, knot insertion) made them,
- * so that it can be replayed on function values: f_target ← f_target − ratio·f_source in order from f = u, then
- * b_row = scales[row]·f_row (rows counted from start). On values each step's result stays bounded, whereas the entries of C grow like m!.
- */
-export interface BBasisBlock {
-  readonly start: number;
-  readonly rows: Float64Array[];
-  readonly steps: readonly { readonly target: number; readonly source: number; readonly ratio: number }[];
-  readonly scales: Float64Array;
-}
 
 const MAX_SUPPORT = 40;
 
 /** Number of start functions u_i = φ(x − i), i = α−L+1 … β−1, on [α, β]: n = β − α + L − 1 (§2, (10)). */
 export function bBasisSize(mask: Mask, alpha: number, beta: number): number {
-  checkMask(mask);
+  return basisSize(checkMask(mask), alpha, beta);
+}
+
+function basisSize(mask: CheckedMask, alpha: number, beta: number): number {
   checkInterval(alpha, beta);
   return beta - alpha + supportLength(mask) - 1;
 }
@@ -52,8 +38,17 @@ export function bBasisSize(mask: Mask, alpha: number, beta: number): number {
  * with the infima taken as exact end limits, then scaled so that Σ b_i = 1; for a B-spline φ, the clamped
  * B-spline basis by knot insertion. Costs O(L³) for any n.
  */
-export function bBasisBlocks(mask: Mask, alpha: number, beta: number, options: { readonly totallyPositive?: boolean } = {}): BBasisBlocks {
-  const n = bBasisSize(mask, alpha, beta);
+export function bBasisBlocks(mask: Mask, alpha: number, beta: number, options: BlocksOptions = {}): BBasisBlocks {
+  return checkedBBasisBlocks(checkMask(mask), alpha, beta, options);
+}
+
+interface BlocksOptions {
+  readonly totallyPositive?: boolean;
+}
+
+/** bBasisBlocks of a mask its caller has checked. */
+export function checkedBBasisBlocks(mask: CheckedMask, alpha: number, beta: number, options: BlocksOptions = {}): BBasisBlocks {
+  const n = basisSize(mask, alpha, beta);
   const L = checkBBasisMask(mask);
   // For a B-spline the B-basis is known in closed form: no end limits, so rounding cannot fake a failed theorem.
   const degree = bsplineDegree(mask);
@@ -70,10 +65,11 @@ export function bBasisBlocks(mask: Mask, alpha: number, beta: number, options: {
 }
 
 /** The n × n matrix C of the blending B-basis on [α, β] (§3), b_i = Σ_j C_ij φ(x − (α−L+1) − j). */
-export function bBasisMatrix(mask: Mask, alpha: number, beta: number): Float64Array[] {
-  const n = bBasisSize(mask, alpha, beta);
+export function bBasisMatrix(given: Mask, alpha: number, beta: number): Float64Array[] {
+  const mask = checkMask(given);
+  const n = basisSize(mask, alpha, beta);
   checkOutputSize(n * n, `bBasisMatrix on [${alpha}, ${beta}]`);
-  return denseMatrix(bBasisBlocks(mask, alpha, beta));
+  return denseMatrix(checkedBBasisBlocks(mask, alpha, beta));
 }
 
 /**
@@ -81,18 +77,19 @@ export function bBasisMatrix(mask: Mask, alpha: number, beta: number): Float64Ar
  * over the start basis u_j = φ(x − (α−L+1) − j). For a B-spline φ the samples are the clamped B-spline
  * basis itself (Cox–de Boor), never sums of terms near ±m!.
  */
-export function blendingBBasis(mask: Mask, alpha: number, beta: number, level: number): BlendingBBasis {
-  const n = bBasisSize(mask, alpha, beta);
+export function blendingBBasis(given: Mask, alpha: number, beta: number, level: number): BlendingBBasis {
+  const mask = checkMask(given);
+  const n = basisSize(mask, alpha, beta);
   checkInteger(level, 'level', 0);
   const L = supportLength(mask);
   const grow = mask.dilation ** level;
   const count = (beta - alpha) * grow + 1;
   checkOutputSize(count * (n + 1) + n * n, `blendingBBasis on [${alpha}, ${beta}] at level ${level}`);
-  const C = bBasisBlocks(mask, alpha, beta);
+  const C = checkedBBasisBlocks(mask, alpha, beta);
   const x = Float64Array.from({ length: count }, (_, g) => alpha + g / grow);
   const degree = bsplineDegree(mask);
   if (degree !== null) return { x, basis: clampedBasisValues(degree, alpha, beta, x), C: denseMatrix(C) };
-  const phi = refinableValues(mask, level).y;
+  const phi = refinableSamples(mask, level).y;
   // u_j(α + g/M^level) = φ((L−1−j) + g/M^level), the entry (L−1−j)·M^level + g of phi.
   const u = (j: number): Float64Array =>
     Float64Array.from({ length: count }, (_, g) => phi[(L - 1 - j) * grow + g] ?? 0);
@@ -147,7 +144,7 @@ function checkInterval(alpha: number, beta: number): void {
   if (!(alpha < beta)) throw new RangeError(`alpha and beta must satisfy alpha < beta, got alpha = ${alpha}, beta = ${beta}.`);
 }
 
-function checkBBasisMask(mask: Mask): number {
+function checkBBasisMask(mask: CheckedMask): number {
   checkSumRule(mask);
   if ((mask.coefficients.length - 1) % (mask.dilation - 1) !== 0) {
     throw new RangeError('mask: its support K/(M−1) is not a whole number of steps, so the blending B-basis of §3 does not apply.');

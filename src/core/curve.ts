@@ -26,8 +26,8 @@ export interface CurvePointsOptions {
  * stencil. Interpolated ends subdivide Q = Cᵀ P instead, whose limit is Σ P_i b_i on the blending B-basis (§3),
  * from P_0 to P_(n−1). A RangeError names what is wrong, including a mask without a blending B-basis.
  */
-export function curvePoints(points: Points, mask: Mask, level: number, options: CurvePointsOptions): Float64Array {
-  checkMask(mask);
+export function curvePoints(points: Points, given: Mask, level: number, options: CurvePointsOptions): Float64Array {
+  const mask = checkMask(given);
   const closed = closedOption(options);
   const { ends = 'free', out, scratch } = options;
   checkInteger(level, 'level', 0);

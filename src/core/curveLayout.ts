@@ -41,8 +41,8 @@ export interface CurveLayout {
 }
 
 /** Fewest control points a curve needs: a closed polygon two, an open one L (one whole span). */
-export function minimumPoints(mask: Mask, closed: boolean): number {
-  checkMask(mask);
+export function minimumPoints(given: Mask, closed: boolean): number {
+  const mask = checkMask(given);
   checkBoolean(closed, 'closed');
   return closed ? 2 : Math.max(2, supportLength(mask));
 }
@@ -52,12 +52,12 @@ export function minimumPoints(mask: Mask, closed: boolean): number {
  * of the arrays behind it. Throws a RangeError naming the parameter when n, the level or the ends are invalid.
  */
 export function curveLayout(n: number, given: Mask, level: number, closed: boolean, ends: Ends = 'free'): CurveLayout {
-  checkMask(given);
+  const checked = checkMask(given);
   checkInteger(level, 'level', 0);
   checkBoolean(closed, 'closed');
   if (ends !== 'free' && ends !== 'interpolate') throw new RangeError(`ends must be 'free' or 'interpolate', got ${String(ends)}.`);
   // Interpolated ends are built on the mask without its zero end coefficients (openCurveEPI).
-  const mask = !closed && ends === 'interpolate' ? interpolationMask(given) : given;
+  const mask = !closed && ends === 'interpolate' ? interpolationMask(checked) : checked;
   checkCount(n, mask, closed);
   const L = supportLength(mask);
   const M = mask.dilation;

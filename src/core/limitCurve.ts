@@ -1,10 +1,11 @@
 import { checkPoints, curveLayout } from './curveLayout';
-import { integerValues } from './integerValues';
+import { checkedIntegerValues } from './integerValues';
 import { convolveRange } from './internal/convolve';
-import { checkFiniteOutput, checkInteger, checkOut, checkOutputSize, checkWork, closedOption } from './internal/limits';
+import { checkFiniteOutput, checkInteger, checkOut, closedOption } from './internal/limits';
+import { checkOutputSize, checkWork } from './budgetChecks';
 import { subdivideToLevel } from './internal/step';
 import { checkMask } from './support';
-import type { CurveOptions, Mask, Points } from './types';
+import type { CheckedMask, CurveOptions, Mask, Points } from './types';
 
 /*
  * Curves with free ends (and closed ones): γ(t) = Σ P_k φ(t − k). Kept apart from the curve through the end
@@ -19,7 +20,7 @@ export interface FreeCurveOptions {
 }
 
 /** curvePoints of a closed or free-ended curve: subdivide `level` times, then apply the limit stencil. */
-export function freeCurvePoints(points: Points, mask: Mask, level: number, options: FreeCurveOptions): Float64Array {
+export function freeCurvePoints(points: Points, mask: CheckedMask, level: number, options: FreeCurveOptions): Float64Array {
   const { closed, out, scratch } = options;
   const n = checkPoints(points, mask, closed);
   const layout = curveLayout(n, mask, level, closed);
@@ -27,7 +28,7 @@ export function freeCurvePoints(points: Points, mask: Mask, level: number, optio
   checkWork(layout.values * Math.ceil(mask.coefficients.length / mask.dilation) + 2 * layout.count * (layout.L + 1), `curvePoints at level ${level}`);
   const fine = subdivideToLevel(points, mask, level, { dim: 2, closed, scratch });
   if (out !== undefined) checkOut(out, 2 * layout.count, [points, scratch]);
-  const phi = integerValues(mask);
+  const phi = checkedIntegerValues(mask);
   const curve = convolveRange(fine, phi, { dim: 2, closed, from: layout.first, to: layout.first + layout.count - 1, out });
   if (!closed) wholeAtTheEnds(curve, phi);
   return checkFiniteOutput(curve, 'curvePoints');
@@ -48,8 +49,8 @@ function wholeAtTheEnds(curve: Float64Array, phi: Float64Array): void {
 }
 
 /** Exact limit-curve points γ(i / M^level) of (19): curvePoints with free ends (`options` left out: an open polygon). */
-export function limitPoints(points: Points, mask: Mask, level: number, options?: CurveOptions): Float64Array {
-  checkMask(mask);
+export function limitPoints(points: Points, given: Mask, level: number, options?: CurveOptions): Float64Array {
+  const mask = checkMask(given);
   checkInteger(level, 'level', 0);
   return freeCurvePoints(points, mask, level, { closed: closedOption(options) });
 }

@@ -1,4 +1,5 @@
 import { boxFactorization, divideByBox } from './internal/polynomial';
+import { refinableSamples } from './refinable';
 import { regularity } from './internal/regularity';
 import { MAX_ROOT_DEGREE, polynomialRoots } from './internal/roots';
 import { checkMask, isSymmetric, phaseSums, satisfiesSumRule, supportInterval, supportLength } from './support';
@@ -12,8 +13,8 @@ import type { Mask, MaskInfo } from './types';
  * A family's count c comes from its symbol's closed form; a bare mask's from a numerical test with
  * relative tolerance 1e-9, which very high powers can fool.
  */
-export function maskInfo(mask: Mask): MaskInfo {
-  checkMask(mask);
+export function maskInfo(given: Mask): MaskInfo {
+  const mask = checkMask(given);
   const a = mask.coefficients;
   const M = mask.dilation;
   const symmetric = isSymmetric(mask);
@@ -33,7 +34,7 @@ export function maskInfo(mask: Mask): MaskInfo {
     support: supportInterval(mask),
     supportLength: supportLength(mask),
     factors,
-    ...regularity(mask, { remainder, factors, sumRule, phaseSums: sums }),
+    ...regularity(mask, { remainder, factors, sumRule, phaseSums: sums }, (level) => refinableSamples(mask, level).y),
     polynomialDegree: factors - 1,
     reproductionDegree,
     shapePreserving: reproductionDegree >= 1 && tp.proven,

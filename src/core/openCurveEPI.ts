@@ -1,12 +1,14 @@
-import { bBasisBlocks, transposeApply } from './bbasis';
+import { checkedBBasisBlocks, transposeApply } from './bbasis';
+import { refinableSamples } from './refinable';
 import { blendingCurve } from './internal/blendingCurve';
 import { clampedBSplineCurve } from './internal/clampedBSpline';
-import { checkInteger, checkOutputSize, checkPointArray, checkWork } from './internal/limits';
+import { checkInteger, checkPointArray } from './internal/limits';
+import { checkOutputSize, checkWork } from './budgetChecks';
 import { interpolationMask } from './interpolationMask';
 import { totalPositivityOf } from './internal/totalPositivity';
 import { bsplineDegree } from './masks/bspline';
 import { checkMask, supportLength } from './support';
-import type { Mask, Points } from './types';
+import type { CheckedMask, Mask, Points } from './types';
 
 export { interpolationMask };
 
@@ -18,8 +20,8 @@ export { interpolationMask };
  * (blendingCurve), which needs a totally positive φ (a paper's theorem) and is refused without one. The box has
  * no such curve.
  */
-export function openCurveEPI(points: Points, mask: Mask, level: number): Float64Array {
-  checkMask(mask);
+export function openCurveEPI(points: Points, given: Mask, level: number): Float64Array {
+  const mask = checkMask(given);
   checkInteger(level, 'level', 0);
   const basis = endBasis(mask);
   const n = checkEndPoints(points, basis.mask);
@@ -32,29 +34,29 @@ export function openCurveEPI(points: Points, mask: Mask, level: number): Float64
   const taps = Math.ceil(basis.mask.coefficients.length / basis.mask.dilation);
   checkWork(2 * (fine * taps + count * L) + 4 * L ** 3 * grow, `openCurveEPI at level ${level}`);
   if (basis.degree !== null) return clampedBSplineCurve(points, basis.mask, basis.degree, level);
-  return blendingCurve(points, basis.mask, bBasisBlocks(basis.mask, 0, n - L + 1, { totallyPositive: true }), level);
+  return blendingCurve(points, basis.mask, checkedBBasisBlocks(basis.mask, 0, n - L + 1, { totallyPositive: true }), level, refinableSamples(basis.mask, level).y);
 }
 
 /**
  * The control polygon Q = Cᵀ P whose plain subdivision with interpolationMask(mask) converges to the curve
  * through the end points (§3): the level-k polygons of openCurveEPI.
  */
-export function epiControlPolygon(points: Points, mask: Mask): Float64Array {
-  checkMask(mask);
+export function epiControlPolygon(points: Points, given: Mask): Float64Array {
+  const mask = checkMask(given);
   const basis = endBasis(mask);
   const n = checkEndPoints(points, basis.mask);
-  const blocks = bBasisBlocks(basis.mask, 0, n - supportLength(basis.mask) + 1, { totallyPositive: true });
+  const blocks = checkedBBasisBlocks(basis.mask, 0, n - supportLength(basis.mask) + 1, { totallyPositive: true });
   return transposeApply(blocks, points, 2);
 }
 
 /** The mask an open curve through its end points is built on, and the degree m when φ is the B-spline B_m. */
 interface EndBasis {
-  readonly mask: Mask;
+  readonly mask: CheckedMask;
   readonly degree: number | null;
 }
 
 /** Throws unless the curve through the end points exists for this mask, naming the hypothesis that fails. */
-function endBasis(mask: Mask): EndBasis {
+function endBasis(mask: CheckedMask): EndBasis {
   const trimmed = interpolationMask(mask);
   const M = mask.dilation;
   const degree = bsplineDegree(trimmed);
@@ -70,7 +72,7 @@ function endBasis(mask: Mask): EndBasis {
   return { mask: trimmed, degree: null };
 }
 
-function checkEndPoints(points: Points, mask: Mask): number {
+function checkEndPoints(points: Points, mask: CheckedMask): number {
   const n = checkPointArray(points, 0);
   const min = Math.max(2, supportLength(mask));
   if (n < min) throw new RangeError(`points: an open curve with this mask needs at least ${min} control points, got ${n}.`);

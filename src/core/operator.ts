@@ -1,5 +1,6 @@
-import { integerValues } from './integerValues';
-import { checkFinite, checkFiniteOutput, checkFunction, checkInteger, checkOutputSize, checkWork } from './internal/limits';
+import { checkedIntegerValues } from './integerValues';
+import { checkFinite, checkFiniteOutput, checkFunction, checkInteger } from './internal/limits';
+import { checkOutputSize, checkWork } from './budgetChecks';
 import { convolveRange } from './internal/convolve';
 import { sequenceLength, subdivideToLevel } from './internal/step';
 import { checkMask, supportLength } from './support';
@@ -12,12 +13,12 @@ import type { Mask, Samples } from './types';
  */
 export function operatorValues(
   f: (x: number) => number,
-  mask: Mask,
+  given: Mask,
   level: number,
   interval: readonly [number, number],
 ): Samples {
   checkFunction(f, 'f');
-  checkMask(mask);
+  const mask = checkMask(given);
   checkInteger(level, 'level', 0);
   if (!Array.isArray(interval) || interval.length !== 2) throw new RangeError('interval must be an array [a, b] of two numbers.');
   const [a, b] = interval;
@@ -35,7 +36,7 @@ export function operatorValues(
   const fineLength = sequenceLength(n, mask, level, false);
   checkOutputSize(Math.max(2 * count, fineLength), `operatorValues at level ${level} on [${a}, ${b}]`);
   checkWork(fineLength * Math.ceil(mask.coefficients.length / M) * 2 + count * (L + 1), `operatorValues at level ${level} on [${a}, ${b}]`);
-  const phi = integerValues(mask);
+  const phi = checkedIntegerValues(mask);
   const samples = new Float64Array(n);
   for (let j = 0; j < n; j++) {
     const xi = k0 + j + L / 2;

@@ -1,7 +1,7 @@
 import { coordinates, endFlag, leadingIndex, type Coordinates, type EndFlag } from './internal/endElimination';
 import { totalPositivityOf } from './internal/totalPositivity';
 import { bsplineDegree } from './masks/bspline';
-import { isSymmetric, supportLength } from './support';
+import { checkMask, isSymmetric, supportLength } from './support';
 import type { Mask } from './types';
 
 /** Proposition A, inf b_i/b_j = 0 for every i ≠ j, as the values and the end limits decide it, or a theorem. */
@@ -84,7 +84,8 @@ export function propositionA(mask: Mask, basis: readonly Float64Array[], C: read
  * The theorem behind the B-basis that blendingBBasis builds for this mask, if one is proven: for a B-spline it is the
  * clamped B-spline basis; for a φ proven totally positive, Carnicer–Peña elimination gives the B-basis.
  */
-export function bBasisTheorem(mask: Mask): PropositionATheorem | undefined {
+export function bBasisTheorem(given: Mask): PropositionATheorem | undefined {
+  const mask = checkMask(given);
   const degree = bsplineDegree(mask);
   if (degree !== null) {
     return { reason: `Holds by the theorem: the basis is the clamped B-spline basis of degree ${degree} (knot insertion), the normalized B-basis of its spline space.` };

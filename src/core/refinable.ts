@@ -1,10 +1,11 @@
-import { integerValues } from './integerValues';
+import { checkedIntegerValues } from './integerValues';
 import { DYADIC_DESCENDING_RULES, QUOTIENT_DESCENDING_RULES } from './internal/generated/descendingRules';
 import type { DescendingRun } from './internal/descendingRun';
-import { checkFiniteOutput, checkInteger, checkOut, checkOutputSize, checkWork } from './internal/limits';
+import { checkFiniteOutput, checkInteger, checkOut } from './internal/limits';
+import { checkOutputSize, checkWork } from './budgetChecks';
 import { sequenceLength, subdivideToLevel, subdivisionStep } from './internal/step';
 import { checkMask, phaseGrowth, supportLength } from './support';
-import type { Mask, Samples } from './types';
+import type { CheckedMask, Mask, Samples } from './types';
 
 /** The M-adic grid x_i = offset + i / M^level for i = 0 … count−1. */
 export function madicGrid(count: number, M: number, level: number, offset = 0): Float64Array {
@@ -50,7 +51,11 @@ export interface RefinableOptions {
 
 /** φ(i / M^level) on [0, L], exact to rounding: the eigenvector at the integers, then refinement (18). */
 export function refinableValues(mask: Mask, level: number, options: RefinableOptions = {}): Samples {
-  checkMask(mask);
+  return refinableSamples(checkMask(mask), level, options);
+}
+
+/** refinableValues of a mask its caller has checked. */
+export function refinableSamples(mask: CheckedMask, level: number, options: RefinableOptions = {}): Samples {
   checkInteger(level, 'level', 0);
   const L = supportLength(mask);
   const M = mask.dilation;
@@ -62,7 +67,7 @@ export function refinableValues(mask: Mask, level: number, options: RefinableOpt
     checkOut(out.x, count, []);
     checkOut(out.y, count, [out.x]);
   }
-  const phi = integerValues(mask);
+  const phi = checkedIntegerValues(mask);
   const x = out?.x ?? new Float64Array(count);
   const y = out?.y ?? new Float64Array(count);
   // The level-J cascade (count − L values, fewer when K/(M−1) is not whole) goes into y, and the stencil then runs
@@ -82,7 +87,7 @@ export function phiSampleCount(mask: Mask, level: number): number {
 }
 
 /** Writes the unit impulse after `level` steps of (20) into `target`, using `scratch` for the steps before. */
-function impulseCascadeInto(mask: Mask, level: number, scratch: Float64Array, target: Float64Array): void {
+function impulseCascadeInto(mask: CheckedMask, level: number, scratch: Float64Array, target: Float64Array): void {
   if (level === 0) {
     target[0] = 1;
     return;
@@ -101,7 +106,7 @@ function impulseCascadeInto(mask: Mask, level: number, scratch: Float64Array, ta
 }
 
 /** Whether every value of the cascade is surely finite: a step grows |values| at most by B = max_r Σ_t |a_(r+Mt)|. */
-function cascadeStaysFinite(mask: Mask, level: number): boolean {
+function cascadeStaysFinite(mask: CheckedMask, level: number): boolean {
   // The margin covers the rounding of each sum, a factor of at most (1 + 2^−52)^K per step, and the stencil's Σ |φ(t)|.
   return phaseGrowth(mask) ** level < 1e290;
 }
@@ -159,8 +164,8 @@ function descendingTaps({ s, w, lo, top, bottom }: DescendingRun): void {
  * The plain cascade iterate at `level`: the unit impulse subdivided `level` times, placed at i / M^level.
  * It converges to φ as the level grows, but is not exact at any level.
  */
-export function cascadeIterate(mask: Mask, level: number): Samples {
-  checkMask(mask);
+export function cascadeIterate(given: Mask, level: number): Samples {
+  const mask = checkMask(given);
   checkInteger(level, 'level', 0);
   const count = sequenceLength(1, mask, level, false);
   checkOutputSize(2 * count, `cascadeIterate at level ${level}`);

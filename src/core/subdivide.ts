@@ -1,6 +1,7 @@
 import { checkPoints, controlPolygon, type Ends } from './curve';
 import { interpolationMask } from './interpolationMask';
-import { checkFiniteOutput, checkFinitePoints, checkInteger, checkOut, checkOutputSize, checkPointShape, checkWork, closedOption } from './internal/limits';
+import { checkFiniteOutput, checkFinitePoints, checkInteger, checkOut, checkPointShape, closedOption } from './internal/limits';
+import { checkOutputSize, checkWork } from './budgetChecks';
 import { sequenceLength, subdivisionStep } from './internal/step';
 import { checkMask, phaseGrowth } from './support';
 import type { CurveOptions, Mask, Points } from './types';
@@ -15,8 +16,8 @@ export interface SubdivideOptions extends CurveOptions {
  * One step of the algorithm (20) on planar points [x0, y0, x1, y1, …]; into `options.out` when given.
  * `options` left out: an open polygon.
  */
-export function subdivideOnce(points: Points, mask: Mask, options?: SubdivideOptions): Float64Array {
-  checkMask(mask);
+export function subdivideOnce(points: Points, given: Mask, options?: SubdivideOptions): Float64Array {
+  const mask = checkMask(given);
   const closed = closedOption(options);
   const n = checkPointShape(points, 1);
   const length = sequenceLength(n, mask, 1, closed) * 2;
@@ -48,8 +49,8 @@ export interface LevelsOptions extends CurveOptions {
  * The level-1 … level-`count` control polygons (20) of a curve: the polygons that converge to what
  * curvePoints(points, mask, level, options) draws. Each is a new array unless options.out gives one.
  */
-export function subdivideLevels(points: Points, mask: Mask, count: number, options: LevelsOptions): Float64Array[] {
-  checkMask(mask);
+export function subdivideLevels(points: Points, given: Mask, count: number, options: LevelsOptions): Float64Array[] {
+  const mask = checkMask(given);
   const closed = closedOption(options);
   const { ends = 'free', out = [] } = options;
   checkInteger(count, 'count', 0);
@@ -70,7 +71,8 @@ export function subdivideLevels(points: Points, mask: Mask, count: number, optio
 }
 
 /** Numbers in the level-1 … level-`count` polygons of n control points together, as subdivideLevels makes them. */
-export function levelsValueCount(n: number, mask: Mask, count: number, closed: boolean): number {
+export function levelsValueCount(n: number, given: Mask, count: number, closed: boolean): number {
+  const mask = checkMask(given);
   let total = 0;
   for (let k = 1; k <= count; k++) total += 2 * sequenceLength(n, mask, k, closed);
   return total;

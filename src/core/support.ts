@@ -1,18 +1,9 @@
+import { SUM_RULE_TOLERANCE } from './internal/maskShape';
 import { nonzeroRange } from './internal/polynomial';
-import type { Mask } from './types';
+import type { CheckedMask, Mask } from './types';
 
-/** Tolerance of the sum rule: a phase whose sum is within this of 1 counts as 1. */
-export const SUM_RULE_TOLERANCE = 1e-9;
-
-/**
- * L = ⌈K/(M−1)⌉ for a mask a_0 … a_K: φ lives on [0, K/(M−1)] ⊆ [0, L], so φ is sampled on [0, L], and an
- * open curve needs L control points. For the papers' masks K/(M−1) is whole; other masks are read as
- * padded with zeros up to a_((M−1)L).
- */
-export function supportLength(mask: Mask): number {
-  const K = mask.coefficients.length - 1;
-  return Math.max(1, Math.ceil(K / (mask.dilation - 1)));
-}
+// The mask's shape lives on core's floor, which needs it too; these are its public names.
+export { isSymmetric, phaseGrowth, SUM_RULE_TOLERANCE, supportLength } from './internal/maskShape';
 
 /** The support [i0/(M−1), i1/(M−1)] of φ from the first and last non-zero coefficients a_i0, a_i1. */
 export function supportInterval(mask: Mask): [number, number] {
@@ -20,27 +11,6 @@ export function supportInterval(mask: Mask): [number, number] {
   const M = mask.dilation;
   if (low < 0) return [0, 0];
   return [low / (M - 1), high / (M - 1)];
-}
-
-/** Whether a_k = a_(K−k) for all k, to rounding. */
-export function isSymmetric(mask: Mask, tolerance = 1e-13): boolean {
-  const a = mask.coefficients;
-  const K = a.length - 1;
-  for (let k = 0; k <= K; k++) if (Math.abs(a[k]! - a[K - k]!) > tolerance) return false;
-  return true;
-}
-
-/** max_r Σ_t |a_(r+Mt)|: the most one step can multiply the size of finite data by. */
-export function phaseGrowth(mask: Mask): number {
-  const a = mask.coefficients;
-  const M = mask.dilation;
-  let growth = 0;
-  for (let r = 0; r < M; r++) {
-    let sum = 0;
-    for (let k = r; k < a.length; k += M) sum += Math.abs(a[k]!);
-    growth = Math.max(growth, sum);
-  }
-  return growth;
 }
 
 /** Σ_k a_(Mk+r) for r = 0 … M−1. */
@@ -75,8 +45,11 @@ export function checkSumRule(mask: Mask, name = 'mask'): void {
   }
 }
 
-/** Throws unless the mask is well formed: an integer dilation 2 ≤ M ≤ 64 and at least two finite coefficients. */
-export function checkMask(mask: Mask, name = 'mask'): void {
+/**
+ * The mask, checked: throws unless it is well formed (an integer dilation 2 ≤ M ≤ 64 and at least two finite
+ * coefficients). The one producer of a CheckedMask: a public function calls it once and passes the result inward.
+ */
+export function checkMask(mask: Mask, name = 'mask'): CheckedMask {
   if (typeof mask !== 'object' || mask === null) throw new RangeError(`${name} must be an object { coefficients, dilation }, got ${String(mask)}.`);
   const M = mask.dilation;
   if (typeof M !== 'number' || !Number.isInteger(M) || M < 2 || M > 64) {
@@ -88,4 +61,5 @@ export function checkMask(mask: Mask, name = 'mask'): void {
   for (let k = 0; k < a.length; k++) {
     if (!Number.isFinite(a[k])) throw new RangeError(`${name}.coefficients must be finite; a_${k} is ${a[k]}.`);
   }
+  return mask as CheckedMask;
 }

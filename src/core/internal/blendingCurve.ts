@@ -1,22 +1,20 @@
-import type { BBasisBlock, BBasisBlocks } from '../bbasis';
 import { freeCurve } from './freeCurve';
-import { refinableValues } from '../refinable';
-import { supportLength } from '../support';
-import type { Mask, Points } from '../types';
+import { supportLength } from './maskShape';
+import type { BBasisBlock, BBasisBlocks, CheckedMask, Points } from './types';
 
 /**
  * The curve Σ P_i b_i at x = g/M^level, g = 0 … β·M^level (β = n − L + 1), for the blending B-basis b = C·u
  * on [0, β] whose blocks are given. Away from the ends b_i = u_i, and the curve is the free one of limitPoints.
  * Near them each b_i is found from exact φ samples by replaying the elimination on values (BBasisBlock),
- * never from C, whose entries near m! would cancel away the digits of the end points.
+ * never from C, whose entries near m! would cancel away the digits of the end points. `phi` is φ at x = g/M^level
+ * (refinableValues(mask, level).y): the caller computes it, above the floor.
  */
-export function blendingCurve(points: Points, mask: Mask, blocks: BBasisBlocks, level: number): Float64Array {
+export function blendingCurve(points: Points, mask: CheckedMask, blocks: BBasisBlocks, level: number, phi: Float64Array): Float64Array {
   const { n } = blocks;
   const L = supportLength(mask);
   const grow = mask.dilation ** level;
   const beta = n - L + 1;
   const curve = freeCurve(points, mask, level);
-  const phi = refinableValues(mask, level).y;
   // u_i(g/M^level) = φ(g/M^level + L − 1 − i).
   const u = (i: number, g: number): number => phi[(L - 1 - i) * grow + g] ?? 0;
   const values = blocks.blocks.map((block) => new Float64Array(block.rows.length));

@@ -1,4 +1,4 @@
-import type { BBasisBlock, BBasisBlocks } from '../bbasis';
+import type { BBasisBlock, BBasisBlocks } from './types';
 
 type Step = BBasisBlock['steps'][number];
 

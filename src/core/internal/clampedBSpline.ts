@@ -1,5 +1,5 @@
 import { freeCurve } from './freeCurve';
-import type { Mask, Points } from '../types';
+import type { CheckedMask, Points } from './types';
 
 /**
  * The clamped B-spline curve Σ P_i N_(i,m)(x) on [0, β], β = n − m, with knots 0 and β repeated m + 1 times and
@@ -7,7 +7,7 @@ import type { Mask, Points } from '../types';
  * Where no clamped knot reaches (spans m − 1 … β − m) it is the uniform curve, so those spans come from
  * limitPoints; the others from de Boor's algorithm, whose convex combinations lose no digits, for any m.
  */
-export function clampedBSplineCurve(points: Points, mask: Mask, m: number, level: number): Float64Array {
+export function clampedBSplineCurve(points: Points, mask: CheckedMask, m: number, level: number): Float64Array {
   const n = points.length / 2;
   const beta = n - m;
   const grow = mask.dilation ** level;

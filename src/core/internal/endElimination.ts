@@ -1,7 +1,6 @@
-import type { BBasisBlock, BBasisBlocks } from '../bbasis';
-import { realSchur } from '../eigen';
-import { isSymmetric } from '../support';
-import type { Mask } from '../types';
+import { realSchur } from './eigen';
+import { isSymmetric } from './maskShape';
+import type { BBasisBlock, BBasisBlocks, CheckedMask } from './types';
 import { solve, zeros, type Matrix } from './linalg';
 
 type Step = BBasisBlock['steps'][number];
@@ -14,7 +13,7 @@ const SAFETY = 4;
  * The blocks of C for a mask of support L (checked for the B-basis): Carnicer–Peña elimination at both ends
  * with the infima taken as exact end limits (§3), then scaled so that Σ b_i = 1.
  */
-export function eliminate(mask: Mask, n: number, L: number): BBasisBlocks {
+export function eliminate(mask: CheckedMask, n: number, L: number): BBasisBlocks {
   const blocks = n >= 2 * L ? [identityBlock(0, L), identityBlock(n - L, L)] : [identityBlock(0, n)];
   const first = blocks[0]!;
   const last = blocks[blocks.length - 1]!;

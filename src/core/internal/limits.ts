@@ -1,13 +1,4 @@
-import { MAX_VALUES, MAX_WORK } from '../budgets';
-import type { CurveOptions, Points } from '../types';
-
-
-/** Throws unless `count` values fit under the cap MAX_VALUES; `what` names the call in the message. */
-export function checkOutputSize(count: number, what: string): void {
-  if (!(count <= MAX_VALUES)) {
-    throw new RangeError(`${what} would produce ${count} values, more than the cap of ${MAX_VALUES} (2^22); lower the level.`);
-  }
-}
+import type { CurveOptions, Points } from './types';
 
 /** Throws unless `value` is an integer in [min, max]; the message names the parameter `name` and the range. */
 export function checkInteger(value: number, name: string, min: number, max = Number.MAX_SAFE_INTEGER): void {
@@ -28,14 +19,6 @@ export function checkFinite(value: number, name: string): void {
 export function checkOut(out: Float64Array, length: number, inputs: readonly (Float64Array | undefined)[]): void {
   if (out.length !== length) throw new RangeError(`out must have length ${length} (the output's), got ${out.length}.`);
   if (inputs.some((input) => input?.buffer === out.buffer)) throw new RangeError('out must not share memory with the inputs.');
-}
-
-
-/** Throws unless about `work` multiply-adds fit under MAX_WORK; `what` names the call in the message. */
-export function checkWork(work: number, what: string): void {
-  if (!(work <= MAX_WORK)) {
-    throw new RangeError(`${what} would take about ${Number(work.toPrecision(3))} multiply-adds, more than the cap of ${MAX_WORK} (2^27); lower the level or shorten the mask.`);
-  }
 }
 
 /** Throws unless `value` is true or false; the message names the parameter `name`. */

@@ -1,6 +1,8 @@
 import { lowerRadius, upperRadius, type RadiusBound } from './jointSpectralRadius';
-import { refinableValues } from '../refinable';
-import type { Continuity, Mask, Regularity } from '../types';
+import type { CheckedMask, Continuity, Regularity } from './types';
+
+/** φ at x = i/M^level (refinableValues(mask, level).y): given by maskInfo, above the floor. */
+export type PhiSampler = (level: number) => Float64Array;
 
 // ρ within this of 1 counts as 1: a spectral radius of exactly 1 (the box, the B-spline's top order) is
 // computed to about that, and the order is then not contractive.
@@ -33,7 +35,7 @@ export interface SymbolFacts {
  * σ^(c+1) does not divide a. Hölder exponent α of the limit: k − log_M ρ∞(S_(d_k)).
  * `remainder` is q = a/σ^c for the c = `factors` found.
  */
-export function regularity(mask: Mask, { remainder, factors, sumRule, phaseSums }: SymbolFacts): Regularity {
+export function regularity(mask: CheckedMask, { remainder, factors, sumRule, phaseSums }: SymbolFacts, phiAt: PhiSampler): Regularity {
   const M = mask.dilation;
   if (!sumRule || factors < 1) {
     const sums = phaseSums.map(digits).join(', ');
@@ -63,7 +65,7 @@ export function regularity(mask: Mask, { remainder, factors, sumRule, phaseSums 
   const first = tests.get(0);
   const converges = proven >= 0 ? true : first && first.lower.value >= ONE ? false : null;
   const continuity: Continuity =
-    proven >= 0 ? 'continuous' : !first || converges === null ? 'unknown' : first.lower.value > GROWTH ? 'unbounded' : jumps(mask) ? 'discontinuous' : 'unknown';
+    proven >= 0 ? 'continuous' : !first || converges === null ? 'unknown' : first.lower.value > GROWTH ? 'unbounded' : jumps(mask, phiAt) ? 'discontinuous' : 'unknown';
   return {
     converges,
     continuity,
@@ -78,13 +80,13 @@ export function regularity(mask: Mask, { remainder, factors, sumRule, phaseSums 
  * Whether exact φ has jumps that refinement does not shrink: the largest step between neighbouring samples
  * φ(i/M^J) stays above half its size as J grows by about 4 binary digits (a continuous φ's steps shrink).
  */
-function jumps(mask: Mask): boolean {
+function jumps(mask: CheckedMask, phiAt: PhiSampler): boolean {
   const M = mask.dilation;
   const L = Math.max(1, Math.ceil((mask.coefficients.length - 1) / (M - 1)));
   const coarse = Math.max(1, Math.floor(Math.log(2 ** 9 / L) / Math.log(M)));
   const fine = coarse + Math.ceil(4 / Math.log2(M));
   try {
-    return largestStep(refinableValues(mask, fine).y) > 0.5 * largestStep(refinableValues(mask, coarse).y);
+    return largestStep(phiAt(fine)) > 0.5 * largestStep(phiAt(coarse));
   } catch {
     return false;
   }

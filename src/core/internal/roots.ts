@@ -1,5 +1,5 @@
 import { evaluateAt, nonzeroRange } from './polynomial';
-import type { Complex } from '../types';
+import type { Complex } from './types';
 
 /** Highest degree whose roots are computed: Aberth's method costs O(degree²) per sweep. */
 export const MAX_ROOT_DEGREE = 256;

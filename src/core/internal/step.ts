@@ -1,4 +1,4 @@
-import type { Mask } from '../types';
+import type { CheckedMask } from './types';
 import { PLANAR_RULES, SCALAR_RULES, planarTaps, scalarTaps } from './phaseRules';
 import { phasesOf, type Phases } from './phases';
 import { planarInteriorStep, scalarInteriorStep } from './generated/interiorSteps';
@@ -29,7 +29,7 @@ interface Step {
  * One step of the subdivision algorithm (20), P'_j = Σ_k a_(j−Mk) P_k, on n vectors of `dim` numbers.
  * Closed sequences wrap (n → M·n); open ones grow to M(n−1)+K+1.
  */
-export function subdivisionStep(data: Float64Array, mask: Mask, options: StepOptions): Float64Array {
+export function subdivisionStep(data: Float64Array, mask: CheckedMask, options: StepOptions): Float64Array {
   const { dim, closed, out } = options;
   const M = mask.dilation;
   const n = data.length / dim;
@@ -66,7 +66,7 @@ export interface LevelOptions {
 }
 
 /** The sequence after `level` steps of (20). */
-export function subdivideToLevel(data: Float64Array, mask: Mask, level: number, options: LevelOptions): Float64Array {
+export function subdivideToLevel(data: Float64Array, mask: CheckedMask, level: number, options: LevelOptions): Float64Array {
   const { dim, closed, scratch } = options;
   if (level === 0) return Float64Array.from(data);
   // Steps write into two halves in turn, so that the last one lands in the first half; without scratch
@@ -87,14 +87,14 @@ export function subdivideToLevel(data: Float64Array, mask: Mask, level: number, 
 }
 
 /** The scratch that subdivideToLevel(n vectors, mask, level) needs to allocate nothing: the last two levels. */
-export function scratchLength(n: number, mask: Mask, level: number, options: Pick<LevelOptions, 'dim' | 'closed'>): number {
+export function scratchLength(n: number, mask: CheckedMask, level: number, options: Pick<LevelOptions, 'dim' | 'closed'>): number {
   const { dim, closed } = options;
   if (level === 0) return 0;
   return dim * (sequenceLength(n, mask, level, closed) + (level >= 2 ? sequenceLength(n, mask, level - 1, closed) : 0));
 }
 
 /** Length after `level` steps, as a float so that it cannot overflow before the cap is checked. */
-export function sequenceLength(n: number, mask: Mask, level: number, closed: boolean): number {
+export function sequenceLength(n: number, mask: CheckedMask, level: number, closed: boolean): number {
   const M = mask.dilation;
   const K = mask.coefficients.length - 1;
   const grow = M ** level;

@@ -1,17 +1,17 @@
-import { isSymmetric } from '../support';
+import { isSymmetric } from './maskShape';
 import { boxFactorization } from './polynomial';
 import { MAX_ROOT_DEGREE, polynomialRoots } from './roots';
-import type { Complex, Mask, MaskInfo } from '../types';
+import type { CheckedMask, Complex, MaskInfo } from './types';
 
 type Verdict = MaskInfo['totalPositivity'];
 
 /** Whether a paper proves φ totally positive: the verdict the mask's constructor knows, else from the symbol. */
-export function totalPositivity(mask: Mask, symmetric: boolean, roots: readonly Complex[]): Verdict {
+export function totalPositivity(mask: CheckedMask, symmetric: boolean, roots: readonly Complex[]): Verdict {
   return mask.known?.totalPositivity ?? symbolVerdict(mask, symmetric, roots);
 }
 
 /** Without a known verdict: the second paper's §1 theorem, M = 2 with a Hurwitz symbol and a symmetric, positive mask. */
-function symbolVerdict(mask: Mask, symmetric: boolean, roots: readonly Complex[]): Verdict {
+function symbolVerdict(mask: CheckedMask, symmetric: boolean, roots: readonly Complex[]): Verdict {
   // A symbol c·z^j (1 + z + … + z^(M−1))^r with nothing left over is a shifted B-spline's, for any M.
   if (roots.every((z) => z.re === 0 && z.im === 0) && mask.coefficients.some((v) => v !== 0)) {
     return { proven: true, reason: 'the symbol is a power of 1 + z + … + z^(M−1): φ is a (shifted) cardinal B-spline, which is totally positive.' };
@@ -26,7 +26,7 @@ function symbolVerdict(mask: Mask, symmetric: boolean, roots: readonly Complex[]
 }
 
 /** The verdict for a mask alone: the theorem its constructor knows, or for a mask without one the symbol test (roots computed here). */
-export function totalPositivityOf(mask: Mask): Verdict {
+export function totalPositivityOf(mask: CheckedMask): Verdict {
   if (mask.known?.totalPositivity) return mask.known.totalPositivity;
   const { remainder } = boxFactorization(mask.coefficients, mask.dilation);
   if (remainder.length - 1 > MAX_ROOT_DEGREE) return { proven: false, reason: 'its symbol is too long to test.' };

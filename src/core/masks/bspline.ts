@@ -1,5 +1,6 @@
 import { MAX_WORK } from '../budgets';
-import { checkInteger, checkOutputSize } from '../internal/limits';
+import { checkInteger } from '../internal/limits';
+import { checkOutputSize } from '../budgetChecks';
 import type { Mask } from '../types';
 
 // Exact big-integer powers cost O(N²M²); past this the float recurrence is used.

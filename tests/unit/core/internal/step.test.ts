@@ -1,7 +1,9 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { bsplineMask, gppMask, integerValues, pitolliMask, refinableValues, subdivideOnce, type Mask } from '../../../../src/core/index';
+import { bsplineMask, gppMask, integerValues, pitolliMask, refinableValues, subdivideOnce } from '../../../../src/core/index';
 import { sequenceLength, subdivisionStep } from '../../../../src/core/internal/step';
+import { checkMask } from '../../../../src/core/support';
+import type { CheckedMask, Mask } from '../../../../src/core/types';
 
 // The fast paths (written-out steps for M = 2, 3, the in-place stencil with the grid in its pass) must
 // give the very same doubles as the plain sums of (20), taken from t = 0 up and starting at 0.
@@ -60,7 +62,8 @@ describe('subdivisionStep(data, mask, { dim, closed, out }) on its fast paths', 
   it('gives bit for bit the plain sums of (20), closed and open, dim 1, 2 and 3, with and without a reused out', () => {
     fc.assert(
       fc.property(stepCase, ({ c, a, data }) => {
-        const mask: Mask = { coefficients: a, dilation: c.M };
+        // The step's own inputs, unchecked: any taps, as the fast paths meet them.
+        const mask = { coefficients: a, dilation: c.M } as CheckedMask;
         const expected = referenceStep(data, c.dim, a, c.M, c.closed);
         const out = c.reuse ? new Float64Array(sequenceLength(c.n, mask, 1, c.closed) * c.dim).fill(7) : undefined;
         const result = subdivisionStep(data, mask, { dim: c.dim, closed: c.closed, out });
@@ -72,7 +75,7 @@ describe('subdivisionStep(data, mask, { dim, closed, out }) on its fast paths', 
   });
 
   it('gives the plain sums on long polygons, where the written-out steps do nearly all the work', () => {
-    for (const mask of [bsplineMask(2, 2), bsplineMask(2, 3), pitolliMask(0.5, 6, 3), bsplineMask(4, 2), pitolliMask(0.25, 5, 3), gppMask(5, 7, 1)]) {
+    for (const mask of [bsplineMask(2, 2), bsplineMask(2, 3), pitolliMask(0.5, 6, 3), bsplineMask(4, 2), pitolliMask(0.25, 5, 3), gppMask(5, 7, 1)].map((given) => checkMask(given))) {
       for (const n of [200, 201]) {
         const data = Float64Array.from({ length: 2 * n }, (_, i) => Math.sin(i * 0.7) * 100);
         for (const closed of [true, false]) {
@@ -89,7 +92,7 @@ describe('subdivideOnce(points, mask, { closed, out })', () => {
     const points = Float64Array.from({ length: 40 }, (_, i) => (i * 37) % 11);
     for (const closed of [true, false]) {
       const mask = bsplineMask(2, 3);
-      const out = new Float64Array(2 * sequenceLength(20, mask, 1, closed));
+      const out = new Float64Array(2 * sequenceLength(20, checkMask(mask), 1, closed));
       expect(subdivideOnce(points, mask, { closed, out })).toBe(out);
       expectSameDoubles(out, referenceStep(points, 2, mask.coefficients, 3, closed));
     }
