@@ -12,12 +12,13 @@ const corePublic = {
   message: 'Import core through core/index, its one public entry.',
 };
 const coreForbidden = ['schemes', 'worker', 'state', 'ui', 'main', 'text', 'i18n'];
-const layer = (files, forbidden, message) => ({
+const layer = (files, forbidden, message, extra = []) => ({
   files,
   rules: {
     'no-restricted-imports': ['error', {
       patterns: [
         ...forbidden.map((dir) => ({ group: [`**/${dir}/*`, `**/${dir}`], message })),
+        ...extra,
         ...(files.includes('src/core/**') ? [] : [corePublic]),
       ],
     }],
@@ -91,7 +92,9 @@ export default tseslint.config(
     },
   },
   layer(['src/worker/**'], ['state', 'ui', 'main'], 'worker imports only from core and schemes.'),
-  layer(['src/state/**'], ['ui', 'main'], 'state imports only from core, schemes and worker.'),
+  layer(['src/state/**'], ['ui', 'main'], 'state imports only from core, schemes and worker.', [
+    { group: ['**/worker/*', '**/worker'], allowTypeImports: true, message: 'state imports only types from the worker: the frame plan is state, the computing is the worker\'s.' },
+  ]),
   layer(['src/ui/**'], ['main'], 'ui never imports main.'),
   layer(['src/main.ts'], [], ''),
   {

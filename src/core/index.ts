@@ -1,6 +1,7 @@
 export type { Mask, MaskFacts, Points, Samples, CurveOptions } from './types';
 export type { Failure, Result } from './result';
 export { MAX_VALUES, MAX_WORK } from './budgets';
+export { makeMask } from './makeMask';
 export { bsplineMask } from './masks/bspline';
 export { pitolliMask, pitolliVerdict } from './masks/pitolli';
 export { gppMask } from './masks/gpp';

@@ -1,5 +1,5 @@
 export type { Adjusted, Choice, Family, Field, MaskFormula, ParamName, ParamSpec, SchemeBase, SweepRule, Traits, Verdict } from './types';
-export { CHOICES, choiceById, choiceOf, FAMILY_IDS, familyOf, isFamilyId, makeMask } from './registry';
+export { CHOICES, choiceById, choiceOf, FAMILY_IDS, familyOf, isFamilyId, makeMask, schemeKey } from './registry';
 export type { FamilyId, Scheme } from './registry';
 export { bsplineScheme, type BsplineScheme } from './bspline';
 export { gppHOfPitolli, PITOLLI_SWEEP, pitolliScheme, pitolliVerdict, type PitolliScheme } from './pitolli';

@@ -1,4 +1,4 @@
-import type { Mask } from '../core/index';
+import { makeMask as memoisedMask, type Mask } from '../core/index';
 import { bspline, type BsplineScheme } from './bspline';
 import { custom, type CustomScheme } from './custom';
 import { fourpoint, type FourPointScheme } from './fourpoint';
@@ -41,21 +41,26 @@ export function choiceById(id: string): Choice<Scheme> | undefined {
   return CHOICES.find((choice) => choice.id === id);
 }
 
-const masks = new WeakMap<SchemeBase, Mask>();
+/** The canonical key of a scheme: its family and every parameter, in the family's field order; equal keys mean equal masks. */
+export function schemeKey(scheme: Scheme): string {
+  const values = scheme as unknown as Record<string, unknown>;
+  const fields = familyOf(scheme).fields.map((field) => {
+    const value = values[field.name];
+    return `${field.name}=${Array.isArray(value) ? value.join(',') : value === undefined ? '-' : String(value)}`;
+  });
+  return [scheme.family, ...fields].join(' ');
+}
 
 /**
- * The scheme's mask, with the family's total-positivity theorem attached for maskInfo; made once per scheme
- * object (the state's schemes never change, and a frame asks for the same one several times). The mask is
- * shared, so callers must not write into it. Throws RangeError for parameters the mask cannot take.
+ * The scheme's mask, with the family's total-positivity theorem attached for maskInfo: core's memoised makeMask,
+ * keyed on the canonical key, with the family's builder. The mask is shared, so callers must not write into it.
+ * Throws RangeError for parameters the mask cannot take.
  */
 export function makeMask(scheme: Scheme): Mask {
-  let mask = masks.get(scheme);
-  if (mask === undefined) {
-    const family = familyOf(scheme);
+  const family = familyOf(scheme);
+  return memoisedMask(schemeKey(scheme), () => {
     const built = family.mask(scheme);
     const verdict = family.verdict(scheme);
-    mask = verdict === null ? built : { ...built, known: { ...built.known, totalPositivity: verdict } };
-    masks.set(scheme, mask);
-  }
-  return mask;
+    return verdict === null ? built : { ...built, known: { ...built.known, totalPositivity: verdict } };
+  });
 }

@@ -1,4 +1,4 @@
-import { familyOf, makeMask, type Scheme } from '../schemes/index';
+import { makeMask, schemeKey, type Scheme } from '../schemes/index';
 import { cascadeIterate, limitExists, maskInfo, refinableValues, type MaskInfo } from '../core/index';
 import type { BufferPool } from './bufferPool';
 import type { SchemeSamples } from './curveFrame';
@@ -13,16 +13,6 @@ export interface SchemeData extends SchemeSamples {
 export interface SchemeCache {
   get(scheme: Scheme, phiLevel: number): SchemeData;
   readonly size: number;
-}
-
-/** A text key naming every parameter of the scheme; equal keys mean equal masks. */
-export function schemeKey(scheme: Scheme): string {
-  const values = scheme as unknown as Record<string, unknown>;
-  const fields = familyOf(scheme).fields.map((field) => {
-    const value = values[field.name];
-    return `${field.name}=${Array.isArray(value) ? value.join(',') : value === undefined ? '-' : String(value)}`;
-  });
-  return [scheme.family, ...fields].join(' ');
 }
 
 /** The mask and its exact φ samples (18) at phiLevel, which must fit the hard budget; φ into `pool`'s memory. */

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { CHOICES, choiceOf, FAMILY_IDS, familyOf, makeMask, type Scheme } from '../../../src/schemes/index';
+import { CHOICES, choiceOf, FAMILY_IDS, familyOf, makeMask, schemeKey, type Scheme } from '../../../src/schemes/index';
 import { defaultDesign } from '../../../src/state/defaults';
 import { formatLink, parseLink } from '../../../src/state/link/link';
 import { paramValue, schemeError, withParam } from '../../../src/state/params';
@@ -47,5 +47,15 @@ describe('the scheme registry', () => {
 
   it('refuses an unknown family naming the ones it knows', () => {
     expect(() => familyOf({ family: 'hermite' })).toThrow(/bspline, pitolli, gpp, fourpoint, custom/);
+  });
+});
+
+describe('makeMask(scheme): core memoises it on the canonical key', () => {
+  it('gives one mask for equal schemes held in different objects, and another for a different parameter', () => {
+    const a: Scheme = { family: 'pitolli', h: 0.5, N: 3, M: 2 };
+    const b: Scheme = { family: 'pitolli', h: 0.5, N: 3, M: 2 };
+    expect(schemeKey(a)).toBe('pitolli h=0.5 N=3 M=2');
+    expect(makeMask(b)).toBe(makeMask(a));
+    expect(makeMask({ ...a, h: 0.25 })).not.toBe(makeMask(a));
   });
 });
