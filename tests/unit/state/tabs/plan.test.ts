@@ -1,11 +1,11 @@
 import fc from 'fast-check';
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { defaultDesign } from '../../../src/state/defaults';
-import { designsEqual } from '../../../src/state/design';
-import { AUTOSAVE_KEY, createAutosave, OFFER_MS, planTabs, readTabEntries, type TabEntry } from '../../../src/state/persist';
-import { readRecord } from '../../../src/state/storedRecord';
-import type { Design } from '../../../src/state/types';
-import { memoryStorage } from './arbitraries';
+import { defaultDesign } from '../../../../src/state/defaults';
+import { designsEqual } from '../../../../src/state/design';
+import { AUTOSAVE_KEY, createAutosave, OFFER_MS, planTabs, readTabEntries, type TabEntry } from '../../../../src/state/persist';
+import { readRecord } from '../../../../src/state/storedRecord';
+import type { Design } from '../../../../src/state/types';
+import { memoryStorage } from '../arbitraries';
 
 const at = (x: number): Design => ({ ...defaultDesign, points: [[x, 0], ...defaultDesign.points.slice(1)] });
 const shared = (storage: Storage): Design | null => {

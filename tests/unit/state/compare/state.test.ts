@@ -1,14 +1,14 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { createCompareSide, defaultCompareScheme, primaryDesign } from '../../../src/state/compare/side';
-import { defaultDesign, initialState } from '../../../src/state/defaults';
-import { designsEqual } from '../../../src/state/design';
-import { planFrame, samePlan } from '../../../src/state/planFrame';
-import { schemeError } from '../../../src/state/params';
-import { reduce } from '../../../src/state/reducer';
-import type { Action, AppState, Scheme } from '../../../src/state/types';
-import type { FrameResult } from '../../../src/worker/protocol';
-import { deepFreeze, schemeArb } from './arbitraries';
+import { createCompareSide, defaultCompareScheme, primaryDesign } from '../../../../src/state/compare/side';
+import { defaultDesign, initialState } from '../../../../src/state/defaults';
+import { designsEqual } from '../../../../src/state/design';
+import { planFrame, samePlan } from '../../../../src/state/planFrame';
+import { schemeError } from '../../../../src/state/params';
+import { reduce } from '../../../../src/state/reducer';
+import type { Action, AppState, Scheme } from '../../../../src/state/types';
+import type { FrameResult } from '../../../../src/worker/protocol';
+import { deepFreeze, schemeArb } from '../arbitraries';
 
 const run = (state: AppState, actions: readonly Action[]): AppState => actions.reduce(reduce, state);
 const lastNotice = (state: AppState) => state.notices[state.notices.length - 1]?.text ?? '';

@@ -1,12 +1,12 @@
 import { describe, expect, it } from 'vitest';
-import { initialState } from '../../../src/state/defaults';
-import { parseLink, stateLink } from '../../../src/state/link/link';
-import { POINT_CAUSE } from '../../../src/state/controlCause';
-import { reduce } from '../../../src/state/reducer';
-import { figureSubject, shownViews } from '../../../src/state/view/show';
-import type { Action, AppState } from '../../../src/state/types';
-import { presentGrid } from '../../../src/ui/modes/presentGrid';
-import { slideAfter } from '../../../src/ui/modes/presentSlides';
+import { initialState } from '../../../../src/state/defaults';
+import { parseLink, stateLink } from '../../../../src/state/link/link';
+import { POINT_CAUSE } from '../../../../src/state/controlCause';
+import { reduce } from '../../../../src/state/reducer';
+import { figureSubject, shownViews } from '../../../../src/state/view/show';
+import type { Action, AppState } from '../../../../src/state/types';
+import { presentGrid } from '../../../../src/ui/modes/presentGrid';
+import { slideAfter } from '../../../../src/ui/modes/presentSlides';
 
 const run = (state: AppState, ...actions: Action[]): AppState => actions.reduce(reduce, state);
 

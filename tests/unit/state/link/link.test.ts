@@ -1,14 +1,14 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { defaultDesign, initialState } from '../../../src/state/defaults';
-import { designsEqual } from '../../../src/state/design';
-import { figureById } from '../../../src/state/figures';
-import { formatLink, parseLink, stateLink } from '../../../src/state/link/link';
-import { linkOpening } from '../../../src/state/link/open';
-import { MAX_SWEEP } from '../../../src/state/link/sweepKey';
-import { reduce } from '../../../src/state/reducer';
-import type { Action, AppState } from '../../../src/state/types';
-import { designArb } from './arbitraries';
+import { defaultDesign, initialState } from '../../../../src/state/defaults';
+import { designsEqual } from '../../../../src/state/design';
+import { figureById } from '../../../../src/state/figures';
+import { formatLink, parseLink, stateLink } from '../../../../src/state/link/link';
+import { linkOpening } from '../../../../src/state/link/open';
+import { MAX_SWEEP } from '../../../../src/state/link/sweepKey';
+import { reduce } from '../../../../src/state/reducer';
+import type { Action, AppState } from '../../../../src/state/types';
+import { designArb } from '../arbitraries';
 
 const errorOf = (hash: string): string => {
   const result = parseLink(hash);

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { fractionText, toFraction } from '../../../../src/text/fraction';
-import { coefficientLabel, coefficientTitle } from '../../../../src/ui/format/coefficient';
+import { fractionText, toFraction } from '../../../src/text/fraction';
+import { coefficientLabel, coefficientTitle } from '../../../src/ui/format/coefficient';
 
 const gcd = (a: number, b: number): number => (b === 0 ? Math.abs(a) : gcd(b, a % b));
 

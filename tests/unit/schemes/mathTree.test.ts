@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { frac, mathShape, mi, mn, mo, num, row, sub } from '../../../../src/schemes/mathTree';
+import { frac, mathShape, mi, mn, mo, num, row, sub } from '../../../src/schemes/mathTree';
 
 describe('mathShape', () => {
   it('names the tags without the texts', () => {

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { formatMs, formatNumber, inputValueText, subscript, superscript } from '../../../../src/text/number';
+import { formatMs, formatNumber, inputValueText, subscript, superscript } from '../../../src/text/number';
 
 describe('formatNumber', () => {
   it('formatNumber(value, 4) rounds to four significant digits and drops trailing zeros', () => {

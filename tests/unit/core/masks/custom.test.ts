@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { customMask, integerValues, limitPoints, maskInfo, operatorValues, refinableValues } from '../../../src/core/index';
-import { phiExact, q, toNumber, ZERO, type Q } from './exact';
+import { customMask, integerValues, limitPoints, maskInfo, operatorValues, refinableValues } from '../../../../src/core/index';
+import { phiExact, q, toNumber, ZERO, type Q } from '../exact';
 
 /** A rational mask padded with zeros to a whole support, as exact fractions and as the core's mask. */
 function rational(entries: readonly (readonly [number, number])[], M: number): { exact: Q[]; mask: ReturnType<typeof customMask> } {

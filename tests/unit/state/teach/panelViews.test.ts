@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { initialState } from '../../../src/state/defaults';
-import { reduce } from '../../../src/state/reducer';
-import { panelTeach, panelViews, panelViewsFrom } from '../../../src/state/teach/panelViews';
-import type { Action, AppState } from '../../../src/state/types';
+import { initialState } from '../../../../src/state/defaults';
+import { reduce } from '../../../../src/state/reducer';
+import { panelTeach, panelViews, panelViewsFrom } from '../../../../src/state/teach/panelViews';
+import type { Action, AppState } from '../../../../src/state/types';
 
 const run = (state: AppState, ...actions: Action[]): AppState => actions.reduce(reduce, state);
 const M2 = { family: 'pitolli', h: 0.75, N: 2, M: 2 };
