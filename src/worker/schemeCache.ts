@@ -1,8 +1,8 @@
-import { familyOf, makeMask, type Scheme } from '../schemes/index';
+import { makeMask, schemeKey, type Scheme } from '../schemes/index';
 import { cascadeIterate, limitExists, maskInfo, refinableValues, type MaskInfo } from '../core/index';
 import type { BufferPool } from './bufferPool';
 import type { SchemeSamples } from './curveFrame';
-import { largestLevel, phiValueCount } from './levelCap';
+import { checkBudget, checkLevel, phiValueCount } from './requestGuard';
 
 /** What a frame needs that depends only on the scheme and the φ level, not on the control points. */
 export interface SchemeData extends SchemeSamples {
@@ -15,23 +15,14 @@ export interface SchemeCache {
   readonly size: number;
 }
 
-/** A text key naming every parameter of the scheme; equal keys mean equal masks. */
-export function schemeKey(scheme: Scheme): string {
-  const values = scheme as unknown as Record<string, unknown>;
-  const fields = familyOf(scheme).fields.map((field) => {
-    const value = values[field.name];
-    return `${field.name}=${Array.isArray(value) ? value.join(',') : value === undefined ? '-' : String(value)}`;
-  });
-  return [scheme.family, ...fields].join(' ');
-}
-
-/** The mask and its exact φ samples (18) at phiLevel, or the highest level under the cap; φ into `pool`'s memory. */
+/** The mask and its exact φ samples (18) at phiLevel, which must fit the hard budget; φ into `pool`'s memory. */
 export function schemeSamples(scheme: Scheme, phiLevel: number, pool?: BufferPool): SchemeSamples {
   const mask = makeMask(scheme);
-  const level = largestLevel(phiLevel, 'phiLevel', (j) => phiValueCount(mask, j));
-  const count = phiValueCount(mask, level) / 2;
-  const out = pool === undefined ? undefined : { x: pool.take(count), y: pool.take(count) };
-  return { scheme, mask, phi: refinableValues(mask, level, { out }), phiLevel: level, phiCapped: level < phiLevel };
+  checkLevel(phiLevel, 'phiLevel');
+  const values = phiValueCount(mask, phiLevel);
+  checkBudget(values, `phiLevel ${phiLevel}`);
+  const out = pool === undefined ? undefined : { x: pool.take(values / 2), y: pool.take(values / 2) };
+  return { scheme, mask, phi: refinableValues(mask, phiLevel, { out }), phiLevel };
 }
 
 /** The mask, its maskInfo (or the `known` one of the same scheme) and its exact φ samples, computed once per scheme and φ level. */
