@@ -87,16 +87,22 @@ test('Export SVG saves a standalone vector drawing of the polygon, its points an
   const download = await downloaded(page, 'Export SVG');
   expect(download.suggestedFilename()).toBe('ripplet-gpp-m4-h3.75-l1.svg');
   const svg = await readFile((await download.path())!, 'utf8');
-  const [, width, height] = svg.match(/^<\?xml[^>]*>\n<svg xmlns="http:\/\/www.w3.org\/2000\/svg" width="(\d+)" height="(\d+)" viewBox="0 0 \d+ \d+">/)!;
-  expect(svg).toMatch(/<svg class="drawing" y="\d+" width="\d+" height="\d+" viewBox="[-\d. ]+">/);
+  const [, width, height] = svg.match(/^<\?xml[^>]*>\n<svg xmlns="http:\/\/www.w3.org\/2000\/svg" width="(\d+)px" height="(\d+)px" viewBox="0 0 (\d+) (\d+)">/)!;
+  // One flat viewBox in px, y down: nothing nested, nothing flipped.
+  expect(svg.match(/<svg\b/g)).toHaveLength(1);
+  expect(svg).not.toMatch(/scale\(|<svg class=/);
   expect(svg).not.toMatch(/<script|<style|on\w+=|<foreignObject/i);
-  expect(svg).toContain('<g transform="scale(1,-1)"');
-  const polygon = svg.match(/<path class="polygon" d="([^"]+)"/)![1]!;
-  expect(polygon).toBe(original.points.map(([x, y], i) => `${i === 0 ? 'M' : 'L'}${x},${y}`).join(''));
+  expect(svg).toMatch(/<path class="curve" [^>]*stroke-width="2.5"/);
+  // The polygon's page-to-design map gives the design's points back.
+  const [a, , , d, e, f] = svg.match(/<path class="polygon" data-to-design="matrix\(([^)]*)\)"/)![1]!.split(' ').map(Number) as number[];
+  const back = (u: number, v: number): [number, number] => [a! * u + e!, d! * v + f!];
+  const nodes = (path: string) => [...path.matchAll(/(-?[\d.]+),(-?[\d.]+)/g)].map((m) => back(Number(m[1]), Number(m[2])));
+  const polygon = nodes(svg.match(/<path class="polygon" [^>]*d="([^"]+)"/)![1]!);
+  expect(polygon.map(([x, y]) => [Math.round(x * 1e4) / 1e4, Math.round(y * 1e4) / 1e4])).toEqual(original.points);
   expect(svg.match(/<circle /g)).toHaveLength(original.points.length);
-  // Open, level 5, support L: (n − L + 1)·2^5 + 1 curve points.
-  const curvePoints = svg.match(/<path class="curve" d="([^"]+)"/)![1]!.match(/[ML]/g)!.length;
-  expect(curvePoints).toBe(((await frameCurve(page))!.curve.length) / 2);
+  // This GPP curve is too rough for a fit within 0.1 px that can be checked: it keeps its points, one node each.
+  const curve = svg.match(/<path class="curve" d="([^"]+)"/)![1]!;
+  expect(curve.match(/[ML]/g)!.length).toBe((await frameCurve(page))!.curve.length / 2);
 
   // The file renders on its own: as an image it has the size it declares.
   const size = await page.evaluate(async (text) => {
@@ -108,10 +114,37 @@ test('Export SVG saves a standalone vector drawing of the polygon, its points an
     return [image.naturalWidth, image.naturalHeight];
   }, svg);
   expect(size).toEqual([Number(width), Number(height)]);
-  // The data keep their 800-pixel longer side; the parameters line is above them.
-  const drawing = svg.match(/<svg class="drawing" y="\d+" width="(\d+)" height="(\d+)"/)!;
-  expect(Math.max(Number(drawing[1]), Number(drawing[2]))).toBe(800);
+  // The data keep their 800-pixel longer side (800 px per data extent); the parameters line is above them.
+  expect(Number(width) === 800 || Number(height) > 800).toBe(true);
   expect(svg).toContain('<text class="parameters"');
+});
+
+test('Export SVG writes the default curve as a few cubic Béziers on the exact curve', async ({ page }) => {
+  await openApp(page);
+  await expect.poll(async () => (await frameCurve(page))?.level).toBeGreaterThan(3);
+  const svg = await readFile((await (await downloaded(page, 'Export SVG')).path())!, 'utf8');
+  expect(svg.match(/<svg\b/g)).toHaveLength(1);
+  const [a, , , d, e, f] = svg.match(/<path class="polygon" data-to-design="matrix\(([^)]*)\)"/)![1]!.split(' ').map(Number) as number[];
+  const back = (u: number, v: number): [number, number] => [a! * u + e!, d! * v + f!];
+  const nodes = (path: string) => [...path.matchAll(/(-?[\d.]+),(-?[\d.]+)/g)].map((m) => back(Number(m[1]), Number(m[2])));
+  // M, then cubics, closed: at most 3 per control point of Π_c.
+  const curve = svg.match(/<path class="curve" d="([^"]+)"/)![1]!;
+  expect(curve).toMatch(/^M[^MLC]+(C[^MLC]+)+Z$/);
+  expect(curve.match(/C/g)!.length).toBeLessThanOrEqual(3 * 5);
+  // Each cubic's end lies on the curve: within 1 px of the frame's points as a closed polyline.
+  const frame = (await frameCurve(page))!;
+  const xy = [...frame.curve, frame.curve[0]!, frame.curve[1]!];
+  const px = 1 / Math.abs(a!);
+  for (const [x, y] of nodes(curve).filter((_, i) => i % 3 === 0)) {
+    let best = Infinity;
+    for (let i = 0; i + 3 < xy.length; i += 2) {
+      const [ax, ay, bx, by] = xy.slice(i, i + 4) as [number, number, number, number];
+      const l2 = (bx - ax) ** 2 + (by - ay) ** 2;
+      const s = l2 > 0 ? Math.min(1, Math.max(0, ((x - ax) * (bx - ax) + (y - ay) * (by - ay)) / l2)) : 0;
+      best = Math.min(best, Math.hypot(ax + s * (bx - ax) - x, ay + s * (by - ay) - y));
+    }
+    expect(best * px, `a cubic's end off the curve by ${best * px} px`).toBeLessThan(1);
+  }
 });
 
 test('Export PNG composes the editor and both charts onto one picture', async ({ page }) => {

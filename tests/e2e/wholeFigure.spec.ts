@@ -26,6 +26,12 @@ test('Export SVG of Fig. 6 side by side holds both panels, both schemes and both
   const svg = await readFile((await (await download(page, 'Export SVG')).path())!, 'utf8');
   expect(svg.match(/<g class="panel"/g)).toHaveLength(2);
   expect(svg.match(/<path class="curve"/g)).toHaveLength(2);
+  // Flat: one <svg>, the panels translated groups. The C¹ curve (right) is a Bézier path; the C⁰ one (left) has
+  // no fit within 0.1 px that can be checked, so it keeps its points.
+  expect(svg.match(/<svg\b/g)).toHaveLength(1);
+  expect(svg).not.toMatch(/scale\(1,\s*-1\)/);
+  const curves = [...svg.matchAll(/<path class="curve" d="([^"]+)"/g)].map((m) => m[1]!);
+  expect(curves[1]).toMatch(/^M[^LC]+(C[^MLC]+)+Z?$/);
   const words = texts(svg);
   expect(words).toContain('Left · Pitolli: h = 0.75, N = 2, M = 2');
   expect(words).toContain('Right · Pitolli: h = 0.75, N = 2, M = 3');
@@ -53,7 +59,9 @@ test('Export SVG of Fig. 7 holds both panels\' S f charts, and Export PNG both p
   const svg = await readFile((await (await download(page, 'Export SVG')).path())!, 'utf8');
   expect(svg.match(/<g class="panel"/g)).toHaveLength(2);
   // Each panel's own S f: S_{h,2,3} f is in the file too.
-  expect(svg.match(/<svg class="panel-chart"[^>]*aria-label="Operator S f \((left|right)\)"/g)).toHaveLength(2);
+  expect(svg.match(/<g class="panel-chart"[^>]*aria-label="Operator S f \((left|right)\)"/g)).toHaveLength(2);
+  // Flat: one <svg>, the panels and charts are groups.
+  expect(svg.match(/<svg\b/g)).toHaveLength(1);
   const png = await readFile((await (await download(page, 'Export PNG')).path())!);
   const ratio = await page.evaluate(() => Math.min(3, Math.max(2, devicePixelRatio)));
   // Two columns of at least 480 pixels and their gaps.

@@ -69,9 +69,23 @@ function viewBoxFrame(root: Element): Frame | undefined {
   return [values[1]!, values[1]! + values[3]!];
 }
 
+const FLIP: Affine = [1, 0, 0, -1, 0, 0];
+
+/**
+ * Ripplet's own polygon's map from its page coordinates to the design's (its data-to-design transform, written
+ * by Export SVG), flipped once for the frame [0, 0]; null for any other shape. The page is y down and unscaled
+ * from the design, so only this gives the design's numbers back.
+ */
+function ownMap(shape: Element): ToRoot | null {
+  const text = shape.classList.contains('polygon') ? shape.getAttribute('data-to-design') : null;
+  if (text === null) return null;
+  const parsed = parseTransform(text);
+  return parsed.ok ? { ok: true, affine: compose(FLIP, parsed.affine) } : parsed;
+}
+
 /**
  * What an SVG file gives: Ripplet's own control polygon (class "polygon") in its own coordinates if the file has
- * one, else every path, polygon and polyline, mirrored to y up within the viewBox (a single straight one is a
+ * one (mapped back by its data-to-design), else every path, polygon and polyline, mirrored to y up within the viewBox (a single straight one is a
  * polygon at once; curves or several subpaths are kept to choose from and fit). The file is parsed as XML and never shown.
  */
 export function pointsFromSvgText(text: string, parser: DOMParser = new DOMParser()): Imported {
@@ -89,7 +103,7 @@ export function pointsFromSvgText(text: string, parser: DOMParser = new DOMParse
   const subpaths: RawSubpath[] = [];
   let firstError: string | null = null;
   for (const shape of chosen) {
-    const transform = transforms.get(shape) ?? { ok: true, affine: IDENTITY };
+    const transform = ownMap(shape) ?? transforms.get(shape) ?? { ok: true, affine: IDENTITY };
     const read = transform.ok ? readSubpaths(shapeData(shape), transform.affine) : transform;
     const which = shapeName(shape, shapes);
     if (read.ok) subpaths.push(...read.subpaths.map((sub) => (chosen.length > 1 ? { ...sub, source: which } : sub)));
@@ -97,7 +111,8 @@ export function pointsFromSvgText(text: string, parser: DOMParser = new DOMParse
   }
   if (subpaths.length === 0) return { ok: false, error: firstError ?? t('curvesIn.fileNotUsed') };
   const which = chosen.length === 1 ? shapeName(chosen[0]!, shapes) : t('curvesIn.shapes', { count: chosen.length });
-  // Ripplet's own export draws its design flipped once (scale(1, -1)): undoing that gives its coordinates back.
+  // Ripplet's own polygon is mapped to (x, −y) of the design, and an older export drew it flipped once
+  // (scale(1, -1)): the frame [0, 0] flips it back to the design's own coordinates.
   const frame: Frame | undefined = own.length > 0 ? [0, 0] : viewBoxFrame(doc.documentElement);
   return pointsFromSubpaths(subpaths, frame, t('curvesIn.fileFrom', { which }));
 }

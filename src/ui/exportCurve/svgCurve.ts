@@ -18,18 +18,24 @@ export function pageWriter(conversion: CurveConversion): (x: number) => string {
   return numberWriter(Math.min(1e-3, (conversion.tolerance * conversion.map.pxPerUnit) / 100));
 }
 
-/** The path's d on the page: M, then one C per cubic, Z when closed. */
-export function svgPathData(conversion: CurveConversion): string {
-  const { segments } = conversion.path;
-  const write = pageWriter(conversion);
-  const point = (x: number, y: number): string => toPage(conversion.map, x, y).map(write).join(',');
+/**
+ * A path's d for cubics (8 numbers each, in design units) written through `point`, the design-to-page map: M,
+ * then one C per cubic, Z when closed. The one writer of Bézier paths: Export curve and Export SVG use it.
+ */
+export function bezierPathData(segments: ArrayLike<number>, closed: boolean, point: (x: number, y: number) => string): string {
   if (segments.length === 0) return '';
   const parts = [`M${point(segments[0]!, segments[1]!)}`];
-  for (let at = 0; at < segments.length; at += 8) {
+  for (let at = 0; at + 7 < segments.length; at += 8) {
     parts.push(`C${point(segments[at + 2]!, segments[at + 3]!)} ${point(segments[at + 4]!, segments[at + 5]!)} ${point(segments[at + 6]!, segments[at + 7]!)}`);
   }
-  if (conversion.source.closed) parts.push('Z');
+  if (closed) parts.push('Z');
   return parts.join('');
+}
+
+/** The path's d on the page: M, then one C per cubic, Z when closed. */
+export function svgPathData(conversion: CurveConversion): string {
+  const write = pageWriter(conversion);
+  return bezierPathData(conversion.path.segments, conversion.source.closed, (x, y) => toPage(conversion.map, x, y).map(write).join(','));
 }
 
 function escapeText(text: string): string {

@@ -1,3 +1,5 @@
+import { t } from '../../i18n/catalog';
+import { bezierPathData } from '../exportCurve/svgCurve';
 import type { Point } from '../../state/types';
 import type { LineStyle, LineWeight } from '../../state/teach/lessons';
 
@@ -28,6 +30,8 @@ export interface CurveDrawing {
   readonly parameters?: string;
   /** The share link that opens this design (and its figure and sweep), written into the file's metadata. */
   readonly link?: string;
+  /** The limit curve as cubic Béziers (8 numbers each, design units), drawn instead of its points where given. */
+  readonly bezier?: Float64Array | null;
 }
 
 /** The colours of the drawing's parts, as CSS colour strings (the page's light palette: see ui/theme.ts). */
@@ -42,7 +46,7 @@ export interface DrawingPalette {
 }
 
 
-/** The drawing's longer side in output pixels; strokes are sized against it. */
+/** The drawing's longer side in output pixels (CSS px): strokes are sized in px on it. */
 export const OUTPUT_SIZE = 800;
 const MARGIN_SHARE = 0.05;
 /** Coordinates are written to this share of the drawing's extent: far below what print can show. */
@@ -82,8 +86,7 @@ export function drawingBox(points: readonly Point[], curve: ArrayLike<number> | 
 }
 
 /** Writes numbers to a fixed number of decimals, then in their shortest form. */
-function numberWriter(box: Box): (x: number) => string {
-  const resolution = Math.max(box.width, box.height) * RESOLUTION_SHARE;
+function numberWriter(resolution: number): (x: number) => string {
   const digits = Math.min(20, Math.max(0, Math.ceil(-Math.log10(resolution))));
   return (x) => {
     const rounded = Number(x.toFixed(digits));
@@ -95,16 +98,19 @@ function escapeText(text: string): string {
   return text.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
 }
 
-function pathData(xy: ArrayLike<number>, closed: boolean, write: (x: number) => string): string {
+/** Design x, y to page x, y written, in CSS px with y down. */
+type PagePoint = (x: number, y: number) => string;
+
+function pathData(xy: ArrayLike<number>, closed: boolean, point: PagePoint): string {
   const parts: string[] = [];
-  for (let i = 0; i + 1 < xy.length; i += 2) parts.push(`${i === 0 ? 'M' : 'L'}${write(xy[i]!)},${write(xy[i + 1]!)}`);
+  for (let i = 0; i + 1 < xy.length; i += 2) parts.push(`${i === 0 ? 'M' : 'L'}${point(xy[i]!, xy[i + 1]!)}`);
   return parts.length > 1 && closed ? `${parts.join('')}Z` : parts.join('');
 }
 
 /** The points as dots: zero-length segments drawn round by the line cap. */
-function dotsData(xy: ArrayLike<number>, write: (x: number) => string): string {
+function dotsData(xy: ArrayLike<number>, point: PagePoint): string {
   let d = '';
-  for (let i = 0; i + 1 < xy.length; i += 2) d += `M${write(xy[i]!)},${write(xy[i + 1]!)}h0`;
+  for (let i = 0; i + 1 < xy.length; i += 2) d += `M${point(xy[i]!, xy[i + 1]!)}h0`;
   return d;
 }
 
@@ -148,78 +154,96 @@ function legendLines(items: readonly LegendItem[], width: number, top: number, i
   return { lines, height: items.length === 0 ? 0 : (row + 1) * LEGEND.row + PAD };
 }
 
+/** A drawing laid out flat in page px from (0, 0): its markup, its size, and how to read its polygon back. */
+export interface DrawingMarkup {
+  readonly lines: readonly string[];
+  readonly width: number;
+  readonly height: number;
+}
+
 /**
- * A standalone SVG file of the design as shown: the control polygon and its points, the limit curve, the figure's,
- * sweep's and pins' curves, a legend and the parameters, and the share link in its metadata. The data sit in a
- * nested <svg> whose viewBox is in data coordinates, inside a scale(1,-1) group so that y points up; its stroke
- * widths are in data units, sized as if the longer side were 800 px, so the file needs no stylesheet.
+ * The design as shown, flat in CSS px with y down, its longer side `size` px: the parameters line, the
+ * figure's, sweep's and pins' curves, the control polygon, the limit curve (its cubics where the drawing has
+ * them, else its points), the control points and the legend. The polygon carries the page-to-design map
+ * (data-to-design, a transform) so that Open SVG file gives the design's own numbers back.
  */
-export function curveSvgDocument(drawing: CurveDrawing, palette: DrawingPalette): string {
+export function drawingMarkup(drawing: CurveDrawing, palette: DrawingPalette, size: number = OUTPUT_SIZE): DrawingMarkup {
   const overlays = drawing.overlays ?? [];
   const box = drawingBox(drawing.points, drawing.curve, overlays.map((o) => o.curve));
-  const write = numberWriter(box);
   const long = Math.max(box.width, box.height);
-  const px = long / OUTPUT_SIZE;
-  const width = Math.max(1, Math.round((OUTPUT_SIZE * box.width) / long));
-  const height = Math.max(1, Math.round((OUTPUT_SIZE * box.height) / long));
+  const k = size / long;
+  const write = numberWriter(size * RESOLUTION_SHARE);
+  const width = Math.max(1, Math.round(k * box.width));
+  const height = Math.max(1, Math.round(k * box.height));
+  const top = drawing.parameters === undefined ? 0 : HEADER;
+  const maxY = box.minY + box.height;
+  const point: PagePoint = (x, y) => `${write((x - box.minX) * k)},${write(top + (maxY - y) * k)}`;
   const [curveColour, controlColour, paperColour, inkColour] = [palette.curve, palette.control, palette.paper, palette.ink].map(escapeText);
-  const header = drawing.parameters === undefined ? 0 : HEADER;
   const items: LegendItem[] = overlays.length === 0 && drawing.curveLabel === undefined ? [] : [
     { label: drawing.curveLabel ?? 'limit curve', colour: palette.curve, width: 2.5, dashes: null, dots: drawing.unjoined === true },
-    { label: 'control polygon', colour: palette.control, width: 1, dashes: [4, 3] },
+    { label: t('exportCurve.legend.polygon'), colour: palette.control, width: 1, dashes: [4, 3] },
     ...overlays.map((o) => ({ label: o.label, ...overlayStroke(o, palette) })),
   ];
-  const legend = legendLines(items, width, header + height, palette.ink);
-  const total = header + height + legend.height;
-  // The group flips y, so the viewBox spans −(top) … −(bottom) on its y axis.
-  const viewBox = [box.minX, -(box.minY + box.height), box.width, box.height].map(write).join(' ');
-  const polygon = pathData(drawing.points.flat(), drawing.closed, write);
-  const curve = drawing.curve === null ? '' : drawing.unjoined === true ? dotsData(drawing.curve, write) : pathData(drawing.curve, drawing.closed, write);
-  const dots = drawing.points.map(([x, y]) => `        <circle cx="${write(x)}" cy="${write(y)}" r="${write(4 * px)}"/>`);
-  const lines = [
-    '<?xml version="1.0" encoding="UTF-8"?>',
-    `<svg xmlns="http://www.w3.org/2000/svg" width="${width}" height="${total}" viewBox="0 0 ${width} ${total}">`,
-    `  <title>${escapeText(drawing.title)}</title>`,
-  ];
-  if (drawing.parameters !== undefined) lines.push(`  <desc>${escapeText(drawing.parameters)}</desc>`);
-  if (drawing.link !== undefined) {
-    lines.push(
-      '  <metadata>',
-      '    <rdf:RDF xmlns:rdf="http://www.w3.org/1999/02/22-rdf-syntax-ns#" xmlns:dc="http://purl.org/dc/elements/1.1/">',
-      '      <rdf:Description rdf:about="">',
-      `        <dc:title>${escapeText(drawing.title)}</dc:title>`,
-      `        <dc:source>${escapeText(drawing.link)}</dc:source>`,
-      ...(drawing.parameters === undefined ? [] : [`        <dc:description>${escapeText(drawing.parameters)}</dc:description>`]),
-      '      </rdf:Description>',
-      '    </rdf:RDF>',
-      '  </metadata>',
-    );
-  }
-  lines.push(`  <rect class="paper" width="${width}" height="${total}" fill="${paperColour}"/>`);
+  const legend = legendLines(items, width, top + height, palette.ink);
+  const lines: string[] = [];
   if (drawing.parameters !== undefined) {
     lines.push(`  <text class="parameters" x="${PAD}" y="${HEADER - 9}" font-family="sans-serif" font-size="15" font-weight="600" fill="${inkColour}">${escapeText(drawing.parameters)}</text>`);
   }
-  lines.push(
-    `  <svg class="drawing" y="${header}" width="${width}" height="${height}" viewBox="${viewBox}">`,
-    '    <g transform="scale(1,-1)" fill="none" stroke-linejoin="round" stroke-linecap="round">',
-  );
+  lines.push('  <g class="drawing" fill="none" stroke-linejoin="round" stroke-linecap="round">');
   for (const overlay of overlays) {
     const stroke = overlayStroke(overlay, palette);
-    const dash = stroke.dashes === null ? '' : ` stroke-dasharray="${stroke.dashes.map((d) => write(d * px)).join(' ')}"`;
-    const name = escapeText(overlay.label);
-    lines.push(`      <path class="overlay${overlay.pin === undefined ? '' : ' pin'}" data-label="${name}" d="${pathData(overlay.curve, overlay.closed, write)}" stroke="${escapeText(stroke.colour)}" stroke-width="${write(stroke.width * px)}"${dash}/>`);
+    const dash = stroke.dashes === null ? '' : ` stroke-dasharray="${stroke.dashes.join(' ')}"`;
+    lines.push(`    <path class="overlay${overlay.pin === undefined ? '' : ' pin'}" data-label="${escapeText(overlay.label)}" d="${pathData(overlay.curve, overlay.closed, point)}" stroke="${escapeText(stroke.colour)}" stroke-width="${stroke.width}"${dash}/>`);
   }
-  lines.push(`      <path class="polygon" d="${polygon}" stroke="${controlColour}" stroke-width="${write(px)}" stroke-dasharray="${write(4 * px)} ${write(3 * px)}"/>`);
-  if (curve !== '') lines.push(`      <path class="curve" d="${curve}" stroke="${curveColour}" stroke-width="${write((drawing.unjoined === true ? 6 : 2.5) * px)}"/>`);
-  lines.push(
-    `      <g class="control-points" fill="${paperColour}" stroke="${controlColour}" stroke-width="${write(1.5 * px)}">`,
-    ...dots,
-    '      </g>',
-    '    </g>',
-    '  </svg>',
-    ...(legend.height > 0 ? legend.lines : []),
+  // Page (u, v) to design: x = minX + u / k, y = maxY + top / k − v / k.
+  const toDesign = `matrix(${1 / k} 0 0 ${-1 / k} ${box.minX} ${maxY + top / k})`;
+  lines.push(`    <path class="polygon" data-to-design="${toDesign}" d="${pathData(drawing.points.flat(), drawing.closed, point)}" stroke="${controlColour}" stroke-width="1" stroke-dasharray="4 3"/>`);
+  const curve = drawing.curve === null ? ''
+    : drawing.unjoined === true ? dotsData(drawing.curve, point)
+    : drawing.bezier !== undefined && drawing.bezier !== null ? bezierPathData(drawing.bezier, drawing.closed, point)
+    : pathData(drawing.curve, drawing.closed, point);
+  if (curve !== '') lines.push(`    <path class="curve" d="${curve}" stroke="${curveColour}" stroke-width="${drawing.unjoined === true ? 6 : 2.5}"/>`);
+  lines.push(`    <g class="control-points" fill="${paperColour}" stroke="${controlColour}" stroke-width="1.5">`);
+  for (const [x, y] of drawing.points) {
+    const [cx, cy] = point(x, y).split(',');
+    lines.push(`      <circle cx="${cx}" cy="${cy}" r="4"/>`);
+  }
+  lines.push('    </g>', '  </g>', ...(legend.height > 0 ? legend.lines : []));
+  return { lines, width, height: top + height + legend.height };
+}
+
+/** The title, description and the share link as RDF metadata: what editors keep and never draw. */
+export function metadataLines(title: string, link: string | undefined, parameters?: string): string[] {
+  const lines = [`  <title>${escapeText(title)}</title>`];
+  if (parameters !== undefined) lines.push(`  <desc>${escapeText(parameters)}</desc>`);
+  if (link === undefined) return lines;
+  return [
+    ...lines,
+    '  <metadata>',
+    '    <rdf:RDF xmlns:rdf="http://www.w3.org/1999/02/22-rdf-syntax-ns#" xmlns:dc="http://purl.org/dc/elements/1.1/">',
+    '      <rdf:Description rdf:about="">',
+    `        <dc:title>${escapeText(title)}</dc:title>`,
+    `        <dc:source>${escapeText(link)}</dc:source>`,
+    ...(parameters === undefined ? [] : [`        <dc:description>${escapeText(parameters)}</dc:description>`]),
+    '      </rdf:Description>',
+    '    </rdf:RDF>',
+    '  </metadata>',
+  ];
+}
+
+/**
+ * A standalone SVG file of the design as shown (drawingMarkup): one flat viewBox in CSS px with y down, its
+ * width and height in px, strokes in px, and the title and share link in its metadata.
+ */
+export function curveSvgDocument(drawing: CurveDrawing, palette: DrawingPalette): string {
+  const { lines, width, height } = drawingMarkup(drawing, palette);
+  return [
+    '<?xml version="1.0" encoding="UTF-8"?>',
+    `<svg xmlns="http://www.w3.org/2000/svg" width="${width}px" height="${height}px" viewBox="0 0 ${width} ${height}">`,
+    ...metadataLines(drawing.title, drawing.link, drawing.parameters),
+    `  <rect class="paper" width="${width}" height="${height}" fill="${escapeText(palette.paper)}"/>`,
+    ...lines,
     '</svg>',
     '',
-  );
-  return lines.join('\n');
+  ].join('\n');
 }

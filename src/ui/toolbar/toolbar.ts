@@ -94,9 +94,10 @@ export function createToolbar(container: HTMLElement, options: ToolbarOptions): 
     const state = getState();
     const frame = getFrame();
     const link = linkWithHash(doc.location, stateLink(state));
-    const svg = svgExportOf(state, frame, link, exportPalette(doc), doc);
-    downloadText(doc, svg, exportFileName(state.design.scheme, 'svg'), 'image/svg+xml');
-    if (frame === null) notify('warning', t('toolbar.svgPolygonOnly', { reason: t('toolbar.notComputed') }));
+    void svgExportOf(state, frame, link, exportPalette(doc), doc).then((svg) => {
+      downloadText(doc, svg, exportFileName(state.design.scheme, 'svg'), 'image/svg+xml');
+      if (frame === null) notify('warning', t('toolbar.svgPolygonOnly', { reason: t('toolbar.notComputed') }));
+    });
   }));
   let curveDialog: CurveExportDialog | null = null;
   button(files, t('exportCurve.button'), t('exportCurve.buttonTitle'), () => withTools(t('exportCurve.title'), ({ createCurveExportDialog }) => {

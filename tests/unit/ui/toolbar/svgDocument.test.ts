@@ -15,7 +15,13 @@ function attribute(svg: string, where: RegExp, name: string): string {
 const pathOf = (svg: string, className: string): string => attribute(svg, new RegExp(`<path class="${className}"[^>]*>`), 'd');
 
 function pathPoints(d: string): number[][] {
-  return [...d.matchAll(/[ML](-?[\d.e+-]+),(-?[\d.e+-]+)/g)].map((m) => [Number(m[1]), Number(m[2])]);
+  return [...d.matchAll(/[MLC ](-?[\d.e+-]+),(-?[\d.e+-]+)/g)].map((m) => [Number(m[1]), Number(m[2])]);
+}
+
+/** The page-to-design map the polygon carries, applied to page point (u, v). */
+function toDesign(svg: string): (u: number, v: number) => [number, number] {
+  const [a, , , d, e, f] = attribute(svg, /<path class="polygon"[^>]*>/, 'data-to-design').match(/matrix\(([^)]*)\)/)![1]!.split(' ').map(Number) as number[];
+  return (u, v) => [a! * u + e!, d! * v + f!];
 }
 
 const PALETTE = {
@@ -26,8 +32,7 @@ const LIGHT_PALETTE = PALETTE;
 const curveSvgDocument = (drawing: CurveDrawing): string => withPalette(drawing, PALETTE);
 
 const square: Point[] = [[0, 0], [2, 0], [2, 1], [0, 1]];
-/** The nested <svg> that holds the data, in data coordinates. */
-const DRAWING = /<svg class="drawing"[^>]*>/;
+const ROOT = /<svg xmlns[^>]*>/;
 
 describe('curveSvgDocument', () => {
   it('paints the curve, the polygon and the points in the palette it is given, nothing else', () => {
@@ -47,26 +52,42 @@ describe('curveSvgDocument', () => {
     expect(svg.trimEnd().endsWith('</svg>')).toBe(true);
   });
 
-  it('frames the 2 × 1 square with a 5 % margin of its longer side, y flipped by the group', () => {
+  it('frames the 2 × 1 square with a 5 % margin of its longer side in one flat viewBox of px, y down, nothing nested or flipped', () => {
     const svg = curveSvgDocument({ points: square, closed: true, curve: null, title: 't' });
-    // Margin 0.1: x from −0.1 to 2.1, y from −0.1 to 1.1, written as −1.1 … 0.1 on the flipped axis.
-    expect(attribute(svg, DRAWING, 'viewBox')).toBe('-0.1 -1.1 2.2 1.2');
-    expect(attribute(svg, DRAWING, 'width')).toBe(String(OUTPUT_SIZE));
-    expect(attribute(svg, DRAWING, 'height')).toBe(String(Math.round((OUTPUT_SIZE * 1.2) / 2.2)));
-    expect(attribute(svg, /<g transform[^>]*>/, 'transform')).toBe('scale(1,-1)');
+    // Margin 0.1: x from −0.1 to 2.1 and y from −0.1 to 1.1, 800 px for 2.2 units.
+    const height = Math.round((OUTPUT_SIZE * 1.2) / 2.2);
+    expect(attribute(svg, ROOT, 'viewBox')).toBe(`0 0 ${OUTPUT_SIZE} ${height}`);
+    expect(attribute(svg, ROOT, 'width')).toBe(`${OUTPUT_SIZE}px`);
+    expect(attribute(svg, ROOT, 'height')).toBe(`${height}px`);
+    expect(svg.match(/<svg\b/g)).toHaveLength(1);
+    expect(svg).not.toMatch(/scale\(|transform=/);
   });
 
-  it('writes the polygon in data coordinates, closed with Z only for a closed curve', () => {
+  it('writes the polygon on the page, y down, closed with Z only for a closed curve, and maps it back to the design', () => {
     const closed = curveSvgDocument({ points: square, closed: true, curve: null, title: 't' });
-    expect(pathOf(closed, 'polygon')).toBe('M0,0L2,0L2,1L0,1Z');
+    const k = OUTPUT_SIZE / 2.2;
+    const expected = square.map(([x, y]) => [(x + 0.1) * k, (1.1 - y) * k]);
+    const written = pathPoints(pathOf(closed, 'polygon'));
+    written.forEach(([u, v], i) => {
+      expect(u).toBeCloseTo(expected[i]![0]!, 4);
+      expect(v).toBeCloseTo(expected[i]![1]!, 4);
+      const [x, y] = toDesign(closed)(u!, v!);
+      expect(x).toBeCloseTo(square[i]![0], 6);
+      expect(y).toBeCloseTo(square[i]![1], 6);
+    });
+    expect(pathOf(closed, 'polygon').endsWith('Z')).toBe(true);
     const open = curveSvgDocument({ points: square, closed: false, curve: null, title: 't' });
-    expect(pathOf(open, 'polygon')).toBe('M0,0L2,0L2,1L0,1');
+    expect(pathOf(open, 'polygon').endsWith('Z')).toBe(false);
   });
 
   it('draws one circle per control point at its coordinates', () => {
     const svg = curveSvgDocument({ points: square, closed: true, curve: null, title: 't' });
-    const circles = [...svg.matchAll(/<circle cx="([^"]+)" cy="([^"]+)"/g)].map((m) => [Number(m[1]), Number(m[2])]);
-    expect(circles).toEqual(square);
+    const circles = [...svg.matchAll(/<circle cx="([^"]+)" cy="([^"]+)"/g)].map((m) => toDesign(svg)(Number(m[1]), Number(m[2])));
+    expect(circles.length).toBe(square.length);
+    circles.forEach(([x, y], i) => {
+      expect(x).toBeCloseTo(square[i]![0], 6);
+      expect(y).toBeCloseTo(square[i]![1], 6);
+    });
   });
 
   it('has no curve path when no curve was computed', () => {
@@ -80,15 +101,31 @@ describe('curveSvgDocument', () => {
     expect(svg).not.toContain('<script');
   });
 
-  it('sizes strokes as a share of the drawing: 2.5 px of 800 for the curve, so scaling the design scales them', () => {
+  it('sizes strokes in px, whatever the size of the design', () => {
     const curve = new Float64Array([0, 0, 2, 1]);
     const one = curveSvgDocument({ points: square, closed: true, curve, title: 't' });
-    // Longer side 2.2, so one output pixel is 2.2 / 800 = 0.00275 data units.
-    expect(Number(attribute(one, /<path class="curve"[^>]*>/, 'stroke-width'))).toBeCloseTo(2.5 * 0.00275, 12);
-    expect(Number(attribute(one, /<path class="polygon"[^>]*>/, 'stroke-width'))).toBeCloseTo(0.00275, 12);
+    expect(attribute(one, /<path class="curve"[^>]*>/, 'stroke-width')).toBe('2.5');
+    expect(attribute(one, /<path class="polygon"[^>]*>/, 'stroke-width')).toBe('1');
     const big = square.map(([x, y]) => [1000 * x, 1000 * y] as const);
     const thousand = curveSvgDocument({ points: big, closed: true, curve: curve.map((v) => 1000 * v), title: 't' });
-    expect(Number(attribute(thousand, /<path class="curve"[^>]*>/, 'stroke-width'))).toBeCloseTo(2.5 * 2.75, 9);
+    expect(attribute(thousand, /<path class="curve"[^>]*>/, 'stroke-width')).toBe('2.5');
+  });
+
+  it('draws the curve as its cubics where the drawing has them: M, one C per cubic, Z when closed', () => {
+    const bezier = Float64Array.of(0, 0, 1, 0, 2, 0.5, 2, 1, 2, 1, 1, 1, 0, 0.5, 0, 0);
+    const svg = curveSvgDocument({ points: square, closed: true, curve: new Float64Array([0, 0, 2, 1]), bezier, title: 't' });
+    const d = pathOf(svg, 'curve');
+    expect(d.match(/C/g)).toHaveLength(2);
+    expect(d).toMatch(/^M[^MLC]+C.*Z$/);
+    expect(d).not.toContain('L');
+    const back = pathPoints(d).map(([u, v]) => toDesign(svg)(u!, v!));
+    // M, then each C's two controls and end.
+    const expected = [[0, 0], [1, 0], [2, 0.5], [2, 1], [1, 1], [0, 0.5], [0, 0]];
+    expect(back.length).toBe(expected.length);
+    back.forEach(([x, y], i) => {
+      expect(x).toBeCloseTo(expected[i]![0]!, 6);
+      expect(y).toBeCloseTo(expected[i]![1]!, 6);
+    });
   });
 
   it('keeps every curve coordinate to within 1e-7 of the extent, inside the viewBox', () => {
@@ -98,19 +135,20 @@ describe('curveSvgDocument', () => {
       fc.property(fc.array(pointArb, { minLength: 1, maxLength: 12 }), fc.array(pointArb, { minLength: 2, maxLength: 12 }), (points, curvePoints) => {
         const curve = Float64Array.from(curvePoints.flat());
         const svg = curveSvgDocument({ points, closed: false, curve, title: 't' });
-        const [minX, negTop, width, height] = attribute(svg, DRAWING, 'viewBox').split(' ').map(Number) as [number, number, number, number];
-        const extent = Math.max(width, height);
+        const [, , width, height] = attribute(svg, ROOT, 'viewBox').split(' ').map(Number) as [number, number, number, number];
+        const box = drawingBox(points, curve);
+        const extent = Math.max(box.width, box.height);
         const written = pathPoints(pathOf(svg, 'curve'));
         expect(written.length).toBe(curvePoints.length);
-        written.forEach(([x, y], i) => {
+        written.forEach(([u, v], i) => {
+          const [x, y] = toDesign(svg)(u!, v!);
           const [ex, ey] = curvePoints[i]!;
-          expect(Math.abs(x! - ex)).toBeLessThanOrEqual(extent * 1e-7);
-          expect(Math.abs(y! - ey)).toBeLessThanOrEqual(extent * 1e-7);
-          // The group maps y to −y, so the drawn point is (x, −y).
-          expect(x!).toBeGreaterThanOrEqual(minX);
-          expect(x!).toBeLessThanOrEqual(minX + width + extent * 1e-7);
-          expect(-y!).toBeGreaterThanOrEqual(negTop - extent * 1e-7);
-          expect(-y!).toBeLessThanOrEqual(negTop + height + extent * 1e-7);
+          expect(Math.abs(x - ex)).toBeLessThanOrEqual(extent * 2e-7);
+          expect(Math.abs(y - ey)).toBeLessThanOrEqual(extent * 2e-7);
+          expect(u!).toBeGreaterThanOrEqual(0);
+          expect(u!).toBeLessThanOrEqual(width + 1);
+          expect(v!).toBeGreaterThanOrEqual(0);
+          expect(v!).toBeLessThanOrEqual(height + 1);
         });
       }),
     );
@@ -138,8 +176,11 @@ describe('curveSvgDocument with overlays (Export SVG of a figure)', () => {
     ]);
     expect(svg.indexOf('class="overlay"')).toBeLessThan(svg.indexOf('class="curve"'));
     expect(attribute(svg, /<path class="overlay" data-label="h = 0.5"[^>]*>/, 'stroke-dasharray')).not.toBe('');
-    // The overlays widen the box: x reaches 3 and y 2.
-    expect(attribute(svg, DRAWING, 'viewBox')).toBe('-0.15 -2.15 3.3 2.3');
+    // The overlays widen the box: x reaches 3 and y 2, so the drawing is 3.3 × 2.3 units at 800 px for 3.3.
+    const drawn = pathPoints(attribute(svg, /<path class="overlay" data-label="h = 0.75"[^>]*>/, 'd')).map(([u, v]) => toDesign(svg)(u!, v!));
+    expect(drawn[1]![0]).toBeCloseTo(3, 6);
+    expect(drawn[1]![1]).toBeCloseTo(2, 6);
+    expect(attribute(svg, ROOT, 'width')).toBe(`${OUTPUT_SIZE}px`);
   });
 
   it('holds a legend of the curve, the polygon and every overlay, and the parameters, as text outside the data', () => {
@@ -148,8 +189,8 @@ describe('curveSvgDocument with overlays (Export SVG of a figure)', () => {
       'Pitolli Fig. 4 · Pitolli: h = 0.75, N = 2, M = 2',
       'limit curve, h = 0.75, N = 2, M = 2', 'control polygon', 'h = 0.75', 'h = 0.5', 'Pin 2: Pitolli h = 0.3',
     ]);
-    const drawingHeight = Number(attribute(svg, DRAWING, 'height'));
-    expect(Number(attribute(svg, /<svg xmlns[^>]*>/, 'height'))).toBeGreaterThan(drawingHeight + 28);
+    const drawingHeight = Math.round((OUTPUT_SIZE * 2.3) / 3.3);
+    expect(Number(attribute(svg, ROOT, 'viewBox').split(' ')[3])).toBeGreaterThan(drawingHeight + 28);
   });
 
   it('writes the share link, with its fig= and sweep= keys, into the metadata', () => {
@@ -158,7 +199,11 @@ describe('curveSvgDocument with overlays (Export SVG of a figure)', () => {
 
   it('draws a limit that is not continuous as dots, unjoined', () => {
     const dots = curveSvgDocument({ points: square, closed: true, curve: new Float64Array([0, 0, 2, 1]), title: 't', unjoined: true });
-    expect(pathOf(dots, 'curve')).toBe('M0,0h0M2,1h0');
+    const d = pathOf(dots, 'curve');
+    expect(d).toMatch(/^M[^ML]+h0M[^ML]+h0$/);
+    const back = [...d.matchAll(/M(-?[\d.]+),(-?[\d.]+)h0/g)].map((m) => toDesign(dots)(Number(m[1]), Number(m[2])));
+    expect(back[1]![0]).toBeCloseTo(2, 6);
+    expect(back[1]![1]).toBeCloseTo(1, 6);
   });
 });
 
