@@ -5,10 +5,10 @@ import { maskInfo } from '../maskInfo';
 import { checkMask } from '../support';
 import type { Mask, Points } from '../types';
 import { curveToBSpline, splineToCubics } from './bsplineForm';
-import { bisect, fitPath, type Piece } from './fitPath';
+import { bisect, fitPath, perSpanPieces, type Piece } from './fitPath';
 import { pieceError } from './pathError';
 import { cubicPoint } from './cubic';
-import { sx, sy, type SampledCurve } from './sampledCurve';
+import { lastIndex, sx, sy, type SampledCurve } from './sampledCurve';
 
 export interface BezierOptions {
   readonly closed: boolean;
@@ -16,6 +16,8 @@ export interface BezierOptions {
   readonly ends?: Ends;
   /** The largest distance, in design units, between the path and the curve; needed where the curve is fitted. */
   readonly tolerance?: number;
+  /** Fit each integer span on its own (halving until each piece fits): the count the default never exceeds. */
+  readonly perSpan?: boolean;
 }
 
 /** A curve as cubic Béziers. */
@@ -66,8 +68,24 @@ export function curveToBezier(points: Points, mask: Mask, options: BezierOptions
   const checkLevel = levelFor(points, mask, { closed, ends }, CHECK_SPACING * tolerance, fitLevel.level + 1, tolerance);
   const ratio = mask.dilation ** (checkLevel.level - fitLevel.level);
   const fitDensity = mask.dilation ** fitLevel.level;
-  let pieces = fitPath(fitLevel.curve, FIT_TARGET * tolerance, fitDensity);
-  let errors = pieces.map((piece) => errorOf(piece, checkLevel.curve, ratio, tolerance));
+  const target = FIT_TARGET * tolerance;
+  const check = (piece: Piece): number => errorOf(piece, checkLevel.curve, ratio, tolerance);
+  const spans = Math.ceil(lastIndex(fitLevel.curve) / fitDensity);
+  let cover = options.perSpan === true ? null : repaired(fitLevel.curve, fitPath(fitLevel.curve, target, fitDensity), target, check);
+  if (cover === null || cover.pieces.length > spans) {
+    const alone = repaired(fitLevel.curve, perSpanPieces(fitLevel.curve, target, fitDensity), target, check);
+    if (cover === null || alone.pieces.length < cover.pieces.length) cover = alone;
+  }
+  const segments = new Float64Array(8 * cover.pieces.length);
+  cover.pieces.forEach((piece, k) => segments.set(piece.cubic, 8 * k));
+  return { segments, exact: false, maxError: Math.max(0, ...cover.errors) };
+}
+
+/** The pieces with each that the finer check refuses halved, at a halved target each round, and their errors. */
+function repaired(curve: SampledCurve, start: Piece[], target: number, check: (piece: Piece) => number): { pieces: Piece[]; errors: number[] } {
+  const tolerance = target / FIT_TARGET;
+  let pieces = start;
+  let errors = pieces.map(check);
   for (let round = 1; round <= REPAIR_ROUNDS && errors.some((e) => e > tolerance); round++) {
     const next: Piece[] = [];
     const nextErrors: number[] = [];
@@ -78,16 +96,14 @@ export function curveToBezier(points: Points, mask: Mask, options: BezierOptions
         return;
       }
       const parts: Piece[] = [];
-      bisect(fitLevel.curve, piece.i0, piece.i1, FIT_TARGET * tolerance * 0.5 ** round, parts);
+      bisect(curve, piece.i0, piece.i1, target * 0.5 ** round, parts);
       next.push(...parts);
-      nextErrors.push(...parts.map((part) => errorOf(part, checkLevel.curve, ratio, tolerance)));
+      nextErrors.push(...parts.map(check));
     });
     pieces = next;
     errors = nextErrors;
   }
-  const segments = new Float64Array(8 * pieces.length);
-  pieces.forEach((piece, k) => segments.set(piece.cubic, 8 * k));
-  return { segments, exact: false, maxError: Math.max(0, ...errors) };
+  return { pieces, errors };
 }
 
 /** The largest distance between cubic s at u = g/D and the exact point at the same parameter, s + g/D: the spans share it. */

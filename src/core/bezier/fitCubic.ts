@@ -1,10 +1,13 @@
 import { cubicPoint, newtonStep, segmentDistance } from './cubic';
+import { minimaxCubic } from './minimaxCubic';
 import { lastIndex, sx, sy, tangent, type SampledCurve } from './sampledCurve';
 
 /** Points the least squares and the parameter correction work on; the check still sees every sample. */
 const FIT_SAMPLES = 48;
 const ROUNDS = 4;
 const CHECK_SAMPLES = 160;
+/** Trials of the minimax refinement of the tangent lengths. */
+const MINIMAX_EVALUATIONS = 60;
 
 const jet = new Float64Array(6);
 const point = new Float64Array(2);
@@ -44,6 +47,16 @@ export function fitCubic(curve: SampledCurve, i0: number, i1: number, target: nu
       if (error < best.error || (round === 0 && !free)) best = { cubic: cubic.slice(), error };
       if (best.error <= target) return best;
       for (let j = 1; j < J; j++) u[j] = newtonStep(cubic, 0, sx(curve, at[j]!), sy(curve, at[j]!), u[j]!, jet);
+    }
+    // Least squares spreads the error; the smallest largest distance at the same tangents reaches further. (Free
+    // controls by minimax save a further sixth of the cubics on Π_c at four times the time, and lose smooth joins.)
+    if (free) break;
+    cubic.set(best.cubic);
+    for (let j = 1; j <= J; j++) u[j] = chordU[j]!;
+    if (Number.isFinite(minimaxCubic(cubic, curve, at, u, { t0, t1 }, MINIMAX_EVALUATIONS))) {
+      const error = checkError(curve, cubic, at, u, Math.min(best.error, target));
+      if (error < best.error) best = { cubic: cubic.slice(), error };
+      if (best.error <= target) return best;
     }
   }
   return best;

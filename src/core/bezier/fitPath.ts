@@ -12,7 +12,7 @@ export interface Piece {
  * The fewest cubics within `target` at the samples: from each piece's start, the farthest end that one cubic
  * still fits (doubling, then bisection to a 1/128 of the piece). Where every part of a range that fits also fits,
  * going as far as possible at each step needs the fewest pieces of any cover. A closed curve also starts at a few
- * offsets and keeps the shortest cover; and no cover has more pieces than fitting each span on its own would.
+ * offsets and keeps the shortest cover.
  */
 export function fitPath(curve: SampledCurve, target: number, spanSamples: number): Piece[] {
   const end = lastIndex(curve);
@@ -24,13 +24,15 @@ export function fitPath(curve: SampledCurve, target: number, spanSamples: number
       if (other.length < best.length) best = other;
     }
   }
-  const spans = Math.ceil(end / spanSamples);
-  if (best.length > spans) {
-    const perSpan: Piece[] = [];
-    for (let s = 0; s < spans; s++) bisect(curve, s * spanSamples, Math.min(end, (s + 1) * spanSamples), target, perSpan);
-    if (perSpan.length < best.length) best = perSpan;
-  }
   return best;
+}
+
+/** The cubics of each span on its own, halved until each fits: the cover curveToBezier never does worse than. */
+export function perSpanPieces(curve: SampledCurve, target: number, spanSamples: number): Piece[] {
+  const end = lastIndex(curve);
+  const pieces: Piece[] = [];
+  for (let s = 0; s * spanSamples < end; s++) bisect(curve, s * spanSamples, Math.min(end, (s + 1) * spanSamples), target, pieces);
+  return pieces;
 }
 
 function greedy(curve: SampledCurve, from: number, to: number, target: number, guess: number): Piece[] {

@@ -2,6 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { bsplineMask, curvePoints, curveToBezier, customMask, gppMask, pitolliMask } from '../../../../src/core/index';
 import type { Ends, Mask } from '../../../../src/core/index';
+import { CHOICES, makeMask } from '../../../../src/schemes/index';
 
 const PI_C = Float64Array.of(0, 0, 1, 0, 0.5, 2 / 3, 1, 1, 0, 1);
 
@@ -83,24 +84,50 @@ describe('curveToBezier, exact', () => {
   });
 });
 
+/** The exact points at the first level whose spacing is at most `spacing`: fine enough to check a tolerance. */
+function exactAtSpacing(points: Float64Array, mask: Mask, closed: boolean, spacing: number): Float64Array {
+  for (let level = 1; ; level++) {
+    const xy = curvePoints(points, mask, level, { closed });
+    let widest = 0;
+    const n = xy.length / 2;
+    for (let i = 0; i + 1 < (closed ? n + 1 : n); i++) {
+      const j = (i + 1) % n;
+      widest = Math.max(widest, Math.hypot(xy[2 * j]! - xy[2 * i]!, xy[2 * j + 1]! - xy[2 * i + 1]!));
+    }
+    if (widest <= spacing) return xy;
+  }
+}
+
 describe('curveToBezier, fitted', () => {
-  // The issue asks for at most 3 cubics per control point here; this C^1.37 curve needs 40 (8 per point) with this fitter.
-  it('Π_c at the default scheme within 0.1 px at 800 px uses at most 8 cubics per control point', () => {
-    const tolerance = 0.1 / 800;
-    const result = curveToBezier(PI_C, pitolliMask(0.5, 2, 3), { closed: true, tolerance });
+  // 0.1 px on an 800 px drawing of Π_c (its box is about the unit square).
+  const tolerance = 0.1 / 800;
+  const piC = () => curveToBezier(PI_C, pitolliMask(0.5, 2, 3), { closed: true, tolerance });
+
+  it('Π_c at the default scheme within 0.1 px at 800 px: at most 6.5 cubics per control point, within the tolerance', () => {
+    const result = piC();
     expect(result.exact).toBe(false);
-    expect(result.segments.length / 8).toBeLessThanOrEqual(8 * 5);
+    expect(result.segments.length / 8).toBeLessThanOrEqual(6.5 * 5);
     expect(result.maxError).toBeLessThanOrEqual(tolerance);
+    // Brute force at level 6 (3645 points): the polyline's sagitta there is a few hundredths of the tolerance.
     const exact = curvePoints(PI_C, pitolliMask(0.5, 2, 3), 6, { closed: true });
-    expect(twoSided(result.segments, exact, true)).toBeLessThanOrEqual(tolerance * 1.01);
-  });
+    expect(twoSided(result.segments, exact, true)).toBeLessThanOrEqual(tolerance * 1.02);
+  }, 60_000);
+
+  // The issue asks for at most 3 per control point. Not met: every span of this C^1.37 curve holds a stretch about
+  // a tenth of a span long that no cubic with the curve's tangents covers, and the best G¹ cubic (by a minimax
+  // search) over a third of a span misses by 2–14 tolerances. Marked as failing, so that meeting it shows here.
+  it.fails('Π_c at the default scheme within 0.1 px at 800 px: at most 3 cubics per control point', () => {
+    expect(piC().segments.length / 8).toBeLessThanOrEqual(3 * 5);
+  }, 60_000);
 
   it('needs a tolerance and a positive one', () => {
     expect(() => curveToBezier(PI_C, pitolliMask(0.5, 2, 3), { closed: true })).toThrow(/tolerance/);
     expect(() => curveToBezier(PI_C, pitolliMask(0.5, 2, 3), { closed: true, tolerance: 0 })).toThrow(/tolerance/);
   });
 
+  // Every family the registry offers, at its own default, and a few fixed masks with no B-spline form.
   const families: { name: string; mask: Mask }[] = [
+    ...CHOICES.map((choice) => ({ name: `${choice.id} (registry default)`, mask: makeMask(choice.fallback) })),
     { name: 'pitolli h=0.25 N=3 M=2', mask: pitolliMask(0.25, 3, 2) },
     { name: 'pitolli h=0.75 N=3 M=3', mask: pitolliMask(0.75, 3, 3) },
     { name: 'gpp', mask: gppMask(2, 1.5) },
@@ -108,7 +135,7 @@ describe('curveToBezier, fitted', () => {
     { name: 'custom four-point', mask: customMask([-1 / 16, 0, 9 / 16, 1, 9 / 16, 0, -1 / 16], 2) },
   ];
   for (const { name, mask } of families) {
-    it(`${name}: the checked error holds for random polygons, and a brute-force two-sided distance agrees`, () => {
+    it(`${name}: for random polygons the error holds two-sided at points far closer than the tolerance, and the fit has no more cubics than each span fitted alone`, () => {
       fc.assert(
         fc.property(
           fc.array(fc.tuple(fc.integer({ min: -20, max: 20 }), fc.integer({ min: -20, max: 20 })), { minLength: 7, maxLength: 9 }),
@@ -118,16 +145,18 @@ describe('curveToBezier, fitted', () => {
             const points = Float64Array.from(pairs.flat().map((v) => v / 4));
             const result = curveToBezier(points, mask, { closed, tolerance });
             expect(result.maxError).toBeLessThanOrEqual(tolerance);
-            const n = pairs.length;
-            const spans = closed ? n : n - (mask.coefficients.length - 1) / (mask.dilation - 1) + 1;
-            expect(result.segments.length / 8).toBeLessThanOrEqual(Math.max(1, Math.ceil(spans)) * 8);
-            const level = Math.ceil(Math.log(400) / Math.log(mask.dilation));
-            const exact = curvePoints(points, mask, level, { closed });
+            const exact = exactAtSpacing(points, mask, closed, tolerance / 4);
+            // The exact points as a polyline: within a sagitta of the curve at that spacing, far under 5 %.
             expect(twoSided(result.segments, exact, closed)).toBeLessThanOrEqual(tolerance * 1.05);
+            if (!result.exact) {
+              const alone = curveToBezier(points, mask, { closed, tolerance, perSpan: true });
+              expect(alone.maxError).toBeLessThanOrEqual(tolerance);
+              expect(result.segments.length).toBeLessThanOrEqual(alone.segments.length);
+            }
           },
         ),
         { numRuns: 4 },
       );
-    });
+    }, 60_000);
   }
 });

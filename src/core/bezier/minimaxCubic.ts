@@ -1,0 +1,135 @@
+import { cubicPoint, newtonStep } from './cubic';
+import { sx, sy, type SampledCurve } from './sampledCurve';
+
+const jet = new Float64Array(6);
+const point = new Float64Array(2);
+
+/**
+ * The largest distance from the points xy[1 … J−1] (J + 1 in all) to the cubic, each from its parameter in
+ * `from` by Newton steps (written to `to`): an upper bound of the one-sided distance, since each is the distance
+ * to a point of the cubic. Gives up (Infinity) past `give` or where the parameters run backwards (a loop).
+ */
+function farthest(cubic: Float64Array, xy: Float64Array, from: Float64Array, to: Float64Array, give: number): number {
+  const last = xy.length / 2 - 1;
+  let worst = 0;
+  let previous = 0;
+  to[0] = 0;
+  to[last] = 1;
+  for (let j = 1; j < last; j++) {
+    const x = xy[2 * j]!, y = xy[2 * j + 1]!;
+    let s = from[j]!;
+    for (let step = 0; step < 3; step++) s = newtonStep(cubic, 0, x, y, s, jet);
+    if (s < previous) return Infinity;
+    cubicPoint(cubic, 0, s, point);
+    const d = Math.hypot(point[0]! - x, point[1]! - y);
+    if (d > worst) worst = d;
+    if (worst > give) return Infinity;
+    to[j] = s;
+    previous = s;
+  }
+  return worst;
+}
+
+/**
+ * Nelder–Mead from x0 with first steps `step`, at most `evaluations` calls of f: the smallest value found.
+ * f keeps whatever it needs of its best call; this only steers.
+ */
+function nelderMead(f: (x: Float64Array, give: number) => number, x0: Float64Array, step: Float64Array, evaluations: number, stop: number): void {
+  const n = x0.length;
+  const simplex = Array.from({ length: n + 1 }, (_, i) => {
+    const x = x0.slice();
+    if (i > 0) x[i - 1]! += step[i - 1]!;
+    return x;
+  });
+  const values = simplex.map((x) => f(x, Infinity));
+  const centre = new Float64Array(n), r = new Float64Array(n), e = new Float64Array(n), k = new Float64Array(n);
+  for (let calls = n + 1; calls < evaluations; ) {
+    const order = values.map((_, i) => i).sort((a, b) => values[a]! - values[b]!);
+    const sorted = order.map((i) => simplex[i]!), sortedValues = order.map((i) => values[i]!);
+    simplex.splice(0, n + 1, ...sorted);
+    values.splice(0, n + 1, ...sortedValues);
+    const worst = simplex[n]!;
+    centre.fill(0);
+    for (let i = 0; i < n; i++) for (let d = 0; d < n; d++) centre[d]! += simplex[i]![d]! / n;
+    for (let d = 0; d < n; d++) r[d] = 2 * centre[d]! - worst[d]!;
+    // Past the worst vertex, a trial is only ever refused: its evaluation stops there.
+    const fr = f(r, values[n]!);
+    calls++;
+    if (fr < values[0]!) {
+      for (let d = 0; d < n; d++) e[d] = 3 * centre[d]! - 2 * worst[d]!;
+      const fe = f(e, fr);
+      calls++;
+      simplex[n] = (fe < fr ? e : r).slice();
+      values[n] = Math.min(fe, fr);
+    } else if (fr < values[n - 1]!) {
+      simplex[n] = r.slice();
+      values[n] = fr;
+    } else {
+      for (let d = 0; d < n; d++) k[d] = (centre[d]! + worst[d]!) / 2;
+      const fk = f(k, values[n]!);
+      calls++;
+      if (fk < values[n]!) {
+        simplex[n] = k.slice();
+        values[n] = fk;
+      } else {
+        for (let i = 1; i <= n; i++) {
+          for (let d = 0; d < n; d++) simplex[i]![d] = (simplex[i]![d]! + simplex[0]![d]!) / 2;
+          values[i] = f(simplex[i]!, Infinity);
+          calls++;
+        }
+      }
+    }
+    let spread = 0;
+    for (let i = 1; i <= n; i++) for (let d = 0; d < n; d++) spread = Math.max(spread, Math.abs(simplex[i]![d]! - simplex[0]![d]!));
+    if (spread < stop) return;
+  }
+}
+
+/**
+ * The cubic with the same ends whose largest distance to the samples is smallest: Nelder–Mead on its free numbers
+ * (the two tangent lengths along unit tangents t0 and t1, or with `free` the two control points), from those in
+ * `cubic`; the parameters `u` are warm-started and refined as it goes. The cubic and u are updated to the best
+ * found; returns its distance. A minimax fit reaches much further than least squares where the curve bends unevenly.
+ */
+export function minimaxCubic(cubic: Float64Array, curve: SampledCurve, at: Int32Array, u: Float64Array, tangents: { t0: Float64Array; t1: Float64Array } | null, evaluations: number): number {
+  const x0 = cubic[0]!, y0 = cubic[1]!, x3 = cubic[6]!, y3 = cubic[7]!;
+  const chord = Math.hypot(x3 - x0, y3 - y0);
+  const trial = cubic.slice();
+  const scratch = new Float64Array(u.length);
+  const xy = new Float64Array(2 * at.length);
+  for (let j = 0; j < at.length; j++) {
+    xy[2 * j] = sx(curve, at[j]!);
+    xy[2 * j + 1] = sy(curve, at[j]!);
+  }
+  let bestU = u.slice();
+  let bestError = Infinity;
+  const place = (x: Float64Array): boolean => {
+    if (tangents === null) {
+      trial.set(x, 2);
+      return true;
+    }
+    const [a1, a2] = [x[0]!, x[1]!];
+    if (!(a1 >= 0 && a2 >= 0 && a1 < 4 * chord && a2 < 4 * chord)) return false;
+    trial[2] = x0 + a1 * tangents.t0[0]!;
+    trial[3] = y0 + a1 * tangents.t0[1]!;
+    trial[4] = x3 + a2 * tangents.t1[0]!;
+    trial[5] = y3 + a2 * tangents.t1[1]!;
+    return true;
+  };
+  const f = (x: Float64Array, give: number): number => {
+    if (!place(x)) return Infinity;
+    const error = farthest(trial, xy, bestU, scratch, give);
+    if (error < bestError) {
+      bestError = error;
+      bestU = scratch.slice();
+      cubic.set(trial);
+    }
+    return error;
+  };
+  const start = tangents === null
+    ? cubic.slice(2, 6)
+    : Float64Array.of(Math.hypot(cubic[2]! - x0, cubic[3]! - y0) || chord / 3, Math.hypot(cubic[4]! - x3, cubic[5]! - y3) || chord / 3);
+  nelderMead(f, start, new Float64Array(start.length).fill(chord * 0.05), evaluations, 1e-9 * chord);
+  u.set(bestU);
+  return bestError;
+}
