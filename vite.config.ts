@@ -13,6 +13,11 @@ const ELEMENT = fileURLToPath(new URL('./src/element.ts', import.meta.url));
 
 let firstDownload: Set<string> | null = null;
 /**
+ * The curve tools' math (the fit of a control polygon, the Bézier conversion): reached from main.ts only through
+ * core/index's re-exports, which the page never calls before a tool is used, so Rollup may leave it to their chunks.
+ */
+const LATER = ['./src/core/fit/', './src/core/bezier/'].map((dir) => fileURLToPath(new URL(dir, import.meta.url)));
+/**
  * Everything src/main.ts imports statically, in one chunk beside it. main.ts waits a task (a top-level await)
  * before building the page, and Rollup then keeps every module a lazy chunk shares out of the entry, each in a
  * chunk of its own: a dozen small files that gzip worse than one.
@@ -28,7 +33,7 @@ function firstChunk(id: string, graph: ModuleGraph): string | undefined {
       stack.push(...(graph.getModuleInfo(next)?.importedIds ?? []));
     }
   }
-  return firstDownload.has(id) ? 'app' : undefined;
+  return firstDownload.has(id) && !LATER.some((dir) => id.startsWith(dir)) ? 'app' : undefined;
 }
 
 // A relative base makes dist/ work from any sub-path of any static host; so do the service worker's relative URLs.

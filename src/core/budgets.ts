@@ -42,3 +42,7 @@ export const SYNC_MS = 4;
 export const SYNC_ALWAYS_VALUES = 2 ** 15;
 /** Frames the compute rate is the median of: one slow frame (a first run, a pre-emption) moves it not at all. */
 export const RATE_SAMPLES = 5;
+
+// Curves in and out: the import of SVG paths, the fit of a control polygon, the conversion to Béziers.
+/** Most points a fit of a control polygon takes: its linear system has 2n unknowns, and a fitted shape rarely needs more. */
+export const MAX_FIT_POINTS = 200;

@@ -9,8 +9,9 @@ const dist = process.env.RIPPLET_DIST ?? 'dist';
 /**
  * The JavaScript the page loads before its first frame. The first budget was 100 KB; this turn's features (lessons,
  * curves in and out, embeds, the four-point family, the non-visual views) grew the first download past it, and moving
- * the English words into a chunk of their own won back 15 KB. 112 KB holds today's build; going back to 100 KB means
- * taking the polygon fit and the lesson state out of the first download (see the closing note of stop 30).
+ * the English words into a chunk of their own won back 15 KB, and the polygon fit and the Bézier conversion in
+ * chunks and a worker of their own 7 KB more (about 106 KB). Going back to 100 KB means taking the lesson state out
+ * of the first download too (see the closing note of stop 30).
  */
 const INITIAL_BUDGET_BYTES = 112_000;
 const COMPARE_LINK = '#family=pitolli&h=0.5&N=2&M=2&compare=family:pitolli,h:0.5,N:2,M:3&closed=1&pts=0,0;1,0;0.5,0.6667;1,1;0,1';

@@ -1,19 +1,27 @@
-import { fitControlPolygon, limitCurveDistance } from '../../core/index';
-import { makeMask } from '../../schemes/index';
+import { MAX_FIT_POINTS } from '../../core/budgets';
 import { t } from '../../i18n/catalog';
+import type { FitPolygonInput } from '../../worker/fit/fitJobs';
 import { compareCountError } from '../compare/outcome';
 import type { Design, Point } from '../types';
 import type { ImportedPath } from '../points/importedPath';
 import { setPoints } from './setPoints';
 
+/** A finished fit, or why it failed: the fit itself runs off the page (worker/fit), never in the reducer. */
+export type FitOutcome =
+  | { readonly ok: true; readonly points: readonly Point[]; readonly iterations: number; readonly maxError: number }
+  | { readonly ok: false; readonly error: string };
+
 /**
- * Fits n control points to the imported path's chosen subpath under the design's scheme as it is set (closed
- * or open as the subpath, the design's ends): least squares with parameter correction (core's fitControlPolygon).
- * Undo policy: one step, like any design change outside a gesture.
+ * The result of fitting n control points to the imported path's chosen subpath under the design's scheme as it
+ * is set (closed or open as the subpath, the design's ends): least squares with parameter correction (core's
+ * fitControlPolygon, in the fit worker). Undo policy: one step, like any design change outside a gesture.
  */
 export interface FitPolygonAction {
   readonly type: 'points/fitPolygon';
   readonly n: number;
+  /** Index of the subpath fitted. */
+  readonly subpath: number;
+  readonly outcome: FitOutcome;
 }
 
 /** What the last fit did: its size, the subpath, and its error measured on the points as the design holds them. */
@@ -28,31 +36,27 @@ export interface FitReport {
   readonly points: readonly Point[];
 }
 
-/** Most points a fit takes: its linear system has 2n unknowns, and a polygon for a fitted shape rarely needs more. */
-export const MAX_FIT_POINTS = 200;
+export { MAX_FIT_POINTS };
+
+const failure = (error: string) => ({ error: t('curvesIn.fitFailed', { error }) });
+
+/** What the fit worker is asked for a fit of n points to the chosen subpath, or why there is nothing to fit (the outcome's error). */
+export function fitRequest(design: Design, imported: ImportedPath | null, n: number): { readonly subpath: number; readonly input: FitPolygonInput } | { readonly error: string } {
+  const sub = imported?.subpaths[imported.chosen];
+  if (imported === null || sub === undefined) return { error: t('curvesIn.noPath') };
+  if (!Number.isInteger(n) || n < 2 || n > MAX_FIT_POINTS) return { error: t('curvesIn.countRange', { max: String(MAX_FIT_POINTS), value: String(n) }) };
+  return { subpath: imported.chosen, input: { samples: sub.samples, n, scheme: design.scheme, closed: sub.closed, ends: design.ends } };
+}
 
 export function fitPolygon(design: Design, imported: ImportedPath | null, action: FitPolygonAction): { readonly design: Design; readonly report: FitReport } | { readonly error: string } {
-  const fail = (error: string) => ({ error: t('curvesIn.fitFailed', { error }) });
-  if (imported === null) return fail(t('curvesIn.noPath'));
-  const sub = imported.subpaths[imported.chosen];
-  if (sub === undefined) return fail(t('curvesIn.noPath'));
-  const { n } = action;
-  if (!Number.isInteger(n) || n < 2 || n > MAX_FIT_POINTS) return fail(t('curvesIn.countRange', { max: String(MAX_FIT_POINTS), value: String(n) }));
-  const { closed } = sub;
-  try {
-    const mask = makeMask(design.scheme);
-    const fit = fitControlPolygon(sub.samples, n, mask, { closed, ends: design.ends });
-    const points: Point[] = [];
-    for (let j = 0; j < n; j++) points.push([fit.points[2 * j]!, fit.points[2 * j + 1]!]);
-    const set = setPoints(design, { type: 'design/setPoints', points, closed });
-    if ('error' in set) return fail(set.error);
-    const compare = compareCountError(set.design, n, closed);
-    if (compare !== null) return fail(compare);
-    // The error of the points as kept (on the 1e-4 grid), not as solved.
-    const kept = Float64Array.from(set.design.points.flat());
-    const maxError = limitCurveDistance(sub.samples, kept, mask, { closed, ends: design.ends });
-    return { design: set.design, report: { n, subpath: imported.chosen, maxError, iterations: fit.iterations, points: set.design.points } };
-  } catch (error) {
-    return fail(error instanceof Error ? error.message.replace(/\.$/, '') : String(error));
-  }
+  const sub = imported?.subpaths[action.subpath];
+  // A fit that finishes after its path was forgotten or replaced is of nothing shown.
+  if (imported === null || sub === undefined || imported.chosen !== action.subpath) return failure(t('curvesIn.noPath'));
+  const { outcome, n } = action;
+  if (!outcome.ok) return failure(outcome.error);
+  const set = setPoints(design, { type: 'design/setPoints', points: outcome.points, closed: sub.closed });
+  if ('error' in set) return failure(set.error);
+  const compare = compareCountError(set.design, n, sub.closed);
+  if (compare !== null) return failure(compare);
+  return { design: set.design, report: { n, subpath: action.subpath, maxError: outcome.maxError, iterations: outcome.iterations, points: set.design.points } };
 }

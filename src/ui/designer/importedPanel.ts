@@ -1,7 +1,8 @@
-import { limitCurveDistance } from '../../core/index';
-import { makeMask } from '../../schemes/index';
+import { MAX_FIT_POINTS } from '../../core/budgets';
 import { t } from '../../i18n/catalog';
-import { MAX_FIT_POINTS } from '../../state/actions/fitPolygon';
+import { fitRequest, type FitOutcome } from '../../state/actions/fitPolygon';
+import type { Point } from '../../state/types';
+import { createFitClient } from '../../worker/fit/fitClient';
 import type { ImportedPath, ImportedSubpath } from '../../state/points/importedPath';
 import type { AppState, Design } from '../../state/types';
 import { setFlag, setText } from '../draw/domWrites';
@@ -22,6 +23,8 @@ function optionLabel(sub: ImportedSubpath, index: number): string {
   const text = t('curvesIn.subpathOption', { index: String(index + 1), count: sub.segments, closure: t(sub.closed ? 'curvesIn.closed' : 'curvesIn.open'), commands: sub.commands });
   return sub.source === undefined ? text : `${text}, ${sub.source}`;
 }
+
+const pairs = (xy: Float64Array): Point[] => Array.from({ length: xy.length / 2 }, (_, j) => [xy[2 * j]!, xy[2 * j + 1]!] as Point);
 
 /** The design is measured again once it has been still this long (a slider dragged along h). */
 const QUIET_MS = 300;
@@ -57,7 +60,29 @@ export function createImportedPanel(card: HTMLElement, dispatch: Dispatch): View
   const help = block(section, 'imported-help', 'p');
   help.textContent = t('curvesIn.help');
   const actions = block(section, 'points-actions');
-  const fit = textButton(actions, t('curvesIn.fit'), 'imported-fit', (event) => dispatch({ type: 'points/fitPolygon', n: Number(count.value) }, event));
+  // The fit and the measure each in a worker of their own: a measure never stops a fit.
+  const fits = createFitClient();
+  const measures = createFitClient();
+  const fit = textButton(actions, t('curvesIn.fit'), 'imported-fit', () => {
+    if (latest === null) return;
+    const n = Number(count.value);
+    const request = fitRequest(latest.design, latest.designer.imported, n);
+    if ('error' in request) {
+      dispatch({ type: 'points/fitPolygon', n, subpath: latest.designer.imported?.chosen ?? -1, outcome: { ok: false, error: request.error } });
+      return;
+    }
+    fit.disabled = true;
+    fit.setAttribute('aria-busy', 'true');
+    void fits.run('fit', request.input).then((response) => {
+      if (response === null) return;
+      fit.disabled = false;
+      fit.removeAttribute('aria-busy');
+      const outcome: FitOutcome = response.ok
+        ? { ok: true, points: pairs(response.output.points), iterations: response.output.iterations, maxError: response.output.maxError }
+        : { ok: false, error: response.error };
+      dispatch({ type: 'points/fitPolygon', n, subpath: request.subpath, outcome });
+    });
+  });
   fit.type = 'button';
   textButton(actions, t('curvesIn.useNodes'), 'imported-nodes', (event) => {
     const state = latest;
@@ -90,12 +115,11 @@ export function createImportedPanel(card: HTMLElement, dispatch: Dispatch): View
       setText(now, '');
       return;
     }
-    try {
-      const error = limitCurveDistance(sub.samples, Float64Array.from(design.points.flat()), makeMask(design.scheme), { closed: design.closed, ends: design.ends });
-      setText(now, t('curvesIn.fitNow', { error: formatError(error) }));
-    } catch {
-      setText(now, '');
-    }
+    const input = { samples: sub.samples, points: Float64Array.from(design.points.flat()), scheme: design.scheme, closed: design.closed, ends: design.ends };
+    void measures.run('distance', input).then((response) => {
+      if (response === null || latest?.design !== design) return;
+      setText(now, response.ok ? t('curvesIn.fitNow', { error: formatError(response.output) }) : '');
+    });
   }
 
   return {
