@@ -46,3 +46,21 @@ export const RATE_SAMPLES = 5;
 // Curves in and out: the import of SVG paths, the fit of a control polygon, the conversion to Béziers.
 /** Most points a fit of a control polygon takes: its linear system has 2n unknowns, and a fitted shape rarely needs more. */
 export const MAX_FIT_POINTS = 200;
+/** Larger SVG files are refused before they are read: a polygon of 5000 points fits in far less. */
+export const MAX_SVG_BYTES = 5 * 1024 * 1024;
+/** The longest path data read, in characters, and the most commands (segments) in it. */
+export const MAX_PATH_CHARS = 2_000_000;
+export const MAX_SEGMENTS = 20_000;
+/** The most points an imported path is sampled at, all its subpaths together. */
+export const MAX_SAMPLES = 200_000;
+/** The most target points a fit of a control polygon solves with, the rows of its system, and the points it is checked at. */
+export const MAX_FIT_SAMPLES = 3000;
+export const MAX_FIT_ROWS = 1 << 14;
+export const MAX_FIT_CHECK_POINTS = 1 << 16;
+/** The most points and parameter-correction rounds core's fitControlPolygon accepts. */
+export const MAX_FIT_SOLVE_POINTS = 5000;
+export const MAX_FIT_ITERATIONS = 100;
+/** The most exact points the Bézier conversion checks its error at: a smaller tolerance is refused as too small to check. */
+export const MAX_BEZIER_CHECK_POINTS = MAX_VALUES / 4;
+/** The deepest level the DXF polyline within a tolerance is looked for at. */
+export const MAX_POLYLINE_LEVELS = 24;

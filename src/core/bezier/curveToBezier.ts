@@ -1,5 +1,5 @@
 import { curvePoints, type Ends } from '../curve';
-import { MAX_VALUES } from '../budgets';
+import { MAX_BEZIER_CHECK_POINTS } from '../budgets';
 import { checkBoolean, checkFinite } from '../internal/limits';
 import { maskInfo } from '../maskInfo';
 import { checkMask } from '../support';
@@ -37,7 +37,6 @@ const CHECK_SPACING = 0.25;
 const FIT_TARGET = 0.95;
 /** Samples per span at least: the least squares needs points between a piece's ends. */
 const MIN_SPAN_SAMPLES = 8;
-const MAX_CHECK_POINTS = MAX_VALUES / 4;
 const REPAIR_ROUNDS = 4;
 
 /**
@@ -143,8 +142,8 @@ function levelFor(points: Points, mask: Mask, options: { closed: boolean; ends: 
     if (widest <= spacing) return { level, curve };
     // Each level divides the gaps by about M: jump to the level that should do, then step.
     const jump = tries === 0 ? Math.max(1, Math.ceil(Math.log(widest / spacing) / Math.log(mask.dilation))) : 1;
-    if (curve.count * mask.dilation ** jump > MAX_CHECK_POINTS) {
-      throw new RangeError(`options.tolerance: ${Number(asked.toPrecision(3))} is too small to check on this curve (its exact points would pass ${MAX_CHECK_POINTS}); raise it.`);
+    if (curve.count * mask.dilation ** jump > MAX_BEZIER_CHECK_POINTS) {
+      throw new RangeError(`options.tolerance: ${Number(asked.toPrecision(3))} is too small to check on this curve (its exact points would pass ${MAX_BEZIER_CHECK_POINTS}); raise it.`);
     }
     level += jump;
   }

@@ -1,3 +1,4 @@
+import { MAX_FIT_CHECK_POINTS, MAX_FIT_ITERATIONS, MAX_FIT_ROWS, MAX_FIT_SAMPLES, MAX_FIT_SOLVE_POINTS } from '../budgets';
 import { curvePoints, minimumPoints, type Ends } from '../curve';
 import { interpolationMask } from '../openCurveEPI';
 import { checkBoolean, checkInteger, checkPointArray } from '../internal/limits';
@@ -30,11 +31,7 @@ export interface PolygonFit {
   readonly iterations: number;
 }
 
-/** Most target points the least squares use: more only slow it down; the error is measured on all of them. */
-const MAX_FIT_SAMPLES = 3000;
-/** Most drawn points per curve in the model and in the error check. */
-const MAX_ROWS = 1 << 14;
-const MAX_CHECK_POINTS = 1 << 16;
+// MAX_FIT_SAMPLES: more target points only slow the least squares (the error is measured on all of them).
 /** The weight of the tangential error in the squared-distance rounds (the normal's is 1). */
 const SLIDE = 1e-5;
 
@@ -224,10 +221,10 @@ export function fitControlPolygon(target: Float64Array, n: number, mask: Mask, o
   const { closed, ends = 'free', iterations = 8, parameters } = options;
   const count = checkPointArray(target, 2, 'target');
   const drawn = !closed && ends === 'interpolate' ? interpolationMask(mask) : mask;
-  checkInteger(n, 'n', minimumPoints(drawn, closed), 5000);
-  checkInteger(iterations, 'options.iterations', 0, 100);
+  checkInteger(n, 'n', minimumPoints(drawn, closed), MAX_FIT_SOLVE_POINTS);
+  checkInteger(iterations, 'options.iterations', 0, MAX_FIT_ITERATIONS);
   if (parameters !== undefined && parameters.length !== count) throw new RangeError(`options.parameters must have one value per target point (${count}), got ${parameters.length}.`);
-  const level = levelFor(n, mask.dilation, 64, MAX_ROWS);
+  const level = levelFor(n, mask.dilation, 64, MAX_FIT_ROWS);
   const basis = curveBasis(n, mask, level, { closed, ends });
   const { rows } = basis;
   const span = closed ? rows : rows - 1;
@@ -277,7 +274,7 @@ function curveFromBasis(basis: CurveBasis, points: Float64Array): Float64Array {
 export function limitCurveDistance(target: Float64Array, points: Float64Array, mask: Mask, options: { readonly closed: boolean; readonly ends?: Ends }): number {
   checkPointArray(target, 1, 'target');
   const n = points.length / 2;
-  const level = levelFor(n, mask.dilation, 256, MAX_CHECK_POINTS);
+  const level = levelFor(n, mask.dilation, 256, MAX_FIT_CHECK_POINTS);
   const curve = curvePoints(points, mask, level, { closed: options.closed, ends: options.ends ?? 'free' });
   return polylineDistance(target, options.closed, curve, options.closed);
 }

@@ -1,4 +1,5 @@
 import svgpath from 'svgpath';
+import { MAX_PATH_CHARS, MAX_SEGMENTS } from '../../core/budgets';
 import { t } from '../../i18n/catalog';
 import type { Failure } from '../result';
 import type { Point } from '../types';
@@ -22,9 +23,8 @@ export interface RawSubpath {
   readonly source?: string;
 }
 
-/** The most segments a path may have, and the longest d read: beyond them the work would freeze the tab. */
-export const MAX_SEGMENTS = 20_000;
-export const MAX_PATH_CHARS = 2_000_000;
+// The most segments a path may have, and the longest d read (core/budgets): beyond them the work would freeze the tab.
+export { MAX_PATH_CHARS, MAX_SEGMENTS };
 
 const CURVED = /[CSQTA]/;
 

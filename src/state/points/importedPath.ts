@@ -1,3 +1,4 @@
+import { MAX_SAMPLES } from '../../core/budgets';
 import type { Point } from '../types';
 import type { RawSubpath } from './curvePath';
 
@@ -27,8 +28,8 @@ export interface ImportedPath {
 /** The y range the flip keeps: y becomes top + bottom − y, so the shape stays where it was in its frame. */
 export type Frame = readonly [top: number, bottom: number];
 
-/** The most samples all subpaths together get: a fit measures its error against each of them. */
-export const MAX_SAMPLES = 200_000;
+// The most samples all subpaths together get (core/budgets): a fit measures its error against each of them.
+export { MAX_SAMPLES };
 /** Samples per the frame's diagonal: fine enough that a fit's error is measured well under what it reports. */
 const SAMPLES_PER_DIAGONAL = 4000;
 /** Every piece gets at least this many samples: a short curve still shows its bend. */

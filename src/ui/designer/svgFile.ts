@@ -1,3 +1,4 @@
+import { MAX_SVG_BYTES } from '../../core/budgets';
 import { t } from '../../i18n/catalog';
 import { readSubpaths, type RawSubpath } from '../../state/points/curvePath';
 import type { Frame } from '../../state/points/importedPath';
@@ -6,8 +7,7 @@ import { compose, parseTransform } from '../../state/points/svgTransform';
 import { pointsFromSubpaths, type Imported } from '../../state/points/text';
 import { fileText } from '../toolbar/fileText';
 
-/** Larger files are refused before they are read: a polygon of 5000 points fits in far less. */
-export const MAX_SVG_BYTES = 5 * 1024 * 1024;
+export { MAX_SVG_BYTES };
 
 const SHAPES = 'path, polygon, polyline';
 

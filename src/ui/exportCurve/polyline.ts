@@ -1,9 +1,9 @@
+import { MAX_POLYLINE_LEVELS } from '../../core/budgets';
 import { curvePoints } from '../../core/index';
 import { flatPoints, type CurveSource } from './conversion';
 
 /** Exact points at most this share of the tolerance apart: the polyline between them is the curve to within it. */
 const SPACING = 0.25;
-const MAX_LEVELS = 24;
 
 function distanceToChord(x: number, y: number, ax: number, ay: number, bx: number, by: number): number {
   const ex = bx - ax, ey = by - ay;
@@ -15,7 +15,7 @@ function distanceToChord(x: number, y: number, ax: number, ay: number, bx: numbe
 /** The first level whose exact points lie at most `spacing` apart. */
 function denseCurve(source: CurveSource, spacing: number): Float64Array {
   const points = flatPoints(source.points);
-  for (let level = 1; level < MAX_LEVELS; level++) {
+  for (let level = 1; level < MAX_POLYLINE_LEVELS; level++) {
     const xy = curvePoints(points, source.mask, level, { closed: source.closed, ends: source.ends });
     let widest = 0;
     for (let i = 2; i < xy.length; i += 2) widest = Math.max(widest, Math.hypot(xy[i]! - xy[i - 2]!, xy[i + 1]! - xy[i - 1]!));
