@@ -64,3 +64,5 @@ export const MAX_FIT_ITERATIONS = 100;
 export const MAX_BEZIER_CHECK_POINTS = MAX_VALUES / 4;
 /** The deepest level the DXF polyline within a tolerance is looked for at. */
 export const MAX_POLYLINE_LEVELS = 24;
+/** Drawn points of an imported subpath at most: enough for the eye, however densely it was sampled. */
+export const MAX_IMPORTED_DRAWN = 4000;

@@ -70,6 +70,9 @@ test('an SVG path with a relative cubic and arc comes in; a polygon fitted to a 
   await page.getByRole('button', { name: 'Set points', exact: true }).click();
   await expect(page.getByRole('status').filter({ hasText: '2 subpaths' })).toContainText('y points up');
   expect(await design(page)).toEqual(before);
+  // The drawing's legend names the dashed path drawn under it.
+  const legend = page.locator('.editor-legend-list li[data-entry="imported"]');
+  await expect(legend).toHaveText('imported path (dashed)');
 
   const subpath = page.getByLabel('Subpath', { exact: true });
   await expect(subpath.locator('option')).toHaveText(['1: closed, 3 segments (M L Z)', '2: closed, 2 segments (M C A Z)']);
@@ -77,8 +80,9 @@ test('an SVG path with a relative cubic and arc comes in; a polygon fitted to a 
   await page.getByLabel('Control points', { exact: true }).fill('10');
   await page.getByRole('button', { name: 'Fit control polygon', exact: true }).click();
   const report = page.locator('.imported-report');
-  // The fit runs at once in the page: a loaded test machine makes it take seconds.
+  // The fit runs in its worker, off the page: a loaded test machine makes it take seconds.
   await expect(report).toContainText('Fitted 10 control points to subpath 2: max error ', { timeout: 30_000 });
+  await expect(page.getByRole('button', { name: 'Fit control polygon', exact: true })).toBeEnabled();
 
   const fitted = await design(page);
   expect(fitted.points).toHaveLength(10);
@@ -94,6 +98,8 @@ test('an SVG path with a relative cubic and arc comes in; a polygon fitted to a 
 
   await page.getByRole('button', { name: 'Undo', exact: true }).click();
   await expect.poll(() => design(page)).toEqual(before);
+  await page.getByRole('button', { name: 'Forget the path', exact: true }).click();
+  await expect(legend).toHaveCount(0);
 });
 
 /** A file with a quadratic and its smooth continuation (Q, T) and a polygon, in a 100 × 50 viewBox (y down). */

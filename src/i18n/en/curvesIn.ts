@@ -15,6 +15,7 @@ export default {
     other: 'Read {from}: {count} subpaths, shown dashed in the editor; {yUp}. Choose one under Imported path, then Fit control polygon or Use its nodes.',
   },
   'curvesIn.heading': 'Imported path',
+  'curvesIn.legend': 'imported path (dashed)',
   'curvesIn.subpath': 'Subpath',
   'curvesIn.subpathOption': {
     one: '{index}: {closure}, {count} segment ({commands})',

@@ -1,4 +1,5 @@
 import { select } from 'd3-selection';
+import { MAX_IMPORTED_DRAWN } from '../../core/budgets';
 import type { AppState } from '../../state/types';
 import type { ImportedSubpath } from '../../state/points/importedPath';
 import { setAttr } from '../draw/domWrites';
@@ -6,8 +7,6 @@ import type { EditorView } from '../editor/editor';
 import { toScreen, type ViewTransform } from '../editor/viewTransform';
 import type { View } from '../view';
 
-/** Drawn points per subpath at most: enough for the eye, however densely it was sampled. */
-const MAX_DRAWN = 4000;
 
 /** The imported path's chosen subpath, dashed under the drawing, so a fit can be seen against it. */
 export function createImportedLayer(editor: EditorView): View {
@@ -22,7 +21,7 @@ export function createImportedLayer(editor: EditorView): View {
     }
     const { samples, closed } = shown;
     const count = samples.length / 2;
-    const step = Math.max(1, Math.ceil(count / MAX_DRAWN));
+    const step = Math.max(1, Math.ceil(count / MAX_IMPORTED_DRAWN));
     const parts: string[] = [];
     for (let i = 0; i < count; i += step) {
       const [x, y] = toScreen(t, [samples[2 * i]!, samples[2 * i + 1]!]);

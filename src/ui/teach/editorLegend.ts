@@ -53,6 +53,7 @@ export function editorLegendEntries(state: AppState, frame: FrameResult | null):
     entries.push({ key: 'iteration', label, className: 'sample-iteration' });
   }
   for (const series of distinctOverlays(lessons.computed, state.design.scheme)) entries.push({ key: `overlay-${series.label}`, label: series.label, className: specClass(series) });
+  if (state.designer.imported !== null) entries.push({ key: 'imported', label: t('curvesIn.legend'), className: 'sample-imported' });
   if (shape.comb) entries.push({ key: 'comb', label: t('legend.comb'), className: 'sample-comb' });
   if (frame !== null && kind === 'continuous' && !hidden && curveShape(state.design.points, frame.curve, state.design.closed).against > 0) {
     entries.push({ key: 'lost', label: t('legend.lost'), className: 'sample-lost' });
