@@ -16,6 +16,7 @@ export default {
     other: 'Se leyó {from}: {count} subtrazados, mostrados con trazo discontinuo en el editor; {yUp}. Elige uno en Trazado importado y luego Ajustar el polígono de control o Usar sus nodos.',
   },
   'curvesIn.heading': 'Trazado importado',
+  'curvesIn.legend': 'trazado importado (discontinuo)',
   'curvesIn.subpath': 'Subtrazado',
   'curvesIn.subpathOption': {
     one: '{index}: {closure}, {count} segmento ({commands})',

@@ -16,6 +16,7 @@ export default {
     other: '{from} lu : {count} sous-chemins, affichés en tirets dans l’éditeur ; {yUp}. Choisissez-en un sous Chemin importé, puis Ajuster le polygone de contrôle ou Utiliser ses nœuds.',
   },
   'curvesIn.heading': 'Chemin importé',
+  'curvesIn.legend': 'chemin importé (tirets)',
   'curvesIn.subpath': 'Sous-chemin',
   'curvesIn.subpathOption': {
     one: '{index} : {closure}, {count} segment ({commands})',

@@ -16,6 +16,7 @@ export default {
     other: 'Letto {from}: {count} sottopercorsi, mostrati tratteggiati nell’editor; {yUp}. Scegline uno in Percorso importato, poi Adatta il poligono di controllo o Usa i suoi nodi.',
   },
   'curvesIn.heading': 'Percorso importato',
+  'curvesIn.legend': 'percorso importato (tratteggiato)',
   'curvesIn.subpath': 'Sottopercorso',
   'curvesIn.subpathOption': {
     one: '{index}: {closure}, {count} segmento ({commands})',
