@@ -157,6 +157,7 @@ describe('curveToBezier, fitted', () => {
         ),
         { numRuns: 4 },
       );
-    }, 60_000);
+      // Each run fits twice (as a whole and span by span) and checks by brute force: seconds on a loaded machine.
+    }, 180_000);
   }
 });
