@@ -66,3 +66,5 @@ export const MAX_BEZIER_CHECK_POINTS = MAX_VALUES / 4;
 export const MAX_POLYLINE_LEVELS = 24;
 /** Drawn points of an imported subpath at most: enough for the eye, however densely it was sampled. */
 export const MAX_IMPORTED_DRAWN = 4000;
+/** Export SVG waits this long for its curve's Béziers, then writes the curve's points instead. */
+export const MAX_EXPORT_FIT_MS = 20_000;
