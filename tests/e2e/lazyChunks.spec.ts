@@ -10,7 +10,7 @@ const dist = process.env.RIPPLET_DIST ?? 'dist';
  * The JavaScript the page loads before its first frame. The first budget was 100 KB; this turn's features (lessons,
  * curves in and out, embeds, the four-point family, the non-visual views) grew the first download past it, and moving
  * the English words into a chunk of their own won back 15 KB, and the polygon fit and the Bézier conversion in
- * chunks and a worker of their own 7 KB more (about 106 KB). Going back to 100 KB means taking the lesson state out
+ * chunks and a worker of their own 6 KB more (105 KB). Going back to 100 KB means taking the lesson state out
  * of the first download too (see the closing note of stop 30).
  */
 const INITIAL_BUDGET_BYTES = 112_000;
