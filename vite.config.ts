@@ -55,6 +55,8 @@ export default defineConfig({
   test: {
     // Property tests on a 2-core machine can take seconds; a time-out there is not a failure of the math.
     testTimeout: 30_000,
+    // Threads start faster than forked processes: the unit suite took 230 s against 390 s on the same 2 cores.
+    pool: 'threads',
     // The lazy chunks bring their English with them (src/i18n/late.ts); a unit test imports their modules directly.
     setupFiles: ['tests/unit/lateEnglish.ts'],
     // The views are tested in a DOM (tests/unit/ui/mount.ts mounts one on a real store); the rest runs in Node.
