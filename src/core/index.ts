@@ -1,5 +1,8 @@
 export type { Mask, MaskFacts, Points, Samples, CurveOptions } from './types';
 export type { Failure, Result } from './result';
+export type { MessageRef, MessageParam, CoreMessageKey } from './message';
+export { CORE_ENGLISH, englishText, clausesText, message, verdictOf } from './message';
+export type { TotalPositivity } from './types';
 export { MAX_VALUES, MAX_WORK } from './budgets';
 export { bsplineMask } from './masks/bspline';
 export { pitolliMask, pitolliVerdict } from './masks/pitolli';

@@ -2,10 +2,14 @@
  * What a mask's constructor knows from its closed form, so that maskInfo need not estimate it: the number of
  * factors (1 + z + … + z^(M−1)) of its symbol, and a paper's verdict on total positivity for these parameters.
  */
-/** Whether a theorem proves φ totally positive, and which (or why none applies). */
+import type { MessageRef } from './message';
+
+/** Whether a theorem proves φ totally positive, and which (or why none applies): in English, and as a message. */
 export interface TotalPositivity {
   readonly proven: boolean;
   readonly reason: string;
+  /** Absent in a verdict a package user wrote by hand (Mask.known). */
+  readonly message?: MessageRef;
 }
 
 export interface MaskFacts {
@@ -61,6 +65,8 @@ export interface Regularity {
   readonly holder: { readonly lower: number; readonly upper: number } | null;
   /** The test used and its numbers, in one or two sentences: "φ is C¹: … ‖S^4‖∞ = 0.62 < 1; not C²: …". */
   readonly test: string;
+  /** The same, as clauses for the app's catalog (core/message.ts). */
+  readonly testMessage?: readonly MessageRef[];
 }
 
 /** What maskInfo reports about a mask (see maskInfo.ts). */
@@ -96,5 +102,5 @@ export interface MaskInfo extends Regularity {
   readonly remainder: Float64Array;
   readonly roots: readonly Complex[];
   /** Whether a paper proves total positivity for these parameters, and the reason in words. */
-  readonly totalPositivity: { readonly proven: boolean; readonly reason: string };
+  readonly totalPositivity: TotalPositivity;
 }

@@ -90,3 +90,32 @@ function pluralForm(message: Exclude<Message, string>, count: string | number | 
   if (typeof count !== 'number') return message.other;
   return message[plurals.select(count)] ?? message.other;
 }
+
+/** A message named by its key and values, as src/core gives its reasons (core/message.ts: MessageRef has this shape). */
+export interface NamedMessage {
+  readonly key: string;
+  readonly params?: Readonly<Record<string, NamedParam>>;
+}
+type NamedParam = string | number | NamedMessage | readonly NamedMessage[];
+
+/** A named message in the active locale: numbers with every exact digit (to 12), clauses joined by semicolons. */
+export function say(message: NamedMessage): string {
+  const vars: Record<string, string | number> = {};
+  for (const [name, value] of Object.entries(message.params ?? {})) {
+    // count chooses the plural form: a number, as t() reads it.
+    vars[name] = typeof value === 'number' ? (name === 'count' ? value : num(value, 12)) : paramText(value);
+  }
+  return t(message.key as MessageKey, vars);
+}
+
+function paramText(value: string | NamedMessage | readonly NamedMessage[]): string {
+  if (typeof value === 'string') return value;
+  return isClauses(value) ? sayClauses(value) : say(value);
+}
+
+const isClauses = (value: NamedMessage | readonly NamedMessage[]): value is readonly NamedMessage[] => Array.isArray(value);
+
+/** Clauses as one sentence: "a; b." */
+export function sayClauses(clauses: readonly NamedMessage[]): string {
+  return `${clauses.map(say).join('; ')}.`;
+}

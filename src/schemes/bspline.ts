@@ -1,4 +1,4 @@
-import { bsplineMask } from '../core/index';
+import { bsplineMask, message, verdictOf } from '../core/index';
 import { t } from '../i18n/catalog';
 import { frac, mi, mn, mo, offset, row, sup, type MathNode } from './mathTree';
 import { b, boxSum, eq, power, symbolSum } from './formulaParts';
@@ -45,7 +45,7 @@ export const bspline: Family<BsplineScheme> = {
   mask: (s) => bsplineMask(s.N, s.M),
   label: () => t('schemes.bspline'),
   formula: (s) => ({ name: 'B-spline (13)', general: general(), instance: [instance(s.N, s.M)] }),
-  verdict: () => ({ proven: true, reason: 'cardinal B-splines are totally positive.' }),
+  verdict: () => verdictOf(true, message('reason.tp.bspline')),
   sweep: null,
   traits: (s) => ({ degree: s.N, dilation: s.M }),
   // h = 1 in Pitolli's family and h = m (with l absent or 2) in GPP's are this B-spline.

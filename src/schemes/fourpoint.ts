@@ -1,6 +1,5 @@
-import { customMask } from '../core/index';
+import { customMask, message, verdictOf } from '../core/index';
 import { t } from '../i18n/catalog';
-import { fullNumber } from '../text/number';
 import { mi, mn, mo, num, row, sub, type MathNode } from './mathTree';
 import { real } from './paramSpecs';
 import type { Family, Verdict } from './types';
@@ -29,11 +28,7 @@ function mask(s: FourPointScheme) {
 /** No theorem of the papers covers a mask with zero (and, for w > 0, negative) coefficients; w = 0 is the hat function. */
 function verdict(s: FourPointScheme): Verdict | null {
   if (s.w === 0) return null;
-  const negative = s.w > 0 ? ` and a_0 = a_6 = −w = ${fullNumber(-s.w)} < 0` : '';
-  return {
-    proven: false,
-    reason: `no theorem covers the four-point mask: the papers' theorems need a positive mask, and this one has a_1 = a_5 = 0${negative}.`,
-  };
+  return verdictOf(false, s.w > 0 ? message('reason.tp.fourpointNegative', { w: -s.w }) : message('reason.tp.fourpoint'));
 }
 
 function formula(s: FourPointScheme) {

@@ -1,6 +1,6 @@
-import { aboveGpp4Bound, gppMask } from '../core/index';
+import { aboveGpp4Bound, gppMask, message, verdictOf } from '../core/index';
 import { t } from '../i18n/catalog';
-import { fullNumber, formatNumber } from '../text/number';
+import { formatNumber } from '../text/number';
 import { binomial, mi, mn, mo, num, offset, row, sub } from './mathTree';
 import { eq, two } from './formulaParts';
 import { whole } from './paramSpecs';
@@ -47,12 +47,11 @@ function gppH(m: number, l?: number): ParamSpec {
 export function gppVerdict(s: GppScheme): Verdict {
   const { m, h, l } = s;
   if (l === undefined) {
-    if (h > m - 1) return { proven: true, reason: `h = ${fullNumber(h)} > m − 1 = ${m - 1}: the symbol (17) is Hurwitz (second paper).` };
-    return { proven: false, reason: `h = ${fullNumber(h)} is outside h > m − 1 = ${m - 1}, the range where the second paper proves the symbol (17) Hurwitz.` };
+    return verdictOf(h > m - 1, message(h > m - 1 ? 'reason.tp.gpp2' : 'reason.tp.gpp2Outside', { h, bound: m - 1 }));
   }
-  const range = `m > 3 and h > m − 2 + log2(1 + 2^(l−1)) = ${Number(gppBound(m, l).toPrecision(6))}`;
-  if (m > 3 && aboveGpp4Bound(m, h, l)) return { proven: true, reason: `${range}: the symbol (19) is Hurwitz (second paper).` };
-  return { proven: false, reason: `m = ${m}, h = ${fullNumber(h)} is outside ${range}, the range the second paper proves.` };
+  const bound = Number(gppBound(m, l).toPrecision(6));
+  if (m > 3 && aboveGpp4Bound(m, h, l)) return verdictOf(true, message('reason.tp.gpp4', { bound }));
+  return verdictOf(false, message('reason.tp.gpp4Outside', { m, h, bound }));
 }
 
 const gpp2General = () => eq(

@@ -1,5 +1,6 @@
 import type { Mask } from '../core/index';
 import type { MathNode } from './mathTree';
+import type { TotalPositivity } from '../core/index';
 
 /** A scheme as the user chose it: its family's id and that family's parameters. */
 export interface SchemeBase {
@@ -33,10 +34,7 @@ export interface Field {
 }
 
 /** Whether a paper proves φ totally positive for these parameters, and the theorem (or why none applies). */
-export interface Verdict {
-  readonly proven: boolean;
-  readonly reason: string;
-}
+export type Verdict = TotalPositivity;
 
 /** A family's mask formula: the paper's equation with symbols, and the same with the current values put in. */
 export interface MaskFormula {

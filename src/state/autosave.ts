@@ -4,6 +4,7 @@ import { readRecord, recordText, type StoredRecord } from './storedRecord';
 import { readItem, writeItem, type KeyValueStorage } from './storage';
 import { writeTabRecord } from './tabs/records';
 import type { Design } from './types';
+import { t } from '../i18n/catalog';
 
 /** The shared "last design": what a tab opened without a link starts with. */
 export const AUTOSAVE_KEY = 'ripplet/autosave';
@@ -21,7 +22,7 @@ export function readLastDesign(storage: KeyValueStorage | null, now: number): Re
   // A date in the future (a wrong clock when it was written) counts as now: it must not outrank every later edit.
   if (record.ok) return { ok: true, record: { ...record.record, at: Math.min(record.record.at, now) } };
   const moved = moveAside(storage, AUTOSAVE_KEY, { what: WHAT, raw: read.text, at: now });
-  const warning = moved.ok ? `${record.error}; it was set aside under Saved designs → Damaged` : `${record.error}; it was ignored`;
+  const warning = t(moved.ok ? 'storage.setAside' : 'storage.ignored', { error: record.error });
   return { ok: true, record: null, warning };
 }
 

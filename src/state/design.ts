@@ -7,6 +7,7 @@ import { schemeError } from './params';
 import type { DesignResult } from './result';
 import { designSchema } from './schemas';
 import type { Design, Scheme } from './types';
+import { t } from '../i18n/catalog';
 
 /** The scheme with only its family's keys, each copied (lists too). */
 function cleanScheme(scheme: Scheme): Scheme {
@@ -25,11 +26,10 @@ function cleanScheme(scheme: Scheme): Scheme {
  * curve needs 2 points, an open one a whole span of the mask (its support length L), and none more than MAX_POINTS.
  */
 export function pointCountError(scheme: Scheme, count: number, closed: boolean): string | null {
-  if (count > MAX_POINTS) return `a design can have at most ${MAX_POINTS} control points, got ${count}`;
+  if (count > MAX_POINTS) return t('design.tooManyPoints', { max: String(MAX_POINTS), count: String(count) });
   const needed = minimumPoints(makeMask(scheme), closed);
   if (count >= needed) return null;
-  const curve = closed ? 'a closed curve' : 'an open curve with this scheme';
-  return `${curve} needs at least ${needed} control points (at most ${MAX_POINTS}), got ${count}`;
+  return t(closed ? 'design.closedNeeds' : 'design.openNeeds', { needed: String(needed), max: String(MAX_POINTS), count: String(count) });
 }
 
 /** What a door calls the design's fields in its messages: a link says pts, a file controlPoints. */
@@ -50,15 +50,15 @@ export function validateDesign(value: unknown, names: FieldNames = DESIGN_FIELDS
   const { output } = parsed;
   const scheme = cleanScheme(output.scheme);
   const error = schemeError(scheme);
-  if (error !== null) return { ok: false, error: `scheme: ${error}` };
+  if (error !== null) return { ok: false, error: t('design.scheme', { error }) };
   const countError = pointCountError(scheme, output.points.length, output.closed);
-  if (countError !== null) return { ok: false, error: `${names.points}: ${countError}` };
+  if (countError !== null) return { ok: false, error: t('design.field', { field: names.points, error: countError }) };
   const points = output.points.map(([x, y]) => [x, y] as const);
   const design: Design = { scheme, points, closed: output.closed, ends: output.ends, level: output.level };
   if (output.compare === undefined) return { ok: true, design };
   const compare = cleanScheme(output.compare);
   const compareError = schemeError(compare) ?? pointCountError(compare, points.length, output.closed);
-  if (compareError !== null) return { ok: false, error: `compare: ${compareError}` };
+  if (compareError !== null) return { ok: false, error: t('design.compare', { error: compareError }) };
   return { ok: true, design: { ...design, compare } };
 }
 

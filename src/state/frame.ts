@@ -1,4 +1,5 @@
 import type { FrameResult } from '../worker/protocol';
+import { say, t } from '../i18n/catalog';
 import { addNotice, dismissNotice } from './notices';
 import type { FramePlan } from './planFrame';
 import type { Notice } from './types';
@@ -42,7 +43,7 @@ export function reduceFrame<S extends Slice>(state: S, action: FrameAction): S {
   switch (action.type) {
     case 'frame/requested': {
       const note = action.plan.levelNote;
-      const notices = note !== null && note !== frame.levelNote ? addNotice(state.notices, 'info', `The level was lowered: ${note}.`) : state.notices;
+      const notices = note !== null && note !== frame.levelNote ? addNotice(state.notices, 'info', t('frame.levelLowered', { note })) : state.notices;
       return { ...state, notices, frame: { ...frame, request: { id: action.id, plan: action.plan }, levelNote: note } };
     }
     case 'frame/received': {
@@ -51,7 +52,7 @@ export function reduceFrame<S extends Slice>(state: S, action: FrameAction): S {
       // The design draws again: the computation's last error no longer applies.
       const stale = frame.error === null ? undefined : notices.find((notice) => notice.kind === 'error' && notice.text === frame.error);
       if (stale) notices = dismissNotice(notices, stale.id);
-      const warning = result.warning ?? null;
+      const warning = frameWarning(result) ?? null;
       if (warning !== null && warning !== frame.warning) notices = addNotice(notices, 'warning', warning);
       return { ...state, notices, frame: { ...frame, result, error: null, warning } };
     }
@@ -62,4 +63,9 @@ export function reduceFrame<S extends Slice>(state: S, action: FrameAction): S {
       return { ...state, notices, frame: { ...frame, result: null, error: action.error } };
     }
   }
+}
+
+/** A frame's warning in the page's language: the worker names the core's by key (it has no catalog). */
+export function frameWarning(result: Pick<FrameResult, 'warning' | 'warningMessage'>): string | undefined {
+  return result.warningMessage === undefined ? result.warning : say(result.warningMessage);
 }

@@ -7,6 +7,7 @@ import { clause, sentence } from './messages';
 import { keepCopy } from './savedDesigns';
 import type { KeyValueStorage } from './storage';
 import type { Design, Notice } from './types';
+import { t } from '../i18n/catalog';
 
 /** The design the app opens with, and what to tell the user about how it was chosen. */
 export interface Startup {
@@ -36,23 +37,23 @@ export function startupDesign(hash: string, storage: KeyValueStorage | null, now
       // A part of the link that was not applied (a malformed compare key) is said; the design opens all the same.
       const unapplied = link.warning === undefined ? '' : ` ${link.warning}`;
       // Storage that cannot be read cannot be written either: the link's design opens, and the user is told.
-      if (!saved.ok) return { ...opened, notice: { kind: 'warning', text: `Opened the shared link. ${sentence(saved.error)}${unapplied}` } };
+      if (!saved.ok) return { ...opened, notice: { kind: 'warning', text: t('startup.openedLinkStorage', { error: sentence(saved.error), unapplied }) } };
       if (last === null || designsEqual(last.design, link.design)) {
         if (damaged === '' && unapplied === '') return opened;
-        return { ...opened, notice: { kind: 'warning', text: damaged === '' ? unapplied.trim() : `Opened the shared link${damaged}.${unapplied}` } };
+        return { ...opened, notice: { kind: 'warning', text: damaged === '' ? unapplied.trim() : t('startup.openedLinkDamaged', { damaged: saved.ok ? saved.warning ?? '' : '', unapplied }) } };
       }
       const kept = keepCopy(storage, 'Autosave', last.design);
       const text = kept.ok
-        ? `Opened the shared link; your autosaved design is still in Saved designs → '${kept.name}'.`
-        : `Opened the shared link; your autosaved design could not be kept (${clause(kept.error)}) and will be replaced once you edit.`;
+        ? t('startup.autosaveKept', { name: kept.name })
+        : t('startup.autosaveNotKept', { error: clause(kept.error) });
       return { ...opened, notice: { kind: kept.ok && unapplied === '' ? 'info' : 'warning', text: `${text}${unapplied}` } };
     }
-    const instead = last === null ? 'the default design' : 'your autosaved design';
+    const instead = t(last === null ? 'startup.defaultDesign' : 'startup.autosavedDesign');
     return {
       design: last?.design ?? defaultDesign,
       fromLink: false,
       editedAt: last?.at ?? now,
-      notice: { kind: 'error', text: `The shared link was not opened: ${clause(link.error)}. Showing ${instead} instead${damaged}.${saved.ok ? '' : ` ${sentence(saved.error)}`}` },
+      notice: { kind: 'error', text: `${t('startup.linkNotOpened', { error: clause(link.error), instead, damaged })}${saved.ok ? '' : ` ${sentence(saved.error)}`}` },
     };
   }
   const fallback = { design: last?.design ?? defaultDesign, fromLink: false, editedAt: last?.at ?? now };

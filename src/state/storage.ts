@@ -1,33 +1,34 @@
 import type { Result } from './result';
+import { t } from '../i18n/catalog';
 
 /** The part of the Web Storage API the app uses, so that tests can pass a fake. */
 export type KeyValueStorage = Pick<Storage, 'getItem' | 'setItem' | 'removeItem' | 'key' | 'length'>;
 
-const UNAVAILABLE = 'browser storage is unavailable (private mode or disabled), so your work is not saved between visits';
+const unavailable = (): string => t('storage.unavailable');
 
 /** A warning for a storage fault, in words a user can act on. */
 export function faultText(error: unknown, doing: string): string {
   const name = error instanceof Error || (typeof error === 'object' && error !== null && 'name' in error) ? String((error as { name: unknown }).name) : '';
   if (name === 'QuotaExceededError' || name === 'NS_ERROR_DOM_QUOTA_REACHED') {
-    return `browser storage is full (QuotaExceededError) while ${doing}; delete saved designs or export your design as JSON`;
+    return t('storage.full', { doing });
   }
-  if (name === 'SecurityError') return `the browser blocks storage for this page (SecurityError) while ${doing}; export your design as JSON to keep it`;
-  return `browser storage failed while ${doing}${name === '' ? '' : ` (${name})`}`;
+  if (name === 'SecurityError') return t('storage.blocked', { doing });
+  return name === '' ? t('storage.failed', { doing }) : t('storage.failedNamed', { doing, name });
 }
 
 /** The stored text under key (null when there is none), or a warning; never throws. */
 export function readItem(storage: KeyValueStorage | null, key: string): Result<{ readonly text: string | null }> {
-  if (storage === null) return { ok: false, error: UNAVAILABLE };
+  if (storage === null) return { ok: false, error: unavailable() };
   try {
     return { ok: true, text: storage.getItem(key) };
   } catch (error) {
-    return { ok: false, error: faultText(error, `reading ${key}`) };
+    return { ok: false, error: faultText(error, t('storage.reading', { key })) };
   }
 }
 
 /** Stores text under key, or says why it could not (`doing` names the work in the message); never throws. */
-export function writeItem(storage: KeyValueStorage | null, key: string, text: string, doing = `writing ${key}`): Result {
-  if (storage === null) return { ok: false, error: UNAVAILABLE };
+export function writeItem(storage: KeyValueStorage | null, key: string, text: string, doing = t('storage.writing', { key })): Result {
+  if (storage === null) return { ok: false, error: unavailable() };
   try {
     storage.setItem(key, text);
     return { ok: true };
@@ -38,18 +39,18 @@ export function writeItem(storage: KeyValueStorage | null, key: string, text: st
 
 /** Removes the key, or says why it could not; never throws. */
 export function removeItem(storage: KeyValueStorage | null, key: string): Result {
-  if (storage === null) return { ok: false, error: UNAVAILABLE };
+  if (storage === null) return { ok: false, error: unavailable() };
   try {
     storage.removeItem(key);
     return { ok: true };
   } catch (error) {
-    return { ok: false, error: faultText(error, `removing ${key}`) };
+    return { ok: false, error: faultText(error, t('storage.removing', { key })) };
   }
 }
 
 /** Every stored key that starts with prefix, sorted; never throws. */
 export function keysWithPrefix(storage: KeyValueStorage | null, prefix: string): Result<{ readonly keys: readonly string[] }> {
-  if (storage === null) return { ok: false, error: UNAVAILABLE };
+  if (storage === null) return { ok: false, error: unavailable() };
   try {
     const keys: string[] = [];
     for (let i = 0; i < storage.length; i++) {
@@ -58,6 +59,6 @@ export function keysWithPrefix(storage: KeyValueStorage | null, prefix: string):
     }
     return { ok: true, keys: keys.sort() };
   } catch (error) {
-    return { ok: false, error: faultText(error, `listing ${prefix}…`) };
+    return { ok: false, error: faultText(error, t('storage.listing', { prefix })) };
   }
 }

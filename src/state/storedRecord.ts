@@ -4,6 +4,7 @@ import { issueText, PARSE_CONFIG } from './messages';
 import type { Result } from './result';
 import { parseUntrustedJson } from './safeJson';
 import type { Design } from './types';
+import { t } from '../i18n/catalog';
 
 /*
  * A design kept in browser storage by the autosave: {format: 'ripplet/1', design, tab, at, closed}. tab is the
@@ -34,9 +35,9 @@ export function readRecord(text: string, what: string): Result<{ readonly record
   const parsed = parseUntrustedJson(text, MAX_STORED_LENGTH, what);
   if (!parsed.ok) return parsed;
   const record = v.safeParse(recordSchema, parsed.value, PARSE_CONFIG);
-  if (!record.success) return { ok: false, error: `${what} is damaged (${issueText(record.issues)})` };
+  if (!record.success) return { ok: false, error: t('storage.damaged', { what, error: issueText(record.issues) }) };
   const design = validateDesign(record.output.design);
-  if (!design.ok) return { ok: false, error: `${what} is damaged (design: ${design.error})` };
+  if (!design.ok) return { ok: false, error: t('storage.damagedDesign', { what, error: design.error }) };
   const { tab, at, closed } = record.output;
   return { ok: true, record: { design: design.design, tab, at, closed } };
 }

@@ -1,5 +1,6 @@
 import type { FrameRequest, FrameResult, WorkerRequest, WorkerResponse } from './protocol';
 import { recycleList, requestTransferList } from './transfer';
+import { num, t } from '../i18n/catalog';
 
 /** The part of a Worker that the client uses, so that tests can pass a fake. */
 export interface WorkerLike {
@@ -77,16 +78,16 @@ export function createComputeClient(options: ComputeClientOptions): ComputeClien
     created.onerror = (event) => {
       // Handled here: without this the browser also reports it as an uncaught page error.
       event.preventDefault();
-      restart('The computation stopped unexpectedly and was restarted.');
+      restart(t('worker.stopped'));
     };
-    created.onmessageerror = () => restart('The computation sent a reply that could not be read and was restarted.');
+    created.onmessageerror = () => restart(t('worker.unreadable'));
     return created;
   }
 
   function send(request: FrameRequest, resent: boolean): void {
     // A private copy is transferred, so the caller's array stays usable and a re-send is possible.
     const message: FrameRequest = { ...request, points: request.points.slice() };
-    const timer = setTimeout(() => restart(`The computation did not answer within ${formatSeconds(timeoutMs)} and was restarted.`), timeoutMs);
+    const timer = setTimeout(() => restart(t('worker.timeout', { time: formatSeconds(timeoutMs) })), timeoutMs);
     flight = { request, timer, resent };
     worker?.postMessage(message, requestTransferList(message));
   }
@@ -120,7 +121,7 @@ export function createComputeClient(options: ComputeClientOptions): ComputeClien
     worker = null;
     failures++;
     if (failures > MAX_RESTARTS) {
-      onError(`The computation failed ${failures} times in a row and was stopped. Reload the page to try again.`, { restarted: false });
+      onError(t('worker.failedTimes', { count: String(failures) }), { restarted: false });
       return;
     }
     if (failures <= 2) resume(message, failed);
@@ -192,5 +193,5 @@ function stop(worker: WorkerLike): void {
 }
 
 function formatSeconds(ms: number): string {
-  return `${Number((ms / 1000).toFixed(1))} s`;
+  return `${num(Number((ms / 1000).toFixed(1)))} s`;
 }

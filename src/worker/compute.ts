@@ -1,4 +1,4 @@
-import { limitExists, type MaskInfo } from '../core/index';
+import { clausesText, limitExists, message, type MaskInfo, type MessageRef } from '../core/index';
 import { createBufferPool, type BufferPool } from './bufferPool';
 import { computeCurveFrame } from './curveFrame';
 import type { ErrorResult, FrameRequest, WorkerResponse } from './protocol';
@@ -19,9 +19,10 @@ export function computeFrame(
     const scheme = cache.get(request.scheme, request.phiLevel);
     const schemeMs = performance.now() - start;
     const frame = computeCurveFrame(request, scheme, pool);
-    const warning = limitExists(scheme.info) ? frame.warning : noLimitWarning(scheme.info);
+    const noLimit = limitExists(scheme.info) ? undefined : noLimitWarning(scheme.info);
+    const warning = noLimit === undefined ? frame.warning : englishWarning(scheme.info);
     // The info is copied: the reply's buffers are transferred, and the cache must keep its own.
-    return { ...frame, ...(warning === undefined ? {} : { warning }), type: 'frame', id: request.id, info: copyInfo(scheme.info), computeMs: performance.now() - start, schemeMs };
+    return { ...frame, ...(warning === undefined ? {} : { warning }), ...(noLimit === undefined ? {} : { warningMessage: noLimit }), type: 'frame', id: request.id, info: copyInfo(scheme.info), computeMs: performance.now() - start, schemeMs };
   } catch (error) {
     if (error instanceof RangeError) return errorResult(request.id, error.message);
     throw error;
@@ -29,8 +30,12 @@ export function computeFrame(
 }
 
 /** Why nothing is drawn as the limit of a mask without one (see limitExists). */
-function noLimitWarning(info: MaskInfo): string {
-  return `No limit curve is drawn for this mask: ${info.test} The φ chart shows its cascade, which does not converge.`;
+function noLimitWarning(info: MaskInfo): MessageRef {
+  return message('reason.noLimit', { test: info.testMessage ?? info.test });
+}
+
+function englishWarning(info: MaskInfo): string {
+  return `No limit curve is drawn for this mask: ${info.testMessage === undefined ? info.test : clausesText(info.testMessage)} The φ chart shows its cascade, which does not converge.`;
 }
 
 /** The ErrorResult for a request that the core refused. */

@@ -1,6 +1,7 @@
 import { buffersIn, type JobInput, type JobKind, type JobOutput, type JobRequest, type JobResponse } from './jobs/registry';
 
 import type { Result } from '../core/index';
+import { t } from '../i18n/catalog';
 
 export type JobResult<K extends JobKind> = Result<{ readonly output: JobOutput<K> }>;
 
@@ -62,7 +63,7 @@ export function createJobClient(spawn: () => JobWorkerLike, timeoutMs = 10_000):
     };
     created.onerror = (event) => {
       event.preventDefault();
-      fail('The teaching computation stopped unexpectedly and was restarted.');
+      fail(t('worker.teachStopped'));
     };
     worker = created;
     return created;
@@ -72,7 +73,7 @@ export function createJobClient(spawn: () => JobWorkerLike, timeoutMs = 10_000):
     run(channel, kind, input, done) {
       const id = nextId++;
       newest.set(channel, id);
-      const timer = setTimeout(() => fail(`The teaching computation did not answer within ${timeoutMs / 1000} s and was restarted.`), timeoutMs);
+      const timer = setTimeout(() => fail(t('worker.teachTimeout', { s: timeoutMs / 1000 })), timeoutMs);
       pending.set(id, { channel, done: done as Pending['done'], timer });
       const request = { type: 'job', id, kind, input } as JobRequest;
       ensure().postMessage(request, buffersIn(input));

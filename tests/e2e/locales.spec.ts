@@ -59,22 +59,27 @@ async function shownStrings(page: Page): Promise<string[]> {
   });
 }
 
-/**
- * KNOWN GAP, to delete once closed: the reasons src/core gives for its verdicts (total positivity, smoothness) are
- * English built in the math layer, which cannot read the catalog; they still need a code per reason, said by the UI.
- * A worker's time-out notice comes from src/worker likewise.
- */
-const CORE_REASONS = [
-  /the first paper proves φ totally positive|cardinal B-splines are totally positive|no theorem covers this mask|its symbol is too long to test|Hurwitz \(second paper/,
-  /φ is C\S*: |is contractive|the symbol has only \d+ factors?/,
-  /The computation did not answer within/,
-];
-
 async function englishLeft(page: Page, tag: string): Promise<string[]> {
   const giveaway = englishOnly(tag);
   return (await shownStrings(page))
-    .filter((text) => !CORE_REASONS.some((reason) => reason.test(text)))
     .filter((text) => words(text.slice(text.indexOf(':') + 1)).some((word) => giveaway.has(word)));
+}
+
+/** A message of a locale's catalog, read from its source (the buttons are found by the names the user sees). */
+function message(tag: string, key: string): string {
+  for (const file of fs.readdirSync(path.resolve('src/i18n', tag))) {
+    const source = fs.readFileSync(path.resolve('src/i18n', tag, file), 'utf8');
+    const found = source.match(new RegExp(`'${key.replace(/\./g, '\\.')}':\\s*'((?:[^'\\\\]|\\\\.)*)'`));
+    if (found) return found[1]!.replace(/\\(.)/g, '$1');
+  }
+  throw new Error(`no message ${key} in ${tag}`);
+}
+
+/** Clicks a toolbar button, through the More menu when the toolbar folds it away. */
+async function toolbarButton(page: Page, tag: string, key: string): Promise<void> {
+  const button = page.getByRole('button', { name: message(tag, key), exact: true });
+  if (!(await button.isVisible())) await page.getByRole('button', { name: message(tag, 'toolbar.more'), exact: true }).click();
+  await button.click();
 }
 
 /** Opens the app at lang=tag and waits for the curve and the details panels. */
@@ -108,6 +113,41 @@ for (const tag of SHIPPED) {
 
       await page.locator('body').press('?');
       await expect(page.locator('dialog.shortcuts-dialog')).toBeVisible();
+      expect(await englishLeft(page, tag)).toEqual([]);
+    });
+
+    test('an error notice (a bad link), a warning, the Points table and the export dialogs speak it too', async ({ page }) => {
+      // A link whose h is not a number: the error names the field, in the locale's words.
+      await page.goto('about:blank');
+      await page.goto(`./#family=pitolli&h=NaN&N=2&M=3&pts=0,0;1,0;1,1;0,1&lang=${tag}`);
+      await expect(page.getByRole('alert')).toContainText('NaN');
+      await expect(page.locator('html')).toHaveAttribute('lang', tag);
+      expect(await englishLeft(page, tag)).toEqual([]);
+      // Another: a level out of range, with the design's own reader.
+      await page.goto('about:blank');
+      await page.goto(`./#family=pitolli&h=0.5&N=2&M=3&level=13&pts=0,0;1,0;1,1;0,1&lang=${tag}`);
+      await expect(page.getByRole('alert')).toContainText('13');
+      expect(await englishLeft(page, tag)).toEqual([]);
+      // A figure the link names that does not exist: the design opens, with a warning.
+      await openIn(page, tag, '&fig=nope');
+      await expect(page.locator('.notice-warning')).toContainText('nope');
+      // Every card open: the Points table among them.
+      const closed = page.locator('.fold-toggle[aria-expanded="false"]');
+      for (let n = await closed.count(); n > 0; n = await closed.count()) await closed.first().click();
+      await expect(page.locator('.points-table')).toBeVisible();
+      await settled(page);
+      expect(await englishLeft(page, tag)).toEqual([]);
+
+      await toolbarButton(page, tag, 'exportCurve.button');
+      const exportDialog = page.getByRole('dialog', { name: message(tag, 'exportCurve.title') });
+      await expect(exportDialog).toBeVisible();
+      await expect(exportDialog.locator('.curve-export-line')).toHaveText(/\d/, { timeout: 20_000 });
+      expect(await englishLeft(page, tag)).toEqual([]);
+      await page.keyboard.press('Escape');
+      await expect(exportDialog).toBeHidden();
+
+      await toolbarButton(page, tag, 'toolbar.savedDesigns');
+      await expect(page.getByRole('dialog')).toBeVisible();
       expect(await englishLeft(page, tag)).toEqual([]);
     });
 

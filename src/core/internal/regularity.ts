@@ -1,6 +1,7 @@
 import { lowerRadius, upperRadius, type RadiusBound } from './jointSpectralRadius';
 import { refinableValues } from '../refinable';
 import type { Continuity, Mask, Regularity } from '../types';
+import { clausesText, message, type MessageRef } from '../message';
 
 // ρ within this of 1 counts as 1: a spectral radius of exactly 1 (the box, the B-spline's top order) is
 // computed to about that, and the order is then not contractive.
@@ -9,7 +10,8 @@ const ONE = 1 - 1e-9;
 const GROWTH = 1 + 1e-6;
 
 const digits = (v: number): string => (Number.isFinite(v) ? Number(v.toPrecision(4)).toString() : String(v));
-const order = (k: number): string => (k === 0 ? 'the difference scheme' : `the divided-difference scheme of order ${k}`);
+const rounded = (v: number): number => (Number.isFinite(v) ? Number(v.toPrecision(4)) : v);
+const order = (k: number): MessageRef => (k === 0 ? message('reason.reg.order0') : message('reason.reg.orderK', { k }));
 
 /** What was learnt about the difference scheme of order k, d_k(z) = M^k a(z)/σ(z)^(k+1), σ = 1 + z + … + z^(M−1). */
 interface OrderTest {
@@ -37,14 +39,8 @@ export function regularity(mask: Mask, { remainder, factors, sumRule, phaseSums 
   const M = mask.dilation;
   if (!sumRule || factors < 1) {
     const sums = phaseSums.map(digits).join(', ');
-    return {
-      converges: false,
-      continuity: 'unknown',
-      smoothness: -1,
-      smoothnessExact: false,
-      holder: null,
-      test: `the sum rule fails (phase sums ${sums}; each must be 1): the subdivision scheme does not converge.`,
-    };
+    const testMessage = [message('reason.reg.sumRule', { sums })];
+    return { converges: false, continuity: 'unknown', smoothness: -1, smoothnessExact: false, holder: null, test: clausesText(testMessage), testMessage };
   }
   const tests = new Map<number, OrderTest>();
   let proven = -1;
@@ -64,13 +60,15 @@ export function regularity(mask: Mask, { remainder, factors, sumRule, phaseSums 
   const converges = proven >= 0 ? true : first && first.lower.value >= ONE ? false : null;
   const continuity: Continuity =
     proven >= 0 ? 'continuous' : !first || converges === null ? 'unknown' : first.lower.value > GROWTH ? 'unbounded' : jumps(mask) ? 'discontinuous' : 'unknown';
+  const testMessage = describe(tests, factors, { smoothness: proven, smoothnessExact, continuity });
   return {
     converges,
     continuity,
     smoothness: proven,
     smoothnessExact,
     holder: proven >= 0 ? holder(tests.get(proven)!, next, M, factors) : null,
-    test: describe(tests, factors, { smoothness: proven, smoothnessExact, continuity }),
+    test: clausesText(testMessage),
+    testMessage,
   };
 }
 
@@ -117,30 +115,30 @@ function holder(test: OrderTest, next: OrderTest | undefined, M: number, factors
   return { lower, upper: Math.max(lower, Math.min(factors, upperFromK, upperFromNext)) };
 }
 
-function describe(tests: Map<number, OrderTest>, factors: number, found: Pick<Regularity, 'smoothness' | 'smoothnessExact' | 'continuity'>): string {
+function describe(tests: Map<number, OrderTest>, factors: number, found: Pick<Regularity, 'smoothness' | 'smoothnessExact' | 'continuity'>): MessageRef[] {
   const { smoothness: proven, smoothnessExact: exact, continuity } = found;
-  const parts: string[] = [];
+  const parts: MessageRef[] = [];
+  const C = (k: number): string => `C${sup(k)}`;
   if (proven >= 0) {
     const { below } = tests.get(proven)!.upper;
-    parts.push(`φ is C${sup(proven)}: ${order(proven)} is contractive, ‖S^${below!.length}‖∞ = ${digits(below!.value)} < 1`);
+    parts.push(message('reason.reg.contractive', { C: C(proven), order: order(proven), length: below!.length, norm: rounded(below!.value) }));
   }
   const next = tests.get(proven + 1);
   if (next && next.lower.value >= ONE) {
     const { value, length } = next.lower;
-    const witness = length === 1 ? `a window matrix with spectral radius ${digits(value)}` : `a product of ${length} window matrices with spectral radius ${digits(value)}^${length}`;
-    const claim = proven >= 0 ? `not C${sup(proven + 1)}` : 'the subdivision scheme does not converge';
-    parts.push(`${claim}: ${order(proven + 1)} has ${witness} ≥ 1`);
+    const witness = length === 1 ? message('reason.reg.witness1', { rho: rounded(value) }) : message('reason.reg.witnessN', { length, rho: rounded(value) });
+    parts.push(proven >= 0
+      ? message('reason.reg.notCk', { C: C(proven + 1), order: order(proven + 1), witness })
+      : message('reason.reg.noConvergence', { order: order(proven + 1), witness }));
   } else if (proven + 1 === factors) {
-    parts.push(`not C${sup(factors)}: the symbol has only ${factors} factor${factors === 1 ? '' : 's'} (1 + z + … + z^(M−1))`);
+    parts.push(message('reason.reg.onlyFactors', { C: C(factors), count: factors }));
   } else if (!exact) {
-    parts.push(`C${sup(proven + 1)} is undecided: ${order(proven + 1)} has ${digits(next?.lower.value ?? 0)} ≤ ρ ≤ ${digits(next?.upper.value ?? Infinity)}`);
+    parts.push(message('reason.reg.undecided', { C: C(proven + 1), order: order(proven + 1), lower: rounded(next?.lower.value ?? 0), upper: rounded(next?.upper.value ?? Infinity) }));
   }
-  if (continuity === 'unbounded') parts.push(`φ is not bounded: the cascade grows at least like ${digits(tests.get(0)!.lower.value)}^J`);
-  if (continuity === 'discontinuous') parts.push('φ is not continuous: its jumps do not shrink under refinement');
-  if (continuity === 'unknown' && proven < 0 && next && next.lower.value >= ONE) {
-    parts.push('yet the jumps of φ shrink under refinement: φ may be continuous with linearly dependent shifts');
-  }
-  return `${parts.join('; ')}.`;
+  if (continuity === 'unbounded') parts.push(message('reason.reg.unbounded', { rho: rounded(tests.get(0)!.lower.value) }));
+  if (continuity === 'discontinuous') parts.push(message('reason.reg.discontinuous'));
+  if (continuity === 'unknown' && proven < 0 && next && next.lower.value >= ONE) parts.push(message('reason.reg.mayBeContinuous'));
+  return parts;
 }
 
 const SUPERSCRIPTS = '⁰¹²³⁴⁵⁶⁷⁸⁹';

@@ -2,6 +2,7 @@ import { isSymmetric } from '../support';
 import { boxFactorization } from './polynomial';
 import { MAX_ROOT_DEGREE, polynomialRoots } from './roots';
 import type { Complex, Mask, MaskInfo } from '../types';
+import { message, verdictOf } from '../message';
 
 type Verdict = MaskInfo['totalPositivity'];
 
@@ -14,21 +15,21 @@ export function totalPositivity(mask: Mask, symmetric: boolean, roots: readonly 
 function symbolVerdict(mask: Mask, symmetric: boolean, roots: readonly Complex[]): Verdict {
   // A symbol c·z^j (1 + z + … + z^(M−1))^r with nothing left over is a shifted B-spline's, for any M.
   if (roots.every((z) => z.re === 0 && z.im === 0) && mask.coefficients.some((v) => v !== 0)) {
-    return { proven: true, reason: 'the symbol is a power of 1 + z + … + z^(M−1): φ is a (shifted) cardinal B-spline, which is totally positive.' };
+    return verdictOf(true, message('reason.tp.boxPower'));
   }
   const positive = mask.coefficients.every((v) => v > 0);
   // Conservative: a root within rounding of the imaginary axis does not count as Hurwitz.
   const hurwitz = roots.every((z) => z.re < -1e-9 * Math.max(1, Math.hypot(z.re, z.im)));
   if (mask.dilation === 2 && hurwitz && symmetric && positive) {
-    return { proven: true, reason: 'M = 2, the mask is symmetric and positive and its symbol is Hurwitz (second paper, §1).' };
+    return verdictOf(true, message('reason.tp.hurwitz'));
   }
-  return { proven: false, reason: 'no theorem covers this mask: the papers prove it only for M = 2 with a Hurwitz symbol and a symmetric, positive mask.' };
+  return verdictOf(false, message('reason.tp.none'));
 }
 
 /** The verdict for a mask alone: the theorem its constructor knows, or for a mask without one the symbol test (roots computed here). */
 export function totalPositivityOf(mask: Mask): Verdict {
   if (mask.known?.totalPositivity) return mask.known.totalPositivity;
   const { remainder } = boxFactorization(mask.coefficients, mask.dilation);
-  if (remainder.length - 1 > MAX_ROOT_DEGREE) return { proven: false, reason: 'its symbol is too long to test.' };
+  if (remainder.length - 1 > MAX_ROOT_DEGREE) return verdictOf(false, message('reason.tp.tooLong'));
   return totalPositivity(mask, isSymmetric(mask), polynomialRoots(remainder));
 }

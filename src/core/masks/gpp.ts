@@ -3,7 +3,7 @@ import type { Mask } from '../types';
 import { binomial } from '../internal/binomial';
 import { exp2 } from '../internal/exp2';
 import { aboveGpp4Bound } from '../internal/gppBound';
-import { signedText as fullNumber } from '../internal/signedText';
+import { message, verdictOf } from '../message';
 
 /**
  * Gori–Pezza–Pitolli dyadic masks.
@@ -31,8 +31,8 @@ function gpp2(m: number, h: number): Mask {
   for (let j = 0; j <= m + 1; j++) {
     coefficients[j] = base * binomial(m + 1, j) + perturbation * binomial(m - 1, j - 1);
   }
-  const reason = `h = ${fullNumber(h)} > m − 1 = ${m - 1}: the symbol (17) is Hurwitz (second paper).`;
-  return { coefficients, dilation: 2, known: { factors: m - 1 + (h === m ? 2 : 0), totalPositivity: { proven: true, reason } } };
+  const totalPositivity = verdictOf(true, message('reason.tp.gpp2', { h, bound: m - 1 }));
+  return { coefficients, dilation: 2, known: { factors: m - 1 + (h === m ? 2 : 0), totalPositivity } };
 }
 
 function gpp4(m: number, h: number, l: number): Mask {
@@ -51,6 +51,6 @@ function gpp4(m: number, h: number, l: number): Mask {
     coefficients[i] = base * binomial(m + 1, i) + second * binomial(m - 1, i - 1) + third * binomial(m - 3, i - 2);
   }
   const bound = Number((m - 2 + Math.log2(1 + exp2(l - 1))).toPrecision(6));
-  const reason = `m > 3 and h > m − 2 + log2(1 + 2^(l−1)) = ${bound}: the symbol (19) is Hurwitz (second paper).`;
-  return { coefficients, dilation: 2, known: { factors: h !== m + l - 2 ? m - 3 : m - 3 + (l === 2 ? 4 : 2), totalPositivity: { proven: true, reason } } };
+  const totalPositivity = verdictOf(true, message('reason.tp.gpp4', { bound }));
+  return { coefficients, dilation: 2, known: { factors: h !== m + l - 2 ? m - 3 : m - 3 + (l === 2 ? 4 : 2), totalPositivity } };
 }

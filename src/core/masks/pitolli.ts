@@ -1,7 +1,7 @@
 import { checkFinite, checkInteger } from '../internal/limits';
 import type { Mask } from '../types';
 import { bsplineMask } from './bspline';
-import { signedText as fullNumber } from '../internal/signedText';
+import { message, verdictOf } from '../message';
 import type { TotalPositivity } from '../types';
 
 /**
@@ -27,20 +27,8 @@ export function pitolliMask(h: number, N: number, M: number): Mask {
 
 /** The first paper's theorem for 0 ≤ h ≤ 1, and for M = 2 the second paper's through GPP (m, h). */
 export function pitolliVerdict(h: number, M: number): TotalPositivity {
-  if (h >= 0 && h <= 1) {
-    return { proven: true, reason: `0 ≤ h = ${fullNumber(h)} ≤ 1: the first paper proves φ totally positive (its refs. [10], [12]).` };
-  }
-  if (M === 2 && h > 0 && h < 2) {
-    return {
-      proven: true,
-      reason: `h = ${fullNumber(h)} is in 0 < h < 2: this mask is GPP (m, h′) with m = N and h′ = N − log2 ${fullNumber(h)}, whose symbol is Hurwitz (second paper).`,
-    };
-  }
-  if (M === 2) {
-    return {
-      proven: false,
-      reason: `h = ${fullNumber(h)} is outside [0, 2), the range the papers prove for M = 2 ([0, 1] in the first, 0 < h < 2 through GPP (m, h)).`,
-    };
-  }
-  return { proven: false, reason: `h = ${fullNumber(h)} is outside [0, 1], the range the first paper proves for M = ${M}.` };
+  if (h >= 0 && h <= 1) return verdictOf(true, message('reason.tp.pitolliFirst', { h }));
+  if (M === 2 && h > 0 && h < 2) return verdictOf(true, message('reason.tp.pitolliGpp', { h }));
+  if (M === 2) return verdictOf(false, message('reason.tp.pitolliOutside2', { h }));
+  return verdictOf(false, message('reason.tp.pitolliOutside', { h, M }));
 }

@@ -22,6 +22,8 @@ import shortcuts from './shortcuts';
 import properties from './properties';
 import teach from './teach';
 import verdict from './verdict';
+import reasons from './reasons';
+import validation from './validation';
 import type late from '../late';
 
 /**
@@ -54,6 +56,8 @@ export const en = {
   ...properties,
   ...teach,
   ...verdict,
+  ...reasons,
+  ...validation,
 };
 
 export type MessageKey = keyof typeof en | keyof typeof late;

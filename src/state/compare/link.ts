@@ -3,6 +3,7 @@ import { FAMILY_KEYS, readFamily } from '../link/schemeKeys';
 import { schemeError } from '../params';
 import type { Result } from '../result';
 import type { Design, Scheme } from '../types';
+import { t } from '../../i18n/catalog';
 
 /*
  * The compare key of the share link names the second scheme in the words of the design's own keys, with ':' for
@@ -70,5 +71,5 @@ export function withLinkCompare(design: Design, text: string | undefined): { rea
   const read = readCompare(text);
   const error = read.ok ? pointCountError(read.value, design.points.length, design.closed) : read.error;
   if (error === null && read.ok) return { design: { ...design, compare: read.value } };
-  return { design, warning: `The link’s compare= was not applied, so the design opened in one editor: ${read.ok ? `compare: ${error}` : error}.` };
+  return { design, warning: t('link.compareNotApplied', { error: read.ok ? t('design.compare', { error: error ?? '' }) : error ?? '' }) };
 }

@@ -2,7 +2,7 @@ import { pointCountError } from '../design';
 import { schemeError } from '../params';
 import type { Action, Design, Scheme } from '../types';
 import { compareDesign, primaryDesign } from './side';
-import { COMPARE_PREFIX } from './state';
+import { rightEditor } from './state';
 
 /** What a design action gives, as the reducer takes it: the new design (perhaps with a remark), or why it was refused. */
 export type Outcome = { readonly design: Design; readonly info?: string } | { readonly error: string };
@@ -11,14 +11,14 @@ export type Outcome = { readonly design: Design; readonly info?: string } | { re
 export function compareCountError(design: Design, count: number, closed: boolean): string | null {
   if (design.compare === undefined) return null;
   const error = pointCountError(design.compare, count, closed);
-  return error === null ? null : `${COMPARE_PREFIX}${error}`;
+  return error === null ? null : rightEditor(error);
 }
 
 /** setCompare: side by side on with `scheme` beside the design's own, or off (null). */
 export function setCompare(design: Design, scheme: Scheme | null): Outcome {
   if (scheme === null) return { design: primaryDesign(design) };
   const error = schemeError(scheme) ?? pointCountError(scheme, design.points.length, design.closed);
-  return error === null ? { design: { ...design, compare: scheme } } : { error: `${COMPARE_PREFIX}${error}` };
+  return error === null ? { design: { ...design, compare: scheme } } : { error: rightEditor(error) };
 }
 
 type SideAction = Extract<Action, { readonly side?: unknown }>;
@@ -37,7 +37,7 @@ export function compareSideOutcome(design: Design, action: SideAction, outcome: 
   if (side === null) return { error: 'there is no right editor: turn on Compare first' };
   const result = outcome(side, { ...action, side: 'primary' });
   if (result === null) return null;
-  if ('error' in result) return { error: `${COMPARE_PREFIX}${result.error}` };
+  if ('error' in result) return { error: rightEditor(result.error) };
   const next = { ...design, compare: result.design.scheme };
-  return result.info === undefined ? { design: next } : { design: next, info: `${COMPARE_PREFIX}${result.info}` };
+  return result.info === undefined ? { design: next } : { design: next, info: rightEditor(result.info) };
 }

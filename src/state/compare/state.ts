@@ -1,6 +1,7 @@
-import { initialFrame, reduceFrame, type FrameAction, type FrameState } from '../frame';
+import { frameWarning, initialFrame, reduceFrame, type FrameAction, type FrameState } from '../frame';
 import { initialTeach, reduceTeach, type TeachAction, type TeachState } from '../teach/index';
 import type { Notice } from '../types';
+import { t } from '../../i18n/catalog';
 
 /**
  * What the store knows of the second editor: its frames (the same record the first editor's frames keep) and its
@@ -30,21 +31,24 @@ export function isCompareAction(action: { readonly type: string }): action is Co
 }
 
 /** What the second editor's messages start with, so that a notice says which editor it is about. */
-export const COMPARE_PREFIX = 'Right editor: ';
+/** A message about the second editor, marked as its own. */
+export const rightEditor = (message: string): string => t('frame.rightEditor', { message });
 
 /** The first editor's frame action that reduces the same way, its messages marked as the second editor's. */
 function asFrameAction(action: Exclude<CompareAction, { type: 'compare/teach' }>): FrameAction {
   switch (action.type) {
     case 'compare/frameRequested': {
       const { levelNote } = action.plan;
-      return { type: 'frame/requested', id: action.id, plan: levelNote === null ? action.plan : { ...action.plan, levelNote: `${COMPARE_PREFIX}${levelNote}` } };
+      return { type: 'frame/requested', id: action.id, plan: levelNote === null ? action.plan : { ...action.plan, levelNote: rightEditor(levelNote) } };
     }
     case 'compare/frameReceived': {
-      const { warning } = action.result;
-      return { type: 'frame/received', result: warning === undefined ? action.result : { ...action.result, warning: `${COMPARE_PREFIX}${warning}` } };
+      const warning = frameWarning(action.result);
+      if (warning === undefined) return { type: 'frame/received', result: action.result };
+      const { warningMessage: _said, ...result } = action.result;
+      return { type: 'frame/received', result: { ...result, warning: rightEditor(warning) } };
     }
     case 'compare/frameFailed':
-      return { type: 'frame/failed', error: `${COMPARE_PREFIX}${action.error}`, restarted: action.restarted };
+      return { type: 'frame/failed', error: rightEditor(action.error), restarted: action.restarted };
   }
 }
 

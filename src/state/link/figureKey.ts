@@ -6,6 +6,7 @@ import { closeFigureActions, figureTeachActions } from '../figures/actions';
 import { quoted } from '../messages';
 import type { ExtraKey } from './extraKey';
 import { readError, readOk } from './read';
+import { t } from '../../i18n/catalog';
 
 const FIGURE_ID = /^[a-z0-9-]{1,40}(\/[a-z0-9-]{1,40})?$/;
 const KNOWN = `${FIGURES[0]!.id} … ${FIGURES[FIGURES.length - 1]!.id}`;
@@ -25,12 +26,12 @@ export const figureKey: ExtraKey<string> = {
   open(value, state) {
     if (value === undefined) return { actions: state.teach.lessons.figure === null ? [] : closeFigureActions() };
     const found = figureFromKey(value);
-    if (found === null) return { actions: [], warning: `The link names the figure '${value}', which does not exist (figures ${KNOWN}); its design was opened without it.` };
+    if (found === null) return { actions: [], warning: t('link.noFigure', { value, known: KNOWN }) };
     return { actions: figureTeachActions(found.figure, found.part) };
   },
   design(value) {
     const found = figureFromKey(value);
-    if (found === null) return { ok: false, error: `fig: there is no figure '${value}' (figures ${KNOWN}), and the link has no family to open instead` };
+    if (found === null) return { ok: false, error: t('link.noFigureDesign', { value, known: KNOWN }) };
     const { design } = found.figure.parts[found.part]!;
     // fig=…/left names the left panel alone: its design without the right panel's scheme beside it.
     return { ok: true, design: value.endsWith('/left') ? primaryDesign(design) : design };

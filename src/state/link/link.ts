@@ -9,6 +9,7 @@ import type { AppState, Design, Point, Scheme } from '../types';
 import { EXTRA_NAMES, extraKey, type LinkExtras } from './extras';
 import { readChoice, readError, readNumber, readOk, splitPairs, type Read } from './read';
 import { FAMILY_KEYS, readFamily, SCHEME_KEYS } from './schemeKeys';
+import { t } from '../../i18n/catalog';
 
 /*
  * The share link: a readable, hand-editable URL fragment such as
@@ -63,22 +64,22 @@ export function stateLink(state: AppState): string {
 
 function readPoints(text: string): Read<Point[]> {
   const body = text.replace(/;\s*$/, '');
-  if (body === '') return readError('pts is empty (expected x,y;x,y;…)');
+  if (body === '') return readError(t('link.ptsEmpty'));
   let count = 1;
   for (let i = body.indexOf(';'); i >= 0; i = body.indexOf(';', i + 1)) count++;
-  if (count > MAX_POINTS) return readError(`pts has ${count} points; at most ${MAX_POINTS}`);
+  if (count > MAX_POINTS) return readError(t('link.ptsCount', { count: String(count), max: String(MAX_POINTS) }));
   const points: Point[] = [];
   for (const [index, pair] of body.split(';').entries()) {
     const coordinates = pair.split(',');
     if (coordinates.length !== 2) {
       const n = pair.trim() === '' ? 0 : coordinates.length;
-      return readError(`pts: point ${index + 1} has ${n} coordinate${n === 1 ? '' : 's'}, expected x,y`);
+      return readError(t('link.ptsCoordinates', { index: String(index + 1), count: n }));
     }
     const xy: number[] = [];
     for (const [axis, text] of [['x', coordinates[0]!], ['y', coordinates[1]!]] as const) {
-      const read = readNumber(`pts: point ${index + 1}: ${axis}`, text.trim());
+      const read = readNumber(t('link.ptsPoint', { index: String(index + 1), axis }), text.trim());
       if (!read.ok) return read;
-      if (Math.abs(read.value) > MAX_COORDINATE) return readError(`pts: point ${index + 1}: |${axis}| must be at most 1e6, got ${text.trim()}`);
+      if (Math.abs(read.value) > MAX_COORDINATE) return readError(t('link.ptsLarge', { index: String(index + 1), axis, text: text.trim() }));
       xy.push(read.value + 0);
     }
     points.push([xy[0]!, xy[1]!]);
@@ -93,7 +94,7 @@ function readScheme(pairs: Map<string, string>, base: Design | null): Read<Schem
   const familyText = pairs.get('family');
   if (familyText === undefined && base !== null) {
     const stray = SCHEME_KEYS.find((key) => pairs.has(key));
-    if (stray !== undefined) return readError(`${stray} is given without family (expected family=${base.scheme.family} and all its parameters, or none of them)`);
+    if (stray !== undefined) return readError(t('link.withoutFamily', { key: stray, family: base.scheme.family }));
     return readOk(base.scheme);
   }
   const family = readFamily(familyText);
@@ -105,8 +106,8 @@ function unknownKey(pairs: Map<string, string>, family: Scheme['family'] | undef
   const allowed = [...DESIGN_KEYS, ...(family === undefined ? [] : FAMILY_KEYS[family].keys), ...EXTRA_NAMES];
   for (const key of pairs.keys()) {
     if (!allowed.includes(key)) {
-      const which = family === undefined ? '' : ` for family ${family}`;
-      return `unknown key ${quoted(key)}${which} (expected ${allowed.join(', ')})`;
+      const expected = { key: quoted(key), allowed: allowed.join(', ') };
+      return family === undefined ? t('link.unknownKey', expected) : t('link.unknownKeyFor', { ...expected, family });
     }
   }
   return null;
@@ -114,9 +115,9 @@ function unknownKey(pairs: Map<string, string>, family: Scheme['family'] | undef
 
 /** Reads a link (with or without '#'): the design and the view-only keys, or a specific message. */
 export function parseLink(hash: string): LinkResult {
-  if (hash.length > MAX_HASH_LENGTH) return { ok: false, error: `the link is ${hash.length} characters long; at most ${MAX_HASH_LENGTH}` };
+  if (hash.length > MAX_HASH_LENGTH) return { ok: false, error: t('link.tooLong', { length: String(hash.length), max: String(MAX_HASH_LENGTH) }) };
   const text = hash.trim().replace(/^#/, '');
-  if (text.trim() === '') return { ok: false, error: 'the link is empty' };
+  if (text.trim() === '') return { ok: false, error: t('link.blank') };
   const split = splitPairs(text);
   if (!split.ok) return split;
   const pairs = split.value;
@@ -148,7 +149,7 @@ export function parseLink(hash: string): LinkResult {
   if (!ends.ok) return ends;
   const levelText = pairs.get('level');
   if (levelText !== undefined && !Object.hasOwn(LEVELS, levelText)) {
-    return { ok: false, error: `level must be auto or a whole number from 0 to 12, got ${quoted(levelText)}` };
+    return { ok: false, error: t('link.level', { text: quoted(levelText) }) };
   }
   const ptsText = pairs.get('pts');
   const points = ptsText === undefined ? readOk(from.points.map(([x, y]) => [x, y] as const)) : readPoints(ptsText);

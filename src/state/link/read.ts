@@ -1,6 +1,7 @@
 import { quoted } from '../messages';
 import type { Result } from '../result';
 import { parseNumberText } from '../numberText';
+import { t } from '../../i18n/catalog';
 
 /** A value read from link text, or a message naming the key and what it allows. */
 export type Read<T> = Result<{ readonly value: T }>;
@@ -26,12 +27,12 @@ export function splitPairs(text: string): Read<Map<string, string>> {
   for (const part of text.split('&')) {
     if (part.trim() === '') continue;
     const eq = part.indexOf('=');
-    if (eq < 0) return readError(`${quoted(part)} is not key=value (truncated link?)`);
+    if (eq < 0) return readError(t('link.notKeyValue', { part: quoted(part) }));
     const key = decode(part.slice(0, eq));
     const value = decode(part.slice(eq + 1));
-    if (key === null || value === null) return readError(`malformed percent-encoding in ${quoted(part)}`);
+    if (key === null || value === null) return readError(t('link.percent', { part: quoted(part) }));
     const name = key.trim();
-    if (pairs.has(name)) return readError(`duplicate key '${name}'`);
+    if (pairs.has(name)) return readError(t('link.duplicate', { name }));
     pairs.set(name, value.trim());
   }
   return readOk(pairs);
@@ -39,10 +40,10 @@ export function splitPairs(text: string): Read<Map<string, string>> {
 
 /** A finite number; `name` is what the message calls it ("h", "pts: point 3: x"). */
 export function readNumber(name: string, text: string | undefined): Read<number> {
-  if (text === undefined) return readError(`${name} is missing`);
-  if (text === '') return readError(`${name} is empty (truncated link?)`);
+  if (text === undefined) return readError(t('link.missing', { name }));
+  if (text === '') return readError(t('link.empty', { name }));
   const value = parseNumberText(text);
-  if (value === undefined || !Number.isFinite(value)) return readError(`${name} must be a finite number, got ${quoted(text)}`);
+  if (value === undefined || !Number.isFinite(value)) return readError(t('link.notFinite', { name, text: quoted(text) }));
   return readOk(value);
 }
 
@@ -50,6 +51,6 @@ export function readNumber(name: string, text: string | undefined): Read<number>
 export function readChoice<T>(name: string, text: string | undefined, options: Record<string, T>, fallback: T): Read<T> {
   if (text === undefined) return readOk(fallback);
   const value = Object.hasOwn(options, text) ? options[text] : undefined;
-  if (value === undefined) return readError(`${name} must be ${Object.keys(options).join(' or ')}, got ${quoted(text)}`);
+  if (value === undefined) return readError(t('link.choice', { name, options: Object.keys(options).join(` ${t('link.or')} `), text: quoted(text) }));
   return readOk(value);
 }

@@ -4,6 +4,7 @@ import { quoted } from '../messages';
 import { formatNumber } from '../numberText';
 import type { Family, Scheme } from '../types';
 import { readError, readNumber, readOk, type Read } from './read';
+import { t } from '../../i18n/catalog';
 
 /** How one family's parameters are written in a link: the keys it reads besides family, and both directions. */
 export interface FamilyKeys {
@@ -12,7 +13,7 @@ export interface FamilyKeys {
   write(scheme: Scheme): readonly (readonly [key: string, text: string])[];
 }
 
-const missing = (field: Field): string => `${field.name} is missing${field.hint === undefined ? '' : ` (${field.hint})`}`;
+const missing = (field: Field): string => (field.hint === undefined ? t('link.missing', { name: field.name }) : t('link.missingHint', { name: field.name, hint: field.hint }));
 
 function readField(field: Field, text: string): Read<number | number[]> {
   if (field.kind === 'number') return readNumber(field.name, text);
@@ -62,14 +63,14 @@ export const FAMILY_KEYS: Readonly<Record<Family, FamilyKeys>> = Object.fromEntr
   FAMILY_IDS.map((family) => [family, familyKeys(family)]),
 ) as Record<Family, FamilyKeys>;
 
-const EXPECTED = `(expected ${FAMILY_IDS.slice(0, -1).join(', ')} or ${FAMILY_IDS[FAMILY_IDS.length - 1]})`;
+const families = (): string => `${FAMILY_IDS.slice(0, -1).join(', ')} ${t('link.or')} ${FAMILY_IDS[FAMILY_IDS.length - 1]}`;
 
 /** Every key any family reads: a link without `family` may hold none of them. */
 export const SCHEME_KEYS: readonly string[] = [...new Set(FAMILY_IDS.flatMap((family) => FAMILY_KEYS[family].keys))];
 
 /** The family named by the link's `family` value, or a message listing the families. */
 export function readFamily(text: string | undefined): Read<Family> {
-  if (text === undefined) return readError(`family is missing ${EXPECTED}`);
-  if (!isFamilyId(text)) return readError(`unknown family ${quoted(text)} ${EXPECTED}`);
+  if (text === undefined) return readError(t('link.familyMissing', { families: families() }));
+  if (!isFamilyId(text)) return readError(t('link.unknownFamily', { family: quoted(text), families: families() }));
   return readOk(text);
 }

@@ -2,6 +2,7 @@ import { drawableSweep } from '../figures/sweep';
 import { formatNumber } from '../numberText';
 import type { ExtraKey } from './extraKey';
 import { readError, readNumber, readOk } from './read';
+import { t } from '../../i18n/catalog';
 
 /** Most h values a sweep link may list. */
 export const MAX_SWEEP = 8;
@@ -27,7 +28,7 @@ export const sweepKey: ExtraKey<readonly number[]> = {
     const actions = [{ type: 'lessons/setSweep', sweep: kept.length === 0 ? null : kept } as const];
     if (dropped.length === 0) return { actions };
     const listed = dropped.map(formatNumber).join(', ');
-    const why = kept.length === 0 ? 'so the sweep was left out' : `the sweep shows h = ${kept.map(formatNumber).join(', ')}`;
-    return { actions, warning: `The link's sweep lists h = ${listed}, which this scheme cannot draw (out of range or repeated); ${why}.` };
+    const warning = kept.length === 0 ? t('link.sweepDropped', { listed }) : t('link.sweepKept', { listed, kept: kept.map(formatNumber).join(', ') });
+    return { actions, warning };
   },
 };

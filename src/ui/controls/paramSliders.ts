@@ -11,6 +11,7 @@ import { diffText } from '../draw/selectionWrites';
 import { activeElementIn, setValue, uniqueId } from '../dom';
 import { mayReplaceNumberText, SLIDER_KEYS, sliderValue } from './fieldSync';
 import { t, type MessageKey } from '../../i18n/catalog';
+import { tpReasonText } from '../format/reasons';
 
 interface Row {
   readonly spec: ParamSpec;
@@ -214,7 +215,7 @@ export function createParamSliders(parent: HTMLElement, dispatch: Dispatch, opti
   const showOutside = (state: AppState, frame: FrameResult | null): void => {
     const tp = frame?.info.totalPositivity;
     const text = tp !== undefined && !tp.proven && paramValue(state.design.scheme, 'h') !== undefined
-      ? t('controls.outsideProven', { reason: tp.reason.replace(/\.$/, '') })
+      ? t('controls.outsideProven', { reason: tpReasonText(tp).replace(/\.$/, '') })
       : '';
     const row = list.select<HTMLDivElement>('div.param[data-param="h"]').node();
     const node = outside.node()!;

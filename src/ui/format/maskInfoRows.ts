@@ -4,6 +4,7 @@ import { supportInterval } from './limitKind';
 import { formatNumber, superscript } from '../../text/number';
 import { curveVerdict, operatorVerdict, type Verdict } from './verdict';
 import { t } from '../../i18n/catalog';
+import { regularityText, tpReasonText } from './reasons';
 
 /** One line of the properties panel. */
 export interface PropertyRow {
@@ -41,7 +42,7 @@ export function maskInfoRows(info: MaskInfo, dilation: number, _scheme?: Scheme,
   const shape = verdicts ?? { operator: operatorVerdict(info, null), curve: curveVerdict(info, null) };
   return [
     { key: 'support', label: t('properties.support'), value: `[${formatNumber(first)}, ${formatNumber(last)}]` },
-    { key: 'smoothness', label: t('properties.smoothness'), value: `${smoothnessText(info.smoothness)}: ${info.test}` },
+    { key: 'smoothness', label: t('properties.smoothness'), value: `${smoothnessText(info.smoothness)}: ${regularityText(info)}` },
     { key: 'factors', label: t('properties.factors'), value: t('properties.divides', { factor: `${factorText(dilation)}${r === 1 ? '' : superscript(r)}`, r: String(r) }) },
     {
       key: 'reproduction',
@@ -53,7 +54,7 @@ export function maskInfoRows(info: MaskInfo, dilation: number, _scheme?: Scheme,
     {
       key: 'tp',
       label: t('properties.tp'),
-      value: `${t(info.totalPositivity.proven ? 'verdict.word.proven' : 'verdict.word.not-proven')}: ${info.totalPositivity.reason}`,
+      value: `${t(info.totalPositivity.proven ? 'verdict.word.proven' : 'verdict.word.not-proven')}: ${tpReasonText(info.totalPositivity)}`,
     },
   ];
 }

@@ -3,6 +3,7 @@ import type { ShapeCheck } from '../../worker/jobs/operatorShape';
 import { limitKind } from './limitKind';
 import { formatNumber } from '../../text/number';
 import { t } from '../../i18n/catalog';
+import { tpReasonText } from './reasons';
 
 /** What the app can say about a shape property: a theorem covers it, or it was computed for this design, or neither. */
 export type Outcome = 'proven' | 'kept' | 'lost' | 'not-proven';
@@ -33,7 +34,7 @@ export interface CurveCheck {
 const word = (outcome: Outcome): string => t(`verdict.word.${outcome}`);
 
 /** Why total positivity (φ a ripplet, so the basis is variation diminishing) holds or not, without its trailing stop. */
-const tpReason = (info: MaskInfo): string => info.totalPositivity.reason.replace(/\.$/, '');
+const tpReason = (info: MaskInfo): string => tpReasonText(info.totalPositivity).replace(/\.$/, '');
 
 /** Whether x = Σ (k + L/2) φ(x − k): the symbol has r ≥ 2 factors and the mask is symmetric (Pitolli (5), (27)). */
 const reproducesX = (info: MaskInfo): boolean => info.reproductionDegree >= 1;
