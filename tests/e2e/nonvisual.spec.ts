@@ -1,6 +1,6 @@
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
-import { centreOf, controlPoint, curve, curveData, DEFAULT_HASH, openApp } from './app';
+import { centreOf, controlPoint, curve, curveData, dataToPage, DEFAULT_HASH, openApp, type XY } from './app';
 import { seriousViolations } from './axe';
 
 /** An open polygon whose points rise left to right: its limit curve (h = 0.5, a ripplet) rises too. */
@@ -199,3 +199,78 @@ test('no sentence is said while a point is dragged; one is said when it is let g
   await page.mouse.up();
   await expect(sentence).toHaveText(/^polygon changed: curve (still|now) (not )?convex, \d+ inflections?; φ ≥ 0; C[⁰¹²³]$/);
 });
+
+test('the Line tool’s ends are in the tab order and move with the arrows, Shift for larger steps, and move nothing else', async ({ page }) => {
+  await openApp(page);
+  const toggle = page.getByRole('button', { name: 'Line tool', exact: true });
+  await toggle.click();
+  await expect(toggle).toHaveAttribute('aria-pressed', 'true');
+  const svg = page.locator('svg[aria-label="Curve editor"]');
+  await svg.scrollIntoViewIfNeeded();
+  const [ax, ay] = await dataToPage(page, [0.8, -0.06]);
+  const [bx, by] = await dataToPage(page, [0.8, 1.06]);
+  await page.mouse.move(ax, ay);
+  await page.mouse.down();
+  await page.mouse.move(bx, by, { steps: 6 });
+  await page.mouse.up();
+  type Line = { from: XY; to: XY };
+  const line = () => page.evaluate(() => (window as unknown as { ripplet: { state(): { teach: { shape: { line: Line | null } } } } }).ripplet.state().teach.shape.line);
+  await expect.poll(line).not.toBeNull();
+  const drawn = (await line())!;
+
+  const start = page.getByRole('button', { name: 'Line start', exact: true });
+  const end = page.getByRole('button', { name: 'Line end', exact: true });
+  await start.focus();
+  await expect(start).toBeFocused();
+  // Tab goes from one end to the other: both are tab stops.
+  await page.keyboard.press('Tab');
+  await expect(end).toBeFocused();
+  const centre = async () => {
+    const box = (await end.boundingBox())!;
+    return [box.x + box.width / 2, box.y + box.height / 2];
+  };
+  const [x0, y0] = await centre();
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('ArrowRight');
+  await expect.poll(async () => (await line())!.to[0]).toBeGreaterThan(drawn.to[0]);
+  // Two presses of 4 screen pixels each, wherever the view is zoomed; the other end stays.
+  await expect.poll(async () => (await centre())[0] - x0).toBeCloseTo(8, 0);
+  expect((await line())!.from).toEqual(drawn.from);
+  await page.keyboard.press('Shift+ArrowUp');
+  await expect.poll(async () => y0 - (await centre())[1]).toBeCloseTo(40, 0);
+  await expect(end).toBeFocused();
+  // The keys moved the line only: the design's points and the view are as they were.
+  const design = await page.evaluate(() => (window as unknown as { ripplet: { state(): { design: { points: readonly XY[] } } } }).ripplet.state().design.points);
+  expect(design).toEqual([[0, 0], [1, 0], [0.5, 2 / 3], [1, 1], [0, 1]]);
+});
+
+for (const { mode, extra, viewport } of [
+  { mode: 'Embed', extra: '&embed=1', viewport: { width: 800, height: 450 } },
+  { mode: 'Present', extra: '&present=1', viewport: { width: 1280, height: 720 } },
+  { mode: 'the page', extra: '', viewport: { width: 390, height: 844 } },
+]) {
+  test(`in ${mode} at ${viewport.width} px, Speed and Volume stand beside Listen, and Escape stops the trace`, async ({ page }) => {
+    await page.setViewportSize(viewport);
+    await page.addInitScript(installFakeAudio);
+    await openApp(page, `${RISING}${extra}`);
+    const speed = page.getByRole('combobox', { name: 'Speed', exact: true });
+    const volume = page.getByRole('slider', { name: 'Volume', exact: true });
+    await expect(speed).toBeVisible();
+    await expect(volume).toBeVisible();
+    // Inside the window: reachable without scrolling the frame sideways.
+    for (const control of [speed, volume]) {
+      const box = (await control.boundingBox())!;
+      expect(box.x).toBeGreaterThanOrEqual(0);
+      expect(box.x + box.width).toBeLessThanOrEqual(viewport.width);
+    }
+    await speed.selectOption('0.5');
+    await volume.fill('30');
+    await page.getByRole('button', { name: 'Listen', exact: true }).first().click();
+    await expect(page.getByRole('status').filter({ hasText: /^Playing, 8 seconds/ })).toBeAttached();
+    // The trace's master gain is the volume chosen.
+    const gains = (await audioRecord(page)).calls.filter((c) => c.param === 'gain' && c.method === 'set').map((c) => c.value);
+    expect(gains).toContain(0.3);
+    await page.keyboard.press('Escape');
+    await expect(page.getByRole('status').filter({ hasText: 'Stopped.' })).toBeAttached();
+  });
+}

@@ -36,8 +36,10 @@ export function createListener(doc: Document, audio: AudioFactory): Listener {
   status.setAttribute('role', 'status');
   const settings = doc.createElement('div');
   settings.className = 'nonvisual-settings';
+  // The names are spans: a small frame or a projector shows the controls without them (nonvisual.css), still named.
+  const name = (text: string): HTMLSpanElement => Object.assign(doc.createElement('span'), { className: 'nonvisual-setting-name', textContent: text });
   const speedLabel = doc.createElement('label');
-  speedLabel.textContent = t('nonvisual.speed');
+  speedLabel.append(name(t('nonvisual.speed')));
   const speed = doc.createElement('select');
   for (const value of SPEEDS) {
     const option = doc.createElement('option');
@@ -46,11 +48,13 @@ export function createListener(doc: Document, audio: AudioFactory): Listener {
     option.selected = value === 1;
     speed.append(option);
   }
+  speed.title = t('nonvisual.speed');
   speedLabel.append(speed);
   const volumeLabel = doc.createElement('label');
-  volumeLabel.textContent = t('nonvisual.volume');
+  volumeLabel.append(name(t('nonvisual.volume')));
   const volume = doc.createElement('input');
   Object.assign(volume, { type: 'range', min: '0', max: '100', step: '5', value: '60' });
+  volume.title = t('nonvisual.volume');
   volumeLabel.append(volume);
   settings.append(speedLabel, volumeLabel);
 
