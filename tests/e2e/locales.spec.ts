@@ -5,6 +5,7 @@ import { test, expect } from './fixtures';
 import { DEFAULT_HASH, settled } from './app';
 import { controlBoxes, horizontalOverflow } from './layoutChecks';
 import { imageDir } from './imageDir';
+import { seriousViolations } from './axe';
 
 const SHIPPED = ['it', 'es', 'fr'] as const;
 const LINK = DEFAULT_HASH.slice(1);
@@ -159,6 +160,26 @@ for (const tag of SHIPPED) {
   });
 }
 
+for (const tag of SHIPPED) {
+  for (const width of [390, 1280]) {
+    test(`lang=${tag} at ${width} px: axe finds no serious violation with the curve's description tree and table open`, async ({ page }) => {
+      test.setTimeout(60_000);
+      await page.setViewportSize({ width, height: 844 });
+      await openIn(page, tag);
+      await page.getByRole('button', { name: message(tag, 'nonvisual.describe'), exact: true }).first().click();
+      const tree = page.getByRole('tree').first();
+      await expect(tree.getByRole('treeitem').first()).toBeVisible();
+      await tree.getByRole('treeitem').first().focus();
+      await page.keyboard.press('ArrowRight');
+      await page.getByRole('button', { name: message(tag, 'nonvisual.table'), exact: true }).first().click();
+      await expect(page.locator('.nonvisual-table').first()).toBeVisible();
+      await settled(page);
+      expect(await seriousViolations(page)).toEqual([]);
+      expect(await englishLeft(page, tag)).toEqual([]);
+    });
+  }
+}
+
 test.describe('in a browser set to French', () => {
   test.use({ locale: 'fr-FR' });
 
@@ -216,6 +237,14 @@ test.describe('screenshots in Italian', () => {
     await openIn(page, 'it', '&present=1');
     await settled(page);
     await page.screenshot({ path: `${dir}it-present.png` });
+    await page.setViewportSize({ width: 800, height: 450 });
+    await openIn(page, 'it', '&embed=1');
+    await settled(page);
+    await page.screenshot({ path: `${dir}it-embed.png` });
+    await page.setViewportSize({ width: 820, height: 1180 });
+    await openIn(page, 'it');
+    await settled(page);
+    await page.screenshot({ path: `${dir}it-tablet-820.png` });
     await page.setViewportSize({ width: 390, height: 844 });
     await openIn(page, 'x-pseudo');
     await settled(page);
