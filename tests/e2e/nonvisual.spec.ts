@@ -227,7 +227,7 @@ test('the Line tool’s ends are in the tab order and move with the arrows, Shif
   await expect(end).toBeFocused();
   const centre = async () => {
     const box = (await end.boundingBox())!;
-    return [box.x + box.width / 2, box.y + box.height / 2];
+    return [box.x + box.width / 2, box.y + box.height / 2] as const;
   };
   const [x0, y0] = await centre();
   await page.keyboard.press('ArrowRight');

@@ -54,6 +54,9 @@ export function createNonVisual(regions: NonVisualRegions, editor: EditorView, l
   const strip = doc.createElement('div');
   strip.className = 'editor-strip nonvisual-strip';
   regions.editor.append(strip);
+  // Where the strip shares the legend's row (Embed, Present: nonvisual.css), the legend keeps clear of it.
+  const Observer = doc.defaultView?.ResizeObserver;
+  if (Observer !== undefined) new Observer(() => regions.editor.style.setProperty('--nonvisual-strip-width', `${Math.ceil(strip.offsetWidth)}px`)).observe(strip);
   const curvePanel = doc.createElement('div');
   curvePanel.className = 'nonvisual-panel';
   regions.editor.after(curvePanel);
