@@ -249,10 +249,19 @@ for (const { mode, extra, viewport } of [
   { mode: 'Present', extra: '&present=1', viewport: { width: 1280, height: 720 } },
   { mode: 'the page', extra: '', viewport: { width: 390, height: 844 } },
 ]) {
-  test(`in ${mode} at ${viewport.width} px, Speed and Volume stand beside Listen, and Escape stops the trace`, async ({ page }) => {
+  test(`in ${mode} at ${viewport.width} px, Speed and Volume are beside Listen, and Escape stops the trace`, async ({ page }) => {
     await page.setViewportSize(viewport);
     await page.addInitScript(installFakeAudio);
     await openApp(page, `${RISING}${extra}`);
+    // Embed and Present keep the drawing large: the two controls open from a button beside Listen.
+    const toggle = page.getByRole('button', { name: 'Speed and volume', exact: true });
+    if (extra !== '') {
+      await expect(toggle).toHaveAttribute('aria-expanded', 'false');
+      await toggle.click();
+      await expect(toggle).toHaveAttribute('aria-expanded', 'true');
+    } else {
+      await expect(toggle).toBeHidden();
+    }
     const speed = page.getByRole('combobox', { name: 'Speed', exact: true });
     const volume = page.getByRole('slider', { name: 'Volume', exact: true });
     await expect(speed).toBeVisible();

@@ -15,6 +15,7 @@ export default {
   'nonvisual.stop': 'Stop',
   'nonvisual.speed': 'Speed',
   'nonvisual.volume': 'Volume',
+  'nonvisual.settings': 'Speed and volume',
   'nonvisual.speed.option': '{speed}×',
   'nonvisual.audio.unavailable': 'This browser has no Web Audio: the trace cannot be played.',
   'nonvisual.audio.nothing': 'Nothing to play: there is no curve drawn.',

@@ -16,6 +16,7 @@ export default {
   'nonvisual.stop': 'Detener',
   'nonvisual.speed': 'Velocidad',
   'nonvisual.volume': 'Volumen',
+  'nonvisual.settings': 'Velocidad y volumen',
   'nonvisual.speed.option': '{speed}×',
   'nonvisual.audio.unavailable': 'Este navegador no tiene Web Audio: no se puede reproducir el trazo sonoro.',
   'nonvisual.audio.nothing': 'Nada que reproducir: no hay ninguna curva dibujada.',

@@ -16,6 +16,7 @@ export default {
   'nonvisual.stop': 'Arrêter',
   'nonvisual.speed': 'Vitesse',
   'nonvisual.volume': 'Volume',
+  'nonvisual.settings': 'Vitesse et volume',
   'nonvisual.speed.option': '{speed}×',
   'nonvisual.audio.unavailable': 'Ce navigateur n’a pas Web Audio : le tracé ne peut pas être joué.',
   'nonvisual.audio.nothing': 'Rien à jouer : aucune courbe n’est tracée.',

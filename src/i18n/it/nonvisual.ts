@@ -16,6 +16,7 @@ export default {
   'nonvisual.stop': 'Ferma',
   'nonvisual.speed': 'Velocità',
   'nonvisual.volume': 'Volume',
+  'nonvisual.settings': 'Velocità e volume',
   'nonvisual.speed.option': '{speed}×',
   'nonvisual.audio.unavailable': 'Questo browser non ha Web Audio: la traccia non può essere riprodotta.',
   'nonvisual.audio.nothing': 'Niente da riprodurre: non è disegnata nessuna curva.',

@@ -13,6 +13,8 @@ export interface Listener {
   playing(): boolean;
   /** The speed and volume controls, for the curve's bar. */
   readonly settings: HTMLElement;
+  /** Shows and hides them where the bar shares the legend's row (Embed, Present: nonvisual.css); hidden elsewhere. */
+  readonly settingsToggle: HTMLButtonElement;
   /** The polite status line: playing, stopped, or why nothing plays. */
   readonly status: HTMLElement;
 }
@@ -57,6 +59,17 @@ export function createListener(doc: Document, audio: AudioFactory): Listener {
   volume.title = t('nonvisual.volume');
   volumeLabel.append(volume);
   settings.append(speedLabel, volumeLabel);
+  settings.id = 'ripplet-listen-settings';
+  const settingsToggle = doc.createElement('button');
+  Object.assign(settingsToggle, { type: 'button', className: 'nonvisual-button nonvisual-settings-toggle', textContent: '⚙', title: t('nonvisual.settings') });
+  settingsToggle.setAttribute('aria-label', t('nonvisual.settings'));
+  settingsToggle.setAttribute('aria-controls', settings.id);
+  settingsToggle.setAttribute('aria-expanded', 'false');
+  settingsToggle.addEventListener('click', () => {
+    const open = settingsToggle.getAttribute('aria-expanded') !== 'true';
+    settingsToggle.setAttribute('aria-expanded', String(open));
+    settings.classList.toggle('nonvisual-settings-open', open);
+  });
 
   const finish = (said: string | null): void => {
     current?.stop();
@@ -76,6 +89,7 @@ export function createListener(doc: Document, audio: AudioFactory): Listener {
 
   return {
     settings,
+    settingsToggle,
     status,
     playing: () => current !== null,
     stop: () => finish(current === null ? null : t('nonvisual.audio.stopped')),

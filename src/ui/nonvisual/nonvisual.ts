@@ -92,7 +92,7 @@ export function createNonVisual(regions: NonVisualRegions, editor: EditorView, l
       };
     },
   });
-  if (!listener.settings.isConnected) strip.append(listener.settings);
+  if (!listener.settings.isConnected) strip.append(listener.settingsToggle, listener.settings);
 
   const phiPanel = doc.createElement('div');
   phiPanel.className = 'nonvisual-panel';
