@@ -5,6 +5,7 @@ import { test, expect } from './fixtures';
 import { DEFAULT_HASH, settled } from './app';
 import { controlBoxes, horizontalOverflow } from './layoutChecks';
 import { imageDir } from './imageDir';
+import { seriousViolations } from './axe';
 
 const SHIPPED = ['it', 'es', 'fr'] as const;
 const LINK = DEFAULT_HASH.slice(1);
@@ -59,22 +60,27 @@ async function shownStrings(page: Page): Promise<string[]> {
   });
 }
 
-/**
- * KNOWN GAP, to delete once closed: the reasons src/core gives for its verdicts (total positivity, smoothness) are
- * English built in the math layer, which cannot read the catalog; they still need a code per reason, said by the UI.
- * A worker's time-out notice comes from src/worker likewise.
- */
-const CORE_REASONS = [
-  /the first paper proves φ totally positive|cardinal B-splines are totally positive|no theorem covers this mask|its symbol is too long to test|Hurwitz \(second paper/,
-  /φ is C\S*: |is contractive|the symbol has only \d+ factors?/,
-  /The computation did not answer within/,
-];
-
 async function englishLeft(page: Page, tag: string): Promise<string[]> {
   const giveaway = englishOnly(tag);
   return (await shownStrings(page))
-    .filter((text) => !CORE_REASONS.some((reason) => reason.test(text)))
     .filter((text) => words(text.slice(text.indexOf(':') + 1)).some((word) => giveaway.has(word)));
+}
+
+/** A message of a locale's catalog, read from its source (the buttons are found by the names the user sees). */
+function message(tag: string, key: string): string {
+  for (const file of fs.readdirSync(path.resolve('src/i18n', tag))) {
+    const source = fs.readFileSync(path.resolve('src/i18n', tag, file), 'utf8');
+    const found = source.match(new RegExp(`'${key.replace(/\./g, '\\.')}':\\s*'((?:[^'\\\\]|\\\\.)*)'`));
+    if (found) return found[1]!.replace(/\\(.)/g, '$1');
+  }
+  throw new Error(`no message ${key} in ${tag}`);
+}
+
+/** Clicks a toolbar button, through the More menu when the toolbar folds it away. */
+async function toolbarButton(page: Page, tag: string, key: string): Promise<void> {
+  const button = page.getByRole('button', { name: message(tag, key), exact: true });
+  if (!(await button.isVisible())) await page.getByRole('button', { name: message(tag, 'toolbar.more'), exact: true }).click();
+  await button.click();
 }
 
 /** Opens the app at lang=tag and waits for the curve and the details panels. */
@@ -111,12 +117,67 @@ for (const tag of SHIPPED) {
       expect(await englishLeft(page, tag)).toEqual([]);
     });
 
+    test('an error notice (a bad link), a warning, the Points table and the export dialogs speak it too', async ({ page }) => {
+      // A link whose h is not a number: the error names the field, in the locale's words.
+      await page.goto('about:blank');
+      await page.goto(`./#family=pitolli&h=NaN&N=2&M=3&pts=0,0;1,0;1,1;0,1&lang=${tag}`);
+      await expect(page.getByRole('alert')).toContainText('NaN');
+      await expect(page.locator('html')).toHaveAttribute('lang', tag);
+      expect(await englishLeft(page, tag)).toEqual([]);
+      // Another: a level out of range, with the design's own reader.
+      await page.goto('about:blank');
+      await page.goto(`./#family=pitolli&h=0.5&N=2&M=3&level=13&pts=0,0;1,0;1,1;0,1&lang=${tag}`);
+      await expect(page.getByRole('alert')).toContainText('13');
+      expect(await englishLeft(page, tag)).toEqual([]);
+      // A figure the link names that does not exist: the design opens, with a warning.
+      await openIn(page, tag, '&fig=nope');
+      await expect(page.locator('.notice-warning')).toContainText('nope');
+      // Every card open: the Points table among them.
+      const closed = page.locator('.fold-toggle[aria-expanded="false"]');
+      for (let n = await closed.count(); n > 0; n = await closed.count()) await closed.first().click();
+      await expect(page.locator('.points-table')).toBeVisible();
+      await settled(page);
+      expect(await englishLeft(page, tag)).toEqual([]);
+
+      await toolbarButton(page, tag, 'exportCurve.button');
+      const exportDialog = page.getByRole('dialog', { name: message(tag, 'exportCurve.title') });
+      await expect(exportDialog).toBeVisible();
+      await expect(exportDialog.locator('.curve-export-line')).toHaveText(/\d/, { timeout: 20_000 });
+      expect(await englishLeft(page, tag)).toEqual([]);
+      await page.keyboard.press('Escape');
+      await expect(exportDialog).toBeHidden();
+
+      await toolbarButton(page, tag, 'toolbar.savedDesigns');
+      await expect(page.getByRole('dialog')).toBeVisible();
+      expect(await englishLeft(page, tag)).toEqual([]);
+    });
+
     test('presentation mode speaks it too', async ({ page }) => {
       await openIn(page, tag, '&present=1');
       await settled(page);
       expect(await englishLeft(page, tag)).toEqual([]);
     });
   });
+}
+
+for (const tag of SHIPPED) {
+  for (const width of [390, 1280]) {
+    test(`lang=${tag} at ${width} px: axe finds no serious violation with the curve's description tree and table open`, async ({ page }) => {
+      test.setTimeout(60_000);
+      await page.setViewportSize({ width, height: 844 });
+      await openIn(page, tag);
+      await page.getByRole('button', { name: message(tag, 'nonvisual.describe'), exact: true }).first().click();
+      const tree = page.getByRole('tree').first();
+      await expect(tree.getByRole('treeitem').first()).toBeVisible();
+      await tree.getByRole('treeitem').first().focus();
+      await page.keyboard.press('ArrowRight');
+      await page.getByRole('button', { name: message(tag, 'nonvisual.table'), exact: true }).first().click();
+      await expect(page.locator('.nonvisual-table').first()).toBeVisible();
+      await settled(page);
+      expect(await seriousViolations(page)).toEqual([]);
+      expect(await englishLeft(page, tag)).toEqual([]);
+    });
+  }
 }
 
 test.describe('in a browser set to French', () => {
@@ -176,6 +237,14 @@ test.describe('screenshots in Italian', () => {
     await openIn(page, 'it', '&present=1');
     await settled(page);
     await page.screenshot({ path: `${dir}it-present.png` });
+    await page.setViewportSize({ width: 800, height: 450 });
+    await openIn(page, 'it', '&embed=1');
+    await settled(page);
+    await page.screenshot({ path: `${dir}it-embed.png` });
+    await page.setViewportSize({ width: 820, height: 1180 });
+    await openIn(page, 'it');
+    await settled(page);
+    await page.screenshot({ path: `${dir}it-tablet-820.png` });
     await page.setViewportSize({ width: 390, height: 844 });
     await openIn(page, 'x-pseudo');
     await settled(page);

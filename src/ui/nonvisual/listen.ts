@@ -13,6 +13,8 @@ export interface Listener {
   playing(): boolean;
   /** The speed and volume controls, for the curve's bar. */
   readonly settings: HTMLElement;
+  /** Shows and hides them where the bar shares the legend's row (Embed, Present: nonvisual.css); hidden elsewhere. */
+  readonly settingsToggle: HTMLButtonElement;
   /** The polite status line: playing, stopped, or why nothing plays. */
   readonly status: HTMLElement;
 }
@@ -36,8 +38,10 @@ export function createListener(doc: Document, audio: AudioFactory): Listener {
   status.setAttribute('role', 'status');
   const settings = doc.createElement('div');
   settings.className = 'nonvisual-settings';
+  // The names are spans: a small frame or a projector shows the controls without them (nonvisual.css), still named.
+  const name = (text: string): HTMLSpanElement => Object.assign(doc.createElement('span'), { className: 'nonvisual-setting-name', textContent: text });
   const speedLabel = doc.createElement('label');
-  speedLabel.textContent = t('nonvisual.speed');
+  speedLabel.append(name(t('nonvisual.speed')));
   const speed = doc.createElement('select');
   for (const value of SPEEDS) {
     const option = doc.createElement('option');
@@ -46,13 +50,26 @@ export function createListener(doc: Document, audio: AudioFactory): Listener {
     option.selected = value === 1;
     speed.append(option);
   }
+  speed.title = t('nonvisual.speed');
   speedLabel.append(speed);
   const volumeLabel = doc.createElement('label');
-  volumeLabel.textContent = t('nonvisual.volume');
+  volumeLabel.append(name(t('nonvisual.volume')));
   const volume = doc.createElement('input');
   Object.assign(volume, { type: 'range', min: '0', max: '100', step: '5', value: '60' });
+  volume.title = t('nonvisual.volume');
   volumeLabel.append(volume);
   settings.append(speedLabel, volumeLabel);
+  settings.id = 'ripplet-listen-settings';
+  const settingsToggle = doc.createElement('button');
+  Object.assign(settingsToggle, { type: 'button', className: 'nonvisual-button nonvisual-settings-toggle', textContent: '⚙', title: t('nonvisual.settings') });
+  settingsToggle.setAttribute('aria-label', t('nonvisual.settings'));
+  settingsToggle.setAttribute('aria-controls', settings.id);
+  settingsToggle.setAttribute('aria-expanded', 'false');
+  settingsToggle.addEventListener('click', () => {
+    const open = settingsToggle.getAttribute('aria-expanded') !== 'true';
+    settingsToggle.setAttribute('aria-expanded', String(open));
+    settings.classList.toggle('nonvisual-settings-open', open);
+  });
 
   const finish = (said: string | null): void => {
     current?.stop();
@@ -72,6 +89,7 @@ export function createListener(doc: Document, audio: AudioFactory): Listener {
 
   return {
     settings,
+    settingsToggle,
     status,
     playing: () => current !== null,
     stop: () => finish(current === null ? null : t('nonvisual.audio.stopped')),
