@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { CORE_ENGLISH, englishText, message, pitolliMask, maskInfo } from '../../../src/core/index';
-import reasons from '../../../src/i18n/en/reasons';
-import it_ from '../../../src/i18n/it/index';
-import { say, sayClauses, useCatalog } from '../../../src/i18n/catalog';
+import { CORE_ENGLISH, englishText, message, pitolliMask, maskInfo } from '../../../../src/core/index';
+import reasons from '../../../../src/i18n/en/reasons';
+import it_ from '../../../../src/i18n/it/index';
+import { say, sayClauses, useCatalog } from '../../../../src/i18n/catalog';
 
 describe('the core’s messages', () => {
   it('have the same English in the catalog as in the package', () => {
