@@ -85,7 +85,7 @@ test('level 12 through a link is drawn at level 9, the highest within 2^18 curve
 test('level 12 through a link says that the level was lowered', async ({ page }) => {
   await openApp(page, `#family=pitolli&h=0.5&N=2&M=3&closed=1&level=12&${POINTS}`);
   await expect.poll(async () => pathPoints(await curveData(page)).length).toBe(5 * 3 ** 9);
-  await expect(page.getByText(/Level lowered to 9|drawing level 9/)).toBeVisible({ timeout: 3000 });
+  await expect(page.getByText(/Level lowered to 9|drawing level 9/).first()).toBeVisible({ timeout: 3000 });
 });
 
 const files: readonly { readonly what: string; readonly text: string; readonly message: string }[] = [

@@ -1,7 +1,8 @@
 import { importJson } from '../../state/json';
 import type { DesignResult } from '../../state/result';
 import { fileText } from './fileText';
-import { t } from '../../i18n/catalog';
+import { locale, t } from '../../i18n/catalog';
+import type { LocaleTag } from '../../i18n/locales';
 import type { ImportRequest, ImportResponse } from './importProtocol';
 
 export type ImportProgress = Extract<ImportResponse, { type: 'progress' }>;
@@ -84,7 +85,7 @@ export function createImportClient(spawn: () => Worker = spawnImportWorker, sile
       return new Promise<DesignResult>((resolve) => {
         waiting = { id, resolve, onProgress };
         watch();
-        running.postMessage({ id, file } satisfies ImportRequest);
+        running.postMessage({ id, file, locale: locale() as LocaleTag } satisfies ImportRequest);
       });
     },
   };

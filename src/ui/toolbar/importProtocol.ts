@@ -1,9 +1,11 @@
+import type { LocaleTag } from '../../i18n/locales';
 import type { DesignResult } from '../../state/result';
 
-/** Main thread → import worker: read and check one file. The newest id wins. */
+/** Main thread → import worker: read and check one file, and say what is wrong in the page's language. The newest id wins. */
 export interface ImportRequest {
   readonly id: number;
   readonly file: File;
+  readonly locale: LocaleTag;
 }
 
 /** Import worker → main thread: how far it has read, then what the file holds. */

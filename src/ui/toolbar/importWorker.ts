@@ -2,6 +2,8 @@
 import { importJson, MAX_JSON_LENGTH } from '../../state/json';
 import { decoderFor } from './fileText';
 import type { ImportRequest, ImportResponse } from './importProtocol';
+import { t } from '../../i18n/catalog';
+import { activateLocale } from '../../i18n/locales';
 
 // Reads, parses and checks an imported file away from the page, so that a 50 MB file never blocks a frame.
 const scope = self as unknown as DedicatedWorkerGlobalScope;
@@ -30,15 +32,20 @@ async function readText(id: number, file: File): Promise<string> {
   return parts.join('');
 }
 
+/** A worker starts with no catalog: the page's is loaded on the first request (the checks' messages come from it). */
+let catalog: Promise<void> | null = null;
+
 scope.onmessage = async (event: MessageEvent<ImportRequest>) => {
-  const { id, file } = event.data;
+  const { id, file, locale } = event.data;
+  catalog ??= activateLocale(locale).catch(() => activateLocale('en'));
+  await catalog;
   let text: string;
   try {
     text = file.size > MAX_JSON_LENGTH ? '' : await readText(id, file);
   } catch {
-    post({ id, type: 'done', result: { ok: false, error: 'it could not be read' } });
+    post({ id, type: 'done', result: { ok: false, error: t('import.unreadable') } });
     return;
   }
   post({ id, type: 'progress', phase: 'checking' });
-  post({ id, type: 'done', result: file.size > MAX_JSON_LENGTH ? { ok: false, error: `the file is ${file.size} bytes long; at most ${MAX_JSON_LENGTH}` } : importJson(text) });
+  post({ id, type: 'done', result: file.size > MAX_JSON_LENGTH ? { ok: false, error: t('import.tooLarge', { mb: Math.ceil(file.size / 2 ** 20), max: MAX_JSON_LENGTH / 2 ** 20 }) } : importJson(text) });
 };
