@@ -10,6 +10,7 @@ import { bsplineDegree } from './masks/bspline';
 import { refinableSamples } from './refinable';
 import { checkMask, checkSumRule, supportLength } from './support';
 import type { BBasisBlocks, CheckedMask, Mask } from './types';
+import { MAX_BBASIS_SUPPORT } from './budgets';
 
 export type { BBasisBlock, BBasisBlocks } from './types';
 
@@ -19,9 +20,6 @@ export interface BlendingBBasis {
   readonly basis: Float64Array[];
   readonly C: Float64Array[];
 }
-
-
-const MAX_SUPPORT = 40;
 
 /** Number of start functions u_i = φ(x − i), i = α−L+1 … β−1, on [α, β]: n = β − α + L − 1 (§2, (10)). */
 export function bBasisSize(mask: Mask, alpha: number, beta: number): number {
@@ -156,7 +154,7 @@ function checkBBasisMask(mask: CheckedMask): number {
   }
   const L = supportLength(mask);
   const a = mask.coefficients;
-  if (L > MAX_SUPPORT) throw new RangeError(`mask support L must be at most ${MAX_SUPPORT} for the B-basis, got ${L}.`);
+  if (L > MAX_BBASIS_SUPPORT) throw new RangeError(`mask support L must be at most ${MAX_BBASIS_SUPPORT} for the B-basis, got ${L}.`);
   if (a[0] === 0 || a[a.length - 1] === 0) {
     throw new RangeError('mask end coefficients a_0 and a_K must be nonzero for the B-basis: otherwise a start function vanishes on [α, β].');
   }

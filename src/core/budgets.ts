@@ -93,3 +93,82 @@ export const MAX_POLYLINE_LEVELS = 24;
 export const MAX_IMPORTED_DRAWN = 4000;
 /** Export SVG waits this long for its curve's Béziers, then writes the curve's points instead. */
 export const MAX_EXPORT_FIT_MS = 20_000;
+
+// Core's inputs: what one expression, custom mask or B-basis may be, so that no input can cost more than MAX_WORK.
+/** Longest expression text the parser reads: a formula, not a program. */
+export const MAX_EXPRESSION_LENGTH = 500;
+/** Deepest nesting of parentheses, calls and unary operators the parser follows: its recursion stays shallow. */
+export const MAX_NESTING = 40;
+/** Largest support for φ at the integers: the dense (L+1)² system costs O(L³). */
+export const MAX_INTEGER_SUPPORT = 512;
+/**
+ * Most coefficients a custom mask may have: φ at the integers solves a system of about K/(M−1) unknowns, at most
+ * MAX_INTEGER_SUPPORT of them, so that M = 2 allows 513 and M ≥ 3 this many.
+ */
+export const MAX_CUSTOM_LENGTH = 1025;
+/** Largest mask support the B-basis is built for: its Gram system grows as L², and no drawn scheme comes near. */
+export const MAX_BBASIS_SUPPORT = 40;
+
+// Files, links and storage read or kept: each is refused unread past its cap, so that a crafted one cannot hang the tab.
+/** Longest link read: a full 5000-point design fits, anything longer is refused unread. */
+export const MAX_HASH_LENGTH = 200_000;
+/** Most h values a sweep link may list: a slider's worth of frames, each a full curve. */
+export const MAX_SWEEP = 8;
+/** Most origins one embed link may name: a course page and a few mirrors, not a list to hide a design in. */
+export const MAX_ORIGINS = 8;
+/** Largest file importJson reads: a 5000-point design with its history is far smaller. */
+export const MAX_JSON_LENGTH = 64 * 2 ** 20;
+/** Deepest JSON nesting accepted: the file format needs four levels, and the parse recursion stays shallow. */
+export const MAX_JSON_DEPTH = 64;
+/** Longest stored record (the session in localStorage) read back: about the whole storage quota of a browser. */
+export const MAX_RECORD_STORED_LENGTH = 16 * 2 ** 20;
+/** Longest saved-design name: it fits a list row. */
+export const MAX_DESIGN_NAME_LENGTH = 80;
+/** Most designs saved in the browser: a list one can scroll, and storage stays bounded. */
+export const MAX_SAVED_DESIGNS = 100;
+/** Longest saved-designs record read back: a hundred large designs fit. */
+export const MAX_SAVED_DESIGNS_LENGTH = 32 * 2 ** 20;
+/** Longest text the custom coefficients box reads: far more than MAX_CUSTOM_LENGTH coefficients take. */
+export const MAX_COEFFICIENTS_TEXT = 20_000;
+/** Longest stem of an exported design's file name (its scheme and parameters). */
+export const MAX_SLUG_LENGTH = 60;
+
+// Teaching views: what the analysis, cascade, comb and overlays compute and draw.
+/** Widest S f interval and B-basis interval: enough for every figure, small enough to draw at once. */
+export const MAX_INTERVAL_WIDTH = 200;
+export const MAX_BBASIS_WIDTH = 32;
+/** At most this many schemes are compared in one chart: more colours could not be told apart. */
+export const MAX_COMPARED = 6;
+/** Longest expression text kept; the parser itself refuses anything over MAX_EXPRESSION_LENGTH with a message. */
+export const MAX_STORED_EXPRESSION = 2000;
+/** Most pins kept: older ones are dropped first. */
+export const MAX_PINS = 4;
+/** Highest level the iteration view steps to: past it the polygons are too dense to tell apart. */
+export const MAX_ITERATION_LEVEL = 6;
+/** Highest level an overlay curve is computed at: its n·M^J points stay well under MAX_CURVE_POINTS. */
+export const MAX_OVERLAY_LEVEL = 10;
+/** Deepest cascade level shown, and the most samples the finest iterate may have. */
+export const MAX_CASCADE_SHOWN_LEVEL = 8;
+export const MAX_CASCADE_SHOWN_SAMPLES = 4096;
+/** Most teeth of a curvature comb: more would fill the comb solid; the curve is sampled evenly down to this many. */
+export const MAX_TEETH = 240;
+/** Most intervals an operator-shape job reports: enough to mark every place on a chart, few enough to read. */
+export const MAX_SHAPE_INTERVALS = 12;
+
+// Drawing and controls: what one view draws or offers, whatever the data.
+/** More φ samples than this are thinned for drawing: a 400-unit-wide chart cannot show them. */
+export const MAX_PHI_DRAWN = 1600;
+/** Most grid lines drawn along one axis, whatever the view's size. */
+export const MAX_GRID_LINES = 500;
+/** Rows a data table shows at most: a longer series is shown every stride-th sample, with a note that says so. */
+export const MAX_TABLE_ROWS = 200;
+/** Highest level the Level selector offers; 'auto' lets the app choose from the point count. */
+export const MAX_LEVEL_OPTION = 10;
+/** Most glide points of a sonified trace: a ramp between them is smooth, and more would not be heard. */
+export const MAX_GLIDE = 240;
+
+// Time and retries.
+/** No recording runs longer: a minute of video is plenty for a slide, and memory stays bounded. */
+export const MAX_RECORDING_MS = 60_000;
+/** Worker failures in a row after which it is not started again; from the third, each restart waits twice as long. */
+export const MAX_RESTARTS = 5;

@@ -1,9 +1,7 @@
 import { integerValuesOf } from './internal/integerValues';
 import { checkMask, checkSumRule, supportLength } from './support';
 import type { CheckedMask, Mask } from './types';
-
-/** Largest support for φ at the integers: the dense (L+1)² system costs O(L³). */
-export const MAX_INTEGER_SUPPORT = 512;
+import { MAX_INTEGER_SUPPORT } from './budgets';
 
 /**
  * φ(0), …, φ(L): the eigenvector of T[i][j] = a_(Mi−j) for eigenvalue 1 whose entries add to 1 (docs/math.md).

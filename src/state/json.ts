@@ -6,6 +6,7 @@ import { parseUntrustedJson } from './safeJson';
 import { issueText, PARSE_CONFIG } from './messages';
 import { endsSchema, levelSchema, pointsSchema, schemeSchema } from './schemas';
 import type { Design } from './types';
+import { MAX_JSON_LENGTH } from '../core/budgets';
 
 /*
  * The file format "ripplet/1": the design (scheme, closed, ends, controlPoints, level) and, as outputs
@@ -15,8 +16,6 @@ import type { Design } from './types';
  */
 
 export const FORMAT = 'ripplet/1';
-/** Largest file importJson reads. */
-export const MAX_JSON_LENGTH = 64 * 2 ** 20;
 
 /** What the worker computed for the design, written alongside it. */
 export interface ComputedOutputs {

@@ -1,8 +1,7 @@
+import { MAX_JSON_DEPTH } from '../core/budgets';
+
 /** Keys that could reach an object's prototype if parsed data were ever merged into another object. */
 const FORBIDDEN_KEYS = new Set(['__proto__', 'constructor', 'prototype']);
-
-/** Deepest nesting accepted: the file format needs four levels. */
-const MAX_DEPTH = 64;
 
 /** An array of plain values only, such as a point [x, y]: nothing in it can hide a key. */
 function isFlat(value: object): boolean {
@@ -28,7 +27,7 @@ export function parseUntrustedJson(text: string, maxLength: number, what: string
   while (stack.length > 0) {
     const [node, depth, path] = stack.pop()!;
     if (typeof node !== 'object' || node === null) continue;
-    if (depth > MAX_DEPTH) return { ok: false, error: `${what} is nested more than ${MAX_DEPTH} levels deep at ${path}` };
+    if (depth > MAX_JSON_DEPTH) return { ok: false, error: `${what} is nested more than ${MAX_JSON_DEPTH} levels deep at ${path}` };
     if (Array.isArray(node)) {
       // Points and number lists are the bulk of a file and cannot hide keys: skip them without a visit.
       for (let i = 0; i < node.length; i++) {

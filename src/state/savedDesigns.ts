@@ -6,6 +6,7 @@ import type { DesignResult, Failure, Result } from './result';
 import { parseUntrustedJson } from './safeJson';
 import { readItem, writeItem, type KeyValueStorage } from './storage';
 import type { Design } from './types';
+import { MAX_DESIGN_NAME_LENGTH, MAX_SAVED_DESIGNS, MAX_SAVED_DESIGNS_LENGTH } from '../core/budgets';
 
 // The user's named designs, stored together as {format: 'ripplet/1', designs: [{name, design}, …]}.
 // A list, not an object keyed by name, so that no name can collide with an object's own properties.
@@ -13,9 +14,6 @@ import type { Design } from './types';
 
 export const DESIGNS_KEY = 'ripplet/designs';
 const FORMAT = 'ripplet/1';
-const MAX_NAME_LENGTH = 80;
-const MAX_SAVED = 100;
-const MAX_STORED_LENGTH = 32 * 2 ** 20;
 
 interface Entry {
   readonly name: string;
@@ -51,7 +49,7 @@ export function cleanName(name: string): string {
 function nameError(name: string): string | null {
   const trimmed = cleanName(name);
   if (trimmed === '') return 'a design name must not be empty';
-  if (trimmed.length > MAX_NAME_LENGTH) return `a design name must be at most ${MAX_NAME_LENGTH} characters, got ${trimmed.length}`;
+  if (trimmed.length > MAX_DESIGN_NAME_LENGTH) return `a design name must be at most ${MAX_DESIGN_NAME_LENGTH} characters, got ${trimmed.length}`;
   return null;
 }
 
@@ -75,7 +73,7 @@ function readEntries(storage: KeyValueStorage | null, now = Date.now()): Result<
   const read = readItem(storage, DESIGNS_KEY);
   if (!read.ok) return read;
   if (read.text === null) return { ok: true, entries: [], carried: [], setAside: [] };
-  const parsed = parseUntrustedJson(read.text, MAX_STORED_LENGTH, 'the saved designs');
+  const parsed = parseUntrustedJson(read.text, MAX_SAVED_DESIGNS_LENGTH, 'the saved designs');
   const list = parsed.ok ? v.safeParse(listSchema, parsed.value, PARSE_CONFIG) : null;
   if (list === null || !list.success) {
     const why = parsed.ok ? `the saved designs are damaged (${list === null ? '' : issueText(list.issues)})` : parsed.error;
@@ -92,7 +90,7 @@ function readEntries(storage: KeyValueStorage | null, now = Date.now()): Result<
       entries.push(entry.entry);
       return;
     }
-    const what = entry.name === undefined ? `saved design ${index + 1}` : `the saved design '${entry.name.slice(0, MAX_NAME_LENGTH)}'`;
+    const what = entry.name === undefined ? `saved design ${index + 1}` : `the saved design '${entry.name.slice(0, MAX_DESIGN_NAME_LENGTH)}'`;
     const kept = setAside(storage, what, JSON.stringify(item), now);
     if (kept.ok) setAsideNotes.push(`${what} is damaged (${clause(entry.error)}); it was set aside under Damaged`);
     else carried.push(item);
@@ -128,7 +126,7 @@ export function saveDesign(storage: KeyValueStorage | null, name: string, design
   if (!read.ok) return read;
   const { key } = read;
   const exists = read.entries.some((entry) => entry.name === key);
-  if (!exists && read.entries.length + read.carried.length >= MAX_SAVED) return { ok: false, error: `at most ${MAX_SAVED} designs can be saved; delete one first` };
+  if (!exists && read.entries.length + read.carried.length >= MAX_SAVED_DESIGNS) return { ok: false, error: `at most ${MAX_SAVED_DESIGNS} designs can be saved; delete one first` };
   const entry = { name: key, design };
   return writeEntries(storage, exists ? read.entries.map((e) => (e.name === key ? entry : e)) : [...read.entries, entry], read.carried);
 }
@@ -165,7 +163,7 @@ export function keepCopy(storage: KeyValueStorage | null, base: string, design: 
   const read = readEntries(storage);
   if (!read.ok) return read;
   const byName = new Map(read.entries.map((entry) => [entry.name, entry.design]));
-  for (let i = 1; i <= MAX_SAVED + 1; i++) {
+  for (let i = 1; i <= MAX_SAVED_DESIGNS + 1; i++) {
     const name = i === 1 ? base : `${base} ${i}`;
     const existing = byName.get(name);
     if (existing === undefined) {
@@ -174,7 +172,7 @@ export function keepCopy(storage: KeyValueStorage | null, base: string, design: 
     }
     if (designsEqual(existing, design)) return { ok: true, name };
   }
-  return { ok: false, error: `at most ${MAX_SAVED} designs can be saved; delete one first` };
+  return { ok: false, error: `at most ${MAX_SAVED_DESIGNS} designs can be saved; delete one first` };
 }
 
 /** Whether an equal design is saved under any name. */

@@ -1,6 +1,5 @@
 import * as v from 'valibot';
-import { MAX_CUSTOM_LENGTH } from '../core/index';
-import { MAX_COORDINATE, MAX_LEVEL, MAX_POINTS } from '../core/budgets';
+import { MAX_COORDINATE, MAX_CUSTOM_LENGTH, MAX_LEVEL, MAX_POINTS } from '../core/budgets';
 import { FAMILY_IDS, familyOf, type FamilyId } from '../schemes/index';
 import type { Level, Scheme } from './types';
 import { t } from '../i18n/catalog';

@@ -5,6 +5,7 @@ import type { Result } from './result';
 import { parseUntrustedJson } from './safeJson';
 import type { Design } from './types';
 import { t } from '../i18n/catalog';
+import { MAX_RECORD_STORED_LENGTH } from '../core/budgets';
 
 /*
  * A design kept in browser storage by the autosave: {format: 'ripplet/1', design, tab, at, closed}. tab is the
@@ -13,7 +14,6 @@ import { t } from '../i18n/catalog';
  */
 
 export const RECORD_FORMAT = 'ripplet/1';
-const MAX_STORED_LENGTH = 16 * 2 ** 20;
 
 export interface StoredRecord {
   readonly design: Design;
@@ -32,7 +32,7 @@ const recordSchema = v.object({
 
 /** Reads a stored record's text: the record, or why it is damaged (`what` names it: "the autosave"). */
 export function readRecord(text: string, what: string): Result<{ readonly record: StoredRecord }> {
-  const parsed = parseUntrustedJson(text, MAX_STORED_LENGTH, what);
+  const parsed = parseUntrustedJson(text, MAX_RECORD_STORED_LENGTH, what);
   if (!parsed.ok) return parsed;
   const record = v.safeParse(recordSchema, parsed.value, PARSE_CONFIG);
   if (!record.success) return { ok: false, error: t('storage.damaged', { what, error: issueText(record.issues) }) };

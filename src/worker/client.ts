@@ -1,6 +1,7 @@
 import type { FrameRequest, FrameResult, WorkerRequest, WorkerResponse } from './protocol';
 import { recycleList, requestTransferList } from './transfer';
 import { num, t } from '../i18n/catalog';
+import { MAX_RESTARTS } from '../core/budgets';
 
 /** The part of a Worker that the client uses, so that tests can pass a fake. */
 export interface WorkerLike {
@@ -23,8 +24,6 @@ export interface ComputeClientOptions {
   readonly timeoutMs?: number;
 }
 
-/** Failures in a row after which the worker is not started again; from the third, each restart waits twice as long. */
-export const MAX_RESTARTS = 5;
 const FIRST_BACKOFF_MS = 250;
 
 /** The handle the app keeps: ask for frames, and stop the worker when done. */

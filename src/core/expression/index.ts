@@ -4,7 +4,7 @@ import type { Result } from '../result';
 
 export type { Expr, BinaryOperator, ConstantName } from './ast';
 export type { RealFunction } from './compile';
-export { ExpressionError, MAX_EXPRESSION_LENGTH, MAX_NESTING } from './errors';
+export { ExpressionError } from './errors';
 export { BUILT_INS, heaviside } from './functions';
 export { parseExpression } from './parse';
 export { compile } from './compile';

@@ -1,7 +1,8 @@
 import { isConstant, type BinaryOperator, type Expr } from './ast';
-import { ExpressionError, MAX_NESTING } from './errors';
+import { ExpressionError } from './errors';
 import { BUILT_INS, IF } from './functions';
 import { tokenize, type Token } from './tokens';
+import { MAX_NESTING } from '../budgets';
 
 const COMPARISONS = new Set(['<', '<=', '>', '>=']);
 

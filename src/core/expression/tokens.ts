@@ -1,4 +1,5 @@
-import { ExpressionError, MAX_EXPRESSION_LENGTH } from './errors';
+import { ExpressionError } from './errors';
+import { MAX_EXPRESSION_LENGTH } from '../budgets';
 
 export type TokenKind = 'number' | 'name' | 'operator' | '(' | ')' | ',' | 'end';
 

@@ -1,13 +1,7 @@
 import { checkInteger } from '../internal/limits';
-import { MAX_INTEGER_SUPPORT } from '../integerValues';
 import { checkSumRule, supportLength } from '../support';
 import type { Mask } from '../types';
-
-/**
- * Most coefficients a custom mask may have: φ at the integers solves a system of about K/(M−1) unknowns, at most
- * MAX_INTEGER_SUPPORT of them, so that M = 2 allows 513 and M ≥ 3 this many.
- */
-export const MAX_CUSTOM_LENGTH = 1025;
+import { MAX_CUSTOM_LENGTH, MAX_INTEGER_SUPPORT } from '../budgets';
 
 /**
  * A mask from its coefficients a_0 … a_K and dilation M: φ(x) = Σ a_k φ(Mx − k). The coefficients must be at

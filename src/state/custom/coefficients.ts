@@ -1,12 +1,11 @@
-import { checkExpression, customMask, MAX_CUSTOM_LENGTH, type Result } from '../../core/index';
+import { checkExpression, customMask, type Result } from '../../core/index';
 import { formatNumber, parseNumberText } from '../numberText';
+import { MAX_COEFFICIENTS_TEXT, MAX_CUSTOM_LENGTH } from '../../core/budgets';
 
 /** The coefficients read from text, or why they cannot be. */
 export type CoefficientsRead = Result<{ readonly value: number[] }>;
 
 const FRACTION = /^([+-]?\d+)\s*\/\s*(\d+)$/;
-/** Longest text the coefficients box reads. */
-export const MAX_COEFFICIENTS_TEXT = 20_000;
 
 /**
  * The numbers of a custom mask from text such as "-1/16, 0, 9/16, 1, 9/16, 0, -1/16": entries separated by

@@ -1,9 +1,7 @@
 import { t } from '../../i18n/catalog';
 import { quoted } from '../messages';
 import type { Read } from '../link/read';
-
-/** Most origins one embed link may name: a course page and a few mirrors, not a list to hide a design in. */
-export const MAX_ORIGINS = 8;
+import { MAX_ORIGINS } from '../../core/budgets';
 
 /** The origin of an http(s) address given as just its origin ("https://course.example"), or null. */
 function originOf(text: string): string | null {

@@ -1,10 +1,11 @@
-import { checkExpression, MAX_EXPRESSION_LENGTH } from '../../core/index';
+import { checkExpression } from '../../core/index';
 import { quoted } from '../messages';
 import { formatNumber } from '../numberText';
 import { intervalError, isPreset, PRESETS } from '../teach/analysis';
 import type { ExtraKey } from './extraKey';
 import { shownPart } from './figureKey';
 import { readError, readNumber, readOk, type Read } from './read';
+import { MAX_EXPRESSION_LENGTH } from '../../core/budgets';
 
 const PRESET_NAMES = Object.keys(PRESETS).join(', ');
 /** Function mode off, in a link to a figure that turns it on. */

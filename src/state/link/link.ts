@@ -1,7 +1,7 @@
 import { withLinkCompare, writeCompare } from '../compare/link';
 import { defaultDesign } from '../defaults';
 import { validateDesign } from '../design';
-import { MAX_COORDINATE, MAX_POINTS } from '../../core/budgets';
+import { MAX_COORDINATE, MAX_HASH_LENGTH, MAX_POINTS } from '../../core/budgets';
 import { quoted } from '../messages';
 import { formatNumber } from '../numberText';
 import type { Result } from '../result';
@@ -24,9 +24,6 @@ import { t } from '../../i18n/catalog';
  * A link without family takes its design from an extra that names one (fig=pitolli-1), the keys it does
  * hold (pts, closed, …) on top.
  */
-
-/** Longest link read: a full 5000-point design fits, anything longer is refused unread. */
-export const MAX_HASH_LENGTH = 200_000;
 
 const DESIGN_KEYS = ['family', 'compare', 'closed', 'ends', 'level', 'pts'] as const;
 

@@ -3,9 +3,7 @@ import { formatNumber } from '../numberText';
 import type { ExtraKey } from './extraKey';
 import { readError, readNumber, readOk } from './read';
 import { t } from '../../i18n/catalog';
-
-/** Most h values a sweep link may list. */
-export const MAX_SWEEP = 8;
+import { MAX_SWEEP } from '../../core/budgets';
 
 /** sweep=0.75,0.5,0.25: the h values drawn as overlays. */
 export const sweepKey: ExtraKey<readonly number[]> = {

@@ -1,9 +1,9 @@
 import { quoted } from '../messages';
 import { bBasisIntervalError } from '../teach/analysis';
-import { MAX_ITERATION_LEVEL } from '../teach/lessons';
 import type { ExtraKey } from './extraKey';
 import { shownPart } from './figureKey';
 import { readError, readOk } from './read';
+import { MAX_ITERATION_LEVEL } from '../../core/budgets';
 
 /** A flag key: 1 shows the view; a link without the key leaves it as it is. */
 function flagKey(name: string, shown: (state: Parameters<ExtraKey<true>['current']>[0]) => boolean, on: ExtraKey<true>['open']): ExtraKey<true> {

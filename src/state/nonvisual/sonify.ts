@@ -1,5 +1,6 @@
 import type { CurveFacts } from './curveFacts';
 import { parameterAt, type CurveSamples } from './curveSamples';
+import { MAX_GLIDE } from '../../core/budgets';
 
 /** One point of the gliding tone: at `at` seconds from the start it has this frequency (Hz) and stereo pan (−1 … 1). */
 export interface GlidePoint {
@@ -36,8 +37,6 @@ export const LOW_HZ = 220;
 export const OCTAVES = 2;
 /** A trace at speed 1 lasts this long; speed s makes it last TRACE_SECONDS / s. */
 export const TRACE_SECONDS = 4;
-/** At most this many glide points: a ramp between them is smooth, and more would not be heard. */
-const MAX_GLIDE = 240;
 const TICK = { frequency: 2000, duration: 0.03 };
 const INFLECTION = { frequency: 1320, duration: 0.12 };
 const PEAK = { frequency: 1760, duration: 0.08 };

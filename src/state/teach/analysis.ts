@@ -1,6 +1,7 @@
 import type { ShapeCheck } from '../../worker/jobs/operatorShape';
 import type { Scheme } from '../types';
 import type { LineStyle } from './lessons';
+import { MAX_BBASIS_WIDTH, MAX_COMPARED, MAX_INTERVAL_WIDTH, MAX_STORED_EXPRESSION } from '../../core/budgets';
 
 /** The test functions the panel offers; paper10 is the paper's (10). */
 export type Preset = 'paper10' | 'abs' | 'step' | 'sin' | 'ramp';
@@ -18,14 +19,6 @@ export const PRESETS: Readonly<Record<Preset, PresetSpec>> = {
   sin: { label: 'sin x', expression: 'sin(x)', interval: [-6, 6] },
   ramp: { label: 'monotone ramp', expression: 'min(max(x / 2, -1), 1)', interval: [-5, 5] },
 };
-
-/** Widest S f interval and B-basis interval: enough for every figure, small enough to draw at once. */
-export const MAX_INTERVAL_WIDTH = 200;
-export const MAX_BBASIS_WIDTH = 32;
-/** At most this many schemes are compared in one chart. */
-export const MAX_COMPARED = 6;
-/** Longest expression text kept; the parser itself refuses anything over 500 characters with a message. */
-const MAX_STORED_EXPRESSION = 2000;
 
 /** Extra operators drawn instead of the live scheme's: Fig. 1 (B-splines N = 2, 3, 4), Fig. 7 (h = 0.5, M = 2 vs 3). */
 export interface CompareSchemes {

@@ -1,5 +1,6 @@
 import type { Design, Scheme } from '../types';
 import { DEFAULT_VIEWS, panelViewsFrom, type PanelView } from './panelViews';
+import { MAX_ITERATION_LEVEL, MAX_PINS } from '../../core/budgets';
 
 /** The papers' three line styles; the B-spline reference they draw "thin" is a weight, not a style. */
 export type LineStyle = 'solid' | 'dashed' | 'dotted';
@@ -65,12 +66,8 @@ export interface LessonsState {
   readonly undoneFigure: { readonly figure: string; readonly part: number; readonly design: Design } | null;
 }
 
-/** Most pins kept: older ones are dropped first. */
-export const MAX_PINS = 4;
 /** Pin colours (and numbers) cycle after this many. */
 export const PIN_TONES = 4;
-/** Highest level the iteration view steps to. */
-export const MAX_ITERATION_LEVEL = 6;
 
 export type LessonsAction =
   | { readonly type: 'lessons/showFigure'; readonly figure: string | null; readonly part?: number }

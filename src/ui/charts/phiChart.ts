@@ -15,14 +15,12 @@ import { dotsPath } from './samplePath';
 import { COLUMNS_PER_UNIT, thinnedLinePath } from './thinnedLine';
 import { phiText } from './chartText';
 import { t } from '../../i18n/catalog';
+import { MAX_PHI_DRAWN } from '../../core/budgets';
 
 const COLUMN = 1 / COLUMNS_PER_UNIT;
 
-/** More samples than this are thinned for drawing: a 400-unit-wide chart cannot show them. */
-const MAX_DRAWN = 1600;
-
 /** Which sample indices to draw: all of them, or an even stride that keeps the last one. */
-export function drawnIndices(count: number, max = MAX_DRAWN): number[] {
+export function drawnIndices(count: number, max = MAX_PHI_DRAWN): number[] {
   if (count <= max) return Array.from({ length: count }, (_, i) => i);
   const stride = Math.ceil((count - 1) / (max - 1));
   const indices: number[] = [];

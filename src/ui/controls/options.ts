@@ -1,8 +1,6 @@
 import type { Ends, Level } from '../../state/types';
 import { t } from '../../i18n/catalog';
-
-/** Highest level the Level selector offers; 'auto' lets the app choose from the point count. */
-export const MAX_LEVEL_OPTION = 10;
+import { MAX_LEVEL_OPTION } from '../../core/budgets';
 
 /** The Level selector's option values: 'auto', then '0' … '10'. */
 export const LEVEL_OPTIONS: readonly string[] = [

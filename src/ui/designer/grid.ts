@@ -1,11 +1,9 @@
-import { POINT_GRID } from '../../core/budgets';
+import { MAX_GRID_LINES, POINT_GRID } from '../../core/budgets';
 import type { Point } from '../../state/types';
 import { toData, type ViewTransform } from '../editor/viewTransform';
 
 /** Fewest screen pixels between grid lines: closer lines would crowd the labels. */
 export const MIN_GRID_PIXELS = 32;
-/** Most lines drawn along one axis, whatever the view's size. */
-const MAX_LINES = 500;
 
 const power = (e: number): number => (e >= 0 ? 10 ** e : 1 / 10 ** -e);
 
@@ -31,12 +29,12 @@ export function snapToGrid([x, y]: Point, step: number): Point {
   return [Math.round(x / step) * step + 0, Math.round(y / step) * step + 0];
 }
 
-/** The multiples of step in [low, high], at most MAX_LINES of them. */
+/** The multiples of step in [low, high], at most MAX_GRID_LINES of them. */
 export function multiplesIn(low: number, high: number, step: number): number[] {
   const first = Math.ceil(low / step);
   const last = Math.floor(high / step);
   const values: number[] = [];
-  for (let n = first; n <= last && values.length < MAX_LINES; n++) values.push(n * step + 0);
+  for (let n = first; n <= last && values.length < MAX_GRID_LINES; n++) values.push(n * step + 0);
   return values;
 }
 

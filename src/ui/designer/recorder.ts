@@ -8,11 +8,10 @@ import { designFileStem } from '../toolbar/fileName';
 import type { Dispatch } from '../view';
 import { recordingUnsupported } from './recordingSupport';
 import type { Recorded, VideoCapture, VideoFormat } from './videoCapture';
+import { MAX_RECORDING_MS } from '../../core/budgets';
 
 /** A sweep of h is drawn at once, so a recording of it holds it this long. */
 export const SWEEP_MS = 4000;
-/** No recording runs longer: a minute of video is plenty for a slide, and memory stays bounded. */
-export const MAX_MS = 60_000;
 const TICK_MS = 100;
 
 export interface RecorderOptions {
@@ -118,7 +117,7 @@ export function createRecorder(card: HTMLElement, options: RecorderOptions): voi
 
   /** Follows what is recorded; true when the recording is complete. */
   function done(current: Recording, state: AppState, elapsed: number): boolean {
-    if (elapsed >= MAX_MS) return true;
+    if (elapsed >= MAX_RECORDING_MS) return true;
     const { follow } = current;
     if (follow.kind === 'sweep') {
       progress.value = Math.min(1, elapsed / SWEEP_MS);

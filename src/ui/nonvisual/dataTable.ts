@@ -1,7 +1,5 @@
 import { t } from '../../i18n/catalog';
-
-/** Rows a table shows at most: a longer series is shown every stride-th sample, with a note that says so. */
-export const MAX_ROWS = 200;
+import { MAX_TABLE_ROWS } from '../../core/budgets';
 
 export interface TableData {
   readonly caption: string;
@@ -12,7 +10,7 @@ export interface TableData {
 }
 
 /** Which rows to show: all, or at most `max` at an even stride that keeps the last. */
-export function shownRows(count: number, max = MAX_ROWS): { indices: number[]; stride: number } {
+export function shownRows(count: number, max = MAX_TABLE_ROWS): { indices: number[]; stride: number } {
   const stride = count <= max ? 1 : Math.ceil((count - 1) / (max - 1));
   const indices: number[] = [];
   for (let i = 0; i < count; i += stride) indices.push(i);

@@ -13,17 +13,14 @@ import { createChartFrame, PLOT } from '../charts/chartFrame';
 import { drawLegend } from '../charts/legend';
 import type { TeachContext } from './context';
 import { t } from '../../i18n/catalog';
+import { MAX_CASCADE_SHOWN_LEVEL, MAX_CASCADE_SHOWN_SAMPLES } from '../../core/budgets';
 
-/** Deepest level shown, and the most samples the finest iterate may have. */
-const MAX_LEVELS = 8;
-const MAX_SAMPLES = 4096;
-
-/** The levels 1 … J the view computes: as many as fit MAX_SAMPLES on [0, L], at most MAX_LEVELS. */
+/** The levels 1 … J the view computes: as many as fit MAX_CASCADE_SHOWN_SAMPLES on [0, L], at most MAX_CASCADE_SHOWN_LEVEL. */
 function cascadeLevels(scheme: Scheme): number {
   const mask = makeMask(scheme);
   const L = supportLength(mask);
   let levels = 1;
-  while (levels < MAX_LEVELS && L * mask.dilation ** (levels + 1) <= MAX_SAMPLES) levels++;
+  while (levels < MAX_CASCADE_SHOWN_LEVEL && L * mask.dilation ** (levels + 1) <= MAX_CASCADE_SHOWN_SAMPLES) levels++;
   return levels;
 }
 

@@ -11,11 +11,10 @@ import { createCombOverlay } from './combOverlay';
 import { createCurvaturePlot } from './combPlot';
 import type { TeachContext } from './context';
 import { t } from '../../i18n/catalog';
+import { MAX_TEETH } from '../../core/budgets';
 
 const SUPERSCRIPT = '⁰¹²³⁴⁵⁶⁷⁸⁹';
 const smoothnessName = (r: number): string => `C${String(r).replace(/\d/g, (d) => SUPERSCRIPT[Number(d)]!)}`;
-/** Most teeth: more would fill the comb solid; the curve is sampled evenly down to this many points. */
-const MAX_TEETH = 240;
 
 /** What the comb shows for a curve of smoothness C^r (r from the mask's symbol). */
 export function smoothnessNote(smoothness: number): string {

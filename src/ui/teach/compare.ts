@@ -1,4 +1,3 @@
-import { MAX_SWEEP } from '../../state/link/sweepKey';
 import { defaultSweep, sweepParam, withSwept } from '../../state/figures/sweep';
 import { schemeError } from '../../state/params';
 import type { AppState } from '../../state/types';
@@ -11,6 +10,7 @@ import { appendElement, block, setValue, textButton, uniqueId } from '../dom';
 import type { TeachContext } from './context';
 import { createOverlayLayer } from './overlayLayer';
 import { t } from '../../i18n/catalog';
+import { MAX_SWEEP } from '../../core/budgets';
 
 export { activeOverlays, referenceSpecs } from './overlayLayer';
 

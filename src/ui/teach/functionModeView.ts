@@ -1,5 +1,5 @@
 import { makeMask } from '../../schemes/index';
-import { checkExpression, maskInfo, MAX_EXPRESSION_LENGTH, type MaskInfo } from '../../core/index';
+import { checkExpression, maskInfo, type MaskInfo } from '../../core/index';
 import { intervalError, isPreset, PRESETS, type AnalysisState } from '../../state/teach/analysis';
 import type { AppState, Scheme } from '../../state/types';
 import type { OperatorInput, OperatorOutput } from '../../worker/jobs/operator';
@@ -13,6 +13,7 @@ import { createAnalysisJob } from './analysisJob';
 import { labelledInput, messageLine, toggledSection } from './functionModeFields';
 import { setFlag } from '../draw/domWrites';
 import { t } from '../../i18n/catalog';
+import { MAX_EXPRESSION_LENGTH } from '../../core/budgets';
 
 // The entry for an f(x) of one's own, which no preset names.
 const CUSTOM = 'own';

@@ -12,10 +12,10 @@ import { createInputsMemo } from '../draw/inputsMemo';
 import type { View } from '../view';
 import type { TeachContext } from './context';
 import { t } from '../../i18n/catalog';
+import { MAX_OVERLAY_LEVEL } from '../../core/budgets';
 
 /** Fewest points an overlay curve is drawn with; closed curves get n·M^J of them. */
 const OVERLAY_POINTS = 512;
-const MAX_OVERLAY_LEVEL = 10;
 
 /** The overlays now asked for: the user's sweep of h when on, else the figure's. */
 export function activeOverlays(state: AppState): readonly OverlaySpec[] {

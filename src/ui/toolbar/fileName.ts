@@ -1,7 +1,6 @@
 import { schemeParameters } from '../../state/params';
 import type { Scheme } from '../../state/types';
-
-const MAX_SLUG_LENGTH = 60;
+import { MAX_SLUG_LENGTH } from '../../core/budgets';
 
 /** Free text as a portable file-name part: lower-case letters, digits, '.', '_' and '-', never empty. */
 export function slug(text: string): string {

@@ -1,10 +1,10 @@
-import { MAX_JSON_LENGTH } from '../../state/json';
 import type { Design } from '../../state/types';
 import type { Notify } from './copyLink';
 import { quotedFileName as quoted } from './fileName';
 import type { ImportClient } from './importClient';
 import { t } from '../../i18n/catalog';
 import type { ImportProgressView } from './importProgress';
+import { MAX_JSON_LENGTH } from '../../core/budgets';
 
 /** What a chosen or dropped file leads to. */
 export interface ImportTarget {

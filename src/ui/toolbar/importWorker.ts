@@ -1,7 +1,8 @@
 /// <reference lib="webworker" />
-import { importJson, MAX_JSON_LENGTH } from '../../state/json';
+import { importJson } from '../../state/json';
 import { decoderFor } from './fileText';
 import type { ImportRequest, ImportResponse } from './importProtocol';
+import { MAX_JSON_LENGTH } from '../../core/budgets';
 
 // Reads, parses and checks an imported file away from the page, so that a 50 MB file never blocks a frame.
 const scope = self as unknown as DedicatedWorkerGlobalScope;

@@ -1,4 +1,5 @@
 import { differences, phaseGrowth, signChanges, type Mask, type Samples } from '../../core/index';
+import { MAX_SHAPE_INTERVALS } from '../../core/budgets';
 
 /** A sign-change count of S f and whether it is a property of S f: the same on the grid one level coarser. */
 export interface StableCount {
@@ -24,8 +25,6 @@ export interface OperatorShape {
 }
 
 const EPSILON = 2 ** -52;
-/** Most intervals reported: enough to mark every place on a chart, few enough to read. */
-const MAX_INTERVALS = 12;
 
 /**
  * A bound on the rounding error of (S f)(i/M^J): the subdivision (23) takes J steps that sum at most K + 1 terms,
@@ -48,7 +47,7 @@ function coarser(values: Samples, M: number, level: number): Float64Array {
   return Float64Array.from(kept);
 }
 
-/** Merges sorted x positions closer than `gap` into intervals, at most MAX_INTERVALS of them (the widest). */
+/** Merges sorted x positions closer than `gap` into intervals, at most MAX_SHAPE_INTERVALS of them (the widest). */
 function intervals(xs: readonly number[], gap: number): [number, number][] {
   const out: [number, number][] = [];
   for (const x of xs) {
@@ -56,8 +55,8 @@ function intervals(xs: readonly number[], gap: number): [number, number][] {
     if (last !== undefined && x - last[1] <= gap) last[1] = x;
     else out.push([x, x]);
   }
-  if (out.length <= MAX_INTERVALS) return out;
-  return out.sort((p, q) => q[1] - q[0] - (p[1] - p[0])).slice(0, MAX_INTERVALS).sort((p, q) => p[0] - q[0]);
+  if (out.length <= MAX_SHAPE_INTERVALS) return out;
+  return out.sort((p, q) => q[1] - q[0] - (p[1] - p[0])).slice(0, MAX_SHAPE_INTERVALS).sort((p, q) => p[0] - q[0]);
 }
 
 /** The sizes below which a difference of S f (`tolerance`) and of the samples (`sampleTolerance`) counts as zero. */

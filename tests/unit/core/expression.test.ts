@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { checkExpression, compileExpression, ExpressionError, MAX_EXPRESSION_LENGTH, MAX_NESTING, parseExpression } from '../../../src/core/expression/index';
+import { checkExpression, compileExpression, ExpressionError, parseExpression } from '../../../src/core/expression/index';
+import { MAX_EXPRESSION_LENGTH, MAX_NESTING } from '../../../src/core/budgets';
 
 const at = (text: string, x = 0) => compileExpression(text)(x);
 

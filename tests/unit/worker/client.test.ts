@@ -1,8 +1,9 @@
 import fc from 'fast-check';
 import { afterEach, describe, expect, it, vi } from 'vitest';
-import { createComputeClient, MAX_RESTARTS, type FrameParams, type WorkerLike } from '../../../src/worker/client';
+import { createComputeClient, type FrameParams, type WorkerLike } from '../../../src/worker/client';
 import type { FrameRequest, FrameResult, WorkerRequest, WorkerResponse } from '../../../src/worker/protocol';
 import { frameRequest, frameResult } from './fixtures';
+import { MAX_RESTARTS } from '../../../src/core/budgets';
 
 class FakeWorker implements WorkerLike {
   readonly posted: { message: WorkerRequest; transfer: Transferable[] }[] = [];

@@ -3,10 +3,10 @@ import { describe, expect, it } from 'vitest';
 import { defaultDesign } from '../../../../src/state/defaults';
 import { designsEqual } from '../../../../src/state/design';
 import { formatLink, parseLink } from '../../../../src/state/link/link';
-import { MAX_SWEEP } from '../../../../src/state/link/sweepKey';
 import { parseDesignLink } from '../../../../src/state/link/designLink';
 import type { Design } from '../../../../src/state/types';
 import { designArb } from '../arbitraries';
+import { MAX_SWEEP } from '../../../../src/core/budgets';
 
 const errorOf = (hash: string): string => {
   const result = parseDesignLink(hash);

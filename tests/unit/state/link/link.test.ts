@@ -5,10 +5,10 @@ import { designsEqual } from '../../../../src/state/design';
 import { figureById } from '../../../../src/state/figures';
 import { formatLink, parseLink, stateLink } from '../../../../src/state/link/link';
 import { linkOpening } from '../../../../src/state/link/open';
-import { MAX_SWEEP } from '../../../../src/state/link/sweepKey';
 import { reduce } from '../../../../src/state/reducer';
 import type { Action, AppState } from '../../../../src/state/types';
 import { designArb } from '../arbitraries';
+import { MAX_SWEEP } from '../../../../src/core/budgets';
 
 const errorOf = (hash: string): string => {
   const result = parseLink(hash);

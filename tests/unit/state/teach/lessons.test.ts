@@ -1,6 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { initialLessons, MAX_ITERATION_LEVEL, MAX_PINS, PIN_TONES, pinTone, reduceLessons, type LessonsAction, type OverlaySeries } from '../../../../src/state/teach/lessons';
+import { initialLessons, PIN_TONES, pinTone, reduceLessons, type LessonsAction, type OverlaySeries } from '../../../../src/state/teach/lessons';
+import { MAX_ITERATION_LEVEL, MAX_PINS } from '../../../../src/core/budgets';
 
 const pinOf = (label: string): OverlaySeries => ({
   scheme: { family: 'bspline', N: 2, M: 2 }, style: 'dashed', weight: 'normal', label,
