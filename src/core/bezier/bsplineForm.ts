@@ -4,7 +4,7 @@ import { checkBoolean, checkPointArray } from '../internal/limits';
 import { bsplineDegree } from '../masks/bspline';
 import { interpolationMask } from '../openCurveEPI';
 import { checkMask } from '../support';
-import type { Mask, Points } from '../types';
+import type { CheckedMask, Mask, Points } from '../types';
 
 /** A curve written as a B-spline: Σ Q_k N_(k,degree)(t) over `domain`, on the knot vector `knots`. */
 export interface BSplineForm {
@@ -29,7 +29,11 @@ export interface BSplineOptions {
  * [0, n − N] (openCurveEPI). null for any other mask and for the box (N = 0), whose curve is not continuous.
  */
 export function curveToBSpline(points: Points, mask: Mask, options: BSplineOptions): BSplineForm | null {
-  checkMask(mask);
+  return bsplineFormOf(points, checkMask(mask), options);
+}
+
+/** curveToBSpline for a mask already checked: curveToBezier checks once and comes in here. */
+export function bsplineFormOf(points: Points, mask: CheckedMask, options: BSplineOptions): BSplineForm | null {
   checkBoolean(options.closed, 'options.closed');
   const { closed } = options;
   const ends = closed ? 'free' : options.ends ?? 'free';

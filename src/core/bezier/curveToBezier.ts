@@ -3,8 +3,8 @@ import { MAX_BEZIER_CHECK_POINTS } from '../budgets';
 import { checkBoolean, checkFinite } from '../internal/limits';
 import { maskInfo } from '../maskInfo';
 import { checkMask } from '../support';
-import type { Mask, Points } from '../types';
-import { curveToBSpline, splineToCubics } from './bsplineForm';
+import type { CheckedMask, Mask, Points } from '../types';
+import { bsplineFormOf, splineToCubics } from './bsplineForm';
 import { bisect, fitPath, perSpanPieces, type Piece } from './fitPath';
 import { pieceError } from './pathError';
 import { cubicPoint } from './cubic';
@@ -46,12 +46,12 @@ const REPAIR_ROUNDS = 4;
  * give, and maxError measured against exact points at most a quarter of the tolerance apart. Throws a RangeError
  * naming what is wrong: the points, the options, a scheme without a continuous limit, a tolerance too small to check.
  */
-export function curveToBezier(points: Points, mask: Mask, options: BezierOptions): BezierPath {
-  checkMask(mask);
+export function curveToBezier(points: Points, given: Mask, options: BezierOptions): BezierPath {
+  const mask = checkMask(given);
   checkBoolean(options.closed, 'options.closed');
   const { closed, tolerance } = options;
   const ends = closed ? 'free' : options.ends ?? 'free';
-  const spline = curveToBSpline(points, mask, { closed, ends });
+  const spline = bsplineFormOf(points, mask, { closed, ends });
   if (spline !== null && spline.degree <= 3) {
     const segments = splineToCubics(spline);
     const density = densityAtLeast(mask.dilation, 16);
@@ -128,13 +128,13 @@ function densityAtLeast(M: number, least: number): { level: number; value: numbe
   return { level, value: M ** level };
 }
 
-function sampled(points: Points, mask: Mask, options: { closed: boolean; ends: Ends }, level: number): SampledCurve {
+function sampled(points: Points, mask: CheckedMask, options: { closed: boolean; ends: Ends }, level: number): SampledCurve {
   const xy = curvePoints(points, mask, level, options);
   return { xy, count: xy.length / 2, closed: options.closed };
 }
 
 /** The first level from `from` whose exact points lie at most `spacing` apart, and those points. */
-function levelFor(points: Points, mask: Mask, options: { closed: boolean; ends: Ends }, spacing: number, from: number, asked: number): { level: number; curve: SampledCurve } {
+function levelFor(points: Points, mask: CheckedMask, options: { closed: boolean; ends: Ends }, spacing: number, from: number, asked: number): { level: number; curve: SampledCurve } {
   let level = from;
   for (let tries = 0; ; tries++) {
     const curve = sampled(points, mask, options, level);
