@@ -172,3 +172,13 @@ export const MAX_GLIDE = 240;
 export const MAX_RECORDING_MS = 60_000;
 /** Worker failures in a row after which it is not started again; from the third, each restart waits twice as long. */
 export const MAX_RESTARTS = 5;
+/** A video recorder that has not started by then will not: the recording fails rather than waiting for ever. */
+export const MAX_RECORDER_START_MS = 15_000;
+/** GIF frames are at most this wide: a slide shows them small, and the file stays a few megabytes. */
+export const MAX_GIF_WIDTH = 640;
+
+// Caches: a slider dragged back and forth comes back to the same few values (its steps are fixed).
+/** Masks makeMask keeps. */
+export const MAX_CACHED_MASKS = 64;
+/** Mask analyses the scheme cache keeps apart from φ, which is large: the analysis is what a new value of h costs most. */
+export const MAX_CACHED_MASK_INFOS = 64;

@@ -1,11 +1,10 @@
 import type { Mask } from './types';
+import { MAX_CACHED_MASKS } from './budgets';
 
-/** Masks kept: a slider dragged back and forth comes back to the same few values (its steps are fixed). */
-const CAPACITY = 64;
 const masks = new Map<string, Mask>();
 
 /**
- * The mask named by `key`, built by `build` the first time and then kept (the CAPACITY most recently used), so
+ * The mask named by `key`, built by `build` the first time and then kept (the MAX_CACHED_MASKS most recently used), so
  * that a frame, its planner and the views that ask for the same scheme share one mask. `key` must name every
  * parameter the mask depends on (the scheme registry's canonical key does); the mask is shared, so callers must
  * not write into it. A `build` that throws caches nothing.
@@ -18,6 +17,6 @@ export function makeMask(key: string, build: () => Mask): Mask {
     masks.delete(key);
   }
   masks.set(key, mask);
-  if (masks.size > CAPACITY) masks.delete(masks.keys().next().value!);
+  if (masks.size > MAX_CACHED_MASKS) masks.delete(masks.keys().next().value!);
   return mask;
 }

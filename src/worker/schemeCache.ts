@@ -3,6 +3,7 @@ import { cascadeIterate, limitExists, maskInfo, refinableValues, type MaskInfo }
 import type { BufferPool } from './bufferPool';
 import type { SchemeSamples } from './curveFrame';
 import { checkBudget, checkLevel, phiValueCount } from './requestGuard';
+import { MAX_CACHED_MASK_INFOS } from '../core/budgets';
 
 /** What a frame needs that depends only on the scheme and the φ level, not on the control points. */
 export interface SchemeData extends SchemeSamples {
@@ -35,14 +36,7 @@ export function computeSchemeData(scheme: Scheme, phiLevel: number, pool?: Buffe
 }
 
 /**
- * Mask analyses kept apart from φ, which is large: a slider dragged back and forth comes back to the same
- * values (its steps are fixed), and the analysis (the difference schemes' joint spectral radii) is what a
- * new value of h costs most.
- */
-const INFO_CAPACITY = 64;
-
-/**
- * A cache holding the `capacity` most recently used schemes, and the analyses of the INFO_CAPACITY most recent
+ * A cache holding the `capacity` most recently used schemes, and the analyses of the MAX_CACHED_MASK_INFOS most recent
  * ones; failures are not cached. φ lives in `pool`'s memory.
  */
 export function createSchemeCache(capacity = 8, pool?: BufferPool): SchemeCache {
@@ -59,7 +53,7 @@ export function createSchemeCache(capacity = 8, pool?: BufferPool): SchemeCache 
         data = computeSchemeData(scheme, phiLevel, pool, infos.get(name));
         infos.delete(name);
         infos.set(name, data.info);
-        if (infos.size > INFO_CAPACITY) infos.delete(infos.keys().next().value!);
+        if (infos.size > MAX_CACHED_MASK_INFOS) infos.delete(infos.keys().next().value!);
         if (entries.size >= capacity) {
           const oldest = entries.keys().next().value!;
           const { phi } = entries.get(oldest)!;

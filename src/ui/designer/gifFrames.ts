@@ -1,8 +1,6 @@
 import { t } from '../../i18n/catalog';
 import { GIFEncoder, applyPalette, quantize } from 'gifenc';
-
-/** GIF frames are at most this wide: a slide shows them small, and the file stays a few megabytes. */
-export const GIF_MAX_WIDTH = 640;
+import { MAX_GIF_WIDTH } from '../../core/budgets';
 
 export interface GifFrames {
   /** Adds the canvas as it is now, `since` ms after the last frame (which is shown that long; GIF counts in hundredths). */
@@ -16,7 +14,7 @@ export interface GifFrames {
 
 /** An animated GIF made of canvas snapshots, each with its own 256-colour palette (gifenc). */
 export function gifFrames(doc: Document, width: number, height: number): GifFrames {
-  const scale = Math.min(1, GIF_MAX_WIDTH / width);
+  const scale = Math.min(1, MAX_GIF_WIDTH / width);
   const canvas = doc.createElement('canvas');
   canvas.width = Math.max(1, Math.round(width * scale));
   canvas.height = Math.max(1, Math.round(height * scale));

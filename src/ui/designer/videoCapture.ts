@@ -6,14 +6,13 @@ import { gifFrames, type GifFrames } from './gifFrames';
 import { RECORDING_TYPES, type RecordingWindow } from './recordingSupport';
 import { videoLayout } from './videoLayout';
 import { webmMediaLength } from './webmSpan';
+import { MAX_RECORDER_START_MS } from '../../core/budgets';
 
 /** Frames per second of the recording: smooth for a level or an h that changes a few times a second. */
 export const FPS = 12;
 /** A slide-sized frame: 1280 pixels wide (more when the views are wider on screen). */
 const TARGET_WIDTH = 1280;
 const TITLE_HEIGHT = 44;
-/** A recorder that has not started by then will not: the recording fails rather than waiting for ever. */
-const START_TIMEOUT_MS = 15_000;
 
 export type VideoFormat = 'webm' | 'gif' | 'both';
 
@@ -129,7 +128,7 @@ export async function startCapture(editor: SVGSVGElement, charts: readonly SVGSV
     });
     let late: ReturnType<typeof setTimeout> | undefined;
     const begun = new Promise<void>((resolve, reject) => {
-      late = setTimeout(() => reject(new Error(t('video.recorderLate', { seconds: START_TIMEOUT_MS / 1000 }))), START_TIMEOUT_MS);
+      late = setTimeout(() => reject(new Error(t('video.recorderLate', { seconds: MAX_RECORDER_START_MS / 1000 }))), MAX_RECORDER_START_MS);
       active.addEventListener('start', () => resolve(), { once: true });
       active.addEventListener('error', () => reject(new Error(t('video.recorderError'))), { once: true });
     });
