@@ -1,5 +1,5 @@
 import { aboveGpp4Bound, gppMask, message, verdictOf } from '../core/index';
-import { t } from '../i18n/catalog';
+import { num as localNum, t } from '../i18n/catalog';
 import { formatNumber } from '../text/number';
 import { binomial, mi, mn, mo, num, offset, row, sub } from './mathTree';
 import { eq, two } from './formulaParts';
@@ -83,6 +83,9 @@ const gpp4Instance = (m: number, h: number, l: number) => [
   row(mo('+'), row(mo('('), two(num(4 + h - m)), mo('−'), two(num(l + 2)), mo(')')), binomial(mn(String(m - 3)), offset('i', -2)), mo(']')),
 ];
 
+/** A number with every digit it has, as the page's language writes it. */
+const num12 = (value: number): string => localNum(value, 12);
+
 /** Changing m or l moves the bound on h: h is brought back into range, and the user told. */
 function adjust(s: GppScheme, changed: string): Adjusted<GppScheme> {
   if (changed === 'h') return { scheme: s };
@@ -90,7 +93,7 @@ function adjust(s: GppScheme, changed: string): Adjusted<GppScheme> {
   if (s.h > spec.above! && s.h <= spec.max) return { scheme: s };
   const h = s.h > spec.max ? spec.max : gppMinimumH(s.m, s.l);
   const bound = s.l === undefined ? 'm − 1' : 'm − 2 + log2(1 + 2^(l−1))';
-  const info = s.h > spec.max ? `h lowered to ${h}, the top of its range for m = ${s.m}` : `h raised to ${h} to stay above ${bound} = ${Number(spec.above!.toPrecision(6))}`;
+  const info = s.h > spec.max ? t('errors.gpp.lowered', { h: num12(h), m: s.m }) : t('errors.gpp.raised', { h: num12(h), bound, value: num12(Number(spec.above!.toPrecision(6))) });
   return { scheme: { ...s, h }, info };
 }
 

@@ -6,6 +6,7 @@ import { parseUntrustedJson } from './safeJson';
 import { issueText, PARSE_CONFIG } from './messages';
 import { endsSchema, levelSchema, pointsSchema, schemeSchema } from './schemas';
 import type { Design } from './types';
+import { say, t, type NamedMessage } from '../i18n/catalog';
 
 /*
  * The file format "ripplet/1": the design (scheme, closed, ends, controlPoints, level) and, as outputs
@@ -27,6 +28,8 @@ export interface ComputedOutputs {
   readonly level: number;
   /** Why interpolated ends fell back to free ends, when they did. */
   readonly endsFallback?: string;
+  /** The same, as a message said in the page's language. */
+  readonly endsFallbackMessage?: NamedMessage;
 }
 
 const number = (x: number): string => (Number.isFinite(x) ? JSON.stringify(x) : 'null');
@@ -71,7 +74,7 @@ function outputFields(computed: ComputedOutputs, indent: string): { readonly mas
 export function exportJson(design: Design, computed: ComputedOutputs, compared: ComputedOutputs | null = null): string {
   const outputs = outputFields(computed, '');
   const fellBack = design.ends === 'interpolate' && !design.closed && computed.endsFallback !== undefined;
-  const note = fellBack ? [['note', JSON.stringify(`Interpolated ends were asked for but are not available for this design (${computed.endsFallback}); the curve was drawn, and is written here, with free ends.`)] as [string, string]] : [];
+  const note = fellBack ? [['note', JSON.stringify(t('errors.json.endsNote', { why: computed.endsFallbackMessage === undefined ? computed.endsFallback ?? '' : say(computed.endsFallbackMessage) }))] as [string, string]] : [];
   const fields: [string, string][] = [
     ['format', JSON.stringify(FORMAT)],
     ['scheme', schemeText(design.scheme)],
@@ -147,10 +150,10 @@ export function importJson(text: string): DesignResult {
   const parsed = parseUntrustedJson(text, MAX_JSON_LENGTH, 'the file');
   if (!parsed.ok) return parsed;
   const value = parsed.value;
-  if (typeof value !== 'object' || value === null || Array.isArray(value)) return { ok: false, error: 'the file must hold a JSON object' };
+  if (typeof value !== 'object' || value === null || Array.isArray(value)) return { ok: false, error: t('errors.json.notObject') };
   const format: unknown = (value as Record<string, unknown>).format;
-  if (format === undefined) return { ok: false, error: `format is missing (expected '${FORMAT}')` };
-  if (format !== FORMAT) return { ok: false, error: `format must be '${FORMAT}', got '${String(format).slice(0, 40)}'` };
+  if (format === undefined) return { ok: false, error: t('errors.json.formatMissing', { format: FORMAT }) };
+  if (format !== FORMAT) return { ok: false, error: t('errors.json.formatWrong', { format: FORMAT, got: String(format).slice(0, 40) }) };
   const file = v.safeParse(fileSchema, value, PARSE_CONFIG);
   if (!file.success) return { ok: false, error: issueText(file.issues) };
   const { scheme, closed, ends, controlPoints, level, compare } = file.output;

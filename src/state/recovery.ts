@@ -1,5 +1,6 @@
 import type { Result } from './result';
 import { keysWithPrefix, readItem, removeItem, writeItem, type KeyValueStorage } from './storage';
+import { t } from '../i18n/catalog';
 
 /*
  * Damaged stored values are never overwritten and never block the rest: each is set aside, exactly as it was
@@ -48,7 +49,7 @@ function entryOf(key: string, raw: string): DamagedEntry {
   } catch {
     name = what;
   }
-  return { key, what: name || 'a stored value', at: Number(time) || 0, raw };
+  return { key, what: name || t('errors.recovery.storedValue'), at: Number(time) || 0, raw };
 }
 
 /** Every value set aside, oldest first. */
@@ -65,6 +66,6 @@ export function listDamaged(storage: KeyValueStorage | null): Result<{ readonly 
 
 /** Deletes a value set aside. */
 export function deleteDamaged(storage: KeyValueStorage | null, key: string): Result {
-  if (!key.startsWith(RECOVERY_PREFIX)) return { ok: false, error: `'${key}' is not a damaged entry` };
+  if (!key.startsWith(RECOVERY_PREFIX)) return { ok: false, error: t('errors.recovery.notDamaged', { key }) };
   return removeItem(storage, key);
 }

@@ -6,6 +6,7 @@ import type { DesignResult, Failure, Result } from './result';
 import { parseUntrustedJson } from './safeJson';
 import { readItem, writeItem, type KeyValueStorage } from './storage';
 import type { Design } from './types';
+import { t } from '../i18n/catalog';
 
 // The user's named designs, stored together as {format: 'ripplet/1', designs: [{name, design}, …]}.
 // A list, not an object keyed by name, so that no name can collide with an object's own properties.
@@ -50,8 +51,8 @@ export function cleanName(name: string): string {
 
 function nameError(name: string): string | null {
   const trimmed = cleanName(name);
-  if (trimmed === '') return 'a design name must not be empty';
-  if (trimmed.length > MAX_NAME_LENGTH) return `a design name must be at most ${MAX_NAME_LENGTH} characters, got ${trimmed.length}`;
+  if (trimmed === '') return t('errors.saved.emptyName');
+  if (trimmed.length > MAX_NAME_LENGTH) return t('errors.saved.longName', { max: MAX_NAME_LENGTH, length: trimmed.length });
   return null;
 }
 
@@ -60,10 +61,10 @@ function readEntry(item: unknown, taken: ReadonlySet<string>): { readonly ok: tr
   const parsed = v.safeParse(entrySchema, item, PARSE_CONFIG);
   if (!parsed.success) return { ok: false, error: issueText(parsed.issues) };
   const name = parsed.output.name.replace(BIDI_CONTROLS, '');
-  const error = nameError(name) ?? (name !== name.trim() ? 'the name has spaces at its ends' : taken.has(name) ? 'another entry has the same name' : null);
+  const error = nameError(name) ?? (name !== name.trim() ? t('errors.saved.spacedName') : taken.has(name) ? t('errors.saved.sameName') : null);
   if (error !== null) return { ok: false, error, name };
   const design = validateDesign(parsed.output.design);
-  return design.ok ? { ok: true, entry: { name, design: design.design } } : { ok: false, error: `design: ${design.error}`, name };
+  return design.ok ? { ok: true, entry: { name, design: design.design } } : { ok: false, error: t('errors.saved.design', { error: design.error }), name };
 }
 
 function writeEntries(storage: KeyValueStorage | null, entries: readonly Entry[], carried: readonly unknown[] = []): Result {
@@ -78,10 +79,10 @@ function readEntries(storage: KeyValueStorage | null, now = Date.now()): Result<
   const parsed = parseUntrustedJson(read.text, MAX_STORED_LENGTH, 'the saved designs');
   const list = parsed.ok ? v.safeParse(listSchema, parsed.value, PARSE_CONFIG) : null;
   if (list === null || !list.success) {
-    const why = parsed.ok ? `the saved designs are damaged (${list === null ? '' : issueText(list.issues)})` : parsed.error;
+    const why = parsed.ok ? t('errors.saved.listDamaged', { why: list === null ? '' : issueText(list.issues) }) : parsed.error;
     const moved = moveAside(storage, DESIGNS_KEY, { what: 'the saved designs', raw: read.text, at: now });
-    if (!moved.ok) return { ok: false, error: `${clause(why)}, and could not be set aside (${clause(moved.error)}); they were left as they are` };
-    return { ok: true, entries: [], carried: [], setAside: [`${clause(why)}; the list was set aside under Damaged and a new one started`] };
+    if (!moved.ok) return { ok: false, error: t('errors.saved.notSetAside', { why: clause(why), error: clause(moved.error) }) };
+    return { ok: true, entries: [], carried: [], setAside: [t('errors.saved.listSetAside', { why: clause(why) })] };
   }
   const entries: Entry[] = [];
   const carried: unknown[] = [];
@@ -93,8 +94,10 @@ function readEntries(storage: KeyValueStorage | null, now = Date.now()): Result<
       return;
     }
     const what = entry.name === undefined ? `saved design ${index + 1}` : `the saved design '${entry.name.slice(0, MAX_NAME_LENGTH)}'`;
+    // `what` names the entry in the storage key, in English whatever the page's language; `shown` is the notice's.
+    const shown = entry.name === undefined ? t('errors.saved.entryNumber', { index: String(index + 1) }) : t('errors.saved.entryNamed', { name: entry.name.slice(0, MAX_NAME_LENGTH) });
     const kept = setAside(storage, what, JSON.stringify(item), now);
-    if (kept.ok) setAsideNotes.push(`${what} is damaged (${clause(entry.error)}); it was set aside under Damaged`);
+    if (kept.ok) setAsideNotes.push(t('errors.saved.entrySetAside', { what: shown, error: clause(entry.error) }));
     else carried.push(item);
   });
   // If this write fails, the entries set aside are still in the list too; the next write leaves them out.
@@ -128,7 +131,7 @@ export function saveDesign(storage: KeyValueStorage | null, name: string, design
   if (!read.ok) return read;
   const { key } = read;
   const exists = read.entries.some((entry) => entry.name === key);
-  if (!exists && read.entries.length + read.carried.length >= MAX_SAVED) return { ok: false, error: `at most ${MAX_SAVED} designs can be saved; delete one first` };
+  if (!exists && read.entries.length + read.carried.length >= MAX_SAVED) return { ok: false, error: t('errors.saved.full', { max: MAX_SAVED }) };
   const entry = { name: key, design };
   return writeEntries(storage, exists ? read.entries.map((e) => (e.name === key ? entry : e)) : [...read.entries, entry], read.carried);
 }
@@ -138,9 +141,9 @@ export function renameDesign(storage: KeyValueStorage | null, oldName: string, n
   const read = entriesFor(storage, newName);
   if (!read.ok) return read;
   const { key } = read;
-  if (!read.entries.some((entry) => entry.name === oldName)) return { ok: false, error: `there is no saved design named '${oldName}'` };
+  if (!read.entries.some((entry) => entry.name === oldName)) return { ok: false, error: t('errors.saved.missing', { name: oldName }) };
   if (key === oldName) return { ok: true };
-  if (read.entries.some((entry) => entry.name === key)) return { ok: false, error: `a design named '${key}' already exists` };
+  if (read.entries.some((entry) => entry.name === key)) return { ok: false, error: t('errors.saved.exists', { name: key }) };
   return writeEntries(storage, read.entries.map((entry) => (entry.name === oldName ? { name: key, design: entry.design } : entry)), read.carried);
 }
 
@@ -148,7 +151,7 @@ export function renameDesign(storage: KeyValueStorage | null, oldName: string, n
 export function deleteDesign(storage: KeyValueStorage | null, name: string): Result {
   const read = readEntries(storage);
   if (!read.ok) return read;
-  if (!read.entries.some((entry) => entry.name === name)) return { ok: false, error: `there is no saved design named '${name}'` };
+  if (!read.entries.some((entry) => entry.name === name)) return { ok: false, error: t('errors.saved.missing', { name }) };
   return writeEntries(storage, read.entries.filter((entry) => entry.name !== name), read.carried);
 }
 
@@ -157,7 +160,7 @@ export function openDesign(storage: KeyValueStorage | null, name: string): Desig
   const read = readEntries(storage);
   if (!read.ok) return read;
   const entry = read.entries.find((e) => e.name === name);
-  return entry === undefined ? { ok: false, error: `there is no saved design named '${name}'` } : { ok: true, design: entry.design };
+  return entry === undefined ? { ok: false, error: t('errors.saved.missing', { name }) } : { ok: true, design: entry.design };
 }
 
 /** Saves a copy under `base`, or `base 2`, `base 3`, … unless an equal design is already saved under one of them. */
@@ -174,7 +177,7 @@ export function keepCopy(storage: KeyValueStorage | null, base: string, design: 
     }
     if (designsEqual(existing, design)) return { ok: true, name };
   }
-  return { ok: false, error: `at most ${MAX_SAVED} designs can be saved; delete one first` };
+  return { ok: false, error: t('errors.saved.full', { max: MAX_SAVED }) };
 }
 
 /** Whether an equal design is saved under any name. */

@@ -2,6 +2,8 @@ import { type Scheme } from '../schemes/index';
 import { curveLayout, curvePoints, levelsValueCount, subdivideLevels, type Ends, type Mask, type Samples } from '../core/index';
 import { createBufferPool, type BufferPool } from './bufferPool';
 import { checkBudget, checkLevel } from './requestGuard';
+import { endsFallbackMessage } from './endsFallback';
+import type { NamedMessage } from '../i18n/catalog';
 
 /** A limit curve with what is drawn beside it, for one scheme: a frame of the app and an item of a sweep alike. */
 export interface CurveFrame {
@@ -21,6 +23,10 @@ export interface CurveFrame {
   readonly warning?: string;
   /** Set when interpolated ends were asked for and could not be had: why. The curve then has free ends. */
   readonly endsFallback?: string;
+  /** The same reason, as a message said in the page's language by the main thread. */
+  readonly endsFallbackMessage?: NamedMessage;
+  /** The warning as a message, said in the page's language by the main thread (warning is its English). */
+  readonly warningMessage?: NamedMessage;
 }
 
 /** What a curve is asked for: the polygon, its kind, and the levels wanted. */
@@ -68,7 +74,18 @@ export function computeCurveFrame(request: CurveRequest, scheme: SchemeSamples, 
     phiLevel: scheme.phiLevel,
     levels,
     level,
-    ...(endsFallback === undefined ? {} : { endsFallback, warning: `Interpolated ends are not available here (${endsFallback}); drawing free ends.` }),
+    ...(endsFallback === undefined ? {} : fallbackFields(endsFallback)),
+  };
+}
+
+/** The fallback's reason and its warning, in English and as messages. */
+function fallbackFields(endsFallback: string): Pick<CurveFrame, 'endsFallback' | 'endsFallbackMessage' | 'warning' | 'warningMessage'> {
+  const why = endsFallbackMessage(endsFallback);
+  return {
+    endsFallback,
+    endsFallbackMessage: why,
+    warning: `Interpolated ends are not available here (${endsFallback}); drawing free ends.`,
+    warningMessage: { key: 'errors.ends.fallback', params: { why } },
   };
 }
 

@@ -1,5 +1,5 @@
 import { type Scheme } from '../schemes/index';
-import type { MaskInfo, MessageRef } from '../core/index';
+import type { MaskInfo } from '../core/index';
 import type { CurveFrame, CurveRequest } from './curveFrame';
 
 /**
@@ -47,8 +47,6 @@ export interface FrameResult extends CurveFrame {
   readonly computeMs: number;
   /** The part of computeMs spent on the scheme's mask, properties and φ: 0 when they were cached. */
   readonly schemeMs: number;
-  /** The warning as a message of the core's, said in the page's language by the main thread (warning is its English). */
-  readonly warningMessage?: MessageRef;
 }
 
 export interface ErrorResult {

@@ -24,6 +24,7 @@ import teach from './teach';
 import verdict from './verdict';
 import reasons from './reasons';
 import validation from './validation';
+import errors from './errors';
 import type late from '../late';
 
 /**
@@ -58,6 +59,7 @@ export const en = {
   ...verdict,
   ...reasons,
   ...validation,
+  ...errors,
 };
 
 export type MessageKey = keyof typeof en | keyof typeof late;

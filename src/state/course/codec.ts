@@ -3,6 +3,7 @@ import { clause } from '../messages';
 import type { Result } from '../result';
 import type { Lesson } from './lesson';
 import { validateLesson } from './schema';
+import { t } from '../../i18n/catalog';
 
 /**
  * A whole lesson in a link, with no server: its JSON, compressed with CompressionStream('deflate-raw'), in base64url
@@ -78,23 +79,23 @@ export async function packLesson(lesson: Lesson): Promise<string> {
 
 /** The lesson a packed text holds, or what is wrong with it, in the words a damaged link deserves. */
 export async function unpackLesson(text: string): Promise<Result<{ readonly lesson: Lesson }>> {
-  if (text.length > MAX_LESSON_LINK) return { ok: false, error: `the packed lesson is ${text.length} characters long; at most ${MAX_LESSON_LINK}` };
+  if (text.length > MAX_LESSON_LINK) return { ok: false, error: t('errors.lesson.tooLong', { length: text.length, max: MAX_LESSON_LINK }) };
   const bytes = fromBase64Url(text);
-  if (bytes === null) return { ok: false, error: 'the packed lesson is not base64url (a damaged or truncated link?)' };
+  if (bytes === null) return { ok: false, error: t('errors.lesson.notBase64') };
   let json: string;
   try {
     const inflated = await inflate(bytes, MAX_LESSON_UNPACKED_BYTES);
-    if (inflated === null) return { ok: false, error: `the packed lesson unpacks to more than ${MAX_LESSON_UNPACKED_BYTES} bytes` };
+    if (inflated === null) return { ok: false, error: t('errors.lesson.tooBig', { max: MAX_LESSON_UNPACKED_BYTES }) };
     json = new TextDecoder('utf-8', { fatal: true }).decode(inflated);
   } catch {
-    return { ok: false, error: 'the packed lesson does not decompress (a damaged or truncated link?)' };
+    return { ok: false, error: t('errors.lesson.noInflate') };
   }
   let value: unknown;
   try {
     value = JSON.parse(json);
   } catch {
-    return { ok: false, error: 'the packed lesson is not JSON (a damaged link?)' };
+    return { ok: false, error: t('errors.lesson.notJson') };
   }
   const lesson = validateLesson(value);
-  return lesson.ok ? lesson : { ok: false, error: `the lesson in it is not valid: ${clause(lesson.error)}` };
+  return lesson.ok ? lesson : { ok: false, error: t('errors.lesson.invalid', { error: clause(lesson.error) }) };
 }

@@ -1,12 +1,13 @@
 import { MAX_COORDINATE, MAX_POINTS } from '../../core/budgets';
 import { parseNumberText } from '../numberText';
 import type { Failure } from '../result';
+import { t } from '../../i18n/catalog';
 import type { Point } from '../types';
 
 /** Points read from text, or why they could not be (naming the line). */
 export type PointsResult = { readonly ok: true; readonly points: readonly Point[] } | Failure;
 
-const NOT_A_PAIR = 'write one point per line as x,y or x<Tab>y';
+const notAPair = (): string => t('errors.csv.notAPair');
 
 /**
  * The fields of one line. A tab separates first, as a spreadsheet copies cells; then a comma, a semicolon or
@@ -31,7 +32,7 @@ function quote(text: string): string {
 }
 
 function lineError(line: number, text: string): Failure {
-  return { ok: false, error: `Line ${line}: ${text}. Nothing was changed.` };
+  return { ok: false, error: t('errors.csv.line', { line: String(line), text }) };
 }
 
 /** A first line such as "x,y" or "X<Tab>Y" names the columns. */
@@ -55,20 +56,20 @@ export function parsePointsCsv(text: string): PointsResult {
     }
     first = false;
     const { values, decimalComma } = fields(line);
-    if (values.length !== 2) return lineError(i + 1, `${quote(line.trim())} has ${values.length === 1 ? 'one value' : `${values.length} values`}; ${NOT_A_PAIR}`);
+    if (values.length !== 2) return lineError(i + 1, t('errors.csv.values', { count: values.length, quoted: quote(line.trim()), hint: notAPair() }));
     const xy: number[] = [];
     for (const [k, field] of values.entries()) {
       const name = k === 0 ? 'x' : 'y';
       const value = coordinate(field, decimalComma);
-      if (value === undefined) return lineError(i + 1, `${name} = ${quote(field)} is not a number; ${NOT_A_PAIR}`);
-      if (!Number.isFinite(value)) return lineError(i + 1, `${name} must be a finite number, got ${field}`);
-      if (Math.abs(value) > MAX_COORDINATE) return lineError(i + 1, `|${name}| must be at most 1e6, got ${field}`);
+      if (value === undefined) return lineError(i + 1, t('errors.csv.notANumber', { name, quoted: quote(field), hint: notAPair() }));
+      if (!Number.isFinite(value)) return lineError(i + 1, t('errors.csv.notFinite', { name, field }));
+      if (Math.abs(value) > MAX_COORDINATE) return lineError(i + 1, t('errors.csv.tooLarge', { name, field }));
       xy.push(value + 0);
     }
-    if (points.length === MAX_POINTS) return lineError(i + 1, `a design can have at most ${MAX_POINTS} points`);
+    if (points.length === MAX_POINTS) return lineError(i + 1, t('errors.csv.tooMany', { max: MAX_POINTS }));
     points.push([xy[0]!, xy[1]!]);
   }
-  if (points.length === 0) return { ok: false, error: `No points were found: ${NOT_A_PAIR}. Nothing was changed.` };
+  if (points.length === 0) return { ok: false, error: t('errors.csv.none', { hint: notAPair() }) };
   return { ok: true, points };
 }
 

@@ -11,6 +11,14 @@ import { createAnalysisJob } from './analysisJob';
 import { labelledInput, messageLine, toggledSection } from './functionModeFields';
 import { setFlag } from '../draw/domWrites';
 import { t } from '../../i18n/catalog';
+import { propositionAReason } from '../format/propositionA';
+import { tpReasonText } from '../format/reasons';
+
+/** Why the drawn mask's φ is totally positive, in the page's language, when its frame has come. */
+const tpReason = (state: AppState): string | undefined => {
+  const info = state.frame.result?.info;
+  return info === undefined ? undefined : tpReasonText(info.totalPositivity);
+};
 
 
 /** Rounding-sized errors pass: the basis is computed exactly up to floating point. */
@@ -87,7 +95,7 @@ export function createBBasisView(container: HTMLElement, context: TeachContext):
       item(
         t('teach.bbasis.propositionA', { verdict: t(`teach.bbasis.verdict.${propositionA.verdict}`) }) +
           (worst && !propositionA.holds ? `; inf b${subscript(worst.i)}/b${subscript(worst.j)} ${propositionA.verdict === 'fails' ? '=' : '≤'} ${formatNumber(worst.inf)}.` : '.') +
-          ` ${propositionA.reason.replace(/b(\d+)/g, (_, k: string) => `b${subscript(Number(k))}`)}`,
+          ` ${propositionAReason(propositionA, tpReason(state))}`,
       ),
     );
   }
