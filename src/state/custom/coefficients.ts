@@ -1,5 +1,6 @@
 import { checkExpression, customMask, MAX_CUSTOM_LENGTH, type Result } from '../../core/index';
 import { formatNumber, parseNumberText } from '../numberText';
+import { maskRefusalText } from './maskRefusal';
 
 /** The coefficients read from text, or why they cannot be. */
 export type CoefficientsRead = Result<{ readonly value: number[] }>;
@@ -45,7 +46,7 @@ export function customMaskError(a: readonly number[], M: number): string | null 
     customMask(a, M);
     return null;
   } catch (error) {
-    if (error instanceof RangeError) return error.message;
+    if (error instanceof RangeError) return maskRefusalText(error.message);
     throw error;
   }
 }
