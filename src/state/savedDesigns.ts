@@ -52,7 +52,7 @@ export function cleanName(name: string): string {
 function nameError(name: string): string | null {
   const trimmed = cleanName(name);
   if (trimmed === '') return t('errors.saved.emptyName');
-  if (trimmed.length > MAX_NAME_LENGTH) return t('errors.saved.longName', { max: MAX_NAME_LENGTH, length: trimmed.length });
+  if (trimmed.length > MAX_NAME_LENGTH) return t('errors.saved.longName', { max: String(MAX_NAME_LENGTH), length: String(trimmed.length) });
   return null;
 }
 
@@ -131,7 +131,7 @@ export function saveDesign(storage: KeyValueStorage | null, name: string, design
   if (!read.ok) return read;
   const { key } = read;
   const exists = read.entries.some((entry) => entry.name === key);
-  if (!exists && read.entries.length + read.carried.length >= MAX_SAVED) return { ok: false, error: t('errors.saved.full', { max: MAX_SAVED }) };
+  if (!exists && read.entries.length + read.carried.length >= MAX_SAVED) return { ok: false, error: t('errors.saved.full', { max: String(MAX_SAVED) }) };
   const entry = { name: key, design };
   return writeEntries(storage, exists ? read.entries.map((e) => (e.name === key ? entry : e)) : [...read.entries, entry], read.carried);
 }
@@ -177,7 +177,7 @@ export function keepCopy(storage: KeyValueStorage | null, base: string, design: 
     }
     if (designsEqual(existing, design)) return { ok: true, name };
   }
-  return { ok: false, error: t('errors.saved.full', { max: MAX_SAVED }) };
+  return { ok: false, error: t('errors.saved.full', { max: String(MAX_SAVED) }) };
 }
 
 /** Whether an equal design is saved under any name. */

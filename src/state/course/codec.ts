@@ -79,13 +79,13 @@ export async function packLesson(lesson: Lesson): Promise<string> {
 
 /** The lesson a packed text holds, or what is wrong with it, in the words a damaged link deserves. */
 export async function unpackLesson(text: string): Promise<Result<{ readonly lesson: Lesson }>> {
-  if (text.length > MAX_LESSON_LINK) return { ok: false, error: t('errors.lesson.tooLong', { length: text.length, max: MAX_LESSON_LINK }) };
+  if (text.length > MAX_LESSON_LINK) return { ok: false, error: t('errors.lesson.tooLong', { length: String(text.length), max: String(MAX_LESSON_LINK) }) };
   const bytes = fromBase64Url(text);
   if (bytes === null) return { ok: false, error: t('errors.lesson.notBase64') };
   let json: string;
   try {
     const inflated = await inflate(bytes, MAX_LESSON_UNPACKED_BYTES);
-    if (inflated === null) return { ok: false, error: t('errors.lesson.tooBig', { max: MAX_LESSON_UNPACKED_BYTES }) };
+    if (inflated === null) return { ok: false, error: t('errors.lesson.tooBig', { max: String(MAX_LESSON_UNPACKED_BYTES) }) };
     json = new TextDecoder('utf-8', { fatal: true }).decode(inflated);
   } catch {
     return { ok: false, error: t('errors.lesson.noInflate') };

@@ -66,7 +66,7 @@ export function parsePointsCsv(text: string): PointsResult {
       if (Math.abs(value) > MAX_COORDINATE) return lineError(i + 1, t('errors.csv.tooLarge', { name, field }));
       xy.push(value + 0);
     }
-    if (points.length === MAX_POINTS) return lineError(i + 1, t('errors.csv.tooMany', { max: MAX_POINTS }));
+    if (points.length === MAX_POINTS) return lineError(i + 1, t('errors.csv.tooMany', { max: String(MAX_POINTS) }));
     points.push([xy[0]!, xy[1]!]);
   }
   if (points.length === 0) return { ok: false, error: t('errors.csv.none', { hint: notAPair() }) };
