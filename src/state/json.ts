@@ -97,35 +97,35 @@ const output = (name: string) => v.nullable(v.pipe(v.number(`${name} must hold n
 
 const numberList = (name: string) =>
   v.pipe(
-    v.custom<unknown[]>(Array.isArray, `${name} must be a list of numbers`),
-    v.maxLength(MAX_VALUES, (issue) => `${name} has ${issue.received} entries; at most 2^22`),
+    v.custom<unknown[]>(Array.isArray, () => t('errors.schema.numberList', { name })),
+    v.maxLength(MAX_VALUES, (issue) => t('errors.schema.tooManyEntries', { name, count: issue.received })),
     v.array(output(name)),
   );
 
 const pairList = (name: string) =>
   v.pipe(
-    v.custom<unknown[]>(Array.isArray, `${name} must be a list of [x, y] points`),
-    v.maxLength(MAX_VALUES, (issue) => `${name} has ${issue.received} entries; at most 2^22`),
-    v.array(v.pipe(v.custom<unknown[]>(Array.isArray, `${name} must be a list of [x, y] points`), v.length(2, `${name} points must have 2 coordinates`), v.array(output(name)))),
+    v.custom<unknown[]>(Array.isArray, () => t('errors.schema.pointList', { name })),
+    v.maxLength(MAX_VALUES, (issue) => t('errors.schema.tooManyEntries', { name, count: issue.received })),
+    v.array(v.pipe(v.custom<unknown[]>(Array.isArray, () => t('errors.schema.pointList', { name })), v.length(2, () => t('errors.schema.pointCoords', { name })), v.array(output(name)))),
   );
 
-const keyMessage = (what: string) => (issue: v.BaseIssue<unknown>): string => {
+const keyMessage = (what: () => string) => (issue: v.BaseIssue<unknown>): string => {
   const key = issue.path?.[issue.path.length - 1]?.key;
-  if (issue.expected === 'never') return `unknown key '${String(issue.input)}' in ${what}`;
-  if (key !== undefined && issue.input === undefined) return `${String(key)} is missing`;
-  return `${what} must be an object`;
+  if (issue.expected === 'never') return t('errors.schema.unknownKey', { key: String(issue.input), what: what() });
+  if (key !== undefined && issue.input === undefined) return t('errors.schema.missing', { key: String(key) });
+  return t('errors.schema.object', { what: what() });
 };
 
 /** What was computed from a scheme, written for other programs; checked for shape only. */
 const outputEntries = {
   mask: v.optional(numberList('mask')),
-  dilation: v.optional(v.pipe(v.number('dilation must be a number'), v.integer('dilation must be a whole number'), v.minValue(2, 'dilation must be at least 2'))),
-  curveLevel: v.optional(v.pipe(v.number('curveLevel must be a number'), v.integer('curveLevel must be a whole number'), v.minValue(0, 'curveLevel must be at least 0'))),
+  dilation: v.optional(v.pipe(v.number(() => t('errors.schema.number', { name: 'dilation' })), v.integer(() => t('errors.schema.whole', { name: 'dilation' })), v.minValue(2, () => t('errors.schema.atLeast', { name: 'dilation', min: '2' })))),
+  curveLevel: v.optional(v.pipe(v.number(() => t('errors.schema.number', { name: 'curveLevel' })), v.integer(() => t('errors.schema.whole', { name: 'curveLevel' })), v.minValue(0, () => t('errors.schema.atLeast', { name: 'curveLevel', min: '0' })))),
   curve: v.optional(pairList('curve')),
   phi: v.optional(
     v.pipe(
-      v.strictObject({ x: numberList('phi.x'), y: numberList('phi.y') }, keyMessage('phi')),
-      v.check((phi) => phi.x.length === phi.y.length, 'phi.x and phi.y must have the same length'),
+      v.strictObject({ x: numberList('phi.x'), y: numberList('phi.y') }, keyMessage(() => 'phi')),
+      v.check((phi) => phi.x.length === phi.y.length, () => t('errors.schema.sameLength')),
     ),
   ),
 };
@@ -134,15 +134,15 @@ const fileSchema = v.strictObject(
   {
     format: v.literal(FORMAT),
     scheme: schemeSchema,
-    closed: v.boolean('closed must be true or false'),
+    closed: v.boolean(() => t('errors.schema.boolean', { name: 'closed' })),
     ends: endsSchema,
-    note: v.optional(v.pipe(v.string('note must be text'), v.maxLength(2000, 'note must be at most 2000 characters'))),
+    note: v.optional(v.pipe(v.string(() => t('errors.schema.text', { name: 'note' })), v.maxLength(2000, () => t('errors.schema.textMax', { name: 'note', max: '2000' })))),
     controlPoints: pointsSchema('controlPoints'),
     level: levelSchema,
     ...outputEntries,
-    compare: v.optional(v.strictObject({ scheme: schemeSchema, ...outputEntries }, keyMessage('compare'))),
+    compare: v.optional(v.strictObject({ scheme: schemeSchema, ...outputEntries }, keyMessage(() => 'compare'))),
   },
-  keyMessage('the file'),
+  keyMessage(() => t('errors.schema.theFile')),
 );
 
 /** Reads a "ripplet/1" file: the design it holds, or a specific message; nothing is changed unless it is valid. */

@@ -31,14 +31,14 @@ interface Entries {
 }
 
 const listSchema = v.object({
-  format: v.literal(FORMAT, `format must be '${FORMAT}'`),
-  designs: v.array(v.unknown(), 'designs must be a list'),
+  format: v.literal(FORMAT, () => t('errors.schema.format', { format: FORMAT })),
+  designs: v.array(v.unknown(), () => t('errors.schema.list', { name: 'designs' })),
 });
 
-const entrySchema = v.strictObject({ name: v.string('name must be text'), design: v.unknown() }, (issue) => {
-  if (issue.expected === 'never') return `unknown key '${String(issue.input)}' (expected name, design)`;
+const entrySchema = v.strictObject({ name: v.string(() => t('errors.schema.text', { name: 'name' })), design: v.unknown() }, (issue) => {
+  if (issue.expected === 'never') return t('errors.schema.entryUnknownKey', { key: String(issue.input) });
   const key = issue.path?.[issue.path.length - 1]?.key;
-  return key !== undefined && issue.input === undefined ? `${String(key)} is missing` : 'an entry must be {name, design}';
+  return key !== undefined && issue.input === undefined ? t('errors.schema.missing', { key: String(key) }) : t('errors.schema.entryShape');
 });
 
 // Bidirectional controls (embeddings, overrides, isolates, marks) would show a name reversed or reordered.
