@@ -46,7 +46,7 @@ export default {
   'errors.schema.pointList': '{name} deve essere un elenco di punti [x, y]',
   'errors.schema.pointCoords': 'i punti di {name} devono avere 2 coordinate',
   'errors.schema.tooManyEntries': '{name} ha {count} elementi; al massimo 2^22',
-  'errors.schema.unknownKey': 'chiave sconosciuta ‘{key}’ in {what}',
+  'errors.schema.unknownKey': 'chiave sconosciuta ‘{key}’ dentro {what}',
   'errors.schema.missing': 'manca {key}',
   'errors.schema.object': '{what}: deve essere un oggetto',
   'errors.schema.theFile': 'il file',

@@ -34,6 +34,10 @@ describe('the state layer’s errors and notes, with the Italian catalog active'
     expect(importJson('[1, 2]')).toEqual({ ok: false, error: 'il file deve contenere un oggetto JSON' });
     expect(importJson('{}')).toEqual({ ok: false, error: 'manca format (atteso ‘ripplet/1’)' });
     expect(importJson('{"format": "svg"}')).toEqual({ ok: false, error: 'format deve essere ‘ripplet/1’, trovato ‘svg’' });
+    const file = (extra: string) => `{"format": "ripplet/1", "scheme": {"family": "bspline", "N": 2, "M": 2}, "closed": false, "ends": "free", "controlPoints": [[0, 0], [1, 0], [1, 1]], "level": 3${extra}}`;
+    expect(importJson(file(', "closed2": 1'))).toEqual({ ok: false, error: 'closed2: chiave sconosciuta ‘closed2’ dentro il file' });
+    expect(importJson(file(', "note": 5'))).toEqual({ ok: false, error: 'note deve essere un testo' });
+    expect(importJson(file(', "dilation": 1'))).toEqual({ ok: false, error: 'dilation deve essere almeno 2' });
   });
 
   it('writes the note on fallen-back ends in Italian, with its reason said there too', () => {
