@@ -1,6 +1,7 @@
 import { checkExpression, customMask, type Result } from '../../core/index';
 import { formatNumber, parseNumberText } from '../numberText';
 import { MAX_COEFFICIENTS_TEXT, MAX_CUSTOM_LENGTH } from '../../core/budgets';
+import { maskRefusalText } from './maskRefusal';
 
 /** The coefficients read from text, or why they cannot be. */
 export type CoefficientsRead = Result<{ readonly value: number[] }>;
@@ -44,7 +45,7 @@ export function customMaskError(a: readonly number[], M: number): string | null 
     customMask(a, M);
     return null;
   } catch (error) {
-    if (error instanceof RangeError) return error.message;
+    if (error instanceof RangeError) return maskRefusalText(error.message);
     throw error;
   }
 }
