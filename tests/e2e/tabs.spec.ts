@@ -4,7 +4,8 @@ import { controlPoint, openApp } from './app';
 import type { Design } from '../../src/state/types';
 
 type Ripplet = { state(): { design: Design } };
-const design = (page: Page): Promise<Design> => page.evaluate(() => (window as unknown as { ripplet: Ripplet }).ripplet.state().design);
+// Null while a reloaded page has not started yet.
+const design = (page: Page): Promise<Design> => page.evaluate(() => (window as unknown as { ripplet?: Ripplet }).ripplet?.state().design ?? (null as unknown as Design));
 
 /** Moves control point k by one arrow-key step and waits until the design holds it. */
 async function nudge(page: Page, k: number, key: 'ArrowUp' | 'ArrowRight' | 'ArrowDown' | 'ArrowLeft'): Promise<Design> {

@@ -1,6 +1,6 @@
 import type { Locator, Page } from '@playwright/test';
 import { test, expect } from './fixtures';
-import { DEFAULT_HASH, openApp, slider, type XY } from './app';
+import { DEFAULT_HASH, openApp, settled, slider, type XY } from './app';
 import { iframe, startHostSite } from './hostPage';
 import { centreOnScreen, count, emptySpot, handleCentre, inputLog, penStroke, recordInput, scrollY, touchFrames, touchGesture, TOUCH_DEVICES } from './touch';
 
@@ -78,6 +78,9 @@ for (const device of TOUCH_DEVICES) {
 
     test('one finger on the empty drawing scrolls the page; two fingers pinch-zoom and pan it', async ({ page }) => {
       await openApp(page, DEFAULT_HASH);
+      // Measured once the page is whole: the Listen strip, which comes in a chunk of its own, takes room from the drawing.
+      await expect(page.locator('.nonvisual-strip').first()).toBeAttached();
+      await settled(page);
       const svg = editor(page);
       const a = handle(svg, 1);
       const before = await spacing(svg);
@@ -87,6 +90,9 @@ for (const device of TOUCH_DEVICES) {
       await expect.poll(() => scrollY(page), 'one finger scrolled the page').toBeGreaterThan(scrolled + 60);
       expect(await spacing(svg), 'and left the drawing as it was').toBe(before);
 
+      // The fling of that scroll ends before the pinch starts.
+      let last = Number.NaN;
+      await expect.poll(async () => last === (last = await scrollY(page)), 'the page stopped scrolling').toBe(true);
       const [px, py] = await emptySpot(svg, 100, 0);
       const pinchFrom = await scrollY(page);
       await touchGesture(page, [[px - 20, py], [px + 20, py]], [[-70, 0], [70, 0]]);

@@ -1,7 +1,7 @@
 import type { Download, Page } from '@playwright/test';
 import { readFile } from 'node:fs/promises';
 import { test, expect } from './fixtures';
-import { openApp } from './app';
+import { openApp, settled } from './app';
 
 /** One file for one figure (Export SVG, Export PNG, print) and small embeds that show one panel at a time. */
 
@@ -95,6 +95,10 @@ test('side by side prints on one A4 landscape page; one design on one page in po
 
   await page.emulateMedia({ media: 'screen' });
   await openApp(page, '#fig=pitolli-4');
+  // Printed once Fig. 4 has replaced Fig. 7's two panels and drawn its charts, as a reader would.
+  await expect(page.locator('svg[aria-label="Curve editor (right)"]')).toHaveCount(0);
+  await expect(page.locator('svg[aria-label="Mask coefficients"] rect').first()).toBeAttached();
+  await settled(page);
   await page.emulateMedia({ media: 'print' });
   for (const landscape of [false, true]) expect(pageCount(await page.pdf({ format: 'A4', landscape })), landscape ? 'landscape' : 'portrait').toBe(1);
 });
