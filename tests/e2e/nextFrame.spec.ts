@@ -1,6 +1,6 @@
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
-import { openApp, settled, slider } from './app';
+import { curve, settled, slider } from './app';
 
 /**
  * The app's own probe (src/ui/latency.ts) says, in each ripplet:input-to-paint measure, how many animation
@@ -21,7 +21,9 @@ async function framesWaited(page: Page, input: () => Promise<void>): Promise<num
 async function openAfterSlowStart(page: Page): Promise<void> {
   const cdp = await page.context().newCDPSession(page);
   await cdp.send('Emulation.setCPUThrottlingRate', { rate: 20 });
-  await openApp(page);
+  // Twenty times slower, the first curve takes longer than a check's usual ten seconds.
+  await page.goto('./');
+  await expect(curve(page)).toHaveAttribute('d', /^M/, { timeout: 40_000 });
   await settled(page);
   await cdp.send('Emulation.setCPUThrottlingRate', { rate: 1 });
   await settled(page);
