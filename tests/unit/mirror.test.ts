@@ -7,6 +7,7 @@ import { describe, expect, it } from 'vitest';
 // helpers of tests/e2e/. Tests of several modules together, property tests across the API, and checks of files
 // that are no module stand in UNMIRRORED, each with why.
 const UNMIRRORED: Readonly<Record<string, string>> = {
+  'state/italianErrors.test.ts': "state's refusals across its readers (CSV, JSON files, saved designs, recovery, lesson links, GPP notices) said in Italian",
   'core/badInput.test.ts': "core's public API as a whole: every entry point refuses bad input with a RangeError naming it",
   'core/validation.test.ts': "core's public API as a whole: the messages of every entry point's checks",
   'core/validationProperties.test.ts': "property tests of core's checks across its entry points",
