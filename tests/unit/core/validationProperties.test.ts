@@ -150,7 +150,9 @@ describe('every public function on generated input returns valid output or throw
           () => integerValues(m),
           (v) => {
             expect(allFinite(v)).toBe(true);
-            expect(v.reduce((s, t) => s + t, 0)).toBeCloseTo(1, 9);
+            // Relative to the values' size, as above: a near-singular mask gives φ(k) of 1e11 whose sum is 1 only to rounding.
+            const size = Math.max(1, ...Array.from(v, Math.abs));
+            expect(Math.abs(v.reduce((s, t) => s + t, 0) - 1)).toBeLessThan(1e-9 * size * v.length);
           },
         );
       }),
