@@ -1,6 +1,6 @@
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
-import { curve, expectMask, hashParams, maskTitles, openApp } from './app';
+import { curve, expectMask, hashParams, maskTitles, openApp, settled } from './app';
 import { customMask, pitolliMask } from '../../src/core/index';
 
 const FOUR_POINT = '#family=custom&M=2&a=-1/16,0,9/16,1,9/16,0,-1/16&closed=1&pts=0,0;1,0;0.5,0.6667;1,1;0,1';
@@ -73,6 +73,9 @@ test('the link family=custom&M=2&a=… opens the 4-point scheme, and the presets
 
 test('dragging a bar changes a_k, keeps the sum rule and the symmetry, and is one undo step', async ({ page }) => {
   await openApp(page, FOUR_POINT);
+  // The bars stand still once the chart's card is whole: its Listen buttons come in a chunk of their own.
+  await expect(page.locator('.mask-chart .nonvisual-panel')).toBeAttached();
+  await settled(page);
   const target = bar(page, 2).locator('rect');
   const box = (await target.boundingBox())!;
   await page.mouse.move(box.x + box.width / 2, box.y + 2);
