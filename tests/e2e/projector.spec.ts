@@ -1,6 +1,6 @@
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
-import { hashParams, openApp } from './app';
+import { hashParams, openApp, settled } from './app';
 import { allViolations } from './axe';
 import { horizontalOverflow } from './layoutChecks';
 
@@ -66,6 +66,9 @@ for (const viewport of [{ width: 1280, height: 720 }, { width: 1920, height: 108
       await page.setViewportSize(viewport);
       await openApp(page, `${hash}&present=1`);
       await expect(page.locator('.editor-legend-list li').first()).toBeVisible();
+      // Read once the slide is whole: the Listen strip's chunk and the caption arrive after the first frame.
+      await expect(page.locator('.nonvisual-strip').first()).toBeAttached();
+      await settled(page);
       const hits = await handleHits(page);
       expect(hits.length).toBeGreaterThanOrEqual(what === 'one editor' ? 5 : 10);
       expect(hits.filter((hit) => hit !== '')).toEqual([]);
