@@ -1,4 +1,5 @@
 import type { FitJobKind, FitJobs, FitRequest, FitResponse } from './fitJobs';
+import { createStoppableWorker, type StoppableWorkerLike } from '../stoppableWorker';
 
 export interface FitClient {
   /** The answer to the newest request of its kind; an older one still running is stopped and resolves to null. */
@@ -11,54 +12,17 @@ function spawnFitWorker(): Worker {
 }
 
 /** On the page where no worker starts: the core's fit arrives in a chunk of its own, never in the first download. */
-async function onPage<K extends FitJobKind>(request: FitRequest<K>): Promise<FitResponse<K>> {
+async function onPage(request: FitRequest): Promise<FitResponse> {
   const { runFitRequest } = await import('./fitJobs');
   return runFitRequest(request);
 }
 
-/**
- * Fits and distances in a worker of their own, started on first use. A newer request stops the worker that runs
- * an older one (a fit cannot be interrupted otherwise). Where no worker can start, or it fails, they run on the page.
- */
-export function createFitClient(spawn: () => Worker = spawnFitWorker): FitClient {
-  let worker: Worker | null = null;
-  let busy: { id: number; resolve: (response: FitResponse | null) => void } | null = null;
-  let nextId = 0;
-  let broken = false;
+/** Fits and distances in a worker of their own, started on first use (see createStoppableWorker). */
+export function createFitClient(spawn: () => StoppableWorkerLike<FitRequest> = spawnFitWorker): FitClient {
+  const worker = createStoppableWorker<FitRequest, FitResponse>(spawn, onPage);
   return {
-    run<K extends FitJobKind>(kind: K, input: Parameters<FitJobs[K]>[0]): Promise<FitResponse<K> | null> {
-      const request = { id: ++nextId, kind, input } as FitRequest<K>;
-      if (busy !== null) {
-        busy.resolve(null);
-        busy = null;
-        worker?.terminate();
-        worker = null;
-      }
-      if (broken) return onPage(request);
-      return new Promise((resolve) => {
-        try {
-          worker ??= spawn();
-        } catch {
-          broken = true;
-          resolve(onPage(request));
-          return;
-        }
-        busy = { id: request.id, resolve: resolve as (response: FitResponse | null) => void };
-        worker.onmessage = (event: MessageEvent<FitResponse<K>>) => {
-          if (busy?.id !== event.data.id) return;
-          busy = null;
-          resolve(event.data);
-        };
-        worker.onerror = (event) => {
-          event.preventDefault();
-          broken = true;
-          worker?.terminate();
-          worker = null;
-          if (busy?.id === request.id) busy = null;
-          resolve(onPage(request));
-        };
-        worker.postMessage(request);
-      });
+    run<K extends FitJobKind>(kind: K, input: Parameters<FitJobs[K]>[0]) {
+      return worker.run({ kind, input } as Omit<FitRequest, 'id'>) as Promise<FitResponse<K> | null>;
     },
   };
 }
