@@ -182,3 +182,10 @@ export const MAX_GIF_WIDTH = 640;
 export const MAX_CACHED_MASKS = 64;
 /** Mask analyses the scheme cache keeps apart from φ, which is large: the analysis is what a new value of h costs most. */
 export const MAX_CACHED_MASK_INFOS = 64;
+/** Result buffers the worker keeps for reuse, and their bytes at most (a 2^18-point curve is 4 MiB). */
+export const MAX_POOLED_BUFFERS = 8;
+export const MAX_POOLED_BYTES = 2 ** 27;
+/** The same on the page, where memory held between frames is the tab's own. */
+export const MAX_PAGE_POOLED_BYTES = 2 ** 24;
+/** Samples of the B-basis and operator jobs' grids: enough for a 480 px chart at two samples a pixel. */
+export const MAX_JOB_GRID_POINTS = 1024;

@@ -1,3 +1,5 @@
+import { MAX_POOLED_BUFFERS, MAX_POOLED_BYTES } from '../core/budgets';
+
 /**
  * Float64Array memory the worker may reuse: result buffers that the main thread has handed back
  * (RecycleRequest) and its own scratch. Bounded, so that handing back too much never grows memory.
@@ -11,7 +13,7 @@ export interface BufferPool {
 }
 
 /** A pool of at most `maxBuffers` buffers and `maxBytes` bytes; a buffer is reused for lengths from half its size up. */
-export function createBufferPool(maxBuffers = 8, maxBytes = 2 ** 27): BufferPool {
+export function createBufferPool(maxBuffers = MAX_POOLED_BUFFERS, maxBytes = MAX_POOLED_BYTES): BufferPool {
   const buffers: ArrayBuffer[] = [];
   let bytes = 0;
   return {

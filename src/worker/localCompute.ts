@@ -1,4 +1,4 @@
-import { RATE_SAMPLES } from '../core/budgets';
+import { MAX_PAGE_POOLED_BYTES, MAX_POOLED_BUFFERS, RATE_SAMPLES } from '../core/budgets';
 import { createBufferPool } from './bufferPool';
 import type { FrameParams } from './client';
 import { computeFrame, errorResult } from './compute';
@@ -21,7 +21,7 @@ export interface LocalCompute {
 }
 
 export function createLocalCompute(): LocalCompute {
-  const pool = createBufferPool(8, 2 ** 24);
+  const pool = createBufferPool(MAX_POOLED_BUFFERS, MAX_PAGE_POOLED_BYTES);
   const cache = createSchemeCache(4, pool);
   const rates: number[] = [];
   const mine = new WeakSet<FrameResult>();

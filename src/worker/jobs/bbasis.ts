@@ -1,4 +1,4 @@
-import { MAX_LEVEL } from '../../core/budgets';
+import { MAX_JOB_GRID_POINTS, MAX_LEVEL } from '../../core/budgets';
 import { type Scheme, makeMask } from '../../schemes/index';
 import { bBasisTheorem, type BlendingBBasis, blendingBBasis, type PropositionA, propositionA, refinableValues, supportLength } from '../../core/index';
 
@@ -25,15 +25,13 @@ export interface BBasisOutput extends Omit<BlendingBBasis, 'C'> {
   readonly propositionA: PropositionA;
 }
 
-const GRID_POINTS = 1024;
-
 /** The blending B-basis of a scheme's φ on [α, β] (second paper, §3), beside the shifted φ, with its checks. */
 export function bbasis(input: BBasisInput): BBasisOutput {
   const { alpha, beta } = input;
   const mask = makeMask(input.scheme);
   const L = supportLength(mask);
   const M = mask.dilation;
-  const level = Math.max(0, Math.min(MAX_LEVEL, Math.floor(Math.log(GRID_POINTS / (beta - alpha)) / Math.log(M))));
+  const level = Math.max(0, Math.min(MAX_LEVEL, Math.floor(Math.log(MAX_JOB_GRID_POINTS / (beta - alpha)) / Math.log(M))));
   const { x, basis, C } = blendingBBasis(mask, alpha, beta, level);
   const n = basis.length;
   const grow = M ** level;

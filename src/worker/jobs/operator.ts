@@ -1,6 +1,7 @@
 import { type Scheme, makeMask } from '../../schemes/index';
 import { compileExpression, integerValues, operatorValues, type Samples, supportLength } from '../../core/index';
 import { operatorShape, type OperatorShape } from './operatorShape';
+import { MAX_JOB_GRID_POINTS, MAX_LEVEL } from '../../core/budgets';
 
 export interface OperatorInput {
   /** The schemes whose S f are computed, in drawing order. */
@@ -28,8 +29,6 @@ export interface OperatorOutput {
   readonly curves: readonly OperatorCurve[];
 }
 
-/** About this many grid points of S f on [a, b]: finer than a chart can show, coarse enough to count differences fast. */
-const GRID_POINTS = 1024;
 const F_POINTS = 801;
 
 /** (S f)(x) = Σ_k f(ξ_k) φ(x − k) on [a, b] (22), (28) for each scheme, with f parsed from the expression. */
@@ -40,7 +39,7 @@ export function operator(input: OperatorInput): OperatorOutput {
   const curves = input.schemes.map((scheme): OperatorCurve => {
     const mask = makeMask(scheme);
     const M = mask.dilation;
-    const level = Math.max(0, Math.min(12, Math.floor(Math.log(GRID_POINTS / (b - a)) / Math.log(M))));
+    const level = Math.max(0, Math.min(MAX_LEVEL, Math.floor(Math.log(MAX_JOB_GRID_POINTS / (b - a)) / Math.log(M))));
     const values = operatorValues(f, mask, level, input.interval);
     const L = supportLength(mask);
     const samples = nodeSamples(f, L, a, b);
