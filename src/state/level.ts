@@ -1,5 +1,5 @@
 import { curveLayout, minimumPoints, supportLength, type CurveLayout, type Mask } from '../core/index';
-import { MAX_CURVE_POINTS, MAX_LEVEL } from '../core/budgets';
+import { MAX_CURVE_POINTS, MAX_LEVEL, MAX_OVERLAY_LEVEL } from '../core/budgets';
 import type { Design } from './types';
 
 /** The level the curve is drawn at, whether the design's level had to be lowered, and why. */
@@ -80,5 +80,15 @@ export function phiLevel(mask: Mask): number {
   const L = supportLength(mask);
   let level = 0;
   while (L * mask.dilation ** level < PHI_SAMPLES) level++;
+  return level;
+}
+
+/**
+ * The lowest level whose curve has at least `points` points, and at most MAX_OVERLAY_LEVEL: for curves drawn beside
+ * the live one (overlays, sweeps, thumbnails), which need a smooth outline, not the live curve's pixel budget.
+ */
+export function sampleLevel(design: Design, mask: Mask, points: number): number {
+  let level = 0;
+  while (level < MAX_OVERLAY_LEVEL && layoutAt(design, mask, level).count < points) level++;
   return level;
 }

@@ -1,18 +1,17 @@
 import { makeMask } from '../../schemes/index';
 import { select } from 'd3-selection';
 import { sweepOverlays } from '../../state/figures/sweep';
-import { phiLevel } from '../../state/level';
+import { phiLevel, sampleLevel } from '../../state/level';
 import { schemeError } from '../../state/params';
 import type { OverlaySpec } from '../../state/teach/lessons';
 import { distinctOverlays } from '../../state/teach/shownOverlays';
-import type { AppState, Design } from '../../state/types';
+import type { AppState } from '../../state/types';
 import { specClass } from '../charts/overlays';
 import { polylinePath } from '../editor/paths';
 import { createInputsMemo } from '../draw/inputsMemo';
 import type { View } from '../view';
 import type { TeachContext } from './context';
 import { t } from '../../i18n/catalog';
-import { MAX_OVERLAY_LEVEL } from '../../core/budgets';
 
 /** Fewest points an overlay curve is drawn with; closed curves get n·M^J of them. */
 const OVERLAY_POINTS = 512;
@@ -26,13 +25,6 @@ export function activeOverlays(state: AppState): readonly OverlaySpec[] {
 /** Every reference series to compute for the current polygon: the pins, then the figure's or the sweep's series. */
 export function referenceSpecs(state: AppState): readonly OverlaySpec[] {
   return [...state.teach.lessons.pins, ...activeOverlays(state)];
-}
-
-/** The level at which overlay curves are computed: about OVERLAY_POINTS points, whatever the polygon. */
-function overlayLevel(design: Design, M: number): number {
-  let level = 0;
-  while (level < MAX_OVERLAY_LEVEL && design.points.length * M ** level < OVERLAY_POINTS) level++;
-  return level;
 }
 
 /**
@@ -70,7 +62,7 @@ export function createOverlayLayer(context: TeachContext, channel = 'overlays', 
       points: Float64Array.from(design.points.flat()),
       closed: design.closed,
       ends: design.ends,
-      level: overlayLevel(design, mask.dilation),
+      level: sampleLevel(design, mask, OVERLAY_POINTS),
       phiLevel: phiLevel(mask),
     };
     context.jobs.run(channel, 'sweep', input, (result) => {

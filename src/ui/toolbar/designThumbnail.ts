@@ -1,4 +1,5 @@
 import { makeMask } from '../../schemes/index';
+import { sampleLevel } from '../../state/level';
 import type { Design } from '../../state/types';
 import { createJobClient, type JobClient } from '../../worker/jobClient';
 import { t } from '../../i18n/catalog';
@@ -7,8 +8,8 @@ import { spawnJobWorker } from '../../worker/spawn';
 const SVG_NS = 'http://www.w3.org/2000/svg';
 /** The thumbnail's size in CSS pixels. */
 export const THUMBNAIL_SIZE = 48;
-/** About this many curve points: a smooth outline at 48 px. */
-const CURVE_POINTS = 256;
+/** At least this many curve points: a smooth outline at 48 px. */
+const CURVE_POINTS = 128;
 
 // The curves come from a teaching worker of the list's own, started when the first thumbnail is drawn: the
 // subdivision code stays out of the page's first download, and the list never waits for it.
@@ -58,14 +59,12 @@ export function designThumbnail(doc: Document, design: Design, name: string): SV
   path('thumbnail-polygon', pathData(points, design.closed));
   const curve = path('thumbnail-curve', '');
 
-  let dilation: number;
+  let level: number;
   try {
-    dilation = makeMask(design.scheme).dilation;
+    level = sampleLevel(design, makeMask(design.scheme), CURVE_POINTS);
   } catch {
     return svg;
   }
-  let level = 0;
-  while (level < 8 && design.points.length * dilation ** (level + 1) <= CURVE_POINTS) level++;
   jobs ??= createJobClient(spawnJobWorker);
   // A copy goes to the worker: the job's buffers are transferred, and the view box still needs the points.
   const input = { schemes: [design.scheme], points: points.slice(), closed: design.closed, ends: design.ends, level, phiLevel: 0 };

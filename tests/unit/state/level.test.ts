@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { makeMask } from '../../../src/schemes/index';
 import { defaultDesign } from '../../../src/state/defaults';
-import { phiLevel, resolveLevel } from '../../../src/state/level';
+import { phiLevel, resolveLevel, sampleLevel } from '../../../src/state/level';
 import type { Design } from '../../../src/state/types';
 
 const square: Design = { ...defaultDesign, scheme: { family: 'bspline', N: 3, M: 2 }, points: [[0, 0], [1, 0], [1, 1], [0, 1]] };
@@ -54,5 +54,17 @@ describe('phiLevel', () => {
     expect(phiLevel(pitolli)).toBe(6);
     // Cubic B-spline: L = 4, 4·2^8 = 1024.
     expect(phiLevel(cubic)).toBe(8);
+  });
+});
+
+describe('sampleLevel', () => {
+  it('is the lowest level whose closed curve has at least the points asked for: 4·2^J ≥ 512 → J = 7', () => {
+    expect(sampleLevel(square, cubic, 512)).toBe(7);
+    expect(sampleLevel(square, cubic, 4)).toBe(0);
+    expect(sampleLevel(square, cubic, 5)).toBe(1);
+  });
+
+  it('stops at the overlay cap (10) however many points are asked for', () => {
+    expect(sampleLevel(square, cubic, 2 ** 30)).toBe(10);
   });
 });
