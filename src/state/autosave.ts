@@ -27,8 +27,8 @@ export function readLastDesign(storage: KeyValueStorage | null, now: number): Re
 }
 
 export interface Autosave {
-  /** Queues a write of an edited design; returns a storage warning not reported before, or null. */
-  save(design: Design): Failure | null;
+  /** Queues a write of a design edited at `at` (now by default); returns a storage warning not reported before, or null. */
+  save(design: Design, at?: number): Failure | null;
   /** Writes the design this tab opened with as its own, dated `at`, without claiming to be the newest edit (before any edit only). */
   adopt(design: Design, at: number): void;
   /** Writes the queued design now. */
@@ -125,8 +125,8 @@ export function createAutosave(storage: KeyValueStorage | null, { delayMs, onFau
   }
 
   return {
-    save(design) {
-      pending = { design, at: now() };
+    save(design, at = now()) {
+      pending = { design, at };
       if (timer === null) timer = setTimeout(flush, delayMs);
       const unsaid = unreported;
       unreported = null;

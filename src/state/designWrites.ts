@@ -19,6 +19,7 @@ export interface DesignWritesOptions {
   /** Least time between two writes, so that a burst of edits costs one write, not one per edit. */
   readonly intervalMs?: number;
   readonly setTimeout?: (callback: () => void, ms: number) => void;
+  readonly now?: () => number;
 }
 
 export interface DesignWrites {
@@ -41,7 +42,11 @@ function linkKey(state: AppState): string {
 export function createDesignWrites(options: DesignWritesOptions): DesignWrites {
   const { hashWriter, autosave, whenIdle, initial, intervalMs = 250 } = options;
   const later = options.setTimeout ?? ((callback: () => void, ms: number) => void setTimeout(callback, ms));
+  const now = options.now ?? Date.now;
   let pending: AppState | null = null;
+  // When the design waiting to be written was made: the autosave dates it by its edit, not by its write, which an
+  // idle period may hold back until after another tab's newer edit.
+  let editedAt = 0;
   // Between asking for a write and the write, and for intervalMs after it: later updates only replace `pending`.
   let idleAsked = false;
   // What the page opened with is what the link or the autosave already hold.
@@ -57,7 +62,7 @@ export function createDesignWrites(options: DesignWritesOptions): DesignWrites {
       hashWriter.flush();
     }
     if (state.design !== writtenDesign) {
-      autosave.save(state.design);
+      autosave.save(state.design, editedAt);
       autosave.flush();
     }
     writtenDesign = state.design;
@@ -85,6 +90,7 @@ export function createDesignWrites(options: DesignWritesOptions): DesignWrites {
         pending = null;
         return;
       }
+      if (state.design !== (pending ?? { design: writtenDesign }).design) editedAt = now();
       pending = state;
       if (state.history.gestureStart !== null || idleAsked) return;
       ask();

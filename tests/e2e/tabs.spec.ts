@@ -70,9 +70,6 @@ for (const order of ['A, then B', 'B, then A'] as const) {
 }
 
 test('a tab closed within 400 ms of an old edit does not write it over another tab’s newer design', async ({ context }) => {
-  // Fails since the merges of stop 31 (ffdfc02 or 552d092): the closing tab's older edit wins. A real regression,
-  // named in the closing note of stop 31: find it, then remove this line.
-  test.fixme(true, 'regression since stop 31: a closing tab writes its older edit over a newer one');
   const a = await newTab(context);
   const b = await newTab(context);
   const editedA = await nudge(a, 1, 'ArrowUp');

@@ -9,20 +9,24 @@ import type { AppState, Design } from '../../../src/state/types';
 function setup() {
   const links: Design[] = [];
   const saves: Design[] = [];
+  const savedAt: (number | undefined)[] = [];
+  let clock = 1000;
   const flushed: string[] = [];
   const idle: (() => void)[] = [];
   const hashWriter: HashWriter = { update: (design) => links.push(design), flush: () => flushed.push('hash') };
   const autosave: Pick<Autosave, 'save' | 'flush'> = {
-    save: (design) => (saves.push(design), null),
+    save: (design, at) => (saves.push(design), savedAt.push(at), null),
     flush: () => (flushed.push('autosave'), { ok: true }),
   };
   const timers: (() => void)[] = [];
   const writes = createDesignWrites({
     hashWriter, autosave, whenIdle: (callback) => idle.push(callback), initial: initialState(), setTimeout: (callback) => timers.push(callback),
+    now: () => clock,
   });
   const runIdle = () => idle.splice(0).forEach((callback) => callback());
   const runTimers = () => timers.splice(0).forEach((callback) => callback());
-  return { links, saves, flushed, idle, writes, runIdle, runTimers };
+  const tick = (ms: number) => (clock += ms);
+  return { links, saves, savedAt, flushed, idle, writes, runIdle, runTimers, tick };
 }
 
 const moved = (state: AppState, x: number) => reduce(state, { type: 'design/movePoint', index: 1, point: [x, 0] });
@@ -38,6 +42,27 @@ describe('createDesignWrites(hashWriter, autosave, whenIdle)', () => {
     expect(links).toEqual([state.design]);
     expect(saves).toEqual([state.design]);
     expect(flushed).toEqual(['hash', 'autosave']);
+  });
+
+  it('dates the autosave by the edit, not by the idle callback that writes it later (another tab may edit in between)', () => {
+    const { savedAt, writes, runIdle, runTimers, tick } = setup();
+    const a = moved(initialState(), 2);
+    writes.update(a);
+    tick(5000);
+    runIdle();
+    expect(savedAt).toEqual([1000]);
+    // Edits waiting together are dated by the last of them; a state with the same design keeps its date.
+    const b = moved(a, 3);
+    writes.update(b);
+    tick(100);
+    const c = moved(b, 4);
+    writes.update(c);
+    tick(100);
+    writes.update({ ...c, view: { ...c.view } });
+    tick(3000);
+    runTimers();
+    runIdle();
+    expect(savedAt).toEqual([1000, 6100]);
   });
 
   it('writes at most once per interval: edits in between are written together, after it', () => {
