@@ -13,6 +13,8 @@ let active: Messages = {};
 let plurals = new Intl.PluralRules(tag);
 let numbers = new Intl.NumberFormat(tag, { maximumFractionDigits: 4 });
 let lists = new Intl.ListFormat(tag, { type: 'conjunction' });
+// A formatter takes tens of microseconds to make, and a slider step formats dozens of numbers.
+let byDigits = new Map<number, Intl.NumberFormat>();
 let decorate: ((text: string) => string) | null = null;
 // English arrives as a chunk of its own, as every locale does (locales.ts: activateLocale, awaited before the page is
 // built), and the lazy chunks add theirs (addEnglish): the first download carries code, not words.
@@ -26,6 +28,7 @@ export function useCatalog(locale: string, messages: Messages, transform: ((text
   const intlTag = intlLocale(locale);
   plurals = new Intl.PluralRules(intlTag);
   numbers = new Intl.NumberFormat(intlTag, { maximumFractionDigits: 4 });
+  byDigits = new Map();
   lists = new Intl.ListFormat(intlTag, { type: 'conjunction' });
 }
 
@@ -77,7 +80,11 @@ export function localText(key: string, english: string): string {
 
 /** A number as the active locale writes it, with the true minus sign (−) of the rest of the page. */
 export function num(value: number, digits?: number): string {
-  const format = digits === undefined ? numbers : new Intl.NumberFormat(numbers.resolvedOptions().locale, { maximumFractionDigits: digits });
+  let format = digits === undefined ? numbers : byDigits.get(digits);
+  if (format === undefined) {
+    format = new Intl.NumberFormat(numbers.resolvedOptions().locale, { maximumFractionDigits: digits });
+    byDigits.set(digits!, format);
+  }
   return format.format(value).replace(/-/g, '−');
 }
 

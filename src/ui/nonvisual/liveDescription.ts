@@ -1,4 +1,4 @@
-import type { AppState } from '../../state/types';
+import type { AppState, Design } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';
 import { setText } from '../draw/domWrites';
 import { changeSentence, summaryOf, type Summary } from './liveSummary';
@@ -18,18 +18,26 @@ const framesDesign = (state: AppState, frame: FrameResult): boolean => JSON.stri
  * once a second: an edit within the second waits for its end, and the last of them is said.
  */
 export function createLiveDescription(region: HTMLElement, now: () => number = () => performance.now()): LiveDescription {
+  // The summaries walk the whole curve: they are made when the sentence is due, in a task of their own, never in
+  // the frame that draws the edit.
   let spoken: Summary | null = null;
+  let first: { readonly design: Design; readonly frame: FrameResult } | null = null;
+  let latest: { readonly design: Design; readonly frame: FrameResult } | null = null;
   let spokenAt = -Infinity;
   let lastFrame: FrameResult | null = null;
-  let pending: Summary | null = null;
   let timer: ReturnType<typeof setTimeout> | null = null;
 
   const speak = (): void => {
     timer = null;
-    if (pending === null || spoken === null) return;
-    const sentence = changeSentence(spoken, pending);
-    spoken = pending;
-    pending = null;
+    if (latest === null) return;
+    if (first !== null) {
+      spoken = summaryOf(first.design, first.frame);
+      first = null;
+    }
+    const next = summaryOf(latest.design, latest.frame);
+    latest = null;
+    const sentence = spoken === null ? null : changeSentence(spoken, next);
+    spoken = next;
     if (sentence === null) return;
     spokenAt = now();
     setText(region, sentence);
@@ -39,15 +47,13 @@ export function createLiveDescription(region: HTMLElement, now: () => number = (
     render(state, frame) {
       if (frame === null || frame === lastFrame || state.history.gestureStart !== null || !framesDesign(state, frame)) return;
       lastFrame = frame;
-      if (spoken === null) {
-        spoken = summaryOf(state.design, frame);
+      if (spoken === null && first === null) {
+        first = { design: state.design, frame };
         return;
       }
-      if (state.design === (pending ?? spoken).design) return;
-      pending = summaryOf(state.design, frame);
-      const wait = spokenAt + LIVE_INTERVAL_MS - now();
-      if (wait <= 0) speak();
-      else timer ??= setTimeout(speak, wait);
+      if (state.design === (latest ?? first ?? spoken)!.design) return;
+      latest = { design: state.design, frame };
+      timer ??= setTimeout(speak, Math.max(0, spokenAt + LIVE_INTERVAL_MS - now()));
     },
   };
 }

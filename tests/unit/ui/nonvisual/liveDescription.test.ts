@@ -61,6 +61,9 @@ describe('the live description', () => {
     live.render(stateOf(half, true), frameOf(half));
     expect(region.textContent).toBe('');
     live.render(stateOf(half), frameOf(half));
+    // Said in a task of its own, not in the frame that drew the edit.
+    expect(region.textContent).toBe('');
+    vi.advanceTimersByTime(0);
     expect(region.textContent).toMatch(/^h 1 to 0\.5: /);
     now = 300;
     live.render(stateOf(quarter), frameOf(quarter));
