@@ -1,4 +1,5 @@
 import { cubicPoint, newtonStep, segmentDistance } from './cubic';
+import { MAX_MINIMAX_EVALUATIONS } from '../budgets';
 import { minimaxCubic } from './minimaxCubic';
 import { lastIndex, sx, sy, tangent, type SampledCurve } from './sampledCurve';
 
@@ -6,8 +7,10 @@ import { lastIndex, sx, sy, tangent, type SampledCurve } from './sampledCurve';
 const FIT_SAMPLES = 48;
 const ROUNDS = 4;
 const CHECK_SAMPLES = 160;
-/** Trials of the minimax refinement of the tangent lengths. */
-const MINIMAX_EVALUATIONS = 60;
+/** Least squares this close to the target is refined by minimax; farther off, the refinement rarely gets there. */
+const MINIMAX_GATE = 3;
+/** The minimax works on fewer samples than the check: it stops with this margin under the target. */
+const MINIMAX_ENOUGH = 0.85;
 
 const jet = new Float64Array(6);
 const point = new Float64Array(2);
@@ -37,27 +40,28 @@ export function fitCubic(curve: SampledCurve, i0: number, i1: number, target: nu
   tangent(curve, i0, 1, t0);
   tangent(curve, i1, -1, t1);
   let best = { cubic: cubic.slice(), error: Infinity };
-  // Tangents along the curve first (smooth joins); where the curve is too rough for its sampled tangents, free controls.
+  // Tangents along the curve first (smooth joins, cheap); then free controls, which reach much further where the
+  // curve is rough: the tolerance is on distance only.
   for (const free of [false, true]) {
     for (let j = 1; j <= J; j++) u[j] = chordU[j]!;
     for (let round = 0; round < ROUNDS; round++) {
       if (free) placeFree(cubic, curve, at, u);
       else place(cubic, curve, at, u, chord);
-      const error = checkError(curve, cubic, at, u, Math.min(best.error, target));
+      const error = checkError(curve, cubic, at, u, free ? MINIMAX_GATE * target : Math.min(best.error, target));
       if (error < best.error || (round === 0 && !free)) best = { cubic: cubic.slice(), error };
       if (best.error <= target) return best;
       for (let j = 1; j < J; j++) u[j] = newtonStep(cubic, 0, sx(curve, at[j]!), sy(curve, at[j]!), u[j]!, jet);
     }
-    // Least squares spreads the error; the smallest largest distance at the same tangents reaches further. (Free
-    // controls by minimax save a further sixth of the cubics on Π_c at four times the time, and lose smooth joins.)
-    if (free) break;
-    cubic.set(best.cubic);
-    for (let j = 1; j <= J; j++) u[j] = chordU[j]!;
-    if (Number.isFinite(minimaxCubic(cubic, curve, at, u, { t0, t1 }, MINIMAX_EVALUATIONS))) {
-      const error = checkError(curve, cubic, at, u, Math.min(best.error, target));
-      if (error < best.error) best = { cubic: cubic.slice(), error };
-      if (best.error <= target) return best;
-    }
+  }
+  // Least squares spreads the error; the free cubic with the smallest largest distance reaches further. Only
+  // tried where least squares came near: far off, it would not reach the target either.
+  if (!(best.error <= MINIMAX_GATE * target)) return best;
+  cubic.set(best.cubic);
+  for (let j = 1; j <= J; j++) u[j] = chordU[j]!;
+  for (let round = 0; round < 2; round++) for (let j = 1; j < J; j++) u[j] = newtonStep(cubic, 0, sx(curve, at[j]!), sy(curve, at[j]!), u[j]!, jet);
+  if (Number.isFinite(minimaxCubic(cubic, curve, at, u, MAX_MINIMAX_EVALUATIONS, MINIMAX_ENOUGH * target))) {
+    const error = checkError(curve, cubic, at, u, best.error);
+    if (error < best.error) best = { cubic: cubic.slice(), error };
   }
   return best;
 }

@@ -1,6 +1,9 @@
 import { fitCubic } from './fitCubic';
 import { lastIndex, type SampledCurve } from './sampledCurve';
 
+/** Starts a closed curve's cover is also tried from, besides sample 0. */
+const CLOSED_STARTS = 4;
+
 /** One fitted cubic and the samples i0 … i1 it stands for. */
 export interface Piece {
   readonly i0: number;
@@ -11,16 +14,18 @@ export interface Piece {
 /**
  * The fewest cubics within `target` at the samples: from each piece's start, the farthest end that one cubic
  * still fits (doubling, then bisection to a 1/128 of the piece). Where every part of a range that fits also fits,
- * going as far as possible at each step needs the fewest pieces of any cover. A closed curve also starts at a few
- * offsets and keeps the shortest cover.
+ * going as far as possible at each step needs the fewest pieces of any cover from that start. A closed curve also
+ * starts at the first few ends found: the pieces from a start already tried are reused, so that each such start
+ * costs only the pieces where it differs (at most one fewer in all, where the first cover ended on a short piece).
  */
 export function fitPath(curve: SampledCurve, target: number, spanSamples: number): Piece[] {
   const end = lastIndex(curve);
-  let best = greedy(curve, 0, end, target, spanSamples);
+  const reach = new Map<number, Piece>();
+  let best = greedy(curve, 0, end, target, spanSamples, reach);
   if (curve.closed && best.length > 1) {
-    const stride = Math.max(1, Math.floor(curve.count / best.length / 4));
-    for (let j = 1; j < 4; j++) {
-      const other = greedy(curve, j * stride, j * stride + end, target, spanSamples);
+    const starts = best.slice(1, 1 + CLOSED_STARTS).map((piece) => piece.i0);
+    for (const start of starts) {
+      const other = greedy(curve, start, start + end, target, spanSamples, reach);
       if (other.length < best.length) best = other;
     }
   }
@@ -35,11 +40,19 @@ export function perSpanPieces(curve: SampledCurve, target: number, spanSamples: 
   return pieces;
 }
 
-function greedy(curve: SampledCurve, from: number, to: number, target: number, guess: number): Piece[] {
+function greedy(curve: SampledCurve, from: number, to: number, target: number, guess: number, reach: Map<number, Piece>): Piece[] {
   const pieces: Piece[] = [];
+  const period = curve.closed ? curve.count : Infinity;
   let start = from;
   let length = Math.max(1, guess);
   while (start < to) {
+    const key = start % period;
+    const known = reach.get(key);
+    if (known !== undefined && start + known.i1 - known.i0 < to) {
+      pieces.push({ i0: start, i1: start + known.i1 - known.i0, cubic: known.cubic });
+      start += known.i1 - known.i0;
+      continue;
+    }
     const whole = fitCubic(curve, start, to, target);
     if (whole.error <= target) {
       pieces.push({ i0: start, i1: to, cubic: whole.cubic });
@@ -68,7 +81,9 @@ function greedy(curve: SampledCurve, from: number, to: number, target: number, g
         bad = middle;
       }
     }
-    pieces.push({ i0: start, i1: ok, cubic: okFit.cubic });
+    const piece = { i0: start, i1: ok, cubic: okFit.cubic };
+    pieces.push(piece);
+    reach.set(key, piece);
     length = ok - start;
     start = ok;
   }

@@ -31,10 +31,10 @@ function farthest(cubic: Float64Array, xy: Float64Array, from: Float64Array, to:
 }
 
 /**
- * Nelder–Mead from x0 with first steps `step`, at most `evaluations` calls of f: the smallest value found.
- * f keeps whatever it needs of its best call; this only steers.
+ * Nelder–Mead from x0 with first steps `step`, at most `evaluations` calls of f, until the simplex is narrower
+ * than `stop` or a value reaches `enough`. f keeps whatever it needs of its best call; this only steers.
  */
-function nelderMead(f: (x: Float64Array, give: number) => number, x0: Float64Array, step: Float64Array, evaluations: number, stop: number): void {
+function nelderMead(f: (x: Float64Array, give: number) => number, x0: Float64Array, step: Float64Array, evaluations: number, stop: number, enough: number): void {
   const n = x0.length;
   const simplex = Array.from({ length: n + 1 }, (_, i) => {
     const x = x0.slice();
@@ -81,19 +81,18 @@ function nelderMead(f: (x: Float64Array, give: number) => number, x0: Float64Arr
     }
     let spread = 0;
     for (let i = 1; i <= n; i++) for (let d = 0; d < n; d++) spread = Math.max(spread, Math.abs(simplex[i]![d]! - simplex[0]![d]!));
-    if (spread < stop) return;
+    if (spread < stop || Math.min(...values) <= enough) return;
   }
 }
 
 /**
- * The cubic with the same ends whose largest distance to the samples is smallest: Nelder–Mead on its free numbers
- * (the two tangent lengths along unit tangents t0 and t1, or with `free` the two control points), from those in
- * `cubic`; the parameters `u` are warm-started and refined as it goes. The cubic and u are updated to the best
- * found; returns its distance. A minimax fit reaches much further than least squares where the curve bends unevenly.
+ * The cubic with the same ends whose largest distance to the samples is smallest: Nelder–Mead on its two control
+ * points, from those in `cubic`, stopping once under `enough`; the parameters `u` are warm-started and refined as
+ * it goes. The cubic and u are updated to the best found; returns its distance. A minimax fit reaches much further
+ * than least squares where the curve bends unevenly.
  */
-export function minimaxCubic(cubic: Float64Array, curve: SampledCurve, at: Int32Array, u: Float64Array, tangents: { t0: Float64Array; t1: Float64Array } | null, evaluations: number): number {
-  const x0 = cubic[0]!, y0 = cubic[1]!, x3 = cubic[6]!, y3 = cubic[7]!;
-  const chord = Math.hypot(x3 - x0, y3 - y0);
+export function minimaxCubic(cubic: Float64Array, curve: SampledCurve, at: Int32Array, u: Float64Array, evaluations: number, enough: number): number {
+  const chord = Math.hypot(cubic[6]! - cubic[0]!, cubic[7]! - cubic[1]!);
   const trial = cubic.slice();
   const scratch = new Float64Array(u.length);
   const xy = new Float64Array(2 * at.length);
@@ -101,35 +100,20 @@ export function minimaxCubic(cubic: Float64Array, curve: SampledCurve, at: Int32
     xy[2 * j] = sx(curve, at[j]!);
     xy[2 * j + 1] = sy(curve, at[j]!);
   }
-  let bestU = u.slice();
+  const bestU = u.slice();
   let bestError = Infinity;
-  const place = (x: Float64Array): boolean => {
-    if (tangents === null) {
-      trial.set(x, 2);
-      return true;
-    }
-    const [a1, a2] = [x[0]!, x[1]!];
-    if (!(a1 >= 0 && a2 >= 0 && a1 < 4 * chord && a2 < 4 * chord)) return false;
-    trial[2] = x0 + a1 * tangents.t0[0]!;
-    trial[3] = y0 + a1 * tangents.t0[1]!;
-    trial[4] = x3 + a2 * tangents.t1[0]!;
-    trial[5] = y3 + a2 * tangents.t1[1]!;
-    return true;
-  };
   const f = (x: Float64Array, give: number): number => {
-    if (!place(x)) return Infinity;
+    trial.set(x, 2);
     const error = farthest(trial, xy, bestU, scratch, give);
     if (error < bestError) {
       bestError = error;
-      bestU = scratch.slice();
+      bestU.set(scratch);
       cubic.set(trial);
     }
     return error;
   };
-  const start = tangents === null
-    ? cubic.slice(2, 6)
-    : Float64Array.of(Math.hypot(cubic[2]! - x0, cubic[3]! - y0) || chord / 3, Math.hypot(cubic[4]! - x3, cubic[5]! - y3) || chord / 3);
-  nelderMead(f, start, new Float64Array(start.length).fill(chord * 0.05), evaluations, 1e-9 * chord);
+  const start = cubic.slice(2, 6);
+  nelderMead(f, start, new Float64Array(start.length).fill(chord * 0.05), evaluations, 1e-9 * chord, enough);
   u.set(bestU);
   return bestError;
 }
