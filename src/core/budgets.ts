@@ -87,8 +87,9 @@ export const MAX_FIT_SOLVE_POINTS = 5000;
 export const MAX_FIT_ITERATIONS = 100;
 /** The most exact points the Bézier conversion checks its error at: a smaller tolerance is refused as too small to check. */
 export const MAX_BEZIER_CHECK_POINTS = MAX_VALUES / 4;
-/** Trials of the minimax search for one fitted cubic's two free control points. */
-export const MAX_MINIMAX_EVALUATIONS = 300;
+/** Rounds of Lawson's reweighting, then trials of the Nelder–Mead polish, in the minimax fit of one cubic's two free control points. */
+export const MAX_LAWSON_ROUNDS = 30;
+export const MAX_MINIMAX_EVALUATIONS = 100;
 /** The deepest level the DXF polyline within a tolerance is looked for at. */
 export const MAX_POLYLINE_LEVELS = 24;
 /** Drawn points of an imported subpath at most: enough for the eye, however densely it was sampled. */

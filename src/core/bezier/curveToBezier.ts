@@ -62,23 +62,24 @@ export function curveToBezier(points: Points, given: Mask, options: BezierOption
   checkFinite(tolerance, 'options.tolerance');
   if (!(tolerance > 0)) throw new RangeError(`options.tolerance must be > 0, got ${tolerance}.`);
   if (maskInfo(mask).converges !== true) throw new RangeError('mask: the scheme is not shown to converge to a continuous curve, so there is no path to fit.');
-  let T = performance.now(); const lap = (n: string) => { const t = performance.now(); console.log(n, (t - T).toFixed(0)); T = t; };
   const start = densityAtLeast(mask.dilation, MIN_SPAN_SAMPLES).level;
   const fitLevel = levelFor(points, mask, { closed, ends }, FIT_SPACING * tolerance, start, tolerance);
   const checkLevel = levelFor(points, mask, { closed, ends }, CHECK_SPACING * tolerance, fitLevel.level + 1, tolerance);
-  lap('levels ' + fitLevel.level + ' ' + checkLevel.level);
   const ratio = mask.dilation ** (checkLevel.level - fitLevel.level);
   const fitDensity = mask.dilation ** fitLevel.level;
   const target = FIT_TARGET * tolerance;
   const check = (piece: Piece): number => errorOf(piece, checkLevel.curve, ratio, tolerance);
   const spans = Math.ceil(lastIndex(fitLevel.curve) / fitDensity);
-  const fp = options.perSpan === true ? null : fitPath(fitLevel.curve, target, fitDensity); lap('fitPath');
-  let cover = fp === null ? null : repaired(fitLevel.curve, fp, target, check); lap('repair');
+  let cover = options.perSpan === true ? null : repaired(fitLevel.curve, fitPath(fitLevel.curve, target, fitDensity), target, check);
   if (cover === null || cover.pieces.length > spans) {
-    const alone = repaired(fitLevel.curve, perSpanPieces(fitLevel.curve, target, fitDensity), target, check);
-    lap('perSpan ' + alone.pieces.length);
-    if (cover === null || alone.pieces.length < cover.pieces.length) cover = alone;
+    // Stops (null) once it has as many pieces as the cover: repairs only add to it, so it cannot then win.
+    const alone = perSpanPieces(fitLevel.curve, target, fitDensity, cover === null ? Infinity : cover.pieces.length);
+    if (alone !== null) {
+      const fixed = repaired(fitLevel.curve, alone, target, check);
+      if (cover === null || fixed.pieces.length < cover.pieces.length) cover = fixed;
+    }
   }
+  if (cover === null) throw new RangeError('curveToBezier: no cover of the curve was found.');
   const segments = new Float64Array(8 * cover.pieces.length);
   cover.pieces.forEach((piece, k) => segments.set(piece.cubic, 8 * k));
   return { segments, exact: false, maxError: Math.max(0, ...cover.errors) };

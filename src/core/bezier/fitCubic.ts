@@ -1,6 +1,6 @@
 import { cubicPoint, newtonStep, segmentDistance } from './cubic';
-import { MAX_MINIMAX_EVALUATIONS } from '../budgets';
-import { minimaxCubic } from './minimaxCubic';
+import { MAX_LAWSON_ROUNDS, MAX_MINIMAX_EVALUATIONS } from '../budgets';
+import { lawsonCubic, minimaxCubic } from './minimaxCubic';
 import { lastIndex, sx, sy, tangent, type SampledCurve } from './sampledCurve';
 
 /** Points the least squares and the parameter correction work on; the check still sees every sample. */
@@ -59,7 +59,10 @@ export function fitCubic(curve: SampledCurve, i0: number, i1: number, target: nu
   cubic.set(best.cubic);
   for (let j = 1; j <= J; j++) u[j] = chordU[j]!;
   for (let round = 0; round < 2; round++) for (let j = 1; j < J; j++) u[j] = newtonStep(cubic, 0, sx(curve, at[j]!), sy(curve, at[j]!), u[j]!, jet);
-  if (Number.isFinite(minimaxCubic(cubic, curve, at, u, MAX_MINIMAX_EVALUATIONS, MINIMAX_ENOUGH * target))) {
+  // Lawson's rounds get near the minimax cheaply; Nelder–Mead then polishes what they leave.
+  const lawson = lawsonCubic(cubic, curve, at, u, MAX_LAWSON_ROUNDS, MINIMAX_ENOUGH * target);
+  const polished = lawson <= MINIMAX_ENOUGH * target ? lawson : minimaxCubic(cubic, curve, at, u, MAX_MINIMAX_EVALUATIONS, MINIMAX_ENOUGH * target);
+  if (Number.isFinite(Math.min(lawson, polished))) {
     const error = checkError(curve, cubic, at, u, best.error);
     if (error < best.error) best = { cubic: cubic.slice(), error };
   }

@@ -32,12 +32,30 @@ export function fitPath(curve: SampledCurve, target: number, spanSamples: number
   return best;
 }
 
-/** The cubics of each span on its own, halved until each fits: the cover curveToBezier never does worse than. */
-export function perSpanPieces(curve: SampledCurve, target: number, spanSamples: number): Piece[] {
+/**
+ * The cubics of each span on its own, halved until each fits: the cover curveToBezier never does worse than.
+ * Halved level by level, so that it stops (null) once it has `atLeast` pieces or more: it can then only be longer.
+ */
+export function perSpanPieces(curve: SampledCurve, target: number, spanSamples: number, atLeast = Infinity): Piece[] | null {
   const end = lastIndex(curve);
-  const pieces: Piece[] = [];
-  for (let s = 0; s * spanSamples < end; s++) bisect(curve, s * spanSamples, Math.min(end, (s + 1) * spanSamples), target, pieces);
-  return pieces;
+  let ranges: { i0: number; i1: number; piece: Piece | null }[] = [];
+  for (let s = 0; s * spanSamples < end; s++) ranges.push({ i0: s * spanSamples, i1: Math.min(end, (s + 1) * spanSamples), piece: null });
+  while (ranges.some((range) => range.piece === null)) {
+    const next: typeof ranges = [];
+    for (const range of ranges) {
+      const { i0, i1 } = range;
+      const fit = range.piece === null ? fitCubic(curve, i0, i1, target) : null;
+      if (fit === null || fit.error <= target || i1 - i0 <= 1) {
+        next.push(fit === null ? range : { i0, i1, piece: { i0, i1, cubic: fit.cubic } });
+        continue;
+      }
+      const middle = Math.floor((i0 + i1) / 2);
+      next.push({ i0, i1: middle, piece: null }, { i0: middle, i1, piece: null });
+    }
+    if (next.length >= atLeast) return null;
+    ranges = next;
+  }
+  return ranges.map((range) => range.piece!);
 }
 
 function greedy(curve: SampledCurve, from: number, to: number, target: number, guess: number, reach: Map<number, Piece>): Piece[] {

@@ -117,3 +117,73 @@ export function minimaxCubic(cubic: Float64Array, curve: SampledCurve, at: Int32
   u.set(bestU);
   return bestError;
 }
+
+/**
+ * Lawson's iteration towards the minimax cubic with the same ends: weighted least squares for the two control
+ * points, each sample's weight multiplied by its distance after each round (with a Newton parameter correction),
+ * so that the largest distances pull hardest. Much cheaper per round than a Nelder–Mead trial; the cubic and u are
+ * updated to the best round. Returns its largest distance (Infinity where the parameters ran backwards).
+ */
+export function lawsonCubic(cubic: Float64Array, curve: SampledCurve, at: Int32Array, u: Float64Array, rounds: number, enough: number): number {
+  const J = at.length - 1;
+  const xy = new Float64Array(2 * at.length);
+  for (let j = 0; j <= J; j++) {
+    xy[2 * j] = sx(curve, at[j]!);
+    xy[2 * j + 1] = sy(curve, at[j]!);
+  }
+  const w = new Float64Array(J + 1).fill(1);
+  const d = new Float64Array(J + 1);
+  const bestCubic = cubic.slice();
+  const bestU = u.slice();
+  let bestError = Infinity;
+  for (let round = 0; round < rounds; round++) {
+    placeWeighted(cubic, xy, u, w);
+    let worst = 0, sum = 0, previous = 0;
+    for (let j = 1; j < J; j++) {
+      const x = xy[2 * j]!, y = xy[2 * j + 1]!;
+      let s = u[j]!;
+      for (let step = 0; step < 2; step++) s = newtonStep(cubic, 0, x, y, s, jet);
+      if (s < previous) worst = Infinity;
+      previous = u[j] = s;
+      cubicPoint(cubic, 0, s, point);
+      d[j] = Math.hypot(point[0]! - x, point[1]! - y);
+      worst = Math.max(worst, d[j]!);
+    }
+    if (worst < bestError) {
+      bestError = worst;
+      bestCubic.set(cubic);
+      bestU.set(u);
+    }
+    if (bestError <= enough || !Number.isFinite(worst)) break;
+    for (let j = 1; j < J; j++) sum += (w[j] = w[j]! * d[j]!);
+    if (!(sum > 0)) break;
+    for (let j = 1; j < J; j++) w[j] = (w[j]! * (J - 1)) / sum;
+  }
+  cubic.set(bestCubic);
+  u.set(bestU);
+  return bestError;
+}
+
+/** The two control points that fit the points xy best at parameters u with weights w (a 2 × 2 solve per coordinate). */
+export function placeWeighted(cubic: Float64Array, xy: Float64Array, u: Float64Array, w: Float64Array | null): void {
+  const x0 = cubic[0]!, y0 = cubic[1]!, x3 = cubic[6]!, y3 = cubic[7]!;
+  let c11 = 0, c12 = 0, c22 = 0, rx1 = 0, rx2 = 0, ry1 = 0, ry2 = 0;
+  for (let j = 0; j < u.length; j++) {
+    const s = u[j]!, v = 1 - s, weight = w === null ? 1 : w[j]!;
+    const b0 = v * v * v, b1 = 3 * v * v * s, b2 = 3 * v * s * s, b3 = s * s * s;
+    const rx = xy[2 * j]! - b0 * x0 - b3 * x3, ry = xy[2 * j + 1]! - b0 * y0 - b3 * y3;
+    c11 += weight * b1 * b1;
+    c12 += weight * b1 * b2;
+    c22 += weight * b2 * b2;
+    rx1 += weight * b1 * rx;
+    rx2 += weight * b2 * rx;
+    ry1 += weight * b1 * ry;
+    ry2 += weight * b2 * ry;
+  }
+  const det = c11 * c22 - c12 * c12;
+  if (!(Math.abs(det) > 1e-12 * c11 * c22)) return;
+  cubic[2] = (rx1 * c22 - rx2 * c12) / det;
+  cubic[3] = (ry1 * c22 - ry2 * c12) / det;
+  cubic[4] = (c11 * rx2 - c12 * rx1) / det;
+  cubic[5] = (c11 * ry2 - c12 * ry1) / det;
+}

@@ -5,6 +5,8 @@ const jet = new Float64Array(6);
 const point = new Float64Array(2);
 /** Parameters tried when a Newton search from the last one lands far: a rare fold of the nearest point. */
 const SEARCH = 24;
+/** The arc's points, kept between calls: the check reads every piece's. */
+let scratch: Float64Array<ArrayBufferLike> = new Float64Array(0);
 
 /**
  * The two-sided distance between the cubic at `at` in `segments` and the exact arc of samples c0 … c1: the
@@ -14,13 +16,18 @@ const SEARCH = 24;
  * within the polyline's sagitta. A piece found farther than `near` anywhere fails: that distance is returned at once.
  */
 export function pieceError(segments: ArrayLike<number>, at: number, curve: SampledCurve, c0: number, c1: number, near: number): number {
-  const run = arc(curve, c0, c1);
+  const run = (scratch = arc(curve, c0, c1, scratch));
   const last = c1 - c0;
   let worst = 0;
-  let u = 0;
+  let u = 0, du = 0;
   for (let i = 0; i <= last; i++) {
     const x = run[2 * i]!, y = run[2 * i + 1]!;
-    for (let step = 0; step < 3; step++) u = newtonStep(segments, at, x, y, u, jet);
+    // From the last parameter moved on by the last step: two Newton steps then land (any point of the cubic gives
+    // an upper bound of the distance, so a step short only overstates it).
+    const from = u;
+    u = Math.min(1, u + du);
+    for (let step = 0; step < 2; step++) u = newtonStep(segments, at, x, y, u, jet);
+    du = u - from;
     let d = distanceAt(segments, at, u, x, y);
     if (d > near) {
       for (let k = 0; k <= SEARCH; k++) {
