@@ -37,5 +37,8 @@ export function segmentDistance(x: number, y: number, ax: number, ay: number, bx
   const ex = bx - ax, ey = by - ay;
   const length2 = ex * ex + ey * ey;
   const s = length2 > 0 ? Math.min(1, Math.max(0, ((x - ax) * ex + (y - ay) * ey) / length2)) : 0;
-  return Math.hypot(ax + s * ex - x, ay + s * ey - y);
+  return distance(ax + s * ex - x, ay + s * ey - y);
 }
+
+/** The length of (dx, dy): Math.hypot guards against overflow, slowly, in loops where design units never come near it. */
+export const distance = (dx: number, dy: number): number => Math.sqrt(dx * dx + dy * dy);

@@ -7,7 +7,7 @@ import type { CheckedMask, Mask, Points } from '../types';
 import { bsplineFormOf, splineToCubics } from './bsplineForm';
 import { bisect, fitPath, perSpanPieces, type Piece } from './fitPath';
 import { pieceError } from './pathError';
-import { cubicPoint } from './cubic';
+import { cubicPoint, distance } from './cubic';
 import { lastIndex, sx, sy, type SampledCurve } from './sampledCurve';
 
 export interface BezierOptions {
@@ -157,6 +157,6 @@ function levelFor(points: Points, mask: CheckedMask, options: { closed: boolean;
 function widestGap(curve: SampledCurve): number {
   let widest = 0;
   const last = curve.closed ? curve.count : curve.count - 1;
-  for (let i = 0; i < last; i++) widest = Math.max(widest, Math.hypot(sx(curve, i + 1) - sx(curve, i), sy(curve, i + 1) - sy(curve, i)));
+  for (let i = 0; i < last; i++) widest = Math.max(widest, distance(sx(curve, i + 1) - sx(curve, i), sy(curve, i + 1) - sy(curve, i)));
   return widest;
 }

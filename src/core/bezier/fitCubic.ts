@@ -1,4 +1,4 @@
-import { cubicPoint, newtonStep, segmentDistance } from './cubic';
+import { cubicPoint, distance, newtonStep, segmentDistance } from './cubic';
 import { MAX_LAWSON_ROUNDS, MAX_MINIMAX_EVALUATIONS } from '../budgets';
 import { lawsonCubic, minimaxCubic } from './minimaxCubic';
 import { lastIndex, sx, sy, tangent, type SampledCurve } from './sampledCurve';
@@ -143,7 +143,7 @@ function checkError(curve: SampledCurve, cubic: Float64Array, at: Int32Array, u:
     else s = 1;
     if (s < previous) return Infinity;
     cubicPoint(cubic, 0, s, point);
-    let error = Math.hypot(point[0]! - x, point[1]! - y);
+    let error = distance(point[0]! - x, point[1]! - y);
     if (Q === k) {
       cubicPoint(cubic, 0, (previous + s) / 2, mid);
       error = Math.max(error, segmentDistance(mid[0]!, mid[1]!, px, py, x, y));

@@ -1,4 +1,4 @@
-import { cubicPoint, newtonStep } from './cubic';
+import { cubicPoint, distance, newtonStep } from './cubic';
 import { sx, sy, type SampledCurve } from './sampledCurve';
 
 const jet = new Float64Array(6);
@@ -21,7 +21,7 @@ function farthest(cubic: Float64Array, xy: Float64Array, from: Float64Array, to:
     for (let step = 0; step < 3; step++) s = newtonStep(cubic, 0, x, y, s, jet);
     if (s < previous) return Infinity;
     cubicPoint(cubic, 0, s, point);
-    const d = Math.hypot(point[0]! - x, point[1]! - y);
+    const d = distance(point[0]! - x, point[1]! - y);
     if (d > worst) worst = d;
     if (worst > give) return Infinity;
     to[j] = s;
@@ -146,7 +146,7 @@ export function lawsonCubic(cubic: Float64Array, curve: SampledCurve, at: Int32A
       if (s < previous) worst = Infinity;
       previous = u[j] = s;
       cubicPoint(cubic, 0, s, point);
-      d[j] = Math.hypot(point[0]! - x, point[1]! - y);
+      d[j] = distance(point[0]! - x, point[1]! - y);
       worst = Math.max(worst, d[j]!);
     }
     if (worst < bestError) {

@@ -1,4 +1,4 @@
-import { cubicPoint, newtonStep, segmentDistance } from './cubic';
+import { cubicPoint, distance, newtonStep, segmentDistance } from './cubic';
 import { arc, type SampledCurve } from './sampledCurve';
 
 const jet = new Float64Array(6);
@@ -48,7 +48,7 @@ export function pieceError(segments: ArrayLike<number>, at: number, curve: Sampl
   for (let k = 0; k <= m; k++) {
     cubicPoint(segments, at, k / m, point);
     const x = point[0]!, y = point[1]!;
-    let d = last > 0 ? along(run, j, x, y) : Math.hypot(x - run[0]!, y - run[1]!);
+    let d = last > 0 ? along(run, j, x, y) : distance(x - run[0]!, y - run[1]!);
     while (j + 1 < last) {
       const next = along(run, j + 1, x, y);
       if (next > d) break;
@@ -67,5 +67,5 @@ const along = (run: Float64Array, s: number, x: number, y: number): number =>
 
 function distanceAt(segments: ArrayLike<number>, at: number, u: number, x: number, y: number): number {
   cubicPoint(segments, at, u, point);
-  return Math.hypot(point[0]! - x, point[1]! - y);
+  return distance(point[0]! - x, point[1]! - y);
 }
