@@ -103,19 +103,22 @@ describe('curveToBezier, fitted', () => {
   const tolerance = 0.1 / 800;
   const piC = () => curveToBezier(PI_C, pitolliMask(0.5, 2, 3), { closed: true, tolerance });
 
-  it('Π_c at the default scheme within 0.1 px at 800 px: at most 6.5 cubics per control point, within the tolerance', () => {
+  it('Π_c at the default scheme within 0.1 px at 800 px: at most 5 cubics per control point, within the tolerance', () => {
     const result = piC();
     expect(result.exact).toBe(false);
-    expect(result.segments.length / 8).toBeLessThanOrEqual(6.5 * 5);
+    expect(result.segments.length / 8).toBeLessThanOrEqual(5 * 5);
     expect(result.maxError).toBeLessThanOrEqual(tolerance);
     // Brute force at level 6 (3645 points): the polyline's sagitta there is a few hundredths of the tolerance.
     const exact = curvePoints(PI_C, pitolliMask(0.5, 2, 3), 6, { closed: true });
     expect(twoSided(result.segments, exact, true)).toBeLessThanOrEqual(tolerance * 1.02);
   }, 60_000);
 
-  // The issue asks for at most 3 per control point. Not met: every span of this C^1.37 curve holds a stretch about
-  // a tenth of a span long that no cubic with the curve's tangents covers, and the best G¹ cubic (by a minimax
-  // search) over a third of a span misses by 2–14 tolerances. Marked as failing, so that meeting it shows here.
+  // The issue asks for at most 3 per control point. Not met: the fit takes 25 (5 per point), each cubic reaching as
+  // far as a minimax search finds one that fits. This C^1.37 curve is least smooth at the middle of each span, s + 1/2 (all ternary digits 1:
+  // second differences there shrink like h^1.37, elsewhere like h^2.63), less so at s + 1/2 ± 1/3, and the fit's
+  // joints land there. With free control points (minimax), one cubic from s + 1/2 reaches about 0.11 of a span; one
+  // across s + 1/2 misses by 2.2 tolerances at ±0.05 about it; the best three over [s + 1/2, s + 3/2], joints
+  // searched on a 0.02 grid, miss by 2.3–2.9 tolerances. Marked as failing, so that meeting it shows here.
   it.fails('Π_c at the default scheme within 0.1 px at 800 px: at most 3 cubics per control point', () => {
     expect(piC().segments.length / 8).toBeLessThanOrEqual(3 * 5);
   }, 60_000);
