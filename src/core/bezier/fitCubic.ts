@@ -19,10 +19,12 @@ const t0 = new Float64Array(2);
 const t1 = new Float64Array(2);
 
 /**
- * One cubic from sample i0 to i1 (Schneider, Graphics Gems I): ends on the samples, end tangents along the
- * curve's one-sided tangents, their lengths by least squares at chord-length parameters, then Newton parameter
- * correction and again. Returns the cubic and its error at the samples (each sample's distance to the cubic and
- * each chord's midpoint's), Infinity when the parameters run backwards (a loop); it stops early below `target`.
+ * One cubic from sample i0 to i1, its ends on the samples: first Schneider's (Graphics Gems I), end tangents along
+ * the curve's one-sided tangents, their lengths by least squares at chord-length parameters, then Newton parameter
+ * correction and again; then the two control points free, by least squares with parameter correction and, where
+ * that comes near the target, by minimax. Returns the cubic and its error at the samples (each sample's distance to
+ * the cubic and each chord's midpoint's), Infinity when the parameters run backwards (a loop); it stops early below
+ * `target`.
  */
 export function fitCubic(curve: SampledCurve, i0: number, i1: number, target: number): { cubic: Float64Array; error: number } {
   const k = i1 - i0;
