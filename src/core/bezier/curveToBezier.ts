@@ -7,7 +7,7 @@ import type { CheckedMask, Mask, Points } from '../types';
 import { bsplineFormOf, splineToCubics } from './bsplineForm';
 import { bisect, fitPath, perSpanPieces, type Piece } from './fitPath';
 import { pieceError } from './pathError';
-import { cubicPoint } from './cubic';
+import { cubicPoint, distance } from './cubic';
 import { lastIndex, sx, sy, type SampledCurve } from './sampledCurve';
 
 export interface BezierOptions {
@@ -72,9 +72,14 @@ export function curveToBezier(points: Points, given: Mask, options: BezierOption
   const spans = Math.ceil(lastIndex(fitLevel.curve) / fitDensity);
   let cover = options.perSpan === true ? null : repaired(fitLevel.curve, fitPath(fitLevel.curve, target, fitDensity), target, check);
   if (cover === null || cover.pieces.length > spans) {
-    const alone = repaired(fitLevel.curve, perSpanPieces(fitLevel.curve, target, fitDensity), target, check);
-    if (cover === null || alone.pieces.length < cover.pieces.length) cover = alone;
+    // Stops (null) once it has as many pieces as the cover: repairs only add to it, so it cannot then win.
+    const alone = perSpanPieces(fitLevel.curve, target, fitDensity, cover === null ? Infinity : cover.pieces.length);
+    if (alone !== null) {
+      const fixed = repaired(fitLevel.curve, alone, target, check);
+      if (cover === null || fixed.pieces.length < cover.pieces.length) cover = fixed;
+    }
   }
+  if (cover === null) throw new RangeError('curveToBezier: no cover of the curve was found.');
   const segments = new Float64Array(8 * cover.pieces.length);
   cover.pieces.forEach((piece, k) => segments.set(piece.cubic, 8 * k));
   return { segments, exact: false, maxError: Math.max(0, ...cover.errors) };
@@ -152,6 +157,6 @@ function levelFor(points: Points, mask: CheckedMask, options: { closed: boolean;
 function widestGap(curve: SampledCurve): number {
   let widest = 0;
   const last = curve.closed ? curve.count : curve.count - 1;
-  for (let i = 0; i < last; i++) widest = Math.max(widest, Math.hypot(sx(curve, i + 1) - sx(curve, i), sy(curve, i + 1) - sy(curve, i)));
+  for (let i = 0; i < last; i++) widest = Math.max(widest, distance(sx(curve, i + 1) - sx(curve, i), sy(curve, i + 1) - sy(curve, i)));
   return widest;
 }
