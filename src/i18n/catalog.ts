@@ -81,6 +81,11 @@ export function num(value: number, digits?: number): string {
   return format.format(value).replace(/-/g, '−');
 }
 
+/** The active locale's decimal mark ('.' in English, ',' in Italian, Spanish and French). */
+export function decimalMark(): string {
+  return numbers.formatToParts(1.5).find((part) => part.type === 'decimal')?.value ?? '.';
+}
+
 /** "a, b and c" in the active locale. */
 export function list(items: readonly string[]): string {
   return lists.format(items);

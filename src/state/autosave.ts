@@ -18,7 +18,7 @@ export function readLastDesign(storage: KeyValueStorage | null, now: number): Re
   const read = readItem(storage, AUTOSAVE_KEY);
   if (!read.ok) return read;
   if (read.text === null) return { ok: true, record: null };
-  const record = readRecord(read.text, WHAT);
+  const record = readRecord(read.text, t('refuse.what.autosave'));
   // A date in the future (a wrong clock when it was written) counts as now: it must not outrank every later edit.
   if (record.ok) return { ok: true, record: { ...record.record, at: Math.min(record.record.at, now) } };
   const moved = moveAside(storage, AUTOSAVE_KEY, { what: WHAT, raw: read.text, at: now });
@@ -94,7 +94,7 @@ export function createAutosave(storage: KeyValueStorage | null, { delayMs, onFau
   const mayReplaceShared = (record: StoredRecord): boolean => {
     const read = readItem(storage, AUTOSAVE_KEY);
     if (!read.ok || read.text === null) return true;
-    const stored = readRecord(read.text, WHAT);
+    const stored = readRecord(read.text, t('refuse.what.autosave'));
     if (!stored.ok) return moveAside(storage, AUTOSAVE_KEY, { what: WHAT, raw: read.text, at: now() }).ok;
     return stored.record.tab === tab || Math.min(stored.record.at, now()) <= record.at;
   };
@@ -155,8 +155,8 @@ export function createAutosave(storage: KeyValueStorage | null, { delayMs, onFau
     load() {
       const read = readItem(storage, AUTOSAVE_KEY);
       if (!read.ok) return read;
-      if (read.text === null) return { ok: false, error: 'there is no autosaved design' };
-      const record = readRecord(read.text, WHAT);
+      if (read.text === null) return { ok: false, error: t('refuse.autosave.none') };
+      const record = readRecord(read.text, t('refuse.what.autosave'));
       return record.ok ? { ok: true, design: record.record.design } : record;
     },
   };

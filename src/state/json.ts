@@ -146,7 +146,7 @@ const fileSchema = v.strictObject(
 
 /** Reads a "ripplet/1" file: the design it holds, or a specific message; nothing is changed unless it is valid. */
 export function importJson(text: string): DesignResult {
-  const parsed = parseUntrustedJson(text, MAX_JSON_LENGTH, 'the file');
+  const parsed = parseUntrustedJson(text, MAX_JSON_LENGTH, t('errors.schema.theFile'));
   if (!parsed.ok) return parsed;
   const value = parsed.value;
   if (typeof value !== 'object' || value === null || Array.isArray(value)) return { ok: false, error: t('errors.json.notObject') };

@@ -1,6 +1,7 @@
 import { curveLayout, minimumPoints, supportLength, type CurveLayout, type Mask } from '../core/index';
 import { MAX_CURVE_POINTS, MAX_LEVEL } from '../core/budgets';
 import type { Design } from './types';
+import { t } from '../i18n/catalog';
 
 /** The level the curve is drawn at, whether the design's level had to be lowered, and why. */
 export interface ResolvedLevel {
@@ -72,7 +73,7 @@ export function resolveLevel(design: Design, pixelsPerUnit: number, mask: Mask):
   const cap = maxLevel(design, mask);
   if (wanted <= cap) return { level: wanted, capped: false };
   const { count } = layoutAt(design, mask, wanted);
-  return { level: cap, capped: true, note: `level ${wanted} would draw ${scientific(count)} points; drawing level ${cap}` };
+  return { level: cap, capped: true, note: t('change.levelCapped', { wanted: String(wanted), count: scientific(count), cap: String(cap) }) };
 }
 
 /** The smallest level J with L·M^J ≥ 1024, so that φ on [0, L] is drawn from at least 1024 samples. */

@@ -3,6 +3,8 @@ import { clause } from './messages';
 import { formatNumber, parseNumberText } from './numberText';
 import type { Scheme } from './types';
 import type { Result } from './result';
+import { decimalMark, t } from '../i18n/catalog';
+import { coreErrorText } from '../i18n/coreErrors';
 
 export type { ParamName, ParamSpec };
 export { choiceOf };
@@ -25,24 +27,31 @@ export function withParam(scheme: Scheme, name: ParamName, value: number): Schem
   return { ...scheme, [name]: value } as Scheme;
 }
 
+/** A bound or a value in a message: its shortest exact digits, with the locale's decimal mark (English: as is). */
+function shown(value: number): string {
+  const text = formatNumber(value);
+  const mark = decimalMark();
+  return mark === '.' ? text : text.replace('.', mark).replace(/^-/, '−');
+}
+
 /** "N must be a whole number from 2 to 12": the allowed range of one parameter, in words. */
 export function rangeText(spec: ParamSpec): string {
-  if (spec.integer) return `${spec.name} must be a whole number from ${spec.min} to ${spec.max}`;
+  if (spec.integer) return t('refuse.range.whole', { name: spec.name, min: String(spec.min), max: String(spec.max) });
   if (spec.above !== undefined) {
-    return `${spec.name} must be a number greater than ${formatNumber(Number(spec.above.toPrecision(6)))} and at most ${formatNumber(spec.max)}`;
+    return t('refuse.range.above', { name: spec.name, min: shown(Number(spec.above.toPrecision(6))), max: shown(spec.max) });
   }
-  return `${spec.name} must be a number from ${formatNumber(spec.min)} to ${formatNumber(spec.max)}`;
+  return t('refuse.range.between', { name: spec.name, min: shown(spec.min), max: shown(spec.max) });
 }
 
 /** Why a value is outside the parameter's range, or null when it is inside. */
 export function valueError(spec: ParamSpec, value: number): string | null {
   const range = rangeText(spec);
-  if (Number.isNaN(value)) return `${range}; NaN is not a number`;
-  if (!Number.isFinite(value)) return `${range}; ${String(value)} is not finite`;
-  if (spec.integer && !Number.isInteger(value)) return `${range}; ${formatNumber(value)} is not whole`;
+  if (Number.isNaN(value)) return t('refuse.value.nan', { range });
+  if (!Number.isFinite(value)) return t('refuse.value.infinite', { range, value: String(value) });
+  if (spec.integer && !Number.isInteger(value)) return t('refuse.value.notWhole', { range, value: shown(value) });
   const low = spec.above === undefined ? value < spec.min : !(value > spec.above);
-  if (low) return `${range}; ${formatNumber(value)} is too small`;
-  if (value > spec.max) return `${range}; ${formatNumber(value)} is too large`;
+  if (low) return t('refuse.value.small', { range, value: shown(value) });
+  if (value > spec.max) return t('refuse.value.large', { range, value: shown(value) });
   return null;
 }
 
@@ -53,12 +62,12 @@ export function parseParamInput(
   text: string,
 ): Result<{ readonly value: number }> {
   const spec = paramSpecs(scheme).find((s) => s.name === name);
-  if (spec === undefined) return { ok: false, error: `the ${choiceOf(scheme)} scheme has no parameter ${name}` };
-  if (text.trim() === '') return { ok: false, error: `${rangeText(spec)}; the box is empty` };
+  if (spec === undefined) return { ok: false, error: t('refuse.param.none', { scheme: choiceOf(scheme), name }) };
+  if (text.trim() === '') return { ok: false, error: t('refuse.value.empty', { range: rangeText(spec) }) };
   const value = parseNumberText(text);
   if (value === undefined) {
-    const shown = text.length > 20 ? `${text.slice(0, 20)}…` : text;
-    return { ok: false, error: `${rangeText(spec)}; '${shown}' is not a number` };
+    const typed = text.length > 20 ? `${text.slice(0, 20)}…` : text;
+    return { ok: false, error: t('refuse.value.notNumber', { range: rangeText(spec), text: `'${typed}'` }) };
   }
   const error = valueError(spec, value);
   return error === null ? { ok: true, value } : { ok: false, error };
@@ -85,7 +94,7 @@ export function schemeError(scheme: Scheme): string | null {
   try {
     makeMask(scheme);
   } catch (error) {
-    if (error instanceof RangeError) return clause(error.message);
+    if (error instanceof RangeError) return clause(coreErrorText(error.message));
     throw error;
   }
   return check((spec) => spec.above !== undefined);

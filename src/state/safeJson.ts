@@ -1,4 +1,5 @@
 import { MAX_JSON_DEPTH } from '../core/budgets';
+import { t } from '../i18n/catalog';
 
 /** Keys that could reach an object's prototype if parsed data were ever merged into another object. */
 const FORBIDDEN_KEYS = new Set(['__proto__', 'constructor', 'prototype']);
@@ -15,19 +16,20 @@ function isFlat(value: object): boolean {
  * and any object key __proto__, constructor or prototype, wherever it is.
  */
 export function parseUntrustedJson(text: string, maxLength: number, what: string): { ok: true; value: unknown } | { ok: false; error: string } {
-  if (text.length > maxLength) return { ok: false, error: `${what} is ${text.length} characters long; at most ${maxLength}` };
+  if (text.length > maxLength) return { ok: false, error: t('refuse.json.tooLong', { what, length: String(text.length), max: String(maxLength) }) };
   let value: unknown;
   try {
     value = JSON.parse(text);
   } catch (error) {
-    const detail = error instanceof Error ? `: ${error.message}` : '';
-    return { ok: false, error: `${what} is not JSON${detail.slice(0, 120)}` };
+    // The parser's own words (the browser's language, not the page's) say where the text breaks off.
+    const detail = error instanceof Error ? error.message.slice(0, 118) : '';
+    return { ok: false, error: detail === '' ? t('refuse.json.notJson', { what }) : t('refuse.json.notJsonDetail', { what, detail }) };
   }
   const stack: [unknown, number, string][] = [[value, 0, '']];
   while (stack.length > 0) {
     const [node, depth, path] = stack.pop()!;
     if (typeof node !== 'object' || node === null) continue;
-    if (depth > MAX_JSON_DEPTH) return { ok: false, error: `${what} is nested more than ${MAX_JSON_DEPTH} levels deep at ${path}` };
+    if (depth > MAX_JSON_DEPTH) return { ok: false, error: t('refuse.json.tooDeep', { what, depth: String(MAX_JSON_DEPTH), path }) };
     if (Array.isArray(node)) {
       // Points and number lists are the bulk of a file and cannot hide keys: skip them without a visit.
       for (let i = 0; i < node.length; i++) {
@@ -38,7 +40,7 @@ export function parseUntrustedJson(text: string, maxLength: number, what: string
       continue;
     }
     for (const key of Object.keys(node)) {
-      if (FORBIDDEN_KEYS.has(key)) return { ok: false, error: `${what} has a forbidden key '${key}' at ${path === '' ? 'the top level' : path}` };
+      if (FORBIDDEN_KEYS.has(key)) return { ok: false, error: t('refuse.json.forbiddenKey', { what, key, path: path === '' ? t('refuse.json.topLevel') : path }) };
       stack.push([(node as Record<string, unknown>)[key], depth + 1, path === '' ? key : `${path}.${key}`]);
     }
   }

@@ -74,7 +74,7 @@ function readEntries(storage: KeyValueStorage | null, now = Date.now()): Result<
   const read = readItem(storage, DESIGNS_KEY);
   if (!read.ok) return read;
   if (read.text === null) return { ok: true, entries: [], carried: [], setAside: [] };
-  const parsed = parseUntrustedJson(read.text, MAX_SAVED_DESIGNS_LENGTH, 'the saved designs');
+  const parsed = parseUntrustedJson(read.text, MAX_SAVED_DESIGNS_LENGTH, t('refuse.what.savedDesigns'));
   const list = parsed.ok ? v.safeParse(listSchema, parsed.value, PARSE_CONFIG) : null;
   if (list === null || !list.success) {
     const why = parsed.ok ? t('errors.saved.listDamaged', { why: list === null ? '' : issueText(list.issues) }) : parsed.error;

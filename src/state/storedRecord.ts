@@ -23,11 +23,11 @@ export interface StoredRecord {
 }
 
 const recordSchema = v.object({
-  format: v.literal(RECORD_FORMAT, `format must be '${RECORD_FORMAT}'`),
+  format: v.literal(RECORD_FORMAT, () => t('errors.schema.format', { format: RECORD_FORMAT })),
   design: v.unknown(),
-  tab: v.optional(v.pipe(v.string('tab must be text'), v.maxLength(64, 'tab must be at most 64 characters')), ''),
-  at: v.optional(v.pipe(v.number('at must be a number'), v.finite('at must be a finite number'), v.minValue(0, 'at must be at least 0')), 0),
-  closed: v.optional(v.boolean('closed must be true or false'), false),
+  tab: v.optional(v.pipe(v.string(() => t('errors.schema.text', { name: 'tab' })), v.maxLength(64, () => t('errors.schema.textMax', { name: 'tab', max: '64' }))), ''),
+  at: v.optional(v.pipe(v.number(() => t('errors.schema.number', { name: 'at' })), v.finite(() => t('valid.isFinite', { name: 'at' })), v.minValue(0, () => t('errors.schema.atLeast', { name: 'at', min: '0' }))), 0),
+  closed: v.optional(v.boolean(() => t('errors.schema.boolean', { name: 'closed' })), false),
 });
 
 /** Reads a stored record's text: the record, or why it is damaged (`what` names it: "the autosave"). */

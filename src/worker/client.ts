@@ -2,6 +2,7 @@ import type { FrameRequest, FrameResult, WorkerRequest, WorkerResponse } from '.
 import { recycleList, requestTransferList } from './transfer';
 import { num, t } from '../i18n/catalog';
 import { MAX_RESTARTS } from '../core/budgets';
+import { coreErrorText } from '../i18n/coreErrors';
 
 /** The part of a Worker that the client uses, so that tests can pass a fake. */
 export interface WorkerLike {
@@ -107,7 +108,8 @@ export function createComputeClient(options: ComputeClientOptions): ComputeClien
     if (response.id > lastAnswered) {
       lastAnswered = response.id;
       if (response.type === 'frame') onFrame(response);
-      else onError(response.error, { restarted: false });
+      // The worker has no catalog: its words (the core's, in English) are said in the page's language here.
+      else onError(coreErrorText(response.error), { restarted: false });
     }
     sendWaiting();
   }
@@ -140,7 +142,7 @@ export function createComputeClient(options: ComputeClientOptions): ComputeClien
       onError(message, { restarted: true });
       send(failed.request, true);
     } else if (failed) {
-      onError(`${message} The same input failed twice; change the design to try again.`, { restarted: true });
+      onError(t('refuse.worker.twice', { message }), { restarted: true });
     } else {
       onError(message, { restarted: true });
     }

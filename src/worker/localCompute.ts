@@ -4,6 +4,8 @@ import type { FrameParams } from './client';
 import { computeFrame, errorResult } from './compute';
 import type { FrameResult, WorkerResponse } from './protocol';
 import { createSchemeCache } from './schemeCache';
+import { t } from '../i18n/catalog';
+import { coreErrorText } from '../i18n/coreErrors';
 
 /** Frames computed on the main thread with the worker's own function, computeFrame, within a budget. */
 export interface LocalCompute {
@@ -38,9 +40,10 @@ export function createLocalCompute(): LocalCompute {
       try {
         const response = computeFrame({ ...params, type: 'frame', id }, cache, pool);
         if (response.type === 'frame') mine.add(response);
-        return response;
+        // On the page, unlike in the worker, the catalog is at hand: the core's refusal is said in the page's language.
+        return response.type === 'error' ? errorResult(id, coreErrorText(response.error)) : response;
       } catch (error) {
-        return errorResult(id, `The computation failed: ${error instanceof Error ? error.message : String(error)}`);
+        return errorResult(id, t('refuse.worker.failed', { detail: error instanceof Error ? error.message : String(error) }));
       }
     },
     learn(result) {

@@ -25,6 +25,8 @@ import verdict from './verdict';
 import reasons from './reasons';
 import validation from './validation';
 import errors from './errors';
+import refusals from './refusals';
+import changes from './changes';
 import type late from '../late';
 
 /**
@@ -60,6 +62,8 @@ export const en = {
   ...reasons,
   ...validation,
   ...errors,
+  ...refusals,
+  ...changes,
 };
 
 export type MessageKey = keyof typeof en | keyof typeof late;

@@ -164,14 +164,14 @@ function operatorShape(state: AppState, which: 'monotone' | 'convex'): CheckOutc
 /** What is wrong with a check's name or arguments, or null: the lesson schema asks before a lesson is used. */
 export function checkArgsError(spec: CheckSpec): string | null {
   const def = Object.hasOwn(CHECKS, spec.check) ? CHECKS[spec.check] : undefined;
-  if (def === undefined) return `unknown check ${quoted(spec.check)} (expected ${CHECK_NAMES.join(', ')})`;
+  if (def === undefined) return t('refuse.check.unknown', { name: quoted(spec.check), names: CHECK_NAMES.join(', ') });
   const args = spec.args ?? {};
-  for (const name of Object.keys(args)) if (!Object.hasOwn(def.args, name)) return `the check ${spec.check} takes no argument ${quoted(name)}`;
+  for (const name of Object.keys(args)) if (!Object.hasOwn(def.args, name)) return t('refuse.check.noArgument', { check: spec.check, name: quoted(name) });
   for (const [name, kind] of Object.entries(def.args)) {
     const value = args[name];
-    if (value === undefined) return `the check ${spec.check} needs the argument ${name}`;
-    if (kind === 'text' ? typeof value !== 'string' : typeof value !== 'number') return `the check ${spec.check}: ${name} must be ${kind === 'text' ? 'text' : 'a number'}`;
-    if (kind === 'whole' && (!Number.isInteger(value) || (value as number) < 0)) return `the check ${spec.check}: ${name} must be a whole number ≥ 0`;
+    if (value === undefined) return t('refuse.check.needsArgument', { check: spec.check, name });
+    if (kind === 'text' ? typeof value !== 'string' : typeof value !== 'number') return t(kind === 'text' ? 'refuse.check.text' : 'refuse.check.number', { check: spec.check, name });
+    if (kind === 'whole' && (!Number.isInteger(value) || (value as number) < 0)) return t('refuse.check.whole', { check: spec.check, name });
   }
   return null;
 }

@@ -5,22 +5,27 @@ import { checkArgsError } from './checks';
 import { MAX_LESSON_CHECKS as MAX_CHECKS, MAX_LESSON_FILE_BYTES, MAX_LESSON_HINTS as MAX_HINTS, MAX_LESSON_STEPS as MAX_STEPS, MAX_LESSON_TEXT as MAX_TEXT, MAX_LESSON_TITLE as MAX_TITLE } from '../../core/budgets';
 import { LESSON_FORMAT, type Lesson } from './lesson';
 import { stepStateError } from './stepState';
+import { t } from '../../i18n/catalog';
 
-const text = (name: string, max: number) =>
-  v.pipe(v.string(`${name} must be text`), v.maxLength(max, (issue) => `${name} is ${issue.received} characters long; at most ${max}`));
+// The words are read when a lesson is checked, not when this module loads: the locale's catalog is active by then.
+type Name = () => string;
+const own = (name: string): Name => () => name;
 
-const keysMessage = (what: string, keys: string) => (issue: v.BaseIssue<unknown>): string => {
-  if (issue.expected === 'never') return `unknown key '${String(issue.input)}' in ${what} (expected ${keys})`;
+const text = (name: Name, max: number) =>
+  v.pipe(v.string(() => t('errors.schema.text', { name: name() })), v.maxLength(max, (issue) => t('refuse.lesson.tooLong', { name: name(), length: issue.received, max: String(max) })));
+
+const keysMessage = (what: Name, keys: string) => (issue: v.BaseIssue<unknown>): string => {
+  if (issue.expected === 'never') return t('valid.unknownKeyIn', { key: String(issue.input), what: what(), keys });
   const key = issue.path?.[issue.path.length - 1]?.key;
-  if (key !== undefined && issue.input === undefined) return `${String(key)} is missing`;
-  return `${what} must be an object`;
+  if (key !== undefined && issue.input === undefined) return t('valid.keyMissing', { key: String(key) });
+  return t('valid.mustBeObject', { what: what() });
 };
 
 const checkSchema = v.pipe(
   v.strictObject({
-    check: v.string('check must be the name of a check'),
-    args: v.optional(v.record(v.string(), v.union([v.pipe(v.number(), v.finite()), v.string()], 'an argument must be a number or text'), 'args must be an object')),
-  }, keysMessage('a check', 'check, args')),
+    check: v.string(() => t('refuse.lesson.checkName')),
+    args: v.optional(v.record(v.string(), v.union([v.pipe(v.number(), v.finite()), v.string()], () => t('refuse.lesson.argument')), () => t('refuse.lesson.args'))),
+  }, keysMessage(() => t('refuse.lesson.aCheck'), 'check, args')),
   v.rawCheck(({ dataset, addIssue }) => {
     if (!dataset.typed) return;
     const error = checkArgsError(dataset.value);
@@ -29,21 +34,21 @@ const checkSchema = v.pipe(
 );
 
 const taskSchema = v.strictObject({
-  text: text('the task', MAX_TEXT),
+  text: text(() => t('refuse.lesson.theTask'), MAX_TEXT),
   checks: v.pipe(
-    v.array(checkSchema, 'checks must be a list'),
-    v.minLength(1, 'a task needs at least one check'),
-    v.maxLength(MAX_CHECKS, (issue) => `a task has ${issue.received} checks; at most ${MAX_CHECKS}`),
+    v.array(checkSchema, () => t('refuse.lesson.checksList')),
+    v.minLength(1, () => t('refuse.lesson.oneCheck')),
+    v.maxLength(MAX_CHECKS, (issue) => t('refuse.lesson.tooManyChecks', { count: issue.received, max: String(MAX_CHECKS) })),
   ),
-  hints: v.pipe(v.array(text('a hint', MAX_TEXT), 'hints must be a list of texts'), v.maxLength(MAX_HINTS, (issue) => `a task has ${issue.received} hints; at most ${MAX_HINTS}`)),
-}, keysMessage('a task', 'text, checks, hints'));
+  hints: v.pipe(v.array(text(() => t('refuse.lesson.aHint'), MAX_TEXT), () => t('refuse.lesson.hintsList')), v.maxLength(MAX_HINTS, (issue) => t('refuse.lesson.tooManyHints', { count: issue.received, max: String(MAX_HINTS) }))),
+}, keysMessage(() => t('refuse.lesson.aTask'), 'text, checks, hints'));
 
 const stepSchema = v.strictObject({
-  title: text('the title', MAX_TITLE),
-  text: text('the text', MAX_TEXT),
-  cite: v.optional(text('cite', MAX_TITLE)),
+  title: text(() => t('refuse.lesson.theTitle'), MAX_TITLE),
+  text: text(() => t('refuse.lesson.theText'), MAX_TEXT),
+  cite: v.optional(text(own('cite'), MAX_TITLE)),
   state: v.pipe(
-    v.string('state must be a link such as family=…&pts=…'),
+    v.string(() => t('refuse.lesson.state')),
     v.rawCheck(({ dataset, addIssue }) => {
       if (!dataset.typed) return;
       const error = stepStateError(dataset.value);
@@ -51,19 +56,19 @@ const stepSchema = v.strictObject({
     }),
   ),
   task: v.optional(taskSchema),
-}, keysMessage('a step', 'title, text, cite, state, task'));
+}, keysMessage(() => t('refuse.lesson.aStep'), 'title, text, cite, state, task'));
 
 /** A lesson as a file or a link holds it (docs/lessons.md). */
 export const lessonSchema = v.strictObject({
-  format: v.literal(LESSON_FORMAT, (issue) => `format must be '${LESSON_FORMAT}', got ${issue.received}`),
-  title: text('the lesson title', MAX_TITLE),
-  summary: v.optional(text('summary', MAX_TEXT)),
+  format: v.literal(LESSON_FORMAT, (issue) => t('refuse.lesson.format', { format: LESSON_FORMAT, received: issue.received })),
+  title: text(() => t('refuse.lesson.theLessonTitle'), MAX_TITLE),
+  summary: v.optional(text(own('summary'), MAX_TEXT)),
   steps: v.pipe(
-    v.array(stepSchema, 'steps must be a list'),
-    v.minLength(1, 'a lesson needs at least one step'),
-    v.maxLength(MAX_STEPS, (issue) => `a lesson has ${issue.received} steps; at most ${MAX_STEPS}`),
+    v.array(stepSchema, () => t('refuse.lesson.stepsList')),
+    v.minLength(1, () => t('refuse.lesson.oneStep')),
+    v.maxLength(MAX_STEPS, (issue) => t('refuse.lesson.tooManySteps', { count: issue.received, max: String(MAX_STEPS) })),
   ),
-}, keysMessage('a lesson', 'format, title, summary, steps'));
+}, keysMessage(() => t('refuse.lesson.aLesson'), 'format, title, summary, steps'));
 
 /** A lesson read from parsed JSON, or the first thing wrong with it, where it is ("steps[2].state: …"). */
 export function validateLesson(value: unknown): Result<{ readonly lesson: Lesson }> {
@@ -74,12 +79,12 @@ export function validateLesson(value: unknown): Result<{ readonly lesson: Lesson
 
 /** A lesson read from the text of a file. */
 export function readLessonText(textValue: string): Result<{ readonly lesson: Lesson }> {
-  if (textValue.length > MAX_LESSON_FILE_BYTES) return { ok: false, error: `the file is ${textValue.length} characters long; a lesson is at most ${MAX_LESSON_FILE_BYTES}` };
+  if (textValue.length > MAX_LESSON_FILE_BYTES) return { ok: false, error: t('refuse.lesson.fileTooLong', { length: String(textValue.length), max: String(MAX_LESSON_FILE_BYTES) }) };
   let value: unknown;
   try {
     value = JSON.parse(textValue);
   } catch (error) {
-    return { ok: false, error: `the file is not JSON (${error instanceof Error ? error.message : String(error)})` };
+    return { ok: false, error: t('refuse.lesson.notJson', { detail: error instanceof Error ? error.message : String(error) }) };
   }
   return validateLesson(value);
 }

@@ -3,6 +3,7 @@ import { formatLink, parseLink } from '../link/link';
 import { linkOpening } from '../link/open';
 import type { Action, AppState } from '../types';
 import { splitViewOptions } from '../viewOptions';
+import { t } from '../../i18n/catalog';
 
 /** The link keys a step's state may not hold: the lesson's own, which say where in a lesson one is. */
 const LESSON_KEYS: readonly string[] = ['lesson', 'step'];
@@ -13,9 +14,9 @@ const keyOf = (part: string): string => part.slice(0, part.includes('=') ? part.
 export function stepStateError(text: string): string | null {
   const split = splitViewOptions(text);
   if (split.error !== null) return split.error;
-  if (split.view.embed) return 'embed=1 is the page\'s, not a step\'s';
+  if (split.view.embed) return t('refuse.step.embed');
   const stray = text.split('&').map(keyOf).find((key) => LESSON_KEYS.includes(key));
-  if (stray !== undefined) return `a step's state cannot hold ${stray}=`;
+  if (stray !== undefined) return t('refuse.step.lessonKey', { key: stray });
   const link = parseLink(split.rest === '' ? '#' : split.rest);
   return link.ok ? null : link.error;
 }

@@ -4,6 +4,7 @@ import { reduceTeach } from '../teach/index';
 import { keepOverlaysTrue } from '../teach/lifecycle';
 import type { Action, AppState } from '../types';
 import { figureTeachActions } from './actions';
+import { t } from '../../i18n/catalog';
 
 type OpenFigure = Extract<Action, { type: 'figures/open' }>;
 
@@ -17,7 +18,8 @@ export function openFigure(state: AppState, action: OpenFigure, reduce: (state: 
   const index = Math.max(0, Math.floor(action.part ?? 0));
   const part = figure?.parts[index];
   if (figure === null || part === undefined) {
-    return { ...state, notices: addNotice(state.notices, 'error', `There is no figure '${action.figure}'${action.part ? ` with part ${index}` : ''}.`) };
+    const text = action.part ? t('refuse.figure.nonePart', { figure: action.figure, part: String(index) }) : t('refuse.figure.none', { figure: action.figure });
+    return { ...state, notices: addNotice(state.notices, 'error', text) };
   }
   const loaded = keepOverlaysTrue(state, reduce(state, { type: 'design/load', design: part.design }), action);
   let { teach } = loaded;

@@ -2,6 +2,7 @@ import { choiceOf, familyOf, PITOLLI_SWEEP } from '../../schemes/index';
 import { schemeError } from '../params';
 import type { LineStyle, OverlaySpec } from '../teach/lessons';
 import type { Scheme } from '../types';
+import { decimalMark, t } from '../../i18n/catalog';
 
 export { PITOLLI_SWEEP };
 
@@ -51,7 +52,11 @@ export interface SweepCarry {
   readonly note: string | null;
 }
 
-const listed = (values: readonly number[]): string => values.map(String).join(', ');
+/** "0.75, 0.5", or "0,75; 0,5" where the decimal mark is a comma. */
+function listed(values: readonly number[]): string {
+  const mark = decimalMark();
+  return mark === '.' ? values.map(String).join(', ') : values.map((value) => String(value).replace('.', mark).replace(/^-/, '−')).join('; ');
+}
 
 /** Each value of the sweep as the same mask under `to`'s family (Pitolli M = 2 and GPP (m, h)); null when they do not match. */
 function twinValues(from: Scheme, to: Scheme, values: readonly number[]): number[] | null {
@@ -80,14 +85,14 @@ export function carrySweep(from: Scheme, to: Scheme, values: readonly number[]):
   const param = sweepParam(to);
   if (param === null) {
     const swept = sweepParam(from) ?? 'h';
-    return { sweep: null, note: `the sweep of ${swept} stopped: a ${familyOf(to).label(to)} has no ${swept}` };
+    return { sweep: null, note: t('change.sweepNone', { param: swept, scheme: familyOf(to).label(to) }) };
   }
   const fits = (candidates: readonly number[]) => candidates.every((value) => schemeError(withSwept(to, value)) === null);
   if (choiceOf(from) === choiceOf(to) && fits(values)) return { sweep: values, note: null };
   const twins = twinValues(from, to, values);
   if (twins !== null && fits(twins)) {
-    return { sweep: twins, note: `the sweep of ${param} carried over as ${param} = ${listed(twins)}, the same masks as ${sweepParam(from)} = ${listed(values)} before` };
+    return { sweep: twins, note: t('change.sweepTwins', { param, values: listed(twins), from: sweepParam(from) ?? param, before: listed(values) }) };
   }
   const fallback = defaultSweep(to);
-  return { sweep: fallback, note: `the sweep of ${param} now runs over ${param} = ${listed(fallback)}: ${sweepParam(from) ?? param} = ${listed(values)} is outside this scheme's range` };
+  return { sweep: fallback, note: t('change.sweepDefault', { param, values: listed(fallback), from: sweepParam(from) ?? param, before: listed(values) }) };
 }

@@ -4,9 +4,13 @@ import { clause } from '../messages';
 import { isSaved, keepCopy } from '../savedDesigns';
 import type { KeyValueStorage } from '../storage';
 import type { Design, Notice } from '../types';
+import { t } from '../../i18n/catalog';
 
-/** The name a design replaced by a link or a file opened in a running tab is kept under (or 'Before link 2', …). */
+/** The English name a design replaced by a link or a file opened in a running tab is kept under (or 'Before link 2', …). */
 export const REPLACED_NAME = 'Before link';
+
+/** That name in the page's language. */
+export const replacedName = (): string => t('change.beforeLink');
 
 /**
  * A link opened in a running tab (or a file) replaces the design on screen, and the autosave would then write over the only
@@ -17,15 +21,15 @@ export function keepReplacedDesign(
   storage: KeyValueStorage | null,
   current: Design,
   incoming: Design,
-  { opened = 'the link', name = REPLACED_NAME }: { readonly opened?: string; readonly name?: string } = {},
+  { opened = t('change.theLink'), name = replacedName() }: { readonly opened?: string; readonly name?: string } = {},
 ): { readonly kind: Notice['kind']; readonly text: string } | null {
   if (designsEqual(current, incoming) || designsEqual(current, defaultDesign) || isSaved(storage, current)) return null;
   const kept = keepCopy(storage, name, current);
   if (kept.ok) {
-    return { kind: 'info', text: `Opened ${opened}. The design it replaced is kept in Saved designs → '${kept.name}'; Undo also brings it back.` };
+    return { kind: 'info', text: t('change.kept', { opened, name: kept.name }) };
   }
   return {
     kind: 'warning',
-    text: `Opened ${opened}. The design it replaced could not be kept in Saved designs (${clause(kept.error)}); Undo brings it back while this tab is open.`,
+    text: t('change.notKept', { opened, error: clause(kept.error) }),
   };
 }

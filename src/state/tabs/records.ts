@@ -2,6 +2,7 @@ import { moveAside } from '../recovery';
 import { readRecord, recordText, type StoredRecord } from '../storedRecord';
 import type { Result } from '../result';
 import { keysWithPrefix, readItem, removeItem, writeItem, type KeyValueStorage } from '../storage';
+import { t } from '../../i18n/catalog';
 
 /** Each tab autosaves under its own key: ripplet/tab/<id>. */
 export const TAB_PREFIX = 'ripplet/tab/';
@@ -27,9 +28,9 @@ export function readTabEntries(storage: KeyValueStorage | null, now: number): Re
     const read = readItem(storage, key);
     if (!read.ok || read.text === null) continue;
     const what = "another tab's autosave";
-    const record = readRecord(read.text, what);
+    const record = readRecord(read.text, t('refuse.what.otherTab'));
     if (record.ok) entries.push({ key, record: { ...record.record, at: Math.min(record.record.at, now) } });
-    else if (moveAside(storage, key, { what, raw: read.text, at: now }).ok) setAside.push(`${record.error}; it was set aside under Damaged`);
+    else if (moveAside(storage, key, { what, raw: read.text, at: now }).ok) setAside.push(t('refuse.tab.setAside', { error: record.error }));
   }
   return { ok: true, entries, setAside };
 }

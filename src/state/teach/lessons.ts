@@ -1,6 +1,7 @@
 import type { Design, Scheme } from '../types';
 import { DEFAULT_VIEWS, panelViewsFrom, type PanelView } from './panelViews';
 import { MAX_ITERATION_LEVEL, MAX_PINS } from '../../core/budgets';
+import { t } from '../../i18n/catalog';
 
 /** The papers' three line styles; the B-spline reference they draw "thin" is a weight, not a style. */
 export type LineStyle = 'solid' | 'dashed' | 'dotted';
@@ -121,7 +122,7 @@ function stepLevel(iterations: IterationsState, by: 1 | -1, wrap: boolean): Iter
 /** The next pin: numbered one past the newest, dashed, labelled "Pin 2: …". */
 function pinSpec(pins: readonly OverlaySpec[], scheme: Scheme, label: string): OverlaySpec {
   const pin = (pins[pins.length - 1]?.pin ?? 0) + 1;
-  return { scheme, style: 'dashed', weight: 'normal', label: `Pin ${pin}: ${label}`, pin };
+  return { scheme, style: 'dashed', weight: 'normal', label: t('change.pin', { pin: String(pin), label }), pin };
 }
 
 /** The pin's colour among PIN_TONES (1 … PIN_TONES). */

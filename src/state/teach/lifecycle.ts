@@ -10,6 +10,7 @@ import { reduceTeach } from './index';
 import type { AnalysisState } from './analysis';
 import type { LessonsState } from './lessons';
 import { DEFAULT_VIEWS } from './panelViews';
+import { t } from '../../i18n/catalog';
 
 /** The cause of the one notice that says what became of the overlays. */
 export const OVERLAYS_CAUSE = 'overlays-lifecycle';
@@ -25,7 +26,6 @@ function closed(lessons: LessonsState): LessonsState {
 }
 
 const nameOf = (lessons: LessonsState): string => (lessons.figure === null ? '' : figureLabel(lessons.figure));
-const plural = (count: number, word: string): string => `${count} ${word}${count === 1 ? '' : 's'}`;
 
 /** A design from a file, a saved design or a link: what belonged to the previous design goes. */
 function afterLoad(change: Change, design: Design, opening: boolean, source?: string): void {
@@ -36,20 +36,20 @@ function afterLoad(change: Change, design: Design, opening: boolean, source?: st
   if (part !== undefined && designsEqual(part.design, design)) next = { ...next, figureDesign: design };
   else if (lessons.figure !== null) {
     // Opening another figure replaces this one, which needs no words.
-    if (!opening) removed.push(`${nameOf(lessons)} was closed`);
+    if (!opening) removed.push(t('change.figureClosed', { figure: nameOf(lessons) }));
     next = closed(next);
   }
   if (next.pins.length > 0) {
-    removed.push(`${plural(next.pins.length, 'pin')} removed`);
+    removed.push(t('change.pins', { count: next.pins.length }));
     next = { ...next, pins: [] };
   }
   if (next.sweep !== null) {
-    removed.push('the sweep of h stopped');
+    removed.push(t('change.sweepStopped'));
     next = { ...next, sweep: null };
   }
   change.lessons = next;
-  const opened = source === undefined ? 'A new design was opened' : `Opened ${source} (Undo goes back)`;
-  if (removed.length > 0) change.notes.push(`${opened}: ${removed.join(', ')}, as they belonged to the previous design`);
+  const opened = source === undefined ? t('change.newDesign') : t('change.opened', { source });
+  if (removed.length > 0) change.notes.push(t('change.removed', { opened, removed: removed.join(', ') }));
   else if (source !== undefined) change.notes.push(opened);
 }
 
@@ -71,7 +71,7 @@ function afterHistory(change: Change, state: AppState, action: 'history/undo' | 
   if (otherPart(change, state)) return;
   const { lessons } = change;
   if (action === 'history/undo' && lessons.figure !== null && lessons.figureDesign !== null && state.history.future.includes(lessons.figureDesign)) {
-    change.notes.push(`${nameOf(lessons)} was closed: Undo went back to the design before it (Redo opens it again)`);
+    change.notes.push(t('change.undoneFigure', { figure: nameOf(lessons) }));
     change.lessons = { ...closed(lessons), undoneFigure: { figure: lessons.figure, part: lessons.part, design: lessons.figureDesign } };
     return;
   }
@@ -84,7 +84,7 @@ function afterHistory(change: Change, state: AppState, action: 'history/undo' | 
   for (const step of figureTeachActions(figure, undone.part)) teach = reduceTeach(teach, step);
   change.lessons = { ...teach.lessons, figureDesign: undone.design, undoneFigure: null };
   change.analysis = teach.analysis;
-  change.notes.push(`${figureLabel(undone.figure)} is open again`);
+  change.notes.push(t('change.figureAgain', { figure: figureLabel(undone.figure) }));
 }
 
 /** A change of family ends a figure of another family, and carries a sweep of h over or replaces it. */
@@ -95,7 +95,7 @@ function afterScheme(change: Change, before: AppState, after: AppState): void {
   let { lessons } = change;
   const part = lessons.figure === null ? undefined : figureById(lessons.figure)?.parts[lessons.part];
   if (part !== undefined && choiceOf(part.design.scheme) !== choiceOf(to) && choiceOf(from) !== choiceOf(to)) {
-    change.notes.push(`${nameOf(lessons)} was closed: it shows the ${familyOf(part.design.scheme).label(part.design.scheme)} scheme`);
+    change.notes.push(t('change.otherFamily', { figure: nameOf(lessons), scheme: familyOf(part.design.scheme).label(part.design.scheme) }));
     lessons = closed(lessons);
   }
   if (lessons.sweep !== null) {
@@ -120,7 +120,7 @@ export function keepOverlaysTrue(before: AppState, after: AppState, action: Acti
     if (action.type === 'history/undo' || action.type === 'history/redo') afterHistory(change, after, action.type);
     afterScheme(change, before, after);
   } else if (action.type === 'design/load' && action.source !== undefined && after.notices === before.notices) {
-    change.notes.push(`Opened ${action.source}: it is the design shown already`);
+    change.notes.push(t('change.sameDesign', { source: action.source }));
   }
   let { lessons } = change;
   // A figure opened now belongs to the design it was opened on.

@@ -1,8 +1,8 @@
 import { axisBottom, axisLeft, type AxisDomain, type AxisScale } from 'd3-axis';
 import type { Selection } from 'd3-selection';
 import { createInputsMemo } from '../draw/inputsMemo';
-import { formatNumber } from '../../text/number';
 import { PLOT } from './chartFrame';
+import { localNumber } from '../format/localNumber';
 
 type Group = Selection<SVGGElement, unknown, null, undefined>;
 
@@ -22,7 +22,7 @@ export interface ChartAxes<X extends AxisDomain> {
   draw(spec: AxesSpec<X>): void;
 }
 
-const number = (value: unknown): string => formatNumber(Number(value));
+const number = (value: unknown): string => localNumber(Number(value));
 
 /**
  * The one set of axes every chart uses: x along the plot's bottom, y along its left side, each named by a short label

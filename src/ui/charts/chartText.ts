@@ -1,6 +1,6 @@
 import { coefficientLabel } from '../format/coefficient';
-import { formatNumber } from '../../text/number';
 import { list, t } from '../../i18n/catalog';
+import { intervalText, localNumber, numberList } from '../format/localNumber';
 
 /** Samples within this share of the maximum count as attaining it (a plateau, as the box function has). */
 const PLATEAU_SHARE = 1e-9;
@@ -15,7 +15,7 @@ function maximumPlaces(x: ArrayLike<number>, y: ArrayLike<number>, max: number):
     if (!(max - y[i]! <= tolerance)) continue;
     let j = i;
     while (j + 1 < y.length && max - y[j + 1]! <= tolerance) j++;
-    places.push(i === j ? `x = ${formatNumber(x[i]!)}` : `[${formatNumber(x[i]!)}, ${formatNumber(x[j]!)}]`);
+    places.push(i === j ? `x = ${localNumber(x[i]!)}` : intervalText(localNumber(x[i]!), localNumber(x[j]!)));
     i = j;
   }
   return places;
@@ -31,12 +31,12 @@ export function phiText(x: ArrayLike<number>, y: ArrayLike<number>, support: rea
     places.length > MAX_NAMED
       ? t('charts.phi.atPlaces', { count: places.length })
       : list(places.map((place) => (place.startsWith('[') ? t('charts.phi.on', { place }) : t('charts.phi.at', { place }))));
-  return t('charts.phi.text', { first: formatNumber(support[0]), last: formatNumber(support[1]), max: formatNumber(max), where });
+  return t('charts.phi.text', { first: localNumber(support[0]), last: localNumber(support[1]), max: localNumber(max), where });
 }
 
 /** The mask chart's text alternative: every coefficient's value, the dilation and the sum. */
 export function maskText(mask: ArrayLike<number>, dilation: number, sum: number): string {
   if (mask.length === 0) return t('charts.mask.none');
-  const values = Array.from(mask, (value, k) => `a${k} = ${coefficientLabel(value)}`).join(', ');
-  return t('charts.mask.text', { count: mask.length, dilation: String(dilation), sum: formatNumber(sum), values });
+  const values = numberList(Array.from(mask, (value, k) => `a${k} = ${coefficientLabel(value)}`));
+  return t('charts.mask.text', { count: mask.length, dilation: String(dilation), sum: localNumber(sum), values });
 }

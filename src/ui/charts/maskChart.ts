@@ -2,7 +2,7 @@ import { scaleBand } from './bandScale';
 import { scaleLinear } from './linearScale';
 import { select, type Selection } from 'd3-selection';
 import { coefficientLabel, coefficientTitle } from '../format/coefficient';
-import { formatNumber, subscript } from '../../text/number';
+import { subscript } from '../../text/number';
 import type { Dispatch, View } from '../view';
 import { createBarDrag } from './maskBarDrag';
 import { createChartAxes } from './chartAxes';
@@ -16,6 +16,7 @@ import { diffAttr, diffText } from '../draw/selectionWrites';
 import { maskText } from './chartText';
 import { linePath } from './linePath';
 import { t } from '../../i18n/catalog';
+import { localNumber } from '../format/localNumber';
 
 interface Bar {
   readonly index: number;
@@ -68,7 +69,7 @@ export function createMaskChart(container: HTMLElement, dispatch?: Dispatch): Vi
       if (!inputs.changed([scheme, computed, frame === null, frame?.dilation, frame?.info.sum], [frame?.mask])) return;
       const mask = frame?.mask ?? new Float64Array(0);
       const K = mask.length - 1;
-      setText(paramsNode, frame ? `a₀ … a${subscript(K)}, M = ${frame.dilation}, Σ = ${formatNumber(frame.info.sum)}` : '');
+      setText(paramsNode, frame ? `a₀ … a${subscript(K)}, M = ${frame.dilation}, Σ = ${localNumber(frame.info.sum)}` : '');
       setText(descriptionNode, frame ? maskText(mask, frame.dilation, frame.info.sum) : t('charts.mask.none'));
 
       const overlays = frame === null ? [] : chartOverlays(state);

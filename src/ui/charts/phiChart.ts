@@ -4,7 +4,6 @@ import { createInputsMemo } from '../draw/inputsMemo';
 import { setAttr, setText } from '../draw/domWrites';
 import { diffAttr } from '../draw/selectionWrites';
 import { drawnUnjoined, limitKind, supportInterval } from '../format/limitKind';
-import { formatNumber } from '../../text/number';
 import { schemeParamsText } from '../format/scheme';
 import type { View } from '../view';
 import { createChartAxes } from './chartAxes';
@@ -16,6 +15,7 @@ import { COLUMNS_PER_UNIT, thinnedLinePath } from './thinnedLine';
 import { phiText } from './chartText';
 import { t } from '../../i18n/catalog';
 import { MAX_PHI_DRAWN } from '../../core/budgets';
+import { localNumber } from '../format/localNumber';
 
 const COLUMN = 1 / COLUMNS_PER_UNIT;
 
@@ -86,7 +86,7 @@ export function createPhiChart(container: HTMLElement): PhiChartView {
       const [first, last] = supportInterval(info);
       setText(descriptionNode, phiText(phi.x, phi.y, [first, last]));
       const kind = limitKind(info);
-      const range = t('charts.phi.support', { first: formatNumber(first), last: formatNumber(last) });
+      const range = t('charts.phi.support', { first: localNumber(first), last: localNumber(last) });
       setText(supportLabelNode, kind === 'unbounded' ? t('charts.phi.unbounded', { range }) : kind === 'discontinuous' ? t('charts.phi.discontinuous', { range }) : kind === 'unknown' ? t('charts.phi.unknown', { range }) : range);
       if (!limitExists(info)) {
         setText(supportLabelNode, t('charts.phi.cascadeShort', { level: frame.phiLevel }));

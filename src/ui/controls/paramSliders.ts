@@ -1,7 +1,7 @@
 import { select, type Selection } from 'd3-selection';
 import { paramSpecs, paramValue, parseParamInput, type ParamName, type ParamSpec } from '../../state/params';
 import type { Scheme } from '../../state/types';
-import { formatNumber, inputValueText } from '../../text/number';
+import { inputValueText } from '../../text/number';
 import type { Dispatch, View } from '../view';
 import type { AppState } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';
@@ -12,6 +12,7 @@ import { activeElementIn, setValue, uniqueId } from '../dom';
 import { mayReplaceNumberText, SLIDER_KEYS, sliderValue } from './fieldSync';
 import { t, type MessageKey } from '../../i18n/catalog';
 import { tpReasonText } from '../format/reasons';
+import { localNumber } from '../format/localNumber';
 
 interface Row {
   readonly spec: ParamSpec;
@@ -49,7 +50,7 @@ export function noteText(spec: ParamSpec): string {
     const key = NOTES[spec.note];
     return key === undefined ? spec.note : t(key);
   }
-  const range = t('controls.range', { min: formatNumber(spec.min), max: formatNumber(spec.max) });
+  const range = t('controls.range', { min: localNumber(spec.min), max: localNumber(spec.max) });
   return spec.integer ? t('controls.wholeNumber', { range }) : range;
 }
 

@@ -8,10 +8,11 @@ import type { AppState, Design } from '../../state/types';
 import { setFlag, setText } from '../draw/domWrites';
 import { block, labelFor, textButton, uniqueId } from '../dom';
 import type { Dispatch, View } from '../view';
+import { localDigits } from '../format/localNumber';
 
 /** A fit's error as the user reads it: three significant digits, however small. */
 export function formatError(error: number): string {
-  return error === 0 ? '0' : String(Number(error.toPrecision(3)));
+  return error === 0 ? '0' : localDigits(String(Number(error.toPrecision(3))));
 }
 
 /** A first guess at a good polygon size: two points per segment, at least 8. */

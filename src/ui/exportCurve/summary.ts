@@ -2,12 +2,13 @@ import { t } from '../../i18n/catalog';
 import type { CurveConversion } from './conversion';
 import type { ToleranceUnit } from './options';
 import { inToleranceUnit } from './pageMap';
+import { localDigits } from '../format/localNumber';
 
 /** An error in the tolerance's unit, to two significant figures; below a billionth of the tolerance, 0. */
 export function errorText(conversion: CurveConversion, unit: ToleranceUnit): string {
   const value = inToleranceUnit(conversion.path.maxError, unit, conversion.map);
   const floor = inToleranceUnit(conversion.tolerance, unit, conversion.map) * 1e-9;
-  const shown = value < floor ? '0' : String(Number(value.toPrecision(2)));
+  const shown = value < floor ? '0' : localDigits(String(Number(value.toPrecision(2))));
   return t(`exportCurve.unit.${unit}`, { value: shown });
 }
 

@@ -1,10 +1,11 @@
 import type { MaskInfo } from '../../core/index';
 import type { Scheme } from '../../state/types';
 import { supportInterval } from './limitKind';
-import { formatNumber, superscript } from '../../text/number';
+import { superscript } from '../../text/number';
 import { curveVerdict, operatorVerdict, type Verdict } from './verdict';
 import { t } from '../../i18n/catalog';
 import { regularityText, tpReasonText } from './reasons';
+import { intervalText, localNumber } from './localNumber';
 
 /** One line of the properties panel. */
 export interface PropertyRow {
@@ -41,7 +42,7 @@ export function maskInfoRows(info: MaskInfo, dilation: number, _scheme?: Scheme,
   const [first, last] = supportInterval(info);
   const shape = verdicts ?? { operator: operatorVerdict(info, null), curve: curveVerdict(info, null) };
   return [
-    { key: 'support', label: t('properties.support'), value: `[${formatNumber(first)}, ${formatNumber(last)}]` },
+    { key: 'support', label: t('properties.support'), value: intervalText(localNumber(first), localNumber(last)) },
     { key: 'smoothness', label: t('properties.smoothness'), value: `${smoothnessText(info.smoothness)}: ${regularityText(info)}` },
     { key: 'factors', label: t('properties.factors'), value: t('properties.divides', { factor: `${factorText(dilation)}${r === 1 ? '' : superscript(r)}`, r: String(r) }) },
     {

@@ -1,12 +1,13 @@
 import type { PropositionA } from '../../worker/jobs/bbasis';
 import { t, type MessageKey, type Vars } from '../../i18n/catalog';
-import { formatNumber, subscript } from '../../text/number';
+import { subscript } from '../../text/number';
+import { localNumber } from './localNumber';
 
 // The core gives Proposition A's reason in English (its package API); the page says it in its own language, knowing
 // each reason by its kind. The numbers are read back from the English, where the core wrote them to 3 digits.
 
 const b = (index: string): string => `b${subscript(Number(index))}`;
-const value = (text: string): string => formatNumber(Number(text));
+const value = (text: string): string => localNumber(Number(text));
 
 interface Kind {
   readonly pattern: RegExp;

@@ -1,7 +1,7 @@
 import { CHOICES, familyOf } from '../../schemes/index';
 import { schemeParameters } from '../../state/params';
 import type { Scheme, SchemeChoice } from '../../state/types';
-import { formatNumber } from '../../text/number';
+import { localNumber, numberList } from './localNumber';
 
 /** The Scheme selector's options, in the order they are offered. */
 export const schemeChoices = (): readonly { readonly value: SchemeChoice; readonly label: string }[] =>
@@ -14,5 +14,5 @@ export function schemeName(scheme: Scheme): string {
 
 /** The scheme's parameters as "h = 0.5, N = 3, M = 2", in the papers' order. */
 export function schemeParamsText(scheme: Scheme): string {
-  return schemeParameters(scheme).map(([name, value]) => `${name} = ${formatNumber(value)}`).join(', ');
+  return numberList(schemeParameters(scheme).map(([name, value]) => `${name} = ${localNumber(value)}`));
 }

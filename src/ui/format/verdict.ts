@@ -1,9 +1,9 @@
 import type { MaskInfo } from '../../core/index';
 import type { ShapeCheck } from '../../worker/jobs/operatorShape';
 import { limitKind } from './limitKind';
-import { formatNumber } from '../../text/number';
 import { t } from '../../i18n/catalog';
 import { tpReasonText } from './reasons';
+import { intervalText as interval, localNumber, numberList } from './localNumber';
 
 /** What the app can say about a shape property: a theorem covers it, or it was computed for this design, or neither. */
 export type Outcome = 'proven' | 'kept' | 'lost' | 'not-proven';
@@ -57,8 +57,8 @@ export function countText(check: ShapeCheck): string {
 }
 
 const intervalText = (lost: ShapeCheck['lost']): string => {
-  const shown = lost.slice(0, 3).map(([a, b]) => (Math.abs(b - a) < 0.05 ? t('verdict.near', { x: formatNumber(a, 2) }) : `[${formatNumber(a, 2)}, ${formatNumber(b, 2)}]`));
-  return `${shown.join(', ')}${lost.length > 3 ? t('verdict.andMore', { count: lost.length - 3 }) : ''}`;
+  const shown = lost.slice(0, 3).map(([a, b]) => (Math.abs(b - a) < 0.05 ? t('verdict.near', { x: localNumber(a, 2) }) : interval(localNumber(a, 2), localNumber(b, 2))));
+  return `${numberList(shown)}${lost.length > 3 ? t('verdict.andMore', { count: lost.length - 3 }) : ''}`;
 };
 
 function lostText(name: string, check: ShapeCheck, what: string): string {

@@ -5,7 +5,7 @@ import { parameterAt, type CurveSamples } from '../../state/nonvisual/curveSampl
 import { coefficientLabel } from '../format/coefficient';
 import { drawnUnjoined, limitKind, supportInterval } from '../format/limitKind';
 import { smoothnessText } from '../format/maskInfoRows';
-import { formatNumber } from '../../text/number';
+import { localNumber, pairText } from '../format/localNumber';
 
 /** A node of a description walked like a tree: a sentence, and what it is made of. */
 export interface TreeNode {
@@ -16,8 +16,8 @@ export interface TreeNode {
 /** Sample points listed under each arc, at most. */
 const POINTS_PER_ARC = 9;
 
-const num = (value: number): string => formatNumber(value, 3);
-export const pointText = (x: number, y: number): string => `(${num(x)}, ${num(y)})`;
+const num = (value: number): string => localNumber(value, 3);
+export const pointText = (x: number, y: number): string => pairText(num(x), num(y));
 const kappaText = (k: number): string => (Number.isFinite(k) ? num(k) : '—');
 
 /** The curve's shape in words: convex or not (closed), turning one way or both (open). */

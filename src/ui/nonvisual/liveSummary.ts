@@ -5,9 +5,9 @@ import { curveSamples } from '../../state/nonvisual/curveSamples';
 import type { Design, Scheme } from '../../state/types';
 import type { FrameResult } from '../../worker/protocol';
 import { drawnUnjoined } from '../format/limitKind';
-import { formatNumber } from '../../text/number';
 import { schemeName, schemeParamsText } from '../format/scheme';
 import { inflectionsText, phiNonNegative, shapeWord, smoothnessWords } from './describe';
+import { localNumber } from '../format/localNumber';
 
 /** What the live description compares: the design, and what its frame says about the curve and φ. */
 export interface Summary {
@@ -37,7 +37,7 @@ function paramChanges(before: Scheme, after: Scheme): string[] {
   const b = after as unknown as Record<string, unknown>;
   return Object.keys(b).flatMap((key) => {
     const [from, to] = [a[key], b[key]];
-    return typeof from === 'number' && typeof to === 'number' && from !== to ? [t('nonvisual.live.param', { name: key, from: formatNumber(from), to: formatNumber(to) })] : [];
+    return typeof from === 'number' && typeof to === 'number' && from !== to ? [t('nonvisual.live.param', { name: key, from: localNumber(from), to: localNumber(to) })] : [];
   });
 }
 

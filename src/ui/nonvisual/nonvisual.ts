@@ -8,7 +8,6 @@ import type { FrameResult } from '../../worker/protocol';
 import type { EditorView } from '../editor/editor';
 import { keyViewTransform } from '../editor/keyView';
 import { drawnUnjoined } from '../format/limitKind';
-import { formatNumber } from '../../text/number';
 import { coefficientLabel } from '../format/coefficient';
 import type { View } from '../view';
 import { createChartBar } from './chartBar';
@@ -17,6 +16,7 @@ import { curveTree, maskTree, phiTree } from './describe';
 import { createListener, type Listener } from './listen';
 import { createLiveDescription } from './liveDescription';
 import type { TableData } from './dataTable';
+import { localNumber } from '../format/localNumber';
 
 export interface NonVisualRegions {
   /** The editor region: its svg holds the curve; the curve's bar goes in it, under the drawing. */
@@ -27,7 +27,7 @@ export interface NonVisualRegions {
   readonly mask: HTMLElement;
 }
 
-const num = (value: number): string => formatNumber(value, 4);
+const num = (value: number): string => localNumber(value, 4);
 
 /**
  * The curve, φ and the mask by ear and in words: Listen (and L on a focused chart), Describe (a tree), Data table
@@ -125,7 +125,7 @@ export function createNonVisual(regions: NonVisualRegions, editor: EditorView, l
       caption: t('nonvisual.table.maskCaption'),
       headers: [t('nonvisual.table.coefficient'), t('nonvisual.table.exact'), t('nonvisual.table.decimal')],
       count: frame.mask.length,
-      row: (k) => [`a${k}`, coefficientLabel(frame!.mask[k]!), formatNumber(frame!.mask[k]!, 8)],
+      row: (k) => [`a${k}`, coefficientLabel(frame!.mask[k]!), localNumber(frame!.mask[k]!, 8)],
     },
   });
   regions.mask.append(maskPanel);

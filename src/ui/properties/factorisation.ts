@@ -1,7 +1,7 @@
 import { toFraction } from '../../text/fraction';
-import { formatNumber } from '../../text/number';
 import { boxSum } from '../../schemes/index';
 import { frac, mi, mn, mo, row, sup, type MathNode } from '../../schemes/mathTree';
+import { localNumber } from '../format/localNumber';
 
 /** More terms than this are shortened with an ellipsis, so that a long q cannot flood the panel. */
 export const MAX_TERMS = 8;
@@ -44,7 +44,7 @@ export function polynomialTerms(q: ArrayLike<number>): MathNode[] {
 /** A non-negative coefficient: p/q as a built-up fraction when it is a simple rational, else four digits. */
 export function coefficient(magnitude: number): MathNode {
   const fraction = toFraction(magnitude);
-  if (fraction === null) return mn(formatNumber(magnitude, 4));
+  if (fraction === null) return mn(localNumber(magnitude, 4));
   if (fraction.denominator === 1) return mn(String(fraction.numerator));
   return frac(mn(String(fraction.numerator)), mn(String(fraction.denominator)));
 }

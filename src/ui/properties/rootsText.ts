@@ -1,6 +1,6 @@
 import type { Complex } from '../../core/index';
-import { formatNumber } from '../../text/number';
 import { t } from '../../i18n/catalog';
+import { localNumber } from '../format/localNumber';
 
 /** Whether a root lies in the open left half-plane; one within rounding of the imaginary axis does not (as in core). */
 export function inLeftHalfPlane(z: Complex): boolean {
@@ -12,10 +12,10 @@ export function complexText(z: Complex): string {
   const tiny = 1e-12 * Math.max(1, Math.hypot(z.re, z.im));
   const re = Math.abs(z.re) <= tiny ? 0 : z.re;
   const im = Math.abs(z.im) <= tiny ? 0 : z.im;
-  if (im === 0) return formatNumber(re);
-  const imaginary = `${Math.abs(im) === 1 ? '' : formatNumber(Math.abs(im))}i`;
+  if (im === 0) return localNumber(re);
+  const imaginary = `${Math.abs(im) === 1 ? '' : localNumber(Math.abs(im))}i`;
   if (re === 0) return `${im < 0 ? '−' : ''}${imaginary}`;
-  return `${formatNumber(re)} ${im < 0 ? '−' : '+'} ${imaginary}`;
+  return `${localNumber(re)} ${im < 0 ? '−' : '+'} ${imaginary}`;
 }
 
 /**

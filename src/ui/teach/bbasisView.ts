@@ -2,7 +2,7 @@ import { bBasisIntervalError } from '../../state/teach/analysis';
 import type { AppState } from '../../state/types';
 import type { BBasisInput } from '../../worker/jobs/bbasis';
 import { appendElement, setValue } from '../dom';
-import { formatNumber, subscript } from '../../text/number';
+import { subscript } from '../../text/number';
 import { schemeParamsText } from '../format/scheme';
 import type { View } from '../view';
 import { createBBasisChart } from './bbasisViewChart';
@@ -13,6 +13,7 @@ import { setFlag } from '../draw/domWrites';
 import { t } from '../../i18n/catalog';
 import { propositionAReason } from '../format/propositionA';
 import { tpReasonText } from '../format/reasons';
+import { localNumber } from '../format/localNumber';
 
 /** Why the drawn mask's φ is totally positive, in the page's language, when its frame has come. */
 const tpReason = (state: AppState): string | undefined => {
@@ -29,9 +30,9 @@ const TOLERANCE = 1e-9;
  * rounding is zero, and is named as rounding.
  */
 export function nonNegativeText(minimum: number): string {
-  if (minimum >= 0) return t('teach.bbasis.nonNegative', { min: formatNumber(minimum, 2) });
-  if (minimum >= -TOLERANCE) return t('teach.bbasis.rounding', { min: formatNumber(minimum, 2), tolerance: formatNumber(TOLERANCE) });
-  return t('teach.bbasis.negative', { min: formatNumber(minimum, 2) });
+  if (minimum >= 0) return t('teach.bbasis.nonNegative', { min: localNumber(minimum, 2) });
+  if (minimum >= -TOLERANCE) return t('teach.bbasis.rounding', { min: localNumber(minimum, 2), tolerance: localNumber(TOLERANCE) });
+  return t('teach.bbasis.negative', { min: localNumber(minimum, 2) });
 }
 
 /** The B-basis panel: for the current φ and integer [α, β], the shifted φ and the blending B-basis with its checks. */
@@ -87,14 +88,14 @@ export function createBBasisView(container: HTMLElement, context: TeachContext):
     const worst = propositionA.worst;
     checks.replaceChildren(
       item(t('teach.bbasis.count', { n: String(n), b: String(b), a: a < 0 ? `(${a})` : String(a), L: String(L) })),
-      item(t('teach.bbasis.partition', { ok: ok(output.partitionError), error: formatNumber(output.partitionError, 2) })),
+      item(t('teach.bbasis.partition', { ok: ok(output.partitionError), error: localNumber(output.partitionError, 2) })),
       item(
-        t('teach.bbasis.endPoints', { first: subscript(0), last: subscript(n - 1), ok: ok(output.endPointError), error: formatNumber(output.endPointError, 2) }),
+        t('teach.bbasis.endPoints', { first: subscript(0), last: subscript(n - 1), ok: ok(output.endPointError), error: localNumber(output.endPointError, 2) }),
       ),
       item(nonNegativeText(output.minimum)),
       item(
         t('teach.bbasis.propositionA', { verdict: t(`teach.bbasis.verdict.${propositionA.verdict}`) }) +
-          (worst && !propositionA.holds ? `; inf b${subscript(worst.i)}/b${subscript(worst.j)} ${propositionA.verdict === 'fails' ? '=' : '≤'} ${formatNumber(worst.inf)}.` : '.') +
+          (worst && !propositionA.holds ? `; inf b${subscript(worst.i)}/b${subscript(worst.j)} ${propositionA.verdict === 'fails' ? '=' : '≤'} ${localNumber(worst.inf)}.` : '.') +
           ` ${propositionAReason(propositionA, tpReason(state))}`,
       ),
     );

@@ -4,7 +4,6 @@ import { line } from 'd3-shape';
 import { type Samples, supportLength } from '../../core/index';
 import type { Scheme } from '../../state/types';
 import type { CascadeOutput } from '../../worker/jobs/cascade';
-import { formatNumber } from '../../text/number';
 import { setFlag } from '../draw/domWrites';
 import type { View } from '../view';
 import { appendElement, block, labelledCheckbox } from '../dom';
@@ -14,6 +13,7 @@ import { drawLegend } from '../charts/legend';
 import type { TeachContext } from './context';
 import { t } from '../../i18n/catalog';
 import { MAX_CASCADE_SHOWN_LEVEL, MAX_CASCADE_SHOWN_SAMPLES } from '../../core/budgets';
+import { localDigits, localNumber } from '../format/localNumber';
 
 /** The levels 1 … J the view computes: as many as fit MAX_CASCADE_SHOWN_SAMPLES on [0, L], at most MAX_CASCADE_SHOWN_LEVEL. */
 function cascadeLevels(scheme: Scheme): number {
@@ -28,11 +28,11 @@ function cascadeLevels(scheme: Scheme): number {
 export function cascadeMessage(output: CascadeOutput): string {
   const { errors, l1Errors } = output;
   const last = errors.length - 1;
-  const max = formatNumber(Number(errors[last]!.toPrecision(3)));
-  const l1 = formatNumber(Number(l1Errors[last]!.toPrecision(3)));
+  const max = localNumber(Number(errors[last]!.toPrecision(3)));
+  const l1 = localNumber(Number(l1Errors[last]!.toPrecision(3)));
   if (output.verdict === 'uniform') {
     const ratio = last > 0 ? errors[last]! / errors[last - 1]! : 1;
-    return t('teach.cascade.uniform', { max, level: String(last + 1), ratio: formatNumber(Number(ratio.toPrecision(2))) });
+    return t('teach.cascade.uniform', { max, level: String(last + 1), ratio: localNumber(Number(ratio.toPrecision(2))) });
   }
   if (output.discontinuous) {
     return t('teach.cascade.discontinuous', { l1, level: String(last + 1), max });
@@ -103,8 +103,8 @@ export function createCascadeView(container: HTMLElement, context: TeachContext)
     result.errors.forEach((error, index) => {
       const row = rows.insertRow();
       row.insertCell().textContent = String(index + 1);
-      row.insertCell().textContent = error.toPrecision(3);
-      row.insertCell().textContent = result.l1Errors[index]!.toPrecision(3);
+      row.insertCell().textContent = localDigits(error.toPrecision(3));
+      row.insertCell().textContent = localDigits(result.l1Errors[index]!.toPrecision(3));
     });
   }
 

@@ -4,9 +4,9 @@ import { line } from 'd3-shape';
 import { createChartAxes } from '../charts/chartAxes';
 import { createChartFrame, PLOT } from '../charts/chartFrame';
 import { drawnIndices } from '../charts/phiChart';
-import { formatNumber } from '../../text/number';
 import { diffAttr } from '../draw/selectionWrites';
 import { t } from '../../i18n/catalog';
+import { localNumber } from '../format/localNumber';
 
 /** The κ axis shows up to this many times the typical |κ|; a spike runs off the top or bottom. */
 const SPIKE = 3;
@@ -39,7 +39,7 @@ export function createCurvaturePlot(container: HTMLElement) {
       const x = scaleLinear().domain([0, Math.max(spacing, (kappa.length - 1) * spacing)]).range([PLOT.left, PLOT.right]);
       const y = scaleLinear().domain([low, high]).nice().range([PLOT.bottom, PLOT.top]);
       const [bottom, top] = y.domain() as [number, number];
-      params.text(`${kappa.length} samples, Δt = ${formatNumber(spacing)}`);
+      params.text(t('readout.comb.samples', { count: kappa.length, spacing: localNumber(spacing) }));
       axes.draw({ x, y });
       zero.attr('x1', PLOT.left).attr('x2', PLOT.right).attr('y1', y(0)).attr('y2', y(0));
       const path = line<number>()

@@ -12,6 +12,7 @@ import { createCurvaturePlot } from './combPlot';
 import type { TeachContext } from './context';
 import { t } from '../../i18n/catalog';
 import { MAX_TEETH } from '../../core/budgets';
+import { localDigits } from '../format/localNumber';
 
 const SUPERSCRIPT = '⁰¹²³⁴⁵⁶⁷⁸⁹';
 const smoothnessName = (r: number): string => `C${String(r).replace(/\d/g, (d) => SUPERSCRIPT[Number(d)]!)}`;
@@ -41,7 +42,7 @@ export function evenSamples(curve: Float64Array, closed: boolean, max = MAX_TEET
 /** The comb scale's label: 2^power as a factor, "×1", "×2", "×½". */
 export function combScaleText(power: number): string {
   const factor = 2 ** power;
-  return factor >= 1 ? `×${Number(factor.toPrecision(3))}` : `×1/${Number((1 / factor).toPrecision(3))}`;
+  return localDigits(factor >= 1 ? `×${Number(factor.toPrecision(3))}` : `×1/${Number((1 / factor).toPrecision(3))}`);
 }
 
 /**

@@ -1,5 +1,6 @@
 import type { ImportProgress } from './importClient';
 import { t } from '../../i18n/catalog';
+import { localDigits } from '../format/localNumber';
 
 /** Files at least this large show their progress; smaller ones are read before anyone could look. */
 export const PROGRESS_FROM_BYTES = 2 ** 20;
@@ -10,7 +11,7 @@ export interface ImportProgressView {
   end(file: File): void;
 }
 
-const megabytes = (bytes: number): string => (bytes / 2 ** 20).toFixed(1);
+const megabytes = (bytes: number): string => localDigits((bytes / 2 ** 20).toFixed(1));
 
 /** A progress bar beside Import JSON, named "Import progress", with what is being done in words. */
 export function createImportProgress(after: HTMLElement): ImportProgressView {

@@ -1,0 +1,22 @@
+/** What src/state says when a design, a figure or a sweep changed under the user: one notice per change. */
+export default {
+  'change.figureClosed': '{figure} was closed',
+  'change.pins': { one: '{count} pin removed', other: '{count} pins removed' },
+  'change.sweepStopped': 'the sweep of h stopped',
+  'change.newDesign': 'A new design was opened',
+  'change.opened': 'Opened {source} (Undo goes back)',
+  'change.removed': '{opened}: {removed}, as they belonged to the previous design',
+  'change.undoneFigure': '{figure} was closed: Undo went back to the design before it (Redo opens it again)',
+  'change.figureAgain': '{figure} is open again',
+  'change.otherFamily': '{figure} was closed: it shows the {scheme} scheme',
+  'change.sameDesign': 'Opened {source}: it is the design shown already',
+  'change.theLink': 'the link',
+  'change.beforeLink': 'Before link',
+  'change.kept': "Opened {opened}. The design it replaced is kept in Saved designs → '{name}'; Undo also brings it back.",
+  'change.notKept': 'Opened {opened}. The design it replaced could not be kept in Saved designs ({error}); Undo brings it back while this tab is open.',
+  'change.sweepNone': 'the sweep of {param} stopped: a {scheme} has no {param}',
+  'change.sweepTwins': 'the sweep of {param} carried over as {param} = {values}, the same masks as {from} = {before} before',
+  'change.sweepDefault': "the sweep of {param} now runs over {param} = {values}: {from} = {before} is outside this scheme's range",
+  'change.levelCapped': 'level {wanted} would draw {count} points; drawing level {cap}',
+  'change.pin': 'Pin {pin}: {label}',
+} as const;
