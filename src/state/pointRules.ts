@@ -1,5 +1,6 @@
 import { MAX_COORDINATE, POINT_GRID } from '../core/budgets';
 import type { Point } from './types';
+import { t } from '../i18n/catalog';
 
 const GRID_STEPS = Math.round(1 / POINT_GRID);
 
@@ -9,12 +10,12 @@ export function roundPoint([x, y]: Point): Point {
 }
 
 export function pointError(point: Point): string | null {
-  if (!Number.isFinite(point[0]) || !Number.isFinite(point[1])) return `point must have finite coordinates, got (${point[0]}, ${point[1]})`;
-  if (Math.abs(point[0]) > MAX_COORDINATE || Math.abs(point[1]) > MAX_COORDINATE) return 'point: |x| and |y| must be at most 1e6';
+  if (!Number.isFinite(point[0]) || !Number.isFinite(point[1])) return t('refuse.edit.pointFinite', { x: String(point[0]), y: String(point[1]) });
+  if (Math.abs(point[0]) > MAX_COORDINATE || Math.abs(point[1]) > MAX_COORDINATE) return t('refuse.edit.pointLarge');
   return null;
 }
 
 export function indexError(index: number, count: number, what: string): string | null {
   if (Number.isInteger(index) && index >= 0 && index < count) return null;
-  return `${what} ${String(index)} does not exist: the design has points 0 to ${count - 1}`;
+  return t('refuse.edit.index', { what, index: String(index), last: String(count - 1) });
 }

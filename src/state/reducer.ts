@@ -23,6 +23,7 @@ import { sameShow } from './view/show';
 import { controlCause } from './controlCause';
 import { isCourseAction, reduceCourse } from './course/course';
 import { isUndoStep } from './undoPolicy';
+import { t } from '../i18n/catalog';
 
 function withScheme(design: Design, scheme: Scheme, info?: string): Outcome {
   const error = schemeError(scheme) ?? pointCountError(scheme, design.points.length, design.closed);
@@ -36,7 +37,7 @@ function setParam(design: Design, name: ParamName, value: number): Outcome {
   const { scheme } = design;
   const spec = paramSpecs(scheme).find((s) => s.name === name);
   const next = withParam(scheme, name, value);
-  if (spec === undefined || next === undefined) return { error: `this scheme has no parameter ${name}` };
+  if (spec === undefined || next === undefined) return { error: t('refuse.edit.noParam', { name }) };
   const error = valueError(spec, value);
   if (error !== null) return { error };
   const adjusted = familyOf(next).adjust?.(next, name) ?? { scheme: next };
@@ -45,7 +46,7 @@ function setParam(design: Design, name: ParamName, value: number): Outcome {
 
 function levelError(level: Level): string | null {
   if (level === 'auto' || (Number.isInteger(level) && level >= 0 && level <= MAX_LEVEL)) return null;
-  return `level must be 'auto' or a whole number from 0 to ${MAX_LEVEL}, got ${String(level)}`;
+  return t('refuse.edit.level', { max: String(MAX_LEVEL), level: String(level) });
 }
 
 function designOutcome(design: Design, action: Action, recent: AppState['recentSchemes']): Outcome | null {
@@ -69,7 +70,7 @@ function designOutcome(design: Design, action: Action, recent: AppState['recentS
       return { design: { ...design, points: points.map((p, i) => (i === action.index ? roundPoint(action.point) : p)) } };
     }
     case 'design/insertPoint': {
-      if (points.length >= MAX_POINTS) return { error: `a design can have at most ${MAX_POINTS} points` };
+      if (points.length >= MAX_POINTS) return { error: t('refuse.edit.maxPoints', { max: String(MAX_POINTS) }) };
       const error = indexError(action.index, points.length + 1, 'insertion index') ?? pointError(action.point);
       if (error !== null) return { error };
       return { design: { ...design, points: [...points.slice(0, action.index), roundPoint(action.point), ...points.slice(action.index)] } };
@@ -98,7 +99,7 @@ function designOutcome(design: Design, action: Action, recent: AppState['recentS
       return movePointTo(design, action);
     case 'design/load': {
       const loaded = validateDesign(action.design);
-      return loaded.ok ? { design: loaded.design } : { error: `the design was not loaded: ${loaded.error}` };
+      return loaded.ok ? { design: loaded.design } : { error: t('refuse.edit.notLoaded', { error: loaded.error }) };
     }
     default:
       return null;

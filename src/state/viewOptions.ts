@@ -6,6 +6,7 @@
 import type { ShowView } from './view/show';
 import { langKey } from './link/langKey';
 import { readOrigins } from './embed/origins';
+import { t } from '../i18n/catalog';
 
 export interface ViewOptions {
   readonly present: boolean;
@@ -73,7 +74,7 @@ export function splitViewOptions(hash: string): SplitLink {
       continue;
     }
     if (part.includes('=') && (value === '1' || value === '0')) view[key] = value === '1';
-    else error ??= `${key} must be 1 or 0, got '${part.includes('=') ? value.slice(0, 24) : ''}'`;
+    else error ??= t('refuse.link.view', { key, text: part.includes('=') ? value.slice(0, 24) : '' });
   }
   if (rest.length > 0 && rest.every((part) => keyOf(part) === 'lang')) {
     const read = langKey.read(part(rest[rest.length - 1]!));

@@ -27,6 +27,7 @@ import validation from './validation';
 import errors from './errors';
 import refusals from './refusals';
 import changes from './changes';
+import linkRefusals from './linkRefusals';
 import type late from '../late';
 
 /**
@@ -64,6 +65,7 @@ export const en = {
   ...errors,
   ...refusals,
   ...changes,
+  ...linkRefusals,
 };
 
 export type MessageKey = keyof typeof en | keyof typeof late;

@@ -1,6 +1,7 @@
 import { pointCountError } from '../design';
 import { pointError, roundPoint } from '../pointRules';
 import type { Design, Point } from '../types';
+import { t } from '../../i18n/catalog';
 
 /**
  * Replaces every control point at once (a pasted table, an imported SVG path), and optionally whether the
@@ -27,6 +28,6 @@ export function setPointsError(design: Design, points: readonly Point[], closed 
 export function setPoints(design: Design, action: SetPointsAction): { readonly design: Design } | { readonly error: string } {
   const closed = action.closed ?? design.closed;
   const error = setPointsError(design, action.points, closed);
-  if (error !== null) return { error: `the points were not set: ${error}` };
+  if (error !== null) return { error: t('refuse.edit.notSet', { error }) };
   return { design: { ...design, points: action.points.map(roundPoint), closed } };
 }

@@ -33,13 +33,13 @@ function splitParts(text: string): Read<Map<string, string>> {
     const part = raw.trim();
     const colon = part.indexOf(':');
     if (colon < 0) {
-      if (last === null || part === '') return fail(`${quote(part)} is not key:value (expected e.g. compare=${COMPARE_EXAMPLE})`);
+      if (last === null || part === '') return fail(t('refuse.compare.notKeyValue', { part: quote(part), example: COMPARE_EXAMPLE }));
       parts.set(last, `${parts.get(last)!},${part}`);
       continue;
     }
     const key = part.slice(0, colon).trim();
-    if (key === '') return fail(`${quote(part)} has no key before ':' (expected e.g. compare=${COMPARE_EXAMPLE})`);
-    if (parts.has(key)) return fail(`duplicate key '${key}'`);
+    if (key === '') return fail(t('refuse.compare.noKey', { part: quote(part), example: COMPARE_EXAMPLE }));
+    if (parts.has(key)) return fail(t('refuse.compare.duplicate', { key }));
     parts.set(key, part.slice(colon + 1).trim());
     last = key;
   }
@@ -48,16 +48,16 @@ function splitParts(text: string): Read<Map<string, string>> {
 
 /** Reads the compare key's value: the second scheme, with every parameter in its range, or a specific message. */
 export function readCompare(text: string): Read<Scheme> {
-  if (text.trim() === '') return fail(`it is empty (expected e.g. compare=${COMPARE_EXAMPLE})`);
+  if (text.trim() === '') return fail(t('refuse.compare.empty', { example: COMPARE_EXAMPLE }));
   const split = splitParts(text);
   if (!split.ok) return split;
   const parts = split.value;
-  if (!parts.has('family')) return fail(`family is missing (expected e.g. compare=${COMPARE_EXAMPLE})`);
+  if (!parts.has('family')) return fail(t('refuse.compare.noFamily', { example: COMPARE_EXAMPLE }));
   const family = readFamily(parts.get('family'));
   if (!family.ok) return fail(family.error);
   const { keys, read } = FAMILY_KEYS[family.value];
   for (const key of parts.keys()) {
-    if (key !== 'family' && !keys.includes(key)) return fail(`unknown key ${quote(key)} for family ${family.value} (expected ${keys.join(', ')})`);
+    if (key !== 'family' && !keys.includes(key)) return fail(t('refuse.compare.unknownKey', { key: quote(key), family: family.value, keys: keys.join(', ') }));
   }
   const scheme = read((key) => parts.get(key));
   if (!scheme.ok) return fail(scheme.error);

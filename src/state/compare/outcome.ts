@@ -3,6 +3,7 @@ import { schemeError } from '../params';
 import type { Action, Design, Scheme } from '../types';
 import { compareDesign, primaryDesign } from './side';
 import { rightEditor } from './state';
+import { t } from '../../i18n/catalog';
 
 /** What a design action gives, as the reducer takes it: the new design (perhaps with a remark), or why it was refused. */
 export type Outcome = { readonly design: Design; readonly info?: string } | { readonly error: string };
@@ -34,7 +35,7 @@ export function isCompareSide(action: Action): action is SideAction & { readonly
  */
 export function compareSideOutcome(design: Design, action: SideAction, outcome: (design: Design, action: Action) => Outcome | null): Outcome | null {
   const side = compareDesign(design);
-  if (side === null) return { error: 'there is no right editor: turn on Compare first' };
+  if (side === null) return { error: t('refuse.compare.off') };
   const result = outcome(side, { ...action, side: 'primary' });
   if (result === null) return null;
   if ('error' in result) return { error: rightEditor(result.error) };

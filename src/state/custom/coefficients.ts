@@ -2,6 +2,7 @@ import { checkExpression, customMask, type Result } from '../../core/index';
 import { formatNumber, parseNumberText } from '../numberText';
 import { MAX_COEFFICIENTS_TEXT, MAX_CUSTOM_LENGTH } from '../../core/budgets';
 import { maskRefusalText } from './maskRefusal';
+import { t } from '../../i18n/catalog';
 
 /** The coefficients read from text, or why they cannot be. */
 export type CoefficientsRead = Result<{ readonly value: number[] }>;
@@ -14,10 +15,10 @@ const FRACTION = /^([+-]?\d+)\s*\/\s*(\d+)$/;
  * A '−' is read as '-'. The message of a bad entry names it (a_3) and says what is wrong.
  */
 export function parseCoefficients(text: string): CoefficientsRead {
-  if (text.length > MAX_COEFFICIENTS_TEXT) return { ok: false, error: `the coefficients text is longer than ${MAX_COEFFICIENTS_TEXT} characters` };
+  if (text.length > MAX_COEFFICIENTS_TEXT) return { ok: false, error: t('refuse.mask.textLong', { max: String(MAX_COEFFICIENTS_TEXT) }) };
   const entries = splitEntries(text.replace(/\u2212/g, '-'));
-  if (entries.length === 0) return { ok: false, error: 'enter the coefficients a_0, a_1, …, for example -1/16, 0, 9/16, 1, 9/16, 0, -1/16' };
-  if (entries.length > MAX_CUSTOM_LENGTH) return { ok: false, error: `a mask may have at most ${MAX_CUSTOM_LENGTH} coefficients, got ${entries.length}` };
+  if (entries.length === 0) return { ok: false, error: t('refuse.mask.enter') };
+  if (entries.length > MAX_CUSTOM_LENGTH) return { ok: false, error: t('refuse.mask.tooMany', { max: String(MAX_CUSTOM_LENGTH), count: String(entries.length) }) };
   const value: number[] = [];
   for (const [k, entry] of entries.entries()) {
     const read = readEntry(entry);
@@ -72,18 +73,18 @@ function splitEntries(text: string): string[] {
 
 function readEntry(entry: string): number | string {
   const plain = parseNumberText(entry);
-  if (plain !== undefined) return Number.isFinite(plain) ? plain : 'not a finite number';
+  if (plain !== undefined) return Number.isFinite(plain) ? plain : t('refuse.mask.notFinite');
   const fraction = FRACTION.exec(entry);
   if (fraction) {
     const [p, q] = [Number(fraction[1]), Number(fraction[2])];
-    if (q === 0) return 'divides by zero';
-    return Number.isFinite(p / q) ? p / q : 'not a finite number';
+    if (q === 0) return t('refuse.mask.divides');
+    return Number.isFinite(p / q) ? p / q : t('refuse.mask.notFinite');
   }
   const check = checkExpression(entry);
   if (!check.ok) return check.error;
   const value = check.f(0);
-  if (check.f(1) !== value && !(Number.isNaN(value) && Number.isNaN(check.f(1)))) return 'must be a constant (it depends on x)';
-  return Number.isFinite(value) ? value : 'not a finite number';
+  if (check.f(1) !== value && !(Number.isNaN(value) && Number.isNaN(check.f(1)))) return t('refuse.mask.constant');
+  return Number.isFinite(value) ? value : t('refuse.mask.notFinite');
 }
 
 /** [p, q] with p/q === x exactly as doubles and 1 ≤ q ≤ 2^20, the smallest such q (continued fractions), or null. */

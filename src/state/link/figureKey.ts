@@ -13,7 +13,7 @@ const KNOWN = `${FIGURES[0]!.id} … ${FIGURES[FIGURES.length - 1]!.id}`;
 
 /** fig=pitolli-4, fig=pitolli-6/right: a figure of the papers, with its caption, overlays and panels. */
 export const figureKey: ExtraKey<string> = {
-  read: (text) => (FIGURE_ID.test(text) ? readOk(text) : readError(`fig must be a figure id such as pitolli-4, got ${quoted(text)}`)),
+  read: (text) => (FIGURE_ID.test(text) ? readOk(text) : readError(t('refuse.link.fig', { text: quoted(text) }))),
   write: (value) => value,
   current(state) {
     const { figure, part } = state.teach.lessons;

@@ -6,6 +6,7 @@ import type { ExtraKey } from './extraKey';
 import { shownPart } from './figureKey';
 import { readError, readNumber, readOk, type Read } from './read';
 import { MAX_EXPRESSION_LENGTH } from '../../core/budgets';
+import { t } from '../../i18n/catalog';
 
 const PRESET_NAMES = Object.keys(PRESETS).join(', ');
 /** Function mode off, in a link to a figure that turns it on. */
@@ -18,9 +19,9 @@ const OFF = 'off';
 export const functionKey: ExtraKey<string> = {
   read(text) {
     if (isPreset(text) || text === OFF) return readOk(text);
-    if (text.length > MAX_EXPRESSION_LENGTH) return readError(`fn: f(x) has ${text.length} characters; at most ${MAX_EXPRESSION_LENGTH}`);
+    if (text.length > MAX_EXPRESSION_LENGTH) return readError(t('refuse.link.fnLength', { length: String(text.length), max: String(MAX_EXPRESSION_LENGTH) }));
     const check = checkExpression(text);
-    return check.ok ? readOk(text) : readError(`fn must be off, a test function (${PRESET_NAMES}) or an expression in x: ${check.error.replace(/\.$/, '')}`);
+    return check.ok ? readOk(text) : readError(t('refuse.link.fn', { presets: PRESET_NAMES, error: check.error.replace(/\.$/, '') }));
   },
   write: (value) => encodeURIComponent(value),
   current(state) {
@@ -46,7 +47,7 @@ export const functionKey: ExtraKey<string> = {
 /** Reads "a,b": two finite numbers, each named in the message. */
 function readPair(name: string, text: string, names: readonly [string, string]): Read<readonly [number, number]> {
   const parts = text.split(',');
-  if (parts.length !== 2) return readError(`${name} must be two numbers ${names[0]},${names[1]}, got ${quoted(text)}`);
+  if (parts.length !== 2) return readError(t('refuse.link.pair', { name, a: names[0], b: names[1], text: quoted(text) }));
   const a = readNumber(`${name}: ${names[0]}`, parts[0]!.trim());
   if (!a.ok) return a;
   const b = readNumber(`${name}: ${names[1]}`, parts[1]!.trim());

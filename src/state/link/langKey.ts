@@ -1,12 +1,13 @@
 import type { ExtraKey } from './extraKey';
 import { readError, readOk } from './read';
+import { t } from '../../i18n/catalog';
 
 /** A language tag as BCP 47 writes it (it, pt-BR, x-pseudo), and nothing else. */
 const TAG = /^[A-Za-z]{1,8}(-[A-Za-z0-9]{1,8})*$/;
 
 /** lang=it: the page's language, chosen in the language menu or by the link; the design never depends on it. */
 export const langKey: ExtraKey<string> = {
-  read: (text) => (TAG.test(text.trim()) ? readOk(text.trim()) : readError('lang must be a language tag such as it, es or fr')),
+  read: (text) => (TAG.test(text.trim()) ? readOk(text.trim()) : readError(t('refuse.link.lang'))),
   write: (tag) => tag,
   current: (state) => state.view.lang ?? undefined,
   open: (value) => ({ actions: [{ type: 'view/set', view: { lang: value ?? null } }] }),

@@ -9,7 +9,7 @@ import { MAX_SWEEP } from '../../core/budgets';
 export const sweepKey: ExtraKey<readonly number[]> = {
   read(text) {
     const parts = text.split(',');
-    if (parts.length > MAX_SWEEP) return readError(`sweep lists ${parts.length} values; at most ${MAX_SWEEP}`);
+    if (parts.length > MAX_SWEEP) return readError(t('refuse.link.sweepCount', { count: String(parts.length), max: String(MAX_SWEEP) }));
     const values: number[] = [];
     for (const [index, part] of parts.entries()) {
       const read = readNumber(`sweep: value ${index + 1}`, part.trim());

@@ -4,11 +4,12 @@ import type { ExtraKey } from './extraKey';
 import { shownPart } from './figureKey';
 import { readError, readOk } from './read';
 import { MAX_ITERATION_LEVEL } from '../../core/budgets';
+import { t } from '../../i18n/catalog';
 
 /** A flag key: 1 shows the view; a link without the key leaves it as it is. */
 function flagKey(name: string, shown: (state: Parameters<ExtraKey<true>['current']>[0]) => boolean, on: ExtraKey<true>['open']): ExtraKey<true> {
   return {
-    read: (text) => (text === '1' ? readOk(true) : readError(`${name} must be 1 (or be left out), got ${quoted(text)}`)),
+    read: (text) => (text === '1' ? readOk(true) : readError(t('refuse.link.flag', { name, text: quoted(text) }))),
     write: () => '1',
     current: (state) => (shown(state) ? true : undefined),
     open: on,
@@ -24,7 +25,7 @@ export const iterationsKey: ExtraKey<{ readonly level: number; readonly last: nu
     const level = Number(match?.[1]);
     const last = Number(match?.[2]);
     if (match === null || last < 1 || last > MAX_ITERATION_LEVEL || level > last) {
-      return readError(`iter must be level/last with 0 ≤ level ≤ last and 1 ≤ last ≤ ${MAX_ITERATION_LEVEL} (e.g. iter=2/3), got ${quoted(text)}`);
+      return readError(t('refuse.link.iter', { max: String(MAX_ITERATION_LEVEL), text: quoted(text) }));
     }
     return readOk({ level, last });
   },
@@ -51,7 +52,7 @@ export const bBasisKey: ExtraKey<readonly [number, number]> = {
   read(text) {
     const parts = text.split(',');
     const [alpha, beta] = parts.map((part) => Number(part.trim()));
-    if (parts.length !== 2 || parts.some((part) => part.trim() === '')) return readError(`bbasis must be two integers α,β (e.g. bbasis=0,4), got ${quoted(text)}`);
+    if (parts.length !== 2 || parts.some((part) => part.trim() === '')) return readError(t('refuse.link.bbasis', { text: quoted(text) }));
     const error = bBasisIntervalError(alpha!, beta!);
     return error === null ? readOk([alpha!, beta!] as const) : readError(`bbasis: ${error.replace(/\.$/, '')}`);
   },

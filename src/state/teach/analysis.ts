@@ -2,6 +2,7 @@ import type { ShapeCheck } from '../../worker/jobs/operatorShape';
 import type { Scheme } from '../types';
 import type { LineStyle } from './lessons';
 import { MAX_BBASIS_WIDTH, MAX_COMPARED, MAX_INTERVAL_WIDTH, MAX_STORED_EXPRESSION } from '../../core/budgets';
+import { t } from '../../i18n/catalog';
 
 /** The test functions the panel offers; paper10 is the paper's (10). */
 export type Preset = 'paper10' | 'abs' | 'step' | 'sin' | 'ramp';
@@ -74,21 +75,21 @@ const STYLE_CYCLE: readonly LineStyle[] = ['solid', 'dashed', 'dotted'];
 interface IntervalRule {
   readonly names: readonly [string, string];
   readonly valid: (x: number) => boolean;
-  readonly kind: string;
+  readonly kind: 'refuse.interval.number' | 'refuse.interval.integer';
   readonly maxWidth: number;
 }
 
 /** Why [lo, hi] breaks the rule, or null when it keeps it: each end valid, lo < hi, hi − lo ≤ maxWidth. */
 function ruleError(lo: number, hi: number, { names: [a, b], valid, kind, maxWidth }: IntervalRule): string | null {
-  if (!valid(lo)) return `${a} must be ${kind}.`;
-  if (!valid(hi)) return `${b} must be ${kind}.`;
-  if (!(lo < hi)) return `${a} must be less than ${b} (got ${a} = ${lo}, ${b} = ${hi}).`;
-  if (hi - lo > maxWidth) return `${b} − ${a} must be at most ${maxWidth} (got ${hi - lo}).`;
+  if (!valid(lo)) return t('refuse.interval.kind', { name: a, kind: t(kind) });
+  if (!valid(hi)) return t('refuse.interval.kind', { name: b, kind: t(kind) });
+  if (!(lo < hi)) return t('refuse.interval.order', { a, b, lo: String(lo), hi: String(hi) });
+  if (hi - lo > maxWidth) return t('refuse.interval.width', { a, b, max: String(maxWidth), width: String(hi - lo) });
   return null;
 }
 
-const SF_INTERVAL: IntervalRule = { names: ['a', 'b'], valid: Number.isFinite, kind: 'a number', maxWidth: MAX_INTERVAL_WIDTH };
-const BBASIS_INTERVAL: IntervalRule = { names: ['α', 'β'], valid: Number.isSafeInteger, kind: 'an integer', maxWidth: MAX_BBASIS_WIDTH };
+const SF_INTERVAL: IntervalRule = { names: ['a', 'b'], valid: Number.isFinite, kind: 'refuse.interval.number', maxWidth: MAX_INTERVAL_WIDTH };
+const BBASIS_INTERVAL: IntervalRule = { names: ['α', 'β'], valid: Number.isSafeInteger, kind: 'refuse.interval.integer', maxWidth: MAX_BBASIS_WIDTH };
 
 /** Why [a, b] cannot be the S f interval, or null when it can: finite, a < b, b − a ≤ MAX_INTERVAL_WIDTH. */
 export function intervalError(a: number, b: number): string | null {
