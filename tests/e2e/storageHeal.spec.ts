@@ -25,12 +25,18 @@ test('one damaged saved design leaves the others usable, is listed as damaged wi
   await openApp(page);
   const damagedEntry = { name: 'Broken', design: { ...square, points: [[0, 0], ['x', 1]] } };
   await seed(page, { 'ripplet/designs': savedList([{ name: 'Square', design: square }, damagedEntry, { name: 'Triangle', design: triangle }]) });
+  // Whoever reads the list first sets the entry aside and says so, once: the tab's check of the other tabs' designs
+  // (after the page loads, on its own) or Saved designs, if it is opened before that. Waiting for the page's notice
+  // takes the race away; a modal dialog opened first would hide that notice from the accessibility tree.
+  const told = "The saved design 'Broken' is damaged (design: points[1][0]: x must be a number); it was set aside under Damaged.";
+  await expect(page.getByRole('status').filter({ hasText: told })).toHaveCount(1);
   await page.getByRole('button', { name: 'Saved designs', exact: true }).click();
   const dialog = page.getByRole('dialog', { name: 'Saved designs' });
   await expect(dialog.getByRole('button', { name: 'Open Square', exact: true })).toBeVisible();
   await expect(dialog.getByRole('button', { name: 'Open Triangle', exact: true })).toBeVisible();
   await expect(dialog.getByText("the saved design 'Broken' (damaged)")).toBeVisible();
-  await expect(page.getByRole('status').filter({ hasText: "The saved design 'Broken' is damaged (design: points[1][0]: x must be a number); it was set aside under Damaged." })).toHaveCount(1);
+  // Told once: the dialog does not say it again.
+  await expect(dialog.getByRole('status')).not.toContainText('Broken');
 
   await dialog.getByLabel('Name', { exact: true }).fill('Default');
   await dialog.getByRole('button', { name: 'Save', exact: true }).click();
