@@ -16,7 +16,7 @@ function digits(text: string): string {
 interface Kind {
   readonly pattern: RegExp;
   readonly key: MessageKey;
-  /** The message's names for the pattern's groups, in order; a name ending in '#' is a number. */
+  /** The message's names for the pattern's groups, in order: '#' ends a number, '*' a nested refusal, '@' a core name. */
   readonly names: readonly string[];
 }
 
@@ -24,16 +24,20 @@ const KINDS: readonly Kind[] = [
   { pattern: /^h must be greater than m − 1 = (\S+) for the GPP \(m, h\) mask \(16\), got (\S+?)\.?$/, key: 'refuse.core.gpp2', names: ['bound#', 'h#'] },
   { pattern: /^h must be greater than m − 2 \+ log2\(1 \+ 2\^\(l−1\)\) = (\S+) for the GPP \(m, h, l\) mask \(20\), got (\S+?)\.?$/, key: 'refuse.core.gpp4', names: ['bound#', 'h#'] },
   { pattern: /^M must be 2 or 3 for the Pitolli family \(25\), got ([^:.]+)(?::.*)?\.?$/, key: 'refuse.core.pitolliM', names: ['M#'] },
-  { pattern: /^(\S+) must satisfy the sum rule \(each phase Σ_k a_\(Mk\+r\) sums to 1\), got (.+): it has no normalised refinable function\.?$/, key: 'refuse.core.sumRule', names: ['name', 'sums#'] },
-  { pattern: /^(\S+) must hold at least 2 numbers, got (\d+)\.?$/, key: 'refuse.core.atLeast', names: ['name', 'count'] },
-  { pattern: /^(\S+) must hold at most (\d+) numbers, got (\d+)\.?$/, key: 'refuse.core.atMost', names: ['name', 'max', 'count'] },
-  { pattern: /^(\S+) must hold at most (\d+) numbers for M = (\d+) \(φ's support at most (\d+) long\), got (\d+)\.?$/, key: 'refuse.core.atMostFor', names: ['name', 'max', 'M', 'support', 'count'] },
-  { pattern: /^(\S+) must be finite numbers; (a_\d+) is (\S+?)\.?$/, key: 'refuse.core.finite', names: ['name', 'coefficient', 'value'] },
+  { pattern: /^(\S+) must satisfy the sum rule \(each phase Σ_k a_\(Mk\+r\) sums to 1\), got (.+): it has no normalised refinable function\.?$/, key: 'refuse.core.sumRule', names: ['name@', 'sums#'] },
+  { pattern: /^(\S+) must hold at least 2 numbers, got (\d+)\.?$/, key: 'refuse.core.atLeast', names: ['name@', 'count'] },
+  { pattern: /^(\S+) must hold at most (\d+) numbers, got (\d+)\.?$/, key: 'refuse.core.atMost', names: ['name@', 'max', 'count'] },
+  { pattern: /^(\S+) must hold at most (\d+) numbers for M = (\d+) \(φ's support at most (\d+) long\), got (\d+)\.?$/, key: 'refuse.core.atMostFor', names: ['name@', 'max', 'M', 'support', 'count'] },
+  { pattern: /^(\S+) must be finite numbers; (a_\d+) is (\S+?)\.?$/, key: 'refuse.core.finite', names: ['name@', 'coefficient', 'value'] },
   { pattern: /^(.+) would produce (\d+) values, more than the cap of (\d+) \(2\^22\); lower the level\.$/, key: 'refuse.core.values', names: ['what', 'count', 'max'] },
   { pattern: /^(.+) would take about (\S+) multiply-adds, more than the cap of (\d+) \(2\^27\); lower the level or shorten the mask\.$/, key: 'refuse.core.work', names: ['what', 'count#', 'max'] },
   { pattern: /^The computation failed: ([\s\S]*)$/, key: 'refuse.worker.failed', names: ['detail*'] },
   { pattern: /^The result could not be sent: ([\s\S]*)$/, key: 'refuse.worker.notSent', names: ['detail*'] },
 ];
+
+// The core's own names of what it refuses, as the page says them.
+const CORE_NAMES: Readonly<Record<string, MessageKey>> = { coefficients: 'refuse.core.coefficients', mask: 'refuse.core.mask' };
+const coreName = (name: string): string => (Object.hasOwn(CORE_NAMES, name) ? t(CORE_NAMES[name]!) : name);
 
 /** A refusal of the core (or of the worker around it) in the active locale; one it does not know, as it is. */
 export function coreErrorText(english: string): string {
@@ -45,9 +49,12 @@ export function coreErrorText(english: string): string {
       const value = match[index + 1] ?? '';
       if (name.endsWith('#')) vars[name.slice(0, -1)] = digits(value);
       else if (name.endsWith('*')) vars[name.slice(0, -1)] = coreErrorText(value);
+      else if (name.endsWith('@')) vars[name.slice(0, -1)] = coreName(value);
       else vars[name] = value;
     });
-    return t(kind.key, vars);
+    const text = t(kind.key, vars);
+    // The core's full stop is kept: the caller decides whether the refusal is a sentence or a clause.
+    return english.endsWith('.') && !text.endsWith('.') ? `${text}.` : text;
   }
   return english;
 }

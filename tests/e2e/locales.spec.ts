@@ -152,6 +152,26 @@ for (const tag of SHIPPED) {
       expect(await englishLeft(page, tag)).toEqual([]);
     });
 
+    test("the core's and the parameters' refusals speak it, and running text writes the locale's decimal mark", async ({ page }) => {
+      const pts = 'pts=0,0;1,0;1,1;0,1';
+      // A parameter out of its range, a GPP h under its bound (the core's own check) and a custom mask that breaks
+      // the sum rule: each refusal names its numbers, in the locale's words.
+      for (const [link, shown] of [['family=pitolli&h=0.5&N=99&M=3', '99'], ['family=gpp&m=3&h=1.5', '1,5'], ['family=custom&M=2&a=1,1,1', 'a_1']] as const) {
+        await page.goto('about:blank');
+        await page.goto(`./#${link}&${pts}&lang=${tag}`);
+        await expect(page.getByRole('alert')).toContainText(shown);
+        await expect(page.locator('html')).toHaveAttribute('lang', tag);
+        expect(await englishLeft(page, tag), link).toEqual([]);
+      }
+      await openIn(page, tag);
+      await settled(page);
+      // φ's heading, its axes and the Properties card: 0,5, never 0.5 (an input's value and the link keep '.').
+      const phi = page.locator('.phi-chart');
+      await expect(phi).toContainText('h = 0,5');
+      expect(await phi.textContent()).not.toMatch(/\d\.\d/);
+      await expect(page.locator('.properties')).not.toContainText(/\d\.\d/);
+    });
+
     test('presentation mode speaks it too', async ({ page }) => {
       await openIn(page, tag, '&present=1');
       await settled(page);

@@ -66,6 +66,8 @@ export default {
   'refuse.core.gpp2': 'h must be greater than m − 1 = {bound} for the GPP (m, h) mask (16), got {h}',
   'refuse.core.gpp4': 'h must be greater than m − 2 + log2(1 + 2^(l−1)) = {bound} for the GPP (m, h, l) mask (20), got {h}',
   'refuse.core.pitolliM': 'M must be 2 or 3 for the Pitolli family (25), got {M}',
+  'refuse.core.coefficients': 'coefficients',
+  'refuse.core.mask': 'mask',
   'refuse.core.sumRule': '{name} must satisfy the sum rule (each phase Σ_k a_(Mk+r) sums to 1), got {sums}: it has no normalised refinable function',
   'refuse.core.atLeast': '{name} must hold at least 2 numbers, got {count}',
   'refuse.core.atMost': '{name} must hold at most {max} numbers, got {count}',

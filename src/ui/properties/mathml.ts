@@ -1,5 +1,6 @@
 import { setText } from '../draw/domWrites';
 import { mathShape, mathText, type MathNode } from '../../schemes/mathTree';
+import { localDigits } from '../format/localNumber';
 
 export const MATHML_NS = 'http://www.w3.org/1998/Math/MathML';
 
@@ -11,13 +12,16 @@ export function mathElement(doc: Document, node: MathNode): MathMLElement {
   return math;
 }
 
+// A number of the formula (0.5 · b) with the locale's decimal mark; names and operators as they are.
+const leafText = (node: Extract<MathNode, { tag: 'mi' | 'mn' | 'mo' }>): string => (node.tag === 'mn' ? localDigits(node.text) : node.text);
+
 function build(doc: Document, node: MathNode): MathMLElement {
   switch (node.tag) {
     case 'mi':
     case 'mn':
     case 'mo': {
       const leaf = doc.createElementNS(MATHML_NS, node.tag);
-      leaf.textContent = node.text;
+      leaf.textContent = leafText(node);
       return leaf;
     }
     case 'mrow':
@@ -51,7 +55,7 @@ function patchLeaves(element: Element, node: MathNode): void {
     case 'mi':
     case 'mn':
     case 'mo':
-      setText(element, node.text);
+      setText(element, leafText(node));
       return;
     case 'binomial': {
       // build() wraps the stack in fences: mrow(mo, mfrac, mo).
