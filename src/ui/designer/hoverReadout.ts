@@ -11,6 +11,7 @@ import type { Dispatch, View } from '../view';
 import { phiArguments } from './phiArguments';
 import { t } from '../../i18n/catalog';
 import { nearestPoint } from './nearestPoint';
+import { localDigits, pairText } from '../format/localNumber';
 
 /** How near the curve, in screen pixels, the pointer must be for the readout to show. */
 export const HOVER_PIXELS = 32;
@@ -64,13 +65,13 @@ export function readCurve(frame: FrameResult, state: AppState, pointer: Point, r
   return { index: near.index, t, point, kappa: curvatureAt(frame.curve, near.index, closed), phi };
 }
 
-const fixed = (value: number): string => String(Number(value.toFixed(4)) + 0);
-const significant = (value: number): string => String(Number(value.toPrecision(4)) + 0);
+const fixed = (value: number): string => localDigits(String(Number(value.toFixed(4)) + 0));
+const significant = (value: number): string => localDigits(String(Number(value.toPrecision(4)) + 0));
 
 /** The readout's line: "t = 1.2346 · γ(t) = (0.5123, 0.3012) · κ(t) = 2.346". */
 export function readingText(reading: CurveReading): string {
   const kappa = Number.isFinite(reading.kappa) ? significant(reading.kappa) : t('editor.readout.undefined');
-  return `t = ${fixed(reading.t)} · γ(t) = (${fixed(reading.point[0])}, ${fixed(reading.point[1])}) · κ(t) = ${kappa}`;
+  return `t = ${fixed(reading.t)} · γ(t) = ${pairText(fixed(reading.point[0]), fixed(reading.point[1]))} · κ(t) = ${kappa}`;
 }
 
 /**
