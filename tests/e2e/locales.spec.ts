@@ -240,6 +240,25 @@ test.describe('the pseudo-locale at 390 px', () => {
   });
 });
 
+for (const tag of [...SHIPPED, 'x-pseudo']) {
+  for (const viewport of [{ width: 800, height: 450 }, { width: 560, height: 315 }]) {
+    test(`lang=${tag} embedded at ${viewport.width} × ${viewport.height}: the Listen strip and the legend do not overlap`, async ({ page }) => {
+      await page.setViewportSize(viewport);
+      await page.goto(`./#${LINK}&lang=${tag}&embed=1`);
+      await expect(page.locator('.editor svg path.curve').first()).toHaveAttribute('d', /^M/);
+      await expect(page.locator('.editor .nonvisual-strip button').first()).toBeVisible();
+      await settled(page);
+      const overlaps = await page.evaluate(() => {
+        const boxes = (selector: string) => [...document.querySelectorAll<HTMLElement>(selector)].filter((e) => e.getClientRects().length > 0).map((e) => ({ text: e.textContent?.trim() ?? '', box: e.getBoundingClientRect() }));
+        const meet = (a: DOMRect, b: DOMRect) => a.left < b.right - 0.5 && b.left < a.right - 0.5 && a.top < b.bottom - 0.5 && b.top < a.bottom - 0.5;
+        const legend = boxes('.editor .editor-legend li, .editor .editor-legend li span');
+        return boxes('.editor .nonvisual-strip button').flatMap((button) => legend.filter((item) => meet(button.box, item.box)).map((item) => `${button.text} over ${item.text}`));
+      });
+      expect(overlaps).toEqual([]);
+    });
+  }
+}
+
 test.describe('screenshots in Italian', () => {
   test('the page, a phone and Present', async ({ page }) => {
     test.setTimeout(120_000);
