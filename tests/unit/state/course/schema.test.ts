@@ -63,3 +63,19 @@ describe('the built-in lessons', () => {
     expect(tasks.every((task) => task.hints.length > 0)).toBe(true);
   });
 });
+
+describe('a lesson file refused in Italian', () => {
+  const reading = (result: { ok: true } | { ok: false; error: string }): string => (result.ok ? '' : result.error);
+
+  test('names the field and says what is wrong in the catalog’s words', async () => {
+    const { activateLocale } = await import('../../../../src/i18n/locales');
+    await activateLocale('it');
+    try {
+      expect(reading(validateLesson({ format: LESSON_FORMAT, title: 'T', steps: [] }))).toBe('steps: una lezione richiede almeno un passo');
+      expect(reading(validateLesson({ format: LESSON_FORMAT, title: 7, steps: [] }))).toBe('title: il titolo della lezione deve essere un testo');
+      expect(reading(readLessonText('x'.repeat(2 ** 23 + 1)))).toMatch(/^il file è lungo 8388609 caratteri; una lezione ne ha al massimo \d+$/);
+    } finally {
+      await activateLocale('en');
+    }
+  });
+});
