@@ -19,4 +19,8 @@ export default {
   'change.sweepDefault': "the sweep of {param} now runs over {param} = {values}: {from} = {before} is outside this scheme's range",
   'change.levelCapped': 'level {wanted} would draw {count} points; drawing level {cap}',
   'change.pin': 'Pin {pin}: {label}',
+  'change.newDefault': 'New design: the polygon Π_c with Pitolli h = 0.5, N = 2, M = 3 (Undo goes back).',
+  'change.preset.four-point': '4-point scheme (Dyn–Levin–Gregory, w = 1/16)',
+  'change.preset.ternary-four-point': 'Ternary interpolatory 4-point scheme (cubic precision)',
+  'change.preset.daubechies-d4': 'Daubechies D4, scaled to the sum rule',
 } as const;

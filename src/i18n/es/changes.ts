@@ -20,4 +20,8 @@ export default {
   'change.sweepDefault': 'el recorrido de {param} recorre ahora {param} = {values}: {from} = {before} está fuera del rango de este esquema',
   'change.levelCapped': 'el nivel {wanted} dibujaría {count} puntos; se dibuja el nivel {cap}',
   'change.pin': 'Fijada {pin}: {label}',
+  'change.newDefault': 'Diseño nuevo: el polígono Π_c con Pitolli h = 0,5; N = 2; M = 3 (Deshacer vuelve atrás).',
+  'change.preset.four-point': 'Esquema de 4 puntos (Dyn–Levin–Gregory, w = 1/16)',
+  'change.preset.ternary-four-point': 'Esquema interpolador ternario de 4 puntos (precisión cúbica)',
+  'change.preset.daubechies-d4': 'Daubechies D4, escalada a la regla de la suma',
 } satisfies Messages;

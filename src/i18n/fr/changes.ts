@@ -20,4 +20,8 @@ export default {
   'change.sweepDefault': 'le balayage de {param} parcourt maintenant {param} = {values} : {from} = {before} est hors de l’intervalle de ce schéma',
   'change.levelCapped': 'le niveau {wanted} dessinerait {count} points ; niveau {cap} dessiné',
   'change.pin': 'Épinglée {pin} : {label}',
+  'change.newDefault': 'Nouveau dessin : le polygone Π_c avec Pitolli h = 0,5 ; N = 2 ; M = 3 (Annuler revient en arrière).',
+  'change.preset.four-point': 'Schéma à 4 points (Dyn–Levin–Gregory, w = 1/16)',
+  'change.preset.ternary-four-point': 'Schéma interpolant ternaire à 4 points (précision cubique)',
+  'change.preset.daubechies-d4': 'Daubechies D4, remise à l’échelle de la règle de somme',
 } satisfies Messages;

@@ -20,4 +20,8 @@ export default {
   'change.sweepDefault': 'la variazione di {param} ora percorre {param} = {values}: {from} = {before} è fuori dall’intervallo di questo schema',
   'change.levelCapped': 'il livello {wanted} disegnerebbe {count} punti; disegno il livello {cap}',
   'change.pin': 'Fissata {pin}: {label}',
+  'change.newDefault': 'Nuovo disegno: il poligono Π_c con Pitolli h = 0,5; N = 2; M = 3 (Annulla torna indietro).',
+  'change.preset.four-point': 'Schema a 4 punti (Dyn–Levin–Gregory, w = 1/16)',
+  'change.preset.ternary-four-point': 'Schema interpolante ternario a 4 punti (precisione cubica)',
+  'change.preset.daubechies-d4': 'Daubechies D4, riscalata alla regola della somma',
 } satisfies Messages;

@@ -3,7 +3,7 @@ import type { Scheme } from '../types';
 
 /** A mask to start a custom one from: its name in the Presets menu and the scheme. */
 export interface CustomPreset {
-  readonly id: string;
+  readonly id: 'four-point' | 'ternary-four-point' | 'daubechies-d4';
   readonly label: string;
   readonly scheme: CustomScheme;
 }

@@ -43,7 +43,7 @@ export function createCustomMaskEditor(parent: HTMLElement, dispatch: Dispatch):
 
   const presetOptions = [
     { value: '', label: t('controls.presets.choose') },
-    ...CUSTOM_PRESETS.map((preset) => ({ value: preset.id, label: preset.label })),
+    ...CUSTOM_PRESETS.map((preset) => ({ value: preset.id, label: t(`change.preset.${preset.id}`) })),
     { value: FAMILY_PRESET, label: t('controls.presets.family') },
   ];
   const presets = labelledSelect(root, t('controls.presets'), presetOptions);
