@@ -42,7 +42,7 @@ export function startupDesign(hash: string, storage: KeyValueStorage | null, now
         if (damaged === '' && unapplied === '') return opened;
         return { ...opened, notice: { kind: 'warning', text: damaged === '' ? unapplied.trim() : t('startup.openedLinkDamaged', { damaged: saved.ok ? saved.warning ?? '' : '', unapplied }) } };
       }
-      const kept = keepCopy(storage, 'Autosave', last.design);
+      const kept = keepCopy(storage, t('change.autosaveName'), last.design);
       const text = kept.ok
         ? t('startup.autosaveKept', { name: kept.name })
         : t('startup.autosaveNotKept', { error: clause(kept.error) });

@@ -23,4 +23,5 @@ export default {
   'change.preset.four-point': '4-point scheme (Dyn–Levin–Gregory, w = 1/16)',
   'change.preset.ternary-four-point': 'Ternary interpolatory 4-point scheme (cubic precision)',
   'change.preset.daubechies-d4': 'Daubechies D4, scaled to the sum rule',
+  'change.autosaveName': 'Autosave',
 } as const;

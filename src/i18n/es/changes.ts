@@ -24,4 +24,5 @@ export default {
   'change.preset.four-point': 'Esquema de 4 puntos (Dyn–Levin–Gregory, w = 1/16)',
   'change.preset.ternary-four-point': 'Esquema interpolador ternario de 4 puntos (precisión cúbica)',
   'change.preset.daubechies-d4': 'Daubechies D4, escalada a la regla de la suma',
+  'change.autosaveName': 'Guardado automático',
 } satisfies Messages;

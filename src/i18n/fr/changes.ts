@@ -24,4 +24,5 @@ export default {
   'change.preset.four-point': 'Schéma à 4 points (Dyn–Levin–Gregory, w = 1/16)',
   'change.preset.ternary-four-point': 'Schéma interpolant ternaire à 4 points (précision cubique)',
   'change.preset.daubechies-d4': 'Daubechies D4, remise à l’échelle de la règle de somme',
+  'change.autosaveName': 'Enregistrement automatique',
 } satisfies Messages;

@@ -24,4 +24,5 @@ export default {
   'change.preset.four-point': 'Schema a 4 punti (Dyn–Levin–Gregory, w = 1/16)',
   'change.preset.ternary-four-point': 'Schema interpolante ternario a 4 punti (precisione cubica)',
   'change.preset.daubechies-d4': 'Daubechies D4, riscalata alla regola della somma',
+  'change.autosaveName': 'Salvataggio automatico',
 } satisfies Messages;
