@@ -25,6 +25,9 @@ import verdict from './verdict';
 import reasons from './reasons';
 import validation from './validation';
 import errors from './errors';
+import refusals from './refusals';
+import changes from './changes';
+import linkRefusals from './linkRefusals';
 import type late from '../late';
 
 /**
@@ -60,6 +63,9 @@ export const en = {
   ...reasons,
   ...validation,
   ...errors,
+  ...refusals,
+  ...changes,
+  ...linkRefusals,
 };
 
 export type MessageKey = keyof typeof en | keyof typeof late;
