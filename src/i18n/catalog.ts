@@ -15,6 +15,7 @@ let numbers = new Intl.NumberFormat(tag, { maximumFractionDigits: 4 });
 let lists = new Intl.ListFormat(tag, { type: 'conjunction' });
 // A formatter takes tens of microseconds to make, and a slider step formats dozens of numbers.
 let byDigits = new Map<number, Intl.NumberFormat>();
+let mark: string | null = null;
 let decorate: ((text: string) => string) | null = null;
 // English arrives as a chunk of its own, as every locale does (locales.ts: activateLocale, awaited before the page is
 // built), and the lazy chunks add theirs (addEnglish): the first download carries code, not words.
@@ -29,6 +30,7 @@ export function useCatalog(locale: string, messages: Messages, transform: ((text
   plurals = new Intl.PluralRules(intlTag);
   numbers = new Intl.NumberFormat(intlTag, { maximumFractionDigits: 4 });
   byDigits = new Map();
+  mark = null;
   lists = new Intl.ListFormat(intlTag, { type: 'conjunction' });
 }
 
@@ -90,7 +92,8 @@ export function num(value: number, digits?: number): string {
 
 /** The active locale's decimal mark ('.' in English, ',' in Italian, Spanish and French). */
 export function decimalMark(): string {
-  return numbers.formatToParts(1.5).find((part) => part.type === 'decimal')?.value ?? '.';
+  mark ??= numbers.formatToParts(1.5).find((part) => part.type === 'decimal')?.value ?? '.';
+  return mark;
 }
 
 /** "a, b and c" in the active locale. */
