@@ -63,7 +63,8 @@ test('"x was not changed" goes when x is next changed, and not before', async ({
 });
 
 test('an info notice leaves by itself after a few seconds, and stays while the pointer rests on it', async ({ page }) => {
-  test.setTimeout(60_000);
+  // The page's clock is run on by hand: the notice's seven seconds pass at once.
+  await page.clock.install();
   await openApp(page, '#fig=pitolli-2');
   // Another family closes the B-spline figure, and an info notice says so.
   await page.getByRole('combobox', { name: 'Scheme', exact: true }).selectOption({ label: 'Pitolli h-family' });
@@ -71,11 +72,12 @@ test('an info notice leaves by itself after a few seconds, and stays while the p
   await expect(info).toBeVisible();
   const box = (await info.boundingBox())!;
   await page.mouse.move(box.x + box.width / 3, box.y + box.height / 2);
-  // Paused: still there after the 7 s it would otherwise have (the poll fails if it goes before).
-  const shownAt = Date.now();
-  await expect.poll(async () => (await info.isVisible()) && Date.now() - shownAt > 8_000, { timeout: 12_000 }).toBe(true);
+  // Paused: still there after the 7 s it would otherwise have.
+  await page.clock.runFor(8_000);
+  await expect(info).toBeVisible();
   await page.mouse.move(5, 5);
-  await expect(info).toBeHidden({ timeout: 12_000 });
+  await page.clock.runFor(7_500);
+  await expect(info).toBeHidden();
 });
 
 test('in an 800 × 450 embed a notice changes nothing of the layout', async ({ page }) => {
