@@ -131,11 +131,11 @@ test('a dropped file that is not .json is refused and changes nothing', async ({
   expect(await design(page)).toEqual(DEFAULT);
 });
 
+// The box's messages for empty, too large and fractional values are checked in the DOM tier
+// (tests/unit/ui/controls/paramSliders.test.ts); here, what only a browser does: its number box reads typed text as
+// empty, and Enter commits it, with the app around it still working.
 const entries: readonly { readonly what: string; readonly type: (page: Page) => Promise<void>; readonly message: string }[] = [
   { what: 'text', type: (page) => page.getByLabel('N value', { exact: true }).pressSequentially('abc'), message: 'N must be a whole number from 2 to 12; the box is empty' },
-  { what: 'nothing', type: async () => {}, message: 'N must be a whole number from 2 to 12; the box is empty' },
-  { what: 'an out-of-range number', type: (page) => page.getByLabel('N value', { exact: true }).fill('99'), message: 'N must be a whole number from 2 to 12; 99 is too large' },
-  { what: 'a fraction', type: (page) => page.getByLabel('N value', { exact: true }).fill('2.5'), message: 'N must be a whole number from 2 to 12; 2.5 is not whole' },
 ];
 
 for (const { what, type, message } of entries) {

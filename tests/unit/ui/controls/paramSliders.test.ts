@@ -76,4 +76,20 @@ describe('the parameter sliders', () => {
     expect(box.getAttribute('aria-invalid')).toBe('false');
     expect(Number(slider.value)).toBe(0.75);
   });
+
+  // What a person can type into N's box (a browser's number box reads text as empty), each with its message.
+  it.each([
+    ['nothing', '', 'N must be a whole number from 2 to 12; the box is empty'],
+    ['an out-of-range number', '99', 'N must be a whole number from 2 to 12; 99 is too large'],
+    ['a fraction', '2.5', 'N must be a whole number from 2 to 12; 2.5 is not whole'],
+  ])('refuse N given %s with its message, beside the box and in a notice, and change nothing', (_what, text, message) => {
+    const { root, store } = mount(createParamSliders);
+    const { box } = rowOf(root, 'N');
+    const design = store.getState().design;
+    typeInto(box, text);
+    expect(root.querySelector('.param[data-param="N"] .param-error')?.textContent).toBe(message);
+    expect(store.getState().notices.map((n) => n.text)).toContain(message);
+    expect(store.getState().design).toBe(design);
+    expect(store.getState().history.past.length).toBe(0);
+  });
 });
