@@ -30,16 +30,9 @@ async function stillWorks(page: Page): Promise<void> {
 
 const POINTS = 'pts=0,0;1,0;0.5,0.6667;1,1;0,1';
 
+// Every refusal's words are checked in tests/unit/state/startup.test.ts; here, two links through the whole page.
 const links: readonly { readonly what: string; readonly hash: string; readonly message: string }[] = [
   { what: 'malformed', hash: `#family=pitolli&h=%E0%A4%A&N=2&M=3&${POINTS}`, message: "malformed percent-encoding in 'h=%E0%A4%A'" },
-  { what: 'truncated (a key without value)', hash: '#family=pitolli&h=0.5&N=2&M', message: "'M' is not key=value (truncated link?)" },
-  { what: 'truncated (half a point)', hash: '#family=pitolli&h=0.5&N=2&M=3&closed=1&pts=0,0;1,0;0.5', message: 'pts: point 3 has 1 coordinate, expected x,y' },
-  { what: 'unknown family', hash: `#family=spline&N=2&M=2&${POINTS}`, message: "unknown family 'spline' (expected bspline, pitolli, gpp, fourpoint or custom)" },
-  { what: 'NaN', hash: `#family=pitolli&h=NaN&N=2&M=3&${POINTS}`, message: "h must be a finite number, got 'NaN'" },
-  { what: 'Infinity', hash: '#family=pitolli&h=0.5&N=2&M=3&pts=0,0;Infinity,0;1,1;0,1;0.5,0.5', message: "pts: point 2: x must be a finite number, got 'Infinity'" },
-  { what: 'out-of-range h', hash: `#family=pitolli&h=5&N=2&M=3&${POINTS}`, message: 'scheme: h must be a number from -0.5 to 2; 5 is too large' },
-  { what: 'out-of-range coordinate', hash: '#family=pitolli&h=0.5&N=2&M=3&pts=0,0;2e6,0;1,1;0,1;0.5,0.5', message: 'pts: point 2: |x| must be at most 1e6, got 2e6' },
-  { what: 'N = 30', hash: `#family=bspline&N=30&M=2&${POINTS}`, message: 'scheme: N must be a whole number from 0 to 12; 30 is too large' },
   { what: 'level 13', hash: `#family=pitolli&h=0.5&N=2&M=3&level=13&${POINTS}`, message: "level must be auto or a whole number from 0 to 12, got '13'" },
 ];
 

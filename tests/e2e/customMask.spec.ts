@@ -135,10 +135,9 @@ test('the link keys family=custom, M and a round-trip: the address keeps them, a
   await expect(curve(page)).toHaveAttribute('d', /^M/);
 });
 
+// The other refusals of a custom link are checked in tests/unit/state/startup.test.ts.
 for (const { what, a, message } of [
   { what: 'breaks the sum rule', a: '1/2,1/2,1/2,1/4', message: /sum rule.*a_0 \+ a_2 = 1, a_1 \+ a_3 = 0\.75/ },
-  { what: 'has a word for a coefficient', a: '1/2,one,1/2', message: /a: a_1 = 'one'/ },
-  { what: 'has a single coefficient', a: '2', message: /at least 2/ },
 ]) {
   test(`a custom link whose mask ${what} says why and draws the default design, quickly`, async ({ page }) => {
     const started = Date.now();

@@ -55,10 +55,9 @@ test('a sweep value of 1e+21, which no scheme can draw, is dropped and named; th
   expect(await notices(page)).not.toContainEqual(expect.stringMatching(/not opened|cannot draw/));
 });
 
+// The other refusals' words are checked in tests/unit/state/startup.test.ts; one goes through the page.
 const messages: readonly { readonly hash: string; readonly message: string }[] = [
   { hash: '#family=gpp&m=4&h=5&l=1e308', message: 'The shared link was not opened: scheme: l must be a number from -2 to 6; 1e308 is too large. Showing the default design instead.' },
-  { hash: '#family=gpp&m=3&h=2', message: 'The shared link was not opened: scheme: h must be greater than m − 1 = 2 for the GPP (m, h) mask (16), got 2. Showing the default design instead.' },
-  { hash: '#family=pitolli&h=1e+0x&N=2&M=3', message: "The shared link was not opened: h must be a finite number, got '1e+0x'. Showing the default design instead." },
 ];
 
 for (const { hash, message } of messages) {
