@@ -32,7 +32,8 @@ async function openAfterSlowStart(page: Page): Promise<void> {
 // A page loaded on a CPU slowed twentyfold takes seconds; a busy machine doubles that.
 test.describe.configure({ timeout: 60_000 });
 
-test('every change of N by an arrow key is drawn in the first frame after it, even after a slow start', async ({ page }) => {
+// One slow start for both inputs: it costs most of the test, and the second input proves as much after the first.
+test('every change of N by an arrow key and every scheme switch is drawn in the first frame after it, even after a slow start', async ({ page }) => {
   await openAfterSlowStart(page);
   await slider(page, 'N').focus();
   for (let press = 0; press < 6; press++) {
@@ -40,10 +41,6 @@ test('every change of N by an arrow key is drawn in the first frame after it, ev
     expect(waited, `press ${press + 1}`).toEqual(waited.map(() => 0));
   }
   expect(await page.evaluate(() => (window as unknown as { ripplet: { frame(): { scheme: { N: number } } } }).ripplet.frame().scheme.N)).toBe(8);
-});
-
-test('every scheme switch is drawn in the first frame after it, even after a slow start', async ({ page }) => {
-  await openAfterSlowStart(page);
   const scheme = page.getByRole('combobox', { name: 'Scheme', exact: true });
   for (const choice of ['bspline', 'pitolli', 'bspline', 'pitolli']) {
     const waited = await framesWaited(page, () => scheme.selectOption(choice).then(() => undefined));

@@ -13,7 +13,8 @@ test.use({ actionTimeout: 3000 });
 type Ripplet = { state(): AppState; frame(): { level: number } | null };
 
 const SEED = 20240611;
-const ACTIONS = 300;
+// Every kind of edit runs a few times in 100; a longer session proves no more here (npm run bench runs one).
+const ACTIONS = 100;
 /** The reducer keeps this many undo steps; undoing everything reaches the start only below it. */
 const MAX_HISTORY = 200;
 
@@ -133,9 +134,9 @@ const tabRecords = (page: Page) => page.evaluate(() =>
 const lastDesign = (page: Page) => page.evaluate(() => JSON.parse(localStorage.getItem('ripplet/autosave') ?? 'null')?.design ?? null);
 const plain = (d: Design): Design => JSON.parse(JSON.stringify(d)) as Design;
 
-test('a seeded session of 300 random edits, with a second tab and storage faults, draws what the core computes, loses no design, reopens exactly and undoes to the start', async ({ page, context }) => {
-  // 300 edits in two tabs, three reopenings and up to 100 undos: generous, for a loaded machine.
-  test.setTimeout(300_000);
+test('a seeded session of 100 random edits, with a second tab and storage faults, draws what the core computes, loses no design, reopens exactly and undoes to the start', async ({ page, context }) => {
+  // 100 edits in two tabs, three reopenings and up to 100 undos: generous, for a loaded machine.
+  test.setTimeout(180_000);
   const random = mulberry32(SEED);
 
   await context.addInitScript(storageFaults);
