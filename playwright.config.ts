@@ -6,10 +6,13 @@ const port = Number(process.env.RIPPLET_PORT ?? 4173);
 const root = process.env.RIPPLET_DIST ?? 'dist';
 const baseURL = `http://127.0.0.1:${port}/some/sub/path/ripplet/`;
 const ci = Boolean(process.env.CI);
-// Two workers share the machine's two cores; the specs that time frames or count long tasks run alone, after
-// them (npm run test:e2e runs the projects one after the other).
+// Two workers share the machine's two cores, test by test rather than file by file, so that neither waits at the
+// end on the other's last long file; the specs that time frames or count long tasks run alone, after them (npm run
+// test:e2e runs the projects one after the other).
 const workers = Number(process.env.RIPPLET_E2E_WORKERS ?? 2);
 const TIMED = ['**/nextFrame.spec.ts', '**/randomSession.spec.ts', '**/filesTruth.spec.ts', '**/hostileSvg.spec.ts'];
+// Pictures for the README and docs/ (npm run docs:images), not checks: every mode they show is tested elsewhere.
+const PICTURES = ['**/screenshot.spec.ts', '**/modeScreenshots.spec.ts'];
 
 // Playwright cannot download its own browser here: it drives Debian's chromium package.
 const executablePath = process.env.CHROMIUM_PATH || '/usr/bin/chromium';
@@ -25,11 +28,12 @@ const args = [
 
 export default defineConfig({
   testDir: 'tests/e2e',
-  fullyParallel: false,
+  fullyParallel: true,
   workers,
   projects: [
-    { name: 'e2e', testIgnore: TIMED },
+    { name: 'e2e', testIgnore: [...TIMED, ...PICTURES] },
     { name: 'timed', testMatch: TIMED, workers: 1 },
+    { name: 'pictures', testMatch: PICTURES },
   ],
   retries: ci ? 1 : 0,
   forbidOnly: ci,
@@ -43,6 +47,9 @@ export default defineConfig({
     screenshot: 'only-on-failure',
     trace: 'on-first-retry',
     launchOptions: { executablePath, args },
+    // Each test's fresh context would install the service worker, which fetches the whole build into its cache
+    // while the test runs; the specs about offline use and deploys allow it (test.use).
+    serviceWorkers: 'block',
   },
   webServer: {
     // Serves the built dist/: the test command builds first.

@@ -14,6 +14,9 @@ import { extraPort } from './ports';
  * This spec runs its own static server (RIPPLET_PORT + 3) over two copies of the built folder, in a temporary
  * directory: the build as built, and a "next" build whose entry script has a new name and whose worker fails.
  */
+// The service worker is what these tests are about (playwright.config.ts blocks it elsewhere).
+test.use({ serviceWorkers: 'allow' });
+
 const BASE = '/deploy/ripplet/';
 
 function portOf(baseURL: string): number {

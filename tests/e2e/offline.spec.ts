@@ -11,6 +11,9 @@ import { extraPort } from './ports';
  * static server (on RIPPLET_PORT + 2, at a sub-path of its own) over the same built folder.
  */
 
+// The service worker is what these tests are about (playwright.config.ts blocks it elsewhere).
+test.use({ serviceWorkers: 'allow' });
+
 function serverPort(baseURL: string): number {
   return extraPort(baseURL, 2);
 }
