@@ -139,8 +139,10 @@ test('Open SVG file… lists each shape’s subpaths, mirrors y within the viewB
   await setSlider(page, 'h', 0.25);
   const now = page.locator('.imported-now');
   await expect(now).toContainText('With the design as it is now, the curve is at most ', { timeout: 30_000 });
-  const nowError = Number((await now.textContent())!.match(/at most ([\d.e-]+)/)![1]);
-  expect(nowError).not.toBe(fitError);
+  // The line can show before the measurement of the new h is in: wait for that one.
+  const nowError = async () => Number(((await now.textContent()) ?? '').match(/at most ([\d.e-]+)/)?.[1]);
+  await expect.poll(nowError, { timeout: 30_000 }).not.toBe(fitError);
+  expect(await nowError()).not.toBeNaN();
   expect((await design(page)).points).toEqual(fitted.points);
 });
 

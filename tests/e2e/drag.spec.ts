@@ -1,8 +1,10 @@
 import { test, expect } from './fixtures';
-import { centreOf, closedCurveMean, controlPoint, curveData, hashParams, linkPoints, openApp, pageToData } from './app';
+import { centreOf, closedCurveMean, controlPoint, curveData, hashParams, linkPoints, openApp, pageToData, settled } from './app';
 
 test('dragging a control point moves it with the pointer and redraws the curve', async ({ page }) => {
   await openApp(page);
+  // The panels after the first frame arrive in chunks of their own and can move the drawing: aim once it is still.
+  await settled(page);
   const before = await curveData(page);
   const meanBefore = await closedCurveMean(page);
 
