@@ -81,7 +81,8 @@ export function readPatch(state: AppState, input: unknown): PatchResult {
       const read = typeof value === 'string' ? figureKey.read(value) : { ok: false as const, error: t('embedApi.figureId') };
       if (!read.ok) return read;
       const designed = figureKey.design!(read.value);
-      if (!designed.ok) return { ok: false, error: designed.error.replace(', and the link has no family to open instead', '') };
+      // The link's wording speaks of a family to open instead; a host's figure has none.
+      if (!designed.ok) return { ok: false, error: t('refuse.figure.none', { figure: String(read.value) }) };
       figure = read.value;
       base = designed.design;
     }
