@@ -1,7 +1,7 @@
 import { readFile } from 'node:fs/promises';
 import type { Locator, Page } from '@playwright/test';
 import { test, expect } from './fixtures';
-import { centreOf, DEFAULT_HASH, expectMask, hashParams, openApp, pathPoints, titlesOf } from './app';
+import { centreOf, DEFAULT_HASH, expectMask, hashParams, openApp, pathPoints, settled, titlesOf } from './app';
 import { bsplineMask, pitolliMask } from '../../src/core/index';
 import { controlBoxes, horizontalOverflow, nestedScrollBoxes, overlaps, reachablePoint, WIDTHS } from './layoutChecks';
 import type { Design } from '../../src/state/types';
@@ -271,6 +271,8 @@ for (const [number, leftScheme, rightScheme] of [
     await openApp(page, DEFAULT_HASH);
     await page.getByRole('button', { name: `Pitolli Fig. ${number}`, exact: true }).click();
     await expect(right(page).locator('path.curve')).toHaveAttribute('d', /^M/);
+    // The second editor's legend and strip arrive in chunks of their own: measure the page once it is whole.
+    await settled(page);
     const opened = await design(page);
     expect(opened.scheme).toEqual(leftScheme);
     expect(opened.compare).toEqual(rightScheme);
