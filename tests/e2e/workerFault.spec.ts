@@ -1,6 +1,6 @@
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
-import { centreOf, controlPoint, curveData, DEFAULT_HASH, openApp, pathPoints } from './app';
+import { centreOf, controlPoint, curveData, DEFAULT_HASH, openApp, pathPoints, settled } from './app';
 import { limitPoints } from '../../src/core/index';
 import { makeMask } from '../../src/schemes/index';
 import type { Design } from '../../src/state/types';
@@ -22,6 +22,8 @@ async function drawsCurrentDesign(page: Page): Promise<boolean> {
 
 test('a worker crash in the middle of a drag is reported, keeps the dragged design, and the next edit draws again', async ({ page }) => {
   await openApp(page, DEFAULT_HASH);
+  // The editor's legend and strip arrive late and move the drawing: aim once the page is whole.
+  await settled(page);
   const start = await design(page);
   const [sx, sy] = await centreOf(controlPoint(page, 3));
   await page.mouse.move(sx, sy);
