@@ -26,7 +26,9 @@ for (const { choice, name, value, sliders, mask } of cases) {
   test(`the ${choice} slider ${name} sets the mask bars to exactly the core's coefficients`, async ({ page }) => {
     await openApp(page);
     if (choice !== 'pitolli') await page.getByRole('combobox', { name: 'Scheme' }).selectOption(choice);
-    await expect(slider(page, name)).toBeVisible();
+    // Every slider of the new family, not just one named like the old family's (Pitolli has an h too).
+    for (const each of sliders) await expect(slider(page, each)).toBeVisible();
+    await expect.poll(() => page.evaluate(() => (window as unknown as { ripplet: { state(): { design: { scheme: { family: string } } } } }).ripplet.state().design.scheme.family)).toBe(choice === 'gpp-l' ? 'gpp' : choice);
     await expectMask(page, mask(await values(page, sliders)));
     const before = await maskTitles(page);
 
