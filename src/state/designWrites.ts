@@ -90,7 +90,7 @@ export function createDesignWrites(options: DesignWritesOptions): DesignWrites {
         pending = null;
         return;
       }
-      if (state.design !== (pending ?? { design: writtenDesign }).design) editedAt = now();
+      if (state.design !== (pending?.design ?? writtenDesign)) editedAt = now();
       pending = state;
       if (state.history.gestureStart !== null || idleAsked) return;
       ask();
