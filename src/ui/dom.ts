@@ -95,5 +95,6 @@ export function appendElement<K extends keyof HTMLElementTagNameMap>(tag: K, int
 /** The focused element in node's own tree: inside a shadow root (a <ripplet-editor>), the document sees only the host. */
 export function activeElementIn(node: Node): Element | null {
   const root = node.getRootNode();
-  return root instanceof ShadowRoot || root instanceof Document ? root.activeElement : null;
+  // A document or a shadow root (the only roots with an active element), whichever window made it.
+  return 'activeElement' in root ? (root as unknown as DocumentOrShadowRoot).activeElement : null;
 }

@@ -41,7 +41,8 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
   };
 
   let state: AppState | null = null;
-  let drawnSelected: number | null = null;
+  // A point inserted from a focused handle takes the focus once it is drawn, so that a second Insert adds after it.
+  let focusInserted: number | null = null;
   let fitPending = true;
   // Whether the view is still the fitted one: a resize then fits again; once the user pans or zooms, it keeps their view.
   let fitted = false;
@@ -79,6 +80,7 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     current: () => options.getState?.() ?? state,
     transform: () => viewport.transform(),
     snap: () => snap,
+    focusWhenDrawn: (index) => (focusInserted = index),
   });
 
   function fit(): void {
@@ -114,11 +116,10 @@ export function createEditor(container: HTMLElement, dispatch: Dispatch, options
     if (focused !== null && !active?.isConnected) {
       const last = next.design.points.length - 1;
       if (last >= 0) handleView.nodes()[Math.min(focused, last)]?.focus({ preventScroll: true });
-    } else if (focused !== null && focused === drawnSelected && next.selected !== null && next.selected !== focused) {
-      // Focus follows a selection that moved while a handle had it (a point inserted after the focused one).
-      handleView.nodes()[next.selected]?.focus({ preventScroll: true });
+    } else if (focusInserted !== null && next.selected === focusInserted && focused !== null) {
+      handleView.nodes()[focusInserted]?.focus({ preventScroll: true });
     }
-    drawnSelected = next.selected;
+    focusInserted = null;
   }
 
   return {

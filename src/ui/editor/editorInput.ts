@@ -19,6 +19,8 @@ export interface EditorInputOptions {
   readonly transform: () => ViewTransform;
   /** Where dragged and inserted points land now. */
   readonly snap: () => PointSnap;
+  /** Asks for the handle of point `index` to take the focus once it is drawn. */
+  readonly focusWhenDrawn: (index: number) => void;
 }
 
 /**
@@ -87,7 +89,10 @@ export function attachEditorInput(options: EditorInputOptions): void {
     if (action === null) return;
     event.preventDefault();
     // An inserted point lands where the snap puts it; a key's nudge moves by its own step.
-    dispatch(action.type === 'design/insertPoint' ? snapped(action, event) : action, event);
+    if (action.type === 'design/insertPoint') {
+      if (handle !== null) options.focusWhenDrawn(action.index);
+      dispatch(snapped(action, event), event);
+    } else dispatch(action, event);
   });
   // On the container: Chrome makes an SVG element with focus listeners a tab stop itself.
   container.addEventListener('focusin', (event) => {

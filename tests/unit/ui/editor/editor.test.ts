@@ -1,5 +1,7 @@
 import { afterEach, describe, expect, it } from 'vitest';
 import type { Design } from '../../../../src/state/types';
+import { initialState } from '../../../../src/state/defaults';
+import { createStore } from '../../../../src/state/store';
 import { createEditor } from '../../../../src/ui/editor/editor';
 import { frameOf } from '../frames';
 import { key, layOutSvgAtOrigin, mount, pointer, unmount } from '../mount';
@@ -36,6 +38,26 @@ describe('the curve editor', () => {
     expect(x).toBe(1);
     expect(y).toBeGreaterThan(0);
     expect(store.getState().history.past.length).toBe(before + 2);
+  });
+
+  it('gives the focus to a point inserted with Insert, even when no frame was drawn between the focus and the key', () => {
+    const root = document.createElement('div');
+    document.body.append(root);
+    const store = createStore(initialState(square));
+    // As in the app, the store's changes are drawn in a later frame, not at once.
+    const editor = createEditor(root, (action) => store.dispatch(action));
+    editor.render(store.getState(), null);
+    const second = handles(root).find((h) => h.getAttribute('data-index') === '1')!;
+    second.focus();
+    expect(store.getState().selected).toBe(1);
+    key(second, 'Insert');
+    expect(store.getState().design.points).toHaveLength(5);
+    editor.render(store.getState(), null);
+    expect(document.activeElement?.getAttribute('data-index')).toBe('2');
+    key(document.activeElement!, 'Insert');
+    editor.render(store.getState(), null);
+    expect(store.getState().design.points).toHaveLength(6);
+    expect(document.activeElement?.getAttribute('data-index')).toBe('3');
   });
 
   it('makes a pointer drag one undo step that Escape can abandon', () => {
