@@ -8,7 +8,9 @@
 export type AttributeTarget = Pick<Element, 'getAttribute' | 'setAttribute' | 'removeAttribute'>;
 
 /** The part of Node the text writer uses. */
-export type TextTarget = Pick<Node, 'textContent'>;
+export type TextTarget = Pick<Node, 'textContent' | 'firstChild' | 'lastChild'>;
+
+const TEXT_NODE = 3;
 
 /** Sets attribute `name` to `value`, or removes it for null, unless it already is so; true when it wrote. */
 export function setAttr(node: AttributeTarget, name: string, value: string | null): boolean {
@@ -21,6 +23,14 @@ export function setAttr(node: AttributeTarget, name: string, value: string | nul
 
 /** Sets the node's text to `text` unless it already is; true when it wrote. */
 export function setText(node: TextTarget, text: string): boolean {
+  const only = node.firstChild ?? null;
+  // A lone text node takes the new text in place: replacing it would rebuild its layout object each frame.
+  if (only !== null && only === node.lastChild && only.nodeType === TEXT_NODE && text !== '') {
+    const textNode = only as Text;
+    if (textNode.data === text) return false;
+    textNode.data = text;
+    return true;
+  }
   if (node.textContent === text) return false;
   node.textContent = text;
   return true;

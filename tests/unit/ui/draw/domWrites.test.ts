@@ -54,8 +54,9 @@ describe('setAttr', () => {
 describe('setText and setFlag', () => {
   it('write only a different text or flag', () => {
     const text = countingProperty('textContent', 'a₀ … a₆');
-    expect(setText(text.node, 'a₀ … a₆')).toBe(false);
-    expect(setText(text.node, 'a₀ … a₈')).toBe(true);
+    const target = Object.assign(text.node, { firstChild: null, lastChild: null });
+    expect(setText(target, 'a₀ … a₆')).toBe(false);
+    expect(setText(target, 'a₀ … a₈')).toBe(true);
     expect(text.assigned()).toBe(1);
 
     const flag = countingProperty('hidden', true);
@@ -63,5 +64,24 @@ describe('setText and setFlag', () => {
     setFlag(flag.node, 'hidden', false);
     expect(flag.assigned()).toBe(1);
     expect(flag.node.hidden).toBe(false);
+  });
+});
+
+describe('setText on an element', () => {
+  it('changes a lone text node in place, and replaces mixed content', () => {
+    const label = document.createElement('span');
+    label.textContent = '0.25';
+    const node = label.firstChild;
+    expect(setText(label, '0.3')).toBe(true);
+    expect(label.firstChild).toBe(node);
+    expect(label.textContent).toBe('0.3');
+    expect(setText(label, '0.3')).toBe(false);
+
+    label.append(document.createElement('b'));
+    expect(setText(label, 'plain')).toBe(true);
+    expect(label.childNodes).toHaveLength(1);
+    expect(label.textContent).toBe('plain');
+    expect(setText(label, '')).toBe(true);
+    expect(label.childNodes).toHaveLength(0);
   });
 });
