@@ -1,6 +1,6 @@
 import { cubicPoint, distance, newtonStep, segmentDistance } from './cubic';
 import { MAX_LAWSON_ROUNDS, MAX_MINIMAX_EVALUATIONS } from '../budgets';
-import { lawsonCubic, minimaxCubic } from './minimaxCubic';
+import { lawsonCubic, minimaxCubic, placeWeighted } from './minimaxCubic';
 import { lastIndex, sx, sy, tangent, type SampledCurve } from './sampledCurve';
 
 /** Points the least squares and the parameter correction work on; the check still sees every sample. */
@@ -42,12 +42,13 @@ export function fitCubic(curve: SampledCurve, i0: number, i1: number, target: nu
   tangent(curve, i0, 1, t0);
   tangent(curve, i1, -1, t1);
   let best = { cubic: cubic.slice(), error: Infinity };
+  let samples: Float64Array | null = null;
   // Tangents along the curve first (smooth joins, cheap); then free controls, which reach much further where the
   // curve is rough: the tolerance is on distance only.
   for (const free of [false, true]) {
     for (let j = 1; j <= J; j++) u[j] = chordU[j]!;
     for (let round = 0; round < ROUNDS; round++) {
-      if (free) placeFree(cubic, curve, at, u);
+      if (free) placeWeighted(cubic, (samples ??= samplesAt(curve, at)), u, null);
       else place(cubic, curve, at, u, chord);
       const error = checkError(curve, cubic, at, u, free ? MINIMAX_GATE * target : Math.min(best.error, target));
       if (error < best.error || (round === 0 && !free)) best = { cubic: cubic.slice(), error };
@@ -69,30 +70,6 @@ export function fitCubic(curve: SampledCurve, i0: number, i1: number, target: nu
     if (error < best.error) best = { cubic: cubic.slice(), error };
   }
   return best;
-}
-
-/** The two control points that fit the samples best at parameters u, free of the tangents (a 2 × 2 solve per coordinate). */
-function placeFree(cubic: Float64Array, curve: SampledCurve, at: Int32Array, u: Float64Array): void {
-  const x0 = cubic[0]!, y0 = cubic[1]!, x3 = cubic[6]!, y3 = cubic[7]!;
-  let c11 = 0, c12 = 0, c22 = 0, rx1 = 0, rx2 = 0, ry1 = 0, ry2 = 0;
-  for (let j = 0; j < at.length; j++) {
-    const s = u[j]!, v = 1 - s;
-    const b0 = v * v * v, b1 = 3 * v * v * s, b2 = 3 * v * s * s, b3 = s * s * s;
-    const rx = sx(curve, at[j]!) - b0 * x0 - b3 * x3, ry = sy(curve, at[j]!) - b0 * y0 - b3 * y3;
-    c11 += b1 * b1;
-    c12 += b1 * b2;
-    c22 += b2 * b2;
-    rx1 += b1 * rx;
-    rx2 += b2 * rx;
-    ry1 += b1 * ry;
-    ry2 += b2 * ry;
-  }
-  const det = c11 * c22 - c12 * c12;
-  if (!(Math.abs(det) > 1e-12 * c11 * c22)) return;
-  cubic[2] = (rx1 * c22 - rx2 * c12) / det;
-  cubic[3] = (ry1 * c22 - ry2 * c12) / det;
-  cubic[4] = (c11 * rx2 - c12 * rx1) / det;
-  cubic[5] = (c11 * ry2 - c12 * ry1) / det;
 }
 
 /** The two control points at the tangent lengths that fit the samples best at parameters u (a 2 × 2 solve). */
@@ -157,4 +134,14 @@ function checkError(curve: SampledCurve, cubic: Float64Array, at: Int32Array, u:
     py = y;
   }
   return worst;
+}
+
+/** The curve's samples at indices `at`, as interleaved x, y. */
+function samplesAt(curve: SampledCurve, at: Int32Array): Float64Array {
+  const xy = new Float64Array(2 * at.length);
+  for (let j = 0; j < at.length; j++) {
+    xy[2 * j] = sx(curve, at[j]!);
+    xy[2 * j + 1] = sy(curve, at[j]!);
+  }
+  return xy;
 }
