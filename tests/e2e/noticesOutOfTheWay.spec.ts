@@ -88,6 +88,8 @@ test('in an 800 × 450 embed a notice changes nothing of the layout', async ({ p
   await settled(page);
   const before = await editors();
   expect(before[0]![3]).toBeGreaterThan(150);
+  // The link is written once the page is idle: until then it holds no h to spoil.
+  await expect.poll(() => page.evaluate(() => location.hash)).toMatch(/(^|&|#)h=/);
   const hash = await page.evaluate(() => location.hash);
   // A link that cannot be read: an error notice, and the design and its figure stay as they were.
   await page.evaluate((h) => { location.hash = h.replace(/(^|&|#)h=[^&]*/, '$1h=abc'); }, hash);
