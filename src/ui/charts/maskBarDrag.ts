@@ -119,18 +119,19 @@ export function createBarDrag(container: HTMLElement, group: SVGGElement, dispat
         const index = Number(bar.getAttribute('data-index'));
         if (scheme === null) {
           for (const name of ['tabindex', 'role', 'aria-label', 'aria-valuenow', 'aria-valuetext', 'aria-valuemin', 'aria-valuemax']) bar.removeAttribute(name);
-          bar.classList.remove('draggable');
+          // classList.remove writes the class attribute even when the token is absent: a style recalc each frame.
+          if (bar.classList.contains('draggable')) bar.classList.remove('draggable');
           continue;
         }
-        bar.classList.add('draggable');
-        bar.setAttribute('tabindex', '0');
-        bar.setAttribute('role', 'slider');
-        bar.setAttribute('aria-label', `a${index}`);
-        bar.setAttribute('aria-valuenow', String(scheme.a[index] ?? 0));
+        if (!bar.classList.contains('draggable')) bar.classList.add('draggable');
+        setAttr(bar, 'tabindex', '0');
+        setAttr(bar, 'role', 'slider');
+        setAttr(bar, 'aria-label', `a${index}`);
+        setAttr(bar, 'aria-valuenow', String(scheme.a[index] ?? 0));
         // The range the chart's axis shows now; it grows to hold any value a key or a drag gives.
-        bar.setAttribute('aria-valuemin', String(low));
-        bar.setAttribute('aria-valuemax', String(high));
-        bar.setAttribute('aria-valuetext', coefficientLabel(scheme.a[index] ?? 0));
+        setAttr(bar, 'aria-valuemin', String(low));
+        setAttr(bar, 'aria-valuemax', String(high));
+        setAttr(bar, 'aria-valuetext', coefficientLabel(scheme.a[index] ?? 0));
       }
     },
   };
