@@ -1,4 +1,5 @@
 import { decimalMark, t, type MessageKey } from './catalog';
+import { expressionErrorText } from './expressionErrors';
 
 // The core refuses in English (its package API, one RangeError per fault); the page says the refusals a user can
 // meet (a link's GPP h, a custom mask, a budget) in its own language, knowing each by its words. Any other stays as
@@ -56,5 +57,5 @@ export function coreErrorText(english: string): string {
     // The core's full stop is kept: the caller decides whether the refusal is a sentence or a clause.
     return english.endsWith('.') && !text.endsWith('.') ? `${text}.` : text;
   }
-  return english;
+  return expressionErrorText(english) ?? english;
 }

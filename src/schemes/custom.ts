@@ -45,14 +45,14 @@ function formula(scheme: CustomScheme): MaskFormula {
     row(sub(mi('a'), mn('0')), mo(','), mo('…'), mo(','), sub(mi('a'), mn(String(K)))), mo('='), mo('('), list(...values), mo(')'),
     mo(','), mi('M'), mo('='), mn(String(scheme.M)),
   );
-  return { name: `custom mask, ${scheme.a.length} coefficients, M = ${scheme.M}`, general: [general], instance: [instance] };
+  return { name: t('schemes.formula.custom', { count: scheme.a.length, M: scheme.M }), general: [general], instance: [instance] };
 }
 
 export const custom: Family<CustomScheme> = {
   id: 'custom',
   fields: [
-    { name: 'M', kind: 'number', hint: 'the dilation of the custom mask' },
-    { name: 'a', kind: 'numbers', hint: 'the coefficients, e.g. a=-1/16,0,9/16,1,9/16,0,-1/16' },
+    { name: 'M', kind: 'number', hint: 'schemes.hint.customM' },
+    { name: 'a', kind: 'numbers', hint: 'schemes.hint.customA' },
   ],
   choices: [{
     id: 'custom',
@@ -62,7 +62,7 @@ export const custom: Family<CustomScheme> = {
     // A custom mask starts from the current scheme's mask.
     start: (_from, current, mask) => customOf(current, mask),
   }],
-  params: () => [whole('M', 2, 5, 'the coefficients must keep the sum rule for this M')],
+  params: () => [whole('M', 2, 5, t('controls.note.customM'))],
   mask: (s) => customMask(s.a, s.M),
   label: () => t('schemes.custom'),
   formula,

@@ -39,7 +39,7 @@ function formula(s: FourPointScheme) {
   );
   const value = num(s.w);
   return {
-    name: 'Dyn–Levin–Gregory four-point scheme (1987)',
+    name: t('schemes.formula.fourpoint'),
     general: [line(mi('w'), half(mi('w')))],
     instance: [line(s.w < 0 ? row(mo('('), value, mo(')')) : value, num(0.5 + s.w))],
   };
@@ -47,7 +47,7 @@ function formula(s: FourPointScheme) {
 
 export const fourpoint: Family<FourPointScheme> = {
   id: 'fourpoint',
-  fields: [{ name: 'w', kind: 'number', hint: 'the tension of the four-point scheme' }],
+  fields: [{ name: 'w', kind: 'number', hint: 'schemes.hint.fourpointW' }],
   choices: [{
     id: 'fourpoint',
     label: () => t('schemes.fourpoint'),
@@ -56,7 +56,7 @@ export const fourpoint: Family<FourPointScheme> = {
     start: () => fourpointScheme(DEFAULT_W),
   }],
   // A step of 1/320 puts −1/16, 1/32, 1/16, 1/10, 0.2 and 1/4 on the slider.
-  params: () => [real('w', -1 / 16, 1 / 4, 1 / 320, 'C¹ proven for 0 < w < (√5 − 1)/8 (Dyn–Gregory–Levin), to 0.1927 (Hechler–Mößner–Reif)')],
+  params: () => [real('w', -1 / 16, 1 / 4, 1 / 320, t('schemes.note.fourpointW'))],
   mask,
   label: () => t('schemes.fourpoint'),
   formula,

@@ -55,9 +55,9 @@ export const pitolli: Family<PitolliScheme> = {
     start: (from) => (from.degree === undefined ? pitolliScheme(0.5, 2, 3) : pitolliScheme(0.5, clamp(from.degree, 2, 12), from.dilation === 3 ? 3 : 2)),
   }],
   params: () => [
-    real('h', -0.5, 2, 0.01, 'proven totally positive for 0 ≤ h ≤ 1 (M = 2: 0 < h < 2, via GPP)'),
+    real('h', -0.5, 2, 0.01, t('controls.note.pitolliH')),
     whole('N', 2, 12),
-    whole('M', 2, 3, 'M = 2 or 3 only'),
+    whole('M', 2, 3, t('controls.note.pitolliM')),
   ],
   mask: (s) => pitolliMask(s.h, s.N, s.M),
   label: () => t('schemes.pitolli'),

@@ -1,6 +1,7 @@
 import type { Mask } from '../core/index';
 import type { MathNode } from './mathTree';
 import type { TotalPositivity } from '../core/index';
+import type { MessageKey } from '../i18n/catalog';
 
 /** A scheme as the user chose it: its family's id and that family's parameters. */
 export interface SchemeBase {
@@ -18,6 +19,7 @@ export interface ParamSpec {
   readonly integer: boolean;
   /** A strict lower bound (GPP h): values must exceed it; `min` is then the first slider step above it. */
   readonly above?: number;
+  /** In the page's language: the family says it through the catalog when it gives its specs. */
   readonly note?: string;
 }
 
@@ -29,8 +31,8 @@ export interface Field {
   readonly name: string;
   readonly kind: 'number' | 'numbers';
   readonly optional?: boolean;
-  /** What the key is, for the message when a link lacks it: "the dilation of the custom mask". */
-  readonly hint?: string;
+  /** What the key is, for the message when a link lacks it ("the dilation of the custom mask"): a catalog key. */
+  readonly hint?: MessageKey;
 }
 
 /** Whether a paper proves φ totally positive for these parameters, and the theorem (or why none applies). */

@@ -1,4 +1,4 @@
-import { moveAside } from './recovery';
+import { moveAside, STORED_AUTOSAVE } from './recovery';
 import type { DesignResult, Failure, Result } from './result';
 import { readRecord, recordText, type StoredRecord } from './storedRecord';
 import { readItem, writeItem, type KeyValueStorage } from './storage';
@@ -8,7 +8,7 @@ import { t } from '../i18n/catalog';
 
 /** The shared "last design": what a tab opened without a link starts with. */
 export const AUTOSAVE_KEY = 'ripplet/autosave';
-const WHAT = 'the autosave';
+const WHAT = STORED_AUTOSAVE;
 
 /**
  * The shared last design, or null when there is none. A damaged one is set aside (listed as damaged) so that

@@ -2,6 +2,7 @@ import { sideBySideFigure } from './compare/figures';
 import { GPP_FIGURES } from './figures/gpp';
 import { PITOLLI_FIGURES } from './figures/pitolli';
 import type { Figure } from './figures/figure';
+import { t } from '../i18n/catalog';
 
 export type { AnalysisSetup, Figure, FigurePart } from './figures/figure';
 
@@ -30,9 +31,9 @@ export function figureFromKey(key: string): { readonly figure: Figure; readonly 
   return part < 0 ? null : { figure, part };
 }
 
-/** The name a figure goes by, e.g. "Pitolli Fig. 4" or "GPP Fig. 1"; the id itself when there is no such figure. */
+/** The name a figure goes by in the page's language, e.g. "Pitolli Fig. 4" or "GPP Fig. 1"; the id itself when there is no such figure. */
 export function figureLabel(id: string): string {
   const figure = figureById(id);
   if (figure === null) return id;
-  return `${figure.paper === 'Pitolli' ? 'Pitolli' : 'GPP'} Fig. ${figure.number}`;
+  return t('figure.label', { paper: figure.paper === 'Pitolli' ? 'Pitolli' : 'GPP', number: String(figure.number) });
 }

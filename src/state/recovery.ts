@@ -9,10 +9,29 @@ import { t } from '../i18n/catalog';
 
 export const RECOVERY_PREFIX = 'ripplet/recovery/';
 
+// What a value set aside was is part of its key, so it is stored in English whatever the page's language; the
+// list of damaged entries says it in the page's language (shownName).
+export const STORED_AUTOSAVE = 'the autosave';
+export const STORED_SAVED_DESIGNS = 'the saved designs';
+export const STORED_OTHER_TAB = "another tab's autosave";
+export const storedDesign = (name: string): string => `the saved design '${name}'`;
+export const storedDesignNumber = (index: number): string => `saved design ${index}`;
+
+/** The stored English of what a value was, in the page's language; a name this version did not write, as it is. */
+function shownName(stored: string): string {
+  if (stored === STORED_AUTOSAVE) return t('refuse.what.autosave');
+  if (stored === STORED_SAVED_DESIGNS) return t('refuse.what.savedDesigns');
+  if (stored === STORED_OTHER_TAB) return t('refuse.what.otherTab');
+  const named = /^the saved design '([\s\S]*)'$/.exec(stored);
+  if (named !== null) return t('errors.saved.entryNamed', { name: named[1]! });
+  const numbered = /^saved design (\d+)$/.exec(stored);
+  return numbered === null ? stored : t('errors.saved.entryNumber', { index: numbered[1]! });
+}
+
 /** A damaged value set aside: where it came from, when, and its text as it was stored. */
 export interface DamagedEntry {
   readonly key: string;
-  /** What it was, in words: "the autosave", "the saved design 'Square'". */
+  /** What it was, in words (stored in English, listed in the page's language): "the autosave", "the saved design 'Square'". */
   readonly what: string;
   readonly at: number;
   readonly raw: string;
@@ -49,7 +68,7 @@ function entryOf(key: string, raw: string): DamagedEntry {
   } catch {
     name = what;
   }
-  return { key, what: name || t('errors.recovery.storedValue'), at: Number(time) || 0, raw };
+  return { key, what: name === '' ? t('errors.recovery.storedValue') : shownName(name), at: Number(time) || 0, raw };
 }
 
 /** Every value set aside, oldest first. */

@@ -1,7 +1,7 @@
 import * as v from 'valibot';
 import { designsEqual, validateDesign } from './design';
 import { clause, issueText, PARSE_CONFIG } from './messages';
-import { moveAside, setAside } from './recovery';
+import { moveAside, setAside, storedDesign, storedDesignNumber, STORED_SAVED_DESIGNS } from './recovery';
 import type { DesignResult, Failure, Result } from './result';
 import { parseUntrustedJson } from './safeJson';
 import { readItem, writeItem, type KeyValueStorage } from './storage';
@@ -78,7 +78,7 @@ function readEntries(storage: KeyValueStorage | null, now = Date.now()): Result<
   const list = parsed.ok ? v.safeParse(listSchema, parsed.value, PARSE_CONFIG) : null;
   if (list === null || !list.success) {
     const why = parsed.ok ? t('errors.saved.listDamaged', { why: list === null ? '' : issueText(list.issues) }) : parsed.error;
-    const moved = moveAside(storage, DESIGNS_KEY, { what: 'the saved designs', raw: read.text, at: now });
+    const moved = moveAside(storage, DESIGNS_KEY, { what: STORED_SAVED_DESIGNS, raw: read.text, at: now });
     if (!moved.ok) return { ok: false, error: t('errors.saved.notSetAside', { why: clause(why), error: clause(moved.error) }) };
     return { ok: true, entries: [], carried: [], setAside: [t('errors.saved.listSetAside', { why: clause(why) })] };
   }
@@ -91,7 +91,7 @@ function readEntries(storage: KeyValueStorage | null, now = Date.now()): Result<
       entries.push(entry.entry);
       return;
     }
-    const what = entry.name === undefined ? `saved design ${index + 1}` : `the saved design '${entry.name.slice(0, MAX_DESIGN_NAME_LENGTH)}'`;
+    const what = entry.name === undefined ? storedDesignNumber(index + 1) : storedDesign(entry.name.slice(0, MAX_DESIGN_NAME_LENGTH));
     // `what` names the entry in the storage key, in English whatever the page's language; `shown` is the notice's.
     const shown = entry.name === undefined ? t('errors.saved.entryNumber', { index: String(index + 1) }) : t('errors.saved.entryNamed', { name: entry.name.slice(0, MAX_DESIGN_NAME_LENGTH) });
     const kept = setAside(storage, what, JSON.stringify(item), now);

@@ -28,6 +28,7 @@ import errors from './errors';
 import refusals from './refusals';
 import changes from './changes';
 import linkRefusals from './linkRefusals';
+import layerWords from './layerWords';
 import type late from '../late';
 
 /**
@@ -66,6 +67,7 @@ export const en = {
   ...refusals,
   ...changes,
   ...linkRefusals,
+  ...layerWords,
 };
 
 export type MessageKey = keyof typeof en | keyof typeof late;

@@ -13,9 +13,6 @@ export interface NewDesignAction {
   readonly type: 'design/new';
 }
 
-/** The notice in English (the catalog's change.newDefault says it in the page's language). */
-export const NEW_DESIGN_NOTICE = 'New design: the polygon Π_c with Pitolli h = 0.5, N = 2, M = 3 (Undo goes back).';
-
 /** The state after New; `reduce` is the app's reducer for one action without the lifecycle step. */
 export function newDesign(state: AppState, reduce: (state: AppState, action: Action) => AppState): AppState {
   const load: Action = { type: 'design/load', design: defaultDesign };

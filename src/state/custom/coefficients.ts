@@ -3,6 +3,7 @@ import { formatNumber, parseNumberText } from '../numberText';
 import { MAX_COEFFICIENTS_TEXT, MAX_CUSTOM_LENGTH } from '../../core/budgets';
 import { maskRefusalText } from './maskRefusal';
 import { t } from '../../i18n/catalog';
+import { coreErrorText } from '../../i18n/coreErrors';
 
 /** The coefficients read from text, or why they cannot be. */
 export type CoefficientsRead = Result<{ readonly value: number[] }>;
@@ -81,7 +82,7 @@ function readEntry(entry: string): number | string {
     return Number.isFinite(p / q) ? p / q : t('refuse.mask.notFinite');
   }
   const check = checkExpression(entry);
-  if (!check.ok) return check.error;
+  if (!check.ok) return coreErrorText(check.error);
   const value = check.f(0);
   if (check.f(1) !== value && !(Number.isNaN(value) && Number.isNaN(check.f(1)))) return t('refuse.mask.constant');
   return Number.isFinite(value) ? value : t('refuse.mask.notFinite');

@@ -1,10 +1,9 @@
 import { customOf, customScheme, FOUR_POINT_SIXTEENTH, makeMask, type CustomScheme } from '../../schemes/index';
 import type { Scheme } from '../types';
 
-/** A mask to start a custom one from: its name in the Presets menu and the scheme. */
+/** A mask to start a custom one from: its id (the Presets menu names it by change.preset.<id>) and the scheme. */
 export interface CustomPreset {
   readonly id: 'four-point' | 'ternary-four-point' | 'daubechies-d4';
-  readonly label: string;
   readonly scheme: CustomScheme;
 }
 
@@ -17,18 +16,15 @@ const SQRT3 = Math.sqrt(3);
 export const CUSTOM_PRESETS: readonly CustomPreset[] = [
   {
     id: 'four-point',
-    label: '4-point scheme (Dyn–Levin–Gregory, w = 1/16)',
     scheme: customScheme(2, FOUR_POINT_SIXTEENTH),
   },
   {
     // P_(3i+1) = (−5 P_(i−1) + 60 P_i + 30 P_(i+1) − 4 P_(i+2))/81: the cubic through four points at 1/3.
     id: 'ternary-four-point',
-    label: 'Ternary interpolatory 4-point scheme (cubic precision)',
     scheme: customScheme(3, [-4, -5, 0, 30, 60, 81, 60, 30, 0, -5, -4].map((v) => v / 81)),
   },
   {
     id: 'daubechies-d4',
-    label: 'Daubechies D4, scaled to the sum rule',
     scheme: customScheme(2, [1 + SQRT3, 3 + SQRT3, 3 - SQRT3, 1 - SQRT3].map((v) => v / 4)),
   },
 ];

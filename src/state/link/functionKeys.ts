@@ -7,6 +7,7 @@ import { shownPart } from './figureKey';
 import { readError, readNumber, readOk, type Read } from './read';
 import { MAX_EXPRESSION_LENGTH } from '../../core/budgets';
 import { t } from '../../i18n/catalog';
+import { coreErrorText } from '../../i18n/coreErrors';
 
 const PRESET_NAMES = Object.keys(PRESETS).join(', ');
 /** Function mode off, in a link to a figure that turns it on. */
@@ -21,7 +22,7 @@ export const functionKey: ExtraKey<string> = {
     if (isPreset(text) || text === OFF) return readOk(text);
     if (text.length > MAX_EXPRESSION_LENGTH) return readError(t('refuse.link.fnLength', { length: String(text.length), max: String(MAX_EXPRESSION_LENGTH) }));
     const check = checkExpression(text);
-    return check.ok ? readOk(text) : readError(t('refuse.link.fn', { presets: PRESET_NAMES, error: check.error.replace(/\.$/, '') }));
+    return check.ok ? readOk(text) : readError(t('refuse.link.fn', { presets: PRESET_NAMES, error: coreErrorText(check.error).replace(/\.$/, '') }));
   },
   write: (value) => encodeURIComponent(value),
   current(state) {

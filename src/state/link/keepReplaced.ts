@@ -6,10 +6,7 @@ import type { KeyValueStorage } from '../storage';
 import type { Design, Notice } from '../types';
 import { t } from '../../i18n/catalog';
 
-/** The English name a design replaced by a link or a file opened in a running tab is kept under (or 'Before link 2', …). */
-export const REPLACED_NAME = 'Before link';
-
-/** That name in the page's language. */
+/** The name a design replaced by a link or a file opened in a running tab is kept under (or 'Before link 2', …), in the page's language. */
 export const replacedName = (): string => t('change.beforeLink');
 
 /**

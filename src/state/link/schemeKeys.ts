@@ -13,7 +13,7 @@ export interface FamilyKeys {
   write(scheme: Scheme): readonly (readonly [key: string, text: string])[];
 }
 
-const missing = (field: Field): string => (field.hint === undefined ? t('link.missing', { name: field.name }) : t('link.missingHint', { name: field.name, hint: field.hint }));
+const missing = (field: Field): string => (field.hint === undefined ? t('link.missing', { name: field.name }) : t('link.missingHint', { name: field.name, hint: t(field.hint) }));
 
 function readField(field: Field, text: string): Read<number | number[]> {
   if (field.kind === 'number') return readNumber(field.name, text);

@@ -1,5 +1,6 @@
 import type { Failure } from '../result';
 import { IDENTITY, type Affine } from './svgPath';
+import { t } from '../../i18n/catalog';
 
 /** m · n: the map that applies n first, then m. */
 export function compose(m: Affine, n: Affine): Affine {
@@ -54,6 +55,6 @@ export function parseTransform(text: string): { readonly ok: true; readonly affi
     affine = compose(affine, single(name, args));
     return '';
   });
-  if (!readable || rest.replace(/[\s,]/g, '') !== '') return { ok: false, error: `the transform "${text.trim().slice(0, 60)}" cannot be read` };
+  if (!readable || rest.replace(/[\s,]/g, '') !== '') return { ok: false, error: t('errors.svg.transform', { text: text.trim().slice(0, 60) }) };
   return { ok: true, affine };
 }

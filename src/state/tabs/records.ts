@@ -1,4 +1,4 @@
-import { moveAside } from '../recovery';
+import { moveAside, STORED_OTHER_TAB } from '../recovery';
 import { readRecord, recordText, type StoredRecord } from '../storedRecord';
 import type { Result } from '../result';
 import { keysWithPrefix, readItem, removeItem, writeItem, type KeyValueStorage } from '../storage';
@@ -27,10 +27,9 @@ export function readTabEntries(storage: KeyValueStorage | null, now: number): Re
   for (const key of keys.keys) {
     const read = readItem(storage, key);
     if (!read.ok || read.text === null) continue;
-    const what = "another tab's autosave";
     const record = readRecord(read.text, t('refuse.what.otherTab'));
     if (record.ok) entries.push({ key, record: { ...record.record, at: Math.min(record.record.at, now) } });
-    else if (moveAside(storage, key, { what, raw: read.text, at: now }).ok) setAside.push(t('refuse.tab.setAside', { error: record.error }));
+    else if (moveAside(storage, key, { what: STORED_OTHER_TAB, raw: read.text, at: now }).ok) setAside.push(t('refuse.tab.setAside', { error: record.error }));
   }
   return { ok: true, entries, setAside };
 }
@@ -40,5 +39,5 @@ export function writeTabRecord(storage: KeyValueStorage | null, record: StoredRe
 }
 
 export function removeTabEntry(storage: KeyValueStorage | null, key: string): Result {
-  return key.startsWith(TAB_PREFIX) ? removeItem(storage, key) : { ok: false, error: `'${key}' is not a tab's autosave` };
+  return key.startsWith(TAB_PREFIX) ? removeItem(storage, key) : { ok: false, error: t('refuse.tab.notTab', { key }) };
 }

@@ -7,9 +7,6 @@ export type ShowView = 'curve' | 'mask' | 'phi' | 'sf';
 /** Every view, in the order they stand on the screen (the papers' order: the mask left of φ). */
 export const SHOW_VIEWS: readonly ShowView[] = ['curve', 'mask', 'phi', 'sf'];
 
-/** What each view is called in the Show choice and in the link. */
-export const SHOW_LABELS: Readonly<Record<ShowView, string>> = { curve: 'Curve', mask: 'Mask', phi: 'φ', sf: 'S f' };
-
 /**
  * What a figure is about, when that is not its curve: Figs. 4 and 5 draw masks and φ, Fig. 7 two operators S f,
  * Fig. 1 the curves γ_N (left) beside S_N f (right).

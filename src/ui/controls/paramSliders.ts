@@ -10,7 +10,7 @@ import { createInputsMemo } from '../draw/inputsMemo';
 import { diffText } from '../draw/selectionWrites';
 import { activeElementIn, setValue, uniqueId } from '../dom';
 import { mayReplaceNumberText, SLIDER_KEYS, sliderValue } from './fieldSync';
-import { t, type MessageKey } from '../../i18n/catalog';
+import { t } from '../../i18n/catalog';
 import { tpReasonText } from '../format/reasons';
 import { localNumber } from '../format/localNumber';
 
@@ -37,19 +37,9 @@ export interface SliderOptions {
   readonly nameSuffix?: string;
 }
 
-// The notes of state/params.ts, said in the page's language; a note not listed here is a formula, shown as it is.
-const NOTES: Readonly<Record<string, MessageKey>> = {
-  'proven totally positive for 0 ≤ h ≤ 1 (M = 2: 0 < h < 2, via GPP)': 'controls.note.pitolliH',
-  'M = 2 or 3 only': 'controls.note.pitolliM',
-  'the coefficients must keep the sum rule for this M': 'controls.note.customM',
-};
-
-/** The note beside a slider: the spec's own, else the plain range. */
+/** The note beside a slider: the spec's own (its family says it in the page's language), else the plain range. */
 export function noteText(spec: ParamSpec): string {
-  if (spec.note !== undefined) {
-    const key = NOTES[spec.note];
-    return key === undefined ? spec.note : t(key);
-  }
+  if (spec.note !== undefined) return spec.note;
   const range = t('controls.range', { min: localNumber(spec.min), max: localNumber(spec.max) });
   return spec.integer ? t('controls.wholeNumber', { range }) : range;
 }

@@ -10,10 +10,12 @@ import type { TeachContext } from './context';
 import { createAnalysisJob } from './analysisJob';
 import { labelledInput, messageLine, toggledSection } from './functionModeFields';
 import { setFlag } from '../draw/domWrites';
-import { t } from '../../i18n/catalog';
+import { say, t } from '../../i18n/catalog';
+import { coreErrorText } from '../../i18n/coreErrors';
+import { endsFallbackMessage } from '../../worker/endsFallback';
 import { propositionAReason } from '../format/propositionA';
 import { tpReasonText } from '../format/reasons';
-import { localNumber } from '../format/localNumber';
+import { intervalText, localNumber } from '../format/localNumber';
 
 /** Why the drawn mask's φ is totally positive, in the page's language, when its frame has come. */
 const tpReason = (state: AppState): string | undefined => {
@@ -24,6 +26,12 @@ const tpReason = (state: AppState): string | undefined => {
 
 /** Rounding-sized errors pass: the basis is computed exactly up to floating point. */
 const TOLERANCE = 1e-9;
+
+/** Why the worker could not build the B-basis, in the page's language: the core's refusals of it are those of interpolated ends. */
+function bbasisRefusal(refusal: string): string {
+  const said = coreErrorText(refusal);
+  return said !== refusal ? said : say(endsFallbackMessage(refusal));
+}
 
 /**
  * Whether every b_i ≥ 0, said so that it never reads as a contradiction: a smallest value below zero but within
@@ -50,7 +58,7 @@ export function createBBasisView(container: HTMLElement, context: TeachContext):
   const checks = appendElement('ul', body, 'analysis-checks');
   checks.setAttribute('aria-label', t('teach.bbasisView.bBasisChecks'));
 
-  const job = createAnalysisJob(context, 'analysis/bbasis', 'bbasis', t('teach.bbasisView.theBBasisCannot'), () => show(context.getState()));
+  const job = createAnalysisJob(context, 'analysis/bbasis', 'bbasis', t('teach.bbasisView.theBBasisCannot'), () => show(context.getState()), bbasisRefusal);
   let fieldError = '';
 
   const send = (event: Event, on: boolean) => {
@@ -77,14 +85,14 @@ export function createBBasisView(container: HTMLElement, context: TeachContext):
       return;
     }
     const { alpha: a, beta: b } = state.teach.analysis.bbasis;
-    chart.draw(output, `${schemeParamsText(state.design.scheme)} on [${a}, ${b}]`);
+    chart.draw(output, t('teach.bbasis.chartName', { scheme: schemeParamsText(state.design.scheme), interval: intervalText(localNumber(a), localNumber(b)) }));
     const { n, L, propositionA } = output;
     const item = (text: string) => {
       const li = doc.createElement('li');
       li.textContent = text;
       return li;
     };
-    const ok = (error: number) => (error <= TOLERANCE ? 'holds' : 'fails');
+    const ok = (error: number) => t(error <= TOLERANCE ? 'teach.bbasis.verdict.holds' : 'teach.bbasis.verdict.fails');
     const worst = propositionA.worst;
     checks.replaceChildren(
       item(t('teach.bbasis.count', { n: String(n), b: String(b), a: a < 0 ? `(${a})` : String(a), L: String(L) })),

@@ -13,6 +13,7 @@ import { createAnalysisJob } from './analysisJob';
 import { labelledInput, messageLine, toggledSection } from './functionModeFields';
 import { setFlag } from '../draw/domWrites';
 import { t } from '../../i18n/catalog';
+import { coreErrorText } from '../../i18n/coreErrors';
 import { MAX_EXPRESSION_LENGTH } from '../../core/budgets';
 
 // The entry for an f(x) of one's own, which no preset names.
@@ -77,7 +78,7 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
     const analysis = state.teach.analysis;
     const check = checkExpression(analysis.expression);
     expression.setAttribute('aria-invalid', String(!check.ok));
-    const problem = check.ok ? fieldError || jobError : `f(x): ${check.error}`;
+    const problem = check.ok ? fieldError || jobError : `f(x): ${coreErrorText(check.error)}`;
     message.textContent = problem;
     message.classList.toggle('error', problem !== '');
     if (!check.ok || jobError || output === null) {

@@ -9,6 +9,7 @@ import { createAnalysisJob } from './analysisJob';
 import type { TeachContext } from './context';
 import { createFunctionModeChart } from './functionModeChart';
 import { t } from '../../i18n/catalog';
+import { coreErrorText } from '../../i18n/coreErrors';
 
 export interface PanelOperatorOptions {
   /** The accessible name of the chart for a state, e.g. "Operator S f (right)". */
@@ -45,7 +46,7 @@ export function createPanelOperator(editorRegion: HTMLElement, context: TeachCon
     const check = checkExpression(analysis.expression);
     if (!check.ok || job.error !== '' || job.output === null) {
       chart.clear(!check.ok ? t('teach.panelOperator.fixFXTo') : job.error !== '' ? t('teach.panelOperator.sFCannotBe') : t('teach.sf.computing'));
-      setText(message, check.ok ? job.error : `f(x): ${check.error}`);
+      setText(message, check.ok ? job.error : `f(x): ${coreErrorText(check.error)}`);
       return;
     }
     const labels = schemesOf(state).map((s) => `${schemeName(s)} ${schemeParamsText(s)}`);

@@ -1,8 +1,10 @@
 import { describe, expect, it } from 'vitest';
 import { defaultDesign, initialState, PI_C } from '../../../../src/state/defaults';
-import { NEW_DESIGN_NOTICE } from '../../../../src/state/actions/newDesign';
 import { reduce } from '../../../../src/state/reducer';
 import type { Action, AppState } from '../../../../src/state/types';
+
+// The notice New gives, in English (the catalog's change.newDefault), written out here independently of it.
+const NEW_DESIGN_NOTICE = 'New design: the polygon Π_c with Pitolli h = 0.5, N = 2, M = 3 (Undo goes back).';
 
 const run = (state: AppState, ...actions: Action[]): AppState => actions.reduce(reduce, state);
 

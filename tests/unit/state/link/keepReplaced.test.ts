@@ -1,10 +1,12 @@
 import { describe, expect, it } from 'vitest';
 import { defaultDesign } from '../../../../src/state/defaults';
-import { keepReplacedDesign, REPLACED_NAME } from '../../../../src/state/link/keepReplaced';
+import { keepReplacedDesign } from '../../../../src/state/link/keepReplaced';
 import { listDesigns, openDesign, saveDesign } from '../../../../src/state/persist';
 import type { Design } from '../../../../src/state/types';
 import { memoryStorage, storageError } from '../arbitraries';
 
+// The English name a replaced design is kept under (the catalog's change.beforeLink), written out independently of it.
+const REPLACED_NAME = 'Before link';
 const edited: Design = { ...defaultDesign, points: [[0, 0.4], ...defaultDesign.points.slice(1)] };
 const square: Design = { scheme: { family: 'bspline', N: 3, M: 2 }, closed: true, ends: 'free', level: 'auto', points: [[0, 0], [2, 0], [2, 2], [0, 2]] } as Design;
 
