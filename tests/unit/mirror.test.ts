@@ -15,7 +15,7 @@ const UNMIRRORED: Readonly<Record<string, string>> = {
   'core/masks.test.ts': "every family's mask constructor against the papers' closed forms",
   'core/shapeVariation.test.ts': 'property tests: the limit curves (limitCurve, openCurveEPI) against the shape measures (core/shape)',
   'core/bbasisBSpline.test.ts': "the B-basis (bbasis.ts) of B-spline masks against its closed form (masks/bspline, blendingCurve's blocks)",
-  'i18n/uiStrings.test.ts': "scans src/ui for words that bypass the catalog: a check of the source tree, not of one module",
+  'i18n/uiStrings.test.ts': "scans src/ui, src/state, src/worker and src/schemes for words that bypass the catalog: a check of the source tree, not of one module",
   'scripts/deployRecipes.test.ts': 'checks the deploy recipes (netlify.toml, package.json scripts), not a module',
   'scripts/pageHeaders.test.ts': 'checks the headers files (public/_headers, index.html) against each other, not a module',
   'state/customMask.test.ts': 'a custom mask through state: coefficients, drag, presets, JSON and the link together',

@@ -1,4 +1,5 @@
 import fs from 'node:fs';
+import path from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { findWords, looksLikeWords, sourceFiles } from './uiStrings';
 
@@ -24,6 +25,73 @@ const NOT_WORDS: readonly string[] = [
   // What an unreadable autosave is called in a message that this check never shows (tabs/tabSession.ts).
   'the autosave',
 ];
+
+/**
+ * Literals of src/state, src/worker and src/schemes that read like words but never reach the screen as they are,
+ * each with why. Anything else there that reads like words (a notice's text, an aria name, a refusal) must come
+ * from the catalog.
+ */
+const LAYER_NOT_WORDS: readonly string[] = [
+  // What a value set aside was, stored in its recovery key in English (keys must not depend on the page's
+  // language); the Damaged list says it through the catalog (recovery.ts: shownName).
+  'the autosave',
+  'the saved designs',
+  "another tab's autosave",
+  "the saved design ' '",
+  // The worker has no catalog: the page says these through coreErrorText (refuse.worker.failed, .notSent).
+  'The computation failed:  ',
+  'The result could not be sent:  ',
+  // A frame's English warning, for the package and JSON; the page says its warningMessage (state/frame.ts: frameWarning).
+  'No limit curve is drawn for this mask:   The φ chart shows its cascade, which does not converge.',
+  'Interpolated ends are not available here ( ); drawing free ends.',
+];
+
+/**
+ * Files whose English is content with its own translations: the papers' figures (each locale's figure.<id>.title,
+ * .caption, .left and .right, checked by locales.test.ts) and the built-in lessons (ripplet-lesson/1 documents,
+ * written in their author's language like any imported lesson).
+ */
+const CONTENT = /^src\/state\/(figures\/|compare\/figures\.ts$|course\/builtin\/)/;
+
+const LAYERS = ['src/state', 'src/worker', 'src/schemes'];
+
+/** What a scan of `roots` finds, as file:line: text. */
+function wordsIn(roots: readonly string[], allowed: readonly string[]): string[] {
+  return roots
+    .flatMap((root) => sourceFiles(root))
+    .filter((file) => !CONTENT.test(file.split(path.sep).join('/')))
+    .flatMap((file) => findWords(file, fs.readFileSync(file, 'utf8')))
+    .filter((finding) => !allowed.includes(finding.text))
+    .map((f) => `${f.file}:${f.line}: ${f.text}`);
+}
+
+describe('the strings src/state, src/worker and src/schemes put on screen', () => {
+  it('all come from the catalog', () => {
+    expect(wordsIn(LAYERS, LAYER_NOT_WORDS)).toEqual([]);
+  });
+
+  it('the scan sees words in each place a notice, a refusal or an aria name takes them', () => {
+    const source = [
+      "notices = addNotice(notices, 'warning', 'The curve could not be drawn');",
+      "return { ...opened, notice: { kind: 'info', text: `Opened ${name} from the link` } };",
+      "dispatch({ type: 'notices/notify', kind: 'error', text: 'the file is damaged' });",
+      "return readError(`fn must be off or an expression in x: ${error}`);",
+      "return { ok: false, error: 'the saved designs are full' };",
+      "const label = `Point ${index + 1}`;",
+      "return t('change.newDefault');",
+      "if (design.ends === 'interpolate') return null;",
+      "throw new RangeError('the mask must hold at least 2 numbers');",
+    ].join('\n');
+    expect(findWords('x.ts', source).map((f) => f.text)).toEqual([
+      'The curve could not be drawn',
+      'Opened   from the link',
+      'the file is damaged',
+      'fn must be off or an expression in x:  ',
+      'the saved designs are full',
+      'Point  ',
+    ]);
+  });
+});
 
 describe('the strings src/ui shows', () => {
   it('all come from the catalog', () => {

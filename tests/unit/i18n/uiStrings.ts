@@ -2,7 +2,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import ts from 'typescript';
 
-/** A string literal of src/ui that reads like words shown to a person, with where it is. */
+/** A string literal of the source that reads like words shown to a person, with where it is. */
 export interface Finding {
   readonly file: string;
   readonly line: number;

@@ -4,7 +4,12 @@ import it_ from '../../../src/i18n/it/index';
 import { parsePointsCsv, formatPointsCsv } from '../../../src/state/points/csv';
 import { exportJson, importJson } from '../../../src/state/json';
 import { DESIGNS_KEY, listSaved, openDesign, saveDesign } from '../../../src/state/savedDesigns';
-import { deleteDamaged } from '../../../src/state/recovery';
+import { deleteDamaged, listDamaged } from '../../../src/state/recovery';
+import { familyOf } from '../../../src/schemes/index';
+import { FAMILY_KEYS } from '../../../src/state/link/schemeKeys';
+import { paramSpecs } from '../../../src/state/params';
+import { parseTransform } from '../../../src/state/points/svgTransform';
+import type { Scheme } from '../../../src/state/types';
 import { unpackLesson } from '../../../src/state/course/codec';
 import { defaultDesign, initialState } from '../../../src/state/defaults';
 import { reduce } from '../../../src/state/reducer';
@@ -90,5 +95,32 @@ describe('the state layer’s errors and notes, with the Italian catalog active'
 
   it('refuses a custom mask in Italian', () => {
     expect(customMaskError([1], 2)).toBe('i coefficienti devono essere almeno 2, ce ne sono 1.');
+  });
+
+  it('lists a damaged entry in Italian, though its recovery key keeps the English words', () => {
+    const storage = memoryStorage();
+    storage.setItem(DESIGNS_KEY, JSON.stringify({ format: 'ripplet/1', designs: [{ name: 'Quadrato', design: { points: 'no' } }] }));
+    listSaved(storage);
+    const damaged = listDamaged(storage);
+    expect(damaged.ok && damaged.entries.map((entry) => entry.what)).toEqual(['il disegno salvato ‘Quadrato’']);
+    expect(damaged.ok && damaged.entries[0]!.key).toContain(encodeURIComponent("the saved design 'Quadrato'"));
+  });
+
+  it('says the sliders’ notes, a link’s missing key and the formula’s name in Italian', () => {
+    const fourpoint = { family: 'fourpoint', w: 1 / 16 } as Scheme;
+    expect(paramSpecs(fourpoint)[0]!.note).toBe('C¹ dimostrata per 0 < w < (√5 − 1)/8 (Dyn–Gregory–Levin), fino a 0,1927 (Hechler–Mößner–Reif)');
+    expect(paramSpecs({ family: 'pitolli', h: 0.5, N: 2, M: 3 } as Scheme).map((spec) => spec.note)).toEqual([
+      'totale positività dimostrata per 0 ≤ h ≤ 1 (M = 2: 0 < h < 2, tramite GPP)',
+      undefined,
+      'solo M = 2 o 3',
+    ]);
+    expect(FAMILY_KEYS.custom.read((key) => (key === 'M' ? '2' : undefined))).toEqual({ ok: false, error: 'a manca (i coefficienti, per esempio a=-1/16,0,9/16,1,9/16,0,-1/16)' });
+    expect(familyOf(fourpoint).formula(fourpoint).name).toBe('schema a quattro punti di Dyn–Levin–Gregory (1987)');
+    const custom = { family: 'custom', M: 2, a: [0.5, 1, 0.5] } as Scheme;
+    expect(familyOf(custom).formula(custom).name).toBe('maschera personalizzata, 3 coefficienti, M = 2');
+  });
+
+  it('refuses an SVG transform it cannot read in Italian', () => {
+    expect(parseTransform('rotate(')).toEqual({ ok: false, error: 'la trasformazione “rotate(” non si può leggere' });
   });
 });
