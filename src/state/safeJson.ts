@@ -1,5 +1,6 @@
 import { MAX_JSON_DEPTH } from '../core/budgets';
 import { t } from '../i18n/catalog';
+import { jsonErrorDetail } from '../i18n/jsonErrors';
 
 /** Keys that could reach an object's prototype if parsed data were ever merged into another object. */
 const FORBIDDEN_KEYS = new Set(['__proto__', 'constructor', 'prototype']);
@@ -21,8 +22,7 @@ export function parseUntrustedJson(text: string, maxLength: number, what: string
   try {
     value = JSON.parse(text);
   } catch (error) {
-    // The parser's own words (the browser's language, not the page's) say where the text breaks off.
-    const detail = error instanceof Error ? error.message.slice(0, 118) : '';
+    const detail = jsonErrorDetail(error, text);
     return { ok: false, error: detail === '' ? t('refuse.json.notJson', { what }) : t('refuse.json.notJsonDetail', { what, detail }) };
   }
   const stack: [unknown, number, string][] = [[value, 0, '']];

@@ -15,6 +15,10 @@ export default {
   'teach.bbasis.chartName': '{scheme} on {interval}',
 
   'refuse.tab.notTab': "'{key}' is not a tab's autosave",
+  'refuse.json.at': 'it breaks off at line {line}, column {column}',
+  'refuse.json.ends': 'it ends too early',
+  'refuse.json.token': "unexpected '{token}'",
+  'refuse.lesson.notJsonBare': 'the file is not JSON',
   'errors.svg.transform': 'the transform "{text}" cannot be read',
 
   'refuse.expr.empty': 'enter an expression in x, for example abs(x)',

@@ -13,6 +13,10 @@ export default {
   'teach.bbasis.chartName': '{scheme} en {interval}',
 
   'refuse.tab.notTab': '«{key}» no es el guardado automático de una pestaña',
+  'refuse.json.at': 'se interrumpe en la línea {line}, columna {column}',
+  'refuse.json.ends': 'termina demasiado pronto',
+  'refuse.json.token': '«{token}» inesperado',
+  'refuse.lesson.notJsonBare': 'el archivo no es JSON',
   'errors.svg.transform': 'la transformación «{text}» no se puede leer',
 
   'refuse.expr.empty': 'escribe una expresión en x, por ejemplo abs(x)',

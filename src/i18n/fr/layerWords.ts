@@ -13,6 +13,10 @@ export default {
   'teach.bbasis.chartName': '{scheme} sur {interval}',
 
   'refuse.tab.notTab': '« {key} » n’est pas la sauvegarde automatique d’un onglet',
+  'refuse.json.at': 'il s’interrompt à la ligne {line}, colonne {column}',
+  'refuse.json.ends': 'il se termine trop tôt',
+  'refuse.json.token': '« {token} » inattendu',
+  'refuse.lesson.notJsonBare': 'le fichier n’est pas du JSON',
   'errors.svg.transform': 'la transformation « {text} » est illisible',
 
   'refuse.expr.empty': 'saisissez une expression en x, par exemple abs(x)',

@@ -13,6 +13,10 @@ export default {
   'teach.bbasis.chartName': '{scheme} su {interval}',
 
   'refuse.tab.notTab': '‘{key}’ non è il salvataggio automatico di una scheda',
+  'refuse.json.at': 'si interrompe alla riga {line}, colonna {column}',
+  'refuse.json.ends': 'finisce troppo presto',
+  'refuse.json.token': '‘{token}’ inatteso',
+  'refuse.lesson.notJsonBare': 'il file non è JSON',
   'errors.svg.transform': 'la trasformazione “{text}” non si può leggere',
 
   'refuse.expr.empty': 'scrivi un’espressione in x, per esempio abs(x)',

@@ -6,6 +6,7 @@ import { MAX_LESSON_CHECKS as MAX_CHECKS, MAX_LESSON_FILE_BYTES, MAX_LESSON_HINT
 import { LESSON_FORMAT, type Lesson } from './lesson';
 import { stepStateError } from './stepState';
 import { t } from '../../i18n/catalog';
+import { jsonErrorDetail } from '../../i18n/jsonErrors';
 
 // The words are read when a lesson is checked, not when this module loads: the locale's catalog is active by then.
 type Name = () => string;
@@ -84,7 +85,8 @@ export function readLessonText(textValue: string): Result<{ readonly lesson: Les
   try {
     value = JSON.parse(textValue);
   } catch (error) {
-    return { ok: false, error: t('refuse.lesson.notJson', { detail: error instanceof Error ? error.message : String(error) }) };
+    const detail = jsonErrorDetail(error, textValue);
+    return { ok: false, error: detail === '' ? t('refuse.lesson.notJsonBare') : t('refuse.lesson.notJson', { detail }) };
   }
   return validateLesson(value);
 }
