@@ -10,7 +10,7 @@ import type { TeachContext } from './context';
 import { createAnalysisJob } from './analysisJob';
 import { labelledInput, messageLine, toggledSection } from './functionModeFields';
 import { setFlag } from '../draw/domWrites';
-import { say, t } from '../../i18n/catalog';
+import { locale, say, t } from '../../i18n/catalog';
 import { coreErrorText } from '../../i18n/coreErrors';
 import { endsFallbackMessage } from '../../worker/endsFallback';
 import { propositionAReason } from '../format/propositionA';
@@ -27,10 +27,13 @@ const tpReason = (state: AppState): string | undefined => {
 /** Rounding-sized errors pass: the basis is computed exactly up to floating point. */
 const TOLERANCE = 1e-9;
 
-/** Why the worker could not build the B-basis, in the page's language: the core's refusals of it are those of interpolated ends. */
-function bbasisRefusal(refusal: string): string {
+/**
+ * Why the worker could not build the B-basis: English keeps the core's own words; another language says the core's
+ * refusal by its kind, as it says why interpolated ends could not be had (the same refusals).
+ */
+export function bbasisRefusal(refusal: string): string {
   const said = coreErrorText(refusal);
-  return said !== refusal ? said : say(endsFallbackMessage(refusal));
+  return said !== refusal || locale() === 'en' ? said : say(endsFallbackMessage(refusal));
 }
 
 /**
