@@ -17,7 +17,10 @@ function digits(text: string): string {
 interface Kind {
   readonly pattern: RegExp;
   readonly key: MessageKey;
-  /** The message's names for the pattern's groups, in order: '#' ends a number, '*' a nested refusal, '@' a core name. */
+  /**
+   * The message's names for the pattern's groups, in order: '#' ends a number, '*' a nested refusal, '@' a core name,
+   * '~' what a budget refuses ("curvePoints at level 9").
+   */
   readonly names: readonly string[];
 }
 
@@ -30,8 +33,8 @@ const KINDS: readonly Kind[] = [
   { pattern: /^(\S+) must hold at most (\d+) numbers, got (\d+)\.?$/, key: 'refuse.core.atMost', names: ['name@', 'max', 'count'] },
   { pattern: /^(\S+) must hold at most (\d+) numbers for M = (\d+) \(φ's support at most (\d+) long\), got (\d+)\.?$/, key: 'refuse.core.atMostFor', names: ['name@', 'max', 'M', 'support', 'count'] },
   { pattern: /^(\S+) must be finite numbers; (a_\d+) is (\S+?)\.?$/, key: 'refuse.core.finite', names: ['name@', 'coefficient', 'value'] },
-  { pattern: /^(.+) would produce (\d+) values, more than the cap of (\d+) \(2\^22\); lower the level\.$/, key: 'refuse.core.values', names: ['what', 'count', 'max'] },
-  { pattern: /^(.+) would take about (\S+) multiply-adds, more than the cap of (\d+) \(2\^27\); lower the level or shorten the mask\.$/, key: 'refuse.core.work', names: ['what', 'count#', 'max'] },
+  { pattern: /^(.+) would produce (\d+) values, more than the cap of (\d+) \(2\^22\); lower the level\.$/, key: 'refuse.core.values', names: ['what~', 'count', 'max'] },
+  { pattern: /^(.+) would take about (\S+) multiply-adds, more than the cap of (\d+) \(2\^27\); lower the level or shorten the mask\.$/, key: 'refuse.core.work', names: ['what~', 'count#', 'max'] },
   { pattern: /^The computation failed: ([\s\S]*)$/, key: 'refuse.worker.failed', names: ['detail*'] },
   { pattern: /^The result could not be sent: ([\s\S]*)$/, key: 'refuse.worker.notSent', names: ['detail*'] },
 ];
@@ -39,6 +42,18 @@ const KINDS: readonly Kind[] = [
 // The core's own names of what it refuses, as the page says them.
 const CORE_NAMES: Readonly<Record<string, MessageKey>> = { coefficients: 'refuse.core.coefficients', mask: 'refuse.core.mask' };
 const coreName = (name: string): string => (Object.hasOwn(CORE_NAMES, name) ? t(CORE_NAMES[name]!) : name);
+
+/**
+ * What a budget refuses: the core's function, by its name (code, the same in every language), and where it works
+ * ("curvePoints at level 9", "operatorValues at level 9 on [−3, 3]", "subdivideLevels to level 4").
+ */
+function budgetWhat(english: string): string {
+  const on = /^(.+) on \[(\S+), (\S+)\]$/.exec(english);
+  if (on !== null) return t('refuse.core.on', { what: budgetWhat(on[1]!), a: digits(on[2]!), b: digits(on[3]!) });
+  const at = /^(\w+) (at|to) level (\d+)$/.exec(english);
+  if (at === null) return english;
+  return t(at[2] === 'at' ? 'refuse.core.atLevel' : 'refuse.core.toLevel', { name: at[1]!, level: at[3]! });
+}
 
 /** A refusal of the core (or of the worker around it) in the active locale; one it does not know, as it is. */
 export function coreErrorText(english: string): string {
@@ -51,6 +66,7 @@ export function coreErrorText(english: string): string {
       if (name.endsWith('#')) vars[name.slice(0, -1)] = digits(value);
       else if (name.endsWith('*')) vars[name.slice(0, -1)] = coreErrorText(value);
       else if (name.endsWith('@')) vars[name.slice(0, -1)] = coreName(value);
+      else if (name.endsWith('~')) vars[name.slice(0, -1)] = budgetWhat(value);
       else vars[name] = value;
     });
     const text = t(kind.key, vars);

@@ -19,6 +19,9 @@ export default {
   'refuse.json.ends': 'it ends too early',
   'refuse.json.token': "unexpected '{token}'",
   'refuse.lesson.notJsonBare': 'the file is not JSON',
+  'refuse.core.atLevel': '{name} at level {level}',
+  'refuse.core.toLevel': '{name} to level {level}',
+  'refuse.core.on': '{what} on [{a}, {b}]',
   'errors.svg.transform': 'the transform "{text}" cannot be read',
 
   'refuse.expr.empty': 'enter an expression in x, for example abs(x)',

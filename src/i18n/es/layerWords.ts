@@ -17,6 +17,9 @@ export default {
   'refuse.json.ends': 'termina demasiado pronto',
   'refuse.json.token': '«{token}» inesperado',
   'refuse.lesson.notJsonBare': 'el archivo no es JSON',
+  'refuse.core.atLevel': '{name} en el nivel {level}',
+  'refuse.core.toLevel': '{name} hasta el nivel {level}',
+  'refuse.core.on': '{what} en [{a}; {b}]',
   'errors.svg.transform': 'la transformación «{text}» no se puede leer',
 
   'refuse.expr.empty': 'escribe una expresión en x, por ejemplo abs(x)',

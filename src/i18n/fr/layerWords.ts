@@ -17,6 +17,9 @@ export default {
   'refuse.json.ends': 'il se termine trop tôt',
   'refuse.json.token': '« {token} » inattendu',
   'refuse.lesson.notJsonBare': 'le fichier n’est pas du JSON',
+  'refuse.core.atLevel': '{name} au niveau {level}',
+  'refuse.core.toLevel': '{name} jusqu’au niveau {level}',
+  'refuse.core.on': '{what} sur [{a} ; {b}]',
   'errors.svg.transform': 'la transformation « {text} » est illisible',
 
   'refuse.expr.empty': 'saisissez une expression en x, par exemple abs(x)',

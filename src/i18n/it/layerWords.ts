@@ -17,6 +17,9 @@ export default {
   'refuse.json.ends': 'finisce troppo presto',
   'refuse.json.token': '‘{token}’ inatteso',
   'refuse.lesson.notJsonBare': 'il file non è JSON',
+  'refuse.core.atLevel': '{name} al livello {level}',
+  'refuse.core.toLevel': '{name} fino al livello {level}',
+  'refuse.core.on': '{what} su [{a}; {b}]',
   'errors.svg.transform': 'la trasformazione “{text}” non si può leggere',
 
   'refuse.expr.empty': 'scrivi un’espressione in x, per esempio abs(x)',

@@ -43,4 +43,15 @@ describe("the core's refusals on the page", () => {
     expect(coreErrorText('The computation failed: boom')).toBe('Le calcul a échoué : boom');
     expect(coreErrorText('something the core never says')).toBe('something the core never says');
   });
+
+  it("name what a budget refuses in the page's words, the core's function by its own name", async () => {
+    const values = 'curvePoints at level 9 would produce 5000000 values, more than the cap of 4194304 (2^22); lower the level.';
+    const work = 'operatorValues at level 9 on [-3.5, 3.5] would take about 2.1e8 multiply-adds, more than the cap of 134217728 (2^27); lower the level or shorten the mask.';
+    await activateLocale('en');
+    expect(coreErrorText(values)).toBe(values);
+    expect(coreErrorText(work)).toBe(work);
+    await activateLocale('it');
+    expect(coreErrorText(values)).toBe('curvePoints al livello 9 produrrebbe 5000000 valori, oltre il limite di 4194304 (2^22); abbassa il livello.');
+    expect(coreErrorText(work)).toMatch(/^operatorValues al livello 9 su \[−3,5; 3,5\] /);
+  });
 });
