@@ -8,7 +8,8 @@ const ACCENTED: Readonly<Record<string, string>> = {
  */
 export function pseudo(text: string): string {
   if (text === '') return text;
-  const parts = text.split(/(\{\w+\})/);
+  // Inline maths ($…$, a lesson's) is formulas: kept as it is, as {placeholders} are.
+  const parts = text.split(/(\{\w+\}|\$[^$\n]+\$)/);
   const body = parts.map((part, index) => (index % 2 === 1 ? part : [...part].map((char) => ACCENTED[char] ?? char).join(''))).join('');
   const letters = text.replace(/\{\w+\}/g, '').length;
   // In words of at most six, as a translation's longer words would be, so that long sentences can still wrap.

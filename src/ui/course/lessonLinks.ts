@@ -1,4 +1,5 @@
-import { BUILTIN_LESSONS } from '../../state/course/builtin/index';
+import { BUILTIN_LESSON_IDS } from '../../state/course/builtinIds';
+import { builtinLesson, type BuiltinLessonId } from '../../state/course/builtin/local';
 import { MAX_LESSON_LINK as MAX_PACKED_LENGTH } from '../../core/budgets';
 import { packLesson, unpackLesson } from '../../state/course/codec';
 import type { Lesson, LessonRef } from '../../state/course/lesson';
@@ -10,7 +11,7 @@ import { linkWithHash } from '../toolbar/copyLink';
 /** The lesson a link's lesson= names: a built-in one, or the packed one unpacked and validated. */
 export async function loadLesson(ref: LessonRef): Promise<Result<{ readonly lesson: Lesson }>> {
   if (ref.kind === 'packed') return unpackLesson(ref.text);
-  const lesson = Object.hasOwn(BUILTIN_LESSONS, ref.id) ? BUILTIN_LESSONS[ref.id as keyof typeof BUILTIN_LESSONS] : undefined;
+  const lesson = (BUILTIN_LESSON_IDS as readonly string[]).includes(ref.id) ? builtinLesson(ref.id as BuiltinLessonId) : undefined;
   return lesson === undefined ? { ok: false, error: t('course.unknown', { id: `'${ref.id}'` }) } : { ok: true, lesson };
 }
 

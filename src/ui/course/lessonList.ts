@@ -1,5 +1,5 @@
 import { t } from '../../i18n/catalog';
-import { BUILTIN_LESSONS } from '../../state/course/builtin/index';
+import { builtinLesson } from '../../state/course/builtin/local';
 import { BUILTIN_LESSON_IDS } from '../../state/course/builtinIds';
 import { appendElement, textButton, uniqueId } from '../dom';
 import type { Dispatch } from '../view';
@@ -23,7 +23,7 @@ export function createLessonList(parent: HTMLElement, dispatch: Dispatch): Lesso
   appendElement('h3', dialog, 'course-list-group', t('course.list.builtin'));
   const list = appendElement('ul', dialog, 'course-list-items');
   for (const id of BUILTIN_LESSON_IDS) {
-    const lesson = BUILTIN_LESSONS[id];
+    const lesson = builtinLesson(id);
     const item = appendElement('li', list);
     const button = textButton(item, lesson.title, 'course-list-lesson', (event) => {
       dialog.close();

@@ -5,6 +5,8 @@ import { LOCALES, matchLocale, resolveLocale } from '../../../src/i18n/locales';
 import type { Message, Messages } from '../../../src/i18n/catalog';
 import { FIGURES } from '../../../src/state/figures';
 import { figureSides } from '../../../src/state/compare/figures';
+import { builtinLessonTexts } from '../../../src/state/course/builtin/local';
+import { BUILTIN_LESSON_IDS } from '../../../src/state/course/builtinIds';
 import it_ from '../../../src/i18n/it/index';
 import es from '../../../src/i18n/es/index';
 import fr from '../../../src/i18n/fr/index';
@@ -25,6 +27,13 @@ const FIGURE_KEYS = FIGURES.flatMap((figure) => [
   ...(figureSides(figure) === null ? [] : [`figure.${figure.id}.left`, `figure.${figure.id}.right`]),
 ]);
 
+/** The built-in lessons' texts a locale translates, with their English (state/course/builtin/local.ts). */
+const LESSON_TEXTS: Readonly<Record<string, string>> = Object.assign({}, ...BUILTIN_LESSON_IDS.map(builtinLessonTexts));
+const LESSON_KEYS = Object.keys(LESSON_TEXTS);
+
+/** The inline maths of a lesson's text, in order. */
+const maths = (text: string): string[] => text.match(/\$[^$\n]+\$/g) ?? [];
+
 describe('every shipped locale', () => {
   it('is in the menu and has a catalog', () => {
     expect(LOCALES.map((l) => l.tag).sort()).toEqual(['en', ...Object.keys(SHIPPED)].sort());
@@ -40,7 +49,7 @@ describe('every shipped locale', () => {
     });
 
     it(`${tag} has no key English lacks, and a plural message has its 'other' form`, () => {
-      const extra = Object.keys(own).filter((key) => english[key] === undefined && !FIGURE_KEYS.includes(key));
+      const extra = Object.keys(own).filter((key) => english[key] === undefined && !FIGURE_KEYS.includes(key) && !LESSON_KEYS.includes(key));
       expect(extra).toEqual([]);
       const noOther = Object.entries(own).filter(([, message]) => typeof message !== 'string' && typeof message.other !== 'string');
       expect(noOther.map(([key]) => key)).toEqual([]);
@@ -48,6 +57,13 @@ describe('every shipped locale', () => {
 
     it(`${tag} translates every figure's title and caption`, () => {
       expect(FIGURE_KEYS.filter((key) => typeof own[key] !== 'string' || own[key] === '')).toEqual([]);
+    });
+
+    it(`${tag} translates every built-in lesson, keeping the maths of each text as it is`, () => {
+      expect(LESSON_KEYS.length).toBeGreaterThan(50);
+      // A text without words ("k = 4: Φ_{5,6,2}") may stay as it is.
+      expect(LESSON_KEYS.filter((key) => typeof own[key] !== 'string' || own[key] === '' || (own[key] === LESSON_TEXTS[key] && /\p{L}{3}/u.test(LESSON_TEXTS[key]!)))).toEqual([]);
+      expect(LESSON_KEYS.filter((key) => maths(own[key] as string).join('|') !== maths(LESSON_TEXTS[key]!).join('|'))).toEqual([]);
     });
 
     it(`${tag} translates: most of its messages differ from the English`, () => {

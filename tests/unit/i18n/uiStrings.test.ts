@@ -47,9 +47,9 @@ const LAYER_NOT_WORDS: readonly string[] = [
 ];
 
 /**
- * Files whose English is content with its own translations: the papers' figures (each locale's figure.<id>.title,
- * .caption, .left and .right, checked by locales.test.ts) and the built-in lessons (ripplet-lesson/1 documents,
- * written in their author's language like any imported lesson).
+ * Files whose English is content with translations of its own, which locales.test.ts checks: the papers' figures
+ * (each locale's figure.<id>.title, .caption, .left and .right) and the built-in lessons (lesson.<id>.…, said by
+ * state/course/builtin/local.ts).
  */
 const CONTENT = /^src\/state\/(figures\/|compare\/figures\.ts$|course\/builtin\/)/;
 
