@@ -12,6 +12,12 @@ const TAGS = ['it', 'es', 'fr', 'x-pseudo'] as const;
 const LINK = DEFAULT_HASH.slice(1);
 const POINTS = 'closed=1&pts=0,0;1,0;0.5,0.6667;1,1;0,1';
 
+/** The English of the built-in lessons (src/state/course/builtin): the words a lesson could give away. */
+function lessonEnglish(): string[] {
+  const dir = path.resolve('src/state/course/builtin');
+  return fs.readdirSync(dir).flatMap((file) => [...fs.readFileSync(path.join(dir, file), 'utf8').matchAll(/(?:title|summary|text): '((?:[^'\\]|\\.)*)'|hints: \[((?:'(?:[^'\\]|\\.)*',? ?)+)\]/g)].map((m) => m[1] ?? m[2]!));
+}
+
 /** The quoted values of src/i18n/<tag>/*.ts. */
 function catalogTexts(tag: string): string[] {
   const dir = path.resolve('src/i18n', tag);
@@ -29,7 +35,7 @@ const words = (text: string): string[] => text.replace(/\{\w+\}/g, ' ').toLowerC
  * that still has one of them was never through the catalog.
  */
 function giveaways(tag: string): Set<string> {
-  const english = catalogTexts('en').flatMap(words).filter((word) => word.length >= 3);
+  const english = [...catalogTexts('en'), ...lessonEnglish()].flatMap(words).filter((word) => word.length >= 3);
   if (tag === 'x-pseudo') return new Set(english.filter((word) => /[aeioucny]/.test(word)));
   const own = new Set(catalogTexts(tag).flatMap(words));
   return new Set(english.filter((word) => !own.has(word)));
@@ -42,6 +48,7 @@ function englishIn(texts: readonly string[], tag: string): string[] {
     // Quoted user input (a file's name, a typed expression) is the user's, in any language; fn='s preset names and
     // a file's keys ("steps[2].task: …") are the link's and the file format's words, the same in every language.
     const own = text
+      .replace(/\$[^$\n]+\$/g, ' ')
       .replace(/'[^']*'|‘[^’]*’|«[^»]*»|“[^”]*”|"[^"]*"/g, ' ')
       .replace(/\b(paper10|abs|step|sin|ramp)\b/g, ' ')
       .replace(/\b(format|title|summary|steps|text|cite|state|task|checks|hints)(\[\d+\]|\.\w+)*: /g, ' ');
@@ -119,6 +126,43 @@ for (const tag of TAGS) {
     const said = await provoke(page, tag);
     expect(Object.keys(said)).toHaveLength(6);
     expect(englishIn(Object.values(said), tag)).toEqual([]);
+  });
+}
+
+const LESSONS = ['h-and-phi', 'dilation-smoothness', 'shape-preservation', 'blending-bbasis'] as const;
+
+/** The lesson player's text at each step of a built-in lesson, with every hint asked for. */
+async function lessonTexts(page: Page, id: string, tag: string): Promise<string[]> {
+  await open(page, `lesson=${id}&lang=${tag}`);
+  const player = page.locator('.course-player');
+  await expect(player.locator('.course-step-title')).not.toBeEmpty();
+  const texts: string[] = [];
+  for (let step = 1; ; step++) {
+    const hint = player.locator('button.course-hint');
+    while ((await hint.isVisible()) && (await hint.isEnabled())) await hint.click();
+    texts.push(await player.locator('.course-lesson-title, .course-step-title, .course-text, .course-task-text, .course-hints').evaluateAll((nodes) => nodes.map((node) => (node as HTMLElement).innerText).join('\n')));
+    const next = player.locator('button.course-next');
+    if (await next.isDisabled()) return texts;
+    const title = await player.locator('.course-step-title').textContent();
+    await next.click();
+    await expect(player.locator('.course-step-title')).not.toHaveText(title ?? '');
+  }
+}
+
+test('the check finds English in a built-in lesson when the page is in English', async ({ page }) => {
+  const texts = await lessonTexts(page, 'h-and-phi', 'en');
+  expect(texts).toHaveLength(4);
+  for (const text of texts) expect(englishIn([text], 'it')).not.toEqual([]);
+});
+
+for (const tag of TAGS) {
+  test(`lang=${tag}: every step of every built-in lesson, with its hints, is said without English`, async ({ page }) => {
+    test.setTimeout(90_000);
+    for (const id of LESSONS) {
+      const texts = await lessonTexts(page, id, tag);
+      expect(texts.length, id).toBeGreaterThanOrEqual(3);
+      expect(englishIn(texts, tag), id).toEqual([]);
+    }
   });
 }
 

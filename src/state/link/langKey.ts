@@ -10,7 +10,8 @@ export const langKey: ExtraKey<string> = {
   read: (text) => (TAG.test(text.trim()) ? readOk(text.trim()) : readError(t('refuse.link.lang'))),
   write: (tag) => tag,
   current: (state) => state.view.lang ?? undefined,
-  open: (value) => ({ actions: [{ type: 'view/set', view: { lang: value ?? null } }] }),
+  // A link without lang= (a lesson step's state, a link pasted from elsewhere) keeps the page's language.
+  open: (value) => ({ actions: value === undefined ? [] : [{ type: 'view/set', view: { lang: value } }] }),
 };
 
 /** The lang= of a link, read before anything else: the page's words are chosen before it is built. */

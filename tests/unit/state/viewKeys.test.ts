@@ -82,3 +82,18 @@ describe('fig=…/left', () => {
     expect(side.teach.lessons.overlays).toEqual(left.teach.lessons.overlays);
   });
 });
+
+describe('lang= in a link opened on a running page', () => {
+  it('chooses the language when the link has it, and a link without it (a lesson step) keeps the page’s', () => {
+    const link = (lang: string) => `#family=bspline&N=3&M=2&closed=1&pts=0,0;1,0;1,1${lang}`;
+    const italian = (() => {
+      const result = parseLink(link('&lang=it'));
+      if (!result.ok) throw new Error(result.error);
+      return run(initialState(), linkOpening(result, initialState(), { loadDesign: true }).actions);
+    })();
+    expect(italian.view.lang).toBe('it');
+    const step = parseLink(link(''));
+    if (!step.ok) throw new Error(step.error);
+    expect(run(italian, linkOpening(step, italian, { loadDesign: true }).actions).view.lang).toBe('it');
+  });
+});
