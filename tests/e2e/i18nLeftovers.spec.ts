@@ -187,4 +187,36 @@ test.describe('screenshots in the pseudo-locale', () => {
     expect(await wide(800)).toBe(false);
     expect(englishIn(await noticeTexts(page), 'x-pseudo')).toEqual([]);
   });
+
+  test('a lesson on a phone, the four-point scheme on a tablet and Present: nothing overflows', async ({ page }) => {
+    test.setTimeout(90_000);
+    const dir = imageDir('i18n/');
+    const wide = (width: number) => page.evaluate((w) => document.documentElement.scrollWidth > w + 0.5, width);
+    await page.setViewportSize({ width: 390, height: 844 });
+    await open(page, 'lesson=h-and-phi&lang=x-pseudo');
+    await page.locator('.course-player button.course-hint').click();
+    await settled(page);
+    // The maths is drawn as maths, not accented.
+    await expect(page.locator('.course-player .course-text math').first()).toBeVisible();
+    await page.screenshot({ path: `${dir}pseudo-lesson-phone-390.png`, fullPage: true });
+    expect(await wide(390)).toBe(false);
+
+    await page.setViewportSize({ width: 820, height: 1180 });
+    await open(page, `family=fourpoint&w=0.0625&${POINTS}&lang=it`);
+    // Properties is folded on a tablet: open it.
+    const fold = page.locator('.panel.properties .fold-toggle');
+    if ((await fold.getAttribute('aria-expanded')) === 'false') await fold.click();
+    await page.locator('.properties .properties-formula').scrollIntoViewIfNeeded();
+    await settled(page);
+    await page.screenshot({ path: `${dir}it-fourpoint-tablet-820.png`, fullPage: true });
+    expect(await wide(820)).toBe(false);
+    await expect(page.locator('.param[data-param="w"] .param-note')).toHaveText(/^C¹ dimostrata per/);
+    await expect(page.locator('.properties .formula-name')).toHaveText('schema a quattro punti di Dyn–Levin–Gregory (1987)');
+
+    await page.setViewportSize({ width: 1280, height: 720 });
+    await open(page, `family=fourpoint&w=0.0625&${POINTS}&lang=x-pseudo&present=1`);
+    await settled(page);
+    await page.screenshot({ path: `${dir}pseudo-fourpoint-present-1280.png` });
+    expect(await wide(1280)).toBe(false);
+  });
 });
