@@ -5,7 +5,9 @@ import { openApp } from './app';
 import { imageDir } from './imageDir';
 import { FIGURES } from '../../src/state/figures';
 import { distinctOverlays } from '../../src/state/teach/shownOverlays';
-import { figureName } from '../../src/ui/teach/gallery';
+
+/** A figure's button name in English, as the gallery shows it ("Pitolli Fig. 4", "GPP Fig. 1"). */
+const figureName = (figure: { readonly paper: string; readonly number: number }): string => `${figure.paper === 'Pitolli' ? 'Pitolli' : 'GPP'} Fig. ${figure.number}`;
 
 /**
  * Every figure of the two papers as an image, from the built app: docs/figures/<figure>.png, shown in the README

@@ -1,7 +1,9 @@
 import { test, expect } from './fixtures';
 import { hashParams, openApp } from './app';
 import { FIGURES } from '../../src/state/figures';
-import { figureName } from '../../src/ui/teach/gallery';
+
+/** A figure's button name in English, as the gallery shows it ("Pitolli Fig. 4", "GPP Fig. 1"). */
+const figureName = (figure: { readonly paper: string; readonly number: number }): string => `${figure.paper === 'Pitolli' ? 'Pitolli' : 'GPP'} Fig. ${figure.number}`;
 
 /** A caption as the page shows it: its _{…} and ^{…} marks become <sub> and <sup>, whose text is read without the marks. */
 const shown = (caption: string): string => caption.replace(/[_^]\{([^{}]*)\}/g, '$1').replace(/[_^]([^\s{}])/g, '$1');
