@@ -140,7 +140,7 @@ async function lessonTexts(page: Page, id: string, tag: string): Promise<string[
   for (let step = 1; ; step++) {
     const hint = player.locator('button.course-hint');
     while ((await hint.isVisible()) && (await hint.isEnabled())) await hint.click();
-    texts.push(await player.locator('.course-lesson-title, .course-step-title, .course-text, .course-task-text, .course-hints').evaluateAll((nodes) => nodes.map((node) => (node as HTMLElement).innerText).join('\n')));
+    texts.push(await player.locator('.course-lesson-title, .course-step-title, .course-text, .course-task-text, .course-details, .course-hints, .course-actions').evaluateAll((nodes) => nodes.map((node) => (node as HTMLElement).innerText).join('\n')));
     const next = player.locator('button.course-next');
     if (await next.isDisabled()) return texts;
     const title = await player.locator('.course-step-title').textContent();

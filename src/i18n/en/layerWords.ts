@@ -12,6 +12,11 @@ export default {
   'schemes.formula.custom': { one: 'custom mask, {count} coefficient, M = {M}', other: 'custom mask, {count} coefficients, M = {M}' },
   'schemes.formula.fourpoint': 'Dyn–Levin–Gregory four-point scheme (1987)',
 
+  'teach.preset.paper10': '(10): (−3.5 − x)(−3.5 + x) on [−3.5, 3.5]',
+  'teach.preset.abs': '|x|',
+  'teach.preset.step': 'step (Heaviside)',
+  'teach.preset.sin': 'sin x',
+  'teach.preset.ramp': 'monotone ramp',
   'teach.bbasis.chartName': '{scheme} on {interval}',
 
   'refuse.tab.notTab': "'{key}' is not a tab's autosave",

@@ -10,6 +10,11 @@ export default {
   'schemes.formula.custom': { one: 'máscara personalizada, {count} coeficiente, M = {M}', other: 'máscara personalizada, {count} coeficientes, M = {M}' },
   'schemes.formula.fourpoint': 'esquema de cuatro puntos de Dyn–Levin–Gregory (1987)',
 
+  'teach.preset.paper10': '(10): (−3,5 − x)(−3,5 + x) en [−3,5; 3,5]',
+  'teach.preset.abs': '|x|',
+  'teach.preset.step': 'escalón (Heaviside)',
+  'teach.preset.sin': 'sen x',
+  'teach.preset.ramp': 'rampa monótona',
   'teach.bbasis.chartName': '{scheme} en {interval}',
 
   'refuse.tab.notTab': '«{key}» no es el guardado automático de una pestaña',

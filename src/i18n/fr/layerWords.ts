@@ -10,6 +10,11 @@ export default {
   'schemes.formula.custom': { one: 'masque personnalisé, {count} coefficient, M = {M}', other: 'masque personnalisé, {count} coefficients, M = {M}' },
   'schemes.formula.fourpoint': 'schéma à quatre points de Dyn–Levin–Gregory (1987)',
 
+  'teach.preset.paper10': '(10) : (−3,5 − x)(−3,5 + x) sur [−3,5 ; 3,5]',
+  'teach.preset.abs': '|x|',
+  'teach.preset.step': 'échelon (Heaviside)',
+  'teach.preset.sin': 'sin x',
+  'teach.preset.ramp': 'rampe monotone',
   'teach.bbasis.chartName': '{scheme} sur {interval}',
 
   'refuse.tab.notTab': '« {key} » n’est pas la sauvegarde automatique d’un onglet',

@@ -10,6 +10,11 @@ export default {
   'schemes.formula.custom': { one: 'maschera personalizzata, {count} coefficiente, M = {M}', other: 'maschera personalizzata, {count} coefficienti, M = {M}' },
   'schemes.formula.fourpoint': 'schema a quattro punti di Dyn–Levin–Gregory (1987)',
 
+  'teach.preset.paper10': '(10): (−3,5 − x)(−3,5 + x) su [−3,5; 3,5]',
+  'teach.preset.abs': '|x|',
+  'teach.preset.step': 'gradino (Heaviside)',
+  'teach.preset.sin': 'sin x',
+  'teach.preset.ramp': 'rampa monotona',
   'teach.bbasis.chartName': '{scheme} su {interval}',
 
   'refuse.tab.notTab': '‘{key}’ non è il salvataggio automatico di una scheda',

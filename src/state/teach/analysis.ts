@@ -8,17 +8,18 @@ import { t } from '../../i18n/catalog';
 export type Preset = 'paper10' | 'abs' | 'step' | 'sin' | 'ramp';
 
 export interface PresetSpec {
-  readonly label: string;
+  /** Its name in the Function mode menu and in the verdicts, in the page's language. */
+  readonly label: () => string;
   readonly expression: string;
   readonly interval: readonly [number, number];
 }
 
 export const PRESETS: Readonly<Record<Preset, PresetSpec>> = {
-  paper10: { label: '(10): (−3.5 − x)(−3.5 + x) on [−3.5, 3.5]', expression: 'if(abs(x) <= 3.5, (-3.5 - x)(-3.5 + x), 0)', interval: [-5, 5] },
-  abs: { label: '|x|', expression: 'abs(x)', interval: [-4, 4] },
-  step: { label: 'step (Heaviside)', expression: 'step(x)', interval: [-4, 4] },
-  sin: { label: 'sin x', expression: 'sin(x)', interval: [-6, 6] },
-  ramp: { label: 'monotone ramp', expression: 'min(max(x / 2, -1), 1)', interval: [-5, 5] },
+  paper10: { label: () => t('teach.preset.paper10'), expression: 'if(abs(x) <= 3.5, (-3.5 - x)(-3.5 + x), 0)', interval: [-5, 5] },
+  abs: { label: () => t('teach.preset.abs'), expression: 'abs(x)', interval: [-4, 4] },
+  step: { label: () => t('teach.preset.step'), expression: 'step(x)', interval: [-4, 4] },
+  sin: { label: () => t('teach.preset.sin'), expression: 'sin(x)', interval: [-6, 6] },
+  ramp: { label: () => t('teach.preset.ramp'), expression: 'min(max(x / 2, -1), 1)', interval: [-5, 5] },
 };
 
 /** Extra operators drawn instead of the live scheme's: Fig. 1 (B-splines N = 2, 3, 4), Fig. 7 (h = 0.5, M = 2 vs 3). */

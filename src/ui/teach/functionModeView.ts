@@ -26,7 +26,7 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
 
   const preset = labelledSelect(body, t('teach.functionModeView.testFunction'), [
     { value: CUSTOM, label: t('teach.functionModeView.yourOwnFX') },
-    ...Object.entries(PRESETS).map(([value, spec]) => ({ value, label: spec.label })),
+    ...Object.entries(PRESETS).map(([value, spec]) => ({ value, label: spec.label() })),
   ]);
   const expression = labelledInput(body, 'f(x)', 'text');
   expression.maxLength = MAX_EXPRESSION_LENGTH;
@@ -99,7 +99,7 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
 
   /** The test function as the verdict names it: the preset's name, else the typed expression. */
   function fName(analysis: AnalysisState): string {
-    return analysis.preset === null ? `f(x) = ${analysis.expression}` : `f = ${PRESETS[analysis.preset].label}`;
+    return analysis.preset === null ? `f(x) = ${analysis.expression}` : `f = ${PRESETS[analysis.preset].label()}`;
   }
 
   function drawVerdicts(result: OperatorOutput, labels: readonly string[], state: AppState): void {

@@ -14,7 +14,7 @@ const pitolli = (h: number, N: number, M: number): Scheme => ({ family: 'pitolli
 function checked(scheme: Scheme, preset: keyof typeof PRESETS) {
   const { curves } = operator({ schemes: [scheme], expression: PRESETS[preset].expression, interval: PRESETS[preset].interval });
   const { monotone, convex } = curves[0]!.shape;
-  return { f: `f = ${PRESETS[preset].label}`, monotone, convex };
+  return { f: `f = ${PRESETS[preset].label()}`, monotone, convex };
 }
 
 const SQUARE = [[0, 0], [1, 0], [1, 1], [0, 1]] as const;
