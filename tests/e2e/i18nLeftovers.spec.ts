@@ -4,6 +4,7 @@ import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { DEFAULT_HASH, settled } from './app';
 import { imageDir } from './imageDir';
+import { BUILTIN_LESSONS } from '../../src/state/course/builtin/index';
 
 // The notices that src/state, src/worker and the core's refusals compose (a bad link, a damaged lesson file, a
 // worker failure, a refused edit), in each shipped locale and the pseudo-locale: no English word is left in them.
@@ -129,24 +130,20 @@ for (const tag of TAGS) {
   });
 }
 
-const LESSONS = ['h-and-phi', 'dilation-smoothness', 'shape-preservation', 'blending-bbasis'] as const;
+const LESSONS = ['h-and-phi', 'dilation-smoothness', 'shape-preservation', 'blending-bbasis'] as const satisfies readonly (keyof typeof BUILTIN_LESSONS)[];
 
-/** The lesson player's text at each step of a built-in lesson, with every hint asked for. */
-async function lessonTexts(page: Page, id: string, tag: string): Promise<string[]> {
-  await open(page, `lesson=${id}&lang=${tag}`);
-  const player = page.locator('.course-player');
-  await expect(player.locator('.course-step-title')).not.toBeEmpty();
+/** The lesson player's text at each step of a built-in lesson (each opened by its link), with every hint asked for. */
+async function lessonTexts(page: Page, id: keyof typeof BUILTIN_LESSONS, tag: string): Promise<string[]> {
   const texts: string[] = [];
-  for (let step = 1; ; step++) {
+  for (let step = 1; step <= BUILTIN_LESSONS[id].steps.length; step++) {
+    await open(page, `lesson=${id}&step=${step}&lang=${tag}`);
+    const player = page.locator('.course-player');
+    await expect(player.locator('.course-step-title')).toHaveText(tag === 'en' ? BUILTIN_LESSONS[id].steps[step - 1]!.title : /\S/);
     const hint = player.locator('button.course-hint');
     while ((await hint.isVisible()) && (await hint.isEnabled())) await hint.click();
     texts.push(await player.locator('.course-lesson-title, .course-step-title, .course-text, .course-task-text, .course-details, .course-hints, .course-actions').evaluateAll((nodes) => nodes.map((node) => (node as HTMLElement).innerText).join('\n')));
-    const next = player.locator('button.course-next');
-    if (await next.isDisabled()) return texts;
-    const title = await player.locator('.course-step-title').textContent();
-    await next.click();
-    await expect(player.locator('.course-step-title')).not.toHaveText(title ?? '');
   }
+  return texts;
 }
 
 test('the check finds English in a built-in lesson when the page is in English', async ({ page }) => {
@@ -156,14 +153,15 @@ test('the check finds English in a built-in lesson when the page is in English',
 });
 
 for (const tag of TAGS) {
-  test(`lang=${tag}: every step of every built-in lesson, with its hints, is said without English`, async ({ page }) => {
-    test.setTimeout(90_000);
-    for (const id of LESSONS) {
+  for (const id of LESSONS) {
+    test(`lang=${tag}: every step of the built-in lesson ${id}, with its hints and checks, is said without English`, async ({ page }) => {
+      // Every step in turn, with each hint asked for: on a busy machine this is longer than one check.
+      test.slow();
       const texts = await lessonTexts(page, id, tag);
-      expect(texts.length, id).toBeGreaterThanOrEqual(3);
-      expect(englishIn(texts, tag), id).toEqual([]);
-    }
-  });
+      expect(texts.length).toBeGreaterThanOrEqual(3);
+      expect(englishIn(texts, tag)).toEqual([]);
+    });
+  }
 }
 
 test.describe('screenshots in the pseudo-locale', () => {
