@@ -13,6 +13,7 @@ import { createAnalysisJob } from './analysisJob';
 import { labelledInput, messageLine, toggledSection } from './functionModeFields';
 import { setFlag } from '../draw/domWrites';
 import { t } from '../../i18n/catalog';
+import { coreErrorText } from '../../i18n/coreErrors';
 import { MAX_EXPRESSION_LENGTH } from '../../core/budgets';
 
 // The entry for an f(x) of one's own, which no preset names.
@@ -25,7 +26,7 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
 
   const preset = labelledSelect(body, t('teach.functionModeView.testFunction'), [
     { value: CUSTOM, label: t('teach.functionModeView.yourOwnFX') },
-    ...Object.entries(PRESETS).map(([value, spec]) => ({ value, label: spec.label })),
+    ...Object.entries(PRESETS).map(([value, spec]) => ({ value, label: spec.label() })),
   ]);
   const expression = labelledInput(body, 'f(x)', 'text');
   expression.maxLength = MAX_EXPRESSION_LENGTH;
@@ -77,7 +78,7 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
     const analysis = state.teach.analysis;
     const check = checkExpression(analysis.expression);
     expression.setAttribute('aria-invalid', String(!check.ok));
-    const problem = check.ok ? fieldError || jobError : `f(x): ${check.error}`;
+    const problem = check.ok ? fieldError || jobError : `f(x): ${coreErrorText(check.error)}`;
     message.textContent = problem;
     message.classList.toggle('error', problem !== '');
     if (!check.ok || jobError || output === null) {
@@ -98,7 +99,7 @@ export function createFunctionModeView(container: HTMLElement, context: TeachCon
 
   /** The test function as the verdict names it: the preset's name, else the typed expression. */
   function fName(analysis: AnalysisState): string {
-    return analysis.preset === null ? `f(x) = ${analysis.expression}` : `f = ${PRESETS[analysis.preset].label}`;
+    return analysis.preset === null ? `f(x) = ${analysis.expression}` : `f = ${PRESETS[analysis.preset].label()}`;
   }
 
   function drawVerdicts(result: OperatorOutput, labels: readonly string[], state: AppState): void {
