@@ -1,3 +1,4 @@
+import { availableParallelism } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vitest/config';
 import { serviceWorker } from './scripts/serviceWorkerPlugin';
@@ -57,6 +58,12 @@ export default defineConfig({
     testTimeout: 30_000,
     // Threads start faster than forked processes: the unit suite took 230 s against 390 s on the same 2 cores.
     pool: 'threads',
+    // Vitest's default is one thread fewer than the cores: a single thread on a 2-core machine, whose main thread
+    // then idles. One per core ran the unit suite in about half the time.
+    maxWorkers: availableParallelism(),
+    // Each test file re-imported its modules in a fresh context: three quarters of the suite's time went to
+    // transforming and importing them again. Tests restore what they change (unmount, vi.restoreAllMocks).
+    isolate: false,
     // The lazy chunks bring their English with them (src/i18n/late.ts); a unit test imports their modules directly.
     setupFiles: ['tests/unit/lateEnglish.ts'],
     // The views are tested in a DOM (tests/unit/ui/mount.ts mounts one on a real store); the rest runs in Node.

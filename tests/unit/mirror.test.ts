@@ -14,6 +14,8 @@ const UNMIRRORED: Readonly<Record<string, string>> = {
   'core/expressionProperties.test.ts': 'property tests of the expression language (parse, evaluate, print) together',
   'core/masks.test.ts': "every family's mask constructor against the papers' closed forms",
   'core/shapeVariation.test.ts': 'property tests: the limit curves (limitCurve, openCurveEPI) against the shape measures (core/shape)',
+  'core/bezier/curveToBezierRegistry.test.ts': "curveToBezier's property tests on every registry family, split from curveToBezier.test.ts to run beside it",
+  'core/bezier/curveToBezierMasks.test.ts': "curveToBezier's property tests on fixed masks, split from curveToBezier.test.ts to run beside it",
   'core/bbasisBSpline.test.ts': "the B-basis (bbasis.ts) of B-spline masks against its closed form (masks/bspline, blendingCurve's blocks)",
   'i18n/uiStrings.test.ts': "scans src/ui for words that bypass the catalog: a check of the source tree, not of one module",
   'scripts/deployRecipes.test.ts': 'checks the deploy recipes (netlify.toml, package.json scripts), not a module',
