@@ -53,19 +53,38 @@ const views: { name: string; viewport?: { width: number; height: number }; dark?
   },
 ];
 
-for (const view of views) {
-  test(`axe-core finds no serious or critical violation in ${view.name}`, async ({ page }) => {
-    if (view.viewport) await page.setViewportSize(view.viewport);
-    if (view.dark) await page.emulateMedia({ colorScheme: 'dark' });
-    await openFully(page, view.hash);
-    await view.open?.(page);
-    expect(await seriousViolations(page)).toEqual([]);
+/**
+ * The views with a step of their own (open) follow the view they start from in the same page, and the Details
+ * column's keyboard check the default page's audit: one load for what needs one.
+ */
+const startsOf = (view: (typeof views)[number]) => JSON.stringify([view.viewport ?? null, view.dark ?? false, view.hash ?? '']);
+const groups = new Map<string, (typeof views)[number][]>();
+for (const view of views) groups.set(startsOf(view), [...(groups.get(startsOf(view)) ?? []), view]);
+
+for (const group of groups.values()) {
+  const [first] = group;
+  const opened = group.filter((view) => view.open !== undefined);
+  const keyboard = first!.viewport === undefined && !first!.dark && first!.hash === undefined;
+  const title = group.map((view) => view.name).join(', then ');
+  test(`axe-core finds no serious or critical violation in ${title}${keyboard ? '; the Details column is a keyboard stop' : ''}`, async ({ page }) => {
+    test.setTimeout(30_000 * group.length);
+    if (first!.viewport) await page.setViewportSize(first!.viewport);
+    if (first!.dark) await page.emulateMedia({ colorScheme: 'dark' });
+    await openFully(page, first!.hash);
+    for (const view of group.filter((view) => view.open === undefined)) {
+      await test.step(view.name, async () => expect(await seriousViolations(page)).toEqual([]));
+    }
+    if (keyboard) await test.step('the Details column is a keyboard stop and scrolls from the keyboard', () => detailsKeyboardStop(page));
+    for (const view of opened) {
+      await test.step(view.name, async () => {
+        await view.open!(page);
+        expect(await seriousViolations(page)).toEqual([]);
+      });
+    }
   });
 }
 
-test('the Details column is a keyboard stop and scrolls from the keyboard', async ({ page }) => {
-  await page.setViewportSize({ width: 1280, height: 800 });
-  await openFully(page);
+async function detailsKeyboardStop(page: Page): Promise<void> {
   const details = page.getByRole('complementary', { name: 'Details', exact: true });
   await expect(details).toHaveAttribute('tabindex', '0');
   // Tab from the last control before it (Fit view) lands on it.
@@ -76,7 +95,7 @@ test('the Details column is a keyboard stop and scrolls from the keyboard', asyn
   expect(await scrolled()).toBe(0);
   await page.keyboard.press('PageDown');
   await expect.poll(scrolled).toBeGreaterThan(0);
-});
+}
 
 test("each chart's text alternative gives what it shows: φ's support and maximum, the mask's values", async ({ page }) => {
   // Chaikin's scheme: φ is the quadratic B-spline, 3/4 at its centre 3/2; the mask is [1, 3, 3, 1] / 4.

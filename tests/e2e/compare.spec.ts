@@ -70,41 +70,52 @@ test('Compare opens a second editor beside the first, with compare= in the link;
   await expect(page.getByText('Left · Pitolli', { exact: false })).toBeHidden();
 });
 
-test('a compare= link opens both editors, each with its own scheme, φ and mask', async ({ page }) => {
+// One load of the pair for what starts from it: the checks of the link read it, the export writes it, and each drag is undone.
+test('a compare= link opens both editors, each with its own scheme, φ and mask; Export JSON writes the second scheme; a drag in either editor moves the point in both', async ({ page }) => {
+  test.setTimeout(90_000);
   await openPair(page);
-  await expect(page.getByRole('combobox', { name: 'Scheme', exact: true })).toHaveValue('pitolli');
-  await expect(page.getByRole('slider', { name: 'M', exact: true })).toHaveValue('2');
-  await expect(page.getByRole('slider', { name: 'M (right)', exact: true })).toHaveValue('3');
-  await expectMask(page, pitolliMask(0.5, 2, 2));
-  await expect.poll(() => rightMask(page)).toEqual(titlesOf(pitolliMask(0.5, 2, 3)));
-  await expect(page.getByRole('img', { name: 'Refinable function (right)' })).toHaveAccessibleDescription(/support \[0, 3\]/);
-  await expect(page.getByRole('region', { name: 'Properties (right)' })).toContainText('Pitolli: h = 0.5, N = 2, M = 3');
-  // Two different schemes on one polygon: two different curves.
-  const curves = await Promise.all([left(page), right(page)].map((svg) => svg.locator('path.curve').getAttribute('d')));
-  expect(curves[0]).not.toBe(curves[1]);
-});
-
-for (const [which, editor] of [['first', left], ['second', right]] as const) {
-  test(`a drag in the ${which} editor moves the point in both`, async ({ page }) => {
-    await openPair(page);
-    const curvesBefore = await Promise.all([left(page), right(page)].map((svg) => svg.locator('path.curve').getAttribute('d')));
-    await drag(page, editor(page).locator('[aria-label^="Control point 3"]'), 60, 40);
-    await expect.poll(async () => (await design(page)).points[2]).not.toEqual([0.5, 0.6667]);
-    const moved = (await design(page)).points[2]!;
-    for (const svg of [left(page), right(page)]) {
-      await expect.poll(async () => {
-        const [x, y] = await handleData(page, svg, 3);
-        return Math.hypot(x - moved[0], y - moved[1]);
-      }).toBeLessThan(0.01);
-    }
-    const curvesAfter = await Promise.all([left(page), right(page)].map((svg) => svg.locator('path.curve').getAttribute('d')));
-    expect(curvesAfter[0]).not.toBe(curvesBefore[0]);
-    expect(curvesAfter[1]).not.toBe(curvesBefore[1]);
-    // The drag is one undo step, for both editors.
-    await page.getByRole('button', { name: 'Undo', exact: true }).click();
-    await expect.poll(async () => (await design(page)).points[2]).toEqual([0.5, 0.6667]);
+  await test.step('a compare= link opens both editors, each with its own scheme, φ and mask', async () => {
+    await expect(page.getByRole('combobox', { name: 'Scheme', exact: true })).toHaveValue('pitolli');
+    await expect(page.getByRole('slider', { name: 'M', exact: true })).toHaveValue('2');
+    await expect(page.getByRole('slider', { name: 'M (right)', exact: true })).toHaveValue('3');
+    await expectMask(page, pitolliMask(0.5, 2, 2));
+    await expect.poll(() => rightMask(page)).toEqual(titlesOf(pitolliMask(0.5, 2, 3)));
+    await expect(page.getByRole('img', { name: 'Refinable function (right)' })).toHaveAccessibleDescription(/support \[0, 3\]/);
+    await expect(page.getByRole('region', { name: 'Properties (right)' })).toContainText('Pitolli: h = 0.5, N = 2, M = 3');
+    // Two different schemes on one polygon: two different curves.
+    const curves = await Promise.all([left(page), right(page)].map((svg) => svg.locator('path.curve').getAttribute('d')));
+    expect(curves[0]).not.toBe(curves[1]);
   });
-}
+  await test.step('Export JSON writes the second scheme and its own curve', async () => {
+    const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Export JSON', exact: true }).click()]);
+    const file = JSON.parse(await readFile((await download.path())!, 'utf8'));
+    expect(file.scheme).toEqual({ family: 'pitolli', h: 0.5, N: 2, M: 2 });
+    expect(file.compare.scheme).toEqual({ family: 'pitolli', h: 0.5, N: 2, M: 3 });
+    expect(file.compare.dilation).toBe(3);
+    expect(file.compare.mask).toEqual(Array.from(pitolliMask(0.5, 2, 3).coefficients));
+    expect(file.compare.curve.length).toBeGreaterThan(10);
+  });
+  for (const [which, editor] of [['first', left], ['second', right]] as const) {
+    await test.step(`a drag in the ${which} editor moves the point in both`, async () => {
+      const curvesBefore = await Promise.all([left(page), right(page)].map((svg) => svg.locator('path.curve').getAttribute('d')));
+      await drag(page, editor(page).locator('[aria-label^="Control point 3"]'), 60, 40);
+      await expect.poll(async () => (await design(page)).points[2]).not.toEqual([0.5, 0.6667]);
+      const moved = (await design(page)).points[2]!;
+      for (const svg of [left(page), right(page)]) {
+        await expect.poll(async () => {
+          const [x, y] = await handleData(page, svg, 3);
+          return Math.hypot(x - moved[0], y - moved[1]);
+        }).toBeLessThan(0.01);
+      }
+      const curvesAfter = await Promise.all([left(page), right(page)].map((svg) => svg.locator('path.curve').getAttribute('d')));
+      expect(curvesAfter[0]).not.toBe(curvesBefore[0]);
+      expect(curvesAfter[1]).not.toBe(curvesBefore[1]);
+      // The drag is one undo step, for both editors.
+      await page.getByRole('button', { name: 'Undo', exact: true }).click();
+      await expect.poll(async () => (await design(page)).points[2]).toEqual([0.5, 0.6667]);
+    });
+  }
+});
 
 test('the right editor’s sliders and selector change its scheme only, and Undo and Redo cover them', async ({ page }) => {
   await openPair(page);
@@ -135,17 +146,6 @@ test('a malformed compare= says what is wrong and opens the design in one editor
   expect(await design(page)).toEqual({ scheme: { family: 'bspline', N: 3, M: 2 }, points: [[0, 0], [2, 0], [2, 1], [0, 1]], closed: true, ends: 'free', level: 'auto' });
   await expect(right(page)).toBeHidden();
   await expect(page.getByRole('button', { name: 'Compare' })).toHaveAttribute('aria-pressed', 'false');
-});
-
-test('Export JSON writes the second scheme and its own curve', async ({ page }) => {
-  await openPair(page);
-  const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Export JSON', exact: true }).click()]);
-  const file = JSON.parse(await readFile((await download.path())!, 'utf8'));
-  expect(file.scheme).toEqual({ family: 'pitolli', h: 0.5, N: 2, M: 2 });
-  expect(file.compare.scheme).toEqual({ family: 'pitolli', h: 0.5, N: 2, M: 3 });
-  expect(file.compare.dilation).toBe(3);
-  expect(file.compare.mask).toEqual(Array.from(pitolliMask(0.5, 2, 3).coefficients));
-  expect(file.compare.curve.length).toBeGreaterThan(10);
 });
 
 test.describe('on a phone', () => {

@@ -96,7 +96,8 @@ for (const tag of SHIPPED) {
   test.describe(`lang=${tag}`, () => {
     test.use({ viewport: { width: 1280, height: 900 } });
 
-    test('the whole page speaks it: text, names and tooltips, with Properties, a figure and the shortcuts dialog open', async ({ page }) => {
+    test('the whole page speaks it: text, names and tooltips, with Properties, a figure and the shortcuts dialog open, and in presentation mode', async ({ page }) => {
+      test.setTimeout(60_000);
       await openIn(page, tag);
       await expect(page.locator('.properties .properties-title')).toBeVisible();
       await page.getByRole('button', { name: 'Pitolli Fig. 6', exact: true }).first().click();
@@ -115,6 +116,12 @@ for (const tag of SHIPPED) {
       await page.locator('body').press('?');
       await expect(page.locator('dialog.shortcuts-dialog')).toBeVisible();
       expect(await englishLeft(page, tag)).toEqual([]);
+
+      await test.step('presentation mode speaks it too', async () => {
+        await openIn(page, tag, '&present=1');
+        await settled(page);
+        expect(await englishLeft(page, tag)).toEqual([]);
+      });
     });
 
     test('an error notice (a bad link), a warning, the Points table and the export dialogs speak it too', async ({ page }) => {
@@ -171,33 +178,29 @@ for (const tag of SHIPPED) {
       expect(await phi.textContent()).not.toMatch(/\d\.\d/);
       await expect(page.locator('.properties')).not.toContainText(/\d\.\d/);
     });
-
-    test('presentation mode speaks it too', async ({ page }) => {
-      await openIn(page, tag, '&present=1');
-      await settled(page);
-      expect(await englishLeft(page, tag)).toEqual([]);
-    });
   });
 }
 
 for (const tag of SHIPPED) {
-  for (const width of [390, 1280]) {
-    test(`lang=${tag} at ${width} px: axe finds no serious violation with the curve's description tree and table open`, async ({ page }) => {
-      test.setTimeout(60_000);
-      await page.setViewportSize({ width, height: 844 });
-      await openIn(page, tag);
-      await page.getByRole('button', { name: message(tag, 'nonvisual.describe'), exact: true }).first().click();
-      const tree = page.getByRole('tree').first();
-      await expect(tree.getByRole('treeitem').first()).toBeVisible();
-      await tree.getByRole('treeitem').first().focus();
-      await page.keyboard.press('ArrowRight');
-      await page.getByRole('button', { name: message(tag, 'nonvisual.table'), exact: true }).first().click();
-      await expect(page.locator('.nonvisual-table').first()).toBeVisible();
-      await settled(page);
-      expect(await seriousViolations(page)).toEqual([]);
-      expect(await englishLeft(page, tag)).toEqual([]);
-    });
-  }
+  test(`lang=${tag} at 390 and 1280 px: axe finds no serious violation with the curve's description tree and table open`, async ({ page }) => {
+    test.setTimeout(120_000);
+    for (const width of [390, 1280]) {
+      await test.step(`at ${width} px`, async () => {
+        await page.setViewportSize({ width, height: 844 });
+        await openIn(page, tag);
+        await page.getByRole('button', { name: message(tag, 'nonvisual.describe'), exact: true }).first().click();
+        const tree = page.getByRole('tree').first();
+        await expect(tree.getByRole('treeitem').first()).toBeVisible();
+        await tree.getByRole('treeitem').first().focus();
+        await page.keyboard.press('ArrowRight');
+        await page.getByRole('button', { name: message(tag, 'nonvisual.table'), exact: true }).first().click();
+        await expect(page.locator('.nonvisual-table').first()).toBeVisible();
+        await settled(page);
+        expect(await seriousViolations(page)).toEqual([]);
+        expect(await englishLeft(page, tag)).toEqual([]);
+      });
+    }
+  });
 }
 
 test.describe('in a browser set to French', () => {
@@ -241,22 +244,26 @@ test.describe('the pseudo-locale at 390 px', () => {
 });
 
 for (const tag of [...SHIPPED, 'x-pseudo']) {
-  for (const viewport of [{ width: 800, height: 450 }, { width: 560, height: 315 }]) {
-    test(`lang=${tag} embedded at ${viewport.width} × ${viewport.height}: the Listen strip and the legend do not overlap`, async ({ page }) => {
-      await page.setViewportSize(viewport);
-      await page.goto(`./#${LINK}&lang=${tag}&embed=1`);
-      await expect(page.locator('.editor svg path.curve').first()).toHaveAttribute('d', /^M/);
-      await expect(page.locator('.editor .nonvisual-strip button').first()).toBeVisible();
-      await settled(page);
-      const overlaps = await page.evaluate(() => {
-        const boxes = (selector: string) => [...document.querySelectorAll<HTMLElement>(selector)].filter((e) => e.getClientRects().length > 0).map((e) => ({ text: e.textContent?.trim() ?? '', box: e.getBoundingClientRect() }));
-        const meet = (a: DOMRect, b: DOMRect) => a.left < b.right - 0.5 && b.left < a.right - 0.5 && a.top < b.bottom - 0.5 && b.top < a.bottom - 0.5;
-        const legend = boxes('.editor .editor-legend li, .editor .editor-legend li span');
-        return boxes('.editor .nonvisual-strip button').flatMap((button) => legend.filter((item) => meet(button.box, item.box)).map((item) => `${button.text} over ${item.text}`));
+  test(`lang=${tag} embedded at 800 × 450 and 560 × 315: the Listen strip and the legend do not overlap`, async ({ page }) => {
+    for (const viewport of [{ width: 800, height: 450 }, { width: 560, height: 315 }]) {
+      await test.step(`at ${viewport.width} × ${viewport.height}`, async () => {
+        await page.setViewportSize(viewport);
+        // A fresh load at each size: a new hash alone on an open page is an edit of its link, not a start.
+        await page.goto('about:blank');
+        await page.goto(`./#${LINK}&lang=${tag}&embed=1`);
+        await expect(page.locator('.editor svg path.curve').first()).toHaveAttribute('d', /^M/);
+        await expect(page.locator('.editor .nonvisual-strip button').first()).toBeVisible();
+        await settled(page);
+        const overlaps = await page.evaluate(() => {
+          const boxes = (selector: string) => [...document.querySelectorAll<HTMLElement>(selector)].filter((e) => e.getClientRects().length > 0).map((e) => ({ text: e.textContent?.trim() ?? '', box: e.getBoundingClientRect() }));
+          const meet = (a: DOMRect, b: DOMRect) => a.left < b.right - 0.5 && b.left < a.right - 0.5 && a.top < b.bottom - 0.5 && b.top < a.bottom - 0.5;
+          const legend = boxes('.editor .editor-legend li, .editor .editor-legend li span');
+          return boxes('.editor .nonvisual-strip button').flatMap((button) => legend.filter((item) => meet(button.box, item.box)).map((item) => `${button.text} over ${item.text}`));
+        });
+        expect(overlaps).toEqual([]);
       });
-      expect(overlaps).toEqual([]);
-    });
-  }
+    }
+  });
 }
 
 test.describe('screenshots in Italian', () => {

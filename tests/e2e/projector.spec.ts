@@ -136,17 +136,21 @@ test('a show= link opens presentation mode with those views', async ({ page }) =
   await expect.poll(() => drawnViews(page)).toEqual(['Curve editor', 'Refinable function', 'Curve editor (right)', 'Refinable function (right)']);
 });
 
+const violations = async (page: Page) => (await allViolations(page)).map((v) => `${v.id}: ${v.targets.join(' | ')}`);
+
 for (const [mode, hash] of [['side by side', '#fig=pitolli-6'], ['Present', '#fig=pitolli-6&present=1'], ['Present with the mask and φ', '#fig=pitolli-4&present=1'], ['Embed', '#fig=pitolli-6&embed=1']] as const) {
-  test(`axe finds no violation, moderate ones included, in ${mode}`, async ({ page }) => {
+  const shortcuts = mode === 'side by side';
+  test(`axe finds no violation, moderate ones included, in ${mode}${shortcuts ? ', then in its Keyboard shortcuts dialog' : ''}`, async ({ page }) => {
     await openApp(page, hash);
     await expect(page.locator('h1')).toHaveCount(1);
-    await expect.poll(async () => (await allViolations(page)).map((v) => `${v.id}: ${v.targets.join(' | ')}`)).toEqual([]);
+    await expect.poll(() => violations(page)).toEqual([]);
+    // The dialog opens on the page just audited: one load for both.
+    if (shortcuts) {
+      await test.step('axe finds no violation in the Keyboard shortcuts dialog, side by side', async () => {
+        await page.locator('body').press('?');
+        await expect(page.getByRole('dialog', { name: 'Keyboard shortcuts' })).toBeVisible();
+        await expect.poll(() => violations(page)).toEqual([]);
+      });
+    }
   });
 }
-
-test('axe finds no violation in the Keyboard shortcuts dialog, side by side', async ({ page }) => {
-  await openApp(page, '#fig=pitolli-6');
-  await page.locator('body').press('?');
-  await expect(page.getByRole('dialog', { name: 'Keyboard shortcuts' })).toBeVisible();
-  await expect.poll(async () => (await allViolations(page)).map((v) => `${v.id}: ${v.targets.join(' | ')}`)).toEqual([]);
-});

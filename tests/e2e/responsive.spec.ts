@@ -9,58 +9,55 @@ for (const viewport of WIDTHS) {
   test.describe(`at ${viewport.width} × ${viewport.height}`, () => {
     test.use({ viewport });
 
-    test('nothing scrolls sideways and no control or chart overlaps another', async ({ page }) => {
-      await openApp(page);
-      await expect(page.locator('svg[aria-label="Mask coefficients"] rect').first()).toBeAttached();
-      expect(await horizontalOverflow(page), 'the page is wider than the window').toBeLessThanOrEqual(0);
-      const boxes = await controlBoxes(page);
-      expect(boxes.length, 'the page has its controls').toBeGreaterThan(20);
-      expect(overlaps(boxes)).toEqual([]);
-    });
-
-    if (viewport.width < 900) {
-      test('one column with no scroll box inside the page: the page is the only thing that scrolls', async ({ page }) => {
+    // One page load for the four: the layout checks only read it, and each drag test changes what the next does not look at.
+    test('nothing scrolls sideways, nothing overlaps, one column below 900 px; every control point, slider and the scheme selector can be reached and used', async ({ page }) => {
+      test.setTimeout(90_000);
+      await test.step('nothing scrolls sideways and no control or chart overlaps another', async () => {
         await openApp(page);
         await expect(page.locator('svg[aria-label="Mask coefficients"] rect').first()).toBeAttached();
-        expect(await nestedScrollBoxes(page)).toEqual([]);
-        // Reading order, top to bottom: the editor, the sliders, φ and the mask, then the rest.
-        const top = async (selector: string) => (await page.locator(selector).first().boundingBox())!.y;
-        const order = [await top('.editor'), await top('input[type="range"]'), await top('svg[aria-label="Refinable function"]'),
-          await top('svg[aria-label="Mask coefficients"]'), await top('.properties'), await top('.lessons')];
-        expect([...order].sort((a, b) => a - b)).toEqual(order);
+        expect(await horizontalOverflow(page), 'the page is wider than the window').toBeLessThanOrEqual(0);
+        const boxes = await controlBoxes(page);
+        expect(boxes.length, 'the page has its controls').toBeGreaterThan(20);
+        expect(overlaps(boxes)).toEqual([]);
       });
-    }
-
-    test('every slider can be reached and dragged by the pointer, and the scheme selector used', async ({ page }) => {
-      await openApp(page);
-      for (const [name, share, expected] of [['h', 0.9, (v: number) => v > 0.5], ['N', 0.95, (v: number) => v > 2], ['M', 0.02, (v: number) => v === 2]] as const) {
-        const input = slider(page, name);
-        const point = await reachablePoint(input, share);
-        expect(point.hit, `slider ${name} is on screen and not covered`).toBe(true);
-        await page.mouse.click(point.x, point.y);
-        await expect.poll(async () => expected(Number(await input.inputValue())), `slider ${name} moved`).toBe(true);
-        await expect.poll(async () => expected(Number((await state(page)).scheme[name])), `the scheme's ${name} followed`).toBe(true);
+      if (viewport.width < 900) {
+        await test.step('one column with no scroll box inside the page: the page is the only thing that scrolls', async () => {
+          expect(await nestedScrollBoxes(page)).toEqual([]);
+          // Reading order, top to bottom: the editor, the sliders, φ and the mask, then the rest.
+          const top = async (selector: string) => (await page.locator(selector).first().boundingBox())!.y;
+          const order = [await top('.editor'), await top('input[type="range"]'), await top('svg[aria-label="Refinable function"]'),
+            await top('svg[aria-label="Mask coefficients"]'), await top('.properties'), await top('.lessons')];
+          expect([...order].sort((a, b) => a - b)).toEqual(order);
+        });
       }
-      const scheme = page.getByRole('combobox', { name: 'Scheme' });
-      const point = await reachablePoint(scheme);
-      expect(point.hit, 'the scheme selector is on screen and not covered').toBe(true);
-      await scheme.selectOption('bspline');
-      await expect.poll(async () => (await state(page)).scheme.family).toBe('bspline');
-    });
-
-    test('every control point can be reached and dragged', async ({ page }) => {
-      await openApp(page);
-      const count = (await state(page)).points.length;
-      for (let k = 1; k <= count; k++) {
-        const before = (await state(page)).points[k - 1]!;
-        const point = await reachablePoint(controlPoint(page, k));
-        expect(point.hit, `control point ${k} is on screen and not covered`).toBe(true);
-        await page.mouse.move(point.x, point.y);
-        await page.mouse.down();
-        await page.mouse.move(point.x + 12, point.y + 9, { steps: 4 });
-        await page.mouse.up();
-        await expect.poll(async () => (await state(page)).points[k - 1], `control point ${k} moved`).not.toEqual(before);
-      }
+      await test.step('every control point can be reached and dragged', async () => {
+        const count = (await state(page)).points.length;
+        for (let k = 1; k <= count; k++) {
+          const before = (await state(page)).points[k - 1]!;
+          const point = await reachablePoint(controlPoint(page, k));
+          expect(point.hit, `control point ${k} is on screen and not covered`).toBe(true);
+          await page.mouse.move(point.x, point.y);
+          await page.mouse.down();
+          await page.mouse.move(point.x + 12, point.y + 9, { steps: 4 });
+          await page.mouse.up();
+          await expect.poll(async () => (await state(page)).points[k - 1], `control point ${k} moved`).not.toEqual(before);
+        }
+      });
+      await test.step('every slider can be reached and dragged by the pointer, and the scheme selector used', async () => {
+        for (const [name, share, expected] of [['h', 0.9, (v: number) => v > 0.5], ['N', 0.95, (v: number) => v > 2], ['M', 0.02, (v: number) => v === 2]] as const) {
+          const input = slider(page, name);
+          const point = await reachablePoint(input, share);
+          expect(point.hit, `slider ${name} is on screen and not covered`).toBe(true);
+          await page.mouse.click(point.x, point.y);
+          await expect.poll(async () => expected(Number(await input.inputValue())), `slider ${name} moved`).toBe(true);
+          await expect.poll(async () => expected(Number((await state(page)).scheme[name])), `the scheme's ${name} followed`).toBe(true);
+        }
+        const scheme = page.getByRole('combobox', { name: 'Scheme' });
+        const point = await reachablePoint(scheme);
+        expect(point.hit, 'the scheme selector is on screen and not covered').toBe(true);
+        await scheme.selectOption('bspline');
+        await expect.poll(async () => (await state(page)).scheme.family).toBe('bspline');
+      });
     });
   });
 }

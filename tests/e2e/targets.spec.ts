@@ -16,31 +16,37 @@ for (const screen of SCREENS) {
   test.describe(`on ${screen.name}, ${screen.viewport.width} × ${screen.viewport.height}`, () => {
     test.use({ viewport: screen.viewport, isMobile: screen.touch, hasTouch: screen.touch });
 
-    test('every target is 24 × 24 px or spaced as 2.5.8 allows, and no text is under 12 px, with every card open', async ({ page }) => {
-      await openApp(page);
-      await expect(mask(page)).toBeAttached();
-      await openEveryCard(page);
-      await expect(page.locator('.points-table')).toBeVisible();
-      expect(await smallTargets(page)).toEqual([]);
-      expect(await smallText(page)).toEqual([]);
-    });
-
-    test('side by side: every target is 24 × 24 px or spaced, and no text is under 12 px', async ({ page }) => {
-      await openApp(page, `${DEFAULT_HASH}&compare=family:bspline,N:2,M:3`);
-      await expect(page.getByRole('slider', { name: 'N (right)' })).toBeVisible();
-      await openEveryCard(page);
-      expect(await smallTargets(page)).toEqual([]);
-      expect(await smallText(page)).toEqual([]);
-    });
-
-    for (const mode of ['present=1', 'embed=1']) {
-      test(`${mode}: every target is 24 × 24 px or spaced, and no text is under 12 px`, async ({ page }) => {
-        await openApp(page, `${DEFAULT_HASH}&${mode}`);
-        await expect(page.getByRole('slider', { name: 'h', exact: true })).toBeVisible();
+    // One context for the four views, each opened afresh: a new link on an open page would be an edit of its link.
+    test('every target is 24 × 24 px or spaced as 2.5.8 allows, and no text is under 12 px: with every card open, side by side, present=1 and embed=1', async ({ page }) => {
+      test.setTimeout(60_000);
+      await test.step('with every card open', async () => {
+        await openApp(page);
+        await expect(mask(page)).toBeAttached();
+        await openEveryCard(page);
+        await expect(page.locator('.points-table')).toBeVisible();
         expect(await smallTargets(page)).toEqual([]);
         expect(await smallText(page)).toEqual([]);
       });
-    }
+
+      await test.step('side by side, with every card open', async () => {
+        await page.goto('about:blank');
+        await openApp(page, `${DEFAULT_HASH}&compare=family:bspline,N:2,M:3`);
+        await expect(page.getByRole('slider', { name: 'N (right)' })).toBeVisible();
+        await openEveryCard(page);
+        expect(await smallTargets(page)).toEqual([]);
+        expect(await smallText(page)).toEqual([]);
+      });
+
+      for (const mode of ['present=1', 'embed=1']) {
+        await test.step(mode, async () => {
+          await page.goto('about:blank');
+          await openApp(page, `${DEFAULT_HASH}&${mode}`);
+          await expect(page.getByRole('slider', { name: 'h', exact: true })).toBeVisible();
+          expect(await smallTargets(page)).toEqual([]);
+          expect(await smallText(page)).toEqual([]);
+        });
+      }
+    });
   });
 }
 
