@@ -140,7 +140,14 @@ async function lessonTexts(page: Page, id: keyof typeof BUILTIN_LESSONS, tag: st
     const player = page.locator('.course-player');
     await expect(player.locator('.course-step-title')).toHaveText(tag === 'en' ? BUILTIN_LESSONS[id].steps[step - 1]!.title : /\S/);
     const hint = player.locator('button.course-hint');
-    while ((await hint.isVisible()) && (await hint.isEnabled())) await hint.click();
+    // As many presses as the step has hints, each one waited for: a press read as enabled before the last one
+    // was drawn would wait on a disabled button.
+    const hints = BUILTIN_LESSONS[id].steps[step - 1]!.task?.hints.length ?? 0;
+    for (let k = 1; k <= hints; k++) {
+      await hint.click();
+      await expect(player.locator('.course-hints > li')).toHaveCount(k);
+    }
+    if (hints > 0) await expect(hint).toBeDisabled();
     texts.push(await player.locator('.course-lesson-title, .course-step-title, .course-text, .course-task-text, .course-details, .course-hints, .course-actions').evaluateAll((nodes) => nodes.map((node) => (node as HTMLElement).innerText).join('\n')));
   }
   return texts;
