@@ -162,24 +162,26 @@ export function openDesign(storage: KeyValueStorage | null, name: string): Desig
 }
 
 /** Saves a copy under `base`, or `base 2`, `base 3`, … unless an equal design is already saved under one of them. */
-export function keepCopy(storage: KeyValueStorage | null, base: string, design: Design): Result<{ readonly name: string }> {
+export function keepCopy(storage: KeyValueStorage | null, base: string, design: Design): Result<{ readonly name: string; readonly setAside: readonly string[] }> {
   const read = readEntries(storage);
   if (!read.ok) return read;
+  // What reading the list set aside is said by whoever asked for the copy: no later read would find it again.
+  const { setAside } = read;
   const byName = new Map(read.entries.map((entry) => [entry.name, entry.design]));
   for (let i = 1; i <= MAX_SAVED_DESIGNS + 1; i++) {
     const name = i === 1 ? base : `${base} ${i}`;
     const existing = byName.get(name);
     if (existing === undefined) {
       const saved = saveDesign(storage, name, design);
-      return saved.ok ? { ok: true, name } : saved;
+      return saved.ok ? { ok: true, name, setAside } : saved;
     }
-    if (designsEqual(existing, design)) return { ok: true, name };
+    if (designsEqual(existing, design)) return { ok: true, name, setAside };
   }
   return { ok: false, error: t('errors.saved.full', { max: String(MAX_SAVED_DESIGNS) }) };
 }
 
-/** Whether an equal design is saved under any name. */
-export function isSaved(storage: KeyValueStorage | null, design: Design): boolean {
+/** Whether an equal design is saved under any name, and what reading the list set aside (for the caller to say). */
+export function isSaved(storage: KeyValueStorage | null, design: Design): { readonly saved: boolean; readonly setAside: readonly string[] } {
   const read = readEntries(storage);
-  return read.ok && read.entries.some((entry) => designsEqual(entry.design, design));
+  return read.ok ? { saved: read.entries.some((entry) => designsEqual(entry.design, design)), setAside: read.setAside } : { saved: false, setAside: [] };
 }

@@ -46,7 +46,9 @@ export function startupDesign(hash: string, storage: KeyValueStorage | null, now
       const text = kept.ok
         ? t('startup.autosaveKept', { name: kept.name })
         : t('startup.autosaveNotKept', { error: clause(kept.error) });
-      return { ...opened, notice: { kind: kept.ok && unapplied === '' ? 'info' : 'warning', text: `${text}${unapplied}` } };
+      // The copy's read of the saved list may have set a damaged entry aside: said here, or never.
+      const setAside = kept.ok ? kept.setAside.map((note) => ` ${sentence(note)}`).join('') : '';
+      return { ...opened, notice: { kind: kept.ok && unapplied === '' && setAside === '' ? 'info' : 'warning', text: `${text}${unapplied}${setAside}` } };
     }
     const instead = t(last === null ? 'startup.defaultDesign' : 'startup.autosavedDesign');
     return {

@@ -11,6 +11,9 @@ const triangle: Design = { ...square, points: [[0, 0], [2, 0], [1, 2]] };
 
 /** Puts values in storage, then reloads, as if an earlier session (or a broken extension) had left them. */
 async function seed(page: Page, items: Record<string, string>): Promise<void> {
+  // The page's own check of the other tabs reads the saved list once it has heard from them: done before the seed,
+  // or it would set the seeded damage aside (and say so) in the page about to be reloaded.
+  await page.evaluate(() => (window as unknown as { ripplet: { tabsChecked(): Promise<void> } }).ripplet.tabsChecked());
   await page.evaluate((entries) => {
     localStorage.clear();
     for (const [key, value] of Object.entries(entries)) localStorage.setItem(key, value);

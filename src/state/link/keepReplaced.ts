@@ -1,6 +1,6 @@
 import { defaultDesign } from '../defaults';
 import { designsEqual } from '../design';
-import { clause } from '../messages';
+import { clause, sentence } from '../messages';
 import { isSaved, keepCopy } from '../savedDesigns';
 import type { KeyValueStorage } from '../storage';
 import type { Design, Notice } from '../types';
@@ -20,13 +20,16 @@ export function keepReplacedDesign(
   incoming: Design,
   { opened = t('change.theLink'), name = replacedName() }: { readonly opened?: string; readonly name?: string } = {},
 ): { readonly kind: Notice['kind']; readonly text: string } | null {
-  if (designsEqual(current, incoming) || designsEqual(current, defaultDesign) || isSaved(storage, current)) return null;
+  if (designsEqual(current, incoming) || designsEqual(current, defaultDesign)) return null;
+  const check = isSaved(storage, current);
+  const told = check.setAside.map(sentence);
+  if (check.saved) return told.length === 0 ? null : { kind: 'warning', text: told.join(' ') };
   const kept = keepCopy(storage, name, current);
   if (kept.ok) {
-    return { kind: 'info', text: t('change.kept', { opened, name: kept.name }) };
+    return { kind: told.length === 0 ? 'info' : 'warning', text: [t('change.kept', { opened, name: kept.name }), ...told].join(' ') };
   }
   return {
     kind: 'warning',
-    text: t('change.notKept', { opened, error: clause(kept.error) }),
+    text: [t('change.notKept', { opened, error: clause(kept.error) }), ...told].join(' '),
   };
 }

@@ -94,6 +94,7 @@ export function connectTabSession(page: Window, { store, dispatch, storage, star
         notify('warning', t('notices.notKept', { error: copy.error }));
         continue;
       }
+      for (const text of copy.setAside) notify('warning', sentence(text));
       removeTabEntry(storage, entry.key);
       kept.push({ name: copy.name, design: entry.record.design, offered: plan.offer.includes(entry) });
     }

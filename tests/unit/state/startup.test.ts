@@ -44,3 +44,17 @@ describe('a share link that cannot be opened', () => {
     expect(startup.notice?.text).toMatch(message);
   });
 });
+
+describe('a link opened over a different last design', () => {
+  it('keeps that design and says what reading the saved list set aside on the way', () => {
+    const storage = memoryStorage();
+    const square = { scheme: { family: 'bspline', N: 2, M: 2 }, points: [[0, 0], [3, 0], [3, 2], [0, 2]], closed: true, ends: 'free', level: 'auto' };
+    storage.setItem('ripplet/autosave', JSON.stringify({ format: 'ripplet/1', design: square }));
+    storage.setItem('ripplet/designs', JSON.stringify({ format: 'ripplet/1', designs: [{ name: 'Broken', design: { ...square, points: [[0, 0], ['x', 1]] } }] }));
+    const startup = startupDesign(`#family=pitolli&h=0.5&N=2&M=3&closed=1&${POINTS}`, storage);
+    expect(startup.fromLink).toBe(true);
+    expect(startup.notice?.kind).toBe('warning');
+    expect(startup.notice?.text).toContain("Saved designs → 'Autosave'");
+    expect(startup.notice?.text).toContain("The saved design 'Broken' is damaged");
+  });
+});

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { defaultDesign } from '../../../../src/state/defaults';
 import { keepReplacedDesign } from '../../../../src/state/link/keepReplaced';
-import { listDesigns, openDesign, saveDesign } from '../../../../src/state/persist';
+import { DESIGNS_KEY, listDesigns, listSaved, openDesign, saveDesign } from '../../../../src/state/persist';
 import type { Design } from '../../../../src/state/types';
 import { memoryStorage, storageError } from '../arbitraries';
 
@@ -26,6 +26,20 @@ describe('keepReplacedDesign', () => {
     expect(saveDesign(storage, 'Mine', edited).ok).toBe(true);
     expect(keepReplacedDesign(storage, edited, square)).toBeNull();
     expect(listDesigns(storage)).toEqual({ ok: true, names: ['Mine'] });
+  });
+
+  // The read that sets a damaged entry aside is the only one that finds it: whatever it returns is all the user hears.
+  it('says what reading the saved list set aside, whether or not it keeps a copy', () => {
+    const damaged = { name: 'Broken', design: { ...square, points: [[0, 0], ['x', 1]] } };
+    for (const [current, saved] of [[edited, []], [edited, [{ name: 'Mine', design: edited }]]] as const) {
+      const storage = memoryStorage();
+      storage.setItem(DESIGNS_KEY, JSON.stringify({ format: 'ripplet/1', designs: [...saved, damaged] }));
+      const notice = keepReplacedDesign(storage, current, square);
+      expect(notice?.kind).toBe('warning');
+      expect(notice?.text).toContain("'Broken'");
+      expect(notice?.text).toContain('Damaged');
+      expect(listSaved(storage)).toMatchObject({ ok: true, setAside: [] });
+    }
   });
 
   it('a second replaced design gets a name of its own', () => {
