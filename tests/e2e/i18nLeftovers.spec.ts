@@ -159,17 +159,19 @@ test('the check finds English in a built-in lesson when the page is in English',
   for (const text of texts) expect(englishIn([text], 'it')).not.toEqual([]);
 });
 
-for (const tag of TAGS) {
-  for (const id of LESSONS) {
-    test(`lang=${tag}: every step of the built-in lesson ${id}, with its hints and checks, is said without English`, async ({ page }) => {
-      // Every step in turn, with each hint asked for: on a busy machine this is longer than one check.
-      test.slow();
-      const texts = await lessonTexts(page, id, tag);
-      expect(texts.length).toBeGreaterThanOrEqual(3);
-      expect(englishIn(texts, tag)).toEqual([]);
-    });
-  }
-}
+// Each locale walks one lesson, each lesson is walked in one locale: the page's chrome around a lesson (the player,
+// the checks' details) is the same for all four, and tests/unit/i18n/locales.test.ts holds every lesson's every text
+// to its translation in every locale.
+TAGS.forEach((tag, i) => {
+  const id = LESSONS[i % LESSONS.length]!;
+  test(`lang=${tag}: every step of the built-in lesson ${id}, with its hints and checks, is said without English`, async ({ page }) => {
+    // Every step in turn, with each hint asked for: on a busy machine this is longer than one check.
+    test.slow();
+    const texts = await lessonTexts(page, id, tag);
+    expect(texts.length).toBeGreaterThanOrEqual(3);
+    expect(englishIn(texts, tag)).toEqual([]);
+  });
+});
 
 test.describe('screenshots in the pseudo-locale', () => {
   test('a phone at 390 px and Embed at 800 × 450, with notices shown: nothing overflows', async ({ page }) => {

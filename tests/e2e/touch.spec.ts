@@ -122,8 +122,11 @@ for (const device of TOUCH_DEVICES) {
 
     test('a touch drag moves a point side by side, in either editor', async ({ page }) => {
       await openApp(page, PAIR);
-      for (const name of ['Curve editor', 'Curve editor (right)']) {
-        await expect(editor(page, name).locator('path.curve')).toHaveAttribute('d', /^M/);
+      const names = ['Curve editor', 'Curve editor (right)'];
+      // The right side comes in its own chunk and moves the page's layout when it does: both drawn, and still, first.
+      for (const name of names) await expect(editor(page, name).locator('path.curve')).toHaveAttribute('d', /^M/);
+      await settled(page);
+      for (const name of names) {
         const [dx] = await dragHandle(page, handle(editor(page, name), 2), [-100, 0]);
         expect(-dx, name).toBeGreaterThanOrEqual(90);
       }
