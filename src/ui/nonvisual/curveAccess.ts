@@ -8,8 +8,11 @@ import { toScreen } from '../editor/viewTransform';
 import { markerText } from './describe';
 
 export interface CurveAccess {
-  /** The curve now drawn, with its facts (null: none); the marker keeps its sample when it can. */
-  update(samples: CurveSamples | null, facts: CurveFacts | null): void;
+  /**
+   * The curve now drawn, with its facts (null: none), as a function: they walk the whole curve, and are only
+   * asked for when the marker is on it or a key moves it. The marker keeps its sample when it can.
+   */
+  update(curveNow: () => { readonly samples: CurveSamples | null; readonly facts: CurveFacts | null }): void;
 }
 
 const SVG = 'http://www.w3.org/2000/svg';
@@ -30,6 +33,13 @@ export function createCurveAccess(editor: EditorView, curve: SVGElement, readout
   let samples: CurveSamples | null = null;
   let facts: CurveFacts | null = null;
   let index: number | null = null;
+  let pending: (() => { readonly samples: CurveSamples | null; readonly facts: CurveFacts | null }) | null = null;
+  const take = (): void => {
+    if (pending === null) return;
+    ({ samples, facts } = pending());
+    pending = null;
+    if (samples === null || index === null || index >= samples.count) index = null;
+  };
 
   const place = (): void => {
     const shown = samples !== null && index !== null && index < samples.count && curve.ownerDocument.activeElement === curve;
@@ -47,6 +57,7 @@ export function createCurveAccess(editor: EditorView, curve: SVGElement, readout
   curve.addEventListener('focus', place);
   curve.addEventListener('blur', place);
   curve.addEventListener('keydown', (event) => {
+    take();
     if (samples === null || facts === null || event.ctrlKey || event.metaKey || event.altKey) return;
     const next = markerStep(samples, index, event);
     if (next === null) return;
@@ -59,9 +70,10 @@ export function createCurveAccess(editor: EditorView, curve: SVGElement, readout
   });
 
   return {
-    update(nextSamples, nextFacts) {
-      if (nextSamples === null || index === null || index >= nextSamples.count) index = null;
-      [samples, facts] = [nextSamples, nextFacts];
+    update(curveNow) {
+      pending = curveNow;
+      // A marker on the curve follows it now; otherwise the curve is walked at the next key.
+      if (index !== null) take();
       place();
     },
   };

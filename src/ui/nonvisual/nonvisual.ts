@@ -148,8 +148,7 @@ export function createNonVisual(regions: NonVisualRegions, editor: EditorView, l
       [state, frame] = [nextState, nextFrame];
       description.render(nextState, nextFrame);
       if (!changed) return;
-      const { samples, facts } = curve();
-      access.update(samples, facts);
+      access.update(curve);
       for (const bar of [curveBar, phiBar, maskBar]) bar.refresh();
     },
   };

@@ -55,13 +55,14 @@ export function createConvexityBadges(container: HTMLElement, context: TeachCont
       drawnClosed = closed;
       drawnPoints = points;
       const continuous = frame !== null && limitKind(frame.info) === 'continuous';
+      const check = continuous ? curveShape(points, frame.curve, closed) : null;
       if (frame === null || frame.curve.length === 0) show(curveBadge, t('teach.convexityBadges.curveUnknown'), null);
       else if (!continuous) show(curveBadge, t('teach.convexityBadges.curveNotContinuous'), false);
       else {
-        const curveTurning = turning(frame.curve, closed);
+        // The check turned the curve already: the badge says what it found.
+        const curveTurning = check?.limit ?? turning(frame.curve, closed);
         show(curveBadge, convexityText('curve', curveTurning, closed), curveTurning.convex);
       }
-      const check = continuous ? curveShape(points, frame.curve, closed) : null;
       const verdict = frame === null ? null : curveVerdict(frame.info, check);
       setText(noteNode, verdict === null ? '' : `${verdict.text.charAt(0).toUpperCase()}${verdict.text.slice(1)}.`);
       setAttr(noteNode, 'data-outcome', verdict?.outcome ?? null);

@@ -1,10 +1,12 @@
-import { turning, turnsAgainst } from '../../core/index';
+import { turning, turnsAgainst, type Turning } from '../../core/index';
 import type { Point } from '../../state/types';
 import type { CurveCheck } from '../format/verdict';
 
 /** The curve check with the curve's sample indices where it turns against the polygon (all of them, for the marks). */
 export interface CurveShape extends CurveCheck {
   readonly sites: readonly number[];
+  /** How the limit curve turns (null: too few samples), for the badges that say it. */
+  readonly limit: Turning | null;
 }
 
 /**
@@ -33,7 +35,7 @@ export function curveShape(points: readonly Point[], curve: Float64Array, closed
   const sites = polygonConvex && !curveConvex && direction !== null && curve.length >= 6 ? turnsAgainst(curve, closed, direction) : [];
   const count = curve.length / 2;
   const perUnit = count / Math.max(1, points.length);
-  const shape: CurveShape = { closed, polygonConvex, curveConvex, against: stretches(sites, count, closed, Math.max(2, perUnit / 2)), sites };
+  const shape: CurveShape = { closed, polygonConvex, curveConvex, against: stretches(sites, count, closed, Math.max(2, perUnit / 2)), sites, limit };
   memo = { points, curve, closed, shape };
   return shape;
 }
