@@ -61,12 +61,13 @@ describe('curveToBezier, fitted', () => {
     expect(twoSided(result.segments, exact, true)).toBeLessThanOrEqual(tolerance * 1.02);
   }, 60_000);
 
-  // The issue asks for at most 3 per control point. Not met: the fit takes 25 (5 per point), each cubic reaching as
-  // far as a minimax search finds one that fits. This C^1.37 curve is least smooth at the middle of each span, s + 1/2 (all ternary digits 1:
-  // second differences there shrink like h^1.37, elsewhere like h^2.63), less so at s + 1/2 ± 1/3, and the fit's
-  // joints land there. With free control points (minimax), one cubic from s + 1/2 reaches about 0.11 of a span; one
-  // across s + 1/2 misses by 2.2 tolerances at ±0.05 about it; the best three over [s + 1/2, s + 3/2], joints
-  // searched on a 0.02 grid, miss by 2.3–2.9 tolerances. Marked as failing, so that meeting it shows here.
+  // The issue asks for at most 3 per control point. Not met, nor, as far as measured, reachable by any cubic path at
+  // this tolerance (docs/math.md, "How many"): the fit takes 25 (5 per point). This C^1.37 curve is least smooth at
+  // the middle of each span, s + 1/2 (all ternary digits 1: second differences there shrink like h^1.37, elsewhere
+  // like h^2.63), and the fit's joints land there. One minimax cubic over [s + 1/2, s + 5/6] or [s + 1/6, s + 1/2]
+  // misses by 1.2–2.8 tolerances even with its ends free to leave the curve (freeing them lowers the error by
+  // 2–15 %), and covers by such cubics, ends free and unshared (a relaxation of every path), still need 23. Marked as
+  // failing, so that a change of the scheme's default or of the tolerance that meets it shows here.
   it.fails('Π_c at the default scheme within 0.1 px at 800 px: at most 3 cubics per control point', () => {
     expect(piC().segments.length / 8).toBeLessThanOrEqual(3 * 5);
   }, 60_000);
