@@ -14,6 +14,14 @@ const TIMED = ['**/nextFrame.spec.ts', '**/randomSession.spec.ts', '**/filesTrut
 // Pictures for the README and docs/ (npm run docs:images), not checks: every mode they show is tested elsewhere.
 const PICTURES = ['**/screenshot.spec.ts', '**/modeScreenshots.spec.ts'];
 
+// What Playwright's chromiumSwitches.ts disables (Playwright 1.66).
+const PLAYWRIGHT_DISABLED_FEATURES = [
+  'AvoidUnnecessaryBeforeUnloadCheckSync', 'DestroyProfileOnBrowserClose', 'HttpsUpgrades', 'HttpsFirstBalancedModeAutoEnable',
+  'LensOverlay', 'MediaRouter', 'PaintHolding', 'SuppressFullscreenFromUnfocusedView', 'ThirdPartyStoragePartitioning',
+  'AvoidCorsURLLoaderRestartOnRedirect', 'TcpPortRandomizationWin', 'OptimizationHints', 'NetworkTimeServiceQuerying', 'AimEnabled',
+  'PreconnectToSearch', 'msForceBrowserSignIn', 'msEdgeUpdateLaunchServicesPreferredVersion',
+];
+
 // Playwright cannot download its own browser here: it drives Debian's chromium package.
 const executablePath = process.env.CHROMIUM_PATH || '/usr/bin/chromium';
 const args = [
@@ -24,6 +32,10 @@ const args = [
   '--disable-component-update',
   '--no-first-run',
   '--disable-sync',
+  // Each page's window preloads two omnibox pop-ups, each in a renderer of its own: a quarter of the suite's CPU,
+  // for an address bar that headless never shows. A second --disable-features replaces Playwright's own (1.66),
+  // so its list comes first.
+  `--disable-features=${[...PLAYWRIGHT_DISABLED_FEATURES, 'WebUIOmniboxPopup', 'WebUIOmniboxAimPopup'].join(',')}`,
 ];
 
 export default defineConfig({
