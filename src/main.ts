@@ -18,7 +18,7 @@ import { bindShortcuts } from './ui/shortcuts';
 import { createLatencyProbe } from './ui/latency';
 import { createInputOrigin } from './ui/inputOrigin';
 import { createFramePredictor } from './ui/predictedFrame';
-import { createFrameLoop } from './ui/frameLoop';
+import { createFrameLoop, type FrameLoop } from './ui/frameLoop';
 import { whenQuiet } from './ui/idle';
 import { createEditorLegend } from './ui/teach/editorLegend';
 import { createToolbar } from './ui/toolbar/toolbar';
@@ -72,14 +72,21 @@ const dispatch: Dispatch = (action, event) => {
   store.dispatch(action);
 };
 
-// The page is built in a task after the module's evaluation: together they made one long task at load.
-await new Promise((resolve) => setTimeout(resolve, 0));
+// The page is built in tasks of its own after the module's evaluation, a few views in each: together they made one
+// long task at load. It is hidden until it is whole, so that no half-built page is painted and nothing shifts.
+const nextTask = (): Promise<void> => new Promise((resolve) => setTimeout(resolve, 0));
+await nextTask();
 
 const root = document.getElementById('app')!;
+root.style.visibility = 'hidden';
 const layout = createLayout(root);
-const editor = createEditor(layout.editor, dispatch, { onViewChange: () => frameLoop.schedule(), getState: store.getState });
+// The editor's resize observer may fire between the building's tasks, before the frame loop exists.
+let frameLoop: FrameLoop | null = null;
+const editor = createEditor(layout.editor, dispatch, { onViewChange: () => frameLoop?.schedule(), getState: store.getState });
 const editorLegend = createEditorLegend(layout.editor);
 const phiChart = createPhiChart(layout.phi);
+await nextTask();
+
 const notifyError = (text: string): void => dispatch({ type: 'notices/notify', kind: 'error', text });
 // A worker may be started from a listener's work: the notice waits for the microtask after it.
 const workerFallback = (reason: string): void =>
@@ -101,6 +108,10 @@ const views: View[] = [
   phiChart,
   createMaskChart(layout.mask, dispatch),
   createNotices(layout.notices, dispatch),
+];
+await nextTask();
+
+views.push(
   createToolbar(layout.toolbar, {
     dispatch,
     getState: store.getState,
@@ -116,16 +127,19 @@ const views: View[] = [
       location.reload();
     },
   }),
-];
+);
 const course = createCourseViews(layout, { dispatch, getState: store.getState });
 createLessonsButton(layout.toolbar, course.openList);
 const panels: View[] = [editorLegend, ...course.views, ...createDetailPanels(layout, teach, { atOnce: startChunks !== null }), createLazyNonVisual(layout, editor, notifyError)];
 createSkipLinks(layout.app, layout);
+await nextTask();
+
 // After the toolbar's own groups: its View group (Present, Embed) comes last, and Compare joins it.
 const modes = createModes(layout, { dispatch, getState: store.getState });
+views.push(modes, createCompareToggle([modes.buttonGroups.toolbar, modes.buttonGroups.present], { dispatch, getState: store.getState }));
+await nextTask();
+
 views.push(
-  modes,
-  createCompareToggle([modes.buttonGroups.toolbar, modes.buttonGroups.present], { dispatch, getState: store.getState }),
   ...createDesigner({
     dispatch,
     getState: store.getState,
@@ -135,13 +149,14 @@ views.push(
     regions: { editor: layout.editor, hints: layout.hints, tools: layout.tools, phi: layout.phi, mask: layout.mask },
   }),
 );
+await nextTask();
 
 const client = createComputeClient({
   spawn: spawnFrames,
   onFrame: (result) => store.dispatch({ type: 'frame/received', result }),
   onError: (error, { restarted }) => store.dispatch({ type: 'frame/failed', error, restarted }),
 });
-const frameLoop = createFrameLoop({
+const loop = createFrameLoop({
   store,
   client,
   local: createLocalCompute(),
@@ -152,6 +167,7 @@ const frameLoop = createFrameLoop({
   predictor,
   onDrawn: (ms) => editorLegend.setDrawMs(ms),
 });
+frameLoop = loop;
 
 const hashWriter = createHashWriter((hash) => history.replaceState(null, '', viewLink.withView(hash)));
 const tabs = connectTabSession(window, { store, dispatch, storage, startup });
@@ -175,11 +191,12 @@ registerServiceWorker(window, () =>
 
 // The first frame is computed in a task of its own, between the page's building and the frame that draws it.
 setTimeout(() => {
-  frameLoop.prepare();
-  frameLoop.schedule();
+  loop.prepare();
+  loop.schedule();
 }, 0);
 const lessonStart = [startChunks, lessons.ready(), deferral.pending()].filter((wait) => wait !== null);
-holdPaintUntil(root, lessonStart.length === 0 ? null : Promise.all(lessonStart).then(() => {}), () => frameLoop.schedule());
+root.style.visibility = '';
+holdPaintUntil(root, lessonStart.length === 0 ? null : Promise.all(lessonStart).then(() => {}), () => loop.schedule());
 preloadAfterFirstFrame();
 
 // A console API for researchers and for the end-to-end tests: read-only views of the state and the

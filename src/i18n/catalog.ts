@@ -1,4 +1,5 @@
 import type { MessageKey } from './en';
+import { englishList, englishNumber } from './englishIntl';
 
 export type { MessageKey };
 
@@ -10,9 +11,10 @@ export type Vars = Readonly<Record<string, string | number>>;
 
 let tag = 'en';
 let active: Messages = {};
+let intlTag = 'en';
 let plurals = new Intl.PluralRules(tag);
-let numbers = new Intl.NumberFormat(tag, { maximumFractionDigits: 4 });
-let lists = new Intl.ListFormat(tag, { type: 'conjunction' });
+// Made at their first use, for other locales: English needs no Intl formatter at all (englishIntl.ts).
+let lists: Intl.ListFormat | null = null;
 // A formatter takes tens of microseconds to make, and a slider step formats dozens of numbers.
 let byDigits = new Map<number, Intl.NumberFormat>();
 let mark: string | null = null;
@@ -26,12 +28,11 @@ export function useCatalog(locale: string, messages: Messages, transform: ((text
   tag = locale;
   active = messages;
   decorate = transform;
-  const intlTag = intlLocale(locale);
+  intlTag = intlLocale(locale);
   plurals = new Intl.PluralRules(intlTag);
-  numbers = new Intl.NumberFormat(intlTag, { maximumFractionDigits: 4 });
   byDigits = new Map();
   mark = null;
-  lists = new Intl.ListFormat(intlTag, { type: 'conjunction' });
+  lists = null;
 }
 
 /** The tag Intl formats for: the locale if Intl knows it, else English (a private-use tag such as x-pseudo is refused). */
@@ -81,23 +82,31 @@ export function localText(key: string, english: string): string {
 }
 
 /** A number as the active locale writes it, with the true minus sign (−) of the rest of the page. */
-export function num(value: number, digits?: number): string {
-  let format = digits === undefined ? numbers : byDigits.get(digits);
+export function num(value: number, digits = 4): string {
+  const text = intlTag === 'en' ? englishNumber(value, digits) : numberFormat(digits).format(value);
+  return text.replace(/-/g, '−');
+}
+
+function numberFormat(digits: number): Intl.NumberFormat {
+  let format = byDigits.get(digits);
   if (format === undefined) {
-    format = new Intl.NumberFormat(numbers.resolvedOptions().locale, { maximumFractionDigits: digits });
-    byDigits.set(digits!, format);
+    format = new Intl.NumberFormat(intlTag, { maximumFractionDigits: digits });
+    byDigits.set(digits, format);
   }
-  return format.format(value).replace(/-/g, '−');
+  return format;
 }
 
 /** The active locale's decimal mark ('.' in English, ',' in Italian, Spanish and French). */
 export function decimalMark(): string {
-  mark ??= numbers.formatToParts(1.5).find((part) => part.type === 'decimal')?.value ?? '.';
+  if (intlTag === 'en') return '.';
+  mark ??= numberFormat(4).formatToParts(1.5).find((part) => part.type === 'decimal')?.value ?? '.';
   return mark;
 }
 
 /** "a, b and c" in the active locale. */
 export function list(items: readonly string[]): string {
+  if (intlTag === 'en') return englishList(items);
+  lists ??= new Intl.ListFormat(intlTag, { type: 'conjunction' });
   return lists.format(items);
 }
 

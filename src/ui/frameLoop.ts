@@ -16,11 +16,11 @@ const PANEL_SLICE_MS = 8;
 /** What a panel not drawn yet is taken to cost. */
 const FIRST_PANEL_MS = 4;
 /**
- * Drawing time after which the page's first frame leaves the views left (in order: the editor first) to the
- * next animation frame: each view's first drawing builds its elements, and all of them in one frame made a
- * long task at load.
+ * Drawing time after which a frame leaves the views left (in order: the editor first) to the next animation
+ * frame, until every view has been drawn once: each view's first drawing builds its elements, and all of them in
+ * one or two frames made long tasks at load (at a phone's CPU, 4 × slower, anything over 12 ms is one).
  */
-export const FIRST_FRAME_MS = 16;
+export const FIRST_FRAME_MS = 6;
 
 /** What the frame loop drives: the store it reads, where frames are computed, and the views it draws. */
 export interface FrameLoopOptions {
@@ -74,7 +74,8 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
   let panelFrame: FrameResult | null = null;
   let retired = new Set<FrameResult>();
   let learned: FrameResult | null = null;
-  let firstFrame = true;
+  // Until every view has been drawn once: what each was drawn from, so that the next frame skips those done.
+  let firstDraws: Map<View, readonly [AppState, FrameResult | null]> | null = new Map();
   // The state each panel last drew, and when the panels were first asked for since they were all up to date.
   const panelStates = new Map<View, AppState>();
   // How long each panel took to draw last time: one that does not fit in the idle time left waits for more.
@@ -130,15 +131,18 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
     const predicted = predictor.predict(frame, state);
     const drawn = predicted?.frame ?? frame;
     for (const view of views) {
-      if (firstFrame && performance.now() - start > FIRST_FRAME_MS) {
-        // Every view is drawn again in the next frame; those drawn already write nothing new.
-        firstFrame = false;
-        schedule();
-        return;
+      if (firstDraws !== null) {
+        const last = firstDraws.get(view);
+        if (last !== undefined && last[0] === state && last[1] === drawn) continue;
+        if (performance.now() - start > FIRST_FRAME_MS) {
+          schedule();
+          return;
+        }
+        firstDraws.set(view, [state, drawn]);
       }
       view.render(state, drawn);
     }
-    firstFrame = false;
+    firstDraws = null;
     options.onDrawn?.(performance.now() - start);
     latency.drawn(predicted?.newestId ?? frame?.id ?? null);
     if (frame !== shown) retire(shown);

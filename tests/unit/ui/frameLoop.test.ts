@@ -159,14 +159,14 @@ describe('createFrameLoop', () => {
     expect(log).toEqual([]);
   });
 
-  it('the first frame leaves the views after FIRST_FRAME_MS of drawing to the next frame, and only the first', () => {
+  it('until every view is drawn, a frame leaves the views after FIRST_FRAME_MS of drawing to the next frame', () => {
     let now = 1000;
     vi.spyOn(performance, 'now').mockImplementation(() => now);
     const store = createStore(initialState());
     const frames: ((time: number) => void)[] = [];
     const log: string[] = [];
-    // Each view takes 10 ms to draw.
-    const views: View[] = ['editor', 'controls', 'toolbar'].map((name) => ({ render: () => (log.push(name), (now += 10)) }));
+    // Each view takes 4 ms to draw.
+    const views: View[] = ['editor', 'controls', 'toolbar', 'designer', 'modes'].map((name) => ({ render: () => (log.push(name), (now += 4)) }));
     const client: ComputeClient = { request: () => 1, supersede: () => 1, recycle() {}, crash() {}, dispose() {} };
     const loop = createFrameLoop({
       store, client, local: createLocalCompute(), views, panels: [], view: () => ({ pixelsPerUnit: 300 }), latency: nothing,
@@ -176,14 +176,21 @@ describe('createFrameLoop', () => {
     const runFrame = (time: number) => frames.splice(0).forEach((callback) => callback(time));
     loop.schedule();
     runFrame(16);
-    // 20 ms drawn after the second view: over FIRST_FRAME_MS, the third waits for the next frame, which is asked for.
-    expect(FIRST_FRAME_MS).toBeLessThan(20);
+    // 8 ms drawn after the second view: over FIRST_FRAME_MS, the third waits for the next frame, which is asked for.
+    expect(FIRST_FRAME_MS).toBeGreaterThanOrEqual(4);
+    expect(FIRST_FRAME_MS).toBeLessThan(8);
     expect(log).toEqual(['editor', 'controls']);
     expect(frames).toHaveLength(1);
+    // The next frames draw only the views not drawn yet, two at a time, from the same state.
     runFrame(32);
-    expect(log).toEqual(['editor', 'controls', 'editor', 'controls', 'toolbar']);
-    store.dispatch(moveH(0.25));
+    expect(log).toEqual(['editor', 'controls', 'toolbar', 'designer']);
+    expect(frames).toHaveLength(1);
     runFrame(48);
-    expect(log.slice(5)).toEqual(['editor', 'controls', 'toolbar']);
+    expect(log).toEqual(['editor', 'controls', 'toolbar', 'designer', 'modes']);
+    expect(frames).toHaveLength(0);
+    // Once every view has been drawn, a frame draws them all, however long it takes.
+    store.dispatch(moveH(0.25));
+    runFrame(64);
+    expect(log.slice(5)).toEqual(['editor', 'controls', 'toolbar', 'designer', 'modes']);
   });
 });
