@@ -189,10 +189,14 @@ registerServiceWorker(window, () =>
   dispatch({ type: 'notices/notify', kind: 'warning', cause: 'new-build', action: 'reload', text: t('offline.newVersion') }),
 );
 
-// The first frame is computed in a task of its own, between the page's building and the frame that draws it.
+// The first frame is computed in tasks of its own, between the page's building and the frame that draws it: the
+// scheme's mask, properties and φ, then the curve.
 setTimeout(() => {
-  loop.prepare();
-  loop.schedule();
+  loop.warm();
+  setTimeout(() => {
+    loop.prepare();
+    loop.schedule();
+  }, 0);
 }, 0);
 const lessonStart = [startChunks, lessons.ready(), deferral.pending()].filter((wait) => wait !== null);
 root.style.visibility = '';

@@ -51,6 +51,8 @@ export interface FrameLoop {
    * animation frame: called in a task before the first frame, it keeps that frame's task short.
    */
   prepare(): void;
+  /** Computes ahead the scheme's part of the frame prepare() will compute (mask, properties, φ), in a task before it. */
+  warm(): void;
 }
 
 /**
@@ -93,15 +95,20 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
     else store.dispatch({ type: 'frame/failed', error: response.error, restarted: false });
   }
 
-  /** Asks for the frame the state needs, if not asked yet; small frames only from inside an animation frame. */
-  function ask(inFrame: boolean): void {
+  /** The plan for the state and view now: the listener and the animation frame both ask, and one is made once. */
+  function planNow(): FramePlan | null {
     const state = store.getState();
     const view = options.view();
-    // The listener and the animation frame both ask; a state and view planned already are not planned again.
     if (planned === null || planned.state !== state || planned.pixelsPerUnit !== view.pixelsPerUnit) {
       planned = { state, pixelsPerUnit: view.pixelsPerUnit, plan: plan(state, view, local.rate()) };
     }
-    const next = planned.plan;
+    return planned.plan;
+  }
+
+  /** Asks for the frame the state needs, if not asked yet; small frames only from inside an animation frame. */
+  function ask(inFrame: boolean): void {
+    const state = store.getState();
+    const next = planNow();
     if (next === null || samePlan(next, state.frame.request?.plan)) return;
     const params = frameParams(next);
     if (next.where === 'local') {
@@ -237,5 +244,10 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
     }
   }
 
-  return { schedule, prepare };
+  function warm(): void {
+    const next = planNow();
+    if (next !== null && next.where === 'local' && !samePlan(next, store.getState().frame.request?.plan)) local.warm(frameParams(next));
+  }
+
+  return { schedule, prepare, warm };
 }

@@ -14,6 +14,11 @@ export interface LocalCompute {
    * are a one-off), the median over the last RATE_SAMPLES frames computed anywhere; null before any. planFrame decides with it.
    */
   rate(): number | null;
+  /**
+   * Computes a frame's mask, its properties and φ ahead, into the cache, so that its compute() does only the
+   * curve: in a task of its own before the page's first frame. A fault is left for compute() to report.
+   */
+  warm(params: FrameParams): void;
   /** Computes the frame now; never throws (a fault becomes an ErrorResult, as in the worker). */
   compute(params: FrameParams, id: number): WorkerResponse;
   /** Learns the compute rate from a frame computed here or by the worker. */
@@ -36,6 +41,13 @@ export function createLocalCompute(): LocalCompute {
 
   return {
     rate: msPerValue,
+    warm(params) {
+      try {
+        cache.get(params.scheme, params.phiLevel);
+      } catch {
+        // compute() says what was wrong.
+      }
+    },
     compute(params, id) {
       try {
         const response = computeFrame({ ...params, type: 'frame', id }, cache, pool);

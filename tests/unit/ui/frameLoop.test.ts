@@ -39,6 +39,7 @@ function setup(options: { fits?: boolean; initial?: AppState; panelCost?: number
   const real = createLocalCompute();
   const local: LocalCompute = {
     rate: () => null,
+    warm: (params) => (log.push('warm'), real.warm(params)),
     compute: (params, id) => (log.push('compute'), real.compute(params, id)),
     learn() {},
     recycle: () => true,
@@ -147,6 +148,23 @@ describe('createFrameLoop', () => {
     runFrame();
     expect(log).toEqual(['compute', 'view']);
     expect(drawn[0]).toBe(store.getState().frame.result);
+  });
+
+  it("warm() computes nothing of a frame that is the worker's, and only the scheme's part of a local one", async () => {
+    const worker = setup({ fits: false });
+    worker.store.dispatch(moveH(0.25));
+    await flushMicrotasks();
+    worker.loop.warm();
+    expect(worker.log).toEqual([]);
+    const { store, log, loop } = setup();
+    store.dispatch(moveH(0.25));
+    await flushMicrotasks();
+    loop.warm();
+    expect(log).toEqual(['warm']);
+    expect(store.getState().frame.request).toBeNull();
+    loop.prepare();
+    expect(log).toEqual(['warm', 'compute']);
+    expect(store.getState().frame.result?.scheme).toEqual({ ...defaultDesign.scheme, h: 0.25 });
   });
 
   it("prepare() leaves a frame that is the worker's to the worker", async () => {

@@ -16,6 +16,15 @@ function timed(scheme: Scheme, ms: number, schemeMs = 0): FrameResult {
 const valuesOf = (result: FrameResult): number => result.curve.length + result.levels.reduce((sum, level) => sum + level.length, 0);
 
 describe('LocalCompute', () => {
+  it('warms a frame ahead without changing it, and leaves a fault for compute to report', () => {
+    const warmed = createLocalCompute();
+    warmed.warm(params);
+    expect(frame(warmed.compute(params, 3)).curve).toEqual(frame(createLocalCompute().compute(params, 3)).curve);
+    const bad = { ...params, phiLevel: -1 };
+    expect(() => warmed.warm(bad)).not.toThrow();
+    expect(warmed.compute(bad, 4).type).toBe('error');
+  });
+
   it('knows no compute rate before a frame', () => {
     expect(createLocalCompute().rate()).toBeNull();
   });
