@@ -80,6 +80,8 @@ await nextTask();
 const root = document.getElementById('app')!;
 root.style.visibility = 'hidden';
 const layout = createLayout(root);
+await nextTask();
+
 // The editor's resize observer may fire between the building's tasks, before the frame loop exists.
 let frameLoop: FrameLoop | null = null;
 const editor = createEditor(layout.editor, dispatch, { onViewChange: () => frameLoop?.schedule(), getState: store.getState });
@@ -190,14 +192,16 @@ registerServiceWorker(window, () =>
 );
 
 // The first frame is computed in tasks of its own, between the page's building and the frame that draws it: the
-// scheme's mask, properties and φ, then the curve.
-setTimeout(() => {
-  loop.warm();
-  setTimeout(() => {
-    loop.prepare();
-    loop.schedule();
-  }, 0);
-}, 0);
+// mask's properties, φ, then the curve.
+const computeFirstFrame = (): void => {
+  if (loop.warm()) {
+    setTimeout(computeFirstFrame, 0);
+    return;
+  }
+  loop.prepare();
+  loop.schedule();
+};
+setTimeout(computeFirstFrame, 0);
 const lessonStart = [startChunks, lessons.ready(), deferral.pending()].filter((wait) => wait !== null);
 root.style.visibility = '';
 holdPaintUntil(root, lessonStart.length === 0 ? null : Promise.all(lessonStart).then(() => {}), () => loop.schedule());

@@ -51,8 +51,11 @@ export interface FrameLoop {
    * animation frame: called in a task before the first frame, it keeps that frame's task short.
    */
   prepare(): void;
-  /** Computes ahead the scheme's part of the frame prepare() will compute (mask, properties, φ), in a task before it. */
-  warm(): void;
+  /**
+   * Computes ahead a part of the scheme's data for the frame prepare() will compute (LocalCompute.warm): called in
+   * tasks before it while it returns true.
+   */
+  warm(): boolean;
 }
 
 /**
@@ -244,9 +247,10 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
     }
   }
 
-  function warm(): void {
+  function warm(): boolean {
     const next = planNow();
-    if (next !== null && next.where === 'local' && !samePlan(next, store.getState().frame.request?.plan)) local.warm(frameParams(next));
+    if (next === null || next.where !== 'local' || samePlan(next, store.getState().frame.request?.plan)) return false;
+    return local.warm(frameParams(next));
   }
 
   return { schedule, prepare, warm };

@@ -15,10 +15,11 @@ export interface LocalCompute {
    */
   rate(): number | null;
   /**
-   * Computes a frame's mask, its properties and φ ahead, into the cache, so that its compute() does only the
-   * curve: in a task of its own before the page's first frame. A fault is left for compute() to report.
+   * Computes the next part of a frame's scheme not computed yet (the mask's properties, then φ) into the cache,
+   * so that its compute() does only the curve: each part in a task of its own before the page's first frame.
+   * True while a part is left; a fault is left for compute() to report.
    */
-  warm(params: FrameParams): void;
+  warm(params: FrameParams): boolean;
   /** Computes the frame now; never throws (a fault becomes an ErrorResult, as in the worker). */
   compute(params: FrameParams, id: number): WorkerResponse;
   /** Learns the compute rate from a frame computed here or by the worker. */
@@ -43,10 +44,12 @@ export function createLocalCompute(): LocalCompute {
     rate: msPerValue,
     warm(params) {
       try {
+        if (cache.analyse(params.scheme)) return true;
         cache.get(params.scheme, params.phiLevel);
       } catch {
         // compute() says what was wrong.
       }
+      return false;
     },
     compute(params, id) {
       try {

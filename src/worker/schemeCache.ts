@@ -13,6 +13,8 @@ export interface SchemeData extends SchemeSamples {
 /** A small most-recently-used cache of SchemeData, so that a drag recomputes only the curve. */
 export interface SchemeCache {
   get(scheme: Scheme, phiLevel: number): SchemeData;
+  /** Computes the scheme's maskInfo ahead, for its next get(): false when it is known already. */
+  analyse(scheme: Scheme): boolean;
   readonly size: number;
 }
 
@@ -42,7 +44,18 @@ export function computeSchemeData(scheme: Scheme, phiLevel: number, pool?: Buffe
 export function createSchemeCache(capacity = 8, pool?: BufferPool): SchemeCache {
   const entries = new Map<string, SchemeData>();
   const infos = new Map<string, MaskInfo>();
+  const remember = (name: string, info: MaskInfo): void => {
+    infos.delete(name);
+    infos.set(name, info);
+    if (infos.size > MAX_CACHED_MASK_INFOS) infos.delete(infos.keys().next().value!);
+  };
   return {
+    analyse(scheme) {
+      const name = schemeKey(scheme);
+      if (infos.has(name)) return false;
+      remember(name, maskInfo(makeMask(scheme)));
+      return true;
+    },
     get(scheme, phiLevel) {
       const name = schemeKey(scheme);
       const key = `${name} phiLevel=${phiLevel}`;
@@ -51,9 +64,7 @@ export function createSchemeCache(capacity = 8, pool?: BufferPool): SchemeCache 
         entries.delete(key);
       } else {
         data = computeSchemeData(scheme, phiLevel, pool, infos.get(name));
-        infos.delete(name);
-        infos.set(name, data.info);
-        if (infos.size > MAX_CACHED_MASK_INFOS) infos.delete(infos.keys().next().value!);
+        remember(name, data.info);
         if (entries.size >= capacity) {
           const oldest = entries.keys().next().value!;
           const { phi } = entries.get(oldest)!;

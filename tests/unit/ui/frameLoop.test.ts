@@ -154,16 +154,18 @@ describe('createFrameLoop', () => {
     const worker = setup({ fits: false });
     worker.store.dispatch(moveH(0.25));
     await flushMicrotasks();
-    worker.loop.warm();
+    expect(worker.loop.warm()).toBe(false);
     expect(worker.log).toEqual([]);
     const { store, log, loop } = setup();
     store.dispatch(moveH(0.25));
     await flushMicrotasks();
-    loop.warm();
-    expect(log).toEqual(['warm']);
+    // The mask's properties, then φ: one part per call.
+    expect(loop.warm()).toBe(true);
+    expect(loop.warm()).toBe(false);
+    expect(log).toEqual(['warm', 'warm']);
     expect(store.getState().frame.request).toBeNull();
     loop.prepare();
-    expect(log).toEqual(['warm', 'compute']);
+    expect(log).toEqual(['warm', 'warm', 'compute']);
     expect(store.getState().frame.result?.scheme).toEqual({ ...defaultDesign.scheme, h: 0.25 });
   });
 

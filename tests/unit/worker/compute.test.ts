@@ -130,6 +130,18 @@ describe('computeFrame with a cache', () => {
     expect(cache.get(pitolli(0.5), 5).info).toBe(first);
   });
 
+  it('analyses a mask ahead, once, and gives that analysis with its φ', () => {
+    const cache = createSchemeCache(1);
+    const scheme = { family: 'pitolli', h: 0.5, N: 2, M: 3 } as const;
+    expect(cache.analyse(scheme)).toBe(true);
+    expect(cache.size).toBe(0);
+    expect(cache.analyse(scheme)).toBe(false);
+    const data = cache.get(scheme, 4);
+    expect(cache.get(scheme, 5).info).toBe(data.info);
+    expect({ ...data.info, remainder: Array.from(data.info.remainder) }).toEqual({ ...maskInfo(makeMask(scheme)), remainder: Array.from(data.info.remainder) });
+    expect(cache.analyse({ ...scheme, h: 0.25 })).toBe(true);
+  });
+
   it('computes a new entry when a parameter or the φ level changes', () => {
     const cache = createSchemeCache();
     computeFrame(frameRequest(1), cache);

@@ -18,8 +18,15 @@ const valuesOf = (result: FrameResult): number => result.curve.length + result.l
 describe('LocalCompute', () => {
   it('warms a frame ahead without changing it, and leaves a fault for compute to report', () => {
     const warmed = createLocalCompute();
-    warmed.warm(params);
-    expect(frame(warmed.compute(params, 3)).curve).toEqual(frame(createLocalCompute().compute(params, 3)).curve);
+    // The mask's properties first, then φ; nothing is left after.
+    expect(warmed.warm(params)).toBe(true);
+    expect(warmed.warm(params)).toBe(false);
+    expect(warmed.warm(params)).toBe(false);
+    const fresh = frame(createLocalCompute().compute(params, 3));
+    const result = frame(warmed.compute(params, 3));
+    expect(result.curve).toEqual(fresh.curve);
+    expect(result.info).toEqual(fresh.info);
+    expect(result.phi).toEqual(fresh.phi);
     const bad = { ...params, phiLevel: -1 };
     expect(() => warmed.warm(bad)).not.toThrow();
     expect(warmed.compute(bad, 4).type).toBe('error');
