@@ -72,8 +72,9 @@ const dispatch: Dispatch = (action, event) => {
   store.dispatch(action);
 };
 
-// The page is built in tasks of its own after the module's evaluation, a few views in each: together they made one
-// long task at load. It is hidden until it is whole, so that no half-built page is painted and nothing shifts.
+// The page is built in tasks of its own after the module's evaluation, a few views in each, and drawn first over a
+// few frames (ui/frameLoop.ts): together they made long tasks at load. It is hidden until every view has been drawn,
+// so that no half-built page is painted and nothing shifts.
 const nextTask = (): Promise<void> => new Promise((resolve) => setTimeout(resolve, 0));
 await nextTask();
 
@@ -84,6 +85,8 @@ await nextTask();
 
 // The editor's resize observer may fire between the building's tasks, before the frame loop exists.
 let frameLoop: FrameLoop | null = null;
+let firstDrawn = (): void => {};
+const drawnOnce = new Promise<void>((resolve) => (firstDrawn = resolve));
 const editor = createEditor(layout.editor, dispatch, { onViewChange: () => frameLoop?.schedule(), getState: store.getState });
 const editorLegend = createEditorLegend(layout.editor);
 const phiChart = createPhiChart(layout.phi);
@@ -168,6 +171,8 @@ const loop = createFrameLoop({
   latency,
   predictor,
   onDrawn: (ms) => editorLegend.setDrawMs(ms),
+  // Shown in the frame after: that frame paints the page, laid out in the one before.
+  onFirstDrawn: () => requestAnimationFrame(() => firstDrawn()),
 });
 frameLoop = loop;
 
@@ -203,8 +208,8 @@ const computeFirstFrame = (): void => {
 };
 setTimeout(computeFirstFrame, 0);
 const lessonStart = [startChunks, lessons.ready(), deferral.pending()].filter((wait) => wait !== null);
-root.style.visibility = '';
-holdPaintUntil(root, lessonStart.length === 0 ? null : Promise.all(lessonStart).then(() => {}), () => loop.schedule());
+// What a link's first frame waits for is drawn again once it is here; the page alone needs nothing more.
+holdPaintUntil(root, Promise.all([drawnOnce, ...lessonStart]).then(() => {}), lessonStart.length === 0 ? () => {} : () => loop.schedule());
 preloadAfterFirstFrame();
 
 // A console API for researchers and for the end-to-end tests: read-only views of the state and the

@@ -16,8 +16,8 @@ const PANEL_SLICE_MS = 8;
 /** What a panel not drawn yet is taken to cost. */
 const FIRST_PANEL_MS = 4;
 /**
- * Drawing time after which a frame leaves the views left (in order: the editor first) to the next animation
- * frame, until every view has been drawn once: each view's first drawing builds its elements, and all of them in
+ * Drawing time after which a frame leaves the views left to the next animation frame, until every view has been
+ * drawn once: each view's first drawing builds its elements, and all of them in
  * one or two frames made long tasks at load (at a phone's CPU, 4 × slower, anything over 12 ms is one).
  */
 export const FIRST_FRAME_MS = 6;
@@ -37,6 +37,8 @@ export interface FrameLoopOptions {
   readonly predictor: FramePredictor;
   /** Told how long each draw of the views took. */
   readonly onDrawn?: (ms: number) => void;
+  /** Told once, when every view has been drawn (the page's first draw may take several frames: FIRST_FRAME_MS). */
+  readonly onFirstDrawn?: () => void;
   readonly requestAnimationFrame?: (callback: (time: number) => void) => void;
   readonly whenIdle?: (callback: (idle: IdleTime) => void, timeoutMs: number) => void;
   /** The planner (planFrame; a test may place frames itself). */
@@ -140,7 +142,9 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
     // A drag of a large scene is drawn now, from the last frame shifted by linearity; the worker's frame replaces it.
     const predicted = predictor.predict(frame, state);
     const drawn = predicted?.frame ?? frame;
-    for (const view of views) {
+    // The first draw goes from the last view to the first, the editor: its curve, the sign that the page is drawn, is
+    // drawn in the frame that shows the page (the page is hidden until then: onFirstDrawn).
+    for (const view of firstDraws === null ? views : [...views].reverse()) {
       if (firstDraws !== null) {
         const last = firstDraws.get(view);
         if (last !== undefined && last[0] === state && last[1] === drawn) continue;
@@ -152,7 +156,10 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
       }
       view.render(state, drawn);
     }
-    firstDraws = null;
+    if (firstDraws !== null) {
+      firstDraws = null;
+      options.onFirstDrawn?.();
+    }
     options.onDrawn?.(performance.now() - start);
     latency.drawn(predicted?.newestId ?? frame?.id ?? null);
     if (frame !== shown) retire(shown);

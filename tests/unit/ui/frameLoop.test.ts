@@ -179,7 +179,7 @@ describe('createFrameLoop', () => {
     expect(log).toEqual([]);
   });
 
-  it('until every view is drawn, a frame leaves the views after FIRST_FRAME_MS of drawing to the next frame', () => {
+  it('until every view is drawn, a frame leaves the views after FIRST_FRAME_MS of drawing to the next frame, the first view last', () => {
     let now = 1000;
     vi.spyOn(performance, 'now').mockImplementation(() => now);
     const store = createStore(initialState());
@@ -190,7 +190,7 @@ describe('createFrameLoop', () => {
     const client: ComputeClient = { request: () => 1, supersede: () => 1, recycle() {}, crash() {}, dispose() {} };
     const loop = createFrameLoop({
       store, client, local: createLocalCompute(), views, panels: [], view: () => ({ pixelsPerUnit: 300 }), latency: nothing,
-      predictor: createFramePredictor(),
+      predictor: createFramePredictor(), onFirstDrawn: () => log.push('first drawn'),
     requestAnimationFrame: (callback) => frames.push(callback), whenIdle: () => {},
     });
     const runFrame = (time: number) => frames.splice(0).forEach((callback) => callback(time));
@@ -199,18 +199,18 @@ describe('createFrameLoop', () => {
     // 8 ms drawn after the second view: over FIRST_FRAME_MS, the third waits for the next frame, which is asked for.
     expect(FIRST_FRAME_MS).toBeGreaterThanOrEqual(4);
     expect(FIRST_FRAME_MS).toBeLessThan(8);
-    expect(log).toEqual(['editor', 'controls']);
+    expect(log).toEqual(['modes', 'designer']);
     expect(frames).toHaveLength(1);
-    // The next frames draw only the views not drawn yet, two at a time, from the same state.
+    // The next frames draw only the views not drawn yet, two at a time, from the same state; the first view last.
     runFrame(32);
-    expect(log).toEqual(['editor', 'controls', 'toolbar', 'designer']);
+    expect(log).toEqual(['modes', 'designer', 'toolbar', 'controls']);
     expect(frames).toHaveLength(1);
     runFrame(48);
-    expect(log).toEqual(['editor', 'controls', 'toolbar', 'designer', 'modes']);
+    expect(log).toEqual(['modes', 'designer', 'toolbar', 'controls', 'editor', 'first drawn']);
     expect(frames).toHaveLength(0);
-    // Once every view has been drawn, a frame draws them all, however long it takes.
+    // Once every view has been drawn, a frame draws them all in order, however long it takes, and is told of once only.
     store.dispatch(moveH(0.25));
     runFrame(64);
-    expect(log.slice(5)).toEqual(['editor', 'controls', 'toolbar', 'designer', 'modes']);
+    expect(log.slice(6)).toEqual(['editor', 'controls', 'toolbar', 'designer', 'modes']);
   });
 });
