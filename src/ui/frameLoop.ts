@@ -16,8 +16,8 @@ const PANEL_SLICE_MS = 8;
 /** What a panel not drawn yet is taken to cost. */
 const FIRST_PANEL_MS = 4;
 /**
- * Drawing time after which a frame leaves the views left to the next animation frame, until every view has been
- * drawn once: each view's first drawing builds its elements, and all of them in
+ * Drawing time after which a frame leaves the views left (in order: the editor first, whose fit to the curve may
+ * ask for another frame) to the next animation frame, until every view has been drawn once: each view's first drawing builds its elements, and all of them in
  * one or two frames made long tasks at load (at a phone's CPU, 4 × slower, anything over 12 ms is one).
  */
 export const FIRST_FRAME_MS = 6;
@@ -142,9 +142,7 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
     // A drag of a large scene is drawn now, from the last frame shifted by linearity; the worker's frame replaces it.
     const predicted = predictor.predict(frame, state);
     const drawn = predicted?.frame ?? frame;
-    // The first draw goes from the last view to the first, the editor: its curve, the sign that the page is drawn, is
-    // drawn in the frame that shows the page (the page is hidden until then: onFirstDrawn).
-    for (const view of firstDraws === null ? views : [...views].reverse()) {
+    for (const view of views) {
       if (firstDraws !== null) {
         const last = firstDraws.get(view);
         if (last !== undefined && last[0] === state && last[1] === drawn) continue;

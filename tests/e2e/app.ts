@@ -11,6 +11,8 @@ export type XY = readonly [number, number];
 export async function openApp(page: Page, hash = ''): Promise<void> {
   await page.goto(`./${hash}`);
   await expect(curve(page)).toHaveAttribute('d', /^M/);
+  // The page is hidden until every view has been drawn once, over a few frames after the curve's (src/main.ts).
+  await expect(page.locator('#app')).toBeVisible();
 }
 
 export function curve(page: Page): Locator {

@@ -179,7 +179,7 @@ describe('createFrameLoop', () => {
     expect(log).toEqual([]);
   });
 
-  it('until every view is drawn, a frame leaves the views after FIRST_FRAME_MS of drawing to the next frame, the first view last', () => {
+  it('until every view is drawn, a frame leaves the views after FIRST_FRAME_MS of drawing to the next frame', () => {
     let now = 1000;
     vi.spyOn(performance, 'now').mockImplementation(() => now);
     const store = createStore(initialState());
@@ -199,14 +199,14 @@ describe('createFrameLoop', () => {
     // 8 ms drawn after the second view: over FIRST_FRAME_MS, the third waits for the next frame, which is asked for.
     expect(FIRST_FRAME_MS).toBeGreaterThanOrEqual(4);
     expect(FIRST_FRAME_MS).toBeLessThan(8);
-    expect(log).toEqual(['modes', 'designer']);
+    expect(log).toEqual(['editor', 'controls']);
     expect(frames).toHaveLength(1);
-    // The next frames draw only the views not drawn yet, two at a time, from the same state; the first view last.
+    // The next frames draw only the views not drawn yet, two at a time, from the same state.
     runFrame(32);
-    expect(log).toEqual(['modes', 'designer', 'toolbar', 'controls']);
+    expect(log).toEqual(['editor', 'controls', 'toolbar', 'designer']);
     expect(frames).toHaveLength(1);
     runFrame(48);
-    expect(log).toEqual(['modes', 'designer', 'toolbar', 'controls', 'editor', 'first drawn']);
+    expect(log).toEqual(['editor', 'controls', 'toolbar', 'designer', 'modes', 'first drawn']);
     expect(frames).toHaveLength(0);
     // Once every view has been drawn, a frame draws them all in order, however long it takes, and is told of once only.
     store.dispatch(moveH(0.25));
