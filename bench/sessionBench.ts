@@ -23,15 +23,24 @@ export interface TraceEvent {
   readonly pid: number;
   readonly tid: number;
   readonly tdur?: number;
-  readonly args?: { readonly name?: string };
+  readonly args?: { readonly name?: string; readonly data?: { readonly url?: string } };
 }
 
 const SEED = 20240611;
 const CHUNK = 250;
 
-/** The CPU time of every task of the renderer's main thread in a trace, ms. */
-export function taskCpuMs(events: readonly TraceEvent[]): number[] {
-  const main = new Set(events.filter((e) => e.name === 'thread_name' && e.args?.name === 'CrRendererMain').map((e) => `${e.pid}:${e.tid}`));
+/**
+ * The CPU time of every task of the page's main thread in a trace, ms. A trace holds every renderer of the browser,
+ * its own pages' too (a WebUI page's tasks of over 100 ms were once counted as the app's): the page's is the one whose
+ * events name the app's scripts most.
+ */
+export function taskCpuMs(events: readonly TraceEvent[], scripts = '/assets/'): number[] {
+  const named = new Map<number, number>();
+  for (const e of events) if (e.args?.data?.url?.includes(scripts)) named.set(e.pid, (named.get(e.pid) ?? 0) + 1);
+  const page = [...named].sort((a, b) => b[1] - a[1])[0]?.[0];
+  const main = new Set(
+    events.filter((e) => e.name === 'thread_name' && e.args?.name === 'CrRendererMain' && (page === undefined || e.pid === page)).map((e) => `${e.pid}:${e.tid}`),
+  );
   return events.filter((e) => e.name === 'RunTask' && e.ph === 'X' && main.has(`${e.pid}:${e.tid}`)).map((e) => (e.tdur ?? 0) / 1000);
 }
 
