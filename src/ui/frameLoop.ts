@@ -16,11 +16,11 @@ const PANEL_SLICE_MS = 8;
 /** What a panel not drawn yet is taken to cost. */
 const FIRST_PANEL_MS = 4;
 /**
- * Drawing time after which the page's first frame leaves the views left (in order: the editor first) to the
- * next animation frame: each view's first drawing builds its elements, and all of them in one frame made a
- * long task at load.
+ * Drawing time after which a frame leaves the views left (in order: the editor first, whose fit to the curve may
+ * ask for another frame) to the next animation frame, until every view has been drawn once: each view's first drawing builds its elements, and all of them in
+ * one or two frames made long tasks at load (at a phone's CPU, 4 × slower, anything over 12 ms is one).
  */
-export const FIRST_FRAME_MS = 16;
+export const FIRST_FRAME_MS = 6;
 
 /** What the frame loop drives: the store it reads, where frames are computed, and the views it draws. */
 export interface FrameLoopOptions {
@@ -37,6 +37,8 @@ export interface FrameLoopOptions {
   readonly predictor: FramePredictor;
   /** Told how long each draw of the views took. */
   readonly onDrawn?: (ms: number) => void;
+  /** Told once, when every view has been drawn (the page's first draw may take several frames: FIRST_FRAME_MS). */
+  readonly onFirstDrawn?: () => void;
   readonly requestAnimationFrame?: (callback: (time: number) => void) => void;
   readonly whenIdle?: (callback: (idle: IdleTime) => void, timeoutMs: number) => void;
   /** The planner (planFrame; a test may place frames itself). */
@@ -51,6 +53,11 @@ export interface FrameLoop {
    * animation frame: called in a task before the first frame, it keeps that frame's task short.
    */
   prepare(): void;
+  /**
+   * Computes ahead a part of the scheme's data for the frame prepare() will compute (LocalCompute.warm): called in
+   * tasks before it while it returns true.
+   */
+  warm(): boolean;
 }
 
 /**
@@ -74,7 +81,8 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
   let panelFrame: FrameResult | null = null;
   let retired = new Set<FrameResult>();
   let learned: FrameResult | null = null;
-  let firstFrame = true;
+  // Until every view has been drawn once: what each was drawn from, so that the next frame skips those done.
+  let firstDraws: Map<View, readonly [AppState, FrameResult | null]> | null = new Map();
   // The state each panel last drew, and when the panels were first asked for since they were all up to date.
   const panelStates = new Map<View, AppState>();
   // How long each panel took to draw last time: one that does not fit in the idle time left waits for more.
@@ -92,15 +100,20 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
     else store.dispatch({ type: 'frame/failed', error: response.error, restarted: false });
   }
 
-  /** Asks for the frame the state needs, if not asked yet; small frames only from inside an animation frame. */
-  function ask(inFrame: boolean): void {
+  /** The plan for the state and view now: the listener and the animation frame both ask, and one is made once. */
+  function planNow(): FramePlan | null {
     const state = store.getState();
     const view = options.view();
-    // The listener and the animation frame both ask; a state and view planned already are not planned again.
     if (planned === null || planned.state !== state || planned.pixelsPerUnit !== view.pixelsPerUnit) {
       planned = { state, pixelsPerUnit: view.pixelsPerUnit, plan: plan(state, view, local.rate()) };
     }
-    const next = planned.plan;
+    return planned.plan;
+  }
+
+  /** Asks for the frame the state needs, if not asked yet; small frames only from inside an animation frame. */
+  function ask(inFrame: boolean): void {
+    const state = store.getState();
+    const next = planNow();
     if (next === null || samePlan(next, state.frame.request?.plan)) return;
     const params = frameParams(next);
     if (next.where === 'local') {
@@ -130,15 +143,21 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
     const predicted = predictor.predict(frame, state);
     const drawn = predicted?.frame ?? frame;
     for (const view of views) {
-      if (firstFrame && performance.now() - start > FIRST_FRAME_MS) {
-        // Every view is drawn again in the next frame; those drawn already write nothing new.
-        firstFrame = false;
-        schedule();
-        return;
+      if (firstDraws !== null) {
+        const last = firstDraws.get(view);
+        if (last !== undefined && last[0] === state && last[1] === drawn) continue;
+        if (performance.now() - start > FIRST_FRAME_MS) {
+          schedule();
+          return;
+        }
+        firstDraws.set(view, [state, drawn]);
       }
       view.render(state, drawn);
     }
-    firstFrame = false;
+    if (firstDraws !== null) {
+      firstDraws = null;
+      options.onFirstDrawn?.();
+    }
     options.onDrawn?.(performance.now() - start);
     latency.drawn(predicted?.newestId ?? frame?.id ?? null);
     if (frame !== shown) retire(shown);
@@ -233,5 +252,11 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
     }
   }
 
-  return { schedule, prepare };
+  function warm(): boolean {
+    const next = planNow();
+    if (next === null || next.where !== 'local' || samePlan(next, store.getState().frame.request?.plan)) return false;
+    return local.warm(frameParams(next));
+  }
+
+  return { schedule, prepare, warm };
 }

@@ -14,6 +14,12 @@ export interface LocalCompute {
    * are a one-off), the median over the last RATE_SAMPLES frames computed anywhere; null before any. planFrame decides with it.
    */
   rate(): number | null;
+  /**
+   * Computes the next part of a frame's scheme not computed yet (the mask's properties, then φ) into the cache,
+   * so that its compute() does only the curve: each part in a task of its own before the page's first frame.
+   * True while a part is left; a fault is left for compute() to report.
+   */
+  warm(params: FrameParams): boolean;
   /** Computes the frame now; never throws (a fault becomes an ErrorResult, as in the worker). */
   compute(params: FrameParams, id: number): WorkerResponse;
   /** Learns the compute rate from a frame computed here or by the worker. */
@@ -36,6 +42,15 @@ export function createLocalCompute(): LocalCompute {
 
   return {
     rate: msPerValue,
+    warm(params) {
+      try {
+        if (cache.analyse(params.scheme)) return true;
+        cache.get(params.scheme, params.phiLevel);
+      } catch {
+        // compute() says what was wrong.
+      }
+      return false;
+    },
     compute(params, id) {
       try {
         const response = computeFrame({ ...params, type: 'frame', id }, cache, pool);

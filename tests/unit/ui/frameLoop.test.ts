@@ -39,6 +39,7 @@ function setup(options: { fits?: boolean; initial?: AppState; panelCost?: number
   const real = createLocalCompute();
   const local: LocalCompute = {
     rate: () => null,
+    warm: (params) => (log.push('warm'), real.warm(params)),
     compute: (params, id) => (log.push('compute'), real.compute(params, id)),
     learn() {},
     recycle: () => true,
@@ -149,6 +150,25 @@ describe('createFrameLoop', () => {
     expect(drawn[0]).toBe(store.getState().frame.result);
   });
 
+  it("warm() computes nothing of a frame that is the worker's, and only the scheme's part of a local one", async () => {
+    const worker = setup({ fits: false });
+    worker.store.dispatch(moveH(0.25));
+    await flushMicrotasks();
+    expect(worker.loop.warm()).toBe(false);
+    expect(worker.log).toEqual([]);
+    const { store, log, loop } = setup();
+    store.dispatch(moveH(0.25));
+    await flushMicrotasks();
+    // The mask's properties, then φ: one part per call.
+    expect(loop.warm()).toBe(true);
+    expect(loop.warm()).toBe(false);
+    expect(log).toEqual(['warm', 'warm']);
+    expect(store.getState().frame.request).toBeNull();
+    loop.prepare();
+    expect(log).toEqual(['warm', 'warm', 'compute']);
+    expect(store.getState().frame.result?.scheme).toEqual({ ...defaultDesign.scheme, h: 0.25 });
+  });
+
   it("prepare() leaves a frame that is the worker's to the worker", async () => {
     const { store, log, sent, loop } = setup({ fits: false });
     store.dispatch(moveH(0.25));
@@ -159,31 +179,38 @@ describe('createFrameLoop', () => {
     expect(log).toEqual([]);
   });
 
-  it('the first frame leaves the views after FIRST_FRAME_MS of drawing to the next frame, and only the first', () => {
+  it('until every view is drawn, a frame leaves the views after FIRST_FRAME_MS of drawing to the next frame', () => {
     let now = 1000;
     vi.spyOn(performance, 'now').mockImplementation(() => now);
     const store = createStore(initialState());
     const frames: ((time: number) => void)[] = [];
     const log: string[] = [];
-    // Each view takes 10 ms to draw.
-    const views: View[] = ['editor', 'controls', 'toolbar'].map((name) => ({ render: () => (log.push(name), (now += 10)) }));
+    // Each view takes 4 ms to draw.
+    const views: View[] = ['editor', 'controls', 'toolbar', 'designer', 'modes'].map((name) => ({ render: () => (log.push(name), (now += 4)) }));
     const client: ComputeClient = { request: () => 1, supersede: () => 1, recycle() {}, crash() {}, dispose() {} };
     const loop = createFrameLoop({
       store, client, local: createLocalCompute(), views, panels: [], view: () => ({ pixelsPerUnit: 300 }), latency: nothing,
-      predictor: createFramePredictor(),
+      predictor: createFramePredictor(), onFirstDrawn: () => log.push('first drawn'),
     requestAnimationFrame: (callback) => frames.push(callback), whenIdle: () => {},
     });
     const runFrame = (time: number) => frames.splice(0).forEach((callback) => callback(time));
     loop.schedule();
     runFrame(16);
-    // 20 ms drawn after the second view: over FIRST_FRAME_MS, the third waits for the next frame, which is asked for.
-    expect(FIRST_FRAME_MS).toBeLessThan(20);
+    // 8 ms drawn after the second view: over FIRST_FRAME_MS, the third waits for the next frame, which is asked for.
+    expect(FIRST_FRAME_MS).toBeGreaterThanOrEqual(4);
+    expect(FIRST_FRAME_MS).toBeLessThan(8);
     expect(log).toEqual(['editor', 'controls']);
     expect(frames).toHaveLength(1);
+    // The next frames draw only the views not drawn yet, two at a time, from the same state.
     runFrame(32);
-    expect(log).toEqual(['editor', 'controls', 'editor', 'controls', 'toolbar']);
-    store.dispatch(moveH(0.25));
+    expect(log).toEqual(['editor', 'controls', 'toolbar', 'designer']);
+    expect(frames).toHaveLength(1);
     runFrame(48);
-    expect(log.slice(5)).toEqual(['editor', 'controls', 'toolbar']);
+    expect(log).toEqual(['editor', 'controls', 'toolbar', 'designer', 'modes', 'first drawn']);
+    expect(frames).toHaveLength(0);
+    // Once every view has been drawn, a frame draws them all in order, however long it takes, and is told of once only.
+    store.dispatch(moveH(0.25));
+    runFrame(64);
+    expect(log.slice(6)).toEqual(['editor', 'controls', 'toolbar', 'designer', 'modes']);
   });
 });
