@@ -171,8 +171,8 @@ const loop = createFrameLoop({
   latency,
   predictor,
   onDrawn: (ms) => editorLegend.setDrawMs(ms),
-  // Shown in the frame after: that frame paints the page, laid out in the one before.
-  onFirstDrawn: () => requestAnimationFrame(() => firstDrawn()),
+  // Shown in the frame that draws its last view: nothing is drawn after the curve that the page does not show.
+  onFirstDrawn: () => firstDrawn(),
 });
 frameLoop = loop;
 

@@ -17,10 +17,11 @@ const PANEL_SLICE_MS = 8;
 const FIRST_PANEL_MS = 4;
 /**
  * Drawing time after which a frame leaves the views left (in order: the editor first, whose fit to the curve may
- * ask for another frame) to the next animation frame, until every view has been drawn once: each view's first drawing builds its elements, and all of them in
- * one or two frames made long tasks at load (at a phone's CPU, 4 × slower, anything over 12 ms is one).
+ * ask for another frame) to the next animation frame, until every view has been drawn once: each view's first
+ * drawing builds its elements, and all of them in one frame made a long task at load. A frame's worth, not less:
+ * until the last view is drawn the page is hidden, and a page that waits for its curve should find it whole soon after.
  */
-export const FIRST_FRAME_MS = 6;
+export const FIRST_FRAME_MS = 16;
 
 /** What the frame loop drives: the store it reads, where frames are computed, and the views it draws. */
 export interface FrameLoopOptions {

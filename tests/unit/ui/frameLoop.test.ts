@@ -185,8 +185,8 @@ describe('createFrameLoop', () => {
     const store = createStore(initialState());
     const frames: ((time: number) => void)[] = [];
     const log: string[] = [];
-    // Each view takes 4 ms to draw.
-    const views: View[] = ['editor', 'controls', 'toolbar', 'designer', 'modes'].map((name) => ({ render: () => (log.push(name), (now += 4)) }));
+    // Each view takes 10 ms to draw.
+    const views: View[] = ['editor', 'controls', 'toolbar', 'designer', 'modes'].map((name) => ({ render: () => (log.push(name), (now += 10)) }));
     const client: ComputeClient = { request: () => 1, supersede: () => 1, recycle() {}, crash() {}, dispose() {} };
     const loop = createFrameLoop({
       store, client, local: createLocalCompute(), views, panels: [], view: () => ({ pixelsPerUnit: 300 }), latency: nothing,
@@ -196,9 +196,9 @@ describe('createFrameLoop', () => {
     const runFrame = (time: number) => frames.splice(0).forEach((callback) => callback(time));
     loop.schedule();
     runFrame(16);
-    // 8 ms drawn after the second view: over FIRST_FRAME_MS, the third waits for the next frame, which is asked for.
-    expect(FIRST_FRAME_MS).toBeGreaterThanOrEqual(4);
-    expect(FIRST_FRAME_MS).toBeLessThan(8);
+    // 20 ms drawn after the second view: over FIRST_FRAME_MS, the third waits for the next frame, which is asked for.
+    expect(FIRST_FRAME_MS).toBeGreaterThanOrEqual(10);
+    expect(FIRST_FRAME_MS).toBeLessThan(20);
     expect(log).toEqual(['editor', 'controls']);
     expect(frames).toHaveLength(1);
     // The next frames draw only the views not drawn yet, two at a time, from the same state.
