@@ -1,5 +1,5 @@
 import { test, expect } from './fixtures';
-import { controlPoint, openApp, slider } from './app';
+import { controlPoint, openApp, settled, slider } from './app';
 import { backgroundPoint, controlBoxes, horizontalOverflow, nestedScrollBoxes, overlaps, reachablePoint, WIDTHS } from './layoutChecks';
 
 const state = (page: import('@playwright/test').Page) =>
@@ -15,6 +15,8 @@ for (const viewport of WIDTHS) {
       await test.step('nothing scrolls sideways and no control or chart overlaps another', async () => {
         await openApp(page);
         await expect(page.locator('svg[aria-label="Mask coefficients"] rect').first()).toBeAttached();
+        // The strip under the drawing comes with the non-visual chunk, after the first draw; the drawing refits to it.
+        await settled(page);
         expect(await horizontalOverflow(page), 'the page is wider than the window').toBeLessThanOrEqual(0);
         const boxes = await controlBoxes(page);
         expect(boxes.length, 'the page has its controls').toBeGreaterThan(20);
