@@ -4,17 +4,21 @@ import { test, expect } from './fixtures';
 import { controlPoint, openApp, setSlider } from './app';
 import type { Design } from '../../src/state/types';
 
-type Ripplet = { state(): { design: Design }; frame(): { curve: Float64Array; level: number } | null };
+type Ripplet = { state(): { design: Design }; frame(): { curve: Float64Array; level: number; scheme: unknown } | null };
 
 function design(page: Page): Promise<Design> {
   return page.evaluate(() => (window as unknown as { ripplet: Ripplet }).ripplet.state().design);
 }
 
 /** The newest frame's curve as plain numbers, once its level is known. */
-function frameCurve(page: Page): Promise<{ curve: number[]; level: number } | null> {
+/** The newest frame's curve and level, and whether it is the design's own (a slider's last step may still be on its way). */
+function frameCurve(page: Page): Promise<{ curve: number[]; level: number; current: boolean } | null> {
   return page.evaluate(() => {
-    const frame = (window as unknown as { ripplet: Ripplet }).ripplet.frame();
-    return frame === null ? null : { curve: Array.from(frame.curve), level: frame.level };
+    const ripplet = (window as unknown as { ripplet: Ripplet }).ripplet;
+    const frame = ripplet.frame();
+    if (frame === null) return null;
+    const current = JSON.stringify(frame.scheme) === JSON.stringify(ripplet.state().design.scheme);
+    return { curve: Array.from(frame.curve), level: frame.level, current };
   });
 }
 
@@ -35,7 +39,7 @@ async function editedDesign(page: Page): Promise<Design> {
 
 test('an exported JSON file opens in a fresh browser to the same design and the same curve', async ({ page, browser }) => {
   const original = await editedDesign(page);
-  await expect.poll(async () => (await frameCurve(page))?.level).toBe(5);
+  await expect.poll(async () => { const f = await frameCurve(page); return f?.current ? f.level : null; }).toBe(5);
   const before = (await frameCurve(page))!;
 
   const download = await downloaded(page, 'Export JSON');
