@@ -1,11 +1,22 @@
 import { addNotice } from '../notices';
 import type { Action, AppState } from '../types';
 import { initialCourse, type CourseState } from './courseState';
-import { sameRef, type Lesson, type LessonRef, type LessonStep } from './lesson';
+import { sameRef, type Lesson, type LessonRef, type LessonStep, type LessonTask } from './lesson';
 
 export { initialCourse, type CourseState };
 
-export type StepPatch = Partial<Pick<LessonStep, 'title' | 'text' | 'cite' | 'task'>> & { readonly removeTask?: boolean };
+/**
+ * An edit of a step: the fields given replace the step's; `taskPatch` replaces only the task's fields it gives, in the
+ * step's task as it is when the edit lands (a new one if it has none), so that two edits sent before the form is drawn
+ * again both hold.
+ */
+export type StepPatch = Partial<Pick<LessonStep, 'title' | 'text' | 'cite' | 'task'>> & {
+  readonly removeTask?: boolean;
+  readonly taskPatch?: Partial<LessonTask>;
+};
+
+/** The task a step gets when its first check is chosen. */
+export const NEW_TASK: LessonTask = Object.freeze({ text: '', checks: [{ check: 'curve-convex' }], hints: [] });
 
 export type CourseAction =
   /** From a link's lesson= and step= keys: the lesson is resolved (or unpacked) by the course loader. */

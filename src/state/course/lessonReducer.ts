@@ -4,7 +4,7 @@ import { clause } from '../messages';
 import { addNotice } from '../notices';
 import { OVERLAYS_CAUSE } from '../teach/lifecycle';
 import type { Action, AppState } from '../types';
-import { clampStep, withCourse, type LessonAction } from './course';
+import { clampStep, NEW_TASK, withCourse, type LessonAction } from './course';
 import type { Lesson, LessonStep } from './lesson';
 import { recordStepState, stepOpening } from './stepState';
 
@@ -82,9 +82,10 @@ export function reduceLessons(state: AppState, action: LessonAction, reduce: Red
       return edited(state, withStep(lesson, action.index, (step) => ({ ...step, state: recordStepState(state) })));
     case 'course/editStep': {
       if (lesson?.steps[action.index] === undefined) return state;
-      const { removeTask, ...patch } = action.patch;
+      const { removeTask, taskPatch, ...patch } = action.patch;
       return edited(state, withStep(lesson, action.index, (step) => {
         const next = { ...step, ...patch };
+        if (taskPatch !== undefined) next.task = { ...(step.task ?? NEW_TASK), ...taskPatch };
         if (removeTask === true) delete (next as { task?: unknown }).task;
         return next;
       }));

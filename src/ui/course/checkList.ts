@@ -37,11 +37,16 @@ export function createCheckList(parent: HTMLElement, events: CheckListEvents): {
   let hasTask = false;
   const add = textButton(box, t('course.addCheck'), 'course-add-check', () => {
     if (checks.length >= MAX_LESSON_CHECKS) return;
-    events.change([...checks, { check: 'curve-convex' }]);
+    change([...checks, { check: 'curve-convex' }]);
   });
   add.title = t('course.addCheck.title');
 
-  const replace = (index: number, spec: CheckSpec): void => events.change(checks.map((c, i) => (i === index ? spec : c)));
+  // The list as sent, until the next render brings the state's: a second edit before it builds on the first.
+  const change = (next: readonly CheckSpec[]): void => {
+    checks = next;
+    events.change(next);
+  };
+  const replace = (index: number, spec: CheckSpec): void => change(checks.map((c, i) => (i === index ? spec : c)));
 
   function row(index: number, spec: CheckSpec | undefined): void {
     const group = appendElement('div', rows, 'course-check');
@@ -56,9 +61,9 @@ export function createCheckList(parent: HTMLElement, events: CheckListEvents): {
     for (const [value, label] of choices) appendElement('option', select, undefined, label).value = value;
     setValue(select, spec?.check ?? NO_TASK);
     select.addEventListener('change', () => {
-      if (select.value === NO_TASK) return events.change([]);
+      if (select.value === NO_TASK) return change([]);
       const next: CheckSpec = { check: select.value, args: placeholderArgs(select.value) };
-      if (spec === undefined) events.change([next]);
+      if (spec === undefined) change([next]);
       else replace(index, next);
     });
     if (spec === undefined) return;
@@ -82,7 +87,7 @@ export function createCheckList(parent: HTMLElement, events: CheckListEvents): {
       });
     }
     if (checks.length > 1) {
-      const remove = textButton(group, t('course.removeCheck'), 'course-remove-check', () => events.change(checks.filter((_, i) => i !== index)));
+      const remove = textButton(group, t('course.removeCheck'), 'course-remove-check', () => change(checks.filter((_, i) => i !== index)));
       remove.setAttribute('aria-label', t('course.removeCheckN', { k: index + 1 }));
     }
   }

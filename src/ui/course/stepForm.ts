@@ -43,12 +43,8 @@ export function createStepForm(parent: HTMLElement, dispatch: Dispatch, index: (
   preview.setAttribute('role', 'region');
   preview.setAttribute('aria-labelledby', previewHeading.id);
 
-  let step: LessonStep | null = null;
-  const task = (): LessonTask | undefined => step?.task;
-  const withTask = (patch: Partial<LessonTask>): void => {
-    const now = task() ?? { text: '', checks: [{ check: 'curve-convex' }], hints: [] };
-    edit({ task: { ...now, ...patch } });
-  };
+  // Only the task's fields edited: the step drawn last may be older than the state when the edit lands.
+  const withTask = (patch: Partial<LessonTask>): void => edit({ taskPatch: patch });
   title.addEventListener('input', () => edit({ title: title.value }));
   cite.addEventListener('input', () => edit(cite.value.trim() === '' ? { cite: '' } : { cite: cite.value }));
   text.addEventListener('input', () => edit({ text: text.value }));
@@ -61,7 +57,6 @@ export function createStepForm(parent: HTMLElement, dispatch: Dispatch, index: (
 
   return {
     render(next) {
-      step = next;
       form.hidden = next === null;
       if (next === null) return;
       keep(title, next.title);

@@ -111,3 +111,26 @@ describe('the step form edits every check of a task', () => {
     expect(back).toEqual({ ok: true, lesson });
   });
 });
+
+describe('edits sent before the form is drawn again', () => {
+  // The editor is a panel, drawn in idle time: a person (or a test) may type in three fields before it is.
+  test('each holds: two arguments of a check, then the task text, with no drawing between them', () => {
+    let hold = false;
+    const mounted = mount((root, dispatch) => {
+      const view = createLessonEditor(root, { dispatch, getState: () => mounted.store.getState() });
+      return { render: (state, frame) => (hold ? undefined : view.render(state, frame)) };
+    });
+    mounted.store.dispatch({ type: 'course/new', title: 'Checks' });
+    mounted.store.dispatch({ type: 'course/addStep', title: 'Step 1' });
+    choose(control<HTMLSelectElement>(mounted.root, 'Check'), 'param-range');
+    hold = true;
+    typeInto(control(mounted.root, 'Argument min'), '0.2');
+    typeInto(control(mounted.root, 'Argument max'), '0.3');
+    const text = control<HTMLTextAreaElement>(mounted.root, 'Task');
+    text.value = 'Keep h near a quarter.';
+    text.dispatchEvent(new Event('input', { bubbles: true }));
+    hold = false;
+    mounted.render();
+    expect(task(mounted)).toMatchObject({ text: 'Keep h near a quarter.', checks: [{ check: 'param-range', args: { param: 'h', min: 0.2, max: 0.3 } }] });
+  });
+});
