@@ -96,18 +96,27 @@ const HOSTILE_SVGS = [
   `<svg ${SVG}><polygon points="${'1e400,'.repeat(2000)}0"/></svg>`,
 ];
 
-/** Records the longest gap between two ticks of a 20 ms interval: a main thread frozen by any action shows. */
-function heartbeat(): void {
-  const w = window as unknown as { longestGap: number };
-  w.longestGap = 0;
-  let last = performance.now();
-  setInterval(() => {
-    const now = performance.now();
-    w.longestGap = Math.max(w.longestGap, now - last - 20);
-    last = now;
-  }, 20);
+/**
+ * Records the longest task the page runs (the Long Tasks API, which sees every task of 50 ms or more, its
+ * rendering included). A timer's heartbeat also counted the time the machine's two cores were busy elsewhere,
+ * with the page idle: the second tab, the browser, the test runner.
+ */
+function taskWatch(): void {
+  const w = window as unknown as { longestTask: number; taskObserver: PerformanceObserver };
+  w.longestTask = 0;
+  const note = (entries: PerformanceEntryList): void => {
+    for (const entry of entries) w.longestTask = Math.max(w.longestTask, entry.duration);
+  };
+  w.taskObserver = new PerformanceObserver((list) => note(list.getEntries()));
+  w.taskObserver.observe({ type: 'longtask' });
 }
-const longestGap = (page: Page) => page.evaluate(() => (window as unknown as { longestGap: number }).longestGap);
+const longestTask = (page: Page, reset = false) => page.evaluate((again) => {
+  const w = window as unknown as { longestTask: number; taskObserver: PerformanceObserver };
+  for (const entry of w.taskObserver.takeRecords()) w.longestTask = Math.max(w.longestTask, entry.duration);
+  const longest = w.longestTask;
+  if (again) w.longestTask = 0;
+  return longest;
+}, reset);
 
 /** Makes every write to localStorage in this page throw QuotaExceededError while window.storageFault is set. */
 function storageFaults(): void {
@@ -140,14 +149,12 @@ test('a seeded session of 100 random edits, with a second tab and storage faults
   const random = mulberry32(SEED);
 
   await context.addInitScript(storageFaults);
-  await page.addInitScript(heartbeat);
+  await page.addInitScript(taskWatch);
   await openApp(page, DEFAULT_HASH);
   // The page's own start (module evaluation, the first frame, the chunks after it) is not an action of the session.
   await page.locator('.points-card input[type=file]').waitFor({ state: 'attached' });
   await expect(page.getByRole('heading', { name: 'Figures' })).toBeVisible();
-  await page.evaluate(() => {
-    (window as unknown as { longestGap: number }).longestGap = 0;
-  });
+  await longestTask(page, true);
   const start = await design(page);
   const other = await context.newPage();
   await openApp(other);
@@ -161,7 +168,7 @@ test('a seeded session of 100 random edits, with a second tab and storage faults
   await heal(tabs);
   test.info().annotations.push({ type: 'actions', description: JSON.stringify(Object.fromEntries(done)) });
   expect(done.size, 'every kind of action ran').toBe(steps.length);
-  expect(await longestGap(page), 'no action froze the page for over 200 ms').toBeLessThanOrEqual(200);
+  expect(await longestTask(page), 'no action froze the page for over 200 ms').toBeLessThanOrEqual(200);
 
   await expect.poll(() => drawnVersusCore(page), { timeout: 15_000 }).toBeLessThanOrEqual(1e-5);
   const final = await state(page);
