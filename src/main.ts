@@ -100,7 +100,8 @@ const spawnFrames = () => spawnWorker(workerFallback);
 const jobs = createJobClient(() => spawnJobWorker(workerFallback));
 const compare = createLazyCompareSide(layout, { store, dispatch, spawn: spawnFrames, jobs, notify: notifyError });
 const teach = { dispatch, jobs, editor, getState: store.getState, figureSlot: layout.figure };
-// Drawn in the frame of each input; the panels after it, when the page is idle.
+// Drawn in the frame of each input (φ and the mask in the next one when the frame is full); the panels after it, when the page is idle.
+const maskChart = createMaskChart(layout.mask, dispatch);
 const views: View[] = [
   editor,
   compare,
@@ -111,7 +112,7 @@ const views: View[] = [
     },
   }),
   phiChart,
-  createMaskChart(layout.mask, dispatch),
+  maskChart,
   createNotices(layout.notices, dispatch),
 ];
 await nextTask();
@@ -166,6 +167,7 @@ const loop = createFrameLoop({
   client,
   local: createLocalCompute(),
   views,
+  deferrable: [phiChart, maskChart],
   panels,
   view: () => ({ pixelsPerUnit: editor.pixelsPerUnit() }),
   latency,

@@ -49,6 +49,14 @@ export const SYNC_MS = 4;
 export const SYNC_ALWAYS_VALUES = 2 ** 15;
 /** Frames the compute rate is the median of: one slow frame (a first run, a pre-emption) moves it not at all. */
 export const RATE_SAMPLES = 5;
+/**
+ * The animation frame after an input, ms of main-thread time from its start: the views that may wait a frame (φ
+ * and the mask) are drawn in it while their last drawing still ends within FRAME_DRAW_MS, otherwise in the next
+ * frame. A 60 Hz frame is 16.7 ms and its layout and paint take about as long as the drawing: on a desktop the
+ * default scene draws all its views in about 4 ms, on a phone's CPU (4 × slower) the editor and the controls
+ * alone take longer than FRAME_DRAW_MS.
+ */
+export const FRAME_DRAW_MS = 8;
 
 /*
  * Lessons (docs/lessons.md): enough for a lecture, small enough for a link. A packed lesson link is at most

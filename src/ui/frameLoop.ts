@@ -4,6 +4,7 @@ import type { AppState } from '../state/types';
 import type { ComputeClient } from '../worker/client';
 import type { LocalCompute } from '../worker/localCompute';
 import type { FrameResult } from '../worker/protocol';
+import { drawsNow } from './frameBudget';
 import { whenIdle as idleCallback, type IdleTime } from './idle';
 import type { LatencyProbe } from './latency';
 import type { FramePredictor } from './predictedFrame';
@@ -30,6 +31,11 @@ export interface FrameLoopOptions {
   readonly local: LocalCompute;
   /** Drawn in the animation frame: the editor, the controls, the charts, the notices. */
   readonly views: readonly View[];
+  /**
+   * Views among `views` that may wait one frame (the φ and mask charts): once every view has been drawn, each is drawn
+   * in the frame only while it fits in FRAME_DRAW_MS (ui/frameBudget.ts), otherwise in the next frame.
+   */
+  readonly deferrable?: readonly View[];
   /** Drawn in the next idle period, within PANEL_DELAY_MS: the properties and teaching panels. */
   readonly panels: readonly View[];
   /** The editor's view of the data, for the 'auto' level. */
@@ -89,6 +95,12 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
   // How long each panel took to draw last time: one that does not fit in the idle time left waits for more.
   const panelCosts = new Map<View, number>();
   let panelsAsked = 0;
+  const deferrable = new Set(options.deferrable ?? []);
+  // How long each deferrable view took to draw last time; those that wait for the next frame; and whether anything
+  // but them asked for the next frame (an input, a reply, a resize): a frame for them alone draws only from them on.
+  const lateCosts = new Map<View, number>();
+  let late = new Set<View>();
+  let asked = false;
 
   function record(id: number, plan: FramePlan): void {
     latency.requested(id);
@@ -129,6 +141,11 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
 
   function render(time: number): void {
     renderScheduled = false;
+    const begun = performance.now();
+    const waiting = late;
+    late = new Set();
+    const redraw = asked || waiting.size === 0;
+    asked = false;
     rendering = true;
     try {
       latency.frame(time);
@@ -143,18 +160,27 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
     // A drag of a large scene is drawn now, from the last frame shifted by linearity; the worker's frame replaces it.
     const predicted = predictor.predict(frame, state);
     const drawn = predicted?.frame ?? frame;
-    for (const view of views) {
+    // The views after one that waited may read it (the hover readout reads φ's scales): they are drawn again after it.
+    const from = redraw ? 0 : views.findIndex((view) => waiting.has(view));
+    for (const view of views.slice(from)) {
       if (firstDraws !== null) {
         const last = firstDraws.get(view);
         if (last !== undefined && last[0] === state && last[1] === drawn) continue;
         if (performance.now() - start > FIRST_FRAME_MS) {
-          schedule();
+          requestFrame();
           return;
         }
         firstDraws.set(view, [state, drawn]);
+      } else if (deferrable.has(view) && !drawsNow({ spent: performance.now() - begun, cost: lateCosts.get(view), waited: waiting.has(view) })) {
+        late.add(view);
+        continue;
       }
+      const before = performance.now();
       view.render(state, drawn);
+      if (deferrable.has(view)) lateCosts.set(view, performance.now() - before);
     }
+    // Asked for after this frame's microtasks: what waits for the frame that drew the curve (an observer of it) comes first in the next.
+    if (late.size > 0) queueMicrotask(requestFrame);
     if (firstDraws !== null) {
       firstDraws = null;
       options.onFirstDrawn?.();
@@ -222,10 +248,15 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
     whenIdle(renderPanels, Math.max(1, PANEL_DELAY_MS - (now - panelsAsked)));
   }
 
-  function schedule(): void {
+  function requestFrame(): void {
     if (renderScheduled) return;
     renderScheduled = true;
     nextFrame(render);
+  }
+
+  function schedule(): void {
+    asked = true;
+    requestFrame();
   }
 
   store.subscribe((state) => {

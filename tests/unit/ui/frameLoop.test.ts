@@ -214,3 +214,69 @@ describe('createFrameLoop', () => {
     expect(log.slice(6)).toEqual(['editor', 'controls', 'toolbar', 'designer', 'modes']);
   });
 });
+
+describe('createFrameLoop with views that may wait a frame', () => {
+  /** Editor, φ and mask views that take `costs` ms to draw, on a clock that moves only when one draws. */
+  function timed(costs: { editor: number; phi: number; mask: number }) {
+    let now = 1000;
+    vi.spyOn(performance, 'now').mockImplementation(() => now);
+    const store = createStore(initialState());
+    const frames: ((time: number) => void)[] = [];
+    const log: string[] = [];
+    const view = (name: keyof typeof costs): View => ({ render: () => (log.push(name), (now += costs[name])) });
+    const [editor, phi, mask, after] = [view('editor'), view('phi'), view('mask'), { render: () => log.push('after') }];
+    const client: ComputeClient = { request: () => 1, supersede: () => 1, recycle() {}, crash() {}, dispose() {} };
+    const local: LocalCompute = { rate: () => null, warm: () => false, compute: createLocalCompute().compute, learn() {}, recycle: () => true };
+    const loop = createFrameLoop({
+      store, client, local, views: [editor, phi, mask, after], deferrable: [phi, mask], panels: [], view: () => ({ pixelsPerUnit: 300 }),
+      latency: nothing, predictor: createFramePredictor(), requestAnimationFrame: (callback) => frames.push(callback), whenIdle: () => {},
+    });
+    const runFrame = async (time: number) => {
+      frames.splice(0).forEach((callback) => callback(time));
+      // The frame for the views that wait is asked for after the frame's microtasks.
+      await flushMicrotasks();
+    };
+    return { store, log, frames, runFrame, loop };
+  }
+
+  it('on a fast machine draws every view in the frame after each input', async () => {
+    const { store, log, frames, runFrame, loop } = timed({ editor: 1, phi: 1.5, mask: 1 });
+    loop.schedule();
+    await runFrame(16);
+    for (const [i, h] of [0.25, 0.3, 0.35].entries()) {
+      log.length = 0;
+      store.dispatch(moveH(h));
+      await runFrame(32 + 16 * i);
+      expect(log).toEqual(['editor', 'phi', 'mask', 'after']);
+      expect(frames).toHaveLength(0);
+    }
+  });
+
+  it('on a slow one draws the editor first and φ and the mask in the very next frame, then the views after them again', async () => {
+    const { store, log, frames, runFrame, loop } = timed({ editor: 6, phi: 4, mask: 3 });
+    loop.schedule();
+    await runFrame(16);
+    // The first drawing times every view: 6 + 4 > FRAME_DRAW_MS.
+    log.length = 0;
+    store.dispatch(moveH(0.25));
+    await runFrame(32);
+    expect(log).toEqual(['editor', 'after']);
+    expect(frames).toHaveLength(1);
+    log.length = 0;
+    await runFrame(48);
+    expect(log).toEqual(['phi', 'mask', 'after']);
+    expect(frames).toHaveLength(0);
+  });
+
+  it('under inputs in every frame, a view that waited one frame is drawn in the next whatever it costs', async () => {
+    const { store, log, runFrame, loop } = timed({ editor: 6, phi: 4, mask: 3 });
+    loop.schedule();
+    await runFrame(16);
+    store.dispatch(moveH(0.25));
+    await runFrame(32);
+    log.length = 0;
+    store.dispatch(moveH(0.3));
+    await runFrame(48);
+    expect(log).toEqual(['editor', 'phi', 'mask', 'after']);
+  });
+});
