@@ -67,8 +67,13 @@ const startChunks = loadForStart(store.getState(), startup.extras);
 const latency = createLatencyProbe();
 const inputOrigin = createInputOrigin(window);
 const predictor = createFramePredictor();
+// Where the newest input came from: a chart that may wait a frame does not while it is the one in use.
+let inputTarget: EventTarget | null = null;
 const dispatch: Dispatch = (action, event) => {
-  if (event) latency.input(inputOrigin(event));
+  if (event) {
+    latency.input(inputOrigin(event));
+    inputTarget = event.target;
+  }
   store.dispatch(action);
 };
 
@@ -168,6 +173,7 @@ const loop = createFrameLoop({
   local: createLocalCompute(),
   views,
   deferrable: [phiChart, maskChart],
+  touched: () => (!(inputTarget instanceof Node) ? null : layout.mask.contains(inputTarget) ? maskChart : layout.phi.contains(inputTarget) ? phiChart : null),
   panels,
   view: () => ({ pixelsPerUnit: editor.pixelsPerUnit() }),
   latency,

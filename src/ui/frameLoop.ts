@@ -36,6 +36,8 @@ export interface FrameLoopOptions {
    * in the frame only while it fits in FRAME_DRAW_MS (ui/frameBudget.ts), otherwise in the next frame.
    */
   readonly deferrable?: readonly View[];
+  /** The view among `deferrable` that the newest input came from, if any (a mask bar dragged): it never waits. */
+  readonly touched?: () => View | null;
   /** Drawn in the next idle period, within PANEL_DELAY_MS: the properties and teaching panels. */
   readonly panels: readonly View[];
   /** The editor's view of the data, for the 'auto' level. */
@@ -162,6 +164,7 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
     const drawn = predicted?.frame ?? frame;
     // The views after one that waited may read it (the hover readout reads φ's scales): they are drawn again after it.
     const from = redraw ? 0 : views.findIndex((view) => waiting.has(view));
+    const touched = options.touched?.() ?? null;
     for (const view of views.slice(from)) {
       if (firstDraws !== null) {
         const last = firstDraws.get(view);
@@ -171,7 +174,7 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
           return;
         }
         firstDraws.set(view, [state, drawn]);
-      } else if (deferrable.has(view) && !drawsNow({ spent: performance.now() - begun, cost: lateCosts.get(view), waited: waiting.has(view) })) {
+      } else if (deferrable.has(view) && view !== touched && !drawsNow({ spent: performance.now() - begun, cost: lateCosts.get(view), waited: waiting.has(view) })) {
         late.add(view);
         continue;
       }

@@ -217,7 +217,7 @@ describe('createFrameLoop', () => {
 
 describe('createFrameLoop with views that may wait a frame', () => {
   /** Editor, φ and mask views that take `costs` ms to draw, on a clock that moves only when one draws. */
-  function timed(costs: { editor: number; phi: number; mask: number }) {
+  function timed(costs: { editor: number; phi: number; mask: number }, touching: 'mask' | null = null) {
     let now = 1000;
     vi.spyOn(performance, 'now').mockImplementation(() => now);
     const store = createStore(initialState());
@@ -228,7 +228,8 @@ describe('createFrameLoop with views that may wait a frame', () => {
     const client: ComputeClient = { request: () => 1, supersede: () => 1, recycle() {}, crash() {}, dispose() {} };
     const local: LocalCompute = { rate: () => null, warm: () => false, compute: createLocalCompute().compute, learn() {}, recycle: () => true };
     const loop = createFrameLoop({
-      store, client, local, views: [editor, phi, mask, after], deferrable: [phi, mask], panels: [], view: () => ({ pixelsPerUnit: 300 }),
+      store, client, local, views: [editor, phi, mask, after], deferrable: [phi, mask], touched: () => (touching === 'mask' ? mask : null),
+      panels: [], view: () => ({ pixelsPerUnit: 300 }),
       latency: nothing, predictor: createFramePredictor(), requestAnimationFrame: (callback) => frames.push(callback), whenIdle: () => {},
     });
     const runFrame = async (time: number) => {
@@ -278,5 +279,18 @@ describe('createFrameLoop with views that may wait a frame', () => {
     store.dispatch(moveH(0.3));
     await runFrame(48);
     expect(log).toEqual(['editor', 'phi', 'mask', 'after']);
+  });
+
+  it('draws the chart the input came from in its frame, however full: a mask bar dragged follows the pointer', async () => {
+    const { store, log, runFrame, loop } = timed({ editor: 6, phi: 4, mask: 3 }, 'mask');
+    loop.schedule();
+    await runFrame(16);
+    log.length = 0;
+    store.dispatch(moveH(0.25));
+    await runFrame(32);
+    expect(log).toEqual(['editor', 'mask', 'after']);
+    log.length = 0;
+    await runFrame(48);
+    expect(log).toEqual(['phi', 'mask', 'after']);
   });
 });
