@@ -67,8 +67,13 @@ const startChunks = loadForStart(store.getState(), startup.extras);
 const latency = createLatencyProbe();
 const inputOrigin = createInputOrigin(window);
 const predictor = createFramePredictor();
+// Where the newest input came from: a chart that may wait a frame does not while it is the one in use.
+let inputTarget: EventTarget | null = null;
 const dispatch: Dispatch = (action, event) => {
-  if (event) latency.input(inputOrigin(event));
+  if (event) {
+    latency.input(inputOrigin(event));
+    inputTarget = event.target;
+  }
   store.dispatch(action);
 };
 
@@ -100,7 +105,8 @@ const spawnFrames = () => spawnWorker(workerFallback);
 const jobs = createJobClient(() => spawnJobWorker(workerFallback));
 const compare = createLazyCompareSide(layout, { store, dispatch, spawn: spawnFrames, jobs, notify: notifyError });
 const teach = { dispatch, jobs, editor, getState: store.getState, figureSlot: layout.figure };
-// Drawn in the frame of each input; the panels after it, when the page is idle.
+// Drawn in the frame of each input (φ and the mask in the next one when the frame is full); the panels after it, when the page is idle.
+const maskChart = createMaskChart(layout.mask, dispatch);
 const views: View[] = [
   editor,
   compare,
@@ -111,7 +117,7 @@ const views: View[] = [
     },
   }),
   phiChart,
-  createMaskChart(layout.mask, dispatch),
+  maskChart,
   createNotices(layout.notices, dispatch),
 ];
 await nextTask();
@@ -166,6 +172,8 @@ const loop = createFrameLoop({
   client,
   local: createLocalCompute(),
   views,
+  deferrable: [phiChart, maskChart],
+  touched: () => (!(inputTarget instanceof Node) ? null : layout.mask.contains(inputTarget) ? maskChart : layout.phi.contains(inputTarget) ? phiChart : null),
   panels,
   view: () => ({ pixelsPerUnit: editor.pixelsPerUnit() }),
   latency,
