@@ -1,57 +1,18 @@
-import { test as base, expect as baseExpect, type Browser, type BrowserContext, type BrowserContextOptions, type ConsoleMessage, type TestInfo } from '@playwright/test';
-import { keepNew, refresh, reusable, type Kept } from './keptPage';
-
-let kept: Kept | undefined;
-
-/** Playwright's own fixture, the options this test's context is made with (test.use and the config's). */
-interface ContextArgs {
-  readonly browser: Browser;
-  readonly baseURL: string | undefined;
-  readonly _combinedContextOptions: BrowserContextOptions;
-}
-type ContextFixture = (args: ContextArgs, use: (context: BrowserContext) => Promise<void>, testInfo: TestInfo) => Promise<void>;
-
-/** The worker's kept page's context (keptPage.ts), unless the test must have one of its own. */
-const context: ContextFixture = async ({ browser, baseURL, _combinedContextOptions: options }, use, testInfo) => {
-  if (testInfo.retry > 0 || options.serviceWorkers === 'allow') {
-    const own = await browser.newContext(options);
-    await use(own);
-    await own.close();
-    return;
-  }
-  const key = JSON.stringify(options);
-  if (kept?.key !== key) {
-    await kept?.context.close();
-    kept = await keepNew(browser, key, options);
-  }
-  await use(kept.context);
-  const passed = testInfo.status === testInfo.expectedStatus;
-  if (passed && reusable(kept, baseURL) && (await refresh(kept).then(() => true, () => false))) return;
-  await kept.context.close();
-  kept = undefined;
-};
+import { test as base, expect as baseExpect } from '@playwright/test';
 
 /**
  * Every spec imports `test` from here: it records the page's console errors and uncaught
  * exceptions, and fails the test if there were any.
  */
 export const test = base.extend<{ pageProblems: string[] }>({
-  context: context as unknown as Parameters<typeof base.extend>[0]['context'],
-  page: async ({ context }, use) => {
-    await use(kept?.context === context ? kept.page : await context.newPage());
-  },
   pageProblems: [
     async ({ page }, use) => {
       const problems: string[] = [];
-      const onConsole = (message: ConsoleMessage): void => {
+      page.on('console', (message) => {
         if (message.type() === 'error') problems.push(`console error: ${message.text()} (${message.location().url})`);
-      };
-      const onError = (error: Error): void => void problems.push(`page error: ${error.message}`);
-      page.on('console', onConsole);
-      page.on('pageerror', onError);
+      });
+      page.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
       await use(problems);
-      page.off('console', onConsole);
-      page.off('pageerror', onError);
       expect(problems, 'the page logged errors').toEqual([]);
     },
     { auto: true },
