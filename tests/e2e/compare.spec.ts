@@ -107,9 +107,10 @@ test('a compare= link opens both editors, each with its own scheme, φ and mask;
           return Math.hypot(x - moved[0], y - moved[1]);
         }).toBeLessThan(0.01);
       }
-      const curvesAfter = await Promise.all([left(page), right(page)].map((svg) => svg.locator('path.curve').getAttribute('d')));
-      expect(curvesAfter[0]).not.toBe(curvesBefore[0]);
-      expect(curvesAfter[1]).not.toBe(curvesBefore[1]);
+      // A handle follows the design at once; a curve, when its frame is computed (the second side's by its worker).
+      for (const [k, svg] of [left(page), right(page)].entries()) {
+        await expect.poll(() => svg.locator('path.curve').getAttribute('d'), `curve ${k + 1} redrawn`).not.toBe(curvesBefore[k]);
+      }
       // The drag is one undo step, for both editors.
       await page.getByRole('button', { name: 'Undo', exact: true }).click();
       await expect.poll(async () => (await design(page)).points[2]).toEqual([0.5, 0.6667]);

@@ -39,6 +39,8 @@ for (const device of TOUCH_DEVICES) {
 
     test('one finger drags a control point 100 px in each of four directions: it follows, with no scroll and no pointercancel', async ({ page }) => {
       await openApp(page, DEFAULT_HASH);
+      // The chunks after the first frame may still move the layout: the finger goes where the point stays.
+      await settled(page);
       const point = handle(editor(page), 3);
       const moves = [0, 0, 0, 0];
       for (const [i, by] of ([[100, 0], [0, 100], [-100, 0], [0, -100]] as const).entries()) {
