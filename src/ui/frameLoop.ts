@@ -103,6 +103,7 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
   const lateCosts = new Map<View, number>();
   let late = new Set<View>();
   let asked = false;
+  let drawMs = 0;
 
   function record(id: number, plan: FramePlan): void {
     latency.requested(id);
@@ -188,7 +189,9 @@ export function createFrameLoop(options: FrameLoopOptions): FrameLoop {
       firstDraws = null;
       options.onFirstDrawn?.();
     }
-    options.onDrawn?.(performance.now() - start);
+    // A frame that draws only the views that waited finishes the one before it: the readout gives both together.
+    drawMs = (redraw ? 0 : drawMs) + performance.now() - start;
+    options.onDrawn?.(drawMs);
     latency.drawn(predicted?.newestId ?? frame?.id ?? null);
     if (frame !== shown) retire(shown);
     shown = frame;

@@ -223,13 +223,14 @@ describe('createFrameLoop with views that may wait a frame', () => {
     const store = createStore(initialState());
     const frames: ((time: number) => void)[] = [];
     const log: string[] = [];
+    const drawTimes: number[] = [];
     const view = (name: keyof typeof costs): View => ({ render: () => (log.push(name), (now += costs[name])) });
     const [editor, phi, mask, after] = [view('editor'), view('phi'), view('mask'), { render: () => log.push('after') }];
     const client: ComputeClient = { request: () => 1, supersede: () => 1, recycle() {}, crash() {}, dispose() {} };
     const local: LocalCompute = { rate: () => null, warm: () => false, compute: createLocalCompute().compute, learn() {}, recycle: () => true };
     const loop = createFrameLoop({
       store, client, local, views: [editor, phi, mask, after], deferrable: [phi, mask], touched: () => (touching === 'mask' ? mask : null),
-      panels: [], view: () => ({ pixelsPerUnit: 300 }),
+      panels: [], view: () => ({ pixelsPerUnit: 300 }), onDrawn: (ms) => drawTimes.push(ms),
       latency: nothing, predictor: createFramePredictor(), requestAnimationFrame: (callback) => frames.push(callback), whenIdle: () => {},
     });
     const runFrame = async (time: number) => {
@@ -237,7 +238,7 @@ describe('createFrameLoop with views that may wait a frame', () => {
       // The frame for the views that wait is asked for after the frame's microtasks.
       await flushMicrotasks();
     };
-    return { store, log, frames, runFrame, loop };
+    return { store, log, frames, runFrame, loop, drawTimes };
   }
 
   it('on a fast machine draws every view in the frame after each input', async () => {
@@ -267,6 +268,18 @@ describe('createFrameLoop with views that may wait a frame', () => {
     await runFrame(48);
     expect(log).toEqual(['phi', 'mask', 'after']);
     expect(frames).toHaveLength(0);
+  });
+
+  it("reports an input's drawing time as that of its frame and of the next one that drew the views that waited", async () => {
+    const { store, runFrame, loop, drawTimes } = timed({ editor: 6, phi: 4, mask: 3 });
+    loop.schedule();
+    await runFrame(16);
+    store.dispatch(moveH(0.25));
+    await runFrame(32);
+    await runFrame(48);
+    store.dispatch(moveH(0.3));
+    await runFrame(64);
+    expect(drawTimes.slice(1)).toEqual([6, 6 + 4 + 3, 6]);
   });
 
   it('under inputs in every frame, a view that waited one frame is drawn in the next whatever it costs', async () => {
